@@ -1,0 +1,54 @@
+//! `hinfgen-codegen --ir design/ir --out generated [--check]`
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::Parser;
+use hinfgen_codegen::render;
+
+/// Render hinfgen's design IR into the generated Rust crate.
+#[derive(Parser)]
+#[command(version, about)]
+struct Cli {
+    /// Directory holding the IR files (<arm>.json).
+    #[arg(long, default_value = "design/ir")]
+    ir: PathBuf,
+    /// Root of the generated crate.
+    #[arg(long, default_value = "generated")]
+    out: PathBuf,
+    /// Compare with the files on disk instead of writing; exit 1 if any differ.
+    #[arg(long)]
+    check: bool,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let display = cli.ir.to_string_lossy().trim_end_matches('/').to_owned();
+    let files = match render::render_crate(&cli.ir, &display) {
+        Ok(files) => files,
+        Err(e) => {
+            eprintln!("error: {e}");
+            eprintln!("note: nothing under {} was changed", cli.out.display());
+            return ExitCode::FAILURE;
+        }
+    };
+    if cli.check {
+        let diffs = render::differences(&cli.out, &files);
+        if diffs.is_empty() {
+            return ExitCode::SUCCESS;
+        }
+        for d in &diffs {
+            eprintln!("stale: {d}");
+        }
+        eprintln!("error: {} is out of date with the IR; run `make generate` and commit the result", cli.out.display());
+        return ExitCode::FAILURE;
+    }
+    if let Err(e) = render::write_crate(&cli.out, &files) {
+        eprintln!("error: {e}");
+        return ExitCode::FAILURE;
+    }
+    for rel in files.keys() {
+        println!("wrote {}", cli.out.join(rel).display());
+    }
+    ExitCode::SUCCESS
+}

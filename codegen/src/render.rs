@@ -1,0 +1,222 @@
+//! Rendering: view structs through askama templates, then prettyplease at the edge.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use askama::Template;
+
+use crate::interface;
+use crate::ir::{self, Ir, IrError};
+use crate::view::{self, ArmView, ModuleView};
+
+/// The templates as the banners name them.
+pub const MODULE_TEMPLATE: &str = "codegen/templates/module.rs";
+pub const LIB_TEMPLATE: &str = "codegen/templates/lib.rs";
+pub const MANIFEST_TEMPLATE: &str = "codegen/templates/Cargo.toml";
+
+/// Everything that can go wrong between IR and files.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error(transparent)]
+    Ir(#[from] IrError),
+    #[error("{path}: {message}")]
+    Interface { path: PathBuf, message: String },
+    #[error("{what}: template failed: {source}")]
+    Template { what: String, source: askama::Error },
+    #[error("{what}: the rendered code does not parse as Rust ({source}); this is a codegen bug")]
+    Format { what: String, source: syn::Error },
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+    #[error("{dir}: no IR files (*.json) found; run `make design` first")]
+    NoIr { dir: PathBuf },
+}
+
+#[derive(Template)]
+#[template(path = "module.rs", escape = "none")]
+struct ModuleTemplate<'a> {
+    view: &'a ModuleView,
+}
+
+#[derive(Template)]
+#[template(path = "lib.rs", escape = "none")]
+struct LibTemplate<'a> {
+    banner: &'a [String],
+    arms: &'a [ArmView],
+}
+
+#[derive(Template)]
+#[template(path = "arms_macro.rs", escape = "none")]
+struct ArmsMacroTemplate<'a> {
+    arms: &'a [ArmView],
+}
+
+#[derive(Template)]
+#[template(path = "Cargo.toml", escape = "none")]
+struct ManifestTemplate<'a> {
+    banner: &'a [String],
+}
+
+/// Parse and pretty-print Rust source, drop trailing white space, and separate top-level
+/// items by one blank line (prettyplease leaves none).
+pub fn format_rust(what: &str, src: &str) -> Result<String, RenderError> {
+    let file = syn::parse_file(src).map_err(|source| RenderError::Format { what: what.to_owned(), source })?;
+    let pretty = prettyplease::unparse(&file);
+    let mut out = String::with_capacity(pretty.len() + pretty.len() / 16);
+    let mut prev_ends_item = false;
+    for line in pretty.lines().map(str::trim_end) {
+        let top_level = !line.is_empty() && !line.starts_with(char::is_whitespace);
+        let starts_item = top_level && !line.starts_with("//!") && !line.starts_with('}') && !line.starts_with(']');
+        if starts_item && prev_ends_item {
+            out.push('\n');
+        }
+        // An item ends at a top-level line closing it, or at an inner-attribute/doc header.
+        let is_doc_or_attr = line.starts_with("///") || line.starts_with("#[");
+        prev_ends_item = top_level && !is_doc_or_attr;
+        out.push_str(line);
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+/// One module's source. `display_path` is the IR file as the banner names it.
+pub fn render_module(ir: &Ir, display_path: &str) -> Result<String, RenderError> {
+    let view = view::module_view(ir, display_path, MODULE_TEMPLATE);
+    let what = display_path.to_owned();
+    let src = ModuleTemplate { view: &view }
+        .render()
+        .map_err(|source| RenderError::Template { what: what.clone(), source })?;
+    format_rust(&what, &src)
+}
+
+/// IR files in `dir`: every `*.json` except `*.reference.json`, sorted by name.
+pub fn ir_files(dir: &Path) -> Result<Vec<PathBuf>, RenderError> {
+    let entries = std::fs::read_dir(dir).map_err(|source| RenderError::Io { path: dir.to_owned(), source })?;
+    let mut files = Vec::new();
+    for entry in entries {
+        let path = entry.map_err(|source| RenderError::Io { path: dir.to_owned(), source })?.path();
+        let name = path.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        if name.ends_with(".json") && !name.ends_with(".reference.json") && !name.starts_with('.') {
+            files.push(path);
+        }
+    }
+    files.sort();
+    if files.is_empty() {
+        return Err(RenderError::NoIr { dir: dir.to_owned() });
+    }
+    Ok(files)
+}
+
+/// The whole generated crate, as paths relative to its root → contents.
+///
+/// `display_dir` is how banners name the IR directory (for example `design/ir`), so that the
+/// output does not depend on the directory codegen was started from.
+pub fn render_crate(ir_dir: &Path, display_dir: &str) -> Result<BTreeMap<PathBuf, String>, RenderError> {
+    let mut files = BTreeMap::new();
+    let mut arms = Vec::new();
+    for path in ir_files(ir_dir)? {
+        let ir = ir::load(&path)?;
+        let arm = ir.arm.as_ref().ok_or_else(|| RenderError::Interface {
+            path: path.clone(),
+            message: "has no `arm` section; only arm IR belongs in the IR directory".to_owned(),
+        })?;
+        let file_name = path.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        if file_name != format!("{}.json", arm.name) {
+            return Err(RenderError::Interface {
+                path: path.clone(),
+                message: format!("arm {:?} must be stored as {}.json", arm.name, arm.name),
+            });
+        }
+        interface::check(&ir).map_err(|message| RenderError::Interface { path: path.clone(), message })?;
+        let display = format!("{display_dir}/{file_name}");
+        files.insert(PathBuf::from(format!("src/{}.rs", arm.name)), render_module(&ir, &display)?);
+        arms.push(ArmView {
+            module: arm.name.clone(),
+            type_name: view::camel_case(&arm.name),
+            n: arm.n,
+            summary: format!("Arm `{}` ({} links, {} angles).", arm.name, arm.n, arm.angles),
+        });
+    }
+    let banner = vec![
+        format!("Generated by hinfgen-codegen from the IR in `{display_dir}` with the template `{LIB_TEMPLATE}`."),
+        "Do not edit by hand: run `make generate`.".to_owned(),
+    ];
+    let lib = LibTemplate { banner: &banner, arms: &arms }
+        .render()
+        .map_err(|source| RenderError::Template { what: "lib.rs".to_owned(), source })?;
+    // prettyplease prints macro_rules bodies as raw token streams; the macro's template is
+    // already laid out as rustfmt would, so it is checked to parse and appended as rendered.
+    let arms_macro = ArmsMacroTemplate { arms: &arms }
+        .render()
+        .map_err(|source| RenderError::Template { what: "lib.rs".to_owned(), source })?;
+    syn::parse_file(&arms_macro).map_err(|source| RenderError::Format { what: "lib.rs".to_owned(), source })?;
+    let lib = format_rust("lib.rs", &lib)? + "\n" + arms_macro.trim_end() + "\n";
+    files.insert(PathBuf::from("src/lib.rs"), lib);
+    let manifest_banner = vec![
+        format!("Generated by hinfgen-codegen with the template `{MANIFEST_TEMPLATE}`."),
+        "Do not edit by hand: run `make generate`.".to_owned(),
+    ];
+    let manifest = ManifestTemplate { banner: &manifest_banner }
+        .render()
+        .map_err(|source| RenderError::Template { what: "Cargo.toml".to_owned(), source })?;
+    files.insert(PathBuf::from("Cargo.toml"), manifest + "\n");
+    Ok(files)
+}
+
+/// Generated files under `out` that differ from `files`, are missing, or are stale `src/*.rs`.
+pub fn differences(out: &Path, files: &BTreeMap<PathBuf, String>) -> Vec<String> {
+    let mut diffs = Vec::new();
+    for (rel, text) in files {
+        match std::fs::read_to_string(out.join(rel)) {
+            Ok(existing) if &existing == text => {}
+            Ok(_) => diffs.push(format!("{} differs from what the IR renders to", out.join(rel).display())),
+            Err(_) => diffs.push(format!("{} is missing", out.join(rel).display())),
+        }
+    }
+    for stale in stale_modules(out, files) {
+        diffs.push(format!("{} is not rendered from any IR file", stale.display()));
+    }
+    diffs
+}
+
+fn stale_modules(out: &Path, files: &BTreeMap<PathBuf, String>) -> Vec<PathBuf> {
+    let Ok(entries) = std::fs::read_dir(out.join("src")) else { return Vec::new() };
+    let mut stale: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "rs"))
+        .filter(|p| p.strip_prefix(out).map(|rel| !files.contains_key(rel)).unwrap_or(false))
+        .collect();
+    stale.sort();
+    stale
+}
+
+/// Write the crate: every file is staged under a temporary name beside its target first, and
+/// only when all are staged are they renamed into place (and stale modules removed). A failure
+/// while staging leaves `out` as it was.
+pub fn write_crate(out: &Path, files: &BTreeMap<PathBuf, String>) -> Result<(), RenderError> {
+    let mut staged: Vec<(PathBuf, PathBuf)> = Vec::new();
+    let result = (|| {
+        for (rel, text) in files {
+            let target = out.join(rel);
+            let dir = target.parent().unwrap_or(out);
+            std::fs::create_dir_all(dir).map_err(|source| RenderError::Io { path: dir.to_owned(), source })?;
+            let name = target.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            let tmp = dir.join(format!(".{name}.tmp"));
+            std::fs::write(&tmp, text).map_err(|source| RenderError::Io { path: tmp.clone(), source })?;
+            staged.push((tmp, target));
+        }
+        Ok(())
+    })();
+    if let Err(e) = result {
+        for (tmp, _) in &staged {
+            let _ = std::fs::remove_file(tmp);
+        }
+        return Err(e);
+    }
+    for (tmp, target) in &staged {
+        std::fs::rename(tmp, target).map_err(|source| RenderError::Io { path: target.clone(), source })?;
+    }
+    for stale in stale_modules(out, files) {
+        std::fs::remove_file(&stale).map_err(|source| RenderError::Io { path: stale.clone(), source })?;
+    }
+    Ok(())
+}

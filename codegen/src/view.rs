@@ -1,0 +1,396 @@
+//! View structs: everything the templates print, already decided and formatted.
+//!
+//! Templates only loop and insert. Every choice (types, access paths, literal formatting,
+//! which inputs are unused, doc text) is made here, once.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use crate::ir::{BinaryOp, Constants, Function, Instr, Ir, Port, UnaryOp};
+
+/// One generated module (one arm, or one fixture).
+#[derive(Debug, Clone)]
+pub struct ModuleView {
+    pub banner: Vec<String>,
+    pub doc: Vec<String>,
+    pub constants: Vec<ConstView>,
+    pub functions: Vec<FnView>,
+}
+
+/// A `pub const`.
+#[derive(Debug, Clone)]
+pub struct ConstView {
+    pub doc: Vec<String>,
+    pub name: String,
+    pub ty: String,
+    pub value: String,
+}
+
+/// One generated function.
+#[derive(Debug, Clone)]
+pub struct FnView {
+    pub doc: Vec<String>,
+    pub name: String,
+    pub params: Vec<ParamView>,
+    pub ret_ty: String,
+    /// Inputs the function does not read; bound to `_` so the signature stays uniform.
+    pub unused: Vec<String>,
+    /// The work array and the output buffers.
+    pub decls: Vec<String>,
+    pub stmts: Vec<StmtView>,
+    pub ret: String,
+}
+
+/// A function parameter.
+#[derive(Debug, Clone)]
+pub struct ParamView {
+    pub name: String,
+    pub ty: String,
+}
+
+/// `{lhs} = {expr};`
+#[derive(Debug, Clone)]
+pub struct StmtView {
+    pub lhs: String,
+    pub expr: String,
+}
+
+/// One arm as listed in lib.rs.
+#[derive(Debug, Clone)]
+pub struct ArmView {
+    pub module: String,
+    pub type_name: String,
+    pub n: usize,
+    pub summary: String,
+}
+
+/// A Rust `f64` literal that parses back to exactly `x` (shortest round-trip form).
+pub fn f64_literal(x: f64) -> String {
+    // Debug prints the shortest digits that round-trip, always with a '.' or an exponent.
+    format!("{x:?}_f64")
+}
+
+/// `paper_2link` -> `Paper2link`.
+pub fn camel_case(snake: &str) -> String {
+    snake
+        .split('_')
+        .filter(|s| !s.is_empty())
+        .map(|s| {
+            let mut c = s.chars();
+            c.next()
+                .map(|first| first.to_ascii_uppercase().to_string() + c.as_str())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+fn value_type(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => "f64".to_owned(),
+        [r, 1] => format!("[f64; {r}]"),
+        [r, c] => format!("[[f64; {c}]; {r}]"),
+    }
+}
+
+fn param_type(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => "f64".to_owned(),
+        _ => format!("&{}", value_type(port)),
+    }
+}
+
+fn shape_text(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => "scalar".to_owned(),
+        [r, 1] => format!("{r}-vector"),
+        [r, c] => format!("{r}x{c} matrix, row-major"),
+    }
+}
+
+/// How element `nz` (column-major) of a port is addressed.
+fn element_access(port: &Port, nz: usize) -> String {
+    let r = port.shape[0];
+    match port.shape {
+        [1, 1] => port.name.clone(),
+        [_, 1] => format!("{}[{nz}]", port.name),
+        _ => format!("{}[{}][{}]", port.name, nz % r, nz / r),
+    }
+}
+
+/// How element `nz` of an output buffer is written.
+fn output_access(port: &Port, nz: usize) -> String {
+    match port.shape {
+        [1, 1] => format!("{}[0]", port.name),
+        _ => element_access(port, nz),
+    }
+}
+
+/// The value an output buffer returns.
+fn output_value(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => format!("{}[0]", port.name),
+        _ => port.name.clone(),
+    }
+}
+
+/// Name of the work array that holds the temporaries; port names may not use it.
+pub const WORK: &str = "tmp";
+
+/// The Rust expression of one operation. `libm` supplies the functions, so the crate is `no_std`.
+pub fn unary_expr(op: UnaryOp, a: &str) -> String {
+    match op {
+        UnaryOp::Neg => format!("-{a}"),
+        UnaryOp::Sq => format!("{a} * {a}"),
+        UnaryOp::Twice => format!("{a} + {a}"),
+        UnaryOp::Inv => format!("1.0_f64 / {a}"),
+        UnaryOp::Copy => a.to_owned(),
+        UnaryOp::Abs => format!("libm::fabs({a})"),
+        UnaryOp::Sqrt
+        | UnaryOp::Sin
+        | UnaryOp::Cos
+        | UnaryOp::Tan
+        | UnaryOp::Asin
+        | UnaryOp::Acos
+        | UnaryOp::Atan
+        | UnaryOp::Exp
+        | UnaryOp::Log
+        | UnaryOp::Sinh
+        | UnaryOp::Cosh
+        | UnaryOp::Tanh => format!("libm::{}({a})", op.name()),
+    }
+}
+
+/// See [`unary_expr`].
+pub fn binary_expr(op: BinaryOp, a: &str, b: &str) -> String {
+    match op {
+        BinaryOp::Add => format!("{a} + {b}"),
+        BinaryOp::Sub => format!("{a} - {b}"),
+        BinaryOp::Mul => format!("{a} * {b}"),
+        BinaryOp::Div => format!("{a} / {b}"),
+        BinaryOp::Pow => format!("libm::pow({a}, {b})"),
+        BinaryOp::Atan2 => format!("libm::atan2({a}, {b})"),
+        BinaryOp::Min => format!("libm::fmin({a}, {b})"),
+        BinaryOp::Max => format!("libm::fmax({a}, {b})"),
+    }
+}
+
+/// Work-array slots for the SSA temporaries: a linear scan that frees a temporary's slot after
+/// its last read and hands out the lowest free slot, so the work array stays small (LLVM keeps
+/// it in registers) and the output does not depend on how CasADi numbered its work vector.
+fn allocate_slots(instructions: &[Instr]) -> (BTreeMap<usize, usize>, usize) {
+    let mut last_use: BTreeMap<usize, usize> = BTreeMap::new();
+    for (k, instr) in instructions.iter().enumerate() {
+        for t in reads(instr) {
+            last_use.insert(t, k);
+        }
+    }
+    let mut slot_of = BTreeMap::new();
+    let mut free: BTreeSet<usize> = BTreeSet::new();
+    let mut len = 0;
+    for (k, instr) in instructions.iter().enumerate() {
+        for t in reads(instr) {
+            if last_use.get(&t) == Some(&k) {
+                free.insert(slot_of[&t]);
+            }
+        }
+        if let Some(out) = defines(instr) {
+            let slot = free.pop_first().unwrap_or_else(|| {
+                len += 1;
+                len - 1
+            });
+            slot_of.insert(out, slot);
+            if !last_use.contains_key(&out) {
+                free.insert(slot); // never read
+            }
+        }
+    }
+    (slot_of, len)
+}
+
+fn reads(instr: &Instr) -> Vec<usize> {
+    match *instr {
+        Instr::Input { .. } | Instr::Const { .. } => vec![],
+        Instr::Output { arg, .. } | Instr::Unary { arg, .. } => vec![arg],
+        Instr::Binary { lhs, rhs, .. } => vec![lhs, rhs],
+    }
+}
+
+fn defines(instr: &Instr) -> Option<usize> {
+    match *instr {
+        Instr::Input { out, .. } | Instr::Const { out, .. } | Instr::Unary { out, .. } | Instr::Binary { out, .. } => {
+            Some(out)
+        }
+        Instr::Output { .. } => None,
+    }
+}
+
+/// The buffer an output is written into; a scalar uses a one-element array.
+fn output_decl(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => format!("let mut {} = [0.0_f64; 1];", port.name),
+        [r, 1] => format!("let mut {} = [0.0_f64; {r}];", port.name),
+        [r, c] => format!("let mut {} = [[0.0_f64; {c}]; {r}];", port.name),
+    }
+}
+
+/// The view of one validated function.
+pub fn function_view(f: &Function) -> FnView {
+    let (slot_of, work_len) = allocate_slots(&f.instructions);
+    let w = |t: usize| format!("{WORK}[{}]", slot_of[&t]);
+    let mut decls = Vec::new();
+    if work_len > 0 {
+        decls.push(format!("let mut {WORK} = [0.0_f64; {work_len}];"));
+    }
+    decls.extend(f.outputs.iter().map(output_decl));
+    let mut stmts = Vec::with_capacity(f.instructions.len());
+    let mut read = vec![false; f.inputs.len()];
+    for instr in &f.instructions {
+        let (lhs, expr) = match *instr {
+            Instr::Input { input, nz, out } => {
+                read[input] = true;
+                (w(out), element_access(&f.inputs[input], nz))
+            }
+            Instr::Const { value, out } => (w(out), f64_literal(value)),
+            Instr::Unary { op, arg, out } => {
+                let e = unary_expr(op, &w(arg));
+                (w(out), e)
+            }
+            Instr::Binary { op, lhs, rhs, out } => {
+                let e = binary_expr(op, &w(lhs), &w(rhs));
+                (w(out), e)
+            }
+            Instr::Output { output, nz, arg } => (output_access(&f.outputs[output], nz), w(arg)),
+        };
+        stmts.push(StmtView { lhs, expr });
+    }
+    let values: Vec<String> = f.outputs.iter().map(output_value).collect();
+    let (ret_ty, ret) = if f.outputs.len() == 1 {
+        (value_type(&f.outputs[0]), values[0].clone())
+    } else {
+        let tys: Vec<String> = f.outputs.iter().map(value_type).collect();
+        (format!("({})", tys.join(", ")), format!("({})", values.join(", ")))
+    };
+
+    let mut doc = vec![f.doc.clone(), String::new(), "# Arguments".to_owned(), String::new()];
+    for p in &f.inputs {
+        doc.push(format!("* `{}`: {} ({}, unit {})", p.name, p.doc, shape_text(p), p.unit));
+    }
+    doc.extend([String::new(), "# Returns".to_owned(), String::new()]);
+    for p in &f.outputs {
+        doc.push(format!("* `{}`: {} ({}, unit {})", p.name, p.doc, shape_text(p), p.unit));
+    }
+    let breakdown: Vec<String> = f.op_counts.iter().map(|(k, v)| format!("{k} {v}")).collect();
+    doc.extend([
+        String::new(),
+        format!("Total ops: {} ({})", f.op_count(), breakdown.join(", ")),
+    ]);
+
+    FnView {
+        doc,
+        name: f.name.clone(),
+        params: f
+            .inputs
+            .iter()
+            .map(|p| ParamView { name: p.name.clone(), ty: param_type(p) })
+            .collect(),
+        ret_ty,
+        unused: f.inputs.iter().zip(&read).filter(|(_, r)| !**r).map(|(p, _)| p.name.clone()).collect(),
+        decls,
+        stmts,
+        ret,
+    }
+}
+
+fn matrix_const(doc: &str, name: &str, m: &[Vec<f64>]) -> ConstView {
+    let rows: Vec<String> = m
+        .iter()
+        .map(|row| format!("[{}]", row.iter().map(|x| f64_literal(*x)).collect::<Vec<_>>().join(", ")))
+        .collect();
+    let (r, c) = (m.len(), m.first().map_or(0, Vec::len));
+    ConstView {
+        doc: vec![doc.to_owned()],
+        name: name.to_owned(),
+        ty: format!("[[f64; {c}]; {r}]"),
+        value: format!("[{}]", rows.join(", ")),
+    }
+}
+
+fn vector_const(doc: &str, name: &str, v: &[f64]) -> ConstView {
+    ConstView {
+        doc: vec![doc.to_owned()],
+        name: name.to_owned(),
+        ty: format!("[f64; {}]", v.len()),
+        value: format!("[{}]", v.iter().map(|x| f64_literal(*x)).collect::<Vec<_>>().join(", ")),
+    }
+}
+
+fn controller_constants(c: &Constants) -> Vec<ConstView> {
+    vec![
+        matrix_const("Position gain K_p of eq. (7), symmetric positive definite (unit 1/s^2).", "KP", &c.kp),
+        matrix_const("Velocity gain K_v of eq. (7), symmetric positive definite (unit 1/s).", "KV", &c.kv),
+        matrix_const("Lyapunov weight Q (2n x 2n) in P A + A^T P = -Q.", "Q", &c.q),
+        matrix_const("Performance weight W on x = [e; ed] in z = [W x; sqrt(r) u].", "W", &c.w),
+        ConstView {
+            doc: vec![
+                "Control weight r of the H-infinity law: u = (1/r) M(q)^-1 (P21 e + P22 ed).".to_owned(),
+                "r = 1 is the paper's eq. (8) exactly; smaller r gives a stronger auxiliary input.".to_owned(),
+            ],
+            name: "R".to_owned(),
+            ty: "f64".to_owned(),
+            value: f64_literal(c.r),
+        },
+        matrix_const(
+            "Lyapunov matrix P: the solution of P A + A^T P = -Q, A = [[0, I], [-K_p, -K_v]].",
+            "P",
+            &c.p,
+        ),
+    ]
+}
+
+/// The view of a whole module. `display_path` is the IR file as the banner names it.
+pub fn module_view(ir: &Ir, display_path: &str, template: &str) -> ModuleView {
+    let short_hash: String = ir.input_hash.chars().take(16).collect();
+    let banner = vec![
+        format!("Generated by hinfgen-codegen from `{display_path}` with the template `{template}`."),
+        format!(
+            "Source: `{}` (input hash {short_hash}, CasADi {}).",
+            ir.source, ir.generator.casadi
+        ),
+        "Do not edit by hand: change the arm file and run `make generate` (or `make ARM=<arm file>`).".to_owned(),
+    ];
+    let mut doc = Vec::new();
+    let mut constants = Vec::new();
+    if let (Some(arm), Some(c)) = (&ir.arm, &ir.constants) {
+        doc.push(String::new());
+        doc.push(format!(
+            "Arm `{}`: {} planar revolute links, {} angles, gravity {} m/s^2 with angle 0 pointing {}.",
+            arm.name, arm.n, arm.angles, arm.gravity.magnitude, arm.gravity.reference
+        ));
+        constants.push(ConstView {
+            doc: vec!["Number of joints.".to_owned()],
+            name: "N".to_owned(),
+            ty: "usize".to_owned(),
+            value: arm.n.to_string(),
+        });
+        let pick = |f: fn(&crate::ir::LinkInfo) -> f64| arm.links.iter().map(f).collect::<Vec<f64>>();
+        constants.push(vector_const("Nominal link masses (unit kg).", "MASS", &pick(|l| l.mass)));
+        constants.push(vector_const("Nominal link lengths (unit m).", "LENGTH", &pick(|l| l.length)));
+        constants.push(vector_const(
+            "Nominal centre-of-mass distances from each link's joint (unit m).",
+            "COM",
+            &pick(|l| l.com),
+        ));
+        constants.push(vector_const(
+            "Nominal link inertias about their centres of mass (unit kg m^2).",
+            "INERTIA",
+            &pick(|l| l.inertia),
+        ));
+        constants.push(ConstView {
+            doc: vec!["Gravitational acceleration of the model (unit m/s^2).".to_owned()],
+            name: "GRAVITY".to_owned(),
+            ty: "f64".to_owned(),
+            value: f64_literal(arm.gravity.magnitude),
+        });
+        constants.extend(controller_constants(c));
+    }
+    ModuleView { banner, doc, constants, functions: ir.functions.iter().map(function_view).collect() }
+}

@@ -1,0 +1,101 @@
+"""Command line of design/: `python -m design build design/arms/*.toml [--out DIR] [--check]`.
+
+For each arm it writes DIR/<name>.json (the IR) and DIR/<name>.reference.json (CasADi
+evaluations for the cross-check tests). Everything is computed before anything is written, and
+each file is written to a temporary name and renamed, so a failing arm leaves DIR untouched.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import config, functions, ir, reference
+
+
+def render(path: Path) -> tuple[dict[str, str], dict]:
+    """The files for one arm, by name, and a summary for the console."""
+    t0 = time.perf_counter()
+    cfg = config.load(path)
+    design = functions.build(cfg)
+    doc = ir.build_ir(design, source=path.as_posix())
+    derive_s = time.perf_counter() - t0
+    refs = reference.evaluations(design)
+    files = {f"{cfg.name}.json": ir.dumps(doc), f"{cfg.name}.reference.json": ir.dumps(refs)}
+    summary = {"name": cfg.name, "n": cfg.n, "derive_s": derive_s, "p": design.p, "functions": doc["functions"]}
+    return files, summary
+
+
+def write_atomically(out: Path, files: dict[str, str]) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    staged = []
+    try:
+        for name, text in files.items():
+            fd, tmp = tempfile.mkstemp(prefix=f".{name}.", dir=out)
+            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+                fh.write(text)
+            os.chmod(tmp, 0o644)
+            staged.append((tmp, out / name))
+        for tmp, final in staged:
+            os.replace(tmp, final)
+    finally:
+        for tmp, _ in staged:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+
+
+def print_summary(s: dict) -> None:
+    print(f"{s['name']}: n = {s['n']}, derived and exported in {s['derive_s']:.2f} s")
+    with np.printoptions(precision=6, suppress=True, linewidth=120):
+        print("  P =\n" + "\n".join("    " + line for line in str(s["p"]).splitlines()))
+    print(f"  {'function':<26}{'ops':>8}  breakdown")
+    for f in s["functions"]:
+        breakdown = ", ".join(f"{k} {v}" for k, v in f["op_counts"].items())
+        print(f"  {f['name']:<26}{f['op_count']:>8}  {breakdown}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m design")
+    sub = parser.add_subparsers(dest="command", required=True)
+    b = sub.add_parser("build", help="derive arms and write their IR")
+    b.add_argument("arms", nargs="+", type=Path, help="arm description files (TOML)")
+    b.add_argument("--out", type=Path, default=Path("design/ir"), help="directory for the IR files")
+    b.add_argument("--check", action="store_true", help="compare with the files in --out instead of writing")
+    b.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    args = parser.parse_args(argv)
+
+    all_files: dict[str, str] = {}
+    try:
+        for path in args.arms:
+            files, summary = render(path)
+            clash = set(files) & set(all_files)
+            if clash:
+                raise config.ConfigError(f"{path}: name: another arm file already uses this name ({sorted(clash)[0]})")
+            all_files.update(files)
+            if not args.quiet:
+                print_summary(summary)
+    except (config.ConfigError, ir.IRError, ArithmeticError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+
+    if args.check:
+        stale = [n for n, text in sorted(all_files.items())
+                 if not (args.out / n).exists() or (args.out / n).read_text(encoding="utf-8") != text]
+        if stale:
+            for n in stale:
+                print(f"stale: {args.out / n} differs from what the arm file derives", file=sys.stderr)
+            print("error: the committed IR is out of date; run `make design` and commit the result", file=sys.stderr)
+            return 1
+        return 0
+    write_atomically(args.out, all_files)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,236 @@
+"""Arm description files (design/arms/*.toml): parsing into typed, validated dataclasses.
+
+Every problem is reported as one ``ConfigError`` line of the form
+
+    design/arms/x.toml: links[1].mass: must be > 0 [kg], got -1.0
+
+naming the file, the field and what is allowed.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ANGLE_CONVENTIONS = ("absolute", "relative")
+# Direction that a link at angle 0 points to. Angles grow counter-clockwise for "horizontal";
+# for "up"/"down" the link at angle θ has horizontal offset sin θ (the paper's convention).
+REFERENCE_DIRECTIONS = ("up", "down", "horizontal")
+NAME_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
+
+TOP_KEYS = {"name", "angles", "gravity", "links", "controller"}
+GRAVITY_KEYS = {"magnitude", "reference"}
+LINK_KEYS = {"mass", "length", "com", "inertia"}
+CONTROLLER_KEYS = {"kp", "kv", "q", "w", "r"}
+
+
+class ConfigError(ValueError):
+    """A bad arm description; the message names the file, the field and what is allowed."""
+
+
+@dataclass(frozen=True)
+class Link:
+    """One planar revolute link."""
+
+    mass: float  # [kg]
+    length: float  # [m]
+    com: float  # [m] distance of the centre of mass from the link's joint, along the link
+    inertia: float  # [kg m^2] about the centre of mass, perpendicular to the plane
+
+
+@dataclass(frozen=True)
+class Gravity:
+    magnitude: float  # [m/s^2]
+    reference: str  # direction of angle zero: one of REFERENCE_DIRECTIONS
+
+
+@dataclass(frozen=True)
+class Controller:
+    kp: np.ndarray  # (n, n) SPD [1/s^2]
+    kv: np.ndarray  # (n, n) SPD [1/s]
+    q: np.ndarray  # (2n, 2n) SPD, Lyapunov weight
+    w: np.ndarray  # (2n, 2n) performance weight on x = [e; ė]
+    r: float  # > 0, weight of u in z = [W x; sqrt(r) u]; r = 1 is the paper's eq. (8)
+
+
+@dataclass(frozen=True)
+class ArmConfig:
+    name: str
+    angles: str
+    gravity: Gravity
+    links: tuple[Link, ...]
+    controller: Controller
+    source: str  # path the config was read from, for messages
+    raw: dict  # the parsed TOML document, hashed into the IR
+
+    @property
+    def n(self) -> int:
+        return len(self.links)
+
+
+class _Ctx:
+    """Carries the file name so every error names it."""
+
+    def __init__(self, source: str):
+        self.source = source
+
+    def fail(self, field: str, message: str) -> ConfigError:
+        return ConfigError(f"{self.source}: {field}: {message}")
+
+    def check_keys(self, table: Any, field: str, allowed: set[str], required: set[str]) -> dict:
+        if not isinstance(table, dict):
+            raise self.fail(field, f"must be a table, got {_type_name(table)}")
+        unknown = sorted(set(table) - allowed)
+        if unknown:
+            where = f"{field}.{unknown[0]}" if field else unknown[0]
+            raise self.fail(where, f"unknown key; allowed keys are {', '.join(sorted(allowed))}")
+        missing = sorted(required - set(table))
+        if missing:
+            where = f"{field}.{missing[0]}" if field else missing[0]
+            raise self.fail(where, "missing required key")
+        return table
+
+    def number(self, value: Any, field: str, unit: str) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.fail(field, f"must be a number {unit}, got {_type_name(value)}")
+        x = float(value)
+        if not math.isfinite(x):
+            raise self.fail(field, f"must be finite {unit}, got {x}")
+        return x
+
+    def positive(self, value: Any, field: str, unit: str) -> float:
+        x = self.number(value, field, unit)
+        if x <= 0.0:
+            raise self.fail(field, f"must be > 0 {unit}, got {x!r}")
+        return x
+
+    def nonnegative(self, value: Any, field: str, unit: str) -> float:
+        x = self.number(value, field, unit)
+        if x < 0.0:
+            raise self.fail(field, f"must be >= 0 {unit}, got {x!r}")
+        return x
+
+    def choice(self, value: Any, field: str, allowed: tuple[str, ...]) -> str:
+        if not isinstance(value, str) or value not in allowed:
+            shown = repr(value) if isinstance(value, str) else _type_name(value)
+            raise self.fail(field, f"must be one of {', '.join(map(repr, allowed))}, got {shown}")
+        return value
+
+    def matrix(self, value: Any, field: str, dim: int, unit: str) -> np.ndarray:
+        """A scalar (times I), a list of `dim` numbers (a diagonal) or a dim x dim list of rows."""
+        shape_help = f"a number, a list of {dim} numbers (diagonal) or {dim} rows of {dim} numbers"
+        if isinstance(value, list):
+            if all(not isinstance(v, list) for v in value):
+                if len(value) != dim:
+                    raise self.fail(field, f"must be {shape_help}; got a list of {len(value)}")
+                return np.diag([self.number(v, f"{field}[{i}]", unit) for i, v in enumerate(value)])
+            if len(value) != dim or not all(isinstance(row, list) and len(row) == dim for row in value):
+                raise self.fail(field, f"must be {shape_help}")
+            return np.array(
+                [[self.number(v, f"{field}[{i}][{j}]", unit) for j, v in enumerate(row)] for i, row in enumerate(value)]
+            )
+        return self.number(value, field, unit) * np.eye(dim)
+
+    def spd(self, value: Any, field: str, dim: int, unit: str) -> np.ndarray:
+        m = self.matrix(value, field, dim, unit)
+        check_spd(m, lambda msg: self.fail(field, msg))
+        return m
+
+
+def check_spd(m: np.ndarray, fail) -> None:
+    """Raise fail(message) unless m is symmetric positive definite."""
+    scale = max(1.0, float(np.max(np.abs(m))))
+    if np.max(np.abs(m - m.T)) > 1e-12 * scale:
+        raise fail("must be symmetric positive definite; it is not symmetric")
+    lam = float(np.linalg.eigvalsh(m).min())
+    if lam <= 0.0:
+        raise fail(f"must be symmetric positive definite; smallest eigenvalue is {lam:.6g}")
+
+
+def _type_name(value: Any) -> str:
+    return {bool: "a boolean", str: "a string", list: "a list", dict: "a table"}.get(type(value), type(value).__name__)
+
+
+def load(path: str | Path) -> ArmConfig:
+    """Read and validate an arm file. Raises ConfigError with a one-line message."""
+    path = Path(path)
+    source = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise ConfigError(f"{source}: cannot read file: {err.strerror}") from None
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise ConfigError(f"{source}: not valid TOML: {err}") from None
+    return parse(doc, source)
+
+
+def parse(doc: dict, source: str) -> ArmConfig:
+    """Validate a parsed TOML document."""
+    ctx = _Ctx(source)
+    ctx.check_keys(doc, "", TOP_KEYS, {"name", "angles", "gravity", "links", "controller"})
+
+    name = doc["name"]
+    if not isinstance(name, str) or not NAME_PATTERN.match(name):
+        raise ctx.fail("name", "must be a lower-case identifier matching [a-z][a-z0-9_]* (it names the Rust module)")
+    if Path(source).suffix == ".toml" and Path(source).stem != name:
+        raise ctx.fail("name", f"must equal the file name stem {Path(source).stem!r}, got {name!r}")
+    angles = ctx.choice(doc["angles"], "angles", ANGLE_CONVENTIONS)
+
+    gdoc = ctx.check_keys(doc["gravity"], "gravity", GRAVITY_KEYS, GRAVITY_KEYS)
+    gravity = Gravity(
+        magnitude=ctx.nonnegative(gdoc["magnitude"], "gravity.magnitude", "[m/s^2]"),
+        reference=ctx.choice(gdoc["reference"], "gravity.reference", REFERENCE_DIRECTIONS),
+    )
+
+    links_doc = doc["links"]
+    if not isinstance(links_doc, list):
+        raise ctx.fail("links", f"must be an array of tables ([[links]]), got {_type_name(links_doc)}")
+    if len(links_doc) == 0:
+        raise ctx.fail("links", "must list at least one link (n >= 1), got none")
+    links = []
+    for i, ldoc in enumerate(links_doc):
+        f = f"links[{i}]"
+        ctx.check_keys(ldoc, f, LINK_KEYS, {"mass", "length"})
+        length = ctx.positive(ldoc["length"], f"{f}.length", "[m]")
+        com = ctx.nonnegative(ldoc.get("com", length), f"{f}.com", "[m]")
+        links.append(
+            Link(
+                mass=ctx.positive(ldoc["mass"], f"{f}.mass", "[kg]"),
+                length=length,
+                com=com,
+                inertia=ctx.nonnegative(ldoc.get("inertia", 0.0), f"{f}.inertia", "[kg m^2]"),
+            )
+        )
+    n = len(links)
+
+    cdoc = ctx.check_keys(doc["controller"], "controller", CONTROLLER_KEYS, {"kp", "kv", "q"})
+    kp = ctx.spd(cdoc["kp"], "controller.kp", n, "[1/s^2]")
+    kv = ctx.spd(cdoc["kv"], "controller.kv", n, "[1/s]")
+    q = ctx.spd(cdoc["q"], "controller.q", 2 * n, "[-]")
+    w = ctx.matrix(cdoc.get("w", 1.0), "controller.w", 2 * n, "[-]")
+    r = ctx.positive(cdoc.get("r", 1.0), "controller.r", "[-]")
+    qw = q - w.T @ w
+    lam = float(np.linalg.eigvalsh(0.5 * (qw + qw.T)).min())
+    if lam <= 0.0:
+        raise ctx.fail(
+            "controller.q, controller.w",
+            f"Q - W^T W must be positive definite for the H-infinity certificate; smallest eigenvalue is {lam:.6g}",
+        )
+
+    return ArmConfig(
+        name=name,
+        angles=angles,
+        gravity=gravity,
+        links=tuple(links),
+        controller=Controller(kp=kp, kv=kv, q=q, w=w, r=r),
+        source=source,
+        raw=doc,
+    )

@@ -1,0 +1,186 @@
+"""The intermediate representation (IR): one deterministic JSON document per arm.
+
+Functions are straight-line instruction lists in SSA form: every instruction defines a fresh
+temporary, ops have stable names (never CasADi's numeric op codes), and inputs and outputs carry
+names, shapes and units. Keys are sorted, there are no timestamps, and `input_hash` is a SHA-256
+of the canonical arm description, so the same config gives the same bytes on every machine.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections import Counter
+
+import casadi as ca
+import numpy as np
+
+from .functions import Design, FunctionSpec
+
+SCHEMA_VERSION = 1
+
+# CasADi op code -> (stable name, arity). Only these appear in the IR; codegen prints each.
+UNARY = {
+    ca.OP_NEG: "neg", ca.OP_SQ: "sq", ca.OP_TWICE: "twice", ca.OP_INV: "inv", ca.OP_SQRT: "sqrt",
+    ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_TAN: "tan", ca.OP_ASIN: "asin", ca.OP_ACOS: "acos",
+    ca.OP_ATAN: "atan", ca.OP_EXP: "exp", ca.OP_LOG: "log", ca.OP_FABS: "abs", ca.OP_SINH: "sinh",
+    ca.OP_COSH: "cosh", ca.OP_TANH: "tanh", ca.OP_ASSIGN: "copy",
+}
+BINARY = {
+    ca.OP_ADD: "add", ca.OP_SUB: "sub", ca.OP_MUL: "mul", ca.OP_DIV: "div", ca.OP_POW: "pow",
+    ca.OP_CONSTPOW: "pow", ca.OP_ATAN2: "atan2", ca.OP_FMIN: "min", ca.OP_FMAX: "max",
+}
+
+
+class IRError(ValueError):
+    pass
+
+
+def _float(x) -> float:
+    v = float(x)
+    if not np.isfinite(v):
+        raise IRError(f"non-finite constant {v} in the graph")
+    return v + 0.0  # normalise -0.0 to 0.0 so the bytes do not depend on how a zero arose
+
+
+def instructions(f: ca.Function) -> list[dict]:
+    """The SX function's algorithm as SSA instructions over temporaries 0, 1, 2, ..."""
+    slot: dict[int, int] = {}  # CasADi work-vector slot -> current temporary
+    out: list[dict] = []
+    next_tmp = 0
+
+    def define(w: int) -> int:
+        nonlocal next_tmp
+        slot[w] = next_tmp
+        next_tmp += 1
+        return slot[w]
+
+    written: set[tuple[int, int]] = set()
+    for k in range(f.n_instructions()):
+        op = f.instruction_id(k)
+        ins, outs = f.instruction_input(k), f.instruction_output(k)
+        if op == ca.OP_INPUT:
+            out.append({"op": "input", "input": ins[0], "nz": ins[1], "out": define(outs[0])})
+        elif op == ca.OP_OUTPUT:
+            out.append({"op": "output", "output": outs[0], "nz": outs[1], "arg": slot[ins[0]]})
+            written.add((outs[0], outs[1]))
+        elif op == ca.OP_CONST:
+            out.append({"op": "const", "value": _float(f.instruction_constant(k)), "out": define(outs[0])})
+        elif op in UNARY:
+            args = [slot[ins[0]]]
+            out.append({"op": UNARY[op], "args": args, "out": define(outs[0])})
+        elif op in BINARY:
+            args = [slot[ins[0]], slot[ins[1]]]
+            out.append({"op": BINARY[op], "args": args, "out": define(outs[0])})
+        else:
+            raise IRError(f"function {f.name()}: CasADi op code {op} has no IR op name")
+    # Output nonzeros that CasADi never writes are structural zeros (or a function with no
+    # instructions for them): the IR's outputs are always dense, so write them explicitly.
+    for i in range(f.n_out()):
+        for nz in range(f.sparsity_out(i).nnz()):
+            if (i, nz) not in written:
+                t = next_tmp
+                next_tmp += 1
+                out.append({"op": "const", "value": 0.0, "out": t})
+                out.append({"op": "output", "output": i, "nz": nz, "arg": t})
+    return out
+
+
+def op_counts(instrs: list[dict]) -> dict[str, int]:
+    """Arithmetic operations by name (inputs, outputs, constants and copies are not counted)."""
+    c = Counter(i["op"] for i in instrs if i["op"] not in ("input", "output", "const", "copy"))
+    return dict(sorted(c.items()))
+
+
+def _port(port, sparsity: ca.Sparsity | None = None) -> dict:
+    d = {"name": port.name, "shape": [port.rows, port.cols], "unit": port.unit, "doc": port.doc}
+    if sparsity is not None and not sparsity.is_dense():
+        raise IRError(f"port {port.name} is not dense")
+    return d
+
+
+def function_ir(spec: FunctionSpec) -> dict:
+    f = spec.function
+    for i, port in enumerate(spec.inputs):
+        if (f.size1_in(i), f.size2_in(i)) != (port.rows, port.cols):
+            raise IRError(f"function {f.name()}: input {port.name} has shape {f.size_in(i)}")
+    for i, port in enumerate(spec.outputs):
+        if not f.sparsity_out(i).is_dense() or (f.size1_out(i), f.size2_out(i)) != (port.rows, port.cols):
+            raise IRError(f"function {f.name()}: output {port.name} must be dense {port.rows}x{port.cols}")
+    instrs = instructions(f)
+    counts = op_counts(instrs)
+    return {
+        "name": f.name(),
+        "doc": spec.doc,
+        "inputs": [_port(p) for p in spec.inputs],
+        "outputs": [_port(p) for p in spec.outputs],
+        "op_count": sum(counts.values()),
+        "op_counts": counts,
+        "instructions": instrs,
+    }
+
+
+def _matrix(m: np.ndarray) -> list[list[float]]:
+    return [[_float(x) for x in row] for row in np.atleast_2d(m)]
+
+
+def canonical_json(doc) -> str:
+    return json.dumps(doc, sort_keys=True, ensure_ascii=False, separators=(",", ":"), allow_nan=False)
+
+
+def input_hash(raw_config: dict) -> str:
+    """SHA-256 over the canonical arm description, the schema version and the CasADi version."""
+    payload = canonical_json({"config": raw_config, "schema_version": SCHEMA_VERSION, "casadi": ca.__version__})
+    return hashlib.sha256(payload.encode("utf-8")).hexdigest()
+
+
+def build_ir(design: Design, source: str) -> dict:
+    cfg = design.config
+    ctl = cfg.controller
+    return {
+        "schema_version": SCHEMA_VERSION,
+        "generator": {"name": "hinfgen-design", "casadi": ca.__version__},
+        "source": source,
+        "input_hash": input_hash(cfg.raw),
+        "arm": {
+            "name": cfg.name,
+            "n": cfg.n,
+            "angles": cfg.angles,
+            "gravity": {"magnitude": cfg.gravity.magnitude, "reference": cfg.gravity.reference},
+            "links": [
+                {"mass": lk.mass, "length": lk.length, "com": lk.com, "inertia": lk.inertia} for lk in cfg.links
+            ],
+        },
+        "constants": {
+            "kp": _matrix(ctl.kp),
+            "kv": _matrix(ctl.kv),
+            "q": _matrix(ctl.q),
+            "w": _matrix(ctl.w),
+            "r": _float(ctl.r),
+            "p": _matrix(design.p),
+        },
+        "functions": [function_ir(s) for s in design.functions],
+    }
+
+
+def dumps(doc) -> str:
+    """The committed byte form: sorted keys, one instruction per line, trailing newline."""
+    return _dump(doc, 0) + "\n"
+
+
+def _dump(value, depth: int) -> str:
+    # Objects and lists of containers are broken over lines; leaves (instructions, shapes,
+    # matrix rows) stay on one line each, which keeps the files reviewable and diffs small.
+    pad, inner = " " * depth, " " * (depth + 1)
+    if isinstance(value, dict) and any(isinstance(v, dict) or _is_nested(v) for v in value.values()):
+        items = [f"{inner}{json.dumps(k)}: {_dump(value[k], depth + 1)}" for k in sorted(value)]
+        return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+    if _is_nested(value):
+        items = [f"{inner}{_dump(v, depth + 1)}" for v in value]
+        return "[\n" + ",\n".join(items) + "\n" + pad + "]"
+    return json.dumps(value, sort_keys=True, ensure_ascii=False, separators=(", ", ": "), allow_nan=False)
+
+
+def _is_nested(value) -> bool:
+    """A non-empty list of objects or of lists."""
+    return isinstance(value, list) and bool(value) and all(isinstance(v, (dict, list)) for v in value)

@@ -1,0 +1,158 @@
+"""Rigid-body dynamics of a planar n-link revolute arm, derived from its energies with CasADi SX.
+
+Nothing here is hand-typed: the link geometry gives the centre-of-mass positions, those give the
+kinetic energy T(q, q̇) and the potential energy V(q), and
+
+    M(q)      = ∂²T/∂q̇²
+    C(q, q̇)  from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric
+    G(q)      = ∂V/∂q
+
+The physical parameters may be numbers (folded into the graph as constants) or SX symbols (the
+"parametric" variant whose parameters are a runtime argument).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence, Union
+
+import casadi as ca
+
+Scalar = Union[float, ca.SX]
+
+
+@dataclass
+class Params:
+    """Physical parameters, one entry per link; numbers or SX symbols."""
+
+    mass: Sequence[Scalar]  # [kg]
+    length: Sequence[Scalar]  # [m]
+    com: Sequence[Scalar]  # [m]
+    inertia: Sequence[Scalar]  # [kg m^2]
+    gravity: float  # [m/s^2]
+
+
+def _direction(theta: ca.SX, reference: str) -> tuple[ca.SX, ca.SX]:
+    """Unit vector (horizontal, upward) along a link at absolute angle theta."""
+    if reference == "up":
+        return ca.sin(theta), ca.cos(theta)
+    if reference == "down":
+        return ca.sin(theta), -ca.cos(theta)
+    if reference == "horizontal":
+        return ca.cos(theta), ca.sin(theta)
+    raise ValueError(f"unknown reference direction {reference!r}")
+
+
+def absolute_angles(q: ca.SX, angles: str) -> list[ca.SX]:
+    """Absolute link angles θ from the generalised coordinates q."""
+    n = q.shape[0]
+    if angles == "absolute":
+        return [q[i] for i in range(n)]
+    thetas, acc = [], 0
+    for i in range(n):
+        acc = q[i] if i == 0 else acc + q[i]
+        thetas.append(acc)
+    return thetas
+
+
+def _is_zero(x: Scalar) -> bool:
+    return isinstance(x, (int, float)) and x == 0.0
+
+
+@dataclass
+class Energies:
+    kinetic: ca.SX  # T(q, q̇) [J]
+    potential: ca.SX  # V(q) [J]
+
+
+def energies(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Energies:
+    """Kinetic and potential energy of the arm."""
+    n = q.shape[0]
+    thetas = absolute_angles(q, angles)
+    # The joint of link i sits at the sum of the full vectors of links 0..i-1.
+    jx, jy = 0, 0
+    kinetic, potential = 0, 0
+    for i in range(n):
+        ux, uy = _direction(thetas[i], reference)
+        cx, cy = jx + p.com[i] * ux, jy + p.com[i] * uy
+        v = ca.jtimes(ca.vertcat(cx, cy), q, qd)  # centre-of-mass velocity = J(q) q̇
+        kinetic = kinetic + 0.5 * p.mass[i] * ca.dot(v, v)
+        if not _is_zero(p.inertia[i]):
+            omega = ca.jtimes(thetas[i], q, qd)
+            kinetic = kinetic + 0.5 * p.inertia[i] * omega * omega
+        if p.gravity != 0.0:
+            potential = potential + p.mass[i] * p.gravity * cy
+        jx, jy = jx + p.length[i] * ux, jy + p.length[i] * uy
+    return Energies(kinetic=ca.SX(kinetic), potential=ca.SX(potential))
+
+
+@dataclass
+class Dynamics:
+    """Symbolic M(q), C(q, q̇) and G(q) with the symbols they are expressed in."""
+
+    q: ca.SX
+    qd: ca.SX
+    mass_matrix: ca.SX  # (n, n) [kg m^2]
+    coriolis_matrix: ca.SX  # (n, n) [kg m^2/s]
+    gravity: ca.SX  # (n, 1) [N m]
+    energies: Energies
+
+
+def derive(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Dynamics:
+    """M, C, G of the arm from its energies."""
+    n = q.shape[0]
+    e = energies(q, qd, p, angles, reference)
+    mass, _ = ca.hessian(e.kinetic, qd)
+    mass = ca.simplify(mass)
+    # T is quadratic in q̇, so its Hessian does not depend on q̇; check it rather than trust it.
+    if ca.depends_on(mass, qd):
+        raise AssertionError("derived M(q) depends on q̇: the kinetic energy is not quadratic in q̇")
+    # dm[i] = ∂M/∂q_i
+    dm = [ca.jacobian(ca.vec(mass), q[i]).reshape((n, n)) for i in range(n)]
+    # C_kj = Σ_i Γ_kji q̇_i, with Γ_kji = ½ (∂M_kj/∂q_i + ∂M_ki/∂q_j − ∂M_ij/∂q_k)
+    cor = ca.SX.zeros(n, n)
+    for k in range(n):
+        for j in range(n):
+            acc = 0
+            for i in range(n):
+                gamma = 0.5 * (dm[i][k, j] + dm[j][k, i] - dm[k][i, j])
+                acc = acc + gamma * qd[i]
+            cor[k, j] = acc
+    grav = ca.densify(ca.gradient(e.potential, q))
+    return Dynamics(q=q, qd=qd, mass_matrix=mass, coriolis_matrix=cor, gravity=grav, energies=e)
+
+
+def ldlt_solve(m: ca.SX, b: ca.SX) -> ca.SX:
+    """x = M⁻¹ b by an LDLᵀ factorisation unrolled into the graph (M symmetric positive definite).
+
+    No inverse is formed and no runtime linear algebra is needed: the graph holds n divisions,
+    O(n³) multiply-adds for the factorisation and O(n²) for the two triangular solves.
+    """
+    n = m.shape[0]
+    low = [[None] * n for _ in range(n)]
+    dinv = [None] * n
+    d = [None] * n
+    for j in range(n):
+        dj = m[j, j]
+        for k in range(j):
+            dj = dj - low[j][k] * low[j][k] * d[k]
+        d[j] = dj
+        dinv[j] = 1.0 / dj
+        for i in range(j + 1, n):
+            lij = m[i, j]
+            for k in range(j):
+                lij = lij - low[i][k] * low[j][k] * d[k]
+            low[i][j] = lij * dinv[j]
+    y = [None] * n
+    for i in range(n):  # L y = b
+        yi = b[i]
+        for k in range(i):
+            yi = yi - low[i][k] * y[k]
+        y[i] = yi
+    x = [None] * n
+    for i in reversed(range(n)):  # D Lᵀ x = y
+        xi = y[i] * dinv[i]
+        for k in range(i + 1, n):
+            xi = xi - low[k][i] * x[k]
+        x[i] = xi
+    return ca.vertcat(*x)

@@ -1,0 +1,83 @@
+"""CasADi evaluations of every generated function at seeded random states.
+
+The Rust cross-check tests compare the generated code against these values, so `cargo test`
+needs no Python. Values are stored column-major, one sample per row, as shortest round-trip
+decimal strings of the doubles CasADi computed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+
+import casadi as ca
+import numpy as np
+
+from .functions import Design
+
+SAMPLES = 100
+SCHEMA_VERSION = 1
+
+
+def seed_for(name: str) -> int:
+    """A seed that depends only on the arm's name."""
+    return int(hashlib.sha256(name.encode("utf-8")).hexdigest()[:8], 16)
+
+
+def _draw(rng: np.random.Generator, design: Design, port_name: str, point: dict) -> np.ndarray:
+    cfg = design.config
+    n = cfg.n
+    mass = np.array([lk.mass for lk in cfg.links])
+    length = np.array([lk.length for lk in cfg.links])
+    com = np.array([lk.com for lk in cfg.links])
+    inertia = np.array([lk.inertia for lk in cfg.links])
+    torque_scale = mass.sum() * max(cfg.gravity.magnitude, 1.0) * length.sum()
+    if port_name == "q":
+        return rng.uniform(-np.pi, np.pi, n)
+    if port_name in ("qd", "ed"):
+        return rng.uniform(-3.0, 3.0, n)
+    if port_name in ("qdd", "qdd_ref"):
+        return rng.uniform(-10.0, 10.0, n)
+    if port_name == "tau":
+        return rng.uniform(-torque_scale, torque_scale, n)
+    if port_name == "q_ref":
+        return point["q"] + rng.uniform(-0.5, 0.5, n)
+    if port_name == "qd_ref":
+        return point["qd"] + rng.uniform(-1.0, 1.0, n)
+    if port_name == "e":
+        return rng.uniform(-0.5, 0.5, n)
+    # Parametric plants: a physical arm that differs from the nominal one.
+    if port_name == "mass":
+        return mass * rng.uniform(0.5, 1.5, n)
+    if port_name == "length":
+        return length * rng.uniform(0.8, 1.2, n)
+    if port_name == "com":
+        return com * rng.uniform(0.8, 1.2, n)
+    if port_name == "inertia":
+        return inertia * rng.uniform(0.5, 1.5, n) + rng.uniform(0.0, 0.1, n) * mass * length**2 / 12.0
+    raise KeyError(f"no sampling rule for input {port_name!r}")
+
+
+def evaluations(design: Design, samples: int = SAMPLES) -> dict:
+    rng = np.random.default_rng(seed_for(design.config.name))
+    functions = {}
+    for spec in design.functions:
+        f = spec.function
+        ins = {p.name: [] for p in spec.inputs}
+        outs = {p.name: [] for p in spec.outputs}
+        for _ in range(samples):
+            point: dict[str, np.ndarray] = {}
+            for port in spec.inputs:
+                point[port.name] = _draw(rng, design, port.name, point)
+            res = f.call({k: ca.DM(v) for k, v in point.items()})
+            for port in spec.inputs:
+                ins[port.name].append([float(x) for x in point[port.name]])
+            for port in spec.outputs:
+                outs[port.name].append([float(x) + 0.0 for x in np.asarray(res[port.name]).ravel(order="F")])
+        functions[f.name()] = {"inputs": ins, "outputs": outs}
+    return {
+        "schema_version": SCHEMA_VERSION,
+        "arm": design.config.name,
+        "seed": seed_for(design.config.name),
+        "samples": samples,
+        "functions": functions,
+    }
