@@ -8,6 +8,7 @@ each file is written to a temporary name and renamed, so a failing arm leaves DI
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 import tempfile
@@ -51,7 +52,8 @@ def write_atomically(out: Path, files: dict[str, str]) -> None:
 
 
 def print_summary(s: dict) -> None:
-    print(f"{s['name']}: n = {s['n']}, derived and exported in {s['derive_s']:.2f} s")
+    timing = "" if s["derive_s"] is None else f", derived and exported in {s['derive_s']:.2f} s"
+    print(f"{s['name']}: n = {s['n']}{timing}")
     with np.printoptions(precision=6, suppress=True, linewidth=120):
         print("  P =\n" + "\n".join("    " + line for line in str(s["p"]).splitlines()))
     print(f"  {'function':<26}{'ops':>8}  breakdown")
@@ -68,7 +70,24 @@ def main(argv: list[str] | None = None) -> int:
     b.add_argument("--out", type=Path, default=Path("design/ir"), help="directory for the IR files")
     b.add_argument("--check", action="store_true", help="compare with the files in --out instead of writing")
     b.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    s = sub.add_parser("summary", help="print P and the op counts recorded in an IR file")
+    s.add_argument("ir_file", type=Path)
+    fx = sub.add_parser("fixture", help="write the printer-coverage IR fixture for codegen's tests")
+    fx.add_argument("--out", type=Path, default=Path("codegen/tests/fixtures"))
     args = parser.parse_args(argv)
+
+    if args.command == "summary":
+        doc = json.loads(args.ir_file.read_text(encoding="utf-8"))
+        print_summary({"name": doc["arm"]["name"], "n": doc["arm"]["n"], "derive_s": None,
+                       "p": np.array(doc["constants"]["p"]), "functions": doc["functions"]})
+        return 0
+    if args.command == "fixture":
+        from . import fixtures
+
+        doc, refs = fixtures.coverage_ir()
+        write_atomically(args.out, {"printer_coverage.json": ir.dumps(doc),
+                                    "printer_coverage.reference.json": ir.dumps(refs)})
+        return 0
 
     all_files: dict[str, str] = {}
     try:

@@ -77,7 +77,8 @@ def _dynamics_functions(cfg: ArmConfig, params: Params, extra: list, suffix: str
     v.append(_function("mass_matrix" + suffix, "Mass matrix M(q) = ∂²T/∂q̇²." + note,
                        [P_q, *extra], [(m, Port("m", n, n, "kg m^2", "M(q), symmetric positive definite"))]))
     v.append(_function("coriolis_matrix" + suffix,
-                       "Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric." + note,
+                       "Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric."
+                       + note,
                        [P_q, P_qd, *extra], [(c, Port("c", n, n, "kg m^2/s", "C(q, q̇)"))]))
     v.append(_function("coriolis_vector" + suffix, "Coriolis and centripetal torques C(q, q̇) q̇." + note,
                        [P_q, P_qd, *extra], [(cqd, Port("cqd", n, 1, "N m", "C(q, q̇) q̇"))]))
@@ -87,7 +88,8 @@ def _dynamics_functions(cfg: ArmConfig, params: Params, extra: list, suffix: str
                        [P_q, P_qd, (qdd, Port("qdd", n, 1, "rad/s^2", "joint accelerations")), *extra],
                        [(ca.mtimes(m, qdd) + cqd + g, Port("tau", n, 1, "N m", "joint torques"))]))
     v.append(_function("forward_dynamics" + suffix,
-                       "Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code." + note,
+                       "Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code."
+                       + note,
                        [P_q, P_qd, (tau, Port("tau", n, 1, "N m", "joint torques")), *extra],
                        [(ldlt_solve(m, tau - cqd - g), Port("qdd", n, 1, "rad/s^2", "joint accelerations"))]))
     v.append(_function("kinetic_energy" + suffix, "Kinetic energy T(q, q̇)." + note,

@@ -13,12 +13,12 @@ The physical parameters may be numbers (folded into the graph as constants) or S
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence, Union
 
 import casadi as ca
 
-Scalar = Union[float, ca.SX]
+Scalar = float | ca.SX
 
 
 @dataclass

@@ -19,10 +19,28 @@ struct Cli {
     /// Compare with the files on disk instead of writing; exit 1 if any differ.
     #[arg(long)]
     check: bool,
+    /// Render just this one IR file (for example a test fixture) to standard output.
+    #[arg(long, value_name = "IR_FILE", conflicts_with = "check")]
+    module: Option<PathBuf>,
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Some(path) = &cli.module {
+        let rendered = hinfgen_codegen::ir::load(path)
+            .map_err(render::RenderError::from)
+            .and_then(|ir| render::render_module(&ir, &path.to_string_lossy()));
+        return match rendered {
+            Ok(code) => {
+                print!("{code}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
     let display = cli.ir.to_string_lossy().trim_end_matches('/').to_owned();
     let files = match render::render_crate(&cli.ir, &display) {
         Ok(files) => files,

@@ -1,0 +1,85 @@
+# hinfgen: one documented verb per artefact. `make help` lists them.
+#
+#   make                 set up, design every arm, generate the Rust crate, build it
+#   make ARM=design/arms/x.toml   the same for one arm only
+#   make test            every test: Python (pytest, ruff) and Rust (cargo test, clippy), freshness
+#   make check           fail if the committed IR or generated code is stale
+#   make review          review changed snapshots (cargo insta review)
+
+SHELL := bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DEFAULT_GOAL := all
+.DELETE_ON_ERROR:
+
+PYTHON_BOOT ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+CARGO ?= cargo
+ARM ?=
+ARMS := $(if $(ARM),$(ARM),$(sort $(wildcard design/arms/*.toml)))
+IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
+DESIGN_SRC := $(wildcard design/*.py)
+CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
+
+.PHONY: all help venv design generate fixtures build test test-python test-rust lint check review clean
+
+all: build ## design, generate and build (the default), then show the paper arm's design
+	@$(PY) -m design summary design/ir/paper_2link.json
+	@echo "hinfgen: generated crate is up to date for: $(notdir $(basename $(ARMS)))"
+
+help: ## list the verbs
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 16
+
+venv: $(VENV)/.installed ## the Python environment with pinned casadi, numpy, scipy
+
+$(VENV)/.installed: design/requirements.txt
+	$(PYTHON_BOOT) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -r design/requirements.txt
+	touch $@
+
+design: $(IR) ## derive the IR (design/ir/<arm>.json) of every arm, or of ARM
+
+# The derivation prints P and the op counts of every function.
+design/ir/%.json: design/arms/%.toml $(DESIGN_SRC) $(VENV)/.installed
+	$(PY) -m design build $<
+
+generate: generated/src/lib.rs ## render the IR into generated/ (askama + prettyplease)
+
+generated/src/lib.rs: $(IR) $(wildcard design/ir/*.json) $(CODEGEN_SRC)
+	$(CARGO) run --quiet --release -p hinfgen-codegen -- --ir design/ir --out generated
+	@touch $@
+
+fixtures: $(VENV)/.installed ## regenerate codegen's printer-coverage test fixture
+	$(PY) -m design fixture --out codegen/tests/fixtures
+	$(CARGO) run --quiet --release -p hinfgen-codegen -- --module codegen/tests/fixtures/printer_coverage.json \
+	  > codegen/tests/fixtures/printer_coverage.rs.tmp
+	mv codegen/tests/fixtures/printer_coverage.rs.tmp codegen/tests/fixtures/printer_coverage.rs
+
+build: generate ## build the workspace
+	$(CARGO) build --release --workspace
+
+test: test-python test-rust lint check ## every test, Python and Rust
+
+test-python: $(VENV)/.installed ## pytest for design/
+	$(PY) -m pytest -q design/tests
+
+test-rust: ## cargo test for the workspace (snapshots are never written here)
+	INSTA_UPDATE=no $(CARGO) test --workspace --release
+
+lint: $(VENV)/.installed ## ruff, and clippy with -D warnings
+	$(VENV)/bin/ruff check design
+	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
+
+check: $(VENV)/.installed ## fail if the committed IR or generated code is stale
+	@$(PY) -m design build --check --quiet $(sort $(wildcard design/arms/*.toml)) \
+	  || { echo "make check: design/ir is stale: run \`make design\` and commit design/ir"; exit 1; }
+	@$(CARGO) run --quiet --release -p hinfgen-codegen -- --ir design/ir --out generated --check \
+	  || { echo "make check: generated/ is stale: run \`make generate\` and commit generated/"; exit 1; }
+	@echo "make check: design/ir and generated/ are fresh"
+
+review: ## review changed insta snapshots
+	@command -v cargo-insta >/dev/null || $(CARGO) install --locked cargo-insta
+	$(CARGO) insta review
+
+clean: ## remove build products (not the committed IR or generated code)
+	rm -rf target $(VENV)

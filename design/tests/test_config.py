@@ -1,0 +1,158 @@
+"""Every class of bad arm description gets its own case, and each asserts the message."""
+
+import math
+
+import pytest
+
+from design import config
+from design.config import ConfigError
+
+SRC = "design/arms/paper_2link.toml"
+
+
+def err(doc) -> str:
+    with pytest.raises(ConfigError) as e:
+        config.parse(doc, SRC)
+    msg = str(e.value)
+    assert msg.startswith(SRC + ": "), msg
+    assert "\n" not in msg
+    return msg
+
+
+def test_shipped_arms_parse():
+    for path in sorted(config.Path("design/arms").glob("*.toml")):
+        cfg = config.load(path)
+        assert cfg.n >= 2 and cfg.name == path.stem
+
+
+def test_paper_arm_values(paper_doc):
+    cfg = config.parse(paper_doc, SRC)
+    assert cfg.n == 2 and cfg.angles == "absolute" and cfg.gravity.reference == "up"
+    assert all(lk.com == lk.length == 4.0 and lk.inertia == 0.0 and lk.mass == 10.0 for lk in cfg.links)
+    assert cfg.controller.r == 1.0 and (cfg.controller.w == config.np.eye(4)).all()
+
+
+def test_missing_key(paper_doc):
+    del paper_doc["links"][0]["mass"]
+    assert err(paper_doc) == f"{SRC}: links[0].mass: missing required key"
+
+
+def test_missing_table(paper_doc):
+    del paper_doc["controller"]
+    assert err(paper_doc) == f"{SRC}: controller: missing required key"
+
+
+def test_unknown_key(paper_doc):
+    paper_doc["links"][1]["colour"] = "red"
+    assert err(paper_doc) == f"{SRC}: links[1].colour: unknown key; allowed keys are com, inertia, length, mass"
+
+
+def test_unknown_top_level_key(paper_doc):
+    paper_doc["payload"] = 1.0
+    assert "payload: unknown key; allowed keys are angles, controller, gravity, links, name" in err(paper_doc)
+
+
+def test_wrong_type(paper_doc):
+    paper_doc["links"][0]["length"] = "four"
+    assert err(paper_doc) == f"{SRC}: links[0].length: must be a number [m], got a string"
+
+
+def test_boolean_is_not_a_number(paper_doc):
+    paper_doc["controller"]["r"] = True
+    assert "controller.r: must be a number [-], got a boolean" in err(paper_doc)
+
+
+@pytest.mark.parametrize("value", [0.0, -1.0])
+def test_mass_not_positive(paper_doc, value):
+    paper_doc["links"][1]["mass"] = value
+    assert err(paper_doc) == f"{SRC}: links[1].mass: must be > 0 [kg], got {value!r}"
+
+
+@pytest.mark.parametrize("value", [0.0, -4.0])
+def test_length_not_positive(paper_doc, value):
+    paper_doc["links"][0]["length"] = value
+    assert err(paper_doc) == f"{SRC}: links[0].length: must be > 0 [m], got {value!r}"
+
+
+def test_negative_inertia(paper_doc):
+    paper_doc["links"][0]["inertia"] = -0.1
+    assert err(paper_doc) == f"{SRC}: links[0].inertia: must be >= 0 [kg m^2], got -0.1"
+
+
+@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
+def test_not_finite(paper_doc, value):
+    paper_doc["links"][0]["mass"] = value
+    assert err(paper_doc) == f"{SRC}: links[0].mass: must be finite [kg], got {value}"
+
+
+def test_no_links(paper_doc):
+    paper_doc["links"] = []
+    assert err(paper_doc) == f"{SRC}: links: must list at least one link (n >= 1), got none"
+
+
+def test_bad_angle_convention(paper_doc):
+    paper_doc["angles"] = "polar"
+    assert err(paper_doc) == f"{SRC}: angles: must be one of 'absolute', 'relative', got 'polar'"
+
+
+def test_bad_reference(paper_doc):
+    paper_doc["gravity"]["reference"] = "sideways"
+    assert "gravity.reference: must be one of 'up', 'down', 'horizontal', got 'sideways'" in err(paper_doc)
+
+
+def test_name_must_match_file(paper_doc):
+    paper_doc["name"] = "other_arm"
+    assert err(paper_doc) == f"{SRC}: name: must equal the file name stem 'paper_2link', got 'other_arm'"
+
+
+def test_name_must_be_identifier(paper_doc):
+    paper_doc["name"] = "Paper-Arm"
+    assert "name: must be a lower-case identifier" in err(paper_doc)
+
+
+def test_gain_not_positive_definite(paper_doc):
+    paper_doc["controller"]["kp"] = [100.0, -1.0]
+    assert err(paper_doc) == (
+        f"{SRC}: controller.kp: must be symmetric positive definite; smallest eigenvalue is -1"
+    )
+
+
+def test_gain_not_symmetric(paper_doc):
+    paper_doc["controller"]["kv"] = [[20.0, 1.0], [0.0, 20.0]]
+    assert err(paper_doc) == f"{SRC}: controller.kv: must be symmetric positive definite; it is not symmetric"
+
+
+def test_gain_wrong_shape(paper_doc):
+    paper_doc["controller"]["kp"] = [1.0, 2.0, 3.0]
+    assert err(paper_doc) == (
+        f"{SRC}: controller.kp: must be a number, a list of 2 numbers (diagonal) or 2 rows of 2 numbers; "
+        "got a list of 3"
+    )
+
+
+def test_q_not_positive_definite(paper_doc):
+    paper_doc["controller"]["q"] = [100.0, 100.0, 100.0, 0.0]
+    assert err(paper_doc) == f"{SRC}: controller.q: must be symmetric positive definite; smallest eigenvalue is 0"
+
+
+def test_q_minus_wtw_not_positive_definite(paper_doc):
+    paper_doc["controller"]["w"] = 10.0
+    assert err(paper_doc) == (
+        f"{SRC}: controller.q, controller.w: Q - W^T W must be positive definite for the H-infinity certificate; "
+        "smallest eigenvalue is 0"
+    )
+
+
+@pytest.mark.parametrize("value", [0.0, -1.0])
+def test_r_not_positive(paper_doc, value):
+    paper_doc["controller"]["r"] = value
+    assert err(paper_doc) == f"{SRC}: controller.r: must be > 0 [-], got {value!r}"
+
+
+def test_unreadable_and_invalid_files(tmp_path):
+    with pytest.raises(ConfigError, match="nope.toml: cannot read file"):
+        config.load(tmp_path / "nope.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("name = \n")
+    with pytest.raises(ConfigError, match=r"bad.toml: not valid TOML"):
+        config.load(bad)

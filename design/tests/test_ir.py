@@ -1,0 +1,104 @@
+"""The IR: committed files are fresh, bytes are deterministic across processes and hash seeds,
+op names are stable, and a failing arm writes nothing."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from design import __main__ as cli
+from design import ir
+
+ROOT = Path(__file__).resolve().parents[2]
+ARM_FILES = sorted((ROOT / "design" / "arms").glob("*.toml"))
+KNOWN_OPS = {"input", "output", "const"} | set(ir.UNARY.values()) | set(ir.BINARY.values())
+
+
+def build(out: Path, seed: str, *arms) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONHASHSEED": seed}
+    return subprocess.run([sys.executable, "-m", "design", "build", "--quiet", "--out", str(out), *arms],
+                          cwd=ROOT, env=env, capture_output=True, text=True)
+
+
+def test_committed_ir_is_fresh():
+    for path in ARM_FILES:
+        files, _ = cli.render(path.relative_to(ROOT))
+        for name, text in files.items():
+            committed = (ROOT / "design" / "ir" / name).read_text(encoding="utf-8")
+            assert committed == text, f"design/ir/{name} is stale: run `make design`"
+
+
+def test_bytes_identical_in_new_processes_and_hash_seeds(tmp_path):
+    arms = [str(p.relative_to(ROOT)) for p in ARM_FILES]
+    for seed in ("0", "4242"):
+        r = build(tmp_path / seed, seed, *arms)
+        assert r.returncode == 0, r.stderr
+    for a in sorted((tmp_path / "0").iterdir()):
+        assert a.read_bytes() == (tmp_path / "4242" / a.name).read_bytes(), a.name
+        assert a.read_bytes() == (ROOT / "design" / "ir" / a.name).read_bytes(), a.name
+
+
+def test_ir_is_self_describing():
+    doc = json.loads((ROOT / "design/ir/paper_2link.json").read_text())
+    assert doc["schema_version"] == ir.SCHEMA_VERSION
+    assert len(doc["input_hash"]) == 64
+    def keys(x):
+        if isinstance(x, dict):
+            for k, v in x.items():
+                yield k
+                yield from keys(v)
+        elif isinstance(x, list):
+            for v in x:
+                yield from keys(v)
+
+    assert not [k for k in keys(doc) if "time" in k or "date" in k], "the IR must carry no timestamps"
+    names = [f["name"] for f in doc["functions"]]
+    assert names[:3] == ["mass_matrix", "coriolis_matrix", "coriolis_vector"]
+    for f in doc["functions"]:
+        assert all(i["op"] in KNOWN_OPS for i in f["instructions"]), f["name"]
+        assert f["op_count"] == sum(f["op_counts"].values())
+        assert all(p["name"] and p["shape"] and p["unit"] for p in f["inputs"] + f["outputs"])
+
+
+def test_forward_dynamics_forms_no_inverse_and_cse_applied():
+    doc = json.loads((ROOT / "design/ir/planar_6link.json").read_text())
+    fd = next(f for f in doc["functions"] if f["name"] == "forward_dynamics")
+    # An LDLᵀ solve of a 6x6 system divides exactly n(n+1)/2 times (one reciprocal per pivot
+    # and one per sub-diagonal entry); a symbolic inverse would need far more.
+    assert fd["op_counts"]["div"] == 21
+    sins = fd["op_counts"]["sin"]
+    assert sins == 6, "one sine per absolute angle: common subexpressions were not eliminated"
+
+
+def test_failing_arm_leaves_output_untouched(tmp_path):
+    bad = tmp_path / "bad_arm.toml"
+    bad.write_text((ROOT / "design/arms/paper_2link.toml").read_text()
+                   .replace('name = "paper_2link"', 'name = "bad_arm"').replace("mass = 10.0", "mass = -1.0", 1))
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "keep.json").write_text("{}")
+    r = build(out, "0", "design/arms/paper_2link.toml", str(bad))
+    assert r.returncode == 1
+    assert "bad_arm.toml: links[0].mass: must be > 0 [kg], got -1.0" in r.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["keep.json"]
+
+
+def test_check_mode_reports_stale(tmp_path):
+    r = build(tmp_path, "0", "design/arms/paper_2link.toml")
+    assert r.returncode == 0
+    (tmp_path / "paper_2link.json").write_text("{}\n")
+    env = {**os.environ}
+    r = subprocess.run([sys.executable, "-m", "design", "build", "--check", "--quiet", "--out", str(tmp_path),
+                        "design/arms/paper_2link.toml"], cwd=ROOT, env=env, capture_output=True, text=True)
+    assert r.returncode == 1
+    assert "paper_2link.json differs" in r.stderr and "run `make design`" in r.stderr
+
+
+@pytest.mark.parametrize("path", ARM_FILES, ids=lambda p: p.stem)
+def test_reference_has_enough_samples(path):
+    doc = json.loads((ROOT / "design" / "ir" / f"{path.stem}.reference.json").read_text())
+    assert doc["samples"] >= 100
+    assert len(doc["functions"]) == 19

@@ -1,0 +1,103 @@
+//! Shared helpers of the root crate's tests.
+
+#![allow(dead_code)]
+
+use std::collections::BTreeMap;
+
+use hinfgen::{Arm, Params};
+use serde::Deserialize;
+
+/// A small seeded generator (SplitMix64): the tests need reproducible states, not statistics.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(seed)
+    }
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [lo, hi).
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    pub fn vector<const N: usize>(&mut self, lo: f64, hi: f64) -> [f64; N] {
+        core::array::from_fn(|_| self.uniform(lo, hi))
+    }
+    /// A plant that differs from the nominal model: every parameter scaled by 0.7..1.3.
+    pub fn params<const N: usize>(&mut self, nominal: &Params<N>) -> Params<N> {
+        let mut s = |x: &[f64; N]| -> [f64; N] { core::array::from_fn(|i| x[i] * self.uniform(0.7, 1.3)) };
+        Params { mass: s(&nominal.mass), length: s(&nominal.length), com: s(&nominal.com), inertia: s(&nominal.inertia) }
+    }
+}
+
+/// CasADi evaluations of one function: per port, one row per sample (column-major values).
+#[derive(Deserialize)]
+pub struct Evaluations {
+    pub inputs: BTreeMap<String, Vec<Vec<f64>>>,
+    pub outputs: BTreeMap<String, Vec<Vec<f64>>>,
+}
+
+#[derive(Deserialize)]
+pub struct Reference {
+    pub arm: String,
+    pub samples: usize,
+    pub functions: BTreeMap<String, Evaluations>,
+}
+
+/// design/ir/<arm>.reference.json
+pub fn reference(arm: &str) -> Reference {
+    let path = format!("{}/design/ir/{arm}.reference.json", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+pub fn arr<const N: usize>(x: &[f64]) -> [f64; N] {
+    x.try_into().expect("vector length")
+}
+
+/// Row-major matrix -> column-major values.
+pub fn col_major<const N: usize>(m: &[[f64; N]; N]) -> Vec<f64> {
+    (0..N * N).map(|k| m[k % N][k / N]).collect()
+}
+
+pub fn norm_inf(x: &[f64]) -> f64 {
+    x.iter().fold(0.0, |a, b| a.max(b.abs()))
+}
+
+/// ‖a − b‖∞ / ‖b‖∞ (absolute when b = 0).
+pub fn rel_err(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| x - y).collect();
+    let scale = norm_inf(b);
+    if scale == 0.0 { norm_inf(&d) } else { norm_inf(&d) / scale }
+}
+
+pub fn mat_vec<const N: usize>(m: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
+    core::array::from_fn(|i| (0..N).map(|j| m[i][j] * v[j]).sum())
+}
+
+/// Cholesky succeeds (all pivots > 0) exactly when a symmetric matrix is positive definite.
+pub fn is_positive_definite<const N: usize>(m: &[[f64; N]; N]) -> bool {
+    let mut l = [[0.0; N]; N];
+    for j in 0..N {
+        let d = m[j][j] - (0..j).map(|k| l[j][k] * l[j][k]).sum::<f64>();
+        if d <= 0.0 || !d.is_finite() {
+            return false;
+        }
+        l[j][j] = d.sqrt();
+        for i in j + 1..N {
+            l[i][j] = (m[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>()) / l[j][j];
+        }
+    }
+    true
+}
+
+/// Total energy T + V of a plant with parameters `p`.
+pub fn energy<A: Arm<N>, const N: usize>(q: &[f64; N], qd: &[f64; N], p: &Params<N>) -> f64 {
+    A::kinetic_energy_param(q, qd, p) + A::potential_energy_param(q, p)
+}
