@@ -21,7 +21,7 @@ IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 DESIGN_SRC := $(wildcard design/*.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
 
-.PHONY: all help venv design generate fixtures build test test-python test-rust lint check review clean
+.PHONY: all help venv design generate fixtures op-table build test test-python test-rust lint check review clean
 
 all: build ## design, generate and build (the default), then show the paper arm's design
 	@$(PY) -m design summary design/ir/paper_2link.json
@@ -54,6 +54,9 @@ fixtures: $(VENV)/.installed ## regenerate codegen's printer-coverage test fixtu
 	$(CARGO) run --quiet --release -p hinfgen-codegen -- --module codegen/tests/fixtures/printer_coverage.json \
 	  > codegen/tests/fixtures/printer_coverage.rs.tmp
 	mv codegen/tests/fixtures/printer_coverage.rs.tmp codegen/tests/fixtures/printer_coverage.rs
+
+op-table: $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8 (Markdown)
+	$(PY) -m design.optable
 
 build: generate ## build the workspace
 	$(CARGO) build --release --workspace
