@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import config, functions, ir, reference
+from . import config, functions, hinf, ir, reference, report
 
 
 def render(path: Path) -> tuple[dict[str, str], dict]:
@@ -28,8 +28,13 @@ def render(path: Path) -> tuple[dict[str, str], dict]:
     doc = ir.build_ir(design, source=path.as_posix())
     derive_s = time.perf_counter() - t0
     refs = reference.evaluations(design)
-    files = {f"{cfg.name}.json": ir.dumps(doc), f"{cfg.name}.reference.json": ir.dumps(refs)}
-    summary = {"name": cfg.name, "n": cfg.n, "derive_s": derive_s, "p": design.p, "functions": doc["functions"]}
+    files = {
+        f"{cfg.name}.json": ir.dumps(doc),
+        f"{cfg.name}.reference.json": ir.dumps(refs),
+        f"{cfg.name}.report.md": report.render(design),
+    }
+    summary = {"name": cfg.name, "n": cfg.n, "derive_s": derive_s, "p": design.p, "functions": doc["functions"],
+               "certificate": doc["certificate"]}
     return files, summary
 
 
@@ -56,6 +61,10 @@ def print_summary(s: dict) -> None:
     print(f"{s['name']}: n = {s['n']}{timing}")
     with np.printoptions(precision=6, suppress=True, linewidth=120):
         print("  P =\n" + "\n".join("    " + line for line in str(s["p"]).splitlines()))
+    c = s.get("certificate")
+    if c:
+        print(f"  beta* = {c['beta_star']:.6g}, gamma* = {c['gamma_star']:.6g} (r = {c['r']:.6g}), "
+              f"gamma_ctc* = {c['gamma_ctc_star']:.6g}; beta* attained at q = {c['maximiser']}")
     print(f"  {'function':<26}{'ops':>8}  breakdown")
     for f in s["functions"]:
         breakdown = ", ".join(f"{k} {v}" for k, v in f["op_counts"].items())
@@ -79,7 +88,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "summary":
         doc = json.loads(args.ir_file.read_text(encoding="utf-8"))
         print_summary({"name": doc["arm"]["name"], "n": doc["arm"]["n"], "derive_s": None,
-                       "p": np.array(doc["constants"]["p"]), "functions": doc["functions"]})
+                       "p": np.array(doc["constants"]["p"]), "functions": doc["functions"],
+                       "certificate": doc.get("certificate")})
         return 0
     if args.command == "fixture":
         from . import fixtures
@@ -99,7 +109,7 @@ def main(argv: list[str] | None = None) -> int:
             all_files.update(files)
             if not args.quiet:
                 print_summary(summary)
-    except (config.ConfigError, ir.IRError, ArithmeticError) as err:
+    except (config.ConfigError, hinf.DesignError, ir.IRError, ArithmeticError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 1
 

@@ -18,13 +18,17 @@ from typing import Any
 
 import numpy as np
 
+from .hinf import HinfSettings
+
 ANGLE_CONVENTIONS = ("absolute", "relative")
 # Direction that a link at angle 0 points to. Angles grow counter-clockwise for "horizontal";
 # for "up"/"down" the link at angle θ has horizontal offset sin θ (the paper's convention).
 REFERENCE_DIRECTIONS = ("up", "down", "horizontal")
 NAME_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
 
-TOP_KEYS = {"name", "angles", "gravity", "links", "controller"}
+TOP_KEYS = {"name", "angles", "gravity", "links", "controller", "hinf"}
+HINF_KEYS = {"mode", "target_gamma", "r_min", "q_scale_min", "q_scale_max", "grid", "starts", "seed"}
+HINF_MODES = ("fixed_r", "target_gamma", "optimal_q_scale")
 GRAVITY_KEYS = {"magnitude", "reference"}
 LINK_KEYS = {"mass", "length", "com", "inertia"}
 CONTROLLER_KEYS = {"kp", "kv", "q", "w", "r"}
@@ -57,6 +61,7 @@ class Controller:
     q: np.ndarray  # (2n, 2n) SPD, Lyapunov weight
     w: np.ndarray  # (2n, 2n) performance weight on x = [e; ė]
     r: float  # > 0, weight of u in z = [W x; sqrt(r) u]; r = 1 is the paper's eq. (8)
+    r_given: bool  # whether the file set r (otherwise the default 1)
 
 
 @dataclass(frozen=True)
@@ -66,6 +71,7 @@ class ArmConfig:
     gravity: Gravity
     links: tuple[Link, ...]
     controller: Controller
+    hinf: HinfSettings
     source: str  # path the config was read from, for messages
     raw: dict  # the parsed TOML document, hashed into the IR
 
@@ -115,6 +121,13 @@ class _Ctx:
         if x < 0.0:
             raise self.fail(field, f"must be >= 0 {unit}, got {x!r}")
         return x
+
+    def integer(self, value: Any, field: str, lo: int) -> int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.fail(field, f"must be an integer >= {lo}, got {_type_name(value)}")
+        if value < lo:
+            raise self.fail(field, f"must be an integer >= {lo}, got {value}")
+        return value
 
     def choice(self, value: Any, field: str, allowed: tuple[str, ...]) -> str:
         if not isinstance(value, str) or value not in allowed:
@@ -225,12 +238,52 @@ def parse(doc: dict, source: str) -> ArmConfig:
             f"Q - W^T W must be positive definite for the H-infinity certificate; smallest eigenvalue is {lam:.6g}",
         )
 
+    hinf = _hinf(ctx, doc.get("hinf", {}), "r" in cdoc, n)
     return ArmConfig(
         name=name,
         angles=angles,
         gravity=gravity,
         links=tuple(links),
-        controller=Controller(kp=kp, kv=kv, q=q, w=w, r=r),
+        controller=Controller(kp=kp, kv=kv, q=q, w=w, r=r, r_given="r" in cdoc),
+        hinf=hinf,
         source=source,
         raw=doc,
     )
+
+
+def _hinf(ctx: _Ctx, hdoc: Any, r_given: bool, n: int) -> HinfSettings:
+    """The optional [hinf] table: how β* is computed and which inverse design mode runs."""
+    ctx.check_keys(hdoc, "hinf", HINF_KEYS, set())
+    mode = ctx.choice(hdoc.get("mode", "fixed_r"), "hinf.mode", HINF_MODES)
+    kw: dict[str, Any] = {"mode": mode}
+    if mode == "target_gamma":
+        if "target_gamma" not in hdoc:
+            raise ctx.fail("hinf.target_gamma", "missing required key (mode = 'target_gamma')")
+        if r_given:
+            raise ctx.fail("controller.r", "must not be set when hinf.mode = 'target_gamma': r is designed")
+        kw["target_gamma"] = ctx.positive(hdoc["target_gamma"], "hinf.target_gamma", "[rad, rad/s per N m]")
+        kw["r_min"] = ctx.positive(hdoc.get("r_min", 1e-12), "hinf.r_min", "[-]")
+    elif "target_gamma" in hdoc or "r_min" in hdoc:
+        key = "target_gamma" if "target_gamma" in hdoc else "r_min"
+        raise ctx.fail(f"hinf.{key}", "only allowed with mode = 'target_gamma'")
+    if mode == "optimal_q_scale":
+        for key in ("q_scale_min", "q_scale_max"):
+            if key not in hdoc:
+                raise ctx.fail(f"hinf.{key}", "missing required key (mode = 'optimal_q_scale')")
+        lo = ctx.positive(hdoc["q_scale_min"], "hinf.q_scale_min", "[-]")
+        hi = ctx.positive(hdoc["q_scale_max"], "hinf.q_scale_max", "[-]")
+        if hi < lo:
+            raise ctx.fail("hinf.q_scale_max", f"must be >= hinf.q_scale_min = {lo!r}, got {hi!r}")
+        kw["q_scale_min"], kw["q_scale_max"] = lo, hi
+    elif "q_scale_min" in hdoc or "q_scale_max" in hdoc:
+        key = "q_scale_min" if "q_scale_min" in hdoc else "q_scale_max"
+        raise ctx.fail(f"hinf.{key}", "only allowed with mode = 'optimal_q_scale'")
+    if "grid" in hdoc:
+        if n > 3:
+            raise ctx.fail("hinf.grid", f"only used for n <= 3 (this arm has n = {n}); set hinf.starts instead")
+        kw["grid"] = ctx.integer(hdoc["grid"], "hinf.grid", 16)
+    if "starts" in hdoc:
+        kw["starts"] = ctx.integer(hdoc["starts"], "hinf.starts", 1)
+    if "seed" in hdoc:
+        kw["seed"] = ctx.integer(hdoc["seed"], "hinf.seed", 0)
+    return HinfSettings(**kw)

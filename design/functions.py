@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from . import control
+from . import control, hinf
 from .config import ArmConfig
 from .model import Params, derive, ldlt_solve
 
@@ -47,7 +47,9 @@ class Design:
 
     config: ArmConfig
     a: np.ndarray  # error-system matrix (2n, 2n)
+    q: np.ndarray  # Lyapunov weight used (2n, 2n): the file's Q, scaled in mode "optimal_q_scale"
     p: np.ndarray  # Lyapunov matrix (2n, 2n)
+    certificate: hinf.Certificate
     functions: list[FunctionSpec]
 
 
@@ -104,7 +106,6 @@ def build(cfg: ArmConfig) -> Design:
     n = cfg.n
     ctl = cfg.controller
     a = control.error_system(ctl.kp, ctl.kv)
-    p = control.solve_lyapunov(a, ctl.q)
 
     nominal = Params(
         mass=[link.mass for link in cfg.links],
@@ -114,6 +115,10 @@ def build(cfg: ArmConfig) -> Design:
         gravity=cfg.gravity.magnitude,
     )
     specs, dyn = _dynamics_functions(cfg, nominal, [], "", "")
+
+    # The H∞ design: β*, γ*, and the r (or Q scale) of the chosen mode.
+    cert, q_used, p = hinf.design(cfg.source, cfg.hinf, specs[0].function, n, ctl.kp, ctl.kv, ctl.q, ctl.w,
+                                  ctl.r, ctl.r_given)
 
     # Controllers, on the nominal model.
     q, qd = dyn.q, dyn.qd
@@ -140,8 +145,8 @@ def build(cfg: ArmConfig) -> Design:
         [(q, Port("q", n, 1, "rad", "measured joint angles")),
          (e, Port("e", n, 1, "rad", "tracking error q_ref − q")),
          (ed, Port("ed", n, 1, "rad/s", "velocity error qd_ref − qd"))],
-        [(control.hinf_auxiliary(m, e, ed, p, ctl.r), Port("u", n, 1, "N m", "auxiliary torque"))]))
-    u = control.hinf_auxiliary(m, err, errd, p, ctl.r)
+        [(control.hinf_auxiliary(m, e, ed, p, cert.r), Port("u", n, 1, "N m", "auxiliary torque"))]))
+    u = control.hinf_auxiliary(m, err, errd, p, cert.r)
     specs.append(_function(
         "hinf_torque",
         "Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8).",
@@ -154,4 +159,4 @@ def build(cfg: ArmConfig) -> Design:
         cfg, symbolic, psyms, "_param", " The physical parameters are runtime arguments."
     )
     specs.extend(param_specs)
-    return Design(config=cfg, a=a, p=p, functions=specs)
+    return Design(config=cfg, a=a, q=q_used, p=p, certificate=cert, functions=specs)

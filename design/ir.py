@@ -154,12 +154,27 @@ def build_ir(design: Design, source: str) -> dict:
         "constants": {
             "kp": _matrix(ctl.kp),
             "kv": _matrix(ctl.kv),
-            "q": _matrix(ctl.q),
+            "q": _matrix(design.q),
             "w": _matrix(ctl.w),
-            "r": _float(ctl.r),
+            "r": _float(design.certificate.r),
             "p": _matrix(design.p),
         },
+        "certificate": certificate_ir(design.certificate),
         "functions": [function_ir(s) for s in design.functions],
+    }
+
+
+def certificate_ir(c) -> dict:
+    return {
+        "beta_star": _float(c.beta_star),
+        "gamma_star": _float(c.gamma_star),
+        "gamma_ctc_star": _float(c.gamma_ctc_star),
+        "r": _float(c.r),
+        "q_scale": _float(c.q_scale),
+        "method": c.method,
+        "resolution": c.resolution,
+        "starts": c.starts,
+        "maximiser": [_float(x) for x in c.maximiser],
     }
 
 

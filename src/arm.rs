@@ -22,8 +22,22 @@ pub trait Arm<const N: usize> {
     const NAME: &'static str;
     /// The nominal parameters the controllers were designed with.
     const NOMINAL: Params<N>;
-    /// Control weight r of the H-infinity law.
+    /// Control weight r of the H-infinity law the generated `hinf_*` functions use.
     const R: f64;
+    /// β* of the certificate (see ../shared/design/hinf.md).
+    const BETA_STAR: f64;
+    /// Certified L2 gain of the H∞ law at r = `R`.
+    const GAMMA_STAR: f64;
+    /// Certified L2 gain of computed torque alone.
+    const GAMMA_CTC_STAR: f64;
+
+    /// |W x|² with x = [e; ė] and the arm's performance weight W.
+    fn weighted_error_sq(e: &[f64; N], ed: &[f64; N]) -> f64;
+
+    /// γ* of the H∞ law for another control weight `r` (the auxiliary input scaled by R / r).
+    fn gamma_star_at(r: f64) -> f64 {
+        (1.0 / r + 1.0 / Self::BETA_STAR).powf(-0.5)
+    }
 
     /// M(q).
     fn mass_matrix(q: &[f64; N]) -> [[f64; N]; N];
@@ -83,6 +97,23 @@ macro_rules! impl_arm {
                 inertia: g::$module::INERTIA,
             };
             const R: f64 = g::$module::R;
+            const BETA_STAR: f64 = g::$module::BETA_STAR;
+            const GAMMA_STAR: f64 = g::$module::GAMMA_STAR;
+            const GAMMA_CTC_STAR: f64 = g::$module::GAMMA_CTC_STAR;
+
+            fn weighted_error_sq(e: &[f64; $n], ed: &[f64; $n]) -> f64 {
+                g::$module::W
+                    .iter()
+                    .map(|row| {
+                        let wx: f64 = row
+                            .iter()
+                            .enumerate()
+                            .map(|(j, wij)| wij * if j < $n { e[j] } else { ed[j - $n] })
+                            .sum();
+                        wx * wx
+                    })
+                    .sum()
+            }
 
             fn mass_matrix(q: &[f64; $n]) -> [[f64; $n]; $n] {
                 g::$module::mass_matrix(q)

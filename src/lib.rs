@@ -1,9 +1,15 @@
 //! hinfgen: robust tracking controllers for robot arms.
 //!
 //! The dynamics and controllers of every arm are generated into `hinfgen-generated` from the
-//! arm files in design/arms; this crate puts them behind one trait, [`Arm`], and simulates them.
+//! arm files in design/arms; this crate puts them behind one trait, [`Arm`], and simulates them
+//! in closed loop with friction and disturbances ([`sim`]).
 
 pub mod arm;
+pub mod disturbance;
+pub mod friction;
 pub mod integrate;
+pub mod rng;
+pub mod sim;
+pub mod trajectory;
 
 pub use arm::{Arm, Params};

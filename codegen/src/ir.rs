@@ -47,7 +47,32 @@ struct RawIr {
     input_hash: String,
     arm: Option<ArmInfo>,
     constants: Option<RawConstants>,
+    certificate: Option<Certificate>,
     functions: Vec<RawFunction>,
+}
+
+/// The global H∞ certificate computed by design/ (see ../shared/design/hinf.md).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Certificate {
+    /// sup_q λ_max(R P₂ᵀ M(q)⁻² P₂ R).
+    pub beta_star: f64,
+    /// (1/r + 1/β*)^(-1/2).
+    pub gamma_star: f64,
+    /// √β*.
+    pub gamma_ctc_star: f64,
+    /// The designed control weight.
+    pub r: f64,
+    /// The scale applied to the arm file's Q.
+    pub q_scale: f64,
+    /// How β* was computed.
+    pub method: String,
+    /// Grid points per free angle, if a grid was used.
+    pub resolution: Option<usize>,
+    /// Multistart count, if multistart was used.
+    pub starts: Option<usize>,
+    /// The configuration attaining β* [rad].
+    pub maximiser: Vec<f64>,
 }
 
 /// Who wrote the IR.
@@ -317,6 +342,7 @@ pub struct Ir {
     /// Present for arm IR; absent for fixtures such as the printer-coverage one.
     pub arm: Option<ArmInfo>,
     pub constants: Option<Constants>,
+    pub certificate: Option<Certificate>,
     pub functions: Vec<Function>,
 }
 
@@ -416,6 +442,11 @@ impl Validator<'_> {
             (None, None) => None,
             _ => return Err(self.err("constants", "present exactly when `arm` is present")),
         };
+        let certificate = match (raw.certificate, &raw.arm) {
+            (Some(c), Some(arm)) => Some(self.certificate(c, arm.n)?),
+            (None, None) => None,
+            _ => return Err(self.err("certificate", "present exactly when `arm` is present")),
+        };
         let mut names = BTreeSet::new();
         let mut functions = Vec::with_capacity(raw.functions.len());
         for (i, f) in raw.functions.into_iter().enumerate() {
@@ -433,8 +464,33 @@ impl Validator<'_> {
             input_hash: raw.input_hash,
             arm: raw.arm,
             constants,
+            certificate,
             functions,
         })
+    }
+
+    fn certificate(&self, c: Certificate, n: usize) -> Result<Certificate, IrError> {
+        let positive = |name: &str, x: f64| {
+            if x.is_finite() && x > 0.0 {
+                Ok(())
+            } else {
+                Err(self.err(format!("certificate.{name}"), format!("must be finite and > 0, got {x}")))
+            }
+        };
+        positive("beta_star", c.beta_star)?;
+        positive("gamma_star", c.gamma_star)?;
+        positive("gamma_ctc_star", c.gamma_ctc_star)?;
+        positive("r", c.r)?;
+        positive("q_scale", c.q_scale)?;
+        // γ* must be what the formula gives: the generated doc comments quote it as certified.
+        let expect = (1.0 / c.r + 1.0 / c.beta_star).powf(-0.5);
+        if (c.gamma_star - expect).abs() > 1e-12 * expect || (c.gamma_ctc_star - c.beta_star.sqrt()).abs() > 1e-12 * c.gamma_ctc_star {
+            return Err(self.err("certificate", "gamma_star / gamma_ctc_star do not follow from beta_star and r"));
+        }
+        if c.maximiser.len() != n || c.maximiser.iter().any(|x| !x.is_finite()) {
+            return Err(self.err("certificate.maximiser", format!("must be {n} finite angles")));
+        }
+        Ok(c)
     }
 
     fn arm(&self, arm: &ArmInfo) -> Result<(), IrError> {

@@ -346,6 +346,48 @@ fn controller_constants(c: &Constants) -> Vec<ConstView> {
     ]
 }
 
+fn scalar_const(doc: Vec<String>, name: &str, x: f64) -> ConstView {
+    ConstView { doc, name: name.to_owned(), ty: "f64".to_owned(), value: f64_literal(x) }
+}
+
+const ASSUMPTIONS: &str = "Assumes the plant has the controller's M, C and G, w in L2 and zero initial error.";
+
+fn certificate_constants(c: &crate::ir::Certificate) -> Vec<ConstView> {
+    let how = match (c.resolution, c.starts) {
+        (Some(res), _) => format!("{} ({res} points per free angle).", c.method),
+        (None, Some(starts)) => format!("{} ({starts} starts).", c.method),
+        _ => format!("{}.", c.method),
+    };
+    vec![
+        scalar_const(
+            vec![
+                "beta* = sup_q lambda_max(R P2^T M(q)^-2 P2 R), R = (Q - W^T W)^(-1/2), P2 = [P21 P22].".to_owned(),
+                format!("Computed by {how}"),
+            ],
+            "BETA_STAR",
+            c.beta_star,
+        ),
+        vector_const("The configuration where BETA_STAR is attained (unit rad).", "BETA_STAR_AT", &c.maximiser),
+        scalar_const(
+            vec![
+                "Certified L2 gain of the H-infinity law (9) from w to z = [W x; sqrt(r) u], x = [e; ed]:".to_owned(),
+                "gamma* = (1/r + 1/beta*)^(-1/2), so that int |z|^2 dt <= gamma*^2 int |w|^2 dt (units: rad and".to_owned(),
+                format!("rad/s of error per N m of disturbance). {ASSUMPTIONS}"),
+            ],
+            "GAMMA_STAR",
+            c.gamma_star,
+        ),
+        scalar_const(
+            vec![
+                "The same storage function's L2-gain bound for computed torque (7) alone (u = 0):".to_owned(),
+                format!("gamma_ctc* = sqrt(beta*). {ASSUMPTIONS}"),
+            ],
+            "GAMMA_CTC_STAR",
+            c.gamma_ctc_star,
+        ),
+    ]
+}
+
 /// The view of a whole module. `display_path` is the IR file as the banner names it.
 pub fn module_view(ir: &Ir, display_path: &str, template: &str) -> ModuleView {
     let short_hash: String = ir.input_hash.chars().take(16).collect();
@@ -359,7 +401,7 @@ pub fn module_view(ir: &Ir, display_path: &str, template: &str) -> ModuleView {
     ];
     let mut doc = Vec::new();
     let mut constants = Vec::new();
-    if let (Some(arm), Some(c)) = (&ir.arm, &ir.constants) {
+    if let (Some(arm), Some(c), Some(cert)) = (&ir.arm, &ir.constants, &ir.certificate) {
         doc.push(String::new());
         doc.push(format!(
             "Arm `{}`: {} planar revolute links, {} angles, gravity {} m/s^2 with angle 0 pointing {}.",
@@ -391,6 +433,7 @@ pub fn module_view(ir: &Ir, display_path: &str, template: &str) -> ModuleView {
             value: f64_literal(arm.gravity.magnitude),
         });
         constants.extend(controller_constants(c));
+        constants.extend(certificate_constants(cert));
     }
     ModuleView { banner, doc, constants, functions: ir.functions.iter().map(function_view).collect() }
 }

@@ -143,3 +143,17 @@ fn missing_interface_function_is_an_error_and_writes_nothing() {
     assert_eq!(std::fs::read_to_string(out.join("src/lib.rs")).unwrap(), "// untouched\n");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn certificate_must_follow_from_beta_and_r() {
+    let mut d = paper();
+    d["certificate"]["gamma_star"] = json!(1.0);
+    assert_mentions(&error(&d), &["bad.json", "certificate", "do not follow from beta_star and r"]);
+}
+
+#[test]
+fn certificate_is_required_for_arms() {
+    let mut d = paper();
+    d.as_object_mut().unwrap().remove("certificate");
+    assert_mentions(&error(&d), &["certificate", "present exactly when `arm` is present"]);
+}

@@ -49,7 +49,7 @@ def test_unknown_key(paper_doc):
 
 def test_unknown_top_level_key(paper_doc):
     paper_doc["payload"] = 1.0
-    assert "payload: unknown key; allowed keys are angles, controller, gravity, links, name" in err(paper_doc)
+    assert "payload: unknown key; allowed keys are angles, controller, gravity, hinf, links, name" in err(paper_doc)
 
 
 def test_wrong_type(paper_doc):

@@ -1,0 +1,241 @@
+"""The global H∞ certificate of ../shared/design/hinf.md, and the two inverse design modes.
+
+    β* = sup_q λ_max(R P₂ᵀ M(q)⁻² P₂ R),  R = (Q − WᵀW)^(−1/2),  P₂ = [P₂₁ P₂₂]
+    γ*  = (1/r + 1/β*)^(−1/2)     (H∞ law, eq. 9)
+    γ_ctc* = √β*                  (computed torque alone, u = 0)
+
+λ_max(R P₂ᵀ M⁻² P₂ R) = ‖M⁻¹ P₂ R‖₂², the squared largest singular value. M of a planar arm
+depends only on angle differences (absolute angles) or on q₂…q_n (relative angles), so the
+supremum is over the torus of the n − 1 angles q₂…q_n with q₁ = 0. For n ≤ 3 a dense grid is
+refined locally; for larger n, seeded multistart IPOPT maximises ‖M(q)⁻¹ P₂ R v‖² over q and
+the unit vector v, a smooth problem whose maximum is the same β*.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+import scipy.optimize
+
+from . import control
+from .model import ldlt_solve
+
+DEFAULT_GRID = {1: 1, 2: 3600, 3: 360}
+DEFAULT_STARTS = 24
+REFINE_TOP = 8
+
+
+class DesignError(ValueError):
+    """An infeasible or invalid H∞ design request; the message names the file and the fields."""
+
+
+@dataclass(frozen=True)
+class HinfSettings:
+    mode: str = "fixed_r"  # "fixed_r" | "target_gamma" | "optimal_q_scale"
+    target_gamma: float | None = None  # [rad, rad/s per N m] for "target_gamma"
+    r_min: float = 1e-12  # smallest r the designer accepts (actuator authority), "target_gamma"
+    q_scale_min: float = 1.0  # bounds of s in Q = s Q₀, "optimal_q_scale"
+    q_scale_max: float = 1.0
+    grid: int | None = None  # points per free angle, n <= 3 (default by n)
+    starts: int = DEFAULT_STARTS  # IPOPT starts, n > 3
+    seed: int = 1
+
+
+@dataclass
+class Certificate:
+    beta_star: float
+    gamma_star: float
+    gamma_ctc_star: float
+    r: float
+    q_scale: float
+    method: str
+    resolution: int | None  # grid points per free angle
+    starts: int | None
+    maximiser: list[float]  # q at which β* is attained [rad]
+    notes: list[str] = field(default_factory=list)
+
+
+def inv_sqrt_spd(a: np.ndarray) -> np.ndarray:
+    lam, v = np.linalg.eigh(0.5 * (a + a.T))
+    return (v / np.sqrt(lam)) @ v.T
+
+
+def wrap(angle: float) -> float:
+    """The angle in [−π, π), with −0.0 and round-off near 0 normalised."""
+    a = float(np.mod(angle + np.pi, 2.0 * np.pi) - np.pi)
+    return 0.0 if abs(a) < 1e-6 else a
+
+
+def gamma_star(r: float, beta: float) -> float:
+    return float((1.0 / r + 1.0 / beta) ** -0.5)
+
+
+class BetaProblem:
+    """β(q) for one arm, vectorised over configurations."""
+
+    def __init__(self, mass_matrix: ca.Function, n: int):
+        self.n = n
+        self.mass_matrix = mass_matrix
+
+    def free_to_q(self, free: np.ndarray) -> np.ndarray:
+        """(k, n−1) free angles -> (k, n) configurations with q₁ = 0."""
+        free = np.atleast_2d(free)
+        return np.hstack([np.zeros((free.shape[0], 1)), free])
+
+    def inverse_masses(self, qs: np.ndarray) -> np.ndarray:
+        """(k, n) configurations -> (k, n, n) M(q)⁻¹."""
+        k = qs.shape[0]
+        out = np.array(self.mass_matrix.map(k)(qs.T))  # n x (n k), blocks side by side
+        ms = out.reshape(self.n, k, self.n).transpose(1, 0, 2)
+        return np.linalg.inv(ms)
+
+    @staticmethod
+    def betas(minv: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """‖M⁻¹ B‖₂² for each configuration, B = P₂ R."""
+        return np.linalg.norm(minv @ b, ord=2, axis=(1, 2)) ** 2
+
+    def beta_at(self, q: np.ndarray, b: np.ndarray) -> float:
+        return float(self.betas(self.inverse_masses(np.atleast_2d(q)), b)[0])
+
+
+def beta_matrix(p: np.ndarray, q: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """B = P₂ R with R = (Q − WᵀW)^(−1/2)."""
+    n = p.shape[0] // 2
+    return p[n:, :] @ inv_sqrt_spd(q - w.T @ w)
+
+
+def _grid(n: int, resolution: int) -> np.ndarray:
+    axis = -np.pi + 2.0 * np.pi * np.arange(resolution) / resolution
+    mesh = np.meshgrid(*([axis] * (n - 1)), indexing="ij")
+    return np.stack([m.ravel() for m in mesh], axis=1)
+
+
+def beta_grid(problem: BetaProblem, b: np.ndarray, resolution: int) -> tuple[float, np.ndarray, list]:
+    """Dense grid over the free angles, then Nelder–Mead from the best grid points."""
+    free = _grid(problem.n, resolution)
+    vals = problem.betas(problem.inverse_masses(problem.free_to_q(free)), b)
+    order = np.argsort(-vals, kind="stable")[:REFINE_TOP]
+    best, best_free = float(vals[order[0]]), free[order[0]]
+    step = 2.0 * np.pi / resolution
+    for i in order:
+        res = scipy.optimize.minimize(
+            lambda f: -problem.beta_at(problem.free_to_q(f)[0], b), free[i], method="Nelder-Mead",
+            options={"xatol": 1e-10, "fatol": 1e-16 * best, "initial_simplex": free[i] + step * np.vstack(
+                [np.zeros(problem.n - 1), np.eye(problem.n - 1)])},
+        )
+        if -res.fun > best:
+            best, best_free = float(-res.fun), res.x
+    return best, problem.free_to_q(best_free)[0], [float(v) for v in vals[order]]
+
+
+def beta_multistart(problem: BetaProblem, b: np.ndarray, starts: int, seed: int) -> tuple[float, np.ndarray]:
+    """Seeded multistart IPOPT on max ‖M(q)⁻¹ B v‖² s.t. |v| = 1, over the free angles and v."""
+    n = problem.n
+    free = ca.SX.sym("free", n - 1)
+    v = ca.SX.sym("v", 2 * n)
+    q = ca.vertcat(0, free)
+    m = problem.mass_matrix(q)
+    x = ldlt_solve(m, ca.mtimes(ca.DM(b), v))
+    nlp = {"x": ca.vertcat(free, v), "f": -ca.dot(x, x), "g": ca.dot(v, v) - 1}
+    solver = ca.nlpsol("beta", "ipopt", nlp, {"ipopt.print_level": 0, "print_time": 0, "ipopt.sb": "yes",
+                                              "ipopt.max_iter": 500, "ipopt.tol": 1e-12})
+    rng = np.random.default_rng(seed)
+    best, best_q = -np.inf, None
+    for _ in range(starts):
+        f0 = rng.uniform(-np.pi, np.pi, n - 1)
+        v0 = rng.normal(size=2 * n)
+        sol = solver(x0=np.concatenate([f0, v0 / np.linalg.norm(v0)]), lbg=0, ubg=0)
+        fq = problem.free_to_q(np.array(sol["x"]).ravel()[: n - 1])[0]
+        val = problem.beta_at(fq, b)  # the exact λ_max at the point found
+        if val > best:
+            best, best_q = val, fq
+    # A seeded random sample guards the multistart: β* is at least the largest sample.
+    sample = problem.free_to_q(rng.uniform(-np.pi, np.pi, (4000, n - 1)))
+    vals = problem.betas(problem.inverse_masses(sample), b)
+    i = int(np.argmax(vals))
+    if vals[i] > best:
+        best, best_q = float(vals[i]), sample[i]
+    return float(best), best_q
+
+
+def sup_beta(problem: BetaProblem, b: np.ndarray, s: HinfSettings) -> tuple:
+    """(β*, maximiser, method, grid resolution or None, starts or None)."""
+    n = problem.n
+    if n == 1:
+        q = np.zeros(1)
+        return problem.beta_at(q, b), q, "constant (M does not depend on q for n = 1)", None, None
+    if n <= 3:
+        res = s.grid or DEFAULT_GRID[n]
+        beta, q, _ = beta_grid(problem, b, res)
+        return beta, q, "dense grid over the free angles, then Nelder-Mead refinement", res, None
+    beta, q = beta_multistart(problem, b, s.starts, s.seed)
+    return beta, q, "seeded multistart IPOPT (with a 4000-point random sample as a floor)", None, s.starts
+
+
+def design(source: str, settings: HinfSettings, mass_matrix: ca.Function, n: int, kp, kv, q0, w, r_file: float,
+           r_given: bool) -> tuple[Certificate, np.ndarray, np.ndarray]:
+    """Run the chosen mode. Returns the certificate, the (possibly scaled) Q and its P."""
+    problem = BetaProblem(mass_matrix, n)
+    a = control.error_system(kp, kv)
+    notes: list[str] = []
+    scale = 1.0
+    if settings.mode == "optimal_q_scale":
+        lo, hi = settings.q_scale_min, settings.q_scale_max
+        lam = float(np.linalg.eigvalsh(lo * q0 - w.T @ w).min())
+        if lam <= 0:
+            raise DesignError(f"{source}: hinf.q_scale_min, controller.q, controller.w: q_scale_min * Q - W^T W "
+                              f"must be positive definite; smallest eigenvalue is {lam:.6g}")
+        p0 = control.solve_lyapunov(a, q0)  # P is linear in Q: P(s Q₀) = s P(Q₀)
+        if n <= 3:
+            free = _grid(n, min(settings.grid or DEFAULT_GRID[n], 720)) if n > 1 else np.zeros((1, 0))
+        else:
+            free = np.random.default_rng(settings.seed).uniform(-np.pi, np.pi, (4000, n - 1))
+        minv = problem.inverse_masses(problem.free_to_q(free))
+
+        def gamma_of(log_s: float) -> float:
+            sc = float(np.exp(log_s))
+            beta = float(problem.betas(minv, beta_matrix(sc * p0, sc * q0, w)).max())
+            return gamma_star(r_file, beta)
+
+        if hi > lo:
+            res = scipy.optimize.minimize_scalar(gamma_of, bounds=(np.log(lo), np.log(hi)), method="bounded",
+                                                 options={"xatol": 1e-6})
+            scale = float(np.exp(res.x))
+        else:
+            scale = lo
+        notes.append(f"Q scale chosen in [{lo:g}, {hi:g}] to minimise γ* at r = {r_file:g}: s = {scale:.6g}")
+    q = scale * q0
+    p = control.solve_lyapunov(a, q)
+    b = beta_matrix(p, q, w)
+    beta, qmax, method, resolution, starts = sup_beta(problem, b, settings)
+    gamma_ctc = float(np.sqrt(beta))
+
+    r = r_file
+    if settings.mode == "target_gamma":
+        target = settings.target_gamma
+        if target >= gamma_ctc:
+            raise DesignError(f"{source}: hinf.target_gamma: {target:.6g} >= γ_ctc* = {gamma_ctc:.6g}: computed "
+                              "torque alone certifies it and the weakest auxiliary input is none (r -> infinity); "
+                              "ask for a smaller target or use mode = \"fixed_r\"")
+        # γ*² = 1 / (1/r + 1/β*) <= γ²  <=>  1/r >= 1/γ² − 1/β*
+        r = 1.0 / (1.0 / target**2 - 1.0 / beta)
+        if r < settings.r_min:
+            best = gamma_star(settings.r_min, beta)
+            raise DesignError(f"{source}: hinf.target_gamma: {target:.6g} is infeasible with r >= hinf.r_min = "
+                              f"{settings.r_min:.6g}; it needs r = {r:.6g}. The best achievable is γ* = {best:.6g}")
+        notes.append(f"r chosen as the largest that certifies γ = {target:g}: r = {r:.6g}")
+    elif r_given is False and settings.mode == "fixed_r":
+        notes.append("r = 1 (default): the paper's eq. (8) exactly")
+    cert = Certificate(
+        beta_star=beta, gamma_star=gamma_star(r, beta), gamma_ctc_star=gamma_ctc, r=r, q_scale=scale,
+        method=method, resolution=resolution, starts=starts, maximiser=[wrap(x) for x in qmax], notes=notes,
+    )
+    return cert, q, p
+
+
+def gain(minv: np.ndarray, p: np.ndarray, r: float) -> np.ndarray:
+    """K(q) = (1/r) M(q)⁻¹ P₂: u = K(q) x."""
+    n = minv.shape[0]
+    return minv @ p[n:, :] / r

@@ -1,0 +1,131 @@
+"""The H∞ certificate: β* (grid and multistart), γ*, the inverse design modes, and their errors."""
+
+import numpy as np
+import pytest
+
+from design import config, functions, hinf
+from design.hinf import DesignError
+
+RNG = np.random.default_rng(3)
+
+
+def build(doc):
+    return functions.build(config.parse(doc, f"{doc['name']}.toml"))
+
+
+def brute_force_beta(design, samples=20000):
+    cfg = design.config
+    mm = next(s.function for s in design.functions if s.function.name() == "mass_matrix")
+    prob = hinf.BetaProblem(mm, cfg.n)
+    b = hinf.beta_matrix(design.p, design.q, cfg.controller.w)
+    qs = RNG.uniform(-np.pi, np.pi, (samples, cfg.n))
+    return prob.betas(prob.inverse_masses(qs), b), b, prob
+
+
+def test_paper_arm_matches_hinf_notes(paper_doc):
+    c = build(paper_doc).certificate
+    assert c.beta_star == pytest.approx(1.79e-5, rel=2e-3)
+    assert c.gamma_star == pytest.approx(4.23e-3, rel=2e-3)
+    assert hinf.gamma_star(1e-6, c.beta_star) == pytest.approx(9.73e-4, rel=2e-3)
+    assert abs(abs(c.maximiser[1] - c.maximiser[0]) - np.pi) < 1e-6 or abs(c.maximiser[1] - c.maximiser[0]) < 1e-6
+
+
+@pytest.mark.parametrize("arm", ["paper_2link", "planar_3link"])
+def test_grid_beta_is_not_below_any_sample(arm):
+    d = functions.build(config.load(f"design/arms/{arm}.toml"))
+    sample, b, prob = brute_force_beta(d)
+    assert sample.max() <= d.certificate.beta_star * (1 + 1e-12)
+    # and the supremum is attained where the certificate says
+    assert prob.beta_at(np.array(d.certificate.maximiser), b) == pytest.approx(d.certificate.beta_star, rel=1e-9)
+
+
+def test_multistart_beta_is_not_below_any_sample():
+    d = functions.build(config.load("design/arms/planar_6link.toml"))
+    sample, _, _ = brute_force_beta(d, samples=5000)
+    assert sample.max() <= d.certificate.beta_star * (1 + 1e-9)
+    assert d.certificate.starts == hinf.DEFAULT_STARTS and "multistart" in d.certificate.method
+
+
+def test_gamma_closed_form(paper_doc):
+    paper_doc["controller"]["r"] = 0.01
+    c = build(paper_doc).certificate
+    assert c.gamma_star == pytest.approx((1 / 0.01 + 1 / c.beta_star) ** -0.5, rel=1e-15)
+    assert c.gamma_ctc_star == pytest.approx(np.sqrt(c.beta_star), rel=1e-15)
+    assert c.gamma_star < c.gamma_ctc_star
+
+
+def test_target_gamma_gives_the_largest_certifying_r(paper_doc):
+    paper_doc["hinf"] = {"mode": "target_gamma", "target_gamma": 2e-3, "r_min": 1e-9}
+    c = build(paper_doc).certificate
+    assert c.gamma_star == pytest.approx(2e-3, rel=1e-12)
+    assert hinf.gamma_star(c.r * (1 + 1e-6), c.beta_star) > 2e-3  # any larger r no longer certifies
+    assert c.r == pytest.approx(1 / (1 / 2e-3**2 - 1 / c.beta_star), rel=1e-12)
+
+
+def test_target_gamma_infeasible_states_best_achievable(paper_doc):
+    paper_doc["hinf"] = {"mode": "target_gamma", "target_gamma": 1e-5, "r_min": 1e-6}
+    with pytest.raises(DesignError) as e:
+        build(paper_doc)
+    best = hinf.gamma_star(1e-6, build({**paper_doc, "hinf": {}}).certificate.beta_star)
+    msg = str(e.value)
+    assert msg.startswith("paper_2link.toml: hinf.target_gamma: 1e-05 is infeasible with r >= hinf.r_min = 1e-06")
+    assert f"The best achievable is γ* = {best:.6g}" in msg
+
+
+def test_target_gamma_above_ctc_bound(paper_doc):
+    paper_doc["hinf"] = {"mode": "target_gamma", "target_gamma": 1.0}
+    with pytest.raises(DesignError, match=r"hinf.target_gamma: 1 >= γ_ctc\* = 0.00423303: computed torque alone"):
+        build(paper_doc)
+
+
+def test_optimal_q_scale_minimises_gamma(paper_doc):
+    paper_doc["controller"]["r"] = 1e-5
+    paper_doc["hinf"] = {"mode": "optimal_q_scale", "q_scale_min": 0.011, "q_scale_max": 50.0}
+    d = build(paper_doc)
+    s_opt, g_opt = d.certificate.q_scale, d.certificate.gamma_star
+    # W = I, Q = 100 s I: β*(s) ∝ s² / (100 s − 1), smallest at s = 0.02, an interior optimum.
+    assert s_opt == pytest.approx(0.02, rel=1e-3)
+    np.testing.assert_allclose(d.q, s_opt * 100.0 * np.eye(4))
+    for s in [0.011, 0.015, 0.05, 0.1, 1.0, 50.0, s_opt * 0.9, s_opt * 1.1]:
+        doc = {**paper_doc, "controller": {**paper_doc["controller"], "q": 100.0 * s}, "hinf": {}}
+        assert build(doc).certificate.gamma_star >= g_opt * (1 - 1e-6), s
+
+
+def test_optimal_q_scale_lower_bound_must_keep_q_minus_wtw_pd(paper_doc):
+    paper_doc["hinf"] = {"mode": "optimal_q_scale", "q_scale_min": 0.001, "q_scale_max": 1.0}
+    pattern = r"hinf.q_scale_min, controller.q, controller.w: .* smallest eigenvalue is -0.9"
+    with pytest.raises(DesignError, match=pattern):
+        build(paper_doc)
+
+
+@pytest.mark.parametrize("hdoc,message", [
+    ({"mode": "best"}, "hinf.mode: must be one of 'fixed_r', 'target_gamma', 'optimal_q_scale', got 'best'"),
+    ({"mode": "target_gamma"}, "hinf.target_gamma: missing required key (mode = 'target_gamma')"),
+    ({"mode": "target_gamma", "target_gamma": -1.0}, "hinf.target_gamma: must be > 0 [rad, rad/s per N m], got -1.0"),
+    ({"target_gamma": 1e-3}, "hinf.target_gamma: only allowed with mode = 'target_gamma'"),
+    ({"mode": "optimal_q_scale", "q_scale_min": 1.0}, "hinf.q_scale_max: missing required key"),
+    ({"mode": "optimal_q_scale", "q_scale_min": 2.0, "q_scale_max": 1.0},
+     "hinf.q_scale_max: must be >= hinf.q_scale_min = 2.0, got 1.0"),
+    ({"grid": 4}, "hinf.grid: must be an integer >= 16, got 4"),
+    ({"starts": 1.5}, "hinf.starts: must be an integer >= 1, got float"),
+    ({"colour": 1}, "hinf.colour: unknown key"),
+])
+def test_invalid_hinf_settings(paper_doc, hdoc, message):
+    paper_doc["hinf"] = hdoc
+    with pytest.raises(config.ConfigError) as e:
+        config.parse(paper_doc, "paper_2link.toml")
+    assert str(e.value).startswith("paper_2link.toml: " + message)
+
+
+def test_r_is_designed_in_target_mode(paper_doc):
+    paper_doc["controller"]["r"] = 1.0
+    paper_doc["hinf"] = {"mode": "target_gamma", "target_gamma": 1e-3}
+    with pytest.raises(config.ConfigError, match="controller.r: must not be set when hinf.mode = 'target_gamma'"):
+        config.parse(paper_doc, "paper_2link.toml")
+
+
+def test_grid_is_for_small_arms_only():
+    doc = config.tomllib.loads(open("design/arms/planar_6link.toml").read())
+    doc["hinf"] = {"grid": 100}
+    with pytest.raises(config.ConfigError, match=r"hinf.grid: only used for n <= 3 \(this arm has n = 6\)"):
+        config.parse(doc, "planar_6link.toml")

@@ -1,0 +1,60 @@
+//! Joint friction models of the paper (section 2.2), as fixed in ../shared/design/paper-notes.md.
+//!
+//! Each joint's friction torque adds to the disturbance w of the plant
+//! `M q̈ + C q̇ + G + w = τ`. Dahl and LuGre carry one internal state per joint.
+
+/// The friction of one joint.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Friction {
+    /// No friction.
+    None,
+    /// Eq. (2): F = F_v q̇ + F_c sgn(q̇), with sgn(0) = 0. F_v [N m s/rad] is viscous, F_c [N m].
+    CoulombViscous { fc: f64, fv: f64 },
+    /// Eqs. (3)–(4): Ḟ_d = σ₀ q̇ − σ₀ |q̇| F_d / F_c, F = σ₁ q̇ + F_d. State: F_d [N m].
+    Dahl { sigma0: f64, fc: f64, sigma1: f64 },
+    /// Eq. (5), the standard LuGre model: ż = v − |v| z / g(v), σ₀ g(v) = F_c + (F_s − F_c) e^{−(v/v_s)²},
+    /// F = σ₀ z + σ₂ ż + σ₁ v (σ₁ viscous, σ₂ damping, in the paper's naming). State: z [rad].
+    LuGre { sigma0: f64, sigma1: f64, sigma2: f64, fc: f64, fs: f64, vs: f64 },
+}
+
+/// The signum with sgn(0) = 0: at exact rest Coulomb friction transmits no torque. With a
+/// fixed-step integrator the velocity is almost never exactly 0, so this choice only matters
+/// at the initial rest state; it keeps the model deterministic there.
+pub fn sgn(v: f64) -> f64 {
+    if v > 0.0 {
+        1.0
+    } else if v < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+impl Friction {
+    /// Whether the model has an internal state.
+    pub fn has_state(&self) -> bool {
+        matches!(self, Friction::Dahl { .. } | Friction::LuGre { .. })
+    }
+
+    /// The time derivative of the internal state at joint velocity `v` [rad/s] and state `z`.
+    pub fn state_rate(&self, v: f64, z: f64) -> f64 {
+        match *self {
+            Friction::None | Friction::CoulombViscous { .. } => 0.0,
+            Friction::Dahl { sigma0, fc, .. } => sigma0 * v - sigma0 * v.abs() * z / fc,
+            Friction::LuGre { sigma0, fc, fs, vs, .. } => {
+                let g = (fc + (fs - fc) * (-(v / vs) * (v / vs)).exp()) / sigma0;
+                v - v.abs() * z / g
+            }
+        }
+    }
+
+    /// The friction torque [N m] at joint velocity `v` and state `z`.
+    pub fn torque(&self, v: f64, z: f64) -> f64 {
+        match *self {
+            Friction::None => 0.0,
+            Friction::CoulombViscous { fc, fv } => fv * v + fc * sgn(v),
+            Friction::Dahl { sigma1, .. } => sigma1 * v + z,
+            Friction::LuGre { sigma0, sigma1, sigma2, .. } => sigma0 * z + sigma2 * self.state_rate(v, z) + sigma1 * v,
+        }
+    }
+}

@@ -1,0 +1,415 @@
+//! The closed-loop simulator: a plant with the arm's parametric dynamics, friction and
+//! disturbances, driven by computed torque (7) or the global H∞ law (9).
+//!
+//! Plant: `M_p(q) q̈ + C_p(q, q̇) q̇ + G_p(q) + w = τ`, `w = F(q̇, z) + d(t)`, where the plant's
+//! parameters `p` may differ from the controller's nominal model.
+//!
+//! The integrated state holds q, q̇, the friction states and three running integrals, so the
+//! L2 norms are computed to the integrator's order, not by a sum over samples:
+//! ∫|z|² dt with z = [W x; √r u], ∫|w|² dt, and ∫e_i² dt per joint.
+//!
+//! Integrators: fixed-step classical RK4 (the default) and adaptive Dormand–Prince 5(4).
+//! RK4 suits the discontinuous Coulomb term: a fixed step never stalls where sgn(q̇) flips,
+//! whereas an adaptive method shrinks its step to resolve every flip when the arm sits at rest
+//! under a constant disturbance; the chattering that RK4 leaves is bounded by the step and shows
+//! up in the convergence test. sgn(0) = 0 (see [`crate::friction::sgn`]).
+
+use crate::arm::{Arm, Params};
+use crate::disturbance::{self, Signal};
+use crate::friction::Friction;
+use crate::trajectory::Trajectory;
+
+/// Which control law drives the plant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Law {
+    /// Eq. (7) alone (u = 0).
+    ComputedTorque,
+    /// Eq. (9) with control weight `r`: the generated auxiliary input (designed at `Arm::R`)
+    /// scaled by R / r. `r = Arm::R` is the design; a larger r weakens u.
+    Hinf { r: f64 },
+}
+
+/// Time integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Integrator {
+    /// Classical RK4 with step h [s].
+    Rk4 { h: f64 },
+    /// Dormand–Prince 5(4) with error control; `h` is the initial and the output step.
+    DormandPrince { rtol: f64, atol: f64, h: f64 },
+}
+
+/// One simulation.
+#[derive(Debug, Clone)]
+pub struct Scenario<const N: usize> {
+    pub trajectory: Trajectory<N>,
+    pub law: Law,
+    /// Per-joint friction.
+    pub friction: [Friction; N],
+    /// Disturbance signals, summed.
+    pub disturbances: Vec<Signal<N>>,
+    /// The plant's physical parameters (`Arm::NOMINAL` for a perfect model).
+    pub plant: Params<N>,
+    /// Initial tracking error e(0) = q_ref(0) − q(0) [rad]; the plant starts at rest.
+    pub initial_error: [f64; N],
+    /// Final time [s].
+    pub horizon: f64,
+    pub integrator: Integrator,
+    /// Control period [s] for a sampled controller with zero-order hold; `None` = continuous.
+    pub sample_period: Option<f64>,
+    /// |q| and |q̇| beyond this stop the run as diverged [rad, rad/s].
+    pub bound: f64,
+}
+
+/// A recorded sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample<const N: usize> {
+    pub t: f64,
+    pub q: [f64; N],
+    pub q_ref: [f64; N],
+    pub e: [f64; N],
+    pub ed: [f64; N],
+    pub tau: [f64; N],
+    pub u: [f64; N],
+    pub w: [f64; N],
+}
+
+/// Per-joint metrics of a run, and its empirical attenuation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Metrics<const N: usize> {
+    /// max |e| over the samples [rad].
+    pub max_e: [f64; N],
+    /// max |ė| over the samples [rad/s].
+    pub max_ed: [f64; N],
+    /// sqrt(∫ e² dt) [rad √s].
+    pub l2_e: [f64; N],
+    /// sqrt(∫ e² dt / T) [rad].
+    pub rms_e: [f64; N],
+    /// max |τ| over the samples [N m].
+    pub peak_tau: [f64; N],
+    /// ‖z‖₂ = sqrt(∫ |z|² dt).
+    pub z_l2: f64,
+    /// ‖w‖₂ = sqrt(∫ |w|² dt).
+    pub w_l2: f64,
+}
+
+impl<const N: usize> Metrics<N> {
+    /// ‖z‖₂ / ‖w‖₂ (0 when there is no disturbance).
+    pub fn attenuation(&self) -> f64 {
+        if self.w_l2 > 0.0 { self.z_l2 / self.w_l2 } else { 0.0 }
+    }
+}
+
+/// A finished run.
+#[derive(Debug, Clone)]
+pub struct Run<const N: usize> {
+    pub samples: Vec<Sample<N>>,
+    pub metrics: Metrics<N>,
+    /// Integrator steps taken (accepted steps for Dormand–Prince).
+    pub steps: usize,
+}
+
+/// Why a run stopped early.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum SimError {
+    #[error("diverged at t = {t:.6} s: {what} (q = {q:?}, qd = {qd:?}); likely cause: {cause}")]
+    Diverged { t: f64, what: String, q: Vec<f64>, qd: Vec<f64>, cause: String },
+    #[error("invalid scenario: {0}")]
+    Invalid(String),
+    #[error("step size underflow at t = {t:.6} s (h = {h:e}): the tolerances cannot be met; loosen rtol/atol or use RK4")]
+    StepUnderflow { t: f64, h: f64 },
+}
+
+/// The integrated state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct X<const N: usize> {
+    q: [f64; N],
+    qd: [f64; N],
+    /// Friction states (Dahl F_d, LuGre z).
+    f: [f64; N],
+    /// ∫|z|², ∫|w|².
+    jz: f64,
+    jw: f64,
+    /// ∫ e_i².
+    je: [f64; N],
+}
+
+impl<const N: usize> X<N> {
+    fn axpy(&self, a: f64, d: &X<N>) -> X<N> {
+        X {
+            q: core::array::from_fn(|i| self.q[i] + a * d.q[i]),
+            qd: core::array::from_fn(|i| self.qd[i] + a * d.qd[i]),
+            f: core::array::from_fn(|i| self.f[i] + a * d.f[i]),
+            jz: self.jz + a * d.jz,
+            jw: self.jw + a * d.jw,
+            je: core::array::from_fn(|i| self.je[i] + a * d.je[i]),
+        }
+    }
+
+    /// self + Σ c_k d_k
+    fn combine(&self, terms: &[(f64, &X<N>)]) -> X<N> {
+        let mut out = *self;
+        for (c, d) in terms {
+            out = out.axpy(*c, d);
+        }
+        out
+    }
+
+    /// The states whose error Dormand–Prince controls (not the running integrals, which only
+    /// accumulate the controlled ones).
+    fn controlled(&self) -> impl Iterator<Item = f64> + '_ {
+        self.q.iter().chain(&self.qd).chain(&self.f).copied()
+    }
+}
+
+/// What the controller outputs at a state.
+#[derive(Debug, Clone, Copy)]
+struct Command<const N: usize> {
+    tau: [f64; N],
+    u: [f64; N],
+}
+
+struct Model<'a, A: Arm<N>, const N: usize> {
+    s: &'a Scenario<N>,
+    _arm: core::marker::PhantomData<A>,
+}
+
+impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
+    fn command(&self, t: f64, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
+        let r = self.s.trajectory.at(t);
+        let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd);
+        match self.s.law {
+            Law::ComputedTorque => Command { tau: tau_ctc, u: [0.0; N] },
+            Law::Hinf { r: weight } => {
+                let e: [f64; N] = core::array::from_fn(|i| r.q[i] - q[i]);
+                let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - qd[i]);
+                let scale = A::R / weight;
+                let aux = A::hinf_auxiliary(q, &e, &ed);
+                let u: [f64; N] = core::array::from_fn(|i| scale * aux[i]);
+                Command { tau: core::array::from_fn(|i| tau_ctc[i] + u[i]), u }
+            }
+        }
+    }
+
+    fn weight(&self) -> f64 {
+        match self.s.law {
+            Law::ComputedTorque => A::R,
+            Law::Hinf { r } => r,
+        }
+    }
+
+    /// w = friction + disturbances.
+    fn disturbance(&self, t: f64, x: &X<N>) -> [f64; N] {
+        let d = disturbance::total(&self.s.disturbances, t);
+        core::array::from_fn(|i| d[i] + self.s.friction[i].torque(x.qd[i], x.f[i]))
+    }
+
+    /// ẋ given the command (held or fresh).
+    fn rate(&self, t: f64, x: &X<N>, held: Option<&Command<N>>) -> X<N> {
+        let cmd = match held {
+            Some(c) => *c,
+            None => self.command(t, &x.q, &x.qd),
+        };
+        let w = self.disturbance(t, x);
+        let net: [f64; N] = core::array::from_fn(|i| cmd.tau[i] - w[i]);
+        let qdd = A::forward_dynamics_param(&x.q, &x.qd, &net, &self.s.plant);
+        let r = self.s.trajectory.at(t);
+        let e: [f64; N] = core::array::from_fn(|i| r.q[i] - x.q[i]);
+        let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - x.qd[i]);
+        let u2: f64 = cmd.u.iter().map(|v| v * v).sum();
+        X {
+            q: x.qd,
+            qd: qdd,
+            f: core::array::from_fn(|i| self.s.friction[i].state_rate(x.qd[i], x.f[i])),
+            jz: A::weighted_error_sq(&e, &ed) + self.weight() * u2,
+            jw: w.iter().map(|v| v * v).sum(),
+            je: core::array::from_fn(|i| e[i] * e[i]),
+        }
+    }
+
+    fn sample(&self, t: f64, x: &X<N>, held: Option<&Command<N>>) -> Sample<N> {
+        let cmd = held.copied().unwrap_or_else(|| self.command(t, &x.q, &x.qd));
+        let r = self.s.trajectory.at(t);
+        Sample {
+            t,
+            q: x.q,
+            q_ref: r.q,
+            e: core::array::from_fn(|i| r.q[i] - x.q[i]),
+            ed: core::array::from_fn(|i| r.qd[i] - x.qd[i]),
+            tau: cmd.tau,
+            u: cmd.u,
+            w: self.disturbance(t, x),
+        }
+    }
+
+    fn check(&self, t: f64, x: &X<N>) -> Result<(), SimError> {
+        let bad = x.q.iter().chain(&x.qd).chain(&x.f).any(|v| !v.is_finite());
+        let out = x.q.iter().chain(&x.qd).any(|v| v.abs() > self.s.bound);
+        if !(bad || out) {
+            return Ok(());
+        }
+        let what = if bad { "a state became NaN or infinite".to_owned() } else { format!("|q| or |qd| exceeded {}", self.s.bound) };
+        let cause = match self.s.integrator {
+            Integrator::Rk4 { h } if h > 1e-3 => format!("the step h = {h} s is too large for this plant; try h <= 1e-3"),
+            _ if self.s.plant != A::NOMINAL => "the plant's parameters are too far from the controller's model".to_owned(),
+            _ => "a disturbance or friction torque larger than the controller can reject".to_owned(),
+        };
+        Err(SimError::Diverged { t, what, q: x.q.to_vec(), qd: x.qd.to_vec(), cause })
+    }
+}
+
+fn rk4<A: Arm<N>, const N: usize>(m: &Model<A, N>, t: f64, x: &X<N>, h: f64, held: Option<&Command<N>>) -> X<N> {
+    let k1 = m.rate(t, x, held);
+    let k2 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k1), held);
+    let k3 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k2), held);
+    let k4 = m.rate(t + h, &x.axpy(h, &k3), held);
+    x.combine(&[(h / 6.0, &k1), (h / 3.0, &k2), (h / 3.0, &k3), (h / 6.0, &k4)])
+}
+
+/// Dormand–Prince 5(4) tableau.
+const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const DP_A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+/// 5th-order weights (= the last row of A, FSAL) minus the embedded 4th-order weights.
+const DP_E: [f64; 7] = [
+    35.0 / 384.0 - 5179.0 / 57600.0,
+    0.0,
+    500.0 / 1113.0 - 7571.0 / 16695.0,
+    125.0 / 192.0 - 393.0 / 640.0,
+    -2187.0 / 6784.0 + 92097.0 / 339200.0,
+    11.0 / 84.0 - 187.0 / 2100.0,
+    -1.0 / 40.0,
+];
+
+/// One Dormand–Prince attempt: (5th-order solution, scaled error norm).
+fn dopri<A: Arm<N>, const N: usize>(m: &Model<A, N>, t: f64, x: &X<N>, h: f64, rtol: f64, atol: f64, held: Option<&Command<N>>) -> (X<N>, f64) {
+    let mut k: [X<N>; 7] = [*x; 7];
+    k[0] = m.rate(t, x, held);
+    for s in 1..7 {
+        let terms: Vec<(f64, &X<N>)> = (0..s).map(|j| (h * DP_A[s][j], &k[j])).collect();
+        let xs = x.combine(&terms);
+        k[s] = m.rate(t + DP_C[s] * h, &xs, held);
+    }
+    let terms: Vec<(f64, &X<N>)> = (0..6).map(|j| (h * DP_A[6][j], &k[j])).collect();
+    let x5 = x.combine(&terms);
+    let zero = X { q: [0.0; N], qd: [0.0; N], f: [0.0; N], jz: 0.0, jw: 0.0, je: [0.0; N] };
+    let eterms: Vec<(f64, &X<N>)> = (0..7).map(|j| (h * DP_E[j], &k[j])).collect();
+    let err = zero.combine(&eterms);
+    let (mut acc, mut count) = (0.0, 0.0);
+    for ((e, a), b) in err.controlled().zip(x.controlled()).zip(x5.controlled()) {
+        let sc = atol + rtol * a.abs().max(b.abs());
+        acc += (e / sc) * (e / sc);
+        count += 1.0;
+    }
+    (x5, (acc / count).sqrt())
+}
+
+/// Run a scenario for arm `A`.
+pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<N>) -> Result<Run<N>, SimError> {
+    let h = match s.integrator {
+        Integrator::Rk4 { h } | Integrator::DormandPrince { h, .. } => h,
+    };
+    if !(h > 0.0 && h.is_finite() && s.horizon > 0.0 && s.horizon.is_finite()) {
+        return Err(SimError::Invalid(format!("step {h} and horizon {} must be finite and > 0", s.horizon)));
+    }
+    let steps_per_sample = match s.sample_period {
+        None => None,
+        Some(period) => {
+            let k = (period / h).round();
+            if k.is_nan() || k < 1.0 || (k * h - period).abs() > 1e-9 * period {
+                return Err(SimError::Invalid(format!("the control period {period} s must be a whole number of steps h = {h} s")));
+            }
+            Some(k as usize)
+        }
+    };
+    let m = Model::<A, N> { s, _arm: core::marker::PhantomData };
+    let r0 = s.trajectory.at(0.0);
+    let mut x = X { q: core::array::from_fn(|i| r0.q[i] - s.initial_error[i]), qd: [0.0; N], f: [0.0; N], jz: 0.0, jw: 0.0, je: [0.0; N] };
+    let mut t = 0.0;
+    let mut held: Option<Command<N>> = steps_per_sample.map(|_| m.command(0.0, &x.q, &x.qd));
+    let mut samples = vec![m.sample(t, &x, held.as_ref())];
+    let mut steps = 0usize;
+    let n_steps = (s.horizon / h).round() as usize;
+    match s.integrator {
+        Integrator::Rk4 { .. } => {
+            for k in 0..n_steps {
+                if let Some(every) = steps_per_sample
+                    && k % every == 0
+                {
+                    held = Some(m.command(t, &x.q, &x.qd));
+                }
+                x = rk4(&m, t, &x, h, held.as_ref());
+                t = (k + 1) as f64 * h;
+                steps += 1;
+                m.check(t, &x)?;
+                samples.push(m.sample(t, &x, held.as_ref()));
+            }
+        }
+        Integrator::DormandPrince { rtol, atol, .. } => {
+            if steps_per_sample.is_some() {
+                return Err(SimError::Invalid("a sampled controller needs the fixed-step RK4 integrator".to_owned()));
+            }
+            // Integrate between output times k h with adaptive inner steps.
+            let mut dt = h;
+            for k in 0..n_steps {
+                let t_out = (k + 1) as f64 * h;
+                while t < t_out {
+                    let step = dt.min(t_out - t);
+                    let (xn, err) = dopri(&m, t, &x, step, rtol, atol, None);
+                    if err <= 1.0 {
+                        x = xn;
+                        t += step;
+                        steps += 1;
+                        m.check(t, &x)?;
+                    }
+                    let factor = if err == 0.0 { 5.0 } else { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) };
+                    dt = step * factor;
+                    if dt < 1e-14 * t_out.max(1.0) {
+                        return Err(SimError::StepUnderflow { t, h: dt });
+                    }
+                }
+                t = t_out;
+                samples.push(m.sample(t, &x, None));
+            }
+        }
+    }
+    Ok(Run { metrics: metrics(&samples, &x, s.horizon), samples, steps })
+}
+
+fn metrics<const N: usize>(samples: &[Sample<N>], x: &X<N>, horizon: f64) -> Metrics<N> {
+    let max = |f: &dyn Fn(&Sample<N>, usize) -> f64| -> [f64; N] {
+        core::array::from_fn(|i| samples.iter().map(|s| f(s, i).abs()).fold(0.0, f64::max))
+    };
+    Metrics {
+        max_e: max(&|s, i| s.e[i]),
+        max_ed: max(&|s, i| s.ed[i]),
+        l2_e: core::array::from_fn(|i| x.je[i].max(0.0).sqrt()),
+        rms_e: core::array::from_fn(|i| (x.je[i].max(0.0) / horizon).sqrt()),
+        peak_tau: max(&|s, i| s.tau[i]),
+        z_l2: x.jz.max(0.0).sqrt(),
+        w_l2: x.jw.max(0.0).sqrt(),
+    }
+}
+
+/// Write samples as CSV with named columns: t, q1.., q_ref1.., e1.., ed1.., tau1.., u1.., w1...
+pub fn write_csv<const N: usize>(samples: &[Sample<N>], out: &mut impl std::io::Write) -> std::io::Result<()> {
+    let mut header = vec!["t".to_owned()];
+    for name in ["q", "q_ref", "e", "ed", "tau", "u", "w"] {
+        header.extend((1..=N).map(|i| format!("{name}{i}")));
+    }
+    writeln!(out, "{}", header.join(","))?;
+    for s in samples {
+        let mut row = vec![format!("{:.6}", s.t)];
+        for v in [&s.q, &s.q_ref, &s.e, &s.ed, &s.tau, &s.u, &s.w] {
+            row.extend(v.iter().map(|x| format!("{x:.9e}")));
+        }
+        writeln!(out, "{}", row.join(","))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,95 @@
+//! Reference trajectories: each gives q_ref, q̇_ref and q̈_ref consistently (tested).
+
+/// Reference position [rad], velocity [rad/s] and acceleration [rad/s²] at one time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reference<const N: usize> {
+    pub q: [f64; N],
+    pub qd: [f64; N],
+    pub qdd: [f64; N],
+}
+
+/// A joint-space reference. Before t = 0 it rests at its start; after its end it holds its last
+/// point with zero velocity and acceleration.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Trajectory<const N: usize> {
+    /// The paper's cubic from `q0` to `qf` in `tf` seconds, at rest at both ends.
+    Cubic { q0: [f64; N], qf: [f64; N], tf: f64 },
+    /// A quintic from `q0` to `qf` in `tf` seconds, with zero velocity and acceleration at both ends.
+    Quintic { q0: [f64; N], qf: [f64; N], tf: f64 },
+    /// Quintic segments through `points` at strictly increasing `times`: velocities at interior
+    /// points are the mean of the adjacent segment slopes, accelerations there are zero, and the
+    /// ends are at rest, so the reference is twice continuously differentiable.
+    ViaPoints { times: Vec<f64>, points: Vec<[f64; N]> },
+}
+
+/// Quintic Hermite basis with zero end accelerations: (value, d/dτ, d²/dτ²) of the weights of
+/// p0, T·v0, T·v1 and p1.
+fn hermite5(s: f64) -> [[f64; 4]; 3] {
+    let (s2, s3, s4, s5) = (s * s, s * s * s, s * s * s * s, s * s * s * s * s);
+    [
+        [1.0 - 10.0 * s3 + 15.0 * s4 - 6.0 * s5, s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5, -4.0 * s3 + 7.0 * s4 - 3.0 * s5, 10.0 * s3 - 15.0 * s4 + 6.0 * s5],
+        [-30.0 * s2 + 60.0 * s3 - 30.0 * s4, 1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4, -12.0 * s2 + 28.0 * s3 - 15.0 * s4, 30.0 * s2 - 60.0 * s3 + 30.0 * s4],
+        [-60.0 * s + 180.0 * s2 - 120.0 * s3, -36.0 * s + 96.0 * s2 - 60.0 * s3, -24.0 * s + 84.0 * s2 - 60.0 * s3, 60.0 * s - 180.0 * s2 + 120.0 * s3],
+    ]
+}
+
+impl<const N: usize> Trajectory<N> {
+    /// When the motion ends [s].
+    pub fn end_time(&self) -> f64 {
+        match self {
+            Trajectory::Cubic { tf, .. } | Trajectory::Quintic { tf, .. } => *tf,
+            Trajectory::ViaPoints { times, .. } => *times.last().unwrap_or(&0.0),
+        }
+    }
+
+    /// The reference at time `t` [s].
+    pub fn at(&self, t: f64) -> Reference<N> {
+        match self {
+            Trajectory::Cubic { q0, qf, tf } => {
+                // s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1]
+                let tau = (t / tf).clamp(0.0, 1.0);
+                let inside = t > 0.0 && t < *tf;
+                let (s, ds, dds) = (3.0 * tau * tau - 2.0 * tau * tau * tau, 6.0 * tau - 6.0 * tau * tau, 6.0 - 12.0 * tau);
+                blend(q0, qf, s, if inside { ds / tf } else { 0.0 }, if inside { dds / (tf * tf) } else { 0.0 })
+            }
+            Trajectory::Quintic { q0, qf, tf } => {
+                let tau = (t / tf).clamp(0.0, 1.0);
+                let h = hermite5(tau);
+                blend(q0, qf, h[0][3], h[1][3] / tf, h[2][3] / (tf * tf))
+            }
+            Trajectory::ViaPoints { times, points } => via_points(times, points, t),
+        }
+    }
+}
+
+fn blend<const N: usize>(q0: &[f64; N], qf: &[f64; N], s: f64, ds: f64, dds: f64) -> Reference<N> {
+    Reference {
+        q: core::array::from_fn(|i| q0[i] + (qf[i] - q0[i]) * s),
+        qd: core::array::from_fn(|i| (qf[i] - q0[i]) * ds),
+        qdd: core::array::from_fn(|i| (qf[i] - q0[i]) * dds),
+    }
+}
+
+fn via_points<const N: usize>(times: &[f64], points: &[[f64; N]], t: f64) -> Reference<N> {
+    let k = times.len() - 1;
+    if t <= times[0] || k == 0 {
+        return Reference { q: points[0], qd: [0.0; N], qdd: [0.0; N] };
+    }
+    if t >= times[k] {
+        return Reference { q: points[k], qd: [0.0; N], qdd: [0.0; N] };
+    }
+    let seg = times.partition_point(|&x| x <= t) - 1;
+    let slope = |j: usize, i: usize| (points[j + 1][i] - points[j][i]) / (times[j + 1] - times[j]);
+    let velocity = |j: usize, i: usize| {
+        if j == 0 || j == k { 0.0 } else { 0.5 * (slope(j - 1, i) + slope(j, i)) }
+    };
+    let dur = times[seg + 1] - times[seg];
+    let h = hermite5((t - times[seg]) / dur);
+    let coef = |i: usize| [points[seg][i], dur * velocity(seg, i), dur * velocity(seg + 1, i), points[seg + 1][i]];
+    let eval = |d: usize, i: usize| (0..4).map(|j| h[d][j] * coef(i)[j]).sum::<f64>();
+    Reference {
+        q: core::array::from_fn(|i| eval(0, i)),
+        qd: core::array::from_fn(|i| eval(1, i) / dur),
+        qdd: core::array::from_fn(|i| eval(2, i) / (dur * dur)),
+    }
+}
