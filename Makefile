@@ -21,11 +21,17 @@ IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 DESIGN_SRC := $(wildcard design/*.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
 
-.PHONY: all help venv design generate fixtures op-table build test test-python test-rust lint check review clean
+.PHONY: all help venv design generate fixtures op-table build summary study test test-python test-rust lint check review clean
 
-all: build ## design, generate and build (the default), then show the paper arm's design
+all: study ## design, generate, build, and run the paper's study into report/ (the default)
+	@echo "hinfgen: generated crate is up to date for: $(notdir $(basename $(ARMS))); report in report/report.md"
+
+summary: $(VENV)/.installed ## print the paper arm's P, certificate and op counts from its IR
 	@$(PY) -m design summary design/ir/paper_2link.json
-	@echo "hinfgen: generated crate is up to date for: $(notdir $(basename $(ARMS)))"
+
+study: build ## the main job: the paper's study (Table 1, Figures 1-10, the H-inf battery) into report/
+	@$(PY) -m design summary design/ir/paper_2link.json
+	./target/release/hinfgen study design/studies/paper.toml --out report
 
 help: ## list the verbs
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 16

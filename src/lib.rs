@@ -5,11 +5,14 @@
 //! in closed loop with friction and disturbances ([`sim`]).
 
 pub mod arm;
+pub mod dispatch;
 pub mod disturbance;
 pub mod friction;
 pub mod integrate;
+pub mod report;
 pub mod rng;
 pub mod sim;
+pub mod study;
 pub mod trajectory;
 
 pub use arm::{Arm, Params};

@@ -174,8 +174,16 @@ struct Model<'a, A: Arm<N>, const N: usize> {
 }
 
 impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
+    fn reference(&self, t: f64, left: bool) -> crate::trajectory::Reference<N> {
+        if left { self.s.trajectory.at_left(t) } else { self.s.trajectory.at(t) }
+    }
+
     fn command(&self, t: f64, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
-        let r = self.s.trajectory.at(t);
+        self.command_side(t, q, qd, false)
+    }
+
+    fn command_side(&self, t: f64, q: &[f64; N], qd: &[f64; N], left: bool) -> Command<N> {
+        let r = self.reference(t, left);
         let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd);
         match self.s.law {
             Law::ComputedTorque => Command { tau: tau_ctc, u: [0.0; N] },
@@ -203,16 +211,17 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
         core::array::from_fn(|i| d[i] + self.s.friction[i].torque(x.qd[i], x.f[i]))
     }
 
-    /// ẋ given the command (held or fresh).
-    fn rate(&self, t: f64, x: &X<N>, held: Option<&Command<N>>) -> X<N> {
+    /// ẋ given the command (held or fresh). `left`: the stage sits at the end of its step and
+    /// takes the reference's left limit there.
+    fn rate(&self, t: f64, x: &X<N>, held: Option<&Command<N>>, left: bool) -> X<N> {
         let cmd = match held {
             Some(c) => *c,
-            None => self.command(t, &x.q, &x.qd),
+            None => self.command_side(t, &x.q, &x.qd, left),
         };
         let w = self.disturbance(t, x);
         let net: [f64; N] = core::array::from_fn(|i| cmd.tau[i] - w[i]);
         let qdd = A::forward_dynamics_param(&x.q, &x.qd, &net, &self.s.plant);
-        let r = self.s.trajectory.at(t);
+        let r = self.reference(t, left);
         let e: [f64; N] = core::array::from_fn(|i| r.q[i] - x.q[i]);
         let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - x.qd[i]);
         let u2: f64 = cmd.u.iter().map(|v| v * v).sum();
@@ -248,8 +257,12 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
             return Ok(());
         }
         let what = if bad { "a state became NaN or infinite".to_owned() } else { format!("|q| or |qd| exceeded {}", self.s.bound) };
-        let cause = match self.s.integrator {
-            Integrator::Rk4 { h } if h > 1e-3 => format!("the step h = {h} s is too large for this plant; try h <= 1e-3"),
+        let cause = match (self.s.integrator, self.s.law) {
+            (Integrator::Rk4 { h }, _) if h > 1e-3 => format!("the step h = {h} s is too large for this plant; try h <= 1e-3"),
+            (Integrator::Rk4 { h }, Law::Hinf { r }) => format!(
+                "the H∞ loop is too stiff for h = {h} s at r = {r:e} (its fastest rate grows like (1/r) M(q)^-2 P22): \
+                 reduce the step or increase r"
+            ),
             _ if self.s.plant != A::NOMINAL => "the plant's parameters are too far from the controller's model".to_owned(),
             _ => "a disturbance or friction torque larger than the controller can reject".to_owned(),
         };
@@ -258,10 +271,10 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
 }
 
 fn rk4<A: Arm<N>, const N: usize>(m: &Model<A, N>, t: f64, x: &X<N>, h: f64, held: Option<&Command<N>>) -> X<N> {
-    let k1 = m.rate(t, x, held);
-    let k2 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k1), held);
-    let k3 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k2), held);
-    let k4 = m.rate(t + h, &x.axpy(h, &k3), held);
+    let k1 = m.rate(t, x, held, false);
+    let k2 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k1), held, false);
+    let k3 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k2), held, false);
+    let k4 = m.rate(t + h, &x.axpy(h, &k3), held, true);
     x.combine(&[(h / 6.0, &k1), (h / 3.0, &k2), (h / 3.0, &k3), (h / 6.0, &k4)])
 }
 
@@ -290,11 +303,11 @@ const DP_E: [f64; 7] = [
 /// One Dormand–Prince attempt: (5th-order solution, scaled error norm).
 fn dopri<A: Arm<N>, const N: usize>(m: &Model<A, N>, t: f64, x: &X<N>, h: f64, rtol: f64, atol: f64, held: Option<&Command<N>>) -> (X<N>, f64) {
     let mut k: [X<N>; 7] = [*x; 7];
-    k[0] = m.rate(t, x, held);
+    k[0] = m.rate(t, x, held, false);
     for s in 1..7 {
         let terms: Vec<(f64, &X<N>)> = (0..s).map(|j| (h * DP_A[s][j], &k[j])).collect();
         let xs = x.combine(&terms);
-        k[s] = m.rate(t + DP_C[s] * h, &xs, held);
+        k[s] = m.rate(t + DP_C[s] * h, &xs, held, DP_C[s] == 1.0);
     }
     let terms: Vec<(f64, &X<N>)> = (0..6).map(|j| (h * DP_A[6][j], &k[j])).collect();
     let x5 = x.combine(&terms);

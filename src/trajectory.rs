@@ -42,13 +42,24 @@ impl<const N: usize> Trajectory<N> {
         }
     }
 
-    /// The reference at time `t` [s].
+    /// The reference at time `t` [s]; where q̈_ref jumps (the cubic's ends) this is the limit
+    /// from the right, the value of the interval that starts at `t`.
     pub fn at(&self, t: f64) -> Reference<N> {
+        self.at_side(t, false)
+    }
+
+    /// The limit from the left at `t`: what a step that ends at `t` must see in its last stage,
+    /// so that the cubic's acceleration jumps do not cost the integrator its order.
+    pub fn at_left(&self, t: f64) -> Reference<N> {
+        self.at_side(t, true)
+    }
+
+    fn at_side(&self, t: f64, left: bool) -> Reference<N> {
         match self {
             Trajectory::Cubic { q0, qf, tf } => {
                 // s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1]
                 let tau = (t / tf).clamp(0.0, 1.0);
-                let inside = t > 0.0 && t < *tf;
+                let inside = if left { t > 0.0 && t <= *tf } else { t >= 0.0 && t < *tf };
                 let (s, ds, dds) = (3.0 * tau * tau - 2.0 * tau * tau * tau, 6.0 * tau - 6.0 * tau * tau, 6.0 - 12.0 * tau);
                 blend(q0, qf, s, if inside { ds / tf } else { 0.0 }, if inside { dds / (tf * tf) } else { 0.0 })
             }

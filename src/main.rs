@@ -1,0 +1,305 @@
+//! The `hinfgen` command line: run the paper's study, single runs, and model evaluations.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use hinfgen::Arm;
+use hinfgen::disturbance::{Series, Signal};
+use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
+use hinfgen::sim::{self, Integrator, Law, Scenario};
+use hinfgen::study::{self, Study};
+use hinfgen::trajectory::Trajectory;
+
+#[derive(Parser)]
+#[command(name = "hinfgen", version, about = "Robust tracking controllers for robot arms: simulate, study, evaluate")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a study file and write its report (report.md, figures, CSV).
+    Study {
+        /// The study file, e.g. design/studies/paper.toml.
+        file: PathBuf,
+        /// Output directory.
+        #[arg(long, default_value = "report")]
+        out: PathBuf,
+        /// Skip the empirical H∞ battery.
+        #[arg(long)]
+        no_battery: bool,
+    },
+    /// Simulate one run and print its metrics.
+    Run(RunArgs),
+    /// Print M, C, G and the controllers' torques at one state as JSON.
+    Eval(EvalArgs),
+    /// List the generated arms.
+    Arms,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Controller {
+    Ctc,
+    Hinf,
+}
+
+#[derive(Clone, Copy, ValueEnum, PartialEq)]
+enum FrictionName {
+    None,
+    Coulomb,
+    Dahl,
+    Lugre,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum IntegratorName {
+    Rk4,
+    DormandPrince,
+}
+
+#[derive(clap::Args)]
+struct RunArgs {
+    #[arg(long)]
+    arm: String,
+    #[arg(long, value_enum, default_value = "hinf")]
+    controller: Controller,
+    /// Control weight of the H∞ law (default: the designed r).
+    #[arg(long)]
+    r: Option<f64>,
+    #[arg(long, value_enum, default_value = "none")]
+    friction: FrictionName,
+    /// Constant disturbance T_d [N m], comma-separated (default: the study's T_d for its arm, else 0).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    td: Option<Vec<f64>>,
+    /// Replay a disturbance time series: CSV rows t, w1..wN.
+    #[arg(long)]
+    disturbance_csv: Option<PathBuf>,
+    /// Trajectory, friction parameters and T_d come from this study when its arm matches.
+    #[arg(long, default_value = "design/studies/paper.toml")]
+    study: PathBuf,
+    #[arg(long, default_value_t = 2.0)]
+    horizon: f64,
+    #[arg(long, default_value_t = 1e-4)]
+    step: f64,
+    #[arg(long, value_enum, default_value = "rk4")]
+    integrator: IntegratorName,
+    /// Sample the controller at this period [s] with zero-order hold (default: continuous).
+    #[arg(long)]
+    control_period: Option<f64>,
+    /// Write the time series here.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+struct EvalArgs {
+    #[arg(long)]
+    arm: String,
+    /// Joint angles [rad], comma-separated.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, required = true)]
+    q: Vec<f64>,
+    /// Joint velocities [rad/s] (default 0).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    qd: Option<Vec<f64>>,
+    /// Reference angles, velocities and accelerations for the controllers (default: q, qd, 0).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    q_ref: Option<Vec<f64>>,
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    qd_ref: Option<Vec<f64>>,
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    qdd_ref: Option<Vec<f64>>,
+}
+
+fn vector<const N: usize>(flag: &str, v: &[f64]) -> Result<[f64; N], String> {
+    if v.len() != N {
+        return Err(format!("--{flag}: expected {N} comma-separated values for this arm, got {}", v.len()));
+    }
+    if v.iter().any(|x| !x.is_finite()) {
+        return Err(format!("--{flag}: values must be finite"));
+    }
+    Ok(core::array::from_fn(|i| v[i]))
+}
+
+struct StudyJob {
+    file: study::StudyFile,
+    path: String,
+    out: PathBuf,
+    battery: bool,
+}
+
+impl ArmVisitor for StudyJob {
+    type Output = Result<(), String>;
+    fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
+        let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?;
+        let total = s.file.controllers.len() * s.file.cases.len();
+        let bar = indicatif::ProgressBar::new(total as u64);
+        bar.set_style(indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} runs {msg}").map_err(|e| e.to_string())?);
+        let runs = s.run::<A>(|name| {
+            bar.set_message(name.to_owned());
+            bar.inc(1);
+        });
+        bar.finish_and_clear();
+        let runs = runs.map_err(|e| e.to_string())?;
+        let battery = match (&s.file.battery, self.battery) {
+            (Some(b), true) => {
+                eprintln!("running the H∞ battery ({} laws x 21 signals)...", b.r.len() + 1);
+                study::run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(&s)).map_err(|e| e.to_string())?
+            }
+            _ => Vec::new(),
+        };
+        hinfgen::report::write::<A, N>(&s, &runs, &battery, &self.out)?;
+        for r in &runs {
+            println!("{:>14} {:>18}: {}", r.controller.name, r.case.name, study::rounded(&r.run.metrics, 4));
+        }
+        if let Some(worst) = battery.iter().max_by(|a, b| (a.ratio / a.gamma).total_cmp(&(b.ratio / b.gamma))) {
+            println!("battery: worst ratio/γ* = {:.3} ({}, {})", worst.ratio / worst.gamma, worst.law, worst.signal);
+        }
+        println!("wrote {}", self.out.join("report.md").display());
+        Ok(())
+    }
+}
+
+struct RunJob(RunArgs);
+
+impl ArmVisitor for RunJob {
+    type Output = Result<(), String>;
+    fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
+        let a = self.0;
+        let from_study = study::load(&a.study).ok().filter(|f| f.arm == A::NAME);
+        let st = match from_study {
+            Some(f) => Some(Study::<N>::new(f, &a.study.display().to_string()).map_err(|e| e.to_string())?),
+            None => None,
+        };
+        let (trajectory, default_td) = match &st {
+            Some(s) => (s.trajectory.clone(), s.td),
+            None => (Trajectory::Cubic { q0: [0.0; N], qf: [0.5; N], tf: 1.0 }, [0.0; N]),
+        };
+        let name = match a.friction {
+            FrictionName::None => "none",
+            FrictionName::Coulomb => "coulomb",
+            FrictionName::Dahl => "dahl",
+            FrictionName::Lugre => "lugre",
+        };
+        let friction = match &st {
+            Some(s) => s.friction_model(name),
+            None => study::default_friction(name),
+        };
+        let td = match &a.td {
+            Some(v) => vector::<N>("td", v)?,
+            None => default_td,
+        };
+        let mut disturbances = vec![Signal::Constant { value: td }];
+        if let Some(p) = &a.disturbance_csv {
+            disturbances.push(Signal::Series(Series::<N>::read_csv(&p.display().to_string()).map_err(|e| e.to_string())?));
+        }
+        if let Some(r) = a.r
+            && !(r.is_finite() && r > 0.0)
+        {
+            return Err(format!("--r: must be finite and > 0, got {r}"));
+        }
+        let law = match a.controller {
+            Controller::Ctc if a.r.is_some() => return Err("--r: only allowed with --controller hinf".to_owned()),
+            Controller::Ctc => Law::ComputedTorque,
+            Controller::Hinf => Law::Hinf { r: a.r.unwrap_or(A::R) },
+        };
+        let integrator = match a.integrator {
+            IntegratorName::Rk4 => Integrator::Rk4 { h: a.step },
+            IntegratorName::DormandPrince => Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10, h: a.step },
+        };
+        let s = Scenario {
+            trajectory,
+            law,
+            friction,
+            disturbances,
+            plant: A::NOMINAL,
+            initial_error: [0.0; N],
+            horizon: a.horizon,
+            integrator,
+            sample_period: a.control_period,
+            bound: 1e3,
+        };
+        let run = sim::simulate::<A, N>(&s).map_err(|e| e.to_string())?;
+        println!("{} {}: {}", A::NAME, name, study::rounded(&run.metrics, 6));
+        if let Some(p) = a.csv {
+            let f = std::fs::File::create(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+            sim::write_csv(&run.samples, &mut std::io::BufWriter::new(f)).map_err(|e| format!("{}: {e}", p.display()))?;
+            println!("wrote {}", p.display());
+        }
+        Ok(())
+    }
+}
+
+struct EvalJob(EvalArgs);
+
+impl ArmVisitor for EvalJob {
+    type Output = Result<(), String>;
+    fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
+        let a = self.0;
+        let q = vector::<N>("q", &a.q)?;
+        let qd = match &a.qd {
+            Some(v) => vector::<N>("qd", v)?,
+            None => [0.0; N],
+        };
+        let q_ref = a.q_ref.as_deref().map_or(Ok(q), |v| vector::<N>("q-ref", v))?;
+        let qd_ref = a.qd_ref.as_deref().map_or(Ok(qd), |v| vector::<N>("qd-ref", v))?;
+        let qdd_ref = a.qdd_ref.as_deref().map_or(Ok([0.0; N]), |v| vector::<N>("qdd-ref", v))?;
+        let e: [f64; N] = core::array::from_fn(|i| q_ref[i] - q[i]);
+        let ed: [f64; N] = core::array::from_fn(|i| qd_ref[i] - qd[i]);
+        let v = |x: [f64; N]| x.to_vec();
+        let m = |x: [[f64; N]; N]| x.iter().map(|r| r.to_vec()).collect::<Vec<_>>();
+        let json = serde_json::json!({
+            "arm": A::NAME,
+            "q": v(q), "qd": v(qd), "q_ref": v(q_ref), "qd_ref": v(qd_ref), "qdd_ref": v(qdd_ref),
+            "mass_matrix": m(A::mass_matrix(&q)),
+            "coriolis_matrix": m(A::coriolis_matrix(&q, &qd)),
+            "coriolis_vector": v(A::coriolis_vector(&q, &qd)),
+            "gravity": v(A::gravity(&q)),
+            "computed_torque": v(A::computed_torque(&q, &qd, &q_ref, &qd_ref, &qdd_ref)),
+            "hinf_auxiliary": v(A::hinf_auxiliary(&q, &e, &ed)),
+            "hinf_torque": v(A::hinf_torque(&q, &qd, &q_ref, &qd_ref, &qdd_ref)),
+            "kinetic_energy": A::kinetic_energy(&q, &qd),
+            "potential_energy": A::potential_energy(&q),
+        });
+        println!("{}", serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?);
+        Ok(())
+    }
+}
+
+fn unknown_arm(name: &str) -> String {
+    format!("--arm: unknown arm {name:?}; generated arms are {}", arm_names().join(", "))
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Study { file, out, no_battery } => study::load(&file).map_err(|e| e.to_string()).and_then(|f| {
+            let arm = f.arm.clone();
+            let path = file.display().to_string();
+            with_arm(&arm, StudyJob { file: f, path: path.clone(), out, battery: !no_battery })
+                .unwrap_or_else(|| Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", arm_names().join(", "))))
+        }),
+        Command::Run(args) => {
+            let arm = args.arm.clone();
+            with_arm(&arm, RunJob(args)).unwrap_or_else(|| Err(unknown_arm(&arm)))
+        }
+        Command::Eval(args) => {
+            let arm = args.arm.clone();
+            with_arm(&arm, EvalJob(args)).unwrap_or_else(|| Err(unknown_arm(&arm)))
+        }
+        Command::Arms => {
+            for a in arm_names() {
+                println!("{a}");
+            }
+            Ok(())
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

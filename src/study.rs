@@ -1,0 +1,447 @@
+//! Study files (design/studies/*.toml): the paper's simulation setup, validated, and run.
+
+use std::path::Path;
+
+use serde::Deserialize;
+
+use crate::arm::Arm;
+use crate::disturbance::{RandomSignal, Signal};
+use crate::friction::Friction;
+use crate::sim::{self, Integrator, Law, Metrics, Run, Scenario};
+use crate::trajectory::Trajectory;
+
+/// A bad study file or a failed run, with the file and the field.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    #[error("{path}: cannot read: {source}")]
+    Read { path: String, source: std::io::Error },
+    #[error("{path}: {message}")]
+    Parse { path: String, message: String },
+    #[error("{path}: {field}: {message}")]
+    Field { path: String, field: String, message: String },
+    #[error("{path}: run {run}: {source}")]
+    Run { path: String, run: String, source: Box<sim::SimError> },
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyFile {
+    /// Name of a generated arm.
+    pub arm: String,
+    /// Simulated time [s].
+    pub horizon: f64,
+    /// Integrator step [s] (RK4), or output step (Dormand–Prince).
+    pub step: f64,
+    /// "rk4" (default) or "dormand_prince".
+    #[serde(default = "default_integrator")]
+    pub integrator: String,
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+    /// Sampling of the discrete 2-norm reported beside the L2 norm [s].
+    #[serde(default = "default_norm_sampling")]
+    pub norm_sampling: f64,
+    pub trajectory: TrajectoryFile,
+    pub disturbance: DisturbanceFile,
+    pub friction: FrictionFile,
+    pub controllers: Vec<ControllerFile>,
+    pub cases: Vec<CaseFile>,
+    #[serde(default)]
+    pub paper_table: Vec<PaperRow>,
+    pub battery: Option<BatteryFile>,
+}
+
+fn default_integrator() -> String {
+    "rk4".to_owned()
+}
+fn default_rtol() -> f64 {
+    1e-8
+}
+fn default_atol() -> f64 {
+    1e-10
+}
+fn default_norm_sampling() -> f64 {
+    1e-3
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrajectoryFile {
+    /// "cubic", "quintic" or "via_points".
+    pub kind: String,
+    #[serde(default)]
+    pub q0_deg: Vec<f64>,
+    #[serde(default)]
+    pub qf_deg: Vec<f64>,
+    #[serde(default)]
+    pub tf: f64,
+    #[serde(default)]
+    pub times: Vec<f64>,
+    #[serde(default)]
+    pub points_deg: Vec<Vec<f64>>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DisturbanceFile {
+    /// The constant disturbance T_d [N m].
+    pub td: Vec<f64>,
+}
+
+/// Per-joint friction parameters (paper section 4).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionFile {
+    pub sigma0: Vec<f64>,
+    pub sigma1: Vec<f64>,
+    pub sigma2: Vec<f64>,
+    pub fc: Vec<f64>,
+    pub fs: Vec<f64>,
+    pub vs: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerFile {
+    pub name: String,
+    pub label: String,
+    /// "ctc" or "hinf".
+    pub law: String,
+    /// Control weight of the H∞ law (default: the arm's designed r).
+    pub r: Option<f64>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    pub name: String,
+    pub label: String,
+    /// Whether T_d acts.
+    pub td: bool,
+    /// "none", "coulomb", "dahl" or "lugre".
+    pub friction: String,
+}
+
+/// A row of the paper's Table 1, to be set beside ours.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PaperRow {
+    pub controller: String,
+    pub case: String,
+    /// The paper's row label.
+    pub row: String,
+    pub max_e: Vec<f64>,
+    pub norm: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BatteryFile {
+    /// Control weights of the H∞ law to check (computed torque is always checked).
+    pub r: Vec<f64>,
+}
+
+/// Read and validate a study file (shape only; arm-specific checks happen in [`Study::new`]).
+pub fn load(path: &Path) -> Result<StudyFile, StudyError> {
+    let p = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| StudyError::Read { path: p.clone(), source })?;
+    toml::from_str(&text).map_err(|e| StudyError::Parse { path: p, message: e.to_string().trim_end().replace('\n', " ") })
+}
+
+/// One run of the study: a controller on a case.
+#[derive(Debug, Clone)]
+pub struct RunResult<const N: usize> {
+    pub controller: ControllerFile,
+    pub case: CaseFile,
+    pub run: Run<N>,
+    /// sqrt(Σ e(t_k)²) at the study's norm sampling.
+    pub discrete_norm: [f64; N],
+}
+
+/// A validated study for arm `A`.
+pub struct Study<const N: usize> {
+    pub file: StudyFile,
+    pub path: String,
+    pub trajectory: Trajectory<N>,
+    pub td: [f64; N],
+    pub friction: FrictionFile,
+    pub integrator: Integrator,
+}
+
+impl<const N: usize> Study<N> {
+    fn field(&self, field: &str, message: impl Into<String>) -> StudyError {
+        StudyError::Field { path: self.path.clone(), field: field.to_owned(), message: message.into() }
+    }
+
+    /// Validate `file` against an arm with N joints.
+    pub fn new(file: StudyFile, path: &str) -> Result<Self, StudyError> {
+        let err = |field: &str, message: String| StudyError::Field { path: path.to_owned(), field: field.to_owned(), message };
+        let vector = |field: &str, v: &[f64]| -> Result<[f64; N], StudyError> {
+            if v.len() != N {
+                return Err(err(field, format!("must list {N} values (one per joint of arm {}), got {}", file.arm, v.len())));
+            }
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(err(field, "values must be finite".to_owned()));
+            }
+            Ok(core::array::from_fn(|i| v[i]))
+        };
+        let positive = |field: &str, x: f64| {
+            if x.is_finite() && x > 0.0 { Ok(x) } else { Err(err(field, format!("must be finite and > 0, got {x}"))) }
+        };
+        positive("horizon", file.horizon)?;
+        positive("step", file.step)?;
+        positive("norm_sampling", file.norm_sampling)?;
+        let steps = file.norm_sampling / file.step;
+        if (steps - steps.round()).abs() > 1e-9 * steps {
+            return Err(err("norm_sampling", format!("must be a whole number of steps ({} s)", file.step)));
+        }
+        let integrator = match file.integrator.as_str() {
+            "rk4" => Integrator::Rk4 { h: file.step },
+            "dormand_prince" => Integrator::DormandPrince {
+                rtol: positive("rtol", file.rtol)?,
+                atol: positive("atol", file.atol)?,
+                h: file.step,
+            },
+            other => return Err(err("integrator", format!("must be \"rk4\" or \"dormand_prince\", got {other:?}"))),
+        };
+        let deg = std::f64::consts::PI / 180.0;
+        let t = &file.trajectory;
+        let trajectory = match t.kind.as_str() {
+            "cubic" | "quintic" => {
+                let q0 = vector("trajectory.q0_deg", &t.q0_deg)?.map(|x| x * deg);
+                let qf = vector("trajectory.qf_deg", &t.qf_deg)?.map(|x| x * deg);
+                let tf = positive("trajectory.tf", t.tf)?;
+                if t.kind == "cubic" { Trajectory::Cubic { q0, qf, tf } } else { Trajectory::Quintic { q0, qf, tf } }
+            }
+            "via_points" => {
+                if t.times.len() < 2 || t.times.len() != t.points_deg.len() {
+                    return Err(err("trajectory.times", "via_points needs >= 2 times and one point per time".to_owned()));
+                }
+                if t.times.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
+                    return Err(err("trajectory.times", "must be strictly increasing".to_owned()));
+                }
+                let points = t
+                    .points_deg
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| vector(&format!("trajectory.points_deg[{k}]"), p).map(|a| a.map(|x| x * deg)))
+                    .collect::<Result<Vec<_>, _>>()?;
+                Trajectory::ViaPoints { times: t.times.clone(), points }
+            }
+            other => return Err(err("trajectory.kind", format!("must be \"cubic\", \"quintic\" or \"via_points\", got {other:?}"))),
+        };
+        let td = vector("disturbance.td", &file.disturbance.td)?;
+        let f = &file.friction;
+        for (name, v) in [("sigma0", &f.sigma0), ("sigma1", &f.sigma1), ("sigma2", &f.sigma2), ("fc", &f.fc), ("fs", &f.fs), ("vs", &f.vs)] {
+            let v = vector(&format!("friction.{name}"), v)?;
+            if v.iter().any(|x| *x < 0.0) || (["sigma0", "fc", "vs"].contains(&name) && v.iter().any(|x| *x <= 0.0)) {
+                return Err(err(&format!("friction.{name}"), "must be > 0 (sigma0, fc, vs) or >= 0 (sigma1, sigma2, fs)".to_owned()));
+            }
+        }
+        if file.controllers.is_empty() {
+            return Err(err("controllers", "must list at least one controller".to_owned()));
+        }
+        for (i, c) in file.controllers.iter().enumerate() {
+            if c.law != "ctc" && c.law != "hinf" {
+                return Err(err(&format!("controllers[{i}].law"), format!("must be \"ctc\" or \"hinf\", got {:?}", c.law)));
+            }
+            if let Some(r) = c.r {
+                positive(&format!("controllers[{i}].r"), r)?;
+                if c.law == "ctc" {
+                    return Err(err(&format!("controllers[{i}].r"), "only allowed with law = \"hinf\"".to_owned()));
+                }
+            }
+        }
+        if file.cases.is_empty() {
+            return Err(err("cases", "must list at least one case".to_owned()));
+        }
+        for (i, c) in file.cases.iter().enumerate() {
+            if !["none", "coulomb", "dahl", "lugre"].contains(&c.friction.as_str()) {
+                return Err(err(
+                    &format!("cases[{i}].friction"),
+                    format!("must be \"none\", \"coulomb\", \"dahl\" or \"lugre\", got {:?}", c.friction),
+                ));
+            }
+        }
+        for (i, row) in file.paper_table.iter().enumerate() {
+            if !file.controllers.iter().any(|c| c.name == row.controller) || !file.cases.iter().any(|c| c.name == row.case) {
+                return Err(err(&format!("paper_table[{i}]"), format!("names controller {:?} / case {:?}, which the study does not define", row.controller, row.case)));
+            }
+            vector(&format!("paper_table[{i}].max_e"), &row.max_e)?;
+            vector(&format!("paper_table[{i}].norm"), &row.norm)?;
+        }
+        if let Some(b) = &file.battery {
+            for (i, r) in b.r.iter().enumerate() {
+                positive(&format!("battery.r[{i}]"), *r)?;
+            }
+        }
+        let friction = file.friction.clone();
+        Ok(Study { path: path.to_owned(), trajectory, td, friction, integrator, file })
+    }
+
+    /// The friction of every joint for a case's model name.
+    pub fn friction_model(&self, name: &str) -> [Friction; N] {
+        let f = &self.friction;
+        core::array::from_fn(|i| match name {
+            "coulomb" => Friction::CoulombViscous { fc: f.fc[i], fv: f.sigma1[i] },
+            "dahl" => Friction::Dahl { sigma0: f.sigma0[i], fc: f.fc[i], sigma1: f.sigma1[i] },
+            "lugre" => Friction::LuGre { sigma0: f.sigma0[i], sigma1: f.sigma1[i], sigma2: f.sigma2[i], fc: f.fc[i], fs: f.fs[i], vs: f.vs[i] },
+            _ => Friction::None,
+        })
+    }
+
+    /// The control law of a controller entry for arm `A`.
+    pub fn law<A: Arm<N>>(&self, c: &ControllerFile) -> Law {
+        if c.law == "ctc" { Law::ComputedTorque } else { Law::Hinf { r: c.r.unwrap_or(A::R) } }
+    }
+
+    /// The scenario of one run.
+    pub fn scenario<A: Arm<N>>(&self, c: &ControllerFile, case: &CaseFile) -> Scenario<N> {
+        Scenario {
+            trajectory: self.trajectory.clone(),
+            law: self.law::<A>(c),
+            friction: self.friction_model(&case.friction),
+            disturbances: if case.td { vec![Signal::Constant { value: self.td }] } else { vec![] },
+            plant: A::NOMINAL,
+            initial_error: [0.0; N],
+            horizon: self.file.horizon,
+            integrator: self.integrator,
+            sample_period: None,
+            bound: 1e3,
+        }
+    }
+
+    /// Run every controller on every case; `progress` is called after each run.
+    pub fn run<A: Arm<N>>(&self, mut progress: impl FnMut(&str)) -> Result<Vec<RunResult<N>>, StudyError> {
+        if A::NAME != self.file.arm {
+            return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
+        }
+        let mut out = Vec::new();
+        for c in &self.file.controllers {
+            for case in &self.file.cases {
+                let name = format!("{}/{}", c.name, case.name);
+                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case))
+                    .map_err(|e| StudyError::Run { path: self.path.clone(), run: name.clone(), source: Box::new(e) })?;
+                let every = (self.file.norm_sampling / self.file.step).round() as usize;
+                let discrete_norm = discrete_norm(&run, every);
+                out.push(RunResult { controller: c.clone(), case: case.clone(), run, discrete_norm });
+                progress(&name);
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// sqrt(Σ_k e(t_k)²) over every `every`-th sample.
+pub fn discrete_norm<const N: usize>(run: &Run<N>, every: usize) -> [f64; N] {
+    core::array::from_fn(|i| run.samples.iter().step_by(every.max(1)).map(|s| s.e[i] * s.e[i]).sum::<f64>().sqrt())
+}
+
+/// The disturbance battery of the empirical H∞ check: 21 signals with zero initial error —
+/// constants, steps, sinusoids across the closed loop's bandwidth, chirps, seeded random
+/// signals, and each friction model with T_d. Amplitudes follow `td`.
+pub fn battery<const N: usize>(td: [f64; N], study: Option<&Study<N>>) -> Vec<(String, Vec<Signal<N>>, [Friction; N])> {
+    let none = [Friction::None; N];
+    let amp = td.map(f64::abs).iter().fold(0.0_f64, |a, b| a.max(*b)).max(1.0);
+    let alt: [f64; N] = core::array::from_fn(|i| if i % 2 == 0 { amp } else { -amp });
+    let mut v: Vec<(String, Vec<Signal<N>>, [Friction; N])> = vec![
+        ("constant T_d".to_owned(), vec![Signal::Constant { value: td }], none),
+        ("constant -T_d".to_owned(), vec![Signal::Constant { value: td.map(|x| -x) }], none),
+        ("constant alternating".to_owned(), vec![Signal::Constant { value: alt }], none),
+    ];
+    for t0 in [0.1, 0.5, 1.0] {
+        v.push((format!("step at {t0} s"), vec![Signal::Step { t0, value: td }], none));
+    }
+    for f in [0.3, 1.0, 1.6, 3.0, 10.0] {
+        v.push((format!("sinusoid {f} Hz"), vec![Signal::Sinusoid { amplitude: alt, frequency: f, phase: 0.5 }], none));
+    }
+    v.push(("chirp 0.1-5 Hz".to_owned(), vec![Signal::Chirp { amplitude: alt, f0: 0.1, f1: 5.0, t1: 1.0 }], none));
+    v.push(("chirp 5-0.1 Hz".to_owned(), vec![Signal::Chirp { amplitude: alt, f0: 5.0, f1: 0.1, t1: 1.0 }], none));
+    for (seed, cutoff) in [(1, 2.0), (2, 5.0), (3, 5.0), (4, 20.0)] {
+        v.push((format!("random seed {seed}, {cutoff} Hz"), vec![Signal::Random(RandomSignal::new(seed, [amp; N], cutoff))], none));
+    }
+    v.push((
+        "T_d + sinusoid 1.6 Hz".to_owned(),
+        vec![Signal::Constant { value: td }, Signal::Sinusoid { amplitude: alt, frequency: 1.6, phase: 0.0 }],
+        none,
+    ));
+    for model in ["coulomb", "dahl", "lugre"] {
+        let friction = match study {
+            Some(s) => s.friction_model(model),
+            None => default_friction(model),
+        };
+        v.push((format!("T_d + {model}"), vec![Signal::Constant { value: td }], friction));
+    }
+    v
+}
+
+/// Friction for arms without a study: the paper's joint-1 parameters on every joint.
+pub fn default_friction<const N: usize>(model: &str) -> [Friction; N] {
+    [match model {
+        "coulomb" => Friction::CoulombViscous { fc: 5.0, fv: 1.0 },
+        "dahl" => Friction::Dahl { sigma0: 1.0, fc: 5.0, sigma1: 1.0 },
+        "lugre" => Friction::LuGre { sigma0: 1.0, sigma1: 1.0, sigma2: 1.0, fc: 5.0, fs: 1.0, vs: 0.01 },
+        _ => Friction::None,
+    }; N]
+}
+
+/// One battery result.
+#[derive(Debug, Clone)]
+pub struct BatteryResult {
+    pub law: String,
+    pub signal: String,
+    pub ratio: f64,
+    pub gamma: f64,
+}
+
+/// Run the battery for computed torque and the H∞ law at each r, on `trajectory`.
+pub fn run_battery<A: Arm<N>, const N: usize>(
+    trajectory: &Trajectory<N>,
+    td: [f64; N],
+    rs: &[f64],
+    horizon: f64,
+    step: f64,
+    study: Option<&Study<N>>,
+) -> Result<Vec<BatteryResult>, sim::SimError> {
+    let mut laws = vec![(Law::ComputedTorque, "computed torque".to_owned(), A::GAMMA_CTC_STAR)];
+    for &r in rs {
+        laws.push((Law::Hinf { r }, format!("H∞, r = {r:e}"), A::gamma_star_at(r)));
+    }
+    let mut out = Vec::new();
+    for (law, name, gamma) in &laws {
+        for (signal, disturbances, friction) in battery(td, study) {
+            let s = Scenario {
+                trajectory: trajectory.clone(),
+                law: *law,
+                friction,
+                disturbances,
+                plant: A::NOMINAL,
+                initial_error: [0.0; N],
+                horizon,
+                integrator: Integrator::Rk4 { h: step },
+                sample_period: None,
+                bound: 1e3,
+            };
+            let run = sim::simulate::<A, N>(&s)?;
+            out.push(BatteryResult { law: name.clone(), signal, ratio: run.metrics.attenuation(), gamma: *gamma });
+        }
+    }
+    Ok(out)
+}
+
+/// Metrics of a run, rounded for snapshots.
+pub fn rounded<const N: usize>(m: &Metrics<N>, digits: usize) -> String {
+    // Values below 1e-6 (round-off and integration noise of the exact-model runs) print as 0.
+    let one = |x: f64| if x.abs() < 1e-6 { "0".to_owned() } else { format!("{x:.digits$e}") };
+    let f = |v: &[f64]| v.iter().map(|x| one(*x)).collect::<Vec<_>>().join(", ");
+    format!(
+        "max|e| [{}] max|ed| [{}] L2 [{}] rms [{}] peak|tau| [{}] ratio {}",
+        f(&m.max_e),
+        f(&m.max_ed),
+        f(&m.l2_e),
+        f(&m.rms_e),
+        f(&m.peak_tau),
+        one(m.attenuation())
+    )
+}

@@ -1,0 +1,90 @@
+//! The `hinfgen` command line: its outputs and its error messages.
+
+use std::process::Command;
+
+fn hinfgen(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_hinfgen")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap();
+    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+fn bad_study(name: &str, from: &str, to: &str) -> String {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.toml")).unwrap();
+    assert!(text.contains(from), "{from}");
+    let path = std::env::temp_dir().join(format!("hinfgen-cli-{}-{name}.toml", std::process::id()));
+    std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
+    path.display().to_string()
+}
+
+#[test]
+fn eval_prints_the_model_as_json() {
+    let (ok, out, err) = hinfgen(&["eval", "--arm", "paper_2link", "--q", "0.1,-0.2", "--qd", "0.5,0"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["arm"], "paper_2link");
+    let m = &v["mass_matrix"];
+    assert!((m[0][0].as_f64().unwrap() - 320.0).abs() < 1e-12);
+    assert!((m[0][1].as_f64().unwrap() - 160.0 * (0.3_f64).cos()).abs() < 1e-12);
+    assert_eq!(v["gravity"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn run_prints_metrics_and_writes_csv() {
+    let csv = std::env::temp_dir().join(format!("hinfgen-cli-{}.csv", std::process::id()));
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "hinf", "--friction", "lugre", "--horizon", "0.2", "--csv", csv.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(out.contains("paper_2link lugre: max|e|"), "{out}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("t,q1,q2,q_ref1"));
+    assert_eq!(text.lines().count(), 2002);
+}
+
+#[test]
+fn unknown_arm() {
+    let (ok, _, err) = hinfgen(&["run", "--arm", "nope"]);
+    assert!(!ok);
+    assert!(err.contains("error: --arm: unknown arm \"nope\"; generated arms are paper_2link, planar_3link, planar_6link"), "{err}");
+}
+
+#[test]
+fn wrong_vector_length() {
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--td", "1,2,3"]);
+    assert!(!ok);
+    assert!(err.contains("error: --td: expected 2 comma-separated values for this arm, got 3"), "{err}");
+}
+
+#[test]
+fn bad_flag_value() {
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--friction", "sticky"]);
+    assert!(!ok);
+    assert!(err.contains("invalid value 'sticky' for '--friction <FRICTION>'"), "{err}");
+    assert!(err.contains("possible values: none, coulomb, dahl, lugre"), "{err}");
+}
+
+#[test]
+fn r_needs_the_hinf_law() {
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--r", "1"]);
+    assert!(!ok);
+    assert!(err.contains("error: --r: only allowed with --controller hinf"), "{err}");
+}
+
+#[test]
+fn study_field_errors_name_file_and_field() {
+    let cases = [
+        ("td", "td = [-10.0, 20.0]", "td = [-10.0]", "disturbance.td: must list 2 values (one per joint of arm paper_2link), got 1"),
+        ("friction", "friction = \"coulomb\"", "friction = \"sticky\"", "cases[2].friction: must be \"none\", \"coulomb\", \"dahl\" or \"lugre\", got \"sticky\""),
+        ("step", "step = 1e-4", "step = -1.0", "step: must be finite and > 0, got -1"),
+        ("law", "law = \"ctc\"", "law = \"pid\"", "controllers[0].law: must be \"ctc\" or \"hinf\", got \"pid\""),
+        ("arm", "arm = \"paper_2link\"", "arm = \"robot\"", "arm: unknown arm \"robot\"; generated arms are"),
+        ("kind", "kind = \"cubic\"", "kind = \"spline\"", "trajectory.kind: must be \"cubic\", \"quintic\" or \"via_points\", got \"spline\""),
+    ];
+    for (name, from, to, want) in cases {
+        let path = bad_study(name, from, to);
+        let (ok, _, err) = hinfgen(&["study", &path, "--out", "/tmp/hinfgen-cli-never"]);
+        assert!(!ok, "{name}");
+        assert!(err.contains(&format!("error: {path}: {want}")), "{name}: {err}");
+    }
+    let path = bad_study("unknown", "horizon = 2.0", "horizon = 2.0\ncolour = 1");
+    let (ok, _, err) = hinfgen(&["study", &path]);
+    assert!(!ok && err.contains(&path) && err.contains("unknown field `colour`"), "{err}");
+    assert!(!std::path::Path::new("/tmp/hinfgen-cli-never").exists());
+}

@@ -1,0 +1,192 @@
+//! The simulator's parts: trajectories, friction models, disturbances, integrators, divergence.
+
+use hinfgen::disturbance::{Series, Signal};
+use hinfgen::friction::Friction;
+use hinfgen::sim::{simulate, Integrator, Law, Scenario, SimError};
+use hinfgen::trajectory::Trajectory;
+use hinfgen::Arm;
+
+type Paper = hinfgen::arm::Paper2link;
+
+fn trajectories() -> Vec<(&'static str, Trajectory<2>)> {
+    vec![
+        ("cubic", Trajectory::Cubic { q0: [0.1, 0.2], qf: [1.3, -0.4], tf: 1.0 }),
+        ("quintic", Trajectory::Quintic { q0: [0.1, 0.2], qf: [1.3, -0.4], tf: 1.5 }),
+        ("via points", Trajectory::ViaPoints { times: vec![0.0, 0.4, 1.0, 1.6], points: vec![[0.0, 0.0], [0.5, -0.3], [0.2, 0.4], [1.0, 0.1]] }),
+    ]
+}
+
+#[test]
+fn trajectory_derivatives_are_consistent() {
+    // Central differences of q_ref and qd_ref against qd_ref and qdd_ref, away from the knots.
+    let h = 1e-6;
+    for (name, tr) in trajectories() {
+        for k in 1..400 {
+            let t = k as f64 * 0.005 + 0.0013;
+            let (a, b, c) = (tr.at(t - h), tr.at(t), tr.at(t + h));
+            for i in 0..2 {
+                let dq = (c.q[i] - a.q[i]) / (2.0 * h);
+                let dqd = (c.qd[i] - a.qd[i]) / (2.0 * h);
+                assert!((dq - b.qd[i]).abs() <= 1e-7 * (1.0 + b.qd[i].abs()), "{name} t={t}: dq/dt {dq} vs qd {}", b.qd[i]);
+                assert!((dqd - b.qdd[i]).abs() <= 1e-5 * (1.0 + b.qdd[i].abs()), "{name} t={t}: dqd/dt {dqd} vs qdd {}", b.qdd[i]);
+            }
+        }
+        let end = tr.at(tr.end_time() + 1.0);
+        assert_eq!(end.qd, [0.0; 2], "{name}: holds at rest after the end");
+        assert_eq!(end.qdd, [0.0; 2]);
+    }
+}
+
+#[test]
+fn trajectory_endpoints() {
+    let Trajectory::Cubic { q0, qf, .. } = trajectories()[0].1.clone() else { unreachable!() };
+    let tr = &trajectories()[0].1;
+    assert_eq!(tr.at(0.0).q, q0);
+    assert!((tr.at(1.0).q[0] - qf[0]).abs() < 1e-15);
+    let via = &trajectories()[2].1;
+    assert!((via.at(0.4).q[0] - 0.5).abs() < 1e-12 && (via.at(1.0).q[1] - 0.4).abs() < 1e-12);
+}
+
+const LUGRE: Friction = Friction::LuGre { sigma0: 1.2, sigma1: 1.0, sigma2: 1.0, fc: 1.0, fs: 1.5, vs: 0.01 };
+
+#[test]
+fn lugre_steady_state_is_g_sigma0_plus_sigma1_v() {
+    let Friction::LuGre { sigma0, sigma1, fc, fs, vs, .. } = LUGRE else { unreachable!() };
+    for v in [-2.0_f64, -0.05, -0.005, 0.003, 0.01, 0.2, 3.0] {
+        // ż = 0  <=>  z = g(v) sgn(v); z relaxes with time constant g/|v|, so step in
+        // fractions of it (explicit Euler contracts the error by 0.99 per step).
+        let g = (fc + (fs - fc) * (-(v / vs) * (v / vs)).exp()) / sigma0;
+        let h = 0.01 * g / v.abs();
+        let mut z = 0.0;
+        for _ in 0..5000 {
+            z += h * LUGRE.state_rate(v, z);
+        }
+        let want = g * sigma0 * v.signum() + sigma1 * v;
+        let got = LUGRE.torque(v, z);
+        assert!((got - want).abs() <= 1e-9 * want.abs().max(1.0), "v = {v}: {got} vs {want}");
+    }
+}
+
+#[test]
+fn dahl_approaches_coulomb_at_large_displacement() {
+    let dahl = Friction::Dahl { sigma0: 1.0, fc: 5.0, sigma1: 0.0 };
+    for v in [-0.5_f64, 0.5, 2.0] {
+        let (mut fd, h) = (0.0, 1e-3);
+        // after a displacement of 40 F_c/σ₀ the state is within e^-40 of ±F_c
+        let steps = (40.0 * 5.0 / v.abs() / h) as usize;
+        for _ in 0..steps {
+            fd += h * dahl.state_rate(v, fd);
+        }
+        assert!((dahl.torque(v, fd) - 5.0 * v.signum()).abs() < 1e-6, "v = {v}: {fd}");
+    }
+}
+
+#[test]
+fn friction_is_dissipative() {
+    // Coulomb + viscous: F v >= 0 at every velocity. Dahl and LuGre (from rest, zero state):
+    // the energy ∫ F v dt put into friction is never negative (they are passive).
+    let cv = Friction::CoulombViscous { fc: 5.0, fv: 1.0 };
+    let mut rng = hinfgen::rng::Rng::new(5);
+    for _ in 0..1000 {
+        let v = rng.uniform(-3.0, 3.0);
+        assert!(cv.torque(v, 0.0) * v >= 0.0);
+    }
+    for model in [Friction::Dahl { sigma0: 1.0, fc: 5.0, sigma1: 1.0 }, LUGRE] {
+        let (mut z, mut work, h) = (0.0, 0.0, 1e-4);
+        for k in 0..200_000 {
+            let t = k as f64 * h;
+            let v = 0.8 * (3.0 * t).sin() + 0.3 * (11.0 * t).cos() - 0.3;
+            work += h * model.torque(v, z) * v;
+            z += h * model.state_rate(v, z);
+            assert!(work >= -1e-9, "{model:?}: friction generated energy {work} at t = {t}");
+        }
+    }
+}
+
+fn scenario(integrator: Integrator) -> Scenario<2> {
+    let deg = std::f64::consts::PI / 180.0;
+    Scenario {
+        trajectory: Trajectory::Cubic { q0: [10.0 * deg, 15.0 * deg], qf: [75.0 * deg, 65.0 * deg], tf: 1.0 },
+        law: Law::Hinf { r: 1e-6 },
+        friction: [Friction::None; 2],
+        disturbances: vec![Signal::Sinusoid { amplitude: [10.0, -20.0], frequency: 1.0, phase: 0.0 }],
+        plant: Paper::NOMINAL,
+        initial_error: [0.01, -0.02],
+        horizon: 1.5,
+        integrator,
+        sample_period: None,
+        bound: 1e3,
+    }
+}
+
+#[test]
+fn rk4_and_dormand_prince_agree() {
+    let a = simulate::<Paper, 2>(&scenario(Integrator::Rk4 { h: 1e-4 })).unwrap();
+    let b = simulate::<Paper, 2>(&scenario(Integrator::DormandPrince { rtol: 1e-10, atol: 1e-12, h: 1e-3 })).unwrap();
+    let (fa, fb) = (a.samples.last().unwrap(), b.samples.last().unwrap());
+    for i in 0..2 {
+        assert!((fa.q[i] - fb.q[i]).abs() < 1e-9, "q[{i}]: {} vs {}", fa.q[i], fb.q[i]);
+    }
+    assert!((a.metrics.z_l2 - b.metrics.z_l2).abs() < 1e-8 * a.metrics.z_l2);
+    assert!(b.steps < a.steps, "the adaptive method should need fewer steps on a smooth case");
+}
+
+#[test]
+fn sampled_controller_with_zero_order_hold() {
+    let mut s = scenario(Integrator::Rk4 { h: 1e-4 });
+    let continuous = simulate::<Paper, 2>(&s).unwrap();
+    s.sample_period = Some(1e-3);
+    let sampled = simulate::<Paper, 2>(&s).unwrap();
+    // torques are piecewise constant over each control period
+    let taus: Vec<f64> = sampled.samples[1..10].iter().map(|x| x.tau[0]).collect();
+    assert!(taus.windows(2).all(|w| w[0] == w[1]), "{taus:?}");
+    // and a 1 kHz controller tracks almost as well as the continuous one
+    let (c, d) = (continuous.metrics.max_e[1], sampled.metrics.max_e[1]);
+    assert!((d - c).abs() < 0.2 * c, "continuous {c} vs sampled {d}");
+    s.sample_period = Some(1.5e-4);
+    assert!(matches!(simulate::<Paper, 2>(&s), Err(SimError::Invalid(m)) if m.contains("whole number of steps")));
+}
+
+#[test]
+fn divergence_is_an_error_naming_time_and_cause() {
+    let mut s = scenario(Integrator::Rk4 { h: 0.05 });
+    s.disturbances = vec![Signal::Constant { value: [1e9, 1e9] }];
+    let err = simulate::<Paper, 2>(&s).unwrap_err().to_string();
+    assert!(err.starts_with("diverged at t = "), "{err}");
+    assert!(err.contains("likely cause: the step h = 0.05 s is too large"), "{err}");
+}
+
+#[test]
+fn csv_series_replay() {
+    let s = Series::<2>::parse_csv("t,w1,w2\n0,0,0\n1,10,-10\n2,10,-10\n", "w.csv").unwrap();
+    let sig = Signal::Series(s);
+    assert_eq!(sig.at(0.5), [5.0, -5.0]);
+    assert_eq!(sig.at(5.0), [10.0, -10.0]);
+    let e = Series::<2>::parse_csv("t,w1,w2\n0,0,0\n0,1,1\n", "w.csv").unwrap_err().to_string();
+    assert_eq!(e, "w.csv:3: time 0 does not increase (previous 0)");
+    let e = Series::<2>::parse_csv("0,1\n", "w.csv").unwrap_err().to_string();
+    assert_eq!(e, "w.csv:1: expected 3 columns (t, w1..w2), got 2");
+}
+
+#[test]
+fn csv_output_has_named_columns() {
+    let run = simulate::<Paper, 2>(&Scenario { horizon: 0.01, ..scenario(Integrator::Rk4 { h: 1e-3 }) }).unwrap();
+    let mut out = Vec::new();
+    hinfgen::sim::write_csv(&run.samples, &mut out).unwrap();
+    let text = String::from_utf8(out).unwrap();
+    assert_eq!(text.lines().next().unwrap(), "t,q1,q2,q_ref1,q_ref2,e1,e2,ed1,ed2,tau1,tau2,u1,u2,w1,w2");
+    assert_eq!(text.lines().count(), 12);
+}
+
+#[test]
+fn plant_mismatch_changes_the_run() {
+    let mut s = scenario(Integrator::Rk4 { h: 1e-4 });
+    s.law = Law::ComputedTorque;
+    s.initial_error = [0.0; 2];
+    s.disturbances.clear();
+    let exact = simulate::<Paper, 2>(&s).unwrap();
+    s.plant.mass[1] *= 1.2; // a 20 % payload on link 2
+    let heavy = simulate::<Paper, 2>(&s).unwrap();
+    assert!(exact.metrics.max_e[1] < 1e-9, "exact model: {:e}", exact.metrics.max_e[1]);
+    assert!(heavy.metrics.max_e[1] > 1e-3, "payload: {:e}", heavy.metrics.max_e[1]);
+}

@@ -1,0 +1,87 @@
+//! The paper's study: a snapshot of its metrics, step convergence, and the empirical H∞ battery
+//! on every shipped arm with n <= 3.
+
+use std::path::Path;
+
+use hinfgen::study::{self, Study};
+use hinfgen::trajectory::Trajectory;
+use hinfgen::Arm;
+
+type Paper = hinfgen::arm::Paper2link;
+
+fn paper_study(step: f64) -> Study<2> {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.toml");
+    let mut file = study::load(Path::new(path)).expect("study file");
+    file.step = step;
+    Study::new(file, "design/studies/paper.toml").expect("valid study")
+}
+
+/// Significant digits kept in the snapshot: enough to show any change to the dynamics,
+/// friction or controllers, few enough to be stable across platforms' libm.
+const DIGITS: usize = 4;
+
+#[test]
+fn paper_study_metrics_snapshot() {
+    let s = paper_study(1e-4);
+    let runs = s.run::<Paper>(|_| {}).expect("runs");
+    assert_eq!(runs.len(), 15);
+    let text: String = runs
+        .iter()
+        .map(|r| format!("{}/{}: {}\n", r.controller.name, r.case.name, study::rounded(&r.run.metrics, DIGITS - 1)))
+        .collect();
+    let mut settings = insta::Settings::clone_current();
+    settings.set_snapshot_path("snapshots");
+    settings.set_prepend_module_to_snapshot(false);
+    settings.bind(|| insta::assert_snapshot!("paper_study_metrics", text));
+}
+
+/// Relative change of the Table 1 metrics allowed when the step is halved.
+const CONVERGENCE_RTOL: f64 = 1e-3;
+
+#[test]
+fn halving_the_step_leaves_table_1_unchanged() {
+    let coarse = paper_study(1e-4).run::<Paper>(|_| {}).unwrap();
+    let fine = paper_study(5e-5).run::<Paper>(|_| {}).unwrap();
+    for (a, b) in coarse.iter().zip(&fine) {
+        if a.case.name == "nominal" {
+            continue; // errors at round-off level (1e-12 rad): relative changes mean nothing
+        }
+        for i in 0..2 {
+            for (what, x, y) in [("max|e|", a.run.metrics.max_e[i], b.run.metrics.max_e[i]), ("L2", a.run.metrics.l2_e[i], b.run.metrics.l2_e[i])] {
+                let rel = (x - y).abs() / y.abs();
+                assert!(rel < CONVERGENCE_RTOL, "{}/{} {what} joint {}: {x:e} at h, {y:e} at h/2 ({rel:.2e})", a.controller.name, a.case.name, i + 1);
+            }
+        }
+    }
+}
+
+#[test]
+fn nominal_case_tracks_to_round_off() {
+    let runs = paper_study(1e-4).run::<Paper>(|_| {}).unwrap();
+    for r in runs.iter().filter(|r| r.case.name == "nominal") {
+        assert!(r.run.metrics.max_e.iter().all(|e| *e < 1e-9), "{}: {:?}", r.controller.name, r.run.metrics.max_e);
+    }
+}
+
+fn check_battery<A: Arm<N>, const N: usize>(trajectory: &Trajectory<N>, td: [f64; N], rs: &[f64], h: f64, study: Option<&Study<N>>) {
+    let results = study::run_battery::<A, N>(trajectory, td, rs, 1.5, h, study).expect("battery runs");
+    assert!(results.len() >= 21 * (rs.len() + 1));
+    for b in &results {
+        assert!(b.ratio > 0.0 && b.ratio.is_finite(), "{}: {} / {}: ratio {}", A::NAME, b.law, b.signal, b.ratio);
+        assert!(b.ratio <= b.gamma, "{}: {} / {}: ‖z‖/‖w‖ = {:e} > γ* = {:e}", A::NAME, b.law, b.signal, b.ratio, b.gamma);
+    }
+}
+
+#[test]
+fn battery_paper_arm() {
+    let s = paper_study(1e-4);
+    check_battery::<Paper, 2>(&s.trajectory, s.td, &[1.0, 1e-6], 1e-4, Some(&s));
+}
+
+#[test]
+fn battery_planar_3link() {
+    let tr = Trajectory::Cubic { q0: [0.0; 3], qf: [0.8, -0.5, 0.4], tf: 1.0 };
+    // The light arm makes the H∞ loop stiff: its fastest rate scales like (1/r) M(q)⁻² P₂₂,
+    // about 1e5 /s at r = 1, so RK4 needs h well below 1e-4 s here.
+    check_battery::<hinfgen::arm::Planar3link, 3>(&tr, [5.0, -3.0, 2.0], &[1.0, 100.0], 1e-5, None);
+}
