@@ -21,7 +21,7 @@ IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 DESIGN_SRC := $(wildcard design/*.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
 
-.PHONY: all help venv design generate fixtures op-table build summary study test test-python test-rust lint check review clean
+.PHONY: all help venv design generate fixtures op-table build summary study bench bench-scipy test test-python test-rust lint check review clean
 
 all: study ## design, generate, build, and run the paper's study into report/ (the default)
 	@echo "hinfgen: generated crate is up to date for: $(notdir $(basename $(ARMS))); report in report/report.md"
@@ -63,6 +63,12 @@ fixtures: $(VENV)/.installed ## regenerate codegen's printer-coverage test fixtu
 
 op-table: $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8 (Markdown)
 	$(PY) -m design.optable
+
+bench: generate ## criterion benchmarks of the simulator
+	$(CARGO) bench --bench simulator
+
+bench-scipy: build ## one-off: the paper run in Rust against SciPy solve_ivp with CasADi in Python
+	$(PY) -m design.bench_scipy
 
 build: generate ## build the workspace
 	$(CARGO) build --release --workspace

@@ -91,6 +91,9 @@ struct RunArgs {
     /// Write the time series here.
     #[arg(long)]
     csv: Option<PathBuf>,
+    /// Time the run this many times and print the median wall time and the final state.
+    #[arg(long)]
+    repeat: Option<usize>,
 }
 
 #[derive(clap::Args)]
@@ -222,6 +225,21 @@ impl ArmVisitor for RunJob {
         };
         let run = sim::simulate::<A, N>(&s).map_err(|e| e.to_string())?;
         println!("{} {}: {}", A::NAME, name, study::rounded(&run.metrics, 6));
+        if let Some(n) = a.repeat {
+            let mut times: Vec<f64> = (0..n.max(1))
+                .map(|_| {
+                    let t0 = std::time::Instant::now();
+                    let r = sim::simulate::<A, N>(&s);
+                    let dt = t0.elapsed().as_secs_f64();
+                    drop(std::hint::black_box(r));
+                    dt
+                })
+                .collect();
+            times.sort_by(f64::total_cmp);
+            let last = run.samples.last().ok_or("no samples")?;
+            println!("median wall time per run: {:.6e} s over {} runs, {} steps", times[times.len() / 2], times.len(), run.steps);
+            println!("final q: {}", last.q.iter().map(|x| format!("{x:.17e}")).collect::<Vec<_>>().join(","));
+        }
         if let Some(p) = a.csv {
             let f = std::fs::File::create(&p).map_err(|e| format!("{}: {e}", p.display()))?;
             sim::write_csv(&run.samples, &mut std::io::BufWriter::new(f)).map_err(|e| format!("{}: {e}", p.display()))?;

@@ -224,7 +224,8 @@ fn markdown<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], 
         let r = h.controller.r.unwrap_or(A::R);
         let _ = writeln!(s, "- **With a designed r the auxiliary term matters.** At r = {r:e} (γ* = {}), max |e₂| with T_d drops from {} to {} rad \
             and ‖e₂‖ L2 from {} to {}. This is the regime in which the paper's qualitative claim, H∞ errors several times smaller than \
-            computed torque's, holds.",
+            computed torque's, holds. Small r makes ė follow −(P₂₂)⁻¹P₂₁ e quickly, which leaves a slow error mode with time \
+            constant P₂₂/P₂₁ (5 s for these gains): the error under T_d is still creeping up at the end of the horizon (see its tracking-error figures).",
             sci(A::gamma_star_at(r)), sci(c.run.metrics.max_e[N.min(2) - 1]), sci(h.run.metrics.max_e[N.min(2) - 1]),
             sci(c.run.metrics.l2_e[N.min(2) - 1]), sci(h.run.metrics.l2_e[N.min(2) - 1]));
     }
