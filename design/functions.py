@@ -72,7 +72,7 @@ def _dynamics_functions(cfg: ArmConfig, params: Params, extra: list, suffix: str
     qdd, tau = ca.SX.sym("qdd", n), ca.SX.sym("tau", n)
     dyn = derive(q, qd, params, cfg.angles, cfg.gravity.reference)
     m, c, g = dyn.mass_matrix, dyn.coriolis_matrix, dyn.gravity
-    cqd = ca.mtimes(c, qd)
+    cqd = dyn.coriolis_vector
     P_q = (q, Port("q", n, 1, "rad", "joint angles"))
     P_qd = (qd, Port("qd", n, 1, "rad/s", "joint velocities"))
     v = []
@@ -125,7 +125,7 @@ def build(cfg: ArmConfig) -> Design:
     q_ref, qd_ref, qdd_ref = ca.SX.sym("q_ref", n), ca.SX.sym("qd_ref", n), ca.SX.sym("qdd_ref", n)
     e, ed = ca.SX.sym("e", n), ca.SX.sym("ed", n)
     m, g = dyn.mass_matrix, dyn.gravity
-    cqd = ca.mtimes(dyn.coriolis_matrix, qd)
+    cqd = dyn.coriolis_vector
     refs = [
         (q, Port("q", n, 1, "rad", "measured joint angles")),
         (qd, Port("qd", n, 1, "rad/s", "measured joint velocities")),

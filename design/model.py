@@ -65,12 +65,13 @@ class Energies:
     potential: ca.SX  # V(q) [J]
 
 
-def energies(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Energies:
-    """Kinetic and potential energy of the arm."""
+def energies_geometric(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Energies:
+    """Kinetic and potential energy straight from the centre-of-mass positions: T = Σ ½ mᵢ |J_i(q) q̇|²
+    + ½ Iᵢ θ̇ᵢ². This is the definition; [`energies`] is the same energy in a cheaper form, and a
+    test checks that the two agree."""
     n = q.shape[0]
     thetas = absolute_angles(q, angles)
-    # The joint of link i sits at the sum of the full vectors of links 0..i-1.
-    jx, jy = 0, 0
+    jx, jy = 0, 0  # the joint of link i sits at the sum of the full vectors of links 0..i-1
     kinetic, potential = 0, 0
     for i in range(n):
         ux, uy = _direction(thetas[i], reference)
@@ -86,6 +87,53 @@ def energies(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Ene
     return Energies(kinetic=ca.SX(kinetic), potential=ca.SX(potential))
 
 
+def energies(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Energies:
+    """The arm's energies, written so that their derivatives stay small.
+
+    The centre of mass of link i moves with ṗᵢ = Σ_{j≤i} d_ij θ̇_j u'(θ_j), d_ij = l_j (j < i) or
+    c_i (j = i), where u'(θ) is the unit vector perpendicular to link direction u(θ). For every
+    reference direction u'(θ_j)·u'(θ_k) = cos(θ_j − θ_k) = c_j c_k + s_j s_k (the angle-difference
+    identity), so
+
+        T = ½ Σ_j Σ_k a_jk (c_j c_k + s_j s_k) θ̇_j θ̇_k + ½ Σ_i I_i θ̇_i²,  a_jk = Σ_{i ≥ max(j,k)} m_i d_ij d_ik
+
+    with cos 0 = 1 exactly on the diagonal: no sin² + cos² is left for the graph to carry, and
+    only the n sines and cosines of the absolute angles appear.
+    """
+    n = q.shape[0]
+    thetas = absolute_angles(q, angles)
+    omegas = absolute_angles(qd, angles)  # θ̇ is linear in q̇ the same way θ is in q
+    s = [ca.sin(t) for t in thetas]
+    c = [ca.cos(t) for t in thetas]
+
+    def d(i, j):
+        return p.length[j] if j < i else p.com[i]
+
+    kinetic = 0
+    for j in range(n):
+        for k in range(j, n):
+            a = 0
+            for i in range(k, n):
+                a = a + p.mass[i] * d(i, j) * d(i, k)
+            if j == k:
+                kinetic = kinetic + 0.5 * a * omegas[j] * omegas[j]
+            else:  # the (j, k) and (k, j) terms together
+                kinetic = kinetic + a * (c[j] * c[k] + s[j] * s[k]) * omegas[j] * omegas[k]
+    for i in range(n):
+        if not _is_zero(p.inertia[i]):
+            kinetic = kinetic + 0.5 * p.inertia[i] * omegas[i] * omegas[i]
+    # V = g Σ_i m_i y_i, y_i = Σ_{j<i} l_j u_y(θ_j) + c_i u_y(θ_i): collect per link direction.
+    potential = 0
+    if p.gravity != 0.0:
+        for j in range(n):
+            _, uy = (s[j], c[j]) if reference == "up" else ((s[j], -c[j]) if reference == "down" else (c[j], s[j]))
+            weight = p.mass[j] * p.com[j]
+            for i in range(j + 1, n):
+                weight = weight + p.mass[i] * p.length[j]
+            potential = potential + p.gravity * weight * uy
+    return Energies(kinetic=ca.SX(kinetic), potential=ca.SX(potential))
+
+
 @dataclass
 class Dynamics:
     """Symbolic M(q), C(q, q̇) and G(q) with the symbols they are expressed in."""
@@ -94,6 +142,7 @@ class Dynamics:
     qd: ca.SX
     mass_matrix: ca.SX  # (n, n) [kg m^2]
     coriolis_matrix: ca.SX  # (n, n) [kg m^2/s]
+    coriolis_vector: ca.SX  # (n, 1) [N m], C(q, q̇) q̇
     gravity: ca.SX  # (n, 1) [N m]
     energies: Energies
 
@@ -118,8 +167,13 @@ def derive(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Dynam
                 gamma = 0.5 * (dm[i][k, j] + dm[j][k, i] - dm[k][i, j])
                 acc = acc + gamma * qd[i]
             cor[k, j] = acc
+    # C q̇ without the n³ Christoffel sum, from Lagrange's equation d/dt ∂T/∂q̇ − ∂T/∂q:
+    # C(q, q̇) q̇ = Ṁ q̇ − ∂T/∂q, with Ṁ q̇ = (∂(M q̇)/∂q) q̇. Equal to the Christoffel C times q̇
+    # (tested), at O(n²) cost.
+    cqd = ca.jtimes(ca.mtimes(mass, qd), q, qd) - ca.gradient(e.kinetic, q)
     grav = ca.densify(ca.gradient(e.potential, q))
-    return Dynamics(q=q, qd=qd, mass_matrix=mass, coriolis_matrix=cor, gravity=grav, energies=e)
+    return Dynamics(q=q, qd=qd, mass_matrix=mass, coriolis_matrix=cor, coriolis_vector=ca.densify(cqd), gravity=grav,
+                    energies=e)
 
 
 def ldlt_solve(m: ca.SX, b: ca.SX) -> ca.SX:

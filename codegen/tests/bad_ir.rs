@@ -24,6 +24,11 @@ fn first_fn(doc: &mut Value) -> &mut Value {
     &mut doc["functions"][0]
 }
 
+/// Index of the first instruction of mass_matrix with this op.
+fn index_of(doc: &Value, op: &str) -> usize {
+    doc["functions"][0]["instructions"].as_array().unwrap().iter().position(|i| i["op"] == op).unwrap()
+}
+
 fn assert_mentions(msg: &str, parts: &[&str]) {
     for p in parts {
         assert!(msg.contains(p), "message {msg:?} does not mention {p:?}");
@@ -58,36 +63,42 @@ fn unknown_top_level_key() {
 #[test]
 fn unknown_op() {
     let mut d = paper();
-    first_fn(&mut d)["instructions"][1]["op"] = json!("frobnicate");
-    assert_mentions(&error(&d), &["functions[0] (mass_matrix)", "instructions[1]", "unknown op \"frobnicate\"", "known ops are"]);
+    let k = index_of(&d, "cos");
+    first_fn(&mut d)["instructions"][k]["op"] = json!("frobnicate");
+    assert_mentions(&error(&d), &["functions[0] (mass_matrix)", &format!("instructions[{k}]"), "unknown op \"frobnicate\"", "known ops are"]);
 }
 
 #[test]
 fn undefined_temporary() {
     let mut d = paper();
-    first_fn(&mut d)["instructions"][1]["args"] = json!([999]);
-    assert_mentions(&error(&d), &["instructions[1]", "temporary 999 is used before it is defined"]);
+    let k = index_of(&d, "cos");
+    first_fn(&mut d)["instructions"][k]["args"] = json!([999]);
+    assert_mentions(&error(&d), &[&format!("instructions[{k}]"), "temporary 999 is used before it is defined"]);
 }
 
 #[test]
 fn temporary_defined_twice() {
     let mut d = paper();
-    first_fn(&mut d)["instructions"][1]["out"] = json!(0);
-    assert_mentions(&error(&d), &["instructions[1]", "temporary 0 is defined twice"]);
+    let k = index_of(&d, "cos");
+    let first = first_fn(&mut d)["instructions"][0]["out"].clone();
+    first_fn(&mut d)["instructions"][k]["out"] = first.clone();
+    assert_mentions(&error(&d), &[&format!("instructions[{k}]"), &format!("temporary {first} is defined twice")]);
 }
 
 #[test]
 fn wrong_arity() {
     let mut d = paper();
-    first_fn(&mut d)["instructions"][1]["args"] = json!([0, 0]);
-    assert_mentions(&error(&d), &["instructions[1] (sin)", "needs 1 args, has 2"]);
+    let k = index_of(&d, "cos");
+    first_fn(&mut d)["instructions"][k]["args"] = json!([0, 0]);
+    assert_mentions(&error(&d), &[&format!("instructions[{k}] (cos)"), "needs 1 args, has 2"]);
 }
 
 #[test]
 fn input_element_out_of_range() {
     let mut d = paper();
-    first_fn(&mut d)["instructions"][0]["nz"] = json!(7);
-    assert_mentions(&error(&d), &["instructions[0] (input)", "element 7 is out of range", "\"q\""]);
+    let k = index_of(&d, "input");
+    first_fn(&mut d)["instructions"][k]["nz"] = json!(7);
+    assert_mentions(&error(&d), &[&format!("instructions[{k}] (input)"), "element 7 is out of range", "\"q\""]);
 }
 
 #[test]

@@ -133,3 +133,21 @@ def test_hinf_auxiliary_is_eq_8(paper_doc):
         g = np.vstack([np.zeros((2, 2)), -np.linalg.inv(np.array(m_f(q)))])
         want = -(1 / 0.01) * g.T @ d.p @ np.concatenate([e, ed])  # u = −(1/r) gᵀ P x
         np.testing.assert_allclose(np.array(aux(q, e, ed)).ravel(), want, rtol=1e-11)
+
+
+@pytest.mark.parametrize("arm", ["paper_2link", "planar_3link", "planar_6link"])
+@pytest.mark.parametrize("reference", ["up", "down", "horizontal"])
+def test_cheap_energies_equal_the_geometric_definition(arm, reference):
+    """T and V in the angle-difference form equal Σ ½ m |J q̇|² + ½ I θ̇² and Σ m g y."""
+    cfg = config.load(f"design/arms/{arm}.toml")
+    n = cfg.n
+    q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
+    p = model.Params([lk.mass for lk in cfg.links], [lk.length for lk in cfg.links],
+                     [lk.com for lk in cfg.links], [lk.inertia for lk in cfg.links], 9.81)
+    fast = model.energies(q, qd, p, cfg.angles, reference)
+    slow = model.energies_geometric(q, qd, p, cfg.angles, reference)
+    f = ca.Function("e", [q, qd], [fast.kinetic, slow.kinetic, fast.potential, slow.potential])
+    for _ in range(50):
+        t1, t2, v1, v2 = (float(x) for x in f(RNG.uniform(-np.pi, np.pi, n), RNG.uniform(-3, 3, n)))
+        assert t1 == pytest.approx(t2, rel=1e-12, abs=1e-12)
+        assert v1 == pytest.approx(v2, rel=1e-12, abs=1e-11)
