@@ -19,9 +19,11 @@ ARM ?=
 ARMS := $(if $(ARM),$(ARM),$(sort $(wildcard design/arms/*.toml)))
 IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 DESIGN_SRC := $(wildcard design/*.py)
+BENCH_ARMS := $(sort $(wildcard bench/arms/*.toml))
+BENCH_IR := $(patsubst bench/arms/%.toml,bench/ir/%.json,$(BENCH_ARMS))
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
 
-.PHONY: all help venv design generate fixtures op-table build summary study bench bench-scipy test test-python test-rust lint check review clean
+.PHONY: all help venv design generate fixtures op-table build summary study bench bench-scipy bench-generate bench-report scaling bench-callgrind test test-python test-rust lint check review clean
 
 all: study ## design, generate, build, and run the paper's study into report/ (the default)
 	@echo "hinfgen: generated crate is up to date for: $(notdir $(basename $(ARMS))); report in report/report.md"
@@ -64,8 +66,32 @@ fixtures: $(VENV)/.installed ## regenerate codegen's printer-coverage test fixtu
 op-table: $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8 (Markdown)
 	$(PY) -m design.optable
 
-bench: generate ## criterion benchmarks of the simulator
-	$(CARGO) bench --bench simulator
+bench-generate: bench/generated/src/lib.rs bench/casadi_c/registry.c ## the benchmark arms' IR, Rust and CasADi C
+
+bench/ir/%.json: bench/arms/%.toml $(DESIGN_SRC) $(VENV)/.installed
+	$(PY) -m design build --quiet --no-reference --out bench/ir $<
+
+bench/generated/src/lib.rs: $(BENCH_IR) $(CODEGEN_SRC)
+	$(CARGO) run --quiet --release -p hinfgen-codegen -- --ir bench/ir --out bench/generated \
+	  --crate-name hinfgen-bench-arms --arm-dir bench/arms
+	@touch $@
+
+bench/casadi_c/registry.c: design/arms/paper_2link.toml $(BENCH_ARMS) $(DESIGN_SRC) $(VENV)/.installed
+	$(PY) -m design cgen design/arms/paper_2link.toml $(BENCH_ARMS) --out bench/casadi_c
+
+bench: generate bench-generate ## criterion: generated Rust vs CasADi C per function and n, and the simulator
+	$(CARGO) bench -p hinfgen-bench --bench functions
+	$(CARGO) bench -p hinfgen --bench simulator
+
+bench-callgrind: bench-generate $(VENV)/.installed ## instructions per call, Rust vs CasADi C (valgrind), into the README
+	$(CARGO) build --release -p hinfgen-bench --bin callgrind_driver
+	$(PY) -m design.bench_callgrind
+
+scaling: build ## scaling study n = 2..12: derive/compile time, IR size, ops, LOC, ns per call -> docs/
+	$(PY) -m design.scaling
+
+bench-report: $(VENV)/.installed ## write the last `make bench` results into the README's table
+	$(PY) -m design.bench_report
 
 bench-scipy: build ## one-off: the paper run in Rust against SciPy solve_ivp with CasADi in Python
 	$(PY) -m design.bench_scipy
@@ -90,6 +116,13 @@ check: $(VENV)/.installed ## fail if the committed IR or generated code is stale
 	  || { echo "make check: design/ir is stale: run \`make design\` and commit design/ir"; exit 1; }
 	@$(CARGO) run --quiet --release -p hinfgen-codegen -- --ir design/ir --out generated --check \
 	  || { echo "make check: generated/ is stale: run \`make generate\` and commit generated/"; exit 1; }
+	@$(PY) -m design build --check --quiet --no-reference --out bench/ir $(BENCH_ARMS) \
+	  || { echo "make check: bench/ir is stale: run \`make bench-generate\` and commit bench/"; exit 1; }
+	@$(PY) -m design cgen --check design/arms/paper_2link.toml $(BENCH_ARMS) --out bench/casadi_c \
+	  || { echo "make check: bench/casadi_c is stale: run \`make bench-generate\` and commit bench/"; exit 1; }
+	@$(CARGO) run --quiet --release -p hinfgen-codegen -- --ir bench/ir --out bench/generated --check \
+	  --crate-name hinfgen-bench-arms --arm-dir bench/arms \
+	  || { echo "make check: bench/generated is stale: run \`make bench-generate\` and commit bench/"; exit 1; }
 	@echo "make check: design/ir and generated/ are fresh"
 
 review: ## review changed insta snapshots

@@ -20,19 +20,16 @@ import numpy as np
 from . import config, functions, hinf, ir, reference, report
 
 
-def render(path: Path) -> tuple[dict[str, str], dict]:
+def render(path: Path, with_reference: bool = True) -> tuple[dict[str, str], dict]:
     """The files for one arm, by name, and a summary for the console."""
     t0 = time.perf_counter()
     cfg = config.load(path)
     design = functions.build(cfg)
     doc = ir.build_ir(design, source=path.as_posix())
     derive_s = time.perf_counter() - t0
-    refs = reference.evaluations(design)
-    files = {
-        f"{cfg.name}.json": ir.dumps(doc),
-        f"{cfg.name}.reference.json": ir.dumps(refs),
-        f"{cfg.name}.report.md": report.render(design),
-    }
+    files = {f"{cfg.name}.json": ir.dumps(doc), f"{cfg.name}.report.md": report.render(design)}
+    if with_reference:
+        files[f"{cfg.name}.reference.json"] = ir.dumps(reference.evaluations(design))
     summary = {"name": cfg.name, "n": cfg.n, "derive_s": derive_s, "p": design.p, "functions": doc["functions"],
                "certificate": doc["certificate"]}
     return files, summary
@@ -54,6 +51,18 @@ def write_atomically(out: Path, files: dict[str, str]) -> None:
         for tmp, _ in staged:
             if os.path.exists(tmp):
                 os.unlink(tmp)
+
+
+def report_stale(out: Path, files: dict[str, str], fix: str) -> int:
+    """Exit status of a --check: 1, naming every stale file and the fix, if any differs."""
+    stale = [n for n, text in sorted(files.items())
+             if not (out / n).exists() or (out / n).read_text(encoding="utf-8") != text]
+    for n in stale:
+        print(f"stale: {out / n} differs from what the arm files derive", file=sys.stderr)
+    if stale:
+        print(f"error: {out} is out of date; run `{fix}` and commit the result", file=sys.stderr)
+        return 1
+    return 0
 
 
 def print_summary(s: dict) -> None:
@@ -79,8 +88,14 @@ def main(argv: list[str] | None = None) -> int:
     b.add_argument("--out", type=Path, default=Path("design/ir"), help="directory for the IR files")
     b.add_argument("--check", action="store_true", help="compare with the files in --out instead of writing")
     b.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    b.add_argument("--no-reference", action="store_true",
+                   help="skip the CasADi reference evaluations (the benchmark arms are checked against CasADi's C)")
     s = sub.add_parser("summary", help="print P and the op counts recorded in an IR file")
     s.add_argument("ir_file", type=Path)
+    cg = sub.add_parser("cgen", help="write CasADi's own C code of the benchmarked functions")
+    cg.add_argument("arms", nargs="+", type=Path)
+    cg.add_argument("--out", type=Path, default=Path("bench/casadi_c"))
+    cg.add_argument("--check", action="store_true", help="compare with the files in --out instead of writing")
     fx = sub.add_parser("fixture", help="write the printer-coverage IR fixture for codegen's tests")
     fx.add_argument("--out", type=Path, default=Path("codegen/tests/fixtures"))
     args = parser.parse_args(argv)
@@ -90,6 +105,18 @@ def main(argv: list[str] | None = None) -> int:
         print_summary({"name": doc["arm"]["name"], "n": doc["arm"]["n"], "derive_s": None,
                        "p": np.array(doc["constants"]["p"]), "functions": doc["functions"],
                        "certificate": doc.get("certificate")})
+        return 0
+    if args.command == "cgen":
+        from . import cgen
+
+        try:
+            sources = cgen.c_sources(args.arms)
+        except (config.ConfigError, hinf.DesignError) as err:
+            print(f"error: {err}", file=sys.stderr)
+            return 1
+        if args.check:
+            return report_stale(args.out, sources, "make bench-generate")
+        write_atomically(args.out, sources)
         return 0
     if args.command == "fixture":
         from . import fixtures
@@ -102,7 +129,7 @@ def main(argv: list[str] | None = None) -> int:
     all_files: dict[str, str] = {}
     try:
         for path in args.arms:
-            files, summary = render(path)
+            files, summary = render(path, with_reference=not args.no_reference)
             clash = set(files) & set(all_files)
             if clash:
                 raise config.ConfigError(f"{path}: name: another arm file already uses this name ({sorted(clash)[0]})")
@@ -114,14 +141,7 @@ def main(argv: list[str] | None = None) -> int:
         return 1
 
     if args.check:
-        stale = [n for n, text in sorted(all_files.items())
-                 if not (args.out / n).exists() or (args.out / n).read_text(encoding="utf-8") != text]
-        if stale:
-            for n in stale:
-                print(f"stale: {args.out / n} differs from what the arm file derives", file=sys.stderr)
-            print("error: the committed IR is out of date; run `make design` and commit the result", file=sys.stderr)
-            return 1
-        return 0
+        return report_stale(args.out, all_files, "make design")
     write_atomically(args.out, all_files)
     return 0
 

@@ -19,6 +19,12 @@ struct Cli {
     /// Compare with the files on disk instead of writing; exit 1 if any differ.
     #[arg(long)]
     check: bool,
+    /// Package name of the generated crate.
+    #[arg(long, default_value = "hinfgen-generated")]
+    crate_name: String,
+    /// Where the arm files live (for the crate docs).
+    #[arg(long, default_value = "design/arms")]
+    arm_dir: String,
     /// Render just this one IR file (for example a test fixture) to standard output.
     #[arg(long, value_name = "IR_FILE", conflicts_with = "check")]
     module: Option<PathBuf>,
@@ -42,7 +48,8 @@ fn main() -> ExitCode {
         };
     }
     let display = cli.ir.to_string_lossy().trim_end_matches('/').to_owned();
-    let files = match render::render_crate(&cli.ir, &display) {
+    let spec = render::CrateSpec { crate_name: cli.crate_name.clone(), display_dir: display, arm_dir: cli.arm_dir.clone() };
+    let files = match render::render_crate(&cli.ir, &spec) {
         Ok(files) => files,
         Err(e) => {
             eprintln!("error: {e}");

@@ -173,10 +173,53 @@ pub fn binary_expr(op: BinaryOp, a: &str, b: &str) -> String {
     }
 }
 
+/// An instruction as printed: the IR's, plus the fused forms the optimisation passes create.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Op {
+    Ir(Instr),
+    /// `(sin_out, cos_out) = libm::sincos(arg)`: one call where the IR asks for both.
+    SinCos { arg: usize, sin_out: usize, cos_out: usize },
+}
+
+/// Fuse every pair of `sin(x)` and `cos(x)` of the same temporary into one `sincos(x)` at the
+/// place of the first: both depend only on x, which is defined before either, so moving the
+/// second up is legal, and libm's sincos shares the argument reduction (one call of about 10 ns
+/// instead of two of 8 ns each on this machine).
+pub fn fuse_sincos(instructions: &[Instr]) -> Vec<Op> {
+    let mut sin_of: BTreeMap<usize, usize> = BTreeMap::new();
+    let mut cos_of: BTreeMap<usize, usize> = BTreeMap::new();
+    for instr in instructions {
+        match *instr {
+            Instr::Unary { op: UnaryOp::Sin, arg, out } => {
+                sin_of.entry(arg).or_insert(out);
+            }
+            Instr::Unary { op: UnaryOp::Cos, arg, out } => {
+                cos_of.entry(arg).or_insert(out);
+            }
+            _ => {}
+        }
+    }
+    let mut out = Vec::with_capacity(instructions.len());
+    let mut done: BTreeSet<usize> = BTreeSet::new(); // arguments already fused
+    for instr in instructions {
+        match *instr {
+            Instr::Unary { op: UnaryOp::Sin | UnaryOp::Cos, arg, out: o }
+                if sin_of.get(&arg).is_some_and(|s| cos_of.contains_key(&arg) && (*s == o || cos_of[&arg] == o)) =>
+            {
+                if done.insert(arg) {
+                    out.push(Op::SinCos { arg, sin_out: sin_of[&arg], cos_out: cos_of[&arg] });
+                }
+            }
+            _ => out.push(Op::Ir(instr.clone())),
+        }
+    }
+    out
+}
+
 /// Work-array slots for the SSA temporaries: a linear scan that frees a temporary's slot after
 /// its last read and hands out the lowest free slot, so the work array stays small (LLVM keeps
 /// it in registers) and the output does not depend on how CasADi numbered its work vector.
-fn allocate_slots(instructions: &[Instr]) -> (BTreeMap<usize, usize>, usize) {
+fn allocate_slots(instructions: &[Op]) -> (BTreeMap<usize, usize>, usize) {
     let mut last_use: BTreeMap<usize, usize> = BTreeMap::new();
     for (k, instr) in instructions.iter().enumerate() {
         for t in reads(instr) {
@@ -192,34 +235,43 @@ fn allocate_slots(instructions: &[Instr]) -> (BTreeMap<usize, usize>, usize) {
                 free.insert(slot_of[&t]);
             }
         }
-        if let Some(out) = defines(instr) {
+        let outs = defines(instr);
+        let mut never_read = Vec::new();
+        for out in outs {
             let slot = free.pop_first().unwrap_or_else(|| {
                 len += 1;
                 len - 1
             });
             slot_of.insert(out, slot);
             if !last_use.contains_key(&out) {
-                free.insert(slot); // never read
+                never_read.push(slot);
             }
         }
+        free.extend(never_read); // after all outputs of this op have their own slot
     }
     (slot_of, len)
 }
 
-fn reads(instr: &Instr) -> Vec<usize> {
-    match *instr {
-        Instr::Input { .. } | Instr::Const { .. } => vec![],
-        Instr::Output { arg, .. } | Instr::Unary { arg, .. } => vec![arg],
-        Instr::Binary { lhs, rhs, .. } => vec![lhs, rhs],
+fn reads(op: &Op) -> Vec<usize> {
+    match op {
+        Op::SinCos { arg, .. } => vec![*arg],
+        Op::Ir(instr) => match *instr {
+            Instr::Input { .. } | Instr::Const { .. } => vec![],
+            Instr::Output { arg, .. } | Instr::Unary { arg, .. } => vec![arg],
+            Instr::Binary { lhs, rhs, .. } => vec![lhs, rhs],
+        },
     }
 }
 
-fn defines(instr: &Instr) -> Option<usize> {
-    match *instr {
-        Instr::Input { out, .. } | Instr::Const { out, .. } | Instr::Unary { out, .. } | Instr::Binary { out, .. } => {
-            Some(out)
-        }
-        Instr::Output { .. } => None,
+fn defines(op: &Op) -> Vec<usize> {
+    match op {
+        Op::SinCos { sin_out, cos_out, .. } => vec![*sin_out, *cos_out],
+        Op::Ir(instr) => match *instr {
+            Instr::Input { out, .. } | Instr::Const { out, .. } | Instr::Unary { out, .. } | Instr::Binary { out, .. } => {
+                vec![out]
+            }
+            Instr::Output { .. } => vec![],
+        },
     }
 }
 
@@ -234,7 +286,9 @@ fn output_decl(port: &Port) -> String {
 
 /// The view of one validated function.
 pub fn function_view(f: &Function) -> FnView {
-    let (slot_of, work_len) = allocate_slots(&f.instructions);
+    let ops = fuse_sincos(&f.instructions);
+    let fused = ops.iter().filter(|o| matches!(o, Op::SinCos { .. })).count();
+    let (slot_of, work_len) = allocate_slots(&ops);
     let w = |t: usize| format!("{WORK}[{}]", slot_of[&t]);
     let mut decls = Vec::new();
     if work_len > 0 {
@@ -243,7 +297,15 @@ pub fn function_view(f: &Function) -> FnView {
     decls.extend(f.outputs.iter().map(output_decl));
     let mut stmts = Vec::with_capacity(f.instructions.len());
     let mut read = vec![false; f.inputs.len()];
-    for instr in &f.instructions {
+    for op in &ops {
+        let instr = match op {
+            Op::SinCos { arg, sin_out, cos_out } => {
+                let lhs = format!("({}, {})", w(*sin_out), w(*cos_out));
+                stmts.push(StmtView { lhs, expr: format!("libm::sincos({})", w(*arg)) });
+                continue;
+            }
+            Op::Ir(instr) => instr,
+        };
         let (lhs, expr) = match *instr {
             Instr::Input { input, nz, out } => {
                 read[input] = true;
@@ -283,6 +345,9 @@ pub fn function_view(f: &Function) -> FnView {
         String::new(),
         format!("Total ops: {} ({})", f.op_count(), breakdown.join(", ")),
     ]);
+    if fused > 0 {
+        doc.push(format!("Each sin/cos pair of one angle is one `sincos` call ({fused} here)."));
+    }
 
     FnView {
         doc,

@@ -1,7 +1,7 @@
 {% for line in banner %}//! {{ line }}
 {% endfor -%}
 //!
-//! Dynamics and tracking controllers of every arm in design/arms, one module per arm. Each
+//! Dynamics and tracking controllers of every arm in `{{ arm_dir }}`, one module per arm. Each
 //! function is straight-line code: no allocation, no loops, no panicking paths, `libm` for the
 //! transcendental functions.
 #![no_std]

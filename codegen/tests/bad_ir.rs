@@ -149,7 +149,7 @@ fn missing_interface_function_is_an_error_and_writes_nothing() {
     let mut d = paper();
     d["functions"].as_array_mut().unwrap().retain(|f| f["name"] != "hinf_torque");
     std::fs::write(dir.join("ir/paper_2link.json"), d.to_string()).unwrap();
-    let err = render::render_crate(&dir.join("ir"), "design/ir").unwrap_err().to_string();
+    let err = render::render_crate(&dir.join("ir"), &render::CrateSpec::main()).unwrap_err().to_string();
     assert_mentions(&err, &["paper_2link.json", "function hinf_torque is missing"]);
     assert_eq!(std::fs::read_to_string(out.join("src/lib.rs")).unwrap(), "// untouched\n");
     std::fs::remove_dir_all(&dir).unwrap();

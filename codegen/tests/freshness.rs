@@ -7,7 +7,7 @@ use hinfgen_codegen::render;
 #[test]
 fn generated_crate_matches_committed_ir() {
     let root = common::root();
-    let files = render::render_crate(&root.join("design/ir"), "design/ir").expect("renders");
+    let files = render::render_crate(&root.join("design/ir"), &render::CrateSpec::main()).expect("renders");
     let diffs = render::differences(&root.join("generated"), &files);
     assert!(diffs.is_empty(), "generated/ is stale, run `make generate`:\n{}", diffs.join("\n"));
 }
@@ -15,8 +15,8 @@ fn generated_crate_matches_committed_ir() {
 #[test]
 fn rendering_is_deterministic() {
     let root = common::root();
-    let a = render::render_crate(&root.join("design/ir"), "design/ir").expect("renders");
-    let b = render::render_crate(&root.join("design/ir"), "design/ir").expect("renders");
+    let a = render::render_crate(&root.join("design/ir"), &render::CrateSpec::main()).expect("renders");
+    let b = render::render_crate(&root.join("design/ir"), &render::CrateSpec::main()).expect("renders");
     assert_eq!(a, b);
 }
 

@@ -94,7 +94,7 @@ def test_check_mode_reports_stale(tmp_path):
     r = subprocess.run([sys.executable, "-m", "design", "build", "--check", "--quiet", "--out", str(tmp_path),
                         "design/arms/paper_2link.toml"], cwd=ROOT, env=env, capture_output=True, text=True)
     assert r.returncode == 1
-    assert "paper_2link.json differs" in r.stderr and "run `make design`" in r.stderr
+    assert "paper_2link.json differs" in r.stderr and "run `make design`" in r.stderr, r.stderr
 
 
 @pytest.mark.parametrize("path", ARM_FILES, ids=lambda p: p.stem)

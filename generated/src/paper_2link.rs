@@ -83,6 +83,7 @@ pub const GAMMA_CTC_STAR: f64 = 0.004233027856550535_f64;
 /// * `m`: M(q), symmetric positive definite (2x2 matrix, row-major, unit kg m^2)
 ///
 /// Total ops: 9 (add 1, cos 2, mul 4, sin 2)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
@@ -92,13 +93,11 @@ pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
     m[0][0] = tmp[0];
     tmp[0] = 160.0_f64;
     tmp[1] = q[0];
-    tmp[2] = libm::cos(tmp[1]);
+    (tmp[1], tmp[2]) = libm::sincos(tmp[1]);
     tmp[3] = q[1];
-    tmp[4] = libm::cos(tmp[3]);
+    (tmp[3], tmp[4]) = libm::sincos(tmp[3]);
     tmp[2] = tmp[2] * tmp[4];
     tmp[2] = tmp[0] * tmp[2];
-    tmp[1] = libm::sin(tmp[1]);
-    tmp[3] = libm::sin(tmp[3]);
     tmp[1] = tmp[1] * tmp[3];
     tmp[1] = tmp[0] * tmp[1];
     tmp[1] = tmp[2] + tmp[1];
@@ -120,6 +119,7 @@ pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
 /// * `c`: C(q, q̇) (2x2 matrix, row-major, unit kg m^2/s)
 ///
 /// Total ops: 16 (cos 2, mul 10, sin 2, sub 2)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
@@ -129,24 +129,22 @@ pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
     c[0][0] = tmp[0];
     tmp[1] = 160.0_f64;
     tmp[2] = q[1];
-    tmp[3] = libm::sin(tmp[2]);
+    (tmp[2], tmp[3]) = libm::sincos(tmp[2]);
     tmp[4] = q[0];
-    tmp[5] = libm::cos(tmp[4]);
-    tmp[6] = tmp[3] * tmp[5];
+    (tmp[4], tmp[5]) = libm::sincos(tmp[4]);
+    tmp[6] = tmp[2] * tmp[5];
     tmp[6] = tmp[1] * tmp[6];
-    tmp[2] = libm::cos(tmp[2]);
-    tmp[4] = libm::sin(tmp[4]);
-    tmp[7] = tmp[2] * tmp[4];
+    tmp[7] = tmp[3] * tmp[4];
     tmp[7] = tmp[1] * tmp[7];
     tmp[6] = tmp[6] - tmp[7];
     tmp[7] = qd[0];
     tmp[6] = tmp[6] * tmp[7];
     c[1][0] = tmp[6];
-    tmp[2] = tmp[4] * tmp[2];
-    tmp[2] = tmp[1] * tmp[2];
-    tmp[3] = tmp[5] * tmp[3];
-    tmp[1] = tmp[1] * tmp[3];
-    tmp[1] = tmp[2] - tmp[1];
+    tmp[3] = tmp[4] * tmp[3];
+    tmp[3] = tmp[1] * tmp[3];
+    tmp[2] = tmp[5] * tmp[2];
+    tmp[1] = tmp[1] * tmp[2];
+    tmp[1] = tmp[3] - tmp[1];
     tmp[2] = qd[1];
     tmp[1] = tmp[1] * tmp[2];
     c[0][1] = tmp[1];
@@ -166,6 +164,7 @@ pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
 /// * `cqd`: C(q, q̇) q̇ (2-vector, unit N m)
 ///
 /// Total ops: 33 (add 2, cos 2, mul 22, sin 2, sub 5)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
@@ -174,21 +173,19 @@ pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
     tmp[0] = qd[1];
     tmp[1] = 160.0_f64;
     tmp[2] = q[1];
-    tmp[3] = libm::sin(tmp[2]);
+    (tmp[2], tmp[3]) = libm::sincos(tmp[2]);
     tmp[4] = q[0];
-    tmp[5] = libm::cos(tmp[4]);
+    (tmp[4], tmp[5]) = libm::sincos(tmp[4]);
     tmp[6] = qd[0];
     tmp[7] = tmp[5] * tmp[6];
-    tmp[7] = tmp[3] * tmp[7];
-    tmp[4] = libm::sin(tmp[4]);
-    tmp[2] = libm::cos(tmp[2]);
-    tmp[8] = tmp[2] * tmp[0];
+    tmp[7] = tmp[2] * tmp[7];
+    tmp[8] = tmp[3] * tmp[0];
     tmp[8] = tmp[4] * tmp[8];
     tmp[7] = tmp[7] + tmp[8];
     tmp[7] = tmp[1] * tmp[7];
     tmp[8] = tmp[4] * tmp[6];
-    tmp[8] = tmp[2] * tmp[8];
-    tmp[9] = tmp[3] * tmp[0];
+    tmp[8] = tmp[3] * tmp[8];
+    tmp[9] = tmp[2] * tmp[0];
     tmp[9] = tmp[5] * tmp[9];
     tmp[8] = tmp[8] + tmp[9];
     tmp[8] = tmp[1] * tmp[8];
@@ -196,19 +193,19 @@ pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
     tmp[8] = tmp[0] * tmp[7];
     tmp[0] = tmp[6] * tmp[0];
     tmp[0] = tmp[1] * tmp[0];
-    tmp[1] = tmp[3] * tmp[0];
+    tmp[1] = tmp[2] * tmp[0];
     tmp[1] = tmp[5] * tmp[1];
-    tmp[9] = tmp[2] * tmp[0];
+    tmp[9] = tmp[3] * tmp[0];
     tmp[9] = tmp[4] * tmp[9];
     tmp[1] = tmp[1] - tmp[9];
     tmp[1] = tmp[8] - tmp[1];
     cqd[0] = tmp[1];
     tmp[1] = tmp[6] * tmp[7];
     tmp[4] = tmp[4] * tmp[0];
-    tmp[2] = tmp[2] * tmp[4];
+    tmp[3] = tmp[3] * tmp[4];
     tmp[0] = tmp[5] * tmp[0];
-    tmp[0] = tmp[3] * tmp[0];
-    tmp[0] = tmp[2] - tmp[0];
+    tmp[0] = tmp[2] * tmp[0];
+    tmp[0] = tmp[3] - tmp[0];
     tmp[0] = tmp[1] - tmp[0];
     cqd[1] = tmp[0];
     cqd
@@ -258,6 +255,7 @@ pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 50 (add 7, cos 2, mul 32, sin 2, sub 7)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
@@ -268,13 +266,11 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
     tmp[0] = tmp[0] * tmp[1];
     tmp[2] = 160.0_f64;
     tmp[3] = q[0];
-    tmp[4] = libm::cos(tmp[3]);
+    (tmp[3], tmp[4]) = libm::sincos(tmp[3]);
     tmp[5] = q[1];
-    tmp[6] = libm::cos(tmp[5]);
+    (tmp[5], tmp[6]) = libm::sincos(tmp[5]);
     tmp[7] = tmp[4] * tmp[6];
     tmp[7] = tmp[2] * tmp[7];
-    tmp[3] = libm::sin(tmp[3]);
-    tmp[5] = libm::sin(tmp[5]);
     tmp[8] = tmp[3] * tmp[5];
     tmp[8] = tmp[2] * tmp[8];
     tmp[7] = tmp[7] + tmp[8];
@@ -341,6 +337,7 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
 /// Total ops: 54 (add 5, cos 2, div 1, mul 33, sin 2, sq 1, sub 10)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2] {
@@ -351,21 +348,19 @@ pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2]
     tmp[2] = qd[1];
     tmp[3] = 160.0_f64;
     tmp[4] = q[1];
-    tmp[5] = libm::sin(tmp[4]);
+    (tmp[4], tmp[5]) = libm::sincos(tmp[4]);
     tmp[6] = q[0];
-    tmp[7] = libm::cos(tmp[6]);
+    (tmp[6], tmp[7]) = libm::sincos(tmp[6]);
     tmp[8] = qd[0];
     tmp[9] = tmp[7] * tmp[8];
-    tmp[9] = tmp[5] * tmp[9];
-    tmp[6] = libm::sin(tmp[6]);
-    tmp[4] = libm::cos(tmp[4]);
-    tmp[10] = tmp[4] * tmp[2];
+    tmp[9] = tmp[4] * tmp[9];
+    tmp[10] = tmp[5] * tmp[2];
     tmp[10] = tmp[6] * tmp[10];
     tmp[9] = tmp[9] + tmp[10];
     tmp[9] = tmp[3] * tmp[9];
     tmp[10] = tmp[6] * tmp[8];
-    tmp[10] = tmp[4] * tmp[10];
-    tmp[11] = tmp[5] * tmp[2];
+    tmp[10] = tmp[5] * tmp[10];
+    tmp[11] = tmp[4] * tmp[2];
     tmp[11] = tmp[7] * tmp[11];
     tmp[10] = tmp[10] + tmp[11];
     tmp[10] = tmp[3] * tmp[10];
@@ -373,9 +368,9 @@ pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2]
     tmp[10] = tmp[2] * tmp[9];
     tmp[2] = tmp[8] * tmp[2];
     tmp[2] = tmp[3] * tmp[2];
-    tmp[11] = tmp[5] * tmp[2];
+    tmp[11] = tmp[4] * tmp[2];
     tmp[11] = tmp[7] * tmp[11];
-    tmp[12] = tmp[4] * tmp[2];
+    tmp[12] = tmp[5] * tmp[2];
     tmp[12] = tmp[6] * tmp[12];
     tmp[11] = tmp[11] - tmp[12];
     tmp[10] = tmp[10] - tmp[11];
@@ -384,23 +379,23 @@ pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2]
     tmp[10] = tmp[10] * tmp[6];
     tmp[1] = tmp[1] + tmp[10];
     tmp[10] = tmp[0] * tmp[1];
-    tmp[11] = tmp[7] * tmp[4];
+    tmp[11] = tmp[7] * tmp[5];
     tmp[11] = tmp[3] * tmp[11];
-    tmp[12] = tmp[6] * tmp[5];
+    tmp[12] = tmp[6] * tmp[4];
     tmp[12] = tmp[3] * tmp[12];
     tmp[11] = tmp[11] + tmp[12];
     tmp[0] = tmp[0] * tmp[11];
     tmp[11] = tau[1];
     tmp[8] = tmp[8] * tmp[9];
     tmp[6] = tmp[6] * tmp[2];
-    tmp[4] = tmp[4] * tmp[6];
+    tmp[5] = tmp[5] * tmp[6];
     tmp[2] = tmp[7] * tmp[2];
-    tmp[2] = tmp[5] * tmp[2];
-    tmp[2] = tmp[4] - tmp[2];
+    tmp[2] = tmp[4] * tmp[2];
+    tmp[2] = tmp[5] - tmp[2];
     tmp[2] = tmp[8] - tmp[2];
     tmp[2] = tmp[11] - tmp[2];
-    tmp[4] = 392.40000000000003_f64;
-    tmp[4] = tmp[4] * tmp[5];
+    tmp[5] = 392.40000000000003_f64;
+    tmp[4] = tmp[5] * tmp[4];
     tmp[2] = tmp[2] + tmp[4];
     tmp[1] = tmp[0] * tmp[1];
     tmp[1] = tmp[2] - tmp[1];
@@ -428,6 +423,7 @@ pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2]
 /// * `t`: kinetic energy (scalar, unit J)
 ///
 /// Total ops: 16 (add 3, cos 2, mul 9, sin 2)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 2], qd: &[f64; 2]) -> f64 {
@@ -438,12 +434,10 @@ pub fn kinetic_energy(q: &[f64; 2], qd: &[f64; 2]) -> f64 {
     tmp[2] = tmp[0] * tmp[1];
     tmp[2] = tmp[2] * tmp[1];
     tmp[3] = q[0];
-    tmp[4] = libm::cos(tmp[3]);
+    (tmp[3], tmp[4]) = libm::sincos(tmp[3]);
     tmp[5] = q[1];
-    tmp[6] = libm::cos(tmp[5]);
+    (tmp[5], tmp[6]) = libm::sincos(tmp[5]);
     tmp[4] = tmp[4] * tmp[6];
-    tmp[3] = libm::sin(tmp[3]);
-    tmp[5] = libm::sin(tmp[5]);
     tmp[3] = tmp[3] * tmp[5];
     tmp[3] = tmp[4] + tmp[3];
     tmp[0] = tmp[0] * tmp[3];
@@ -503,6 +497,7 @@ pub fn potential_energy(q: &[f64; 2]) -> f64 {
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 62 (add 11, cos 2, mul 36, sin 2, sub 11)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn computed_torque(
@@ -530,16 +525,14 @@ pub fn computed_torque(
     tmp[1] = tmp[1] + tmp[5];
     tmp[0] = tmp[0] * tmp[1];
     tmp[5] = 160.0_f64;
-    tmp[7] = libm::cos(tmp[6]);
+    (tmp[6], tmp[7]) = libm::sincos(tmp[6]);
     tmp[8] = q[1];
-    tmp[9] = libm::cos(tmp[8]);
-    tmp[10] = tmp[7] * tmp[9];
-    tmp[10] = tmp[5] * tmp[10];
-    tmp[6] = libm::sin(tmp[6]);
-    tmp[11] = libm::sin(tmp[8]);
-    tmp[12] = tmp[6] * tmp[11];
+    (tmp[9], tmp[10]) = libm::sincos(tmp[8]);
+    tmp[11] = tmp[7] * tmp[10];
+    tmp[11] = tmp[5] * tmp[11];
+    tmp[12] = tmp[6] * tmp[9];
     tmp[12] = tmp[5] * tmp[12];
-    tmp[10] = tmp[10] + tmp[12];
+    tmp[11] = tmp[11] + tmp[12];
     tmp[12] = qdd_ref[1];
     tmp[13] = qd_ref[1];
     tmp[14] = qd[1];
@@ -550,17 +543,17 @@ pub fn computed_torque(
     tmp[8] = tmp[12] - tmp[8];
     tmp[3] = tmp[3] * tmp[8];
     tmp[2] = tmp[2] + tmp[3];
-    tmp[3] = tmp[10] * tmp[2];
+    tmp[3] = tmp[11] * tmp[2];
     tmp[0] = tmp[0] + tmp[3];
     tmp[3] = tmp[7] * tmp[4];
-    tmp[3] = tmp[11] * tmp[3];
-    tmp[8] = tmp[9] * tmp[14];
+    tmp[3] = tmp[9] * tmp[3];
+    tmp[8] = tmp[10] * tmp[14];
     tmp[8] = tmp[6] * tmp[8];
     tmp[3] = tmp[3] + tmp[8];
     tmp[3] = tmp[5] * tmp[3];
     tmp[8] = tmp[6] * tmp[4];
-    tmp[8] = tmp[9] * tmp[8];
-    tmp[12] = tmp[11] * tmp[14];
+    tmp[8] = tmp[10] * tmp[8];
+    tmp[12] = tmp[9] * tmp[14];
     tmp[12] = tmp[7] * tmp[12];
     tmp[8] = tmp[8] + tmp[12];
     tmp[8] = tmp[5] * tmp[8];
@@ -568,9 +561,9 @@ pub fn computed_torque(
     tmp[8] = tmp[14] * tmp[3];
     tmp[12] = tmp[4] * tmp[14];
     tmp[12] = tmp[5] * tmp[12];
-    tmp[13] = tmp[11] * tmp[12];
+    tmp[13] = tmp[9] * tmp[12];
     tmp[13] = tmp[7] * tmp[13];
-    tmp[14] = tmp[9] * tmp[12];
+    tmp[14] = tmp[10] * tmp[12];
     tmp[14] = tmp[6] * tmp[14];
     tmp[13] = tmp[13] - tmp[14];
     tmp[8] = tmp[8] - tmp[13];
@@ -579,19 +572,19 @@ pub fn computed_torque(
     tmp[8] = tmp[8] * tmp[6];
     tmp[0] = tmp[0] - tmp[8];
     tau[0] = tmp[0];
-    tmp[0] = tmp[10] * tmp[1];
+    tmp[0] = tmp[11] * tmp[1];
     tmp[1] = tmp[5] * tmp[2];
     tmp[0] = tmp[0] + tmp[1];
     tmp[1] = tmp[4] * tmp[3];
     tmp[2] = tmp[6] * tmp[12];
-    tmp[2] = tmp[9] * tmp[2];
+    tmp[2] = tmp[10] * tmp[2];
     tmp[3] = tmp[7] * tmp[12];
-    tmp[3] = tmp[11] * tmp[3];
+    tmp[3] = tmp[9] * tmp[3];
     tmp[2] = tmp[2] - tmp[3];
     tmp[1] = tmp[1] - tmp[2];
     tmp[0] = tmp[0] + tmp[1];
     tmp[1] = 392.40000000000003_f64;
-    tmp[1] = tmp[1] * tmp[11];
+    tmp[1] = tmp[1] * tmp[9];
     tmp[0] = tmp[0] - tmp[1];
     tau[1] = tmp[0];
     tau
@@ -610,6 +603,7 @@ pub fn computed_torque(
 /// * `u`: auxiliary torque (2-vector, unit N m)
 ///
 /// Total ops: 25 (add 3, cos 2, div 1, mul 13, sin 2, sq 1, sub 3)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
@@ -626,13 +620,11 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
     tmp[4] = tmp[0] * tmp[2];
     tmp[5] = 160.0_f64;
     tmp[6] = q[0];
-    tmp[7] = libm::cos(tmp[6]);
+    (tmp[6], tmp[7]) = libm::sincos(tmp[6]);
     tmp[8] = q[1];
-    tmp[9] = libm::cos(tmp[8]);
+    (tmp[8], tmp[9]) = libm::sincos(tmp[8]);
     tmp[7] = tmp[7] * tmp[9];
     tmp[7] = tmp[5] * tmp[7];
-    tmp[6] = libm::sin(tmp[6]);
-    tmp[8] = libm::sin(tmp[8]);
     tmp[6] = tmp[6] * tmp[8];
     tmp[6] = tmp[5] * tmp[6];
     tmp[6] = tmp[7] + tmp[6];
@@ -671,6 +663,7 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 80 (add 15, cos 2, div 1, mul 45, sin 2, sq 1, sub 14)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn hinf_torque(
@@ -698,16 +691,14 @@ pub fn hinf_torque(
     tmp[1] = tmp[1] + tmp[8];
     tmp[8] = tmp[0] * tmp[1];
     tmp[9] = 160.0_f64;
-    tmp[10] = libm::cos(tmp[7]);
+    (tmp[7], tmp[10]) = libm::sincos(tmp[7]);
     tmp[11] = q[1];
-    tmp[12] = libm::cos(tmp[11]);
-    tmp[13] = tmp[10] * tmp[12];
-    tmp[13] = tmp[9] * tmp[13];
-    tmp[7] = libm::sin(tmp[7]);
-    tmp[14] = libm::sin(tmp[11]);
-    tmp[15] = tmp[7] * tmp[14];
+    (tmp[12], tmp[13]) = libm::sincos(tmp[11]);
+    tmp[14] = tmp[10] * tmp[13];
+    tmp[14] = tmp[9] * tmp[14];
+    tmp[15] = tmp[7] * tmp[12];
     tmp[15] = tmp[9] * tmp[15];
-    tmp[13] = tmp[13] + tmp[15];
+    tmp[14] = tmp[14] + tmp[15];
     tmp[15] = qdd_ref[1];
     tmp[16] = qd_ref[1];
     tmp[17] = qd[1];
@@ -718,17 +709,17 @@ pub fn hinf_torque(
     tmp[11] = tmp[15] - tmp[11];
     tmp[5] = tmp[5] * tmp[11];
     tmp[2] = tmp[2] + tmp[5];
-    tmp[5] = tmp[13] * tmp[2];
+    tmp[5] = tmp[14] * tmp[2];
     tmp[5] = tmp[8] + tmp[5];
     tmp[8] = tmp[10] * tmp[4];
-    tmp[8] = tmp[14] * tmp[8];
-    tmp[15] = tmp[12] * tmp[17];
+    tmp[8] = tmp[12] * tmp[8];
+    tmp[15] = tmp[13] * tmp[17];
     tmp[15] = tmp[7] * tmp[15];
     tmp[8] = tmp[8] + tmp[15];
     tmp[8] = tmp[9] * tmp[8];
     tmp[15] = tmp[7] * tmp[4];
-    tmp[15] = tmp[12] * tmp[15];
-    tmp[18] = tmp[14] * tmp[17];
+    tmp[15] = tmp[13] * tmp[15];
+    tmp[18] = tmp[12] * tmp[17];
     tmp[18] = tmp[10] * tmp[18];
     tmp[15] = tmp[15] + tmp[18];
     tmp[15] = tmp[9] * tmp[15];
@@ -736,9 +727,9 @@ pub fn hinf_torque(
     tmp[15] = tmp[17] * tmp[8];
     tmp[17] = tmp[4] * tmp[17];
     tmp[17] = tmp[9] * tmp[17];
-    tmp[18] = tmp[14] * tmp[17];
+    tmp[18] = tmp[12] * tmp[17];
     tmp[18] = tmp[10] * tmp[18];
-    tmp[19] = tmp[12] * tmp[17];
+    tmp[19] = tmp[13] * tmp[17];
     tmp[19] = tmp[7] * tmp[19];
     tmp[18] = tmp[18] - tmp[19];
     tmp[15] = tmp[15] - tmp[18];
@@ -753,7 +744,7 @@ pub fn hinf_torque(
     tmp[3] = tmp[19] * tmp[3];
     tmp[3] = tmp[6] + tmp[3];
     tmp[6] = tmp[15] * tmp[3];
-    tmp[15] = tmp[15] * tmp[13];
+    tmp[15] = tmp[15] * tmp[14];
     tmp[11] = tmp[18] * tmp[11];
     tmp[16] = tmp[19] * tmp[16];
     tmp[11] = tmp[11] + tmp[16];
@@ -767,19 +758,19 @@ pub fn hinf_torque(
     tmp[3] = tmp[6] - tmp[3];
     tmp[3] = tmp[5] + tmp[3];
     tau[0] = tmp[3];
-    tmp[1] = tmp[13] * tmp[1];
+    tmp[1] = tmp[14] * tmp[1];
     tmp[2] = tmp[9] * tmp[2];
     tmp[1] = tmp[1] + tmp[2];
     tmp[2] = tmp[4] * tmp[8];
     tmp[3] = tmp[7] * tmp[17];
-    tmp[3] = tmp[12] * tmp[3];
+    tmp[3] = tmp[13] * tmp[3];
     tmp[4] = tmp[10] * tmp[17];
-    tmp[4] = tmp[14] * tmp[4];
+    tmp[4] = tmp[12] * tmp[4];
     tmp[3] = tmp[3] - tmp[4];
     tmp[2] = tmp[2] - tmp[3];
     tmp[1] = tmp[1] + tmp[2];
     tmp[2] = 392.40000000000003_f64;
-    tmp[2] = tmp[2] * tmp[14];
+    tmp[2] = tmp[2] * tmp[12];
     tmp[1] = tmp[1] - tmp[2];
     tmp[0] = tmp[1] + tmp[0];
     tau[1] = tmp[0];
@@ -801,6 +792,7 @@ pub fn hinf_torque(
 /// * `m`: M(q), symmetric positive definite (2x2 matrix, row-major, unit kg m^2)
 ///
 /// Total ops: 18 (add 4, cos 2, mul 10, sin 2)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn mass_matrix_param(
@@ -827,12 +819,10 @@ pub fn mass_matrix_param(
     tmp[0] = com[1];
     tmp[2] = tmp[3] * tmp[0];
     tmp[3] = q[0];
-    tmp[4] = libm::cos(tmp[3]);
+    (tmp[3], tmp[4]) = libm::sincos(tmp[3]);
     tmp[5] = q[1];
-    tmp[6] = libm::cos(tmp[5]);
+    (tmp[5], tmp[6]) = libm::sincos(tmp[5]);
     tmp[4] = tmp[4] * tmp[6];
-    tmp[3] = libm::sin(tmp[3]);
-    tmp[5] = libm::sin(tmp[5]);
     tmp[3] = tmp[3] * tmp[5];
     tmp[3] = tmp[4] + tmp[3];
     tmp[2] = tmp[2] * tmp[3];
@@ -862,6 +852,7 @@ pub fn mass_matrix_param(
 /// * `c`: C(q, q̇) (2x2 matrix, row-major, unit kg m^2/s)
 ///
 /// Total ops: 16 (cos 2, mul 10, sin 2, sub 2)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn coriolis_matrix_param(
@@ -883,21 +874,19 @@ pub fn coriolis_matrix_param(
     tmp[2] = com[1];
     tmp[1] = tmp[1] * tmp[2];
     tmp[2] = q[1];
-    tmp[3] = libm::sin(tmp[2]);
+    (tmp[2], tmp[3]) = libm::sincos(tmp[2]);
     tmp[4] = q[0];
-    tmp[5] = libm::cos(tmp[4]);
-    tmp[6] = tmp[3] * tmp[5];
-    tmp[2] = libm::cos(tmp[2]);
-    tmp[4] = libm::sin(tmp[4]);
-    tmp[7] = tmp[2] * tmp[4];
+    (tmp[4], tmp[5]) = libm::sincos(tmp[4]);
+    tmp[6] = tmp[2] * tmp[5];
+    tmp[7] = tmp[3] * tmp[4];
     tmp[6] = tmp[6] - tmp[7];
     tmp[6] = tmp[1] * tmp[6];
     tmp[7] = qd[0];
     tmp[6] = tmp[6] * tmp[7];
     c[1][0] = tmp[6];
-    tmp[2] = tmp[4] * tmp[2];
-    tmp[3] = tmp[5] * tmp[3];
-    tmp[2] = tmp[2] - tmp[3];
+    tmp[3] = tmp[4] * tmp[3];
+    tmp[2] = tmp[5] * tmp[2];
+    tmp[2] = tmp[3] - tmp[2];
     tmp[1] = tmp[1] * tmp[2];
     tmp[2] = qd[1];
     tmp[1] = tmp[1] * tmp[2];
@@ -922,6 +911,7 @@ pub fn coriolis_matrix_param(
 /// * `cqd`: C(q, q̇) q̇ (2-vector, unit N m)
 ///
 /// Total ops: 34 (add 2, cos 2, mul 23, sin 2, sub 5)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn coriolis_vector_param(
@@ -942,20 +932,18 @@ pub fn coriolis_vector_param(
     tmp[2] = com[1];
     tmp[1] = tmp[1] * tmp[2];
     tmp[2] = q[1];
-    tmp[3] = libm::sin(tmp[2]);
+    (tmp[2], tmp[3]) = libm::sincos(tmp[2]);
     tmp[4] = q[0];
-    tmp[5] = libm::cos(tmp[4]);
+    (tmp[4], tmp[5]) = libm::sincos(tmp[4]);
     tmp[6] = qd[0];
     tmp[7] = tmp[5] * tmp[6];
-    tmp[7] = tmp[3] * tmp[7];
-    tmp[4] = libm::sin(tmp[4]);
-    tmp[2] = libm::cos(tmp[2]);
-    tmp[8] = tmp[2] * tmp[0];
+    tmp[7] = tmp[2] * tmp[7];
+    tmp[8] = tmp[3] * tmp[0];
     tmp[8] = tmp[4] * tmp[8];
     tmp[7] = tmp[7] + tmp[8];
     tmp[8] = tmp[4] * tmp[6];
-    tmp[8] = tmp[2] * tmp[8];
-    tmp[9] = tmp[3] * tmp[0];
+    tmp[8] = tmp[3] * tmp[8];
+    tmp[9] = tmp[2] * tmp[0];
     tmp[9] = tmp[5] * tmp[9];
     tmp[8] = tmp[8] + tmp[9];
     tmp[7] = tmp[7] - tmp[8];
@@ -963,19 +951,19 @@ pub fn coriolis_vector_param(
     tmp[8] = tmp[0] * tmp[7];
     tmp[0] = tmp[6] * tmp[0];
     tmp[0] = tmp[1] * tmp[0];
-    tmp[1] = tmp[3] * tmp[0];
+    tmp[1] = tmp[2] * tmp[0];
     tmp[1] = tmp[5] * tmp[1];
-    tmp[9] = tmp[2] * tmp[0];
+    tmp[9] = tmp[3] * tmp[0];
     tmp[9] = tmp[4] * tmp[9];
     tmp[1] = tmp[1] - tmp[9];
     tmp[1] = tmp[8] - tmp[1];
     cqd[0] = tmp[1];
     tmp[1] = tmp[6] * tmp[7];
     tmp[4] = tmp[4] * tmp[0];
-    tmp[2] = tmp[2] * tmp[4];
+    tmp[3] = tmp[3] * tmp[4];
     tmp[0] = tmp[5] * tmp[0];
-    tmp[0] = tmp[3] * tmp[0];
-    tmp[0] = tmp[2] - tmp[0];
+    tmp[0] = tmp[2] * tmp[0];
+    tmp[0] = tmp[3] - tmp[0];
     tmp[0] = tmp[1] - tmp[0];
     cqd[1] = tmp[0];
     cqd
@@ -1050,6 +1038,7 @@ pub fn gravity_param(
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 61 (add 11, cos 2, mul 39, sin 2, sub 7)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -1079,12 +1068,10 @@ pub fn inverse_dynamics_param(
     tmp[5] = com[1];
     tmp[6] = tmp[4] * tmp[5];
     tmp[7] = q[0];
-    tmp[8] = libm::cos(tmp[7]);
+    (tmp[7], tmp[8]) = libm::sincos(tmp[7]);
     tmp[9] = q[1];
-    tmp[10] = libm::cos(tmp[9]);
+    (tmp[9], tmp[10]) = libm::sincos(tmp[9]);
     tmp[11] = tmp[8] * tmp[10];
-    tmp[7] = libm::sin(tmp[7]);
-    tmp[9] = libm::sin(tmp[9]);
     tmp[12] = tmp[7] * tmp[9];
     tmp[11] = tmp[11] + tmp[12];
     tmp[11] = tmp[6] * tmp[11];
@@ -1160,6 +1147,7 @@ pub fn inverse_dynamics_param(
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
 /// Total ops: 65 (add 9, cos 2, div 3, mul 38, sin 2, sq 1, sub 10)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn forward_dynamics_param(
@@ -1181,20 +1169,18 @@ pub fn forward_dynamics_param(
     tmp[5] = com[1];
     tmp[6] = tmp[4] * tmp[5];
     tmp[7] = q[1];
-    tmp[8] = libm::sin(tmp[7]);
+    (tmp[7], tmp[8]) = libm::sincos(tmp[7]);
     tmp[9] = q[0];
-    tmp[10] = libm::cos(tmp[9]);
+    (tmp[9], tmp[10]) = libm::sincos(tmp[9]);
     tmp[11] = qd[0];
     tmp[12] = tmp[10] * tmp[11];
-    tmp[12] = tmp[8] * tmp[12];
-    tmp[9] = libm::sin(tmp[9]);
-    tmp[7] = libm::cos(tmp[7]);
-    tmp[13] = tmp[7] * tmp[1];
+    tmp[12] = tmp[7] * tmp[12];
+    tmp[13] = tmp[8] * tmp[1];
     tmp[13] = tmp[9] * tmp[13];
     tmp[12] = tmp[12] + tmp[13];
     tmp[13] = tmp[9] * tmp[11];
-    tmp[13] = tmp[7] * tmp[13];
-    tmp[14] = tmp[8] * tmp[1];
+    tmp[13] = tmp[8] * tmp[13];
+    tmp[14] = tmp[7] * tmp[1];
     tmp[14] = tmp[10] * tmp[14];
     tmp[13] = tmp[13] + tmp[14];
     tmp[12] = tmp[12] - tmp[13];
@@ -1202,9 +1188,9 @@ pub fn forward_dynamics_param(
     tmp[13] = tmp[1] * tmp[12];
     tmp[1] = tmp[11] * tmp[1];
     tmp[1] = tmp[6] * tmp[1];
-    tmp[14] = tmp[8] * tmp[1];
+    tmp[14] = tmp[7] * tmp[1];
     tmp[14] = tmp[10] * tmp[14];
-    tmp[15] = tmp[7] * tmp[1];
+    tmp[15] = tmp[8] * tmp[1];
     tmp[15] = tmp[9] * tmp[15];
     tmp[14] = tmp[14] - tmp[15];
     tmp[13] = tmp[13] - tmp[14];
@@ -1223,23 +1209,23 @@ pub fn forward_dynamics_param(
     tmp[3] = tmp[4] * tmp[3];
     tmp[3] = tmp[14] + tmp[3];
     tmp[4] = tmp[0] / tmp[3];
-    tmp[14] = tmp[10] * tmp[7];
-    tmp[15] = tmp[9] * tmp[8];
+    tmp[14] = tmp[10] * tmp[8];
+    tmp[15] = tmp[9] * tmp[7];
     tmp[14] = tmp[14] + tmp[15];
     tmp[6] = tmp[6] * tmp[14];
     tmp[6] = tmp[6] / tmp[3];
     tmp[14] = tau[1];
     tmp[11] = tmp[11] * tmp[12];
     tmp[9] = tmp[9] * tmp[1];
-    tmp[7] = tmp[7] * tmp[9];
+    tmp[8] = tmp[8] * tmp[9];
     tmp[1] = tmp[10] * tmp[1];
-    tmp[1] = tmp[8] * tmp[1];
-    tmp[1] = tmp[7] - tmp[1];
+    tmp[1] = tmp[7] * tmp[1];
+    tmp[1] = tmp[8] - tmp[1];
     tmp[1] = tmp[11] - tmp[1];
     tmp[1] = tmp[14] - tmp[1];
     tmp[2] = tmp[2] * tmp[5];
-    tmp[7] = tmp[13] * tmp[2];
-    tmp[7] = tmp[8] * tmp[7];
+    tmp[8] = tmp[13] * tmp[2];
+    tmp[7] = tmp[7] * tmp[8];
     tmp[1] = tmp[1] + tmp[7];
     tmp[0] = tmp[6] * tmp[0];
     tmp[0] = tmp[1] - tmp[0];
@@ -1273,6 +1259,7 @@ pub fn forward_dynamics_param(
 /// * `t`: kinetic energy (scalar, unit J)
 ///
 /// Total ops: 34 (add 6, cos 2, mul 24, sin 2)
+/// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -1302,12 +1289,10 @@ pub fn kinetic_energy_param(
     tmp[5] = com[1];
     tmp[4] = tmp[4] * tmp[5];
     tmp[6] = q[0];
-    tmp[7] = libm::cos(tmp[6]);
+    (tmp[6], tmp[7]) = libm::sincos(tmp[6]);
     tmp[8] = q[1];
-    tmp[9] = libm::cos(tmp[8]);
+    (tmp[8], tmp[9]) = libm::sincos(tmp[8]);
     tmp[7] = tmp[7] * tmp[9];
-    tmp[6] = libm::sin(tmp[6]);
-    tmp[8] = libm::sin(tmp[8]);
     tmp[6] = tmp[6] * tmp[8];
     tmp[6] = tmp[7] + tmp[6];
     tmp[4] = tmp[4] * tmp[6];

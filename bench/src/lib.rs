@@ -1,0 +1,91 @@
+//! Bench-only: CasADi's own C code for the benchmarked functions, behind a small safe wrapper,
+//! so criterion can run it beside hinfgen's generated Rust on the same inputs.
+
+use std::ffi::{CString, c_char, c_int};
+
+type EvalFn = unsafe extern "C" fn(*const *const f64, *mut *mut f64, *mut i64, *mut f64, c_int) -> c_int;
+type WorkFn = unsafe extern "C" fn(*mut i64, *mut i64, *mut i64, *mut i64) -> c_int;
+
+#[repr(C)]
+struct Entry {
+    name: *const c_char,
+    eval: Option<EvalFn>,
+    work: Option<WorkFn>,
+}
+
+unsafe extern "C" {
+    /// bench/casadi_c/registry.c: the function table, by `<arm>_<function>`.
+    fn hinfgen_casadi_lookup(name: *const c_char) -> *const Entry;
+}
+
+/// One CasADi-generated C function with its work arrays.
+pub struct CasadiFn {
+    eval: EvalFn,
+    args: Vec<*const f64>,
+    res: Vec<*mut f64>,
+    iw: Vec<i64>,
+    w: Vec<f64>,
+}
+
+impl CasadiFn {
+    /// The C function `<arm>_<function>`, or None if the registry does not have it.
+    pub fn new(symbol: &str) -> Option<Self> {
+        let name = CString::new(symbol).ok()?;
+        // SAFETY: the registry is a static, null-terminated table of valid entries.
+        let entry = unsafe { hinfgen_casadi_lookup(name.as_ptr()).as_ref()? };
+        let (eval, work) = (entry.eval?, entry.work?);
+        let (mut sz_arg, mut sz_res, mut sz_iw, mut sz_w) = (0i64, 0i64, 0i64, 0i64);
+        // SAFETY: CasADi's *_work writes the four sizes and nothing else.
+        unsafe { work(&mut sz_arg, &mut sz_res, &mut sz_iw, &mut sz_w) };
+        Some(CasadiFn {
+            eval,
+            args: vec![std::ptr::null(); sz_arg as usize],
+            res: vec![std::ptr::null_mut(); sz_res as usize],
+            iw: vec![0; sz_iw as usize],
+            w: vec![0.0; sz_w as usize],
+        })
+    }
+
+    /// Evaluate with dense column-major inputs into one dense column-major output.
+    ///
+    /// Panics if the slices are shorter than the function's ports (checked by the caller's
+    /// shapes; CasADi reads exactly the dense sizes).
+    #[inline]
+    pub fn call(&mut self, inputs: &[&[f64]], out: &mut [f64]) {
+        assert!(inputs.len() <= self.args.len() && !self.res.is_empty());
+        for (slot, x) in self.args.iter_mut().zip(inputs) {
+            *slot = x.as_ptr();
+        }
+        self.res[0] = out.as_mut_ptr();
+        // SAFETY: the pointers address live slices of the function's dense input and output
+        // sizes, and the work arrays have the sizes CasADi asked for.
+        unsafe { (self.eval)(self.args.as_ptr(), self.res.as_mut_ptr(), self.iw.as_mut_ptr(), self.w.as_mut_ptr(), 0) };
+    }
+}
+
+/// A pool of seeded states that benchmarks cycle through (no single repeated state).
+pub struct Pool<const N: usize> {
+    pub q: Vec<[f64; N]>,
+    pub qd: Vec<[f64; N]>,
+    pub qdd: Vec<[f64; N]>,
+    pub tau: Vec<[f64; N]>,
+    pub q_ref: Vec<[f64; N]>,
+    pub qd_ref: Vec<[f64; N]>,
+}
+
+/// Size of the state pool.
+pub const POOL: usize = 1024;
+
+impl<const N: usize> Pool<N> {
+    pub fn new(seed: u64) -> Self {
+        let mut rng = hinfgen::rng::Rng::new(seed);
+        let mut v = |lo: f64, hi: f64| (0..POOL).map(|_| rng.vector::<N>(lo, hi)).collect::<Vec<_>>();
+        let pi = std::f64::consts::PI;
+        Pool { q: v(-pi, pi), qd: v(-2.0, 2.0), qdd: v(-5.0, 5.0), tau: v(-50.0, 50.0), q_ref: v(-pi, pi), qd_ref: v(-2.0, 2.0) }
+    }
+}
+
+/// Row-major matrix -> column-major values.
+pub fn col_major<const N: usize>(m: &[[f64; N]; N]) -> Vec<f64> {
+    (0..N * N).map(|k| m[k % N][k / N]).collect()
+}
