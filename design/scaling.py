@@ -27,6 +27,10 @@ from .optable import general_arm
 NS = [2, 3, 4, 5, 6, 7, 8, 10, 12]
 TIMED = ("mass_matrix", "inverse_dynamics", "forward_dynamics", "hinf_torque")
 DERIVE_LIMIT_S = 60.0
+# A planar recursive Newton–Euler pass costs about 45 flops and one sincos per link (our count:
+# ~23 in the forward pass for the joint and centre-of-mass accelerations, ~20 backward for force
+# and moment, 2 for the angle sums). An estimate to compare op counts with, not a measurement.
+RNEA_FLOPS_PER_LINK = 45
 
 HARNESS = Path(__file__).with_name("scaling_harness.rs")  # {ARM} and N are filled in per arm
 
@@ -87,7 +91,8 @@ def plot(rows: list[dict], out: Path) -> None:
     for f in TIMED:
         axes[0].loglog(ns, [r["ops"][f] for r in rows], "o-", label=f)
         axes[1].loglog(ns, [r["ns"][f] for r in rows], "o-", label=f)
-    axes[0].loglog(ns, [30 * n for n in ns], "k--", label="≈30 n (recursive Newton–Euler, estimate)")
+    axes[0].loglog(ns, [RNEA_FLOPS_PER_LINK * n for n in ns], "k--",
+                   label=f"≈{RNEA_FLOPS_PER_LINK} n: planar recursive Newton–Euler (estimate)")
     axes[0].set(xlabel="links n", ylabel="operations after CSE", title="Op count")
     axes[1].set(xlabel="links n", ylabel="ns per call", title="Generated Rust, time per call")
     for ax in axes:
@@ -101,6 +106,9 @@ def plot(rows: list[dict], out: Path) -> None:
 
 def main() -> int:
     root = Path.cwd()
+    if "--plot-only" in sys.argv:  # redraw docs/scaling.{svg,png} from docs/scaling.json
+        plot(json.loads((root / "docs/scaling.json").read_text()), root / "docs")
+        return 0
     if not (root / "target/release/hinfgen-codegen").exists():
         print("error: build the codegen first (`make build`)", file=sys.stderr)
         return 1
