@@ -12,7 +12,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .bench_report import ARMS, FUNCTIONS, cpu, tool_version
+from .bench_report import ARMS, FUNCTIONS, cpu, replace_block, tool_version
 
 START, END = "<!-- callgrind:start -->", "<!-- callgrind:end -->"
 DRIVER = Path("target/release/callgrind_driver")
@@ -60,13 +60,7 @@ def main() -> int:
         + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
         END,
     ])
-    readme = Path("README.md")
-    s = readme.read_text(encoding="utf-8")
-    if START in s and END in s:
-        s = re.sub(re.escape(START) + ".*?" + re.escape(END), lambda _: text, s, flags=re.S)
-    else:
-        s = s.rstrip("\n") + "\n\n" + text + "\n"
-    readme.write_text(s, encoding="utf-8")
+    replace_block(text, START, END)
     print(text)
     return 0
 

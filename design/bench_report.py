@@ -62,6 +62,16 @@ def table(root: Path) -> tuple[str, list[tuple[str, str, float]]]:
     return "\n".join(rows), ratios
 
 
+def replace_block(text: str, start: str, end: str, path: Path = Path("README.md")) -> None:
+    """Replace the README's block between the markers `start` and `end` (append it if absent)."""
+    s = path.read_text(encoding="utf-8")
+    if start in s and end in s:
+        s = re.sub(re.escape(start) + ".*?" + re.escape(end), lambda _: text, s, flags=re.S)
+    else:
+        s = s.rstrip("\n") + "\n\n" + text + "\n"
+    path.write_text(s, encoding="utf-8")
+
+
 def main() -> int:
     root = Path("target/criterion")
     body, ratios = table(root)
@@ -83,13 +93,7 @@ def main() -> int:
         + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
         END,
     ])
-    readme = Path("README.md")
-    s = readme.read_text(encoding="utf-8")
-    if START in s and END in s:
-        s = re.sub(re.escape(START) + ".*?" + re.escape(END), lambda _: text, s, flags=re.S)
-    else:
-        s = s.rstrip("\n") + "\n\n" + text + "\n"
-    readme.write_text(s, encoding="utf-8")
+    replace_block(text, START, END)
     print(text)
     return 0
 

@@ -7,26 +7,19 @@ use std::collections::BTreeMap;
 use hinfgen::{Arm, Params};
 use serde::Deserialize;
 
-/// A small seeded generator (SplitMix64): the tests need reproducible states, not statistics.
-pub struct Rng(u64);
+/// The seeded generator of the crate, with a helper for perturbed plants.
+pub struct Rng(hinfgen::rng::Rng);
 
 impl Rng {
     pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        Rng(hinfgen::rng::Rng::new(seed))
     }
     /// Uniform in [lo, hi).
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+        self.0.uniform(lo, hi)
     }
     pub fn vector<const N: usize>(&mut self, lo: f64, hi: f64) -> [f64; N] {
-        core::array::from_fn(|_| self.uniform(lo, hi))
+        self.0.vector(lo, hi)
     }
     /// A plant that differs from the nominal model: every parameter scaled by 0.7..1.3.
     pub fn params<const N: usize>(&mut self, nominal: &Params<N>) -> Params<N> {
