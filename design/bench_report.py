@@ -47,8 +47,8 @@ def cpu() -> str:
 def table(root: Path) -> tuple[str, list[tuple[str, str, float]]]:
     rows, ratios = [], []
     head = "| arm | " + " | ".join(FUNCTIONS) + " |"
-    rows.append(head)
-    rows.append("|---|" + "---|" * len(FUNCTIONS))
+    rows.append(head[:-1] + "| inverse_dynamics, recursive Newton–Euler [ns] (symbolic / RNEA) |")
+    rows.append("|---|" + "---|" * (len(FUNCTIONS) + 1))
     for arm in ARMS:
         cells = []
         for f in FUNCTIONS:
@@ -58,6 +58,9 @@ def table(root: Path) -> tuple[str, list[tuple[str, str, float]]]:
                 continue
             ratios.append((arm, f, r / c))
             cells.append(f"{r:.1f} / {c:.1f} = **{r / c:.2f}**")
+        rnea = median_ns(root, f"{arm}.inverse_dynamics_rnea", "rust")
+        sym = median_ns(root, f"{arm}.inverse_dynamics", "rust")
+        cells.append("–" if rnea is None or sym is None else f"{rnea:.1f} ({sym / rnea:.2f})")
         rows.append(f"| {arm} | " + " | ".join(cells) + " |")
     return "\n".join(rows), ratios
 

@@ -22,6 +22,12 @@ pub trait Arm<const N: usize> {
     const NAME: &'static str;
     /// The nominal parameters the controllers were designed with.
     const NOMINAL: Params<N>;
+    /// Whether q are relative joint angles (absolute link angles otherwise).
+    const RELATIVE_ANGLES: bool;
+    /// A point at distance d along a link at absolute angle θ sits at height d cos(θ + offset).
+    const ANGLE_OFFSET: f64;
+    /// Gravitational acceleration of the model [m/s²].
+    const GRAVITY: f64;
     /// Control weight r of the H-infinity law the generated `hinf_*` functions use.
     const R: f64;
     /// β* of the certificate (see ../shared/design/hinf.md).
@@ -96,6 +102,9 @@ macro_rules! impl_arm {
                 com: g::$module::COM,
                 inertia: g::$module::INERTIA,
             };
+            const RELATIVE_ANGLES: bool = g::$module::RELATIVE_ANGLES;
+            const ANGLE_OFFSET: f64 = g::$module::ANGLE_OFFSET;
+            const GRAVITY: f64 = g::$module::GRAVITY;
             const R: f64 = g::$module::R;
             const BETA_STAR: f64 = g::$module::BETA_STAR;
             const GAMMA_STAR: f64 = g::$module::GAMMA_STAR;

@@ -10,6 +10,7 @@ pub mod disturbance;
 pub mod friction;
 pub mod integrate;
 pub mod report;
+pub mod rnea;
 pub mod rng;
 pub mod sim;
 pub mod study;

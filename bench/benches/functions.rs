@@ -59,6 +59,23 @@ macro_rules! bench_arm {
         pair(c, arm, "computed_torque", n, |k| a::computed_torque(&p.q[k], &p.qd[k], &p.q_ref[k], &p.qd_ref[k], &p.qdd[k]), |k| {
             [&p.q[k][..], &p.qd[k][..], &p.q_ref[k][..], &p.qd_ref[k][..], &p.qdd[k][..]]
         });
+        // The O(n) recursive Newton–Euler inverse dynamics on the same states, for the crossover.
+        let chain = hinfgen::rnea::Chain {
+            relative_angles: a::RELATIVE_ANGLES,
+            angle_offset: a::ANGLE_OFFSET,
+            gravity: a::GRAVITY,
+            params: hinfgen::Params { mass: a::MASS, length: a::LENGTH, com: a::COM, inertia: a::INERTIA },
+        };
+        let mut g = c.benchmark_group(format!("{arm}.inverse_dynamics_rnea"));
+        let mut i = 0usize;
+        g.bench_function("rust", |b| {
+            b.iter(|| {
+                let k = black_box(i % POOL);
+                i += 1;
+                black_box(chain.inverse_dynamics(&p.q[k], &p.qd[k], &p.qdd[k]))
+            })
+        });
+        g.finish();
         pair(c, arm, "hinf_torque", n, |k| a::hinf_torque(&p.q[k], &p.qd[k], &p.q_ref[k], &p.qd_ref[k], &p.qdd[k]), |k| {
             [&p.q[k][..], &p.qd[k][..], &p.q_ref[k][..], &p.qd_ref[k][..], &p.qdd[k][..]]
         });

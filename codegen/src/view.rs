@@ -497,6 +497,27 @@ pub fn module_view(ir: &Ir, display_path: &str, template: &str) -> ModuleView {
             ty: "f64".to_owned(),
             value: f64_literal(arm.gravity.magnitude),
         });
+        constants.push(ConstView {
+            doc: vec!["Whether q are relative joint angles (true) or absolute link angles (false).".to_owned()],
+            name: "RELATIVE_ANGLES".to_owned(),
+            ty: "bool".to_owned(),
+            value: (arm.angles == "relative").to_string(),
+        });
+        // Height of a point at distance d along a link at absolute angle θ: d cos(θ + offset).
+        let offset = match arm.gravity.reference.as_str() {
+            "down" => std::f64::consts::PI,
+            "horizontal" => -std::f64::consts::FRAC_PI_2,
+            _ => 0.0,
+        };
+        constants.push(ConstView {
+            doc: vec![
+                format!("Angle zero points {}: a point at distance d along a link at absolute angle θ", arm.gravity.reference),
+                "sits at height d cos(θ + ANGLE_OFFSET) (unit rad).".to_owned(),
+            ],
+            name: "ANGLE_OFFSET".to_owned(),
+            ty: "f64".to_owned(),
+            value: f64_literal(offset),
+        });
         constants.extend(controller_constants(c));
         constants.extend(certificate_constants(cert));
     }

@@ -22,6 +22,13 @@ pub const INERTIA: [f64; 3] = [0.0833333333333333_f64, 0.04_f64, 0.015_f64];
 /// Gravitational acceleration of the model (unit m/s^2).
 pub const GRAVITY: f64 = 9.81_f64;
 
+/// Whether q are relative joint angles (true) or absolute link angles (false).
+pub const RELATIVE_ANGLES: bool = true;
+
+/// Angle zero points horizontal: a point at distance d along a link at absolute angle θ
+/// sits at height d cos(θ + ANGLE_OFFSET) (unit rad).
+pub const ANGLE_OFFSET: f64 = -1.5707963267948966_f64;
+
 /// Position gain K_p of eq. (7), symmetric positive definite (unit 1/s^2).
 pub const KP: [[f64; 3]; 3] = [
     [100.0_f64, 0.0_f64, 0.0_f64],

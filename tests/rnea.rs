@@ -1,0 +1,31 @@
+//! The recursive Newton–Euler algorithm against the generated (symbolically derived) inverse
+//! dynamics, for every arm and perturbed plants: two independent derivations, one answer.
+
+mod common;
+
+use common::{Rng, rel_err};
+use hinfgen::Arm;
+use hinfgen::rnea::Chain;
+
+fn check<A: Arm<N>, const N: usize>() {
+    let mut rng = Rng::new(77 + N as u64);
+    for _ in 0..500 {
+        let p = rng.params(&A::NOMINAL);
+        let chain = Chain { relative_angles: A::RELATIVE_ANGLES, angle_offset: A::ANGLE_OFFSET, gravity: A::GRAVITY, params: p };
+        let (q, qd, qdd): ([f64; N], [f64; N], [f64; N]) = (rng.vector(-3.2, 3.2), rng.vector(-3.0, 3.0), rng.vector(-10.0, 10.0));
+        let want = A::inverse_dynamics_param(&q, &qd, &qdd, &p);
+        let got = chain.inverse_dynamics(&q, &qd, &qdd);
+        assert!(rel_err(&got, &want) <= 1e-12, "{}: RNEA {got:?} vs generated {want:?}", A::NAME);
+    }
+}
+
+macro_rules! rnea_test {
+    ($module:ident, $ty:ident, $n:literal) => {
+        #[test]
+        fn $module() {
+            check::<hinfgen::arm::$ty, $n>();
+        }
+    };
+}
+
+hinfgen_generated::for_each_arm!(rnea_test);
