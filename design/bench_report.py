@@ -16,7 +16,9 @@ from pathlib import Path
 
 FUNCTIONS = ("mass_matrix", "coriolis_vector", "gravity", "inverse_dynamics", "forward_dynamics",
              "computed_torque", "hinf_torque")
-ARMS = ["paper_2link"] + [f"general_{n}link" for n in range(2, 9)]
+# The paper's arm, then every benchmark arm in bench/arms (by number of links).
+ARMS = ["paper_2link"] + sorted((p.stem for p in Path("bench/arms").glob("*.toml")),
+                                key=lambda name: (len(name), name))
 START, END = "<!-- bench-report:start -->", "<!-- bench-report:end -->"
 
 

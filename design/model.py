@@ -32,14 +32,14 @@ class Params:
     gravity: float  # [m/s^2]
 
 
-def _direction(theta: ca.SX, reference: str) -> tuple[ca.SX, ca.SX]:
-    """Unit vector (horizontal, upward) along a link at absolute angle theta."""
+def _direction(s: ca.SX, c: ca.SX, reference: str) -> tuple[ca.SX, ca.SX]:
+    """Unit vector (horizontal, upward) along a link whose absolute angle has sine s, cosine c."""
     if reference == "up":
-        return ca.sin(theta), ca.cos(theta)
+        return s, c
     if reference == "down":
-        return ca.sin(theta), -ca.cos(theta)
+        return s, -c
     if reference == "horizontal":
-        return ca.cos(theta), ca.sin(theta)
+        return c, s
     raise ValueError(f"unknown reference direction {reference!r}")
 
 
@@ -74,7 +74,7 @@ def energies_geometric(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: s
     jx, jy = 0, 0  # the joint of link i sits at the sum of the full vectors of links 0..i-1
     kinetic, potential = 0, 0
     for i in range(n):
-        ux, uy = _direction(thetas[i], reference)
+        ux, uy = _direction(ca.sin(thetas[i]), ca.cos(thetas[i]), reference)
         cx, cy = jx + p.com[i] * ux, jy + p.com[i] * uy
         v = ca.jtimes(ca.vertcat(cx, cy), q, qd)  # centre-of-mass velocity = J(q) q̇
         kinetic = kinetic + 0.5 * p.mass[i] * ca.dot(v, v)
@@ -126,7 +126,7 @@ def energies(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Ene
     potential = 0
     if p.gravity != 0.0:
         for j in range(n):
-            _, uy = (s[j], c[j]) if reference == "up" else ((s[j], -c[j]) if reference == "down" else (c[j], s[j]))
+            _, uy = _direction(s[j], c[j], reference)
             weight = p.mass[j] * p.com[j]
             for i in range(j + 1, n):
                 weight = weight + p.mass[i] * p.length[j]

@@ -179,11 +179,11 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
     }
 
     fn command(&self, t: f64, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
-        self.command_side(t, q, qd, false)
+        self.command_for(&self.s.trajectory.at(t), q, qd)
     }
 
-    fn command_side(&self, t: f64, q: &[f64; N], qd: &[f64; N], left: bool) -> Command<N> {
-        let r = self.reference(t, left);
+    /// The controller's output for reference `r` (evaluated once by the caller).
+    fn command_for(&self, r: &crate::trajectory::Reference<N>, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
         let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd);
         match self.s.law {
             Law::ComputedTorque => Command { tau: tau_ctc, u: [0.0; N] },
@@ -214,14 +214,14 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
     /// ẋ given the command (held or fresh). `left`: the stage sits at the end of its step and
     /// takes the reference's left limit there.
     fn rate(&self, t: f64, x: &X<N>, held: Option<&Command<N>>, left: bool) -> X<N> {
+        let r = self.reference(t, left);
         let cmd = match held {
             Some(c) => *c,
-            None => self.command_side(t, &x.q, &x.qd, left),
+            None => self.command_for(&r, &x.q, &x.qd),
         };
         let w = self.disturbance(t, x);
         let net: [f64; N] = core::array::from_fn(|i| cmd.tau[i] - w[i]);
         let qdd = A::forward_dynamics_param(&x.q, &x.qd, &net, &self.s.plant);
-        let r = self.reference(t, left);
         let e: [f64; N] = core::array::from_fn(|i| r.q[i] - x.q[i]);
         let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - x.qd[i]);
         let u2: f64 = cmd.u.iter().map(|v| v * v).sum();
@@ -236,8 +236,8 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
     }
 
     fn sample(&self, t: f64, x: &X<N>, held: Option<&Command<N>>) -> Sample<N> {
-        let cmd = held.copied().unwrap_or_else(|| self.command(t, &x.q, &x.qd));
         let r = self.s.trajectory.at(t);
+        let cmd = held.copied().unwrap_or_else(|| self.command_for(&r, &x.q, &x.qd));
         Sample {
             t,
             q: x.q,

@@ -84,13 +84,13 @@ macro_rules! bench_arm {
 
 fn functions(c: &mut Criterion) {
     bench_arm!(c, paper_2link, hinfgen_generated::paper_2link, 2);
-    bench_arm!(c, general_2link, hinfgen_bench_arms::general_2link, 2);
-    bench_arm!(c, general_3link, hinfgen_bench_arms::general_3link, 3);
-    bench_arm!(c, general_4link, hinfgen_bench_arms::general_4link, 4);
-    bench_arm!(c, general_5link, hinfgen_bench_arms::general_5link, 5);
-    bench_arm!(c, general_6link, hinfgen_bench_arms::general_6link, 6);
-    bench_arm!(c, general_7link, hinfgen_bench_arms::general_7link, 7);
-    bench_arm!(c, general_8link, hinfgen_bench_arms::general_8link, 8);
+    // Every arm of bench/arms, as codegen listed them.
+    macro_rules! bench_general {
+        ($module:ident, $ty:ident, $n:literal) => {
+            bench_arm!(c, $module, hinfgen_bench_arms::$module, $n)
+        };
+    }
+    hinfgen_bench_arms::for_each_arm!(bench_general);
 }
 
 fn config() -> Criterion {

@@ -40,10 +40,12 @@ macro_rules! check_arm {
 }
 
 check_arm!(paper_2link, paper_2link, hinfgen_generated::paper_2link, 2);
-check_arm!(general_2link, general_2link, hinfgen_bench_arms::general_2link, 2);
-check_arm!(general_3link, general_3link, hinfgen_bench_arms::general_3link, 3);
-check_arm!(general_4link, general_4link, hinfgen_bench_arms::general_4link, 4);
-check_arm!(general_5link, general_5link, hinfgen_bench_arms::general_5link, 5);
-check_arm!(general_6link, general_6link, hinfgen_bench_arms::general_6link, 6);
-check_arm!(general_7link, general_7link, hinfgen_bench_arms::general_7link, 7);
-check_arm!(general_8link, general_8link, hinfgen_bench_arms::general_8link, 8);
+
+/// Every arm of bench/arms, as codegen listed them.
+macro_rules! check_general {
+    ($module:ident, $ty:ident, $n:literal) => {
+        check_arm!($module, $module, hinfgen_bench_arms::$module, $n);
+    };
+}
+
+hinfgen_bench_arms::for_each_arm!(check_general);

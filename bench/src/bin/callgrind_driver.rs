@@ -61,18 +61,20 @@ fn main() {
     };
     let iters: usize = iters.parse().expect("ITERATIONS");
     let (f, side) = (f.as_str(), side.as_str());
-    match arm.as_str() {
-        "paper_2link" => arm!(paper_2link, hinfgen_generated::paper_2link, 2, f, side, iters),
-        "general_2link" => arm!(general_2link, hinfgen_bench_arms::general_2link, 2, f, side, iters),
-        "general_3link" => arm!(general_3link, hinfgen_bench_arms::general_3link, 3, f, side, iters),
-        "general_4link" => arm!(general_4link, hinfgen_bench_arms::general_4link, 4, f, side, iters),
-        "general_5link" => arm!(general_5link, hinfgen_bench_arms::general_5link, 5, f, side, iters),
-        "general_6link" => arm!(general_6link, hinfgen_bench_arms::general_6link, 6, f, side, iters),
-        "general_7link" => arm!(general_7link, hinfgen_bench_arms::general_7link, 7, f, side, iters),
-        "general_8link" => arm!(general_8link, hinfgen_bench_arms::general_8link, 8, f, side, iters),
-        other => {
-            eprintln!("unknown arm {other}");
-            std::process::exit(2);
-        }
+    if arm == "paper_2link" {
+        arm!(paper_2link, hinfgen_generated::paper_2link, 2, f, side, iters);
+        return;
     }
+    // Every arm of bench/arms, as codegen listed them.
+    macro_rules! try_general {
+        ($module:ident, $ty:ident, $n:literal) => {
+            if arm == stringify!($module) {
+                arm!($module, hinfgen_bench_arms::$module, $n, f, side, iters);
+                return;
+            }
+        };
+    }
+    hinfgen_bench_arms::for_each_arm!(try_general);
+    eprintln!("unknown arm {arm}");
+    std::process::exit(2);
 }
