@@ -1,133 +1,185 @@
 # hinfgen: one documented verb per artefact. `make help` lists them.
 #
-#   make                 set up, design every arm, generate the Rust crate, build it
-#   make ARM=design/arms/x.toml   the same for one arm only
-#   make test            every test: Python (pytest, ruff) and Rust (cargo test, clippy), freshness
-#   make check           fail if the committed IR or generated code is stale
-#   make review          review changed snapshots (cargo insta review)
+#   make                          set up, design every arm, generate the Rust crate, run the paper's study
+#   make ARM=design/arms/x.toml   iterate on one arm: derive it, generate, compile and test just that arm
+#   make test                     every test and gate: pytest, cargo test, fmt, ruff, mypy, clippy, freshness
+#   make check                    fail if the committed IR or generated code is stale
+#   make review                   review changed snapshots (cargo insta review)
 
 SHELL := bash
 .SHELLFLAGS := -eu -o pipefail -c
 .DEFAULT_GOAL := all
 .DELETE_ON_ERROR:
+MAKEFLAGS += --no-print-directory
 
 PYTHON_BOOT ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 ARM ?=
-ARMS := $(if $(ARM),$(ARM),$(sort $(wildcard design/arms/*.toml)))
+ALL_ARMS := $(sort $(wildcard design/arms/*.toml))
+ARMS := $(if $(ARM),$(ARM),$(ALL_ARMS))
+ARM_NAMES := $(notdir $(basename $(ARMS)))
 IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
-DESIGN_SRC := $(wildcard design/*.py)
-BENCH_ARMS := $(sort $(wildcard bench/arms/*.toml))
-BENCH_IR := $(patsubst bench/arms/%.toml,bench/ir/%.json,$(BENCH_ARMS))
+ALL_IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ALL_ARMS))
+# Exactly the files an arm's IR is derived from (tools/ and the fixture generator are not).
+DESIGN_SRC := $(addprefix design/,__init__.py __main__.py config.py control.py functions.py hinf.py ir.py \
+  model.py reference.py report.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
+CODEGEN := target/release/hinfgen-codegen
+HINFGEN := target/release/hinfgen
+STUDY := design/studies/paper.toml
+comma := ,
+empty :=
+space := $(empty) $(empty)
 
-.PHONY: all help venv design generate fixtures op-table build summary study bench bench-scipy bench-generate bench-report scaling bench-callgrind test test-python test-rust lint check review clean
+# Benchmark inputs are derived on demand into an ignored folder, never committed.
+BENCH := target/bench
+BENCH_NS := 2 3 4 5 6 7 8
+# Random arms of the sweep in `make test` (seed, links), and of `make sweep` (n = 2..10).
+SWEEP_SEED ?= 7
+SWEEP_NS ?= 2 5 8
 
-all: study ## design, generate, build, and run the paper's study into report/ (the default)
-	@echo "hinfgen: generated crate is up to date for: $(notdir $(basename $(ARMS))); report in report/report.md"
+.PHONY: all help venv design generate iterate fixtures op-table build summary study bench bench-generate \
+  bench-test bench-scipy bench-report scaling bench-callgrind sweep test test-python test-rust test-sweep lint \
+  check review clean FORCE
 
-summary: $(VENV)/.installed ## print the paper arm's P, certificate and op counts from its IR
-	@$(PY) -m design summary design/ir/paper_2link.json
-
-study: build ## the main job: the paper's study (Table 1, Figures 1-10, the H-inf battery) into report/
-	@$(PY) -m design summary design/ir/paper_2link.json
-	./target/release/hinfgen study design/studies/paper.toml --out report
+all: $(if $(ARM),iterate,study) ## design, generate, build, run the paper's study (with ARM=: `make iterate`)
 
 help: ## list the verbs
-	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 16
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 18
 
-venv: $(VENV)/.installed ## the Python environment with pinned casadi, numpy, scipy
+venv: $(VENV)/.installed ## the Python environment: design/ installed editable with pinned casadi, numpy, scipy
 
-$(VENV)/.installed: design/requirements.txt
+$(VENV)/.installed: pyproject.toml
 	$(PYTHON_BOOT) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -r design/requirements.txt
+	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev]'
 	touch $@
 
-design: $(IR) ## derive the IR (design/ir/<arm>.json) of every arm, or of ARM
+design: $(IR) ## derive the IR (design/ir/<arm>.json, .reference.json, .report.md) of every arm, or of ARM
 
-# The derivation prints P and the op counts of every function.
-design/ir/%.json: design/arms/%.toml $(DESIGN_SRC) $(VENV)/.installed
+# One derivation writes all three files of an arm (a grouped pattern rule).
+design/ir/%.json design/ir/%.reference.json design/ir/%.report.md: design/arms/%.toml $(DESIGN_SRC) | $(VENV)/.installed
 	$(PY) -m design build $<
 
-generate: generated/src/lib.rs ## render the IR into generated/ (askama + prettyplease)
-
-generated/src/lib.rs: $(IR) $(wildcard design/ir/*.json) $(CODEGEN_SRC)
-	$(CARGO) run --quiet --release -p hinfgen-codegen -- --ir design/ir --out generated
+$(CODEGEN): $(CODEGEN_SRC)
+	$(CARGO) build --quiet --release -p hinfgen-codegen
 	@touch $@
 
-fixtures: $(VENV)/.installed ## regenerate codegen's printer-coverage test fixture
+generate: generated/src/lib.rs ## render the IR into generated/ (askama + prettyplease); unchanged files are not rewritten
+
+generated/src/lib.rs: $(ALL_IR) $(CODEGEN)
+	$(CODEGEN) --ir design/ir --out generated
+	@touch $@
+
+# Compile and test only the arms of ARM: the generated crate is built with just their features.
+iterate: generate ## with ARM=: compile that arm alone and run its cross-check and physics tests
+	$(CARGO) test --quiet --release -p hinfgen-check --no-default-features \
+	  --features $(subst $(space),$(comma),$(addprefix hinfgen-generated/,$(ARM_NAMES)))
+
+build: generate ## build the simulator and study runner (the hinfgen binary)
+	$(CARGO) build --release -p hinfgen
+
+study: build ## the main job: the paper's study (Table 1, Figures, the H-inf battery) into report/, when its inputs changed
+	@$(MAKE) report/.done
+
+report/.done: $(HINFGEN) $(STUDY) design/ir/paper_2link.json
+	@$(PY) -m design summary design/ir/paper_2link.json
+	$(HINFGEN) study $(STUDY) --out report
+	@touch $@
+
+summary: | $(VENV)/.installed ## print the paper arm's P, certificate and op counts from its IR
+	@$(PY) -m design summary design/ir/paper_2link.json
+
+fixtures: | $(VENV)/.installed ## regenerate codegen's printer-coverage test fixture
 	$(PY) -m design fixture --out codegen/tests/fixtures
-	$(CARGO) run --quiet --release -p hinfgen-codegen -- --module codegen/tests/fixtures/printer_coverage.json \
-	  > codegen/tests/fixtures/printer_coverage.rs.tmp
+	$(MAKE) $(CODEGEN)
+	$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json > codegen/tests/fixtures/printer_coverage.rs.tmp
 	mv codegen/tests/fixtures/printer_coverage.rs.tmp codegen/tests/fixtures/printer_coverage.rs
 
-op-table: $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8 (Markdown)
-	$(PY) -m design.optable
+op-table: | $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8 (Markdown)
+	$(PY) -m tools.optable
 
-bench-generate: bench/generated/src/lib.rs bench/casadi_c/registry.c ## the benchmark arms' IR, Rust and CasADi C
+# ---------------------------------------------------------------------------------------------
+# Benchmarks: everything they need is derived into target/bench on demand.
 
-bench/ir/%.json: bench/arms/%.toml $(DESIGN_SRC) $(VENV)/.installed
-	$(PY) -m design build --quiet --no-reference --out bench/ir $<
-
-bench/generated/src/lib.rs: $(BENCH_IR) $(CODEGEN_SRC)
-	$(CARGO) run --quiet --release -p hinfgen-codegen -- --ir bench/ir --out bench/generated \
-	  --crate-name hinfgen-bench-arms --arm-dir bench/arms
+$(BENCH)/arms/.done: tools/arms.py | $(VENV)/.installed
+	rm -rf $(BENCH)/arms
+	$(PY) -m tools.arms --out $(BENCH)/arms --general $(BENCH_NS)
 	@touch $@
 
-bench/casadi_c/registry.c: design/arms/paper_2link.toml $(BENCH_ARMS) $(DESIGN_SRC) $(VENV)/.installed
-	$(PY) -m design cgen design/arms/paper_2link.toml $(BENCH_ARMS) --out bench/casadi_c
+$(BENCH)/ir/.done: $(BENCH)/arms/.done $(DESIGN_SRC)
+	$(PY) -m design build --quiet --no-reference --out $(BENCH)/ir $(BENCH)/arms/*.toml
+	@touch $@
+
+$(BENCH)/generated/src/lib.rs: $(BENCH)/ir/.done $(CODEGEN)
+	$(CODEGEN) --ir $(BENCH)/ir --out $(BENCH)/generated --crate-name hinfgen-bench-arms \
+	  --arm-dir $(BENCH)/arms --standalone --regenerate "make bench-generate"
+	@touch $@
+
+$(BENCH)/casadi_c/registry.c: $(BENCH)/arms/.done design/arms/paper_2link.toml $(DESIGN_SRC) tools/cgen.py
+	$(PY) -m tools.cgen design/arms/paper_2link.toml $(BENCH)/arms/*.toml --out $(BENCH)/casadi_c
+
+bench-generate: $(BENCH)/generated/src/lib.rs $(BENCH)/casadi_c/registry.c ## the benchmark arms' IR, Rust and CasADi C, into target/bench
+
+BENCH_CARGO := CARGO_TARGET_DIR=$(CURDIR)/target $(CARGO)
 
 bench: generate bench-generate ## criterion: generated Rust vs CasADi C per function and n, and the simulator
-	$(CARGO) bench -p hinfgen-bench --bench functions
+	$(BENCH_CARGO) bench --manifest-path bench/Cargo.toml --bench functions
 	$(CARGO) bench -p hinfgen --bench simulator
 
-bench-callgrind: bench-generate $(VENV)/.installed ## instructions per call, Rust vs CasADi C (valgrind), into the README
-	$(CARGO) build --release -p hinfgen-bench --bin callgrind_driver
-	$(PY) -m design.bench_callgrind
+bench-test: generate bench-generate ## the generated Rust of every benchmark arm against CasADi's C
+	$(BENCH_CARGO) test --release --manifest-path bench/Cargo.toml
 
-scaling: build ## scaling study n = 2..12: derive/compile time, IR size, ops, LOC, ns per call -> docs/
-	$(PY) -m design.scaling
+bench-callgrind: generate bench-generate | $(VENV)/.installed ## instructions per call, Rust vs CasADi C (valgrind), into the README
+	$(BENCH_CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
+	$(PY) -m tools.bench_callgrind
 
-bench-report: $(VENV)/.installed ## write the last `make bench` results into the README's table
-	$(PY) -m design.bench_report
+bench-report: | $(VENV)/.installed ## write the last `make bench` results into the README's table
+	$(PY) -m tools.bench_report
 
 bench-scipy: build ## one-off: the paper run in Rust against SciPy solve_ivp with CasADi in Python
-	$(PY) -m design.bench_scipy
+	$(PY) -m tools.bench_scipy
 
-build: generate ## build the workspace
-	$(CARGO) build --release --workspace
+scaling: $(CODEGEN) | $(VENV)/.installed ## scaling study n = 2..12: derive/compile time, IR size, ops, LOC, ns per call -> docs/
+	$(PY) -m tools.scaling
 
-test: test-python test-rust lint check ## every test, Python and Rust
+sweep: $(CODEGEN) | $(VENV)/.installed ## seeded random arms n = 2..10: derive, generate, compile, cross-check, physics
+	$(PY) -m tools.sweep --seed $(SWEEP_SEED) --n 2 3 4 5 6 7 8 9 10
 
-test-python: $(VENV)/.installed ## pytest for design/
-	$(PY) -m pytest -q design/tests
+# ---------------------------------------------------------------------------------------------
+# Tests and gates.
 
-test-rust: ## cargo test for the workspace (snapshots are never written here)
-	INSTA_UPDATE=no $(CARGO) test --workspace --release
+test: test-python test-rust test-sweep lint check ## every test and gate, Python and Rust
 
-lint: $(VENV)/.installed ## ruff, and clippy with -D warnings
-	$(VENV)/bin/ruff check design
-	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
+test-python: | $(VENV)/.installed ## pytest for design/ and tools/
+	$(PY) -m pytest -q
 
-check: $(VENV)/.installed ## fail if the committed IR or generated code is stale
-	@$(PY) -m design build --check --quiet $(sort $(wildcard design/arms/*.toml)) \
+test-rust: generate ## cargo test of the default members (snapshots are never written here)
+	INSTA_UPDATE=no $(CARGO) test --release
+
+test-sweep: $(CODEGEN) | $(VENV)/.installed ## a few seeded random arms through the whole pipeline (SWEEP_NS)
+	$(PY) -m tools.sweep --seed $(SWEEP_SEED) --n $(SWEEP_NS)
+
+lint: | $(VENV)/.installed ## formatting (cargo fmt, ruff format), ruff, mypy --strict, clippy -D warnings
+	$(CARGO) fmt --all --check
+	$(VENV)/bin/ruff format --check design tools
+	$(VENV)/bin/ruff check design tools
+	$(VENV)/bin/mypy
+	$(CARGO) clippy --all-targets --release -- -D warnings
+
+check: $(CODEGEN) | $(VENV)/.installed ## fail if the committed IR, generated code or codegen fixture is stale
+	@$(PY) -m design build --check --quiet $(ALL_ARMS) \
 	  || { echo "make check: design/ir is stale: run \`make design\` and commit design/ir"; exit 1; }
-	@$(CARGO) run --quiet --release -p hinfgen-codegen -- --ir design/ir --out generated --check \
+	@$(CODEGEN) --ir design/ir --out generated --check \
 	  || { echo "make check: generated/ is stale: run \`make generate\` and commit generated/"; exit 1; }
-	@$(PY) -m design build --check --quiet --no-reference --out bench/ir $(BENCH_ARMS) \
-	  || { echo "make check: bench/ir is stale: run \`make bench-generate\` and commit bench/"; exit 1; }
-	@$(PY) -m design cgen --check design/arms/paper_2link.toml $(BENCH_ARMS) --out bench/casadi_c \
-	  || { echo "make check: bench/casadi_c is stale: run \`make bench-generate\` and commit bench/"; exit 1; }
-	@$(CARGO) run --quiet --release -p hinfgen-codegen -- --ir bench/ir --out bench/generated --check \
-	  --crate-name hinfgen-bench-arms --arm-dir bench/arms \
-	  || { echo "make check: bench/generated is stale: run \`make bench-generate\` and commit bench/"; exit 1; }
-	@echo "make check: design/ir and generated/ are fresh"
+	@$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json | diff -q - codegen/tests/fixtures/printer_coverage.rs >/dev/null \
+	  || { echo "make check: codegen/tests/fixtures/printer_coverage.rs is stale: run \`make fixtures\`"; exit 1; }
+	@echo "make check: design/ir, generated/ and the codegen fixture are fresh"
 
 review: ## review changed insta snapshots
 	@command -v cargo-insta >/dev/null || $(CARGO) install --locked cargo-insta
 	$(CARGO) insta review
 
 clean: ## remove build products (not the committed IR or generated code)
-	rm -rf target $(VENV)
+	rm -rf target $(VENV) report

@@ -20,7 +20,7 @@ import numpy as np
 from . import config, functions, hinf, ir, reference, report
 
 
-def render(path: Path, with_reference: bool = True) -> tuple[dict[str, str], dict]:
+def render(path: Path, with_reference: bool = True, samples: int = reference.SAMPLES) -> tuple[dict[str, str], dict]:
     """The files for one arm, by name, and a summary for the console."""
     t0 = time.perf_counter()
     cfg = config.load(path)
@@ -29,7 +29,7 @@ def render(path: Path, with_reference: bool = True) -> tuple[dict[str, str], dic
     derive_s = time.perf_counter() - t0
     files = {f"{cfg.name}.json": ir.dumps(doc), f"{cfg.name}.report.md": report.render(design)}
     if with_reference:
-        files[f"{cfg.name}.reference.json"] = ir.dumps(reference.evaluations(design))
+        files[f"{cfg.name}.reference.json"] = ir.dumps(reference.evaluations(design, samples))
     summary = {"name": cfg.name, "n": cfg.n, "derive_s": derive_s, "p": design.p, "functions": doc["functions"],
                "certificate": doc["certificate"]}
     return files, summary
@@ -90,12 +90,9 @@ def main(argv: list[str] | None = None) -> int:
     b.add_argument("--quiet", action="store_true", help="print nothing but errors")
     b.add_argument("--no-reference", action="store_true",
                    help="skip the CasADi reference evaluations (the benchmark arms are checked against CasADi's C)")
+    b.add_argument("--samples", type=int, default=reference.SAMPLES, help="states per function in the reference")
     s = sub.add_parser("summary", help="print P and the op counts recorded in an IR file")
     s.add_argument("ir_file", type=Path)
-    cg = sub.add_parser("cgen", help="write CasADi's own C code of the benchmarked functions")
-    cg.add_argument("arms", nargs="+", type=Path)
-    cg.add_argument("--out", type=Path, default=Path("bench/casadi_c"))
-    cg.add_argument("--check", action="store_true", help="compare with the files in --out instead of writing")
     fx = sub.add_parser("fixture", help="write the printer-coverage IR fixture for codegen's tests")
     fx.add_argument("--out", type=Path, default=Path("codegen/tests/fixtures"))
     args = parser.parse_args(argv)
@@ -105,18 +102,6 @@ def main(argv: list[str] | None = None) -> int:
         print_summary({"name": doc["arm"]["name"], "n": doc["arm"]["n"], "derive_s": None,
                        "p": np.array(doc["constants"]["p"]), "functions": doc["functions"],
                        "certificate": doc.get("certificate")})
-        return 0
-    if args.command == "cgen":
-        from . import cgen
-
-        try:
-            sources = cgen.c_sources(args.arms)
-        except (config.ConfigError, hinf.DesignError) as err:
-            print(f"error: {err}", file=sys.stderr)
-            return 1
-        if args.check:
-            return report_stale(args.out, sources, "make bench-generate")
-        write_atomically(args.out, sources)
         return 0
     if args.command == "fixture":
         from . import fixtures
@@ -129,7 +114,7 @@ def main(argv: list[str] | None = None) -> int:
     all_files: dict[str, str] = {}
     try:
         for path in args.arms:
-            files, summary = render(path, with_reference=not args.no_reference)
+            files, summary = render(path, with_reference=not args.no_reference, samples=args.samples)
             clash = set(files) & set(all_files)
             if clash:
                 raise config.ConfigError(f"{path}: name: another arm file already uses this name ({sorted(clash)[0]})")

@@ -33,6 +33,12 @@ class FunctionSpec:
     outputs: tuple[Port, ...]
 
 
+# The functions that the benchmarks time against CasADi's C and the op table lists.
+BENCHMARKED = ("mass_matrix", "coriolis_vector", "gravity", "inverse_dynamics", "forward_dynamics",
+               "computed_torque", "hinf_torque")
+
+# The runtime physical parameters of every `*_param` function: (name, unit, doc), one value per
+# link. Codegen groups them into the `Params` struct of the generated `Arm` trait.
 PARAM_PORTS = (
     ("mass", "kg", "link masses"),
     ("length", "m", "link lengths"),

@@ -15,9 +15,10 @@ from collections import Counter
 import casadi as ca
 import numpy as np
 
-from .functions import Design, FunctionSpec
+from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec
+from .model import angle_offset
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 # CasADi op code -> (stable name, arity). Only these appear in the IR; codegen prints each.
 UNARY = {
@@ -114,6 +115,7 @@ def function_ir(spec: FunctionSpec) -> dict:
         "doc": spec.doc,
         "inputs": [_port(p) for p in spec.inputs],
         "outputs": [_port(p) for p in spec.outputs],
+        "benchmark": f.name() in BENCHMARKED,
         "op_count": sum(counts.values()),
         "op_counts": counts,
         "instructions": instrs,
@@ -147,6 +149,11 @@ def build_ir(design: Design, source: str) -> dict:
             "n": cfg.n,
             "angles": cfg.angles,
             "gravity": {"magnitude": cfg.gravity.magnitude, "reference": cfg.gravity.reference},
+            "angle_offset": _float(angle_offset(cfg.gravity.reference)),
+            "parameters": [
+                {"name": name, "unit": unit, "doc": doc, "nominal": [_float(getattr(lk, name)) for lk in cfg.links]}
+                for name, unit, doc in PARAM_PORTS
+            ],
             "links": [
                 {"mass": lk.mass, "length": lk.length, "com": lk.com, "inertia": lk.inertia} for lk in cfg.links
             ],

@@ -13,6 +13,8 @@ The physical parameters may be numbers (folded into the graph as constants) or S
 
 from __future__ import annotations
 
+import math
+
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -41,6 +43,14 @@ def _direction(s: ca.SX, c: ca.SX, reference: str) -> tuple[ca.SX, ca.SX]:
     if reference == "horizontal":
         return c, s
     raise ValueError(f"unknown reference direction {reference!r}")
+
+
+def angle_offset(reference: str) -> float:
+    """The φ with which a link at absolute angle θ points upward by cos(θ + φ) (see `_direction`)."""
+    offsets = {"up": 0.0, "down": math.pi, "horizontal": -math.pi / 2}
+    if reference not in offsets:
+        raise ValueError(f"unknown reference direction {reference!r}")
+    return offsets[reference]
 
 
 def absolute_angles(q: ca.SX, angles: str) -> list[ca.SX]:

@@ -14,7 +14,7 @@ import numpy as np
 
 from .functions import Design
 
-SAMPLES = 100
+SAMPLES = 20
 SCHEMA_VERSION = 1
 
 

@@ -1,6 +1,6 @@
 //! Bounded disturbance torques w(t) [N m] added to the plant, beside friction.
 
-use crate::rng::Rng;
+use hinfgen_core::Rng;
 
 /// One disturbance signal; a scenario sums a list of them.
 #[derive(Debug, Clone, PartialEq)]

@@ -8,12 +8,11 @@ pub mod arm;
 pub mod dispatch;
 pub mod disturbance;
 pub mod friction;
-pub mod integrate;
 pub mod report;
 pub mod rnea;
-pub mod rng;
 pub mod sim;
 pub mod study;
 pub mod trajectory;
 
 pub use arm::{Arm, Params};
+pub use hinfgen_core::rng;

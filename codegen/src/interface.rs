@@ -1,63 +1,141 @@
-//! The functions every arm module must provide, with their port names and shapes.
-//!
-//! The hand-written `Arm` trait in the `hinfgen` crate is implemented for every generated arm
-//! through `for_each_arm!`; checking the interface here turns a mismatch into a codegen error
-//! that names the IR file, instead of a compile error in generated code.
+//! The `Arm` trait, read off the IR: every arm's functions, with their ports, form one generic
+//! interface. design/functions.py is the only place that lists the functions; this module turns
+//! that list into the trait, each arm's impl and its table of functions callable by name, and
+//! checks that every arm of a crate provides the same interface.
 
-use crate::ir::Ir;
+use crate::ir::{Function, Ir, Port};
 
-/// (function, inputs, output) with shapes given as multiples of n: `V` = n-vector, `M` = n x n,
-/// `S` = scalar.
-const INTERFACE: &[(&str, &[&str], char)] = &[
-    ("mass_matrix", &["q"], 'M'),
-    ("coriolis_matrix", &["q", "qd"], 'M'),
-    ("coriolis_vector", &["q", "qd"], 'V'),
-    ("gravity", &["q"], 'V'),
-    ("inverse_dynamics", &["q", "qd", "qdd"], 'V'),
-    ("forward_dynamics", &["q", "qd", "tau"], 'V'),
-    ("kinetic_energy", &["q", "qd"], 'S'),
-    ("potential_energy", &["q"], 'S'),
-];
+/// How a port appears in the generic trait.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// `[f64; N]`
+    Vector,
+    /// `[[f64; N]; N]`, row-major.
+    Matrix,
+    /// `f64`
+    Scalar,
+}
 
-const CONTROLLERS: &[(&str, &[&str])] = &[
-    ("computed_torque", &["q", "qd", "q_ref", "qd_ref", "qdd_ref"]),
-    ("hinf_auxiliary", &["q", "e", "ed"]),
-    ("hinf_torque", &["q", "qd", "q_ref", "qd_ref", "qdd_ref"]),
-];
+impl Kind {
+    /// The kind of a port of shape `shape` in an arm with `n` joints, if the trait can express it.
+    pub fn of(shape: [usize; 2], n: usize) -> Option<Kind> {
+        match shape {
+            [1, 1] => Some(Kind::Scalar),
+            [r, 1] if r == n => Some(Kind::Vector),
+            [r, c] if r == n && c == n => Some(Kind::Matrix),
+            _ => None,
+        }
+    }
 
-const PARAMS: &[&str] = &["mass", "length", "com", "inertia"];
+    /// The Rust value type with the joint count spelled `n`.
+    pub fn value_type(self, n: &str) -> String {
+        match self {
+            Kind::Vector => format!("[f64; {n}]"),
+            Kind::Matrix => format!("[[f64; {n}]; {n}]"),
+            Kind::Scalar => "f64".to_owned(),
+        }
+    }
 
-fn shape(kind: char, n: usize) -> [usize; 2] {
-    match kind {
-        'M' => [n, n],
-        'S' => [1, 1],
-        _ => [n, 1],
+    /// The parameter type: arrays by reference, scalars by value.
+    pub fn param_type(self, n: &str) -> String {
+        match self {
+            Kind::Scalar => "f64".to_owned(),
+            _ => format!("&{}", self.value_type(n)),
+        }
     }
 }
 
-fn expect(ir: &Ir, name: &str, inputs: &[&str], output: [usize; 2], n: usize) -> Result<(), String> {
-    let f = ir.function(name).ok_or_else(|| format!("function {name} is missing"))?;
-    let got: Vec<(&str, [usize; 2])> = f.inputs.iter().map(|p| (p.name.as_str(), p.shape)).collect();
-    let want: Vec<(&str, [usize; 2])> = inputs.iter().map(|i| (*i, [n, 1])).collect();
-    if got != want {
-        return Err(format!("function {name} must take inputs {want:?}, has {got:?}"));
-    }
-    if f.outputs.len() != 1 || f.outputs[0].shape != output {
-        return Err(format!("function {name} must have one output of shape {output:?}"));
-    }
-    Ok(())
+/// One argument of a trait method.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Arg {
+    /// An IR input passed through.
+    Port { name: String, kind: Kind },
+    /// All runtime physical parameters, as one `&Params<N>`.
+    Params,
 }
 
-/// Check that an arm IR provides the whole interface.
-pub fn check(ir: &Ir) -> Result<(), String> {
-    let n = ir.arm.as_ref().map_or(0, |a| a.n);
-    for (name, inputs, kind) in INTERFACE {
-        expect(ir, name, inputs, shape(*kind, n), n)?;
-        let with_params: Vec<&str> = inputs.iter().chain(PARAMS).copied().collect();
-        expect(ir, &format!("{name}_param"), &with_params, shape(*kind, n), n)?;
+/// One trait method: an IR function in generic form.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Method {
+    /// The function name.
+    pub name: String,
+    /// Its one-line doc.
+    pub doc: String,
+    /// Arguments in order.
+    pub args: Vec<Arg>,
+    /// Output kinds in order (one output gives a plain return type, several a tuple).
+    pub outputs: Vec<Kind>,
+}
+
+/// The interface of one arm IR: the methods and the runtime parameter names.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Interface {
+    /// Parameter names with their unit and doc, as the `Params` fields.
+    pub params: Vec<(String, String, String)>,
+    /// One method per IR function, in IR order.
+    pub methods: Vec<Method>,
+}
+
+fn port_kind(f: &Function, p: &Port, n: usize) -> Result<Kind, String> {
+    Kind::of(p.shape, n).ok_or_else(|| {
+        format!(
+            "function {}: port {} has shape {:?}; the Arm trait expresses n-vectors, n x n matrices and scalars (n = {n})",
+            f.name, p.name, p.shape
+        )
+    })
+}
+
+fn method(f: &Function, param_names: &[&str], n: usize) -> Result<Method, String> {
+    let first_param = f.inputs.iter().position(|p| param_names.contains(&p.name.as_str()));
+    let (plain, params) = f.inputs.split_at(first_param.unwrap_or(f.inputs.len()));
+    if !params.is_empty() {
+        let got: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
+        if got != param_names {
+            return Err(format!(
+                "function {}: physical parameters must come last and all in the order {param_names:?}, got {got:?}",
+                f.name
+            ));
+        }
+        for p in params {
+            if Kind::of(p.shape, n) != Some(Kind::Vector) {
+                return Err(format!("function {}: parameter {} must be an n-vector", f.name, p.name));
+            }
+        }
     }
-    for (name, inputs) in CONTROLLERS {
-        expect(ir, name, inputs, [n, 1], n)?;
+    let mut args = Vec::with_capacity(plain.len() + 1);
+    for p in plain {
+        args.push(Arg::Port { name: p.name.clone(), kind: port_kind(f, p, n)? });
+    }
+    if !params.is_empty() {
+        args.push(Arg::Params);
+    }
+    let outputs = f.outputs.iter().map(|p| port_kind(f, p, n)).collect::<Result<_, _>>()?;
+    let doc = f.doc.split(". ").next().unwrap_or_default().trim_end_matches('.').to_owned() + ".";
+    Ok(Method { name: f.name.clone(), doc, args, outputs })
+}
+
+/// The interface an arm IR provides.
+pub fn of(ir: &Ir) -> Result<Interface, String> {
+    let arm = ir.arm.as_ref().ok_or("has no `arm` section; only arm IR has an Arm interface")?;
+    let names: Vec<&str> = arm.parameters.iter().map(|p| p.name.as_str()).collect();
+    let methods = ir.functions.iter().map(|f| method(f, &names, arm.n)).collect::<Result<_, _>>()?;
+    let params = arm.parameters.iter().map(|p| (p.name.clone(), p.unit.clone(), p.doc.clone())).collect();
+    Ok(Interface { params, methods })
+}
+
+/// Check that `other` provides exactly the interface `first` does (names, arguments, outputs).
+pub fn same(first: &Interface, other: &Interface) -> Result<(), String> {
+    if first.params.iter().map(|p| &p.0).ne(other.params.iter().map(|p| &p.0)) {
+        return Err("its runtime parameters differ from the other arms'".to_owned());
+    }
+    let names = |i: &Interface| i.methods.iter().map(|m| m.name.clone()).collect::<Vec<_>>();
+    if names(first) != names(other) {
+        return Err(format!("its functions {:?} differ from the other arms' {:?}", names(other), names(first)));
+    }
+    for (a, b) in first.methods.iter().zip(&other.methods) {
+        if (&a.args, &a.outputs) != (&b.args, &b.outputs) {
+            return Err(format!("function {} has other arguments or outputs than in the other arms", a.name));
+        }
     }
     Ok(())
 }

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 /// The IR schema version this codegen understands.
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// Everything that can be wrong with an IR file.
 #[derive(Debug, thiserror::Error)]
@@ -87,11 +87,64 @@ pub struct Generator {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ArmInfo {
+    /// The arm's name: its arm file's stem and the module name.
     pub name: String,
+    /// Number of joints.
     pub n: usize,
-    pub angles: String,
+    /// What the joint coordinates q measure.
+    pub angles: Angles,
+    /// Gravity of the model.
     pub gravity: GravityInfo,
+    /// The φ with which a link at absolute angle θ points upward by cos(θ + φ) [rad]; design/
+    /// owns the convention and states it as a number.
+    pub angle_offset: f64,
+    /// The runtime physical parameters of the `*_param` functions, with their nominal values.
+    pub parameters: Vec<Parameter>,
+    /// Nominal link parameters.
     pub links: Vec<LinkInfo>,
+}
+
+/// What the joint coordinates q measure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Angles {
+    /// Absolute link angles.
+    Absolute,
+    /// Joint angles relative to the previous link.
+    Relative,
+}
+
+impl Angles {
+    /// The arm-file spelling.
+    pub fn name(self) -> &'static str {
+        match self {
+            Angles::Absolute => "absolute",
+            Angles::Relative => "relative",
+        }
+    }
+}
+
+/// The direction a link at absolute angle zero points to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Reference {
+    /// Against gravity.
+    Up,
+    /// Along gravity.
+    Down,
+    /// Perpendicular to gravity.
+    Horizontal,
+}
+
+impl Reference {
+    /// The arm-file spelling.
+    pub fn name(self) -> &'static str {
+        match self {
+            Reference::Up => "up",
+            Reference::Down => "down",
+            Reference::Horizontal => "horizontal",
+        }
+    }
 }
 
 /// Gravity of the arm's model.
@@ -101,7 +154,21 @@ pub struct GravityInfo {
     /// Magnitude [m/s^2].
     pub magnitude: f64,
     /// Direction of angle zero.
-    pub reference: String,
+    pub reference: Reference,
+}
+
+/// One runtime physical parameter (one value per link) of the `*_param` functions.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Parameter {
+    /// The port name the `*_param` functions take it by.
+    pub name: String,
+    /// Its unit.
+    pub unit: String,
+    /// What it is.
+    pub doc: String,
+    /// The nominal value per link.
+    pub nominal: Vec<f64>,
 }
 
 /// One link's nominal parameters.
@@ -136,6 +203,7 @@ struct RawFunction {
     doc: String,
     inputs: Vec<Port>,
     outputs: Vec<Port>,
+    benchmark: bool,
     op_count: usize,
     op_counts: BTreeMap<String, usize>,
     instructions: Vec<RawInstruction>,
@@ -307,6 +375,8 @@ pub struct Function {
     pub doc: String,
     pub inputs: Vec<Port>,
     pub outputs: Vec<Port>,
+    /// Whether the benchmarks time it (design/functions.py `BENCHMARKED`).
+    pub benchmark: bool,
     /// Arithmetic operations by IR name.
     pub op_counts: BTreeMap<String, usize>,
     pub instructions: Vec<Instr>,
@@ -520,6 +590,20 @@ impl Validator<'_> {
         if !(arm.gravity.magnitude.is_finite() && arm.gravity.magnitude >= 0.0) {
             return Err(self.err("arm.gravity.magnitude", "must be finite and >= 0"));
         }
+        if !arm.angle_offset.is_finite() {
+            return Err(self.err("arm.angle_offset", "must be finite"));
+        }
+        let mut names = BTreeSet::new();
+        for (i, p) in arm.parameters.iter().enumerate() {
+            let ctx = format!("arm.parameters[{i}]");
+            self.identifier(&ctx, &p.name)?;
+            if !names.insert(&p.name) {
+                return Err(self.err(ctx, format!("parameter {:?} is listed twice", p.name)));
+            }
+            if p.nominal.len() != arm.n || p.nominal.iter().any(|x| !x.is_finite()) {
+                return Err(self.err(ctx, format!("nominal must be {} finite values, one per link", arm.n)));
+            }
+        }
         Ok(())
     }
 
@@ -548,13 +632,19 @@ impl Validator<'_> {
         })
     }
 
-    fn ports(&self, context: &str, kind: &str, ports: &[Port]) -> Result<(), IrError> {
-        let mut seen = BTreeSet::new();
-        for (i, port) in ports.iter().enumerate() {
+    /// Inputs and outputs share one namespace in the generated function, so names must be
+    /// unique across both.
+    fn ports(&self, context: &str, inputs: &[Port], outputs: &[Port]) -> Result<(), IrError> {
+        let mut seen: BTreeMap<&str, String> = BTreeMap::new();
+        let all = inputs.iter().map(|p| ("inputs", p)).chain(outputs.iter().map(|p| ("outputs", p)));
+        let mut index: BTreeMap<&str, usize> = BTreeMap::new();
+        for (kind, port) in all {
+            let i = index.entry(kind).or_default();
             let ctx = format!("{context}: {kind}[{i}]");
+            *i += 1;
             self.identifier(&ctx, &port.name)?;
-            if port.name == crate::view::WORK || !seen.insert(&port.name) {
-                return Err(self.err(ctx, format!("name {:?} is reserved or used twice", port.name)));
+            if let Some(first) = seen.insert(&port.name, ctx.clone()) {
+                return Err(self.err(ctx, format!("name {:?} is already used by {first}", port.name)));
             }
             if port.shape[0] == 0 || port.shape[1] == 0 {
                 return Err(self.err(ctx, format!("shape {:?} has a zero dimension", port.shape)));
@@ -564,8 +654,7 @@ impl Validator<'_> {
     }
 
     fn function(&self, context: &str, f: RawFunction) -> Result<Function, IrError> {
-        self.ports(context, "inputs", &f.inputs)?;
-        self.ports(context, "outputs", &f.outputs)?;
+        self.ports(context, &f.inputs, &f.outputs)?;
         if f.outputs.is_empty() {
             return Err(self.err(context, "a function needs at least one output"));
         }
@@ -634,6 +723,7 @@ impl Validator<'_> {
             doc: f.doc,
             inputs: f.inputs,
             outputs: f.outputs,
+            benchmark: f.benchmark,
             op_counts: counts,
             instructions,
         })

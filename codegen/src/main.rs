@@ -25,22 +25,48 @@ struct Cli {
     /// Where the arm files live (for the crate docs).
     #[arg(long, default_value = "design/arms")]
     arm_dir: String,
+    /// Write a manifest that stands alone instead of inheriting hinfgen's workspace fields.
+    #[arg(long)]
+    standalone: bool,
+    /// The command the banners name for regenerating the output.
+    #[arg(long, default_value = "make generate")]
+    regenerate: String,
     /// Render just this one IR file (for example a test fixture) to standard output.
     #[arg(long, value_name = "IR_FILE", conflicts_with = "check")]
     module: Option<PathBuf>,
+    /// With --module: write the module's reviewable sections (as the snapshots cut it) into this
+    /// directory as <module>__<section>.rs instead of printing it.
+    #[arg(long, value_name = "DIR", requires = "module")]
+    sections: Option<PathBuf>,
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     if let Some(path) = &cli.module {
-        let rendered = hinfgen_codegen::ir::load(path)
-            .map_err(render::RenderError::from)
-            .and_then(|ir| render::render_module(&ir, &path.to_string_lossy()));
+        let rendered = hinfgen_codegen::ir::load(path).map_err(render::RenderError::from).and_then(|ir| {
+            let code = render::render_standalone_module(&ir, &path.to_string_lossy(), &cli.regenerate)?;
+            Ok((ir.module_name(), code))
+        });
         return match rendered {
-            Ok(code) => {
-                print!("{code}");
-                ExitCode::SUCCESS
-            }
+            Ok((name, code)) => match &cli.sections {
+                None => {
+                    print!("{code}");
+                    ExitCode::SUCCESS
+                }
+                Some(dir) => {
+                    let files = render::module_sections(&code)
+                        .into_iter()
+                        .map(|(section, text)| (PathBuf::from(format!("{name}__{section}.rs")), text))
+                        .collect();
+                    match render::write_crate(dir, &files) {
+                        Ok(()) => ExitCode::SUCCESS,
+                        Err(e) => {
+                            eprintln!("error: {e}");
+                            ExitCode::FAILURE
+                        }
+                    }
+                }
+            },
             Err(e) => {
                 eprintln!("error: {e}");
                 ExitCode::FAILURE
@@ -48,7 +74,13 @@ fn main() -> ExitCode {
         };
     }
     let display = cli.ir.to_string_lossy().trim_end_matches('/').to_owned();
-    let spec = render::CrateSpec { crate_name: cli.crate_name.clone(), display_dir: display, arm_dir: cli.arm_dir.clone() };
+    let spec = render::CrateSpec {
+        crate_name: cli.crate_name.clone(),
+        display_dir: display,
+        arm_dir: cli.arm_dir.clone(),
+        standalone: cli.standalone,
+        regenerate: cli.regenerate.clone(),
+    };
     let files = match render::render_crate(&cli.ir, &spec) {
         Ok(files) => files,
         Err(e) => {
@@ -65,7 +97,7 @@ fn main() -> ExitCode {
         for d in &diffs {
             eprintln!("stale: {d}");
         }
-        eprintln!("error: {} is out of date with the IR; run `make generate` and commit the result", cli.out.display());
+        eprintln!("error: {} is out of date with the IR; run `{}` and commit the result", cli.out.display(), cli.regenerate);
         return ExitCode::FAILURE;
     }
     if let Err(e) = render::write_crate(&cli.out, &files) {

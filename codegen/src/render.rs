@@ -5,9 +5,9 @@ use std::path::{Path, PathBuf};
 
 use askama::Template;
 
-use crate::interface;
+use crate::interface::{self, Interface};
 use crate::ir::{self, Ir, IrError};
-use crate::view::{self, ArmView, ModuleView};
+use crate::view::{self, ArmView, ModuleView, TraitView};
 
 /// The templates as the banners name them.
 pub const MODULE_TEMPLATE: &str = "codegen/templates/module.rs";
@@ -43,6 +43,7 @@ struct LibTemplate<'a> {
     banner: &'a [String],
     arms: &'a [ArmView],
     arm_dir: &'a str,
+    interface: &'a TraitView,
 }
 
 #[derive(Template)]
@@ -56,6 +57,8 @@ struct ArmsMacroTemplate<'a> {
 struct ManifestTemplate<'a> {
     banner: &'a [String],
     crate_name: &'a str,
+    standalone: bool,
+    arms: &'a [ArmView],
 }
 
 /// Parse and pretty-print Rust source, drop trailing white space, and separate top-level
@@ -80,14 +83,31 @@ pub fn format_rust(what: &str, src: &str) -> Result<String, RenderError> {
     Ok(out)
 }
 
-/// One module's source. `display_path` is the IR file as the banner names it.
-pub fn render_module(ir: &Ir, display_path: &str) -> Result<String, RenderError> {
-    let view = view::module_view(ir, display_path, MODULE_TEMPLATE);
+/// One module's source. `display_path` is the IR file as the banner names it, `regenerate` the
+/// command the banner tells a reader to run; `interface` (for arms) adds the `Arm` impl.
+pub fn render_module(
+    ir: &Ir,
+    interface: Option<&Interface>,
+    display_path: &str,
+    regenerate: &str,
+) -> Result<String, RenderError> {
+    let view = view::module_view(ir, interface, display_path, regenerate, MODULE_TEMPLATE);
     let what = display_path.to_owned();
     let src = ModuleTemplate { view: &view }
         .render()
         .map_err(|source| RenderError::Template { what: what.clone(), source })?;
     format_rust(&what, &src)
+}
+
+/// One module on its own: an arm's (with its `Arm` impl) or a fixture's.
+pub fn render_standalone_module(ir: &Ir, display_path: &str, regenerate: &str) -> Result<String, RenderError> {
+    let iface = match &ir.arm {
+        Some(_) => Some(
+            interface::of(ir).map_err(|message| RenderError::Interface { path: ir.path.clone(), message })?,
+        ),
+        None => None,
+    };
+    render_module(ir, iface.as_ref(), display_path, regenerate)
 }
 
 /// IR files in `dir`: every `*.json` except `*.reference.json`, sorted by name.
@@ -118,6 +138,10 @@ pub struct CrateSpec {
     pub display_dir: String,
     /// Where the arm files live, for the crate docs, e.g. `design/arms`.
     pub arm_dir: String,
+    /// Whether the manifest stands alone (outside hinfgen's workspace, e.g. the benchmark arms).
+    pub standalone: bool,
+    /// The command the banners tell a reader to run, e.g. `make generate`.
+    pub regenerate: String,
 }
 
 impl CrateSpec {
@@ -127,6 +151,8 @@ impl CrateSpec {
             crate_name: "hinfgen-generated".to_owned(),
             display_dir: "design/ir".to_owned(),
             arm_dir: "design/arms".to_owned(),
+            standalone: false,
+            regenerate: "make generate".to_owned(),
         }
     }
 }
@@ -136,34 +162,42 @@ pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf,
     let display_dir = spec.display_dir.as_str();
     let mut files = BTreeMap::new();
     let mut arms = Vec::new();
+    let mut first: Option<(PathBuf, Interface)> = None;
     for path in ir_files(ir_dir)? {
         let ir = ir::load(&path)?;
-        let arm = ir.arm.as_ref().ok_or_else(|| RenderError::Interface {
-            path: path.clone(),
-            message: "has no `arm` section; only arm IR belongs in the IR directory".to_owned(),
-        })?;
+        let fail = |message: String| RenderError::Interface { path: path.clone(), message };
+        let arm = ir
+            .arm
+            .as_ref()
+            .ok_or_else(|| fail("has no `arm` section; only arm IR belongs in the IR directory".to_owned()))?;
         let file_name = path.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         if file_name != format!("{}.json", arm.name) {
-            return Err(RenderError::Interface {
-                path: path.clone(),
-                message: format!("arm {:?} must be stored as {}.json", arm.name, arm.name),
-            });
+            return Err(fail(format!("arm {:?} must be stored as {}.json", arm.name, arm.name)));
         }
-        interface::check(&ir).map_err(|message| RenderError::Interface { path: path.clone(), message })?;
+        let iface = interface::of(&ir).map_err(fail)?;
+        match &first {
+            Some((first_path, f)) => interface::same(f, &iface)
+                .map_err(|m| fail(format!("{m} (compared with {})", first_path.display())))?,
+            None => first = Some((path.clone(), iface.clone())),
+        }
         let display = format!("{display_dir}/{file_name}");
-        files.insert(PathBuf::from(format!("src/{}.rs", arm.name)), render_module(&ir, &display)?);
+        files.insert(
+            PathBuf::from(format!("src/{}.rs", arm.name)),
+            render_module(&ir, Some(&iface), &display, &spec.regenerate)?,
+        );
         arms.push(ArmView {
             module: arm.name.clone(),
             type_name: view::camel_case(&arm.name),
             n: arm.n,
-            summary: format!("Arm `{}` ({} links, {} angles).", arm.name, arm.n, arm.angles),
+            summary: format!("Arm `{}` ({} links, {} angles).", arm.name, arm.n, arm.angles.name()),
         });
     }
+    let trait_view = view::trait_view(&first.map(|(_, i)| i).unwrap_or(Interface { params: vec![], methods: vec![] }));
     let banner = vec![
         format!("Generated by hinfgen-codegen from the IR in `{display_dir}` with the template `{LIB_TEMPLATE}`."),
-        "Do not edit by hand: run `make generate`.".to_owned(),
+        format!("Do not edit by hand: run `{}`.", spec.regenerate),
     ];
-    let lib = LibTemplate { banner: &banner, arms: &arms, arm_dir: &spec.arm_dir }
+    let lib = LibTemplate { banner: &banner, arms: &arms, arm_dir: &spec.arm_dir, interface: &trait_view }
         .render()
         .map_err(|source| RenderError::Template { what: "lib.rs".to_owned(), source })?;
     // prettyplease prints macro_rules bodies as raw token streams; the macro's template is
@@ -176,13 +210,54 @@ pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf,
     files.insert(PathBuf::from("src/lib.rs"), lib);
     let manifest_banner = vec![
         format!("Generated by hinfgen-codegen with the template `{MANIFEST_TEMPLATE}`."),
-        "Do not edit by hand: run `make generate`.".to_owned(),
+        format!("Do not edit by hand: run `{}`.", spec.regenerate),
     ];
-    let manifest = ManifestTemplate { banner: &manifest_banner, crate_name: &spec.crate_name }
-        .render()
-        .map_err(|source| RenderError::Template { what: "Cargo.toml".to_owned(), source })?;
+    let manifest = ManifestTemplate {
+        banner: &manifest_banner,
+        crate_name: &spec.crate_name,
+        standalone: spec.standalone,
+        arms: &arms,
+    }
+    .render()
+    .map_err(|source| RenderError::Template { what: "Cargo.toml".to_owned(), source })?;
     files.insert(PathBuf::from("Cargo.toml"), manifest + "\n");
     Ok(files)
+}
+
+/// A rendered module cut into its reviewable sections, in order: `constants` (the banner, docs
+/// and constants), one section per function by its name, and `arm_impl` (the arm's type, its
+/// `Arm` impl and its table of functions), each as it appears in the module.
+pub fn module_sections(code: &str) -> Vec<(String, String)> {
+    let lines: Vec<&str> = code.lines().collect();
+    let mut sections = Vec::new();
+    let mut start = 0;
+    let mut k = 0;
+    while k < lines.len() {
+        let Some(rest) = lines[k].strip_prefix("pub fn ") else {
+            k += 1;
+            continue;
+        };
+        let name: String = rest.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
+        let mut doc_start = k;
+        while doc_start > start && (lines[doc_start - 1].starts_with("///") || lines[doc_start - 1].starts_with("#[")) {
+            doc_start -= 1;
+        }
+        let before = lines[start..doc_start].join("\n");
+        if !before.trim().is_empty() {
+            let key = if sections.is_empty() { "constants" } else { "between" };
+            sections.push((key.to_owned(), before.trim().to_owned() + "\n"));
+        }
+        let end = (k..lines.len()).find(|&e| lines[e] == "}").unwrap_or(lines.len() - 1);
+        sections.push((name, lines[doc_start..=end].join("\n") + "\n"));
+        start = end + 1;
+        k = end + 1;
+    }
+    let tail = lines[start.min(lines.len())..].join("\n");
+    if !tail.trim().is_empty() {
+        let key = if sections.is_empty() { "constants" } else { "arm_impl" };
+        sections.push((key.to_owned(), tail.trim().to_owned() + "\n"));
+    }
+    sections
 }
 
 /// Generated files under `out` that differ from `files`, are missing, or are stale `src/*.rs`.
@@ -220,6 +295,10 @@ pub fn write_crate(out: &Path, files: &BTreeMap<PathBuf, String>) -> Result<(), 
     let result = (|| {
         for (rel, text) in files {
             let target = out.join(rel);
+            // Unchanged files keep their modification time, so cargo does not rebuild for them.
+            if std::fs::read_to_string(&target).is_ok_and(|existing| &existing == text) {
+                continue;
+            }
             let dir = target.parent().unwrap_or(out);
             std::fs::create_dir_all(dir).map_err(|source| RenderError::Io { path: dir.to_owned(), source })?;
             let name = target.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();

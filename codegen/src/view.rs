@@ -5,7 +5,8 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use crate::ir::{BinaryOp, Constants, Function, Instr, Ir, Port, UnaryOp};
+use crate::interface::{Arg, Interface, Kind};
+use crate::ir::{Angles, BinaryOp, Constants, Function, Instr, Ir, Port, UnaryOp};
 
 /// One generated module (one arm, or one fixture).
 #[derive(Debug, Clone)]
@@ -14,6 +15,60 @@ pub struct ModuleView {
     pub doc: Vec<String>,
     pub constants: Vec<ConstView>,
     pub functions: Vec<FnView>,
+    /// The arm's type and its `Arm` impl; absent for fixtures.
+    pub arm: Option<ArmImplView>,
+}
+
+/// An arm's unit type, its `impl Arm<N>`, and its table of functions callable by name.
+#[derive(Debug, Clone)]
+pub struct ArmImplView {
+    pub type_name: String,
+    pub n: usize,
+    /// `NOMINAL`'s fields: (field, module constant).
+    pub nominal: Vec<(String, String)>,
+    pub methods: Vec<ImplMethodView>,
+    pub flat: Vec<FlatView>,
+}
+
+/// A trait method's impl: forwards to the module function.
+#[derive(Debug, Clone)]
+pub struct ImplMethodView {
+    pub name: String,
+    pub params: Vec<ParamView>,
+    pub ret_ty: String,
+    /// The module function's arguments.
+    pub call_args: Vec<String>,
+}
+
+/// A function in the by-name table: flat column-major slices in, one flat output.
+#[derive(Debug, Clone)]
+pub struct FlatView {
+    pub name: String,
+    pub inputs: Vec<String>,
+    pub input_lens: Vec<usize>,
+    pub output_len: usize,
+    pub benchmark: bool,
+    /// The typed call, with inputs loaded from `inputs[k]`.
+    pub call: String,
+    /// How the typed result `y` is stored into `out`.
+    pub store: String,
+}
+
+/// The generic `Arm` trait, once per crate.
+#[derive(Debug, Clone)]
+pub struct TraitView {
+    /// The `Params` struct's fields: (name, doc).
+    pub params: Vec<(String, String)>,
+    pub methods: Vec<TraitMethodView>,
+}
+
+/// One trait method.
+#[derive(Debug, Clone)]
+pub struct TraitMethodView {
+    pub doc: String,
+    pub name: String,
+    pub params: Vec<ParamView>,
+    pub ret_ty: String,
 }
 
 /// A `pub const`.
@@ -61,6 +116,103 @@ pub struct ArmView {
     pub type_name: String,
     pub n: usize,
     pub summary: String,
+}
+
+fn ret_type(outputs: &[Kind], n: &str) -> String {
+    match outputs {
+        [one] => one.value_type(n),
+        many => format!("({})", many.iter().map(|k| k.value_type(n)).collect::<Vec<_>>().join(", ")),
+    }
+}
+
+fn method_params(args: &[Arg], n: &str) -> Vec<ParamView> {
+    args.iter()
+        .map(|a| match a {
+            Arg::Port { name, kind } => ParamView { name: name.clone(), ty: kind.param_type(n) },
+            Arg::Params => ParamView { name: "p".to_owned(), ty: format!("&crate::Params<{n}>") },
+        })
+        .collect()
+}
+
+/// The trait of a crate whose arms all provide `interface`.
+pub fn trait_view(interface: &Interface) -> TraitView {
+    TraitView {
+        params: interface
+            .params
+            .iter()
+            .map(|(name, unit, doc)| (name.clone(), format!("{} (one per link, unit {unit}).", upper_first(doc))))
+            .collect(),
+        methods: interface
+            .methods
+            .iter()
+            .map(|m| TraitMethodView {
+                doc: m.doc.clone(),
+                name: m.name.clone(),
+                params: method_params(&m.args, "N"),
+                ret_ty: ret_type(&m.outputs, "N"),
+            })
+            .collect(),
+    }
+}
+
+fn upper_first(s: &str) -> String {
+    let mut c = s.chars();
+    c.next().map(|f| f.to_uppercase().collect::<String>() + c.as_str()).unwrap_or_default()
+}
+
+/// How a flat column-major slice is loaded as a typed argument, and how a typed result is stored.
+fn load(kind: Kind, k: usize) -> String {
+    match kind {
+        Kind::Scalar => format!("inputs[{k}][0]"),
+        Kind::Vector => format!("&crate::flat::vector(inputs[{k}])"),
+        Kind::Matrix => format!("&crate::flat::matrix(inputs[{k}])"),
+    }
+}
+
+fn store(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Scalar => "out[0] = y;",
+        Kind::Vector => "out.copy_from_slice(&y);",
+        Kind::Matrix => "crate::flat::store_matrix(&y, out);",
+    }
+}
+
+fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView {
+    let n = ir.arm.as_ref().map_or(0, |a| a.n);
+    let nn = n.to_string();
+    let mut methods = Vec::new();
+    let mut flat = Vec::new();
+    for (m, f) in interface.methods.iter().zip(&ir.functions) {
+        let mut call_args = Vec::new();
+        for a in &m.args {
+            match a {
+                Arg::Port { name, .. } => call_args.push(name.clone()),
+                Arg::Params => call_args.extend(interface.params.iter().map(|(p, _, _)| format!("&p.{p}"))),
+            }
+        }
+        methods.push(ImplMethodView {
+            name: m.name.clone(),
+            params: method_params(&m.args, &nn),
+            ret_ty: ret_type(&m.outputs, &nn),
+            call_args,
+        });
+        // Functions with one output are callable by name (all of an arm's, today).
+        if let ([out], [port]) = (&m.outputs[..], &f.outputs[..]) {
+            let kinds: Vec<Kind> = f.inputs.iter().filter_map(|p| Kind::of(p.shape, n)).collect();
+            let args: Vec<String> = kinds.iter().enumerate().map(|(k, kind)| load(*kind, k)).collect();
+            flat.push(FlatView {
+                name: f.name.clone(),
+                inputs: f.inputs.iter().map(|p| p.name.clone()).collect(),
+                input_lens: f.inputs.iter().map(Port::numel).collect(),
+                output_len: port.numel(),
+                benchmark: f.benchmark,
+                call: format!("{}({})", f.name, args.join(", ")),
+                store: store(*out).to_owned(),
+            });
+        }
+    }
+    let nominal = interface.params.iter().map(|(p, _, _)| (p.clone(), p.to_uppercase())).collect();
+    ArmImplView { type_name: type_name.to_owned(), n, nominal, methods, flat }
 }
 
 /// A Rust `f64` literal that parses back to exactly `x` (shortest round-trip form).
@@ -132,8 +284,9 @@ fn output_value(port: &Port) -> String {
     }
 }
 
-/// Name of the work array that holds the temporaries; port names may not use it.
-pub const WORK: &str = "tmp";
+/// Name of the work array that holds the temporaries. The leading underscore puts it outside
+/// the IR's name space `[a-z][a-z0-9_]*`, so no port can collide with it.
+const WORK: &str = "_w";
 
 /// The Rust expression of one operation. `libm` supplies the functions, so the crate is `no_std`.
 pub fn unary_expr(op: UnaryOp, a: &str) -> String {
@@ -454,7 +607,7 @@ fn certificate_constants(c: &crate::ir::Certificate) -> Vec<ConstView> {
 }
 
 /// The view of a whole module. `display_path` is the IR file as the banner names it.
-pub fn module_view(ir: &Ir, display_path: &str, template: &str) -> ModuleView {
+pub fn module_view(ir: &Ir, interface: Option<&Interface>, display_path: &str, regenerate: &str, template: &str) -> ModuleView {
     let short_hash: String = ir.input_hash.chars().take(16).collect();
     let banner = vec![
         format!("Generated by hinfgen-codegen from `{display_path}` with the template `{template}`."),
@@ -462,7 +615,7 @@ pub fn module_view(ir: &Ir, display_path: &str, template: &str) -> ModuleView {
             "Source: `{}` (input hash {short_hash}, CasADi {}).",
             ir.source, ir.generator.casadi
         ),
-        "Do not edit by hand: change the arm file and run `make generate` (or `make ARM=<arm file>`).".to_owned(),
+        format!("Do not edit by hand: change the arm file and run `{regenerate}`."),
     ];
     let mut doc = Vec::new();
     let mut constants = Vec::new();
@@ -470,27 +623,31 @@ pub fn module_view(ir: &Ir, display_path: &str, template: &str) -> ModuleView {
         doc.push(String::new());
         doc.push(format!(
             "Arm `{}`: {} planar revolute links, {} angles, gravity {} m/s^2 with angle 0 pointing {}.",
-            arm.name, arm.n, arm.angles, arm.gravity.magnitude, arm.gravity.reference
+            arm.name,
+            arm.n,
+            arm.angles.name(),
+            arm.gravity.magnitude,
+            arm.gravity.reference.name()
         ));
+        constants.push(ConstView {
+            doc: vec!["The arm's name (its arm file's stem).".to_owned()],
+            name: "NAME".to_owned(),
+            ty: "&str".to_owned(),
+            value: format!("{:?}", arm.name),
+        });
         constants.push(ConstView {
             doc: vec!["Number of joints.".to_owned()],
             name: "N".to_owned(),
             ty: "usize".to_owned(),
             value: arm.n.to_string(),
         });
-        let pick = |f: fn(&crate::ir::LinkInfo) -> f64| arm.links.iter().map(f).collect::<Vec<f64>>();
-        constants.push(vector_const("Nominal link masses (unit kg).", "MASS", &pick(|l| l.mass)));
-        constants.push(vector_const("Nominal link lengths (unit m).", "LENGTH", &pick(|l| l.length)));
-        constants.push(vector_const(
-            "Nominal centre-of-mass distances from each link's joint (unit m).",
-            "COM",
-            &pick(|l| l.com),
-        ));
-        constants.push(vector_const(
-            "Nominal link inertias about their centres of mass (unit kg m^2).",
-            "INERTIA",
-            &pick(|l| l.inertia),
-        ));
+        for p in &arm.parameters {
+            constants.push(vector_const(
+                &format!("Nominal {} (unit {}).", p.doc, p.unit),
+                &p.name.to_uppercase(),
+                &p.nominal,
+            ));
+        }
         constants.push(ConstView {
             doc: vec!["Gravitational acceleration of the model (unit m/s^2).".to_owned()],
             name: "GRAVITY".to_owned(),
@@ -501,25 +658,23 @@ pub fn module_view(ir: &Ir, display_path: &str, template: &str) -> ModuleView {
             doc: vec!["Whether q are relative joint angles (true) or absolute link angles (false).".to_owned()],
             name: "RELATIVE_ANGLES".to_owned(),
             ty: "bool".to_owned(),
-            value: (arm.angles == "relative").to_string(),
+            value: (arm.angles == Angles::Relative).to_string(),
         });
-        // Height of a point at distance d along a link at absolute angle θ: d cos(θ + offset).
-        let offset = match arm.gravity.reference.as_str() {
-            "down" => std::f64::consts::PI,
-            "horizontal" => -std::f64::consts::FRAC_PI_2,
-            _ => 0.0,
-        };
         constants.push(ConstView {
             doc: vec![
-                format!("Angle zero points {}: a point at distance d along a link at absolute angle θ", arm.gravity.reference),
+                format!("Angle zero points {}: a point at distance d along a link at absolute angle θ", arm.gravity.reference.name()),
                 "sits at height d cos(θ + ANGLE_OFFSET) (unit rad).".to_owned(),
             ],
             name: "ANGLE_OFFSET".to_owned(),
             ty: "f64".to_owned(),
-            value: f64_literal(offset),
+            value: f64_literal(arm.angle_offset),
         });
         constants.extend(controller_constants(c));
         constants.extend(certificate_constants(cert));
     }
-    ModuleView { banner, doc, constants, functions: ir.functions.iter().map(function_view).collect() }
+    let arm = match (&ir.arm, interface) {
+        (Some(a), Some(i)) => Some(arm_impl_view(ir, i, &camel_case(&a.name))),
+        _ => None,
+    };
+    ModuleView { banner, doc, constants, functions: ir.functions.iter().map(function_view).collect(), arm }
 }

@@ -1,9 +1,10 @@
 {% for line in banner %}//! {{ line }}
 {% endfor -%}
 //!
-//! Dynamics and tracking controllers of every arm in `{{ arm_dir }}`, one module per arm. Each
-//! function is straight-line code: no allocation, no loops, no panicking paths, `libm` for the
-//! transcendental functions.
+//! Dynamics and tracking controllers of every arm in `{{ arm_dir }}`, one module per arm, each
+//! behind the cargo feature of its name (all on by default), and the [`Arm`] trait that every
+//! arm implements. Each function is straight-line code: no allocation, no loops, no panicking
+//! paths, `libm` for the transcendental functions.
 #![no_std]
 #![forbid(unsafe_code)]
 // The generated code is reviewed through snapshots, not written by hand: these style lints
@@ -12,9 +13,99 @@
 
 {% for a in arms -%}
 /// {{ a.summary }}
+#[cfg(feature = "{{ a.module }}")]
 pub mod {{ a.module }};
 {% endfor %}
 
-/// The module names of all arms, in order.
-pub const ARMS: &[&str] = &[{% for a in arms %}"{{ a.module }}", {% endfor %}];
+/// The module names of the arms compiled in, in order.
+pub const ARMS: &[&str] = &[{% for a in arms %}#[cfg(feature = "{{ a.module }}")] "{{ a.module }}", {% endfor %}];
 
+/// Physical parameters of a plant, per link: the runtime arguments of the `*_param` functions.
+/// A simulated plant may differ from the controller's nominal model (a payload, a mass error).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params<const N: usize> {
+{% for (name, doc) in interface.params %}    /// {{ doc }}
+    pub {{ name }}: [f64; N],
+{% endfor %}}
+
+/// One generated function callable by name, with flat column-major inputs and output: for
+/// cross-checks against reference values and for benchmarks, not for control loops.
+#[derive(Debug, Clone, Copy)]
+pub struct Function {
+    /// The function's name.
+    pub name: &'static str,
+    /// Its input names, in order.
+    pub inputs: &'static [&'static str],
+    /// The number of values of each input.
+    pub input_lens: &'static [usize],
+    /// The number of values of its output.
+    pub output_len: usize,
+    /// Whether the benchmarks time it.
+    pub benchmark: bool,
+    /// Evaluates it. Panics if an input is shorter than `input_lens` says or `out` is not
+    /// `output_len` long.
+    pub call: fn(&[&[f64]], &mut [f64]),
+}
+
+/// The interface every generated arm provides. Vectors are `[f64; N]`, matrices row-major
+/// `[[f64; N]; N]`.
+pub trait Arm<const N: usize> {
+    /// The arm's name (its arm file's stem).
+    const NAME: &'static str;
+    /// The nominal parameters the controllers were designed with.
+    const NOMINAL: Params<N>;
+    /// Whether q are relative joint angles (absolute link angles otherwise).
+    const RELATIVE_ANGLES: bool;
+    /// A point at distance d along a link at absolute angle θ sits at height d cos(θ + offset).
+    const ANGLE_OFFSET: f64;
+    /// Gravitational acceleration of the model [m/s²].
+    const GRAVITY: f64;
+    /// Control weight r of the H-infinity law the generated `hinf_*` functions use.
+    const R: f64;
+    /// β* of the certificate (see ../shared/design/hinf.md).
+    const BETA_STAR: f64;
+    /// Certified L2 gain of the H∞ law at r = `R`.
+    const GAMMA_STAR: f64;
+    /// Certified L2 gain of computed torque alone.
+    const GAMMA_CTC_STAR: f64;
+    /// Every function, callable by name.
+    const FUNCTIONS: &'static [Function];
+
+    /// |W x|² with x = [e; ė] and the arm's performance weight W.
+    fn weighted_error_sq(e: &[f64; N], ed: &[f64; N]) -> f64;
+
+    /// γ* of the H∞ law for another control weight `r` (the auxiliary input scaled by R / r).
+    #[must_use]
+    fn gamma_star_at(r: f64) -> f64 {
+        libm::pow(1.0 / r + 1.0 / Self::BETA_STAR, -0.5)
+    }
+{% for m in interface.methods %}
+    /// {{ m.doc }}
+    fn {{ m.name }}({% for p in m.params %}{{ p.name }}: {{ p.ty }}, {% endfor %}) -> {{ m.ret_ty }};
+{%- endfor %}
+}
+
+/// Loading and storing the flat column-major values of [`Function::call`].
+#[doc(hidden)]
+pub mod flat {
+    /// The first `R` values as a vector.
+    #[must_use]
+    pub fn vector<const R: usize>(x: &[f64]) -> [f64; R] {
+        core::array::from_fn(|i| x[i])
+    }
+
+    /// The first `R * C` values, column-major, as a row-major matrix.
+    #[must_use]
+    pub fn matrix<const R: usize, const C: usize>(x: &[f64]) -> [[f64; C]; R] {
+        core::array::from_fn(|i| core::array::from_fn(|j| x[j * R + i]))
+    }
+
+    /// A row-major matrix into `out`, column-major.
+    pub fn store_matrix<const R: usize, const C: usize>(m: &[[f64; C]; R], out: &mut [f64]) {
+        for (j, col) in out.chunks_exact_mut(R).take(C).enumerate() {
+            for (i, x) in col.iter_mut().enumerate() {
+                *x = m[i][j];
+            }
+        }
+    }
+}

@@ -13,3 +13,49 @@ pub fn {{ f.name }}({% for p in f.params %}{{ p.name }}: {{ p.ty }}, {% endfor %
 {% endfor %}    {{ f.ret }}
 }
 {%- endmacro %}
+
+{% macro arm_impl(a) -%}
+/// This arm as a type, for code generic over arms ([`crate::Arm`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct {{ a.type_name }};
+
+impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
+    const NAME: &'static str = NAME;
+    const NOMINAL: crate::Params<{{ a.n }}> = crate::Params { {% for (field, value) in a.nominal %}{{ field }}: {{ value }}, {% endfor %} };
+    const RELATIVE_ANGLES: bool = RELATIVE_ANGLES;
+    const ANGLE_OFFSET: f64 = ANGLE_OFFSET;
+    const GRAVITY: f64 = GRAVITY;
+    const R: f64 = R;
+    const BETA_STAR: f64 = BETA_STAR;
+    const GAMMA_STAR: f64 = GAMMA_STAR;
+    const GAMMA_CTC_STAR: f64 = GAMMA_CTC_STAR;
+    const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+
+    fn weighted_error_sq(e: &[f64; {{ a.n }}], ed: &[f64; {{ a.n }}]) -> f64 {
+        let x: [f64; {{ 2 * a.n }}] = core::array::from_fn(|j| if j < {{ a.n }} { e[j] } else { ed[j - {{ a.n }}] });
+        W.iter().map(|row| { let wx: f64 = row.iter().zip(&x).map(|(w, x)| w * x).sum(); wx * wx }).sum()
+    }
+{% for f in a.methods %}
+    fn {{ f.name }}({% for p in f.params %}{{ p.name }}: {{ p.ty }}, {% endfor %}) -> {{ f.ret_ty }} {
+        {{ f.name }}({% for c in f.call_args %}{{ c }}, {% endfor %})
+    }
+{%- endfor %}
+}
+
+/// Every function of this arm, callable by name ([`crate::Function`]).
+pub const FUNCTIONS: [crate::Function; {{ a.flat.len() }}] = [
+{%- for f in a.flat %}
+    crate::Function {
+        name: "{{ f.name }}",
+        inputs: &[{% for i in f.inputs %}"{{ i }}", {% endfor %}],
+        input_lens: &[{% for l in f.input_lens %}{{ l }}, {% endfor %}],
+        output_len: {{ f.output_len }},
+        benchmark: {{ f.benchmark }},
+        call: |inputs, out| {
+            let y = {{ f.call }};
+            {{ f.store }}
+        },
+    },
+{%- endfor %}
+];
+{%- endmacro %}

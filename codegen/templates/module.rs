@@ -11,3 +11,6 @@ pub const {{ c.name }}: {{ c.ty }} = {{ c.value }};
 {% for f in view.functions -%}
 {% call m::function(f) %}{% endcall %}
 {% endfor %}
+{%- if let Some(a) = view.arm %}
+{% call m::arm_impl(a) %}{% endcall %}
+{%- endif %}

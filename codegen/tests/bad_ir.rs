@@ -140,19 +140,84 @@ fn bad_function_name() {
 }
 
 #[test]
-fn missing_interface_function_is_an_error_and_writes_nothing() {
+fn output_named_like_an_input() {
+    let mut d = paper();
+    first_fn(&mut d)["outputs"][0]["name"] = json!("q");
+    assert_mentions(&error(&d), &["functions[0] (mass_matrix): outputs[0]", "\"q\" is already used by", "inputs[0]"]);
+}
+
+#[test]
+fn two_inputs_with_one_name() {
+    let mut d = paper();
+    let f = d["functions"].as_array_mut().unwrap().iter_mut().find(|f| f["name"] == "coriolis_vector").unwrap();
+    f["inputs"][1]["name"] = json!("q");
+    assert_mentions(&error(&d), &["coriolis_vector", "inputs[1]", "\"q\" is already used by"]);
+}
+
+#[test]
+fn generator_names_are_out_of_reach() {
+    // The work array is `_w`: the IR's names cannot start with an underscore.
+    let mut d = paper();
+    first_fn(&mut d)["inputs"][0]["name"] = json!("_w");
+    assert_mentions(&error(&d), &["inputs[0]", "lower-case identifier matching [a-z][a-z0-9_]*"]);
+}
+
+#[test]
+fn unknown_angle_convention() {
+    let mut d = paper();
+    d["arm"]["angles"] = json!("sideways");
+    assert_mentions(&error(&d), &["bad.json", "unknown variant `sideways`", "absolute", "relative"]);
+}
+
+#[test]
+fn unknown_reference_direction() {
+    let mut d = paper();
+    d["arm"]["gravity"]["reference"] = json!("north");
+    assert_mentions(&error(&d), &["bad.json", "unknown variant `north`", "up", "down", "horizontal"]);
+}
+
+#[test]
+fn parameter_nominal_of_wrong_length() {
+    let mut d = paper();
+    d["arm"]["parameters"][0]["nominal"] = json!([1.0]);
+    assert_mentions(&error(&d), &["arm.parameters[0]", "nominal must be 2 finite values"]);
+}
+
+#[test]
+fn missing_angle_offset() {
+    let mut d = paper();
+    d["arm"].as_object_mut().unwrap().remove("angle_offset");
+    assert_mentions(&error(&d), &["bad.json", "missing field `angle_offset`"]);
+}
+
+/// A crate whose arms disagree on the interface is an error that names the file, and nothing
+/// under the output directory changes.
+#[test]
+fn arms_with_different_interfaces_are_an_error_and_write_nothing() {
     let dir = std::env::temp_dir().join(format!("hinfgen-bad-ir-{}", std::process::id()));
     let out = dir.join("generated");
     std::fs::create_dir_all(dir.join("ir")).unwrap();
     std::fs::create_dir_all(out.join("src")).unwrap();
     std::fs::write(out.join("src/lib.rs"), "// untouched\n").unwrap();
+    std::fs::write(dir.join("ir/paper_2link.json"), paper().to_string()).unwrap();
     let mut d = paper();
+    d["arm"]["name"] = json!("zz_other");
     d["functions"].as_array_mut().unwrap().retain(|f| f["name"] != "hinf_torque");
-    std::fs::write(dir.join("ir/paper_2link.json"), d.to_string()).unwrap();
+    std::fs::write(dir.join("ir/zz_other.json"), d.to_string()).unwrap();
     let err = render::render_crate(&dir.join("ir"), &render::CrateSpec::main()).unwrap_err().to_string();
-    assert_mentions(&err, &["paper_2link.json", "function hinf_torque is missing"]);
+    assert_mentions(&err, &["zz_other.json", "differ from the other arms'", "paper_2link.json"]);
     assert_eq!(std::fs::read_to_string(out.join("src/lib.rs")).unwrap(), "// untouched\n");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn parameters_must_come_last() {
+    let mut d = paper();
+    let f = d["functions"].as_array_mut().unwrap().iter_mut().find(|f| f["name"] == "gravity_param").unwrap();
+    f["inputs"].as_array_mut().unwrap().swap(0, 1);
+    let ir = ir::parse(&d.to_string(), Path::new("bad.json")).expect("valid IR");
+    let err = hinfgen_codegen::interface::of(&ir).unwrap_err();
+    assert_mentions(&err, &["gravity_param", "physical parameters must come last"]);
 }
 
 #[test]

@@ -1,24 +1,39 @@
-//! insta snapshots of the generated code: every shipped arm, and the printer-coverage fixture.
-//! A changed template or derivation shows up as a snapshot diff; review with `make review`.
+//! insta snapshots of the generated code, one per arm and section: the constants, each
+//! function, and the arm's `Arm` impl. A changed gain or template shows up as small diffs in
+//! exactly the sections it touches; review them with `make review`.
 
 mod common;
 
 use hinfgen_codegen::{ir, render};
 
 #[test]
-fn every_arm_module() {
+fn every_arm_section() {
     let files = render::ir_files(&common::root().join("design/ir")).expect("IR directory");
-    assert!(files.len() >= 3, "expected the shipped arms, found {files:?}");
     for path in files {
         let name = path.file_stem().unwrap().to_string_lossy().into_owned();
         let ir = ir::load(&path).expect("committed IR is valid");
-        let code = render::render_module(&ir, &format!("design/ir/{name}.json")).expect("renders");
-        common::insta_settings().bind(|| insta::assert_snapshot!(name, code));
+        let code = render::render_standalone_module(&ir, &format!("design/ir/{name}.json"), "make generate")
+            .expect("renders");
+        let sections = render::module_sections(&code);
+        assert!(sections.len() >= ir.functions.len() + 2, "{name}: constants, functions and impl");
+        for (section, text) in sections {
+            common::insta_settings().bind(|| insta::assert_snapshot!(format!("{name}__{section}"), text));
+        }
     }
 }
 
 #[test]
-fn printer_coverage() {
-    let code = common::render_coverage();
-    common::insta_settings().bind(|| insta::assert_snapshot!("printer_coverage", code));
+fn sections_cover_the_module() {
+    let ir = ir::load(&common::root().join("design/ir/paper_2link.json")).expect("valid");
+    let code = render::render_standalone_module(&ir, "design/ir/paper_2link.json", "make generate").expect("renders");
+    let sections = render::module_sections(&code);
+    let names: Vec<&str> = sections.iter().map(|(s, _)| s.as_str()).collect();
+    let functions: Vec<&str> = ir.functions.iter().map(|f| f.name.as_str()).collect();
+    assert_eq!(names.first(), Some(&"constants"));
+    assert_eq!(names.last(), Some(&"arm_impl"));
+    assert_eq!(&names[1..names.len() - 1], &functions[..], "one section per function, in order");
+    // Every non-blank line of the module is in exactly one section.
+    let joined: String = sections.iter().map(|(_, t)| t.as_str()).collect();
+    let lines = |s: &str| s.lines().filter(|l| !l.trim().is_empty()).count();
+    assert_eq!(lines(&joined), lines(&code));
 }

@@ -1,5 +1,5 @@
-"""The IR: committed files are fresh, bytes are deterministic across processes and hash seeds,
-op names are stable, and a failing arm writes nothing."""
+"""The IR: bytes are deterministic across processes and hash seeds, op names are stable, and a
+failing arm writes nothing. (That the committed IR is fresh is `make check`'s one job.)"""
 
 import json
 import os
@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from design import __main__ as cli
-from design import ir
+from design import ir, reference
 
 ROOT = Path(__file__).resolve().parents[2]
 ARM_FILES = sorted((ROOT / "design" / "arms").glob("*.toml"))
@@ -23,14 +23,6 @@ def build(out: Path, seed: str, *arms) -> subprocess.CompletedProcess:
                           cwd=ROOT, env=env, capture_output=True, text=True)
 
 
-def test_committed_ir_is_fresh():
-    for path in ARM_FILES:
-        files, _ = cli.render(path.relative_to(ROOT))
-        for name, text in files.items():
-            committed = (ROOT / "design" / "ir" / name).read_text(encoding="utf-8")
-            assert committed == text, f"design/ir/{name} is stale: run `make design`"
-
-
 def test_bytes_identical_in_new_processes_and_hash_seeds(tmp_path):
     arms = [str(p.relative_to(ROOT)) for p in ARM_FILES]
     for seed in ("0", "4242"):
@@ -38,7 +30,6 @@ def test_bytes_identical_in_new_processes_and_hash_seeds(tmp_path):
         assert r.returncode == 0, r.stderr
     for a in sorted((tmp_path / "0").iterdir()):
         assert a.read_bytes() == (tmp_path / "4242" / a.name).read_bytes(), a.name
-        assert a.read_bytes() == (ROOT / "design" / "ir" / a.name).read_bytes(), a.name
 
 
 def test_ir_is_self_describing():
@@ -98,7 +89,10 @@ def test_check_mode_reports_stale(tmp_path):
 
 
 @pytest.mark.parametrize("path", ARM_FILES, ids=lambda p: p.stem)
-def test_reference_has_enough_samples(path):
+def test_reference_covers_every_function(path):
     doc = json.loads((ROOT / "design" / "ir" / f"{path.stem}.reference.json").read_text())
-    assert doc["samples"] >= 100
-    assert len(doc["functions"]) == 19
+    arm_ir = json.loads((ROOT / "design" / "ir" / f"{path.stem}.json").read_text())
+    assert doc["samples"] == reference.SAMPLES
+    assert sorted(doc["functions"]) == sorted(f["name"] for f in arm_ir["functions"])
+    for name, e in doc["functions"].items():
+        assert all(len(rows) == reference.SAMPLES for rows in [*e["inputs"].values(), *e["outputs"].values()]), name

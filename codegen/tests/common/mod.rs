@@ -9,18 +9,12 @@ pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// The one insta settings helper: snapshots live in codegen/tests/snapshots, named by fixture.
+/// The one insta settings helper: snapshots live in codegen/tests/snapshots, named by arm and
+/// section.
 pub fn insta_settings() -> insta::Settings {
     let mut s = insta::Settings::clone_current();
     s.set_snapshot_path(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots"));
     s.set_prepend_module_to_snapshot(false);
     s.set_omit_expression(true);
     s
-}
-
-/// The printer-coverage fixture, rendered.
-pub fn render_coverage() -> String {
-    let path = root().join("codegen/tests/fixtures/printer_coverage.json");
-    let ir = hinfgen_codegen::ir::load(&path).expect("fixture IR is valid");
-    hinfgen_codegen::render::render_module(&ir, "codegen/tests/fixtures/printer_coverage.json").expect("renders")
 }

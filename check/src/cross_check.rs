@@ -1,0 +1,77 @@
+//! Every generated function against CasADi's own evaluations of the same graph.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use hinfgen_core::vec::rel_err;
+use hinfgen_generated::Arm;
+use serde::Deserialize;
+
+/// Normwise relative error allowed between generated Rust and CasADi,
+/// ‖rust − casadi‖∞ / ‖casadi‖∞ (absolute where CasADi's value is 0). Both evaluate the same SSA graph in the same
+/// order, so they differ only where libm and the C library round a transcendental differently.
+pub const RTOL: f64 = 1e-12;
+
+/// CasADi evaluations of one function: per port, one row per sample (column-major values).
+#[derive(Debug, Deserialize)]
+pub struct Evaluations {
+    /// Input values by port name.
+    pub inputs: BTreeMap<String, Vec<Vec<f64>>>,
+    /// Output values by port name.
+    pub outputs: BTreeMap<String, Vec<Vec<f64>>>,
+}
+
+/// design/ir/<arm>.reference.json
+#[derive(Debug, Deserialize)]
+pub struct Reference {
+    /// The arm's name.
+    pub arm: String,
+    /// Samples per function.
+    pub samples: usize,
+    /// Evaluations by function name.
+    pub functions: BTreeMap<String, Evaluations>,
+}
+
+/// Read a reference file; panics naming the file if it is missing or malformed.
+#[must_use]
+pub fn load(path: &Path) -> Reference {
+    let text = std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("{}: {e}; run `make design` to write it", path.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Check every function of arm `A` at every sample of its reference file; returns the number
+/// of evaluations compared. Panics with the function, sample, error and both values on failure.
+pub fn check<A: Arm<N>, const N: usize>(path: &Path) -> usize {
+    let r = load(path);
+    assert_eq!(r.arm, A::NAME, "{}: reference of another arm", path.display());
+    let ours: Vec<&str> = A::FUNCTIONS.iter().map(|f| f.name).collect();
+    let theirs: Vec<&str> = r.functions.keys().map(String::as_str).collect();
+    let mut sorted = ours.clone();
+    sorted.sort_unstable();
+    assert_eq!(sorted, theirs, "{}: the generated functions and the reference's differ", A::NAME);
+    let mut checked = 0;
+    for f in A::FUNCTIONS {
+        let e = &r.functions[f.name];
+        let (out_name, want) = e.outputs.iter().next().expect("one output");
+        assert_eq!(want.len(), r.samples, "{}::{}: sample count", A::NAME, f.name);
+        let mut got = vec![0.0; f.output_len];
+        for (k, want_k) in want.iter().enumerate() {
+            let inputs: Vec<&[f64]> = f.inputs.iter().map(|port| e.inputs[*port][k].as_slice()).collect();
+            for (port, (x, len)) in f.inputs.iter().zip(inputs.iter().zip(f.input_lens)) {
+                assert_eq!(x.len(), *len, "{}::{} input {port}: length", A::NAME, f.name);
+            }
+            (f.call)(&inputs, &mut got);
+            let err = rel_err(&got, want_k);
+            assert!(
+                err <= RTOL,
+                "{}::{} sample {k}: relative error {err:.3e} > {RTOL:e}\n  rust   {got:?}\n  casadi {want_k:?} ({out_name})",
+                A::NAME,
+                f.name
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 0, "{}: nothing was checked", A::NAME);
+    checked
+}

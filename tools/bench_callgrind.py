@@ -1,0 +1,69 @@
+"""`make bench-callgrind`: instructions per call, generated Rust against CasADi's C, counted by
+`valgrind --tool=callgrind`. Unlike wall time this is repeatable on a noisy machine: each cell
+is (count at 2000 calls − count at 0 calls) / 2000 for the same binary, inputs and pool.
+Writes the README block between the callgrind markers.
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from .bench_report import FUNCTIONS, arms, cpu, replace_block, tool_version
+
+START, END = "<!-- callgrind:start -->", "<!-- callgrind:end -->"
+DRIVER = Path("target/release/callgrind_driver")
+CALLS = 2000
+
+
+def count(args: list[str], out: Path) -> int:
+    r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", str(DRIVER), *args],
+                       capture_output=True, text=True, check=True)
+    return int(re.search(r"Collected : (\d+)", r.stderr).group(1))
+
+
+def per_call(arm: str, f: str, side: str, tmp: Path) -> float:
+    base = count([arm, f, side, "0"], tmp / "a.out")
+    full = count([arm, f, side, str(CALLS)], tmp / "b.out")
+    return (full - base) / CALLS
+
+
+def main() -> int:
+    if not DRIVER.exists():
+        print("error: build it first: cargo build --release -p hinfgen-bench --bin callgrind_driver", file=sys.stderr)
+        return 1
+    rows = ["| arm | " + " | ".join(FUNCTIONS) + " |", "|---|" + "---|" * len(FUNCTIONS)]
+    ratios = []
+    with tempfile.TemporaryDirectory() as d:
+        for arm in arms():
+            cells = []
+            for f in FUNCTIONS:
+                r, c = per_call(arm, f, "rust", Path(d)), per_call(arm, f, "casadi_c", Path(d))
+                ratios.append((arm, f, r / c))
+                cells.append(f"{r:.0f} / {c:.0f} = **{r / c:.2f}**")
+            rows.append(f"| {arm} | " + " | ".join(cells) + " |")
+            print(rows[-1], flush=True)
+    worst = max(ratios, key=lambda x: x[2])
+    above = [f"{a}.{f} ({r:.2f})" for a, f, r in ratios if r > 1.0]
+    text = "\n".join([
+        START,
+        f"Instructions per call (Rust / C = **ratio**), `valgrind --tool=callgrind`, "
+        f"{tool_version(['valgrind', '--version'])}, on {cpu()}; "
+        "same builds as the timing table (generic x86-64, no AVX).",
+        "",
+        *rows,
+        "",
+        f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. "
+        + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
+        END,
+    ])
+    replace_block(text, START, END)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

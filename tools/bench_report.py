@@ -1,0 +1,110 @@
+"""`make bench-report`: criterion's medians -> a Markdown table in the README.
+
+Reads target/criterion/<arm>.<function>/{rust,casadi_c}/new/estimates.json (one `make bench`
+run, so the ratios compare measurements taken minutes apart on the same machine) and replaces
+the README's block between the bench-report markers.
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+from design.functions import BENCHMARKED as FUNCTIONS
+
+# The paper's arm, then every benchmark arm `make bench-generate` wrote (by number of links).
+BENCH_ARMS = Path("target/bench/arms")
+
+
+def arms() -> list[str]:
+    return ["paper_2link"] + sorted((p.stem for p in BENCH_ARMS.glob("*.toml")), key=lambda name: (len(name), name))
+START, END = "<!-- bench-report:start -->", "<!-- bench-report:end -->"
+
+
+def median_ns(root: Path, group: str, side: str) -> float | None:
+    path = root / group / side / "new" / "estimates.json"
+    if not path.exists():
+        return None
+    return json.loads(path.read_text())["median"]["point_estimate"]
+
+
+def tool_version(cmd: list[str]) -> str:
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.splitlines()[0]
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def cpu() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def table(root: Path) -> tuple[str, list[tuple[str, str, float]]]:
+    rows, ratios = [], []
+    head = "| arm | " + " | ".join(FUNCTIONS) + " |"
+    rows.append(head[:-1] + "| inverse_dynamics, recursive Newton–Euler [ns] (symbolic / RNEA) |")
+    rows.append("|---|" + "---|" * (len(FUNCTIONS) + 1))
+    for arm in arms():
+        cells = []
+        for f in FUNCTIONS:
+            r, c = median_ns(root, f"{arm}.{f}", "rust"), median_ns(root, f"{arm}.{f}", "casadi_c")
+            if r is None or c is None:
+                cells.append("–")
+                continue
+            ratios.append((arm, f, r / c))
+            cells.append(f"{r:.1f} / {c:.1f} = **{r / c:.2f}**")
+        rnea = median_ns(root, f"{arm}.inverse_dynamics_rnea", "rust")
+        sym = median_ns(root, f"{arm}.inverse_dynamics", "rust")
+        cells.append("–" if rnea is None or sym is None else f"{rnea:.1f} ({sym / rnea:.2f})")
+        rows.append(f"| {arm} | " + " | ".join(cells) + " |")
+    return "\n".join(rows), ratios
+
+
+def replace_block(text: str, start: str, end: str, path: Path = Path("README.md")) -> None:
+    """Replace the README's block between the markers `start` and `end` (append it if absent)."""
+    s = path.read_text(encoding="utf-8")
+    if start in s and end in s:
+        s = re.sub(re.escape(start) + ".*?" + re.escape(end), lambda _: text, s, flags=re.S)
+    else:
+        s = s.rstrip("\n") + "\n\n" + text + "\n"
+    path.write_text(s, encoding="utf-8")
+
+
+def main() -> int:
+    root = Path("target/criterion")
+    body, ratios = table(root)
+    if not ratios:
+        print("no criterion results under target/criterion: run `make bench` first", file=sys.stderr)
+        return 1
+    worst = max(ratios, key=lambda x: x[2])
+    above = [f"{a}.{f} ({r:.2f})" for a, f, r in ratios if r > 1.0]
+    text = "\n".join([
+        START,
+        f"Machine: {cpu()}, {platform.machine()}, 2 cores. {tool_version(['rustc', '--version'])}, "
+        f"{tool_version(['cc', '--version'])}. Rust: `--release` (opt-level 3), no target-cpu; C: `cc -O3` "
+        "through the `cc` crate, no -march; both generic x86-64. Cells: Rust ns / C ns per call = **Rust/C**, "
+        "criterion medians from one `make bench` run, inputs cycled through 1024 seeded states.",
+        "",
+        body,
+        "",
+        f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. "
+        + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
+        END,
+    ])
+    replace_block(text, START, END)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,41 @@
+"""Op counts and derive times: the shipped arms, and general arms with n = 2…8.
+
+`make op-table` prints a Markdown table for the README. The general arms are seeded random
+but physical (relative angles, uniform rods with 20 % mass and length spread); they are built
+in memory and never written.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from design import config, functions, ir
+from design.functions import BENCHMARKED as COLUMNS
+
+from .arms import general_arm
+
+
+def row(cfg: config.ArmConfig) -> str:
+    t0 = time.perf_counter()
+    design = functions.build(cfg)
+    fns = {s.function.name(): ir.function_ir(s) for s in design.functions}
+    elapsed = time.perf_counter() - t0
+    counts = " | ".join(str(fns[c]["op_count"]) for c in COLUMNS)
+    return f"| {cfg.name} | {cfg.n} | {counts} | {elapsed:.2f} |"
+
+
+def main() -> int:
+    print("| arm | n | " + " | ".join(COLUMNS) + " | derive + export [s] |")
+    print("|---|---|" + "---|" * len(COLUMNS) + "---|")
+    for path in sorted(Path("design/arms").glob("*.toml")):
+        print(row(config.load(path)))
+    for n in range(2, 9):
+        doc = general_arm(n)
+        print(row(config.parse(doc, f"{doc['name']}.toml")))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
