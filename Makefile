@@ -27,6 +27,7 @@ DESIGN_SRC := $(addprefix design/,__init__.py __main__.py config.py control.py f
   model.py reference.py report.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
 CODEGEN := target/release/hinfgen-codegen
+GEN_STAMP := target/stamps/generated
 HINFGEN := target/release/hinfgen
 STUDY := design/studies/paper.toml
 comma := ,
@@ -66,11 +67,13 @@ $(CODEGEN): $(CODEGEN_SRC)
 	$(CARGO) build --quiet --release -p hinfgen-codegen
 	@touch $@
 
-generate: generated/src/lib.rs ## render the IR into generated/ (askama + prettyplease); unchanged files are not rewritten
+generate: $(GEN_STAMP) ## render the IR into generated/ (askama + prettyplease); unchanged files are not rewritten
 
-generated/src/lib.rs: $(ALL_IR) $(CODEGEN)
+# A stamp, not generated/src/lib.rs: codegen leaves unchanged files alone, so that cargo
+# recompiles only what changed. With ARM=, only that arm's IR is brought up to date first.
+$(GEN_STAMP): $(IR) $(CODEGEN)
 	$(CODEGEN) --ir design/ir --out generated
-	@touch $@
+	@mkdir -p $(@D) && touch $@
 
 # Compile and test only the arms of ARM: the generated crate is built with just their features.
 iterate: generate ## with ARM=: compile that arm alone and run its cross-check and physics tests
@@ -94,7 +97,8 @@ summary: | $(VENV)/.installed ## print the paper arm's P, certificate and op cou
 fixtures: | $(VENV)/.installed ## regenerate codegen's printer-coverage test fixture
 	$(PY) -m design fixture --out codegen/tests/fixtures
 	$(MAKE) $(CODEGEN)
-	$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json > codegen/tests/fixtures/printer_coverage.rs.tmp
+	$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json --regenerate "make fixtures" \
+	  > codegen/tests/fixtures/printer_coverage.rs.tmp
 	mv codegen/tests/fixtures/printer_coverage.rs.tmp codegen/tests/fixtures/printer_coverage.rs
 
 op-table: | $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8 (Markdown)
@@ -112,7 +116,7 @@ $(BENCH)/ir/.done: $(BENCH)/arms/.done $(DESIGN_SRC)
 	$(PY) -m design build --quiet --no-reference --out $(BENCH)/ir $(BENCH)/arms/*.toml
 	@touch $@
 
-$(BENCH)/generated/src/lib.rs: $(BENCH)/ir/.done $(CODEGEN)
+$(BENCH)/generated/.done: $(BENCH)/ir/.done $(CODEGEN)
 	$(CODEGEN) --ir $(BENCH)/ir --out $(BENCH)/generated --crate-name hinfgen-bench-arms \
 	  --arm-dir $(BENCH)/arms --standalone --regenerate "make bench-generate"
 	@touch $@
@@ -120,7 +124,7 @@ $(BENCH)/generated/src/lib.rs: $(BENCH)/ir/.done $(CODEGEN)
 $(BENCH)/casadi_c/registry.c: $(BENCH)/arms/.done design/arms/paper_2link.toml $(DESIGN_SRC) tools/cgen.py
 	$(PY) -m tools.cgen design/arms/paper_2link.toml $(BENCH)/arms/*.toml --out $(BENCH)/casadi_c
 
-bench-generate: $(BENCH)/generated/src/lib.rs $(BENCH)/casadi_c/registry.c ## the benchmark arms' IR, Rust and CasADi C, into target/bench
+bench-generate: $(BENCH)/generated/.done $(BENCH)/casadi_c/registry.c ## the benchmark arms' IR, Rust and CasADi C, into target/bench
 
 BENCH_CARGO := CARGO_TARGET_DIR=$(CURDIR)/target $(CARGO)
 
@@ -173,7 +177,8 @@ check: $(CODEGEN) | $(VENV)/.installed ## fail if the committed IR, generated co
 	  || { echo "make check: design/ir is stale: run \`make design\` and commit design/ir"; exit 1; }
 	@$(CODEGEN) --ir design/ir --out generated --check \
 	  || { echo "make check: generated/ is stale: run \`make generate\` and commit generated/"; exit 1; }
-	@$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json | diff -q - codegen/tests/fixtures/printer_coverage.rs >/dev/null \
+	@$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json --regenerate "make fixtures" \
+	  | diff -q - codegen/tests/fixtures/printer_coverage.rs >/dev/null \
 	  || { echo "make check: codegen/tests/fixtures/printer_coverage.rs is stale: run \`make fixtures\`"; exit 1; }
 	@echo "make check: design/ir, generated/ and the codegen fixture are fresh"
 

@@ -1,10 +1,11 @@
-//! Compile CasADi's C code of the benchmarked functions at -O3 for the generic x86-64 target,
-//! the same target the Rust side builds for (no -march, no target-cpu).
+//! Compile CasADi's C code of the benchmarked functions (target/bench/casadi_c, written by
+//! `make bench-generate`) at -O3 for the generic x86-64 target, the same target the Rust side
+//! builds for (no -march, no target-cpu).
 
 fn main() {
-    let dir = std::path::Path::new("casadi_c");
+    let dir = std::path::Path::new("../target/bench/casadi_c");
     let mut files: Vec<_> = std::fs::read_dir(dir)
-        .expect("bench/casadi_c: run `make bench-generate`")
+        .expect("target/bench/casadi_c: run `make bench-generate`")
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "c"))
         .collect();
@@ -15,6 +16,6 @@ fn main() {
         println!("cargo:rerun-if-changed={}", f.display());
         build.file(f);
     }
-    println!("cargo:rerun-if-changed=casadi_c");
+    println!("cargo:rerun-if-changed={}", dir.display());
     build.compile("hinfgen_casadi_c");
 }

@@ -15,7 +15,7 @@ from pathlib import Path
 from .bench_report import FUNCTIONS, arms, cpu, replace_block, tool_version
 
 START, END = "<!-- callgrind:start -->", "<!-- callgrind:end -->"
-DRIVER = Path("target/release/callgrind_driver")
+DRIVER = Path("target/release/callgrind_driver")  # built by `make bench-callgrind`
 CALLS = 2000
 
 
@@ -33,7 +33,7 @@ def per_call(arm: str, f: str, side: str, tmp: Path) -> float:
 
 def main() -> int:
     if not DRIVER.exists():
-        print("error: build it first: cargo build --release -p hinfgen-bench --bin callgrind_driver", file=sys.stderr)
+        print("error: build it first: make bench-callgrind", file=sys.stderr)
         return 1
     rows = ["| arm | " + " | ".join(FUNCTIONS) + " |", "|---|" + "---|" * len(FUNCTIONS)]
     ratios = []

@@ -1,6 +1,8 @@
-//! Generated Rust against CasADi's C for the same graphs: for every benchmark arm, one
-//! criterion group per function with `rust` and `casadi_c` side by side, cycling through a pool
-//! of 1024 seeded states.
+//! Generated Rust against CasADi's C for the same graphs: for the paper's arm and every
+//! benchmark arm, one criterion group per benchmarked function (the IR's `benchmark` flag,
+//! from design/functions.py) with `rust` and `casadi_c` side by side, cycling through a pool
+//! of 1024 seeded states. Both sides are called the same way: flat column-major slices in and
+//! out (the Rust side through the arm's `FUNCTIONS` table).
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -9,56 +11,51 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use hinfgen_bench::{CasadiFn, POOL, Pool};
 
 /// One group: the generated Rust function and the CasADi C function on the same pool states.
-fn pair<'p, R, const K: usize>(
-    c: &mut Criterion,
-    arm: &str,
-    function: &str,
-    out_len: usize,
-    mut rust: impl FnMut(usize) -> R,
-    inputs: impl Fn(usize) -> [&'p [f64]; K],
-) {
-    let mut g = c.benchmark_group(format!("{arm}.{function}"));
+fn pair(c: &mut Criterion, arm: &str, f: &hinfgen_generated::Function) {
+    let pool = Pool::new(7, f.inputs, f.input_lens);
+    let states: Vec<Vec<&[f64]>> = (0..POOL).map(|k| pool.get(k)).collect();
+    let mut out = vec![0.0f64; f.output_len];
+    let mut g = c.benchmark_group(format!("{arm}.{}", f.name));
     let mut i = 0usize;
     g.bench_function("rust", |b| {
         b.iter(|| {
             let k = i % POOL;
             i += 1;
-            black_box(rust(black_box(k)))
-        })
+            (f.call)(black_box(&states[k]), &mut out);
+            black_box(out[0])
+        });
     });
-    let mut f = CasadiFn::new(&format!("{arm}_{function}")).expect("CasADi C function");
-    let mut out = vec![0.0f64; out_len];
+    let mut cf = CasadiFn::new(&format!("{arm}_{}", f.name)).expect("CasADi C function");
     let mut i = 0usize;
     g.bench_function("casadi_c", |b| {
         b.iter(|| {
             let k = i % POOL;
             i += 1;
-            f.call(&inputs(black_box(k)), &mut out);
+            cf.call(black_box(&states[k]), &mut out);
             black_box(out[0])
-        })
+        });
     });
     g.finish();
 }
 
+/// The benchmark arms implement their own crate's trait, so they are reached through their
+/// modules: `FUNCTIONS` and the nominal constants.
 macro_rules! bench_arm {
-    ($c:expr, $arm:ident, $m:path, $n:literal) => {{
+    ($c:expr, $m:path, $n:literal) => {{
         use $m as a;
-        let arm = stringify!($arm);
-        let p = Pool::<$n>::new(7);
         let c: &mut Criterion = $c;
-        let n = $n;
-        pair(c, arm, "mass_matrix", n * n, |k| a::mass_matrix(&p.q[k]), |k| [&p.q[k][..]]);
-        pair(c, arm, "coriolis_vector", n, |k| a::coriolis_vector(&p.q[k], &p.qd[k]), |k| [&p.q[k][..], &p.qd[k][..]]);
-        pair(c, arm, "gravity", n, |k| a::gravity(&p.q[k]), |k| [&p.q[k][..]]);
-        pair(c, arm, "inverse_dynamics", n, |k| a::inverse_dynamics(&p.q[k], &p.qd[k], &p.qdd[k]), |k| {
-            [&p.q[k][..], &p.qd[k][..], &p.qdd[k][..]]
-        });
-        pair(c, arm, "forward_dynamics", n, |k| a::forward_dynamics(&p.q[k], &p.qd[k], &p.tau[k]), |k| {
-            [&p.q[k][..], &p.qd[k][..], &p.tau[k][..]]
-        });
-        pair(c, arm, "computed_torque", n, |k| a::computed_torque(&p.q[k], &p.qd[k], &p.q_ref[k], &p.qd_ref[k], &p.qdd[k]), |k| {
-            [&p.q[k][..], &p.qd[k][..], &p.q_ref[k][..], &p.qd_ref[k][..], &p.qdd[k][..]]
-        });
+        // Every benchmarked function's `Function` has the same shape in both crates.
+        for f in a::FUNCTIONS.iter().filter(|f| f.benchmark) {
+            let f = hinfgen_generated::Function {
+                name: f.name,
+                inputs: f.inputs,
+                input_lens: f.input_lens,
+                output_len: f.output_len,
+                benchmark: f.benchmark,
+                call: f.call,
+            };
+            pair(c, a::NAME, &f);
+        }
         // The O(n) recursive Newton–Euler inverse dynamics on the same states, for the crossover.
         let chain = hinfgen::rnea::Chain {
             relative_angles: a::RELATIVE_ANGLES,
@@ -66,36 +63,42 @@ macro_rules! bench_arm {
             gravity: a::GRAVITY,
             params: hinfgen::Params { mass: a::MASS, length: a::LENGTH, com: a::COM, inertia: a::INERTIA },
         };
-        let mut g = c.benchmark_group(format!("{arm}.inverse_dynamics_rnea"));
+        let pool = Pool::new(7, &["q", "qd", "qdd"], &[$n; 3]);
+        let states: Vec<[[f64; $n]; 3]> = (0..POOL)
+            .map(|k| {
+                let s = pool.get(k);
+                std::array::from_fn(|j| hinfgen_generated::flat::vector(s[j]))
+            })
+            .collect();
+        let mut g = c.benchmark_group(format!("{}.inverse_dynamics_rnea", a::NAME));
         let mut i = 0usize;
         g.bench_function("rust", |b| {
             b.iter(|| {
-                let k = black_box(i % POOL);
+                let s = &states[black_box(i % POOL)];
                 i += 1;
-                black_box(chain.inverse_dynamics(&p.q[k], &p.qd[k], &p.qdd[k]))
-            })
+                black_box(chain.inverse_dynamics(&s[0], &s[1], &s[2]))
+            });
         });
         g.finish();
-        pair(c, arm, "hinf_torque", n, |k| a::hinf_torque(&p.q[k], &p.qd[k], &p.q_ref[k], &p.qd_ref[k], &p.qdd[k]), |k| {
-            [&p.q[k][..], &p.qd[k][..], &p.q_ref[k][..], &p.qd_ref[k][..], &p.qdd[k][..]]
-        });
     }};
 }
 
 fn functions(c: &mut Criterion) {
-    bench_arm!(c, paper_2link, hinfgen_generated::paper_2link, 2);
-    // Every arm of bench/arms, as codegen listed them.
+    bench_arm!(c, hinfgen_generated::paper_2link, 2);
     macro_rules! bench_general {
         ($module:ident, $ty:ident, $n:literal) => {
-            bench_arm!(c, $module, hinfgen_bench_arms::$module, $n)
+            bench_arm!(c, hinfgen_bench_arms::$module, $n)
         };
     }
     hinfgen_bench_arms::for_each_arm!(bench_general);
 }
 
 fn config() -> Criterion {
-    // 112 benchmarks: short but repeated measurements; ratios are of medians from one run.
-    Criterion::default().warm_up_time(Duration::from_millis(400)).measurement_time(Duration::from_millis(1500)).sample_size(40)
+    // About 70 benchmarks: short but repeated measurements; ratios are of medians from one run.
+    Criterion::default()
+        .warm_up_time(Duration::from_millis(400))
+        .measurement_time(Duration::from_millis(1500))
+        .sample_size(40)
 }
 
 criterion_group! { name = benches; config = config(); targets = functions }

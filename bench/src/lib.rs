@@ -63,29 +63,51 @@ impl CasadiFn {
     }
 }
 
-/// A pool of seeded states that benchmarks cycle through (no single repeated state).
-pub struct Pool<const N: usize> {
-    pub q: Vec<[f64; N]>,
-    pub qd: Vec<[f64; N]>,
-    pub qdd: Vec<[f64; N]>,
-    pub tau: Vec<[f64; N]>,
-    pub q_ref: Vec<[f64; N]>,
-    pub qd_ref: Vec<[f64; N]>,
-}
-
 /// Size of the state pool.
 pub const POOL: usize = 1024;
 
-impl<const N: usize> Pool<N> {
-    pub fn new(seed: u64) -> Self {
-        let mut rng = hinfgen::rng::Rng::new(seed);
-        let mut v = |lo: f64, hi: f64| (0..POOL).map(|_| rng.vector::<N>(lo, hi)).collect::<Vec<_>>();
-        let pi = std::f64::consts::PI;
-        Pool { q: v(-pi, pi), qd: v(-2.0, 2.0), qdd: v(-5.0, 5.0), tau: v(-50.0, 50.0), q_ref: v(-pi, pi), qd_ref: v(-2.0, 2.0) }
+/// Sampling range of a benchmark input, by port name (the interface's names).
+fn range(port: &str) -> (f64, f64) {
+    let pi = std::f64::consts::PI;
+    match port {
+        "q" | "q_ref" => (-pi, pi),
+        "qd" | "qd_ref" | "ed" => (-2.0, 2.0),
+        "qdd" | "qdd_ref" => (-5.0, 5.0),
+        "tau" => (-50.0, 50.0),
+        "e" => (-0.5, 0.5),
+        other => panic!("no benchmark sampling range for input {other:?}"),
     }
 }
 
-/// Row-major matrix -> column-major values.
-pub fn col_major<const N: usize>(m: &[[f64; N]; N]) -> Vec<f64> {
-    (0..N * N).map(|k| m[k % N][k / N]).collect()
+/// A pool of seeded inputs of one function that benchmarks cycle through (no single repeated
+/// state): `POOL` sets of flat inputs, one vector per port.
+pub struct Pool {
+    inputs: Vec<Vec<Vec<f64>>>,
+}
+
+impl Pool {
+    /// Inputs for a function with these ports and lengths, from `seed`.
+    #[must_use]
+    pub fn new(seed: u64, ports: &[&str], lens: &[usize]) -> Self {
+        let mut rng = hinfgen_core::Rng::new(seed);
+        let inputs = (0..POOL)
+            .map(|_| {
+                ports
+                    .iter()
+                    .zip(lens)
+                    .map(|(port, len)| {
+                        let (lo, hi) = range(port);
+                        (0..*len).map(|_| rng.uniform(lo, hi)).collect()
+                    })
+                    .collect()
+            })
+            .collect();
+        Pool { inputs }
+    }
+
+    /// The flat inputs of state `k`.
+    #[must_use]
+    pub fn get(&self, k: usize) -> Vec<&[f64]> {
+        self.inputs[k % POOL].iter().map(Vec::as_slice).collect()
+    }
 }

@@ -4,6 +4,10 @@
 //! [`view`] decides everything that gets printed, and [`render`] runs the askama templates and
 //! formats the result with prettyplease.
 
+// A build tool that nothing links against: `missing_docs`, from the workspace lints, is for the
+// runtime crates. The items here carry docs where a reader of the generator needs them.
+#![allow(missing_docs)]
+
 pub mod interface;
 pub mod ir;
 pub mod render;

@@ -615,7 +615,10 @@ pub fn module_view(ir: &Ir, interface: Option<&Interface>, display_path: &str, r
             "Source: `{}` (input hash {short_hash}, CasADi {}).",
             ir.source, ir.generator.casadi
         ),
-        format!("Do not edit by hand: change the arm file and run `{regenerate}`."),
+        match &ir.arm {
+            Some(_) => format!("Do not edit by hand: change the arm file and run `{regenerate}`."),
+            None => format!("Do not edit by hand: run `{regenerate}`."),
+        },
     ];
     let mut doc = Vec::new();
     let mut constants = Vec::new();
