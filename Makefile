@@ -30,6 +30,10 @@ CODEGEN := target/release/hinfgen-codegen
 GEN_STAMP := target/stamps/generated
 HINFGEN := target/release/hinfgen
 STUDY := design/studies/paper.toml
+# rustfmt covers the hand-written crates; generated/ and the codegen fixture are formatted by
+# codegen (prettyplease), and bench/ is a workspace of its own.
+HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-core -p hinfgen-check -p hinfgen-codegen
+BENCH_RS := $(wildcard bench/build.rs bench/src/*.rs bench/src/bin/*.rs bench/benches/*.rs bench/tests/*.rs)
 comma := ,
 empty :=
 space := $(empty) $(empty)
@@ -166,7 +170,8 @@ test-sweep: $(CODEGEN) | $(VENV)/.installed ## a few seeded random arms through 
 	$(PY) -m tools.sweep --seed $(SWEEP_SEED) --n $(SWEEP_NS)
 
 lint: | $(VENV)/.installed ## formatting (cargo fmt, ruff format), ruff, mypy --strict, clippy -D warnings
-	$(CARGO) fmt --all --check
+	$(CARGO) fmt $(HAND_WRITTEN_CRATES) --check
+	rustfmt --edition 2024 --check $(BENCH_RS)
 	$(VENV)/bin/ruff format --check design tools
 	$(VENV)/bin/ruff check design tools
 	$(VENV)/bin/mypy
@@ -180,6 +185,10 @@ check: $(CODEGEN) | $(VENV)/.installed ## fail if the committed IR, generated co
 	@$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json --regenerate "make fixtures" \
 	  | diff -q - codegen/tests/fixtures/printer_coverage.rs >/dev/null \
 	  || { echo "make check: codegen/tests/fixtures/printer_coverage.rs is stale: run \`make fixtures\`"; exit 1; }
+	@tmp=$$(mktemp -d) && trap 'rm -rf "$$tmp"' EXIT && $(PY) -m design fixture --out $$tmp \
+	  && diff -q $$tmp/printer_coverage.json codegen/tests/fixtures/printer_coverage.json >/dev/null \
+	  && diff -q $$tmp/printer_coverage.reference.json codegen/tests/fixtures/printer_coverage.reference.json >/dev/null \
+	  || { echo "make check: codegen/tests/fixtures/printer_coverage*.json are stale: run \`make fixtures\`"; exit 1; }
 	@echo "make check: design/ir, generated/ and the codegen fixture are fresh"
 
 review: ## review changed insta snapshots

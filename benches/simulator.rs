@@ -24,7 +24,9 @@ fn bench(c: &mut Criterion) {
     let scenario = s.scenario::<Paper>(&hinf, &lugre);
     let mut g = c.benchmark_group("simulator");
     g.sample_size(20);
-    g.bench_function("paper_run_1s_rk4_h1e-4", |b| b.iter(|| simulate::<Paper, 2>(black_box(&scenario)).unwrap().steps));
+    g.bench_function("paper_run_1s_rk4_h1e-4", |b| {
+        b.iter(|| simulate::<Paper, 2>(black_box(&scenario)).unwrap().steps);
+    });
     g.sample_size(10);
     g.bench_function("paper_study_10_runs_1s", |b| b.iter(|| black_box(&s).run::<Paper>(|_| {}).unwrap().len()));
     g.finish();

@@ -14,13 +14,16 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from . import config, functions, hinf, ir, reference, report
 
 
-def render(path: Path, with_reference: bool = True, samples: int = reference.SAMPLES) -> tuple[dict[str, str], dict]:
+def render(
+    path: Path, with_reference: bool = True, samples: int = reference.SAMPLES
+) -> tuple[dict[str, str], dict[str, Any]]:
     """The files for one arm, by name, and a summary for the console."""
     t0 = time.perf_counter()
     cfg = config.load(path)
@@ -30,8 +33,14 @@ def render(path: Path, with_reference: bool = True, samples: int = reference.SAM
     files = {f"{cfg.name}.json": ir.dumps(doc), f"{cfg.name}.report.md": report.render(design)}
     if with_reference:
         files[f"{cfg.name}.reference.json"] = ir.dumps(reference.evaluations(design, samples))
-    summary = {"name": cfg.name, "n": cfg.n, "derive_s": derive_s, "p": design.p, "functions": doc["functions"],
-               "certificate": doc["certificate"]}
+    summary = {
+        "name": cfg.name,
+        "n": cfg.n,
+        "derive_s": derive_s,
+        "p": design.p,
+        "functions": doc["functions"],
+        "certificate": doc["certificate"],
+    }
     return files, summary
 
 
@@ -55,8 +64,11 @@ def write_atomically(out: Path, files: dict[str, str]) -> None:
 
 def report_stale(out: Path, files: dict[str, str], fix: str) -> int:
     """Exit status of a --check: 1, naming every stale file and the fix, if any differs."""
-    stale = [n for n, text in sorted(files.items())
-             if not (out / n).exists() or (out / n).read_text(encoding="utf-8") != text]
+    stale = [
+        n
+        for n, text in sorted(files.items())
+        if not (out / n).exists() or (out / n).read_text(encoding="utf-8") != text
+    ]
     for n in stale:
         print(f"stale: {out / n} differs from what the arm files derive", file=sys.stderr)
     if stale:
@@ -65,15 +77,17 @@ def report_stale(out: Path, files: dict[str, str], fix: str) -> int:
     return 0
 
 
-def print_summary(s: dict) -> None:
+def print_summary(s: dict[str, Any]) -> None:
     timing = "" if s["derive_s"] is None else f", derived and exported in {s['derive_s']:.2f} s"
     print(f"{s['name']}: n = {s['n']}{timing}")
     with np.printoptions(precision=6, suppress=True, linewidth=120):
         print("  P =\n" + "\n".join("    " + line for line in str(s["p"]).splitlines()))
     c = s.get("certificate")
     if c:
-        print(f"  beta* = {c['beta_star']:.6g}, gamma* = {c['gamma_star']:.6g} (r = {c['r']:.6g}), "
-              f"gamma_ctc* = {c['gamma_ctc_star']:.6g}; beta* attained at q = {c['maximiser']}")
+        print(
+            f"  beta* = {c['beta_star']:.6g}, gamma* = {c['gamma_star']:.6g} (r = {c['r']:.6g}), "
+            f"gamma_ctc* = {c['gamma_ctc_star']:.6g}; beta* attained at q = {c['maximiser']}"
+        )
     print(f"  {'function':<26}{'ops':>8}  breakdown")
     for f in s["functions"]:
         breakdown = ", ".join(f"{k} {v}" for k, v in f["op_counts"].items())
@@ -88,8 +102,11 @@ def main(argv: list[str] | None = None) -> int:
     b.add_argument("--out", type=Path, default=Path("design/ir"), help="directory for the IR files")
     b.add_argument("--check", action="store_true", help="compare with the files in --out instead of writing")
     b.add_argument("--quiet", action="store_true", help="print nothing but errors")
-    b.add_argument("--no-reference", action="store_true",
-                   help="skip the CasADi reference evaluations (the benchmark arms are checked against CasADi's C)")
+    b.add_argument(
+        "--no-reference",
+        action="store_true",
+        help="skip the CasADi reference evaluations (the benchmark arms are checked against CasADi's C)",
+    )
     b.add_argument("--samples", type=int, default=reference.SAMPLES, help="states per function in the reference")
     s = sub.add_parser("summary", help="print P and the op counts recorded in an IR file")
     s.add_argument("ir_file", type=Path)
@@ -99,16 +116,24 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.command == "summary":
         doc = json.loads(args.ir_file.read_text(encoding="utf-8"))
-        print_summary({"name": doc["arm"]["name"], "n": doc["arm"]["n"], "derive_s": None,
-                       "p": np.array(doc["constants"]["p"]), "functions": doc["functions"],
-                       "certificate": doc.get("certificate")})
+        print_summary(
+            {
+                "name": doc["arm"]["name"],
+                "n": doc["arm"]["n"],
+                "derive_s": None,
+                "p": np.array(doc["constants"]["p"]),
+                "functions": doc["functions"],
+                "certificate": doc.get("certificate"),
+            }
+        )
         return 0
     if args.command == "fixture":
         from . import fixtures
 
         doc, refs = fixtures.coverage_ir()
-        write_atomically(args.out, {"printer_coverage.json": ir.dumps(doc),
-                                    "printer_coverage.reference.json": ir.dumps(refs)})
+        write_atomically(
+            args.out, {"printer_coverage.json": ir.dumps(doc), "printer_coverage.reference.json": ir.dumps(refs)}
+        )
         return 0
 
     all_files: dict[str, str] = {}

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import re
 import tomllib
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -73,7 +74,7 @@ class ArmConfig:
     controller: Controller
     hinf: HinfSettings
     source: str  # path the config was read from, for messages
-    raw: dict  # the parsed TOML document, hashed into the IR
+    raw: dict[str, Any]  # the parsed TOML document, hashed into the IR
 
     @property
     def n(self) -> int:
@@ -89,7 +90,7 @@ class _Ctx:
     def fail(self, field: str, message: str) -> ConfigError:
         return ConfigError(f"{self.source}: {field}: {message}")
 
-    def check_keys(self, table: Any, field: str, allowed: set[str], required: set[str]) -> dict:
+    def check_keys(self, table: Any, field: str, allowed: set[str], required: set[str]) -> dict[str, Any]:
         if not isinstance(table, dict):
             raise self.fail(field, f"must be a table, got {_type_name(table)}")
         unknown = sorted(set(table) - allowed)
@@ -127,7 +128,7 @@ class _Ctx:
             raise self.fail(field, f"must be an integer >= {lo}, got {_type_name(value)}")
         if value < lo:
             raise self.fail(field, f"must be an integer >= {lo}, got {value}")
-        return value
+        return int(value)
 
     def choice(self, value: Any, field: str, allowed: tuple[str, ...]) -> str:
         if not isinstance(value, str) or value not in allowed:
@@ -156,7 +157,7 @@ class _Ctx:
         return m
 
 
-def check_spd(m: np.ndarray, fail) -> None:
+def check_spd(m: np.ndarray, fail: Callable[[str], ConfigError]) -> None:
     """Raise fail(message) unless m is symmetric positive definite."""
     scale = max(1.0, float(np.max(np.abs(m))))
     if np.max(np.abs(m - m.T)) > 1e-12 * scale:
@@ -185,7 +186,7 @@ def load(path: str | Path) -> ArmConfig:
     return parse(doc, source)
 
 
-def parse(doc: dict, source: str) -> ArmConfig:
+def parse(doc: dict[str, Any], source: str) -> ArmConfig:
     """Validate a parsed TOML document."""
     ctx = _Ctx(source)
     ctx.check_keys(doc, "", TOP_KEYS, {"name", "angles", "gravity", "links", "controller"})

@@ -30,7 +30,7 @@ def solve_lyapunov(a: np.ndarray, q: np.ndarray) -> np.ndarray:
 
     scipy solves a X + X aᴴ = q, so it is called with a = Aᵀ and q = −Q.
     """
-    p = scipy.linalg.solve_continuous_lyapunov(a.T, -q)
+    p: np.ndarray = scipy.linalg.solve_continuous_lyapunov(a.T, -q)
     p = 0.5 * (p + p.T)
     res = lyapunov_residual(p, a, q)
     if not res <= LYAPUNOV_RTOL:
@@ -41,12 +41,14 @@ def solve_lyapunov(a: np.ndarray, q: np.ndarray) -> np.ndarray:
     return p
 
 
-def computed_torque(m, cqd, g, e, ed, qdd_ref, kp, kv):
+def computed_torque(
+    m: ca.SX, cqd: ca.SX, g: ca.SX, e: ca.SX, ed: ca.SX, qdd_ref: ca.SX, kp: np.ndarray, kv: np.ndarray
+) -> ca.SX:
     """Eq. (7): τ = M (q̈_ref + K_v ė + K_p e) + C q̇ + G."""
     return ca.mtimes(m, qdd_ref + ca.mtimes(ca.DM(kv), ed) + ca.mtimes(ca.DM(kp), e)) + cqd + g
 
 
-def hinf_auxiliary(m, e, ed, p: np.ndarray, r: float):
+def hinf_auxiliary(m: ca.SX, e: ca.SX, ed: ca.SX, p: np.ndarray, r: float) -> ca.SX:
     """Eq. (8) with the weight r of hinf.md: u = (1/r) M⁻¹ (P₂₁ e + P₂₂ ė), by an unrolled LDLᵀ solve."""
     n = m.shape[0]
     p21, p22 = ca.DM(p[n:, :n]), ca.DM(p[n:, n:])

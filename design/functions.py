@@ -13,7 +13,7 @@ import numpy as np
 
 from . import control, hinf
 from .config import ArmConfig
-from .model import Params, derive, ldlt_solve
+from .model import Dynamics, Params, derive, ldlt_solve
 
 
 @dataclass(frozen=True)
@@ -34,8 +34,15 @@ class FunctionSpec:
 
 
 # The functions that the benchmarks time against CasADi's C and the op table lists.
-BENCHMARKED = ("mass_matrix", "coriolis_vector", "gravity", "inverse_dynamics", "forward_dynamics",
-               "computed_torque", "hinf_torque")
+BENCHMARKED = (
+    "mass_matrix",
+    "coriolis_vector",
+    "gravity",
+    "inverse_dynamics",
+    "forward_dynamics",
+    "computed_torque",
+    "hinf_torque",
+)
 
 # The runtime physical parameters of every `*_param` function: (name, unit, doc), one value per
 # link. Codegen groups them into the `Params` struct of the generated `Arm` trait.
@@ -59,7 +66,10 @@ class Design:
     functions: list[FunctionSpec]
 
 
-def _function(name, doc, inputs, outputs) -> FunctionSpec:
+Binding = tuple[ca.SX, Port]  # a symbol or expression and the port it becomes
+
+
+def _function(name: str, doc: str, inputs: list[Binding], outputs: list[Binding]) -> FunctionSpec:
     """A casadi.Function over (symbol, Port) pairs, with common subexpressions eliminated."""
     exprs = ca.cse([ca.densify(e) for e, _ in outputs])
     f = ca.Function(
@@ -72,7 +82,9 @@ def _function(name, doc, inputs, outputs) -> FunctionSpec:
     return FunctionSpec(f, doc, tuple(p for _, p in inputs), tuple(p for _, p in outputs))
 
 
-def _dynamics_functions(cfg: ArmConfig, params: Params, extra: list, suffix: str, note: str) -> list[FunctionSpec]:
+def _dynamics_functions(
+    cfg: ArmConfig, params: Params, extra: list[Binding], suffix: str, note: str
+) -> tuple[list[FunctionSpec], Dynamics]:
     n = cfg.n
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     qdd, tau = ca.SX.sym("qdd", n), ca.SX.sym("tau", n)
@@ -82,28 +94,70 @@ def _dynamics_functions(cfg: ArmConfig, params: Params, extra: list, suffix: str
     P_q = (q, Port("q", n, 1, "rad", "joint angles"))
     P_qd = (qd, Port("qd", n, 1, "rad/s", "joint velocities"))
     v = []
-    v.append(_function("mass_matrix" + suffix, "Mass matrix M(q) = ∂²T/∂q̇²." + note,
-                       [P_q, *extra], [(m, Port("m", n, n, "kg m^2", "M(q), symmetric positive definite"))]))
-    v.append(_function("coriolis_matrix" + suffix,
-                       "Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric."
-                       + note,
-                       [P_q, P_qd, *extra], [(c, Port("c", n, n, "kg m^2/s", "C(q, q̇)"))]))
-    v.append(_function("coriolis_vector" + suffix, "Coriolis and centripetal torques C(q, q̇) q̇." + note,
-                       [P_q, P_qd, *extra], [(cqd, Port("cqd", n, 1, "N m", "C(q, q̇) q̇"))]))
-    v.append(_function("gravity" + suffix, "Gravity torques G(q) = ∂V/∂q." + note,
-                       [P_q, *extra], [(g, Port("g", n, 1, "N m", "G(q)"))]))
-    v.append(_function("inverse_dynamics" + suffix, "Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q)." + note,
-                       [P_q, P_qd, (qdd, Port("qdd", n, 1, "rad/s^2", "joint accelerations")), *extra],
-                       [(ca.mtimes(m, qdd) + cqd + g, Port("tau", n, 1, "N m", "joint torques"))]))
-    v.append(_function("forward_dynamics" + suffix,
-                       "Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code."
-                       + note,
-                       [P_q, P_qd, (tau, Port("tau", n, 1, "N m", "joint torques")), *extra],
-                       [(ldlt_solve(m, tau - cqd - g), Port("qdd", n, 1, "rad/s^2", "joint accelerations"))]))
-    v.append(_function("kinetic_energy" + suffix, "Kinetic energy T(q, q̇)." + note,
-                       [P_q, P_qd, *extra], [(dyn.energies.kinetic, Port("t", 1, 1, "J", "kinetic energy"))]))
-    v.append(_function("potential_energy" + suffix, "Potential energy V(q) of gravity." + note,
-                       [P_q, *extra], [(dyn.energies.potential, Port("v", 1, 1, "J", "potential energy"))]))
+    v.append(
+        _function(
+            "mass_matrix" + suffix,
+            "Mass matrix M(q) = ∂²T/∂q̇²." + note,
+            [P_q, *extra],
+            [(m, Port("m", n, n, "kg m^2", "M(q), symmetric positive definite"))],
+        )
+    )
+    v.append(
+        _function(
+            "coriolis_matrix" + suffix,
+            "Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric." + note,
+            [P_q, P_qd, *extra],
+            [(c, Port("c", n, n, "kg m^2/s", "C(q, q̇)"))],
+        )
+    )
+    v.append(
+        _function(
+            "coriolis_vector" + suffix,
+            "Coriolis and centripetal torques C(q, q̇) q̇." + note,
+            [P_q, P_qd, *extra],
+            [(cqd, Port("cqd", n, 1, "N m", "C(q, q̇) q̇"))],
+        )
+    )
+    v.append(
+        _function(
+            "gravity" + suffix,
+            "Gravity torques G(q) = ∂V/∂q." + note,
+            [P_q, *extra],
+            [(g, Port("g", n, 1, "N m", "G(q)"))],
+        )
+    )
+    v.append(
+        _function(
+            "inverse_dynamics" + suffix,
+            "Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q)." + note,
+            [P_q, P_qd, (qdd, Port("qdd", n, 1, "rad/s^2", "joint accelerations")), *extra],
+            [(ca.mtimes(m, qdd) + cqd + g, Port("tau", n, 1, "N m", "joint torques"))],
+        )
+    )
+    v.append(
+        _function(
+            "forward_dynamics" + suffix,
+            "Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code." + note,
+            [P_q, P_qd, (tau, Port("tau", n, 1, "N m", "joint torques")), *extra],
+            [(ldlt_solve(m, tau - cqd - g), Port("qdd", n, 1, "rad/s^2", "joint accelerations"))],
+        )
+    )
+    v.append(
+        _function(
+            "kinetic_energy" + suffix,
+            "Kinetic energy T(q, q̇)." + note,
+            [P_q, P_qd, *extra],
+            [(dyn.energies.kinetic, Port("t", 1, 1, "J", "kinetic energy"))],
+        )
+    )
+    v.append(
+        _function(
+            "potential_energy" + suffix,
+            "Potential energy V(q) of gravity." + note,
+            [P_q, *extra],
+            [(dyn.energies.potential, Port("v", 1, 1, "J", "potential energy"))],
+        )
+    )
     return v, dyn
 
 
@@ -123,8 +177,18 @@ def build(cfg: ArmConfig) -> Design:
     specs, dyn = _dynamics_functions(cfg, nominal, [], "", "")
 
     # The H∞ design: β*, γ*, and the r (or Q scale) of the chosen mode.
-    cert, q_used, p = hinf.design(cfg.source, cfg.hinf, specs[0].function, n, ctl.kp, ctl.kv, ctl.q, ctl.w,
-                                  ctl.r, ctl.r_given)
+    cert, q_used, p = hinf.design(
+        cfg.source,
+        cfg.hinf,
+        mass_matrix=next(s.function for s in specs if s.function.name() == "mass_matrix"),
+        n=n,
+        kp=ctl.kp,
+        kv=ctl.kv,
+        q0=ctl.q,
+        w=ctl.w,
+        r_file=ctl.r,
+        r_given=ctl.r_given,
+    )
 
     # Controllers, on the nominal model.
     q, qd = dyn.q, dyn.qd
@@ -141,26 +205,46 @@ def build(cfg: ArmConfig) -> Design:
     ]
     err, errd = q_ref - q, qd_ref - qd
     tau_ctc = control.computed_torque(m, cqd, g, err, errd, qdd_ref, ctl.kp, ctl.kv)
-    specs.append(_function(
-        "computed_torque",
-        "Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.",
-        refs, [(tau_ctc, Port("tau", n, 1, "N m", "joint torques"))]))
-    specs.append(_function(
-        "hinf_auxiliary",
-        "Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r.",
-        [(q, Port("q", n, 1, "rad", "measured joint angles")),
-         (e, Port("e", n, 1, "rad", "tracking error q_ref − q")),
-         (ed, Port("ed", n, 1, "rad/s", "velocity error qd_ref − qd"))],
-        [(control.hinf_auxiliary(m, e, ed, p, cert.r), Port("u", n, 1, "N m", "auxiliary torque"))]))
+    specs.append(
+        _function(
+            "computed_torque",
+            "Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.",
+            refs,
+            [(tau_ctc, Port("tau", n, 1, "N m", "joint torques"))],
+        )
+    )
+    specs.append(
+        _function(
+            "hinf_auxiliary",
+            "Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r.",
+            [
+                (q, Port("q", n, 1, "rad", "measured joint angles")),
+                (e, Port("e", n, 1, "rad", "tracking error q_ref − q")),
+                (ed, Port("ed", n, 1, "rad/s", "velocity error qd_ref − qd")),
+            ],
+            [(control.hinf_auxiliary(m, e, ed, p, cert.r), Port("u", n, 1, "N m", "auxiliary torque"))],
+        )
+    )
     u = control.hinf_auxiliary(m, err, errd, p, cert.r)
-    specs.append(_function(
-        "hinf_torque",
-        "Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8).",
-        refs, [(tau_ctc + u, Port("tau", n, 1, "N m", "joint torques"))]))
+    specs.append(
+        _function(
+            "hinf_torque",
+            "Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8).",
+            refs,
+            [(tau_ctc + u, Port("tau", n, 1, "N m", "joint torques"))],
+        )
+    )
 
     # The parametric twin of every dynamics function, for plants that differ from the model.
     psyms = [(ca.SX.sym(name, n), Port(name, n, 1, unit, doc)) for name, unit, doc in PARAM_PORTS]
-    symbolic = Params(*[[s[i] for i in range(n)] for s, _ in psyms], gravity=cfg.gravity.magnitude)
+    by_name = {name: [s[i] for i in range(n)] for (s, _), (name, _, _) in zip(psyms, PARAM_PORTS, strict=True)}
+    symbolic = Params(
+        mass=by_name["mass"],
+        length=by_name["length"],
+        com=by_name["com"],
+        inertia=by_name["inertia"],
+        gravity=cfg.gravity.magnitude,
+    )
     param_specs, _ = _dynamics_functions(
         cfg, symbolic, psyms, "_param", " The physical parameters are runtime arguments."
     )

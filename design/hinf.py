@@ -59,7 +59,8 @@ class Certificate:
 
 def inv_sqrt_spd(a: np.ndarray) -> np.ndarray:
     lam, v = np.linalg.eigh(0.5 * (a + a.T))
-    return (v / np.sqrt(lam)) @ v.T
+    out: np.ndarray = (v / np.sqrt(lam)) @ v.T
+    return out
 
 
 def wrap(angle: float) -> float:
@@ -94,7 +95,8 @@ class BetaProblem:
     @staticmethod
     def betas(minv: np.ndarray, b: np.ndarray) -> np.ndarray:
         """‖M⁻¹ B‖₂² for each configuration, B = P₂ R."""
-        return np.linalg.norm(minv @ b, ord=2, axis=(1, 2)) ** 2
+        out: np.ndarray = np.linalg.norm(minv @ b, ord=2, axis=(1, 2)) ** 2
+        return out
 
     def beta_at(self, q: np.ndarray, b: np.ndarray) -> float:
         return float(self.betas(self.inverse_masses(np.atleast_2d(q)), b)[0])
@@ -103,7 +105,8 @@ class BetaProblem:
 def beta_matrix(p: np.ndarray, q: np.ndarray, w: np.ndarray) -> np.ndarray:
     """B = P₂ R with R = (Q − WᵀW)^(−1/2)."""
     n = p.shape[0] // 2
-    return p[n:, :] @ inv_sqrt_spd(q - w.T @ w)
+    out: np.ndarray = p[n:, :] @ inv_sqrt_spd(q - w.T @ w)
+    return out
 
 
 def _grid(n: int, resolution: int) -> np.ndarray:
@@ -112,7 +115,7 @@ def _grid(n: int, resolution: int) -> np.ndarray:
     return np.stack([m.ravel() for m in mesh], axis=1)
 
 
-def beta_grid(problem: BetaProblem, b: np.ndarray, resolution: int) -> tuple[float, np.ndarray, list]:
+def beta_grid(problem: BetaProblem, b: np.ndarray, resolution: int) -> tuple[float, np.ndarray, list[float]]:
     """Dense grid over the free angles, then Nelder–Mead from the best grid points."""
     free = _grid(problem.n, resolution)
     vals = problem.betas(problem.inverse_masses(problem.free_to_q(free)), b)
@@ -121,9 +124,14 @@ def beta_grid(problem: BetaProblem, b: np.ndarray, resolution: int) -> tuple[flo
     step = 2.0 * np.pi / resolution
     for i in order:
         res = scipy.optimize.minimize(
-            lambda f: -problem.beta_at(problem.free_to_q(f)[0], b), free[i], method="Nelder-Mead",
-            options={"xatol": 1e-10, "fatol": 1e-16 * best, "initial_simplex": free[i] + step * np.vstack(
-                [np.zeros(problem.n - 1), np.eye(problem.n - 1)])},
+            lambda f: -problem.beta_at(problem.free_to_q(f)[0], b),
+            free[i],
+            method="Nelder-Mead",
+            options={
+                "xatol": 1e-10,
+                "fatol": 1e-16 * best,
+                "initial_simplex": free[i] + step * np.vstack([np.zeros(problem.n - 1), np.eye(problem.n - 1)]),
+            },
         )
         if -res.fun > best:
             best, best_free = float(-res.fun), res.x
@@ -139,10 +147,14 @@ def beta_multistart(problem: BetaProblem, b: np.ndarray, starts: int, seed: int)
     m = problem.mass_matrix(q)
     x = ldlt_solve(m, ca.mtimes(ca.DM(b), v))
     nlp = {"x": ca.vertcat(free, v), "f": -ca.dot(x, x), "g": ca.dot(v, v) - 1}
-    solver = ca.nlpsol("beta", "ipopt", nlp, {"ipopt.print_level": 0, "print_time": 0, "ipopt.sb": "yes",
-                                              "ipopt.max_iter": 500, "ipopt.tol": 1e-12})
+    solver = ca.nlpsol(
+        "beta",
+        "ipopt",
+        nlp,
+        {"ipopt.print_level": 0, "print_time": 0, "ipopt.sb": "yes", "ipopt.max_iter": 500, "ipopt.tol": 1e-12},
+    )
     rng = np.random.default_rng(seed)
-    best, best_q = -np.inf, None
+    best, best_q = -np.inf, np.zeros(n)
     for _ in range(starts):
         f0 = rng.uniform(-np.pi, np.pi, n - 1)
         v0 = rng.normal(size=2 * n)
@@ -160,7 +172,9 @@ def beta_multistart(problem: BetaProblem, b: np.ndarray, starts: int, seed: int)
     return float(best), best_q
 
 
-def sup_beta(problem: BetaProblem, b: np.ndarray, s: HinfSettings) -> tuple:
+def sup_beta(
+    problem: BetaProblem, b: np.ndarray, s: HinfSettings
+) -> tuple[float, np.ndarray, str, int | None, int | None]:
     """(β*, maximiser, method, grid resolution or None, starts or None)."""
     n = problem.n
     if n == 1:
@@ -174,8 +188,19 @@ def sup_beta(problem: BetaProblem, b: np.ndarray, s: HinfSettings) -> tuple:
     return beta, q, "seeded multistart IPOPT (with a 4000-point random sample as a floor)", None, s.starts
 
 
-def design(source: str, settings: HinfSettings, mass_matrix: ca.Function, n: int, kp, kv, q0, w, r_file: float,
-           r_given: bool) -> tuple[Certificate, np.ndarray, np.ndarray]:
+def design(
+    source: str,
+    settings: HinfSettings,
+    *,
+    mass_matrix: ca.Function,
+    n: int,
+    kp: np.ndarray,
+    kv: np.ndarray,
+    q0: np.ndarray,
+    w: np.ndarray,
+    r_file: float,
+    r_given: bool,
+) -> tuple[Certificate, np.ndarray, np.ndarray]:
     """Run the chosen mode. Returns the certificate, the (possibly scaled) Q and its P."""
     problem = BetaProblem(mass_matrix, n)
     a = control.error_system(kp, kv)
@@ -185,8 +210,10 @@ def design(source: str, settings: HinfSettings, mass_matrix: ca.Function, n: int
         lo, hi = settings.q_scale_min, settings.q_scale_max
         lam = float(np.linalg.eigvalsh(lo * q0 - w.T @ w).min())
         if lam <= 0:
-            raise DesignError(f"{source}: hinf.q_scale_min, controller.q, controller.w: q_scale_min * Q - W^T W "
-                              f"must be positive definite; smallest eigenvalue is {lam:.6g}")
+            raise DesignError(
+                f"{source}: hinf.q_scale_min, controller.q, controller.w: q_scale_min * Q - W^T W "
+                f"must be positive definite; smallest eigenvalue is {lam:.6g}"
+            )
         p0 = control.solve_lyapunov(a, q0)  # P is linear in Q: P(s Q₀) = s P(Q₀)
         if n <= 3:
             free = _grid(n, min(settings.grid or DEFAULT_GRID[n], 720)) if n > 1 else np.zeros((1, 0))
@@ -200,8 +227,9 @@ def design(source: str, settings: HinfSettings, mass_matrix: ca.Function, n: int
             return gamma_star(r_file, beta)
 
         if hi > lo:
-            res = scipy.optimize.minimize_scalar(gamma_of, bounds=(np.log(lo), np.log(hi)), method="bounded",
-                                                 options={"xatol": 1e-6})
+            res = scipy.optimize.minimize_scalar(
+                gamma_of, bounds=(np.log(lo), np.log(hi)), method="bounded", options={"xatol": 1e-6}
+            )
             scale = float(np.exp(res.x))
         else:
             scale = lo
@@ -215,22 +243,36 @@ def design(source: str, settings: HinfSettings, mass_matrix: ca.Function, n: int
     r = r_file
     if settings.mode == "target_gamma":
         target = settings.target_gamma
+        if target is None:
+            raise DesignError(f'{source}: hinf.target_gamma: required when mode = "target_gamma"')
         if target >= gamma_ctc:
-            raise DesignError(f"{source}: hinf.target_gamma: {target:.6g} >= γ_ctc* = {gamma_ctc:.6g}: computed "
-                              "torque alone certifies it and the weakest auxiliary input is none (r -> infinity); "
-                              "ask for a smaller target or use mode = \"fixed_r\"")
+            raise DesignError(
+                f"{source}: hinf.target_gamma: {target:.6g} >= γ_ctc* = {gamma_ctc:.6g}: computed "
+                "torque alone certifies it and the weakest auxiliary input is none (r -> infinity); "
+                'ask for a smaller target or use mode = "fixed_r"'
+            )
         # γ*² = 1 / (1/r + 1/β*) <= γ²  <=>  1/r >= 1/γ² − 1/β*
         r = 1.0 / (1.0 / target**2 - 1.0 / beta)
         if r < settings.r_min:
             best = gamma_star(settings.r_min, beta)
-            raise DesignError(f"{source}: hinf.target_gamma: {target:.6g} is infeasible with r >= hinf.r_min = "
-                              f"{settings.r_min:.6g}; it needs r = {r:.6g}. The best achievable is γ* = {best:.6g}")
+            raise DesignError(
+                f"{source}: hinf.target_gamma: {target:.6g} is infeasible with r >= hinf.r_min = "
+                f"{settings.r_min:.6g}; it needs r = {r:.6g}. The best achievable is γ* = {best:.6g}"
+            )
         notes.append(f"r chosen as the largest that certifies γ = {target:g}: r = {r:.6g}")
     elif r_given is False and settings.mode == "fixed_r":
         notes.append("r = 1 (default): the paper's eq. (8) exactly")
     cert = Certificate(
-        beta_star=beta, gamma_star=gamma_star(r, beta), gamma_ctc_star=gamma_ctc, r=r, q_scale=scale,
-        method=method, resolution=resolution, starts=starts, maximiser=[wrap(x) for x in qmax], notes=notes,
+        beta_star=beta,
+        gamma_star=gamma_star(r, beta),
+        gamma_ctc_star=gamma_ctc,
+        r=r,
+        q_scale=scale,
+        method=method,
+        resolution=resolution,
+        starts=starts,
+        maximiser=[wrap(x) for x in qmax],
+        notes=notes,
     )
     return cert, q, p
 
@@ -238,4 +280,5 @@ def design(source: str, settings: HinfSettings, mass_matrix: ca.Function, n: int
 def gain(minv: np.ndarray, p: np.ndarray, r: float) -> np.ndarray:
     """K(q) = (1/r) M(q)⁻¹ P₂: u = K(q) x."""
     n = minv.shape[0]
-    return minv @ p[n:, :] / r
+    out: np.ndarray = minv @ p[n:, :] / r
+    return out

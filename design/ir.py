@@ -11,25 +11,48 @@ from __future__ import annotations
 import hashlib
 import json
 from collections import Counter
+from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec
+from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec, Port
+from .hinf import Certificate
 from .model import angle_offset
 
 SCHEMA_VERSION = 2
 
 # CasADi op code -> (stable name, arity). Only these appear in the IR; codegen prints each.
 UNARY = {
-    ca.OP_NEG: "neg", ca.OP_SQ: "sq", ca.OP_TWICE: "twice", ca.OP_INV: "inv", ca.OP_SQRT: "sqrt",
-    ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_TAN: "tan", ca.OP_ASIN: "asin", ca.OP_ACOS: "acos",
-    ca.OP_ATAN: "atan", ca.OP_EXP: "exp", ca.OP_LOG: "log", ca.OP_FABS: "abs", ca.OP_SINH: "sinh",
-    ca.OP_COSH: "cosh", ca.OP_TANH: "tanh", ca.OP_ASSIGN: "copy",
+    ca.OP_NEG: "neg",
+    ca.OP_SQ: "sq",
+    ca.OP_TWICE: "twice",
+    ca.OP_INV: "inv",
+    ca.OP_SQRT: "sqrt",
+    ca.OP_SIN: "sin",
+    ca.OP_COS: "cos",
+    ca.OP_TAN: "tan",
+    ca.OP_ASIN: "asin",
+    ca.OP_ACOS: "acos",
+    ca.OP_ATAN: "atan",
+    ca.OP_EXP: "exp",
+    ca.OP_LOG: "log",
+    ca.OP_FABS: "abs",
+    ca.OP_SINH: "sinh",
+    ca.OP_COSH: "cosh",
+    ca.OP_TANH: "tanh",
+    ca.OP_ASSIGN: "copy",
 }
 BINARY = {
-    ca.OP_ADD: "add", ca.OP_SUB: "sub", ca.OP_MUL: "mul", ca.OP_DIV: "div", ca.OP_POW: "pow",
-    ca.OP_CONSTPOW: "pow", ca.OP_ATAN2: "atan2", ca.OP_FMIN: "min", ca.OP_FMAX: "max",
+    ca.OP_ADD: "add",
+    ca.OP_SUB: "sub",
+    ca.OP_MUL: "mul",
+    ca.OP_DIV: "div",
+    ca.OP_POW: "pow",
+    ca.OP_CONSTPOW: "pow",
+    ca.OP_ATAN2: "atan2",
+    ca.OP_FMIN: "min",
+    ca.OP_FMAX: "max",
 }
 
 
@@ -37,17 +60,22 @@ class IRError(ValueError):
     pass
 
 
-def _float(x) -> float:
+def casadi_version() -> str:
+    """The CasADi version the IR records (and hashes)."""
+    return str(ca.__version__)  # type: ignore[attr-defined]  # not in casadi's stubs
+
+
+def _float(x: Any) -> float:
     v = float(x)
     if not np.isfinite(v):
         raise IRError(f"non-finite constant {v} in the graph")
     return v + 0.0  # normalise -0.0 to 0.0 so the bytes do not depend on how a zero arose
 
 
-def instructions(f: ca.Function) -> list[dict]:
+def instructions(f: ca.Function) -> list[dict[str, Any]]:
     """The SX function's algorithm as SSA instructions over temporaries 0, 1, 2, ..."""
     slot: dict[int, int] = {}  # CasADi work-vector slot -> current temporary
-    out: list[dict] = []
+    out: list[dict[str, Any]] = []
     next_tmp = 0
 
     def define(w: int) -> int:
@@ -87,20 +115,20 @@ def instructions(f: ca.Function) -> list[dict]:
     return out
 
 
-def op_counts(instrs: list[dict]) -> dict[str, int]:
+def op_counts(instrs: list[dict[str, Any]]) -> dict[str, int]:
     """Arithmetic operations by name (inputs, outputs, constants and copies are not counted)."""
     c = Counter(i["op"] for i in instrs if i["op"] not in ("input", "output", "const", "copy"))
     return dict(sorted(c.items()))
 
 
-def _port(port, sparsity: ca.Sparsity | None = None) -> dict:
+def _port(port: Port, sparsity: ca.Sparsity | None = None) -> dict[str, Any]:
     d = {"name": port.name, "shape": [port.rows, port.cols], "unit": port.unit, "doc": port.doc}
     if sparsity is not None and not sparsity.is_dense():
         raise IRError(f"port {port.name} is not dense")
     return d
 
 
-def function_ir(spec: FunctionSpec) -> dict:
+def function_ir(spec: FunctionSpec) -> dict[str, Any]:
     f = spec.function
     for i, port in enumerate(spec.inputs):
         if (f.size1_in(i), f.size2_in(i)) != (port.rows, port.cols):
@@ -126,22 +154,22 @@ def _matrix(m: np.ndarray) -> list[list[float]]:
     return [[_float(x) for x in row] for row in np.atleast_2d(m)]
 
 
-def canonical_json(doc) -> str:
+def canonical_json(doc: object) -> str:
     return json.dumps(doc, sort_keys=True, ensure_ascii=False, separators=(",", ":"), allow_nan=False)
 
 
-def input_hash(raw_config: dict) -> str:
+def input_hash(raw_config: dict[str, Any]) -> str:
     """SHA-256 over the canonical arm description, the schema version and the CasADi version."""
-    payload = canonical_json({"config": raw_config, "schema_version": SCHEMA_VERSION, "casadi": ca.__version__})
+    payload = canonical_json({"config": raw_config, "schema_version": SCHEMA_VERSION, "casadi": casadi_version()})
     return hashlib.sha256(payload.encode("utf-8")).hexdigest()
 
 
-def build_ir(design: Design, source: str) -> dict:
+def build_ir(design: Design, source: str) -> dict[str, Any]:
     cfg = design.config
     ctl = cfg.controller
     return {
         "schema_version": SCHEMA_VERSION,
-        "generator": {"name": "hinfgen-design", "casadi": ca.__version__},
+        "generator": {"name": "hinfgen-design", "casadi": casadi_version()},
         "source": source,
         "input_hash": input_hash(cfg.raw),
         "arm": {
@@ -154,9 +182,7 @@ def build_ir(design: Design, source: str) -> dict:
                 {"name": name, "unit": unit, "doc": doc, "nominal": [_float(getattr(lk, name)) for lk in cfg.links]}
                 for name, unit, doc in PARAM_PORTS
             ],
-            "links": [
-                {"mass": lk.mass, "length": lk.length, "com": lk.com, "inertia": lk.inertia} for lk in cfg.links
-            ],
+            "links": [{"mass": lk.mass, "length": lk.length, "com": lk.com, "inertia": lk.inertia} for lk in cfg.links],
         },
         "constants": {
             "kp": _matrix(ctl.kp),
@@ -171,7 +197,7 @@ def build_ir(design: Design, source: str) -> dict:
     }
 
 
-def certificate_ir(c) -> dict:
+def certificate_ir(c: Certificate) -> dict[str, Any]:
     return {
         "beta_star": _float(c.beta_star),
         "gamma_star": _float(c.gamma_star),
@@ -185,12 +211,12 @@ def certificate_ir(c) -> dict:
     }
 
 
-def dumps(doc) -> str:
+def dumps(doc: object) -> str:
     """The committed byte form: sorted keys, one instruction per line, trailing newline."""
     return _dump(doc, 0) + "\n"
 
 
-def _dump(value, depth: int) -> str:
+def _dump(value: Any, depth: int) -> str:
     # Objects and lists of containers are broken over lines; leaves (instructions, shapes,
     # matrix rows) stay on one line each, which keeps the files reviewable and diffs small.
     pad, inner = " " * depth, " " * (depth + 1)
@@ -203,6 +229,6 @@ def _dump(value, depth: int) -> str:
     return json.dumps(value, sort_keys=True, ensure_ascii=False, separators=(", ", ": "), allow_nan=False)
 
 
-def _is_nested(value) -> bool:
+def _is_nested(value: object) -> bool:
     """A non-empty list of objects or of lists."""
     return isinstance(value, list) and bool(value) and all(isinstance(v, (dict, list)) for v in value)

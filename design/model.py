@@ -14,7 +14,6 @@ The physical parameters may be numbers (folded into the graph as constants) or S
 from __future__ import annotations
 
 import math
-
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -58,7 +57,8 @@ def absolute_angles(q: ca.SX, angles: str) -> list[ca.SX]:
     n = q.shape[0]
     if angles == "absolute":
         return [q[i] for i in range(n)]
-    thetas, acc = [], 0
+    thetas: list[ca.SX] = []
+    acc = q[0]
     for i in range(n):
         acc = q[i] if i == 0 else acc + q[i]
         thetas.append(acc)
@@ -81,8 +81,10 @@ def energies_geometric(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: s
     test checks that the two agree."""
     n = q.shape[0]
     thetas = absolute_angles(q, angles)
-    jx, jy = 0, 0  # the joint of link i sits at the sum of the full vectors of links 0..i-1
-    kinetic, potential = 0, 0
+    jx: Scalar = 0.0  # the joint of link i sits at the sum of the full vectors of links 0..i-1
+    jy: Scalar = 0.0
+    kinetic: Scalar = 0.0
+    potential: Scalar = 0.0
     for i in range(n):
         ux, uy = _direction(ca.sin(thetas[i]), ca.cos(thetas[i]), reference)
         cx, cy = jx + p.com[i] * ux, jy + p.com[i] * uy
@@ -116,13 +118,13 @@ def energies(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Ene
     s = [ca.sin(t) for t in thetas]
     c = [ca.cos(t) for t in thetas]
 
-    def d(i, j):
+    def d(i: int, j: int) -> Scalar:
         return p.length[j] if j < i else p.com[i]
 
-    kinetic = 0
+    kinetic: Scalar = 0.0
     for j in range(n):
         for k in range(j, n):
-            a = 0
+            a: Scalar = 0.0
             for i in range(k, n):
                 a = a + p.mass[i] * d(i, j) * d(i, k)
             if j == k:
@@ -133,11 +135,11 @@ def energies(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Ene
         if not _is_zero(p.inertia[i]):
             kinetic = kinetic + 0.5 * p.inertia[i] * omegas[i] * omegas[i]
     # V = g Σ_i m_i y_i, y_i = Σ_{j<i} l_j u_y(θ_j) + c_i u_y(θ_i): collect per link direction.
-    potential = 0
+    potential: Scalar = 0.0
     if p.gravity != 0.0:
         for j in range(n):
             _, uy = _direction(s[j], c[j], reference)
-            weight = p.mass[j] * p.com[j]
+            weight: Scalar = p.mass[j] * p.com[j]
             for i in range(j + 1, n):
                 weight = weight + p.mass[i] * p.length[j]
             potential = potential + p.gravity * weight * uy
@@ -172,7 +174,7 @@ def derive(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Dynam
     cor = ca.SX.zeros(n, n)
     for k in range(n):
         for j in range(n):
-            acc = 0
+            acc: Scalar = 0.0
             for i in range(n):
                 gamma = 0.5 * (dm[i][k, j] + dm[j][k, i] - dm[k][i, j])
                 acc = acc + gamma * qd[i]
@@ -182,8 +184,9 @@ def derive(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Dynam
     # (tested), at O(n²) cost.
     cqd = ca.jtimes(ca.mtimes(mass, qd), q, qd) - ca.gradient(e.kinetic, q)
     grav = ca.densify(ca.gradient(e.potential, q))
-    return Dynamics(q=q, qd=qd, mass_matrix=mass, coriolis_matrix=cor, coriolis_vector=ca.densify(cqd), gravity=grav,
-                    energies=e)
+    return Dynamics(
+        q=q, qd=qd, mass_matrix=mass, coriolis_matrix=cor, coriolis_vector=ca.densify(cqd), gravity=grav, energies=e
+    )
 
 
 def ldlt_solve(m: ca.SX, b: ca.SX) -> ca.SX:
@@ -193,9 +196,10 @@ def ldlt_solve(m: ca.SX, b: ca.SX) -> ca.SX:
     O(n³) multiply-adds for the factorisation and O(n²) for the two triangular solves.
     """
     n = m.shape[0]
-    low = [[None] * n for _ in range(n)]
-    dinv = [None] * n
-    d = [None] * n
+    zero = ca.SX(0.0)
+    low = [[zero] * n for _ in range(n)]
+    dinv = [zero] * n
+    d = [zero] * n
     for j in range(n):
         dj = m[j, j]
         for k in range(j):
@@ -207,16 +211,17 @@ def ldlt_solve(m: ca.SX, b: ca.SX) -> ca.SX:
             for k in range(j):
                 lij = lij - low[i][k] * low[j][k] * d[k]
             low[i][j] = lij * dinv[j]
-    y = [None] * n
+    y = [zero] * n
     for i in range(n):  # L y = b
         yi = b[i]
         for k in range(i):
             yi = yi - low[i][k] * y[k]
         y[i] = yi
-    x = [None] * n
+    x = [zero] * n
     for i in reversed(range(n)):  # D Lᵀ x = y
         xi = y[i] * dinv[i]
         for k in range(i + 1, n):
             xi = xi - low[k][i] * x[k]
         x[i] = xi
-    return ca.vertcat(*x)
+    out: ca.SX = ca.vertcat(*x)
+    return out

@@ -8,6 +8,7 @@ decimal strings of the doubles CasADi computed.
 from __future__ import annotations
 
 import hashlib
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -23,7 +24,11 @@ def seed_for(name: str) -> int:
     return int(hashlib.sha256(name.encode("utf-8")).hexdigest()[:8], 16)
 
 
-def _draw(rng: np.random.Generator, design: Design, port_name: str, point: dict) -> np.ndarray:
+def _draw(rng: np.random.Generator, design: Design, port_name: str, point: dict[str, np.ndarray]) -> np.ndarray:
+    return np.asarray(_sample(rng, design, port_name, point), dtype=float)
+
+
+def _sample(rng: np.random.Generator, design: Design, port_name: str, point: dict[str, np.ndarray]) -> Any:
     cfg = design.config
     n = cfg.n
     mass = np.array([lk.mass for lk in cfg.links])
@@ -57,13 +62,13 @@ def _draw(rng: np.random.Generator, design: Design, port_name: str, point: dict)
     raise KeyError(f"no sampling rule for input {port_name!r}")
 
 
-def evaluations(design: Design, samples: int = SAMPLES) -> dict:
+def evaluations(design: Design, samples: int = SAMPLES) -> dict[str, Any]:
     rng = np.random.default_rng(seed_for(design.config.name))
     functions = {}
     for spec in design.functions:
         f = spec.function
-        ins = {p.name: [] for p in spec.inputs}
-        outs = {p.name: [] for p in spec.outputs}
+        ins: dict[str, list[list[float]]] = {p.name: [] for p in spec.inputs}
+        outs: dict[str, list[list[float]]] = {p.name: [] for p in spec.outputs}
         for _ in range(samples):
             point: dict[str, np.ndarray] = {}
             for port in spec.inputs:

@@ -48,16 +48,20 @@ def render(design: Design) -> str:
     r_half = cert.beta_star / 3.0  # γ*(r) = γ_ctc*/2  <=>  1/r = 3/β*
 
     if ratio < 0.01:
-        verdict = (f"For this arm the auxiliary term hardly matters at r = {_fmt(cert.r)}: it adds at most "
-                   f"{_fmt(aux_peak)} N·m per unit error, {_fmt(100 * ratio)} % of the smallest computed-torque "
-                   f"feedback gain ‖M(q)[K_p K_v]‖ = {_fmt(ctc_min)}, and it improves the certified attenuation "
-                   f"only from γ_ctc* = {_fmt(cert.gamma_ctc_star)} to γ* = {_fmt(cert.gamma_star)}; r must be "
-                   f"at most {_fmt(r_half)} to halve γ*.")
+        verdict = (
+            f"For this arm the auxiliary term hardly matters at r = {_fmt(cert.r)}: it adds at most "
+            f"{_fmt(aux_peak)} N·m per unit error, {_fmt(100 * ratio)} % of the smallest computed-torque "
+            f"feedback gain ‖M(q)[K_p K_v]‖ = {_fmt(ctc_min)}, and it improves the certified attenuation "
+            f"only from γ_ctc* = {_fmt(cert.gamma_ctc_star)} to γ* = {_fmt(cert.gamma_star)}; r must be "
+            f"at most {_fmt(r_half)} to halve γ*."
+        )
     else:
-        verdict = (f"For this arm the auxiliary term matters at r = {_fmt(cert.r)}: it adds up to "
-                   f"{_fmt(aux_peak)} N·m per unit error, {_fmt(100 * ratio)} % of the smallest computed-torque "
-                   f"feedback gain ‖M(q)[K_p K_v]‖ = {_fmt(ctc_min)}, and it lowers the certified attenuation "
-                   f"from γ_ctc* = {_fmt(cert.gamma_ctc_star)} to γ* = {_fmt(cert.gamma_star)}.")
+        verdict = (
+            f"For this arm the auxiliary term matters at r = {_fmt(cert.r)}: it adds up to "
+            f"{_fmt(aux_peak)} N·m per unit error, {_fmt(100 * ratio)} % of the smallest computed-torque "
+            f"feedback gain ‖M(q)[K_p K_v]‖ = {_fmt(ctc_min)}, and it lowers the certified attenuation "
+            f"from γ_ctc* = {_fmt(cert.gamma_ctc_star)} to γ* = {_fmt(cert.gamma_star)}."
+        )
 
     where = ", ".join(_fmt(x) for x in cert.maximiser)
     how = cert.method
@@ -80,7 +84,8 @@ def render(design: Design) -> str:
         + "; ".join(f"({_fmt(lk.mass)}, {_fmt(lk.length)}, {_fmt(lk.com)}, {_fmt(lk.inertia)})" for lk in cfg.links),
         f"- K_p diagonal {[_fmt(x) for x in np.diag(ctl.kp)]} [1/s²], K_v diagonal {[_fmt(x) for x in np.diag(ctl.kv)]}"
         " [1/s]" + ("" if _is_diag(ctl.kp) and _is_diag(ctl.kv) else " (full matrices in the IR)"),
-        f"- Q diagonal {[_fmt(x) for x in np.diag(design.q)]}" + ("" if _is_diag(design.q) else " (full in the IR)")
+        f"- Q diagonal {[_fmt(x) for x in np.diag(design.q)]}"
+        + ("" if _is_diag(design.q) else " (full in the IR)")
         + f", W diagonal {[_fmt(x) for x in np.diag(ctl.w)]}",
         f"- design mode `{cfg.hinf.mode}`; r = {_fmt(cert.r)}; Q scale {_fmt(cert.q_scale)}",
         *[f"- {note}" for note in cert.notes],

@@ -6,13 +6,37 @@ use hinfgen_core::Rng;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Signal<const N: usize> {
     /// The paper's constant T_d.
-    Constant { value: [f64; N] },
+    Constant {
+        /// Torque per joint [N m].
+        value: [f64; N],
+    },
     /// `value` from `t0` on, zero before.
-    Step { t0: f64, value: [f64; N] },
+    Step {
+        /// Onset time [s].
+        t0: f64,
+        /// Torque per joint from `t0` on [N m].
+        value: [f64; N],
+    },
     /// amplitude · sin(2π f t + phase), per joint.
-    Sinusoid { amplitude: [f64; N], frequency: f64, phase: f64 },
+    Sinusoid {
+        /// Amplitude per joint [N m].
+        amplitude: [f64; N],
+        /// Frequency f [Hz].
+        frequency: f64,
+        /// Phase at t = 0, shared by all joints [rad].
+        phase: f64,
+    },
     /// A linear chirp from f0 to f1 [Hz] over [0, t1], amplitude per joint.
-    Chirp { amplitude: [f64; N], f0: f64, f1: f64, t1: f64 },
+    Chirp {
+        /// Amplitude per joint [N m].
+        amplitude: [f64; N],
+        /// Frequency at t = 0 [Hz].
+        f0: f64,
+        /// Frequency at `t1`, held after it [Hz].
+        f1: f64,
+        /// Duration of the sweep [s].
+        t1: f64,
+    },
     /// A seeded random band-limited signal: a sum of sinusoids at random frequencies below
     /// `cutoff` [Hz] with random phases, scaled so that each joint's RMS is `rms`.
     Random(RandomSignal<N>),
@@ -31,6 +55,7 @@ pub struct RandomSignal<const N: usize> {
 pub const RANDOM_COMPONENTS: usize = 32;
 
 impl<const N: usize> RandomSignal<N> {
+    /// Draw the components from `seed`, for an RMS of `rms` per joint [N m] below `cutoff` [Hz].
     pub fn new(seed: u64, rms: [f64; N], cutoff: f64) -> Self {
         let mut rng = Rng::new(seed);
         let a = (2.0 / RANDOM_COMPONENTS as f64).sqrt();
@@ -50,26 +75,44 @@ impl<const N: usize> RandomSignal<N> {
 /// A sampled disturbance (t, w₁ … w_N), as read from a CSV file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series<const N: usize> {
+    /// Sample times, strictly increasing [s].
     pub t: Vec<f64>,
+    /// Torque per joint at each sample time [N m].
     pub w: Vec<[f64; N]>,
 }
 
 /// Why a disturbance CSV file was rejected.
 #[derive(Debug, thiserror::Error)]
 pub enum SeriesError {
+    /// The file could not be read.
     #[error("{path}: cannot read: {source}")]
-    Read { path: String, source: std::io::Error },
+    Read {
+        /// The file.
+        path: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A row is malformed, or there are no data rows.
     #[error("{path}:{line}: {message}")]
-    Bad { path: String, line: usize, message: String },
+    Bad {
+        /// The file.
+        path: String,
+        /// 1-based line number; 0 when the whole file is at fault.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
 }
 
 impl<const N: usize> Series<N> {
     /// Read `t, w1, …, wN` rows (a header line is allowed; `#` starts a comment).
     pub fn read_csv(path: &str) -> Result<Self, SeriesError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SeriesError::Read { path: path.to_owned(), source })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| SeriesError::Read { path: path.to_owned(), source })?;
         Self::parse_csv(&text, path)
     }
 
+    /// Parse CSV `text` as [`Series::read_csv`] does; `path` only labels errors.
     pub fn parse_csv(text: &str, path: &str) -> Result<Self, SeriesError> {
         let bad = |line: usize, message: String| SeriesError::Bad { path: path.to_owned(), line, message };
         let (mut t, mut w) = (Vec::new(), Vec::new());
@@ -143,7 +186,9 @@ impl<const N: usize> Signal<N> {
                 let s = phase.sin();
                 core::array::from_fn(|i| amplitude[i] * s)
             }
-            Signal::Random(r) => core::array::from_fn(|i| r.components.iter().map(|c| c[i].0 * (c[i].1 * t + c[i].2).sin()).sum()),
+            Signal::Random(r) => {
+                core::array::from_fn(|i| r.components.iter().map(|c| c[i].0 * (c[i].1 * t + c[i].2).sin()).sum())
+            }
             Signal::Series(s) => s.at(t),
         }
     }

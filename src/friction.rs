@@ -9,12 +9,37 @@ pub enum Friction {
     /// No friction.
     None,
     /// Eq. (2): F = F_v q̇ + F_c sgn(q̇), with sgn(0) = 0. F_v [N m s/rad] is viscous, F_c [N m].
-    CoulombViscous { fc: f64, fv: f64 },
+    CoulombViscous {
+        /// Coulomb level F_c [N m].
+        fc: f64,
+        /// Viscous coefficient F_v [N m s/rad].
+        fv: f64,
+    },
     /// Eqs. (3)–(4): Ḟ_d = σ₀ q̇ − σ₀ |q̇| F_d / F_c, F = σ₁ q̇ + F_d. State: F_d [N m].
-    Dahl { sigma0: f64, fc: f64, sigma1: f64 },
+    Dahl {
+        /// Stiffness σ₀ [N m/rad].
+        sigma0: f64,
+        /// Coulomb level F_c, the bound of F_d [N m].
+        fc: f64,
+        /// Viscous coefficient σ₁ [N m s/rad].
+        sigma1: f64,
+    },
     /// Eq. (5), the standard LuGre model: ż = v − |v| z / g(v), σ₀ g(v) = F_c + (F_s − F_c) e^{−(v/v_s)²},
     /// F = σ₀ z + σ₂ ż + σ₁ v (σ₁ viscous, σ₂ damping, in the paper's naming). State: z [rad].
-    LuGre { sigma0: f64, sigma1: f64, sigma2: f64, fc: f64, fs: f64, vs: f64 },
+    LuGre {
+        /// Bristle stiffness σ₀ [N m/rad].
+        sigma0: f64,
+        /// Viscous coefficient σ₁ [N m s/rad].
+        sigma1: f64,
+        /// Bristle damping σ₂ [N m s/rad].
+        sigma2: f64,
+        /// Coulomb level F_c [N m].
+        fc: f64,
+        /// Stiction level F_s [N m].
+        fs: f64,
+        /// Stribeck velocity v_s [rad/s].
+        vs: f64,
+    },
 }
 
 /// The signum with sgn(0) = 0: at exact rest Coulomb friction transmits no torque. With a

@@ -5,8 +5,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use hinfgen::Arm;
-use hinfgen::disturbance::{Series, Signal};
 use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
+use hinfgen::disturbance::{Series, Signal};
 use hinfgen::sim::{self, Integrator, Law, Scenario};
 use hinfgen::study::{self, Study};
 use hinfgen::trajectory::Trajectory;
@@ -138,7 +138,9 @@ impl ArmVisitor for StudyJob {
         let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?;
         let total = s.file.controllers.len() * s.file.cases.len();
         let bar = indicatif::ProgressBar::new(total as u64);
-        bar.set_style(indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} runs {msg}").map_err(|e| e.to_string())?);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} runs {msg}").map_err(|e| e.to_string())?,
+        );
         let runs = s.run::<A>(|name| {
             bar.set_message(name.to_owned());
             bar.inc(1);
@@ -148,7 +150,8 @@ impl ArmVisitor for StudyJob {
         let battery = match (&s.file.battery, self.battery) {
             (Some(b), true) => {
                 eprintln!("running the H∞ battery ({} laws x 21 signals)...", b.r.len() + 1);
-                study::run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(&s)).map_err(|e| e.to_string())?
+                study::run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(&s))
+                    .map_err(|e| e.to_string())?
             }
             _ => Vec::new(),
         };
@@ -195,7 +198,8 @@ impl ArmVisitor for RunJob {
         };
         let mut disturbances = vec![Signal::Constant { value: td }];
         if let Some(p) = &a.disturbance_csv {
-            disturbances.push(Signal::Series(Series::<N>::read_csv(&p.display().to_string()).map_err(|e| e.to_string())?));
+            disturbances
+                .push(Signal::Series(Series::<N>::read_csv(&p.display().to_string()).map_err(|e| e.to_string())?));
         }
         if let Some(r) = a.r
             && !(r.is_finite() && r > 0.0)
@@ -237,12 +241,18 @@ impl ArmVisitor for RunJob {
                 .collect();
             times.sort_by(f64::total_cmp);
             let last = run.samples.last().ok_or("no samples")?;
-            println!("median wall time per run: {:.6e} s over {} runs, {} steps", times[times.len() / 2], times.len(), run.steps);
+            println!(
+                "median wall time per run: {:.6e} s over {} runs, {} steps",
+                times[times.len() / 2],
+                times.len(),
+                run.steps
+            );
             println!("final q: {}", last.q.iter().map(|x| format!("{x:.17e}")).collect::<Vec<_>>().join(","));
         }
         if let Some(p) = a.csv {
             let f = std::fs::File::create(&p).map_err(|e| format!("{}: {e}", p.display()))?;
-            sim::write_csv(&run.samples, &mut std::io::BufWriter::new(f)).map_err(|e| format!("{}: {e}", p.display()))?;
+            sim::write_csv(&run.samples, &mut std::io::BufWriter::new(f))
+                .map_err(|e| format!("{}: {e}", p.display()))?;
             println!("wrote {}", p.display());
         }
         Ok(())
@@ -295,8 +305,9 @@ fn main() -> ExitCode {
         Command::Study { file, out, no_battery } => study::load(&file).map_err(|e| e.to_string()).and_then(|f| {
             let arm = f.arm.clone();
             let path = file.display().to_string();
-            with_arm(&arm, StudyJob { file: f, path: path.clone(), out, battery: !no_battery })
-                .unwrap_or_else(|| Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", arm_names().join(", "))))
+            with_arm(&arm, StudyJob { file: f, path: path.clone(), out, battery: !no_battery }).unwrap_or_else(|| {
+                Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", arm_names().join(", ")))
+            })
         }),
         Command::Run(args) => {
             let arm = args.arm.clone();

@@ -12,7 +12,9 @@ use crate::study::{BatteryResult, RunResult, Study};
 
 /// A labelled line.
 pub struct Series {
+    /// Legend entry.
     pub label: String,
+    /// (x, y) points in plot order.
     pub points: Vec<(f64, f64)>,
 }
 
@@ -25,7 +27,13 @@ const COLOURS: [RGBColor; 6] = [
     RGBColor(255, 127, 14),
 ];
 
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, title: &str, x: &str, y: &str, series: &[Series]) -> Result<(), String>
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    x: &str,
+    y: &str,
+    series: &[Series],
+) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
@@ -45,20 +53,14 @@ where
         y1 += 1e-12;
     }
     let pad = 0.05 * (y1 - y0);
-    let mut chart = ChartBuilder::on(&root)
+    let mut chart = ChartBuilder::on(root)
         .caption(title, ("sans-serif", 22))
         .margin(12)
         .x_label_area_size(45)
         .y_label_area_size(80)
         .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
         .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc(x)
-        .y_desc(y)
-        .y_label_formatter(&|v| format!("{v:.3e}"))
-        .draw()
-        .map_err(e)?;
+    chart.configure_mesh().x_desc(x).y_desc(y).y_label_formatter(&|v| format!("{v:.3e}")).draw().map_err(e)?;
     for (i, s) in series.iter().enumerate() {
         let c = COLOURS[i % COLOURS.len()];
         chart
@@ -81,9 +83,11 @@ where
 /// Write `<stem>.svg` and `<stem>.png` under `dir`.
 pub fn figure(dir: &Path, stem: &str, title: &str, x: &str, y: &str, series: &[Series]) -> Result<(), String> {
     let svg = dir.join(format!("{stem}.svg"));
-    draw(SVGBackend::new(&svg, (900, 540)).into_drawing_area(), title, x, y, series).map_err(|m| format!("{}: {m}", svg.display()))?;
+    draw(&SVGBackend::new(&svg, (900, 540)).into_drawing_area(), title, x, y, series)
+        .map_err(|m| format!("{}: {m}", svg.display()))?;
     let png = dir.join(format!("{stem}.png"));
-    draw(BitMapBackend::new(&png, (900, 540)).into_drawing_area(), title, x, y, series).map_err(|m| format!("{}: {m}", png.display()))
+    draw(&BitMapBackend::new(&png, (900, 540)).into_drawing_area(), title, x, y, series)
+        .map_err(|m| format!("{}: {m}", png.display()))
 }
 
 fn trace<const N: usize>(samples: &[Sample<N>], f: impl Fn(&Sample<N>) -> f64) -> Vec<(f64, f64)> {
@@ -96,7 +100,12 @@ fn sci(x: f64) -> String {
 }
 
 /// Write the whole report into `out`.
-pub fn write<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], battery: &[BatteryResult], out: &Path) -> Result<(), String> {
+pub fn write<A: Arm<N>, const N: usize>(
+    study: &Study<N>,
+    runs: &[RunResult<N>],
+    battery: &[BatteryResult],
+    out: &Path,
+) -> Result<(), String> {
     let io = |e: std::io::Error, p: &Path| format!("{}: {e}", p.display());
     let csv_dir = out.join("csv");
     let fig_dir = out.join("figures");
@@ -119,9 +128,19 @@ pub fn write<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>],
         let stem = format!("fig{}_trajectory_q{}", j + 1, j + 1);
         let series = vec![
             Series { label: "q_ref".into(), points: trace(&first.run.samples, |s| s.q_ref[j]) },
-            Series { label: format!("q ({}, {})", first.controller.label, first.case.label), points: trace(&first.run.samples, |s| s.q[j]) },
+            Series {
+                label: format!("q ({}, {})", first.controller.label, first.case.label),
+                points: trace(&first.run.samples, |s| s.q[j]),
+            },
         ];
-        figure(&fig_dir, &stem, &format!("Fig. {}: trajectory of joint {}", j + 1, j + 1), "t [s]", &format!("q{} [rad]", j + 1), &series)?;
+        figure(
+            &fig_dir,
+            &stem,
+            &format!("Fig. {}: trajectory of joint {}", j + 1, j + 1),
+            "t [s]",
+            &format!("q{} [rad]", j + 1),
+            &series,
+        )?;
         figs.push(stem);
     }
     let mut number = 3;
@@ -138,7 +157,14 @@ pub fn write<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>],
                     })
                     .collect();
                 let title = format!("Fig. {number}: {what} of joint {}, {}", j + 1, c.label);
-                figure(&fig_dir, &stem, &title, "t [s]", &format!("{} {} [{unit}]", if get == 0 { "e" } else { "ed" }, j + 1), &series)?;
+                figure(
+                    &fig_dir,
+                    &stem,
+                    &title,
+                    "t [s]",
+                    &format!("{} {} [{unit}]", if get == 0 { "e" } else { "ed" }, j + 1),
+                    &series,
+                )?;
                 figs.push(stem);
                 number += 1;
             }
@@ -147,8 +173,20 @@ pub fn write<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>],
     for c in &study.file.controllers {
         let stem = format!("torque_{}", c.name);
         let r = runs.iter().find(|r| r.controller.name == c.name).ok_or("no run")?;
-        let series: Vec<Series> = (0..N).map(|j| Series { label: format!("tau{} ({})", j + 1, r.case.label), points: trace(&r.run.samples, |s| s.tau[j]) }).collect();
-        figure(&fig_dir, &stem, &format!("Joint torques, {}, {}", c.label, r.case.label), "t [s]", "tau [N m]", &series)?;
+        let series: Vec<Series> = (0..N)
+            .map(|j| Series {
+                label: format!("tau{} ({})", j + 1, r.case.label),
+                points: trace(&r.run.samples, |s| s.tau[j]),
+            })
+            .collect();
+        figure(
+            &fig_dir,
+            &stem,
+            &format!("Joint torques, {}, {}", c.label, r.case.label),
+            "t [s]",
+            "tau [N m]",
+            &series,
+        )?;
         figs.push(stem);
     }
 
@@ -157,7 +195,12 @@ pub fn write<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>],
     std::fs::write(&p, md).map_err(|e| io(e, &p))
 }
 
-fn markdown<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], battery: &[BatteryResult], figs: &[String]) -> String {
+fn markdown<A: Arm<N>, const N: usize>(
+    study: &Study<N>,
+    runs: &[RunResult<N>],
+    battery: &[BatteryResult],
+    figs: &[String],
+) -> String {
     let f = &study.file;
     let mut s = String::new();
     let _ = writeln!(s, "# Study report: `{}` on `{}`\n", study.path, f.arm);
@@ -169,7 +212,10 @@ fn markdown<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], 
         study.path, f.integrator, f.step, f.horizon, f.norm_sampling
     );
     let _ = writeln!(s, "## Table 1\n");
-    let _ = writeln!(s, "| controller | case | paper row | max\\|e₁\\| ours | paper | max\\|e₂\\| ours | paper | ‖e₁‖ L2 | ‖e₂‖ L2 | ‖e₁‖ discrete | paper | ‖e₂‖ discrete | paper | peak \\|τ\\| | ‖z‖/‖w‖ |");
+    let _ = writeln!(
+        s,
+        "| controller | case | paper row | max\\|e₁\\| ours | paper | max\\|e₂\\| ours | paper | ‖e₁‖ L2 | ‖e₂‖ L2 | ‖e₁‖ discrete | paper | ‖e₂‖ discrete | paper | peak \\|τ\\| | ‖z‖/‖w‖ |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for r in runs {
         let paper = f.paper_table.iter().find(|p| p.controller == r.controller.name && p.case == r.case.name);
@@ -196,49 +242,83 @@ fn markdown<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], 
             if m.w_l2 > 0.0 { sci(m.attenuation()) } else { "–".into() },
         );
     }
-    let _ = writeln!(s, "\nRows: the paper's \"without friction\" rows stand beside our *T_d alone* case, because the paper's \
+    let _ = writeln!(
+        s,
+        "\nRows: the paper's \"without friction\" rows stand beside our *T_d alone* case, because the paper's \
         computed-torque errors are far from zero there, which with an exact model and zero initial error only a disturbance \
-        explains; its Coulomb, Dahl and LuGre rows stand beside T_d plus that friction. Our nominal case (w = 0) has no paper row.\n");
+        explains; its Coulomb, Dahl and LuGre rows stand beside T_d plus that friction. Our nominal case (w = 0) has no paper row.\n"
+    );
 
     // Differences, with numbers from these runs.
     let get = |c: &str, k: &str| runs.iter().find(|r| r.controller.name == c && r.case.name == k);
     let _ = writeln!(s, "## How our results differ from the paper's, and why\n");
     if let Some(nominal) = get("ctc", "nominal") {
-        let _ = writeln!(s, "- **Computed torque with w = 0 tracks exactly**: max |e| = {} rad here. With the plant's own M, C and G and zero \
+        let _ = writeln!(
+            s,
+            "- **Computed torque with w = 0 tracks exactly**: max |e| = {} rad here. With the plant's own M, C and G and zero \
             initial error, eq. (7) makes ë + K_v ė + K_p e = 0, so e stays 0 up to integration error (here from the jumps of the \
             cubic's acceleration at 0 and t_f). The paper's 0.147 and 0.6367 rad cannot come from that setup; it must have had an \
             initial error, a model mismatch or a disturbance it does not state. Even with T_d our errors are about 200 times smaller \
             than the paper's: the steady error is K_p⁻¹ M⁻¹ T_d, and M ≈ 320 kg·m² makes it a few milliradians.",
-            sci(nominal.run.metrics.max_e.iter().fold(0.0_f64, |a, b| a.max(*b))));
+            sci(nominal.run.metrics.max_e.iter().fold(0.0_f64, |a, b| a.max(*b)))
+        );
     }
-    let _ = writeln!(s, "- **The paper's P does not belong to its gains.** With K_p = 100, K_v = 20 and Q = 100 I, P has diagonal blocks 262.5 and \
+    let _ = writeln!(
+        s,
+        "- **The paper's P does not belong to its gains.** With K_p = 100, K_v = 20 and Q = 100 I, P has diagonal blocks 262.5 and \
         2.525 and off-diagonal 0.5 (residual of P A + Aᵀ P + Q checked ≤ 1e-10). The paper prints 261.67, 1.6778 and 0.3333, which is the \
-        solution for K_p = 150, K_v = 30.");
+        solution for K_p = 150, K_v = 30."
+    );
     if let (Some(c), Some(h)) = (get("ctc", "td"), get("hinf", "td")) {
-        let _ = writeln!(s, "- **The literal law (8), r = 1, is almost exactly computed torque on this arm.** M(q) ≈ 320 kg·m², so \
+        let _ = writeln!(
+            s,
+            "- **The literal law (8), r = 1, is almost exactly computed torque on this arm.** M(q) ≈ 320 kg·m², so \
             u = M⁻¹(P₂₁ e + P₂₂ ė) is about 1e-6 of the computed-torque feedback (see design/ir/{}.report.md). With T_d alone, \
             max |e₂| is {} rad for computed torque and {} rad for H∞ at r = {}: the paper's several-fold improvement is not reproduced \
-            by eq. (8) as printed.", f.arm, sci(c.run.metrics.max_e[N.min(2) - 1]), sci(h.run.metrics.max_e[N.min(2) - 1]), A::R);
+            by eq. (8) as printed.",
+            f.arm,
+            sci(c.run.metrics.max_e[N.min(2) - 1]),
+            sci(h.run.metrics.max_e[N.min(2) - 1]),
+            A::R
+        );
     }
     if let (Some(c), Some(h)) = (get("ctc", "td"), get("hinf_designed", "td")) {
         let r = h.controller.r.unwrap_or(A::R);
-        let _ = writeln!(s, "- **With a designed r the auxiliary term matters.** At r = {r:e} (γ* = {}), max |e₂| with T_d drops from {} to {} rad \
+        let _ = writeln!(
+            s,
+            "- **With a designed r the auxiliary term matters.** At r = {r:e} (γ* = {}), max |e₂| with T_d drops from {} to {} rad \
             and ‖e₂‖ L2 from {} to {}. This is the regime in which the paper's qualitative claim, H∞ errors several times smaller than \
             computed torque's, holds. Small r makes ė follow −(P₂₂)⁻¹P₂₁ e quickly, which leaves a slow error mode with time \
             constant P₂₂/P₂₁ (5 s for these gains): the error under T_d is still creeping up at the end of the horizon (see its tracking-error figures).",
-            sci(A::gamma_star_at(r)), sci(c.run.metrics.max_e[N.min(2) - 1]), sci(h.run.metrics.max_e[N.min(2) - 1]),
-            sci(c.run.metrics.l2_e[N.min(2) - 1]), sci(h.run.metrics.l2_e[N.min(2) - 1]));
+            sci(A::gamma_star_at(r)),
+            sci(c.run.metrics.max_e[N.min(2) - 1]),
+            sci(h.run.metrics.max_e[N.min(2) - 1]),
+            sci(c.run.metrics.l2_e[N.min(2) - 1]),
+            sci(h.run.metrics.l2_e[N.min(2) - 1])
+        );
     }
-    let _ = writeln!(s, "- **Norms.** The paper's \"2 norm\" values (2.52 … 51.04) are far larger than any L2 norm a 0.1-rad error can have over \
+    let _ = writeln!(
+        s,
+        "- **Norms.** The paper's \"2 norm\" values (2.52 … 51.04) are far larger than any L2 norm a 0.1-rad error can have over \
         1–2 s; they look like discrete norms over samples at an unstated rate. We report both the L2 norm and a discrete norm at {} s sampling; \
-        neither can be matched without the paper's sampling.", f.norm_sampling);
-    let _ = writeln!(s, "- **Friction.** Friction parameters are the paper's, per joint (F_s < F_c on joint 1 means no stiction peak there). \
-        The LuGre misprint is read as the standard model, as in ../shared/design/paper-notes.md.\n");
+        neither can be matched without the paper's sampling.",
+        f.norm_sampling
+    );
+    let _ = writeln!(
+        s,
+        "- **Friction.** Friction parameters are the paper's, per joint (F_s < F_c on joint 1 means no stiction peak there). \
+        The LuGre misprint is read as the standard model, as in ../shared/design/paper-notes.md.\n"
+    );
 
     let _ = writeln!(s, "## The certificate against the simulation\n");
-    let _ = writeln!(s, "Battery of {} disturbance signals per law (constants, steps, sinusoids 0.3–10 Hz, chirps, seeded random signals, \
+    let _ = writeln!(
+        s,
+        "Battery of {} disturbance signals per law (constants, steps, sinusoids 0.3–10 Hz, chirps, seeded random signals, \
         T_d plus each friction model), zero initial error, RK4 at h = {} s over {} s; ratio = ‖z‖₂/‖w‖₂ with z = [W x; √r u].\n",
-        battery.iter().filter(|b| b.law == battery[0].law).count(), f.step, f.horizon);
+        battery.iter().filter(|b| b.law == battery[0].law).count(),
+        f.step,
+        f.horizon
+    );
     let _ = writeln!(s, "| law | γ* (certified) | worst measured ratio | worst signal | margin γ*/ratio |");
     let _ = writeln!(s, "|---|---|---|---|---|");
     let mut laws: Vec<&str> = battery.iter().map(|b| b.law.as_str()).collect();
@@ -246,7 +326,14 @@ fn markdown<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], 
     for law in laws {
         let worst = battery.iter().filter(|b| b.law == law).max_by(|a, b| a.ratio.total_cmp(&b.ratio));
         if let Some(w) = worst {
-            let _ = writeln!(s, "| {law} | {} | {} | {} | {:.2} |", sci(w.gamma), sci(w.ratio), w.signal, w.gamma / w.ratio);
+            let _ = writeln!(
+                s,
+                "| {law} | {} | {} | {} | {:.2} |",
+                sci(w.gamma),
+                sci(w.ratio),
+                w.signal,
+                w.gamma / w.ratio
+            );
         }
     }
     let violations = battery.iter().filter(|b| b.ratio > b.gamma).count();
@@ -256,6 +343,9 @@ fn markdown<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], 
     for fig in figs {
         let _ = writeln!(s, "- [{fig}](figures/{fig}.svg) ([PNG](figures/{fig}.png))");
     }
-    let _ = writeln!(s, "\nTime series of every run: `csv/<controller>_<case>.csv` with columns t, q, q_ref, e, ed, tau, u, w per joint.");
+    let _ = writeln!(
+        s,
+        "\nTime series of every run: `csv/<controller>_<case>.csv` with columns t, q, q_ref, e, ed, tau, u, w per joint."
+    );
     s
 }

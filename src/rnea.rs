@@ -14,11 +14,13 @@ use crate::arm::Params;
 /// A planar chain's kinematic conventions and parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Chain<const N: usize> {
+    /// Whether q are relative joint angles (θ = cumulative sums of q) rather than absolute θ = q.
     pub relative_angles: bool,
     /// Height of a point at distance d along a link at angle θ is d cos(θ + angle_offset).
     pub angle_offset: f64,
     /// [m/s²]
     pub gravity: f64,
+    /// The links' physical parameters.
     pub params: Params<N>,
 }
 

@@ -26,22 +26,37 @@ pub enum Law {
     ComputedTorque,
     /// Eq. (9) with control weight `r`: the generated auxiliary input (designed at `Arm::R`)
     /// scaled by R / r. `r = Arm::R` is the design; a larger r weakens u.
-    Hinf { r: f64 },
+    Hinf {
+        /// Control weight r (> 0).
+        r: f64,
+    },
 }
 
 /// Time integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator {
     /// Classical RK4 with step h [s].
-    Rk4 { h: f64 },
+    Rk4 {
+        /// Step [s].
+        h: f64,
+    },
     /// Dormand–Prince 5(4) with error control; `h` is the initial and the output step.
-    DormandPrince { rtol: f64, atol: f64, h: f64 },
+    DormandPrince {
+        /// Relative error tolerance.
+        rtol: f64,
+        /// Absolute error tolerance, on q, q̇ and the friction states.
+        atol: f64,
+        /// Initial and output step [s].
+        h: f64,
+    },
 }
 
 /// One simulation.
 #[derive(Debug, Clone)]
 pub struct Scenario<const N: usize> {
+    /// Reference to track.
     pub trajectory: Trajectory<N>,
+    /// Control law.
     pub law: Law,
     /// Per-joint friction.
     pub friction: [Friction; N],
@@ -53,6 +68,7 @@ pub struct Scenario<const N: usize> {
     pub initial_error: [f64; N],
     /// Final time [s].
     pub horizon: f64,
+    /// Time integration.
     pub integrator: Integrator,
     /// Control period [s] for a sampled controller with zero-order hold; `None` = continuous.
     pub sample_period: Option<f64>,
@@ -63,13 +79,21 @@ pub struct Scenario<const N: usize> {
 /// A recorded sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample<const N: usize> {
+    /// Time [s].
     pub t: f64,
+    /// Joint positions [rad].
     pub q: [f64; N],
+    /// Reference positions [rad].
     pub q_ref: [f64; N],
+    /// Tracking error q_ref − q [rad].
     pub e: [f64; N],
+    /// Velocity error q̇_ref − q̇ [rad/s].
     pub ed: [f64; N],
+    /// Applied torque, computed torque plus u [N m].
     pub tau: [f64; N],
+    /// H∞ auxiliary input, zero under computed torque [N m].
     pub u: [f64; N],
+    /// Disturbance w, friction plus signals [N m].
     pub w: [f64; N],
 }
 
@@ -102,7 +126,9 @@ impl<const N: usize> Metrics<N> {
 /// A finished run.
 #[derive(Debug, Clone)]
 pub struct Run<const N: usize> {
+    /// Samples at t = 0 and after every output step h.
     pub samples: Vec<Sample<N>>,
+    /// Metrics over the whole run.
     pub metrics: Metrics<N>,
     /// Integrator steps taken (accepted steps for Dormand–Prince).
     pub steps: usize,
@@ -111,12 +137,33 @@ pub struct Run<const N: usize> {
 /// Why a run stopped early.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum SimError {
+    /// A state became non-finite, or |q| or |q̇| exceeded [`Scenario::bound`].
     #[error("diverged at t = {t:.6} s: {what} (q = {q:?}, qd = {qd:?}); likely cause: {cause}")]
-    Diverged { t: f64, what: String, q: Vec<f64>, qd: Vec<f64>, cause: String },
+    Diverged {
+        /// Time of the failed check [s].
+        t: f64,
+        /// Which check failed.
+        what: String,
+        /// Joint positions then [rad].
+        q: Vec<f64>,
+        /// Joint velocities then [rad/s].
+        qd: Vec<f64>,
+        /// The likely cause, guessed from the scenario.
+        cause: String,
+    },
+    /// The scenario was rejected before integrating; the message says why.
     #[error("invalid scenario: {0}")]
     Invalid(String),
-    #[error("step size underflow at t = {t:.6} s (h = {h:e}): the tolerances cannot be met; loosen rtol/atol or use RK4")]
-    StepUnderflow { t: f64, h: f64 },
+    /// Dormand–Prince could not meet its tolerances: its step shrank to round-off level.
+    #[error(
+        "step size underflow at t = {t:.6} s (h = {h:e}): the tolerances cannot be met; loosen rtol/atol or use RK4"
+    )]
+    StepUnderflow {
+        /// Time reached [s].
+        t: f64,
+        /// The step it shrank to [s].
+        h: f64,
+    },
 }
 
 /// The integrated state.
@@ -256,14 +303,22 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
         if !(bad || out) {
             return Ok(());
         }
-        let what = if bad { "a state became NaN or infinite".to_owned() } else { format!("|q| or |qd| exceeded {}", self.s.bound) };
+        let what = if bad {
+            "a state became NaN or infinite".to_owned()
+        } else {
+            format!("|q| or |qd| exceeded {}", self.s.bound)
+        };
         let cause = match (self.s.integrator, self.s.law) {
-            (Integrator::Rk4 { h }, _) if h > 1e-3 => format!("the step h = {h} s is too large for this plant; try h <= 1e-3"),
+            (Integrator::Rk4 { h }, _) if h > 1e-3 => {
+                format!("the step h = {h} s is too large for this plant; try h <= 1e-3")
+            }
             (Integrator::Rk4 { h }, Law::Hinf { r }) => format!(
                 "the H∞ loop is too stiff for h = {h} s at r = {r:e} (its fastest rate grows like (1/r) M(q)^-2 P22): \
                  reduce the step or increase r"
             ),
-            _ if self.s.plant != A::NOMINAL => "the plant's parameters are too far from the controller's model".to_owned(),
+            _ if self.s.plant != A::NOMINAL => {
+                "the plant's parameters are too far from the controller's model".to_owned()
+            }
             _ => "a disturbance or friction torque larger than the controller can reject".to_owned(),
         };
         Err(SimError::Diverged { t, what, q: x.q.to_vec(), qd: x.qd.to_vec(), cause })
@@ -280,6 +335,8 @@ fn rk4<A: Arm<N>, const N: usize>(m: &Model<A, N>, t: f64, x: &X<N>, h: f64, hel
 
 /// Dormand–Prince 5(4) tableau.
 const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+/// The stages whose node is the end of the step (c = 1): they take the reference's left limit.
+const DP_AT_END: [bool; 7] = [false, false, false, false, false, true, true];
 const DP_A: [[f64; 6]; 7] = [
     [0.0; 6],
     [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -301,13 +358,21 @@ const DP_E: [f64; 7] = [
 ];
 
 /// One Dormand–Prince attempt: (5th-order solution, scaled error norm).
-fn dopri<A: Arm<N>, const N: usize>(m: &Model<A, N>, t: f64, x: &X<N>, h: f64, rtol: f64, atol: f64, held: Option<&Command<N>>) -> (X<N>, f64) {
+fn dopri<A: Arm<N>, const N: usize>(
+    m: &Model<A, N>,
+    t: f64,
+    x: &X<N>,
+    h: f64,
+    rtol: f64,
+    atol: f64,
+    held: Option<&Command<N>>,
+) -> (X<N>, f64) {
     let mut k: [X<N>; 7] = [*x; 7];
     k[0] = m.rate(t, x, held, false);
     for s in 1..7 {
         let terms: Vec<(f64, &X<N>)> = (0..s).map(|j| (h * DP_A[s][j], &k[j])).collect();
         let xs = x.combine(&terms);
-        k[s] = m.rate(t + DP_C[s] * h, &xs, held, DP_C[s] == 1.0);
+        k[s] = m.rate(t + DP_C[s] * h, &xs, held, DP_AT_END[s]);
     }
     let terms: Vec<(f64, &X<N>)> = (0..6).map(|j| (h * DP_A[6][j], &k[j])).collect();
     let x5 = x.combine(&terms);
@@ -336,14 +401,23 @@ pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<N>) -> Result<Run<N>, Si
         Some(period) => {
             let k = (period / h).round();
             if k.is_nan() || k < 1.0 || (k * h - period).abs() > 1e-9 * period {
-                return Err(SimError::Invalid(format!("the control period {period} s must be a whole number of steps h = {h} s")));
+                return Err(SimError::Invalid(format!(
+                    "the control period {period} s must be a whole number of steps h = {h} s"
+                )));
             }
             Some(k as usize)
         }
     };
     let m = Model::<A, N> { s, _arm: core::marker::PhantomData };
     let r0 = s.trajectory.at(0.0);
-    let mut x = X { q: core::array::from_fn(|i| r0.q[i] - s.initial_error[i]), qd: [0.0; N], f: [0.0; N], jz: 0.0, jw: 0.0, je: [0.0; N] };
+    let mut x = X {
+        q: core::array::from_fn(|i| r0.q[i] - s.initial_error[i]),
+        qd: [0.0; N],
+        f: [0.0; N],
+        jz: 0.0,
+        jw: 0.0,
+        je: [0.0; N],
+    };
     let mut t = 0.0;
     let mut held: Option<Command<N>> = steps_per_sample.map(|_| m.command(0.0, &x.q, &x.qd));
     let mut samples = vec![m.sample(t, &x, held.as_ref())];

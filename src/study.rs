@@ -13,16 +13,45 @@ use crate::trajectory::Trajectory;
 /// A bad study file or a failed run, with the file and the field.
 #[derive(Debug, thiserror::Error)]
 pub enum StudyError {
+    /// The file could not be read.
     #[error("{path}: cannot read: {source}")]
-    Read { path: String, source: std::io::Error },
+    Read {
+        /// The study file.
+        path: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML or does not match [`StudyFile`].
     #[error("{path}: {message}")]
-    Parse { path: String, message: String },
+    Parse {
+        /// The study file.
+        path: String,
+        /// The parser's message, on one line.
+        message: String,
+    },
+    /// A field has a bad value.
     #[error("{path}: {field}: {message}")]
-    Field { path: String, field: String, message: String },
+    Field {
+        /// The study file.
+        path: String,
+        /// The field's dotted path, e.g. `trajectory.q0_deg`.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A run stopped early.
     #[error("{path}: run {run}: {source}")]
-    Run { path: String, run: String, source: Box<sim::SimError> },
+    Run {
+        /// The study file.
+        path: String,
+        /// The run, as `controller/case`.
+        run: String,
+        /// Why the simulation stopped.
+        source: Box<sim::SimError>,
+    },
 }
 
+/// A study file as parsed, before the arm-specific checks of [`Study::new`].
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StudyFile {
@@ -35,20 +64,29 @@ pub struct StudyFile {
     /// "rk4" (default) or "dormand_prince".
     #[serde(default = "default_integrator")]
     pub integrator: String,
+    /// Relative tolerance of Dormand–Prince.
     #[serde(default = "default_rtol")]
     pub rtol: f64,
+    /// Absolute tolerance of Dormand–Prince.
     #[serde(default = "default_atol")]
     pub atol: f64,
     /// Sampling of the discrete 2-norm reported beside the L2 norm [s].
     #[serde(default = "default_norm_sampling")]
     pub norm_sampling: f64,
+    /// The reference trajectory.
     pub trajectory: TrajectoryFile,
+    /// The constant disturbance.
     pub disturbance: DisturbanceFile,
+    /// Friction parameters, used by the cases that name a friction model.
     pub friction: FrictionFile,
+    /// Controllers; each runs on every case.
     pub controllers: Vec<ControllerFile>,
+    /// Disturbance and friction cases.
     pub cases: Vec<CaseFile>,
+    /// The paper's Table 1, if any, for comparison in the report.
     #[serde(default)]
     pub paper_table: Vec<PaperRow>,
+    /// The empirical H∞ check; `None` skips it.
     pub battery: Option<BatteryFile>,
 }
 
@@ -65,23 +103,30 @@ fn default_norm_sampling() -> f64 {
     1e-3
 }
 
+/// The `[trajectory]` table: a [`Trajectory`] in degrees.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrajectoryFile {
     /// "cubic", "quintic" or "via_points".
     pub kind: String,
+    /// Start per joint (cubic, quintic) [deg].
     #[serde(default)]
     pub q0_deg: Vec<f64>,
+    /// End per joint (cubic, quintic) [deg].
     #[serde(default)]
     pub qf_deg: Vec<f64>,
+    /// Duration (cubic, quintic) [s].
     #[serde(default)]
     pub tf: f64,
+    /// Times of the via points, strictly increasing (via_points) [s].
     #[serde(default)]
     pub times: Vec<f64>,
+    /// Via points, one per time, each per joint (via_points) [deg].
     #[serde(default)]
     pub points_deg: Vec<Vec<f64>>,
 }
 
+/// The `[disturbance]` table.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DisturbanceFile {
@@ -93,18 +138,27 @@ pub struct DisturbanceFile {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FrictionFile {
+    /// Stiffness σ₀ of Dahl and LuGre [N m/rad].
     pub sigma0: Vec<f64>,
+    /// Viscous coefficient σ₁, also F_v of Coulomb–viscous [N m s/rad].
     pub sigma1: Vec<f64>,
+    /// LuGre damping σ₂ [N m s/rad].
     pub sigma2: Vec<f64>,
+    /// Coulomb level F_c [N m].
     pub fc: Vec<f64>,
+    /// LuGre stiction level F_s [N m].
     pub fs: Vec<f64>,
+    /// LuGre Stribeck velocity v_s [rad/s].
     pub vs: Vec<f64>,
 }
 
+/// A `[[controllers]]` entry.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerFile {
+    /// Identifier, used in run names and by [`PaperRow::controller`].
     pub name: String,
+    /// Label in the report.
     pub label: String,
     /// "ctc" or "hinf".
     pub law: String,
@@ -112,10 +166,13 @@ pub struct ControllerFile {
     pub r: Option<f64>,
 }
 
+/// A `[[cases]]` entry: whether T_d acts, and which friction model.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CaseFile {
+    /// Identifier, used in run names and by [`PaperRow::case`].
     pub name: String,
+    /// Label in the report.
     pub label: String,
     /// Whether T_d acts.
     pub td: bool,
@@ -127,14 +184,19 @@ pub struct CaseFile {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PaperRow {
+    /// The [`ControllerFile::name`] it stands beside.
     pub controller: String,
+    /// The [`CaseFile::name`] it stands beside.
     pub case: String,
     /// The paper's row label.
     pub row: String,
+    /// The paper's max |e| per joint [rad].
     pub max_e: Vec<f64>,
+    /// The paper's 2-norm of e per joint, set beside our discrete norm.
     pub norm: Vec<f64>,
 }
 
+/// The `[battery]` table: the empirical H∞ check of [`run_battery`].
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BatteryFile {
@@ -146,14 +208,18 @@ pub struct BatteryFile {
 pub fn load(path: &Path) -> Result<StudyFile, StudyError> {
     let p = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| StudyError::Read { path: p.clone(), source })?;
-    toml::from_str(&text).map_err(|e| StudyError::Parse { path: p, message: e.to_string().trim_end().replace('\n', " ") })
+    toml::from_str(&text)
+        .map_err(|e| StudyError::Parse { path: p, message: e.to_string().trim_end().replace('\n', " ") })
 }
 
 /// One run of the study: a controller on a case.
 #[derive(Debug, Clone)]
 pub struct RunResult<const N: usize> {
+    /// The controller.
     pub controller: ControllerFile,
+    /// The case.
     pub case: CaseFile,
+    /// The simulation.
     pub run: Run<N>,
     /// sqrt(Σ e(t_k)²) at the study's norm sampling.
     pub discrete_norm: [f64; N],
@@ -161,11 +227,17 @@ pub struct RunResult<const N: usize> {
 
 /// A validated study for arm `A`.
 pub struct Study<const N: usize> {
+    /// The file as parsed.
     pub file: StudyFile,
+    /// Where it was read from, for error messages.
     pub path: String,
+    /// The reference, converted to radians.
     pub trajectory: Trajectory<N>,
+    /// The constant disturbance T_d [N m].
     pub td: [f64; N],
+    /// The friction parameters, checked to have N values each.
     pub friction: FrictionFile,
+    /// The integrator the file selects.
     pub integrator: Integrator,
 }
 
@@ -176,10 +248,17 @@ impl<const N: usize> Study<N> {
 
     /// Validate `file` against an arm with N joints.
     pub fn new(file: StudyFile, path: &str) -> Result<Self, StudyError> {
-        let err = |field: &str, message: String| StudyError::Field { path: path.to_owned(), field: field.to_owned(), message };
+        let err = |field: &str, message: String| StudyError::Field {
+            path: path.to_owned(),
+            field: field.to_owned(),
+            message,
+        };
         let vector = |field: &str, v: &[f64]| -> Result<[f64; N], StudyError> {
             if v.len() != N {
-                return Err(err(field, format!("must list {N} values (one per joint of arm {}), got {}", file.arm, v.len())));
+                return Err(err(
+                    field,
+                    format!("must list {N} values (one per joint of arm {}), got {}", file.arm, v.len()),
+                ));
             }
             if v.iter().any(|x| !x.is_finite()) {
                 return Err(err(field, "values must be finite".to_owned()));
@@ -216,7 +295,10 @@ impl<const N: usize> Study<N> {
             }
             "via_points" => {
                 if t.times.len() < 2 || t.times.len() != t.points_deg.len() {
-                    return Err(err("trajectory.times", "via_points needs >= 2 times and one point per time".to_owned()));
+                    return Err(err(
+                        "trajectory.times",
+                        "via_points needs >= 2 times and one point per time".to_owned(),
+                    ));
                 }
                 if t.times.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
                     return Err(err("trajectory.times", "must be strictly increasing".to_owned()));
@@ -229,14 +311,29 @@ impl<const N: usize> Study<N> {
                     .collect::<Result<Vec<_>, _>>()?;
                 Trajectory::ViaPoints { times: t.times.clone(), points }
             }
-            other => return Err(err("trajectory.kind", format!("must be \"cubic\", \"quintic\" or \"via_points\", got {other:?}"))),
+            other => {
+                return Err(err(
+                    "trajectory.kind",
+                    format!("must be \"cubic\", \"quintic\" or \"via_points\", got {other:?}"),
+                ));
+            }
         };
         let td = vector("disturbance.td", &file.disturbance.td)?;
         let f = &file.friction;
-        for (name, v) in [("sigma0", &f.sigma0), ("sigma1", &f.sigma1), ("sigma2", &f.sigma2), ("fc", &f.fc), ("fs", &f.fs), ("vs", &f.vs)] {
+        for (name, v) in [
+            ("sigma0", &f.sigma0),
+            ("sigma1", &f.sigma1),
+            ("sigma2", &f.sigma2),
+            ("fc", &f.fc),
+            ("fs", &f.fs),
+            ("vs", &f.vs),
+        ] {
             let v = vector(&format!("friction.{name}"), v)?;
             if v.iter().any(|x| *x < 0.0) || (["sigma0", "fc", "vs"].contains(&name) && v.iter().any(|x| *x <= 0.0)) {
-                return Err(err(&format!("friction.{name}"), "must be > 0 (sigma0, fc, vs) or >= 0 (sigma1, sigma2, fs)".to_owned()));
+                return Err(err(
+                    &format!("friction.{name}"),
+                    "must be > 0 (sigma0, fc, vs) or >= 0 (sigma1, sigma2, fs)".to_owned(),
+                ));
             }
         }
         if file.controllers.is_empty() {
@@ -244,7 +341,10 @@ impl<const N: usize> Study<N> {
         }
         for (i, c) in file.controllers.iter().enumerate() {
             if c.law != "ctc" && c.law != "hinf" {
-                return Err(err(&format!("controllers[{i}].law"), format!("must be \"ctc\" or \"hinf\", got {:?}", c.law)));
+                return Err(err(
+                    &format!("controllers[{i}].law"),
+                    format!("must be \"ctc\" or \"hinf\", got {:?}", c.law),
+                ));
             }
             if let Some(r) = c.r {
                 positive(&format!("controllers[{i}].r"), r)?;
@@ -265,8 +365,16 @@ impl<const N: usize> Study<N> {
             }
         }
         for (i, row) in file.paper_table.iter().enumerate() {
-            if !file.controllers.iter().any(|c| c.name == row.controller) || !file.cases.iter().any(|c| c.name == row.case) {
-                return Err(err(&format!("paper_table[{i}]"), format!("names controller {:?} / case {:?}, which the study does not define", row.controller, row.case)));
+            if !file.controllers.iter().any(|c| c.name == row.controller)
+                || !file.cases.iter().any(|c| c.name == row.case)
+            {
+                return Err(err(
+                    &format!("paper_table[{i}]"),
+                    format!(
+                        "names controller {:?} / case {:?}, which the study does not define",
+                        row.controller, row.case
+                    ),
+                ));
             }
             vector(&format!("paper_table[{i}].max_e"), &row.max_e)?;
             vector(&format!("paper_table[{i}].norm"), &row.norm)?;
@@ -286,7 +394,14 @@ impl<const N: usize> Study<N> {
         core::array::from_fn(|i| match name {
             "coulomb" => Friction::CoulombViscous { fc: f.fc[i], fv: f.sigma1[i] },
             "dahl" => Friction::Dahl { sigma0: f.sigma0[i], fc: f.fc[i], sigma1: f.sigma1[i] },
-            "lugre" => Friction::LuGre { sigma0: f.sigma0[i], sigma1: f.sigma1[i], sigma2: f.sigma2[i], fc: f.fc[i], fs: f.fs[i], vs: f.vs[i] },
+            "lugre" => Friction::LuGre {
+                sigma0: f.sigma0[i],
+                sigma1: f.sigma1[i],
+                sigma2: f.sigma2[i],
+                fc: f.fc[i],
+                fs: f.fs[i],
+                vs: f.vs[i],
+            },
             _ => Friction::None,
         })
     }
@@ -321,8 +436,11 @@ impl<const N: usize> Study<N> {
         for c in &self.file.controllers {
             for case in &self.file.cases {
                 let name = format!("{}/{}", c.name, case.name);
-                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case))
-                    .map_err(|e| StudyError::Run { path: self.path.clone(), run: name.clone(), source: Box::new(e) })?;
+                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case)).map_err(|e| StudyError::Run {
+                    path: self.path.clone(),
+                    run: name.clone(),
+                    source: Box::new(e),
+                })?;
                 let every = (self.file.norm_sampling / self.file.step).round() as usize;
                 let discrete_norm = discrete_norm(&run, every);
                 out.push(RunResult { controller: c.clone(), case: case.clone(), run, discrete_norm });
@@ -359,7 +477,11 @@ pub fn battery<const N: usize>(td: [f64; N], study: Option<&Study<N>>) -> Vec<(S
     v.push(("chirp 0.1-5 Hz".to_owned(), vec![Signal::Chirp { amplitude: alt, f0: 0.1, f1: 5.0, t1: 1.0 }], none));
     v.push(("chirp 5-0.1 Hz".to_owned(), vec![Signal::Chirp { amplitude: alt, f0: 5.0, f1: 0.1, t1: 1.0 }], none));
     for (seed, cutoff) in [(1, 2.0), (2, 5.0), (3, 5.0), (4, 20.0)] {
-        v.push((format!("random seed {seed}, {cutoff} Hz"), vec![Signal::Random(RandomSignal::new(seed, [amp; N], cutoff))], none));
+        v.push((
+            format!("random seed {seed}, {cutoff} Hz"),
+            vec![Signal::Random(RandomSignal::new(seed, [amp; N], cutoff))],
+            none,
+        ));
     }
     v.push((
         "T_d + sinusoid 1.6 Hz".to_owned(),
@@ -389,9 +511,13 @@ pub fn default_friction<const N: usize>(model: &str) -> [Friction; N] {
 /// One battery result.
 #[derive(Debug, Clone)]
 pub struct BatteryResult {
+    /// The law, e.g. "computed torque" or "H∞, r = 1e-6".
     pub law: String,
+    /// The battery signal's name.
     pub signal: String,
+    /// Measured attenuation ‖z‖₂ / ‖w‖₂.
     pub ratio: f64,
+    /// The law's certified bound γ*, which `ratio` must not exceed.
     pub gamma: f64,
 }
 

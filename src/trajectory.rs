@@ -3,8 +3,11 @@
 /// Reference position [rad], velocity [rad/s] and acceleration [rad/s²] at one time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reference<const N: usize> {
+    /// q_ref [rad].
     pub q: [f64; N],
+    /// q̇_ref [rad/s].
     pub qd: [f64; N],
+    /// q̈_ref [rad/s²].
     pub qdd: [f64; N],
 }
 
@@ -13,13 +16,32 @@ pub struct Reference<const N: usize> {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Trajectory<const N: usize> {
     /// The paper's cubic from `q0` to `qf` in `tf` seconds, at rest at both ends.
-    Cubic { q0: [f64; N], qf: [f64; N], tf: f64 },
+    Cubic {
+        /// Start [rad].
+        q0: [f64; N],
+        /// End [rad].
+        qf: [f64; N],
+        /// Duration [s].
+        tf: f64,
+    },
     /// A quintic from `q0` to `qf` in `tf` seconds, with zero velocity and acceleration at both ends.
-    Quintic { q0: [f64; N], qf: [f64; N], tf: f64 },
+    Quintic {
+        /// Start [rad].
+        q0: [f64; N],
+        /// End [rad].
+        qf: [f64; N],
+        /// Duration [s].
+        tf: f64,
+    },
     /// Quintic segments through `points` at strictly increasing `times`: velocities at interior
     /// points are the mean of the adjacent segment slopes, accelerations there are zero, and the
     /// ends are at rest, so the reference is twice continuously differentiable.
-    ViaPoints { times: Vec<f64>, points: Vec<[f64; N]> },
+    ViaPoints {
+        /// When each point is reached, strictly increasing [s].
+        times: Vec<f64>,
+        /// The points, one per time [rad].
+        points: Vec<[f64; N]>,
+    },
 }
 
 /// Quintic Hermite basis with zero end accelerations: (value, d/dτ, d²/dτ²) of the weights of
@@ -27,9 +49,24 @@ pub enum Trajectory<const N: usize> {
 fn hermite5(s: f64) -> [[f64; 4]; 3] {
     let (s2, s3, s4, s5) = (s * s, s * s * s, s * s * s * s, s * s * s * s * s);
     [
-        [1.0 - 10.0 * s3 + 15.0 * s4 - 6.0 * s5, s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5, -4.0 * s3 + 7.0 * s4 - 3.0 * s5, 10.0 * s3 - 15.0 * s4 + 6.0 * s5],
-        [-30.0 * s2 + 60.0 * s3 - 30.0 * s4, 1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4, -12.0 * s2 + 28.0 * s3 - 15.0 * s4, 30.0 * s2 - 60.0 * s3 + 30.0 * s4],
-        [-60.0 * s + 180.0 * s2 - 120.0 * s3, -36.0 * s + 96.0 * s2 - 60.0 * s3, -24.0 * s + 84.0 * s2 - 60.0 * s3, 60.0 * s - 180.0 * s2 + 120.0 * s3],
+        [
+            1.0 - 10.0 * s3 + 15.0 * s4 - 6.0 * s5,
+            s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5,
+            -4.0 * s3 + 7.0 * s4 - 3.0 * s5,
+            10.0 * s3 - 15.0 * s4 + 6.0 * s5,
+        ],
+        [
+            -30.0 * s2 + 60.0 * s3 - 30.0 * s4,
+            1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4,
+            -12.0 * s2 + 28.0 * s3 - 15.0 * s4,
+            30.0 * s2 - 60.0 * s3 + 30.0 * s4,
+        ],
+        [
+            -60.0 * s + 180.0 * s2 - 120.0 * s3,
+            -36.0 * s + 96.0 * s2 - 60.0 * s3,
+            -24.0 * s + 84.0 * s2 - 60.0 * s3,
+            60.0 * s - 180.0 * s2 + 120.0 * s3,
+        ],
     ]
 }
 
@@ -60,7 +97,8 @@ impl<const N: usize> Trajectory<N> {
                 // s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1]
                 let tau = (t / tf).clamp(0.0, 1.0);
                 let inside = if left { t > 0.0 && t <= *tf } else { t >= 0.0 && t < *tf };
-                let (s, ds, dds) = (3.0 * tau * tau - 2.0 * tau * tau * tau, 6.0 * tau - 6.0 * tau * tau, 6.0 - 12.0 * tau);
+                let (s, ds, dds) =
+                    (3.0 * tau * tau - 2.0 * tau * tau * tau, 6.0 * tau - 6.0 * tau * tau, 6.0 - 12.0 * tau);
                 blend(q0, qf, s, if inside { ds / tf } else { 0.0 }, if inside { dds / (tf * tf) } else { 0.0 })
             }
             Trajectory::Quintic { q0, qf, tf } => {

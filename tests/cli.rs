@@ -3,8 +3,16 @@
 use std::process::Command;
 
 fn hinfgen(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_hinfgen")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap();
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+    let out = Command::new(env!("CARGO_BIN_EXE_hinfgen"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 fn bad_study(name: &str, from: &str, to: &str) -> String {
@@ -30,7 +38,19 @@ fn eval_prints_the_model_as_json() {
 #[test]
 fn run_prints_metrics_and_writes_csv() {
     let csv = std::env::temp_dir().join(format!("hinfgen-cli-{}.csv", std::process::id()));
-    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "hinf", "--friction", "lugre", "--horizon", "0.2", "--csv", csv.to_str().unwrap()]);
+    let (ok, out, err) = hinfgen(&[
+        "run",
+        "--arm",
+        "paper_2link",
+        "--controller",
+        "hinf",
+        "--friction",
+        "lugre",
+        "--horizon",
+        "0.2",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
     assert!(ok, "{err}");
     assert!(out.contains("paper_2link lugre: max|e|"), "{out}");
     let text = std::fs::read_to_string(&csv).unwrap();
@@ -42,7 +62,10 @@ fn run_prints_metrics_and_writes_csv() {
 fn unknown_arm() {
     let (ok, _, err) = hinfgen(&["run", "--arm", "nope"]);
     assert!(!ok);
-    assert!(err.contains("error: --arm: unknown arm \"nope\"; generated arms are paper_2link, planar_3link, planar_6link"), "{err}");
+    assert!(
+        err.contains("error: --arm: unknown arm \"nope\"; generated arms are paper_2link, planar_3link, planar_6link"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -70,12 +93,27 @@ fn r_needs_the_hinf_law() {
 #[test]
 fn study_field_errors_name_file_and_field() {
     let cases = [
-        ("td", "td = [-10.0, 20.0]", "td = [-10.0]", "disturbance.td: must list 2 values (one per joint of arm paper_2link), got 1"),
-        ("friction", "friction = \"coulomb\"", "friction = \"sticky\"", "cases[2].friction: must be \"none\", \"coulomb\", \"dahl\" or \"lugre\", got \"sticky\""),
+        (
+            "td",
+            "td = [-10.0, 20.0]",
+            "td = [-10.0]",
+            "disturbance.td: must list 2 values (one per joint of arm paper_2link), got 1",
+        ),
+        (
+            "friction",
+            "friction = \"coulomb\"",
+            "friction = \"sticky\"",
+            "cases[2].friction: must be \"none\", \"coulomb\", \"dahl\" or \"lugre\", got \"sticky\"",
+        ),
         ("step", "step = 1e-4", "step = -1.0", "step: must be finite and > 0, got -1"),
         ("law", "law = \"ctc\"", "law = \"pid\"", "controllers[0].law: must be \"ctc\" or \"hinf\", got \"pid\""),
         ("arm", "arm = \"paper_2link\"", "arm = \"robot\"", "arm: unknown arm \"robot\"; generated arms are"),
-        ("kind", "kind = \"cubic\"", "kind = \"spline\"", "trajectory.kind: must be \"cubic\", \"quintic\" or \"via_points\", got \"spline\""),
+        (
+            "kind",
+            "kind = \"cubic\"",
+            "kind = \"spline\"",
+            "trajectory.kind: must be \"cubic\", \"quintic\" or \"via_points\", got \"spline\"",
+        ),
     ];
     for (name, from, to, want) in cases {
         let path = bad_study(name, from, to);

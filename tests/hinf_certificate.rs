@@ -1,11 +1,11 @@
 //! The H∞ certificate: the generated constants equal the design values in the IR, and for the
 //! paper's arm the simulated closed loop satisfies ‖z‖₂ ≤ γ*‖w‖₂ with zero initial error.
 
+use hinfgen::Arm;
 use hinfgen::disturbance::{RandomSignal, Signal};
 use hinfgen::friction::Friction;
-use hinfgen::sim::{simulate, Integrator, Law, Scenario};
+use hinfgen::sim::{Integrator, Law, Scenario, simulate};
 use hinfgen::trajectory::Trajectory;
-use hinfgen::Arm;
 use serde_json::Value;
 
 fn certificate(arm: &str) -> Value {
@@ -63,7 +63,10 @@ fn signals() -> Vec<(&'static str, Signal<2>)> {
     vec![
         ("constant T_d", Signal::Constant { value: [-10.0, 20.0] }),
         // Near the closed loop's bandwidth: the error dynamics have ω_n = √K_p = 10 rad/s.
-        ("sinusoid 1.6 Hz", Signal::Sinusoid { amplitude: [15.0, -15.0], frequency: 10.0 / (2.0 * std::f64::consts::PI), phase: 0.3 }),
+        (
+            "sinusoid 1.6 Hz",
+            Signal::Sinusoid { amplitude: [15.0, -15.0], frequency: 10.0 / (2.0 * std::f64::consts::PI), phase: 0.3 },
+        ),
         ("random", Signal::Random(RandomSignal::new(42, [10.0, 10.0], 5.0))),
     ]
 }

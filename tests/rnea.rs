@@ -11,8 +11,14 @@ fn check<A: Arm<N>, const N: usize>() {
     let mut rng = Rng::new(77 + N as u64);
     for _ in 0..500 {
         let p = rng.params(&A::NOMINAL);
-        let chain = Chain { relative_angles: A::RELATIVE_ANGLES, angle_offset: A::ANGLE_OFFSET, gravity: A::GRAVITY, params: p };
-        let (q, qd, qdd): ([f64; N], [f64; N], [f64; N]) = (rng.vector(-3.2, 3.2), rng.vector(-3.0, 3.0), rng.vector(-10.0, 10.0));
+        let chain = Chain {
+            relative_angles: A::RELATIVE_ANGLES,
+            angle_offset: A::ANGLE_OFFSET,
+            gravity: A::GRAVITY,
+            params: p,
+        };
+        let (q, qd, qdd): ([f64; N], [f64; N], [f64; N]) =
+            (rng.vector(-3.2, 3.2), rng.vector(-3.0, 3.0), rng.vector(-10.0, 10.0));
         let want = A::inverse_dynamics_param(&q, &qd, &qdd, &p);
         let got = chain.inverse_dynamics(&q, &qd, &qdd);
         assert!(rel_err(&got, &want) <= 1e-12, "{}: RNEA {got:?} vs generated {want:?}", A::NAME);

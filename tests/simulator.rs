@@ -1,10 +1,10 @@
 //! The simulator's parts: trajectories, friction models, disturbances, integrators, divergence.
 
+use hinfgen::Arm;
 use hinfgen::disturbance::{Series, Signal};
 use hinfgen::friction::Friction;
-use hinfgen::sim::{simulate, Integrator, Law, Scenario, SimError};
+use hinfgen::sim::{Integrator, Law, Scenario, SimError, simulate};
 use hinfgen::trajectory::Trajectory;
-use hinfgen::Arm;
 
 type Paper = hinfgen::arm::Paper2link;
 
@@ -12,7 +12,13 @@ fn trajectories() -> Vec<(&'static str, Trajectory<2>)> {
     vec![
         ("cubic", Trajectory::Cubic { q0: [0.1, 0.2], qf: [1.3, -0.4], tf: 1.0 }),
         ("quintic", Trajectory::Quintic { q0: [0.1, 0.2], qf: [1.3, -0.4], tf: 1.5 }),
-        ("via points", Trajectory::ViaPoints { times: vec![0.0, 0.4, 1.0, 1.6], points: vec![[0.0, 0.0], [0.5, -0.3], [0.2, 0.4], [1.0, 0.1]] }),
+        (
+            "via points",
+            Trajectory::ViaPoints {
+                times: vec![0.0, 0.4, 1.0, 1.6],
+                points: vec![[0.0, 0.0], [0.5, -0.3], [0.2, 0.4], [1.0, 0.1]],
+            },
+        ),
     ]
 }
 
@@ -27,8 +33,16 @@ fn trajectory_derivatives_are_consistent() {
             for i in 0..2 {
                 let dq = (c.q[i] - a.q[i]) / (2.0 * h);
                 let dqd = (c.qd[i] - a.qd[i]) / (2.0 * h);
-                assert!((dq - b.qd[i]).abs() <= 1e-7 * (1.0 + b.qd[i].abs()), "{name} t={t}: dq/dt {dq} vs qd {}", b.qd[i]);
-                assert!((dqd - b.qdd[i]).abs() <= 1e-5 * (1.0 + b.qdd[i].abs()), "{name} t={t}: dqd/dt {dqd} vs qdd {}", b.qdd[i]);
+                assert!(
+                    (dq - b.qd[i]).abs() <= 1e-7 * (1.0 + b.qd[i].abs()),
+                    "{name} t={t}: dq/dt {dq} vs qd {}",
+                    b.qd[i]
+                );
+                assert!(
+                    (dqd - b.qdd[i]).abs() <= 1e-5 * (1.0 + b.qdd[i].abs()),
+                    "{name} t={t}: dqd/dt {dqd} vs qdd {}",
+                    b.qdd[i]
+                );
             }
         }
         let end = tr.at(tr.end_time() + 1.0);

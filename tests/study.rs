@@ -3,9 +3,9 @@
 
 use std::path::Path;
 
+use hinfgen::Arm;
 use hinfgen::study::{self, Study};
 use hinfgen::trajectory::Trajectory;
-use hinfgen::Arm;
 
 type Paper = hinfgen::arm::Paper2link;
 
@@ -47,9 +47,18 @@ fn halving_the_step_leaves_table_1_unchanged() {
             continue; // errors at round-off level (1e-12 rad): relative changes mean nothing
         }
         for i in 0..2 {
-            for (what, x, y) in [("max|e|", a.run.metrics.max_e[i], b.run.metrics.max_e[i]), ("L2", a.run.metrics.l2_e[i], b.run.metrics.l2_e[i])] {
+            for (what, x, y) in [
+                ("max|e|", a.run.metrics.max_e[i], b.run.metrics.max_e[i]),
+                ("L2", a.run.metrics.l2_e[i], b.run.metrics.l2_e[i]),
+            ] {
                 let rel = (x - y).abs() / y.abs();
-                assert!(rel < CONVERGENCE_RTOL, "{}/{} {what} joint {}: {x:e} at h, {y:e} at h/2 ({rel:.2e})", a.controller.name, a.case.name, i + 1);
+                assert!(
+                    rel < CONVERGENCE_RTOL,
+                    "{}/{} {what} joint {}: {x:e} at h, {y:e} at h/2 ({rel:.2e})",
+                    a.controller.name,
+                    a.case.name,
+                    i + 1
+                );
             }
         }
     }
@@ -63,12 +72,26 @@ fn nominal_case_tracks_to_round_off() {
     }
 }
 
-fn check_battery<A: Arm<N>, const N: usize>(trajectory: &Trajectory<N>, td: [f64; N], rs: &[f64], h: f64, study: Option<&Study<N>>) {
+fn check_battery<A: Arm<N>, const N: usize>(
+    trajectory: &Trajectory<N>,
+    td: [f64; N],
+    rs: &[f64],
+    h: f64,
+    study: Option<&Study<N>>,
+) {
     let results = study::run_battery::<A, N>(trajectory, td, rs, 1.5, h, study).expect("battery runs");
     assert!(results.len() >= 21 * (rs.len() + 1));
     for b in &results {
         assert!(b.ratio > 0.0 && b.ratio.is_finite(), "{}: {} / {}: ratio {}", A::NAME, b.law, b.signal, b.ratio);
-        assert!(b.ratio <= b.gamma, "{}: {} / {}: ‖z‖/‖w‖ = {:e} > γ* = {:e}", A::NAME, b.law, b.signal, b.ratio, b.gamma);
+        assert!(
+            b.ratio <= b.gamma,
+            "{}: {} / {}: ‖z‖/‖w‖ = {:e} > γ* = {:e}",
+            A::NAME,
+            b.law,
+            b.signal,
+            b.ratio,
+            b.gamma
+        );
     }
 }
 

@@ -75,8 +75,11 @@ def main(argv: list[str] | None = None) -> int:
     for n in args.general:
         write(general_arm(n), args.out, f"Benchmark arm written by `python -m tools.arms --general {n}`.")
     for n in args.random:
-        write(random_arm(n, args.seed), args.out,
-              f"Random arm written by `python -m tools.arms --random {n} --seed {args.seed}`.")
+        write(
+            random_arm(n, args.seed),
+            args.out,
+            f"Random arm written by `python -m tools.arms --random {n} --seed {args.seed}`.",
+        )
     return 0
 
 

@@ -20,8 +20,12 @@ CALLS = 2000
 
 
 def count(args: list[str], out: Path) -> int:
-    r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", str(DRIVER), *args],
-                       capture_output=True, text=True, check=True)
+    r = subprocess.run(
+        ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", str(DRIVER), *args],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     return int(re.search(r"Collected : (\d+)", r.stderr).group(1))
 
 
@@ -48,18 +52,20 @@ def main() -> int:
             print(rows[-1], flush=True)
     worst = max(ratios, key=lambda x: x[2])
     above = [f"{a}.{f} ({r:.2f})" for a, f, r in ratios if r > 1.0]
-    text = "\n".join([
-        START,
-        f"Instructions per call (Rust / C = **ratio**), `valgrind --tool=callgrind`, "
-        f"{tool_version(['valgrind', '--version'])}, on {cpu()}; "
-        "same builds as the timing table (generic x86-64, no AVX).",
-        "",
-        *rows,
-        "",
-        f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. "
-        + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
-        END,
-    ])
+    text = "\n".join(
+        [
+            START,
+            f"Instructions per call (Rust / C = **ratio**), `valgrind --tool=callgrind`, "
+            f"{tool_version(['valgrind', '--version'])}, on {cpu()}; "
+            "same builds as the timing table (generic x86-64, no AVX).",
+            "",
+            *rows,
+            "",
+            f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. "
+            + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
+            END,
+        ]
+    )
     replace_block(text, START, END)
     print(text)
     return 0

@@ -22,6 +22,8 @@ BENCH_ARMS = Path("target/bench/arms")
 
 def arms() -> list[str]:
     return ["paper_2link"] + sorted((p.stem for p in BENCH_ARMS.glob("*.toml")), key=lambda name: (len(name), name))
+
+
 START, END = "<!-- bench-report:start -->", "<!-- bench-report:end -->"
 
 
@@ -88,19 +90,21 @@ def main() -> int:
         return 1
     worst = max(ratios, key=lambda x: x[2])
     above = [f"{a}.{f} ({r:.2f})" for a, f, r in ratios if r > 1.0]
-    text = "\n".join([
-        START,
-        f"Machine: {cpu()}, {platform.machine()}, 2 cores. {tool_version(['rustc', '--version'])}, "
-        f"{tool_version(['cc', '--version'])}. Rust: `--release` (opt-level 3), no target-cpu; C: `cc -O3` "
-        "through the `cc` crate, no -march; both generic x86-64. Cells: Rust ns / C ns per call = **Rust/C**, "
-        "criterion medians from one `make bench` run, inputs cycled through 1024 seeded states.",
-        "",
-        body,
-        "",
-        f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. "
-        + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
-        END,
-    ])
+    text = "\n".join(
+        [
+            START,
+            f"Machine: {cpu()}, {platform.machine()}, 2 cores. {tool_version(['rustc', '--version'])}, "
+            f"{tool_version(['cc', '--version'])}. Rust: `--release` (opt-level 3), no target-cpu; C: `cc -O3` "
+            "through the `cc` crate, no -march; both generic x86-64. Cells: Rust ns / C ns per call = **Rust/C**, "
+            "criterion medians from one `make bench` run, inputs cycled through 1024 seeded states.",
+            "",
+            body,
+            "",
+            f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. "
+            + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
+            END,
+        ]
+    )
     replace_block(text, START, END)
     print(text)
     return 0

@@ -65,9 +65,27 @@ def main() -> int:
 
     def rust(step: float) -> tuple[float, float]:
         out = subprocess.run(
-            ["./target/release/hinfgen", "run", "--arm", "paper_2link", "--controller", "hinf", "--friction", "none",
-             "--td=-10,20", "--horizon", "1", "--step", f"{step:g}", "--repeat", "50"],
-            capture_output=True, text=True, check=True).stdout
+            [
+                "./target/release/hinfgen",
+                "run",
+                "--arm",
+                "paper_2link",
+                "--controller",
+                "hinf",
+                "--friction",
+                "none",
+                "--td=-10,20",
+                "--horizon",
+                "1",
+                "--step",
+                f"{step:g}",
+                "--repeat",
+                "50",
+            ],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
         wall = float(out.split("median wall time per run: ")[1].split(" s")[0])
         q = np.array([float(x) for x in out.split("final q: ")[1].split(",")])
         return wall, float(np.max(np.abs(q - q_ref)))
@@ -79,12 +97,18 @@ def main() -> int:
 
     print("| simulator | settings | final-state error vs reference [rad] | wall time [s] | SciPy / this |")
     print("|---|---|---|---|---|")
-    print(f"| SciPy solve_ivp + CasADi (Python) | RK45, rtol {chosen:g}, atol {chosen * 1e-2:g}, {sol.nfev} RHS calls "
-          f"| {scipy_err:.2e} | {scipy_time:.4f} | 1 |")
-    print(f"| hinfgen (Rust), default step | RK4, h = 1e-4 s, 10000 steps | {default_err:.2e} | {default_time:.3e} "
-          f"| {scipy_time / default_time:.0f} |")
-    print(f"| hinfgen (Rust), matched accuracy | RK4, h = {h_m:g} s, {round(1 / h_m)} steps | {rust_err:.2e} "
-          f"| {rust_time:.3e} | {scipy_time / rust_time:.0f} |")
+    print(
+        f"| SciPy solve_ivp + CasADi (Python) | RK45, rtol {chosen:g}, atol {chosen * 1e-2:g}, {sol.nfev} RHS calls "
+        f"| {scipy_err:.2e} | {scipy_time:.4f} | 1 |"
+    )
+    print(
+        f"| hinfgen (Rust), default step | RK4, h = 1e-4 s, 10000 steps | {default_err:.2e} | {default_time:.3e} "
+        f"| {scipy_time / default_time:.0f} |"
+    )
+    print(
+        f"| hinfgen (Rust), matched accuracy | RK4, h = {h_m:g} s, {round(1 / h_m)} steps | {rust_err:.2e} "
+        f"| {rust_time:.3e} | {scipy_time / rust_time:.0f} |"
+    )
     print(f"\nreference: DOP853 at rtol 1e-10, atol 1e-12; match: {MATCH:g} rad; casadi {ca.__version__}")
     return 0 if rust_err <= MATCH and scipy_err <= MATCH and default_err <= MATCH else 1
 

@@ -70,7 +70,9 @@ def c_sources(arm_files: list[Path]) -> dict[str, str]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m tools.cgen", description="CasADi's C for the benchmarked functions")
+    parser = argparse.ArgumentParser(
+        prog="python -m tools.cgen", description="CasADi's C for the benchmarked functions"
+    )
     parser.add_argument("arms", nargs="+", type=Path, help="arm files")
     parser.add_argument("--out", type=Path, required=True, help="directory for the C files")
     args = parser.parse_args(argv)

@@ -18,8 +18,10 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+import tomli_w
 
 from design import config, functions, ir
 
@@ -33,10 +35,12 @@ DERIVE_LIMIT_S = 60.0
 # and moment, 2 for the angle sums). An estimate to compare op counts with, not a measurement.
 RNEA_FLOPS_PER_LINK = 45
 
-HARNESS = Path(__file__).with_name("scaling_harness.rs")  # {ARM} and N are filled in per arm
+# The harness is a plain Rust program, generic over the arm crate's `Arm` trait: it needs no
+# filling in, only a crate called `arm` beside it.
+HARNESS = Path(__file__).with_name("scaling_harness.rs")
 
 
-def measure(n: int, work: Path, root: Path) -> dict:
+def measure(n: int, work: Path, root: Path) -> dict[str, Any]:
     doc = general_arm(n)
     t0 = time.perf_counter()
     design = functions.build(config.parse(doc, f"{doc['name']}.toml"))
@@ -47,30 +51,48 @@ def measure(n: int, work: Path, root: Path) -> dict:
     ir_dir.mkdir(parents=True)
     (ir_dir / f"{doc['name']}.json").write_text(text)
     crate = work / f"crate{n}"
-    subprocess.run([str(root / "target/release/hinfgen-codegen"), "--ir", str(ir_dir), "--out", str(crate / "arm"),
-                    "--crate-name", "arm", "--arm-dir", "scaling"], check=True, capture_output=True)
+    codegen = [str(root / "target/release/hinfgen-codegen"), "--ir", str(ir_dir), "--out", str(crate / "arm")]
+    options = ["--crate-name", "arm", "--arm-dir", "scaling", "--standalone", "--regenerate", "make scaling"]
+    subprocess.run([*codegen, *options], check=True, capture_output=True)
     loc = len((crate / "arm/src" / f"{doc['name']}.rs").read_text().splitlines())
-    # Standalone manifests (the rendered one inherits from hinfgen's workspace).
-    (crate / "arm/Cargo.toml").write_text('[package]\nname = "arm"\nversion = "0.1.0"\nedition = "2024"\n\n'
-                                          '[dependencies]\nlibm = "0.2.16"\n')
-    (crate / "Cargo.toml").write_text('[package]\nname = "harness"\nversion = "0.1.0"\nedition = "2024"\n\n'
-                                      '[dependencies]\narm = { path = "arm" }\n\n[workspace]\n')
+    manifest = {
+        "package": {"name": "harness", "version": "0.1.0", "edition": "2024", "publish": False},
+        "dependencies": {"arm": {"path": "arm"}, "hinfgen-core": {"path": str(root / "core")}},
+        "workspace": {},
+    }
+    (crate / "Cargo.toml").write_text(tomli_w.dumps(manifest))
     (crate / "src").mkdir()
-    (crate / "src/main.rs").write_text(HARNESS.read_text().replace("{ARM}", doc["name"]).replace("N]", f"{n}]"))
+    shutil.copy(HARNESS, crate / "src/main.rs")
     env_target = str(work / f"target{n}")
-    subprocess.run(["cargo", "build", "--release", "-p", "arm", "--target-dir", env_target], cwd=crate, check=True,
-                   capture_output=True)  # dependencies first, so the timing below is the arm crate alone
+    subprocess.run(
+        ["cargo", "build", "--release", "-p", "arm", "--target-dir", env_target],
+        cwd=crate,
+        check=True,
+        capture_output=True,
+    )  # dependencies first, so the timing below is the arm crate alone
     (crate / "arm/src/lib.rs").touch()
     t0 = time.perf_counter()
-    subprocess.run(["cargo", "build", "--release", "-p", "arm", "--target-dir", env_target], cwd=crate, check=True,
-                   capture_output=True)
+    subprocess.run(
+        ["cargo", "build", "--release", "-p", "arm", "--target-dir", env_target],
+        cwd=crate,
+        check=True,
+        capture_output=True,
+    )
     compile_s = time.perf_counter() - t0
-    out = subprocess.run(["cargo", "run", "--release", "--target-dir", env_target], cwd=crate, check=True,
-                         capture_output=True, text=True).stdout
+    out = subprocess.run(
+        ["cargo", "run", "--release", "--target-dir", env_target], cwd=crate, check=True, capture_output=True, text=True
+    ).stdout
     ns = {line.split()[0]: float(line.split()[1]) for line in out.splitlines()}
     ops = {f["name"]: f["op_count"] for f in ir_doc["functions"]}
-    return {"n": n, "derive_s": derive_s, "ir_bytes": len(text.encode()), "loc": loc, "compile_s": compile_s,
-            "ops": ops, "ns": ns}
+    return {
+        "n": n,
+        "derive_s": derive_s,
+        "ir_bytes": len(text.encode()),
+        "loc": loc,
+        "compile_s": compile_s,
+        "ops": ops,
+        "ns": ns,
+    }
 
 
 def fit(ns: list[int], ys: list[float]) -> float:
@@ -92,8 +114,12 @@ def plot(rows: list[dict], out: Path) -> None:
     for f in TIMED:
         axes[0].loglog(ns, [r["ops"][f] for r in rows], "o-", label=f)
         axes[1].loglog(ns, [r["ns"][f] for r in rows], "o-", label=f)
-    axes[0].loglog(ns, [RNEA_FLOPS_PER_LINK * n for n in ns], "k--",
-                   label=f"≈{RNEA_FLOPS_PER_LINK} n: planar recursive Newton–Euler (estimate)")
+    axes[0].loglog(
+        ns,
+        [RNEA_FLOPS_PER_LINK * n for n in ns],
+        "k--",
+        label=f"≈{RNEA_FLOPS_PER_LINK} n: planar recursive Newton–Euler (estimate)",
+    )
     axes[0].set(xlabel="links n", ylabel="operations after CSE", title="Op count")
     axes[1].set(xlabel="links n", ylabel="ns per call", title="Generated Rust, time per call")
     for ax in axes:
@@ -118,8 +144,11 @@ def main() -> int:
     try:
         for n in NS:
             row = measure(n, work, root)
-            print(f"n = {n}: derive {row['derive_s']:.2f} s, compile {row['compile_s']:.1f} s, "
-                  f"hinf_torque {row['ops']['hinf_torque']} ops, {row['ns']['hinf_torque']:.0f} ns", flush=True)
+            print(
+                f"n = {n}: derive {row['derive_s']:.2f} s, compile {row['compile_s']:.1f} s, "
+                f"hinf_torque {row['ops']['hinf_torque']} ops, {row['ns']['hinf_torque']:.0f} ns",
+                flush=True,
+            )
             rows.append(row)
             if row["derive_s"] > DERIVE_LIMIT_S:
                 print(f"derivation passed {DERIVE_LIMIT_S} s at n = {n}; stopping", flush=True)
@@ -132,21 +161,32 @@ def main() -> int:
     plot(rows, docs)
     lines = [
         "| n | derive [s] | IR [kB] | generated lines | compile [s] | "
-        + " | ".join(f"{f} ops" for f in TIMED) + " | " + " | ".join(f"{f} [ns]" for f in TIMED) + " |",
+        + " | ".join(f"{f} ops" for f in TIMED)
+        + " | "
+        + " | ".join(f"{f} [ns]" for f in TIMED)
+        + " |",
         "|---|---|---|---|---|" + "---|" * (2 * len(TIMED)),
     ]
     for r in rows:
-        lines.append(f"| {r['n']} | {r['derive_s']:.2f} | {r['ir_bytes'] / 1000:.0f} | {r['loc']} "
-                     f"| {r['compile_s']:.1f} | "
-                     + " | ".join(str(r["ops"][f]) for f in TIMED) + " | "
-                     + " | ".join(f"{r['ns'][f]:.0f}" for f in TIMED) + " |")
+        lines.append(
+            f"| {r['n']} | {r['derive_s']:.2f} | {r['ir_bytes'] / 1000:.0f} | {r['loc']} "
+            f"| {r['compile_s']:.1f} | "
+            + " | ".join(str(r["ops"][f]) for f in TIMED)
+            + " | "
+            + " | ".join(f"{r['ns'][f]:.0f}" for f in TIMED)
+            + " |"
+        )
     lines.append("")
     lines.append("Fitted growth exponents k (cost ∝ n^k, least squares over n ≥ 3):")
     lines.append("")
     lines.append("| quantity | k |")
     lines.append("|---|---|")
-    for name, ys in [("derive time", [r["derive_s"] for r in rows]), ("IR size", [r["ir_bytes"] for r in rows]),
-                     ("generated lines", [r["loc"] for r in rows]), ("compile time", [r["compile_s"] for r in rows])]:
+    for name, ys in [
+        ("derive time", [r["derive_s"] for r in rows]),
+        ("IR size", [r["ir_bytes"] for r in rows]),
+        ("generated lines", [r["loc"] for r in rows]),
+        ("compile time", [r["compile_s"] for r in rows]),
+    ]:
         lines.append(f"| {name} | {fit(ns, ys):.2f} |")
     for f in TIMED:
         lines.append(f"| {f} ops | {fit(ns, [r['ops'][f] for r in rows]):.2f} |")

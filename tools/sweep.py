@@ -33,10 +33,14 @@ def scratch_workspace(work: Path) -> None:
     for crate in ("core", "check"):
         shutil.copytree(ROOT / crate, work / crate, ignore=shutil.ignore_patterns("target"))
     root = tomllib.loads((ROOT / "Cargo.toml").read_text(encoding="utf-8"))
-    workspace = {key: value for key, value in root["workspace"].items() if key.startswith(("package", "dependencies", "lints"))}
+    workspace = {
+        key: value for key, value in root["workspace"].items() if key.startswith(("package", "dependencies", "lints"))
+    }
     workspace["members"] = ["core", "check", "generated"]
     workspace["resolver"] = root["workspace"]["resolver"]
-    (work / "Cargo.toml").write_text("# Scratch workspace of `python -m tools.sweep`.\n" + tomli_w.dumps({"workspace": workspace}))
+    (work / "Cargo.toml").write_text(
+        "# Scratch workspace of `python -m tools.sweep`.\n" + tomli_w.dumps({"workspace": workspace})
+    )
     shutil.copy(ROOT / "Cargo.lock", work / "Cargo.lock")  # the same dependency versions, no resolution
 
 
@@ -63,10 +67,14 @@ def main(argv: list[str] | None = None) -> int:
     run([str(CODEGEN), "--ir", str(ir_dir), "--out", str(work / "generated"), "--arm-dir", str(arm_dir)])
     scratch_workspace(work)
     env = {**os.environ, "CARGO_TARGET_DIR": str(ROOT / "target"), "INSTA_UPDATE": "no"}
-    run(["cargo", "test", "--quiet", "--release", "--manifest-path", str(work / "Cargo.toml"), "-p", "hinfgen-check"],
-        env=env)
+    run(
+        ["cargo", "test", "--quiet", "--release", "--manifest-path", str(work / "Cargo.toml"), "-p", "hinfgen-check"],
+        env=env,
+    )
     names = ", ".join(f.stem for f in files)
-    print(f"sweep: {len(files)} random arms ({names}) derived, generated and checked in {time.perf_counter() - t0:.1f} s")
+    print(
+        f"sweep: {len(files)} random arms ({names}) derived, generated and checked in {time.perf_counter() - t0:.1f} s"
+    )
     return 0
 
 

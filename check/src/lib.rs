@@ -9,6 +9,9 @@
 //! `tests/arms.rs` runs both for every arm compiled into `hinfgen-generated`; the random-arm
 //! sweep (`make test-sweep`) runs them for arms it derives in a scratch crate.
 
+// Matrix identities read m[i][j] beside m[j][i]: index loops say that more plainly than iterators.
+#![allow(clippy::needless_range_loop)]
+
 pub mod cross_check;
 pub mod integrate;
 pub mod physics;

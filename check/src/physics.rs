@@ -31,7 +31,8 @@ pub const ROUND: f64 = 1e4 * f64::EPSILON;
 pub const PERTURBATION: f64 = 0.3;
 
 fn rng_for<A: Arm<N>, const N: usize>(salt: u64) -> Rng {
-    let name_hash = A::NAME.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3));
+    let name_hash =
+        A::NAME.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3));
     Rng::new(name_hash ^ salt)
 }
 

@@ -18,21 +18,11 @@ pub const SCHEMA_VERSION: u32 = 2;
 #[derive(Debug, thiserror::Error)]
 pub enum IrError {
     #[error("{path}: cannot read: {source}")]
-    Read {
-        path: PathBuf,
-        source: std::io::Error,
-    },
+    Read { path: PathBuf, source: std::io::Error },
     #[error("{path}: not a valid IR document: {source}")]
-    Parse {
-        path: PathBuf,
-        source: serde_json::Error,
-    },
+    Parse { path: PathBuf, source: serde_json::Error },
     #[error("{path}: {context}: {message}")]
-    Invalid {
-        path: PathBuf,
-        context: String,
-        message: String,
-    },
+    Invalid { path: PathBuf, context: String, message: String },
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -359,13 +349,33 @@ impl BinaryOp {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Instr {
     /// `out = inputs[input][nz]` (column-major element index).
-    Input { input: usize, nz: usize, out: usize },
+    Input {
+        input: usize,
+        nz: usize,
+        out: usize,
+    },
     /// `outputs[output][nz] = arg`.
-    Output { output: usize, nz: usize, arg: usize },
+    Output {
+        output: usize,
+        nz: usize,
+        arg: usize,
+    },
     /// `out = value`.
-    Const { value: f64, out: usize },
-    Unary { op: UnaryOp, arg: usize, out: usize },
-    Binary { op: BinaryOp, lhs: usize, rhs: usize, out: usize },
+    Const {
+        value: f64,
+        out: usize,
+    },
+    Unary {
+        op: UnaryOp,
+        arg: usize,
+        out: usize,
+    },
+    Binary {
+        op: BinaryOp,
+        lhs: usize,
+        rhs: usize,
+        out: usize,
+    },
 }
 
 /// A validated straight-line function.
@@ -421,11 +431,7 @@ impl Ir {
     pub fn module_name(&self) -> String {
         match &self.arm {
             Some(arm) => arm.name.clone(),
-            None => self
-                .path
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default(),
+            None => self.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(),
         }
     }
 
@@ -437,29 +443,22 @@ impl Ir {
 
 /// Read and validate one IR file.
 pub fn load(path: &Path) -> Result<Ir, IrError> {
-    let text = std::fs::read_to_string(path).map_err(|source| IrError::Read {
-        path: path.to_owned(),
-        source,
-    })?;
+    let text = std::fs::read_to_string(path).map_err(|source| IrError::Read { path: path.to_owned(), source })?;
     parse(&text, path)
 }
 
 /// Parse and validate IR text; `path` is used in messages only.
 pub fn parse(text: &str, path: &Path) -> Result<Ir, IrError> {
-    let raw: RawIr = serde_json::from_str(text).map_err(|source| IrError::Parse {
-        path: path.to_owned(),
-        source,
-    })?;
+    let raw: RawIr = serde_json::from_str(text).map_err(|source| IrError::Parse { path: path.to_owned(), source })?;
     let v = Validator { path };
     v.ir(raw)
 }
 
 const RUST_KEYWORDS: &[&str] = &[
-    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern",
-    "false", "fn", "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut",
-    "pub", "ref", "return", "self", "static", "struct", "super", "trait", "true", "type", "unsafe",
-    "use", "where", "while", "abstract", "become", "box", "do", "final", "macro", "override",
-    "priv", "try", "typeof", "unsized", "virtual", "yield",
+    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn",
+    "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self",
+    "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where", "while", "abstract", "become",
+    "box", "do", "final", "macro", "override", "priv", "try", "typeof", "unsized", "virtual", "yield",
 ];
 
 struct Validator<'a> {
@@ -468,11 +467,7 @@ struct Validator<'a> {
 
 impl Validator<'_> {
     fn err(&self, context: impl Into<String>, message: impl Into<String>) -> IrError {
-        IrError::Invalid {
-            path: self.path.to_owned(),
-            context: context.into(),
-            message: message.into(),
-        }
+        IrError::Invalid { path: self.path.to_owned(), context: context.into(), message: message.into() }
     }
 
     fn identifier(&self, context: &str, name: &str) -> Result<(), IrError> {
@@ -480,10 +475,7 @@ impl Validator<'_> {
         let ok_start = chars.next().is_some_and(|c| c.is_ascii_lowercase());
         let ok_rest = chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
         if !ok_start || !ok_rest {
-            return Err(self.err(
-                context,
-                format!("{name:?} must be a lower-case identifier matching [a-z][a-z0-9_]*"),
-            ));
+            return Err(self.err(context, format!("{name:?} must be a lower-case identifier matching [a-z][a-z0-9_]*")));
         }
         if RUST_KEYWORDS.contains(&name) {
             return Err(self.err(context, format!("{name:?} is a Rust keyword")));
@@ -554,7 +546,9 @@ impl Validator<'_> {
         positive("q_scale", c.q_scale)?;
         // γ* must be what the formula gives: the generated doc comments quote it as certified.
         let expect = (1.0 / c.r + 1.0 / c.beta_star).powf(-0.5);
-        if (c.gamma_star - expect).abs() > 1e-12 * expect || (c.gamma_ctc_star - c.beta_star.sqrt()).abs() > 1e-12 * c.gamma_ctc_star {
+        if (c.gamma_star - expect).abs() > 1e-12 * expect
+            || (c.gamma_ctc_star - c.beta_star.sqrt()).abs() > 1e-12 * c.gamma_ctc_star
+        {
             return Err(self.err("certificate", "gamma_star / gamma_ctc_star do not follow from beta_star and r"));
         }
         if c.maximiser.len() != n || c.maximiser.iter().any(|x| !x.is_finite()) {
@@ -684,17 +678,14 @@ impl Validator<'_> {
             if let Instr::Output { output, nz, .. } = instr {
                 let slot = &mut written[output][nz];
                 if *slot {
-                    return Err(self.err(
-                        ctx,
-                        format!("output {:?} element {nz} is written twice", f.outputs[output].name),
-                    ));
+                    return Err(
+                        self.err(ctx, format!("output {:?} element {nz} is written twice", f.outputs[output].name))
+                    );
                 }
                 *slot = true;
             }
             match instr {
-                Instr::Unary { op, .. } if op != UnaryOp::Copy => {
-                    *counts.entry(op.name().to_owned()).or_default() += 1
-                }
+                Instr::Unary { op, .. } if op != UnaryOp::Copy => *counts.entry(op.name().to_owned()).or_default() += 1,
                 Instr::Binary { op, .. } => *counts.entry(op.name().to_owned()).or_default() += 1,
                 _ => {}
             }
@@ -702,10 +693,7 @@ impl Validator<'_> {
         }
         for (port, w) in f.outputs.iter().zip(&written) {
             if let Some(nz) = w.iter().position(|x| !x) {
-                return Err(self.err(
-                    context,
-                    format!("output {:?} element {nz} is never written", port.name),
-                ));
+                return Err(self.err(context, format!("output {:?} element {nz} is never written", port.name)));
             }
         }
         let total: usize = counts.values().sum();
@@ -736,9 +724,8 @@ impl Validator<'_> {
         inputs: &[Port],
         outputs: &[Port],
     ) -> Result<Instr, IrError> {
-        let need = |field: Option<usize>, name: &str| {
-            field.ok_or_else(|| self.err(ctx, format!("missing field `{name}`")))
-        };
+        let need =
+            |field: Option<usize>, name: &str| field.ok_or_else(|| self.err(ctx, format!("missing field `{name}`")));
         let args = |count: usize| -> Result<&[usize], IrError> {
             match &raw.args {
                 Some(a) if a.len() == count => Ok(a.as_slice()),
@@ -746,16 +733,13 @@ impl Validator<'_> {
                 None => Err(self.err(ctx, "missing field `args`")),
             }
         };
-        let element = |index: usize, nz: usize, ports: &[Port], kind: &str| {
-            match ports.get(index) {
+        let element =
+            |index: usize, nz: usize, ports: &[Port], kind: &str| match ports.get(index) {
                 None => Err(self.err(ctx, format!("{kind} {index} does not exist ({} {kind}s)", ports.len()))),
-                Some(p) if nz >= p.numel() => Err(self.err(
-                    ctx,
-                    format!("element {nz} is out of range for {kind} {:?} of shape {:?}", p.name, p.shape),
-                )),
+                Some(p) if nz >= p.numel() => Err(self
+                    .err(ctx, format!("element {nz} is out of range for {kind} {:?} of shape {:?}", p.name, p.shape))),
                 Some(_) => Ok(()),
-            }
-        };
+            };
         let op = raw.op.as_str();
         if op == "input" {
             let (input, nz) = (need(raw.input, "input")?, need(raw.nz, "nz")?);

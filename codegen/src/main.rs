@@ -97,7 +97,11 @@ fn main() -> ExitCode {
         for d in &diffs {
             eprintln!("stale: {d}");
         }
-        eprintln!("error: {} is out of date with the IR; run `{}` and commit the result", cli.out.display(), cli.regenerate);
+        eprintln!(
+            "error: {} is out of date with the IR; run `{}` and commit the result",
+            cli.out.display(),
+            cli.regenerate
+        );
         return ExitCode::FAILURE;
     }
     if let Err(e) = render::write_crate(&cli.out, &files) {

@@ -102,9 +102,9 @@ pub fn render_module(
 /// One module on its own: an arm's (with its `Arm` impl) or a fixture's.
 pub fn render_standalone_module(ir: &Ir, display_path: &str, regenerate: &str) -> Result<String, RenderError> {
     let iface = match &ir.arm {
-        Some(_) => Some(
-            interface::of(ir).map_err(|message| RenderError::Interface { path: ir.path.clone(), message })?,
-        ),
+        Some(_) => {
+            Some(interface::of(ir).map_err(|message| RenderError::Interface { path: ir.path.clone(), message })?)
+        }
         None => None,
     };
     render_module(ir, iface.as_ref(), display_path, regenerate)
@@ -176,8 +176,10 @@ pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf,
         }
         let iface = interface::of(&ir).map_err(fail)?;
         match &first {
-            Some((first_path, f)) => interface::same(f, &iface)
-                .map_err(|m| fail(format!("{m} (compared with {})", first_path.display())))?,
+            Some((first_path, f)) => {
+                interface::same(f, &iface)
+                    .map_err(|m| fail(format!("{m} (compared with {})", first_path.display())))?;
+            }
             None => first = Some((path.clone(), iface.clone())),
         }
         let display = format!("{display_dir}/{file_name}");

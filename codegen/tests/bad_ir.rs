@@ -65,7 +65,10 @@ fn unknown_op() {
     let mut d = paper();
     let k = index_of(&d, "cos");
     first_fn(&mut d)["instructions"][k]["op"] = json!("frobnicate");
-    assert_mentions(&error(&d), &["functions[0] (mass_matrix)", &format!("instructions[{k}]"), "unknown op \"frobnicate\"", "known ops are"]);
+    assert_mentions(
+        &error(&d),
+        &["functions[0] (mass_matrix)", &format!("instructions[{k}]"), "unknown op \"frobnicate\"", "known ops are"],
+    );
 }
 
 #[test]

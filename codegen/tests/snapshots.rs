@@ -12,8 +12,8 @@ fn every_arm_section() {
     for path in files {
         let name = path.file_stem().unwrap().to_string_lossy().into_owned();
         let ir = ir::load(&path).expect("committed IR is valid");
-        let code = render::render_standalone_module(&ir, &format!("design/ir/{name}.json"), "make generate")
-            .expect("renders");
+        let code =
+            render::render_standalone_module(&ir, &format!("design/ir/{name}.json"), "make generate").expect("renders");
         let sections = render::module_sections(&code);
         assert!(sections.len() >= ir.functions.len() + 2, "{name}: constants, functions and impl");
         for (section, text) in sections {

@@ -112,9 +112,7 @@ def test_name_must_be_identifier(paper_doc):
 
 def test_gain_not_positive_definite(paper_doc):
     paper_doc["controller"]["kp"] = [100.0, -1.0]
-    assert err(paper_doc) == (
-        f"{SRC}: controller.kp: must be symmetric positive definite; smallest eigenvalue is -1"
-    )
+    assert err(paper_doc) == (f"{SRC}: controller.kp: must be symmetric positive definite; smallest eigenvalue is -1")
 
 
 def test_gain_not_symmetric(paper_doc):

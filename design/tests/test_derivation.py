@@ -19,7 +19,9 @@ def fn(design, name):
 
 def one_link(reference="down", angles="absolute"):
     return {
-        "name": "x", "angles": angles, "gravity": {"magnitude": 9.81, "reference": reference},
+        "name": "x",
+        "angles": angles,
+        "gravity": {"magnitude": 9.81, "reference": reference},
         "links": [{"mass": 2.0, "length": 1.0, "com": 0.6, "inertia": 0.1}],
         "controller": {"kp": 100.0, "kv": 20.0, "q": 100.0},
     }
@@ -53,8 +55,13 @@ def test_mdot_minus_2c_is_skew(arm):
     cfg = config.load(f"design/arms/{arm}.toml")
     n = cfg.n
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
-    p = model.Params([lk.mass for lk in cfg.links], [lk.length for lk in cfg.links],
-                     [lk.com for lk in cfg.links], [lk.inertia for lk in cfg.links], cfg.gravity.magnitude)
+    p = model.Params(
+        [lk.mass for lk in cfg.links],
+        [lk.length for lk in cfg.links],
+        [lk.com for lk in cfg.links],
+        [lk.inertia for lk in cfg.links],
+        cfg.gravity.magnitude,
+    )
     dyn = model.derive(q, qd, p, cfg.angles, cfg.gravity.reference)
     mdot = ca.reshape(ca.jtimes(ca.vec(dyn.mass_matrix), q, qd), n, n)
     f = ca.Function("n", [q, qd], [mdot - 2 * dyn.coriolis_matrix, dyn.mass_matrix])
@@ -85,8 +92,9 @@ def test_reference_direction_rotates_gravity(paper_doc):
     horiz = {**paper_doc, "gravity": {"magnitude": 9.81, "reference": "horizontal"}}
     d_up, d_h = design_of(paper_doc), design_of(horiz)
     for q in RNG.uniform(-np.pi, np.pi, (20, 2)):
-        np.testing.assert_allclose(np.array(fn(d_h, "gravity")(q)), np.array(fn(d_up, "gravity")(q - np.pi / 2)),
-                                   atol=1e-11)
+        np.testing.assert_allclose(
+            np.array(fn(d_h, "gravity")(q)), np.array(fn(d_up, "gravity")(q - np.pi / 2)), atol=1e-11
+        )
 
 
 def test_ldlt_solve_matches_numpy():
@@ -100,11 +108,14 @@ def test_ldlt_solve_matches_numpy():
         np.testing.assert_allclose(np.array(f(spd, rhs)).ravel(), np.linalg.solve(spd, rhs), rtol=1e-12)
 
 
-@pytest.mark.parametrize("kp,kv,q", [
-    (100.0, 20.0, 100.0),
-    ([400.0, 50.0], [40.0, 9.0], [10.0, 20.0, 30.0, 40.0]),
-    ([[50.0, 10.0], [10.0, 30.0]], [[12.0, 2.0], [2.0, 9.0]], 5.0),
-])
+@pytest.mark.parametrize(
+    "kp,kv,q",
+    [
+        (100.0, 20.0, 100.0),
+        ([400.0, 50.0], [40.0, 9.0], [10.0, 20.0, 30.0, 40.0]),
+        ([[50.0, 10.0], [10.0, 30.0]], [[12.0, 2.0], [2.0, 9.0]], 5.0),
+    ],
+)
 def test_lyapunov_residual_and_positive_definite(kp, kv, q):
     ctx = config._Ctx("x.toml")
     kp, kv = ctx.spd(kp, "kp", 2, ""), ctx.spd(kv, "kv", 2, "")
@@ -120,8 +131,9 @@ def test_lyapunov_residual_and_positive_definite(kp, kv, q):
 
 def test_paper_p_matches_hinf_notes(paper_doc):
     p = design_of(paper_doc).p
-    np.testing.assert_allclose(p, np.block([[262.5 * np.eye(2), 0.5 * np.eye(2)],
-                                            [0.5 * np.eye(2), 2.525 * np.eye(2)]]), rtol=1e-12)
+    np.testing.assert_allclose(
+        p, np.block([[262.5 * np.eye(2), 0.5 * np.eye(2)], [0.5 * np.eye(2), 2.525 * np.eye(2)]]), rtol=1e-12
+    )
 
 
 def test_hinf_auxiliary_is_eq_8(paper_doc):
@@ -142,8 +154,13 @@ def test_cheap_energies_equal_the_geometric_definition(arm, reference):
     cfg = config.load(f"design/arms/{arm}.toml")
     n = cfg.n
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
-    p = model.Params([lk.mass for lk in cfg.links], [lk.length for lk in cfg.links],
-                     [lk.com for lk in cfg.links], [lk.inertia for lk in cfg.links], 9.81)
+    p = model.Params(
+        [lk.mass for lk in cfg.links],
+        [lk.length for lk in cfg.links],
+        [lk.com for lk in cfg.links],
+        [lk.inertia for lk in cfg.links],
+        9.81,
+    )
     fast = model.energies(q, qd, p, cfg.angles, reference)
     slow = model.energies_geometric(q, qd, p, cfg.angles, reference)
     f = ca.Function("e", [q, qd], [fast.kinetic, slow.kinetic, fast.potential, slow.potential])

@@ -98,18 +98,26 @@ def test_optimal_q_scale_lower_bound_must_keep_q_minus_wtw_pd(paper_doc):
         build(paper_doc)
 
 
-@pytest.mark.parametrize("hdoc,message", [
-    ({"mode": "best"}, "hinf.mode: must be one of 'fixed_r', 'target_gamma', 'optimal_q_scale', got 'best'"),
-    ({"mode": "target_gamma"}, "hinf.target_gamma: missing required key (mode = 'target_gamma')"),
-    ({"mode": "target_gamma", "target_gamma": -1.0}, "hinf.target_gamma: must be > 0 [rad, rad/s per N m], got -1.0"),
-    ({"target_gamma": 1e-3}, "hinf.target_gamma: only allowed with mode = 'target_gamma'"),
-    ({"mode": "optimal_q_scale", "q_scale_min": 1.0}, "hinf.q_scale_max: missing required key"),
-    ({"mode": "optimal_q_scale", "q_scale_min": 2.0, "q_scale_max": 1.0},
-     "hinf.q_scale_max: must be >= hinf.q_scale_min = 2.0, got 1.0"),
-    ({"grid": 4}, "hinf.grid: must be an integer >= 16, got 4"),
-    ({"starts": 1.5}, "hinf.starts: must be an integer >= 1, got float"),
-    ({"colour": 1}, "hinf.colour: unknown key"),
-])
+@pytest.mark.parametrize(
+    "hdoc,message",
+    [
+        ({"mode": "best"}, "hinf.mode: must be one of 'fixed_r', 'target_gamma', 'optimal_q_scale', got 'best'"),
+        ({"mode": "target_gamma"}, "hinf.target_gamma: missing required key (mode = 'target_gamma')"),
+        (
+            {"mode": "target_gamma", "target_gamma": -1.0},
+            "hinf.target_gamma: must be > 0 [rad, rad/s per N m], got -1.0",
+        ),
+        ({"target_gamma": 1e-3}, "hinf.target_gamma: only allowed with mode = 'target_gamma'"),
+        ({"mode": "optimal_q_scale", "q_scale_min": 1.0}, "hinf.q_scale_max: missing required key"),
+        (
+            {"mode": "optimal_q_scale", "q_scale_min": 2.0, "q_scale_max": 1.0},
+            "hinf.q_scale_max: must be >= hinf.q_scale_min = 2.0, got 1.0",
+        ),
+        ({"grid": 4}, "hinf.grid: must be an integer >= 16, got 4"),
+        ({"starts": 1.5}, "hinf.starts: must be an integer >= 1, got float"),
+        ({"colour": 1}, "hinf.colour: unknown key"),
+    ],
+)
 def test_invalid_hinf_settings(paper_doc, hdoc, message):
     paper_doc["hinf"] = hdoc
     with pytest.raises(config.ConfigError) as e:

@@ -9,7 +9,6 @@ from pathlib import Path
 
 import pytest
 
-from design import __main__ as cli
 from design import ir, reference
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -19,8 +18,13 @@ KNOWN_OPS = {"input", "output", "const"} | set(ir.UNARY.values()) | set(ir.BINAR
 
 def build(out: Path, seed: str, *arms) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONHASHSEED": seed}
-    return subprocess.run([sys.executable, "-m", "design", "build", "--quiet", "--out", str(out), *arms],
-                          cwd=ROOT, env=env, capture_output=True, text=True)
+    return subprocess.run(
+        [sys.executable, "-m", "design", "build", "--quiet", "--out", str(out), *arms],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+    )
 
 
 def test_bytes_identical_in_new_processes_and_hash_seeds(tmp_path):
@@ -36,6 +40,7 @@ def test_ir_is_self_describing():
     doc = json.loads((ROOT / "design/ir/paper_2link.json").read_text())
     assert doc["schema_version"] == ir.SCHEMA_VERSION
     assert len(doc["input_hash"]) == 64
+
     def keys(x):
         if isinstance(x, dict):
             for k, v in x.items():
@@ -66,8 +71,12 @@ def test_forward_dynamics_forms_no_inverse_and_cse_applied():
 
 def test_failing_arm_leaves_output_untouched(tmp_path):
     bad = tmp_path / "bad_arm.toml"
-    bad.write_text((ROOT / "design/arms/paper_2link.toml").read_text()
-                   .replace('name = "paper_2link"', 'name = "bad_arm"').replace("mass = 10.0", "mass = -1.0", 1))
+    bad.write_text(
+        (ROOT / "design/arms/paper_2link.toml")
+        .read_text()
+        .replace('name = "paper_2link"', 'name = "bad_arm"')
+        .replace("mass = 10.0", "mass = -1.0", 1)
+    )
     out = tmp_path / "out"
     out.mkdir()
     (out / "keep.json").write_text("{}")
@@ -82,8 +91,23 @@ def test_check_mode_reports_stale(tmp_path):
     assert r.returncode == 0
     (tmp_path / "paper_2link.json").write_text("{}\n")
     env = {**os.environ}
-    r = subprocess.run([sys.executable, "-m", "design", "build", "--check", "--quiet", "--out", str(tmp_path),
-                        "design/arms/paper_2link.toml"], cwd=ROOT, env=env, capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "design",
+            "build",
+            "--check",
+            "--quiet",
+            "--out",
+            str(tmp_path),
+            "design/arms/paper_2link.toml",
+        ],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 1
     assert "paper_2link.json differs" in r.stderr and "run `make design`" in r.stderr, r.stderr
 

@@ -24,7 +24,12 @@ impl Rng {
     /// A plant that differs from the nominal model: every parameter scaled by 0.7..1.3.
     pub fn params<const N: usize>(&mut self, nominal: &Params<N>) -> Params<N> {
         let mut s = |x: &[f64; N]| -> [f64; N] { core::array::from_fn(|i| x[i] * self.uniform(0.7, 1.3)) };
-        Params { mass: s(&nominal.mass), length: s(&nominal.length), com: s(&nominal.com), inertia: s(&nominal.inertia) }
+        Params {
+            mass: s(&nominal.mass),
+            length: s(&nominal.length),
+            com: s(&nominal.com),
+            inertia: s(&nominal.inertia),
+        }
     }
 }
 

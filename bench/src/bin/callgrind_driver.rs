@@ -8,7 +8,16 @@ use hinfgen_bench::{CasadiFn, POOL, Pool};
 
 type Call = fn(&[&[f64]], &mut [f64]);
 
-fn run(arm: &str, name: &str, inputs: &[&str], lens: &[usize], output_len: usize, call: Call, side: &str, iters: usize) {
+fn run(
+    arm: &str,
+    name: &str,
+    inputs: &[&str],
+    lens: &[usize],
+    output_len: usize,
+    call: Call,
+    side: &str,
+    iters: usize,
+) {
     let pool = Pool::new(7, inputs, lens);
     let states: Vec<Vec<&[f64]>> = (0..POOL).map(|k| pool.get(k)).collect();
     let mut out = vec![0.0; output_len];
