@@ -74,14 +74,15 @@ $(CODEGEN): $(CODEGEN_SRC)
 generate: $(GEN_STAMP) ## render the IR into generated/ (askama + prettyplease); unchanged files are not rewritten
 
 # A stamp, not generated/src/lib.rs: codegen leaves unchanged files alone, so that cargo
-# recompiles only what changed. With ARM=, only that arm's IR is brought up to date first.
-$(GEN_STAMP): $(IR) $(CODEGEN)
+# recompiles only what changed. With ARM=, only that arm's IR is brought up to date first. The
+# directory is a prerequisite too, so removing an arm's IR removes its module.
+$(GEN_STAMP): $(IR) $(CODEGEN) design/ir
 	$(CODEGEN) --ir design/ir --out generated
 	@mkdir -p $(@D) && touch $@
 
 # Compile and test only the arms of ARM: the generated crate is built with just their features.
 iterate: generate ## with ARM=: compile that arm alone and run its cross-check and physics tests
-	$(CARGO) test --quiet --release -p hinfgen-check --no-default-features \
+	$(CARGO) test --quiet --release -p hinfgen-check --test arms --no-default-features \
 	  --features $(subst $(space),$(comma),$(addprefix hinfgen-generated/,$(ARM_NAMES)))
 
 build: generate ## build the simulator and study runner (the hinfgen binary)

@@ -59,7 +59,7 @@ fn main() -> ExitCode {
                         .map(|(section, text)| (PathBuf::from(format!("{name}__{section}.rs")), text))
                         .collect();
                     match render::write_crate(dir, &files) {
-                        Ok(()) => ExitCode::SUCCESS,
+                        Ok(_) => ExitCode::SUCCESS,
                         Err(e) => {
                             eprintln!("error: {e}");
                             ExitCode::FAILURE
@@ -104,12 +104,13 @@ fn main() -> ExitCode {
         );
         return ExitCode::FAILURE;
     }
-    if let Err(e) = render::write_crate(&cli.out, &files) {
-        eprintln!("error: {e}");
-        return ExitCode::FAILURE;
-    }
-    for rel in files.keys() {
-        println!("wrote {}", cli.out.join(rel).display());
+    match render::write_crate(&cli.out, &files) {
+        Ok(written) if written.is_empty() => println!("{}: up to date", cli.out.display()),
+        Ok(written) => written.iter().for_each(|path| println!("wrote {}", path.display())),
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
     }
     ExitCode::SUCCESS
 }

@@ -291,8 +291,8 @@ fn stale_modules(out: &Path, files: &BTreeMap<PathBuf, String>) -> Vec<PathBuf> 
 
 /// Write the crate: every file is staged under a temporary name beside its target first, and
 /// only when all are staged are they renamed into place (and stale modules removed). A failure
-/// while staging leaves `out` as it was.
-pub fn write_crate(out: &Path, files: &BTreeMap<PathBuf, String>) -> Result<(), RenderError> {
+/// while staging leaves `out` as it was. Returns the files written (unchanged ones are not).
+pub fn write_crate(out: &Path, files: &BTreeMap<PathBuf, String>) -> Result<Vec<PathBuf>, RenderError> {
     let mut staged: Vec<(PathBuf, PathBuf)> = Vec::new();
     let result = (|| {
         for (rel, text) in files {
@@ -322,5 +322,5 @@ pub fn write_crate(out: &Path, files: &BTreeMap<PathBuf, String>) -> Result<(), 
     for stale in stale_modules(out, files) {
         std::fs::remove_file(&stale).map_err(|source| RenderError::Io { path: stale.clone(), source })?;
     }
-    Ok(())
+    Ok(staged.into_iter().map(|(_, target)| target).collect())
 }
