@@ -8,9 +8,44 @@ use hinfgen_generated::Arm;
 use serde::Deserialize;
 
 /// Normwise relative error allowed between generated Rust and CasADi,
-/// ‖rust − casadi‖∞ / ‖casadi‖∞ (absolute where CasADi's value is 0). Both evaluate the same SSA graph in the same
-/// order, so they differ only where libm and the C library round a transcendental differently.
+/// ‖rust − casadi‖∞ / ‖casadi‖∞ (absolute where CasADi's value is 0), where the function is well
+/// conditioned. Both evaluate the same SSA graph in the same order, so they differ only where
+/// libm and the C library round a transcendental differently (by an ulp or so).
 pub const RTOL: f64 = 1e-12;
+
+/// Where a function is ill-conditioned at a sample (forward dynamics of a nearly singular M),
+/// an ulp of difference in a sine is amplified like an ulp of difference in the inputs. The
+/// allowed error there is this factor times the output's measured change under a relative
+/// perturbation of [`PERTURB_ULPS`] ulps of every input.
+pub const SENSITIVITY_FACTOR: f64 = 100.0;
+
+/// Size of the input perturbation that measures a sample's conditioning, in ulps.
+pub const PERTURB_ULPS: f64 = 4.0;
+
+/// max over two perturbed copies of the inputs of ‖f(x̃) − f(x)‖∞ / ‖f(x)‖∞.
+fn sensitivity(f: &hinfgen_generated::Function, inputs: &[&[f64]], y: &[f64]) -> f64 {
+    let mut worst: f64 = 0.0;
+    let mut out = vec![0.0; y.len()];
+    for trial in 0..2_usize {
+        let perturbed: Vec<Vec<f64>> = inputs
+            .iter()
+            .enumerate()
+            .map(|(i, x)| {
+                x.iter()
+                    .enumerate()
+                    .map(|(j, v)| {
+                        let sign = if (i + j + trial) % 2 == 0 { 1.0 } else { -1.0 };
+                        v * (1.0 + sign * PERTURB_ULPS * f64::EPSILON)
+                    })
+                    .collect()
+            })
+            .collect();
+        let refs: Vec<&[f64]> = perturbed.iter().map(Vec::as_slice).collect();
+        (f.call)(&refs, &mut out);
+        worst = worst.max(rel_err(&out, y));
+    }
+    worst
+}
 
 /// CasADi evaluations of one function: per port, one row per sample (column-major values).
 #[derive(Debug, Deserialize)]
@@ -63,9 +98,10 @@ pub fn check<A: Arm<N>, const N: usize>(path: &Path) -> usize {
             }
             (f.call)(&inputs, &mut got);
             let err = rel_err(&got, want_k);
+            let tol = RTOL.max(SENSITIVITY_FACTOR * sensitivity(f, &inputs, &got));
             assert!(
-                err <= RTOL,
-                "{}::{} sample {k}: relative error {err:.3e} > {RTOL:e}\n  rust   {got:?}\n  casadi {want_k:?} ({out_name})",
+                err <= tol,
+                "{}::{} sample {k}: relative error {err:.3e} > {tol:.3e}\n  rust   {got:?}\n  casadi {want_k:?} ({out_name})",
                 A::NAME,
                 f.name
             );
