@@ -18,6 +18,14 @@ PY := $(VENV)/bin/python
 CARGO ?= cargo
 ARM ?=
 ALL_ARMS := $(sort $(wildcard design/arms/*.toml))
+ifneq ($(ARM),)
+ifneq ($(filter-out design/arms/%.toml,$(ARM)),)
+$(error ARM=$(ARM): arm files live in design/arms/<name>.toml)
+endif
+ifneq ($(words $(ARM)),$(words $(wildcard $(ARM))))
+$(error ARM=$(ARM): no such file; the arms are $(ALL_ARMS))
+endif
+endif
 ARMS := $(if $(ARM),$(ARM),$(ALL_ARMS))
 ARM_NAMES := $(notdir $(basename $(ARMS)))
 IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
@@ -161,7 +169,7 @@ sweep: $(CODEGEN) | $(VENV)/.installed ## seeded random arms n = 2..10: derive, 
 
 test: test-python test-rust test-sweep lint check ## every test and gate, Python and Rust
 
-test-python: | $(VENV)/.installed ## pytest for design/ and tools/
+test-python: $(CODEGEN) | $(VENV)/.installed ## pytest for design/ and tools/ (the snapshot-focus test runs codegen)
 	$(PY) -m pytest -q
 
 test-rust: generate ## cargo test of the default members (snapshots are never written here)

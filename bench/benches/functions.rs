@@ -67,7 +67,7 @@ macro_rules! bench_arm {
         let states: Vec<[[f64; $n]; 3]> = (0..POOL)
             .map(|k| {
                 let s = pool.get(k);
-                std::array::from_fn(|j| hinfgen_generated::flat::vector(s[j]))
+                std::array::from_fn(|j| *hinfgen_generated::flat::vector(s[j]))
             })
             .collect();
         let mut g = c.benchmark_group(format!("{}.inverse_dynamics_rnea", a::NAME));

@@ -164,7 +164,7 @@ fn upper_first(s: &str) -> String {
 fn load(kind: Kind, k: usize) -> String {
     match kind {
         Kind::Scalar => format!("inputs[{k}][0]"),
-        Kind::Vector => format!("&crate::flat::vector(inputs[{k}])"),
+        Kind::Vector => format!("crate::flat::vector(inputs[{k}])"),
         Kind::Matrix => format!("&crate::flat::matrix(inputs[{k}])"),
     }
 }

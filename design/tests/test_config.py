@@ -7,6 +7,8 @@ import pytest
 from design import config
 from design.config import ConfigError
 
+from .conftest import ARMS
+
 SRC = "design/arms/paper_2link.toml"
 
 
@@ -20,7 +22,9 @@ def err(doc) -> str:
 
 
 def test_shipped_arms_parse():
-    for path in sorted(config.Path("design/arms").glob("*.toml")):
+    paths = sorted(ARMS.glob("*.toml"))
+    assert paths, f"no arm files under {ARMS}"
+    for path in paths:
         cfg = config.load(path)
         assert cfg.n >= 2 and cfg.name == path.stem
 

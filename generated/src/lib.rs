@@ -175,12 +175,12 @@ pub trait Arm<const N: usize> {
 /// Loading and storing the flat column-major values of [`Function::call`].
 #[doc(hidden)]
 pub mod flat {
-    /// The first `R` values as a vector.
+    /// The first `R` values as a vector, without copying. Panics if there are fewer.
     #[must_use]
-    pub fn vector<const R: usize>(x: &[f64]) -> [f64; R] {
-        core::array::from_fn(|i| x[i])
+    pub fn vector<const R: usize>(x: &[f64]) -> &[f64; R] {
+        x[..R].try_into().expect("an input is shorter than its port")
     }
-    /// The first `R * C` values, column-major, as a row-major matrix.
+    /// The first `R * C` values, column-major, as a row-major matrix. Panics if there are fewer.
     #[must_use]
     pub fn matrix<const R: usize, const C: usize>(x: &[f64]) -> [[f64; C]; R] {
         core::array::from_fn(|i| core::array::from_fn(|j| x[j * R + i]))

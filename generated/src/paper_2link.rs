@@ -1507,7 +1507,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
-            let y = mass_matrix(&crate::flat::vector(inputs[0]));
+            let y = mass_matrix(crate::flat::vector(inputs[0]));
             crate::flat::store_matrix(&y, out);
         },
     },
@@ -1519,8 +1519,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_matrix(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
             );
             crate::flat::store_matrix(&y, out);
         },
@@ -1533,8 +1533,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = coriolis_vector(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
             );
             out.copy_from_slice(&y);
         },
@@ -1546,7 +1546,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
-            let y = gravity(&crate::flat::vector(inputs[0]));
+            let y = gravity(crate::flat::vector(inputs[0]));
             out.copy_from_slice(&y);
         },
     },
@@ -1558,9 +1558,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = inverse_dynamics(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
             );
             out.copy_from_slice(&y);
         },
@@ -1573,9 +1573,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = forward_dynamics(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
             );
             out.copy_from_slice(&y);
         },
@@ -1588,8 +1588,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = kinetic_energy(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
             );
             out[0] = y;
         },
@@ -1601,7 +1601,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
-            let y = potential_energy(&crate::flat::vector(inputs[0]));
+            let y = potential_energy(crate::flat::vector(inputs[0]));
             out[0] = y;
         },
     },
@@ -1613,11 +1613,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = computed_torque(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
@@ -1630,9 +1630,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = hinf_auxiliary(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
             );
             out.copy_from_slice(&y);
         },
@@ -1645,11 +1645,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = hinf_torque(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
@@ -1662,11 +1662,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = mass_matrix_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             crate::flat::store_matrix(&y, out);
         },
@@ -1679,12 +1679,12 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_matrix_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
@@ -1697,12 +1697,12 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_vector_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out.copy_from_slice(&y);
         },
@@ -1715,11 +1715,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = gravity_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
@@ -1732,13 +1732,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = inverse_dynamics_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
-                &crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
@@ -1751,13 +1751,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = forward_dynamics_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
-                &crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
@@ -1770,12 +1770,12 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = kinetic_energy_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },
@@ -1788,11 +1788,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = potential_energy_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out[0] = y;
         },

@@ -3161,7 +3161,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 9,
         benchmark: true,
         call: |inputs, out| {
-            let y = mass_matrix(&crate::flat::vector(inputs[0]));
+            let y = mass_matrix(crate::flat::vector(inputs[0]));
             crate::flat::store_matrix(&y, out);
         },
     },
@@ -3173,8 +3173,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_matrix(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
             );
             crate::flat::store_matrix(&y, out);
         },
@@ -3187,8 +3187,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = coriolis_vector(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
             );
             out.copy_from_slice(&y);
         },
@@ -3200,7 +3200,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
-            let y = gravity(&crate::flat::vector(inputs[0]));
+            let y = gravity(crate::flat::vector(inputs[0]));
             out.copy_from_slice(&y);
         },
     },
@@ -3212,9 +3212,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = inverse_dynamics(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
             );
             out.copy_from_slice(&y);
         },
@@ -3227,9 +3227,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = forward_dynamics(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
             );
             out.copy_from_slice(&y);
         },
@@ -3242,8 +3242,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = kinetic_energy(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
             );
             out[0] = y;
         },
@@ -3255,7 +3255,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
-            let y = potential_energy(&crate::flat::vector(inputs[0]));
+            let y = potential_energy(crate::flat::vector(inputs[0]));
             out[0] = y;
         },
     },
@@ -3267,11 +3267,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = computed_torque(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
@@ -3284,9 +3284,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = hinf_auxiliary(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
             );
             out.copy_from_slice(&y);
         },
@@ -3299,11 +3299,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = hinf_torque(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
@@ -3316,11 +3316,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = mass_matrix_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             crate::flat::store_matrix(&y, out);
         },
@@ -3333,12 +3333,12 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_matrix_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
@@ -3351,12 +3351,12 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_vector_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out.copy_from_slice(&y);
         },
@@ -3369,11 +3369,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = gravity_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
@@ -3386,13 +3386,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = inverse_dynamics_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
-                &crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
@@ -3405,13 +3405,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = forward_dynamics_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
-                &crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
@@ -3424,12 +3424,12 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = kinetic_energy_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },
@@ -3442,11 +3442,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = potential_energy_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out[0] = y;
         },

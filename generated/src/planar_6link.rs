@@ -15782,7 +15782,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 36,
         benchmark: true,
         call: |inputs, out| {
-            let y = mass_matrix(&crate::flat::vector(inputs[0]));
+            let y = mass_matrix(crate::flat::vector(inputs[0]));
             crate::flat::store_matrix(&y, out);
         },
     },
@@ -15794,8 +15794,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_matrix(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
             );
             crate::flat::store_matrix(&y, out);
         },
@@ -15808,8 +15808,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = coriolis_vector(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
             );
             out.copy_from_slice(&y);
         },
@@ -15821,7 +15821,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
-            let y = gravity(&crate::flat::vector(inputs[0]));
+            let y = gravity(crate::flat::vector(inputs[0]));
             out.copy_from_slice(&y);
         },
     },
@@ -15833,9 +15833,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = inverse_dynamics(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
             );
             out.copy_from_slice(&y);
         },
@@ -15848,9 +15848,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = forward_dynamics(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
             );
             out.copy_from_slice(&y);
         },
@@ -15863,8 +15863,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = kinetic_energy(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
             );
             out[0] = y;
         },
@@ -15876,7 +15876,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
-            let y = potential_energy(&crate::flat::vector(inputs[0]));
+            let y = potential_energy(crate::flat::vector(inputs[0]));
             out[0] = y;
         },
     },
@@ -15888,11 +15888,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = computed_torque(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
@@ -15905,9 +15905,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = hinf_auxiliary(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
             );
             out.copy_from_slice(&y);
         },
@@ -15920,11 +15920,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: true,
         call: |inputs, out| {
             let y = hinf_torque(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
@@ -15937,11 +15937,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = mass_matrix_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             crate::flat::store_matrix(&y, out);
         },
@@ -15954,12 +15954,12 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_matrix_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
@@ -15972,12 +15972,12 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_vector_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out.copy_from_slice(&y);
         },
@@ -15990,11 +15990,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = gravity_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
@@ -16007,13 +16007,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = inverse_dynamics_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
-                &crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
@@ -16026,13 +16026,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = forward_dynamics_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
-                &crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
@@ -16045,12 +16045,12 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = kinetic_energy_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
-                &crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },
@@ -16063,11 +16063,11 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         benchmark: false,
         call: |inputs, out| {
             let y = potential_energy_param(
-                &crate::flat::vector(inputs[0]),
-                &crate::flat::vector(inputs[1]),
-                &crate::flat::vector(inputs[2]),
-                &crate::flat::vector(inputs[3]),
-                &crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out[0] = y;
         },
