@@ -185,14 +185,15 @@ pub mod flat {
     pub fn matrix<const R: usize, const C: usize>(x: &[f64]) -> [[f64; C]; R] {
         core::array::from_fn(|i| core::array::from_fn(|j| x[j * R + i]))
     }
-    /// A row-major matrix into `out`, column-major.
+    /// A row-major matrix into `out`, column-major. Panics if `out` is shorter than `R * C`.
     pub fn store_matrix<const R: usize, const C: usize>(
         m: &[[f64; C]; R],
         out: &mut [f64],
     ) {
-        for (j, col) in out.chunks_exact_mut(R).take(C).enumerate() {
-            for (i, x) in col.iter_mut().enumerate() {
-                *x = m[i][j];
+        let out = &mut out[..R * C];
+        for j in 0..C {
+            for i in 0..R {
+                out[j * R + i] = m[i][j];
             }
         }
     }
