@@ -44,6 +44,20 @@ def render(
     return files, summary
 
 
+def check_type_names(arms: list[Path], out: Path) -> None:
+    """Arms whose names meet after CamelCase conversion (`paper2link` beside `paper_2link`) would
+    give two modules one type name; refuse before anything is derived or written."""
+    owners: dict[str, str] = {}
+    existing = [p.stem for p in sorted(out.glob("*.json")) if not p.name.endswith(".reference.json")]
+    for name, where in [*((stem, f"{out / stem}.json") for stem in existing), *((p.stem, str(p)) for p in arms)]:
+        key = config.type_name(name)
+        first = owners.setdefault(key, where)
+        if first != where and Path(first).stem != name:
+            raise config.ConfigError(
+                f"{where}: name: {name!r} and {Path(first).stem!r} ({first}) both become the type {key}"
+            )
+
+
 def write_atomically(out: Path, files: dict[str, str]) -> None:
     out.mkdir(parents=True, exist_ok=True)
     staged = []
@@ -138,6 +152,7 @@ def main(argv: list[str] | None = None) -> int:
 
     all_files: dict[str, str] = {}
     try:
+        check_type_names(args.arms, args.out)
         for path in args.arms:
             files, summary = render(path, with_reference=not args.no_reference, samples=args.samples)
             clash = set(files) & set(all_files)

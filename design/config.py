@@ -26,6 +26,17 @@ ANGLE_CONVENTIONS = ("absolute", "relative")
 # for "up"/"down" the link at angle θ has horizontal offset sin θ (the paper's convention).
 REFERENCE_DIRECTIONS = ("up", "down", "horizontal")
 NAME_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
+# An arm's name becomes a Rust module of the generated crate and, in CamelCase, its type. These
+# it may not be: Rust's keywords (strict and reserved), the crate's own modules and files, and
+# the crates its code names by path.
+RUST_KEYWORDS = frozenset(
+    "as async await break const continue crate dyn else enum extern false fn for gen if impl in let loop "
+    "match mod move mut pub ref return self static struct super trait true type unsafe use where while "
+    "abstract become box do final macro override priv try typeof unsized virtual yield".split()
+)
+RESERVED_MODULES = frozenset({"lib", "flat", "core", "std", "alloc", "libm"})
+# The generated crate's own types (the arm's type is re-exported beside them).
+RESERVED_TYPES = frozenset({"Arm", "Params", "Function"})
 
 TOP_KEYS = {"name", "angles", "gravity", "links", "controller", "hinf"}
 HINF_KEYS = {"mode", "target_gamma", "r_min", "q_scale_min", "q_scale_max", "grid", "starts", "seed"}
@@ -171,14 +182,23 @@ def _type_name(value: Any) -> str:
     return {bool: "a boolean", str: "a string", list: "a list", dict: "a table"}.get(type(value), type(value).__name__)
 
 
+def type_name(name: str) -> str:
+    """The arm's Rust type name, as codegen forms it: `paper_2link` -> `Paper2link`."""
+    return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
+
+
 def load(path: str | Path) -> ArmConfig:
     """Read and validate an arm file. Raises ConfigError with a one-line message."""
     path = Path(path)
     source = str(path)
+    if path.suffix != ".toml":
+        raise ConfigError(f"{source}: arm files are named <name>.toml, where <name> is the arm's name")
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as err:
         raise ConfigError(f"{source}: cannot read file: {err.strerror}") from None
+    except UnicodeDecodeError as err:
+        raise ConfigError(f"{source}: not valid UTF-8 at byte offset {err.start}") from None
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
@@ -194,6 +214,16 @@ def parse(doc: dict[str, Any], source: str) -> ArmConfig:
     name = doc["name"]
     if not isinstance(name, str) or not NAME_PATTERN.match(name):
         raise ctx.fail("name", "must be a lower-case identifier matching [a-z][a-z0-9_]* (it names the Rust module)")
+    if name in RUST_KEYWORDS:
+        raise ctx.fail("name", f"{name!r} is a Rust keyword; the name becomes a Rust module")
+    if name in RESERVED_MODULES:
+        reserved = ", ".join(sorted(RESERVED_MODULES))
+        raise ctx.fail("name", f"{name!r} is reserved by the generated crate ({reserved}); choose another name")
+    if type_name(name) in RESERVED_TYPES:
+        reserved = ", ".join(sorted(RESERVED_TYPES))
+        raise ctx.fail(
+            "name", f"{name!r} becomes the type {type_name(name)}, which the generated crate uses ({reserved})"
+        )
     if Path(source).suffix == ".toml" and Path(source).stem != name:
         raise ctx.fail("name", f"must equal the file name stem {Path(source).stem!r}, got {name!r}")
     angles = ctx.choice(doc["angles"], "angles", ANGLE_CONVENTIONS)

@@ -461,6 +461,13 @@ const RUST_KEYWORDS: &[&str] = &[
     "box", "do", "final", "macro", "override", "priv", "try", "typeof", "unsized", "virtual", "yield",
 ];
 
+/// Module names an arm may not take: the generated crate's own modules and files, and the crates
+/// its code names by path (design/config.py refuses them first, before any IR is written).
+pub const RESERVED_MODULES: &[&str] = &["lib", "flat", "core", "std", "alloc", "libm"];
+
+/// The generated crate's own type names, which an arm's CamelCase type may not take.
+pub const RESERVED_TYPES: &[&str] = &["Arm", "Params", "Function"];
+
 struct Validator<'a> {
     path: &'a Path,
 }
@@ -559,6 +566,19 @@ impl Validator<'_> {
 
     fn arm(&self, arm: &ArmInfo) -> Result<(), IrError> {
         self.identifier("arm.name", &arm.name)?;
+        if RESERVED_MODULES.contains(&arm.name.as_str()) {
+            return Err(self.err(
+                "arm.name",
+                format!("{:?} is reserved by the generated crate ({})", arm.name, RESERVED_MODULES.join(", ")),
+            ));
+        }
+        let type_name = crate::view::camel_case(&arm.name);
+        if RESERVED_TYPES.contains(&type_name.as_str()) {
+            return Err(self.err(
+                "arm.name",
+                format!("{:?} becomes the type {type_name}, which the generated crate uses", arm.name),
+            ));
+        }
         if arm.n == 0 || arm.links.len() != arm.n {
             return Err(self.err(
                 "arm.links",

@@ -174,6 +174,13 @@ pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf,
         if file_name != format!("{}.json", arm.name) {
             return Err(fail(format!("arm {:?} must be stored as {}.json", arm.name, arm.name)));
         }
+        let type_name = view::camel_case(&arm.name);
+        if let Some(other) = arms.iter().find(|a: &&ArmView| a.type_name == type_name) {
+            return Err(fail(format!(
+                "arm {:?} and arm {:?} both become the type {type_name}",
+                arm.name, other.module
+            )));
+        }
         let iface = interface::of(&ir).map_err(fail)?;
         match &first {
             Some((first_path, f)) => {

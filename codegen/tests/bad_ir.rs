@@ -236,3 +236,28 @@ fn certificate_is_required_for_arms() {
     d.as_object_mut().unwrap().remove("certificate");
     assert_mentions(&error(&d), &["certificate", "present exactly when `arm` is present"]);
 }
+
+#[test]
+fn arm_names_reserved_by_the_crate() {
+    for name in ["lib", "flat", "core"] {
+        let mut d = paper();
+        d["arm"]["name"] = json!(name);
+        assert_mentions(&error(&d), &["arm.name", &format!("{name:?} is reserved by the generated crate")]);
+    }
+    let mut d = paper();
+    d["arm"]["name"] = json!("params");
+    assert_mentions(&error(&d), &["arm.name", "becomes the type Params"]);
+}
+
+#[test]
+fn arms_meeting_after_case_conversion() {
+    let dir = std::env::temp_dir().join(format!("hinfgen-camel-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("ir")).unwrap();
+    std::fs::write(dir.join("ir/paper_2link.json"), paper().to_string()).unwrap();
+    let mut d = paper();
+    d["arm"]["name"] = json!("paper2link");
+    std::fs::write(dir.join("ir/paper2link.json"), d.to_string()).unwrap();
+    let err = render::render_crate(&dir.join("ir"), &render::CrateSpec::main()).unwrap_err().to_string();
+    assert_mentions(&err, &["both become the type Paper2link"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

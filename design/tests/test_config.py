@@ -158,3 +158,43 @@ def test_unreadable_and_invalid_files(tmp_path):
     bad.write_text("name = \n")
     with pytest.raises(ConfigError, match=r"bad.toml: not valid TOML"):
         config.load(bad)
+
+
+@pytest.mark.parametrize("name", ["fn", "self", "type", "yield"])
+def test_rust_keywords_are_refused(paper_doc, name):
+    paper_doc["name"] = name
+    with pytest.raises(ConfigError) as e:
+        config.parse(paper_doc, f"{name}.toml")
+    assert str(e.value) == f"{name}.toml: name: {name!r} is a Rust keyword; the name becomes a Rust module"
+
+
+@pytest.mark.parametrize("name", ["lib", "flat", "core", "libm"])
+def test_crate_module_names_are_refused(paper_doc, name):
+    paper_doc["name"] = name
+    with pytest.raises(ConfigError) as e:
+        config.parse(paper_doc, f"{name}.toml")
+    assert f"{name}.toml: name: {name!r} is reserved by the generated crate" in str(e.value)
+
+
+@pytest.mark.parametrize("name", ["arm", "params", "function"])
+def test_crate_type_names_are_refused(paper_doc, name):
+    paper_doc["name"] = name
+    with pytest.raises(ConfigError) as e:
+        config.parse(paper_doc, f"{name}.toml")
+    assert f"becomes the type {config.type_name(name)}, which the generated crate uses" in str(e.value)
+
+
+def test_arm_file_must_end_in_toml(tmp_path):
+    path = tmp_path / "paper_2link.txt"
+    path.write_text((ARMS / "paper_2link.toml").read_text())
+    with pytest.raises(ConfigError) as e:
+        config.load(path)
+    assert str(e.value) == f"{path}: arm files are named <name>.toml, where <name> is the arm's name"
+
+
+def test_arm_file_not_utf8(tmp_path):
+    path = tmp_path / "paper_2link.toml"
+    path.write_bytes(b'name = "paper\xff"\n')
+    with pytest.raises(ConfigError) as e:
+        config.load(path)
+    assert str(e.value) == f"{path}: not valid UTF-8 at byte offset 13"

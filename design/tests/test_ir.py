@@ -120,3 +120,18 @@ def test_reference_covers_every_function(path):
     assert sorted(doc["functions"]) == sorted(f["name"] for f in arm_ir["functions"])
     for name, e in doc["functions"].items():
         assert all(len(rows) == reference.SAMPLES for rows in [*e["inputs"].values(), *e["outputs"].values()]), name
+
+
+def test_names_meeting_after_case_conversion_are_refused_before_writing(tmp_path):
+    other = tmp_path / "paper2link.toml"
+    other.write_text(
+        (ROOT / "design/arms/paper_2link.toml").read_text().replace('name = "paper_2link"', 'name = "paper2link"')
+    )
+    out = tmp_path / "out"
+    r = build(out, "0", "design/arms/paper_2link.toml", str(other))
+    assert r.returncode == 1
+    assert (
+        f"{other}: name: 'paper2link' and 'paper_2link' (design/arms/paper_2link.toml) both become the type Paper2link"
+        in r.stderr
+    )
+    assert not out.exists() or not list(out.iterdir())
