@@ -49,7 +49,7 @@ fn generated_p_solves_the_lyapunov_equation() {
         }
     }
     assert!(worst <= 1e-12, "Lyapunov residual {worst:e}");
-    assert!(common::is_positive_definite(&p), "P is not positive definite");
+    assert!(hinfgen_core::vec::is_positive_definite(&p), "P is not positive definite");
     // hinf.md's figures for this arm: diagonal blocks 262.5 I and 2.525 I, off-diagonal 0.5 I.
     assert!((p[0][0] - 262.5).abs() < 1e-9 && (p[2][2] - 2.525).abs() < 1e-12 && (p[0][2] - 0.5).abs() < 1e-12);
 }

@@ -12,7 +12,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .bench_report import FUNCTIONS, arms, cpu, replace_block, tool_version
+from .bench_report import FUNCTIONS, arms, cpu, tool_version, write_block
 
 START, END = "<!-- callgrind:start -->", "<!-- callgrind:end -->"
 DRIVER = Path("target/release/callgrind_driver")  # built by `make bench-callgrind`
@@ -50,24 +50,12 @@ def main() -> int:
                 cells.append(f"{r:.0f} / {c:.0f} = **{r / c:.2f}**")
             rows.append(f"| {arm} | " + " | ".join(cells) + " |")
             print(rows[-1], flush=True)
-    worst = max(ratios, key=lambda x: x[2])
-    above = [f"{a}.{f} ({r:.2f})" for a, f, r in ratios if r > 1.0]
-    text = "\n".join(
-        [
-            START,
-            f"Instructions per call (Rust / C = **ratio**), `valgrind --tool=callgrind`, "
-            f"{tool_version(['valgrind', '--version'])}, on {cpu()}; "
-            "same builds as the timing table (generic x86-64, no AVX).",
-            "",
-            *rows,
-            "",
-            f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. "
-            + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
-            END,
-        ]
+    intro = (
+        f"Instructions per call (Rust / C = **ratio**), `valgrind --tool=callgrind`, "
+        f"{tool_version(['valgrind', '--version'])}, on {cpu()}; "
+        "same builds as the timing table (generic x86-64, no AVX)."
     )
-    replace_block(text, START, END)
-    print(text)
+    write_block(START, END, intro, rows, ratios)
     return 0
 
 

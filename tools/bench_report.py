@@ -82,31 +82,31 @@ def replace_block(text: str, start: str, end: str, path: Path = Path("README.md"
     path.write_text(s, encoding="utf-8")
 
 
+def write_block(start: str, end: str, intro: str, table: list[str], ratios: list[tuple[str, str, float]]) -> None:
+    """The README block between `start` and `end`: intro, table, and the worst ratio; also printed."""
+    worst = max(ratios, key=lambda x: x[2])
+    above = [f"{a}.{f} ({r:.2f})" for a, f, r in ratios if r > 1.0]
+    verdict = f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. " + (
+        "Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."
+    )
+    text = "\n".join([start, intro, "", *table, "", verdict, end])
+    replace_block(text, start, end)
+    print(text)
+
+
 def main() -> int:
     root = Path("target/criterion")
     body, ratios = table(root)
     if not ratios:
         print("no criterion results under target/criterion: run `make bench` first", file=sys.stderr)
         return 1
-    worst = max(ratios, key=lambda x: x[2])
-    above = [f"{a}.{f} ({r:.2f})" for a, f, r in ratios if r > 1.0]
-    text = "\n".join(
-        [
-            START,
-            f"Machine: {cpu()}, {platform.machine()}, 2 cores. {tool_version(['rustc', '--version'])}, "
-            f"{tool_version(['cc', '--version'])}. Rust: `--release` (opt-level 3), no target-cpu; C: `cc -O3` "
-            "through the `cc` crate, no -march; both generic x86-64. Cells: Rust ns / C ns per call = **Rust/C**, "
-            "criterion medians from one `make bench` run, inputs cycled through 1024 seeded states.",
-            "",
-            body,
-            "",
-            f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. "
-            + ("Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."),
-            END,
-        ]
+    intro = (
+        f"Machine: {cpu()}, {platform.machine()}, 2 cores. {tool_version(['rustc', '--version'])}, "
+        f"{tool_version(['cc', '--version'])}. Rust: `--release` (opt-level 3), no target-cpu; C: `cc -O3` "
+        "through the `cc` crate, no -march; both generic x86-64. Cells: Rust ns / C ns per call = **Rust/C**, "
+        "criterion medians from one `make bench` run, inputs cycled through 1024 seeded states."
     )
-    replace_block(text, START, END)
-    print(text)
+    write_block(START, END, intro, [body], ratios)
     return 0
 
 

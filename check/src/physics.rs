@@ -14,7 +14,7 @@
 //!   drift to shrink like RK4's h⁴, and bounds it by RK4's global error (ω h)⁴ ω T.
 
 use hinfgen_core::Rng;
-use hinfgen_core::vec::{mat_vec, norm_inf, rel_err};
+use hinfgen_core::vec::{is_positive_definite, mat_vec, norm_inf, rel_err};
 use hinfgen_generated::{Arm, Params};
 
 use crate::integrate::{State, rk4_step};
@@ -109,23 +109,6 @@ pub fn mass_matrix_spd<A: Arm<N>, const N: usize>(salt: u64) {
             assert!(is_positive_definite(&m), "{}: M not positive definite at {q:?}: {m:?}", A::NAME);
         }
     }
-}
-
-/// Cholesky succeeds (all pivots > 0) exactly when a symmetric matrix is positive definite.
-#[must_use]
-pub fn is_positive_definite<const N: usize>(m: &[[f64; N]; N]) -> bool {
-    let mut l = [[0.0; N]; N];
-    for j in 0..N {
-        let d = m[j][j] - (0..j).map(|k| l[j][k] * l[j][k]).sum::<f64>();
-        if d <= 0.0 || !d.is_finite() {
-            return false;
-        }
-        l[j][j] = d.sqrt();
-        for i in j + 1..N {
-            l[i][j] = (m[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>()) / l[j][j];
-        }
-    }
-    true
 }
 
 /// Ṁ − 2C is skew-symmetric; Ṁ by central differences along q̇.

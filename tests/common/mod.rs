@@ -79,22 +79,6 @@ pub fn mat_vec<const N: usize>(m: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
     core::array::from_fn(|i| (0..N).map(|j| m[i][j] * v[j]).sum())
 }
 
-/// Cholesky succeeds (all pivots > 0) exactly when a symmetric matrix is positive definite.
-pub fn is_positive_definite<const N: usize>(m: &[[f64; N]; N]) -> bool {
-    let mut l = [[0.0; N]; N];
-    for j in 0..N {
-        let d = m[j][j] - (0..j).map(|k| l[j][k] * l[j][k]).sum::<f64>();
-        if d <= 0.0 || !d.is_finite() {
-            return false;
-        }
-        l[j][j] = d.sqrt();
-        for i in j + 1..N {
-            l[i][j] = (m[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>()) / l[j][j];
-        }
-    }
-    true
-}
-
 /// Total energy T + V of a plant with parameters `p`.
 pub fn energy<A: Arm<N>, const N: usize>(q: &[f64; N], qd: &[f64; N], p: &Params<N>) -> f64 {
     A::kinetic_energy_param(q, qd, p) + A::potential_energy_param(q, p)
