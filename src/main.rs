@@ -1,6 +1,6 @@
 //! The `hinfgen` command line: run the paper's study, single runs, and model evaluations.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -8,7 +8,10 @@ use hinfgen::Arm;
 use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
 use hinfgen::disturbance::{Series, Signal};
 use hinfgen::sim::{self, Integrator, Law, Scenario};
-use hinfgen::study::{self, Study};
+use hinfgen::study::{self, FrictionModel, Study};
+
+/// The study `hinfgen run` takes its trajectory, friction and T_d from when --study is not given.
+const DEFAULT_STUDY: &str = "design/studies/paper.toml";
 use hinfgen::trajectory::Trajectory;
 
 #[derive(Parser)]
@@ -45,14 +48,6 @@ enum Controller {
     Hinf,
 }
 
-#[derive(Clone, Copy, ValueEnum, PartialEq)]
-enum FrictionName {
-    None,
-    Coulomb,
-    Dahl,
-    Lugre,
-}
-
 #[derive(Clone, Copy, ValueEnum)]
 enum IntegratorName {
     Rk4,
@@ -69,16 +64,18 @@ struct RunArgs {
     #[arg(long)]
     r: Option<f64>,
     #[arg(long, value_enum, default_value = "none")]
-    friction: FrictionName,
-    /// Constant disturbance T_d [N m], comma-separated (default: the study's T_d for its arm, else 0).
+    friction: FrictionModel,
+    /// Constant disturbance T_d [N m], comma-separated (default: the study's T_d for its arm, else 0;
+    /// 0 when --disturbance-csv gives the disturbance).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     td: Option<Vec<f64>>,
     /// Replay a disturbance time series: CSV rows t, w1..wN.
     #[arg(long)]
     disturbance_csv: Option<PathBuf>,
-    /// Trajectory, friction parameters and T_d come from this study when its arm matches.
-    #[arg(long, default_value = "design/studies/paper.toml")]
-    study: PathBuf,
+    /// Trajectory, friction parameters and T_d come from this study, which must be for --arm
+    /// (default: design/studies/paper.toml when --arm is its arm).
+    #[arg(long)]
+    study: Option<PathBuf>,
     #[arg(long, default_value_t = 2.0)]
     horizon: f64,
     #[arg(long, default_value_t = 1e-4)]
@@ -173,28 +170,40 @@ impl ArmVisitor for RunJob {
     type Output = Result<(), String>;
     fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
         let a = self.0;
-        let from_study = study::load(&a.study).ok().filter(|f| f.arm == A::NAME);
-        let st = match from_study {
-            Some(f) => Some(Study::<N>::new(f, &a.study.display().to_string()).map_err(|e| e.to_string())?),
-            None => None,
+        let st = match &a.study {
+            Some(path) => {
+                let f = study::load(path).map_err(|e| e.to_string())?;
+                if f.arm != A::NAME {
+                    return Err(format!(
+                        "{}: arm: the study is for {:?}, not for --arm {}",
+                        path.display(),
+                        f.arm,
+                        A::NAME
+                    ));
+                }
+                Some(Study::<N>::new(f, &path.display().to_string()).map_err(|e| e.to_string())?)
+            }
+            None => {
+                let path = Path::new(DEFAULT_STUDY);
+                let f = study::load(path).map_err(|e| e.to_string())?;
+                match f.arm == A::NAME {
+                    true => Some(Study::<N>::new(f, DEFAULT_STUDY).map_err(|e| e.to_string())?),
+                    false => None,
+                }
+            }
         };
         let (trajectory, default_td) = match &st {
             Some(s) => (s.trajectory.clone(), s.td),
             None => (Trajectory::Cubic { q0: [0.0; N], qf: [0.5; N], tf: 1.0 }, [0.0; N]),
         };
-        let name = match a.friction {
-            FrictionName::None => "none",
-            FrictionName::Coulomb => "coulomb",
-            FrictionName::Dahl => "dahl",
-            FrictionName::Lugre => "lugre",
-        };
         let friction = match &st {
-            Some(s) => s.friction_model(name),
-            None => study::default_friction(name),
+            Some(s) => s.friction_model(a.friction),
+            None => study::default_friction(a.friction),
         };
-        let td = match &a.td {
-            Some(v) => vector::<N>("td", v)?,
-            None => default_td,
+        let td = match (&a.td, &a.disturbance_csv) {
+            (Some(v), _) => vector::<N>("td", v)?,
+            (None, Some(_)) => [0.0; N],
+            (None, None) => default_td,
         };
         let mut disturbances = vec![Signal::Constant { value: td }];
         if let Some(p) = &a.disturbance_csv {
@@ -228,7 +237,7 @@ impl ArmVisitor for RunJob {
             bound: 1e3,
         };
         let run = sim::simulate::<A, N>(&s).map_err(|e| e.to_string())?;
-        println!("{} {}: {}", A::NAME, name, study::rounded(&run.metrics, 6));
+        println!("{} {}: {}", A::NAME, a.friction.name(), study::rounded(&run.metrics, 6));
         if let Some(n) = a.repeat {
             let mut times: Vec<f64> = (0..n.max(1))
                 .map(|_| {

@@ -61,9 +61,9 @@ pub struct StudyFile {
     pub horizon: f64,
     /// Integrator step [s] (RK4), or output step (Dormand–Prince).
     pub step: f64,
-    /// "rk4" (default) or "dormand_prince".
-    #[serde(default = "default_integrator")]
-    pub integrator: String,
+    /// The integrator (default RK4).
+    #[serde(default)]
+    pub integrator: IntegratorKind,
     /// Relative tolerance of Dormand–Prince.
     #[serde(default = "default_rtol")]
     pub rtol: f64,
@@ -90,8 +90,74 @@ pub struct StudyFile {
     pub battery: Option<BatteryFile>,
 }
 
-fn default_integrator() -> String {
-    "rk4".to_owned()
+/// The study file's `integrator`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IntegratorKind {
+    /// Classical Runge–Kutta at the fixed `step`.
+    #[default]
+    Rk4,
+    /// Adaptive Dormand–Prince 5(4) with `rtol` and `atol`, output every `step`.
+    DormandPrince,
+}
+
+impl std::fmt::Display for IntegratorKind {
+    /// The name as study files spell it.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            IntegratorKind::Rk4 => "rk4",
+            IntegratorKind::DormandPrince => "dormand_prince",
+        })
+    }
+}
+
+/// A `[[controllers]]` entry's `law`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LawKind {
+    /// Computed torque, eq. (7).
+    Ctc,
+    /// The H∞ law, eq. (9).
+    Hinf,
+}
+
+/// A friction model by name: a `[[cases]]` entry's `friction`, and the CLI's `--friction`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum FrictionModel {
+    /// No friction.
+    None,
+    /// Coulomb plus viscous.
+    Coulomb,
+    /// Dahl.
+    Dahl,
+    /// LuGre.
+    Lugre,
+}
+
+impl FrictionModel {
+    /// The name as study files spell it.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            FrictionModel::None => "none",
+            FrictionModel::Coulomb => "coulomb",
+            FrictionModel::Dahl => "dahl",
+            FrictionModel::Lugre => "lugre",
+        }
+    }
+}
+
+/// The `[trajectory]` table's `kind`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TrajectoryKind {
+    /// Cubic from `q0_deg` to `qf_deg` in `tf`.
+    Cubic,
+    /// Quintic from `q0_deg` to `qf_deg` in `tf`.
+    Quintic,
+    /// Piecewise cubic through `points_deg` at `times`.
+    ViaPoints,
 }
 fn default_rtol() -> f64 {
     1e-8
@@ -107,8 +173,8 @@ fn default_norm_sampling() -> f64 {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrajectoryFile {
-    /// "cubic", "quintic" or "via_points".
-    pub kind: String,
+    /// The kind of trajectory.
+    pub kind: TrajectoryKind,
     /// Start per joint (cubic, quintic) [deg].
     #[serde(default)]
     pub q0_deg: Vec<f64>,
@@ -160,8 +226,8 @@ pub struct ControllerFile {
     pub name: String,
     /// Label in the report.
     pub label: String,
-    /// "ctc" or "hinf".
-    pub law: String,
+    /// The control law.
+    pub law: LawKind,
     /// Control weight of the H∞ law (default: the arm's designed r).
     pub r: Option<f64>,
 }
@@ -176,8 +242,8 @@ pub struct CaseFile {
     pub label: String,
     /// Whether T_d acts.
     pub td: bool,
-    /// "none", "coulomb", "dahl" or "lugre".
-    pub friction: String,
+    /// The friction model.
+    pub friction: FrictionModel,
 }
 
 /// A row of the paper's Table 1, to be set beside ours.
@@ -208,8 +274,21 @@ pub struct BatteryFile {
 pub fn load(path: &Path) -> Result<StudyFile, StudyError> {
     let p = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| StudyError::Read { path: p.clone(), source })?;
-    toml::from_str(&text)
-        .map_err(|e| StudyError::Parse { path: p, message: e.to_string().trim_end().replace('\n', " ") })
+    toml::from_str(&text).map_err(|e| StudyError::Parse { path: p, message: parse_message(&text, &e) })
+}
+
+/// One line for a TOML or schema error: `line L: <message> (in `<the line>`)`, so that a wrong
+/// name shows its key and the names allowed.
+fn parse_message(text: &str, e: &toml::de::Error) -> String {
+    let message = e.message().trim_end().replace('\n', " ");
+    match e.span() {
+        Some(span) => {
+            let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
+            let source = text.lines().nth(line - 1).unwrap_or_default().trim();
+            format!("line {line}: {message} (in `{source}`)")
+        }
+        None => message,
+    }
 }
 
 /// One run of the study: a controller on a case.
@@ -275,25 +354,28 @@ impl<const N: usize> Study<N> {
         if (steps - steps.round()).abs() > 1e-9 * steps {
             return Err(err("norm_sampling", format!("must be a whole number of steps ({} s)", file.step)));
         }
-        let integrator = match file.integrator.as_str() {
-            "rk4" => Integrator::Rk4 { h: file.step },
-            "dormand_prince" => Integrator::DormandPrince {
+        let integrator = match file.integrator {
+            IntegratorKind::Rk4 => Integrator::Rk4 { h: file.step },
+            IntegratorKind::DormandPrince => Integrator::DormandPrince {
                 rtol: positive("rtol", file.rtol)?,
                 atol: positive("atol", file.atol)?,
                 h: file.step,
             },
-            other => return Err(err("integrator", format!("must be \"rk4\" or \"dormand_prince\", got {other:?}"))),
         };
         let deg = std::f64::consts::PI / 180.0;
         let t = &file.trajectory;
-        let trajectory = match t.kind.as_str() {
-            "cubic" | "quintic" => {
+        let trajectory = match t.kind {
+            TrajectoryKind::Cubic | TrajectoryKind::Quintic => {
                 let q0 = vector("trajectory.q0_deg", &t.q0_deg)?.map(|x| x * deg);
                 let qf = vector("trajectory.qf_deg", &t.qf_deg)?.map(|x| x * deg);
                 let tf = positive("trajectory.tf", t.tf)?;
-                if t.kind == "cubic" { Trajectory::Cubic { q0, qf, tf } } else { Trajectory::Quintic { q0, qf, tf } }
+                if t.kind == TrajectoryKind::Cubic {
+                    Trajectory::Cubic { q0, qf, tf }
+                } else {
+                    Trajectory::Quintic { q0, qf, tf }
+                }
             }
-            "via_points" => {
+            TrajectoryKind::ViaPoints => {
                 if t.times.len() < 2 || t.times.len() != t.points_deg.len() {
                     return Err(err(
                         "trajectory.times",
@@ -310,12 +392,6 @@ impl<const N: usize> Study<N> {
                     .map(|(k, p)| vector(&format!("trajectory.points_deg[{k}]"), p).map(|a| a.map(|x| x * deg)))
                     .collect::<Result<Vec<_>, _>>()?;
                 Trajectory::ViaPoints { times: t.times.clone(), points }
-            }
-            other => {
-                return Err(err(
-                    "trajectory.kind",
-                    format!("must be \"cubic\", \"quintic\" or \"via_points\", got {other:?}"),
-                ));
             }
         };
         let td = vector("disturbance.td", &file.disturbance.td)?;
@@ -340,29 +416,15 @@ impl<const N: usize> Study<N> {
             return Err(err("controllers", "must list at least one controller".to_owned()));
         }
         for (i, c) in file.controllers.iter().enumerate() {
-            if c.law != "ctc" && c.law != "hinf" {
-                return Err(err(
-                    &format!("controllers[{i}].law"),
-                    format!("must be \"ctc\" or \"hinf\", got {:?}", c.law),
-                ));
-            }
             if let Some(r) = c.r {
                 positive(&format!("controllers[{i}].r"), r)?;
-                if c.law == "ctc" {
+                if c.law == LawKind::Ctc {
                     return Err(err(&format!("controllers[{i}].r"), "only allowed with law = \"hinf\"".to_owned()));
                 }
             }
         }
         if file.cases.is_empty() {
             return Err(err("cases", "must list at least one case".to_owned()));
-        }
-        for (i, c) in file.cases.iter().enumerate() {
-            if !["none", "coulomb", "dahl", "lugre"].contains(&c.friction.as_str()) {
-                return Err(err(
-                    &format!("cases[{i}].friction"),
-                    format!("must be \"none\", \"coulomb\", \"dahl\" or \"lugre\", got {:?}", c.friction),
-                ));
-            }
         }
         for (i, row) in file.paper_table.iter().enumerate() {
             if !file.controllers.iter().any(|c| c.name == row.controller)
@@ -388,13 +450,14 @@ impl<const N: usize> Study<N> {
         Ok(Study { path: path.to_owned(), trajectory, td, friction, integrator, file })
     }
 
-    /// The friction of every joint for a case's model name.
-    pub fn friction_model(&self, name: &str) -> [Friction; N] {
+    /// The friction of every joint for a model, with this study's parameters.
+    pub fn friction_model(&self, model: FrictionModel) -> [Friction; N] {
         let f = &self.friction;
-        core::array::from_fn(|i| match name {
-            "coulomb" => Friction::CoulombViscous { fc: f.fc[i], fv: f.sigma1[i] },
-            "dahl" => Friction::Dahl { sigma0: f.sigma0[i], fc: f.fc[i], sigma1: f.sigma1[i] },
-            "lugre" => Friction::LuGre {
+        core::array::from_fn(|i| match model {
+            FrictionModel::None => Friction::None,
+            FrictionModel::Coulomb => Friction::CoulombViscous { fc: f.fc[i], fv: f.sigma1[i] },
+            FrictionModel::Dahl => Friction::Dahl { sigma0: f.sigma0[i], fc: f.fc[i], sigma1: f.sigma1[i] },
+            FrictionModel::Lugre => Friction::LuGre {
                 sigma0: f.sigma0[i],
                 sigma1: f.sigma1[i],
                 sigma2: f.sigma2[i],
@@ -402,13 +465,15 @@ impl<const N: usize> Study<N> {
                 fs: f.fs[i],
                 vs: f.vs[i],
             },
-            _ => Friction::None,
         })
     }
 
     /// The control law of a controller entry for arm `A`.
     pub fn law<A: Arm<N>>(&self, c: &ControllerFile) -> Law {
-        if c.law == "ctc" { Law::ComputedTorque } else { Law::Hinf { r: c.r.unwrap_or(A::R) } }
+        match c.law {
+            LawKind::Ctc => Law::ComputedTorque,
+            LawKind::Hinf => Law::Hinf { r: c.r.unwrap_or(A::R) },
+        }
     }
 
     /// The scenario of one run.
@@ -416,7 +481,7 @@ impl<const N: usize> Study<N> {
         Scenario {
             trajectory: self.trajectory.clone(),
             law: self.law::<A>(c),
-            friction: self.friction_model(&case.friction),
+            friction: self.friction_model(case.friction),
             disturbances: if case.td { vec![Signal::Constant { value: self.td }] } else { vec![] },
             plant: A::NOMINAL,
             initial_error: [0.0; N],
@@ -488,23 +553,23 @@ pub fn battery<const N: usize>(td: [f64; N], study: Option<&Study<N>>) -> Vec<(S
         vec![Signal::Constant { value: td }, Signal::Sinusoid { amplitude: alt, frequency: 1.6, phase: 0.0 }],
         none,
     ));
-    for model in ["coulomb", "dahl", "lugre"] {
+    for model in [FrictionModel::Coulomb, FrictionModel::Dahl, FrictionModel::Lugre] {
         let friction = match study {
             Some(s) => s.friction_model(model),
             None => default_friction(model),
         };
-        v.push((format!("T_d + {model}"), vec![Signal::Constant { value: td }], friction));
+        v.push((format!("T_d + {}", model.name()), vec![Signal::Constant { value: td }], friction));
     }
     v
 }
 
 /// Friction for arms without a study: the paper's joint-1 parameters on every joint.
-pub fn default_friction<const N: usize>(model: &str) -> [Friction; N] {
+pub fn default_friction<const N: usize>(model: FrictionModel) -> [Friction; N] {
     [match model {
-        "coulomb" => Friction::CoulombViscous { fc: 5.0, fv: 1.0 },
-        "dahl" => Friction::Dahl { sigma0: 1.0, fc: 5.0, sigma1: 1.0 },
-        "lugre" => Friction::LuGre { sigma0: 1.0, sigma1: 1.0, sigma2: 1.0, fc: 5.0, fs: 1.0, vs: 0.01 },
-        _ => Friction::None,
+        FrictionModel::None => Friction::None,
+        FrictionModel::Coulomb => Friction::CoulombViscous { fc: 5.0, fv: 1.0 },
+        FrictionModel::Dahl => Friction::Dahl { sigma0: 1.0, fc: 5.0, sigma1: 1.0 },
+        FrictionModel::Lugre => Friction::LuGre { sigma0: 1.0, sigma1: 1.0, sigma2: 1.0, fc: 5.0, fs: 1.0, vs: 0.01 },
     }; N]
 }
 

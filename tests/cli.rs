@@ -103,16 +103,21 @@ fn study_field_errors_name_file_and_field() {
             "friction",
             "friction = \"coulomb\"",
             "friction = \"sticky\"",
-            "cases[2].friction: must be \"none\", \"coulomb\", \"dahl\" or \"lugre\", got \"sticky\"",
+            "line 59: unknown variant `sticky`, expected one of `none`, `coulomb`, `dahl`, `lugre` (in `friction = \"sticky\"`)",
         ),
         ("step", "step = 1e-4", "step = -1.0", "step: must be finite and > 0, got -1"),
-        ("law", "law = \"ctc\"", "law = \"pid\"", "controllers[0].law: must be \"ctc\" or \"hinf\", got \"pid\""),
+        (
+            "law",
+            "law = \"ctc\"",
+            "law = \"pid\"",
+            "line 30: unknown variant `pid`, expected `ctc` or `hinf` (in `law = \"pid\"`)",
+        ),
         ("arm", "arm = \"paper_2link\"", "arm = \"robot\"", "arm: unknown arm \"robot\"; generated arms are"),
         (
             "kind",
             "kind = \"cubic\"",
             "kind = \"spline\"",
-            "trajectory.kind: must be \"cubic\", \"quintic\" or \"via_points\", got \"spline\"",
+            "line 11: unknown variant `spline`, expected one of `cubic`, `quintic`, `via_points` (in `kind = \"spline\"`)",
         ),
     ];
     for (name, from, to, want) in cases {
@@ -125,4 +130,41 @@ fn study_field_errors_name_file_and_field() {
     let (ok, _, err) = hinfgen(&["study", &path]);
     assert!(!ok && err.contains(&path) && err.contains("unknown field `colour`"), "{err}");
     assert!(!std::path::Path::new("/tmp/hinfgen-cli-never").exists());
+}
+
+#[test]
+fn run_refuses_a_broken_or_foreign_study() {
+    let broken = bad_study("run-broken", "step = 1e-4", "step = \"fast\"");
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--horizon", "0.1", "--study", &broken]);
+    assert!(!ok);
+    assert!(err.contains(&format!("error: {broken}: line ")), "{err}");
+    let (ok, _, err) =
+        hinfgen(&["run", "--arm", "planar_3link", "--horizon", "0.1", "--study", "design/studies/paper.toml"]);
+    assert!(!ok);
+    assert!(
+        err.contains("design/studies/paper.toml: arm: the study is for \"paper_2link\", not for --arm planar_3link"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_csv_disturbance_replaces_the_default_td() {
+    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-csvtd", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let w = dir.join("zero.csv");
+    std::fs::write(&w, "t,w1,w2\n0,0,0\n1,0,0\n").unwrap();
+    let run = |extra: &[&str]| {
+        let mut args = vec!["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "0.5"];
+        args.extend_from_slice(extra);
+        let (ok, out, err) = hinfgen(&args);
+        assert!(ok, "{err}");
+        out
+    };
+    // A zero CSV disturbance alone: no T_d, so computed torque tracks to round-off.
+    let csv_only = run(&["--disturbance-csv", w.to_str().unwrap()]);
+    let explicit_zero = run(&["--td", "0,0"]);
+    let default_td = run(&[]);
+    let metrics = |out: &str| out.lines().find(|l| l.contains("max|e|")).unwrap().split_once(':').unwrap().1.to_owned();
+    assert_eq!(metrics(&csv_only), metrics(&explicit_zero));
+    assert_ne!(metrics(&csv_only), metrics(&default_td));
 }
