@@ -10,6 +10,25 @@ use hinfgen::disturbance::{Series, Signal};
 use hinfgen::sim::{self, Integrator, Law, Scenario};
 use hinfgen::study::{self, FrictionModel, Study};
 
+/// `println!` that ends the program quietly when stdout is closed (`hinfgen run ... | head`),
+/// instead of panicking on the broken pipe.
+macro_rules! say {
+    ($($arg:tt)*) => {
+        say(format_args!($($arg)*))
+    };
+}
+
+fn say(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    if let Err(e) = writeln!(std::io::stdout().lock(), "{args}") {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write to standard output: {e}");
+        std::process::exit(1);
+    }
+}
+
 /// The study `hinfgen run` takes its trajectory, friction and T_d from when --study is not given.
 const DEFAULT_STUDY: &str = "design/studies/paper.toml";
 use hinfgen::trajectory::Trajectory;
@@ -56,34 +75,40 @@ enum IntegratorName {
 
 #[derive(clap::Args)]
 struct RunArgs {
+    /// The generated arm (`hinfgen arms` lists them).
     #[arg(long)]
     arm: String,
+    /// The control law: computed torque (eq. 7) or the H∞ law (eq. 9).
     #[arg(long, value_enum, default_value = "hinf")]
     controller: Controller,
-    /// Control weight of the H∞ law (default: the designed r).
-    #[arg(long)]
+    /// Control weight r of the H∞ law, dimensionless (default: the designed r).
+    #[arg(long, allow_negative_numbers = true)]
     r: Option<f64>,
+    /// Joint friction model, with the study's parameters (or the paper's joint-1 values).
     #[arg(long, value_enum, default_value = "none")]
     friction: FrictionModel,
     /// Constant disturbance T_d [N m], comma-separated (default: the study's T_d for its arm, else 0;
     /// 0 when --disturbance-csv gives the disturbance).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     td: Option<Vec<f64>>,
-    /// Replay a disturbance time series: CSV rows t, w1..wN.
+    /// Replay a disturbance time series: CSV rows t [s], w1..wN [N m].
     #[arg(long)]
     disturbance_csv: Option<PathBuf>,
     /// Trajectory, friction parameters and T_d come from this study, which must be for --arm
     /// (default: design/studies/paper.toml when --arm is its arm).
     #[arg(long)]
     study: Option<PathBuf>,
-    #[arg(long, default_value_t = 2.0)]
+    /// Simulated time [s].
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
     horizon: f64,
-    #[arg(long, default_value_t = 1e-4)]
+    /// Integrator step (RK4) or output step (Dormand–Prince) [s].
+    #[arg(long, default_value_t = 1e-4, allow_negative_numbers = true)]
     step: f64,
+    /// The integrator.
     #[arg(long, value_enum, default_value = "rk4")]
     integrator: IntegratorName,
     /// Sample the controller at this period [s] with zero-order hold (default: continuous).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     control_period: Option<f64>,
     /// Write the time series here.
     #[arg(long)]
@@ -95,6 +120,7 @@ struct RunArgs {
 
 #[derive(clap::Args)]
 struct EvalArgs {
+    /// The generated arm (`hinfgen arms` lists them).
     #[arg(long)]
     arm: String,
     /// Joint angles [rad], comma-separated.
@@ -103,11 +129,13 @@ struct EvalArgs {
     /// Joint velocities [rad/s] (default 0).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     qd: Option<Vec<f64>>,
-    /// Reference angles, velocities and accelerations for the controllers (default: q, qd, 0).
+    /// Reference angles for the controllers [rad] (default: q).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     q_ref: Option<Vec<f64>>,
+    /// Reference velocities [rad/s] (default: qd).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     qd_ref: Option<Vec<f64>>,
+    /// Reference accelerations [rad/s^2] (default: 0).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     qdd_ref: Option<Vec<f64>>,
 }
@@ -154,12 +182,12 @@ impl ArmVisitor for StudyJob {
         };
         hinfgen::report::write::<A, N>(&s, &runs, &battery, &self.out)?;
         for r in &runs {
-            println!("{:>14} {:>18}: {}", r.controller.name, r.case.name, study::rounded(&r.run.metrics, 4));
+            say!("{:>14} {:>18}: {}", r.controller.name, r.case.name, study::rounded(&r.run.metrics, 4));
         }
         if let Some(worst) = battery.iter().max_by(|a, b| (a.ratio / a.gamma).total_cmp(&(b.ratio / b.gamma))) {
-            println!("battery: worst ratio/γ* = {:.3} ({}, {})", worst.ratio / worst.gamma, worst.law, worst.signal);
+            say!("battery: worst ratio/γ* = {:.3} ({}, {})", worst.ratio / worst.gamma, worst.law, worst.signal);
         }
-        println!("wrote {}", self.out.join("report.md").display());
+        say!("wrote {}", self.out.join("report.md").display());
         Ok(())
     }
 }
@@ -220,6 +248,24 @@ impl ArmVisitor for RunJob {
             Controller::Ctc => Law::ComputedTorque,
             Controller::Hinf => Law::Hinf { r: a.r.unwrap_or(A::R) },
         };
+        for (flag, x) in [("horizon", a.horizon), ("step", a.step)] {
+            if !(x.is_finite() && x > 0.0) {
+                return Err(format!("--{flag}: must be finite and > 0 [s], got {x}"));
+            }
+        }
+        if let Some(p) = a.control_period
+            && !(p.is_finite() && p >= a.step)
+        {
+            return Err(format!("--control-period: must be finite and >= --step ({} s) [s], got {p}", a.step));
+        }
+        if matches!(a.integrator, IntegratorName::Rk4)
+            && let Some(t) = trajectory.off_grid(a.step)
+        {
+            return Err(format!(
+                "--step: RK4 needs the trajectory's breakpoint t = {t} s to be a whole number of steps, got {} s",
+                a.step
+            ));
+        }
         let integrator = match a.integrator {
             IntegratorName::Rk4 => Integrator::Rk4 { h: a.step },
             IntegratorName::DormandPrince => Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10, h: a.step },
@@ -236,8 +282,34 @@ impl ArmVisitor for RunJob {
             sample_period: a.control_period,
             bound: 1e3,
         };
+        let (law_text, gamma) = match law {
+            Law::ComputedTorque => ("computed torque".to_owned(), A::GAMMA_CTC_STAR),
+            Law::Hinf { r } => (format!("H∞, r = {r:e}"), A::gamma_star_at(r)),
+        };
+        let source = match (&st, &a.study) {
+            (Some(_), Some(p)) => p.display().to_string(),
+            (Some(_), None) => DEFAULT_STUDY.to_owned(),
+            (None, _) => "none (a cubic from 0 to 0.5 rad in 1 s)".to_owned(),
+        };
+        let sampling = match a.control_period {
+            Some(p) => format!("zero-order hold every {p:e} s"),
+            None => "continuous".to_owned(),
+        };
+        say!("arm {} ({N} joints), law {law_text}, certified γ* = {gamma:.6e} (nominal plant)", A::NAME);
+        say!(
+            "study {source}; T_d = {td:?} N m{}; friction {}; plant nominal; {} at {:e} s for {} s; controller {sampling}",
+            a.disturbance_csv.as_ref().map(|p| format!(" + {}", p.display())).unwrap_or_default(),
+            a.friction.name(),
+            match a.integrator {
+                IntegratorName::Rk4 => "rk4",
+                IntegratorName::DormandPrince => "dormand_prince",
+            },
+            a.step,
+            a.horizon
+        );
         let run = sim::simulate::<A, N>(&s).map_err(|e| e.to_string())?;
-        println!("{} {}: {}", A::NAME, a.friction.name(), study::rounded(&run.metrics, 6));
+        say!("{} {}: {}", A::NAME, a.friction.name(), study::metrics_line(&run.metrics, 6));
+        say!("attenuation ‖z‖₂/‖w‖₂ = {:.6e} against γ* = {gamma:.6e}", run.metrics.attenuation());
         if let Some(n) = a.repeat {
             let mut times: Vec<f64> = (0..n.max(1))
                 .map(|_| {
@@ -250,19 +322,19 @@ impl ArmVisitor for RunJob {
                 .collect();
             times.sort_by(f64::total_cmp);
             let last = run.samples.last().ok_or("no samples")?;
-            println!(
+            say!(
                 "median wall time per run: {:.6e} s over {} runs, {} steps",
                 times[times.len() / 2],
                 times.len(),
                 run.steps
             );
-            println!("final q: {}", last.q.iter().map(|x| format!("{x:.17e}")).collect::<Vec<_>>().join(","));
+            say!("final q: {}", last.q.iter().map(|x| format!("{x:.17e}")).collect::<Vec<_>>().join(","));
         }
         if let Some(p) = a.csv {
             let f = std::fs::File::create(&p).map_err(|e| format!("{}: {e}", p.display()))?;
             sim::write_csv(&run.samples, &mut std::io::BufWriter::new(f))
                 .map_err(|e| format!("{}: {e}", p.display()))?;
-            println!("wrote {}", p.display());
+            say!("wrote {}", p.display());
         }
         Ok(())
     }
@@ -299,7 +371,7 @@ impl ArmVisitor for EvalJob {
             "kinetic_energy": A::kinetic_energy(&q, &qd),
             "potential_energy": A::potential_energy(&q),
         });
-        println!("{}", serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?);
+        say!("{}", serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?);
         Ok(())
     }
 }
@@ -328,7 +400,7 @@ fn main() -> ExitCode {
         }
         Command::Arms => {
             for a in arm_names() {
-                println!("{a}");
+                say!("{a}");
             }
             Ok(())
         }

@@ -394,6 +394,17 @@ impl<const N: usize> Study<N> {
                 Trajectory::ViaPoints { times: t.times.clone(), points }
             }
         };
+        if file.integrator == IntegratorKind::Rk4
+            && let Some(t) = trajectory.off_grid(file.step)
+        {
+            return Err(err(
+                "step",
+                format!(
+                    "RK4 needs the trajectory's breakpoint t = {t} s to be a whole number of steps ({} s)",
+                    file.step
+                ),
+            ));
+        }
         let td = vector("disturbance.td", &file.disturbance.td)?;
         let f = &file.friction;
         for (name, v) in [
@@ -623,8 +634,19 @@ pub fn run_battery<A: Arm<N>, const N: usize>(
 
 /// Metrics of a run, rounded for snapshots.
 pub fn rounded<const N: usize>(m: &Metrics<N>, digits: usize) -> String {
-    // Values below 1e-6 (round-off and integration noise of the exact-model runs) print as 0.
-    let one = |x: f64| if x.abs() < 1e-6 { "0".to_owned() } else { format!("{x:.digits$e}") };
+    // Values below 1e-6 (round-off and integration noise of the exact-model runs) print as 0,
+    // so that the snapshot of the study's metrics does not depend on the platform's last bits.
+    metrics_text(m, digits, 1e-6)
+}
+
+/// The metrics on one line in scientific notation, every value as computed (`hinfgen run`).
+#[must_use]
+pub fn metrics_line<const N: usize>(m: &Metrics<N>, digits: usize) -> String {
+    metrics_text(m, digits, 0.0)
+}
+
+fn metrics_text<const N: usize>(m: &Metrics<N>, digits: usize, zero_below: f64) -> String {
+    let one = |x: f64| if x.abs() < zero_below { "0".to_owned() } else { format!("{x:.digits$e}") };
     let f = |v: &[f64]| v.iter().map(|x| one(*x)).collect::<Vec<_>>().join(", ");
     format!(
         "max|e| [{}] max|ed| [{}] L2 [{}] rms [{}] peak|tau| [{}] ratio {}",

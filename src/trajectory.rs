@@ -71,6 +71,25 @@ fn hermite5(s: f64) -> [[f64; 4]; 3] {
 }
 
 impl<const N: usize> Trajectory<N> {
+    /// The times [s] where the reference's acceleration may jump (the segment ends). A
+    /// fixed-step integrator keeps its order only if each is a whole number of steps.
+    #[must_use]
+    pub fn breakpoints(&self) -> Vec<f64> {
+        match self {
+            Trajectory::Cubic { tf, .. } | Trajectory::Quintic { tf, .. } => vec![*tf],
+            Trajectory::ViaPoints { times, .. } => times.clone(),
+        }
+    }
+
+    /// The first breakpoint that is not a whole number of steps h, if any.
+    #[must_use]
+    pub fn off_grid(&self, h: f64) -> Option<f64> {
+        self.breakpoints().into_iter().find(|t| {
+            let k = t / h;
+            (k - k.round()).abs() > 1e-9 * k.abs().max(1.0)
+        })
+    }
+
     /// When the motion ends [s].
     pub fn end_time(&self) -> f64 {
         match self {

@@ -168,3 +168,44 @@ fn a_csv_disturbance_replaces_the_default_td() {
     assert_eq!(metrics(&csv_only), metrics(&explicit_zero));
     assert_ne!(metrics(&csv_only), metrics(&default_td));
 }
+
+#[test]
+fn run_prints_its_setup_and_validates_steps() {
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "0.2"]);
+    assert!(ok, "{err}");
+    assert!(out.contains("arm paper_2link (2 joints), law computed torque, certified γ* = "), "{out}");
+    assert!(out.contains("study design/studies/paper.toml; T_d = [-10.0, 20.0] N m; friction none"), "{out}");
+    assert!(out.contains("attenuation ‖z‖₂/‖w‖₂ = "), "{out}");
+    // Small values keep their digits (computed torque without disturbance tracks to round-off).
+    let (ok, out, _) =
+        hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "0.2", "--td", "0,0"]);
+    assert!(ok);
+    let metrics = out.lines().find(|l| l.contains("max|e|")).unwrap();
+    assert!(!metrics.contains("max|e| [0,") && metrics.contains("e-"), "{metrics}");
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--step", "-1"]);
+    assert!(!ok);
+    assert!(err.contains("error: --step: must be finite and > 0 [s], got -1"), "{err}");
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--step", "3e-4"]);
+    assert!(!ok);
+    assert!(
+        err.contains("--step: RK4 needs the trajectory's breakpoint t = 1 s to be a whole number of steps"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_closed_stdout_ends_quietly() {
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hinfgen"))
+        .args(["run", "--arm", "paper_2link", "--horizon", "0.1"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // like `| head -0`: the reader is gone before the first line
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
