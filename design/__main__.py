@@ -59,15 +59,16 @@ def check_type_names(arms: list[Path], out: Path) -> None:
 
 
 def write_atomically(out: Path, files: dict[str, str]) -> None:
+    """Stage every file beside its target, then rename them all; staged files never stay behind."""
     out.mkdir(parents=True, exist_ok=True)
     staged = []
     try:
         for name, text in files.items():
             fd, tmp = tempfile.mkstemp(prefix=f".{name}.", dir=out)
+            staged.append((tmp, out / name))  # on the cleanup list before anything can fail
             with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
                 fh.write(text)
             os.chmod(tmp, 0o644)
-            staged.append((tmp, out / name))
         for tmp, final in staged:
             os.replace(tmp, final)
     finally:
@@ -129,7 +130,15 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     if args.command == "summary":
-        doc = json.loads(args.ir_file.read_text(encoding="utf-8"))
+        try:
+            doc = json.loads(args.ir_file.read_text(encoding="utf-8"))
+            doc["arm"]["name"], doc["constants"]["p"], doc["functions"]  # noqa: B018 (the keys summary reads)
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError) as err:
+            print(
+                f"error: {args.ir_file}: not a readable IR file ({type(err).__name__}: {err}); run `make design`",
+                file=sys.stderr,
+            )
+            return 1
         print_summary(
             {
                 "name": doc["arm"]["name"],
@@ -154,7 +163,14 @@ def main(argv: list[str] | None = None) -> int:
     try:
         check_type_names(args.arms, args.out)
         for path in args.arms:
-            files, summary = render(path, with_reference=not args.no_reference, samples=args.samples)
+            try:
+                files, summary = render(path, with_reference=not args.no_reference, samples=args.samples)
+            except ir.IRError as err:  # from the graph, which does not know the file
+                raise config.ConfigError(
+                    f"{path}: links, controller: {err} (are the masses and gains in range?)"
+                ) from None
+            except ArithmeticError as err:
+                raise config.ConfigError(f"{path}: controller.kp, controller.kv, controller.q: {err}") from None
             clash = set(files) & set(all_files)
             if clash:
                 raise config.ConfigError(f"{path}: name: another arm file already uses this name ({sorted(clash)[0]})")
@@ -167,7 +183,11 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.check:
         return report_stale(args.out, all_files, "make design")
-    write_atomically(args.out, all_files)
+    try:
+        write_atomically(args.out, all_files)
+    except OSError as err:
+        print(f"error: {args.out}: cannot write the IR: {err.strerror or err}; nothing was changed", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -117,7 +117,12 @@ class _Ctx:
     def number(self, value: Any, field: str, unit: str) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.fail(field, f"must be a number {unit}, got {_type_name(value)}")
-        x = float(value)
+        try:
+            x = float(value)
+        except OverflowError:
+            raise self.fail(
+                field, f"must be a finite number {unit}, got an integer of {len(str(value))} digits"
+            ) from None
         if not math.isfinite(x):
             raise self.fail(field, f"must be finite {unit}, got {x}")
         return x
@@ -182,6 +187,15 @@ def _type_name(value: Any) -> str:
     return {bool: "a boolean", str: "a string", list: "a list", dict: "a table"}.get(type(value), type(value).__name__)
 
 
+def _with_line(message: str, text: str) -> str:
+    """tomllib's message with the offending line quoted, so that e.g. a duplicated key is named."""
+    m = re.search(r"at line (\d+), column \d+", message)
+    lines = text.splitlines()
+    if m is None or not 1 <= int(m.group(1)) <= len(lines):
+        return message
+    return f"{message}: `{lines[int(m.group(1)) - 1].strip()}`"
+
+
 def type_name(name: str) -> str:
     """The arm's Rust type name, as codegen forms it: `paper_2link` -> `Paper2link`."""
     return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
@@ -202,7 +216,7 @@ def load(path: str | Path) -> ArmConfig:
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
-        raise ConfigError(f"{source}: not valid TOML: {err}") from None
+        raise ConfigError(f"{source}: not valid TOML: {_with_line(str(err), text)}") from None
     return parse(doc, source)
 
 

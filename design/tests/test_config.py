@@ -198,3 +198,26 @@ def test_arm_file_not_utf8(tmp_path):
     with pytest.raises(ConfigError) as e:
         config.load(path)
     assert str(e.value) == f"{path}: not valid UTF-8 at byte offset 13"
+
+
+def test_integer_too_large_for_a_float(paper_doc):
+    paper_doc["links"][0]["mass"] = 10**400
+    assert err(paper_doc) == f"{SRC}: links[0].mass: must be a finite number [kg], got an integer of 401 digits"
+
+
+def test_duplicated_key_is_quoted(tmp_path):
+    path = tmp_path / "paper_2link.toml"
+    text = (ARMS / "paper_2link.toml").read_text().replace("mass = 10.0", "mass = 10.0\nmass = 11.0", 1)
+    path.write_text(text)
+    with pytest.raises(ConfigError) as e:
+        config.load(path)
+    assert str(e.value).startswith(f"{path}: not valid TOML: ")
+    assert "(at line 12, column 12): `mass = 11.0" in str(e.value), str(e.value)
+
+
+def test_com_beyond_the_link_is_allowed(paper_doc):
+    # A centre of mass past the next joint is physical (a tool or counterweight overhang); the
+    # derivation and its checks hold for it, so it is accepted, not silently clipped.
+    paper_doc["links"][1]["com"] = 5.0
+    cfg = config.parse(paper_doc, SRC)
+    assert cfg.links[1].com == 5.0 > cfg.links[1].length

@@ -135,3 +135,35 @@ def test_names_meeting_after_case_conversion_are_refused_before_writing(tmp_path
         in r.stderr
     )
     assert not out.exists() or not list(out.iterdir())
+
+
+def test_summary_of_a_truncated_ir_is_one_line(tmp_path):
+    bad = tmp_path / "paper_2link.json"
+    bad.write_text((ROOT / "design/ir/paper_2link.json").read_text()[:1000])
+    r = subprocess.run([sys.executable, "-m", "design", "summary", str(bad)], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 1
+    assert r.stderr.startswith(f"error: {bad}: not a readable IR file (JSONDecodeError"), r.stderr
+    assert r.stderr.count("\n") == 1
+
+
+def test_output_folder_that_is_a_file(tmp_path):
+    out = tmp_path / "out"
+    out.write_text("")
+    r = build(out, "0", "design/arms/paper_2link.toml")
+    assert r.returncode == 1
+    assert r.stderr.startswith(f"error: {out}: cannot write the IR: "), r.stderr
+    assert "nothing was changed" in r.stderr
+
+
+def test_masses_out_of_range_name_the_file(tmp_path):
+    bad = tmp_path / "huge.toml"
+    bad.write_text(
+        (ROOT / "design/arms/paper_2link.toml")
+        .read_text()
+        .replace('name = "paper_2link"', 'name = "huge"')
+        .replace("mass = 10.0", "mass = 1e308", 1)
+    )
+    r = build(tmp_path / "out", "0", str(bad))
+    assert r.returncode == 1
+    assert r.stderr.startswith(f"error: {bad}: "), r.stderr
+    assert "Traceback" not in r.stderr
