@@ -42,7 +42,7 @@ TOP_KEYS = {"name", "angles", "gravity", "links", "controller", "hinf"}
 HINF_KEYS = {"mode", "target_gamma", "r_min", "q_scale_min", "q_scale_max", "grid", "starts", "seed"}
 HINF_MODES = ("fixed_r", "target_gamma", "optimal_q_scale")
 GRAVITY_KEYS = {"magnitude", "reference"}
-LINK_KEYS = {"mass", "length", "com", "inertia"}
+LINK_KEYS = {"mass", "length", "com", "inertia", "effort"}
 CONTROLLER_KEYS = {"kp", "kv", "q", "w", "r"}
 
 
@@ -58,6 +58,7 @@ class Link:
     length: float  # [m]
     com: float  # [m] distance of the centre of mass from the link's joint, along the link
     inertia: float  # [kg m^2] about the centre of mass, perpendicular to the plane
+    effort: float | None = None  # [N m] torque limit of the link's joint; None: unlimited
 
 
 @dataclass(frozen=True)
@@ -265,6 +266,7 @@ def parse(doc: dict[str, Any], source: str) -> ArmConfig:
                 length=length,
                 com=com,
                 inertia=ctx.nonnegative(ldoc.get("inertia", 0.0), f"{f}.inertia", "[kg m^2]"),
+                effort=ctx.positive(ldoc["effort"], f"{f}.effort", "[N m]") if "effort" in ldoc else None,
             )
         )
     n = len(links)

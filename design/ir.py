@@ -20,7 +20,7 @@ from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec, Port
 from .hinf import Certificate
 from .model import angle_offset
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 
 # CasADi op code -> (stable name, arity). Only these appear in the IR; codegen prints each.
 UNARY = {
@@ -182,7 +182,16 @@ def build_ir(design: Design, source: str) -> dict[str, Any]:
                 {"name": name, "unit": unit, "doc": doc, "nominal": [_float(getattr(lk, name)) for lk in cfg.links]}
                 for name, unit, doc in PARAM_PORTS
             ],
-            "links": [{"mass": lk.mass, "length": lk.length, "com": lk.com, "inertia": lk.inertia} for lk in cfg.links],
+            "links": [
+                {
+                    "mass": lk.mass,
+                    "length": lk.length,
+                    "com": lk.com,
+                    "inertia": lk.inertia,
+                    "effort": None if lk.effort is None else _float(lk.effort),
+                }
+                for lk in cfg.links
+            ],
         },
         "constants": {
             "kp": _matrix(ctl.kp),

@@ -107,7 +107,12 @@ def render(design: Design) -> str:
         "",
         f"β* is attained at q = ({where}) rad, found by {how}. Units of γ: (rad, rad/s) of error per N·m of "
         "disturbance. The certificate holds for every q when the plant has the controller's M, C and G, "
-        "w ∈ L2 and the initial error is zero.",
+        "w ∈ L2, the initial error is zero and no joint torque saturates"
+        + (
+            f" (the arm file limits the joints to {', '.join(_effort(lk.effort) for lk in design.config.links)} N·m)."
+            if any(lk.effort is not None for lk in design.config.links)
+            else " (the arm file sets no torque limits)."
+        ),
         "",
         "## Gain K(q) = (1/r) M(q)⁻¹ P₂ (u = K(q) x, x = [e; ė])",
         "",
@@ -128,6 +133,10 @@ def render(design: Design) -> str:
         "",
     ]
     return "\n".join(lines)
+
+
+def _effort(limit: float | None) -> str:
+    return "∞" if limit is None else _fmt(limit)
 
 
 def _is_diag(m: np.ndarray) -> bool:

@@ -276,6 +276,7 @@ impl ArmVisitor for RunJob {
             friction,
             disturbances,
             plant: A::NOMINAL,
+            effort: A::EFFORT,
             initial_error: [0.0; N],
             horizon: a.horizon,
             integrator,

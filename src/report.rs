@@ -310,7 +310,30 @@ fn markdown<A: Arm<N>, const N: usize>(
         The LuGre misprint is read as the standard model, as in ../shared/design/paper-notes.md.\n"
     );
 
+    if A::EFFORT.iter().any(|e| e.is_finite()) {
+        let _ = writeln!(s, "## Torque limits\n");
+        let limits: Vec<String> = A::EFFORT.iter().map(|e| format!("{e} N·m")).collect();
+        let _ = writeln!(
+            s,
+            "The commanded torque is saturated at the arm file's effort limits ({}). Share of the samples at the limit, per joint:\n",
+            limits.join(", ")
+        );
+        let head: Vec<String> = (1..=N).map(|j| format!("joint {j}")).collect();
+        let _ = writeln!(s, "| controller | case | {} |", head.join(" | "));
+        let _ = writeln!(s, "|---|---|{}", "---|".repeat(N));
+        for r in runs {
+            let cells: Vec<String> = r.run.metrics.saturated.iter().map(|f| format!("{:.1} %", 100.0 * f)).collect();
+            let _ = writeln!(s, "| {} | {} | {} |", r.controller.label, r.case.label, cells.join(" | "));
+        }
+        let _ = writeln!(s);
+    }
+
     let _ = writeln!(s, "## The certificate against the simulation\n");
+    let _ = writeln!(
+        s,
+        "The certificate assumes the plant is the controller's model and that no torque saturates: a run that \
+        hits an effort limit is outside what γ* promises.\n"
+    );
     let _ = writeln!(
         s,
         "Battery of {} disturbance signals per law (constants, steps, sinusoids 0.3–10 Hz, chirps, seeded random signals, \

@@ -64,6 +64,9 @@ pub struct Scenario<const N: usize> {
     pub disturbances: Vec<Signal<N>>,
     /// The plant's physical parameters (`Arm::NOMINAL` for a perfect model).
     pub plant: Params<N>,
+    /// Torque limits of the actuators [N m] (`Arm::EFFORT`); the commanded torque is saturated
+    /// at ±effort before it reaches the plant. Infinite: no limit.
+    pub effort: [f64; N],
     /// Initial tracking error e(0) = q_ref(0) − q(0) [rad]; the plant starts at rest.
     pub initial_error: [f64; N],
     /// Final time [s].
@@ -89,7 +92,7 @@ pub struct Sample<const N: usize> {
     pub e: [f64; N],
     /// Velocity error q̇_ref − q̇ [rad/s].
     pub ed: [f64; N],
-    /// Applied torque, computed torque plus u [N m].
+    /// Applied torque: computed torque plus u, saturated at the scenario's effort [N m].
     pub tau: [f64; N],
     /// H∞ auxiliary input, zero under computed torque [N m].
     pub u: [f64; N],
@@ -110,6 +113,8 @@ pub struct Metrics<const N: usize> {
     pub rms_e: [f64; N],
     /// max |τ| over the samples [N m].
     pub peak_tau: [f64; N],
+    /// Fraction of the samples at which the joint's torque was saturated at its effort limit.
+    pub saturated: [f64; N],
     /// ‖z‖₂ = sqrt(∫ |z|² dt).
     pub z_l2: f64,
     /// ‖w‖₂ = sqrt(∫ |w|² dt).
@@ -233,16 +238,21 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
     fn command_for(&self, r: &crate::trajectory::Reference<N>, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
         let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd);
         match self.s.law {
-            Law::ComputedTorque => Command { tau: tau_ctc, u: [0.0; N] },
+            Law::ComputedTorque => Command { tau: self.saturate(tau_ctc), u: [0.0; N] },
             Law::Hinf { r: weight } => {
                 let e: [f64; N] = core::array::from_fn(|i| r.q[i] - q[i]);
                 let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - qd[i]);
                 let scale = A::R / weight;
                 let aux = A::hinf_auxiliary(q, &e, &ed);
                 let u: [f64; N] = core::array::from_fn(|i| scale * aux[i]);
-                Command { tau: core::array::from_fn(|i| tau_ctc[i] + u[i]), u }
+                Command { tau: self.saturate(core::array::from_fn(|i| tau_ctc[i] + u[i])), u }
             }
         }
+    }
+
+    /// The torque the actuators deliver: the command clamped to ±effort per joint.
+    fn saturate(&self, tau: [f64; N]) -> [f64; N] {
+        core::array::from_fn(|i| tau[i].clamp(-self.s.effort[i], self.s.effort[i]))
     }
 
     fn weight(&self) -> f64 {
@@ -466,10 +476,10 @@ pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<N>) -> Result<Run<N>, Si
             }
         }
     }
-    Ok(Run { metrics: metrics(&samples, &x, s.horizon), samples, steps })
+    Ok(Run { metrics: metrics(&samples, &x, s.horizon, &s.effort), samples, steps })
 }
 
-fn metrics<const N: usize>(samples: &[Sample<N>], x: &X<N>, horizon: f64) -> Metrics<N> {
+fn metrics<const N: usize>(samples: &[Sample<N>], x: &X<N>, horizon: f64, effort: &[f64; N]) -> Metrics<N> {
     let max = |f: &dyn Fn(&Sample<N>, usize) -> f64| -> [f64; N] {
         core::array::from_fn(|i| samples.iter().map(|s| f(s, i).abs()).fold(0.0, f64::max))
     };
@@ -479,6 +489,10 @@ fn metrics<const N: usize>(samples: &[Sample<N>], x: &X<N>, horizon: f64) -> Met
         l2_e: core::array::from_fn(|i| x.je[i].max(0.0).sqrt()),
         rms_e: core::array::from_fn(|i| (x.je[i].max(0.0) / horizon).sqrt()),
         peak_tau: max(&|s, i| s.tau[i]),
+        saturated: core::array::from_fn(|i| {
+            let at_limit = samples.iter().filter(|s| s.tau[i].abs() >= effort[i]).count();
+            at_limit as f64 / samples.len().max(1) as f64
+        }),
         z_l2: x.jz.max(0.0).sqrt(),
         w_l2: x.jw.max(0.0).sqrt(),
     }

@@ -49,6 +49,7 @@ fn paper_run(law: Law, w: Signal<2>) -> (f64, f64) {
         friction: [Friction::None; 2],
         disturbances: vec![w],
         plant: Paper::NOMINAL,
+        effort: Paper::EFFORT,
         initial_error: [0.0; 2],
         horizon: 2.0,
         integrator: Integrator::Rk4 { h: 1e-4 },

@@ -125,6 +125,7 @@ fn scenario(integrator: Integrator) -> Scenario<2> {
         friction: [Friction::None; 2],
         disturbances: vec![Signal::Sinusoid { amplitude: [10.0, -20.0], frequency: 1.0, phase: 0.0 }],
         plant: Paper::NOMINAL,
+        effort: Paper::EFFORT,
         initial_error: [0.01, -0.02],
         horizon: 1.5,
         integrator,
@@ -203,4 +204,22 @@ fn plant_mismatch_changes_the_run() {
     let heavy = simulate::<Paper, 2>(&s).unwrap();
     assert!(exact.metrics.max_e[1] < 1e-9, "exact model: {:e}", exact.metrics.max_e[1]);
     assert!(heavy.metrics.max_e[1] > 1e-3, "payload: {:e}", heavy.metrics.max_e[1]);
+}
+
+#[test]
+fn torque_is_saturated_at_the_effort_limits() {
+    // The paper arm sets no limits: nothing saturates.
+    assert!(Paper::EFFORT.iter().all(|e| e.is_infinite()));
+    let free = simulate::<Paper, 2>(&scenario(Integrator::Rk4 { h: 1e-4 })).unwrap();
+    assert_eq!(free.metrics.saturated, [0.0; 2]);
+    // Limits below the peak torques the run asks for: the applied torque stays within them,
+    // some samples sit at the limit, and tracking suffers.
+    let effort = [0.5 * free.metrics.peak_tau[0], 0.5 * free.metrics.peak_tau[1]];
+    let limited = simulate::<Paper, 2>(&Scenario { effort, ..scenario(Integrator::Rk4 { h: 1e-4 }) }).unwrap();
+    for s in &limited.samples {
+        assert!(s.tau[0].abs() <= effort[0] && s.tau[1].abs() <= effort[1], "{:?} exceeds {effort:?}", s.tau);
+    }
+    let saturated = limited.metrics.saturated;
+    assert!(saturated[0] > 0.0 && saturated.iter().all(|f| *f < 1.0), "{saturated:?}");
+    assert!(limited.metrics.max_e[0] > free.metrics.max_e[0]);
 }

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 /// The IR schema version this codegen understands.
-pub const SCHEMA_VERSION: u32 = 2;
+pub const SCHEMA_VERSION: u32 = 3;
 
 /// Everything that can be wrong with an IR file.
 #[derive(Debug, thiserror::Error)]
@@ -173,6 +173,8 @@ pub struct LinkInfo {
     pub com: f64,
     /// [kg m^2]
     pub inertia: f64,
+    /// Torque limit of the link's joint [N m]; `None` (null in the IR): unlimited.
+    pub effort: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -593,11 +595,12 @@ impl Validator<'_> {
                 && link.inertia.is_finite()
                 && link.inertia >= 0.0
                 && link.mass.is_finite()
-                && link.length.is_finite();
+                && link.length.is_finite()
+                && link.effort.is_none_or(|e| e.is_finite() && e > 0.0);
             if !ok {
                 return Err(self.err(
                     format!("arm.links[{i}]"),
-                    "mass and length must be finite and > 0, com and inertia finite and >= 0",
+                    "mass, length and effort (if given) must be finite and > 0, com and inertia finite and >= 0",
                 ));
             }
         }

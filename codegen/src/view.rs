@@ -649,6 +649,14 @@ pub fn module_view(
                 &p.nominal,
             ));
         }
+        let effort: Vec<String> =
+            arm.links.iter().map(|l| l.effort.map_or_else(|| "f64::INFINITY".to_owned(), f64_literal)).collect();
+        constants.push(ConstView {
+            doc: vec!["Torque limit of each joint (unit N m); infinite where the arm file sets none.".to_owned()],
+            name: "EFFORT".to_owned(),
+            ty: format!("[f64; {}]", arm.n),
+            value: format!("[{}]", effort.join(", ")),
+        });
         constants.push(ConstView {
             doc: vec!["Gravitational acceleration of the model (unit m/s^2).".to_owned()],
             name: "GRAVITY".to_owned(),

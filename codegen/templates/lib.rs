@@ -60,6 +60,8 @@ pub trait Arm<const N: usize> {
     const ANGLE_OFFSET: f64;
     /// Gravitational acceleration of the model [m/s²].
     const GRAVITY: f64;
+    /// Torque limit of each joint [N m]; infinite where the arm file sets none.
+    const EFFORT: [f64; N];
     /// Control weight r of the H-infinity law the generated `hinf_*` functions use.
     const R: f64;
     /// β* of the certificate (see ../shared/design/hinf.md).

@@ -25,6 +25,7 @@ impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
     const RELATIVE_ANGLES: bool = RELATIVE_ANGLES;
     const ANGLE_OFFSET: f64 = ANGLE_OFFSET;
     const GRAVITY: f64 = GRAVITY;
+    const EFFORT: [f64; {{ a.n }}] = EFFORT;
     const R: f64 = R;
     const BETA_STAR: f64 = BETA_STAR;
     const GAMMA_STAR: f64 = GAMMA_STAR;

@@ -261,3 +261,10 @@ fn arms_meeting_after_case_conversion() {
     assert_mentions(&err, &["both become the type Paper2link"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn effort_must_be_positive() {
+    let mut d = paper();
+    d["arm"]["links"][1]["effort"] = json!(-1.0);
+    assert_mentions(&error(&d), &["arm.links[1]", "effort (if given) must be finite and > 0"]);
+}

@@ -48,7 +48,7 @@ def test_missing_table(paper_doc):
 
 def test_unknown_key(paper_doc):
     paper_doc["links"][1]["colour"] = "red"
-    assert err(paper_doc) == f"{SRC}: links[1].colour: unknown key; allowed keys are com, inertia, length, mass"
+    assert err(paper_doc) == f"{SRC}: links[1].colour: unknown key; allowed keys are com, effort, inertia, length, mass"
 
 
 def test_unknown_top_level_key(paper_doc):
@@ -221,3 +221,11 @@ def test_com_beyond_the_link_is_allowed(paper_doc):
     paper_doc["links"][1]["com"] = 5.0
     cfg = config.parse(paper_doc, SRC)
     assert cfg.links[1].com == 5.0 > cfg.links[1].length
+
+
+def test_effort_limits(paper_doc):
+    paper_doc["links"][0]["effort"] = 2000.0
+    cfg = config.parse(paper_doc, SRC)
+    assert cfg.links[0].effort == 2000.0 and cfg.links[1].effort is None
+    paper_doc["links"][1]["effort"] = 0.0
+    assert err(paper_doc) == f"{SRC}: links[1].effort: must be > 0 [N m], got 0.0"
