@@ -90,6 +90,7 @@ $(GEN_STAMP): $(IR) $(CODEGEN) design/ir
 
 # Compile and test only the arms of ARM: the generated crate is built with just their features.
 iterate: generate ## with ARM=: compile that arm alone and run its cross-check and physics tests
+	@[ -n "$(ARM)" ] || { echo "make iterate: name the arm: make ARM=design/arms/<arm>.toml"; exit 2; }
 	$(CARGO) test --quiet --release -p hinfgen-check --test arms --no-default-features \
 	  --features $(subst $(space),$(comma),$(addprefix hinfgen-generated/,$(ARM_NAMES)))
 
