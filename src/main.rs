@@ -308,7 +308,10 @@ impl ArmVisitor for RunJob {
             a.step,
             a.horizon
         );
-        let run = sim::simulate::<A, N>(&s).map_err(|e| e.to_string())?;
+        let run = sim::simulate::<A, N>(&s).map_err(|e| match &a.disturbance_csv {
+            Some(csv) => format!("{e} (the disturbance includes {})", csv.display()),
+            None => e.to_string(),
+        })?;
         say!("{} {}: {}", A::NAME, a.friction.name(), study::metrics_line(&run.metrics, 6));
         say!("attenuation ‖z‖₂/‖w‖₂ = {:.6e} against γ* = {gamma:.6e}", run.metrics.attenuation());
         if let Some(n) = a.repeat {

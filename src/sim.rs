@@ -319,6 +319,13 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
             format!("|q| or |qd| exceeded {}", self.s.bound)
         };
         let cause = match (self.s.integrator, self.s.law) {
+            // A sampled loop that diverges is first of all sampled too slowly: the integrator
+            // step is at most the period, and the held command is what is stale.
+            _ if self.s.sample_period.is_some() => format!(
+                "the control period {} s is too long for this loop (the command is held between samples): \
+                 shorten the control period, or weaken the loop (lower gains, larger r)",
+                self.s.sample_period.unwrap_or_default()
+            ),
             (Integrator::Rk4 { h }, _) if h > 1e-3 => {
                 format!("the step h = {h} s is too large for this plant; try h <= 1e-3")
             }

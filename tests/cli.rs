@@ -209,3 +209,15 @@ fn a_closed_stdout_ends_quietly() {
     assert!(out.status.success(), "{err}");
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn a_divergence_under_a_csv_disturbance_names_the_csv() {
+    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-csvdiv", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let w = dir.join("huge.csv");
+    std::fs::write(&w, "t,w1,w2\n0,1e9,1e9\n1,1e9,1e9\n").unwrap();
+    let (ok, _, err) =
+        hinfgen(&["run", "--arm", "paper_2link", "--horizon", "1", "--disturbance-csv", w.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(err.contains(&format!("(the disturbance includes {})", w.display())), "{err}");
+}

@@ -223,3 +223,18 @@ fn torque_is_saturated_at_the_effort_limits() {
     assert!(saturated[0] > 0.0 && saturated.iter().all(|f| *f < 1.0), "{saturated:?}");
     assert!(limited.metrics.max_e[0] > free.metrics.max_e[0]);
 }
+
+#[test]
+fn a_diverging_sampled_loop_blames_the_control_period() {
+    // Computed torque with K_p = 100, K_v = 20 held over 0.25 s is unstable: the error grows
+    // by a factor each period.
+    let s = Scenario {
+        law: Law::ComputedTorque,
+        sample_period: Some(0.25),
+        horizon: 30.0,
+        ..scenario(Integrator::Rk4 { h: 1e-3 })
+    };
+    let err = simulate::<Paper, 2>(&s).unwrap_err().to_string();
+    assert!(err.contains("the control period 0.25 s is too long for this loop"), "{err}");
+    assert!(!err.contains("step h ="), "{err}");
+}
