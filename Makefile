@@ -31,7 +31,7 @@ ARM_NAMES := $(notdir $(basename $(ARMS)))
 IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 ALL_IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ALL_ARMS))
 # Exactly the files an arm's IR is derived from (tools/ and the fixture generator are not).
-DESIGN_SRC := $(addprefix design/,__init__.py __main__.py config.py control.py functions.py hinf.py ir.py \
+DESIGN_SRC := $(addprefix design/,__init__.py __main__.py config.py control.py functions.py hinf.py ir.py sampling.py \
   model.py reference.py report.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
 CODEGEN := target/release/hinfgen-codegen

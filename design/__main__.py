@@ -169,6 +169,10 @@ def main(argv: list[str] | None = None) -> int:
                 raise config.ConfigError(
                     f"{path}: links, controller: {err} (are the masses and gains in range?)"
                 ) from None
+            except FloatingPointError as err:
+                raise config.ConfigError(
+                    f"{path}: links, controller: {err} (are the masses and gains in range?)"
+                ) from None
             except ArithmeticError as err:
                 raise config.ConfigError(f"{path}: controller.kp, controller.kv, controller.q: {err}") from None
             clash = set(files) & set(all_files)

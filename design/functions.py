@@ -14,6 +14,7 @@ import numpy as np
 from . import control, hinf
 from .config import ArmConfig
 from .model import Dynamics, Params, derive, ldlt_solve
+from .sampling import Sampling, analyse
 
 
 @dataclass(frozen=True)
@@ -63,6 +64,7 @@ class Design:
     q: np.ndarray  # Lyapunov weight used (2n, 2n): the file's Q, scaled in mode "optimal_q_scale"
     p: np.ndarray  # Lyapunov matrix (2n, 2n)
     certificate: hinf.Certificate
+    sampling: Sampling  # what running the designed loop needs: rates, control period, RK4 step
     functions: list[FunctionSpec]
 
 
@@ -249,4 +251,6 @@ def build(cfg: ArmConfig) -> Design:
         cfg, symbolic, psyms, "_param", " The physical parameters are runtime arguments."
     )
     specs.extend(param_specs)
-    return Design(config=cfg, a=a, q=q_used, p=p, certificate=cert, functions=specs)
+    named = {s.function.name(): s.function for s in specs}
+    sampling = analyse(named["mass_matrix"], named["gravity"], ctl.kp, ctl.kv, p, cert.r, [cert.maximiser])
+    return Design(config=cfg, a=a, q=q_used, p=p, certificate=cert, sampling=sampling, functions=specs)

@@ -20,7 +20,7 @@ from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec, Port
 from .hinf import Certificate
 from .model import angle_offset
 
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 
 # CasADi op code -> (stable name, arity). Only these appear in the IR; codegen prints each.
 UNARY = {
@@ -202,6 +202,13 @@ def build_ir(design: Design, source: str) -> dict[str, Any]:
             "p": _matrix(design.p),
         },
         "certificate": certificate_ir(design.certificate),
+        "sampling": {
+            "fastest_rate": _float(design.sampling.fastest_rate),
+            "fastest_at": [_float(x) for x in design.sampling.fastest_at],
+            "max_period": _float(design.sampling.max_period),
+            "max_period_at": [_float(x) for x in design.sampling.max_period_at],
+            "rk4_step": _float(design.sampling.rk4_step),
+        },
         "functions": [function_ir(s) for s in design.functions],
     }
 

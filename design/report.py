@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import hinf
+from . import hinf, sampling
 from .functions import Design
 
 
@@ -30,6 +30,7 @@ def _samples(design: Design, problem: hinf.BetaProblem) -> np.ndarray:
 
 
 def render(design: Design) -> str:
+    s = design.sampling
     cfg, cert, p = design.config, design.certificate, design.p
     n, ctl = cfg.n, cfg.controller
     mass_matrix = next(s.function for s in design.functions if s.function.name() == "mass_matrix")
@@ -126,6 +127,22 @@ def render(design: Design) -> str:
         "",
         f"Peak auxiliary torque per unit error, sup_q ‖K(q)‖₂ over the sampled configurations: {_fmt(aux_peak)} "
         "N·m per (rad, rad/s).",
+        "",
+        "## Running the loop: rates, control period, integrator step",
+        "",
+        "From the error system with the H∞ law linearised at rest (design/sampling.py), over "
+        f"{sampling.CONFIGURATIONS} seeded configurations and β*'s maximiser:",
+        "",
+        "| quantity | value | at q [rad] |",
+        "|---|---|---|",
+        f"| fastest closed-loop rate | {_fmt(s.fastest_rate)} 1/s | ({', '.join(_fmt(x) for x in s.fastest_at)}) |",
+        f"| longest stable zero-order-hold control period | {_fmt(s.max_period)} s "
+        f"| ({', '.join(_fmt(x) for x in s.max_period_at)}) |",
+        f"| largest stable RK4 step for the simulation | {_fmt(s.rk4_step)} s | |",
+        "",
+        f"A digital controller must run faster than every {_fmt(s.max_period)} s (a rate above "
+        f"{_fmt(1.0 / s.max_period)} Hz) for the sampled loop to be stable at the worst configuration; "
+        "the certificate itself is for the continuous-time law.",
         "",
         "## Does the auxiliary term matter?",
         "",

@@ -238,3 +238,43 @@ fn a_diverging_sampled_loop_blames_the_control_period() {
     assert!(err.contains("the control period 0.25 s is too long for this loop"), "{err}");
     assert!(!err.contains("step h ="), "{err}");
 }
+
+/// Max |e| over the last tenth of a run held at the configuration that limits the control
+/// period, sampled at `factor` × MAX_CONTROL_PERIOD, relative to the initial error; `None` if it
+/// diverged.
+fn sampled_growth<A: hinfgen::Arm<N>, const N: usize>(factor: f64) -> Option<f64> {
+    let period = factor * A::MAX_CONTROL_PERIOD;
+    let q = A::MAX_CONTROL_PERIOD_AT;
+    let e0 = 1e-4;
+    let s = Scenario {
+        trajectory: Trajectory::Cubic { q0: q, qf: q, tf: 1.0 },
+        law: Law::Hinf { r: A::R },
+        friction: [Friction::None; N],
+        disturbances: vec![],
+        plant: A::NOMINAL,
+        effort: A::EFFORT,
+        initial_error: [e0; N],
+        horizon: 400.0 * period,
+        integrator: Integrator::Rk4 { h: period / 10.0 },
+        sample_period: Some(period),
+        bound: 1e3,
+    };
+    let run = simulate::<A, N>(&s).ok()?;
+    let tail = &run.samples[run.samples.len() * 9 / 10..];
+    let worst = tail.iter().flat_map(|s| s.e.iter()).fold(0.0_f64, |a, b| a.max(b.abs()));
+    Some(worst / e0)
+}
+
+/// The design's MAX_CONTROL_PERIOD is where the sampled loop turns unstable: stable at 0.9×,
+/// unstable at 1.5×, for the paper arm and for a light arm whose H∞ loop is fast.
+#[test]
+fn max_control_period_separates_stable_from_unstable() {
+    fn check<A: hinfgen::Arm<N>, const N: usize>() {
+        let stable = sampled_growth::<A, N>(0.9);
+        assert!(stable.is_some_and(|g| g < 1.0), "{}: at 0.9 T* the error grew by {stable:?}", A::NAME);
+        let unstable = sampled_growth::<A, N>(1.5);
+        assert!(unstable.is_none_or(|g| g > 10.0), "{}: at 1.5 T* the error grew by only {unstable:?}", A::NAME);
+    }
+    check::<Paper, 2>();
+    check::<hinfgen::arm::Planar3link, 3>();
+}

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 /// The IR schema version this codegen understands.
-pub const SCHEMA_VERSION: u32 = 3;
+pub const SCHEMA_VERSION: u32 = 4;
 
 /// Everything that can be wrong with an IR file.
 #[derive(Debug, thiserror::Error)]
@@ -38,7 +38,25 @@ struct RawIr {
     arm: Option<ArmInfo>,
     constants: Option<RawConstants>,
     certificate: Option<Certificate>,
+    sampling: Option<Sampling>,
     functions: Vec<RawFunction>,
+}
+
+/// What running the designed loop needs (design/sampling.py): its fastest closed-loop rate, the
+/// longest stable zero-order-hold control period, and the RK4 step that keeps it stable.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sampling {
+    /// Largest |eigenvalue| of the linearised error system with the H∞ law, over q [1/s].
+    pub fastest_rate: f64,
+    /// Where it is attained [rad].
+    pub fastest_at: Vec<f64>,
+    /// The longest stable zero-order-hold control period [s].
+    pub max_period: f64,
+    /// The configuration that limits it [rad].
+    pub max_period_at: Vec<f64>,
+    /// The largest RK4 step that keeps the fastest mode stable [s].
+    pub rk4_step: f64,
 }
 
 /// The global H∞ certificate computed by design/ (see ../shared/design/hinf.md).
@@ -425,6 +443,8 @@ pub struct Ir {
     pub arm: Option<ArmInfo>,
     pub constants: Option<Constants>,
     pub certificate: Option<Certificate>,
+    /// What running the designed loop needs; present exactly for arm IR.
+    pub sampling: Option<Sampling>,
     pub functions: Vec<Function>,
 }
 
@@ -518,6 +538,11 @@ impl Validator<'_> {
             (None, None) => None,
             _ => return Err(self.err("certificate", "present exactly when `arm` is present")),
         };
+        let sampling = match (raw.sampling, &raw.arm) {
+            (Some(s), Some(arm)) => Some(self.sampling(s, arm.n)?),
+            (None, None) => None,
+            _ => return Err(self.err("sampling", "present exactly when `arm` is present")),
+        };
         let mut names = BTreeSet::new();
         let mut functions = Vec::with_capacity(raw.functions.len());
         for (i, f) in raw.functions.into_iter().enumerate() {
@@ -536,8 +561,23 @@ impl Validator<'_> {
             arm: raw.arm,
             constants,
             certificate,
+            sampling,
             functions,
         })
+    }
+
+    fn sampling(&self, s: Sampling, n: usize) -> Result<Sampling, IrError> {
+        for (name, x) in [("fastest_rate", s.fastest_rate), ("max_period", s.max_period), ("rk4_step", s.rk4_step)] {
+            if !(x.is_finite() && x > 0.0) {
+                return Err(self.err(format!("sampling.{name}"), format!("must be finite and > 0, got {x}")));
+            }
+        }
+        for (name, q) in [("fastest_at", &s.fastest_at), ("max_period_at", &s.max_period_at)] {
+            if q.len() != n || q.iter().any(|x| !x.is_finite()) {
+                return Err(self.err(format!("sampling.{name}"), format!("must be {n} finite angles")));
+            }
+        }
+        Ok(s)
     }
 
     fn certificate(&self, c: Certificate, n: usize) -> Result<Certificate, IrError> {

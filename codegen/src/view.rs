@@ -601,6 +601,33 @@ fn certificate_constants(c: &crate::ir::Certificate) -> Vec<ConstView> {
     ]
 }
 
+fn sampling_constants(s: &crate::ir::Sampling) -> Vec<ConstView> {
+    vec![
+        scalar_const(
+            vec![
+                "Fastest rate of the linearised error system with the H-infinity law, max over the sampled q (unit 1/s)."
+                    .to_owned(),
+            ],
+            "FASTEST_RATE",
+            s.fastest_rate,
+        ),
+        scalar_const(
+            vec![
+                "The longest zero-order-hold control period for which the sampled error system is stable at".to_owned(),
+                "every sampled configuration (unit s). Sampling slower than this makes the loop unstable.".to_owned(),
+            ],
+            "MAX_CONTROL_PERIOD",
+            s.max_period,
+        ),
+        vector_const("The configuration that limits MAX_CONTROL_PERIOD (unit rad).", "MAX_CONTROL_PERIOD_AT", &s.max_period_at),
+        scalar_const(
+            vec!["The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.".to_owned()],
+            "RK4_STEP_MAX",
+            s.rk4_step,
+        ),
+    ]
+}
+
 /// The view of a whole module. `display_path` is the IR file as the banner names it.
 pub fn module_view(
     ir: &Ir,
@@ -683,6 +710,9 @@ pub fn module_view(
         });
         constants.extend(controller_constants(c));
         constants.extend(certificate_constants(cert));
+        if let Some(s) = &ir.sampling {
+            constants.extend(sampling_constants(s));
+        }
     }
     let arm = match (&ir.arm, interface) {
         (Some(a), Some(i)) => Some(arm_impl_view(ir, i, &camel_case(&a.name))),

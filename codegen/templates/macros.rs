@@ -30,6 +30,8 @@ impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
     const BETA_STAR: f64 = BETA_STAR;
     const GAMMA_STAR: f64 = GAMMA_STAR;
     const GAMMA_CTC_STAR: f64 = GAMMA_CTC_STAR;
+    const MAX_CONTROL_PERIOD: f64 = MAX_CONTROL_PERIOD;
+    const MAX_CONTROL_PERIOD_AT: [f64; {{ a.n }}] = MAX_CONTROL_PERIOD_AT;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
 
     fn weighted_error_sq(e: &[f64; {{ a.n }}], ed: &[f64; {{ a.n }}]) -> f64 {

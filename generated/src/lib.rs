@@ -95,6 +95,10 @@ pub trait Arm<const N: usize> {
     const GAMMA_STAR: f64;
     /// Certified L2 gain of computed torque alone.
     const GAMMA_CTC_STAR: f64;
+    /// The longest stable zero-order-hold control period of the designed loop [s].
+    const MAX_CONTROL_PERIOD: f64;
+    /// The configuration that limits it [rad].
+    const MAX_CONTROL_PERIOD_AT: [f64; N];
     /// Every function, callable by name.
     const FUNCTIONS: &'static [Function];
     /// |W x|² with x = [e; ė] and the arm's performance weight W.
