@@ -39,7 +39,7 @@ RESERVED_MODULES = frozenset({"lib", "flat", "core", "std", "alloc", "libm"})
 RESERVED_TYPES = frozenset({"Arm", "Params", "Function"})
 
 TOP_KEYS = {"name", "angles", "gravity", "links", "controller", "hinf"}
-HINF_KEYS = {"mode", "target_gamma", "r_min", "q_scale_min", "q_scale_max", "grid", "starts", "seed"}
+HINF_KEYS = {"mode", "target_gamma", "r_min", "q_scale_min", "q_scale_max", "grid", "starts", "seed", "control_period"}
 HINF_MODES = ("fixed_r", "target_gamma", "optimal_q_scale")
 GRAVITY_KEYS = {"magnitude", "reference"}
 LINK_KEYS = {"mass", "length", "com", "inertia", "effort"}
@@ -333,4 +333,6 @@ def _hinf(ctx: _Ctx, hdoc: Any, r_given: bool, n: int) -> HinfSettings:
         kw["starts"] = ctx.integer(hdoc["starts"], "hinf.starts", 1)
     if "seed" in hdoc:
         kw["seed"] = ctx.integer(hdoc["seed"], "hinf.seed", 0)
+    if "control_period" in hdoc:
+        kw["control_period"] = ctx.positive(hdoc["control_period"], "hinf.control_period", "[s]")
     return HinfSettings(**kw)

@@ -6,6 +6,7 @@ units and docs given here become the Rust doc comments.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import casadi as ca
@@ -163,6 +164,40 @@ def _dynamics_functions(
     return v, dyn
 
 
+def check_control_period(
+    cfg: ArmConfig, cert: hinf.Certificate, designed: Sampling, at: Callable[[float], Sampling]
+) -> None:
+    """Refuse a design whose sampled loop is unstable at `[hinf] control_period`; for a target γ,
+    state the best γ* achievable at that period (the loop slows down as r grows, so the smallest
+    r whose longest stable period reaches it gives the best γ*)."""
+    period = cfg.hinf.control_period
+    if period is None or designed.max_period >= period:
+        return
+    src, limit = cfg.source, designed.max_period
+    if cfg.hinf.mode != "target_gamma":
+        raise hinf.DesignError(
+            f"{src}: hinf.control_period: the designed loop (r = {cert.r:.6g}) is stable only for control periods "
+            f"<= {limit:.6g} s, not {period:.6g} s; increase controller.r, lower the gains or sample faster"
+        )
+    lo, hi = cert.r, cert.r
+    while at(hi).max_period < period:
+        lo, hi = hi, hi * 10.0
+        if hi > 1e12 * cert.r:
+            raise hinf.DesignError(
+                f"{src}: hinf.control_period: {period:.6g} s is too long even for computed torque alone with these "
+                "gains; lower controller.kp and controller.kv or sample faster"
+            )
+    for _ in range(40):  # bisection in log r
+        mid = float(np.sqrt(lo * hi))
+        lo, hi = (lo, mid) if at(mid).max_period >= period else (mid, hi)
+    best = hinf.gamma_star(hi, cert.beta_star)
+    raise hinf.DesignError(
+        f"{src}: hinf.target_gamma, hinf.control_period: γ = {cfg.hinf.target_gamma:.6g} needs r = {cert.r:.6g}, "
+        f"whose sampled loop is stable only for control periods <= {limit:.6g} s, not {period:.6g} s. The best "
+        f"achievable at {period:.6g} s is γ* = {best:.6g} (r = {hi:.6g})"
+    )
+
+
 def build(cfg: ArmConfig) -> Design:
     """Derive the arm's dynamics and controllers as named casadi.Functions."""
     n = cfg.n
@@ -252,5 +287,11 @@ def build(cfg: ArmConfig) -> Design:
     )
     specs.extend(param_specs)
     named = {s.function.name(): s.function for s in specs}
-    sampling = analyse(named["mass_matrix"], named["gravity"], ctl.kp, ctl.kv, p, cert.r, [cert.maximiser])
+
+    def at(r: float) -> Sampling:
+        return analyse(named["mass_matrix"], named["gravity"], ctl.kp, ctl.kv, p, r, [cert.maximiser])
+
+    sampling = at(cert.r)
+    if cfg.hinf.control_period is not None:
+        check_control_period(cfg, cert, sampling, at)
     return Design(config=cfg, a=a, q=q_used, p=p, certificate=cert, sampling=sampling, functions=specs)

@@ -41,6 +41,7 @@ class HinfSettings:
     grid: int | None = None  # points per free angle, n <= 3 (default by n)
     starts: int = DEFAULT_STARTS  # IPOPT starts, n > 3
     seed: int = 1
+    control_period: float | None = None  # [s] the digital controller's period the design must allow
 
 
 @dataclass

@@ -6,6 +6,8 @@ import pytest
 from design import config, functions, hinf
 from design.hinf import DesignError
 
+from .conftest import ROOT
+
 RNG = np.random.default_rng(3)
 
 
@@ -137,3 +139,43 @@ def test_grid_is_for_small_arms_only():
     doc["hinf"] = {"grid": 100}
     with pytest.raises(config.ConfigError, match=r"hinf.grid: only used for n <= 3 \(this arm has n = 6\)"):
         config.parse(doc, "planar_6link.toml")
+
+
+def _paper_with(hinf_table):
+    import copy
+    import tomllib
+
+    doc = tomllib.loads((ROOT / "design/arms/paper_2link.toml").read_text())
+    doc = copy.deepcopy(doc)
+    doc["hinf"] = hinf_table
+    return config.parse(doc, "design/arms/paper_2link.toml")
+
+
+def test_control_period_within_the_limit_is_accepted():
+    d = functions.build(_paper_with({"control_period": 0.05}))
+    assert d.sampling.max_period >= 0.05
+
+
+def test_control_period_beyond_the_limit_is_an_error():
+    with pytest.raises(hinf.DesignError) as e:
+        functions.build(_paper_with({"control_period": 0.2}))
+    msg = str(e.value)
+    assert msg.startswith("design/arms/paper_2link.toml: hinf.control_period: the designed loop (r = 1) is stable only")
+    assert "not 0.2 s" in msg
+
+
+def test_target_gamma_infeasible_at_the_period_states_the_best_gamma():
+    with pytest.raises(hinf.DesignError) as e:
+        functions.build(_paper_with({"mode": "target_gamma", "target_gamma": 1e-3, "control_period": 0.01}))
+    msg = str(e.value)
+    assert "hinf.target_gamma, hinf.control_period: γ = 0.001 needs r = " in msg
+    best = float(msg.split("γ* = ")[1].split(" ")[0])
+    r_best = float(msg.split("(r = ")[1].rstrip(")"))
+    assert 1e-3 < best < d_ctc_gamma()
+    # The stated r is the smallest whose sampled loop allows the period, and it certifies the stated γ*.
+    d = functions.build(_paper_with({"control_period": 0.01}))
+    assert abs(hinf.gamma_star(r_best, d.certificate.beta_star) - best) <= 1e-5 * best
+
+
+def d_ctc_gamma() -> float:
+    return functions.build(_paper_with({})).certificate.gamma_ctc_star
