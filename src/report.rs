@@ -121,10 +121,11 @@ pub fn write<A: Arm<N>, const N: usize>(
         sim::write_csv(&rows, &mut f).map_err(|e| io(e, &p))?;
     }
 
-    // Figures 1–2: trajectories; then per controller e and ė per joint, all cases overlaid.
+    // Figures 1..N: the trajectory of every joint; then per controller e and ė of every joint,
+    // all cases overlaid (for the paper's two-link arm, the paper's Figures 1–10).
     let mut figs = Vec::new();
     let first = &runs[0];
-    for j in 0..N.min(2) {
+    for j in 0..N {
         let stem = format!("fig{}_trajectory_q{}", j + 1, j + 1);
         let series = vec![
             Series { label: "q_ref".into(), points: trace(&first.run.samples, |s| s.q_ref[j]) },
@@ -143,11 +144,11 @@ pub fn write<A: Arm<N>, const N: usize>(
         )?;
         figs.push(stem);
     }
-    let mut number = 3;
+    let mut number = N + 1;
     for c in &study.file.controllers {
         let mine: Vec<&RunResult<N>> = runs.iter().filter(|r| r.controller.name == c.name).collect();
         for (what, unit, get) in [("tracking error", "rad", 0usize), ("velocity error", "rad/s", 1)] {
-            for j in 0..N.min(2) {
+            for j in 0..N {
                 let stem = format!("fig{number}_{}_{}_joint{}", c.name, if get == 0 { "e" } else { "ed" }, j + 1);
                 let series: Vec<Series> = mine
                     .iter()

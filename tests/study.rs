@@ -108,3 +108,48 @@ fn battery_planar_3link() {
     // about 1e5 /s at r = 1, so RK4 needs h well below 1e-4 s here.
     check_battery::<hinfgen::arm::Planar3link, 3>(&tr, [5.0, -3.0, 2.0], &[1.0, 100.0], 1e-5, None);
 }
+
+/// A study of a three-link arm gets figures for every joint, not just the first two.
+#[test]
+fn every_joint_gets_its_figures() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.toml")).unwrap();
+    let three = text
+        .replace("arm = \"paper_2link\"", "arm = \"planar_3link\"")
+        .replace("horizon = 2.0 ", "horizon = 0.2 ")
+        .replace("q0_deg = [10.0, 15.0]", "q0_deg = [10.0, 15.0, 5.0]")
+        .replace("qf_deg = [75.0, 65.0]", "qf_deg = [20.0, 25.0, 15.0]")
+        .replace("tf = 1.0 ", "tf = 0.1 ")
+        .replace("td = [-10.0, 20.0]", "td = [-1.0, 2.0, 0.5]")
+        .replace("step = 1e-4 ", "step = 1e-5 ")
+        .replace("norm_sampling = 1e-3 ", "norm_sampling = 1e-4 ")
+        .replace("sigma0 = [1.0, 1.2]", "sigma0 = [1.0, 1.2, 1.0]")
+        .replace("sigma1 = [1.0, 1.0]", "sigma1 = [1.0, 1.0, 1.0]")
+        .replace("sigma2 = [1.0, 1.0]", "sigma2 = [1.0, 1.0, 1.0]")
+        .replace("fc = [5.0, 1.0]", "fc = [5.0, 1.0, 1.0]")
+        .replace("fs = [1.0, 1.0]", "fs = [1.0, 1.0, 1.0]")
+        .replace("vs = [0.01, 0.01]", "vs = [0.01, 0.01, 0.01]");
+    let doc: hinfgen::study::StudyFile = toml::from_str(&three).expect("a valid study");
+    // r = 1e-6 would need a far smaller step on this light arm: computed torque and r = 1 suffice.
+    let controllers = doc.controllers.iter().filter(|c| c.name != "hinf_designed").cloned().collect();
+    let files = hinfgen::study::StudyFile { paper_table: vec![], battery: None, controllers, ..doc };
+    let study = hinfgen::study::Study::<3>::new(files, "three.toml").expect("valid for planar_3link");
+    let runs = study.run::<hinfgen::arm::Planar3link>(|_| {}).expect("runs");
+    let out = std::env::temp_dir().join(format!("hinfgen-three-{}", std::process::id()));
+    hinfgen::report::write::<hinfgen::arm::Planar3link, 3>(&study, &runs, &[], &out).expect("report");
+    for j in 1..=3 {
+        assert!(out.join(format!("figures/fig{j}_trajectory_q{j}.svg")).exists(), "trajectory of joint {j}");
+    }
+    let names: Vec<String> = std::fs::read_dir(out.join("figures"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    for c in ["ctc", "hinf"] {
+        for what in ["e", "ed"] {
+            for j in 1..=3 {
+                let suffix = format!("_{c}_{what}_joint{j}.svg");
+                assert!(names.iter().any(|n| n.ends_with(&suffix)), "missing *{suffix} in {names:?}");
+            }
+        }
+    }
+    std::fs::remove_dir_all(&out).unwrap();
+}
