@@ -3,12 +3,12 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
 use hinfgen::Arm;
 use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
 use hinfgen::disturbance::{Series, Signal};
 use hinfgen::sim::{self, Integrator, Law, Scenario};
-use hinfgen::study::{self, FrictionModel, Study};
+use hinfgen::study::{self, FrictionModel, IntegratorKind, LawKind, Study};
 
 /// `println!` that ends the program quietly when stdout is closed (`hinfgen run ... | head`),
 /// instead of panicking on the broken pipe.
@@ -61,18 +61,6 @@ enum Command {
     Arms,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum Controller {
-    Ctc,
-    Hinf,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum IntegratorName {
-    Rk4,
-    DormandPrince,
-}
-
 #[derive(clap::Args)]
 struct RunArgs {
     /// The generated arm (`hinfgen arms` lists them).
@@ -80,7 +68,7 @@ struct RunArgs {
     arm: String,
     /// The control law: computed torque (eq. 7) or the H∞ law (eq. 9).
     #[arg(long, value_enum, default_value = "hinf")]
-    controller: Controller,
+    controller: LawKind,
     /// Control weight r of the H∞ law, dimensionless (default: the designed r).
     #[arg(long, allow_negative_numbers = true)]
     r: Option<f64>,
@@ -106,7 +94,7 @@ struct RunArgs {
     step: f64,
     /// The integrator.
     #[arg(long, value_enum, default_value = "rk4")]
-    integrator: IntegratorName,
+    integrator: IntegratorKind,
     /// Sample the controller at this period [s] with zero-order hold (default: continuous).
     #[arg(long, allow_negative_numbers = true)]
     control_period: Option<f64>,
@@ -244,9 +232,8 @@ impl ArmVisitor for RunJob {
             return Err(format!("--r: must be finite and > 0, got {r}"));
         }
         let law = match a.controller {
-            Controller::Ctc if a.r.is_some() => return Err("--r: only allowed with --controller hinf".to_owned()),
-            Controller::Ctc => Law::ComputedTorque,
-            Controller::Hinf => Law::Hinf { r: a.r.unwrap_or(A::R) },
+            LawKind::Ctc if a.r.is_some() => return Err("--r: only allowed with --controller hinf".to_owned()),
+            kind => kind.law(a.r, A::R),
         };
         for (flag, x) in [("horizon", a.horizon), ("step", a.step)] {
             if !(x.is_finite() && x > 0.0) {
@@ -258,7 +245,7 @@ impl ArmVisitor for RunJob {
         {
             return Err(format!("--control-period: must be finite and >= --step ({} s) [s], got {p}", a.step));
         }
-        if matches!(a.integrator, IntegratorName::Rk4)
+        if a.integrator == IntegratorKind::Rk4
             && let Some(t) = trajectory.off_grid(a.step)
         {
             return Err(format!(
@@ -267,8 +254,8 @@ impl ArmVisitor for RunJob {
             ));
         }
         let integrator = match a.integrator {
-            IntegratorName::Rk4 => Integrator::Rk4 { h: a.step },
-            IntegratorName::DormandPrince => Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10, h: a.step },
+            IntegratorKind::Rk4 => Integrator::Rk4 { h: a.step },
+            IntegratorKind::DormandPrince => Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10, h: a.step },
         };
         let s = Scenario {
             trajectory,
@@ -301,10 +288,7 @@ impl ArmVisitor for RunJob {
             "study {source}; T_d = {td:?} N m{}; friction {}; plant nominal; {} at {:e} s for {} s; controller {sampling}",
             a.disturbance_csv.as_ref().map(|p| format!(" + {}", p.display())).unwrap_or_default(),
             a.friction.name(),
-            match a.integrator {
-                IntegratorName::Rk4 => "rk4",
-                IntegratorName::DormandPrince => "dormand_prince",
-            },
+            a.integrator,
             a.step,
             a.horizon
         );

@@ -90,8 +90,8 @@ pub struct StudyFile {
     pub battery: Option<BatteryFile>,
 }
 
-/// The study file's `integrator`.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+/// The study file's `integrator`, and the CLI's `--integrator`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
 pub enum IntegratorKind {
     /// Classical Runge–Kutta at the fixed `step`.
@@ -111,14 +111,26 @@ impl std::fmt::Display for IntegratorKind {
     }
 }
 
-/// A `[[controllers]]` entry's `law`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+/// A `[[controllers]]` entry's `law`, and the CLI's `--controller`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
 pub enum LawKind {
     /// Computed torque, eq. (7).
     Ctc,
     /// The H∞ law, eq. (9).
     Hinf,
+}
+
+impl LawKind {
+    /// The law, with the H∞ law's weight `r` where given and the arm's designed `designed_r`
+    /// otherwise.
+    #[must_use]
+    pub fn law(self, r: Option<f64>, designed_r: f64) -> Law {
+        match self {
+            LawKind::Ctc => Law::ComputedTorque,
+            LawKind::Hinf => Law::Hinf { r: r.unwrap_or(designed_r) },
+        }
+    }
 }
 
 /// A friction model by name: a `[[cases]]` entry's `friction`, and the CLI's `--friction`.
@@ -481,10 +493,7 @@ impl<const N: usize> Study<N> {
 
     /// The control law of a controller entry for arm `A`.
     pub fn law<A: Arm<N>>(&self, c: &ControllerFile) -> Law {
-        match c.law {
-            LawKind::Ctc => Law::ComputedTorque,
-            LawKind::Hinf => Law::Hinf { r: c.r.unwrap_or(A::R) },
-        }
+        c.law.law(c.r, A::R)
     }
 
     /// The scenario of one run.

@@ -1,9 +1,7 @@
 //! The paper's arm: the derived M and G equal eq. (12) (absolute angles from the upward
 //! vertical, point masses at the tips), and the generated P solves the Lyapunov equation.
 
-mod common;
-
-use common::Rng;
+use hinfgen_core::Rng;
 use hinfgen_generated::paper_2link as g;
 
 #[test]

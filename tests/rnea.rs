@@ -1,16 +1,16 @@
 //! The recursive Newton–Euler algorithm against the generated (symbolically derived) inverse
 //! dynamics, for every arm and perturbed plants: two independent derivations, one answer.
 
-mod common;
-
-use common::{Rng, rel_err};
 use hinfgen::Arm;
 use hinfgen::rnea::Chain;
+use hinfgen_check::physics::perturbed;
+use hinfgen_core::Rng;
+use hinfgen_core::vec::rel_err;
 
 fn check<A: Arm<N>, const N: usize>() {
     let mut rng = Rng::new(77 + N as u64);
     for _ in 0..500 {
-        let p = rng.params(&A::NOMINAL);
+        let p = perturbed(&mut rng, &A::NOMINAL);
         let chain = Chain {
             relative_angles: A::RELATIVE_ANGLES,
             angle_offset: A::ANGLE_OFFSET,
