@@ -32,7 +32,7 @@ IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 ALL_IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ALL_ARMS))
 # Exactly the files an arm's IR is derived from (tools/ and the fixture generator are not).
 DESIGN_SRC := $(addprefix design/,__init__.py __main__.py config.py control.py functions.py hinf.py ir.py sampling.py \
-  model.py reference.py report.py)
+  model.py reference.py report.py spatial.py urdf.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
 CODEGEN := target/release/hinfgen-codegen
 GEN_STAMP := target/stamps/generated
@@ -68,6 +68,10 @@ $(VENV)/.installed: pyproject.toml
 	$(PYTHON_BOOT) -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev]'
 	touch $@
+
+# A URDF arm is derived from its URDF too: its IR depends on the file its `urdf = "..."` names.
+urdf_of = $(shell sed -n 's/^urdf *= *"\(.*\)".*/\1/p' $(1))
+$(foreach a,$(ALL_ARMS),$(if $(call urdf_of,$(a)),$(eval design/ir/$(notdir $(basename $(a))).json: $(dir $(a))$(call urdf_of,$(a)))))
 
 design: $(IR) ## derive the IR (design/ir/<arm>.json, .reference.json, .report.md) of every arm, or of ARM
 

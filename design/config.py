@@ -9,6 +9,7 @@ naming the file, the field and what is allowed.
 
 from __future__ import annotations
 
+import hashlib
 import math
 import re
 import tomllib
@@ -19,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from . import urdf
 from .hinf import HinfSettings
 
 ANGLE_CONVENTIONS = ("absolute", "relative")
@@ -36,9 +38,11 @@ RUST_KEYWORDS = frozenset(
 )
 RESERVED_MODULES = frozenset({"lib", "flat", "core", "std", "alloc", "libm"})
 # The generated crate's own types (the arm's type is re-exported beside them).
-RESERVED_TYPES = frozenset({"Arm", "Params", "Function"})
+RESERVED_TYPES = frozenset({"Arm", "ParamSet", "PlanarParams", "SpatialParams", "Function"})
 
 TOP_KEYS = {"name", "angles", "gravity", "links", "controller", "hinf"}
+URDF_TOP_KEYS = {"name", "urdf", "base_link", "tip_link", "locked_joints", "gravity", "controller", "hinf"}
+DEFAULT_GRAVITY = (0.0, 0.0, -9.81)  # URDF convention: z up
 HINF_KEYS = {"mode", "target_gamma", "r_min", "q_scale_min", "q_scale_max", "grid", "starts", "seed", "control_period"}
 HINF_MODES = ("fixed_r", "target_gamma", "optimal_q_scale")
 GRAVITY_KEYS = {"magnitude", "reference"}
@@ -82,15 +86,36 @@ class ArmConfig:
     name: str
     angles: str
     gravity: Gravity
-    links: tuple[Link, ...]
+    links: tuple[Link, ...]  # planar arms; empty for URDF arms
     controller: Controller
     hinf: HinfSettings
     source: str  # path the config was read from, for messages
-    raw: dict[str, Any]  # the parsed TOML document, hashed into the IR
+    raw: dict[str, Any]  # the parsed TOML document, hashed into the IR (with the URDF's bytes)
+    chain: urdf.Chain | None = None  # URDF arms: the serial chain
+    gravity_vector: tuple[float, float, float] = DEFAULT_GRAVITY  # URDF arms [m/s^2], base frame
 
     @property
     def n(self) -> int:
-        return len(self.links)
+        return len(self.chain.joints) if self.chain is not None else len(self.links)
+
+    @property
+    def model(self) -> str:
+        """ "planar" (a TOML chain of links) or "spatial" (a URDF chain)."""
+        return "spatial" if self.chain is not None else "planar"
+
+    @property
+    def efforts(self) -> list[float | None]:
+        """Each joint's torque (or force) limit; None: unlimited."""
+        if self.chain is not None:
+            return [j.effort for j in self.chain.joints]
+        return [lk.effort for lk in self.links]
+
+    @property
+    def limits(self) -> list[tuple[float, float] | None]:
+        """Each joint's position range; None: unlimited (a planar arm's joints are)."""
+        if self.chain is not None:
+            return [None if j.lower is None or j.upper is None else (j.lower, j.upper) for j in self.chain.joints]
+        return [None] * self.n
 
 
 class _Ctx:
@@ -222,25 +247,12 @@ def load(path: str | Path) -> ArmConfig:
 
 
 def parse(doc: dict[str, Any], source: str) -> ArmConfig:
-    """Validate a parsed TOML document."""
+    """Validate a parsed TOML document: a planar arm (`links`) or a URDF arm (`urdf`)."""
     ctx = _Ctx(source)
+    if isinstance(doc, dict) and "urdf" in doc:
+        return _parse_urdf_arm(ctx, doc)
     ctx.check_keys(doc, "", TOP_KEYS, {"name", "angles", "gravity", "links", "controller"})
-
-    name = doc["name"]
-    if not isinstance(name, str) or not NAME_PATTERN.match(name):
-        raise ctx.fail("name", "must be a lower-case identifier matching [a-z][a-z0-9_]* (it names the Rust module)")
-    if name in RUST_KEYWORDS:
-        raise ctx.fail("name", f"{name!r} is a Rust keyword; the name becomes a Rust module")
-    if name in RESERVED_MODULES:
-        reserved = ", ".join(sorted(RESERVED_MODULES))
-        raise ctx.fail("name", f"{name!r} is reserved by the generated crate ({reserved}); choose another name")
-    if type_name(name) in RESERVED_TYPES:
-        reserved = ", ".join(sorted(RESERVED_TYPES))
-        raise ctx.fail(
-            "name", f"{name!r} becomes the type {type_name(name)}, which the generated crate uses ({reserved})"
-        )
-    if Path(source).suffix == ".toml" and Path(source).stem != name:
-        raise ctx.fail("name", f"must equal the file name stem {Path(source).stem!r}, got {name!r}")
+    name = _name(ctx, doc)
     angles = ctx.choice(doc["angles"], "angles", ANGLE_CONVENTIONS)
 
     gdoc = ctx.check_keys(doc["gravity"], "gravity", GRAVITY_KEYS, GRAVITY_KEYS)
@@ -270,7 +282,40 @@ def parse(doc: dict[str, Any], source: str) -> ArmConfig:
             )
         )
     n = len(links)
+    controller = _controller(ctx, doc, n)
+    return ArmConfig(
+        name=name,
+        angles=angles,
+        gravity=gravity,
+        links=tuple(links),
+        controller=controller,
+        hinf=_hinf(ctx, doc.get("hinf", {}), controller.r_given, n),
+        source=source,
+        raw=doc,
+    )
 
+
+def _name(ctx: _Ctx, doc: dict[str, Any]) -> str:
+    name = doc["name"]
+    source = ctx.source
+    if not isinstance(name, str) or not NAME_PATTERN.match(name):
+        raise ctx.fail("name", "must be a lower-case identifier matching [a-z][a-z0-9_]* (it names the Rust module)")
+    if name in RUST_KEYWORDS:
+        raise ctx.fail("name", f"{name!r} is a Rust keyword; the name becomes a Rust module")
+    if name in RESERVED_MODULES:
+        reserved = ", ".join(sorted(RESERVED_MODULES))
+        raise ctx.fail("name", f"{name!r} is reserved by the generated crate ({reserved}); choose another name")
+    if type_name(name) in RESERVED_TYPES:
+        reserved = ", ".join(sorted(RESERVED_TYPES))
+        raise ctx.fail(
+            "name", f"{name!r} becomes the type {type_name(name)}, which the generated crate uses ({reserved})"
+        )
+    if Path(source).suffix == ".toml" and Path(source).stem != name:
+        raise ctx.fail("name", f"must equal the file name stem {Path(source).stem!r}, got {name!r}")
+    return name
+
+
+def _controller(ctx: _Ctx, doc: dict[str, Any], n: int) -> Controller:
     cdoc = ctx.check_keys(doc["controller"], "controller", CONTROLLER_KEYS, {"kp", "kv", "q"})
     kp = ctx.spd(cdoc["kp"], "controller.kp", n, "[1/s^2]")
     kv = ctx.spd(cdoc["kv"], "controller.kv", n, "[1/s]")
@@ -284,17 +329,59 @@ def parse(doc: dict[str, Any], source: str) -> ArmConfig:
             "controller.q, controller.w",
             f"Q - W^T W must be positive definite for the H-infinity certificate; smallest eigenvalue is {lam:.6g}",
         )
+    return Controller(kp=kp, kv=kv, q=q, w=w, r=r, r_given="r" in cdoc)
 
-    hinf = _hinf(ctx, doc.get("hinf", {}), "r" in cdoc, n)
+
+def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
+    """An arm whose kinematics and inertias come from a URDF: `urdf` (relative to the arm file),
+    optional `base_link`, `tip_link`, `locked_joints` and `gravity` (a 3-vector, default URDF's −9.81 z)."""
+    ctx.check_keys(doc, "", URDF_TOP_KEYS, {"name", "urdf", "controller"})
+    name = _name(ctx, doc)
+    path_text = doc["urdf"]
+    if not isinstance(path_text, str) or not path_text:
+        raise ctx.fail("urdf", f"must be a path to a URDF file, relative to the arm file, got {_type_name(path_text)}")
+    path = Path(ctx.source).parent / path_text
+    links: dict[str, str | None] = {}
+    for key in ("base_link", "tip_link"):
+        value = doc.get(key)
+        if value is not None and (not isinstance(value, str) or not value):
+            raise ctx.fail(key, f"must be the name of a URDF link, got {_type_name(value)}")
+        links[key] = value
+    ldoc = doc.get("locked_joints", {})
+    if not isinstance(ldoc, dict):
+        raise ctx.fail("locked_joints", f"must be a table of joint = value [rad or m], got {_type_name(ldoc)}")
+    locked = {k: ctx.number(v, f"locked_joints.{k}", "[rad or m]") for k, v in ldoc.items()}
+    gravity_vector = DEFAULT_GRAVITY
+    if "gravity" in doc:
+        g = doc["gravity"]
+        if not isinstance(g, list) or len(g) != 3:
+            raise ctx.fail("gravity", "must be a list of 3 numbers [m/s^2], the gravity vector in the base frame")
+        gravity_vector = (
+            ctx.number(g[0], "gravity[0]", "[m/s^2]"),
+            ctx.number(g[1], "gravity[1]", "[m/s^2]"),
+            ctx.number(g[2], "gravity[2]", "[m/s^2]"),
+        )
+    try:
+        chain = urdf.load(path, str(path), links["base_link"], links["tip_link"], locked)
+    except urdf.UrdfError as err:
+        raise ConfigError(f"{ctx.source}: urdf: {err}") from None
+    n = len(chain.joints)
+    controller = _controller(ctx, doc, n)
+    raw = dict(doc)
+    # The URDF is an input: its bytes are hashed into the IR with the arm file.
+    raw["urdf_sha256"] = hashlib.sha256(path.read_bytes()).hexdigest()
+    magnitude = math.sqrt(sum(x * x for x in gravity_vector))
     return ArmConfig(
         name=name,
-        angles=angles,
-        gravity=gravity,
-        links=tuple(links),
-        controller=Controller(kp=kp, kv=kv, q=q, w=w, r=r, r_given="r" in cdoc),
-        hinf=hinf,
-        source=source,
-        raw=doc,
+        angles="relative",
+        gravity=Gravity(magnitude=magnitude, reference="up"),
+        links=(),
+        controller=controller,
+        hinf=_hinf(ctx, doc.get("hinf", {}), controller.r_given, n),
+        source=ctx.source,
+        raw=raw,
+        chain=chain,
+        gravity_vector=gravity_vector,
     )
 
 

@@ -12,9 +12,9 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from . import control, hinf
+from . import control, hinf, spatial
 from .config import ArmConfig
-from .model import Dynamics, Params, derive, ldlt_solve
+from .model import Energies, Params, derive, ldlt_solve
 from .sampling import Sampling, analyse
 
 
@@ -46,14 +46,38 @@ BENCHMARKED = (
     "hinf_torque",
 )
 
-# The runtime physical parameters of every `*_param` function: (name, unit, doc), one value per
-# link. Codegen groups them into the `Params` struct of the generated `Arm` trait.
-PARAM_PORTS = (
-    ("mass", "kg", "link masses"),
-    ("length", "m", "link lengths"),
-    ("com", "m", "centre-of-mass distances from each link's joint, along the link"),
-    ("inertia", "kg m^2", "link inertias about their centres of mass"),
-)
+# The runtime physical parameters of every `*_param` function, per arm model: (name, values per
+# link, unit, doc). Codegen groups them into the model's `Params` struct of the generated crate.
+PARAM_PORTS = {
+    "planar": (
+        ("mass", 1, "kg", "link masses"),
+        ("length", 1, "m", "link lengths"),
+        ("com", 1, "m", "centre-of-mass distances from each link's joint, along the link"),
+        ("inertia", 1, "kg m^2", "link inertias about their centres of mass"),
+    ),
+    "spatial": (
+        ("mass", 1, "kg", "link masses"),
+        ("com", 3, "m", "centres of mass in each joint's frame (x, y, z)"),
+        (
+            "inertia",
+            6,
+            "kg m^2",
+            "link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz)",
+        ),
+    ),
+}
+
+
+def nominal_parameters(cfg: ArmConfig) -> dict[str, np.ndarray]:
+    """The nominal value of every runtime parameter: an (n, size) array each."""
+    if cfg.chain is not None:
+        joints = cfg.chain.joints
+        return {
+            "mass": np.array([[j.mass] for j in joints]),
+            "com": np.array([j.com for j in joints]),
+            "inertia": np.array([j.inertia for j in joints]),
+        }
+    return {name: np.array([[getattr(lk, name)] for lk in cfg.links]) for name, _, _, _ in PARAM_PORTS["planar"]}
 
 
 @dataclass
@@ -85,22 +109,95 @@ def _function(name: str, doc: str, inputs: list[Binding], outputs: list[Binding]
     return FunctionSpec(f, doc, tuple(p for _, p in inputs), tuple(p for _, p in outputs))
 
 
+@dataclass
+class _Model:
+    """One arm's dynamics as SX over (q, q̇) and the symbols q̈ and τ, however derived."""
+
+    q: ca.SX
+    qd: ca.SX
+    mass_matrix: ca.SX
+    coriolis_matrix: ca.SX
+    coriolis_vector: ca.SX
+    gravity: ca.SX
+    qdd: ca.SX
+    inverse_dynamics: ca.SX  # of the symbol `qdd`
+    bias: ca.SX | None  # C(q, q̇) q̇ + G(q) as one graph, where the derivation has one
+    energies: Energies
+    how: dict[str, str]  # function name -> the sentence saying how it is derived
+
+
+def _spatial_model(cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.SX, qdd: ca.SX) -> _Model:
+    chain = cfg.chain
+    assert chain is not None
+    g = cfg.gravity_vector
+    h = spatial.rnea(chain, params, q, qd, None, (0.0, 0.0, 0.0))
+    e = spatial.energies(chain, params, q, qd, g)
+    return _Model(
+        q=q,
+        qd=qd,
+        mass_matrix=spatial.crba(chain, params, q),
+        coriolis_matrix=0.5 * ca.jacobian(h, qd),
+        coriolis_vector=h,
+        gravity=spatial.rnea(chain, params, q, None, None, g),
+        qdd=qdd,
+        inverse_dynamics=spatial.rnea(chain, params, q, qd, qdd, g),
+        bias=spatial.rnea(chain, params, q, qd, None, g),
+        energies=Energies(kinetic=e.kinetic, potential=e.potential),
+        how={
+            "mass_matrix": " By the composite rigid-body algorithm.",
+            "coriolis_matrix": " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇ (the Christoffel C).",
+            "coriolis_vector": " By recursive Newton–Euler at q̈ = 0, g = 0.",
+            "gravity": " By recursive Newton–Euler at q̇ = q̈ = 0.",
+            "inverse_dynamics": " By recursive Newton–Euler.",
+            "forward_dynamics": " With C q̇ + G by recursive Newton–Euler and M by the composite rigid-body algorithm.",
+            "kinetic_energy": " From the body velocities.",
+            "potential_energy": " From the world positions of the centres of mass.",
+        },
+    )
+
+
+def _planar_model(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX) -> _Model:
+    dyn = derive(q, qd, params, cfg.angles, cfg.gravity.reference)
+    m, cqd, g = dyn.mass_matrix, dyn.coriolis_vector, dyn.gravity
+    return _Model(
+        q=q,
+        qd=qd,
+        mass_matrix=m,
+        coriolis_matrix=dyn.coriolis_matrix,
+        coriolis_vector=cqd,
+        gravity=g,
+        qdd=qdd,
+        inverse_dynamics=ca.mtimes(m, qdd) + cqd + g,
+        bias=None,
+        energies=dyn.energies,
+        how={},
+    )
+
+
 def _dynamics_functions(
-    cfg: ArmConfig, params: Params, extra: list[Binding], suffix: str, note: str
-) -> tuple[list[FunctionSpec], Dynamics]:
+    cfg: ArmConfig, params: Params | list[spatial.LinkParams], extra: list[Binding], suffix: str, note: str
+) -> tuple[list[FunctionSpec], _Model]:
     n = cfg.n
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     qdd, tau = ca.SX.sym("qdd", n), ca.SX.sym("tau", n)
-    dyn = derive(q, qd, params, cfg.angles, cfg.gravity.reference)
+    if isinstance(params, Params):
+        dyn = _planar_model(cfg, params, q, qd, qdd)
+    else:
+        dyn = _spatial_model(cfg, params, q, qd, qdd)
     m, c, g = dyn.mass_matrix, dyn.coriolis_matrix, dyn.gravity
     cqd = dyn.coriolis_vector
-    P_q = (q, Port("q", n, 1, "rad", "joint angles"))
-    P_qd = (qd, Port("qd", n, 1, "rad/s", "joint velocities"))
+    unit = "rad" if cfg.chain is None or all(j.kind == "revolute" for j in cfg.chain.joints) else "rad or m"
+    P_q = (q, Port("q", n, 1, unit, "joint angles" if unit == "rad" else "joint coordinates"))
+    P_qd = (qd, Port("qd", n, 1, unit + "/s" if unit == "rad" else "rad/s or m/s", "joint velocities"))
+
+    def doc(name: str, text: str) -> str:
+        return text + dyn.how.get(name, "") + note
+
     v = []
     v.append(
         _function(
             "mass_matrix" + suffix,
-            "Mass matrix M(q) = ∂²T/∂q̇²." + note,
+            doc("mass_matrix", "Mass matrix M(q) = ∂²T/∂q̇²."),
             [P_q, *extra],
             [(m, Port("m", n, n, "kg m^2", "M(q), symmetric positive definite"))],
         )
@@ -108,7 +205,10 @@ def _dynamics_functions(
     v.append(
         _function(
             "coriolis_matrix" + suffix,
-            "Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric." + note,
+            doc(
+                "coriolis_matrix",
+                "Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric.",
+            ),
             [P_q, P_qd, *extra],
             [(c, Port("c", n, n, "kg m^2/s", "C(q, q̇)"))],
         )
@@ -116,7 +216,7 @@ def _dynamics_functions(
     v.append(
         _function(
             "coriolis_vector" + suffix,
-            "Coriolis and centripetal torques C(q, q̇) q̇." + note,
+            doc("coriolis_vector", "Coriolis and centripetal torques C(q, q̇) q̇."),
             [P_q, P_qd, *extra],
             [(cqd, Port("cqd", n, 1, "N m", "C(q, q̇) q̇"))],
         )
@@ -124,7 +224,7 @@ def _dynamics_functions(
     v.append(
         _function(
             "gravity" + suffix,
-            "Gravity torques G(q) = ∂V/∂q." + note,
+            doc("gravity", "Gravity torques G(q) = ∂V/∂q."),
             [P_q, *extra],
             [(g, Port("g", n, 1, "N m", "G(q)"))],
         )
@@ -132,23 +232,31 @@ def _dynamics_functions(
     v.append(
         _function(
             "inverse_dynamics" + suffix,
-            "Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q)." + note,
+            doc("inverse_dynamics", "Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q)."),
             [P_q, P_qd, (qdd, Port("qdd", n, 1, "rad/s^2", "joint accelerations")), *extra],
-            [(ca.mtimes(m, qdd) + cqd + g, Port("tau", n, 1, "N m", "joint torques"))],
+            [(dyn.inverse_dynamics, Port("tau", n, 1, "N m", "joint torques"))],
         )
     )
     v.append(
         _function(
             "forward_dynamics" + suffix,
-            "Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code." + note,
+            doc(
+                "forward_dynamics",
+                "Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code.",
+            ),
             [P_q, P_qd, (tau, Port("tau", n, 1, "N m", "joint torques")), *extra],
-            [(ldlt_solve(m, tau - cqd - g), Port("qdd", n, 1, "rad/s^2", "joint accelerations"))],
+            [
+                (
+                    ldlt_solve(m, tau - dyn.bias if dyn.bias is not None else tau - cqd - g),
+                    Port("qdd", n, 1, "rad/s^2", "joint accelerations"),
+                )
+            ],
         )
     )
     v.append(
         _function(
             "kinetic_energy" + suffix,
-            "Kinetic energy T(q, q̇)." + note,
+            doc("kinetic_energy", "Kinetic energy T(q, q̇)."),
             [P_q, P_qd, *extra],
             [(dyn.energies.kinetic, Port("t", 1, 1, "J", "kinetic energy"))],
         )
@@ -156,7 +264,7 @@ def _dynamics_functions(
     v.append(
         _function(
             "potential_energy" + suffix,
-            "Potential energy V(q) of gravity." + note,
+            doc("potential_energy", "Potential energy V(q) of gravity."),
             [P_q, *extra],
             [(dyn.energies.potential, Port("v", 1, 1, "J", "potential energy"))],
         )
@@ -204,13 +312,17 @@ def build(cfg: ArmConfig) -> Design:
     ctl = cfg.controller
     a = control.error_system(ctl.kp, ctl.kv)
 
-    nominal = Params(
-        mass=[link.mass for link in cfg.links],
-        length=[link.length for link in cfg.links],
-        com=[link.com for link in cfg.links],
-        inertia=[link.inertia for link in cfg.links],
-        gravity=cfg.gravity.magnitude,
-    )
+    nominal: Params | list[spatial.LinkParams]
+    if cfg.chain is not None:
+        nominal = spatial.nominal(cfg.chain)
+    else:
+        nominal = Params(
+            mass=[link.mass for link in cfg.links],
+            length=[link.length for link in cfg.links],
+            com=[link.com for link in cfg.links],
+            inertia=[link.inertia for link in cfg.links],
+            gravity=cfg.gravity.magnitude,
+        )
     specs, dyn = _dynamics_functions(cfg, nominal, [], "", "")
 
     # The H∞ design: β*, γ*, and the r (or Q scale) of the chosen mode.
@@ -219,6 +331,7 @@ def build(cfg: ArmConfig) -> Design:
         cfg.hinf,
         mass_matrix=next(s.function for s in specs if s.function.name() == "mass_matrix"),
         n=n,
+        limits=cfg.limits,
         kp=ctl.kp,
         kv=ctl.kv,
         q0=ctl.q,
@@ -241,7 +354,11 @@ def build(cfg: ArmConfig) -> Design:
         (qdd_ref, Port("qdd_ref", n, 1, "rad/s^2", "reference joint accelerations")),
     ]
     err, errd = q_ref - q, qd_ref - qd
-    tau_ctc = control.computed_torque(m, cqd, g, err, errd, qdd_ref, ctl.kp, ctl.kv)
+    if cfg.chain is not None:  # one recursive Newton–Euler pass at the commanded acceleration
+        commanded = qdd_ref + ca.mtimes(ca.DM(ctl.kv), errd) + ca.mtimes(ca.DM(ctl.kp), err)
+        tau_ctc = ca.substitute(dyn.inverse_dynamics, dyn.qdd, commanded)
+    else:
+        tau_ctc = control.computed_torque(m, cqd, g, err, errd, qdd_ref, ctl.kp, ctl.kv)
     specs.append(
         _function(
             "computed_torque",
@@ -273,15 +390,28 @@ def build(cfg: ArmConfig) -> Design:
     )
 
     # The parametric twin of every dynamics function, for plants that differ from the model.
-    psyms = [(ca.SX.sym(name, n), Port(name, n, 1, unit, doc)) for name, unit, doc in PARAM_PORTS]
-    by_name = {name: [s[i] for i in range(n)] for (s, _), (name, _, _) in zip(psyms, PARAM_PORTS, strict=True)}
-    symbolic = Params(
-        mass=by_name["mass"],
-        length=by_name["length"],
-        com=by_name["com"],
-        inertia=by_name["inertia"],
-        gravity=cfg.gravity.magnitude,
-    )
+    ports = PARAM_PORTS[cfg.model]
+    psyms = [(ca.SX.sym(name, n, size), Port(name, n, size, unit, doc)) for name, size, unit, doc in ports]
+    by_name = {name: sym for (sym, _), (name, _, _, _) in zip(psyms, ports, strict=True)}
+    symbolic: Params | list[spatial.LinkParams]
+    if cfg.chain is not None:
+        mass, com, inertia = by_name["mass"], by_name["com"], by_name["inertia"]
+        symbolic = [
+            spatial.LinkParams(
+                mass[i],
+                (com[i, 0], com[i, 1], com[i, 2]),
+                (inertia[i, 0], inertia[i, 1], inertia[i, 2], inertia[i, 3], inertia[i, 4], inertia[i, 5]),
+            )
+            for i in range(n)
+        ]
+    else:
+        symbolic = Params(
+            mass=[by_name["mass"][i] for i in range(n)],
+            length=[by_name["length"][i] for i in range(n)],
+            com=[by_name["com"][i] for i in range(n)],
+            inertia=[by_name["inertia"][i] for i in range(n)],
+            gravity=cfg.gravity.magnitude,
+        )
     param_specs, _ = _dynamics_functions(
         cfg, symbolic, psyms, "_param", " The physical parameters are runtime arguments."
     )
@@ -289,7 +419,7 @@ def build(cfg: ArmConfig) -> Design:
     named = {s.function.name(): s.function for s in specs}
 
     def at(r: float) -> Sampling:
-        return analyse(named["mass_matrix"], named["gravity"], ctl.kp, ctl.kv, p, r, [cert.maximiser])
+        return analyse(named["mass_matrix"], named["gravity"], ctl.kp, ctl.kv, p, r, [cert.maximiser], cfg.limits)
 
     sampling = at(cert.r)
     if cfg.hinf.control_period is not None:

@@ -77,9 +77,28 @@ def gamma_star(r: float, beta: float) -> float:
 class BetaProblem:
     """β(q) for one arm, vectorised over configurations."""
 
-    def __init__(self, mass_matrix: ca.Function, n: int):
+    def __init__(self, mass_matrix: ca.Function, n: int, limits: list[tuple[float, float] | None] | None = None):
         self.n = n
         self.mass_matrix = mass_matrix
+        # The range of each free coordinate q₂…qₙ: a joint's position limits, or the full turn.
+        free = (limits or [None] * n)[1:]
+        self.periodic = [lim is None for lim in free]
+        self.lower = np.array([-np.pi if lim is None else lim[0] for lim in free])
+        self.upper = np.array([np.pi if lim is None else lim[1] for lim in free])
+
+    def clip(self, free: np.ndarray) -> np.ndarray:
+        """Free coordinates held inside the joint limits (periodic ones are left alone)."""
+        out: np.ndarray = np.where(self.periodic, free, np.clip(free, self.lower, self.upper))
+        return out
+
+    def uniform(self, rng: np.random.Generator, k: int) -> np.ndarray:
+        """k random free-coordinate vectors within the ranges."""
+        out: np.ndarray = rng.uniform(self.lower, self.upper, (k, self.n - 1))
+        return out
+
+    @property
+    def bounded(self) -> bool:
+        return not all(self.periodic)
 
     def free_to_q(self, free: np.ndarray) -> np.ndarray:
         """(k, n−1) free angles -> (k, n) configurations with q₁ = 0."""
@@ -110,22 +129,26 @@ def beta_matrix(p: np.ndarray, q: np.ndarray, w: np.ndarray) -> np.ndarray:
     return out
 
 
-def _grid(n: int, resolution: int) -> np.ndarray:
-    axis = -np.pi + 2.0 * np.pi * np.arange(resolution) / resolution
-    mesh = np.meshgrid(*([axis] * (n - 1)), indexing="ij")
+def _grid(problem: BetaProblem, resolution: int) -> np.ndarray:
+    """A grid over the free coordinates: the full turn without its end point, or a joint's range with both."""
+    axes = [
+        -np.pi + 2.0 * np.pi * np.arange(resolution) / resolution if per else np.linspace(lo, hi, resolution)
+        for per, lo, hi in zip(problem.periodic, problem.lower, problem.upper, strict=True)
+    ]
+    mesh = np.meshgrid(*axes, indexing="ij")
     return np.stack([m.ravel() for m in mesh], axis=1)
 
 
 def beta_grid(problem: BetaProblem, b: np.ndarray, resolution: int) -> tuple[float, np.ndarray, list[float]]:
     """Dense grid over the free angles, then Nelder–Mead from the best grid points."""
-    free = _grid(problem.n, resolution)
+    free = _grid(problem, resolution)
     vals = problem.betas(problem.inverse_masses(problem.free_to_q(free)), b)
     order = np.argsort(-vals, kind="stable")[:REFINE_TOP]
     best, best_free = float(vals[order[0]]), free[order[0]]
     step = 2.0 * np.pi / resolution
     for i in order:
         res = scipy.optimize.minimize(
-            lambda f: -problem.beta_at(problem.free_to_q(f)[0], b),
+            lambda f: -problem.beta_at(problem.free_to_q(problem.clip(f))[0], b),
             free[i],
             method="Nelder-Mead",
             options={
@@ -135,7 +158,7 @@ def beta_grid(problem: BetaProblem, b: np.ndarray, resolution: int) -> tuple[flo
             },
         )
         if -res.fun > best:
-            best, best_free = float(-res.fun), res.x
+            best, best_free = float(-res.fun), problem.clip(res.x)
     return best, problem.free_to_q(best_free)[0], [float(v) for v in vals[order]]
 
 
@@ -156,16 +179,18 @@ def beta_multistart(problem: BetaProblem, b: np.ndarray, starts: int, seed: int)
     )
     rng = np.random.default_rng(seed)
     best, best_q = -np.inf, np.zeros(n)
+    lbx = np.concatenate([np.where(problem.periodic, -np.inf, problem.lower), np.full(2 * n, -np.inf)])
+    ubx = np.concatenate([np.where(problem.periodic, np.inf, problem.upper), np.full(2 * n, np.inf)])
     for _ in range(starts):
-        f0 = rng.uniform(-np.pi, np.pi, n - 1)
+        f0 = problem.uniform(rng, 1)[0] if problem.bounded else rng.uniform(-np.pi, np.pi, n - 1)
         v0 = rng.normal(size=2 * n)
-        sol = solver(x0=np.concatenate([f0, v0 / np.linalg.norm(v0)]), lbg=0, ubg=0)
+        sol = solver(x0=np.concatenate([f0, v0 / np.linalg.norm(v0)]), lbg=0, ubg=0, lbx=lbx, ubx=ubx)
         fq = problem.free_to_q(np.array(sol["x"]).ravel()[: n - 1])[0]
         val = problem.beta_at(fq, b)  # the exact λ_max at the point found
         if val > best:
             best, best_q = val, fq
     # A seeded random sample guards the multistart: β* is at least the largest sample.
-    sample = problem.free_to_q(rng.uniform(-np.pi, np.pi, (4000, n - 1)))
+    sample = problem.free_to_q(problem.uniform(rng, 4000))
     vals = problem.betas(problem.inverse_masses(sample), b)
     i = int(np.argmax(vals))
     if vals[i] > best:
@@ -201,9 +226,11 @@ def design(
     w: np.ndarray,
     r_file: float,
     r_given: bool,
+    limits: list[tuple[float, float] | None] | None = None,
 ) -> tuple[Certificate, np.ndarray, np.ndarray]:
-    """Run the chosen mode. Returns the certificate, the (possibly scaled) Q and its P."""
-    problem = BetaProblem(mass_matrix, n)
+    """Run the chosen mode. Returns the certificate, the (possibly scaled) Q and its P. β* is a
+    supremum over q₂…qₙ within `limits` (per joint; None: the full turn)."""
+    problem = BetaProblem(mass_matrix, n, limits)
     a = control.error_system(kp, kv)
     notes: list[str] = []
     scale = 1.0
@@ -217,9 +244,9 @@ def design(
             )
         p0 = control.solve_lyapunov(a, q0)  # P is linear in Q: P(s Q₀) = s P(Q₀)
         if n <= 3:
-            free = _grid(n, min(settings.grid or DEFAULT_GRID[n], 720)) if n > 1 else np.zeros((1, 0))
+            free = _grid(problem, min(settings.grid or DEFAULT_GRID[n], 720)) if n > 1 else np.zeros((1, 0))
         else:
-            free = np.random.default_rng(settings.seed).uniform(-np.pi, np.pi, (4000, n - 1))
+            free = problem.uniform(np.random.default_rng(settings.seed), 4000)
         minv = problem.inverse_masses(problem.free_to_q(free))
 
         def gamma_of(log_s: float) -> float:

@@ -16,11 +16,12 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec, Port
+from .config import ArmConfig
+from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec, Port, nominal_parameters
 from .hinf import Certificate
 from .model import angle_offset
 
-SCHEMA_VERSION = 4
+SCHEMA_VERSION = 5
 
 # CasADi op code -> (stable name, arity). Only these appear in the IR; codegen prints each.
 UNARY = {
@@ -172,27 +173,7 @@ def build_ir(design: Design, source: str) -> dict[str, Any]:
         "generator": {"name": "hinfgen-design", "casadi": casadi_version()},
         "source": source,
         "input_hash": input_hash(cfg.raw),
-        "arm": {
-            "name": cfg.name,
-            "n": cfg.n,
-            "angles": cfg.angles,
-            "gravity": {"magnitude": cfg.gravity.magnitude, "reference": cfg.gravity.reference},
-            "angle_offset": _float(angle_offset(cfg.gravity.reference)),
-            "parameters": [
-                {"name": name, "unit": unit, "doc": doc, "nominal": [_float(getattr(lk, name)) for lk in cfg.links]}
-                for name, unit, doc in PARAM_PORTS
-            ],
-            "links": [
-                {
-                    "mass": lk.mass,
-                    "length": lk.length,
-                    "com": lk.com,
-                    "inertia": lk.inertia,
-                    "effort": None if lk.effort is None else _float(lk.effort),
-                }
-                for lk in cfg.links
-            ],
-        },
+        "arm": arm_ir(cfg),
         "constants": {
             "kp": _matrix(ctl.kp),
             "kv": _matrix(ctl.kv),
@@ -211,6 +192,65 @@ def build_ir(design: Design, source: str) -> dict[str, Any]:
         },
         "functions": [function_ir(s) for s in design.functions],
     }
+
+
+def reach(cfg: ArmConfig) -> float:
+    """An upper bound on the distance from the first joint to any centre of mass [m]: the scale of
+    the arm's lever arms, from which tests and samples size gravity torques."""
+    if cfg.chain is None:
+        return float(sum(lk.length for lk in cfg.links))
+    joints = cfg.chain.joints
+    lever = sum(float(np.linalg.norm(j.translation)) for j in joints[1:])
+    return lever + max(float(np.linalg.norm(j.com)) for j in joints)
+
+
+def arm_ir(cfg: ArmConfig) -> dict[str, Any]:
+    nominal = nominal_parameters(cfg)
+    gravity: dict[str, Any] = {"magnitude": _float(cfg.gravity.magnitude)}
+    arm: dict[str, Any] = {
+        "name": cfg.name,
+        "n": cfg.n,
+        "model": cfg.model,
+        "angles": cfg.angles,
+        "gravity": gravity,
+        "reach": _float(reach(cfg)),
+        "parameters": [
+            {"name": name, "size": size, "unit": unit, "doc": doc, "nominal": _matrix(nominal[name])}
+            for name, size, unit, doc in PARAM_PORTS[cfg.model]
+        ],
+    }
+    if cfg.chain is None:
+        gravity["reference"] = cfg.gravity.reference
+        arm["angle_offset"] = _float(angle_offset(cfg.gravity.reference))
+        arm["joints"] = [
+            {"name": f"joint{i + 1}", "kind": "revolute", "effort": None if lk.effort is None else _float(lk.effort)}
+            for i, lk in enumerate(cfg.links)
+        ]
+    else:
+        ch = cfg.chain
+        gravity["vector"] = [_float(x) for x in cfg.gravity_vector]
+        arm["urdf"] = {
+            "file": cfg.raw["urdf"],
+            "sha256": cfg.raw["urdf_sha256"],
+            "base_link": ch.base_link,
+            "tip_link": ch.tip_link,
+            "locked_joints": {k: _float(v) for k, v in ch.locked},
+            "snapped_rotation_entries": ch.snapped,
+        }
+        arm["joints"] = [
+            {
+                "name": j.name,
+                "kind": j.kind,
+                "effort": None if j.effort is None else _float(j.effort),
+                "lower": None if j.lower is None else _float(j.lower),
+                "upper": None if j.upper is None else _float(j.upper),
+                "velocity": None if j.velocity is None else _float(j.velocity),
+                "damping": _float(j.damping),
+                "friction": _float(j.friction),
+            }
+            for j in ch.joints
+        ]
+    return arm
 
 
 def certificate_ir(c: Certificate) -> dict[str, Any]:

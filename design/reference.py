@@ -13,7 +13,8 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from .functions import Design
+from .functions import Design, nominal_parameters
+from .ir import reach
 
 SAMPLES = 20
 SCHEMA_VERSION = 1
@@ -31,13 +32,14 @@ def _draw(rng: np.random.Generator, design: Design, port_name: str, point: dict[
 def _sample(rng: np.random.Generator, design: Design, port_name: str, point: dict[str, np.ndarray]) -> Any:
     cfg = design.config
     n = cfg.n
-    mass = np.array([lk.mass for lk in cfg.links])
-    length = np.array([lk.length for lk in cfg.links])
-    com = np.array([lk.com for lk in cfg.links])
-    inertia = np.array([lk.inertia for lk in cfg.links])
-    torque_scale = mass.sum() * max(cfg.gravity.magnitude, 1.0) * length.sum()
+    nominal = nominal_parameters(cfg)
+    mass = nominal["mass"][:, 0]
+    torque_scale = mass.sum() * max(cfg.gravity.magnitude, 1.0) * reach(cfg)
+    lims = cfg.limits
     if port_name == "q":
-        return rng.uniform(-np.pi, np.pi, n)
+        lo = np.array([-np.pi if lim is None else lim[0] for lim in lims])
+        hi = np.array([np.pi if lim is None else lim[1] for lim in lims])
+        return rng.uniform(lo, hi, n)
     if port_name in ("qd", "ed"):
         return rng.uniform(-3.0, 3.0, n)
     if port_name in ("qdd", "qdd_ref"):
@@ -52,13 +54,21 @@ def _sample(rng: np.random.Generator, design: Design, port_name: str, point: dic
         return rng.uniform(-0.5, 0.5, n)
     # Parametric plants: a physical arm that differs from the nominal one.
     if port_name == "mass":
-        return mass * rng.uniform(0.5, 1.5, n)
-    if port_name == "length":
-        return length * rng.uniform(0.8, 1.2, n)
+        return nominal["mass"] * rng.uniform(0.5, 1.5, (n, 1))
+    if cfg.chain is not None:
+        if port_name == "com":  # shifted by up to 2 cm per axis
+            return nominal["com"] + rng.uniform(-0.02, 0.02, (n, 3))
+        if port_name == "inertia":  # each tensor scaled as a whole, so it stays positive definite
+            return nominal["inertia"] * rng.uniform(0.5, 1.5, (n, 1))
+    length, com, inertia = nominal.get("length"), nominal["com"], nominal["inertia"]
+    if port_name == "length" and length is not None:
+        return length * rng.uniform(0.8, 1.2, (n, 1))
     if port_name == "com":
-        return com * rng.uniform(0.8, 1.2, n)
-    if port_name == "inertia":
-        return inertia * rng.uniform(0.5, 1.5, n) + rng.uniform(0.0, 0.1, n) * mass * length**2 / 12.0
+        return com * rng.uniform(0.8, 1.2, (n, 1))
+    if port_name == "inertia" and length is not None:
+        return (
+            inertia * rng.uniform(0.5, 1.5, (n, 1)) + rng.uniform(0.0, 0.1, (n, 1)) * nominal["mass"] * length**2 / 12.0
+        )
     raise KeyError(f"no sampling rule for input {port_name!r}")
 
 
@@ -75,7 +85,7 @@ def evaluations(design: Design, samples: int = SAMPLES) -> dict[str, Any]:
                 point[port.name] = _draw(rng, design, port.name, point)
             res = f.call({k: ca.DM(v) for k, v in point.items()})
             for port in spec.inputs:
-                ins[port.name].append([float(x) for x in point[port.name]])
+                ins[port.name].append([float(x) for x in np.asarray(point[port.name]).ravel(order="F")])
             for port in spec.outputs:
                 outs[port.name].append([float(x) + 0.0 for x in np.asarray(res[port.name]).ravel(order="F")])
         functions[f.name()] = {"inputs": ins, "outputs": outs}

@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import hinf, sampling
+from . import hinf, sampling, urdf
+from .config import ArmConfig
 from .functions import Design
 
 
@@ -24,9 +25,41 @@ def _samples(design: Design, problem: hinf.BetaProblem) -> np.ndarray:
     if n == 1:
         return np.zeros((1, 1))
     if n <= 3:
-        return problem.free_to_q(hinf._grid(n, 360 if n == 2 else 90))
+        return problem.free_to_q(hinf._grid(problem, 360 if n == 2 else 90))
     rng = np.random.default_rng(design.config.hinf.seed)
-    return problem.free_to_q(rng.uniform(-np.pi, np.pi, (4000, n - 1)))
+    return problem.free_to_q(problem.uniform(rng, 4000))
+
+
+def _inputs(cfg: ArmConfig) -> list[str]:
+    """The arm's description, as the report's first lines."""
+    if cfg.chain is None:
+        return [
+            f"- arm file `{cfg.source}`: n = {cfg.n}, {cfg.angles} angles, gravity {_fmt(cfg.gravity.magnitude)} m/s² "
+            f"with angle 0 pointing {cfg.gravity.reference}",
+            "- links (mass [kg], length [m], com [m], inertia [kg m²]): "
+            + "; ".join(
+                f"({_fmt(lk.mass)}, {_fmt(lk.length)}, {_fmt(lk.com)}, {_fmt(lk.inertia)})" for lk in cfg.links
+            ),
+        ]
+    ch = cfg.chain
+    locked = ", ".join(f"{k} = {_fmt(v)}" for k, v in ch.locked) or "none"
+    lines = [
+        f"- arm file `{cfg.source}`: URDF `{ch.source}`, chain `{ch.base_link}` .. `{ch.tip_link}`, n = {cfg.n}; "
+        f"locked joints: {locked}; gravity {[_fmt(x) for x in cfg.gravity_vector]} m/s² in the base frame",
+        f"- {ch.snapped} constant rotation entries within {urdf.SNAP:g} of 0 or ±1 were snapped to them",
+        "",
+        "| joint | kind | mass [kg] | com [m] | range | effort | damping | friction |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for j in ch.joints:
+        rng = "unlimited" if j.lower is None or j.upper is None else f"[{_fmt(j.lower)}, {_fmt(j.upper)}]"
+        lines.append(
+            f"| {j.name} | {j.kind}{' (continuous)' if j.continuous else ''} | {_fmt(j.mass)} | "
+            f"({', '.join(_fmt(x) for x in j.com)}) | {rng} | {_effort(j.effort)} | {_fmt(j.damping)} | "
+            f"{_fmt(j.friction)} |"
+        )
+    lines.append("")
+    return lines
 
 
 def render(design: Design) -> str:
@@ -34,7 +67,7 @@ def render(design: Design) -> str:
     cfg, cert, p = design.config, design.certificate, design.p
     n, ctl = cfg.n, cfg.controller
     mass_matrix = next(s.function for s in design.functions if s.function.name() == "mass_matrix")
-    problem = hinf.BetaProblem(mass_matrix, n)
+    problem = hinf.BetaProblem(mass_matrix, n, cfg.limits)
     qmax = np.array(cert.maximiser)
     home = np.zeros(n)
     minv_max, minv_home = problem.inverse_masses(np.vstack([qmax, home]))
@@ -79,10 +112,7 @@ def render(design: Design) -> str:
         "",
         "## Inputs",
         "",
-        f"- arm file `{cfg.source}`: n = {n}, {cfg.angles} angles, gravity {_fmt(cfg.gravity.magnitude)} m/s² "
-        f"with angle 0 pointing {cfg.gravity.reference}",
-        "- links (mass [kg], length [m], com [m], inertia [kg m²]): "
-        + "; ".join(f"({_fmt(lk.mass)}, {_fmt(lk.length)}, {_fmt(lk.com)}, {_fmt(lk.inertia)})" for lk in cfg.links),
+        *_inputs(cfg),
         f"- K_p diagonal {[_fmt(x) for x in np.diag(ctl.kp)]} [1/s²], K_v diagonal {[_fmt(x) for x in np.diag(ctl.kv)]}"
         " [1/s]" + ("" if _is_diag(ctl.kp) and _is_diag(ctl.kv) else " (full matrices in the IR)"),
         f"- Q diagonal {[_fmt(x) for x in np.diag(design.q)]}"
@@ -110,8 +140,8 @@ def render(design: Design) -> str:
         "disturbance. The certificate holds for every q when the plant has the controller's M, C and G, "
         "w ∈ L2, the initial error is zero and no joint torque saturates"
         + (
-            f" (the arm file limits the joints to {', '.join(_effort(lk.effort) for lk in design.config.links)} N·m)."
-            if any(lk.effort is not None for lk in design.config.links)
+            f" (the arm file limits the joints to {', '.join(_effort(e) for e in cfg.efforts)} N·m)."
+            if any(e is not None for e in cfg.efforts)
             else " (the arm file sets no torque limits)."
         ),
         "",

@@ -91,11 +91,16 @@ def analyse(
     p: np.ndarray,
     r: float,
     extra: list[list[float]],
+    limits: list[tuple[float, float] | None] | None = None,
 ) -> Sampling:
-    """The rates and periods over seeded random configurations plus `extra` (e.g. β*'s maximiser)."""
+    """The rates and periods over seeded random configurations within `limits` (per joint; None:
+    the full turn) plus `extra` (e.g. β*'s maximiser)."""
     n = kp.shape[0]
     rng = np.random.default_rng(SEED + n)
-    qs = np.vstack([rng.uniform(-np.pi, np.pi, (CONFIGURATIONS, n)), np.atleast_2d(np.array(extra, dtype=float))])
+    lims = limits or [None] * n
+    lo = np.array([-np.pi if lim is None else lim[0] for lim in lims])
+    hi = np.array([np.pi if lim is None else lim[1] for lim in lims])
+    qs = np.vstack([rng.uniform(lo, hi, (CONFIGURATIONS, n)), np.atleast_2d(np.array(extra, dtype=float))])
     q_sym = ca.SX.sym("q", n)
     dg = ca.Function("dg", [q_sym], [ca.jacobian(gravity(q_sym), q_sym)])
     ms = np.array(mass_matrix.map(qs.shape[0])(qs.T)).reshape(n, qs.shape[0], n).transpose(1, 0, 2)

@@ -14,5 +14,5 @@ pub mod sim;
 pub mod study;
 pub mod trajectory;
 
-pub use arm::{Arm, Params};
+pub use arm::{Arm, ParamSet, PlanarParams, SpatialParams};
 pub use hinfgen_core::rng;

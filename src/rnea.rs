@@ -9,7 +9,7 @@
 //! θ_j is Q_j = I_j θ̈_j + c_j m_j (a_cj · u'_j) + l_j (u'_j · f_{j+1}), where
 //! f_{j+1} = Σ_{k>j} m_k a_ck sums the links beyond j, and for relative angles τ_i = Σ_{j≥i} Q_j.
 
-use crate::arm::Params;
+use crate::arm::PlanarParams;
 
 /// A planar chain's kinematic conventions and parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,7 +21,7 @@ pub struct Chain<const N: usize> {
     /// [m/s²]
     pub gravity: f64,
     /// The links' physical parameters.
-    pub params: Params<N>,
+    pub params: PlanarParams<N>,
 }
 
 impl<const N: usize> Chain<N> {

@@ -14,7 +14,7 @@
 //! under a constant disturbance; the chattering that RK4 leaves is bounded by the step and shows
 //! up in the convergence test. sgn(0) = 0 (see [`crate::friction::sgn`]).
 
-use crate::arm::{Arm, Params};
+use crate::arm::Arm;
 use crate::disturbance::{self, Signal};
 use crate::friction::Friction;
 use crate::trajectory::Trajectory;
@@ -53,7 +53,7 @@ pub enum Integrator {
 
 /// One simulation.
 #[derive(Debug, Clone)]
-pub struct Scenario<const N: usize> {
+pub struct Scenario<P, const N: usize> {
     /// Reference to track.
     pub trajectory: Trajectory<N>,
     /// Control law.
@@ -63,7 +63,7 @@ pub struct Scenario<const N: usize> {
     /// Disturbance signals, summed.
     pub disturbances: Vec<Signal<N>>,
     /// The plant's physical parameters (`Arm::NOMINAL` for a perfect model).
-    pub plant: Params<N>,
+    pub plant: P,
     /// Torque limits of the actuators [N m] (`Arm::EFFORT`); the commanded torque is saturated
     /// at ±effort before it reaches the plant. Infinite: no limit.
     pub effort: [f64; N],
@@ -221,7 +221,7 @@ struct Command<const N: usize> {
 }
 
 struct Model<'a, A: Arm<N>, const N: usize> {
-    s: &'a Scenario<N>,
+    s: &'a Scenario<A::Params, N>,
     _arm: core::marker::PhantomData<A>,
 }
 
@@ -406,7 +406,7 @@ fn dopri<A: Arm<N>, const N: usize>(
 }
 
 /// Run a scenario for arm `A`.
-pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<N>) -> Result<Run<N>, SimError> {
+pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result<Run<N>, SimError> {
     let h = match s.integrator {
         Integrator::Rk4 { h } | Integrator::DormandPrince { h, .. } => h,
     };

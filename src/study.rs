@@ -497,7 +497,7 @@ impl<const N: usize> Study<N> {
     }
 
     /// The scenario of one run.
-    pub fn scenario<A: Arm<N>>(&self, c: &ControllerFile, case: &CaseFile) -> Scenario<N> {
+    pub fn scenario<A: Arm<N>>(&self, c: &ControllerFile, case: &CaseFile) -> Scenario<A::Params, N> {
         Scenario {
             trajectory: self.trajectory.clone(),
             law: self.law::<A>(c),

@@ -63,7 +63,9 @@ fn unknown_arm() {
     let (ok, _, err) = hinfgen(&["run", "--arm", "nope"]);
     assert!(!ok);
     assert!(
-        err.contains("error: --arm: unknown arm \"nope\"; generated arms are paper_2link, planar_3link, planar_6link"),
+        err.contains(
+            "error: --arm: unknown arm \"nope\"; generated arms are panda, paper_2link, planar_3link, planar_6link, ur5"
+        ),
         "{err}"
     );
 }

@@ -117,7 +117,7 @@ fn friction_is_dissipative() {
     }
 }
 
-fn scenario(integrator: Integrator) -> Scenario<2> {
+fn scenario(integrator: Integrator) -> Scenario<hinfgen::PlanarParams<2>, 2> {
     let deg = std::f64::consts::PI / 180.0;
     Scenario {
         trajectory: Trajectory::Cubic { q0: [10.0 * deg, 15.0 * deg], qf: [75.0 * deg, 65.0 * deg], tf: 1.0 },

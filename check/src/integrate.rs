@@ -1,6 +1,6 @@
 //! Fixed-step integration of the arm's rigid-body dynamics.
 
-use hinfgen_generated::{Arm, Params};
+use hinfgen_generated::Arm;
 
 /// State of an arm: joint angles [rad] and velocities [rad/s].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -17,7 +17,7 @@ fn axpy<const N: usize>(x: &[f64; N], a: f64, y: &[f64; N]) -> [f64; N] {
 
 /// One classical Runge–Kutta (RK4) step of q̈ = forward_dynamics(q, q̇, τ) with τ held constant
 /// over the step, for a plant with parameters `p`.
-pub fn rk4_step<A: Arm<N>, const N: usize>(s: &State<N>, tau: &[f64; N], p: &Params<N>, h: f64) -> State<N> {
+pub fn rk4_step<A: Arm<N>, const N: usize>(s: &State<N>, tau: &[f64; N], p: &A::Params, h: f64) -> State<N> {
     let f = |q: &[f64; N], qd: &[f64; N]| A::forward_dynamics_param(q, qd, tau, p);
     let k1v = s.qd;
     let k1a = f(&s.q, &s.qd);

@@ -15,7 +15,7 @@
 
 use hinfgen_core::Rng;
 use hinfgen_core::vec::{is_positive_definite, mat_vec, norm_inf, rel_err};
-use hinfgen_generated::{Arm, Params};
+use hinfgen_generated::{Arm, ParamSet};
 
 use crate::integrate::{State, rk4_step};
 
@@ -40,12 +40,10 @@ fn random_state<const N: usize>(rng: &mut Rng) -> ([f64; N], [f64; N]) {
     (rng.vector(-std::f64::consts::PI, std::f64::consts::PI), rng.vector(-3.0, 3.0))
 }
 
-/// A plant that differs from the nominal model: every parameter scaled by 1 ± [`PERTURBATION`].
-pub fn perturbed<const N: usize>(rng: &mut Rng, nominal: &Params<N>) -> Params<N> {
-    let mut s = |x: &[f64; N]| -> [f64; N] {
-        core::array::from_fn(|i| x[i] * rng.uniform(1.0 - PERTURBATION, 1.0 + PERTURBATION))
-    };
-    Params { mass: s(&nominal.mass), length: s(&nominal.length), com: s(&nominal.com), inertia: s(&nominal.inertia) }
+/// A plant that differs from the nominal model: each link's block of each parameter (a mass, a
+/// length, a centre-of-mass vector, an inertia tensor) scaled by 1 ± [`PERTURBATION`].
+pub fn perturbed<P: ParamSet>(rng: &mut Rng, nominal: &P) -> P {
+    nominal.scaled(&mut |_, _| rng.uniform(1.0 - PERTURBATION, 1.0 + PERTURBATION))
 }
 
 fn max_abs<const N: usize>(m: &[[f64; N]; N]) -> f64 {
@@ -57,13 +55,14 @@ fn angle_rate<A: Arm<N>, const N: usize>(qd: &[f64; N]) -> f64 {
     if A::RELATIVE_ANGLES { qd.iter().map(|x| x.abs()).sum() } else { norm_inf(qd) }
 }
 
-/// Gravity torque scale [N m]: total mass × g × reach (the range of the potential energy).
-fn torque_scale<A: Arm<N>, const N: usize>(p: &Params<N>) -> f64 {
-    p.mass.iter().sum::<f64>() * A::GRAVITY.max(1.0) * p.length.iter().sum::<f64>()
+/// Gravity torque scale [N m]: total mass × g × reach (the range of the potential energy), the
+/// reach of the nominal arm grown by [`PERTURBATION`] for a perturbed planar arm's lengths.
+fn torque_scale<A: Arm<N>, const N: usize>(p: &A::Params) -> f64 {
+    p.total_mass() * A::GRAVITY.max(1.0) * A::REACH * (1.0 + PERTURBATION)
 }
 
 /// M⁻¹ x through forward dynamics at rest: FD(q, 0, x + G) = M⁻¹ x.
-fn m_inv<A: Arm<N>, const N: usize>(q: &[f64; N], p: &Params<N>, x: &[f64; N]) -> [f64; N] {
+fn m_inv<A: Arm<N>, const N: usize>(q: &[f64; N], p: &A::Params, x: &[f64; N]) -> [f64; N] {
     let g = A::gravity_param(q, p);
     A::forward_dynamics_param(q, &[0.0; N], &core::array::from_fn(|i| x[i] + g[i]), p)
 }
@@ -84,7 +83,7 @@ fn spectral_radius<const N: usize>(mut x: [f64; N], f: impl Fn(&[f64; N]) -> [f6
 }
 
 /// κ(M) = λ_max / λ_min of the SPD mass matrix.
-fn condition<A: Arm<N>, const N: usize>(q: &[f64; N], p: &Params<N>) -> f64 {
+fn condition<A: Arm<N>, const N: usize>(q: &[f64; N], p: &A::Params) -> f64 {
     let m = A::mass_matrix_param(q, p);
     let start: [f64; N] = core::array::from_fn(|i| 1.0 + 0.1 * i as f64);
     let lambda_max = spectral_radius(start, |x| mat_vec(&m, x));
@@ -225,12 +224,12 @@ pub fn kinetic_energy_is_quadratic_form<A: Arm<N>, const N: usize>(salt: u64) {
 
 /// Total energy T + V of a plant with parameters `p`.
 #[must_use]
-pub fn energy<A: Arm<N>, const N: usize>(q: &[f64; N], qd: &[f64; N], p: &Params<N>) -> f64 {
+pub fn energy<A: Arm<N>, const N: usize>(q: &[f64; N], qd: &[f64; N], p: &A::Params) -> f64 {
     A::kinetic_energy_param(q, qd, p) + A::potential_energy_param(q, p)
 }
 
 /// The gravity-driven natural rate √ρ(M⁻¹ ∂G/∂q) [rad/s] at configuration q.
-fn gravity_rate<A: Arm<N>, const N: usize>(q: &[f64; N], p: &Params<N>) -> f64 {
+fn gravity_rate<A: Arm<N>, const N: usize>(q: &[f64; N], p: &A::Params) -> f64 {
     let stiffness = |x: &[f64; N]| -> [f64; N] {
         let d = 1e-6;
         let a = A::gravity_param(&core::array::from_fn(|i| q[i] + d * x[i]), p);
@@ -243,7 +242,7 @@ fn gravity_rate<A: Arm<N>, const N: usize>(q: &[f64; N], p: &Params<N>) -> f64 {
 
 /// A torque-free RK4 run of `steps` steps of size h: the worst |E(t) − E(0)| / scale, and the
 /// fastest rate [rad/s] seen along it (link angles turning, or gravity's natural rate).
-fn energy_run<A: Arm<N>, const N: usize>(start: State<N>, p: &Params<N>, h: f64, steps: usize) -> (f64, f64) {
+fn energy_run<A: Arm<N>, const N: usize>(start: State<N>, p: &A::Params, h: f64, steps: usize) -> (f64, f64) {
     let mut s = start;
     let e0 = energy::<A, N>(&s.q, &s.qd, p);
     // Scale: the kinetic energy plus the potential energy's range over the arm's reach.

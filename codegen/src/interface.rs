@@ -3,7 +3,7 @@
 //! that list into the trait, each arm's impl and its table of functions callable by name, and
 //! checks that every arm of a crate provides the same interface.
 
-use crate::ir::{Function, Ir, Port};
+use crate::ir::{Function, Ir, Model, Port};
 
 /// How a port appears in the generic trait.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -14,6 +14,8 @@ pub enum Kind {
     Matrix,
     /// `f64`
     Scalar,
+    /// `[[f64; K]; N]`: K values per joint (a runtime parameter such as a centre of mass).
+    Rows(usize),
 }
 
 impl Kind {
@@ -23,6 +25,7 @@ impl Kind {
             [1, 1] => Some(Kind::Scalar),
             [r, 1] if r == n => Some(Kind::Vector),
             [r, c] if r == n && c == n => Some(Kind::Matrix),
+            [r, c] if r == n => Some(Kind::Rows(c)),
             _ => None,
         }
     }
@@ -33,6 +36,7 @@ impl Kind {
             Kind::Vector => format!("[f64; {n}]"),
             Kind::Matrix => format!("[[f64; {n}]; {n}]"),
             Kind::Scalar => "f64".to_owned(),
+            Kind::Rows(k) => format!("[[f64; {k}]; {n}]"),
         }
     }
 
@@ -50,7 +54,7 @@ impl Kind {
 pub enum Arg {
     /// An IR input passed through.
     Port { name: String, kind: Kind },
-    /// All runtime physical parameters, as one `&Params<N>`.
+    /// All runtime physical parameters, as one `&Self::Params`.
     Params,
 }
 
@@ -67,11 +71,23 @@ pub struct Method {
     pub outputs: Vec<Kind>,
 }
 
-/// The interface of one arm IR: the methods and the runtime parameter names.
+/// One runtime parameter: a field of the model's parameter struct.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Param {
+    pub name: String,
+    /// Values per link.
+    pub size: usize,
+    pub unit: String,
+    pub doc: String,
+}
+
+/// The interface of one arm IR: the methods and the runtime parameters.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Interface {
-    /// Parameter names with their unit and doc, as the `Params` fields.
-    pub params: Vec<(String, String, String)>,
+    /// The arm's model, which names its parameter struct.
+    pub model: Model,
+    /// The parameters, as the fields of the model's parameter struct.
+    pub params: Vec<Param>,
     /// One method per IR function, in IR order.
     pub methods: Vec<Method>,
 }
@@ -85,20 +101,24 @@ fn port_kind(f: &Function, p: &Port, n: usize) -> Result<Kind, String> {
     })
 }
 
-fn method(f: &Function, param_names: &[&str], n: usize) -> Result<Method, String> {
+fn method(f: &Function, params: &[Param], n: usize) -> Result<Method, String> {
+    let param_names: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
     let first_param = f.inputs.iter().position(|p| param_names.contains(&p.name.as_str()));
-    let (plain, params) = f.inputs.split_at(first_param.unwrap_or(f.inputs.len()));
-    if !params.is_empty() {
-        let got: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
+    let (plain, given) = f.inputs.split_at(first_param.unwrap_or(f.inputs.len()));
+    if !given.is_empty() {
+        let got: Vec<&str> = given.iter().map(|p| p.name.as_str()).collect();
         if got != param_names {
             return Err(format!(
                 "function {}: physical parameters must come last and all in the order {param_names:?}, got {got:?}",
                 f.name
             ));
         }
-        for p in params {
-            if Kind::of(p.shape, n) != Some(Kind::Vector) {
-                return Err(format!("function {}: parameter {} must be an n-vector", f.name, p.name));
+        for (port, param) in given.iter().zip(params) {
+            if port.shape != [n, param.size] {
+                return Err(format!(
+                    "function {}: parameter {} must have shape [{n}, {}] (one row per link), got {:?}",
+                    f.name, port.name, param.size, port.shape
+                ));
             }
         }
     }
@@ -106,7 +126,7 @@ fn method(f: &Function, param_names: &[&str], n: usize) -> Result<Method, String
     for p in plain {
         args.push(Arg::Port { name: p.name.clone(), kind: port_kind(f, p, n)? });
     }
-    if !params.is_empty() {
+    if !given.is_empty() {
         args.push(Arg::Params);
     }
     let outputs = f.outputs.iter().map(|p| port_kind(f, p, n)).collect::<Result<_, _>>()?;
@@ -117,16 +137,20 @@ fn method(f: &Function, param_names: &[&str], n: usize) -> Result<Method, String
 /// The interface an arm IR provides.
 pub fn of(ir: &Ir) -> Result<Interface, String> {
     let arm = ir.arm.as_ref().ok_or("has no `arm` section; only arm IR has an Arm interface")?;
-    let names: Vec<&str> = arm.parameters.iter().map(|p| p.name.as_str()).collect();
-    let methods = ir.functions.iter().map(|f| method(f, &names, arm.n)).collect::<Result<_, _>>()?;
-    let params = arm.parameters.iter().map(|p| (p.name.clone(), p.unit.clone(), p.doc.clone())).collect();
-    Ok(Interface { params, methods })
+    let params: Vec<Param> = arm
+        .parameters
+        .iter()
+        .map(|p| Param { name: p.name.clone(), size: p.size, unit: p.unit.clone(), doc: p.doc.clone() })
+        .collect();
+    let methods = ir.functions.iter().map(|f| method(f, &params, arm.n)).collect::<Result<_, _>>()?;
+    Ok(Interface { model: arm.model, params, methods })
 }
 
 /// Check that `other` provides exactly the interface `first` does (names, arguments, outputs).
+/// Runtime parameters must agree between arms of one model, which share a parameter struct.
 pub fn same(first: &Interface, other: &Interface) -> Result<(), String> {
-    if first.params.iter().map(|p| &p.0).ne(other.params.iter().map(|p| &p.0)) {
-        return Err("its runtime parameters differ from the other arms'".to_owned());
+    if first.model == other.model && first.params != other.params {
+        return Err(format!("its runtime parameters differ from the other {} arms'", other.model.name()));
     }
     let names = |i: &Interface| i.methods.iter().map(|m| m.name.clone()).collect::<Vec<_>>();
     if names(first) != names(other) {

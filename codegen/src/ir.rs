@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 /// The IR schema version this codegen understands.
-pub const SCHEMA_VERSION: u32 = 4;
+pub const SCHEMA_VERSION: u32 = 5;
 
 /// Everything that can be wrong with an IR file.
 #[derive(Debug, thiserror::Error)]
@@ -99,17 +99,53 @@ pub struct ArmInfo {
     pub name: String,
     /// Number of joints.
     pub n: usize,
+    /// How the arm is described and its dynamics derived.
+    pub model: Model,
     /// What the joint coordinates q measure.
     pub angles: Angles,
     /// Gravity of the model.
     pub gravity: GravityInfo,
-    /// The φ with which a link at absolute angle θ points upward by cos(θ + φ) [rad]; design/
-    /// owns the convention and states it as a number.
-    pub angle_offset: f64,
+    /// An upper bound on the distance from the first joint to any centre of mass [m].
+    pub reach: f64,
+    /// Planar arms: the φ with which a link at absolute angle θ points upward by cos(θ + φ)
+    /// [rad]; design/ owns the convention and states it as a number.
+    #[serde(default)]
+    pub angle_offset: Option<f64>,
     /// The runtime physical parameters of the `*_param` functions, with their nominal values.
     pub parameters: Vec<Parameter>,
-    /// Nominal link parameters.
-    pub links: Vec<LinkInfo>,
+    /// The joints, in chain order.
+    pub joints: Vec<JointInfo>,
+    /// URDF arms: where the chain came from (reported, not used by codegen).
+    #[serde(default)]
+    pub urdf: Option<serde_json::Value>,
+}
+
+/// How an arm is described.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Model {
+    /// A planar chain of revolute links from an arm file's `[[links]]`.
+    Planar,
+    /// A spatial serial chain from a URDF.
+    Spatial,
+}
+
+impl Model {
+    /// The IR spelling.
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Planar => "planar",
+            Model::Spatial => "spatial",
+        }
+    }
+
+    /// The generated crate's parameter struct for arms of this model.
+    pub fn params_type(self) -> &'static str {
+        match self {
+            Model::Planar => "PlanarParams",
+            Model::Spatial => "SpatialParams",
+        }
+    }
 }
 
 /// What the joint coordinates q measure.
@@ -161,38 +197,55 @@ impl Reference {
 pub struct GravityInfo {
     /// Magnitude [m/s^2].
     pub magnitude: f64,
-    /// Direction of angle zero.
-    pub reference: Reference,
+    /// Planar arms: the direction of angle zero.
+    #[serde(default)]
+    pub reference: Option<Reference>,
+    /// URDF arms: the gravity vector in the base frame [m/s^2].
+    #[serde(default)]
+    pub vector: Option<[f64; 3]>,
 }
 
-/// One runtime physical parameter (one value per link) of the `*_param` functions.
+/// One runtime physical parameter (`size` values per link) of the `*_param` functions.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Parameter {
     /// The port name the `*_param` functions take it by.
     pub name: String,
+    /// Values per link: 1 (a number per link) or more (a vector per link).
+    pub size: usize,
     /// Its unit.
     pub unit: String,
     /// What it is.
     pub doc: String,
-    /// The nominal value per link.
-    pub nominal: Vec<f64>,
+    /// The nominal values, one row of `size` per link.
+    pub nominal: Vec<Vec<f64>>,
 }
 
-/// One link's nominal parameters.
+/// One joint.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct LinkInfo {
-    /// [kg]
-    pub mass: f64,
-    /// [m]
-    pub length: f64,
-    /// [m]
-    pub com: f64,
-    /// [kg m^2]
-    pub inertia: f64,
-    /// Torque limit of the link's joint [N m]; `None` (null in the IR): unlimited.
+pub struct JointInfo {
+    /// Its name (the URDF's, or `joint<k>` for planar arms).
+    pub name: String,
+    /// `revolute` or `prismatic`.
+    pub kind: String,
+    /// Torque (or force) limit [N m or N]; `None` (null in the IR): unlimited.
     pub effort: Option<f64>,
+    /// Position limits [rad or m]; `None`: unlimited.
+    #[serde(default)]
+    pub lower: Option<f64>,
+    /// See `lower`.
+    #[serde(default)]
+    pub upper: Option<f64>,
+    /// Velocity limit; `None`: unlimited.
+    #[serde(default)]
+    pub velocity: Option<f64>,
+    /// Viscous friction coefficient of the URDF's `<dynamics damping>`.
+    #[serde(default)]
+    pub damping: Option<f64>,
+    /// Coulomb friction of the URDF's `<dynamics friction>`.
+    #[serde(default)]
+    pub friction: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -488,7 +541,7 @@ const RUST_KEYWORDS: &[&str] = &[
 pub const RESERVED_MODULES: &[&str] = &["lib", "flat", "core", "std", "alloc", "libm"];
 
 /// The generated crate's own type names, which an arm's CamelCase type may not take.
-pub const RESERVED_TYPES: &[&str] = &["Arm", "Params", "Function"];
+pub const RESERVED_TYPES: &[&str] = &["Arm", "ParamSet", "PlanarParams", "SpatialParams", "Function"];
 
 struct Validator<'a> {
     path: &'a Path,
@@ -621,34 +674,37 @@ impl Validator<'_> {
                 format!("{:?} becomes the type {type_name}, which the generated crate uses", arm.name),
             ));
         }
-        if arm.n == 0 || arm.links.len() != arm.n {
+        if arm.n == 0 || arm.joints.len() != arm.n {
             return Err(self.err(
-                "arm.links",
-                format!("n = {} but {} links are listed; need n >= 1 links", arm.n, arm.links.len()),
+                "arm.joints",
+                format!("n = {} but {} joints are listed; need n >= 1 joints", arm.n, arm.joints.len()),
             ));
         }
-        for (i, link) in arm.links.iter().enumerate() {
-            let ok = link.mass > 0.0
-                && link.length > 0.0
-                && link.com.is_finite()
-                && link.com >= 0.0
-                && link.inertia.is_finite()
-                && link.inertia >= 0.0
-                && link.mass.is_finite()
-                && link.length.is_finite()
-                && link.effort.is_none_or(|e| e.is_finite() && e > 0.0);
-            if !ok {
-                return Err(self.err(
-                    format!("arm.links[{i}]"),
-                    "mass, length and effort (if given) must be finite and > 0, com and inertia finite and >= 0",
-                ));
+        for (i, joint) in arm.joints.iter().enumerate() {
+            if !joint.effort.is_none_or(|e| e.is_finite() && e > 0.0) {
+                return Err(self.err(format!("arm.joints[{i}].effort"), "must be finite and > 0, or null"));
+            }
+            if !matches!(joint.kind.as_str(), "revolute" | "prismatic") {
+                return Err(self.err(format!("arm.joints[{i}].kind"), "must be \"revolute\" or \"prismatic\""));
             }
         }
         if !(arm.gravity.magnitude.is_finite() && arm.gravity.magnitude >= 0.0) {
             return Err(self.err("arm.gravity.magnitude", "must be finite and >= 0"));
         }
-        if !arm.angle_offset.is_finite() {
-            return Err(self.err("arm.angle_offset", "must be finite"));
+        if !(arm.reach.is_finite() && arm.reach >= 0.0) {
+            return Err(self.err("arm.reach", "must be finite and >= 0"));
+        }
+        match (arm.model, arm.angle_offset, arm.gravity.reference) {
+            (Model::Planar, Some(offset), Some(_)) if offset.is_finite() => {}
+            (Model::Planar, ..) => {
+                return Err(
+                    self.err("arm.angle_offset", "a planar arm needs a finite angle_offset and gravity.reference")
+                );
+            }
+            (Model::Spatial, None, None) => {}
+            (Model::Spatial, ..) => {
+                return Err(self.err("arm.angle_offset", "only planar arms have angle_offset and gravity.reference"));
+            }
         }
         let mut names = BTreeSet::new();
         for (i, p) in arm.parameters.iter().enumerate() {
@@ -657,8 +713,14 @@ impl Validator<'_> {
             if !names.insert(&p.name) {
                 return Err(self.err(ctx, format!("parameter {:?} is listed twice", p.name)));
             }
-            if p.nominal.len() != arm.n || p.nominal.iter().any(|x| !x.is_finite()) {
-                return Err(self.err(ctx, format!("nominal must be {} finite values, one per link", arm.n)));
+            let ok = p.size >= 1
+                && p.nominal.len() == arm.n
+                && p.nominal.iter().all(|row| row.len() == p.size && row.iter().all(|x| x.is_finite()));
+            if !ok {
+                return Err(self.err(
+                    ctx,
+                    format!("nominal must be {} rows (one per link) of size = {} finite values", arm.n, p.size),
+                ));
             }
         }
         Ok(())

@@ -5,8 +5,8 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use crate::interface::{Arg, Interface, Kind};
-use crate::ir::{Angles, BinaryOp, Constants, Function, Instr, Ir, Port, UnaryOp};
+use crate::interface::{Arg, Interface, Kind, Method};
+use crate::ir::{Angles, BinaryOp, Constants, Function, Instr, Ir, Model, Port, UnaryOp};
 
 /// One generated module (one arm, or one fixture).
 #[derive(Debug, Clone)]
@@ -24,6 +24,8 @@ pub struct ModuleView {
 pub struct ArmImplView {
     pub type_name: String,
     pub n: usize,
+    /// The model's parameter struct.
+    pub params_type: String,
     /// `NOMINAL`'s fields: (field, module constant).
     pub nominal: Vec<(String, String)>,
     pub methods: Vec<ImplMethodView>,
@@ -54,12 +56,29 @@ pub struct FlatView {
     pub store: String,
 }
 
-/// The generic `Arm` trait, once per crate.
+/// The generic `Arm` trait and the parameter structs, once per crate.
 #[derive(Debug, Clone)]
 pub struct TraitView {
-    /// The `Params` struct's fields: (name, doc).
-    pub params: Vec<(String, String)>,
+    /// One parameter struct per arm model in the crate.
+    pub param_structs: Vec<ParamStructView>,
     pub methods: Vec<TraitMethodView>,
+}
+
+/// One model's parameter struct.
+#[derive(Debug, Clone)]
+pub struct ParamStructView {
+    pub name: String,
+    pub doc: String,
+    pub fields: Vec<FieldView>,
+}
+
+/// A field of a parameter struct.
+#[derive(Debug, Clone)]
+pub struct FieldView {
+    pub name: String,
+    pub doc: String,
+    pub ty: String,
+    pub size: usize,
 }
 
 /// One trait method.
@@ -115,6 +134,8 @@ pub struct ArmView {
     pub module: String,
     pub type_name: String,
     pub n: usize,
+    /// `planar` or `spatial`.
+    pub model: String,
     pub summary: String,
 }
 
@@ -125,30 +146,53 @@ fn ret_type(outputs: &[Kind], n: &str) -> String {
     }
 }
 
-fn method_params(args: &[Arg], n: &str) -> Vec<ParamView> {
+/// The arguments of a method; `params_ty` is the type of the parameter argument.
+fn method_params(args: &[Arg], n: &str, params_ty: &str) -> Vec<ParamView> {
     args.iter()
         .map(|a| match a {
             Arg::Port { name, kind } => ParamView { name: name.clone(), ty: kind.param_type(n) },
-            Arg::Params => ParamView { name: "p".to_owned(), ty: format!("&crate::Params<{n}>") },
+            Arg::Params => ParamView { name: "p".to_owned(), ty: format!("&{params_ty}") },
         })
         .collect()
 }
 
-/// The trait of a crate whose arms all provide `interface`.
-pub fn trait_view(interface: &Interface) -> TraitView {
+/// The trait of a crate whose arms all provide `methods`, and the parameter struct of each
+/// model (`models`: one interface per model).
+pub fn trait_view<'a>(methods: &[Method], models: impl Iterator<Item = &'a Interface>) -> TraitView {
+    let param_structs = models
+        .map(|i| ParamStructView {
+            name: i.model.params_type().to_owned(),
+            doc: match i.model {
+                Model::Planar => "Physical parameters of a planar arm, per link.".to_owned(),
+                Model::Spatial => {
+                    "Inertial parameters of a URDF arm, per link (the body its joint moves), in the joint's frame."
+                        .to_owned()
+                }
+            },
+            fields: i
+                .params
+                .iter()
+                .map(|p| FieldView {
+                    name: p.name.clone(),
+                    doc: if p.size == 1 {
+                        format!("{} (one per link, unit {}).", upper_first(&p.doc), p.unit)
+                    } else {
+                        format!("{} ({} per link, unit {}).", upper_first(&p.doc), p.size, p.unit)
+                    },
+                    ty: if p.size == 1 { "[f64; N]".to_owned() } else { format!("[[f64; {}]; N]", p.size) },
+                    size: p.size,
+                })
+                .collect(),
+        })
+        .collect();
     TraitView {
-        params: interface
-            .params
-            .iter()
-            .map(|(name, unit, doc)| (name.clone(), format!("{} (one per link, unit {unit}).", upper_first(doc))))
-            .collect(),
-        methods: interface
-            .methods
+        param_structs,
+        methods: methods
             .iter()
             .map(|m| TraitMethodView {
                 doc: m.doc.clone(),
                 name: m.name.clone(),
-                params: method_params(&m.args, "N"),
+                params: method_params(&m.args, "N", "Self::Params"),
                 ret_ty: ret_type(&m.outputs, "N"),
             })
             .collect(),
@@ -165,7 +209,7 @@ fn load(kind: Kind, k: usize) -> String {
     match kind {
         Kind::Scalar => format!("inputs[{k}][0]"),
         Kind::Vector => format!("crate::flat::vector(inputs[{k}])"),
-        Kind::Matrix => format!("&crate::flat::matrix(inputs[{k}])"),
+        Kind::Matrix | Kind::Rows(_) => format!("&crate::flat::matrix(inputs[{k}])"),
     }
 }
 
@@ -173,13 +217,14 @@ fn store(kind: Kind) -> &'static str {
     match kind {
         Kind::Scalar => "out[0] = y;",
         Kind::Vector => "out.copy_from_slice(&y);",
-        Kind::Matrix => "crate::flat::store_matrix(&y, out);",
+        Kind::Matrix | Kind::Rows(_) => "crate::flat::store_matrix(&y, out);",
     }
 }
 
 fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView {
     let n = ir.arm.as_ref().map_or(0, |a| a.n);
     let nn = n.to_string();
+    let params_type = interface.model.params_type();
     let mut methods = Vec::new();
     let mut flat = Vec::new();
     for (m, f) in interface.methods.iter().zip(&ir.functions) {
@@ -187,12 +232,12 @@ fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView
         for a in &m.args {
             match a {
                 Arg::Port { name, .. } => call_args.push(name.clone()),
-                Arg::Params => call_args.extend(interface.params.iter().map(|(p, _, _)| format!("&p.{p}"))),
+                Arg::Params => call_args.extend(interface.params.iter().map(|p| format!("&p.{}", p.name))),
             }
         }
         methods.push(ImplMethodView {
             name: m.name.clone(),
-            params: method_params(&m.args, &nn),
+            params: method_params(&m.args, &nn, &format!("crate::{params_type}<{nn}>")),
             ret_ty: ret_type(&m.outputs, &nn),
             call_args,
         });
@@ -211,8 +256,8 @@ fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView
             });
         }
     }
-    let nominal = interface.params.iter().map(|(p, _, _)| (p.clone(), p.to_uppercase())).collect();
-    ArmImplView { type_name: type_name.to_owned(), n, nominal, methods, flat }
+    let nominal = interface.params.iter().map(|p| (p.name.clone(), p.name.to_uppercase())).collect();
+    ArmImplView { type_name: type_name.to_owned(), n, params_type: params_type.to_owned(), nominal, methods, flat }
 }
 
 /// A Rust `f64` literal that parses back to exactly `x` (shortest round-trip form).
@@ -649,14 +694,22 @@ pub fn module_view(
     let mut constants = Vec::new();
     if let (Some(arm), Some(c), Some(cert)) = (&ir.arm, &ir.constants, &ir.certificate) {
         doc.push(String::new());
-        doc.push(format!(
-            "Arm `{}`: {} planar revolute links, {} angles, gravity {} m/s^2 with angle 0 pointing {}.",
-            arm.name,
-            arm.n,
-            arm.angles.name(),
-            arm.gravity.magnitude,
-            arm.gravity.reference.name()
-        ));
+        doc.push(match (arm.model, arm.gravity.reference) {
+            (Model::Planar, Some(reference)) => format!(
+                "Arm `{}`: {} planar revolute links, {} angles, gravity {} m/s^2 with angle 0 pointing {}.",
+                arm.name,
+                arm.n,
+                arm.angles.name(),
+                arm.gravity.magnitude,
+                reference.name()
+            ),
+            _ => format!(
+                "Arm `{}`: a serial chain of {} joints from a URDF, gravity {:?} m/s^2 in the base frame.",
+                arm.name,
+                arm.n,
+                arm.gravity.vector.unwrap_or_default()
+            ),
+        });
         constants.push(ConstView {
             doc: vec!["The arm's name (its arm file's stem).".to_owned()],
             name: "NAME".to_owned(),
@@ -669,15 +722,23 @@ pub fn module_view(
             ty: "usize".to_owned(),
             value: arm.n.to_string(),
         });
+        let names: Vec<String> = arm.joints.iter().map(|j| format!("{:?}", j.name)).collect();
+        constants.push(ConstView {
+            doc: vec!["The joints' names, in chain order.".to_owned()],
+            name: "JOINTS".to_owned(),
+            ty: format!("[&str; {}]", arm.n),
+            value: format!("[{}]", names.join(", ")),
+        });
         for p in &arm.parameters {
-            constants.push(vector_const(
-                &format!("Nominal {} (unit {}).", p.doc, p.unit),
-                &p.name.to_uppercase(),
-                &p.nominal,
-            ));
+            let doc = format!("Nominal {} (unit {}).", p.doc, p.unit);
+            constants.push(if p.size == 1 {
+                vector_const(&doc, &p.name.to_uppercase(), &p.nominal.iter().map(|row| row[0]).collect::<Vec<_>>())
+            } else {
+                matrix_const(&doc, &p.name.to_uppercase(), &p.nominal)
+            });
         }
         let effort: Vec<String> =
-            arm.links.iter().map(|l| l.effort.map_or_else(|| "f64::INFINITY".to_owned(), f64_literal)).collect();
+            arm.joints.iter().map(|j| j.effort.map_or_else(|| "f64::INFINITY".to_owned(), f64_literal)).collect();
         constants.push(ConstView {
             doc: vec!["Torque limit of each joint (unit N m); infinite where the arm file sets none.".to_owned()],
             name: "EFFORT".to_owned(),
@@ -690,24 +751,31 @@ pub fn module_view(
             ty: "f64".to_owned(),
             value: f64_literal(arm.gravity.magnitude),
         });
+        constants.push(scalar_const(
+            vec!["An upper bound on the distance from the first joint to any centre of mass (unit m).".to_owned()],
+            "REACH",
+            arm.reach,
+        ));
         constants.push(ConstView {
             doc: vec!["Whether q are relative joint angles (true) or absolute link angles (false).".to_owned()],
             name: "RELATIVE_ANGLES".to_owned(),
             ty: "bool".to_owned(),
             value: (arm.angles == Angles::Relative).to_string(),
         });
-        constants.push(ConstView {
-            doc: vec![
-                format!(
-                    "Angle zero points {}: a point at distance d along a link at absolute angle θ",
-                    arm.gravity.reference.name()
-                ),
-                "sits at height d cos(θ + ANGLE_OFFSET) (unit rad).".to_owned(),
-            ],
-            name: "ANGLE_OFFSET".to_owned(),
-            ty: "f64".to_owned(),
-            value: f64_literal(arm.angle_offset),
-        });
+        if let (Some(offset), Some(reference)) = (arm.angle_offset, arm.gravity.reference) {
+            constants.push(ConstView {
+                doc: vec![
+                    format!(
+                        "Angle zero points {}: a point at distance d along a link at absolute angle θ",
+                        reference.name()
+                    ),
+                    "sits at height d cos(θ + ANGLE_OFFSET) (unit rad).".to_owned(),
+                ],
+                name: "ANGLE_OFFSET".to_owned(),
+                ty: "f64".to_owned(),
+                value: f64_literal(offset),
+            });
+        }
         constants.extend(controller_constants(c));
         constants.extend(certificate_constants(cert));
         if let Some(s) = &ir.sampling {

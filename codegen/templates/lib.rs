@@ -20,14 +20,42 @@ pub mod {{ a.module }};
 /// The module names of the arms compiled in, in order.
 pub const ARMS: &[&str] = &[{% for a in arms %}#[cfg(feature = "{{ a.module }}")] "{{ a.module }}", {% endfor %}];
 
-/// Physical parameters of a plant, per link: the runtime arguments of the `*_param` functions.
-/// A simulated plant may differ from the controller's nominal model (a payload, a mass error).
+/// The physical parameters of a plant: the runtime arguments of the `*_param` functions. Each
+/// arm model has its own struct; a simulated plant may differ from the controller's nominal
+/// model (a payload, a mass error).
+pub trait ParamSet: Copy + PartialEq + core::fmt::Debug {
+    /// A copy with each link's block of each parameter (a mass, a centre-of-mass vector, an
+    /// inertia tensor) scaled by one factor, `factor(parameter index, link index)`. Scaling a
+    /// whole inertia tensor by a positive factor keeps it positive definite.
+    #[must_use]
+    fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self;
+    /// The sum of the link masses [kg].
+    fn total_mass(&self) -> f64;
+}
+{% for ps in interface.param_structs %}
+/// {{ ps.doc }}
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Params<const N: usize> {
-{% for (name, doc) in interface.params %}    /// {{ doc }}
-    pub {{ name }}: [f64; N],
+pub struct {{ ps.name }}<const N: usize> {
+{% for f in ps.fields %}    /// {{ f.doc }}
+    pub {{ f.name }}: {{ f.ty }},
 {% endfor %}}
 
+impl<const N: usize> ParamSet for {{ ps.name }}<N> {
+    fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self {
+        let mut p = *self;
+{% for f in ps.fields %}        for (i, x) in p.{{ f.name }}.iter_mut().enumerate() {
+            let s = factor({{ loop.index0 }}, i);
+{% if f.size == 1 %}            *x *= s;
+{% else %}            x.iter_mut().for_each(|v| *v *= s);
+{% endif %}        }
+{% endfor %}        p
+    }
+
+    fn total_mass(&self) -> f64 {
+        self.mass.iter().sum()
+    }
+}
+{% endfor %}
 /// One generated function callable by name, with flat column-major inputs and output: for
 /// cross-checks against reference values and for benchmarks, not for control loops.
 #[derive(Debug, Clone, Copy)]
@@ -52,14 +80,16 @@ pub struct Function {
 pub trait Arm<const N: usize> {
     /// The arm's name (its arm file's stem).
     const NAME: &'static str;
+    /// The runtime physical parameters of the `*_param` functions.
+    type Params: ParamSet;
     /// The nominal parameters the controllers were designed with.
-    const NOMINAL: Params<N>;
+    const NOMINAL: Self::Params;
     /// Whether q are relative joint angles (absolute link angles otherwise).
     const RELATIVE_ANGLES: bool;
-    /// A point at distance d along a link at absolute angle θ sits at height d cos(θ + offset).
-    const ANGLE_OFFSET: f64;
     /// Gravitational acceleration of the model [m/s²].
     const GRAVITY: f64;
+    /// An upper bound on the distance from the first joint to any centre of mass [m].
+    const REACH: f64;
     /// Torque limit of each joint [N m]; infinite where the arm file sets none.
     const EFFORT: [f64; N];
     /// Control weight r of the H-infinity law the generated `hinf_*` functions use.

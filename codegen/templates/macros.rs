@@ -20,11 +20,12 @@ pub fn {{ f.name }}({% for p in f.params %}{{ p.name }}: {{ p.ty }}, {% endfor %
 pub struct {{ a.type_name }};
 
 impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
+    type Params = crate::{{ a.params_type }}<{{ a.n }}>;
     const NAME: &'static str = NAME;
-    const NOMINAL: crate::Params<{{ a.n }}> = crate::Params { {% for (field, value) in a.nominal %}{{ field }}: {{ value }}, {% endfor %} };
+    const NOMINAL: crate::{{ a.params_type }}<{{ a.n }}> = crate::{{ a.params_type }} { {% for (field, value) in a.nominal %}{{ field }}: {{ value }}, {% endfor %} };
     const RELATIVE_ANGLES: bool = RELATIVE_ANGLES;
-    const ANGLE_OFFSET: f64 = ANGLE_OFFSET;
     const GRAVITY: f64 = GRAVITY;
+    const REACH: f64 = REACH;
     const EFFORT: [f64; {{ a.n }}] = EFFORT;
     const R: f64 = R;
     const BETA_STAR: f64 = BETA_STAR;

@@ -182,15 +182,15 @@ fn unknown_reference_direction() {
 #[test]
 fn parameter_nominal_of_wrong_length() {
     let mut d = paper();
-    d["arm"]["parameters"][0]["nominal"] = json!([1.0]);
-    assert_mentions(&error(&d), &["arm.parameters[0]", "nominal must be 2 finite values"]);
+    d["arm"]["parameters"][0]["nominal"] = json!([[1.0]]);
+    assert_mentions(&error(&d), &["arm.parameters[0]", "nominal must be 2 rows (one per link) of size = 1"]);
 }
 
 #[test]
 fn missing_angle_offset() {
     let mut d = paper();
     d["arm"].as_object_mut().unwrap().remove("angle_offset");
-    assert_mentions(&error(&d), &["bad.json", "missing field `angle_offset`"]);
+    assert_mentions(&error(&d), &["bad.json", "arm.angle_offset", "a planar arm needs a finite angle_offset"]);
 }
 
 /// A crate whose arms disagree on the interface is an error that names the file, and nothing
@@ -245,8 +245,8 @@ fn arm_names_reserved_by_the_crate() {
         assert_mentions(&error(&d), &["arm.name", &format!("{name:?} is reserved by the generated crate")]);
     }
     let mut d = paper();
-    d["arm"]["name"] = json!("params");
-    assert_mentions(&error(&d), &["arm.name", "becomes the type Params"]);
+    d["arm"]["name"] = json!("planar_params");
+    assert_mentions(&error(&d), &["arm.name", "becomes the type PlanarParams"]);
 }
 
 #[test]
@@ -265,6 +265,6 @@ fn arms_meeting_after_case_conversion() {
 #[test]
 fn effort_must_be_positive() {
     let mut d = paper();
-    d["arm"]["links"][1]["effort"] = json!(-1.0);
-    assert_mentions(&error(&d), &["arm.links[1]", "effort (if given) must be finite and > 0"]);
+    d["arm"]["joints"][1]["effort"] = json!(-1.0);
+    assert_mentions(&error(&d), &["arm.joints[1].effort", "must be finite and > 0, or null"]);
 }

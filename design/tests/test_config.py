@@ -176,7 +176,7 @@ def test_crate_module_names_are_refused(paper_doc, name):
     assert f"{name}.toml: name: {name!r} is reserved by the generated crate" in str(e.value)
 
 
-@pytest.mark.parametrize("name", ["arm", "params", "function"])
+@pytest.mark.parametrize("name", ["arm", "planar_params", "spatial_params", "param_set", "function"])
 def test_crate_type_names_are_refused(paper_doc, name):
     paper_doc["name"] = name
     with pytest.raises(ConfigError) as e:

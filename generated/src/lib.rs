@@ -17,32 +17,56 @@
     clippy::unreadable_literal
 )]
 
-/// Arm `paper_2link` (2 links, absolute angles).
+/// Arm `panda` (7 joints, from a URDF).
+#[cfg(feature = "panda")]
+pub mod panda;
+
+/// Arm `paper_2link` (2 planar links, absolute angles).
 #[cfg(feature = "paper_2link")]
 pub mod paper_2link;
 
-/// Arm `planar_3link` (3 links, relative angles).
+/// Arm `planar_3link` (3 planar links, relative angles).
 #[cfg(feature = "planar_3link")]
 pub mod planar_3link;
 
-/// Arm `planar_6link` (6 links, relative angles).
+/// Arm `planar_6link` (6 planar links, relative angles).
 #[cfg(feature = "planar_6link")]
 pub mod planar_6link;
 
+/// Arm `ur5` (6 joints, from a URDF).
+#[cfg(feature = "ur5")]
+pub mod ur5;
+
 /// The module names of the arms compiled in, in order.
 pub const ARMS: &[&str] = &[
+    #[cfg(feature = "panda")]
+    "panda",
     #[cfg(feature = "paper_2link")]
     "paper_2link",
     #[cfg(feature = "planar_3link")]
     "planar_3link",
     #[cfg(feature = "planar_6link")]
     "planar_6link",
+    #[cfg(feature = "ur5")]
+    "ur5",
 ];
 
-/// Physical parameters of a plant, per link: the runtime arguments of the `*_param` functions.
-/// A simulated plant may differ from the controller's nominal model (a payload, a mass error).
+/// The physical parameters of a plant: the runtime arguments of the `*_param` functions. Each
+/// arm model has its own struct; a simulated plant may differ from the controller's nominal
+/// model (a payload, a mass error).
+pub trait ParamSet: Copy + PartialEq + core::fmt::Debug {
+    /// A copy with each link's block of each parameter (a mass, a centre-of-mass vector, an
+    /// inertia tensor) scaled by one factor, `factor(parameter index, link index)`. Scaling a
+    /// whole inertia tensor by a positive factor keeps it positive definite.
+    #[must_use]
+    fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self;
+    /// The sum of the link masses [kg].
+    fn total_mass(&self) -> f64;
+}
+
+/// Physical parameters of a planar arm, per link.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Params<const N: usize> {
+pub struct PlanarParams<const N: usize> {
     /// Link masses (one per link, unit kg).
     pub mass: [f64; N],
     /// Link lengths (one per link, unit m).
@@ -51,6 +75,65 @@ pub struct Params<const N: usize> {
     pub com: [f64; N],
     /// Link inertias about their centres of mass (one per link, unit kg m^2).
     pub inertia: [f64; N],
+}
+
+impl<const N: usize> ParamSet for PlanarParams<N> {
+    fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self {
+        let mut p = *self;
+        for (i, x) in p.mass.iter_mut().enumerate() {
+            let s = factor(0, i);
+            *x *= s;
+        }
+        for (i, x) in p.length.iter_mut().enumerate() {
+            let s = factor(1, i);
+            *x *= s;
+        }
+        for (i, x) in p.com.iter_mut().enumerate() {
+            let s = factor(2, i);
+            *x *= s;
+        }
+        for (i, x) in p.inertia.iter_mut().enumerate() {
+            let s = factor(3, i);
+            *x *= s;
+        }
+        p
+    }
+    fn total_mass(&self) -> f64 {
+        self.mass.iter().sum()
+    }
+}
+
+/// Inertial parameters of a URDF arm, per link (the body its joint moves), in the joint's frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpatialParams<const N: usize> {
+    /// Link masses (one per link, unit kg).
+    pub mass: [f64; N],
+    /// Centres of mass in each joint's frame (x, y, z) (3 per link, unit m).
+    pub com: [[f64; 3]; N],
+    /// Link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6 per link, unit kg m^2).
+    pub inertia: [[f64; 6]; N],
+}
+
+impl<const N: usize> ParamSet for SpatialParams<N> {
+    fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self {
+        let mut p = *self;
+        for (i, x) in p.mass.iter_mut().enumerate() {
+            let s = factor(0, i);
+            *x *= s;
+        }
+        for (i, x) in p.com.iter_mut().enumerate() {
+            let s = factor(1, i);
+            x.iter_mut().for_each(|v| *v *= s);
+        }
+        for (i, x) in p.inertia.iter_mut().enumerate() {
+            let s = factor(2, i);
+            x.iter_mut().for_each(|v| *v *= s);
+        }
+        p
+    }
+    fn total_mass(&self) -> f64 {
+        self.mass.iter().sum()
+    }
 }
 
 /// One generated function callable by name, with flat column-major inputs and output: for
@@ -77,14 +160,16 @@ pub struct Function {
 pub trait Arm<const N: usize> {
     /// The arm's name (its arm file's stem).
     const NAME: &'static str;
+    /// The runtime physical parameters of the `*_param` functions.
+    type Params: ParamSet;
     /// The nominal parameters the controllers were designed with.
-    const NOMINAL: Params<N>;
+    const NOMINAL: Self::Params;
     /// Whether q are relative joint angles (absolute link angles otherwise).
     const RELATIVE_ANGLES: bool;
-    /// A point at distance d along a link at absolute angle θ sits at height d cos(θ + offset).
-    const ANGLE_OFFSET: f64;
     /// Gravitational acceleration of the model [m/s²].
     const GRAVITY: f64;
+    /// An upper bound on the distance from the first joint to any centre of mass [m].
+    const REACH: f64;
     /// Torque limit of each joint [N m]; infinite where the arm file sets none.
     const EFFORT: [f64; N];
     /// Control weight r of the H-infinity law the generated `hinf_*` functions use.
@@ -143,39 +228,35 @@ pub trait Arm<const N: usize> {
         qdd_ref: &[f64; N],
     ) -> [f64; N];
     /// Mass matrix M(q) = ∂²T/∂q̇².
-    fn mass_matrix_param(q: &[f64; N], p: &crate::Params<N>) -> [[f64; N]; N];
+    fn mass_matrix_param(q: &[f64; N], p: &Self::Params) -> [[f64; N]; N];
     /// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric.
     fn coriolis_matrix_param(
         q: &[f64; N],
         qd: &[f64; N],
-        p: &crate::Params<N>,
+        p: &Self::Params,
     ) -> [[f64; N]; N];
     /// Coriolis and centripetal torques C(q, q̇) q̇.
-    fn coriolis_vector_param(
-        q: &[f64; N],
-        qd: &[f64; N],
-        p: &crate::Params<N>,
-    ) -> [f64; N];
+    fn coriolis_vector_param(q: &[f64; N], qd: &[f64; N], p: &Self::Params) -> [f64; N];
     /// Gravity torques G(q) = ∂V/∂q.
-    fn gravity_param(q: &[f64; N], p: &crate::Params<N>) -> [f64; N];
+    fn gravity_param(q: &[f64; N], p: &Self::Params) -> [f64; N];
     /// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q).
     fn inverse_dynamics_param(
         q: &[f64; N],
         qd: &[f64; N],
         qdd: &[f64; N],
-        p: &crate::Params<N>,
+        p: &Self::Params,
     ) -> [f64; N];
     /// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code.
     fn forward_dynamics_param(
         q: &[f64; N],
         qd: &[f64; N],
         tau: &[f64; N],
-        p: &crate::Params<N>,
+        p: &Self::Params,
     ) -> [f64; N];
     /// Kinetic energy T(q, q̇).
-    fn kinetic_energy_param(q: &[f64; N], qd: &[f64; N], p: &crate::Params<N>) -> f64;
+    fn kinetic_energy_param(q: &[f64; N], qd: &[f64; N], p: &Self::Params) -> f64;
     /// Potential energy V(q) of gravity.
-    fn potential_energy_param(q: &[f64; N], p: &crate::Params<N>) -> f64;
+    fn potential_energy_param(q: &[f64; N], p: &Self::Params) -> f64;
 }
 
 /// Loading and storing the flat column-major values of [`Function::call`].
@@ -210,10 +291,47 @@ pub mod flat {
 #[macro_export]
 macro_rules! for_each_arm {
     ($m:ident) => {
+        $crate::__arm_panda!($m);
+        $crate::__arm_paper_2link!($m);
+        $crate::__arm_planar_3link!($m);
+        $crate::__arm_planar_6link!($m);
+        $crate::__arm_ur5!($m);
+    };
+}
+
+/// [`for_each_arm`] for the planar arms only (whose parameters are `PlanarParams`).
+#[macro_export]
+macro_rules! for_each_planar_arm {
+    ($m:ident) => {
         $crate::__arm_paper_2link!($m);
         $crate::__arm_planar_3link!($m);
         $crate::__arm_planar_6link!($m);
     };
+}
+
+/// [`for_each_arm`] for the URDF arms only (whose parameters are `SpatialParams`).
+#[macro_export]
+macro_rules! for_each_spatial_arm {
+    ($m:ident) => {
+        $crate::__arm_panda!($m);
+        $crate::__arm_ur5!($m);
+    };
+}
+
+#[cfg(feature = "panda")]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __arm_panda {
+    ($m:ident) => {
+        $m!(panda, Panda, 7);
+    };
+}
+
+#[cfg(not(feature = "panda"))]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __arm_panda {
+    ($m:ident) => {};
 }
 
 #[cfg(feature = "paper_2link")]
@@ -261,5 +379,21 @@ macro_rules! __arm_planar_6link {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __arm_planar_6link {
+    ($m:ident) => {};
+}
+
+#[cfg(feature = "ur5")]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __arm_ur5 {
+    ($m:ident) => {
+        $m!(ur5, Ur5, 6);
+    };
+}
+
+#[cfg(not(feature = "ur5"))]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __arm_ur5 {
     ($m:ident) => {};
 }

@@ -1,0 +1,335 @@
+"""Rigid-body dynamics of a spatial serial chain by recursive algorithms, written in CasADi SX.
+
+The chain comes from a URDF (design/urdf.py). Everything is expressed in body (joint) frames, in
+Pinocchio's conventions: joint i's frame sits at the constant placement (E_i, p_i) in its parent's
+frame and then moves by its joint about or along its axis a_i. Each algorithm applies the constant
+placement and the joint's rotation to each 3-vector in turn, rather than forming their symbolic
+product; after `ca.cse` the graphs are a few hundred operations for a 6-joint arm.
+
+    recursive Newton–Euler (RNEA)        τ = ID(q, q̇, q̈); C(q, q̇) q̇ = ID(q, q̇, 0) at g = 0; G(q) = ID(q, 0, 0)
+    composite rigid-body algorithm (CRBA) M(q)
+    C(q, q̇) = ½ ∂(C q̇)/∂q̇                the Christoffel C: C q̇ is a quadratic form in q̇ whose
+                                          Christoffel symbols are symmetric, so its Jacobian is 2C,
+                                          and Ṁ − 2C is skew-symmetric
+    kinetic and potential energy          from the body velocities and world positions, for checks
+
+Link parameters may be numbers (folded into the graph) or SX symbols (the `*_param` functions):
+per link its mass m, centre of mass c (3, in the joint frame) and inertia about the centre of mass
+(6: xx, yy, zz, xy, xz, yz).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import casadi as ca
+
+from .urdf import Chain
+
+Scalar = float | ca.SX
+Vec = tuple[Scalar, Scalar, Scalar]
+
+
+@dataclass
+class LinkParams:
+    """One link's inertial parameters; numbers or SX symbols."""
+
+    mass: Scalar
+    com: Vec
+    inertia: tuple[Scalar, Scalar, Scalar, Scalar, Scalar, Scalar]  # about the com: xx, yy, zz, xy, xz, yz
+
+
+def nominal(chain: Chain) -> list[LinkParams]:
+    return [LinkParams(j.mass, j.com, j.inertia) for j in chain.joints]
+
+
+def _zero(x: Scalar) -> bool:
+    return isinstance(x, (int, float)) and x == 0.0
+
+
+def _mul(a: Scalar, b: Scalar) -> Scalar:
+    """a b, without the products a constant 0 or ±1 makes trivial."""
+    for x, y in ((a, b), (b, a)):
+        if isinstance(x, (int, float)):
+            if x == 0.0:
+                return 0.0
+            if x == 1.0:
+                return y
+            if x == -1.0:
+                return -y if not isinstance(y, (int, float)) else -y
+    return a * b
+
+
+def _sum(*terms: Scalar) -> Scalar:
+    acc: Scalar = 0.0
+    for t in terms:
+        if _zero(t):
+            continue
+        acc = t if _zero(acc) else acc + t
+    return acc
+
+
+def add(u: Vec, v: Vec) -> Vec:
+    return (_sum(u[0], v[0]), _sum(u[1], v[1]), _sum(u[2], v[2]))
+
+
+def scale(s: Scalar, v: Vec) -> Vec:
+    return (_mul(s, v[0]), _mul(s, v[1]), _mul(s, v[2]))
+
+
+def cross(u: Vec, v: Vec) -> Vec:
+    return (
+        _sum(_mul(u[1], v[2]), -_mul(u[2], v[1]) if not _zero(_mul(u[2], v[1])) else 0.0),
+        _sum(_mul(u[2], v[0]), -_mul(u[0], v[2]) if not _zero(_mul(u[0], v[2])) else 0.0),
+        _sum(_mul(u[0], v[1]), -_mul(u[1], v[0]) if not _zero(_mul(u[1], v[0])) else 0.0),
+    )
+
+
+def dot(u: Vec, v: Vec) -> Scalar:
+    return _sum(_mul(u[0], v[0]), _mul(u[1], v[1]), _mul(u[2], v[2]))
+
+
+def _matvec(m: Sequence[Sequence[Scalar]], v: Vec, transpose: bool = False) -> Vec:
+    if transpose:
+        return tuple(_sum(*(_mul(m[k][i], v[k]) for k in range(3))) for i in range(3))  # type: ignore[return-value]
+    return tuple(_sum(*(_mul(m[i][k], v[k]) for k in range(3))) for i in range(3))  # type: ignore[return-value]
+
+
+class _JointMotion:
+    """The rotation of one revolute joint by angle q about its axis, applied to vectors."""
+
+    def __init__(self, axis: Vec, s: ca.SX, c: ca.SX):
+        self.axis, self.s, self.c = axis, s, c
+        self.k = next((k for k in range(3) if abs(float(axis[k])) == 1.0), None)
+
+    def apply(self, v: Vec, inverse: bool = False) -> Vec:
+        """R v, or Rᵀ v with `inverse` (R rotates the joint's child frame into the joint frame)."""
+        s = -self.s if inverse else self.s
+        if self.k is not None:  # an axis-aligned joint: a plane rotation, sign by the axis direction
+            k = self.k
+            s = s if float(self.axis[k]) > 0 else -s
+            i, j = (k + 1) % 3, (k + 2) % 3
+            out: list[Scalar] = [0.0, 0.0, 0.0]
+            out[k] = v[k]
+            out[i] = _sum(_mul(self.c, v[i]), -_mul(s, v[j]) if not _zero(v[j]) else 0.0)
+            out[j] = _sum(_mul(s, v[i]), _mul(self.c, v[j]))
+            return (out[0], out[1], out[2])
+        # Rodrigues: R v = c v + s (a × v) + (1 − c)(a · v) a
+        a = self.axis
+        av = dot(a, v)
+        return add(add(scale(self.c, v), scale(s, cross(a, v))), scale(_mul(1.0 - self.c, av), a))
+
+
+@dataclass
+class Kinematics:
+    """Per joint: how vectors move between its frame and its parent's."""
+
+    chain: Chain
+    q: ca.SX
+    motions: list[_JointMotion | None]  # None for prismatic joints
+
+    def to_child(self, i: int, v: Vec) -> Vec:
+        """A parent-frame vector in joint i's frame (rotation only)."""
+        jt = self.chain.joints[i]
+        w = _matvec(jt.rotation, v, transpose=True)
+        m = self.motions[i]
+        return m.apply(w, inverse=True) if m is not None else w
+
+    def to_parent(self, i: int, v: Vec) -> Vec:
+        """A joint-i-frame vector in the parent's frame (rotation only)."""
+        m = self.motions[i]
+        w = m.apply(v) if m is not None else v
+        return _matvec(self.chain.joints[i].rotation, w)
+
+    def offset(self, i: int) -> Vec:
+        """Joint i's origin in the parent's frame."""
+        jt = self.chain.joints[i]
+        if self.motions[i] is not None:
+            return jt.translation
+        return add(jt.translation, _matvec(jt.rotation, scale(self.q[i], jt.axis)))
+
+
+def kinematics(chain: Chain, q: ca.SX) -> Kinematics:
+    motions: list[_JointMotion | None] = []
+    for i, jt in enumerate(chain.joints):
+        motions.append(_JointMotion(jt.axis, ca.sin(q[i]), ca.cos(q[i])) if jt.kind == "revolute" else None)
+    return Kinematics(chain, q, motions)
+
+
+def _inertia_matrix(p: LinkParams) -> list[list[Scalar]]:
+    """The link's rotational inertia about its joint frame's origin: I_c − m [c]×[c]×."""
+    xx, yy, zz, xy, xz, yz = p.inertia
+    cx, cy, cz = p.com
+    m = p.mass
+
+    def par(a: Scalar, b: Scalar) -> Scalar:
+        return _mul(m, _mul(a, b))
+
+    return [
+        [_sum(xx, par(cy, cy), par(cz, cz)), _sum(xy, -par(cx, cy)), _sum(xz, -par(cx, cz))],
+        [_sum(xy, -par(cx, cy)), _sum(yy, par(cx, cx), par(cz, cz)), _sum(yz, -par(cy, cz))],
+        [_sum(xz, -par(cx, cz)), _sum(yz, -par(cy, cz)), _sum(zz, par(cx, cx), par(cy, cy))],
+    ]
+
+
+def _fold(x: Scalar) -> Scalar:
+    """Numbers stay numbers (so that products with zero vanish); SX stays SX."""
+    return x
+
+
+def rnea(
+    chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX | None, qdd: ca.SX | None, gravity: Vec
+) -> ca.SX:
+    """τ = M(q) q̈ + C(q, q̇) q̇ + G(q) by recursive Newton–Euler; qd or qdd None means zero."""
+    n = len(chain.joints)
+    kin = kinematics(chain, q)
+    zero: Vec = (0.0, 0.0, 0.0)
+    omega, alpha = zero, zero
+    acc: Vec = scale(-1.0, gravity)  # the base accelerates upwards instead of gravity pulling down
+    forces: list[tuple[Vec, Vec]] = []
+    for i, jt in enumerate(chain.joints):
+        t = jt.translation
+        a_at = add(acc, add(cross(alpha, t), cross(omega, cross(omega, t))))
+        w, al, ac = kin.to_child(i, omega), kin.to_child(i, alpha), kin.to_child(i, a_at)
+        qdi = qd[i] if qd is not None else 0.0
+        qddi = qdd[i] if qdd is not None else 0.0
+        if jt.kind == "revolute":
+            omega_i = add(w, scale(qdi, jt.axis))
+            alpha_i = add(add(al, scale(qddi, jt.axis)), cross(w, scale(qdi, jt.axis)))
+            acc_i = ac
+        else:
+            d = scale(q[i], jt.axis)
+            dd = scale(qdi, jt.axis)
+            omega_i, alpha_i = w, al
+            acc_i = add(
+                add(ac, scale(qddi, jt.axis)),
+                add(add(cross(al, d), cross(w, cross(w, d))), scale(2.0, cross(w, dd))),
+            )
+        p = params[i]
+        h = scale(p.mass, p.com)
+        io = _inertia_matrix(p)
+        f = add(scale(p.mass, acc_i), add(cross(alpha_i, h), cross(omega_i, cross(omega_i, h))))
+        nn = add(add(_matvec(io, alpha_i), cross(omega_i, _matvec(io, omega_i))), cross(h, acc_i))
+        forces.append((f, nn))
+        omega, alpha, acc = omega_i, alpha_i, acc_i
+    tau: list[Scalar] = [0.0] * n
+    f_child: Vec | None = None
+    n_child: Vec = zero
+    for i in reversed(range(n)):
+        f, nn = forces[i]
+        if f_child is not None:
+            # the child's force and moment, about the child joint's origin, in this frame
+            fc = kin.to_parent(i + 1, f_child)
+            nc = add(kin.to_parent(i + 1, n_child), cross(kin.offset(i + 1), fc))
+            f, nn = add(f, fc), add(nn, nc)
+        jt = chain.joints[i]
+        tau[i] = dot(jt.axis, nn if jt.kind == "revolute" else f)
+        f_child, n_child = f, nn
+    return ca.vertcat(*[ca.SX(x) for x in tau])
+
+
+def crba(chain: Chain, params: Sequence[LinkParams], q: ca.SX) -> ca.SX:
+    """M(q) by the composite rigid-body algorithm."""
+    n = len(chain.joints)
+    kin = kinematics(chain, q)
+    # composite inertia of the subtree at joint i, in joint i's frame: mass, first moment m c,
+    # rotational inertia about the frame's origin
+    mass: list[Scalar] = [p.mass for p in params]
+    first: list[Vec] = [scale(p.mass, p.com) for p in params]
+    rot: list[list[list[Scalar]]] = [_inertia_matrix(p) for p in params]
+    for i in reversed(range(1, n)):
+        # move the subtree of i into i − 1's frame and add it
+        t = kin.offset(i)
+        hq = kin.to_parent(i, first[i])
+        cols = [kin.to_parent(i, (rot[i][0][k], rot[i][1][k], rot[i][2][k])) for k in range(3)]  # R I
+        rows = [kin.to_parent(i, (cols[0][r], cols[1][r], cols[2][r])) for r in range(3)]  # (R I) Rᵀ, row r
+        mi = mass[i]
+        par = _parallel(t, hq, mi)
+        for r in range(3):
+            for c in range(3):
+                rot[i - 1][r][c] = _sum(rot[i - 1][r][c], rows[r][c], par[r][c])
+        first[i - 1] = add(first[i - 1], add(hq, scale(mi, t)))
+        mass[i - 1] = _sum(mass[i - 1], mi)
+    m = ca.SX.zeros(n, n)
+    for i, jt in enumerate(chain.joints):
+        # the momentum of subtree i under a unit motion of joint i, about i's origin
+        if jt.kind == "revolute":
+            lin = cross(jt.axis, first[i])
+            ang = _matvec(rot[i], jt.axis)
+        else:
+            lin = scale(mass[i], jt.axis)
+            ang = cross(first[i], jt.axis)
+        m[i, i] = dot(jt.axis, ang if jt.kind == "revolute" else lin)
+        for j in reversed(range(i)):
+            # carry it to joint j's frame
+            lin_p = kin.to_parent(j + 1, lin)
+            ang = add(kin.to_parent(j + 1, ang), cross(kin.offset(j + 1), lin_p))
+            lin = lin_p
+            jj = chain.joints[j]
+            m[j, i] = dot(jj.axis, ang if jj.kind == "revolute" else lin)
+            m[i, j] = m[j, i]
+    return m
+
+
+def _parallel(t: Vec, h: Vec, m: Scalar) -> list[list[Scalar]]:
+    """−[t]×[h]× − [h]×[t]× − m [t]×[t]×: the change of a body's inertia when the reference point
+    moves by −t (body with first moment h about its old point)."""
+    # −[a]×[b]× = (a·b) I − b aᵀ; so the sum is 2 (t·h) I − h tᵀ − t hᵀ + m ((t·t) I − t tᵀ)
+    th = dot(t, h)
+    tt = dot(t, t)
+    out: list[list[Scalar]] = [[0.0] * 3 for _ in range(3)]
+    for r in range(3):
+        for c in range(3):
+            v = _sum(-_mul(h[r], t[c]) if not _zero(_mul(h[r], t[c])) else 0.0)
+            v = _sum(v, -_mul(t[r], h[c]) if not _zero(_mul(t[r], h[c])) else 0.0)
+            v = _sum(v, -_mul(m, _mul(t[r], t[c])) if not _zero(_mul(t[r], t[c])) else 0.0)
+            if r == c:
+                v = _sum(v, _mul(2.0, th), _mul(m, tt))
+            out[r][c] = v
+    return out
+
+
+@dataclass
+class Energies:
+    kinetic: ca.SX  # T(q, q̇) [J]
+    potential: ca.SX  # V(q) [J]
+
+
+def energies(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, gravity: Vec) -> Energies:
+    """T = Σ ½ (m |v|² + 2 v · (ω × m c) + ωᵀ I_o ω) from the body velocities, and V = −Σ g · (m p + R m c)
+    from the world positions: independent of the RNEA and CRBA, so the checks can compare."""
+    kin = kinematics(chain, q)
+    zero: Vec = (0.0, 0.0, 0.0)
+    omega, vel = zero, zero
+    rot: list[Vec] = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)]  # columns of R_world
+    pos = zero
+    kinetic: Scalar = 0.0
+    potential: Scalar = 0.0
+    for i, jt in enumerate(chain.joints):
+        t = kin.offset(i)
+        v_at = add(vel, cross(omega, t))
+        w, v = kin.to_child(i, omega), kin.to_child(i, v_at)
+        if jt.kind == "revolute":
+            omega_i, vel_i = add(w, scale(qd[i], jt.axis)), v
+        else:
+            omega_i, vel_i = w, add(v, scale(qd[i], jt.axis))
+        # world pose of frame i: p += R t, R = R · (placement rotation · joint rotation)
+        pos = add(pos, _cols_times(rot, t))
+        rot = [_cols_times(rot, kin.to_parent(i, e)) for e in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))]
+        p = params[i]
+        h = scale(p.mass, p.com)
+        io = _inertia_matrix(p)
+        kinetic = _sum(
+            kinetic,
+            _mul(0.5, _mul(p.mass, dot(vel_i, vel_i))),
+            dot(vel_i, cross(omega_i, h)),
+            _mul(0.5, dot(omega_i, _matvec(io, omega_i))),
+        )
+        potential = _sum(potential, -dot(gravity, add(scale(p.mass, pos), _cols_times(rot, h))))
+        omega, vel = omega_i, vel_i
+    return Energies(kinetic=ca.SX(kinetic), potential=ca.SX(potential))
+
+
+def _cols_times(cols: list[Vec], v: Vec) -> Vec:
+    return add(add(scale(v[0], cols[0]), scale(v[1], cols[1])), scale(v[2], cols[2]))

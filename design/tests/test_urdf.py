@@ -1,0 +1,106 @@
+"""URDF arms: the shipped copies, the chain selection and every bad input as one line naming the
+file and the joint or link."""
+
+import filecmp
+import re
+from pathlib import Path
+
+import pytest
+
+from design import config
+from design.config import ConfigError
+
+URDF_DIR = Path(__file__).resolve().parents[1] / "arms" / "urdf"
+UR5 = (URDF_DIR / "ur5_robot.urdf").read_text()
+
+
+def test_shipped_urdfs_are_the_packages_copies():
+    import cmeel  # type: ignore[import-not-found]  # example-robot-data installs under cmeel.prefix
+
+    robots = Path(cmeel.__file__).resolve().parent.parent / "cmeel.prefix" / "share" / "example-robot-data" / "robots"
+    pairs = {
+        "ur5_robot.urdf": "ur_description/urdf/ur5_robot.urdf",
+        "ur10_robot.urdf": "ur_description/urdf/ur10_robot.urdf",
+        "panda.urdf": "panda_description/urdf/panda.urdf",
+        "xarm7.urdf": "xarm_description/urdf/xarm7.urdf",
+        "z1.urdf": "z1_description/urdf/z1.urdf",
+        "talos_left_arm.urdf": "talos_data/robots/talos_left_arm.urdf",
+        "double_pendulum.urdf": "double_pendulum_description/urdf/double_pendulum.urdf",
+    }
+    for ours, theirs in pairs.items():
+        assert filecmp.cmp(URDF_DIR / ours, robots / theirs, shallow=False), ours
+
+
+def arm(tmp_path, urdf_text=None, extra="", urdf_name="robot.urdf"):
+    if urdf_text is not None:
+        (tmp_path / urdf_name).write_text(urdf_text)
+    path = tmp_path / "bot.toml"
+    path.write_text(f'name = "bot"\nurdf = "{urdf_name}"\n{extra}\n[controller]\nkp = 100.0\nkv = 20.0\nq = 50.0\n')
+    return path
+
+
+def error(path):
+    with pytest.raises(ConfigError) as e:
+        config.load(path)
+    message = str(e.value)
+    assert "\n" not in message
+    return message
+
+
+def test_the_ur5_chain(tmp_path):
+    cfg = config.load(arm(tmp_path, UR5))
+    assert cfg.model == "spatial" and cfg.n == 6
+    assert [j.name for j in cfg.chain.joints][0] == "shoulder_pan_joint"
+    assert cfg.efforts == [150.0, 150.0, 150.0, 28.0, 28.0, 28.0]
+    assert cfg.raw["urdf_sha256"]
+
+
+def test_missing_file(tmp_path):
+    m = error(arm(tmp_path, None, urdf_name="nope.urdf"))
+    assert "bot.toml: urdf:" in m and "nope.urdf: no such URDF file" in m
+
+
+def test_not_xml(tmp_path):
+    m = error(arm(tmp_path, "this is not xml"))
+    assert "robot.urdf: not a URDF robot" in m
+
+
+def test_missing_inertial(tmp_path):
+    text = re.sub(r'(<link name="forearm_link">).*?</inertial>', r"\1", UR5, count=1, flags=re.S)
+    m = error(arm(tmp_path, text))
+    assert "robot.urdf: link 'forearm_link'" in m and "no mass" in m
+
+
+def test_inertia_not_positive_definite(tmp_path):
+    start = UR5.index('<link name="forearm_link">')
+    i = UR5.index('ixx="', start)
+    text = UR5[:i] + 'ixx="-1.0" ' + UR5[i:].split(" ", 1)[1]
+    m = error(arm(tmp_path, text))
+    assert "link 'forearm_link'" in m and "not positive definite" in m
+
+
+def test_unreachable_tip_link(tmp_path):
+    m = error(arm(tmp_path, UR5, 'tip_link = "gripper"'))
+    assert "robot.urdf: tip_link: no link 'gripper'" in m
+
+
+def test_unsupported_joint_type(tmp_path):
+    text = UR5.replace('<joint name="elbow_joint" type="revolute">', '<joint name="elbow_joint" type="floating">')
+    m = error(arm(tmp_path, text))
+    assert "robot.urdf: joint 'elbow_joint' is floating" in m
+
+
+def test_locked_joint_that_does_not_exist(tmp_path):
+    m = error(arm(tmp_path, UR5, "[locked_joints]\nthumb = 0.1"))
+    assert "robot.urdf: locked_joints.thumb: no such moving joint" in m
+
+
+def test_branching_tree_names_the_link(tmp_path):
+    panda = (URDF_DIR / "panda.urdf").read_text()
+    m = error(arm(tmp_path, panda))
+    assert "link 'panda_hand' branches into joints 'panda_finger_joint1', 'panda_finger_joint2'" in m
+
+
+def test_gravity_must_be_a_vector(tmp_path):
+    m = error(arm(tmp_path, UR5, "gravity = 9.81"))
+    assert "bot.toml: gravity: must be a list of 3 numbers" in m

@@ -1,0 +1,271 @@
+"""Serial chains from URDF files, parsed by Pinocchio (PyPI `pin`).
+
+Pinocchio reads the joint origins (xyz, rpy), axes, inertial frames and limits, and merges fixed
+joints into their parents. This module chooses the serial chain an arm file asks for (`base_link`
+to `tip_link`, with `locked_joints` held at given values), checks that hinfgen can express every
+joint of it, and hands design/ plain numbers: per joint its placement in the parent joint's frame,
+its axis, its kind, its body's inertia and its limits.
+
+Constant rotation entries within `SNAP` of 0 or ±1 are set to exactly that value. A URDF's
+rpy of 1.5707963267948966 gives entries like 6e-17 instead of 0; snapping them lets CasADi drop
+the products they multiply. `SNAP` is far below the offsets a real URDF writes on purpose (the
+UR5's 1.570796325 leaves 1.8e-9), so snapping moves no result by more than about 1e-15 relative;
+the Pinocchio cross-check holds it to 1e-12.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+SNAP = 1e-12
+
+# Pinocchio joint model short names hinfgen expresses, by kind and axis (None: read the axis).
+_REVOLUTE = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2, "JointModelRevoluteUnaligned": None}
+_CONTINUOUS = {
+    "JointModelRUBX": 0,
+    "JointModelRUBY": 1,
+    "JointModelRUBZ": 2,
+    "JointModelRevoluteUnboundedUnaligned": None,
+}
+_PRISMATIC = {"JointModelPX": 0, "JointModelPY": 1, "JointModelPZ": 2, "JointModelPrismaticUnaligned": None}
+_DESCRIBED = {
+    "JointModelFreeFlyer": "floating",
+    "JointModelPlanar": "planar",
+    "JointModelSpherical": "spherical (ball)",
+    "JointModelSphericalZYX": "spherical (ball)",
+    "JointModelTranslation": "translation",
+    "JointModelMimic": "mimic",
+}
+
+
+class UrdfError(ValueError):
+    """A URDF or chain selection hinfgen cannot use; the message names the file and the joint or link."""
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One moving joint of the chain, in Pinocchio's conventions: the joint frame sits at
+    `rotation`, `translation` in the parent joint's frame (the URDF origin), and the joint
+    moves along or about `axis` of its own frame."""
+
+    name: str
+    link: str  # the child link it moves
+    kind: str  # "revolute" (also continuous, as an angle) | "prismatic"
+    continuous: bool  # a URDF `continuous` joint (Pinocchio stores it as cos/sin; hinfgen as the angle)
+    axis: tuple[float, float, float]
+    rotation: tuple[tuple[float, float, float], ...]  # 3 x 3, snapped
+    translation: tuple[float, float, float]  # [m]
+    mass: float  # [kg] of the body it moves (fixed children merged)
+    com: tuple[float, float, float]  # [m] centre of mass in the joint frame
+    inertia: tuple[float, float, float, float, float, float]  # [kg m^2] about the com: xx, yy, zz, xy, xz, yz
+    lower: float | None  # position limits [rad or m]; None when the URDF gives none or an empty range
+    upper: float | None
+    velocity: float | None  # [rad/s or m/s]
+    effort: float | None  # [N m or N]
+    damping: float  # viscous friction [N m s/rad]
+    friction: float  # Coulomb friction [N m]
+
+
+@dataclass(frozen=True)
+class Chain:
+    source: str  # the URDF path as the arm file names it, for messages
+    base_link: str
+    tip_link: str
+    joints: tuple[Joint, ...]
+    locked: tuple[tuple[str, float], ...]  # locked joints and their values
+    snapped: int  # rotation entries snapped to 0 or ±1
+
+
+def _snap(x: float) -> float:
+    for v in (0.0, 1.0, -1.0):
+        if abs(x - v) <= SNAP:
+            return v
+    return float(x)
+
+
+def _limit(x: float) -> float | None:
+    return float(x) if math.isfinite(x) and abs(x) < 1e300 else None
+
+
+def load(path: Path, source: str, base_link: str | None, tip_link: str | None, locked: dict[str, float]) -> Chain:
+    """The serial chain `base_link` .. `tip_link` of the URDF at `path` (`source` in messages)."""
+    import pinocchio as pin  # heavy; only URDF arms need it
+
+    if not path.is_file():
+        raise UrdfError(f"{source}: no such URDF file")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise UrdfError(f"{source}: cannot read the URDF: {err}") from None
+    try:
+        model = pin.buildModelFromXML(text)
+    except (RuntimeError, ValueError) as err:
+        first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+        raise UrdfError(f"{source}: not a URDF robot (is it XML with a <robot> element?): {first}") from None
+
+    for j in range(1, model.njoints):
+        short = model.joints[j].shortname()
+        if short not in _REVOLUTE and short not in _CONTINUOUS and short not in _PRISMATIC:
+            what = _DESCRIBED.get(short, short)
+            raise UrdfError(
+                f"{source}: joint {model.names[j]!r} is {what}; hinfgen expresses revolute, continuous, "
+                "prismatic and fixed joints"
+            )
+
+    # Locked joints: held at their given values and merged into the bodies around them.
+    if locked:
+        q_lock = pin.neutral(model)
+        ids = []
+        for name, value in sorted(locked.items()):
+            if not model.existJointName(name):
+                known = ", ".join(model.names[j] for j in range(1, model.njoints))
+                raise UrdfError(f"{source}: locked_joints.{name}: no such moving joint; the URDF's are {known}")
+            j = model.getJointId(name)
+            if model.joints[j].shortname() in _CONTINUOUS:
+                q_lock[model.joints[j].idx_q : model.joints[j].idx_q + 2] = [math.cos(value), math.sin(value)]
+            else:
+                q_lock[model.joints[j].idx_q] = value
+            ids.append(j)
+        model = pin.buildReducedModel(model, ids, q_lock)
+
+    def link_frame(name: str, field: str) -> int:
+        if not model.existBodyName(name):
+            raise UrdfError(f"{source}: {field}: no link {name!r} in the URDF")
+        return int(model.getBodyId(name))
+
+    root = next(f.name for f in model.frames if str(f.type) == "BODY")
+    base = base_link or root
+    if model.frames[link_frame(base, "base_link")].parentJoint != 0:
+        moving = model.names[model.frames[link_frame(base, "base_link")].parentJoint]
+        raise UrdfError(
+            f"{source}: base_link: link {base!r} moves with joint {moving!r}; choose a link fixed to the URDF's root"
+        )
+
+    # The chain: the tip link's joint and its ancestors. Without tip_link the tree must be a chain.
+    children: dict[int, list[int]] = {}
+    for j in range(1, model.njoints):
+        children.setdefault(int(model.parents[j]), []).append(j)
+    if tip_link is None:
+        for _, kids in sorted(children.items()):
+            if len(kids) > 1:
+                link = _parent_link(model, kids[0])
+                names = ", ".join(repr(model.names[k]) for k in kids)
+                raise UrdfError(
+                    f"{source}: link {link!r} branches into joints {names}; set tip_link to choose the chain "
+                    "or lock the other branch's joints (locked_joints)"
+                )
+        tip_joint = model.njoints - 1
+        tip = _body_name(model, tip_joint) if tip_joint else root
+    else:
+        tip = tip_link
+        tip_joint = int(model.frames[link_frame(tip_link, "tip_link")].parentJoint)
+        if tip_joint == 0:
+            raise UrdfError(f"{source}: tip_link: link {tip_link!r} is fixed to the root; no joint moves it")
+    chain = []
+    j = tip_joint
+    while j != 0:
+        chain.append(j)
+        j = int(model.parents[j])
+    chain.reverse()
+    off = sorted(set(range(1, model.njoints)) - set(chain))
+    if off:
+        names = ", ".join(repr(model.names[k]) for k in off)
+        raise UrdfError(
+            f"{source}: joints {names} branch off the chain {base!r} .. {tip!r}; lock them (locked_joints) "
+            "or choose another tip_link"
+        )
+
+    snapped = 0
+    joints = []
+    for j in chain:
+        short = model.joints[j].shortname()
+        kind = "prismatic" if short in _PRISMATIC else "revolute"
+        table = {**_REVOLUTE, **_CONTINUOUS, **_PRISMATIC}
+        k = table[short]
+        axis = np.eye(3)[k] if k is not None else np.asarray(model.joints[j].extract().axis, dtype=float)
+        axis = axis / np.linalg.norm(axis)
+        placement = model.jointPlacements[j]
+        rot = np.asarray(placement.rotation, dtype=float)
+        snapped_rot = np.vectorize(_snap)(rot)
+        snapped += int(np.count_nonzero(snapped_rot != rot))
+        body = model.inertias[j]
+        link = _body_name(model, j)
+        mass = float(body.mass)
+        inertia = np.asarray(body.inertia, dtype=float)
+        if not mass > 0.0:
+            raise UrdfError(
+                f"{source}: link {link!r} (moved by joint {model.names[j]!r}) has no mass: a missing <inertial>?"
+            )
+        lam = float(np.linalg.eigvalsh(0.5 * (inertia + inertia.T)).min())
+        if lam <= 0.0:
+            raise UrdfError(
+                f"{source}: link {link!r} (moved by joint {model.names[j]!r}): its inertia about the centre of "
+                f"mass is not positive definite (smallest eigenvalue {lam:.3g} kg m^2)"
+            )
+        iq = model.joints[j].idx_q
+        iv = model.joints[j].idx_v
+        lo, hi = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])
+        continuous = short in _CONTINUOUS
+        if continuous or not lo < hi:
+            lo_l, hi_l = None, None
+        else:
+            lo_l, hi_l = _limit(lo), _limit(hi)
+        vel, eff = float(model.velocityLimit[iv]), float(model.effortLimit[iv])
+        joints.append(
+            Joint(
+                name=str(model.names[j]),
+                link=link,
+                kind=kind,
+                continuous=continuous,
+                axis=_triple(np.vectorize(_snap)(axis)),
+                rotation=tuple(_triple(row) for row in snapped_rot),
+                translation=_triple(np.asarray(placement.translation, dtype=float)),
+                mass=mass,
+                com=_triple(np.asarray(body.lever, dtype=float)),
+                inertia=(
+                    float(inertia[0, 0]),
+                    float(inertia[1, 1]),
+                    float(inertia[2, 2]),
+                    float(inertia[0, 1]),
+                    float(inertia[0, 2]),
+                    float(inertia[1, 2]),
+                ),
+                lower=lo_l,
+                upper=hi_l,
+                velocity=_limit(vel) if vel > 0.0 else None,
+                effort=_limit(eff) if eff > 0.0 else None,
+                damping=float(model.damping[iv]),
+                friction=float(model.friction[iv]),
+            )
+        )
+    return Chain(
+        source=source,
+        base_link=base,
+        tip_link=tip,
+        joints=tuple(joints),
+        locked=tuple(sorted((k, float(v)) for k, v in locked.items())),
+        snapped=snapped,
+    )
+
+
+def _triple(v: np.ndarray) -> tuple[float, float, float]:
+    return (float(v[0]) + 0.0, float(v[1]) + 0.0, float(v[2]) + 0.0)
+
+
+def _parent_link(model: object, joint: int) -> str:
+    """The URDF link a joint hangs from (a fixed child link merged into a body keeps its name here)."""
+    frames = model.frames  # type: ignore[attr-defined]
+    frame = frames[model.getFrameId(model.names[joint])]  # type: ignore[attr-defined]
+    return str(frames[frame.parentFrame].name)
+
+
+def _body_name(model: object, joint: int) -> str:
+    """The URDF link a joint moves: the first body frame attached to it."""
+    for f in model.frames:  # type: ignore[attr-defined]
+        if f.parentJoint == joint and str(f.type) == "BODY":
+            return str(f.name)
+    return f"<body of joint {joint}>"

@@ -1,0 +1,170 @@
+"""The Pinocchio cross-check: every dynamics function design/ derives for a URDF arm, against
+Pinocchio's own algorithms on the same URDF, at seeded states within the joint limits.
+
+    python -m tools.pinocchio_check            # the table of worst errors, as in the README
+
+`design/tests/test_pinocchio.py` runs the same comparison with the tolerances of issue 8. Errors
+are ‖ours − pinocchio‖∞ / (1 + ‖pinocchio‖∞) over all states.
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from design import config, functions
+
+URDF_DIR = Path(__file__).resolve().parent.parent / "design" / "arms" / "urdf"
+
+# The seven test robots: URDF file and locked joints.
+ROBOTS: dict[str, tuple[str, dict[str, float]]] = {
+    "ur5": ("ur5_robot.urdf", {}),
+    "ur10": ("ur10_robot.urdf", {}),
+    "panda": ("panda.urdf", {"panda_finger_joint1": 0.02, "panda_finger_joint2": 0.02}),
+    "xarm7": ("xarm7.urdf", {}),
+    "z1": ("z1.urdf", {}),
+    "talos_left_arm": ("talos_left_arm.urdf", {}),
+    "double_pendulum": ("double_pendulum.urdf", {}),
+}
+
+# Issue 8's tolerances per function (forward dynamics solves with M, so it gets more room).
+TOLERANCE = {
+    "mass_matrix": 1e-12,
+    "gravity": 1e-12,
+    "coriolis_vector": 1e-12,
+    "inverse_dynamics": 1e-12,
+    "forward_dynamics": 1e-10,
+    "coriolis_matrix": 1e-12,
+    "kinetic_energy": 1e-12,
+    "potential_energy": 1e-12,
+}
+STATES = 100
+
+
+def arm_file(directory: Path, robot: str) -> Path:
+    """An arm file for a test robot, written into `directory` (the URDF is named absolutely)."""
+    urdf, locked = ROBOTS[robot]
+    lines = [f'name = "{robot}"', f'urdf = "{(URDF_DIR / urdf).as_posix()}"']
+    if locked:
+        lines.append("[locked_joints]")
+        lines.extend(f"{k} = {v!r}" for k, v in locked.items())
+    lines += ["[controller]", "kp = 100.0", "kv = 20.0", "q = 50.0"]
+    path = directory / f"{robot}.toml"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def pinocchio_model(robot: str) -> Any:
+    import pinocchio as pin
+
+    urdf, locked = ROBOTS[robot]
+    model = pin.buildModelFromUrdf(str(URDF_DIR / urdf))
+    if locked:
+        q = pin.neutral(model)
+        for name, value in locked.items():
+            q[model.joints[model.getJointId(name)].idx_q] = value
+        model = pin.buildReducedModel(model, [model.getJointId(k) for k in locked], q)
+    return model
+
+
+@dataclass
+class Result:
+    robot: str
+    n: int
+    errors: dict[str, float]  # function (nominal, and `_param` at perturbed parameters) -> worst error
+
+
+def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
+    import pinocchio as pin
+
+    with tempfile.TemporaryDirectory() as tmp:
+        cfg = config.load(arm_file(Path(tmp), robot))
+    design = functions.build(cfg)
+    fs = {s.function.name(): s.function for s in design.functions}
+    model = pinocchio_model(robot)
+    assert cfg.chain is not None and model.nv == cfg.n
+    data = model.createData()
+    rng = np.random.default_rng(seed)
+    n = cfg.n
+    lo = np.array([-np.pi if lim is None else lim[0] for lim in cfg.limits])
+    hi = np.array([np.pi if lim is None else lim[1] for lim in cfg.limits])
+    nominal = functions.nominal_parameters(cfg)
+    errors: dict[str, float] = {}
+
+    def record(name: str, ours: Any, ref: Any) -> None:
+        o, r = np.asarray(ours, dtype=float).ravel(), np.asarray(ref, dtype=float).ravel()
+        err = float(np.max(np.abs(o - r)) / (1.0 + np.max(np.abs(r))))
+        errors[name] = max(errors.get(name, 0.0), err)
+
+    def reference(m: Any, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, tau: np.ndarray) -> dict[str, Any]:
+        d = m.createData()
+        crba = np.array(pin.crba(m, d, q))
+        g = np.array(pin.computeGeneralizedGravity(m, d, q))
+        return {
+            "mass_matrix": np.triu(crba) + np.triu(crba, 1).T,  # crba fills the upper triangle
+            "gravity": g,
+            "coriolis_vector": np.array(pin.nonLinearEffects(m, d, q, qd)) - g,
+            "inverse_dynamics": np.array(pin.rnea(m, d, q, qd, qdd)),
+            "forward_dynamics": np.array(pin.aba(m, d, q, qd, tau)),
+            "coriolis_matrix": np.array(pin.computeCoriolisMatrix(m, d, q, qd)),
+            "kinetic_energy": pin.computeKineticEnergy(m, d, q, qd),
+            "potential_energy": pin.computePotentialEnergy(m, d, q),
+        }
+
+    def call(f: ca.Function, args: dict[str, Any]) -> Any:
+        return np.array(f.call({k: ca.DM(v) for k, v in args.items() if k in f.name_in()})[f.name_out(0)])
+
+    perturbed = model.copy()
+    for _ in range(states):
+        q = rng.uniform(lo, hi)
+        qd, qdd = rng.normal(0.0, 2.0, n), rng.normal(0.0, 5.0, n)
+        tau = np.array(pin.rnea(model, data, q, qd, rng.normal(0.0, 5.0, n)))
+        args = {"q": q, "qd": qd, "qdd": qdd, "tau": tau}
+        ref = reference(model, q, qd, qdd, tau)
+        for name in TOLERANCE:
+            record(name, call(fs[name], args), ref[name])
+        # A plant that differs from the URDF: masses, centres of mass and inertias changed.
+        mass = nominal["mass"] * rng.uniform(0.5, 1.5, (n, 1))
+        com = nominal["com"] + rng.uniform(-0.02, 0.02, (n, 3))
+        inertia = nominal["inertia"] * rng.uniform(0.5, 1.5, (n, 1))
+        for i in range(n):
+            xx, yy, zz, xy, xz, yz = inertia[i]
+            tensor = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+            perturbed.inertias[i + 1] = pin.Inertia(float(mass[i, 0]), com[i], tensor)
+        ref = reference(perturbed, q, qd, qdd, tau)
+        pargs = {**args, "mass": mass, "com": com, "inertia": inertia}
+        for name in TOLERANCE:
+            record(name + "_param", call(fs[name + "_param"], pargs), ref[name])
+    return Result(robot, n, errors)
+
+
+def table(results: list[Result], pick: Callable[[str], bool]) -> str:
+    names = [k for k in TOLERANCE if pick(k)]
+    head = "| robot | n | " + " | ".join(f"`{k}`" for k in names) + " |"
+    rows = [head, "|---|---|" + "---|" * len(names)]
+    for r in results:
+        rows.append(f"| {r.robot} | {r.n} | " + " | ".join(f"{r.errors[k]:.1e}" for k in names) + " |")
+    return "\n".join(rows)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--states", type=int, default=STATES)
+    args = ap.parse_args()
+    results = [check(robot, args.states) for robot in ROBOTS]
+    print(f"Worst error over {args.states} states, nominal parameters:\n")
+    print(table(results, lambda k: True))
+    worst = {r.robot: max(v for k, v in r.errors.items() if k.endswith("_param")) for r in results}
+    print("\nWorst error of the `_param` twins at perturbed parameters, over all functions: ")
+    print(", ".join(f"{k} {v:.1e}" for k, v in worst.items()))
+
+
+if __name__ == "__main__":
+    main()
