@@ -53,7 +53,7 @@ BENCH_NS := 2 3 4 5 6 7 8
 SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
 
-.PHONY: all help venv design generate iterate fixtures op-table build summary study bench bench-generate \
+.PHONY: all help venv design generate iterate fixtures op-table build summary study bench bench-generate bench-pinocchio \
   bench-test bench-scipy bench-report scaling bench-callgrind sweep test test-python test-rust test-sweep lint \
   check review clean FORCE
 
@@ -139,8 +139,9 @@ $(BENCH)/generated/.done: $(BENCH)/ir/.done $(CODEGEN)
 	  --arm-dir $(BENCH)/arms --standalone --regenerate "make bench-generate"
 	@touch $@
 
-$(BENCH)/casadi_c/registry.c: $(BENCH)/arms/.done design/arms/paper_2link.toml $(DESIGN_SRC) tools/cgen.py
-	$(PY) -m tools.cgen design/arms/paper_2link.toml $(BENCH)/arms/*.toml --out $(BENCH)/casadi_c
+BENCH_REAL_ARMS := design/arms/paper_2link.toml design/arms/ur5.toml design/arms/panda.toml
+$(BENCH)/casadi_c/registry.c: $(BENCH)/arms/.done $(BENCH_REAL_ARMS) $(DESIGN_SRC) tools/cgen.py
+	$(PY) -m tools.cgen $(BENCH_REAL_ARMS) $(BENCH)/arms/*.toml --out $(BENCH)/casadi_c
 
 bench-generate: $(BENCH)/generated/.done $(BENCH)/casadi_c/registry.c ## the benchmark arms' IR, Rust and CasADi C, into target/bench
 
@@ -156,6 +157,24 @@ bench-test: generate bench-generate ## the generated Rust of every benchmark arm
 bench-callgrind: generate bench-generate | $(VENV)/.installed ## instructions per call, Rust vs CasADi C (valgrind), into the README
 	$(BENCH_CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
 	$(PY) -m tools.bench_callgrind
+
+# Pinocchio's C++, header-only from the `pin` wheel with Eigen from `cmeel-eigen`, with the
+# definitions Pinocchio's CMake exports, for AVX2 + FMA (x86-64-v3: valgrind 3.19 cannot run AVX-512).
+# Minutes on 2 cores: only `make bench-pinocchio` builds it.
+PIN_CXXFLAGS := -std=c++17 -O3 -march=x86-64-v3 -DNDEBUG -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
+  -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12
+$(VENV)/.bench: $(VENV)/.installed
+	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev,bench]'
+	touch $@
+
+target/pinocchio/pinocchio_bench: bench/pinocchio/bench.cpp | $(VENV)/.bench
+	mkdir -p $(@D)
+	prefix=$$($(PY) -c 'import cmeel, pathlib; print(pathlib.Path(cmeel.__file__).parent.parent / "cmeel.prefix")'); \
+	  $(CXX) $(PIN_CXXFLAGS) -I$$prefix/include -I$$prefix/include/eigen3 $< -o $@
+
+bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the generated Rust against Pinocchio's C++ on UR5 and Panda (ns and instructions), into the README
+	$(BENCH_CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
+	$(PY) -m tools.pinocchio_bench
 
 bench-report: | $(VENV)/.installed ## write the last `make bench` results into the README's table
 	$(PY) -m tools.bench_report

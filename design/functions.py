@@ -7,7 +7,7 @@ units and docs given here become the Rust doc comments.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import casadi as ca
 import numpy as np
@@ -33,6 +33,8 @@ class FunctionSpec:
     doc: str
     inputs: tuple[Port, ...]
     outputs: tuple[Port, ...]
+    # When several derivations were built and the cheapest shipped: derivation -> op count.
+    alternatives: dict[str, int] = field(default_factory=dict)
 
 
 # The functions that the benchmarks time against CasADi's C and the op table lists.
@@ -96,6 +98,27 @@ class Design:
 Binding = tuple[ca.SX, Port]  # a symbol or expression and the port it becomes
 
 
+def op_count(f: ca.Function) -> int:
+    """Arithmetic operations of an SX function (what the IR's op_count counts)."""
+    skip = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST, ca.OP_ASSIGN)
+    return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) not in skip)
+
+
+def _cheapest(
+    name: str, doc: str, inputs: list[Binding], port: Port, candidates: dict[str, tuple[ca.SX, str]]
+) -> FunctionSpec:
+    """Each candidate derivation (label -> expression, how it is derived) after CSE; the one with
+    the fewest operations is shipped, and every candidate's count is recorded."""
+    built = {label: (_function(name, doc + how, inputs, [(e, port)]), how) for label, (e, how) in candidates.items()}
+    counts = {label: op_count(spec.function) for label, (spec, _) in built.items()}
+    best = min(counts, key=lambda label: (counts[label], label))
+    spec = built[best][0]
+    others = ", ".join(f"{label} {c}" for label, c in sorted(counts.items()))
+    spec.doc += f" The cheapest of the derivations measured after CSE (ops: {others})."
+    spec.alternatives = counts
+    return spec
+
+
 def _function(name: str, doc: str, inputs: list[Binding], outputs: list[Binding]) -> FunctionSpec:
     """A casadi.Function over (symbol, Port) pairs, with common subexpressions eliminated."""
     exprs = ca.cse([ca.densify(e) for e, _ in outputs])
@@ -124,41 +147,75 @@ class _Model:
     bias: ca.SX | None  # C(q, q̇) q̇ + G(q) as one graph, where the derivation has one
     energies: Energies
     how: dict[str, str]  # function name -> the sentence saying how it is derived
+    # Derivations of forward dynamics to measure against each other: label -> (q̈ of `tau`, how).
+    forward: dict[str, tuple[ca.SX, str]] | None = None
+    # Other functions with a second derivation to measure: name -> label -> (expression, how).
+    alternatives: dict[str, dict[str, tuple[ca.SX, str]]] = field(default_factory=dict)
 
 
-def _spatial_model(cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.SX, qdd: ca.SX) -> _Model:
+def _spatial_model(
+    cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX
+) -> _Model:
     chain = cfg.chain
     assert chain is not None
     g = cfg.gravity_vector
     h = spatial.rnea(chain, params, q, qd, None, (0.0, 0.0, 0.0))
     e = spatial.energies(chain, params, q, qd, g)
+    m = spatial.crba(chain, params, q)
+    bias = spatial.rnea(chain, params, q, qd, None, g)
     return _Model(
         q=q,
         qd=qd,
-        mass_matrix=spatial.crba(chain, params, q),
+        mass_matrix=m,
         coriolis_matrix=0.5 * ca.jacobian(h, qd),
         coriolis_vector=h,
         gravity=spatial.rnea(chain, params, q, None, None, g),
         qdd=qdd,
         inverse_dynamics=spatial.rnea(chain, params, q, qd, qdd, g),
-        bias=spatial.rnea(chain, params, q, qd, None, g),
+        bias=bias,
         energies=Energies(kinetic=e.kinetic, potential=e.potential),
+        forward={
+            "crba_ldlt": (
+                ldlt_solve(m, tau - bias),
+                " With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler.",
+            ),
+            "aba": (
+                spatial.aba(chain, params, q, qd, tau, g),
+                " By the articulated-body algorithm (no M is formed; the LDLᵀ solve is not used).",
+            ),
+        },
         how={
             "mass_matrix": " By the composite rigid-body algorithm.",
             "coriolis_matrix": " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇ (the Christoffel C).",
             "coriolis_vector": " By recursive Newton–Euler at q̈ = 0, g = 0.",
             "gravity": " By recursive Newton–Euler at q̇ = q̈ = 0.",
             "inverse_dynamics": " By recursive Newton–Euler.",
-            "forward_dynamics": " With C q̇ + G by recursive Newton–Euler and M by the composite rigid-body algorithm.",
             "kinetic_energy": " From the body velocities.",
             "potential_energy": " From the world positions of the centres of mass.",
         },
     )
 
 
-def _planar_model(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX) -> _Model:
+LAGRANGIAN = " From the energies (Lagrangian derivation)."
+RECURSIVE = " By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py)."
+
+
+def _planar_model(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> _Model:
+    """The Lagrangian derivation, and the recursive one of the same arm as candidates to measure."""
     dyn = derive(q, qd, params, cfg.angles, cfg.gravity.reference)
     m, cqd, g = dyn.mass_matrix, dyn.coriolis_vector, dyn.gravity
+    rec = _planar_recursive(cfg, params, q, qd, qdd, tau)
+    lagrangian = {
+        "mass_matrix": m,
+        "coriolis_matrix": dyn.coriolis_matrix,
+        "coriolis_vector": cqd,
+        "gravity": g,
+        "inverse_dynamics": ca.mtimes(m, qdd) + cqd + g,
+        "forward_dynamics": ldlt_solve(m, tau - cqd - g),
+    }
+    alternatives = {
+        name: {"lagrangian": (e, LAGRANGIAN), "recursive": (rec[name], RECURSIVE)} for name, e in lagrangian.items()
+    }
     return _Model(
         q=q,
         qd=qd,
@@ -167,11 +224,38 @@ def _planar_model(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.S
         coriolis_vector=cqd,
         gravity=g,
         qdd=qdd,
-        inverse_dynamics=ca.mtimes(m, qdd) + cqd + g,
+        inverse_dynamics=lagrangian["inverse_dynamics"],
         bias=None,
         energies=dyn.energies,
         how={},
+        alternatives=alternatives,
     )
+
+
+def _planar_recursive(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> dict[str, ca.SX]:
+    """The planar arm's dynamics by RNEA and CRBA on its spatial chain. The chain's coordinates
+    are relative angles; absolute angles θ map to them linearly, q_rel = T θ, so the functions
+    of θ are Tᵀ f(T θ, T θ̇, …) for torques and T⁻¹ q̈_rel for accelerations."""
+    n = cfg.n
+    chain, links = spatial.planar_chain(params.mass, params.length, params.com, params.inertia, cfg.gravity.reference)
+    grav = spatial.planar_gravity(params.gravity, cfg.gravity.reference)
+    t = np.eye(n)
+    if cfg.angles == "absolute":
+        t = t - np.eye(n, k=-1)
+    tm = ca.DM(t)
+    qr, qdr, qddr = ca.mtimes(tm, q), ca.mtimes(tm, qd), ca.mtimes(tm, qdd)
+    tt = tm.T
+    m = ca.mtimes(tt, ca.mtimes(spatial.crba(chain, links, qr), tm))
+    h = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, (0.0, 0.0, 0.0)))
+    bias = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, grav))
+    return {
+        "mass_matrix": m,
+        "coriolis_matrix": 0.5 * ca.jacobian(h, qd),
+        "coriolis_vector": h,
+        "gravity": ca.mtimes(tt, spatial.rnea(chain, links, qr, None, None, grav)),
+        "inverse_dynamics": ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, qddr, grav)),
+        "forward_dynamics": ldlt_solve(m, tau - bias),
+    }
 
 
 def _dynamics_functions(
@@ -181,9 +265,9 @@ def _dynamics_functions(
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     qdd, tau = ca.SX.sym("qdd", n), ca.SX.sym("tau", n)
     if isinstance(params, Params):
-        dyn = _planar_model(cfg, params, q, qd, qdd)
+        dyn = _planar_model(cfg, params, q, qd, qdd, tau)
     else:
-        dyn = _spatial_model(cfg, params, q, qd, qdd)
+        dyn = _spatial_model(cfg, params, q, qd, qdd, tau)
     m, c, g = dyn.mass_matrix, dyn.coriolis_matrix, dyn.gravity
     cqd = dyn.coriolis_vector
     unit = "rad" if cfg.chain is None or all(j.kind == "revolute" for j in cfg.chain.joints) else "rad or m"
@@ -193,82 +277,73 @@ def _dynamics_functions(
     def doc(name: str, text: str) -> str:
         return text + dyn.how.get(name, "") + note
 
+    P_qdd = (qdd, Port("qdd", n, 1, "rad/s^2", "joint accelerations"))
+    P_tau = (tau, Port("tau", n, 1, "N m", "joint torques"))
+    fd_doc = "Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q))" + (
+        "." if dyn.forward is not None else ", by an LDLᵀ solve unrolled into the code."
+    )
+    table: list[tuple[str, str, list[Binding], ca.SX, Port]] = [
+        (
+            "mass_matrix",
+            "Mass matrix M(q) = ∂²T/∂q̇².",
+            [P_q, *extra],
+            m,
+            Port("m", n, n, "kg m^2", "M(q), symmetric positive definite"),
+        ),
+        (
+            "coriolis_matrix",
+            "Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric.",
+            [P_q, P_qd, *extra],
+            c,
+            Port("c", n, n, "kg m^2/s", "C(q, q̇)"),
+        ),
+        (
+            "coriolis_vector",
+            "Coriolis and centripetal torques C(q, q̇) q̇.",
+            [P_q, P_qd, *extra],
+            cqd,
+            Port("cqd", n, 1, "N m", "C(q, q̇) q̇"),
+        ),
+        ("gravity", "Gravity torques G(q) = ∂V/∂q.", [P_q, *extra], g, Port("g", n, 1, "N m", "G(q)")),
+        (
+            "inverse_dynamics",
+            "Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q).",
+            [P_q, P_qd, P_qdd, *extra],
+            dyn.inverse_dynamics,
+            Port("tau", n, 1, "N m", "joint torques"),
+        ),
+        (
+            "forward_dynamics",
+            fd_doc,
+            [P_q, P_qd, P_tau, *extra],
+            ldlt_solve(m, tau - cqd - g),
+            Port("qdd", n, 1, "rad/s^2", "joint accelerations"),
+        ),
+        (
+            "kinetic_energy",
+            "Kinetic energy T(q, q̇).",
+            [P_q, P_qd, *extra],
+            dyn.energies.kinetic,
+            Port("t", 1, 1, "J", "kinetic energy"),
+        ),
+        (
+            "potential_energy",
+            "Potential energy V(q) of gravity.",
+            [P_q, *extra],
+            dyn.energies.potential,
+            Port("v", 1, 1, "J", "potential energy"),
+        ),
+    ]
+    candidates = dict(dyn.alternatives)
+    if dyn.forward is not None:
+        candidates["forward_dynamics"] = dyn.forward
     v = []
-    v.append(
-        _function(
-            "mass_matrix" + suffix,
-            doc("mass_matrix", "Mass matrix M(q) = ∂²T/∂q̇²."),
-            [P_q, *extra],
-            [(m, Port("m", n, n, "kg m^2", "M(q), symmetric positive definite"))],
-        )
-    )
-    v.append(
-        _function(
-            "coriolis_matrix" + suffix,
-            doc(
-                "coriolis_matrix",
-                "Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric.",
-            ),
-            [P_q, P_qd, *extra],
-            [(c, Port("c", n, n, "kg m^2/s", "C(q, q̇)"))],
-        )
-    )
-    v.append(
-        _function(
-            "coriolis_vector" + suffix,
-            doc("coriolis_vector", "Coriolis and centripetal torques C(q, q̇) q̇."),
-            [P_q, P_qd, *extra],
-            [(cqd, Port("cqd", n, 1, "N m", "C(q, q̇) q̇"))],
-        )
-    )
-    v.append(
-        _function(
-            "gravity" + suffix,
-            doc("gravity", "Gravity torques G(q) = ∂V/∂q."),
-            [P_q, *extra],
-            [(g, Port("g", n, 1, "N m", "G(q)"))],
-        )
-    )
-    v.append(
-        _function(
-            "inverse_dynamics" + suffix,
-            doc("inverse_dynamics", "Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q)."),
-            [P_q, P_qd, (qdd, Port("qdd", n, 1, "rad/s^2", "joint accelerations")), *extra],
-            [(dyn.inverse_dynamics, Port("tau", n, 1, "N m", "joint torques"))],
-        )
-    )
-    v.append(
-        _function(
-            "forward_dynamics" + suffix,
-            doc(
-                "forward_dynamics",
-                "Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code.",
-            ),
-            [P_q, P_qd, (tau, Port("tau", n, 1, "N m", "joint torques")), *extra],
-            [
-                (
-                    ldlt_solve(m, tau - dyn.bias if dyn.bias is not None else tau - cqd - g),
-                    Port("qdd", n, 1, "rad/s^2", "joint accelerations"),
-                )
-            ],
-        )
-    )
-    v.append(
-        _function(
-            "kinetic_energy" + suffix,
-            doc("kinetic_energy", "Kinetic energy T(q, q̇)."),
-            [P_q, P_qd, *extra],
-            [(dyn.energies.kinetic, Port("t", 1, 1, "J", "kinetic energy"))],
-        )
-    )
-    v.append(
-        _function(
-            "potential_energy" + suffix,
-            doc("potential_energy", "Potential energy V(q) of gravity."),
-            [P_q, *extra],
-            [(dyn.energies.potential, Port("v", 1, 1, "J", "potential energy"))],
-        )
-    )
+    for name, text, inputs, expr, port in table:
+        if name in candidates:
+            options = {label: (e, how + note) for label, (e, how) in candidates[name].items()}
+            v.append(_cheapest(name + suffix, text, inputs, port, options))
+        else:
+            v.append(_function(name + suffix, doc(name, text), inputs, [(expr, port)]))
     return v, dyn
 
 
@@ -354,40 +429,54 @@ def build(cfg: ArmConfig) -> Design:
         (qdd_ref, Port("qdd_ref", n, 1, "rad/s^2", "reference joint accelerations")),
     ]
     err, errd = q_ref - q, qd_ref - qd
+    commanded = qdd_ref + ca.mtimes(ca.DM(ctl.kv), errd) + ca.mtimes(ca.DM(ctl.kp), err)
+    # Each law from each derivation the model has: label -> (τ of computed torque, M, how).
+    laws: dict[str, tuple[ca.SX, ca.SX, str]] = {}
     if cfg.chain is not None:  # one recursive Newton–Euler pass at the commanded acceleration
-        commanded = qdd_ref + ca.mtimes(ca.DM(ctl.kv), errd) + ca.mtimes(ca.DM(ctl.kp), err)
-        tau_ctc = ca.substitute(dyn.inverse_dynamics, dyn.qdd, commanded)
+        laws["recursive"] = (ca.substitute(dyn.inverse_dynamics, dyn.qdd, commanded), m, "")
     else:
-        tau_ctc = control.computed_torque(m, cqd, g, err, errd, qdd_ref, ctl.kp, ctl.kv)
-    specs.append(
-        _function(
+        lag = control.computed_torque(m, cqd, g, err, errd, qdd_ref, ctl.kp, ctl.kv)
+        laws["lagrangian"] = (lag, m, LAGRANGIAN)
+        rec = dyn.alternatives["inverse_dynamics"]["recursive"][0]
+        laws["recursive"] = (
+            ca.substitute(rec, dyn.qdd, commanded),
+            dyn.alternatives["mass_matrix"]["recursive"][0],
+            RECURSIVE,
+        )
+    ctc_port = Port("tau", n, 1, "N m", "joint torques")
+    aux_inputs = [
+        (q, Port("q", n, 1, "rad", "measured joint angles")),
+        (e, Port("e", n, 1, "rad", "tracking error q_ref − q")),
+        (ed, Port("ed", n, 1, "rad/s", "velocity error qd_ref − qd")),
+    ]
+    for name, text, inputs, port, expr_of in (
+        (
             "computed_torque",
             "Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.",
             refs,
-            [(tau_ctc, Port("tau", n, 1, "N m", "joint torques"))],
-        )
-    )
-    specs.append(
-        _function(
+            ctc_port,
+            lambda tau_ctc, mm: tau_ctc,
+        ),
+        (
             "hinf_auxiliary",
             "Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r.",
-            [
-                (q, Port("q", n, 1, "rad", "measured joint angles")),
-                (e, Port("e", n, 1, "rad", "tracking error q_ref − q")),
-                (ed, Port("ed", n, 1, "rad/s", "velocity error qd_ref − qd")),
-            ],
-            [(control.hinf_auxiliary(m, e, ed, p, cert.r), Port("u", n, 1, "N m", "auxiliary torque"))],
-        )
-    )
-    u = control.hinf_auxiliary(m, err, errd, p, cert.r)
-    specs.append(
-        _function(
+            aux_inputs,
+            Port("u", n, 1, "N m", "auxiliary torque"),
+            lambda tau_ctc, mm: control.hinf_auxiliary(mm, e, ed, p, cert.r),
+        ),
+        (
             "hinf_torque",
             "Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8).",
             refs,
-            [(tau_ctc + u, Port("tau", n, 1, "N m", "joint torques"))],
-        )
-    )
+            ctc_port,
+            lambda tau_ctc, mm: tau_ctc + control.hinf_auxiliary(mm, err, errd, p, cert.r),
+        ),
+    ):
+        options = {label: (expr_of(t, mm), how) for label, (t, mm, how) in laws.items()}
+        if len(options) == 1:
+            specs.append(_function(name, text, inputs, [(next(iter(options.values()))[0], port)]))
+        else:
+            specs.append(_cheapest(name, text, inputs, port, options))
 
     # The parametric twin of every dynamics function, for plants that differ from the model.
     ports = PARAM_PORTS[cfg.model]

@@ -139,7 +139,9 @@ def function_ir(spec: FunctionSpec) -> dict[str, Any]:
             raise IRError(f"function {f.name()}: output {port.name} must be dense {port.rows}x{port.cols}")
     instrs = instructions(f)
     counts = op_counts(instrs)
+    extra: dict[str, Any] = {"alternatives": dict(sorted(spec.alternatives.items()))} if spec.alternatives else {}
     return {
+        **extra,
         "name": f.name(),
         "doc": spec.doc,
         "inputs": [_port(p) for p in spec.inputs],

@@ -333,3 +333,131 @@ def energies(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, gr
 
 def _cols_times(cols: list[Vec], v: Vec) -> Vec:
     return add(add(scale(v[0], cols[0]), scale(v[1], cols[1])), scale(v[2], cols[2]))
+
+
+def _spatial_inertia(p: LinkParams) -> ca.SX:
+    """The 6 × 6 spatial inertia about the joint frame's origin, motion order (ω, v)."""
+    io = _inertia_matrix(p)
+    h = scale(p.mass, p.com)
+    hx = ca.SX(3, 3)
+    hx[0, 1], hx[0, 2], hx[1, 0], hx[1, 2], hx[2, 0], hx[2, 1] = -h[2], h[1], h[2], -h[0], -h[1], h[0]
+    out = ca.SX(6, 6)
+    for r in range(3):
+        for c in range(3):
+            out[r, c] = io[r][c]
+    out[0:3, 3:6] = hx
+    out[3:6, 0:3] = -hx
+    out[3:6, 3:6] = p.mass * ca.SX.eye(3)
+    return out
+
+
+def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca.SX, gravity: Vec) -> ca.SX:
+    """q̈ = M(q)⁻¹ (τ − C q̇ − G) by the articulated-body algorithm, with 6 × 6 spatial algebra in
+    motion order (ω, v). Kept to measure against the unrolled LDLᵀ of the CRBA M (see
+    `forward_dynamics_alternatives`); the cheaper graph is shipped."""
+    n = len(chain.joints)
+    kin = kinematics(chain, q)
+
+    def rot(i: int) -> ca.SX:
+        """E: joint i's frame to its parent's, as a 3 × 3 SX (columns are the images of the axes)."""
+        cols = [kin.to_parent(i, e) for e in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))]
+        return ca.horzcat(*[ca.vertcat(*[ca.SX(x) for x in col]) for col in cols])
+
+    def skew(v: Vec) -> ca.SX:
+        s = ca.SX(3, 3)
+        s[0, 1], s[0, 2], s[1, 0], s[1, 2], s[2, 0], s[2, 1] = -v[2], v[1], v[2], -v[0], -v[1], v[0]
+        return s
+
+    # X_i: parent motion -> child motion, X = [[Eᵀ, 0], [−Eᵀ [t]×, Eᵀ]]
+    xs, subspace = [], []
+    for i, jt in enumerate(chain.joints):
+        et = rot(i).T
+        x = ca.SX(6, 6)
+        x[0:3, 0:3] = et
+        x[3:6, 3:6] = et
+        x[3:6, 0:3] = -ca.mtimes(et, skew(kin.offset(i)))
+        xs.append(x)
+        a = ca.vertcat(*[ca.SX(v) for v in jt.axis])
+        subspace.append(ca.vertcat(a, ca.SX.zeros(3)) if jt.kind == "revolute" else ca.vertcat(ca.SX.zeros(3), a))
+
+    def cross_motion(v: ca.SX, m: ca.SX) -> ca.SX:
+        w, u = v[0:3], v[3:6]
+        return ca.vertcat(ca.cross(w, m[0:3]), ca.cross(u, m[0:3]) + ca.cross(w, m[3:6]))
+
+    def cross_force(v: ca.SX, f: ca.SX) -> ca.SX:
+        w, u = v[0:3], v[3:6]
+        return ca.vertcat(ca.cross(w, f[0:3]) + ca.cross(u, f[3:6]), ca.cross(w, f[3:6]))
+
+    vel, cor, ia, pa = [], [], [], []
+    for i in range(n):
+        vj = subspace[i] * qd[i]
+        v = vj if i == 0 else ca.mtimes(xs[i], vel[i - 1]) + vj
+        vel.append(v)
+        cor.append(cross_motion(v, vj) if i > 0 else ca.SX.zeros(6))
+        inertia = _spatial_inertia(params[i])
+        ia.append(inertia)
+        pa.append(cross_force(v, ca.mtimes(inertia, v)))
+    u_, d_, uu = [None] * n, [None] * n, [None] * n
+    for i in reversed(range(n)):
+        s = subspace[i]
+        u_[i] = ca.mtimes(ia[i], s)
+        d_[i] = ca.mtimes(s.T, u_[i])
+        uu[i] = tau[i] - ca.mtimes(s.T, pa[i])
+        if i > 0:
+            ia_art = ia[i] - ca.mtimes(u_[i], u_[i].T) / d_[i]
+            pa_art = pa[i] + ca.mtimes(ia_art, cor[i]) + u_[i] * uu[i] / d_[i]
+            ia[i - 1] = ia[i - 1] + ca.mtimes(ca.mtimes(xs[i].T, ia_art), xs[i])
+            pa[i - 1] = pa[i - 1] + ca.mtimes(xs[i].T, pa_art)
+    g = ca.vertcat(ca.SX.zeros(3), *[ca.SX(-x) for x in gravity])  # the base accelerates against gravity
+    acc, qdd = [], []
+    for i in range(n):
+        a_parent = ca.mtimes(xs[i], g if i == 0 else acc[i - 1]) + cor[i]
+        qddi = (uu[i] - ca.mtimes(u_[i].T, a_parent)) / d_[i]
+        qdd.append(qddi)
+        acc.append(a_parent + subspace[i] * qddi)
+    return ca.vertcat(*qdd)
+
+
+def planar_chain(
+    mass: Sequence[Scalar], length: Sequence[Scalar], com: Sequence[Scalar], inertia: Sequence[Scalar], reference: str
+) -> tuple[Chain, list[LinkParams]]:
+    """A planar arm (relative angles) as a spatial chain of z-axis revolute joints: joint i sits at
+    the end of link i − 1 along its x axis, link i's centre of mass at (c_i, 0, 0), and the link
+    at q = 0 points along the base's x axis. `planar_gravity` gives the gravity vector that
+    makes angle 0 point `reference` ("up", "down" or "horizontal")."""
+    from .urdf import Joint
+
+    n = len(mass)
+    joints = []
+    for i in range(n):
+        joints.append(
+            Joint(
+                name=f"joint{i + 1}",
+                link=f"link{i + 1}",
+                kind="revolute",
+                continuous=True,
+                axis=(0.0, 0.0, 1.0),
+                rotation=((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
+                translation=(length[i - 1] if i > 0 else 0.0, 0.0, 0.0),  # type: ignore[arg-type]
+                mass=0.0,
+                com=(0.0, 0.0, 0.0),
+                inertia=(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+                lower=None,
+                upper=None,
+                velocity=None,
+                effort=None,
+                damping=0.0,
+                friction=0.0,
+            )
+        )
+    chain = Chain(source="<planar>", base_link="base", tip_link=f"link{n}", joints=tuple(joints), locked=(), snapped=0)
+    links = [LinkParams(mass[i], (com[i], 0.0, 0.0), (0.0, 0.0, inertia[i], 0.0, 0.0, 0.0)) for i in range(n)]
+    return chain, links
+
+
+def planar_gravity(magnitude: float, reference: str) -> Vec:
+    """The base-frame gravity vector of a planar arm whose angle 0 points `reference` (x is angle 0)."""
+    g = {"up": (-magnitude, 0.0, 0.0), "down": (magnitude, 0.0, 0.0), "horizontal": (0.0, -magnitude, 0.0)}
+    if reference not in g:
+        raise ValueError(f"unknown reference direction {reference!r}")
+    return g[reference]

@@ -8,6 +8,7 @@ pub mod arm;
 pub mod dispatch;
 pub mod disturbance;
 pub mod friction;
+pub mod payload;
 pub mod report;
 pub mod rnea;
 pub mod sim;

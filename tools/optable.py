@@ -2,7 +2,9 @@
 
 `make op-table` prints a Markdown table for the README. The general arms are seeded random
 but physical (relative angles, uniform rods with 20 % mass and length spread); they are built
-in memory and never written.
+in memory and never written. Where design/ measured several derivations of a function and
+shipped the cheapest, the cell shows the shipped count and every candidate's, e.g.
+`176 (lagrangian 1074, recursive 176)`.
 """
 
 from __future__ import annotations
@@ -17,12 +19,19 @@ from design.functions import BENCHMARKED as COLUMNS
 from .arms import general_arm
 
 
+def _cell(f: dict[str, object]) -> str:
+    alternatives = f.get("alternatives")
+    if not isinstance(alternatives, dict):
+        return str(f["op_count"])
+    return f"{f['op_count']} ({', '.join(f'{k} {v}' for k, v in sorted(alternatives.items()))})"
+
+
 def row(cfg: config.ArmConfig) -> str:
     t0 = time.perf_counter()
     design = functions.build(cfg)
     fns = {s.function.name(): ir.function_ir(s) for s in design.functions}
     elapsed = time.perf_counter() - t0
-    counts = " | ".join(str(fns[c]["op_count"]) for c in COLUMNS)
+    counts = " | ".join(_cell(fns[c]) for c in COLUMNS)
     return f"| {cfg.name} | {cfg.n} | {counts} | {elapsed:.2f} |"
 
 

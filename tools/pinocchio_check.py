@@ -1,7 +1,7 @@
 """The Pinocchio cross-check: every dynamics function design/ derives for a URDF arm, against
 Pinocchio's own algorithms on the same URDF, at seeded states within the joint limits.
 
-    python -m tools.pinocchio_check            # the table of worst errors, as in the README
+    python -m tools.pinocchio_check            # the table of worst errors, into the README
 
 `design/tests/test_pinocchio.py` runs the same comparison with the tolerances of issue 8. Errors
 are ‖ours − pinocchio‖∞ / (1 + ‖pinocchio‖∞) over all states.
@@ -20,6 +20,9 @@ import casadi as ca
 import numpy as np
 
 from design import config, functions
+from design.ir import casadi_version
+
+from .bench_report import replace_block
 
 URDF_DIR = Path(__file__).resolve().parent.parent / "design" / "arms" / "urdf"
 
@@ -46,6 +49,7 @@ TOLERANCE = {
     "potential_energy": 1e-12,
 }
 STATES = 100
+START, END = "<!-- pinocchio-check:start -->", "<!-- pinocchio-check:end -->"
 
 
 def arm_file(directory: Path, robot: str) -> Path:
@@ -159,11 +163,22 @@ def main() -> None:
     ap.add_argument("--states", type=int, default=STATES)
     args = ap.parse_args()
     results = [check(robot, args.states) for robot in ROBOTS]
-    print(f"Worst error over {args.states} states, nominal parameters:\n")
-    print(table(results, lambda k: True))
     worst = {r.robot: max(v for k, v in r.errors.items() if k.endswith("_param")) for r in results}
-    print("\nWorst error of the `_param` twins at perturbed parameters, over all functions: ")
-    print(", ".join(f"{k} {v:.1e}" for k, v in worst.items()))
+    text = "\n".join(
+        [
+            START,
+            f"Nominal parameters, worst over {args.states} states (Pinocchio 4.1.0, CasADi {casadi_version()}):",
+            "",
+            table(results, lambda k: True),
+            "",
+            "The `*_param` twins at perturbed parameters, worst over all eight functions: "
+            + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
+            + ".",
+            END,
+        ]
+    )
+    replace_block(text, START, END)
+    print(text)
 
 
 if __name__ == "__main__":

@@ -61,7 +61,7 @@ macro_rules! bench_arm {
             relative_angles: a::RELATIVE_ANGLES,
             angle_offset: a::ANGLE_OFFSET,
             gravity: a::GRAVITY,
-            params: hinfgen::Params { mass: a::MASS, length: a::LENGTH, com: a::COM, inertia: a::INERTIA },
+            params: hinfgen::PlanarParams { mass: a::MASS, length: a::LENGTH, com: a::COM, inertia: a::INERTIA },
         };
         let pool = Pool::new(7, &["q", "qd", "qdd"], &[$n; 3]);
         let states: Vec<[[f64; $n]; 3]> = (0..POOL)

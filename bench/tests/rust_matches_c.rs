@@ -36,6 +36,8 @@ macro_rules! check_arm {
 }
 
 check_arm!(paper_2link, hinfgen_generated::paper_2link);
+check_arm!(ur5, hinfgen_generated::ur5);
+check_arm!(panda, hinfgen_generated::panda);
 
 macro_rules! check_general {
     ($module:ident, $ty:ident, $n:literal) => {

@@ -269,6 +269,8 @@ struct RawFunction {
     benchmark: bool,
     op_count: usize,
     op_counts: BTreeMap<String, usize>,
+    #[serde(default)]
+    alternatives: BTreeMap<String, usize>,
     instructions: Vec<RawInstruction>,
 }
 
@@ -462,6 +464,8 @@ pub struct Function {
     pub benchmark: bool,
     /// Arithmetic operations by IR name.
     pub op_counts: BTreeMap<String, usize>,
+    /// When design/ measured several derivations and shipped the cheapest: each one's op count.
+    pub alternatives: BTreeMap<String, usize>,
     pub instructions: Vec<Instr>,
 }
 
@@ -838,6 +842,7 @@ impl Validator<'_> {
             outputs: f.outputs,
             benchmark: f.benchmark,
             op_counts: counts,
+            alternatives: f.alternatives,
             instructions,
         })
     }

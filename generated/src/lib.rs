@@ -203,7 +203,7 @@ pub trait Arm<const N: usize> {
     fn gravity(q: &[f64; N]) -> [f64; N];
     /// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q).
     fn inverse_dynamics(q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N];
-    /// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code.
+    /// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)).
     fn forward_dynamics(q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [f64; N];
     /// Kinetic energy T(q, q̇).
     fn kinetic_energy(q: &[f64; N], qd: &[f64; N]) -> f64;
@@ -246,7 +246,7 @@ pub trait Arm<const N: usize> {
         qdd: &[f64; N],
         p: &Self::Params,
     ) -> [f64; N];
-    /// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code.
+    /// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)).
     fn forward_dynamics_param(
         q: &[f64; N],
         qd: &[f64; N],

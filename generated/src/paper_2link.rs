@@ -107,7 +107,7 @@ pub const MAX_CONTROL_PERIOD_AT: [f64; 2] = [
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
 pub const RK4_STEP_MAX: f64 = 0.2479730143245929_f64;
 
-/// Mass matrix M(q) = ∂²T/∂q̇².
+/// Mass matrix M(q) = ∂²T/∂q̇². From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 9, recursive 10).
 ///
 /// # Arguments
 ///
@@ -142,7 +142,7 @@ pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric.
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 16, recursive 17).
 ///
 /// # Arguments
 ///
@@ -187,7 +187,7 @@ pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇.
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 33, recursive 17).
 ///
 /// # Arguments
 ///
@@ -198,55 +198,42 @@ pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
 ///
 /// * `cqd`: C(q, q̇) q̇ (2-vector, unit N m)
 ///
-/// Total ops: 33 (add 2, cos 2, mul 22, sin 2, sub 5)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Total ops: 17 (add 1, cos 1, mul 12, sin 1, sub 2)
+/// Each sin/cos pair of one angle is one `sincos` call (1 here).
 #[inline]
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
-    let mut _w = [0.0_f64; 10];
+    let mut _w = [0.0_f64; 8];
     let mut cqd = [0.0_f64; 2];
-    _w[0] = qd[1];
-    _w[1] = 160.0_f64;
-    _w[2] = q[1];
-    (_w[2], _w[3]) = libm::sincos(_w[2]);
-    _w[4] = q[0];
-    (_w[4], _w[5]) = libm::sincos(_w[4]);
-    _w[6] = qd[0];
-    _w[7] = _w[5] * _w[6];
-    _w[7] = _w[2] * _w[7];
-    _w[8] = _w[3] * _w[0];
-    _w[8] = _w[4] * _w[8];
-    _w[7] = _w[7] + _w[8];
-    _w[7] = _w[1] * _w[7];
-    _w[8] = _w[4] * _w[6];
-    _w[8] = _w[3] * _w[8];
-    _w[9] = _w[2] * _w[0];
-    _w[9] = _w[5] * _w[9];
-    _w[8] = _w[8] + _w[9];
-    _w[8] = _w[1] * _w[8];
-    _w[7] = _w[7] - _w[8];
-    _w[8] = _w[0] * _w[7];
-    _w[0] = _w[6] * _w[0];
-    _w[0] = _w[1] * _w[0];
-    _w[1] = _w[2] * _w[0];
-    _w[1] = _w[5] * _w[1];
-    _w[9] = _w[3] * _w[0];
-    _w[9] = _w[4] * _w[9];
-    _w[1] = _w[1] - _w[9];
-    _w[1] = _w[8] - _w[1];
-    cqd[0] = _w[1];
-    _w[1] = _w[6] * _w[7];
-    _w[4] = _w[4] * _w[0];
-    _w[3] = _w[3] * _w[4];
-    _w[0] = _w[5] * _w[0];
-    _w[0] = _w[2] * _w[0];
-    _w[0] = _w[3] - _w[0];
-    _w[0] = _w[1] - _w[0];
+    _w[0] = 4.0_f64;
+    _w[1] = q[1];
+    _w[2] = q[0];
+    _w[1] = _w[1] - _w[2];
+    (_w[1], _w[2]) = libm::sincos(_w[1]);
+    _w[3] = 10.0_f64;
+    _w[4] = qd[0];
+    _w[5] = _w[0] * _w[4];
+    _w[4] = _w[4] * _w[5];
+    _w[5] = _w[1] * _w[4];
+    _w[6] = _w[3] * _w[5];
+    _w[6] = _w[2] * _w[6];
+    _w[2] = _w[2] * _w[4];
+    _w[2] = _w[3] * _w[2];
+    _w[3] = qd[1];
+    _w[4] = 40.0_f64;
+    _w[7] = _w[4] * _w[3];
+    _w[3] = _w[3] * _w[7];
+    _w[2] = _w[2] + _w[3];
+    _w[1] = _w[1] * _w[2];
+    _w[1] = _w[6] - _w[1];
+    _w[0] = _w[0] * _w[1];
+    cqd[0] = _w[0];
+    _w[0] = _w[4] * _w[5];
     cqd[1] = _w[0];
     cqd
 }
 
-/// Gravity torques G(q) = ∂V/∂q.
+/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 6, recursive 25).
 ///
 /// # Arguments
 ///
@@ -277,7 +264,7 @@ pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 50, recursive 38).
 ///
 /// # Arguments
 ///
@@ -289,77 +276,67 @@ pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 50 (add 7, cos 2, mul 32, sin 2, sub 7)
+/// Total ops: 38 (add 6, cos 2, mul 21, sin 2, sub 7)
 /// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
-    let mut _w = [0.0_f64; 15];
+    let mut _w = [0.0_f64; 12];
     let mut tau = [0.0_f64; 2];
-    _w[0] = 320.0_f64;
+    _w[0] = 160.0_f64;
     _w[1] = qdd[0];
-    _w[0] = _w[0] * _w[1];
-    _w[2] = 160.0_f64;
-    _w[3] = q[0];
-    (_w[3], _w[4]) = libm::sincos(_w[3]);
-    _w[5] = q[1];
-    (_w[5], _w[6]) = libm::sincos(_w[5]);
-    _w[7] = _w[4] * _w[6];
-    _w[7] = _w[2] * _w[7];
-    _w[8] = _w[3] * _w[5];
-    _w[8] = _w[2] * _w[8];
-    _w[7] = _w[7] + _w[8];
-    _w[8] = qdd[1];
-    _w[9] = _w[7] * _w[8];
-    _w[0] = _w[0] + _w[9];
-    _w[9] = qd[1];
-    _w[10] = qd[0];
-    _w[11] = _w[4] * _w[10];
-    _w[11] = _w[5] * _w[11];
-    _w[12] = _w[6] * _w[9];
-    _w[12] = _w[3] * _w[12];
-    _w[11] = _w[11] + _w[12];
-    _w[11] = _w[2] * _w[11];
-    _w[12] = _w[3] * _w[10];
-    _w[12] = _w[6] * _w[12];
-    _w[13] = _w[5] * _w[9];
-    _w[13] = _w[4] * _w[13];
-    _w[12] = _w[12] + _w[13];
-    _w[12] = _w[2] * _w[12];
-    _w[11] = _w[11] - _w[12];
-    _w[12] = _w[9] * _w[11];
-    _w[9] = _w[10] * _w[9];
-    _w[9] = _w[2] * _w[9];
-    _w[13] = _w[5] * _w[9];
-    _w[13] = _w[4] * _w[13];
-    _w[14] = _w[6] * _w[9];
-    _w[14] = _w[3] * _w[14];
-    _w[13] = _w[13] - _w[14];
-    _w[12] = _w[12] - _w[13];
-    _w[0] = _w[0] + _w[12];
-    _w[12] = 784.8000000000001_f64;
-    _w[12] = _w[12] * _w[3];
-    _w[0] = _w[0] - _w[12];
-    tau[0] = _w[0];
-    _w[0] = _w[7] * _w[1];
-    _w[1] = _w[2] * _w[8];
-    _w[0] = _w[0] + _w[1];
-    _w[1] = _w[10] * _w[11];
-    _w[2] = _w[3] * _w[9];
-    _w[2] = _w[6] * _w[2];
-    _w[3] = _w[4] * _w[9];
-    _w[3] = _w[5] * _w[3];
+    _w[2] = _w[0] * _w[1];
+    _w[3] = 392.40000000000003_f64;
+    _w[4] = q[0];
+    (_w[5], _w[6]) = libm::sincos(_w[4]);
+    _w[3] = _w[3] * _w[5];
     _w[2] = _w[2] - _w[3];
-    _w[1] = _w[1] - _w[2];
-    _w[0] = _w[0] + _w[1];
-    _w[1] = 392.40000000000003_f64;
-    _w[1] = _w[1] * _w[5];
-    _w[0] = _w[0] - _w[1];
+    _w[3] = qdd[1];
+    _w[0] = _w[0] * _w[3];
+    _w[7] = 40.0_f64;
+    _w[8] = q[1];
+    _w[4] = _w[8] - _w[4];
+    (_w[4], _w[8]) = libm::sincos(_w[4]);
+    _w[9] = 4.0_f64;
+    _w[1] = _w[9] * _w[1];
+    _w[10] = 9.81_f64;
+    _w[5] = _w[10] * _w[5];
+    _w[1] = _w[1] - _w[5];
+    _w[5] = _w[8] * _w[1];
+    _w[6] = _w[10] * _w[6];
+    _w[10] = qd[0];
+    _w[11] = _w[9] * _w[10];
+    _w[10] = _w[10] * _w[11];
+    _w[6] = _w[6] - _w[10];
+    _w[10] = _w[4] * _w[6];
+    _w[5] = _w[5] - _w[10];
+    _w[10] = _w[7] * _w[5];
+    _w[0] = _w[0] + _w[10];
+    _w[10] = 10.0_f64;
+    _w[6] = _w[8] * _w[6];
+    _w[1] = _w[4] * _w[1];
+    _w[1] = _w[6] + _w[1];
+    _w[1] = _w[10] * _w[1];
+    _w[6] = qd[1];
+    _w[11] = _w[7] * _w[6];
+    _w[6] = _w[6] * _w[11];
+    _w[1] = _w[1] - _w[6];
+    _w[1] = _w[4] * _w[1];
+    _w[4] = _w[10] * _w[5];
+    _w[3] = _w[7] * _w[3];
+    _w[3] = _w[4] + _w[3];
+    _w[3] = _w[8] * _w[3];
+    _w[1] = _w[1] + _w[3];
+    _w[1] = _w[9] * _w[1];
+    _w[1] = _w[0] + _w[1];
+    _w[1] = _w[2] + _w[1];
+    _w[1] = _w[1] - _w[0];
+    tau[0] = _w[1];
     tau[1] = _w[0];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code.
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 54, recursive 50).
 ///
 /// # Arguments
 ///
@@ -371,78 +348,77 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
 ///
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
-/// Total ops: 54 (add 5, cos 2, div 1, mul 33, sin 2, sq 1, sub 10)
+/// Total ops: 50 (add 7, cos 2, div 3, mul 22, sin 2, sq 1, sub 13)
 /// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2] {
-    let mut _w = [0.0_f64; 13];
+    let mut _w = [0.0_f64; 12];
     let mut qdd = [0.0_f64; 2];
-    _w[0] = 0.003125_f64;
-    _w[1] = tau[0];
-    _w[2] = qd[1];
-    _w[3] = 160.0_f64;
-    _w[4] = q[1];
-    (_w[4], _w[5]) = libm::sincos(_w[4]);
-    _w[6] = q[0];
-    (_w[6], _w[7]) = libm::sincos(_w[6]);
+    _w[0] = tau[0];
+    _w[1] = 4.0_f64;
+    _w[2] = q[1];
+    _w[3] = q[0];
+    _w[2] = _w[2] - _w[3];
+    (_w[2], _w[4]) = libm::sincos(_w[2]);
+    _w[5] = 10.0_f64;
+    _w[6] = 9.81_f64;
+    (_w[3], _w[7]) = libm::sincos(_w[3]);
+    _w[7] = _w[6] * _w[7];
     _w[8] = qd[0];
-    _w[9] = _w[7] * _w[8];
-    _w[9] = _w[4] * _w[9];
-    _w[10] = _w[5] * _w[2];
-    _w[10] = _w[6] * _w[10];
-    _w[9] = _w[9] + _w[10];
-    _w[9] = _w[3] * _w[9];
-    _w[10] = _w[6] * _w[8];
-    _w[10] = _w[5] * _w[10];
-    _w[11] = _w[4] * _w[2];
-    _w[11] = _w[7] * _w[11];
-    _w[10] = _w[10] + _w[11];
-    _w[10] = _w[3] * _w[10];
-    _w[9] = _w[9] - _w[10];
-    _w[10] = _w[2] * _w[9];
-    _w[2] = _w[8] * _w[2];
-    _w[2] = _w[3] * _w[2];
-    _w[11] = _w[4] * _w[2];
-    _w[11] = _w[7] * _w[11];
-    _w[12] = _w[5] * _w[2];
-    _w[12] = _w[6] * _w[12];
-    _w[11] = _w[11] - _w[12];
-    _w[10] = _w[10] - _w[11];
-    _w[1] = _w[1] - _w[10];
-    _w[10] = 784.8000000000001_f64;
-    _w[10] = _w[10] * _w[6];
-    _w[1] = _w[1] + _w[10];
-    _w[10] = _w[0] * _w[1];
-    _w[11] = _w[7] * _w[5];
-    _w[11] = _w[3] * _w[11];
-    _w[12] = _w[6] * _w[4];
-    _w[12] = _w[3] * _w[12];
-    _w[11] = _w[11] + _w[12];
-    _w[0] = _w[0] * _w[11];
-    _w[11] = tau[1];
+    _w[9] = _w[1] * _w[8];
     _w[8] = _w[8] * _w[9];
-    _w[6] = _w[6] * _w[2];
-    _w[5] = _w[5] * _w[6];
-    _w[2] = _w[7] * _w[2];
-    _w[2] = _w[4] * _w[2];
-    _w[2] = _w[5] - _w[2];
-    _w[2] = _w[8] - _w[2];
-    _w[2] = _w[11] - _w[2];
+    _w[7] = _w[7] - _w[8];
+    _w[8] = _w[4] * _w[7];
+    _w[6] = _w[6] * _w[3];
+    _w[9] = _w[2] * _w[6];
+    _w[8] = _w[8] - _w[9];
+    _w[8] = _w[5] * _w[8];
+    _w[9] = qd[1];
+    _w[10] = 40.0_f64;
+    _w[11] = _w[10] * _w[9];
+    _w[9] = _w[9] * _w[11];
+    _w[8] = _w[8] - _w[9];
+    _w[8] = _w[2] * _w[8];
+    _w[2] = _w[2] * _w[7];
+    _w[6] = _w[4] * _w[6];
+    _w[2] = _w[2] + _w[6];
+    _w[5] = _w[5] * _w[2];
+    _w[5] = _w[4] * _w[5];
+    _w[5] = _w[8] - _w[5];
+    _w[1] = _w[1] * _w[5];
+    _w[2] = _w[10] * _w[2];
+    _w[1] = _w[1] - _w[2];
     _w[5] = 392.40000000000003_f64;
-    _w[4] = _w[5] * _w[4];
-    _w[2] = _w[2] + _w[4];
-    _w[1] = _w[0] * _w[1];
-    _w[1] = _w[2] - _w[1];
-    _w[2] = 320.0_f64;
-    _w[4] = _w[0] * _w[0];
-    _w[2] = _w[2] * _w[4];
-    _w[2] = _w[3] - _w[2];
-    _w[1] = _w[1] / _w[2];
-    _w[0] = _w[0] * _w[1];
-    _w[0] = _w[10] - _w[0];
-    qdd[0] = _w[0];
-    qdd[1] = _w[1];
+    _w[3] = _w[5] * _w[3];
+    _w[1] = _w[1] - _w[3];
+    _w[1] = _w[1] + _w[2];
+    _w[0] = _w[0] - _w[1];
+    _w[1] = 320.0_f64;
+    _w[3] = _w[1] * _w[4];
+    _w[5] = 160.0_f64;
+    _w[3] = _w[3] + _w[5];
+    _w[1] = _w[1] + _w[3];
+    _w[3] = _w[5] * _w[4];
+    _w[3] = _w[5] + _w[3];
+    _w[1] = _w[1] - _w[3];
+    _w[4] = -160.0_f64;
+    _w[3] = _w[3] + _w[4];
+    _w[1] = _w[1] - _w[3];
+    _w[4] = _w[0] / _w[1];
+    _w[3] = _w[3] / _w[1];
+    _w[6] = tau[1];
+    _w[2] = _w[6] + _w[2];
+    _w[0] = _w[3] * _w[0];
+    _w[0] = _w[2] - _w[0];
+    _w[2] = _w[3] * _w[3];
+    _w[1] = _w[2] * _w[1];
+    _w[1] = _w[5] - _w[1];
+    _w[0] = _w[0] / _w[1];
+    _w[1] = _w[3] * _w[0];
+    _w[1] = _w[4] - _w[1];
+    qdd[0] = _w[1];
+    qdd[1] = _w[0];
     qdd
 }
 
@@ -517,7 +493,7 @@ pub fn potential_energy(q: &[f64; 2]) -> f64 {
     v[0]
 }
 
-/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
+/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 62, recursive 50).
 ///
 /// # Arguments
 ///
@@ -531,7 +507,7 @@ pub fn potential_energy(q: &[f64; 2]) -> f64 {
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 62 (add 11, cos 2, mul 36, sin 2, sub 11)
+/// Total ops: 50 (add 10, cos 2, mul 25, sin 2, sub 11)
 /// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
@@ -542,9 +518,9 @@ pub fn computed_torque(
     qd_ref: &[f64; 2],
     qdd_ref: &[f64; 2],
 ) -> [f64; 2] {
-    let mut _w = [0.0_f64; 15];
+    let mut _w = [0.0_f64; 13];
     let mut tau = [0.0_f64; 2];
-    _w[0] = 320.0_f64;
+    _w[0] = 160.0_f64;
     _w[1] = qdd_ref[0];
     _w[2] = 20.0_f64;
     _w[3] = qd_ref[0];
@@ -558,74 +534,64 @@ pub fn computed_torque(
     _w[5] = _w[5] - _w[6];
     _w[5] = _w[3] * _w[5];
     _w[1] = _w[1] + _w[5];
-    _w[0] = _w[0] * _w[1];
-    _w[5] = 160.0_f64;
-    (_w[6], _w[7]) = libm::sincos(_w[6]);
-    _w[8] = q[1];
-    (_w[9], _w[10]) = libm::sincos(_w[8]);
-    _w[11] = _w[7] * _w[10];
-    _w[11] = _w[5] * _w[11];
-    _w[12] = _w[6] * _w[9];
-    _w[12] = _w[5] * _w[12];
-    _w[11] = _w[11] + _w[12];
-    _w[12] = qdd_ref[1];
-    _w[13] = qd_ref[1];
-    _w[14] = qd[1];
-    _w[13] = _w[13] - _w[14];
-    _w[2] = _w[2] * _w[13];
-    _w[2] = _w[12] + _w[2];
-    _w[12] = q_ref[1];
-    _w[8] = _w[12] - _w[8];
-    _w[3] = _w[3] * _w[8];
+    _w[5] = _w[0] * _w[1];
+    _w[7] = 392.40000000000003_f64;
+    (_w[8], _w[9]) = libm::sincos(_w[6]);
+    _w[7] = _w[7] * _w[8];
+    _w[5] = _w[5] - _w[7];
+    _w[7] = qdd_ref[1];
+    _w[10] = qd_ref[1];
+    _w[11] = qd[1];
+    _w[10] = _w[10] - _w[11];
+    _w[2] = _w[2] * _w[10];
+    _w[2] = _w[7] + _w[2];
+    _w[7] = q_ref[1];
+    _w[10] = q[1];
+    _w[7] = _w[7] - _w[10];
+    _w[3] = _w[3] * _w[7];
     _w[2] = _w[2] + _w[3];
-    _w[3] = _w[11] * _w[2];
-    _w[0] = _w[0] + _w[3];
-    _w[3] = _w[7] * _w[4];
-    _w[3] = _w[9] * _w[3];
-    _w[8] = _w[10] * _w[14];
-    _w[8] = _w[6] * _w[8];
-    _w[3] = _w[3] + _w[8];
-    _w[3] = _w[5] * _w[3];
-    _w[8] = _w[6] * _w[4];
-    _w[8] = _w[10] * _w[8];
-    _w[12] = _w[9] * _w[14];
-    _w[12] = _w[7] * _w[12];
-    _w[8] = _w[8] + _w[12];
-    _w[8] = _w[5] * _w[8];
-    _w[3] = _w[3] - _w[8];
-    _w[8] = _w[14] * _w[3];
-    _w[12] = _w[4] * _w[14];
-    _w[12] = _w[5] * _w[12];
-    _w[13] = _w[9] * _w[12];
-    _w[13] = _w[7] * _w[13];
-    _w[14] = _w[10] * _w[12];
-    _w[14] = _w[6] * _w[14];
-    _w[13] = _w[13] - _w[14];
-    _w[8] = _w[8] - _w[13];
-    _w[0] = _w[0] + _w[8];
-    _w[8] = 784.8000000000001_f64;
-    _w[8] = _w[8] * _w[6];
-    _w[0] = _w[0] - _w[8];
-    tau[0] = _w[0];
-    _w[0] = _w[11] * _w[1];
-    _w[1] = _w[5] * _w[2];
-    _w[0] = _w[0] + _w[1];
-    _w[1] = _w[4] * _w[3];
-    _w[2] = _w[6] * _w[12];
-    _w[2] = _w[10] * _w[2];
-    _w[3] = _w[7] * _w[12];
-    _w[3] = _w[9] * _w[3];
-    _w[2] = _w[2] - _w[3];
-    _w[1] = _w[1] - _w[2];
-    _w[0] = _w[0] + _w[1];
-    _w[1] = 392.40000000000003_f64;
-    _w[1] = _w[1] * _w[9];
-    _w[0] = _w[0] - _w[1];
+    _w[0] = _w[0] * _w[2];
+    _w[3] = 40.0_f64;
+    _w[6] = _w[10] - _w[6];
+    (_w[6], _w[7]) = libm::sincos(_w[6]);
+    _w[10] = 4.0_f64;
+    _w[1] = _w[10] * _w[1];
+    _w[12] = 9.81_f64;
+    _w[8] = _w[12] * _w[8];
+    _w[1] = _w[1] - _w[8];
+    _w[8] = _w[7] * _w[1];
+    _w[9] = _w[12] * _w[9];
+    _w[12] = _w[10] * _w[4];
+    _w[4] = _w[4] * _w[12];
+    _w[4] = _w[9] - _w[4];
+    _w[9] = _w[6] * _w[4];
+    _w[8] = _w[8] - _w[9];
+    _w[9] = _w[3] * _w[8];
+    _w[0] = _w[0] + _w[9];
+    _w[9] = 10.0_f64;
+    _w[4] = _w[7] * _w[4];
+    _w[1] = _w[6] * _w[1];
+    _w[1] = _w[4] + _w[1];
+    _w[1] = _w[9] * _w[1];
+    _w[4] = _w[3] * _w[11];
+    _w[4] = _w[11] * _w[4];
+    _w[1] = _w[1] - _w[4];
+    _w[1] = _w[6] * _w[1];
+    _w[4] = _w[9] * _w[8];
+    _w[2] = _w[3] * _w[2];
+    _w[2] = _w[4] + _w[2];
+    _w[2] = _w[7] * _w[2];
+    _w[1] = _w[1] + _w[2];
+    _w[1] = _w[10] * _w[1];
+    _w[1] = _w[0] + _w[1];
+    _w[1] = _w[5] + _w[1];
+    _w[1] = _w[1] - _w[0];
+    tau[0] = _w[1];
     tau[1] = _w[0];
     tau
 }
 
-/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r.
+/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 25, recursive 26).
 ///
 /// # Arguments
 ///
@@ -683,7 +649,7 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
     u
 }
 
-/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8).
+/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 80, recursive 76).
 ///
 /// # Arguments
 ///
@@ -697,7 +663,7 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 80 (add 15, cos 2, div 1, mul 45, sin 2, sq 1, sub 14)
+/// Total ops: 76 (add 18, cos 2, div 3, mul 34, sin 2, sq 1, sub 16)
 /// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
@@ -708,9 +674,9 @@ pub fn hinf_torque(
     qd_ref: &[f64; 2],
     qdd_ref: &[f64; 2],
 ) -> [f64; 2] {
-    let mut _w = [0.0_f64; 20];
+    let mut _w = [0.0_f64; 18];
     let mut tau = [0.0_f64; 2];
-    _w[0] = 320.0_f64;
+    _w[0] = 160.0_f64;
     _w[1] = qdd_ref[0];
     _w[2] = 20.0_f64;
     _w[3] = qd_ref[0];
@@ -725,94 +691,93 @@ pub fn hinf_torque(
     _w[8] = _w[5] * _w[6];
     _w[1] = _w[1] + _w[8];
     _w[8] = _w[0] * _w[1];
-    _w[9] = 160.0_f64;
-    (_w[7], _w[10]) = libm::sincos(_w[7]);
-    _w[11] = q[1];
-    (_w[12], _w[13]) = libm::sincos(_w[11]);
-    _w[14] = _w[10] * _w[13];
-    _w[14] = _w[9] * _w[14];
-    _w[15] = _w[7] * _w[12];
-    _w[15] = _w[9] * _w[15];
-    _w[14] = _w[14] + _w[15];
-    _w[15] = qdd_ref[1];
-    _w[16] = qd_ref[1];
-    _w[17] = qd[1];
-    _w[16] = _w[16] - _w[17];
-    _w[2] = _w[2] * _w[16];
-    _w[2] = _w[15] + _w[2];
-    _w[15] = q_ref[1];
-    _w[11] = _w[15] - _w[11];
-    _w[5] = _w[5] * _w[11];
-    _w[2] = _w[2] + _w[5];
-    _w[5] = _w[14] * _w[2];
-    _w[5] = _w[8] + _w[5];
-    _w[8] = _w[10] * _w[4];
-    _w[8] = _w[12] * _w[8];
-    _w[15] = _w[13] * _w[17];
-    _w[15] = _w[7] * _w[15];
-    _w[8] = _w[8] + _w[15];
-    _w[8] = _w[9] * _w[8];
-    _w[15] = _w[7] * _w[4];
-    _w[15] = _w[13] * _w[15];
-    _w[18] = _w[12] * _w[17];
-    _w[18] = _w[10] * _w[18];
-    _w[15] = _w[15] + _w[18];
-    _w[15] = _w[9] * _w[15];
-    _w[8] = _w[8] - _w[15];
-    _w[15] = _w[17] * _w[8];
-    _w[17] = _w[4] * _w[17];
-    _w[17] = _w[9] * _w[17];
-    _w[18] = _w[12] * _w[17];
-    _w[18] = _w[10] * _w[18];
-    _w[19] = _w[13] * _w[17];
-    _w[19] = _w[7] * _w[19];
-    _w[18] = _w[18] - _w[19];
-    _w[15] = _w[15] - _w[18];
-    _w[5] = _w[5] + _w[15];
-    _w[15] = 784.8000000000001_f64;
-    _w[15] = _w[15] * _w[7];
-    _w[5] = _w[5] - _w[15];
-    _w[15] = 0.003125_f64;
-    _w[18] = 0.5000000000000029_f64;
-    _w[6] = _w[18] * _w[6];
-    _w[19] = 2.525_f64;
-    _w[3] = _w[19] * _w[3];
-    _w[3] = _w[6] + _w[3];
-    _w[6] = _w[15] * _w[3];
-    _w[15] = _w[15] * _w[14];
-    _w[11] = _w[18] * _w[11];
-    _w[16] = _w[19] * _w[16];
-    _w[11] = _w[11] + _w[16];
-    _w[3] = _w[15] * _w[3];
-    _w[3] = _w[11] - _w[3];
-    _w[11] = _w[15] * _w[15];
-    _w[0] = _w[0] * _w[11];
-    _w[0] = _w[9] - _w[0];
-    _w[0] = _w[3] / _w[0];
-    _w[3] = _w[15] * _w[0];
-    _w[3] = _w[6] - _w[3];
-    _w[3] = _w[5] + _w[3];
-    tau[0] = _w[3];
-    _w[1] = _w[14] * _w[1];
-    _w[2] = _w[9] * _w[2];
-    _w[1] = _w[1] + _w[2];
-    _w[2] = _w[4] * _w[8];
-    _w[3] = _w[7] * _w[17];
-    _w[3] = _w[13] * _w[3];
-    _w[4] = _w[10] * _w[17];
-    _w[4] = _w[12] * _w[4];
-    _w[3] = _w[3] - _w[4];
-    _w[2] = _w[2] - _w[3];
-    _w[1] = _w[1] + _w[2];
-    _w[2] = 392.40000000000003_f64;
+    _w[9] = 392.40000000000003_f64;
+    (_w[10], _w[11]) = libm::sincos(_w[7]);
+    _w[9] = _w[9] * _w[10];
+    _w[8] = _w[8] - _w[9];
+    _w[9] = qdd_ref[1];
+    _w[12] = qd_ref[1];
+    _w[13] = qd[1];
+    _w[12] = _w[12] - _w[13];
     _w[2] = _w[2] * _w[12];
-    _w[1] = _w[1] - _w[2];
-    _w[0] = _w[1] + _w[0];
+    _w[2] = _w[9] + _w[2];
+    _w[9] = q_ref[1];
+    _w[14] = q[1];
+    _w[9] = _w[9] - _w[14];
+    _w[5] = _w[5] * _w[9];
+    _w[2] = _w[2] + _w[5];
+    _w[5] = _w[0] * _w[2];
+    _w[15] = 40.0_f64;
+    _w[7] = _w[14] - _w[7];
+    (_w[7], _w[14]) = libm::sincos(_w[7]);
+    _w[16] = 4.0_f64;
+    _w[1] = _w[16] * _w[1];
+    _w[17] = 9.81_f64;
+    _w[10] = _w[17] * _w[10];
+    _w[1] = _w[1] - _w[10];
+    _w[10] = _w[14] * _w[1];
+    _w[11] = _w[17] * _w[11];
+    _w[17] = _w[16] * _w[4];
+    _w[4] = _w[4] * _w[17];
+    _w[4] = _w[11] - _w[4];
+    _w[11] = _w[7] * _w[4];
+    _w[10] = _w[10] - _w[11];
+    _w[11] = _w[15] * _w[10];
+    _w[5] = _w[5] + _w[11];
+    _w[11] = 10.0_f64;
+    _w[4] = _w[14] * _w[4];
+    _w[1] = _w[7] * _w[1];
+    _w[1] = _w[4] + _w[1];
+    _w[1] = _w[11] * _w[1];
+    _w[4] = _w[15] * _w[13];
+    _w[4] = _w[13] * _w[4];
+    _w[1] = _w[1] - _w[4];
+    _w[1] = _w[7] * _w[1];
+    _w[4] = _w[11] * _w[10];
+    _w[2] = _w[15] * _w[2];
+    _w[2] = _w[4] + _w[2];
+    _w[2] = _w[14] * _w[2];
+    _w[1] = _w[1] + _w[2];
+    _w[1] = _w[16] * _w[1];
+    _w[1] = _w[5] + _w[1];
+    _w[1] = _w[8] + _w[1];
+    _w[1] = _w[1] - _w[5];
+    _w[2] = 0.5000000000000029_f64;
+    _w[4] = _w[2] * _w[6];
+    _w[6] = 2.525_f64;
+    _w[3] = _w[6] * _w[3];
+    _w[3] = _w[4] + _w[3];
+    _w[4] = 320.0_f64;
+    _w[7] = _w[4] * _w[14];
+    _w[7] = _w[7] + _w[0];
+    _w[4] = _w[4] + _w[7];
+    _w[7] = _w[0] * _w[14];
+    _w[7] = _w[0] + _w[7];
+    _w[4] = _w[4] - _w[7];
+    _w[8] = -160.0_f64;
+    _w[7] = _w[7] + _w[8];
+    _w[4] = _w[4] - _w[7];
+    _w[8] = _w[3] / _w[4];
+    _w[7] = _w[7] / _w[4];
+    _w[2] = _w[2] * _w[9];
+    _w[6] = _w[6] * _w[12];
+    _w[2] = _w[2] + _w[6];
+    _w[3] = _w[7] * _w[3];
+    _w[2] = _w[2] - _w[3];
+    _w[3] = _w[7] * _w[7];
+    _w[3] = _w[3] * _w[4];
+    _w[0] = _w[0] - _w[3];
+    _w[0] = _w[2] / _w[0];
+    _w[2] = _w[7] * _w[0];
+    _w[2] = _w[8] - _w[2];
+    _w[1] = _w[1] + _w[2];
+    tau[0] = _w[1];
+    _w[0] = _w[5] + _w[0];
     tau[1] = _w[0];
     tau
 }
 
-/// Mass matrix M(q) = ∂²T/∂q̇². The physical parameters are runtime arguments.
+/// Mass matrix M(q) = ∂²T/∂q̇². From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 18, recursive 20).
 ///
 /// # Arguments
 ///
@@ -871,7 +836,7 @@ pub fn mass_matrix_param(
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. The physical parameters are runtime arguments.
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 16, recursive 23).
 ///
 /// # Arguments
 ///
@@ -930,7 +895,7 @@ pub fn coriolis_matrix_param(
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇. The physical parameters are runtime arguments.
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 34, recursive 18).
 ///
 /// # Arguments
 ///
@@ -945,8 +910,8 @@ pub fn coriolis_matrix_param(
 ///
 /// * `cqd`: C(q, q̇) q̇ (2-vector, unit N m)
 ///
-/// Total ops: 34 (add 2, cos 2, mul 23, sin 2, sub 5)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Total ops: 18 (add 1, cos 1, mul 13, sin 1, sub 2)
+/// Each sin/cos pair of one angle is one `sincos` call (1 here).
 #[inline]
 #[must_use]
 pub fn coriolis_vector_param(
@@ -958,53 +923,38 @@ pub fn coriolis_vector_param(
     inertia: &[f64; 2],
 ) -> [f64; 2] {
     let _ = inertia;
-    let mut _w = [0.0_f64; 10];
+    let mut _w = [0.0_f64; 8];
     let mut cqd = [0.0_f64; 2];
-    _w[0] = qd[1];
-    _w[1] = mass[1];
-    _w[2] = length[0];
+    _w[0] = length[0];
+    _w[1] = q[1];
+    _w[2] = q[0];
+    _w[1] = _w[1] - _w[2];
+    (_w[1], _w[2]) = libm::sincos(_w[1]);
+    _w[3] = mass[1];
+    _w[4] = qd[0];
+    _w[5] = _w[4] * _w[0];
+    _w[4] = _w[4] * _w[5];
+    _w[5] = _w[1] * _w[4];
+    _w[6] = _w[3] * _w[5];
+    _w[6] = _w[2] * _w[6];
+    _w[2] = _w[2] * _w[4];
+    _w[2] = _w[3] * _w[2];
+    _w[4] = qd[1];
+    _w[7] = com[1];
+    _w[3] = _w[3] * _w[7];
+    _w[7] = _w[4] * _w[3];
+    _w[4] = _w[4] * _w[7];
+    _w[2] = _w[2] + _w[4];
     _w[1] = _w[1] * _w[2];
-    _w[2] = com[1];
-    _w[1] = _w[1] * _w[2];
-    _w[2] = q[1];
-    (_w[2], _w[3]) = libm::sincos(_w[2]);
-    _w[4] = q[0];
-    (_w[4], _w[5]) = libm::sincos(_w[4]);
-    _w[6] = qd[0];
-    _w[7] = _w[5] * _w[6];
-    _w[7] = _w[2] * _w[7];
-    _w[8] = _w[3] * _w[0];
-    _w[8] = _w[4] * _w[8];
-    _w[7] = _w[7] + _w[8];
-    _w[8] = _w[4] * _w[6];
-    _w[8] = _w[3] * _w[8];
-    _w[9] = _w[2] * _w[0];
-    _w[9] = _w[5] * _w[9];
-    _w[8] = _w[8] + _w[9];
-    _w[7] = _w[7] - _w[8];
-    _w[7] = _w[1] * _w[7];
-    _w[8] = _w[0] * _w[7];
-    _w[0] = _w[6] * _w[0];
-    _w[0] = _w[1] * _w[0];
-    _w[1] = _w[2] * _w[0];
-    _w[1] = _w[5] * _w[1];
-    _w[9] = _w[3] * _w[0];
-    _w[9] = _w[4] * _w[9];
-    _w[1] = _w[1] - _w[9];
-    _w[1] = _w[8] - _w[1];
-    cqd[0] = _w[1];
-    _w[1] = _w[6] * _w[7];
-    _w[4] = _w[4] * _w[0];
-    _w[3] = _w[3] * _w[4];
-    _w[0] = _w[5] * _w[0];
-    _w[0] = _w[2] * _w[0];
-    _w[0] = _w[3] - _w[0];
-    _w[0] = _w[1] - _w[0];
+    _w[1] = _w[6] - _w[1];
+    _w[0] = _w[0] * _w[1];
+    cqd[0] = _w[0];
+    _w[0] = _w[3] * _w[5];
     cqd[1] = _w[0];
     cqd
 }
 
-/// Gravity torques G(q) = ∂V/∂q. The physical parameters are runtime arguments.
+/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 12, recursive 27).
 ///
 /// # Arguments
 ///
@@ -1056,7 +1006,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). The physical parameters are runtime arguments.
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 61, recursive 46).
 ///
 /// # Arguments
 ///
@@ -1072,7 +1022,7 @@ pub fn gravity_param(
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 61 (add 11, cos 2, mul 39, sin 2, sub 7)
+/// Total ops: 46 (add 8, cos 2, mul 25, sin 2, sq 2, sub 7)
 /// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
@@ -1085,87 +1035,72 @@ pub fn inverse_dynamics_param(
     com: &[f64; 2],
     inertia: &[f64; 2],
 ) -> [f64; 2] {
-    let mut _w = [0.0_f64; 18];
+    let mut _w = [0.0_f64; 13];
     let mut tau = [0.0_f64; 2];
     _w[0] = inertia[0];
     _w[1] = mass[0];
     _w[2] = com[0];
-    _w[1] = _w[1] * _w[2];
-    _w[2] = _w[1] * _w[2];
-    _w[0] = _w[0] + _w[2];
-    _w[2] = mass[1];
-    _w[3] = length[0];
-    _w[4] = _w[2] * _w[3];
-    _w[3] = _w[4] * _w[3];
+    _w[3] = _w[2] * _w[2];
+    _w[3] = _w[1] * _w[3];
     _w[0] = _w[0] + _w[3];
     _w[3] = qdd[0];
     _w[0] = _w[0] * _w[3];
-    _w[5] = com[1];
-    _w[6] = _w[4] * _w[5];
-    _w[7] = q[0];
-    (_w[7], _w[8]) = libm::sincos(_w[7]);
-    _w[9] = q[1];
-    (_w[9], _w[10]) = libm::sincos(_w[9]);
-    _w[11] = _w[8] * _w[10];
-    _w[12] = _w[7] * _w[9];
-    _w[11] = _w[11] + _w[12];
-    _w[11] = _w[6] * _w[11];
-    _w[12] = qdd[1];
-    _w[13] = _w[11] * _w[12];
-    _w[0] = _w[0] + _w[13];
-    _w[13] = qd[1];
-    _w[14] = qd[0];
-    _w[15] = _w[8] * _w[14];
-    _w[15] = _w[9] * _w[15];
-    _w[16] = _w[10] * _w[13];
-    _w[16] = _w[7] * _w[16];
-    _w[15] = _w[15] + _w[16];
-    _w[16] = _w[7] * _w[14];
-    _w[16] = _w[10] * _w[16];
-    _w[17] = _w[9] * _w[13];
-    _w[17] = _w[8] * _w[17];
-    _w[16] = _w[16] + _w[17];
-    _w[15] = _w[15] - _w[16];
-    _w[15] = _w[6] * _w[15];
-    _w[16] = _w[13] * _w[15];
-    _w[13] = _w[14] * _w[13];
-    _w[6] = _w[6] * _w[13];
-    _w[13] = _w[9] * _w[6];
-    _w[13] = _w[8] * _w[13];
-    _w[17] = _w[10] * _w[6];
-    _w[17] = _w[7] * _w[17];
-    _w[13] = _w[13] - _w[17];
-    _w[13] = _w[16] - _w[13];
-    _w[0] = _w[0] + _w[13];
-    _w[13] = 9.81_f64;
-    _w[1] = _w[1] + _w[4];
-    _w[1] = _w[13] * _w[1];
-    _w[1] = _w[7] * _w[1];
+    _w[1] = _w[1] * _w[2];
+    _w[2] = 9.81_f64;
+    _w[4] = q[0];
+    (_w[5], _w[6]) = libm::sincos(_w[4]);
+    _w[5] = _w[2] * _w[5];
+    _w[1] = _w[1] * _w[5];
+    _w[0] = _w[0] - _w[1];
+    _w[1] = inertia[1];
+    _w[7] = mass[1];
+    _w[8] = com[1];
+    _w[9] = _w[8] * _w[8];
+    _w[9] = _w[7] * _w[9];
+    _w[1] = _w[1] + _w[9];
+    _w[9] = qdd[1];
+    _w[1] = _w[1] * _w[9];
+    _w[8] = _w[7] * _w[8];
+    _w[10] = q[1];
+    _w[4] = _w[10] - _w[4];
+    (_w[4], _w[10]) = libm::sincos(_w[4]);
+    _w[11] = length[0];
+    _w[3] = _w[3] * _w[11];
+    _w[3] = _w[3] - _w[5];
+    _w[5] = _w[10] * _w[3];
+    _w[2] = _w[2] * _w[6];
+    _w[6] = qd[0];
+    _w[12] = _w[6] * _w[11];
+    _w[6] = _w[6] * _w[12];
+    _w[2] = _w[2] - _w[6];
+    _w[6] = _w[4] * _w[2];
+    _w[5] = _w[5] - _w[6];
+    _w[6] = _w[8] * _w[5];
+    _w[1] = _w[1] + _w[6];
+    _w[2] = _w[10] * _w[2];
+    _w[3] = _w[4] * _w[3];
+    _w[2] = _w[2] + _w[3];
+    _w[2] = _w[7] * _w[2];
+    _w[3] = qd[1];
+    _w[6] = _w[3] * _w[8];
+    _w[3] = _w[3] * _w[6];
+    _w[2] = _w[2] - _w[3];
+    _w[2] = _w[4] * _w[2];
+    _w[3] = _w[7] * _w[5];
+    _w[4] = _w[9] * _w[8];
+    _w[3] = _w[3] + _w[4];
+    _w[3] = _w[10] * _w[3];
+    _w[2] = _w[2] + _w[3];
+    _w[2] = _w[11] * _w[2];
+    _w[2] = _w[1] + _w[2];
+    _w[0] = _w[0] + _w[2];
     _w[0] = _w[0] - _w[1];
     tau[0] = _w[0];
-    _w[0] = _w[11] * _w[3];
-    _w[1] = inertia[1];
-    _w[2] = _w[2] * _w[5];
-    _w[3] = _w[2] * _w[5];
-    _w[1] = _w[1] + _w[3];
-    _w[1] = _w[1] * _w[12];
-    _w[0] = _w[0] + _w[1];
-    _w[1] = _w[14] * _w[15];
-    _w[3] = _w[7] * _w[6];
-    _w[3] = _w[10] * _w[3];
-    _w[4] = _w[8] * _w[6];
-    _w[4] = _w[9] * _w[4];
-    _w[3] = _w[3] - _w[4];
-    _w[1] = _w[1] - _w[3];
-    _w[0] = _w[0] + _w[1];
-    _w[1] = _w[13] * _w[2];
-    _w[1] = _w[9] * _w[1];
-    _w[0] = _w[0] - _w[1];
-    tau[1] = _w[0];
+    tau[1] = _w[1];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. The physical parameters are runtime arguments.
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 65, recursive 61).
 ///
 /// # Arguments
 ///
@@ -1181,7 +1116,7 @@ pub fn inverse_dynamics_param(
 ///
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
-/// Total ops: 65 (add 9, cos 2, div 3, mul 38, sin 2, sq 1, sub 10)
+/// Total ops: 61 (add 9, cos 2, div 3, mul 27, sin 2, sq 4, sub 13, twice 1)
 /// Each sin/cos pair of one angle is one `sincos` call (2 here).
 #[inline]
 #[must_use]
@@ -1194,85 +1129,81 @@ pub fn forward_dynamics_param(
     com: &[f64; 2],
     inertia: &[f64; 2],
 ) -> [f64; 2] {
-    let mut _w = [0.0_f64; 17];
+    let mut _w = [0.0_f64; 12];
     let mut qdd = [0.0_f64; 2];
     _w[0] = tau[0];
-    _w[1] = qd[1];
-    _w[2] = mass[1];
-    _w[3] = length[0];
-    _w[4] = _w[2] * _w[3];
-    _w[5] = com[1];
-    _w[6] = _w[4] * _w[5];
-    _w[7] = q[1];
-    (_w[7], _w[8]) = libm::sincos(_w[7]);
-    _w[9] = q[0];
-    (_w[9], _w[10]) = libm::sincos(_w[9]);
-    _w[11] = qd[0];
-    _w[12] = _w[10] * _w[11];
-    _w[12] = _w[7] * _w[12];
-    _w[13] = _w[8] * _w[1];
-    _w[13] = _w[9] * _w[13];
-    _w[12] = _w[12] + _w[13];
-    _w[13] = _w[9] * _w[11];
-    _w[13] = _w[8] * _w[13];
-    _w[14] = _w[7] * _w[1];
-    _w[14] = _w[10] * _w[14];
-    _w[13] = _w[13] + _w[14];
-    _w[12] = _w[12] - _w[13];
-    _w[12] = _w[6] * _w[12];
-    _w[13] = _w[1] * _w[12];
-    _w[1] = _w[11] * _w[1];
-    _w[1] = _w[6] * _w[1];
-    _w[14] = _w[7] * _w[1];
-    _w[14] = _w[10] * _w[14];
-    _w[15] = _w[8] * _w[1];
-    _w[15] = _w[9] * _w[15];
-    _w[14] = _w[14] - _w[15];
-    _w[13] = _w[13] - _w[14];
-    _w[0] = _w[0] - _w[13];
-    _w[13] = 9.81_f64;
-    _w[14] = mass[0];
-    _w[15] = com[0];
-    _w[14] = _w[14] * _w[15];
-    _w[16] = _w[14] + _w[4];
-    _w[16] = _w[13] * _w[16];
-    _w[16] = _w[9] * _w[16];
-    _w[0] = _w[0] + _w[16];
-    _w[16] = inertia[0];
-    _w[14] = _w[14] * _w[15];
-    _w[14] = _w[16] + _w[14];
-    _w[3] = _w[4] * _w[3];
-    _w[3] = _w[14] + _w[3];
-    _w[4] = _w[0] / _w[3];
-    _w[14] = _w[10] * _w[8];
-    _w[15] = _w[9] * _w[7];
-    _w[14] = _w[14] + _w[15];
-    _w[6] = _w[6] * _w[14];
-    _w[6] = _w[6] / _w[3];
-    _w[14] = tau[1];
-    _w[11] = _w[11] * _w[12];
-    _w[9] = _w[9] * _w[1];
+    _w[1] = length[0];
+    _w[2] = q[1];
+    _w[3] = q[0];
+    _w[2] = _w[2] - _w[3];
+    (_w[2], _w[4]) = libm::sincos(_w[2]);
+    _w[5] = mass[1];
+    _w[6] = 9.81_f64;
+    (_w[3], _w[7]) = libm::sincos(_w[3]);
+    _w[7] = _w[6] * _w[7];
+    _w[8] = qd[0];
+    _w[9] = _w[8] * _w[1];
     _w[8] = _w[8] * _w[9];
-    _w[1] = _w[10] * _w[1];
-    _w[1] = _w[7] * _w[1];
-    _w[1] = _w[8] - _w[1];
-    _w[1] = _w[11] - _w[1];
-    _w[1] = _w[14] - _w[1];
-    _w[2] = _w[2] * _w[5];
-    _w[8] = _w[13] * _w[2];
-    _w[7] = _w[7] * _w[8];
-    _w[1] = _w[1] + _w[7];
-    _w[0] = _w[6] * _w[0];
-    _w[0] = _w[1] - _w[0];
-    _w[1] = inertia[1];
-    _w[2] = _w[2] * _w[5];
-    _w[1] = _w[1] + _w[2];
-    _w[2] = _w[6] * _w[6];
-    _w[2] = _w[2] * _w[3];
-    _w[1] = _w[1] - _w[2];
+    _w[7] = _w[7] - _w[8];
+    _w[8] = _w[4] * _w[7];
+    _w[3] = _w[6] * _w[3];
+    _w[6] = _w[2] * _w[3];
+    _w[6] = _w[8] - _w[6];
+    _w[6] = _w[5] * _w[6];
+    _w[8] = qd[1];
+    _w[9] = com[1];
+    _w[10] = _w[5] * _w[9];
+    _w[11] = _w[8] * _w[10];
+    _w[8] = _w[8] * _w[11];
+    _w[6] = _w[6] - _w[8];
+    _w[6] = _w[2] * _w[6];
+    _w[2] = _w[2] * _w[7];
+    _w[7] = _w[4] * _w[3];
+    _w[2] = _w[2] + _w[7];
+    _w[7] = _w[5] * _w[2];
+    _w[7] = _w[4] * _w[7];
+    _w[6] = _w[6] - _w[7];
+    _w[6] = _w[1] * _w[6];
+    _w[2] = _w[10] * _w[2];
+    _w[6] = _w[6] - _w[2];
+    _w[7] = mass[0];
+    _w[8] = com[0];
+    _w[11] = _w[7] * _w[8];
+    _w[3] = _w[11] * _w[3];
+    _w[3] = _w[6] - _w[3];
+    _w[3] = _w[3] + _w[2];
+    _w[0] = _w[0] - _w[3];
+    _w[3] = inertia[0];
+    _w[6] = _w[8] * _w[8];
+    _w[6] = _w[7] * _w[6];
+    _w[3] = _w[3] + _w[6];
+    _w[6] = inertia[1];
+    _w[7] = _w[9] * _w[9];
+    _w[7] = _w[5] * _w[7];
+    _w[6] = _w[6] + _w[7];
+    _w[3] = _w[3] + _w[6];
+    _w[4] = _w[4] * _w[10];
+    _w[4] = _w[1] * _w[4];
+    _w[7] = _w[4] + _w[4];
+    _w[1] = _w[1] * _w[1];
+    _w[1] = _w[5] * _w[1];
+    _w[1] = _w[7] + _w[1];
+    _w[1] = _w[3] + _w[1];
+    _w[3] = _w[6] + _w[4];
+    _w[1] = _w[1] - _w[3];
+    _w[1] = _w[1] - _w[4];
+    _w[3] = _w[0] / _w[1];
+    _w[4] = _w[4] / _w[1];
+    _w[5] = tau[1];
+    _w[2] = _w[5] + _w[2];
+    _w[0] = _w[4] * _w[0];
+    _w[0] = _w[2] - _w[0];
+    _w[2] = _w[4] * _w[4];
+    _w[1] = _w[2] * _w[1];
+    _w[1] = _w[6] - _w[1];
     _w[0] = _w[0] / _w[1];
-    _w[1] = _w[6] * _w[0];
-    _w[1] = _w[4] - _w[1];
+    _w[1] = _w[4] * _w[0];
+    _w[1] = _w[3] - _w[1];
     qdd[0] = _w[1];
     qdd[1] = _w[0];
     qdd

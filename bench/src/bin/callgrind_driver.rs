@@ -1,8 +1,10 @@
 //! `callgrind_driver ARM FUNCTION rust|casadi_c ITERATIONS`: call one function ITERATIONS times
 //! over the seeded pool, for `valgrind --tool=callgrind` to count instructions. Two runs with
-//! different ITERATIONS give instructions per call, repeatable on a noisy machine.
+//! different ITERATIONS give instructions per call, repeatable on a noisy machine. It prints the
+//! wall time per call [ns] too, which `make bench-pinocchio` uses outside valgrind.
 
 use std::hint::black_box;
+use std::time::Instant;
 
 use hinfgen_bench::{CasadiFn, POOL, Pool};
 
@@ -22,6 +24,7 @@ fn run(
     let states: Vec<Vec<&[f64]>> = (0..POOL).map(|k| pool.get(k)).collect();
     let mut out = vec![0.0; output_len];
     let mut acc = 0.0;
+    let start = Instant::now();
     if side == "rust" {
         for i in 0..iters {
             call(black_box(&states[i % POOL]), &mut out);
@@ -34,7 +37,8 @@ fn run(
             acc += out[0];
         }
     }
-    black_box(acc);
+    let ns = start.elapsed().as_secs_f64() * 1e9 / iters.max(1) as f64;
+    println!("{ns:.3} {}", black_box(acc));
 }
 
 fn main() {
@@ -58,6 +62,8 @@ fn main() {
         }};
     }
     try_arm!(hinfgen_generated::paper_2link);
+    try_arm!(hinfgen_generated::ur5);
+    try_arm!(hinfgen_generated::panda);
     macro_rules! try_general {
         ($module:ident, $ty:ident, $n:literal) => {
             try_arm!(hinfgen_bench_arms::$module)

@@ -1,0 +1,166 @@
+"""`make bench-pinocchio`: the generated Rust against Pinocchio's C++ on the same robots.
+
+Pinocchio is compiled header-only from the pip wheel `pin` (Eigen from `cmeel-eigen`) at -O3
+-march=native; its model is the reduced URDF model of the cross-check, written out as numbers
+(target/pinocchio/<robot>.model) so no parser is linked. For each pair of functions this
+measures, in one session:
+
+- ns per call: the C++ and the Rust driver alternate, ROUNDS times each, and the median is kept;
+- instructions per call with `valgrind --tool=callgrind`: (count at CALLS − count at 0) / CALLS.
+
+It writes the table between the README's bench-pinocchio markers.
+"""
+
+from __future__ import annotations
+
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .bench_report import cpu, replace_block, tool_version
+from .pinocchio_check import pinocchio_model
+
+START, END = "<!-- bench-pinocchio:start -->", "<!-- bench-pinocchio:end -->"
+OUT = Path("target/pinocchio")
+CXX_BIN = OUT / "pinocchio_bench"
+RUST_BIN = Path("target/release/callgrind_driver")
+ROBOTS = ("ur5", "panda")
+# Pinocchio's algorithm -> the generated function doing the same job.
+PAIRS = (
+    ("rnea", "inverse_dynamics"),
+    ("crba", "mass_matrix"),
+    ("aba", "forward_dynamics"),
+    ("gravity", "gravity"),
+    ("nle", "coriolis_vector"),
+    ("coriolis", "coriolis_matrix"),
+)
+PIN_NAMES = {
+    "rnea": "rnea",
+    "crba": "crba",
+    "aba": "aba",
+    "gravity": "computeGeneralizedGravity",
+    "nle": "nonLinearEffects",
+    "coriolis": "computeCoriolisMatrix",
+}
+ROUNDS = 5
+TIMED_CALLS = 200_000
+CALLS = 2000
+
+_KINDS = {
+    "JointModelRX": "RX",
+    "JointModelRY": "RY",
+    "JointModelRZ": "RZ",
+    "JointModelRevoluteUnaligned": "R",
+    "JointModelPX": "PX",
+    "JointModelPY": "PY",
+    "JointModelPZ": "PZ",
+    "JointModelPrismaticUnaligned": "P",
+}
+
+
+def write_model(robot: str) -> Path:
+    """The reduced Pinocchio model as one line per joint (see bench/pinocchio/bench.cpp)."""
+    model = pinocchio_model(robot)
+    lines = []
+    for j in range(1, model.njoints):
+        short = model.joints[j].shortname()
+        axis = np.zeros(3)
+        if _KINDS[short] in ("R", "P"):
+            axis = np.asarray(model.joints[j].extract().axis, dtype=float)
+        pl, body = model.jointPlacements[j], model.inertias[j]
+        inertia = np.asarray(body.inertia)
+        values = [
+            *axis,
+            *np.asarray(pl.rotation).ravel(),
+            *np.asarray(pl.translation),
+            body.mass,
+            *np.asarray(body.lever),
+            inertia[0, 0],
+            inertia[1, 1],
+            inertia[2, 2],
+            inertia[0, 1],
+            inertia[0, 2],
+            inertia[1, 2],
+        ]
+        lines.append(_KINDS[short] + " " + " ".join(repr(float(v)) for v in values))
+    path = OUT / f"{robot}.model"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def ns_per_call(cmd: list[str]) -> float:
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.split()
+    return float(out[0])
+
+
+def instructions(cmd: list[str], tmp: Path) -> int:
+    r = subprocess.run(
+        ["valgrind", "--tool=callgrind", f"--callgrind-out-file={tmp / 'cg.out'}", *cmd],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    m = re.search(r"Collected : (\d+)", r.stderr)
+    assert m is not None, r.stderr
+    return int(m.group(1))
+
+
+def main() -> int:
+    for binary in (CXX_BIN, RUST_BIN):
+        if not binary.exists():
+            print(f"error: {binary} is missing: run `make bench-pinocchio`", file=sys.stderr)
+            return 1
+    rows = [
+        "| robot | Pinocchio | generated | ns per call: Pinocchio / generated = **speed-up** | "
+        "instructions per call: Pinocchio / generated = **ratio** |",
+        "|---|---|---|---|---|",
+    ]
+    worst: list[tuple[float, str]] = []
+    with tempfile.TemporaryDirectory() as d:
+        tmp = Path(d)
+        for robot in ROBOTS:
+            model = str(write_model(robot))
+            for pin_fn, ours in PAIRS:
+
+                def cxx(calls: int, pin_fn: str = pin_fn, model: str = model) -> list[str]:
+                    return [str(CXX_BIN), model, pin_fn, str(calls)]
+
+                def rust(calls: int, ours: str = ours, robot: str = robot) -> list[str]:
+                    return [str(RUST_BIN), robot, ours, "rust", str(calls)]
+
+                t_pin, t_ours = [], []
+                for _ in range(ROUNDS):  # interleaved, so load changes hit both sides alike
+                    t_pin.append(ns_per_call(cxx(TIMED_CALLS)))
+                    t_ours.append(ns_per_call(rust(TIMED_CALLS)))
+                ns_pin, ns_ours = statistics.median(t_pin), statistics.median(t_ours)
+                ir_pin = (instructions(cxx(CALLS), tmp) - instructions(cxx(0), tmp)) / CALLS
+                ir_ours = (instructions(rust(CALLS), tmp) - instructions(rust(0), tmp)) / CALLS
+                worst.append((min(ns_pin / ns_ours, ir_pin / ir_ours), f"{robot} {PIN_NAMES[pin_fn]}"))
+                rows.append(
+                    f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{ours}` | {ns_pin:.0f} / {ns_ours:.0f} = "
+                    f"**{ns_pin / ns_ours:.1f}×** | {ir_pin:.0f} / {ir_ours:.0f} = **{ir_pin / ir_ours:.1f}×** |"
+                )
+                print(rows[-1], flush=True)
+    low = min(worst)
+    intro = (
+        f"Machine: {cpu()}, 2 cores; {tool_version(['g++', '--version'])}, {tool_version(['rustc', '--version'])}, "
+        f"{tool_version(['valgrind', '--version'])}. Pinocchio 4.1.0 header-only at `-O3 -march=x86-64-v3` "
+        "(AVX2, FMA); the generated Rust at `--release`, generic x86-64 (no target-cpu). ns: medians of "
+        f"{ROUNDS} interleaved runs of {TIMED_CALLS} calls each over a pool of seeded states; instructions: "
+        f"callgrind, ({CALLS} calls − 0 calls) / {CALLS}. `coriolis_vector` is C(q, q̇) q̇ alone, the same RNEA "
+        "pass `nonLinearEffects` makes with gravity."
+    )
+    verdict = f"Smallest speed-up: {low[1]} at {low[0]:.1f}× (the lower of the time and instruction ratios)."
+    text = "\n".join([START, intro, "", *rows, "", verdict, END])
+    replace_block(text, START, END)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
