@@ -48,7 +48,7 @@ space := $(empty) $(empty)
 
 # Benchmark inputs are derived on demand into an ignored folder, never committed.
 BENCH := target/bench
-BENCH_NS := 2 3 4 5 6 7 8
+BENCH_NS := 2 3 4 5 6 7 8 9 10 11 12
 # Random arms of the sweep in `make test` (seed, links), and of `make sweep` (n = 2..10).
 SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
@@ -125,7 +125,7 @@ op-table: | $(VENV)/.installed ## op counts and derive times of the shipped arms
 # ---------------------------------------------------------------------------------------------
 # Benchmarks: everything they need is derived into target/bench on demand.
 
-$(BENCH)/arms/.done: tools/arms.py | $(VENV)/.installed
+$(BENCH)/arms/.done: tools/arms.py Makefile | $(VENV)/.installed
 	rm -rf $(BENCH)/arms
 	$(PY) -m tools.arms --out $(BENCH)/arms --general $(BENCH_NS)
 	@touch $@
@@ -174,6 +174,8 @@ target/pinocchio/pinocchio_bench: bench/pinocchio/bench.cpp | $(VENV)/.bench
 
 bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the generated Rust against Pinocchio's C++ on UR5 and Panda (ns and instructions), into the README
 	$(BENCH_CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
+	RUSTFLAGS="-C target-cpu=x86-64-v3" CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust-v3 \
+	  $(CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
 	$(PY) -m tools.pinocchio_bench
 
 bench-report: | $(VENV)/.installed ## write the last `make bench` results into the README's table

@@ -174,6 +174,15 @@ def _spatial_model(
         inverse_dynamics=spatial.rnea(chain, params, q, qd, qdd, g),
         bias=bias,
         energies=Energies(kinetic=e.kinetic, potential=e.potential),
+        alternatives={
+            "coriolis_matrix": {
+                "rnea_jacobian": (0.5 * ca.jacobian(h, qd), " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇."),
+                "christoffel_m": (
+                    0.5 * (ca.jtimes(m, q, qd) + ca.jacobian(ca.mtimes(m, qd), q) - ca.jacobian(ca.mtimes(m, qd), q).T),
+                    " As ½ (Ṁ + J − Jᵀ), J = ∂(M q̇)/∂q, of the CRBA M (the Christoffel sum, closed form).",
+                ),
+            }
+        },
         forward={
             "crba_ldlt": (
                 ldlt_solve(m, tau - bias),
@@ -186,7 +195,6 @@ def _spatial_model(
         },
         how={
             "mass_matrix": " By the composite rigid-body algorithm.",
-            "coriolis_matrix": " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇ (the Christoffel C).",
             "coriolis_vector": " By recursive Newton–Euler at q̈ = 0, g = 0.",
             "gravity": " By recursive Newton–Euler at q̇ = q̈ = 0.",
             "inverse_dynamics": " By recursive Newton–Euler.",

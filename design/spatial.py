@@ -247,8 +247,9 @@ def crba(chain: Chain, params: Sequence[LinkParams], q: ca.SX) -> ca.SX:
         mi = mass[i]
         par = _parallel(t, hq, mi)
         for r in range(3):
-            for c in range(3):
-                rot[i - 1][r][c] = _sum(rot[i - 1][r][c], rows[r][c], par[r][c])
+            for c in range(3):  # R I Rᵀ is symmetric: only its upper triangle is computed
+                lo, hi = min(r, c), max(r, c)
+                rot[i - 1][r][c] = _sum(rot[i - 1][r][c], rows[lo][hi], par[lo][hi])
         first[i - 1] = add(first[i - 1], add(hq, scale(mi, t)))
         mass[i - 1] = _sum(mass[i - 1], mi)
     m = ca.SX.zeros(n, n)
@@ -388,7 +389,10 @@ def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca
         w, u = v[0:3], v[3:6]
         return ca.vertcat(ca.cross(w, f[0:3]) + ca.cross(u, f[3:6]), ca.cross(w, f[3:6]))
 
-    vel, cor, ia, pa = [], [], [], []
+    vel: list[ca.SX] = []
+    cor: list[ca.SX] = []
+    ia: list[ca.SX] = []
+    pa: list[ca.SX] = []
     for i in range(n):
         vj = subspace[i] * qd[i]
         v = vj if i == 0 else ca.mtimes(xs[i], vel[i - 1]) + vj
@@ -397,7 +401,10 @@ def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca
         inertia = _spatial_inertia(params[i])
         ia.append(inertia)
         pa.append(cross_force(v, ca.mtimes(inertia, v)))
-    u_, d_, uu = [None] * n, [None] * n, [None] * n
+    zero6 = ca.SX.zeros(6)
+    u_: list[ca.SX] = [zero6] * n
+    d_: list[ca.SX] = [ca.SX(1.0)] * n
+    uu: list[ca.SX] = [ca.SX(0.0)] * n
     for i in reversed(range(n)):
         s = subspace[i]
         u_[i] = ca.mtimes(ia[i], s)
@@ -409,7 +416,8 @@ def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca
             ia[i - 1] = ia[i - 1] + ca.mtimes(ca.mtimes(xs[i].T, ia_art), xs[i])
             pa[i - 1] = pa[i - 1] + ca.mtimes(xs[i].T, pa_art)
     g = ca.vertcat(ca.SX.zeros(3), *[ca.SX(-x) for x in gravity])  # the base accelerates against gravity
-    acc, qdd = [], []
+    acc: list[ca.SX] = []
+    qdd: list[ca.SX] = []
     for i in range(n):
         a_parent = ca.mtimes(xs[i], g if i == 0 else acc[i - 1]) + cor[i]
         qddi = (uu[i] - ca.mtimes(u_[i].T, a_parent)) / d_[i]

@@ -214,7 +214,7 @@ impl ArmVisitor for RunJob {
         };
         let friction = match &st {
             Some(s) => s.friction_model(a.friction),
-            None => study::default_friction(a.friction),
+            None => study::default_friction::<A, N>(a.friction),
         };
         let td = match (&a.td, &a.disturbance_csv) {
             (Some(v), _) => vector::<N>("td", v)?,

@@ -545,7 +545,10 @@ pub fn discrete_norm<const N: usize>(run: &Run<N>, every: usize) -> [f64; N] {
 /// The disturbance battery of the empirical H∞ check: 21 signals with zero initial error —
 /// constants, steps, sinusoids across the closed loop's bandwidth, chirps, seeded random
 /// signals, and each friction model with T_d. Amplitudes follow `td`.
-pub fn battery<const N: usize>(td: [f64; N], study: Option<&Study<N>>) -> Vec<(String, Vec<Signal<N>>, [Friction; N])> {
+pub fn battery<A: Arm<N>, const N: usize>(
+    td: [f64; N],
+    study: Option<&Study<N>>,
+) -> Vec<(String, Vec<Signal<N>>, [Friction; N])> {
     let none = [Friction::None; N];
     let amp = td.map(f64::abs).iter().fold(0.0_f64, |a, b| a.max(*b)).max(1.0);
     let alt: [f64; N] = core::array::from_fn(|i| if i % 2 == 0 { amp } else { -amp });
@@ -577,22 +580,52 @@ pub fn battery<const N: usize>(td: [f64; N], study: Option<&Study<N>>) -> Vec<(S
     for model in [FrictionModel::Coulomb, FrictionModel::Dahl, FrictionModel::Lugre] {
         let friction = match study {
             Some(s) => s.friction_model(model),
-            None => default_friction(model),
+            None => default_friction::<A, N>(model),
         };
         v.push((format!("T_d + {}", model.name()), vec![Signal::Constant { value: td }], friction));
     }
     v
 }
 
-/// Friction for arms without a study: the paper's joint-1 parameters on every joint.
-pub fn default_friction<const N: usize>(model: FrictionModel) -> [Friction; N] {
-    [match model {
+/// Friction for runs without a study file. Coulomb + viscous takes each joint's values from the
+/// arm's URDF (`<dynamics friction damping>`, `Arm::FRICTION` and `Arm::DAMPING`) when it gives
+/// any; otherwise, and for the Dahl and LuGre models, which need parameters a URDF does not
+/// carry, every joint gets [`GENERIC_FRICTION`].
+pub fn default_friction<A: Arm<N>, const N: usize>(model: FrictionModel) -> [Friction; N] {
+    let g = GENERIC_FRICTION;
+    let from_urdf = A::FRICTION.iter().chain(&A::DAMPING).any(|x| *x > 0.0);
+    core::array::from_fn(|i| match model {
         FrictionModel::None => Friction::None,
-        FrictionModel::Coulomb => Friction::CoulombViscous { fc: 5.0, fv: 1.0 },
-        FrictionModel::Dahl => Friction::Dahl { sigma0: 1.0, fc: 5.0, sigma1: 1.0 },
-        FrictionModel::Lugre => Friction::LuGre { sigma0: 1.0, sigma1: 1.0, sigma2: 1.0, fc: 5.0, fs: 1.0, vs: 0.01 },
-    }; N]
+        FrictionModel::Coulomb if from_urdf => Friction::CoulombViscous { fc: A::FRICTION[i], fv: A::DAMPING[i] },
+        FrictionModel::Coulomb => Friction::CoulombViscous { fc: g.fc, fv: g.sigma1 },
+        FrictionModel::Dahl => Friction::Dahl { sigma0: g.sigma0, fc: g.fc, sigma1: g.sigma1 },
+        FrictionModel::Lugre => {
+            Friction::LuGre { sigma0: g.sigma0, sigma1: g.sigma1, sigma2: g.sigma2, fc: g.fc, fs: g.fs, vs: g.vs }
+        }
+    })
 }
+
+/// Per-joint friction parameters for runs without a study file and an arm without URDF friction
+/// (the values of the paper's joint 1, section 4).
+#[derive(Debug, Clone, Copy)]
+pub struct GenericFriction {
+    /// Dahl/LuGre bristle stiffness.
+    pub sigma0: f64,
+    /// Viscous coefficient [N m s/rad].
+    pub sigma1: f64,
+    /// LuGre bristle damping.
+    pub sigma2: f64,
+    /// Coulomb level [N m].
+    pub fc: f64,
+    /// Stiction level [N m].
+    pub fs: f64,
+    /// Stribeck velocity [rad/s].
+    pub vs: f64,
+}
+
+/// See [`GenericFriction`].
+pub const GENERIC_FRICTION: GenericFriction =
+    GenericFriction { sigma0: 1.0, sigma1: 1.0, sigma2: 1.0, fc: 5.0, fs: 1.0, vs: 0.01 };
 
 /// One battery result.
 #[derive(Debug, Clone)]
@@ -622,7 +655,7 @@ pub fn run_battery<A: Arm<N>, const N: usize>(
     }
     let mut out = Vec::new();
     for (law, name, gamma) in &laws {
-        for (signal, disturbances, friction) in battery(td, study) {
+        for (signal, disturbances, friction) in battery::<A, N>(td, study) {
             let s = Scenario {
                 trajectory: trajectory.clone(),
                 law: *law,

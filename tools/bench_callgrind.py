@@ -39,15 +39,23 @@ def main() -> int:
     if not DRIVER.exists():
         print("error: build it first: make bench-callgrind", file=sys.stderr)
         return 1
-    rows = ["| arm | " + " | ".join(FUNCTIONS) + " |", "|---|" + "---|" * len(FUNCTIONS)]
+    rows = [
+        "| arm | " + " | ".join(FUNCTIONS) + " | inverse_dynamics against `src/rnea.rs` (generated / RNEA) |",
+        "|---|" + "---|" * (len(FUNCTIONS) + 1),
+    ]
     ratios = []
     with tempfile.TemporaryDirectory() as d:
-        for arm in arms():
+        for arm in ["ur5", "panda", *arms()]:
             cells = []
             for f in FUNCTIONS:
                 r, c = per_call(arm, f, "rust", Path(d)), per_call(arm, f, "casadi_c", Path(d))
                 ratios.append((arm, f, r / c))
                 cells.append(f"{r:.0f} / {c:.0f} = **{r / c:.2f}**")
+            if arm in ("ur5", "panda"):  # src/rnea.rs is planar
+                cells.append("–")
+            else:
+                r, n = per_call(arm, "inverse_dynamics", "rust", Path(d)), per_call(arm, "-", "rnea", Path(d))
+                cells.append(f"{r:.0f} / {n:.0f} = **{r / n:.2f}**")
             rows.append(f"| {arm} | " + " | ".join(cells) + " |")
             print(rows[-1], flush=True)
     intro = (

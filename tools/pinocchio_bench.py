@@ -28,7 +28,8 @@ from .pinocchio_check import pinocchio_model
 START, END = "<!-- bench-pinocchio:start -->", "<!-- bench-pinocchio:end -->"
 OUT = Path("target/pinocchio")
 CXX_BIN = OUT / "pinocchio_bench"
-RUST_BIN = Path("target/release/callgrind_driver")
+RUST_BIN = Path("target/release/callgrind_driver")  # generic x86-64, as every other benchmark
+RUST_V3_BIN = OUT / "rust-v3" / "release" / "callgrind_driver"  # target-cpu=x86-64-v3, Pinocchio's ISA
 ROBOTS = ("ur5", "panda")
 # Pinocchio's algorithm -> the generated function doing the same job.
 PAIRS = (
@@ -111,13 +112,13 @@ def instructions(cmd: list[str], tmp: Path) -> int:
 
 
 def main() -> int:
-    for binary in (CXX_BIN, RUST_BIN):
+    for binary in (CXX_BIN, RUST_BIN, RUST_V3_BIN):
         if not binary.exists():
             print(f"error: {binary} is missing: run `make bench-pinocchio`", file=sys.stderr)
             return 1
     rows = [
-        "| robot | Pinocchio | generated | ns per call: Pinocchio / generated = **speed-up** | "
-        "instructions per call: Pinocchio / generated = **ratio** |",
+        "| robot | Pinocchio | generated | ns per call: Pinocchio / generated = **speed-up** (generic build) | "
+        "instructions per call: Pinocchio / generated = **ratio** (generic build) |",
         "|---|---|---|---|---|",
     ]
     worst: list[tuple[float, str]] = []
@@ -130,32 +131,38 @@ def main() -> int:
                 def cxx(calls: int, pin_fn: str = pin_fn, model: str = model) -> list[str]:
                     return [str(CXX_BIN), model, pin_fn, str(calls)]
 
-                def rust(calls: int, ours: str = ours, robot: str = robot) -> list[str]:
-                    return [str(RUST_BIN), robot, ours, "rust", str(calls)]
+                def rust(calls: int, binary: Path, ours: str = ours, robot: str = robot) -> list[str]:
+                    return [str(binary), robot, ours, "rust", str(calls)]
 
-                t_pin, t_ours = [], []
-                for _ in range(ROUNDS):  # interleaved, so load changes hit both sides alike
-                    t_pin.append(ns_per_call(cxx(TIMED_CALLS)))
-                    t_ours.append(ns_per_call(rust(TIMED_CALLS)))
-                ns_pin, ns_ours = statistics.median(t_pin), statistics.median(t_ours)
+                times: dict[str, list[float]] = {"pin": [], "v3": [], "generic": []}
+                for _ in range(ROUNDS):  # interleaved, so load changes hit every side alike
+                    times["pin"].append(ns_per_call(cxx(TIMED_CALLS)))
+                    times["v3"].append(ns_per_call(rust(TIMED_CALLS, RUST_V3_BIN)))
+                    times["generic"].append(ns_per_call(rust(TIMED_CALLS, RUST_BIN)))
+                ns = {k: statistics.median(v) for k, v in times.items()}
                 ir_pin = (instructions(cxx(CALLS), tmp) - instructions(cxx(0), tmp)) / CALLS
-                ir_ours = (instructions(rust(CALLS), tmp) - instructions(rust(0), tmp)) / CALLS
-                worst.append((min(ns_pin / ns_ours, ir_pin / ir_ours), f"{robot} {PIN_NAMES[pin_fn]}"))
+                ir = {
+                    k: (instructions(rust(CALLS, b), tmp) - instructions(rust(0, b), tmp)) / CALLS
+                    for k, b in (("v3", RUST_V3_BIN), ("generic", RUST_BIN))
+                }
+                worst.append((min(ns["pin"] / ns["v3"], ir_pin / ir["v3"]), f"{robot} {PIN_NAMES[pin_fn]}"))
                 rows.append(
-                    f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{ours}` | {ns_pin:.0f} / {ns_ours:.0f} = "
-                    f"**{ns_pin / ns_ours:.1f}×** | {ir_pin:.0f} / {ir_ours:.0f} = **{ir_pin / ir_ours:.1f}×** |"
+                    f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{ours}` | {ns['pin']:.0f} / {ns['v3']:.0f} = "
+                    f"**{ns['pin'] / ns['v3']:.1f}×** ({ns['pin'] / ns['generic']:.1f}×) | "
+                    f"{ir_pin:.0f} / {ir['v3']:.0f} = **{ir_pin / ir['v3']:.1f}×** ({ir_pin / ir['generic']:.1f}×) |"
                 )
                 print(rows[-1], flush=True)
     low = min(worst)
     intro = (
         f"Machine: {cpu()}, 2 cores; {tool_version(['g++', '--version'])}, {tool_version(['rustc', '--version'])}, "
-        f"{tool_version(['valgrind', '--version'])}. Pinocchio 4.1.0 header-only at `-O3 -march=x86-64-v3` "
-        "(AVX2, FMA); the generated Rust at `--release`, generic x86-64 (no target-cpu). ns: medians of "
+        f"{tool_version(['valgrind', '--version'])}. Both sides for one ISA: Pinocchio 4.1.0 header-only at "
+        "`-O3 -march=x86-64-v3` (AVX2, FMA), the generated Rust at `--release` with `-C target-cpu=x86-64-v3`; "
+        "in parentheses the ratios for the Rust built for generic x86-64 as in every other table. ns: medians of "
         f"{ROUNDS} interleaved runs of {TIMED_CALLS} calls each over a pool of seeded states; instructions: "
         f"callgrind, ({CALLS} calls − 0 calls) / {CALLS}. `coriolis_vector` is C(q, q̇) q̇ alone, the same RNEA "
         "pass `nonLinearEffects` makes with gravity."
     )
-    verdict = f"Smallest speed-up: {low[1]} at {low[0]:.1f}× (the lower of the time and instruction ratios)."
+    verdict = f"Smallest speed-up at one ISA: {low[1]} at {low[0]:.1f}× (the lower of the time and instruction ratios)."
     text = "\n".join([START, intro, "", *rows, "", verdict, END])
     replace_block(text, START, END)
     print(text)

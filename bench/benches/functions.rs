@@ -63,13 +63,7 @@ macro_rules! bench_arm {
             gravity: a::GRAVITY,
             params: hinfgen::PlanarParams { mass: a::MASS, length: a::LENGTH, com: a::COM, inertia: a::INERTIA },
         };
-        let pool = Pool::new(7, &["q", "qd", "qdd"], &[$n; 3]);
-        let states: Vec<[[f64; $n]; 3]> = (0..POOL)
-            .map(|k| {
-                let s = pool.get(k);
-                std::array::from_fn(|j| *hinfgen_generated::flat::vector(s[j]))
-            })
-            .collect();
+        let states: Vec<[[f64; $n]; 3]> = Pool::id_states::<$n>();
         let mut g = c.benchmark_group(format!("{}.inverse_dynamics_rnea", a::NAME));
         let mut i = 0usize;
         g.bench_function("rust", |b| {

@@ -110,4 +110,17 @@ impl Pool {
     pub fn get(&self, k: usize) -> Vec<&[f64]> {
         self.inputs[k % POOL].iter().map(Vec::as_slice).collect()
     }
+
+    /// The (q, q̇, q̈) states of an `N`-joint inverse dynamics, typed, seeded as the generated
+    /// function's pool: what `src/rnea.rs` is called with beside it.
+    #[must_use]
+    pub fn id_states<const N: usize>() -> Vec<[[f64; N]; 3]> {
+        let pool = Pool::new(7, &["q", "qd", "qdd"], &[N; 3]);
+        (0..POOL)
+            .map(|k| {
+                let s = pool.get(k);
+                std::array::from_fn(|j| *hinfgen_generated::flat::vector(s[j]))
+            })
+            .collect()
+    }
 }

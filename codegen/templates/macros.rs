@@ -27,6 +27,8 @@ impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
     const GRAVITY: f64 = GRAVITY;
     const REACH: f64 = REACH;
     const EFFORT: [f64; {{ a.n }}] = EFFORT;
+    const DAMPING: [f64; {{ a.n }}] = DAMPING;
+    const FRICTION: [f64; {{ a.n }}] = FRICTION;
     const R: f64 = R;
     const BETA_STAR: f64 = BETA_STAR;
     const GAMMA_STAR: f64 = GAMMA_STAR;

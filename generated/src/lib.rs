@@ -172,6 +172,10 @@ pub trait Arm<const N: usize> {
     const REACH: f64;
     /// Torque limit of each joint [N m]; infinite where the arm file sets none.
     const EFFORT: [f64; N];
+    /// Viscous friction of each joint [N m s/rad], from a URDF's `<dynamics damping>`; 0 where none.
+    const DAMPING: [f64; N];
+    /// Coulomb friction of each joint [N m], from a URDF's `<dynamics friction>`; 0 where none.
+    const FRICTION: [f64; N];
     /// Control weight r of the H-infinity law the generated `hinf_*` functions use.
     const R: f64;
     /// β* of the certificate (see ../shared/design/hinf.md).

@@ -28,6 +28,12 @@ pub const INERTIA: [f64; 2] = [0.0_f64, 0.0_f64];
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
 pub const EFFORT: [f64; 2] = [f64::INFINITY, f64::INFINITY];
 
+/// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
+pub const DAMPING: [f64; 2] = [0.0_f64, 0.0_f64];
+
+/// Coulomb friction of each joint from the URDF's `<dynamics friction>` (unit N m); 0 where none.
+pub const FRICTION: [f64; 2] = [0.0_f64, 0.0_f64];
+
 /// Gravitational acceleration of the model (unit m/s^2).
 pub const GRAVITY: f64 = 9.81_f64;
 
@@ -1353,6 +1359,8 @@ impl crate::Arm<2> for Paper2link {
     const GRAVITY: f64 = GRAVITY;
     const REACH: f64 = REACH;
     const EFFORT: [f64; 2] = EFFORT;
+    const DAMPING: [f64; 2] = DAMPING;
+    const FRICTION: [f64; 2] = FRICTION;
     const R: f64 = R;
     const BETA_STAR: f64 = BETA_STAR;
     const GAMMA_STAR: f64 = GAMMA_STAR;

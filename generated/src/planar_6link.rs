@@ -49,6 +49,12 @@ pub const EFFORT: [f64; 6] = [
     f64::INFINITY,
 ];
 
+/// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
+pub const DAMPING: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+
+/// Coulomb friction of each joint from the URDF's `<dynamics friction>` (unit N m); 0 where none.
+pub const FRICTION: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+
 /// Gravitational acceleration of the model (unit m/s^2).
 pub const GRAVITY: f64 = 9.81_f64;
 
@@ -6533,6 +6539,8 @@ impl crate::Arm<6> for Planar6link {
     const GRAVITY: f64 = GRAVITY;
     const REACH: f64 = REACH;
     const EFFORT: [f64; 6] = EFFORT;
+    const DAMPING: [f64; 6] = DAMPING;
+    const FRICTION: [f64; 6] = FRICTION;
     const R: f64 = R;
     const BETA_STAR: f64 = BETA_STAR;
     const GAMMA_STAR: f64 = GAMMA_STAR;

@@ -1,4 +1,4 @@
-//! `callgrind_driver ARM FUNCTION rust|casadi_c ITERATIONS`: call one function ITERATIONS times
+//! `callgrind_driver ARM FUNCTION rust|casadi_c|rnea ITERATIONS`: call one function ITERATIONS times
 //! over the seeded pool, for `valgrind --tool=callgrind` to count instructions. Two runs with
 //! different ITERATIONS give instructions per call, repeatable on a noisy machine. It prints the
 //! wall time per call [ns] too, which `make bench-pinocchio` uses outside valgrind.
@@ -41,6 +41,48 @@ fn run(
     println!("{ns:.3} {}", black_box(acc));
 }
 
+/// The O(n) recursive Newton–Euler inverse dynamics of `src/rnea.rs` on a planar arm, over the
+/// same pool the generated `inverse_dynamics` is called with.
+fn rnea(arm: &str, iters: usize) {
+    macro_rules! try_planar {
+        ($m:path, $n:literal) => {{
+            use $m as a;
+            if arm == a::NAME {
+                let chain = hinfgen::rnea::Chain {
+                    relative_angles: a::RELATIVE_ANGLES,
+                    angle_offset: a::ANGLE_OFFSET,
+                    gravity: a::GRAVITY,
+                    params: hinfgen::PlanarParams {
+                        mass: a::MASS,
+                        length: a::LENGTH,
+                        com: a::COM,
+                        inertia: a::INERTIA,
+                    },
+                };
+                let states: Vec<[[f64; $n]; 3]> = Pool::id_states::<$n>();
+                let mut acc = 0.0;
+                let start = Instant::now();
+                for i in 0..iters {
+                    let s = black_box(&states[i % POOL]);
+                    acc += chain.inverse_dynamics(&s[0], &s[1], &s[2])[0];
+                }
+                let ns = start.elapsed().as_secs_f64() * 1e9 / iters.max(1) as f64;
+                println!("{ns:.3} {}", black_box(acc));
+                return;
+            }
+        }};
+    }
+    try_planar!(hinfgen_generated::paper_2link, 2);
+    macro_rules! try_general {
+        ($module:ident, $ty:ident, $n:literal) => {
+            try_planar!(hinfgen_bench_arms::$module, $n)
+        };
+    }
+    hinfgen_bench_arms::for_each_planar_arm!(try_general);
+    eprintln!("no planar arm {arm}");
+    std::process::exit(2);
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let [_, arm, name, side, iters] = &args[..] else {
@@ -48,6 +90,10 @@ fn main() {
         std::process::exit(2);
     };
     let iters: usize = iters.parse().expect("ITERATIONS");
+    if side == "rnea" {
+        rnea(arm, iters);
+        return;
+    }
     macro_rules! try_arm {
         ($m:path) => {{
             use $m as a;
