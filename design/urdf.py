@@ -7,10 +7,11 @@ joint of it, and hands design/ plain numbers: per joint its placement in the par
 its axis, its kind, its body's inertia and its limits.
 
 Constant rotation entries within `SNAP` of 0 or ±1 are set to exactly that value. A URDF's
-rpy of 1.5707963267948966 gives entries like 6e-17 instead of 0; snapping them lets CasADi drop
-the products they multiply. `SNAP` is far below the offsets a real URDF writes on purpose (the
-UR5's 1.570796325 leaves 1.8e-9), so snapping moves no result by more than about 1e-15 relative;
-the Pinocchio cross-check holds it to 1e-12.
+rpy of 1.5707963267948966 gives entries like 6e-17 or 2.2e-16 instead of 0; snapping them lets
+CasADi drop the products they multiply. `SNAP` is a few units in the last place of 1, so only
+such round-off is snapped, never an angle a URDF writes with fewer digits: the UR5's 1.570796325
+leaves 1.8e-9 and the Kinova's 3.14159265359 leaves 2e-13, and snapping those would move the
+dynamics by about as much (1e-12 relative for the Kinova, above the cross-check's tolerance).
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-SNAP = 1e-12
+SNAP = 1e-15
 
 # Pinocchio joint model short names hinfgen expresses, by kind and axis (None: read the axis).
 _REVOLUTE = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2, "JointModelRevoluteUnaligned": None}

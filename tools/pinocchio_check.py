@@ -26,7 +26,8 @@ from .bench_report import replace_block
 
 URDF_DIR = Path(__file__).resolve().parent.parent / "design" / "arms" / "urdf"
 
-# The seven test robots: URDF file and locked joints.
+# The seven test robots of issue 8, and two more for the joint kinds those lack: the Kinova's
+# continuous joints, and the Panda with one finger left free (a prismatic joint in the chain).
 ROBOTS: dict[str, tuple[str, dict[str, float]]] = {
     "ur5": ("ur5_robot.urdf", {}),
     "ur10": ("ur10_robot.urdf", {}),
@@ -35,6 +36,8 @@ ROBOTS: dict[str, tuple[str, dict[str, float]]] = {
     "z1": ("z1.urdf", {}),
     "talos_left_arm": ("talos_left_arm.urdf", {}),
     "double_pendulum": ("double_pendulum.urdf", {}),
+    "kinova": ("kinova.urdf", {}),
+    "panda_finger": ("panda.urdf", {"panda_finger_joint2": 0.02}),
 }
 
 # Issue 8's tolerances per function (forward dynamics solves with M, so it gets more room).
@@ -63,6 +66,15 @@ def arm_file(directory: Path, robot: str) -> Path:
     path = directory / f"{robot}.toml"
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return path
+
+
+def pinocchio_q(model: Any, q: np.ndarray) -> np.ndarray:
+    """Pinocchio's configuration for joint coordinates q: a continuous joint is (cos q, sin q)."""
+    out = []
+    for j in range(1, model.njoints):
+        x = q[model.joints[j].idx_v]
+        out.extend([np.cos(x), np.sin(x)] if model.joints[j].nq == 2 else [x])
+    return np.array(out)
 
 
 def pinocchio_model(robot: str) -> Any:
@@ -109,17 +121,18 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
 
     def reference(m: Any, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, tau: np.ndarray) -> dict[str, Any]:
         d = m.createData()
-        crba = np.array(pin.crba(m, d, q))
-        g = np.array(pin.computeGeneralizedGravity(m, d, q))
+        x = pinocchio_q(m, q)
+        crba = np.array(pin.crba(m, d, x))
+        g = np.array(pin.computeGeneralizedGravity(m, d, x))
         return {
             "mass_matrix": np.triu(crba) + np.triu(crba, 1).T,  # crba fills the upper triangle
             "gravity": g,
-            "coriolis_vector": np.array(pin.nonLinearEffects(m, d, q, qd)) - g,
-            "inverse_dynamics": np.array(pin.rnea(m, d, q, qd, qdd)),
-            "forward_dynamics": np.array(pin.aba(m, d, q, qd, tau)),
-            "coriolis_matrix": np.array(pin.computeCoriolisMatrix(m, d, q, qd)),
-            "kinetic_energy": pin.computeKineticEnergy(m, d, q, qd),
-            "potential_energy": pin.computePotentialEnergy(m, d, q),
+            "coriolis_vector": np.array(pin.nonLinearEffects(m, d, x, qd)) - g,
+            "inverse_dynamics": np.array(pin.rnea(m, d, x, qd, qdd)),
+            "forward_dynamics": np.array(pin.aba(m, d, x, qd, tau)),
+            "coriolis_matrix": np.array(pin.computeCoriolisMatrix(m, d, x, qd)),
+            "kinetic_energy": pin.computeKineticEnergy(m, d, x, qd),
+            "potential_energy": pin.computePotentialEnergy(m, d, x),
         }
 
     def call(f: ca.Function, args: dict[str, Any]) -> Any:
@@ -129,7 +142,7 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
     for _ in range(states):
         q = rng.uniform(lo, hi)
         qd, qdd = rng.normal(0.0, 2.0, n), rng.normal(0.0, 5.0, n)
-        tau = np.array(pin.rnea(model, data, q, qd, rng.normal(0.0, 5.0, n)))
+        tau = np.array(pin.rnea(model, data, pinocchio_q(model, q), qd, rng.normal(0.0, 5.0, n)))
         args = {"q": q, "qd": qd, "qdd": qdd, "tau": tau}
         ref = reference(model, q, qd, qdd, tau)
         for name in TOLERANCE:

@@ -1,5 +1,6 @@
 """Pinocchio is the judge: every dynamics function derived for a URDF arm, nominal and `_param`
-at perturbed parameters, against Pinocchio's algorithms on the seven test robots (issue 8)."""
+at perturbed parameters, against Pinocchio's algorithms on the seven test robots of issue 8,
+the Kinova (continuous joints) and the Panda with a free finger (a prismatic joint)."""
 
 import pytest
 

@@ -26,6 +26,7 @@ def test_shipped_urdfs_are_the_packages_copies():
         "z1.urdf": "z1_description/urdf/z1.urdf",
         "talos_left_arm.urdf": "talos_data/robots/talos_left_arm.urdf",
         "double_pendulum.urdf": "double_pendulum_description/urdf/double_pendulum.urdf",
+        "kinova.urdf": "kinova_description/robots/kinova.urdf",
     }
     for ours, theirs in pairs.items():
         assert filecmp.cmp(URDF_DIR / ours, robots / theirs, shallow=False), ours
@@ -99,6 +100,17 @@ def test_branching_tree_names_the_link(tmp_path):
     panda = (URDF_DIR / "panda.urdf").read_text()
     m = error(arm(tmp_path, panda))
     assert "link 'panda_hand' branches into joints 'panda_finger_joint1', 'panda_finger_joint2'" in m
+
+
+def test_continuous_and_prismatic_joints(tmp_path):
+    kinova = config.load(arm(tmp_path, (URDF_DIR / "kinova.urdf").read_text()))
+    assert [j.continuous for j in kinova.chain.joints] == [True, False, False, True, False, True]
+    assert kinova.limits[0] is None  # a continuous joint has no position limits
+    finger = config.load(
+        arm(tmp_path, (URDF_DIR / "panda.urdf").read_text(), "[locked_joints]\npanda_finger_joint2 = 0.02")
+    )
+    assert finger.n == 8 and finger.chain.joints[-1].kind == "prismatic"
+    assert finger.limits[-1] == (0.0, 0.04)
 
 
 def test_gravity_must_be_a_vector(tmp_path):
