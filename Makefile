@@ -69,9 +69,11 @@ $(VENV)/.installed: pyproject.toml
 	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev]'
 	touch $@
 
-# A URDF arm is derived from its URDF too: its IR depends on the file its `urdf = "..."` names.
+# A URDF arm is derived from its URDF too: its IR depends on the file its `urdf = "..."` names
+# (when it exists: a missing URDF is design/'s error to report, naming the arm file).
 urdf_of = $(shell sed -n 's/^urdf *= *"\(.*\)".*/\1/p' $(1))
-$(foreach a,$(ALL_ARMS),$(if $(call urdf_of,$(a)),$(eval design/ir/$(notdir $(basename $(a))).json: $(dir $(a))$(call urdf_of,$(a)))))
+$(foreach a,$(ALL_ARMS),$(if $(call urdf_of,$(a)),$(eval design/ir/$(notdir $(basename $(a))).json: \
+  $(wildcard $(dir $(a))$(call urdf_of,$(a))))))
 
 design: $(IR) ## derive the IR (design/ir/<arm>.json, .reference.json, .report.md) of every arm, or of ARM
 
