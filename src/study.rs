@@ -4,7 +4,7 @@ use std::path::Path;
 
 use serde::Deserialize;
 
-use crate::arm::Arm;
+use crate::arm::{Arm, ParamSet};
 use crate::disturbance::{RandomSignal, Signal};
 use crate::friction::Friction;
 use crate::sim::{self, Integrator, Law, Metrics, Run, Scenario};
@@ -88,6 +88,18 @@ pub struct StudyFile {
     pub paper_table: Vec<PaperRow>,
     /// The empirical H∞ check; `None` skips it.
     pub battery: Option<BatteryFile>,
+    /// The simulated plant, when it differs from the controller's model; `None`: the model.
+    pub plant: Option<PlantFile>,
+}
+
+/// A study file's `[plant]` table: the simulated arm differs from the controller's model by
+/// per-link factors on named parameters (each link's block scaled as a whole: a mass, a
+/// centre-of-mass vector, an inertia tensor, a length).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlantFile {
+    /// Parameter name (`mass`, `com`, `inertia`, `length` for planar arms) -> one factor per link.
+    pub scale: std::collections::BTreeMap<String, Vec<f64>>,
 }
 
 /// The study file's `integrator`, and the CLI's `--integrator`.
@@ -496,6 +508,39 @@ impl<const N: usize> Study<N> {
         c.law.law(c.r, A::R)
     }
 
+    /// The simulated plant: the arm's nominal parameters with the `[plant]` factors applied.
+    /// Errors name the field: an unknown parameter, a wrong length, a factor that is not > 0.
+    pub fn plant<A: Arm<N>>(&self) -> Result<A::Params, StudyError> {
+        let Some(plant) = &self.file.plant else { return Ok(A::NOMINAL) };
+        let names = <A::Params as ParamSet>::NAMES;
+        let mut factors = vec![[1.0; N]; names.len()];
+        for (name, v) in &plant.scale {
+            let field = format!("plant.scale.{name}");
+            let Some(k) = names.iter().position(|n| n == name) else {
+                return Err(self.field(&field, format!("unknown parameter; arm {} has {}", A::NAME, names.join(", "))));
+            };
+            if v.len() != N {
+                return Err(self.field(&field, format!("must have {N} factors (one per link), got {}", v.len())));
+            }
+            if v.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
+                return Err(self.field(&field, "factors must be finite and > 0"));
+            }
+            factors[k] = core::array::from_fn(|i| v[i]);
+        }
+        Ok(A::NOMINAL.scaled(&mut |k, i| factors[k][i]))
+    }
+
+    /// How the simulated plant differs from the model, for reports: "nominal" or the factors.
+    pub fn plant_text(&self) -> String {
+        match &self.file.plant {
+            None => "the plant has the controller's model".to_owned(),
+            Some(p) => format!(
+                "the simulated plant differs from the controller's model: {}",
+                p.scale.iter().map(|(k, v)| format!("{k} × {v:?}")).collect::<Vec<_>>().join(", ")
+            ),
+        }
+    }
+
     /// The scenario of one run.
     pub fn scenario<A: Arm<N>>(&self, c: &ControllerFile, case: &CaseFile) -> Scenario<A::Params, N> {
         Scenario {
@@ -503,7 +548,7 @@ impl<const N: usize> Study<N> {
             law: self.law::<A>(c),
             friction: self.friction_model(case.friction),
             disturbances: if case.td { vec![Signal::Constant { value: self.td }] } else { vec![] },
-            plant: A::NOMINAL,
+            plant: self.plant::<A>().unwrap_or(A::NOMINAL), // checked by `run` before any run
             effort: A::EFFORT,
             initial_error: [0.0; N],
             horizon: self.file.horizon,
@@ -518,6 +563,7 @@ impl<const N: usize> Study<N> {
         if A::NAME != self.file.arm {
             return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
         }
+        self.plant::<A>()?;
         let mut out = Vec::new();
         for c in &self.file.controllers {
             for case in &self.file.cases {

@@ -153,3 +153,40 @@ fn every_joint_gets_its_figures() {
     }
     std::fs::remove_dir_all(&out).unwrap();
 }
+
+/// A `[plant]` table makes the simulated arm differ from the controller's model: computed torque
+/// no longer tracks exactly with w = 0, and the error grows with the mismatch.
+#[test]
+fn plant_table_simulates_a_mismatched_arm() {
+    let max_e = |scale: Option<Vec<f64>>| {
+        let mut s = paper_study(1e-4);
+        s.file.plant = scale.map(|v| study::PlantFile { scale: [("mass".to_owned(), v)].into_iter().collect() });
+        s.file.cases.retain(|c| c.name == "nominal");
+        s.file.controllers.retain(|c| c.name == "ctc");
+        let runs = s.run::<Paper>(|_| {}).expect("runs");
+        runs[0].run.metrics.max_e.iter().fold(0.0_f64, |a, b| a.max(*b))
+    };
+    let nominal = max_e(None);
+    let ten = max_e(Some(vec![1.0, 1.1]));
+    let twenty = max_e(Some(vec![1.0, 1.2]));
+    assert!(nominal < 1e-10, "{nominal:e}");
+    assert!(ten > 1e-4 && twenty > 1.5 * ten, "{ten:e} {twenty:e}");
+}
+
+#[test]
+fn plant_table_errors_name_the_field() {
+    let mut s = paper_study(1e-4);
+    for (name, v, want) in [
+        (
+            "thickness",
+            vec![1.0, 1.0],
+            "plant.scale.thickness: unknown parameter; arm paper_2link has mass, length, com, inertia",
+        ),
+        ("mass", vec![1.0], "plant.scale.mass: must have 2 factors (one per link), got 1"),
+        ("inertia", vec![1.0, -1.0], "plant.scale.inertia: factors must be finite and > 0"),
+    ] {
+        s.file.plant = Some(study::PlantFile { scale: [(name.to_owned(), v)].into_iter().collect() });
+        let err = s.run::<Paper>(|_| {}).unwrap_err().to_string();
+        assert!(err.contains(want), "{err}");
+    }
+}

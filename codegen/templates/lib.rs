@@ -24,6 +24,8 @@ pub const ARMS: &[&str] = &[{% for a in arms %}#[cfg(feature = "{{ a.module }}")
 /// arm model has its own struct; a simulated plant may differ from the controller's nominal
 /// model (a payload, a mass error).
 pub trait ParamSet: Copy + PartialEq + core::fmt::Debug {
+    /// The parameters' names, in the order `scaled` numbers them.
+    const NAMES: &'static [&'static str];
     /// A copy with each link's block of each parameter (a mass, a centre-of-mass vector, an
     /// inertia tensor) scaled by one factor, `factor(parameter index, link index)`. Scaling a
     /// whole inertia tensor by a positive factor keeps it positive definite.
@@ -41,6 +43,8 @@ pub struct {{ ps.name }}<const N: usize> {
 {% endfor %}}
 
 impl<const N: usize> ParamSet for {{ ps.name }}<N> {
+    const NAMES: &'static [&'static str] = &[{% for f in ps.fields %}"{{ f.name }}", {% endfor %}];
+
     fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self {
         let mut p = *self;
 {% for f in ps.fields %}        for (i, x) in p.{{ f.name }}.iter_mut().enumerate() {

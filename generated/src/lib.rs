@@ -55,6 +55,8 @@ pub const ARMS: &[&str] = &[
 /// arm model has its own struct; a simulated plant may differ from the controller's nominal
 /// model (a payload, a mass error).
 pub trait ParamSet: Copy + PartialEq + core::fmt::Debug {
+    /// The parameters' names, in the order `scaled` numbers them.
+    const NAMES: &'static [&'static str];
     /// A copy with each link's block of each parameter (a mass, a centre-of-mass vector, an
     /// inertia tensor) scaled by one factor, `factor(parameter index, link index)`. Scaling a
     /// whole inertia tensor by a positive factor keeps it positive definite.
@@ -78,6 +80,7 @@ pub struct PlanarParams<const N: usize> {
 }
 
 impl<const N: usize> ParamSet for PlanarParams<N> {
+    const NAMES: &'static [&'static str] = &["mass", "length", "com", "inertia"];
     fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self {
         let mut p = *self;
         for (i, x) in p.mass.iter_mut().enumerate() {
@@ -115,6 +118,7 @@ pub struct SpatialParams<const N: usize> {
 }
 
 impl<const N: usize> ParamSet for SpatialParams<N> {
+    const NAMES: &'static [&'static str] = &["mass", "com", "inertia"];
     fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self {
         let mut p = *self;
         for (i, x) in p.mass.iter_mut().enumerate() {
