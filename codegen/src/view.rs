@@ -745,28 +745,19 @@ pub fn module_view(
             ty: format!("[f64; {}]", arm.n),
             value: format!("[{}]", effort.join(", ")),
         });
-        let per_joint = |f: fn(&crate::ir::JointInfo) -> Option<f64>| -> String {
-            let v: Vec<String> = arm.joints.iter().map(|j| f64_literal(f(j).unwrap_or(0.0))).collect();
-            format!("[{}]", v.join(", "))
+        let per_joint = |f: fn(&crate::ir::JointInfo) -> Option<f64>| -> Vec<f64> {
+            arm.joints.iter().map(|j| f(j).unwrap_or(0.0)).collect()
         };
-        constants.push(ConstView {
-            doc: vec![
-                "Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none."
-                    .to_owned(),
-            ],
-            name: "DAMPING".to_owned(),
-            ty: format!("[f64; {}]", arm.n),
-            value: per_joint(|j| j.damping),
-        });
-        constants.push(ConstView {
-            doc: vec![
-                "Coulomb friction of each joint from the URDF's `<dynamics friction>` (unit N m); 0 where none."
-                    .to_owned(),
-            ],
-            name: "FRICTION".to_owned(),
-            ty: format!("[f64; {}]", arm.n),
-            value: per_joint(|j| j.friction),
-        });
+        constants.push(vector_const(
+            "Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.",
+            "DAMPING",
+            &per_joint(|j| j.damping),
+        ));
+        constants.push(vector_const(
+            "Coulomb friction of each joint from the URDF's `<dynamics friction>` (unit N m); 0 where none.",
+            "FRICTION",
+            &per_joint(|j| j.friction),
+        ));
         constants.push(ConstView {
             doc: vec!["Gravitational acceleration of the model (unit m/s^2).".to_owned()],
             name: "GRAVITY".to_owned(),
