@@ -144,12 +144,10 @@ class _Model:
     gravity: ca.SX
     qdd: ca.SX
     inverse_dynamics: ca.SX  # of the symbol `qdd`
-    bias: ca.SX | None  # C(q, q̇) q̇ + G(q) as one graph, where the derivation has one
+    forward_dynamics: ca.SX  # of the symbol `tau`
     energies: Energies
     how: dict[str, str]  # function name -> the sentence saying how it is derived
-    # Derivations of forward dynamics to measure against each other: label -> (q̈ of `tau`, how).
-    forward: dict[str, tuple[ca.SX, str]] | None = None
-    # Other functions with a second derivation to measure: name -> label -> (expression, how).
+    # Functions with several derivations to measure: name -> label -> (expression, how).
     alternatives: dict[str, dict[str, tuple[ca.SX, str]]] = field(default_factory=dict)
 
 
@@ -160,38 +158,39 @@ def _spatial_model(
     assert chain is not None
     g = cfg.gravity_vector
     h = spatial.rnea(chain, params, q, qd, None, (0.0, 0.0, 0.0))
-    e = spatial.energies(chain, params, q, qd, g)
     m = spatial.crba(chain, params, q)
-    bias = spatial.rnea(chain, params, q, qd, None, g)
+    c_rnea = 0.5 * ca.jacobian(h, qd)
+    j = ca.jacobian(ca.mtimes(m, qd), q)
+    fd_crba = ldlt_solve(m, tau - spatial.rnea(chain, params, q, qd, None, g))
     return _Model(
         q=q,
         qd=qd,
         mass_matrix=m,
-        coriolis_matrix=0.5 * ca.jacobian(h, qd),
+        coriolis_matrix=c_rnea,
         coriolis_vector=h,
         gravity=spatial.rnea(chain, params, q, None, None, g),
         qdd=qdd,
         inverse_dynamics=spatial.rnea(chain, params, q, qd, qdd, g),
-        bias=bias,
-        energies=Energies(kinetic=e.kinetic, potential=e.potential),
+        forward_dynamics=fd_crba,
+        energies=spatial.energies(chain, params, q, qd, g),
         alternatives={
             "coriolis_matrix": {
-                "rnea_jacobian": (0.5 * ca.jacobian(h, qd), " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇."),
+                "rnea_jacobian": (c_rnea, " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇."),
                 "christoffel_m": (
-                    0.5 * (ca.jtimes(m, q, qd) + ca.jacobian(ca.mtimes(m, qd), q) - ca.jacobian(ca.mtimes(m, qd), q).T),
+                    0.5 * (ca.jtimes(m, q, qd) + j - j.T),
                     " As ½ (Ṁ + J − Jᵀ), J = ∂(M q̇)/∂q, of the CRBA M (the Christoffel sum, closed form).",
                 ),
-            }
-        },
-        forward={
-            "crba_ldlt": (
-                ldlt_solve(m, tau - bias),
-                " With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler.",
-            ),
-            "aba": (
-                spatial.aba(chain, params, q, qd, tau, g),
-                " By the articulated-body algorithm (no M is formed; the LDLᵀ solve is not used).",
-            ),
+            },
+            "forward_dynamics": {
+                "crba_ldlt": (
+                    fd_crba,
+                    " With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler.",
+                ),
+                "aba": (
+                    spatial.aba(chain, params, q, qd, tau, g),
+                    " By the articulated-body algorithm (no M is formed; the LDLᵀ solve is not used).",
+                ),
+            },
         },
         how={
             "mass_matrix": " By the composite rigid-body algorithm.",
@@ -233,7 +232,7 @@ def _planar_model(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.S
         gravity=g,
         qdd=qdd,
         inverse_dynamics=lagrangian["inverse_dynamics"],
-        bias=None,
+        forward_dynamics=lagrangian["forward_dynamics"],
         energies=dyn.energies,
         how={},
         alternatives=alternatives,
@@ -245,7 +244,7 @@ def _planar_recursive(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: 
     are relative angles; absolute angles θ map to them linearly, q_rel = T θ, so the functions
     of θ are Tᵀ f(T θ, T θ̇, …) for torques and T⁻¹ q̈_rel for accelerations."""
     n = cfg.n
-    chain, links = spatial.planar_chain(params.mass, params.length, params.com, params.inertia, cfg.gravity.reference)
+    chain, links = spatial.planar_chain(params.mass, params.length, params.com, params.inertia)
     grav = spatial.planar_gravity(params.gravity, cfg.gravity.reference)
     t = np.eye(n)
     if cfg.angles == "absolute":
@@ -280,7 +279,7 @@ def _dynamics_functions(
     cqd = dyn.coriolis_vector
     unit = "rad" if cfg.chain is None or all(j.kind == "revolute" for j in cfg.chain.joints) else "rad or m"
     P_q = (q, Port("q", n, 1, unit, "joint angles" if unit == "rad" else "joint coordinates"))
-    P_qd = (qd, Port("qd", n, 1, unit + "/s" if unit == "rad" else "rad/s or m/s", "joint velocities"))
+    P_qd = (qd, Port("qd", n, 1, "rad/s" if unit == "rad" else "rad/s or m/s", "joint velocities"))
 
     def doc(name: str, text: str) -> str:
         return text + dyn.how.get(name, "") + note
@@ -288,7 +287,7 @@ def _dynamics_functions(
     P_qdd = (qdd, Port("qdd", n, 1, "rad/s^2", "joint accelerations"))
     P_tau = (tau, Port("tau", n, 1, "N m", "joint torques"))
     fd_doc = "Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q))" + (
-        "." if dyn.forward is not None else ", by an LDLᵀ solve unrolled into the code."
+        "." if cfg.chain is not None else ", by an LDLᵀ solve unrolled into the code."
     )
     table: list[tuple[str, str, list[Binding], ca.SX, Port]] = [
         (
@@ -324,7 +323,7 @@ def _dynamics_functions(
             "forward_dynamics",
             fd_doc,
             [P_q, P_qd, P_tau, *extra],
-            ldlt_solve(m, tau - cqd - g),
+            dyn.forward_dynamics,
             Port("qdd", n, 1, "rad/s^2", "joint accelerations"),
         ),
         (
@@ -342,13 +341,10 @@ def _dynamics_functions(
             Port("v", 1, 1, "J", "potential energy"),
         ),
     ]
-    candidates = dict(dyn.alternatives)
-    if dyn.forward is not None:
-        candidates["forward_dynamics"] = dyn.forward
     v = []
     for name, text, inputs, expr, port in table:
-        if name in candidates:
-            options = {label: (e, how + note) for label, (e, how) in candidates[name].items()}
+        if name in dyn.alternatives:
+            options = {label: (e, how + note) for label, (e, how) in dyn.alternatives[name].items()}
             v.append(_cheapest(name + suffix, text, inputs, port, options))
         else:
             v.append(_function(name + suffix, doc(name, text), inputs, [(expr, port)]))
@@ -489,7 +485,7 @@ def build(cfg: ArmConfig) -> Design:
     # The parametric twin of every dynamics function, for plants that differ from the model.
     ports = PARAM_PORTS[cfg.model]
     psyms = [(ca.SX.sym(name, n, size), Port(name, n, size, unit, doc)) for name, size, unit, doc in ports]
-    by_name = {name: sym for (sym, _), (name, _, _, _) in zip(psyms, ports, strict=True)}
+    by_name = {port.name: sym for sym, port in psyms}
     symbolic: Params | list[spatial.LinkParams]
     if cfg.chain is not None:
         mass, com, inertia = by_name["mass"], by_name["com"], by_name["inertia"]

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
+from .model import Energies
 from .urdf import Chain
 
 Scalar = float | ca.SX
@@ -57,11 +58,12 @@ def _mul(a: Scalar, b: Scalar) -> Scalar:
             if x == 1.0:
                 return y
             if x == -1.0:
-                return -y if not isinstance(y, (int, float)) else -y
+                return -y
     return a * b
 
 
 def _sum(*terms: Scalar) -> Scalar:
+    """The sum, skipping constant zeros (a negated zero, −0.0, is one too)."""
     acc: Scalar = 0.0
     for t in terms:
         if _zero(t):
@@ -80,9 +82,9 @@ def scale(s: Scalar, v: Vec) -> Vec:
 
 def cross(u: Vec, v: Vec) -> Vec:
     return (
-        _sum(_mul(u[1], v[2]), -_mul(u[2], v[1]) if not _zero(_mul(u[2], v[1])) else 0.0),
-        _sum(_mul(u[2], v[0]), -_mul(u[0], v[2]) if not _zero(_mul(u[0], v[2])) else 0.0),
-        _sum(_mul(u[0], v[1]), -_mul(u[1], v[0]) if not _zero(_mul(u[1], v[0])) else 0.0),
+        _sum(_mul(u[1], v[2]), -_mul(u[2], v[1])),
+        _sum(_mul(u[2], v[0]), -_mul(u[0], v[2])),
+        _sum(_mul(u[0], v[1]), -_mul(u[1], v[0])),
     )
 
 
@@ -112,7 +114,7 @@ class _JointMotion:
             i, j = (k + 1) % 3, (k + 2) % 3
             out: list[Scalar] = [0.0, 0.0, 0.0]
             out[k] = v[k]
-            out[i] = _sum(_mul(self.c, v[i]), -_mul(s, v[j]) if not _zero(v[j]) else 0.0)
+            out[i] = _sum(_mul(self.c, v[i]), -_mul(s, v[j]))
             out[j] = _sum(_mul(s, v[i]), _mul(self.c, v[j]))
             return (out[0], out[1], out[2])
         # Rodrigues: R v = c v + s (a × v) + (1 − c)(a · v) a
@@ -171,11 +173,6 @@ def _inertia_matrix(p: LinkParams) -> list[list[Scalar]]:
         [_sum(xy, -par(cx, cy)), _sum(yy, par(cx, cx), par(cz, cz)), _sum(yz, -par(cy, cz))],
         [_sum(xz, -par(cx, cz)), _sum(yz, -par(cy, cz)), _sum(zz, par(cx, cx), par(cy, cy))],
     ]
-
-
-def _fold(x: Scalar) -> Scalar:
-    """Numbers stay numbers (so that products with zero vanish); SX stays SX."""
-    return x
 
 
 def rnea(
@@ -282,19 +279,11 @@ def _parallel(t: Vec, h: Vec, m: Scalar) -> list[list[Scalar]]:
     out: list[list[Scalar]] = [[0.0] * 3 for _ in range(3)]
     for r in range(3):
         for c in range(3):
-            v = _sum(-_mul(h[r], t[c]) if not _zero(_mul(h[r], t[c])) else 0.0)
-            v = _sum(v, -_mul(t[r], h[c]) if not _zero(_mul(t[r], h[c])) else 0.0)
-            v = _sum(v, -_mul(m, _mul(t[r], t[c])) if not _zero(_mul(t[r], t[c])) else 0.0)
+            v = _sum(-_mul(h[r], t[c]), -_mul(t[r], h[c]), -_mul(m, _mul(t[r], t[c])))
             if r == c:
                 v = _sum(v, _mul(2.0, th), _mul(m, tt))
             out[r][c] = v
     return out
-
-
-@dataclass
-class Energies:
-    kinetic: ca.SX  # T(q, q̇) [J]
-    potential: ca.SX  # V(q) [J]
 
 
 def energies(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, gravity: Vec) -> Energies:
@@ -427,12 +416,12 @@ def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca
 
 
 def planar_chain(
-    mass: Sequence[Scalar], length: Sequence[Scalar], com: Sequence[Scalar], inertia: Sequence[Scalar], reference: str
+    mass: Sequence[Scalar], length: Sequence[Scalar], com: Sequence[Scalar], inertia: Sequence[Scalar]
 ) -> tuple[Chain, list[LinkParams]]:
     """A planar arm (relative angles) as a spatial chain of z-axis revolute joints: joint i sits at
     the end of link i − 1 along its x axis, link i's centre of mass at (c_i, 0, 0), and the link
     at q = 0 points along the base's x axis. `planar_gravity` gives the gravity vector that
-    makes angle 0 point `reference` ("up", "down" or "horizontal")."""
+    makes angle 0 point in the arm's reference direction."""
     from .urdf import Joint
 
     n = len(mass)
