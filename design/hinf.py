@@ -74,17 +74,26 @@ def gamma_star(r: float, beta: float) -> float:
     return float((1.0 / r + 1.0 / beta) ** -0.5)
 
 
+Limits = list[tuple[float, float] | None]  # per joint: its position range, or None (the full turn)
+
+
+def ranges(limits: Limits) -> tuple[np.ndarray, np.ndarray]:
+    """The lower and upper bound of each coordinate: a joint's position limits, or [−π, π]."""
+    lower = np.array([-np.pi if lim is None else lim[0] for lim in limits])
+    upper = np.array([np.pi if lim is None else lim[1] for lim in limits])
+    return lower, upper
+
+
 class BetaProblem:
     """β(q) for one arm, vectorised over configurations."""
 
-    def __init__(self, mass_matrix: ca.Function, n: int, limits: list[tuple[float, float] | None] | None = None):
+    def __init__(self, mass_matrix: ca.Function, n: int, limits: Limits | None = None):
         self.n = n
         self.mass_matrix = mass_matrix
         # The range of each free coordinate q₂…qₙ: a joint's position limits, or the full turn.
         free = (limits or [None] * n)[1:]
         self.periodic = [lim is None for lim in free]
-        self.lower = np.array([-np.pi if lim is None else lim[0] for lim in free])
-        self.upper = np.array([np.pi if lim is None else lim[1] for lim in free])
+        self.lower, self.upper = ranges(free)
 
     def clip(self, free: np.ndarray) -> np.ndarray:
         """Free coordinates held inside the joint limits (periodic ones are left alone)."""
@@ -226,7 +235,7 @@ def design(
     w: np.ndarray,
     r_file: float,
     r_given: bool,
-    limits: list[tuple[float, float] | None] | None = None,
+    limits: Limits | None = None,
 ) -> tuple[Certificate, np.ndarray, np.ndarray]:
     """Run the chosen mode. Returns the certificate, the (possibly scaled) Q and its P. β* is a
     supremum over q₂…qₙ within `limits` (per joint; None: the full turn)."""

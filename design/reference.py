@@ -8,11 +8,13 @@ decimal strings of the doubles CasADi computed.
 from __future__ import annotations
 
 import hashlib
+from dataclasses import dataclass
 from typing import Any
 
 import casadi as ca
 import numpy as np
 
+from . import hinf
 from .functions import Design, nominal_parameters
 from .ir import reach
 
@@ -25,55 +27,62 @@ def seed_for(name: str) -> int:
     return int(hashlib.sha256(name.encode("utf-8")).hexdigest()[:8], 16)
 
 
-def _draw(rng: np.random.Generator, design: Design, port_name: str, point: dict[str, np.ndarray]) -> np.ndarray:
-    return np.asarray(_sample(rng, design, port_name, point), dtype=float)
+@dataclass
+class _Sampler:
+    """How each input port is drawn for one arm: the arm's numbers, computed once."""
 
+    design: Design
 
-def _sample(rng: np.random.Generator, design: Design, port_name: str, point: dict[str, np.ndarray]) -> Any:
-    cfg = design.config
-    n = cfg.n
-    nominal = nominal_parameters(cfg)
-    mass = nominal["mass"][:, 0]
-    torque_scale = mass.sum() * max(cfg.gravity.magnitude, 1.0) * reach(cfg)
-    lims = cfg.limits
-    if port_name == "q":
-        lo = np.array([-np.pi if lim is None else lim[0] for lim in lims])
-        hi = np.array([np.pi if lim is None else lim[1] for lim in lims])
-        return rng.uniform(lo, hi, n)
-    if port_name in ("qd", "ed"):
-        return rng.uniform(-3.0, 3.0, n)
-    if port_name in ("qdd", "qdd_ref"):
-        return rng.uniform(-10.0, 10.0, n)
-    if port_name == "tau":
-        return rng.uniform(-torque_scale, torque_scale, n)
-    if port_name == "q_ref":
-        return point["q"] + rng.uniform(-0.5, 0.5, n)
-    if port_name == "qd_ref":
-        return point["qd"] + rng.uniform(-1.0, 1.0, n)
-    if port_name == "e":
-        return rng.uniform(-0.5, 0.5, n)
-    # Parametric plants: a physical arm that differs from the nominal one.
-    if port_name == "mass":
-        return nominal["mass"] * rng.uniform(0.5, 1.5, (n, 1))
-    if cfg.chain is not None:
-        if port_name == "com":  # shifted by up to 2 cm per axis
-            return nominal["com"] + rng.uniform(-0.02, 0.02, (n, 3))
-        if port_name == "inertia":  # each tensor scaled as a whole, so it stays positive definite
-            return nominal["inertia"] * rng.uniform(0.5, 1.5, (n, 1))
-    length, com, inertia = nominal.get("length"), nominal["com"], nominal["inertia"]
-    if port_name == "length" and length is not None:
-        return length * rng.uniform(0.8, 1.2, (n, 1))
-    if port_name == "com":
-        return com * rng.uniform(0.8, 1.2, (n, 1))
-    if port_name == "inertia" and length is not None:
-        return (
-            inertia * rng.uniform(0.5, 1.5, (n, 1)) + rng.uniform(0.0, 0.1, (n, 1)) * nominal["mass"] * length**2 / 12.0
-        )
-    raise KeyError(f"no sampling rule for input {port_name!r}")
+    def __post_init__(self) -> None:
+        cfg = self.design.config
+        self.n = cfg.n
+        self.planar = cfg.chain is None
+        self.nominal = nominal_parameters(cfg)
+        self.torque_scale = self.nominal["mass"].sum() * max(cfg.gravity.magnitude, 1.0) * reach(cfg)
+        self.lo, self.hi = hinf.ranges(cfg.limits)
+
+    def draw(self, rng: np.random.Generator, port_name: str, point: dict[str, np.ndarray]) -> np.ndarray:
+        return np.asarray(self._sample(rng, port_name, point), dtype=float)
+
+    def _sample(self, rng: np.random.Generator, port_name: str, point: dict[str, np.ndarray]) -> Any:
+        n, nominal = self.n, self.nominal
+        if port_name == "q":
+            return rng.uniform(self.lo, self.hi, n)
+        if port_name in ("qd", "ed"):
+            return rng.uniform(-3.0, 3.0, n)
+        if port_name in ("qdd", "qdd_ref"):
+            return rng.uniform(-10.0, 10.0, n)
+        if port_name == "tau":
+            return rng.uniform(-self.torque_scale, self.torque_scale, n)
+        if port_name == "q_ref":
+            return point["q"] + rng.uniform(-0.5, 0.5, n)
+        if port_name == "qd_ref":
+            return point["qd"] + rng.uniform(-1.0, 1.0, n)
+        if port_name == "e":
+            return rng.uniform(-0.5, 0.5, n)
+        # Parametric plants: a physical arm that differs from the nominal one.
+        if port_name == "mass":
+            return nominal["mass"] * rng.uniform(0.5, 1.5, (n, 1))
+        if not self.planar:
+            if port_name == "com":  # shifted by up to 2 cm per axis
+                return nominal["com"] + rng.uniform(-0.02, 0.02, (n, 3))
+            if port_name == "inertia":  # each tensor scaled as a whole, so it stays positive definite
+                return nominal["inertia"] * rng.uniform(0.5, 1.5, (n, 1))
+        else:
+            length, com, inertia = nominal["length"], nominal["com"], nominal["inertia"]
+            if port_name == "length":
+                return length * rng.uniform(0.8, 1.2, (n, 1))
+            if port_name == "com":
+                return com * rng.uniform(0.8, 1.2, (n, 1))
+            if port_name == "inertia":
+                scaled = inertia * rng.uniform(0.5, 1.5, (n, 1))  # drawn first: the reference's order
+                return scaled + rng.uniform(0.0, 0.1, (n, 1)) * nominal["mass"] * length**2 / 12.0
+        raise KeyError(f"no sampling rule for input {port_name!r}")
 
 
 def evaluations(design: Design, samples: int = SAMPLES) -> dict[str, Any]:
     rng = np.random.default_rng(seed_for(design.config.name))
+    sampler = _Sampler(design)
     functions = {}
     for spec in design.functions:
         f = spec.function
@@ -82,7 +91,7 @@ def evaluations(design: Design, samples: int = SAMPLES) -> dict[str, Any]:
         for _ in range(samples):
             point: dict[str, np.ndarray] = {}
             for port in spec.inputs:
-                point[port.name] = _draw(rng, design, port.name, point)
+                point[port.name] = sampler.draw(rng, port.name, point)
             res = f.call({k: ca.DM(v) for k, v in point.items()})
             for port in spec.inputs:
                 ins[port.name].append([float(x) for x in np.asarray(point[port.name]).ravel(order="F")])

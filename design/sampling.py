@@ -21,6 +21,8 @@ import casadi as ca
 import numpy as np
 import scipy.linalg
 
+from .hinf import Limits, ranges
+
 # RK4 is stable on the negative real axis for |λ| h < 2.785; for complex λ of the lightly
 # damped modes the boundary is closer, so the recommendation keeps a margin.
 RK4_STABLE_LH = 2.5
@@ -91,15 +93,13 @@ def analyse(
     p: np.ndarray,
     r: float,
     extra: list[list[float]],
-    limits: list[tuple[float, float] | None] | None = None,
+    limits: Limits | None = None,
 ) -> Sampling:
     """The rates and periods over seeded random configurations within `limits` (per joint; None:
     the full turn) plus `extra` (e.g. β*'s maximiser)."""
     n = kp.shape[0]
     rng = np.random.default_rng(SEED + n)
-    lims = limits or [None] * n
-    lo = np.array([-np.pi if lim is None else lim[0] for lim in lims])
-    hi = np.array([np.pi if lim is None else lim[1] for lim in lims])
+    lo, hi = ranges(limits or [None] * n)
     qs = np.vstack([rng.uniform(lo, hi, (CONFIGURATIONS, n)), np.atleast_2d(np.array(extra, dtype=float))])
     q_sym = ca.SX.sym("q", n)
     dg = ca.Function("dg", [q_sym], [ca.jacobian(gravity(q_sym), q_sym)])

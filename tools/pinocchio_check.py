@@ -19,7 +19,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from design import config, functions
+from design import config, functions, hinf
 from design.ir import casadi_version
 
 from .bench_report import replace_block
@@ -109,8 +109,7 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
     data = model.createData()
     rng = np.random.default_rng(seed)
     n = cfg.n
-    lo = np.array([-np.pi if lim is None else lim[0] for lim in cfg.limits])
-    hi = np.array([np.pi if lim is None else lim[1] for lim in cfg.limits])
+    lo, hi = hinf.ranges(cfg.limits)
     nominal = functions.nominal_parameters(cfg)
     errors: dict[str, float] = {}
 
