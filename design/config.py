@@ -9,7 +9,6 @@ naming the file, the field and what is allowed.
 
 from __future__ import annotations
 
-import hashlib
 import math
 import re
 import tomllib
@@ -367,9 +366,8 @@ def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
         raise ConfigError(f"{ctx.source}: urdf: {err}") from None
     n = len(chain.joints)
     controller = _controller(ctx, doc, n)
-    raw = dict(doc)
     # The URDF is an input: its bytes are hashed into the IR with the arm file.
-    raw["urdf_sha256"] = hashlib.sha256(path.read_bytes()).hexdigest()
+    raw = {**doc, "urdf_sha256": chain.sha256}
     magnitude = math.sqrt(sum(x * x for x in gravity_vector))
     return ArmConfig(
         name=name,

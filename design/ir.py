@@ -233,7 +233,7 @@ def arm_ir(cfg: ArmConfig) -> dict[str, Any]:
         gravity["vector"] = [_float(x) for x in cfg.gravity_vector]
         arm["urdf"] = {
             "file": cfg.raw["urdf"],
-            "sha256": cfg.raw["urdf_sha256"],
+            "sha256": ch.sha256,
             "base_link": ch.base_link,
             "tip_link": ch.tip_link,
             "locked_joints": {k: _float(v) for k, v in ch.locked},

@@ -447,7 +447,9 @@ def planar_chain(
                 friction=0.0,
             )
         )
-    chain = Chain(source="<planar>", base_link="base", tip_link=f"link{n}", joints=tuple(joints), locked=(), snapped=0)
+    chain = Chain(
+        source="<planar>", base_link="base", tip_link=f"link{n}", joints=tuple(joints), locked=(), snapped=0, sha256=""
+    )
     links = [LinkParams(mass[i], (com[i], 0.0, 0.0), (0.0, 0.0, inertia[i], 0.0, 0.0, 0.0)) for i in range(n)]
     return chain, links
 

@@ -16,6 +16,7 @@ dynamics by about as much (1e-12 relative for the Kinova, above the cross-check'
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -79,6 +80,7 @@ class Chain:
     joints: tuple[Joint, ...]
     locked: tuple[tuple[str, float], ...]  # locked joints and their values
     snapped: int  # rotation entries snapped to 0 or ±1
+    sha256: str  # of the URDF file's bytes
 
 
 def _snap(x: float) -> float:
@@ -99,7 +101,8 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
     if not path.is_file():
         raise UrdfError(f"{source}: no such URDF file")
     try:
-        text = path.read_text(encoding="utf-8")
+        data = path.read_bytes()
+        text = data.decode("utf-8")
     except (OSError, UnicodeDecodeError) as err:
         raise UrdfError(f"{source}: cannot read the URDF: {err}") from None
     try:
@@ -250,6 +253,7 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
         joints=tuple(joints),
         locked=tuple(sorted((k, float(v)) for k, v in locked.items())),
         snapped=snapped,
+        sha256=hashlib.sha256(data).hexdigest(),
     )
 
 
