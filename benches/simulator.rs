@@ -21,7 +21,7 @@ fn bench(c: &mut Criterion) {
     let s = paper_study();
     let hinf = s.file.controllers.iter().find(|c| c.name == "hinf").unwrap().clone();
     let lugre = s.file.cases.iter().find(|c| c.name == "td_lugre").unwrap().clone();
-    let scenario = s.scenario::<Paper>(&hinf, &lugre);
+    let scenario = s.scenario::<Paper>(&hinf, &lugre, s.plant::<Paper>().unwrap());
     let mut g = c.benchmark_group("simulator");
     g.sample_size(20);
     g.bench_function("paper_run_1s_rk4_h1e-4", |b| {

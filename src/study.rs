@@ -488,18 +488,16 @@ impl<const N: usize> Study<N> {
     /// The friction of every joint for a model, with this study's parameters.
     pub fn friction_model(&self, model: FrictionModel) -> [Friction; N] {
         let f = &self.friction;
-        core::array::from_fn(|i| match model {
-            FrictionModel::None => Friction::None,
-            FrictionModel::Coulomb => Friction::CoulombViscous { fc: f.fc[i], fv: f.sigma1[i] },
-            FrictionModel::Dahl => Friction::Dahl { sigma0: f.sigma0[i], fc: f.fc[i], sigma1: f.sigma1[i] },
-            FrictionModel::Lugre => Friction::LuGre {
+        core::array::from_fn(|i| {
+            JointFriction {
                 sigma0: f.sigma0[i],
                 sigma1: f.sigma1[i],
                 sigma2: f.sigma2[i],
                 fc: f.fc[i],
                 fs: f.fs[i],
                 vs: f.vs[i],
-            },
+            }
+            .model(model)
         })
     }
 
@@ -541,14 +539,14 @@ impl<const N: usize> Study<N> {
         }
     }
 
-    /// The scenario of one run.
-    pub fn scenario<A: Arm<N>>(&self, c: &ControllerFile, case: &CaseFile) -> Scenario<A::Params, N> {
+    /// The scenario of one run, on `plant` (see [`Study::plant`]).
+    pub fn scenario<A: Arm<N>>(&self, c: &ControllerFile, case: &CaseFile, plant: A::Params) -> Scenario<A::Params, N> {
         Scenario {
             trajectory: self.trajectory.clone(),
             law: self.law::<A>(c),
             friction: self.friction_model(case.friction),
             disturbances: if case.td { vec![Signal::Constant { value: self.td }] } else { vec![] },
-            plant: self.plant::<A>().unwrap_or(A::NOMINAL), // checked by `run` before any run
+            plant,
             effort: A::EFFORT,
             initial_error: [0.0; N],
             horizon: self.file.horizon,
@@ -563,12 +561,12 @@ impl<const N: usize> Study<N> {
         if A::NAME != self.file.arm {
             return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
         }
-        self.plant::<A>()?;
+        let plant = self.plant::<A>()?;
         let mut out = Vec::new();
         for c in &self.file.controllers {
             for case in &self.file.cases {
                 let name = format!("{}/{}", c.name, case.name);
-                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case)).map_err(|e| StudyError::Run {
+                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case, plant)).map_err(|e| StudyError::Run {
                     path: self.path.clone(),
                     run: name.clone(),
                     source: Box::new(e),
@@ -638,23 +636,20 @@ pub fn battery<A: Arm<N>, const N: usize>(
 /// any; otherwise, and for the Dahl and LuGre models, which need parameters a URDF does not
 /// carry, every joint gets [`GENERIC_FRICTION`].
 pub fn default_friction<A: Arm<N>, const N: usize>(model: FrictionModel) -> [Friction; N] {
-    let g = GENERIC_FRICTION;
-    let from_urdf = A::FRICTION.iter().chain(&A::DAMPING).any(|x| *x > 0.0);
-    core::array::from_fn(|i| match model {
-        FrictionModel::None => Friction::None,
-        FrictionModel::Coulomb if from_urdf => Friction::CoulombViscous { fc: A::FRICTION[i], fv: A::DAMPING[i] },
-        FrictionModel::Coulomb => Friction::CoulombViscous { fc: g.fc, fv: g.sigma1 },
-        FrictionModel::Dahl => Friction::Dahl { sigma0: g.sigma0, fc: g.fc, sigma1: g.sigma1 },
-        FrictionModel::Lugre => {
-            Friction::LuGre { sigma0: g.sigma0, sigma1: g.sigma1, sigma2: g.sigma2, fc: g.fc, fs: g.fs, vs: g.vs }
-        }
+    let from_urdf = model == FrictionModel::Coulomb && A::FRICTION.iter().chain(&A::DAMPING).any(|x| *x > 0.0);
+    core::array::from_fn(|i| {
+        let joint = if from_urdf {
+            JointFriction { fc: A::FRICTION[i], sigma1: A::DAMPING[i], ..GENERIC_FRICTION }
+        } else {
+            GENERIC_FRICTION
+        };
+        joint.model(model)
     })
 }
 
-/// Per-joint friction parameters for runs without a study file and an arm without URDF friction
-/// (the values of the paper's joint 1, section 4).
+/// One joint's friction parameters (paper section 4), from which each model takes its own.
 #[derive(Debug, Clone, Copy)]
-pub struct GenericFriction {
+pub struct JointFriction {
     /// Dahl/LuGre bristle stiffness.
     pub sigma0: f64,
     /// Viscous coefficient [N m s/rad].
@@ -669,9 +664,26 @@ pub struct GenericFriction {
     pub vs: f64,
 }
 
-/// See [`GenericFriction`].
-pub const GENERIC_FRICTION: GenericFriction =
-    GenericFriction { sigma0: 1.0, sigma1: 1.0, sigma2: 1.0, fc: 5.0, fs: 1.0, vs: 0.01 };
+impl JointFriction {
+    /// The friction of this joint under `model`.
+    #[must_use]
+    pub fn model(&self, model: FrictionModel) -> Friction {
+        let p = self;
+        match model {
+            FrictionModel::None => Friction::None,
+            FrictionModel::Coulomb => Friction::CoulombViscous { fc: p.fc, fv: p.sigma1 },
+            FrictionModel::Dahl => Friction::Dahl { sigma0: p.sigma0, fc: p.fc, sigma1: p.sigma1 },
+            FrictionModel::Lugre => {
+                Friction::LuGre { sigma0: p.sigma0, sigma1: p.sigma1, sigma2: p.sigma2, fc: p.fc, fs: p.fs, vs: p.vs }
+            }
+        }
+    }
+}
+
+/// The friction of runs without a study file on an arm without URDF friction: the values of the
+/// paper's joint 1 (section 4) on every joint.
+pub const GENERIC_FRICTION: JointFriction =
+    JointFriction { sigma0: 1.0, sigma1: 1.0, sigma2: 1.0, fc: 5.0, fs: 1.0, vs: 0.01 };
 
 /// One battery result.
 #[derive(Debug, Clone)]
