@@ -53,7 +53,7 @@ BENCH_NS := 2 3 4 5 6 7 8 9 10 11 12
 SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
 
-.PHONY: all help venv design generate iterate fixtures op-table build summary study bench bench-generate bench-pinocchio \
+.PHONY: FORCE all help venv design generate iterate fixtures op-table build summary study bench bench-generate bench-pinocchio \
   bench-test bench-scipy bench-report scaling bench-callgrind sweep test test-python test-rust test-sweep lint \
   check review clean FORCE
 
@@ -127,7 +127,14 @@ op-table: | $(VENV)/.installed ## op counts and derive times of the shipped arms
 # ---------------------------------------------------------------------------------------------
 # Benchmarks: everything they need is derived into target/bench on demand.
 
-$(BENCH)/arms/.done: tools/arms.py Makefile | $(VENV)/.installed
+FORCE:
+
+# The benchmark arms depend on BENCH_NS through a file rewritten only when its value changes.
+$(BENCH)/ns: FORCE
+	@mkdir -p $(@D)
+	@echo '$(BENCH_NS)' | cmp -s - $@ || echo '$(BENCH_NS)' > $@
+
+$(BENCH)/arms/.done: tools/arms.py $(BENCH)/ns | $(VENV)/.installed
 	rm -rf $(BENCH)/arms
 	$(PY) -m tools.arms --out $(BENCH)/arms --general $(BENCH_NS)
 	@touch $@
@@ -141,9 +148,9 @@ $(BENCH)/generated/.done: $(BENCH)/ir/.done $(CODEGEN)
 	  --arm-dir $(BENCH)/arms --standalone --regenerate "make bench-generate"
 	@touch $@
 
-BENCH_REAL_ARMS := design/arms/paper_2link.toml design/arms/ur5.toml design/arms/panda.toml
-$(BENCH)/casadi_c/registry.c: $(BENCH)/arms/.done $(BENCH_REAL_ARMS) $(DESIGN_SRC) tools/cgen.py
-	$(PY) -m tools.cgen $(BENCH_REAL_ARMS) $(BENCH)/arms/*.toml --out $(BENCH)/casadi_c
+# CasADi's C for every shipped arm (all of generated/ is benchmarked) and every benchmark arm.
+$(BENCH)/casadi_c/registry.c: $(BENCH)/arms/.done $(ALL_ARMS) $(DESIGN_SRC) tools/cgen.py
+	$(PY) -m tools.cgen $(ALL_ARMS) $(BENCH)/arms/*.toml --out $(BENCH)/casadi_c
 
 bench-generate: $(BENCH)/generated/.done $(BENCH)/casadi_c/registry.c ## the benchmark arms' IR, Rust and CasADi C, into target/bench
 

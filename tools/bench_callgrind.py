@@ -12,7 +12,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .bench_report import FUNCTIONS, arms, cpu, tool_version, write_block
+from .bench_report import FUNCTIONS, arms, cpu, shipped, tool_version, write_block
 
 START, END = "<!-- callgrind:start -->", "<!-- callgrind:end -->"
 DRIVER = Path("target/release/callgrind_driver")  # built by `make bench-callgrind`
@@ -44,17 +44,19 @@ def main() -> int:
         "|---|" + "---|" * (len(FUNCTIONS) + 1),
     ]
     ratios = []
+    spatial = {name for name, model in shipped().items() if model == "spatial"}
     with tempfile.TemporaryDirectory() as d:
-        for arm in ["ur5", "panda", *arms()]:
+        for arm in arms():
             cells = []
+            rust = {}
             for f in FUNCTIONS:
-                r, c = per_call(arm, f, "rust", Path(d)), per_call(arm, f, "casadi_c", Path(d))
-                ratios.append((arm, f, r / c))
-                cells.append(f"{r:.0f} / {c:.0f} = **{r / c:.2f}**")
-            if arm in ("ur5", "panda"):  # src/rnea.rs is planar
+                rust[f], c = per_call(arm, f, "rust", Path(d)), per_call(arm, f, "casadi_c", Path(d))
+                ratios.append((arm, f, rust[f] / c))
+                cells.append(f"{rust[f]:.0f} / {c:.0f} = **{rust[f] / c:.2f}**")
+            if arm in spatial:  # src/rnea.rs is planar
                 cells.append("–")
             else:
-                r, n = per_call(arm, "inverse_dynamics", "rust", Path(d)), per_call(arm, "-", "rnea", Path(d))
+                r, n = rust["inverse_dynamics"], per_call(arm, "-", "rnea", Path(d))
                 cells.append(f"{r:.0f} / {n:.0f} = **{r / n:.2f}**")
             rows.append(f"| {arm} | " + " | ".join(cells) + " |")
             print(rows[-1], flush=True)

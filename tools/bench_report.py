@@ -16,12 +16,24 @@ from pathlib import Path
 
 from design.functions import BENCHMARKED as FUNCTIONS
 
-# The paper's arm, then every benchmark arm `make bench-generate` wrote (by number of links).
+# Every shipped arm (design/ir), then every benchmark arm `make bench-generate` wrote (by number
+# of links).
 BENCH_ARMS = Path("target/bench/arms")
+SHIPPED_IR = Path("design/ir")
+
+
+def shipped() -> dict[str, str]:
+    """Each shipped arm's name -> its model ("planar" or "spatial"), from its IR."""
+    out = {}
+    for p in sorted(SHIPPED_IR.glob("*.json")):
+        if not p.name.endswith(".reference.json"):
+            out[p.stem] = json.loads(p.read_text(encoding="utf-8"))["arm"]["model"]
+    return out
 
 
 def arms() -> list[str]:
-    return ["paper_2link"] + sorted((p.stem for p in BENCH_ARMS.glob("*.toml")), key=lambda name: (len(name), name))
+    bench = sorted((p.stem for p in BENCH_ARMS.glob("*.toml")), key=lambda name: (len(name), name))
+    return [*shipped(), *bench]
 
 
 START, END = "<!-- bench-report:start -->", "<!-- bench-report:end -->"

@@ -35,9 +35,13 @@ macro_rules! check_arm {
     };
 }
 
-check_arm!(paper_2link, hinfgen_generated::paper_2link);
-check_arm!(ur5, hinfgen_generated::ur5);
-check_arm!(panda, hinfgen_generated::panda);
+macro_rules! check_shipped {
+    ($module:ident, $ty:ident, $n:literal) => {
+        check_arm!($module, hinfgen_generated::$module);
+    };
+}
+
+hinfgen_generated::for_each_arm!(check_shipped);
 
 macro_rules! check_general {
     ($module:ident, $ty:ident, $n:literal) => {

@@ -15,13 +15,6 @@ macro_rules! for_each_planar_arm {
 {% endif %}{% endfor %}    };
 }
 
-/// [`for_each_arm`] for the URDF arms only (whose parameters are `SpatialParams`).
-#[macro_export]
-macro_rules! for_each_spatial_arm {
-    ($m:ident) => {
-{% for a in arms %}{% if a.model == "spatial" %}        $crate::__arm_{{ a.module }}!($m);
-{% endif %}{% endfor %}    };
-}
 {% for a in arms %}
 #[cfg(feature = "{{ a.module }}")]
 #[doc(hidden)]

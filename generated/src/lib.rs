@@ -317,14 +317,6 @@ macro_rules! for_each_planar_arm {
     };
 }
 
-/// [`for_each_arm`] for the URDF arms only (whose parameters are `SpatialParams`).
-#[macro_export]
-macro_rules! for_each_spatial_arm {
-    ($m:ident) => {
-        $crate::__arm_panda!($m);
-        $crate::__arm_ur5!($m);
-    };
-}
 
 #[cfg(feature = "panda")]
 #[doc(hidden)]

@@ -72,7 +72,12 @@ fn rnea(arm: &str, iters: usize) {
             }
         }};
     }
-    try_planar!(hinfgen_generated::paper_2link, 2);
+    macro_rules! try_shipped {
+        ($module:ident, $ty:ident, $n:literal) => {
+            try_planar!(hinfgen_generated::$module, $n)
+        };
+    }
+    hinfgen_generated::for_each_planar_arm!(try_shipped);
     macro_rules! try_general {
         ($module:ident, $ty:ident, $n:literal) => {
             try_planar!(hinfgen_bench_arms::$module, $n)
@@ -107,9 +112,12 @@ fn main() {
             }
         }};
     }
-    try_arm!(hinfgen_generated::paper_2link);
-    try_arm!(hinfgen_generated::ur5);
-    try_arm!(hinfgen_generated::panda);
+    macro_rules! try_shipped {
+        ($module:ident, $ty:ident, $n:literal) => {
+            try_arm!(hinfgen_generated::$module)
+        };
+    }
+    hinfgen_generated::for_each_arm!(try_shipped);
     macro_rules! try_general {
         ($module:ident, $ty:ident, $n:literal) => {
             try_arm!(hinfgen_bench_arms::$module)
