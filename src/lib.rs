@@ -4,6 +4,7 @@
 //! arm files in design/arms; this crate puts them behind one trait, [`Arm`], and simulates them
 //! in closed loop with friction and disturbances ([`sim`]).
 
+pub mod analysis;
 pub mod arm;
 pub mod dispatch;
 pub mod disturbance;

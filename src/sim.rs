@@ -86,6 +86,8 @@ pub struct Sample<const N: usize> {
     pub t: f64,
     /// Joint positions [rad].
     pub q: [f64; N],
+    /// Joint velocities [rad/s].
+    pub qd: [f64; N],
     /// Reference positions [rad].
     pub q_ref: [f64; N],
     /// Tracking error q_ref − q [rad].
@@ -98,6 +100,8 @@ pub struct Sample<const N: usize> {
     pub u: [f64; N],
     /// Disturbance w, friction plus signals [N m].
     pub w: [f64; N],
+    /// The friction part of w [N m].
+    pub friction: [f64; N],
 }
 
 /// Per-joint metrics of a run, and its empirical attenuation.
@@ -117,6 +121,10 @@ pub struct Metrics<const N: usize> {
     pub saturated: [f64; N],
     /// ‖z‖₂ = sqrt(∫ |z|² dt).
     pub z_l2: f64,
+    /// The performance part of z: ‖W x‖₂ = sqrt(∫ |W x|² dt).
+    pub z_x_l2: f64,
+    /// The control part of z: ‖√r u‖₂ = sqrt(∫ r |u|² dt); ‖z‖₂² = ‖W x‖₂² + ‖√r u‖₂².
+    pub z_u_l2: f64,
     /// ‖w‖₂ = sqrt(∫ |w|² dt).
     pub w_l2: f64,
 }
@@ -178,9 +186,10 @@ struct X<const N: usize> {
     qd: [f64; N],
     /// Friction states (Dahl F_d, LuGre z).
     f: [f64; N],
-    /// ∫|z|², ∫|w|².
+    /// ∫|z|², ∫|w|², and the part r ∫|u|² of ∫|z|².
     jz: f64,
     jw: f64,
+    jzu: f64,
     /// ∫ e_i².
     je: [f64; N],
 }
@@ -193,6 +202,7 @@ impl<const N: usize> X<N> {
             f: core::array::from_fn(|i| self.f[i] + a * d.f[i]),
             jz: self.jz + a * d.jz,
             jw: self.jw + a * d.jw,
+            jzu: self.jzu + a * d.jzu,
             je: core::array::from_fn(|i| self.je[i] + a * d.je[i]),
         }
     }
@@ -265,7 +275,13 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
     /// w = friction + disturbances.
     fn disturbance(&self, t: f64, x: &X<N>) -> [f64; N] {
         let d = disturbance::total(&self.s.disturbances, t);
-        core::array::from_fn(|i| d[i] + self.s.friction[i].torque(x.qd[i], x.f[i]))
+        let f = self.friction(x);
+        core::array::from_fn(|i| d[i] + f[i])
+    }
+
+    /// The friction torque of every joint.
+    fn friction(&self, x: &X<N>) -> [f64; N] {
+        core::array::from_fn(|i| self.s.friction[i].torque(x.qd[i], x.f[i]))
     }
 
     /// ẋ given the command (held or fresh). `left`: the stage sits at the end of its step and
@@ -288,6 +304,7 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
             f: core::array::from_fn(|i| self.s.friction[i].state_rate(x.qd[i], x.f[i])),
             jz: A::weighted_error_sq(&e, &ed) + self.weight() * u2,
             jw: w.iter().map(|v| v * v).sum(),
+            jzu: self.weight() * u2,
             je: core::array::from_fn(|i| e[i] * e[i]),
         }
     }
@@ -298,12 +315,14 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
         Sample {
             t,
             q: x.q,
+            qd: x.qd,
             q_ref: r.q,
             e: core::array::from_fn(|i| r.q[i] - x.q[i]),
             ed: core::array::from_fn(|i| r.qd[i] - x.qd[i]),
             tau: cmd.tau,
             u: cmd.u,
             w: self.disturbance(t, x),
+            friction: self.friction(x),
         }
     }
 
@@ -393,7 +412,7 @@ fn dopri<A: Arm<N>, const N: usize>(
     }
     let terms: Vec<(f64, &X<N>)> = (0..6).map(|j| (h * DP_A[6][j], &k[j])).collect();
     let x5 = x.combine(&terms);
-    let zero = X { q: [0.0; N], qd: [0.0; N], f: [0.0; N], jz: 0.0, jw: 0.0, je: [0.0; N] };
+    let zero = X { q: [0.0; N], qd: [0.0; N], f: [0.0; N], jz: 0.0, jw: 0.0, jzu: 0.0, je: [0.0; N] };
     let eterms: Vec<(f64, &X<N>)> = (0..7).map(|j| (h * DP_E[j], &k[j])).collect();
     let err = zero.combine(&eterms);
     let (mut acc, mut count) = (0.0, 0.0);
@@ -433,6 +452,7 @@ pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result
         f: [0.0; N],
         jz: 0.0,
         jw: 0.0,
+        jzu: 0.0,
         je: [0.0; N],
     };
     let mut t = 0.0;
@@ -501,6 +521,8 @@ fn metrics<const N: usize>(samples: &[Sample<N>], x: &X<N>, horizon: f64, effort
             at_limit as f64 / samples.len().max(1) as f64
         }),
         z_l2: x.jz.max(0.0).sqrt(),
+        z_x_l2: (x.jz - x.jzu).max(0.0).sqrt(),
+        z_u_l2: x.jzu.max(0.0).sqrt(),
         w_l2: x.jw.max(0.0).sqrt(),
     }
 }

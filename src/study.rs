@@ -90,6 +90,9 @@ pub struct StudyFile {
     pub battery: Option<BatteryFile>,
     /// The simulated plant, when it differs from the controller's model; `None`: the model.
     pub plant: Option<PlantFile>,
+    /// A markdown file of commentary on this study, relative to the study file, included in its
+    /// report (see `crate::report` for its placeholders); `None`: no commentary.
+    pub notes: Option<String>,
 }
 
 /// A study file's `[plant]` table: the simulated arm differs from the controller's model by
@@ -479,6 +482,14 @@ impl<const N: usize> Study<N> {
         if let Some(b) = &file.battery {
             for (i, r) in b.r.iter().enumerate() {
                 positive(&format!("battery.r[{i}]"), *r)?;
+            }
+        }
+        if let Some(notes) = &file.notes {
+            let p = Path::new(path).parent().unwrap_or(Path::new("")).join(notes);
+            if let Err(e) = std::fs::metadata(&p)
+                .and_then(|m| if m.is_file() { Ok(()) } else { Err(std::io::Error::other("not a file")) })
+            {
+                return Err(err("notes", format!("cannot read {}: {e}", p.display())));
             }
         }
         let friction = file.friction.clone();

@@ -1,0 +1,278 @@
+//! Numbers the study report computes from the arm and the runs, true for any arm: the closed
+//! loop's steady state under a constant disturbance and its poles there, the frozen-configuration
+//! worst-case gain that measures how tight the certificate is, the scale of M(q), and the size of
+//! the auxiliary input against the computed-torque feedback.
+//!
+//! Everything is computed from the generated functions of the [`Arm`] trait, not from constants
+//! of one arm: K_p and K_v are read off `computed_torque` (linear in e and ė at q̇ = 0), the
+//! auxiliary gain off `hinf_auxiliary` (linear in e, ė at fixed q), WᵀW off `weighted_error_sq`.
+
+use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
+
+use crate::arm::Arm;
+use crate::sim::{Law, Sample};
+use crate::trajectory::Trajectory;
+
+/// The auxiliary input u = (R / r) · hinf_auxiliary(q, e, ė) of `law` (zero for computed torque).
+fn auxiliary<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N], e: &[f64; N], ed: &[f64; N]) -> [f64; N] {
+    match law {
+        Law::ComputedTorque => [0.0; N],
+        Law::Hinf { r } => A::hinf_auxiliary(q, e, ed).map(|v| v * A::R / r),
+    }
+}
+
+/// The closed loop's error dynamics ẋ = f(x), x = [e; ė], holding the reference at `q_f` at rest
+/// (q̇_ref = q̈_ref = 0) under the constant disturbance `td`, on the simulated plant `plant`,
+/// friction-free. The plant is `M_p q̈ + C_p q̇ + G_p + w = τ` as in [`crate::sim`].
+fn error_rate<A: Arm<N>, const N: usize>(
+    law: Law,
+    plant: &A::Params,
+    q_f: &[f64; N],
+    td: &[f64; N],
+    x: &[f64],
+) -> Vec<f64> {
+    let e: [f64; N] = core::array::from_fn(|i| x[i]);
+    let ed: [f64; N] = core::array::from_fn(|i| x[N + i]);
+    let q: [f64; N] = core::array::from_fn(|i| q_f[i] - e[i]);
+    let qd: [f64; N] = core::array::from_fn(|i| -ed[i]);
+    let tau = A::computed_torque(&q, &qd, q_f, &[0.0; N], &[0.0; N]);
+    let u = auxiliary::<A, N>(law, &q, &e, &ed);
+    let net: [f64; N] = core::array::from_fn(|i| tau[i] + u[i] - td[i]);
+    let qdd = A::forward_dynamics_param(&q, &qd, &net, plant);
+    // ė' = q̈_ref − q̈ = −q̈.
+    ed.iter().copied().chain(qdd.iter().map(|a| -a)).collect()
+}
+
+/// The steady state of one law at the end of the reference, and the closed loop's poles there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteadyState<const N: usize> {
+    /// The equilibrium tracking error e = q_f − q under the constant disturbance [rad].
+    pub e: [f64; N],
+    /// Eigenvalues of the closed loop linearised at that equilibrium [1/s], sorted by real part,
+    /// slowest (largest real part) first.
+    pub poles: Vec<Complex<f64>>,
+}
+
+impl<const N: usize> SteadyState<N> {
+    /// The pole with the largest real part (the slowest mode when the loop is stable).
+    #[must_use]
+    pub fn slowest(&self) -> Complex<f64> {
+        self.poles[0]
+    }
+
+    /// The pole with the smallest real part (the fastest mode).
+    #[must_use]
+    pub fn fastest(&self) -> Complex<f64> {
+        self.poles[self.poles.len() - 1]
+    }
+}
+
+/// Largest Newton iteration count of [`steady_state`]; the residual is nearly linear in e, so a
+/// handful suffice on every shipped arm.
+const NEWTON_ITERATIONS: usize = 50;
+
+/// The equilibrium error of `law` holding the reference at `q_f` under the constant disturbance
+/// `td` on `plant` (friction-free), and the poles of the loop linearised there.
+///
+/// At rest (q̇ = 0, q̈ = 0) the plant needs τ = G_p(q) + T_d, so e solves
+/// `computed_torque(q_f − e, 0, q_f, 0, 0) + u(q_f − e, e, 0) − G_p(q_f − e) − T_d = 0`,
+/// solved by Newton's method with a central-difference Jacobian. With the controller's own model
+/// this is `M(q)(K_p e) + u = T_d`, i.e. e ≈ (K_p + (1/r) M⁻¹P₂₁)⁻¹ M⁻¹ T_d for small e.
+/// The poles are the eigenvalues of the central-difference Jacobian of the error dynamics.
+pub fn steady_state<A: Arm<N>, const N: usize>(
+    law: Law,
+    plant: &A::Params,
+    q_f: &[f64; N],
+    td: &[f64; N],
+) -> Result<SteadyState<N>, String> {
+    let residual = |e: &DVector<f64>| -> DVector<f64> {
+        let x: Vec<f64> = e.iter().copied().chain(core::iter::repeat_n(0.0, N)).collect();
+        // At q̇ = 0 the acceleration is M_p⁻¹ (τ − G_p − T_d); its zero is the equilibrium. Using
+        // the torque balance directly keeps the residual in N·m, well scaled for the tolerance.
+        let rate = error_rate::<A, N>(law, plant, q_f, td, &x);
+        let q: [f64; N] = core::array::from_fn(|i| q_f[i] - e[i]);
+        let m = A::mass_matrix_param(&q, plant);
+        DVector::from_iterator(N, (0..N).map(|i| (0..N).map(|j| -m[i][j] * rate[N + j]).sum::<f64>()))
+    };
+    let scale = td.iter().chain(A::gravity_param(q_f, plant).iter()).fold(1.0_f64, |a, b| a.max(b.abs()));
+    let mut e = DVector::<f64>::zeros(N);
+    let mut converged = false;
+    for _ in 0..NEWTON_ITERATIONS {
+        let r = residual(&e);
+        if r.amax() <= 1e-11 * scale {
+            converged = true;
+            break;
+        }
+        let jac = jacobian(N, &|v: &[f64]| residual(&DVector::from_column_slice(v)).as_slice().to_vec(), e.as_slice());
+        let Some(step) = jac.lu().solve(&r) else {
+            return Err("the steady-state torque balance has a singular Jacobian".to_owned());
+        };
+        e -= step;
+    }
+    if !converged {
+        return Err(format!("no steady state found in {NEWTON_ITERATIONS} Newton steps"));
+    }
+    let x: Vec<f64> = e.iter().copied().chain(core::iter::repeat_n(0.0, N)).collect();
+    let jac = jacobian(2 * N, &|v: &[f64]| error_rate::<A, N>(law, plant, q_f, td, v), &x);
+    let mut poles: Vec<Complex<f64>> = jac.complex_eigenvalues().iter().copied().collect();
+    poles.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
+    Ok(SteadyState { e: core::array::from_fn(|i| e[i]), poles })
+}
+
+/// Central-difference Jacobian of `f` at `x` (`n` outputs), with steps scaled to each coordinate.
+fn jacobian(n: usize, f: &dyn Fn(&[f64]) -> Vec<f64>, x: &[f64]) -> DMatrix<f64> {
+    let mut jac = DMatrix::<f64>::zeros(n, x.len());
+    for k in 0..x.len() {
+        let h = 1e-6 * x[k].abs().max(1e-3);
+        let mut plus = x.to_vec();
+        let mut minus = x.to_vec();
+        plus[k] += h;
+        minus[k] -= h;
+        let (fp, fm) = (f(&plus), f(&minus));
+        for i in 0..n {
+            jac[(i, k)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+    }
+    jac
+}
+
+/// The frozen-configuration error system of a law at `q`: ẋ = A_cl x + B w, z = C x.
+struct Frozen {
+    a: DMatrix<f64>,
+    b: DMatrix<f64>,
+    c: DMatrix<f64>,
+}
+
+/// The LTI error system with M frozen at M(q): ẋ = A x + g u − g w, A = [[0, I], [−K_p, −K_v]],
+/// g = [0; −M(q)⁻¹], u = K_u x, z = [W x; √r u] (../shared/design/hinf.md). K_p, K_v, K_u and
+/// WᵀW are read off the generated functions, which are exactly linear in them.
+fn frozen<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Frozen {
+    let unit = |k: usize| -> [f64; N] { core::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }) };
+    let m = A::mass_matrix(q);
+    let m = DMatrix::from_fn(N, N, |i, j| m[i][j]);
+    let minv = m.clone().try_inverse().unwrap_or_else(|| DMatrix::from_element(N, N, f64::NAN));
+    let g0 = A::gravity(q);
+    // τ = M (K_p e + K_v ė) + G at q̇ = q̈_ref = 0, e = q_ref − q, ė = q̇_ref.
+    let column = |q_ref: [f64; N], qd_ref: [f64; N]| {
+        let tau = A::computed_torque(q, &[0.0; N], &q_ref, &qd_ref, &[0.0; N]);
+        &minv * DVector::from_iterator(N, (0..N).map(|i| tau[i] - g0[i]))
+    };
+    let mut a = DMatrix::<f64>::zeros(2 * N, 2 * N);
+    for k in 0..N {
+        let kp = column(core::array::from_fn(|i| q[i] + unit(k)[i]), [0.0; N]);
+        let kv = column(*q, unit(k));
+        a[(k, N + k)] = 1.0;
+        for i in 0..N {
+            a[(N + i, k)] = -kp[i];
+            a[(N + i, N + k)] = -kv[i];
+        }
+    }
+    let mut g = DMatrix::<f64>::zeros(2 * N, N);
+    g.view_mut((N, 0), (N, N)).copy_from(&(-&minv));
+    let mut ku = DMatrix::<f64>::zeros(N, 2 * N);
+    for k in 0..2 * N {
+        let (e, ed) = if k < N { (unit(k), [0.0; N]) } else { ([0.0; N], unit(k - N)) };
+        let u = auxiliary::<A, N>(law, q, &e, &ed);
+        for i in 0..N {
+            ku[(i, k)] = u[i];
+        }
+    }
+    // WᵀW by polarisation of the quadratic form |W x|².
+    let quad = |x: &[f64]| A::weighted_error_sq(&core::array::from_fn(|i| x[i]), &core::array::from_fn(|i| x[N + i]));
+    let basis = |k: usize| -> Vec<f64> { (0..2 * N).map(|i| if i == k { 1.0 } else { 0.0 }).collect() };
+    let wtw = DMatrix::from_fn(2 * N, 2 * N, |i, j| {
+        let sum: Vec<f64> = basis(i).iter().zip(basis(j)).map(|(a, b)| a + b).collect();
+        0.5 * (quad(&sum) - quad(&basis(i)) - quad(&basis(j)))
+    });
+    let eig = SymmetricEigen::new(wtw);
+    let w = DMatrix::from_diagonal(&eig.eigenvalues.map(|l| l.max(0.0).sqrt())) * eig.eigenvectors.transpose();
+    let r = match law {
+        Law::ComputedTorque => 0.0,
+        Law::Hinf { r } => r,
+    };
+    let mut c = DMatrix::<f64>::zeros(3 * N, 2 * N);
+    c.view_mut((0, 0), (2 * N, 2 * N)).copy_from(&w);
+    c.view_mut((2 * N, 0), (N, 2 * N)).copy_from(&(&ku * r.sqrt()));
+    Frozen { a: a + &g * &ku, b: -g, c }
+}
+
+/// σ_max of C (jω I − A)⁻¹ B.
+fn gain_at(f: &Frozen, omega: f64) -> f64 {
+    let n = f.a.nrows();
+    let s = DMatrix::<Complex<f64>>::from_fn(n, n, |i, j| Complex::new(-f.a[(i, j)], if i == j { omega } else { 0.0 }));
+    let b = f.b.map(|v| Complex::new(v, 0.0));
+    let Some(x) = s.lu().solve(&b) else { return f64::INFINITY };
+    let h = f.c.map(|v| Complex::new(v, 0.0)) * x;
+    h.singular_values().max()
+}
+
+/// Points per decade of the frequency sweep of [`frozen_gain`], before refinement.
+const SWEEP_PER_DECADE: usize = 40;
+
+/// The H∞ norm (worst-case L2 gain w → z) of `law`'s error system frozen at configuration `q`:
+/// a log-spaced sweep over the band the closed loop's poles span (and ω = 0), refined around
+/// the largest value by golden-section search. `None` if the frozen loop is not stable.
+pub fn frozen_gain<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Option<f64> {
+    let f = frozen::<A, N>(law, q);
+    let poles = f.a.complex_eigenvalues();
+    if poles.iter().any(|p| !(p.re < 0.0)) {
+        return None;
+    }
+    let lo = poles.iter().map(|p| p.norm()).fold(f64::INFINITY, f64::min) * 1e-3;
+    let hi = poles.iter().map(|p| p.norm()).fold(0.0, f64::max) * 1e3;
+    let decades = (hi / lo).log10();
+    let count = (decades * SWEEP_PER_DECADE as f64).ceil() as usize;
+    let grid: Vec<f64> = (0..=count).map(|k| lo * 10f64.powf(decades * k as f64 / count as f64)).collect();
+    let mut best = (gain_at(&f, 0.0), None);
+    for (k, w) in grid.iter().enumerate() {
+        let g = gain_at(&f, *w);
+        if g > best.0 {
+            best = (g, Some(k));
+        }
+    }
+    if let Some(k) = best.1 {
+        // Golden section on log ω between the neighbouring grid points.
+        let (mut a, mut b) = (grid[k.saturating_sub(1)].ln(), grid[(k + 1).min(count)].ln());
+        let ratio = 0.5 * (5f64.sqrt() - 1.0);
+        for _ in 0..60 {
+            let c = b - ratio * (b - a);
+            let d = a + ratio * (b - a);
+            if gain_at(&f, c.exp()) > gain_at(&f, d.exp()) {
+                b = d;
+            } else {
+                a = c;
+            }
+        }
+        best.0 = best.0.max(gain_at(&f, (0.5 * (a + b)).exp()));
+    }
+    Some(best.0)
+}
+
+/// The range [λ_min, λ_max] of the eigenvalues of the controller's M(q) over the configurations
+/// `qs` [kg·m² for revolute joints].
+pub fn mass_eigen_range<A: Arm<N>, const N: usize>(qs: impl Iterator<Item = [f64; N]>) -> (f64, f64) {
+    let mut range = (f64::INFINITY, f64::NEG_INFINITY);
+    for q in qs {
+        let m = A::mass_matrix(&q);
+        let eig = SymmetricEigen::new(DMatrix::from_fn(N, N, |i, j| m[i][j])).eigenvalues;
+        range.0 = range.0.min(eig.min());
+        range.1 = range.1.max(eig.max());
+    }
+    range
+}
+
+/// ‖u‖ / ‖M(q)(K_p e + K_v ė)‖ over the samples of a run: the auxiliary input against the
+/// computed-torque feedback (sums over the samples, so an L2 ratio on a uniform grid). The
+/// feedback is `computed_torque − inverse_dynamics(q, q̇, q̈_ref)`, exactly M(K_p e + K_v ė).
+/// `None` when the feedback is identically zero.
+pub fn auxiliary_ratio<A: Arm<N>, const N: usize>(samples: &[Sample<N>], trajectory: &Trajectory<N>) -> Option<f64> {
+    let (mut uu, mut ff) = (0.0, 0.0);
+    for s in samples {
+        let r = trajectory.at(s.t);
+        let tau = A::computed_torque(&s.q, &s.qd, &r.q, &r.qd, &r.qdd);
+        let rest = A::inverse_dynamics(&s.q, &s.qd, &r.qdd);
+        ff += tau.iter().zip(&rest).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
+        uu += s.u.iter().map(|v| v * v).sum::<f64>();
+    }
+    (ff > 0.0).then(|| (uu / ff).sqrt())
+}
