@@ -106,7 +106,7 @@ build: generate ## build the simulator and study runner (the hinfgen binary)
 study: build ## the main job: the paper's study (Table 1, Figures, the H-inf battery) into report/, when its inputs changed
 	@$(MAKE) report/.done
 
-report/.done: $(HINFGEN) $(STUDY) design/ir/paper_2link.json
+report/.done: $(HINFGEN) $(STUDY) $(STUDY:.toml=.notes.md) design/ir/paper_2link.json
 	@$(PY) -m design summary design/ir/paper_2link.json
 	$(HINFGEN) study $(STUDY) --out report
 	@touch $@

@@ -119,11 +119,13 @@ pub fn steady_state<A: Arm<N>, const N: usize>(
     Ok(SteadyState { e: core::array::from_fn(|i| e[i]), poles })
 }
 
-/// Central-difference Jacobian of `f` at `x` (`n` outputs), with steps scaled to each coordinate.
+/// Central-difference Jacobian of `f` at `x` (`n` outputs). The coordinates are errors in rad
+/// and rad/s, of order 1 or smaller: a step of 1e-5 keeps both the truncation error (h²) and the
+/// round-off (ε|f|/h) near 1e-10 relative.
 fn jacobian(n: usize, f: &dyn Fn(&[f64]) -> Vec<f64>, x: &[f64]) -> DMatrix<f64> {
     let mut jac = DMatrix::<f64>::zeros(n, x.len());
     for k in 0..x.len() {
-        let h = 1e-6 * x[k].abs().max(1e-3);
+        let h = 1e-5 * x[k].abs().max(1.0);
         let mut plus = x.to_vec();
         let mut minus = x.to_vec();
         plus[k] += h;

@@ -158,7 +158,9 @@ pub fn num(x: f64) -> String {
         let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
         trim(format!("{x:.decimals$}"))
     } else {
-        format!("{x:.3e}")
+        let text = format!("{x:.3e}");
+        let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
+        format!("{}e{exponent}", trim(mantissa.to_owned()))
     }
 }
 
@@ -385,7 +387,18 @@ pub fn write_with<A: Arm<N>, const N: usize>(
         figures.extend(s.figures);
     }
     view.figures = figures.iter().map(|f| FigureLink { stem: f.stem.clone(), title: f.title.clone() }).collect();
-    let md = view.render().map_err(|e| format!("report template: {e}"))?;
+    let rendered = view.render().map_err(|e| format!("report template: {e}"))?;
+    // Sections the study leaves out leave their blank lines behind: one blank line between blocks.
+    let mut md = String::with_capacity(rendered.len());
+    let mut blank = false;
+    for line in rendered.lines() {
+        let empty = line.trim().is_empty();
+        if !(empty && blank) {
+            md.push_str(line);
+            md.push('\n');
+        }
+        blank = empty;
+    }
 
     let io = |e: std::io::Error, p: &Path| format!("{}: {e}", p.display());
     let csv_dir = out.join("csv");
@@ -755,8 +768,11 @@ fn view<A: Arm<N>, const N: usize>(
                     row.extend((0..N).map(|j| end.map_or("–".into(), |s| num(s.e[j].abs()))));
                 }
                 let (slow, fast) = (ss.slowest(), ss.fastest());
+                // A double pole (computed torque's critically damped pair) splits under the
+                // Jacobian's round-off into a pair with an imaginary part of order sqrt(1e-10):
+                // only an imaginary part above 0.1 % of the modulus is shown.
                 let pole = |p: nalgebra::Complex<f64>| {
-                    if p.im.abs() > 1e-9 * p.norm() {
+                    if p.im.abs() > 1e-3 * p.norm() {
                         format!("{} ± {}i", num(p.re), num(p.im.abs()))
                     } else {
                         num(p.re)

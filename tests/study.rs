@@ -131,7 +131,7 @@ fn every_joint_gets_its_figures() {
     let doc: hinfgen::study::StudyFile = toml::from_str(&three).expect("a valid study");
     // r = 1e-6 would need a far smaller step on this light arm: computed torque and r = 1 suffice.
     let controllers = doc.controllers.iter().filter(|c| c.name != "hinf_designed").cloned().collect();
-    let files = hinfgen::study::StudyFile { paper_table: vec![], battery: None, controllers, ..doc };
+    let files = hinfgen::study::StudyFile { paper_table: vec![], battery: None, notes: None, controllers, ..doc };
     let study = hinfgen::study::Study::<3>::new(files, "three.toml").expect("valid for planar_3link");
     let runs = study.run::<hinfgen::arm::Planar3link>(|_| {}).expect("runs");
     let out = std::env::temp_dir().join(format!("hinfgen-three-{}", std::process::id()));
