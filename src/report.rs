@@ -887,7 +887,7 @@ fn view<A: Arm<N>, const N: usize>(
         Table { head, rows }
     });
     let saturation_intro = format!(
-        "The commanded torque is saturated at the arm file's effort limits ({} N·m). Share of the samples at the limit, per joint:",
+        "The commanded torque is saturated at the arm file's effort limits {} N·m. Share of the samples at the limit, per joint:",
         tuple(&A::EFFORT)
     );
 
