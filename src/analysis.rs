@@ -217,7 +217,7 @@ const SWEEP_PER_DECADE: usize = 40;
 pub fn frozen_gain<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Option<f64> {
     let f = frozen::<A, N>(law, q);
     let poles = f.a.complex_eigenvalues();
-    if poles.iter().any(|p| !(p.re < 0.0)) {
+    if !poles.iter().all(|p| p.re < 0.0) {
         return None;
     }
     let lo = poles.iter().map(|p| p.norm()).fold(f64::INFINITY, f64::min) * 1e-3;

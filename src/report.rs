@@ -85,12 +85,16 @@ pub struct Figure {
     pub panels: Vec<Panel>,
 }
 
-/// An extra report section (the extension point of [`write_with`]).
+/// An extra report section (the extension point of [`write_with`]): for example the Monte Carlo
+/// robustness section, with its percentile tables per controller and joint, its figure and the
+/// worst sample.
 pub struct Section {
     /// Heading.
     pub title: String,
-    /// Body, markdown.
+    /// Body, markdown, before the tables.
     pub markdown: String,
+    /// Tables after the body, rendered like the report's own.
+    pub tables: Vec<Table>,
     /// Figures the report draws into figures/ and lists with the others.
     pub figures: Vec<Figure>,
 }
@@ -355,6 +359,8 @@ pub struct SectionView {
     pub title: String,
     /// Body, markdown.
     pub markdown: String,
+    /// Tables after the body.
+    pub tables: Vec<Table>,
 }
 
 /// Write the whole report into `out`.
@@ -383,7 +389,7 @@ pub fn write_with<A: Arm<N>, const N: usize>(
     let mut figures = figures::<A, N>(study, runs);
     let mut view = view::<A, N>(study, runs, battery)?;
     for s in sections {
-        view.sections.push(SectionView { title: s.title, markdown: s.markdown });
+        view.sections.push(SectionView { title: s.title, markdown: s.markdown, tables: s.tables });
         figures.extend(s.figures);
     }
     view.figures = figures.iter().map(|f| FigureLink { stem: f.stem.clone(), title: f.title.clone() }).collect();
@@ -665,13 +671,13 @@ fn view<A: Arm<N>, const N: usize>(
         let key = format!("{}.{}", r.controller.name, r.case.name);
         let last = r.run.samples.last().ok_or("a run without samples")?;
         let peak_u: [f64; N] = core::array::from_fn(|j| r.run.samples.iter().map(|s| s.u[j].abs()).fold(0.0, f64::max));
-        for j in 0..N {
+        for (j, peak) in peak_u.iter().enumerate() {
             put(&mut values, format!("{key}.max_e{}", j + 1), m.max_e[j]);
             put(&mut values, format!("{key}.l2_e{}", j + 1), m.l2_e[j]);
             put(&mut values, format!("{key}.norm{}", j + 1), r.discrete_norm[j]);
             put(&mut values, format!("{key}.e_end{}", j + 1), last.e[j].abs());
             put(&mut values, format!("{key}.peak_tau{}", j + 1), m.peak_tau[j]);
-            put(&mut values, format!("{key}.peak_u{}", j + 1), peak_u[j]);
+            put(&mut values, format!("{key}.peak_u{}", j + 1), *peak);
         }
         let ratio = (m.w_l2 > 0.0).then(|| m.attenuation());
         if let Some(x) = ratio {
@@ -828,18 +834,18 @@ fn view<A: Arm<N>, const N: usize>(
     let mut head = vec!["joint".to_owned()];
     head.extend(["F_c [N m]", "σ₀ [N m/rad]", "F_c/σ₀ [rad]", "stroke of q_ref [rad]"].map(str::to_owned));
     let mut friction_parameters = Table { head, rows: Vec::new() };
-    for j in 0..N {
+    for (j, length) in stroke.iter().enumerate() {
         friction_parameters.rows.push(vec![
             format!("{}", j + 1),
             num(fr.fc[j]),
             num(fr.sigma0[j]),
             num(fr.fc[j] / fr.sigma0[j]),
-            num(stroke[j]),
+            num(*length),
         ]);
         put(&mut values, format!("friction.fc{}", j + 1), fr.fc[j]);
         put(&mut values, format!("friction.sigma0{}", j + 1), fr.sigma0[j]);
         put(&mut values, format!("friction.fc_over_sigma0{}", j + 1), fr.fc[j] / fr.sigma0[j]);
-        put(&mut values, format!("stroke{}", j + 1), stroke[j]);
+        put(&mut values, format!("stroke{}", j + 1), *length);
     }
     let friction_runs: Vec<&RunResult<N>> = runs.iter().filter(|r| r.case.friction != FrictionModel::None).collect();
     let friction = (!friction_runs.is_empty()).then(|| {

@@ -253,15 +253,9 @@ fn steady_state_matches_a_long_simulation() {
         };
         let run = sim::simulate::<Paper, 2>(&s).expect("run");
         let end = run.samples.last().unwrap().e;
-        for j in 0..2 {
-            let rel = (end[j] - ss.e[j]).abs() / ss.e[j].abs();
-            assert!(
-                rel < STEADY_RTOL,
-                "{law:?} joint {}: simulated {:e}, analytic {:e} ({rel:e})",
-                j + 1,
-                end[j],
-                ss.e[j]
-            );
+        for (j, (got, want)) in end.iter().zip(&ss.e).enumerate() {
+            let rel = (got - want).abs() / want.abs();
+            assert!(rel < STEADY_RTOL, "{law:?} joint {}: simulated {:e}, analytic {:e} ({rel:e})", j + 1, got, want);
         }
     }
 }
@@ -361,4 +355,44 @@ fn the_auxiliary_ratio_scales_with_one_over_r() {
     assert!(ratio > 1.0 && ratio < 100.0, "{ratio}");
     let ctc = runs.iter().find(|r| r.controller.name == "ctc" && r.case.name == "td").unwrap();
     assert_eq!(analysis::auxiliary_ratio::<Paper, 2>(&ctc.run.samples, &s.trajectory), Some(0.0));
+}
+
+/// The extension point: an extra section's markdown, tables and figures land in the report,
+/// after the certificate section.
+#[test]
+fn extra_sections_are_rendered_with_their_tables_and_figures() {
+    let mut f = small_paper_study().file;
+    f.battery = None;
+    f.cases.retain(|c| c.name == "td");
+    let s = Study::new(f, "small.toml").expect("valid");
+    let runs = s.run::<Paper>(|_| {}).unwrap();
+    let section = report::Section {
+        title: "Robustness".into(),
+        markdown: "Samples: 3.".into(),
+        tables: vec![report::Table {
+            head: vec!["controller".into(), "p50".into()],
+            rows: vec![vec!["ctc".into(), "1e-3".into()]],
+        }],
+        figures: vec![report::Figure {
+            stem: "robustness".into(),
+            title: "Spread of max |e|".into(),
+            columns: 1,
+            panels: vec![report::Panel {
+                title: "joint 1".into(),
+                x: "sample".into(),
+                y: "max |e1| [rad]".into(),
+                series: vec![report::Series::line("ctc", vec![(0.0, 1e-3), (1.0, 2e-3), (2.0, 1.5e-3)])],
+            }],
+        }],
+    };
+    let out = out_dir("sections");
+    report::write_with::<Paper, 2>(&s, &runs, &[], vec![section], &out).expect("report");
+    let text = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let at = |needle: &str| text.find(needle).unwrap_or_else(|| panic!("no {needle:?} in\n{text}"));
+    assert!(at("## The certificate against the simulation") < at("## Robustness"));
+    assert!(at("## Robustness") < at("Samples: 3.") && at("Samples: 3.") < at("| controller | p50 |"));
+    assert!(at("| ctc | 1e-3 |") < at("## Figures"));
+    assert!(text.contains("- [robustness](figures/robustness.svg)"));
+    assert!(out.join("figures/robustness.svg").exists() && out.join("figures/robustness.png").exists());
+    std::fs::remove_dir_all(&out).unwrap();
 }
