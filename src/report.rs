@@ -433,7 +433,13 @@ pub fn write_with<A: Arm<N>, const N: usize>(
 fn figures<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -> Vec<Figure> {
     let mut figs = Vec::new();
     // The trajectory under the first case with a disturbance, where the controllers differ.
-    let shown = study.file.cases.iter().find(|c| c.td || c.friction != FrictionModel::None).unwrap_or(&runs[0].case);
+    let shown = study
+        .file
+        .cases
+        .iter()
+        .filter(|c| runs.iter().any(|r| r.case.name == c.name))
+        .find(|c| c.td || c.friction != FrictionModel::None)
+        .unwrap_or(&runs[0].case);
     let shown_runs: Vec<&RunResult<N>> = runs.iter().filter(|r| r.case.name == shown.name).collect();
     for j in 0..N {
         let mut series = vec![Series {
