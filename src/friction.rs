@@ -3,6 +3,35 @@
 //! Each joint's friction torque adds to the disturbance w of the plant
 //! `M q̈ + C q̇ + G + w = τ`. Dahl and LuGre carry one internal state per joint.
 
+use serde::Deserialize;
+
+/// A friction model by name: a `[[cases]]` entry's `friction`, and the CLI's `--friction`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum FrictionModel {
+    /// No friction.
+    None,
+    /// Coulomb plus viscous.
+    Coulomb,
+    /// Dahl.
+    Dahl,
+    /// LuGre.
+    Lugre,
+}
+
+impl FrictionModel {
+    /// The name as study files spell it.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            FrictionModel::None => "none",
+            FrictionModel::Coulomb => "coulomb",
+            FrictionModel::Dahl => "dahl",
+            FrictionModel::Lugre => "lugre",
+        }
+    }
+}
+
 /// The friction of one joint.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Friction {
@@ -83,3 +112,41 @@ impl Friction {
         }
     }
 }
+
+/// One joint's friction parameters (paper section 4), from which each model takes its own.
+#[derive(Debug, Clone, Copy)]
+pub struct JointFriction {
+    /// Dahl/LuGre bristle stiffness.
+    pub sigma0: f64,
+    /// Viscous coefficient [N m s/rad].
+    pub sigma1: f64,
+    /// LuGre bristle damping.
+    pub sigma2: f64,
+    /// Coulomb level [N m].
+    pub fc: f64,
+    /// Stiction level [N m].
+    pub fs: f64,
+    /// Stribeck velocity [rad/s].
+    pub vs: f64,
+}
+
+impl JointFriction {
+    /// The friction of this joint under `model`.
+    #[must_use]
+    pub fn model(&self, model: FrictionModel) -> Friction {
+        let p = self;
+        match model {
+            FrictionModel::None => Friction::None,
+            FrictionModel::Coulomb => Friction::CoulombViscous { fc: p.fc, fv: p.sigma1 },
+            FrictionModel::Dahl => Friction::Dahl { sigma0: p.sigma0, fc: p.fc, sigma1: p.sigma1 },
+            FrictionModel::Lugre => {
+                Friction::LuGre { sigma0: p.sigma0, sigma1: p.sigma1, sigma2: p.sigma2, fc: p.fc, fs: p.fs, vs: p.vs }
+            }
+        }
+    }
+}
+
+/// The friction of runs without a study file on an arm without URDF friction: the values of the
+/// paper's joint 1 (section 4) on every joint.
+pub const GENERIC_FRICTION: JointFriction =
+    JointFriction { sigma0: 1.0, sigma1: 1.0, sigma2: 1.0, fc: 5.0, fs: 1.0, vs: 0.01 };

@@ -4,11 +4,13 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use hinfgen::Arm;
 use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
 use hinfgen::disturbance::{Series, Signal};
+use hinfgen::plant::{FRICTION_NAMES, FieldError, LinkValue, PayloadFile, Plant, PlantFile};
+use hinfgen::robustness::{self, Uncertainty};
 use hinfgen::sim::{self, Integrator, Law, Scenario};
 use hinfgen::study::{self, FrictionModel, IntegratorKind, LawKind, Study};
+use hinfgen::{Arm, ParamSet};
 
 /// `println!` that ends the program quietly when stdout is closed (`hinfgen run ... | head`),
 /// instead of panicking on the broken pipe.
@@ -52,6 +54,12 @@ enum Command {
         /// Skip the empirical H∞ battery.
         #[arg(long)]
         no_battery: bool,
+        /// Skip the Monte Carlo sweep of the study's `[uncertainty]` table.
+        #[arg(long)]
+        no_uncertainty: bool,
+        /// Run the `[uncertainty]` sweep with this many samples instead of the file's.
+        #[arg(long)]
+        samples: Option<usize>,
     },
     /// Simulate one run and print its metrics.
     Run(RunArgs),
@@ -98,6 +106,30 @@ struct RunArgs {
     /// Sample the controller at this period [s] with zero-order hold (default: continuous).
     #[arg(long, allow_negative_numbers = true)]
     control_period: Option<f64>,
+    /// Scale a plant parameter per link, NAME=f1,f2,... (dimensionless factors; repeatable): the
+    /// simulated arm differs from the controller's model. NAME is one of the arm's parameters
+    /// (`hinfgen run --arm A --plant-scale x=1` lists them).
+    #[arg(long, value_name = "NAME=F1,F2,...", allow_hyphen_values = true)]
+    plant_scale: Vec<String>,
+    /// Set a plant parameter on every link, NAME=v1,v2,... in the parameter's unit (mass [kg],
+    /// length and com [m], inertia [kg m²]); vector parameters list every link's block in turn
+    /// (repeatable).
+    #[arg(long, value_name = "NAME=V1,V2,...", allow_hyphen_values = true)]
+    plant_set: Vec<String>,
+    /// A payload on the last link, unknown to the controller [kg].
+    #[arg(long, allow_negative_numbers = true)]
+    payload_mass: Option<f64>,
+    /// The payload's centre of mass in the last joint's frame, x,y,z [m] (planar arms: x along
+    /// the last link from its joint, y = z = 0; default: [0, 0, 0]).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    payload_com: Option<Vec<f64>>,
+    /// The payload's inertia about its centre of mass, xx,yy,zz,xy,xz,yz [kg m²] (default: 0).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    payload_inertia: Option<Vec<f64>>,
+    /// A plant friction parameter per joint, NAME=v1,v2,... replacing the study's (repeatable):
+    /// sigma0 [N m/rad], sigma1 [N m s/rad], sigma2 [N m s/rad], fc [N m], fs [N m], vs [rad/s].
+    #[arg(long, value_name = "NAME=V1,V2,...", allow_hyphen_values = true)]
+    plant_friction: Vec<String>,
     /// Write the time series here.
     #[arg(long)]
     csv: Option<PathBuf>,
@@ -143,6 +175,8 @@ struct StudyJob {
     path: String,
     out: PathBuf,
     battery: bool,
+    uncertainty: bool,
+    samples: Option<usize>,
 }
 
 impl ArmVisitor for StudyJob {
@@ -168,7 +202,56 @@ impl ArmVisitor for StudyJob {
             }
             _ => Vec::new(),
         };
+        let sweep = match (&s.file.uncertainty, self.uncertainty) {
+            (Some(u), true) => {
+                let mut u = u.clone();
+                if let Some(n) = self.samples {
+                    u.samples = n;
+                }
+                let plan = Uncertainty::<N>::new::<A>(&s, &u).map_err(|e| e.to_string())?;
+                let plant = s.plant::<A>().map_err(|e| e.to_string())?;
+                let bar = indicatif::ProgressBar::new(u.samples as u64);
+                bar.set_style(
+                    indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} plants, {per_sec}, eta {eta}")
+                        .map_err(|e| e.to_string())?,
+                );
+                let t0 = std::time::Instant::now();
+                let sweep = plan.run::<A>(&s, &plant, &|| bar.inc(1));
+                bar.finish_and_clear();
+                eprintln!(
+                    "swept {} plants x {} runs in {:.1} s on {} threads",
+                    u.samples,
+                    sweep.runs.len(),
+                    t0.elapsed().as_secs_f64(),
+                    rayon::current_num_threads()
+                );
+                Some(sweep)
+            }
+            _ => None,
+        };
         hinfgen::report::write::<A, N>(&s, &runs, &battery, &self.out)?;
+        if let Some(sweep) = &sweep {
+            let (md, figs) = robustness::report_section(sweep, &s, &self.out.join("figures"))?;
+            let p = self.out.join("report.md");
+            let mut text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+            text.push_str(&md);
+            for fig in figs {
+                text.push_str(&format!("- [{fig}](figures/{fig}.svg) ([PNG](figures/{fig}.png))\n"));
+            }
+            std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+            for r in &sweep.runs {
+                let sum = r.summary();
+                let p95: Vec<String> = sum.max_e.iter().map(|v| format!("{:.3e}", v[2])).collect();
+                say!(
+                    "{:>14} {:>18}: p95 max|e| [{}], failed {:.1} %, saturated {:.1} %",
+                    r.controller.name,
+                    r.case.name,
+                    p95.join(", "),
+                    100.0 * sum.failed,
+                    100.0 * sum.saturated
+                );
+            }
+        }
         for r in &runs {
             say!("{:>14} {:>18}: {}", r.controller.name, r.case.name, study::rounded(&r.run.metrics, 4));
         }
@@ -212,10 +295,18 @@ impl ArmVisitor for RunJob {
             Some(s) => (s.trajectory.clone(), s.td),
             None => (Trajectory::Cubic { q0: [0.0; N], qf: [0.5; N], tf: 1.0 }, [0.0; N]),
         };
-        let friction = match &st {
-            Some(s) => s.friction_model(a.friction),
-            None => study::default_friction::<A, N>(a.friction),
+        if let Some(s) = &st {
+            s.plant::<A>().map_err(|e| e.to_string())?;
+        }
+        let plant_file = plant_flags::<A::Params, N>(&a, st.as_ref().and_then(|s| s.file.plant.clone()))?;
+        let plant = Plant::new(&plant_file, A::NOMINAL, N).map_err(|e| flag_error(&e))?;
+        let params = plant.realise(&mut |_, _| 1.0, [1.0, 1.0]).map_err(|e| flag_error(&e))?;
+        let mut joints = match &st {
+            Some(s) => s.joints(),
+            None => study::default_joints::<A, N>(a.friction),
         };
+        plant.friction.apply(&mut joints);
+        let friction = joints.map(|j| j.model(a.friction));
         let td = match (&a.td, &a.disturbance_csv) {
             (Some(v), _) => vector::<N>("td", v)?,
             (None, Some(_)) => [0.0; N],
@@ -262,7 +353,7 @@ impl ArmVisitor for RunJob {
             law,
             friction,
             disturbances,
-            plant: A::NOMINAL,
+            plant: params,
             effort: A::EFFORT,
             initial_error: [0.0; N],
             horizon: a.horizon,
@@ -285,9 +376,10 @@ impl ArmVisitor for RunJob {
         };
         say!("arm {} ({N} joints), law {law_text}, certified γ* = {gamma:.6e} (nominal plant)", A::NAME);
         say!(
-            "study {source}; T_d = {td:?} N m{}; friction {}; plant nominal; {} at {:e} s for {} s; controller {sampling}",
+            "study {source}; T_d = {td:?} N m{}; friction {}; plant: {}; {} at {:e} s for {} s; controller {sampling}",
             a.disturbance_csv.as_ref().map(|p| format!(" + {}", p.display())).unwrap_or_default(),
             a.friction.name(),
+            plant_file.describe(),
             a.integrator,
             a.step,
             a.horizon
@@ -326,6 +418,93 @@ impl ArmVisitor for RunJob {
         }
         Ok(())
     }
+}
+
+/// `NAME=v1,v2,...` of a plant flag.
+fn assignment(flag: &str, text: &str) -> Result<(String, Vec<f64>), String> {
+    let (name, values) =
+        text.split_once('=').ok_or_else(|| format!("--{flag}: expected NAME=V1,V2,..., got {text:?}"))?;
+    let name = name.trim();
+    let v = values
+        .split(',')
+        .map(|x| x.trim().parse::<f64>().map_err(|_| format!("--{flag} {name}: {x:?} is not a number")))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((name.to_owned(), v))
+}
+
+/// The plant of `hinfgen run`: the study's `[plant]` table (`base`), with the plant flags
+/// replacing its entries.
+fn plant_flags<P: ParamSet, const N: usize>(a: &RunArgs, base: Option<PlantFile>) -> Result<PlantFile, String> {
+    let mut file = base.unwrap_or_default();
+    for text in &a.plant_scale {
+        let (name, v) = assignment("plant-scale", text)?;
+        file.scale.insert(name, v);
+    }
+    for text in &a.plant_set {
+        let (name, v) = assignment("plant-set", text)?;
+        let Some(k) = P::NAMES.iter().position(|n| *n == name) else {
+            return Err(format!("--plant-set {name}: unknown parameter; this arm has {}", P::NAMES.join(", ")));
+        };
+        let size = P::SIZES[k];
+        if v.len() != N * size {
+            return Err(format!(
+                "--plant-set {name}: needs {} values ({size} per link, {N} links), got {}",
+                N * size,
+                v.len()
+            ));
+        }
+        let links = v
+            .chunks(size)
+            .map(|c| if size == 1 { LinkValue::Scalar(c[0]) } else { LinkValue::Vector(c.to_vec()) })
+            .collect();
+        file.set.insert(name, links);
+    }
+    match (a.payload_mass, &a.payload_com, &a.payload_inertia) {
+        (Some(mass), com, inertia) => {
+            file.payload =
+                Some(PayloadFile { mass, com: com.clone().unwrap_or_else(|| vec![0.0; 3]), inertia: inertia.clone() });
+        }
+        (None, Some(_), _) => return Err("--payload-com: needs --payload-mass".to_owned()),
+        (None, _, Some(_)) => return Err("--payload-inertia: needs --payload-mass".to_owned()),
+        (None, None, None) => {}
+    }
+    if !a.plant_friction.is_empty() {
+        let mut f = file.friction.take().unwrap_or_default();
+        for text in &a.plant_friction {
+            let (name, v) = assignment("plant-friction", text)?;
+            let slot = match name.as_str() {
+                "sigma0" => &mut f.sigma0,
+                "sigma1" => &mut f.sigma1,
+                "sigma2" => &mut f.sigma2,
+                "fc" => &mut f.fc,
+                "fs" => &mut f.fs,
+                "vs" => &mut f.vs,
+                _ => {
+                    return Err(format!(
+                        "--plant-friction {name}: unknown parameter; the friction parameters are {}",
+                        FRICTION_NAMES.join(", ")
+                    ));
+                }
+            };
+            *slot = Some(v);
+        }
+        file.friction = Some(f);
+    }
+    Ok(file)
+}
+
+/// A plant error, named by the flag that set the field.
+fn flag_error(e: &FieldError) -> String {
+    let (table, rest) = e.field.split_once('.').unwrap_or((e.field.as_str(), ""));
+    let flag = match table {
+        "scale" => format!("--plant-scale {rest}"),
+        "set" => format!("--plant-set {rest}"),
+        "friction" => format!("--plant-friction {rest}"),
+        "payload" if rest.is_empty() => "--payload-mass".to_owned(),
+        "payload" => format!("--payload-{rest}"),
+        _ => e.field.clone(),
+    };
+    format!("{flag}: {}", e.message)
 }
 
 struct EvalJob(EvalArgs);
@@ -371,13 +550,23 @@ fn unknown_arm(name: &str) -> String {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Study { file, out, no_battery } => study::load(&file).map_err(|e| e.to_string()).and_then(|f| {
-            let arm = f.arm.clone();
-            let path = file.display().to_string();
-            with_arm(&arm, StudyJob { file: f, path: path.clone(), out, battery: !no_battery }).unwrap_or_else(|| {
-                Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", arm_names().join(", ")))
+        Command::Study { file, out, no_battery, no_uncertainty, samples } => {
+            study::load(&file).map_err(|e| e.to_string()).and_then(|f| {
+                let arm = f.arm.clone();
+                let path = file.display().to_string();
+                let job = StudyJob {
+                    file: f,
+                    path: path.clone(),
+                    out,
+                    battery: !no_battery,
+                    uncertainty: !no_uncertainty,
+                    samples,
+                };
+                with_arm(&arm, job).unwrap_or_else(|| {
+                    Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", arm_names().join(", ")))
+                })
             })
-        }),
+        }
         Command::Run(args) => {
             let arm = args.arm.clone();
             with_arm(&arm, RunJob(args)).unwrap_or_else(|| Err(unknown_arm(&arm)))

@@ -4,9 +4,12 @@ use std::path::Path;
 
 use serde::Deserialize;
 
-use crate::arm::{Arm, ParamSet};
+use crate::arm::Arm;
 use crate::disturbance::{RandomSignal, Signal};
 use crate::friction::Friction;
+pub use crate::friction::{FrictionModel, GENERIC_FRICTION, JointFriction};
+use crate::plant::Plant;
+pub use crate::plant::PlantFile;
 use crate::sim::{self, Integrator, Law, Metrics, Run, Scenario};
 use crate::trajectory::Trajectory;
 
@@ -90,16 +93,8 @@ pub struct StudyFile {
     pub battery: Option<BatteryFile>,
     /// The simulated plant, when it differs from the controller's model; `None`: the model.
     pub plant: Option<PlantFile>,
-}
-
-/// A study file's `[plant]` table: the simulated arm differs from the controller's model by
-/// per-link factors on named parameters (each link's block scaled as a whole: a mass, a
-/// centre-of-mass vector, an inertia tensor, a length).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PlantFile {
-    /// Parameter name (`mass`, `com`, `inertia`, `length` for planar arms) -> one factor per link.
-    pub scale: std::collections::BTreeMap<String, Vec<f64>>,
+    /// A Monte Carlo sweep over an uncertain plant; `None` skips it.
+    pub uncertainty: Option<crate::robustness::UncertaintyFile>,
 }
 
 /// The study file's `integrator`, and the CLI's `--integrator`.
@@ -141,33 +136,6 @@ impl LawKind {
         match self {
             LawKind::Ctc => Law::ComputedTorque,
             LawKind::Hinf => Law::Hinf { r: r.unwrap_or(designed_r) },
-        }
-    }
-}
-
-/// A friction model by name: a `[[cases]]` entry's `friction`, and the CLI's `--friction`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, clap::ValueEnum)]
-#[serde(rename_all = "snake_case")]
-pub enum FrictionModel {
-    /// No friction.
-    None,
-    /// Coulomb plus viscous.
-    Coulomb,
-    /// Dahl.
-    Dahl,
-    /// LuGre.
-    Lugre,
-}
-
-impl FrictionModel {
-    /// The name as study files spell it.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            FrictionModel::None => "none",
-            FrictionModel::Coulomb => "coulomb",
-            FrictionModel::Dahl => "dahl",
-            FrictionModel::Lugre => "lugre",
         }
     }
 }
@@ -485,20 +453,29 @@ impl<const N: usize> Study<N> {
         Ok(Study { path: path.to_owned(), trajectory, td, friction, integrator, file })
     }
 
+    /// Every joint's friction parameters, as the study's `[friction]` table gives them.
+    pub fn joints(&self) -> [JointFriction; N] {
+        let f = &self.friction;
+        core::array::from_fn(|i| JointFriction {
+            sigma0: f.sigma0[i],
+            sigma1: f.sigma1[i],
+            sigma2: f.sigma2[i],
+            fc: f.fc[i],
+            fs: f.fs[i],
+            vs: f.vs[i],
+        })
+    }
+
     /// The friction of every joint for a model, with this study's parameters.
     pub fn friction_model(&self, model: FrictionModel) -> [Friction; N] {
-        let f = &self.friction;
-        core::array::from_fn(|i| {
-            JointFriction {
-                sigma0: f.sigma0[i],
-                sigma1: f.sigma1[i],
-                sigma2: f.sigma2[i],
-                fc: f.fc[i],
-                fs: f.fs[i],
-                vs: f.vs[i],
-            }
-            .model(model)
-        })
+        self.joints().map(|j| j.model(model))
+    }
+
+    /// The plant's joint friction parameters: the study's, with `[plant.friction]` replacing them.
+    pub fn plant_joints<P>(&self, plant: &Plant<P>) -> [JointFriction; N] {
+        let mut joints = self.joints();
+        plant.friction.apply(&mut joints);
+        joints
     }
 
     /// The control law of a controller entry for arm `A`.
@@ -506,47 +483,36 @@ impl<const N: usize> Study<N> {
         c.law.law(c.r, A::R)
     }
 
-    /// The simulated plant: the arm's nominal parameters with the `[plant]` factors applied.
-    /// Errors name the field: an unknown parameter, a wrong length, a factor that is not > 0.
-    pub fn plant<A: Arm<N>>(&self) -> Result<A::Params, StudyError> {
-        let Some(plant) = &self.file.plant else { return Ok(A::NOMINAL) };
-        let names = <A::Params as ParamSet>::NAMES;
-        let mut factors = vec![[1.0; N]; names.len()];
-        for (name, v) in &plant.scale {
-            let field = format!("plant.scale.{name}");
-            let Some(k) = names.iter().position(|n| n == name) else {
-                return Err(self.field(&field, format!("unknown parameter; arm {} has {}", A::NAME, names.join(", "))));
-            };
-            if v.len() != N {
-                return Err(self.field(&field, format!("must have {N} factors (one per link), got {}", v.len())));
-            }
-            if v.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
-                return Err(self.field(&field, "factors must be finite and > 0"));
-            }
-            factors[k] = core::array::from_fn(|i| v[i]);
-        }
-        Ok(A::NOMINAL.scaled(&mut |k, i| factors[k][i]))
+    /// The simulated plant of the `[plant]` table (the model without one). Errors name the
+    /// field, e.g. `plant.scale.mass`.
+    pub fn plant<A: Arm<N>>(&self) -> Result<Plant<A::Params>, StudyError> {
+        let file = self.file.plant.clone().unwrap_or_default();
+        Plant::new(&file, A::NOMINAL, N).map_err(|e| self.field(&format!("plant.{}", e.field), e.message))
     }
 
-    /// How the simulated plant differs from the model, for reports: "nominal" or the factors.
+    /// How the simulated plant differs from the model, for reports.
     pub fn plant_text(&self) -> String {
         match &self.file.plant {
             None => "the plant has the controller's model".to_owned(),
-            Some(p) => format!(
-                "the simulated plant differs from the controller's model: {}",
-                p.scale.iter().map(|(k, v)| format!("{k} × {v:?}")).collect::<Vec<_>>().join(", ")
-            ),
+            Some(f) => format!("the simulated plant differs from the controller's model: {}", f.describe()),
         }
     }
 
-    /// The scenario of one run, on `plant` (see [`Study::plant`]).
-    pub fn scenario<A: Arm<N>>(&self, c: &ControllerFile, case: &CaseFile, plant: A::Params) -> Scenario<A::Params, N> {
+    /// The scenario of one run, on a plant with parameters `params` and joint friction `joints`
+    /// (see [`Study::plant`] and [`Study::plant_joints`]).
+    pub fn scenario<A: Arm<N>>(
+        &self,
+        c: &ControllerFile,
+        case: &CaseFile,
+        params: A::Params,
+        joints: &[JointFriction; N],
+    ) -> Scenario<A::Params, N> {
         Scenario {
             trajectory: self.trajectory.clone(),
             law: self.law::<A>(c),
-            friction: self.friction_model(case.friction),
+            friction: joints.map(|j| j.model(case.friction)),
             disturbances: if case.td { vec![Signal::Constant { value: self.td }] } else { vec![] },
-            plant,
+            plant: params,
             effort: A::EFFORT,
             initial_error: [0.0; N],
             horizon: self.file.horizon,
@@ -562,15 +528,16 @@ impl<const N: usize> Study<N> {
             return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
         }
         let plant = self.plant::<A>()?;
+        let params = plant
+            .realise(&mut |_, _| 1.0, [1.0, 1.0])
+            .map_err(|e| self.field(&format!("plant.{}", e.field), e.message))?;
+        let joints = self.plant_joints(&plant);
         let mut out = Vec::new();
         for c in &self.file.controllers {
             for case in &self.file.cases {
                 let name = format!("{}/{}", c.name, case.name);
-                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case, plant)).map_err(|e| StudyError::Run {
-                    path: self.path.clone(),
-                    run: name.clone(),
-                    source: Box::new(e),
-                })?;
+                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case, params, &joints))
+                    .map_err(|e| StudyError::Run { path: self.path.clone(), run: name.clone(), source: Box::new(e) })?;
                 let every = (self.file.norm_sampling / self.file.step).round() as usize;
                 let discrete_norm = discrete_norm(&run, every);
                 out.push(RunResult { controller: c.clone(), case: case.clone(), run, discrete_norm });
@@ -636,54 +603,20 @@ pub fn battery<A: Arm<N>, const N: usize>(
 /// any; otherwise, and for the Dahl and LuGre models, which need parameters a URDF does not
 /// carry, every joint gets [`GENERIC_FRICTION`].
 pub fn default_friction<A: Arm<N>, const N: usize>(model: FrictionModel) -> [Friction; N] {
+    default_joints::<A, N>(model).map(|j| j.model(model))
+}
+
+/// The joint friction parameters of [`default_friction`].
+pub fn default_joints<A: Arm<N>, const N: usize>(model: FrictionModel) -> [JointFriction; N] {
     let from_urdf = model == FrictionModel::Coulomb && A::FRICTION.iter().chain(&A::DAMPING).any(|x| *x > 0.0);
     core::array::from_fn(|i| {
-        let joint = if from_urdf {
+        if from_urdf {
             JointFriction { fc: A::FRICTION[i], sigma1: A::DAMPING[i], ..GENERIC_FRICTION }
         } else {
             GENERIC_FRICTION
-        };
-        joint.model(model)
+        }
     })
 }
-
-/// One joint's friction parameters (paper section 4), from which each model takes its own.
-#[derive(Debug, Clone, Copy)]
-pub struct JointFriction {
-    /// Dahl/LuGre bristle stiffness.
-    pub sigma0: f64,
-    /// Viscous coefficient [N m s/rad].
-    pub sigma1: f64,
-    /// LuGre bristle damping.
-    pub sigma2: f64,
-    /// Coulomb level [N m].
-    pub fc: f64,
-    /// Stiction level [N m].
-    pub fs: f64,
-    /// Stribeck velocity [rad/s].
-    pub vs: f64,
-}
-
-impl JointFriction {
-    /// The friction of this joint under `model`.
-    #[must_use]
-    pub fn model(&self, model: FrictionModel) -> Friction {
-        let p = self;
-        match model {
-            FrictionModel::None => Friction::None,
-            FrictionModel::Coulomb => Friction::CoulombViscous { fc: p.fc, fv: p.sigma1 },
-            FrictionModel::Dahl => Friction::Dahl { sigma0: p.sigma0, fc: p.fc, sigma1: p.sigma1 },
-            FrictionModel::Lugre => {
-                Friction::LuGre { sigma0: p.sigma0, sigma1: p.sigma1, sigma2: p.sigma2, fc: p.fc, fs: p.fs, vs: p.vs }
-            }
-        }
-    }
-}
-
-/// The friction of runs without a study file on an arm without URDF friction: the values of the
-/// paper's joint 1 (section 4) on every joint.
-pub const GENERIC_FRICTION: JointFriction =
-    JointFriction { sigma0: 1.0, sigma1: 1.0, sigma2: 1.0, fc: 5.0, fs: 1.0, vs: 0.01 };
 
 /// One battery result.
 #[derive(Debug, Clone)]

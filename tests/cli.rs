@@ -223,3 +223,83 @@ fn a_divergence_under_a_csv_disturbance_names_the_csv() {
     assert!(!ok);
     assert!(err.contains(&format!("(the disturbance includes {})", w.display())), "{err}");
 }
+
+#[test]
+fn run_simulates_a_plant_apart_from_the_model() {
+    let args = ["run", "--arm", "paper_2link", "--controller", "ctc", "--td", "0,0", "--horizon", "1"];
+    let max_e = |out: &str| -> f64 {
+        let line = out.lines().find(|l| l.contains("max|e| [")).expect("metrics line");
+        let inner = &line[line.find("max|e| [").unwrap() + 8..];
+        inner[..inner.find(']').unwrap()].split(", ").map(|x| x.parse::<f64>().unwrap()).fold(0.0, f64::max)
+    };
+    let (ok, nominal, err) = hinfgen(&args);
+    assert!(ok, "{err}");
+    assert!(nominal.contains("plant: the controller's model"), "{nominal}");
+    let (ok, heavy, err) = hinfgen(&[&args[..], &["--plant-scale", "mass=1,1.2"]].concat());
+    assert!(ok, "{err}");
+    assert!(heavy.contains("plant: mass × [1.0, 1.2]"), "{heavy}");
+    let (ok, payload, err) = hinfgen(&[&args[..], &["--payload-mass", "2", "--payload-com", "4,0,0"]].concat());
+    assert!(ok, "{err}");
+    assert!(payload.contains("a 2 kg payload at [4.0, 0.0, 0.0] m on the last link"), "{payload}");
+    // Computed torque tracks its own model exactly; a heavier plant leaves an error.
+    assert!(max_e(&nominal) < 1e-10, "{nominal}");
+    assert!(max_e(&heavy) > 1e-4 && max_e(&payload) > 1e-4, "{heavy}\n{payload}");
+}
+
+#[test]
+fn plant_flag_errors_name_the_flag() {
+    let base = ["run", "--arm", "paper_2link", "--horizon", "0.1"];
+    for (extra, want) in [
+        (
+            &["--plant-scale", "thickness=1,1"][..],
+            "--plant-scale thickness: unknown parameter; this arm has mass, length, com, inertia",
+        ),
+        (&["--plant-scale", "mass"][..], "--plant-scale: expected NAME=V1,V2,..., got \"mass\""),
+        (&["--plant-scale", "mass=1,x"][..], "--plant-scale mass: \"x\" is not a number"),
+        (&["--plant-scale", "mass=1,-1"][..], "--plant-scale mass: factors must be finite and > 0"),
+        (&["--plant-set", "mass=1"][..], "--plant-set mass: needs 2 values (1 per link, 2 links), got 1"),
+        (&["--plant-set", "mass=1,-1"][..], "--plant-set mass[1]: a mass must be > 0 [kg]"),
+        (&["--payload-com", "1,0,0"][..], "--payload-com: needs --payload-mass"),
+        (
+            &["--payload-mass", "1", "--payload-com", "1,1,0"][..],
+            "--payload-com: a planar arm's payload must lie along",
+        ),
+        (&["--payload-mass", "-1"][..], "--payload-mass: must be finite and > 0 [kg], got -1"),
+        (
+            &["--plant-friction", "mu=1,1"][..],
+            "--plant-friction mu: unknown parameter; the friction parameters are sigma0",
+        ),
+        (&["--plant-friction", "fc=1"][..], "--plant-friction fc: must list 2 values (one per joint), got 1"),
+    ] {
+        let (ok, _, err) = hinfgen(&[&base[..], extra].concat());
+        assert!(!ok && err.contains(want), "{extra:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+    }
+}
+
+#[test]
+fn study_with_uncertainty_reports_the_sweep() {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.toml")).unwrap();
+    let text = text.replacen("horizon = 2.0", "horizon = 0.2", 1).replacen("tf = 1.0", "tf = 0.1", 1);
+    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-sweep", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("sweep.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.join("out");
+    let (ok, stdout, err) =
+        hinfgen(&["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "8"]);
+    assert!(ok, "{err}");
+    assert!(stdout.contains("hinf_designed                 td: p95 max|e| ["), "{stdout}");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("## Robustness: Monte Carlo over an uncertain plant"), "{report}");
+    assert!(report.contains("8 samples (seed 2026)"), "{report}");
+    assert!(report.contains("### H∞ (9), r = 1e-6, T_d"), "{report}");
+    for j in [1, 2] {
+        assert!(out.join(format!("figures/robustness_max_e_joint{j}.svg")).exists());
+    }
+    let (ok, _, err) =
+        hinfgen(&["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "0"]);
+    assert!(!ok && err.contains("uncertainty.samples: must be 1 to 1000000, got 0"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

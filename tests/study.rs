@@ -160,7 +160,8 @@ fn every_joint_gets_its_figures() {
 fn plant_table_simulates_a_mismatched_arm() {
     let max_e = |scale: Option<Vec<f64>>| {
         let mut s = paper_study(1e-4);
-        s.file.plant = scale.map(|v| study::PlantFile { scale: [("mass".to_owned(), v)].into_iter().collect() });
+        s.file.plant = scale
+            .map(|v| study::PlantFile { scale: [("mass".to_owned(), v)].into_iter().collect(), ..Default::default() });
         s.file.cases.retain(|c| c.name == "nominal");
         s.file.controllers.retain(|c| c.name == "ctc");
         let runs = s.run::<Paper>(|_| {}).expect("runs");
@@ -180,12 +181,13 @@ fn plant_table_errors_name_the_field() {
         (
             "thickness",
             vec![1.0, 1.0],
-            "plant.scale.thickness: unknown parameter; arm paper_2link has mass, length, com, inertia",
+            "plant.scale.thickness: unknown parameter; this arm has mass, length, com, inertia",
         ),
         ("mass", vec![1.0], "plant.scale.mass: must have 2 factors (one per link), got 1"),
         ("inertia", vec![1.0, -1.0], "plant.scale.inertia: factors must be finite and > 0"),
     ] {
-        s.file.plant = Some(study::PlantFile { scale: [(name.to_owned(), v)].into_iter().collect() });
+        s.file.plant =
+            Some(study::PlantFile { scale: [(name.to_owned(), v)].into_iter().collect(), ..Default::default() });
         let err = s.run::<Paper>(|_| {}).unwrap_err().to_string();
         assert!(err.contains(want), "{err}");
     }

@@ -23,7 +23,7 @@ pub const ARMS: &[&str] = &[{% for a in arms %}#[cfg(feature = "{{ a.module }}")
 /// The physical parameters of a plant: the runtime arguments of the `*_param` functions. Each
 /// arm model has its own struct; a simulated plant may differ from the controller's nominal
 /// model (a payload, a mass error).
-pub trait ParamSet: Copy + PartialEq + core::fmt::Debug {
+pub trait ParamSet: Copy + PartialEq + core::fmt::Debug + Send + Sync {
     /// The parameters' names, in the order `scaled` numbers them.
     const NAMES: &'static [&'static str];
     /// A copy with each link's block of each parameter (a mass, a centre-of-mass vector, an
@@ -31,6 +31,13 @@ pub trait ParamSet: Copy + PartialEq + core::fmt::Debug {
     /// whole inertia tensor by a positive factor keeps it positive definite.
     #[must_use]
     fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self;
+    /// How many numbers one link holds of each parameter, in the order of `NAMES`.
+    const SIZES: &'static [usize];
+    /// Link `link`'s block of parameter `k` (`NAMES[k]`), `SIZES[k]` numbers. Panics if `k` or
+    /// `link` is out of range.
+    fn block(&self, k: usize, link: usize) -> &[f64];
+    /// Link `link`'s block of parameter `k`, to change it. Panics if `k` or `link` is out of range.
+    fn block_mut(&mut self, k: usize, link: usize) -> &mut [f64];
     /// The sum of the link masses [kg].
     fn total_mass(&self) -> f64;
 }
@@ -53,6 +60,24 @@ impl<const N: usize> ParamSet for {{ ps.name }}<N> {
 {% else %}            x.iter_mut().for_each(|v| *v *= s);
 {% endif %}        }
 {% endfor %}        p
+    }
+
+    const SIZES: &'static [usize] = &[{% for f in ps.fields %}{{ f.size }}, {% endfor %}];
+
+    fn block(&self, k: usize, link: usize) -> &[f64] {
+        match k {
+{% for f in ps.fields %}{% if f.size == 1 %}            {{ loop.index0 }} => core::slice::from_ref(&self.{{ f.name }}[link]),
+{% else %}            {{ loop.index0 }} => &self.{{ f.name }}[link],
+{% endif %}{% endfor %}            _ => panic!("parameter index out of range"),
+        }
+    }
+
+    fn block_mut(&mut self, k: usize, link: usize) -> &mut [f64] {
+        match k {
+{% for f in ps.fields %}{% if f.size == 1 %}            {{ loop.index0 }} => core::slice::from_mut(&mut self.{{ f.name }}[link]),
+{% else %}            {{ loop.index0 }} => &mut self.{{ f.name }}[link],
+{% endif %}{% endfor %}            _ => panic!("parameter index out of range"),
+        }
     }
 
     fn total_mass(&self) -> f64 {

@@ -54,7 +54,7 @@ pub const ARMS: &[&str] = &[
 /// The physical parameters of a plant: the runtime arguments of the `*_param` functions. Each
 /// arm model has its own struct; a simulated plant may differ from the controller's nominal
 /// model (a payload, a mass error).
-pub trait ParamSet: Copy + PartialEq + core::fmt::Debug {
+pub trait ParamSet: Copy + PartialEq + core::fmt::Debug + Send + Sync {
     /// The parameters' names, in the order `scaled` numbers them.
     const NAMES: &'static [&'static str];
     /// A copy with each link's block of each parameter (a mass, a centre-of-mass vector, an
@@ -62,6 +62,13 @@ pub trait ParamSet: Copy + PartialEq + core::fmt::Debug {
     /// whole inertia tensor by a positive factor keeps it positive definite.
     #[must_use]
     fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self;
+    /// How many numbers one link holds of each parameter, in the order of `NAMES`.
+    const SIZES: &'static [usize];
+    /// Link `link`'s block of parameter `k` (`NAMES[k]`), `SIZES[k]` numbers. Panics if `k` or
+    /// `link` is out of range.
+    fn block(&self, k: usize, link: usize) -> &[f64];
+    /// Link `link`'s block of parameter `k`, to change it. Panics if `k` or `link` is out of range.
+    fn block_mut(&mut self, k: usize, link: usize) -> &mut [f64];
     /// The sum of the link masses [kg].
     fn total_mass(&self) -> f64;
 }
@@ -101,6 +108,25 @@ impl<const N: usize> ParamSet for PlanarParams<N> {
         }
         p
     }
+    const SIZES: &'static [usize] = &[1, 1, 1, 1];
+    fn block(&self, k: usize, link: usize) -> &[f64] {
+        match k {
+            0 => core::slice::from_ref(&self.mass[link]),
+            1 => core::slice::from_ref(&self.length[link]),
+            2 => core::slice::from_ref(&self.com[link]),
+            3 => core::slice::from_ref(&self.inertia[link]),
+            _ => panic!("parameter index out of range"),
+        }
+    }
+    fn block_mut(&mut self, k: usize, link: usize) -> &mut [f64] {
+        match k {
+            0 => core::slice::from_mut(&mut self.mass[link]),
+            1 => core::slice::from_mut(&mut self.length[link]),
+            2 => core::slice::from_mut(&mut self.com[link]),
+            3 => core::slice::from_mut(&mut self.inertia[link]),
+            _ => panic!("parameter index out of range"),
+        }
+    }
     fn total_mass(&self) -> f64 {
         self.mass.iter().sum()
     }
@@ -134,6 +160,23 @@ impl<const N: usize> ParamSet for SpatialParams<N> {
             x.iter_mut().for_each(|v| *v *= s);
         }
         p
+    }
+    const SIZES: &'static [usize] = &[1, 3, 6];
+    fn block(&self, k: usize, link: usize) -> &[f64] {
+        match k {
+            0 => core::slice::from_ref(&self.mass[link]),
+            1 => &self.com[link],
+            2 => &self.inertia[link],
+            _ => panic!("parameter index out of range"),
+        }
+    }
+    fn block_mut(&mut self, k: usize, link: usize) -> &mut [f64] {
+        match k {
+            0 => core::slice::from_mut(&mut self.mass[link]),
+            1 => &mut self.com[link],
+            2 => &mut self.inertia[link],
+            _ => panic!("parameter index out of range"),
+        }
     }
     fn total_mass(&self) -> f64 {
         self.mass.iter().sum()

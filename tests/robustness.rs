@@ -1,0 +1,275 @@
+//! The simulated plant apart from the controller's model (`[plant]`) and the Monte Carlo sweep
+//! over an uncertain plant (`[uncertainty]`).
+
+use std::path::Path;
+
+use hinfgen::arm::{Panda, Paper2link};
+use hinfgen::payload::{self, Payload};
+use hinfgen::plant::{FrictionParams, LinkValue, PayloadFile, Plant, PlantFile};
+use hinfgen::robustness::{
+    DistributionKind, Outcome, ParameterFile, SweepRuns, Uncertainty, UncertaintyFile, percentiles,
+};
+use hinfgen::study::{self, Study};
+use hinfgen::{Arm, ParamSet};
+
+fn study_file(name: &str) -> study::StudyFile {
+    study::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("design/studies").join(name)).expect("study file")
+}
+
+/// The robustness study, cut to `samples` samples of the T_d case over `horizon` seconds.
+fn robustness_study(samples: usize, horizon: f64) -> Study<2> {
+    let mut f = study_file("paper_robustness.toml");
+    f.horizon = horizon;
+    f.cases.retain(|c| c.name == "td");
+    if let Some(u) = &mut f.uncertainty {
+        u.samples = samples;
+    }
+    Study::new(f, "design/studies/paper_robustness.toml").expect("valid study")
+}
+
+fn uncertainty(s: &Study<2>) -> Uncertainty<2> {
+    Uncertainty::new::<Paper2link>(s, s.file.uncertainty.as_ref().unwrap()).expect("valid [uncertainty]")
+}
+
+#[test]
+fn a_planar_payload_is_a_heavier_last_link() {
+    // The paper arm's links are point masses at their tips, so a point payload at the tip of
+    // link 2 is link 2 with the masses added.
+    let file = PlantFile {
+        payload: Some(PayloadFile { mass: 2.0, com: vec![4.0, 0.0, 0.0], inertia: None }),
+        ..Default::default()
+    };
+    let plant = Plant::new(&file, Paper2link::NOMINAL, 2).unwrap();
+    let with = plant.realise(&mut |_, _| 1.0, [1.0, 1.0]).unwrap();
+    let set = PlantFile {
+        set: [("mass".to_owned(), vec![LinkValue::Scalar(10.0), LinkValue::Scalar(12.0)])].into_iter().collect(),
+        ..Default::default()
+    };
+    let heavier = Plant::new(&set, Paper2link::NOMINAL, 2).unwrap().params;
+    assert_eq!(with, heavier);
+    // Halfway along link 2 the payload moves the centre of mass and adds inertia about it.
+    let mid = Payload { mass: 10.0, com: [2.0, 0.0, 0.0], inertia: [0.0, 0.0, 0.5, 0.0, 0.0, 0.0] };
+    let p = payload::attach_to(&Paper2link::NOMINAL, 2, &mid).unwrap();
+    assert_eq!(p.mass[1], 20.0);
+    assert!((p.com[1] - 3.0).abs() < 1e-15);
+    assert!((p.inertia[1] - (0.5 + 10.0 * 1.0 + 10.0 * 1.0)).abs() < 1e-13, "{}", p.inertia[1]);
+    let off = Payload { com: [4.0, 0.1, 0.0], ..mid };
+    let (field, message) = payload::attach_to(&Paper2link::NOMINAL, 2, &off).unwrap_err();
+    assert_eq!(field, "payload.com");
+    assert!(message.contains("[x, 0, 0]"), "{message}");
+}
+
+#[test]
+fn a_spatial_payload_through_the_parameter_blocks_equals_attach() {
+    let load = Payload { mass: 1.5, com: [0.01, -0.02, 0.1], inertia: [1e-3, 2e-3, 3e-3, 1e-4, 0.0, -1e-4] };
+    let generic = payload::attach_to(&Panda::NOMINAL, 7, &load).unwrap();
+    assert_eq!(generic, payload::attach(&Panda::NOMINAL, &load));
+}
+
+#[test]
+fn set_then_scale_and_their_errors() {
+    let file = PlantFile {
+        set: [("length".to_owned(), vec![LinkValue::Scalar(3.0), LinkValue::Scalar(5.0)])].into_iter().collect(),
+        scale: [("length".to_owned(), vec![2.0, 1.0])].into_iter().collect(),
+        ..Default::default()
+    };
+    let p = Plant::new(&file, Paper2link::NOMINAL, 2).unwrap().params;
+    assert_eq!(p.length, [6.0, 5.0]);
+    let err = |file: PlantFile| {
+        let e = Plant::new(&file, Paper2link::NOMINAL, 2).unwrap_err();
+        format!("{}: {}", e.field, e.message)
+    };
+    let set = |name: &str, v: Vec<LinkValue>| PlantFile {
+        set: [(name.to_owned(), v)].into_iter().collect(),
+        ..Default::default()
+    };
+    assert_eq!(
+        err(set("mass", vec![LinkValue::Scalar(1.0), LinkValue::Scalar(-1.0)])),
+        "set.mass[1]: a mass must be > 0 [kg]"
+    );
+    assert_eq!(
+        err(set("mass", vec![LinkValue::Scalar(1.0), LinkValue::Vector(vec![1.0, 2.0])])),
+        "set.mass[1]: mass has 1 number(s) per link, got 2"
+    );
+    assert_eq!(err(set("mass", vec![LinkValue::Scalar(1.0)])), "set.mass: must list 2 values (one per link), got 1");
+    assert!(err(set("colour", vec![])).starts_with("set.colour: unknown parameter; this arm has mass, length"));
+    let payload = |mass: f64, com: Vec<f64>| PlantFile {
+        payload: Some(PayloadFile { mass, com, inertia: None }),
+        ..Default::default()
+    };
+    assert_eq!(err(payload(0.0, vec![0.0; 3])), "payload.mass: must be finite and > 0 [kg], got 0");
+    assert_eq!(err(payload(1.0, vec![0.0; 2])), "payload.com: must be 3 finite numbers [m], x, y, z");
+    let friction = PlantFile {
+        friction: Some(FrictionParams { fc: Some(vec![1.0, 0.0]), ..Default::default() }),
+        ..Default::default()
+    };
+    assert_eq!(err(friction), "friction.fc: values must be finite and > 0");
+    // A URDF arm's inertia must stay positive definite.
+    let mut bad = vec![LinkValue::Vector(vec![1.0, 1.0, 1.0, 0.0, 0.0, 0.0]); 7];
+    bad[3] = LinkValue::Vector(vec![1.0, 1.0, 1.0, 2.0, 0.0, 0.0]);
+    let e = Plant::new(&set("inertia", bad), Panda::NOMINAL, 7).unwrap_err();
+    assert_eq!((e.field.as_str(), e.message.as_str()), ("set.inertia[3]", "the inertia must be positive definite"));
+}
+
+#[test]
+fn plant_friction_replaces_the_studys_parameters() {
+    let mut f = study_file("paper.toml");
+    f.plant = Some(PlantFile {
+        friction: Some(FrictionParams { fc: Some(vec![9.0, 8.0]), ..Default::default() }),
+        ..Default::default()
+    });
+    let s = Study::<2>::new(f, "paper.toml").unwrap();
+    let plant = s.plant::<Paper2link>().unwrap();
+    let joints = s.plant_joints(&plant);
+    assert_eq!([joints[0].fc, joints[1].fc], [9.0, 8.0]);
+    assert_eq!(joints[0].sigma0, s.joints()[0].sigma0);
+    // The runs see it: more Coulomb friction, larger error.
+    let max_e = |s: &Study<2>| {
+        let runs = s.run::<Paper2link>(|_| {}).unwrap();
+        let r = runs.iter().find(|r| r.controller.name == "ctc" && r.case.name == "td_coulomb").unwrap();
+        r.run.metrics.max_e[1]
+    };
+    let plain = Study::<2>::new(study_file("paper.toml"), "paper.toml").unwrap();
+    assert!(max_e(&s) > 1.1 * max_e(&plain), "{} {}", max_e(&s), max_e(&plain));
+}
+
+#[test]
+fn draws_follow_their_distributions() {
+    let s = robustness_study(1, 0.1);
+    let mut file = s.file.uncertainty.clone().unwrap();
+    file.parameters.push(ParameterFile {
+        name: "friction.fc".into(),
+        links: vec![2],
+        distribution: DistributionKind::Normal,
+        spread: 0.1,
+    });
+    let u = Uncertainty::new::<Paper2link>(&s, &file).unwrap();
+    let count = <<Paper2link as Arm<2>>::Params as ParamSet>::NAMES.len();
+    let n = 20_000;
+    let draws: Vec<_> = (0..n).map(|k| u.draw(k, count)).collect();
+    let payload: Vec<f64> = draws.iter().map(|d| d.payload[0]).collect();
+    let mass2: Vec<f64> = draws.iter().map(|d| d.params[0][1]).collect();
+    let fc2: Vec<f64> = draws.iter().map(|d| d.friction[3][1]).collect();
+    assert!(payload.iter().all(|x| (0.5..=1.5).contains(x)));
+    assert!(mass2.iter().all(|x| (0.8..=1.2).contains(x)));
+    assert!(fc2.iter().all(|x| (0.7..=1.3).contains(x)));
+    assert!(draws.iter().all(|d| d.friction[3][0] == 1.0 && d.params[1] == [1.0, 1.0]));
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let sd = |v: &[f64]| (v.iter().map(|x| (x - mean(v)).powi(2)).sum::<f64>() / v.len() as f64).sqrt();
+    // Sampling error of the mean and standard deviation over 20 000 draws is below 1e-3 here.
+    assert!((mean(&payload) - 1.0).abs() < 5e-3 && (sd(&payload) - 0.5 / 3f64.sqrt()).abs() < 5e-3);
+    assert!((mean(&fc2) - 1.0).abs() < 3e-3 && (sd(&fc2) - 0.1).abs() < 3e-3, "{} {}", mean(&fc2), sd(&fc2));
+    // Sample k's draw depends only on the seed and k.
+    assert_eq!(u.draw(17, count), draws[17]);
+    assert_ne!(draws[17], draws[18]);
+}
+
+#[test]
+fn a_sweep_is_the_same_on_one_thread_and_on_many() {
+    let s = robustness_study(6, 0.3);
+    let u = uncertainty(&s);
+    let plant = s.plant::<Paper2link>().unwrap();
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| u.run::<Paper2link>(&s, &plant, &|| {}))
+    };
+    let (one, many) = (on(1), on(3));
+    assert_eq!(one.draws, many.draws);
+    for (a, b) in one.runs.iter().zip(&many.runs) {
+        assert_eq!(a.outcomes, b.outcomes);
+    }
+    assert_eq!(one.runs.len(), 3);
+    assert_eq!(one.runs[0].outcomes.len(), 6);
+}
+
+#[test]
+fn a_sample_at_unit_factors_is_the_study_run() {
+    // A spread of 1e-12 leaves every factor at 1 to within 1e-12: the sweep's plant and the
+    // study's runs must then agree to the same order.
+    let mut s = robustness_study(2, 0.5);
+    if let Some(u) = &mut s.file.uncertainty {
+        u.parameters.iter_mut().for_each(|p| p.spread = 1e-12);
+    }
+    let sweep = uncertainty(&s).run::<Paper2link>(&s, &s.plant::<Paper2link>().unwrap(), &|| {});
+    let runs = s.run::<Paper2link>(|_| {}).unwrap();
+    for (r, m) in sweep.runs.iter().zip(&runs) {
+        assert_eq!(r.controller.name, m.controller.name);
+        let Outcome::Finished { max_e, .. } = &r.outcomes[0] else { panic!("{:?}", r.outcomes[0]) };
+        for (j, (a, b)) in max_e.iter().zip(&m.run.metrics.max_e).enumerate() {
+            let rel = (a - b).abs() / b;
+            assert!(rel < 1e-9, "{} joint {}: {rel:e}", r.controller.name, j + 1);
+        }
+    }
+}
+
+#[test]
+fn nearest_rank_percentiles_and_the_summary() {
+    let mut v: Vec<f64> = (1..=10).rev().map(f64::from).collect();
+    assert_eq!(percentiles(&mut v, &[10.0, 50.0, 90.0, 95.0, 100.0]), vec![1.0, 5.0, 9.0, 10.0, 10.0]);
+    assert!(percentiles(&mut [], &[50.0])[0].is_nan());
+    let s = robustness_study(1, 0.1);
+    let finished = |e: f64, saturated: bool| Outcome::Finished { max_e: [e, 2.0 * e], l2_e: [e, e], saturated };
+    let runs = SweepRuns::<2> {
+        controller: s.file.controllers[0].clone(),
+        case: s.file.cases[0].clone(),
+        outcomes: vec![
+            finished(1.0, false),
+            finished(3.0, true),
+            Outcome::Failed("diverged".into()),
+            finished(2.0, false),
+        ],
+    };
+    let sum = runs.summary();
+    assert_eq!(sum.failed, 0.25);
+    assert_eq!(sum.saturated, 0.25);
+    assert_eq!((sum.worst, sum.worst_failure.as_deref()), (2, Some("diverged")));
+    assert_eq!(sum.max_e[1], vec![4.0, 6.0, 6.0, 6.0, 6.0]);
+    let ok = SweepRuns::<2> {
+        outcomes: runs.outcomes.iter().filter(|o| matches!(o, Outcome::Finished { .. })).cloned().collect(),
+        ..runs
+    };
+    assert_eq!(ok.summary().worst, 1);
+}
+
+#[test]
+fn uncertainty_errors_name_the_field() {
+    let s = robustness_study(1, 0.1);
+    let base = s.file.uncertainty.clone().unwrap();
+    let check = |edit: &dyn Fn(&mut UncertaintyFile), want: &str| {
+        let mut f = base.clone();
+        edit(&mut f);
+        let e = Uncertainty::new::<Paper2link>(&s, &f).err().expect("an error").to_string();
+        assert!(e.contains(want), "{e}\nwanted: {want}");
+    };
+    check(&|f| f.samples = 0, "uncertainty.samples: must be 1 to 1000000, got 0");
+    check(
+        &|f| f.controllers = vec!["pid".into()],
+        "uncertainty.controllers: unknown name \"pid\"; the study has ctc, hinf",
+    );
+    check(&|f| f.cases = vec!["wind".into()], "uncertainty.cases: unknown name \"wind\"; the study has td");
+    check(
+        &|f| f.parameters[1].name = "colour".into(),
+        "uncertainty.parameters[1].name: unknown parameter \"colour\"; allowed: mass, length, com, inertia, payload.mass",
+    );
+    check(
+        &|f| f.parameters[1].name = "friction.mu".into(),
+        "uncertainty.parameters[1].name: unknown friction parameter; allowed: sigma0",
+    );
+    check(&|f| f.parameters[1].links = vec![3], "uncertainty.parameters[1].links: link 3 is not in 1..=2");
+    check(&|f| f.parameters[0].links = vec![1], "uncertainty.parameters[0].links: a payload has no links");
+    check(&|f| f.parameters[1].spread = 1.0, "uncertainty.parameters[1].spread: must be > 0 and < 1");
+    check(
+        &|f| {
+            f.parameters[1].distribution = DistributionKind::Normal;
+            f.parameters[1].spread = 0.4;
+        },
+        "uncertainty.parameters[1].spread: must be > 0 and < 1/3",
+    );
+    check(&|f| f.parameters.push(f.parameters[1].clone()), "uncertainty.parameters[2].name: mass is already uncertain");
+    check(&|f| f.parameters.clear(), "uncertainty.parameters: must list at least one uncertain parameter");
+    let mut no_payload = study_file("paper_robustness.toml");
+    no_payload.plant = None;
+    let s = Study::<2>::new(no_payload, "x.toml").unwrap();
+    let e = Uncertainty::new::<Paper2link>(&s, &base).err().unwrap().to_string();
+    assert!(e.contains("uncertainty.parameters[0].name: payload.mass needs a [plant.payload] table"), "{e}");
+}
