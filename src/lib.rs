@@ -8,6 +8,7 @@ pub mod arm;
 pub mod dispatch;
 pub mod disturbance;
 pub mod friction;
+pub mod output;
 pub mod payload;
 pub mod plant;
 pub mod report;

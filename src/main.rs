@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
 use hinfgen::disturbance::{Series, Signal};
+use hinfgen::output;
 use hinfgen::plant::{FRICTION_NAMES, FieldError, LinkValue, PayloadFile, Plant, PlantFile};
 use hinfgen::robustness::{self, Uncertainty};
 use hinfgen::sim::{self, Integrator, Law, Scenario};
@@ -183,6 +184,7 @@ impl ArmVisitor for StudyJob {
     type Output = Result<(), String>;
     fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
         let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?;
+        output::check_out(&self.out)?;
         let total = s.file.controllers.len() * s.file.cases.len();
         let bar = indicatif::ProgressBar::new(total as u64);
         bar.set_style(
@@ -229,16 +231,21 @@ impl ArmVisitor for StudyJob {
             }
             _ => None,
         };
-        hinfgen::report::write::<A, N>(&s, &runs, &battery, &self.out)?;
-        if let Some(sweep) = &sweep {
-            let (md, figs) = robustness::report_section(sweep, &s, &self.out.join("figures"))?;
-            let p = self.out.join("report.md");
-            let mut text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))?;
-            text.push_str(&md);
-            for fig in figs {
-                text.push_str(&format!("- [{fig}](figures/{fig}.svg) ([PNG](figures/{fig}.png))\n"));
+        output::write_folder(&self.out, |dir| {
+            hinfgen::report::write::<A, N>(&s, &runs, &battery, dir)?;
+            if let Some(sweep) = &sweep {
+                let (md, figs) = robustness::report_section(sweep, &s, &dir.join("figures"))?;
+                let p = dir.join("report.md");
+                let mut text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+                text.push_str(&md);
+                for fig in figs {
+                    text.push_str(&format!("- [{fig}](figures/{fig}.svg) ([PNG](figures/{fig}.png))\n"));
+                }
+                std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
             }
-            std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+            Ok(())
+        })?;
+        if let Some(sweep) = &sweep {
             for r in &sweep.runs {
                 let sum = r.summary();
                 let p95: Vec<String> = sum.max_e.iter().map(|v| format!("{:.3e}", v[2])).collect();
@@ -331,6 +338,7 @@ impl ArmVisitor for RunJob {
                 return Err(format!("--{flag}: must be finite and > 0 [s], got {x}"));
             }
         }
+        sim::recorded_samples::<N>(a.horizon, a.step).map_err(|m| format!("--step, --horizon: {m}"))?;
         if let Some(p) = a.control_period
             && !(p.is_finite() && p >= a.step)
         {
@@ -411,9 +419,23 @@ impl ArmVisitor for RunJob {
             say!("final q: {}", last.q.iter().map(|x| format!("{x:.17e}")).collect::<Vec<_>>().join(","));
         }
         if let Some(p) = a.csv {
-            let f = std::fs::File::create(&p).map_err(|e| format!("{}: {e}", p.display()))?;
-            sim::write_csv(&run.samples, &mut std::io::BufWriter::new(f))
-                .map_err(|e| format!("{}: {e}", p.display()))?;
+            // Written beside the target and renamed into place: a failed write leaves no half file.
+            let tmp = p.with_file_name(format!(
+                ".{}.tmp-{}",
+                p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
+                std::process::id()
+            ));
+            let written = std::fs::File::create(&tmp).and_then(|f| {
+                use std::io::Write as _;
+                let mut w = std::io::BufWriter::new(f);
+                sim::write_csv(&run.samples, &mut w)?;
+                w.flush()?;
+                std::fs::rename(&tmp, &p)
+            });
+            if let Err(e) = written {
+                let _ = std::fs::remove_file(&tmp);
+                return Err(format!("--csv {}: {e}", p.display()));
+            }
             say!("wrote {}", p.display());
         }
         Ok(())
@@ -551,7 +573,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Study { file, out, no_battery, no_uncertainty, samples } => {
-            study::load(&file).map_err(|e| e.to_string()).and_then(|f| {
+            output::on_interrupt_clean_up().and_then(|()| study::load(&file).map_err(|e| e.to_string())).and_then(|f| {
                 let arm = f.arm.clone();
                 let path = file.display().to_string();
                 let job = StudyJob {

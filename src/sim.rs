@@ -79,6 +79,25 @@ pub struct Scenario<P, const N: usize> {
     pub bound: f64,
 }
 
+/// The most memory a run may spend on its recorded samples [bytes].
+pub const MAX_RECORDED_BYTES: usize = 1 << 30;
+
+/// How many samples a run of `horizon` at output step `step` records (one per step and t = 0),
+/// or why it may not run: more than [`MAX_RECORDED_BYTES`] of samples.
+pub fn recorded_samples<const N: usize>(horizon: f64, step: f64) -> Result<usize, String> {
+    let count = (horizon / step).ceil() + 1.0;
+    let size = core::mem::size_of::<Sample<N>>() as f64;
+    if count.is_nan() || count * size > MAX_RECORDED_BYTES as f64 {
+        return Err(format!(
+            "horizon {horizon} s at step {step:e} s records {count:.3e} samples ({:.3e} bytes), more than the {} MiB \
+             a run may hold; lengthen the step or shorten the horizon",
+            count * size,
+            MAX_RECORDED_BYTES >> 20
+        ));
+    }
+    Ok(count as usize)
+}
+
 /// A recorded sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample<const N: usize> {
@@ -413,6 +432,7 @@ pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result
     if !(h > 0.0 && h.is_finite() && s.horizon > 0.0 && s.horizon.is_finite()) {
         return Err(SimError::Invalid(format!("step {h} and horizon {} must be finite and > 0", s.horizon)));
     }
+    recorded_samples::<N>(s.horizon, h).map_err(SimError::Invalid)?;
     let steps_per_sample = match s.sample_period {
         None => None,
         Some(period) => {

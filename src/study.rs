@@ -342,6 +342,7 @@ impl<const N: usize> Study<N> {
         positive("horizon", file.horizon)?;
         positive("step", file.step)?;
         positive("norm_sampling", file.norm_sampling)?;
+        sim::recorded_samples::<N>(file.horizon, file.step).map_err(|m| err("step", m))?;
         let steps = file.norm_sampling / file.step;
         if (steps - steps.round()).abs() > 1e-9 * steps {
             return Err(err("norm_sampling", format!("must be a whole number of steps ({} s)", file.step)));
@@ -413,6 +414,27 @@ impl<const N: usize> Study<N> {
                     &format!("friction.{name}"),
                     "must be > 0 (sigma0, fc, vs) or >= 0 (sigma1, sigma2, fs)".to_owned(),
                 ));
+            }
+        }
+        // Names become file names (csv/<controller>_<case>.csv, figure stems): a plain word each,
+        // and no two alike.
+        let word = |n: &str| {
+            !n.is_empty() && n.len() <= 64 && n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+        };
+        for (table, names) in [
+            ("controllers", file.controllers.iter().map(|c| c.name.as_str()).collect::<Vec<_>>()),
+            ("cases", file.cases.iter().map(|c| c.name.as_str()).collect()),
+        ] {
+            for (i, n) in names.iter().enumerate() {
+                if !word(n) {
+                    return Err(err(
+                        &format!("{table}[{i}].name"),
+                        format!("{n:?} must be 1 to 64 ASCII letters, digits, '_' or '-' (it names output files)"),
+                    ));
+                }
+                if names[..i].contains(n) {
+                    return Err(err(&format!("{table}[{i}].name"), format!("{n:?} is used twice")));
+                }
             }
         }
         if file.controllers.is_empty() {

@@ -303,3 +303,122 @@ fn study_with_uncertainty_reports_the_sweep() {
     assert!(!ok && err.contains("uncertainty.samples: must be 1 to 1000000, got 0"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A copy of the paper study cut to 0.2 s, in its own temporary folder; returns (folder, file).
+fn short_study(tag: &str, edit: &dyn Fn(String) -> String) -> (std::path::PathBuf, String) {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.toml")).unwrap();
+    let text = edit(text.replacen("horizon = 2.0", "horizon = 0.2", 1).replacen("tf = 1.0", "tf = 0.1", 1));
+    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("study.toml");
+    std::fs::write(&path, text).unwrap();
+    (dir, path.display().to_string())
+}
+
+fn leftovers(dir: &std::path::Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".staging-") || n.contains(".old-"))
+        .collect()
+}
+
+#[test]
+fn study_output_names_are_checked_before_anything_is_written() {
+    for (tag, from, to, want) in [
+        (
+            "slash",
+            "name = \"ctc\"",
+            "name = \"../ctc\"",
+            "controllers[0].name: \"../ctc\" must be 1 to 64 ASCII letters",
+        ),
+        ("space", "name = \"td\"", "name = \"t d\"", "cases[1].name: \"t d\" must be 1 to 64 ASCII letters"),
+        ("twice", "name = \"hinf\"", "name = \"ctc\"", "controllers[1].name: \"ctc\" is used twice"),
+    ] {
+        let (dir, path) = short_study(tag, &|t| t.replacen(from, to, 1));
+        let out = dir.join("out");
+        let (ok, _, err) = hinfgen(&["study", &path, "--out", &out.display().to_string(), "--no-battery"]);
+        assert!(!ok && err.contains(want), "{tag}: {err}");
+        assert!(!out.exists());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    let (dir, path) = short_study("out", &|t| t);
+    for (out, want) in [
+        ("design/ir", "--out design/ir: is inside the source folder design/"),
+        ("src/../generated", "--out src/../generated: is inside the source folder generated/"),
+        (".", "--out .: is the working directory"),
+        ("Cargo.toml", "--out Cargo.toml: exists and is not a folder"),
+        ("tests/snapshots/../..", "--out tests/snapshots/../..: is the working directory"),
+    ] {
+        let (ok, _, err) = hinfgen(&["study", &path, "--out", out, "--no-battery"]);
+        assert!(!ok && err.contains(want), "{out}: {err}");
+    }
+    let foreign = dir.join("photos");
+    std::fs::create_dir_all(&foreign).unwrap();
+    std::fs::write(foreign.join("cat.jpg"), "x").unwrap();
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", &foreign.display().to_string(), "--no-battery"]);
+    assert!(!ok && err.contains("holds files but no report.md"), "{err}");
+    assert!(foreign.join("cat.jpg").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_study_replaces_its_report_folder_as_a_whole() {
+    let (dir, path) = short_study("replace", &|t| t);
+    let out = dir.join("report");
+    let run = || hinfgen(&["study", &path, "--out", &out.display().to_string(), "--no-battery"]);
+    let (ok, _, err) = run();
+    assert!(ok, "{err}");
+    std::fs::write(out.join("csv/stale.csv"), "from an older run").unwrap();
+    let (ok, _, err) = run();
+    assert!(ok, "{err}");
+    assert!(out.join("report.md").is_file() && out.join("csv/ctc_td.csv").is_file());
+    assert!(!out.join("csv/stale.csv").exists(), "the old folder was merged, not replaced");
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    // A folder that cannot be created: one line, nothing left behind.
+    std::fs::write(dir.join("file"), "").unwrap();
+    let blocked = dir.join("file/report");
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", &blocked.display().to_string(), "--no-battery"]);
+    assert!(!ok && err.lines().count() == 1 && err.contains("cannot create"), "{err}");
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_interrupted_study_exits_130_and_writes_nothing() {
+    // The robustness study with many samples runs for long enough to be interrupted.
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.toml")).unwrap();
+    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-interrupt", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("sweep.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hinfgen"))
+        .args(["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "100000"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let status = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(status.success());
+    let out_status = child.wait().unwrap();
+    assert_eq!(out_status.code(), Some(130), "{out_status:?}");
+    assert!(!out.exists());
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_run_too_long_to_record_is_refused_before_it_allocates() {
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--step", "1e-9", "--horizon", "100"]);
+    assert!(!ok && err.contains("--step, --horizon: horizon 100 s at step 1e-9 s records 1.000e11 samples"), "{err}");
+    let (dir, path) = short_study("steps", &|t| t.replacen("step = 1e-4", "step = 1e-10", 1));
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", &dir.join("o").display().to_string(), "--no-battery"]);
+    assert!(!ok && err.contains(": step: horizon 0.2 s at step 1e-10 s records"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
