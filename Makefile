@@ -38,6 +38,7 @@ CODEGEN := target/release/hinfgen-codegen
 GEN_STAMP := target/stamps/generated
 HINFGEN := target/release/hinfgen
 STUDY := design/studies/paper.toml
+STUDIES := $(sort $(wildcard design/studies/*.toml))
 # rustfmt covers the hand-written crates; generated/ and the codegen fixture are formatted by
 # codegen (prettyplease), and bench/ is a workspace of its own.
 HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-core -p hinfgen-check -p hinfgen-codegen
@@ -53,7 +54,7 @@ BENCH_NS := 2 3 4 5 6 7 8 9 10 11 12
 SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
 
-.PHONY: FORCE all help venv design generate iterate fixtures op-table build summary study bench bench-generate bench-pinocchio \
+.PHONY: FORCE all help venv design generate iterate fixtures op-table build summary study studies bench bench-generate bench-pinocchio \
   bench-test bench-scipy bench-report scaling bench-callgrind sweep test test-python test-rust test-sweep lint \
   check review clean FORCE
 
@@ -109,6 +110,13 @@ study: build ## the main job: the paper's study (Table 1, Figures, the H-inf bat
 report/.done: $(HINFGEN) $(STUDY) design/ir/paper_2link.json
 	@$(PY) -m design summary design/ir/paper_2link.json
 	$(HINFGEN) study $(STUDY) --out report
+	@touch $@
+
+studies: build ## every study of design/studies (the robustness sweep, the URDF arms, ...) into reports/<study>/
+	@$(MAKE) $(patsubst design/studies/%.toml,reports/%/.done,$(STUDIES))
+
+reports/%/.done: design/studies/%.toml $(HINFGEN)
+	$(HINFGEN) study $< --out reports/$*
 	@touch $@
 
 summary: | $(VENV)/.installed ## print the paper arm's P, certificate and op counts from its IR
@@ -240,4 +248,4 @@ review: ## review changed insta snapshots
 	$(CARGO) insta review
 
 clean: ## remove build products (not the committed IR or generated code)
-	rm -rf target $(VENV) report
+	rm -rf target $(VENV) report reports
