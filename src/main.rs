@@ -383,6 +383,7 @@ impl ArmVisitor for RunJob {
             None => "continuous".to_owned(),
         };
         say!("arm {} ({N} joints), law {law_text}, certified γ* = {gamma:.6e} (nominal plant)", A::NAME);
+        say!("trajectory: {}", s.trajectory);
         say!(
             "study {source}; T_d = {td:?} N m{}; friction {}; plant: {}; {} at {:e} s for {} s; controller {sampling}",
             a.disturbance_csv.as_ref().map(|p| format!(" + {}", p.display())).unwrap_or_default(),

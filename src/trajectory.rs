@@ -44,6 +44,25 @@ pub enum Trajectory<const N: usize> {
     },
 }
 
+impl<const N: usize> core::fmt::Display for Trajectory<N> {
+    /// One line, in degrees: `cubic from [..] to [..] deg in 1 s`, or the via points.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let deg = |v: &[f64; N]| {
+            // Rounded to 1e-9 deg, so that 10° read from a study prints as 10, not 10.000000000000002.
+            let d: Vec<String> = v.iter().map(|x| format!("{}", (x.to_degrees() * 1e9).round() / 1e9)).collect();
+            format!("[{}]", d.join(", "))
+        };
+        match self {
+            Trajectory::Cubic { q0, qf, tf } => write!(f, "cubic from {} to {} deg in {tf} s", deg(q0), deg(qf)),
+            Trajectory::Quintic { q0, qf, tf } => write!(f, "quintic from {} to {} deg in {tf} s", deg(q0), deg(qf)),
+            Trajectory::ViaPoints { times, points } => {
+                let via: Vec<String> = times.iter().zip(points).map(|(t, p)| format!("{} at {t} s", deg(p))).collect();
+                write!(f, "via points {} (deg)", via.join(", "))
+            }
+        }
+    }
+}
+
 /// Quintic Hermite basis with zero end accelerations: (value, d/dτ, d²/dτ²) of the weights of
 /// p0, T·v0, T·v1 and p1.
 fn hermite5(s: f64) -> [[f64; 4]; 3] {

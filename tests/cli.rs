@@ -235,6 +235,7 @@ fn run_simulates_a_plant_apart_from_the_model() {
     let (ok, nominal, err) = hinfgen(&args);
     assert!(ok, "{err}");
     assert!(nominal.contains("plant: the controller's model"), "{nominal}");
+    assert!(nominal.contains("trajectory: cubic from [10, 15] to [75, 65] deg in 1 s"), "{nominal}");
     let (ok, heavy, err) = hinfgen(&[&args[..], &["--plant-scale", "mass=1,1.2"]].concat());
     assert!(ok, "{err}");
     assert!(heavy.contains("plant: mass × [1.0, 1.2]"), "{heavy}");
