@@ -11,7 +11,8 @@
 //!
 //! A notes file is markdown. `{{key}}` is replaced by a computed value, `{{a / b}}` by the ratio
 //! of two; an unknown key, or an unclosed `{{`, is an error naming the notes file, the line and
-//! the key, and nothing is written. Values print with 4 significant digits (plain decimals from
+//! the key, and nothing is written. A key the study defines but this run did not compute (the
+//! battery's under `--no-battery`) prints as "–". Values print with 4 significant digits (plain decimals from
 //! 0.01 to 1e5, scientific otherwise). Keys (joints `j` count from 1):
 //!
 //! - `<controller>.<case>.max_e<j>`, `.l2_e<j>`, `.norm<j>` (discrete norm), `.e_end<j>` (|e| at
@@ -44,20 +45,19 @@ use crate::sim::{self, Integrator, Law, Sample, Scenario};
 use crate::study::{BatteryResult, FrictionModel, RunResult, Study};
 
 /// A labelled line.
+#[derive(Debug, Clone)]
 pub struct Series {
     /// Legend entry; series with the same label share a colour across a figure's panels.
     pub label: String,
     /// (x, y) points in plot order.
     pub points: Vec<(f64, f64)>,
-    /// Dashed and thicker (a reference drawn under the measured curves).
-    pub dashed: bool,
 }
 
 impl Series {
-    /// A solid line.
+    /// A line from its label and points.
     #[must_use]
     pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series { label: label.into(), points, dashed: false }
+        Series { label: label.into(), points }
     }
 }
 
@@ -71,6 +71,9 @@ pub struct Panel {
     pub y: String,
     /// The lines.
     pub series: Vec<Series>,
+    /// References (q_ref), drawn dashed, thicker and on top of `series`, so that a curve that
+    /// tracks them does not hide them.
+    pub references: Vec<Series>,
 }
 
 /// A figure: panels on a grid, one legend for all of them beside the grid.
@@ -180,9 +183,11 @@ where
     // One colour per label over the whole figure, in order of first appearance.
     let mut labels: Vec<(&str, bool)> = Vec::new();
     for p in &fig.panels {
-        for s in &p.series {
+        // References first: they take the first colour, black.
+        let lines = p.references.iter().map(|s| (s, true)).chain(p.series.iter().map(|s| (s, false)));
+        for (s, dashed) in lines {
             if !labels.iter().any(|(l, _)| *l == s.label) {
-                labels.push((&s.label, s.dashed));
+                labels.push((&s.label, dashed));
             }
         }
     }
@@ -192,7 +197,7 @@ where
     let areas = grid.split_evenly((rows, columns));
     for (area, panel) in areas.iter().zip(&fig.panels) {
         let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-        for s in &panel.series {
+        for s in panel.series.iter().chain(&panel.references) {
             for &(a, b) in &s.points {
                 x0 = x0.min(a);
                 x1 = x1.max(a);
@@ -229,16 +234,14 @@ where
             .y_label_formatter(&|v| tick_label(*v, ylo, yhi))
             .draw()
             .map_err(e)?;
-        // The dashed references last, so that the measured curves do not hide them.
-        for s in panel.series.iter().filter(|s| !s.dashed).chain(panel.series.iter().filter(|s| s.dashed)) {
+        for s in &panel.series {
             let c = colour(&s.label);
-            if s.dashed {
-                chart
-                    .draw_series(DashedLineSeries::new(s.points.iter().copied(), 10, 6, c.stroke_width(3)))
-                    .map_err(e)?;
-            } else {
-                chart.draw_series(LineSeries::new(s.points.iter().copied(), c.stroke_width(2))).map_err(e)?;
-            }
+            chart.draw_series(LineSeries::new(s.points.iter().copied(), c.stroke_width(2))).map_err(e)?;
+        }
+        // The dashed references last, so that the measured curves do not hide them.
+        for s in &panel.references {
+            let c = colour(&s.label);
+            chart.draw_series(DashedLineSeries::new(s.points.iter().copied(), 10, 6, c.stroke_width(3))).map_err(e)?;
         }
     }
     // The legend, beside the panels so that it covers no curve.
@@ -262,6 +265,25 @@ fn figure_size(fig: &Figure) -> (u32, u32) {
     let columns = fig.columns.max(1) as u32;
     let rows = fig.panels.len().div_ceil(fig.columns.max(1)) as u32;
     (PANEL.0 * columns + LEGEND_WIDTH, PANEL.1 * rows.max(1) + 40)
+}
+
+/// A one-panel figure of `series` as `<stem>.svg` and `<stem>.png` under `dir`.
+pub fn figure(dir: &Path, stem: &str, title: &str, x: &str, y: &str, series: &[Series]) -> Result<(), String> {
+    draw_figure(
+        dir,
+        &Figure {
+            stem: stem.to_owned(),
+            title: title.to_owned(),
+            columns: 1,
+            panels: vec![Panel {
+                title: String::new(),
+                x: x.to_owned(),
+                y: y.to_owned(),
+                series: series.to_vec(),
+                references: Vec::new(),
+            }],
+        },
+    )
 }
 
 /// Write `<stem>.svg` and `<stem>.png` under `dir`.
@@ -442,16 +464,11 @@ fn figures<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -
         .unwrap_or(&runs[0].case);
     let shown_runs: Vec<&RunResult<N>> = runs.iter().filter(|r| r.case.name == shown.name).collect();
     for j in 0..N {
-        let mut series = vec![Series {
-            label: "q_ref".into(),
-            points: trace(&shown_runs[0].run.samples, |s| (s.t, s.q_ref[j])),
-            dashed: true,
-        }];
-        series.extend(
-            shown_runs
-                .iter()
-                .map(|r| Series::line(r.controller.label.clone(), trace(&r.run.samples, |s| (s.t, s.q[j])))),
-        );
+        let reference = Series::line("q_ref", trace(&shown_runs[0].run.samples, |s| (s.t, s.q_ref[j])));
+        let series = shown_runs
+            .iter()
+            .map(|r| Series::line(r.controller.label.clone(), trace(&r.run.samples, |s| (s.t, s.q[j]))))
+            .collect();
         let error = shown_runs
             .iter()
             .map(|r| Series::line(r.controller.label.clone(), trace(&r.run.samples, |s| (s.t, s.e[j]))))
@@ -466,12 +483,14 @@ fn figures<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -
                     x: "t [s]".into(),
                     y: format!("q{} [rad]", j + 1),
                     series,
+                    references: vec![reference],
                 },
                 Panel {
                     title: format!("e{} = q_ref − q", j + 1),
                     x: "t [s]".into(),
                     y: format!("e{} [rad]", j + 1),
                     series: error,
+                    references: Vec::new(),
                 },
             ],
         });
@@ -499,6 +518,7 @@ fn figures<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -
                         x: "t [s]".into(),
                         y: format!("{short}{} [{unit}]", j + 1),
                         series,
+                        references: Vec::new(),
                     }],
                 });
                 number += 1;
@@ -520,6 +540,7 @@ fn figures<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -
                 x: "t [s]".into(),
                 y: format!("τ{} [N m]", j + 1),
                 series: per_case(&|s| s.tau[j]),
+                references: Vec::new(),
             });
             if hinf {
                 panels.push(Panel {
@@ -527,6 +548,7 @@ fn figures<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -
                     x: "t [s]".into(),
                     y: format!("u{} [N m]", j + 1),
                     series: per_case(&|s| s.u[j]),
+                    references: Vec::new(),
                 });
             }
         }
@@ -553,12 +575,14 @@ fn figures<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -
                 x: "t [s]".into(),
                 y: format!("F{} [N m]", j + 1),
                 series: per_controller(&|s| (s.t, s.friction[j])),
+                references: Vec::new(),
             });
             panels.push(Panel {
                 title: format!("friction torque of joint {} against velocity", j + 1),
                 x: format!("qd{} [rad/s]", j + 1),
                 y: format!("F{} [N m]", j + 1),
                 series: per_controller(&|s| (s.qd[j], s.friction[j])),
+                references: Vec::new(),
             });
         }
         figs.push(Figure {
@@ -581,8 +605,8 @@ fn joint_heads(what: &str, n: usize) -> Vec<String> {
 }
 
 /// A computed value for the notes' placeholders.
-fn put(values: &mut BTreeMap<String, f64>, key: String, value: f64) {
-    values.insert(key, value);
+fn put(values: &mut BTreeMap<String, Option<f64>>, key: String, value: f64) {
+    values.insert(key, Some(value));
 }
 
 /// The law label the battery ([`crate::study::run_battery`]) gives each law, and the law.
@@ -616,7 +640,11 @@ pub fn notes_path<const N: usize>(study: &Study<N>) -> Option<PathBuf> {
 }
 
 /// Replace the `{{key}}` and `{{a / b}}` placeholders of a notes file (see the module docs).
-pub fn resolve_notes(text: &str, values: &BTreeMap<String, f64>, path: &str) -> Result<String, String> {
+///
+/// `values` holds every key the study defines; `None` for a value this run did not compute (the
+/// battery's under `--no-battery`, a steady state Newton's method did not find), which prints as
+/// "–", so that the same notes serve every run of their study.
+pub fn resolve_notes(text: &str, values: &BTreeMap<String, Option<f64>>, path: &str) -> Result<String, String> {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     let line_of = |rest: &str| text[..text.len() - rest.len()].matches('\n').count() + 1;
@@ -637,10 +665,13 @@ pub fn resolve_notes(text: &str, values: &BTreeMap<String, f64>, path: &str) -> 
             })
         };
         let value = match inner.split_once('/') {
-            Some((a, b)) => lookup(a)? / lookup(b)?,
+            Some((a, b)) => {
+                let (a, b) = (lookup(a)?, lookup(b)?);
+                a.zip(b).map(|(a, b)| a / b)
+            }
             None => lookup(inner)?,
         };
-        out.push_str(&num(value));
+        out.push_str(&value.map_or("–".to_owned(), num));
         rest = &after[end + 2..];
     }
     out.push_str(rest);
@@ -659,7 +690,13 @@ fn view<A: Arm<N>, const N: usize>(
     put(&mut values, "study.horizon".into(), f.horizon);
     put(&mut values, "study.step".into(), f.step);
     put(&mut values, "study.norm_sampling".into(), f.norm_sampling);
-    let plant = study.plant::<A>().map_err(|e| e.to_string())?;
+    let model = study.plant::<A>().map_err(|e| e.to_string())?;
+    // The simulated plant's parameters, as the study's runs use them.
+    let plant = model
+        .realise(&mut |_, _| 1.0, [1.0, 1.0])
+        .map_err(|e| format!("{}: plant.{}: {}", study.path, e.field, e.message))?;
+    // The friction the runs simulate: the study's, or the `[plant]` table's where it sets them.
+    let fr = study.plant_joints(&model);
 
     // Results: every run, every joint.
     let mut head = vec!["controller".to_owned(), "case".to_owned()];
@@ -801,6 +838,12 @@ fn view<A: Arm<N>, const N: usize>(
                 put(&mut values, format!("{}.fastest_pole", c.name), fast.re);
             }
             Err(m) => {
+                for key in (1..=N)
+                    .map(|j| format!("steady_e{j}"))
+                    .chain(["slowest_pole", "slowest_time", "fastest_pole"].map(str::to_owned))
+                {
+                    values.insert(format!("{}.{key}", c.name), None);
+                }
                 row.push(m);
                 row.extend(core::iter::repeat_n("–".to_owned(), steady.head.len() - 2));
             }
@@ -828,7 +871,6 @@ fn view<A: Arm<N>, const N: usize>(
     );
 
     // Friction: the peak torque reached against F_c.
-    let fr = &study.friction;
     let stroke: [f64; N] = core::array::from_fn(|j| {
         let (a, b) = runs[0]
             .run
@@ -843,14 +885,14 @@ fn view<A: Arm<N>, const N: usize>(
     for (j, length) in stroke.iter().enumerate() {
         friction_parameters.rows.push(vec![
             format!("{}", j + 1),
-            num(fr.fc[j]),
-            num(fr.sigma0[j]),
-            num(fr.fc[j] / fr.sigma0[j]),
+            num(fr[j].fc),
+            num(fr[j].sigma0),
+            num(fr[j].fc / fr[j].sigma0),
             num(*length),
         ]);
-        put(&mut values, format!("friction.fc{}", j + 1), fr.fc[j]);
-        put(&mut values, format!("friction.sigma0{}", j + 1), fr.sigma0[j]);
-        put(&mut values, format!("friction.fc_over_sigma0{}", j + 1), fr.fc[j] / fr.sigma0[j]);
+        put(&mut values, format!("friction.fc{}", j + 1), fr[j].fc);
+        put(&mut values, format!("friction.sigma0{}", j + 1), fr[j].sigma0);
+        put(&mut values, format!("friction.fc_over_sigma0{}", j + 1), fr[j].fc / fr[j].sigma0);
         put(&mut values, format!("stroke{}", j + 1), *length);
     }
     let friction_runs: Vec<&RunResult<N>> = runs.iter().filter(|r| r.case.friction != FrictionModel::None).collect();
@@ -864,7 +906,7 @@ fn view<A: Arm<N>, const N: usize>(
                 core::array::from_fn(|j| r.run.samples.iter().map(|s| s.friction[j].abs()).fold(0.0, f64::max));
             // Without the viscous term: Coulomb's F_c sgn(q̇), Dahl's F_d, LuGre's σ₀ z + σ₂ ż.
             let dry: [f64; N] = core::array::from_fn(|j| {
-                r.run.samples.iter().map(|s| (s.friction[j] - fr.sigma1[j] * s.qd[j]).abs()).fold(0.0, f64::max)
+                r.run.samples.iter().map(|s| (s.friction[j] - fr[j].sigma1 * s.qd[j]).abs()).fold(0.0, f64::max)
             });
             for j in 0..N {
                 let key = format!("{}.{}", r.controller.name, r.case.name);
@@ -873,7 +915,7 @@ fn view<A: Arm<N>, const N: usize>(
             }
             let mut row = vec![r.controller.label.clone(), r.case.label.clone()];
             row.extend(peak.iter().map(|x| num(*x)));
-            row.extend(dry.iter().zip(&fr.fc).map(|(p, c)| num(p / c)));
+            row.extend(dry.iter().zip(&fr).map(|(p, joint)| num(p / joint.fc)));
             table.rows.push(row);
         }
         table
@@ -909,6 +951,12 @@ fn view<A: Arm<N>, const N: usize>(
     let laws = battery_laws(study);
     let mut certificate = None;
     let mut violations = 0;
+    // Every battery law's keys exist; the battery fills them in when it ran.
+    for k in 0..laws.len() {
+        for key in ["gamma", "worst_ratio", "margin", "u_share_pct", "frozen_gain", "tightness"] {
+            values.insert(format!("certificate.{k}.{key}"), None);
+        }
+    }
     if !battery.is_empty() {
         let mut head = ["law", "γ* (certified)", "worst measured ratio", "worst signal", "margin γ*/ratio"]
             .map(str::to_owned)

@@ -223,3 +223,206 @@ fn a_divergence_under_a_csv_disturbance_names_the_csv() {
     assert!(!ok);
     assert!(err.contains(&format!("(the disturbance includes {})", w.display())), "{err}");
 }
+
+#[test]
+fn run_simulates_a_plant_apart_from_the_model() {
+    let args = ["run", "--arm", "paper_2link", "--controller", "ctc", "--td", "0,0", "--horizon", "1"];
+    let max_e = |out: &str| -> f64 {
+        let line = out.lines().find(|l| l.contains("max|e| [")).expect("metrics line");
+        let inner = &line[line.find("max|e| [").unwrap() + 8..];
+        inner[..inner.find(']').unwrap()].split(", ").map(|x| x.parse::<f64>().unwrap()).fold(0.0, f64::max)
+    };
+    let (ok, nominal, err) = hinfgen(&args);
+    assert!(ok, "{err}");
+    assert!(nominal.contains("plant: the controller's model"), "{nominal}");
+    assert!(nominal.contains("trajectory: cubic from [10, 15] to [75, 65] deg in 1 s"), "{nominal}");
+    let (ok, heavy, err) = hinfgen(&[&args[..], &["--plant-scale", "mass=1,1.2"]].concat());
+    assert!(ok, "{err}");
+    assert!(heavy.contains("plant: mass × [1.0, 1.2]"), "{heavy}");
+    let (ok, payload, err) = hinfgen(&[&args[..], &["--payload-mass", "2", "--payload-com", "4,0,0"]].concat());
+    assert!(ok, "{err}");
+    assert!(payload.contains("a 2 kg payload at [4.0, 0.0, 0.0] m on the last link"), "{payload}");
+    // Computed torque tracks its own model exactly; a heavier plant leaves an error.
+    assert!(max_e(&nominal) < 1e-10, "{nominal}");
+    assert!(max_e(&heavy) > 1e-4 && max_e(&payload) > 1e-4, "{heavy}\n{payload}");
+}
+
+#[test]
+fn plant_flag_errors_name_the_flag() {
+    let base = ["run", "--arm", "paper_2link", "--horizon", "0.1"];
+    for (extra, want) in [
+        (
+            &["--plant-scale", "thickness=1,1"][..],
+            "--plant-scale thickness: unknown parameter; this arm has mass, length, com, inertia",
+        ),
+        (&["--plant-scale", "mass"][..], "--plant-scale: expected NAME=V1,V2,..., got \"mass\""),
+        (&["--plant-scale", "mass=1,x"][..], "--plant-scale mass: \"x\" is not a number"),
+        (&["--plant-scale", "mass=1,-1"][..], "--plant-scale mass: factors must be finite and > 0"),
+        (&["--plant-set", "mass=1"][..], "--plant-set mass: needs 2 values (1 per link, 2 links), got 1"),
+        (&["--plant-set", "mass=1,-1"][..], "--plant-set mass[1]: a mass must be > 0 [kg]"),
+        (&["--payload-com", "1,0,0"][..], "--payload-com: needs --payload-mass"),
+        (
+            &["--payload-mass", "1", "--payload-com", "1,1,0"][..],
+            "--payload-com: a planar arm's payload must lie along",
+        ),
+        (&["--payload-mass", "-1"][..], "--payload-mass: must be finite and > 0 [kg], got -1"),
+        (
+            &["--plant-friction", "mu=1,1"][..],
+            "--plant-friction mu: unknown parameter; the friction parameters are sigma0",
+        ),
+        (&["--plant-friction", "fc=1"][..], "--plant-friction fc: must list 2 values (one per joint), got 1"),
+    ] {
+        let (ok, _, err) = hinfgen(&[&base[..], extra].concat());
+        assert!(!ok && err.contains(want), "{extra:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+    }
+}
+
+#[test]
+fn study_with_uncertainty_reports_the_sweep() {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.toml")).unwrap();
+    let text = text.replacen("horizon = 2.0", "horizon = 0.2", 1).replacen("tf = 1.0", "tf = 0.1", 1);
+    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-sweep", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("sweep.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.join("out");
+    let (ok, stdout, err) =
+        hinfgen(&["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "8"]);
+    assert!(ok, "{err}");
+    assert!(stdout.contains("hinf_designed                 td: p95 max|e| ["), "{stdout}");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("## Robustness: Monte Carlo over an uncertain plant"), "{report}");
+    assert!(report.contains("8 samples (seed 2026)"), "{report}");
+    assert!(report.contains("### H∞ (9), r = 1e-6, T_d"), "{report}");
+    for j in [1, 2] {
+        assert!(out.join(format!("figures/robustness_max_e_joint{j}.svg")).exists());
+    }
+    let (ok, _, err) =
+        hinfgen(&["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "0"]);
+    assert!(!ok && err.contains("uncertainty.samples: must be 1 to 1000000, got 0"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A copy of the paper study cut to 0.2 s, in its own temporary folder; returns (folder, file).
+fn short_study(tag: &str, edit: &dyn Fn(String) -> String) -> (std::path::PathBuf, String) {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.toml")).unwrap();
+    let text = edit(text.replacen("horizon = 2.0", "horizon = 0.2", 1).replacen("tf = 1.0", "tf = 0.1", 1));
+    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("study.toml");
+    std::fs::write(&path, text).unwrap();
+    // The study names its notes file beside it.
+    std::fs::copy(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.notes.md"), dir.join("paper.notes.md"))
+        .unwrap();
+    (dir, path.display().to_string())
+}
+
+fn leftovers(dir: &std::path::Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".staging-") || n.contains(".old-"))
+        .collect()
+}
+
+#[test]
+fn study_output_names_are_checked_before_anything_is_written() {
+    for (tag, from, to, want) in [
+        (
+            "slash",
+            "name = \"ctc\"",
+            "name = \"../ctc\"",
+            "controllers[0].name: \"../ctc\" must be 1 to 64 ASCII letters",
+        ),
+        ("space", "name = \"td\"", "name = \"t d\"", "cases[1].name: \"t d\" must be 1 to 64 ASCII letters"),
+        ("twice", "name = \"hinf\"", "name = \"ctc\"", "controllers[1].name: \"ctc\" is used twice"),
+    ] {
+        let (dir, path) = short_study(tag, &|t| t.replacen(from, to, 1));
+        let out = dir.join("out");
+        let (ok, _, err) = hinfgen(&["study", &path, "--out", &out.display().to_string(), "--no-battery"]);
+        assert!(!ok && err.contains(want), "{tag}: {err}");
+        assert!(!out.exists());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    let (dir, path) = short_study("out", &|t| t);
+    for (out, want) in [
+        ("design/ir", "--out design/ir: is inside the source folder design/"),
+        ("src/../generated", "--out src/../generated: is inside the source folder generated/"),
+        (".", "--out .: is the working directory"),
+        ("Cargo.toml", "--out Cargo.toml: exists and is not a folder"),
+        ("tests/snapshots/../..", "--out tests/snapshots/../..: is the working directory"),
+    ] {
+        let (ok, _, err) = hinfgen(&["study", &path, "--out", out, "--no-battery"]);
+        assert!(!ok && err.contains(want), "{out}: {err}");
+    }
+    let foreign = dir.join("photos");
+    std::fs::create_dir_all(&foreign).unwrap();
+    std::fs::write(foreign.join("cat.jpg"), "x").unwrap();
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", &foreign.display().to_string(), "--no-battery"]);
+    assert!(!ok && err.contains("holds files but no report.md"), "{err}");
+    assert!(foreign.join("cat.jpg").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_study_replaces_its_report_folder_as_a_whole() {
+    let (dir, path) = short_study("replace", &|t| t);
+    let out = dir.join("report");
+    let run = || hinfgen(&["study", &path, "--out", &out.display().to_string(), "--no-battery"]);
+    let (ok, _, err) = run();
+    assert!(ok, "{err}");
+    std::fs::write(out.join("csv/stale.csv"), "from an older run").unwrap();
+    let (ok, _, err) = run();
+    assert!(ok, "{err}");
+    assert!(out.join("report.md").is_file() && out.join("csv/ctc_td.csv").is_file());
+    assert!(!out.join("csv/stale.csv").exists(), "the old folder was merged, not replaced");
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    // A folder that cannot be created: one line, nothing left behind.
+    std::fs::write(dir.join("file"), "").unwrap();
+    let blocked = dir.join("file/report");
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", &blocked.display().to_string(), "--no-battery"]);
+    assert!(!ok && err.lines().count() == 1 && err.contains("cannot create"), "{err}");
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_interrupted_study_exits_130_and_writes_nothing() {
+    // The robustness study with many samples runs for long enough to be interrupted.
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.toml")).unwrap();
+    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-interrupt", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("sweep.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hinfgen"))
+        .args(["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "100000"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let status = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(status.success());
+    let out_status = child.wait().unwrap();
+    assert_eq!(out_status.code(), Some(130), "{out_status:?}");
+    assert!(!out.exists());
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_run_too_long_to_record_is_refused_before_it_allocates() {
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--step", "1e-9", "--horizon", "100"]);
+    assert!(!ok && err.contains("--step, --horizon: horizon 100 s at step 1e-9 s records 1.000e11 samples"), "{err}");
+    let (dir, path) = short_study("steps", &|t| t.replacen("step = 1e-4", "step = 1e-10", 1));
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", &dir.join("o").display().to_string(), "--no-battery"]);
+    assert!(!ok && err.contains(": step: horizon 0.2 s at step 1e-10 s records"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -194,9 +194,19 @@ fn an_unknown_placeholder_is_an_error_and_writes_nothing() {
 
 #[test]
 fn placeholders_give_values_and_ratios() {
-    let values = [("a".to_owned(), 3.0), ("b".to_owned(), 1.5), ("tiny".to_owned(), 1.25e-7)].into_iter().collect();
+    let values = [
+        ("a".to_owned(), Some(3.0)),
+        ("b".to_owned(), Some(1.5)),
+        ("tiny".to_owned(), Some(1.25e-7)),
+        ("not_run".to_owned(), None),
+    ]
+    .into_iter()
+    .collect();
     let out = report::resolve_notes("x {{a}}, {{ a / b }}, {{tiny}}.", &values, "n.md").unwrap();
     assert_eq!(out, "x 3, 2, 1.25e-7.");
+    // A key this run did not compute (the battery's under --no-battery) prints as a dash.
+    let out = report::resolve_notes("{{not_run}} and {{a / not_run}}", &values, "n.md").unwrap();
+    assert_eq!(out, "– and –");
     let err = report::resolve_notes("one\n{{a", &values, "n.md").unwrap_err();
     assert_eq!(err, "n.md: line 2: `{{` without a closing `}}`");
 }
@@ -382,6 +392,7 @@ fn extra_sections_are_rendered_with_their_tables_and_figures() {
                 x: "sample".into(),
                 y: "max |e1| [rad]".into(),
                 series: vec![report::Series::line("ctc", vec![(0.0, 1e-3), (1.0, 2e-3), (2.0, 1.5e-3)])],
+                references: vec![],
             }],
         }],
     };
