@@ -231,20 +231,8 @@ impl ArmVisitor for StudyJob {
             }
             _ => None,
         };
-        output::write_folder(&self.out, |dir| {
-            hinfgen::report::write::<A, N>(&s, &runs, &battery, dir)?;
-            if let Some(sweep) = &sweep {
-                let (md, figs) = robustness::report_section(sweep, &s, &dir.join("figures"))?;
-                let p = dir.join("report.md");
-                let mut text = std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))?;
-                text.push_str(&md);
-                for fig in figs {
-                    text.push_str(&format!("- [{fig}](figures/{fig}.svg) ([PNG](figures/{fig}.png))\n"));
-                }
-                std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
-            }
-            Ok(())
-        })?;
+        let sections = sweep.iter().map(|sw| robustness::report_section(sw, &s)).collect();
+        output::write_folder(&self.out, |dir| hinfgen::report::write_with::<A, N>(&s, &runs, &battery, sections, dir))?;
         if let Some(sweep) = &sweep {
             for r in &sweep.runs {
                 let sum = r.summary();

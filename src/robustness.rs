@@ -17,6 +17,7 @@ use serde::Deserialize;
 
 use crate::arm::{Arm, ParamSet};
 use crate::plant::{FRICTION_NAMES, FieldError, Plant, friction_field};
+use crate::report::{Figure, Panel, Section, Series, Table};
 use crate::sim;
 use crate::study::{CaseFile, ControllerFile, Study, StudyError};
 
@@ -434,18 +435,13 @@ fn percent(x: f64) -> String {
     format!("{:.1} %", 100.0 * x)
 }
 
-/// The report's robustness section, in Markdown, and its figures (the empirical distribution
-/// of max |e| per joint, every swept controller and case), written as `<stem>.svg` and `.png`
-/// under `fig_dir`; returns the Markdown and the figure stems.
-pub fn report_section<const N: usize>(
-    sweep: &Sweep<N>,
-    study: &Study<N>,
-    fig_dir: &std::path::Path,
-) -> Result<(String, Vec<String>), String> {
+/// The report's robustness section: the sweep's setup, per controller and case the shares of
+/// failed and saturated runs and the worst sample, percentile tables of max |e| and ‖e‖ L2 per
+/// joint, and a figure of the empirical distribution of max |e|, one panel per joint.
+pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Section {
     use std::fmt::Write as _;
     let f = &sweep.file;
     let mut s = String::new();
-    let _ = writeln!(s, "## Robustness: Monte Carlo over an uncertain plant\n");
     let _ = writeln!(
         s,
         "The certificate γ* holds for the controller's own model, without torque saturation. This sweep measures \
@@ -455,97 +451,116 @@ pub fn report_section<const N: usize>(
         f.seed,
         study.plant_text()
     );
-    let _ = writeln!(s, "| parameter | links / joints | distribution | factor range |");
-    let _ = writeln!(s, "|---|---|---|---|");
+    let _ = writeln!(s, "| parameter | links / joints | factor |");
+    let _ = writeln!(s, "|---|---|---|");
     for p in &f.parameters {
-        let links = if p.links.is_empty() {
-            if p.name.starts_with("payload.") { "–".to_owned() } else { "all".to_owned() }
+        let links = if p.name.starts_with("payload.") {
+            "–".to_owned()
+        } else if p.links.is_empty() {
+            "all".to_owned()
         } else {
             p.links.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
         };
         let range = match p.distribution {
             DistributionKind::Uniform => format!("uniform in [{}, {}]", 1.0 - p.spread, 1.0 + p.spread),
-            DistributionKind::Normal => {
-                format!(
-                    "normal, mean 1, σ = {}, truncated to [{}, {}]",
-                    p.spread,
-                    1.0 - 3.0 * p.spread,
-                    1.0 + 3.0 * p.spread
-                )
-            }
+            DistributionKind::Normal => format!(
+                "normal, mean 1, σ = {}, truncated to [{}, {}]",
+                p.spread,
+                1.0 - 3.0 * p.spread,
+                1.0 + 3.0 * p.spread
+            ),
         };
-        let _ = writeln!(s, "| {} | {links} | {:?} | {range} |", p.name, p.distribution);
+        let _ = writeln!(s, "| {} | {links} | {range} |", p.name);
     }
     let _ = writeln!(
         s,
-        "\nPercentiles are nearest-rank over the runs that reached the horizon; \"failed\" runs diverged (or drew an \
-        unphysical plant), \"saturated\" runs hit an effort limit at least once.\n"
+        "\nPercentiles are nearest-rank over the runs that reached the horizon. A failed run diverged (or drew an \
+        unphysical plant); a saturated run hit an effort limit at least once. The worst sample is the first failed \
+        one, else the one with the largest max |e| over the joints.\n"
     );
-    let mut figs = Vec::new();
+    let heads: Vec<String> =
+        PERCENTILES.iter().map(|p| if *p == 100.0 { "max".to_owned() } else { format!("p{p}") }).collect();
+    let head = |what: &str| {
+        let mut h = vec!["controller".to_owned(), "case".to_owned(), "joint".to_owned()];
+        h.extend(heads.iter().map(|p| format!("{what} {p}")));
+        h
+    };
+    let mut max_table = Table { head: head("max\\|e\\| [rad]"), rows: vec![] };
+    let mut l2_table = Table { head: head("‖e‖ L2 [rad·√s]"), rows: vec![] };
     for r in &sweep.runs {
         let sum = r.summary();
-        let _ = writeln!(s, "### {}, {}\n", r.controller.label, r.case.label);
-        let heads: Vec<String> =
-            PERCENTILES.iter().map(|p| if *p == 100.0 { "max".into() } else { format!("p{p}") }).collect();
-        let _ =
-            writeln!(s, "| joint | max\\|e\\| {} [rad] | ‖e‖ L2 {} [rad·√s] |", heads.join(" / "), heads.join(" / "));
-        let _ = writeln!(s, "|---|---|---|");
-        for j in 0..N {
-            let list = |v: &[f64]| v.iter().map(|x| sci(*x)).collect::<Vec<_>>().join(" / ");
-            let _ = writeln!(s, "| {} | {} | {} |", j + 1, list(&sum.max_e[j]), list(&sum.l2_e[j]));
-        }
         let worst = &sweep.draws[sum.worst];
         let factors: Vec<String> = worst.factors.iter().map(|(n, x)| format!("{n} × {x:.4}")).collect();
         let how = match (&sum.worst_failure, &r.outcomes[sum.worst]) {
-            (Some(m), _) => format!("it failed: {m}"),
             (None, Outcome::Finished { max_e, .. }) => {
                 format!("max |e| = [{}] rad", max_e.iter().map(|x| sci(*x)).collect::<Vec<_>>().join(", "))
             }
-            (None, Outcome::Failed(m)) => format!("it failed: {m}"),
+            (Some(m), _) | (None, Outcome::Failed(m)) => format!("failed: {m}"),
         };
         let _ = writeln!(
             s,
-            "\nFailed: {}. Saturated: {}. Worst sample #{} ({how}): {}.\n",
+            "- **{}, {}**: failed {}, saturated {}; worst sample #{} ({how}): {}.",
+            r.controller.label,
+            r.case.label,
             percent(sum.failed),
             percent(sum.saturated),
             sum.worst,
             factors.join(", ")
         );
+        for j in 0..N {
+            let row = |v: &[f64]| {
+                let mut cells = vec![r.controller.label.clone(), r.case.label.clone(), (j + 1).to_string()];
+                cells.extend(v.iter().map(|x| sci(*x)));
+                cells
+            };
+            max_table.rows.push(row(&sum.max_e[j]));
+            l2_table.rows.push(row(&sum.l2_e[j]));
+        }
     }
-    for j in 0..N {
-        let stem = format!("robustness_max_e_joint{}", j + 1);
-        let series: Vec<crate::report::Series> = sweep
-            .runs
-            .iter()
-            .map(|r| {
-                let mut v: Vec<f64> = r
-                    .outcomes
-                    .iter()
-                    .filter_map(|o| match o {
-                        Outcome::Finished { max_e, .. } => Some(max_e[j]),
-                        Outcome::Failed(_) => None,
-                    })
-                    .collect();
-                v.sort_by(f64::total_cmp);
-                let n = r.outcomes.len().max(1) as f64;
-                let every = (v.len() / 500).max(1);
-                let mut points: Vec<(f64, f64)> =
-                    v.iter().enumerate().step_by(every).map(|(i, x)| (*x, (i + 1) as f64 / n)).collect();
-                if let Some(last) = v.last() {
-                    points.push((*last, v.len() as f64 / n));
-                }
-                crate::report::Series { label: format!("{}, {}", r.controller.label, r.case.label), points }
-            })
-            .collect();
-        crate::report::figure(
-            fig_dir,
-            &stem,
-            &format!("Distribution of max |e| of joint {} over {} plants", j + 1, f.samples),
-            &format!("max |e{}| [rad]", j + 1),
-            "share of samples ≤ x",
-            &series,
-        )?;
-        figs.push(stem);
+    let panels = (0..N)
+        .map(|j| Panel {
+            title: format!("joint {}", j + 1),
+            x: format!("max |e{}| [rad]", j + 1),
+            y: "share of samples ≤ x".to_owned(),
+            series: sweep
+                .runs
+                .iter()
+                .map(|r| Series::line(format!("{}, {}", r.controller.label, r.case.label), cdf(r, j)))
+                .collect(),
+            references: vec![],
+        })
+        .collect();
+    Section {
+        title: "Robustness: Monte Carlo over an uncertain plant".to_owned(),
+        markdown: s,
+        tables: vec![max_table, l2_table],
+        figures: vec![Figure {
+            stem: "robustness_max_e".to_owned(),
+            title: format!("Empirical distribution of max |e| per joint over {} plants", f.samples),
+            columns: N.min(2),
+            panels,
+        }],
     }
-    Ok((s, figs))
+}
+
+/// The empirical distribution of joint `j`'s max |e| over the runs that finished, as a share
+/// of all samples (a curve that ends below 1 leaves out the failed runs); at most ~500 points.
+fn cdf<const N: usize>(r: &SweepRuns<N>, j: usize) -> Vec<(f64, f64)> {
+    let mut v: Vec<f64> = r
+        .outcomes
+        .iter()
+        .filter_map(|o| match o {
+            Outcome::Finished { max_e, .. } => Some(max_e[j]),
+            Outcome::Failed(_) => None,
+        })
+        .collect();
+    v.sort_by(f64::total_cmp);
+    let n = r.outcomes.len().max(1) as f64;
+    let every = (v.len() / 500).max(1);
+    let mut points: Vec<(f64, f64)> =
+        v.iter().enumerate().step_by(every).map(|(i, x)| (*x, (i + 1) as f64 / n)).collect();
+    if let Some(last) = v.last() {
+        points.push((*last, v.len() as f64 / n));
+    }
+    points
 }

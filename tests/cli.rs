@@ -295,10 +295,10 @@ fn study_with_uncertainty_reports_the_sweep() {
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("## Robustness: Monte Carlo over an uncertain plant"), "{report}");
     assert!(report.contains("8 samples (seed 2026)"), "{report}");
-    assert!(report.contains("### H∞ (9), r = 1e-6, T_d"), "{report}");
-    for j in [1, 2] {
-        assert!(out.join(format!("figures/robustness_max_e_joint{j}.svg")).exists());
-    }
+    assert!(report.contains("- **H∞ (9), r = 1e-6, T_d**: failed 0.0 %, saturated 0.0 %; worst sample #"), "{report}");
+    assert!(report.contains("| H∞ (9), r = 1e-6 | T_d | 2 |"), "{report}");
+    assert!(report.contains("[robustness_max_e](figures/robustness_max_e.svg)"), "{report}");
+    assert!(out.join("figures/robustness_max_e.svg").exists() && out.join("figures/robustness_max_e.png").exists());
     let (ok, _, err) =
         hinfgen(&["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "0"]);
     assert!(!ok && err.contains("uncertainty.samples: must be 1 to 1000000, got 0"), "{err}");
