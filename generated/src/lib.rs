@@ -29,6 +29,10 @@ pub mod paper_2link;
 #[cfg(feature = "planar_3link")]
 pub mod planar_3link;
 
+/// Arm `planar_4link` (4 planar links, relative angles).
+#[cfg(feature = "planar_4link")]
+pub mod planar_4link;
+
 /// Arm `planar_6link` (6 planar links, relative angles).
 #[cfg(feature = "planar_6link")]
 pub mod planar_6link;
@@ -45,6 +49,8 @@ pub const ARMS: &[&str] = &[
     "paper_2link",
     #[cfg(feature = "planar_3link")]
     "planar_3link",
+    #[cfg(feature = "planar_4link")]
+    "planar_4link",
     #[cfg(feature = "planar_6link")]
     "planar_6link",
     #[cfg(feature = "ur5")]
@@ -302,6 +308,7 @@ macro_rules! for_each_arm {
         $crate::__arm_panda!($m);
         $crate::__arm_paper_2link!($m);
         $crate::__arm_planar_3link!($m);
+        $crate::__arm_planar_4link!($m);
         $crate::__arm_planar_6link!($m);
         $crate::__arm_ur5!($m);
     };
@@ -313,6 +320,7 @@ macro_rules! for_each_planar_arm {
     ($m:ident) => {
         $crate::__arm_paper_2link!($m);
         $crate::__arm_planar_3link!($m);
+        $crate::__arm_planar_4link!($m);
         $crate::__arm_planar_6link!($m);
     };
 }
@@ -363,6 +371,22 @@ macro_rules! __arm_planar_3link {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __arm_planar_3link {
+    ($m:ident) => {};
+}
+
+#[cfg(feature = "planar_4link")]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __arm_planar_4link {
+    ($m:ident) => {
+        $m!(planar_4link, Planar4link, 4);
+    };
+}
+
+#[cfg(not(feature = "planar_4link"))]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __arm_planar_4link {
     ($m:ident) => {};
 }
 
