@@ -31,8 +31,8 @@ ARM_NAMES := $(notdir $(basename $(ARMS)))
 IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 ALL_IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ALL_ARMS))
 # Exactly the files an arm's IR is derived from (tools/ and the fixture generator are not).
-DESIGN_SRC := $(addprefix design/,__init__.py __main__.py config.py control.py functions.py hinf.py ir.py sampling.py \
-  model.py reference.py report.py spatial.py urdf.py)
+DESIGN_SRC := $(addprefix design/,__init__.py __main__.py commit.py config.py control.py functions.py guard.py hinf.py ir.py \
+  model.py reference.py report.py sampling.py spatial.py urdf.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
 CODEGEN := target/release/hinfgen-codegen
 GEN_STAMP := target/stamps/generated
@@ -75,10 +75,10 @@ urdf_of = $(shell sed -n 's/^urdf *= *"\(.*\)".*/\1/p' $(1))
 $(foreach a,$(ALL_ARMS),$(if $(call urdf_of,$(a)),$(eval design/ir/$(notdir $(basename $(a))).json: \
   $(wildcard $(dir $(a))$(call urdf_of,$(a))))))
 
-design: $(IR) ## derive the IR (design/ir/<arm>.json, .reference.json, .report.md) of every arm, or of ARM
+design: $(IR) ## derive the IR (design/ir/<arm>.json, .reference.json, .report.md, .sha256) of every arm, or of ARM
 
-# One derivation writes all three files of an arm (a grouped pattern rule).
-design/ir/%.json design/ir/%.reference.json design/ir/%.report.md: design/arms/%.toml $(DESIGN_SRC) | $(VENV)/.installed
+# One derivation writes all four files of an arm as one set (a grouped pattern rule).
+design/ir/%.json design/ir/%.reference.json design/ir/%.report.md design/ir/%.sha256: design/arms/%.toml $(DESIGN_SRC) | $(VENV)/.installed
 	$(PY) -m design build $<
 
 $(CODEGEN): $(CODEGEN_SRC)

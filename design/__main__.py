@@ -1,24 +1,23 @@
 """Command line of design/: `python -m design build design/arms/*.toml [--out DIR] [--check]`.
 
-For each arm it writes DIR/<name>.json (the IR) and DIR/<name>.reference.json (CasADi
-evaluations for the cross-check tests). Everything is computed before anything is written, and
-each file is written to a temporary name and renamed, so a failing arm leaves DIR untouched.
+For each arm it writes DIR/<name>.json (the IR), DIR/<name>.reference.json (CasADi evaluations
+for the cross-check tests), DIR/<name>.report.md and DIR/<name>.sha256 (the set's generation
+stamp). Everything is computed before anything is written, and the files go in as one set
+(commit.py), so a failing, interrupted or orphaned run leaves DIR as it was.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
-import tempfile
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from . import config, functions, hinf, ir, reference, report
+from . import commit, config, functions, guard, hinf, ir, reference, report
 
 
 def render(
@@ -59,22 +58,17 @@ def check_type_names(arms: list[Path], out: Path) -> None:
 
 
 def write_atomically(out: Path, files: dict[str, str]) -> None:
-    """Stage every file beside its target, then rename them all; staged files never stay behind."""
-    out.mkdir(parents=True, exist_ok=True)
-    staged = []
-    try:
-        for name, text in files.items():
-            fd, tmp = tempfile.mkstemp(prefix=f".{name}.", dir=out)
-            staged.append((tmp, out / name))  # on the cleanup list before anything can fail
-            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-                fh.write(text)
-            os.chmod(tmp, 0o644)
-        for tmp, final in staged:
-            os.replace(tmp, final)
-    finally:
-        for tmp, _ in staged:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+    """Write `files` into `out` as one set (see commit.py): a kill or a failure leaves the old set or the new."""
+    commit.commit(out, files, before_commit=guard.check)
+
+
+def with_stamps(files: dict[str, str], names: list[str]) -> dict[str, str]:
+    """The files with each arm's generation stamp `<arm>.sha256` over its own files."""
+    out = dict(files)
+    for name in names:
+        own = {f: t for f, t in files.items() if f.split(".", 1)[0] == name}
+        out[f"{name}.sha256"] = commit.stamp(own)
+    return out
 
 
 def report_stale(out: Path, files: dict[str, str], fix: str) -> int:
@@ -86,6 +80,16 @@ def report_stale(out: Path, files: dict[str, str], fix: str) -> int:
     ]
     for n in stale:
         print(f"stale: {out / n} differs from what the arm files derive", file=sys.stderr)
+    for n in sorted(files):
+        if n.endswith(".sha256") and (out / n).is_file():
+            for problem in commit.stamp_problems(out, n):
+                print(f"stale: {problem}", file=sys.stderr)
+    if commit.pending(out):
+        stale.append(commit.STAGING)
+        print(
+            f"stale: {out / commit.STAGING} holds an interrupted commit, which the next write completes",
+            file=sys.stderr,
+        )
     if stale:
         print(f"error: {out} is out of date; run `{fix}` and commit the result", file=sys.stderr)
         return 1
@@ -159,7 +163,9 @@ def main(argv: list[str] | None = None) -> int:
         )
         return 0
 
+    guard.install()
     all_files: dict[str, str] = {}
+    names: list[str] = []
     try:
         check_type_names(args.arms, args.out)
         for path in args.arms:
@@ -179,16 +185,30 @@ def main(argv: list[str] | None = None) -> int:
             if clash:
                 raise config.ConfigError(f"{path}: name: another arm file already uses this name ({sorted(clash)[0]})")
             all_files.update(files)
+            names.append(summary["name"])
+            guard.check()
             if not args.quiet:
                 print_summary(summary)
     except (config.ConfigError, hinf.DesignError, ir.IRError, ArithmeticError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 1
+    except (KeyboardInterrupt, guard.Interrupted) as err:
+        stop = guard.interrupted(err)
+        print(f"error: {stop}; nothing was written to {args.out}", file=sys.stderr)
+        return stop.status
 
+    all_files = with_stamps(all_files, names)
     if args.check:
         return report_stale(args.out, all_files, "make design")
     try:
         write_atomically(args.out, all_files)
+    except (KeyboardInterrupt, guard.Interrupted) as err:
+        stop = guard.interrupted(err)
+        print(f"error: {stop}; nothing was written to {args.out}", file=sys.stderr)
+        return stop.status
+    except commit.CommitError as err:
+        print(f"error: {args.out}: cannot write the IR: {err.strerror}", file=sys.stderr)
+        return 1
     except OSError as err:
         print(f"error: {args.out}: cannot write the IR: {err.strerror or err}; nothing was changed", file=sys.stderr)
         return 1

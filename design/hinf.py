@@ -19,7 +19,7 @@ import casadi as ca
 import numpy as np
 import scipy.optimize
 
-from . import control
+from . import control, guard
 from .model import ldlt_solve
 
 DEFAULT_GRID = {1: 1, 2: 3600, 3: 360}
@@ -194,6 +194,7 @@ def beta_multistart(problem: BetaProblem, b: np.ndarray, starts: int, seed: int)
         f0 = problem.uniform(rng, 1)[0] if problem.bounded else rng.uniform(-np.pi, np.pi, n - 1)
         v0 = rng.normal(size=2 * n)
         sol = solver(x0=np.concatenate([f0, v0 / np.linalg.norm(v0)]), lbg=0, ubg=0, lbx=lbx, ubx=ubx)
+        guard.check()  # CasADi ends a solve quietly on Ctrl-C; the signal is recorded
         fq = problem.free_to_q(np.array(sol["x"]).ravel()[: n - 1])[0]
         val = problem.beta_at(fq, b)  # the exact λ_max at the point found
         if val > best:

@@ -2,12 +2,14 @@
 //!
 //! Stages, each with one artefact: [`ir`] parses and validates the JSON into typed structs,
 //! [`view`] decides everything that gets printed, and [`render`] runs the askama templates and
-//! formats the result with prettyplease.
+//! formats the result with prettyplease. [`commit`] writes a set of files so that a kill or a
+//! failure leaves the old set or the new one.
 
 // A build tool that nothing links against: `missing_docs`, from the workspace lints, is for the
 // runtime crates. The items here carry docs where a reader of the generator needs them.
 #![allow(missing_docs)]
 
+pub mod commit;
 pub mod interface;
 pub mod ir;
 pub mod render;

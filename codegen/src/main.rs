@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
-use hinfgen_codegen::render;
+use hinfgen_codegen::{commit, render};
 
 /// Render hinfgen's design IR into the generated Rust crate.
 #[derive(Parser)]
@@ -81,6 +81,26 @@ fn main() -> ExitCode {
         standalone: cli.standalone,
         regenerate: cli.regenerate.clone(),
     };
+    // An interrupted commit of the IR (design/commit.py's protocol) is completed before it is
+    // read; --check only reports it.
+    if cli.check && commit::pending(&cli.ir) {
+        eprintln!(
+            "error: {}: holds an interrupted commit ({}); run `make` to complete it",
+            cli.ir.display(),
+            cli.ir.join(commit::STAGING).display()
+        );
+        return ExitCode::FAILURE;
+    }
+    if !cli.check {
+        match commit::recover(&cli.ir) {
+            Ok(true) => eprintln!("note: completed an interrupted commit in {}", cli.ir.display()),
+            Ok(false) => {}
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
     let files = match render::render_crate(&cli.ir, &spec) {
         Ok(files) => files,
         Err(e) => {
@@ -90,7 +110,13 @@ fn main() -> ExitCode {
         }
     };
     if cli.check {
-        let diffs = render::differences(&cli.out, &files);
+        let mut diffs = render::differences(&cli.out, &files);
+        if cli.out.join(render::STAMP).is_file() {
+            diffs.extend(commit::stamp_problems(&cli.out, render::STAMP));
+        }
+        if commit::pending(&cli.out) {
+            diffs.push(format!("{} holds an interrupted commit", cli.out.join(commit::STAGING).display()));
+        }
         if diffs.is_empty() {
             return ExitCode::SUCCESS;
         }

@@ -5,9 +5,13 @@ use std::path::{Path, PathBuf};
 
 use askama::Template;
 
+use crate::commit;
 use crate::interface::{self, Interface};
 use crate::ir::{self, Ir, IrError};
 use crate::view::{self, ArmView, ModuleView, TraitView};
+
+/// The generation stamp of the crate: `sha256sum` lines of every other file it renders.
+pub const STAMP: &str = "SHA256SUMS";
 
 /// The templates as the banners name them.
 pub const MODULE_TEMPLATE: &str = "codegen/templates/module.rs";
@@ -29,6 +33,8 @@ pub enum RenderError {
     Io { path: PathBuf, source: std::io::Error },
     #[error("{dir}: no IR files (*.json) found; run `make design` first")]
     NoIr { dir: PathBuf },
+    #[error(transparent)]
+    Commit(#[from] commit::CommitError),
 }
 
 #[derive(Template)]
@@ -166,8 +172,15 @@ pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf,
     // The first arm of each model: its parameters are the model's parameter struct.
     let mut models: BTreeMap<ir::Model, (PathBuf, Interface)> = BTreeMap::new();
     for path in ir_files(ir_dir)? {
-        let ir = ir::load(&path)?;
         let fail = |message: String| RenderError::Interface { path: path.clone(), message };
+        let stamp = path.with_extension("sha256");
+        if stamp.is_file() {
+            let stamp_name = stamp.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            if let Some(problem) = commit::stamp_problems(ir_dir, &stamp_name).into_iter().next() {
+                return Err(fail(format!("the arm's IR set is not whole: {problem}; run `make design`")));
+            }
+        }
+        let ir = ir::load(&path)?;
         let arm = ir
             .arm
             .as_ref()
@@ -239,6 +252,7 @@ pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf,
     .render()
     .map_err(|source| RenderError::Template { what: "Cargo.toml".to_owned(), source })?;
     files.insert(PathBuf::from("Cargo.toml"), manifest + "\n");
+    files.insert(PathBuf::from(STAMP), commit::stamp(&files));
     Ok(files)
 }
 
@@ -305,38 +319,20 @@ fn stale_modules(out: &Path, files: &BTreeMap<PathBuf, String>) -> Vec<PathBuf> 
     stale
 }
 
-/// Write the crate: every file is staged under a temporary name beside its target first, and
-/// only when all are staged are they renamed into place (and stale modules removed). A failure
-/// while staging leaves `out` as it was. Returns the files written (unchanged ones are not).
+/// Write the crate as one set (see [`crate::commit`]): the changed files and the removal of
+/// stale modules go in together, or not at all. Unchanged files are not rewritten, so that cargo
+/// does not rebuild for them. Returns the files written.
 pub fn write_crate(out: &Path, files: &BTreeMap<PathBuf, String>) -> Result<Vec<PathBuf>, RenderError> {
-    let mut staged: Vec<(PathBuf, PathBuf)> = Vec::new();
-    let result = (|| {
-        for (rel, text) in files {
-            let target = out.join(rel);
-            // Unchanged files keep their modification time, so cargo does not rebuild for them.
-            if std::fs::read_to_string(&target).is_ok_and(|existing| &existing == text) {
-                continue;
-            }
-            let dir = target.parent().unwrap_or(out);
-            std::fs::create_dir_all(dir).map_err(|source| RenderError::Io { path: dir.to_owned(), source })?;
-            let name = target.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-            let tmp = dir.join(format!(".{name}.tmp"));
-            std::fs::write(&tmp, text).map_err(|source| RenderError::Io { path: tmp.clone(), source })?;
-            staged.push((tmp, target));
-        }
-        Ok(())
-    })();
-    if let Err(e) = result {
-        for (tmp, _) in &staged {
-            let _ = std::fs::remove_file(tmp);
-        }
-        return Err(e);
+    let changed: BTreeMap<PathBuf, String> = files
+        .iter()
+        .filter(|(rel, text)| std::fs::read_to_string(out.join(rel)).map_or(true, |existing| &existing != *text))
+        .map(|(rel, text)| (rel.clone(), text.clone()))
+        .collect();
+    let stale: Vec<PathBuf> =
+        stale_modules(out, files).into_iter().filter_map(|p| p.strip_prefix(out).ok().map(Path::to_path_buf)).collect();
+    if changed.is_empty() && stale.is_empty() && !commit::pending(out) {
+        return Ok(Vec::new());
     }
-    for (tmp, target) in &staged {
-        std::fs::rename(tmp, target).map_err(|source| RenderError::Io { path: target.clone(), source })?;
-    }
-    for stale in stale_modules(out, files) {
-        std::fs::remove_file(&stale).map_err(|source| RenderError::Io { path: stale.clone(), source })?;
-    }
-    Ok(staged.into_iter().map(|(_, target)| target).collect())
+    commit::commit(out, &changed, &stale)?;
+    Ok(changed.keys().map(|rel| out.join(rel)).collect())
 }

@@ -1,0 +1,208 @@
+//! codegen writes the generated crate as one set: a kill after any rename, a rename failing
+//! with EIO or a full disk while staging leaves the old crate or, after the next run, the new
+//! one, with no stray files; design/ir's interrupted commits are completed before it is read.
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use hinfgen_codegen::commit;
+
+/// A fresh scratch directory under target/ for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = common::root().join("target/test-commit").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Every file under `dir` (hidden ones too), by path relative to `dir`.
+fn contents(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    fn walk(base: &Path, dir: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                walk(base, &path, out);
+            } else {
+                let rel = path.strip_prefix(base).unwrap().to_string_lossy().into_owned();
+                out.insert(rel, std::fs::read(&path).unwrap());
+            }
+        }
+    }
+    let mut out = BTreeMap::new();
+    walk(dir, dir, &mut out);
+    out
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    let _ = std::fs::remove_dir_all(to);
+    for (rel, bytes) in contents(from) {
+        let path = to.join(rel);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, bytes).unwrap();
+    }
+}
+
+fn codegen(ir: &Path, out: &Path, fault: Option<&str>, check: bool) -> Output {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_hinfgen-codegen"));
+    cmd.arg("--ir").arg(ir).arg("--out").arg(out);
+    if check {
+        cmd.arg("--check");
+    }
+    cmd.env_remove(commit::FAULT_ENV);
+    if let Some(f) = fault {
+        cmd.env(commit::FAULT_ENV, f);
+    }
+    cmd.output().unwrap()
+}
+
+/// An IR directory of the given shipped arms.
+fn ir_dir(dir: &Path, arms: &[&str]) -> PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
+    for arm in arms {
+        let file = format!("{arm}.json");
+        std::fs::copy(common::root().join("design/ir").join(&file), dir.join(&file)).unwrap();
+    }
+    dir.to_owned()
+}
+
+/// The old crate (arms paper_2link and planar_3link), the IR of the new one (paper_2link and
+/// planar_4link), and the new crate as an unfaulted run writes it.
+struct Case {
+    old: BTreeMap<String, Vec<u8>>,
+    new: BTreeMap<String, Vec<u8>>,
+    old_dir: PathBuf,
+    new_ir: PathBuf,
+}
+
+impl Case {
+    /// The files the switch renames (new or changed) and the ones it removes.
+    fn changed(&self) -> usize {
+        self.new.iter().filter(|(k, v)| self.old.get(*k) != Some(*v)).count()
+    }
+    fn removed(&self) -> usize {
+        self.old.keys().filter(|k| !self.new.contains_key(*k)).count()
+    }
+}
+
+fn case(name: &str) -> Case {
+    let base = scratch(name);
+    // One IR directory, as design/ir: its banner path is the same in both crates.
+    let ir = ir_dir(&base.join("ir"), &["paper_2link", "planar_3link"]);
+    let (old_dir, new_dir) = (base.join("old"), base.join("new"));
+    assert!(codegen(&ir, &old_dir, None, false).status.success());
+    std::fs::remove_file(ir.join("planar_3link.json")).unwrap();
+    let new_ir = ir_dir(&ir, &["planar_4link"]);
+    assert!(codegen(&new_ir, &new_dir, None, false).status.success());
+    Case { old: contents(&old_dir), new: contents(&new_dir), old_dir, new_ir }
+}
+
+#[test]
+fn a_kill_after_each_rename_is_completed_by_the_next_run() {
+    let c = case("kill");
+    // Cargo.toml, SHA256SUMS, lib.rs and planar_4link.rs (new) are renamed in that order,
+    // planar_3link.rs is removed; paper_2link.rs is unchanged and not rewritten.
+    let (changed, removed) = (c.changed(), c.removed());
+    assert_eq!((changed, removed), (4, 1));
+    for k in 0..=changed + removed {
+        let out = c.old_dir.with_file_name(format!("kill{k}"));
+        copy_dir(&c.old_dir, &out);
+        let res = codegen(&c.new_ir, &out, Some(&format!("kill:{k}")), false);
+        assert!(res.status.code().is_none(), "kill:{k}: the writer must die by a signal: {res:?}");
+        assert!(commit::pending(&out), "kill:{k}: the journal stays");
+        // What a reader sees in between: --check names the interrupted commit and the stamp
+        // tells the set is not whole (except when nothing or everything had moved).
+        let check = codegen(&c.new_ir, &out, None, true);
+        assert!(!check.status.success());
+        assert!(String::from_utf8_lossy(&check.stderr).contains("holds an interrupted commit"), "kill:{k}");
+        let mixed = commit::stamp_problems(&out, "SHA256SUMS");
+        assert_eq!(mixed.is_empty(), k == 0 || k >= changed, "kill:{k}: {mixed:?}");
+        // The next run completes the new set; nothing else is left.
+        assert!(codegen(&c.new_ir, &out, None, false).status.success());
+        assert_eq!(contents(&out), c.new, "kill:{k}");
+        assert!(codegen(&c.new_ir, &out, None, true).status.success(), "kill:{k}: fresh after recovery");
+    }
+}
+
+#[test]
+fn a_rename_failing_with_eio_is_one_line_and_completed_by_the_next_run() {
+    let c = case("eio");
+    for k in 1..=c.changed() + c.removed() {
+        let out = c.old_dir.with_file_name(format!("eio{k}"));
+        copy_dir(&c.old_dir, &out);
+        let res = codegen(&c.new_ir, &out, Some(&format!("eio:{k}")), false);
+        assert_eq!(res.status.code(), Some(1), "eio:{k}");
+        let err = String::from_utf8_lossy(&res.stderr).into_owned();
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.starts_with("error: ") && err.contains("Input/output error"), "{err}");
+        assert!(err.contains("the next run completes them"), "{err}");
+        assert!(codegen(&c.new_ir, &out, None, false).status.success());
+        assert_eq!(contents(&out), c.new, "eio:{k}");
+    }
+}
+
+#[test]
+fn a_full_disk_while_staging_leaves_the_old_crate() {
+    let c = case("enospc");
+    for k in 1..=c.changed() {
+        let out = c.old_dir.with_file_name(format!("enospc{k}"));
+        copy_dir(&c.old_dir, &out);
+        let res = codegen(&c.new_ir, &out, Some(&format!("enospc:{k}")), false);
+        assert_eq!(res.status.code(), Some(1), "enospc:{k}");
+        let err = String::from_utf8_lossy(&res.stderr).into_owned();
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains("No space left on device") && err.contains("nothing was changed"), "{err}");
+        assert_eq!(contents(&out), c.old, "enospc:{k}: the old crate, no staging");
+    }
+}
+
+#[test]
+fn a_malformed_fault_hook_is_refused() {
+    let c = case("badhook");
+    let res = codegen(&c.new_ir, &c.old_dir, Some("eio:0"), false);
+    assert_eq!(res.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&res.stderr).contains("HINFGEN_COMMIT_FAULT=\"eio:0\""));
+    assert_eq!(contents(&c.old_dir), c.old);
+}
+
+#[test]
+fn check_names_a_file_that_is_not_the_stamped_one() {
+    let c = case("stamp");
+    let lib = c.old_dir.join("src/lib.rs");
+    let text = std::fs::read_to_string(&lib).unwrap();
+    std::fs::write(&lib, text.replace("pub mod", "pub  mod")).unwrap();
+    let res = codegen(&c.new_ir, &c.old_dir, None, true);
+    assert!(!res.status.success());
+    let err = String::from_utf8_lossy(&res.stderr).into_owned();
+    assert!(err.contains(&format!("{} is not the file its generation stamp", lib.display())), "{err}");
+}
+
+/// design/commit.py's journal in the IR directory (killed after its commit point) is completed
+/// by codegen under the same protocol before it reads the IR.
+#[test]
+fn an_interrupted_ir_commit_is_completed_before_the_ir_is_read() {
+    let base = scratch("ir_recovery");
+    let ir = ir_dir(&base.join("ir"), &["paper_2link"]);
+    let staging = ir.join(commit::STAGING);
+    std::fs::create_dir_all(&staging).unwrap();
+    std::fs::copy(common::root().join("design/ir/planar_4link.json"), staging.join("1")).unwrap();
+    std::fs::write(staging.join(commit::JOURNAL), r#"{"replace": [["1", "planar_4link.json"]], "remove": []}"#)
+        .unwrap();
+    let out = base.join("out");
+    let check = codegen(&ir, &out, None, true);
+    assert!(!check.status.success());
+    assert!(String::from_utf8_lossy(&check.stderr).contains("holds an interrupted commit"));
+    let res = codegen(&ir, &out, None, false);
+    assert!(res.status.success(), "{res:?}");
+    assert!(String::from_utf8_lossy(&res.stderr).contains("note: completed an interrupted commit"));
+    assert!(!commit::pending(&ir));
+    assert!(out.join("src/planar_4link.rs").is_file());
+    // A staging that never reached its commit point is dropped: the IR stays as it was.
+    std::fs::create_dir_all(&staging).unwrap();
+    std::fs::write(staging.join("1"), "half a file").unwrap();
+    assert!(codegen(&ir, &out, None, false).status.success());
+    assert!(!commit::pending(&ir));
+    assert_eq!(contents(&ir).keys().collect::<Vec<_>>(), ["paper_2link.json", "planar_4link.json"]);
+}

@@ -1,0 +1,301 @@
+"""The IR is written as one set: faults at every step of a commit leave the old set or the new one
+(after the next run's recovery), with nothing stray; interrupts and a dead parent write nothing."""
+
+from __future__ import annotations
+
+import errno
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from design import commit
+
+ROOT = Path(__file__).resolve().parents[2]
+OLD = {"a.json": "old a\n", "a.reference.json": "old ref\n", "a.report.md": "old report\n"}
+NEW = {"a.json": "new a\n", "a.reference.json": "new ref\n", "a.report.md": "new report\n"}
+
+
+def with_stamp(files: dict[str, str]) -> dict[str, str]:
+    return {**files, "a.sha256": commit.stamp(files)}
+
+
+def contents(out: Path) -> dict[str, str]:
+    """Every entry of `out` (recursively), hidden ones included, by relative path."""
+    return {p.relative_to(out).as_posix(): p.read_text() for p in sorted(out.rglob("*")) if p.is_file()}
+
+
+def run_commit(out: Path, files: dict[str, str], fault: str) -> subprocess.CompletedProcess[str]:
+    """Commit `files` into `out` in a child process with HINFGEN_COMMIT_FAULT=fault."""
+    code = (
+        "import json, sys; from pathlib import Path; from design import commit; "
+        "commit.commit(Path(sys.argv[1]), json.loads(sys.argv[2]))"
+    )
+    env = {**os.environ, commit.FAULT_ENV: fault}
+
+    return subprocess.run(
+        [sys.executable, "-c", code, str(out), json.dumps(files)], cwd=ROOT, env=env, capture_output=True, text=True
+    )
+
+
+@pytest.fixture
+def old_set(tmp_path: Path) -> Path:
+    out = tmp_path / "ir"
+    commit.commit(out, with_stamp(OLD))
+    assert contents(out) == with_stamp(OLD)
+    assert commit.stamp_problems(out, "a.sha256") == []
+    return out
+
+
+@pytest.mark.parametrize("k", range(5))
+def test_kill_after_each_rename(old_set: Path, k: int) -> None:
+    """SIGKILL after k of the 4 renames: the set on disk is k new files and 4 - k old ones,
+    the journal says so, and the next commit (or a recovery) completes the new set."""
+    new = with_stamp(NEW)
+    res = run_commit(old_set, new, f"kill:{k}")
+    assert res.returncode == -signal.SIGKILL, res.stderr
+    names = sorted(new)
+    on_disk = {n: (old_set / n).read_text() for n in names}
+    assert sum(on_disk[n] == new[n] for n in names) == k
+    assert sum(on_disk[n] == with_stamp(OLD)[n] for n in names) == 4 - k
+    assert commit.pending(old_set)
+    assert commit.recover(old_set) is True
+    assert contents(old_set) == new
+    assert commit.stamp_problems(old_set, "a.sha256") == []
+
+
+def test_kill_before_the_commit_point_leaves_the_old_set(old_set: Path) -> None:
+    code = (
+        "import os, signal, sys; from pathlib import Path; from design import commit; "
+        "commit.commit(Path(sys.argv[1]), {'a.json': 'new a'}, "
+        "before_commit=lambda: os.kill(os.getpid(), signal.SIGKILL))"
+    )
+    res = subprocess.run([sys.executable, "-c", code, str(old_set)], cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == -signal.SIGKILL
+    assert {k: v for k, v in contents(old_set).items() if not k.startswith(".commit/")} == with_stamp(OLD)
+    assert commit.recover(old_set) is True  # the staging without a journal is dropped
+    assert contents(old_set) == with_stamp(OLD)
+
+
+@pytest.mark.parametrize("k", range(1, 5))
+def test_rename_failing_with_eio(old_set: Path, k: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The k-th rename fails with EIO: a CommitError that names the journal; the next commit
+    completes the journaled set first, then writes its own."""
+    monkeypatch.setenv(commit.FAULT_ENV, f"eio:{k}")
+    with pytest.raises(commit.CommitError) as err:
+        commit.commit(old_set, with_stamp(NEW))
+    assert err.value.errno == errno.EIO and ".commit" in str(err.value.strerror)
+    monkeypatch.delenv(commit.FAULT_ENV)
+    newer = {n: t.replace("new", "newer") for n, t in NEW.items()}
+    assert commit.commit(old_set, with_stamp(newer)) is True
+    assert contents(old_set) == with_stamp(newer)
+
+
+@pytest.mark.parametrize("k", range(1, 5))
+def test_full_disk_while_staging_changes_nothing(old_set: Path, k: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv(commit.FAULT_ENV, f"enospc:{k}")
+    with pytest.raises(OSError) as err:
+        commit.commit(old_set, with_stamp(NEW))
+    assert err.value.errno == errno.ENOSPC and not isinstance(err.value, commit.CommitError)
+    assert contents(old_set) == with_stamp(OLD)  # no staging, no temp files
+
+
+def test_a_malformed_fault_hook_is_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv(commit.FAULT_ENV, "eio:x")
+    with pytest.raises(ValueError, match="HINFGEN_COMMIT_FAULT"):
+        commit.commit(tmp_path, {"a": "b"})
+
+
+def test_stamp_names_the_file_of_a_mixed_set(old_set: Path) -> None:
+    (old_set / "a.report.md").write_text("new report\n")
+    assert commit.stamp_problems(old_set, "a.sha256") == [
+        f"{old_set / 'a.report.md'} is not the file its generation stamp {old_set / 'a.sha256'} lists"
+    ]
+    (old_set / "a.json").unlink()
+    assert f"{old_set / 'a.json'} is missing" in commit.stamp_problems(old_set, "a.sha256")
+
+
+# -- end to end: python -m design build ----------------------------------------------------------
+
+LIGHT_ARM = """name = "{name}"
+angles = "relative"
+[gravity]
+magnitude = 9.81
+reference = "down"
+{links}
+[controller]
+kp = 100.0
+kv = 20.0
+q = 100.0
+[hinf]
+starts = {starts}
+"""
+LINK = "[[links]]\nmass = 2.0\nlength = 0.4\ncom = 0.2\ninertia = 0.03\n"
+
+
+def arm_file(tmp_path: Path, name: str, n: int, starts: int = 24) -> Path:
+    path = tmp_path / f"{name}.toml"
+    path.write_text(LIGHT_ARM.format(name=name, links=LINK * n, starts=starts))
+    return path
+
+
+def design(*args: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "design", "build", "--quiet", *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        env={**os.environ, **(env or {})},
+    )
+
+
+def test_build_killed_mid_switch_is_completed_by_the_next_build(tmp_path: Path) -> None:
+    arm, out = arm_file(tmp_path, "two", 2), tmp_path / "ir"
+    assert design(str(arm), "--out", str(out)).returncode == 0
+    first = contents(out)
+    assert sorted(first) == ["two.json", "two.reference.json", "two.report.md", "two.sha256"]
+    assert commit.stamp_problems(out, "two.sha256") == []
+    arm.write_text(arm.read_text().replace("mass = 2.0", "mass = 2.5", 1))
+    res = design(str(arm), "--out", str(out), env={commit.FAULT_ENV: "kill:2"})
+    assert res.returncode == -signal.SIGKILL
+    assert commit.stamp_problems(out, "two.sha256") != []  # a mixed set, and the stamp says so
+    check = design(str(arm), "--out", str(out), "--check")
+    assert check.returncode == 1 and "interrupted commit" in check.stderr
+    assert design(str(arm), "--out", str(out)).returncode == 0
+    second = contents(out)
+    assert sorted(second) == sorted(first) and second != first
+    assert commit.stamp_problems(out, "two.sha256") == []
+    assert design(str(arm), "--out", str(out), "--check").returncode == 0
+
+
+def test_output_folder_that_is_a_file(tmp_path: Path) -> None:
+    (tmp_path / "ir").write_text("not a folder")
+    res = design(str(arm_file(tmp_path, "two", 2)), "--out", str(tmp_path / "ir"))
+    assert res.returncode == 1
+    assert res.stderr.strip().splitlines() == [
+        f"error: {tmp_path / 'ir'}: cannot write the IR: File exists; nothing was changed"
+    ]
+
+
+def read_only(path: Path) -> None:
+    """Make a folder unwritable, for root too (the immutable attribute), or skip."""
+    if os.geteuid() != 0:
+        path.chmod(0o555)
+    elif subprocess.run(["chattr", "+i", str(path)], capture_output=True).returncode != 0:
+        pytest.skip("chattr +i is not available here")
+
+
+def writable(path: Path) -> None:
+    if os.geteuid() != 0:
+        path.chmod(0o755)
+    else:
+        subprocess.run(["chattr", "-i", str(path)], check=True)
+
+
+def test_read_only_output_folder(tmp_path: Path) -> None:
+    arm, out = arm_file(tmp_path, "two", 2), tmp_path / "ir"
+    assert design(str(arm), "--out", str(out)).returncode == 0
+    before = contents(out)
+    read_only(out)
+    try:
+        arm.write_text(arm.read_text().replace("mass = 2.0", "mass = 2.5", 1))
+        res = design(str(arm), "--out", str(out))
+    finally:
+        writable(out)
+    assert res.returncode == 1
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"error: {out}: cannot write the IR: ")
+    assert lines[0].endswith("; nothing was changed")
+    assert contents(out) == before
+
+
+def test_full_output_folder(tmp_path: Path) -> None:
+    """A real full file system (a 64 KiB tmpfs): one line, nothing written, no temp files."""
+    out = tmp_path / "ir"
+    out.mkdir()
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(out)], capture_output=True).returncode:
+        pytest.skip("cannot mount a small tmpfs here")
+    try:
+        res = design(str(arm_file(tmp_path, "two", 2)), "--out", str(out))
+        left = sorted(p.name for p in out.iterdir())
+    finally:
+        subprocess.run(["umount", str(out)], check=True)
+    assert res.returncode == 1
+    assert res.stderr.strip().splitlines() == [
+        f"error: {out}: cannot write the IR: No space left on device; nothing was changed"
+    ]
+    assert left == []
+
+
+# -- interrupts --------------------------------------------------------------------------------
+
+
+def wait_for_ipopt(pid: int, timeout: float = 120.0) -> None:
+    """Wait until the process has loaded CasADi's IPOPT plugin: it is in the multistart."""
+    maps = Path(f"/proc/{pid}/maps")
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        try:
+            if "ipopt" in maps.read_text():
+                time.sleep(0.5)  # well inside the solves
+                return
+        except FileNotFoundError:
+            break
+        time.sleep(0.05)
+    pytest.fail("the design never reached the IPOPT multistart")
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_sigint_during_the_multistart_stops_with_130_and_writes_nothing(tmp_path: Path) -> None:
+    out = tmp_path / "ir"
+    arm = arm_file(tmp_path, "four", 4, starts=5000)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "design", "build", "--quiet", str(arm), "--out", str(out)],
+        cwd=ROOT,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    wait_for_ipopt(proc.pid)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    # CasADi prints its own warning for the solve it ended; the run's error is the last line.
+    assert err.strip().splitlines()[-1] == f"error: interrupted by SIGINT; nothing was written to {out}"
+    assert not out.exists()
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_a_design_whose_parent_was_killed_writes_nothing(tmp_path: Path) -> None:
+    """`kill -9` of the parent (make) mid-design: the child stops without writing."""
+    out, pidfile = tmp_path / "ir", tmp_path / "child.pid"
+    arm = arm_file(tmp_path, "four", 4, starts=5000)
+    parent_code = (
+        "import subprocess, sys; from pathlib import Path; "
+        "p = subprocess.Popen([sys.executable, '-m', 'design', 'build', '--quiet', sys.argv[1], "
+        "'--out', sys.argv[2]]); "
+        "Path(sys.argv[3]).write_text(str(p.pid)); p.wait()"
+    )
+    parent = subprocess.Popen([sys.executable, "-c", parent_code, str(arm), str(out), str(pidfile)], cwd=ROOT)
+    end = time.monotonic() + 60
+    while not pidfile.exists() or not pidfile.read_text():
+        assert time.monotonic() < end
+        time.sleep(0.05)
+    child = int(pidfile.read_text())
+    wait_for_ipopt(child)
+    parent.kill()
+    parent.wait()
+    end = time.monotonic() + 60
+    while True:
+        try:
+            if "zombie" in Path(f"/proc/{child}/status").read_text():
+                break
+        except FileNotFoundError:
+            break
+        assert time.monotonic() < end, "the orphaned design went on running"
+        time.sleep(0.05)
+    assert not out.exists()
