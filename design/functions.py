@@ -366,17 +366,12 @@ def check_control_period(
             f"{src}: hinf.control_period: the designed loop (r = {cert.r:.6g}) is stable only for control periods "
             f"<= {limit:.6g} s, not {period:.6g} s; increase controller.r, lower the gains or sample faster"
         )
-    lo, hi = cert.r, cert.r
-    while at(hi).max_period < period:
-        lo, hi = hi, hi * 10.0
-        if hi > 1e12 * cert.r:
-            raise hinf.DesignError(
-                f"{src}: hinf.control_period: {period:.6g} s is too long even for computed torque alone with these "
-                "gains; lower controller.kp and controller.kv or sample faster"
-            )
-    for _ in range(40):  # bisection in log r
-        mid = float(np.sqrt(lo * hi))
-        lo, hi = (lo, mid) if at(mid).max_period >= period else (mid, hi)
+    hi = hinf.smallest_stable_r(lambda r: at(r).max_period, period, cert.r)
+    if hi is None:
+        raise hinf.DesignError(
+            f"{src}: hinf.control_period: {period:.6g} s is too long even for computed torque alone with these "
+            "gains; lower controller.kp and controller.kv or sample faster"
+        )
     best = hinf.gamma_star(hi, cert.beta_star)
     raise hinf.DesignError(
         f"{src}: hinf.target_gamma, hinf.control_period: γ = {cfg.hinf.target_gamma:.6g} needs r = {cert.r:.6g}, "
@@ -404,7 +399,14 @@ def build(cfg: ArmConfig) -> Design:
         )
     specs, dyn = _dynamics_functions(cfg, nominal, [], "", "")
 
-    # The H∞ design: β*, γ*, and the r (or Q scale) of the chosen mode.
+    # The H∞ design: β*, γ*, and the r (or Q scale) of the chosen mode; the Q-scale search keeps
+    # to the scales whose sampled loop allows the control period.
+    dyn_functions = {s.function.name(): s.function for s in specs}
+
+    def period_of(p: np.ndarray, r: float, extra: list[list[float]]) -> float:
+        mm, g = dyn_functions["mass_matrix"], dyn_functions["gravity"]
+        return analyse(mm, g, ctl.kp, ctl.kv, p, r, extra, cfg.limits).max_period
+
     cert, q_used, p = hinf.design(
         cfg.source,
         cfg.hinf,
@@ -417,6 +419,7 @@ def build(cfg: ArmConfig) -> Design:
         w=ctl.w,
         r_file=ctl.r,
         r_given=ctl.r_given,
+        max_period=period_of,
     )
 
     # Controllers, on the nominal model.

@@ -13,6 +13,7 @@ the unit vector v, a smooth problem whose maximum is the same β*.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -224,6 +225,35 @@ def sup_beta(
     return beta, q, "seeded multistart IPOPT (with a 4000-point random sample as a floor)", None, s.starts
 
 
+def smallest_stable_r(
+    period_of: Callable[[float], float], period: float, r0: float, halvings: int = 40
+) -> float | None:
+    """The smallest r (the stable end of a bisection in log r, `halvings` halvings of a decade)
+    whose sampled loop is stable at `period`, searching from r0; the loop slows down as r grows.
+    None if even 1e12 r0 is too fast (computed torque alone is)."""
+    if period_of(r0) >= period:
+        lo, hi = r0 / 10.0, r0
+        while period_of(lo) >= period:
+            lo, hi = lo / 10.0, lo
+            if lo < 1e-12 * r0:
+                return hi
+    else:
+        lo, hi = r0, r0 * 10.0
+        while period_of(hi) < period:
+            lo, hi = hi, hi * 10.0
+            if hi > 1e12 * r0:
+                return None
+    for _ in range(halvings):
+        mid = float(np.sqrt(lo * hi))
+        lo, hi = (lo, mid) if period_of(mid) >= period else (mid, hi)
+    return hi
+
+
+# max_period(P, r, extra): the longest stable zero-order-hold period of the loop with P and r,
+# over the sampled configurations and `extra` (design/sampling.py, given by functions.build).
+PeriodOf = Callable[[np.ndarray, float, list[list[float]]], float]
+
+
 def design(
     source: str,
     settings: HinfSettings,
@@ -237,9 +267,12 @@ def design(
     r_file: float,
     r_given: bool,
     limits: Limits | None = None,
+    max_period: PeriodOf | None = None,
 ) -> tuple[Certificate, np.ndarray, np.ndarray]:
     """Run the chosen mode. Returns the certificate, the (possibly scaled) Q and its P. β* is a
-    supremum over q₂…qₙ within `limits` (per joint; None: the full turn)."""
+    supremum over q₂…qₙ within `limits` (per joint; None: the full turn). With
+    `settings.control_period` and `max_period`, the Q-scale search keeps to the scales whose
+    sampled loop is stable at that period."""
     problem = BetaProblem(mass_matrix, n, limits)
     a = control.error_system(kp, kv)
     notes: list[str] = []
@@ -257,20 +290,54 @@ def design(
             free = _grid(problem, min(settings.grid or DEFAULT_GRID[n], 720)) if n > 1 else np.zeros((1, 0))
         else:
             free = problem.uniform(np.random.default_rng(settings.seed), 4000)
-        minv = problem.inverse_masses(problem.free_to_q(free))
+        qs = problem.free_to_q(free)
+        minv = problem.inverse_masses(qs)
+
+        def beta_of(sc: float) -> float:
+            return float(problem.betas(minv, beta_matrix(sc * p0, sc * q0, w)).max())
 
         def gamma_of(log_s: float) -> float:
-            sc = float(np.exp(log_s))
-            beta = float(problem.betas(minv, beta_matrix(sc * p0, sc * q0, w)).max())
-            return gamma_star(r_file, beta)
+            return gamma_star(r_file, beta_of(float(np.exp(log_s))))
 
-        if hi > lo:
+        def best_scale(lo: float, hi: float, objective: Callable[[float], float]) -> float:
+            if hi <= lo:
+                return lo
             res = scipy.optimize.minimize_scalar(
-                gamma_of, bounds=(np.log(lo), np.log(hi)), method="bounded", options={"xatol": 1e-6}
+                objective, bounds=(np.log(lo), np.log(hi)), method="bounded", options={"xatol": 1e-6}
             )
-            scale = float(np.exp(res.x))
-        else:
-            scale = lo
+            return float(np.exp(res.x))
+
+        period = settings.control_period
+        if period is not None and max_period is not None:
+            # K(q) = (1/r) M⁻² P₂ and P(s Q₀) = s P₀: the sampled loop at scale s is the loop of
+            # P₀ at r/s, so the period allows the scales s <= r/ρ, ρ the smallest stable r of P₀.
+            worst = [[float(x) for x in qs[int(np.argmax(problem.betas(minv, beta_matrix(p0, q0, w))))]]]
+
+            def period_of(rho: float) -> float:
+                return max_period(p0, rho, worst)
+
+            rho = smallest_stable_r(period_of, period, r_file / lo, halvings=24)  # ρ to 1.4e-7 relative
+            if rho is None:
+                raise DesignError(
+                    f"{source}: hinf.control_period: {period:.6g} s is too long even for computed torque alone "
+                    "with these gains; lower controller.kp and controller.kv or sample faster"
+                )
+            cap = r_file / rho
+            if cap < lo:
+                # The best γ* at the period with r free: at each scale s the smallest r is s ρ.
+                s_best = best_scale(lo, hi, lambda log_s: gamma_star(np.exp(log_s) * rho, beta_of(np.exp(log_s))))
+                g_best = gamma_star(s_best * rho, beta_of(s_best))
+                raise DesignError(
+                    f"{source}: hinf.q_scale_min, hinf.q_scale_max, hinf.control_period: no Q scale in "
+                    f"[{lo:.6g}, {hi:.6g}] gives a loop stable at {period:.6g} s with r = {r_file:.6g} (at "
+                    f"q_scale_min it is stable only for control periods <= {period_of(r_file / lo):.6g} s; the "
+                    f"period allows scales <= {cap:.6g}). The best achievable at {period:.6g} s is γ* = "
+                    f"{g_best:.6g} (Q scale {s_best:.6g}, r = {s_best * rho:.6g}): raise controller.r or sample faster"
+                )
+            if cap < hi:
+                notes.append(f"control_period = {period:g} s allows Q scales <= {cap:.6g}")
+                hi = cap
+        scale = best_scale(lo, hi, gamma_of)
         notes.append(f"Q scale chosen in [{lo:g}, {hi:g}] to minimise γ* at r = {r_file:g}: s = {scale:.6g}")
     q = scale * q0
     p = control.solve_lyapunov(a, q)

@@ -117,6 +117,8 @@ def test_optimal_q_scale_lower_bound_must_keep_q_minus_wtw_pd(paper_doc):
         ),
         ({"grid": 4}, "hinf.grid: must be an integer >= 16, got 4"),
         ({"starts": 1.5}, "hinf.starts: must be an integer >= 1, got float"),
+        ({"grid": 100_000_000}, "hinf.grid: at most 1000000 for n = 2 (1000000 configurations), got 100000000"),
+        ({"starts": 100_000_000}, "hinf.starts: at most 1000, got 100000000"),
         ({"colour": 1}, "hinf.colour: unknown key"),
     ],
 )
@@ -132,6 +134,17 @@ def test_r_is_designed_in_target_mode(paper_doc):
     paper_doc["hinf"] = {"mode": "target_gamma", "target_gamma": 1e-3}
     with pytest.raises(config.ConfigError, match="controller.r: must not be set when hinf.mode = 'target_gamma'"):
         config.parse(paper_doc, "paper_2link.toml")
+
+
+def test_grid_of_a_three_link_arm_is_limited_by_its_square():
+    doc = config.tomllib.loads(open("design/arms/planar_3link.toml").read())
+    doc["hinf"] = {"grid": 1000}
+    assert config.parse(doc, "planar_3link.toml").hinf.grid == 1000
+    doc["hinf"] = {"grid": 1001}
+    with pytest.raises(
+        config.ConfigError, match=r"^planar_3link.toml: hinf.grid: at most 1000 for n = 3 \(1000000 conf"
+    ):
+        config.parse(doc, "planar_3link.toml")
 
 
 def test_grid_is_for_small_arms_only():
@@ -179,3 +192,68 @@ def test_target_gamma_infeasible_at_the_period_states_the_best_gamma():
 
 def d_ctc_gamma() -> float:
     return functions.build(_paper_with({})).certificate.gamma_ctc_star
+
+
+def _paper_at(hinf_table, r=1e-5, q_scale=1.0):
+    """The paper arm at r with Q = q_scale · Q_file and the given [hinf] table."""
+    import copy
+    import tomllib
+
+    doc = copy.deepcopy(tomllib.loads((ROOT / "design/arms/paper_2link.toml").read_text()))
+    doc["controller"]["r"] = r
+    doc["controller"]["q"] = q_scale * doc["controller"]["q"]
+    doc["hinf"] = hinf_table
+    return config.parse(doc, "design/arms/paper_2link.toml")
+
+
+def _paper_q_scale(hinf_table):
+    """The paper arm at r = 1e-5 with Q = s · Q_file searched over s in [0.011, 50] (optimum 0.02)."""
+    return _paper_at({"mode": "optimal_q_scale", "q_scale_min": 0.011, "q_scale_max": 50.0, **hinf_table})
+
+
+def _period_at_scale(d, s, r):
+    """The longest stable period of design d's arm with Q = s · Q_file at r, at d's configurations."""
+    from design import control, sampling
+
+    fns = {f.function.name(): f.function for f in d.functions}
+    ctl = d.config.controller
+    p = control.solve_lyapunov(d.a, s * ctl.q)
+    return sampling.analyse(
+        fns["mass_matrix"], fns["gravity"], ctl.kp, ctl.kv, p, r, [d.certificate.maximiser]
+    ).max_period
+
+
+def test_optimal_q_scale_keeps_to_the_control_period():
+    """Without a period the optimum is s = 0.02 (test_optimal_q_scale_minimises_gamma), whose loop
+    allows 0.0931 s; γ* falls towards s = 0.02, so at 0.094 s the search ends at the largest scale
+    the period allows, and a scale 1 % above it is unstable at the period."""
+    d = functions.build(_paper_q_scale({"control_period": 0.094}))
+    s = d.certificate.q_scale
+    assert 0.011 < s < 0.02
+    assert d.sampling.max_period >= 0.094
+    assert _period_at_scale(d, s * 1.01, 1e-5) < 0.094
+    assert any("control_period = 0.094 s allows Q scales <= " in note for note in d.certificate.notes)
+
+
+def test_optimal_q_scale_infeasible_at_the_period_states_the_best_gamma():
+    """At 0.097 s no scale in [0.011, 50] is slow enough at r = 1e-5 (q_scale_min allows
+    0.0958 s): one line naming the fields, and the best γ* with r free, which a design with the
+    stated scale and r attains, stable at the period."""
+    with pytest.raises(DesignError) as e:
+        functions.build(_paper_q_scale({"control_period": 0.097}))
+    msg = str(e.value)
+    assert "\n" not in msg
+    assert msg.startswith(
+        "design/arms/paper_2link.toml: hinf.q_scale_min, hinf.q_scale_max, hinf.control_period: no Q scale in "
+        "[0.011, 50] gives a loop stable at 0.097 s with r = 1e-05 (at q_scale_min it is stable only for control "
+        "periods <= 0.0958"
+    ), msg
+    best = float(msg.split("γ* = ")[1].split(" ")[0])
+    s_best = float(msg.split("(Q scale ")[1].split(",")[0])
+    r_best = float(msg.split(", r = ")[-1].split(")")[0])
+    assert 0.011 <= s_best <= 50.0
+    # r is printed to 6 digits, which may round it below the stable end: 1e-5 above it.
+    d = functions.build(_paper_at({"control_period": 0.097}, r=r_best * (1 + 1e-5), q_scale=s_best))  # else refused
+    assert d.sampling.max_period >= 0.097
+    # The stated γ* is from the search's grid of β; the design's refined β* is within 1e-4 of it.
+    assert d.certificate.gamma_star == pytest.approx(best, rel=1e-4)
