@@ -206,3 +206,24 @@ fn an_interrupted_ir_commit_is_completed_before_the_ir_is_read() {
     assert!(!commit::pending(&ir));
     assert_eq!(contents(&ir).keys().collect::<Vec<_>>(), ["paper_2link.json", "planar_4link.json"]);
 }
+
+/// An arm whose IR does not match its generation stamp (a mixed set) is refused, naming the file.
+#[test]
+fn an_ir_set_that_is_not_whole_is_refused() {
+    let base = scratch("ir_mixed");
+    let ir = ir_dir(&base.join("ir"), &["paper_2link"]);
+    std::fs::copy(common::root().join("design/ir/paper_2link.sha256"), ir.join("paper_2link.sha256")).unwrap();
+    std::fs::copy(common::root().join("design/ir/paper_2link.report.md"), ir.join("paper_2link.report.md")).unwrap();
+    std::fs::copy(common::root().join("design/ir/paper_2link.reference.json"), ir.join("paper_2link.reference.json"))
+        .unwrap();
+    let out = base.join("out");
+    assert!(codegen(&ir, &out, None, false).status.success(), "the shipped set is whole");
+    std::fs::write(ir.join("paper_2link.report.md"), "a report of another design\n").unwrap();
+    let before = contents(&out);
+    let res = codegen(&ir, &out, None, false);
+    assert_eq!(res.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&res.stderr).into_owned();
+    assert!(err.contains("the arm's IR set is not whole: "), "{err}");
+    assert!(err.contains("paper_2link.report.md is not the file its generation stamp"), "{err}");
+    assert_eq!(contents(&out), before);
+}
