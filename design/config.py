@@ -42,6 +42,12 @@ RESERVED_TYPES = frozenset({"Arm", "ParamSet", "PlanarParams", "SpatialParams", 
 TOP_KEYS = {"name", "angles", "gravity", "links", "controller", "hinf"}
 URDF_TOP_KEYS = {"name", "urdf", "base_link", "tip_link", "locked_joints", "gravity", "controller", "hinf"}
 DEFAULT_GRAVITY = (0.0, 0.0, -9.81)  # URDF convention: z up
+# The supported range, checked before any work starts (README "Supported range": measured derive
+# time and memory of random arms, and of the grid and multistart at their limits).
+MAX_LINKS = 32  # links of a planar arm or joints of a URDF chain
+MAX_GRID_POINTS = 1_000_000  # configurations of the β* grid: grid for n = 2, grid² for n = 3
+MAX_STARTS = 1000  # IPOPT starts of the β* multistart
+
 HINF_KEYS = {"mode", "target_gamma", "r_min", "q_scale_min", "q_scale_max", "grid", "starts", "seed", "control_period"}
 HINF_MODES = ("fixed_r", "target_gamma", "optimal_q_scale")
 GRAVITY_KEYS = {"magnitude", "reference"}
@@ -265,6 +271,8 @@ def parse(doc: dict[str, Any], source: str) -> ArmConfig:
         raise ctx.fail("links", f"must be an array of tables ([[links]]), got {_type_name(links_doc)}")
     if len(links_doc) == 0:
         raise ctx.fail("links", "must list at least one link (n >= 1), got none")
+    if len(links_doc) > MAX_LINKS:
+        raise ctx.fail("links", f"at most {MAX_LINKS} links are supported, got {len(links_doc)}")
     links = []
     for i, ldoc in enumerate(links_doc):
         f = f"links[{i}]"
@@ -365,6 +373,8 @@ def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
     except urdf.UrdfError as err:
         raise ConfigError(f"{ctx.source}: urdf: {err}") from None
     n = len(chain.joints)
+    if n > MAX_LINKS:
+        raise ctx.fail("urdf", f"the chain has {n} moving joints; at most {MAX_LINKS} are supported")
     controller = _controller(ctx, doc, n)
     # The URDF is an input: its bytes are hashed into the IR with the arm file.
     raw = {**doc, "urdf_sha256": chain.sha256}
@@ -414,8 +424,16 @@ def _hinf(ctx: _Ctx, hdoc: Any, r_given: bool, n: int) -> HinfSettings:
         if n > 3:
             raise ctx.fail("hinf.grid", f"only used for n <= 3 (this arm has n = {n}); set hinf.starts instead")
         kw["grid"] = ctx.integer(hdoc["grid"], "hinf.grid", 16)
+        top = round(MAX_GRID_POINTS ** (1 / max(n - 1, 1)))
+        if kw["grid"] > top:
+            raise ctx.fail(
+                "hinf.grid",
+                f"at most {top} for n = {n} ({MAX_GRID_POINTS} configurations), got {kw['grid']}",
+            )
     if "starts" in hdoc:
         kw["starts"] = ctx.integer(hdoc["starts"], "hinf.starts", 1)
+        if kw["starts"] > MAX_STARTS:
+            raise ctx.fail("hinf.starts", f"at most {MAX_STARTS}, got {kw['starts']}")
     if "seed" in hdoc:
         kw["seed"] = ctx.integer(hdoc["seed"], "hinf.seed", 0)
     if "control_period" in hdoc:

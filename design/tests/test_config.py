@@ -1,13 +1,15 @@
 """Every class of bad arm description gets its own case, and each asserts the message."""
 
 import math
+import subprocess
+import sys
 
 import pytest
 
 from design import config
 from design.config import ConfigError
 
-from .conftest import ARMS
+from .conftest import ARMS, ROOT
 
 SRC = "design/arms/paper_2link.toml"
 
@@ -229,3 +231,25 @@ def test_effort_limits(paper_doc):
     assert cfg.links[0].effort == 2000.0 and cfg.links[1].effort is None
     paper_doc["links"][1]["effort"] = 0.0
     assert err(paper_doc) == f"{SRC}: links[1].effort: must be > 0 [N m], got 0.0"
+
+
+def test_too_many_links_is_refused_before_any_work(tmp_path):
+    """A 40-link arm (it reached 13 GB in ca.cse before the limit): one line naming the field and
+    the limit, at once, and nothing written."""
+    from tools import arms
+
+    path = arms.write(arms.random_arm(config.MAX_LINKS + 16, 3), tmp_path, "too long")
+    out = tmp_path / "ir"
+    r = subprocess.run(
+        [sys.executable, "-m", "design", "build", str(path), "--out", str(out)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 1
+    assert r.stderr.splitlines() == [
+        f"error: {path}: links: at most {config.MAX_LINKS} links are supported, got {config.MAX_LINKS + 16}"
+    ]
+    assert not out.exists()
+    path = arms.write(arms.random_arm(config.MAX_LINKS, 3), tmp_path, "longest")
+    assert config.load(path).n == config.MAX_LINKS
