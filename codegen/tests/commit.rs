@@ -227,3 +227,44 @@ fn an_ir_set_that_is_not_whole_is_refused() {
     assert!(err.contains("paper_2link.report.md is not the file its generation stamp"), "{err}");
     assert_eq!(contents(&out), before);
 }
+
+/// Make a folder unwritable, for root too (the immutable attribute); false if that cannot be done.
+fn read_only(dir: &Path, on: bool) -> bool {
+    Command::new("chattr").arg(if on { "+i" } else { "-i" }).arg(dir).status().is_ok_and(|s| s.success())
+}
+
+/// A read-only crate folder and a real full disk (a 64 KiB tmpfs, where mounting is allowed):
+/// one line, and the crate as it was.
+#[test]
+fn a_read_only_or_full_output_is_one_line_and_changes_nothing() {
+    let c = case("readonly");
+    let dirs = [c.old_dir.clone(), c.old_dir.join("src")];
+    if dirs.iter().all(|d| read_only(d, true)) {
+        let res = codegen(&c.new_ir, &c.old_dir, None, false);
+        for d in &dirs {
+            assert!(read_only(d, false));
+        }
+        assert_eq!(res.status.code(), Some(1));
+        let err = String::from_utf8_lossy(&res.stderr).into_owned();
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains("Operation not permitted") && err.ends_with("nothing was changed\n"), "{err}");
+        assert_eq!(contents(&c.old_dir), c.old);
+    }
+    let full = c.old_dir.with_file_name("full");
+    std::fs::create_dir_all(&full).unwrap();
+    let mounted = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=64k", "tmpfs"])
+        .arg(&full)
+        .status()
+        .is_ok_and(|s| s.success());
+    if mounted {
+        let res = codegen(&c.new_ir, &full.join("out"), None, false);
+        let left = contents(&full);
+        assert!(Command::new("umount").arg(&full).status().unwrap().success());
+        assert_eq!(res.status.code(), Some(1));
+        let err = String::from_utf8_lossy(&res.stderr).into_owned();
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains("No space left on device") && err.ends_with("nothing was changed\n"), "{err}");
+        assert!(left.is_empty(), "{:?}", left.keys());
+    }
+}

@@ -253,7 +253,7 @@ def wait_for_ipopt(pid: int, timeout: float = 120.0) -> None:
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_sigint_during_the_multistart_stops_with_130_and_writes_nothing(tmp_path: Path) -> None:
     out = tmp_path / "ir"
-    arm = arm_file(tmp_path, "four", 4, starts=5000)
+    arm = arm_file(tmp_path, "four", 4, starts=1000)
     proc = subprocess.Popen(
         [sys.executable, "-m", "design", "build", "--quiet", str(arm), "--out", str(out)],
         cwd=ROOT,
@@ -273,7 +273,7 @@ def test_sigint_during_the_multistart_stops_with_130_and_writes_nothing(tmp_path
 def test_a_design_whose_parent_was_killed_writes_nothing(tmp_path: Path) -> None:
     """`kill -9` of the parent (make) mid-design: the child stops without writing."""
     out, pidfile = tmp_path / "ir", tmp_path / "child.pid"
-    arm = arm_file(tmp_path, "four", 4, starts=5000)
+    arm = arm_file(tmp_path, "four", 4, starts=1000)
     parent_code = (
         "import subprocess, sys; from pathlib import Path; "
         "p = subprocess.Popen([sys.executable, '-m', 'design', 'build', '--quiet', sys.argv[1], "
