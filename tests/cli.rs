@@ -64,7 +64,7 @@ fn unknown_arm() {
     assert!(!ok);
     assert!(
         err.contains(
-            "error: --arm: unknown arm \"nope\"; generated arms are panda, paper_2link, planar_3link, planar_6link, ur5"
+            "error: --arm: unknown arm \"nope\"; generated arms are panda, paper_2link, planar_3link, planar_4link, planar_6link, ur5"
         ),
         "{err}"
     );
