@@ -143,7 +143,10 @@ def render(design: Design) -> str:
             f" (the arm file limits the joints to {', '.join(_effort(e) for e in cfg.efforts)} N·m)."
             if any(e is not None for e in cfg.efforts)
             else " (the arm file sets no torque limits)."
-        ),
+        )
+        + " It promises nothing for a plant that differs from this model (a payload, mass or inertia errors, "
+        "friction beyond what w carries as a bounded disturbance): a study's `[plant]` table simulates one such "
+        "plant and its `[uncertainty]` table a Monte Carlo sweep of them, which measure beyond the certificate.",
         "",
         "## Gain K(q) = (1/r) M(q)⁻¹ P₂ (u = K(q) x, x = [e; ė])",
         "",

@@ -318,11 +318,11 @@ impl<const N: usize> Uncertainty<N> {
                     for case in &self.cases {
                         outcomes.push(match &params {
                             Err(FieldError { field, message }) => Outcome::Failed(format!("plant.{field}: {message}")),
-                            Ok(p) => match sim::simulate::<A, N>(&study.scenario::<A>(c, case, *p, &joints)) {
-                                Ok(run) => Outcome::Finished {
-                                    max_e: run.metrics.max_e,
-                                    l2_e: run.metrics.l2_e,
-                                    saturated: run.metrics.saturated.iter().any(|s| *s > 0.0),
+                            Ok(p) => match sim::simulate_metrics::<A, N>(&study.scenario::<A>(c, case, *p, &joints)) {
+                                Ok((m, _)) => Outcome::Finished {
+                                    max_e: m.max_e,
+                                    l2_e: m.l2_e,
+                                    saturated: m.saturated.iter().any(|s| *s > 0.0),
                                 },
                                 Err(e) => Outcome::Failed(e.to_string()),
                             },

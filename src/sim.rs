@@ -380,8 +380,17 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
     }
 }
 
-fn rk4<A: Arm<N>, const N: usize>(m: &Model<A, N>, t: f64, x: &X<N>, h: f64, held: Option<&Command<N>>) -> X<N> {
-    let k1 = m.rate(t, x, held, false);
+/// One RK4 step. `held`: the zero-order-held command of a sampled controller; `first`: the
+/// continuous law's command at (t, x), when the caller has it, for the first stage.
+fn rk4<A: Arm<N>, const N: usize>(
+    m: &Model<A, N>,
+    t: f64,
+    x: &X<N>,
+    h: f64,
+    held: Option<&Command<N>>,
+    first: Option<&Command<N>>,
+) -> X<N> {
+    let k1 = m.rate(t, x, held.or(first), false);
     let k2 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k1), held, false);
     let k3 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k2), held, false);
     let k4 = m.rate(t + h, &x.axpy(h, &k3), held, true);
@@ -445,13 +454,31 @@ fn dopri<A: Arm<N>, const N: usize>(
 
 /// Run a scenario for arm `A`.
 pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result<Run<N>, SimError> {
+    let (samples, metrics, steps) = integrate::<A, N>(s, true)?;
+    Ok(Run { samples, metrics, steps })
+}
+
+/// [`simulate`] without keeping the samples: the same metrics, bit for bit, and the number of
+/// steps, in constant memory (the Monte Carlo sweep's runs).
+pub fn simulate_metrics<A: Arm<N>, const N: usize>(
+    s: &Scenario<A::Params, N>,
+) -> Result<(Metrics<N>, usize), SimError> {
+    let (_, metrics, steps) = integrate::<A, N>(s, false)?;
+    Ok((metrics, steps))
+}
+
+/// Integrate `s`, feeding every output sample to the metrics and keeping it if `keep`: the
+/// samples (empty unless kept), the metrics and the number of steps.
+fn integrate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) -> Result<Integrated<N>, SimError> {
     let h = match s.integrator {
         Integrator::Rk4 { h } | Integrator::DormandPrince { h, .. } => h,
     };
     if !(h > 0.0 && h.is_finite() && s.horizon > 0.0 && s.horizon.is_finite()) {
         return Err(SimError::Invalid(format!("step {h} and horizon {} must be finite and > 0", s.horizon)));
     }
-    recorded_samples::<N>(s.horizon, h).map_err(SimError::Invalid)?;
+    if keep {
+        recorded_samples::<N>(s.horizon, h).map_err(SimError::Invalid)?;
+    }
     let steps_per_sample = match s.sample_period {
         None => None,
         Some(period) => {
@@ -477,22 +504,37 @@ pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result
     };
     let mut t = 0.0;
     let mut held: Option<Command<N>> = steps_per_sample.map(|_| m.command(0.0, &x.q, &x.qd));
-    let mut samples = vec![m.sample(t, &x, held.as_ref())];
+    let mut peaks = Peaks::<N>::new(s.effort);
+    let mut samples = Vec::new();
+    let mut record = |sample: Sample<N>| {
+        peaks.add(&sample);
+        if keep {
+            samples.push(sample);
+        }
+    };
+    record(m.sample(t, &x, held.as_ref()));
     let mut steps = 0usize;
     let n_steps = (s.horizon / h).round() as usize;
     match s.integrator {
         Integrator::Rk4 { .. } => {
+            // A continuous law's command at (t, x) serves twice: the sample at t and the first
+            // stage of the step from t evaluate the law at the same state and reference (its
+            // right limit), so it is computed once, with bit-identical results.
+            let mut now = steps_per_sample.is_none().then(|| m.command(t, &x.q, &x.qd));
             for k in 0..n_steps {
                 if let Some(every) = steps_per_sample
                     && k % every == 0
                 {
                     held = Some(m.command(t, &x.q, &x.qd));
                 }
-                x = rk4(&m, t, &x, h, held.as_ref());
+                x = rk4(&m, t, &x, h, held.as_ref(), now.as_ref());
                 t = (k + 1) as f64 * h;
                 steps += 1;
                 m.check(t, &x)?;
-                samples.push(m.sample(t, &x, held.as_ref()));
+                if steps_per_sample.is_none() {
+                    now = Some(m.command(t, &x.q, &x.qd));
+                }
+                record(m.sample(t, &x, held.as_ref().or(now.as_ref())));
             }
         }
         Integrator::DormandPrince { rtol, atol, .. } => {
@@ -519,31 +561,55 @@ pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result
                     }
                 }
                 t = t_out;
-                samples.push(m.sample(t, &x, None));
+                record(m.sample(t, &x, None));
             }
         }
     }
-    Ok(Run { metrics: metrics(&samples, &x, s.horizon, &s.effort), samples, steps })
+    let metrics = peaks.metrics(&x, s.horizon);
+    Ok((samples, metrics, steps))
 }
 
-fn metrics<const N: usize>(samples: &[Sample<N>], x: &X<N>, horizon: f64, effort: &[f64; N]) -> Metrics<N> {
-    let max = |f: &dyn Fn(&Sample<N>, usize) -> f64| -> [f64; N] {
-        core::array::from_fn(|i| samples.iter().map(|s| f(s, i).abs()).fold(0.0, f64::max))
-    };
-    Metrics {
-        max_e: max(&|s, i| s.e[i]),
-        max_ed: max(&|s, i| s.ed[i]),
-        l2_e: core::array::from_fn(|i| x.je[i].max(0.0).sqrt()),
-        rms_e: core::array::from_fn(|i| (x.je[i].max(0.0) / horizon).sqrt()),
-        peak_tau: max(&|s, i| s.tau[i]),
-        saturated: core::array::from_fn(|i| {
-            let at_limit = samples.iter().filter(|s| s.tau[i].abs() >= effort[i]).count();
-            at_limit as f64 / samples.len().max(1) as f64
-        }),
-        z_l2: x.jz.max(0.0).sqrt(),
-        z_x_l2: (x.jz - x.jzu).max(0.0).sqrt(),
-        z_u_l2: x.jzu.max(0.0).sqrt(),
-        w_l2: x.jw.max(0.0).sqrt(),
+/// What [`integrate`] returns: the kept samples, the metrics and the number of steps.
+type Integrated<const N: usize> = (Vec<Sample<N>>, Metrics<N>, usize);
+
+/// The metrics that need every output sample, accumulated as the samples come.
+struct Peaks<const N: usize> {
+    effort: [f64; N],
+    max_e: [f64; N],
+    max_ed: [f64; N],
+    peak_tau: [f64; N],
+    at_limit: [usize; N],
+    count: usize,
+}
+
+impl<const N: usize> Peaks<N> {
+    fn new(effort: [f64; N]) -> Self {
+        Peaks { effort, max_e: [0.0; N], max_ed: [0.0; N], peak_tau: [0.0; N], at_limit: [0; N], count: 0 }
+    }
+
+    fn add(&mut self, s: &Sample<N>) {
+        for i in 0..N {
+            self.max_e[i] = self.max_e[i].max(s.e[i].abs());
+            self.max_ed[i] = self.max_ed[i].max(s.ed[i].abs());
+            self.peak_tau[i] = self.peak_tau[i].max(s.tau[i].abs());
+            self.at_limit[i] += usize::from(s.tau[i].abs() >= self.effort[i]);
+        }
+        self.count += 1;
+    }
+
+    fn metrics(&self, x: &X<N>, horizon: f64) -> Metrics<N> {
+        Metrics {
+            max_e: self.max_e,
+            max_ed: self.max_ed,
+            l2_e: core::array::from_fn(|i| x.je[i].max(0.0).sqrt()),
+            rms_e: core::array::from_fn(|i| (x.je[i].max(0.0) / horizon).sqrt()),
+            peak_tau: self.peak_tau,
+            saturated: core::array::from_fn(|i| self.at_limit[i] as f64 / self.count.max(1) as f64),
+            z_l2: x.jz.max(0.0).sqrt(),
+            z_x_l2: (x.jz - x.jzu).max(0.0).sqrt(),
+            z_u_l2: x.jzu.max(0.0).sqrt(),
+            w_l2: x.jw.max(0.0).sqrt(),
+        }
     }
 }
 

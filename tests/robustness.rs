@@ -273,3 +273,18 @@ fn uncertainty_errors_name_the_field() {
     let e = Uncertainty::new::<Paper2link>(&s, &base).err().unwrap().to_string();
     assert!(e.contains("uncertainty.parameters[0].name: payload.mass needs a [plant.payload] table"), "{e}");
 }
+
+#[test]
+fn metrics_without_samples_are_the_metrics_of_the_full_run() {
+    let s = Study::<2>::new(study_file("paper.toml"), "design/studies/paper.toml").unwrap();
+    let plant = s.plant::<Paper2link>().unwrap();
+    let params = plant.realise(&mut |_, _| 1.0, [1.0, 1.0]).unwrap();
+    for c in &s.file.controllers {
+        for case in &s.file.cases {
+            let scenario = s.scenario::<Paper2link>(c, case, params, &s.plant_joints(&plant));
+            let full = hinfgen::sim::simulate::<Paper2link, 2>(&scenario).unwrap();
+            let (metrics, steps) = hinfgen::sim::simulate_metrics::<Paper2link, 2>(&scenario).unwrap();
+            assert_eq!((metrics, steps), (full.metrics, full.steps), "{}/{}", c.name, case.name);
+        }
+    }
+}
