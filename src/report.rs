@@ -26,7 +26,10 @@
 //! - `mass.eig_min`, `mass.eig_max` (eigenvalues of M(q) along the reference);
 //! - `friction.fc<j>`, `friction.sigma0<j>`, `friction.fc_over_sigma0<j>`, `stroke<j>`
 //!   (max − min of q_ref [rad]);
-//! - `study.horizon`, `study.step`, `study.norm_sampling`.
+//! - `study.horizon`, `study.step`, `study.norm_sampling`;
+//! - with an `[uncertainty]` sweep, per swept controller and case:
+//!   `sweep.<controller>.<case>.max_e<j>.<p>` and `.l2_e<j>.<p>` with `<p>` one of p50, p90, p95,
+//!   p99, max (the robustness section's percentiles), `.failed_pct`, `.saturated_pct`.
 //!
 //! # Extension point
 //!
@@ -100,6 +103,8 @@ pub struct Section {
     pub tables: Vec<Table>,
     /// Figures the report draws into figures/ and lists with the others.
     pub figures: Vec<Figure>,
+    /// Values the section adds to the notes' placeholders (`sweep.…` of the robustness section).
+    pub values: Vec<(String, f64)>,
 }
 
 const COLOURS: [RGBColor; 8] = [
@@ -114,7 +119,7 @@ const COLOURS: [RGBColor; 8] = [
 ];
 
 /// Width of the legend column [px].
-const LEGEND_WIDTH: u32 = 240;
+const LEGEND_WIDTH: u32 = 300;
 /// Size of one panel [px].
 const PANEL: (u32, u32) = (640, 300);
 
@@ -409,7 +414,8 @@ pub fn write_with<A: Arm<N>, const N: usize>(
         return Err(format!("{}: no runs to report", study.path));
     }
     let mut figures = figures::<A, N>(study, runs);
-    let mut view = view::<A, N>(study, runs, battery)?;
+    let extra: Vec<(String, f64)> = sections.iter().flat_map(|s| s.values.iter().cloned()).collect();
+    let mut view = view::<A, N>(study, runs, battery, &extra)?;
     for s in sections {
         view.sections.push(SectionView { title: s.title, markdown: s.markdown, tables: s.tables });
         figures.extend(s.figures);
@@ -684,9 +690,13 @@ fn view<A: Arm<N>, const N: usize>(
     study: &Study<N>,
     runs: &[RunResult<N>],
     battery: &[BatteryResult],
+    extra: &[(String, f64)],
 ) -> Result<ReportView, String> {
     let f = &study.file;
     let mut values = BTreeMap::new();
+    for (k, v) in extra {
+        put(&mut values, k.clone(), *v);
+    }
     put(&mut values, "study.horizon".into(), f.horizon);
     put(&mut values, "study.step".into(), f.step);
     put(&mut values, "study.norm_sampling".into(), f.norm_sampling);

@@ -517,40 +517,68 @@ pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Sec
             l2_table.rows.push(row(&sum.l2_e[j]));
         }
     }
-    let panels = (0..N)
-        .map(|j| Panel {
-            title: format!("joint {}", j + 1),
-            x: format!("max |e{}| [rad]", j + 1),
-            y: "share of samples ≤ x".to_owned(),
-            series: sweep
-                .runs
-                .iter()
-                .map(|r| Series::line(format!("{}, {}", r.controller.label, r.case.label), cdf(r, j)))
-                .collect(),
-            references: vec![],
-        })
-        .collect();
+    let panels_of = |what: &str, unit: &str, l2: bool| -> Vec<Panel> {
+        (0..N)
+            .map(|j| Panel {
+                title: format!("joint {}", j + 1),
+                x: format!("{what} [{unit}]"),
+                y: "share of samples ≤ x".to_owned(),
+                series: sweep
+                    .runs
+                    .iter()
+                    .map(|r| Series::line(format!("{}, {}", r.controller.label, r.case.label), cdf(r, j, l2)))
+                    .collect(),
+                references: vec![],
+            })
+            .collect()
+    };
+    let panels = panels_of("max |e|", "rad", false);
+    let l2_panels = panels_of("‖e‖ L2", "rad·√s", true);
+    let mut values = Vec::new();
+    for r in &sweep.runs {
+        let sum = r.summary();
+        let key = format!("sweep.{}.{}", r.controller.name, r.case.name);
+        for j in 0..N {
+            for (k, p) in PERCENTILES.iter().enumerate() {
+                let p = if *p == 100.0 { "max".to_owned() } else { format!("p{p}") };
+                values.push((format!("{key}.max_e{}.{p}", j + 1), sum.max_e[j][k]));
+                values.push((format!("{key}.l2_e{}.{p}", j + 1), sum.l2_e[j][k]));
+            }
+        }
+        values.push((format!("{key}.failed_pct"), 100.0 * sum.failed));
+        values.push((format!("{key}.saturated_pct"), 100.0 * sum.saturated));
+    }
     Section {
+        values,
         title: "Robustness: Monte Carlo over an uncertain plant".to_owned(),
         markdown: s,
         tables: vec![max_table, l2_table],
-        figures: vec![Figure {
-            stem: "robustness_max_e".to_owned(),
-            title: format!("Empirical distribution of max |e| per joint over {} plants", f.samples),
-            columns: N.min(2),
-            panels,
-        }],
+        figures: vec![
+            Figure {
+                stem: "robustness_max_e".to_owned(),
+                title: format!("Empirical distribution of max |e| per joint over {} plants", f.samples),
+                columns: N.min(2),
+                panels,
+            },
+            Figure {
+                stem: "robustness_l2_e".to_owned(),
+                title: format!("Empirical distribution of ‖e‖ L2 per joint over {} plants", f.samples),
+                columns: N.min(2),
+                panels: l2_panels,
+            },
+        ],
     }
 }
 
-/// The empirical distribution of joint `j`'s max |e| over the runs that finished, as a share
-/// of all samples (a curve that ends below 1 leaves out the failed runs); at most ~500 points.
-fn cdf<const N: usize>(r: &SweepRuns<N>, j: usize) -> Vec<(f64, f64)> {
+/// The empirical distribution of joint `j`'s max |e| (or, with `l2`, its ‖e‖ L2) over the runs
+/// that finished, as a share of all samples (a curve that ends below 1 leaves out the failed
+/// runs); at most ~500 points.
+fn cdf<const N: usize>(r: &SweepRuns<N>, j: usize, l2: bool) -> Vec<(f64, f64)> {
     let mut v: Vec<f64> = r
         .outcomes
         .iter()
         .filter_map(|o| match o {
-            Outcome::Finished { max_e, .. } => Some(max_e[j]),
+            Outcome::Finished { max_e, l2_e, .. } => Some(if l2 { l2_e[j] } else { max_e[j] }),
             Outcome::Failed(_) => None,
         })
         .collect();

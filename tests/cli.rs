@@ -287,6 +287,8 @@ fn study_with_uncertainty_reports_the_sweep() {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("sweep.toml");
     std::fs::write(&path, text).unwrap();
+    let notes = concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.notes.md");
+    std::fs::copy(notes, dir.join("paper_robustness.notes.md")).unwrap();
     let out = dir.join("out");
     let (ok, stdout, err) =
         hinfgen(&["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "8"]);
@@ -399,6 +401,8 @@ fn an_interrupted_study_exits_130_and_writes_nothing() {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("sweep.toml");
     std::fs::write(&path, text).unwrap();
+    let notes = concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.notes.md");
+    std::fs::copy(notes, dir.join("paper_robustness.notes.md")).unwrap();
     let out = dir.join("out");
     let mut child = Command::new(env!("CARGO_BIN_EXE_hinfgen"))
         .args(["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "100000"])
@@ -424,5 +428,27 @@ fn a_run_too_long_to_record_is_refused_before_it_allocates() {
     let (dir, path) = short_study("steps", &|t| t.replacen("step = 1e-4", "step = 1e-10", 1));
     let (ok, _, err) = hinfgen(&["study", &path, "--out", &dir.join("o").display().to_string(), "--no-battery"]);
     assert!(!ok && err.contains(": step: horizon 0.2 s at step 1e-10 s records"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_full_disk_fails_the_study_in_one_line_and_leaves_nothing() {
+    // A 64 KiB tmpfs holds none of a report's figures. Mounting needs root; elsewhere the test
+    // has nothing to check and returns.
+    let (dir, path) = short_study("full", &|t| t);
+    let disk = dir.join("disk");
+    std::fs::create_dir_all(&disk).unwrap();
+    let mounted = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=64k", "tmpfs", &disk.display().to_string()])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if mounted {
+        let out = disk.join("report");
+        let (ok, _, err) = hinfgen(&["study", &path, "--out", &out.display().to_string(), "--no-battery"]);
+        let left: Vec<_> = std::fs::read_dir(&disk).unwrap().map(|e| e.unwrap().file_name()).collect();
+        let _ = Command::new("umount").arg(&disk).status();
+        assert!(!ok && err.lines().count() == 1 && err.contains("No space left on device"), "{err}");
+        assert!(left.is_empty(), "{left:?}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }

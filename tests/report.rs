@@ -383,6 +383,7 @@ fn extra_sections_are_rendered_with_their_tables_and_figures() {
             head: vec!["controller".into(), "p50".into()],
             rows: vec![vec!["ctc".into(), "1e-3".into()]],
         }],
+        values: vec![],
         figures: vec![report::Figure {
             stem: "robustness".into(),
             title: "Spread of max |e|".into(),
