@@ -280,15 +280,10 @@ fn plant_flag_errors_name_the_flag() {
 
 #[test]
 fn study_with_uncertainty_reports_the_sweep() {
-    let text =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.toml")).unwrap();
-    let text = text.replacen("horizon = 2.0", "horizon = 0.2", 1).replacen("tf = 1.0", "tf = 0.1", 1);
-    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-sweep", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("sweep.toml");
-    std::fs::write(&path, text).unwrap();
-    let notes = concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.notes.md");
-    std::fs::copy(notes, dir.join("paper_robustness.notes.md")).unwrap();
+    let (dir, path) = study_copy("paper_robustness.toml", "sweep", &|t| {
+        t.replacen("horizon = 2.0", "horizon = 0.2", 1).replacen("tf = 1.0", "tf = 0.1", 1)
+    });
+    let path = std::path::PathBuf::from(path);
     let out = dir.join("out");
     let (ok, stdout, err) =
         hinfgen(&["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "8"]);
@@ -309,16 +304,27 @@ fn study_with_uncertainty_reports_the_sweep() {
 
 /// A copy of the paper study cut to 0.2 s, in its own temporary folder; returns (folder, file).
 fn short_study(tag: &str, edit: &dyn Fn(String) -> String) -> (std::path::PathBuf, String) {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.toml")).unwrap();
-    let text = edit(text.replacen("horizon = 2.0", "horizon = 0.2", 1).replacen("tf = 1.0", "tf = 0.1", 1));
+    study_copy("paper.toml", tag, &|t| {
+        edit(t.replacen("horizon = 2.0", "horizon = 0.2", 1).replacen("tf = 1.0", "tf = 0.1", 1))
+    })
+}
+
+/// design/studies/`file`, edited, in a temporary folder of its own beside every notes file of
+/// design/studies (a study names its notes file beside it); returns (folder, study file).
+fn study_copy(file: &str, tag: &str, edit: &dyn Fn(String) -> String) -> (std::path::PathBuf, String) {
+    let studies = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("design/studies");
+    let text = edit(std::fs::read_to_string(studies.join(file)).unwrap());
     let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-{tag}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("study.toml");
     std::fs::write(&path, text).unwrap();
-    // The study names its notes file beside it.
-    std::fs::copy(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.notes.md"), dir.join("paper.notes.md"))
-        .unwrap();
+    for entry in std::fs::read_dir(&studies).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        if name.ends_with(".notes.md") {
+            std::fs::copy(studies.join(&name), dir.join(&name)).unwrap();
+        }
+    }
     (dir, path.display().to_string())
 }
 
@@ -394,15 +400,8 @@ fn a_study_replaces_its_report_folder_as_a_whole() {
 #[test]
 fn an_interrupted_study_exits_130_and_writes_nothing() {
     // The robustness study with many samples runs for long enough to be interrupted.
-    let text =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.toml")).unwrap();
-    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-interrupt", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("sweep.toml");
-    std::fs::write(&path, text).unwrap();
-    let notes = concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper_robustness.notes.md");
-    std::fs::copy(notes, dir.join("paper_robustness.notes.md")).unwrap();
+    let (dir, path) = study_copy("paper_robustness.toml", "interrupt", &|t| t);
+    let path = std::path::PathBuf::from(path);
     let out = dir.join("out");
     let mut child = Command::new(env!("CARGO_BIN_EXE_hinfgen"))
         .args(["study", &path.display().to_string(), "--out", &out.display().to_string(), "--samples", "100000"])
