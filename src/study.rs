@@ -76,6 +76,10 @@ pub struct StudyFile {
     /// Sampling of the discrete 2-norm reported beside the L2 norm [s].
     #[serde(default = "default_norm_sampling")]
     pub norm_sampling: f64,
+    /// The controllers' sampling period with zero-order hold [s], a whole number of RK4 steps
+    /// (default: continuous). The H∞ battery stays continuous, as the certificate is.
+    #[serde(default)]
+    pub control_period: Option<f64>,
     /// The reference trajectory.
     pub trajectory: TrajectoryFile,
     /// The constant disturbance.
@@ -350,6 +354,16 @@ impl<const N: usize> Study<N> {
         if (steps - steps.round()).abs() > 1e-9 * steps {
             return Err(err("norm_sampling", format!("must be a whole number of steps ({} s)", file.step)));
         }
+        if let Some(p) = file.control_period {
+            positive("control_period", p)?;
+            let k = (p / file.step).round();
+            if file.integrator != IntegratorKind::Rk4 || k < 1.0 || (k * file.step - p).abs() > 1e-9 * p {
+                return Err(err(
+                    "control_period",
+                    format!("must be a whole number (>= 1) of RK4 steps ({} s), got {p} s", file.step),
+                ));
+            }
+        }
         let integrator = match file.integrator {
             IntegratorKind::Rk4 => Integrator::Rk4 { h: file.step },
             IntegratorKind::DormandPrince => Integrator::DormandPrince {
@@ -550,7 +564,7 @@ impl<const N: usize> Study<N> {
             initial_error: [0.0; N],
             horizon: self.file.horizon,
             integrator: self.integrator,
-            sample_period: None,
+            sample_period: self.file.control_period,
             bound: 1e3,
         }
     }

@@ -192,3 +192,30 @@ fn plant_table_errors_name_the_field() {
         assert!(err.contains(want), "{err}");
     }
 }
+
+/// `control_period` runs the study's controllers sampled with zero-order hold: the runs differ
+/// from the continuous ones, the longer the period the more, and bad periods are refused.
+#[test]
+fn a_study_runs_its_controllers_at_a_control_period() {
+    let max_e2 = |period: Option<f64>| {
+        let mut s = paper_study(1e-4);
+        s.file.control_period = period;
+        s.file.cases.retain(|c| c.name == "td");
+        s.file.controllers.retain(|c| c.name == "hinf_designed");
+        s.file.paper_table.clear();
+        let s = Study::new(s.file, "design/studies/paper.toml").expect("valid study");
+        s.run::<Paper>(|_| {}).expect("runs")[0].run.metrics.max_e[1]
+    };
+    let (continuous, fast, slow) = (max_e2(None), max_e2(Some(5e-4)), max_e2(Some(2e-3)));
+    assert!(fast != continuous && (fast - continuous).abs() < (slow - continuous).abs(), "{continuous} {fast} {slow}");
+    for (period, want) in [
+        (-1.0, "control_period: must be finite and > 0"),
+        (1.5e-4, "control_period: must be a whole number (>= 1) of RK4 steps (0.0001 s), got 0.00015 s"),
+        (5e-5, "control_period: must be a whole number (>= 1) of RK4 steps"),
+    ] {
+        let mut f = paper_study(1e-4).file;
+        f.control_period = Some(period);
+        let e = Study::<2>::new(f, "x.toml").err().expect("an error").to_string();
+        assert!(e.contains(want), "{e}");
+    }
+}
