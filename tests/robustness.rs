@@ -269,7 +269,7 @@ fn uncertainty_errors_name_the_field() {
     check(&|f| f.parameters.clear(), "uncertainty.parameters: must list at least one uncertain parameter");
     let mut no_payload = study_file("paper_robustness.toml");
     no_payload.plant = None;
-    let s = Study::<2>::new(no_payload, "x.toml").unwrap();
+    let s = Study::<2>::new(no_payload, "design/studies/paper_robustness.toml").unwrap();
     let e = Uncertainty::new::<Paper2link>(&s, &base).err().unwrap().to_string();
     assert!(e.contains("uncertainty.parameters[0].name: payload.mass needs a [plant.payload] table"), "{e}");
 }

@@ -215,7 +215,7 @@ fn a_study_runs_its_controllers_at_a_control_period() {
     ] {
         let mut f = paper_study(1e-4).file;
         f.control_period = Some(period);
-        let e = Study::<2>::new(f, "x.toml").err().expect("an error").to_string();
+        let e = Study::<2>::new(f, "design/studies/paper.toml").err().expect("an error").to_string();
         assert!(e.contains(want), "{e}");
     }
 }
