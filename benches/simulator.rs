@@ -34,7 +34,7 @@ fn bench(c: &mut Criterion) {
     let hinf = s.file.controllers.iter().find(|c| c.name == "hinf").unwrap().clone();
     let lugre = s.file.cases.iter().find(|c| c.name == "td_lugre").unwrap().clone();
     let plant = s.plant::<Paper>().unwrap();
-    let params = plant.realise(&mut |_, _| 1.0, [1.0, 1.0]).unwrap();
+    let params = plant.simulated().unwrap();
     let scenario = s.scenario::<Paper>(&hinf, &lugre, params, &s.plant_joints(&plant));
     let mut g = c.benchmark_group("simulator");
     g.sample_size(20);

@@ -295,7 +295,7 @@ impl ArmVisitor for RunJob {
         }
         let plant_file = plant_flags::<A::Params, N>(&a, st.as_ref().and_then(|s| s.file.plant.clone()))?;
         let plant = Plant::new(&plant_file, A::NOMINAL, N).map_err(|e| flag_error(&e))?;
-        let params = plant.realise(&mut |_, _| 1.0, [1.0, 1.0]).map_err(|e| flag_error(&e))?;
+        let params = plant.simulated().map_err(|e| flag_error(&e))?;
         let mut joints = match &st {
             Some(s) => s.joints(),
             None => study::default_joints::<A, N>(a.friction),
@@ -483,19 +483,11 @@ fn plant_flags<P: ParamSet, const N: usize>(a: &RunArgs, base: Option<PlantFile>
         let mut f = file.friction.take().unwrap_or_default();
         for text in &a.plant_friction {
             let (name, v) = assignment("plant-friction", text)?;
-            let slot = match name.as_str() {
-                "sigma0" => &mut f.sigma0,
-                "sigma1" => &mut f.sigma1,
-                "sigma2" => &mut f.sigma2,
-                "fc" => &mut f.fc,
-                "fs" => &mut f.fs,
-                "vs" => &mut f.vs,
-                _ => {
-                    return Err(format!(
-                        "--plant-friction {name}: unknown parameter; the friction parameters are {}",
-                        FRICTION_NAMES.join(", ")
-                    ));
-                }
+            let Some(slot) = f.list_mut(&name) else {
+                return Err(format!(
+                    "--plant-friction {name}: unknown parameter; the friction parameters are {}",
+                    FRICTION_NAMES.join(", ")
+                ));
             };
             *slot = Some(v);
         }

@@ -138,6 +138,14 @@ impl FrictionParams {
         [&self.sigma0, &self.sigma1, &self.sigma2, &self.fc, &self.fs, &self.vs]
     }
 
+    /// The list of the parameter named `name` (one of [`FRICTION_NAMES`]), to set it.
+    pub fn list_mut(&mut self, name: &str) -> Option<&mut Option<Vec<f64>>> {
+        let k = FRICTION_NAMES.iter().position(|n| *n == name)?;
+        [&mut self.sigma0, &mut self.sigma1, &mut self.sigma2, &mut self.fc, &mut self.fs, &mut self.vs]
+            .into_iter()
+            .nth(k)
+    }
+
     /// Check every list has `n` valid values; errors name `name` relative to this table.
     pub fn check(&self, n: usize) -> Result<(), FieldError> {
         for (k, list) in self.lists().iter().enumerate() {
@@ -292,6 +300,11 @@ impl<P: ParamSet> Plant<P> {
         let friction = file.friction.clone().unwrap_or_default();
         friction.check(n).map_err(|e| FieldError::new(format!("friction.{}", e.field), e.message))?;
         Ok(Plant { params, payload, friction, links: n })
+    }
+
+    /// The simulated parameters at the plant's own values: `params` with the payload attached.
+    pub fn simulated(&self) -> Result<P, FieldError> {
+        self.realise(&mut |_, _| 1.0, [1.0, 1.0])
     }
 
     /// The simulated parameters: `params` with `factor(parameter, link)` applied, then the

@@ -272,25 +272,6 @@ fn figure_size(fig: &Figure) -> (u32, u32) {
     (PANEL.0 * columns + LEGEND_WIDTH, PANEL.1 * rows.max(1) + 40)
 }
 
-/// A one-panel figure of `series` as `<stem>.svg` and `<stem>.png` under `dir`.
-pub fn figure(dir: &Path, stem: &str, title: &str, x: &str, y: &str, series: &[Series]) -> Result<(), String> {
-    draw_figure(
-        dir,
-        &Figure {
-            stem: stem.to_owned(),
-            title: title.to_owned(),
-            columns: 1,
-            panels: vec![Panel {
-                title: String::new(),
-                x: x.to_owned(),
-                y: y.to_owned(),
-                series: series.to_vec(),
-                references: Vec::new(),
-            }],
-        },
-    )
-}
-
 /// Write `<stem>.svg` and `<stem>.png` under `dir`.
 pub fn draw_figure(dir: &Path, fig: &Figure) -> Result<(), String> {
     let size = figure_size(fig);
@@ -700,13 +681,8 @@ fn view<A: Arm<N>, const N: usize>(
     put(&mut values, "study.horizon".into(), f.horizon);
     put(&mut values, "study.step".into(), f.step);
     put(&mut values, "study.norm_sampling".into(), f.norm_sampling);
-    let model = study.plant::<A>().map_err(|e| e.to_string())?;
-    // The simulated plant's parameters, as the study's runs use them.
-    let plant = model
-        .realise(&mut |_, _| 1.0, [1.0, 1.0])
-        .map_err(|e| format!("{}: plant.{}: {}", study.path, e.field, e.message))?;
-    // The friction the runs simulate: the study's, or the `[plant]` table's where it sets them.
-    let fr = study.plant_joints(&model);
+    // The simulated plant's parameters and friction, as the study's runs use them.
+    let (plant, fr) = study.simulated::<A>().map_err(|e| e.to_string())?;
 
     // Results: every run, every joint.
     let mut head = vec!["controller".to_owned(), "case".to_owned()];

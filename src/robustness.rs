@@ -427,8 +427,9 @@ impl<const N: usize> SweepRuns<N> {
     }
 }
 
+/// A percentile in the report's number format; "–" where no run finished.
 fn sci(x: f64) -> String {
-    if x.is_nan() { "–".to_owned() } else { format!("{x:.3e}") }
+    if x.is_nan() { "–".to_owned() } else { crate::report::num(x) }
 }
 
 fn percent(x: f64) -> String {
@@ -487,8 +488,10 @@ pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Sec
     };
     let mut max_table = Table { head: head("max\\|e\\| [rad]"), rows: vec![] };
     let mut l2_table = Table { head: head("‖e‖ L2 [rad·√s]"), rows: vec![] };
+    let mut values = Vec::new();
     for r in &sweep.runs {
         let sum = r.summary();
+        let key = format!("sweep.{}.{}", r.controller.name, r.case.name);
         let worst = &sweep.draws[sum.worst];
         let factors: Vec<String> = worst.factors.iter().map(|(n, x)| format!("{n} × {x:.4}")).collect();
         let how = match (&sum.worst_failure, &r.outcomes[sum.worst]) {
@@ -515,7 +518,13 @@ pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Sec
             };
             max_table.rows.push(row(&sum.max_e[j]));
             l2_table.rows.push(row(&sum.l2_e[j]));
+            for (k, p) in heads.iter().enumerate() {
+                values.push((format!("{key}.max_e{}.{p}", j + 1), sum.max_e[j][k]));
+                values.push((format!("{key}.l2_e{}.{p}", j + 1), sum.l2_e[j][k]));
+            }
         }
+        values.push((format!("{key}.failed_pct"), 100.0 * sum.failed));
+        values.push((format!("{key}.saturated_pct"), 100.0 * sum.saturated));
     }
     let panels_of = |what: &str, unit: &str, l2: bool| -> Vec<Panel> {
         (0..N)
@@ -534,20 +543,6 @@ pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Sec
     };
     let panels = panels_of("max |e|", "rad", false);
     let l2_panels = panels_of("‖e‖ L2", "rad·√s", true);
-    let mut values = Vec::new();
-    for r in &sweep.runs {
-        let sum = r.summary();
-        let key = format!("sweep.{}.{}", r.controller.name, r.case.name);
-        for j in 0..N {
-            for (k, p) in PERCENTILES.iter().enumerate() {
-                let p = if *p == 100.0 { "max".to_owned() } else { format!("p{p}") };
-                values.push((format!("{key}.max_e{}.{p}", j + 1), sum.max_e[j][k]));
-                values.push((format!("{key}.l2_e{}.{p}", j + 1), sum.l2_e[j][k]));
-            }
-        }
-        values.push((format!("{key}.failed_pct"), 100.0 * sum.failed));
-        values.push((format!("{key}.saturated_pct"), 100.0 * sum.saturated));
-    }
     Section {
         values,
         title: "Robustness: Monte Carlo over an uncertain plant".to_owned(),

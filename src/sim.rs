@@ -98,6 +98,13 @@ pub fn recorded_samples<const N: usize>(horizon: f64, step: f64) -> Result<usize
     Ok(count as usize)
 }
 
+/// How many steps `h` make `period`, when that is a whole number (>= 1), to 1e-9 relative.
+#[must_use]
+pub fn whole_steps(period: f64, h: f64) -> Option<usize> {
+    let k = (period / h).round();
+    (k >= 1.0 && (k * h - period).abs() <= 1e-9 * period).then_some(k as usize)
+}
+
 /// A recorded sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample<const N: usize> {
@@ -481,15 +488,9 @@ fn integrate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) 
     }
     let steps_per_sample = match s.sample_period {
         None => None,
-        Some(period) => {
-            let k = (period / h).round();
-            if k.is_nan() || k < 1.0 || (k * h - period).abs() > 1e-9 * period {
-                return Err(SimError::Invalid(format!(
-                    "the control period {period} s must be a whole number of steps h = {h} s"
-                )));
-            }
-            Some(k as usize)
-        }
+        Some(period) => Some(whole_steps(period, h).ok_or_else(|| {
+            SimError::Invalid(format!("the control period {period} s must be a whole number of steps h = {h} s"))
+        })?),
     };
     let m = Model::<A, N> { s, _arm: core::marker::PhantomData };
     let r0 = s.trajectory.at(0.0);

@@ -350,14 +350,12 @@ impl<const N: usize> Study<N> {
         positive("step", file.step)?;
         positive("norm_sampling", file.norm_sampling)?;
         sim::recorded_samples::<N>(file.horizon, file.step).map_err(|m| err("step", m))?;
-        let steps = file.norm_sampling / file.step;
-        if (steps - steps.round()).abs() > 1e-9 * steps {
+        if sim::whole_steps(file.norm_sampling, file.step).is_none() {
             return Err(err("norm_sampling", format!("must be a whole number of steps ({} s)", file.step)));
         }
         if let Some(p) = file.control_period {
             positive("control_period", p)?;
-            let k = (p / file.step).round();
-            if file.integrator != IntegratorKind::Rk4 || k < 1.0 || (k * file.step - p).abs() > 1e-9 * p {
+            if file.integrator != IntegratorKind::Rk4 || sim::whole_steps(p, file.step).is_none() {
                 return Err(err(
                     "control_period",
                     format!("must be a whole number (>= 1) of RK4 steps ({} s), got {p} s", file.step),
@@ -537,6 +535,14 @@ impl<const N: usize> Study<N> {
         Plant::new(&file, A::NOMINAL, N).map_err(|e| self.field(&format!("plant.{}", e.field), e.message))
     }
 
+    /// The simulated plant's parameters (payload attached) and joint friction parameters, as
+    /// the study's runs use them.
+    pub fn simulated<A: Arm<N>>(&self) -> Result<(A::Params, [JointFriction; N]), StudyError> {
+        let plant = self.plant::<A>()?;
+        let params = plant.simulated().map_err(|e| self.field(&format!("plant.{}", e.field), e.message))?;
+        Ok((params, self.plant_joints(&plant)))
+    }
+
     /// How the simulated plant differs from the model, for reports.
     pub fn plant_text(&self) -> String {
         match &self.file.plant {
@@ -574,11 +580,7 @@ impl<const N: usize> Study<N> {
         if A::NAME != self.file.arm {
             return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
         }
-        let plant = self.plant::<A>()?;
-        let params = plant
-            .realise(&mut |_, _| 1.0, [1.0, 1.0])
-            .map_err(|e| self.field(&format!("plant.{}", e.field), e.message))?;
-        let joints = self.plant_joints(&plant);
+        let (params, joints) = self.simulated::<A>()?;
         let mut out = Vec::new();
         for c in &self.file.controllers {
             for case in &self.file.cases {

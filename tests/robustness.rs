@@ -40,7 +40,7 @@ fn a_planar_payload_is_a_heavier_last_link() {
         ..Default::default()
     };
     let plant = Plant::new(&file, Paper2link::NOMINAL, 2).unwrap();
-    let with = plant.realise(&mut |_, _| 1.0, [1.0, 1.0]).unwrap();
+    let with = plant.simulated().unwrap();
     let set = PlantFile {
         set: [("mass".to_owned(), vec![LinkValue::Scalar(10.0), LinkValue::Scalar(12.0)])].into_iter().collect(),
         ..Default::default()
@@ -278,7 +278,7 @@ fn uncertainty_errors_name_the_field() {
 fn metrics_without_samples_are_the_metrics_of_the_full_run() {
     let s = Study::<2>::new(study_file("paper.toml"), "design/studies/paper.toml").unwrap();
     let plant = s.plant::<Paper2link>().unwrap();
-    let params = plant.realise(&mut |_, _| 1.0, [1.0, 1.0]).unwrap();
+    let params = plant.simulated().unwrap();
     for c in &s.file.controllers {
         for case in &s.file.cases {
             let scenario = s.scenario::<Paper2link>(c, case, params, &s.plant_joints(&plant));
