@@ -71,6 +71,13 @@ def with_stamps(files: dict[str, str], names: list[str]) -> dict[str, str]:
     return out
 
 
+def stopped(err: BaseException, out: Path) -> int:
+    """Report an interrupt (or an orphaned run) that stopped the build; its exit status."""
+    stop = guard.interrupted(err)
+    print(f"error: {stop}; nothing was written to {out}", file=sys.stderr)
+    return stop.status
+
+
 def report_stale(out: Path, files: dict[str, str], fix: str) -> int:
     """Exit status of a --check: 1, naming every stale file and the fix, if any differs."""
     stale = [
@@ -193,9 +200,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 1
     except (KeyboardInterrupt, guard.Interrupted) as err:
-        stop = guard.interrupted(err)
-        print(f"error: {stop}; nothing was written to {args.out}", file=sys.stderr)
-        return stop.status
+        return stopped(err, args.out)
 
     all_files = with_stamps(all_files, names)
     if args.check:
@@ -203,9 +208,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         write_atomically(args.out, all_files)
     except (KeyboardInterrupt, guard.Interrupted) as err:
-        stop = guard.interrupted(err)
-        print(f"error: {stop}; nothing was written to {args.out}", file=sys.stderr)
-        return stop.status
+        return stopped(err, args.out)
     except commit.CommitError as err:
         print(f"error: {args.out}: cannot write the IR: {err.strerror}", file=sys.stderr)
         return 1
