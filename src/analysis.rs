@@ -13,14 +13,6 @@ use crate::arm::Arm;
 use crate::sim::{Law, Sample};
 use crate::trajectory::Trajectory;
 
-/// The auxiliary input u = (R / r) · hinf_auxiliary(q, e, ė) of `law` (zero for computed torque).
-fn auxiliary<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N], e: &[f64; N], ed: &[f64; N]) -> [f64; N] {
-    match law {
-        Law::ComputedTorque => [0.0; N],
-        Law::Hinf { r } => A::hinf_auxiliary(q, e, ed).map(|v| v * A::R / r),
-    }
-}
-
 /// The closed loop's error dynamics ẋ = f(x), x = [e; ė], holding the reference at `q_f` at rest
 /// (q̇_ref = q̈_ref = 0) under the constant disturbance `td`, on the simulated plant `plant`,
 /// friction-free. The plant is `M_p q̈ + C_p q̇ + G_p + w = τ` as in [`crate::sim`].
@@ -36,7 +28,7 @@ fn error_rate<A: Arm<N>, const N: usize>(
     let q: [f64; N] = core::array::from_fn(|i| q_f[i] - e[i]);
     let qd: [f64; N] = core::array::from_fn(|i| -ed[i]);
     let tau = A::computed_torque(&q, &qd, q_f, &[0.0; N], &[0.0; N]);
-    let u = auxiliary::<A, N>(law, &q, &e, &ed);
+    let u = law.auxiliary::<A, N>(&q, &e, &ed);
     let net: [f64; N] = core::array::from_fn(|i| tau[i] + u[i] - td[i]);
     let qdd = A::forward_dynamics_param(&q, &qd, &net, plant);
     // ė' = q̈_ref − q̈ = −q̈.
@@ -174,7 +166,7 @@ fn frozen<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Frozen {
     let mut ku = DMatrix::<f64>::zeros(N, 2 * N);
     for k in 0..2 * N {
         let (e, ed) = if k < N { (unit(k), [0.0; N]) } else { ([0.0; N], unit(k - N)) };
-        let u = auxiliary::<A, N>(law, q, &e, &ed);
+        let u = law.auxiliary::<A, N>(q, &e, &ed);
         for i in 0..N {
             ku[(i, k)] = u[i];
         }

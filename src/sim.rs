@@ -32,6 +32,21 @@ pub enum Law {
     },
 }
 
+impl Law {
+    /// The auxiliary input u of this law at (q, e, ė): the generated `hinf_auxiliary`, designed
+    /// at `Arm::R`, scaled by R / r; zero for computed torque.
+    #[must_use]
+    pub fn auxiliary<A: Arm<N>, const N: usize>(self, q: &[f64; N], e: &[f64; N], ed: &[f64; N]) -> [f64; N] {
+        match self {
+            Law::ComputedTorque => [0.0; N],
+            Law::Hinf { r } => {
+                let scale = A::R / r;
+                A::hinf_auxiliary(q, e, ed).map(|v| scale * v)
+            }
+        }
+    }
+}
+
 /// Time integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator {
@@ -275,12 +290,10 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
         let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd);
         match self.s.law {
             Law::ComputedTorque => Command { tau: self.saturate(tau_ctc), u: [0.0; N] },
-            Law::Hinf { r: weight } => {
+            law @ Law::Hinf { .. } => {
                 let e: [f64; N] = core::array::from_fn(|i| r.q[i] - q[i]);
                 let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - qd[i]);
-                let scale = A::R / weight;
-                let aux = A::hinf_auxiliary(q, &e, &ed);
-                let u: [f64; N] = core::array::from_fn(|i| scale * aux[i]);
+                let u = law.auxiliary::<A, N>(q, &e, &ed);
                 Command { tau: self.saturate(core::array::from_fn(|i| tau_ctc[i] + u[i])), u }
             }
         }
