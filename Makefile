@@ -191,7 +191,9 @@ target/pinocchio/pinocchio_bench: bench/pinocchio/bench.cpp | $(VENV)/.bench
 
 bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the generated Rust against Pinocchio's C++ on UR5 and Panda (ns and instructions), into the README
 	$(BENCH_CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
-	RUSTFLAGS="-C target-cpu=x86-64-v3" CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust-v3 \
+	RUSTFLAGS="-C target-cpu=x86-64-v3 -C no-vectorize-slp" CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust-v3 \
+	  $(CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
+	RUSTFLAGS="-C target-cpu=x86-64-v3" CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust-v3-slp \
 	  $(CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
 	$(PY) -m tools.pinocchio_bench
 

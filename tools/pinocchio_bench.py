@@ -29,7 +29,11 @@ START, END = "<!-- bench-pinocchio:start -->", "<!-- bench-pinocchio:end -->"
 OUT = Path("target/pinocchio")
 CXX_BIN = OUT / "pinocchio_bench"
 RUST_BIN = Path("target/release/callgrind_driver")  # generic x86-64, as every other benchmark
-RUST_V3_BIN = OUT / "rust-v3" / "release" / "callgrind_driver"  # target-cpu=x86-64-v3, Pinocchio's ISA
+# target-cpu=x86-64-v3, Pinocchio's ISA; without LLVM's SLP vectorizer, whose `vmovq xmm, xmm`
+# (VEX 66 0F D6) valgrind 3.19 cannot decode, so that one binary gives both ns and instructions
+RUST_V3_BIN = OUT / "rust-v3" / "release" / "callgrind_driver"
+# the same ISA with the SLP vectorizer, as a plain `-C target-cpu=x86-64-v3` build: ns only
+RUST_V3_SLP_BIN = OUT / "rust-v3-slp" / "release" / "callgrind_driver"
 ROBOTS = ("ur5", "panda")
 # Pinocchio's algorithm -> the generated function doing the same job.
 PAIRS = (
@@ -112,13 +116,13 @@ def instructions(cmd: list[str], tmp: Path) -> int:
 
 
 def main() -> int:
-    for binary in (CXX_BIN, RUST_BIN, RUST_V3_BIN):
+    for binary in (CXX_BIN, RUST_BIN, RUST_V3_BIN, RUST_V3_SLP_BIN):
         if not binary.exists():
             print(f"error: {binary} is missing: run `make bench-pinocchio`", file=sys.stderr)
             return 1
     rows = [
-        "| robot | Pinocchio | generated | ns per call: Pinocchio / generated = **speed-up** (generic build) | "
-        "instructions per call: Pinocchio / generated = **ratio** (generic build) |",
+        "| robot | Pinocchio | generated | ns per call: Pinocchio / generated = **speed-up** "
+        "(with SLP; generic build) | instructions per call: Pinocchio / generated = **ratio** (generic build) |",
         "|---|---|---|---|---|",
     ]
     worst: list[tuple[float, str]] = []
@@ -134,10 +138,11 @@ def main() -> int:
                 def rust(calls: int, binary: Path, ours: str = ours, robot: str = robot) -> list[str]:
                     return [str(binary), robot, ours, "rust", str(calls)]
 
-                times: dict[str, list[float]] = {"pin": [], "v3": [], "generic": []}
+                times: dict[str, list[float]] = {"pin": [], "v3": [], "slp": [], "generic": []}
                 for _ in range(ROUNDS):  # interleaved, so load changes hit every side alike
                     times["pin"].append(ns_per_call(cxx(TIMED_CALLS)))
                     times["v3"].append(ns_per_call(rust(TIMED_CALLS, RUST_V3_BIN)))
+                    times["slp"].append(ns_per_call(rust(TIMED_CALLS, RUST_V3_SLP_BIN)))
                     times["generic"].append(ns_per_call(rust(TIMED_CALLS, RUST_BIN)))
                 ns = {k: statistics.median(v) for k, v in times.items()}
                 ir_pin = (instructions(cxx(CALLS), tmp) - instructions(cxx(0), tmp)) / CALLS
@@ -148,7 +153,8 @@ def main() -> int:
                 worst.append((min(ns["pin"] / ns["v3"], ir_pin / ir["v3"]), f"{robot} {PIN_NAMES[pin_fn]}"))
                 rows.append(
                     f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{ours}` | {ns['pin']:.0f} / {ns['v3']:.0f} = "
-                    f"**{ns['pin'] / ns['v3']:.1f}×** ({ns['pin'] / ns['generic']:.1f}×) | "
+                    f"**{ns['pin'] / ns['v3']:.1f}×** ({ns['pin'] / ns['slp']:.1f}×; "
+                    f"{ns['pin'] / ns['generic']:.1f}×) | "
                     f"{ir_pin:.0f} / {ir['v3']:.0f} = **{ir_pin / ir['v3']:.1f}×** ({ir_pin / ir['generic']:.1f}×) |"
                 )
                 print(rows[-1], flush=True)
@@ -156,8 +162,13 @@ def main() -> int:
     intro = (
         f"Machine: {cpu()}, 2 cores; {tool_version(['g++', '--version'])}, {tool_version(['rustc', '--version'])}, "
         f"{tool_version(['valgrind', '--version'])}. Both sides for one ISA: Pinocchio 4.1.0 header-only at "
-        "`-O3 -march=x86-64-v3` (AVX2, FMA), the generated Rust at `--release` with `-C target-cpu=x86-64-v3`; "
-        "in parentheses the ratios for the Rust built for generic x86-64 as in every other table. ns: medians of "
+        "`-O3 -march=x86-64-v3` (AVX2, FMA; GCC contracts a·b + c into FMA by default), the generated Rust at "
+        "`--release` with `-C target-cpu=x86-64-v3 -C no-vectorize-slp` (its `math::mul_add` is one FMA there). "
+        "The SLP vectorizer is off in that build because valgrind 3.19 cannot decode one AVX move it emits "
+        "(`vmovq xmm, xmm`, VEX 66 0F D6), so that one binary gives both columns; the first parenthesis is "
+        "the time of a plain `-C target-cpu=x86-64-v3` build (SLP on). The last parenthesis is the Rust "
+        "built for generic x86-64 (no FMA: `mul_add` is a separate product and sum), as in every other "
+        "table. ns: medians of "
         f"{ROUNDS} interleaved runs of {TIMED_CALLS} calls each over a pool of seeded states; instructions: "
         f"callgrind, ({CALLS} calls − 0 calls) / {CALLS}. `coriolis_vector` is C(q, q̇) q̇ alone, the same RNEA "
         "pass `nonLinearEffects` makes with gravity."

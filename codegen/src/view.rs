@@ -15,6 +15,9 @@ pub struct ModuleView {
     pub doc: Vec<String>,
     pub constants: Vec<ConstView>,
     pub functions: Vec<FnView>,
+    /// How the functions reach [`math`](crate::render::MATH_TEMPLATE): `use crate::math;` in a
+    /// crate, or the whole module inline for a module that stands alone (a fixture).
+    pub math: String,
     /// The arm's type and its `Arm` impl; absent for fixtures.
     pub arm: Option<ArmImplView>,
 }
@@ -331,7 +334,8 @@ fn output_value(port: &Port) -> String {
 /// the IR's name space `[a-z][a-z0-9_]*`, so no port can collide with it.
 const WORK: &str = "_w";
 
-/// The Rust expression of one operation. `libm` supplies the functions, so the crate is `no_std`.
+/// The Rust expression of one operation. The generated crate's `math` module supplies sin and
+/// cos and `libm` the other functions, so the crate is `no_std`.
 pub fn unary_expr(op: UnaryOp, a: &str) -> String {
     match op {
         UnaryOp::Neg => format!("-{a}"),
@@ -340,9 +344,8 @@ pub fn unary_expr(op: UnaryOp, a: &str) -> String {
         UnaryOp::Inv => format!("1.0_f64 / {a}"),
         UnaryOp::Copy => a.to_owned(),
         UnaryOp::Abs => format!("libm::fabs({a})"),
+        UnaryOp::Sin | UnaryOp::Cos => format!("math::{}({a})", op.name()),
         UnaryOp::Sqrt
-        | UnaryOp::Sin
-        | UnaryOp::Cos
         | UnaryOp::Tan
         | UnaryOp::Asin
         | UnaryOp::Acos
@@ -373,18 +376,27 @@ pub fn binary_expr(op: BinaryOp, a: &str, b: &str) -> String {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Op {
     Ir(Instr),
-    /// `(sin_out, cos_out) = libm::sincos(arg)`: one call where the IR asks for both.
+    /// `(sin_out, cos_out) = math::sincos(arg)`: one evaluation where the IR asks for both.
     SinCos {
         arg: usize,
         sin_out: usize,
         cos_out: usize,
     },
+    /// `out = math::mul_add(±a, b, ±c)`: a product read only by one sum or difference, fused
+    /// into it. `negate_product` makes it c − a b, `negate_addend` a b − c.
+    MulAdd {
+        a: usize,
+        b: usize,
+        c: usize,
+        negate_product: bool,
+        negate_addend: bool,
+        out: usize,
+    },
 }
 
 /// Fuse every pair of `sin(x)` and `cos(x)` of the same temporary into one `sincos(x)` at the
 /// place of the first: both depend only on x, which is defined before either, so moving the
-/// second up is legal, and libm's sincos shares the argument reduction (one call of about 10 ns
-/// instead of two of 8 ns each on this machine).
+/// second up is legal, and the pair shares one argument reduction.
 pub fn fuse_sincos(instructions: &[Instr]) -> Vec<Op> {
     let mut sin_of: BTreeMap<usize, usize> = BTreeMap::new();
     let mut cos_of: BTreeMap<usize, usize> = BTreeMap::new();
@@ -414,6 +426,68 @@ pub fn fuse_sincos(instructions: &[Instr]) -> Vec<Op> {
         }
     }
     out
+}
+
+/// Fuse each product (`mul`, `sq`) whose value is read exactly once, by an `add` or `sub`, into
+/// that sum as one `mul_add` at the sum's place. The IR is in SSA form, so the product's operands
+/// still hold their values there; the product itself disappears. Where both terms of a sum are
+/// such products, the one defined later is fused: the other is likelier to be ready already.
+/// Without the `fma` target feature `mul_add` is the same product and sum, so this changes no
+/// result of a generic build.
+pub fn fuse_mul_add(ops: Vec<Op>) -> Vec<Op> {
+    let mut reads_of: BTreeMap<usize, usize> = BTreeMap::new();
+    for op in &ops {
+        for t in reads(op) {
+            *reads_of.entry(t).or_insert(0) += 1;
+        }
+    }
+    // Products read once: their temporary -> (position, a, b).
+    let mut products: BTreeMap<usize, (usize, usize, usize)> = BTreeMap::new();
+    for (k, op) in ops.iter().enumerate() {
+        let (a, b, out) = match *op {
+            Op::Ir(Instr::Binary { op: BinaryOp::Mul, lhs, rhs, out }) => (lhs, rhs, out),
+            Op::Ir(Instr::Unary { op: UnaryOp::Sq, arg, out }) => (arg, arg, out),
+            _ => continue,
+        };
+        if reads_of.get(&out) == Some(&1) {
+            products.insert(out, (k, a, b));
+        }
+    }
+    let mut fused_away: BTreeSet<usize> = BTreeSet::new(); // positions of the products fused
+    let mut replaced: BTreeMap<usize, Op> = BTreeMap::new(); // position of a sum -> its fused form
+    for (k, op) in ops.iter().enumerate() {
+        let Op::Ir(Instr::Binary { op: sum @ (BinaryOp::Add | BinaryOp::Sub), lhs, rhs, out }) = *op else {
+            continue;
+        };
+        let pick = |t: usize| products.get(&t).filter(|(at, _, _)| !fused_away.contains(at)).copied();
+        let choice = match (pick(lhs), pick(rhs)) {
+            (Some(l), Some(r)) if r.0 > l.0 => Some((r, lhs, true)),
+            (Some(l), _) => Some((l, rhs, false)),
+            (None, Some(r)) => Some((r, lhs, true)),
+            (None, None) => None,
+        };
+        let Some(((at, a, b), c, product_is_rhs)) = choice else {
+            continue;
+        };
+        let subtract = sum == BinaryOp::Sub;
+        fused_away.insert(at);
+        replaced.insert(
+            k,
+            Op::MulAdd {
+                a,
+                b,
+                c,
+                negate_product: subtract && product_is_rhs,
+                negate_addend: subtract && !product_is_rhs,
+                out,
+            },
+        );
+    }
+    ops.into_iter()
+        .enumerate()
+        .filter(|(k, _)| !fused_away.contains(k))
+        .map(|(k, op)| replaced.remove(&k).unwrap_or(op))
+        .collect()
 }
 
 /// Work-array slots for the SSA temporaries: a linear scan that frees a temporary's slot after
@@ -455,6 +529,7 @@ fn allocate_slots(instructions: &[Op]) -> (BTreeMap<usize, usize>, usize) {
 fn reads(op: &Op) -> Vec<usize> {
     match op {
         Op::SinCos { arg, .. } => vec![*arg],
+        Op::MulAdd { a, b, c, .. } => vec![*a, *b, *c],
         Op::Ir(instr) => match *instr {
             Instr::Input { .. } | Instr::Const { .. } => vec![],
             Instr::Output { arg, .. } | Instr::Unary { arg, .. } => vec![arg],
@@ -466,6 +541,7 @@ fn reads(op: &Op) -> Vec<usize> {
 fn defines(op: &Op) -> Vec<usize> {
     match op {
         Op::SinCos { sin_out, cos_out, .. } => vec![*sin_out, *cos_out],
+        Op::MulAdd { out, .. } => vec![*out],
         Op::Ir(instr) => match *instr {
             Instr::Input { out, .. }
             | Instr::Const { out, .. }
@@ -489,8 +565,9 @@ fn output_decl(port: &Port) -> String {
 
 /// The view of one validated function.
 pub fn function_view(f: &Function) -> FnView {
-    let ops = fuse_sincos(&f.instructions);
+    let ops = fuse_mul_add(fuse_sincos(&f.instructions));
     let fused = ops.iter().filter(|o| matches!(o, Op::SinCos { .. })).count();
+    let multiply_adds = ops.iter().filter(|o| matches!(o, Op::MulAdd { .. })).count();
     let (slot_of, work_len) = allocate_slots(&ops);
     let w = |t: usize| format!("{WORK}[{}]", slot_of[&t]);
     let mut decls = Vec::new();
@@ -504,7 +581,20 @@ pub fn function_view(f: &Function) -> FnView {
         let instr = match op {
             Op::SinCos { arg, sin_out, cos_out } => {
                 let lhs = format!("({}, {})", w(*sin_out), w(*cos_out));
-                stmts.push(StmtView { lhs, expr: format!("libm::sincos({})", w(*arg)) });
+                stmts.push(StmtView { lhs, expr: format!("math::sincos({})", w(*arg)) });
+                continue;
+            }
+            Op::MulAdd { a, b, c, negate_product, negate_addend, out } => {
+                let sign = |negate: bool| if negate { "-" } else { "" };
+                let expr = format!(
+                    "math::mul_add({}{}, {}, {}{})",
+                    sign(*negate_product),
+                    w(*a),
+                    w(*b),
+                    sign(*negate_addend),
+                    w(*c)
+                );
+                stmts.push(StmtView { lhs: w(*out), expr });
                 continue;
             }
             Op::Ir(instr) => instr,
@@ -546,7 +636,13 @@ pub fn function_view(f: &Function) -> FnView {
     let breakdown: Vec<String> = f.op_counts.iter().map(|(k, v)| format!("{k} {v}")).collect();
     doc.extend([String::new(), format!("Total ops: {} ({})", f.op_count(), breakdown.join(", "))]);
     if fused > 0 {
-        doc.push(format!("Each sin/cos pair of one angle is one `sincos` call ({fused} here)."));
+        doc.push(format!("Each sin/cos pair of one angle is one `math::sincos` ({fused} here)."));
+    }
+    if multiply_adds > 0 {
+        doc.push(format!(
+            "{multiply_adds} products are fused into the sums that read them (`math::mul_add`: one FMA \
+             instruction where the build enables the `fma` target feature)."
+        ));
     }
 
     FnView {
@@ -680,6 +776,7 @@ pub fn module_view(
     display_path: &str,
     regenerate: &str,
     template: &str,
+    math: String,
 ) -> ModuleView {
     let short_hash: String = ir.input_hash.chars().take(16).collect();
     let banner = vec![
@@ -799,5 +896,5 @@ pub fn module_view(
         (Some(a), Some(i)) => Some(arm_impl_view(ir, i, &camel_case(&a.name))),
         _ => None,
     };
-    ModuleView { banner, doc, constants, functions: ir.functions.iter().map(function_view).collect(), arm }
+    ModuleView { banner, doc, constants, functions: ir.functions.iter().map(function_view).collect(), math, arm }
 }

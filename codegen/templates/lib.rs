@@ -4,12 +4,17 @@
 //! Dynamics and tracking controllers of every arm in `{{ arm_dir }}`, one module per arm, each
 //! behind the cargo feature of its name (all on by default), and the [`Arm`] trait that every
 //! arm implements. Each function is straight-line code: no allocation, no loops, no panicking
-//! paths, `libm` for the transcendental functions.
+//! paths; [`math`] for sin, cos and the fused multiply–add, `libm` for the other transcendental
+//! functions.
 #![no_std]
-#![forbid(unsafe_code)]
+// One `unsafe` block exists, in `math::mul_add`, compiled only where the `fma` target feature is
+// enabled; the crate denies it everywhere else.
+#![deny(unsafe_code)]
 // The generated code is reviewed through snapshots, not written by hand: these style lints
 // would only ask for different spellings of the same arithmetic.
 #![allow(clippy::approx_constant, clippy::assign_op_pattern, clippy::too_many_arguments, clippy::unreadable_literal)]
+
+pub mod math;
 
 {% for a in arms -%}
 /// {{ a.summary }}

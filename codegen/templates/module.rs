@@ -3,6 +3,7 @@
 {% endfor -%}
 {% for line in view.doc %}//! {{ line }}
 {% endfor %}
+{{ view.math }}
 {% for c in view.constants -%}
 {% for line in c.doc %}/// {{ line }}
 {% endfor -%}

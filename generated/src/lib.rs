@@ -4,11 +4,12 @@
 //! Dynamics and tracking controllers of every arm in `design/arms`, one module per arm, each
 //! behind the cargo feature of its name (all on by default), and the [`Arm`] trait that every
 //! arm implements. Each function is straight-line code: no allocation, no loops, no panicking
-//! paths, `libm` for the transcendental functions.
+//! paths; [`math`] for sin, cos and the fused multiply–add, `libm` for the other transcendental
+//! functions.
 
 #![no_std]
 
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 
 #![allow(
     clippy::approx_constant,
@@ -16,6 +17,8 @@
     clippy::too_many_arguments,
     clippy::unreadable_literal
 )]
+
+pub mod math;
 
 /// Arm `panda` (7 joints, from a URDF).
 #[cfg(feature = "panda")]

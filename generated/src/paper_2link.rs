@@ -4,6 +4,8 @@
 //!
 //! Arm `paper_2link`: 2 planar revolute links, absolute angles, gravity 9.81 m/s^2 with angle 0 pointing up.
 
+use crate::math;
+
 /// The arm's name (its arm file's stem).
 pub const NAME: &str = "paper_2link";
 
@@ -124,7 +126,8 @@ pub const RK4_STEP_MAX: f64 = 0.2479730143245929_f64;
 /// * `m`: M(q), symmetric positive definite (2x2 matrix, row-major, unit kg m^2)
 ///
 /// Total ops: 9 (add 1, cos 2, mul 4, sin 2)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 1 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
@@ -134,14 +137,13 @@ pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
     m[0][0] = _w[0];
     _w[0] = 160.0_f64;
     _w[1] = q[0];
-    (_w[1], _w[2]) = libm::sincos(_w[1]);
+    (_w[1], _w[2]) = math::sincos(_w[1]);
     _w[3] = q[1];
-    (_w[3], _w[4]) = libm::sincos(_w[3]);
+    (_w[3], _w[4]) = math::sincos(_w[3]);
     _w[2] = _w[2] * _w[4];
     _w[2] = _w[0] * _w[2];
     _w[1] = _w[1] * _w[3];
-    _w[1] = _w[0] * _w[1];
-    _w[1] = _w[2] + _w[1];
+    _w[1] = math::mul_add(_w[0], _w[1], _w[2]);
     m[1][0] = _w[1];
     m[0][1] = _w[1];
     m[1][1] = _w[0];
@@ -160,7 +162,8 @@ pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
 /// * `c`: C(q, q̇) (2x2 matrix, row-major, unit kg m^2/s)
 ///
 /// Total ops: 16 (cos 2, mul 10, sin 2, sub 2)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
@@ -170,22 +173,20 @@ pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
     c[0][0] = _w[0];
     _w[1] = 160.0_f64;
     _w[2] = q[1];
-    (_w[2], _w[3]) = libm::sincos(_w[2]);
+    (_w[2], _w[3]) = math::sincos(_w[2]);
     _w[4] = q[0];
-    (_w[4], _w[5]) = libm::sincos(_w[4]);
+    (_w[4], _w[5]) = math::sincos(_w[4]);
     _w[6] = _w[2] * _w[5];
     _w[6] = _w[1] * _w[6];
     _w[7] = _w[3] * _w[4];
-    _w[7] = _w[1] * _w[7];
-    _w[6] = _w[6] - _w[7];
+    _w[6] = math::mul_add(-_w[1], _w[7], _w[6]);
     _w[7] = qd[0];
     _w[6] = _w[6] * _w[7];
     c[1][0] = _w[6];
     _w[3] = _w[4] * _w[3];
     _w[3] = _w[1] * _w[3];
     _w[2] = _w[5] * _w[2];
-    _w[1] = _w[1] * _w[2];
-    _w[1] = _w[3] - _w[1];
+    _w[1] = math::mul_add(-_w[1], _w[2], _w[3]);
     _w[2] = qd[1];
     _w[1] = _w[1] * _w[2];
     c[0][1] = _w[1];
@@ -205,7 +206,8 @@ pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
 /// * `cqd`: C(q, q̇) q̇ (2-vector, unit N m)
 ///
 /// Total ops: 17 (add 1, cos 1, mul 12, sin 1, sub 2)
-/// Each sin/cos pair of one angle is one `sincos` call (1 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (1 here).
+/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
@@ -215,7 +217,7 @@ pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
     _w[1] = q[1];
     _w[2] = q[0];
     _w[1] = _w[1] - _w[2];
-    (_w[1], _w[2]) = libm::sincos(_w[1]);
+    (_w[1], _w[2]) = math::sincos(_w[1]);
     _w[3] = 10.0_f64;
     _w[4] = qd[0];
     _w[5] = _w[0] * _w[4];
@@ -228,10 +230,8 @@ pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
     _w[3] = qd[1];
     _w[4] = 40.0_f64;
     _w[7] = _w[4] * _w[3];
-    _w[3] = _w[3] * _w[7];
-    _w[2] = _w[2] + _w[3];
-    _w[1] = _w[1] * _w[2];
-    _w[1] = _w[6] - _w[1];
+    _w[2] = math::mul_add(_w[3], _w[7], _w[2]);
+    _w[1] = math::mul_add(-_w[1], _w[2], _w[6]);
     _w[0] = _w[0] * _w[1];
     cqd[0] = _w[0];
     _w[0] = _w[4] * _w[5];
@@ -257,13 +257,13 @@ pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
     let mut g = [0.0_f64; 2];
     _w[0] = 784.8000000000001_f64;
     _w[1] = q[0];
-    _w[1] = libm::sin(_w[1]);
+    _w[1] = math::sin(_w[1]);
     _w[0] = _w[0] * _w[1];
     _w[0] = -_w[0];
     g[0] = _w[0];
     _w[0] = 392.40000000000003_f64;
     _w[1] = q[1];
-    _w[1] = libm::sin(_w[1]);
+    _w[1] = math::sin(_w[1]);
     _w[0] = _w[0] * _w[1];
     _w[0] = -_w[0];
     g[1] = _w[0];
@@ -283,7 +283,8 @@ pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 38 (add 6, cos 2, mul 21, sin 2, sub 7)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 10 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
@@ -294,47 +295,37 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
     _w[2] = _w[0] * _w[1];
     _w[3] = 392.40000000000003_f64;
     _w[4] = q[0];
-    (_w[5], _w[6]) = libm::sincos(_w[4]);
-    _w[3] = _w[3] * _w[5];
-    _w[2] = _w[2] - _w[3];
+    (_w[5], _w[6]) = math::sincos(_w[4]);
+    _w[2] = math::mul_add(-_w[3], _w[5], _w[2]);
     _w[3] = qdd[1];
     _w[0] = _w[0] * _w[3];
     _w[7] = 40.0_f64;
     _w[8] = q[1];
     _w[4] = _w[8] - _w[4];
-    (_w[4], _w[8]) = libm::sincos(_w[4]);
+    (_w[4], _w[8]) = math::sincos(_w[4]);
     _w[9] = 4.0_f64;
     _w[1] = _w[9] * _w[1];
     _w[10] = 9.81_f64;
-    _w[5] = _w[10] * _w[5];
-    _w[1] = _w[1] - _w[5];
+    _w[1] = math::mul_add(-_w[10], _w[5], _w[1]);
     _w[5] = _w[8] * _w[1];
     _w[6] = _w[10] * _w[6];
     _w[10] = qd[0];
     _w[11] = _w[9] * _w[10];
-    _w[10] = _w[10] * _w[11];
-    _w[6] = _w[6] - _w[10];
-    _w[10] = _w[4] * _w[6];
-    _w[5] = _w[5] - _w[10];
-    _w[10] = _w[7] * _w[5];
-    _w[0] = _w[0] + _w[10];
+    _w[6] = math::mul_add(-_w[10], _w[11], _w[6]);
+    _w[5] = math::mul_add(-_w[4], _w[6], _w[5]);
+    _w[0] = math::mul_add(_w[7], _w[5], _w[0]);
     _w[10] = 10.0_f64;
     _w[6] = _w[8] * _w[6];
-    _w[1] = _w[4] * _w[1];
-    _w[1] = _w[6] + _w[1];
+    _w[1] = math::mul_add(_w[4], _w[1], _w[6]);
     _w[1] = _w[10] * _w[1];
     _w[6] = qd[1];
     _w[11] = _w[7] * _w[6];
-    _w[6] = _w[6] * _w[11];
-    _w[1] = _w[1] - _w[6];
+    _w[1] = math::mul_add(-_w[6], _w[11], _w[1]);
     _w[1] = _w[4] * _w[1];
     _w[4] = _w[10] * _w[5];
-    _w[3] = _w[7] * _w[3];
-    _w[3] = _w[4] + _w[3];
-    _w[3] = _w[8] * _w[3];
-    _w[1] = _w[1] + _w[3];
-    _w[1] = _w[9] * _w[1];
-    _w[1] = _w[0] + _w[1];
+    _w[3] = math::mul_add(_w[7], _w[3], _w[4]);
+    _w[1] = math::mul_add(_w[8], _w[3], _w[1]);
+    _w[1] = math::mul_add(_w[9], _w[1], _w[0]);
     _w[1] = _w[2] + _w[1];
     _w[1] = _w[1] - _w[0];
     tau[0] = _w[1];
@@ -355,7 +346,8 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
 /// Total ops: 50 (add 7, cos 2, div 3, mul 22, sin 2, sq 1, sub 13)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 12 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2] {
@@ -366,63 +358,51 @@ pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2]
     _w[2] = q[1];
     _w[3] = q[0];
     _w[2] = _w[2] - _w[3];
-    (_w[2], _w[4]) = libm::sincos(_w[2]);
+    (_w[2], _w[4]) = math::sincos(_w[2]);
     _w[5] = 10.0_f64;
     _w[6] = 9.81_f64;
-    (_w[3], _w[7]) = libm::sincos(_w[3]);
+    (_w[3], _w[7]) = math::sincos(_w[3]);
     _w[7] = _w[6] * _w[7];
     _w[8] = qd[0];
     _w[9] = _w[1] * _w[8];
-    _w[8] = _w[8] * _w[9];
-    _w[7] = _w[7] - _w[8];
+    _w[7] = math::mul_add(-_w[8], _w[9], _w[7]);
     _w[8] = _w[4] * _w[7];
     _w[6] = _w[6] * _w[3];
-    _w[9] = _w[2] * _w[6];
-    _w[8] = _w[8] - _w[9];
+    _w[8] = math::mul_add(-_w[2], _w[6], _w[8]);
     _w[8] = _w[5] * _w[8];
     _w[9] = qd[1];
     _w[10] = 40.0_f64;
     _w[11] = _w[10] * _w[9];
-    _w[9] = _w[9] * _w[11];
-    _w[8] = _w[8] - _w[9];
+    _w[8] = math::mul_add(-_w[9], _w[11], _w[8]);
     _w[8] = _w[2] * _w[8];
     _w[2] = _w[2] * _w[7];
-    _w[6] = _w[4] * _w[6];
-    _w[2] = _w[2] + _w[6];
+    _w[2] = math::mul_add(_w[4], _w[6], _w[2]);
     _w[5] = _w[5] * _w[2];
-    _w[5] = _w[4] * _w[5];
-    _w[5] = _w[8] - _w[5];
-    _w[1] = _w[1] * _w[5];
+    _w[5] = math::mul_add(-_w[4], _w[5], _w[8]);
     _w[2] = _w[10] * _w[2];
-    _w[1] = _w[1] - _w[2];
+    _w[1] = math::mul_add(_w[1], _w[5], -_w[2]);
     _w[5] = 392.40000000000003_f64;
-    _w[3] = _w[5] * _w[3];
-    _w[1] = _w[1] - _w[3];
+    _w[1] = math::mul_add(-_w[5], _w[3], _w[1]);
     _w[1] = _w[1] + _w[2];
     _w[0] = _w[0] - _w[1];
     _w[1] = 320.0_f64;
-    _w[3] = _w[1] * _w[4];
-    _w[5] = 160.0_f64;
-    _w[3] = _w[3] + _w[5];
-    _w[1] = _w[1] + _w[3];
-    _w[3] = _w[5] * _w[4];
-    _w[3] = _w[5] + _w[3];
-    _w[1] = _w[1] - _w[3];
-    _w[4] = -160.0_f64;
-    _w[3] = _w[3] + _w[4];
-    _w[1] = _w[1] - _w[3];
-    _w[4] = _w[0] / _w[1];
-    _w[3] = _w[3] / _w[1];
+    _w[3] = 160.0_f64;
+    _w[5] = math::mul_add(_w[1], _w[4], _w[3]);
+    _w[1] = _w[1] + _w[5];
+    _w[4] = math::mul_add(_w[3], _w[4], _w[3]);
+    _w[1] = _w[1] - _w[4];
+    _w[5] = -160.0_f64;
+    _w[4] = _w[4] + _w[5];
+    _w[1] = _w[1] - _w[4];
+    _w[5] = _w[0] / _w[1];
+    _w[4] = _w[4] / _w[1];
     _w[6] = tau[1];
     _w[2] = _w[6] + _w[2];
-    _w[0] = _w[3] * _w[0];
-    _w[0] = _w[2] - _w[0];
-    _w[2] = _w[3] * _w[3];
-    _w[1] = _w[2] * _w[1];
-    _w[1] = _w[5] - _w[1];
+    _w[0] = math::mul_add(-_w[4], _w[0], _w[2]);
+    _w[2] = _w[4] * _w[4];
+    _w[1] = math::mul_add(-_w[2], _w[1], _w[3]);
     _w[0] = _w[0] / _w[1];
-    _w[1] = _w[3] * _w[0];
-    _w[1] = _w[4] - _w[1];
+    _w[1] = math::mul_add(-_w[4], _w[0], _w[5]);
     qdd[0] = _w[1];
     qdd[1] = _w[0];
     qdd
@@ -440,7 +420,8 @@ pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2]
 /// * `t`: kinetic energy (scalar, unit J)
 ///
 /// Total ops: 16 (add 3, cos 2, mul 9, sin 2)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 3 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 2], qd: &[f64; 2]) -> f64 {
@@ -451,21 +432,18 @@ pub fn kinetic_energy(q: &[f64; 2], qd: &[f64; 2]) -> f64 {
     _w[2] = _w[0] * _w[1];
     _w[2] = _w[2] * _w[1];
     _w[3] = q[0];
-    (_w[3], _w[4]) = libm::sincos(_w[3]);
+    (_w[3], _w[4]) = math::sincos(_w[3]);
     _w[5] = q[1];
-    (_w[5], _w[6]) = libm::sincos(_w[5]);
+    (_w[5], _w[6]) = math::sincos(_w[5]);
     _w[4] = _w[4] * _w[6];
-    _w[3] = _w[3] * _w[5];
-    _w[3] = _w[4] + _w[3];
+    _w[3] = math::mul_add(_w[3], _w[5], _w[4]);
     _w[0] = _w[0] * _w[3];
     _w[0] = _w[0] * _w[1];
     _w[1] = qd[1];
-    _w[0] = _w[0] * _w[1];
-    _w[0] = _w[2] + _w[0];
+    _w[0] = math::mul_add(_w[0], _w[1], _w[2]);
     _w[2] = 80.0_f64;
     _w[2] = _w[2] * _w[1];
-    _w[1] = _w[2] * _w[1];
-    _w[0] = _w[0] + _w[1];
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
     t[0] = _w[0];
     t[0]
 }
@@ -481,6 +459,7 @@ pub fn kinetic_energy(q: &[f64; 2], qd: &[f64; 2]) -> f64 {
 /// * `v`: potential energy (scalar, unit J)
 ///
 /// Total ops: 5 (add 1, cos 2, mul 2)
+/// 1 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn potential_energy(q: &[f64; 2]) -> f64 {
@@ -488,13 +467,12 @@ pub fn potential_energy(q: &[f64; 2]) -> f64 {
     let mut v = [0.0_f64; 1];
     _w[0] = 784.8000000000001_f64;
     _w[1] = q[0];
-    _w[1] = libm::cos(_w[1]);
+    _w[1] = math::cos(_w[1]);
     _w[0] = _w[0] * _w[1];
     _w[1] = 392.40000000000003_f64;
     _w[2] = q[1];
-    _w[2] = libm::cos(_w[2]);
-    _w[1] = _w[1] * _w[2];
-    _w[0] = _w[0] + _w[1];
+    _w[2] = math::cos(_w[2]);
+    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
     v[0] = _w[0];
     v[0]
 }
@@ -514,7 +492,8 @@ pub fn potential_energy(q: &[f64; 2]) -> f64 {
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 50 (add 10, cos 2, mul 25, sin 2, sub 11)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 14 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn computed_torque(
@@ -532,64 +511,50 @@ pub fn computed_torque(
     _w[3] = qd_ref[0];
     _w[4] = qd[0];
     _w[3] = _w[3] - _w[4];
-    _w[3] = _w[2] * _w[3];
-    _w[1] = _w[1] + _w[3];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
     _w[3] = 100.0_f64;
     _w[5] = q_ref[0];
     _w[6] = q[0];
     _w[5] = _w[5] - _w[6];
-    _w[5] = _w[3] * _w[5];
-    _w[1] = _w[1] + _w[5];
+    _w[1] = math::mul_add(_w[3], _w[5], _w[1]);
     _w[5] = _w[0] * _w[1];
     _w[7] = 392.40000000000003_f64;
-    (_w[8], _w[9]) = libm::sincos(_w[6]);
-    _w[7] = _w[7] * _w[8];
-    _w[5] = _w[5] - _w[7];
+    (_w[8], _w[9]) = math::sincos(_w[6]);
+    _w[5] = math::mul_add(-_w[7], _w[8], _w[5]);
     _w[7] = qdd_ref[1];
     _w[10] = qd_ref[1];
     _w[11] = qd[1];
     _w[10] = _w[10] - _w[11];
-    _w[2] = _w[2] * _w[10];
-    _w[2] = _w[7] + _w[2];
+    _w[2] = math::mul_add(_w[2], _w[10], _w[7]);
     _w[7] = q_ref[1];
     _w[10] = q[1];
     _w[7] = _w[7] - _w[10];
-    _w[3] = _w[3] * _w[7];
-    _w[2] = _w[2] + _w[3];
+    _w[2] = math::mul_add(_w[3], _w[7], _w[2]);
     _w[0] = _w[0] * _w[2];
     _w[3] = 40.0_f64;
     _w[6] = _w[10] - _w[6];
-    (_w[6], _w[7]) = libm::sincos(_w[6]);
+    (_w[6], _w[7]) = math::sincos(_w[6]);
     _w[10] = 4.0_f64;
     _w[1] = _w[10] * _w[1];
     _w[12] = 9.81_f64;
-    _w[8] = _w[12] * _w[8];
-    _w[1] = _w[1] - _w[8];
+    _w[1] = math::mul_add(-_w[12], _w[8], _w[1]);
     _w[8] = _w[7] * _w[1];
     _w[9] = _w[12] * _w[9];
     _w[12] = _w[10] * _w[4];
-    _w[4] = _w[4] * _w[12];
-    _w[4] = _w[9] - _w[4];
-    _w[9] = _w[6] * _w[4];
-    _w[8] = _w[8] - _w[9];
-    _w[9] = _w[3] * _w[8];
-    _w[0] = _w[0] + _w[9];
+    _w[4] = math::mul_add(-_w[4], _w[12], _w[9]);
+    _w[8] = math::mul_add(-_w[6], _w[4], _w[8]);
+    _w[0] = math::mul_add(_w[3], _w[8], _w[0]);
     _w[9] = 10.0_f64;
     _w[4] = _w[7] * _w[4];
-    _w[1] = _w[6] * _w[1];
-    _w[1] = _w[4] + _w[1];
+    _w[1] = math::mul_add(_w[6], _w[1], _w[4]);
     _w[1] = _w[9] * _w[1];
     _w[4] = _w[3] * _w[11];
-    _w[4] = _w[11] * _w[4];
-    _w[1] = _w[1] - _w[4];
+    _w[1] = math::mul_add(-_w[11], _w[4], _w[1]);
     _w[1] = _w[6] * _w[1];
     _w[4] = _w[9] * _w[8];
-    _w[2] = _w[3] * _w[2];
-    _w[2] = _w[4] + _w[2];
-    _w[2] = _w[7] * _w[2];
-    _w[1] = _w[1] + _w[2];
-    _w[1] = _w[10] * _w[1];
-    _w[1] = _w[0] + _w[1];
+    _w[2] = math::mul_add(_w[3], _w[2], _w[4]);
+    _w[1] = math::mul_add(_w[7], _w[2], _w[1]);
+    _w[1] = math::mul_add(_w[10], _w[1], _w[0]);
     _w[1] = _w[5] + _w[1];
     _w[1] = _w[1] - _w[0];
     tau[0] = _w[1];
@@ -610,7 +575,8 @@ pub fn computed_torque(
 /// * `u`: auxiliary torque (2-vector, unit N m)
 ///
 /// Total ops: 25 (add 3, cos 2, div 1, mul 13, sin 2, sq 1, sub 3)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 6 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
@@ -622,34 +588,28 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
     _w[2] = _w[1] * _w[2];
     _w[3] = 2.525_f64;
     _w[4] = ed[0];
-    _w[4] = _w[3] * _w[4];
-    _w[2] = _w[2] + _w[4];
+    _w[2] = math::mul_add(_w[3], _w[4], _w[2]);
     _w[4] = _w[0] * _w[2];
     _w[5] = 160.0_f64;
     _w[6] = q[0];
-    (_w[6], _w[7]) = libm::sincos(_w[6]);
+    (_w[6], _w[7]) = math::sincos(_w[6]);
     _w[8] = q[1];
-    (_w[8], _w[9]) = libm::sincos(_w[8]);
+    (_w[8], _w[9]) = math::sincos(_w[8]);
     _w[7] = _w[7] * _w[9];
     _w[7] = _w[5] * _w[7];
     _w[6] = _w[6] * _w[8];
-    _w[6] = _w[5] * _w[6];
-    _w[6] = _w[7] + _w[6];
+    _w[6] = math::mul_add(_w[5], _w[6], _w[7]);
     _w[0] = _w[0] * _w[6];
     _w[6] = e[1];
     _w[1] = _w[1] * _w[6];
     _w[6] = ed[1];
-    _w[3] = _w[3] * _w[6];
-    _w[1] = _w[1] + _w[3];
-    _w[2] = _w[0] * _w[2];
-    _w[1] = _w[1] - _w[2];
+    _w[1] = math::mul_add(_w[3], _w[6], _w[1]);
+    _w[1] = math::mul_add(-_w[0], _w[2], _w[1]);
     _w[2] = 320.0_f64;
     _w[3] = _w[0] * _w[0];
-    _w[2] = _w[2] * _w[3];
-    _w[2] = _w[5] - _w[2];
+    _w[2] = math::mul_add(-_w[2], _w[3], _w[5]);
     _w[1] = _w[1] / _w[2];
-    _w[0] = _w[0] * _w[1];
-    _w[0] = _w[4] - _w[0];
+    _w[0] = math::mul_add(-_w[0], _w[1], _w[4]);
     u[0] = _w[0];
     u[1] = _w[1];
     u
@@ -670,7 +630,8 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 76 (add 18, cos 2, div 3, mul 34, sin 2, sq 1, sub 16)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 21 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn hinf_torque(
@@ -688,77 +649,60 @@ pub fn hinf_torque(
     _w[3] = qd_ref[0];
     _w[4] = qd[0];
     _w[3] = _w[3] - _w[4];
-    _w[5] = _w[2] * _w[3];
-    _w[1] = _w[1] + _w[5];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
     _w[5] = 100.0_f64;
     _w[6] = q_ref[0];
     _w[7] = q[0];
     _w[6] = _w[6] - _w[7];
-    _w[8] = _w[5] * _w[6];
-    _w[1] = _w[1] + _w[8];
+    _w[1] = math::mul_add(_w[5], _w[6], _w[1]);
     _w[8] = _w[0] * _w[1];
     _w[9] = 392.40000000000003_f64;
-    (_w[10], _w[11]) = libm::sincos(_w[7]);
-    _w[9] = _w[9] * _w[10];
-    _w[8] = _w[8] - _w[9];
+    (_w[10], _w[11]) = math::sincos(_w[7]);
+    _w[8] = math::mul_add(-_w[9], _w[10], _w[8]);
     _w[9] = qdd_ref[1];
     _w[12] = qd_ref[1];
     _w[13] = qd[1];
     _w[12] = _w[12] - _w[13];
-    _w[2] = _w[2] * _w[12];
-    _w[2] = _w[9] + _w[2];
+    _w[2] = math::mul_add(_w[2], _w[12], _w[9]);
     _w[9] = q_ref[1];
     _w[14] = q[1];
     _w[9] = _w[9] - _w[14];
-    _w[5] = _w[5] * _w[9];
-    _w[2] = _w[2] + _w[5];
+    _w[2] = math::mul_add(_w[5], _w[9], _w[2]);
     _w[5] = _w[0] * _w[2];
     _w[15] = 40.0_f64;
     _w[7] = _w[14] - _w[7];
-    (_w[7], _w[14]) = libm::sincos(_w[7]);
+    (_w[7], _w[14]) = math::sincos(_w[7]);
     _w[16] = 4.0_f64;
     _w[1] = _w[16] * _w[1];
     _w[17] = 9.81_f64;
-    _w[10] = _w[17] * _w[10];
-    _w[1] = _w[1] - _w[10];
+    _w[1] = math::mul_add(-_w[17], _w[10], _w[1]);
     _w[10] = _w[14] * _w[1];
     _w[11] = _w[17] * _w[11];
     _w[17] = _w[16] * _w[4];
-    _w[4] = _w[4] * _w[17];
-    _w[4] = _w[11] - _w[4];
-    _w[11] = _w[7] * _w[4];
-    _w[10] = _w[10] - _w[11];
-    _w[11] = _w[15] * _w[10];
-    _w[5] = _w[5] + _w[11];
+    _w[4] = math::mul_add(-_w[4], _w[17], _w[11]);
+    _w[10] = math::mul_add(-_w[7], _w[4], _w[10]);
+    _w[5] = math::mul_add(_w[15], _w[10], _w[5]);
     _w[11] = 10.0_f64;
     _w[4] = _w[14] * _w[4];
-    _w[1] = _w[7] * _w[1];
-    _w[1] = _w[4] + _w[1];
+    _w[1] = math::mul_add(_w[7], _w[1], _w[4]);
     _w[1] = _w[11] * _w[1];
     _w[4] = _w[15] * _w[13];
-    _w[4] = _w[13] * _w[4];
-    _w[1] = _w[1] - _w[4];
+    _w[1] = math::mul_add(-_w[13], _w[4], _w[1]);
     _w[1] = _w[7] * _w[1];
     _w[4] = _w[11] * _w[10];
-    _w[2] = _w[15] * _w[2];
-    _w[2] = _w[4] + _w[2];
-    _w[2] = _w[14] * _w[2];
-    _w[1] = _w[1] + _w[2];
-    _w[1] = _w[16] * _w[1];
-    _w[1] = _w[5] + _w[1];
+    _w[2] = math::mul_add(_w[15], _w[2], _w[4]);
+    _w[1] = math::mul_add(_w[14], _w[2], _w[1]);
+    _w[1] = math::mul_add(_w[16], _w[1], _w[5]);
     _w[1] = _w[8] + _w[1];
     _w[1] = _w[1] - _w[5];
     _w[2] = 0.5000000000000029_f64;
     _w[4] = _w[2] * _w[6];
     _w[6] = 2.525_f64;
-    _w[3] = _w[6] * _w[3];
-    _w[3] = _w[4] + _w[3];
+    _w[3] = math::mul_add(_w[6], _w[3], _w[4]);
     _w[4] = 320.0_f64;
-    _w[7] = _w[4] * _w[14];
-    _w[7] = _w[7] + _w[0];
+    _w[7] = math::mul_add(_w[4], _w[14], _w[0]);
     _w[4] = _w[4] + _w[7];
-    _w[7] = _w[0] * _w[14];
-    _w[7] = _w[0] + _w[7];
+    _w[7] = math::mul_add(_w[0], _w[14], _w[0]);
     _w[4] = _w[4] - _w[7];
     _w[8] = -160.0_f64;
     _w[7] = _w[7] + _w[8];
@@ -766,16 +710,12 @@ pub fn hinf_torque(
     _w[8] = _w[3] / _w[4];
     _w[7] = _w[7] / _w[4];
     _w[2] = _w[2] * _w[9];
-    _w[6] = _w[6] * _w[12];
-    _w[2] = _w[2] + _w[6];
-    _w[3] = _w[7] * _w[3];
-    _w[2] = _w[2] - _w[3];
+    _w[2] = math::mul_add(_w[6], _w[12], _w[2]);
+    _w[2] = math::mul_add(-_w[7], _w[3], _w[2]);
     _w[3] = _w[7] * _w[7];
-    _w[3] = _w[3] * _w[4];
-    _w[0] = _w[0] - _w[3];
+    _w[0] = math::mul_add(-_w[3], _w[4], _w[0]);
     _w[0] = _w[2] / _w[0];
-    _w[2] = _w[7] * _w[0];
-    _w[2] = _w[8] - _w[2];
+    _w[2] = math::mul_add(-_w[7], _w[0], _w[8]);
     _w[1] = _w[1] + _w[2];
     tau[0] = _w[1];
     _w[0] = _w[5] + _w[0];
@@ -798,7 +738,8 @@ pub fn hinf_torque(
 /// * `m`: M(q), symmetric positive definite (2x2 matrix, row-major, unit kg m^2)
 ///
 /// Total ops: 18 (add 4, cos 2, mul 10, sin 2)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 4 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn mass_matrix_param(
@@ -814,30 +755,26 @@ pub fn mass_matrix_param(
     _w[1] = mass[0];
     _w[2] = com[0];
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[2];
-    _w[0] = _w[0] + _w[1];
+    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
     _w[1] = mass[1];
     _w[2] = length[0];
     _w[3] = _w[1] * _w[2];
-    _w[2] = _w[3] * _w[2];
-    _w[0] = _w[0] + _w[2];
+    _w[0] = math::mul_add(_w[3], _w[2], _w[0]);
     m[0][0] = _w[0];
     _w[0] = com[1];
     _w[2] = _w[3] * _w[0];
     _w[3] = q[0];
-    (_w[3], _w[4]) = libm::sincos(_w[3]);
+    (_w[3], _w[4]) = math::sincos(_w[3]);
     _w[5] = q[1];
-    (_w[5], _w[6]) = libm::sincos(_w[5]);
+    (_w[5], _w[6]) = math::sincos(_w[5]);
     _w[4] = _w[4] * _w[6];
-    _w[3] = _w[3] * _w[5];
-    _w[3] = _w[4] + _w[3];
+    _w[3] = math::mul_add(_w[3], _w[5], _w[4]);
     _w[2] = _w[2] * _w[3];
     m[1][0] = _w[2];
     m[0][1] = _w[2];
     _w[2] = inertia[1];
     _w[1] = _w[1] * _w[0];
-    _w[0] = _w[1] * _w[0];
-    _w[0] = _w[2] + _w[0];
+    _w[0] = math::mul_add(_w[1], _w[0], _w[2]);
     m[1][1] = _w[0];
     m
 }
@@ -858,7 +795,8 @@ pub fn mass_matrix_param(
 /// * `c`: C(q, q̇) (2x2 matrix, row-major, unit kg m^2/s)
 ///
 /// Total ops: 16 (cos 2, mul 10, sin 2, sub 2)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_matrix_param(
@@ -880,19 +818,17 @@ pub fn coriolis_matrix_param(
     _w[2] = com[1];
     _w[1] = _w[1] * _w[2];
     _w[2] = q[1];
-    (_w[2], _w[3]) = libm::sincos(_w[2]);
+    (_w[2], _w[3]) = math::sincos(_w[2]);
     _w[4] = q[0];
-    (_w[4], _w[5]) = libm::sincos(_w[4]);
+    (_w[4], _w[5]) = math::sincos(_w[4]);
     _w[6] = _w[2] * _w[5];
-    _w[7] = _w[3] * _w[4];
-    _w[6] = _w[6] - _w[7];
+    _w[6] = math::mul_add(-_w[3], _w[4], _w[6]);
     _w[6] = _w[1] * _w[6];
     _w[7] = qd[0];
     _w[6] = _w[6] * _w[7];
     c[1][0] = _w[6];
     _w[3] = _w[4] * _w[3];
-    _w[2] = _w[5] * _w[2];
-    _w[2] = _w[3] - _w[2];
+    _w[2] = math::mul_add(-_w[5], _w[2], _w[3]);
     _w[1] = _w[1] * _w[2];
     _w[2] = qd[1];
     _w[1] = _w[1] * _w[2];
@@ -917,7 +853,8 @@ pub fn coriolis_matrix_param(
 /// * `cqd`: C(q, q̇) q̇ (2-vector, unit N m)
 ///
 /// Total ops: 18 (add 1, cos 1, mul 13, sin 1, sub 2)
-/// Each sin/cos pair of one angle is one `sincos` call (1 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (1 here).
+/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_vector_param(
@@ -935,7 +872,7 @@ pub fn coriolis_vector_param(
     _w[1] = q[1];
     _w[2] = q[0];
     _w[1] = _w[1] - _w[2];
-    (_w[1], _w[2]) = libm::sincos(_w[1]);
+    (_w[1], _w[2]) = math::sincos(_w[1]);
     _w[3] = mass[1];
     _w[4] = qd[0];
     _w[5] = _w[4] * _w[0];
@@ -949,10 +886,8 @@ pub fn coriolis_vector_param(
     _w[7] = com[1];
     _w[3] = _w[3] * _w[7];
     _w[7] = _w[4] * _w[3];
-    _w[4] = _w[4] * _w[7];
-    _w[2] = _w[2] + _w[4];
-    _w[1] = _w[1] * _w[2];
-    _w[1] = _w[6] - _w[1];
+    _w[2] = math::mul_add(_w[4], _w[7], _w[2]);
+    _w[1] = math::mul_add(-_w[1], _w[2], _w[6]);
     _w[0] = _w[0] * _w[1];
     cqd[0] = _w[0];
     _w[0] = _w[3] * _w[5];
@@ -975,6 +910,7 @@ pub fn coriolis_vector_param(
 /// * `g`: G(q) (2-vector, unit N m)
 ///
 /// Total ops: 12 (add 1, mul 7, neg 2, sin 2)
+/// 1 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn gravity_param(
@@ -988,21 +924,20 @@ pub fn gravity_param(
     let mut _w = [0.0_f64; 5];
     let mut g = [0.0_f64; 2];
     _w[0] = q[0];
-    _w[0] = libm::sin(_w[0]);
+    _w[0] = math::sin(_w[0]);
     _w[1] = 9.81_f64;
     _w[2] = mass[0];
     _w[3] = com[0];
     _w[2] = _w[2] * _w[3];
     _w[3] = mass[1];
     _w[4] = length[0];
-    _w[4] = _w[3] * _w[4];
-    _w[2] = _w[2] + _w[4];
+    _w[2] = math::mul_add(_w[3], _w[4], _w[2]);
     _w[2] = _w[1] * _w[2];
     _w[0] = _w[0] * _w[2];
     _w[0] = -_w[0];
     g[0] = _w[0];
     _w[0] = q[1];
-    _w[0] = libm::sin(_w[0]);
+    _w[0] = math::sin(_w[0]);
     _w[2] = com[1];
     _w[2] = _w[3] * _w[2];
     _w[1] = _w[1] * _w[2];
@@ -1029,7 +964,8 @@ pub fn gravity_param(
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 46 (add 8, cos 2, mul 25, sin 2, sq 2, sub 7)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 12 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -1047,58 +983,46 @@ pub fn inverse_dynamics_param(
     _w[1] = mass[0];
     _w[2] = com[0];
     _w[3] = _w[2] * _w[2];
-    _w[3] = _w[1] * _w[3];
-    _w[0] = _w[0] + _w[3];
+    _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
     _w[3] = qdd[0];
     _w[0] = _w[0] * _w[3];
     _w[1] = _w[1] * _w[2];
     _w[2] = 9.81_f64;
     _w[4] = q[0];
-    (_w[5], _w[6]) = libm::sincos(_w[4]);
+    (_w[5], _w[6]) = math::sincos(_w[4]);
     _w[5] = _w[2] * _w[5];
-    _w[1] = _w[1] * _w[5];
-    _w[0] = _w[0] - _w[1];
+    _w[0] = math::mul_add(-_w[1], _w[5], _w[0]);
     _w[1] = inertia[1];
     _w[7] = mass[1];
     _w[8] = com[1];
     _w[9] = _w[8] * _w[8];
-    _w[9] = _w[7] * _w[9];
-    _w[1] = _w[1] + _w[9];
+    _w[1] = math::mul_add(_w[7], _w[9], _w[1]);
     _w[9] = qdd[1];
     _w[1] = _w[1] * _w[9];
     _w[8] = _w[7] * _w[8];
     _w[10] = q[1];
     _w[4] = _w[10] - _w[4];
-    (_w[4], _w[10]) = libm::sincos(_w[4]);
+    (_w[4], _w[10]) = math::sincos(_w[4]);
     _w[11] = length[0];
-    _w[3] = _w[3] * _w[11];
-    _w[3] = _w[3] - _w[5];
+    _w[3] = math::mul_add(_w[3], _w[11], -_w[5]);
     _w[5] = _w[10] * _w[3];
     _w[2] = _w[2] * _w[6];
     _w[6] = qd[0];
     _w[12] = _w[6] * _w[11];
-    _w[6] = _w[6] * _w[12];
-    _w[2] = _w[2] - _w[6];
-    _w[6] = _w[4] * _w[2];
-    _w[5] = _w[5] - _w[6];
-    _w[6] = _w[8] * _w[5];
-    _w[1] = _w[1] + _w[6];
+    _w[2] = math::mul_add(-_w[6], _w[12], _w[2]);
+    _w[5] = math::mul_add(-_w[4], _w[2], _w[5]);
+    _w[1] = math::mul_add(_w[8], _w[5], _w[1]);
     _w[2] = _w[10] * _w[2];
-    _w[3] = _w[4] * _w[3];
-    _w[2] = _w[2] + _w[3];
+    _w[2] = math::mul_add(_w[4], _w[3], _w[2]);
     _w[2] = _w[7] * _w[2];
     _w[3] = qd[1];
     _w[6] = _w[3] * _w[8];
-    _w[3] = _w[3] * _w[6];
-    _w[2] = _w[2] - _w[3];
+    _w[2] = math::mul_add(-_w[3], _w[6], _w[2]);
     _w[2] = _w[4] * _w[2];
     _w[3] = _w[7] * _w[5];
-    _w[4] = _w[9] * _w[8];
-    _w[3] = _w[3] + _w[4];
-    _w[3] = _w[10] * _w[3];
-    _w[2] = _w[2] + _w[3];
-    _w[2] = _w[11] * _w[2];
-    _w[2] = _w[1] + _w[2];
+    _w[3] = math::mul_add(_w[9], _w[8], _w[3]);
+    _w[2] = math::mul_add(_w[10], _w[3], _w[2]);
+    _w[2] = math::mul_add(_w[11], _w[2], _w[1]);
     _w[0] = _w[0] + _w[2];
     _w[0] = _w[0] - _w[1];
     tau[0] = _w[0];
@@ -1123,7 +1047,8 @@ pub fn inverse_dynamics_param(
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
 /// Total ops: 61 (add 9, cos 2, div 3, mul 27, sin 2, sq 4, sub 13, twice 1)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 13 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics_param(
@@ -1142,58 +1067,48 @@ pub fn forward_dynamics_param(
     _w[2] = q[1];
     _w[3] = q[0];
     _w[2] = _w[2] - _w[3];
-    (_w[2], _w[4]) = libm::sincos(_w[2]);
+    (_w[2], _w[4]) = math::sincos(_w[2]);
     _w[5] = mass[1];
     _w[6] = 9.81_f64;
-    (_w[3], _w[7]) = libm::sincos(_w[3]);
+    (_w[3], _w[7]) = math::sincos(_w[3]);
     _w[7] = _w[6] * _w[7];
     _w[8] = qd[0];
     _w[9] = _w[8] * _w[1];
-    _w[8] = _w[8] * _w[9];
-    _w[7] = _w[7] - _w[8];
+    _w[7] = math::mul_add(-_w[8], _w[9], _w[7]);
     _w[8] = _w[4] * _w[7];
     _w[3] = _w[6] * _w[3];
-    _w[6] = _w[2] * _w[3];
-    _w[6] = _w[8] - _w[6];
+    _w[6] = math::mul_add(-_w[2], _w[3], _w[8]);
     _w[6] = _w[5] * _w[6];
     _w[8] = qd[1];
     _w[9] = com[1];
     _w[10] = _w[5] * _w[9];
     _w[11] = _w[8] * _w[10];
-    _w[8] = _w[8] * _w[11];
-    _w[6] = _w[6] - _w[8];
+    _w[6] = math::mul_add(-_w[8], _w[11], _w[6]);
     _w[6] = _w[2] * _w[6];
     _w[2] = _w[2] * _w[7];
-    _w[7] = _w[4] * _w[3];
-    _w[2] = _w[2] + _w[7];
+    _w[2] = math::mul_add(_w[4], _w[3], _w[2]);
     _w[7] = _w[5] * _w[2];
-    _w[7] = _w[4] * _w[7];
-    _w[6] = _w[6] - _w[7];
-    _w[6] = _w[1] * _w[6];
+    _w[6] = math::mul_add(-_w[4], _w[7], _w[6]);
     _w[2] = _w[10] * _w[2];
-    _w[6] = _w[6] - _w[2];
+    _w[6] = math::mul_add(_w[1], _w[6], -_w[2]);
     _w[7] = mass[0];
     _w[8] = com[0];
     _w[11] = _w[7] * _w[8];
-    _w[3] = _w[11] * _w[3];
-    _w[3] = _w[6] - _w[3];
+    _w[3] = math::mul_add(-_w[11], _w[3], _w[6]);
     _w[3] = _w[3] + _w[2];
     _w[0] = _w[0] - _w[3];
     _w[3] = inertia[0];
     _w[6] = _w[8] * _w[8];
-    _w[6] = _w[7] * _w[6];
-    _w[3] = _w[3] + _w[6];
+    _w[3] = math::mul_add(_w[7], _w[6], _w[3]);
     _w[6] = inertia[1];
     _w[7] = _w[9] * _w[9];
-    _w[7] = _w[5] * _w[7];
-    _w[6] = _w[6] + _w[7];
+    _w[6] = math::mul_add(_w[5], _w[7], _w[6]);
     _w[3] = _w[3] + _w[6];
     _w[4] = _w[4] * _w[10];
     _w[4] = _w[1] * _w[4];
     _w[7] = _w[4] + _w[4];
     _w[1] = _w[1] * _w[1];
-    _w[1] = _w[5] * _w[1];
-    _w[1] = _w[7] + _w[1];
+    _w[1] = math::mul_add(_w[5], _w[1], _w[7]);
     _w[1] = _w[3] + _w[1];
     _w[3] = _w[6] + _w[4];
     _w[1] = _w[1] - _w[3];
@@ -1202,14 +1117,11 @@ pub fn forward_dynamics_param(
     _w[4] = _w[4] / _w[1];
     _w[5] = tau[1];
     _w[2] = _w[5] + _w[2];
-    _w[0] = _w[4] * _w[0];
-    _w[0] = _w[2] - _w[0];
+    _w[0] = math::mul_add(-_w[4], _w[0], _w[2]);
     _w[2] = _w[4] * _w[4];
-    _w[1] = _w[2] * _w[1];
-    _w[1] = _w[6] - _w[1];
+    _w[1] = math::mul_add(-_w[2], _w[1], _w[6]);
     _w[0] = _w[0] / _w[1];
-    _w[1] = _w[4] * _w[0];
-    _w[1] = _w[3] - _w[1];
+    _w[1] = math::mul_add(-_w[4], _w[0], _w[3]);
     qdd[0] = _w[1];
     qdd[1] = _w[0];
     qdd
@@ -1231,7 +1143,8 @@ pub fn forward_dynamics_param(
 /// * `t`: kinetic energy (scalar, unit J)
 ///
 /// Total ops: 34 (add 6, cos 2, mul 24, sin 2)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 6 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -1252,8 +1165,7 @@ pub fn kinetic_energy_param(
     _w[2] = mass[1];
     _w[3] = length[0];
     _w[4] = _w[2] * _w[3];
-    _w[3] = _w[4] * _w[3];
-    _w[1] = _w[1] + _w[3];
+    _w[1] = math::mul_add(_w[4], _w[3], _w[1]);
     _w[1] = _w[0] * _w[1];
     _w[3] = qd[0];
     _w[1] = _w[1] * _w[3];
@@ -1261,33 +1173,28 @@ pub fn kinetic_energy_param(
     _w[5] = com[1];
     _w[4] = _w[4] * _w[5];
     _w[6] = q[0];
-    (_w[6], _w[7]) = libm::sincos(_w[6]);
+    (_w[6], _w[7]) = math::sincos(_w[6]);
     _w[8] = q[1];
-    (_w[8], _w[9]) = libm::sincos(_w[8]);
+    (_w[8], _w[9]) = math::sincos(_w[8]);
     _w[7] = _w[7] * _w[9];
-    _w[6] = _w[6] * _w[8];
-    _w[6] = _w[7] + _w[6];
+    _w[6] = math::mul_add(_w[6], _w[8], _w[7]);
     _w[4] = _w[4] * _w[6];
     _w[4] = _w[4] * _w[3];
     _w[6] = qd[1];
-    _w[4] = _w[4] * _w[6];
-    _w[1] = _w[1] + _w[4];
+    _w[1] = math::mul_add(_w[4], _w[6], _w[1]);
     _w[2] = _w[2] * _w[5];
     _w[2] = _w[2] * _w[5];
     _w[2] = _w[0] * _w[2];
     _w[2] = _w[2] * _w[6];
-    _w[2] = _w[2] * _w[6];
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[6], _w[1]);
     _w[2] = inertia[0];
     _w[2] = _w[0] * _w[2];
     _w[2] = _w[2] * _w[3];
-    _w[2] = _w[2] * _w[3];
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
     _w[2] = inertia[1];
     _w[0] = _w[0] * _w[2];
     _w[0] = _w[0] * _w[6];
-    _w[0] = _w[0] * _w[6];
-    _w[0] = _w[1] + _w[0];
+    _w[0] = math::mul_add(_w[0], _w[6], _w[1]);
     t[0] = _w[0];
     t[0]
 }
@@ -1307,6 +1214,7 @@ pub fn kinetic_energy_param(
 /// * `v`: potential energy (scalar, unit J)
 ///
 /// Total ops: 11 (add 2, cos 2, mul 7)
+/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn potential_energy_param(
@@ -1325,19 +1233,17 @@ pub fn potential_energy_param(
     _w[1] = _w[1] * _w[2];
     _w[2] = mass[1];
     _w[3] = length[0];
-    _w[3] = _w[2] * _w[3];
-    _w[1] = _w[1] + _w[3];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
     _w[1] = _w[0] * _w[1];
     _w[3] = q[0];
-    _w[3] = libm::cos(_w[3]);
+    _w[3] = math::cos(_w[3]);
     _w[1] = _w[1] * _w[3];
     _w[3] = com[1];
     _w[2] = _w[2] * _w[3];
     _w[0] = _w[0] * _w[2];
     _w[2] = q[1];
-    _w[2] = libm::cos(_w[2]);
-    _w[0] = _w[0] * _w[2];
-    _w[0] = _w[1] + _w[0];
+    _w[2] = math::cos(_w[2]);
+    _w[0] = math::mul_add(_w[0], _w[2], _w[1]);
     v[0] = _w[0];
     v[0]
 }

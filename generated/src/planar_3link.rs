@@ -4,6 +4,8 @@
 //!
 //! Arm `planar_3link`: 3 planar revolute links, relative angles, gravity 9.81 m/s^2 with angle 0 pointing horizontal.
 
+use crate::math;
+
 /// The arm's name (its arm file's stem).
 pub const NAME: &str = "planar_3link";
 
@@ -135,7 +137,8 @@ pub const RK4_STEP_MAX: f64 = 0.00013265290101525481_f64;
 /// * `m`: M(q), symmetric positive definite (3x3 matrix, row-major, unit kg m^2)
 ///
 /// Total ops: 25 (add 10, cos 2, mul 9, sin 2, sub 2)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 6 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3] {
@@ -145,40 +148,34 @@ pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3] {
     _w[1] = 0.22000000000000003_f64;
     _w[2] = 0.24_f64;
     _w[3] = q[2];
-    (_w[3], _w[4]) = libm::sincos(_w[3]);
-    _w[2] = _w[2] * _w[4];
+    (_w[3], _w[4]) = math::sincos(_w[3]);
     _w[5] = 0.32000000000000006_f64;
-    _w[2] = _w[2] + _w[5];
+    _w[2] = math::mul_add(_w[2], _w[4], _w[5]);
     _w[1] = _w[1] + _w[2];
     _w[0] = _w[0] + _w[1];
     _w[2] = q[1];
-    (_w[2], _w[5]) = libm::sincos(_w[2]);
+    (_w[2], _w[5]) = math::sincos(_w[2]);
     _w[6] = 0.6000000000000001_f64;
     _w[7] = 0.3_f64;
     _w[8] = _w[7] * _w[4];
     _w[9] = 0.8_f64;
     _w[9] = _w[8] + _w[9];
     _w[6] = _w[6] + _w[9];
-    _w[6] = _w[5] * _w[6];
     _w[3] = _w[7] * _w[3];
     _w[2] = _w[2] * _w[3];
-    _w[3] = _w[6] - _w[2];
+    _w[3] = math::mul_add(_w[5], _w[6], -_w[2]);
     _w[6] = 1.25_f64;
     _w[6] = _w[3] + _w[6];
     _w[0] = _w[0] + _w[6];
     m[0][0] = _w[0];
     _w[0] = 0.5_f64;
-    _w[3] = _w[0] * _w[3];
-    _w[3] = _w[1] + _w[3];
+    _w[3] = math::mul_add(_w[0], _w[3], _w[1]);
     m[1][0] = _w[3];
     _w[6] = 0.06_f64;
     _w[7] = 0.12_f64;
-    _w[4] = _w[7] * _w[4];
-    _w[4] = _w[6] + _w[4];
-    _w[5] = _w[5] * _w[8];
-    _w[2] = _w[5] - _w[2];
-    _w[0] = _w[0] * _w[2];
-    _w[0] = _w[4] + _w[0];
+    _w[4] = math::mul_add(_w[7], _w[4], _w[6]);
+    _w[2] = math::mul_add(_w[5], _w[8], -_w[2]);
+    _w[0] = math::mul_add(_w[0], _w[2], _w[4]);
     m[2][0] = _w[0];
     m[0][1] = _w[3];
     m[1][1] = _w[1];
@@ -201,22 +198,22 @@ pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3] {
 /// * `c`: C(q, q̇) (3x3 matrix, row-major, unit kg m^2/s)
 ///
 /// Total ops: 81 (add 17, cos 2, mul 46, neg 3, sin 2, sub 7, twice 4)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 17 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
-    let mut _w = [0.0_f64; 19];
+    let mut _w = [0.0_f64; 18];
     let mut c = [[0.0_f64; 3]; 3];
     _w[0] = 0.5_f64;
     _w[1] = 0.6000000000000001_f64;
     _w[2] = q[1];
-    (_w[2], _w[3]) = libm::sincos(_w[2]);
+    (_w[2], _w[3]) = math::sincos(_w[2]);
     _w[4] = qd[0];
     _w[5] = _w[2] * _w[4];
-    _w[1] = _w[1] * _w[5];
     _w[6] = 0.3_f64;
     _w[7] = q[2];
-    (_w[7], _w[8]) = libm::sincos(_w[7]);
+    (_w[7], _w[8]) = math::sincos(_w[7]);
     _w[9] = _w[3] * _w[4];
     _w[10] = 0.8_f64;
     _w[11] = qd[1];
@@ -224,13 +221,11 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
     _w[10] = _w[10] * _w[4];
     _w[11] = _w[9] + _w[10];
     _w[12] = _w[7] * _w[11];
-    _w[13] = _w[8] * _w[5];
-    _w[12] = _w[12] + _w[13];
+    _w[12] = math::mul_add(_w[8], _w[5], _w[12]);
     _w[13] = _w[6] * _w[12];
     _w[14] = 0.4_f64;
     _w[15] = _w[7] * _w[5];
-    _w[11] = _w[8] * _w[11];
-    _w[11] = _w[15] - _w[11];
+    _w[11] = math::mul_add(-_w[8], _w[11], _w[15]);
     _w[11] = _w[11] + _w[11];
     _w[15] = 0.6_f64;
     _w[16] = qd[2];
@@ -239,27 +234,20 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
     _w[11] = _w[11] - _w[15];
     _w[16] = _w[7] * _w[11];
     _w[17] = _w[12] + _w[12];
-    _w[18] = _w[8] * _w[17];
-    _w[16] = _w[16] + _w[18];
-    _w[18] = _w[14] * _w[16];
-    _w[13] = _w[13] + _w[18];
-    _w[1] = _w[1] + _w[13];
+    _w[16] = math::mul_add(_w[8], _w[17], _w[16]);
+    _w[13] = math::mul_add(_w[14], _w[16], _w[13]);
+    _w[1] = math::mul_add(_w[1], _w[5], _w[13]);
     _w[11] = _w[8] * _w[11];
-    _w[13] = _w[7] * _w[17];
-    _w[11] = _w[11] - _w[13];
+    _w[11] = math::mul_add(-_w[7], _w[17], _w[11]);
     _w[13] = 3.0_f64;
-    _w[9] = _w[13] * _w[9];
     _w[17] = 1.2000000000000002_f64;
     _w[4] = _w[17] * _w[4];
-    _w[9] = _w[9] + _w[4];
+    _w[9] = math::mul_add(_w[13], _w[9], _w[4]);
     _w[9] = _w[11] - _w[9];
     _w[9] = _w[2] * _w[9];
-    _w[5] = _w[13] * _w[5];
-    _w[5] = _w[5] + _w[16];
-    _w[5] = _w[3] * _w[5];
-    _w[5] = _w[9] + _w[5];
-    _w[5] = _w[0] * _w[5];
-    _w[5] = _w[1] + _w[5];
+    _w[5] = math::mul_add(_w[13], _w[5], _w[16]);
+    _w[5] = math::mul_add(_w[3], _w[5], _w[9]);
+    _w[5] = math::mul_add(_w[0], _w[5], _w[1]);
     _w[5] = _w[0] * _w[5];
     c[0][0] = _w[5];
     _w[1] = _w[0] * _w[1];
@@ -275,19 +263,14 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
     _w[9] = _w[9] - _w[15];
     _w[10] = _w[7] * _w[9];
     _w[11] = _w[5] + _w[5];
-    _w[12] = _w[8] * _w[11];
-    _w[10] = _w[10] + _w[12];
-    _w[12] = _w[14] * _w[10];
-    _w[6] = _w[6] + _w[12];
+    _w[10] = math::mul_add(_w[8], _w[11], _w[10]);
+    _w[6] = math::mul_add(_w[14], _w[10], _w[6]);
     _w[9] = _w[8] * _w[9];
-    _w[11] = _w[7] * _w[11];
-    _w[9] = _w[9] - _w[11];
+    _w[9] = math::mul_add(-_w[7], _w[11], _w[9]);
     _w[4] = _w[9] - _w[4];
     _w[4] = _w[2] * _w[4];
-    _w[9] = _w[3] * _w[10];
-    _w[4] = _w[4] + _w[9];
-    _w[4] = _w[0] * _w[4];
-    _w[4] = _w[6] + _w[4];
+    _w[4] = math::mul_add(_w[3], _w[10], _w[4]);
+    _w[4] = math::mul_add(_w[0], _w[4], _w[6]);
     _w[4] = _w[0] * _w[4];
     c[0][1] = _w[4];
     _w[4] = _w[0] * _w[6];
@@ -298,10 +281,8 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
     _w[4] = _w[14] * _w[1];
     _w[5] = _w[8] * _w[15];
     _w[2] = _w[2] * _w[5];
-    _w[3] = _w[3] * _w[1];
-    _w[2] = _w[2] + _w[3];
-    _w[2] = _w[0] * _w[2];
-    _w[2] = _w[4] + _w[2];
+    _w[2] = math::mul_add(_w[3], _w[1], _w[2]);
+    _w[2] = math::mul_add(_w[0], _w[2], _w[4]);
     _w[0] = _w[0] * _w[2];
     _w[0] = -_w[0];
     c[0][2] = _w[0];
@@ -326,70 +307,59 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
 /// * `cqd`: C(q, q̇) q̇ (3-vector, unit N m)
 ///
 /// Total ops: 47 (add 11, cos 2, mul 26, sin 2, sub 4, twice 2)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 12 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
-    let mut _w = [0.0_f64; 16];
+    let mut _w = [0.0_f64; 15];
     let mut cqd = [0.0_f64; 3];
     _w[0] = 0.6000000000000001_f64;
     _w[1] = q[1];
-    (_w[1], _w[2]) = libm::sincos(_w[1]);
+    (_w[1], _w[2]) = math::sincos(_w[1]);
     _w[3] = qd[0];
     _w[4] = 0.5_f64;
     _w[5] = _w[4] * _w[3];
     _w[5] = _w[3] * _w[5];
     _w[6] = _w[1] * _w[5];
-    _w[7] = _w[0] * _w[6];
-    _w[8] = 0.3_f64;
-    _w[9] = q[2];
-    (_w[9], _w[10]) = libm::sincos(_w[9]);
+    _w[7] = 0.3_f64;
+    _w[8] = q[2];
+    (_w[8], _w[9]) = math::sincos(_w[8]);
     _w[5] = _w[2] * _w[5];
-    _w[11] = qd[1];
-    _w[3] = _w[3] + _w[11];
-    _w[11] = 0.4_f64;
-    _w[12] = _w[11] * _w[3];
-    _w[12] = _w[3] * _w[12];
-    _w[12] = _w[5] + _w[12];
-    _w[13] = _w[9] * _w[12];
-    _w[14] = _w[10] * _w[6];
-    _w[13] = _w[13] + _w[14];
-    _w[14] = _w[8] * _w[13];
-    _w[15] = _w[9] * _w[6];
-    _w[12] = _w[10] * _w[12];
-    _w[12] = _w[15] - _w[12];
+    _w[10] = qd[1];
+    _w[3] = _w[3] + _w[10];
+    _w[10] = 0.4_f64;
+    _w[11] = _w[10] * _w[3];
+    _w[11] = math::mul_add(_w[3], _w[11], _w[5]);
+    _w[12] = _w[8] * _w[11];
+    _w[12] = math::mul_add(_w[9], _w[6], _w[12]);
+    _w[13] = _w[7] * _w[12];
+    _w[14] = _w[8] * _w[6];
+    _w[11] = math::mul_add(-_w[9], _w[11], _w[14]);
+    _w[11] = _w[11] + _w[11];
+    _w[14] = qd[2];
+    _w[14] = _w[3] + _w[14];
+    _w[7] = _w[7] * _w[14];
+    _w[7] = math::mul_add(-_w[14], _w[7], _w[11]);
+    _w[11] = _w[8] * _w[7];
     _w[12] = _w[12] + _w[12];
-    _w[15] = qd[2];
-    _w[15] = _w[3] + _w[15];
-    _w[8] = _w[8] * _w[15];
-    _w[8] = _w[15] * _w[8];
-    _w[8] = _w[12] - _w[8];
-    _w[12] = _w[9] * _w[8];
-    _w[13] = _w[13] + _w[13];
-    _w[15] = _w[10] * _w[13];
-    _w[12] = _w[12] + _w[15];
-    _w[11] = _w[11] * _w[12];
-    _w[11] = _w[14] + _w[11];
-    _w[7] = _w[7] + _w[11];
-    _w[8] = _w[10] * _w[8];
-    _w[9] = _w[9] * _w[13];
-    _w[8] = _w[8] - _w[9];
-    _w[9] = 3.0_f64;
-    _w[5] = _w[9] * _w[5];
+    _w[11] = math::mul_add(_w[9], _w[12], _w[11]);
+    _w[10] = math::mul_add(_w[10], _w[11], _w[13]);
+    _w[10] = math::mul_add(_w[0], _w[6], _w[10]);
+    _w[7] = _w[9] * _w[7];
+    _w[7] = math::mul_add(-_w[8], _w[12], _w[7]);
+    _w[8] = 3.0_f64;
+    _w[5] = _w[8] * _w[5];
     _w[0] = _w[0] * _w[3];
-    _w[0] = _w[3] * _w[0];
-    _w[0] = _w[5] + _w[0];
-    _w[0] = _w[8] - _w[0];
+    _w[0] = math::mul_add(_w[3], _w[0], _w[5]);
+    _w[0] = _w[7] - _w[0];
     _w[0] = _w[1] * _w[0];
-    _w[1] = _w[9] * _w[6];
-    _w[1] = _w[1] + _w[12];
-    _w[1] = _w[2] * _w[1];
-    _w[0] = _w[0] + _w[1];
-    _w[0] = _w[4] * _w[0];
-    _w[0] = _w[7] + _w[0];
+    _w[1] = math::mul_add(_w[8], _w[6], _w[11]);
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
+    _w[0] = math::mul_add(_w[4], _w[0], _w[10]);
     cqd[0] = _w[0];
-    cqd[1] = _w[7];
-    cqd[2] = _w[14];
+    cqd[1] = _w[10];
+    cqd[2] = _w[13];
     cqd
 }
 
@@ -404,6 +374,7 @@ pub fn coriolis_vector(q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
 /// * `g`: G(q) (3-vector, unit N m)
 ///
 /// Total ops: 10 (add 4, cos 3, mul 3)
+/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn gravity(q: &[f64; 3]) -> [f64; 3] {
@@ -415,16 +386,14 @@ pub fn gravity(q: &[f64; 3]) -> [f64; 3] {
     _w[2] = _w[1] + _w[2];
     _w[3] = q[2];
     _w[3] = _w[2] + _w[3];
-    _w[3] = libm::cos(_w[3]);
+    _w[3] = math::cos(_w[3]);
     _w[0] = _w[0] * _w[3];
     _w[3] = 13.734000000000002_f64;
-    _w[2] = libm::cos(_w[2]);
-    _w[2] = _w[3] * _w[2];
-    _w[2] = _w[0] + _w[2];
+    _w[2] = math::cos(_w[2]);
+    _w[2] = math::mul_add(_w[3], _w[2], _w[0]);
     _w[3] = 34.335_f64;
-    _w[1] = libm::cos(_w[1]);
-    _w[1] = _w[3] * _w[1];
-    _w[1] = _w[2] + _w[1];
+    _w[1] = math::cos(_w[1]);
+    _w[1] = math::mul_add(_w[3], _w[1], _w[2]);
     g[0] = _w[1];
     g[1] = _w[2];
     g[2] = _w[0];
@@ -444,7 +413,8 @@ pub fn gravity(q: &[f64; 3]) -> [f64; 3] {
 /// * `tau`: joint torques (3-vector, unit N m)
 ///
 /// Total ops: 73 (add 21, cos 3, mul 37, sin 3, sub 7, twice 2)
-/// Each sin/cos pair of one angle is one `sincos` call (3 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (3 here).
+/// 20 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3] {
@@ -452,91 +422,71 @@ pub fn inverse_dynamics(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3]
     let mut tau = [0.0_f64; 3];
     _w[0] = 0.3333333333333333_f64;
     _w[1] = qdd[0];
-    _w[0] = _w[0] * _w[1];
     _w[2] = 9.81_f64;
     _w[3] = q[0];
-    (_w[3], _w[4]) = libm::sincos(_w[3]);
+    (_w[3], _w[4]) = math::sincos(_w[3]);
     _w[4] = _w[2] * _w[4];
-    _w[0] = _w[0] + _w[4];
+    _w[0] = math::mul_add(_w[0], _w[1], _w[4]);
     _w[5] = 0.16000000000000003_f64;
     _w[6] = qdd[1];
     _w[6] = _w[1] + _w[6];
     _w[5] = _w[5] * _w[6];
     _w[7] = 0.6000000000000001_f64;
     _w[8] = q[1];
-    (_w[8], _w[9]) = libm::sincos(_w[8]);
+    (_w[8], _w[9]) = math::sincos(_w[8]);
     _w[10] = 0.5_f64;
-    _w[1] = _w[10] * _w[1];
-    _w[1] = _w[4] + _w[1];
+    _w[1] = math::mul_add(_w[10], _w[1], _w[4]);
     _w[4] = _w[9] * _w[1];
     _w[2] = _w[2] * _w[3];
     _w[3] = qd[0];
     _w[11] = _w[10] * _w[3];
-    _w[11] = _w[3] * _w[11];
-    _w[2] = _w[2] - _w[11];
-    _w[11] = _w[8] * _w[2];
-    _w[4] = _w[4] - _w[11];
-    _w[11] = _w[7] * _w[4];
-    _w[5] = _w[5] + _w[11];
+    _w[2] = math::mul_add(-_w[3], _w[11], _w[2]);
+    _w[4] = math::mul_add(-_w[8], _w[2], _w[4]);
+    _w[5] = math::mul_add(_w[7], _w[4], _w[5]);
     _w[11] = 0.06_f64;
     _w[12] = qdd[2];
     _w[12] = _w[6] + _w[12];
     _w[11] = _w[11] * _w[12];
     _w[13] = 0.3_f64;
     _w[14] = q[2];
-    (_w[14], _w[15]) = libm::sincos(_w[14]);
+    (_w[14], _w[15]) = math::sincos(_w[14]);
     _w[16] = 0.4_f64;
-    _w[17] = _w[16] * _w[6];
-    _w[17] = _w[4] + _w[17];
+    _w[17] = math::mul_add(_w[16], _w[6], _w[4]);
     _w[18] = _w[15] * _w[17];
     _w[2] = _w[9] * _w[2];
-    _w[1] = _w[8] * _w[1];
-    _w[1] = _w[2] + _w[1];
+    _w[1] = math::mul_add(_w[8], _w[1], _w[2]);
     _w[2] = qd[1];
     _w[2] = _w[3] + _w[2];
     _w[3] = _w[16] * _w[2];
-    _w[3] = _w[2] * _w[3];
-    _w[3] = _w[1] - _w[3];
-    _w[19] = _w[14] * _w[3];
-    _w[18] = _w[18] - _w[19];
-    _w[19] = _w[13] * _w[18];
-    _w[11] = _w[11] + _w[19];
+    _w[3] = math::mul_add(-_w[2], _w[3], _w[1]);
+    _w[18] = math::mul_add(-_w[14], _w[3], _w[18]);
+    _w[11] = math::mul_add(_w[13], _w[18], _w[11]);
     _w[3] = _w[15] * _w[3];
-    _w[17] = _w[14] * _w[17];
-    _w[3] = _w[3] + _w[17];
+    _w[3] = math::mul_add(_w[14], _w[17], _w[3]);
     _w[3] = _w[3] + _w[3];
     _w[17] = qd[2];
     _w[17] = _w[2] + _w[17];
     _w[19] = _w[13] * _w[17];
-    _w[17] = _w[17] * _w[19];
-    _w[3] = _w[3] - _w[17];
+    _w[3] = math::mul_add(-_w[17], _w[19], _w[3]);
     _w[17] = _w[14] * _w[3];
     _w[18] = _w[18] + _w[18];
-    _w[12] = _w[13] * _w[12];
-    _w[12] = _w[18] + _w[12];
-    _w[13] = _w[15] * _w[12];
-    _w[13] = _w[17] + _w[13];
-    _w[16] = _w[16] * _w[13];
-    _w[16] = _w[11] + _w[16];
+    _w[12] = math::mul_add(_w[13], _w[12], _w[18]);
+    _w[13] = math::mul_add(_w[15], _w[12], _w[17]);
+    _w[16] = math::mul_add(_w[16], _w[13], _w[11]);
     _w[5] = _w[5] + _w[16];
     _w[16] = 3.0_f64;
     _w[1] = _w[16] * _w[1];
     _w[17] = _w[7] * _w[2];
-    _w[2] = _w[2] * _w[17];
-    _w[1] = _w[1] - _w[2];
+    _w[1] = math::mul_add(-_w[2], _w[17], _w[1]);
     _w[2] = _w[15] * _w[3];
-    _w[3] = _w[14] * _w[12];
-    _w[2] = _w[2] - _w[3];
+    _w[2] = math::mul_add(-_w[14], _w[12], _w[2]);
     _w[1] = _w[1] + _w[2];
     _w[1] = _w[8] * _w[1];
     _w[2] = _w[16] * _w[4];
-    _w[3] = _w[7] * _w[6];
-    _w[2] = _w[2] + _w[3];
+    _w[2] = math::mul_add(_w[7], _w[6], _w[2]);
     _w[2] = _w[2] + _w[13];
-    _w[2] = _w[9] * _w[2];
-    _w[1] = _w[1] + _w[2];
-    _w[1] = _w[10] * _w[1];
-    _w[1] = _w[5] + _w[1];
+    _w[1] = math::mul_add(_w[9], _w[2], _w[1]);
+    _w[1] = math::mul_add(_w[10], _w[1], _w[5]);
     _w[0] = _w[0] + _w[1];
     tau[0] = _w[0];
     tau[1] = _w[5];
@@ -557,7 +507,8 @@ pub fn inverse_dynamics(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3]
 /// * `qdd`: joint accelerations (3-vector, unit rad/s^2)
 ///
 /// Total ops: 111 (add 22, cos 3, div 6, mul 50, sin 3, sq 3, sub 22, twice 2)
-/// Each sin/cos pair of one angle is one `sincos` call (3 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (3 here).
+/// 31 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 3], qd: &[f64; 3], tau: &[f64; 3]) -> [f64; 3] {
@@ -566,134 +517,103 @@ pub fn forward_dynamics(q: &[f64; 3], qd: &[f64; 3], tau: &[f64; 3]) -> [f64; 3]
     _w[0] = tau[0];
     _w[1] = 9.81_f64;
     _w[2] = q[0];
-    (_w[2], _w[3]) = libm::sincos(_w[2]);
+    (_w[2], _w[3]) = math::sincos(_w[2]);
     _w[3] = _w[1] * _w[3];
     _w[4] = 0.6000000000000001_f64;
     _w[5] = q[1];
-    (_w[5], _w[6]) = libm::sincos(_w[5]);
+    (_w[5], _w[6]) = math::sincos(_w[5]);
     _w[7] = _w[6] * _w[3];
     _w[1] = _w[1] * _w[2];
     _w[2] = qd[0];
     _w[8] = 0.5_f64;
     _w[9] = _w[8] * _w[2];
-    _w[9] = _w[2] * _w[9];
-    _w[1] = _w[1] - _w[9];
-    _w[9] = _w[5] * _w[1];
-    _w[7] = _w[7] - _w[9];
-    _w[9] = _w[4] * _w[7];
-    _w[10] = 0.3_f64;
-    _w[11] = q[2];
-    (_w[11], _w[12]) = libm::sincos(_w[11]);
-    _w[13] = _w[12] * _w[7];
+    _w[1] = math::mul_add(-_w[2], _w[9], _w[1]);
+    _w[7] = math::mul_add(-_w[5], _w[1], _w[7]);
+    _w[9] = 0.3_f64;
+    _w[10] = q[2];
+    (_w[10], _w[11]) = math::sincos(_w[10]);
+    _w[12] = _w[11] * _w[7];
     _w[1] = _w[6] * _w[1];
-    _w[14] = _w[5] * _w[3];
-    _w[1] = _w[1] + _w[14];
-    _w[14] = qd[1];
-    _w[2] = _w[2] + _w[14];
-    _w[14] = 0.4_f64;
-    _w[15] = _w[14] * _w[2];
-    _w[15] = _w[2] * _w[15];
-    _w[15] = _w[1] - _w[15];
-    _w[16] = _w[11] * _w[15];
-    _w[13] = _w[13] - _w[16];
-    _w[16] = _w[10] * _w[13];
-    _w[15] = _w[12] * _w[15];
-    _w[17] = _w[11] * _w[7];
-    _w[15] = _w[15] + _w[17];
-    _w[15] = _w[15] + _w[15];
-    _w[17] = qd[2];
-    _w[17] = _w[2] + _w[17];
-    _w[18] = _w[10] * _w[17];
-    _w[17] = _w[17] * _w[18];
-    _w[15] = _w[15] - _w[17];
-    _w[17] = _w[11] * _w[15];
-    _w[13] = _w[13] + _w[13];
-    _w[18] = _w[12] * _w[13];
-    _w[17] = _w[17] + _w[18];
-    _w[14] = _w[14] * _w[17];
-    _w[14] = _w[16] + _w[14];
-    _w[9] = _w[9] + _w[14];
-    _w[14] = 3.0_f64;
-    _w[1] = _w[14] * _w[1];
+    _w[1] = math::mul_add(_w[5], _w[3], _w[1]);
+    _w[13] = qd[1];
+    _w[2] = _w[2] + _w[13];
+    _w[13] = 0.4_f64;
+    _w[14] = _w[13] * _w[2];
+    _w[14] = math::mul_add(-_w[2], _w[14], _w[1]);
+    _w[12] = math::mul_add(-_w[10], _w[14], _w[12]);
+    _w[15] = _w[9] * _w[12];
+    _w[14] = _w[11] * _w[14];
+    _w[14] = math::mul_add(_w[10], _w[7], _w[14]);
+    _w[14] = _w[14] + _w[14];
+    _w[16] = qd[2];
+    _w[16] = _w[2] + _w[16];
+    _w[17] = _w[9] * _w[16];
+    _w[14] = math::mul_add(-_w[16], _w[17], _w[14]);
+    _w[16] = _w[10] * _w[14];
+    _w[12] = _w[12] + _w[12];
+    _w[16] = math::mul_add(_w[11], _w[12], _w[16]);
+    _w[13] = math::mul_add(_w[13], _w[16], _w[15]);
+    _w[13] = math::mul_add(_w[4], _w[7], _w[13]);
+    _w[17] = 3.0_f64;
+    _w[1] = _w[17] * _w[1];
     _w[18] = _w[4] * _w[2];
-    _w[2] = _w[2] * _w[18];
-    _w[1] = _w[1] - _w[2];
-    _w[2] = _w[12] * _w[15];
-    _w[13] = _w[11] * _w[13];
-    _w[2] = _w[2] - _w[13];
+    _w[1] = math::mul_add(-_w[2], _w[18], _w[1]);
+    _w[2] = _w[11] * _w[14];
+    _w[2] = math::mul_add(-_w[10], _w[12], _w[2]);
     _w[1] = _w[1] + _w[2];
     _w[1] = _w[5] * _w[1];
-    _w[2] = _w[14] * _w[7];
-    _w[2] = _w[2] + _w[17];
-    _w[2] = _w[6] * _w[2];
-    _w[1] = _w[1] + _w[2];
-    _w[1] = _w[8] * _w[1];
-    _w[1] = _w[9] + _w[1];
+    _w[2] = math::mul_add(_w[17], _w[7], _w[16]);
+    _w[1] = math::mul_add(_w[6], _w[2], _w[1]);
+    _w[1] = math::mul_add(_w[8], _w[1], _w[13]);
     _w[1] = _w[3] + _w[1];
     _w[0] = _w[0] - _w[1];
     _w[1] = 0.3333333333333333_f64;
     _w[2] = 0.22000000000000003_f64;
     _w[3] = 0.24_f64;
-    _w[3] = _w[3] * _w[12];
     _w[7] = 0.32000000000000006_f64;
-    _w[3] = _w[3] + _w[7];
+    _w[3] = math::mul_add(_w[3], _w[11], _w[7]);
     _w[2] = _w[2] + _w[3];
     _w[1] = _w[1] + _w[2];
-    _w[3] = _w[10] * _w[12];
+    _w[3] = _w[9] * _w[11];
     _w[7] = 0.8_f64;
     _w[7] = _w[3] + _w[7];
     _w[4] = _w[4] + _w[7];
-    _w[4] = _w[6] * _w[4];
-    _w[7] = _w[10] * _w[11];
+    _w[7] = _w[9] * _w[10];
     _w[5] = _w[5] * _w[7];
-    _w[4] = _w[4] - _w[5];
+    _w[4] = math::mul_add(_w[6], _w[4], -_w[5]);
     _w[7] = 1.25_f64;
     _w[7] = _w[4] + _w[7];
     _w[1] = _w[1] + _w[7];
     _w[7] = _w[0] / _w[1];
-    _w[4] = _w[8] * _w[4];
-    _w[4] = _w[2] + _w[4];
+    _w[4] = math::mul_add(_w[8], _w[4], _w[2]);
     _w[4] = _w[4] / _w[1];
-    _w[10] = tau[1];
-    _w[9] = _w[10] - _w[9];
-    _w[10] = _w[4] * _w[0];
-    _w[9] = _w[9] - _w[10];
+    _w[9] = tau[1];
+    _w[9] = _w[9] - _w[13];
+    _w[9] = math::mul_add(-_w[4], _w[0], _w[9]);
     _w[10] = _w[4] * _w[4];
-    _w[10] = _w[10] * _w[1];
-    _w[2] = _w[2] - _w[10];
+    _w[2] = math::mul_add(-_w[10], _w[1], _w[2]);
     _w[10] = _w[9] / _w[2];
-    _w[11] = 0.06_f64;
+    _w[12] = 0.06_f64;
     _w[13] = 0.12_f64;
-    _w[12] = _w[13] * _w[12];
-    _w[12] = _w[11] + _w[12];
-    _w[3] = _w[6] * _w[3];
-    _w[3] = _w[3] - _w[5];
-    _w[3] = _w[8] * _w[3];
-    _w[3] = _w[12] + _w[3];
+    _w[11] = math::mul_add(_w[13], _w[11], _w[12]);
+    _w[3] = math::mul_add(_w[6], _w[3], -_w[5]);
+    _w[3] = math::mul_add(_w[8], _w[3], _w[11]);
     _w[3] = _w[3] / _w[1];
     _w[5] = _w[3] * _w[4];
-    _w[5] = _w[5] * _w[1];
-    _w[5] = _w[12] - _w[5];
+    _w[5] = math::mul_add(-_w[5], _w[1], _w[11]);
     _w[5] = _w[5] / _w[2];
     _w[6] = tau[2];
-    _w[6] = _w[6] - _w[16];
-    _w[0] = _w[3] * _w[0];
-    _w[0] = _w[6] - _w[0];
-    _w[6] = _w[5] * _w[9];
-    _w[0] = _w[0] - _w[6];
+    _w[6] = _w[6] - _w[15];
+    _w[0] = math::mul_add(-_w[3], _w[0], _w[6]);
+    _w[0] = math::mul_add(-_w[5], _w[9], _w[0]);
     _w[6] = _w[3] * _w[3];
-    _w[1] = _w[6] * _w[1];
-    _w[1] = _w[11] - _w[1];
+    _w[1] = math::mul_add(-_w[6], _w[1], _w[12]);
     _w[6] = _w[5] * _w[5];
-    _w[2] = _w[6] * _w[2];
-    _w[1] = _w[1] - _w[2];
+    _w[1] = math::mul_add(-_w[6], _w[2], _w[1]);
     _w[0] = _w[0] / _w[1];
-    _w[1] = _w[5] * _w[0];
-    _w[1] = _w[10] - _w[1];
-    _w[2] = _w[4] * _w[1];
-    _w[2] = _w[7] - _w[2];
-    _w[3] = _w[3] * _w[0];
-    _w[2] = _w[2] - _w[3];
+    _w[1] = math::mul_add(-_w[5], _w[0], _w[10]);
+    _w[2] = math::mul_add(-_w[4], _w[1], _w[7]);
+    _w[2] = math::mul_add(-_w[3], _w[0], _w[2]);
     qdd[0] = _w[2];
     qdd[1] = _w[1];
     qdd[2] = _w[0];
@@ -712,7 +632,8 @@ pub fn forward_dynamics(q: &[f64; 3], qd: &[f64; 3], tau: &[f64; 3]) -> [f64; 3]
 /// * `t`: kinetic energy (scalar, unit J)
 ///
 /// Total ops: 48 (add 15, cos 3, mul 27, sin 3)
-/// Each sin/cos pair of one angle is one `sincos` call (3 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (3 here).
+/// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 3], qd: &[f64; 3]) -> f64 {
@@ -724,60 +645,49 @@ pub fn kinetic_energy(q: &[f64; 3], qd: &[f64; 3]) -> f64 {
     _w[0] = _w[0] * _w[1];
     _w[2] = 0.7000000000000001_f64;
     _w[3] = q[0];
-    (_w[4], _w[5]) = libm::sincos(_w[3]);
+    (_w[4], _w[5]) = math::sincos(_w[3]);
     _w[6] = q[1];
     _w[3] = _w[3] + _w[6];
-    (_w[6], _w[7]) = libm::sincos(_w[3]);
+    (_w[6], _w[7]) = math::sincos(_w[3]);
     _w[8] = _w[5] * _w[7];
-    _w[9] = _w[4] * _w[6];
-    _w[8] = _w[8] + _w[9];
+    _w[8] = math::mul_add(_w[4], _w[6], _w[8]);
     _w[2] = _w[2] * _w[8];
     _w[2] = _w[2] * _w[1];
     _w[8] = qd[1];
     _w[8] = _w[1] + _w[8];
-    _w[2] = _w[2] * _w[8];
-    _w[0] = _w[0] + _w[2];
+    _w[0] = math::mul_add(_w[2], _w[8], _w[0]);
     _w[2] = 0.15_f64;
     _w[9] = q[2];
     _w[3] = _w[3] + _w[9];
-    (_w[3], _w[9]) = libm::sincos(_w[3]);
+    (_w[3], _w[9]) = math::sincos(_w[3]);
     _w[5] = _w[5] * _w[9];
-    _w[4] = _w[4] * _w[3];
-    _w[4] = _w[5] + _w[4];
+    _w[4] = math::mul_add(_w[4], _w[3], _w[5]);
     _w[2] = _w[2] * _w[4];
     _w[2] = _w[2] * _w[1];
     _w[4] = qd[2];
     _w[4] = _w[8] + _w[4];
-    _w[2] = _w[2] * _w[4];
-    _w[0] = _w[0] + _w[2];
+    _w[0] = math::mul_add(_w[2], _w[4], _w[0]);
     _w[2] = 0.22000000000000003_f64;
     _w[2] = _w[2] * _w[8];
-    _w[2] = _w[2] * _w[8];
-    _w[0] = _w[0] + _w[2];
+    _w[0] = math::mul_add(_w[2], _w[8], _w[0]);
     _w[2] = 0.12_f64;
     _w[5] = _w[7] * _w[9];
-    _w[3] = _w[6] * _w[3];
-    _w[3] = _w[5] + _w[3];
+    _w[3] = math::mul_add(_w[6], _w[3], _w[5]);
     _w[2] = _w[2] * _w[3];
     _w[2] = _w[2] * _w[8];
-    _w[2] = _w[2] * _w[4];
-    _w[0] = _w[0] + _w[2];
+    _w[0] = math::mul_add(_w[2], _w[4], _w[0]);
     _w[2] = 0.0225_f64;
     _w[2] = _w[2] * _w[4];
-    _w[2] = _w[2] * _w[4];
-    _w[0] = _w[0] + _w[2];
+    _w[0] = math::mul_add(_w[2], _w[4], _w[0]);
     _w[2] = 0.04166666666666665_f64;
     _w[2] = _w[2] * _w[1];
-    _w[1] = _w[2] * _w[1];
-    _w[0] = _w[0] + _w[1];
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
     _w[1] = 0.02_f64;
     _w[1] = _w[1] * _w[8];
-    _w[1] = _w[1] * _w[8];
-    _w[0] = _w[0] + _w[1];
+    _w[0] = math::mul_add(_w[1], _w[8], _w[0]);
     _w[1] = 0.0075_f64;
     _w[1] = _w[1] * _w[4];
-    _w[1] = _w[1] * _w[4];
-    _w[0] = _w[0] + _w[1];
+    _w[0] = math::mul_add(_w[1], _w[4], _w[0]);
     t[0] = _w[0];
     t[0]
 }
@@ -793,6 +703,7 @@ pub fn kinetic_energy(q: &[f64; 3], qd: &[f64; 3]) -> f64 {
 /// * `v`: potential energy (scalar, unit J)
 ///
 /// Total ops: 10 (add 4, mul 3, sin 3)
+/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn potential_energy(q: &[f64; 3]) -> f64 {
@@ -800,20 +711,18 @@ pub fn potential_energy(q: &[f64; 3]) -> f64 {
     let mut v = [0.0_f64; 1];
     _w[0] = 34.335_f64;
     _w[1] = q[0];
-    _w[2] = libm::sin(_w[1]);
+    _w[2] = math::sin(_w[1]);
     _w[0] = _w[0] * _w[2];
     _w[2] = 13.734000000000002_f64;
     _w[3] = q[1];
     _w[1] = _w[1] + _w[3];
-    _w[3] = libm::sin(_w[1]);
-    _w[2] = _w[2] * _w[3];
-    _w[0] = _w[0] + _w[2];
+    _w[3] = math::sin(_w[1]);
+    _w[0] = math::mul_add(_w[2], _w[3], _w[0]);
     _w[2] = 2.943_f64;
     _w[3] = q[2];
     _w[1] = _w[1] + _w[3];
-    _w[1] = libm::sin(_w[1]);
-    _w[1] = _w[2] * _w[1];
-    _w[0] = _w[0] + _w[1];
+    _w[1] = math::sin(_w[1]);
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
     v[0] = _w[0];
     v[0]
 }
@@ -833,7 +742,8 @@ pub fn potential_energy(q: &[f64; 3]) -> f64 {
 /// * `tau`: joint torques (3-vector, unit N m)
 ///
 /// Total ops: 91 (add 27, cos 3, mul 43, sin 3, sub 13, twice 2)
-/// Each sin/cos pair of one angle is one `sincos` call (3 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (3 here).
+/// 26 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn computed_torque(
@@ -851,117 +761,91 @@ pub fn computed_torque(
     _w[3] = qd_ref[0];
     _w[4] = qd[0];
     _w[3] = _w[3] - _w[4];
-    _w[2] = _w[2] * _w[3];
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
     _w[2] = 100.0_f64;
     _w[3] = q_ref[0];
     _w[5] = q[0];
     _w[3] = _w[3] - _w[5];
-    _w[2] = _w[2] * _w[3];
-    _w[1] = _w[1] + _w[2];
-    _w[0] = _w[0] * _w[1];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
     _w[2] = 9.81_f64;
-    (_w[3], _w[5]) = libm::sincos(_w[5]);
+    (_w[3], _w[5]) = math::sincos(_w[5]);
     _w[5] = _w[2] * _w[5];
-    _w[0] = _w[0] + _w[5];
+    _w[0] = math::mul_add(_w[0], _w[1], _w[5]);
     _w[6] = 0.16000000000000003_f64;
     _w[7] = qdd_ref[1];
     _w[8] = 18.0_f64;
     _w[9] = qd_ref[1];
     _w[10] = qd[1];
     _w[9] = _w[9] - _w[10];
-    _w[8] = _w[8] * _w[9];
-    _w[7] = _w[7] + _w[8];
+    _w[7] = math::mul_add(_w[8], _w[9], _w[7]);
     _w[8] = 80.0_f64;
     _w[9] = q_ref[1];
     _w[11] = q[1];
     _w[9] = _w[9] - _w[11];
-    _w[8] = _w[8] * _w[9];
-    _w[7] = _w[7] + _w[8];
+    _w[7] = math::mul_add(_w[8], _w[9], _w[7]);
     _w[7] = _w[1] + _w[7];
     _w[6] = _w[6] * _w[7];
     _w[8] = 0.6000000000000001_f64;
-    (_w[9], _w[11]) = libm::sincos(_w[11]);
+    (_w[9], _w[11]) = math::sincos(_w[11]);
     _w[12] = 0.5_f64;
-    _w[1] = _w[12] * _w[1];
-    _w[1] = _w[5] + _w[1];
+    _w[1] = math::mul_add(_w[12], _w[1], _w[5]);
     _w[5] = _w[11] * _w[1];
     _w[2] = _w[2] * _w[3];
     _w[3] = _w[12] * _w[4];
-    _w[3] = _w[4] * _w[3];
-    _w[2] = _w[2] - _w[3];
-    _w[3] = _w[9] * _w[2];
-    _w[3] = _w[5] - _w[3];
-    _w[5] = _w[8] * _w[3];
-    _w[5] = _w[6] + _w[5];
+    _w[2] = math::mul_add(-_w[4], _w[3], _w[2]);
+    _w[3] = math::mul_add(-_w[9], _w[2], _w[5]);
+    _w[5] = math::mul_add(_w[8], _w[3], _w[6]);
     _w[6] = 0.06_f64;
     _w[13] = qdd_ref[2];
     _w[14] = 15.5_f64;
     _w[15] = qd_ref[2];
     _w[16] = qd[2];
     _w[15] = _w[15] - _w[16];
-    _w[14] = _w[14] * _w[15];
-    _w[13] = _w[13] + _w[14];
+    _w[13] = math::mul_add(_w[14], _w[15], _w[13]);
     _w[14] = 60.0_f64;
     _w[15] = q_ref[2];
     _w[17] = q[2];
     _w[15] = _w[15] - _w[17];
-    _w[14] = _w[14] * _w[15];
-    _w[13] = _w[13] + _w[14];
+    _w[13] = math::mul_add(_w[14], _w[15], _w[13]);
     _w[13] = _w[7] + _w[13];
     _w[6] = _w[6] * _w[13];
     _w[14] = 0.3_f64;
-    (_w[15], _w[17]) = libm::sincos(_w[17]);
+    (_w[15], _w[17]) = math::sincos(_w[17]);
     _w[18] = 0.4_f64;
-    _w[19] = _w[18] * _w[7];
-    _w[19] = _w[3] + _w[19];
+    _w[19] = math::mul_add(_w[18], _w[7], _w[3]);
     _w[20] = _w[17] * _w[19];
     _w[2] = _w[11] * _w[2];
-    _w[1] = _w[9] * _w[1];
-    _w[1] = _w[2] + _w[1];
+    _w[1] = math::mul_add(_w[9], _w[1], _w[2]);
     _w[2] = _w[4] + _w[10];
     _w[4] = _w[18] * _w[2];
-    _w[4] = _w[2] * _w[4];
-    _w[4] = _w[1] - _w[4];
-    _w[10] = _w[15] * _w[4];
-    _w[10] = _w[20] - _w[10];
-    _w[20] = _w[14] * _w[10];
-    _w[6] = _w[6] + _w[20];
+    _w[4] = math::mul_add(-_w[2], _w[4], _w[1]);
+    _w[10] = math::mul_add(-_w[15], _w[4], _w[20]);
+    _w[6] = math::mul_add(_w[14], _w[10], _w[6]);
     _w[4] = _w[17] * _w[4];
-    _w[19] = _w[15] * _w[19];
-    _w[4] = _w[4] + _w[19];
+    _w[4] = math::mul_add(_w[15], _w[19], _w[4]);
     _w[4] = _w[4] + _w[4];
     _w[16] = _w[2] + _w[16];
     _w[19] = _w[14] * _w[16];
-    _w[16] = _w[16] * _w[19];
-    _w[4] = _w[4] - _w[16];
+    _w[4] = math::mul_add(-_w[16], _w[19], _w[4]);
     _w[16] = _w[15] * _w[4];
     _w[10] = _w[10] + _w[10];
-    _w[13] = _w[14] * _w[13];
-    _w[10] = _w[10] + _w[13];
-    _w[13] = _w[17] * _w[10];
-    _w[13] = _w[16] + _w[13];
-    _w[14] = _w[18] * _w[13];
-    _w[14] = _w[6] + _w[14];
+    _w[10] = math::mul_add(_w[14], _w[13], _w[10]);
+    _w[13] = math::mul_add(_w[17], _w[10], _w[16]);
+    _w[14] = math::mul_add(_w[18], _w[13], _w[6]);
     _w[5] = _w[5] + _w[14];
     _w[14] = 3.0_f64;
     _w[1] = _w[14] * _w[1];
     _w[16] = _w[8] * _w[2];
-    _w[2] = _w[2] * _w[16];
-    _w[1] = _w[1] - _w[2];
+    _w[1] = math::mul_add(-_w[2], _w[16], _w[1]);
     _w[2] = _w[17] * _w[4];
-    _w[4] = _w[15] * _w[10];
-    _w[2] = _w[2] - _w[4];
+    _w[2] = math::mul_add(-_w[15], _w[10], _w[2]);
     _w[1] = _w[1] + _w[2];
     _w[1] = _w[9] * _w[1];
     _w[2] = _w[14] * _w[3];
-    _w[3] = _w[8] * _w[7];
-    _w[2] = _w[2] + _w[3];
+    _w[2] = math::mul_add(_w[8], _w[7], _w[2]);
     _w[2] = _w[2] + _w[13];
-    _w[2] = _w[11] * _w[2];
-    _w[1] = _w[1] + _w[2];
-    _w[1] = _w[12] * _w[1];
-    _w[1] = _w[5] + _w[1];
+    _w[1] = math::mul_add(_w[11], _w[2], _w[1]);
+    _w[1] = math::mul_add(_w[12], _w[1], _w[5]);
     _w[0] = _w[0] + _w[1];
     tau[0] = _w[0];
     tau[1] = _w[5];
@@ -982,7 +866,8 @@ pub fn computed_torque(
 /// * `u`: auxiliary torque (3-vector, unit N m)
 ///
 /// Total ops: 64 (add 13, cos 2, div 6, mul 26, sin 2, sq 3, sub 12)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 19 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn hinf_auxiliary(q: &[f64; 3], e: &[f64; 3], ed: &[f64; 3]) -> [f64; 3] {
@@ -993,88 +878,69 @@ pub fn hinf_auxiliary(q: &[f64; 3], e: &[f64; 3], ed: &[f64; 3]) -> [f64; 3] {
     _w[0] = _w[0] * _w[1];
     _w[1] = 2.525_f64;
     _w[2] = ed[0];
-    _w[1] = _w[1] * _w[2];
-    _w[0] = _w[0] + _w[1];
+    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
     _w[1] = 0.3333333333333333_f64;
     _w[2] = 0.22000000000000003_f64;
     _w[3] = 0.24_f64;
     _w[4] = q[2];
-    (_w[4], _w[5]) = libm::sincos(_w[4]);
-    _w[3] = _w[3] * _w[5];
+    (_w[4], _w[5]) = math::sincos(_w[4]);
     _w[6] = 0.32000000000000006_f64;
-    _w[3] = _w[3] + _w[6];
+    _w[3] = math::mul_add(_w[3], _w[5], _w[6]);
     _w[2] = _w[2] + _w[3];
     _w[1] = _w[1] + _w[2];
     _w[3] = q[1];
-    (_w[3], _w[6]) = libm::sincos(_w[3]);
+    (_w[3], _w[6]) = math::sincos(_w[3]);
     _w[7] = 0.6000000000000001_f64;
     _w[8] = 0.3_f64;
     _w[9] = _w[8] * _w[5];
     _w[10] = 0.8_f64;
     _w[10] = _w[9] + _w[10];
     _w[7] = _w[7] + _w[10];
-    _w[7] = _w[6] * _w[7];
     _w[4] = _w[8] * _w[4];
     _w[3] = _w[3] * _w[4];
-    _w[4] = _w[7] - _w[3];
+    _w[4] = math::mul_add(_w[6], _w[7], -_w[3]);
     _w[7] = 1.25_f64;
     _w[7] = _w[4] + _w[7];
     _w[1] = _w[1] + _w[7];
     _w[7] = _w[0] / _w[1];
     _w[8] = 0.5_f64;
-    _w[4] = _w[8] * _w[4];
-    _w[4] = _w[2] + _w[4];
+    _w[4] = math::mul_add(_w[8], _w[4], _w[2]);
     _w[4] = _w[4] / _w[1];
     _w[10] = 0.6249999999999969_f64;
     _w[11] = e[1];
     _w[10] = _w[10] * _w[11];
     _w[11] = 2.8125000000000004_f64;
     _w[12] = ed[1];
-    _w[11] = _w[11] * _w[12];
-    _w[10] = _w[10] + _w[11];
-    _w[11] = _w[4] * _w[0];
-    _w[10] = _w[10] - _w[11];
+    _w[10] = math::mul_add(_w[11], _w[12], _w[10]);
+    _w[10] = math::mul_add(-_w[4], _w[0], _w[10]);
     _w[11] = _w[4] * _w[4];
-    _w[11] = _w[11] * _w[1];
-    _w[2] = _w[2] - _w[11];
+    _w[2] = math::mul_add(-_w[11], _w[1], _w[2]);
     _w[11] = _w[10] / _w[2];
     _w[12] = 0.06_f64;
     _w[13] = 0.12_f64;
-    _w[5] = _w[13] * _w[5];
-    _w[5] = _w[12] + _w[5];
-    _w[6] = _w[6] * _w[9];
-    _w[3] = _w[6] - _w[3];
-    _w[3] = _w[8] * _w[3];
-    _w[3] = _w[5] + _w[3];
+    _w[5] = math::mul_add(_w[13], _w[5], _w[12]);
+    _w[3] = math::mul_add(_w[6], _w[9], -_w[3]);
+    _w[3] = math::mul_add(_w[8], _w[3], _w[5]);
     _w[3] = _w[3] / _w[1];
     _w[6] = _w[3] * _w[4];
-    _w[6] = _w[6] * _w[1];
-    _w[5] = _w[5] - _w[6];
+    _w[5] = math::mul_add(-_w[6], _w[1], _w[5]);
     _w[5] = _w[5] / _w[2];
     _w[6] = 0.8333333333333361_f64;
     _w[8] = e[2];
     _w[6] = _w[6] * _w[8];
     _w[8] = 3.2795698924731185_f64;
     _w[9] = ed[2];
-    _w[8] = _w[8] * _w[9];
-    _w[6] = _w[6] + _w[8];
-    _w[0] = _w[3] * _w[0];
-    _w[0] = _w[6] - _w[0];
-    _w[6] = _w[5] * _w[10];
-    _w[0] = _w[0] - _w[6];
+    _w[6] = math::mul_add(_w[8], _w[9], _w[6]);
+    _w[0] = math::mul_add(-_w[3], _w[0], _w[6]);
+    _w[0] = math::mul_add(-_w[5], _w[10], _w[0]);
     _w[6] = _w[3] * _w[3];
-    _w[1] = _w[6] * _w[1];
-    _w[1] = _w[12] - _w[1];
+    _w[1] = math::mul_add(-_w[6], _w[1], _w[12]);
     _w[6] = _w[5] * _w[5];
-    _w[2] = _w[6] * _w[2];
-    _w[1] = _w[1] - _w[2];
+    _w[1] = math::mul_add(-_w[6], _w[2], _w[1]);
     _w[0] = _w[0] / _w[1];
-    _w[1] = _w[5] * _w[0];
-    _w[1] = _w[11] - _w[1];
-    _w[2] = _w[4] * _w[1];
-    _w[2] = _w[7] - _w[2];
-    _w[3] = _w[3] * _w[0];
-    _w[2] = _w[2] - _w[3];
+    _w[1] = math::mul_add(-_w[5], _w[0], _w[11]);
+    _w[2] = math::mul_add(-_w[4], _w[1], _w[7]);
+    _w[2] = math::mul_add(-_w[3], _w[0], _w[2]);
     u[0] = _w[2];
     u[1] = _w[1];
     u[2] = _w[0];
@@ -1096,7 +962,8 @@ pub fn hinf_auxiliary(q: &[f64; 3], e: &[f64; 3], ed: &[f64; 3]) -> [f64; 3] {
 /// * `tau`: joint torques (3-vector, unit N m)
 ///
 /// Total ops: 154 (add 43, cos 3, div 6, mul 69, sin 3, sq 3, sub 25, twice 2)
-/// Each sin/cos pair of one angle is one `sincos` call (3 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (3 here).
+/// 45 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn hinf_torque(
@@ -1114,193 +981,148 @@ pub fn hinf_torque(
     _w[3] = qd_ref[0];
     _w[4] = qd[0];
     _w[3] = _w[3] - _w[4];
-    _w[2] = _w[2] * _w[3];
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
     _w[2] = 100.0_f64;
     _w[5] = q_ref[0];
     _w[6] = q[0];
     _w[5] = _w[5] - _w[6];
-    _w[2] = _w[2] * _w[5];
-    _w[1] = _w[1] + _w[2];
-    _w[2] = _w[0] * _w[1];
-    _w[7] = 9.81_f64;
-    (_w[6], _w[8]) = libm::sincos(_w[6]);
-    _w[8] = _w[7] * _w[8];
-    _w[2] = _w[2] + _w[8];
+    _w[1] = math::mul_add(_w[2], _w[5], _w[1]);
+    _w[2] = 9.81_f64;
+    (_w[6], _w[7]) = math::sincos(_w[6]);
+    _w[7] = _w[2] * _w[7];
+    _w[8] = math::mul_add(_w[0], _w[1], _w[7]);
     _w[9] = 0.16000000000000003_f64;
     _w[10] = qdd_ref[1];
     _w[11] = 18.0_f64;
     _w[12] = qd_ref[1];
     _w[13] = qd[1];
     _w[12] = _w[12] - _w[13];
-    _w[11] = _w[11] * _w[12];
-    _w[10] = _w[10] + _w[11];
+    _w[10] = math::mul_add(_w[11], _w[12], _w[10]);
     _w[11] = 80.0_f64;
     _w[14] = q_ref[1];
     _w[15] = q[1];
     _w[14] = _w[14] - _w[15];
-    _w[11] = _w[11] * _w[14];
-    _w[10] = _w[10] + _w[11];
+    _w[10] = math::mul_add(_w[11], _w[14], _w[10]);
     _w[10] = _w[1] + _w[10];
     _w[9] = _w[9] * _w[10];
     _w[11] = 0.6000000000000001_f64;
-    (_w[15], _w[16]) = libm::sincos(_w[15]);
+    (_w[15], _w[16]) = math::sincos(_w[15]);
     _w[17] = 0.5_f64;
-    _w[1] = _w[17] * _w[1];
-    _w[1] = _w[8] + _w[1];
-    _w[8] = _w[16] * _w[1];
-    _w[6] = _w[7] * _w[6];
-    _w[7] = _w[17] * _w[4];
-    _w[7] = _w[4] * _w[7];
-    _w[6] = _w[6] - _w[7];
-    _w[7] = _w[15] * _w[6];
-    _w[7] = _w[8] - _w[7];
-    _w[8] = _w[11] * _w[7];
-    _w[8] = _w[9] + _w[8];
+    _w[1] = math::mul_add(_w[17], _w[1], _w[7]);
+    _w[7] = _w[16] * _w[1];
+    _w[2] = _w[2] * _w[6];
+    _w[6] = _w[17] * _w[4];
+    _w[2] = math::mul_add(-_w[4], _w[6], _w[2]);
+    _w[6] = math::mul_add(-_w[15], _w[2], _w[7]);
+    _w[7] = math::mul_add(_w[11], _w[6], _w[9]);
     _w[9] = 0.06_f64;
     _w[18] = qdd_ref[2];
     _w[19] = 15.5_f64;
     _w[20] = qd_ref[2];
     _w[21] = qd[2];
     _w[20] = _w[20] - _w[21];
-    _w[19] = _w[19] * _w[20];
-    _w[18] = _w[18] + _w[19];
+    _w[18] = math::mul_add(_w[19], _w[20], _w[18]);
     _w[19] = 60.0_f64;
     _w[22] = q_ref[2];
     _w[23] = q[2];
     _w[22] = _w[22] - _w[23];
-    _w[19] = _w[19] * _w[22];
-    _w[18] = _w[18] + _w[19];
+    _w[18] = math::mul_add(_w[19], _w[22], _w[18]);
     _w[18] = _w[10] + _w[18];
     _w[19] = _w[9] * _w[18];
     _w[24] = 0.3_f64;
-    (_w[23], _w[25]) = libm::sincos(_w[23]);
+    (_w[23], _w[25]) = math::sincos(_w[23]);
     _w[26] = 0.4_f64;
-    _w[27] = _w[26] * _w[10];
-    _w[27] = _w[7] + _w[27];
+    _w[27] = math::mul_add(_w[26], _w[10], _w[6]);
     _w[28] = _w[25] * _w[27];
-    _w[6] = _w[16] * _w[6];
-    _w[1] = _w[15] * _w[1];
-    _w[1] = _w[6] + _w[1];
-    _w[4] = _w[4] + _w[13];
-    _w[6] = _w[26] * _w[4];
-    _w[6] = _w[4] * _w[6];
-    _w[6] = _w[1] - _w[6];
-    _w[13] = _w[23] * _w[6];
-    _w[13] = _w[28] - _w[13];
-    _w[28] = _w[24] * _w[13];
-    _w[19] = _w[19] + _w[28];
-    _w[6] = _w[25] * _w[6];
-    _w[27] = _w[23] * _w[27];
-    _w[6] = _w[6] + _w[27];
-    _w[6] = _w[6] + _w[6];
-    _w[21] = _w[4] + _w[21];
+    _w[2] = _w[16] * _w[2];
+    _w[1] = math::mul_add(_w[15], _w[1], _w[2]);
+    _w[2] = _w[4] + _w[13];
+    _w[4] = _w[26] * _w[2];
+    _w[4] = math::mul_add(-_w[2], _w[4], _w[1]);
+    _w[13] = math::mul_add(-_w[23], _w[4], _w[28]);
+    _w[19] = math::mul_add(_w[24], _w[13], _w[19]);
+    _w[4] = _w[25] * _w[4];
+    _w[4] = math::mul_add(_w[23], _w[27], _w[4]);
+    _w[4] = _w[4] + _w[4];
+    _w[21] = _w[2] + _w[21];
     _w[27] = _w[24] * _w[21];
-    _w[21] = _w[21] * _w[27];
-    _w[6] = _w[6] - _w[21];
-    _w[21] = _w[23] * _w[6];
+    _w[4] = math::mul_add(-_w[21], _w[27], _w[4]);
+    _w[21] = _w[23] * _w[4];
     _w[13] = _w[13] + _w[13];
-    _w[18] = _w[24] * _w[18];
-    _w[13] = _w[13] + _w[18];
-    _w[18] = _w[25] * _w[13];
-    _w[18] = _w[21] + _w[18];
-    _w[21] = _w[26] * _w[18];
-    _w[21] = _w[19] + _w[21];
-    _w[8] = _w[8] + _w[21];
+    _w[13] = math::mul_add(_w[24], _w[18], _w[13]);
+    _w[18] = math::mul_add(_w[25], _w[13], _w[21]);
+    _w[21] = math::mul_add(_w[26], _w[18], _w[19]);
+    _w[7] = _w[7] + _w[21];
     _w[21] = 3.0_f64;
     _w[1] = _w[21] * _w[1];
-    _w[26] = _w[11] * _w[4];
-    _w[4] = _w[4] * _w[26];
-    _w[1] = _w[1] - _w[4];
-    _w[4] = _w[25] * _w[6];
-    _w[6] = _w[23] * _w[13];
-    _w[4] = _w[4] - _w[6];
-    _w[1] = _w[1] + _w[4];
+    _w[26] = _w[11] * _w[2];
+    _w[1] = math::mul_add(-_w[2], _w[26], _w[1]);
+    _w[2] = _w[25] * _w[4];
+    _w[2] = math::mul_add(-_w[23], _w[13], _w[2]);
+    _w[1] = _w[1] + _w[2];
     _w[1] = _w[15] * _w[1];
-    _w[4] = _w[21] * _w[7];
-    _w[6] = _w[11] * _w[10];
-    _w[4] = _w[4] + _w[6];
-    _w[4] = _w[4] + _w[18];
-    _w[4] = _w[16] * _w[4];
-    _w[1] = _w[1] + _w[4];
-    _w[1] = _w[17] * _w[1];
+    _w[2] = _w[21] * _w[6];
+    _w[2] = math::mul_add(_w[11], _w[10], _w[2]);
+    _w[2] = _w[2] + _w[18];
+    _w[1] = math::mul_add(_w[16], _w[2], _w[1]);
+    _w[1] = math::mul_add(_w[17], _w[1], _w[7]);
     _w[1] = _w[8] + _w[1];
-    _w[1] = _w[2] + _w[1];
     _w[2] = 0.5000000000000029_f64;
     _w[2] = _w[2] * _w[5];
     _w[4] = 2.525_f64;
-    _w[3] = _w[4] * _w[3];
-    _w[2] = _w[2] + _w[3];
+    _w[2] = math::mul_add(_w[4], _w[3], _w[2]);
     _w[3] = 0.22000000000000003_f64;
     _w[4] = 0.24_f64;
-    _w[4] = _w[4] * _w[25];
     _w[5] = 0.32000000000000006_f64;
-    _w[4] = _w[4] + _w[5];
+    _w[4] = math::mul_add(_w[4], _w[25], _w[5]);
     _w[3] = _w[3] + _w[4];
     _w[0] = _w[0] + _w[3];
     _w[4] = _w[24] * _w[25];
     _w[5] = 0.8_f64;
     _w[5] = _w[4] + _w[5];
     _w[5] = _w[11] + _w[5];
-    _w[5] = _w[16] * _w[5];
     _w[6] = _w[24] * _w[23];
     _w[6] = _w[15] * _w[6];
-    _w[5] = _w[5] - _w[6];
-    _w[7] = 1.25_f64;
-    _w[7] = _w[5] + _w[7];
-    _w[0] = _w[0] + _w[7];
-    _w[7] = _w[2] / _w[0];
-    _w[5] = _w[17] * _w[5];
-    _w[5] = _w[3] + _w[5];
+    _w[5] = math::mul_add(_w[16], _w[5], -_w[6]);
+    _w[8] = 1.25_f64;
+    _w[8] = _w[5] + _w[8];
+    _w[0] = _w[0] + _w[8];
+    _w[8] = _w[2] / _w[0];
+    _w[5] = math::mul_add(_w[17], _w[5], _w[3]);
     _w[5] = _w[5] / _w[0];
     _w[10] = 0.6249999999999969_f64;
     _w[10] = _w[10] * _w[14];
     _w[11] = 2.8125000000000004_f64;
-    _w[11] = _w[11] * _w[12];
-    _w[10] = _w[10] + _w[11];
-    _w[11] = _w[5] * _w[2];
-    _w[10] = _w[10] - _w[11];
+    _w[10] = math::mul_add(_w[11], _w[12], _w[10]);
+    _w[10] = math::mul_add(-_w[5], _w[2], _w[10]);
     _w[11] = _w[5] * _w[5];
-    _w[11] = _w[11] * _w[0];
-    _w[3] = _w[3] - _w[11];
+    _w[3] = math::mul_add(-_w[11], _w[0], _w[3]);
     _w[11] = _w[10] / _w[3];
     _w[12] = 0.12_f64;
-    _w[12] = _w[12] * _w[25];
-    _w[12] = _w[9] + _w[12];
-    _w[4] = _w[16] * _w[4];
-    _w[4] = _w[4] - _w[6];
-    _w[4] = _w[17] * _w[4];
-    _w[4] = _w[12] + _w[4];
+    _w[12] = math::mul_add(_w[12], _w[25], _w[9]);
+    _w[4] = math::mul_add(_w[16], _w[4], -_w[6]);
+    _w[4] = math::mul_add(_w[17], _w[4], _w[12]);
     _w[4] = _w[4] / _w[0];
     _w[6] = _w[4] * _w[5];
-    _w[6] = _w[6] * _w[0];
-    _w[6] = _w[12] - _w[6];
+    _w[6] = math::mul_add(-_w[6], _w[0], _w[12]);
     _w[6] = _w[6] / _w[3];
     _w[12] = 0.8333333333333361_f64;
     _w[12] = _w[12] * _w[22];
     _w[13] = 3.2795698924731185_f64;
-    _w[13] = _w[13] * _w[20];
-    _w[12] = _w[12] + _w[13];
-    _w[2] = _w[4] * _w[2];
-    _w[2] = _w[12] - _w[2];
-    _w[10] = _w[6] * _w[10];
-    _w[2] = _w[2] - _w[10];
+    _w[12] = math::mul_add(_w[13], _w[20], _w[12]);
+    _w[2] = math::mul_add(-_w[4], _w[2], _w[12]);
+    _w[2] = math::mul_add(-_w[6], _w[10], _w[2]);
     _w[10] = _w[4] * _w[4];
-    _w[0] = _w[10] * _w[0];
-    _w[0] = _w[9] - _w[0];
+    _w[0] = math::mul_add(-_w[10], _w[0], _w[9]);
     _w[9] = _w[6] * _w[6];
-    _w[3] = _w[9] * _w[3];
-    _w[0] = _w[0] - _w[3];
+    _w[0] = math::mul_add(-_w[9], _w[3], _w[0]);
     _w[0] = _w[2] / _w[0];
-    _w[2] = _w[6] * _w[0];
-    _w[2] = _w[11] - _w[2];
-    _w[3] = _w[5] * _w[2];
-    _w[3] = _w[7] - _w[3];
-    _w[4] = _w[4] * _w[0];
-    _w[3] = _w[3] - _w[4];
+    _w[2] = math::mul_add(-_w[6], _w[0], _w[11]);
+    _w[3] = math::mul_add(-_w[5], _w[2], _w[8]);
+    _w[3] = math::mul_add(-_w[4], _w[0], _w[3]);
     _w[1] = _w[1] + _w[3];
     tau[0] = _w[1];
-    _w[1] = _w[8] + _w[2];
+    _w[1] = _w[7] + _w[2];
     tau[1] = _w[1];
     _w[0] = _w[19] + _w[0];
     tau[2] = _w[0];
@@ -1322,7 +1144,8 @@ pub fn hinf_torque(
 /// * `m`: M(q), symmetric positive definite (3x3 matrix, row-major, unit kg m^2)
 ///
 /// Total ops: 44 (add 15, cos 2, mul 16, sin 2, sq 5, sub 2, twice 2)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 10 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn mass_matrix_param(
@@ -1338,59 +1161,49 @@ pub fn mass_matrix_param(
     _w[1] = mass[0];
     _w[2] = com[0];
     _w[2] = _w[2] * _w[2];
-    _w[1] = _w[1] * _w[2];
-    _w[0] = _w[0] + _w[1];
+    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
     _w[1] = inertia[1];
     _w[2] = mass[1];
     _w[3] = com[1];
     _w[4] = _w[3] * _w[3];
-    _w[4] = _w[2] * _w[4];
-    _w[1] = _w[1] + _w[4];
+    _w[1] = math::mul_add(_w[2], _w[4], _w[1]);
     _w[4] = inertia[2];
     _w[5] = mass[2];
     _w[6] = com[2];
     _w[7] = _w[6] * _w[6];
-    _w[7] = _w[5] * _w[7];
-    _w[4] = _w[4] + _w[7];
+    _w[4] = math::mul_add(_w[5], _w[7], _w[4]);
     _w[1] = _w[1] + _w[4];
     _w[7] = length[1];
     _w[8] = q[2];
-    (_w[8], _w[9]) = libm::sincos(_w[8]);
+    (_w[8], _w[9]) = math::sincos(_w[8]);
     _w[6] = _w[5] * _w[6];
     _w[9] = _w[9] * _w[6];
     _w[10] = _w[7] * _w[9];
     _w[11] = _w[10] + _w[10];
     _w[12] = _w[7] * _w[7];
-    _w[12] = _w[5] * _w[12];
-    _w[11] = _w[11] + _w[12];
+    _w[11] = math::mul_add(_w[5], _w[12], _w[11]);
     _w[1] = _w[1] + _w[11];
     _w[0] = _w[0] + _w[1];
     _w[11] = length[0];
     _w[12] = q[1];
-    (_w[12], _w[13]) = libm::sincos(_w[12]);
-    _w[3] = _w[2] * _w[3];
-    _w[7] = _w[5] * _w[7];
-    _w[7] = _w[9] + _w[7];
-    _w[3] = _w[3] + _w[7];
-    _w[3] = _w[13] * _w[3];
+    (_w[12], _w[13]) = math::sincos(_w[12]);
+    _w[7] = math::mul_add(_w[5], _w[7], _w[9]);
+    _w[3] = math::mul_add(_w[2], _w[3], _w[7]);
     _w[6] = _w[8] * _w[6];
     _w[6] = _w[12] * _w[6];
-    _w[3] = _w[3] - _w[6];
+    _w[3] = math::mul_add(_w[13], _w[3], -_w[6]);
     _w[3] = _w[11] * _w[3];
     _w[7] = _w[3] + _w[3];
     _w[2] = _w[2] + _w[5];
     _w[5] = _w[11] * _w[11];
-    _w[2] = _w[2] * _w[5];
-    _w[2] = _w[7] + _w[2];
+    _w[2] = math::mul_add(_w[2], _w[5], _w[7]);
     _w[0] = _w[0] + _w[2];
     m[0][0] = _w[0];
     _w[0] = _w[1] + _w[3];
     m[1][0] = _w[0];
     _w[2] = _w[4] + _w[10];
-    _w[3] = _w[13] * _w[9];
-    _w[3] = _w[3] - _w[6];
-    _w[3] = _w[11] * _w[3];
-    _w[3] = _w[2] + _w[3];
+    _w[3] = math::mul_add(_w[13], _w[9], -_w[6]);
+    _w[3] = math::mul_add(_w[11], _w[3], _w[2]);
     m[2][0] = _w[3];
     m[0][1] = _w[0];
     m[1][1] = _w[1];
@@ -1417,7 +1230,8 @@ pub fn mass_matrix_param(
 /// * `c`: C(q, q̇) (3x3 matrix, row-major, unit kg m^2/s)
 ///
 /// Total ops: 87 (add 18, cos 2, mul 53, neg 2, sin 2, sub 6, twice 4)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 19 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_matrix_param(
@@ -1429,107 +1243,88 @@ pub fn coriolis_matrix_param(
     inertia: &[f64; 3],
 ) -> [[f64; 3]; 3] {
     let _ = inertia;
-    let mut _w = [0.0_f64; 22];
+    let mut _w = [0.0_f64; 21];
     let mut c = [[0.0_f64; 3]; 3];
     _w[0] = 0.5_f64;
     _w[1] = mass[1];
     _w[2] = com[1];
     _w[2] = _w[1] * _w[2];
     _w[3] = q[1];
-    (_w[3], _w[4]) = libm::sincos(_w[3]);
+    (_w[3], _w[4]) = math::sincos(_w[3]);
     _w[5] = qd[0];
     _w[6] = length[0];
     _w[7] = _w[5] * _w[6];
     _w[7] = _w[7] + _w[7];
     _w[8] = _w[3] * _w[7];
-    _w[9] = _w[2] * _w[8];
-    _w[10] = mass[2];
-    _w[11] = com[2];
-    _w[11] = _w[10] * _w[11];
-    _w[12] = q[2];
-    (_w[12], _w[13]) = libm::sincos(_w[12]);
+    _w[9] = mass[2];
+    _w[10] = com[2];
+    _w[10] = _w[9] * _w[10];
+    _w[11] = q[2];
+    (_w[11], _w[12]) = math::sincos(_w[11]);
     _w[7] = _w[4] * _w[7];
-    _w[14] = qd[1];
-    _w[5] = _w[5] + _w[14];
-    _w[14] = length[1];
-    _w[15] = _w[5] * _w[14];
-    _w[15] = _w[15] + _w[15];
-    _w[16] = _w[7] + _w[15];
-    _w[17] = _w[12] * _w[16];
-    _w[18] = _w[13] * _w[8];
-    _w[17] = _w[17] + _w[18];
-    _w[18] = _w[11] * _w[17];
-    _w[19] = _w[12] * _w[8];
-    _w[16] = _w[13] * _w[16];
-    _w[16] = _w[19] - _w[16];
-    _w[16] = _w[10] * _w[16];
-    _w[19] = qd[2];
-    _w[19] = _w[5] + _w[19];
-    _w[19] = _w[19] * _w[11];
-    _w[19] = _w[19] + _w[19];
-    _w[16] = _w[16] - _w[19];
-    _w[20] = _w[12] * _w[16];
-    _w[17] = _w[10] * _w[17];
-    _w[21] = _w[13] * _w[17];
-    _w[20] = _w[20] + _w[21];
-    _w[21] = _w[14] * _w[20];
-    _w[21] = _w[18] + _w[21];
-    _w[9] = _w[9] + _w[21];
-    _w[16] = _w[13] * _w[16];
-    _w[17] = _w[12] * _w[17];
-    _w[16] = _w[16] - _w[17];
-    _w[7] = _w[1] * _w[7];
+    _w[13] = qd[1];
+    _w[5] = _w[5] + _w[13];
+    _w[13] = length[1];
+    _w[14] = _w[5] * _w[13];
+    _w[14] = _w[14] + _w[14];
+    _w[15] = _w[7] + _w[14];
+    _w[16] = _w[11] * _w[15];
+    _w[16] = math::mul_add(_w[12], _w[8], _w[16]);
+    _w[17] = _w[10] * _w[16];
+    _w[18] = _w[11] * _w[8];
+    _w[15] = math::mul_add(-_w[12], _w[15], _w[18]);
+    _w[18] = qd[2];
+    _w[18] = _w[5] + _w[18];
+    _w[18] = _w[18] * _w[10];
+    _w[18] = _w[18] + _w[18];
+    _w[15] = math::mul_add(_w[9], _w[15], -_w[18]);
+    _w[19] = _w[11] * _w[15];
+    _w[16] = _w[9] * _w[16];
+    _w[19] = math::mul_add(_w[12], _w[16], _w[19]);
+    _w[20] = math::mul_add(_w[13], _w[19], _w[17]);
+    _w[20] = math::mul_add(_w[2], _w[8], _w[20]);
+    _w[15] = _w[12] * _w[15];
+    _w[15] = math::mul_add(-_w[11], _w[16], _w[15]);
     _w[2] = _w[5] * _w[2];
     _w[2] = _w[2] + _w[2];
-    _w[5] = _w[7] + _w[2];
-    _w[5] = _w[16] - _w[5];
+    _w[5] = math::mul_add(_w[1], _w[7], _w[2]);
+    _w[5] = _w[15] - _w[5];
     _w[5] = _w[3] * _w[5];
-    _w[1] = _w[1] * _w[8];
-    _w[1] = _w[1] + _w[20];
-    _w[1] = _w[4] * _w[1];
-    _w[1] = _w[5] + _w[1];
-    _w[1] = _w[6] * _w[1];
-    _w[1] = _w[9] + _w[1];
+    _w[1] = math::mul_add(_w[1], _w[8], _w[19]);
+    _w[1] = math::mul_add(_w[4], _w[1], _w[5]);
+    _w[1] = math::mul_add(_w[6], _w[1], _w[20]);
     _w[1] = _w[0] * _w[1];
     c[0][0] = _w[1];
-    _w[1] = _w[0] * _w[9];
+    _w[1] = _w[0] * _w[20];
     c[1][0] = _w[1];
-    _w[1] = _w[0] * _w[18];
+    _w[1] = _w[0] * _w[17];
     c[2][0] = _w[1];
-    _w[1] = _w[12] * _w[15];
-    _w[5] = _w[11] * _w[1];
-    _w[1] = _w[10] * _w[1];
-    _w[7] = _w[13] * _w[1];
-    _w[8] = _w[13] * _w[15];
-    _w[8] = _w[10] * _w[8];
-    _w[8] = _w[8] + _w[19];
-    _w[9] = _w[12] * _w[8];
-    _w[7] = _w[7] - _w[9];
-    _w[9] = _w[14] * _w[7];
-    _w[9] = _w[5] + _w[9];
+    _w[1] = _w[11] * _w[14];
+    _w[5] = _w[10] * _w[1];
+    _w[1] = _w[9] * _w[1];
+    _w[7] = _w[12] * _w[1];
+    _w[8] = _w[12] * _w[14];
+    _w[8] = math::mul_add(_w[9], _w[8], _w[18]);
+    _w[7] = math::mul_add(-_w[11], _w[8], _w[7]);
+    _w[9] = math::mul_add(_w[13], _w[7], _w[5]);
     _w[7] = _w[4] * _w[7];
-    _w[8] = _w[13] * _w[8];
-    _w[1] = _w[12] * _w[1];
-    _w[1] = _w[8] + _w[1];
+    _w[8] = _w[12] * _w[8];
+    _w[1] = math::mul_add(_w[11], _w[1], _w[8]);
     _w[1] = _w[1] + _w[2];
-    _w[1] = _w[3] * _w[1];
-    _w[1] = _w[7] - _w[1];
-    _w[1] = _w[6] * _w[1];
-    _w[1] = _w[9] + _w[1];
+    _w[1] = math::mul_add(-_w[3], _w[1], _w[7]);
+    _w[1] = math::mul_add(_w[6], _w[1], _w[9]);
     _w[1] = _w[0] * _w[1];
     c[0][1] = _w[1];
     _w[1] = _w[0] * _w[9];
     c[1][1] = _w[1];
     _w[1] = _w[0] * _w[5];
     c[2][1] = _w[1];
-    _w[1] = _w[12] * _w[19];
-    _w[2] = _w[14] * _w[1];
-    _w[5] = _w[13] * _w[19];
+    _w[1] = _w[11] * _w[18];
+    _w[2] = _w[13] * _w[1];
+    _w[5] = _w[12] * _w[18];
     _w[3] = _w[3] * _w[5];
-    _w[1] = _w[4] * _w[1];
-    _w[1] = _w[3] + _w[1];
-    _w[1] = _w[6] * _w[1];
-    _w[1] = _w[2] + _w[1];
+    _w[1] = math::mul_add(_w[4], _w[1], _w[3]);
+    _w[1] = math::mul_add(_w[6], _w[1], _w[2]);
     _w[1] = _w[0] * _w[1];
     _w[1] = -_w[1];
     c[0][2] = _w[1];
@@ -1557,7 +1352,8 @@ pub fn coriolis_matrix_param(
 /// * `cqd`: C(q, q̇) q̇ (3-vector, unit N m)
 ///
 /// Total ops: 49 (add 11, cos 2, mul 30, sin 2, sub 4)
-/// Each sin/cos pair of one angle is one `sincos` call (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// 12 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_vector_param(
@@ -1569,69 +1365,57 @@ pub fn coriolis_vector_param(
     inertia: &[f64; 3],
 ) -> [f64; 3] {
     let _ = inertia;
-    let mut _w = [0.0_f64; 18];
+    let mut _w = [0.0_f64; 17];
     let mut cqd = [0.0_f64; 3];
     _w[0] = mass[1];
     _w[1] = com[1];
     _w[1] = _w[0] * _w[1];
     _w[2] = q[1];
-    (_w[2], _w[3]) = libm::sincos(_w[2]);
+    (_w[2], _w[3]) = math::sincos(_w[2]);
     _w[4] = qd[0];
     _w[5] = length[0];
     _w[6] = _w[4] * _w[5];
     _w[6] = _w[4] * _w[6];
     _w[7] = _w[2] * _w[6];
-    _w[8] = _w[1] * _w[7];
-    _w[9] = mass[2];
-    _w[10] = com[2];
-    _w[10] = _w[9] * _w[10];
-    _w[11] = q[2];
-    (_w[11], _w[12]) = libm::sincos(_w[11]);
+    _w[8] = mass[2];
+    _w[9] = com[2];
+    _w[9] = _w[8] * _w[9];
+    _w[10] = q[2];
+    (_w[10], _w[11]) = math::sincos(_w[10]);
     _w[6] = _w[3] * _w[6];
-    _w[13] = qd[1];
-    _w[4] = _w[4] + _w[13];
-    _w[13] = length[1];
-    _w[14] = _w[4] * _w[13];
-    _w[14] = _w[4] * _w[14];
-    _w[14] = _w[6] + _w[14];
-    _w[15] = _w[11] * _w[14];
-    _w[16] = _w[12] * _w[7];
-    _w[15] = _w[15] + _w[16];
-    _w[16] = _w[10] * _w[15];
-    _w[17] = _w[11] * _w[7];
-    _w[14] = _w[12] * _w[14];
-    _w[14] = _w[17] - _w[14];
-    _w[14] = _w[9] * _w[14];
-    _w[17] = qd[2];
-    _w[17] = _w[4] + _w[17];
-    _w[10] = _w[17] * _w[10];
-    _w[10] = _w[17] * _w[10];
-    _w[10] = _w[14] - _w[10];
-    _w[14] = _w[11] * _w[10];
-    _w[9] = _w[9] * _w[15];
-    _w[15] = _w[12] * _w[9];
-    _w[14] = _w[14] + _w[15];
-    _w[13] = _w[13] * _w[14];
-    _w[13] = _w[16] + _w[13];
-    _w[8] = _w[8] + _w[13];
-    _w[10] = _w[12] * _w[10];
+    _w[12] = qd[1];
+    _w[4] = _w[4] + _w[12];
+    _w[12] = length[1];
+    _w[13] = _w[4] * _w[12];
+    _w[13] = math::mul_add(_w[4], _w[13], _w[6]);
+    _w[14] = _w[10] * _w[13];
+    _w[14] = math::mul_add(_w[11], _w[7], _w[14]);
+    _w[15] = _w[9] * _w[14];
+    _w[16] = _w[10] * _w[7];
+    _w[13] = math::mul_add(-_w[11], _w[13], _w[16]);
+    _w[13] = _w[8] * _w[13];
+    _w[16] = qd[2];
+    _w[16] = _w[4] + _w[16];
+    _w[9] = _w[16] * _w[9];
+    _w[9] = math::mul_add(-_w[16], _w[9], _w[13]);
+    _w[13] = _w[10] * _w[9];
+    _w[8] = _w[8] * _w[14];
+    _w[13] = math::mul_add(_w[11], _w[8], _w[13]);
+    _w[12] = math::mul_add(_w[12], _w[13], _w[15]);
+    _w[12] = math::mul_add(_w[1], _w[7], _w[12]);
     _w[9] = _w[11] * _w[9];
-    _w[9] = _w[10] - _w[9];
+    _w[8] = math::mul_add(-_w[10], _w[8], _w[9]);
     _w[6] = _w[0] * _w[6];
     _w[1] = _w[4] * _w[1];
-    _w[1] = _w[4] * _w[1];
-    _w[1] = _w[6] + _w[1];
-    _w[1] = _w[9] - _w[1];
+    _w[1] = math::mul_add(_w[4], _w[1], _w[6]);
+    _w[1] = _w[8] - _w[1];
     _w[1] = _w[2] * _w[1];
-    _w[0] = _w[0] * _w[7];
-    _w[0] = _w[0] + _w[14];
-    _w[0] = _w[3] * _w[0];
-    _w[0] = _w[1] + _w[0];
-    _w[0] = _w[5] * _w[0];
-    _w[0] = _w[8] + _w[0];
+    _w[0] = math::mul_add(_w[0], _w[7], _w[13]);
+    _w[0] = math::mul_add(_w[3], _w[0], _w[1]);
+    _w[0] = math::mul_add(_w[5], _w[0], _w[12]);
     cqd[0] = _w[0];
-    cqd[1] = _w[8];
-    cqd[2] = _w[16];
+    cqd[1] = _w[12];
+    cqd[2] = _w[15];
     cqd
 }
 
@@ -1650,6 +1434,7 @@ pub fn coriolis_vector_param(
 /// * `g`: G(q) (3-vector, unit N m)
 ///
 /// Total ops: 22 (add 7, cos 3, mul 12)
+/// 5 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn gravity_param(
@@ -1667,35 +1452,30 @@ pub fn gravity_param(
     _w[1] = _w[0] + _w[1];
     _w[2] = q[2];
     _w[2] = _w[1] + _w[2];
-    _w[2] = libm::cos(_w[2]);
+    _w[2] = math::cos(_w[2]);
     _w[3] = 9.81_f64;
     _w[4] = mass[2];
     _w[5] = com[2];
     _w[5] = _w[4] * _w[5];
     _w[5] = _w[3] * _w[5];
     _w[2] = _w[2] * _w[5];
-    _w[1] = libm::cos(_w[1]);
+    _w[1] = math::cos(_w[1]);
     _w[5] = mass[1];
     _w[6] = com[1];
     _w[6] = _w[5] * _w[6];
     _w[7] = length[1];
-    _w[7] = _w[4] * _w[7];
-    _w[6] = _w[6] + _w[7];
+    _w[6] = math::mul_add(_w[4], _w[7], _w[6]);
     _w[6] = _w[3] * _w[6];
-    _w[1] = _w[1] * _w[6];
-    _w[1] = _w[2] + _w[1];
-    _w[0] = libm::cos(_w[0]);
+    _w[1] = math::mul_add(_w[1], _w[6], _w[2]);
+    _w[0] = math::cos(_w[0]);
     _w[6] = mass[0];
     _w[7] = com[0];
     _w[6] = _w[6] * _w[7];
     _w[7] = length[0];
-    _w[5] = _w[5] * _w[7];
-    _w[5] = _w[6] + _w[5];
-    _w[4] = _w[4] * _w[7];
-    _w[4] = _w[5] + _w[4];
+    _w[5] = math::mul_add(_w[5], _w[7], _w[6]);
+    _w[4] = math::mul_add(_w[4], _w[7], _w[5]);
     _w[3] = _w[3] * _w[4];
-    _w[0] = _w[0] * _w[3];
-    _w[0] = _w[1] + _w[0];
+    _w[0] = math::mul_add(_w[0], _w[3], _w[1]);
     g[0] = _w[0];
     g[1] = _w[1];
     g[2] = _w[2];
@@ -1719,7 +1499,8 @@ pub fn gravity_param(
 /// * `tau`: joint torques (3-vector, unit N m)
 ///
 /// Total ops: 86 (add 24, cos 3, mul 46, sin 3, sq 3, sub 7)
-/// Each sin/cos pair of one angle is one `sincos` call (3 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (3 here).
+/// 23 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -1737,105 +1518,82 @@ pub fn inverse_dynamics_param(
     _w[1] = mass[0];
     _w[2] = com[0];
     _w[3] = _w[2] * _w[2];
-    _w[3] = _w[1] * _w[3];
-    _w[0] = _w[0] + _w[3];
+    _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
     _w[3] = qdd[0];
     _w[0] = _w[0] * _w[3];
     _w[1] = _w[1] * _w[2];
     _w[2] = 9.81_f64;
     _w[4] = q[0];
-    (_w[4], _w[5]) = libm::sincos(_w[4]);
+    (_w[4], _w[5]) = math::sincos(_w[4]);
     _w[5] = _w[2] * _w[5];
-    _w[1] = _w[1] * _w[5];
-    _w[0] = _w[0] + _w[1];
+    _w[0] = math::mul_add(_w[1], _w[5], _w[0]);
     _w[1] = inertia[1];
     _w[6] = mass[1];
     _w[7] = com[1];
     _w[8] = _w[7] * _w[7];
-    _w[8] = _w[6] * _w[8];
-    _w[1] = _w[1] + _w[8];
+    _w[1] = math::mul_add(_w[6], _w[8], _w[1]);
     _w[8] = qdd[1];
     _w[8] = _w[3] + _w[8];
     _w[1] = _w[1] * _w[8];
     _w[7] = _w[6] * _w[7];
     _w[9] = q[1];
-    (_w[9], _w[10]) = libm::sincos(_w[9]);
+    (_w[9], _w[10]) = math::sincos(_w[9]);
     _w[11] = length[0];
-    _w[3] = _w[3] * _w[11];
-    _w[3] = _w[5] + _w[3];
+    _w[3] = math::mul_add(_w[3], _w[11], _w[5]);
     _w[5] = _w[10] * _w[3];
     _w[2] = _w[2] * _w[4];
     _w[4] = qd[0];
     _w[12] = _w[4] * _w[11];
-    _w[12] = _w[4] * _w[12];
-    _w[2] = _w[2] - _w[12];
-    _w[12] = _w[9] * _w[2];
-    _w[5] = _w[5] - _w[12];
-    _w[12] = _w[7] * _w[5];
-    _w[1] = _w[1] + _w[12];
+    _w[2] = math::mul_add(-_w[4], _w[12], _w[2]);
+    _w[5] = math::mul_add(-_w[9], _w[2], _w[5]);
+    _w[1] = math::mul_add(_w[7], _w[5], _w[1]);
     _w[12] = inertia[2];
     _w[13] = mass[2];
     _w[14] = com[2];
     _w[15] = _w[14] * _w[14];
-    _w[15] = _w[13] * _w[15];
-    _w[12] = _w[12] + _w[15];
+    _w[12] = math::mul_add(_w[13], _w[15], _w[12]);
     _w[15] = qdd[2];
     _w[15] = _w[8] + _w[15];
     _w[12] = _w[12] * _w[15];
     _w[14] = _w[13] * _w[14];
     _w[16] = q[2];
-    (_w[16], _w[17]) = libm::sincos(_w[16]);
+    (_w[16], _w[17]) = math::sincos(_w[16]);
     _w[18] = length[1];
-    _w[19] = _w[8] * _w[18];
-    _w[19] = _w[5] + _w[19];
+    _w[19] = math::mul_add(_w[8], _w[18], _w[5]);
     _w[20] = _w[17] * _w[19];
     _w[2] = _w[10] * _w[2];
-    _w[3] = _w[9] * _w[3];
-    _w[2] = _w[2] + _w[3];
+    _w[2] = math::mul_add(_w[9], _w[3], _w[2]);
     _w[3] = qd[1];
     _w[3] = _w[4] + _w[3];
     _w[4] = _w[3] * _w[18];
-    _w[4] = _w[3] * _w[4];
-    _w[4] = _w[2] - _w[4];
-    _w[21] = _w[16] * _w[4];
-    _w[20] = _w[20] - _w[21];
-    _w[21] = _w[14] * _w[20];
-    _w[12] = _w[12] + _w[21];
+    _w[4] = math::mul_add(-_w[3], _w[4], _w[2]);
+    _w[20] = math::mul_add(-_w[16], _w[4], _w[20]);
+    _w[12] = math::mul_add(_w[14], _w[20], _w[12]);
     _w[4] = _w[17] * _w[4];
-    _w[19] = _w[16] * _w[19];
-    _w[4] = _w[4] + _w[19];
+    _w[4] = math::mul_add(_w[16], _w[19], _w[4]);
     _w[4] = _w[13] * _w[4];
     _w[19] = qd[2];
     _w[19] = _w[3] + _w[19];
     _w[21] = _w[19] * _w[14];
-    _w[19] = _w[19] * _w[21];
-    _w[4] = _w[4] - _w[19];
+    _w[4] = math::mul_add(-_w[19], _w[21], _w[4]);
     _w[19] = _w[16] * _w[4];
     _w[13] = _w[13] * _w[20];
-    _w[14] = _w[15] * _w[14];
-    _w[13] = _w[13] + _w[14];
-    _w[14] = _w[17] * _w[13];
-    _w[14] = _w[19] + _w[14];
-    _w[15] = _w[18] * _w[14];
-    _w[15] = _w[12] + _w[15];
+    _w[13] = math::mul_add(_w[15], _w[14], _w[13]);
+    _w[14] = math::mul_add(_w[17], _w[13], _w[19]);
+    _w[15] = math::mul_add(_w[18], _w[14], _w[12]);
     _w[1] = _w[1] + _w[15];
     _w[2] = _w[6] * _w[2];
     _w[15] = _w[3] * _w[7];
-    _w[3] = _w[3] * _w[15];
-    _w[2] = _w[2] - _w[3];
+    _w[2] = math::mul_add(-_w[3], _w[15], _w[2]);
     _w[3] = _w[17] * _w[4];
-    _w[4] = _w[16] * _w[13];
-    _w[3] = _w[3] - _w[4];
+    _w[3] = math::mul_add(-_w[16], _w[13], _w[3]);
     _w[2] = _w[2] + _w[3];
     _w[2] = _w[9] * _w[2];
     _w[3] = _w[6] * _w[5];
-    _w[4] = _w[8] * _w[7];
-    _w[3] = _w[3] + _w[4];
+    _w[3] = math::mul_add(_w[8], _w[7], _w[3]);
     _w[3] = _w[3] + _w[14];
-    _w[3] = _w[10] * _w[3];
-    _w[2] = _w[2] + _w[3];
-    _w[2] = _w[11] * _w[2];
-    _w[2] = _w[1] + _w[2];
+    _w[2] = math::mul_add(_w[10], _w[3], _w[2]);
+    _w[2] = math::mul_add(_w[11], _w[2], _w[1]);
     _w[0] = _w[0] + _w[2];
     tau[0] = _w[0];
     tau[1] = _w[1];
@@ -1860,7 +1618,8 @@ pub fn inverse_dynamics_param(
 /// * `qdd`: joint accelerations (3-vector, unit rad/s^2)
 ///
 /// Total ops: 132 (add 27, cos 3, div 6, mul 61, sin 3, sq 8, sub 22, twice 2)
-/// Each sin/cos pair of one angle is one `sincos` call (3 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (3 here).
+/// 35 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics_param(
@@ -1872,7 +1631,7 @@ pub fn forward_dynamics_param(
     com: &[f64; 3],
     inertia: &[f64; 3],
 ) -> [f64; 3] {
-    let mut _w = [0.0_f64; 25];
+    let mut _w = [0.0_f64; 26];
     let mut qdd = [0.0_f64; 3];
     _w[0] = tau[0];
     _w[1] = mass[0];
@@ -1880,150 +1639,115 @@ pub fn forward_dynamics_param(
     _w[3] = _w[1] * _w[2];
     _w[4] = 9.81_f64;
     _w[5] = q[0];
-    (_w[5], _w[6]) = libm::sincos(_w[5]);
+    (_w[5], _w[6]) = math::sincos(_w[5]);
     _w[6] = _w[4] * _w[6];
-    _w[3] = _w[3] * _w[6];
     _w[7] = mass[1];
     _w[8] = com[1];
     _w[9] = _w[7] * _w[8];
     _w[10] = q[1];
-    (_w[10], _w[11]) = libm::sincos(_w[10]);
+    (_w[10], _w[11]) = math::sincos(_w[10]);
     _w[12] = _w[11] * _w[6];
     _w[4] = _w[4] * _w[5];
     _w[5] = qd[0];
     _w[13] = length[0];
     _w[14] = _w[5] * _w[13];
-    _w[14] = _w[5] * _w[14];
-    _w[4] = _w[4] - _w[14];
-    _w[14] = _w[10] * _w[4];
-    _w[12] = _w[12] - _w[14];
-    _w[14] = _w[9] * _w[12];
-    _w[15] = mass[2];
-    _w[16] = com[2];
-    _w[17] = _w[15] * _w[16];
-    _w[18] = q[2];
-    (_w[18], _w[19]) = libm::sincos(_w[18]);
-    _w[20] = _w[19] * _w[12];
+    _w[4] = math::mul_add(-_w[5], _w[14], _w[4]);
+    _w[12] = math::mul_add(-_w[10], _w[4], _w[12]);
+    _w[14] = mass[2];
+    _w[15] = com[2];
+    _w[16] = _w[14] * _w[15];
+    _w[17] = q[2];
+    (_w[17], _w[18]) = math::sincos(_w[17]);
+    _w[19] = _w[18] * _w[12];
     _w[4] = _w[11] * _w[4];
-    _w[6] = _w[10] * _w[6];
-    _w[4] = _w[4] + _w[6];
-    _w[6] = qd[1];
-    _w[5] = _w[5] + _w[6];
-    _w[6] = length[1];
-    _w[21] = _w[5] * _w[6];
-    _w[21] = _w[5] * _w[21];
-    _w[21] = _w[4] - _w[21];
-    _w[22] = _w[18] * _w[21];
-    _w[20] = _w[20] - _w[22];
-    _w[22] = _w[17] * _w[20];
-    _w[21] = _w[19] * _w[21];
-    _w[23] = _w[18] * _w[12];
-    _w[21] = _w[21] + _w[23];
-    _w[21] = _w[15] * _w[21];
+    _w[4] = math::mul_add(_w[10], _w[6], _w[4]);
+    _w[20] = qd[1];
+    _w[5] = _w[5] + _w[20];
+    _w[20] = length[1];
+    _w[21] = _w[5] * _w[20];
+    _w[21] = math::mul_add(-_w[5], _w[21], _w[4]);
+    _w[19] = math::mul_add(-_w[17], _w[21], _w[19]);
+    _w[22] = _w[16] * _w[19];
+    _w[21] = _w[18] * _w[21];
+    _w[21] = math::mul_add(_w[17], _w[12], _w[21]);
+    _w[21] = _w[14] * _w[21];
     _w[23] = qd[2];
     _w[23] = _w[5] + _w[23];
-    _w[24] = _w[23] * _w[17];
-    _w[23] = _w[23] * _w[24];
-    _w[21] = _w[21] - _w[23];
-    _w[23] = _w[18] * _w[21];
-    _w[20] = _w[15] * _w[20];
-    _w[24] = _w[19] * _w[20];
-    _w[23] = _w[23] + _w[24];
-    _w[24] = _w[6] * _w[23];
-    _w[24] = _w[22] + _w[24];
-    _w[14] = _w[14] + _w[24];
+    _w[24] = _w[23] * _w[16];
+    _w[21] = math::mul_add(-_w[23], _w[24], _w[21]);
+    _w[23] = _w[17] * _w[21];
+    _w[19] = _w[14] * _w[19];
+    _w[23] = math::mul_add(_w[18], _w[19], _w[23]);
+    _w[24] = math::mul_add(_w[20], _w[23], _w[22]);
+    _w[24] = math::mul_add(_w[9], _w[12], _w[24]);
     _w[4] = _w[7] * _w[4];
-    _w[24] = _w[5] * _w[9];
-    _w[5] = _w[5] * _w[24];
-    _w[4] = _w[4] - _w[5];
-    _w[5] = _w[19] * _w[21];
-    _w[20] = _w[18] * _w[20];
-    _w[5] = _w[5] - _w[20];
+    _w[25] = _w[5] * _w[9];
+    _w[4] = math::mul_add(-_w[5], _w[25], _w[4]);
+    _w[5] = _w[18] * _w[21];
+    _w[5] = math::mul_add(-_w[17], _w[19], _w[5]);
     _w[4] = _w[4] + _w[5];
     _w[4] = _w[10] * _w[4];
-    _w[5] = _w[7] * _w[12];
-    _w[5] = _w[5] + _w[23];
-    _w[5] = _w[11] * _w[5];
-    _w[4] = _w[4] + _w[5];
-    _w[4] = _w[13] * _w[4];
-    _w[4] = _w[14] + _w[4];
-    _w[3] = _w[3] + _w[4];
+    _w[5] = math::mul_add(_w[7], _w[12], _w[23]);
+    _w[4] = math::mul_add(_w[11], _w[5], _w[4]);
+    _w[4] = math::mul_add(_w[13], _w[4], _w[24]);
+    _w[3] = math::mul_add(_w[3], _w[6], _w[4]);
     _w[0] = _w[0] - _w[3];
     _w[3] = inertia[0];
     _w[2] = _w[2] * _w[2];
-    _w[1] = _w[1] * _w[2];
-    _w[1] = _w[3] + _w[1];
+    _w[1] = math::mul_add(_w[1], _w[2], _w[3]);
     _w[2] = inertia[1];
     _w[3] = _w[8] * _w[8];
-    _w[3] = _w[7] * _w[3];
-    _w[2] = _w[2] + _w[3];
+    _w[2] = math::mul_add(_w[7], _w[3], _w[2]);
     _w[3] = inertia[2];
-    _w[4] = _w[16] * _w[16];
-    _w[4] = _w[15] * _w[4];
-    _w[3] = _w[3] + _w[4];
+    _w[4] = _w[15] * _w[15];
+    _w[3] = math::mul_add(_w[14], _w[4], _w[3]);
     _w[2] = _w[2] + _w[3];
-    _w[4] = _w[19] * _w[17];
-    _w[5] = _w[6] * _w[4];
-    _w[8] = _w[5] + _w[5];
-    _w[12] = _w[6] * _w[6];
-    _w[12] = _w[15] * _w[12];
-    _w[8] = _w[8] + _w[12];
-    _w[2] = _w[2] + _w[8];
+    _w[4] = _w[18] * _w[16];
+    _w[5] = _w[20] * _w[4];
+    _w[6] = _w[5] + _w[5];
+    _w[8] = _w[20] * _w[20];
+    _w[6] = math::mul_add(_w[14], _w[8], _w[6]);
+    _w[2] = _w[2] + _w[6];
     _w[1] = _w[1] + _w[2];
-    _w[6] = _w[15] * _w[6];
-    _w[6] = _w[4] + _w[6];
+    _w[6] = math::mul_add(_w[14], _w[20], _w[4]);
     _w[6] = _w[9] + _w[6];
-    _w[6] = _w[11] * _w[6];
-    _w[8] = _w[18] * _w[17];
+    _w[8] = _w[17] * _w[16];
     _w[8] = _w[10] * _w[8];
-    _w[6] = _w[6] - _w[8];
+    _w[6] = math::mul_add(_w[11], _w[6], -_w[8]);
     _w[6] = _w[13] * _w[6];
     _w[9] = _w[6] + _w[6];
-    _w[7] = _w[7] + _w[15];
+    _w[7] = _w[7] + _w[14];
     _w[10] = _w[13] * _w[13];
-    _w[7] = _w[7] * _w[10];
-    _w[7] = _w[9] + _w[7];
+    _w[7] = math::mul_add(_w[7], _w[10], _w[9]);
     _w[1] = _w[1] + _w[7];
     _w[7] = _w[0] / _w[1];
     _w[6] = _w[2] + _w[6];
     _w[6] = _w[6] / _w[1];
     _w[9] = tau[1];
-    _w[9] = _w[9] - _w[14];
-    _w[10] = _w[6] * _w[0];
-    _w[9] = _w[9] - _w[10];
+    _w[9] = _w[9] - _w[24];
+    _w[9] = math::mul_add(-_w[6], _w[0], _w[9]);
     _w[10] = _w[6] * _w[6];
-    _w[10] = _w[10] * _w[1];
-    _w[2] = _w[2] - _w[10];
+    _w[2] = math::mul_add(-_w[10], _w[1], _w[2]);
     _w[10] = _w[9] / _w[2];
     _w[5] = _w[3] + _w[5];
-    _w[4] = _w[11] * _w[4];
-    _w[4] = _w[4] - _w[8];
-    _w[4] = _w[13] * _w[4];
-    _w[4] = _w[5] + _w[4];
+    _w[4] = math::mul_add(_w[11], _w[4], -_w[8]);
+    _w[4] = math::mul_add(_w[13], _w[4], _w[5]);
     _w[4] = _w[4] / _w[1];
     _w[8] = _w[4] * _w[6];
-    _w[8] = _w[8] * _w[1];
-    _w[5] = _w[5] - _w[8];
+    _w[5] = math::mul_add(-_w[8], _w[1], _w[5]);
     _w[5] = _w[5] / _w[2];
     _w[8] = tau[2];
     _w[8] = _w[8] - _w[22];
-    _w[0] = _w[4] * _w[0];
-    _w[0] = _w[8] - _w[0];
-    _w[8] = _w[5] * _w[9];
-    _w[0] = _w[0] - _w[8];
+    _w[0] = math::mul_add(-_w[4], _w[0], _w[8]);
+    _w[0] = math::mul_add(-_w[5], _w[9], _w[0]);
     _w[8] = _w[4] * _w[4];
-    _w[1] = _w[8] * _w[1];
-    _w[1] = _w[3] - _w[1];
+    _w[1] = math::mul_add(-_w[8], _w[1], _w[3]);
     _w[3] = _w[5] * _w[5];
-    _w[2] = _w[3] * _w[2];
-    _w[1] = _w[1] - _w[2];
+    _w[1] = math::mul_add(-_w[3], _w[2], _w[1]);
     _w[0] = _w[0] / _w[1];
-    _w[1] = _w[5] * _w[0];
-    _w[1] = _w[10] - _w[1];
-    _w[2] = _w[6] * _w[1];
-    _w[2] = _w[7] - _w[2];
-    _w[3] = _w[4] * _w[0];
-    _w[2] = _w[2] - _w[3];
+    _w[1] = math::mul_add(-_w[5], _w[0], _w[10]);
+    _w[2] = math::mul_add(-_w[6], _w[1], _w[7]);
+    _w[2] = math::mul_add(-_w[4], _w[0], _w[2]);
     qdd[0] = _w[2];
     qdd[1] = _w[1];
     qdd[2] = _w[0];
@@ -2046,7 +1770,8 @@ pub fn forward_dynamics_param(
 /// * `t`: kinetic energy (scalar, unit J)
 ///
 /// Total ops: 74 (add 19, cos 3, mul 49, sin 3)
-/// Each sin/cos pair of one angle is one `sincos` call (3 here).
+/// Each sin/cos pair of one angle is one `math::sincos` (3 here).
+/// 15 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -2067,12 +1792,10 @@ pub fn kinetic_energy_param(
     _w[2] = mass[1];
     _w[3] = length[0];
     _w[4] = _w[2] * _w[3];
-    _w[5] = _w[4] * _w[3];
-    _w[1] = _w[1] + _w[5];
+    _w[1] = math::mul_add(_w[4], _w[3], _w[1]);
     _w[5] = mass[2];
     _w[6] = _w[5] * _w[3];
-    _w[3] = _w[6] * _w[3];
-    _w[1] = _w[1] + _w[3];
+    _w[1] = math::mul_add(_w[6], _w[3], _w[1]);
     _w[1] = _w[0] * _w[1];
     _w[3] = qd[0];
     _w[1] = _w[1] * _w[3];
@@ -2080,74 +1803,61 @@ pub fn kinetic_energy_param(
     _w[7] = com[1];
     _w[4] = _w[4] * _w[7];
     _w[8] = length[1];
-    _w[9] = _w[6] * _w[8];
-    _w[4] = _w[4] + _w[9];
+    _w[4] = math::mul_add(_w[6], _w[8], _w[4]);
     _w[9] = q[0];
-    (_w[10], _w[11]) = libm::sincos(_w[9]);
+    (_w[10], _w[11]) = math::sincos(_w[9]);
     _w[12] = q[1];
     _w[9] = _w[9] + _w[12];
-    (_w[12], _w[13]) = libm::sincos(_w[9]);
+    (_w[12], _w[13]) = math::sincos(_w[9]);
     _w[14] = _w[11] * _w[13];
-    _w[15] = _w[10] * _w[12];
-    _w[14] = _w[14] + _w[15];
+    _w[14] = math::mul_add(_w[10], _w[12], _w[14]);
     _w[4] = _w[4] * _w[14];
     _w[4] = _w[4] * _w[3];
     _w[14] = qd[1];
     _w[14] = _w[3] + _w[14];
-    _w[4] = _w[4] * _w[14];
-    _w[1] = _w[1] + _w[4];
+    _w[1] = math::mul_add(_w[4], _w[14], _w[1]);
     _w[4] = com[2];
     _w[6] = _w[6] * _w[4];
     _w[15] = q[2];
     _w[9] = _w[9] + _w[15];
-    (_w[9], _w[15]) = libm::sincos(_w[9]);
+    (_w[9], _w[15]) = math::sincos(_w[9]);
     _w[11] = _w[11] * _w[15];
-    _w[10] = _w[10] * _w[9];
-    _w[10] = _w[11] + _w[10];
+    _w[10] = math::mul_add(_w[10], _w[9], _w[11]);
     _w[6] = _w[6] * _w[10];
     _w[6] = _w[6] * _w[3];
     _w[10] = qd[2];
     _w[10] = _w[14] + _w[10];
-    _w[6] = _w[6] * _w[10];
-    _w[1] = _w[1] + _w[6];
+    _w[1] = math::mul_add(_w[6], _w[10], _w[1]);
     _w[2] = _w[2] * _w[7];
     _w[2] = _w[2] * _w[7];
     _w[6] = _w[5] * _w[8];
-    _w[7] = _w[6] * _w[8];
-    _w[2] = _w[2] + _w[7];
+    _w[2] = math::mul_add(_w[6], _w[8], _w[2]);
     _w[2] = _w[0] * _w[2];
     _w[2] = _w[2] * _w[14];
-    _w[2] = _w[2] * _w[14];
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[14], _w[1]);
     _w[2] = _w[6] * _w[4];
     _w[6] = _w[13] * _w[15];
-    _w[7] = _w[12] * _w[9];
-    _w[6] = _w[6] + _w[7];
+    _w[6] = math::mul_add(_w[12], _w[9], _w[6]);
     _w[2] = _w[2] * _w[6];
     _w[2] = _w[2] * _w[14];
-    _w[2] = _w[2] * _w[10];
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[10], _w[1]);
     _w[2] = _w[5] * _w[4];
     _w[2] = _w[2] * _w[4];
     _w[2] = _w[0] * _w[2];
     _w[2] = _w[2] * _w[10];
-    _w[2] = _w[2] * _w[10];
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[10], _w[1]);
     _w[2] = inertia[0];
     _w[2] = _w[0] * _w[2];
     _w[2] = _w[2] * _w[3];
-    _w[2] = _w[2] * _w[3];
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
     _w[2] = inertia[1];
     _w[2] = _w[0] * _w[2];
     _w[2] = _w[2] * _w[14];
-    _w[2] = _w[2] * _w[14];
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[14], _w[1]);
     _w[2] = inertia[2];
     _w[0] = _w[0] * _w[2];
     _w[0] = _w[0] * _w[10];
-    _w[0] = _w[0] * _w[10];
-    _w[0] = _w[1] + _w[0];
+    _w[0] = math::mul_add(_w[0], _w[10], _w[1]);
     t[0] = _w[0];
     t[0]
 }
@@ -2167,6 +1877,7 @@ pub fn kinetic_energy_param(
 /// * `v`: potential energy (scalar, unit J)
 ///
 /// Total ops: 22 (add 7, mul 12, sin 3)
+/// 5 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn potential_energy_param(
@@ -2185,34 +1896,29 @@ pub fn potential_energy_param(
     _w[1] = _w[1] * _w[2];
     _w[2] = mass[1];
     _w[3] = length[0];
-    _w[4] = _w[2] * _w[3];
-    _w[1] = _w[1] + _w[4];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
     _w[4] = mass[2];
-    _w[3] = _w[4] * _w[3];
-    _w[1] = _w[1] + _w[3];
+    _w[1] = math::mul_add(_w[4], _w[3], _w[1]);
     _w[1] = _w[0] * _w[1];
     _w[3] = q[0];
-    _w[5] = libm::sin(_w[3]);
+    _w[5] = math::sin(_w[3]);
     _w[1] = _w[1] * _w[5];
     _w[5] = com[1];
     _w[2] = _w[2] * _w[5];
     _w[5] = length[1];
-    _w[5] = _w[4] * _w[5];
-    _w[2] = _w[2] + _w[5];
+    _w[2] = math::mul_add(_w[4], _w[5], _w[2]);
     _w[2] = _w[0] * _w[2];
     _w[5] = q[1];
     _w[3] = _w[3] + _w[5];
-    _w[5] = libm::sin(_w[3]);
-    _w[2] = _w[2] * _w[5];
-    _w[1] = _w[1] + _w[2];
+    _w[5] = math::sin(_w[3]);
+    _w[1] = math::mul_add(_w[2], _w[5], _w[1]);
     _w[2] = com[2];
     _w[2] = _w[4] * _w[2];
     _w[0] = _w[0] * _w[2];
     _w[2] = q[2];
     _w[2] = _w[3] + _w[2];
-    _w[2] = libm::sin(_w[2]);
-    _w[0] = _w[0] * _w[2];
-    _w[0] = _w[1] + _w[0];
+    _w[2] = math::sin(_w[2]);
+    _w[0] = math::mul_add(_w[0], _w[2], _w[1]);
     v[0] = _w[0];
     v[0]
 }

@@ -1,0 +1,108 @@
+{% for line in banner %}//! {{ line }}
+{% endfor -%}
+//!
+//! The two elementary operations the generated functions spend most of their time in, written
+//! so that they cost no call:
+//!
+//! - [`sincos`]: the sine and cosine of one angle, inlined. An angle is reduced to
+//!   r ∈ [−π/4, π/4] by a three-part Cody–Waite subtraction of k π/2, and sin r and cos r are
+//!   their Taylor polynomials to degree 17 and 16, whose truncation errors (below 1e-19 and
+//!   3e-18) are far under half an ulp. The result is within about 1 ulp of libm's (the tests of
+//!   `hinfgen-check` measure it on 10⁶ angles and at every multiple of π/4). Arguments with
+//!   |x| ≥ 8·10⁵, infinities and NaN go to `libm::sincos`.
+//! - [`mul_add`]: a · b + c, one fused multiply–add instruction where the build enables the
+//!   `fma` target feature (e.g. `-C target-cpu=x86-64-v3` or `native`; C compilers contract
+//!   a · b + c the same way by default), and exactly the separate product and sum otherwise, so a
+//!   build for generic x86-64 computes what it did before fusion, bit for bit.
+
+/// a · b + c: rounded once (one `vfmadd`) where the `fma` target feature is enabled at compile
+/// time on x86-64, rounded after the product and after the sum otherwise.
+#[inline(always)]
+#[must_use]
+pub fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(all(target_arch = "x86_64", target_feature = "fma"))]
+    #[allow(unsafe_code)]
+    // SAFETY: this branch is compiled only when the whole build targets CPUs with the `fma`
+    // feature, so the instruction exists wherever the code runs; it reads and writes registers
+    // only.
+    unsafe {
+        use core::arch::x86_64::{_mm_cvtsd_f64, _mm_fmadd_sd, _mm_set_sd};
+        _mm_cvtsd_f64(_mm_fmadd_sd(_mm_set_sd(a), _mm_set_sd(b), _mm_set_sd(c)))
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "fma")))]
+    {
+        a * b + c
+    }
+}
+
+/// Below this |x| the reduction is exact to the last bits: k = round(x · 2/π) stays under 2¹⁹,
+/// so k · P1 and k · P2 (33 significant bits each) are exact products.
+const REDUCED_LIMIT: f64 = 8.0e5;
+/// 2/π.
+const FRAC_2_PI: f64 = 0.636_619_772_367_581_4;
+/// π/2 = P1 + P2 + P3 to 2⁻¹²⁰: P1 and P2 are its first two 33-bit pieces, P3 the rest.
+const P1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
+const P2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000);
+const P3: f64 = f64::from_bits(0x3BA3_198A_2E03_7073);
+/// 1.5 · 2⁵²: adding and subtracting it rounds a double under 2⁵¹ to the nearest integer.
+const ROUND: f64 = 6_755_399_441_055_744.0;
+
+/// Taylor coefficients of sin r = r + r z (S3 + z (S5 + …)), z = r², and
+/// cos r = 1 − z/2 + z² (C4 + z (C6 + …)): ±1/k!, each k! an exact double.
+const S3: f64 = -1.0 / 6.0;
+const S5: f64 = 1.0 / 120.0;
+const S7: f64 = -1.0 / 5_040.0;
+const S9: f64 = 1.0 / 362_880.0;
+const S11: f64 = -1.0 / 39_916_800.0;
+const S13: f64 = 1.0 / 6_227_020_800.0;
+const S15: f64 = -1.0 / 1_307_674_368_000.0;
+const S17: f64 = 1.0 / 355_687_428_096_000.0;
+const C4: f64 = 1.0 / 24.0;
+const C6: f64 = -1.0 / 720.0;
+const C8: f64 = 1.0 / 40_320.0;
+const C10: f64 = -1.0 / 3_628_800.0;
+const C12: f64 = 1.0 / 479_001_600.0;
+const C14: f64 = -1.0 / 87_178_291_200.0;
+const C16: f64 = 1.0 / 20_922_789_888_000.0;
+
+/// (sin x, cos x). Inlined and branch-free for |x| < 8·10⁵; larger arguments, infinities and NaN
+/// are passed to `libm::sincos`.
+#[inline(always)]
+#[must_use]
+pub fn sincos(x: f64) -> (f64, f64) {
+    if x.is_nan() || x.abs() >= REDUCED_LIMIT {
+        return libm::sincos(x);
+    }
+    // t = 1.5 · 2⁵² + k exactly, so k mod 4 is in the last two bits of t's significand.
+    let t = x * FRAC_2_PI + ROUND;
+    let k = t - ROUND;
+    let r = mul_add(-k, P3, mul_add(-k, P2, mul_add(-k, P1, x)));
+    let z = r * r;
+    let ps = mul_add(
+        z,
+        mul_add(z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, S17, S15), S13), S11), S9), S7), S5),
+        S3,
+    );
+    let s = mul_add(r * z, ps, r);
+    let pc = mul_add(z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, C16, C14), C12), C10), C8), C6), C4);
+    let c = mul_add(z * z, pc, mul_add(-0.5, z, 1.0));
+    // x = k π/2 + r: the quadrant k mod 4 swaps the pair (odd k) and flips both signs (k mod 4 ≥ 2).
+    let quadrant = t.to_bits();
+    let (s, c) = if quadrant & 1 == 0 { (s, c) } else { (c, -s) };
+    let flip = (quadrant & 2) << 62;
+    (f64::from_bits(s.to_bits() ^ flip), f64::from_bits(c.to_bits() ^ flip))
+}
+
+/// sin x, as [`sincos`] computes it.
+#[inline(always)]
+#[must_use]
+pub fn sin(x: f64) -> f64 {
+    sincos(x).0
+}
+
+/// cos x, as [`sincos`] computes it.
+#[inline(always)]
+#[must_use]
+pub fn cos(x: f64) -> f64 {
+    sincos(x).1
+}

@@ -1,0 +1,117 @@
+//! The fusion passes of the printer: which instructions become one `mul_add` or `sincos`, and
+//! that nothing else moves.
+
+use hinfgen_codegen::ir::{BinaryOp, Instr, UnaryOp};
+use hinfgen_codegen::view::{Op, fuse_mul_add, fuse_sincos};
+
+fn input(k: usize) -> Instr {
+    Instr::Input { input: 0, nz: k, out: k }
+}
+
+fn bin(op: BinaryOp, lhs: usize, rhs: usize, out: usize) -> Instr {
+    Instr::Binary { op, lhs, rhs, out }
+}
+
+fn out(arg: usize) -> Instr {
+    Instr::Output { output: 0, nz: 0, arg }
+}
+
+fn fused(instructions: &[Instr]) -> Vec<Op> {
+    fuse_mul_add(fuse_sincos(instructions))
+}
+
+fn mul_add(a: usize, b: usize, c: usize, negate_product: bool, negate_addend: bool, out: usize) -> Op {
+    Op::MulAdd { a, b, c, negate_product, negate_addend, out }
+}
+
+#[test]
+fn a_product_read_once_by_a_sum_is_fused_into_it() {
+    let ops = fused(&[input(0), input(1), input(2), bin(BinaryOp::Mul, 0, 1, 3), bin(BinaryOp::Add, 2, 3, 4), out(4)]);
+    assert_eq!(ops[3], mul_add(0, 1, 2, false, false, 4));
+    assert_eq!(ops.len(), 5, "the product is gone: {ops:?}");
+}
+
+#[test]
+fn differences_keep_their_sign() {
+    // c − a b: the product negated
+    let ops = fused(&[input(0), input(1), input(2), bin(BinaryOp::Mul, 0, 1, 3), bin(BinaryOp::Sub, 2, 3, 4), out(4)]);
+    assert_eq!(ops[3], mul_add(0, 1, 2, true, false, 4));
+    // a b − c: the addend negated
+    let ops = fused(&[input(0), input(1), input(2), bin(BinaryOp::Mul, 0, 1, 3), bin(BinaryOp::Sub, 3, 2, 4), out(4)]);
+    assert_eq!(ops[3], mul_add(0, 1, 2, false, true, 4));
+}
+
+#[test]
+fn a_square_is_a_product() {
+    let sq = Instr::Unary { op: UnaryOp::Sq, arg: 0, out: 2 };
+    let ops = fused(&[input(0), input(1), sq, bin(BinaryOp::Add, 2, 1, 3), out(3)]);
+    assert_eq!(ops[2], mul_add(0, 0, 1, false, false, 3));
+}
+
+#[test]
+fn a_product_read_twice_stays() {
+    let instructions = [
+        input(0),
+        input(1),
+        input(2),
+        bin(BinaryOp::Mul, 0, 1, 3),
+        bin(BinaryOp::Add, 2, 3, 4),
+        bin(BinaryOp::Mul, 3, 4, 5),
+        out(5),
+    ];
+    let ops = fused(&instructions);
+    assert_eq!(ops, instructions.iter().cloned().map(Op::Ir).collect::<Vec<_>>());
+}
+
+#[test]
+fn a_product_an_output_reads_stays() {
+    let instructions = [input(0), input(1), bin(BinaryOp::Mul, 0, 1, 2), out(2)];
+    assert_eq!(fused(&instructions), instructions.iter().cloned().map(Op::Ir).collect::<Vec<_>>());
+}
+
+#[test]
+fn of_two_products_the_later_is_fused() {
+    let instructions = [
+        input(0),
+        input(1),
+        bin(BinaryOp::Mul, 0, 1, 2),
+        bin(BinaryOp::Mul, 1, 1, 3),
+        bin(BinaryOp::Add, 2, 3, 4),
+        out(4),
+    ];
+    let ops = fused(&instructions);
+    assert_eq!(ops[2], Op::Ir(bin(BinaryOp::Mul, 0, 1, 2)));
+    assert_eq!(ops[3], mul_add(1, 1, 2, false, false, 4));
+    assert_eq!(ops.len(), 5);
+    // the same with the operands of the sum swapped
+    let swapped = [
+        input(0),
+        input(1),
+        bin(BinaryOp::Mul, 0, 1, 2),
+        bin(BinaryOp::Mul, 1, 1, 3),
+        bin(BinaryOp::Sub, 3, 2, 4),
+        out(4),
+    ];
+    assert_eq!(fused(&swapped)[3], mul_add(1, 1, 2, false, true, 4));
+}
+
+#[test]
+fn other_readers_of_a_product_are_not_sums() {
+    // a product read once by a division is left alone
+    let instructions = [input(0), input(1), bin(BinaryOp::Mul, 0, 1, 2), bin(BinaryOp::Div, 2, 1, 3), out(3)];
+    assert_eq!(fused(&instructions), instructions.iter().cloned().map(Op::Ir).collect::<Vec<_>>());
+}
+
+#[test]
+fn sin_and_cos_of_one_angle_are_one_sincos() {
+    let instructions = [
+        input(0),
+        Instr::Unary { op: UnaryOp::Sin, arg: 0, out: 1 },
+        Instr::Unary { op: UnaryOp::Cos, arg: 0, out: 2 },
+        bin(BinaryOp::Add, 1, 2, 3),
+        out(3),
+    ];
+    let ops = fuse_sincos(&instructions);
+    assert_eq!(ops[1], Op::SinCos { arg: 0, sin_out: 1, cos_out: 2 });
+    assert_eq!(ops.len(), 4);
+}
