@@ -7,7 +7,7 @@
 //! - [`sincos`]: the sine and cosine of one angle, inlined. An angle is reduced to
 //!   r ∈ [−π/4, π/4] by a three-part Cody–Waite subtraction of k π/2, and sin r and cos r are
 //!   their Taylor polynomials to degree 17 and 16, whose truncation errors (below 1e-19 and
-//!   3e-18) are far under half an ulp. The result is within about 1 ulp of libm's (the tests of
+//!   3e-18) are far under half an ulp. The result is within 2 ulp of libm's (the tests of
 //!   `hinfgen-check` measure it on 10⁶ angles and at every multiple of π/4). Arguments with
 //!   |x| ≥ 8·10⁵, infinities and NaN go to `libm::sincos`.
 //! - [`mul_add`]: a · b + c, one fused multiply–add instruction where the build enables the
@@ -17,6 +17,10 @@
 
 /// a · b + c: rounded once (one `vfmadd`) where the `fma` target feature is enabled at compile
 /// time on x86-64, rounded after the product and after the sum otherwise.
+///
+/// Safety of its `unsafe` block, the crate's only one: the block is compiled only when the whole
+/// build targets CPUs with the `fma` feature, so the instruction exists wherever the code runs,
+/// and the intrinsics read and write registers only.
 #[inline(always)]
 #[must_use]
 pub fn mul_add(a: f64, b: f64, c: f64) -> f64 {
