@@ -160,13 +160,14 @@ def _spatial_model(
     h = spatial.rnea(chain, params, q, qd, None, (0.0, 0.0, 0.0))
     m = spatial.crba(chain, params, q)
     c_rnea = 0.5 * ca.jacobian(h, qd)
+    c_body = spatial.coriolis_matrix(chain, params, q, qd)
     j = ca.jacobian(ca.mtimes(m, qd), q)
     fd_crba = ldlt_solve(m, tau - spatial.rnea(chain, params, q, qd, None, g))
     return _Model(
         q=q,
         qd=qd,
         mass_matrix=m,
-        coriolis_matrix=c_rnea,
+        coriolis_matrix=c_body,
         coriolis_vector=h,
         gravity=spatial.rnea(chain, params, q, None, None, g),
         qdd=qdd,
@@ -176,6 +177,11 @@ def _spatial_model(
         alternatives={
             "coriolis_matrix": {
                 "rnea_jacobian": (c_rnea, " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇."),
+                "body_factorisation": (
+                    c_body,
+                    " By the body-level factorisation of Echeandia and Wensing (2021): composite inertias, "
+                    "inertia rates and momenta, and three forces per joint carried to the earlier joints.",
+                ),
                 "christoffel_m": (
                     0.5 * (ca.jtimes(m, q, qd) + j - j.T),
                     " As ½ (Ṁ + J − Jᵀ), J = ∂(M q̇)/∂q, of the CRBA M (the Christoffel sum, closed form).",

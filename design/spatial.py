@@ -11,6 +11,8 @@ product; after `ca.cse` the graphs are a few hundred operations for a 6-joint ar
     C(q, q̇) = ½ ∂(C q̇)/∂q̇                the Christoffel C: C q̇ is a quadratic form in q̇ whose
                                           Christoffel symbols are symmetric, so its Jacobian is 2C,
                                           and Ṁ − 2C is skew-symmetric
+    C(q, q̇) by body-level factorisation   the same C in O(n²) from composite inertias, their rates
+                                          and momenta (Echeandia and Wensing 2021), without AD
     kinetic and potential energy          from the body velocities and world positions, for checks
 
 Link parameters may be numbers (folded into the graph) or SX symbols (the `*_param` functions):
@@ -104,6 +106,15 @@ class _JointMotion:
     def __init__(self, axis: Vec, s: ca.SX, c: ca.SX):
         self.axis, self.s, self.c = axis, s, c
         self.k = next((k for k in range(3) if abs(float(axis[k])) == 1.0), None)
+        self._double: tuple[Scalar, Scalar, Scalar, Scalar] | None = None
+
+    def double_angle(self) -> tuple[Scalar, Scalar, Scalar, Scalar]:
+        """s², s c, 2 s c, c² − s² of an axis-aligned joint, s signed by the axis direction."""
+        if self._double is None:
+            s = self.s if float(self.axis[self.k or 0]) > 0 else -self.s
+            ss, sc = s * s, s * self.c
+            self._double = (ss, sc, sc + sc, 1.0 - (ss + ss))
+        return self._double
 
     def apply(self, v: Vec, inverse: bool = False) -> Vec:
         """R v, or Rᵀ v with `inverse` (R rotates the joint's child frame into the joint frame)."""
@@ -143,6 +154,38 @@ class Kinematics:
         m = self.motions[i]
         w = m.apply(v) if m is not None else v
         return _matvec(self.chain.joints[i].rotation, w)
+
+    def sym_to_parent(self, i: int, a: Sequence[Sequence[Scalar]]) -> list[list[Scalar]]:
+        """R a Rᵀ for a symmetric 3 × 3 a of joint i's frame (R = placement rotation · joint rotation).
+
+        The joint's plane rotation by q uses the double angle: with δ = a_ii − a_jj in its plane
+        (i, j), a'_ii = a_ii − (δ s² + 2 s c a_ij), a'_jj = a_jj + (same), a'_ij = δ s c + (c² − s²) a_ij,
+        five operations per joint for s², s c, 2 s c, c² − s² shared by every matrix it moves, and
+        fifteen per matrix instead of the twenty-seven of rotating its columns and then its rows."""
+        m = self.motions[i]
+        b = [list(row) for row in a]
+        if m is not None and m.k is not None:
+            k = m.k
+            ii, jj = (k + 1) % 3, (k + 2) % 3
+            ss, sc, s2, c2 = m.double_angle()
+            d = _sum(b[ii][ii], -b[jj][jj])
+            x = _sum(_mul(d, ss), _mul(b[ii][jj], s2))
+            out = [[0.0] * 3 for _ in range(3)]  # type: list[list[Scalar]]
+            out[k][k] = b[k][k]
+            out[ii][ii] = _sum(b[ii][ii], -x)
+            out[jj][jj] = _sum(b[jj][jj], x)
+            out[ii][jj] = out[jj][ii] = _sum(_mul(d, sc), _mul(b[ii][jj], c2))
+            col = m.apply((b[0][k], b[1][k], b[2][k]))  # the plane rotation of column k
+            for r in (ii, jj):
+                out[r][k] = out[k][r] = col[r]
+            b = out
+        elif m is not None:
+            cols = [m.apply((b[0][c], b[1][c], b[2][c])) for c in range(3)]
+            b = [list(m.apply((cols[0][r], cols[1][r], cols[2][r]))) for r in range(3)]
+        e = self.chain.joints[i].rotation
+        cols2 = [_matvec(e, (b[0][c], b[1][c], b[2][c])) for c in range(3)]  # E b
+        rows = [_matvec(e, (cols2[0][r], cols2[1][r], cols2[2][r])) for r in range(3)]  # (E b) Eᵀ, row r
+        return [[rows[min(r, c)][max(r, c)] for c in range(3)] for r in range(3)]
 
     def offset(self, i: int) -> Vec:
         """Joint i's origin in the parent's frame."""
@@ -239,8 +282,7 @@ def crba(chain: Chain, params: Sequence[LinkParams], q: ca.SX) -> ca.SX:
         # move the subtree of i into i − 1's frame and add it
         t = kin.offset(i)
         hq = kin.to_parent(i, first[i])
-        cols = [kin.to_parent(i, (rot[i][0][k], rot[i][1][k], rot[i][2][k])) for k in range(3)]  # R I
-        rows = [kin.to_parent(i, (cols[0][r], cols[1][r], cols[2][r])) for r in range(3)]  # (R I) Rᵀ, row r
+        rows = kin.sym_to_parent(i, rot[i])  # R I Rᵀ
         mi = mass[i]
         par = _parallel(t, hq, mi)
         for r in range(3):
@@ -268,6 +310,161 @@ def crba(chain: Chain, params: Sequence[LinkParams], q: ca.SX) -> ca.SX:
             m[j, i] = dot(jj.axis, ang if jj.kind == "revolute" else lin)
             m[i, j] = m[j, i]
     return m
+
+
+Motion = tuple[Vec, Vec]  # a spatial motion (angular ω, linear υ at the frame's origin)
+Force = tuple[Vec, Vec]  # a spatial force (moment n about the frame's origin, force f)
+
+
+@dataclass
+class _Inertia:
+    """A spatial inertia about a frame's origin, or anything of its shape (its time derivative):
+    mass m, first moment h, rotational part `rot` (symmetric, about the origin)."""
+
+    mass: Scalar
+    first: Vec
+    rot: list[list[Scalar]]
+
+    def apply(self, w: Motion) -> Force:
+        """I w: (I_o ω + h × υ, m υ − h × ω)."""
+        om, up = w
+        return (
+            add(_matvec(self.rot, om), cross(self.first, up)),
+            add(scale(self.mass, up), cross(om, self.first)),
+        )
+
+
+def _motion_cross(v: Motion, w: Motion) -> Motion:
+    """v × w = (ω × ω_w, ω × υ_w + υ × ω_w)."""
+    return (cross(v[0], w[0]), add(cross(v[0], w[1]), cross(v[1], w[0])))
+
+
+def _force_cross(v: Motion, f: Force) -> Force:
+    """v ×* f = (ω × n + υ × f, ω × f)."""
+    return (add(cross(v[0], f[0]), cross(v[1], f[1])), cross(v[0], f[1]))
+
+
+def _force_to_parent(kin: Kinematics, i: int, f: Force) -> Force:
+    """A force in joint i's frame, about joint i's origin, in its parent's frame and about its origin."""
+    lin = kin.to_parent(i, f[1])
+    return (add(kin.to_parent(i, f[0]), cross(kin.offset(i), lin)), lin)
+
+
+def _inertia_to_parent(kin: Kinematics, i: int, y: _Inertia) -> _Inertia:
+    """An inertia-shaped quantity of joint i's frame in its parent's frame, about the parent's origin."""
+    t = kin.offset(i)
+    hq = kin.to_parent(i, y.first)
+    rows = kin.sym_to_parent(i, y.rot)
+    par = _parallel(t, hq, y.mass)
+    rot = [[_sum(rows[min(r, c)][max(r, c)], par[min(r, c)][max(r, c)]) for c in range(3)] for r in range(3)]
+    return _Inertia(y.mass, add(hq, scale(y.mass, t)), rot)
+
+
+def _add_inertia(a: _Inertia, b: _Inertia) -> _Inertia:
+    return _Inertia(
+        _sum(a.mass, b.mass),
+        add(a.first, b.first),
+        [[_sum(a.rot[r][c], b.rot[r][c]) for c in range(3)] for r in range(3)],
+    )
+
+
+def _rate(y: _Inertia, v: Motion) -> _Inertia:
+    """v ×* Y − Y v×: the rate of change of an inertia-shaped Y about a fixed point at its frame's
+    origin as its frame moves with velocity v = (ω, υ): mass 0, first moment m υ + ω × h, and
+    rotational part [ω]× A − A [ω]× − h υᵀ − υ hᵀ + 2 (h · υ) 1, formed entry by entry: the
+    diagonal is 2 (([ω]× A)_rr + h_s υ_s + h_t υ_t) over the other two axes s, t, and entry
+    (r, c) with t the third axis is ω_t (A_rr − A_cc) + ω_c A_tc − ω_r A_tr − h_r υ_c − υ_r h_c
+    (a nominal link's A_rr − A_cc is one constant)."""
+    om, up = v
+    h, a = y.first, y.rot
+    hu = [_mul(h[k], up[k]) for k in range(3)]
+    rot: list[list[Scalar]] = [[0.0] * 3 for _ in range(3)]
+    for r in range(3):
+        s_, t = (r + 1) % 3, (r + 2) % 3
+        w = _sum(_mul(om[s_], a[t][r]), -_mul(om[t], a[s_][r]), hu[s_], hu[t])
+        rot[r][r] = _mul(2.0, w)
+        c = s_
+        x = _sum(
+            _mul(om[t], _sum(a[r][r], -a[c][c])),
+            _mul(om[c], a[t][c]),
+            -_mul(om[r], a[t][r]),
+            -_mul(h[r], up[c]),
+            -_mul(up[r], h[c]),
+        )
+        rot[r][c] = rot[c][r] = x
+    return _Inertia(0.0, add(scale(y.mass, up), cross(om, h)), rot)
+
+
+def coriolis_matrix(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX) -> ca.SX:
+    """The Christoffel C(q, q̇) by the body-level factorisation of Echeandia and Wensing (2021):
+    C_ij = J_iᵀ (B_c J_j + I_c J̇_j) over the composite body c of the later joint of i, j, where
+    B(v) = ½ (v ×* I + (I v) ×̄* − I v×) is each body's Coriolis matrix and J̇_j = v_j × S_j.
+    Summed over a composite, B w = ½ (İ w + w ×* p) with İ its inertia rate (the sum of the
+    bodies' v ×* I − I v×) and p its momentum, and Bᵀ w = ½ (İ w − w ×* p): so no 6 × 6 B is
+    formed. Per joint j, in its frame, three forces
+
+        F_j = ½ İ S_j + ½ S_j ×* p + I D_j,   G_j = ½ İ S_j − ½ S_j ×* p,   H_j = I S_j,
+
+    with D_j = v_j × S_j, give C_jj = S_j · F_j and, carried to each earlier joint i's frame like
+    the CRBA's forces, C_ij = S_i · F_j and C_ji = S_i · G_j + D_i · H_j. The halves ½ İ and ½ p
+    come from halved link parameters, which a nominal link folds into its constants."""
+    n = len(chain.joints)
+    kin = kinematics(chain, q)
+    zero: Vec = (0.0, 0.0, 0.0)
+    subspace: list[Motion] = []
+    vel: list[Motion] = []
+    omega, up = zero, zero
+    for i, jt in enumerate(chain.joints):
+        w = kin.to_child(i, omega)
+        u = kin.to_child(i, add(up, cross(omega, kin.offset(i))))
+        if jt.kind == "revolute":
+            s: Motion = (jt.axis, zero)
+            omega, up = add(w, scale(qd[i], jt.axis)), u
+        else:
+            s = (zero, jt.axis)
+            omega, up = w, add(u, scale(qd[i], jt.axis))
+        subspace.append(s)
+        vel.append((omega, up))
+    inertia = [_link_inertia(p) for p in params]
+    halves = [_link_inertia(_halved(p)) for p in params]
+    rate = [_rate(y, vel[i]) for i, y in enumerate(halves)]  # ½ İ
+    momentum = [y.apply(vel[i]) for i, y in enumerate(halves)]  # ½ p
+    for i in reversed(range(1, n)):
+        inertia[i - 1] = _add_inertia(inertia[i - 1], _inertia_to_parent(kin, i, inertia[i]))
+        rate[i - 1] = _add_inertia(rate[i - 1], _inertia_to_parent(kin, i, rate[i]))
+        momentum[i - 1] = _add_force(momentum[i - 1], _force_to_parent(kin, i, momentum[i]))
+
+    def fdot(m: Motion, f: Force) -> Scalar:
+        return _sum(dot(m[0], f[0]), dot(m[1], f[1]))
+
+    d = [_motion_cross(vel[j], subspace[j]) for j in range(n)]
+    c = ca.SX.zeros(n, n)
+    for j in range(n):
+        s = subspace[j]
+        y, qx = rate[j].apply(s), _force_cross(s, momentum[j])  # ½ İ S, ½ S ×* p
+        f = _add_force(_add_force(y, qx), inertia[j].apply(d[j]))
+        g = _add_force(y, (scale(-1.0, qx[0]), scale(-1.0, qx[1])))
+        h = inertia[j].apply(s)
+        c[j, j] = fdot(s, f)
+        for i in reversed(range(j)):
+            f, g, h = (_force_to_parent(kin, i + 1, x) for x in (f, g, h))
+            c[i, j] = fdot(subspace[i], f)
+            c[j, i] = _sum(fdot(subspace[i], g), fdot(d[i], h))
+    return c
+
+
+def _halved(p: LinkParams) -> LinkParams:
+    """The link with half its mass and inertia (the same centre of mass)."""
+    xx, yy, zz, xy, xz, yz = (_mul(0.5, x) for x in p.inertia)
+    return LinkParams(_mul(0.5, p.mass), p.com, (xx, yy, zz, xy, xz, yz))
+
+
+def _link_inertia(p: LinkParams) -> _Inertia:
+    return _Inertia(p.mass, scale(p.mass, p.com), _inertia_matrix(p))
+
+
+def _add_force(a: Force, b: Force) -> Force:
+    return (add(a[0], b[0]), add(a[1], b[1]))
 
 
 def _parallel(t: Vec, h: Vec, m: Scalar) -> list[list[Scalar]]:
