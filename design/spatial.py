@@ -15,6 +15,10 @@ product; after `ca.cse` the graphs are a few hundred operations for a 6-joint ar
                                           and momenta (Echeandia and Wensing 2021), without AD
     kinetic and potential energy          from the body velocities and world positions, for checks
 
+The dynamics algorithms (not the energies) first hand to each parent link the part of a link's
+inertia that its joint's rotation leaves unchanged (`regrouped`): the same dynamics from links
+with no mass and fewer nonzero inertia entries, which the recursions' products then skip.
+
 Link parameters may be numbers (folded into the graph) or SX symbols (the `*_param` functions):
 per link its mass m, centre of mass c (3, in the joint frame) and inertia about the centre of mass
 (6: xx, yy, zz, xy, xz, yz).
@@ -218,19 +222,67 @@ def _inertia_matrix(p: LinkParams) -> list[list[Scalar]]:
     ]
 
 
+def regrouped(chain: Chain, params: Sequence[LinkParams]) -> list[_Inertia]:
+    """Each link's spatial inertia about its joint frame's origin, with the part that does not
+    move with its joint handed to the parent link (the grouping of Khalil and Kleinfinger).
+
+    About an axis-aligned revolute joint k, the part (m, h_k e_k, a (1 − e_k e_kᵀ)) of the link's
+    inertia (m, h, A), a = A_ss for the next axis s, is unchanged by the joint's rotation and has
+    no moment of inertia about the axis: attached to the parent instead, at the joint's constant
+    placement, it moves exactly as before and exerts no torque on the joint, so every joint torque,
+    M, C and G, and the energies are the same. What stays is (0, h − h_k e_k, A − a (1 − e_k e_kᵀ)):
+    no mass, no first moment along the axis and a zero A_ss, which the recursions then skip. The
+    first joint's part moves onto the fixed base and drops out. Prismatic and unaligned joints keep
+    their links whole."""
+    body = [_Inertia(p.mass, scale(p.mass, p.com), _inertia_matrix(p)) for p in params]
+    for i in reversed(range(len(chain.joints))):
+        jt = chain.joints[i]
+        k = next((k for k in range(3) if abs(float(jt.axis[k])) == 1.0), None)
+        if jt.kind != "revolute" or k is None:
+            continue
+        b = body[i]
+        s_, t_ = (k + 1) % 3, (k + 2) % 3
+        a = b.rot[s_][s_]
+        moved_first: list[Scalar] = [0.0, 0.0, 0.0]
+        moved_first[k] = b.first[k]
+        moved_rot: list[list[Scalar]] = [[0.0] * 3 for _ in range(3)]
+        moved_rot[s_][s_] = moved_rot[t_][t_] = a
+        kept_first = list(b.first)
+        kept_first[k] = 0.0
+        kept_rot = [list(row) for row in b.rot]
+        kept_rot[s_][s_] = 0.0
+        kept_rot[t_][t_] = _sum(b.rot[t_][t_], -a)
+        body[i] = _Inertia(0.0, (kept_first[0], kept_first[1], kept_first[2]), kept_rot)
+        if i > 0:
+            moved = _Inertia(b.mass, (moved_first[0], moved_first[1], moved_first[2]), moved_rot)
+            body[i - 1] = _add_inertia(body[i - 1], _placed(jt.rotation, jt.translation, moved))
+    return body
+
+
+def _placed(e: Sequence[Sequence[Scalar]], t: Vec, y: _Inertia) -> _Inertia:
+    """An inertia-shaped y of a frame placed at rotation e, translation t in its parent, in the parent."""
+    hq = _matvec(e, y.first)
+    cols = [_matvec(e, (y.rot[0][c], y.rot[1][c], y.rot[2][c])) for c in range(3)]
+    rows = [_matvec(e, (cols[0][r], cols[1][r], cols[2][r])) for r in range(3)]
+    par = _parallel(t, hq, y.mass)
+    rot = [[_sum(rows[min(r, c)][max(r, c)], par[min(r, c)][max(r, c)]) for c in range(3)] for r in range(3)]
+    return _Inertia(y.mass, add(hq, scale(y.mass, t)), rot)
+
+
 def rnea(
     chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX | None, qdd: ca.SX | None, gravity: Vec
 ) -> ca.SX:
     """τ = M(q) q̈ + C(q, q̇) q̇ + G(q) by recursive Newton–Euler; qd or qdd None means zero."""
     n = len(chain.joints)
     kin = kinematics(chain, q)
+    body = regrouped(chain, params)
     zero: Vec = (0.0, 0.0, 0.0)
     omega, alpha = zero, zero
     acc: Vec = scale(-1.0, gravity)  # the base accelerates upwards instead of gravity pulling down
+    u = _spin(zero, zero)
     forces: list[tuple[Vec, Vec]] = []
     for i, jt in enumerate(chain.joints):
-        t = jt.translation
-        a_at = add(acc, add(cross(alpha, t), cross(omega, cross(omega, t))))
+        a_at = add(acc, _matvec(u, jt.translation))  # + α × t + ω × (ω × t)
         w, al, ac = kin.to_child(i, omega), kin.to_child(i, alpha), kin.to_child(i, a_at)
         qdi = qd[i] if qd is not None else 0.0
         qddi = qdd[i] if qdd is not None else 0.0
@@ -246,11 +298,12 @@ def rnea(
                 add(ac, scale(qddi, jt.axis)),
                 add(add(cross(al, d), cross(w, cross(w, d))), scale(2.0, cross(w, dd))),
             )
-        p = params[i]
-        h = scale(p.mass, p.com)
-        io = _inertia_matrix(p)
-        f = add(scale(p.mass, acc_i), add(cross(alpha_i, h), cross(omega_i, cross(omega_i, h))))
-        nn = add(add(_matvec(io, alpha_i), cross(omega_i, _matvec(io, omega_i))), cross(h, acc_i))
+        b = body[i]
+        h, io = b.first, b.rot
+        u = _spin(omega_i, alpha_i)
+        f = add(scale(b.mass, acc_i), _matvec(u, h))
+        gyro = _gyroscopic(io, omega_i) if _products_pay(io) else cross(omega_i, _matvec(io, omega_i))
+        nn = add(add(_matvec(io, alpha_i), gyro), cross(h, acc_i))
         forces.append((f, nn))
         omega, alpha, acc = omega_i, alpha_i, acc_i
     tau: list[Scalar] = [0.0] * n
@@ -269,15 +322,61 @@ def rnea(
     return ca.vertcat(*[ca.SX(x) for x in tau])
 
 
+def _spin(omega: Vec, alpha: Vec) -> list[list[Scalar]]:
+    """U = [α]× + [ω]×[ω]×, so that U x = α × x + ω × (ω × x): the acceleration of a point at x on
+    a body turning at ω, α about the frame's origin. Its entries are the six products ω_r ω_c and
+    α; one U serves both the link's force (U h) and its child's origin (U t)."""
+    p = [[_mul(omega[r], omega[c]) for c in range(3)] for r in range(3)]
+    out: list[list[Scalar]] = [[0.0] * 3 for _ in range(3)]
+    for r in range(3):
+        s_, t = (r + 1) % 3, (r + 2) % 3
+        out[r][r] = -_sum(p[s_][s_], p[t][t])
+        out[r][s_] = _sum(p[min(r, s_)][max(r, s_)], -alpha[t])
+        out[s_][r] = _sum(p[min(r, s_)][max(r, s_)], alpha[t])
+    return out
+
+
+def _products_pay(a: Sequence[Sequence[Scalar]]) -> bool:
+    """Whether `_gyroscopic` takes fewer operations than ω × (A ω) for this A (counting the
+    entries that are not a constant zero; the products ω_r ω_c are there anyway)."""
+    nz = [[not _zero(a[r][c]) for c in range(3)] for r in range(3)]
+    direct = sum(2 * sum(row) - 1 for row in nz if any(row)) + 9
+    products = 0
+    for r in range(3):
+        s_, t = (r + 1) % 3, (r + 2) % 3
+        terms = nz[t][r] + nz[s_][r] + (not _zero(_sum(a[t][t], -a[s_][s_]))) + nz[s_][t]
+        products += max(2 * terms - 1, 0) + nz[s_][t]
+    return products < direct
+
+
+def _gyroscopic(a: Sequence[Sequence[Scalar]], omega: Vec) -> Vec:
+    """ω × (A ω) for a symmetric A, from the products ω_r ω_c (shared with `_spin`): entry r, with
+    (r, s, t) cyclic, is A_tr ω_r ω_s − A_sr ω_r ω_t + (A_tt − A_ss) ω_s ω_t + A_st (ω_s² − ω_t²),
+    where a constant A's A_tt − A_ss is one number. For a diagonal A that is three products
+    against nine for ω × (A ω) formed directly; for a dense A it is no cheaper."""
+    p = [[_mul(omega[r], omega[c]) for c in range(3)] for r in range(3)]
+    out: list[Scalar] = [0.0, 0.0, 0.0]
+    for r in range(3):
+        s_, t = (r + 1) % 3, (r + 2) % 3
+        out[r] = _sum(
+            _mul(a[t][r], p[min(r, s_)][max(r, s_)]),
+            -_mul(a[s_][r], p[min(r, t)][max(r, t)]),
+            _mul(_sum(a[t][t], -a[s_][s_]), p[min(s_, t)][max(s_, t)]),
+            _mul(a[s_][t], _sum(p[s_][s_], -p[t][t])),
+        )
+    return (out[0], out[1], out[2])
+
+
 def crba(chain: Chain, params: Sequence[LinkParams], q: ca.SX) -> ca.SX:
     """M(q) by the composite rigid-body algorithm."""
     n = len(chain.joints)
     kin = kinematics(chain, q)
     # composite inertia of the subtree at joint i, in joint i's frame: mass, first moment m c,
     # rotational inertia about the frame's origin
-    mass: list[Scalar] = [p.mass for p in params]
-    first: list[Vec] = [scale(p.mass, p.com) for p in params]
-    rot: list[list[list[Scalar]]] = [_inertia_matrix(p) for p in params]
+    body = regrouped(chain, params)
+    mass: list[Scalar] = [b.mass for b in body]
+    first: list[Vec] = [b.first for b in body]
+    rot: list[list[list[Scalar]]] = [[list(row) for row in b.rot] for b in body]
     for i in reversed(range(1, n)):
         # move the subtree of i into i − 1's frame and add it
         t = kin.offset(i)
@@ -425,8 +524,11 @@ def coriolis_matrix(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca
             omega, up = w, add(u, scale(qd[i], jt.axis))
         subspace.append(s)
         vel.append((omega, up))
-    inertia = [_link_inertia(p) for p in params]
-    halves = [_link_inertia(_halved(p)) for p in params]
+    inertia = regrouped(chain, params)
+    halves = [
+        _Inertia(_mul(0.5, b.mass), scale(0.5, b.first), [[_mul(0.5, x) for x in row] for row in b.rot])
+        for b in inertia
+    ]
     rate = [_rate(y, vel[i]) for i, y in enumerate(halves)]  # ½ İ
     momentum = [y.apply(vel[i]) for i, y in enumerate(halves)]  # ½ p
     for i in reversed(range(1, n)):
@@ -451,16 +553,6 @@ def coriolis_matrix(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca
             c[i, j] = fdot(subspace[i], f)
             c[j, i] = _sum(fdot(subspace[i], g), fdot(d[i], h))
     return c
-
-
-def _halved(p: LinkParams) -> LinkParams:
-    """The link with half its mass and inertia (the same centre of mass)."""
-    xx, yy, zz, xy, xz, yz = (_mul(0.5, x) for x in p.inertia)
-    return LinkParams(_mul(0.5, p.mass), p.com, (xx, yy, zz, xy, xz, yz))
-
-
-def _link_inertia(p: LinkParams) -> _Inertia:
-    return _Inertia(p.mass, scale(p.mass, p.com), _inertia_matrix(p))
 
 
 def _add_force(a: Force, b: Force) -> Force:
@@ -522,10 +614,9 @@ def _cols_times(cols: list[Vec], v: Vec) -> Vec:
     return add(add(scale(v[0], cols[0]), scale(v[1], cols[1])), scale(v[2], cols[2]))
 
 
-def _spatial_inertia(p: LinkParams) -> ca.SX:
+def _spatial_inertia(b: _Inertia) -> ca.SX:
     """The 6 × 6 spatial inertia about the joint frame's origin, motion order (ω, v)."""
-    io = _inertia_matrix(p)
-    h = scale(p.mass, p.com)
+    io, h = b.rot, b.first
     hx = ca.SX(3, 3)
     hx[0, 1], hx[0, 2], hx[1, 0], hx[1, 2], hx[2, 0], hx[2, 1] = -h[2], h[1], h[2], -h[0], -h[1], h[0]
     out = ca.SX(6, 6)
@@ -534,7 +625,7 @@ def _spatial_inertia(p: LinkParams) -> ca.SX:
             out[r, c] = io[r][c]
     out[0:3, 3:6] = hx
     out[3:6, 0:3] = -hx
-    out[3:6, 3:6] = p.mass * ca.SX.eye(3)
+    out[3:6, 3:6] = b.mass * ca.SX.eye(3)
     return out
 
 
@@ -544,6 +635,7 @@ def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca
     `forward_dynamics_alternatives`); the cheaper graph is shipped."""
     n = len(chain.joints)
     kin = kinematics(chain, q)
+    body = regrouped(chain, params)
 
     def rot(i: int) -> ca.SX:
         """E: joint i's frame to its parent's, as a 3 × 3 SX (columns are the images of the axes)."""
@@ -584,7 +676,7 @@ def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca
         v = vj if i == 0 else ca.mtimes(xs[i], vel[i - 1]) + vj
         vel.append(v)
         cor.append(cross_motion(v, vj) if i > 0 else ca.SX.zeros(6))
-        inertia = _spatial_inertia(params[i])
+        inertia = _spatial_inertia(body[i])
         ia.append(inertia)
         pa.append(cross_force(v, ca.mtimes(inertia, v)))
     zero6 = ca.SX.zeros(6)
