@@ -222,18 +222,19 @@ def _inertia_matrix(p: LinkParams) -> list[list[Scalar]]:
     ]
 
 
-def regrouped(chain: Chain, params: Sequence[LinkParams]) -> list[_Inertia]:
+def regrouped(chain: Chain, params: Sequence[LinkParams], pseudo: bool = False) -> list[_Inertia]:
     """Each link's spatial inertia about its joint frame's origin, with the part that does not
     move with its joint handed to the parent link (the grouping of Khalil and Kleinfinger).
 
     About an axis-aligned revolute joint k, the part (m, h_k e_k, a (1 − e_k e_kᵀ)) of the link's
-    inertia (m, h, A), a = A_ss for the next axis s, is unchanged by the joint's rotation and has
-    no moment of inertia about the axis: attached to the parent instead, at the joint's constant
-    placement, it moves exactly as before and exerts no torque on the joint, so every joint torque,
-    M, C and G, and the energies are the same. What stays is (0, h − h_k e_k, A − a (1 − e_k e_kᵀ)):
-    no mass, no first moment along the axis and a zero A_ss, which the recursions then skip. The
-    first joint's part moves onto the fixed base and drops out. Prismatic and unaligned joints keep
-    their links whole."""
+    inertia (m, h, A), for any a, is unchanged by the joint's rotation and has no moment of
+    inertia about the axis: attached to the parent instead, at the joint's constant placement, it
+    moves exactly as before and exerts no torque on the joint, so every joint torque, M, C and G,
+    and the energies are the same. What stays is (0, h − h_k e_k, A − a (1 − e_k e_kᵀ)): no mass
+    and no first moment along the axis, which the recursions then skip. a = A_ss for the next axis
+    s leaves A_ss = 0; with `pseudo`, for the links where `_moment` is then cheaper, a = J_kk =
+    ½ (A_ss + A_tt − A_kk) leaves the pseudo-inertia's J_kk = 0 instead. The first joint's part
+    moves onto the fixed base and drops out. Prismatic and unaligned joints keep their links whole."""
     body = [_Inertia(p.mass, scale(p.mass, p.com), _inertia_matrix(p)) for p in params]
     for i in reversed(range(len(chain.joints))):
         jt = chain.joints[i]
@@ -242,21 +243,49 @@ def regrouped(chain: Chain, params: Sequence[LinkParams]) -> list[_Inertia]:
             continue
         b = body[i]
         s_, t_ = (k + 1) % 3, (k + 2) % 3
-        a = b.rot[s_][s_]
-        moved_first: list[Scalar] = [0.0, 0.0, 0.0]
-        moved_first[k] = b.first[k]
-        moved_rot: list[list[Scalar]] = [[0.0] * 3 for _ in range(3)]
-        moved_rot[s_][s_] = moved_rot[t_][t_] = a
-        kept_first = list(b.first)
-        kept_first[k] = 0.0
-        kept_rot = [list(row) for row in b.rot]
-        kept_rot[s_][s_] = 0.0
-        kept_rot[t_][t_] = _sum(b.rot[t_][t_], -a)
-        body[i] = _Inertia(0.0, (kept_first[0], kept_first[1], kept_first[2]), kept_rot)
+        options = []
+        for use_j in (False, True) if pseudo else (False,):
+            a = _mul(0.5, _sum(b.rot[s_][s_], b.rot[t_][t_], -b.rot[k][k])) if use_j else b.rot[s_][s_]
+            kept_first = list(b.first)
+            kept_first[k] = 0.0
+            kept_rot = [list(row) for row in b.rot]
+            kept_rot[s_][s_] = _sum(b.rot[s_][s_], -a) if use_j else 0.0
+            kept_rot[t_][t_] = _sum(b.rot[t_][t_], -a)
+            kept = _Inertia(0.0, (kept_first[0], kept_first[1], kept_first[2]), kept_rot, k if use_j else None)
+            options.append((a, kept))
+        a, body[i] = min(options, key=lambda o: _link_force_cost(o[1])) if pseudo else options[0]
         if i > 0:
+            moved_first: list[Scalar] = [0.0, 0.0, 0.0]
+            moved_first[k] = b.first[k]
+            moved_rot: list[list[Scalar]] = [[0.0] * 3 for _ in range(3)]
+            moved_rot[s_][s_] = moved_rot[t_][t_] = a
             moved = _Inertia(b.mass, (moved_first[0], moved_first[1], moved_first[2]), moved_rot)
             body[i - 1] = _add_inertia(body[i - 1], _placed(jt.rotation, jt.translation, moved))
     return body
+
+
+def _link_force(b: _Inertia, omega: Vec, alpha: Vec, acc: Vec) -> tuple[Vec, Vec, list[list[Scalar]]]:
+    """The force and moment (about its origin) that move a link at ω, α with its origin
+    accelerating at `acc`: f = m a + U h, n = A α + ω × (A ω) + h × a; and U (see `_spin`)."""
+    u = _spin(omega, alpha)
+    f = add(scale(b.mass, acc), _matvec(u, b.first))
+    io = b.rot
+    if b.j_zero is not None:
+        moment = _moment(u, io, b.j_zero)
+    elif _products_pay(io):
+        moment = add(_matvec(io, alpha), _gyroscopic(io, omega))
+    else:
+        moment = add(_matvec(io, alpha), cross(omega, _matvec(io, omega)))
+    return f, add(moment, cross(b.first, acc)), u
+
+
+def _link_force_cost(b: _Inertia) -> int:
+    """The operations of `_link_force` for general ω, α, a, U's included."""
+    x = ca.SX.sym("x", 9)
+    f, nn, _ = _link_force(b, (x[0], x[1], x[2]), (x[3], x[4], x[5]), (x[6], x[7], x[8]))
+    fn = ca.Function("link", [x], [ca.vertcat(*[ca.SX(v) for v in (*f, *nn)])], {"allow_free": True})
+    skip = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST, ca.OP_ASSIGN)
+    return sum(1 for k in range(fn.n_instructions()) if fn.instruction_id(k) not in skip)
 
 
 def _placed(e: Sequence[Sequence[Scalar]], t: Vec, y: _Inertia) -> _Inertia:
@@ -275,7 +304,7 @@ def rnea(
     """τ = M(q) q̈ + C(q, q̇) q̇ + G(q) by recursive Newton–Euler; qd or qdd None means zero."""
     n = len(chain.joints)
     kin = kinematics(chain, q)
-    body = regrouped(chain, params)
+    body = regrouped(chain, params, pseudo=True)
     zero: Vec = (0.0, 0.0, 0.0)
     omega, alpha = zero, zero
     acc: Vec = scale(-1.0, gravity)  # the base accelerates upwards instead of gravity pulling down
@@ -298,12 +327,7 @@ def rnea(
                 add(ac, scale(qddi, jt.axis)),
                 add(add(cross(al, d), cross(w, cross(w, d))), scale(2.0, cross(w, dd))),
             )
-        b = body[i]
-        h, io = b.first, b.rot
-        u = _spin(omega_i, alpha_i)
-        f = add(scale(b.mass, acc_i), _matvec(u, h))
-        gyro = _gyroscopic(io, omega_i) if _products_pay(io) else cross(omega_i, _matvec(io, omega_i))
-        nn = add(add(_matvec(io, alpha_i), gyro), cross(h, acc_i))
+        f, nn, u = _link_force(body[i], omega_i, alpha_i, acc_i)
         forces.append((f, nn))
         omega, alpha, acc = omega_i, alpha_i, acc_i
     tau: list[Scalar] = [0.0] * n
@@ -334,6 +358,25 @@ def _spin(omega: Vec, alpha: Vec) -> list[list[Scalar]]:
         out[r][s_] = _sum(p[min(r, s_)][max(r, s_)], -alpha[t])
         out[s_][r] = _sum(p[min(r, s_)][max(r, s_)], alpha[t])
     return out
+
+
+def _moment(u: Sequence[Sequence[Scalar]], a: Sequence[Sequence[Scalar]], j_zero: int) -> Vec:
+    """A α + ω × (A ω) = ∫ r × (U r) dm, the moment about the origin that turning at U takes:
+    with the pseudo-inertia J = ∫ r rᵀ dm = ½ tr(A) 1 − A, entry r is (U J)_ts − (U J)_st for
+    (r, s, t) cyclic, which reuses U and skips J's zeros; J_kk of axis `j_zero` is zero by
+    construction (`regrouped`) and is set so exactly."""
+    tr = _mul(0.5, _sum(a[0][0], a[1][1], a[2][2]))
+    j = [[_sum(tr, -a[r][c]) if r == c else -a[r][c] for c in range(3)] for r in range(3)]
+    j[j_zero][j_zero] = 0.0
+
+    def uj(r: int, c: int) -> Scalar:
+        return _sum(*(_mul(u[r][k], j[k][c]) for k in range(3)))
+
+    out: list[Scalar] = [0.0, 0.0, 0.0]
+    for r in range(3):
+        s_, t = (r + 1) % 3, (r + 2) % 3
+        out[r] = _sum(uj(t, s_), -uj(s_, t))
+    return (out[0], out[1], out[2])
 
 
 def _products_pay(a: Sequence[Sequence[Scalar]]) -> bool:
@@ -423,6 +466,9 @@ class _Inertia:
     mass: Scalar
     first: Vec
     rot: list[list[Scalar]]
+    # the axis k whose pseudo-inertia entry J_kk = ½ tr(A) − A_kk is zero by construction
+    # (`regrouped` with `pseudo`), so that `_moment` skips it exactly
+    j_zero: int | None = None
 
     def apply(self, w: Motion) -> Force:
         """I w: (I_o ω + h × υ, m υ − h × ω)."""
