@@ -271,7 +271,7 @@ def _link_force(b: _Inertia, omega: Vec, alpha: Vec, acc: Vec) -> tuple[Vec, Vec
     f = add(scale(b.mass, acc), _matvec(u, b.first))
     io = b.rot
     if b.j_zero is not None:
-        moment = _moment(u, io, b.j_zero)
+        moment = _moment(u, omega, io, b.j_zero)
     elif _products_pay(io):
         moment = add(_matvec(io, alpha), _gyroscopic(io, omega))
     else:
@@ -360,7 +360,7 @@ def _spin(omega: Vec, alpha: Vec) -> list[list[Scalar]]:
     return out
 
 
-def _moment(u: Sequence[Sequence[Scalar]], a: Sequence[Sequence[Scalar]], j_zero: int) -> Vec:
+def _moment(u: Sequence[Sequence[Scalar]], omega: Vec, a: Sequence[Sequence[Scalar]], j_zero: int) -> Vec:
     """A α + ω × (A ω) = ∫ r × (U r) dm, the moment about the origin that turning at U takes:
     with the pseudo-inertia J = ∫ r rᵀ dm = ½ tr(A) 1 − A, entry r is (U J)_ts − (U J)_st for
     (r, s, t) cyclic, which reuses U and skips J's zeros; J_kk of axis `j_zero` is zero by
@@ -368,9 +368,12 @@ def _moment(u: Sequence[Sequence[Scalar]], a: Sequence[Sequence[Scalar]], j_zero
     tr = _mul(0.5, _sum(a[0][0], a[1][1], a[2][2]))
     j = [[_sum(tr, -a[r][c]) if r == c else -a[r][c] for c in range(3)] for r in range(3)]
     j[j_zero][j_zero] = 0.0
+    diag = [_mul(omega[r], omega[r]) for r in range(3)]
 
     def uj(r: int, c: int) -> Scalar:
-        return _sum(*(_mul(u[r][k], j[k][c]) for k in range(3)))
+        # U's diagonal −(ω_s² + ω_t²) may be shifted by |ω|² to ω_r² (the product U has), since a
+        # multiple of 1 adds only a symmetric c J, which (U J)_ts − (U J)_st cancels
+        return _sum(*(_mul(diag[r] if k == r else u[r][k], j[k][c]) for k in range(3)))
 
     out: list[Scalar] = [0.0, 0.0, 0.0]
     for r in range(3):
@@ -608,16 +611,19 @@ def _add_force(a: Force, b: Force) -> Force:
 def _parallel(t: Vec, h: Vec, m: Scalar) -> list[list[Scalar]]:
     """−[t]×[h]× − [h]×[t]× − m [t]×[t]×: the change of a body's inertia when the reference point
     moves by −t (body with first moment h about its old point)."""
-    # −[a]×[b]× = (a·b) I − b aᵀ; so the sum is 2 (t·h) I − h tᵀ − t hᵀ + m ((t·t) I − t tᵀ)
-    th = dot(t, h)
-    tt = dot(t, t)
+    # −[a]×[b]× = (a·b) I − b aᵀ; so the sum is 2 (t·h) I − h tᵀ − t hᵀ + m ((t·t) I − t tᵀ),
+    # whose diagonal entry r is 2 Σ t_k h_k + m Σ t_k² over the other two axes k (formed so, a
+    # translation along one axis leaves that axis's entry an exact 0 instead of a sum that cancels)
+    th = [_mul(t[k], h[k]) for k in range(3)]
+    mtt = [_mul(m, _mul(t[k], t[k])) for k in range(3)]
     out: list[list[Scalar]] = [[0.0] * 3 for _ in range(3)]
     for r in range(3):
         for c in range(3):
-            v = _sum(-_mul(h[r], t[c]), -_mul(t[r], h[c]), -_mul(m, _mul(t[r], t[c])))
             if r == c:
-                v = _sum(v, _mul(2.0, th), _mul(m, tt))
-            out[r][c] = v
+                s_, u = (r + 1) % 3, (r + 2) % 3
+                out[r][c] = _sum(_mul(2.0, _sum(th[s_], th[u])), mtt[s_], mtt[u])
+            else:
+                out[r][c] = _sum(-_mul(h[r], t[c]), -_mul(t[r], h[c]), -_mul(m, _mul(t[r], t[c])))
     return out
 
 
