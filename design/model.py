@@ -198,18 +198,19 @@ def ldlt_solve(m: ca.SX, b: ca.SX) -> ca.SX:
     n = m.shape[0]
     zero = ca.SX(0.0)
     low = [[zero] * n for _ in range(n)]
+    # L_ij D_j, kept from before the division: L_ik L_jk D_k = (L_ik D_k) L_jk is one product
+    scaled = [[zero] * n for _ in range(n)]
     dinv = [zero] * n
-    d = [zero] * n
     for j in range(n):
         dj = m[j, j]
         for k in range(j):
-            dj = dj - low[j][k] * low[j][k] * d[k]
-        d[j] = dj
+            dj = dj - scaled[j][k] * low[j][k]
         dinv[j] = 1.0 / dj
         for i in range(j + 1, n):
             lij = m[i, j]
             for k in range(j):
-                lij = lij - low[i][k] * low[j][k] * d[k]
+                lij = lij - scaled[i][k] * low[j][k]
+            scaled[i][j] = lij
             low[i][j] = lij * dinv[j]
     y = [zero] * n
     for i in range(n):  # L y = b

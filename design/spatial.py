@@ -26,6 +26,7 @@ per link its mass m, centre of mass c (3, in the joint frame) and inertia about 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -145,11 +146,13 @@ class Kinematics:
     chain: Chain
     q: ca.SX
     motions: list[_JointMotion | None]  # None for prismatic joints
+    # the constant rotation applied after each joint's motion: its placement's, or the identity
+    # where the placement turns about the joint's own axis and is folded into its angle
+    placements: list[tuple[Vec, Vec, Vec]]
 
     def to_child(self, i: int, v: Vec) -> Vec:
         """A parent-frame vector in joint i's frame (rotation only)."""
-        jt = self.chain.joints[i]
-        w = _matvec(jt.rotation, v, transpose=True)
+        w = _matvec(self.placements[i], v, transpose=True)
         m = self.motions[i]
         return m.apply(w, inverse=True) if m is not None else w
 
@@ -157,7 +160,7 @@ class Kinematics:
         """A joint-i-frame vector in the parent's frame (rotation only)."""
         m = self.motions[i]
         w = m.apply(v) if m is not None else v
-        return _matvec(self.chain.joints[i].rotation, w)
+        return _matvec(self.placements[i], w)
 
     def sym_to_parent(self, i: int, a: Sequence[Sequence[Scalar]]) -> list[list[Scalar]]:
         """R a Rᵀ for a symmetric 3 × 3 a of joint i's frame (R = placement rotation · joint rotation).
@@ -186,7 +189,7 @@ class Kinematics:
         elif m is not None:
             cols = [m.apply((b[0][c], b[1][c], b[2][c])) for c in range(3)]
             b = [list(m.apply((cols[0][r], cols[1][r], cols[2][r]))) for r in range(3)]
-        e = self.chain.joints[i].rotation
+        e = self.placements[i]
         cols2 = [_matvec(e, (b[0][c], b[1][c], b[2][c])) for c in range(3)]  # E b
         rows = [_matvec(e, (cols2[0][r], cols2[1][r], cols2[2][r])) for r in range(3)]  # (E b) Eᵀ, row r
         return [[rows[min(r, c)][max(r, c)] for c in range(3)] for r in range(3)]
@@ -201,9 +204,36 @@ class Kinematics:
 
 def kinematics(chain: Chain, q: ca.SX) -> Kinematics:
     motions: list[_JointMotion | None] = []
+    placements: list[tuple[Vec, Vec, Vec]] = []
     for i, jt in enumerate(chain.joints):
-        motions.append(_JointMotion(jt.axis, ca.sin(q[i]), ca.cos(q[i])) if jt.kind == "revolute" else None)
-    return Kinematics(chain, q, motions)
+        e: tuple[Vec, Vec, Vec] = (jt.rotation[0], jt.rotation[1], jt.rotation[2])
+        if jt.kind != "revolute":
+            motions.append(None)
+            placements.append(e)
+            continue
+        offset = _placement_angle(jt.axis, jt.rotation)
+        angle = q[i] if offset is None else q[i] + offset
+        motions.append(_JointMotion(jt.axis, ca.sin(angle), ca.cos(angle)))
+        placements.append(e if offset is None else ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)))
+    return Kinematics(chain, q, motions, placements)
+
+
+def _placement_angle(axis: Vec, e: Sequence[Sequence[float]]) -> float | None:
+    """θ₀ when the placement rotation e turns about the joint's own axis a = ±e_k by a nonzero
+    angle, None otherwise. Then e R_a(q) = R_a(q + θ₀) (rotations about one axis commute), and the
+    joint's sine and cosine of q + θ₀ replace applying e to every vector that crosses the joint:
+    the UR5's shoulder and wrist placements, (0, π/2 − 4.9e-12, 0) about their y axes, each cost
+    four products per vector otherwise."""
+    k = next((k for k in range(3) if abs(float(axis[k])) == 1.0), None)
+    if k is None:
+        return None
+    i, j = (k + 1) % 3, (k + 2) % 3
+    if e[k][k] != 1.0 or any(e[k][x] != 0.0 or e[x][k] != 0.0 for x in (i, j)):
+        return None
+    c, s = float(e[i][i]), float(e[j][i])
+    if e[j][j] != c or e[i][j] != -s or abs(c * c + s * s - 1.0) > 4e-16 or (c == 1.0 and s == 0.0):
+        return None
+    return math.atan2(s, c) * (1.0 if float(axis[k]) > 0 else -1.0)
 
 
 def _inertia_matrix(p: LinkParams) -> list[list[Scalar]]:
