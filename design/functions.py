@@ -154,8 +154,9 @@ class _Model:
 def _spatial_model(
     cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX
 ) -> _Model:
-    chain = cfg.chain
-    assert chain is not None
+    assert cfg.chain is not None
+    # numeric links only: the `_param` twins keep the URDF's joint frames for their arguments
+    chain, params = spatial.turn_tip(cfg.chain, params)
     g = cfg.gravity_vector
     h = spatial.rnea(chain, params, q, qd, None, (0.0, 0.0, 0.0))
     m = spatial.crba(chain, params, q)
