@@ -17,7 +17,10 @@ product; after `ca.cse` the graphs are a few hundred operations for a 6-joint ar
 
 The dynamics algorithms (not the energies) first hand to each parent link the part of a link's
 inertia that its joint's rotation leaves unchanged (`regrouped`): the same dynamics from links
-with no mass and fewer nonzero inertia entries, which the recursions' products then skip.
+with no mass and fewer nonzero inertia entries, which the recursions' products then skip. A
+placement that is a signed permutation times a turn about the joint's own axis is folded into
+the joint angle (`kinematics`), and for numeric links the last joint's frame is turned about its
+axis so that the last link's first moment has one in-plane component (`turn_tip`).
 
 Link parameters may be numbers (folded into the graph) or SX symbols (the `*_param` functions):
 per link its mass m, centre of mass c (3, in the joint frame) and inertia about the centre of mass
