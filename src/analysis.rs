@@ -45,17 +45,35 @@ pub struct SteadyState<const N: usize> {
     pub poles: Vec<Complex<f64>>,
 }
 
+/// Poles whose real parts agree to this fraction of the extreme one are one mode for [`SteadyState::slowest`] and
+/// [`SteadyState::fastest`]: the central-difference Jacobian splits a double pole (computed
+/// torque's critically damped pair) by about sqrt(1e-10) of its modulus, so which of such a
+/// cluster has the extreme real part is round-off.
+const SAME_MODE: f64 = 1e-4;
+
 impl<const N: usize> SteadyState<N> {
-    /// The pole with the largest real part (the slowest mode when the loop is stable).
+    /// The pole with the largest real part (the slowest mode when the loop is stable); of poles
+    /// within [`SAME_MODE`] of it, the one with the largest imaginary part.
     #[must_use]
     pub fn slowest(&self) -> Complex<f64> {
-        self.poles[0]
+        self.extreme(self.poles[0].re)
     }
 
-    /// The pole with the smallest real part (the fastest mode).
+    /// The pole with the smallest real part (the fastest mode); of poles within [`SAME_MODE`] of
+    /// it, the one with the largest imaginary part.
     #[must_use]
     pub fn fastest(&self) -> Complex<f64> {
-        self.poles[self.poles.len() - 1]
+        self.extreme(self.poles[self.poles.len() - 1].re)
+    }
+
+    fn extreme(&self, re: f64) -> Complex<f64> {
+        let tol = SAME_MODE * re.abs();
+        self.poles
+            .iter()
+            .filter(|p| (p.re - re).abs() <= tol)
+            .copied()
+            .max_by(|a, b| a.im.total_cmp(&b.im))
+            .expect("the extreme pole itself is within the tolerance")
     }
 }
 

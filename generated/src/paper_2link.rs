@@ -115,7 +115,7 @@ pub const MAX_CONTROL_PERIOD_AT: [f64; 2] = [
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
 pub const RK4_STEP_MAX: f64 = 0.2479730143245929_f64;
 
-/// Mass matrix M(q) = ∂²T/∂q̇². From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 9, recursive 10).
+/// Mass matrix M(q) = ∂²T/∂q̇². From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 9, recursive 9).
 ///
 /// # Arguments
 ///
@@ -150,7 +150,7 @@ pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 16, recursive 17).
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 16, recursive 9).
 ///
 /// # Arguments
 ///
@@ -161,40 +161,37 @@ pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
 ///
 /// * `c`: C(q, q̇) (2x2 matrix, row-major, unit kg m^2/s)
 ///
-/// Total ops: 16 (cos 2, mul 10, sin 2, sub 2)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// Total ops: 9 (mul 5, neg 1, sin 1, sub 1, twice 1)
 #[inline]
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
-    let mut _w = [0.0_f64; 8];
+    let mut _w = [0.0_f64; 5];
     let mut c = [[0.0_f64; 2]; 2];
     _w[0] = 0.0_f64;
     c[0][0] = _w[0];
-    _w[1] = 160.0_f64;
+    _w[1] = 20.0_f64;
     _w[2] = q[1];
-    (_w[2], _w[3]) = math::sincos(_w[2]);
-    _w[4] = q[0];
-    (_w[4], _w[5]) = math::sincos(_w[4]);
-    _w[6] = _w[2] * _w[5];
-    _w[6] = _w[1] * _w[6];
-    _w[7] = _w[3] * _w[4];
-    _w[6] = math::mul_add(-_w[1], _w[7], _w[6]);
-    _w[7] = qd[0];
-    _w[6] = _w[6] * _w[7];
-    c[1][0] = _w[6];
-    _w[3] = _w[4] * _w[3];
-    _w[3] = _w[1] * _w[3];
-    _w[2] = _w[5] * _w[2];
-    _w[1] = math::mul_add(-_w[1], _w[2], _w[3]);
-    _w[2] = qd[1];
-    _w[1] = _w[1] * _w[2];
+    _w[3] = q[0];
+    _w[2] = _w[2] - _w[3];
+    _w[2] = math::sin(_w[2]);
+    _w[3] = 8.0_f64;
+    _w[4] = qd[0];
+    _w[3] = _w[3] * _w[4];
+    _w[3] = _w[2] * _w[3];
+    _w[1] = _w[1] * _w[3];
+    c[1][0] = _w[1];
+    _w[1] = 80.0_f64;
+    _w[3] = qd[1];
+    _w[1] = _w[1] * _w[3];
+    _w[1] = _w[2] * _w[1];
+    _w[1] = _w[1] + _w[1];
+    _w[1] = -_w[1];
     c[0][1] = _w[1];
     c[1][1] = _w[0];
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 33, recursive 17).
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 33, recursive 12).
 ///
 /// # Arguments
 ///
@@ -205,41 +202,36 @@ pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
 ///
 /// * `cqd`: C(q, q̇) q̇ (2-vector, unit N m)
 ///
-/// Total ops: 17 (add 1, cos 1, mul 12, sin 1, sub 2)
-/// Each sin/cos pair of one angle is one `math::sincos` (1 here).
-/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// Total ops: 12 (mul 6, sin 1, sq 2, sub 3)
+/// 1 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
-    let mut _w = [0.0_f64; 8];
+    let mut _w = [0.0_f64; 5];
     let mut cqd = [0.0_f64; 2];
-    _w[0] = 4.0_f64;
+    _w[0] = 40.0_f64;
     _w[1] = q[1];
     _w[2] = q[0];
     _w[1] = _w[1] - _w[2];
-    (_w[1], _w[2]) = math::sincos(_w[1]);
-    _w[3] = 10.0_f64;
-    _w[4] = qd[0];
-    _w[5] = _w[0] * _w[4];
-    _w[4] = _w[4] * _w[5];
-    _w[5] = _w[1] * _w[4];
-    _w[6] = _w[3] * _w[5];
-    _w[6] = _w[2] * _w[6];
-    _w[2] = _w[2] * _w[4];
-    _w[2] = _w[3] * _w[2];
-    _w[3] = qd[1];
-    _w[4] = 40.0_f64;
-    _w[7] = _w[4] * _w[3];
-    _w[2] = math::mul_add(_w[3], _w[7], _w[2]);
-    _w[1] = math::mul_add(-_w[1], _w[2], _w[6]);
-    _w[0] = _w[0] * _w[1];
+    _w[1] = math::sin(_w[1]);
+    _w[2] = 4.0_f64;
+    _w[3] = qd[0];
+    _w[3] = _w[3] * _w[3];
+    _w[3] = _w[2] * _w[3];
+    _w[3] = _w[1] * _w[3];
+    _w[3] = _w[0] * _w[3];
+    _w[4] = qd[1];
+    _w[4] = _w[4] * _w[4];
+    _w[0] = _w[0] * _w[4];
+    _w[0] = _w[1] * _w[0];
+    _w[0] = math::mul_add(-_w[2], _w[0], _w[3]);
+    _w[0] = _w[0] - _w[3];
     cqd[0] = _w[0];
-    _w[0] = _w[4] * _w[5];
-    cqd[1] = _w[0];
+    cqd[1] = _w[3];
     cqd
 }
 
-/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 6, recursive 25).
+/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 6, recursive 14).
 ///
 /// # Arguments
 ///
@@ -270,7 +262,7 @@ pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 50, recursive 38).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 50, recursive 31).
 ///
 /// # Arguments
 ///
@@ -282,58 +274,54 @@ pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 38 (add 6, cos 2, mul 21, sin 2, sub 7)
+/// Total ops: 31 (add 3, cos 2, mul 15, sin 2, sq 2, sub 7)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 10 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 7 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
-    let mut _w = [0.0_f64; 12];
+    let mut _w = [0.0_f64; 11];
     let mut tau = [0.0_f64; 2];
-    _w[0] = 160.0_f64;
+    _w[0] = 320.0_f64;
     _w[1] = qdd[0];
-    _w[2] = _w[0] * _w[1];
-    _w[3] = 392.40000000000003_f64;
-    _w[4] = q[0];
-    (_w[5], _w[6]) = math::sincos(_w[4]);
-    _w[2] = math::mul_add(-_w[3], _w[5], _w[2]);
-    _w[3] = qdd[1];
-    _w[0] = _w[0] * _w[3];
+    _w[0] = _w[0] * _w[1];
+    _w[2] = 784.8000000000001_f64;
+    _w[3] = q[0];
+    (_w[4], _w[5]) = math::sincos(_w[3]);
+    _w[0] = math::mul_add(-_w[2], _w[4], _w[0]);
+    _w[2] = 160.0_f64;
+    _w[6] = qdd[1];
+    _w[2] = _w[2] * _w[6];
     _w[7] = 40.0_f64;
     _w[8] = q[1];
-    _w[4] = _w[8] - _w[4];
-    (_w[4], _w[8]) = math::sincos(_w[4]);
+    _w[3] = _w[8] - _w[3];
+    (_w[3], _w[8]) = math::sincos(_w[3]);
     _w[9] = 4.0_f64;
     _w[1] = _w[9] * _w[1];
     _w[10] = 9.81_f64;
-    _w[1] = math::mul_add(-_w[10], _w[5], _w[1]);
-    _w[5] = _w[8] * _w[1];
-    _w[6] = _w[10] * _w[6];
-    _w[10] = qd[0];
-    _w[11] = _w[9] * _w[10];
-    _w[6] = math::mul_add(-_w[10], _w[11], _w[6]);
-    _w[5] = math::mul_add(-_w[4], _w[6], _w[5]);
-    _w[0] = math::mul_add(_w[7], _w[5], _w[0]);
-    _w[10] = 10.0_f64;
-    _w[6] = _w[8] * _w[6];
-    _w[1] = math::mul_add(_w[4], _w[1], _w[6]);
-    _w[1] = _w[10] * _w[1];
-    _w[6] = qd[1];
-    _w[11] = _w[7] * _w[6];
-    _w[1] = math::mul_add(-_w[6], _w[11], _w[1]);
-    _w[1] = _w[4] * _w[1];
+    _w[1] = math::mul_add(-_w[10], _w[4], _w[1]);
+    _w[1] = _w[8] * _w[1];
     _w[4] = _w[10] * _w[5];
-    _w[3] = math::mul_add(_w[7], _w[3], _w[4]);
-    _w[1] = math::mul_add(_w[8], _w[3], _w[1]);
-    _w[1] = math::mul_add(_w[9], _w[1], _w[0]);
-    _w[1] = _w[2] + _w[1];
-    _w[1] = _w[1] - _w[0];
-    tau[0] = _w[1];
-    tau[1] = _w[0];
+    _w[5] = qd[0];
+    _w[5] = _w[5] * _w[5];
+    _w[4] = math::mul_add(-_w[9], _w[5], _w[4]);
+    _w[1] = math::mul_add(-_w[3], _w[4], _w[1]);
+    _w[1] = math::mul_add(_w[7], _w[1], _w[2]);
+    _w[2] = _w[7] * _w[6];
+    _w[2] = _w[8] * _w[2];
+    _w[4] = qd[1];
+    _w[4] = _w[4] * _w[4];
+    _w[4] = _w[7] * _w[4];
+    _w[2] = math::mul_add(-_w[3], _w[4], _w[2]);
+    _w[2] = math::mul_add(_w[9], _w[2], _w[1]);
+    _w[0] = _w[0] + _w[2];
+    _w[0] = _w[0] - _w[1];
+    tau[0] = _w[0];
+    tau[1] = _w[1];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 54, recursive 50).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 53, recursive 40).
 ///
 /// # Arguments
 ///
@@ -345,64 +333,57 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
 ///
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
-/// Total ops: 50 (add 7, cos 2, div 3, mul 22, sin 2, sq 1, sub 13)
+/// Total ops: 40 (add 7, cos 2, div 3, mul 15, sin 2, sq 2, sub 9)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 12 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 9 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2] {
-    let mut _w = [0.0_f64; 12];
+    let mut _w = [0.0_f64; 9];
     let mut qdd = [0.0_f64; 2];
     _w[0] = tau[0];
-    _w[1] = 4.0_f64;
+    _w[1] = 40.0_f64;
     _w[2] = q[1];
     _w[3] = q[0];
     _w[2] = _w[2] - _w[3];
     (_w[2], _w[4]) = math::sincos(_w[2]);
-    _w[5] = 10.0_f64;
-    _w[6] = 9.81_f64;
-    (_w[3], _w[7]) = math::sincos(_w[3]);
-    _w[7] = _w[6] * _w[7];
+    _w[5] = 9.81_f64;
+    (_w[3], _w[6]) = math::sincos(_w[3]);
+    _w[6] = _w[5] * _w[6];
+    _w[7] = 4.0_f64;
     _w[8] = qd[0];
-    _w[9] = _w[1] * _w[8];
-    _w[7] = math::mul_add(-_w[8], _w[9], _w[7]);
-    _w[8] = _w[4] * _w[7];
-    _w[6] = _w[6] * _w[3];
-    _w[8] = math::mul_add(-_w[2], _w[6], _w[8]);
-    _w[8] = _w[5] * _w[8];
-    _w[9] = qd[1];
-    _w[10] = 40.0_f64;
-    _w[11] = _w[10] * _w[9];
-    _w[8] = math::mul_add(-_w[9], _w[11], _w[8]);
-    _w[8] = _w[2] * _w[8];
-    _w[2] = _w[2] * _w[7];
-    _w[2] = math::mul_add(_w[4], _w[6], _w[2]);
-    _w[5] = _w[5] * _w[2];
-    _w[5] = math::mul_add(-_w[4], _w[5], _w[8]);
-    _w[2] = _w[10] * _w[2];
-    _w[1] = math::mul_add(_w[1], _w[5], -_w[2]);
-    _w[5] = 392.40000000000003_f64;
-    _w[1] = math::mul_add(-_w[5], _w[3], _w[1]);
-    _w[1] = _w[1] + _w[2];
+    _w[8] = _w[8] * _w[8];
+    _w[6] = math::mul_add(-_w[7], _w[8], _w[6]);
+    _w[6] = _w[2] * _w[6];
+    _w[5] = _w[5] * _w[3];
+    _w[5] = math::mul_add(_w[4], _w[5], _w[6]);
+    _w[5] = _w[1] * _w[5];
+    _w[6] = 784.8000000000001_f64;
+    _w[8] = qd[1];
+    _w[8] = _w[8] * _w[8];
+    _w[1] = _w[1] * _w[8];
+    _w[1] = _w[2] * _w[1];
+    _w[1] = math::mul_add(_w[7], _w[1], _w[5]);
+    _w[1] = math::mul_add(_w[6], _w[3], _w[1]);
+    _w[1] = _w[5] - _w[1];
     _w[0] = _w[0] - _w[1];
-    _w[1] = 320.0_f64;
-    _w[3] = 160.0_f64;
-    _w[5] = math::mul_add(_w[1], _w[4], _w[3]);
-    _w[1] = _w[1] + _w[5];
-    _w[4] = math::mul_add(_w[3], _w[4], _w[3]);
-    _w[1] = _w[1] - _w[4];
-    _w[5] = -160.0_f64;
-    _w[4] = _w[4] + _w[5];
-    _w[1] = _w[1] - _w[4];
-    _w[5] = _w[0] / _w[1];
-    _w[4] = _w[4] / _w[1];
+    _w[1] = 480.0_f64;
+    _w[2] = 320.0_f64;
+    _w[1] = math::mul_add(_w[2], _w[4], _w[1]);
+    _w[2] = 160.0_f64;
+    _w[3] = math::mul_add(_w[2], _w[4], _w[2]);
+    _w[1] = _w[1] - _w[3];
+    _w[4] = -160.0_f64;
+    _w[3] = _w[3] + _w[4];
+    _w[1] = _w[1] - _w[3];
+    _w[4] = _w[0] / _w[1];
+    _w[1] = _w[3] / _w[1];
     _w[6] = tau[1];
-    _w[2] = _w[6] + _w[2];
-    _w[0] = math::mul_add(-_w[4], _w[0], _w[2]);
-    _w[2] = _w[4] * _w[4];
-    _w[1] = math::mul_add(-_w[2], _w[1], _w[3]);
-    _w[0] = _w[0] / _w[1];
-    _w[1] = math::mul_add(-_w[4], _w[0], _w[5]);
+    _w[5] = _w[6] + _w[5];
+    _w[0] = math::mul_add(-_w[1], _w[0], _w[5]);
+    _w[2] = math::mul_add(-_w[3], _w[1], _w[2]);
+    _w[0] = _w[0] / _w[2];
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[4]);
     qdd[0] = _w[1];
     qdd[1] = _w[0];
     qdd
@@ -477,7 +458,7 @@ pub fn potential_energy(q: &[f64; 2]) -> f64 {
     v[0]
 }
 
-/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 62, recursive 50).
+/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 62, recursive 43).
 ///
 /// # Arguments
 ///
@@ -491,9 +472,9 @@ pub fn potential_energy(q: &[f64; 2]) -> f64 {
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 50 (add 10, cos 2, mul 25, sin 2, sub 11)
+/// Total ops: 43 (add 7, cos 2, mul 19, sin 2, sq 2, sub 11)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 14 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn computed_torque(
@@ -505,7 +486,7 @@ pub fn computed_torque(
 ) -> [f64; 2] {
     let mut _w = [0.0_f64; 13];
     let mut tau = [0.0_f64; 2];
-    _w[0] = 160.0_f64;
+    _w[0] = 320.0_f64;
     _w[1] = qdd_ref[0];
     _w[2] = 20.0_f64;
     _w[3] = qd_ref[0];
@@ -517,52 +498,48 @@ pub fn computed_torque(
     _w[6] = q[0];
     _w[5] = _w[5] - _w[6];
     _w[1] = math::mul_add(_w[3], _w[5], _w[1]);
-    _w[5] = _w[0] * _w[1];
-    _w[7] = 392.40000000000003_f64;
-    (_w[8], _w[9]) = math::sincos(_w[6]);
-    _w[5] = math::mul_add(-_w[7], _w[8], _w[5]);
-    _w[7] = qdd_ref[1];
+    _w[0] = _w[0] * _w[1];
+    _w[5] = 784.8000000000001_f64;
+    (_w[7], _w[8]) = math::sincos(_w[6]);
+    _w[0] = math::mul_add(-_w[5], _w[7], _w[0]);
+    _w[5] = 160.0_f64;
+    _w[9] = qdd_ref[1];
     _w[10] = qd_ref[1];
     _w[11] = qd[1];
     _w[10] = _w[10] - _w[11];
-    _w[2] = math::mul_add(_w[2], _w[10], _w[7]);
-    _w[7] = q_ref[1];
+    _w[2] = math::mul_add(_w[2], _w[10], _w[9]);
+    _w[9] = q_ref[1];
     _w[10] = q[1];
-    _w[7] = _w[7] - _w[10];
-    _w[2] = math::mul_add(_w[3], _w[7], _w[2]);
-    _w[0] = _w[0] * _w[2];
-    _w[3] = 40.0_f64;
+    _w[9] = _w[9] - _w[10];
+    _w[2] = math::mul_add(_w[3], _w[9], _w[2]);
+    _w[3] = _w[5] * _w[2];
+    _w[5] = 40.0_f64;
     _w[6] = _w[10] - _w[6];
-    (_w[6], _w[7]) = math::sincos(_w[6]);
+    (_w[6], _w[9]) = math::sincos(_w[6]);
     _w[10] = 4.0_f64;
     _w[1] = _w[10] * _w[1];
     _w[12] = 9.81_f64;
-    _w[1] = math::mul_add(-_w[12], _w[8], _w[1]);
-    _w[8] = _w[7] * _w[1];
-    _w[9] = _w[12] * _w[9];
-    _w[12] = _w[10] * _w[4];
-    _w[4] = math::mul_add(-_w[4], _w[12], _w[9]);
-    _w[8] = math::mul_add(-_w[6], _w[4], _w[8]);
-    _w[0] = math::mul_add(_w[3], _w[8], _w[0]);
-    _w[9] = 10.0_f64;
-    _w[4] = _w[7] * _w[4];
-    _w[1] = math::mul_add(_w[6], _w[1], _w[4]);
+    _w[1] = math::mul_add(-_w[12], _w[7], _w[1]);
     _w[1] = _w[9] * _w[1];
-    _w[4] = _w[3] * _w[11];
-    _w[1] = math::mul_add(-_w[11], _w[4], _w[1]);
-    _w[1] = _w[6] * _w[1];
-    _w[4] = _w[9] * _w[8];
-    _w[2] = math::mul_add(_w[3], _w[2], _w[4]);
-    _w[1] = math::mul_add(_w[7], _w[2], _w[1]);
-    _w[1] = math::mul_add(_w[10], _w[1], _w[0]);
-    _w[1] = _w[5] + _w[1];
-    _w[1] = _w[1] - _w[0];
-    tau[0] = _w[1];
-    tau[1] = _w[0];
+    _w[7] = _w[12] * _w[8];
+    _w[4] = _w[4] * _w[4];
+    _w[4] = math::mul_add(-_w[10], _w[4], _w[7]);
+    _w[1] = math::mul_add(-_w[6], _w[4], _w[1]);
+    _w[1] = math::mul_add(_w[5], _w[1], _w[3]);
+    _w[2] = _w[5] * _w[2];
+    _w[2] = _w[9] * _w[2];
+    _w[3] = _w[11] * _w[11];
+    _w[3] = _w[5] * _w[3];
+    _w[2] = math::mul_add(-_w[6], _w[3], _w[2]);
+    _w[2] = math::mul_add(_w[10], _w[2], _w[1]);
+    _w[0] = _w[0] + _w[2];
+    _w[0] = _w[0] - _w[1];
+    tau[0] = _w[0];
+    tau[1] = _w[1];
     tau
 }
 
-/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 25, recursive 26).
+/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 24, recursive 24).
 ///
 /// # Arguments
 ///
@@ -574,7 +551,7 @@ pub fn computed_torque(
 ///
 /// * `u`: auxiliary torque (2-vector, unit N m)
 ///
-/// Total ops: 25 (add 3, cos 2, div 1, mul 13, sin 2, sq 1, sub 3)
+/// Total ops: 24 (add 3, cos 2, div 1, mul 13, sin 2, sub 3)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
 /// 6 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -600,14 +577,12 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
     _w[6] = _w[6] * _w[8];
     _w[6] = math::mul_add(_w[5], _w[6], _w[7]);
     _w[0] = _w[0] * _w[6];
-    _w[6] = e[1];
-    _w[1] = _w[1] * _w[6];
-    _w[6] = ed[1];
-    _w[1] = math::mul_add(_w[3], _w[6], _w[1]);
+    _w[7] = e[1];
+    _w[1] = _w[1] * _w[7];
+    _w[7] = ed[1];
+    _w[1] = math::mul_add(_w[3], _w[7], _w[1]);
     _w[1] = math::mul_add(-_w[0], _w[2], _w[1]);
-    _w[2] = 320.0_f64;
-    _w[3] = _w[0] * _w[0];
-    _w[2] = math::mul_add(-_w[2], _w[3], _w[5]);
+    _w[2] = math::mul_add(-_w[6], _w[0], _w[5]);
     _w[1] = _w[1] / _w[2];
     _w[0] = math::mul_add(-_w[0], _w[1], _w[4]);
     u[0] = _w[0];
@@ -615,7 +590,7 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
     u
 }
 
-/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 80, recursive 76).
+/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 79, recursive 67).
 ///
 /// # Arguments
 ///
@@ -629,9 +604,9 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 76 (add 18, cos 2, div 3, mul 34, sin 2, sq 1, sub 16)
+/// Total ops: 67 (add 14, cos 2, div 3, mul 28, sin 2, sq 2, sub 16)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 21 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 18 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn hinf_torque(
@@ -641,9 +616,9 @@ pub fn hinf_torque(
     qd_ref: &[f64; 2],
     qdd_ref: &[f64; 2],
 ) -> [f64; 2] {
-    let mut _w = [0.0_f64; 18];
+    let mut _w = [0.0_f64; 19];
     let mut tau = [0.0_f64; 2];
-    _w[0] = 160.0_f64;
+    _w[0] = 320.0_f64;
     _w[1] = qdd_ref[0];
     _w[2] = 20.0_f64;
     _w[3] = qd_ref[0];
@@ -656,69 +631,63 @@ pub fn hinf_torque(
     _w[6] = _w[6] - _w[7];
     _w[1] = math::mul_add(_w[5], _w[6], _w[1]);
     _w[8] = _w[0] * _w[1];
-    _w[9] = 392.40000000000003_f64;
+    _w[9] = 784.8000000000001_f64;
     (_w[10], _w[11]) = math::sincos(_w[7]);
     _w[8] = math::mul_add(-_w[9], _w[10], _w[8]);
-    _w[9] = qdd_ref[1];
-    _w[12] = qd_ref[1];
-    _w[13] = qd[1];
-    _w[12] = _w[12] - _w[13];
-    _w[2] = math::mul_add(_w[2], _w[12], _w[9]);
-    _w[9] = q_ref[1];
-    _w[14] = q[1];
-    _w[9] = _w[9] - _w[14];
-    _w[2] = math::mul_add(_w[5], _w[9], _w[2]);
-    _w[5] = _w[0] * _w[2];
-    _w[15] = 40.0_f64;
-    _w[7] = _w[14] - _w[7];
-    (_w[7], _w[14]) = math::sincos(_w[7]);
-    _w[16] = 4.0_f64;
-    _w[1] = _w[16] * _w[1];
-    _w[17] = 9.81_f64;
-    _w[1] = math::mul_add(-_w[17], _w[10], _w[1]);
-    _w[10] = _w[14] * _w[1];
-    _w[11] = _w[17] * _w[11];
-    _w[17] = _w[16] * _w[4];
-    _w[4] = math::mul_add(-_w[4], _w[17], _w[11]);
-    _w[10] = math::mul_add(-_w[7], _w[4], _w[10]);
-    _w[5] = math::mul_add(_w[15], _w[10], _w[5]);
-    _w[11] = 10.0_f64;
-    _w[4] = _w[14] * _w[4];
-    _w[1] = math::mul_add(_w[7], _w[1], _w[4]);
-    _w[1] = _w[11] * _w[1];
-    _w[4] = _w[15] * _w[13];
-    _w[1] = math::mul_add(-_w[13], _w[4], _w[1]);
-    _w[1] = _w[7] * _w[1];
-    _w[4] = _w[11] * _w[10];
-    _w[2] = math::mul_add(_w[15], _w[2], _w[4]);
-    _w[1] = math::mul_add(_w[14], _w[2], _w[1]);
+    _w[9] = 160.0_f64;
+    _w[12] = qdd_ref[1];
+    _w[13] = qd_ref[1];
+    _w[14] = qd[1];
+    _w[13] = _w[13] - _w[14];
+    _w[2] = math::mul_add(_w[2], _w[13], _w[12]);
+    _w[12] = q_ref[1];
+    _w[15] = q[1];
+    _w[12] = _w[12] - _w[15];
+    _w[2] = math::mul_add(_w[5], _w[12], _w[2]);
+    _w[5] = _w[9] * _w[2];
+    _w[16] = 40.0_f64;
+    _w[7] = _w[15] - _w[7];
+    (_w[7], _w[15]) = math::sincos(_w[7]);
+    _w[17] = 4.0_f64;
+    _w[1] = _w[17] * _w[1];
+    _w[18] = 9.81_f64;
+    _w[1] = math::mul_add(-_w[18], _w[10], _w[1]);
+    _w[1] = _w[15] * _w[1];
+    _w[10] = _w[18] * _w[11];
+    _w[4] = _w[4] * _w[4];
+    _w[4] = math::mul_add(-_w[17], _w[4], _w[10]);
+    _w[1] = math::mul_add(-_w[7], _w[4], _w[1]);
     _w[1] = math::mul_add(_w[16], _w[1], _w[5]);
-    _w[1] = _w[8] + _w[1];
-    _w[1] = _w[1] - _w[5];
-    _w[2] = 0.5000000000000029_f64;
-    _w[4] = _w[2] * _w[6];
+    _w[2] = _w[16] * _w[2];
+    _w[2] = _w[15] * _w[2];
+    _w[4] = _w[14] * _w[14];
+    _w[4] = _w[16] * _w[4];
+    _w[2] = math::mul_add(-_w[7], _w[4], _w[2]);
+    _w[2] = math::mul_add(_w[17], _w[2], _w[1]);
+    _w[2] = _w[8] + _w[2];
+    _w[2] = _w[2] - _w[1];
+    _w[4] = 0.5000000000000029_f64;
+    _w[5] = _w[4] * _w[6];
     _w[6] = 2.525_f64;
-    _w[3] = math::mul_add(_w[6], _w[3], _w[4]);
-    _w[4] = 320.0_f64;
-    _w[7] = math::mul_add(_w[4], _w[14], _w[0]);
-    _w[4] = _w[4] + _w[7];
-    _w[7] = math::mul_add(_w[0], _w[14], _w[0]);
-    _w[4] = _w[4] - _w[7];
-    _w[8] = -160.0_f64;
-    _w[7] = _w[7] + _w[8];
-    _w[4] = _w[4] - _w[7];
-    _w[8] = _w[3] / _w[4];
-    _w[7] = _w[7] / _w[4];
-    _w[2] = _w[2] * _w[9];
-    _w[2] = math::mul_add(_w[6], _w[12], _w[2]);
-    _w[2] = math::mul_add(-_w[7], _w[3], _w[2]);
-    _w[3] = _w[7] * _w[7];
-    _w[0] = math::mul_add(-_w[3], _w[4], _w[0]);
-    _w[0] = _w[2] / _w[0];
-    _w[2] = math::mul_add(-_w[7], _w[0], _w[8]);
-    _w[1] = _w[1] + _w[2];
-    tau[0] = _w[1];
-    _w[0] = _w[5] + _w[0];
+    _w[3] = math::mul_add(_w[6], _w[3], _w[5]);
+    _w[5] = 480.0_f64;
+    _w[0] = math::mul_add(_w[0], _w[15], _w[5]);
+    _w[5] = math::mul_add(_w[9], _w[15], _w[9]);
+    _w[0] = _w[0] - _w[5];
+    _w[7] = -160.0_f64;
+    _w[5] = _w[5] + _w[7];
+    _w[0] = _w[0] - _w[5];
+    _w[7] = _w[3] / _w[0];
+    _w[0] = _w[5] / _w[0];
+    _w[4] = _w[4] * _w[12];
+    _w[4] = math::mul_add(_w[6], _w[13], _w[4]);
+    _w[3] = math::mul_add(-_w[0], _w[3], _w[4]);
+    _w[4] = math::mul_add(-_w[5], _w[0], _w[9]);
+    _w[3] = _w[3] / _w[4];
+    _w[0] = math::mul_add(-_w[0], _w[3], _w[7]);
+    _w[0] = _w[2] + _w[0];
+    tau[0] = _w[0];
+    _w[0] = _w[1] + _w[3];
     tau[1] = _w[0];
     tau
 }
@@ -779,7 +748,7 @@ pub fn mass_matrix_param(
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 16, recursive 23).
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 16, recursive 14).
 ///
 /// # Arguments
 ///
@@ -794,9 +763,7 @@ pub fn mass_matrix_param(
 ///
 /// * `c`: C(q, q̇) (2x2 matrix, row-major, unit kg m^2/s)
 ///
-/// Total ops: 16 (cos 2, mul 10, sin 2, sub 2)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// Total ops: 14 (mul 9, neg 1, sin 1, sub 1, twice 2)
 #[inline]
 #[must_use]
 pub fn coriolis_matrix_param(
@@ -808,36 +775,39 @@ pub fn coriolis_matrix_param(
     inertia: &[f64; 2],
 ) -> [[f64; 2]; 2] {
     let _ = inertia;
-    let mut _w = [0.0_f64; 8];
+    let mut _w = [0.0_f64; 6];
     let mut c = [[0.0_f64; 2]; 2];
     _w[0] = 0.0_f64;
     c[0][0] = _w[0];
-    _w[1] = mass[1];
-    _w[2] = length[0];
-    _w[1] = _w[1] * _w[2];
-    _w[2] = com[1];
-    _w[1] = _w[1] * _w[2];
-    _w[2] = q[1];
-    (_w[2], _w[3]) = math::sincos(_w[2]);
+    _w[1] = 0.5_f64;
+    _w[2] = mass[1];
+    _w[3] = com[1];
+    _w[2] = _w[2] * _w[3];
+    _w[3] = q[1];
     _w[4] = q[0];
-    (_w[4], _w[5]) = math::sincos(_w[4]);
-    _w[6] = _w[2] * _w[5];
-    _w[6] = math::mul_add(-_w[3], _w[4], _w[6]);
-    _w[6] = _w[1] * _w[6];
-    _w[7] = qd[0];
-    _w[6] = _w[6] * _w[7];
-    c[1][0] = _w[6];
-    _w[3] = _w[4] * _w[3];
-    _w[2] = math::mul_add(-_w[5], _w[2], _w[3]);
+    _w[3] = _w[3] - _w[4];
+    _w[3] = math::sin(_w[3]);
+    _w[4] = length[0];
+    _w[5] = qd[0];
+    _w[5] = _w[5] + _w[5];
+    _w[5] = _w[4] * _w[5];
+    _w[5] = _w[3] * _w[5];
+    _w[5] = _w[2] * _w[5];
+    _w[5] = _w[1] * _w[5];
+    c[1][0] = _w[5];
+    _w[5] = qd[1];
+    _w[5] = _w[5] + _w[5];
+    _w[2] = _w[2] * _w[5];
+    _w[2] = _w[3] * _w[2];
+    _w[2] = _w[4] * _w[2];
     _w[1] = _w[1] * _w[2];
-    _w[2] = qd[1];
-    _w[1] = _w[1] * _w[2];
+    _w[1] = -_w[1];
     c[0][1] = _w[1];
     c[1][1] = _w[0];
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 34, recursive 18).
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 34, recursive 13).
 ///
 /// # Arguments
 ///
@@ -852,9 +822,8 @@ pub fn coriolis_matrix_param(
 ///
 /// * `cqd`: C(q, q̇) q̇ (2-vector, unit N m)
 ///
-/// Total ops: 18 (add 1, cos 1, mul 13, sin 1, sub 2)
-/// Each sin/cos pair of one angle is one `math::sincos` (1 here).
-/// 2 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// Total ops: 13 (mul 7, sin 1, sq 2, sub 3)
+/// 1 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_vector_param(
@@ -866,36 +835,33 @@ pub fn coriolis_vector_param(
     inertia: &[f64; 2],
 ) -> [f64; 2] {
     let _ = inertia;
-    let mut _w = [0.0_f64; 8];
+    let mut _w = [0.0_f64; 5];
     let mut cqd = [0.0_f64; 2];
-    _w[0] = length[0];
+    _w[0] = mass[1];
+    _w[1] = com[1];
+    _w[0] = _w[0] * _w[1];
     _w[1] = q[1];
     _w[2] = q[0];
     _w[1] = _w[1] - _w[2];
-    (_w[1], _w[2]) = math::sincos(_w[1]);
-    _w[3] = mass[1];
-    _w[4] = qd[0];
-    _w[5] = _w[4] * _w[0];
-    _w[4] = _w[4] * _w[5];
-    _w[5] = _w[1] * _w[4];
-    _w[6] = _w[3] * _w[5];
-    _w[6] = _w[2] * _w[6];
-    _w[2] = _w[2] * _w[4];
-    _w[2] = _w[3] * _w[2];
+    _w[1] = math::sin(_w[1]);
+    _w[2] = qd[0];
+    _w[2] = _w[2] * _w[2];
+    _w[3] = length[0];
+    _w[2] = _w[2] * _w[3];
+    _w[2] = _w[1] * _w[2];
+    _w[2] = _w[0] * _w[2];
     _w[4] = qd[1];
-    _w[7] = com[1];
-    _w[3] = _w[3] * _w[7];
-    _w[7] = _w[4] * _w[3];
-    _w[2] = math::mul_add(_w[4], _w[7], _w[2]);
-    _w[1] = math::mul_add(-_w[1], _w[2], _w[6]);
-    _w[0] = _w[0] * _w[1];
+    _w[4] = _w[4] * _w[4];
+    _w[0] = _w[4] * _w[0];
+    _w[0] = _w[1] * _w[0];
+    _w[0] = math::mul_add(-_w[3], _w[0], _w[2]);
+    _w[0] = _w[0] - _w[2];
     cqd[0] = _w[0];
-    _w[0] = _w[3] * _w[5];
-    cqd[1] = _w[0];
+    cqd[1] = _w[2];
     cqd
 }
 
-/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 12, recursive 27).
+/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 12, recursive 18).
 ///
 /// # Arguments
 ///
@@ -947,7 +913,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 61, recursive 46).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 61, recursive 44).
 ///
 /// # Arguments
 ///
@@ -963,9 +929,9 @@ pub fn gravity_param(
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 46 (add 8, cos 2, mul 25, sin 2, sq 2, sub 7)
+/// Total ops: 44 (add 7, cos 2, mul 21, sin 2, sq 5, sub 7)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 12 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -977,52 +943,51 @@ pub fn inverse_dynamics_param(
     com: &[f64; 2],
     inertia: &[f64; 2],
 ) -> [f64; 2] {
-    let mut _w = [0.0_f64; 13];
+    let mut _w = [0.0_f64; 11];
     let mut tau = [0.0_f64; 2];
     _w[0] = inertia[0];
     _w[1] = mass[0];
     _w[2] = com[0];
     _w[3] = _w[2] * _w[2];
     _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
-    _w[3] = qdd[0];
-    _w[0] = _w[0] * _w[3];
+    _w[3] = mass[1];
+    _w[4] = length[0];
+    _w[5] = _w[4] * _w[4];
+    _w[0] = math::mul_add(_w[3], _w[5], _w[0]);
+    _w[5] = qdd[0];
+    _w[0] = _w[0] * _w[5];
     _w[1] = _w[1] * _w[2];
+    _w[1] = math::mul_add(_w[3], _w[4], _w[1]);
     _w[2] = 9.81_f64;
-    _w[4] = q[0];
-    (_w[5], _w[6]) = math::sincos(_w[4]);
-    _w[5] = _w[2] * _w[5];
-    _w[0] = math::mul_add(-_w[1], _w[5], _w[0]);
+    _w[6] = q[0];
+    (_w[7], _w[8]) = math::sincos(_w[6]);
+    _w[7] = _w[2] * _w[7];
+    _w[0] = math::mul_add(-_w[1], _w[7], _w[0]);
     _w[1] = inertia[1];
-    _w[7] = mass[1];
-    _w[8] = com[1];
-    _w[9] = _w[8] * _w[8];
-    _w[1] = math::mul_add(_w[7], _w[9], _w[1]);
-    _w[9] = qdd[1];
-    _w[1] = _w[1] * _w[9];
-    _w[8] = _w[7] * _w[8];
-    _w[10] = q[1];
-    _w[4] = _w[10] - _w[4];
-    (_w[4], _w[10]) = math::sincos(_w[4]);
-    _w[11] = length[0];
-    _w[3] = math::mul_add(_w[3], _w[11], -_w[5]);
-    _w[5] = _w[10] * _w[3];
-    _w[2] = _w[2] * _w[6];
-    _w[6] = qd[0];
-    _w[12] = _w[6] * _w[11];
-    _w[2] = math::mul_add(-_w[6], _w[12], _w[2]);
-    _w[5] = math::mul_add(-_w[4], _w[2], _w[5]);
-    _w[1] = math::mul_add(_w[8], _w[5], _w[1]);
-    _w[2] = _w[10] * _w[2];
-    _w[2] = math::mul_add(_w[4], _w[3], _w[2]);
-    _w[2] = _w[7] * _w[2];
-    _w[3] = qd[1];
-    _w[6] = _w[3] * _w[8];
-    _w[2] = math::mul_add(-_w[3], _w[6], _w[2]);
-    _w[2] = _w[4] * _w[2];
-    _w[3] = _w[7] * _w[5];
-    _w[3] = math::mul_add(_w[9], _w[8], _w[3]);
-    _w[2] = math::mul_add(_w[10], _w[3], _w[2]);
-    _w[2] = math::mul_add(_w[11], _w[2], _w[1]);
+    _w[9] = com[1];
+    _w[10] = _w[9] * _w[9];
+    _w[1] = math::mul_add(_w[3], _w[10], _w[1]);
+    _w[10] = qdd[1];
+    _w[1] = _w[1] * _w[10];
+    _w[3] = _w[3] * _w[9];
+    _w[9] = q[1];
+    _w[6] = _w[9] - _w[6];
+    (_w[6], _w[9]) = math::sincos(_w[6]);
+    _w[5] = math::mul_add(_w[5], _w[4], -_w[7]);
+    _w[5] = _w[9] * _w[5];
+    _w[2] = _w[2] * _w[8];
+    _w[7] = qd[0];
+    _w[7] = _w[7] * _w[7];
+    _w[2] = math::mul_add(-_w[7], _w[4], _w[2]);
+    _w[2] = math::mul_add(-_w[6], _w[2], _w[5]);
+    _w[1] = math::mul_add(_w[3], _w[2], _w[1]);
+    _w[2] = _w[10] * _w[3];
+    _w[2] = _w[9] * _w[2];
+    _w[5] = qd[1];
+    _w[5] = _w[5] * _w[5];
+    _w[3] = _w[5] * _w[3];
+    _w[2] = math::mul_add(-_w[6], _w[3], _w[2]);
+    _w[2] = math::mul_add(_w[4], _w[2], _w[1]);
     _w[0] = _w[0] + _w[2];
     _w[0] = _w[0] - _w[1];
     tau[0] = _w[0];
@@ -1030,7 +995,7 @@ pub fn inverse_dynamics_param(
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 65, recursive 61).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 64, recursive 54).
 ///
 /// # Arguments
 ///
@@ -1046,9 +1011,9 @@ pub fn inverse_dynamics_param(
 ///
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
-/// Total ops: 61 (add 9, cos 2, div 3, mul 27, sin 2, sq 4, sub 13, twice 1)
+/// Total ops: 54 (add 11, cos 2, div 3, mul 21, sin 2, sq 5, sub 9, twice 1)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 13 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics_param(
@@ -1060,68 +1025,63 @@ pub fn forward_dynamics_param(
     com: &[f64; 2],
     inertia: &[f64; 2],
 ) -> [f64; 2] {
-    let mut _w = [0.0_f64; 12];
+    let mut _w = [0.0_f64; 13];
     let mut qdd = [0.0_f64; 2];
     _w[0] = tau[0];
-    _w[1] = length[0];
-    _w[2] = q[1];
-    _w[3] = q[0];
-    _w[2] = _w[2] - _w[3];
-    (_w[2], _w[4]) = math::sincos(_w[2]);
-    _w[5] = mass[1];
-    _w[6] = 9.81_f64;
-    (_w[3], _w[7]) = math::sincos(_w[3]);
-    _w[7] = _w[6] * _w[7];
-    _w[8] = qd[0];
-    _w[9] = _w[8] * _w[1];
-    _w[7] = math::mul_add(-_w[8], _w[9], _w[7]);
-    _w[8] = _w[4] * _w[7];
+    _w[1] = mass[1];
+    _w[2] = com[1];
+    _w[3] = _w[1] * _w[2];
+    _w[4] = q[1];
+    _w[5] = q[0];
+    _w[4] = _w[4] - _w[5];
+    (_w[4], _w[6]) = math::sincos(_w[4]);
+    _w[7] = 9.81_f64;
+    (_w[5], _w[8]) = math::sincos(_w[5]);
+    _w[8] = _w[7] * _w[8];
+    _w[9] = qd[0];
+    _w[9] = _w[9] * _w[9];
+    _w[10] = length[0];
+    _w[8] = math::mul_add(-_w[9], _w[10], _w[8]);
+    _w[8] = _w[4] * _w[8];
+    _w[5] = _w[7] * _w[5];
+    _w[7] = math::mul_add(_w[6], _w[5], _w[8]);
+    _w[7] = _w[3] * _w[7];
+    _w[8] = mass[0];
+    _w[9] = com[0];
+    _w[11] = _w[8] * _w[9];
+    _w[11] = math::mul_add(_w[1], _w[10], _w[11]);
+    _w[12] = qd[1];
+    _w[12] = _w[12] * _w[12];
+    _w[12] = _w[12] * _w[3];
+    _w[4] = _w[4] * _w[12];
+    _w[4] = math::mul_add(_w[10], _w[4], _w[7]);
+    _w[4] = math::mul_add(_w[11], _w[5], _w[4]);
+    _w[4] = _w[7] - _w[4];
+    _w[0] = _w[0] - _w[4];
+    _w[4] = inertia[0];
+    _w[5] = _w[9] * _w[9];
+    _w[4] = math::mul_add(_w[8], _w[5], _w[4]);
+    _w[5] = _w[10] * _w[10];
+    _w[4] = math::mul_add(_w[1], _w[5], _w[4]);
+    _w[5] = inertia[1];
+    _w[2] = _w[2] * _w[2];
+    _w[1] = math::mul_add(_w[1], _w[2], _w[5]);
+    _w[2] = _w[4] + _w[1];
     _w[3] = _w[6] * _w[3];
-    _w[6] = math::mul_add(-_w[2], _w[3], _w[8]);
-    _w[6] = _w[5] * _w[6];
-    _w[8] = qd[1];
-    _w[9] = com[1];
-    _w[10] = _w[5] * _w[9];
-    _w[11] = _w[8] * _w[10];
-    _w[6] = math::mul_add(-_w[8], _w[11], _w[6]);
-    _w[6] = _w[2] * _w[6];
-    _w[2] = _w[2] * _w[7];
-    _w[2] = math::mul_add(_w[4], _w[3], _w[2]);
-    _w[7] = _w[5] * _w[2];
-    _w[6] = math::mul_add(-_w[4], _w[7], _w[6]);
-    _w[2] = _w[10] * _w[2];
-    _w[6] = math::mul_add(_w[1], _w[6], -_w[2]);
-    _w[7] = mass[0];
-    _w[8] = com[0];
-    _w[11] = _w[7] * _w[8];
-    _w[3] = math::mul_add(-_w[11], _w[3], _w[6]);
-    _w[3] = _w[3] + _w[2];
-    _w[0] = _w[0] - _w[3];
-    _w[3] = inertia[0];
-    _w[6] = _w[8] * _w[8];
-    _w[3] = math::mul_add(_w[7], _w[6], _w[3]);
-    _w[6] = inertia[1];
-    _w[7] = _w[9] * _w[9];
-    _w[6] = math::mul_add(_w[5], _w[7], _w[6]);
-    _w[3] = _w[3] + _w[6];
-    _w[4] = _w[4] * _w[10];
-    _w[4] = _w[1] * _w[4];
-    _w[7] = _w[4] + _w[4];
-    _w[1] = _w[1] * _w[1];
-    _w[1] = math::mul_add(_w[5], _w[1], _w[7]);
-    _w[1] = _w[3] + _w[1];
-    _w[3] = _w[6] + _w[4];
-    _w[1] = _w[1] - _w[3];
-    _w[1] = _w[1] - _w[4];
-    _w[3] = _w[0] / _w[1];
-    _w[4] = _w[4] / _w[1];
+    _w[3] = _w[10] * _w[3];
+    _w[4] = _w[3] + _w[3];
+    _w[2] = _w[2] + _w[4];
+    _w[4] = _w[1] + _w[3];
+    _w[2] = _w[2] - _w[4];
+    _w[2] = _w[2] - _w[3];
+    _w[4] = _w[0] / _w[2];
+    _w[2] = _w[3] / _w[2];
     _w[5] = tau[1];
-    _w[2] = _w[5] + _w[2];
-    _w[0] = math::mul_add(-_w[4], _w[0], _w[2]);
-    _w[2] = _w[4] * _w[4];
-    _w[1] = math::mul_add(-_w[2], _w[1], _w[6]);
+    _w[5] = _w[5] + _w[7];
+    _w[0] = math::mul_add(-_w[2], _w[0], _w[5]);
+    _w[1] = math::mul_add(-_w[3], _w[2], _w[1]);
     _w[0] = _w[0] / _w[1];
-    _w[1] = math::mul_add(-_w[4], _w[0], _w[3]);
+    _w[1] = math::mul_add(-_w[2], _w[0], _w[4]);
     qdd[0] = _w[1];
     qdd[1] = _w[0];
     qdd

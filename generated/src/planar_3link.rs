@@ -99,7 +99,7 @@ pub const P: [[f64; 6]; 6] = [
 
 /// beta* = sup_q lambda_max(R P2^T M(q)^-2 P2 R), R = (Q - W^T W)^(-1/2), P2 = [P21 P22].
 /// Computed by dense grid over the free angles, then Nelder-Mead refinement (360 points per free angle).
-pub const BETA_STAR: f64 = 649.5422302418434_f64;
+pub const BETA_STAR: f64 = 649.5422302418433_f64;
 
 /// The configuration where BETA_STAR is attained (unit rad).
 pub const BETA_STAR_AT: [f64; 3] = [0.0_f64, 0.0_f64, 0.0_f64];
@@ -111,7 +111,7 @@ pub const GAMMA_STAR: f64 = 0.9992311147962809_f64;
 
 /// The same storage function's L2-gain bound for computed torque (7) alone (u = 0):
 /// gamma_ctc* = sqrt(beta*). Assumes the plant has the controller's M, C and G, w in L2 and zero initial error.
-pub const GAMMA_CTC_STAR: f64 = 25.486118383187414_f64;
+pub const GAMMA_CTC_STAR: f64 = 25.48611838318741_f64;
 
 /// Fastest rate of the linearised error system with the H-infinity law, max over the sampled q (unit 1/s).
 pub const FASTEST_RATE: f64 = 18846.176607268506_f64;
@@ -126,7 +126,7 @@ pub const MAX_CONTROL_PERIOD_AT: [f64; 3] = [0.0_f64, 0.0_f64, 0.0_f64];
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
 pub const RK4_STEP_MAX: f64 = 0.00013265290101525481_f64;
 
-/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 45, recursive 25).
+/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 45, recursive 22).
 ///
 /// # Arguments
 ///
@@ -136,37 +136,31 @@ pub const RK4_STEP_MAX: f64 = 0.00013265290101525481_f64;
 ///
 /// * `m`: M(q), symmetric positive definite (3x3 matrix, row-major, unit kg m^2)
 ///
-/// Total ops: 25 (add 10, cos 2, mul 9, sin 2, sub 2)
+/// Total ops: 22 (add 7, cos 2, mul 9, sin 2, sub 2)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
 /// 6 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3] {
-    let mut _w = [0.0_f64; 10];
+    let mut _w = [0.0_f64; 9];
     let mut m = [[0.0_f64; 3]; 3];
-    _w[0] = 0.3333333333333333_f64;
-    _w[1] = 0.22000000000000003_f64;
+    _w[0] = 1.5833333333333333_f64;
+    _w[1] = 0.54_f64;
     _w[2] = 0.24_f64;
     _w[3] = q[2];
     (_w[3], _w[4]) = math::sincos(_w[3]);
-    _w[5] = 0.32000000000000006_f64;
-    _w[2] = math::mul_add(_w[2], _w[4], _w[5]);
-    _w[1] = _w[1] + _w[2];
+    _w[1] = math::mul_add(_w[2], _w[4], _w[1]);
     _w[0] = _w[0] + _w[1];
     _w[2] = q[1];
     (_w[2], _w[5]) = math::sincos(_w[2]);
-    _w[6] = 0.6000000000000001_f64;
+    _w[6] = 1.4000000000000001_f64;
     _w[7] = 0.3_f64;
     _w[8] = _w[7] * _w[4];
-    _w[9] = 0.8_f64;
-    _w[9] = _w[8] + _w[9];
-    _w[6] = _w[6] + _w[9];
+    _w[6] = _w[6] + _w[8];
     _w[3] = _w[7] * _w[3];
     _w[2] = _w[2] * _w[3];
     _w[3] = math::mul_add(_w[5], _w[6], -_w[2]);
-    _w[6] = 1.25_f64;
-    _w[6] = _w[3] + _w[6];
-    _w[0] = _w[0] + _w[6];
+    _w[0] = _w[0] + _w[3];
     m[0][0] = _w[0];
     _w[0] = 0.5_f64;
     _w[3] = math::mul_add(_w[0], _w[3], _w[1]);
@@ -186,7 +180,7 @@ pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3] {
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 154, recursive 81).
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 154, recursive 46).
 ///
 /// # Arguments
 ///
@@ -197,16 +191,16 @@ pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3] {
 ///
 /// * `c`: C(q, q̇) (3x3 matrix, row-major, unit kg m^2/s)
 ///
-/// Total ops: 81 (add 17, cos 2, mul 46, neg 3, sin 2, sub 7, twice 4)
+/// Total ops: 46 (add 9, cos 2, mul 27, neg 2, sin 2, sub 4)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 17 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 9 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
-    let mut _w = [0.0_f64; 18];
+    let mut _w = [0.0_f64; 15];
     let mut c = [[0.0_f64; 3]; 3];
     _w[0] = 0.5_f64;
-    _w[1] = 0.6000000000000001_f64;
+    _w[1] = 1.4000000000000001_f64;
     _w[2] = q[1];
     (_w[2], _w[3]) = math::sincos(_w[2]);
     _w[4] = qd[0];
@@ -214,80 +208,52 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
     _w[6] = 0.3_f64;
     _w[7] = q[2];
     (_w[7], _w[8]) = math::sincos(_w[7]);
-    _w[9] = _w[3] * _w[4];
-    _w[10] = 0.8_f64;
-    _w[11] = qd[1];
-    _w[4] = _w[4] + _w[11];
-    _w[10] = _w[10] * _w[4];
-    _w[11] = _w[9] + _w[10];
-    _w[12] = _w[7] * _w[11];
-    _w[12] = math::mul_add(_w[8], _w[5], _w[12]);
-    _w[13] = _w[6] * _w[12];
-    _w[14] = 0.4_f64;
-    _w[15] = _w[7] * _w[5];
-    _w[11] = math::mul_add(-_w[8], _w[11], _w[15]);
-    _w[11] = _w[11] + _w[11];
-    _w[15] = 0.6_f64;
-    _w[16] = qd[2];
-    _w[16] = _w[4] + _w[16];
-    _w[15] = _w[15] * _w[16];
-    _w[11] = _w[11] - _w[15];
-    _w[16] = _w[7] * _w[11];
-    _w[17] = _w[12] + _w[12];
-    _w[16] = math::mul_add(_w[8], _w[17], _w[16]);
-    _w[13] = math::mul_add(_w[14], _w[16], _w[13]);
-    _w[1] = math::mul_add(_w[1], _w[5], _w[13]);
-    _w[11] = _w[8] * _w[11];
-    _w[11] = math::mul_add(-_w[7], _w[17], _w[11]);
-    _w[13] = 3.0_f64;
-    _w[17] = 1.2000000000000002_f64;
-    _w[4] = _w[17] * _w[4];
-    _w[9] = math::mul_add(_w[13], _w[9], _w[4]);
-    _w[9] = _w[11] - _w[9];
-    _w[9] = _w[2] * _w[9];
-    _w[5] = math::mul_add(_w[13], _w[5], _w[16]);
-    _w[5] = math::mul_add(_w[3], _w[5], _w[9]);
-    _w[5] = math::mul_add(_w[0], _w[5], _w[1]);
+    _w[9] = 0.8_f64;
+    _w[10] = qd[1];
+    _w[10] = _w[4] + _w[10];
+    _w[9] = _w[9] * _w[10];
+    _w[4] = math::mul_add(_w[3], _w[4], _w[9]);
+    _w[4] = _w[7] * _w[4];
+    _w[4] = math::mul_add(_w[8], _w[5], _w[4]);
+    _w[11] = 0.4_f64;
+    _w[12] = 0.6_f64;
+    _w[13] = qd[2];
+    _w[13] = _w[10] + _w[13];
+    _w[12] = _w[12] * _w[13];
+    _w[13] = _w[7] * _w[12];
+    _w[11] = _w[11] * _w[13];
+    _w[14] = math::mul_add(_w[6], _w[4], -_w[11]);
+    _w[1] = math::mul_add(_w[1], _w[5], _w[14]);
+    _w[5] = 2.8000000000000003_f64;
+    _w[8] = _w[8] * _w[12];
+    _w[5] = math::mul_add(_w[5], _w[10], _w[8]);
+    _w[3] = _w[3] * _w[13];
+    _w[5] = math::mul_add(_w[2], _w[5], _w[3]);
     _w[5] = _w[0] * _w[5];
-    c[0][0] = _w[5];
+    _w[10] = _w[1] - _w[5];
+    _w[10] = _w[0] * _w[10];
+    c[0][0] = _w[10];
     _w[1] = _w[0] * _w[1];
     c[1][0] = _w[1];
     _w[1] = 0.15_f64;
-    _w[5] = _w[1] * _w[12];
-    c[2][0] = _w[5];
-    _w[5] = _w[7] * _w[10];
-    _w[6] = _w[6] * _w[5];
-    _w[9] = _w[8] * _w[10];
-    _w[9] = -_w[9];
-    _w[9] = _w[9] + _w[9];
-    _w[9] = _w[9] - _w[15];
-    _w[10] = _w[7] * _w[9];
-    _w[11] = _w[5] + _w[5];
-    _w[10] = math::mul_add(_w[8], _w[11], _w[10]);
-    _w[6] = math::mul_add(_w[14], _w[10], _w[6]);
-    _w[9] = _w[8] * _w[9];
-    _w[9] = math::mul_add(-_w[7], _w[11], _w[9]);
-    _w[4] = _w[9] - _w[4];
-    _w[4] = _w[2] * _w[4];
-    _w[4] = math::mul_add(_w[3], _w[10], _w[4]);
-    _w[4] = math::mul_add(_w[0], _w[4], _w[6]);
-    _w[4] = _w[0] * _w[4];
-    c[0][1] = _w[4];
-    _w[4] = _w[0] * _w[6];
-    c[1][1] = _w[4];
-    _w[1] = _w[1] * _w[5];
+    _w[4] = _w[1] * _w[4];
+    c[2][0] = _w[4];
+    _w[4] = _w[7] * _w[9];
+    _w[6] = math::mul_add(_w[6], _w[4], -_w[11]);
+    _w[5] = _w[6] - _w[5];
+    _w[5] = _w[0] * _w[5];
+    c[0][1] = _w[5];
+    _w[5] = _w[0] * _w[6];
+    c[1][1] = _w[5];
+    _w[1] = _w[1] * _w[4];
     c[2][1] = _w[1];
-    _w[1] = _w[7] * _w[15];
-    _w[4] = _w[14] * _w[1];
-    _w[5] = _w[8] * _w[15];
-    _w[2] = _w[2] * _w[5];
-    _w[2] = math::mul_add(_w[3], _w[1], _w[2]);
-    _w[2] = math::mul_add(_w[0], _w[2], _w[4]);
-    _w[0] = _w[0] * _w[2];
+    _w[1] = math::mul_add(_w[2], _w[8], _w[3]);
+    _w[1] = math::mul_add(_w[0], _w[1], _w[11]);
+    _w[0] = _w[0] * _w[1];
     _w[0] = -_w[0];
     c[0][2] = _w[0];
     _w[0] = 0.2_f64;
-    _w[0] = _w[0] * _w[1];
+    _w[0] = _w[0] * _w[13];
     _w[0] = -_w[0];
     c[1][2] = _w[0];
     _w[0] = 0.0_f64;
@@ -295,7 +261,7 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 111, recursive 47).
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 111, recursive 32).
 ///
 /// # Arguments
 ///
@@ -306,64 +272,53 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
 ///
 /// * `cqd`: C(q, q̇) q̇ (3-vector, unit N m)
 ///
-/// Total ops: 47 (add 11, cos 2, mul 26, sin 2, sub 4, twice 2)
+/// Total ops: 32 (add 7, cos 2, mul 16, sin 2, sq 3, sub 2)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 12 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 7 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
-    let mut _w = [0.0_f64; 15];
+    let mut _w = [0.0_f64; 13];
     let mut cqd = [0.0_f64; 3];
-    _w[0] = 0.6000000000000001_f64;
+    _w[0] = 1.4000000000000001_f64;
     _w[1] = q[1];
     (_w[1], _w[2]) = math::sincos(_w[1]);
-    _w[3] = qd[0];
-    _w[4] = 0.5_f64;
-    _w[5] = _w[4] * _w[3];
+    _w[3] = 0.5_f64;
+    _w[4] = qd[0];
+    _w[5] = _w[4] * _w[4];
     _w[5] = _w[3] * _w[5];
     _w[6] = _w[1] * _w[5];
     _w[7] = 0.3_f64;
     _w[8] = q[2];
     (_w[8], _w[9]) = math::sincos(_w[8]);
     _w[5] = _w[2] * _w[5];
-    _w[10] = qd[1];
-    _w[3] = _w[3] + _w[10];
     _w[10] = 0.4_f64;
-    _w[11] = _w[10] * _w[3];
-    _w[11] = math::mul_add(_w[3], _w[11], _w[5]);
-    _w[12] = _w[8] * _w[11];
-    _w[12] = math::mul_add(_w[9], _w[6], _w[12]);
-    _w[13] = _w[7] * _w[12];
-    _w[14] = _w[8] * _w[6];
-    _w[11] = math::mul_add(-_w[9], _w[11], _w[14]);
-    _w[11] = _w[11] + _w[11];
-    _w[14] = qd[2];
-    _w[14] = _w[3] + _w[14];
-    _w[7] = _w[7] * _w[14];
-    _w[7] = math::mul_add(-_w[14], _w[7], _w[11]);
-    _w[11] = _w[8] * _w[7];
-    _w[12] = _w[12] + _w[12];
-    _w[11] = math::mul_add(_w[9], _w[12], _w[11]);
-    _w[10] = math::mul_add(_w[10], _w[11], _w[13]);
-    _w[10] = math::mul_add(_w[0], _w[6], _w[10]);
-    _w[7] = _w[9] * _w[7];
-    _w[7] = math::mul_add(-_w[8], _w[12], _w[7]);
-    _w[8] = 3.0_f64;
+    _w[11] = qd[1];
+    _w[4] = _w[4] + _w[11];
+    _w[11] = _w[4] * _w[4];
+    _w[5] = math::mul_add(_w[10], _w[11], _w[5]);
     _w[5] = _w[8] * _w[5];
-    _w[0] = _w[0] * _w[3];
-    _w[0] = math::mul_add(_w[3], _w[0], _w[5]);
-    _w[0] = _w[7] - _w[0];
+    _w[5] = math::mul_add(_w[9], _w[6], _w[5]);
+    _w[5] = _w[7] * _w[5];
+    _w[12] = qd[2];
+    _w[4] = _w[4] + _w[12];
+    _w[4] = _w[4] * _w[4];
+    _w[4] = _w[7] * _w[4];
+    _w[7] = _w[8] * _w[4];
+    _w[8] = math::mul_add(-_w[10], _w[7], _w[5]);
+    _w[6] = math::mul_add(_w[0], _w[6], _w[8]);
+    _w[0] = _w[0] * _w[11];
+    _w[0] = math::mul_add(_w[9], _w[4], _w[0]);
     _w[0] = _w[1] * _w[0];
-    _w[1] = math::mul_add(_w[8], _w[6], _w[11]);
-    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
-    _w[0] = math::mul_add(_w[4], _w[0], _w[10]);
+    _w[0] = math::mul_add(_w[2], _w[7], _w[0]);
+    _w[0] = math::mul_add(-_w[3], _w[0], _w[6]);
     cqd[0] = _w[0];
-    cqd[1] = _w[10];
-    cqd[2] = _w[13];
+    cqd[1] = _w[6];
+    cqd[2] = _w[5];
     cqd
 }
 
-/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 10, recursive 43).
+/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 10, recursive 22).
 ///
 /// # Arguments
 ///
@@ -400,7 +355,7 @@ pub fn gravity(q: &[f64; 3]) -> [f64; 3] {
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 174, recursive 73).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 174, recursive 68).
 ///
 /// # Arguments
 ///
@@ -412,89 +367,87 @@ pub fn gravity(q: &[f64; 3]) -> [f64; 3] {
 ///
 /// * `tau`: joint torques (3-vector, unit N m)
 ///
-/// Total ops: 73 (add 21, cos 3, mul 37, sin 3, sub 7, twice 2)
+/// Total ops: 68 (add 20, cos 3, mul 33, sin 3, sq 3, sub 6)
 /// Each sin/cos pair of one angle is one `math::sincos` (3 here).
 /// 20 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3] {
-    let mut _w = [0.0_f64; 20];
+    let mut _w = [0.0_f64; 17];
     let mut tau = [0.0_f64; 3];
-    _w[0] = 0.3333333333333333_f64;
+    _w[0] = 1.5416666666666665_f64;
     _w[1] = qdd[0];
-    _w[2] = 9.81_f64;
+    _w[0] = _w[0] * _w[1];
+    _w[2] = 0.04166666666666674_f64;
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
+    _w[2] = 34.335_f64;
     _w[3] = q[0];
     (_w[3], _w[4]) = math::sincos(_w[3]);
-    _w[4] = _w[2] * _w[4];
-    _w[0] = math::mul_add(_w[0], _w[1], _w[4]);
-    _w[5] = 0.16000000000000003_f64;
-    _w[6] = qdd[1];
-    _w[6] = _w[1] + _w[6];
-    _w[5] = _w[5] * _w[6];
-    _w[7] = 0.6000000000000001_f64;
-    _w[8] = q[1];
-    (_w[8], _w[9]) = math::sincos(_w[8]);
+    _w[0] = math::mul_add(_w[2], _w[4], _w[0]);
+    _w[2] = 0.4600000000000001_f64;
+    _w[5] = qdd[1];
+    _w[5] = _w[1] + _w[5];
+    _w[2] = _w[2] * _w[5];
+    _w[6] = 0.020000000000000018_f64;
+    _w[2] = math::mul_add(_w[6], _w[5], _w[2]);
+    _w[6] = 1.4000000000000001_f64;
+    _w[7] = q[1];
+    (_w[7], _w[8]) = math::sincos(_w[7]);
+    _w[9] = 9.81_f64;
+    _w[4] = _w[9] * _w[4];
     _w[10] = 0.5_f64;
     _w[1] = math::mul_add(_w[10], _w[1], _w[4]);
-    _w[4] = _w[9] * _w[1];
-    _w[2] = _w[2] * _w[3];
-    _w[3] = qd[0];
-    _w[11] = _w[10] * _w[3];
-    _w[2] = math::mul_add(-_w[3], _w[11], _w[2]);
-    _w[4] = math::mul_add(-_w[8], _w[2], _w[4]);
-    _w[5] = math::mul_add(_w[7], _w[4], _w[5]);
-    _w[11] = 0.06_f64;
+    _w[4] = _w[8] * _w[1];
+    _w[3] = _w[9] * _w[3];
+    _w[9] = qd[0];
+    _w[11] = _w[9] * _w[9];
+    _w[3] = math::mul_add(-_w[10], _w[11], _w[3]);
+    _w[4] = math::mul_add(-_w[7], _w[3], _w[4]);
+    _w[2] = math::mul_add(_w[6], _w[4], _w[2]);
+    _w[11] = 0.0525_f64;
     _w[12] = qdd[2];
-    _w[12] = _w[6] + _w[12];
+    _w[12] = _w[5] + _w[12];
     _w[11] = _w[11] * _w[12];
+    _w[13] = 0.0075_f64;
+    _w[11] = math::mul_add(_w[13], _w[12], _w[11]);
     _w[13] = 0.3_f64;
     _w[14] = q[2];
     (_w[14], _w[15]) = math::sincos(_w[14]);
     _w[16] = 0.4_f64;
-    _w[17] = math::mul_add(_w[16], _w[6], _w[4]);
-    _w[18] = _w[15] * _w[17];
-    _w[2] = _w[9] * _w[2];
-    _w[1] = math::mul_add(_w[8], _w[1], _w[2]);
-    _w[2] = qd[1];
-    _w[2] = _w[3] + _w[2];
-    _w[3] = _w[16] * _w[2];
-    _w[3] = math::mul_add(-_w[2], _w[3], _w[1]);
-    _w[18] = math::mul_add(-_w[14], _w[3], _w[18]);
-    _w[11] = math::mul_add(_w[13], _w[18], _w[11]);
+    _w[4] = math::mul_add(_w[16], _w[5], _w[4]);
+    _w[4] = _w[15] * _w[4];
+    _w[3] = _w[8] * _w[3];
+    _w[1] = math::mul_add(_w[7], _w[1], _w[3]);
+    _w[3] = qd[1];
+    _w[3] = _w[9] + _w[3];
+    _w[9] = _w[3] * _w[3];
+    _w[1] = math::mul_add(-_w[16], _w[9], _w[1]);
+    _w[1] = math::mul_add(-_w[14], _w[1], _w[4]);
+    _w[1] = math::mul_add(_w[13], _w[1], _w[11]);
+    _w[4] = _w[13] * _w[12];
+    _w[11] = _w[15] * _w[4];
+    _w[12] = qd[2];
+    _w[3] = _w[3] + _w[12];
+    _w[3] = _w[3] * _w[3];
+    _w[3] = _w[13] * _w[3];
+    _w[11] = math::mul_add(-_w[14], _w[3], _w[11]);
+    _w[12] = math::mul_add(_w[16], _w[11], _w[1]);
+    _w[2] = _w[2] + _w[12];
+    _w[5] = math::mul_add(_w[6], _w[5], _w[11]);
+    _w[5] = _w[8] * _w[5];
     _w[3] = _w[15] * _w[3];
-    _w[3] = math::mul_add(_w[14], _w[17], _w[3]);
-    _w[3] = _w[3] + _w[3];
-    _w[17] = qd[2];
-    _w[17] = _w[2] + _w[17];
-    _w[19] = _w[13] * _w[17];
-    _w[3] = math::mul_add(-_w[17], _w[19], _w[3]);
-    _w[17] = _w[14] * _w[3];
-    _w[18] = _w[18] + _w[18];
-    _w[12] = math::mul_add(_w[13], _w[12], _w[18]);
-    _w[13] = math::mul_add(_w[15], _w[12], _w[17]);
-    _w[16] = math::mul_add(_w[16], _w[13], _w[11]);
-    _w[5] = _w[5] + _w[16];
-    _w[16] = 3.0_f64;
-    _w[1] = _w[16] * _w[1];
-    _w[17] = _w[7] * _w[2];
-    _w[1] = math::mul_add(-_w[2], _w[17], _w[1]);
-    _w[2] = _w[15] * _w[3];
-    _w[2] = math::mul_add(-_w[14], _w[12], _w[2]);
-    _w[1] = _w[1] + _w[2];
-    _w[1] = _w[8] * _w[1];
-    _w[2] = _w[16] * _w[4];
-    _w[2] = math::mul_add(_w[7], _w[6], _w[2]);
-    _w[2] = _w[2] + _w[13];
-    _w[1] = math::mul_add(_w[9], _w[2], _w[1]);
-    _w[1] = math::mul_add(_w[10], _w[1], _w[5]);
-    _w[0] = _w[0] + _w[1];
+    _w[3] = math::mul_add(_w[14], _w[4], _w[3]);
+    _w[3] = math::mul_add(_w[6], _w[9], _w[3]);
+    _w[3] = math::mul_add(-_w[7], _w[3], _w[5]);
+    _w[3] = math::mul_add(_w[10], _w[3], _w[2]);
+    _w[0] = _w[0] + _w[3];
     tau[0] = _w[0];
-    tau[1] = _w[5];
-    tau[2] = _w[11];
+    tau[1] = _w[2];
+    tau[2] = _w[1];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 189, recursive 111).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 185, recursive 90).
 ///
 /// # Arguments
 ///
@@ -506,116 +459,96 @@ pub fn inverse_dynamics(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3]
 ///
 /// * `qdd`: joint accelerations (3-vector, unit rad/s^2)
 ///
-/// Total ops: 111 (add 22, cos 3, div 6, mul 50, sin 3, sq 3, sub 22, twice 2)
+/// Total ops: 90 (add 14, cos 3, div 6, mul 40, sin 3, sq 3, sub 21)
 /// Each sin/cos pair of one angle is one `math::sincos` (3 here).
-/// 31 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 27 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 3], qd: &[f64; 3], tau: &[f64; 3]) -> [f64; 3] {
-    let mut _w = [0.0_f64; 19];
+    let mut _w = [0.0_f64; 16];
     let mut qdd = [0.0_f64; 3];
     _w[0] = tau[0];
-    _w[1] = 9.81_f64;
+    _w[1] = 34.335_f64;
     _w[2] = q[0];
     (_w[2], _w[3]) = math::sincos(_w[2]);
-    _w[3] = _w[1] * _w[3];
-    _w[4] = 0.6000000000000001_f64;
+    _w[4] = 1.4000000000000001_f64;
     _w[5] = q[1];
     (_w[5], _w[6]) = math::sincos(_w[5]);
-    _w[7] = _w[6] * _w[3];
-    _w[1] = _w[1] * _w[2];
-    _w[2] = qd[0];
-    _w[8] = 0.5_f64;
-    _w[9] = _w[8] * _w[2];
-    _w[1] = math::mul_add(-_w[2], _w[9], _w[1]);
-    _w[7] = math::mul_add(-_w[5], _w[1], _w[7]);
-    _w[9] = 0.3_f64;
-    _w[10] = q[2];
-    (_w[10], _w[11]) = math::sincos(_w[10]);
-    _w[12] = _w[11] * _w[7];
-    _w[1] = _w[6] * _w[1];
-    _w[1] = math::mul_add(_w[5], _w[3], _w[1]);
-    _w[13] = qd[1];
-    _w[2] = _w[2] + _w[13];
-    _w[13] = 0.4_f64;
-    _w[14] = _w[13] * _w[2];
-    _w[14] = math::mul_add(-_w[2], _w[14], _w[1]);
-    _w[12] = math::mul_add(-_w[10], _w[14], _w[12]);
-    _w[15] = _w[9] * _w[12];
-    _w[14] = _w[11] * _w[14];
-    _w[14] = math::mul_add(_w[10], _w[7], _w[14]);
-    _w[14] = _w[14] + _w[14];
-    _w[16] = qd[2];
-    _w[16] = _w[2] + _w[16];
-    _w[17] = _w[9] * _w[16];
-    _w[14] = math::mul_add(-_w[16], _w[17], _w[14]);
-    _w[16] = _w[10] * _w[14];
-    _w[12] = _w[12] + _w[12];
-    _w[16] = math::mul_add(_w[11], _w[12], _w[16]);
-    _w[13] = math::mul_add(_w[13], _w[16], _w[15]);
-    _w[13] = math::mul_add(_w[4], _w[7], _w[13]);
-    _w[17] = 3.0_f64;
-    _w[1] = _w[17] * _w[1];
-    _w[18] = _w[4] * _w[2];
-    _w[1] = math::mul_add(-_w[2], _w[18], _w[1]);
-    _w[2] = _w[11] * _w[14];
-    _w[2] = math::mul_add(-_w[10], _w[12], _w[2]);
-    _w[1] = _w[1] + _w[2];
-    _w[1] = _w[5] * _w[1];
-    _w[2] = math::mul_add(_w[17], _w[7], _w[16]);
-    _w[1] = math::mul_add(_w[6], _w[2], _w[1]);
-    _w[1] = math::mul_add(_w[8], _w[1], _w[13]);
-    _w[1] = _w[3] + _w[1];
+    _w[7] = 9.81_f64;
+    _w[8] = _w[7] * _w[3];
+    _w[9] = _w[6] * _w[8];
+    _w[2] = _w[7] * _w[2];
+    _w[7] = 0.5_f64;
+    _w[10] = qd[0];
+    _w[11] = _w[10] * _w[10];
+    _w[2] = math::mul_add(-_w[7], _w[11], _w[2]);
+    _w[9] = math::mul_add(-_w[5], _w[2], _w[9]);
+    _w[11] = 0.3_f64;
+    _w[12] = q[2];
+    (_w[12], _w[13]) = math::sincos(_w[12]);
+    _w[14] = _w[13] * _w[9];
+    _w[2] = _w[6] * _w[2];
+    _w[2] = math::mul_add(_w[5], _w[8], _w[2]);
+    _w[8] = 0.4_f64;
+    _w[15] = qd[1];
+    _w[10] = _w[10] + _w[15];
+    _w[15] = _w[10] * _w[10];
+    _w[2] = math::mul_add(-_w[8], _w[15], _w[2]);
+    _w[2] = math::mul_add(-_w[12], _w[2], _w[14]);
+    _w[2] = _w[11] * _w[2];
+    _w[14] = qd[2];
+    _w[10] = _w[10] + _w[14];
+    _w[10] = _w[10] * _w[10];
+    _w[10] = _w[11] * _w[10];
+    _w[14] = _w[12] * _w[10];
+    _w[8] = math::mul_add(-_w[8], _w[14], _w[2]);
+    _w[8] = math::mul_add(_w[4], _w[9], _w[8]);
+    _w[9] = _w[4] * _w[15];
+    _w[9] = math::mul_add(_w[13], _w[10], _w[9]);
+    _w[9] = _w[5] * _w[9];
+    _w[9] = math::mul_add(_w[6], _w[14], _w[9]);
+    _w[9] = math::mul_add(-_w[7], _w[9], _w[8]);
+    _w[1] = math::mul_add(_w[1], _w[3], _w[9]);
     _w[0] = _w[0] - _w[1];
-    _w[1] = 0.3333333333333333_f64;
-    _w[2] = 0.22000000000000003_f64;
-    _w[3] = 0.24_f64;
-    _w[7] = 0.32000000000000006_f64;
-    _w[3] = math::mul_add(_w[3], _w[11], _w[7]);
-    _w[2] = _w[2] + _w[3];
-    _w[1] = _w[1] + _w[2];
-    _w[3] = _w[9] * _w[11];
-    _w[7] = 0.8_f64;
-    _w[7] = _w[3] + _w[7];
-    _w[4] = _w[4] + _w[7];
-    _w[7] = _w[9] * _w[10];
-    _w[5] = _w[5] * _w[7];
+    _w[1] = 1.5833333333333333_f64;
+    _w[3] = 0.54_f64;
+    _w[9] = 0.24_f64;
+    _w[3] = math::mul_add(_w[9], _w[13], _w[3]);
+    _w[1] = _w[1] + _w[3];
+    _w[9] = _w[11] * _w[13];
+    _w[4] = _w[4] + _w[9];
+    _w[10] = _w[11] * _w[12];
+    _w[5] = _w[5] * _w[10];
     _w[4] = math::mul_add(_w[6], _w[4], -_w[5]);
-    _w[7] = 1.25_f64;
-    _w[7] = _w[4] + _w[7];
-    _w[1] = _w[1] + _w[7];
-    _w[7] = _w[0] / _w[1];
-    _w[4] = math::mul_add(_w[8], _w[4], _w[2]);
-    _w[4] = _w[4] / _w[1];
-    _w[9] = tau[1];
-    _w[9] = _w[9] - _w[13];
-    _w[9] = math::mul_add(-_w[4], _w[0], _w[9]);
-    _w[10] = _w[4] * _w[4];
-    _w[2] = math::mul_add(-_w[10], _w[1], _w[2]);
-    _w[10] = _w[9] / _w[2];
+    _w[1] = _w[1] + _w[4];
+    _w[10] = _w[0] / _w[1];
+    _w[4] = math::mul_add(_w[7], _w[4], _w[3]);
+    _w[11] = _w[4] / _w[1];
+    _w[12] = tau[1];
+    _w[8] = _w[12] - _w[8];
+    _w[8] = math::mul_add(-_w[11], _w[0], _w[8]);
+    _w[3] = math::mul_add(-_w[4], _w[11], _w[3]);
+    _w[4] = _w[8] / _w[3];
     _w[12] = 0.06_f64;
-    _w[13] = 0.12_f64;
-    _w[11] = math::mul_add(_w[13], _w[11], _w[12]);
-    _w[3] = math::mul_add(_w[6], _w[3], -_w[5]);
-    _w[3] = math::mul_add(_w[8], _w[3], _w[11]);
-    _w[3] = _w[3] / _w[1];
-    _w[5] = _w[3] * _w[4];
-    _w[5] = math::mul_add(-_w[5], _w[1], _w[11]);
-    _w[5] = _w[5] / _w[2];
-    _w[6] = tau[2];
-    _w[6] = _w[6] - _w[15];
-    _w[0] = math::mul_add(-_w[3], _w[0], _w[6]);
-    _w[0] = math::mul_add(-_w[5], _w[9], _w[0]);
-    _w[6] = _w[3] * _w[3];
-    _w[1] = math::mul_add(-_w[6], _w[1], _w[12]);
-    _w[6] = _w[5] * _w[5];
-    _w[1] = math::mul_add(-_w[6], _w[2], _w[1]);
-    _w[0] = _w[0] / _w[1];
-    _w[1] = math::mul_add(-_w[5], _w[0], _w[10]);
-    _w[2] = math::mul_add(-_w[4], _w[1], _w[7]);
-    _w[2] = math::mul_add(-_w[3], _w[0], _w[2]);
-    qdd[0] = _w[2];
-    qdd[1] = _w[1];
+    _w[14] = 0.12_f64;
+    _w[13] = math::mul_add(_w[14], _w[13], _w[12]);
+    _w[5] = math::mul_add(_w[6], _w[9], -_w[5]);
+    _w[5] = math::mul_add(_w[7], _w[5], _w[13]);
+    _w[6] = math::mul_add(-_w[5], _w[11], _w[13]);
+    _w[3] = _w[6] / _w[3];
+    _w[7] = tau[2];
+    _w[2] = _w[7] - _w[2];
+    _w[1] = _w[5] / _w[1];
+    _w[0] = math::mul_add(-_w[1], _w[0], _w[2]);
+    _w[0] = math::mul_add(-_w[3], _w[8], _w[0]);
+    _w[2] = math::mul_add(-_w[5], _w[1], _w[12]);
+    _w[2] = math::mul_add(-_w[6], _w[3], _w[2]);
+    _w[0] = _w[0] / _w[2];
+    _w[2] = math::mul_add(-_w[3], _w[0], _w[4]);
+    _w[3] = math::mul_add(-_w[11], _w[2], _w[10]);
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[3]);
+    qdd[0] = _w[1];
+    qdd[1] = _w[2];
     qdd[2] = _w[0];
     qdd
 }
@@ -727,7 +660,7 @@ pub fn potential_energy(q: &[f64; 3]) -> f64 {
     v[0]
 }
 
-/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 192, recursive 91).
+/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 192, recursive 86).
 ///
 /// # Arguments
 ///
@@ -741,7 +674,7 @@ pub fn potential_energy(q: &[f64; 3]) -> f64 {
 ///
 /// * `tau`: joint torques (3-vector, unit N m)
 ///
-/// Total ops: 91 (add 27, cos 3, mul 43, sin 3, sub 13, twice 2)
+/// Total ops: 86 (add 26, cos 3, mul 39, sin 3, sq 3, sub 12)
 /// Each sin/cos pair of one angle is one `math::sincos` (3 here).
 /// 26 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -753,9 +686,9 @@ pub fn computed_torque(
     qd_ref: &[f64; 3],
     qdd_ref: &[f64; 3],
 ) -> [f64; 3] {
-    let mut _w = [0.0_f64; 21];
+    let mut _w = [0.0_f64; 19];
     let mut tau = [0.0_f64; 3];
-    _w[0] = 0.3333333333333333_f64;
+    _w[0] = 1.5416666666666665_f64;
     _w[1] = qdd_ref[0];
     _w[2] = 20.0_f64;
     _w[3] = qd_ref[0];
@@ -767,35 +700,41 @@ pub fn computed_torque(
     _w[5] = q[0];
     _w[3] = _w[3] - _w[5];
     _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
-    _w[2] = 9.81_f64;
+    _w[0] = _w[0] * _w[1];
+    _w[2] = 0.04166666666666674_f64;
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
+    _w[2] = 34.335_f64;
     (_w[3], _w[5]) = math::sincos(_w[5]);
-    _w[5] = _w[2] * _w[5];
-    _w[0] = math::mul_add(_w[0], _w[1], _w[5]);
-    _w[6] = 0.16000000000000003_f64;
-    _w[7] = qdd_ref[1];
-    _w[8] = 18.0_f64;
-    _w[9] = qd_ref[1];
-    _w[10] = qd[1];
-    _w[9] = _w[9] - _w[10];
-    _w[7] = math::mul_add(_w[8], _w[9], _w[7]);
-    _w[8] = 80.0_f64;
-    _w[9] = q_ref[1];
-    _w[11] = q[1];
-    _w[9] = _w[9] - _w[11];
-    _w[7] = math::mul_add(_w[8], _w[9], _w[7]);
-    _w[7] = _w[1] + _w[7];
-    _w[6] = _w[6] * _w[7];
-    _w[8] = 0.6000000000000001_f64;
-    (_w[9], _w[11]) = math::sincos(_w[11]);
+    _w[0] = math::mul_add(_w[2], _w[5], _w[0]);
+    _w[2] = 0.4600000000000001_f64;
+    _w[6] = qdd_ref[1];
+    _w[7] = 18.0_f64;
+    _w[8] = qd_ref[1];
+    _w[9] = qd[1];
+    _w[8] = _w[8] - _w[9];
+    _w[6] = math::mul_add(_w[7], _w[8], _w[6]);
+    _w[7] = 80.0_f64;
+    _w[8] = q_ref[1];
+    _w[10] = q[1];
+    _w[8] = _w[8] - _w[10];
+    _w[6] = math::mul_add(_w[7], _w[8], _w[6]);
+    _w[6] = _w[1] + _w[6];
+    _w[2] = _w[2] * _w[6];
+    _w[7] = 0.020000000000000018_f64;
+    _w[2] = math::mul_add(_w[7], _w[6], _w[2]);
+    _w[7] = 1.4000000000000001_f64;
+    (_w[8], _w[10]) = math::sincos(_w[10]);
+    _w[11] = 9.81_f64;
+    _w[5] = _w[11] * _w[5];
     _w[12] = 0.5_f64;
     _w[1] = math::mul_add(_w[12], _w[1], _w[5]);
-    _w[5] = _w[11] * _w[1];
-    _w[2] = _w[2] * _w[3];
-    _w[3] = _w[12] * _w[4];
-    _w[2] = math::mul_add(-_w[4], _w[3], _w[2]);
-    _w[3] = math::mul_add(-_w[9], _w[2], _w[5]);
-    _w[5] = math::mul_add(_w[8], _w[3], _w[6]);
-    _w[6] = 0.06_f64;
+    _w[5] = _w[10] * _w[1];
+    _w[3] = _w[11] * _w[3];
+    _w[11] = _w[4] * _w[4];
+    _w[3] = math::mul_add(-_w[12], _w[11], _w[3]);
+    _w[5] = math::mul_add(-_w[8], _w[3], _w[5]);
+    _w[2] = math::mul_add(_w[7], _w[5], _w[2]);
+    _w[11] = 0.0525_f64;
     _w[13] = qdd_ref[2];
     _w[14] = 15.5_f64;
     _w[15] = qd_ref[2];
@@ -807,53 +746,45 @@ pub fn computed_torque(
     _w[17] = q[2];
     _w[15] = _w[15] - _w[17];
     _w[13] = math::mul_add(_w[14], _w[15], _w[13]);
-    _w[13] = _w[7] + _w[13];
-    _w[6] = _w[6] * _w[13];
+    _w[13] = _w[6] + _w[13];
+    _w[11] = _w[11] * _w[13];
+    _w[14] = 0.0075_f64;
+    _w[11] = math::mul_add(_w[14], _w[13], _w[11]);
     _w[14] = 0.3_f64;
     (_w[15], _w[17]) = math::sincos(_w[17]);
     _w[18] = 0.4_f64;
-    _w[19] = math::mul_add(_w[18], _w[7], _w[3]);
-    _w[20] = _w[17] * _w[19];
-    _w[2] = _w[11] * _w[2];
-    _w[1] = math::mul_add(_w[9], _w[1], _w[2]);
-    _w[2] = _w[4] + _w[10];
-    _w[4] = _w[18] * _w[2];
-    _w[4] = math::mul_add(-_w[2], _w[4], _w[1]);
-    _w[10] = math::mul_add(-_w[15], _w[4], _w[20]);
-    _w[6] = math::mul_add(_w[14], _w[10], _w[6]);
-    _w[4] = _w[17] * _w[4];
-    _w[4] = math::mul_add(_w[15], _w[19], _w[4]);
-    _w[4] = _w[4] + _w[4];
-    _w[16] = _w[2] + _w[16];
-    _w[19] = _w[14] * _w[16];
-    _w[4] = math::mul_add(-_w[16], _w[19], _w[4]);
-    _w[16] = _w[15] * _w[4];
-    _w[10] = _w[10] + _w[10];
-    _w[10] = math::mul_add(_w[14], _w[13], _w[10]);
-    _w[13] = math::mul_add(_w[17], _w[10], _w[16]);
-    _w[14] = math::mul_add(_w[18], _w[13], _w[6]);
-    _w[5] = _w[5] + _w[14];
-    _w[14] = 3.0_f64;
-    _w[1] = _w[14] * _w[1];
-    _w[16] = _w[8] * _w[2];
-    _w[1] = math::mul_add(-_w[2], _w[16], _w[1]);
-    _w[2] = _w[17] * _w[4];
-    _w[2] = math::mul_add(-_w[15], _w[10], _w[2]);
-    _w[1] = _w[1] + _w[2];
-    _w[1] = _w[9] * _w[1];
-    _w[2] = _w[14] * _w[3];
-    _w[2] = math::mul_add(_w[8], _w[7], _w[2]);
-    _w[2] = _w[2] + _w[13];
-    _w[1] = math::mul_add(_w[11], _w[2], _w[1]);
-    _w[1] = math::mul_add(_w[12], _w[1], _w[5]);
-    _w[0] = _w[0] + _w[1];
+    _w[5] = math::mul_add(_w[18], _w[6], _w[5]);
+    _w[5] = _w[17] * _w[5];
+    _w[3] = _w[10] * _w[3];
+    _w[1] = math::mul_add(_w[8], _w[1], _w[3]);
+    _w[3] = _w[4] + _w[9];
+    _w[4] = _w[3] * _w[3];
+    _w[1] = math::mul_add(-_w[18], _w[4], _w[1]);
+    _w[1] = math::mul_add(-_w[15], _w[1], _w[5]);
+    _w[1] = math::mul_add(_w[14], _w[1], _w[11]);
+    _w[5] = _w[14] * _w[13];
+    _w[9] = _w[17] * _w[5];
+    _w[3] = _w[3] + _w[16];
+    _w[3] = _w[3] * _w[3];
+    _w[3] = _w[14] * _w[3];
+    _w[9] = math::mul_add(-_w[15], _w[3], _w[9]);
+    _w[11] = math::mul_add(_w[18], _w[9], _w[1]);
+    _w[2] = _w[2] + _w[11];
+    _w[6] = math::mul_add(_w[7], _w[6], _w[9]);
+    _w[6] = _w[10] * _w[6];
+    _w[3] = _w[17] * _w[3];
+    _w[3] = math::mul_add(_w[15], _w[5], _w[3]);
+    _w[3] = math::mul_add(_w[7], _w[4], _w[3]);
+    _w[3] = math::mul_add(-_w[8], _w[3], _w[6]);
+    _w[3] = math::mul_add(_w[12], _w[3], _w[2]);
+    _w[0] = _w[0] + _w[3];
     tau[0] = _w[0];
-    tau[1] = _w[5];
-    tau[2] = _w[6];
+    tau[1] = _w[2];
+    tau[2] = _w[1];
     tau
 }
 
-/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 84, recursive 64).
+/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 80, recursive 57).
 ///
 /// # Arguments
 ///
@@ -865,7 +796,7 @@ pub fn computed_torque(
 ///
 /// * `u`: auxiliary torque (3-vector, unit N m)
 ///
-/// Total ops: 64 (add 13, cos 2, div 6, mul 26, sin 2, sq 3, sub 12)
+/// Total ops: 57 (add 10, cos 2, div 6, mul 25, sin 2, sub 12)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
 /// 19 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -879,75 +810,65 @@ pub fn hinf_auxiliary(q: &[f64; 3], e: &[f64; 3], ed: &[f64; 3]) -> [f64; 3] {
     _w[1] = 2.525_f64;
     _w[2] = ed[0];
     _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
-    _w[1] = 0.3333333333333333_f64;
-    _w[2] = 0.22000000000000003_f64;
+    _w[1] = 1.5833333333333333_f64;
+    _w[2] = 0.54_f64;
     _w[3] = 0.24_f64;
     _w[4] = q[2];
     (_w[4], _w[5]) = math::sincos(_w[4]);
-    _w[6] = 0.32000000000000006_f64;
-    _w[3] = math::mul_add(_w[3], _w[5], _w[6]);
-    _w[2] = _w[2] + _w[3];
+    _w[2] = math::mul_add(_w[3], _w[5], _w[2]);
     _w[1] = _w[1] + _w[2];
     _w[3] = q[1];
     (_w[3], _w[6]) = math::sincos(_w[3]);
-    _w[7] = 0.6000000000000001_f64;
+    _w[7] = 1.4000000000000001_f64;
     _w[8] = 0.3_f64;
     _w[9] = _w[8] * _w[5];
-    _w[10] = 0.8_f64;
-    _w[10] = _w[9] + _w[10];
-    _w[7] = _w[7] + _w[10];
+    _w[7] = _w[7] + _w[9];
     _w[4] = _w[8] * _w[4];
     _w[3] = _w[3] * _w[4];
     _w[4] = math::mul_add(_w[6], _w[7], -_w[3]);
-    _w[7] = 1.25_f64;
-    _w[7] = _w[4] + _w[7];
-    _w[1] = _w[1] + _w[7];
+    _w[1] = _w[1] + _w[4];
     _w[7] = _w[0] / _w[1];
     _w[8] = 0.5_f64;
     _w[4] = math::mul_add(_w[8], _w[4], _w[2]);
-    _w[4] = _w[4] / _w[1];
-    _w[10] = 0.6249999999999969_f64;
-    _w[11] = e[1];
-    _w[10] = _w[10] * _w[11];
-    _w[11] = 2.8125000000000004_f64;
-    _w[12] = ed[1];
-    _w[10] = math::mul_add(_w[11], _w[12], _w[10]);
-    _w[10] = math::mul_add(-_w[4], _w[0], _w[10]);
-    _w[11] = _w[4] * _w[4];
-    _w[2] = math::mul_add(-_w[11], _w[1], _w[2]);
-    _w[11] = _w[10] / _w[2];
+    _w[10] = _w[4] / _w[1];
+    _w[11] = 0.6249999999999969_f64;
+    _w[12] = e[1];
+    _w[11] = _w[11] * _w[12];
+    _w[12] = 2.8125000000000004_f64;
+    _w[13] = ed[1];
+    _w[11] = math::mul_add(_w[12], _w[13], _w[11]);
+    _w[11] = math::mul_add(-_w[10], _w[0], _w[11]);
+    _w[2] = math::mul_add(-_w[4], _w[10], _w[2]);
+    _w[4] = _w[11] / _w[2];
     _w[12] = 0.06_f64;
     _w[13] = 0.12_f64;
     _w[5] = math::mul_add(_w[13], _w[5], _w[12]);
     _w[3] = math::mul_add(_w[6], _w[9], -_w[3]);
     _w[3] = math::mul_add(_w[8], _w[3], _w[5]);
-    _w[3] = _w[3] / _w[1];
-    _w[6] = _w[3] * _w[4];
-    _w[5] = math::mul_add(-_w[6], _w[1], _w[5]);
-    _w[5] = _w[5] / _w[2];
+    _w[5] = math::mul_add(-_w[3], _w[10], _w[5]);
+    _w[2] = _w[5] / _w[2];
     _w[6] = 0.8333333333333361_f64;
     _w[8] = e[2];
     _w[6] = _w[6] * _w[8];
     _w[8] = 3.2795698924731185_f64;
     _w[9] = ed[2];
     _w[6] = math::mul_add(_w[8], _w[9], _w[6]);
-    _w[0] = math::mul_add(-_w[3], _w[0], _w[6]);
-    _w[0] = math::mul_add(-_w[5], _w[10], _w[0]);
-    _w[6] = _w[3] * _w[3];
-    _w[1] = math::mul_add(-_w[6], _w[1], _w[12]);
-    _w[6] = _w[5] * _w[5];
-    _w[1] = math::mul_add(-_w[6], _w[2], _w[1]);
-    _w[0] = _w[0] / _w[1];
-    _w[1] = math::mul_add(-_w[5], _w[0], _w[11]);
-    _w[2] = math::mul_add(-_w[4], _w[1], _w[7]);
-    _w[2] = math::mul_add(-_w[3], _w[0], _w[2]);
-    u[0] = _w[2];
-    u[1] = _w[1];
+    _w[1] = _w[3] / _w[1];
+    _w[0] = math::mul_add(-_w[1], _w[0], _w[6]);
+    _w[0] = math::mul_add(-_w[2], _w[11], _w[0]);
+    _w[3] = math::mul_add(-_w[3], _w[1], _w[12]);
+    _w[3] = math::mul_add(-_w[5], _w[2], _w[3]);
+    _w[0] = _w[0] / _w[3];
+    _w[2] = math::mul_add(-_w[2], _w[0], _w[4]);
+    _w[3] = math::mul_add(-_w[10], _w[2], _w[7]);
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[3]);
+    u[0] = _w[1];
+    u[1] = _w[2];
     u[2] = _w[0];
     u
 }
 
-/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 234, recursive 154).
+/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 230, recursive 142).
 ///
 /// # Arguments
 ///
@@ -961,7 +882,7 @@ pub fn hinf_auxiliary(q: &[f64; 3], e: &[f64; 3], ed: &[f64; 3]) -> [f64; 3] {
 ///
 /// * `tau`: joint torques (3-vector, unit N m)
 ///
-/// Total ops: 154 (add 43, cos 3, div 6, mul 69, sin 3, sq 3, sub 25, twice 2)
+/// Total ops: 142 (add 39, cos 3, div 6, mul 64, sin 3, sq 3, sub 24)
 /// Each sin/cos pair of one angle is one `math::sincos` (3 here).
 /// 45 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -973,9 +894,9 @@ pub fn hinf_torque(
     qd_ref: &[f64; 3],
     qdd_ref: &[f64; 3],
 ) -> [f64; 3] {
-    let mut _w = [0.0_f64; 29];
+    let mut _w = [0.0_f64; 25];
     let mut tau = [0.0_f64; 3];
-    _w[0] = 0.3333333333333333_f64;
+    _w[0] = 1.5416666666666665_f64;
     _w[1] = qdd_ref[0];
     _w[2] = 20.0_f64;
     _w[3] = qd_ref[0];
@@ -987,144 +908,134 @@ pub fn hinf_torque(
     _w[6] = q[0];
     _w[5] = _w[5] - _w[6];
     _w[1] = math::mul_add(_w[2], _w[5], _w[1]);
-    _w[2] = 9.81_f64;
+    _w[0] = _w[0] * _w[1];
+    _w[2] = 0.04166666666666674_f64;
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
+    _w[2] = 34.335_f64;
     (_w[6], _w[7]) = math::sincos(_w[6]);
-    _w[7] = _w[2] * _w[7];
-    _w[8] = math::mul_add(_w[0], _w[1], _w[7]);
-    _w[9] = 0.16000000000000003_f64;
-    _w[10] = qdd_ref[1];
-    _w[11] = 18.0_f64;
-    _w[12] = qd_ref[1];
-    _w[13] = qd[1];
+    _w[0] = math::mul_add(_w[2], _w[7], _w[0]);
+    _w[2] = 0.4600000000000001_f64;
+    _w[8] = qdd_ref[1];
+    _w[9] = 18.0_f64;
+    _w[10] = qd_ref[1];
+    _w[11] = qd[1];
+    _w[10] = _w[10] - _w[11];
+    _w[8] = math::mul_add(_w[9], _w[10], _w[8]);
+    _w[9] = 80.0_f64;
+    _w[12] = q_ref[1];
+    _w[13] = q[1];
     _w[12] = _w[12] - _w[13];
-    _w[10] = math::mul_add(_w[11], _w[12], _w[10]);
-    _w[11] = 80.0_f64;
-    _w[14] = q_ref[1];
-    _w[15] = q[1];
-    _w[14] = _w[14] - _w[15];
-    _w[10] = math::mul_add(_w[11], _w[14], _w[10]);
-    _w[10] = _w[1] + _w[10];
-    _w[9] = _w[9] * _w[10];
-    _w[11] = 0.6000000000000001_f64;
-    (_w[15], _w[16]) = math::sincos(_w[15]);
-    _w[17] = 0.5_f64;
-    _w[1] = math::mul_add(_w[17], _w[1], _w[7]);
-    _w[7] = _w[16] * _w[1];
-    _w[2] = _w[2] * _w[6];
-    _w[6] = _w[17] * _w[4];
-    _w[2] = math::mul_add(-_w[4], _w[6], _w[2]);
-    _w[6] = math::mul_add(-_w[15], _w[2], _w[7]);
-    _w[7] = math::mul_add(_w[11], _w[6], _w[9]);
-    _w[9] = 0.06_f64;
-    _w[18] = qdd_ref[2];
-    _w[19] = 15.5_f64;
-    _w[20] = qd_ref[2];
-    _w[21] = qd[2];
-    _w[20] = _w[20] - _w[21];
-    _w[18] = math::mul_add(_w[19], _w[20], _w[18]);
-    _w[19] = 60.0_f64;
-    _w[22] = q_ref[2];
-    _w[23] = q[2];
-    _w[22] = _w[22] - _w[23];
-    _w[18] = math::mul_add(_w[19], _w[22], _w[18]);
-    _w[18] = _w[10] + _w[18];
-    _w[19] = _w[9] * _w[18];
-    _w[24] = 0.3_f64;
-    (_w[23], _w[25]) = math::sincos(_w[23]);
-    _w[26] = 0.4_f64;
-    _w[27] = math::mul_add(_w[26], _w[10], _w[6]);
-    _w[28] = _w[25] * _w[27];
-    _w[2] = _w[16] * _w[2];
-    _w[1] = math::mul_add(_w[15], _w[1], _w[2]);
-    _w[2] = _w[4] + _w[13];
-    _w[4] = _w[26] * _w[2];
-    _w[4] = math::mul_add(-_w[2], _w[4], _w[1]);
-    _w[13] = math::mul_add(-_w[23], _w[4], _w[28]);
-    _w[19] = math::mul_add(_w[24], _w[13], _w[19]);
-    _w[4] = _w[25] * _w[4];
-    _w[4] = math::mul_add(_w[23], _w[27], _w[4]);
-    _w[4] = _w[4] + _w[4];
-    _w[21] = _w[2] + _w[21];
-    _w[27] = _w[24] * _w[21];
-    _w[4] = math::mul_add(-_w[21], _w[27], _w[4]);
-    _w[21] = _w[23] * _w[4];
-    _w[13] = _w[13] + _w[13];
-    _w[13] = math::mul_add(_w[24], _w[18], _w[13]);
-    _w[18] = math::mul_add(_w[25], _w[13], _w[21]);
-    _w[21] = math::mul_add(_w[26], _w[18], _w[19]);
-    _w[7] = _w[7] + _w[21];
-    _w[21] = 3.0_f64;
-    _w[1] = _w[21] * _w[1];
-    _w[26] = _w[11] * _w[2];
-    _w[1] = math::mul_add(-_w[2], _w[26], _w[1]);
-    _w[2] = _w[25] * _w[4];
-    _w[2] = math::mul_add(-_w[23], _w[13], _w[2]);
-    _w[1] = _w[1] + _w[2];
-    _w[1] = _w[15] * _w[1];
-    _w[2] = _w[21] * _w[6];
-    _w[2] = math::mul_add(_w[11], _w[10], _w[2]);
-    _w[2] = _w[2] + _w[18];
-    _w[1] = math::mul_add(_w[16], _w[2], _w[1]);
-    _w[1] = math::mul_add(_w[17], _w[1], _w[7]);
-    _w[1] = _w[8] + _w[1];
-    _w[2] = 0.5000000000000029_f64;
-    _w[2] = _w[2] * _w[5];
-    _w[4] = 2.525_f64;
-    _w[2] = math::mul_add(_w[4], _w[3], _w[2]);
-    _w[3] = 0.22000000000000003_f64;
-    _w[4] = 0.24_f64;
-    _w[5] = 0.32000000000000006_f64;
-    _w[4] = math::mul_add(_w[4], _w[25], _w[5]);
-    _w[3] = _w[3] + _w[4];
-    _w[0] = _w[0] + _w[3];
-    _w[4] = _w[24] * _w[25];
-    _w[5] = 0.8_f64;
-    _w[5] = _w[4] + _w[5];
-    _w[5] = _w[11] + _w[5];
-    _w[6] = _w[24] * _w[23];
+    _w[8] = math::mul_add(_w[9], _w[12], _w[8]);
+    _w[8] = _w[1] + _w[8];
+    _w[2] = _w[2] * _w[8];
+    _w[9] = 0.020000000000000018_f64;
+    _w[2] = math::mul_add(_w[9], _w[8], _w[2]);
+    _w[9] = 1.4000000000000001_f64;
+    (_w[13], _w[14]) = math::sincos(_w[13]);
+    _w[15] = 9.81_f64;
+    _w[7] = _w[15] * _w[7];
+    _w[16] = 0.5_f64;
+    _w[1] = math::mul_add(_w[16], _w[1], _w[7]);
+    _w[7] = _w[14] * _w[1];
     _w[6] = _w[15] * _w[6];
-    _w[5] = math::mul_add(_w[16], _w[5], -_w[6]);
-    _w[8] = 1.25_f64;
-    _w[8] = _w[5] + _w[8];
-    _w[0] = _w[0] + _w[8];
-    _w[8] = _w[2] / _w[0];
-    _w[5] = math::mul_add(_w[17], _w[5], _w[3]);
-    _w[5] = _w[5] / _w[0];
-    _w[10] = 0.6249999999999969_f64;
-    _w[10] = _w[10] * _w[14];
-    _w[11] = 2.8125000000000004_f64;
-    _w[10] = math::mul_add(_w[11], _w[12], _w[10]);
-    _w[10] = math::mul_add(-_w[5], _w[2], _w[10]);
-    _w[11] = _w[5] * _w[5];
-    _w[3] = math::mul_add(-_w[11], _w[0], _w[3]);
-    _w[11] = _w[10] / _w[3];
-    _w[12] = 0.12_f64;
-    _w[12] = math::mul_add(_w[12], _w[25], _w[9]);
-    _w[4] = math::mul_add(_w[16], _w[4], -_w[6]);
-    _w[4] = math::mul_add(_w[17], _w[4], _w[12]);
-    _w[4] = _w[4] / _w[0];
-    _w[6] = _w[4] * _w[5];
-    _w[6] = math::mul_add(-_w[6], _w[0], _w[12]);
-    _w[6] = _w[6] / _w[3];
-    _w[12] = 0.8333333333333361_f64;
-    _w[12] = _w[12] * _w[22];
-    _w[13] = 3.2795698924731185_f64;
-    _w[12] = math::mul_add(_w[13], _w[20], _w[12]);
-    _w[2] = math::mul_add(-_w[4], _w[2], _w[12]);
-    _w[2] = math::mul_add(-_w[6], _w[10], _w[2]);
-    _w[10] = _w[4] * _w[4];
-    _w[0] = math::mul_add(-_w[10], _w[0], _w[9]);
-    _w[9] = _w[6] * _w[6];
-    _w[0] = math::mul_add(-_w[9], _w[3], _w[0]);
-    _w[0] = _w[2] / _w[0];
-    _w[2] = math::mul_add(-_w[6], _w[0], _w[11]);
-    _w[3] = math::mul_add(-_w[5], _w[2], _w[8]);
-    _w[3] = math::mul_add(-_w[4], _w[0], _w[3]);
-    _w[1] = _w[1] + _w[3];
-    tau[0] = _w[1];
-    _w[1] = _w[7] + _w[2];
-    tau[1] = _w[1];
-    _w[0] = _w[19] + _w[0];
+    _w[15] = _w[4] * _w[4];
+    _w[6] = math::mul_add(-_w[16], _w[15], _w[6]);
+    _w[7] = math::mul_add(-_w[13], _w[6], _w[7]);
+    _w[2] = math::mul_add(_w[9], _w[7], _w[2]);
+    _w[15] = 0.0525_f64;
+    _w[17] = qdd_ref[2];
+    _w[18] = 15.5_f64;
+    _w[19] = qd_ref[2];
+    _w[20] = qd[2];
+    _w[19] = _w[19] - _w[20];
+    _w[17] = math::mul_add(_w[18], _w[19], _w[17]);
+    _w[18] = 60.0_f64;
+    _w[21] = q_ref[2];
+    _w[22] = q[2];
+    _w[21] = _w[21] - _w[22];
+    _w[17] = math::mul_add(_w[18], _w[21], _w[17]);
+    _w[17] = _w[8] + _w[17];
+    _w[15] = _w[15] * _w[17];
+    _w[18] = 0.0075_f64;
+    _w[15] = math::mul_add(_w[18], _w[17], _w[15]);
+    _w[18] = 0.3_f64;
+    (_w[22], _w[23]) = math::sincos(_w[22]);
+    _w[24] = 0.4_f64;
+    _w[7] = math::mul_add(_w[24], _w[8], _w[7]);
+    _w[7] = _w[23] * _w[7];
+    _w[6] = _w[14] * _w[6];
+    _w[1] = math::mul_add(_w[13], _w[1], _w[6]);
+    _w[4] = _w[4] + _w[11];
+    _w[6] = _w[4] * _w[4];
+    _w[1] = math::mul_add(-_w[24], _w[6], _w[1]);
+    _w[1] = math::mul_add(-_w[22], _w[1], _w[7]);
+    _w[1] = math::mul_add(_w[18], _w[1], _w[15]);
+    _w[7] = _w[18] * _w[17];
+    _w[11] = _w[23] * _w[7];
+    _w[4] = _w[4] + _w[20];
+    _w[4] = _w[4] * _w[4];
+    _w[4] = _w[18] * _w[4];
+    _w[11] = math::mul_add(-_w[22], _w[4], _w[11]);
+    _w[15] = math::mul_add(_w[24], _w[11], _w[1]);
+    _w[2] = _w[2] + _w[15];
+    _w[8] = math::mul_add(_w[9], _w[8], _w[11]);
+    _w[8] = _w[14] * _w[8];
+    _w[4] = _w[23] * _w[4];
+    _w[4] = math::mul_add(_w[22], _w[7], _w[4]);
+    _w[4] = math::mul_add(_w[9], _w[6], _w[4]);
+    _w[4] = math::mul_add(-_w[13], _w[4], _w[8]);
+    _w[4] = math::mul_add(_w[16], _w[4], _w[2]);
+    _w[0] = _w[0] + _w[4];
+    _w[4] = 0.5000000000000029_f64;
+    _w[4] = _w[4] * _w[5];
+    _w[5] = 2.525_f64;
+    _w[3] = math::mul_add(_w[5], _w[3], _w[4]);
+    _w[4] = 1.5833333333333333_f64;
+    _w[5] = 0.54_f64;
+    _w[6] = 0.24_f64;
+    _w[5] = math::mul_add(_w[6], _w[23], _w[5]);
+    _w[4] = _w[4] + _w[5];
+    _w[6] = _w[18] * _w[23];
+    _w[7] = _w[9] + _w[6];
+    _w[8] = _w[18] * _w[22];
+    _w[8] = _w[13] * _w[8];
+    _w[7] = math::mul_add(_w[14], _w[7], -_w[8]);
+    _w[4] = _w[4] + _w[7];
+    _w[9] = _w[3] / _w[4];
+    _w[7] = math::mul_add(_w[16], _w[7], _w[5]);
+    _w[11] = _w[7] / _w[4];
+    _w[13] = 0.6249999999999969_f64;
+    _w[12] = _w[13] * _w[12];
+    _w[13] = 2.8125000000000004_f64;
+    _w[10] = math::mul_add(_w[13], _w[10], _w[12]);
+    _w[10] = math::mul_add(-_w[11], _w[3], _w[10]);
+    _w[5] = math::mul_add(-_w[7], _w[11], _w[5]);
+    _w[7] = _w[10] / _w[5];
+    _w[12] = 0.06_f64;
+    _w[13] = 0.12_f64;
+    _w[13] = math::mul_add(_w[13], _w[23], _w[12]);
+    _w[6] = math::mul_add(_w[14], _w[6], -_w[8]);
+    _w[6] = math::mul_add(_w[16], _w[6], _w[13]);
+    _w[8] = math::mul_add(-_w[6], _w[11], _w[13]);
+    _w[5] = _w[8] / _w[5];
+    _w[13] = 0.8333333333333361_f64;
+    _w[13] = _w[13] * _w[21];
+    _w[14] = 3.2795698924731185_f64;
+    _w[13] = math::mul_add(_w[14], _w[19], _w[13]);
+    _w[4] = _w[6] / _w[4];
+    _w[3] = math::mul_add(-_w[4], _w[3], _w[13]);
+    _w[3] = math::mul_add(-_w[5], _w[10], _w[3]);
+    _w[6] = math::mul_add(-_w[6], _w[4], _w[12]);
+    _w[6] = math::mul_add(-_w[8], _w[5], _w[6]);
+    _w[3] = _w[3] / _w[6];
+    _w[5] = math::mul_add(-_w[5], _w[3], _w[7]);
+    _w[6] = math::mul_add(-_w[11], _w[5], _w[9]);
+    _w[4] = math::mul_add(-_w[4], _w[3], _w[6]);
+    _w[0] = _w[0] + _w[4];
+    tau[0] = _w[0];
+    _w[0] = _w[2] + _w[5];
+    tau[1] = _w[0];
+    _w[0] = _w[1] + _w[3];
     tau[2] = _w[0];
     tau
 }
@@ -1145,7 +1056,7 @@ pub fn hinf_torque(
 ///
 /// Total ops: 44 (add 15, cos 2, mul 16, sin 2, sq 5, sub 2, twice 2)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 10 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 9 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn mass_matrix_param(
@@ -1162,59 +1073,60 @@ pub fn mass_matrix_param(
     _w[2] = com[0];
     _w[2] = _w[2] * _w[2];
     _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
-    _w[1] = inertia[1];
-    _w[2] = mass[1];
-    _w[3] = com[1];
-    _w[4] = _w[3] * _w[3];
-    _w[1] = math::mul_add(_w[2], _w[4], _w[1]);
-    _w[4] = inertia[2];
-    _w[5] = mass[2];
-    _w[6] = com[2];
+    _w[1] = mass[1];
+    _w[2] = mass[2];
+    _w[3] = _w[1] + _w[2];
+    _w[4] = length[0];
+    _w[5] = _w[4] * _w[4];
+    _w[0] = math::mul_add(_w[3], _w[5], _w[0]);
+    _w[3] = inertia[1];
+    _w[5] = com[1];
+    _w[6] = _w[5] * _w[5];
+    _w[3] = math::mul_add(_w[1], _w[6], _w[3]);
+    _w[6] = length[1];
     _w[7] = _w[6] * _w[6];
-    _w[4] = math::mul_add(_w[5], _w[7], _w[4]);
-    _w[1] = _w[1] + _w[4];
-    _w[7] = length[1];
-    _w[8] = q[2];
-    (_w[8], _w[9]) = math::sincos(_w[8]);
-    _w[6] = _w[5] * _w[6];
-    _w[9] = _w[9] * _w[6];
-    _w[10] = _w[7] * _w[9];
-    _w[11] = _w[10] + _w[10];
-    _w[12] = _w[7] * _w[7];
-    _w[11] = math::mul_add(_w[5], _w[12], _w[11]);
-    _w[1] = _w[1] + _w[11];
-    _w[0] = _w[0] + _w[1];
-    _w[11] = length[0];
+    _w[3] = math::mul_add(_w[2], _w[7], _w[3]);
+    _w[7] = inertia[2];
+    _w[8] = com[2];
+    _w[9] = _w[8] * _w[8];
+    _w[7] = math::mul_add(_w[2], _w[9], _w[7]);
+    _w[3] = _w[3] + _w[7];
+    _w[9] = q[2];
+    (_w[9], _w[10]) = math::sincos(_w[9]);
+    _w[8] = _w[2] * _w[8];
+    _w[10] = _w[10] * _w[8];
+    _w[11] = _w[6] * _w[10];
+    _w[12] = _w[11] + _w[11];
+    _w[3] = _w[3] + _w[12];
+    _w[0] = _w[0] + _w[3];
     _w[12] = q[1];
     (_w[12], _w[13]) = math::sincos(_w[12]);
-    _w[7] = math::mul_add(_w[5], _w[7], _w[9]);
-    _w[3] = math::mul_add(_w[2], _w[3], _w[7]);
-    _w[6] = _w[8] * _w[6];
-    _w[6] = _w[12] * _w[6];
-    _w[3] = math::mul_add(_w[13], _w[3], -_w[6]);
-    _w[3] = _w[11] * _w[3];
-    _w[7] = _w[3] + _w[3];
-    _w[2] = _w[2] + _w[5];
-    _w[5] = _w[11] * _w[11];
-    _w[2] = math::mul_add(_w[2], _w[5], _w[7]);
-    _w[0] = _w[0] + _w[2];
+    _w[1] = _w[1] * _w[5];
+    _w[1] = math::mul_add(_w[2], _w[6], _w[1]);
+    _w[1] = _w[1] + _w[10];
+    _w[2] = _w[9] * _w[8];
+    _w[2] = _w[12] * _w[2];
+    _w[1] = math::mul_add(_w[13], _w[1], -_w[2]);
+    _w[1] = _w[4] * _w[1];
+    _w[5] = _w[1] + _w[1];
+    _w[0] = _w[0] + _w[5];
     m[0][0] = _w[0];
-    _w[0] = _w[1] + _w[3];
+    _w[0] = _w[3] + _w[1];
     m[1][0] = _w[0];
-    _w[2] = _w[4] + _w[10];
-    _w[3] = math::mul_add(_w[13], _w[9], -_w[6]);
-    _w[3] = math::mul_add(_w[11], _w[3], _w[2]);
-    m[2][0] = _w[3];
+    _w[1] = _w[7] + _w[11];
+    _w[2] = math::mul_add(_w[13], _w[10], -_w[2]);
+    _w[2] = math::mul_add(_w[4], _w[2], _w[1]);
+    m[2][0] = _w[2];
     m[0][1] = _w[0];
-    m[1][1] = _w[1];
-    m[2][1] = _w[2];
-    m[0][2] = _w[3];
-    m[1][2] = _w[2];
-    m[2][2] = _w[4];
+    m[1][1] = _w[3];
+    m[2][1] = _w[1];
+    m[0][2] = _w[2];
+    m[1][2] = _w[1];
+    m[2][2] = _w[7];
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 135, recursive 87).
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 135, recursive 54).
 ///
 /// # Arguments
 ///
@@ -1229,9 +1141,9 @@ pub fn mass_matrix_param(
 ///
 /// * `c`: C(q, q̇) (3x3 matrix, row-major, unit kg m^2/s)
 ///
-/// Total ops: 87 (add 18, cos 2, mul 53, neg 2, sin 2, sub 6, twice 4)
+/// Total ops: 54 (add 10, cos 2, mul 31, neg 2, sin 2, sub 4, twice 3)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 19 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 8 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_matrix_param(
@@ -1243,92 +1155,70 @@ pub fn coriolis_matrix_param(
     inertia: &[f64; 3],
 ) -> [[f64; 3]; 3] {
     let _ = inertia;
-    let mut _w = [0.0_f64; 21];
+    let mut _w = [0.0_f64; 16];
     let mut c = [[0.0_f64; 3]; 3];
     _w[0] = 0.5_f64;
     _w[1] = mass[1];
     _w[2] = com[1];
-    _w[2] = _w[1] * _w[2];
-    _w[3] = q[1];
-    (_w[3], _w[4]) = math::sincos(_w[3]);
-    _w[5] = qd[0];
+    _w[1] = _w[1] * _w[2];
+    _w[2] = mass[2];
+    _w[3] = length[1];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[4] = q[1];
+    (_w[4], _w[5]) = math::sincos(_w[4]);
     _w[6] = length[0];
-    _w[7] = _w[5] * _w[6];
-    _w[7] = _w[7] + _w[7];
-    _w[8] = _w[3] * _w[7];
-    _w[9] = mass[2];
+    _w[7] = qd[0];
+    _w[8] = _w[7] + _w[7];
+    _w[8] = _w[6] * _w[8];
+    _w[9] = _w[4] * _w[8];
     _w[10] = com[2];
-    _w[10] = _w[9] * _w[10];
-    _w[11] = q[2];
-    (_w[11], _w[12]) = math::sincos(_w[11]);
-    _w[7] = _w[4] * _w[7];
-    _w[13] = qd[1];
-    _w[5] = _w[5] + _w[13];
-    _w[13] = length[1];
-    _w[14] = _w[5] * _w[13];
-    _w[14] = _w[14] + _w[14];
-    _w[15] = _w[7] + _w[14];
-    _w[16] = _w[11] * _w[15];
-    _w[16] = math::mul_add(_w[12], _w[8], _w[16]);
-    _w[17] = _w[10] * _w[16];
-    _w[18] = _w[11] * _w[8];
-    _w[15] = math::mul_add(-_w[12], _w[15], _w[18]);
-    _w[18] = qd[2];
-    _w[18] = _w[5] + _w[18];
-    _w[18] = _w[18] * _w[10];
-    _w[18] = _w[18] + _w[18];
-    _w[15] = math::mul_add(_w[9], _w[15], -_w[18]);
-    _w[19] = _w[11] * _w[15];
-    _w[16] = _w[9] * _w[16];
-    _w[19] = math::mul_add(_w[12], _w[16], _w[19]);
-    _w[20] = math::mul_add(_w[13], _w[19], _w[17]);
-    _w[20] = math::mul_add(_w[2], _w[8], _w[20]);
-    _w[15] = _w[12] * _w[15];
-    _w[15] = math::mul_add(-_w[11], _w[16], _w[15]);
-    _w[2] = _w[5] * _w[2];
-    _w[2] = _w[2] + _w[2];
-    _w[5] = math::mul_add(_w[1], _w[7], _w[2]);
-    _w[5] = _w[15] - _w[5];
-    _w[5] = _w[3] * _w[5];
-    _w[1] = math::mul_add(_w[1], _w[8], _w[19]);
+    _w[2] = _w[2] * _w[10];
+    _w[10] = q[2];
+    (_w[10], _w[11]) = math::sincos(_w[10]);
+    _w[12] = qd[1];
+    _w[7] = _w[7] + _w[12];
+    _w[12] = _w[7] + _w[7];
+    _w[13] = _w[3] * _w[12];
+    _w[8] = math::mul_add(_w[5], _w[8], _w[13]);
+    _w[8] = _w[10] * _w[8];
+    _w[8] = math::mul_add(_w[11], _w[9], _w[8]);
+    _w[8] = _w[2] * _w[8];
+    _w[14] = qd[2];
+    _w[7] = _w[7] + _w[14];
+    _w[7] = _w[7] + _w[7];
+    _w[7] = _w[2] * _w[7];
+    _w[14] = _w[10] * _w[7];
+    _w[3] = _w[3] * _w[14];
+    _w[15] = _w[8] - _w[3];
+    _w[9] = math::mul_add(_w[1], _w[9], _w[15]);
+    _w[7] = _w[11] * _w[7];
+    _w[1] = math::mul_add(_w[1], _w[12], _w[7]);
+    _w[5] = _w[5] * _w[14];
     _w[1] = math::mul_add(_w[4], _w[1], _w[5]);
-    _w[1] = math::mul_add(_w[6], _w[1], _w[20]);
-    _w[1] = _w[0] * _w[1];
-    c[0][0] = _w[1];
-    _w[1] = _w[0] * _w[20];
-    c[1][0] = _w[1];
-    _w[1] = _w[0] * _w[17];
-    c[2][0] = _w[1];
-    _w[1] = _w[11] * _w[14];
-    _w[5] = _w[10] * _w[1];
-    _w[1] = _w[9] * _w[1];
-    _w[7] = _w[12] * _w[1];
-    _w[8] = _w[12] * _w[14];
-    _w[8] = math::mul_add(_w[9], _w[8], _w[18]);
-    _w[7] = math::mul_add(-_w[11], _w[8], _w[7]);
-    _w[9] = math::mul_add(_w[13], _w[7], _w[5]);
-    _w[7] = _w[4] * _w[7];
-    _w[8] = _w[12] * _w[8];
-    _w[1] = math::mul_add(_w[11], _w[1], _w[8]);
-    _w[1] = _w[1] + _w[2];
-    _w[1] = math::mul_add(-_w[3], _w[1], _w[7]);
-    _w[1] = math::mul_add(_w[6], _w[1], _w[9]);
+    _w[1] = _w[6] * _w[1];
+    _w[11] = _w[9] - _w[1];
+    _w[11] = _w[0] * _w[11];
+    c[0][0] = _w[11];
+    _w[9] = _w[0] * _w[9];
+    c[1][0] = _w[9];
+    _w[8] = _w[0] * _w[8];
+    c[2][0] = _w[8];
+    _w[8] = _w[10] * _w[13];
+    _w[2] = _w[2] * _w[8];
+    _w[8] = _w[2] - _w[3];
+    _w[1] = _w[8] - _w[1];
     _w[1] = _w[0] * _w[1];
     c[0][1] = _w[1];
-    _w[1] = _w[0] * _w[9];
+    _w[1] = _w[0] * _w[8];
     c[1][1] = _w[1];
-    _w[1] = _w[0] * _w[5];
+    _w[1] = _w[0] * _w[2];
     c[2][1] = _w[1];
-    _w[1] = _w[11] * _w[18];
-    _w[2] = _w[13] * _w[1];
-    _w[5] = _w[12] * _w[18];
-    _w[3] = _w[3] * _w[5];
-    _w[1] = math::mul_add(_w[4], _w[1], _w[3]);
-    _w[1] = math::mul_add(_w[6], _w[1], _w[2]);
+    _w[1] = math::mul_add(_w[4], _w[7], _w[5]);
+    _w[1] = math::mul_add(_w[6], _w[1], _w[3]);
     _w[1] = _w[0] * _w[1];
     _w[1] = -_w[1];
     c[0][2] = _w[1];
-    _w[0] = _w[0] * _w[2];
+    _w[0] = _w[0] * _w[3];
     _w[0] = -_w[0];
     c[1][2] = _w[0];
     _w[0] = 0.0_f64;
@@ -1336,7 +1226,7 @@ pub fn coriolis_matrix_param(
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 107, recursive 49).
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 107, recursive 36).
 ///
 /// # Arguments
 ///
@@ -1351,9 +1241,9 @@ pub fn coriolis_matrix_param(
 ///
 /// * `cqd`: C(q, q̇) q̇ (3-vector, unit N m)
 ///
-/// Total ops: 49 (add 11, cos 2, mul 30, sin 2, sub 4)
+/// Total ops: 36 (add 8, cos 2, mul 19, sin 2, sq 3, sub 2)
 /// Each sin/cos pair of one angle is one `math::sincos` (2 here).
-/// 12 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 8 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn coriolis_vector_param(
@@ -1365,61 +1255,52 @@ pub fn coriolis_vector_param(
     inertia: &[f64; 3],
 ) -> [f64; 3] {
     let _ = inertia;
-    let mut _w = [0.0_f64; 17];
+    let mut _w = [0.0_f64; 13];
     let mut cqd = [0.0_f64; 3];
     _w[0] = mass[1];
     _w[1] = com[1];
-    _w[1] = _w[0] * _w[1];
-    _w[2] = q[1];
-    (_w[2], _w[3]) = math::sincos(_w[2]);
-    _w[4] = qd[0];
-    _w[5] = length[0];
-    _w[6] = _w[4] * _w[5];
-    _w[6] = _w[4] * _w[6];
-    _w[7] = _w[2] * _w[6];
-    _w[8] = mass[2];
+    _w[0] = _w[0] * _w[1];
+    _w[1] = mass[2];
+    _w[2] = length[1];
+    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
+    _w[3] = q[1];
+    (_w[3], _w[4]) = math::sincos(_w[3]);
+    _w[5] = qd[0];
+    _w[6] = _w[5] * _w[5];
+    _w[7] = length[0];
+    _w[6] = _w[6] * _w[7];
+    _w[8] = _w[3] * _w[6];
     _w[9] = com[2];
-    _w[9] = _w[8] * _w[9];
-    _w[10] = q[2];
-    (_w[10], _w[11]) = math::sincos(_w[10]);
-    _w[6] = _w[3] * _w[6];
-    _w[12] = qd[1];
-    _w[4] = _w[4] + _w[12];
-    _w[12] = length[1];
-    _w[13] = _w[4] * _w[12];
-    _w[13] = math::mul_add(_w[4], _w[13], _w[6]);
-    _w[14] = _w[10] * _w[13];
-    _w[14] = math::mul_add(_w[11], _w[7], _w[14]);
-    _w[15] = _w[9] * _w[14];
-    _w[16] = _w[10] * _w[7];
-    _w[13] = math::mul_add(-_w[11], _w[13], _w[16]);
-    _w[13] = _w[8] * _w[13];
-    _w[16] = qd[2];
-    _w[16] = _w[4] + _w[16];
-    _w[9] = _w[16] * _w[9];
-    _w[9] = math::mul_add(-_w[16], _w[9], _w[13]);
-    _w[13] = _w[10] * _w[9];
-    _w[8] = _w[8] * _w[14];
-    _w[13] = math::mul_add(_w[11], _w[8], _w[13]);
-    _w[12] = math::mul_add(_w[12], _w[13], _w[15]);
-    _w[12] = math::mul_add(_w[1], _w[7], _w[12]);
-    _w[9] = _w[11] * _w[9];
-    _w[8] = math::mul_add(-_w[10], _w[8], _w[9]);
-    _w[6] = _w[0] * _w[6];
-    _w[1] = _w[4] * _w[1];
-    _w[1] = math::mul_add(_w[4], _w[1], _w[6]);
-    _w[1] = _w[8] - _w[1];
-    _w[1] = _w[2] * _w[1];
-    _w[0] = math::mul_add(_w[0], _w[7], _w[13]);
-    _w[0] = math::mul_add(_w[3], _w[0], _w[1]);
-    _w[0] = math::mul_add(_w[5], _w[0], _w[12]);
+    _w[1] = _w[1] * _w[9];
+    _w[9] = q[2];
+    (_w[9], _w[10]) = math::sincos(_w[9]);
+    _w[6] = _w[4] * _w[6];
+    _w[11] = qd[1];
+    _w[5] = _w[5] + _w[11];
+    _w[11] = _w[5] * _w[5];
+    _w[6] = math::mul_add(_w[11], _w[2], _w[6]);
+    _w[6] = _w[9] * _w[6];
+    _w[6] = math::mul_add(_w[10], _w[8], _w[6]);
+    _w[6] = _w[1] * _w[6];
+    _w[12] = qd[2];
+    _w[5] = _w[5] + _w[12];
+    _w[5] = _w[5] * _w[5];
+    _w[1] = _w[5] * _w[1];
+    _w[5] = _w[9] * _w[1];
+    _w[2] = math::mul_add(-_w[2], _w[5], _w[6]);
+    _w[2] = math::mul_add(_w[0], _w[8], _w[2]);
+    _w[0] = _w[11] * _w[0];
+    _w[0] = math::mul_add(_w[10], _w[1], _w[0]);
+    _w[0] = _w[3] * _w[0];
+    _w[0] = math::mul_add(_w[4], _w[5], _w[0]);
+    _w[0] = math::mul_add(-_w[7], _w[0], _w[2]);
     cqd[0] = _w[0];
-    cqd[1] = _w[12];
-    cqd[2] = _w[15];
+    cqd[1] = _w[2];
+    cqd[2] = _w[6];
     cqd
 }
 
-/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 22, recursive 47).
+/// Gravity torques G(q) = ∂V/∂q. From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 22, recursive 30).
 ///
 /// # Arguments
 ///
@@ -1482,7 +1363,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 192, recursive 86).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 192, recursive 85).
 ///
 /// # Arguments
 ///
@@ -1498,9 +1379,9 @@ pub fn gravity_param(
 ///
 /// * `tau`: joint torques (3-vector, unit N m)
 ///
-/// Total ops: 86 (add 24, cos 3, mul 46, sin 3, sq 3, sub 7)
+/// Total ops: 85 (add 25, cos 3, mul 40, sin 3, sq 8, sub 6)
 /// Each sin/cos pair of one angle is one `math::sincos` (3 here).
-/// 23 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 24 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -1512,96 +1393,94 @@ pub fn inverse_dynamics_param(
     com: &[f64; 3],
     inertia: &[f64; 3],
 ) -> [f64; 3] {
-    let mut _w = [0.0_f64; 22];
+    let mut _w = [0.0_f64; 17];
     let mut tau = [0.0_f64; 3];
     _w[0] = inertia[0];
     _w[1] = mass[0];
     _w[2] = com[0];
     _w[3] = _w[2] * _w[2];
     _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
-    _w[3] = qdd[0];
-    _w[0] = _w[0] * _w[3];
+    _w[3] = mass[1];
+    _w[4] = mass[2];
+    _w[5] = _w[3] + _w[4];
+    _w[6] = length[0];
+    _w[7] = _w[6] * _w[6];
+    _w[0] = math::mul_add(_w[5], _w[7], _w[0]);
+    _w[7] = qdd[0];
+    _w[0] = _w[0] * _w[7];
     _w[1] = _w[1] * _w[2];
+    _w[1] = math::mul_add(_w[5], _w[6], _w[1]);
     _w[2] = 9.81_f64;
-    _w[4] = q[0];
-    (_w[4], _w[5]) = math::sincos(_w[4]);
-    _w[5] = _w[2] * _w[5];
-    _w[0] = math::mul_add(_w[1], _w[5], _w[0]);
+    _w[5] = q[0];
+    (_w[5], _w[8]) = math::sincos(_w[5]);
+    _w[8] = _w[2] * _w[8];
+    _w[0] = math::mul_add(_w[1], _w[8], _w[0]);
     _w[1] = inertia[1];
-    _w[6] = mass[1];
-    _w[7] = com[1];
-    _w[8] = _w[7] * _w[7];
-    _w[1] = math::mul_add(_w[6], _w[8], _w[1]);
-    _w[8] = qdd[1];
-    _w[8] = _w[3] + _w[8];
-    _w[1] = _w[1] * _w[8];
-    _w[7] = _w[6] * _w[7];
+    _w[9] = com[1];
+    _w[10] = _w[9] * _w[9];
+    _w[1] = math::mul_add(_w[3], _w[10], _w[1]);
+    _w[10] = length[1];
+    _w[11] = _w[10] * _w[10];
+    _w[1] = math::mul_add(_w[4], _w[11], _w[1]);
+    _w[11] = qdd[1];
+    _w[11] = _w[7] + _w[11];
+    _w[1] = _w[1] * _w[11];
+    _w[3] = _w[3] * _w[9];
+    _w[3] = math::mul_add(_w[4], _w[10], _w[3]);
     _w[9] = q[1];
-    (_w[9], _w[10]) = math::sincos(_w[9]);
-    _w[11] = length[0];
-    _w[3] = math::mul_add(_w[3], _w[11], _w[5]);
-    _w[5] = _w[10] * _w[3];
-    _w[2] = _w[2] * _w[4];
-    _w[4] = qd[0];
-    _w[12] = _w[4] * _w[11];
-    _w[2] = math::mul_add(-_w[4], _w[12], _w[2]);
-    _w[5] = math::mul_add(-_w[9], _w[2], _w[5]);
-    _w[1] = math::mul_add(_w[7], _w[5], _w[1]);
-    _w[12] = inertia[2];
-    _w[13] = mass[2];
+    (_w[9], _w[12]) = math::sincos(_w[9]);
+    _w[7] = math::mul_add(_w[7], _w[6], _w[8]);
+    _w[8] = _w[12] * _w[7];
+    _w[2] = _w[2] * _w[5];
+    _w[5] = qd[0];
+    _w[13] = _w[5] * _w[5];
+    _w[2] = math::mul_add(-_w[13], _w[6], _w[2]);
+    _w[8] = math::mul_add(-_w[9], _w[2], _w[8]);
+    _w[1] = math::mul_add(_w[3], _w[8], _w[1]);
+    _w[13] = inertia[2];
     _w[14] = com[2];
     _w[15] = _w[14] * _w[14];
-    _w[12] = math::mul_add(_w[13], _w[15], _w[12]);
+    _w[13] = math::mul_add(_w[4], _w[15], _w[13]);
     _w[15] = qdd[2];
-    _w[15] = _w[8] + _w[15];
-    _w[12] = _w[12] * _w[15];
-    _w[14] = _w[13] * _w[14];
-    _w[16] = q[2];
-    (_w[16], _w[17]) = math::sincos(_w[16]);
-    _w[18] = length[1];
-    _w[19] = math::mul_add(_w[8], _w[18], _w[5]);
-    _w[20] = _w[17] * _w[19];
-    _w[2] = _w[10] * _w[2];
-    _w[2] = math::mul_add(_w[9], _w[3], _w[2]);
-    _w[3] = qd[1];
-    _w[3] = _w[4] + _w[3];
-    _w[4] = _w[3] * _w[18];
-    _w[4] = math::mul_add(-_w[3], _w[4], _w[2]);
-    _w[20] = math::mul_add(-_w[16], _w[4], _w[20]);
-    _w[12] = math::mul_add(_w[14], _w[20], _w[12]);
-    _w[4] = _w[17] * _w[4];
-    _w[4] = math::mul_add(_w[16], _w[19], _w[4]);
-    _w[4] = _w[13] * _w[4];
-    _w[19] = qd[2];
-    _w[19] = _w[3] + _w[19];
-    _w[21] = _w[19] * _w[14];
-    _w[4] = math::mul_add(-_w[19], _w[21], _w[4]);
-    _w[19] = _w[16] * _w[4];
-    _w[13] = _w[13] * _w[20];
-    _w[13] = math::mul_add(_w[15], _w[14], _w[13]);
-    _w[14] = math::mul_add(_w[17], _w[13], _w[19]);
-    _w[15] = math::mul_add(_w[18], _w[14], _w[12]);
-    _w[1] = _w[1] + _w[15];
-    _w[2] = _w[6] * _w[2];
-    _w[15] = _w[3] * _w[7];
-    _w[2] = math::mul_add(-_w[3], _w[15], _w[2]);
-    _w[3] = _w[17] * _w[4];
-    _w[3] = math::mul_add(-_w[16], _w[13], _w[3]);
-    _w[2] = _w[2] + _w[3];
-    _w[2] = _w[9] * _w[2];
-    _w[3] = _w[6] * _w[5];
-    _w[3] = math::mul_add(_w[8], _w[7], _w[3]);
-    _w[3] = _w[3] + _w[14];
-    _w[2] = math::mul_add(_w[10], _w[3], _w[2]);
-    _w[2] = math::mul_add(_w[11], _w[2], _w[1]);
-    _w[0] = _w[0] + _w[2];
+    _w[15] = _w[11] + _w[15];
+    _w[13] = _w[13] * _w[15];
+    _w[4] = _w[4] * _w[14];
+    _w[14] = q[2];
+    (_w[14], _w[16]) = math::sincos(_w[14]);
+    _w[8] = math::mul_add(_w[11], _w[10], _w[8]);
+    _w[8] = _w[16] * _w[8];
+    _w[2] = _w[12] * _w[2];
+    _w[2] = math::mul_add(_w[9], _w[7], _w[2]);
+    _w[7] = qd[1];
+    _w[5] = _w[5] + _w[7];
+    _w[7] = _w[5] * _w[5];
+    _w[2] = math::mul_add(-_w[7], _w[10], _w[2]);
+    _w[2] = math::mul_add(-_w[14], _w[2], _w[8]);
+    _w[2] = math::mul_add(_w[4], _w[2], _w[13]);
+    _w[8] = _w[15] * _w[4];
+    _w[13] = _w[16] * _w[8];
+    _w[15] = qd[2];
+    _w[5] = _w[5] + _w[15];
+    _w[5] = _w[5] * _w[5];
+    _w[4] = _w[5] * _w[4];
+    _w[5] = math::mul_add(-_w[14], _w[4], _w[13]);
+    _w[10] = math::mul_add(_w[10], _w[5], _w[2]);
+    _w[1] = _w[1] + _w[10];
+    _w[5] = math::mul_add(_w[11], _w[3], _w[5]);
+    _w[5] = _w[12] * _w[5];
+    _w[4] = _w[16] * _w[4];
+    _w[4] = math::mul_add(_w[14], _w[8], _w[4]);
+    _w[3] = math::mul_add(_w[7], _w[3], _w[4]);
+    _w[3] = math::mul_add(-_w[9], _w[3], _w[5]);
+    _w[3] = math::mul_add(_w[6], _w[3], _w[1]);
+    _w[0] = _w[0] + _w[3];
     tau[0] = _w[0];
     tau[1] = _w[1];
-    tau[2] = _w[12];
+    tau[2] = _w[2];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 207, recursive 132).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 203, recursive 115).
 ///
 /// # Arguments
 ///
@@ -1617,9 +1496,9 @@ pub fn inverse_dynamics_param(
 ///
 /// * `qdd`: joint accelerations (3-vector, unit rad/s^2)
 ///
-/// Total ops: 132 (add 27, cos 3, div 6, mul 61, sin 3, sq 8, sub 22, twice 2)
+/// Total ops: 115 (add 23, cos 3, div 6, mul 49, sin 3, sq 8, sub 21, twice 2)
 /// Each sin/cos pair of one angle is one `math::sincos` (3 here).
-/// 35 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 31 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics_param(
@@ -1631,125 +1510,112 @@ pub fn forward_dynamics_param(
     com: &[f64; 3],
     inertia: &[f64; 3],
 ) -> [f64; 3] {
-    let mut _w = [0.0_f64; 26];
+    let mut _w = [0.0_f64; 24];
     let mut qdd = [0.0_f64; 3];
     _w[0] = tau[0];
     _w[1] = mass[0];
     _w[2] = com[0];
     _w[3] = _w[1] * _w[2];
-    _w[4] = 9.81_f64;
-    _w[5] = q[0];
-    (_w[5], _w[6]) = math::sincos(_w[5]);
-    _w[6] = _w[4] * _w[6];
-    _w[7] = mass[1];
-    _w[8] = com[1];
-    _w[9] = _w[7] * _w[8];
-    _w[10] = q[1];
-    (_w[10], _w[11]) = math::sincos(_w[10]);
-    _w[12] = _w[11] * _w[6];
-    _w[4] = _w[4] * _w[5];
-    _w[5] = qd[0];
-    _w[13] = length[0];
-    _w[14] = _w[5] * _w[13];
-    _w[4] = math::mul_add(-_w[5], _w[14], _w[4]);
-    _w[12] = math::mul_add(-_w[10], _w[4], _w[12]);
-    _w[14] = mass[2];
-    _w[15] = com[2];
-    _w[16] = _w[14] * _w[15];
-    _w[17] = q[2];
-    (_w[17], _w[18]) = math::sincos(_w[17]);
-    _w[19] = _w[18] * _w[12];
-    _w[4] = _w[11] * _w[4];
-    _w[4] = math::mul_add(_w[10], _w[6], _w[4]);
-    _w[20] = qd[1];
-    _w[5] = _w[5] + _w[20];
-    _w[20] = length[1];
-    _w[21] = _w[5] * _w[20];
-    _w[21] = math::mul_add(-_w[5], _w[21], _w[4]);
-    _w[19] = math::mul_add(-_w[17], _w[21], _w[19]);
-    _w[22] = _w[16] * _w[19];
-    _w[21] = _w[18] * _w[21];
-    _w[21] = math::mul_add(_w[17], _w[12], _w[21]);
-    _w[21] = _w[14] * _w[21];
-    _w[23] = qd[2];
-    _w[23] = _w[5] + _w[23];
-    _w[24] = _w[23] * _w[16];
-    _w[21] = math::mul_add(-_w[23], _w[24], _w[21]);
-    _w[23] = _w[17] * _w[21];
-    _w[19] = _w[14] * _w[19];
-    _w[23] = math::mul_add(_w[18], _w[19], _w[23]);
-    _w[24] = math::mul_add(_w[20], _w[23], _w[22]);
-    _w[24] = math::mul_add(_w[9], _w[12], _w[24]);
-    _w[4] = _w[7] * _w[4];
-    _w[25] = _w[5] * _w[9];
-    _w[4] = math::mul_add(-_w[5], _w[25], _w[4]);
-    _w[5] = _w[18] * _w[21];
-    _w[5] = math::mul_add(-_w[17], _w[19], _w[5]);
-    _w[4] = _w[4] + _w[5];
-    _w[4] = _w[10] * _w[4];
-    _w[5] = math::mul_add(_w[7], _w[12], _w[23]);
-    _w[4] = math::mul_add(_w[11], _w[5], _w[4]);
-    _w[4] = math::mul_add(_w[13], _w[4], _w[24]);
-    _w[3] = math::mul_add(_w[3], _w[6], _w[4]);
+    _w[4] = mass[1];
+    _w[5] = mass[2];
+    _w[6] = _w[4] + _w[5];
+    _w[7] = length[0];
+    _w[3] = math::mul_add(_w[6], _w[7], _w[3]);
+    _w[8] = 9.81_f64;
+    _w[9] = q[0];
+    (_w[9], _w[10]) = math::sincos(_w[9]);
+    _w[10] = _w[8] * _w[10];
+    _w[11] = com[1];
+    _w[12] = _w[4] * _w[11];
+    _w[13] = length[1];
+    _w[12] = math::mul_add(_w[5], _w[13], _w[12]);
+    _w[14] = q[1];
+    (_w[14], _w[15]) = math::sincos(_w[14]);
+    _w[16] = _w[15] * _w[10];
+    _w[8] = _w[8] * _w[9];
+    _w[9] = qd[0];
+    _w[17] = _w[9] * _w[9];
+    _w[8] = math::mul_add(-_w[17], _w[7], _w[8]);
+    _w[16] = math::mul_add(-_w[14], _w[8], _w[16]);
+    _w[17] = com[2];
+    _w[18] = _w[5] * _w[17];
+    _w[19] = q[2];
+    (_w[19], _w[20]) = math::sincos(_w[19]);
+    _w[21] = _w[20] * _w[16];
+    _w[8] = _w[15] * _w[8];
+    _w[8] = math::mul_add(_w[14], _w[10], _w[8]);
+    _w[22] = qd[1];
+    _w[9] = _w[9] + _w[22];
+    _w[22] = _w[9] * _w[9];
+    _w[8] = math::mul_add(-_w[22], _w[13], _w[8]);
+    _w[8] = math::mul_add(-_w[19], _w[8], _w[21]);
+    _w[8] = _w[18] * _w[8];
+    _w[21] = qd[2];
+    _w[9] = _w[9] + _w[21];
+    _w[9] = _w[9] * _w[9];
+    _w[9] = _w[9] * _w[18];
+    _w[21] = _w[19] * _w[9];
+    _w[23] = math::mul_add(-_w[13], _w[21], _w[8]);
+    _w[16] = math::mul_add(_w[12], _w[16], _w[23]);
+    _w[22] = _w[22] * _w[12];
+    _w[9] = math::mul_add(_w[20], _w[9], _w[22]);
+    _w[9] = _w[14] * _w[9];
+    _w[9] = math::mul_add(_w[15], _w[21], _w[9]);
+    _w[9] = math::mul_add(-_w[7], _w[9], _w[16]);
+    _w[3] = math::mul_add(_w[3], _w[10], _w[9]);
     _w[0] = _w[0] - _w[3];
     _w[3] = inertia[0];
     _w[2] = _w[2] * _w[2];
     _w[1] = math::mul_add(_w[1], _w[2], _w[3]);
+    _w[2] = _w[7] * _w[7];
+    _w[1] = math::mul_add(_w[6], _w[2], _w[1]);
     _w[2] = inertia[1];
-    _w[3] = _w[8] * _w[8];
-    _w[2] = math::mul_add(_w[7], _w[3], _w[2]);
+    _w[3] = _w[11] * _w[11];
+    _w[2] = math::mul_add(_w[4], _w[3], _w[2]);
+    _w[3] = _w[13] * _w[13];
+    _w[2] = math::mul_add(_w[5], _w[3], _w[2]);
     _w[3] = inertia[2];
-    _w[4] = _w[15] * _w[15];
-    _w[3] = math::mul_add(_w[14], _w[4], _w[3]);
+    _w[4] = _w[17] * _w[17];
+    _w[3] = math::mul_add(_w[5], _w[4], _w[3]);
     _w[2] = _w[2] + _w[3];
-    _w[4] = _w[18] * _w[16];
-    _w[5] = _w[20] * _w[4];
+    _w[4] = _w[20] * _w[18];
+    _w[5] = _w[13] * _w[4];
     _w[6] = _w[5] + _w[5];
-    _w[8] = _w[20] * _w[20];
-    _w[6] = math::mul_add(_w[14], _w[8], _w[6]);
     _w[2] = _w[2] + _w[6];
     _w[1] = _w[1] + _w[2];
-    _w[6] = math::mul_add(_w[14], _w[20], _w[4]);
-    _w[6] = _w[9] + _w[6];
-    _w[8] = _w[17] * _w[16];
-    _w[8] = _w[10] * _w[8];
-    _w[6] = math::mul_add(_w[11], _w[6], -_w[8]);
-    _w[6] = _w[13] * _w[6];
-    _w[9] = _w[6] + _w[6];
-    _w[7] = _w[7] + _w[14];
-    _w[10] = _w[13] * _w[13];
-    _w[7] = math::mul_add(_w[7], _w[10], _w[9]);
-    _w[1] = _w[1] + _w[7];
-    _w[7] = _w[0] / _w[1];
+    _w[6] = _w[12] + _w[4];
+    _w[9] = _w[19] * _w[18];
+    _w[9] = _w[14] * _w[9];
+    _w[6] = math::mul_add(_w[15], _w[6], -_w[9]);
+    _w[6] = _w[7] * _w[6];
+    _w[10] = _w[6] + _w[6];
+    _w[1] = _w[1] + _w[10];
+    _w[10] = _w[0] / _w[1];
     _w[6] = _w[2] + _w[6];
-    _w[6] = _w[6] / _w[1];
-    _w[9] = tau[1];
-    _w[9] = _w[9] - _w[24];
-    _w[9] = math::mul_add(-_w[6], _w[0], _w[9]);
-    _w[10] = _w[6] * _w[6];
-    _w[2] = math::mul_add(-_w[10], _w[1], _w[2]);
-    _w[10] = _w[9] / _w[2];
+    _w[11] = _w[6] / _w[1];
+    _w[12] = tau[1];
+    _w[12] = _w[12] - _w[16];
+    _w[12] = math::mul_add(-_w[11], _w[0], _w[12]);
+    _w[2] = math::mul_add(-_w[6], _w[11], _w[2]);
+    _w[6] = _w[12] / _w[2];
     _w[5] = _w[3] + _w[5];
-    _w[4] = math::mul_add(_w[11], _w[4], -_w[8]);
-    _w[4] = math::mul_add(_w[13], _w[4], _w[5]);
-    _w[4] = _w[4] / _w[1];
-    _w[8] = _w[4] * _w[6];
-    _w[5] = math::mul_add(-_w[8], _w[1], _w[5]);
-    _w[5] = _w[5] / _w[2];
-    _w[8] = tau[2];
-    _w[8] = _w[8] - _w[22];
-    _w[0] = math::mul_add(-_w[4], _w[0], _w[8]);
-    _w[0] = math::mul_add(-_w[5], _w[9], _w[0]);
-    _w[8] = _w[4] * _w[4];
-    _w[1] = math::mul_add(-_w[8], _w[1], _w[3]);
-    _w[3] = _w[5] * _w[5];
-    _w[1] = math::mul_add(-_w[3], _w[2], _w[1]);
-    _w[0] = _w[0] / _w[1];
-    _w[1] = math::mul_add(-_w[5], _w[0], _w[10]);
-    _w[2] = math::mul_add(-_w[6], _w[1], _w[7]);
-    _w[2] = math::mul_add(-_w[4], _w[0], _w[2]);
-    qdd[0] = _w[2];
-    qdd[1] = _w[1];
+    _w[4] = math::mul_add(_w[15], _w[4], -_w[9]);
+    _w[4] = math::mul_add(_w[7], _w[4], _w[5]);
+    _w[5] = math::mul_add(-_w[4], _w[11], _w[5]);
+    _w[2] = _w[5] / _w[2];
+    _w[7] = tau[2];
+    _w[7] = _w[7] - _w[8];
+    _w[1] = _w[4] / _w[1];
+    _w[0] = math::mul_add(-_w[1], _w[0], _w[7]);
+    _w[0] = math::mul_add(-_w[2], _w[12], _w[0]);
+    _w[3] = math::mul_add(-_w[4], _w[1], _w[3]);
+    _w[3] = math::mul_add(-_w[5], _w[2], _w[3]);
+    _w[0] = _w[0] / _w[3];
+    _w[2] = math::mul_add(-_w[2], _w[0], _w[6]);
+    _w[3] = math::mul_add(-_w[11], _w[2], _w[10]);
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[3]);
+    qdd[0] = _w[1];
+    qdd[1] = _w[2];
     qdd[2] = _w[0];
     qdd
 }
