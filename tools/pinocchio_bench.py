@@ -136,7 +136,7 @@ def main() -> int:
                     return [str(CXX_BIN), model, pin_fn, str(calls)]
 
                 def rust(calls: int, binary: Path, ours: str = ours, robot: str = robot) -> list[str]:
-                    return [str(binary), robot, ours, "rust", str(calls)]
+                    return [str(binary), robot, ours, "typed", str(calls)]
 
                 times: dict[str, list[float]] = {"pin": [], "v3": [], "slp": [], "generic": []}
                 for _ in range(ROUNDS):  # interleaved, so load changes hit every side alike
@@ -169,7 +169,9 @@ def main() -> int:
         "the time of a plain `-C target-cpu=x86-64-v3` build (SLP on). The last parenthesis is the Rust "
         "built for generic x86-64 (no FMA: `mul_add` is a separate product and sum), as in every other "
         "table. ns: medians of "
-        f"{ROUNDS} interleaved runs of {TIMED_CALLS} calls each over a pool of seeded states; instructions: "
+        f"{ROUNDS} interleaved runs of {TIMED_CALLS} calls each over a pool of seeded states, each library "
+        "called as its users call it (`pinocchio::crba(model, data, q)`; `panda::mass_matrix(&q)`, whose whole "
+        "result goes through `black_box`), the dispatch on the function's name outside the timed loop; instructions: "
         f"callgrind, ({CALLS} calls − 0 calls) / {CALLS}. `coriolis_vector` is C(q, q̇) q̇ alone, the same RNEA "
         "pass `nonLinearEffects` makes with gravity."
     )

@@ -82,20 +82,21 @@ int main(int argc, char **argv) {
     v[i] = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return 3.0 * u(rng); });
     a[i] = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return 10.0 * u(rng); });
   }
+  // One loop per algorithm, chosen before timing, so the loop holds nothing but the call.
   double acc = 0.0;
+  auto timed = [&](auto call) {
+    for (long i = 0; i < iters; ++i) acc += call(int(i % pool));
+  };
   const auto t0 = std::chrono::steady_clock::now();
-  for (long i = 0; i < iters; ++i) {
-    const int k = int(i % pool);
-    if (fn == "rnea") acc += pin::rnea(model, data, q[k], v[k], a[k])[0];
-    else if (fn == "crba") acc += pin::crba(model, data, q[k])(0, 0);
-    else if (fn == "aba") acc += pin::aba(model, data, q[k], v[k], a[k])[0];
-    else if (fn == "gravity") acc += pin::computeGeneralizedGravity(model, data, q[k])[0];
-    else if (fn == "nle") acc += pin::nonLinearEffects(model, data, q[k], v[k])[0];
-    else if (fn == "coriolis") acc += pin::computeCoriolisMatrix(model, data, q[k], v[k])(0, 0);
-    else {
-      std::cerr << "unknown function " << fn << "\n";
-      return 2;
-    }
+  if (fn == "rnea") timed([&](int k) { return pin::rnea(model, data, q[k], v[k], a[k])[0]; });
+  else if (fn == "crba") timed([&](int k) { return pin::crba(model, data, q[k])(0, 0); });
+  else if (fn == "aba") timed([&](int k) { return pin::aba(model, data, q[k], v[k], a[k])[0]; });
+  else if (fn == "gravity") timed([&](int k) { return pin::computeGeneralizedGravity(model, data, q[k])[0]; });
+  else if (fn == "nle") timed([&](int k) { return pin::nonLinearEffects(model, data, q[k], v[k])[0]; });
+  else if (fn == "coriolis") timed([&](int k) { return pin::computeCoriolisMatrix(model, data, q[k], v[k])(0, 0); });
+  else {
+    std::cerr << "unknown function " << fn << "\n";
+    return 2;
   }
   const auto t1 = std::chrono::steady_clock::now();
   const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count();
