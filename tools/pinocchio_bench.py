@@ -52,7 +52,7 @@ PIN_NAMES = {
     "nle": "nonLinearEffects",
     "coriolis": "computeCoriolisMatrix",
 }
-ROUNDS = 5
+ROUNDS = 9
 TIMED_CALLS = 200_000
 CALLS = 2000
 

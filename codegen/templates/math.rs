@@ -71,7 +71,9 @@ const C16: f64 = 1.0 / 20_922_789_888_000.0;
 #[inline(always)]
 #[must_use]
 pub fn sincos(x: f64) -> (f64, f64) {
-    if x.is_nan() || x.abs() >= REDUCED_LIMIT {
+    // one comparison, false for NaN too
+    let fast = x.abs() < REDUCED_LIMIT;
+    if !fast {
         return libm::sincos(x);
     }
     // t = 1.5 · 2⁵² + k exactly, so k mod 4 is in the last two bits of t's significand.

@@ -86,7 +86,8 @@ const C16: f64 = 1.0 / 20_922_789_888_000.0;
 #[inline(always)]
 #[must_use]
 pub fn sincos(x: f64) -> (f64, f64) {
-    if x.is_nan() || x.abs() >= REDUCED_LIMIT {
+    let fast = x.abs() < REDUCED_LIMIT;
+    if !fast {
         return libm::sincos(x);
     }
     let t = x * FRAC_2_PI + ROUND;
