@@ -93,3 +93,27 @@ fn mul_add_rounds_once_with_fma() {
     let d = 2.0_f64.powi(-30);
     assert_eq!(math::mul_add(1.0 + d, 1.0 - d, -1.0), -(d * d));
 }
+
+/// `sincos2` is `sincos` lane by lane, bit for bit, whether its lanes go through the paired
+/// 128-bit path (FMA builds) or the scalar one, and when one lane needs libm.
+#[test]
+fn sincos2_is_sincos_per_lane() {
+    let mut rng = Rng::new(23);
+    let bits = |(s, c): (f64, f64)| (s.to_bits(), c.to_bits());
+    for k in 0..200_000 {
+        let span = if k % 2 == 0 { 8.0 } else { 7.9e5 };
+        let x = [rng.uniform(-span, span), rng.uniform(-span, span)];
+        let (s, c) = math::sincos2(x);
+        for lane in 0..2 {
+            assert_eq!(bits((s[lane], c[lane])), bits(math::sincos(x[lane])), "lane {lane} of {x:?}");
+        }
+    }
+    for x in [[1.0, 1e6], [f64::NAN, 0.5], [-3.0, f64::INFINITY]] {
+        let (s, c) = math::sincos2(x);
+        for lane in 0..2 {
+            let (ls, lc) = math::sincos(x[lane]);
+            assert!(s[lane].to_bits() == ls.to_bits() || (s[lane].is_nan() && ls.is_nan()), "{x:?}");
+            assert!(c[lane].to_bits() == lc.to_bits() || (c[lane].is_nan() && lc.is_nan()), "{x:?}");
+        }
+    }
+}

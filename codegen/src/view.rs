@@ -382,6 +382,13 @@ pub enum Op {
         sin_out: usize,
         cos_out: usize,
     },
+    /// `([sin_out…], [cos_out…]) = math::sincos2([arg…])`: two angles at once, or one padded
+    /// (an odd count's last).
+    SinCos2 {
+        args: Vec<usize>,
+        sin_out: Vec<usize>,
+        cos_out: Vec<usize>,
+    },
     /// `out = math::mul_add(±a, b, ±c)`: a product read only by one sum or difference, fused
     /// into it. `negate_product` makes it c − a b, `negate_addend` a b − c.
     MulAdd {
@@ -425,6 +432,71 @@ pub fn fuse_sincos(instructions: &[Instr]) -> Vec<Op> {
             _ => out.push(Op::Ir(instr.clone())),
         }
     }
+    out
+}
+
+/// Pair the `sincos` of two angles into one `math::sincos2`, where the angles can all
+/// be known first: an angle whose computation (its whole dependency cone) holds no other sine or
+/// cosine. Those cones move to the front of the function, in their order, and the batches right
+/// after them; moving pure operations up past code that does not read them changes no value.
+/// With FMA a pair is one pass of 128-bit instructions instead of two; without it, two calls of
+/// `math::sincos`, as before. An odd count's last angle stays a plain `math::sincos`.
+pub fn batch_sincos(ops: Vec<Op>) -> Vec<Op> {
+    let mut definer: BTreeMap<usize, usize> = BTreeMap::new();
+    for (k, op) in ops.iter().enumerate() {
+        for t in defines(op) {
+            definer.insert(t, k);
+        }
+    }
+    // The cone of each sincos argument; None if it holds a transcendental (another sincos).
+    let cone = |arg: usize| -> Option<BTreeSet<usize>> {
+        let mut seen = BTreeSet::new();
+        let mut todo = vec![arg];
+        while let Some(t) = todo.pop() {
+            let Some(&k) = definer.get(&t) else { continue };
+            if !seen.insert(k) {
+                continue;
+            }
+            match &ops[k] {
+                Op::Ir(Instr::Unary { op: UnaryOp::Sin | UnaryOp::Cos, .. }) | Op::SinCos { .. } => return None,
+                op => todo.extend(reads(op)),
+            }
+        }
+        Some(seen)
+    };
+    let mut front: BTreeSet<usize> = BTreeSet::new();
+    let mut batched: Vec<usize> = Vec::new();
+    for (k, op) in ops.iter().enumerate() {
+        if let Op::SinCos { arg, .. } = op
+            && let Some(c) = cone(*arg)
+        {
+            front.extend(c);
+            batched.push(k);
+        }
+    }
+    if batched.len() < 2 {
+        return ops;
+    }
+    let moved: BTreeSet<usize> = front.iter().chain(&batched).copied().collect();
+    let mut slots: Vec<Option<Op>> = ops.into_iter().map(Some).collect();
+    let mut out: Vec<Op> = front.iter().filter_map(|&k| slots[k].take()).collect();
+    for pair in batched.chunks(2) {
+        let taken: Vec<Op> = pair.iter().filter_map(|&k| slots[k].take()).collect();
+        if let [single] = &taken[..] {
+            out.push(single.clone());
+            continue;
+        }
+        let (mut args, mut sin_out, mut cos_out) = (Vec::new(), Vec::new(), Vec::new());
+        for op in taken {
+            if let Op::SinCos { arg, sin_out: s, cos_out: c } = op {
+                args.push(arg);
+                sin_out.push(s);
+                cos_out.push(c);
+            }
+        }
+        out.push(Op::SinCos2 { args, sin_out, cos_out });
+    }
+    out.extend((0..slots.len()).filter(|k| !moved.contains(k)).filter_map(|k| slots[k].take()));
     out
 }
 
@@ -530,6 +602,7 @@ fn reads(op: &Op) -> Vec<usize> {
     match op {
         Op::SinCos { arg, .. } => vec![*arg],
         Op::MulAdd { a, b, c, .. } => vec![*a, *b, *c],
+        Op::SinCos2 { args, .. } => args.clone(),
         Op::Ir(instr) => match *instr {
             Instr::Input { .. } | Instr::Const { .. } => vec![],
             Instr::Output { arg, .. } | Instr::Unary { arg, .. } => vec![arg],
@@ -542,6 +615,7 @@ fn defines(op: &Op) -> Vec<usize> {
     match op {
         Op::SinCos { sin_out, cos_out, .. } => vec![*sin_out, *cos_out],
         Op::MulAdd { out, .. } => vec![*out],
+        Op::SinCos2 { sin_out, cos_out, .. } => sin_out.iter().chain(cos_out).copied().collect(),
         Op::Ir(instr) => match *instr {
             Instr::Input { out, .. }
             | Instr::Const { out, .. }
@@ -565,8 +639,16 @@ fn output_decl(port: &Port) -> String {
 
 /// The view of one validated function.
 pub fn function_view(f: &Function) -> FnView {
-    let ops = fuse_mul_add(fuse_sincos(&f.instructions));
-    let fused = ops.iter().filter(|o| matches!(o, Op::SinCos { .. })).count();
+    let ops = fuse_mul_add(batch_sincos(fuse_sincos(&f.instructions)));
+    let fused = ops
+        .iter()
+        .map(|o| match o {
+            Op::SinCos { .. } => 1,
+            Op::SinCos2 { args, .. } => args.len(),
+            _ => 0,
+        })
+        .sum::<usize>();
+    let batches = ops.iter().filter(|o| matches!(o, Op::SinCos2 { .. })).count();
     let multiply_adds = ops.iter().filter(|o| matches!(o, Op::MulAdd { .. })).count();
     let (slot_of, work_len) = allocate_slots(&ops);
     let w = |t: usize| format!("{WORK}[{}]", slot_of[&t]);
@@ -582,6 +664,16 @@ pub fn function_view(f: &Function) -> FnView {
             Op::SinCos { arg, sin_out, cos_out } => {
                 let lhs = format!("({}, {})", w(*sin_out), w(*cos_out));
                 stmts.push(StmtView { lhs, expr: format!("math::sincos({})", w(*arg)) });
+                continue;
+            }
+            Op::SinCos2 { args, sin_out, cos_out } => {
+                let lanes = |ts: &[usize], pad: &str| {
+                    let mut v: Vec<String> = ts.iter().map(|t| w(*t)).collect();
+                    v.resize(2, pad.to_owned());
+                    format!("[{}]", v.join(", "))
+                };
+                let lhs = format!("({}, {})", lanes(sin_out, "_"), lanes(cos_out, "_"));
+                stmts.push(StmtView { lhs, expr: format!("math::sincos2({})", lanes(args, "0.0")) });
                 continue;
             }
             Op::MulAdd { a, b, c, negate_product, negate_addend, out } => {
@@ -636,7 +728,11 @@ pub fn function_view(f: &Function) -> FnView {
     let breakdown: Vec<String> = f.op_counts.iter().map(|(k, v)| format!("{k} {v}")).collect();
     doc.extend([String::new(), format!("Total ops: {} ({})", f.op_count(), breakdown.join(", "))]);
     if fused > 0 {
-        doc.push(format!("Each sin/cos pair of one angle is one `math::sincos` ({fused} here)."));
+        doc.push(if batches > 0 {
+            format!("Each sin/cos pair of one angle is one `math::sincos` lane ({fused} here, in {batches} `sincos2` pairs).")
+        } else {
+            format!("Each sin/cos pair of one angle is one `math::sincos` ({fused} here).")
+        });
     }
     if multiply_adds > 0 {
         doc.push(format!(

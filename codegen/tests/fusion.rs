@@ -2,7 +2,7 @@
 //! that nothing else moves.
 
 use hinfgen_codegen::ir::{BinaryOp, Instr, UnaryOp};
-use hinfgen_codegen::view::{Op, fuse_mul_add, fuse_sincos};
+use hinfgen_codegen::view::{Op, batch_sincos, fuse_mul_add, fuse_sincos};
 
 fn input(k: usize) -> Instr {
     Instr::Input { input: 0, nz: k, out: k }
@@ -114,4 +114,57 @@ fn sin_and_cos_of_one_angle_are_one_sincos() {
     let ops = fuse_sincos(&instructions);
     assert_eq!(ops[1], Op::SinCos { arg: 0, sin_out: 1, cos_out: 2 });
     assert_eq!(ops.len(), 4);
+}
+
+fn sin(arg: usize, out: usize) -> Instr {
+    Instr::Unary { op: UnaryOp::Sin, arg, out }
+}
+
+fn cos(arg: usize, out: usize) -> Instr {
+    Instr::Unary { op: UnaryOp::Cos, arg, out }
+}
+
+#[test]
+fn angles_known_up_front_are_paired_and_an_odd_last_stays_single() {
+    // three angles: q0, q1 and q0 + q2; their sin/cos read later, in between other work
+    let instructions = [
+        input(0),
+        sin(0, 10),
+        cos(0, 11),
+        bin(BinaryOp::Mul, 10, 11, 12),
+        input(1),
+        sin(1, 13),
+        cos(1, 14),
+        input(2),
+        bin(BinaryOp::Add, 0, 2, 15),
+        sin(15, 16),
+        cos(15, 17),
+        bin(BinaryOp::Mul, 13, 16, 18),
+        bin(BinaryOp::Div, 18, 17, 19),
+        bin(BinaryOp::Div, 12, 14, 20),
+        bin(BinaryOp::Div, 19, 20, 21),
+        out(21),
+    ];
+    let ops = batch_sincos(fuse_sincos(&instructions));
+    // the angles' cones first, in order, then the pair and the single one
+    assert_eq!(ops[..4], [input(0), input(1), input(2), bin(BinaryOp::Add, 0, 2, 15)].map(Op::Ir));
+    assert_eq!(ops[4], Op::SinCos2 { args: vec![0, 1], sin_out: vec![10, 13], cos_out: vec![11, 14] });
+    assert_eq!(ops[5], Op::SinCos { arg: 15, sin_out: 16, cos_out: 17 });
+    assert_eq!(ops.len(), instructions.len() - 4, "three sin/cos pairs fused, two of them paired: {ops:?}");
+}
+
+#[test]
+fn an_angle_computed_from_a_sine_is_not_moved() {
+    let instructions = [
+        input(0),
+        sin(0, 1),
+        cos(0, 2),
+        bin(BinaryOp::Add, 1, 2, 3), // an angle built from trigonometric values
+        sin(3, 4),
+        cos(3, 5),
+        bin(BinaryOp::Mul, 4, 5, 6),
+        out(6),
+    ];
+    let fused = fuse_sincos(&instructions);
+    assert_eq!(batch_sincos(fused.clone()), fused, "only one angle qualifies: nothing to pair");
 }

@@ -124,6 +124,96 @@ pub fn sincos(x: f64) -> (f64, f64) {
     (f64::from_bits(s.to_bits() ^ flip), f64::from_bits(c.to_bits() ^ flip))
 }
 
+/// (sin, cos) of two angles at once, each lane bit for bit what [`sincos`] gives. Where the
+/// build enables FMA on x86-64 the two share one pass of 128-bit instructions (the generated
+/// functions pair up their joint angles for it); otherwise, or when a lane is outside the fast
+/// path's range, it is two calls of [`sincos`]. (Pairs, not fours: 256-bit FMAs lower the clock
+/// of many Xeons, and measured slower here.)
+#[inline(always)]
+#[must_use]
+pub fn sincos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx", target_feature = "fma"))]
+    if let Some(both) = sincos2_fma(x) {
+        return both;
+    }
+    let [a, b] = x.map(sincos);
+    ([a.0, b.0], [a.1, b.1])
+}
+
+/// [`sincos`]'s fast path on two lanes, the same operations in the same order (so the same
+/// roundings); `None` when a lane is outside it.
+///
+/// Safety of its `unsafe` block: it is compiled only when the whole build targets CPUs with the
+/// `avx` and `fma` features, so every instruction exists wherever the code runs; the intrinsics
+/// read and write registers only.
+#[cfg(all(target_arch = "x86_64", target_feature = "avx", target_feature = "fma"))]
+#[inline(always)]
+#[allow(unsafe_code)]
+fn sincos2_fma(x: [f64; 2]) -> Option<([f64; 2], [f64; 2])> {
+    use core::arch::x86_64::{
+        __m128d, _mm_add_pd, _mm_and_si128, _mm_blendv_pd, _mm_castpd_si128,
+        _mm_castsi128_pd, _mm_cmpeq_epi64, _mm_cvtsd_f64, _mm_fmadd_pd, _mm_mul_pd,
+        _mm_set_pd, _mm_set1_epi64x, _mm_set1_pd, _mm_setzero_si128, _mm_slli_epi64,
+        _mm_sub_pd, _mm_unpackhi_pd, _mm_xor_pd,
+    };
+    if !(x[0].abs() < REDUCED_LIMIT && x[1].abs() < REDUCED_LIMIT) {
+        return None;
+    }
+    unsafe {
+        let c = _mm_set1_pd;
+        let fma = |a: __m128d, b: __m128d, d: __m128d| _mm_fmadd_pd(a, b, d);
+        let v = _mm_set_pd(x[1], x[0]);
+        let t = _mm_add_pd(_mm_mul_pd(v, c(FRAC_2_PI)), c(ROUND));
+        let k = _mm_sub_pd(t, c(ROUND));
+        let nk = _mm_xor_pd(k, c(-0.0));
+        let r = fma(nk, c(P3), fma(nk, c(P2), fma(nk, c(P1), v)));
+        let z = _mm_mul_pd(r, r);
+        let ps = fma(
+            z,
+            fma(
+                z,
+                fma(
+                    z,
+                    fma(
+                        z,
+                        fma(z, fma(z, fma(z, c(S17), c(S15)), c(S13)), c(S11)),
+                        c(S9),
+                    ),
+                    c(S7),
+                ),
+                c(S5),
+            ),
+            c(S3),
+        );
+        let s = fma(_mm_mul_pd(r, z), ps, r);
+        let pc = fma(
+            z,
+            fma(
+                z,
+                fma(z, fma(z, fma(z, fma(z, c(C16), c(C14)), c(C12)), c(C10)), c(C8)),
+                c(C6),
+            ),
+            c(C4),
+        );
+        let co = fma(_mm_mul_pd(z, z), pc, fma(c(-0.5), z, c(1.0)));
+        let bits = _mm_castpd_si128(t);
+        let even = _mm_castsi128_pd(
+            _mm_cmpeq_epi64(_mm_and_si128(bits, _mm_set1_epi64x(1)), _mm_setzero_si128()),
+        );
+        let s1 = _mm_blendv_pd(co, s, even);
+        let c1 = _mm_blendv_pd(_mm_xor_pd(s, c(-0.0)), co, even);
+        let flip = _mm_castsi128_pd(
+            _mm_slli_epi64::<62>(_mm_and_si128(bits, _mm_set1_epi64x(2))),
+        );
+        let (sin, cos) = (_mm_xor_pd(s1, flip), _mm_xor_pd(c1, flip));
+        let lanes = |v: __m128d| [
+            _mm_cvtsd_f64(v),
+            _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)),
+        ];
+        Some((lanes(sin), lanes(cos)))
+    }
+}
+
 /// sin x, as [`sincos`] computes it.
 #[inline(always)]
 #[must_use]

@@ -126,27 +126,26 @@ pub const RK4_STEP_MAX: f64 = 0.2479730143245929_f64;
 /// * `m`: M(q), symmetric positive definite (2x2 matrix, row-major, unit kg m^2)
 ///
 /// Total ops: 9 (add 1, cos 2, mul 4, sin 2)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 1 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
     let mut _w = [0.0_f64; 5];
     let mut m = [[0.0_f64; 2]; 2];
-    _w[0] = 320.0_f64;
-    m[0][0] = _w[0];
-    _w[0] = 160.0_f64;
-    _w[1] = q[0];
-    (_w[1], _w[2]) = math::sincos(_w[1]);
-    _w[3] = q[1];
-    (_w[3], _w[4]) = math::sincos(_w[3]);
-    _w[2] = _w[2] * _w[4];
-    _w[2] = _w[0] * _w[2];
-    _w[1] = _w[1] * _w[3];
-    _w[1] = math::mul_add(_w[0], _w[1], _w[2]);
-    m[1][0] = _w[1];
-    m[0][1] = _w[1];
-    m[1][1] = _w[0];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
+    _w[4] = 320.0_f64;
+    m[0][0] = _w[4];
+    _w[4] = 160.0_f64;
+    _w[2] = _w[2] * _w[3];
+    _w[2] = _w[4] * _w[2];
+    _w[0] = _w[0] * _w[1];
+    _w[0] = math::mul_add(_w[4], _w[0], _w[2]);
+    m[1][0] = _w[0];
+    m[0][1] = _w[0];
+    m[1][1] = _w[4];
     m
 }
 
@@ -275,49 +274,48 @@ pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 31 (add 3, cos 2, mul 15, sin 2, sq 2, sub 7)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 7 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
     let mut _w = [0.0_f64; 11];
     let mut tau = [0.0_f64; 2];
-    _w[0] = 320.0_f64;
-    _w[1] = qdd[0];
-    _w[0] = _w[0] * _w[1];
-    _w[2] = 784.8000000000001_f64;
-    _w[3] = q[0];
-    (_w[4], _w[5]) = math::sincos(_w[3]);
-    _w[0] = math::mul_add(-_w[2], _w[4], _w[0]);
-    _w[2] = 160.0_f64;
-    _w[6] = qdd[1];
-    _w[2] = _w[2] * _w[6];
-    _w[7] = 40.0_f64;
-    _w[8] = q[1];
-    _w[3] = _w[8] - _w[3];
-    (_w[3], _w[8]) = math::sincos(_w[3]);
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[1] = _w[1] - _w[0];
+    ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
+    _w[4] = 320.0_f64;
+    _w[5] = qdd[0];
+    _w[4] = _w[4] * _w[5];
+    _w[6] = 784.8000000000001_f64;
+    _w[4] = math::mul_add(-_w[6], _w[0], _w[4]);
+    _w[6] = 160.0_f64;
+    _w[7] = qdd[1];
+    _w[6] = _w[6] * _w[7];
+    _w[8] = 40.0_f64;
     _w[9] = 4.0_f64;
-    _w[1] = _w[9] * _w[1];
+    _w[5] = _w[9] * _w[5];
     _w[10] = 9.81_f64;
-    _w[1] = math::mul_add(-_w[10], _w[4], _w[1]);
-    _w[1] = _w[8] * _w[1];
-    _w[4] = _w[10] * _w[5];
+    _w[0] = math::mul_add(-_w[10], _w[0], _w[5]);
+    _w[0] = _w[3] * _w[0];
+    _w[2] = _w[10] * _w[2];
     _w[5] = qd[0];
     _w[5] = _w[5] * _w[5];
-    _w[4] = math::mul_add(-_w[9], _w[5], _w[4]);
-    _w[1] = math::mul_add(-_w[3], _w[4], _w[1]);
-    _w[1] = math::mul_add(_w[7], _w[1], _w[2]);
-    _w[2] = _w[7] * _w[6];
-    _w[2] = _w[8] * _w[2];
-    _w[4] = qd[1];
-    _w[4] = _w[4] * _w[4];
-    _w[4] = _w[7] * _w[4];
-    _w[2] = math::mul_add(-_w[3], _w[4], _w[2]);
-    _w[2] = math::mul_add(_w[9], _w[2], _w[1]);
-    _w[0] = _w[0] + _w[2];
-    _w[0] = _w[0] - _w[1];
-    tau[0] = _w[0];
-    tau[1] = _w[1];
+    _w[2] = math::mul_add(-_w[9], _w[5], _w[2]);
+    _w[0] = math::mul_add(-_w[1], _w[2], _w[0]);
+    _w[0] = math::mul_add(_w[8], _w[0], _w[6]);
+    _w[2] = _w[8] * _w[7];
+    _w[2] = _w[3] * _w[2];
+    _w[3] = qd[1];
+    _w[3] = _w[3] * _w[3];
+    _w[3] = _w[8] * _w[3];
+    _w[1] = math::mul_add(-_w[1], _w[3], _w[2]);
+    _w[1] = math::mul_add(_w[9], _w[1], _w[0]);
+    _w[1] = _w[4] + _w[1];
+    _w[1] = _w[1] - _w[0];
+    tau[0] = _w[1];
+    tau[1] = _w[0];
     tau
 }
 
@@ -334,56 +332,55 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
 /// Total ops: 40 (add 7, cos 2, div 3, mul 15, sin 2, sq 2, sub 9)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 9 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2] {
     let mut _w = [0.0_f64; 9];
     let mut qdd = [0.0_f64; 2];
-    _w[0] = tau[0];
-    _w[1] = 40.0_f64;
-    _w[2] = q[1];
-    _w[3] = q[0];
-    _w[2] = _w[2] - _w[3];
-    (_w[2], _w[4]) = math::sincos(_w[2]);
-    _w[5] = 9.81_f64;
-    (_w[3], _w[6]) = math::sincos(_w[3]);
-    _w[6] = _w[5] * _w[6];
+    _w[0] = q[1];
+    _w[1] = q[0];
+    _w[0] = _w[0] - _w[1];
+    ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
+    _w[4] = tau[0];
+    _w[5] = 40.0_f64;
+    _w[6] = 9.81_f64;
+    _w[3] = _w[6] * _w[3];
     _w[7] = 4.0_f64;
     _w[8] = qd[0];
     _w[8] = _w[8] * _w[8];
-    _w[6] = math::mul_add(-_w[7], _w[8], _w[6]);
-    _w[6] = _w[2] * _w[6];
-    _w[5] = _w[5] * _w[3];
-    _w[5] = math::mul_add(_w[4], _w[5], _w[6]);
-    _w[5] = _w[1] * _w[5];
+    _w[3] = math::mul_add(-_w[7], _w[8], _w[3]);
+    _w[3] = _w[0] * _w[3];
+    _w[6] = _w[6] * _w[1];
+    _w[3] = math::mul_add(_w[2], _w[6], _w[3]);
+    _w[3] = _w[5] * _w[3];
     _w[6] = 784.8000000000001_f64;
     _w[8] = qd[1];
     _w[8] = _w[8] * _w[8];
-    _w[1] = _w[1] * _w[8];
-    _w[1] = _w[2] * _w[1];
-    _w[1] = math::mul_add(_w[7], _w[1], _w[5]);
-    _w[1] = math::mul_add(_w[6], _w[3], _w[1]);
-    _w[1] = _w[5] - _w[1];
-    _w[0] = _w[0] - _w[1];
+    _w[5] = _w[5] * _w[8];
+    _w[0] = _w[0] * _w[5];
+    _w[0] = math::mul_add(_w[7], _w[0], _w[3]);
+    _w[0] = math::mul_add(_w[6], _w[1], _w[0]);
+    _w[0] = _w[3] - _w[0];
+    _w[0] = _w[4] - _w[0];
     _w[1] = 480.0_f64;
-    _w[2] = 320.0_f64;
-    _w[1] = math::mul_add(_w[2], _w[4], _w[1]);
-    _w[2] = 160.0_f64;
-    _w[3] = math::mul_add(_w[2], _w[4], _w[2]);
-    _w[1] = _w[1] - _w[3];
-    _w[4] = -160.0_f64;
-    _w[3] = _w[3] + _w[4];
-    _w[1] = _w[1] - _w[3];
-    _w[4] = _w[0] / _w[1];
-    _w[1] = _w[3] / _w[1];
+    _w[4] = 320.0_f64;
+    _w[1] = math::mul_add(_w[4], _w[2], _w[1]);
+    _w[4] = 160.0_f64;
+    _w[2] = math::mul_add(_w[4], _w[2], _w[4]);
+    _w[1] = _w[1] - _w[2];
+    _w[5] = -160.0_f64;
+    _w[2] = _w[2] + _w[5];
+    _w[1] = _w[1] - _w[2];
+    _w[5] = _w[0] / _w[1];
+    _w[1] = _w[2] / _w[1];
     _w[6] = tau[1];
-    _w[5] = _w[6] + _w[5];
-    _w[0] = math::mul_add(-_w[1], _w[0], _w[5]);
-    _w[2] = math::mul_add(-_w[3], _w[1], _w[2]);
+    _w[3] = _w[6] + _w[3];
+    _w[0] = math::mul_add(-_w[1], _w[0], _w[3]);
+    _w[2] = math::mul_add(-_w[2], _w[1], _w[4]);
     _w[0] = _w[0] / _w[2];
-    _w[1] = math::mul_add(-_w[1], _w[0], _w[4]);
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[5]);
     qdd[0] = _w[1];
     qdd[1] = _w[0];
     qdd
@@ -401,27 +398,26 @@ pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2]
 /// * `t`: kinetic energy (scalar, unit J)
 ///
 /// Total ops: 16 (add 3, cos 2, mul 9, sin 2)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 3 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 2], qd: &[f64; 2]) -> f64 {
     let mut _w = [0.0_f64; 7];
     let mut t = [0.0_f64; 1];
-    _w[0] = 160.0_f64;
-    _w[1] = qd[0];
-    _w[2] = _w[0] * _w[1];
-    _w[2] = _w[2] * _w[1];
-    _w[3] = q[0];
-    (_w[3], _w[4]) = math::sincos(_w[3]);
-    _w[5] = q[1];
-    (_w[5], _w[6]) = math::sincos(_w[5]);
-    _w[4] = _w[4] * _w[6];
-    _w[3] = math::mul_add(_w[3], _w[5], _w[4]);
-    _w[0] = _w[0] * _w[3];
-    _w[0] = _w[0] * _w[1];
-    _w[1] = qd[1];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
+    _w[4] = 160.0_f64;
+    _w[5] = qd[0];
+    _w[6] = _w[4] * _w[5];
+    _w[6] = _w[6] * _w[5];
+    _w[2] = _w[2] * _w[3];
     _w[0] = math::mul_add(_w[0], _w[1], _w[2]);
+    _w[0] = _w[4] * _w[0];
+    _w[0] = _w[0] * _w[5];
+    _w[1] = qd[1];
+    _w[0] = math::mul_add(_w[0], _w[1], _w[6]);
     _w[2] = 80.0_f64;
     _w[2] = _w[2] * _w[1];
     _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
@@ -473,7 +469,7 @@ pub fn potential_energy(q: &[f64; 2]) -> f64 {
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 43 (add 7, cos 2, mul 19, sin 2, sq 2, sub 11)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
@@ -484,58 +480,57 @@ pub fn computed_torque(
     qd_ref: &[f64; 2],
     qdd_ref: &[f64; 2],
 ) -> [f64; 2] {
-    let mut _w = [0.0_f64; 13];
+    let mut _w = [0.0_f64; 14];
     let mut tau = [0.0_f64; 2];
-    _w[0] = 320.0_f64;
-    _w[1] = qdd_ref[0];
-    _w[2] = 20.0_f64;
-    _w[3] = qd_ref[0];
-    _w[4] = qd[0];
-    _w[3] = _w[3] - _w[4];
-    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
-    _w[3] = 100.0_f64;
-    _w[5] = q_ref[0];
-    _w[6] = q[0];
-    _w[5] = _w[5] - _w[6];
-    _w[1] = math::mul_add(_w[3], _w[5], _w[1]);
-    _w[0] = _w[0] * _w[1];
-    _w[5] = 784.8000000000001_f64;
-    (_w[7], _w[8]) = math::sincos(_w[6]);
-    _w[0] = math::mul_add(-_w[5], _w[7], _w[0]);
-    _w[5] = 160.0_f64;
-    _w[9] = qdd_ref[1];
-    _w[10] = qd_ref[1];
-    _w[11] = qd[1];
-    _w[10] = _w[10] - _w[11];
-    _w[2] = math::mul_add(_w[2], _w[10], _w[9]);
-    _w[9] = q_ref[1];
-    _w[10] = q[1];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = _w[1] - _w[0];
+    ([_w[2], _w[3]], [_w[4], _w[5]]) = math::sincos2([_w[0], _w[2]]);
+    _w[6] = 320.0_f64;
+    _w[7] = qdd_ref[0];
+    _w[8] = 20.0_f64;
+    _w[9] = qd_ref[0];
+    _w[10] = qd[0];
     _w[9] = _w[9] - _w[10];
-    _w[2] = math::mul_add(_w[3], _w[9], _w[2]);
-    _w[3] = _w[5] * _w[2];
-    _w[5] = 40.0_f64;
-    _w[6] = _w[10] - _w[6];
-    (_w[6], _w[9]) = math::sincos(_w[6]);
-    _w[10] = 4.0_f64;
-    _w[1] = _w[10] * _w[1];
-    _w[12] = 9.81_f64;
-    _w[1] = math::mul_add(-_w[12], _w[7], _w[1]);
-    _w[1] = _w[9] * _w[1];
-    _w[7] = _w[12] * _w[8];
-    _w[4] = _w[4] * _w[4];
-    _w[4] = math::mul_add(-_w[10], _w[4], _w[7]);
-    _w[1] = math::mul_add(-_w[6], _w[4], _w[1]);
-    _w[1] = math::mul_add(_w[5], _w[1], _w[3]);
-    _w[2] = _w[5] * _w[2];
-    _w[2] = _w[9] * _w[2];
-    _w[3] = _w[11] * _w[11];
-    _w[3] = _w[5] * _w[3];
-    _w[2] = math::mul_add(-_w[6], _w[3], _w[2]);
-    _w[2] = math::mul_add(_w[10], _w[2], _w[1]);
-    _w[0] = _w[0] + _w[2];
-    _w[0] = _w[0] - _w[1];
-    tau[0] = _w[0];
-    tau[1] = _w[1];
+    _w[7] = math::mul_add(_w[8], _w[9], _w[7]);
+    _w[9] = 100.0_f64;
+    _w[11] = q_ref[0];
+    _w[0] = _w[11] - _w[0];
+    _w[0] = math::mul_add(_w[9], _w[0], _w[7]);
+    _w[6] = _w[6] * _w[0];
+    _w[7] = 784.8000000000001_f64;
+    _w[6] = math::mul_add(-_w[7], _w[2], _w[6]);
+    _w[7] = 160.0_f64;
+    _w[11] = qdd_ref[1];
+    _w[12] = qd_ref[1];
+    _w[13] = qd[1];
+    _w[12] = _w[12] - _w[13];
+    _w[8] = math::mul_add(_w[8], _w[12], _w[11]);
+    _w[11] = q_ref[1];
+    _w[1] = _w[11] - _w[1];
+    _w[1] = math::mul_add(_w[9], _w[1], _w[8]);
+    _w[7] = _w[7] * _w[1];
+    _w[8] = 40.0_f64;
+    _w[9] = 4.0_f64;
+    _w[0] = _w[9] * _w[0];
+    _w[11] = 9.81_f64;
+    _w[0] = math::mul_add(-_w[11], _w[2], _w[0]);
+    _w[0] = _w[5] * _w[0];
+    _w[2] = _w[11] * _w[4];
+    _w[4] = _w[10] * _w[10];
+    _w[2] = math::mul_add(-_w[9], _w[4], _w[2]);
+    _w[0] = math::mul_add(-_w[3], _w[2], _w[0]);
+    _w[0] = math::mul_add(_w[8], _w[0], _w[7]);
+    _w[1] = _w[8] * _w[1];
+    _w[1] = _w[5] * _w[1];
+    _w[2] = _w[13] * _w[13];
+    _w[2] = _w[8] * _w[2];
+    _w[1] = math::mul_add(-_w[3], _w[2], _w[1]);
+    _w[1] = math::mul_add(_w[9], _w[1], _w[0]);
+    _w[1] = _w[6] + _w[1];
+    _w[1] = _w[1] - _w[0];
+    tau[0] = _w[1];
+    tau[1] = _w[0];
     tau
 }
 
@@ -552,41 +547,40 @@ pub fn computed_torque(
 /// * `u`: auxiliary torque (2-vector, unit N m)
 ///
 /// Total ops: 24 (add 3, cos 2, div 1, mul 13, sin 2, sub 3)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 6 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
     let mut _w = [0.0_f64; 10];
     let mut u = [0.0_f64; 2];
-    _w[0] = 0.003125_f64;
-    _w[1] = 0.5000000000000029_f64;
-    _w[2] = e[0];
-    _w[2] = _w[1] * _w[2];
-    _w[3] = 2.525_f64;
-    _w[4] = ed[0];
-    _w[2] = math::mul_add(_w[3], _w[4], _w[2]);
-    _w[4] = _w[0] * _w[2];
-    _w[5] = 160.0_f64;
-    _w[6] = q[0];
-    (_w[6], _w[7]) = math::sincos(_w[6]);
-    _w[8] = q[1];
-    (_w[8], _w[9]) = math::sincos(_w[8]);
-    _w[7] = _w[7] * _w[9];
-    _w[7] = _w[5] * _w[7];
-    _w[6] = _w[6] * _w[8];
-    _w[6] = math::mul_add(_w[5], _w[6], _w[7]);
-    _w[0] = _w[0] * _w[6];
-    _w[7] = e[1];
-    _w[1] = _w[1] * _w[7];
-    _w[7] = ed[1];
-    _w[1] = math::mul_add(_w[3], _w[7], _w[1]);
-    _w[1] = math::mul_add(-_w[0], _w[2], _w[1]);
-    _w[2] = math::mul_add(-_w[6], _w[0], _w[5]);
-    _w[1] = _w[1] / _w[2];
-    _w[0] = math::mul_add(-_w[0], _w[1], _w[4]);
-    u[0] = _w[0];
-    u[1] = _w[1];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
+    _w[4] = 0.003125_f64;
+    _w[5] = 0.5000000000000029_f64;
+    _w[6] = e[0];
+    _w[6] = _w[5] * _w[6];
+    _w[7] = 2.525_f64;
+    _w[8] = ed[0];
+    _w[6] = math::mul_add(_w[7], _w[8], _w[6]);
+    _w[8] = _w[4] * _w[6];
+    _w[9] = 160.0_f64;
+    _w[2] = _w[2] * _w[3];
+    _w[2] = _w[9] * _w[2];
+    _w[0] = _w[0] * _w[1];
+    _w[0] = math::mul_add(_w[9], _w[0], _w[2]);
+    _w[1] = _w[4] * _w[0];
+    _w[2] = e[1];
+    _w[2] = _w[5] * _w[2];
+    _w[3] = ed[1];
+    _w[2] = math::mul_add(_w[7], _w[3], _w[2]);
+    _w[2] = math::mul_add(-_w[1], _w[6], _w[2]);
+    _w[0] = math::mul_add(-_w[0], _w[1], _w[9]);
+    _w[0] = _w[2] / _w[0];
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[8]);
+    u[0] = _w[1];
+    u[1] = _w[0];
     u
 }
 
@@ -605,7 +599,7 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 67 (add 14, cos 2, div 3, mul 28, sin 2, sq 2, sub 16)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 18 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
@@ -618,76 +612,75 @@ pub fn hinf_torque(
 ) -> [f64; 2] {
     let mut _w = [0.0_f64; 19];
     let mut tau = [0.0_f64; 2];
-    _w[0] = 320.0_f64;
-    _w[1] = qdd_ref[0];
-    _w[2] = 20.0_f64;
-    _w[3] = qd_ref[0];
-    _w[4] = qd[0];
-    _w[3] = _w[3] - _w[4];
-    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
-    _w[5] = 100.0_f64;
-    _w[6] = q_ref[0];
-    _w[7] = q[0];
-    _w[6] = _w[6] - _w[7];
-    _w[1] = math::mul_add(_w[5], _w[6], _w[1]);
-    _w[8] = _w[0] * _w[1];
-    _w[9] = 784.8000000000001_f64;
-    (_w[10], _w[11]) = math::sincos(_w[7]);
-    _w[8] = math::mul_add(-_w[9], _w[10], _w[8]);
-    _w[9] = 160.0_f64;
-    _w[12] = qdd_ref[1];
-    _w[13] = qd_ref[1];
-    _w[14] = qd[1];
-    _w[13] = _w[13] - _w[14];
-    _w[2] = math::mul_add(_w[2], _w[13], _w[12]);
-    _w[12] = q_ref[1];
-    _w[15] = q[1];
-    _w[12] = _w[12] - _w[15];
-    _w[2] = math::mul_add(_w[5], _w[12], _w[2]);
-    _w[5] = _w[9] * _w[2];
-    _w[16] = 40.0_f64;
-    _w[7] = _w[15] - _w[7];
-    (_w[7], _w[15]) = math::sincos(_w[7]);
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = _w[1] - _w[0];
+    ([_w[2], _w[3]], [_w[4], _w[5]]) = math::sincos2([_w[0], _w[2]]);
+    _w[6] = 320.0_f64;
+    _w[7] = qdd_ref[0];
+    _w[8] = 20.0_f64;
+    _w[9] = qd_ref[0];
+    _w[10] = qd[0];
+    _w[9] = _w[9] - _w[10];
+    _w[7] = math::mul_add(_w[8], _w[9], _w[7]);
+    _w[11] = 100.0_f64;
+    _w[12] = q_ref[0];
+    _w[0] = _w[12] - _w[0];
+    _w[7] = math::mul_add(_w[11], _w[0], _w[7]);
+    _w[12] = _w[6] * _w[7];
+    _w[13] = 784.8000000000001_f64;
+    _w[12] = math::mul_add(-_w[13], _w[2], _w[12]);
+    _w[13] = 160.0_f64;
+    _w[14] = qdd_ref[1];
+    _w[15] = qd_ref[1];
+    _w[16] = qd[1];
+    _w[15] = _w[15] - _w[16];
+    _w[8] = math::mul_add(_w[8], _w[15], _w[14]);
+    _w[14] = q_ref[1];
+    _w[1] = _w[14] - _w[1];
+    _w[8] = math::mul_add(_w[11], _w[1], _w[8]);
+    _w[11] = _w[13] * _w[8];
+    _w[14] = 40.0_f64;
     _w[17] = 4.0_f64;
-    _w[1] = _w[17] * _w[1];
+    _w[7] = _w[17] * _w[7];
     _w[18] = 9.81_f64;
-    _w[1] = math::mul_add(-_w[18], _w[10], _w[1]);
-    _w[1] = _w[15] * _w[1];
-    _w[10] = _w[18] * _w[11];
-    _w[4] = _w[4] * _w[4];
-    _w[4] = math::mul_add(-_w[17], _w[4], _w[10]);
-    _w[1] = math::mul_add(-_w[7], _w[4], _w[1]);
-    _w[1] = math::mul_add(_w[16], _w[1], _w[5]);
-    _w[2] = _w[16] * _w[2];
-    _w[2] = _w[15] * _w[2];
-    _w[4] = _w[14] * _w[14];
-    _w[4] = _w[16] * _w[4];
-    _w[2] = math::mul_add(-_w[7], _w[4], _w[2]);
-    _w[2] = math::mul_add(_w[17], _w[2], _w[1]);
-    _w[2] = _w[8] + _w[2];
-    _w[2] = _w[2] - _w[1];
+    _w[2] = math::mul_add(-_w[18], _w[2], _w[7]);
+    _w[2] = _w[5] * _w[2];
+    _w[4] = _w[18] * _w[4];
+    _w[7] = _w[10] * _w[10];
+    _w[4] = math::mul_add(-_w[17], _w[7], _w[4]);
+    _w[2] = math::mul_add(-_w[3], _w[4], _w[2]);
+    _w[2] = math::mul_add(_w[14], _w[2], _w[11]);
+    _w[4] = _w[14] * _w[8];
+    _w[4] = _w[5] * _w[4];
+    _w[7] = _w[16] * _w[16];
+    _w[7] = _w[14] * _w[7];
+    _w[3] = math::mul_add(-_w[3], _w[7], _w[4]);
+    _w[3] = math::mul_add(_w[17], _w[3], _w[2]);
+    _w[3] = _w[12] + _w[3];
+    _w[3] = _w[3] - _w[2];
     _w[4] = 0.5000000000000029_f64;
-    _w[5] = _w[4] * _w[6];
-    _w[6] = 2.525_f64;
-    _w[3] = math::mul_add(_w[6], _w[3], _w[5]);
-    _w[5] = 480.0_f64;
-    _w[0] = math::mul_add(_w[0], _w[15], _w[5]);
-    _w[5] = math::mul_add(_w[9], _w[15], _w[9]);
-    _w[0] = _w[0] - _w[5];
-    _w[7] = -160.0_f64;
-    _w[5] = _w[5] + _w[7];
-    _w[0] = _w[0] - _w[5];
-    _w[7] = _w[3] / _w[0];
-    _w[0] = _w[5] / _w[0];
-    _w[4] = _w[4] * _w[12];
-    _w[4] = math::mul_add(_w[6], _w[13], _w[4]);
-    _w[3] = math::mul_add(-_w[0], _w[3], _w[4]);
-    _w[4] = math::mul_add(-_w[5], _w[0], _w[9]);
-    _w[3] = _w[3] / _w[4];
-    _w[0] = math::mul_add(-_w[0], _w[3], _w[7]);
+    _w[0] = _w[4] * _w[0];
+    _w[7] = 2.525_f64;
+    _w[0] = math::mul_add(_w[7], _w[9], _w[0]);
+    _w[8] = 480.0_f64;
+    _w[6] = math::mul_add(_w[6], _w[5], _w[8]);
+    _w[5] = math::mul_add(_w[13], _w[5], _w[13]);
+    _w[6] = _w[6] - _w[5];
+    _w[8] = -160.0_f64;
+    _w[5] = _w[5] + _w[8];
+    _w[6] = _w[6] - _w[5];
+    _w[8] = _w[0] / _w[6];
+    _w[6] = _w[5] / _w[6];
+    _w[1] = _w[4] * _w[1];
+    _w[1] = math::mul_add(_w[7], _w[15], _w[1]);
+    _w[0] = math::mul_add(-_w[6], _w[0], _w[1]);
+    _w[1] = math::mul_add(-_w[5], _w[6], _w[13]);
+    _w[0] = _w[0] / _w[1];
+    _w[1] = math::mul_add(-_w[6], _w[0], _w[8]);
+    _w[1] = _w[3] + _w[1];
+    tau[0] = _w[1];
     _w[0] = _w[2] + _w[0];
-    tau[0] = _w[0];
-    _w[0] = _w[1] + _w[3];
     tau[1] = _w[0];
     tau
 }
@@ -707,7 +700,7 @@ pub fn hinf_torque(
 /// * `m`: M(q), symmetric positive definite (2x2 matrix, row-major, unit kg m^2)
 ///
 /// Total ops: 18 (add 4, cos 2, mul 10, sin 2)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 4 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
@@ -718,32 +711,31 @@ pub fn mass_matrix_param(
     com: &[f64; 2],
     inertia: &[f64; 2],
 ) -> [[f64; 2]; 2] {
-    let mut _w = [0.0_f64; 7];
+    let mut _w = [0.0_f64; 8];
     let mut m = [[0.0_f64; 2]; 2];
-    _w[0] = inertia[0];
-    _w[1] = mass[0];
-    _w[2] = com[0];
-    _w[1] = _w[1] * _w[2];
-    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
-    _w[1] = mass[1];
-    _w[2] = length[0];
-    _w[3] = _w[1] * _w[2];
-    _w[0] = math::mul_add(_w[3], _w[2], _w[0]);
-    m[0][0] = _w[0];
-    _w[0] = com[1];
-    _w[2] = _w[3] * _w[0];
-    _w[3] = q[0];
-    (_w[3], _w[4]) = math::sincos(_w[3]);
-    _w[5] = q[1];
-    (_w[5], _w[6]) = math::sincos(_w[5]);
-    _w[4] = _w[4] * _w[6];
-    _w[3] = math::mul_add(_w[3], _w[5], _w[4]);
+    _w[0] = q[0];
+    _w[1] = q[1];
+    ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
+    _w[4] = inertia[0];
+    _w[5] = mass[0];
+    _w[6] = com[0];
+    _w[5] = _w[5] * _w[6];
+    _w[4] = math::mul_add(_w[5], _w[6], _w[4]);
+    _w[5] = mass[1];
+    _w[6] = length[0];
+    _w[7] = _w[5] * _w[6];
+    _w[4] = math::mul_add(_w[7], _w[6], _w[4]);
+    m[0][0] = _w[4];
+    _w[4] = com[1];
+    _w[6] = _w[7] * _w[4];
     _w[2] = _w[2] * _w[3];
-    m[1][0] = _w[2];
-    m[0][1] = _w[2];
-    _w[2] = inertia[1];
-    _w[1] = _w[1] * _w[0];
-    _w[0] = math::mul_add(_w[1], _w[0], _w[2]);
+    _w[0] = math::mul_add(_w[0], _w[1], _w[2]);
+    _w[0] = _w[6] * _w[0];
+    m[1][0] = _w[0];
+    m[0][1] = _w[0];
+    _w[0] = inertia[1];
+    _w[1] = _w[5] * _w[4];
+    _w[0] = math::mul_add(_w[1], _w[4], _w[0]);
     m[1][1] = _w[0];
     m
 }
@@ -930,7 +922,7 @@ pub fn gravity_param(
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
 /// Total ops: 44 (add 7, cos 2, mul 21, sin 2, sq 5, sub 7)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
@@ -943,55 +935,54 @@ pub fn inverse_dynamics_param(
     com: &[f64; 2],
     inertia: &[f64; 2],
 ) -> [f64; 2] {
-    let mut _w = [0.0_f64; 11];
+    let mut _w = [0.0_f64; 12];
     let mut tau = [0.0_f64; 2];
-    _w[0] = inertia[0];
-    _w[1] = mass[0];
-    _w[2] = com[0];
-    _w[3] = _w[2] * _w[2];
-    _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
-    _w[3] = mass[1];
-    _w[4] = length[0];
-    _w[5] = _w[4] * _w[4];
-    _w[0] = math::mul_add(_w[3], _w[5], _w[0]);
-    _w[5] = qdd[0];
-    _w[0] = _w[0] * _w[5];
-    _w[1] = _w[1] * _w[2];
-    _w[1] = math::mul_add(_w[3], _w[4], _w[1]);
-    _w[2] = 9.81_f64;
-    _w[6] = q[0];
-    (_w[7], _w[8]) = math::sincos(_w[6]);
-    _w[7] = _w[2] * _w[7];
-    _w[0] = math::mul_add(-_w[1], _w[7], _w[0]);
-    _w[1] = inertia[1];
-    _w[9] = com[1];
-    _w[10] = _w[9] * _w[9];
-    _w[1] = math::mul_add(_w[3], _w[10], _w[1]);
-    _w[10] = qdd[1];
-    _w[1] = _w[1] * _w[10];
-    _w[3] = _w[3] * _w[9];
-    _w[9] = q[1];
-    _w[6] = _w[9] - _w[6];
-    (_w[6], _w[9]) = math::sincos(_w[6]);
-    _w[5] = math::mul_add(_w[5], _w[4], -_w[7]);
-    _w[5] = _w[9] * _w[5];
-    _w[2] = _w[2] * _w[8];
-    _w[7] = qd[0];
-    _w[7] = _w[7] * _w[7];
-    _w[2] = math::mul_add(-_w[7], _w[4], _w[2]);
-    _w[2] = math::mul_add(-_w[6], _w[2], _w[5]);
-    _w[1] = math::mul_add(_w[3], _w[2], _w[1]);
-    _w[2] = _w[10] * _w[3];
-    _w[2] = _w[9] * _w[2];
-    _w[5] = qd[1];
-    _w[5] = _w[5] * _w[5];
-    _w[3] = _w[5] * _w[3];
-    _w[2] = math::mul_add(-_w[6], _w[3], _w[2]);
-    _w[2] = math::mul_add(_w[4], _w[2], _w[1]);
-    _w[0] = _w[0] + _w[2];
-    _w[0] = _w[0] - _w[1];
-    tau[0] = _w[0];
-    tau[1] = _w[1];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[1] = _w[1] - _w[0];
+    ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
+    _w[4] = inertia[0];
+    _w[5] = mass[0];
+    _w[6] = com[0];
+    _w[7] = _w[6] * _w[6];
+    _w[4] = math::mul_add(_w[5], _w[7], _w[4]);
+    _w[7] = mass[1];
+    _w[8] = length[0];
+    _w[9] = _w[8] * _w[8];
+    _w[4] = math::mul_add(_w[7], _w[9], _w[4]);
+    _w[9] = qdd[0];
+    _w[4] = _w[4] * _w[9];
+    _w[5] = _w[5] * _w[6];
+    _w[5] = math::mul_add(_w[7], _w[8], _w[5]);
+    _w[6] = 9.81_f64;
+    _w[0] = _w[6] * _w[0];
+    _w[4] = math::mul_add(-_w[5], _w[0], _w[4]);
+    _w[5] = inertia[1];
+    _w[10] = com[1];
+    _w[11] = _w[10] * _w[10];
+    _w[5] = math::mul_add(_w[7], _w[11], _w[5]);
+    _w[11] = qdd[1];
+    _w[5] = _w[5] * _w[11];
+    _w[7] = _w[7] * _w[10];
+    _w[0] = math::mul_add(_w[9], _w[8], -_w[0]);
+    _w[0] = _w[3] * _w[0];
+    _w[2] = _w[6] * _w[2];
+    _w[6] = qd[0];
+    _w[6] = _w[6] * _w[6];
+    _w[2] = math::mul_add(-_w[6], _w[8], _w[2]);
+    _w[0] = math::mul_add(-_w[1], _w[2], _w[0]);
+    _w[0] = math::mul_add(_w[7], _w[0], _w[5]);
+    _w[2] = _w[11] * _w[7];
+    _w[2] = _w[3] * _w[2];
+    _w[3] = qd[1];
+    _w[3] = _w[3] * _w[3];
+    _w[3] = _w[3] * _w[7];
+    _w[1] = math::mul_add(-_w[1], _w[3], _w[2]);
+    _w[1] = math::mul_add(_w[8], _w[1], _w[0]);
+    _w[1] = _w[4] + _w[1];
+    _w[1] = _w[1] - _w[0];
+    tau[0] = _w[1];
+    tau[1] = _w[0];
     tau
 }
 
@@ -1012,7 +1003,7 @@ pub fn inverse_dynamics_param(
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
 /// Total ops: 54 (add 11, cos 2, div 3, mul 21, sin 2, sq 5, sub 9, twice 1)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
@@ -1027,61 +1018,60 @@ pub fn forward_dynamics_param(
 ) -> [f64; 2] {
     let mut _w = [0.0_f64; 13];
     let mut qdd = [0.0_f64; 2];
-    _w[0] = tau[0];
-    _w[1] = mass[1];
-    _w[2] = com[1];
-    _w[3] = _w[1] * _w[2];
-    _w[4] = q[1];
-    _w[5] = q[0];
-    _w[4] = _w[4] - _w[5];
-    (_w[4], _w[6]) = math::sincos(_w[4]);
-    _w[7] = 9.81_f64;
-    (_w[5], _w[8]) = math::sincos(_w[5]);
-    _w[8] = _w[7] * _w[8];
+    _w[0] = q[1];
+    _w[1] = q[0];
+    _w[0] = _w[0] - _w[1];
+    ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
+    _w[4] = tau[0];
+    _w[5] = mass[1];
+    _w[6] = com[1];
+    _w[7] = _w[5] * _w[6];
+    _w[8] = 9.81_f64;
+    _w[3] = _w[8] * _w[3];
     _w[9] = qd[0];
     _w[9] = _w[9] * _w[9];
     _w[10] = length[0];
-    _w[8] = math::mul_add(-_w[9], _w[10], _w[8]);
-    _w[8] = _w[4] * _w[8];
-    _w[5] = _w[7] * _w[5];
-    _w[7] = math::mul_add(_w[6], _w[5], _w[8]);
-    _w[7] = _w[3] * _w[7];
+    _w[3] = math::mul_add(-_w[9], _w[10], _w[3]);
+    _w[3] = _w[0] * _w[3];
+    _w[1] = _w[8] * _w[1];
+    _w[3] = math::mul_add(_w[2], _w[1], _w[3]);
+    _w[3] = _w[7] * _w[3];
     _w[8] = mass[0];
     _w[9] = com[0];
     _w[11] = _w[8] * _w[9];
-    _w[11] = math::mul_add(_w[1], _w[10], _w[11]);
+    _w[11] = math::mul_add(_w[5], _w[10], _w[11]);
     _w[12] = qd[1];
     _w[12] = _w[12] * _w[12];
-    _w[12] = _w[12] * _w[3];
-    _w[4] = _w[4] * _w[12];
-    _w[4] = math::mul_add(_w[10], _w[4], _w[7]);
-    _w[4] = math::mul_add(_w[11], _w[5], _w[4]);
-    _w[4] = _w[7] - _w[4];
-    _w[0] = _w[0] - _w[4];
-    _w[4] = inertia[0];
-    _w[5] = _w[9] * _w[9];
-    _w[4] = math::mul_add(_w[8], _w[5], _w[4]);
-    _w[5] = _w[10] * _w[10];
-    _w[4] = math::mul_add(_w[1], _w[5], _w[4]);
-    _w[5] = inertia[1];
-    _w[2] = _w[2] * _w[2];
-    _w[1] = math::mul_add(_w[1], _w[2], _w[5]);
-    _w[2] = _w[4] + _w[1];
-    _w[3] = _w[6] * _w[3];
-    _w[3] = _w[10] * _w[3];
-    _w[4] = _w[3] + _w[3];
-    _w[2] = _w[2] + _w[4];
-    _w[4] = _w[1] + _w[3];
-    _w[2] = _w[2] - _w[4];
-    _w[2] = _w[2] - _w[3];
-    _w[4] = _w[0] / _w[2];
-    _w[2] = _w[3] / _w[2];
-    _w[5] = tau[1];
-    _w[5] = _w[5] + _w[7];
-    _w[0] = math::mul_add(-_w[2], _w[0], _w[5]);
-    _w[1] = math::mul_add(-_w[3], _w[2], _w[1]);
-    _w[0] = _w[0] / _w[1];
-    _w[1] = math::mul_add(-_w[2], _w[0], _w[4]);
+    _w[12] = _w[12] * _w[7];
+    _w[0] = _w[0] * _w[12];
+    _w[0] = math::mul_add(_w[10], _w[0], _w[3]);
+    _w[0] = math::mul_add(_w[11], _w[1], _w[0]);
+    _w[0] = _w[3] - _w[0];
+    _w[0] = _w[4] - _w[0];
+    _w[1] = inertia[0];
+    _w[4] = _w[9] * _w[9];
+    _w[1] = math::mul_add(_w[8], _w[4], _w[1]);
+    _w[4] = _w[10] * _w[10];
+    _w[1] = math::mul_add(_w[5], _w[4], _w[1]);
+    _w[4] = inertia[1];
+    _w[6] = _w[6] * _w[6];
+    _w[4] = math::mul_add(_w[5], _w[6], _w[4]);
+    _w[1] = _w[1] + _w[4];
+    _w[2] = _w[2] * _w[7];
+    _w[2] = _w[10] * _w[2];
+    _w[5] = _w[2] + _w[2];
+    _w[1] = _w[1] + _w[5];
+    _w[5] = _w[4] + _w[2];
+    _w[1] = _w[1] - _w[5];
+    _w[1] = _w[1] - _w[2];
+    _w[5] = _w[0] / _w[1];
+    _w[1] = _w[2] / _w[1];
+    _w[6] = tau[1];
+    _w[3] = _w[6] + _w[3];
+    _w[0] = math::mul_add(-_w[1], _w[0], _w[3]);
+    _w[2] = math::mul_add(-_w[2], _w[1], _w[4]);
+    _w[0] = _w[0] / _w[2];
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[5]);
     qdd[0] = _w[1];
     qdd[1] = _w[0];
     qdd
@@ -1103,7 +1093,7 @@ pub fn forward_dynamics_param(
 /// * `t`: kinetic energy (scalar, unit J)
 ///
 /// Total ops: 34 (add 6, cos 2, mul 24, sin 2)
-/// Each sin/cos pair of one angle is one `math::sincos` (2 here).
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 6 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
@@ -1117,44 +1107,43 @@ pub fn kinetic_energy_param(
 ) -> f64 {
     let mut _w = [0.0_f64; 10];
     let mut t = [0.0_f64; 1];
-    _w[0] = 0.5_f64;
-    _w[1] = mass[0];
-    _w[2] = com[0];
-    _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[2];
-    _w[2] = mass[1];
-    _w[3] = length[0];
-    _w[4] = _w[2] * _w[3];
-    _w[1] = math::mul_add(_w[4], _w[3], _w[1]);
-    _w[1] = _w[0] * _w[1];
-    _w[3] = qd[0];
-    _w[1] = _w[1] * _w[3];
-    _w[1] = _w[1] * _w[3];
-    _w[5] = com[1];
-    _w[4] = _w[4] * _w[5];
-    _w[6] = q[0];
-    (_w[6], _w[7]) = math::sincos(_w[6]);
-    _w[8] = q[1];
-    (_w[8], _w[9]) = math::sincos(_w[8]);
-    _w[7] = _w[7] * _w[9];
-    _w[6] = math::mul_add(_w[6], _w[8], _w[7]);
-    _w[4] = _w[4] * _w[6];
-    _w[4] = _w[4] * _w[3];
-    _w[6] = qd[1];
-    _w[1] = math::mul_add(_w[4], _w[6], _w[1]);
-    _w[2] = _w[2] * _w[5];
-    _w[2] = _w[2] * _w[5];
-    _w[2] = _w[0] * _w[2];
-    _w[2] = _w[2] * _w[6];
-    _w[1] = math::mul_add(_w[2], _w[6], _w[1]);
-    _w[2] = inertia[0];
-    _w[2] = _w[0] * _w[2];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
+    _w[4] = 0.5_f64;
+    _w[5] = mass[0];
+    _w[6] = com[0];
+    _w[5] = _w[5] * _w[6];
+    _w[5] = _w[5] * _w[6];
+    _w[6] = mass[1];
+    _w[7] = length[0];
+    _w[8] = _w[6] * _w[7];
+    _w[5] = math::mul_add(_w[8], _w[7], _w[5]);
+    _w[5] = _w[4] * _w[5];
+    _w[7] = qd[0];
+    _w[5] = _w[5] * _w[7];
+    _w[5] = _w[5] * _w[7];
+    _w[9] = com[1];
+    _w[8] = _w[8] * _w[9];
     _w[2] = _w[2] * _w[3];
-    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[0] = math::mul_add(_w[0], _w[1], _w[2]);
+    _w[0] = _w[8] * _w[0];
+    _w[0] = _w[0] * _w[7];
+    _w[1] = qd[1];
+    _w[0] = math::mul_add(_w[0], _w[1], _w[5]);
+    _w[2] = _w[6] * _w[9];
+    _w[2] = _w[2] * _w[9];
+    _w[2] = _w[4] * _w[2];
+    _w[2] = _w[2] * _w[1];
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
+    _w[2] = inertia[0];
+    _w[2] = _w[4] * _w[2];
+    _w[2] = _w[2] * _w[7];
+    _w[0] = math::mul_add(_w[2], _w[7], _w[0]);
     _w[2] = inertia[1];
-    _w[0] = _w[0] * _w[2];
-    _w[0] = _w[0] * _w[6];
-    _w[0] = math::mul_add(_w[0], _w[6], _w[1]);
+    _w[2] = _w[4] * _w[2];
+    _w[2] = _w[2] * _w[1];
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
     t[0] = _w[0];
     t[0]
 }
