@@ -136,8 +136,9 @@ pub fn sincos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
     if let Some(both) = sincos2_fma(x) {
         return both;
     }
-    let [a, b] = x.map(sincos);
-    ([a.0, b.0], [a.1, b.1])
+    let (s0, c0) = sincos(x[0]);
+    let (s1, c1) = sincos(x[1]);
+    ([s0, s1], [c0, c1])
 }
 
 /// [`sincos`]'s fast path on two lanes, the same operations in the same order (so the same
