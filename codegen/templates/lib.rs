@@ -7,8 +7,9 @@
 //! paths; [`math`] for sin, cos and the fused multiply–add, `libm` for the other transcendental
 //! functions.
 #![no_std]
-// One `unsafe` block exists, in `math::mul_add`, compiled only where the `fma` target feature is
-// enabled; the crate denies it everywhere else.
+// Two `unsafe` blocks exist, in `math::mul_add` and `math::sincos2`'s 128-bit path (x86-64
+// intrinsics), compiled only where the `fma` target feature is enabled; the crate denies `unsafe`
+// everywhere else.
 #![deny(unsafe_code)]
 // The generated code is reviewed through snapshots, not written by hand: these style lints
 // would only ask for different spellings of the same arithmetic.

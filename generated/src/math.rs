@@ -18,7 +18,7 @@
 /// a · b + c: rounded once (one `vfmadd`) where the `fma` target feature is enabled at compile
 /// time on x86-64, rounded after the product and after the sum otherwise.
 ///
-/// Safety of its `unsafe` block, the crate's only one: the block is compiled only when the whole
+/// Safety of its `unsafe` block (one of the crate's two): the block is compiled only when the whole
 /// build targets CPUs with the `fma` feature, so the instruction exists wherever the code runs,
 /// and the intrinsics read and write registers only.
 #[inline(always)]
