@@ -420,9 +420,8 @@ def rnea(
     for i in reversed(range(n)):
         f, nn = forces[i]
         if f_child is not None:
-            # the child's force and moment, about the child joint's origin, in this frame
-            fc = kin.to_parent(i + 1, f_child)
-            nc = add(kin.to_parent(i + 1, n_child), cross(kin.offset(i + 1), fc))
+            # the child's moment and force, moved to this frame and about this joint's origin
+            nc, fc = _force_to_parent(kin, i + 1, (n_child, f_child))
             f, nn = add(f, fc), add(nn, nc)
         jt = chain.joints[i]
         tau[i] = dot(jt.axis, nn if jt.kind == "revolute" else f)
@@ -531,10 +530,7 @@ def crba(chain: Chain, params: Sequence[LinkParams], q: ca.SX) -> ca.SX:
             ang = cross(first[i], jt.axis)
         m[i, i] = dot(jt.axis, ang if jt.kind == "revolute" else lin)
         for j in reversed(range(i)):
-            # carry it to joint j's frame
-            lin_p = kin.to_parent(j + 1, lin)
-            ang = add(kin.to_parent(j + 1, ang), cross(kin.offset(j + 1), lin_p))
-            lin = lin_p
+            ang, lin = _force_to_parent(kin, j + 1, (ang, lin))  # carry it to joint j's frame
             jj = chain.joints[j]
             m[j, i] = dot(jj.axis, ang if jj.kind == "revolute" else lin)
             m[i, j] = m[j, i]

@@ -45,10 +45,10 @@ pub struct SteadyState<const N: usize> {
     pub poles: Vec<Complex<f64>>,
 }
 
-/// Poles whose real parts agree to this fraction of the extreme one are one mode for [`SteadyState::slowest`] and
-/// [`SteadyState::fastest`]: the central-difference Jacobian splits a double pole (computed
-/// torque's critically damped pair) by about sqrt(1e-10) of its modulus, so which of such a
-/// cluster has the extreme real part is round-off.
+/// Poles whose real parts agree to this fraction of the extreme one are one mode for
+/// [`SteadyState::slowest`] and [`SteadyState::fastest`]: the central-difference Jacobian splits
+/// a double pole (computed torque's critically damped pair) by about sqrt(1e-10) of its modulus,
+/// so which of such a cluster has the extreme real part is round-off.
 const SAME_MODE: f64 = 1e-4;
 
 impl<const N: usize> SteadyState<N> {

@@ -382,12 +382,11 @@ pub enum Op {
         sin_out: usize,
         cos_out: usize,
     },
-    /// `([sin_out…], [cos_out…]) = math::sincos2([arg…])`: two angles at once, or one padded
-    /// (an odd count's last).
+    /// `(sin_out, cos_out) = math::sincos2(args)`: two angles at once.
     SinCos2 {
-        args: Vec<usize>,
-        sin_out: Vec<usize>,
-        cos_out: Vec<usize>,
+        args: [usize; 2],
+        sin_out: [usize; 2],
+        cos_out: [usize; 2],
     },
     /// `out = math::mul_add(±a, b, ±c)`: a product read only by one sum or difference, fused
     /// into it. `negate_product` makes it c − a b, `negate_addend` a b − c.
@@ -465,36 +464,29 @@ pub fn batch_sincos(ops: Vec<Op>) -> Vec<Op> {
         Some(seen)
     };
     let mut front: BTreeSet<usize> = BTreeSet::new();
-    let mut batched: Vec<usize> = Vec::new();
+    let mut batched: Vec<(usize, [usize; 3])> = Vec::new(); // position, (arg, sin_out, cos_out)
     for (k, op) in ops.iter().enumerate() {
-        if let Op::SinCos { arg, .. } = op
-            && let Some(c) = cone(*arg)
+        if let Op::SinCos { arg, sin_out, cos_out } = *op
+            && let Some(c) = cone(arg)
         {
             front.extend(c);
-            batched.push(k);
+            batched.push((k, [arg, sin_out, cos_out]));
         }
     }
     if batched.len() < 2 {
         return ops;
     }
-    let moved: BTreeSet<usize> = front.iter().chain(&batched).copied().collect();
+    let moved: BTreeSet<usize> = front.iter().copied().chain(batched.iter().map(|(k, _)| *k)).collect();
     let mut slots: Vec<Option<Op>> = ops.into_iter().map(Some).collect();
     let mut out: Vec<Op> = front.iter().filter_map(|&k| slots[k].take()).collect();
     for pair in batched.chunks(2) {
-        let taken: Vec<Op> = pair.iter().filter_map(|&k| slots[k].take()).collect();
-        if let [single] = &taken[..] {
-            out.push(single.clone());
-            continue;
-        }
-        let (mut args, mut sin_out, mut cos_out) = (Vec::new(), Vec::new(), Vec::new());
-        for op in taken {
-            if let Op::SinCos { arg, sin_out: s, cos_out: c } = op {
-                args.push(arg);
-                sin_out.push(s);
-                cos_out.push(c);
+        match *pair {
+            [(_, a), (_, b)] => {
+                out.push(Op::SinCos2 { args: [a[0], b[0]], sin_out: [a[1], b[1]], cos_out: [a[2], b[2]] });
             }
+            [(_, [arg, sin_out, cos_out])] => out.push(Op::SinCos { arg, sin_out, cos_out }),
+            _ => unreachable!("chunks of two"),
         }
-        out.push(Op::SinCos2 { args, sin_out, cos_out });
     }
     out.extend((0..slots.len()).filter(|k| !moved.contains(k)).filter_map(|k| slots[k].take()));
     out
@@ -531,7 +523,8 @@ pub fn fuse_mul_add(ops: Vec<Op>) -> Vec<Op> {
         let Op::Ir(Instr::Binary { op: sum @ (BinaryOp::Add | BinaryOp::Sub), lhs, rhs, out }) = *op else {
             continue;
         };
-        let pick = |t: usize| products.get(&t).filter(|(at, _, _)| !fused_away.contains(at)).copied();
+        // a product is read once, so no other sum can have taken it
+        let pick = |t: usize| products.get(&t).copied();
         let choice = match (pick(lhs), pick(rhs)) {
             (Some(l), Some(r)) if r.0 > l.0 => Some((r, lhs, true)),
             (Some(l), _) => Some((l, rhs, false)),
@@ -602,7 +595,7 @@ fn reads(op: &Op) -> Vec<usize> {
     match op {
         Op::SinCos { arg, .. } => vec![*arg],
         Op::MulAdd { a, b, c, .. } => vec![*a, *b, *c],
-        Op::SinCos2 { args, .. } => args.clone(),
+        Op::SinCos2 { args, .. } => args.to_vec(),
         Op::Ir(instr) => match *instr {
             Instr::Input { .. } | Instr::Const { .. } => vec![],
             Instr::Output { arg, .. } | Instr::Unary { arg, .. } => vec![arg],
@@ -644,7 +637,7 @@ pub fn function_view(f: &Function) -> FnView {
         .iter()
         .map(|o| match o {
             Op::SinCos { .. } => 1,
-            Op::SinCos2 { args, .. } => args.len(),
+            Op::SinCos2 { .. } => 2,
             _ => 0,
         })
         .sum::<usize>();
@@ -667,13 +660,9 @@ pub fn function_view(f: &Function) -> FnView {
                 continue;
             }
             Op::SinCos2 { args, sin_out, cos_out } => {
-                let lanes = |ts: &[usize], pad: &str| {
-                    let mut v: Vec<String> = ts.iter().map(|t| w(*t)).collect();
-                    v.resize(2, pad.to_owned());
-                    format!("[{}]", v.join(", "))
-                };
-                let lhs = format!("({}, {})", lanes(sin_out, "_"), lanes(cos_out, "_"));
-                stmts.push(StmtView { lhs, expr: format!("math::sincos2({})", lanes(args, "0.0")) });
+                let lanes = |[a, b]: [usize; 2]| format!("[{}, {}]", w(a), w(b));
+                let lhs = format!("({}, {})", lanes(*sin_out), lanes(*cos_out));
+                stmts.push(StmtView { lhs, expr: format!("math::sincos2({})", lanes(*args)) });
                 continue;
             }
             Op::MulAdd { a, b, c, negate_product, negate_addend, out } => {

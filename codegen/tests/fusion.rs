@@ -148,7 +148,7 @@ fn angles_known_up_front_are_paired_and_an_odd_last_stays_single() {
     let ops = batch_sincos(fuse_sincos(&instructions));
     // the angles' cones first, in order, then the pair and the single one
     assert_eq!(ops[..4], [input(0), input(1), input(2), bin(BinaryOp::Add, 0, 2, 15)].map(Op::Ir));
-    assert_eq!(ops[4], Op::SinCos2 { args: vec![0, 1], sin_out: vec![10, 13], cos_out: vec![11, 14] });
+    assert_eq!(ops[4], Op::SinCos2 { args: [0, 1], sin_out: [10, 13], cos_out: [11, 14] });
     assert_eq!(ops[5], Op::SinCos { arg: 15, sin_out: 16, cos_out: 17 });
     assert_eq!(ops.len(), instructions.len() - 4, "three sin/cos pairs fused, two of them paired: {ops:?}");
 }
