@@ -55,7 +55,7 @@ SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
 
 .PHONY: FORCE all help venv design generate iterate fixtures op-table build summary study studies bench bench-generate bench-pinocchio \
-  bench-test bench-scipy bench-report scaling bench-callgrind sweep test test-python test-rust test-sweep lint \
+  bench-test bench-scipy bench-report scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs lint \
   check review clean FORCE
 
 all: $(if $(ARM),iterate,study) ## design, generate, build, run the paper's study (with ARM=: `make iterate`)
@@ -129,7 +129,7 @@ fixtures: | $(VENV)/.installed ## regenerate codegen's printer-coverage test fix
 	  > codegen/tests/fixtures/printer_coverage.rs.tmp
 	mv codegen/tests/fixtures/printer_coverage.rs.tmp codegen/tests/fixtures/printer_coverage.rs
 
-op-table: | $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8 (Markdown)
+op-table: | $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8, into docs/op-counts.md
 	$(PY) -m tools.optable
 
 # ---------------------------------------------------------------------------------------------
@@ -171,7 +171,7 @@ bench: generate bench-generate ## criterion: generated Rust vs CasADi C per func
 bench-test: generate bench-generate ## the generated Rust of every benchmark arm against CasADi's C
 	$(BENCH_CARGO) test --release --manifest-path bench/Cargo.toml
 
-bench-callgrind: generate bench-generate | $(VENV)/.installed ## instructions per call, Rust vs CasADi C (valgrind), into the README
+bench-callgrind: generate bench-generate | $(VENV)/.installed ## instructions per call, Rust vs CasADi C (valgrind), into docs/bench-casadi.md
 	$(BENCH_CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
 	$(PY) -m tools.bench_callgrind
 
@@ -189,7 +189,7 @@ target/pinocchio/pinocchio_bench: bench/pinocchio/bench.cpp | $(VENV)/.bench
 	prefix=$$($(PY) -c 'import cmeel, pathlib; print(pathlib.Path(cmeel.__file__).parent.parent / "cmeel.prefix")'); \
 	  $(CXX) $(PIN_CXXFLAGS) -I$$prefix/include -I$$prefix/include/eigen3 $< -o $@
 
-bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the generated Rust against Pinocchio's C++ on UR5 and Panda (ns and instructions), into the README
+bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the generated Rust against Pinocchio's C++ on UR5 and Panda (ns and instructions), into docs/bench-pinocchio.md
 	$(BENCH_CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
 	RUSTFLAGS="-C target-cpu=x86-64-v3 -C no-vectorize-slp" CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust-v3 \
 	  $(CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
@@ -197,10 +197,10 @@ bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the
 	  $(CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
 	$(PY) -m tools.pinocchio_bench
 
-bench-report: | $(VENV)/.installed ## write the last `make bench` results into the README's table
+bench-report: | $(VENV)/.installed ## the last `make bench` results, into docs/bench-casadi.md
 	$(PY) -m tools.bench_report
 
-bench-scipy: build ## one-off: the paper run in Rust against SciPy solve_ivp with CasADi in Python
+bench-scipy: build ## the paper run in Rust against SciPy solve_ivp with CasADi in Python, into docs/bench-scipy.md
 	$(PY) -m tools.bench_scipy
 
 scaling: $(CODEGEN) | $(VENV)/.installed ## scaling study n = 2..12: derive/compile time, IR size, ops, LOC, ns per call -> docs/
@@ -212,7 +212,7 @@ sweep: $(CODEGEN) | $(VENV)/.installed ## seeded random arms n = 2..10: derive, 
 # ---------------------------------------------------------------------------------------------
 # Tests and gates.
 
-test: test-python test-rust test-sweep lint check ## every test and gate, Python and Rust
+test: test-python test-rust test-sweep test-docs lint check ## every test and gate, Python and Rust
 
 test-python: $(CODEGEN) | $(VENV)/.installed ## pytest for design/ and tools/ (the snapshot-focus test runs codegen)
 	$(PY) -m pytest -q
@@ -222,6 +222,9 @@ test-rust: generate ## cargo test of the default members (snapshots are never wr
 
 test-sweep: $(CODEGEN) | $(VENV)/.installed ## a few seeded random arms through the whole pipeline (SWEEP_NS)
 	$(PY) -m tools.sweep --seed $(SWEEP_SEED) --n $(SWEEP_NS)
+
+test-docs: build ## the README's make verbs, CLI flags and file examples exist and run; no tracked file points outside
+	$(PY) -m tools.readme_check --hinfgen $(HINFGEN)
 
 lint: | $(VENV)/.installed ## formatting (cargo fmt, ruff format), ruff, mypy --strict, clippy -D warnings
 	$(CARGO) fmt $(HAND_WRITTEN_CRATES) --check

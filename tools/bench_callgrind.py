@@ -1,7 +1,7 @@
 """`make bench-callgrind`: instructions per call, generated Rust against CasADi's C, counted by
 `valgrind --tool=callgrind`. Unlike wall time this is repeatable on a noisy machine: each cell
 is (count at 2000 calls − count at 0 calls) / 2000 for the same binary, inputs and pool.
-Writes the README block between the callgrind markers.
+Writes the callgrind record of docs/bench-casadi.md.
 """
 
 from __future__ import annotations
@@ -12,9 +12,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .bench_report import FUNCTIONS, arms, cpu, shipped, tool_version, write_block
+from .bench_report import FUNCTIONS, arms, shipped, write_block
+from .records import tool_version
 
-START, END = "<!-- callgrind:start -->", "<!-- callgrind:end -->"
 DRIVER = Path("target/release/callgrind_driver")  # built by `make bench-callgrind`
 CALLS = 2000
 
@@ -62,10 +62,10 @@ def main() -> int:
             print(rows[-1], flush=True)
     intro = (
         f"Instructions per call (Rust / C = **ratio**), `valgrind --tool=callgrind`, "
-        f"{tool_version(['valgrind', '--version'])}, on {cpu()}; "
+        f"{tool_version(['valgrind', '--version'])}; "
         "same builds as the timing table (generic x86-64, no AVX)."
     )
-    write_block(START, END, intro, rows, ratios)
+    write_block("callgrind", "make bench-callgrind", intro, rows, ratios)
     return 0
 
 

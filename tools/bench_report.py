@@ -1,20 +1,20 @@
-"""`make bench-report`: criterion's medians -> a Markdown table in the README.
+"""`make bench-report`: criterion's medians -> a Markdown table in docs/bench-casadi.md.
 
 Reads target/criterion/<arm>.<function>/{rust,casadi_c}/new/estimates.json (one `make bench`
 run, so the ratios compare measurements taken minutes apart on the same machine) and replaces
-the README's block between the bench-report markers.
+the file's bench-report record.
 """
 
 from __future__ import annotations
 
 import json
-import platform
-import re
-import subprocess
 import sys
 from pathlib import Path
 
 from design.functions import BENCHMARKED as FUNCTIONS
+
+from . import records
+from .records import DOCS
 
 # Every shipped arm (design/ir), then every benchmark arm `make bench-generate` wrote (by number
 # of links).
@@ -36,7 +36,7 @@ def arms() -> list[str]:
     return [*shipped(), *bench]
 
 
-START, END = "<!-- bench-report:start -->", "<!-- bench-report:end -->"
+RECORD = DOCS / "bench-casadi.md"
 
 
 def median_ns(root: Path, group: str, side: str) -> float | None:
@@ -44,23 +44,6 @@ def median_ns(root: Path, group: str, side: str) -> float | None:
     if not path.exists():
         return None
     return json.loads(path.read_text())["median"]["point_estimate"]
-
-
-def tool_version(cmd: list[str]) -> str:
-    try:
-        return subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.splitlines()[0]
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-
-
-def cpu() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def table(root: Path) -> tuple[str, list[tuple[str, str, float]]]:
@@ -84,26 +67,14 @@ def table(root: Path) -> tuple[str, list[tuple[str, str, float]]]:
     return "\n".join(rows), ratios
 
 
-def replace_block(text: str, start: str, end: str, path: Path = Path("README.md")) -> None:
-    """Replace the README's block between the markers `start` and `end` (append it if absent)."""
-    s = path.read_text(encoding="utf-8")
-    if start in s and end in s:
-        s = re.sub(re.escape(start) + ".*?" + re.escape(end), lambda _: text, s, flags=re.S)
-    else:
-        s = s.rstrip("\n") + "\n\n" + text + "\n"
-    path.write_text(s, encoding="utf-8")
-
-
-def write_block(start: str, end: str, intro: str, table: list[str], ratios: list[tuple[str, str, float]]) -> None:
-    """The README block between `start` and `end`: intro, table, and the worst ratio; also printed."""
+def write_block(name: str, verb: str, intro: str, table: list[str], ratios: list[tuple[str, str, float]]) -> None:
+    """The record `name` of docs/bench-casadi.md: intro, table, and the worst ratio; also printed."""
     worst = max(ratios, key=lambda x: x[2])
     above = [f"{a}.{f} ({r:.2f})" for a, f, r in ratios if r > 1.0]
     verdict = f"Worst ratio: {worst[0]}.{worst[1]} at {worst[2]:.2f}. " + (
         "Every ratio is at most 1.0." if not above else "Above 1.0: " + ", ".join(above) + "."
     )
-    text = "\n".join([start, intro, "", *table, "", verdict, end])
-    replace_block(text, start, end)
-    print(text)
+    print(records.write(RECORD, name, verb, "\n".join([intro, "", *table, "", verdict])))
 
 
 def main() -> int:
@@ -113,12 +84,12 @@ def main() -> int:
         print("no criterion results under target/criterion: run `make bench` first", file=sys.stderr)
         return 1
     intro = (
-        f"Machine: {cpu()}, {platform.machine()}, 2 cores. {tool_version(['rustc', '--version'])}, "
-        f"{tool_version(['cc', '--version'])}. Rust: `--release` (opt-level 3), no target-cpu; C: `cc -O3` "
+        f"{records.tool_version(['rustc', '--version'])}, "
+        f"{records.tool_version(['cc', '--version'])}. Rust: `--release` (opt-level 3), no target-cpu; C: `cc -O3` "
         "through the `cc` crate, no -march; both generic x86-64. Cells: Rust ns / C ns per call = **Rust/C**, "
         "criterion medians from one `make bench` run, inputs cycled through 1024 seeded states."
     )
-    write_block(START, END, intro, [body], ratios)
+    write_block("bench-report", "make bench-report", intro, [body], ratios)
     return 0
 
 

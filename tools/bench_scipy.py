@@ -19,6 +19,8 @@ from scipy.integrate import solve_ivp
 
 from design import config, functions
 
+from . import records
+
 TD = np.array([-10.0, 20.0])
 DEG = np.pi / 180.0
 Q0, QF, TF = np.array([10.0, 15.0]) * DEG, np.array([75.0, 65.0]) * DEG, 1.0
@@ -95,21 +97,20 @@ def main() -> int:
     matched = [(h, *rust(h)) for h in (5e-3, 2e-3, 1e-3, 5e-4)]
     h_m, rust_time, rust_err = next((m for m in matched if m[2] <= MATCH), (1e-4, default_time, default_err))
 
-    print("| simulator | settings | final-state error vs reference [rad] | wall time [s] | SciPy / this |")
-    print("|---|---|---|---|---|")
-    print(
+    rows = [
+        "| simulator | settings | final-state error vs reference [rad] | wall time [s] | SciPy / this |",
+        "|---|---|---|---|---|",
         f"| SciPy solve_ivp + CasADi (Python) | RK45, rtol {chosen:g}, atol {chosen * 1e-2:g}, {sol.nfev} RHS calls "
-        f"| {scipy_err:.2e} | {scipy_time:.4f} | 1 |"
-    )
-    print(
+        f"| {scipy_err:.2e} | {scipy_time:.4f} | 1 |",
         f"| hinfgen (Rust), default step | RK4, h = 1e-4 s, 10000 steps | {default_err:.2e} | {default_time:.3e} "
-        f"| {scipy_time / default_time:.0f} |"
-    )
-    print(
+        f"| {scipy_time / default_time:.0f} |",
         f"| hinfgen (Rust), matched accuracy | RK4, h = {h_m:g} s, {round(1 / h_m)} steps | {rust_err:.2e} "
-        f"| {rust_time:.3e} | {scipy_time / rust_time:.0f} |"
-    )
-    print(f"\nreference: DOP853 at rtol 1e-10, atol 1e-12; match: {MATCH:g} rad; casadi {ca.__version__}")
+        f"| {rust_time:.3e} | {scipy_time / rust_time:.0f} |",
+        "",
+        f"reference: DOP853 at rtol 1e-10, atol 1e-12; match: {MATCH:g} rad; casadi {ca.__version__}; "
+        "medians of 50 (Rust) and 5 (SciPy) runs in one invocation.",
+    ]
+    print(records.write(records.DOCS / "bench-scipy.md", "bench-scipy", "make bench-scipy", "\n".join(rows)))
     return 0 if rust_err <= MATCH and scipy_err <= MATCH and default_err <= MATCH else 1
 
 

@@ -1,6 +1,6 @@
 """Op counts and derive times: the shipped arms, and general arms with n = 2…8.
 
-`make op-table` prints a Markdown table for the README. The general arms are seeded random
+`make op-table` writes a Markdown table into docs/op-counts.md (and prints it). The general arms are seeded random
 but physical (relative angles, uniform rods with 20 % mass and length spread); they are built
 in memory and never written. Where design/ measured several derivations of a function and
 shipped the cheapest, the cell shows the shipped count and every candidate's, e.g.
@@ -9,13 +9,17 @@ shipped the cheapest, the cell shows the shipped count and every candidate's, e.
 
 from __future__ import annotations
 
+import platform
 import sys
 import time
 from pathlib import Path
 
+import casadi as ca
+
 from design import config, functions, ir
 from design.functions import BENCHMARKED as COLUMNS
 
+from . import records
 from .arms import general_arm
 
 
@@ -36,13 +40,22 @@ def row(cfg: config.ArmConfig) -> str:
 
 
 def main() -> int:
-    print("| arm | n | " + " | ".join(COLUMNS) + " | derive + export [s] |")
-    print("|---|---|" + "---|" * len(COLUMNS) + "---|")
+    rows = [
+        "| arm | n | " + " | ".join(COLUMNS) + " | derive + export [s] |",
+        "|---|---|" + "---|" * len(COLUMNS) + "---|",
+    ]
     for path in sorted(Path("design/arms").glob("*.toml")):
-        print(row(config.load(path)))
+        rows.append(row(config.load(path)))
+        print(rows[-1], flush=True)
     for n in range(2, 9):
         doc = general_arm(n)
-        print(row(config.parse(doc, f"{doc['name']}.toml")))
+        rows.append(row(config.parse(doc, f"{doc['name']}.toml")))
+        print(rows[-1], flush=True)
+    intro = (
+        f"Python {platform.python_version()}, CasADi {ca.__version__}. Operations after CSE (inputs, outputs and "
+        "constants not counted); the time is derivation plus IR export of every function of the arm."
+    )
+    records.write(records.DOCS / "op-counts.md", "op-table", "make op-table", "\n".join([intro, "", *rows]))
     return 0
 
 

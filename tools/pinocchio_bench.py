@@ -8,7 +8,7 @@ measures, in one session:
 - ns per call: the C++ and the Rust driver alternate, ROUNDS times each, and the median is kept;
 - instructions per call with `valgrind --tool=callgrind`: (count at CALLS − count at 0) / CALLS.
 
-It writes the table between the README's bench-pinocchio markers.
+It writes the bench-pinocchio record of docs/bench-pinocchio.md.
 """
 
 from __future__ import annotations
@@ -22,10 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .bench_report import cpu, replace_block, tool_version
+from . import records
 from .pinocchio_check import pinocchio_model
+from .records import tool_version
 
-START, END = "<!-- bench-pinocchio:start -->", "<!-- bench-pinocchio:end -->"
 OUT = Path("target/pinocchio")
 CXX_BIN = OUT / "pinocchio_bench"
 RUST_BIN = Path("target/release/callgrind_driver")  # generic x86-64, as every other benchmark
@@ -160,7 +160,7 @@ def main() -> int:
                 print(rows[-1], flush=True)
     low = min(worst)
     intro = (
-        f"Machine: {cpu()}, 2 cores; {tool_version(['g++', '--version'])}, {tool_version(['rustc', '--version'])}, "
+        f"{tool_version(['g++', '--version'])}, {tool_version(['rustc', '--version'])}, "
         f"{tool_version(['valgrind', '--version'])}. Both sides for one ISA: Pinocchio 4.1.0 header-only at "
         "`-O3 -march=x86-64-v3` (AVX2, FMA; GCC contracts a·b + c into FMA by default), the generated Rust at "
         "`--release` with `-C target-cpu=x86-64-v3 -C no-vectorize-slp` (its `math::mul_add` is one FMA there). "
@@ -176,9 +176,14 @@ def main() -> int:
         "pass `nonLinearEffects` makes with gravity."
     )
     verdict = f"Smallest speed-up at one ISA: {low[1]} at {low[0]:.1f}× (the lower of the time and instruction ratios)."
-    text = "\n".join([START, intro, "", *rows, "", verdict, END])
-    replace_block(text, START, END)
-    print(text)
+    print(
+        records.write(
+            records.DOCS / "bench-pinocchio.md",
+            "bench-pinocchio",
+            "make bench-pinocchio",
+            "\n".join([intro, "", *rows, "", verdict]),
+        )
+    )
     return 0
 
 

@@ -1,7 +1,7 @@
 """The Pinocchio cross-check: every dynamics function design/ derives for a URDF arm, against
 Pinocchio's own algorithms on the same URDF, at seeded states within the joint limits.
 
-    python -m tools.pinocchio_check            # the table of worst errors, into the README
+    python -m tools.pinocchio_check            # the table of worst errors, into docs/pinocchio-check.md
 
 `design/tests/test_pinocchio.py` runs the same comparison with the tolerances of issue 8. Errors
 are ‖ours − pinocchio‖∞ / (1 + ‖pinocchio‖∞) over all states.
@@ -22,7 +22,7 @@ import numpy as np
 from design import config, functions, hinf
 from design.ir import casadi_version
 
-from .bench_report import replace_block
+from . import records
 
 URDF_DIR = Path(__file__).resolve().parent.parent / "design" / "arms" / "urdf"
 
@@ -52,7 +52,6 @@ TOLERANCE = {
     "potential_energy": 1e-12,
 }
 STATES = 100
-START, END = "<!-- pinocchio-check:start -->", "<!-- pinocchio-check:end -->"
 
 
 def arm_file(directory: Path, robot: str) -> Path:
@@ -178,7 +177,6 @@ def main() -> None:
     worst = {r.robot: max(v for k, v in r.errors.items() if k.endswith("_param")) for r in results}
     text = "\n".join(
         [
-            START,
             f"Nominal parameters, worst over {args.states} states (Pinocchio 4.1.0, CasADi {casadi_version()}):",
             "",
             table(results, lambda k: True),
@@ -186,11 +184,11 @@ def main() -> None:
             "The `*_param` twins at perturbed parameters, worst over all eight functions: "
             + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
             + ".",
-            END,
         ]
     )
-    replace_block(text, START, END)
-    print(text)
+    print(
+        records.write(records.DOCS / "pinocchio-check.md", "pinocchio-check", "python -m tools.pinocchio_check", text)
+    )
 
 
 if __name__ == "__main__":

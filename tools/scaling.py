@@ -25,6 +25,7 @@ import tomli_w
 
 from design import config, functions, ir
 
+from . import records
 from .arms import general_arm
 
 NS = [2, 3, 4, 5, 6, 7, 8, 10, 12]
@@ -100,6 +101,13 @@ def fit(ns: list[int], ys: list[float]) -> float:
     pts = [(np.log(n), np.log(y)) for n, y in zip(ns, ys, strict=True) if n >= 3 and y > 0]
     x, y = np.array(pts).T
     return float(np.polyfit(x, y, 1)[0])
+
+
+INTRO = (
+    "`make scaling` (`tools/scaling.py`) derives seeded random planar arms of n links, renders each into "
+    "a crate of its own, compiles it in release and times each function over 1024 seeded states (median o"
+    "f 15 repeats) through a generic harness over the crate's `Arm` trait (`tools/scaling_harness.rs`)."
+)
 
 
 def plot(rows: list[dict], out: Path) -> None:
@@ -191,7 +199,10 @@ def main() -> int:
     for f in TIMED:
         lines.append(f"| {f} ops | {fit(ns, [r['ops'][f] for r in rows]):.2f} |")
         lines.append(f"| {f} ns | {fit(ns, [r['ns'][f] for r in rows]):.2f} |")
-    text = "\n".join(lines) + "\n"
+    text = (
+        "\n".join(["# Scaling with the number of links", "", INTRO, "", records.stamp("make scaling"), "", *lines])
+        + "\n"
+    )
     (docs / "scaling.md").write_text(text)
     (docs / "scaling.json").write_text(json.dumps(rows, indent=1, sort_keys=True) + "\n")
     print(text)

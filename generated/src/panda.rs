@@ -868,7 +868,7 @@ pub const GAMMA_STAR: f64 = 13.397646802644411_f64;
 pub const GAMMA_CTC_STAR: f64 = 41.84409499599831_f64;
 
 /// Fastest rate of the linearised error system with the H-infinity law, max over the sampled q (unit 1/s).
-pub const FASTEST_RATE: f64 = 346.4877990497657_f64;
+pub const FASTEST_RATE: f64 = 346.4877990497658_f64;
 
 /// The longest zero-order-hold control period for which the sampled error system is stable at
 /// every sampled configuration (unit s). Sampling slower than this makes the loop unstable.
@@ -886,7 +886,7 @@ pub const MAX_CONTROL_PERIOD_AT: [f64; 7] = [
 ];
 
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
-pub const RK4_STEP_MAX: f64 = 0.00721526127862565_f64;
+pub const RK4_STEP_MAX: f64 = 0.007215261278625649_f64;
 
 /// Mass matrix M(q) = ∂²T/∂q̇². By the composite rigid-body algorithm.
 ///

@@ -85,7 +85,7 @@ pub const P: [[f64; 4]; 4] = [
 
 /// beta* = sup_q lambda_max(R P2^T M(q)^-2 P2 R), R = (Q - W^T W)^(-1/2), P2 = [P21 P22].
 /// Computed by dense grid over the free angles, then Nelder-Mead refinement (3600 points per free angle).
-pub const BETA_STAR: f64 = 1.7918524834332817e-5_f64;
+pub const BETA_STAR: f64 = 1.7918524834332824e-5_f64;
 
 /// The configuration where BETA_STAR is attained (unit rad).
 pub const BETA_STAR_AT: [f64; 2] = [0.0_f64, -3.141592653589793_f64];
@@ -93,18 +93,18 @@ pub const BETA_STAR_AT: [f64; 2] = [0.0_f64, -3.141592653589793_f64];
 /// Certified L2 gain of the H-infinity law (9) from w to z = [W x; sqrt(r) u], x = [e; ed]:
 /// gamma* = (1/r + 1/beta*)^(-1/2), so that int |z|^2 dt <= gamma*^2 int |w|^2 dt (units: rad and
 /// rad/s of error per N m of disturbance). Assumes the plant has the controller's M, C and G, w in L2 and zero initial error.
-pub const GAMMA_STAR: f64 = 0.004232989932252808_f64;
+pub const GAMMA_STAR: f64 = 0.004232989932252809_f64;
 
 /// The same storage function's L2-gain bound for computed torque (7) alone (u = 0):
 /// gamma_ctc* = sqrt(beta*). Assumes the plant has the controller's M, C and G, w in L2 and zero initial error.
-pub const GAMMA_CTC_STAR: f64 = 0.004233027856550535_f64;
+pub const GAMMA_CTC_STAR: f64 = 0.004233027856550536_f64;
 
 /// Fastest rate of the linearised error system with the H-infinity law, max over the sampled q (unit 1/s).
-pub const FASTEST_RATE: f64 = 10.081742187992836_f64;
+pub const FASTEST_RATE: f64 = 10.081742187992793_f64;
 
 /// The longest zero-order-hold control period for which the sampled error system is stable at
 /// every sampled configuration (unit s). Sampling slower than this makes the loop unstable.
-pub const MAX_CONTROL_PERIOD: f64 = 0.09935078601742481_f64;
+pub const MAX_CONTROL_PERIOD: f64 = 0.09935078601742597_f64;
 
 /// The configuration that limits MAX_CONTROL_PERIOD (unit rad).
 pub const MAX_CONTROL_PERIOD_AT: [f64; 2] = [
@@ -113,7 +113,7 @@ pub const MAX_CONTROL_PERIOD_AT: [f64; 2] = [
 ];
 
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
-pub const RK4_STEP_MAX: f64 = 0.2479730143245929_f64;
+pub const RK4_STEP_MAX: f64 = 0.24797301432459395_f64;
 
 /// Mass matrix M(q) = ∂²T/∂q̇². From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 9, recursive 9).
 ///

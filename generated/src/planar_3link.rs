@@ -99,7 +99,7 @@ pub const P: [[f64; 6]; 6] = [
 
 /// beta* = sup_q lambda_max(R P2^T M(q)^-2 P2 R), R = (Q - W^T W)^(-1/2), P2 = [P21 P22].
 /// Computed by dense grid over the free angles, then Nelder-Mead refinement (360 points per free angle).
-pub const BETA_STAR: f64 = 649.5422302418433_f64;
+pub const BETA_STAR: f64 = 649.5422302418436_f64;
 
 /// The configuration where BETA_STAR is attained (unit rad).
 pub const BETA_STAR_AT: [f64; 3] = [0.0_f64, 0.0_f64, 0.0_f64];
@@ -111,20 +111,20 @@ pub const GAMMA_STAR: f64 = 0.9992311147962809_f64;
 
 /// The same storage function's L2-gain bound for computed torque (7) alone (u = 0):
 /// gamma_ctc* = sqrt(beta*). Assumes the plant has the controller's M, C and G, w in L2 and zero initial error.
-pub const GAMMA_CTC_STAR: f64 = 25.48611838318741_f64;
+pub const GAMMA_CTC_STAR: f64 = 25.486118383187417_f64;
 
 /// Fastest rate of the linearised error system with the H-infinity law, max over the sampled q (unit 1/s).
-pub const FASTEST_RATE: f64 = 18846.176607268506_f64;
+pub const FASTEST_RATE: f64 = 18846.176607268513_f64;
 
 /// The longest zero-order-hold control period for which the sampled error system is stable at
 /// every sampled configuration (unit s). Sampling slower than this makes the loop unstable.
-pub const MAX_CONTROL_PERIOD: f64 = 0.00010612086012069043_f64;
+pub const MAX_CONTROL_PERIOD: f64 = 0.0001061208601206904_f64;
 
 /// The configuration that limits MAX_CONTROL_PERIOD (unit rad).
 pub const MAX_CONTROL_PERIOD_AT: [f64; 3] = [0.0_f64, 0.0_f64, 0.0_f64];
 
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
-pub const RK4_STEP_MAX: f64 = 0.00013265290101525481_f64;
+pub const RK4_STEP_MAX: f64 = 0.00013265290101525476_f64;
 
 /// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 45, recursive 22).
 ///

@@ -204,17 +204,17 @@ pub const GAMMA_STAR: f64 = 3.3000000000000003_f64;
 pub const GAMMA_CTC_STAR: f64 = 23.910240918896353_f64;
 
 /// Fastest rate of the linearised error system with the H-infinity law, max over the sampled q (unit 1/s).
-pub const FASTEST_RATE: f64 = 1962.6836791357741_f64;
+pub const FASTEST_RATE: f64 = 1962.6836791357755_f64;
 
 /// The longest zero-order-hold control period for which the sampled error system is stable at
 /// every sampled configuration (unit s). Sampling slower than this makes the loop unstable.
-pub const MAX_CONTROL_PERIOD: f64 = 0.0010188614139691296_f64;
+pub const MAX_CONTROL_PERIOD: f64 = 0.0010188614139691288_f64;
 
 /// The configuration that limits MAX_CONTROL_PERIOD (unit rad).
 pub const MAX_CONTROL_PERIOD_AT: [f64; 4] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
 
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
-pub const RK4_STEP_MAX: f64 = 0.0012737661328598919_f64;
+pub const RK4_STEP_MAX: f64 = 0.001273766132859891_f64;
 
 /// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 102, recursive 49).
 ///

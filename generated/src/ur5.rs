@@ -619,7 +619,7 @@ pub const P: [[f64; 12]; 12] = [
 
 /// beta* = sup_q lambda_max(R P2^T M(q)^-2 P2 R), R = (Q - W^T W)^(-1/2), P2 = [P21 P22].
 /// Computed by seeded multistart IPOPT (with a 4000-point random sample as a floor) (24 starts).
-pub const BETA_STAR: f64 = 134.9961105109953_f64;
+pub const BETA_STAR: f64 = 134.99611051099524_f64;
 
 /// The configuration where BETA_STAR is attained (unit rad).
 pub const BETA_STAR_AT: [f64; 6] = [
@@ -638,14 +638,14 @@ pub const GAMMA_STAR: f64 = 4.173642303758611_f64;
 
 /// The same storage function's L2-gain bound for computed torque (7) alone (u = 0):
 /// gamma_ctc* = sqrt(beta*). Assumes the plant has the controller's M, C and G, w in L2 and zero initial error.
-pub const GAMMA_CTC_STAR: f64 = 11.61878266045954_f64;
+pub const GAMMA_CTC_STAR: f64 = 11.618782660459539_f64;
 
 /// Fastest rate of the linearised error system with the H-infinity law, max over the sampled q (unit 1/s).
-pub const FASTEST_RATE: f64 = 271.53570930345296_f64;
+pub const FASTEST_RATE: f64 = 271.5357093034529_f64;
 
 /// The longest zero-order-hold control period for which the sampled error system is stable at
 /// every sampled configuration (unit s). Sampling slower than this makes the loop unstable.
-pub const MAX_CONTROL_PERIOD: f64 = 0.007350567580119473_f64;
+pub const MAX_CONTROL_PERIOD: f64 = 0.007350567580119478_f64;
 
 /// The configuration that limits MAX_CONTROL_PERIOD (unit rad).
 pub const MAX_CONTROL_PERIOD_AT: [f64; 6] = [
@@ -658,7 +658,7 @@ pub const MAX_CONTROL_PERIOD_AT: [f64; 6] = [
 ];
 
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
-pub const RK4_STEP_MAX: f64 = 0.009206892185241615_f64;
+pub const RK4_STEP_MAX: f64 = 0.009206892185241617_f64;
 
 /// Mass matrix M(q) = ∂²T/∂q̇². By the composite rigid-body algorithm.
 ///
