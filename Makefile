@@ -78,7 +78,9 @@ $(foreach a,$(ALL_ARMS),$(if $(call urdf_of,$(a)),$(eval design/ir/$(notdir $(ba
 
 design: $(IR) ## derive the IR (design/ir/<arm>.json, .reference.json, .report.md, .sha256) of every arm, or of ARM
 
-# One derivation writes all four files of an arm as one set (a grouped pattern rule).
+# One derivation writes all four files of an arm as one set (a grouped pattern rule). They are
+# committed, and a rejected arm file leaves them as they were: never delete them on an error.
+.PRECIOUS: design/ir/%.json design/ir/%.reference.json design/ir/%.report.md design/ir/%.sha256
 design/ir/%.json design/ir/%.reference.json design/ir/%.report.md design/ir/%.sha256: design/arms/%.toml $(DESIGN_SRC) | $(VENV)/.installed
 	$(PY) -m design build $<
 
