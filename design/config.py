@@ -19,25 +19,21 @@ from typing import Any
 
 import numpy as np
 
-from . import urdf
+from . import facts, urdf
 from .hinf import HinfSettings
 
 ANGLE_CONVENTIONS = ("absolute", "relative")
 # Direction that a link at angle 0 points to. Angles grow counter-clockwise for "horizontal";
 # for "up"/"down" the link at angle θ has horizontal offset sin θ (the paper's convention).
 REFERENCE_DIRECTIONS = ("up", "down", "horizontal")
-NAME_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
-# An arm's name becomes a Rust module of the generated crate and, in CamelCase, its type. These
-# it may not be: Rust's keywords (strict and reserved), the crate's own modules and files, and
-# the crates its code names by path.
-RUST_KEYWORDS = frozenset(
-    "as async await break const continue crate dyn else enum extern false fn for gen if impl in let loop "
-    "match mod move mut pub ref return self static struct super trait true type unsafe use where while "
-    "abstract become box do final macro override priv try typeof unsized virtual yield".split()
-)
-RESERVED_MODULES = frozenset({"lib", "flat", "core", "std", "alloc", "libm"})
-# The generated crate's own types (the arm's type is re-exported beside them).
-RESERVED_TYPES = frozenset({"Arm", "ParamSet", "PlanarParams", "SpatialParams", "Function"})
+# An arm's name becomes a Rust module of the generated crate and, in CamelCase, its type. The
+# naming rules (the identifier pattern, Rust's keywords, the crate's reserved module and type
+# names) and the spelling are facts shared with codegen: design/facts.toml.
+NAME_PATTERN = facts.NAME_PATTERN
+RUST_KEYWORDS = facts.RUST_KEYWORDS
+RESERVED_MODULES = facts.RESERVED_MODULES
+RESERVED_TYPES = facts.RESERVED_TYPES
+type_name = facts.type_name
 
 TOP_KEYS = {"name", "angles", "gravity", "links", "controller", "hinf"}
 URDF_TOP_KEYS = {"name", "urdf", "base_link", "tip_link", "locked_joints", "gravity", "controller", "hinf"}
@@ -227,11 +223,6 @@ def _with_line(message: str, text: str) -> str:
     return f"{message}: `{lines[int(m.group(1)) - 1].strip()}`"
 
 
-def type_name(name: str) -> str:
-    """The arm's Rust type name, as codegen forms it: `paper_2link` -> `Paper2link`."""
-    return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
-
-
 def load(path: str | Path) -> ArmConfig:
     """Read and validate an arm file. Raises ConfigError with a one-line message."""
     path = Path(path)
@@ -306,7 +297,8 @@ def _name(ctx: _Ctx, doc: dict[str, Any]) -> str:
     name = doc["name"]
     source = ctx.source
     if not isinstance(name, str) or not NAME_PATTERN.match(name):
-        raise ctx.fail("name", "must be a lower-case identifier matching [a-z][a-z0-9_]* (it names the Rust module)")
+        pattern = facts.IDENTIFIER
+        raise ctx.fail("name", f"must be a lower-case identifier matching {pattern} (it names the Rust module)")
     if name in RUST_KEYWORDS:
         raise ctx.fail("name", f"{name!r} is a Rust keyword; the name becomes a Rust module")
     if name in RESERVED_MODULES:

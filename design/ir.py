@@ -16,12 +16,13 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from . import facts
 from .config import ArmConfig
 from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec, Port, nominal_parameters
 from .hinf import Certificate
 from .model import angle_offset
 
-SCHEMA_VERSION = 5
+SCHEMA_VERSION = facts.SCHEMA_VERSION  # shared with codegen: design/facts.toml
 
 # CasADi op code -> (stable name, arity). Only these appear in the IR; codegen prints each.
 UNARY = {

@@ -8,6 +8,7 @@ use askama::Template;
 use crate::commit;
 use crate::interface::{self, Interface};
 use crate::ir::{self, Ir, IrError};
+use crate::names;
 use crate::view::{self, ArmView, ModuleView, TraitView};
 
 /// The generation stamp of the crate: `sha256sum` lines of every other file it renders.
@@ -216,7 +217,7 @@ pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf,
         if file_name != format!("{}.json", arm.name) {
             return Err(fail(format!("arm {:?} must be stored as {}.json", arm.name, arm.name)));
         }
-        let type_name = view::camel_case(&arm.name);
+        let type_name = names::camel_case(&arm.name);
         if let Some(other) = arms.iter().find(|a: &&ArmView| a.type_name == type_name) {
             return Err(fail(format!(
                 "arm {:?} and arm {:?} both become the type {type_name}",
@@ -238,7 +239,7 @@ pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf,
         );
         arms.push(ArmView {
             module: arm.name.clone(),
-            type_name: view::camel_case(&arm.name),
+            type_name: names::camel_case(&arm.name),
             n: arm.n,
             model: arm.model.name().to_owned(),
             summary: match arm.model {

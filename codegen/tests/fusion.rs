@@ -2,7 +2,7 @@
 //! that nothing else moves.
 
 use hinfgen_codegen::ir::{BinaryOp, Instr, UnaryOp};
-use hinfgen_codegen::view::{Op, batch_sincos, fuse_mul_add, fuse_sincos};
+use hinfgen_codegen::lower::{Op, batch_sincos, fuse_mul_add, fuse_sincos};
 
 fn input(k: usize) -> Instr {
     Instr::Input { input: 0, nz: k, out: k }

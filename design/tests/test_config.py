@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from design import config
+from design import config, facts
 from design.config import ConfigError
 
 from .conftest import ARMS, ROOT
@@ -184,6 +184,26 @@ def test_crate_type_names_are_refused(paper_doc, name):
     with pytest.raises(ConfigError) as e:
         config.parse(paper_doc, f"{name}.toml")
     assert f"becomes the type {config.type_name(name)}, which the generated crate uses" in str(e.value)
+
+
+@pytest.mark.parametrize(("name", "expected"), facts.TYPE_NAME_CASES)
+def test_type_name_spelling_follows_the_shared_cases(name, expected):
+    """design/facts.toml's spelling cases, which codegen's names.rs is tested against too."""
+    assert config.type_name(name) == expected
+
+
+@pytest.mark.parametrize(("name", "valid"), facts.IDENTIFIER_CASES)
+def test_identifier_rule_follows_the_shared_cases(name, valid):
+    assert bool(config.NAME_PATTERN.match(name)) == valid
+
+
+def test_every_reserved_name_is_refused(paper_doc):
+    """Each reserved module and parameter-struct name of facts.toml is refused by name."""
+    for name in sorted(facts.RESERVED_MODULES):
+        paper_doc["name"] = name
+        with pytest.raises(ConfigError, match="is reserved by the generated crate"):
+            config.parse(paper_doc, f"{name}.toml")
+    assert {"PlanarParams", "SpatialParams"} <= facts.RESERVED_TYPES
 
 
 def test_arm_file_must_end_in_toml(tmp_path):

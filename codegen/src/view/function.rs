@@ -1,0 +1,219 @@
+//! Printing one function: its signature, its work array and output buffers, and one statement
+//! per lowered op ([`crate::lower`]), with the doc comment that gives its arguments, shapes, units
+//! and op counts.
+
+use super::{FnView, ParamView, StmtView, f64_literal};
+use crate::ir::{BinaryOp, Function, Instr, Port, UnaryOp};
+use crate::lower::{self, Op};
+
+fn value_type(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => "f64".to_owned(),
+        [r, 1] => format!("[f64; {r}]"),
+        [r, c] => format!("[[f64; {c}]; {r}]"),
+    }
+}
+
+fn param_type(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => "f64".to_owned(),
+        _ => format!("&{}", value_type(port)),
+    }
+}
+
+fn shape_text(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => "scalar".to_owned(),
+        [r, 1] => format!("{r}-vector"),
+        [r, c] => format!("{r}x{c} matrix, row-major"),
+    }
+}
+
+/// How element `nz` (column-major) of a port is addressed.
+fn element_access(port: &Port, nz: usize) -> String {
+    let r = port.shape[0];
+    match port.shape {
+        [1, 1] => port.name.clone(),
+        [_, 1] => format!("{}[{nz}]", port.name),
+        _ => format!("{}[{}][{}]", port.name, nz % r, nz / r),
+    }
+}
+
+/// How element `nz` of an output buffer is written.
+fn output_access(port: &Port, nz: usize) -> String {
+    match port.shape {
+        [1, 1] => format!("{}[0]", port.name),
+        _ => element_access(port, nz),
+    }
+}
+
+/// The value an output buffer returns.
+fn output_value(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => format!("{}[0]", port.name),
+        _ => port.name.clone(),
+    }
+}
+
+/// Name of the work array that holds the temporaries. The leading underscore puts it outside
+/// the IR's name space `[a-z][a-z0-9_]*`, so no port can collide with it.
+const WORK: &str = "_w";
+
+/// The Rust expression of one operation. The generated crate's `math` module supplies sin and
+/// cos and `libm` the other functions, so the crate is `no_std`.
+pub fn unary_expr(op: UnaryOp, a: &str) -> String {
+    match op {
+        UnaryOp::Neg => format!("-{a}"),
+        UnaryOp::Sq => format!("{a} * {a}"),
+        UnaryOp::Twice => format!("{a} + {a}"),
+        UnaryOp::Inv => format!("1.0_f64 / {a}"),
+        UnaryOp::Copy => a.to_owned(),
+        UnaryOp::Abs => format!("libm::fabs({a})"),
+        UnaryOp::Sin | UnaryOp::Cos => format!("math::{}({a})", op.name()),
+        UnaryOp::Sqrt
+        | UnaryOp::Tan
+        | UnaryOp::Asin
+        | UnaryOp::Acos
+        | UnaryOp::Atan
+        | UnaryOp::Exp
+        | UnaryOp::Log
+        | UnaryOp::Sinh
+        | UnaryOp::Cosh
+        | UnaryOp::Tanh => format!("libm::{}({a})", op.name()),
+    }
+}
+
+/// See [`unary_expr`].
+pub fn binary_expr(op: BinaryOp, a: &str, b: &str) -> String {
+    match op {
+        BinaryOp::Add => format!("{a} + {b}"),
+        BinaryOp::Sub => format!("{a} - {b}"),
+        BinaryOp::Mul => format!("{a} * {b}"),
+        BinaryOp::Div => format!("{a} / {b}"),
+        BinaryOp::Pow => format!("libm::pow({a}, {b})"),
+        BinaryOp::Atan2 => format!("libm::atan2({a}, {b})"),
+        BinaryOp::Min => format!("libm::fmin({a}, {b})"),
+        BinaryOp::Max => format!("libm::fmax({a}, {b})"),
+    }
+}
+
+/// The buffer an output is written into; a scalar uses a one-element array.
+fn output_decl(port: &Port) -> String {
+    match port.shape {
+        [1, 1] => format!("let mut {} = [0.0_f64; 1];", port.name),
+        [r, 1] => format!("let mut {} = [0.0_f64; {r}];", port.name),
+        [r, c] => format!("let mut {} = [[0.0_f64; {c}]; {r}];", port.name),
+    }
+}
+
+/// The view of one validated function.
+pub fn function_view(f: &Function) -> FnView {
+    let ops = lower::lower(&f.instructions);
+    let fused = ops
+        .iter()
+        .map(|o| match o {
+            Op::SinCos { .. } => 1,
+            Op::SinCos2 { .. } => 2,
+            _ => 0,
+        })
+        .sum::<usize>();
+    let batches = ops.iter().filter(|o| matches!(o, Op::SinCos2 { .. })).count();
+    let multiply_adds = ops.iter().filter(|o| matches!(o, Op::MulAdd { .. })).count();
+    let (slot_of, work_len) = lower::allocate_slots(&ops);
+    let w = |t: usize| format!("{WORK}[{}]", slot_of[&t]);
+    let mut decls = Vec::new();
+    if work_len > 0 {
+        decls.push(format!("let mut {WORK} = [0.0_f64; {work_len}];"));
+    }
+    decls.extend(f.outputs.iter().map(output_decl));
+    let mut stmts = Vec::with_capacity(f.instructions.len());
+    let mut read = vec![false; f.inputs.len()];
+    for op in &ops {
+        let instr = match op {
+            Op::SinCos { arg, sin_out, cos_out } => {
+                let lhs = format!("({}, {})", w(*sin_out), w(*cos_out));
+                stmts.push(StmtView { lhs, expr: format!("math::sincos({})", w(*arg)) });
+                continue;
+            }
+            Op::SinCos2 { args, sin_out, cos_out } => {
+                let lanes = |[a, b]: [usize; 2]| format!("[{}, {}]", w(a), w(b));
+                let lhs = format!("({}, {})", lanes(*sin_out), lanes(*cos_out));
+                stmts.push(StmtView { lhs, expr: format!("math::sincos2({})", lanes(*args)) });
+                continue;
+            }
+            Op::MulAdd { a, b, c, negate_product, negate_addend, out } => {
+                let sign = |negate: bool| if negate { "-" } else { "" };
+                let expr = format!(
+                    "math::mul_add({}{}, {}, {}{})",
+                    sign(*negate_product),
+                    w(*a),
+                    w(*b),
+                    sign(*negate_addend),
+                    w(*c)
+                );
+                stmts.push(StmtView { lhs: w(*out), expr });
+                continue;
+            }
+            Op::Ir(instr) => instr,
+        };
+        let (lhs, expr) = match *instr {
+            Instr::Input { input, nz, out } => {
+                read[input] = true;
+                (w(out), element_access(&f.inputs[input], nz))
+            }
+            Instr::Const { value, out } => (w(out), f64_literal(value)),
+            Instr::Unary { op, arg, out } => {
+                let e = unary_expr(op, &w(arg));
+                (w(out), e)
+            }
+            Instr::Binary { op, lhs, rhs, out } => {
+                let e = binary_expr(op, &w(lhs), &w(rhs));
+                (w(out), e)
+            }
+            Instr::Output { output, nz, arg } => (output_access(&f.outputs[output], nz), w(arg)),
+        };
+        stmts.push(StmtView { lhs, expr });
+    }
+    let values: Vec<String> = f.outputs.iter().map(output_value).collect();
+    let (ret_ty, ret) = if f.outputs.len() == 1 {
+        (value_type(&f.outputs[0]), values[0].clone())
+    } else {
+        let tys: Vec<String> = f.outputs.iter().map(value_type).collect();
+        (format!("({})", tys.join(", ")), format!("({})", values.join(", ")))
+    };
+
+    let mut doc = vec![f.doc.clone(), String::new(), "# Arguments".to_owned(), String::new()];
+    for p in &f.inputs {
+        doc.push(format!("* `{}`: {} ({}, unit {})", p.name, p.doc, shape_text(p), p.unit));
+    }
+    doc.extend([String::new(), "# Returns".to_owned(), String::new()]);
+    for p in &f.outputs {
+        doc.push(format!("* `{}`: {} ({}, unit {})", p.name, p.doc, shape_text(p), p.unit));
+    }
+    let breakdown: Vec<String> = f.op_counts.iter().map(|(k, v)| format!("{k} {v}")).collect();
+    doc.extend([String::new(), format!("Total ops: {} ({})", f.op_count(), breakdown.join(", "))]);
+    if fused > 0 {
+        doc.push(if batches > 0 {
+            format!("Each sin/cos pair of one angle is one `math::sincos` lane ({fused} here, in {batches} `sincos2` pairs).")
+        } else {
+            format!("Each sin/cos pair of one angle is one `math::sincos` ({fused} here).")
+        });
+    }
+    if multiply_adds > 0 {
+        doc.push(format!(
+            "{multiply_adds} products are fused into the sums that read them (`math::mul_add`: one FMA \
+             instruction where the build enables the `fma` target feature)."
+        ));
+    }
+
+    FnView {
+        doc,
+        name: f.name.clone(),
+        params: f.inputs.iter().map(|p| ParamView { name: p.name.clone(), ty: param_type(p) }).collect(),
+        ret_ty,
+        unused: f.inputs.iter().zip(&read).filter(|(_, r)| !**r).map(|(p, _)| p.name.clone()).collect(),
+        decls,
+        stmts,
+        ret,
+    }
+}

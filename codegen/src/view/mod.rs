@@ -1,0 +1,407 @@
+//! View structs: everything the templates print, already decided and formatted.
+//!
+//! Templates only loop and insert. Every choice (types, access paths, literal formatting,
+//! which inputs are unused, doc text) is made here, once.
+
+mod constants;
+mod function;
+
+pub use function::{binary_expr, function_view, unary_expr};
+
+use crate::interface::{Arg, Interface, Kind, Method};
+use crate::ir::{Angles, Ir, Model, Port};
+use crate::names::camel_case;
+use constants::{
+    certificate_constants, controller_constants, matrix_const, sampling_constants, scalar_const, vector_const,
+};
+
+/// One generated module (one arm, or one fixture).
+#[derive(Debug, Clone)]
+pub struct ModuleView {
+    pub banner: Vec<String>,
+    pub doc: Vec<String>,
+    pub constants: Vec<ConstView>,
+    pub functions: Vec<FnView>,
+    /// How the functions reach [`math`](crate::render::MATH_TEMPLATE): `use crate::math;` in a
+    /// crate, or the whole module inline for a module that stands alone (a fixture).
+    pub math: String,
+    /// The arm's type and its `Arm` impl; absent for fixtures.
+    pub arm: Option<ArmImplView>,
+}
+
+/// An arm's unit type, its `impl Arm<N>`, and its table of functions callable by name.
+#[derive(Debug, Clone)]
+pub struct ArmImplView {
+    pub type_name: String,
+    pub n: usize,
+    /// The model's parameter struct.
+    pub params_type: String,
+    /// `NOMINAL`'s fields: (field, module constant).
+    pub nominal: Vec<(String, String)>,
+    pub methods: Vec<ImplMethodView>,
+    pub flat: Vec<FlatView>,
+}
+
+/// A trait method's impl: forwards to the module function.
+#[derive(Debug, Clone)]
+pub struct ImplMethodView {
+    pub name: String,
+    pub params: Vec<ParamView>,
+    pub ret_ty: String,
+    /// The module function's arguments.
+    pub call_args: Vec<String>,
+}
+
+/// A function in the by-name table: flat column-major slices in, one flat output.
+#[derive(Debug, Clone)]
+pub struct FlatView {
+    pub name: String,
+    pub inputs: Vec<String>,
+    pub input_lens: Vec<usize>,
+    pub output_len: usize,
+    pub benchmark: bool,
+    /// The typed call, with inputs loaded from `inputs[k]`.
+    pub call: String,
+    /// How the typed result `y` is stored into `out`.
+    pub store: String,
+}
+
+/// The generic `Arm` trait and the parameter structs, once per crate.
+#[derive(Debug, Clone)]
+pub struct TraitView {
+    /// One parameter struct per arm model in the crate.
+    pub param_structs: Vec<ParamStructView>,
+    pub methods: Vec<TraitMethodView>,
+}
+
+/// One model's parameter struct.
+#[derive(Debug, Clone)]
+pub struct ParamStructView {
+    pub name: String,
+    pub doc: String,
+    pub fields: Vec<FieldView>,
+}
+
+/// A field of a parameter struct.
+#[derive(Debug, Clone)]
+pub struct FieldView {
+    pub name: String,
+    pub doc: String,
+    pub ty: String,
+    pub size: usize,
+}
+
+/// One trait method.
+#[derive(Debug, Clone)]
+pub struct TraitMethodView {
+    pub doc: String,
+    pub name: String,
+    pub params: Vec<ParamView>,
+    pub ret_ty: String,
+}
+
+/// A `pub const`.
+#[derive(Debug, Clone)]
+pub struct ConstView {
+    pub doc: Vec<String>,
+    pub name: String,
+    pub ty: String,
+    pub value: String,
+}
+
+/// One generated function.
+#[derive(Debug, Clone)]
+pub struct FnView {
+    pub doc: Vec<String>,
+    pub name: String,
+    pub params: Vec<ParamView>,
+    pub ret_ty: String,
+    /// Inputs the function does not read; bound to `_` so the signature stays uniform.
+    pub unused: Vec<String>,
+    /// The work array and the output buffers.
+    pub decls: Vec<String>,
+    pub stmts: Vec<StmtView>,
+    pub ret: String,
+}
+
+/// A function parameter.
+#[derive(Debug, Clone)]
+pub struct ParamView {
+    pub name: String,
+    pub ty: String,
+}
+
+/// `{lhs} = {expr};`
+#[derive(Debug, Clone)]
+pub struct StmtView {
+    pub lhs: String,
+    pub expr: String,
+}
+
+/// One arm as listed in lib.rs.
+#[derive(Debug, Clone)]
+pub struct ArmView {
+    pub module: String,
+    pub type_name: String,
+    pub n: usize,
+    /// `planar` or `spatial`.
+    pub model: String,
+    pub summary: String,
+}
+
+fn ret_type(outputs: &[Kind], n: &str) -> String {
+    match outputs {
+        [one] => one.value_type(n),
+        many => format!("({})", many.iter().map(|k| k.value_type(n)).collect::<Vec<_>>().join(", ")),
+    }
+}
+
+/// The arguments of a method; `params_ty` is the type of the parameter argument.
+fn method_params(args: &[Arg], n: &str, params_ty: &str) -> Vec<ParamView> {
+    args.iter()
+        .map(|a| match a {
+            Arg::Port { name, kind } => ParamView { name: name.clone(), ty: kind.param_type(n) },
+            Arg::Params => ParamView { name: "p".to_owned(), ty: format!("&{params_ty}") },
+        })
+        .collect()
+}
+
+/// The trait of a crate whose arms all provide `methods`, and the parameter struct of each
+/// model (`models`: one interface per model).
+pub fn trait_view<'a>(methods: &[Method], models: impl Iterator<Item = &'a Interface>) -> TraitView {
+    let param_structs = models
+        .map(|i| ParamStructView {
+            name: i.model.params_type().to_owned(),
+            doc: match i.model {
+                Model::Planar => "Physical parameters of a planar arm, per link.".to_owned(),
+                Model::Spatial => {
+                    "Inertial parameters of a URDF arm, per link (the body its joint moves), in the joint's frame."
+                        .to_owned()
+                }
+            },
+            fields: i
+                .params
+                .iter()
+                .map(|p| FieldView {
+                    name: p.name.clone(),
+                    doc: if p.size == 1 {
+                        format!("{} (one per link, unit {}).", upper_first(&p.doc), p.unit)
+                    } else {
+                        format!("{} ({} per link, unit {}).", upper_first(&p.doc), p.size, p.unit)
+                    },
+                    ty: if p.size == 1 { "[f64; N]".to_owned() } else { format!("[[f64; {}]; N]", p.size) },
+                    size: p.size,
+                })
+                .collect(),
+        })
+        .collect();
+    TraitView {
+        param_structs,
+        methods: methods
+            .iter()
+            .map(|m| TraitMethodView {
+                doc: m.doc.clone(),
+                name: m.name.clone(),
+                params: method_params(&m.args, "N", "Self::Params"),
+                ret_ty: ret_type(&m.outputs, "N"),
+            })
+            .collect(),
+    }
+}
+
+fn upper_first(s: &str) -> String {
+    let mut c = s.chars();
+    c.next().map(|f| f.to_uppercase().collect::<String>() + c.as_str()).unwrap_or_default()
+}
+
+/// How a flat column-major slice is loaded as a typed argument, and how a typed result is stored.
+fn load(kind: Kind, k: usize) -> String {
+    match kind {
+        Kind::Scalar => format!("inputs[{k}][0]"),
+        Kind::Vector => format!("crate::flat::vector(inputs[{k}])"),
+        Kind::Matrix | Kind::Rows(_) => format!("&crate::flat::matrix(inputs[{k}])"),
+    }
+}
+
+fn store(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Scalar => "out[0] = y;",
+        Kind::Vector => "out.copy_from_slice(&y);",
+        Kind::Matrix | Kind::Rows(_) => "crate::flat::store_matrix(&y, out);",
+    }
+}
+
+fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView {
+    let n = ir.arm.as_ref().map_or(0, |a| a.n);
+    let nn = n.to_string();
+    let params_type = interface.model.params_type();
+    let mut methods = Vec::new();
+    let mut flat = Vec::new();
+    for (m, f) in interface.methods.iter().zip(&ir.functions) {
+        let mut call_args = Vec::new();
+        for a in &m.args {
+            match a {
+                Arg::Port { name, .. } => call_args.push(name.clone()),
+                Arg::Params => call_args.extend(interface.params.iter().map(|p| format!("&p.{}", p.name))),
+            }
+        }
+        methods.push(ImplMethodView {
+            name: m.name.clone(),
+            params: method_params(&m.args, &nn, &format!("crate::{params_type}<{nn}>")),
+            ret_ty: ret_type(&m.outputs, &nn),
+            call_args,
+        });
+        // Functions with one output are callable by name (all of an arm's, today).
+        if let ([out], [port]) = (&m.outputs[..], &f.outputs[..]) {
+            let kinds: Vec<Kind> = f.inputs.iter().filter_map(|p| Kind::of(p.shape, n)).collect();
+            let args: Vec<String> = kinds.iter().enumerate().map(|(k, kind)| load(*kind, k)).collect();
+            flat.push(FlatView {
+                name: f.name.clone(),
+                inputs: f.inputs.iter().map(|p| p.name.clone()).collect(),
+                input_lens: f.inputs.iter().map(Port::numel).collect(),
+                output_len: port.numel(),
+                benchmark: f.benchmark,
+                call: format!("{}({})", f.name, args.join(", ")),
+                store: store(*out).to_owned(),
+            });
+        }
+    }
+    let nominal = interface.params.iter().map(|p| (p.name.clone(), p.name.to_uppercase())).collect();
+    ArmImplView { type_name: type_name.to_owned(), n, params_type: params_type.to_owned(), nominal, methods, flat }
+}
+
+/// A Rust `f64` literal that parses back to exactly `x` (shortest round-trip form).
+pub fn f64_literal(x: f64) -> String {
+    // Debug prints the shortest digits that round-trip, always with a '.' or an exponent.
+    format!("{x:?}_f64")
+}
+
+/// The view of a whole module. `display_path` is the IR file as the banner names it.
+pub fn module_view(
+    ir: &Ir,
+    interface: Option<&Interface>,
+    display_path: &str,
+    regenerate: &str,
+    template: &str,
+    math: String,
+) -> ModuleView {
+    let short_hash: String = ir.input_hash.chars().take(16).collect();
+    let banner = vec![
+        format!("Generated by hinfgen-codegen from `{display_path}` with the template `{template}`."),
+        format!("Source: `{}` (input hash {short_hash}, CasADi {}).", ir.source, ir.generator.casadi),
+        match &ir.arm {
+            Some(_) => format!("Do not edit by hand: change the arm file and run `{regenerate}`."),
+            None => format!("Do not edit by hand: run `{regenerate}`."),
+        },
+    ];
+    let mut doc = Vec::new();
+    let mut constants = Vec::new();
+    if let (Some(arm), Some(c), Some(cert)) = (&ir.arm, &ir.constants, &ir.certificate) {
+        doc.push(String::new());
+        doc.push(match (arm.model, arm.gravity.reference) {
+            (Model::Planar, Some(reference)) => format!(
+                "Arm `{}`: {} planar revolute links, {} angles, gravity {} m/s^2 with angle 0 pointing {}.",
+                arm.name,
+                arm.n,
+                arm.angles.name(),
+                arm.gravity.magnitude,
+                reference.name()
+            ),
+            _ => format!(
+                "Arm `{}`: a serial chain of {} joints from a URDF, gravity {:?} m/s^2 in the base frame.",
+                arm.name,
+                arm.n,
+                arm.gravity.vector.unwrap_or_default()
+            ),
+        });
+        constants.push(ConstView {
+            doc: vec!["The arm's name (its arm file's stem).".to_owned()],
+            name: "NAME".to_owned(),
+            ty: "&str".to_owned(),
+            value: format!("{:?}", arm.name),
+        });
+        constants.push(ConstView {
+            doc: vec!["Number of joints.".to_owned()],
+            name: "N".to_owned(),
+            ty: "usize".to_owned(),
+            value: arm.n.to_string(),
+        });
+        let names: Vec<String> = arm.joints.iter().map(|j| format!("{:?}", j.name)).collect();
+        constants.push(ConstView {
+            doc: vec!["The joints' names, in chain order.".to_owned()],
+            name: "JOINTS".to_owned(),
+            ty: format!("[&str; {}]", arm.n),
+            value: format!("[{}]", names.join(", ")),
+        });
+        for p in &arm.parameters {
+            let doc = format!("Nominal {} (unit {}).", p.doc, p.unit);
+            constants.push(if p.size == 1 {
+                vector_const(&doc, &p.name.to_uppercase(), &p.nominal.iter().map(|row| row[0]).collect::<Vec<_>>())
+            } else {
+                matrix_const(&doc, &p.name.to_uppercase(), &p.nominal)
+            });
+        }
+        let effort: Vec<String> =
+            arm.joints.iter().map(|j| j.effort.map_or_else(|| "f64::INFINITY".to_owned(), f64_literal)).collect();
+        constants.push(ConstView {
+            doc: vec!["Torque limit of each joint (unit N m); infinite where the arm file sets none.".to_owned()],
+            name: "EFFORT".to_owned(),
+            ty: format!("[f64; {}]", arm.n),
+            value: format!("[{}]", effort.join(", ")),
+        });
+        let per_joint = |f: fn(&crate::ir::JointInfo) -> Option<f64>| -> Vec<f64> {
+            arm.joints.iter().map(|j| f(j).unwrap_or(0.0)).collect()
+        };
+        constants.push(vector_const(
+            "Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.",
+            "DAMPING",
+            &per_joint(|j| j.damping),
+        ));
+        constants.push(vector_const(
+            "Coulomb friction of each joint from the URDF's `<dynamics friction>` (unit N m); 0 where none.",
+            "FRICTION",
+            &per_joint(|j| j.friction),
+        ));
+        constants.push(ConstView {
+            doc: vec!["Gravitational acceleration of the model (unit m/s^2).".to_owned()],
+            name: "GRAVITY".to_owned(),
+            ty: "f64".to_owned(),
+            value: f64_literal(arm.gravity.magnitude),
+        });
+        constants.push(scalar_const(
+            vec!["An upper bound on the distance from the first joint to any centre of mass (unit m).".to_owned()],
+            "REACH",
+            arm.reach,
+        ));
+        constants.push(ConstView {
+            doc: vec!["Whether q are relative joint angles (true) or absolute link angles (false).".to_owned()],
+            name: "RELATIVE_ANGLES".to_owned(),
+            ty: "bool".to_owned(),
+            value: (arm.angles == Angles::Relative).to_string(),
+        });
+        if let (Some(offset), Some(reference)) = (arm.angle_offset, arm.gravity.reference) {
+            constants.push(ConstView {
+                doc: vec![
+                    format!(
+                        "Angle zero points {}: a point at distance d along a link at absolute angle θ",
+                        reference.name()
+                    ),
+                    "sits at height d cos(θ + ANGLE_OFFSET) (unit rad).".to_owned(),
+                ],
+                name: "ANGLE_OFFSET".to_owned(),
+                ty: "f64".to_owned(),
+                value: f64_literal(offset),
+            });
+        }
+        constants.extend(controller_constants(c));
+        constants.extend(certificate_constants(cert));
+        if let Some(s) = &ir.sampling {
+            constants.extend(sampling_constants(s));
+        }
+    }
+    let arm = match (&ir.arm, interface) {
+        (Some(a), Some(i)) => Some(arm_impl_view(ir, i, &camel_case(&a.name))),
+        _ => None,
+    };
+    ModuleView { banner, doc, constants, functions: ir.functions.iter().map(function_view).collect(), math, arm }
+}
