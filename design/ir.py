@@ -171,7 +171,7 @@ def input_hash(raw_config: dict[str, Any]) -> str:
 def build_ir(design: Design, source: str) -> dict[str, Any]:
     cfg = design.config
     ctl = cfg.controller
-    return {
+    doc: dict[str, Any] = {
         "schema_version": SCHEMA_VERSION,
         "generator": {"name": "hinfgen-design", "casadi": casadi_version()},
         "source": source,
@@ -195,6 +195,219 @@ def build_ir(design: Design, source: str) -> dict[str, Any]:
         },
         "functions": [function_ir(s) for s in design.functions],
     }
+    doc["exports"] = exports_ir(doc)
+    return doc
+
+
+PAPER = '"Tracking control of robots using Global H∞ robust control"'
+ASSUMPTIONS = "Assumes the plant has the controller's M, C and G, w in L2 and zero initial error."
+
+
+def _export(
+    name: str, type_: str, value: Any, doc: list[str], unit: str = "", trait_doc: str | None = None
+) -> dict[str, Any]:
+    """One constant of the generated module: `type_` (f64, bool, usize or str) of the shape of
+    `value` (a scalar, a list or a list of rows; None in an f64 value is +infinity), its doc lines
+    (which quote `unit`, "" if it has none) and, for an item of the `Arm` trait, the trait's doc."""
+    if not isinstance(value, list):
+        shape = []
+    elif value and isinstance(value[0], list):
+        shape = [len(value), len(value[0])]
+    else:
+        shape = [len(value)]
+    out: dict[str, Any] = {"name": name, "type": type_, "shape": shape, "value": value, "doc": doc, "unit": unit}
+    if trait_doc is not None:
+        out["trait_doc"] = trait_doc
+    return out
+
+
+def exports_ir(doc: dict[str, Any]) -> list[dict[str, Any]]:
+    """The generated module's constants, in order, read off the IR's other sections (so each
+    number is the one they record). codegen prints them as they are: design/ decides their
+    names, types, docs and units, and which are items of the `Arm` trait."""
+    arm, ctl, cert, smp = doc["arm"], doc["constants"], doc["certificate"], doc["sampling"]
+    joints = arm["joints"]
+    out = [
+        _export(
+            "NAME",
+            "str",
+            arm["name"],
+            ["The arm's name (its arm file's stem)."],
+            trait_doc="The arm's name (its arm file's stem).",
+        ),
+        _export("N", "usize", arm["n"], ["Number of joints."]),
+        _export("JOINTS", "str", [j["name"] for j in joints], ["The joints' names, in chain order."]),
+    ]
+    for p in arm["parameters"]:
+        nominal = [row[0] for row in p["nominal"]] if p["size"] == 1 else p["nominal"]
+        out.append(_export(p["name"].upper(), "f64", nominal, [f"Nominal {p['doc']} (unit {p['unit']})."], p["unit"]))
+    out += [
+        _export(
+            "EFFORT",
+            "f64",
+            [j["effort"] for j in joints],
+            ["Torque limit of each joint (unit N m); infinite where the arm file sets none."],
+            "N m",
+            "Torque limit of each joint [N m]; infinite where the arm file sets none.",
+        ),
+        _export(
+            "DAMPING",
+            "f64",
+            [j.get("damping") or 0.0 for j in joints],
+            ["Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none."],
+            "N m s/rad",
+            "Viscous friction of each joint [N m s/rad], from a URDF's `<dynamics damping>`; 0 where none.",
+        ),
+        _export(
+            "FRICTION",
+            "f64",
+            [j.get("friction") or 0.0 for j in joints],
+            ["Coulomb friction of each joint from the URDF's `<dynamics friction>` (unit N m); 0 where none."],
+            "N m",
+            "Coulomb friction of each joint [N m], from a URDF's `<dynamics friction>`; 0 where none.",
+        ),
+        _export(
+            "GRAVITY",
+            "f64",
+            arm["gravity"]["magnitude"],
+            ["Gravitational acceleration of the model (unit m/s^2)."],
+            "m/s^2",
+            "Gravitational acceleration of the model [m/s²].",
+        ),
+        _export(
+            "REACH",
+            "f64",
+            arm["reach"],
+            ["An upper bound on the distance from the first joint to any centre of mass (unit m)."],
+            "m",
+            "An upper bound on the distance from the first joint to any centre of mass [m].",
+        ),
+        _export(
+            "RELATIVE_ANGLES",
+            "bool",
+            arm["angles"] == "relative",
+            ["Whether q are relative joint angles (true) or absolute link angles (false)."],
+            trait_doc="Whether q are relative joint angles (absolute link angles otherwise).",
+        ),
+    ]
+    if "angle_offset" in arm:
+        reference = arm["gravity"]["reference"]
+        out.append(
+            _export(
+                "ANGLE_OFFSET",
+                "f64",
+                arm["angle_offset"],
+                [
+                    f"Angle zero points {reference}: a point at distance d along a link at absolute angle θ",
+                    "sits at height d cos(θ + ANGLE_OFFSET) (unit rad).",
+                ],
+                "rad",
+            )
+        )
+    if cert["resolution"] is not None:
+        how = f"{cert['method']} ({cert['resolution']} points per free angle)."
+    elif cert["starts"] is not None:
+        how = f"{cert['method']} ({cert['starts']} starts)."
+    else:
+        how = f"{cert['method']}."
+    out += [
+        _export(
+            "KP", "f64", ctl["kp"], ["Position gain K_p of eq. (7), symmetric positive definite (unit 1/s^2)."], "1/s^2"
+        ),
+        _export(
+            "KV", "f64", ctl["kv"], ["Velocity gain K_v of eq. (7), symmetric positive definite (unit 1/s)."], "1/s"
+        ),
+        _export("Q", "f64", ctl["q"], ["Lyapunov weight Q (2n x 2n) in P A + A^T P = -Q."]),
+        _export("W", "f64", ctl["w"], ["Performance weight W on x = [e; ed] in z = [W x; sqrt(r) u]."]),
+        _export(
+            "R",
+            "f64",
+            ctl["r"],
+            [
+                "Control weight r of the H-infinity law: u = (1/r) M(q)^-1 (P21 e + P22 ed).",
+                "r = 1 is the paper's eq. (8) exactly; smaller r gives a stronger auxiliary input.",
+            ],
+            trait_doc="Control weight r of the H-infinity law the generated `hinf_*` functions use.",
+        ),
+        _export(
+            "P", "f64", ctl["p"], ["Lyapunov matrix P: the solution of P A + A^T P = -Q, A = [[0, I], [-K_p, -K_v]]."]
+        ),
+        _export(
+            "BETA_STAR",
+            "f64",
+            cert["beta_star"],
+            [
+                "beta* = sup_q lambda_max(R P2^T M(q)^-2 P2 R), R = (Q - W^T W)^(-1/2), P2 = [P21 P22].",
+                f"Computed by {how}",
+            ],
+            trait_doc=f"β* of the certificate (docs/hinf.md, after {PAPER}).",
+        ),
+        _export(
+            "BETA_STAR_AT",
+            "f64",
+            cert["maximiser"],
+            ["The configuration where BETA_STAR is attained (unit rad)."],
+            "rad",
+        ),
+        _export(
+            "GAMMA_STAR",
+            "f64",
+            cert["gamma_star"],
+            [
+                "Certified L2 gain of the H-infinity law (9) from w to z = [W x; sqrt(r) u], x = [e; ed]:",
+                "gamma* = (1/r + 1/beta*)^(-1/2), so that int |z|^2 dt <= gamma*^2 int |w|^2 dt (units: rad and",
+                f"rad/s of error per N m of disturbance). {ASSUMPTIONS}",
+            ],
+            trait_doc="Certified L2 gain of the H∞ law at r = `R`.",
+        ),
+        _export(
+            "GAMMA_CTC_STAR",
+            "f64",
+            cert["gamma_ctc_star"],
+            [
+                "The same storage function's L2-gain bound for computed torque (7) alone (u = 0):",
+                f"gamma_ctc* = sqrt(beta*). {ASSUMPTIONS}",
+            ],
+            trait_doc="Certified L2 gain of computed torque alone.",
+        ),
+        _export(
+            "FASTEST_RATE",
+            "f64",
+            smp["fastest_rate"],
+            [
+                "Fastest rate of the linearised error system with the H-infinity law, max over the sampled q "
+                "(unit 1/s).",
+            ],
+            "1/s",
+        ),
+        _export(
+            "MAX_CONTROL_PERIOD",
+            "f64",
+            smp["max_period"],
+            [
+                "The longest zero-order-hold control period for which the sampled error system is stable at",
+                "every sampled configuration (unit s). Sampling slower than this makes the loop unstable.",
+            ],
+            "s",
+            "The longest stable zero-order-hold control period of the designed loop [s].",
+        ),
+        _export(
+            "MAX_CONTROL_PERIOD_AT",
+            "f64",
+            smp["max_period_at"],
+            ["The configuration that limits MAX_CONTROL_PERIOD (unit rad)."],
+            "rad",
+            "The configuration that limits it [rad].",
+        ),
+        _export(
+            "RK4_STEP_MAX",
+            "f64",
+            smp["rk4_step"],
+            ["The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less."],
+            "s",
+        ),
+    ]
+    return out
 
 
 def reach(cfg: ArmConfig) -> float:

@@ -1,9 +1,10 @@
-//! The `Arm` trait, read off the IR: every arm's functions, with their ports, form one generic
-//! interface. design/functions.py is the only place that lists the functions; this module turns
-//! that list into the trait, each arm's impl and its table of functions callable by name, and
+//! The `Arm` trait, read off the IR: every arm's functions, with their ports, and the constants
+//! design/ marks as trait items form one generic interface. design/functions.py is the only place
+//! that lists the functions and design/ir.py the one that lists the constants; this module turns
+//! those lists into the trait, each arm's impl and its table of functions callable by name, and
 //! checks that every arm of a crate provides the same interface.
 
-use crate::ir::{Function, Ir, Model, Port};
+use crate::ir::{ElementType, Function, Ir, Model, Port};
 
 /// How a port appears in the generic trait.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -81,11 +82,29 @@ pub struct Param {
     pub doc: String,
 }
 
-/// The interface of one arm IR: the methods and the runtime parameters.
+/// One constant of the trait: an IR export that design/ marked as a trait item.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TraitConst {
+    pub name: String,
+    pub ty: ElementType,
+    /// Scalar, n-vector or n x n matrix (the validator allows no other shape).
+    pub kind: Kind,
+    /// The trait's doc of it.
+    pub doc: String,
+}
+
+/// The constants the trait's own code reads: `gamma_star_at` reads the trait item `BETA_STAR`,
+/// each impl's `weighted_error_sq` the module constant `W`.
+const TRAIT_NEEDS: &str = "BETA_STAR";
+const IMPL_NEEDS: &str = "W";
+
+/// The interface of one arm IR: the constants, the methods and the runtime parameters.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Interface {
     /// The arm's model, which names its parameter struct.
     pub model: Model,
+    /// The trait's constants, in IR order.
+    pub consts: Vec<TraitConst>,
     /// The parameters, as the fields of the model's parameter struct.
     pub params: Vec<Param>,
     /// One method per IR function, in IR order.
@@ -143,7 +162,38 @@ pub fn of(ir: &Ir) -> Result<Interface, String> {
         .map(|p| Param { name: p.name.clone(), size: p.size, unit: p.unit.clone(), doc: p.doc.clone() })
         .collect();
     let methods = ir.functions.iter().map(|f| method(f, &params, arm.n)).collect::<Result<_, _>>()?;
-    Ok(Interface { model: arm.model, params, methods })
+    let consts: Vec<TraitConst> = ir
+        .exports
+        .iter()
+        .filter_map(|e| {
+            let kind = match e.shape.len() {
+                0 => Kind::Scalar,
+                1 => Kind::Vector,
+                _ => Kind::Matrix,
+            };
+            e.trait_doc.as_ref().map(|doc| TraitConst { name: e.name.clone(), ty: e.ty, kind, doc: doc.clone() })
+        })
+        .collect();
+    if !consts.iter().any(|c| c.name == TRAIT_NEEDS && c.ty == ElementType::F64 && c.kind == Kind::Scalar) {
+        return Err(format!("exports: the Arm trait needs the f64 item {TRAIT_NEEDS} (gamma_star_at reads it)"));
+    }
+    let w_shape = vec![2 * arm.n, 2 * arm.n];
+    if !ir.export(IMPL_NEEDS).is_some_and(|w| w.ty == ElementType::F64 && w.shape == w_shape) {
+        return Err(format!(
+            "exports: the Arm impl needs the 2n x 2n f64 constant {IMPL_NEEDS} (weighted_error_sq reads it)"
+        ));
+    }
+    for p in &params {
+        let name = p.name.to_uppercase();
+        let shape = if p.size == 1 { vec![arm.n] } else { vec![arm.n, p.size] };
+        if !ir.export(&name).is_some_and(|e| e.ty == ElementType::F64 && e.shape == shape) {
+            return Err(format!(
+                "exports: NOMINAL needs the f64 constant {name} of shape {shape:?} (parameter {})",
+                p.name
+            ));
+        }
+    }
+    Ok(Interface { model: arm.model, consts, params, methods })
 }
 
 /// Check that `other` provides exactly the interface `first` does (names, arguments, outputs).
@@ -151,6 +201,14 @@ pub fn of(ir: &Ir) -> Result<Interface, String> {
 pub fn same(first: &Interface, other: &Interface) -> Result<(), String> {
     if first.model == other.model && first.params != other.params {
         return Err(format!("its runtime parameters differ from the other {} arms'", other.model.name()));
+    }
+    if first.consts != other.consts {
+        let names = |i: &Interface| i.consts.iter().map(|c| c.name.clone()).collect::<Vec<_>>();
+        return Err(format!(
+            "its Arm constants {:?} (names, types or trait docs) differ from the other arms' {:?}",
+            names(other),
+            names(first)
+        ));
     }
     let names = |i: &Interface| i.methods.iter().map(|m| m.name.clone()).collect::<Vec<_>>();
     if names(first) != names(other) {

@@ -113,36 +113,12 @@ pub struct Function {
 /// The interface every generated arm provides. Vectors are `[f64; N]`, matrices row-major
 /// `[[f64; N]; N]`.
 pub trait Arm<const N: usize> {
-    /// The arm's name (its arm file's stem).
-    const NAME: &'static str;
-    /// The runtime physical parameters of the `*_param` functions.
+{% for c in interface.consts %}    /// {{ c.doc }}
+    const {{ c.name }}: {{ c.ty }};
+{% endfor %}    /// The runtime physical parameters of the `*_param` functions.
     type Params: ParamSet;
     /// The nominal parameters the controllers were designed with.
     const NOMINAL: Self::Params;
-    /// Whether q are relative joint angles (absolute link angles otherwise).
-    const RELATIVE_ANGLES: bool;
-    /// Gravitational acceleration of the model [m/s²].
-    const GRAVITY: f64;
-    /// An upper bound on the distance from the first joint to any centre of mass [m].
-    const REACH: f64;
-    /// Torque limit of each joint [N m]; infinite where the arm file sets none.
-    const EFFORT: [f64; N];
-    /// Viscous friction of each joint [N m s/rad], from a URDF's `<dynamics damping>`; 0 where none.
-    const DAMPING: [f64; N];
-    /// Coulomb friction of each joint [N m], from a URDF's `<dynamics friction>`; 0 where none.
-    const FRICTION: [f64; N];
-    /// Control weight r of the H-infinity law the generated `hinf_*` functions use.
-    const R: f64;
-    /// β* of the certificate (see ../shared/design/hinf.md).
-    const BETA_STAR: f64;
-    /// Certified L2 gain of the H∞ law at r = `R`.
-    const GAMMA_STAR: f64;
-    /// Certified L2 gain of computed torque alone.
-    const GAMMA_CTC_STAR: f64;
-    /// The longest stable zero-order-hold control period of the designed loop [s].
-    const MAX_CONTROL_PERIOD: f64;
-    /// The configuration that limits it [rad].
-    const MAX_CONTROL_PERIOD_AT: [f64; N];
     /// Every function, callable by name.
     const FUNCTIONS: &'static [Function];
 

@@ -20,21 +20,9 @@ pub fn {{ f.name }}({% for p in f.params %}{{ p.name }}: {{ p.ty }}, {% endfor %
 pub struct {{ a.type_name }};
 
 impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
-    type Params = crate::{{ a.params_type }}<{{ a.n }}>;
-    const NAME: &'static str = NAME;
+{% for (name, ty) in a.consts %}    const {{ name }}: {{ ty }} = {{ name }};
+{% endfor %}    type Params = crate::{{ a.params_type }}<{{ a.n }}>;
     const NOMINAL: crate::{{ a.params_type }}<{{ a.n }}> = crate::{{ a.params_type }} { {% for (field, value) in a.nominal %}{{ field }}: {{ value }}, {% endfor %} };
-    const RELATIVE_ANGLES: bool = RELATIVE_ANGLES;
-    const GRAVITY: f64 = GRAVITY;
-    const REACH: f64 = REACH;
-    const EFFORT: [f64; {{ a.n }}] = EFFORT;
-    const DAMPING: [f64; {{ a.n }}] = DAMPING;
-    const FRICTION: [f64; {{ a.n }}] = FRICTION;
-    const R: f64 = R;
-    const BETA_STAR: f64 = BETA_STAR;
-    const GAMMA_STAR: f64 = GAMMA_STAR;
-    const GAMMA_CTC_STAR: f64 = GAMMA_CTC_STAR;
-    const MAX_CONTROL_PERIOD: f64 = MAX_CONTROL_PERIOD;
-    const MAX_CONTROL_PERIOD_AT: [f64; {{ a.n }}] = MAX_CONTROL_PERIOD_AT;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
 
     fn weighted_error_sq(e: &[f64; {{ a.n }}], ed: &[f64; {{ a.n }}]) -> f64 {

@@ -268,3 +268,86 @@ fn effort_must_be_positive() {
     d["arm"]["joints"][1]["effort"] = json!(-1.0);
     assert_mentions(&error(&d), &["arm.joints[1].effort", "must be finite and > 0, or null"]);
 }
+
+/// The index in `exports` of the constant called `name`.
+fn export_index(doc: &Value, name: &str) -> usize {
+    doc["exports"].as_array().unwrap().iter().position(|e| e["name"] == name).unwrap()
+}
+
+#[test]
+fn exports_are_required_for_arms() {
+    let mut d = paper();
+    d.as_object_mut().unwrap().remove("exports");
+    assert_mentions(&error(&d), &["bad.json", "exports", "present exactly when `arm` is present"]);
+}
+
+#[test]
+fn an_export_value_must_have_its_shape_and_type() {
+    let mut d = paper();
+    let k = export_index(&d, "KP");
+    d["exports"][k]["value"] = json!([[1.0, 0.0]]);
+    assert_mentions(&error(&d), &[&format!("exports[{k}] (KP)"), "does not have the shape [2, 2]"]);
+    let mut d = paper();
+    let k = export_index(&d, "RELATIVE_ANGLES");
+    d["exports"][k]["value"] = json!(1.0);
+    assert_mentions(&error(&d), &["(RELATIVE_ANGLES)", "1.0 is not a Bool"]);
+    let mut d = paper();
+    let k = export_index(&d, "NAME");
+    d["exports"][k]["type"] = json!("string");
+    assert_mentions(&error(&d), &["bad.json", "not a valid IR document", "unknown variant `string`"]);
+}
+
+#[test]
+fn export_names_are_upper_case_once_and_not_the_templates() {
+    let mut d = paper();
+    d["exports"][0]["name"] = json!("name");
+    assert_mentions(&error(&d), &["exports[0] (name)", "upper-case identifier matching [A-Z][A-Z0-9_]*"]);
+    let mut d = paper();
+    d["exports"][1]["name"] = json!("NAME");
+    assert_mentions(&error(&d), &["exports[1] (NAME)", "is listed twice"]);
+    let mut d = paper();
+    d["exports"][0]["name"] = json!("FUNCTIONS");
+    assert_mentions(&error(&d), &["(FUNCTIONS)", "the generated module defines FUNCTIONS itself"]);
+}
+
+#[test]
+fn a_trait_export_has_a_shape_the_trait_can_express() {
+    let mut d = paper();
+    let k = export_index(&d, "W");
+    d["exports"][k]["trait_doc"] = json!("The performance weight.");
+    assert_mentions(&error(&d), &["(W)", "an Arm trait item is a scalar, an n-vector or an n x n matrix (n = 2)"]);
+}
+
+#[test]
+fn the_constants_the_templates_read_must_be_exported() {
+    let dir = std::env::temp_dir().join(format!("hinfgen-exports-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("ir")).unwrap();
+    let mut d = paper();
+    let k = export_index(&d, "BETA_STAR");
+    d["exports"][k].as_object_mut().unwrap().remove("trait_doc");
+    std::fs::write(dir.join("ir/paper_2link.json"), d.to_string()).unwrap();
+    let err = render::render_crate(&dir.join("ir"), &render::CrateSpec::main()).unwrap_err().to_string();
+    assert_mentions(&err, &["paper_2link.json", "the Arm trait needs the f64 item BETA_STAR"]);
+    let mut d = paper();
+    let k = export_index(&d, "MASS");
+    d["exports"].as_array_mut().unwrap().remove(k);
+    std::fs::write(dir.join("ir/paper_2link.json"), d.to_string()).unwrap();
+    let err = render::render_crate(&dir.join("ir"), &render::CrateSpec::main()).unwrap_err().to_string();
+    assert_mentions(&err, &["NOMINAL needs the f64 constant MASS of shape [2]"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn arms_must_agree_on_the_trait_constants() {
+    let dir = std::env::temp_dir().join(format!("hinfgen-trait-consts-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("ir")).unwrap();
+    std::fs::write(dir.join("ir/paper_2link.json"), paper().to_string()).unwrap();
+    let text = std::fs::read_to_string(common::root().join("design/ir/planar_3link.json")).unwrap();
+    let mut other: Value = serde_json::from_str(&text).unwrap();
+    let k = export_index(&other, "GRAVITY");
+    other["exports"][k]["trait_doc"] = json!("Another doc.");
+    std::fs::write(dir.join("ir/planar_3link.json"), other.to_string()).unwrap();
+    let err = render::render_crate(&dir.join("ir"), &render::CrateSpec::main()).unwrap_err().to_string();
+    assert_mentions(&err, &["planar_3link.json", "its Arm constants", "differ from the other arms'"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

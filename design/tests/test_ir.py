@@ -167,3 +167,18 @@ def test_masses_out_of_range_name_the_file(tmp_path):
     assert r.returncode == 1
     assert r.stderr.startswith(f"error: {bad}: "), r.stderr
     assert "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("arm", [p.stem for p in ARM_FILES])
+def test_exports_carry_the_numbers_the_sections_record(arm):
+    """The module constants (`exports`, which codegen prints) are read off the IR's own sections."""
+    doc = json.loads((ROOT / f"design/ir/{arm}.json").read_text())
+    assert doc["exports"] == ir.exports_ir(doc)
+    ex = {e["name"]: e for e in doc["exports"]}
+    assert ex["BETA_STAR"]["value"] == doc["certificate"]["beta_star"]
+    assert ex["P"]["value"] == doc["constants"]["p"] and ex["P"]["shape"] == [2 * doc["arm"]["n"]] * 2
+    assert ex["MAX_CONTROL_PERIOD"]["value"] == doc["sampling"]["max_period"]
+    trait = [e["name"] for e in doc["exports"] if "trait_doc" in e]
+    assert trait[0] == "NAME" and "BETA_STAR" in trait and "GAMMA_STAR" in trait
+    for e in doc["exports"]:
+        assert e["doc"] and (not e["unit"] or any(f"unit {e['unit']}" in line for line in e["doc"])), e["name"]

@@ -216,25 +216,21 @@ pub struct Function {
 pub trait Arm<const N: usize> {
     /// The arm's name (its arm file's stem).
     const NAME: &'static str;
-    /// The runtime physical parameters of the `*_param` functions.
-    type Params: ParamSet;
-    /// The nominal parameters the controllers were designed with.
-    const NOMINAL: Self::Params;
-    /// Whether q are relative joint angles (absolute link angles otherwise).
-    const RELATIVE_ANGLES: bool;
-    /// Gravitational acceleration of the model [m/s²].
-    const GRAVITY: f64;
-    /// An upper bound on the distance from the first joint to any centre of mass [m].
-    const REACH: f64;
     /// Torque limit of each joint [N m]; infinite where the arm file sets none.
     const EFFORT: [f64; N];
     /// Viscous friction of each joint [N m s/rad], from a URDF's `<dynamics damping>`; 0 where none.
     const DAMPING: [f64; N];
     /// Coulomb friction of each joint [N m], from a URDF's `<dynamics friction>`; 0 where none.
     const FRICTION: [f64; N];
+    /// Gravitational acceleration of the model [m/s²].
+    const GRAVITY: f64;
+    /// An upper bound on the distance from the first joint to any centre of mass [m].
+    const REACH: f64;
+    /// Whether q are relative joint angles (absolute link angles otherwise).
+    const RELATIVE_ANGLES: bool;
     /// Control weight r of the H-infinity law the generated `hinf_*` functions use.
     const R: f64;
-    /// β* of the certificate (see ../shared/design/hinf.md).
+    /// β* of the certificate (docs/hinf.md, after "Tracking control of robots using Global H∞ robust control").
     const BETA_STAR: f64;
     /// Certified L2 gain of the H∞ law at r = `R`.
     const GAMMA_STAR: f64;
@@ -244,6 +240,10 @@ pub trait Arm<const N: usize> {
     const MAX_CONTROL_PERIOD: f64;
     /// The configuration that limits it [rad].
     const MAX_CONTROL_PERIOD_AT: [f64; N];
+    /// The runtime physical parameters of the `*_param` functions.
+    type Params: ParamSet;
+    /// The nominal parameters the controllers were designed with.
+    const NOMINAL: Self::Params;
     /// Every function, callable by name.
     const FUNCTIONS: &'static [Function];
     /// |W x|² with x = [e; ė] and the arm's performance weight W.

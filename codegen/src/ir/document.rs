@@ -279,6 +279,8 @@ pub struct Ir {
     pub certificate: Option<Certificate>,
     /// What running the designed loop needs; present exactly for arm IR.
     pub sampling: Option<Sampling>,
+    /// The generated module's constants, in order; empty for fixtures.
+    pub exports: Vec<Export>,
     pub functions: Vec<Function>,
 }
 
@@ -294,5 +296,51 @@ impl Ir {
     /// The function called `name`, if any.
     pub fn function(&self, name: &str) -> Option<&Function> {
         self.functions.iter().find(|f| f.name == name)
+    }
+}
+
+/// The element type of an exported constant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ElementType {
+    F64,
+    Bool,
+    Usize,
+    Str,
+}
+
+/// One element of an exported constant's value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Element {
+    /// A finite number, or +∞ (`null` in the IR: unbounded).
+    F64(f64),
+    Bool(bool),
+    Usize(usize),
+    Str(String),
+}
+
+/// One constant of the generated module, as design/ describes it (design/ir.py `exports_ir`):
+/// its name, type, value, doc and unit, and whether the `Arm` trait has it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Export {
+    /// An upper-case Rust identifier.
+    pub name: String,
+    pub ty: ElementType,
+    /// `[]` (a scalar), `[k]` (a vector) or `[rows, cols]` (a row-major matrix).
+    pub shape: Vec<usize>,
+    /// The elements, row-major (one for a scalar).
+    pub elements: Vec<Element>,
+    /// The doc comment's lines, which quote the unit.
+    pub doc: Vec<String>,
+    /// The unit, "" for none.
+    pub unit: String,
+    /// The `Arm` trait's doc of this item, if the trait has it.
+    pub trait_doc: Option<String>,
+}
+
+impl Ir {
+    /// The exported constant called `name`, if any.
+    pub fn export(&self, name: &str) -> Option<&Export> {
+        self.exports.iter().find(|e| e.name == name)
     }
 }

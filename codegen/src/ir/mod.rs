@@ -19,8 +19,8 @@ mod raw;
 mod validate;
 
 pub use document::{
-    Angles, ArmInfo, Certificate, Constants, Function, Generator, GravityInfo, Ir, JointInfo, Model, Parameter, Port,
-    Reference, Sampling,
+    Angles, ArmInfo, Certificate, Constants, Element, ElementType, Export, Function, Generator, GravityInfo, Ir,
+    JointInfo, Model, Parameter, Port, Reference, Sampling,
 };
 pub use ops::{BinaryOp, Instr, UnaryOp};
 

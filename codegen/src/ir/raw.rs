@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use serde::Deserialize;
 
-use super::document::{ArmInfo, Certificate, Generator, Port, Sampling};
+use super::document::{ArmInfo, Certificate, ElementType, Generator, Port, Sampling};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -18,7 +18,23 @@ pub(super) struct RawIr {
     pub(super) constants: Option<RawConstants>,
     pub(super) certificate: Option<Certificate>,
     pub(super) sampling: Option<Sampling>,
+    pub(super) exports: Option<Vec<RawExport>>,
     pub(super) functions: Vec<RawFunction>,
+}
+
+/// One constant of the generated module as the IR lists it.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawExport {
+    pub(super) name: String,
+    #[serde(rename = "type")]
+    pub(super) ty: ElementType,
+    pub(super) shape: Vec<usize>,
+    pub(super) value: serde_json::Value,
+    pub(super) doc: Vec<String>,
+    pub(super) unit: String,
+    #[serde(default)]
+    pub(super) trait_doc: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -4,11 +4,16 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-use super::document::{ArmInfo, Certificate, Constants, Function, Ir, Model, Port, Sampling};
+use super::document::{
+    ArmInfo, Certificate, Constants, Element, ElementType, Export, Function, Ir, Model, Port, Sampling,
+};
 use super::ops::{BinaryOp, Instr, UnaryOp};
-use super::raw::{RawConstants, RawFunction, RawInstruction, RawIr};
+use super::raw::{RawConstants, RawExport, RawFunction, RawInstruction, RawIr};
 use super::{IrError, schema_version};
 use crate::names;
+
+/// The constants the generated module defines itself (the table of its functions).
+const TEMPLATE_CONSTANTS: &[&str] = &["FUNCTIONS"];
 
 /// Checks one IR document; `path` names it in every message.
 pub(super) struct Validator<'a> {
@@ -67,6 +72,11 @@ impl<'a> Validator<'a> {
             (None, None) => None,
             _ => return Err(self.err("sampling", "present exactly when `arm` is present")),
         };
+        let exports = match (raw.exports, &raw.arm) {
+            (Some(e), Some(arm)) => self.exports(e, arm.n)?,
+            (None, None) => Vec::new(),
+            _ => return Err(self.err("exports", "present exactly when `arm` is present")),
+        };
         let mut names = BTreeSet::new();
         let mut functions = Vec::with_capacity(raw.functions.len());
         for (i, f) in raw.functions.into_iter().enumerate() {
@@ -86,8 +96,94 @@ impl<'a> Validator<'a> {
             constants,
             certificate,
             sampling,
+            exports,
             functions,
         })
+    }
+
+    /// The module's constants: upper-case names, each once and none the template defines itself,
+    /// a value of the declared type and shape, and trait items of a shape the trait can express.
+    fn exports(&self, raw: Vec<RawExport>, n: usize) -> Result<Vec<Export>, IrError> {
+        let mut names = BTreeSet::new();
+        let mut out = Vec::with_capacity(raw.len());
+        for (i, e) in raw.into_iter().enumerate() {
+            let ctx = format!("exports[{i}] ({})", e.name);
+            let mut chars = e.name.chars();
+            let upper = chars.next().is_some_and(|c| c.is_ascii_uppercase())
+                && chars.all(|c| c.is_ascii_uppercase() || c.is_ascii_digit() || c == '_');
+            if !upper {
+                return Err(self.err(ctx, "the name must be an upper-case identifier matching [A-Z][A-Z0-9_]*"));
+            }
+            if TEMPLATE_CONSTANTS.contains(&e.name.as_str()) {
+                return Err(self.err(ctx, format!("the generated module defines {} itself", e.name)));
+            }
+            if !names.insert(e.name.clone()) {
+                return Err(self.err(ctx, "is listed twice"));
+            }
+            if e.shape.len() > 2 || e.shape.contains(&0) {
+                return Err(self.err(
+                    ctx,
+                    format!("shape {:?}: must be [], [k] or [rows, cols] with k, rows, cols >= 1", e.shape),
+                ));
+            }
+            if e.doc.is_empty() || e.doc.iter().any(|l| l.trim().is_empty()) {
+                return Err(self.err(ctx, "needs a doc of non-empty lines"));
+            }
+            if e.trait_doc.as_ref().is_some_and(|d| d.trim().is_empty()) {
+                return Err(self.err(ctx, "trait_doc must not be empty"));
+            }
+            if e.trait_doc.is_some() && !e.shape.iter().all(|&d| d == n) {
+                return Err(self.err(
+                    ctx,
+                    format!(
+                        "shape {:?}: an Arm trait item is a scalar, an n-vector or an n x n matrix (n = {n})",
+                        e.shape
+                    ),
+                ));
+            }
+            let mut elements = Vec::new();
+            self.export_value(&ctx, e.ty, &e.shape, &e.value, &mut elements)?;
+            out.push(Export {
+                name: e.name,
+                ty: e.ty,
+                shape: e.shape,
+                elements,
+                doc: e.doc,
+                unit: e.unit,
+                trait_doc: e.trait_doc,
+            });
+        }
+        Ok(out)
+    }
+
+    /// Flatten `value` (row-major) into `out`, checking it against `ty` and `shape`.
+    fn export_value(
+        &self,
+        ctx: &str,
+        ty: ElementType,
+        shape: &[usize],
+        value: &serde_json::Value,
+        out: &mut Vec<Element>,
+    ) -> Result<(), IrError> {
+        if let [len, rest @ ..] = shape {
+            match value.as_array() {
+                Some(items) if items.len() == *len => {
+                    return items.iter().try_for_each(|v| self.export_value(ctx, ty, rest, v, out));
+                }
+                _ => return Err(self.err(ctx, format!("the value does not have the shape {shape:?}"))),
+            }
+        }
+        let element = match (ty, value) {
+            (ElementType::F64, serde_json::Value::Null) => Some(Element::F64(f64::INFINITY)),
+            (ElementType::F64, v) => v.as_f64().filter(|x| x.is_finite()).map(Element::F64),
+            (ElementType::Bool, v) => v.as_bool().map(Element::Bool),
+            (ElementType::Usize, v) => v.as_u64().and_then(|x| usize::try_from(x).ok()).map(Element::Usize),
+            (ElementType::Str, v) => v.as_str().map(|s| Element::Str(s.to_owned())),
+        };
+        out.push(element.ok_or_else(|| {
+            self.err(ctx, format!("{value} is not a {ty:?} (f64: a finite number, or null for +infinity)"))
+        })?);
+        Ok(())
     }
 
     fn sampling(&self, s: Sampling, n: usize) -> Result<Sampling, IrError> {

@@ -8,12 +8,10 @@ mod function;
 
 pub use function::{binary_expr, function_view, unary_expr};
 
-use crate::interface::{Arg, Interface, Kind, Method};
-use crate::ir::{Angles, Ir, Model, Port};
+use crate::interface::{Arg, Interface, Kind, Method, TraitConst};
+use crate::ir::{Ir, Model, Port};
 use crate::names::camel_case;
-use constants::{
-    certificate_constants, controller_constants, matrix_const, sampling_constants, scalar_const, vector_const,
-};
+use constants::{const_view, trait_const_type};
 
 /// One generated module (one arm, or one fixture).
 #[derive(Debug, Clone)]
@@ -38,6 +36,8 @@ pub struct ArmImplView {
     pub params_type: String,
     /// `NOMINAL`'s fields: (field, module constant).
     pub nominal: Vec<(String, String)>,
+    /// The trait's constants: (name, type); each is the module constant of its name.
+    pub consts: Vec<(String, String)>,
     pub methods: Vec<ImplMethodView>,
     pub flat: Vec<FlatView>,
 }
@@ -71,7 +71,16 @@ pub struct FlatView {
 pub struct TraitView {
     /// One parameter struct per arm model in the crate.
     pub param_structs: Vec<ParamStructView>,
+    pub consts: Vec<TraitConstView>,
     pub methods: Vec<TraitMethodView>,
+}
+
+/// One constant of the trait.
+#[derive(Debug, Clone)]
+pub struct TraitConstView {
+    pub doc: String,
+    pub name: String,
+    pub ty: String,
 }
 
 /// One model's parameter struct.
@@ -166,9 +175,13 @@ fn method_params(args: &[Arg], n: &str, params_ty: &str) -> Vec<ParamView> {
         .collect()
 }
 
-/// The trait of a crate whose arms all provide `methods`, and the parameter struct of each
-/// model (`models`: one interface per model).
-pub fn trait_view<'a>(methods: &[Method], models: impl Iterator<Item = &'a Interface>) -> TraitView {
+/// The trait of a crate whose arms all provide `consts` and `methods`, and the parameter struct of
+/// each model (`models`: one interface per model).
+pub fn trait_view<'a>(
+    consts: &[TraitConst],
+    methods: &[Method],
+    models: impl Iterator<Item = &'a Interface>,
+) -> TraitView {
     let param_structs = models
         .map(|i| ParamStructView {
             name: i.model.params_type().to_owned(),
@@ -197,6 +210,10 @@ pub fn trait_view<'a>(methods: &[Method], models: impl Iterator<Item = &'a Inter
         .collect();
     TraitView {
         param_structs,
+        consts: consts
+            .iter()
+            .map(|c| TraitConstView { doc: c.doc.clone(), name: c.name.clone(), ty: trait_const_type(c, "N") })
+            .collect(),
         methods: methods
             .iter()
             .map(|m| TraitMethodView {
@@ -267,7 +284,16 @@ fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView
         }
     }
     let nominal = interface.params.iter().map(|p| (p.name.clone(), p.name.to_uppercase())).collect();
-    ArmImplView { type_name: type_name.to_owned(), n, params_type: params_type.to_owned(), nominal, methods, flat }
+    let consts = interface.consts.iter().map(|c| (c.name.clone(), trait_const_type(c, &nn))).collect();
+    ArmImplView {
+        type_name: type_name.to_owned(),
+        n,
+        params_type: params_type.to_owned(),
+        nominal,
+        consts,
+        methods,
+        flat,
+    }
 }
 
 /// A Rust `f64` literal that parses back to exactly `x` (shortest round-trip form).
@@ -295,8 +321,7 @@ pub fn module_view(
         },
     ];
     let mut doc = Vec::new();
-    let mut constants = Vec::new();
-    if let (Some(arm), Some(c), Some(cert)) = (&ir.arm, &ir.constants, &ir.certificate) {
+    if let Some(arm) = &ir.arm {
         doc.push(String::new());
         doc.push(match (arm.model, arm.gravity.reference) {
             (Model::Planar, Some(reference)) => format!(
@@ -314,91 +339,8 @@ pub fn module_view(
                 arm.gravity.vector.unwrap_or_default()
             ),
         });
-        constants.push(ConstView {
-            doc: vec!["The arm's name (its arm file's stem).".to_owned()],
-            name: "NAME".to_owned(),
-            ty: "&str".to_owned(),
-            value: format!("{:?}", arm.name),
-        });
-        constants.push(ConstView {
-            doc: vec!["Number of joints.".to_owned()],
-            name: "N".to_owned(),
-            ty: "usize".to_owned(),
-            value: arm.n.to_string(),
-        });
-        let names: Vec<String> = arm.joints.iter().map(|j| format!("{:?}", j.name)).collect();
-        constants.push(ConstView {
-            doc: vec!["The joints' names, in chain order.".to_owned()],
-            name: "JOINTS".to_owned(),
-            ty: format!("[&str; {}]", arm.n),
-            value: format!("[{}]", names.join(", ")),
-        });
-        for p in &arm.parameters {
-            let doc = format!("Nominal {} (unit {}).", p.doc, p.unit);
-            constants.push(if p.size == 1 {
-                vector_const(&doc, &p.name.to_uppercase(), &p.nominal.iter().map(|row| row[0]).collect::<Vec<_>>())
-            } else {
-                matrix_const(&doc, &p.name.to_uppercase(), &p.nominal)
-            });
-        }
-        let effort: Vec<String> =
-            arm.joints.iter().map(|j| j.effort.map_or_else(|| "f64::INFINITY".to_owned(), f64_literal)).collect();
-        constants.push(ConstView {
-            doc: vec!["Torque limit of each joint (unit N m); infinite where the arm file sets none.".to_owned()],
-            name: "EFFORT".to_owned(),
-            ty: format!("[f64; {}]", arm.n),
-            value: format!("[{}]", effort.join(", ")),
-        });
-        let per_joint = |f: fn(&crate::ir::JointInfo) -> Option<f64>| -> Vec<f64> {
-            arm.joints.iter().map(|j| f(j).unwrap_or(0.0)).collect()
-        };
-        constants.push(vector_const(
-            "Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.",
-            "DAMPING",
-            &per_joint(|j| j.damping),
-        ));
-        constants.push(vector_const(
-            "Coulomb friction of each joint from the URDF's `<dynamics friction>` (unit N m); 0 where none.",
-            "FRICTION",
-            &per_joint(|j| j.friction),
-        ));
-        constants.push(ConstView {
-            doc: vec!["Gravitational acceleration of the model (unit m/s^2).".to_owned()],
-            name: "GRAVITY".to_owned(),
-            ty: "f64".to_owned(),
-            value: f64_literal(arm.gravity.magnitude),
-        });
-        constants.push(scalar_const(
-            vec!["An upper bound on the distance from the first joint to any centre of mass (unit m).".to_owned()],
-            "REACH",
-            arm.reach,
-        ));
-        constants.push(ConstView {
-            doc: vec!["Whether q are relative joint angles (true) or absolute link angles (false).".to_owned()],
-            name: "RELATIVE_ANGLES".to_owned(),
-            ty: "bool".to_owned(),
-            value: (arm.angles == Angles::Relative).to_string(),
-        });
-        if let (Some(offset), Some(reference)) = (arm.angle_offset, arm.gravity.reference) {
-            constants.push(ConstView {
-                doc: vec![
-                    format!(
-                        "Angle zero points {}: a point at distance d along a link at absolute angle θ",
-                        reference.name()
-                    ),
-                    "sits at height d cos(θ + ANGLE_OFFSET) (unit rad).".to_owned(),
-                ],
-                name: "ANGLE_OFFSET".to_owned(),
-                ty: "f64".to_owned(),
-                value: f64_literal(offset),
-            });
-        }
-        constants.extend(controller_constants(c));
-        constants.extend(certificate_constants(cert));
-        if let Some(s) = &ir.sampling {
-            constants.extend(sampling_constants(s));
-        }
     }
+    let constants = ir.exports.iter().map(const_view).collect();
     let arm = match (&ir.arm, interface) {
         (Some(a), Some(i)) => Some(arm_impl_view(ir, i, &camel_case(&a.name))),
         _ => None,
