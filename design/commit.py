@@ -1,26 +1,14 @@
 """Multi-file commits that leave either the old set of files or the new one.
 
-An arm's IR is three files (`<arm>.json`, `.reference.json`, `.report.md`) that belong together;
-renaming them one by one, a kill or an I/O error between two renames would leave a new IR beside
-an old report. A commit therefore goes through a journal in `<out>/.commit/`, under an exclusive
-lock (flock) on `<out>` itself:
+An arm's IR is a set of files (`<arm>.json`, `.reference.json`, `.report.md` and the stamp
+`<arm>.sha256`) that belong together; renaming them one by one, a kill or an I/O error between
+two renames would leave a new IR beside an old report. A commit therefore goes through a journal
+in `<out>/.commit/`, under an exclusive lock (flock) on `<out>`: recover an interrupted commit,
+stage the new files, write the journal (the commit point), switch.
 
-1. recover: a `.commit/` left by an earlier run is rolled forward if its `JOURNAL` exists (the
-   commit point was passed) and removed otherwise (it was still being staged; `<out>` is old);
-2. stage: every new file is written to `.commit/<k>` and fsynced;
-3. commit point: `JOURNAL` (the list of renames and removals) is written to `JOURNAL.tmp`,
-   fsynced and renamed to `JOURNAL`;
-4. switch: each staged file is renamed over its target, then removals, then `.commit/` goes.
-
-A run killed before step 3 leaves the old set (its staging is dropped by the next run); killed or
-failed after it, the next run completes the new set. Renaming a staged file that is already in
-place is skipped, so recovery can itself be interrupted and repeated. The writer's own
-generation stamp (`<arm>.sha256`, `sha256sum` format, part of the set) lets `make check` and
-readers verify that a set on disk is whole.
-
-The test hook `HINFGEN_COMMIT_FAULT` injects the faults the tests need: `kill:K` (SIGKILL after K
-renames or removals of the switch), `eio:K` (the K-th switch step fails with EIO) and `enospc:K`
-(the K-th staged write fails with ENOSPC). codegen implements the same protocol for generated/.
+The protocol, its files, its fault hook `HINFGEN_COMMIT_FAULT` and its errors are specified in
+docs/commit-protocol.md. codegen implements the same protocol for generated/ (and completes this
+one's interrupted commits); both implementations run the cases of docs/commit-protocol-cases.toml.
 """
 
 from __future__ import annotations

@@ -1,19 +1,13 @@
-//! Multi-file commits that leave either the old set of files or the new one: design/commit.py's
-//! protocol, for generated/ (and for design/ir, whose interrupted commits codegen completes
-//! before it reads the IR).
+//! Multi-file commits that leave either the old set of files or the new one, for generated/ (and
+//! for design/ir, whose interrupted commits codegen completes before it reads the IR).
 //!
 //! Under an exclusive lock (flock) on the output directory: an earlier run's `.commit/` is rolled
-//! forward if its `JOURNAL` exists and removed otherwise; the new files are written to
-//! `.commit/<k>` and fsynced; `JOURNAL` (renames and removals, JSON) is written to
-//! `JOURNAL.tmp`, fsynced and renamed into place, the commit point; then each staged file is
-//! renamed over its target, the removals are done and `.commit/` goes. A run killed before the
-//! commit point leaves the old set; killed or failed after it, the next run completes the new
-//! set. The generation stamp `SHA256SUMS` (`sha256sum` format) is part of the set, so that
+//! forward if its `JOURNAL` exists and removed otherwise; the new files are staged, the journal
+//! is written (the commit point), and the staged files are switched into place. The protocol, its
+//! fault hook `HINFGEN_COMMIT_FAULT` and its errors are specified in docs/commit-protocol.md;
+//! design/commit.py implements it for the IR, and both implementations run the cases of
+//! docs/commit-protocol-cases.toml. The generation stamp `SHA256SUMS` is part of the set, so that
 //! `--check` can tell a set on disk that is not whole.
-//!
-//! The test hook `HINFGEN_COMMIT_FAULT` injects faults: `kill:K` (abort, as abrupt as SIGKILL, after K
-//! renames or removals of the switch), `eio:K` (the K-th switch step fails with EIO), `enospc:K` (the K-th
-//! staged write fails with ENOSPC).
 
 use std::collections::BTreeMap;
 use std::fs::File;
@@ -67,6 +61,10 @@ fn faults() -> Result<Faults, CommitError> {
     }
     let bad = || CommitError::Fault(spec.clone());
     let (kind, k) = spec.split_once(':').ok_or_else(bad)?;
+    // Decimal digits only: `usize::from_str` would also take a leading `+`.
+    if k.is_empty() || !k.bytes().all(|b| b.is_ascii_digit()) {
+        return Err(bad());
+    }
     let k: usize = k.parse().map_err(|_| bad())?;
     let mut f = Faults::default();
     match kind {

@@ -1,6 +1,8 @@
 //! codegen writes the generated crate as one set: a kill after any rename, a rename failing
 //! with EIO or a full disk while staging leaves the old crate or, after the next run, the new
 //! one, with no stray files; design/ir's interrupted commits are completed before it is read.
+//! The protocol itself (docs/commit-protocol.md) is checked case by case against the table both
+//! languages run, docs/commit-protocol-cases.toml.
 
 mod common;
 
@@ -267,4 +269,135 @@ fn a_read_only_or_full_output_is_one_line_and_changes_nothing() {
         assert!(err.contains("No space left on device") && err.ends_with("nothing was changed\n"), "{err}");
         assert!(left.is_empty(), "{:?}", left.keys());
     }
+}
+
+// -- the protocol's conformance cases (docs/commit-protocol-cases.toml), which
+// -- design/tests/test_commit.py runs against design/commit.py too.
+
+#[derive(serde::Deserialize)]
+struct Cases {
+    set: CaseSet,
+    case: Vec<ProtocolCase>,
+    stamp: Vec<StampCase>,
+    recover_unjournaled: Unjournaled,
+}
+
+#[derive(serde::Deserialize)]
+struct CaseSet {
+    old: BTreeMap<String, String>,
+    new: BTreeMap<String, String>,
+    remove: Vec<String>,
+    steps: Vec<String>,
+}
+
+#[derive(serde::Deserialize)]
+struct ProtocolCase {
+    fault: String,
+    outcome: String,
+    #[serde(default)]
+    moved: usize,
+    #[serde(default)]
+    message: String,
+}
+
+#[derive(serde::Deserialize)]
+struct StampCase {
+    files: BTreeMap<String, String>,
+    text: String,
+}
+
+#[derive(serde::Deserialize)]
+struct Unjournaled {
+    staged: BTreeMap<String, String>,
+}
+
+fn cases() -> Cases {
+    let text = std::fs::read_to_string(common::root().join("docs/commit-protocol-cases.toml")).unwrap();
+    toml::from_str(&text).unwrap()
+}
+
+fn paths(files: &BTreeMap<String, String>) -> BTreeMap<PathBuf, String> {
+    files.iter().map(|(k, v)| (PathBuf::from(k), v.clone())).collect()
+}
+
+fn text_contents(dir: &Path) -> BTreeMap<String, String> {
+    contents(dir).into_iter().map(|(k, v)| (k, String::from_utf8(v).unwrap())).collect()
+}
+
+/// The environment variable that makes [`protocol_case_child`] the child of a case: the
+/// directory it commits the case set's new files into.
+const CHILD_ENV: &str = "HINFGEN_COMMIT_CASE_DIR";
+
+/// Not a test of its own: the child process of [`protocol_cases`] (this test binary, run again
+/// with only this test and `CHILD_ENV` set), which commits the new set under the case's fault.
+#[test]
+fn protocol_case_child() {
+    let Ok(dir) = std::env::var(CHILD_ENV) else { return };
+    let set = cases().set;
+    let remove: Vec<PathBuf> = set.remove.iter().map(PathBuf::from).collect();
+    match commit::commit(Path::new(&dir), &paths(&set.new), &remove) {
+        Ok(_) => std::process::exit(0),
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(1)
+        }
+    }
+}
+
+#[test]
+fn protocol_cases() {
+    let all = cases();
+    let set = &all.set;
+    let mut fin: BTreeMap<String, String> =
+        set.old.iter().filter(|(k, _)| !set.remove.contains(k)).map(|(k, v)| (k.clone(), v.clone())).collect();
+    fin.extend(set.new.clone());
+    for (i, case) in all.case.iter().enumerate() {
+        let what = format!("case {i} ({:?})", case.fault);
+        let out = scratch(&format!("protocol{i}"));
+        commit::commit(&out, &paths(&set.old), &[]).unwrap();
+        let res = Command::new(std::env::current_exe().unwrap())
+            .args(["protocol_case_child", "--exact", "--nocapture", "--test-threads=1"])
+            .env(CHILD_ENV, &out)
+            .env(commit::FAULT_ENV, &case.fault)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&res.stderr).into_owned();
+        match case.outcome.as_str() {
+            "killed" => assert!(res.status.code().is_none(), "{what}: must die by a signal: {res:?}"),
+            "done" => assert!(res.status.success(), "{what}: {err}"),
+            _ => assert!(res.status.code() == Some(1) && err.contains(&case.message), "{what}: {err}"),
+        }
+        if matches!(case.outcome.as_str(), "killed" | "failed_after") {
+            assert!(commit::pending(&out), "{what}: the journal stays");
+            for (k, name) in set.steps.iter().enumerate() {
+                let state = if k < case.moved { &fin } else { &set.old };
+                let on_disk = std::fs::read_to_string(out.join(name)).ok();
+                assert_eq!(on_disk.as_ref(), state.get(name), "{what}: {name}");
+            }
+            assert!(commit::recover(&out).unwrap(), "{what}: a recovery completes it");
+        }
+        let expected = if matches!(case.outcome.as_str(), "failed_before" | "refused") { &set.old } else { &fin };
+        assert_eq!(&text_contents(&out), expected, "{what}");
+        assert!(!commit::pending(&out), "{what}");
+    }
+}
+
+#[test]
+fn protocol_stamps() {
+    for case in cases().stamp {
+        assert_eq!(commit::stamp(&paths(&case.files)), case.text);
+    }
+}
+
+#[test]
+fn protocol_recovery_drops_an_unjournaled_staging() {
+    let all = cases();
+    let out = scratch("protocol_unjournaled");
+    commit::commit(&out, &paths(&all.set.old), &[]).unwrap();
+    std::fs::create_dir_all(out.join(commit::STAGING)).unwrap();
+    for (name, text) in &all.recover_unjournaled.staged {
+        std::fs::write(out.join(commit::STAGING).join(name), text).unwrap();
+    }
+    assert!(commit::recover(&out).unwrap());
+    assert_eq!(text_contents(&out), all.set.old);
 }

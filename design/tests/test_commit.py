@@ -10,7 +10,9 @@ import signal
 import subprocess
 import sys
 import time
+import tomllib
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -19,6 +21,9 @@ from design import commit
 ROOT = Path(__file__).resolve().parents[2]
 OLD = {"a.json": "old a\n", "a.reference.json": "old ref\n", "a.report.md": "old report\n"}
 NEW = {"a.json": "new a\n", "a.reference.json": "new ref\n", "a.report.md": "new report\n"}
+# The protocol's conformance cases, which codegen/tests/commit.rs runs against codegen's commit.
+CASES = tomllib.loads((ROOT / "docs/commit-protocol-cases.toml").read_text(encoding="utf-8"))
+SET = CASES["set"]
 
 
 def with_stamp(files: dict[str, str]) -> dict[str, str]:
@@ -30,17 +35,17 @@ def contents(out: Path) -> dict[str, str]:
     return {p.relative_to(out).as_posix(): p.read_text() for p in sorted(out.rglob("*")) if p.is_file()}
 
 
-def run_commit(out: Path, files: dict[str, str], fault: str) -> subprocess.CompletedProcess[str]:
-    """Commit `files` into `out` in a child process with HINFGEN_COMMIT_FAULT=fault."""
+def run_commit(
+    out: Path, files: dict[str, str], fault: str, remove: list[str] | None = None
+) -> subprocess.CompletedProcess[str]:
+    """Commit `files` into `out` (removing `remove`) in a child process with HINFGEN_COMMIT_FAULT=fault."""
     code = (
         "import json, sys; from pathlib import Path; from design import commit; "
-        "commit.commit(Path(sys.argv[1]), json.loads(sys.argv[2]))"
+        "commit.commit(Path(sys.argv[1]), json.loads(sys.argv[2]), tuple(json.loads(sys.argv[3])))"
     )
     env = {**os.environ, commit.FAULT_ENV: fault}
-
-    return subprocess.run(
-        [sys.executable, "-c", code, str(out), json.dumps(files)], cwd=ROOT, env=env, capture_output=True, text=True
-    )
+    args = [sys.executable, "-c", code, str(out), json.dumps(files), json.dumps(remove or [])]
+    return subprocess.run(args, cwd=ROOT, env=env, capture_output=True, text=True)
 
 
 @pytest.fixture
@@ -52,21 +57,47 @@ def old_set(tmp_path: Path) -> Path:
     return out
 
 
-@pytest.mark.parametrize("k", range(5))
-def test_kill_after_each_rename(old_set: Path, k: int) -> None:
-    """SIGKILL after k of the 4 renames: the set on disk is k new files and 4 - k old ones,
-    the journal says so, and the next commit (or a recovery) completes the new set."""
-    new = with_stamp(NEW)
-    res = run_commit(old_set, new, f"kill:{k}")
-    assert res.returncode == -signal.SIGKILL, res.stderr
-    names = sorted(new)
-    on_disk = {n: (old_set / n).read_text() for n in names}
-    assert sum(on_disk[n] == new[n] for n in names) == k
-    assert sum(on_disk[n] == with_stamp(OLD)[n] for n in names) == 4 - k
-    assert commit.pending(old_set)
-    assert commit.recover(old_set) is True
-    assert contents(old_set) == new
-    assert commit.stamp_problems(old_set, "a.sha256") == []
+@pytest.mark.parametrize("case", CASES["case"], ids=lambda c: c["fault"] or "none")
+def test_protocol_case(tmp_path: Path, case: dict[str, Any]) -> None:
+    """One case of docs/commit-protocol-cases.toml: the child's outcome, the set it leaves, and
+    the new set after a recovery where the commit point was passed."""
+    out = tmp_path / "out"
+    commit.commit(out, SET["old"])
+    final = {**{k: v for k, v in SET["old"].items() if k not in SET["remove"]}, **SET["new"]}
+    res = run_commit(out, SET["new"], case["fault"], SET["remove"])
+    outcome = case["outcome"]
+    if outcome == "killed":
+        assert res.returncode == -signal.SIGKILL, res.stderr
+    elif outcome == "done":
+        assert res.returncode == 0, res.stderr
+    else:
+        assert res.returncode == 1 and case["message"] in res.stderr, res.stderr
+    if outcome in ("killed", "failed_after"):
+        assert commit.pending(out)
+        for i, name in enumerate(SET["steps"]):
+            state = final if i < case["moved"] else SET["old"]
+            assert (out / name).is_file() == (name in state), name
+            if name in state:
+                assert (out / name).read_text() == state[name], name
+        assert commit.recover(out) is True
+    expected = SET["old"] if outcome in ("failed_before", "refused") else final
+    assert contents(out) == expected
+    assert not commit.pending(out)
+
+
+@pytest.mark.parametrize("case", CASES["stamp"])
+def test_protocol_stamp(case: dict[str, Any]) -> None:
+    assert commit.stamp(case["files"]) == case["text"]
+
+
+def test_protocol_recovery_drops_an_unjournaled_staging(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    commit.commit(out, SET["old"])
+    for name, text in CASES["recover_unjournaled"]["staged"].items():
+        (out / commit.STAGING).mkdir(exist_ok=True)
+        (out / commit.STAGING / name).write_text(text)
+    assert commit.recover(out) is True
+    assert contents(out) == SET["old"]
 
 
 def test_kill_before_the_commit_point_leaves_the_old_set(old_set: Path) -> None:
@@ -82,11 +113,10 @@ def test_kill_before_the_commit_point_leaves_the_old_set(old_set: Path) -> None:
     assert contents(old_set) == with_stamp(OLD)
 
 
-@pytest.mark.parametrize("k", range(1, 5))
-def test_rename_failing_with_eio(old_set: Path, k: int, monkeypatch: pytest.MonkeyPatch) -> None:
-    """The k-th rename fails with EIO: a CommitError that names the journal; the next commit
-    completes the journaled set first, then writes its own."""
-    monkeypatch.setenv(commit.FAULT_ENV, f"eio:{k}")
+def test_a_commit_completes_a_journaled_one_first(old_set: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A rename fails with EIO: a CommitError that names the journal; the next commit completes
+    the journaled set first, then writes its own."""
+    monkeypatch.setenv(commit.FAULT_ENV, "eio:2")
     with pytest.raises(commit.CommitError) as err:
         commit.commit(old_set, with_stamp(NEW))
     assert err.value.errno == errno.EIO and ".commit" in str(err.value.strerror)
@@ -94,21 +124,6 @@ def test_rename_failing_with_eio(old_set: Path, k: int, monkeypatch: pytest.Monk
     newer = {n: t.replace("new", "newer") for n, t in NEW.items()}
     assert commit.commit(old_set, with_stamp(newer)) is True
     assert contents(old_set) == with_stamp(newer)
-
-
-@pytest.mark.parametrize("k", range(1, 5))
-def test_full_disk_while_staging_changes_nothing(old_set: Path, k: int, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv(commit.FAULT_ENV, f"enospc:{k}")
-    with pytest.raises(OSError) as err:
-        commit.commit(old_set, with_stamp(NEW))
-    assert err.value.errno == errno.ENOSPC and not isinstance(err.value, commit.CommitError)
-    assert contents(old_set) == with_stamp(OLD)  # no staging, no temp files
-
-
-def test_a_malformed_fault_hook_is_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv(commit.FAULT_ENV, "eio:x")
-    with pytest.raises(ValueError, match="HINFGEN_COMMIT_FAULT"):
-        commit.commit(tmp_path, {"a": "b"})
 
 
 def test_stamp_names_the_file_of_a_mixed_set(old_set: Path) -> None:
