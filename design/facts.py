@@ -16,7 +16,7 @@ IDENTIFIER: str = _FACTS["names"]["identifier"]
 NAME_PATTERN = re.compile(f"^{IDENTIFIER}$")
 RUST_KEYWORDS = frozenset(_FACTS["names"]["rust_keywords"])
 RESERVED_MODULES = frozenset(_FACTS["names"]["reserved_modules"])
-PARAMS_TYPES: dict[str, str] = dict(_FACTS["params_types"])
+PARAMS_TYPES: dict[str, str] = {model: t["name"] for model, t in _FACTS["params_types"].items()}
 RESERVED_TYPES = frozenset(_FACTS["names"]["reserved_types"]) | frozenset(PARAMS_TYPES.values())
 # (name, type name) pairs that both languages' type-name spelling is tested against.
 TYPE_NAME_CASES: list[tuple[str, str]] = [(c["name"], c["type"]) for c in _FACTS["type_name"]]

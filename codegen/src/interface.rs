@@ -97,6 +97,8 @@ pub struct TraitConst {
 /// each impl's `weighted_error_sq` the module constant `W`.
 const TRAIT_NEEDS: &str = "BETA_STAR";
 const IMPL_NEEDS: &str = "W";
+/// The runtime parameter `ParamSet::total_mass` sums.
+const MASS: &str = "mass";
 
 /// The interface of one arm IR: the constants, the methods and the runtime parameters.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -182,6 +184,9 @@ pub fn of(ir: &Ir) -> Result<Interface, String> {
         return Err(format!(
             "exports: the Arm impl needs the 2n x 2n f64 constant {IMPL_NEEDS} (weighted_error_sq reads it)"
         ));
+    }
+    if !params.iter().any(|p| p.name == MASS && p.size == 1) {
+        return Err(format!("arm.parameters: ParamSet::total_mass needs a parameter {MASS:?} of size 1"));
     }
     for p in &params {
         let name = p.name.to_uppercase();

@@ -25,7 +25,7 @@ pub struct Facts {
     /// The naming rules.
     pub names: NameRules,
     /// Model (the IR's `arm.model`) -> the generated crate's parameter struct.
-    pub params_types: BTreeMap<String, String>,
+    pub params_types: BTreeMap<String, ParamsType>,
     /// Spelling cases: an arm name and its type name.
     pub type_name: Vec<TypeNameCase>,
     /// Names and whether they match the identifier rule.
@@ -45,6 +45,15 @@ pub struct NameRules {
     pub reserved_modules: Vec<String>,
     /// Type names an arm's type may not take, besides the parameter structs.
     pub reserved_types: Vec<String>,
+}
+
+/// The parameter struct of one model.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParamsType {
+    pub name: String,
+    /// Its doc comment.
+    pub doc: String,
 }
 
 /// One spelling case: `name` becomes the type `type`.
@@ -91,12 +100,12 @@ pub fn is_reserved_module(name: &str) -> bool {
 /// Whether an arm's type may not be called `type_name` (a type of the generated crate).
 pub fn is_reserved_type(type_name: &str) -> bool {
     let f = facts();
-    f.names.reserved_types.iter().chain(f.params_types.values()).any(|k| k == type_name)
+    f.names.reserved_types.iter().chain(f.params_types.values().map(|t| &t.name)).any(|k| k == type_name)
 }
 
 /// The parameter struct of the arms of `model` (the IR spelling, e.g. `planar`). Panics for a
 /// model facts.toml does not name: the IR's model enum and the file are tested to agree.
-pub fn params_type(model: &str) -> &'static str {
+pub fn params_type(model: &str) -> &'static ParamsType {
     facts().params_types.get(model).unwrap_or_else(|| panic!("design/facts.toml names no params type for {model}"))
 }
 
@@ -134,10 +143,8 @@ mod tests {
     }
 
     #[test]
-    fn every_model_has_a_params_type_and_it_is_reserved() {
-        for model in ["planar", "spatial"] {
-            assert!(is_reserved_type(params_type(model)), "{model}");
-        }
+    fn the_reserved_names_are_read() {
         assert!(is_reserved_type("Arm") && is_reserved_module("lib") && is_rust_keyword("fn"));
+        assert!(!is_reserved_type("Paper2link") && !is_reserved_module("paper_2link") && !is_rust_keyword("q"));
     }
 }

@@ -108,7 +108,12 @@ impl Model {
 
     /// The generated crate's parameter struct for arms of this model (design/facts.toml).
     pub fn params_type(self) -> &'static str {
-        crate::names::params_type(self.name())
+        &crate::names::params_type(self.name()).name
+    }
+
+    /// The doc comment of that struct (design/facts.toml).
+    pub fn params_doc(self) -> &'static str {
+        &crate::names::params_type(self.name()).doc
     }
 }
 
@@ -253,7 +258,8 @@ impl Function {
     }
 }
 
-/// Controller constants of an arm.
+/// Controller constants of an arm, as design/ records them (validated; the generated module
+/// prints its constants from [`Export`]s).
 #[derive(Debug, Clone)]
 pub struct Constants {
     pub kp: Vec<Vec<f64>>,
@@ -342,5 +348,17 @@ impl Ir {
     /// The exported constant called `name`, if any.
     pub fn export(&self, name: &str) -> Option<&Export> {
         self.exports.iter().find(|e| e.name == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Model;
+
+    #[test]
+    fn design_facts_name_the_params_type_of_every_model() {
+        for model in [Model::Planar, Model::Spatial] {
+            assert!(crate::names::is_reserved_type(model.params_type()), "{}", model.name());
+        }
     }
 }

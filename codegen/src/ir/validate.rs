@@ -213,7 +213,8 @@ impl<'a> Validator<'a> {
         positive("gamma_ctc_star", c.gamma_ctc_star)?;
         positive("r", c.r)?;
         positive("q_scale", c.q_scale)?;
-        // γ* must be what the formula gives: the generated doc comments quote it as certified.
+        // γ* must be what the formula gives: the IR records it, and the generated docs quote it, as
+        // certified.
         let expect = (1.0 / c.r + 1.0 / c.beta_star).powf(-0.5);
         if (c.gamma_star - expect).abs() > 1e-12 * expect
             || (c.gamma_ctc_star - c.beta_star.sqrt()).abs() > 1e-12 * c.gamma_ctc_star

@@ -1,10 +1,12 @@
 //! View structs: everything the templates print, already decided and formatted.
 //!
 //! Templates only loop and insert. Every choice (types, access paths, literal formatting,
-//! which inputs are unused, doc text) is made here, once.
+//! which inputs are unused, doc text) is made here, once, or in design/ where the IR records it
+//! (the module constants' names, values and docs: the IR's `exports`). [`function`] prints the
+//! functions the [`crate::lower`] passes produce, and [`constants`] the exports.
 
-mod constants;
-mod function;
+pub mod constants;
+pub mod function;
 
 pub use function::{binary_expr, function_view, unary_expr};
 
@@ -185,13 +187,7 @@ pub fn trait_view<'a>(
     let param_structs = models
         .map(|i| ParamStructView {
             name: i.model.params_type().to_owned(),
-            doc: match i.model {
-                Model::Planar => "Physical parameters of a planar arm, per link.".to_owned(),
-                Model::Spatial => {
-                    "Inertial parameters of a URDF arm, per link (the body its joint moves), in the joint's frame."
-                        .to_owned()
-                }
-            },
+            doc: i.model.params_doc().to_owned(),
             fields: i
                 .params
                 .iter()
