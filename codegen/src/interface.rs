@@ -30,24 +30,6 @@ impl Kind {
             _ => None,
         }
     }
-
-    /// The Rust value type with the joint count spelled `n`.
-    pub fn value_type(self, n: &str) -> String {
-        match self {
-            Kind::Vector => format!("[f64; {n}]"),
-            Kind::Matrix => format!("[[f64; {n}]; {n}]"),
-            Kind::Scalar => "f64".to_owned(),
-            Kind::Rows(k) => format!("[[f64; {k}]; {n}]"),
-        }
-    }
-
-    /// The parameter type: arrays by reference, scalars by value.
-    pub fn param_type(self, n: &str) -> String {
-        match self {
-            Kind::Scalar => "f64".to_owned(),
-            _ => format!("&{}", self.value_type(n)),
-        }
-    }
 }
 
 /// One argument of a trait method.

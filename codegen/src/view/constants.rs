@@ -1,8 +1,9 @@
 //! An arm's module constants, printed as design/ lists them in the IR's `exports`: each one's
 //! Rust type (in the module, in the `Arm` trait and in its impl), its literal and its doc.
 
+use super::types::{self, array_type};
 use super::{ConstView, f64_literal};
-use crate::interface::{Kind, TraitConst};
+use crate::interface::TraitConst;
 use crate::ir::{Element, ElementType, Export};
 
 /// The element type; a string constant is `&'static str` in the trait and its impl, where the
@@ -14,15 +15,6 @@ fn element_type(ty: ElementType, in_trait: bool) -> &'static str {
         ElementType::Usize => "usize",
         ElementType::Str if in_trait => "&'static str",
         ElementType::Str => "&str",
-    }
-}
-
-/// A scalar, vector or row-major matrix type of `element`.
-fn array_type(element: &str, dims: &[String]) -> String {
-    match dims {
-        [] => element.to_owned(),
-        [k] => format!("[{element}; {k}]"),
-        [r, c, ..] => format!("[[{element}; {c}]; {r}]"),
     }
 }
 
@@ -54,10 +46,5 @@ pub(super) fn const_view(e: &Export) -> ConstView {
 /// A trait constant's type, with the joint count spelled `n` (`N` in the trait, a number in an
 /// impl).
 pub(super) fn trait_const_type(c: &TraitConst, n: &str) -> String {
-    let dims = match c.kind {
-        Kind::Scalar => vec![],
-        Kind::Vector | Kind::Rows(_) => vec![n.to_owned()],
-        Kind::Matrix => vec![n.to_owned(), n.to_owned()],
-    };
-    array_type(element_type(c.ty, true), &dims)
+    types::kind_of(element_type(c.ty, true), c.kind, n)
 }

@@ -2,24 +2,10 @@
 //! per lowered op ([`crate::lower`]), with the doc comment that gives its arguments, shapes, units
 //! and op counts.
 
+use super::types::{port_argument, port_value};
 use super::{FnView, ParamView, StmtView, f64_literal};
 use crate::ir::{BinaryOp, Function, Instr, Port, UnaryOp};
 use crate::lower::{self, Op};
-
-fn value_type(port: &Port) -> String {
-    match port.shape {
-        [1, 1] => "f64".to_owned(),
-        [r, 1] => format!("[f64; {r}]"),
-        [r, c] => format!("[[f64; {c}]; {r}]"),
-    }
-}
-
-fn param_type(port: &Port) -> String {
-    match port.shape {
-        [1, 1] => "f64".to_owned(),
-        _ => format!("&{}", value_type(port)),
-    }
-}
 
 fn shape_text(port: &Port) -> String {
     match port.shape {
@@ -176,9 +162,9 @@ pub fn function_view(f: &Function) -> FnView {
     }
     let values: Vec<String> = f.outputs.iter().map(output_value).collect();
     let (ret_ty, ret) = if f.outputs.len() == 1 {
-        (value_type(&f.outputs[0]), values[0].clone())
+        (port_value(&f.outputs[0]), values[0].clone())
     } else {
-        let tys: Vec<String> = f.outputs.iter().map(value_type).collect();
+        let tys: Vec<String> = f.outputs.iter().map(port_value).collect();
         (format!("({})", tys.join(", ")), format!("({})", values.join(", ")))
     };
 
@@ -209,7 +195,7 @@ pub fn function_view(f: &Function) -> FnView {
     FnView {
         doc,
         name: f.name.clone(),
-        params: f.inputs.iter().map(|p| ParamView { name: p.name.clone(), ty: param_type(p) }).collect(),
+        params: f.inputs.iter().map(|p| ParamView { name: p.name.clone(), ty: port_argument(p) }).collect(),
         ret_ty,
         unused: f.inputs.iter().zip(&read).filter(|(_, r)| !**r).map(|(p, _)| p.name.clone()).collect(),
         decls,

@@ -7,6 +7,7 @@
 
 pub mod constants;
 pub mod function;
+pub mod types;
 
 pub use function::{binary_expr, function_view, unary_expr};
 
@@ -162,8 +163,8 @@ pub struct ArmView {
 
 fn ret_type(outputs: &[Kind], n: &str) -> String {
     match outputs {
-        [one] => one.value_type(n),
-        many => format!("({})", many.iter().map(|k| k.value_type(n)).collect::<Vec<_>>().join(", ")),
+        [one] => types::kind_value(*one, n),
+        many => format!("({})", many.iter().map(|k| types::kind_value(*k, n)).collect::<Vec<_>>().join(", ")),
     }
 }
 
@@ -171,7 +172,7 @@ fn ret_type(outputs: &[Kind], n: &str) -> String {
 fn method_params(args: &[Arg], n: &str, params_ty: &str) -> Vec<ParamView> {
     args.iter()
         .map(|a| match a {
-            Arg::Port { name, kind } => ParamView { name: name.clone(), ty: kind.param_type(n) },
+            Arg::Port { name, kind } => ParamView { name: name.clone(), ty: types::kind_argument(*kind, n) },
             Arg::Params => ParamView { name: "p".to_owned(), ty: format!("&{params_ty}") },
         })
         .collect()

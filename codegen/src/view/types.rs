@@ -1,0 +1,66 @@
+//! How a value's Rust type is spelled: one rule for the functions' ports, the trait's methods and
+//! the module constants. A value is a scalar, a vector or a row-major matrix of one element type;
+//! arguments take arrays by reference and scalars by value.
+
+use crate::interface::Kind;
+use crate::ir::Port;
+
+/// A scalar (`dims` empty), a vector (`[k]`) or a row-major matrix (`[rows, cols]`) of `element`.
+pub fn array_type(element: &str, dims: &[String]) -> String {
+    match dims {
+        [] => element.to_owned(),
+        [k] => format!("[{element}; {k}]"),
+        [r, c, ..] => format!("[[{element}; {c}]; {r}]"),
+    }
+}
+
+/// An argument of type `value`: arrays by reference, scalars by value.
+fn argument(value: String, dims: &[String]) -> String {
+    if dims.is_empty() { value } else { format!("&{value}") }
+}
+
+/// A port's dimensions: a 1 x 1 port is a scalar, an r x 1 port a vector.
+fn port_dims(port: &Port) -> Vec<String> {
+    match port.shape {
+        [1, 1] => vec![],
+        [r, 1] => vec![r.to_string()],
+        [r, c] => vec![r.to_string(), c.to_string()],
+    }
+}
+
+/// A generic trait kind's dimensions, with the joint count spelled `n`.
+fn kind_dims(kind: Kind, n: &str) -> Vec<String> {
+    match kind {
+        Kind::Scalar => vec![],
+        Kind::Vector => vec![n.to_owned()],
+        Kind::Matrix => vec![n.to_owned(), n.to_owned()],
+        Kind::Rows(k) => vec![n.to_owned(), k.to_string()],
+    }
+}
+
+/// The value type of a port.
+pub fn port_value(port: &Port) -> String {
+    array_type("f64", &port_dims(port))
+}
+
+/// The argument type of a port.
+pub fn port_argument(port: &Port) -> String {
+    let dims = port_dims(port);
+    argument(array_type("f64", &dims), &dims)
+}
+
+/// The value type of a trait kind, with the joint count spelled `n`.
+pub fn kind_value(kind: Kind, n: &str) -> String {
+    array_type("f64", &kind_dims(kind, n))
+}
+
+/// The argument type of a trait kind.
+pub fn kind_argument(kind: Kind, n: &str) -> String {
+    let dims = kind_dims(kind, n);
+    argument(array_type("f64", &dims), &dims)
+}
+
+/// A trait constant's type of `element`, with the joint count spelled `n`.
+pub fn kind_of(element: &str, kind: Kind, n: &str) -> String {
+    array_type(element, &kind_dims(kind, n))
+}
