@@ -7,9 +7,10 @@
 //! prettyplease. [`commit`] writes a set of files so that a kill or a failure leaves the old set
 //! or the new one (docs/commit-protocol.md).
 //!
-//! Imports go one way: `names` ← `ir` ← `interface` ← `lower` ← `view` ← `render` (and `commit`,
-//! which imports nothing of the crate). [`names`] holds the facts shared with design/
-//! (design/facts.toml).
+//! Imports go one way, down this list: `main` → `render` → `view` → `interface` and `lower` →
+//! `ir` → `names`; `render` also uses `commit`, and `names` and `commit` import nothing of the
+//! crate. Inside `ir`, `lower` and `view`, `mod.rs` only declares and re-exports. [`names`]
+//! holds the facts shared with design/ (design/facts.toml).
 
 // A build tool that nothing links against: `missing_docs`, from the workspace lints, is for the
 // runtime crates. The items here carry docs where a reader of the generator needs them.

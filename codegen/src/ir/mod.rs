@@ -11,9 +11,10 @@
 //! checks](parse) that turn the raw form into the typed one. The naming rules come from
 //! [`crate::names`].
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 mod document;
+mod error;
 mod ops;
 mod raw;
 mod validate;
@@ -22,18 +23,8 @@ pub use document::{
     Angles, ArmInfo, Certificate, Constants, Element, ElementType, Export, Function, Generator, GravityInfo, Ir,
     JointInfo, Model, Parameter, Port, Reference, Sampling,
 };
+pub use error::IrError;
 pub use ops::{BinaryOp, Instr, UnaryOp};
-
-/// Everything that can be wrong with an IR file.
-#[derive(Debug, thiserror::Error)]
-pub enum IrError {
-    #[error("{path}: cannot read: {source}")]
-    Read { path: PathBuf, source: std::io::Error },
-    #[error("{path}: not a valid IR document: {source}")]
-    Parse { path: PathBuf, source: serde_json::Error },
-    #[error("{path}: {context}: {message}")]
-    Invalid { path: PathBuf, context: String, message: String },
-}
 
 /// The IR schema version this codegen reads (design/facts.toml, shared with design/).
 pub fn schema_version() -> u32 {

@@ -7,9 +7,9 @@ use std::path::Path;
 use super::document::{
     ArmInfo, Certificate, Constants, Element, ElementType, Export, Function, Ir, Model, Port, Sampling,
 };
+use super::error::IrError;
 use super::ops::{BinaryOp, Instr, UnaryOp};
 use super::raw::{RawConstants, RawExport, RawFunction, RawInstruction, RawIr};
-use super::{IrError, schema_version};
 use crate::names;
 
 /// The constants the generated module defines itself (the table of its functions).
@@ -41,7 +41,7 @@ impl<'a> Validator<'a> {
     }
 
     pub(super) fn ir(&self, raw: RawIr) -> Result<Ir, IrError> {
-        let version = schema_version();
+        let version = names::facts().schema_version;
         if raw.schema_version != version {
             return Err(self.err(
                 "schema_version",

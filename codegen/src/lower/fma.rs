@@ -3,7 +3,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use super::{Op, reads};
+use super::op::{Op, reads};
 use crate::ir::{BinaryOp, Instr, UnaryOp};
 
 /// Fuse each product (`mul`, `sq`) whose value is read exactly once, by an `add` or `sub`, into

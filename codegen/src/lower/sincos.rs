@@ -4,7 +4,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use super::{Op, defines, reads};
+use super::op::{Op, defines, reads};
 use crate::ir::{Instr, UnaryOp};
 
 /// Fuse every pair of `sin(x)` and `cos(x)` of the same temporary into one `sincos(x)` at the

@@ -3,7 +3,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use super::{Op, defines, reads};
+use super::op::{Op, defines, reads};
 
 /// Work-array slots for the SSA temporaries: a linear scan that frees a temporary's slot after
 /// its last read and hands out the lowest free slot, so the work array stays small (LLVM keeps

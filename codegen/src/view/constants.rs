@@ -1,8 +1,8 @@
 //! An arm's module constants, printed as design/ lists them in the IR's `exports`: each one's
 //! Rust type (in the module, in the `Arm` trait and in its impl), its literal and its doc.
 
-use super::types::{self, array_type};
-use super::{ConstView, f64_literal};
+use super::structs::ConstView;
+use super::types::{self, array_type, f64_literal};
 use crate::interface::TraitConst;
 use crate::ir::{Element, ElementType, Export};
 

@@ -2,8 +2,8 @@
 //! per lowered op ([`crate::lower`]), with the doc comment that gives its arguments, shapes, units
 //! and op counts.
 
-use super::types::{port_argument, port_value};
-use super::{FnView, ParamView, StmtView, f64_literal};
+use super::structs::{FnView, ParamView, StmtView};
+use super::types::{f64_literal, port_argument, port_value};
 use crate::ir::{BinaryOp, Function, Instr, Port, UnaryOp};
 use crate::lower::{self, Op};
 

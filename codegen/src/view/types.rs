@@ -1,5 +1,5 @@
-//! How a value's Rust type is spelled: one rule for the functions' ports, the trait's methods and
-//! the module constants. A value is a scalar, a vector or a row-major matrix of one element type;
+//! How a value's Rust type and an `f64` literal are spelled: one rule for the functions' ports,
+//! the trait's methods and the module constants. A value is a scalar, a vector or a row-major matrix of one element type;
 //! arguments take arrays by reference and scalars by value.
 
 use crate::interface::Kind;
@@ -63,4 +63,10 @@ pub fn kind_argument(kind: Kind, n: &str) -> String {
 /// A trait constant's type of `element`, with the joint count spelled `n`.
 pub fn kind_of(element: &str, kind: Kind, n: &str) -> String {
     array_type(element, &kind_dims(kind, n))
+}
+
+/// A Rust `f64` literal that parses back to exactly `x` (shortest round-trip form).
+pub fn f64_literal(x: f64) -> String {
+    // Debug prints the shortest digits that round-trip, always with a '.' or an exponent.
+    format!("{x:?}_f64")
 }

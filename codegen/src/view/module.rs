@@ -1,0 +1,191 @@
+//! The view of one module (an arm's constants, functions and `Arm` impl, or a fixture's
+//! functions) and of the crate's `Arm` trait and parameter structs.
+
+use super::constants::{const_view, trait_const_type};
+use super::function::function_view;
+use super::structs::{
+    ArmImplView, FieldView, FlatView, ImplMethodView, ModuleView, ParamStructView, ParamView, TraitConstView,
+    TraitMethodView, TraitView,
+};
+use super::types;
+use crate::interface::{Arg, Interface, Kind, Method, TraitConst};
+use crate::ir::{Ir, Model, Port};
+use crate::names::camel_case;
+
+fn ret_type(outputs: &[Kind], n: &str) -> String {
+    match outputs {
+        [one] => types::kind_value(*one, n),
+        many => format!("({})", many.iter().map(|k| types::kind_value(*k, n)).collect::<Vec<_>>().join(", ")),
+    }
+}
+
+/// The arguments of a method; `params_ty` is the type of the parameter argument.
+fn method_params(args: &[Arg], n: &str, params_ty: &str) -> Vec<ParamView> {
+    args.iter()
+        .map(|a| match a {
+            Arg::Port { name, kind } => ParamView { name: name.clone(), ty: types::kind_argument(*kind, n) },
+            Arg::Params => ParamView { name: "p".to_owned(), ty: format!("&{params_ty}") },
+        })
+        .collect()
+}
+
+/// The trait of a crate whose arms all provide `consts` and `methods`, and the parameter struct of
+/// each model (`models`: one interface per model).
+pub fn trait_view<'a>(
+    consts: &[TraitConst],
+    methods: &[Method],
+    models: impl Iterator<Item = &'a Interface>,
+) -> TraitView {
+    let param_structs = models
+        .map(|i| ParamStructView {
+            name: i.model.params_type().to_owned(),
+            doc: i.model.params_doc().to_owned(),
+            fields: i
+                .params
+                .iter()
+                .map(|p| FieldView {
+                    name: p.name.clone(),
+                    doc: if p.size == 1 {
+                        format!("{} (one per link, unit {}).", upper_first(&p.doc), p.unit)
+                    } else {
+                        format!("{} ({} per link, unit {}).", upper_first(&p.doc), p.size, p.unit)
+                    },
+                    ty: if p.size == 1 { "[f64; N]".to_owned() } else { format!("[[f64; {}]; N]", p.size) },
+                    size: p.size,
+                })
+                .collect(),
+        })
+        .collect();
+    TraitView {
+        param_structs,
+        consts: consts
+            .iter()
+            .map(|c| TraitConstView { doc: c.doc.clone(), name: c.name.clone(), ty: trait_const_type(c, "N") })
+            .collect(),
+        methods: methods
+            .iter()
+            .map(|m| TraitMethodView {
+                doc: m.doc.clone(),
+                name: m.name.clone(),
+                params: method_params(&m.args, "N", "Self::Params"),
+                ret_ty: ret_type(&m.outputs, "N"),
+            })
+            .collect(),
+    }
+}
+
+fn upper_first(s: &str) -> String {
+    let mut c = s.chars();
+    c.next().map(|f| f.to_uppercase().collect::<String>() + c.as_str()).unwrap_or_default()
+}
+
+/// How a flat column-major slice is loaded as a typed argument, and how a typed result is stored.
+fn load(kind: Kind, k: usize) -> String {
+    match kind {
+        Kind::Scalar => format!("inputs[{k}][0]"),
+        Kind::Vector => format!("crate::flat::vector(inputs[{k}])"),
+        Kind::Matrix | Kind::Rows(_) => format!("&crate::flat::matrix(inputs[{k}])"),
+    }
+}
+
+fn store(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Scalar => "out[0] = y;",
+        Kind::Vector => "out.copy_from_slice(&y);",
+        Kind::Matrix | Kind::Rows(_) => "crate::flat::store_matrix(&y, out);",
+    }
+}
+
+fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView {
+    let n = ir.arm.as_ref().map_or(0, |a| a.n);
+    let nn = n.to_string();
+    let params_type = interface.model.params_type();
+    let mut methods = Vec::new();
+    let mut flat = Vec::new();
+    for (m, f) in interface.methods.iter().zip(&ir.functions) {
+        let mut call_args = Vec::new();
+        for a in &m.args {
+            match a {
+                Arg::Port { name, .. } => call_args.push(name.clone()),
+                Arg::Params => call_args.extend(interface.params.iter().map(|p| format!("&p.{}", p.name))),
+            }
+        }
+        methods.push(ImplMethodView {
+            name: m.name.clone(),
+            params: method_params(&m.args, &nn, &format!("crate::{params_type}<{nn}>")),
+            ret_ty: ret_type(&m.outputs, &nn),
+            call_args,
+        });
+        // Functions with one output are callable by name (all of an arm's, today).
+        if let ([out], [port]) = (&m.outputs[..], &f.outputs[..]) {
+            let kinds: Vec<Kind> = f.inputs.iter().filter_map(|p| Kind::of(p.shape, n)).collect();
+            let args: Vec<String> = kinds.iter().enumerate().map(|(k, kind)| load(*kind, k)).collect();
+            flat.push(FlatView {
+                name: f.name.clone(),
+                inputs: f.inputs.iter().map(|p| p.name.clone()).collect(),
+                input_lens: f.inputs.iter().map(Port::numel).collect(),
+                output_len: port.numel(),
+                benchmark: f.benchmark,
+                call: format!("{}({})", f.name, args.join(", ")),
+                store: store(*out).to_owned(),
+            });
+        }
+    }
+    let nominal = interface.params.iter().map(|p| (p.name.clone(), p.name.to_uppercase())).collect();
+    let consts = interface.consts.iter().map(|c| (c.name.clone(), trait_const_type(c, &nn))).collect();
+    ArmImplView {
+        type_name: type_name.to_owned(),
+        n,
+        params_type: params_type.to_owned(),
+        nominal,
+        consts,
+        methods,
+        flat,
+    }
+}
+
+/// The view of a whole module. `display_path` is the IR file as the banner names it.
+pub fn module_view(
+    ir: &Ir,
+    interface: Option<&Interface>,
+    display_path: &str,
+    regenerate: &str,
+    template: &str,
+    math: String,
+) -> ModuleView {
+    let short_hash: String = ir.input_hash.chars().take(16).collect();
+    let banner = vec![
+        format!("Generated by hinfgen-codegen from `{display_path}` with the template `{template}`."),
+        format!("Source: `{}` (input hash {short_hash}, CasADi {}).", ir.source, ir.generator.casadi),
+        match &ir.arm {
+            Some(_) => format!("Do not edit by hand: change the arm file and run `{regenerate}`."),
+            None => format!("Do not edit by hand: run `{regenerate}`."),
+        },
+    ];
+    let mut doc = Vec::new();
+    if let Some(arm) = &ir.arm {
+        doc.push(String::new());
+        doc.push(match (arm.model, arm.gravity.reference) {
+            (Model::Planar, Some(reference)) => format!(
+                "Arm `{}`: {} planar revolute links, {} angles, gravity {} m/s^2 with angle 0 pointing {}.",
+                arm.name,
+                arm.n,
+                arm.angles.name(),
+                arm.gravity.magnitude,
+                reference.name()
+            ),
+            _ => format!(
+                "Arm `{}`: a serial chain of {} joints from a URDF, gravity {:?} m/s^2 in the base frame.",
+                arm.name,
+                arm.n,
+                arm.gravity.vector.unwrap_or_default()
+            ),
+        });
+    }
+    let constants = ir.exports.iter().map(const_view).collect();
+    let arm = match (&ir.arm, interface) {
+        (Some(a), Some(i)) => Some(arm_impl_view(ir, i, &camel_case(&a.name))),
+        _ => None,
+    };
+    ModuleView { banner, doc, constants, functions: ir.functions.iter().map(function_view).collect(), math, arm }
+}
