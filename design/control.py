@@ -1,9 +1,19 @@
-"""The error system, its Lyapunov matrix P, and the tracking controllers (paper eqs. 7–9).
+"""The tracking laws: the error system, its Lyapunov matrix P, and the law table `LAWS`.
 
-See ../shared/design/hinf.md for the mathematics.
+The laws are those of the paper "Tracking control of robots using Global H∞ robust control":
+computed torque (its eq. 7), the H∞ auxiliary input (eq. 8) and the H∞ law (eq. 9). The
+mathematics, with the weight r, is in docs/hinf.md.
+
+Each row of `LAWS` is one generated controller function: its name, its doc, the signals it
+reads, the signal it returns and its torque, written on a `Derivation` of the arm's model.
+design/functions.py builds every row from every derivation the model has and ships the
+cheapest; nothing else on the design side names a law. A new law is one row here.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
@@ -41,16 +51,124 @@ def solve_lyapunov(a: np.ndarray, q: np.ndarray) -> np.ndarray:
     return p
 
 
-def computed_torque(
-    m: ca.SX, cqd: ca.SX, g: ca.SX, e: ca.SX, ed: ca.SX, qdd_ref: ca.SX, kp: np.ndarray, kv: np.ndarray
-) -> ca.SX:
-    """Eq. (7): τ = M (q̈_ref + K_v ė + K_p e) + C q̇ + G."""
-    return ca.mtimes(m, qdd_ref + ca.mtimes(ca.DM(kv), ed) + ca.mtimes(ca.DM(kp), e)) + cqd + g
-
-
 def hinf_auxiliary(m: ca.SX, e: ca.SX, ed: ca.SX, p: np.ndarray, r: float) -> ca.SX:
-    """Eq. (8) with the weight r of hinf.md: u = (1/r) M⁻¹ (P₂₁ e + P₂₂ ė), by an unrolled LDLᵀ solve."""
+    """Eq. (8) with the weight r of docs/hinf.md: u = (1/r) M⁻¹ (P₂₁ e + P₂₂ ė), by an unrolled LDLᵀ solve."""
     n = m.shape[0]
     p21, p22 = ca.DM(p[n:, :n]), ca.DM(p[n:, n:])
     rhs = (ca.mtimes(p21, e) + ca.mtimes(p22, ed)) / r
     return ldlt_solve(m, rhs)
+
+
+@dataclass(frozen=True)
+class Signal:
+    """An input or the output of a law's function: n values, one per joint."""
+
+    name: str  # the port's name, and the Rust argument's
+    unit: str
+    doc: str
+
+
+Q = Signal("q", "rad", "measured joint angles")
+QD = Signal("qd", "rad/s", "measured joint velocities")
+Q_REF = Signal("q_ref", "rad", "reference joint angles")
+QD_REF = Signal("qd_ref", "rad/s", "reference joint velocities")
+QDD_REF = Signal("qdd_ref", "rad/s^2", "reference joint accelerations")
+E = Signal("e", "rad", "tracking error q_ref − q")
+ED = Signal("ed", "rad/s", "velocity error qd_ref − qd")
+TAU = Signal("tau", "N m", "joint torques")
+U = Signal("u", "N m", "auxiliary torque")
+
+
+@dataclass(frozen=True)
+class Signals:
+    """The symbols (n × 1 SX each) a law reads, by the name of its `Signal`."""
+
+    q: ca.SX
+    qd: ca.SX
+    q_ref: ca.SX
+    qd_ref: ca.SX
+    qdd_ref: ca.SX
+    e: ca.SX  # a symbol of its own: the error a law given e, ė reads
+    ed: ca.SX
+    err: ca.SX  # q_ref − q, the error a law given the reference forms
+    errd: ca.SX  # qd_ref − qd
+
+    def of(self, signal: Signal) -> ca.SX:
+        symbol: ca.SX = getattr(self, signal.name)
+        return symbol
+
+
+def signals(q: ca.SX, qd: ca.SX) -> Signals:
+    """The law signals over the model's measured q and q̇."""
+    n = q.shape[0]
+    q_ref, qd_ref, qdd_ref = ca.SX.sym("q_ref", n), ca.SX.sym("qd_ref", n), ca.SX.sym("qdd_ref", n)
+    e, ed = ca.SX.sym("e", n), ca.SX.sym("ed", n)
+    return Signals(q, qd, q_ref, qd_ref, qdd_ref, e, ed, q_ref - q, qd_ref - qd)
+
+
+@dataclass(frozen=True)
+class Derivation:
+    """One derivation of the arm's model at the measured q, q̇, on which every law is written."""
+
+    label: str  # as the function's alternatives record it
+    how: str  # the sentence the function's doc adds
+    mass_matrix: ca.SX  # M(q) (n × n) [kg m²]
+    coriolis_vector: ca.SX  # C(q, q̇) q̇ (n × 1) [N m]
+    gravity: ca.SX  # G(q) (n × 1) [N m]
+    inverse_dynamics: Callable[[ca.SX], ca.SX]  # q̈ (n × 1) [rad/s²] ↦ τ = M q̈ + C q̇ + G [N m]
+
+
+@dataclass(frozen=True)
+class Gains:
+    """The designed constants a law uses."""
+
+    kp: np.ndarray  # K_p (n × n) [1/s²]
+    kv: np.ndarray  # K_v (n × n) [1/s]
+    p: np.ndarray  # the Lyapunov matrix P (2n × 2n)
+    r: float  # the control weight r of the certificate
+
+
+def computed_torque(d: Derivation, s: Signals, g: Gains) -> ca.SX:
+    """Eq. (7): τ = M(q) (q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q."""
+    commanded = s.qdd_ref + ca.mtimes(ca.DM(g.kv), s.errd) + ca.mtimes(ca.DM(g.kp), s.err)
+    return d.inverse_dynamics(commanded)
+
+
+@dataclass(frozen=True)
+class Law:
+    """One generated controller function."""
+
+    name: str
+    doc: str
+    inputs: tuple[Signal, ...]
+    output: Signal
+    torque: Callable[[Derivation, Signals, Gains], ca.SX]
+    benchmarked: bool  # timed against CasADi's C by the benchmarks, and listed in the op table
+
+
+LAWS: tuple[Law, ...] = (
+    Law(
+        "computed_torque",
+        "Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.",
+        (Q, QD, Q_REF, QD_REF, QDD_REF),
+        TAU,
+        computed_torque,
+        benchmarked=True,
+    ),
+    Law(
+        "hinf_auxiliary",
+        "Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r.",
+        (Q, E, ED),
+        U,
+        lambda d, s, g: hinf_auxiliary(d.mass_matrix, s.e, s.ed, g.p, g.r),
+        benchmarked=False,
+    ),
+    Law(
+        "hinf_torque",
+        "Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8).",
+        (Q, QD, Q_REF, QD_REF, QDD_REF),
+        TAU,
+        lambda d, s, g: computed_torque(d, s, g) + hinf_auxiliary(d.mass_matrix, s.err, s.errd, g.p, g.r),
+        benchmarked=True,
+    ),
+)

@@ -16,6 +16,7 @@ from . import control, hinf, spatial
 from .config import ArmConfig
 from .model import Energies, Params, derive, ldlt_solve
 from .sampling import Sampling, analyse
+from .spatial import joints
 
 
 @dataclass(frozen=True)
@@ -44,8 +45,7 @@ BENCHMARKED = (
     "gravity",
     "inverse_dynamics",
     "forward_dynamics",
-    "computed_torque",
-    "hinf_torque",
+    *(law.name for law in control.LAWS if law.benchmarked),
 )
 
 # The runtime physical parameters of every `*_param` function, per arm model: (name, values per
@@ -284,9 +284,10 @@ def _dynamics_functions(
         dyn = _spatial_model(cfg, params, q, qd, qdd, tau)
     m, c, g = dyn.mass_matrix, dyn.coriolis_matrix, dyn.gravity
     cqd = dyn.coriolis_vector
-    unit = "rad" if cfg.chain is None or all(j.kind == "revolute" for j in cfg.chain.joints) else "rad or m"
-    P_q = (q, Port("q", n, 1, unit, "joint angles" if unit == "rad" else "joint coordinates"))
-    P_qd = (qd, Port("qd", n, 1, "rad/s" if unit == "rad" else "rad/s or m/s", "joint velocities"))
+    types: list[joints.JointType] = [joints.REVOLUTE] if cfg.chain is None else [j.type for j in cfg.chain.joints]
+    unit, velocity_unit, coordinates = joints.coordinates(types)
+    P_q = (q, Port("q", n, 1, unit, coordinates))
+    P_qd = (qd, Port("qd", n, 1, velocity_unit, "joint velocities"))
 
     def doc(name: str, text: str) -> str:
         return text + dyn.how.get(name, "") + note
@@ -356,6 +357,36 @@ def _dynamics_functions(
         else:
             v.append(_function(name + suffix, doc(name, text), inputs, [(expr, port)]))
     return v, dyn
+
+
+def _derivations(cfg: ArmConfig, dyn: _Model) -> list[control.Derivation]:
+    """The derivations of the model the laws are written on: for a URDF arm one recursive
+    Newton–Euler pass (at the law's commanded acceleration); for a planar arm the Lagrangian
+    M, C q̇, G and the recursive algorithms, to measure against each other."""
+    if cfg.chain is not None:
+        return [
+            control.Derivation(
+                "recursive",
+                "",
+                dyn.mass_matrix,
+                dyn.coriolis_vector,
+                dyn.gravity,
+                lambda qdd: ca.substitute(dyn.inverse_dynamics, dyn.qdd, qdd),
+            )
+        ]
+    m, cqd, g = dyn.mass_matrix, dyn.coriolis_vector, dyn.gravity
+    rec = {name: alt["recursive"][0] for name, alt in dyn.alternatives.items()}
+    return [
+        control.Derivation("lagrangian", LAGRANGIAN, m, cqd, g, lambda qdd: ca.mtimes(m, qdd) + cqd + g),
+        control.Derivation(
+            "recursive",
+            RECURSIVE,
+            rec["mass_matrix"],
+            rec["coriolis_vector"],
+            rec["gravity"],
+            lambda qdd: ca.substitute(rec["inverse_dynamics"], dyn.qdd, qdd),
+        ),
+    ]
 
 
 def check_control_period(
@@ -429,68 +460,19 @@ def build(cfg: ArmConfig) -> Design:
         max_period=period_of,
     )
 
-    # Controllers, on the nominal model.
-    q, qd = dyn.q, dyn.qd
-    q_ref, qd_ref, qdd_ref = ca.SX.sym("q_ref", n), ca.SX.sym("qd_ref", n), ca.SX.sym("qdd_ref", n)
-    e, ed = ca.SX.sym("e", n), ca.SX.sym("ed", n)
-    m, g = dyn.mass_matrix, dyn.gravity
-    cqd = dyn.coriolis_vector
-    refs = [
-        (q, Port("q", n, 1, "rad", "measured joint angles")),
-        (qd, Port("qd", n, 1, "rad/s", "measured joint velocities")),
-        (q_ref, Port("q_ref", n, 1, "rad", "reference joint angles")),
-        (qd_ref, Port("qd_ref", n, 1, "rad/s", "reference joint velocities")),
-        (qdd_ref, Port("qdd_ref", n, 1, "rad/s^2", "reference joint accelerations")),
-    ]
-    err, errd = q_ref - q, qd_ref - qd
-    commanded = qdd_ref + ca.mtimes(ca.DM(ctl.kv), errd) + ca.mtimes(ca.DM(ctl.kp), err)
-    # Each law from each derivation the model has: label -> (τ of computed torque, M, how).
-    laws: dict[str, tuple[ca.SX, ca.SX, str]] = {}
-    if cfg.chain is not None:  # one recursive Newton–Euler pass at the commanded acceleration
-        laws["recursive"] = (ca.substitute(dyn.inverse_dynamics, dyn.qdd, commanded), m, "")
-    else:
-        lag = control.computed_torque(m, cqd, g, err, errd, qdd_ref, ctl.kp, ctl.kv)
-        laws["lagrangian"] = (lag, m, LAGRANGIAN)
-        rec = dyn.alternatives["inverse_dynamics"]["recursive"][0]
-        laws["recursive"] = (
-            ca.substitute(rec, dyn.qdd, commanded),
-            dyn.alternatives["mass_matrix"]["recursive"][0],
-            RECURSIVE,
-        )
-    ctc_port = Port("tau", n, 1, "N m", "joint torques")
-    aux_inputs = [
-        (q, Port("q", n, 1, "rad", "measured joint angles")),
-        (e, Port("e", n, 1, "rad", "tracking error q_ref − q")),
-        (ed, Port("ed", n, 1, "rad/s", "velocity error qd_ref − qd")),
-    ]
-    for name, text, inputs, port, expr_of in (
-        (
-            "computed_torque",
-            "Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.",
-            refs,
-            ctc_port,
-            lambda tau_ctc, mm: tau_ctc,
-        ),
-        (
-            "hinf_auxiliary",
-            "Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r.",
-            aux_inputs,
-            Port("u", n, 1, "N m", "auxiliary torque"),
-            lambda tau_ctc, mm: control.hinf_auxiliary(mm, e, ed, p, cert.r),
-        ),
-        (
-            "hinf_torque",
-            "Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8).",
-            refs,
-            ctc_port,
-            lambda tau_ctc, mm: tau_ctc + control.hinf_auxiliary(mm, err, errd, p, cert.r),
-        ),
-    ):
-        options = {label: (expr_of(t, mm), how) for label, (t, mm, how) in laws.items()}
+    # Controllers, on the nominal model: every law of control.LAWS from every derivation the model
+    # has (the cheapest is shipped).
+    sig = control.signals(dyn.q, dyn.qd)
+    gains = control.Gains(ctl.kp, ctl.kv, p, cert.r)
+    derivations = _derivations(cfg, dyn)
+    for law in control.LAWS:
+        inputs = [(sig.of(x), Port(x.name, n, 1, x.unit, x.doc)) for x in law.inputs]
+        port = Port(law.output.name, n, 1, law.output.unit, law.output.doc)
+        options = {d.label: (law.torque(d, sig, gains), d.how) for d in derivations}
         if len(options) == 1:
-            specs.append(_function(name, text, inputs, [(next(iter(options.values()))[0], port)]))
+            specs.append(_function(law.name, law.doc, inputs, [(next(iter(options.values()))[0], port)]))
         else:
-            specs.append(_cheapest(name, text, inputs, port, options))
+            specs.append(_cheapest(law.name, law.doc, inputs, port, options))
 
     # The parametric twin of every dynamics function, for plants that differ from the model.
     ports = PARAM_PORTS[cfg.model]

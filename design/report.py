@@ -54,7 +54,7 @@ def _inputs(cfg: ArmConfig) -> list[str]:
     for j in ch.joints:
         rng = "unlimited" if j.lower is None or j.upper is None else f"[{_fmt(j.lower)}, {_fmt(j.upper)}]"
         lines.append(
-            f"| {j.name} | {j.kind}{' (continuous)' if j.continuous else ''} | {_fmt(j.mass)} | "
+            f"| {j.name} | {j.type.label} | {_fmt(j.mass)} | "
             f"({', '.join(_fmt(x) for x in j.com)}) | {rng} | {_effort(j.effort)} | {_fmt(j.damping)} | "
             f"{_fmt(j.friction)} |"
         )

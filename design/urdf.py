@@ -4,7 +4,7 @@ Pinocchio reads the joint origins (xyz, rpy), axes, inertial frames and limits, 
 joints into their parents. This module chooses the serial chain an arm file asks for (`base_link`
 to `tip_link`, with `locked_joints` held at given values), checks that hinfgen can express every
 joint of it, and hands design/ plain numbers: per joint its placement in the parent joint's frame,
-its axis, its kind, its body's inertia and its limits.
+its axis, its joint type, its body's inertia and its limits.
 
 Constant rotation entries within `SNAP` of 0 or ±1 are set to exactly that value. A URDF's
 rpy of 1.5707963267948966 gives entries like 6e-17 or 2.2e-16 instead of 0; snapping them lets
@@ -18,22 +18,19 @@ from __future__ import annotations
 
 import hashlib
 import math
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from .spatial.chain import Chain, Joint
+from .spatial.joints import JOINT_TYPES, by_pinocchio_model
+
+__all__ = ["SNAP", "Chain", "Joint", "UrdfError", "load"]
+
 SNAP = 1e-15
 
-# Pinocchio joint model short names hinfgen expresses, by kind and axis (None: read the axis).
-_REVOLUTE = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2, "JointModelRevoluteUnaligned": None}
-_CONTINUOUS = {
-    "JointModelRUBX": 0,
-    "JointModelRUBY": 1,
-    "JointModelRUBZ": 2,
-    "JointModelRevoluteUnboundedUnaligned": None,
-}
-_PRISMATIC = {"JointModelPX": 0, "JointModelPY": 1, "JointModelPZ": 2, "JointModelPrismaticUnaligned": None}
+# Pinocchio joint models hinfgen does not express, as messages name them (the ones it does
+# express are their joint types' `pinocchio_models`, design/spatial/joints.py).
 _DESCRIBED = {
     "JointModelFreeFlyer": "floating",
     "JointModelPlanar": "planar",
@@ -46,41 +43,6 @@ _DESCRIBED = {
 
 class UrdfError(ValueError):
     """A URDF or chain selection hinfgen cannot use; the message names the file and the joint or link."""
-
-
-@dataclass(frozen=True)
-class Joint:
-    """One moving joint of the chain, in Pinocchio's conventions: the joint frame sits at
-    `rotation`, `translation` in the parent joint's frame (the URDF origin), and the joint
-    moves along or about `axis` of its own frame."""
-
-    name: str
-    link: str  # the child link it moves
-    kind: str  # "revolute" (also continuous, as an angle) | "prismatic"
-    continuous: bool  # a URDF `continuous` joint (Pinocchio stores it as cos/sin; hinfgen as the angle)
-    axis: tuple[float, float, float]
-    rotation: tuple[tuple[float, float, float], ...]  # 3 x 3, snapped
-    translation: tuple[float, float, float]  # [m]
-    mass: float  # [kg] of the body it moves (fixed children merged)
-    com: tuple[float, float, float]  # [m] centre of mass in the joint frame
-    inertia: tuple[float, float, float, float, float, float]  # [kg m^2] about the com: xx, yy, zz, xy, xz, yz
-    lower: float | None  # position limits [rad or m]; None when the URDF gives none or an empty range
-    upper: float | None
-    velocity: float | None  # [rad/s or m/s]
-    effort: float | None  # [N m or N]
-    damping: float  # viscous friction [N m s/rad]
-    friction: float  # Coulomb friction [N m]
-
-
-@dataclass(frozen=True)
-class Chain:
-    source: str  # the URDF path as the arm file names it, for messages
-    base_link: str
-    tip_link: str
-    joints: tuple[Joint, ...]
-    locked: tuple[tuple[str, float], ...]  # locked joints and their values
-    snapped: int  # rotation entries snapped to 0 or ±1
-    sha256: str  # of the URDF file's bytes
 
 
 def _snap(x: float) -> float:
@@ -113,12 +75,10 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
 
     for j in range(1, model.njoints):
         short = model.joints[j].shortname()
-        if short not in _REVOLUTE and short not in _CONTINUOUS and short not in _PRISMATIC:
+        if by_pinocchio_model(short) is None:
             what = _DESCRIBED.get(short, short)
-            raise UrdfError(
-                f"{source}: joint {model.names[j]!r} is {what}; hinfgen expresses revolute, continuous, "
-                "prismatic and fixed joints"
-            )
+            kinds = ", ".join(t.urdf_type for t in JOINT_TYPES)
+            raise UrdfError(f"{source}: joint {model.names[j]!r} is {what}; hinfgen expresses {kinds} and fixed joints")
 
     # Locked joints: held at their given values and merged into the bodies around them.
     if locked:
@@ -129,10 +89,10 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
                 known = ", ".join(model.names[j] for j in range(1, model.njoints))
                 raise UrdfError(f"{source}: locked_joints.{name}: no such moving joint; the URDF's are {known}")
             j = model.getJointId(name)
-            if model.joints[j].shortname() in _CONTINUOUS:
-                q_lock[model.joints[j].idx_q : model.joints[j].idx_q + 2] = [math.cos(value), math.sin(value)]
-            else:
-                q_lock[model.joints[j].idx_q] = value
+            found = by_pinocchio_model(model.joints[j].shortname())
+            assert found is not None  # every joint was checked above
+            entries = found[0].pinocchio_q(value)
+            q_lock[model.joints[j].idx_q : model.joints[j].idx_q + len(entries)] = entries
             ids.append(j)
         model = pin.buildReducedModel(model, ids, q_lock)
 
@@ -186,10 +146,9 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
     snapped = 0
     joints = []
     for j in chain:
-        short = model.joints[j].shortname()
-        kind = "prismatic" if short in _PRISMATIC else "revolute"
-        table = {**_REVOLUTE, **_CONTINUOUS, **_PRISMATIC}
-        k = table[short]
+        found = by_pinocchio_model(model.joints[j].shortname())
+        assert found is not None  # every joint was checked above
+        jtype, k = found
         axis = np.eye(3)[k] if k is not None else np.asarray(model.joints[j].extract().axis, dtype=float)
         axis = axis / np.linalg.norm(axis)
         placement = model.jointPlacements[j]
@@ -213,8 +172,7 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
         iq = model.joints[j].idx_q
         iv = model.joints[j].idx_v
         lo, hi = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])
-        continuous = short in _CONTINUOUS
-        if continuous or not lo < hi:
+        if not jtype.bounded or not lo < hi:
             lo_l, hi_l = None, None
         else:
             lo_l, hi_l = _limit(lo), _limit(hi)
@@ -223,8 +181,7 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
             Joint(
                 name=str(model.names[j]),
                 link=link,
-                kind=kind,
-                continuous=continuous,
+                type=jtype,
                 axis=_triple(np.vectorize(_snap)(axis)),
                 rotation=tuple(_triple(row) for row in snapped_rot),
                 translation=_triple(np.asarray(placement.translation, dtype=float)),

@@ -3,8 +3,8 @@ Pinocchio's own algorithms on the same URDF, at seeded states within the joint l
 
     python -m tools.pinocchio_check            # the table of worst errors, into the README
 
-`design/tests/test_pinocchio.py` runs the same comparison with the tolerances of issue 8. Errors
-are ‖ours − pinocchio‖∞ / (1 + ‖pinocchio‖∞) over all states.
+`design/tests/test_pinocchio.py` runs the same comparison with the tolerances in `TOLERANCE`.
+Errors are ‖ours − pinocchio‖∞ / (1 + ‖pinocchio‖∞) over all states.
 """
 
 from __future__ import annotations
@@ -21,12 +21,13 @@ import numpy as np
 
 from design import config, functions, hinf
 from design.ir import casadi_version
+from design.spatial.joints import JointType, by_pinocchio_model
 
 from .bench_report import replace_block
 
 URDF_DIR = Path(__file__).resolve().parent.parent / "design" / "arms" / "urdf"
 
-# The seven test robots of issue 8, and two more for the joint kinds those lack: the Kinova's
+# Seven test robots of revolute joints, and two more for the joint types those lack: the Kinova's
 # continuous joints, and the Panda with one finger left free (a prismatic joint in the chain).
 ROBOTS: dict[str, tuple[str, dict[str, float]]] = {
     "ur5": ("ur5_robot.urdf", {}),
@@ -40,7 +41,7 @@ ROBOTS: dict[str, tuple[str, dict[str, float]]] = {
     "panda_finger": ("panda.urdf", {"panda_finger_joint2": 0.02}),
 }
 
-# Issue 8's tolerances per function (forward dynamics solves with M, so it gets more room).
+# The tolerances per function (forward dynamics solves with M, so it gets more room).
 TOLERANCE = {
     "mass_matrix": 1e-12,
     "gravity": 1e-12,
@@ -68,12 +69,18 @@ def arm_file(directory: Path, robot: str) -> Path:
     return path
 
 
+def joint_type(model: Any, j: int) -> JointType:
+    """The joint type of Pinocchio's joint j (every joint of a test robot has one)."""
+    found = by_pinocchio_model(model.joints[j].shortname())
+    assert found is not None, model.names[j]
+    return found[0]
+
+
 def pinocchio_q(model: Any, q: np.ndarray) -> np.ndarray:
-    """Pinocchio's configuration for joint coordinates q: a continuous joint is (cos q, sin q)."""
-    out = []
+    """Pinocchio's configuration for joint coordinates q, as each joint's type spells it."""
+    out: list[float] = []
     for j in range(1, model.njoints):
-        x = q[model.joints[j].idx_v]
-        out.extend([np.cos(x), np.sin(x)] if model.joints[j].nq == 2 else [x])
+        out.extend(joint_type(model, j).pinocchio_q(float(q[model.joints[j].idx_v])))
     return np.array(out)
 
 
@@ -85,7 +92,9 @@ def pinocchio_model(robot: str) -> Any:
     if locked:
         q = pin.neutral(model)
         for name, value in locked.items():
-            q[model.joints[model.getJointId(name)].idx_q] = value
+            j = model.getJointId(name)
+            entries = joint_type(model, j).pinocchio_q(value)
+            q[model.joints[j].idx_q : model.joints[j].idx_q + len(entries)] = entries
         model = pin.buildReducedModel(model, [model.getJointId(k) for k in locked], q)
     return model
 

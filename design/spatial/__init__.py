@@ -1,0 +1,43 @@
+"""Rigid-body dynamics of a spatial serial chain by recursive algorithms, in CasADi SX.
+
+One algorithm per file, each documenting its inputs, shapes and units where it is declared:
+
+    rnea.py       τ = ID(q, q̇, q̈) by recursive Newton–Euler (and C q̇, G from it)
+    crba.py       M(q) by the composite rigid-body algorithm
+    aba.py        q̈ = FD(q, q̇, τ) by the articulated-body algorithm
+    coriolis.py   C(q, q̇) by body-level factorisation
+    energy.py     kinetic and potential energy, for checks
+    regroup.py    link inertias with the part their joint leaves unchanged moved to the parent
+    fold.py       constant turns about a joint's axis folded into its coordinate
+    kinematics.py frames, and vectors, forces and inertias carried between them
+    body.py       the Newton–Euler equations of one link
+    joints.py     one class per joint type, asked by every algorithm above
+    chain.py      the chain and its link parameters; planar.py builds one for a planar arm
+    algebra.py    3-vector and spatial algebra that skips constant zeros and ±1
+
+The derivations are in docs/spatial-notes.md.
+"""
+
+from .aba import aba
+from .chain import Chain, Joint, LinkParams, nominal
+from .coriolis import coriolis_matrix
+from .crba import crba
+from .energy import energies
+from .fold import turn_tip
+from .planar import planar_chain, planar_gravity
+from .rnea import rnea
+
+__all__ = [
+    "Chain",
+    "Joint",
+    "LinkParams",
+    "aba",
+    "coriolis_matrix",
+    "crba",
+    "energies",
+    "nominal",
+    "planar_chain",
+    "planar_gravity",
+    "rnea",
+    "turn_tip",
+]
