@@ -1,4 +1,4 @@
-"""The global H∞ certificate of ../shared/design/hinf.md, and the two inverse design modes.
+"""The global H∞ certificate (derived in docs/hinf.md), and the two inverse design modes.
 
     β* = sup_q λ_max(R P₂ᵀ M(q)⁻² P₂ R),  R = (Q − WᵀW)^(−1/2),  P₂ = [P₂₁ P₂₂]
     γ*  = (1/r + 1/β*)^(−1/2)     (H∞ law, eq. 9)
