@@ -31,8 +31,8 @@ ARM_NAMES := $(notdir $(basename $(ARMS)))
 IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 ALL_IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ALL_ARMS))
 # Exactly the files an arm's IR is derived from (tools/ and the fixture generator are not).
-DESIGN_SRC := $(addprefix design/,__init__.py __main__.py commit.py config.py control.py functions.py guard.py hinf.py ir.py \
-  model.py reference.py report.py sampling.py urdf.py) $(wildcard design/spatial/*.py)
+DESIGN_SRC := $(addprefix design/,__init__.py __main__.py commit.py config.py control.py dynamics.py functions.py guard.py hinf.py \
+  ir.py model.py reference.py report.py sampling.py urdf.py) $(wildcard design/spatial/*.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/templates/*) codegen/Cargo.toml
 CODEGEN := target/release/hinfgen-codegen
 GEN_STAMP := target/stamps/generated

@@ -7,7 +7,9 @@ mathematics, with the weight r, is in docs/hinf.md.
 Each row of `LAWS` is one generated controller function: its name, its doc, the signals it
 reads, the signal it returns and its torque, written on a `Derivation` of the arm's model.
 design/functions.py builds every row from every derivation the model has and ships the
-cheapest; nothing else on the design side names a law. A new law is one row here.
+cheapest, and takes the benchmarked ones from it: no other design file lists the laws. A new
+law is one row here (its generated function then reaches the IR, the reference evaluations and
+codegen's interface).
 """
 
 from __future__ import annotations

@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from . import control, hinf, spatial
+from . import control, dynamics, hinf, spatial
 from .config import ArmConfig
-from .model import Energies, Params, derive, ldlt_solve
+from .model import Params
 from .sampling import Sampling, analyse
 from .spatial import joints
 
@@ -132,156 +132,16 @@ def _function(name: str, doc: str, inputs: list[Binding], outputs: list[Binding]
     return FunctionSpec(f, doc, tuple(p for _, p in inputs), tuple(p for _, p in outputs))
 
 
-@dataclass
-class _Model:
-    """One arm's dynamics as SX over (q, q̇) and the symbols q̈ and τ, however derived."""
-
-    q: ca.SX
-    qd: ca.SX
-    mass_matrix: ca.SX
-    coriolis_matrix: ca.SX
-    coriolis_vector: ca.SX
-    gravity: ca.SX
-    qdd: ca.SX
-    inverse_dynamics: ca.SX  # of the symbol `qdd`
-    forward_dynamics: ca.SX  # of the symbol `tau`
-    energies: Energies
-    how: dict[str, str]  # function name -> the sentence saying how it is derived
-    # Functions with several derivations to measure: name -> label -> (expression, how).
-    alternatives: dict[str, dict[str, tuple[ca.SX, str]]] = field(default_factory=dict)
-
-
-def _spatial_model(
-    cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX
-) -> _Model:
-    assert cfg.chain is not None
-    # numeric links only: the `_param` twins keep the URDF's joint frames for their arguments
-    chain, params = spatial.turn_tip(cfg.chain, params)
-    g = cfg.gravity_vector
-    h = spatial.rnea(chain, params, q, qd, None, (0.0, 0.0, 0.0))
-    m = spatial.crba(chain, params, q)
-    c_rnea = 0.5 * ca.jacobian(h, qd)
-    c_body = spatial.coriolis_matrix(chain, params, q, qd)
-    j = ca.jacobian(ca.mtimes(m, qd), q)
-    fd_crba = ldlt_solve(m, tau - spatial.rnea(chain, params, q, qd, None, g))
-    return _Model(
-        q=q,
-        qd=qd,
-        mass_matrix=m,
-        coriolis_matrix=c_body,
-        coriolis_vector=h,
-        gravity=spatial.rnea(chain, params, q, None, None, g),
-        qdd=qdd,
-        inverse_dynamics=spatial.rnea(chain, params, q, qd, qdd, g),
-        forward_dynamics=fd_crba,
-        energies=spatial.energies(chain, params, q, qd, g),
-        alternatives={
-            "coriolis_matrix": {
-                "rnea_jacobian": (c_rnea, " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇."),
-                "body_factorisation": (
-                    c_body,
-                    " By the body-level factorisation of Echeandia and Wensing (2021): composite inertias, "
-                    "inertia rates and momenta, and three forces per joint carried to the earlier joints.",
-                ),
-                "christoffel_m": (
-                    0.5 * (ca.jtimes(m, q, qd) + j - j.T),
-                    " As ½ (Ṁ + J − Jᵀ), J = ∂(M q̇)/∂q, of the CRBA M (the Christoffel sum, closed form).",
-                ),
-            },
-            "forward_dynamics": {
-                "crba_ldlt": (
-                    fd_crba,
-                    " With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler.",
-                ),
-                "aba": (
-                    spatial.aba(chain, params, q, qd, tau, g),
-                    " By the articulated-body algorithm (no M is formed; the LDLᵀ solve is not used).",
-                ),
-            },
-        },
-        how={
-            "mass_matrix": " By the composite rigid-body algorithm.",
-            "coriolis_vector": " By recursive Newton–Euler at q̈ = 0, g = 0.",
-            "gravity": " By recursive Newton–Euler at q̇ = q̈ = 0.",
-            "inverse_dynamics": " By recursive Newton–Euler.",
-            "kinetic_energy": " From the body velocities.",
-            "potential_energy": " From the world positions of the centres of mass.",
-        },
-    )
-
-
-LAGRANGIAN = " From the energies (Lagrangian derivation)."
-RECURSIVE = " By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py)."
-
-
-def _planar_model(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> _Model:
-    """The Lagrangian derivation, and the recursive one of the same arm as candidates to measure."""
-    dyn = derive(q, qd, params, cfg.angles, cfg.gravity.reference)
-    m, cqd, g = dyn.mass_matrix, dyn.coriolis_vector, dyn.gravity
-    rec = _planar_recursive(cfg, params, q, qd, qdd, tau)
-    lagrangian = {
-        "mass_matrix": m,
-        "coriolis_matrix": dyn.coriolis_matrix,
-        "coriolis_vector": cqd,
-        "gravity": g,
-        "inverse_dynamics": ca.mtimes(m, qdd) + cqd + g,
-        "forward_dynamics": ldlt_solve(m, tau - cqd - g),
-    }
-    alternatives = {
-        name: {"lagrangian": (e, LAGRANGIAN), "recursive": (rec[name], RECURSIVE)} for name, e in lagrangian.items()
-    }
-    return _Model(
-        q=q,
-        qd=qd,
-        mass_matrix=m,
-        coriolis_matrix=dyn.coriolis_matrix,
-        coriolis_vector=cqd,
-        gravity=g,
-        qdd=qdd,
-        inverse_dynamics=lagrangian["inverse_dynamics"],
-        forward_dynamics=lagrangian["forward_dynamics"],
-        energies=dyn.energies,
-        how={},
-        alternatives=alternatives,
-    )
-
-
-def _planar_recursive(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> dict[str, ca.SX]:
-    """The planar arm's dynamics by RNEA and CRBA on its spatial chain. The chain's coordinates
-    are relative angles; absolute angles θ map to them linearly, q_rel = T θ, so the functions
-    of θ are Tᵀ f(T θ, T θ̇, …) for torques and T⁻¹ q̈_rel for accelerations."""
-    n = cfg.n
-    chain, links = spatial.planar_chain(params.mass, params.length, params.com, params.inertia)
-    grav = spatial.planar_gravity(params.gravity, cfg.gravity.reference)
-    t = np.eye(n)
-    if cfg.angles == "absolute":
-        t = t - np.eye(n, k=-1)
-    tm = ca.DM(t)
-    qr, qdr, qddr = ca.mtimes(tm, q), ca.mtimes(tm, qd), ca.mtimes(tm, qdd)
-    tt = tm.T
-    m = ca.mtimes(tt, ca.mtimes(spatial.crba(chain, links, qr), tm))
-    h = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, (0.0, 0.0, 0.0)))
-    bias = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, grav))
-    return {
-        "mass_matrix": m,
-        "coriolis_matrix": 0.5 * ca.jacobian(h, qd),
-        "coriolis_vector": h,
-        "gravity": ca.mtimes(tt, spatial.rnea(chain, links, qr, None, None, grav)),
-        "inverse_dynamics": ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, qddr, grav)),
-        "forward_dynamics": ldlt_solve(m, tau - bias),
-    }
-
-
 def _dynamics_functions(
     cfg: ArmConfig, params: Params | list[spatial.LinkParams], extra: list[Binding], suffix: str, note: str
-) -> tuple[list[FunctionSpec], _Model]:
+) -> tuple[list[FunctionSpec], dynamics.Dynamics]:
     n = cfg.n
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     qdd, tau = ca.SX.sym("qdd", n), ca.SX.sym("tau", n)
     if isinstance(params, Params):
-        dyn = _planar_model(cfg, params, q, qd, qdd, tau)
+        dyn = dynamics.planar_arm(cfg, params, q, qd, qdd, tau)
     else:
-        dyn = _spatial_model(cfg, params, q, qd, qdd, tau)
+        dyn = dynamics.urdf_arm(cfg, params, q, qd, qdd, tau)
     m, c, g = dyn.mass_matrix, dyn.coriolis_matrix, dyn.gravity
     cqd = dyn.coriolis_vector
     types: list[joints.JointType] = [joints.REVOLUTE] if cfg.chain is None else [j.type for j in cfg.chain.joints]
@@ -359,36 +219,6 @@ def _dynamics_functions(
     return v, dyn
 
 
-def _derivations(cfg: ArmConfig, dyn: _Model) -> list[control.Derivation]:
-    """The derivations of the model the laws are written on: for a URDF arm one recursive
-    Newton–Euler pass (at the law's commanded acceleration); for a planar arm the Lagrangian
-    M, C q̇, G and the recursive algorithms, to measure against each other."""
-    if cfg.chain is not None:
-        return [
-            control.Derivation(
-                "recursive",
-                "",
-                dyn.mass_matrix,
-                dyn.coriolis_vector,
-                dyn.gravity,
-                lambda qdd: ca.substitute(dyn.inverse_dynamics, dyn.qdd, qdd),
-            )
-        ]
-    m, cqd, g = dyn.mass_matrix, dyn.coriolis_vector, dyn.gravity
-    rec = {name: alt["recursive"][0] for name, alt in dyn.alternatives.items()}
-    return [
-        control.Derivation("lagrangian", LAGRANGIAN, m, cqd, g, lambda qdd: ca.mtimes(m, qdd) + cqd + g),
-        control.Derivation(
-            "recursive",
-            RECURSIVE,
-            rec["mass_matrix"],
-            rec["coriolis_vector"],
-            rec["gravity"],
-            lambda qdd: ca.substitute(rec["inverse_dynamics"], dyn.qdd, qdd),
-        ),
-    ]
-
-
 def check_control_period(
     cfg: ArmConfig, cert: hinf.Certificate, designed: Sampling, at: Callable[[float], Sampling]
 ) -> None:
@@ -464,7 +294,7 @@ def build(cfg: ArmConfig) -> Design:
     # has (the cheapest is shipped).
     sig = control.signals(dyn.q, dyn.qd)
     gains = control.Gains(ctl.kp, ctl.kv, p, cert.r)
-    derivations = _derivations(cfg, dyn)
+    derivations = dynamics.derivations(cfg, dyn)
     for law in control.LAWS:
         inputs = [(sig.of(x), Port(x.name, n, 1, x.unit, x.doc)) for x in law.inputs]
         port = Port(law.output.name, n, 1, law.output.unit, law.output.doc)

@@ -15,7 +15,11 @@ One algorithm per file, each documenting its inputs, shapes and units where it i
     chain.py      the chain and its link parameters; planar.py builds one for a planar arm
     algebra.py    3-vector and spatial algebra that skips constant zeros and ±1
 
-The derivations are in docs/spatial-notes.md.
+Everything is expressed in body (joint) frames, in Pinocchio's conventions. Link parameters may
+be numbers (folded into the graph) or SX symbols (the `*_param` functions): per link its mass m,
+centre of mass c (3, in the joint frame) and inertia about the centre of mass (6: xx, yy, zz,
+xy, xz, yz). Each formula's derivation is written beside it; docs/spatial-notes.md gives the
+overview.
 """
 
 from .aba import aba

@@ -174,7 +174,12 @@ class Revolute(JointType):
     kind = "revolute"
     label = "revolute"
     urdf_type = "revolute"
-    pinocchio_models = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2, "JointModelRevoluteUnaligned": None}
+    pinocchio_models: ClassVar[Mapping[str, int | None]] = {
+        "JointModelRX": 0,
+        "JointModelRY": 1,
+        "JointModelRZ": 2,
+        "JointModelRevoluteUnaligned": None,
+    }
     coordinate = "angle"
     unit = "rad"
     velocity_unit = "rad/s"
@@ -215,7 +220,7 @@ class RevoluteUnbounded(Revolute):
 
     label = "revolute (continuous)"
     urdf_type = "continuous"
-    pinocchio_models = {
+    pinocchio_models: ClassVar[Mapping[str, int | None]] = {
         "JointModelRUBX": 0,
         "JointModelRUBY": 1,
         "JointModelRUBZ": 2,
@@ -233,7 +238,12 @@ class Prismatic(JointType):
     kind = "prismatic"
     label = "prismatic"
     urdf_type = "prismatic"
-    pinocchio_models = {"JointModelPX": 0, "JointModelPY": 1, "JointModelPZ": 2, "JointModelPrismaticUnaligned": None}
+    pinocchio_models: ClassVar[Mapping[str, int | None]] = {
+        "JointModelPX": 0,
+        "JointModelPY": 1,
+        "JointModelPZ": 2,
+        "JointModelPrismaticUnaligned": None,
+    }
     coordinate = "position"
     unit = "m"
     velocity_unit = "m/s"

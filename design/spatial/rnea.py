@@ -2,6 +2,10 @@
 
     C(q, q̇) q̇ = ID(q, q̇, 0) at g = 0,   G(q) = ID(q, 0, 0)
 
+and C(q, q̇) = ½ ∂(C q̇)/∂q̇: C q̇ is a quadratic form in q̇ whose Christoffel symbols are symmetric,
+so its Jacobian is 2C, and Ṁ − 2C is skew-symmetric (design/functions.py measures that C against
+coriolis.py's).
+
 A forward pass carries each body's ω, α and origin acceleration out from the base (each joint's
 type gives its step, `accelerations`); a backward pass sums the bodies' forces (body.py) back to
 the base and projects them on each joint (`project`).
