@@ -12,10 +12,11 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from . import control, hinf, spatial
+from . import control, dynamics, hinf, spatial
 from .config import ArmConfig
-from .model import Energies, Params, derive, ldlt_solve
+from .model import Params
 from .sampling import Sampling, analyse
+from .spatial import joints
 
 
 @dataclass(frozen=True)
@@ -44,8 +45,7 @@ BENCHMARKED = (
     "gravity",
     "inverse_dynamics",
     "forward_dynamics",
-    "computed_torque",
-    "hinf_torque",
+    *(law.name for law in control.LAWS if law.benchmarked),
 )
 
 # The runtime physical parameters of every `*_param` function, per arm model: (name, values per
@@ -132,161 +132,22 @@ def _function(name: str, doc: str, inputs: list[Binding], outputs: list[Binding]
     return FunctionSpec(f, doc, tuple(p for _, p in inputs), tuple(p for _, p in outputs))
 
 
-@dataclass
-class _Model:
-    """One arm's dynamics as SX over (q, q̇) and the symbols q̈ and τ, however derived."""
-
-    q: ca.SX
-    qd: ca.SX
-    mass_matrix: ca.SX
-    coriolis_matrix: ca.SX
-    coriolis_vector: ca.SX
-    gravity: ca.SX
-    qdd: ca.SX
-    inverse_dynamics: ca.SX  # of the symbol `qdd`
-    forward_dynamics: ca.SX  # of the symbol `tau`
-    energies: Energies
-    how: dict[str, str]  # function name -> the sentence saying how it is derived
-    # Functions with several derivations to measure: name -> label -> (expression, how).
-    alternatives: dict[str, dict[str, tuple[ca.SX, str]]] = field(default_factory=dict)
-
-
-def _spatial_model(
-    cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX
-) -> _Model:
-    assert cfg.chain is not None
-    # numeric links only: the `_param` twins keep the URDF's joint frames for their arguments
-    chain, params = spatial.turn_tip(cfg.chain, params)
-    g = cfg.gravity_vector
-    h = spatial.rnea(chain, params, q, qd, None, (0.0, 0.0, 0.0))
-    m = spatial.crba(chain, params, q)
-    c_rnea = 0.5 * ca.jacobian(h, qd)
-    c_body = spatial.coriolis_matrix(chain, params, q, qd)
-    j = ca.jacobian(ca.mtimes(m, qd), q)
-    fd_crba = ldlt_solve(m, tau - spatial.rnea(chain, params, q, qd, None, g))
-    return _Model(
-        q=q,
-        qd=qd,
-        mass_matrix=m,
-        coriolis_matrix=c_body,
-        coriolis_vector=h,
-        gravity=spatial.rnea(chain, params, q, None, None, g),
-        qdd=qdd,
-        inverse_dynamics=spatial.rnea(chain, params, q, qd, qdd, g),
-        forward_dynamics=fd_crba,
-        energies=spatial.energies(chain, params, q, qd, g),
-        alternatives={
-            "coriolis_matrix": {
-                "rnea_jacobian": (c_rnea, " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇."),
-                "body_factorisation": (
-                    c_body,
-                    " By the body-level factorisation of Echeandia and Wensing (2021): composite inertias, "
-                    "inertia rates and momenta, and three forces per joint carried to the earlier joints.",
-                ),
-                "christoffel_m": (
-                    0.5 * (ca.jtimes(m, q, qd) + j - j.T),
-                    " As ½ (Ṁ + J − Jᵀ), J = ∂(M q̇)/∂q, of the CRBA M (the Christoffel sum, closed form).",
-                ),
-            },
-            "forward_dynamics": {
-                "crba_ldlt": (
-                    fd_crba,
-                    " With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler.",
-                ),
-                "aba": (
-                    spatial.aba(chain, params, q, qd, tau, g),
-                    " By the articulated-body algorithm (no M is formed; the LDLᵀ solve is not used).",
-                ),
-            },
-        },
-        how={
-            "mass_matrix": " By the composite rigid-body algorithm.",
-            "coriolis_vector": " By recursive Newton–Euler at q̈ = 0, g = 0.",
-            "gravity": " By recursive Newton–Euler at q̇ = q̈ = 0.",
-            "inverse_dynamics": " By recursive Newton–Euler.",
-            "kinetic_energy": " From the body velocities.",
-            "potential_energy": " From the world positions of the centres of mass.",
-        },
-    )
-
-
-LAGRANGIAN = " From the energies (Lagrangian derivation)."
-RECURSIVE = " By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py)."
-
-
-def _planar_model(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> _Model:
-    """The Lagrangian derivation, and the recursive one of the same arm as candidates to measure."""
-    dyn = derive(q, qd, params, cfg.angles, cfg.gravity.reference)
-    m, cqd, g = dyn.mass_matrix, dyn.coriolis_vector, dyn.gravity
-    rec = _planar_recursive(cfg, params, q, qd, qdd, tau)
-    lagrangian = {
-        "mass_matrix": m,
-        "coriolis_matrix": dyn.coriolis_matrix,
-        "coriolis_vector": cqd,
-        "gravity": g,
-        "inverse_dynamics": ca.mtimes(m, qdd) + cqd + g,
-        "forward_dynamics": ldlt_solve(m, tau - cqd - g),
-    }
-    alternatives = {
-        name: {"lagrangian": (e, LAGRANGIAN), "recursive": (rec[name], RECURSIVE)} for name, e in lagrangian.items()
-    }
-    return _Model(
-        q=q,
-        qd=qd,
-        mass_matrix=m,
-        coriolis_matrix=dyn.coriolis_matrix,
-        coriolis_vector=cqd,
-        gravity=g,
-        qdd=qdd,
-        inverse_dynamics=lagrangian["inverse_dynamics"],
-        forward_dynamics=lagrangian["forward_dynamics"],
-        energies=dyn.energies,
-        how={},
-        alternatives=alternatives,
-    )
-
-
-def _planar_recursive(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> dict[str, ca.SX]:
-    """The planar arm's dynamics by RNEA and CRBA on its spatial chain. The chain's coordinates
-    are relative angles; absolute angles θ map to them linearly, q_rel = T θ, so the functions
-    of θ are Tᵀ f(T θ, T θ̇, …) for torques and T⁻¹ q̈_rel for accelerations."""
-    n = cfg.n
-    chain, links = spatial.planar_chain(params.mass, params.length, params.com, params.inertia)
-    grav = spatial.planar_gravity(params.gravity, cfg.gravity.reference)
-    t = np.eye(n)
-    if cfg.angles == "absolute":
-        t = t - np.eye(n, k=-1)
-    tm = ca.DM(t)
-    qr, qdr, qddr = ca.mtimes(tm, q), ca.mtimes(tm, qd), ca.mtimes(tm, qdd)
-    tt = tm.T
-    m = ca.mtimes(tt, ca.mtimes(spatial.crba(chain, links, qr), tm))
-    h = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, (0.0, 0.0, 0.0)))
-    bias = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, grav))
-    return {
-        "mass_matrix": m,
-        "coriolis_matrix": 0.5 * ca.jacobian(h, qd),
-        "coriolis_vector": h,
-        "gravity": ca.mtimes(tt, spatial.rnea(chain, links, qr, None, None, grav)),
-        "inverse_dynamics": ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, qddr, grav)),
-        "forward_dynamics": ldlt_solve(m, tau - bias),
-    }
-
-
 def _dynamics_functions(
     cfg: ArmConfig, params: Params | list[spatial.LinkParams], extra: list[Binding], suffix: str, note: str
-) -> tuple[list[FunctionSpec], _Model]:
+) -> tuple[list[FunctionSpec], dynamics.Dynamics]:
     n = cfg.n
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     qdd, tau = ca.SX.sym("qdd", n), ca.SX.sym("tau", n)
     if isinstance(params, Params):
-        dyn = _planar_model(cfg, params, q, qd, qdd, tau)
+        dyn = dynamics.planar_arm(cfg, params, q, qd, qdd, tau)
     else:
-        dyn = _spatial_model(cfg, params, q, qd, qdd, tau)
+        dyn = dynamics.urdf_arm(cfg, params, q, qd, qdd, tau)
     m, c, g = dyn.mass_matrix, dyn.coriolis_matrix, dyn.gravity
     cqd = dyn.coriolis_vector
-    unit = "rad" if cfg.chain is None or all(j.kind == "revolute" for j in cfg.chain.joints) else "rad or m"
-    P_q = (q, Port("q", n, 1, unit, "joint angles" if unit == "rad" else "joint coordinates"))
-    P_qd = (qd, Port("qd", n, 1, "rad/s" if unit == "rad" else "rad/s or m/s", "joint velocities"))
+    types: list[joints.JointType] = [joints.REVOLUTE] if cfg.chain is None else [j.type for j in cfg.chain.joints]
+    unit, velocity_unit, coordinates = joints.coordinates(types)
+    P_q = (q, Port("q", n, 1, unit, coordinates))
+    P_qd = (qd, Port("qd", n, 1, velocity_unit, "joint velocities"))
 
     def doc(name: str, text: str) -> str:
         return text + dyn.how.get(name, "") + note
@@ -429,68 +290,19 @@ def build(cfg: ArmConfig) -> Design:
         max_period=period_of,
     )
 
-    # Controllers, on the nominal model.
-    q, qd = dyn.q, dyn.qd
-    q_ref, qd_ref, qdd_ref = ca.SX.sym("q_ref", n), ca.SX.sym("qd_ref", n), ca.SX.sym("qdd_ref", n)
-    e, ed = ca.SX.sym("e", n), ca.SX.sym("ed", n)
-    m, g = dyn.mass_matrix, dyn.gravity
-    cqd = dyn.coriolis_vector
-    refs = [
-        (q, Port("q", n, 1, "rad", "measured joint angles")),
-        (qd, Port("qd", n, 1, "rad/s", "measured joint velocities")),
-        (q_ref, Port("q_ref", n, 1, "rad", "reference joint angles")),
-        (qd_ref, Port("qd_ref", n, 1, "rad/s", "reference joint velocities")),
-        (qdd_ref, Port("qdd_ref", n, 1, "rad/s^2", "reference joint accelerations")),
-    ]
-    err, errd = q_ref - q, qd_ref - qd
-    commanded = qdd_ref + ca.mtimes(ca.DM(ctl.kv), errd) + ca.mtimes(ca.DM(ctl.kp), err)
-    # Each law from each derivation the model has: label -> (τ of computed torque, M, how).
-    laws: dict[str, tuple[ca.SX, ca.SX, str]] = {}
-    if cfg.chain is not None:  # one recursive Newton–Euler pass at the commanded acceleration
-        laws["recursive"] = (ca.substitute(dyn.inverse_dynamics, dyn.qdd, commanded), m, "")
-    else:
-        lag = control.computed_torque(m, cqd, g, err, errd, qdd_ref, ctl.kp, ctl.kv)
-        laws["lagrangian"] = (lag, m, LAGRANGIAN)
-        rec = dyn.alternatives["inverse_dynamics"]["recursive"][0]
-        laws["recursive"] = (
-            ca.substitute(rec, dyn.qdd, commanded),
-            dyn.alternatives["mass_matrix"]["recursive"][0],
-            RECURSIVE,
-        )
-    ctc_port = Port("tau", n, 1, "N m", "joint torques")
-    aux_inputs = [
-        (q, Port("q", n, 1, "rad", "measured joint angles")),
-        (e, Port("e", n, 1, "rad", "tracking error q_ref − q")),
-        (ed, Port("ed", n, 1, "rad/s", "velocity error qd_ref − qd")),
-    ]
-    for name, text, inputs, port, expr_of in (
-        (
-            "computed_torque",
-            "Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.",
-            refs,
-            ctc_port,
-            lambda tau_ctc, mm: tau_ctc,
-        ),
-        (
-            "hinf_auxiliary",
-            "Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r.",
-            aux_inputs,
-            Port("u", n, 1, "N m", "auxiliary torque"),
-            lambda tau_ctc, mm: control.hinf_auxiliary(mm, e, ed, p, cert.r),
-        ),
-        (
-            "hinf_torque",
-            "Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8).",
-            refs,
-            ctc_port,
-            lambda tau_ctc, mm: tau_ctc + control.hinf_auxiliary(mm, err, errd, p, cert.r),
-        ),
-    ):
-        options = {label: (expr_of(t, mm), how) for label, (t, mm, how) in laws.items()}
+    # Controllers, on the nominal model: every law of control.LAWS from every derivation the model
+    # has (the cheapest is shipped).
+    sig = control.signals(dyn.q, dyn.qd)
+    gains = control.Gains(ctl.kp, ctl.kv, p, cert.r)
+    derivations = dynamics.derivations(cfg, dyn)
+    for law in control.LAWS:
+        inputs = [(sig.of(x), Port(x.name, n, 1, x.unit, x.doc)) for x in law.inputs]
+        port = Port(law.output.name, n, 1, law.output.unit, law.output.doc)
+        options = {d.label: (law.torque(d, sig, gains), d.how) for d in derivations}
         if len(options) == 1:
-            specs.append(_function(name, text, inputs, [(next(iter(options.values()))[0], port)]))
+            specs.append(_function(law.name, law.doc, inputs, [(next(iter(options.values()))[0], port)]))
         else:
-            specs.append(_cheapest(name, text, inputs, port, options))
+            specs.append(_cheapest(law.name, law.doc, inputs, port, options))
 
     # The parametric twin of every dynamics function, for plants that differ from the model.
     ports = PARAM_PORTS[cfg.model]
