@@ -21,6 +21,7 @@ from .config import ArmConfig
 from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec, Port, nominal_parameters
 from .hinf import Certificate
 from .model import angle_offset
+from .spatial.joints import REVOLUTE
 
 SCHEMA_VERSION = facts.SCHEMA_VERSION  # shared with codegen: design/facts.toml
 
@@ -439,7 +440,7 @@ def arm_ir(cfg: ArmConfig) -> dict[str, Any]:
         gravity["reference"] = cfg.gravity.reference
         arm["angle_offset"] = _float(angle_offset(cfg.gravity.reference))
         arm["joints"] = [
-            {"name": f"joint{i + 1}", "kind": "revolute", "effort": None if lk.effort is None else _float(lk.effort)}
+            {"name": f"joint{i + 1}", "kind": REVOLUTE.kind, "effort": None if lk.effort is None else _float(lk.effort)}
             for i, lk in enumerate(cfg.links)
         ]
     else:
