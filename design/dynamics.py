@@ -97,9 +97,8 @@ def urdf_arm(cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.
 
 
 LAGRANGIAN = " From the energies (Lagrangian derivation)."
-# The sentence reaches the IR's docs; its `design/spatial.py` means the package design/spatial/, and
-# rewording it changes the IR's bytes.
-RECURSIVE = " By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py)."
+# The sentences reach the IR's docs and so the generated functions' doc comments.
+RECURSIVE = " By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/)."
 
 
 def planar_arm(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> Dynamics:

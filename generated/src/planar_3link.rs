@@ -126,7 +126,7 @@ pub const MAX_CONTROL_PERIOD_AT: [f64; 3] = [0.0_f64, 0.0_f64, 0.0_f64];
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
 pub const RK4_STEP_MAX: f64 = 0.00013265290101525476_f64;
 
-/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 45, recursive 22).
+/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 45, recursive 22).
 ///
 /// # Arguments
 ///
@@ -179,7 +179,7 @@ pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3] {
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 154, recursive 46).
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 154, recursive 46).
 ///
 /// # Arguments
 ///
@@ -259,7 +259,7 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 111, recursive 32).
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 111, recursive 32).
 ///
 /// # Arguments
 ///
@@ -352,7 +352,7 @@ pub fn gravity(q: &[f64; 3]) -> [f64; 3] {
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 174, recursive 68).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 174, recursive 68).
 ///
 /// # Arguments
 ///
@@ -443,7 +443,7 @@ pub fn inverse_dynamics(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3]
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 185, recursive 90).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 185, recursive 90).
 ///
 /// # Arguments
 ///
@@ -654,7 +654,7 @@ pub fn potential_energy(q: &[f64; 3]) -> f64 {
     v[0]
 }
 
-/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 192, recursive 86).
+/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 192, recursive 86).
 ///
 /// # Arguments
 ///
@@ -777,7 +777,7 @@ pub fn computed_torque(
     tau
 }
 
-/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 80, recursive 57).
+/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 80, recursive 57).
 ///
 /// # Arguments
 ///
@@ -860,7 +860,7 @@ pub fn hinf_auxiliary(q: &[f64; 3], e: &[f64; 3], ed: &[f64; 3]) -> [f64; 3] {
     u
 }
 
-/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 230, recursive 142).
+/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 230, recursive 142).
 ///
 /// # Arguments
 ///
@@ -1031,7 +1031,7 @@ pub fn hinf_torque(
     tau
 }
 
-/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 69, recursive 44).
+/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 69, recursive 44).
 ///
 /// # Arguments
 ///
@@ -1116,7 +1116,7 @@ pub fn mass_matrix_param(
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 135, recursive 54).
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 135, recursive 54).
 ///
 /// # Arguments
 ///
@@ -1215,7 +1215,7 @@ pub fn coriolis_matrix_param(
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 107, recursive 36).
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 107, recursive 36).
 ///
 /// # Arguments
 ///
@@ -1351,7 +1351,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 192, recursive 85).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 192, recursive 85).
 ///
 /// # Arguments
 ///
@@ -1467,7 +1467,7 @@ pub fn inverse_dynamics_param(
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 203, recursive 115).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 203, recursive 115).
 ///
 /// # Arguments
 ///

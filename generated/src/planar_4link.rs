@@ -216,7 +216,7 @@ pub const MAX_CONTROL_PERIOD_AT: [f64; 4] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64]
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
 pub const RK4_STEP_MAX: f64 = 0.001273766132859891_f64;
 
-/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 102, recursive 49).
+/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 102, recursive 49).
 ///
 /// # Arguments
 ///
@@ -299,7 +299,7 @@ pub fn mass_matrix(q: &[f64; 4]) -> [[f64; 4]; 4] {
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 431, recursive 99).
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 431, recursive 99).
 ///
 /// # Arguments
 ///
@@ -429,7 +429,7 @@ pub fn coriolis_matrix(q: &[f64; 4], qd: &[f64; 4]) -> [[f64; 4]; 4] {
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 225, recursive 56).
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 225, recursive 56).
 ///
 /// # Arguments
 ///
@@ -552,7 +552,7 @@ pub fn gravity(q: &[f64; 4]) -> [f64; 4] {
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 359, recursive 101).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 359, recursive 101).
 ///
 /// # Arguments
 ///
@@ -671,7 +671,7 @@ pub fn inverse_dynamics(q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4]) -> [f64; 4]
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 385, recursive 168).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 385, recursive 168).
 ///
 /// # Arguments
 ///
@@ -972,7 +972,7 @@ pub fn potential_energy(q: &[f64; 4]) -> f64 {
     v[0]
 }
 
-/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 383, recursive 125).
+/// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 383, recursive 125).
 ///
 /// # Arguments
 ///
@@ -1125,7 +1125,7 @@ pub fn computed_torque(
     tau
 }
 
-/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 172, recursive 119).
+/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 172, recursive 119).
 ///
 /// # Arguments
 ///
@@ -1253,7 +1253,7 @@ pub fn hinf_auxiliary(q: &[f64; 4], e: &[f64; 4], ed: &[f64; 4]) -> [f64; 4] {
     u
 }
 
-/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The cheapest of the derivations measured after CSE (ops: lagrangian 457, recursive 242).
+/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 457, recursive 242).
 ///
 /// # Arguments
 ///
@@ -1493,7 +1493,7 @@ pub fn hinf_torque(
     tau
 }
 
-/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 149, recursive 81).
+/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 149, recursive 81).
 ///
 /// # Arguments
 ///
@@ -1617,7 +1617,7 @@ pub fn mass_matrix_param(
     m
 }
 
-/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 367, recursive 112).
+/// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 367, recursive 112).
 ///
 /// # Arguments
 ///
@@ -1770,7 +1770,7 @@ pub fn coriolis_matrix_param(
     c
 }
 
-/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 213, recursive 64).
+/// Coriolis and centripetal torques C(q, q̇) q̇. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 213, recursive 64).
 ///
 /// # Arguments
 ///
@@ -1943,7 +1943,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 384, recursive 126).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 384, recursive 126).
 ///
 /// # Arguments
 ///
@@ -2093,7 +2093,7 @@ pub fn inverse_dynamics_param(
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial.py). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 410, recursive 203).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 410, recursive 203).
 ///
 /// # Arguments
 ///
