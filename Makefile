@@ -41,7 +41,8 @@ STUDY := design/studies/paper.toml
 STUDIES := $(sort $(wildcard design/studies/*.toml))
 # rustfmt covers the hand-written crates; generated/ and the codegen fixture are formatted by
 # codegen (prettyplease), and bench/ is a workspace of its own.
-HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-core -p hinfgen-check -p hinfgen-codegen
+HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-sim -p hinfgen-study -p hinfgen-report -p hinfgen-core -p hinfgen-check \
+  -p hinfgen-codegen
 BENCH_RS := $(wildcard bench/build.rs bench/src/*.rs bench/src/bin/*.rs bench/benches/*.rs bench/tests/*.rs)
 comma := ,
 empty :=

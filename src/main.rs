@@ -5,12 +5,11 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
-use hinfgen::disturbance::{Series, Signal};
+use hinfgen::disturbance::Signal;
 use hinfgen::output;
 use hinfgen::plant::{FRICTION_NAMES, FieldError, LinkValue, PayloadFile, Plant, PlantFile};
-use hinfgen::robustness::{self, Uncertainty};
-use hinfgen::sim::{self, Integrator, Law, Scenario};
-use hinfgen::study::{self, FrictionModel, IntegratorKind, LawKind, Study};
+use hinfgen::sim::{self, Integrator, Scenario};
+use hinfgen::study::{self, FrictionModel, IntegratorKind, LawKind, Progress, RunOptions, Study};
 use hinfgen::{Arm, ParamSet};
 
 /// `println!` that ends the program quietly when stdout is closed (`hinfgen run ... | head`),
@@ -180,60 +179,70 @@ struct StudyJob {
     samples: Option<usize>,
 }
 
+/// The console's progress of a study: a bar for the runs and one for the sweep's samples.
+#[derive(Default)]
+struct Bars(std::sync::Mutex<Option<indicatif::ProgressBar>>);
+
+impl Bars {
+    fn start(&self, len: usize, template: &str) {
+        let bar = indicatif::ProgressBar::new(len as u64);
+        if let Ok(style) = indicatif::ProgressStyle::with_template(template) {
+            bar.set_style(style);
+        }
+        *self.0.lock().unwrap_or_else(std::sync::PoisonError::into_inner) = Some(bar);
+    }
+
+    fn bar(&self) -> Option<indicatif::ProgressBar> {
+        self.0.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clone()
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = self.0.lock().unwrap_or_else(std::sync::PoisonError::into_inner).take() {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+impl Progress for Bars {
+    fn runs_started(&self, total: usize) {
+        self.start(total, "{bar:30} {pos}/{len} runs {msg}");
+    }
+    fn run_done(&self, name: &str) {
+        if let Some(bar) = self.bar() {
+            bar.set_message(name.to_owned());
+            bar.inc(1);
+        }
+    }
+    fn runs_finished(&self) {
+        self.finish();
+    }
+    fn battery_started(&self, laws: usize) {
+        eprintln!("running the H∞ battery ({laws} laws x 21 signals)...");
+    }
+    fn sweep_started(&self, samples: usize) {
+        self.start(samples, "{bar:30} {pos}/{len} plants, {per_sec}, eta {eta}");
+    }
+    fn sample_done(&self) {
+        if let Some(bar) = self.bar() {
+            bar.inc(1);
+        }
+    }
+    fn sweep_finished(&self, samples: usize, runs: usize, seconds: f64, threads: usize) {
+        self.finish();
+        eprintln!("swept {samples} plants x {runs} runs in {seconds:.1} s on {threads} threads");
+    }
+}
+
 impl ArmVisitor for StudyJob {
     type Output = Result<(), String>;
     fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
         let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?;
         output::check_out(&self.out)?;
-        let total = s.file.controllers.len() * s.file.cases.len();
-        let bar = indicatif::ProgressBar::new(total as u64);
-        bar.set_style(
-            indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} runs {msg}").map_err(|e| e.to_string())?,
-        );
-        let runs = s.run::<A>(|name| {
-            bar.set_message(name.to_owned());
-            bar.inc(1);
-        });
-        bar.finish_and_clear();
-        let runs = runs.map_err(|e| e.to_string())?;
-        let battery = match (&s.file.battery, self.battery) {
-            (Some(b), true) => {
-                eprintln!("running the H∞ battery ({} laws x 21 signals)...", b.r.len() + 1);
-                study::run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(&s))
-                    .map_err(|e| e.to_string())?
-            }
-            _ => Vec::new(),
-        };
-        let sweep = match (&s.file.uncertainty, self.uncertainty) {
-            (Some(u), true) => {
-                let mut u = u.clone();
-                if let Some(n) = self.samples {
-                    u.samples = n;
-                }
-                let plan = Uncertainty::<N>::new::<A>(&s, &u).map_err(|e| e.to_string())?;
-                let plant = s.plant::<A>().map_err(|e| e.to_string())?;
-                let bar = indicatif::ProgressBar::new(u.samples as u64);
-                bar.set_style(
-                    indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} plants, {per_sec}, eta {eta}")
-                        .map_err(|e| e.to_string())?,
-                );
-                let t0 = std::time::Instant::now();
-                let sweep = plan.run::<A>(&s, &plant, &|| bar.inc(1));
-                bar.finish_and_clear();
-                eprintln!(
-                    "swept {} plants x {} runs in {:.1} s on {} threads",
-                    u.samples,
-                    sweep.runs.len(),
-                    t0.elapsed().as_secs_f64(),
-                    rayon::current_num_threads()
-                );
-                Some(sweep)
-            }
-            _ => None,
-        };
-        let sections = sweep.iter().map(|sw| robustness::report_section(sw, &s)).collect();
-        output::write_folder(&self.out, |dir| hinfgen::report::write_with::<A, N>(&s, &runs, &battery, sections, dir))?;
-        if let Some(sweep) = &sweep {
+        let options = RunOptions { battery: self.battery, uncertainty: self.uncertainty, samples: self.samples };
+        let results = study::run_study::<A, N>(&s, &options, &Bars::default()).map_err(|e| e.to_string())?;
+        output::write_folder(&self.out, |dir| hinfgen::report::write_study::<A, N>(&s, &results, dir))?;
+        let (runs, battery) = (&results.runs, &results.battery);
+        if let Some(sweep) = &results.sweep {
             for r in &sweep.runs {
                 let sum = r.summary();
                 let p95: Vec<String> = sum.max_e.iter().map(|v| format!("{:.3e}", v[2])).collect();
@@ -247,7 +256,7 @@ impl ArmVisitor for StudyJob {
                 );
             }
         }
-        for r in &runs {
+        for r in runs {
             say!("{:>14} {:>18}: {}", r.controller.name, r.case.name, study::rounded(&r.run.metrics, 4));
         }
         if let Some(worst) = battery.iter().max_by(|a, b| (a.ratio / a.gamma).total_cmp(&(b.ratio / b.gamma))) {
@@ -301,7 +310,7 @@ impl ArmVisitor for RunJob {
             None => study::default_joints::<A, N>(a.friction),
         };
         plant.friction.apply(&mut joints);
-        let friction = joints.map(|j| j.model(a.friction));
+        let friction = joints.map(|j| a.friction.of(&j));
         let td = match (&a.td, &a.disturbance_csv) {
             (Some(v), _) => vector::<N>("td", v)?,
             (None, Some(_)) => [0.0; N],
@@ -310,17 +319,17 @@ impl ArmVisitor for RunJob {
         let mut disturbances = vec![Signal::Constant { value: td }];
         if let Some(p) = &a.disturbance_csv {
             disturbances
-                .push(Signal::Series(Series::<N>::read_csv(&p.display().to_string()).map_err(|e| e.to_string())?));
+                .push(Signal::Series(study::read_series::<N>(&p.display().to_string()).map_err(|e| e.to_string())?));
         }
         if let Some(r) = a.r
             && !(r.is_finite() && r > 0.0)
         {
             return Err(format!("--r: must be finite and > 0, got {r}"));
         }
-        let law = match a.controller {
-            LawKind::Ctc if a.r.is_some() => return Err("--r: only allowed with --controller hinf".to_owned()),
-            kind => kind.law(a.r, A::R),
-        };
+        if a.r.is_some() && !a.controller.takes_weight() {
+            return Err("--r: only allowed with --controller hinf".to_owned());
+        }
+        let law = a.controller.law(a.r, A::R);
         for (flag, x) in [("horizon", a.horizon), ("step", a.step)] {
             if !(x.is_finite() && x > 0.0) {
                 return Err(format!("--{flag}: must be finite and > 0 [s], got {x}"));
@@ -357,10 +366,7 @@ impl ArmVisitor for RunJob {
             sample_period: a.control_period,
             bound: 1e3,
         };
-        let (law_text, gamma) = match law {
-            Law::ComputedTorque => ("computed torque".to_owned(), A::GAMMA_CTC_STAR),
-            Law::Hinf { r } => (format!("H∞, r = {r:e}"), A::gamma_star_at(r)),
-        };
+        let (law_text, gamma) = (law.label(), law.certified_gamma::<A, N>());
         let source = match (&st, &a.study) {
             (Some(_), Some(p)) => p.display().to_string(),
             (Some(_), None) => DEFAULT_STUDY.to_owned(),
@@ -526,21 +532,47 @@ impl ArmVisitor for EvalJob {
         let qdd_ref = a.qdd_ref.as_deref().map_or(Ok([0.0; N]), |v| vector::<N>("qdd-ref", v))?;
         let e: [f64; N] = core::array::from_fn(|i| q_ref[i] - q[i]);
         let ed: [f64; N] = core::array::from_fn(|i| qd_ref[i] - qd[i]);
-        let v = |x: [f64; N]| x.to_vec();
-        let m = |x: [[f64; N]; N]| x.iter().map(|r| r.to_vec()).collect::<Vec<_>>();
-        let json = serde_json::json!({
-            "arm": A::NAME,
-            "q": v(q), "qd": v(qd), "q_ref": v(q_ref), "qd_ref": v(qd_ref), "qdd_ref": v(qdd_ref),
-            "mass_matrix": m(A::mass_matrix(&q)),
-            "coriolis_matrix": m(A::coriolis_matrix(&q, &qd)),
-            "coriolis_vector": v(A::coriolis_vector(&q, &qd)),
-            "gravity": v(A::gravity(&q)),
-            "computed_torque": v(A::computed_torque(&q, &qd, &q_ref, &qd_ref, &qdd_ref)),
-            "hinf_auxiliary": v(A::hinf_auxiliary(&q, &e, &ed)),
-            "hinf_torque": v(A::hinf_torque(&q, &qd, &q_ref, &qd_ref, &qdd_ref)),
-            "kinetic_energy": A::kinetic_energy(&q, &qd),
-            "potential_energy": A::potential_energy(&q),
-        });
+        // The state inputs this command gives, by the generated functions' input names.
+        let given = |name: &str| -> Option<&[f64; N]> {
+            match name {
+                "q" => Some(&q),
+                "qd" => Some(&qd),
+                "q_ref" => Some(&q_ref),
+                "qd_ref" => Some(&qd_ref),
+                "qdd_ref" => Some(&qdd_ref),
+                "e" => Some(&e),
+                "ed" => Some(&ed),
+                _ => None,
+            }
+        };
+        let v = |x: &[f64]| serde_json::json!(x);
+        let mut json = serde_json::Map::new();
+        json.insert("arm".into(), A::NAME.into());
+        for (key, x) in [("q", &q), ("qd", &qd), ("q_ref", &q_ref), ("qd_ref", &qd_ref), ("qdd_ref", &qdd_ref)] {
+            json.insert(key.into(), v(x));
+        }
+        // Every generated function of the arm whose inputs are all given: the ones that need q̈,
+        // τ or the runtime parameters (the `*_param` twins) are left out.
+        for f in A::FUNCTIONS {
+            let Some(inputs) = f.inputs.iter().map(|name| given(name).map(|x| &x[..])).collect::<Option<Vec<_>>>()
+            else {
+                continue;
+            };
+            let mut out = vec![0.0; f.output_len];
+            (f.call)(&inputs, &mut out);
+            // A flat output is column-major (CasADi's layout): an N×N matrix prints row by row.
+            let value = match f.output_len {
+                1 => out[0].into(),
+                len if N > 1 && len == N * N => {
+                    serde_json::json!(
+                        (0..N).map(|i| (0..N).map(|j| out[j * N + i]).collect()).collect::<Vec<Vec<f64>>>()
+                    )
+                }
+                _ => v(&out),
+            };
+            json.insert(f.name.into(), value);
+        }
+        let json = serde_json::Value::Object(json);
         say!("{}", serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?);
         Ok(())
     }

@@ -10,8 +10,21 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 /// Folders of the source tree a study may not write into.
-pub const SOURCE_FOLDERS: [&str; 12] =
-    ["design", "src", "generated", "codegen", "core", "check", "tests", "benches", "bench", "tools", "docs", ".git"];
+pub const SOURCE_FOLDERS: [&str; 13] = [
+    "design",
+    "src",
+    "runtime",
+    "generated",
+    "codegen",
+    "core",
+    "check",
+    "tests",
+    "benches",
+    "bench",
+    "tools",
+    "docs",
+    ".git",
+];
 
 /// The staging folders to remove if the process is interrupted.
 static STAGING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());

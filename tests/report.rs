@@ -185,7 +185,7 @@ fn an_unknown_placeholder_is_an_error_and_writes_nothing() {
     assert_eq!(
         err,
         format!(
-            "{notes}: line 2: unknown placeholder `ctc.td.max_e3` in `{{{{ctc.td.max_e3}}}}` (keys are listed in the docs of src/report.rs)"
+            "{notes}: line 2: unknown placeholder `ctc.td.max_e3` in `{{{{ctc.td.max_e3}}}}` (keys are listed in the docs of runtime/report/src/lib.rs)"
         )
     );
     assert!(!out.exists(), "a failed report wrote {}", out.display());

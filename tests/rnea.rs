@@ -2,8 +2,8 @@
 //! dynamics, for every arm and perturbed plants: two independent derivations, one answer.
 
 use hinfgen::Arm;
-use hinfgen::rnea::Chain;
 use hinfgen_check::physics::perturbed;
+use hinfgen_check::rnea::Chain;
 use hinfgen_core::Rng;
 use hinfgen_core::vec::rel_err;
 

@@ -112,7 +112,7 @@ impl Pool {
     }
 
     /// The (q, q̇, q̈) states of an `N`-joint inverse dynamics, typed, seeded as the generated
-    /// function's pool: what `src/rnea.rs` is called with beside it.
+    /// function's pool: what `check/src/rnea.rs` is called with beside it.
     #[must_use]
     pub fn id_states<const N: usize>() -> Vec<[[f64; N]; 3]> {
         let pool = Pool::new(7, &["q", "qd", "qdd"], &[N; 3]);

@@ -6,6 +6,9 @@
 //!   FD ∘ ID = id, G = ∂V/∂q, T = ½ q̇ᵀ M q̇, energy conservation), with tolerances derived from
 //!   the arm's own scales, so that an arm added by a user passes without editing one.
 //!
+//! - [`rnea`]: a recursive Newton–Euler inverse dynamics of planar chains, derived by hand,
+//!   against which the root's tests/rnea.rs checks the generated one and bench/ measures it.
+//!
 //! `tests/arms.rs` runs both for every arm compiled into `hinfgen-generated`; the random-arm
 //! sweep (`make test-sweep`) runs them for arms it derives in a scratch crate.
 
@@ -15,6 +18,7 @@
 pub mod cross_check;
 pub mod integrate;
 pub mod physics;
+pub mod rnea;
 
 /// Implements a test module per arm: `$m!(module, TypeName, N)` from `for_each_arm!` becomes
 /// `mod module { cross_check; physics }`, reading the reference from `$reference_dir`.

@@ -72,14 +72,14 @@ fn typed<A: Arm<N>, const N: usize>(name: &str, iters: usize) {
     println!("{ns:.3}");
 }
 
-/// The O(n) recursive Newton–Euler inverse dynamics of `src/rnea.rs` on a planar arm, over the
+/// The O(n) recursive Newton–Euler inverse dynamics of `check/src/rnea.rs` on a planar arm, over the
 /// same pool the generated `inverse_dynamics` is called with.
 fn rnea(arm: &str, iters: usize) {
     macro_rules! try_planar {
         ($m:path, $n:literal) => {{
             use $m as a;
             if arm == a::NAME {
-                let chain = hinfgen::rnea::Chain {
+                let chain = hinfgen_check::rnea::Chain {
                     relative_angles: a::RELATIVE_ANGLES,
                     angle_offset: a::ANGLE_OFFSET,
                     gravity: a::GRAVITY,

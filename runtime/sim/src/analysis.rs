@@ -10,12 +10,13 @@
 use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
 
 use crate::arm::Arm;
-use crate::sim::{Law, Sample};
+use crate::law::Law;
+use crate::simulate::Sample;
 use crate::trajectory::Trajectory;
 
 /// The closed loop's error dynamics ẋ = f(x), x = [e; ė], holding the reference at `q_f` at rest
 /// (q̇_ref = q̈_ref = 0) under the constant disturbance `td`, on the simulated plant `plant`,
-/// friction-free. The plant is `M_p q̈ + C_p q̇ + G_p + w = τ` as in [`crate::sim`].
+/// friction-free. The plant is `M_p q̈ + C_p q̇ + G_p + w = τ` as in [`crate::simulate`].
 fn error_rate<A: Arm<N>, const N: usize>(
     law: Law,
     plant: &A::Params,
@@ -156,7 +157,7 @@ struct Frozen {
 }
 
 /// The LTI error system with M frozen at M(q): ẋ = A x + g u − g w, A = [[0, I], [−K_p, −K_v]],
-/// g = [0; −M(q)⁻¹], u = K_u x, z = [W x; √r u] (../shared/design/hinf.md). K_p, K_v, K_u and
+/// g = [0; −M(q)⁻¹], u = K_u x, z = [W x; √r u] (docs/hinf.md). K_p, K_v, K_u and
 /// WᵀW are read off the generated functions, which are exactly linear in them.
 fn frozen<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Frozen {
     let unit = |k: usize| -> [f64; N] { core::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }) };
@@ -198,10 +199,7 @@ fn frozen<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Frozen {
     });
     let eig = SymmetricEigen::new(wtw);
     let w = DMatrix::from_diagonal(&eig.eigenvalues.map(|l| l.max(0.0).sqrt())) * eig.eigenvectors.transpose();
-    let r = match law {
-        Law::ComputedTorque => 0.0,
-        Law::Hinf { r } => r,
-    };
+    let r = law.weight::<A, N>();
     let mut c = DMatrix::<f64>::zeros(3 * N, 2 * N);
     c.view_mut((0, 0), (2 * N, 2 * N)).copy_from(&w);
     c.view_mut((2 * N, 0), (N, 2 * N)).copy_from(&(&ku * r.sqrt()));

@@ -1,36 +1,8 @@
-//! Joint friction models of the paper (section 2.2), as fixed in ../shared/design/paper-notes.md.
+//! Joint friction models of "Tracking control of robots using Global H∞ robust control"
+//! (section 2.2), with the corrections of docs/paper-notes.md.
 //!
 //! Each joint's friction torque adds to the disturbance w of the plant
 //! `M q̈ + C q̇ + G + w = τ`. Dahl and LuGre carry one internal state per joint.
-
-use serde::Deserialize;
-
-/// A friction model by name: a `[[cases]]` entry's `friction`, and the CLI's `--friction`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, clap::ValueEnum)]
-#[serde(rename_all = "snake_case")]
-pub enum FrictionModel {
-    /// No friction.
-    None,
-    /// Coulomb plus viscous.
-    Coulomb,
-    /// Dahl.
-    Dahl,
-    /// LuGre.
-    Lugre,
-}
-
-impl FrictionModel {
-    /// The name as study files spell it.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            FrictionModel::None => "none",
-            FrictionModel::Coulomb => "coulomb",
-            FrictionModel::Dahl => "dahl",
-            FrictionModel::Lugre => "lugre",
-        }
-    }
-}
 
 /// The friction of one joint.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -113,7 +85,8 @@ impl Friction {
     }
 }
 
-/// One joint's friction parameters (paper section 4), from which each model takes its own.
+/// One joint's friction parameters (paper section 4), from which each model takes its own
+/// (the study's `FrictionModel` picks the model).
 #[derive(Debug, Clone, Copy)]
 pub struct JointFriction {
     /// Dahl/LuGre bristle stiffness.
@@ -128,22 +101,6 @@ pub struct JointFriction {
     pub fs: f64,
     /// Stribeck velocity [rad/s].
     pub vs: f64,
-}
-
-impl JointFriction {
-    /// The friction of this joint under `model`.
-    #[must_use]
-    pub fn model(&self, model: FrictionModel) -> Friction {
-        let p = self;
-        match model {
-            FrictionModel::None => Friction::None,
-            FrictionModel::Coulomb => Friction::CoulombViscous { fc: p.fc, fv: p.sigma1 },
-            FrictionModel::Dahl => Friction::Dahl { sigma0: p.sigma0, fc: p.fc, sigma1: p.sigma1 },
-            FrictionModel::Lugre => {
-                Friction::LuGre { sigma0: p.sigma0, sigma1: p.sigma1, sigma2: p.sigma2, fc: p.fc, fs: p.fs, vs: p.vs }
-            }
-        }
-    }
 }
 
 /// The friction of runs without a study file on an arm without URDF friction: the values of the

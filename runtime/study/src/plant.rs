@@ -5,8 +5,8 @@
 //! 1. `set` replaces a parameter's value on every link (absolute values);
 //! 2. `scale` multiplies each link's block of a parameter by a factor (a mass, a centre-of-mass
 //!    vector, an inertia tensor, a length);
-//! 3. a Monte Carlo draw (`[uncertainty]`, see [`crate::robustness`]) multiplies by its factors;
-//! 4. a `payload` is attached to the last link ([`crate::payload::attach_to`]).
+//! 3. a Monte Carlo draw (`[uncertainty]`, see [`crate::sweep`]) multiplies by its factors;
+//! 4. a `payload` is attached to the last link ([`payload::attach_to`]).
 //!
 //! `friction` replaces per-joint friction parameters of the study (or of the arm's defaults),
 //! for every case's friction model.
@@ -15,9 +15,10 @@ use std::collections::BTreeMap;
 
 use serde::Deserialize;
 
-use crate::arm::ParamSet;
-use crate::friction::JointFriction;
-use crate::payload::Payload;
+use hinfgen_sim::arm::ParamSet;
+use hinfgen_sim::friction::JointFriction;
+use hinfgen_sim::payload::{self, Payload};
+pub use hinfgen_sim::plant::{FRICTION_NAMES, check_physical, friction_field, friction_strict, positive_definite};
 
 /// A study file's `[plant]` table. Every field is optional; an empty table is the model.
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -111,26 +112,6 @@ pub struct FrictionParams {
     pub fs: Option<Vec<f64>>,
     /// Stribeck velocity v_s [rad/s], > 0.
     pub vs: Option<Vec<f64>>,
-}
-
-/// The names of the friction parameters, in [`friction_field`]'s order.
-pub const FRICTION_NAMES: [&str; 6] = ["sigma0", "sigma1", "sigma2", "fc", "fs", "vs"];
-
-/// Friction parameter `k` (of [`FRICTION_NAMES`]) of a joint.
-pub fn friction_field(j: &mut JointFriction, k: usize) -> &mut f64 {
-    match k {
-        0 => &mut j.sigma0,
-        1 => &mut j.sigma1,
-        2 => &mut j.sigma2,
-        3 => &mut j.fc,
-        4 => &mut j.fs,
-        _ => &mut j.vs,
-    }
-}
-
-/// Whether friction parameter `k` must be > 0 (σ₀, F_c, v_s divide) rather than >= 0.
-fn friction_strict(k: usize) -> bool {
-    matches!(k, 0 | 3 | 5)
 }
 
 impl FrictionParams {
@@ -293,7 +274,7 @@ impl<P: ParamSet> Plant<P> {
                     }
                 };
                 let payload = Payload { mass: p.mass, com: core::array::from_fn(|j| p.com[j]), inertia };
-                crate::payload::attach_to(&params, n, &payload).map_err(|(field, m)| FieldError::new(field, m))?;
+                payload::attach_to(&params, n, &payload).map_err(|(field, m)| FieldError::new(field, m))?;
                 Some(payload)
             }
         };
@@ -320,36 +301,8 @@ impl<P: ParamSet> Plant<P> {
             Some(p) => {
                 let scaled =
                     Payload { mass: p.mass * payload_factor[0], com: p.com.map(|x| x * payload_factor[1]), ..*p };
-                crate::payload::attach_to(&params, self.links, &scaled).map_err(|(field, m)| FieldError::new(field, m))
+                payload::attach_to(&params, self.links, &scaled).map_err(|(field, m)| FieldError::new(field, m))
             }
         }
     }
-}
-
-/// Masses must stay positive, a URDF inertia positive definite, a planar arm's lengths and
-/// inertias non-negative (a planar com may lie anywhere along the link's line): `(parameter, link, message)` of the first that is not.
-fn check_physical<P: ParamSet>(p: &P, n: usize) -> Result<(), (usize, usize, String)> {
-    for (k, name) in P::NAMES.iter().enumerate() {
-        for i in 0..n {
-            let b = p.block(k, i);
-            let bad = match (*name, b.len()) {
-                ("mass", _) => (b[0].is_nan() || b[0] <= 0.0).then(|| "a mass must be > 0 [kg]".to_owned()),
-                ("inertia", 6) => (!positive_definite(b)).then(|| "the inertia must be positive definite".to_owned()),
-                ("length" | "inertia", 1) => (b[0] < 0.0).then(|| format!("{name} must be >= 0")),
-                _ => None,
-            };
-            if let Some(m) = bad {
-                return Err((k, i, m));
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Whether the symmetric matrix of (xx, yy, zz, xy, xz, yz) is positive definite (Sylvester).
-pub fn positive_definite(i: &[f64]) -> bool {
-    let [xx, yy, zz, xy, xz, yz] = [i[0], i[1], i[2], i[3], i[4], i[5]];
-    let d2 = xx * yy - xy * xy;
-    let d3 = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
-    xx > 0.0 && d2 > 0.0 && d3 > 0.0
 }

@@ -1,6 +1,6 @@
-//! A recursive Newton–Euler inverse dynamics for planar revolute chains: the O(n) algorithm the
-//! generated straight-line code is measured against (README, scaling study), and an independent
-//! check of the symbolic derivation (tests/rnea.rs).
+//! A recursive Newton–Euler inverse dynamics for planar revolute chains: an independent check of
+//! the symbolic derivation (tests/rnea.rs), and the O(n) algorithm the generated straight-line
+//! code is measured against (bench/, the scaling study).
 //!
 //! With absolute link angles θ (θ = q, or θ = cumulative sums of q for relative angles), the
 //! point at distance d along link i has acceleration a_i + d (θ̈_i u'_i − θ̇_i² u_i), where
@@ -9,7 +9,7 @@
 //! θ_j is Q_j = I_j θ̈_j + c_j m_j (a_cj · u'_j) + l_j (u'_j · f_{j+1}), where
 //! f_{j+1} = Σ_{k>j} m_k a_ck sums the links beyond j, and for relative angles τ_i = Σ_{j≥i} Q_j.
 
-use crate::arm::PlanarParams;
+use hinfgen_generated::PlanarParams;
 
 /// A planar chain's kinematic conventions and parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]

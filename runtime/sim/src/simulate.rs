@@ -17,35 +17,10 @@
 use crate::arm::Arm;
 use crate::disturbance::{self, Signal};
 use crate::friction::Friction;
-use crate::trajectory::Trajectory;
-
-/// Which control law drives the plant.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Law {
-    /// Eq. (7) alone (u = 0).
-    ComputedTorque,
-    /// Eq. (9) with control weight `r`: the generated auxiliary input (designed at `Arm::R`)
-    /// scaled by R / r. `r = Arm::R` is the design; a larger r weakens u.
-    Hinf {
-        /// Control weight r (> 0).
-        r: f64,
-    },
-}
-
-impl Law {
-    /// The auxiliary input u of this law at (q, e, ė): the generated `hinf_auxiliary`, designed
-    /// at `Arm::R`, scaled by R / r; zero for computed torque.
-    #[must_use]
-    pub fn auxiliary<A: Arm<N>, const N: usize>(self, q: &[f64; N], e: &[f64; N], ed: &[f64; N]) -> [f64; N] {
-        match self {
-            Law::ComputedTorque => [0.0; N],
-            Law::Hinf { r } => {
-                let scale = A::R / r;
-                A::hinf_auxiliary(q, e, ed).map(|v| scale * v)
-            }
-        }
-    }
-}
+use crate::integrate::{self, Stage, X};
+use crate::law::Command;
+pub use crate::law::Law;
+use crate::trajectory::{Reference, Trajectory};
 
 /// Time integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -220,64 +195,13 @@ pub enum SimError {
     },
 }
 
-/// The integrated state.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct X<const N: usize> {
-    q: [f64; N],
-    qd: [f64; N],
-    /// Friction states (Dahl F_d, LuGre z).
-    f: [f64; N],
-    /// ∫|z|², ∫|w|², and the part r ∫|u|² of ∫|z|².
-    jz: f64,
-    jw: f64,
-    jzu: f64,
-    /// ∫ e_i².
-    je: [f64; N],
-}
-
-impl<const N: usize> X<N> {
-    fn axpy(&self, a: f64, d: &X<N>) -> X<N> {
-        X {
-            q: core::array::from_fn(|i| self.q[i] + a * d.q[i]),
-            qd: core::array::from_fn(|i| self.qd[i] + a * d.qd[i]),
-            f: core::array::from_fn(|i| self.f[i] + a * d.f[i]),
-            jz: self.jz + a * d.jz,
-            jw: self.jw + a * d.jw,
-            jzu: self.jzu + a * d.jzu,
-            je: core::array::from_fn(|i| self.je[i] + a * d.je[i]),
-        }
-    }
-
-    /// self + Σ c_k d_k
-    fn combine(&self, terms: &[(f64, &X<N>)]) -> X<N> {
-        let mut out = *self;
-        for (c, d) in terms {
-            out = out.axpy(*c, d);
-        }
-        out
-    }
-
-    /// The states whose error Dormand–Prince controls (not the running integrals, which only
-    /// accumulate the controlled ones).
-    fn controlled(&self) -> impl Iterator<Item = f64> + '_ {
-        self.q.iter().chain(&self.qd).chain(&self.f).copied()
-    }
-}
-
-/// What the controller outputs at a state.
-#[derive(Debug, Clone, Copy)]
-struct Command<const N: usize> {
-    tau: [f64; N],
-    u: [f64; N],
-}
-
 struct Model<'a, A: Arm<N>, const N: usize> {
     s: &'a Scenario<A::Params, N>,
     _arm: core::marker::PhantomData<A>,
 }
 
 impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
-    fn reference(&self, t: f64, left: bool) -> crate::trajectory::Reference<N> {
+    fn reference(&self, t: f64, left: bool) -> Reference<N> {
         if left { self.s.trajectory.at_left(t) } else { self.s.trajectory.at(t) }
     }
 
@@ -285,30 +209,15 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
         self.command_for(&self.s.trajectory.at(t), q, qd)
     }
 
-    /// The controller's output for reference `r` (evaluated once by the caller).
-    fn command_for(&self, r: &crate::trajectory::Reference<N>, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
-        let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd);
-        match self.s.law {
-            Law::ComputedTorque => Command { tau: self.saturate(tau_ctc), u: [0.0; N] },
-            law @ Law::Hinf { .. } => {
-                let e: [f64; N] = core::array::from_fn(|i| r.q[i] - q[i]);
-                let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - qd[i]);
-                let u = law.auxiliary::<A, N>(q, &e, &ed);
-                Command { tau: self.saturate(core::array::from_fn(|i| tau_ctc[i] + u[i])), u }
-            }
-        }
+    /// The controller's output for reference `r` (evaluated once by the caller), saturated.
+    fn command_for(&self, r: &Reference<N>, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
+        let c = self.s.law.command::<A, N>(r, q, qd);
+        Command { tau: self.saturate(c.tau), u: c.u }
     }
 
     /// The torque the actuators deliver: the command clamped to ±effort per joint.
     fn saturate(&self, tau: [f64; N]) -> [f64; N] {
         core::array::from_fn(|i| tau[i].clamp(-self.s.effort[i], self.s.effort[i]))
-    }
-
-    fn weight(&self) -> f64 {
-        match self.s.law {
-            Law::ComputedTorque => A::R,
-            Law::Hinf { r } => r,
-        }
     }
 
     /// w = friction + disturbances.
@@ -341,9 +250,9 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
             q: x.qd,
             qd: qdd,
             f: core::array::from_fn(|i| self.s.friction[i].state_rate(x.qd[i], x.f[i])),
-            jz: A::weighted_error_sq(&e, &ed) + self.weight() * u2,
+            jz: A::weighted_error_sq(&e, &ed) + self.s.law.weight::<A, N>() * u2,
             jw: w.iter().map(|v| v * v).sum(),
-            jzu: self.weight() * u2,
+            jzu: self.s.law.weight::<A, N>() * u2,
             je: core::array::from_fn(|i| e[i] * e[i]),
         }
     }
@@ -376,105 +285,55 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
         } else {
             format!("|q| or |qd| exceeded {}", self.s.bound)
         };
-        let cause = match (self.s.integrator, self.s.law) {
-            // A sampled loop that diverges is first of all sampled too slowly: the integrator
-            // step is at most the period, and the held command is what is stale.
-            _ if self.s.sample_period.is_some() => format!(
-                "the control period {} s is too long for this loop (the command is held between samples): \
-                 shorten the control period, or weaken the loop (lower gains, larger r)",
-                self.s.sample_period.unwrap_or_default()
-            ),
-            (Integrator::Rk4 { h }, _) if h > 1e-3 => {
-                format!("the step h = {h} s is too large for this plant; try h <= 1e-3")
-            }
-            (Integrator::Rk4 { h }, Law::Hinf { r }) => format!(
-                "the H∞ loop is too stiff for h = {h} s at r = {r:e} (its fastest rate grows like (1/r) M(q)^-2 P22): \
-                 reduce the step or increase r"
-            ),
-            _ if self.s.plant != A::NOMINAL => {
-                "the plant's parameters are too far from the controller's model".to_owned()
-            }
-            _ => "a disturbance or friction torque larger than the controller can reject".to_owned(),
+        let rk4_step = match self.s.integrator {
+            Integrator::Rk4 { h } => Some(h),
+            Integrator::DormandPrince { .. } => None,
+        };
+        // A sampled loop that diverges is first of all sampled too slowly: the integrator step is
+        // at most the period, and the held command is what is stale.
+        let cause = if let Some(p) = self.s.sample_period {
+            format!(
+                "the control period {p} s is too long for this loop (the command is held between samples): \
+                 shorten the control period, or weaken the loop (lower gains, larger r)"
+            )
+        } else if let Some(h) = rk4_step
+            && h > 1e-3
+        {
+            format!("the step h = {h} s is too large for this plant; try h <= 1e-3")
+        } else if let Some(hint) = rk4_step.and_then(|h| self.s.law.stiffness_hint(h)) {
+            hint
+        } else if self.s.plant != A::NOMINAL {
+            "the plant's parameters are too far from the controller's model".to_owned()
+        } else {
+            "a disturbance or friction torque larger than the controller can reject".to_owned()
         };
         Err(SimError::Diverged { t, what, q: x.q.to_vec(), qd: x.qd.to_vec(), cause })
     }
 }
 
-/// One RK4 step. `held`: the zero-order-held command of a sampled controller; `first`: the
-/// continuous law's command at (t, x), when the caller has it, for the first stage.
-fn rk4<A: Arm<N>, const N: usize>(
-    m: &Model<A, N>,
-    t: f64,
-    x: &X<N>,
-    h: f64,
-    held: Option<&Command<N>>,
-    first: Option<&Command<N>>,
-) -> X<N> {
-    let k1 = m.rate(t, x, held.or(first), false);
-    let k2 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k1), held, false);
-    let k3 = m.rate(t + 0.5 * h, &x.axpy(0.5 * h, &k2), held, false);
-    let k4 = m.rate(t + h, &x.axpy(h, &k3), held, true);
-    x.combine(&[(h / 6.0, &k1), (h / 3.0, &k2), (h / 3.0, &k3), (h / 6.0, &k4)])
-}
-
-/// Dormand–Prince 5(4) tableau.
-const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
-/// The stages whose node is the end of the step (c = 1): they take the reference's left limit.
-const DP_AT_END: [bool; 7] = [false, false, false, false, false, true, true];
-const DP_A: [[f64; 6]; 7] = [
-    [0.0; 6],
-    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
-    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
-];
-/// 5th-order weights (= the last row of A, FSAL) minus the embedded 4th-order weights.
-const DP_E: [f64; 7] = [
-    35.0 / 384.0 - 5179.0 / 57600.0,
-    0.0,
-    500.0 / 1113.0 - 7571.0 / 16695.0,
-    125.0 / 192.0 - 393.0 / 640.0,
-    -2187.0 / 6784.0 + 92097.0 / 339200.0,
-    11.0 / 84.0 - 187.0 / 2100.0,
-    -1.0 / 40.0,
-];
-
-/// One Dormand–Prince attempt: (5th-order solution, scaled error norm).
-fn dopri<A: Arm<N>, const N: usize>(
-    m: &Model<A, N>,
-    t: f64,
-    x: &X<N>,
-    h: f64,
-    rtol: f64,
-    atol: f64,
-    held: Option<&Command<N>>,
-) -> (X<N>, f64) {
-    let mut k: [X<N>; 7] = [*x; 7];
-    k[0] = m.rate(t, x, held, false);
-    for s in 1..7 {
-        let terms: Vec<(f64, &X<N>)> = (0..s).map(|j| (h * DP_A[s][j], &k[j])).collect();
-        let xs = x.combine(&terms);
-        k[s] = m.rate(t + DP_C[s] * h, &xs, held, DP_AT_END[s]);
+impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
+    /// ẋ at an integrator stage: the first stage may reuse the command at (t, x) the caller
+    /// already has (`first`); a held command of a sampled controller serves every stage; the
+    /// stage at the end of the step takes the reference's left limit there.
+    fn stage_rate(
+        &self,
+        t: f64,
+        x: &X<N>,
+        stage: Stage,
+        held: Option<&Command<N>>,
+        first: Option<&Command<N>>,
+    ) -> X<N> {
+        match stage {
+            Stage::First => self.rate(t, x, held.or(first), false),
+            Stage::Inner => self.rate(t, x, held, false),
+            Stage::End => self.rate(t, x, held, true),
+        }
     }
-    let terms: Vec<(f64, &X<N>)> = (0..6).map(|j| (h * DP_A[6][j], &k[j])).collect();
-    let x5 = x.combine(&terms);
-    let zero = X { q: [0.0; N], qd: [0.0; N], f: [0.0; N], jz: 0.0, jw: 0.0, jzu: 0.0, je: [0.0; N] };
-    let eterms: Vec<(f64, &X<N>)> = (0..7).map(|j| (h * DP_E[j], &k[j])).collect();
-    let err = zero.combine(&eterms);
-    let (mut acc, mut count) = (0.0, 0.0);
-    for ((e, a), b) in err.controlled().zip(x.controlled()).zip(x5.controlled()) {
-        let sc = atol + rtol * a.abs().max(b.abs());
-        acc += (e / sc) * (e / sc);
-        count += 1.0;
-    }
-    (x5, (acc / count).sqrt())
 }
 
 /// Run a scenario for arm `A`.
 pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result<Run<N>, SimError> {
-    let (samples, metrics, steps) = integrate::<A, N>(s, true)?;
+    let (samples, metrics, steps) = run::<A, N>(s, true)?;
     Ok(Run { samples, metrics, steps })
 }
 
@@ -483,13 +342,13 @@ pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result
 pub fn simulate_metrics<A: Arm<N>, const N: usize>(
     s: &Scenario<A::Params, N>,
 ) -> Result<(Metrics<N>, usize), SimError> {
-    let (_, metrics, steps) = integrate::<A, N>(s, false)?;
+    let (_, metrics, steps) = run::<A, N>(s, false)?;
     Ok((metrics, steps))
 }
 
 /// Integrate `s`, feeding every output sample to the metrics and keeping it if `keep`: the
 /// samples (empty unless kept), the metrics and the number of steps.
-fn integrate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) -> Result<Integrated<N>, SimError> {
+fn run<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) -> Result<Integrated<N>, SimError> {
     let h = match s.integrator {
         Integrator::Rk4 { h } | Integrator::DormandPrince { h, .. } => h,
     };
@@ -541,7 +400,7 @@ fn integrate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) 
                 {
                     held = Some(m.command(t, &x.q, &x.qd));
                 }
-                x = rk4(&m, t, &x, h, held.as_ref(), now.as_ref());
+                x = integrate::rk4(|t, x, stage| m.stage_rate(t, x, stage, held.as_ref(), now.as_ref()), t, &x, h);
                 t = (k + 1) as f64 * h;
                 steps += 1;
                 m.check(t, &x)?;
@@ -561,7 +420,8 @@ fn integrate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) 
                 let t_out = (k + 1) as f64 * h;
                 while t < t_out {
                     let step = dt.min(t_out - t);
-                    let (xn, err) = dopri(&m, t, &x, step, rtol, atol, None);
+                    let (xn, err) =
+                        integrate::dopri(|t, x, stage| m.stage_rate(t, x, stage, None, None), t, &x, step, rtol, atol);
                     if err <= 1.0 {
                         x = xn;
                         t += step;
@@ -583,7 +443,7 @@ fn integrate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) 
     Ok((samples, metrics, steps))
 }
 
-/// What [`integrate`] returns: the kept samples, the metrics and the number of steps.
+/// What [`run`] returns: the kept samples, the metrics and the number of steps.
 type Integrated<const N: usize> = (Vec<Sample<N>>, Metrics<N>, usize);
 
 /// The metrics that need every output sample, accumulated as the samples come.

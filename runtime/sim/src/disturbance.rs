@@ -105,14 +105,8 @@ pub enum SeriesError {
 }
 
 impl<const N: usize> Series<N> {
-    /// Read `t, w1, …, wN` rows (a header line is allowed; `#` starts a comment).
-    pub fn read_csv(path: &str) -> Result<Self, SeriesError> {
-        let text =
-            std::fs::read_to_string(path).map_err(|source| SeriesError::Read { path: path.to_owned(), source })?;
-        Self::parse_csv(&text, path)
-    }
-
-    /// Parse CSV `text` as [`Series::read_csv`] does; `path` only labels errors.
+    /// Parse `t, w1, …, wN` rows (a header line is allowed; `#` starts a comment); `path` only
+    /// labels errors (the study crate reads the file).
     pub fn parse_csv(text: &str, path: &str) -> Result<Self, SeriesError> {
         let bad = |line: usize, message: String| SeriesError::Bad { path: path.to_owned(), line, message };
         let (mut t, mut w) = (Vec::new(), Vec::new());

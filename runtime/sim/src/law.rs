@@ -1,0 +1,121 @@
+//! The control laws: the one place that knows each law's label, certified bound γ*, weight and
+//! command. The simulator, the study, the report, the analysis and the CLI ask a [`Law`]; none
+//! of them matches on its variants.
+//!
+//! Both laws are the generated functions of the [`Arm`] trait: computed torque is eq. (7) of
+//! "Tracking control of robots using Global H∞ robust control", and the H∞ law is eq. (9),
+//! computed torque plus the generated auxiliary input u, designed at `Arm::R` and scaled to the
+//! law's weight r (docs/hinf.md derives it).
+
+use crate::arm::Arm;
+use crate::trajectory::Reference;
+
+/// Which control law drives the plant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Law {
+    /// Eq. (7) alone (u = 0).
+    ComputedTorque,
+    /// Eq. (9) with control weight `r`: the generated auxiliary input (designed at `Arm::R`)
+    /// scaled by R / r. `r = Arm::R` is the design; a larger r weakens u.
+    Hinf {
+        /// Control weight r (> 0).
+        r: f64,
+    },
+}
+
+/// What a law commands at a state: the torque before saturation and its auxiliary part.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Command<const N: usize> {
+    /// The commanded torque τ = τ_ctc + u [N m], not yet saturated.
+    pub tau: [f64; N],
+    /// The auxiliary input u [N m]; zero for computed torque.
+    pub u: [f64; N],
+}
+
+impl Law {
+    /// The laws the empirical H∞ battery checks: computed torque, then the H∞ law at each r.
+    #[must_use]
+    pub fn battery(rs: &[f64]) -> Vec<Law> {
+        core::iter::once(Law::ComputedTorque).chain(rs.iter().map(|&r| Law::Hinf { r })).collect()
+    }
+
+    /// The law's name in reports and on the console: "computed torque", "H∞, r = 1e-6".
+    #[must_use]
+    pub fn label(self) -> String {
+        match self {
+            Law::ComputedTorque => "computed torque".to_owned(),
+            Law::Hinf { r } => format!("H∞, r = {r:e}"),
+        }
+    }
+
+    /// The certified bound γ* of arm `A` under this law on the nominal plant: ‖z‖₂ ≤ γ* ‖w‖₂.
+    #[must_use]
+    pub fn certified_gamma<A: Arm<N>, const N: usize>(self) -> f64 {
+        match self {
+            Law::ComputedTorque => A::GAMMA_CTC_STAR,
+            Law::Hinf { r } => A::gamma_star_at(r),
+        }
+    }
+
+    /// The control weight r of a law with an auxiliary input; `None` for computed torque.
+    #[must_use]
+    pub fn control_weight(self) -> Option<f64> {
+        match self {
+            Law::ComputedTorque => None,
+            Law::Hinf { r } => Some(r),
+        }
+    }
+
+    /// Whether the law has an auxiliary input u (the report plots and compares it).
+    #[must_use]
+    pub fn has_auxiliary(self) -> bool {
+        self.control_weight().is_some()
+    }
+
+    /// The weight r of u in the performance output z = [W x; √r u] of arm `A`: the law's own r,
+    /// the arm's designed `Arm::R` for computed torque (whose u is zero).
+    #[must_use]
+    pub fn weight<A: Arm<N>, const N: usize>(self) -> f64 {
+        self.control_weight().unwrap_or(A::R)
+    }
+
+    /// The auxiliary input u of this law at (q, e, ė): the generated `hinf_auxiliary`, designed
+    /// at `Arm::R`, scaled by R / r; zero for computed torque.
+    #[must_use]
+    pub fn auxiliary<A: Arm<N>, const N: usize>(self, q: &[f64; N], e: &[f64; N], ed: &[f64; N]) -> [f64; N] {
+        match self {
+            Law::ComputedTorque => [0.0; N],
+            Law::Hinf { r } => {
+                let scale = A::R / r;
+                A::hinf_auxiliary(q, e, ed).map(|v| scale * v)
+            }
+        }
+    }
+
+    /// The command at state (q, q̇) for reference `r`: computed torque, plus u for the H∞ law.
+    #[must_use]
+    pub fn command<A: Arm<N>, const N: usize>(self, r: &Reference<N>, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
+        let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd);
+        match self {
+            Law::ComputedTorque => Command { tau: tau_ctc, u: [0.0; N] },
+            Law::Hinf { .. } => {
+                let e: [f64; N] = core::array::from_fn(|i| r.q[i] - q[i]);
+                let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - qd[i]);
+                let u = self.auxiliary::<A, N>(q, &e, &ed);
+                Command { tau: core::array::from_fn(|i| tau_ctc[i] + u[i]), u }
+            }
+        }
+    }
+
+    /// Why a loop under this law diverged at RK4 step `h`, when the law's own stiffness is the
+    /// likely cause; `None` for computed torque.
+    #[must_use]
+    pub fn stiffness_hint(self, h: f64) -> Option<String> {
+        self.control_weight().map(|r| {
+            format!(
+                "the H∞ loop is too stiff for h = {h} s at r = {r:e} (its fastest rate grows like (1/r) M(q)^-2 P22): \
+                 reduce the step or increase r"
+            )
+        })
+    }
+}

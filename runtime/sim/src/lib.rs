@@ -1,0 +1,30 @@
+//! hinfgen-sim: the closed-loop simulator of the generated arms.
+//!
+//! The dynamics and controllers of every arm are generated into `hinfgen-generated` from the
+//! arm files in design/arms; this crate puts them behind one trait, [`Arm`], and simulates them
+//! in closed loop with friction and disturbances ([`simulate`]). It reads no files and knows no
+//! file format, CLI or report: the study crate (`hinfgen-study`) builds its scenarios from
+//! study files, and the report crate (`hinfgen-report`) draws the results.
+//!
+//! Modules, each importing only those listed before it: [`arm`] and [`dispatch`] (the generated
+//! arms), [`trajectory`], [`friction`], [`disturbance`], [`payload`], [`plant`], [`law`] (the
+//! control laws), `integrate` (RK4, Dormand–Prince), [`simulate`] (scenario, run, metrics) and
+//! [`analysis`] (the closed loop's steady state, poles and frozen-configuration gain).
+
+pub mod analysis;
+pub mod arm;
+pub mod dispatch;
+pub mod disturbance;
+pub mod friction;
+mod integrate;
+pub mod law;
+pub mod payload;
+pub mod plant;
+pub mod simulate;
+pub mod trajectory;
+
+pub use arm::{Arm, ParamSet, PlanarParams, SpatialParams};
+pub use hinfgen_core::rng;
+pub use law::Law;
+pub use nalgebra::Complex;
+pub use simulate::{Integrator, Metrics, Run, Sample, Scenario, SimError, simulate, simulate_metrics};

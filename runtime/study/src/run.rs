@@ -1,0 +1,118 @@
+//! A study end to end, as one library call: the runs, the H∞ battery and the Monte Carlo sweep,
+//! returned as data. The CLI, a binding or a cluster worker call [`run_study`] alike; the report
+//! crate turns its [`StudyResults`] into report.md.
+
+use hinfgen_sim::{Arm, Law};
+
+use crate::battery::{BatteryResult, run_battery};
+use crate::error::StudyError;
+use crate::study::{RunResult, Study};
+use crate::sweep::{Sweep, Uncertainty};
+
+/// What to run besides the study's runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RunOptions {
+    /// Run the empirical H∞ battery when the study has a `[battery]` table.
+    pub battery: bool,
+    /// Run the Monte Carlo sweep when the study has an `[uncertainty]` table.
+    pub uncertainty: bool,
+    /// Sweep this many samples instead of the file's.
+    pub samples: Option<usize>,
+}
+
+impl Default for RunOptions {
+    /// Everything the study file asks for.
+    fn default() -> Self {
+        RunOptions { battery: true, uncertainty: true, samples: None }
+    }
+}
+
+/// Progress of [`run_study`]; every method does nothing unless overridden. `sample_done` is
+/// called from the sweep's worker threads.
+pub trait Progress: Sync {
+    /// The runs begin: `total` controller/case pairs.
+    fn runs_started(&self, total: usize) {
+        let _ = total;
+    }
+    /// Run `name` (`controller/case`) finished.
+    fn run_done(&self, name: &str) {
+        let _ = name;
+    }
+    /// The runs are done (or one failed).
+    fn runs_finished(&self) {}
+    /// The battery begins: `laws` laws, each on every battery signal.
+    fn battery_started(&self, laws: usize) {
+        let _ = laws;
+    }
+    /// The sweep begins: `samples` plants.
+    fn sweep_started(&self, samples: usize) {
+        let _ = samples;
+    }
+    /// One sample of the sweep finished.
+    fn sample_done(&self) {}
+    /// The sweep is done: `samples` plants × `runs` controller/case pairs in `seconds` of wall
+    /// time on `threads` threads.
+    fn sweep_finished(&self, samples: usize, runs: usize, seconds: f64, threads: usize) {
+        let _ = (samples, runs, seconds, threads);
+    }
+}
+
+/// Progress that reports nothing.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Quiet;
+
+impl Progress for Quiet {}
+
+/// Everything a study produced.
+#[derive(Debug, Clone)]
+pub struct StudyResults<const N: usize> {
+    /// Every controller on every case.
+    pub runs: Vec<RunResult<N>>,
+    /// The H∞ battery's results; empty when it did not run.
+    pub battery: Vec<BatteryResult>,
+    /// The Monte Carlo sweep; `None` when it did not run.
+    pub sweep: Option<Sweep<N>>,
+}
+
+/// Run study `s` for arm `A`: every controller on every case, then the battery and the sweep
+/// that the study defines and `options` allow.
+pub fn run_study<A: Arm<N>, const N: usize>(
+    s: &Study<N>,
+    options: &RunOptions,
+    progress: &dyn Progress,
+) -> Result<StudyResults<N>, StudyError> {
+    progress.runs_started(s.file.controllers.len() * s.file.cases.len());
+    let runs = s.run::<A>(|name| progress.run_done(name));
+    progress.runs_finished();
+    let runs = runs?;
+    let battery = match (&s.file.battery, options.battery) {
+        (Some(b), true) => {
+            progress.battery_started(Law::battery(&b.r).len());
+            run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
+                .map_err(StudyError::Battery)?
+        }
+        _ => Vec::new(),
+    };
+    let sweep = match (&s.file.uncertainty, options.uncertainty) {
+        (Some(u), true) => {
+            let mut u = u.clone();
+            if let Some(n) = options.samples {
+                u.samples = n;
+            }
+            let plan = Uncertainty::<N>::new::<A>(s, &u)?;
+            let plant = s.plant::<A>()?;
+            progress.sweep_started(u.samples);
+            let t0 = std::time::Instant::now();
+            let sweep = plan.run::<A>(s, &plant, &|| progress.sample_done());
+            progress.sweep_finished(
+                u.samples,
+                sweep.runs.len(),
+                t0.elapsed().as_secs_f64(),
+                rayon::current_num_threads(),
+            );
+            Some(sweep)
+        }
+        _ => None,
+    };
+    Ok(StudyResults { runs, battery, sweep })
+}

@@ -1,0 +1,319 @@
+//! The study file's schema (design/studies/*.toml): serde types only, every table
+//! `deny_unknown_fields`; [`crate::Study::new`] validates the values against an arm.
+
+use serde::Deserialize;
+
+use hinfgen_sim::Law;
+use hinfgen_sim::friction::{Friction, JointFriction};
+
+pub use crate::plant::PlantFile;
+
+/// A study file as parsed, before the arm-specific checks of [`Study::new`].
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyFile {
+    /// Name of a generated arm.
+    pub arm: String,
+    /// Simulated time [s].
+    pub horizon: f64,
+    /// Integrator step [s] (RK4), or output step (Dormand–Prince).
+    pub step: f64,
+    /// The integrator (default RK4).
+    #[serde(default)]
+    pub integrator: IntegratorKind,
+    /// Relative tolerance of Dormand–Prince.
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance of Dormand–Prince.
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+    /// Sampling of the discrete 2-norm reported beside the L2 norm [s].
+    #[serde(default = "default_norm_sampling")]
+    pub norm_sampling: f64,
+    /// The controllers' sampling period with zero-order hold [s], a whole number of RK4 steps
+    /// (default: continuous). The H∞ battery stays continuous, as the certificate is.
+    #[serde(default)]
+    pub control_period: Option<f64>,
+    /// The reference trajectory.
+    pub trajectory: TrajectoryFile,
+    /// The constant disturbance.
+    pub disturbance: DisturbanceFile,
+    /// Friction parameters, used by the cases that name a friction model.
+    pub friction: FrictionFile,
+    /// Controllers; each runs on every case.
+    pub controllers: Vec<ControllerFile>,
+    /// Disturbance and friction cases.
+    pub cases: Vec<CaseFile>,
+    /// The paper's Table 1, if any, for comparison in the report.
+    #[serde(default)]
+    pub paper_table: Vec<PaperRow>,
+    /// The empirical H∞ check; `None` skips it.
+    pub battery: Option<BatteryFile>,
+    /// The simulated plant, when it differs from the controller's model; `None`: the model.
+    pub plant: Option<PlantFile>,
+    /// A Monte Carlo sweep over an uncertain plant; `None` skips it.
+    pub uncertainty: Option<UncertaintyFile>,
+    /// A markdown file of commentary on this study, relative to the study file, included in its
+    /// report (see the report crate, `hinfgen-report`, for its placeholders); `None`: no commentary.
+    pub notes: Option<String>,
+}
+
+/// The study file's `integrator`, and the CLI's `--integrator`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "snake_case")]
+pub enum IntegratorKind {
+    /// Classical Runge–Kutta at the fixed `step`.
+    #[default]
+    Rk4,
+    /// Adaptive Dormand–Prince 5(4) with `rtol` and `atol`, output every `step`.
+    DormandPrince,
+}
+
+impl std::fmt::Display for IntegratorKind {
+    /// The name as study files spell it.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            IntegratorKind::Rk4 => "rk4",
+            IntegratorKind::DormandPrince => "dormand_prince",
+        })
+    }
+}
+
+/// A `[[controllers]]` entry's `law`, and the CLI's `--controller`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "snake_case")]
+pub enum LawKind {
+    /// Computed torque, eq. (7).
+    Ctc,
+    /// The H∞ law, eq. (9).
+    Hinf,
+}
+
+impl LawKind {
+    /// The law, with the H∞ law's weight `r` where given and the arm's designed `designed_r`
+    /// otherwise. The one place a file's law becomes a [`Law`].
+    #[must_use]
+    pub fn law(self, r: Option<f64>, designed_r: f64) -> Law {
+        match self {
+            LawKind::Ctc => Law::ComputedTorque,
+            LawKind::Hinf => Law::Hinf { r: r.unwrap_or(designed_r) },
+        }
+    }
+
+    /// Whether the law takes a control weight `r`.
+    #[must_use]
+    pub fn takes_weight(self) -> bool {
+        self.law(None, 1.0).control_weight().is_some()
+    }
+}
+
+/// A friction model by name: a `[[cases]]` entry's `friction`, and the CLI's `--friction`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "snake_case")]
+pub enum FrictionModel {
+    /// No friction.
+    None,
+    /// Coulomb plus viscous.
+    Coulomb,
+    /// Dahl.
+    Dahl,
+    /// LuGre.
+    Lugre,
+}
+
+impl FrictionModel {
+    /// The name as study files spell it.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            FrictionModel::None => "none",
+            FrictionModel::Coulomb => "coulomb",
+            FrictionModel::Dahl => "dahl",
+            FrictionModel::Lugre => "lugre",
+        }
+    }
+
+    /// The friction of a joint with parameters `p` under this model.
+    #[must_use]
+    pub fn of(self, p: &JointFriction) -> Friction {
+        match self {
+            FrictionModel::None => Friction::None,
+            FrictionModel::Coulomb => Friction::CoulombViscous { fc: p.fc, fv: p.sigma1 },
+            FrictionModel::Dahl => Friction::Dahl { sigma0: p.sigma0, fc: p.fc, sigma1: p.sigma1 },
+            FrictionModel::Lugre => {
+                Friction::LuGre { sigma0: p.sigma0, sigma1: p.sigma1, sigma2: p.sigma2, fc: p.fc, fs: p.fs, vs: p.vs }
+            }
+        }
+    }
+}
+
+/// The `[trajectory]` table's `kind`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TrajectoryKind {
+    /// Cubic from `q0_deg` to `qf_deg` in `tf`.
+    Cubic,
+    /// Quintic from `q0_deg` to `qf_deg` in `tf`.
+    Quintic,
+    /// Piecewise cubic through `points_deg` at `times`.
+    ViaPoints,
+}
+fn default_rtol() -> f64 {
+    1e-8
+}
+fn default_atol() -> f64 {
+    1e-10
+}
+fn default_norm_sampling() -> f64 {
+    1e-3
+}
+
+/// The `[trajectory]` table: a [`Trajectory`] in degrees.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrajectoryFile {
+    /// The kind of trajectory.
+    pub kind: TrajectoryKind,
+    /// Start per joint (cubic, quintic) [deg].
+    #[serde(default)]
+    pub q0_deg: Vec<f64>,
+    /// End per joint (cubic, quintic) [deg].
+    #[serde(default)]
+    pub qf_deg: Vec<f64>,
+    /// Duration (cubic, quintic) [s].
+    #[serde(default)]
+    pub tf: f64,
+    /// Times of the via points, strictly increasing (via_points) [s].
+    #[serde(default)]
+    pub times: Vec<f64>,
+    /// Via points, one per time, each per joint (via_points) [deg].
+    #[serde(default)]
+    pub points_deg: Vec<Vec<f64>>,
+}
+
+/// The `[disturbance]` table.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DisturbanceFile {
+    /// The constant disturbance T_d [N m].
+    pub td: Vec<f64>,
+}
+
+/// Per-joint friction parameters (paper section 4).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionFile {
+    /// Stiffness σ₀ of Dahl and LuGre [N m/rad].
+    pub sigma0: Vec<f64>,
+    /// Viscous coefficient σ₁, also F_v of Coulomb–viscous [N m s/rad].
+    pub sigma1: Vec<f64>,
+    /// LuGre damping σ₂ [N m s/rad].
+    pub sigma2: Vec<f64>,
+    /// Coulomb level F_c [N m].
+    pub fc: Vec<f64>,
+    /// LuGre stiction level F_s [N m].
+    pub fs: Vec<f64>,
+    /// LuGre Stribeck velocity v_s [rad/s].
+    pub vs: Vec<f64>,
+}
+
+/// A `[[controllers]]` entry.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerFile {
+    /// Identifier, used in run names and by [`PaperRow::controller`].
+    pub name: String,
+    /// Label in the report.
+    pub label: String,
+    /// The control law.
+    pub law: LawKind,
+    /// Control weight of the H∞ law (default: the arm's designed r).
+    pub r: Option<f64>,
+}
+
+/// A `[[cases]]` entry: whether T_d acts, and which friction model.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    /// Identifier, used in run names and by [`PaperRow::case`].
+    pub name: String,
+    /// Label in the report.
+    pub label: String,
+    /// Whether T_d acts.
+    pub td: bool,
+    /// The friction model.
+    pub friction: FrictionModel,
+}
+
+/// A row of the paper's Table 1, to be set beside ours.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PaperRow {
+    /// The [`ControllerFile::name`] it stands beside.
+    pub controller: String,
+    /// The [`CaseFile::name`] it stands beside.
+    pub case: String,
+    /// The paper's row label.
+    pub row: String,
+    /// The paper's max |e| per joint [rad].
+    pub max_e: Vec<f64>,
+    /// The paper's 2-norm of e per joint, set beside our discrete norm.
+    pub norm: Vec<f64>,
+}
+
+/// The `[battery]` table: the empirical H∞ check of [`crate::run_battery`].
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BatteryFile {
+    /// Control weights of the H∞ law to check (computed torque is always checked).
+    pub r: Vec<f64>,
+}
+
+/// A study file's `[uncertainty]` table.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UncertaintyFile {
+    /// Number of samples, 1 to [`crate::sweep::MAX_SAMPLES`].
+    pub samples: usize,
+    /// Seed of the draws.
+    pub seed: u64,
+    /// The controllers to sweep, by name (default: every controller of the study).
+    #[serde(default)]
+    pub controllers: Vec<String>,
+    /// The cases to sweep, by name (default: every case of the study).
+    #[serde(default)]
+    pub cases: Vec<String>,
+    /// The uncertain parameters (`[[uncertainty.parameters]]`).
+    pub parameters: Vec<ParameterFile>,
+}
+
+/// One uncertain parameter: a factor drawn independently for each link (or joint) it names.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParameterFile {
+    /// A plant parameter of the arm (`mass`, `com`, `inertia`, and `length` for planar arms),
+    /// `payload.mass`, `payload.com` (the payload's offset) or `friction.<name>` (`sigma0`,
+    /// `sigma1`, `sigma2`, `fc`, `fs`, `vs`).
+    pub name: String,
+    /// The links (or joints), counted from 1 (default: all; not for `payload.*`).
+    #[serde(default)]
+    pub links: Vec<usize>,
+    /// How the factor is distributed.
+    pub distribution: DistributionKind,
+    /// Uniform: factor in [1 − spread, 1 + spread], 0 < spread < 1. Normal: factor 1 + spread·N(0, 1)
+    /// truncated to ±3 spread, 0 < spread < 1/3.
+    pub spread: f64,
+}
+
+/// The distribution of a factor.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DistributionKind {
+    /// Uniform in [1 − spread, 1 + spread].
+    Uniform,
+    /// Normal with mean 1 and standard deviation `spread`, truncated at ±3 standard deviations.
+    Normal,
+}

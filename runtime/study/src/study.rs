@@ -1,0 +1,352 @@
+//! Study files (design/studies/*.toml): the paper's simulation setup, validated, and run.
+
+use std::path::Path;
+
+use hinfgen_sim::disturbance::Signal;
+use hinfgen_sim::friction::{Friction, JointFriction};
+use hinfgen_sim::simulate as sim;
+use hinfgen_sim::trajectory::Trajectory;
+use hinfgen_sim::{Arm, Integrator, Law, Metrics, Run, Scenario};
+
+use crate::error::StudyError;
+use crate::plant::Plant;
+use crate::spec::{CaseFile, ControllerFile, FrictionFile, FrictionModel, IntegratorKind, StudyFile, TrajectoryKind};
+
+/// One run of the study: a controller on a case.
+#[derive(Debug, Clone)]
+pub struct RunResult<const N: usize> {
+    /// The controller.
+    pub controller: ControllerFile,
+    /// The case.
+    pub case: CaseFile,
+    /// The simulation.
+    pub run: Run<N>,
+    /// sqrt(Σ e(t_k)²) at the study's norm sampling.
+    pub discrete_norm: [f64; N],
+}
+
+/// A validated study for arm `A`.
+pub struct Study<const N: usize> {
+    /// The file as parsed.
+    pub file: StudyFile,
+    /// Where it was read from, for error messages.
+    pub path: String,
+    /// The reference, converted to radians.
+    pub trajectory: Trajectory<N>,
+    /// The constant disturbance T_d [N m].
+    pub td: [f64; N],
+    /// The friction parameters, checked to have N values each.
+    pub friction: FrictionFile,
+    /// The integrator the file selects.
+    pub integrator: Integrator,
+}
+
+impl<const N: usize> Study<N> {
+    fn field(&self, field: &str, message: impl Into<String>) -> StudyError {
+        StudyError::Field { path: self.path.clone(), field: field.to_owned(), message: message.into() }
+    }
+
+    /// Validate `file` against an arm with N joints.
+    pub fn new(file: StudyFile, path: &str) -> Result<Self, StudyError> {
+        let err = |field: &str, message: String| StudyError::Field {
+            path: path.to_owned(),
+            field: field.to_owned(),
+            message,
+        };
+        let vector = |field: &str, v: &[f64]| -> Result<[f64; N], StudyError> {
+            if v.len() != N {
+                return Err(err(
+                    field,
+                    format!("must list {N} values (one per joint of arm {}), got {}", file.arm, v.len()),
+                ));
+            }
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(err(field, "values must be finite".to_owned()));
+            }
+            Ok(core::array::from_fn(|i| v[i]))
+        };
+        let positive = |field: &str, x: f64| {
+            if x.is_finite() && x > 0.0 { Ok(x) } else { Err(err(field, format!("must be finite and > 0, got {x}"))) }
+        };
+        positive("horizon", file.horizon)?;
+        positive("step", file.step)?;
+        positive("norm_sampling", file.norm_sampling)?;
+        sim::recorded_samples::<N>(file.horizon, file.step).map_err(|m| err("step", m))?;
+        if sim::whole_steps(file.norm_sampling, file.step).is_none() {
+            return Err(err("norm_sampling", format!("must be a whole number of steps ({} s)", file.step)));
+        }
+        if let Some(p) = file.control_period {
+            positive("control_period", p)?;
+            if file.integrator != IntegratorKind::Rk4 || sim::whole_steps(p, file.step).is_none() {
+                return Err(err(
+                    "control_period",
+                    format!("must be a whole number (>= 1) of RK4 steps ({} s), got {p} s", file.step),
+                ));
+            }
+        }
+        let integrator = match file.integrator {
+            IntegratorKind::Rk4 => Integrator::Rk4 { h: file.step },
+            IntegratorKind::DormandPrince => Integrator::DormandPrince {
+                rtol: positive("rtol", file.rtol)?,
+                atol: positive("atol", file.atol)?,
+                h: file.step,
+            },
+        };
+        let deg = std::f64::consts::PI / 180.0;
+        let t = &file.trajectory;
+        let trajectory = match t.kind {
+            TrajectoryKind::Cubic | TrajectoryKind::Quintic => {
+                let q0 = vector("trajectory.q0_deg", &t.q0_deg)?.map(|x| x * deg);
+                let qf = vector("trajectory.qf_deg", &t.qf_deg)?.map(|x| x * deg);
+                let tf = positive("trajectory.tf", t.tf)?;
+                if t.kind == TrajectoryKind::Cubic {
+                    Trajectory::Cubic { q0, qf, tf }
+                } else {
+                    Trajectory::Quintic { q0, qf, tf }
+                }
+            }
+            TrajectoryKind::ViaPoints => {
+                if t.times.len() < 2 || t.times.len() != t.points_deg.len() {
+                    return Err(err(
+                        "trajectory.times",
+                        "via_points needs >= 2 times and one point per time".to_owned(),
+                    ));
+                }
+                if t.times.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
+                    return Err(err("trajectory.times", "must be strictly increasing".to_owned()));
+                }
+                let points = t
+                    .points_deg
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| vector(&format!("trajectory.points_deg[{k}]"), p).map(|a| a.map(|x| x * deg)))
+                    .collect::<Result<Vec<_>, _>>()?;
+                Trajectory::ViaPoints { times: t.times.clone(), points }
+            }
+        };
+        if file.integrator == IntegratorKind::Rk4
+            && let Some(t) = trajectory.off_grid(file.step)
+        {
+            return Err(err(
+                "step",
+                format!(
+                    "RK4 needs the trajectory's breakpoint t = {t} s to be a whole number of steps ({} s)",
+                    file.step
+                ),
+            ));
+        }
+        let td = vector("disturbance.td", &file.disturbance.td)?;
+        let f = &file.friction;
+        for (name, v) in [
+            ("sigma0", &f.sigma0),
+            ("sigma1", &f.sigma1),
+            ("sigma2", &f.sigma2),
+            ("fc", &f.fc),
+            ("fs", &f.fs),
+            ("vs", &f.vs),
+        ] {
+            let v = vector(&format!("friction.{name}"), v)?;
+            if v.iter().any(|x| *x < 0.0) || (["sigma0", "fc", "vs"].contains(&name) && v.iter().any(|x| *x <= 0.0)) {
+                return Err(err(
+                    &format!("friction.{name}"),
+                    "must be > 0 (sigma0, fc, vs) or >= 0 (sigma1, sigma2, fs)".to_owned(),
+                ));
+            }
+        }
+        // Names become file names (csv/<controller>_<case>.csv, figure stems): a plain word each,
+        // and no two alike.
+        let word = |n: &str| {
+            !n.is_empty() && n.len() <= 64 && n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+        };
+        for (table, names) in [
+            ("controllers", file.controllers.iter().map(|c| c.name.as_str()).collect::<Vec<_>>()),
+            ("cases", file.cases.iter().map(|c| c.name.as_str()).collect()),
+        ] {
+            for (i, n) in names.iter().enumerate() {
+                if !word(n) {
+                    return Err(err(
+                        &format!("{table}[{i}].name"),
+                        format!("{n:?} must be 1 to 64 ASCII letters, digits, '_' or '-' (it names output files)"),
+                    ));
+                }
+                if names[..i].contains(n) {
+                    return Err(err(&format!("{table}[{i}].name"), format!("{n:?} is used twice")));
+                }
+            }
+        }
+        if file.controllers.is_empty() {
+            return Err(err("controllers", "must list at least one controller".to_owned()));
+        }
+        for (i, c) in file.controllers.iter().enumerate() {
+            if let Some(r) = c.r {
+                positive(&format!("controllers[{i}].r"), r)?;
+                if !c.law.takes_weight() {
+                    return Err(err(&format!("controllers[{i}].r"), "only allowed with law = \"hinf\"".to_owned()));
+                }
+            }
+        }
+        if file.cases.is_empty() {
+            return Err(err("cases", "must list at least one case".to_owned()));
+        }
+        for (i, row) in file.paper_table.iter().enumerate() {
+            if !file.controllers.iter().any(|c| c.name == row.controller)
+                || !file.cases.iter().any(|c| c.name == row.case)
+            {
+                return Err(err(
+                    &format!("paper_table[{i}]"),
+                    format!(
+                        "names controller {:?} / case {:?}, which the study does not define",
+                        row.controller, row.case
+                    ),
+                ));
+            }
+            vector(&format!("paper_table[{i}].max_e"), &row.max_e)?;
+            vector(&format!("paper_table[{i}].norm"), &row.norm)?;
+        }
+        if let Some(b) = &file.battery {
+            for (i, r) in b.r.iter().enumerate() {
+                positive(&format!("battery.r[{i}]"), *r)?;
+            }
+        }
+        if let Some(notes) = &file.notes {
+            let p = Path::new(path).parent().unwrap_or(Path::new("")).join(notes);
+            if let Err(e) = std::fs::metadata(&p)
+                .and_then(|m| if m.is_file() { Ok(()) } else { Err(std::io::Error::other("not a file")) })
+            {
+                return Err(err("notes", format!("cannot read {}: {e}", p.display())));
+            }
+        }
+        let friction = file.friction.clone();
+        Ok(Study { path: path.to_owned(), trajectory, td, friction, integrator, file })
+    }
+
+    /// Every joint's friction parameters, as the study's `[friction]` table gives them.
+    pub fn joints(&self) -> [JointFriction; N] {
+        let f = &self.friction;
+        core::array::from_fn(|i| JointFriction {
+            sigma0: f.sigma0[i],
+            sigma1: f.sigma1[i],
+            sigma2: f.sigma2[i],
+            fc: f.fc[i],
+            fs: f.fs[i],
+            vs: f.vs[i],
+        })
+    }
+
+    /// The friction of every joint for a model, with this study's parameters.
+    pub fn friction_model(&self, model: FrictionModel) -> [Friction; N] {
+        self.joints().map(|j| model.of(&j))
+    }
+
+    /// The plant's joint friction parameters: the study's, with `[plant.friction]` replacing them.
+    pub fn plant_joints<P>(&self, plant: &Plant<P>) -> [JointFriction; N] {
+        let mut joints = self.joints();
+        plant.friction.apply(&mut joints);
+        joints
+    }
+
+    /// The control law of a controller entry for arm `A`.
+    pub fn law<A: Arm<N>>(&self, c: &ControllerFile) -> Law {
+        c.law.law(c.r, A::R)
+    }
+
+    /// The simulated plant of the `[plant]` table (the model without one). Errors name the
+    /// field, e.g. `plant.scale.mass`.
+    pub fn plant<A: Arm<N>>(&self) -> Result<Plant<A::Params>, StudyError> {
+        let file = self.file.plant.clone().unwrap_or_default();
+        Plant::new(&file, A::NOMINAL, N).map_err(|e| self.field(&format!("plant.{}", e.field), e.message))
+    }
+
+    /// The simulated plant's parameters (payload attached) and joint friction parameters, as
+    /// the study's runs use them.
+    pub fn simulated<A: Arm<N>>(&self) -> Result<(A::Params, [JointFriction; N]), StudyError> {
+        let plant = self.plant::<A>()?;
+        let params = plant.simulated().map_err(|e| self.field(&format!("plant.{}", e.field), e.message))?;
+        Ok((params, self.plant_joints(&plant)))
+    }
+
+    /// How the simulated plant differs from the model, for reports.
+    pub fn plant_text(&self) -> String {
+        match &self.file.plant {
+            None => "the plant has the controller's model".to_owned(),
+            Some(f) => format!("the simulated plant differs from the controller's model: {}", f.describe()),
+        }
+    }
+
+    /// The scenario of one run, on a plant with parameters `params` and joint friction `joints`
+    /// (see [`Study::plant`] and [`Study::plant_joints`]).
+    pub fn scenario<A: Arm<N>>(
+        &self,
+        c: &ControllerFile,
+        case: &CaseFile,
+        params: A::Params,
+        joints: &[JointFriction; N],
+    ) -> Scenario<A::Params, N> {
+        Scenario {
+            trajectory: self.trajectory.clone(),
+            law: self.law::<A>(c),
+            friction: joints.map(|j| case.friction.of(&j)),
+            disturbances: if case.td { vec![Signal::Constant { value: self.td }] } else { vec![] },
+            plant: params,
+            effort: A::EFFORT,
+            initial_error: [0.0; N],
+            horizon: self.file.horizon,
+            integrator: self.integrator,
+            sample_period: self.file.control_period,
+            bound: 1e3,
+        }
+    }
+
+    /// Run every controller on every case; `progress` is called after each run.
+    pub fn run<A: Arm<N>>(&self, mut progress: impl FnMut(&str)) -> Result<Vec<RunResult<N>>, StudyError> {
+        if A::NAME != self.file.arm {
+            return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
+        }
+        let (params, joints) = self.simulated::<A>()?;
+        let mut out = Vec::new();
+        for c in &self.file.controllers {
+            for case in &self.file.cases {
+                let name = format!("{}/{}", c.name, case.name);
+                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case, params, &joints))
+                    .map_err(|e| StudyError::Run { path: self.path.clone(), run: name.clone(), source: Box::new(e) })?;
+                let every = (self.file.norm_sampling / self.file.step).round() as usize;
+                let discrete_norm = discrete_norm(&run, every);
+                out.push(RunResult { controller: c.clone(), case: case.clone(), run, discrete_norm });
+                progress(&name);
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// sqrt(Σ_k e(t_k)²) over every `every`-th sample.
+pub fn discrete_norm<const N: usize>(run: &Run<N>, every: usize) -> [f64; N] {
+    core::array::from_fn(|i| run.samples.iter().step_by(every.max(1)).map(|s| s.e[i] * s.e[i]).sum::<f64>().sqrt())
+}
+
+/// Metrics of a run, rounded for snapshots.
+pub fn rounded<const N: usize>(m: &Metrics<N>, digits: usize) -> String {
+    // Values below 1e-6 (round-off and integration noise of the exact-model runs) print as 0,
+    // so that the snapshot of the study's metrics does not depend on the platform's last bits.
+    metrics_text(m, digits, 1e-6)
+}
+
+/// The metrics on one line in scientific notation, every value as computed (`hinfgen run`).
+#[must_use]
+pub fn metrics_line<const N: usize>(m: &Metrics<N>, digits: usize) -> String {
+    metrics_text(m, digits, 0.0)
+}
+
+fn metrics_text<const N: usize>(m: &Metrics<N>, digits: usize, zero_below: f64) -> String {
+    let one = |x: f64| if x.abs() < zero_below { "0".to_owned() } else { format!("{x:.digits$e}") };
+    let f = |v: &[f64]| v.iter().map(|x| one(*x)).collect::<Vec<_>>().join(", ");
+    format!(
+        "max|e| [{}] max|ed| [{}] L2 [{}] rms [{}] peak|tau| [{}] ratio {}",
+        f(&m.max_e),
+        f(&m.max_ed),
+        f(&m.l2_e),
+        f(&m.rms_e),
+        f(&m.peak_tau),
+        one(m.attenuation())
+    )
+}
