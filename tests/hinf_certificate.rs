@@ -93,7 +93,7 @@ fn paper_arm_attenuation_is_within_the_certificate() {
 
 #[test]
 fn paper_arm_constant_disturbance_matches_hinf_notes() {
-    // ../shared/design/hinf.md: RK4, h = 1e-4 s, 2 s, T_d = [−10, 20] N m: ≈ 2.3e-4 (r = 1) and 8.6e-4 (r = 1e-6).
+    // docs/hinf.md: RK4, h = 1e-4 s, 2 s, T_d = [−10, 20] N m: ≈ 2.3e-4 (r = 1) and 8.6e-4 (r = 1e-6).
     let (z, w) = paper_run(Law::Hinf { r: 1.0 }, Signal::Constant { value: [-10.0, 20.0] });
     assert!((z / w - 2.3e-4).abs() < 0.05e-4, "r = 1: {:e}", z / w);
     let (z, w) = paper_run(Law::Hinf { r: 1e-6 }, Signal::Constant { value: [-10.0, 20.0] });

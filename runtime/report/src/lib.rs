@@ -37,7 +37,7 @@
 //! Each section of report.md is one file of [`sections`], in the order of [`sections::list`];
 //! `templates/report.md` loops over them. Modules, each importing only those listed before it,
 //! `hinfgen-sim` and `hinfgen-study`: [`doc`] (the document model and number format), [`plot`],
-//! [`notes`], `figures`, [`sections`].
+//! [`notes`], `figures`, [`part`] (what a section reads and gives), [`sections`].
 //!
 //! # Extension point
 //!
@@ -48,6 +48,7 @@
 pub mod doc;
 mod figures;
 pub mod notes;
+pub mod part;
 pub mod plot;
 pub mod sections;
 
@@ -60,8 +61,8 @@ use hinfgen_study::{BatteryResult, RunResult, Study, StudyResults};
 
 pub use doc::{Figure, Panel, Section, Series, Table, num};
 pub use notes::{Values, notes_path, resolve_notes};
+use part::{Block, Input, Part};
 pub use plot::{draw_figure, tick_label};
-use sections::{Block, Input, Part};
 
 /// A figure's entry in the report's list.
 pub struct FigureLink {
@@ -102,7 +103,7 @@ pub fn write_study<A: Arm<N>, const N: usize>(
     results: &StudyResults<N>,
     out: &Path,
 ) -> Result<(), String> {
-    render::<A, N>(study, &results.runs, &results.battery, results.sweep.as_ref(), &[], out)
+    render::<A, N>(study, &results.runs, &results.battery, results.sweep.as_ref(), Vec::new(), out)
 }
 
 /// [`write`] with extra sections after the built-in ones: their markdown goes into report.md and
@@ -115,7 +116,7 @@ pub fn write_with<A: Arm<N>, const N: usize>(
     sections: Vec<Section>,
     out: &Path,
 ) -> Result<(), String> {
-    render::<A, N>(study, runs, battery, None, &sections, out)
+    render::<A, N>(study, runs, battery, None, sections, out)
 }
 
 /// Compute every section, render report.md, then write it, the CSV and the figures.
@@ -124,7 +125,7 @@ fn render<A: Arm<N>, const N: usize>(
     runs: &[RunResult<N>],
     battery: &[BatteryResult],
     sweep: Option<&hinfgen_study::sweep::Sweep<N>>,
-    extra: &[Section],
+    extra: Vec<Section>,
     out: &Path,
 ) -> Result<(), String> {
     if runs.is_empty() {

@@ -9,7 +9,8 @@ use crate::doc::{Table, num, tuple};
 use crate::notes::put;
 use hinfgen_sim::Arm;
 
-use super::{Block, Input, Part, Values};
+use crate::notes::Values;
+use crate::part::{Block, Input, Part};
 
 /// The certificate table and its `certificate.<k>.*` values (every battery law's keys, filled in
 /// when the battery ran).

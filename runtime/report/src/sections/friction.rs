@@ -7,7 +7,8 @@ use crate::notes::put;
 use hinfgen_sim::Arm;
 use hinfgen_study::{FrictionModel, RunResult};
 
-use super::{Block, Input, Part, Values};
+use crate::notes::Values;
+use crate::part::{Block, Input, Part};
 
 /// The friction tables (studies with a friction case) and the `friction.*`, `stroke*` values.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut Values) -> Result<Vec<Part>, String> {

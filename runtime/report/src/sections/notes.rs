@@ -3,7 +3,8 @@
 use crate::notes::{notes_path, resolve_notes};
 use hinfgen_sim::Arm;
 
-use super::{Block, Input, Part, Values};
+use crate::notes::Values;
+use crate::part::{Block, Input, Part};
 
 /// The notes section, for a study that names a notes file.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut Values) -> Result<Vec<Part>, String> {

@@ -3,7 +3,8 @@
 use crate::doc::{Table, num};
 use hinfgen_sim::Arm;
 
-use super::{Block, Input, Part, Values};
+use crate::notes::Values;
+use crate::part::{Block, Input, Part};
 
 /// Ours beside the paper's rows, every joint; `None` without `paper_table` rows.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, _values: &mut Values) -> Result<Vec<Part>, String> {

@@ -8,7 +8,8 @@ use crate::figures;
 use crate::notes::put;
 use hinfgen_sim::Arm;
 
-use super::{Block, Input, Part, Values};
+use crate::notes::Values;
+use crate::part::{Block, Input, Part};
 
 /// The results tables, their `<controller>.<case>.*` values, and the runs' figures.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut Values) -> Result<Vec<Part>, String> {

@@ -6,12 +6,13 @@ use hinfgen_sim::Arm;
 use hinfgen_study::Study;
 use hinfgen_study::sweep::{DistributionKind, Outcome, PERCENTILES, Sweep, SweepRuns};
 
-use super::{Input, Part, Values, extra};
 use crate::doc::{Figure, Panel, Section, Series, Table, num};
+use crate::notes::Values;
+use crate::part::{Input, Part};
 
 /// The robustness section; `None` when no sweep ran.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut Values) -> Result<Vec<Part>, String> {
-    Ok(input.sweep.into_iter().map(|sw| extra::part(report_section(sw, input.study), values)).collect())
+    Ok(input.sweep.into_iter().map(|sw| Part::of_section(report_section(sw, input.study), values)).collect())
 }
 
 /// A percentile in the report's number format; "–" where no run finished.

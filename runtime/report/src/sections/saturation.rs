@@ -3,7 +3,8 @@
 use crate::doc::{Table, tuple};
 use hinfgen_sim::Arm;
 
-use super::{Block, Input, Part, Values};
+use crate::notes::Values;
+use crate::part::{Block, Input, Part};
 
 /// The saturation table; `None` for an arm without effort limits.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, _values: &mut Values) -> Result<Vec<Part>, String> {

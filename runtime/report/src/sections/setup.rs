@@ -3,7 +3,8 @@
 use crate::notes::put;
 use hinfgen_sim::Arm;
 
-use super::{Block, Input, Part, Values};
+use crate::notes::Values;
+use crate::part::{Block, Input, Part};
 
 /// The setup: integrator, step, horizon, sampling, plant; the `study.*` values.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut Values) -> Result<Vec<Part>, String> {

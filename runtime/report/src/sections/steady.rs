@@ -8,7 +8,8 @@ use crate::notes::put;
 use hinfgen_sim::Arm;
 use hinfgen_study::FrictionModel;
 
-use super::{Block, Input, Part, Values};
+use crate::notes::Values;
+use crate::part::{Block, Input, Part};
 
 /// Per controller: the steady error, the horizon's error, the poles; the range of M(q)'s eigenvalues.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut Values) -> Result<Vec<Part>, String> {
