@@ -36,6 +36,33 @@ fn eval_prints_the_model_as_json() {
 }
 
 #[test]
+fn eval_prints_every_generated_function_of_the_state() {
+    use hinfgen::Arm;
+    type Ur5 = hinfgen::arm::Ur5;
+    let q = "0.1,-0.2,0.3,0.1,0.2,0.3";
+    let (ok, out, err) =
+        hinfgen(&["eval", "--arm", "ur5", "--q", q, "--qd", "0.5,0,0,1,0,0", "--qdd-ref", "1,0,0,0,0,2"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let state = ["q", "qd", "q_ref", "qd_ref", "qdd_ref", "e", "ed"];
+    let mut printed = 0;
+    for f in Ur5::FUNCTIONS {
+        let given = f.inputs.iter().all(|name| state.contains(name));
+        assert_eq!(v.get(f.name).is_some(), given, "{}: inputs {:?}", f.name, f.inputs);
+        printed += usize::from(given);
+    }
+    // The functions of the state, the arm and the five state vectors; nothing else.
+    assert_eq!(v.as_object().unwrap().len(), printed + 6, "{out}");
+    // Every value agrees with the typed trait method it flattens (an N×N matrix row by row).
+    let x = |s: &str| -> [f64; 6] { core::array::from_fn(|i| s.split(',').nth(i).unwrap().parse().unwrap()) };
+    let (q, qd) = (x(q), x("0.5,0,0,1,0,0"));
+    let m = Ur5::mass_matrix(&q);
+    assert_eq!(v["mass_matrix"][1][4].as_f64().unwrap(), m[1][4]);
+    assert_eq!(v["coriolis_vector"][2].as_f64().unwrap(), Ur5::coriolis_vector(&q, &qd)[2]);
+    assert_eq!(v["kinetic_energy"].as_f64().unwrap(), Ur5::kinetic_energy(&q, &qd));
+}
+
+#[test]
 fn run_prints_metrics_and_writes_csv() {
     let csv = std::env::temp_dir().join(format!("hinfgen-cli-{}.csv", std::process::id()));
     let (ok, out, err) = hinfgen(&[
