@@ -13,7 +13,7 @@ pub enum StudyError {
         /// The I/O error.
         source: std::io::Error,
     },
-    /// The file is not valid TOML or does not match [`StudyFile`].
+    /// The file is not valid TOML or does not match [`crate::StudyFile`].
     #[error("{path}: {message}")]
     Parse {
         /// The study file.

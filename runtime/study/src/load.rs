@@ -8,7 +8,7 @@ use hinfgen_sim::disturbance::{Series, SeriesError};
 use crate::error::StudyError;
 use crate::spec::StudyFile;
 
-/// Read and validate a study file (shape only; arm-specific checks happen in [`Study::new`]).
+/// Read and validate a study file (shape only; arm-specific checks happen in [`crate::Study::new`]).
 pub fn load(path: &Path) -> Result<StudyFile, StudyError> {
     let p = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| StudyError::Read { path: p.clone(), source })?;

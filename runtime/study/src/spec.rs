@@ -8,7 +8,7 @@ use hinfgen_sim::friction::{Friction, JointFriction};
 
 pub use crate::plant::PlantFile;
 
-/// A study file as parsed, before the arm-specific checks of [`Study::new`].
+/// A study file as parsed, before the arm-specific checks of [`crate::Study::new`].
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StudyFile {
@@ -171,7 +171,7 @@ fn default_norm_sampling() -> f64 {
     1e-3
 }
 
-/// The `[trajectory]` table: a [`Trajectory`] in degrees.
+/// The `[trajectory]` table: a [`hinfgen_sim::trajectory::Trajectory`] in degrees.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrajectoryFile {

@@ -1,4 +1,5 @@
-//! Study files (design/studies/*.toml): the paper's simulation setup, validated, and run.
+//! A validated study: the study file checked against an arm, the scenario of each run, and the
+//! runs of every controller on every case.
 
 use std::path::Path;
 
