@@ -219,3 +219,42 @@ fn a_study_runs_its_controllers_at_a_control_period() {
         assert!(e.contains(want), "{e}");
     }
 }
+
+/// `run_study` is the library call behind `hinfgen study`: the study's runs, then its battery,
+/// reported to a `Progress` as they go.
+#[test]
+fn run_study_runs_the_study_and_its_battery() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    #[derive(Default)]
+    struct Count {
+        total: AtomicUsize,
+        done: AtomicUsize,
+        laws: AtomicUsize,
+    }
+    impl study::Progress for Count {
+        fn runs_started(&self, total: usize) {
+            self.total.store(total, Ordering::Relaxed);
+        }
+        fn run_done(&self, _: &str) {
+            self.done.fetch_add(1, Ordering::Relaxed);
+        }
+        fn battery_started(&self, laws: usize) {
+            self.laws.store(laws, Ordering::Relaxed);
+        }
+    }
+    let mut s = paper_study(1e-3);
+    s.file.battery = Some(study::BatteryFile { r: vec![1.0] });
+    let count = Count::default();
+    let options = study::RunOptions { uncertainty: false, ..study::RunOptions::default() };
+    let results = study::run_study::<Paper, 2>(&s, &options, &count).expect("runs");
+    let runs = s.run::<Paper>(|_| {}).expect("runs");
+    assert_eq!(results.runs.len(), runs.len());
+    for (a, b) in results.runs.iter().zip(&runs) {
+        assert_eq!(a.run.metrics, b.run.metrics);
+    }
+    assert_eq!((count.total.into_inner(), count.done.into_inner()), (runs.len(), runs.len()));
+    assert_eq!(count.laws.into_inner(), 2);
+    assert_eq!(results.battery.len(), 2 * study::battery::<Paper, 2>(s.td, Some(&s)).len());
+    assert!(results.battery.iter().all(|b| b.ratio <= b.gamma), "{:?}", results.battery);
+    assert!(results.sweep.is_none());
+}
