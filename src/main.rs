@@ -216,8 +216,8 @@ impl Progress for Bars {
     fn runs_finished(&self) {
         self.finish();
     }
-    fn battery_started(&self, laws: usize) {
-        eprintln!("running the H∞ battery ({laws} laws x 21 signals)...");
+    fn battery_started(&self, laws: usize, signals: usize) {
+        eprintln!("running the H∞ battery ({laws} laws x {signals} signals)...");
     }
     fn sweep_started(&self, samples: usize) {
         self.start(samples, "{bar:30} {pos}/{len} plants, {per_sec}, eta {eta}");

@@ -238,7 +238,7 @@ fn run_study_runs_the_study_and_its_battery() {
         fn run_done(&self, _: &str) {
             self.done.fetch_add(1, Ordering::Relaxed);
         }
-        fn battery_started(&self, laws: usize) {
+        fn battery_started(&self, laws: usize, _: usize) {
             self.laws.store(laws, Ordering::Relaxed);
         }
     }

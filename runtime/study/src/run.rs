@@ -4,7 +4,7 @@
 
 use hinfgen_sim::{Arm, Law};
 
-use crate::battery::{BatteryResult, run_battery};
+use crate::battery::{BatteryResult, battery, run_battery};
 use crate::error::StudyError;
 use crate::study::{RunResult, Study};
 use crate::sweep::{Sweep, Uncertainty};
@@ -40,9 +40,9 @@ pub trait Progress: Sync {
     }
     /// The runs are done (or one failed).
     fn runs_finished(&self) {}
-    /// The battery begins: `laws` laws, each on every battery signal.
-    fn battery_started(&self, laws: usize) {
-        let _ = laws;
+    /// The battery begins: `laws` laws, each on `signals` disturbance signals.
+    fn battery_started(&self, laws: usize, signals: usize) {
+        let _ = (laws, signals);
     }
     /// The sweep begins: `samples` plants.
     fn sweep_started(&self, samples: usize) {
@@ -87,7 +87,7 @@ pub fn run_study<A: Arm<N>, const N: usize>(
     let runs = runs?;
     let battery = match (&s.file.battery, options.battery) {
         (Some(b), true) => {
-            progress.battery_started(Law::battery(&b.r).len());
+            progress.battery_started(Law::battery(&b.r).len(), battery::<A, N>(s.td, Some(s)).len());
             run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
                 .map_err(StudyError::Battery)?
         }
