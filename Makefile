@@ -56,7 +56,7 @@ SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
 
 .PHONY: FORCE all help venv design generate iterate fixtures op-table build summary study studies bench bench-generate bench-pinocchio \
-  bench-test bench-scipy bench-report scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs lint \
+  bench-test bench-scipy bench-report scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs test-layers lint \
   check review clean FORCE
 
 all: $(if $(ARM),iterate,study) ## design, generate, build, run the paper's study (with ARM=: `make iterate`)
@@ -215,7 +215,7 @@ sweep: $(CODEGEN) | $(VENV)/.installed ## seeded random arms n = 2..10: derive, 
 # ---------------------------------------------------------------------------------------------
 # Tests and gates.
 
-test: test-python test-rust test-sweep test-docs lint check ## every test and gate, Python and Rust
+test: test-python test-rust test-sweep test-docs test-layers lint check ## every test and gate, Python and Rust
 
 test-python: $(CODEGEN) | $(VENV)/.installed ## pytest for design/ and tools/ (the snapshot-focus test runs codegen)
 	$(PY) -m pytest -q
@@ -228,6 +228,9 @@ test-sweep: $(CODEGEN) | $(VENV)/.installed ## a few seeded random arms through 
 
 test-docs: build ## the README's make verbs, CLI flags and file examples exist and run; no tracked file points outside
 	$(PY) -m tools.readme_check --hinfgen $(HINFGEN)
+
+test-layers: | $(VENV)/.installed ## every crate depends only on what ARCHITECTURE.md allows; no import circle in Rust or Python
+	$(PY) -m tools.layers
 
 lint: | $(VENV)/.installed ## formatting (cargo fmt, ruff format), ruff, mypy --strict, clippy -D warnings
 	$(CARGO) fmt $(HAND_WRITTEN_CRATES) --check

@@ -40,7 +40,7 @@ def main() -> int:
         print("error: build it first: make bench-callgrind", file=sys.stderr)
         return 1
     rows = [
-        "| arm | " + " | ".join(FUNCTIONS) + " | inverse_dynamics against `src/rnea.rs` (generated / RNEA) |",
+        "| arm | " + " | ".join(FUNCTIONS) + " | inverse_dynamics against `check/src/rnea.rs` (generated / RNEA) |",
         "|---|" + "---|" * (len(FUNCTIONS) + 1),
     ]
     ratios = []
@@ -53,7 +53,7 @@ def main() -> int:
                 rust[f], c = per_call(arm, f, "rust", Path(d)), per_call(arm, f, "casadi_c", Path(d))
                 ratios.append((arm, f, rust[f] / c))
                 cells.append(f"{rust[f]:.0f} / {c:.0f} = **{rust[f] / c:.2f}**")
-            if arm in spatial:  # src/rnea.rs is planar
+            if arm in spatial:  # check/src/rnea.rs is planar
                 cells.append("–")
             else:
                 r, n = rust["inverse_dynamics"], per_call(arm, "-", "rnea", Path(d))

@@ -83,7 +83,7 @@ fn functions(c: &mut Criterion) {
             bench_arm!(c, hinfgen_generated::$module, $n)
         };
     }
-    hinfgen_generated::for_each_planar_arm!(bench_shipped); // bench_arm! times src/rnea.rs beside it
+    hinfgen_generated::for_each_planar_arm!(bench_shipped); // bench_arm! times check/src/rnea.rs beside it
     macro_rules! bench_general {
         ($module:ident, $ty:ident, $n:literal) => {
             bench_arm!(c, hinfgen_bench_arms::$module, $n)
