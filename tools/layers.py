@@ -24,7 +24,9 @@ def table() -> dict[str, tuple[str, set[str], set[str]]]:
     text = (ROOT / "ARCHITECTURE.md").read_text(encoding="utf-8")
     m = TABLE.search(text)
     if not m:
-        raise SystemExit("error: ARCHITECTURE.md: no layers table between <!-- layers:start --> and <!-- layers:end -->")
+        raise SystemExit(
+            "error: ARCHITECTURE.md: no layers table between <!-- layers:start --> and <!-- layers:end -->"
+        )
     out = {}
     for line in m.group(1).splitlines():
         cells = [c.strip().strip("`") for c in line.strip().strip("|").split("|")]
@@ -130,7 +132,9 @@ def rust_graph(src: Path) -> dict[str, set[str]]:
         ]
         for r in refs:
             parts = r.split("::")
-            target = next(("::".join(parts[:k]) for k in range(len(parts), 0, -1) if "::".join(parts[:k]) in mods), None)
+            target = next(
+                ("::".join(parts[:k]) for k in range(len(parts), 0, -1) if "::".join(parts[:k]) in mods), None
+            )
             if target and target != m and not m.startswith(target + "::"):
                 graph[m].add(target)
     return graph
@@ -175,7 +179,9 @@ def check_circles() -> list[str]:
     for package in (ROOT / "design", ROOT / "tools"):
         graph = python_graph(package)
         # A package's __init__ that only re-exports its modules is its face, not an import.
-        for c in cycles({m: {t for t in ts if not (ROOT / t.replace(".", "/") / "__init__.py").exists()} for m, ts in graph.items()}):
+        for c in cycles(
+            {m: {t for t in ts if not (ROOT / t.replace(".", "/") / "__init__.py").exists()} for m, ts in graph.items()}
+        ):
             problems.append(f"{package.relative_to(ROOT)}: import circle: {' <-> '.join(c)}")
     return problems
 

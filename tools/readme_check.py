@@ -8,7 +8,7 @@ Checks, each failing with one line per problem:
 - every TOML block it marks `<!-- readme-check: arm -->` is a valid arm file (`design.config.load`);
 - the blocks it marks `<!-- readme-check: study -->` form a valid study file, the first one whole
   and each later one appended to it, which `hinfgen study` runs to its report;
-- no tracked file names a folder outside the repository (`../shared`), and no tracked file but
+- no tracked file names the notes folder beside the repository (a clone has none), and no tracked file but
   CHANGELOG.md cites an issue by number.
 
 Usage: python -m tools.readme_check [--hinfgen target/release/hinfgen]
@@ -143,7 +143,7 @@ def check_study_blocks(blocks: list[tuple[str, str]], tmp: Path, hinfgen: Path) 
 def check_tree() -> list[str]:
     files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
     problems = []
-    outside = re.compile(r"\.\./shared\b")
+    outside = re.compile(r"\.\./" + "shared" + r"\b")  # spelled in parts, so this file does not match itself
     issue = re.compile(r"\b[Ii]ssues? #?\d+\b")
     for name in files:
         path = ROOT / name
@@ -155,7 +155,7 @@ def check_tree() -> list[str]:
             continue
         for k, line in enumerate(text.splitlines(), 1):
             if outside.search(line):
-                problems.append(f"{name}:{k}: points outside the repository (../shared): {line.strip()[:80]}")
+                problems.append(f"{name}:{k}: points to a folder outside the repository: {line.strip()[:80]}")
             if name != "CHANGELOG.md" and issue.search(line):
                 problems.append(
                     f"{name}:{k}: cites an issue by number (history belongs in git log): {line.strip()[:80]}"
