@@ -349,6 +349,12 @@ impl ArmVisitor for RunJob {
                 a.step
             ));
         }
+        if sim::whole_steps(a.horizon, a.step).is_none() {
+            return Err(format!(
+                "--horizon: must be a whole number of steps (--step {} s), got {} s",
+                a.step, a.horizon
+            ));
+        }
         let integrator = match a.integrator {
             IntegratorKind::Rk4 => Integrator::Rk4 { h: a.step },
             IntegratorKind::DormandPrince => Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10, h: a.step },

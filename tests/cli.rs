@@ -113,6 +113,16 @@ fn bad_flag_value() {
 }
 
 #[test]
+fn horizon_must_be_whole_steps() {
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--horizon", "1.00005", "--step", "1e-4"]);
+    assert!(!ok && out.is_empty());
+    assert!(
+        err.contains("error: --horizon: must be a whole number of steps (--step 0.0001 s), got 1.00005 s"),
+        "{err}"
+    );
+}
+
+#[test]
 fn r_needs_the_hinf_law() {
     let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--r", "1"]);
     assert!(!ok);
@@ -135,6 +145,12 @@ fn study_field_errors_name_file_and_field() {
             "line 59: unknown variant `sticky`, expected one of `none`, `coulomb`, `dahl`, `lugre` (in `friction = \"sticky\"`)",
         ),
         ("step", "step = 1e-4", "step = -1.0", "step: must be finite and > 0, got -1"),
+        (
+            "horizon",
+            "horizon = 2.0",
+            "horizon = 2.00005",
+            "horizon: must be a whole number of steps (0.0001 s), got 2.00005 s",
+        ),
         (
             "law",
             "law = \"ctc\"",

@@ -136,6 +136,12 @@ impl<const N: usize> Study<N> {
                 ),
             ));
         }
+        if sim::whole_steps(file.horizon, file.step).is_none() {
+            return Err(err(
+                "horizon",
+                format!("must be a whole number of steps ({} s), got {} s", file.step, file.horizon),
+            ));
+        }
         let td = vector("disturbance.td", &file.disturbance.td)?;
         let f = &file.friction;
         for (name, v) in [
