@@ -57,6 +57,25 @@ def check_type_names(arms: list[Path], out: Path) -> None:
             )
 
 
+def check_sources(arms: list[Path], out: Path) -> None:
+    """An arm's IR in `out` belongs to the arm file it was derived from (its `source`). Deriving
+    another file of the same name into `out` would silently replace that arm's IR, reference
+    values and design report; refuse it before anything is derived or written."""
+    for path in arms:
+        existing = out / f"{path.stem}.json"
+        try:
+            source = json.loads(existing.read_text(encoding="utf-8"))["source"]
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError):
+            continue  # no IR of that name, or one too broken to claim a source: nothing to protect
+        if not isinstance(source, str) or Path(source).resolve() == path.resolve():
+            continue
+        raise config.ConfigError(
+            f"{path}: name: {existing} is the IR of {source}; deriving this file would replace that arm's IR, "
+            "reference values and design report. Give it another name, build it into another --out, "
+            "or pass --replace"
+        )
+
+
 def write_atomically(out: Path, files: dict[str, str]) -> None:
     """Write `files` into `out` as one set (see commit.py): a kill or a failure leaves the old set or the new."""
     commit.commit(out, files, before_commit=guard.check)
@@ -129,6 +148,11 @@ def main(argv: list[str] | None = None) -> int:
     b.add_argument("--check", action="store_true", help="compare with the files in --out instead of writing")
     b.add_argument("--quiet", action="store_true", help="print nothing but errors")
     b.add_argument(
+        "--replace",
+        action="store_true",
+        help="allow an arm file to replace the IR in --out that another file of the same name derived",
+    )
+    b.add_argument(
         "--no-reference",
         action="store_true",
         help="skip the CasADi reference evaluations (the benchmark arms are checked against CasADi's C)",
@@ -175,6 +199,8 @@ def main(argv: list[str] | None = None) -> int:
     names: list[str] = []
     try:
         check_type_names(args.arms, args.out)
+        if not (args.check or args.replace):
+            check_sources(args.arms, args.out)
         for path in args.arms:
             try:
                 files, summary = render(path, with_reference=not args.no_reference, samples=args.samples)

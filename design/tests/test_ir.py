@@ -137,6 +137,33 @@ def test_names_meeting_after_case_conversion_are_refused_before_writing(tmp_path
     assert not out.exists() or not list(out.iterdir())
 
 
+def test_another_file_with_an_arms_name_does_not_replace_its_ir(tmp_path):
+    out = tmp_path / "out"
+    assert build(out, "0", "design/arms/paper_2link.toml").returncode == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    other = tmp_path / "elsewhere" / "paper_2link.toml"
+    other.parent.mkdir()
+    other.write_text((ROOT / "design/arms/paper_2link.toml").read_text().replace("kp = 100.0 ", "kp = 300.0 ", 1))
+    r = build(out, "0", str(other))
+    assert r.returncode == 1
+    assert r.stderr.strip().splitlines() == [
+        f"error: {other}: name: {out / 'paper_2link.json'} is the IR of design/arms/paper_2link.toml; deriving this "
+        "file would replace that arm's IR, reference values and design report. Give it another name, build it "
+        "into another --out, or pass --replace"
+    ]
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    # The arm's own file rebuilds in place, and --replace says the user means it.
+    assert build(out, "0", "design/arms/paper_2link.toml").returncode == 0
+    r = subprocess.run(
+        [sys.executable, "-m", "design", "build", "--quiet", "--replace", "--out", str(out), str(other)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr
+    assert json.loads((out / "paper_2link.json").read_text())["source"] == str(other)
+
+
 def test_summary_of_a_truncated_ir_is_one_line(tmp_path):
     bad = tmp_path / "paper_2link.json"
     bad.write_text((ROOT / "design/ir/paper_2link.json").read_text()[:1000])
