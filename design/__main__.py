@@ -12,6 +12,7 @@ import argparse
 import json
 import sys
 import time
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -195,6 +196,9 @@ def main(argv: list[str] | None = None) -> int:
         return 0
 
     guard.install()
+    # A numeric warning (an overflow, a division by zero) means the arm's numbers left the range
+    # the derivation handles: it becomes the one-line error below instead of a wall of text.
+    warnings.simplefilter("error", RuntimeWarning)
     all_files: dict[str, str] = {}
     names: list[str] = []
     try:
@@ -208,7 +212,12 @@ def main(argv: list[str] | None = None) -> int:
                 raise config.ConfigError(
                     f"{path}: links, controller: {err} (are the masses and gains in range?)"
                 ) from None
-            except FloatingPointError as err:
+            except np.linalg.LinAlgError as err:
+                raise config.ConfigError(
+                    f"{path}: links: the mass matrix M(q) is singular in double precision at some configuration "
+                    f"({err}); are the masses, lengths and inertias in range?"
+                ) from None
+            except (FloatingPointError, RuntimeWarning) as err:
                 raise config.ConfigError(
                     f"{path}: links, controller: {err} (are the masses and gains in range?)"
                 ) from None

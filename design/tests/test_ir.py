@@ -196,6 +196,23 @@ def test_masses_out_of_range_name_the_file(tmp_path):
     assert "Traceback" not in r.stderr
 
 
+@pytest.mark.parametrize(("field", "value"), [("mass", "1e-300"), ("mass", "1e-200"), ("length", "1e200")])
+def test_numbers_out_of_range_are_one_line(tmp_path, field, value):
+    """A value that makes the numerics singular or overflow ends in one line naming the file and
+    the links, never in a traceback or a wall of NumPy warnings, and writes nothing."""
+    bad = tmp_path / "tiny.toml"
+    bad.write_text(
+        (ROOT / "design/arms/paper_2link.toml")
+        .read_text()
+        .replace('name = "paper_2link"', 'name = "tiny"')
+        .replace(f"{field} = {'10.0' if field == 'mass' else '4.0'}", f"{field} = {value}", 1)
+    )
+    r = build(tmp_path / "out", "0", str(bad))
+    assert r.returncode == 1
+    assert r.stderr.count("\n") == 1 and r.stderr.startswith(f"error: {bad}: links"), r.stderr
+    assert not (tmp_path / "out").exists()
+
+
 @pytest.mark.parametrize("arm", [p.stem for p in ARM_FILES])
 def test_exports_carry_the_numbers_the_sections_record(arm):
     """The module constants (`exports`, which codegen prints) are read off the IR's own sections."""
