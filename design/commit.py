@@ -158,9 +158,31 @@ def commit(
 ) -> bool:
     """Write `files` (names relative to `out`) and remove `remove` as one set. `before_commit`
     runs just before the commit point and may raise to abandon the commit (nothing is changed).
-    Returns True if an interrupted earlier commit was completed or dropped first."""
-    out.mkdir(parents=True, exist_ok=True)
+    Returns True if an interrupted earlier commit was completed or dropped first. A failure before
+    the commit point leaves the file system as it was: the staging, and any folder the commit
+    created for `out`, are removed again."""
     enospc_at = _fault("enospc")
+    created = [d for d in (out, *out.parents) if str(d) not in ("", ".")]
+    created = created[: next((k for k, d in enumerate(created) if d.exists()), len(created))]
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        return _commit_into(out, files, remove, before_commit, enospc_at)
+    except BaseException:
+        if not (out / STAGING).exists():  # failed before the commit point: nothing was switched in
+            for d in created:  # innermost first, each empty
+                with contextlib.suppress(OSError):
+                    d.rmdir()
+        raise
+
+
+def _commit_into(
+    out: Path,
+    files: dict[str, str],
+    remove: tuple[str, ...],
+    before_commit: Callable[[], None],
+    enospc_at: int | None,
+) -> bool:
+    """`commit` into the existing folder `out`."""
     with _locked(out):
         recovered = _recover(out)
         staging = out / STAGING

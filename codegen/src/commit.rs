@@ -217,10 +217,33 @@ pub fn recover(out: &Path) -> Result<bool, CommitError> {
     recover_locked(out, Faults::default())
 }
 
+/// The folders that creating `out` creates: `out` and its missing parents, innermost first.
+fn missing_folders(out: &Path) -> Vec<PathBuf> {
+    out.ancestors().take_while(|p| !p.as_os_str().is_empty() && !p.exists()).map(Path::to_owned).collect()
+}
+
 /// Write `files` (paths relative to `out`) and remove `remove` as one set. Returns whether an
-/// earlier interrupted commit was completed or dropped first.
+/// earlier interrupted commit was completed or dropped first. A failure before the commit point
+/// leaves the file system as it was: the staging, and any folder the commit created for `out`,
+/// are removed again.
 pub fn commit(out: &Path, files: &BTreeMap<PathBuf, String>, remove: &[PathBuf]) -> Result<bool, CommitError> {
     let faults = faults()?;
+    let created = missing_folders(out);
+    let result = commit_into(out, files, remove, faults);
+    if matches!(result, Err(CommitError::Staging { .. })) {
+        for folder in &created {
+            let _ = std::fs::remove_dir(folder); // only ever empty: nothing was switched in
+        }
+    }
+    result
+}
+
+fn commit_into(
+    out: &Path,
+    files: &BTreeMap<PathBuf, String>,
+    remove: &[PathBuf],
+    faults: Faults,
+) -> Result<bool, CommitError> {
     std::fs::create_dir_all(out).map_err(|source| CommitError::Staging { path: out.to_owned(), source })?;
     let _lock = lock(out)?;
     let recovered = recover_locked(out, Faults::default())?;

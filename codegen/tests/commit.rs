@@ -161,6 +161,21 @@ fn a_full_disk_while_staging_leaves_the_old_crate() {
 }
 
 #[test]
+fn a_failed_commit_into_a_new_folder_leaves_no_folder() {
+    let c = case("newfolder");
+    let top = c.old_dir.with_file_name("new_folder");
+    let _ = std::fs::remove_dir_all(&top);
+    let out = top.join("deeper").join("generated");
+    let res = codegen(&c.new_ir, &out, Some("enospc:1"), false);
+    assert_eq!(res.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&res.stderr).into_owned();
+    assert!(err.contains("No space left on device") && err.contains("nothing was changed"), "{err}");
+    assert!(!top.exists(), "the folders the failed commit created are gone");
+    assert!(codegen(&c.new_ir, &out, None, false).status.success());
+    assert_eq!(contents(&out), c.new);
+}
+
+#[test]
 fn a_malformed_fault_hook_is_refused() {
     let c = case("badhook");
     let res = codegen(&c.new_ir, &c.old_dir, Some("eio:0"), false);

@@ -100,6 +100,18 @@ def test_protocol_recovery_drops_an_unjournaled_staging(tmp_path: Path) -> None:
     assert contents(out) == SET["old"]
 
 
+def test_a_failed_commit_into_a_new_folder_leaves_no_folder(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    out = tmp_path / "new" / "deeper" / "ir"
+    monkeypatch.setenv(commit.FAULT_ENV, "enospc:1")
+    with pytest.raises(OSError) as err:
+        commit.commit(out, {"a.txt": "a\n"})
+    assert err.value.errno == errno.ENOSPC
+    assert not (tmp_path / "new").exists(), "the folders the failed commit created are gone"
+    monkeypatch.delenv(commit.FAULT_ENV)
+    commit.commit(out, {"a.txt": "a\n"})
+    assert (out / "a.txt").read_text() == "a\n"
+
+
 def test_kill_before_the_commit_point_leaves_the_old_set(old_set: Path) -> None:
     code = (
         "import os, signal, sys; from pathlib import Path; from design import commit; "
