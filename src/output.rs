@@ -99,12 +99,26 @@ pub fn write_folder(out: &Path, write: impl FnOnce(&Path) -> Result<(), String>)
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    std::fs::create_dir_all(&parent).map_err(|e| format!("{}: cannot create: {e}", parent.display()))?;
+    // The folders created for `out`'s parent, innermost first: a failed write removes them again.
+    let created: Vec<PathBuf> =
+        parent.ancestors().take_while(|p| !p.as_os_str().is_empty() && !p.exists()).map(Path::to_owned).collect();
+    let remove_created = || {
+        for d in &created {
+            let _ = std::fs::remove_dir(d);
+        }
+    };
+    if let Err(e) = std::fs::create_dir_all(&parent) {
+        remove_created();
+        return Err(format!("{}: cannot create: {e}", parent.display()));
+    }
     let pid = std::process::id();
     let staging = parent.join(format!(".{name}.staging-{pid}"));
     let old = parent.join(format!(".{name}.old-{pid}"));
     let _ = std::fs::remove_dir_all(&staging);
-    std::fs::create_dir(&staging).map_err(|e| format!("{}: cannot create: {e}", staging.display()))?;
+    if let Err(e) = std::fs::create_dir(&staging) {
+        remove_created();
+        return Err(format!("{}: cannot create: {e}", staging.display()));
+    }
     if let Ok(mut v) = STAGING.lock() {
         v.push(staging.clone());
     }
@@ -114,6 +128,7 @@ pub fn write_folder(out: &Path, write: impl FnOnce(&Path) -> Result<(), String>)
         }
         if result.is_err() {
             let _ = std::fs::remove_dir_all(&staging);
+            remove_created();
         }
         result
     };

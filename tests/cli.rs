@@ -494,3 +494,22 @@ fn a_full_disk_fails_the_study_in_one_line_and_leaves_nothing() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_failed_report_leaves_no_new_folder() {
+    let dir = std::env::temp_dir().join(format!("hinfgen-cli-{}-newfolder", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.toml")).unwrap();
+    assert!(text.contains("notes = \"paper.notes.md\""));
+    std::fs::write(dir.join("x.toml"), text.replacen("notes = \"paper.notes.md\"", "notes = \"x.notes.md\"", 1))
+        .unwrap();
+    std::fs::write(dir.join("x.notes.md"), "bad: {{ctc.td.max_e3}}\n").unwrap();
+    let out = dir.join("new").join("deeper").join("report");
+    let study = dir.join("x.toml").display().to_string();
+    let (ok, _, err) = hinfgen(&["study", &study, "--out", &out.display().to_string(), "--no-battery"]);
+    assert!(!ok && err.contains("unknown placeholder `ctc.td.max_e3`"), "{err}");
+    assert_eq!(err.lines().filter(|l| l.starts_with("error: ")).count(), 1, "{err}");
+    assert!(!dir.join("new").exists(), "a failed study left the folders it created for --out");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
