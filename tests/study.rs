@@ -258,3 +258,17 @@ fn run_study_runs_the_study_and_its_battery() {
     assert!(results.battery.iter().all(|b| b.ratio <= b.gamma), "{:?}", results.battery);
     assert!(results.sweep.is_none());
 }
+
+#[test]
+fn a_diverging_battery_run_names_its_law_and_signal() {
+    let s = paper_study(1e-4);
+    let err = study::run_battery::<Paper, 2>(&s.trajectory, [1e9, -1e9], &[1e-6], 0.5, 1e-4, Some(&s))
+        .expect_err("a 1e9 N m disturbance drives the arm past the divergence bound");
+    let text = err.to_string();
+    assert_eq!(err.law, "computed torque", "the first law of the battery diverges first: {text}");
+    assert!(
+        text.starts_with(&format!("H∞ battery, law computed torque, signal {}: diverged at t = ", err.signal)),
+        "{text}"
+    );
+    assert_eq!(text.lines().count(), 1, "{text}");
+}

@@ -4,8 +4,9 @@
 use hinfgen_sim::disturbance::{RandomSignal, Signal};
 use hinfgen_sim::friction::{Friction, GENERIC_FRICTION, JointFriction};
 use hinfgen_sim::trajectory::Trajectory;
-use hinfgen_sim::{Arm, Integrator, Law, Scenario, SimError, simulate};
+use hinfgen_sim::{Arm, Integrator, Law, Scenario, simulate};
 
+use crate::error::BatteryError;
 use crate::spec::FrictionModel;
 use crate::study::Study;
 
@@ -95,7 +96,7 @@ pub fn run_battery<A: Arm<N>, const N: usize>(
     horizon: f64,
     step: f64,
     study: Option<&Study<N>>,
-) -> Result<Vec<BatteryResult>, SimError> {
+) -> Result<Vec<BatteryResult>, BatteryError> {
     let mut out = Vec::new();
     for law in Law::battery(rs) {
         let (name, gamma) = (law.label(), law.certified_gamma::<A, N>());
@@ -113,7 +114,11 @@ pub fn run_battery<A: Arm<N>, const N: usize>(
                 sample_period: None,
                 bound: 1e3,
             };
-            let run = simulate::<A, N>(&s)?;
+            let run = simulate::<A, N>(&s).map_err(|source| BatteryError {
+                law: name.clone(),
+                signal: signal.clone(),
+                source: Box::new(source),
+            })?;
             out.push(BatteryResult { law: name.clone(), signal, ratio: run.metrics.attenuation(), gamma });
         }
     }

@@ -42,6 +42,24 @@ pub enum StudyError {
         source: Box<SimError>,
     },
     /// A run of the H∞ battery stopped early.
-    #[error("{0}")]
-    Battery(#[source] SimError),
+    #[error("{path}: {source}")]
+    Battery {
+        /// The study file.
+        path: String,
+        /// The run that stopped, by law and signal.
+        source: BatteryError,
+    },
+}
+
+/// A run of the battery that stopped early, named by its law and its disturbance signal.
+#[derive(Debug, thiserror::Error)]
+#[error("H∞ battery, law {law}, signal {signal}: {source}")]
+pub struct BatteryError {
+    /// The law's label, as `Law::label` gives it.
+    pub law: String,
+    /// The disturbance signal, e.g. "sinusoid 3 Hz".
+    pub signal: String,
+    /// Why the simulation stopped.
+    #[source]
+    pub source: Box<SimError>,
 }

@@ -89,7 +89,7 @@ pub fn run_study<A: Arm<N>, const N: usize>(
         (Some(b), true) => {
             progress.battery_started(Law::battery(&b.r).len(), battery::<A, N>(s.td, Some(s)).len());
             run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
-                .map_err(StudyError::Battery)?
+                .map_err(|source| StudyError::Battery { path: s.path.clone(), source })?
         }
         _ => Vec::new(),
     };
