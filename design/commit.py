@@ -162,8 +162,11 @@ def commit(
     the commit point leaves the file system as it was: the staging, and any folder the commit
     created for `out`, are removed again."""
     enospc_at = _fault("enospc")
-    created = [d for d in (out, *out.parents) if str(d) not in ("", ".")]
-    created = created[: next((k for k, d in enumerate(created) if d.exists()), len(created))]
+    created = []  # the folders `out.mkdir` creates, innermost first
+    d = out
+    while not d.exists():
+        created.append(d)
+        d = d.parent
     try:
         out.mkdir(parents=True, exist_ok=True)
         return _commit_into(out, files, remove, before_commit, enospc_at)

@@ -154,12 +154,7 @@ def test_another_file_with_an_arms_name_does_not_replace_its_ir(tmp_path):
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
     # The arm's own file rebuilds in place, and --replace says the user means it.
     assert build(out, "0", "design/arms/paper_2link.toml").returncode == 0
-    r = subprocess.run(
-        [sys.executable, "-m", "design", "build", "--quiet", "--replace", "--out", str(out), str(other)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-    )
+    r = build(out, "0", "--replace", str(other))
     assert r.returncode == 0, r.stderr
     assert json.loads((out / "paper_2link.json").read_text())["source"] == str(other)
 
