@@ -2,7 +2,7 @@
 
 Every problem is reported as one ``ConfigError`` line of the form
 
-    design/arms/x.toml: links[1].mass: must be > 0 [kg], got -1.0
+    design/arms/x.toml: links[1].mass: must be in [1e-06, 1e+06] [kg], got -1.0
 
 naming the file, the field and what is allowed.
 """
@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from . import facts, urdf
+from . import bounds, facts, urdf
 from .hinf import HinfSettings
 
 ANGLE_CONVENTIONS = ("absolute", "relative")
@@ -160,6 +160,23 @@ class _Ctx:
             raise self.fail(field, f"must be > 0 {unit}, got {x!r}")
         return x
 
+    def ranged(self, value: Any, field: str, key: str) -> float:
+        """A number within the working range of `key` (bounds.BOUNDS)."""
+        x = self.number(value, field, bounds.BOUNDS[key].unit)
+        bad = bounds.problem(x, key)
+        if bad is not None:
+            raise self.fail(field, bad)
+        return x
+
+    def eigen_ranged(self, m: np.ndarray, field: str, key: str) -> None:
+        """The eigenvalues of the symmetric matrix `m` within the working range of `key`."""
+        lam = np.linalg.eigvalsh(0.5 * (m + m.T))
+        for x in (float(lam.min()), float(lam.max())):
+            bad = bounds.problem(x, key)
+            if bad is not None:
+                rng = bounds.BOUNDS[key]
+                raise self.fail(field, f"eigenvalues must be {rng.describe()}, got {x:.6g}")
+
     def nonnegative(self, value: Any, field: str, unit: str) -> float:
         x = self.number(value, field, unit)
         if x < 0.0:
@@ -253,7 +270,7 @@ def parse(doc: dict[str, Any], source: str) -> ArmConfig:
 
     gdoc = ctx.check_keys(doc["gravity"], "gravity", GRAVITY_KEYS, GRAVITY_KEYS)
     gravity = Gravity(
-        magnitude=ctx.nonnegative(gdoc["magnitude"], "gravity.magnitude", "[m/s^2]"),
+        magnitude=ctx.ranged(gdoc["magnitude"], "gravity.magnitude", "gravity"),
         reference=ctx.choice(gdoc["reference"], "gravity.reference", REFERENCE_DIRECTIONS),
     )
 
@@ -268,15 +285,15 @@ def parse(doc: dict[str, Any], source: str) -> ArmConfig:
     for i, ldoc in enumerate(links_doc):
         f = f"links[{i}]"
         ctx.check_keys(ldoc, f, LINK_KEYS, {"mass", "length"})
-        length = ctx.positive(ldoc["length"], f"{f}.length", "[m]")
-        com = ctx.nonnegative(ldoc.get("com", length), f"{f}.com", "[m]")
+        length = ctx.ranged(ldoc["length"], f"{f}.length", "length")
+        com = ctx.ranged(ldoc.get("com", length), f"{f}.com", "com")
         links.append(
             Link(
-                mass=ctx.positive(ldoc["mass"], f"{f}.mass", "[kg]"),
+                mass=ctx.ranged(ldoc["mass"], f"{f}.mass", "mass"),
                 length=length,
                 com=com,
-                inertia=ctx.nonnegative(ldoc.get("inertia", 0.0), f"{f}.inertia", "[kg m^2]"),
-                effort=ctx.positive(ldoc["effort"], f"{f}.effort", "[N m]") if "effort" in ldoc else None,
+                inertia=ctx.ranged(ldoc.get("inertia", 0.0), f"{f}.inertia", "inertia"),
+                effort=ctx.ranged(ldoc["effort"], f"{f}.effort", "effort") if "effort" in ldoc else None,
             )
         )
     n = len(links)
@@ -319,8 +336,14 @@ def _controller(ctx: _Ctx, doc: dict[str, Any], n: int) -> Controller:
     kp = ctx.spd(cdoc["kp"], "controller.kp", n, "[1/s^2]")
     kv = ctx.spd(cdoc["kv"], "controller.kv", n, "[1/s]")
     q = ctx.spd(cdoc["q"], "controller.q", 2 * n, "[-]")
+    for m, key in ((kp, "kp"), (kv, "kv"), (q, "q")):
+        ctx.eigen_ranged(m, f"controller.{key}", key)
+    _check_error_modes(ctx, kp, kv)
     w = ctx.matrix(cdoc.get("w", 1.0), "controller.w", 2 * n, "[-]")
-    r = ctx.positive(cdoc.get("r", 1.0), "controller.r", "[-]")
+    worst = float(np.max(np.abs(w)))
+    if bounds.problem(worst, "w") is not None:
+        raise ctx.fail("controller.w", f"entries must be {bounds.BOUNDS['w'].describe()} in magnitude, got {worst:.6g}")
+    r = ctx.ranged(cdoc.get("r", 1.0), "controller.r", "r")
     qw = q - w.T @ w
     lam = float(np.linalg.eigvalsh(0.5 * (qw + qw.T)).min())
     if lam <= 0.0:
@@ -329,6 +352,28 @@ def _controller(ctx: _Ctx, doc: dict[str, Any], n: int) -> Controller:
             f"Q - W^T W must be positive definite for the H-infinity certificate; smallest eigenvalue is {lam:.6g}",
         )
     return Controller(kp=kp, kv=kv, q=q, w=w, r=r, r_given="r" in cdoc)
+
+
+# The error dynamics' slowest decay rate over their fastest mode: below this the Lyapunov
+# equation for P has eigenvalue pairs λᵢ + λⱼ that cancel to working precision.
+MIN_MODE_SPREAD = 1e-10
+
+
+def _check_error_modes(ctx: _Ctx, kp: np.ndarray, kv: np.ndarray) -> None:
+    """K_p and K_v each in range can still give error dynamics ë = −K_p e − K_v ė whose modes are
+    too far apart (far under- or overdamped) for P to be solved in double precision."""
+    n = kp.shape[0]
+    a = np.block([[np.zeros((n, n)), np.eye(n)], [-kp, -kv]])
+    lam = np.linalg.eigvals(a)
+    slowest, fastest = float(np.min(-lam.real)), float(np.max(np.abs(lam)))
+    if slowest >= MIN_MODE_SPREAD * fastest:
+        return
+    raise ctx.fail(
+        "controller.kp, controller.kv",
+        f"the error dynamics ë = −K_p e − K_v ė decay as slowly as {max(slowest, 0.0) + 0.0:.3g} 1/s beside a mode of "
+        f"{fastest:.3g} 1/s (ratio below {MIN_MODE_SPREAD:g}), too far apart to solve for P in double precision; "
+        "bring K_v nearer 2 √K_p (critical damping)",
+    )
 
 
 def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
@@ -360,6 +405,9 @@ def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
             ctx.number(g[1], "gravity[1]", "[m/s^2]"),
             ctx.number(g[2], "gravity[2]", "[m/s^2]"),
         )
+        norm = math.sqrt(sum(x * x for x in gravity_vector))
+        if bounds.problem(norm, "gravity") is not None:
+            raise ctx.fail("gravity", f"its magnitude must be {bounds.BOUNDS['gravity'].describe()}, got {norm:.6g}")
     try:
         chain = urdf.load(path, str(path), links["base_link"], links["tip_link"], locked)
     except urdf.UrdfError as err:
@@ -395,8 +443,8 @@ def _hinf(ctx: _Ctx, hdoc: Any, r_given: bool, n: int) -> HinfSettings:
             raise ctx.fail("hinf.target_gamma", "missing required key (mode = 'target_gamma')")
         if r_given:
             raise ctx.fail("controller.r", "must not be set when hinf.mode = 'target_gamma': r is designed")
-        kw["target_gamma"] = ctx.positive(hdoc["target_gamma"], "hinf.target_gamma", "[rad, rad/s per N m]")
-        kw["r_min"] = ctx.positive(hdoc.get("r_min", 1e-12), "hinf.r_min", "[-]")
+        kw["target_gamma"] = ctx.ranged(hdoc["target_gamma"], "hinf.target_gamma", "gamma")
+        kw["r_min"] = ctx.ranged(hdoc.get("r_min", 1e-12), "hinf.r_min", "r")
     elif "target_gamma" in hdoc or "r_min" in hdoc:
         key = "target_gamma" if "target_gamma" in hdoc else "r_min"
         raise ctx.fail(f"hinf.{key}", "only allowed with mode = 'target_gamma'")
@@ -404,8 +452,8 @@ def _hinf(ctx: _Ctx, hdoc: Any, r_given: bool, n: int) -> HinfSettings:
         for key in ("q_scale_min", "q_scale_max"):
             if key not in hdoc:
                 raise ctx.fail(f"hinf.{key}", "missing required key (mode = 'optimal_q_scale')")
-        lo = ctx.positive(hdoc["q_scale_min"], "hinf.q_scale_min", "[-]")
-        hi = ctx.positive(hdoc["q_scale_max"], "hinf.q_scale_max", "[-]")
+        lo = ctx.ranged(hdoc["q_scale_min"], "hinf.q_scale_min", "q_scale")
+        hi = ctx.ranged(hdoc["q_scale_max"], "hinf.q_scale_max", "q_scale")
         if hi < lo:
             raise ctx.fail("hinf.q_scale_max", f"must be >= hinf.q_scale_min = {lo!r}, got {hi!r}")
         kw["q_scale_min"], kw["q_scale_max"] = lo, hi
@@ -429,5 +477,5 @@ def _hinf(ctx: _Ctx, hdoc: Any, r_given: bool, n: int) -> HinfSettings:
     if "seed" in hdoc:
         kw["seed"] = ctx.integer(hdoc["seed"], "hinf.seed", 0)
     if "control_period" in hdoc:
-        kw["control_period"] = ctx.positive(hdoc["control_period"], "hinf.control_period", "[s]")
+        kw["control_period"] = ctx.ranged(hdoc["control_period"], "hinf.control_period", "period")
     return HinfSettings(**kw)

@@ -13,9 +13,9 @@ import casadi as ca
 import numpy as np
 
 from . import control, dynamics, hinf, spatial
-from .config import ArmConfig
+from .config import ArmConfig, ConfigError
 from .model import Params
-from .sampling import Sampling, analyse
+from .sampling import MAX_CONDITION, Sampling, analyse, conditioning
 from .spatial import joints
 
 
@@ -219,6 +219,10 @@ def _dynamics_functions(
     return v, dyn
 
 
+# The suggested r keeps the sampled loop stable at this multiple of the control period.
+PERIOD_MARGIN = 1.25
+
+
 def check_control_period(
     cfg: ArmConfig, cert: hinf.Certificate, designed: Sampling, at: Callable[[float], Sampling]
 ) -> None:
@@ -230,9 +234,19 @@ def check_control_period(
         return
     src, limit = cfg.source, designed.max_period
     if cfg.hinf.mode != "target_gamma":
+        # The smallest r whose loop is stable at the period with a margin, rounded up to two digits.
+        needed = hinf.smallest_stable_r(lambda r: at(r).max_period, PERIOD_MARGIN * period, cert.r, halvings=8)
+        if needed is None:
+            fix = "even computed torque alone is unstable at it: lower controller.kp and controller.kv or sample faster"
+        else:
+            digits = 10.0 ** (np.floor(np.log10(needed)) - 1.0)
+            fix = (
+                f"controller.r = {float(np.ceil(needed / digits) * digits):.2g} or more is stable at "
+                f"{PERIOD_MARGIN:g} × that period; or lower the gains, or sample faster"
+            )
         raise hinf.DesignError(
-            f"{src}: hinf.control_period: the designed loop (r = {cert.r:.6g}) is stable only for control periods "
-            f"<= {limit:.6g} s, not {period:.6g} s; increase controller.r, lower the gains or sample faster"
+            f"{src}: controller.r, hinf.control_period: the designed loop (r = {cert.r:.6g}) is stable only for "
+            f"control periods <= {limit:.6g} s, not {period:.6g} s; {fix}"
         )
     hi = hinf.smallest_stable_r(lambda r: at(r).max_period, period, cert.r)
     if hi is None:
@@ -245,6 +259,34 @@ def check_control_period(
         f"{src}: hinf.target_gamma, hinf.control_period: γ = {cfg.hinf.target_gamma:.6g} needs r = {cert.r:.6g}, "
         f"whose sampled loop is stable only for control periods <= {limit:.6g} s, not {period:.6g} s. The best "
         f"achievable at {period:.6g} s is γ* = {best:.6g} (r = {hi:.6g})"
+    )
+
+
+def check_mass_matrix(cfg: ArmConfig, mass_matrix: ca.Function) -> None:
+    """Refuse an arm whose M(q) is singular to working precision somewhere, naming the joint
+    along which it is (M's eigenvector of the smallest eigenvalue) and the link values to change.
+    Each value is within its range (bounds.py); it is their combination that fails."""
+    found = conditioning(mass_matrix, cfg.n, cfg.limits)
+    if found.condition <= MAX_CONDITION:
+        return
+    j = found.joint
+    at = ", ".join(f"{x:.3g}" for x in found.at)
+    shown = "infinite" if not np.isfinite(found.condition) else f"{found.condition:.3g}"
+    why = (
+        f"M(q) is singular to double precision along joint {j + 1} at q = [{at}] (condition number {shown}, "
+        f"more than {MAX_CONDITION:.0e})"
+    )
+    if cfg.chain is not None:
+        joint = cfg.chain.joints[j]
+        raise ConfigError(
+            f"{cfg.source}: urdf: {cfg.chain.source}: link {joint.link!r} (moved by joint {joint.name!r}): {why}; "
+            "the inertia this joint moves is too small beside the rest of the arm's: give the link more mass or "
+            "inertia about the joint axis"
+        )
+    raise ConfigError(
+        f"{cfg.source}: links[{j}].mass, links[{j}].com, links[{j}].inertia: {why}; the inertia joint {j + 1} moves "
+        f"is too small beside the rest of the arm's: raise links[{j}]'s mass, com or inertia, or bring the links' "
+        "masses and lengths within a few orders of magnitude of each other"
     )
 
 
@@ -266,6 +308,7 @@ def build(cfg: ArmConfig) -> Design:
             gravity=cfg.gravity.magnitude,
         )
     specs, dyn = _dynamics_functions(cfg, nominal, [], "", "")
+    check_mass_matrix(cfg, next(s.function for s in specs if s.function.name() == "mass_matrix"))
 
     # The H∞ design: β*, γ*, and the r (or Q scale) of the chosen mode; the Q-scale search keeps
     # to the scales whose sampled loop allows the control period.

@@ -64,6 +64,7 @@ def _inputs(cfg: ArmConfig) -> list[str]:
 
 def render(design: Design) -> str:
     s = design.sampling
+    period = f"{_fmt(s.max_period)} s" if s.max_period > 0.0 else "none"
     cfg, cert, p = design.config, design.certificate, design.p
     n, ctl = cfg.n, cfg.controller
     mass_matrix = next(s.function for s in design.functions if s.function.name() == "mass_matrix")
@@ -168,13 +169,18 @@ def render(design: Design) -> str:
         "| quantity | value | at q [rad] |",
         "|---|---|---|",
         f"| fastest closed-loop rate | {_fmt(s.fastest_rate)} 1/s | ({', '.join(_fmt(x) for x in s.fastest_at)}) |",
-        f"| longest stable zero-order-hold control period | {_fmt(s.max_period)} s "
+        f"| longest stable zero-order-hold control period | {period} "
         f"| ({', '.join(_fmt(x) for x in s.max_period_at)}) |",
         f"| largest stable RK4 step for the simulation | {_fmt(s.rk4_step)} s | |",
         "",
-        f"A digital controller must run faster than every {_fmt(s.max_period)} s (a rate above "
-        f"{_fmt(1.0 / s.max_period)} Hz) for the sampled loop to be stable at the worst configuration; "
-        "the certificate itself is for the continuous-time law.",
+        (
+            f"A digital controller must run faster than every {_fmt(s.max_period)} s (a rate above "
+            f"{_fmt(1.0 / s.max_period)} Hz) for the sampled loop to be stable at the worst configuration; "
+            "the certificate itself is for the continuous-time law."
+            if s.max_period > 0.0
+            else "No zero-order-hold control period was found for which the sampled loop is stable at the worst "
+            "configuration: only the continuous-time law, which the certificate is for, runs this design."
+        ),
         "",
         "## Does the auxiliary term matter?",
         "",

@@ -29,6 +29,7 @@ RK4_STABLE_LH = 2.5
 CONFIGURATIONS = 400
 PERIOD_CANDIDATES = 24
 SEED = 20261214
+MAX_HALVINGS = 100  # below the first period tried, before no stable period is reported (0)
 
 
 @dataclass(frozen=True)
@@ -78,7 +79,15 @@ def _max_period(k: np.ndarray, stiffness: np.ndarray, upper: float) -> float:
         lo, t = t, t * 1.25
     hi = min(t, upper)
     if lo == 0.0:
-        return 0.0
+        # Unstable already there (held gravity stiffer than the loop): halve down to a stable one.
+        t = upper * 1e-3
+        for _ in range(MAX_HALVINGS):
+            t *= 0.5
+            if _stable(k, stiffness, t):
+                lo, hi = t, 2.0 * t
+                break
+        else:
+            return 0.0
     while hi - lo > 1e-6 * hi:
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if _stable(k, stiffness, mid) else (lo, mid)
@@ -133,3 +142,36 @@ def analyse(
         max_period_at=[float(x) for x in period_at],
         rk4_step=RK4_STABLE_LH / best_rate,
     )
+
+
+# M(q) whose condition number exceeds this leaves fewer than four significant digits to the
+# controller's terms M(q) (K_p e + K_v ė + u): the derivation treats it as singular.
+MAX_CONDITION = 1e12
+CONDITION_CONFIGURATIONS = 64
+
+
+@dataclass(frozen=True)
+class Conditioning:
+    condition: float  # the largest condition number of M(q) over the configurations sampled (inf: singular)
+    at: list[float]  # [rad or m] where
+    joint: int  # the joint that dominates M's eigenvector of the smallest eigenvalue there
+
+
+def conditioning(mass_matrix: ca.Function, n: int, limits: Limits | None = None) -> Conditioning:
+    """The worst conditioning of M(q) over seeded configurations within `limits`."""
+    rng = np.random.default_rng(SEED + 7 * n)
+    lo, hi = ranges(limits or [None] * n)
+    qs = np.vstack([np.zeros((1, n)), rng.uniform(lo, hi, (CONDITION_CONFIGURATIONS, n))])
+    ms = np.array(mass_matrix.map(qs.shape[0])(qs.T)).reshape(n, qs.shape[0], n).transpose(1, 0, 2)
+    worst = Conditioning(condition=0.0, at=[0.0] * n, joint=0)
+    with np.errstate(all="ignore"):
+        for q, m in zip(qs, ms, strict=True):
+            if not np.all(np.isfinite(m)):
+                return Conditioning(
+                    condition=np.inf, at=[float(x) for x in q], joint=int(np.argmax(~np.isfinite(m).all(1)))
+                )
+            lam, vec = np.linalg.eigh(0.5 * (m + m.T))
+            cond = np.inf if lam[0] <= 0.0 else float(lam[-1] / lam[0])
+            if cond > worst.condition:
+                worst = Conditioning(condition=cond, at=[float(x) for x in q], joint=int(np.argmax(np.abs(vec[:, 0]))))
+    return worst

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import bounds
 from .spatial.chain import Chain, Joint
 from .spatial.joints import JOINT_TYPES, by_pinocchio_model
 
@@ -159,16 +160,29 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
         link = _body_name(model, j)
         mass = float(body.mass)
         inertia = np.asarray(body.inertia, dtype=float)
+        where = f"{source}: link {link!r} (moved by joint {model.names[j]!r})"
         if not mass > 0.0:
-            raise UrdfError(
-                f"{source}: link {link!r} (moved by joint {model.names[j]!r}) has no mass: a missing <inertial>?"
-            )
-        lam = float(np.linalg.eigvalsh(0.5 * (inertia + inertia.T)).min())
+            raise UrdfError(f"{where} has no mass: a missing <inertial>?")
+        bad = bounds.problem(mass, "mass")
+        if bad is not None:
+            raise UrdfError(f"{where}: <inertial><mass>: {bad}")
+        lams = np.linalg.eigvalsh(0.5 * (inertia + inertia.T))
+        lam = float(lams.min())
         if lam <= 0.0:
             raise UrdfError(
-                f"{source}: link {link!r} (moved by joint {model.names[j]!r}): its inertia about the centre of "
+                f"{where}: its inertia about the centre of "
                 f"mass is not positive definite (smallest eigenvalue {lam:.3g} kg m^2)"
             )
+        bad = bounds.problem(float(lams.max()), "inertia")
+        if bad is not None:
+            raise UrdfError(f"{where}: <inertial><inertia>: its eigenvalues {bad}")
+        for what, vec in (
+            ("<inertial><origin> xyz", np.asarray(body.lever, dtype=float)),
+            (f"joint {model.names[j]!r}'s <origin> xyz", np.asarray(placement.translation, dtype=float)),
+        ):
+            bad = bounds.problem(float(np.max(np.abs(vec))), "offset")
+            if bad is not None:
+                raise UrdfError(f"{where}: {what}: each component {bad}")
         iq = model.joints[j].idx_q
         iv = model.joints[j].idx_v
         lo, hi = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])

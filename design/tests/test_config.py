@@ -71,18 +71,59 @@ def test_boolean_is_not_a_number(paper_doc):
 @pytest.mark.parametrize("value", [0.0, -1.0])
 def test_mass_not_positive(paper_doc, value):
     paper_doc["links"][1]["mass"] = value
-    assert err(paper_doc) == f"{SRC}: links[1].mass: must be > 0 [kg], got {value!r}"
+    assert err(paper_doc) == f"{SRC}: links[1].mass: must be in [1e-06, 1e+06] [kg], got {value!r}"
 
 
 @pytest.mark.parametrize("value", [0.0, -4.0])
 def test_length_not_positive(paper_doc, value):
     paper_doc["links"][0]["length"] = value
-    assert err(paper_doc) == f"{SRC}: links[0].length: must be > 0 [m], got {value!r}"
+    assert err(paper_doc) == f"{SRC}: links[0].length: must be in [0.0001, 1000] [m], got {value!r}"
 
 
 def test_negative_inertia(paper_doc):
     paper_doc["links"][0]["inertia"] = -0.1
-    assert err(paper_doc) == f"{SRC}: links[0].inertia: must be >= 0 [kg m^2], got -0.1"
+    assert err(paper_doc) == f"{SRC}: links[0].inertia: must be 0 or in [1e-15, 1e+06] [kg m^2], got -0.1"
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "allowed"),
+    [
+        ("mass", 1e300, "in [1e-06, 1e+06] [kg]"),
+        ("mass", 1e-300, "in [1e-06, 1e+06] [kg]"),
+        ("length", 1e300, "in [0.0001, 1000] [m]"),
+        ("length", 1e-300, "in [0.0001, 1000] [m]"),
+        ("com", 1e-300, "0 or in [0.0001, 1000] [m]"),
+        ("inertia", 1e300, "0 or in [1e-15, 1e+06] [kg m^2]"),
+        ("inertia", 1e-300, "0 or in [1e-15, 1e+06] [kg m^2]"),
+    ],
+)
+def test_link_value_out_of_its_working_range(paper_doc, field, value, allowed):
+    """One value far out of range names its field, its value and the range, not a group of
+    fields after the derivation overflows or meets a singular M(q)."""
+    paper_doc["links"][1][field] = value
+    assert err(paper_doc) == f"{SRC}: links[1].{field}: must be {allowed}, got {value!r}"
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "message"),
+    [
+        ("kp", 1e300, "controller.kp: eigenvalues must be in [1e-06, 1e+12] [1/s^2], got 1e+300"),
+        ("kp", 1e-300, "controller.kp: eigenvalues must be in [1e-06, 1e+12] [1/s^2], got 1e-300"),
+        ("kv", 1e300, "controller.kv: eigenvalues must be in [1e-06, 1e+06] [1/s], got 1e+300"),
+        ("q", 1e300, "controller.q: eigenvalues must be in [1e-09, 1e+12] [-], got 1e+300"),
+        ("w", 1e300, "controller.w: entries must be in [0, 1e+06] [-] in magnitude, got 1e+300"),
+        ("r", 1e300, "controller.r: must be in [1e-12, 1e+12] [-], got 1e+300"),
+        ("r", 1e-300, "controller.r: must be in [1e-12, 1e+12] [-], got 1e-300"),
+    ],
+)
+def test_controller_value_out_of_its_working_range(paper_doc, field, value, message):
+    paper_doc["controller"][field] = value
+    assert err(paper_doc) == f"{SRC}: {message}"
+
+
+def test_gravity_out_of_its_working_range(paper_doc):
+    paper_doc["gravity"]["magnitude"] = 1e300
+    assert err(paper_doc) == f"{SRC}: gravity.magnitude: must be in [0, 1000] [m/s^2], got 1e+300"
 
 
 @pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
@@ -150,7 +191,7 @@ def test_q_minus_wtw_not_positive_definite(paper_doc):
 @pytest.mark.parametrize("value", [0.0, -1.0])
 def test_r_not_positive(paper_doc, value):
     paper_doc["controller"]["r"] = value
-    assert err(paper_doc) == f"{SRC}: controller.r: must be > 0 [-], got {value!r}"
+    assert err(paper_doc) == f"{SRC}: controller.r: must be in [1e-12, 1e+12] [-], got {value!r}"
 
 
 def test_unreadable_and_invalid_files(tmp_path):
@@ -250,7 +291,7 @@ def test_effort_limits(paper_doc):
     cfg = config.parse(paper_doc, SRC)
     assert cfg.links[0].effort == 2000.0 and cfg.links[1].effort is None
     paper_doc["links"][1]["effort"] = 0.0
-    assert err(paper_doc) == f"{SRC}: links[1].effort: must be > 0 [N m], got 0.0"
+    assert err(paper_doc) == f"{SRC}: links[1].effort: must be in [1e-06, 1e+09] [N m or N], got 0.0"
 
 
 def test_too_many_links_is_refused_before_any_work(tmp_path):
@@ -273,3 +314,41 @@ def test_too_many_links_is_refused_before_any_work(tmp_path):
     assert not out.exists()
     path = arms.write(arms.random_arm(config.MAX_LINKS, 3), tmp_path, "longest")
     assert config.load(path).n == config.MAX_LINKS
+
+
+@pytest.mark.parametrize(("kp", "kv"), [(1e12, 1e-6), (1e-6, 1e6)])
+def test_gains_whose_error_modes_are_too_far_apart(paper_doc, kp, kv):
+    """K_p and K_v each in range whose error dynamics are far under- or overdamped name both
+    gains and the change that fixes them."""
+    paper_doc["controller"]["kp"], paper_doc["controller"]["kv"] = kp, kv
+    message = err(paper_doc)
+    assert message.startswith(f"{SRC}: controller.kp, controller.kv: the error dynamics"), message
+    assert message.endswith("bring K_v nearer 2 √K_p (critical damping)"), message
+
+
+@pytest.mark.parametrize(
+    ("changes", "joint"),
+    [
+        # The second link's mass sits on its joint: joint 2 moves no inertia at all.
+        ({1: {"com": 0.0}}, 2),
+        # Each value in range, together 26 orders of magnitude apart.
+        ({0: {"mass": 1e6, "length": 1000.0}, 1: {"mass": 1e-6, "length": 1e-4}}, 2),
+    ],
+)
+def test_mass_matrix_singular_to_working_precision_names_the_link(paper_doc, changes, joint):
+    """A combination of link values whose M(q) is singular in double precision names the joint,
+    the fields of its link and the change that fixes it."""
+    from design import functions
+
+    for i, values in changes.items():
+        paper_doc["links"][i].update(values)
+    cfg = config.parse(paper_doc, SRC)
+    with pytest.raises(ConfigError) as e:
+        functions.build(cfg)
+    k = joint - 1
+    message = str(e.value)
+    assert message.startswith(
+        f"{SRC}: links[{k}].mass, links[{k}].com, links[{k}].inertia: M(q) is singular to double precision "
+        f"along joint {joint}"
+    ), message
+    assert f"raise links[{k}]'s mass, com or inertia" in message, message

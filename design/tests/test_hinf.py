@@ -1,5 +1,7 @@
 """The H∞ certificate: β* (grid and multistart), γ*, the inverse design modes, and their errors."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -107,7 +109,7 @@ def test_optimal_q_scale_lower_bound_must_keep_q_minus_wtw_pd(paper_doc):
         ({"mode": "target_gamma"}, "hinf.target_gamma: missing required key (mode = 'target_gamma')"),
         (
             {"mode": "target_gamma", "target_gamma": -1.0},
-            "hinf.target_gamma: must be > 0 [rad, rad/s per N m], got -1.0",
+            "hinf.target_gamma: must be in [1e-09, 1e+09] [rad, rad/s per N m], got -1.0",
         ),
         ({"target_gamma": 1e-3}, "hinf.target_gamma: only allowed with mode = 'target_gamma'"),
         ({"mode": "optimal_q_scale", "q_scale_min": 1.0}, "hinf.q_scale_max: missing required key"),
@@ -120,6 +122,15 @@ def test_optimal_q_scale_lower_bound_must_keep_q_minus_wtw_pd(paper_doc):
         ({"grid": 100_000_000}, "hinf.grid: at most 1000000 for n = 2 (1000000 configurations), got 100000000"),
         ({"starts": 100_000_000}, "hinf.starts: at most 1000, got 100000000"),
         ({"colour": 1}, "hinf.colour: unknown key"),
+        (
+            {"mode": "target_gamma", "target_gamma": 1e-300},
+            "hinf.target_gamma: must be in [1e-09, 1e+09] [rad, rad/s per N m], got 1e-300",
+        ),
+        (
+            {"mode": "optimal_q_scale", "q_scale_min": 1e-300, "q_scale_max": 1.0},
+            "hinf.q_scale_min: must be in [1e-09, 1e+09] [-], got 1e-300",
+        ),
+        ({"control_period": 1e300}, "hinf.control_period: must be in [1e-09, 1000] [s], got 1e+300"),
     ],
 )
 def test_invalid_hinf_settings(paper_doc, hdoc, message):
@@ -173,8 +184,30 @@ def test_control_period_beyond_the_limit_is_an_error():
     with pytest.raises(hinf.DesignError) as e:
         functions.build(_paper_with({"control_period": 0.2}))
     msg = str(e.value)
-    assert msg.startswith("design/arms/paper_2link.toml: hinf.control_period: the designed loop (r = 1) is stable only")
+    assert msg.startswith(
+        "design/arms/paper_2link.toml: controller.r, hinf.control_period: the designed loop (r = 1) is stable only"
+    )
     assert "not 0.2 s" in msg
+    assert msg.endswith(
+        "even computed torque alone is unstable at it: lower controller.kp and controller.kv or sample faster"
+    )
+
+
+def test_control_period_limited_by_r_states_the_r_that_works():
+    """The error gives the smallest r (two digits, rounded up) whose loop is stable at 1.25 × the
+    period, and a design with that r is accepted with that margin."""
+    cfg = _paper_with({"control_period": 0.01})
+    small = dataclasses.replace(cfg, controller=dataclasses.replace(cfg.controller, r=1e-7, r_given=True))
+    with pytest.raises(hinf.DesignError) as e:
+        functions.build(small)
+    msg = str(e.value)
+    assert "the designed loop (r = 1e-07) is stable only for control periods <= " in msg, msg
+    r_ok = float(msg.split("controller.r = ")[1].split(" ")[0])
+    assert msg.endswith(
+        f"controller.r = {r_ok:.2g} or more is stable at 1.25 × that period; or lower the gains, or sample faster"
+    )
+    ok = functions.build(dataclasses.replace(cfg, controller=dataclasses.replace(cfg.controller, r=r_ok, r_given=True)))
+    assert ok.sampling.max_period >= 1.25 * 0.01
 
 
 def test_target_gamma_infeasible_at_the_period_states_the_best_gamma():

@@ -82,7 +82,7 @@ def test_failing_arm_leaves_output_untouched(tmp_path):
     (out / "keep.json").write_text("{}")
     r = build(out, "0", "design/arms/paper_2link.toml", str(bad))
     assert r.returncode == 1
-    assert "bad_arm.toml: links[0].mass: must be > 0 [kg], got -1.0" in r.stderr
+    assert "bad_arm.toml: links[0].mass: must be in [1e-06, 1e+06] [kg], got -1.0" in r.stderr
     assert sorted(p.name for p in out.iterdir()) == ["keep.json"]
 
 

@@ -116,3 +116,42 @@ def test_continuous_and_prismatic_joints(tmp_path):
 def test_gravity_must_be_a_vector(tmp_path):
     m = error(arm(tmp_path, UR5, "gravity = 9.81"))
     assert "bot.toml: gravity: must be a list of 3 numbers" in m
+
+
+def _inertial(text: str, link: str, attribute: str, value: str) -> str:
+    """The URDF `text` with one attribute of `link`'s <inertial> replaced."""
+    start = text.index(f'<link name="{link}">')
+    i = text.index(f'{attribute}="', text.index("<inertial>", start))
+    j = text.index('"', i + len(attribute) + 2)
+    return text[:i] + f'{attribute}="{value}"' + text[j + 1 :]
+
+
+@pytest.mark.parametrize(
+    ("attribute", "value", "field", "allowed"),
+    [
+        ("value", "1e300", "<inertial><mass>", "must be in [1e-06, 1e+06] [kg], got 1e+300"),
+        ("value", "1e-300", "<inertial><mass>", "must be in [1e-06, 1e+06] [kg], got 1e-300"),
+        ("ixx", "1e300", "<inertial><inertia>", "its eigenvalues must be 0 or in [1e-15, 1e+06] [kg m^2]"),
+    ],
+)
+def test_urdf_value_out_of_its_working_range(tmp_path, attribute, value, field, allowed):
+    """A URDF value far out of range names the link, the element and the range."""
+    m = error(arm(tmp_path, _inertial(UR5, "forearm_link", attribute, value)))
+    assert "robot.urdf: link 'forearm_link' (moved by joint 'elbow_joint')" in m, m
+    assert f"{field}: {allowed}" in m, m
+
+
+def test_urdf_link_that_moves_almost_no_inertia_is_named(tmp_path):
+    """Each value in range, M(q) singular to working precision: the message names the link and
+    the joint, and says what to change."""
+    from design import functions
+
+    light = _inertial(UR5, "wrist_3_link", "value", "1e-6")
+    for attribute in ("ixx", "iyy", "izz"):
+        light = _inertial(light, "wrist_3_link", attribute, "1e-15")
+    cfg = config.load(arm(tmp_path, light))
+    with pytest.raises(ConfigError) as e:
+        functions.build(cfg)
+    m = str(e.value)
+    assert "link 'wrist_3_link' (moved by joint 'wrist_3_joint')" in m and "singular to double precision" in m, m
+    assert "give the link more mass or inertia about the joint axis" in m, m

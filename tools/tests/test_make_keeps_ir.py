@@ -40,5 +40,5 @@ def test_rejected_arm_file_keeps_its_committed_ir(tmp_path: Path) -> None:
         ["make", "--no-print-directory", f"design/ir/{ARM}.json"], cwd=tmp_path, capture_output=True, text=True
     )
     assert r.returncode != 0
-    assert f"design/arms/{ARM}.toml: links[0].mass: must be > 0 [kg], got -1.0" in r.stderr, r.stderr
+    assert f"design/arms/{ARM}.toml: links[0].mass: must be in [1e-06, 1e+06] [kg], got -1.0" in r.stderr, r.stderr
     assert {p.name: p.read_bytes() for p in (design / "ir").iterdir()} == committed
