@@ -164,8 +164,8 @@ fn vector<const N: usize>(flag: &str, v: &[f64]) -> Result<[f64; N], String> {
     if v.len() != N {
         return Err(format!("--{flag}: expected {N} comma-separated values for this arm, got {}", v.len()));
     }
-    if v.iter().any(|x| !x.is_finite()) {
-        return Err(format!("--{flag}: values must be finite"));
+    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        return Err(format!("--{flag}: value {} is {}; values must be finite", i + 1, v[i]));
     }
     Ok(core::array::from_fn(|i| v[i]))
 }
@@ -322,9 +322,9 @@ impl ArmVisitor for RunJob {
                 .push(Signal::Series(study::read_series::<N>(&p.display().to_string()).map_err(|e| e.to_string())?));
         }
         if let Some(r) = a.r
-            && !(r.is_finite() && r > 0.0)
+            && !(1e-12..=1e12).contains(&r)
         {
-            return Err(format!("--r: must be finite and > 0, got {r}"));
+            return Err(format!("--r: must be in [1e-12, 1e12] (the arm files' range of controller.r), got {r:e}"));
         }
         if a.r.is_some() && !a.controller.takes_weight() {
             return Err("--r: only allowed with --controller hinf".to_owned());

@@ -291,6 +291,12 @@ fn run_simulates_a_plant_apart_from_the_model() {
 }
 
 #[test]
+fn eval_names_the_value_that_is_not_finite() {
+    let (ok, _, err) = hinfgen(&["eval", "--arm", "paper_2link", "--q", "0.1,nan"]);
+    assert!(!ok && err.trim_end() == "error: --q: value 2 is NaN; values must be finite", "{err}");
+}
+
+#[test]
 fn plant_flag_errors_name_the_flag() {
     let base = ["run", "--arm", "paper_2link", "--horizon", "0.1"];
     for (extra, want) in [
@@ -302,7 +308,16 @@ fn plant_flag_errors_name_the_flag() {
         (&["--plant-scale", "mass=1,x"][..], "--plant-scale mass: \"x\" is not a number"),
         (&["--plant-scale", "mass=1,-1"][..], "--plant-scale mass: factors must be finite and > 0"),
         (&["--plant-set", "mass=1"][..], "--plant-set mass: needs 2 values (1 per link, 2 links), got 1"),
-        (&["--plant-set", "mass=1,-1"][..], "--plant-set mass[1]: a mass must be > 0 [kg]"),
+        (&["--plant-set", "mass=1,-1"][..], "--plant-set mass[1]: a mass must be in [1e-6, 1e6] [kg], got -1e0"),
+        (&["--plant-set", "mass=1,1e300"][..], "--plant-set mass[1]: a mass must be in [1e-6, 1e6] [kg], got 1e300"),
+        (
+            &["--plant-set", "inertia=0,1e300"][..],
+            "--plant-set inertia[1]: inertia values must be at most 1e6 [kg m^2] in magnitude, got 1e300",
+        ),
+        (
+            &["--r", "1e-300", "--controller", "hinf"][..],
+            "--r: must be in [1e-12, 1e12] (the arm files' range of controller.r), got 1e-300",
+        ),
         (&["--payload-com", "1,0,0"][..], "--payload-com: needs --payload-mass"),
         (
             &["--payload-mass", "1", "--payload-com", "1,1,0"][..],

@@ -85,7 +85,7 @@ fn set_then_scale_and_their_errors() {
     };
     assert_eq!(
         err(set("mass", vec![LinkValue::Scalar(1.0), LinkValue::Scalar(-1.0)])),
-        "set.mass[1]: a mass must be > 0 [kg]"
+        "set.mass[1]: a mass must be in [1e-6, 1e6] [kg], got -1e0"
     );
     assert_eq!(
         err(set("mass", vec![LinkValue::Scalar(1.0), LinkValue::Vector(vec![1.0, 2.0])])),

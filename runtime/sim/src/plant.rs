@@ -25,18 +25,38 @@ pub fn friction_strict(k: usize) -> bool {
     matches!(k, 0 | 3 | 5)
 }
 
-/// Masses must stay positive, a URDF inertia positive definite, a planar arm's lengths and
-/// inertias non-negative (a planar com may lie anywhere along the link's line): `(parameter, link, message)` of the first that is not.
+/// The working range of the physical values, the one the arm files are held to (design's
+/// `bounds.py`): `(parameter, smallest mass, largest magnitude of any value, unit)`. A plant far
+/// outside it overflows the simulation instead of failing with a message.
+pub const BOUNDS: [(&str, f64, f64, &str); 5] = [
+    ("mass", 1e-6, 1e6, "[kg]"),
+    ("length", 0.0, 1e3, "[m]"),
+    ("com", 0.0, 1e3, "[m]"),
+    ("inertia", 0.0, 1e6, "[kg m^2]"),
+    ("armature", 0.0, 1e6, "[kg m^2]"),
+];
+
+/// Masses must lie in their range, a URDF inertia be positive definite, a planar arm's lengths
+/// and inertias be non-negative (a planar com may lie anywhere along the link's line), and every
+/// value within [`BOUNDS`]: `(parameter, link, message)` of the first that is not.
 pub fn check_physical<P: ParamSet>(p: &P, n: usize) -> Result<(), (usize, usize, String)> {
     for (k, name) in P::NAMES.iter().enumerate() {
+        let bound = BOUNDS.iter().find(|b| b.0 == *name);
         for i in 0..n {
             let b = p.block(k, i);
             let bad = match (*name, b.len()) {
-                ("mass", _) => (b[0].is_nan() || b[0] <= 0.0).then(|| "a mass must be > 0 [kg]".to_owned()),
+                ("mass", _) => (!(1e-6..=1e6).contains(&b[0]))
+                    .then(|| format!("a mass must be in [1e-6, 1e6] [kg], got {:e}", b[0])),
                 ("inertia", 6) => (!positive_definite(b)).then(|| "the inertia must be positive definite".to_owned()),
                 ("length" | "inertia", 1) => (b[0] < 0.0).then(|| format!("{name} must be >= 0")),
                 _ => None,
             };
+            let bad = bad.or_else(|| {
+                let (_, _, hi, unit) = bound?;
+                let worst = b.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+                (worst > *hi)
+                    .then(|| format!("{name} values must be at most {hi:e} {unit} in magnitude, got {worst:e}"))
+            });
             if let Some(m) = bad {
                 return Err((k, i, m));
             }

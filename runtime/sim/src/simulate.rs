@@ -78,8 +78,10 @@ pub fn recorded_samples<const N: usize>(horizon: f64, step: f64) -> Result<usize
     let count = (horizon / step).ceil() + 1.0;
     let size = core::mem::size_of::<Sample<N>>() as f64;
     if count.is_nan() || count * size > MAX_RECORDED_BYTES as f64 {
+        // A horizon of hundreds of digits prints as 1e300.
+        let shown = if horizon < 1e9 { format!("{horizon}") } else { format!("{horizon:e}") };
         return Err(format!(
-            "horizon {horizon} s at step {step:e} s records {count:.3e} samples ({:.3e} bytes), more than the {} MiB \
+            "horizon {shown} s at step {step:e} s records {count:.3e} samples ({:.3e} bytes), more than the {} MiB \
              a run may hold; lengthen the step or shorten the horizon",
             count * size,
             MAX_RECORDED_BYTES >> 20
