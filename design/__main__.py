@@ -166,6 +166,13 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     if args.command == "summary":
+        if commit.pending(args.ir_file.parent):
+            print(
+                f"error: {args.ir_file.parent}: holds an interrupted commit ({commit.STAGING}/); run `make design` "
+                "to complete it",
+                file=sys.stderr,
+            )
+            return 1
         try:
             doc = json.loads(args.ir_file.read_text(encoding="utf-8"))
             doc["arm"]["name"], doc["constants"]["p"], doc["functions"]  # noqa: B018 (the keys summary reads)

@@ -70,6 +70,13 @@ pub struct Reference {
 /// Read a reference file; panics naming the file if it is missing or malformed.
 #[must_use]
 pub fn load(path: &Path) -> Reference {
+    // design/'s journaled commit (docs/commit-protocol.md): while `.commit/` exists the IR
+    // directory may hold old and new files side by side.
+    if let Some(dir) = path.parent()
+        && dir.join(".commit").exists()
+    {
+        panic!("{}: holds an interrupted commit (.commit/); run `make design` to complete it", dir.display());
+    }
     let text = std::fs::read_to_string(path)
         .unwrap_or_else(|e| panic!("{}: {e}; run `make design` to write it", path.display()));
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))

@@ -89,6 +89,30 @@ impl Case {
     }
 }
 
+/// The crate's build script (build.rs, as rendered), compiled once: what `cargo build` runs
+/// before it compiles any of the crate's modules.
+fn build_script(dir: &Path) -> PathBuf {
+    let exe = dir.join("build-script");
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".to_owned());
+    let res = Command::new(rustc)
+        .args(["--edition", "2024", "-O", "-o"])
+        .arg(&exe)
+        .arg(dir.join("new/build.rs"))
+        .output()
+        .unwrap();
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    exe
+}
+
+/// The build script's verdict on the crate in `out`: `None` if it would build, else its error.
+fn reader(script: &Path, out: &Path) -> Option<String> {
+    let res = Command::new(script).env("CARGO_MANIFEST_DIR", out).output().unwrap();
+    let stdout = String::from_utf8_lossy(&res.stdout).into_owned();
+    let error = stdout.lines().find_map(|l| l.strip_prefix("cargo::error=")).map(str::to_owned);
+    assert_eq!(res.status.success(), error.is_none(), "{stdout}");
+    error
+}
+
 fn case(name: &str) -> Case {
     let base = scratch(name);
     // One IR directory, as design/ir: its banner path is the same in both crates.
@@ -104,6 +128,7 @@ fn case(name: &str) -> Case {
 #[test]
 fn a_kill_after_each_rename_is_completed_by_the_next_run() {
     let c = case("kill");
+    let script = build_script(c.old_dir.parent().unwrap());
     // Cargo.toml, SHA256SUMS, lib.rs and planar_4link.rs (new) are renamed in that order,
     // planar_3link.rs is removed; paper_2link.rs is unchanged and not rewritten.
     let (changed, removed) = (c.changed(), c.removed());
@@ -121,16 +146,21 @@ fn a_kill_after_each_rename_is_completed_by_the_next_run() {
         assert!(String::from_utf8_lossy(&check.stderr).contains("holds an interrupted commit"), "kill:{k}");
         let mixed = commit::stamp_problems(&out, "SHA256SUMS");
         assert_eq!(mixed.is_empty(), k == 0 || k >= changed, "kill:{k}: {mixed:?}");
+        // cargo build refuses it: its build script finds the journal.
+        let refused = reader(&script, &out).unwrap_or_else(|| panic!("kill:{k}: the build script let it build"));
+        assert!(refused.contains("a commit of the generated files was interrupted (.commit/ is present)"), "{refused}");
         // The next run completes the new set; nothing else is left.
         assert!(codegen(&c.new_ir, &out, None, false).status.success());
         assert_eq!(contents(&out), c.new, "kill:{k}");
         assert!(codegen(&c.new_ir, &out, None, true).status.success(), "kill:{k}: fresh after recovery");
+        assert_eq!(reader(&script, &out), None, "kill:{k}: builds after recovery");
     }
 }
 
 #[test]
 fn a_rename_failing_with_eio_is_one_line_and_completed_by_the_next_run() {
     let c = case("eio");
+    let script = build_script(c.old_dir.parent().unwrap());
     for k in 1..=c.changed() + c.removed() {
         let out = c.old_dir.with_file_name(format!("eio{k}"));
         copy_dir(&c.old_dir, &out);
@@ -140,8 +170,11 @@ fn a_rename_failing_with_eio_is_one_line_and_completed_by_the_next_run() {
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(err.starts_with("error: ") && err.contains("Input/output error"), "{err}");
         assert!(err.contains("the next run completes them"), "{err}");
+        let refused = reader(&script, &out).unwrap_or_else(|| panic!("eio:{k}: the build script let it build"));
+        assert!(refused.contains("(.commit/ is present)"), "{refused}");
         assert!(codegen(&c.new_ir, &out, None, false).status.success());
         assert_eq!(contents(&out), c.new, "eio:{k}");
+        assert_eq!(reader(&script, &out), None, "eio:{k}: builds after recovery");
     }
 }
 
@@ -182,6 +215,62 @@ fn a_malformed_fault_hook_is_refused() {
     assert_eq!(res.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&res.stderr).contains("HINFGEN_COMMIT_FAULT=\"eio:0\""));
     assert_eq!(contents(&c.old_dir), c.old);
+}
+
+#[test]
+fn the_build_script_refuses_a_file_that_is_not_the_stamped_one() {
+    let c = case("buildstamp");
+    let script = build_script(c.old_dir.parent().unwrap());
+    assert_eq!(reader(&script, &c.old_dir), None);
+    let lib = c.old_dir.join("src/lib.rs");
+    let text = std::fs::read_to_string(&lib).unwrap();
+    std::fs::write(&lib, text.replace("pub mod", "pub  mod")).unwrap();
+    let refused = reader(&script, &c.old_dir).expect("an edited module is refused");
+    assert!(refused.ends_with("src/lib.rs: differs from the digest in SHA256SUMS (edited by hand, or from another set); run `make generate`"), "{refused}");
+    std::fs::remove_file(&lib).unwrap();
+    let refused = reader(&script, &c.old_dir).expect("a missing module is refused");
+    assert!(refused.contains("src/lib.rs: listed in SHA256SUMS but cannot be read"), "{refused}");
+}
+
+/// The real `cargo build` of a standalone copy of a crate whose commit was killed: it stops at
+/// the build script, before compiling any module, and builds once the next run completed it.
+#[test]
+fn cargo_build_refuses_an_interrupted_crate() {
+    let c = case("cargo");
+    let base = std::env::temp_dir().join(format!("hinfgen-commit-cargo-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    let out = base.join("crate");
+    let standalone = |fault: Option<&str>| {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_hinfgen-codegen"));
+        cmd.arg("--ir").arg(&c.new_ir).arg("--out").arg(&out).arg("--standalone");
+        cmd.env_remove(commit::FAULT_ENV);
+        if let Some(f) = fault {
+            cmd.env(commit::FAULT_ENV, f);
+        }
+        cmd.output().unwrap()
+    };
+    let first = c.new_ir.with_file_name("ir-first");
+    ir_dir(&first, &["paper_2link"]);
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_hinfgen-codegen"));
+    assert!(cmd.arg("--ir").arg(&first).arg("--out").arg(&out).arg("--standalone").output().unwrap().status.success());
+    assert!(standalone(Some("kill:2")).status.code().is_none());
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let build = || {
+        Command::new(&cargo)
+            .args(["build", "--offline", "--quiet", "--manifest-path"])
+            .arg(out.join("Cargo.toml"))
+            .env("CARGO_TARGET_DIR", base.join("target"))
+            .output()
+            .unwrap()
+    };
+    let res = build();
+    let err = String::from_utf8_lossy(&res.stderr).into_owned();
+    assert!(!res.status.success(), "{err}");
+    assert!(err.contains("a commit of the generated files was interrupted (.commit/ is present)"), "{err}");
+    assert!(standalone(None).status.success());
+    let res = build();
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    std::fs::remove_dir_all(&base).unwrap();
 }
 
 #[test]

@@ -326,3 +326,28 @@ def test_a_design_whose_parent_was_killed_writes_nothing(tmp_path: Path) -> None
         assert time.monotonic() < end, "the orphaned design went on running"
         time.sleep(0.05)
     assert not out.exists()
+
+
+@pytest.mark.parametrize("fault", ["kill:0", "kill:1", "kill:2", "kill:3", "eio:1", "eio:2", "eio:3"])
+def test_a_reader_refuses_the_ir_mid_commit_and_reads_it_after_recovery(tmp_path: Path, fault: str) -> None:
+    """After a kill or an EIO at any step of the switch, `python -m design summary` (a reader of
+    the IR directory) refuses with one line instead of reading a mix; after the next run's
+    recovery it reads the new set."""
+    ir = ROOT / "design/ir"
+    old = {"a.json": (ir / "paper_2link.json").read_text(), "a.report.md": "old report\n"}
+    new = {"a.json": (ir / "planar_3link.json").read_text(), "a.report.md": "new report\n"}
+    out = tmp_path / "ir"
+    commit.commit(out, with_stamp(old))
+    res = run_commit(out, with_stamp(new), fault)
+    assert res.returncode != 0 and commit.pending(out), res.stderr
+
+    def summary() -> subprocess.CompletedProcess[str]:
+        args = [sys.executable, "-m", "design", "summary", str(out / "a.json")]
+        return subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
+
+    refused = summary()
+    assert refused.returncode == 1, refused.stdout
+    assert refused.stderr == f"error: {out}: holds an interrupted commit (.commit/); run `make design` to complete it\n"
+    assert commit.recover(out) is True
+    read = summary()
+    assert read.returncode == 0 and "planar_3link" in read.stdout, read.stderr

@@ -8,8 +8,15 @@
 //! functions.
 
 #![no_std]
+
 #![deny(unsafe_code)]
-#![allow(clippy::approx_constant, clippy::assign_op_pattern, clippy::too_many_arguments, clippy::unreadable_literal)]
+
+#![allow(
+    clippy::approx_constant,
+    clippy::assign_op_pattern,
+    clippy::too_many_arguments,
+    clippy::unreadable_literal
+)]
 
 pub mod math;
 
@@ -273,19 +280,39 @@ pub trait Arm<const N: usize> {
     /// Global H∞ auxiliary input, eq.
     fn hinf_auxiliary(q: &[f64; N], e: &[f64; N], ed: &[f64; N]) -> [f64; N];
     /// Global H∞ tracking law, eq.
-    fn hinf_torque(q: &[f64; N], qd: &[f64; N], q_ref: &[f64; N], qd_ref: &[f64; N], qdd_ref: &[f64; N]) -> [f64; N];
+    fn hinf_torque(
+        q: &[f64; N],
+        qd: &[f64; N],
+        q_ref: &[f64; N],
+        qd_ref: &[f64; N],
+        qdd_ref: &[f64; N],
+    ) -> [f64; N];
     /// Mass matrix M(q) = ∂²T/∂q̇².
     fn mass_matrix_param(q: &[f64; N], p: &Self::Params) -> [[f64; N]; N];
     /// Coriolis matrix C(q, q̇) from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric.
-    fn coriolis_matrix_param(q: &[f64; N], qd: &[f64; N], p: &Self::Params) -> [[f64; N]; N];
+    fn coriolis_matrix_param(
+        q: &[f64; N],
+        qd: &[f64; N],
+        p: &Self::Params,
+    ) -> [[f64; N]; N];
     /// Coriolis and centripetal torques C(q, q̇) q̇.
     fn coriolis_vector_param(q: &[f64; N], qd: &[f64; N], p: &Self::Params) -> [f64; N];
     /// Gravity torques G(q) = ∂V/∂q.
     fn gravity_param(q: &[f64; N], p: &Self::Params) -> [f64; N];
     /// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q).
-    fn inverse_dynamics_param(q: &[f64; N], qd: &[f64; N], qdd: &[f64; N], p: &Self::Params) -> [f64; N];
+    fn inverse_dynamics_param(
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+        p: &Self::Params,
+    ) -> [f64; N];
     /// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)).
-    fn forward_dynamics_param(q: &[f64; N], qd: &[f64; N], tau: &[f64; N], p: &Self::Params) -> [f64; N];
+    fn forward_dynamics_param(
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+        p: &Self::Params,
+    ) -> [f64; N];
     /// Kinetic energy T(q, q̇).
     fn kinetic_energy_param(q: &[f64; N], qd: &[f64; N], p: &Self::Params) -> f64;
     /// Potential energy V(q) of gravity.
@@ -306,7 +333,10 @@ pub mod flat {
         core::array::from_fn(|i| core::array::from_fn(|j| x[j * R + i]))
     }
     /// A row-major matrix into `out`, column-major. Panics if `out` is shorter than `R * C`.
-    pub fn store_matrix<const R: usize, const C: usize>(m: &[[f64; C]; R], out: &mut [f64]) {
+    pub fn store_matrix<const R: usize, const C: usize>(
+        m: &[[f64; C]; R],
+        out: &mut [f64],
+    ) {
         let out = &mut out[..R * C];
         for j in 0..C {
             for i in 0..R {
@@ -340,6 +370,7 @@ macro_rules! for_each_planar_arm {
         $crate::__arm_planar_6link!($m);
     };
 }
+
 
 #[cfg(feature = "panda")]
 #[doc(hidden)]

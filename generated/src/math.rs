@@ -24,16 +24,12 @@
 #[inline(always)]
 #[must_use]
 pub fn mul_add(a: f64, b: f64, c: f64) -> f64 {
-    #[cfg(all(target_arch = "x86_64", target_feature = "fma"))]
-    #[allow(unsafe_code)]
+    #[cfg(all(target_arch = "x86_64", target_feature = "fma"))] #[allow(unsafe_code)]
     unsafe {
         use core::arch::x86_64::{_mm_cvtsd_f64, _mm_fmadd_sd, _mm_set_sd};
         _mm_cvtsd_f64(_mm_fmadd_sd(_mm_set_sd(a), _mm_set_sd(b), _mm_set_sd(c)))
     }
-    #[cfg(not(all(target_arch = "x86_64", target_feature = "fma")))]
-    {
-        a * b + c
-    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "fma")))] { a * b + c }
 }
 
 /// Below this |x| the reduction is exact to the last bits: k = round(x · 2/π) stays under 2¹⁹,
@@ -100,11 +96,27 @@ pub fn sincos(x: f64) -> (f64, f64) {
     let z = r * r;
     let ps = mul_add(
         z,
-        mul_add(z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, S17, S15), S13), S11), S9), S7), S5),
+        mul_add(
+            z,
+            mul_add(
+                z,
+                mul_add(z, mul_add(z, mul_add(z, mul_add(z, S17, S15), S13), S11), S9),
+                S7,
+            ),
+            S5,
+        ),
         S3,
     );
     let s = mul_add(r * z, ps, r);
-    let pc = mul_add(z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, mul_add(z, C16, C14), C12), C10), C8), C6), C4);
+    let pc = mul_add(
+        z,
+        mul_add(
+            z,
+            mul_add(z, mul_add(z, mul_add(z, mul_add(z, C16, C14), C12), C10), C8),
+            C6,
+        ),
+        C4,
+    );
     let c = mul_add(z * z, pc, mul_add(-0.5, z, 1.0));
     let quadrant = t.to_bits();
     let (s, c) = if quadrant & 1 == 0 { (s, c) } else { (c, -s) };
@@ -140,9 +152,10 @@ pub fn sincos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
 #[allow(unsafe_code)]
 fn sincos2_fma(x: [f64; 2]) -> Option<([f64; 2], [f64; 2])> {
     use core::arch::x86_64::{
-        __m128d, _mm_add_pd, _mm_and_si128, _mm_blendv_pd, _mm_castpd_si128, _mm_castsi128_pd, _mm_cmpeq_epi64,
-        _mm_cvtsd_f64, _mm_fmadd_pd, _mm_mul_pd, _mm_set_pd, _mm_set1_epi64x, _mm_set1_pd, _mm_setzero_si128,
-        _mm_slli_epi64, _mm_sub_pd, _mm_unpackhi_pd, _mm_xor_pd,
+        __m128d, _mm_add_pd, _mm_and_si128, _mm_blendv_pd, _mm_castpd_si128,
+        _mm_castsi128_pd, _mm_cmpeq_epi64, _mm_cvtsd_f64, _mm_fmadd_pd, _mm_mul_pd,
+        _mm_set_pd, _mm_set1_epi64x, _mm_set1_pd, _mm_setzero_si128, _mm_slli_epi64,
+        _mm_sub_pd, _mm_unpackhi_pd, _mm_xor_pd,
     };
     if !(x[0].abs() < REDUCED_LIMIT && x[1].abs() < REDUCED_LIMIT) {
         return None;
@@ -158,19 +171,46 @@ fn sincos2_fma(x: [f64; 2]) -> Option<([f64; 2], [f64; 2])> {
         let z = _mm_mul_pd(r, r);
         let ps = fma(
             z,
-            fma(z, fma(z, fma(z, fma(z, fma(z, fma(z, c(S17), c(S15)), c(S13)), c(S11)), c(S9)), c(S7)), c(S5)),
+            fma(
+                z,
+                fma(
+                    z,
+                    fma(
+                        z,
+                        fma(z, fma(z, fma(z, c(S17), c(S15)), c(S13)), c(S11)),
+                        c(S9),
+                    ),
+                    c(S7),
+                ),
+                c(S5),
+            ),
             c(S3),
         );
         let s = fma(_mm_mul_pd(r, z), ps, r);
-        let pc = fma(z, fma(z, fma(z, fma(z, fma(z, fma(z, c(C16), c(C14)), c(C12)), c(C10)), c(C8)), c(C6)), c(C4));
+        let pc = fma(
+            z,
+            fma(
+                z,
+                fma(z, fma(z, fma(z, fma(z, c(C16), c(C14)), c(C12)), c(C10)), c(C8)),
+                c(C6),
+            ),
+            c(C4),
+        );
         let co = fma(_mm_mul_pd(z, z), pc, fma(c(-0.5), z, c(1.0)));
         let bits = _mm_castpd_si128(t);
-        let even = _mm_castsi128_pd(_mm_cmpeq_epi64(_mm_and_si128(bits, _mm_set1_epi64x(1)), _mm_setzero_si128()));
+        let even = _mm_castsi128_pd(
+            _mm_cmpeq_epi64(_mm_and_si128(bits, _mm_set1_epi64x(1)), _mm_setzero_si128()),
+        );
         let s1 = _mm_blendv_pd(co, s, even);
         let c1 = _mm_blendv_pd(_mm_xor_pd(s, c(-0.0)), co, even);
-        let flip = _mm_castsi128_pd(_mm_slli_epi64::<62>(_mm_and_si128(bits, _mm_set1_epi64x(2))));
+        let flip = _mm_castsi128_pd(
+            _mm_slli_epi64::<62>(_mm_and_si128(bits, _mm_set1_epi64x(2))),
+        );
         let (sin, cos) = (_mm_xor_pd(s1, flip), _mm_xor_pd(c1, flip));
-        let lanes = |v: __m128d| [_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))];
+        let lanes = |v: __m128d| [
+            _mm_cvtsd_f64(v),
+            _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)),
+        ];
         Some((lanes(sin), lanes(cos)))
     }
 }

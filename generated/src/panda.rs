@@ -13,12 +13,26 @@ pub const NAME: &str = "panda";
 pub const N: usize = 7;
 
 /// The joints' names, in chain order.
-pub const JOINTS: [&str; 7] =
-    ["panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"];
+pub const JOINTS: [&str; 7] = [
+    "panda_joint1",
+    "panda_joint2",
+    "panda_joint3",
+    "panda_joint4",
+    "panda_joint5",
+    "panda_joint6",
+    "panda_joint7",
+];
 
 /// Nominal link masses (unit kg).
-pub const MASS: [f64; 7] =
-    [4.970684_f64, 0.646926_f64, 3.228604_f64, 3.587895_f64, 1.225946_f64, 1.666555_f64, 1.4955219999999998_f64];
+pub const MASS: [f64; 7] = [
+    4.970684_f64,
+    0.646926_f64,
+    3.228604_f64,
+    3.587895_f64,
+    1.225946_f64,
+    1.666555_f64,
+    1.4955219999999998_f64,
+];
 
 /// Nominal centres of mass in each joint's frame (x, y, z) (unit m).
 pub const COM: [[f64; 3]; 7] = [
@@ -35,10 +49,38 @@ pub const COM: [[f64; 3]; 7] = [
 pub const INERTIA: [[f64; 6]; 7] = [
     [0.70337_f64, 0.70661_f64, 0.009117_f64, -0.000139_f64, 0.006772_f64, 0.019169_f64],
     [0.007962_f64, 0.02811_f64, 0.025995_f64, -0.003925_f64, 0.010254_f64, 0.000704_f64],
-    [0.037242_f64, 0.036155_f64, 0.01083_f64, -0.004761_f64, -0.011396_f64, -0.012805_f64],
-    [0.025853_f64, 0.019552_f64, 0.028323_f64, 0.007796_f64, -0.001332_f64, 0.008641_f64],
-    [0.035549_f64, 0.029474_f64, 0.008627_f64, -0.002117_f64, -0.004037_f64, 0.000229_f64],
-    [0.0019640000000000005_f64, 0.004354_f64, 0.005433_f64, 0.000109_f64, -0.001158_f64, 0.000341_f64],
+    [
+        0.037242_f64,
+        0.036155_f64,
+        0.01083_f64,
+        -0.004761_f64,
+        -0.011396_f64,
+        -0.012805_f64,
+    ],
+    [
+        0.025853_f64,
+        0.019552_f64,
+        0.028323_f64,
+        0.007796_f64,
+        -0.001332_f64,
+        0.008641_f64,
+    ],
+    [
+        0.035549_f64,
+        0.029474_f64,
+        0.008627_f64,
+        -0.002117_f64,
+        -0.004037_f64,
+        0.000229_f64,
+    ],
+    [
+        0.0019640000000000005_f64,
+        0.004354_f64,
+        0.005433_f64,
+        0.000109_f64,
+        -0.001158_f64,
+        0.000341_f64,
+    ],
     [
         0.016535853712634628_f64,
         0.01411324864216184_f64,
@@ -50,13 +92,37 @@ pub const INERTIA: [[f64; 6]; 7] = [
 ];
 
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
-pub const EFFORT: [f64; 7] = [87.0_f64, 87.0_f64, 87.0_f64, 87.0_f64, 12.0_f64, 12.0_f64, 12.0_f64];
+pub const EFFORT: [f64; 7] = [
+    87.0_f64,
+    87.0_f64,
+    87.0_f64,
+    87.0_f64,
+    12.0_f64,
+    12.0_f64,
+    12.0_f64,
+];
 
 /// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
-pub const DAMPING: [f64; 7] = [0.003_f64, 0.003_f64, 0.003_f64, 0.003_f64, 0.003_f64, 0.003_f64, 0.003_f64];
+pub const DAMPING: [f64; 7] = [
+    0.003_f64,
+    0.003_f64,
+    0.003_f64,
+    0.003_f64,
+    0.003_f64,
+    0.003_f64,
+    0.003_f64,
+];
 
 /// Coulomb friction of each joint from the URDF's `<dynamics friction>` (unit N m); 0 where none.
-pub const FRICTION: [f64; 7] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+pub const FRICTION: [f64; 7] = [
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+];
 
 /// Gravitational acceleration of the model (unit m/s^2).
 pub const GRAVITY: f64 = 9.81_f64;
@@ -92,120 +158,456 @@ pub const KV: [[f64; 7]; 7] = [
 /// Lyapunov weight Q (2n x 2n) in P A + A^T P = -Q.
 pub const Q: [[f64; 14]; 14] = [
     [
-        50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        50.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
     ],
 ];
 
 /// Performance weight W on x = [e; ed] in z = [W x; sqrt(r) u].
 pub const W: [[f64; 14]; 14] = [
     [
-        1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64,
-        0.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        1.0_f64, 0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
     ],
     [
-        0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64,
-        0.0_f64, 1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
     ],
 ];
 
@@ -5986,7 +6388,13 @@ pub fn hinf_auxiliary(q: &[f64; 7], e: &[f64; 7], ed: &[f64; 7]) -> [f64; 7] {
 /// 388 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn hinf_torque(q: &[f64; 7], qd: &[f64; 7], q_ref: &[f64; 7], qd_ref: &[f64; 7], qdd_ref: &[f64; 7]) -> [f64; 7] {
+pub fn hinf_torque(
+    q: &[f64; 7],
+    qd: &[f64; 7],
+    q_ref: &[f64; 7],
+    qd_ref: &[f64; 7],
+    qdd_ref: &[f64; 7],
+) -> [f64; 7] {
     let mut _w = [0.0_f64; 152];
     let mut tau = [0.0_f64; 7];
     _w[0] = q[1];
@@ -7048,7 +7456,12 @@ pub fn hinf_torque(q: &[f64; 7], qd: &[f64; 7], q_ref: &[f64; 7], qd_ref: &[f64;
 /// 131 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn mass_matrix_param(q: &[f64; 7], mass: &[f64; 7], com: &[[f64; 3]; 7], inertia: &[[f64; 6]; 7]) -> [[f64; 7]; 7] {
+pub fn mass_matrix_param(
+    q: &[f64; 7],
+    mass: &[f64; 7],
+    com: &[[f64; 3]; 7],
+    inertia: &[[f64; 6]; 7],
+) -> [[f64; 7]; 7] {
     let mut _w = [0.0_f64; 90];
     let mut m = [[0.0_f64; 7]; 7];
     _w[0] = q[6];
@@ -9981,7 +10394,12 @@ pub fn coriolis_vector_param(
 /// 43 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn gravity_param(q: &[f64; 7], mass: &[f64; 7], com: &[[f64; 3]; 7], inertia: &[[f64; 6]; 7]) -> [f64; 7] {
+pub fn gravity_param(
+    q: &[f64; 7],
+    mass: &[f64; 7],
+    com: &[[f64; 3]; 7],
+    inertia: &[[f64; 6]; 7],
+) -> [f64; 7] {
     let _ = inertia;
     let mut _w = [0.0_f64; 37];
     let mut g = [0.0_f64; 7];
@@ -12525,7 +12943,12 @@ pub fn kinetic_energy_param(
 /// 36 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn potential_energy_param(q: &[f64; 7], mass: &[f64; 7], com: &[[f64; 3]; 7], inertia: &[[f64; 6]; 7]) -> f64 {
+pub fn potential_energy_param(
+    q: &[f64; 7],
+    mass: &[f64; 7],
+    com: &[[f64; 3]; 7],
+    inertia: &[[f64; 6]; 7],
+) -> f64 {
     let _ = inertia;
     let mut _w = [0.0_f64; 18];
     let mut v = [0.0_f64; 1];
@@ -12667,10 +13090,16 @@ impl crate::Arm<7> for Panda {
     const MAX_CONTROL_PERIOD: f64 = MAX_CONTROL_PERIOD;
     const MAX_CONTROL_PERIOD_AT: [f64; 7] = MAX_CONTROL_PERIOD_AT;
     type Params = crate::SpatialParams<7>;
-    const NOMINAL: crate::SpatialParams<7> = crate::SpatialParams { mass: MASS, com: COM, inertia: INERTIA };
+    const NOMINAL: crate::SpatialParams<7> = crate::SpatialParams {
+        mass: MASS,
+        com: COM,
+        inertia: INERTIA,
+    };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 7], ed: &[f64; 7]) -> f64 {
-        let x: [f64; 14] = core::array::from_fn(|j| if j < 7 { e[j] } else { ed[j - 7] });
+        let x: [f64; 14] = core::array::from_fn(|j| {
+            if j < 7 { e[j] } else { ed[j - 7] }
+        });
         W.iter()
             .map(|row| {
                 let wx: f64 = row.iter().zip(&x).map(|(w, x)| w * x).sum();
@@ -12714,28 +13143,56 @@ impl crate::Arm<7> for Panda {
     fn hinf_auxiliary(q: &[f64; 7], e: &[f64; 7], ed: &[f64; 7]) -> [f64; 7] {
         hinf_auxiliary(q, e, ed)
     }
-    fn hinf_torque(q: &[f64; 7], qd: &[f64; 7], q_ref: &[f64; 7], qd_ref: &[f64; 7], qdd_ref: &[f64; 7]) -> [f64; 7] {
+    fn hinf_torque(
+        q: &[f64; 7],
+        qd: &[f64; 7],
+        q_ref: &[f64; 7],
+        qd_ref: &[f64; 7],
+        qdd_ref: &[f64; 7],
+    ) -> [f64; 7] {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 7], p: &crate::SpatialParams<7>) -> [[f64; 7]; 7] {
         mass_matrix_param(q, &p.mass, &p.com, &p.inertia)
     }
-    fn coriolis_matrix_param(q: &[f64; 7], qd: &[f64; 7], p: &crate::SpatialParams<7>) -> [[f64; 7]; 7] {
+    fn coriolis_matrix_param(
+        q: &[f64; 7],
+        qd: &[f64; 7],
+        p: &crate::SpatialParams<7>,
+    ) -> [[f64; 7]; 7] {
         coriolis_matrix_param(q, qd, &p.mass, &p.com, &p.inertia)
     }
-    fn coriolis_vector_param(q: &[f64; 7], qd: &[f64; 7], p: &crate::SpatialParams<7>) -> [f64; 7] {
+    fn coriolis_vector_param(
+        q: &[f64; 7],
+        qd: &[f64; 7],
+        p: &crate::SpatialParams<7>,
+    ) -> [f64; 7] {
         coriolis_vector_param(q, qd, &p.mass, &p.com, &p.inertia)
     }
     fn gravity_param(q: &[f64; 7], p: &crate::SpatialParams<7>) -> [f64; 7] {
         gravity_param(q, &p.mass, &p.com, &p.inertia)
     }
-    fn inverse_dynamics_param(q: &[f64; 7], qd: &[f64; 7], qdd: &[f64; 7], p: &crate::SpatialParams<7>) -> [f64; 7] {
+    fn inverse_dynamics_param(
+        q: &[f64; 7],
+        qd: &[f64; 7],
+        qdd: &[f64; 7],
+        p: &crate::SpatialParams<7>,
+    ) -> [f64; 7] {
         inverse_dynamics_param(q, qd, qdd, &p.mass, &p.com, &p.inertia)
     }
-    fn forward_dynamics_param(q: &[f64; 7], qd: &[f64; 7], tau: &[f64; 7], p: &crate::SpatialParams<7>) -> [f64; 7] {
+    fn forward_dynamics_param(
+        q: &[f64; 7],
+        qd: &[f64; 7],
+        tau: &[f64; 7],
+        p: &crate::SpatialParams<7>,
+    ) -> [f64; 7] {
         forward_dynamics_param(q, qd, tau, &p.mass, &p.com, &p.inertia)
     }
-    fn kinetic_energy_param(q: &[f64; 7], qd: &[f64; 7], p: &crate::SpatialParams<7>) -> f64 {
+    fn kinetic_energy_param(
+        q: &[f64; 7],
+        qd: &[f64; 7],
+        p: &crate::SpatialParams<7>,
+    ) -> f64 {
         kinetic_energy_param(q, qd, &p.mass, &p.com, &p.inertia)
     }
     fn potential_energy_param(q: &[f64; 7], p: &crate::SpatialParams<7>) -> f64 {
@@ -12763,7 +13220,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 49,
         benchmark: false,
         call: |inputs, out| {
-            let y = coriolis_matrix(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             crate::flat::store_matrix(&y, out);
         },
     },
@@ -12774,7 +13234,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
-            let y = coriolis_vector(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_vector(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out.copy_from_slice(&y);
         },
     },
@@ -12826,7 +13289,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
-            let y = kinetic_energy(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = kinetic_energy(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out[0] = y;
         },
     },

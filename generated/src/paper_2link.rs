@@ -107,7 +107,10 @@ pub const FASTEST_RATE: f64 = 10.081742187992793_f64;
 pub const MAX_CONTROL_PERIOD: f64 = 0.09935078601742597_f64;
 
 /// The configuration that limits MAX_CONTROL_PERIOD (unit rad).
-pub const MAX_CONTROL_PERIOD_AT: [f64; 2] = [-2.7816974566063415_f64, -2.7855670474898933_f64];
+pub const MAX_CONTROL_PERIOD_AT: [f64; 2] = [
+    -2.7816974566063415_f64,
+    -2.7855670474898933_f64,
+];
 
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
 pub const RK4_STEP_MAX: f64 = 0.24797301432459395_f64;
@@ -600,7 +603,13 @@ pub fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
 /// 18 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn hinf_torque(q: &[f64; 2], qd: &[f64; 2], q_ref: &[f64; 2], qd_ref: &[f64; 2], qdd_ref: &[f64; 2]) -> [f64; 2] {
+pub fn hinf_torque(
+    q: &[f64; 2],
+    qd: &[f64; 2],
+    q_ref: &[f64; 2],
+    qd_ref: &[f64; 2],
+    qdd_ref: &[f64; 2],
+) -> [f64; 2] {
     let mut _w = [0.0_f64; 19];
     let mut tau = [0.0_f64; 2];
     _w[0] = q[0];
@@ -862,7 +871,13 @@ pub fn coriolis_vector_param(
 /// 1 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn gravity_param(q: &[f64; 2], mass: &[f64; 2], length: &[f64; 2], com: &[f64; 2], inertia: &[f64; 2]) -> [f64; 2] {
+pub fn gravity_param(
+    q: &[f64; 2],
+    mass: &[f64; 2],
+    length: &[f64; 2],
+    com: &[f64; 2],
+    inertia: &[f64; 2],
+) -> [f64; 2] {
     let _ = inertia;
     let mut _w = [0.0_f64; 5];
     let mut g = [0.0_f64; 2];
@@ -1201,8 +1216,12 @@ impl crate::Arm<2> for Paper2link {
     const MAX_CONTROL_PERIOD: f64 = MAX_CONTROL_PERIOD;
     const MAX_CONTROL_PERIOD_AT: [f64; 2] = MAX_CONTROL_PERIOD_AT;
     type Params = crate::PlanarParams<2>;
-    const NOMINAL: crate::PlanarParams<2> =
-        crate::PlanarParams { mass: MASS, length: LENGTH, com: COM, inertia: INERTIA };
+    const NOMINAL: crate::PlanarParams<2> = crate::PlanarParams {
+        mass: MASS,
+        length: LENGTH,
+        com: COM,
+        inertia: INERTIA,
+    };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 2], ed: &[f64; 2]) -> f64 {
         let x: [f64; 4] = core::array::from_fn(|j| if j < 2 { e[j] } else { ed[j - 2] });
@@ -1249,28 +1268,56 @@ impl crate::Arm<2> for Paper2link {
     fn hinf_auxiliary(q: &[f64; 2], e: &[f64; 2], ed: &[f64; 2]) -> [f64; 2] {
         hinf_auxiliary(q, e, ed)
     }
-    fn hinf_torque(q: &[f64; 2], qd: &[f64; 2], q_ref: &[f64; 2], qd_ref: &[f64; 2], qdd_ref: &[f64; 2]) -> [f64; 2] {
+    fn hinf_torque(
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        q_ref: &[f64; 2],
+        qd_ref: &[f64; 2],
+        qdd_ref: &[f64; 2],
+    ) -> [f64; 2] {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 2], p: &crate::PlanarParams<2>) -> [[f64; 2]; 2] {
         mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn coriolis_matrix_param(q: &[f64; 2], qd: &[f64; 2], p: &crate::PlanarParams<2>) -> [[f64; 2]; 2] {
+    fn coriolis_matrix_param(
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        p: &crate::PlanarParams<2>,
+    ) -> [[f64; 2]; 2] {
         coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn coriolis_vector_param(q: &[f64; 2], qd: &[f64; 2], p: &crate::PlanarParams<2>) -> [f64; 2] {
+    fn coriolis_vector_param(
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        p: &crate::PlanarParams<2>,
+    ) -> [f64; 2] {
         coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
     fn gravity_param(q: &[f64; 2], p: &crate::PlanarParams<2>) -> [f64; 2] {
         gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn inverse_dynamics_param(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2], p: &crate::PlanarParams<2>) -> [f64; 2] {
+    fn inverse_dynamics_param(
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        qdd: &[f64; 2],
+        p: &crate::PlanarParams<2>,
+    ) -> [f64; 2] {
         inverse_dynamics_param(q, qd, qdd, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn forward_dynamics_param(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2], p: &crate::PlanarParams<2>) -> [f64; 2] {
+    fn forward_dynamics_param(
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        tau: &[f64; 2],
+        p: &crate::PlanarParams<2>,
+    ) -> [f64; 2] {
         forward_dynamics_param(q, qd, tau, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn kinetic_energy_param(q: &[f64; 2], qd: &[f64; 2], p: &crate::PlanarParams<2>) -> f64 {
+    fn kinetic_energy_param(
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        p: &crate::PlanarParams<2>,
+    ) -> f64 {
         kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
     fn potential_energy_param(q: &[f64; 2], p: &crate::PlanarParams<2>) -> f64 {
@@ -1298,7 +1345,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
-            let y = coriolis_matrix(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             crate::flat::store_matrix(&y, out);
         },
     },
@@ -1309,7 +1359,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
-            let y = coriolis_vector(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_vector(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out.copy_from_slice(&y);
         },
     },
@@ -1361,7 +1414,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
-            let y = kinetic_energy(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = kinetic_energy(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out[0] = y;
         },
     },

@@ -50,12 +50,18 @@ pub const RELATIVE_ANGLES: bool = true;
 pub const ANGLE_OFFSET: f64 = -1.5707963267948966_f64;
 
 /// Position gain K_p of eq. (7), symmetric positive definite (unit 1/s^2).
-pub const KP: [[f64; 3]; 3] =
-    [[100.0_f64, 0.0_f64, 0.0_f64], [0.0_f64, 80.0_f64, 0.0_f64], [0.0_f64, 0.0_f64, 60.0_f64]];
+pub const KP: [[f64; 3]; 3] = [
+    [100.0_f64, 0.0_f64, 0.0_f64],
+    [0.0_f64, 80.0_f64, 0.0_f64],
+    [0.0_f64, 0.0_f64, 60.0_f64],
+];
 
 /// Velocity gain K_v of eq. (7), symmetric positive definite (unit 1/s).
-pub const KV: [[f64; 3]; 3] =
-    [[20.0_f64, 0.0_f64, 0.0_f64], [0.0_f64, 18.0_f64, 0.0_f64], [0.0_f64, 0.0_f64, 15.5_f64]];
+pub const KV: [[f64; 3]; 3] = [
+    [20.0_f64, 0.0_f64, 0.0_f64],
+    [0.0_f64, 18.0_f64, 0.0_f64],
+    [0.0_f64, 0.0_f64, 15.5_f64],
+];
 
 /// Lyapunov weight Q (2n x 2n) in P A + A^T P = -Q.
 pub const Q: [[f64; 6]; 6] = [
@@ -873,7 +879,13 @@ pub fn hinf_auxiliary(q: &[f64; 3], e: &[f64; 3], ed: &[f64; 3]) -> [f64; 3] {
 /// 45 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn hinf_torque(q: &[f64; 3], qd: &[f64; 3], q_ref: &[f64; 3], qd_ref: &[f64; 3], qdd_ref: &[f64; 3]) -> [f64; 3] {
+pub fn hinf_torque(
+    q: &[f64; 3],
+    qd: &[f64; 3],
+    q_ref: &[f64; 3],
+    qd_ref: &[f64; 3],
+    qdd_ref: &[f64; 3],
+) -> [f64; 3] {
     let mut _w = [0.0_f64; 25];
     let mut tau = [0.0_f64; 3];
     _w[0] = q[0];
@@ -1294,7 +1306,13 @@ pub fn coriolis_vector_param(
 /// 5 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn gravity_param(q: &[f64; 3], mass: &[f64; 3], length: &[f64; 3], com: &[f64; 3], inertia: &[f64; 3]) -> [f64; 3] {
+pub fn gravity_param(
+    q: &[f64; 3],
+    mass: &[f64; 3],
+    length: &[f64; 3],
+    com: &[f64; 3],
+    inertia: &[f64; 3],
+) -> [f64; 3] {
     let _ = inertia;
     let mut _w = [0.0_f64; 8];
     let mut g = [0.0_f64; 3];
@@ -1775,8 +1793,12 @@ impl crate::Arm<3> for Planar3link {
     const MAX_CONTROL_PERIOD: f64 = MAX_CONTROL_PERIOD;
     const MAX_CONTROL_PERIOD_AT: [f64; 3] = MAX_CONTROL_PERIOD_AT;
     type Params = crate::PlanarParams<3>;
-    const NOMINAL: crate::PlanarParams<3> =
-        crate::PlanarParams { mass: MASS, length: LENGTH, com: COM, inertia: INERTIA };
+    const NOMINAL: crate::PlanarParams<3> = crate::PlanarParams {
+        mass: MASS,
+        length: LENGTH,
+        com: COM,
+        inertia: INERTIA,
+    };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 3], ed: &[f64; 3]) -> f64 {
         let x: [f64; 6] = core::array::from_fn(|j| if j < 3 { e[j] } else { ed[j - 3] });
@@ -1823,28 +1845,56 @@ impl crate::Arm<3> for Planar3link {
     fn hinf_auxiliary(q: &[f64; 3], e: &[f64; 3], ed: &[f64; 3]) -> [f64; 3] {
         hinf_auxiliary(q, e, ed)
     }
-    fn hinf_torque(q: &[f64; 3], qd: &[f64; 3], q_ref: &[f64; 3], qd_ref: &[f64; 3], qdd_ref: &[f64; 3]) -> [f64; 3] {
+    fn hinf_torque(
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        q_ref: &[f64; 3],
+        qd_ref: &[f64; 3],
+        qdd_ref: &[f64; 3],
+    ) -> [f64; 3] {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 3], p: &crate::PlanarParams<3>) -> [[f64; 3]; 3] {
         mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn coriolis_matrix_param(q: &[f64; 3], qd: &[f64; 3], p: &crate::PlanarParams<3>) -> [[f64; 3]; 3] {
+    fn coriolis_matrix_param(
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        p: &crate::PlanarParams<3>,
+    ) -> [[f64; 3]; 3] {
         coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn coriolis_vector_param(q: &[f64; 3], qd: &[f64; 3], p: &crate::PlanarParams<3>) -> [f64; 3] {
+    fn coriolis_vector_param(
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        p: &crate::PlanarParams<3>,
+    ) -> [f64; 3] {
         coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
     fn gravity_param(q: &[f64; 3], p: &crate::PlanarParams<3>) -> [f64; 3] {
         gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn inverse_dynamics_param(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3], p: &crate::PlanarParams<3>) -> [f64; 3] {
+    fn inverse_dynamics_param(
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        qdd: &[f64; 3],
+        p: &crate::PlanarParams<3>,
+    ) -> [f64; 3] {
         inverse_dynamics_param(q, qd, qdd, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn forward_dynamics_param(q: &[f64; 3], qd: &[f64; 3], tau: &[f64; 3], p: &crate::PlanarParams<3>) -> [f64; 3] {
+    fn forward_dynamics_param(
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        tau: &[f64; 3],
+        p: &crate::PlanarParams<3>,
+    ) -> [f64; 3] {
         forward_dynamics_param(q, qd, tau, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn kinetic_energy_param(q: &[f64; 3], qd: &[f64; 3], p: &crate::PlanarParams<3>) -> f64 {
+    fn kinetic_energy_param(
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        p: &crate::PlanarParams<3>,
+    ) -> f64 {
         kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
     fn potential_energy_param(q: &[f64; 3], p: &crate::PlanarParams<3>) -> f64 {
@@ -1872,7 +1922,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 9,
         benchmark: false,
         call: |inputs, out| {
-            let y = coriolis_matrix(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             crate::flat::store_matrix(&y, out);
         },
     },
@@ -1883,7 +1936,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
-            let y = coriolis_vector(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_vector(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out.copy_from_slice(&y);
         },
     },
@@ -1935,7 +1991,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
-            let y = kinetic_energy(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = kinetic_energy(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out[0] = y;
         },
     },

@@ -25,10 +25,20 @@ pub const LENGTH: [f64; 4] = [0.5_f64, 0.45_f64, 0.35_f64, 0.3_f64];
 pub const COM: [f64; 4] = [0.25_f64, 0.225_f64, 0.175_f64, 0.15_f64];
 
 /// Nominal link inertias about their centres of mass (unit kg m^2).
-pub const INERTIA: [f64; 4] = [0.1041666666666667_f64, 0.0675_f64, 0.030625_f64, 0.015_f64];
+pub const INERTIA: [f64; 4] = [
+    0.1041666666666667_f64,
+    0.0675_f64,
+    0.030625_f64,
+    0.015_f64,
+];
 
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
-pub const EFFORT: [f64; 4] = [f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY];
+pub const EFFORT: [f64; 4] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+];
 
 /// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
 pub const DAMPING: [f64; 4] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
@@ -95,14 +105,86 @@ pub const R: f64 = 11.101465880044815_f64;
 
 /// Lyapunov matrix P: the solution of P A + A^T P = -Q, A = [[0, I], [-K_p, -K_v]].
 pub const P: [[f64; 8]; 8] = [
-    [262.50000000000006_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.5000000000000029_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 262.50000000000006_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.5000000000000029_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 262.50000000000006_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.5000000000000029_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 262.50000000000006_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.5000000000000029_f64],
-    [0.5000000000000029_f64, 0.0_f64, 0.0_f64, 0.0_f64, 2.525_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.5000000000000029_f64, 0.0_f64, 0.0_f64, 0.0_f64, 2.525_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.5000000000000029_f64, 0.0_f64, 0.0_f64, 0.0_f64, 2.525_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.5000000000000029_f64, 0.0_f64, 0.0_f64, 0.0_f64, 2.525_f64],
+    [
+        262.50000000000006_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.5000000000000029_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        262.50000000000006_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.5000000000000029_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        262.50000000000006_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.5000000000000029_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        262.50000000000006_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.5000000000000029_f64,
+    ],
+    [
+        0.5000000000000029_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        2.525_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.5000000000000029_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        2.525_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.5000000000000029_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        2.525_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.5000000000000029_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        2.525_f64,
+    ],
 ];
 
 /// beta* = sup_q lambda_max(R P2^T M(q)^-2 P2 R), R = (Q - W^T W)^(-1/2), P2 = [P21 P22].
@@ -1190,7 +1272,13 @@ pub fn hinf_auxiliary(q: &[f64; 4], e: &[f64; 4], ed: &[f64; 4]) -> [f64; 4] {
 /// 79 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn hinf_torque(q: &[f64; 4], qd: &[f64; 4], q_ref: &[f64; 4], qd_ref: &[f64; 4], qdd_ref: &[f64; 4]) -> [f64; 4] {
+pub fn hinf_torque(
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    q_ref: &[f64; 4],
+    qd_ref: &[f64; 4],
+    qdd_ref: &[f64; 4],
+) -> [f64; 4] {
     let mut _w = [0.0_f64; 34];
     let mut tau = [0.0_f64; 4];
     _w[0] = q[0];
@@ -1797,7 +1885,13 @@ pub fn coriolis_vector_param(
 /// 9 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn gravity_param(q: &[f64; 4], mass: &[f64; 4], length: &[f64; 4], com: &[f64; 4], inertia: &[f64; 4]) -> [f64; 4] {
+pub fn gravity_param(
+    q: &[f64; 4],
+    mass: &[f64; 4],
+    length: &[f64; 4],
+    com: &[f64; 4],
+    inertia: &[f64; 4],
+) -> [f64; 4] {
     let _ = inertia;
     let mut _w = [0.0_f64; 10];
     let mut g = [0.0_f64; 4];
@@ -2446,8 +2540,12 @@ impl crate::Arm<4> for Planar4link {
     const MAX_CONTROL_PERIOD: f64 = MAX_CONTROL_PERIOD;
     const MAX_CONTROL_PERIOD_AT: [f64; 4] = MAX_CONTROL_PERIOD_AT;
     type Params = crate::PlanarParams<4>;
-    const NOMINAL: crate::PlanarParams<4> =
-        crate::PlanarParams { mass: MASS, length: LENGTH, com: COM, inertia: INERTIA };
+    const NOMINAL: crate::PlanarParams<4> = crate::PlanarParams {
+        mass: MASS,
+        length: LENGTH,
+        com: COM,
+        inertia: INERTIA,
+    };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 4], ed: &[f64; 4]) -> f64 {
         let x: [f64; 8] = core::array::from_fn(|j| if j < 4 { e[j] } else { ed[j - 4] });
@@ -2494,28 +2592,56 @@ impl crate::Arm<4> for Planar4link {
     fn hinf_auxiliary(q: &[f64; 4], e: &[f64; 4], ed: &[f64; 4]) -> [f64; 4] {
         hinf_auxiliary(q, e, ed)
     }
-    fn hinf_torque(q: &[f64; 4], qd: &[f64; 4], q_ref: &[f64; 4], qd_ref: &[f64; 4], qdd_ref: &[f64; 4]) -> [f64; 4] {
+    fn hinf_torque(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        q_ref: &[f64; 4],
+        qd_ref: &[f64; 4],
+        qdd_ref: &[f64; 4],
+    ) -> [f64; 4] {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 4], p: &crate::PlanarParams<4>) -> [[f64; 4]; 4] {
         mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn coriolis_matrix_param(q: &[f64; 4], qd: &[f64; 4], p: &crate::PlanarParams<4>) -> [[f64; 4]; 4] {
+    fn coriolis_matrix_param(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        p: &crate::PlanarParams<4>,
+    ) -> [[f64; 4]; 4] {
         coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn coriolis_vector_param(q: &[f64; 4], qd: &[f64; 4], p: &crate::PlanarParams<4>) -> [f64; 4] {
+    fn coriolis_vector_param(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        p: &crate::PlanarParams<4>,
+    ) -> [f64; 4] {
         coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
     fn gravity_param(q: &[f64; 4], p: &crate::PlanarParams<4>) -> [f64; 4] {
         gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn inverse_dynamics_param(q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4], p: &crate::PlanarParams<4>) -> [f64; 4] {
+    fn inverse_dynamics_param(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        qdd: &[f64; 4],
+        p: &crate::PlanarParams<4>,
+    ) -> [f64; 4] {
         inverse_dynamics_param(q, qd, qdd, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn forward_dynamics_param(q: &[f64; 4], qd: &[f64; 4], tau: &[f64; 4], p: &crate::PlanarParams<4>) -> [f64; 4] {
+    fn forward_dynamics_param(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        tau: &[f64; 4],
+        p: &crate::PlanarParams<4>,
+    ) -> [f64; 4] {
         forward_dynamics_param(q, qd, tau, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn kinetic_energy_param(q: &[f64; 4], qd: &[f64; 4], p: &crate::PlanarParams<4>) -> f64 {
+    fn kinetic_energy_param(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        p: &crate::PlanarParams<4>,
+    ) -> f64 {
         kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
     fn potential_energy_param(q: &[f64; 4], p: &crate::PlanarParams<4>) -> f64 {
@@ -2543,7 +2669,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 16,
         benchmark: false,
         call: |inputs, out| {
-            let y = coriolis_matrix(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             crate::flat::store_matrix(&y, out);
         },
     },
@@ -2554,7 +2683,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
-            let y = coriolis_vector(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_vector(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out.copy_from_slice(&y);
         },
     },
@@ -2606,7 +2738,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
-            let y = kinetic_energy(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = kinetic_energy(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out[0] = y;
         },
     },

@@ -13,7 +13,14 @@ pub const NAME: &str = "planar_6link";
 pub const N: usize = 6;
 
 /// The joints' names, in chain order.
-pub const JOINTS: [&str; 6] = ["joint1", "joint2", "joint3", "joint4", "joint5", "joint6"];
+pub const JOINTS: [&str; 6] = [
+    "joint1",
+    "joint2",
+    "joint3",
+    "joint4",
+    "joint5",
+    "joint6",
+];
 
 /// Nominal link masses (unit kg).
 pub const MASS: [f64; 6] = [8.0_f64, 6.0_f64, 5.0_f64, 3.0_f64, 2.0_f64, 1.0_f64];
@@ -25,10 +32,24 @@ pub const LENGTH: [f64; 6] = [0.6_f64, 0.5_f64, 0.45_f64, 0.35_f64, 0.25_f64, 0.
 pub const COM: [f64; 6] = [0.3_f64, 0.25_f64, 0.2_f64, 0.17_f64, 0.12_f64, 0.075_f64];
 
 /// Nominal link inertias about their centres of mass (unit kg m^2).
-pub const INERTIA: [f64; 6] = [0.24_f64, 0.125_f64, 0.084_f64, 0.031_f64, 0.0104_f64, 0.0019_f64];
+pub const INERTIA: [f64; 6] = [
+    0.24_f64,
+    0.125_f64,
+    0.084_f64,
+    0.031_f64,
+    0.0104_f64,
+    0.0019_f64,
+];
 
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
-pub const EFFORT: [f64; 6] = [f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY];
+pub const EFFORT: [f64; 6] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+];
 
 /// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
 pub const DAMPING: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
@@ -71,34 +92,346 @@ pub const KV: [[f64; 6]; 6] = [
 
 /// Lyapunov weight Q (2n x 2n) in P A + A^T P = -Q.
 pub const Q: [[f64; 12]; 12] = [
-    [50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64],
+    [
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+    ],
 ];
 
 /// Performance weight W on x = [e; ed] in z = [W x; sqrt(r) u].
 pub const W: [[f64; 12]; 12] = [
-    [1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64],
+    [
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+    ],
 ];
 
 /// Control weight r of the H-infinity law: u = (1/r) M(q)^-1 (P21 e + P22 ed).
@@ -282,7 +615,14 @@ pub const P: [[f64; 12]; 12] = [
 pub const BETA_STAR: f64 = 11395.03849155365_f64;
 
 /// The configuration where BETA_STAR is attained (unit rad).
-pub const BETA_STAR_AT: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+pub const BETA_STAR_AT: [f64; 6] = [
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+];
 
 /// Certified L2 gain of the H-infinity law (9) from w to z = [W x; sqrt(r) u], x = [e; ed]:
 /// gamma* = (1/r + 1/beta*)^(-1/2), so that int |z|^2 dt <= gamma*^2 int |w|^2 dt (units: rad and
@@ -301,7 +641,14 @@ pub const FASTEST_RATE: f64 = 331765.22331807227_f64;
 pub const MAX_CONTROL_PERIOD: f64 = 6.028354331238806e-6_f64;
 
 /// The configuration that limits MAX_CONTROL_PERIOD (unit rad).
-pub const MAX_CONTROL_PERIOD_AT: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+pub const MAX_CONTROL_PERIOD_AT: [f64; 6] = [
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+];
 
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
 pub const RK4_STEP_MAX: f64 = 7.535449240269474e-6_f64;
@@ -2127,7 +2474,13 @@ pub fn hinf_auxiliary(q: &[f64; 6], e: &[f64; 6], ed: &[f64; 6]) -> [f64; 6] {
 /// 175 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn hinf_torque(q: &[f64; 6], qd: &[f64; 6], q_ref: &[f64; 6], qd_ref: &[f64; 6], qdd_ref: &[f64; 6]) -> [f64; 6] {
+pub fn hinf_torque(
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    q_ref: &[f64; 6],
+    qd_ref: &[f64; 6],
+    qdd_ref: &[f64; 6],
+) -> [f64; 6] {
     let mut _w = [0.0_f64; 54];
     let mut tau = [0.0_f64; 6];
     _w[0] = q[0];
@@ -3215,7 +3568,13 @@ pub fn coriolis_vector_param(
 /// 20 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn gravity_param(q: &[f64; 6], mass: &[f64; 6], length: &[f64; 6], com: &[f64; 6], inertia: &[f64; 6]) -> [f64; 6] {
+pub fn gravity_param(
+    q: &[f64; 6],
+    mass: &[f64; 6],
+    length: &[f64; 6],
+    com: &[f64; 6],
+    inertia: &[f64; 6],
+) -> [f64; 6] {
     let _ = inertia;
     let mut _w = [0.0_f64; 14];
     let mut g = [0.0_f64; 6];
@@ -4280,11 +4639,17 @@ impl crate::Arm<6> for Planar6link {
     const MAX_CONTROL_PERIOD: f64 = MAX_CONTROL_PERIOD;
     const MAX_CONTROL_PERIOD_AT: [f64; 6] = MAX_CONTROL_PERIOD_AT;
     type Params = crate::PlanarParams<6>;
-    const NOMINAL: crate::PlanarParams<6> =
-        crate::PlanarParams { mass: MASS, length: LENGTH, com: COM, inertia: INERTIA };
+    const NOMINAL: crate::PlanarParams<6> = crate::PlanarParams {
+        mass: MASS,
+        length: LENGTH,
+        com: COM,
+        inertia: INERTIA,
+    };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 6], ed: &[f64; 6]) -> f64 {
-        let x: [f64; 12] = core::array::from_fn(|j| if j < 6 { e[j] } else { ed[j - 6] });
+        let x: [f64; 12] = core::array::from_fn(|j| {
+            if j < 6 { e[j] } else { ed[j - 6] }
+        });
         W.iter()
             .map(|row| {
                 let wx: f64 = row.iter().zip(&x).map(|(w, x)| w * x).sum();
@@ -4328,28 +4693,56 @@ impl crate::Arm<6> for Planar6link {
     fn hinf_auxiliary(q: &[f64; 6], e: &[f64; 6], ed: &[f64; 6]) -> [f64; 6] {
         hinf_auxiliary(q, e, ed)
     }
-    fn hinf_torque(q: &[f64; 6], qd: &[f64; 6], q_ref: &[f64; 6], qd_ref: &[f64; 6], qdd_ref: &[f64; 6]) -> [f64; 6] {
+    fn hinf_torque(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        q_ref: &[f64; 6],
+        qd_ref: &[f64; 6],
+        qdd_ref: &[f64; 6],
+    ) -> [f64; 6] {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 6], p: &crate::PlanarParams<6>) -> [[f64; 6]; 6] {
         mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn coriolis_matrix_param(q: &[f64; 6], qd: &[f64; 6], p: &crate::PlanarParams<6>) -> [[f64; 6]; 6] {
+    fn coriolis_matrix_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        p: &crate::PlanarParams<6>,
+    ) -> [[f64; 6]; 6] {
         coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn coriolis_vector_param(q: &[f64; 6], qd: &[f64; 6], p: &crate::PlanarParams<6>) -> [f64; 6] {
+    fn coriolis_vector_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        p: &crate::PlanarParams<6>,
+    ) -> [f64; 6] {
         coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
     fn gravity_param(q: &[f64; 6], p: &crate::PlanarParams<6>) -> [f64; 6] {
         gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn inverse_dynamics_param(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], p: &crate::PlanarParams<6>) -> [f64; 6] {
+    fn inverse_dynamics_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        qdd: &[f64; 6],
+        p: &crate::PlanarParams<6>,
+    ) -> [f64; 6] {
         inverse_dynamics_param(q, qd, qdd, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn forward_dynamics_param(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6], p: &crate::PlanarParams<6>) -> [f64; 6] {
+    fn forward_dynamics_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        tau: &[f64; 6],
+        p: &crate::PlanarParams<6>,
+    ) -> [f64; 6] {
         forward_dynamics_param(q, qd, tau, &p.mass, &p.length, &p.com, &p.inertia)
     }
-    fn kinetic_energy_param(q: &[f64; 6], qd: &[f64; 6], p: &crate::PlanarParams<6>) -> f64 {
+    fn kinetic_energy_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        p: &crate::PlanarParams<6>,
+    ) -> f64 {
         kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
     }
     fn potential_energy_param(q: &[f64; 6], p: &crate::PlanarParams<6>) -> f64 {
@@ -4377,7 +4770,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
-            let y = coriolis_matrix(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             crate::flat::store_matrix(&y, out);
         },
     },
@@ -4388,7 +4784,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
-            let y = coriolis_vector(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_vector(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out.copy_from_slice(&y);
         },
     },
@@ -4440,7 +4839,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
-            let y = kinetic_energy(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = kinetic_energy(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out[0] = y;
         },
     },

@@ -13,11 +13,24 @@ pub const NAME: &str = "ur5";
 pub const N: usize = 6;
 
 /// The joints' names, in chain order.
-pub const JOINTS: [&str; 6] =
-    ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"];
+pub const JOINTS: [&str; 6] = [
+    "shoulder_pan_joint",
+    "shoulder_lift_joint",
+    "elbow_joint",
+    "wrist_1_joint",
+    "wrist_2_joint",
+    "wrist_3_joint",
+];
 
 /// Nominal link masses (unit kg).
-pub const MASS: [f64; 6] = [3.7_f64, 8.393_f64, 2.275_f64, 1.219_f64, 1.219_f64, 0.1879_f64];
+pub const MASS: [f64; 6] = [
+    3.7_f64,
+    8.393_f64,
+    2.275_f64,
+    1.219_f64,
+    1.219_f64,
+    0.1879_f64,
+];
 
 /// Nominal centres of mass in each joint's frame (x, y, z) (unit m).
 pub const COM: [[f64; 3]; 6] = [
@@ -40,7 +53,14 @@ pub const INERTIA: [[f64; 6]; 6] = [
 ];
 
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
-pub const EFFORT: [f64; 6] = [150.0_f64, 150.0_f64, 150.0_f64, 28.0_f64, 28.0_f64, 28.0_f64];
+pub const EFFORT: [f64; 6] = [
+    150.0_f64,
+    150.0_f64,
+    150.0_f64,
+    28.0_f64,
+    28.0_f64,
+    28.0_f64,
+];
 
 /// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
 pub const DAMPING: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
@@ -79,34 +99,346 @@ pub const KV: [[f64; 6]; 6] = [
 
 /// Lyapunov weight Q (2n x 2n) in P A + A^T P = -Q.
 pub const Q: [[f64; 12]; 12] = [
-    [50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 50.0_f64],
+    [
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        50.0_f64,
+    ],
 ];
 
 /// Performance weight W on x = [e; ed] in z = [W x; sqrt(r) u].
 pub const W: [[f64; 12]; 12] = [
-    [1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64, 0.0_f64],
-    [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 1.0_f64],
+    [
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+        0.0_f64,
+    ],
+    [
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        0.0_f64,
+        1.0_f64,
+    ],
 ];
 
 /// Control weight r of the H-infinity law: u = (1/r) M(q)^-1 (P21 e + P22 ed).
@@ -290,8 +622,14 @@ pub const P: [[f64; 12]; 12] = [
 pub const BETA_STAR: f64 = 134.99611051099524_f64;
 
 /// The configuration where BETA_STAR is attained (unit rad).
-pub const BETA_STAR_AT: [f64; 6] =
-    [0.0_f64, -1.5707962985153934_f64, 0.0_f64, -1.5707952992922167_f64, 0.0_f64, 1.5707780956684_f64];
+pub const BETA_STAR_AT: [f64; 6] = [
+    0.0_f64,
+    -1.5707962985153934_f64,
+    0.0_f64,
+    -1.5707952992922167_f64,
+    0.0_f64,
+    1.5707780956684_f64,
+];
 
 /// Certified L2 gain of the H-infinity law (9) from w to z = [W x; sqrt(r) u], x = [e; ed]:
 /// gamma* = (1/r + 1/beta*)^(-1/2), so that int |z|^2 dt <= gamma*^2 int |w|^2 dt (units: rad and
@@ -310,8 +648,14 @@ pub const FASTEST_RATE: f64 = 271.5357093034529_f64;
 pub const MAX_CONTROL_PERIOD: f64 = 0.007350567580119478_f64;
 
 /// The configuration that limits MAX_CONTROL_PERIOD (unit rad).
-pub const MAX_CONTROL_PERIOD_AT: [f64; 6] =
-    [0.0_f64, -1.5707962985153934_f64, 0.0_f64, -1.5707952992922167_f64, 0.0_f64, 1.5707780956684_f64];
+pub const MAX_CONTROL_PERIOD_AT: [f64; 6] = [
+    0.0_f64,
+    -1.5707962985153934_f64,
+    0.0_f64,
+    -1.5707952992922167_f64,
+    0.0_f64,
+    1.5707780956684_f64,
+];
 
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
 pub const RK4_STEP_MAX: f64 = 0.009206892185241617_f64;
@@ -3168,7 +3512,13 @@ pub fn hinf_auxiliary(q: &[f64; 6], e: &[f64; 6], ed: &[f64; 6]) -> [f64; 6] {
 /// 214 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn hinf_torque(q: &[f64; 6], qd: &[f64; 6], q_ref: &[f64; 6], qd_ref: &[f64; 6], qdd_ref: &[f64; 6]) -> [f64; 6] {
+pub fn hinf_torque(
+    q: &[f64; 6],
+    qd: &[f64; 6],
+    q_ref: &[f64; 6],
+    qd_ref: &[f64; 6],
+    qdd_ref: &[f64; 6],
+) -> [f64; 6] {
     let mut _w = [0.0_f64; 89];
     let mut tau = [0.0_f64; 6];
     _w[0] = q[1];
@@ -3758,7 +4108,12 @@ pub fn hinf_torque(q: &[f64; 6], qd: &[f64; 6], q_ref: &[f64; 6], qd_ref: &[f64;
 /// 124 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn mass_matrix_param(q: &[f64; 6], mass: &[f64; 6], com: &[[f64; 3]; 6], inertia: &[[f64; 6]; 6]) -> [[f64; 6]; 6] {
+pub fn mass_matrix_param(
+    q: &[f64; 6],
+    mass: &[f64; 6],
+    com: &[[f64; 3]; 6],
+    inertia: &[[f64; 6]; 6],
+) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 78];
     let mut m = [[0.0_f64; 6]; 6];
     _w[0] = q[5];
@@ -6244,7 +6599,12 @@ pub fn coriolis_vector_param(
 /// 27 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn gravity_param(q: &[f64; 6], mass: &[f64; 6], com: &[[f64; 3]; 6], inertia: &[[f64; 6]; 6]) -> [f64; 6] {
+pub fn gravity_param(
+    q: &[f64; 6],
+    mass: &[f64; 6],
+    com: &[[f64; 3]; 6],
+    inertia: &[[f64; 6]; 6],
+) -> [f64; 6] {
     let _ = inertia;
     let mut _w = [0.0_f64; 27];
     let mut g = [0.0_f64; 6];
@@ -8482,7 +8842,12 @@ pub fn kinetic_energy_param(
 /// 27 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
-pub fn potential_energy_param(q: &[f64; 6], mass: &[f64; 6], com: &[[f64; 3]; 6], inertia: &[[f64; 6]; 6]) -> f64 {
+pub fn potential_energy_param(
+    q: &[f64; 6],
+    mass: &[f64; 6],
+    com: &[[f64; 3]; 6],
+    inertia: &[[f64; 6]; 6],
+) -> f64 {
     let _ = inertia;
     let mut _w = [0.0_f64; 17];
     let mut v = [0.0_f64; 1];
@@ -8599,10 +8964,16 @@ impl crate::Arm<6> for Ur5 {
     const MAX_CONTROL_PERIOD: f64 = MAX_CONTROL_PERIOD;
     const MAX_CONTROL_PERIOD_AT: [f64; 6] = MAX_CONTROL_PERIOD_AT;
     type Params = crate::SpatialParams<6>;
-    const NOMINAL: crate::SpatialParams<6> = crate::SpatialParams { mass: MASS, com: COM, inertia: INERTIA };
+    const NOMINAL: crate::SpatialParams<6> = crate::SpatialParams {
+        mass: MASS,
+        com: COM,
+        inertia: INERTIA,
+    };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 6], ed: &[f64; 6]) -> f64 {
-        let x: [f64; 12] = core::array::from_fn(|j| if j < 6 { e[j] } else { ed[j - 6] });
+        let x: [f64; 12] = core::array::from_fn(|j| {
+            if j < 6 { e[j] } else { ed[j - 6] }
+        });
         W.iter()
             .map(|row| {
                 let wx: f64 = row.iter().zip(&x).map(|(w, x)| w * x).sum();
@@ -8646,28 +9017,56 @@ impl crate::Arm<6> for Ur5 {
     fn hinf_auxiliary(q: &[f64; 6], e: &[f64; 6], ed: &[f64; 6]) -> [f64; 6] {
         hinf_auxiliary(q, e, ed)
     }
-    fn hinf_torque(q: &[f64; 6], qd: &[f64; 6], q_ref: &[f64; 6], qd_ref: &[f64; 6], qdd_ref: &[f64; 6]) -> [f64; 6] {
+    fn hinf_torque(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        q_ref: &[f64; 6],
+        qd_ref: &[f64; 6],
+        qdd_ref: &[f64; 6],
+    ) -> [f64; 6] {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 6], p: &crate::SpatialParams<6>) -> [[f64; 6]; 6] {
         mass_matrix_param(q, &p.mass, &p.com, &p.inertia)
     }
-    fn coriolis_matrix_param(q: &[f64; 6], qd: &[f64; 6], p: &crate::SpatialParams<6>) -> [[f64; 6]; 6] {
+    fn coriolis_matrix_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        p: &crate::SpatialParams<6>,
+    ) -> [[f64; 6]; 6] {
         coriolis_matrix_param(q, qd, &p.mass, &p.com, &p.inertia)
     }
-    fn coriolis_vector_param(q: &[f64; 6], qd: &[f64; 6], p: &crate::SpatialParams<6>) -> [f64; 6] {
+    fn coriolis_vector_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        p: &crate::SpatialParams<6>,
+    ) -> [f64; 6] {
         coriolis_vector_param(q, qd, &p.mass, &p.com, &p.inertia)
     }
     fn gravity_param(q: &[f64; 6], p: &crate::SpatialParams<6>) -> [f64; 6] {
         gravity_param(q, &p.mass, &p.com, &p.inertia)
     }
-    fn inverse_dynamics_param(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6], p: &crate::SpatialParams<6>) -> [f64; 6] {
+    fn inverse_dynamics_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        qdd: &[f64; 6],
+        p: &crate::SpatialParams<6>,
+    ) -> [f64; 6] {
         inverse_dynamics_param(q, qd, qdd, &p.mass, &p.com, &p.inertia)
     }
-    fn forward_dynamics_param(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6], p: &crate::SpatialParams<6>) -> [f64; 6] {
+    fn forward_dynamics_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        tau: &[f64; 6],
+        p: &crate::SpatialParams<6>,
+    ) -> [f64; 6] {
         forward_dynamics_param(q, qd, tau, &p.mass, &p.com, &p.inertia)
     }
-    fn kinetic_energy_param(q: &[f64; 6], qd: &[f64; 6], p: &crate::SpatialParams<6>) -> f64 {
+    fn kinetic_energy_param(
+        q: &[f64; 6],
+        qd: &[f64; 6],
+        p: &crate::SpatialParams<6>,
+    ) -> f64 {
         kinetic_energy_param(q, qd, &p.mass, &p.com, &p.inertia)
     }
     fn potential_energy_param(q: &[f64; 6], p: &crate::SpatialParams<6>) -> f64 {
@@ -8695,7 +9094,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
-            let y = coriolis_matrix(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             crate::flat::store_matrix(&y, out);
         },
     },
@@ -8706,7 +9108,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
-            let y = coriolis_vector(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = coriolis_vector(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out.copy_from_slice(&y);
         },
     },
@@ -8758,7 +9163,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
-            let y = kinetic_energy(crate::flat::vector(inputs[0]), crate::flat::vector(inputs[1]));
+            let y = kinetic_energy(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
             out[0] = y;
         },
     },
