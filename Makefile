@@ -37,8 +37,19 @@ CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/src/*/*.rs codegen/templates/
 CODEGEN := target/release/hinfgen-codegen
 GEN_STAMP := target/stamps/generated
 HINFGEN := target/release/hinfgen
-STUDY := design/studies/paper.toml
+DEFAULT_STUDY := design/studies/paper.toml
+STUDY ?= $(DEFAULT_STUDY)
 STUDIES := $(sort $(wildcard design/studies/*.toml))
+ifneq ($(words $(STUDY)),$(words $(wildcard $(STUDY))))
+$(error STUDY=$(STUDY): no such file; the studies are $(STUDIES))
+endif
+# The arm a study file names (its `arm = "..."`), and where `make study` writes its report.
+arm_of = $(shell sed -n 's/^arm *= *"\(.*\)".*/\1/p' $(1))
+STUDY_ARM := $(call arm_of,$(STUDY))
+STUDY_OUT := $(if $(filter $(DEFAULT_STUDY),$(STUDY)),report,reports/$(notdir $(basename $(STUDY))))
+MODEL_STAMP := target/stamps/models
+# What the hinfgen binary is compiled from, besides the generated crate.
+RUNTIME_SRC := $(shell find src runtime core check -name '*.rs' -o -name '*.md' -o -name Cargo.toml) Cargo.toml Cargo.lock
 # rustfmt covers the hand-written crates; generated/ and the codegen fixture are formatted by
 # codegen (prettyplease), and bench/ is a workspace of its own.
 HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-sim -p hinfgen-study -p hinfgen-report -p hinfgen-core -p hinfgen-check \
@@ -107,18 +118,36 @@ iterate: generate ## with ARM=: compile that arm alone and run its cross-check a
 build: generate ## build the simulator and study runner (the hinfgen binary)
 	$(CARGO) build --release -p hinfgen
 
-study: build ## the main job: the paper's study (Table 1, Figures, the H-inf battery) into report/, when its inputs changed
-	@$(MAKE) report/.done
+# The hinfgen binary depends on the arms' models, not on their designs: the laws take the
+# design as data and hinfgen reads it from the IR, so a changed [controller] or [hinf] needs a
+# derivation and no compile (hinfgen refuses an IR whose model is not the compiled one). The
+# stamp lists every arm's model hash and is rewritten only when one changes; generated/ is
+# written first (order-only), and its changed design constants alone start no compile.
+$(MODEL_STAMP): $(ALL_IR)
+	@mkdir -p $(@D)
+	@grep -H '"model_hash"' $(ALL_IR) > $@.tmp
+	@if cmp -s $@.tmp $@; then rm $@.tmp; else mv $@.tmp $@; fi
 
-report/.done: $(HINFGEN) $(STUDY) $(STUDY:.toml=.notes.md) design/ir/paper_2link.json
+$(HINFGEN): $(MODEL_STAMP) $(RUNTIME_SRC) | $(GEN_STAMP)
+	$(CARGO) build --release -p hinfgen
+	@touch $@
+
+study: $(HINFGEN) ## the main job: run STUDY (default the paper's: Table 1, Figures, the H-inf battery) into report/ (other studies: reports/<study>/), when an input changed
+	@$(MAKE) $(STUDY_OUT)/.done
+
+# A study's report depends on the study file, its notes, its arm's IR (the design it runs) and
+# the binary.
+report/.done: $(HINFGEN) $(STUDY) $(wildcard $(STUDY:.toml=.notes.md)) design/ir/$(STUDY_ARM).json
 	@$(PY) -m design summary design/ir/paper_2link.json
 	$(HINFGEN) study $(STUDY) --out report
 	@touch $@
 
-studies: build ## every study of design/studies (the robustness sweep, the URDF arms, ...) into reports/<study>/
-	@$(MAKE) $(patsubst design/studies/%.toml,reports/%/.done,$(STUDIES))
+studies: $(HINFGEN) ## every study of design/studies (the robustness sweep, the URDF arms, ...) into reports/<study>/
+	@$(MAKE) $(patsubst design/studies/%.toml,reports/%/.done,$(filter-out $(DEFAULT_STUDY),$(STUDIES)))
 
-reports/%/.done: design/studies/%.toml $(HINFGEN)
+.SECONDEXPANSION:
+reports/%/.done: design/studies/%.toml $$(wildcard design/studies/$$*.notes.md) \
+  design/ir/$$(call arm_of,design/studies/$$*.toml).json $(HINFGEN)
 	$(HINFGEN) study $< --out reports/$*
 	@touch $@
 

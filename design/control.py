@@ -5,7 +5,8 @@ computed torque (its eq. 7), the H∞ auxiliary input (eq. 8) and the H∞ law (
 mathematics, with the weight r, is in docs/hinf.md.
 
 Each row of `LAWS` is one generated controller function: its name, its doc, the signals it
-reads, the signal it returns and its torque, written on a `Derivation` of the arm's model.
+reads, the signal it returns and its torque, written on a `Derivation` of the arm's model and on
+the design (`Gains`), which every law takes at run time after its signals (`DESIGN_PORTS`).
 design/functions.py builds every row from every derivation the model has and ships the
 cheapest, and takes the benchmarked ones from it: no other design file lists the laws. A new
 law is one row here (its generated function then reaches the IR, the reference evaluations and
@@ -21,6 +22,7 @@ import casadi as ca
 import numpy as np
 import scipy.linalg
 
+from . import facts
 from .model import ldlt_solve
 
 LYAPUNOV_RTOL = 1e-10
@@ -53,10 +55,8 @@ def solve_lyapunov(a: np.ndarray, q: np.ndarray) -> np.ndarray:
     return p
 
 
-def hinf_auxiliary(m: ca.SX, e: ca.SX, ed: ca.SX, p: np.ndarray, r: float) -> ca.SX:
+def hinf_auxiliary(m: ca.SX, e: ca.SX, ed: ca.SX, p21: ca.SX, p22: ca.SX, r: ca.SX) -> ca.SX:
     """Eq. (8) with the weight r of docs/hinf.md: u = (1/r) M⁻¹ (P₂₁ e + P₂₂ ė), by an unrolled LDLᵀ solve."""
-    n = m.shape[0]
-    p21, p22 = ca.DM(p[n:, :n]), ca.DM(p[n:, n:])
     rhs = (ca.mtimes(p21, e) + ca.mtimes(p22, ed)) / r
     return ldlt_solve(m, rhs)
 
@@ -122,17 +122,46 @@ class Derivation:
 
 @dataclass(frozen=True)
 class Gains:
-    """The designed constants a law uses."""
+    """The controller design a law reads: symbols, which become the generated functions' runtime
+    arguments (the crate's `Design` struct, design/facts.toml); the designed values are exported
+    as constants beside them."""
 
-    kp: np.ndarray  # K_p (n × n) [1/s²]
-    kv: np.ndarray  # K_v (n × n) [1/s]
-    p: np.ndarray  # the Lyapunov matrix P (2n × 2n)
-    r: float  # the control weight r of the certificate
+    kp: ca.SX  # K_p (n × n) [1/s²]
+    kv: ca.SX  # K_v (n × n) [1/s]
+    p21: ca.SX  # P₂₁ (n × n), the lower-left block of the Lyapunov matrix P
+    p22: ca.SX  # P₂₂ (n × n), its lower-right block
+    r: ca.SX  # the control weight r (1 × 1)
+
+
+@dataclass(frozen=True)
+class DesignPort:
+    """One field of the design, as a port of every law's function."""
+
+    name: str
+    square: bool  # n × n (otherwise a scalar)
+    unit: str
+    doc: str
+
+
+DESIGN_PORTS = (
+    DesignPort("kp", True, "1/s^2", "position gain K_p of eq. (7), symmetric positive definite"),
+    DesignPort("kv", True, "1/s", "velocity gain K_v of eq. (7), symmetric positive definite"),
+    DesignPort("p21", True, "-", "block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q"),
+    DesignPort("p22", True, "-", "block P22 (lower right) of the Lyapunov matrix P"),
+    DesignPort("r", False, "-", "control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0"),
+)
+assert tuple(p.name for p in DESIGN_PORTS) == facts.DESIGN_PORTS, "design/facts.toml lists the design's ports"
+
+
+def gain_symbols(n: int) -> Gains:
+    """The design's symbols for an arm of n joints."""
+    sym = {p.name: ca.SX.sym(p.name, n, n) if p.square else ca.SX.sym(p.name, 1, 1) for p in DESIGN_PORTS}
+    return Gains(**sym)
 
 
 def computed_torque(d: Derivation, s: Signals, g: Gains) -> ca.SX:
     """Eq. (7): τ = M(q) (q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q."""
-    commanded = s.qdd_ref + ca.mtimes(ca.DM(g.kv), s.errd) + ca.mtimes(ca.DM(g.kp), s.err)
+    commanded = s.qdd_ref + ca.mtimes(g.kv, s.errd) + ca.mtimes(g.kp, s.err)
     return d.inverse_dynamics(commanded)
 
 
@@ -159,10 +188,10 @@ LAWS: tuple[Law, ...] = (
     ),
     Law(
         "hinf_auxiliary",
-        "Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė), with the designed r.",
+        "Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė).",
         (Q, E, ED),
         U,
-        lambda d, s, g: hinf_auxiliary(d.mass_matrix, s.e, s.ed, g.p, g.r),
+        lambda d, s, g: hinf_auxiliary(d.mass_matrix, s.e, s.ed, g.p21, g.p22, g.r),
         benchmarked=False,
     ),
     Law(
@@ -170,7 +199,7 @@ LAWS: tuple[Law, ...] = (
         "Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8).",
         (Q, QD, Q_REF, QD_REF, QDD_REF),
         TAU,
-        lambda d, s, g: computed_torque(d, s, g) + hinf_auxiliary(d.mass_matrix, s.err, s.errd, g.p, g.r),
+        lambda d, s, g: computed_torque(d, s, g) + hinf_auxiliary(d.mass_matrix, s.err, s.errd, g.p21, g.p22, g.r),
         benchmarked=True,
     ),
 )

@@ -17,7 +17,11 @@ NAME_PATTERN = re.compile(f"^{IDENTIFIER}$")
 RUST_KEYWORDS = frozenset(_FACTS["names"]["rust_keywords"])
 RESERVED_MODULES = frozenset(_FACTS["names"]["reserved_modules"])
 PARAMS_TYPES: dict[str, str] = {model: t["name"] for model, t in _FACTS["params_types"].items()}
-RESERVED_TYPES = frozenset(_FACTS["names"]["reserved_types"]) | frozenset(PARAMS_TYPES.values())
+DESIGN_TYPE: str = _FACTS["design"]["name"]
+DESIGN_PORTS: tuple[str, ...] = tuple(_FACTS["design"]["ports"])
+RESERVED_TYPES = (
+    frozenset(_FACTS["names"]["reserved_types"]) | frozenset(PARAMS_TYPES.values()) | frozenset([DESIGN_TYPE])
+)
 # (name, type name) pairs that both languages' type-name spelling is tested against.
 TYPE_NAME_CASES: list[tuple[str, str]] = [(c["name"], c["type"]) for c in _FACTS["type_name"]]
 IDENTIFIER_CASES: list[tuple[str, bool]] = [(c["name"], c["valid"]) for c in _FACTS["identifier_case"]]

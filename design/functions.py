@@ -336,10 +336,14 @@ def build(cfg: ArmConfig) -> Design:
     # Controllers, on the nominal model: every law of control.LAWS from every derivation the model
     # has (the cheapest is shipped).
     sig = control.signals(dyn.q, dyn.qd)
-    gains = control.Gains(ctl.kp, ctl.kv, p, cert.r)
+    gains = control.gain_symbols(n)
+    design_inputs = [
+        (getattr(gains, d.name), Port(d.name, n if d.square else 1, n if d.square else 1, d.unit, d.doc))
+        for d in control.DESIGN_PORTS
+    ]
     derivations = dynamics.derivations(cfg, dyn)
     for law in control.LAWS:
-        inputs = [(sig.of(x), Port(x.name, n, 1, x.unit, x.doc)) for x in law.inputs]
+        inputs = [(sig.of(x), Port(x.name, n, 1, x.unit, x.doc)) for x in law.inputs] + design_inputs
         port = Port(law.output.name, n, 1, law.output.unit, law.output.doc)
         options = {d.label: (law.torque(d, sig, gains), d.how) for d in derivations}
         if len(options) == 1:

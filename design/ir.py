@@ -196,8 +196,24 @@ def build_ir(design: Design, source: str) -> dict[str, Any]:
         },
         "functions": [function_ir(s) for s in design.functions],
     }
+    doc["model_hash"] = model_hash(doc)
     doc["exports"] = exports_ir(doc)
     return doc
+
+
+def model_hash(doc: dict[str, Any]) -> str:
+    """SHA-256 over what compiled code depends on: the arm (its joints, parameters, limits and
+    URDF) and every function's graph, with the schema and CasADi versions. The controller design
+    is a runtime argument of the laws, so a change to `[controller]` or `[hinf]` leaves it alone."""
+    payload = canonical_json(
+        {
+            "arm": doc["arm"],
+            "functions": doc["functions"],
+            "schema_version": SCHEMA_VERSION,
+            "casadi": casadi_version(),
+        }
+    )
+    return hashlib.sha256(payload.encode("utf-8")).hexdigest()
 
 
 PAPER = '"Tracking control of robots using Global H∞ robust control"'
@@ -237,6 +253,16 @@ def exports_ir(doc: dict[str, Any]) -> list[dict[str, Any]]:
             trait_doc="The arm's name (its arm file's stem).",
         ),
         _export("N", "usize", arm["n"], ["Number of joints."]),
+        _export(
+            "MODEL_HASH",
+            "str",
+            doc["model_hash"],
+            [
+                "SHA-256 of the model this module was generated from: the arm and every function's graph, not the",
+                "controller design (the IR's `model_hash`). A program that reads a design from the IR checks it.",
+            ],
+            trait_doc="SHA-256 of the model this arm's code was generated from (the IR's `model_hash`).",
+        ),
         _export("JOINTS", "str", [j["name"] for j in joints], ["The joints' names, in chain order."]),
     ]
     for p in arm["parameters"]:
@@ -333,6 +359,8 @@ def exports_ir(doc: dict[str, Any]) -> list[dict[str, Any]]:
         _export(
             "P", "f64", ctl["p"], ["Lyapunov matrix P: the solution of P A + A^T P = -Q, A = [[0, I], [-K_p, -K_v]]."]
         ),
+        _export("P21", "f64", [row[: arm["n"]] for row in ctl["p"][arm["n"] :]], ["Block P21 (lower left) of P."]),
+        _export("P22", "f64", [row[arm["n"] :] for row in ctl["p"][arm["n"] :]], ["Block P22 (lower right) of P."]),
         _export(
             "BETA_STAR",
             "f64",

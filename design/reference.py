@@ -40,6 +40,16 @@ class _Sampler:
         self.nominal = nominal_parameters(cfg)
         self.torque_scale = self.nominal["mass"].sum() * max(cfg.gravity.magnitude, 1.0) * reach(cfg)
         self.lo, self.hi = hinf.ranges(cfg.limits)
+        n, p = self.n, self.design.p
+        # The design the laws take at run time: the designed one, its matrices scaled as a whole
+        # per sample (K_p, K_v stay symmetric positive definite) and r scaled around its value.
+        self.designed = {
+            "kp": cfg.controller.kp,
+            "kv": cfg.controller.kv,
+            "p21": p[n:, :n],
+            "p22": p[n:, n:],
+            "r": np.array([[self.design.certificate.r]]),
+        }
 
     def draw(self, rng: np.random.Generator, port_name: str, point: dict[str, np.ndarray]) -> np.ndarray:
         return np.asarray(self._sample(rng, port_name, point), dtype=float)
@@ -60,6 +70,8 @@ class _Sampler:
             return point["qd"] + rng.uniform(-1.0, 1.0, n)
         if port_name == "e":
             return rng.uniform(-0.5, 0.5, n)
+        if port_name in self.designed:
+            return self.designed[port_name] * rng.uniform(0.5, 2.0)
         # Parametric plants: a physical arm that differs from the nominal one.
         if port_name == "mass":
             return nominal["mass"] * rng.uniform(0.5, 1.5, (n, 1))

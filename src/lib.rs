@@ -14,12 +14,13 @@
 pub mod output;
 
 pub use hinfgen_report as report;
-pub use hinfgen_sim::{Arm, ParamSet, PlanarParams, SpatialParams, rng};
-pub use hinfgen_sim::{analysis, arm, dispatch, disturbance, law, payload, trajectory};
+pub use hinfgen_sim::{Arm, ControllerDesign, Design, ParamSet, PlanarParams, SpatialParams, rng};
+pub use hinfgen_sim::{analysis, arm, controller, dispatch, disturbance, law, payload, trajectory};
 pub use hinfgen_study as study;
 
 /// The simulator: scenario, run, metrics, the control law ([`hinfgen_sim::simulate`]).
 pub mod sim {
+    pub use hinfgen_sim::controller::*;
     pub use hinfgen_sim::simulate::*;
 }
 

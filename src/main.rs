@@ -38,6 +38,10 @@ use hinfgen::trajectory::Trajectory;
 #[derive(Parser)]
 #[command(name = "hinfgen", version, about = "Robust tracking controllers for robot arms: simulate, study, evaluate")]
 struct Cli {
+    /// The folder of the arms' IR, where the controller designs are read from (the laws take
+    /// the design at run time; the model must be the compiled one).
+    #[arg(long, global = true, default_value = "design/ir")]
+    ir: PathBuf,
     #[command(subcommand)]
     command: Command,
 }
@@ -171,6 +175,7 @@ fn vector<const N: usize>(flag: &str, v: &[f64]) -> Result<[f64; N], String> {
 }
 
 struct StudyJob {
+    ir: PathBuf,
     file: study::StudyFile,
     path: String,
     out: PathBuf,
@@ -236,7 +241,8 @@ impl Progress for Bars {
 impl ArmVisitor for StudyJob {
     type Output = Result<(), String>;
     fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
-        let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?;
+        let design = study::read_design::<A, N>(&self.ir).map_err(|e| e.to_string())?;
+        let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?.with_design(design);
         output::check_out(&self.out)?;
         let options = RunOptions { battery: self.battery, uncertainty: self.uncertainty, samples: self.samples };
         let results = study::run_study::<A, N>(&s, &options, &Bars::default()).map_err(|e| e.to_string())?;
@@ -267,12 +273,13 @@ impl ArmVisitor for StudyJob {
     }
 }
 
-struct RunJob(RunArgs);
+struct RunJob(RunArgs, PathBuf);
 
 impl ArmVisitor for RunJob {
     type Output = Result<(), String>;
     fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
         let a = self.0;
+        let design = study::read_design::<A, N>(&self.1).map_err(|e| e.to_string())?;
         let st = match &a.study {
             Some(path) => {
                 let f = study::load(path).map_err(|e| e.to_string())?;
@@ -329,7 +336,7 @@ impl ArmVisitor for RunJob {
         if a.r.is_some() && !a.controller.takes_weight() {
             return Err("--r: only allowed with --controller hinf".to_owned());
         }
-        let law = a.controller.law(a.r, A::R);
+        let law = a.controller.law(a.r, design.r());
         for (flag, x) in [("horizon", a.horizon), ("step", a.step)] {
             if !(x.is_finite() && x > 0.0) {
                 return Err(format!("--{flag}: must be finite and > 0 [s], got {x}"));
@@ -362,6 +369,7 @@ impl ArmVisitor for RunJob {
         let s = Scenario {
             trajectory,
             law,
+            design: design.clone(),
             friction,
             disturbances,
             plant: params,
@@ -372,7 +380,7 @@ impl ArmVisitor for RunJob {
             sample_period: a.control_period,
             bound: 1e3,
         };
-        let (law_text, gamma) = (law.label(), law.certified_gamma::<A, N>());
+        let (law_text, gamma) = (law.label(), law.certified_gamma(&design));
         let source = match (&st, &a.study) {
             (Some(_), Some(p)) => p.display().to_string(),
             (Some(_), None) => DEFAULT_STUDY.to_owned(),
@@ -522,12 +530,13 @@ fn flag_error(e: &FieldError) -> String {
     format!("{flag}: {}", e.message)
 }
 
-struct EvalJob(EvalArgs);
+struct EvalJob(EvalArgs, PathBuf);
 
 impl ArmVisitor for EvalJob {
     type Output = Result<(), String>;
     fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
         let a = self.0;
+        let design = study::read_design::<A, N>(&self.1).map_err(|e| e.to_string())?;
         let q = vector::<N>("q", &a.q)?;
         let qd = match &a.qd {
             Some(v) => vector::<N>("qd", v)?,
@@ -538,19 +547,25 @@ impl ArmVisitor for EvalJob {
         let qdd_ref = a.qdd_ref.as_deref().map_or(Ok([0.0; N]), |v| vector::<N>("qdd-ref", v))?;
         let e: [f64; N] = core::array::from_fn(|i| q_ref[i] - q[i]);
         let ed: [f64; N] = core::array::from_fn(|i| qd_ref[i] - qd[i]);
-        // The state inputs this command gives, by the generated functions' input names.
-        let given = |name: &str| -> Option<&[f64; N]> {
-            match name {
-                "q" => Some(&q),
-                "qd" => Some(&qd),
-                "q_ref" => Some(&q_ref),
-                "qd_ref" => Some(&qd_ref),
-                "qdd_ref" => Some(&qdd_ref),
-                "e" => Some(&e),
-                "ed" => Some(&ed),
-                _ => None,
-            }
-        };
+        // The inputs this command gives, by the generated functions' input names, flat and
+        // column-major as `Function::call` takes them: the state, and the design from the IR.
+        let g = &design.gains;
+        let column_major = |m: &[[f64; N]; N]| -> Vec<f64> { (0..N * N).map(|k| m[k % N][k / N]).collect() };
+        let values: Vec<(&str, Vec<f64>)> = vec![
+            ("q", q.to_vec()),
+            ("qd", qd.to_vec()),
+            ("q_ref", q_ref.to_vec()),
+            ("qd_ref", qd_ref.to_vec()),
+            ("qdd_ref", qdd_ref.to_vec()),
+            ("e", e.to_vec()),
+            ("ed", ed.to_vec()),
+            ("kp", column_major(&g.kp)),
+            ("kv", column_major(&g.kv)),
+            ("p21", column_major(&g.p21)),
+            ("p22", column_major(&g.p22)),
+            ("r", vec![g.r]),
+        ];
+        let given = |name: &str| -> Option<&[f64]> { values.iter().find(|(k, _)| *k == name).map(|(_, v)| &v[..]) };
         let v = |x: &[f64]| serde_json::json!(x);
         let mut json = serde_json::Map::new();
         json.insert("arm".into(), A::NAME.into());
@@ -560,8 +575,7 @@ impl ArmVisitor for EvalJob {
         // Every generated function of the arm whose inputs are all given: the ones that need q̈,
         // τ or the runtime parameters (the `*_param` twins) are left out.
         for f in A::FUNCTIONS {
-            let Some(inputs) = f.inputs.iter().map(|name| given(name).map(|x| &x[..])).collect::<Option<Vec<_>>>()
-            else {
+            let Some(inputs) = f.inputs.iter().map(|name| given(name)).collect::<Option<Vec<_>>>() else {
                 continue;
             };
             let mut out = vec![0.0; f.output_len];
@@ -596,6 +610,7 @@ fn main() -> ExitCode {
                 let arm = f.arm.clone();
                 let path = file.display().to_string();
                 let job = StudyJob {
+                    ir: cli.ir.clone(),
                     file: f,
                     path: path.clone(),
                     out,
@@ -610,11 +625,11 @@ fn main() -> ExitCode {
         }
         Command::Run(args) => {
             let arm = args.arm.clone();
-            with_arm(&arm, RunJob(args)).unwrap_or_else(|| Err(unknown_arm(&arm)))
+            with_arm(&arm, RunJob(args, cli.ir.clone())).unwrap_or_else(|| Err(unknown_arm(&arm)))
         }
         Command::Eval(args) => {
             let arm = args.arm.clone();
-            with_arm(&arm, EvalJob(args)).unwrap_or_else(|| Err(unknown_arm(&arm)))
+            with_arm(&arm, EvalJob(args, cli.ir.clone())).unwrap_or_else(|| Err(unknown_arm(&arm)))
         }
         Command::Arms => {
             for a in arm_names() {

@@ -44,7 +44,8 @@ fn eval_prints_every_generated_function_of_the_state() {
         hinfgen(&["eval", "--arm", "ur5", "--q", q, "--qd", "0.5,0,0,1,0,0", "--qdd-ref", "1,0,0,0,0,2"]);
     assert!(ok, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    let state = ["q", "qd", "q_ref", "qd_ref", "qdd_ref", "e", "ed"];
+    // The state, and the controller design the laws take (read from the arm's IR).
+    let state = ["q", "qd", "q_ref", "qd_ref", "qdd_ref", "e", "ed", "kp", "kv", "p21", "p22", "r"];
     let mut printed = 0;
     for f in Ur5::FUNCTIONS {
         let given = f.inputs.iter().all(|name| state.contains(name));
@@ -60,6 +61,9 @@ fn eval_prints_every_generated_function_of_the_state() {
     assert_eq!(v["mass_matrix"][1][4].as_f64().unwrap(), m[1][4]);
     assert_eq!(v["coriolis_vector"][2].as_f64().unwrap(), Ur5::coriolis_vector(&q, &qd)[2]);
     assert_eq!(v["kinetic_energy"].as_f64().unwrap(), Ur5::kinetic_energy(&q, &qd));
+    let (q_ref, qdd_ref) = (q, x("1,0,0,0,0,2"));
+    let tau = Ur5::computed_torque(&q, &qd, &q_ref, &qd, &qdd_ref, &Ur5::DESIGN);
+    assert_eq!(v["computed_torque"][5].as_f64().unwrap(), tau[5]);
 }
 
 #[test]
@@ -527,4 +531,90 @@ fn a_failed_report_leaves_no_new_folder() {
     assert_eq!(err.lines().filter(|l| l.starts_with("error: ")).count(), 1, "{err}");
     assert!(!dir.join("new").exists(), "a failed study left the folders it created for --out");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The paper arm's IR in a folder of its own, edited: (folder, path of the IR file).
+fn ir_copy(tag: &str, edit: &dyn Fn(serde_json::Value) -> serde_json::Value) -> (std::path::PathBuf, String) {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(root.join("design/ir/paper_2link.json")).unwrap()).unwrap();
+    let dir = std::env::temp_dir().join(format!("hinfgen-ir-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("paper_2link.json"), serde_json::to_string(&edit(doc)).unwrap()).unwrap();
+    let shown = dir.display().to_string();
+    (dir, shown)
+}
+
+fn final_q(out: &str) -> String {
+    out.lines().find(|l| l.starts_with("final q:")).expect("--repeat prints the final q").to_owned()
+}
+
+/// The laws run with the design in the IR, not the one compiled in: new gains in the IR change
+/// the run without a rebuild, and the run states the IR's r and γ*.
+#[test]
+fn the_design_is_read_from_the_ir_at_run_time() {
+    let run = |ir: &str| {
+        let (ok, out, err) = hinfgen(&[
+            "--ir",
+            ir,
+            "run",
+            "--arm",
+            "paper_2link",
+            "--controller",
+            "hinf",
+            "--horizon",
+            "0.5",
+            "--repeat",
+            "1",
+        ]);
+        assert!(ok, "{err}");
+        out
+    };
+    let designed = run("design/ir");
+    let (same_dir, same) = ir_copy("same", &|d| d);
+    assert_eq!(final_q(&run(&same)), final_q(&designed), "a copy of the IR runs the same design");
+    let (dir, stiffer) = ir_copy("stiffer", &|mut d| {
+        d["constants"]["kp"] = serde_json::json!([[400.0, 0.0], [0.0, 400.0]]);
+        d["constants"]["kv"] = serde_json::json!([[40.0, 0.0], [0.0, 40.0]]);
+        d["constants"]["r"] = serde_json::json!(0.5);
+        d
+    });
+    let out = run(&stiffer);
+    assert_ne!(final_q(&out), final_q(&designed), "the IR's gains reach the laws");
+    assert!(out.contains("law H∞, r = 5e-1"), "{out}");
+    for d in [dir, same_dir] {
+        std::fs::remove_dir_all(d).unwrap();
+    }
+}
+
+/// An IR whose model is not the compiled one is refused with one line saying how to rebuild; so
+/// are a missing IR and an IR folder holding an interrupted commit.
+#[test]
+fn a_stale_missing_or_interrupted_ir_is_refused() {
+    let (dir, stale) = ir_copy("stale", &|mut d| {
+        d["model_hash"] = serde_json::json!("0".repeat(64));
+        d
+    });
+    for args in [
+        vec!["--ir", stale.as_str(), "run", "--arm", "paper_2link", "--horizon", "0.1"],
+        vec!["--ir", stale.as_str(), "eval", "--arm", "paper_2link", "--q", "0,0"],
+        vec!["--ir", stale.as_str(), "study", "design/studies/paper.toml", "--out", "/nonexistent/never-written"],
+    ] {
+        let (ok, _, err) = hinfgen(&args);
+        assert!(!ok, "{args:?}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.contains(
+                "paper_2link.json: the arm's model (hash 0000000000000000) is not the one this hinfgen was built from"
+            ) && err.trim_end().ends_with("run `make build` to compile the new model"),
+            "{err}"
+        );
+    }
+    std::fs::create_dir(dir.join(".commit")).unwrap();
+    let (ok, _, err) = hinfgen(&["--ir", &stale, "run", "--arm", "paper_2link", "--horizon", "0.1"]);
+    assert!(!ok && err.contains("holds an interrupted commit (.commit/); run `make design` to complete it"), "{err}");
+    let (ok, _, err) = hinfgen(&["--ir", "/nonexistent-ir", "run", "--arm", "paper_2link", "--horizon", "0.1"]);
+    assert!(!ok && err.contains("/nonexistent-ir/paper_2link.json: cannot read the arm's IR"), "{err}");
+    std::fs::remove_dir_all(dir).unwrap();
 }

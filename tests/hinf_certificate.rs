@@ -4,7 +4,7 @@
 use hinfgen::Arm;
 use hinfgen::disturbance::{RandomSignal, Signal};
 use hinfgen::friction::Friction;
-use hinfgen::sim::{Integrator, Law, Scenario, simulate};
+use hinfgen::sim::{ControllerDesign, Integrator, Law, Scenario, simulate};
 use hinfgen::trajectory::Trajectory;
 use serde_json::Value;
 
@@ -23,6 +23,14 @@ fn constants_match<A: Arm<N>, const N: usize>() {
     let closed_form = (1.0 / A::R + 1.0 / A::BETA_STAR).powf(-0.5);
     assert!((A::GAMMA_STAR - closed_form).abs() <= 1e-14 * closed_form);
     assert!((A::gamma_star_at(A::R) - A::GAMMA_STAR).abs() <= 1e-14 * A::GAMMA_STAR);
+    // The design the runtime reads from the IR is the one the crate was generated with.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("design/ir");
+    let read = hinfgen::study::read_design::<A, N>(&dir).expect("the shipped IR's design");
+    let compiled = ControllerDesign::<N>::compiled::<A>();
+    assert_eq!(read.gains, compiled.gains);
+    assert_eq!(read.w, compiled.w);
+    assert_eq!((read.beta_star, read.max_control_period), (compiled.beta_star, compiled.max_control_period));
+    assert_eq!(read.gamma_star_at(A::R), A::GAMMA_STAR);
 }
 
 macro_rules! constants_test {
@@ -46,6 +54,7 @@ fn paper_run(law: Law, w: Signal<2>) -> (f64, f64) {
     let s = Scenario {
         trajectory: Trajectory::Cubic { q0: [10.0 * deg, 15.0 * deg], qf: [75.0 * deg, 65.0 * deg], tf: 1.0 },
         law,
+        design: ControllerDesign::compiled::<Paper>(),
         friction: [Friction::None; 2],
         disturbances: vec![w],
         plant: Paper::NOMINAL,

@@ -61,15 +61,48 @@ fn hinf_torque_is_computed_torque_plus_auxiliary() {
             (rng.vector(-3.0, 3.0), rng.vector(-2.0, 2.0), rng.vector(-5.0, 5.0));
         let e = [qr[0] - q[0], qr[1] - q[1]];
         let ed = [qdr[0] - qd[0], qdr[1] - qd[1]];
-        let ctc = g::computed_torque(&q, &qd, &qr, &qdr, &qddr);
-        let u = g::hinf_auxiliary(&q, &e, &ed);
-        let hinf = g::hinf_torque(&q, &qd, &qr, &qdr, &qddr);
+        let d = g::DESIGN;
+        let ctc = g::computed_torque(&q, &qd, &qr, &qdr, &qddr, &d.kp, &d.kv, &d.p21, &d.p22, d.r);
+        let u = g::hinf_auxiliary(&q, &e, &ed, &d.kp, &d.kv, &d.p21, &d.p22, d.r);
+        let hinf = g::hinf_torque(&q, &qd, &qr, &qdr, &qddr, &d.kp, &d.kv, &d.p21, &d.p22, d.r);
         // u = (1/r) M⁻¹ (P₂₁ e + P₂₂ ė): check M u r = P₂₁ e + P₂₂ ė.
         let m = g::mass_matrix(&q);
         for i in 0..2 {
             assert!((hinf[i] - (ctc[i] + u[i])).abs() <= 1e-12 * ctc[i].abs().max(1.0));
             let mu = g::R * (m[i][0] * u[0] + m[i][1] * u[1]);
             let rhs: f64 = (0..2).map(|j| g::P[2 + i][j] * e[j] + g::P[2 + i][2 + j] * ed[j]).sum();
+            assert!((mu - rhs).abs() <= 1e-10 * rhs.abs().max(1.0), "M u r = {mu} but P2 x = {rhs}");
+        }
+    }
+}
+
+/// The laws take the design at run time: with gains other than the designed ones, computed torque
+/// is M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q) and u = (1/r) M⁻¹ (P₂₁ e + P₂₂ ė) for those
+/// gains, evaluated through the generated dynamics.
+#[test]
+fn the_laws_follow_a_design_given_at_run_time() {
+    let mut rng = Rng::new(17);
+    for _ in 0..100 {
+        let (q, qd): ([f64; 2], [f64; 2]) = (rng.vector(-3.0, 3.0), rng.vector(-2.0, 2.0));
+        let (qr, qdr, qddr): ([f64; 2], [f64; 2], [f64; 2]) =
+            (rng.vector(-3.0, 3.0), rng.vector(-2.0, 2.0), rng.vector(-5.0, 5.0));
+        let (e, ed) = ([qr[0] - q[0], qr[1] - q[1]], [qdr[0] - qd[0], qdr[1] - qd[1]]);
+        let off: [f64; 2] = rng.vector(-5.0, 5.0);
+        let kp = [[400.0 + off[0], off[1]], [off[1], 300.0 - off[0]]];
+        let kv = [[30.0, 1.0], [1.0, 25.0]];
+        let (p21, p22): ([f64; 2], [f64; 2]) = (rng.vector(0.1, 2.0), rng.vector(0.1, 2.0));
+        let (p21, p22) = ([[p21[0], 0.2], [0.1, p21[1]]], [[p22[0], 0.0], [0.3, p22[1]]]);
+        let r = 0.37;
+        let ctc = g::computed_torque(&q, &qd, &qr, &qdr, &qddr, &kp, &kv, &p21, &p22, r);
+        let u = g::hinf_auxiliary(&q, &e, &ed, &kp, &kv, &p21, &p22, r);
+        let commanded: [f64; 2] =
+            core::array::from_fn(|i| qddr[i] + (0..2).map(|j| kv[i][j] * ed[j] + kp[i][j] * e[j]).sum::<f64>());
+        let want = g::inverse_dynamics(&q, &qd, &commanded);
+        let m = g::mass_matrix(&q);
+        for i in 0..2 {
+            assert!((ctc[i] - want[i]).abs() <= 1e-12 * want[i].abs().max(1.0), "{ctc:?} != {want:?}");
+            let mu = r * (m[i][0] * u[0] + m[i][1] * u[1]);
+            let rhs: f64 = (0..2).map(|j| p21[i][j] * e[j] + p22[i][j] * ed[j]).sum();
             assert!((mu - rhs).abs() <= 1e-10 * rhs.abs().max(1.0), "M u r = {mu} but P2 x = {rhs}");
         }
     }

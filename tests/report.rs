@@ -2,6 +2,7 @@
 //! report, the notes file and its placeholders, and the computed claims (steady state against a
 //! long simulation, the slowest pole, the frozen-configuration gain, the tick labels).
 
+use hinfgen::sim::ControllerDesign;
 use std::path::{Path, PathBuf};
 
 use hinfgen::Arm;
@@ -33,8 +34,16 @@ fn out_dir(name: &str) -> PathBuf {
 fn report_of<A: Arm<N>, const N: usize>(s: &Study<N>, name: &str) -> String {
     let runs = s.run::<A>(|_| {}).expect("runs");
     let battery = match &s.file.battery {
-        Some(b) => study::run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
-            .expect("battery"),
+        Some(b) => study::run_battery::<A, N>(
+            &s.design::<A>(),
+            &s.trajectory,
+            s.td,
+            &b.r,
+            s.file.horizon,
+            s.file.step,
+            Some(s),
+        )
+        .expect("battery"),
         None => Vec::new(),
     };
     let out = out_dir(name);
@@ -247,10 +256,13 @@ fn steady_state_matches_a_long_simulation() {
     let (trajectory, q_f) = paper_cubic();
     let td = [-10.0, 20.0];
     for law in [Law::ComputedTorque, Law::Hinf { r: 1.0 }, Law::Hinf { r: 1e-6 }] {
-        let ss = analysis::steady_state::<Paper, 2>(law, &Paper::NOMINAL, &q_f, &td).expect("steady state");
+        let ss =
+            analysis::steady_state::<Paper, 2>(law, &ControllerDesign::compiled::<Paper>(), &Paper::NOMINAL, &q_f, &td)
+                .expect("steady state");
         let s = Scenario {
             trajectory: trajectory.clone(),
             law,
+            design: ControllerDesign::compiled::<Paper>(),
             friction: [Friction::None; 2],
             disturbances: vec![Signal::Constant { value: td }],
             plant: Paper::NOMINAL,
@@ -278,7 +290,14 @@ fn the_poles_are_those_of_the_closed_loop() {
     let (_, q_f) = paper_cubic();
     let r = 1e-6;
     let law = Law::Hinf { r };
-    let ss = analysis::steady_state::<Paper, 2>(law, &Paper::NOMINAL, &q_f, &[0.0; 2]).unwrap();
+    let ss = analysis::steady_state::<Paper, 2>(
+        law,
+        &ControllerDesign::compiled::<Paper>(),
+        &Paper::NOMINAL,
+        &q_f,
+        &[0.0; 2],
+    )
+    .unwrap();
     assert!(ss.e.iter().all(|e| e.abs() < 1e-12), "{:?}", ss.e);
     let m = Paper::mass_matrix(&q_f);
     let minv = DMatrix::from_fn(2, 2, |i, j| m[i][j]).try_inverse().unwrap();
@@ -298,7 +317,14 @@ fn the_poles_are_those_of_the_closed_loop() {
     for (got, want) in ss.poles.iter().zip(&want) {
         assert!((got - want).norm() < 1e-6 * want.norm(), "pole {got} against {want}");
     }
-    let with_td = analysis::steady_state::<Paper, 2>(law, &Paper::NOMINAL, &q_f, &[-10.0, 20.0]).unwrap();
+    let with_td = analysis::steady_state::<Paper, 2>(
+        law,
+        &ControllerDesign::compiled::<Paper>(),
+        &Paper::NOMINAL,
+        &q_f,
+        &[-10.0, 20.0],
+    )
+    .unwrap();
     let slow = with_td.slowest();
     assert!((slow.re + 0.3461).abs() < 1e-4 && slow.im == 0.0, "slowest pole {slow}");
 }
@@ -309,16 +335,20 @@ fn the_poles_are_those_of_the_closed_loop() {
 fn the_frozen_gain_is_covered_by_gamma_star() {
     let at = hinfgen_generated::paper_2link::BETA_STAR_AT;
     for r in [1.0, 1e-2, 1e-4, 1e-6] {
-        let g = analysis::frozen_gain::<Paper, 2>(Law::Hinf { r }, &at).expect("stable");
+        let g = analysis::frozen_gain::<Paper, 2>(Law::Hinf { r }, &ControllerDesign::compiled::<Paper>(), &at)
+            .expect("stable");
         assert!(g <= Paper::gamma_star_at(r) * (1.0 + 1e-9), "r = {r:e}: {g:e} > γ* {:e}", Paper::gamma_star_at(r));
     }
-    let g = analysis::frozen_gain::<Paper, 2>(Law::ComputedTorque, &at).unwrap();
+    let g =
+        analysis::frozen_gain::<Paper, 2>(Law::ComputedTorque, &ControllerDesign::compiled::<Paper>(), &at).unwrap();
     assert!(g <= Paper::GAMMA_CTC_STAR, "{g:e}");
-    let tight = analysis::frozen_gain::<Paper, 2>(Law::Hinf { r: 1e-6 }, &at).unwrap() / Paper::gamma_star_at(1e-6);
+    let tight = analysis::frozen_gain::<Paper, 2>(Law::Hinf { r: 1e-6 }, &ControllerDesign::compiled::<Paper>(), &at)
+        .unwrap()
+        / Paper::gamma_star_at(1e-6);
     assert!((0.998..1.0).contains(&tight), "{tight}");
     let at3 = hinfgen_generated::planar_3link::BETA_STAR_AT;
     for law in [Law::ComputedTorque, Law::Hinf { r: 1.0 }, Law::Hinf { r: 100.0 }] {
-        let g = analysis::frozen_gain::<Three, 3>(law, &at3).expect("stable");
+        let g = analysis::frozen_gain::<Three, 3>(law, &ControllerDesign::compiled::<Three>(), &at3).expect("stable");
         let gamma = match law {
             Law::ComputedTorque => Three::GAMMA_CTC_STAR,
             Law::Hinf { r } => Three::gamma_star_at(r),
@@ -335,6 +365,7 @@ fn z_splits_into_its_parts() {
         let s = Scenario {
             trajectory: trajectory.clone(),
             law,
+            design: ControllerDesign::compiled::<Paper>(),
             friction: [Friction::None; 2],
             disturbances: vec![Signal::Sinusoid { amplitude: [20.0, -20.0], frequency: 3.0, phase: 0.5 }],
             plant: Paper::NOMINAL,
@@ -361,10 +392,11 @@ fn the_auxiliary_ratio_scales_with_one_over_r() {
     let s = small_paper_study();
     let runs = s.run::<Paper>(|_| {}).unwrap();
     let designed = runs.iter().find(|r| r.controller.name == "hinf_designed" && r.case.name == "td").unwrap();
-    let ratio = analysis::auxiliary_ratio::<Paper, 2>(&designed.run.samples, &s.trajectory).unwrap();
+    let ratio =
+        analysis::auxiliary_ratio::<Paper, 2>(&s.design::<Paper>(), &designed.run.samples, &s.trajectory).unwrap();
     assert!(ratio > 1.0 && ratio < 100.0, "{ratio}");
     let ctc = runs.iter().find(|r| r.controller.name == "ctc" && r.case.name == "td").unwrap();
-    assert_eq!(analysis::auxiliary_ratio::<Paper, 2>(&ctc.run.samples, &s.trajectory), Some(0.0));
+    assert_eq!(analysis::auxiliary_ratio::<Paper, 2>(&s.design::<Paper>(), &ctc.run.samples, &s.trajectory), Some(0.0));
 }
 
 /// The extension point: an extra section's markdown, tables and figures land in the report,

@@ -3,7 +3,7 @@
 use hinfgen::Arm;
 use hinfgen::disturbance::{Series, Signal};
 use hinfgen::friction::Friction;
-use hinfgen::sim::{Integrator, Law, Scenario, SimError, simulate};
+use hinfgen::sim::{ControllerDesign, Integrator, Law, Scenario, SimError, simulate};
 use hinfgen::trajectory::Trajectory;
 
 type Paper = hinfgen::arm::Paper2link;
@@ -122,6 +122,7 @@ fn scenario(integrator: Integrator) -> Scenario<hinfgen::PlanarParams<2>, 2> {
     Scenario {
         trajectory: Trajectory::Cubic { q0: [10.0 * deg, 15.0 * deg], qf: [75.0 * deg, 65.0 * deg], tf: 1.0 },
         law: Law::Hinf { r: 1e-6 },
+        design: ControllerDesign::compiled::<Paper>(),
         friction: [Friction::None; 2],
         disturbances: vec![Signal::Sinusoid { amplitude: [10.0, -20.0], frequency: 1.0, phase: 0.0 }],
         plant: Paper::NOMINAL,
@@ -249,6 +250,7 @@ fn sampled_growth<A: hinfgen::Arm<N>, const N: usize>(factor: f64) -> Option<f64
     let s = Scenario {
         trajectory: Trajectory::Cubic { q0: q, qf: q, tf: 1.0 },
         law: Law::Hinf { r: A::R },
+        design: ControllerDesign::compiled::<A>(),
         friction: [Friction::None; N],
         disturbances: vec![],
         plant: A::NOMINAL,

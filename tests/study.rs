@@ -79,7 +79,9 @@ fn check_battery<A: Arm<N>, const N: usize>(
     h: f64,
     study: Option<&Study<N>>,
 ) {
-    let results = study::run_battery::<A, N>(trajectory, td, rs, 1.5, h, study).expect("battery runs");
+    let results =
+        study::run_battery::<A, N>(&hinfgen::ControllerDesign::compiled::<A>(), trajectory, td, rs, 1.5, h, study)
+            .expect("battery runs");
     assert!(results.len() >= 21 * (rs.len() + 1));
     for b in &results {
         assert!(b.ratio > 0.0 && b.ratio.is_finite(), "{}: {} / {}: ratio {}", A::NAME, b.law, b.signal, b.ratio);
@@ -262,8 +264,9 @@ fn run_study_runs_the_study_and_its_battery() {
 #[test]
 fn a_diverging_battery_run_names_its_law_and_signal() {
     let s = paper_study(1e-4);
-    let err = study::run_battery::<Paper, 2>(&s.trajectory, [1e9, -1e9], &[1e-6], 0.5, 1e-4, Some(&s))
-        .expect_err("a 1e9 N m disturbance drives the arm past the divergence bound");
+    let err =
+        study::run_battery::<Paper, 2>(&s.design::<Paper>(), &s.trajectory, [1e9, -1e9], &[1e-6], 0.5, 1e-4, Some(&s))
+            .expect_err("a 1e9 N m disturbance drives the arm past the divergence bound");
     let text = err.to_string();
     assert_eq!(err.law, "computed torque", "the first law of the battery diverges first: {text}");
     assert!(

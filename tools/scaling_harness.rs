@@ -32,7 +32,7 @@ fn time<A: Arm<N>, const N: usize>() {
     println!("mass_matrix {}", median_ns(&pool, |p| A::mass_matrix(&p[0])[0][0]));
     println!("inverse_dynamics {}", median_ns(&pool, |p| A::inverse_dynamics(&p[0], &p[1], &p[2])[0]));
     println!("forward_dynamics {}", median_ns(&pool, |p| A::forward_dynamics(&p[0], &p[1], &p[2])[0]));
-    println!("hinf_torque {}", median_ns(&pool, |p| A::hinf_torque(&p[0], &p[1], &p[0], &p[1], &p[2])[0]));
+    println!("hinf_torque {}", median_ns(&pool, |p| A::hinf_torque(&p[0], &p[1], &p[0], &p[1], &p[2], &A::DESIGN)[0]));
 }
 
 macro_rules! time_arm {

@@ -75,6 +75,11 @@ fn range(port: &str) -> (f64, f64) {
         "qdd" | "qdd_ref" => (-5.0, 5.0),
         "tau" => (-50.0, 50.0),
         "e" => (-0.5, 0.5),
+        // The controller design the laws take at run time (any values time the same).
+        "kp" => (50.0, 200.0),
+        "kv" => (10.0, 30.0),
+        "p21" | "p22" => (0.1, 2.0),
+        "r" => (0.5, 2.0),
         other => panic!("no benchmark sampling range for input {other:?}"),
     }
 }

@@ -39,6 +39,8 @@ pub enum Arg {
     Port { name: String, kind: Kind },
     /// All runtime physical parameters, as one `&Self::Params`.
     Params,
+    /// The controller design's ports (design/facts.toml) and their kinds, as one `&Design<N>`.
+    Design(Vec<(String, Kind)>),
 }
 
 /// One trait method: an IR function in generic form.
@@ -60,6 +62,16 @@ pub struct Param {
     pub name: String,
     /// Values per link.
     pub size: usize,
+    pub unit: String,
+    pub doc: String,
+}
+
+/// One field of the controller design struct: a design port of the laws.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DesignField {
+    pub name: String,
+    /// n x n matrix or scalar.
+    pub kind: Kind,
     pub unit: String,
     pub doc: String,
 }
@@ -93,6 +105,8 @@ pub struct Interface {
     pub params: Vec<Param>,
     /// One method per IR function, in IR order.
     pub methods: Vec<Method>,
+    /// The controller design's fields, as the laws take them (empty if no function does).
+    pub design: Vec<DesignField>,
 }
 
 fn port_kind(f: &Function, p: &Port, n: usize) -> Result<Kind, String> {
@@ -125,9 +139,36 @@ fn method(f: &Function, params: &[Param], n: usize) -> Result<Method, String> {
             }
         }
     }
-    let mut args = Vec::with_capacity(plain.len() + 1);
+    // The controller design's ports: all of them, in the facts' order, right after the signals.
+    let design = &crate::names::facts().design.ports;
+    let first_design = plain.iter().position(|p| design.contains(&p.name));
+    let (plain, design_given) = plain.split_at(first_design.unwrap_or(plain.len()));
+    if !design_given.is_empty() {
+        let got: Vec<&str> = design_given.iter().map(|p| p.name.as_str()).collect();
+        if got != *design {
+            return Err(format!(
+                "function {}: the design's ports must come after the signals, all and in the order {design:?}, got {got:?}",
+                f.name
+            ));
+        }
+    }
+    let mut fields = Vec::with_capacity(design_given.len());
+    for p in design_given {
+        let kind = port_kind(f, p, n)?;
+        if !matches!(kind, Kind::Matrix | Kind::Scalar) {
+            return Err(format!(
+                "function {}: design port {} must be n x n or a scalar, got {:?}",
+                f.name, p.name, p.shape
+            ));
+        }
+        fields.push((p.name.clone(), kind));
+    }
+    let mut args = Vec::with_capacity(plain.len() + 2);
     for p in plain {
         args.push(Arg::Port { name: p.name.clone(), kind: port_kind(f, p, n)? });
+    }
+    if !fields.is_empty() {
+        args.push(Arg::Design(fields));
     }
     if !given.is_empty() {
         args.push(Arg::Params);
@@ -145,7 +186,7 @@ pub fn of(ir: &Ir) -> Result<Interface, String> {
         .iter()
         .map(|p| Param { name: p.name.clone(), size: p.size, unit: p.unit.clone(), doc: p.doc.clone() })
         .collect();
-    let methods = ir.functions.iter().map(|f| method(f, &params, arm.n)).collect::<Result<_, _>>()?;
+    let methods: Vec<Method> = ir.functions.iter().map(|f| method(f, &params, arm.n)).collect::<Result<_, _>>()?;
     let consts: Vec<TraitConst> = ir
         .exports
         .iter()
@@ -180,7 +221,35 @@ pub fn of(ir: &Ir) -> Result<Interface, String> {
             ));
         }
     }
-    Ok(Interface { model: arm.model, consts, params, methods })
+    // The design struct's fields: the design ports of the first function that takes them (every
+    // law takes all of them, checked above), each with its designed value as a constant.
+    let mut design = Vec::new();
+    for (f, m) in ir.functions.iter().zip(&methods) {
+        let Some(Arg::Design(fields)) = m.args.iter().find(|a| matches!(a, Arg::Design(_))) else { continue };
+        let fields: Vec<DesignField> = fields
+            .iter()
+            .map(|(name, kind)| {
+                let port = f.inputs.iter().find(|p| &p.name == name).expect("a design field is a port");
+                DesignField { name: name.clone(), kind: *kind, unit: port.unit.clone(), doc: port.doc.clone() }
+            })
+            .collect();
+        if design.is_empty() {
+            design = fields;
+        } else if design != fields {
+            return Err(format!("function {}: its design ports differ from the other laws'", f.name));
+        }
+    }
+    for d in &design {
+        let name = d.name.to_uppercase();
+        let shape = if d.kind == Kind::Scalar { vec![] } else { vec![arm.n, arm.n] };
+        if !ir.export(&name).is_some_and(|e| e.ty == ElementType::F64 && e.shape == shape) {
+            return Err(format!(
+                "exports: DESIGN needs the f64 constant {name} of shape {shape:?} (design port {})",
+                d.name
+            ));
+        }
+    }
+    Ok(Interface { model: arm.model, consts, params, methods, design })
 }
 
 /// Check that `other` provides exactly the interface `first` does (names, arguments, outputs).
@@ -196,6 +265,9 @@ pub fn same(first: &Interface, other: &Interface) -> Result<(), String> {
             names(other),
             names(first)
         ));
+    }
+    if first.design != other.design {
+        return Err("its controller design's ports differ from the other arms'".to_owned());
     }
     let names = |i: &Interface| i.methods.iter().map(|m| m.name.clone()).collect::<Vec<_>>();
     if names(first) != names(other) {

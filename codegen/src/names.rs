@@ -26,6 +26,8 @@ pub struct Facts {
     pub names: NameRules,
     /// Model (the IR's `arm.model`) -> the generated crate's parameter struct.
     pub params_types: BTreeMap<String, ParamsType>,
+    /// The controller design the laws take at run time.
+    pub design: DesignType,
     /// Spelling cases: an arm name and its type name.
     pub type_name: Vec<TypeNameCase>,
     /// Names and whether they match the identifier rule.
@@ -54,6 +56,17 @@ pub struct ParamsType {
     pub name: String,
     /// Its doc comment.
     pub doc: String,
+}
+
+/// The controller design struct: its name, its doc and the law ports that are its fields.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignType {
+    pub name: String,
+    /// Its doc comment.
+    pub doc: String,
+    /// The ports, in the order every law lists them after its signals.
+    pub ports: Vec<String>,
 }
 
 /// One spelling case: `name` becomes the type `type`.
@@ -100,7 +113,12 @@ pub fn is_reserved_module(name: &str) -> bool {
 /// Whether an arm's type may not be called `type_name` (a type of the generated crate).
 pub fn is_reserved_type(type_name: &str) -> bool {
     let f = facts();
-    f.names.reserved_types.iter().chain(f.params_types.values().map(|t| &t.name)).any(|k| k == type_name)
+    f.names
+        .reserved_types
+        .iter()
+        .chain(f.params_types.values().map(|t| &t.name))
+        .chain(core::iter::once(&f.design.name))
+        .any(|k| k == type_name)
 }
 
 /// The parameter struct of the arms of `model` (the IR spelling, e.g. `planar`). Panics for a

@@ -47,6 +47,14 @@ pub trait ParamSet: Copy + PartialEq + core::fmt::Debug + Send + Sync {
     /// The sum of the link masses [kg].
     fn total_mass(&self) -> f64;
 }
+{% if let Some(d) = interface.design %}
+/// {{ d.doc }} Each arm's designed values are its `DESIGN` constant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct {{ d.name }}<const N: usize> {
+{% for f in d.fields %}    /// {{ f.doc }}
+    pub {{ f.name }}: {{ f.ty }},
+{% endfor %}}
+{% endif %}
 {% for ps in interface.param_structs %}
 /// {{ ps.doc }}
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -119,11 +127,17 @@ pub trait Arm<const N: usize> {
     type Params: ParamSet;
     /// The nominal parameters the controllers were designed with.
     const NOMINAL: Self::Params;
-    /// Every function, callable by name.
+{% if let Some(d) = interface.design %}    /// The controller design of the arm file (the laws' default design).
+    const DESIGN: {{ d.name }}<N>;
+{% endif %}    /// Every function, callable by name.
     const FUNCTIONS: &'static [Function];
 
     /// |W x|² with x = [e; ė] and the arm's performance weight W.
     fn weighted_error_sq(e: &[f64; N], ed: &[f64; N]) -> f64;
+
+    /// Entry (i, j) of the arm's performance weight W (2n × 2n) in z = [W x; √r u]. Panics if
+    /// i or j is not below 2n.
+    fn performance_weight(i: usize, j: usize) -> f64;
 
     /// γ* of the H∞ law for another control weight `r` (the auxiliary input scaled by R / r).
     #[must_use]

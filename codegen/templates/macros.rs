@@ -15,6 +15,11 @@ pub fn {{ f.name }}({% for p in f.params %}{{ p.name }}: {{ p.ty }}, {% endfor %
 {%- endmacro %}
 
 {% macro arm_impl(a) -%}
+{% if !a.design.is_empty() -%}
+/// The controller design of the arm file, as the laws take it at run time.
+pub const DESIGN: crate::{{ a.design_type }}<{{ a.n }}> = crate::{{ a.design_type }} { {% for (field, value) in a.design %}{{ field }}: {{ value }}, {% endfor %} };
+
+{% endif -%}
 /// This arm as a type, for code generic over arms ([`crate::Arm`]).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct {{ a.type_name }};
@@ -23,11 +28,16 @@ impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
 {% for (name, ty) in a.consts %}    const {{ name }}: {{ ty }} = {{ name }};
 {% endfor %}    type Params = crate::{{ a.params_type }}<{{ a.n }}>;
     const NOMINAL: crate::{{ a.params_type }}<{{ a.n }}> = crate::{{ a.params_type }} { {% for (field, value) in a.nominal %}{{ field }}: {{ value }}, {% endfor %} };
-    const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+{% if !a.design.is_empty() %}    const DESIGN: crate::{{ a.design_type }}<{{ a.n }}> = DESIGN;
+{% endif %}    const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
 
     fn weighted_error_sq(e: &[f64; {{ a.n }}], ed: &[f64; {{ a.n }}]) -> f64 {
         let x: [f64; {{ 2 * a.n }}] = core::array::from_fn(|j| if j < {{ a.n }} { e[j] } else { ed[j - {{ a.n }}] });
         W.iter().map(|row| { let wx: f64 = row.iter().zip(&x).map(|(w, x)| w * x).sum(); wx * wx }).sum()
+    }
+
+    fn performance_weight(i: usize, j: usize) -> f64 {
+        W[i][j]
     }
 {% for f in a.methods %}
     fn {{ f.name }}({% for p in f.params %}{{ p.name }}: {{ p.ty }}, {% endfor %}) -> {{ f.ret_ty }} {

@@ -82,6 +82,21 @@ pub trait ParamSet: Copy + PartialEq + core::fmt::Debug + Send + Sync {
     fn total_mass(&self) -> f64;
 }
 
+/// A controller design: the gains and weights the control laws read at run time. Each arm's designed values are its `DESIGN` constant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Design<const N: usize> {
+    /// Position gain K_p of eq. (7), symmetric positive definite (unit 1/s^2).
+    pub kp: [[f64; N]; N],
+    /// Velocity gain K_v of eq. (7), symmetric positive definite (unit 1/s).
+    pub kv: [[f64; N]; N],
+    /// Block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q.
+    pub p21: [[f64; N]; N],
+    /// Block P22 (lower right) of the Lyapunov matrix P.
+    pub p22: [[f64; N]; N],
+    /// Control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0.
+    pub r: f64,
+}
+
 /// Physical parameters of a planar arm, per link.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlanarParams<const N: usize> {
@@ -216,6 +231,8 @@ pub struct Function {
 pub trait Arm<const N: usize> {
     /// The arm's name (its arm file's stem).
     const NAME: &'static str;
+    /// SHA-256 of the model this arm's code was generated from (the IR's `model_hash`).
+    const MODEL_HASH: &'static str;
     /// Torque limit of each joint [N m]; infinite where the arm file sets none.
     const EFFORT: [f64; N];
     /// Viscous friction of each joint [N m s/rad], from a URDF's `<dynamics damping>`; 0 where none.
@@ -244,10 +261,15 @@ pub trait Arm<const N: usize> {
     type Params: ParamSet;
     /// The nominal parameters the controllers were designed with.
     const NOMINAL: Self::Params;
+    /// The controller design of the arm file (the laws' default design).
+    const DESIGN: Design<N>;
     /// Every function, callable by name.
     const FUNCTIONS: &'static [Function];
     /// |W x|² with x = [e; ė] and the arm's performance weight W.
     fn weighted_error_sq(e: &[f64; N], ed: &[f64; N]) -> f64;
+    /// Entry (i, j) of the arm's performance weight W (2n × 2n) in z = [W x; √r u]. Panics if
+    /// i or j is not below 2n.
+    fn performance_weight(i: usize, j: usize) -> f64;
     /// γ* of the H∞ law for another control weight `r` (the auxiliary input scaled by R / r).
     #[must_use]
     fn gamma_star_at(r: f64) -> f64 {
@@ -276,9 +298,15 @@ pub trait Arm<const N: usize> {
         q_ref: &[f64; N],
         qd_ref: &[f64; N],
         qdd_ref: &[f64; N],
+        design: &crate::Design<N>,
     ) -> [f64; N];
     /// Global H∞ auxiliary input, eq.
-    fn hinf_auxiliary(q: &[f64; N], e: &[f64; N], ed: &[f64; N]) -> [f64; N];
+    fn hinf_auxiliary(
+        q: &[f64; N],
+        e: &[f64; N],
+        ed: &[f64; N],
+        design: &crate::Design<N>,
+    ) -> [f64; N];
     /// Global H∞ tracking law, eq.
     fn hinf_torque(
         q: &[f64; N],
@@ -286,6 +314,7 @@ pub trait Arm<const N: usize> {
         q_ref: &[f64; N],
         qd_ref: &[f64; N],
         qdd_ref: &[f64; N],
+        design: &crate::Design<N>,
     ) -> [f64; N];
     /// Mass matrix M(q) = ∂²T/∂q̇².
     fn mass_matrix_param(q: &[f64; N], p: &Self::Params) -> [[f64; N]; N];

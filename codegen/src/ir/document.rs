@@ -279,6 +279,8 @@ pub struct Ir {
     /// The arm file the IR was derived from.
     pub source: String,
     pub input_hash: String,
+    /// Arm IR: SHA-256 of the arm and its functions' graphs, which compiled code depends on.
+    pub model_hash: Option<String>,
     /// Present for arm IR; absent for fixtures such as the printer-coverage one.
     pub arm: Option<ArmInfo>,
     pub constants: Option<Constants>,

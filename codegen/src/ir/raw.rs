@@ -14,6 +14,8 @@ pub(super) struct RawIr {
     pub(super) generator: Generator,
     pub(super) source: String,
     pub(super) input_hash: String,
+    /// Arm IR only: the hash of the model (design/ir.py `model_hash`).
+    pub(super) model_hash: Option<String>,
     pub(super) arm: Option<ArmInfo>,
     pub(super) constants: Option<RawConstants>,
     pub(super) certificate: Option<Certificate>,

@@ -57,6 +57,13 @@ impl<'a> Validator<'a> {
         if let Some(arm) = &raw.arm {
             self.arm(arm)?;
         }
+        match (&raw.model_hash, &raw.arm) {
+            (Some(h), Some(_)) if h.len() == 64 && h.chars().all(|c| c.is_ascii_hexdigit()) => {}
+            (Some(_), Some(_)) => return Err(self.err("model_hash", "must be 64 hexadecimal digits (SHA-256)")),
+            (None, Some(_)) => return Err(self.err("model_hash", "missing: arm IR records its model's hash")),
+            (Some(_), None) => return Err(self.err("model_hash", "only arm IR has a model")),
+            (None, None) => {}
+        }
         let constants = match (raw.constants, &raw.arm) {
             (Some(c), Some(arm)) => Some(self.constants(c, arm.n)?),
             (None, None) => None,
@@ -92,6 +99,7 @@ impl<'a> Validator<'a> {
             generator: raw.generator,
             source: raw.source,
             input_hash: raw.input_hash,
+            model_hash: raw.model_hash,
             arm: raw.arm,
             constants,
             certificate,

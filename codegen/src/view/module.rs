@@ -4,8 +4,8 @@
 use super::constants::{const_view, trait_const_type};
 use super::function::function_view;
 use super::structs::{
-    ArmImplView, FieldView, FlatView, ImplMethodView, ModuleView, ParamStructView, ParamView, TraitConstView,
-    TraitMethodView, TraitView,
+    ArmImplView, DesignStructView, FieldView, FlatView, ImplMethodView, ModuleView, ParamStructView, ParamView,
+    TraitConstView, TraitMethodView, TraitView,
 };
 use super::types;
 use crate::interface::{Arg, Interface, Kind, Method, TraitConst};
@@ -25,6 +25,10 @@ fn method_params(args: &[Arg], n: &str, params_ty: &str) -> Vec<ParamView> {
         .map(|a| match a {
             Arg::Port { name, kind } => ParamView { name: name.clone(), ty: types::kind_argument(*kind, n) },
             Arg::Params => ParamView { name: "p".to_owned(), ty: format!("&{params_ty}") },
+            Arg::Design(_) => ParamView {
+                name: "design".to_owned(),
+                ty: format!("&crate::{}<{n}>", crate::names::facts().design.name),
+            },
         })
         .collect()
 }
@@ -34,6 +38,7 @@ fn method_params(args: &[Arg], n: &str, params_ty: &str) -> Vec<ParamView> {
 pub fn trait_view<'a>(
     consts: &[TraitConst],
     methods: &[Method],
+    first_design: Option<&[crate::interface::DesignField]>,
     models: impl Iterator<Item = &'a Interface>,
 ) -> TraitView {
     let param_structs = models
@@ -56,7 +61,25 @@ pub fn trait_view<'a>(
                 .collect(),
         })
         .collect();
+    let design = first_design.filter(|d| !d.is_empty()).map(|fields| DesignStructView {
+        name: crate::names::facts().design.name.clone(),
+        doc: crate::names::facts().design.doc.clone(),
+        fields: fields
+            .iter()
+            .map(|d| FieldView {
+                name: d.name.clone(),
+                doc: if d.unit == "-" {
+                    format!("{}.", upper_first(&d.doc))
+                } else {
+                    format!("{} (unit {}).", upper_first(&d.doc), d.unit)
+                },
+                ty: types::kind_value(d.kind, "N"),
+                size: 1,
+            })
+            .collect(),
+    });
     TraitView {
+        design,
         param_structs,
         consts: consts
             .iter()
@@ -108,6 +131,10 @@ fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView
             match a {
                 Arg::Port { name, .. } => call_args.push(name.clone()),
                 Arg::Params => call_args.extend(interface.params.iter().map(|p| format!("&p.{}", p.name))),
+                Arg::Design(fields) => call_args.extend(fields.iter().map(|(name, kind)| match kind {
+                    Kind::Scalar => format!("design.{name}"),
+                    _ => format!("&design.{name}"),
+                })),
             }
         }
         methods.push(ImplMethodView {
@@ -132,12 +159,15 @@ fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView
         }
     }
     let nominal = interface.params.iter().map(|p| (p.name.clone(), p.name.to_uppercase())).collect();
+    let design = interface.design.iter().map(|d| (d.name.clone(), d.name.to_uppercase())).collect();
     let consts = interface.consts.iter().map(|c| (c.name.clone(), trait_const_type(c, &nn))).collect();
     ArmImplView {
         type_name: type_name.to_owned(),
         n,
         params_type: params_type.to_owned(),
         nominal,
+        design_type: crate::names::facts().design.name.clone(),
+        design,
         consts,
         methods,
         flat,

@@ -23,6 +23,9 @@ pub struct ArmImplView {
     pub params_type: String,
     /// `NOMINAL`'s fields: (field, module constant).
     pub nominal: Vec<(String, String)>,
+    /// The design struct's name and `DESIGN`'s fields (field, module constant); empty if none.
+    pub design_type: String,
+    pub design: Vec<(String, String)>,
     /// The trait's constants: (name, type); each is the module constant of its name.
     pub consts: Vec<(String, String)>,
     pub methods: Vec<ImplMethodView>,
@@ -53,9 +56,19 @@ pub struct FlatView {
     pub store: String,
 }
 
-/// The generic `Arm` trait and the parameter structs, once per crate.
+/// The crate's controller design struct.
+#[derive(Debug, Clone)]
+pub struct DesignStructView {
+    pub name: String,
+    pub doc: String,
+    pub fields: Vec<FieldView>,
+}
+
+/// The `Arm` trait and the crate's parameter and design structs.
 #[derive(Debug, Clone)]
 pub struct TraitView {
+    /// The controller design struct, if the laws take one.
+    pub design: Option<DesignStructView>,
     /// One parameter struct per arm model in the crate.
     pub param_structs: Vec<ParamStructView>,
     pub consts: Vec<TraitConstView>,

@@ -3,13 +3,15 @@
 //! worst-case gain that measures how tight the certificate is, the scale of M(q), and the size of
 //! the auxiliary input against the computed-torque feedback.
 //!
-//! Everything is computed from the generated functions of the [`Arm`] trait, not from constants
-//! of one arm: K_p and K_v are read off `computed_torque` (linear in e and ė at q̇ = 0), the
-//! auxiliary gain off `hinf_auxiliary` (linear in e, ė at fixed q), WᵀW off `weighted_error_sq`.
+//! Everything is computed from the generated functions of the [`Arm`] trait with the design the
+//! loop runs ([`ControllerDesign`]), not from constants of one arm: K_p and K_v are read off
+//! `computed_torque` (linear in e and ė at q̇ = 0), the auxiliary gain off `hinf_auxiliary`
+//! (linear in e, ė at fixed q), WᵀW off the design's |W x|².
 
 use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
 
 use crate::arm::Arm;
+use crate::controller::ControllerDesign;
 use crate::law::Law;
 use crate::simulate::Sample;
 use crate::trajectory::Trajectory;
@@ -19,6 +21,7 @@ use crate::trajectory::Trajectory;
 /// friction-free. The plant is `M_p q̈ + C_p q̇ + G_p + w = τ` as in [`crate::simulate`].
 fn error_rate<A: Arm<N>, const N: usize>(
     law: Law,
+    d: &ControllerDesign<N>,
     plant: &A::Params,
     q_f: &[f64; N],
     td: &[f64; N],
@@ -28,8 +31,8 @@ fn error_rate<A: Arm<N>, const N: usize>(
     let ed: [f64; N] = core::array::from_fn(|i| x[N + i]);
     let q: [f64; N] = core::array::from_fn(|i| q_f[i] - e[i]);
     let qd: [f64; N] = core::array::from_fn(|i| -ed[i]);
-    let tau = A::computed_torque(&q, &qd, q_f, &[0.0; N], &[0.0; N]);
-    let u = law.auxiliary::<A, N>(&q, &e, &ed);
+    let tau = A::computed_torque(&q, &qd, q_f, &[0.0; N], &[0.0; N], &d.gains);
+    let u = law.auxiliary::<A, N>(d, &q, &e, &ed);
     let net: [f64; N] = core::array::from_fn(|i| tau[i] + u[i] - td[i]);
     let qdd = A::forward_dynamics_param(&q, &qd, &net, plant);
     // ė' = q̈_ref − q̈ = −q̈.
@@ -92,6 +95,7 @@ const NEWTON_ITERATIONS: usize = 50;
 /// The poles are the eigenvalues of the central-difference Jacobian of the error dynamics.
 pub fn steady_state<A: Arm<N>, const N: usize>(
     law: Law,
+    d: &ControllerDesign<N>,
     plant: &A::Params,
     q_f: &[f64; N],
     td: &[f64; N],
@@ -100,7 +104,7 @@ pub fn steady_state<A: Arm<N>, const N: usize>(
         let x: Vec<f64> = e.iter().copied().chain(core::iter::repeat_n(0.0, N)).collect();
         // At q̇ = 0 the acceleration is M_p⁻¹ (τ − G_p − T_d); its zero is the equilibrium. Using
         // the torque balance directly keeps the residual in N·m, well scaled for the tolerance.
-        let rate = error_rate::<A, N>(law, plant, q_f, td, &x);
+        let rate = error_rate::<A, N>(law, d, plant, q_f, td, &x);
         let q: [f64; N] = core::array::from_fn(|i| q_f[i] - e[i]);
         let m = A::mass_matrix_param(&q, plant);
         DVector::from_iterator(N, (0..N).map(|i| (0..N).map(|j| -m[i][j] * rate[N + j]).sum::<f64>()))
@@ -124,7 +128,7 @@ pub fn steady_state<A: Arm<N>, const N: usize>(
         return Err(format!("no steady state found in {NEWTON_ITERATIONS} Newton steps"));
     }
     let x: Vec<f64> = e.iter().copied().chain(core::iter::repeat_n(0.0, N)).collect();
-    let jac = jacobian(2 * N, &|v: &[f64]| error_rate::<A, N>(law, plant, q_f, td, v), &x);
+    let jac = jacobian(2 * N, &|v: &[f64]| error_rate::<A, N>(law, d, plant, q_f, td, v), &x);
     let mut poles: Vec<Complex<f64>> = jac.complex_eigenvalues().iter().copied().collect();
     poles.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
     Ok(SteadyState { e: core::array::from_fn(|i| e[i]), poles })
@@ -159,7 +163,7 @@ struct Frozen {
 /// The LTI error system with M frozen at M(q): ẋ = A x + g u − g w, A = [[0, I], [−K_p, −K_v]],
 /// g = [0; −M(q)⁻¹], u = K_u x, z = [W x; √r u] (docs/hinf.md). K_p, K_v, K_u and
 /// WᵀW are read off the generated functions, which are exactly linear in them.
-fn frozen<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Frozen {
+fn frozen<A: Arm<N>, const N: usize>(law: Law, d: &ControllerDesign<N>, q: &[f64; N]) -> Frozen {
     let unit = |k: usize| -> [f64; N] { core::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }) };
     let m = A::mass_matrix(q);
     let m = DMatrix::from_fn(N, N, |i, j| m[i][j]);
@@ -167,7 +171,7 @@ fn frozen<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Frozen {
     let g0 = A::gravity(q);
     // τ = M (K_p e + K_v ė) + G at q̇ = q̈_ref = 0, e = q_ref − q, ė = q̇_ref.
     let column = |q_ref: [f64; N], qd_ref: [f64; N]| {
-        let tau = A::computed_torque(q, &[0.0; N], &q_ref, &qd_ref, &[0.0; N]);
+        let tau = A::computed_torque(q, &[0.0; N], &q_ref, &qd_ref, &[0.0; N], &d.gains);
         &minv * DVector::from_iterator(N, (0..N).map(|i| tau[i] - g0[i]))
     };
     let mut a = DMatrix::<f64>::zeros(2 * N, 2 * N);
@@ -185,13 +189,13 @@ fn frozen<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Frozen {
     let mut ku = DMatrix::<f64>::zeros(N, 2 * N);
     for k in 0..2 * N {
         let (e, ed) = if k < N { (unit(k), [0.0; N]) } else { ([0.0; N], unit(k - N)) };
-        let u = law.auxiliary::<A, N>(q, &e, &ed);
+        let u = law.auxiliary::<A, N>(d, q, &e, &ed);
         for i in 0..N {
             ku[(i, k)] = u[i];
         }
     }
     // WᵀW by polarisation of the quadratic form |W x|².
-    let quad = |x: &[f64]| A::weighted_error_sq(&core::array::from_fn(|i| x[i]), &core::array::from_fn(|i| x[N + i]));
+    let quad = |x: &[f64]| d.weighted_error_sq(&core::array::from_fn(|i| x[i]), &core::array::from_fn(|i| x[N + i]));
     let basis = |k: usize| -> Vec<f64> { (0..2 * N).map(|i| if i == k { 1.0 } else { 0.0 }).collect() };
     let wtw = DMatrix::from_fn(2 * N, 2 * N, |i, j| {
         let sum: Vec<f64> = basis(i).iter().zip(basis(j)).map(|(a, b)| a + b).collect();
@@ -199,7 +203,7 @@ fn frozen<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Frozen {
     });
     let eig = SymmetricEigen::new(wtw);
     let w = DMatrix::from_diagonal(&eig.eigenvalues.map(|l| l.max(0.0).sqrt())) * eig.eigenvectors.transpose();
-    let r = law.weight::<A, N>();
+    let r = law.weight(d);
     let mut c = DMatrix::<f64>::zeros(3 * N, 2 * N);
     c.view_mut((0, 0), (2 * N, 2 * N)).copy_from(&w);
     c.view_mut((2 * N, 0), (N, 2 * N)).copy_from(&(&ku * r.sqrt()));
@@ -222,8 +226,8 @@ const SWEEP_PER_DECADE: usize = 40;
 /// The H∞ norm (worst-case L2 gain w → z) of `law`'s error system frozen at configuration `q`:
 /// a log-spaced sweep over the band the closed loop's poles span (and ω = 0), refined around
 /// the largest value by golden-section search. `None` if the frozen loop is not stable.
-pub fn frozen_gain<A: Arm<N>, const N: usize>(law: Law, q: &[f64; N]) -> Option<f64> {
-    let f = frozen::<A, N>(law, q);
+pub fn frozen_gain<A: Arm<N>, const N: usize>(law: Law, d: &ControllerDesign<N>, q: &[f64; N]) -> Option<f64> {
+    let f = frozen::<A, N>(law, d, q);
     let poles = f.a.complex_eigenvalues();
     if !poles.iter().all(|p| p.re < 0.0) {
         return None;
@@ -275,11 +279,15 @@ pub fn mass_eigen_range<A: Arm<N>, const N: usize>(qs: impl Iterator<Item = [f64
 /// computed-torque feedback (sums over the samples, so an L2 ratio on a uniform grid). The
 /// feedback is `computed_torque − inverse_dynamics(q, q̇, q̈_ref)`, exactly M(K_p e + K_v ė).
 /// `None` when the feedback is identically zero.
-pub fn auxiliary_ratio<A: Arm<N>, const N: usize>(samples: &[Sample<N>], trajectory: &Trajectory<N>) -> Option<f64> {
+pub fn auxiliary_ratio<A: Arm<N>, const N: usize>(
+    d: &ControllerDesign<N>,
+    samples: &[Sample<N>],
+    trajectory: &Trajectory<N>,
+) -> Option<f64> {
     let (mut uu, mut ff) = (0.0, 0.0);
     for s in samples {
         let r = trajectory.at(s.t);
-        let tau = A::computed_torque(&s.q, &s.qd, &r.q, &r.qd, &r.qdd);
+        let tau = A::computed_torque(&s.q, &s.qd, &r.q, &r.qd, &r.qdd, &d.gains);
         let rest = A::inverse_dynamics(&s.q, &s.qd, &r.qdd);
         ff += tau.iter().zip(&rest).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
         uu += s.u.iter().map(|v| v * v).sum::<f64>();

@@ -2,12 +2,13 @@
 //! command. The simulator, the study, the report, the analysis and the CLI ask a [`Law`]; none
 //! of them matches on its variants.
 //!
-//! Both laws are the generated functions of the [`Arm`] trait: computed torque is eq. (7) of
-//! "Tracking control of robots using Global H∞ robust control", and the H∞ law is eq. (9),
-//! computed torque plus the generated auxiliary input u, designed at `Arm::R` and scaled to the
-//! law's weight r (docs/hinf.md derives it).
+//! Both laws are the generated functions of the [`Arm`] trait, run with a [`ControllerDesign`]
+//! (the gains are runtime arguments): computed torque is eq. (7) of "Tracking control of robots
+//! using Global H∞ robust control", and the H∞ law is eq. (9), computed torque plus the
+//! generated auxiliary input u at the law's weight r (docs/hinf.md derives it).
 
 use crate::arm::Arm;
+use crate::controller::ControllerDesign;
 use crate::trajectory::Reference;
 
 /// Which control law drives the plant.
@@ -15,8 +16,8 @@ use crate::trajectory::Reference;
 pub enum Law {
     /// Eq. (7) alone (u = 0).
     ComputedTorque,
-    /// Eq. (9) with control weight `r`: the generated auxiliary input (designed at `Arm::R`)
-    /// scaled by R / r. `r = Arm::R` is the design; a larger r weakens u.
+    /// Eq. (9) with control weight `r`; the design's own r is the designed law, a larger r
+    /// weakens u.
     Hinf {
         /// Control weight r (> 0).
         r: f64,
@@ -48,12 +49,12 @@ impl Law {
         }
     }
 
-    /// The certified bound γ* of arm `A` under this law on the nominal plant: ‖z‖₂ ≤ γ* ‖w‖₂.
+    /// The certified bound γ* of design `d` under this law on the nominal plant: ‖z‖₂ ≤ γ* ‖w‖₂.
     #[must_use]
-    pub fn certified_gamma<A: Arm<N>, const N: usize>(self) -> f64 {
+    pub fn certified_gamma<const N: usize>(self, d: &ControllerDesign<N>) -> f64 {
         match self {
-            Law::ComputedTorque => A::GAMMA_CTC_STAR,
-            Law::Hinf { r } => A::gamma_star_at(r),
+            Law::ComputedTorque => d.gamma_ctc_star(),
+            Law::Hinf { r } => d.gamma_star_at(r),
         }
     }
 
@@ -72,36 +73,46 @@ impl Law {
         self.control_weight().is_some()
     }
 
-    /// The weight r of u in the performance output z = [W x; √r u] of arm `A`: the law's own r,
-    /// the arm's designed `Arm::R` for computed torque (whose u is zero).
+    /// The weight r of u in the performance output z = [W x; √r u]: the law's own r, the
+    /// design's r for computed torque (whose u is zero).
     #[must_use]
-    pub fn weight<A: Arm<N>, const N: usize>(self) -> f64 {
-        self.control_weight().unwrap_or(A::R)
+    pub fn weight<const N: usize>(self, d: &ControllerDesign<N>) -> f64 {
+        self.control_weight().unwrap_or(d.r())
     }
 
-    /// The auxiliary input u of this law at (q, e, ė): the generated `hinf_auxiliary`, designed
-    /// at `Arm::R`, scaled by R / r; zero for computed torque.
+    /// The auxiliary input u of this law at (q, e, ė): the generated `hinf_auxiliary` with the
+    /// design's P at the law's r; zero for computed torque.
     #[must_use]
-    pub fn auxiliary<A: Arm<N>, const N: usize>(self, q: &[f64; N], e: &[f64; N], ed: &[f64; N]) -> [f64; N] {
+    pub fn auxiliary<A: Arm<N>, const N: usize>(
+        self,
+        d: &ControllerDesign<N>,
+        q: &[f64; N],
+        e: &[f64; N],
+        ed: &[f64; N],
+    ) -> [f64; N] {
         match self {
             Law::ComputedTorque => [0.0; N],
-            Law::Hinf { r } => {
-                let scale = A::R / r;
-                A::hinf_auxiliary(q, e, ed).map(|v| scale * v)
-            }
+            Law::Hinf { r } => A::hinf_auxiliary(q, e, ed, &d.at_weight(r)),
         }
     }
 
-    /// The command at state (q, q̇) for reference `r`: computed torque, plus u for the H∞ law.
+    /// The command of design `d` at state (q, q̇) for reference `r`: computed torque, plus u
+    /// for the H∞ law.
     #[must_use]
-    pub fn command<A: Arm<N>, const N: usize>(self, r: &Reference<N>, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
-        let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd);
+    pub fn command<A: Arm<N>, const N: usize>(
+        self,
+        d: &ControllerDesign<N>,
+        r: &Reference<N>,
+        q: &[f64; N],
+        qd: &[f64; N],
+    ) -> Command<N> {
+        let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd, &d.gains);
         match self {
             Law::ComputedTorque => Command { tau: tau_ctc, u: [0.0; N] },
             Law::Hinf { .. } => {
                 let e: [f64; N] = core::array::from_fn(|i| r.q[i] - q[i]);
                 let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - qd[i]);
-                let u = self.auxiliary::<A, N>(q, &e, &ed);
+                let u = self.auxiliary::<A, N>(d, q, &e, &ed);
                 Command { tau: core::array::from_fn(|i| tau_ctc[i] + u[i]), u }
             }
         }

@@ -7,12 +7,13 @@
 //! study files, and the report crate (`hinfgen-report`) draws the results.
 //!
 //! Modules, each importing only those listed before it: [`arm`] and [`dispatch`] (the generated
-//! arms), [`trajectory`], [`friction`], [`disturbance`], [`payload`], [`plant`], [`law`] (the
+//! arms), [`controller`] (the design the laws run with), [`trajectory`], [`friction`], [`disturbance`], [`payload`], [`plant`], [`law`] (the
 //! control laws), `integrate` (RK4, Dormand–Prince), [`simulate`] (scenario, run, metrics) and
 //! [`analysis`] (the closed loop's steady state, poles and frozen-configuration gain).
 
 pub mod analysis;
 pub mod arm;
+pub mod controller;
 pub mod dispatch;
 pub mod disturbance;
 pub mod friction;
@@ -23,7 +24,8 @@ pub mod plant;
 pub mod simulate;
 pub mod trajectory;
 
-pub use arm::{Arm, ParamSet, PlanarParams, SpatialParams};
+pub use arm::{Arm, Design, ParamSet, PlanarParams, SpatialParams};
+pub use controller::{ControllerDesign, DesignSource};
 pub use hinfgen_core::rng;
 pub use law::Law;
 pub use nalgebra::Complex;

@@ -15,6 +15,7 @@
 //! up in the convergence test. sgn(0) = 0 (see [`crate::friction::sgn`]).
 
 use crate::arm::Arm;
+use crate::controller::ControllerDesign;
 use crate::disturbance::{self, Signal};
 use crate::friction::Friction;
 use crate::integrate::{self, Stage, X};
@@ -48,6 +49,8 @@ pub struct Scenario<P, const N: usize> {
     pub trajectory: Trajectory<N>,
     /// Control law.
     pub law: Law,
+    /// The controller design the law runs with (its gains are the generated laws' arguments).
+    pub design: ControllerDesign<N>,
     /// Per-joint friction.
     pub friction: [Friction; N],
     /// Disturbance signals, summed.
@@ -213,7 +216,7 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
 
     /// The controller's output for reference `r` (evaluated once by the caller), saturated.
     fn command_for(&self, r: &Reference<N>, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
-        let c = self.s.law.command::<A, N>(r, q, qd);
+        let c = self.s.law.command::<A, N>(&self.s.design, r, q, qd);
         Command { tau: self.saturate(c.tau), u: c.u }
     }
 
@@ -252,9 +255,9 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
             q: x.qd,
             qd: qdd,
             f: core::array::from_fn(|i| self.s.friction[i].state_rate(x.qd[i], x.f[i])),
-            jz: A::weighted_error_sq(&e, &ed) + self.s.law.weight::<A, N>() * u2,
+            jz: self.s.design.weighted_error_sq(&e, &ed) + self.s.law.weight(&self.s.design) * u2,
             jw: w.iter().map(|v| v * v).sum(),
-            jzu: self.s.law.weight::<A, N>() * u2,
+            jzu: self.s.law.weight(&self.s.design) * u2,
             je: core::array::from_fn(|i| e[i] * e[i]),
         }
     }

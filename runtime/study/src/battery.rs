@@ -4,7 +4,7 @@
 use hinfgen_sim::disturbance::{RandomSignal, Signal};
 use hinfgen_sim::friction::{Friction, GENERIC_FRICTION, JointFriction};
 use hinfgen_sim::trajectory::Trajectory;
-use hinfgen_sim::{Arm, Integrator, Law, Scenario, simulate};
+use hinfgen_sim::{Arm, ControllerDesign, Integrator, Law, Scenario, simulate};
 
 use crate::error::BatteryError;
 use crate::spec::FrictionModel;
@@ -88,8 +88,11 @@ pub struct BatteryResult {
     pub gamma: f64,
 }
 
-/// Run the battery for computed torque and the H∞ law at each r, on `trajectory`.
+/// Run the battery for computed torque and the H∞ law at each r of design `design`, on
+/// `trajectory`.
+#[allow(clippy::too_many_arguments)]
 pub fn run_battery<A: Arm<N>, const N: usize>(
+    design: &ControllerDesign<N>,
     trajectory: &Trajectory<N>,
     td: [f64; N],
     rs: &[f64],
@@ -99,11 +102,12 @@ pub fn run_battery<A: Arm<N>, const N: usize>(
 ) -> Result<Vec<BatteryResult>, BatteryError> {
     let mut out = Vec::new();
     for law in Law::battery(rs) {
-        let (name, gamma) = (law.label(), law.certified_gamma::<A, N>());
+        let (name, gamma) = (law.label(), law.certified_gamma(design));
         for (signal, disturbances, friction) in battery::<A, N>(td, study) {
             let s = Scenario {
                 trajectory: trajectory.clone(),
                 law,
+                design: design.clone(),
                 friction,
                 disturbances,
                 plant: A::NOMINAL,

@@ -5,12 +5,14 @@
 //! parses it ([`spec`], [`load`]), validates it against the arm ([`Study::new`]), and runs it
 //! ([`run_study`]), returning the results as data; it draws nothing (the report crate does).
 //!
-//! Modules, each importing only those listed before it and `hinfgen-sim`: [`error`], [`plant`]
+//! Modules, each importing only those listed before it and `hinfgen-sim`: [`design`] (the arm's
+//! controller design, from its IR), [`error`], [`plant`]
 //! (the `[plant]` table and the plant it builds), [`spec`] (the file's serde types), [`load`]
 //! (reading files), [`study`] (validation and the runs), [`battery`], [`sweep`] (Monte Carlo)
 //! and [`run`] ([`run_study`]).
 
 pub mod battery;
+pub mod design;
 pub mod error;
 pub mod load;
 pub mod plant;
@@ -20,6 +22,7 @@ pub mod study;
 pub mod sweep;
 
 pub use battery::*;
+pub use design::{DesignError, read_design};
 pub use error::*;
 pub use load::*;
 pub use plant::PlantFile;

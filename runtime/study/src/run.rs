@@ -88,7 +88,7 @@ pub fn run_study<A: Arm<N>, const N: usize>(
     let battery = match (&s.file.battery, options.battery) {
         (Some(b), true) => {
             progress.battery_started(Law::battery(&b.r).len(), battery::<A, N>(s.td, Some(s)).len());
-            run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
+            run_battery::<A, N>(&s.design::<A>(), &s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
                 .map_err(|source| StudyError::Battery { path: s.path.clone(), source })?
         }
         _ => Vec::new(),

@@ -7,7 +7,7 @@ use hinfgen_sim::disturbance::Signal;
 use hinfgen_sim::friction::{Friction, JointFriction};
 use hinfgen_sim::simulate as sim;
 use hinfgen_sim::trajectory::Trajectory;
-use hinfgen_sim::{Arm, Integrator, Law, Metrics, Run, Scenario};
+use hinfgen_sim::{Arm, ControllerDesign, Integrator, Law, Metrics, Run, Scenario};
 
 use crate::error::StudyError;
 use crate::plant::Plant;
@@ -40,6 +40,9 @@ pub struct Study<const N: usize> {
     pub friction: FrictionFile,
     /// The integrator the file selects.
     pub integrator: Integrator,
+    /// The controller design the laws run with: the arm's IR's (see [`crate::design`]), or
+    /// `None` for the design the generated code was built with.
+    pub design: Option<ControllerDesign<N>>,
 }
 
 impl<const N: usize> Study<N> {
@@ -224,7 +227,7 @@ impl<const N: usize> Study<N> {
             }
         }
         let friction = file.friction.clone();
-        Ok(Study { path: path.to_owned(), trajectory, td, friction, integrator, file })
+        Ok(Study { path: path.to_owned(), trajectory, td, friction, integrator, file, design: None })
     }
 
     /// Every joint's friction parameters, as the study's `[friction]` table gives them.
@@ -252,9 +255,21 @@ impl<const N: usize> Study<N> {
         joints
     }
 
-    /// The control law of a controller entry for arm `A`.
+    /// The study with the controller design `design` (an arm's IR's).
+    #[must_use]
+    pub fn with_design(mut self, design: ControllerDesign<N>) -> Self {
+        self.design = Some(design);
+        self
+    }
+
+    /// The controller design the study's laws run with for arm `A`.
+    pub fn design<A: Arm<N>>(&self) -> ControllerDesign<N> {
+        self.design.clone().unwrap_or_else(ControllerDesign::compiled::<A>)
+    }
+
+    /// The control law of a controller entry for arm `A` (its r defaults to the design's).
     pub fn law<A: Arm<N>>(&self, c: &ControllerFile) -> Law {
-        c.law.law(c.r, A::R)
+        c.law.law(c.r, self.design::<A>().r())
     }
 
     /// The simulated plant of the `[plant]` table (the model without one). Errors name the
@@ -289,9 +304,11 @@ impl<const N: usize> Study<N> {
         params: A::Params,
         joints: &[JointFriction; N],
     ) -> Scenario<A::Params, N> {
+        let design = self.design::<A>();
         Scenario {
             trajectory: self.trajectory.clone(),
-            law: self.law::<A>(c),
+            law: c.law.law(c.r, design.r()),
+            design,
             friction: joints.map(|j| case.friction.of(&j)),
             disturbances: if case.td { vec![Signal::Constant { value: self.td }] } else { vec![] },
             plant: params,

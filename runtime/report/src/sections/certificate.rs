@@ -54,6 +54,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
             let scenario = Scenario {
                 trajectory: study.trajectory.clone(),
                 law: *law,
+                design: study.design::<A>(),
                 friction: *friction,
                 disturbances: disturbances.clone(),
                 plant: A::NOMINAL,
@@ -74,7 +75,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
             }
             // ‖z‖² = ‖W x‖² + ‖√r u‖²: the share of ‖z‖² that the auxiliary input carries.
             let share = if run.metrics.z_l2 > 0.0 { (run.metrics.z_u_l2 / run.metrics.z_l2).powi(2) } else { 0.0 };
-            let frozen = at.and_then(|q| analysis::frozen_gain::<A, N>(*law, &q));
+            let frozen = at.and_then(|q| analysis::frozen_gain::<A, N>(*law, &study.design::<A>(), &q));
             let key = format!("certificate.{k}");
             put(values, format!("{key}.gamma"), worst.gamma);
             put(values, format!("{key}.worst_ratio"), worst.ratio);

@@ -6,6 +6,7 @@
 //! add its `mod` line and its entry in [`list`].
 
 mod certificate;
+mod design;
 pub mod extra;
 mod friction;
 mod notes;
@@ -25,6 +26,7 @@ use crate::part::SectionFn;
 pub fn list<A: Arm<N>, const N: usize>() -> Vec<SectionFn<A, N>> {
     vec![
         setup::section::<A, N>,
+        design::section::<A, N>,
         results::section::<A, N>,
         paper::section::<A, N>,
         steady::section::<A, N>,
