@@ -40,9 +40,6 @@ HINFGEN := target/release/hinfgen
 DEFAULT_STUDY := design/studies/paper.toml
 STUDY ?= $(DEFAULT_STUDY)
 STUDIES := $(sort $(wildcard design/studies/*.toml))
-ifneq ($(words $(STUDY)),$(words $(wildcard $(STUDY))))
-$(error STUDY=$(STUDY): no such file; the studies are $(STUDIES))
-endif
 # The arm a study file names (its `arm = "..."`), and where `make study` writes its report.
 arm_of = $(shell sed -n 's/^arm *= *"\(.*\)".*/\1/p' $(1))
 STUDY_ARM := $(call arm_of,$(STUDY))
@@ -132,7 +129,9 @@ $(HINFGEN): $(MODEL_STAMP) $(RUNTIME_SRC) | $(GEN_STAMP)
 	$(CARGO) build --release -p hinfgen
 	@touch $@
 
-study: $(HINFGEN) ## the main job: run STUDY (default the paper's: Table 1, Figures, the H-inf battery) into report/ (other studies: reports/<study>/), when an input changed
+study: ## the main job: run STUDY (default the paper's: Table 1, Figures, the H-inf battery) into report/ (other studies: reports/<study>/), when an input changed
+	@[ -f "$(STUDY)" ] || { echo "make study: STUDY=$(STUDY): no such file; the studies are $(STUDIES)"; exit 2; }
+	@$(MAKE) $(HINFGEN)
 	@$(MAKE) $(STUDY_OUT)/.done
 
 # A study's report depends on the study file, its notes, its arm's IR (the design it runs) and

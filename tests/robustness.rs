@@ -281,7 +281,7 @@ fn metrics_without_samples_are_the_metrics_of_the_full_run() {
     let params = plant.simulated().unwrap();
     for c in &s.file.controllers {
         for case in &s.file.cases {
-            let scenario = s.scenario::<Paper2link>(c, case, params, &s.plant_joints(&plant));
+            let scenario = s.scenario::<Paper2link>(c, case, params, &s.plant_joints(&plant)).unwrap();
             let full = hinfgen::sim::simulate::<Paper2link, 2>(&scenario).unwrap();
             let (metrics, steps) = hinfgen::sim::simulate_metrics::<Paper2link, 2>(&scenario).unwrap();
             assert_eq!((metrics, steps), (full.metrics, full.steps), "{}/{}", c.name, case.name);

@@ -275,3 +275,84 @@ fn a_diverging_battery_run_names_its_law_and_signal() {
     );
     assert_eq!(text.lines().count(), 1, "{text}");
 }
+
+/// A redesign with the arm's own gains and weights reproduces design/'s P (the Lyapunov solve in
+/// Rust against SciPy's) and its β* from below (sampling and coordinate search against design/'s
+/// grid or multistart), for a planar arm and a URDF arm.
+fn redesign_reproduces<A: hinfgen::Arm<N>, const N: usize>(beta_rtol: f64) {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("design/ir");
+    let base = hinfgen::study::read_design::<A, N>(&dir).unwrap();
+    let square = |m: &[[f64; N]; N]| m.iter().map(|r| r.to_vec()).collect::<Vec<_>>();
+    let same = hinfgen::controller::Overrides {
+        kp: Some(square(&base.gains.kp)),
+        kv: Some(square(&base.gains.kv)),
+        q: base.q.clone(),
+        w: Some(base.w.clone()),
+        r: None,
+    };
+    let again = base.redesigned::<A>(&same).expect("the arm's own design");
+    let (p, p0) = (again.p.clone().unwrap(), base.p.clone().unwrap());
+    let scale = p0.iter().flatten().fold(0.0_f64, |a, x| a.max(x.abs()));
+    for (row, row0) in p.iter().zip(&p0) {
+        for (x, x0) in row.iter().zip(row0) {
+            assert!((x - x0).abs() <= 1e-10 * scale, "{}: P {x} against design/'s {x0}", A::NAME);
+        }
+    }
+    assert!(
+        again.beta_star <= base.beta_star * (1.0 + 1e-9),
+        "{}: {} > β* {}",
+        A::NAME,
+        again.beta_star,
+        base.beta_star
+    );
+    assert!(
+        again.beta_star >= base.beta_star * (1.0 - beta_rtol),
+        "{}: {} << β* {}",
+        A::NAME,
+        again.beta_star,
+        base.beta_star
+    );
+}
+
+#[test]
+fn a_redesign_with_the_arms_own_gains_reproduces_p_and_beta_star() {
+    redesign_reproduces::<hinfgen::arm::Paper2link, 2>(1e-9);
+    redesign_reproduces::<hinfgen::arm::Planar3link, 3>(1e-6);
+    redesign_reproduces::<hinfgen::arm::Ur5, 6>(1e-3);
+}
+
+/// A study controller with gains of its own runs a redesign: stiffer gains shrink the error,
+/// the report lists the redesign, and a bad override names its field.
+#[test]
+fn a_controller_with_its_own_gains_runs_a_redesign() {
+    let base = paper_study(1e-4);
+    let mut file = base.file.clone();
+    let mut stiff = file.controllers.iter().find(|c| c.name == "ctc").unwrap().clone();
+    stiff.name = "ctc_stiff".into();
+    stiff.kp = Some(hinfgen::study::GainFile::Scalar(400.0));
+    stiff.kv = Some(hinfgen::study::GainFile::Diagonal(vec![40.0, 40.0]));
+    file.controllers.push(stiff.clone());
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("design/ir");
+    let design = hinfgen::study::read_design::<Paper, 2>(&dir).unwrap();
+    let s = Study::<2>::new(file.clone(), "design/studies/paper.toml").unwrap().with_design(design.clone());
+    let d = s.controller_design::<Paper>(&stiff).unwrap();
+    assert_eq!(d.gains.kp, [[400.0, 0.0], [0.0, 400.0]]);
+    assert!(matches!(d.source, hinfgen::controller::DesignSource::Redesigned { .. }));
+    let runs = s.run::<Paper>(|_| {}).unwrap();
+    let max_e = |name: &str| {
+        let r = runs.iter().find(|r| r.controller.name == name && r.case.name == "td").unwrap();
+        r.run.metrics.max_e.iter().fold(0.0_f64, |a, b| a.max(*b))
+    };
+    assert!(max_e("ctc_stiff") < 0.5 * max_e("ctc"), "{} vs {}", max_e("ctc_stiff"), max_e("ctc"));
+    let mut bad = file.clone();
+    bad.controllers.last_mut().unwrap().kp = Some(hinfgen::study::GainFile::Diagonal(vec![400.0, -1.0]));
+    let s = Study::<2>::new(bad, "design/studies/paper.toml").unwrap().with_design(design);
+    let err = s.run::<Paper>(|_| {}).err().expect("a negative gain").to_string();
+    assert!(
+        err.starts_with(&format!(
+            "design/studies/paper.toml: controllers[{}].kp: must be symmetric positive definite",
+            file.controllers.len() - 1
+        )),
+        "{err}"
+    );
+}

@@ -38,11 +38,13 @@ def main() -> int:
     design = functions.build(config.load("design/arms/paper_2link.toml"))
     fn = {s.function.name(): s.function for s in design.functions}
     fd, hinf = fn["forward_dynamics"], fn["hinf_torque"]
+    ctl, p = design.config.controller, design.p
+    gains = (ctl.kp, ctl.kv, p[2:, :2], p[2:, 2:], design.certificate.r)  # the design the law takes
 
     def rhs(t, y):
         q, qd = y[:2], y[2:]
         qr, qdr, qddr = reference(t)
-        tau = np.array(hinf(q, qd, qr, qdr, qddr)).ravel()
+        tau = np.array(hinf(q, qd, qr, qdr, qddr, *gains)).ravel()
         qdd = np.array(fd(q, qd, tau - TD)).ravel()
         return np.concatenate([qd, qdd])
 

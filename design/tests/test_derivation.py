@@ -144,7 +144,9 @@ def test_hinf_auxiliary_is_eq_8(paper_doc):
         q, e, ed = RNG.uniform(-3, 3, 2), RNG.uniform(-1, 1, 2), RNG.uniform(-1, 1, 2)
         g = np.vstack([np.zeros((2, 2)), -np.linalg.inv(np.array(m_f(q)))])
         want = -(1 / 0.01) * g.T @ d.p @ np.concatenate([e, ed])  # u = −(1/r) gᵀ P x
-        np.testing.assert_allclose(np.array(aux(q, e, ed)).ravel(), want, rtol=1e-11)
+        p21, p22 = d.p[2:, :2], d.p[2:, 2:]
+        got = aux(q, e, ed, d.config.controller.kp, d.config.controller.kv, p21, p22, d.certificate.r)
+        np.testing.assert_allclose(np.array(got).ravel(), want, rtol=1e-11)
 
 
 @pytest.mark.parametrize("arm", ["paper_2link", "planar_3link", "planar_6link"])

@@ -1,5 +1,6 @@
-"""Snapshots are focused: changing one gain of the paper arm changes exactly the snapshots of
-the sections it affects (the constants and the three controllers), and no dynamics function's.
+"""Snapshots are focused: changing one gain of the paper arm changes exactly the snapshot of the
+module's constants. The controllers take the design at run time, so neither they nor any
+dynamics function change.
 
 The test derives the edited arm into a scratch directory, has hinfgen-codegen cut its module
 into the snapshot sections, and compares each with the committed snapshot.
@@ -46,7 +47,7 @@ def test_one_gain_changes_exactly_the_affected_snapshots(tmp_path: Path) -> None
     got = sections(tmp_path, edited)
     assert set(got) == set(committed), "the edit must not add or remove sections"
     changed = {name for name in got if got[name] != committed[name]}
-    assert changed == {"constants", "computed_torque", "hinf_auxiliary", "hinf_torque"}
+    assert changed == {"constants"}
 
 
 @pytest.mark.skipif(not CODEGEN.exists(), reason="needs target/release/hinfgen-codegen (make test builds it)")

@@ -4,6 +4,8 @@
 //! `[hinf]` needs a derivation and no compile; [`ControllerDesign::compiled`] gives the design
 //! the generated crate was built with.
 
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+
 use crate::arm::{Arm, Design};
 
 /// Where a design came from, for reports.
@@ -11,6 +13,14 @@ use crate::arm::{Arm, Design};
 pub enum DesignSource {
     /// The generated crate's `DESIGN` constants.
     Compiled,
+    /// A redesign of another design with other gains or weights: P solved here, β* estimated
+    /// by [`ControllerDesign::redesigned`].
+    Redesigned {
+        /// What it redesigns.
+        of: Box<DesignSource>,
+        /// How β* was estimated, for reports.
+        beta_method: String,
+    },
     /// An IR file.
     Ir {
         /// The IR file, as given.
@@ -37,6 +47,8 @@ pub struct ControllerDesign<const N: usize> {
     pub p: Option<Vec<Vec<f64>>>,
     /// β* of the certificate.
     pub beta_star: f64,
+    /// Where β* is attained [rad or m]; empty where the source does not record it.
+    pub maximiser: Vec<f64>,
     /// The longest stable zero-order-hold control period of the designed loop [s].
     pub max_control_period: f64,
     /// Where the design came from.
@@ -54,6 +66,7 @@ impl<const N: usize> ControllerDesign<N> {
             q: None,
             p: None,
             beta_star: A::BETA_STAR,
+            maximiser: crate::arm::beta_star_at::<N>(A::NAME).map(|q| q.to_vec()).unwrap_or_default(),
             max_control_period: A::MAX_CONTROL_PERIOD,
             source: DesignSource::Compiled,
         }
@@ -94,5 +107,205 @@ impl<const N: usize> ControllerDesign<N> {
                 wx * wx
             })
             .sum()
+    }
+}
+
+/// The relative residual ‖P A + Aᵀ P + Q‖_F / ‖Q‖_F a solved P may have (design/'s bound).
+pub const LYAPUNOV_RTOL: f64 = 1e-10;
+/// Seeded configurations over which a redesign's β* is estimated, before local refinement.
+pub const BETA_SAMPLES: usize = 4096;
+/// The best samples refined by coordinate search.
+const BETA_REFINED: usize = 8;
+
+/// What a redesign changes; `None` keeps the base design's value.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Overrides {
+    /// K_p (n × n rows).
+    pub kp: Option<Vec<Vec<f64>>>,
+    /// K_v (n × n rows).
+    pub kv: Option<Vec<Vec<f64>>>,
+    /// Q (2n × 2n rows).
+    pub q: Option<Vec<Vec<f64>>>,
+    /// W (2n × 2n rows).
+    pub w: Option<Vec<Vec<f64>>>,
+    /// The designed r.
+    pub r: Option<f64>,
+}
+
+impl Overrides {
+    /// Whether anything but r changes (then P and β* are recomputed).
+    #[must_use]
+    pub fn redesigns(&self) -> bool {
+        self.kp.is_some() || self.kv.is_some() || self.q.is_some() || self.w.is_some()
+    }
+}
+
+fn dmatrix(rows: &[Vec<f64>]) -> DMatrix<f64> {
+    DMatrix::from_fn(rows.len(), rows.len(), |i, j| rows[i][j])
+}
+
+fn rows_of(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows()).map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect()).collect()
+}
+
+/// `Err` naming `field` unless `m` is symmetric positive definite.
+fn spd(field: &str, m: &DMatrix<f64>) -> Result<(), String> {
+    let asym = (m - m.transpose()).amax();
+    if asym > 1e-12 * m.amax().max(1.0) {
+        return Err(format!("{field}: must be symmetric positive definite; it is not symmetric"));
+    }
+    let lam = SymmetricEigen::new(m.clone()).eigenvalues.min();
+    if lam.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+        return Err(format!("{field}: must be symmetric positive definite; smallest eigenvalue is {lam:.6e}"));
+    }
+    Ok(())
+}
+
+/// P with P A + Aᵀ P = −Q, A = [[0, I], [−K_p, −K_v]], by the Kronecker form of the equation
+/// ((I ⊗ Aᵀ + Aᵀ ⊗ I) vec P = −vec Q, (2n)² unknowns), checked by its residual and P ≻ 0.
+pub fn solve_lyapunov(kp: &DMatrix<f64>, kv: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, String> {
+    let n = kp.nrows();
+    let m = 2 * n;
+    let mut a = DMatrix::<f64>::zeros(m, m);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+        for j in 0..n {
+            a[(n + i, j)] = -kp[(i, j)];
+            a[(n + i, n + j)] = -kv[(i, j)];
+        }
+    }
+    let at = a.transpose();
+    let eye = DMatrix::<f64>::identity(m, m);
+    let big = eye.kronecker(&at) + at.kronecker(&eye);
+    let rhs = DVector::from_iterator(m * m, q.iter().map(|x| -x));
+    let vec_p = big.lu().solve(&rhs).ok_or("the Lyapunov equation is singular: K_p and K_v must make A stable")?;
+    let p = DMatrix::from_column_slice(m, m, vec_p.as_slice());
+    let p = (&p + p.transpose()) * 0.5;
+    let residual = (&p * &a + &at * &p + q).norm() / q.norm();
+    if !(residual <= LYAPUNOV_RTOL) {
+        return Err(format!("the Lyapunov solve is inaccurate: relative residual {residual:.3e} > {LYAPUNOV_RTOL:e}"));
+    }
+    spd("P", &p).map_err(|e| format!("{e} (K_p and K_v must make the error system stable)"))?;
+    Ok(p)
+}
+
+impl<const N: usize> ControllerDesign<N> {
+    /// This design with `o`'s changes. With new gains or weights, P is solved again and β*
+    /// estimated as the largest ‖M(q)⁻¹ P₂ R‖₂² over [`BETA_SAMPLES`] seeded configurations in
+    /// [−π, π]ⁿ and the base design's maximiser, the best refined by coordinate search. That is
+    /// an estimate from below of design/'s supremum, and the source says so. Errors name the
+    /// field (`kp`, `kv`, `q`, `w`, `r`).
+    pub fn redesigned<A: Arm<N>>(&self, o: &Overrides) -> Result<Self, String> {
+        let mut out = self.clone();
+        if let Some(r) = o.r {
+            if !(1e-12..=1e12).contains(&r) {
+                return Err(format!("r: must be in [1e-12, 1e12], got {r:e}"));
+            }
+            out.gains.r = r;
+        }
+        if !o.redesigns() {
+            return Ok(out);
+        }
+        let sized = |field: &str, v: &Option<Vec<Vec<f64>>>, base: Vec<Vec<f64>>, size: usize| {
+            let m = v.clone().unwrap_or(base);
+            if m.len() != size || m.iter().any(|r| r.len() != size) {
+                return Err(format!("{field}: must be {size} x {size}"));
+            }
+            if m.iter().flatten().any(|x| !x.is_finite()) {
+                return Err(format!("{field}: values must be finite"));
+            }
+            Ok(dmatrix(&m))
+        };
+        let square = |m: &[[f64; N]; N]| m.iter().map(|r| r.to_vec()).collect::<Vec<_>>();
+        let kp = sized("kp", &o.kp, square(&self.gains.kp), N)?;
+        let kv = sized("kv", &o.kv, square(&self.gains.kv), N)?;
+        let base_q =
+            self.q.clone().ok_or("q: the design this study runs records no Q (give q, or use the arm's IR)")?;
+        let q = sized("q", &o.q, base_q, 2 * N)?;
+        let w = sized("w", &o.w, self.w.clone(), 2 * N)?;
+        spd("kp", &kp)?;
+        spd("kv", &kv)?;
+        spd("q", &q)?;
+        let qw = &q - w.transpose() * &w;
+        spd("q, w", &qw)
+            .map_err(|_| "q, w: Q - W^T W must be positive definite for the H-infinity certificate".to_owned())?;
+        let p = solve_lyapunov(&kp, &kv, &q)?;
+        // R = (Q − WᵀW)^(−1/2); β(q) = ‖M(q)⁻¹ P₂ R‖₂² with P₂ the lower block row of P.
+        let eig = SymmetricEigen::new(qw);
+        let r_half = &eig.eigenvectors
+            * DMatrix::from_diagonal(&eig.eigenvalues.map(|l| 1.0 / l.sqrt()))
+            * eig.eigenvectors.transpose();
+        let p2r = p.rows(N, N) * r_half;
+        let beta = |q: &[f64; N]| -> f64 {
+            let m = A::mass_matrix(q);
+            let m = DMatrix::from_fn(N, N, |i, j| m[i][j]);
+            match m.lu().solve(&p2r) {
+                Some(x) => x.singular_values().max().powi(2),
+                None => f64::INFINITY,
+            }
+        };
+        let mut rng = hinfgen_core::rng::Rng::new(0x5EED_BE7A);
+        let mut points: Vec<([f64; N], f64)> = (0..BETA_SAMPLES)
+            .map(|_| {
+                let q: [f64; N] = rng.vector(-core::f64::consts::PI, core::f64::consts::PI);
+                (q, beta(&q))
+            })
+            .collect();
+        if self.maximiser.len() == N {
+            let q: [f64; N] = core::array::from_fn(|i| self.maximiser[i]);
+            points.push((q, beta(&q)));
+        }
+        points.sort_by(|a, b| b.1.total_cmp(&a.1));
+        let mut best = points[0];
+        for &(mut q, mut value) in points.iter().take(BETA_REFINED) {
+            let mut step = 0.1;
+            while step > 1e-7 {
+                let mut moved = false;
+                for i in 0..N {
+                    for sign in [1.0, -1.0] {
+                        let mut t = q;
+                        t[i] += sign * step;
+                        let v = beta(&t);
+                        if v > value {
+                            (q, value, moved) = (t, v, true);
+                        }
+                    }
+                }
+                if !moved {
+                    step *= 0.5;
+                }
+            }
+            if value > best.1 {
+                best = (q, value);
+            }
+        }
+        if !best.1.is_finite() {
+            return Err("kp, kv, q, w: M(q)^-1 P2 R is not finite at a sampled configuration".to_owned());
+        }
+        let block = |i0: usize, j0: usize| -> [[f64; N]; N] {
+            core::array::from_fn(|i| core::array::from_fn(|j| p[(i0 + i, j0 + j)]))
+        };
+        out.gains = Design {
+            kp: core::array::from_fn(|i| core::array::from_fn(|j| kp[(i, j)])),
+            kv: core::array::from_fn(|i| core::array::from_fn(|j| kv[(i, j)])),
+            p21: block(N, 0),
+            p22: block(N, N),
+            r: out.gains.r,
+        };
+        out.q = Some(rows_of(&q));
+        out.w = rows_of(&w);
+        out.p = Some(rows_of(&p));
+        out.beta_star = best.1;
+        out.maximiser = best.0.to_vec();
+        // The sampled control-period limit is design/'s analysis; a redesign does not repeat it.
+        out.max_control_period = f64::NAN;
+        out.source = DesignSource::Redesigned {
+            of: Box::new(self.source.clone()),
+            beta_method: format!(
+                "largest of {BETA_SAMPLES} seeded configurations and the base design's maximiser, the best \
+                 {BETA_REFINED} refined by coordinate search (an estimate from below of the supremum)"
+            ),
+        };
+        Ok(out)
     }
 }

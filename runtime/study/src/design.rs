@@ -111,6 +111,12 @@ pub fn read_design<A: Arm<N>, const N: usize>(dir: &Path) -> Result<ControllerDe
         q: Some(rows("constants.q", 2 * N)?),
         p: Some(p),
         beta_star: number("certificate.beta_star")?,
+        maximiser: doc
+            .pointer("/certificate/maximiser")
+            .and_then(Value::as_array)
+            .and_then(|v| v.iter().map(Value::as_f64).collect::<Option<Vec<f64>>>())
+            .filter(|v| v.len() == N)
+            .ok_or_else(|| bad("certificate.maximiser", &format!("must be {N} numbers")))?,
         max_control_period: number("sampling.max_period")?,
         source: DesignSource::Ir {
             path: path.clone(),

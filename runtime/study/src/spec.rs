@@ -232,6 +232,50 @@ pub struct ControllerFile {
     pub law: LawKind,
     /// Control weight of the H∞ law (default: the arm's designed r).
     pub r: Option<f64>,
+    /// K_p [1/s²] instead of the arm's: a number (times I), a list (the diagonal) or rows.
+    /// With any of `kp`, `kv`, `q`, `w`, P is solved again and β* estimated (hinfgen-sim's
+    /// `ControllerDesign::redesigned`).
+    #[serde(default)]
+    pub kp: Option<GainFile>,
+    /// K_v [1/s] instead of the arm's, in the same forms.
+    #[serde(default)]
+    pub kv: Option<GainFile>,
+    /// Q (2n × 2n) instead of the arm's, in the same forms.
+    #[serde(default)]
+    pub q: Option<GainFile>,
+    /// W (2n × 2n) instead of the arm's, in the same forms.
+    #[serde(default)]
+    pub w: Option<GainFile>,
+}
+
+/// A gain or weight matrix as the arm files write it: a number (times I), a list (the
+/// diagonal) or a list of rows.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum GainFile {
+    /// s I.
+    Scalar(f64),
+    /// diag(v).
+    Diagonal(Vec<f64>),
+    /// The rows.
+    Rows(Vec<Vec<f64>>),
+}
+
+impl GainFile {
+    /// The `size` × `size` matrix, as rows; `Err` says what shape it must have.
+    pub fn rows(&self, size: usize) -> Result<Vec<Vec<f64>>, String> {
+        let unit = |i: usize, j: usize, x: f64| if i == j { x } else { 0.0 };
+        match self {
+            GainFile::Scalar(x) => Ok((0..size).map(|i| (0..size).map(|j| unit(i, j, *x)).collect()).collect()),
+            GainFile::Diagonal(v) if v.len() == size => {
+                Ok((0..size).map(|i| (0..size).map(|j| unit(i, j, v[i])).collect()).collect())
+            }
+            GainFile::Rows(m) if m.len() == size && m.iter().all(|r| r.len() == size) => Ok(m.clone()),
+            _ => Err(format!(
+                "must be a number, a list of {size} numbers (the diagonal) or {size} rows of {size} numbers"
+            )),
+        }
+    }
 }
 
 /// A `[[cases]]` entry: whether T_d acts, and which friction model.

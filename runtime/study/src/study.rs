@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use hinfgen_sim::controller::Overrides;
 use hinfgen_sim::disturbance::Signal;
 use hinfgen_sim::friction::{Friction, JointFriction};
 use hinfgen_sim::simulate as sim;
@@ -11,7 +12,9 @@ use hinfgen_sim::{Arm, ControllerDesign, Integrator, Law, Metrics, Run, Scenario
 
 use crate::error::StudyError;
 use crate::plant::Plant;
-use crate::spec::{CaseFile, ControllerFile, FrictionFile, FrictionModel, IntegratorKind, StudyFile, TrajectoryKind};
+use crate::spec::{
+    CaseFile, ControllerFile, FrictionFile, FrictionModel, GainFile, IntegratorKind, StudyFile, TrajectoryKind,
+};
 
 /// One run of the study: a controller on a case.
 #[derive(Debug, Clone)]
@@ -43,6 +46,8 @@ pub struct Study<const N: usize> {
     /// The controller design the laws run with: the arm's IR's (see [`crate::design`]), or
     /// `None` for the design the generated code was built with.
     pub design: Option<ControllerDesign<N>>,
+    /// Each controller's design (the study's, or its own redesign), computed once.
+    designs: std::sync::OnceLock<Result<Vec<ControllerDesign<N>>, (String, String)>>,
 }
 
 impl<const N: usize> Study<N> {
@@ -227,7 +232,16 @@ impl<const N: usize> Study<N> {
             }
         }
         let friction = file.friction.clone();
-        Ok(Study { path: path.to_owned(), trajectory, td, friction, integrator, file, design: None })
+        Ok(Study {
+            path: path.to_owned(),
+            trajectory,
+            td,
+            friction,
+            integrator,
+            file,
+            design: None,
+            designs: std::sync::OnceLock::new(),
+        })
     }
 
     /// Every joint's friction parameters, as the study's `[friction]` table gives them.
@@ -259,7 +273,48 @@ impl<const N: usize> Study<N> {
     #[must_use]
     pub fn with_design(mut self, design: ControllerDesign<N>) -> Self {
         self.design = Some(design);
+        self.designs = std::sync::OnceLock::new();
         self
+    }
+
+    /// Every controller's design, in the file's order: the study's design, or for an entry with
+    /// `kp`, `kv`, `q` or `w` its redesign (P solved, β* estimated). Errors name the entry's
+    /// field, e.g. `controllers[1].kp`.
+    pub fn controller_designs<A: Arm<N>>(&self) -> Result<&[ControllerDesign<N>], StudyError> {
+        let designs = self.designs.get_or_init(|| {
+            let base = self.design::<A>();
+            self.file
+                .controllers
+                .iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    let at = |field: &str| format!("controllers[{i}].{field}");
+                    let rows = |field: &str, g: &Option<GainFile>, size: usize| {
+                        g.as_ref().map(|g| g.rows(size).map_err(|m| (at(field), m))).transpose()
+                    };
+                    let o = Overrides {
+                        kp: rows("kp", &c.kp, N)?,
+                        kv: rows("kv", &c.kv, N)?,
+                        q: rows("q", &c.q, 2 * N)?,
+                        w: rows("w", &c.w, 2 * N)?,
+                        r: None,
+                    };
+                    base.redesigned::<A>(&o).map_err(|m| match m.split_once(": ") {
+                        Some((field, rest)) if ["kp", "kv", "q", "w", "q, w"].contains(&field) => {
+                            (field.split(", ").map(&at).collect::<Vec<_>>().join(", "), rest.to_owned())
+                        }
+                        _ => (at("kp, kv, q, w"), m),
+                    })
+                })
+                .collect()
+        });
+        designs.as_deref().map_err(|(field, message)| self.field(field, message.clone()))
+    }
+
+    /// The design of controller entry `c` (see [`Study::controller_designs`]).
+    pub fn controller_design<A: Arm<N>>(&self, c: &ControllerFile) -> Result<&ControllerDesign<N>, StudyError> {
+        let k = self.file.controllers.iter().position(|x| x.name == c.name).unwrap_or(0);
+        Ok(&self.controller_designs::<A>()?[k])
     }
 
     /// The controller design the study's laws run with for arm `A`.
@@ -303,9 +358,9 @@ impl<const N: usize> Study<N> {
         case: &CaseFile,
         params: A::Params,
         joints: &[JointFriction; N],
-    ) -> Scenario<A::Params, N> {
-        let design = self.design::<A>();
-        Scenario {
+    ) -> Result<Scenario<A::Params, N>, StudyError> {
+        let design = self.controller_design::<A>(c)?.clone();
+        Ok(Scenario {
             trajectory: self.trajectory.clone(),
             law: c.law.law(c.r, design.r()),
             design,
@@ -318,7 +373,7 @@ impl<const N: usize> Study<N> {
             integrator: self.integrator,
             sample_period: self.file.control_period,
             bound: 1e3,
-        }
+        })
     }
 
     /// Run every controller on every case; `progress` is called after each run.
@@ -331,7 +386,7 @@ impl<const N: usize> Study<N> {
         for c in &self.file.controllers {
             for case in &self.file.cases {
                 let name = format!("{}/{}", c.name, case.name);
-                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case, params, &joints))
+                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case, params, &joints)?)
                     .map_err(|e| StudyError::Run { path: self.path.clone(), run: name.clone(), source: Box::new(e) })?;
                 let every = (self.file.norm_sampling / self.file.step).round() as usize;
                 let discrete_norm = discrete_norm(&run, every);

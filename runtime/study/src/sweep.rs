@@ -275,13 +275,17 @@ impl<const N: usize> Uncertainty<N> {
                     for case in &self.cases {
                         outcomes.push(match &params {
                             Err(FieldError { field, message }) => Outcome::Failed(format!("plant.{field}: {message}")),
-                            Ok(p) => match sim::simulate_metrics::<A, N>(&study.scenario::<A>(c, case, *p, &joints)) {
+                            Ok(p) => match study
+                                .scenario::<A>(c, case, *p, &joints)
+                                .map_err(|e| e.to_string())
+                                .and_then(|s| sim::simulate_metrics::<A, N>(&s).map_err(|e| e.to_string()))
+                            {
                                 Ok((m, _)) => Outcome::Finished {
                                     max_e: m.max_e,
                                     l2_e: m.l2_e,
                                     saturated: m.saturated.iter().any(|s| *s > 0.0),
                                 },
-                                Err(e) => Outcome::Failed(e.to_string()),
+                                Err(e) => Outcome::Failed(e),
                             },
                         });
                     }

@@ -31,6 +31,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     put(values, "design.max_control_period".into(), d.max_control_period);
     let origin = match &d.source {
         DesignSource::Compiled => format!("the design `{}` was generated with (its `DESIGN` constants)", A::NAME),
+        DesignSource::Redesigned { beta_method, .. } => format!("a redesign in the study (β* from the {beta_method})"),
         DesignSource::Ir { path, input_hash, model_hash, urdf_sha256 } => format!(
             "`{path}`: input hash `{}`, model hash `{}`{}",
             &input_hash[..16.min(input_hash.len())],
@@ -70,9 +71,36 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
          runs the H∞ law at that r with this P.",
         A::NAME
     );
-    Ok(vec![Part {
-        title: Some("The design".to_owned()),
-        blocks: vec![Block::Text(text), Block::Table(table)],
-        figures: Vec::new(),
-    }])
+    let mut blocks = vec![Block::Text(text), Block::Table(table)];
+    // Controller entries with gains or weights of their own: each one's redesign.
+    let designs = input.study.controller_designs::<A>().map_err(|e| e.to_string())?;
+    let mut redesigns = crate::doc::Table {
+        head: ["controller", "K_p", "K_v", "Q", "W", "P", "β* (estimated)", "γ* at its r"].map(str::to_owned).to_vec(),
+        rows: Vec::new(),
+    };
+    let mut method = None;
+    for (c, rd) in input.study.file.controllers.iter().zip(designs) {
+        let DesignSource::Redesigned { beta_method, .. } = &rd.source else { continue };
+        method = Some(beta_method.clone());
+        let r = c.r.unwrap_or(rd.gains.r);
+        redesigns.rows.push(vec![
+            c.label.clone(),
+            matrix(&square(&rd.gains.kp)),
+            matrix(&square(&rd.gains.kv)),
+            rd.q.as_deref().map_or("–".to_owned(), matrix),
+            matrix(&rd.w),
+            rd.p.as_deref().map_or("–".to_owned(), matrix),
+            num(rd.beta_star),
+            num(rd.gamma_star_at(r)),
+        ]);
+    }
+    if let Some(m) = method {
+        blocks.push(Block::Text(format!(
+            "Controllers with gains or weights of their own ran with a redesign: P solved again from P A + Aᵀ P = −Q \
+             (residual ≤ 1e-10), and β* = sup_q ‖M(q)⁻¹ P₂ R‖₂² estimated as the {m}. Its γ* is therefore an \
+             estimate, not design/'s certified search; derive an arm file with these gains for a certificate."
+        )));
+        blocks.push(Block::Table(redesigns));
+    }
+    Ok(vec![Part { title: Some("The design".to_owned()), blocks, figures: Vec::new() }])
 }

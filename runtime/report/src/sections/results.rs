@@ -43,7 +43,11 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
             put(values, format!("{key}.ratio"), x);
         }
         let aux = if study.law::<A>(&r.controller).has_auxiliary() {
-            analysis::auxiliary_ratio::<A, N>(&study.design::<A>(), &r.run.samples, &study.trajectory)
+            analysis::auxiliary_ratio::<A, N>(
+                study.controller_design::<A>(&r.controller).map_err(|e| e.to_string())?,
+                &r.run.samples,
+                &study.trajectory,
+            )
         } else {
             None
         };

@@ -30,7 +30,13 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
             put(values, format!("{}.r", c.name), r);
         }
         let mut row = vec![c.label.clone()];
-        match analysis::steady_state::<A, N>(law, &study.design::<A>(), &plant, &q_f, &study.td) {
+        match analysis::steady_state::<A, N>(
+            law,
+            study.controller_design::<A>(c).map_err(|e| e.to_string())?,
+            &plant,
+            &q_f,
+            &study.td,
+        ) {
             Ok(ss) => {
                 row.extend(ss.e.iter().map(|x| num(*x)));
                 if let Some(case) = td_case {
