@@ -36,7 +36,18 @@ RESERVED_TYPES = facts.RESERVED_TYPES
 type_name = facts.type_name
 
 TOP_KEYS = {"name", "angles", "gravity", "links", "controller", "hinf"}
-URDF_TOP_KEYS = {"name", "urdf", "base_link", "tip_link", "locked_joints", "gravity", "controller", "hinf"}
+URDF_TOP_KEYS = {
+    "name",
+    "urdf",
+    "base_link",
+    "tip_link",
+    "locked_joints",
+    "lock_off_chain",
+    "armature",
+    "gravity",
+    "controller",
+    "hinf",
+}
 DEFAULT_GRAVITY = (0.0, 0.0, -9.81)  # URDF convention: z up
 # The supported range, checked before any work starts (README "Supported range": measured derive
 # time and memory of random arms, and of the grid and multistart at their limits).
@@ -47,7 +58,7 @@ MAX_STARTS = 1000  # IPOPT starts of the β* multistart
 HINF_KEYS = {"mode", "target_gamma", "r_min", "q_scale_min", "q_scale_max", "grid", "starts", "seed", "control_period"}
 HINF_MODES = ("fixed_r", "target_gamma", "optimal_q_scale")
 GRAVITY_KEYS = {"magnitude", "reference"}
-LINK_KEYS = {"mass", "length", "com", "inertia", "effort"}
+LINK_KEYS = {"mass", "length", "com", "inertia", "effort", "armature"}
 CONTROLLER_KEYS = {"kp", "kv", "q", "w", "r"}
 
 
@@ -64,6 +75,7 @@ class Link:
     com: float  # [m] distance of the centre of mass from the link's joint, along the link
     inertia: float  # [kg m^2] about the centre of mass, perpendicular to the plane
     effort: float | None = None  # [N m] torque limit of the link's joint; None: unlimited
+    armature: float = 0.0  # [kg m^2] reflected rotor inertia of the link's joint, added to M's diagonal
 
 
 @dataclass(frozen=True)
@@ -94,6 +106,7 @@ class ArmConfig:
     raw: dict[str, Any]  # the parsed TOML document, hashed into the IR (with the URDF's bytes)
     chain: urdf.Chain | None = None  # URDF arms: the serial chain
     gravity_vector: tuple[float, float, float] = DEFAULT_GRAVITY  # URDF arms [m/s^2], base frame
+    urdf_armature: tuple[float, ...] = ()  # URDF arms: per moving joint [kg m^2 or kg]
 
     @property
     def n(self) -> int:
@@ -110,6 +123,13 @@ class ArmConfig:
         if self.chain is not None:
             return [j.effort for j in self.chain.joints]
         return [lk.effort for lk in self.links]
+
+    @property
+    def armature(self) -> list[float]:
+        """Each joint's reflected rotor inertia, added to M's diagonal [kg m^2, or kg for a prismatic joint]."""
+        if self.chain is not None:
+            return list(self.urdf_armature) if self.urdf_armature else [0.0] * self.n
+        return [lk.armature for lk in self.links]
 
     @property
     def limits(self) -> list[tuple[float, float] | None]:
@@ -277,6 +297,7 @@ def parse(doc: dict[str, Any], source: str) -> ArmConfig:
                 com=com,
                 inertia=ctx.nonnegative(ldoc.get("inertia", 0.0), f"{f}.inertia", "[kg m^2]"),
                 effort=ctx.positive(ldoc["effort"], f"{f}.effort", "[N m]") if "effort" in ldoc else None,
+                armature=ctx.nonnegative(ldoc.get("armature", 0.0), f"{f}.armature", "[kg m^2]"),
             )
         )
     n = len(links)
@@ -350,6 +371,9 @@ def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
     if not isinstance(ldoc, dict):
         raise ctx.fail("locked_joints", f"must be a table of joint = value [rad or m], got {_type_name(ldoc)}")
     locked = {k: ctx.number(v, f"locked_joints.{k}", "[rad or m]") for k, v in ldoc.items()}
+    lock_off_chain = doc.get("lock_off_chain", False)
+    if not isinstance(lock_off_chain, bool):
+        raise ctx.fail("lock_off_chain", f"must be true or false, got {_type_name(lock_off_chain)}")
     gravity_vector = DEFAULT_GRAVITY
     if "gravity" in doc:
         g = doc["gravity"]
@@ -361,12 +385,13 @@ def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
             ctx.number(g[2], "gravity[2]", "[m/s^2]"),
         )
     try:
-        chain = urdf.load(path, str(path), links["base_link"], links["tip_link"], locked)
+        chain = urdf.load(path, str(path), links["base_link"], links["tip_link"], locked, lock_off_chain)
     except urdf.UrdfError as err:
         raise ConfigError(f"{ctx.source}: urdf: {err}") from None
     n = len(chain.joints)
     if n > MAX_LINKS:
         raise ctx.fail("urdf", f"the chain has {n} moving joints; at most {MAX_LINKS} are supported")
+    armature = _urdf_armature(ctx, doc.get("armature"), chain)
     controller = _controller(ctx, doc, n)
     # The URDF is an input: its bytes are hashed into the IR with the arm file.
     raw = {**doc, "urdf_sha256": chain.sha256}
@@ -382,7 +407,33 @@ def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
         raw=raw,
         chain=chain,
         gravity_vector=gravity_vector,
+        urdf_armature=armature,
     )
+
+
+def _urdf_armature(ctx: _Ctx, value: Any, chain: urdf.Chain) -> tuple[float, ...]:
+    """`armature`: a table of moving joint = reflected rotor inertia [kg m^2, kg for a prismatic
+    joint] (joints it does not name get 0), or a list of one value per moving joint of the chain."""
+    names = [j.name for j in chain.joints]
+    if value is None:
+        return ()
+    if isinstance(value, list):
+        if len(value) != len(names):
+            raise ctx.fail(
+                "armature",
+                f"must list {len(names)} values, one per moving joint of the chain ({', '.join(names)}), "
+                f"got {len(value)}",
+            )
+        return tuple(ctx.nonnegative(v, f"armature[{i}]", "[kg m^2]") for i, v in enumerate(value))
+    if not isinstance(value, dict):
+        raise ctx.fail(
+            "armature",
+            f"must be a table of joint = value [kg m^2] or a list of {len(names)} values, got {_type_name(value)}",
+        )
+    for k in value:
+        if k not in names:
+            raise ctx.fail(f"armature.{k}", f"not a moving joint of the chain; its joints are {', '.join(names)}")
+    return tuple(ctx.nonnegative(value.get(k, 0.0), f"armature.{k}", "[kg m^2]") for k in names)
 
 
 def _hinf(ctx: _Ctx, hdoc: Any, r_given: bool, n: int) -> HinfSettings:

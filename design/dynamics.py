@@ -8,6 +8,7 @@ and `derivations` hands them to the control laws (design/control.py).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -37,19 +38,59 @@ class Dynamics:
     alternatives: dict[str, dict[str, tuple[ca.SX, str]]] = field(default_factory=dict)
 
 
-def urdf_arm(cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> Dynamics:
+Scalar = float | ca.SX
+
+
+def _nonzero(a: Scalar) -> bool:
+    return not (isinstance(a, (int, float)) and a == 0.0)
+
+
+def with_armature(m: ca.SX, armature: Sequence[Scalar]) -> ca.SX:
+    """M(q) + diag(armature): each joint's reflected rotor inertia on M's diagonal (a zero
+    number adds nothing to the graph)."""
+    out = ca.SX(m)
+    for i, a in enumerate(armature):
+        if _nonzero(a):
+            out[i, i] = out[i, i] + a
+    return out
+
+
+def armature_torque(armature: Sequence[Scalar], qdd: ca.SX) -> ca.SX:
+    """diag(armature) q̈: the torque the rotors' inertia takes."""
+    return ca.vertcat(*[a * qdd[i] if _nonzero(a) else ca.SX(0.0) for i, a in enumerate(armature)])
+
+
+def armature_energy(armature: Sequence[Scalar], qd: ca.SX) -> ca.SX:
+    """½ Σ armature_i q̇_i²: the rotors' kinetic energy."""
+    terms = [0.5 * a * qd[i] ** 2 for i, a in enumerate(armature) if _nonzero(a)]
+    return sum(terms, ca.SX(0.0))
+
+
+def urdf_arm(
+    cfg: ArmConfig,
+    params: list[spatial.LinkParams],
+    armature: Sequence[Scalar],
+    q: ca.SX,
+    qd: ca.SX,
+    qdd: ca.SX,
+    tau: ca.SX,
+) -> Dynamics:
     """A URDF arm's dynamics by the recursive spatial algorithms; C and forward dynamics each by
-    several, to measure. q, q̇, q̈ (n × 1) [each joint's unit], τ (n × 1) [N m or N]."""
+    several, to measure. q, q̇, q̈ (n × 1) [each joint's unit], τ (n × 1) [N m or N]; `armature`
+    (n) [kg m² or kg] joins M's diagonal (and so inverse and forward dynamics and T), as
+    Pinocchio's `model.armature` does."""
     assert cfg.chain is not None
     # numeric links only: the `_param` twins keep the URDF's joint frames for their arguments
     chain, params = spatial.turn_tip(cfg.chain, params)
     g = cfg.gravity_vector
     h = spatial.rnea(chain, params, q, qd, None, (0.0, 0.0, 0.0))
-    m = spatial.crba(chain, params, q)
+    m_rigid = spatial.crba(chain, params, q)
+    m = with_armature(m_rigid, armature)
     c_rnea = 0.5 * ca.jacobian(h, qd)
     c_body = spatial.coriolis_matrix(chain, params, q, qd)
-    j = ca.jacobian(ca.mtimes(m, qd), q)
+    j = ca.jacobian(ca.mtimes(m_rigid, qd), q)
     fd_crba = ldlt_solve(m, tau - spatial.rnea(chain, params, q, qd, None, g))
+    energies = spatial.energies(chain, params, q, qd, g)
     return Dynamics(
         q=q,
         qd=qd,
@@ -58,9 +99,9 @@ def urdf_arm(cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.
         coriolis_vector=h,
         gravity=spatial.rnea(chain, params, q, None, None, g),
         qdd=qdd,
-        inverse_dynamics=spatial.rnea(chain, params, q, qd, qdd, g),
+        inverse_dynamics=spatial.rnea(chain, params, q, qd, qdd, g) + armature_torque(armature, qdd),
         forward_dynamics=fd_crba,
-        energies=spatial.energies(chain, params, q, qd, g),
+        energies=Energies(energies.kinetic + armature_energy(armature, qd), energies.potential),
         alternatives={
             "coriolis_matrix": {
                 "rnea_jacobian": (c_rnea, " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇."),
@@ -70,7 +111,7 @@ def urdf_arm(cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.
                     "inertia rates and momenta, and three forces per joint carried to the earlier joints.",
                 ),
                 "christoffel_m": (
-                    0.5 * (ca.jtimes(m, q, qd) + j - j.T),
+                    0.5 * (ca.jtimes(m_rigid, q, qd) + j - j.T),
                     " As ½ (Ṁ + J − Jᵀ), J = ∂(M q̇)/∂q, of the CRBA M (the Christoffel sum, closed form).",
                 ),
             },
@@ -80,7 +121,7 @@ def urdf_arm(cfg: ArmConfig, params: list[spatial.LinkParams], q: ca.SX, qd: ca.
                     " With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler.",
                 ),
                 "aba": (
-                    spatial.aba(chain, params, q, qd, tau, g),
+                    spatial.aba(chain, params, q, qd, tau, g, armature),
                     " By the articulated-body algorithm (no M is formed; the LDLᵀ solve is not used).",
                 ),
             },
@@ -101,11 +142,15 @@ LAGRANGIAN = " From the energies (Lagrangian derivation)."
 RECURSIVE = " By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/)."
 
 
-def planar_arm(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> Dynamics:
-    """The Lagrangian derivation, and the recursive one of the same arm as candidates to measure."""
+def planar_arm(
+    cfg: ArmConfig, params: Params, armature: Sequence[Scalar], q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX
+) -> Dynamics:
+    """The Lagrangian derivation, and the recursive one of the same arm as candidates to measure.
+    `armature` (n) [kg m²] joins M's diagonal in the arm's own coordinates q (for absolute
+    angles: rotors that turn with each link's absolute angle, as base-mounted drives do)."""
     dyn = derive(q, qd, params, cfg.angles, cfg.gravity.reference)
-    m, cqd, g = dyn.mass_matrix, dyn.coriolis_vector, dyn.gravity
-    rec = _planar_recursive(cfg, params, q, qd, qdd, tau)
+    m, cqd, g = with_armature(dyn.mass_matrix, armature), dyn.coriolis_vector, dyn.gravity
+    rec = _planar_recursive(cfg, params, armature, q, qd, qdd, tau)
     lagrangian = {
         "mass_matrix": m,
         "coriolis_matrix": dyn.coriolis_matrix,
@@ -127,13 +172,15 @@ def planar_arm(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, 
         qdd=qdd,
         inverse_dynamics=lagrangian["inverse_dynamics"],
         forward_dynamics=lagrangian["forward_dynamics"],
-        energies=dyn.energies,
+        energies=Energies(dyn.energies.kinetic + armature_energy(armature, qd), dyn.energies.potential),
         how={},
         alternatives=alternatives,
     )
 
 
-def _planar_recursive(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX) -> dict[str, ca.SX]:
+def _planar_recursive(
+    cfg: ArmConfig, params: Params, armature: Sequence[Scalar], q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX
+) -> dict[str, ca.SX]:
     """The planar arm's dynamics by RNEA and CRBA on its spatial chain. The chain's coordinates
     are relative angles; absolute angles θ map to them linearly, q_rel = T θ, so the functions
     of θ are Tᵀ f(T θ, T θ̇, …) for torques and T⁻¹ q̈_rel for accelerations."""
@@ -146,7 +193,7 @@ def _planar_recursive(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: 
     tm = ca.DM(t)
     qr, qdr, qddr = ca.mtimes(tm, q), ca.mtimes(tm, qd), ca.mtimes(tm, qdd)
     tt = tm.T
-    m = ca.mtimes(tt, ca.mtimes(spatial.crba(chain, links, qr), tm))
+    m = with_armature(ca.mtimes(tt, ca.mtimes(spatial.crba(chain, links, qr), tm)), armature)
     h = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, (0.0, 0.0, 0.0)))
     bias = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, grav))
     return {
@@ -154,7 +201,8 @@ def _planar_recursive(cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: 
         "coriolis_matrix": 0.5 * ca.jacobian(h, qd),
         "coriolis_vector": h,
         "gravity": ca.mtimes(tt, spatial.rnea(chain, links, qr, None, None, grav)),
-        "inverse_dynamics": ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, qddr, grav)),
+        "inverse_dynamics": ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, qddr, grav))
+        + armature_torque(armature, qdd),
         "forward_dynamics": ldlt_solve(m, tau - bias),
     }
 

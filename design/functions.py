@@ -56,6 +56,7 @@ PARAM_PORTS = {
         ("length", 1, "m", "link lengths"),
         ("com", 1, "m", "centre-of-mass distances from each link's joint, along the link"),
         ("inertia", 1, "kg m^2", "link inertias about their centres of mass"),
+        ("armature", 1, "kg m^2", "reflected rotor inertias of the joints, added to M's diagonal"),
     ),
     "spatial": (
         ("mass", 1, "kg", "link masses"),
@@ -65,6 +66,12 @@ PARAM_PORTS = {
             6,
             "kg m^2",
             "link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz)",
+        ),
+        (
+            "armature",
+            1,
+            "kg m^2",
+            "reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal",
         ),
     ),
 }
@@ -78,6 +85,7 @@ def nominal_parameters(cfg: ArmConfig) -> dict[str, np.ndarray]:
             "mass": np.array([[j.mass] for j in joints]),
             "com": np.array([j.com for j in joints]),
             "inertia": np.array([j.inertia for j in joints]),
+            "armature": np.array([[a] for a in cfg.armature]),
         }
     return {name: np.array([[getattr(lk, name)] for lk in cfg.links]) for name, _, _, _ in PARAM_PORTS["planar"]}
 
@@ -133,15 +141,20 @@ def _function(name: str, doc: str, inputs: list[Binding], outputs: list[Binding]
 
 
 def _dynamics_functions(
-    cfg: ArmConfig, params: Params | list[spatial.LinkParams], extra: list[Binding], suffix: str, note: str
+    cfg: ArmConfig,
+    params: Params | list[spatial.LinkParams],
+    armature: list[dynamics.Scalar],
+    extra: list[Binding],
+    suffix: str,
+    note: str,
 ) -> tuple[list[FunctionSpec], dynamics.Dynamics]:
     n = cfg.n
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     qdd, tau = ca.SX.sym("qdd", n), ca.SX.sym("tau", n)
     if isinstance(params, Params):
-        dyn = dynamics.planar_arm(cfg, params, q, qd, qdd, tau)
+        dyn = dynamics.planar_arm(cfg, params, armature, q, qd, qdd, tau)
     else:
-        dyn = dynamics.urdf_arm(cfg, params, q, qd, qdd, tau)
+        dyn = dynamics.urdf_arm(cfg, params, armature, q, qd, qdd, tau)
     m, c, g = dyn.mass_matrix, dyn.coriolis_matrix, dyn.gravity
     cqd = dyn.coriolis_vector
     types: list[joints.JointType] = [joints.REVOLUTE] if cfg.chain is None else [j.type for j in cfg.chain.joints]
@@ -265,7 +278,7 @@ def build(cfg: ArmConfig) -> Design:
             inertia=[link.inertia for link in cfg.links],
             gravity=cfg.gravity.magnitude,
         )
-    specs, dyn = _dynamics_functions(cfg, nominal, [], "", "")
+    specs, dyn = _dynamics_functions(cfg, nominal, list(cfg.armature), [], "", "")
 
     # The H∞ design: β*, γ*, and the r (or Q scale) of the chosen mode; the Q-scale search keeps
     # to the scales whose sampled loop allows the control period.
@@ -327,8 +340,14 @@ def build(cfg: ArmConfig) -> Design:
             inertia=[by_name["inertia"][i] for i in range(n)],
             gravity=cfg.gravity.magnitude,
         )
+    armature = by_name["armature"]
     param_specs, _ = _dynamics_functions(
-        cfg, symbolic, psyms, "_param", " The physical parameters are runtime arguments."
+        cfg,
+        symbolic,
+        [armature[i] for i in range(n)],
+        psyms,
+        "_param",
+        " The physical parameters are runtime arguments.",
     )
     specs.extend(param_specs)
     named = {s.function.name(): s.function for s in specs}

@@ -200,6 +200,8 @@ def build_ir(design: Design, source: str) -> dict[str, Any]:
     return doc
 
 
+_NEG_INF = "-inf"  # an exported f64 of -infinity (JSON has none; codegen reads the string)
+
 PAPER = '"Tracking control of robots using Global H∞ robust control"'
 ASSUMPTIONS = "Assumes the plant has the controller's M, C and G, w in L2 and zero initial error."
 
@@ -208,7 +210,8 @@ def _export(
     name: str, type_: str, value: Any, doc: list[str], unit: str = "", trait_doc: str | None = None
 ) -> dict[str, Any]:
     """One constant of the generated module: `type_` (f64, bool, usize or str) of the shape of
-    `value` (a scalar, a list or a list of rows; None in an f64 value is +infinity), its doc lines
+    `value` (a scalar, a list or a list of rows; in an f64 value None is +infinity and the string
+    "-inf" is -infinity), its doc lines
     (which quote `unit`, "" if it has none) and, for an item of the `Arm` trait, the trait's doc."""
     if not isinstance(value, list):
         shape = []
@@ -237,7 +240,13 @@ def exports_ir(doc: dict[str, Any]) -> list[dict[str, Any]]:
             trait_doc="The arm's name (its arm file's stem).",
         ),
         _export("N", "usize", arm["n"], ["Number of joints."]),
-        _export("JOINTS", "str", [j["name"] for j in joints], ["The joints' names, in chain order."]),
+        _export(
+            "JOINTS",
+            "str",
+            [j["name"] for j in joints],
+            ["The joints' names, in chain order."],
+            trait_doc="The joints' names, in chain order.",
+        ),
     ]
     for p in arm["parameters"]:
         nominal = [row[0] for row in p["nominal"]] if p["size"] == 1 else p["nominal"]
@@ -250,6 +259,39 @@ def exports_ir(doc: dict[str, Any]) -> list[dict[str, Any]]:
             ["Torque limit of each joint (unit N m); infinite where the arm file sets none."],
             "N m",
             "Torque limit of each joint [N m]; infinite where the arm file sets none.",
+        ),
+        _export(
+            "Q_MIN",
+            "f64",
+            [_NEG_INF if j.get("lower") is None else j["lower"] for j in joints],
+            [
+                "Lower position limit of each joint from the URDF (unit rad, m for a prismatic joint); -infinity",
+                "where it gives none (a planar arm, a continuous joint, an empty range).",
+            ],
+            "rad",
+            "Lower position limit of each joint [rad or m]; −∞ where the arm gives none.",
+        ),
+        _export(
+            "Q_MAX",
+            "f64",
+            [j.get("upper") for j in joints],
+            [
+                "Upper position limit of each joint from the URDF (unit rad, m for a prismatic joint); infinity",
+                "where it gives none (a planar arm, a continuous joint, an empty range).",
+            ],
+            "rad",
+            "Upper position limit of each joint [rad or m]; ∞ where the arm gives none.",
+        ),
+        _export(
+            "QD_MAX",
+            "f64",
+            [j.get("velocity") for j in joints],
+            [
+                "Velocity limit of each joint from the URDF (unit rad/s, m/s for a prismatic joint); infinity",
+                "where it gives none (a planar arm, a URDF velocity of 0).",
+            ],
+            "rad/s",
+            "Velocity limit of each joint [rad/s or m/s]; ∞ where the arm gives none.",
         ),
         _export(
             "DAMPING",

@@ -77,6 +77,12 @@ class _Sampler:
             if port_name == "inertia":
                 scaled = inertia * rng.uniform(0.5, 1.5, (n, 1))  # drawn first: the reference's order
                 return scaled + rng.uniform(0.0, 0.1, (n, 1)) * nominal["mass"] * length**2 / 12.0
+        if port_name == "armature":  # nonzero even where the nominal is 0, so the term is exercised
+            if self.planar:
+                scale = nominal["mass"] * nominal["length"] ** 2 / 12.0
+            else:
+                scale = nominal["inertia"][:, :3].mean(axis=1, keepdims=True)
+            return nominal["armature"] * rng.uniform(0.5, 1.5, (n, 1)) + rng.uniform(0.0, 1.0, (n, 1)) * scale
         raise KeyError(f"no sampling rule for input {port_name!r}")
 
 

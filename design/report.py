@@ -40,23 +40,34 @@ def _inputs(cfg: ArmConfig) -> list[str]:
             + "; ".join(
                 f"({_fmt(lk.mass)}, {_fmt(lk.length)}, {_fmt(lk.com)}, {_fmt(lk.inertia)})" for lk in cfg.links
             ),
+            *(
+                [f"- armature [kg m²] on M's diagonal: {', '.join(_fmt(a) for a in cfg.armature)}"]
+                if any(cfg.armature)
+                else []
+            ),
         ]
     ch = cfg.chain
     locked = ", ".join(f"{k} = {_fmt(v)}" for k, v in ch.locked) or "none"
     lines = [
         f"- arm file `{cfg.source}`: URDF `{ch.source}`, chain `{ch.base_link}` .. `{ch.tip_link}`, n = {cfg.n}; "
         f"locked joints: {locked}; gravity {[_fmt(x) for x in cfg.gravity_vector]} m/s² in the base frame",
+        *(
+            [f"- `lock_off_chain` locked the joints off the chain at 0: {', '.join(ch.off_chain)}"]
+            if ch.off_chain
+            else []
+        ),
         f"- {ch.snapped} constant rotation entries within {urdf.SNAP:g} of 0 or ±1 were snapped to them",
         "",
-        "| joint | kind | mass [kg] | com [m] | range | effort | damping | friction |",
-        "|---|---|---|---|---|---|---|---|",
     ]
-    for j in ch.joints:
+    armature = any(cfg.armature)
+    head = "| joint | kind | mass [kg] | com [m] | range | velocity | effort | damping | friction |"
+    lines += [head + (" armature |" if armature else ""), "|---" * (10 if armature else 9) + "|"]
+    for j, a in zip(ch.joints, cfg.armature, strict=True):
         rng = "unlimited" if j.lower is None or j.upper is None else f"[{_fmt(j.lower)}, {_fmt(j.upper)}]"
         lines.append(
             f"| {j.name} | {j.type.label} | {_fmt(j.mass)} | "
-            f"({', '.join(_fmt(x) for x in j.com)}) | {rng} | {_effort(j.effort)} | {_fmt(j.damping)} | "
-            f"{_fmt(j.friction)} |"
+            f"({', '.join(_fmt(x) for x in j.com)}) | {rng} | {_effort(j.velocity)} | {_effort(j.effort)} | "
+            f"{_fmt(j.damping)} | {_fmt(j.friction)} |" + (f" {_fmt(a)} |" if armature else "")
         )
     lines.append("")
     return lines

@@ -56,8 +56,17 @@ def _limit(x: float) -> float | None:
     return float(x) if math.isfinite(x) and abs(x) < 1e300 else None
 
 
-def load(path: Path, source: str, base_link: str | None, tip_link: str | None, locked: dict[str, float]) -> Chain:
-    """The serial chain `base_link` .. `tip_link` of the URDF at `path` (`source` in messages)."""
+def load(
+    path: Path,
+    source: str,
+    base_link: str | None,
+    tip_link: str | None,
+    locked: dict[str, float],
+    lock_off_chain: bool = False,
+) -> Chain:
+    """The serial chain `base_link` .. `tip_link` of the URDF at `path` (`source` in messages).
+    With `lock_off_chain`, every joint off the root-to-tip path is locked at the neutral
+    configuration (0) unless `locked` gives it a value."""
     import pinocchio as pin  # heavy; only URDF arms need it
 
     if not path.is_file():
@@ -80,14 +89,36 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
             kinds = ", ".join(t.urdf_type for t in JOINT_TYPES)
             raise UrdfError(f"{source}: joint {model.names[j]!r} is {what}; hinfgen expresses {kinds} and fixed joints")
 
+    for name, value in sorted(locked.items()):
+        if not model.existJointName(name):
+            known = ", ".join(model.names[j] for j in range(1, model.njoints))
+            raise UrdfError(f"{source}: locked_joints.{name}: no such moving joint; the URDF's are {known}")
+        _check_in_range(model, source, f"locked_joints.{name}", model.getJointId(name), value)
+
+    # lock_off_chain: the joints that move no link of the root-to-tip path, at 0 unless given.
+    off_chain: list[str] = []
+    if lock_off_chain:
+        if tip_link is None:
+            raise UrdfError(f"{source}: lock_off_chain: needs tip_link, the end of the chain to keep")
+        if not model.existBodyName(tip_link):
+            raise UrdfError(f"{source}: tip_link: no link {tip_link!r} in the URDF")
+        path_joints = set()
+        j = int(model.frames[model.getBodyId(tip_link)].parentJoint)
+        while j != 0:
+            path_joints.add(j)
+            j = int(model.parents[j])
+        for j in range(1, model.njoints):
+            name = str(model.names[j])
+            if j not in path_joints and name not in locked:
+                _check_in_range(model, source, f"lock_off_chain: joint {name!r} locked at 0", j, 0.0)
+                off_chain.append(name)
+        locked = {**locked, **{name: 0.0 for name in off_chain}}
+
     # Locked joints: held at their given values and merged into the bodies around them.
     if locked:
         q_lock = pin.neutral(model)
         ids = []
         for name, value in sorted(locked.items()):
-            if not model.existJointName(name):
-                known = ", ".join(model.names[j] for j in range(1, model.njoints))
-                raise UrdfError(f"{source}: locked_joints.{name}: no such moving joint; the URDF's are {known}")
             j = model.getJointId(name)
             found = by_pinocchio_model(model.joints[j].shortname())
             assert found is not None  # every joint was checked above
@@ -209,9 +240,28 @@ def load(path: Path, source: str, base_link: str | None, tip_link: str | None, l
         tip_link=tip,
         joints=tuple(joints),
         locked=tuple(sorted((k, float(v)) for k, v in locked.items())),
+        off_chain=tuple(sorted(off_chain)),
         snapped=snapped,
         sha256=hashlib.sha256(data).hexdigest(),
     )
+
+
+def _check_in_range(model: object, source: str, field: str, joint: int, value: float) -> None:
+    """A locked value must lie in the joint's URDF range (when it declares a non-empty one)."""
+    found = by_pinocchio_model(model.joints[joint].shortname())  # type: ignore[attr-defined]
+    assert found is not None  # every joint was checked before
+    jtype = found[0]
+    if not jtype.bounded:
+        return
+    iq = model.joints[joint].idx_q  # type: ignore[attr-defined]
+    lo, hi = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])  # type: ignore[attr-defined]
+    lo_l, hi_l = _limit(lo), _limit(hi)
+    if lo < hi and (lo_l is not None and value < lo_l or hi_l is not None and value > hi_l):
+        name = model.names[joint]  # type: ignore[attr-defined]
+        shown = f"[{lo_l if lo_l is not None else '-inf'}, {hi_l if hi_l is not None else 'inf'}]"
+        raise UrdfError(
+            f"{source}: {field}: {value!r} {jtype.unit} is outside joint {name!r}'s range {shown} {jtype.unit}"
+        )
 
 
 def _triple(v: np.ndarray) -> tuple[float, float, float]:

@@ -10,7 +10,7 @@ from collections.abc import Sequence
 
 import casadi as ca
 
-from .algebra import Inertia, Vec
+from .algebra import Inertia, Scalar, Vec
 from .chain import Chain, LinkParams
 from .kinematics import kinematics
 from .regroup import regrouped
@@ -31,7 +31,15 @@ def _spatial_inertia(b: Inertia) -> ca.SX:
     return out
 
 
-def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca.SX, gravity: Vec) -> ca.SX:
+def aba(
+    chain: Chain,
+    params: Sequence[LinkParams],
+    q: ca.SX,
+    qd: ca.SX,
+    tau: ca.SX,
+    gravity: Vec,
+    armature: Sequence[Scalar] | None = None,
+) -> ca.SX:
     """q̈ = M(q)⁻¹ (τ − C q̇ − G) by the articulated-body algorithm, with 6 × 6 spatial algebra in
     motion order (ω, v). Kept to measure against the unrolled LDLᵀ of the CRBA M (see
     `forward_dynamics` alternatives in design/functions.py); the cheaper graph is shipped.
@@ -43,6 +51,8 @@ def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca
         qd: joint velocities (n × 1 SX) [rad/s or m/s].
         tau: joint torques and forces (n × 1 SX) [N m or N].
         gravity: the gravity vector in the base frame (3) [m/s²].
+        armature: per joint the reflected rotor inertia added to M's diagonal (n) [kg m² or kg],
+            numbers or SX; it joins each joint's articulated inertia D_i = Sᵀ I^A S, as in Pinocchio.
 
     Returns:
         q̈ (n × 1 SX) [rad/s² or m/s²].
@@ -101,6 +111,8 @@ def aba(chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, tau: ca
         s = subspace[i]
         u_[i] = ca.mtimes(ia[i], s)
         d_[i] = ca.mtimes(s.T, u_[i])
+        if armature is not None and not (isinstance(armature[i], (int, float)) and armature[i] == 0.0):
+            d_[i] = d_[i] + armature[i]
         uu[i] = tau[i] - ca.mtimes(s.T, pa[i])
         if i > 0:
             ia_art = ia[i] - ca.mtimes(u_[i], u_[i].T) / d_[i]

@@ -55,6 +55,7 @@ class Chain:
     locked: tuple[tuple[str, float], ...]  # locked joints and their values
     snapped: int  # rotation entries snapped to 0 or ±1
     sha256: str  # of the URDF file's bytes
+    off_chain: tuple[str, ...] = ()  # the locked joints `lock_off_chain` locked (at 0)
 
 
 @dataclass

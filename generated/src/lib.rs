@@ -93,10 +93,18 @@ pub struct PlanarParams<const N: usize> {
     pub com: [f64; N],
     /// Link inertias about their centres of mass (one per link, unit kg m^2).
     pub inertia: [f64; N],
+    /// Reflected rotor inertias of the joints, added to M's diagonal (one per link, unit kg m^2).
+    pub armature: [f64; N],
 }
 
 impl<const N: usize> ParamSet for PlanarParams<N> {
-    const NAMES: &'static [&'static str] = &["mass", "length", "com", "inertia"];
+    const NAMES: &'static [&'static str] = &[
+        "mass",
+        "length",
+        "com",
+        "inertia",
+        "armature",
+    ];
     fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self {
         let mut p = *self;
         for (i, x) in p.mass.iter_mut().enumerate() {
@@ -115,15 +123,20 @@ impl<const N: usize> ParamSet for PlanarParams<N> {
             let s = factor(3, i);
             *x *= s;
         }
+        for (i, x) in p.armature.iter_mut().enumerate() {
+            let s = factor(4, i);
+            *x *= s;
+        }
         p
     }
-    const SIZES: &'static [usize] = &[1, 1, 1, 1];
+    const SIZES: &'static [usize] = &[1, 1, 1, 1, 1];
     fn block(&self, k: usize, link: usize) -> &[f64] {
         match k {
             0 => core::slice::from_ref(&self.mass[link]),
             1 => core::slice::from_ref(&self.length[link]),
             2 => core::slice::from_ref(&self.com[link]),
             3 => core::slice::from_ref(&self.inertia[link]),
+            4 => core::slice::from_ref(&self.armature[link]),
             _ => panic!("parameter index out of range"),
         }
     }
@@ -133,6 +146,7 @@ impl<const N: usize> ParamSet for PlanarParams<N> {
             1 => core::slice::from_mut(&mut self.length[link]),
             2 => core::slice::from_mut(&mut self.com[link]),
             3 => core::slice::from_mut(&mut self.inertia[link]),
+            4 => core::slice::from_mut(&mut self.armature[link]),
             _ => panic!("parameter index out of range"),
         }
     }
@@ -150,10 +164,12 @@ pub struct SpatialParams<const N: usize> {
     pub com: [[f64; 3]; N],
     /// Link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6 per link, unit kg m^2).
     pub inertia: [[f64; 6]; N],
+    /// Reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (one per link, unit kg m^2).
+    pub armature: [f64; N],
 }
 
 impl<const N: usize> ParamSet for SpatialParams<N> {
-    const NAMES: &'static [&'static str] = &["mass", "com", "inertia"];
+    const NAMES: &'static [&'static str] = &["mass", "com", "inertia", "armature"];
     fn scaled(&self, factor: &mut dyn FnMut(usize, usize) -> f64) -> Self {
         let mut p = *self;
         for (i, x) in p.mass.iter_mut().enumerate() {
@@ -168,14 +184,19 @@ impl<const N: usize> ParamSet for SpatialParams<N> {
             let s = factor(2, i);
             x.iter_mut().for_each(|v| *v *= s);
         }
+        for (i, x) in p.armature.iter_mut().enumerate() {
+            let s = factor(3, i);
+            *x *= s;
+        }
         p
     }
-    const SIZES: &'static [usize] = &[1, 3, 6];
+    const SIZES: &'static [usize] = &[1, 3, 6, 1];
     fn block(&self, k: usize, link: usize) -> &[f64] {
         match k {
             0 => core::slice::from_ref(&self.mass[link]),
             1 => &self.com[link],
             2 => &self.inertia[link],
+            3 => core::slice::from_ref(&self.armature[link]),
             _ => panic!("parameter index out of range"),
         }
     }
@@ -184,6 +205,7 @@ impl<const N: usize> ParamSet for SpatialParams<N> {
             0 => core::slice::from_mut(&mut self.mass[link]),
             1 => &mut self.com[link],
             2 => &mut self.inertia[link],
+            3 => core::slice::from_mut(&mut self.armature[link]),
             _ => panic!("parameter index out of range"),
         }
     }
@@ -216,8 +238,16 @@ pub struct Function {
 pub trait Arm<const N: usize> {
     /// The arm's name (its arm file's stem).
     const NAME: &'static str;
+    /// The joints' names, in chain order.
+    const JOINTS: [&'static str; N];
     /// Torque limit of each joint [N m]; infinite where the arm file sets none.
     const EFFORT: [f64; N];
+    /// Lower position limit of each joint [rad or m]; −∞ where the arm gives none.
+    const Q_MIN: [f64; N];
+    /// Upper position limit of each joint [rad or m]; ∞ where the arm gives none.
+    const Q_MAX: [f64; N];
+    /// Velocity limit of each joint [rad/s or m/s]; ∞ where the arm gives none.
+    const QD_MAX: [f64; N];
     /// Viscous friction of each joint [N m s/rad], from a URDF's `<dynamics damping>`; 0 where none.
     const DAMPING: [f64; N];
     /// Coulomb friction of each joint [N m], from a URDF's `<dynamics friction>`; 0 where none.

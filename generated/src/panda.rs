@@ -91,6 +91,17 @@ pub const INERTIA: [[f64; 6]; 7] = [
     ],
 ];
 
+/// Nominal reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (unit kg m^2).
+pub const ARMATURE: [f64; 7] = [
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+    0.0_f64,
+];
+
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
 pub const EFFORT: [f64; 7] = [
     87.0_f64,
@@ -100,6 +111,42 @@ pub const EFFORT: [f64; 7] = [
     12.0_f64,
     12.0_f64,
     12.0_f64,
+];
+
+/// Lower position limit of each joint from the URDF (unit rad, m for a prismatic joint); -infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MIN: [f64; 7] = [
+    -2.8973_f64,
+    -1.7628_f64,
+    -2.8973_f64,
+    -3.0718_f64,
+    -2.8973_f64,
+    -0.0175_f64,
+    -2.8973_f64,
+];
+
+/// Upper position limit of each joint from the URDF (unit rad, m for a prismatic joint); infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MAX: [f64; 7] = [
+    2.8973_f64,
+    1.7628_f64,
+    2.8973_f64,
+    -0.0698_f64,
+    2.8973_f64,
+    3.7525_f64,
+    2.8973_f64,
+];
+
+/// Velocity limit of each joint from the URDF (unit rad/s, m/s for a prismatic joint); infinity
+/// where it gives none (a planar arm, a URDF velocity of 0).
+pub const QD_MAX: [f64; 7] = [
+    2.175_f64,
+    2.175_f64,
+    2.175_f64,
+    2.175_f64,
+    2.61_f64,
+    2.61_f64,
+    2.61_f64,
 ];
 
 /// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
@@ -7446,12 +7493,13 @@ pub fn hinf_torque(
 /// * `mass`: link masses (7-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (7x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (7x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (7-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `m`: M(q), symmetric positive definite (7x7 matrix, row-major, unit kg m^2)
 ///
-/// Total ops: 617 (add 170, cos 6, mul 280, neg 9, sin 6, sq 26, sub 106, twice 14)
+/// Total ops: 624 (add 177, cos 6, mul 280, neg 9, sin 6, sq 26, sub 106, twice 14)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
 /// 131 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -7461,6 +7509,7 @@ pub fn mass_matrix_param(
     mass: &[f64; 7],
     com: &[[f64; 3]; 7],
     inertia: &[[f64; 6]; 7],
+    armature: &[f64; 7],
 ) -> [[f64; 7]; 7] {
     let mut _w = [0.0_f64; 90];
     let mut m = [[0.0_f64; 7]; 7];
@@ -7874,6 +7923,8 @@ pub fn mass_matrix_param(
     _w[43] = math::mul_add(_w[43], _w[48], _w[47]);
     _w[13] = _w[13] + _w[43];
     _w[12] = _w[12] + _w[13];
+    _w[13] = armature[0];
+    _w[12] = _w[12] + _w[13];
     m[0][0] = _w[12];
     _w[12] = inertia[1][4];
     _w[13] = _w[58] * _w[17];
@@ -8012,6 +8063,8 @@ pub fn mass_matrix_param(
     _w[9] = _w[19] + _w[31];
     _w[5] = _w[5] + _w[9];
     _w[5] = _w[5] + _w[61];
+    _w[9] = armature[1];
+    _w[5] = _w[5] + _w[9];
     m[1][1] = _w[5];
     _w[5] = _w[17] + _w[15];
     _w[5] = math::mul_add(_w[54], _w[5], _w[14]);
@@ -8041,7 +8094,9 @@ pub fn mass_matrix_param(
     m[6][1] = _w[1];
     m[0][2] = _w[13];
     m[1][2] = _w[5];
-    m[2][2] = _w[18];
+    _w[4] = armature[2];
+    _w[4] = _w[18] + _w[4];
+    m[2][2] = _w[4];
     m[3][2] = _w[26];
     m[4][2] = _w[24];
     m[5][2] = _w[32];
@@ -8049,7 +8104,9 @@ pub fn mass_matrix_param(
     m[0][3] = _w[20];
     m[1][3] = _w[9];
     m[2][3] = _w[26];
-    m[3][3] = _w[22];
+    _w[4] = armature[3];
+    _w[4] = _w[22] + _w[4];
+    m[3][3] = _w[4];
     m[4][3] = _w[27];
     m[5][3] = _w[38];
     _w[4] = -_w[8];
@@ -8058,7 +8115,9 @@ pub fn mass_matrix_param(
     m[1][4] = _w[11];
     m[2][4] = _w[24];
     m[3][4] = _w[27];
-    m[4][4] = _w[30];
+    _w[5] = armature[4];
+    _w[5] = _w[30] + _w[5];
+    m[4][4] = _w[5];
     m[5][4] = _w[6];
     m[6][4] = _w[7];
     m[0][5] = _w[41];
@@ -8066,7 +8125,9 @@ pub fn mass_matrix_param(
     m[2][5] = _w[32];
     m[3][5] = _w[38];
     m[4][5] = _w[6];
-    m[5][5] = _w[40];
+    _w[5] = armature[5];
+    _w[5] = _w[40] + _w[5];
+    m[5][5] = _w[5];
     m[6][5] = _w[0];
     m[0][6] = _w[2];
     m[1][6] = _w[1];
@@ -8074,7 +8135,9 @@ pub fn mass_matrix_param(
     m[3][6] = _w[4];
     m[4][6] = _w[7];
     m[5][6] = _w[0];
-    m[6][6] = _w[37];
+    _w[0] = armature[6];
+    _w[0] = _w[37] + _w[0];
+    m[6][6] = _w[0];
     m
 }
 
@@ -8087,6 +8150,7 @@ pub fn mass_matrix_param(
 /// * `mass`: link masses (7-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (7x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (7x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (7-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -8103,7 +8167,9 @@ pub fn coriolis_matrix_param(
     mass: &[f64; 7],
     com: &[[f64; 3]; 7],
     inertia: &[[f64; 6]; 7],
+    armature: &[f64; 7],
 ) -> [[f64; 7]; 7] {
+    let _ = armature;
     let mut _w = [0.0_f64; 208];
     let mut c = [[0.0_f64; 7]; 7];
     _w[0] = q[1];
@@ -9671,6 +9737,7 @@ pub fn coriolis_matrix_param(
 /// * `mass`: link masses (7-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (7x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (7x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (7-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -9687,7 +9754,9 @@ pub fn coriolis_vector_param(
     mass: &[f64; 7],
     com: &[[f64; 3]; 7],
     inertia: &[[f64; 6]; 7],
+    armature: &[f64; 7],
 ) -> [f64; 7] {
+    let _ = armature;
     let mut _w = [0.0_f64; 136];
     let mut cqd = [0.0_f64; 7];
     _w[0] = q[1];
@@ -10384,6 +10453,7 @@ pub fn coriolis_vector_param(
 /// * `mass`: link masses (7-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (7x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (7x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (7-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -10399,8 +10469,10 @@ pub fn gravity_param(
     mass: &[f64; 7],
     com: &[[f64; 3]; 7],
     inertia: &[[f64; 6]; 7],
+    armature: &[f64; 7],
 ) -> [f64; 7] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 37];
     let mut g = [0.0_f64; 7];
     _w[0] = q[1];
@@ -10558,14 +10630,15 @@ pub fn gravity_param(
 /// * `mass`: link masses (7-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (7x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (7x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (7-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `tau`: joint torques (7-vector, unit N m)
 ///
-/// Total ops: 874 (add 244, cos 6, mul 432, neg 1, sin 6, sq 37, sub 147, twice 1)
+/// Total ops: 888 (add 251, cos 6, mul 439, neg 1, sin 6, sq 37, sub 147, twice 1)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
-/// 247 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 254 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -10575,8 +10648,9 @@ pub fn inverse_dynamics_param(
     mass: &[f64; 7],
     com: &[[f64; 3]; 7],
     inertia: &[[f64; 6]; 7],
+    armature: &[f64; 7],
 ) -> [f64; 7] {
-    let mut _w = [0.0_f64; 152];
+    let mut _w = [0.0_f64; 157];
     let mut tau = [0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
@@ -10739,511 +10813,511 @@ pub fn inverse_dynamics_param(
     _w[79] = _w[69] * _w[23];
     _w[78] = math::mul_add(-_w[20], _w[79], _w[78]);
     _w[79] = qdd[2];
-    _w[79] = _w[79] - _w[64];
-    _w[77] = math::mul_add(_w[78], _w[79], _w[77]);
-    _w[80] = _w[1] * _w[62];
-    _w[80] = math::mul_add(_w[7], _w[63], _w[80]);
-    _w[81] = _w[78] * _w[75];
-    _w[82] = inertia[2][5];
+    _w[80] = _w[79] - _w[64];
+    _w[77] = math::mul_add(_w[78], _w[80], _w[77]);
+    _w[81] = _w[1] * _w[62];
+    _w[81] = math::mul_add(_w[7], _w[63], _w[81]);
+    _w[82] = _w[78] * _w[75];
+    _w[83] = inertia[2][5];
     _w[23] = _w[21] * _w[23];
-    _w[23] = math::mul_add(-_w[20], _w[23], _w[82]);
-    _w[81] = math::mul_add(_w[23], _w[80], _w[81]);
-    _w[82] = inertia[2][2];
-    _w[83] = _w[69] * _w[69];
-    _w[83] = _w[20] * _w[83];
-    _w[82] = _w[82] + _w[83];
-    _w[22] = _w[82] + _w[22];
-    _w[82] = 0.006806250000000001_f64;
-    _w[84] = _w[82] * _w[57];
-    _w[85] = _w[25] + _w[84];
-    _w[22] = _w[22] + _w[85];
-    _w[85] = _w[61] + _w[76];
-    _w[81] = math::mul_add(_w[22], _w[85], _w[81]);
-    _w[86] = _w[80] * _w[81];
-    _w[87] = _w[68] * _w[75];
-    _w[88] = inertia[2][1];
-    _w[83] = _w[88] + _w[83];
-    _w[24] = _w[83] + _w[24];
-    _w[24] = _w[24] + _w[84];
+    _w[23] = math::mul_add(-_w[20], _w[23], _w[83]);
+    _w[82] = math::mul_add(_w[23], _w[81], _w[82]);
+    _w[83] = inertia[2][2];
+    _w[84] = _w[69] * _w[69];
+    _w[84] = _w[20] * _w[84];
+    _w[83] = _w[83] + _w[84];
+    _w[22] = _w[83] + _w[22];
+    _w[83] = 0.006806250000000001_f64;
+    _w[85] = _w[83] * _w[57];
+    _w[86] = _w[25] + _w[85];
+    _w[22] = _w[22] + _w[86];
+    _w[86] = _w[61] + _w[76];
+    _w[82] = math::mul_add(_w[22], _w[86], _w[82]);
+    _w[87] = _w[81] * _w[82];
+    _w[88] = _w[68] * _w[75];
+    _w[89] = inertia[2][1];
+    _w[84] = _w[89] + _w[84];
+    _w[24] = _w[84] + _w[24];
+    _w[24] = _w[24] + _w[85];
     _w[19] = _w[24] - _w[19];
-    _w[24] = math::mul_add(_w[19], _w[80], _w[87]);
-    _w[24] = math::mul_add(_w[23], _w[85], _w[24]);
-    _w[83] = math::mul_add(-_w[85], _w[24], _w[86]);
-    _w[77] = _w[77] + _w[83];
+    _w[24] = math::mul_add(_w[19], _w[81], _w[88]);
+    _w[24] = math::mul_add(_w[23], _w[86], _w[24]);
+    _w[84] = math::mul_add(-_w[86], _w[24], _w[87]);
+    _w[77] = _w[77] + _w[84];
     _w[21] = math::mul_add(_w[20], _w[21], -_w[71]);
     _w[71] = -9.81_f64;
-    _w[83] = _w[71] * _w[6];
-    _w[84] = _w[63] * _w[63];
-    _w[84] = math::mul_add(_w[62], _w[62], _w[84]);
-    _w[84] = math::mul_add(-_w[53], _w[84], _w[83]);
-    _w[77] = math::mul_add(-_w[21], _w[84], _w[77]);
-    _w[86] = inertia[3][3];
-    _w[87] = com[3][0];
-    _w[88] = _w[87] * _w[27];
-    _w[86] = math::mul_add(-_w[26], _w[88], _w[86]);
-    _w[88] = -0.0825_f64;
-    _w[89] = _w[88] * _w[50];
-    _w[90] = -0.03168_f64;
-    _w[89] = math::mul_add(_w[90], _w[52], _w[89]);
-    _w[86] = _w[86] - _w[89];
-    _w[89] = _w[8] * _w[79];
-    _w[90] = _w[1] * _w[67];
-    _w[90] = math::mul_add(-_w[7], _w[73], _w[90]);
-    _w[76] = math::mul_add(_w[80], _w[76], _w[90]);
-    _w[89] = math::mul_add(-_w[2], _w[76], _w[89]);
-    _w[90] = _w[8] * _w[75];
-    _w[90] = math::mul_add(_w[2], _w[85], _w[90]);
-    _w[91] = qd[3];
-    _w[89] = math::mul_add(-_w[90], _w[91], _w[89]);
-    _w[92] = _w[86] * _w[89];
-    _w[93] = inertia[3][4];
-    _w[94] = _w[87] * _w[29];
-    _w[93] = math::mul_add(-_w[26], _w[94], _w[93]);
-    _w[94] = qdd[3];
-    _w[94] = _w[94] - _w[74];
-    _w[92] = math::mul_add(_w[93], _w[94], _w[92]);
-    _w[95] = _w[8] * _w[85];
-    _w[95] = math::mul_add(-_w[2], _w[75], _w[95]);
-    _w[96] = _w[93] * _w[90];
-    _w[97] = inertia[3][5];
+    _w[84] = _w[71] * _w[6];
+    _w[85] = _w[63] * _w[63];
+    _w[85] = math::mul_add(_w[62], _w[62], _w[85]);
+    _w[85] = math::mul_add(-_w[53], _w[85], _w[84]);
+    _w[77] = math::mul_add(-_w[21], _w[85], _w[77]);
+    _w[87] = inertia[3][3];
+    _w[88] = com[3][0];
+    _w[89] = _w[88] * _w[27];
+    _w[87] = math::mul_add(-_w[26], _w[89], _w[87]);
+    _w[89] = -0.0825_f64;
+    _w[90] = _w[89] * _w[50];
+    _w[91] = -0.03168_f64;
+    _w[90] = math::mul_add(_w[91], _w[52], _w[90]);
+    _w[87] = _w[87] - _w[90];
+    _w[90] = _w[8] * _w[80];
+    _w[91] = _w[1] * _w[67];
+    _w[91] = math::mul_add(-_w[7], _w[73], _w[91]);
+    _w[76] = math::mul_add(_w[81], _w[76], _w[91]);
+    _w[90] = math::mul_add(-_w[2], _w[76], _w[90]);
+    _w[91] = _w[8] * _w[75];
+    _w[91] = math::mul_add(_w[2], _w[86], _w[91]);
+    _w[92] = qd[3];
+    _w[90] = math::mul_add(-_w[91], _w[92], _w[90]);
+    _w[93] = _w[87] * _w[90];
+    _w[94] = inertia[3][4];
+    _w[95] = _w[88] * _w[29];
+    _w[94] = math::mul_add(-_w[26], _w[95], _w[94]);
+    _w[95] = qdd[3];
+    _w[96] = _w[95] - _w[74];
+    _w[93] = math::mul_add(_w[94], _w[96], _w[93]);
+    _w[97] = _w[8] * _w[86];
+    _w[97] = math::mul_add(-_w[2], _w[75], _w[97]);
+    _w[98] = _w[94] * _w[91];
+    _w[99] = inertia[3][5];
     _w[29] = _w[27] * _w[29];
-    _w[29] = math::mul_add(-_w[26], _w[29], _w[97]);
-    _w[96] = math::mul_add(_w[29], _w[95], _w[96]);
-    _w[97] = inertia[3][2];
-    _w[98] = _w[87] * _w[87];
-    _w[98] = _w[26] * _w[98];
-    _w[97] = _w[97] + _w[98];
-    _w[28] = _w[97] + _w[28];
-    _w[82] = _w[82] * _w[52];
-    _w[49] = _w[49] + _w[82];
+    _w[29] = math::mul_add(-_w[26], _w[29], _w[99]);
+    _w[98] = math::mul_add(_w[29], _w[97], _w[98]);
+    _w[99] = inertia[3][2];
+    _w[100] = _w[88] * _w[88];
+    _w[100] = _w[26] * _w[100];
+    _w[99] = _w[99] + _w[100];
+    _w[28] = _w[99] + _w[28];
+    _w[83] = _w[83] * _w[52];
+    _w[49] = _w[49] + _w[83];
     _w[49] = _w[49] + _w[51];
     _w[49] = _w[31] + _w[49];
     _w[28] = _w[28] + _w[49];
-    _w[49] = _w[91] - _w[80];
-    _w[51] = math::mul_add(_w[28], _w[49], _w[96]);
-    _w[96] = _w[95] * _w[51];
-    _w[97] = _w[86] * _w[90];
-    _w[99] = inertia[3][1];
-    _w[98] = _w[99] + _w[98];
-    _w[30] = _w[98] + _w[30];
-    _w[30] = _w[30] + _w[82];
+    _w[49] = _w[92] - _w[81];
+    _w[51] = math::mul_add(_w[28], _w[49], _w[98]);
+    _w[98] = _w[97] * _w[51];
+    _w[99] = _w[87] * _w[91];
+    _w[101] = inertia[3][1];
+    _w[100] = _w[101] + _w[100];
+    _w[30] = _w[100] + _w[30];
+    _w[30] = _w[30] + _w[83];
     _w[25] = _w[30] - _w[25];
-    _w[30] = math::mul_add(_w[25], _w[95], _w[97]);
+    _w[30] = math::mul_add(_w[25], _w[97], _w[99]);
     _w[30] = math::mul_add(_w[29], _w[49], _w[30]);
-    _w[82] = math::mul_add(-_w[49], _w[30], _w[96]);
-    _w[82] = _w[92] + _w[82];
-    _w[92] = 0.384_f64;
-    _w[50] = math::mul_add(_w[92], _w[52], _w[50]);
+    _w[83] = math::mul_add(-_w[49], _w[30], _w[98]);
+    _w[83] = _w[93] + _w[83];
+    _w[93] = 0.384_f64;
+    _w[50] = math::mul_add(_w[93], _w[52], _w[50]);
     _w[27] = math::mul_add(_w[26], _w[27], _w[50]);
-    _w[50] = _w[75] * _w[80];
-    _w[96] = _w[50] + _w[79];
+    _w[50] = _w[75] * _w[81];
+    _w[98] = _w[50] + _w[80];
     _w[71] = _w[71] * _w[0];
-    _w[97] = math::mul_add(_w[62], _w[61], -_w[67]);
-    _w[97] = math::mul_add(_w[53], _w[97], _w[71]);
-    _w[98] = _w[1] * _w[97];
+    _w[99] = math::mul_add(_w[62], _w[61], -_w[67]);
+    _w[99] = math::mul_add(_w[53], _w[99], _w[71]);
+    _w[100] = _w[1] * _w[99];
     _w[72] = _w[72] + _w[73];
     _w[72] = _w[53] * _w[72];
-    _w[98] = math::mul_add(_w[7], _w[72], _w[98]);
-    _w[99] = math::mul_add(_w[70], _w[96], -_w[98]);
-    _w[82] = math::mul_add(-_w[27], _w[99], _w[82]);
-    _w[100] = inertia[4][4];
-    _w[101] = com[4][0];
-    _w[102] = _w[101] * _w[35];
-    _w[100] = math::mul_add(-_w[32], _w[102], _w[100]);
-    _w[102] = qdd[4];
-    _w[102] = _w[89] + _w[102];
-    _w[103] = _w[100] * _w[102];
-    _w[104] = inertia[4][3];
-    _w[105] = _w[101] * _w[33];
-    _w[104] = math::mul_add(-_w[32], _w[105], _w[104]);
-    _w[105] = _w[8] * _w[76];
-    _w[105] = math::mul_add(_w[2], _w[79], _w[105]);
-    _w[91] = math::mul_add(_w[95], _w[91], _w[105]);
-    _w[105] = _w[3] * _w[91];
-    _w[105] = math::mul_add(_w[9], _w[94], _w[105]);
-    _w[106] = _w[9] * _w[90];
-    _w[106] = math::mul_add(-_w[3], _w[49], _w[106]);
-    _w[107] = qd[4];
-    _w[105] = math::mul_add(_w[106], _w[107], _w[105]);
-    _w[103] = math::mul_add(-_w[104], _w[105], _w[103]);
-    _w[108] = _w[3] * _w[90];
-    _w[108] = math::mul_add(_w[9], _w[49], _w[108]);
-    _w[109] = _w[100] * _w[106];
-    _w[110] = inertia[4][5];
+    _w[100] = math::mul_add(_w[7], _w[72], _w[100]);
+    _w[101] = math::mul_add(_w[70], _w[98], -_w[100]);
+    _w[83] = math::mul_add(-_w[27], _w[101], _w[83]);
+    _w[102] = inertia[4][4];
+    _w[103] = com[4][0];
+    _w[104] = _w[103] * _w[35];
+    _w[102] = math::mul_add(-_w[32], _w[104], _w[102]);
+    _w[104] = qdd[4];
+    _w[105] = _w[90] + _w[104];
+    _w[106] = _w[102] * _w[105];
+    _w[107] = inertia[4][3];
+    _w[108] = _w[103] * _w[33];
+    _w[107] = math::mul_add(-_w[32], _w[108], _w[107]);
+    _w[108] = _w[8] * _w[76];
+    _w[108] = math::mul_add(_w[2], _w[80], _w[108]);
+    _w[92] = math::mul_add(_w[97], _w[92], _w[108]);
+    _w[108] = _w[3] * _w[92];
+    _w[108] = math::mul_add(_w[9], _w[96], _w[108]);
+    _w[109] = _w[9] * _w[91];
+    _w[109] = math::mul_add(-_w[3], _w[49], _w[109]);
+    _w[110] = qd[4];
+    _w[108] = math::mul_add(_w[109], _w[110], _w[108]);
+    _w[106] = math::mul_add(-_w[107], _w[108], _w[106]);
+    _w[111] = _w[3] * _w[91];
+    _w[111] = math::mul_add(_w[9], _w[49], _w[111]);
+    _w[112] = _w[102] * _w[109];
+    _w[113] = inertia[4][5];
     _w[35] = _w[33] * _w[35];
-    _w[35] = math::mul_add(-_w[32], _w[35], _w[110]);
-    _w[109] = math::mul_add(-_w[35], _w[108], _w[109]);
-    _w[110] = inertia[4][2];
-    _w[111] = _w[101] * _w[101];
-    _w[111] = _w[32] * _w[111];
-    _w[110] = _w[110] + _w[111];
-    _w[34] = _w[110] + _w[34];
+    _w[35] = math::mul_add(-_w[32], _w[35], _w[113]);
+    _w[112] = math::mul_add(-_w[35], _w[111], _w[112]);
+    _w[113] = inertia[4][2];
+    _w[114] = _w[103] * _w[103];
+    _w[114] = _w[32] * _w[114];
+    _w[113] = _w[113] + _w[114];
+    _w[34] = _w[113] + _w[34];
     _w[34] = _w[34] + _w[37];
-    _w[110] = _w[95] + _w[107];
-    _w[109] = math::mul_add(_w[34], _w[110], _w[109]);
-    _w[112] = _w[108] * _w[109];
-    _w[113] = _w[104] * _w[106];
-    _w[114] = inertia[4][1];
-    _w[111] = _w[114] + _w[111];
-    _w[36] = _w[111] + _w[36];
+    _w[113] = _w[97] + _w[110];
+    _w[112] = math::mul_add(_w[34], _w[113], _w[112]);
+    _w[115] = _w[111] * _w[112];
+    _w[116] = _w[107] * _w[109];
+    _w[117] = inertia[4][1];
+    _w[114] = _w[117] + _w[114];
+    _w[36] = _w[114] + _w[36];
     _w[31] = _w[36] - _w[31];
-    _w[36] = math::mul_add(-_w[31], _w[108], _w[113]);
-    _w[36] = math::mul_add(_w[35], _w[110], _w[36]);
-    _w[111] = math::mul_add(_w[110], _w[36], _w[112]);
-    _w[103] = _w[103] - _w[111];
+    _w[36] = math::mul_add(-_w[31], _w[111], _w[116]);
+    _w[36] = math::mul_add(_w[35], _w[113], _w[36]);
+    _w[114] = math::mul_add(_w[113], _w[36], _w[115]);
+    _w[106] = _w[106] - _w[114];
     _w[33] = _w[32] * _w[33];
     _w[33] = math::mul_add(-_w[38], _w[41], _w[33]);
-    _w[111] = math::mul_add(_w[75], _w[85], -_w[74]);
-    _w[111] = math::mul_add(_w[70], _w[111], -_w[84]);
-    _w[112] = _w[8] * _w[111];
-    _w[97] = _w[7] * _w[97];
-    _w[72] = math::mul_add(-_w[1], _w[72], _w[97]);
-    _w[97] = _w[85] * _w[85];
-    _w[113] = math::mul_add(_w[80], _w[80], _w[97]);
-    _w[114] = math::mul_add(-_w[70], _w[113], _w[72]);
-    _w[112] = math::mul_add(-_w[2], _w[114], _w[112]);
-    _w[115] = _w[90] * _w[95];
-    _w[116] = _w[115] + _w[94];
-    _w[117] = _w[88] * _w[116];
-    _w[118] = _w[49] * _w[49];
-    _w[119] = math::mul_add(_w[90], _w[90], _w[118]);
-    _w[117] = math::mul_add(-_w[92], _w[119], _w[117]);
-    _w[117] = _w[112] + _w[117];
-    _w[103] = math::mul_add(_w[33], _w[117], _w[103]);
-    _w[120] = inertia[5][3];
-    _w[121] = com[5][0];
-    _w[122] = _w[121] * _w[39];
-    _w[120] = math::mul_add(-_w[38], _w[122], _w[120]);
-    _w[122] = 0.088_f64;
-    _w[123] = _w[44] * _w[47];
-    _w[120] = math::mul_add(_w[122], _w[123], _w[120]);
-    _w[124] = _w[10] * _w[102];
-    _w[125] = _w[9] * _w[91];
-    _w[125] = math::mul_add(-_w[3], _w[94], _w[125]);
-    _w[107] = math::mul_add(-_w[108], _w[107], _w[125]);
-    _w[124] = math::mul_add(-_w[4], _w[107], _w[124]);
-    _w[125] = _w[10] * _w[106];
-    _w[125] = math::mul_add(_w[4], _w[110], _w[125]);
-    _w[126] = qd[5];
-    _w[124] = math::mul_add(-_w[125], _w[126], _w[124]);
-    _w[127] = _w[120] * _w[124];
-    _w[128] = inertia[5][4];
-    _w[129] = _w[121] * _w[41];
-    _w[128] = math::mul_add(-_w[38], _w[129], _w[128]);
-    _w[129] = qdd[5];
-    _w[129] = _w[105] + _w[129];
-    _w[127] = math::mul_add(_w[128], _w[129], _w[127]);
-    _w[130] = _w[10] * _w[110];
-    _w[130] = math::mul_add(-_w[4], _w[106], _w[130]);
-    _w[131] = _w[128] * _w[125];
-    _w[132] = inertia[5][5];
+    _w[114] = math::mul_add(_w[75], _w[86], -_w[74]);
+    _w[114] = math::mul_add(_w[70], _w[114], -_w[85]);
+    _w[115] = _w[8] * _w[114];
+    _w[99] = _w[7] * _w[99];
+    _w[72] = math::mul_add(-_w[1], _w[72], _w[99]);
+    _w[99] = _w[86] * _w[86];
+    _w[116] = math::mul_add(_w[81], _w[81], _w[99]);
+    _w[117] = math::mul_add(-_w[70], _w[116], _w[72]);
+    _w[115] = math::mul_add(-_w[2], _w[117], _w[115]);
+    _w[118] = _w[91] * _w[97];
+    _w[119] = _w[118] + _w[96];
+    _w[120] = _w[89] * _w[119];
+    _w[121] = _w[49] * _w[49];
+    _w[122] = math::mul_add(_w[91], _w[91], _w[121]);
+    _w[120] = math::mul_add(-_w[93], _w[122], _w[120]);
+    _w[120] = _w[115] + _w[120];
+    _w[106] = math::mul_add(_w[33], _w[120], _w[106]);
+    _w[123] = inertia[5][3];
+    _w[124] = com[5][0];
+    _w[125] = _w[124] * _w[39];
+    _w[123] = math::mul_add(-_w[38], _w[125], _w[123]);
+    _w[125] = 0.088_f64;
+    _w[126] = _w[44] * _w[47];
+    _w[123] = math::mul_add(_w[125], _w[126], _w[123]);
+    _w[127] = _w[10] * _w[105];
+    _w[128] = _w[9] * _w[92];
+    _w[128] = math::mul_add(-_w[3], _w[96], _w[128]);
+    _w[110] = math::mul_add(-_w[111], _w[110], _w[128]);
+    _w[127] = math::mul_add(-_w[4], _w[110], _w[127]);
+    _w[128] = _w[10] * _w[109];
+    _w[128] = math::mul_add(_w[4], _w[113], _w[128]);
+    _w[129] = qd[5];
+    _w[127] = math::mul_add(-_w[128], _w[129], _w[127]);
+    _w[130] = _w[123] * _w[127];
+    _w[131] = inertia[5][4];
+    _w[132] = _w[124] * _w[41];
+    _w[131] = math::mul_add(-_w[38], _w[132], _w[131]);
+    _w[132] = qdd[5];
+    _w[133] = _w[108] + _w[132];
+    _w[130] = math::mul_add(_w[131], _w[133], _w[130]);
+    _w[134] = _w[10] * _w[113];
+    _w[134] = math::mul_add(-_w[4], _w[109], _w[134]);
+    _w[135] = _w[131] * _w[128];
+    _w[136] = inertia[5][5];
     _w[41] = _w[39] * _w[41];
-    _w[41] = math::mul_add(-_w[38], _w[41], _w[132]);
-    _w[131] = math::mul_add(_w[41], _w[130], _w[131]);
-    _w[132] = inertia[5][2];
-    _w[133] = _w[121] * _w[121];
-    _w[133] = _w[38] * _w[133];
-    _w[132] = _w[132] + _w[133];
-    _w[40] = _w[132] + _w[40];
-    _w[132] = 0.007743999999999999_f64;
-    _w[132] = _w[132] * _w[44];
-    _w[134] = _w[43] + _w[132];
-    _w[40] = _w[40] + _w[134];
-    _w[134] = _w[108] + _w[126];
-    _w[131] = math::mul_add(_w[40], _w[134], _w[131]);
-    _w[135] = _w[130] * _w[131];
-    _w[136] = _w[120] * _w[125];
-    _w[137] = inertia[5][1];
-    _w[133] = _w[137] + _w[133];
-    _w[42] = _w[133] + _w[42];
-    _w[42] = _w[42] + _w[132];
+    _w[41] = math::mul_add(-_w[38], _w[41], _w[136]);
+    _w[135] = math::mul_add(_w[41], _w[134], _w[135]);
+    _w[136] = inertia[5][2];
+    _w[137] = _w[124] * _w[124];
+    _w[137] = _w[38] * _w[137];
+    _w[136] = _w[136] + _w[137];
+    _w[40] = _w[136] + _w[40];
+    _w[136] = 0.007743999999999999_f64;
+    _w[136] = _w[136] * _w[44];
+    _w[138] = _w[43] + _w[136];
+    _w[40] = _w[40] + _w[138];
+    _w[138] = _w[111] + _w[129];
+    _w[135] = math::mul_add(_w[40], _w[138], _w[135]);
+    _w[139] = _w[134] * _w[135];
+    _w[140] = _w[123] * _w[128];
+    _w[141] = inertia[5][1];
+    _w[137] = _w[141] + _w[137];
+    _w[42] = _w[137] + _w[42];
+    _w[42] = _w[42] + _w[136];
     _w[37] = _w[42] - _w[37];
-    _w[42] = math::mul_add(_w[37], _w[130], _w[136]);
-    _w[42] = math::mul_add(_w[41], _w[134], _w[42]);
-    _w[132] = math::mul_add(-_w[134], _w[42], _w[135]);
-    _w[127] = _w[127] + _w[132];
-    _w[39] = math::mul_add(_w[38], _w[39], -_w[123]);
-    _w[114] = _w[8] * _w[114];
-    _w[111] = math::mul_add(_w[2], _w[111], _w[114]);
-    _w[114] = _w[115] - _w[94];
-    _w[115] = _w[92] * _w[114];
-    _w[118] = math::mul_add(_w[95], _w[95], _w[118]);
-    _w[115] = math::mul_add(-_w[88], _w[118], _w[115]);
-    _w[115] = _w[111] + _w[115];
-    _w[123] = _w[3] * _w[115];
-    _w[132] = math::mul_add(_w[90], _w[49], -_w[89]);
-    _w[133] = _w[88] * _w[132];
-    _w[135] = math::mul_add(_w[95], _w[49], _w[91]);
-    _w[133] = math::mul_add(_w[92], _w[135], _w[133]);
-    _w[133] = _w[133] - _w[99];
-    _w[123] = math::mul_add(_w[9], _w[133], _w[123]);
-    _w[127] = math::mul_add(_w[39], _w[123], _w[127]);
-    _w[136] = inertia[6][3];
-    _w[137] = com[6][0];
-    _w[138] = _w[137] * _w[45];
-    _w[136] = math::mul_add(-_w[44], _w[138], _w[136]);
-    _w[138] = _w[11] * _w[129];
-    _w[139] = _w[10] * _w[107];
-    _w[139] = math::mul_add(_w[4], _w[102], _w[139]);
-    _w[126] = math::mul_add(_w[130], _w[126], _w[139]);
-    _w[138] = math::mul_add(-_w[5], _w[126], _w[138]);
-    _w[139] = _w[11] * _w[125];
-    _w[139] = math::mul_add(_w[5], _w[134], _w[139]);
-    _w[140] = qd[6];
-    _w[138] = math::mul_add(-_w[139], _w[140], _w[138]);
-    _w[141] = _w[136] * _w[138];
-    _w[142] = inertia[6][4];
-    _w[143] = _w[137] * _w[47];
-    _w[142] = math::mul_add(-_w[44], _w[143], _w[142]);
-    _w[143] = qdd[6];
-    _w[143] = _w[143] - _w[124];
-    _w[141] = math::mul_add(_w[142], _w[143], _w[141]);
-    _w[144] = _w[11] * _w[134];
-    _w[144] = math::mul_add(-_w[5], _w[125], _w[144]);
-    _w[145] = _w[142] * _w[139];
-    _w[146] = inertia[6][5];
+    _w[42] = math::mul_add(_w[37], _w[134], _w[140]);
+    _w[42] = math::mul_add(_w[41], _w[138], _w[42]);
+    _w[136] = math::mul_add(-_w[138], _w[42], _w[139]);
+    _w[130] = _w[130] + _w[136];
+    _w[39] = math::mul_add(_w[38], _w[39], -_w[126]);
+    _w[117] = _w[8] * _w[117];
+    _w[114] = math::mul_add(_w[2], _w[114], _w[117]);
+    _w[117] = _w[118] - _w[96];
+    _w[118] = _w[93] * _w[117];
+    _w[121] = math::mul_add(_w[97], _w[97], _w[121]);
+    _w[118] = math::mul_add(-_w[89], _w[121], _w[118]);
+    _w[118] = _w[114] + _w[118];
+    _w[126] = _w[3] * _w[118];
+    _w[136] = math::mul_add(_w[91], _w[49], -_w[90]);
+    _w[137] = _w[89] * _w[136];
+    _w[139] = math::mul_add(_w[97], _w[49], _w[92]);
+    _w[137] = math::mul_add(_w[93], _w[139], _w[137]);
+    _w[137] = _w[137] - _w[101];
+    _w[126] = math::mul_add(_w[9], _w[137], _w[126]);
+    _w[130] = math::mul_add(_w[39], _w[126], _w[130]);
+    _w[140] = inertia[6][3];
+    _w[141] = com[6][0];
+    _w[142] = _w[141] * _w[45];
+    _w[140] = math::mul_add(-_w[44], _w[142], _w[140]);
+    _w[142] = _w[11] * _w[133];
+    _w[143] = _w[10] * _w[110];
+    _w[143] = math::mul_add(_w[4], _w[105], _w[143]);
+    _w[129] = math::mul_add(_w[134], _w[129], _w[143]);
+    _w[142] = math::mul_add(-_w[5], _w[129], _w[142]);
+    _w[143] = _w[11] * _w[128];
+    _w[143] = math::mul_add(_w[5], _w[138], _w[143]);
+    _w[144] = qd[6];
+    _w[142] = math::mul_add(-_w[143], _w[144], _w[142]);
+    _w[145] = _w[140] * _w[142];
+    _w[146] = inertia[6][4];
+    _w[147] = _w[141] * _w[47];
+    _w[146] = math::mul_add(-_w[44], _w[147], _w[146]);
+    _w[147] = qdd[6];
+    _w[148] = _w[147] - _w[127];
+    _w[145] = math::mul_add(_w[146], _w[148], _w[145]);
+    _w[149] = _w[11] * _w[138];
+    _w[149] = math::mul_add(-_w[5], _w[128], _w[149]);
+    _w[150] = _w[146] * _w[143];
+    _w[151] = inertia[6][5];
     _w[47] = _w[45] * _w[47];
-    _w[47] = math::mul_add(-_w[44], _w[47], _w[146]);
-    _w[145] = math::mul_add(_w[47], _w[144], _w[145]);
-    _w[146] = inertia[6][2];
-    _w[147] = _w[137] * _w[137];
-    _w[147] = _w[44] * _w[147];
-    _w[146] = _w[146] + _w[147];
-    _w[46] = _w[146] + _w[46];
-    _w[146] = _w[140] - _w[130];
-    _w[145] = math::mul_add(_w[46], _w[146], _w[145]);
-    _w[148] = _w[144] * _w[145];
-    _w[149] = _w[136] * _w[139];
-    _w[150] = inertia[6][1];
-    _w[147] = _w[150] + _w[147];
-    _w[48] = _w[147] + _w[48];
+    _w[47] = math::mul_add(-_w[44], _w[47], _w[151]);
+    _w[150] = math::mul_add(_w[47], _w[149], _w[150]);
+    _w[151] = inertia[6][2];
+    _w[152] = _w[141] * _w[141];
+    _w[152] = _w[44] * _w[152];
+    _w[151] = _w[151] + _w[152];
+    _w[46] = _w[151] + _w[46];
+    _w[151] = _w[144] - _w[134];
+    _w[150] = math::mul_add(_w[46], _w[151], _w[150]);
+    _w[153] = _w[149] * _w[150];
+    _w[154] = _w[140] * _w[143];
+    _w[155] = inertia[6][1];
+    _w[152] = _w[155] + _w[152];
+    _w[48] = _w[152] + _w[48];
     _w[43] = _w[48] - _w[43];
-    _w[48] = math::mul_add(_w[43], _w[144], _w[149]);
-    _w[48] = math::mul_add(_w[47], _w[146], _w[48]);
-    _w[147] = math::mul_add(-_w[146], _w[48], _w[148]);
-    _w[141] = _w[141] + _w[147];
+    _w[48] = math::mul_add(_w[43], _w[149], _w[154]);
+    _w[48] = math::mul_add(_w[47], _w[151], _w[48]);
+    _w[152] = math::mul_add(-_w[151], _w[48], _w[153]);
+    _w[145] = _w[145] + _w[152];
     _w[45] = _w[44] * _w[45];
-    _w[147] = _w[10] * _w[117];
-    _w[115] = _w[9] * _w[115];
-    _w[115] = math::mul_add(-_w[3], _w[133], _w[115]);
-    _w[133] = math::mul_add(-_w[4], _w[115], _w[147]);
-    _w[147] = _w[125] * _w[130];
-    _w[148] = _w[147] + _w[129];
-    _w[149] = math::mul_add(_w[122], _w[148], _w[133]);
-    _w[141] = math::mul_add(-_w[45], _w[149], _w[141]);
-    _w[150] = _w[11] * _w[141];
-    _w[151] = _w[11] * _w[126];
-    _w[151] = math::mul_add(_w[5], _w[129], _w[151]);
-    _w[140] = math::mul_add(_w[144], _w[140], _w[151]);
-    _w[151] = _w[136] * _w[140];
-    _w[43] = math::mul_add(_w[43], _w[138], _w[151]);
-    _w[43] = math::mul_add(_w[47], _w[143], _w[43]);
-    _w[136] = _w[136] * _w[144];
-    _w[136] = math::mul_add(_w[142], _w[146], _w[136]);
-    _w[151] = _w[146] * _w[136];
-    _w[145] = math::mul_add(-_w[139], _w[145], _w[151]);
-    _w[43] = _w[43] + _w[145];
-    _w[137] = _w[44] * _w[137];
-    _w[43] = math::mul_add(_w[137], _w[149], _w[43]);
-    _w[145] = math::mul_add(-_w[5], _w[43], _w[150]);
-    _w[127] = _w[127] + _w[145];
-    _w[145] = _w[10] * _w[127];
-    _w[149] = _w[120] * _w[126];
-    _w[37] = math::mul_add(_w[37], _w[124], _w[149]);
-    _w[37] = math::mul_add(_w[41], _w[129], _w[37]);
-    _w[120] = _w[120] * _w[130];
-    _w[120] = math::mul_add(_w[128], _w[134], _w[120]);
-    _w[149] = _w[134] * _w[120];
-    _w[131] = math::mul_add(-_w[125], _w[131], _w[149]);
-    _w[37] = _w[37] + _w[131];
-    _w[38] = _w[38] * _w[121];
-    _w[38] = math::mul_add(_w[122], _w[44], _w[38]);
-    _w[37] = math::mul_add(-_w[38], _w[123], _w[37]);
-    _w[44] = _w[142] * _w[140];
-    _w[44] = math::mul_add(_w[47], _w[138], _w[44]);
-    _w[44] = math::mul_add(_w[46], _w[143], _w[44]);
-    _w[46] = _w[139] * _w[48];
-    _w[46] = math::mul_add(-_w[144], _w[136], _w[46]);
+    _w[152] = _w[10] * _w[120];
+    _w[118] = _w[9] * _w[118];
+    _w[118] = math::mul_add(-_w[3], _w[137], _w[118]);
+    _w[137] = math::mul_add(-_w[4], _w[118], _w[152]);
+    _w[152] = _w[128] * _w[134];
+    _w[153] = _w[152] + _w[133];
+    _w[154] = math::mul_add(_w[125], _w[153], _w[137]);
+    _w[145] = math::mul_add(-_w[45], _w[154], _w[145]);
+    _w[155] = _w[11] * _w[145];
+    _w[156] = _w[11] * _w[129];
+    _w[156] = math::mul_add(_w[5], _w[133], _w[156]);
+    _w[144] = math::mul_add(_w[149], _w[144], _w[156]);
+    _w[156] = _w[140] * _w[144];
+    _w[43] = math::mul_add(_w[43], _w[142], _w[156]);
+    _w[43] = math::mul_add(_w[47], _w[148], _w[43]);
+    _w[140] = _w[140] * _w[149];
+    _w[140] = math::mul_add(_w[146], _w[151], _w[140]);
+    _w[156] = _w[151] * _w[140];
+    _w[150] = math::mul_add(-_w[143], _w[150], _w[156]);
+    _w[43] = _w[43] + _w[150];
+    _w[141] = _w[44] * _w[141];
+    _w[43] = math::mul_add(_w[141], _w[154], _w[43]);
+    _w[150] = math::mul_add(-_w[5], _w[43], _w[155]);
+    _w[130] = _w[130] + _w[150];
+    _w[150] = _w[10] * _w[130];
+    _w[154] = _w[123] * _w[129];
+    _w[37] = math::mul_add(_w[37], _w[127], _w[154]);
+    _w[37] = math::mul_add(_w[41], _w[133], _w[37]);
+    _w[123] = _w[123] * _w[134];
+    _w[123] = math::mul_add(_w[131], _w[138], _w[123]);
+    _w[154] = _w[138] * _w[123];
+    _w[135] = math::mul_add(-_w[128], _w[135], _w[154]);
+    _w[37] = _w[37] + _w[135];
+    _w[38] = _w[38] * _w[124];
+    _w[38] = math::mul_add(_w[125], _w[44], _w[38]);
+    _w[37] = math::mul_add(-_w[38], _w[126], _w[37]);
+    _w[44] = _w[146] * _w[144];
+    _w[44] = math::mul_add(_w[47], _w[142], _w[44]);
+    _w[44] = math::mul_add(_w[46], _w[148], _w[44]);
+    _w[46] = _w[143] * _w[48];
+    _w[46] = math::mul_add(-_w[149], _w[140], _w[46]);
     _w[44] = _w[44] + _w[46];
-    _w[46] = math::mul_add(_w[125], _w[134], -_w[124]);
-    _w[47] = math::mul_add(_w[122], _w[46], _w[123]);
+    _w[46] = math::mul_add(_w[128], _w[138], -_w[127]);
+    _w[47] = math::mul_add(_w[125], _w[46], _w[126]);
     _w[48] = _w[11] * _w[47];
-    _w[121] = _w[10] * _w[115];
-    _w[121] = math::mul_add(_w[4], _w[117], _w[121]);
-    _w[131] = _w[134] * _w[134];
-    _w[136] = math::mul_add(_w[130], _w[130], _w[131]);
-    _w[142] = math::mul_add(-_w[122], _w[136], _w[121]);
-    _w[48] = math::mul_add(-_w[5], _w[142], _w[48]);
-    _w[48] = _w[137] * _w[48];
-    _w[142] = _w[11] * _w[142];
-    _w[47] = math::mul_add(_w[5], _w[47], _w[142]);
+    _w[124] = _w[10] * _w[118];
+    _w[124] = math::mul_add(_w[4], _w[120], _w[124]);
+    _w[135] = _w[138] * _w[138];
+    _w[140] = math::mul_add(_w[134], _w[134], _w[135]);
+    _w[146] = math::mul_add(-_w[125], _w[140], _w[124]);
+    _w[48] = math::mul_add(-_w[5], _w[146], _w[48]);
+    _w[48] = _w[141] * _w[48];
+    _w[146] = _w[11] * _w[146];
+    _w[47] = math::mul_add(_w[5], _w[47], _w[146]);
     _w[47] = math::mul_add(-_w[45], _w[47], _w[48]);
     _w[44] = _w[44] + _w[47];
-    _w[47] = _w[139] * _w[144];
-    _w[48] = _w[47] - _w[143];
+    _w[47] = _w[143] * _w[149];
+    _w[48] = _w[47] - _w[148];
     _w[48] = _w[48] * _w[45];
-    _w[142] = _w[146] * _w[146];
-    _w[149] = math::mul_add(_w[144], _w[144], _w[142]);
-    _w[48] = math::mul_add(-_w[149], _w[137], _w[48]);
-    _w[149] = _w[5] * _w[48];
-    _w[47] = _w[47] + _w[143];
-    _w[47] = _w[47] * _w[137];
-    _w[142] = math::mul_add(_w[139], _w[139], _w[142]);
-    _w[47] = math::mul_add(-_w[142], _w[45], _w[47]);
-    _w[142] = math::mul_add(_w[11], _w[47], _w[149]);
-    _w[143] = math::mul_add(_w[122], _w[142], _w[44]);
-    _w[37] = _w[37] - _w[143];
-    _w[143] = math::mul_add(-_w[4], _w[37], _w[145]);
-    _w[103] = _w[103] + _w[143];
-    _w[143] = _w[9] * _w[103];
-    _w[145] = _w[104] * _w[107];
-    _w[31] = math::mul_add(-_w[31], _w[105], _w[145]);
-    _w[31] = math::mul_add(_w[35], _w[102], _w[31]);
-    _w[145] = _w[100] * _w[110];
-    _w[104] = math::mul_add(-_w[104], _w[108], _w[145]);
-    _w[145] = _w[110] * _w[104];
-    _w[109] = math::mul_add(-_w[106], _w[109], _w[145]);
-    _w[31] = _w[31] + _w[109];
-    _w[32] = _w[32] * _w[101];
-    _w[31] = math::mul_add(-_w[32], _w[117], _w[31]);
-    _w[101] = _w[128] * _w[126];
-    _w[41] = math::mul_add(_w[41], _w[124], _w[101]);
-    _w[40] = math::mul_add(_w[40], _w[129], _w[41]);
-    _w[41] = _w[125] * _w[42];
-    _w[41] = math::mul_add(-_w[130], _w[120], _w[41]);
+    _w[146] = _w[151] * _w[151];
+    _w[154] = math::mul_add(_w[149], _w[149], _w[146]);
+    _w[48] = math::mul_add(-_w[154], _w[141], _w[48]);
+    _w[154] = _w[5] * _w[48];
+    _w[47] = _w[47] + _w[148];
+    _w[47] = _w[47] * _w[141];
+    _w[146] = math::mul_add(_w[143], _w[143], _w[146]);
+    _w[47] = math::mul_add(-_w[146], _w[45], _w[47]);
+    _w[146] = math::mul_add(_w[11], _w[47], _w[154]);
+    _w[148] = math::mul_add(_w[125], _w[146], _w[44]);
+    _w[37] = _w[37] - _w[148];
+    _w[148] = math::mul_add(-_w[4], _w[37], _w[150]);
+    _w[106] = _w[106] + _w[148];
+    _w[148] = _w[9] * _w[106];
+    _w[150] = _w[107] * _w[110];
+    _w[31] = math::mul_add(-_w[31], _w[108], _w[150]);
+    _w[31] = math::mul_add(_w[35], _w[105], _w[31]);
+    _w[150] = _w[102] * _w[113];
+    _w[107] = math::mul_add(-_w[107], _w[111], _w[150]);
+    _w[150] = _w[113] * _w[107];
+    _w[112] = math::mul_add(-_w[109], _w[112], _w[150]);
+    _w[31] = _w[31] + _w[112];
+    _w[32] = _w[32] * _w[103];
+    _w[31] = math::mul_add(-_w[32], _w[120], _w[31]);
+    _w[103] = _w[131] * _w[129];
+    _w[41] = math::mul_add(_w[41], _w[127], _w[103]);
+    _w[40] = math::mul_add(_w[40], _w[133], _w[41]);
+    _w[41] = _w[128] * _w[42];
+    _w[41] = math::mul_add(-_w[134], _w[123], _w[41]);
     _w[40] = _w[40] + _w[41];
-    _w[41] = _w[38] * _w[133];
-    _w[41] = math::mul_add(-_w[39], _w[121], _w[41]);
+    _w[41] = _w[38] * _w[137];
+    _w[41] = math::mul_add(-_w[39], _w[124], _w[41]);
     _w[40] = _w[40] + _w[41];
-    _w[41] = _w[5] * _w[141];
+    _w[41] = _w[5] * _w[145];
     _w[41] = math::mul_add(_w[11], _w[43], _w[41]);
-    _w[42] = math::mul_add(_w[139], _w[146], -_w[138]);
-    _w[42] = _w[42] * _w[137];
-    _w[43] = math::mul_add(_w[144], _w[146], _w[140]);
+    _w[42] = math::mul_add(_w[143], _w[151], -_w[142]);
+    _w[42] = _w[42] * _w[141];
+    _w[43] = math::mul_add(_w[149], _w[151], _w[144]);
     _w[42] = math::mul_add(_w[43], _w[45], _w[42]);
-    _w[41] = math::mul_add(-_w[122], _w[42], _w[41]);
+    _w[41] = math::mul_add(-_w[125], _w[42], _w[41]);
     _w[40] = _w[40] + _w[41];
     _w[31] = _w[31] - _w[40];
-    _w[41] = math::mul_add(-_w[3], _w[31], _w[143]);
-    _w[43] = _w[147] - _w[129];
+    _w[41] = math::mul_add(-_w[3], _w[31], _w[148]);
+    _w[43] = _w[152] - _w[133];
     _w[43] = _w[43] * _w[39];
-    _w[43] = math::mul_add(-_w[136], _w[38], _w[43]);
+    _w[43] = math::mul_add(-_w[140], _w[38], _w[43]);
     _w[11] = _w[11] * _w[48];
     _w[5] = math::mul_add(-_w[5], _w[47], _w[11]);
     _w[5] = _w[43] + _w[5];
     _w[11] = _w[10] * _w[5];
-    _w[43] = _w[148] * _w[38];
-    _w[45] = math::mul_add(_w[125], _w[125], _w[131]);
+    _w[43] = _w[153] * _w[38];
+    _w[45] = math::mul_add(_w[128], _w[128], _w[135]);
     _w[43] = math::mul_add(-_w[45], _w[39], _w[43]);
     _w[42] = _w[43] - _w[42];
     _w[11] = math::mul_add(-_w[4], _w[42], _w[11]);
-    _w[43] = _w[110] * _w[110];
-    _w[45] = math::mul_add(_w[108], _w[108], _w[43]);
+    _w[43] = _w[113] * _w[113];
+    _w[45] = math::mul_add(_w[111], _w[111], _w[43]);
     _w[45] = _w[45] * _w[32];
-    _w[47] = _w[106] * _w[108];
-    _w[48] = _w[47] + _w[102];
+    _w[47] = _w[109] * _w[111];
+    _w[48] = _w[47] + _w[105];
     _w[45] = math::mul_add(_w[48], _w[33], _w[45]);
     _w[11] = _w[11] - _w[45];
     _w[45] = _w[3] * _w[11];
-    _w[47] = _w[102] - _w[47];
+    _w[47] = _w[105] - _w[47];
     _w[47] = _w[47] * _w[32];
-    _w[43] = math::mul_add(_w[106], _w[106], _w[43]);
+    _w[43] = math::mul_add(_w[109], _w[109], _w[43]);
     _w[43] = math::mul_add(-_w[43], _w[33], _w[47]);
     _w[38] = _w[46] * _w[38];
-    _w[46] = math::mul_add(_w[130], _w[134], _w[126]);
+    _w[46] = math::mul_add(_w[134], _w[138], _w[129]);
     _w[38] = math::mul_add(_w[46], _w[39], _w[38]);
-    _w[38] = _w[38] + _w[142];
+    _w[38] = _w[38] + _w[146];
     _w[38] = _w[43] - _w[38];
     _w[39] = math::mul_add(_w[9], _w[38], _w[45]);
-    _w[41] = math::mul_add(-_w[92], _w[39], _w[41]);
-    _w[41] = _w[82] + _w[41];
+    _w[41] = math::mul_add(-_w[93], _w[39], _w[41]);
+    _w[41] = _w[83] + _w[41];
     _w[43] = _w[8] * _w[41];
-    _w[45] = _w[86] * _w[91];
-    _w[25] = math::mul_add(_w[25], _w[89], _w[45]);
-    _w[25] = math::mul_add(_w[29], _w[94], _w[25]);
-    _w[45] = _w[86] * _w[95];
-    _w[45] = math::mul_add(_w[93], _w[49], _w[45]);
+    _w[45] = _w[87] * _w[92];
+    _w[25] = math::mul_add(_w[25], _w[90], _w[45]);
+    _w[25] = math::mul_add(_w[29], _w[96], _w[25]);
+    _w[45] = _w[87] * _w[97];
+    _w[45] = math::mul_add(_w[94], _w[49], _w[45]);
     _w[46] = _w[49] * _w[45];
-    _w[46] = math::mul_add(-_w[90], _w[51], _w[46]);
+    _w[46] = math::mul_add(-_w[91], _w[51], _w[46]);
     _w[25] = _w[25] + _w[46];
-    _w[26] = _w[26] * _w[87];
-    _w[26] = math::mul_add(_w[88], _w[52], _w[26]);
-    _w[25] = math::mul_add(_w[26], _w[99], _w[25]);
-    _w[46] = _w[100] * _w[107];
-    _w[35] = math::mul_add(-_w[35], _w[105], _w[46]);
-    _w[34] = math::mul_add(_w[34], _w[102], _w[35]);
-    _w[35] = _w[106] * _w[36];
-    _w[35] = math::mul_add(_w[108], _w[104], _w[35]);
+    _w[26] = _w[26] * _w[88];
+    _w[26] = math::mul_add(_w[89], _w[52], _w[26]);
+    _w[25] = math::mul_add(_w[26], _w[101], _w[25]);
+    _w[46] = _w[102] * _w[110];
+    _w[35] = math::mul_add(-_w[35], _w[108], _w[46]);
+    _w[34] = math::mul_add(_w[34], _w[105], _w[35]);
+    _w[35] = _w[109] * _w[36];
+    _w[35] = math::mul_add(_w[111], _w[107], _w[35]);
     _w[34] = _w[34] + _w[35];
-    _w[35] = _w[32] * _w[123];
-    _w[35] = math::mul_add(_w[33], _w[115], _w[35]);
+    _w[35] = _w[32] * _w[126];
+    _w[35] = math::mul_add(_w[33], _w[118], _w[35]);
     _w[34] = _w[34] - _w[35];
-    _w[35] = _w[4] * _w[127];
+    _w[35] = _w[4] * _w[130];
     _w[35] = math::mul_add(_w[10], _w[37], _w[35]);
     _w[34] = _w[34] + _w[35];
-    _w[35] = math::mul_add(_w[88], _w[39], _w[34]);
+    _w[35] = math::mul_add(_w[89], _w[39], _w[34]);
     _w[25] = _w[25] + _w[35];
     _w[35] = math::mul_add(-_w[2], _w[25], _w[43]);
     _w[35] = _w[77] + _w[35];
     _w[36] = _w[7] * _w[35];
     _w[37] = _w[68] * _w[76];
     _w[19] = math::mul_add(_w[19], _w[74], _w[37]);
-    _w[19] = math::mul_add(_w[23], _w[79], _w[19]);
-    _w[37] = _w[68] * _w[80];
-    _w[37] = math::mul_add(_w[78], _w[85], _w[37]);
-    _w[43] = _w[85] * _w[37];
-    _w[43] = math::mul_add(-_w[75], _w[81], _w[43]);
+    _w[19] = math::mul_add(_w[23], _w[80], _w[19]);
+    _w[37] = _w[68] * _w[81];
+    _w[37] = math::mul_add(_w[78], _w[86], _w[37]);
+    _w[43] = _w[86] * _w[37];
+    _w[43] = math::mul_add(-_w[75], _w[82], _w[43]);
     _w[19] = _w[19] + _w[43];
     _w[20] = _w[20] * _w[69];
     _w[20] = math::mul_add(_w[70], _w[57], _w[20]);
-    _w[19] = math::mul_add(_w[20], _w[84], _w[19]);
-    _w[43] = _w[93] * _w[91];
-    _w[29] = math::mul_add(_w[29], _w[89], _w[43]);
-    _w[28] = math::mul_add(_w[28], _w[94], _w[29]);
-    _w[29] = _w[90] * _w[30];
-    _w[29] = math::mul_add(-_w[95], _w[45], _w[29]);
+    _w[19] = math::mul_add(_w[20], _w[85], _w[19]);
+    _w[43] = _w[94] * _w[92];
+    _w[29] = math::mul_add(_w[29], _w[90], _w[43]);
+    _w[28] = math::mul_add(_w[28], _w[96], _w[29]);
+    _w[29] = _w[91] * _w[30];
+    _w[29] = math::mul_add(-_w[97], _w[45], _w[29]);
     _w[28] = _w[28] + _w[29];
-    _w[29] = _w[26] * _w[112];
-    _w[29] = math::mul_add(-_w[27], _w[111], _w[29]);
+    _w[29] = _w[26] * _w[115];
+    _w[29] = math::mul_add(-_w[27], _w[114], _w[29]);
     _w[28] = _w[28] + _w[29];
-    _w[29] = math::mul_add(_w[106], _w[110], _w[105]);
+    _w[29] = math::mul_add(_w[109], _w[113], _w[108]);
     _w[29] = _w[29] * _w[32];
-    _w[30] = math::mul_add(-_w[108], _w[110], _w[107]);
+    _w[30] = math::mul_add(-_w[111], _w[113], _w[110]);
     _w[29] = math::mul_add(_w[30], _w[33], _w[29]);
     _w[4] = _w[4] * _w[5];
     _w[4] = math::mul_add(_w[10], _w[42], _w[4]);
     _w[4] = _w[29] + _w[4];
-    _w[5] = _w[88] * _w[4];
+    _w[5] = _w[89] * _w[4];
     _w[10] = _w[9] * _w[11];
     _w[10] = math::mul_add(-_w[3], _w[38], _w[10]);
-    _w[5] = math::mul_add(-_w[92], _w[10], _w[5]);
-    _w[3] = _w[3] * _w[103];
+    _w[5] = math::mul_add(-_w[93], _w[10], _w[5]);
+    _w[3] = _w[3] * _w[106];
     _w[3] = math::mul_add(_w[9], _w[31], _w[3]);
     _w[3] = _w[5] - _w[3];
     _w[3] = _w[28] + _w[3];
-    _w[5] = _w[114] * _w[27];
-    _w[5] = math::mul_add(-_w[118], _w[26], _w[5]);
+    _w[5] = _w[117] * _w[27];
+    _w[5] = math::mul_add(-_w[121], _w[26], _w[5]);
     _w[5] = _w[5] + _w[10];
     _w[9] = _w[2] * _w[5];
-    _w[10] = _w[116] * _w[26];
-    _w[10] = math::mul_add(-_w[119], _w[27], _w[10]);
+    _w[10] = _w[119] * _w[26];
+    _w[10] = math::mul_add(-_w[122], _w[27], _w[10]);
     _w[4] = _w[10] + _w[4];
     _w[9] = math::mul_add(_w[8], _w[4], _w[9]);
     _w[9] = math::mul_add(_w[70], _w[9], _w[3]);
     _w[9] = _w[19] - _w[9];
     _w[10] = math::mul_add(-_w[1], _w[9], _w[36]);
-    _w[11] = _w[50] - _w[79];
+    _w[11] = _w[50] - _w[80];
     _w[11] = _w[11] * _w[21];
-    _w[11] = math::mul_add(-_w[113], _w[20], _w[11]);
+    _w[11] = math::mul_add(-_w[116], _w[20], _w[11]);
     _w[5] = _w[8] * _w[5];
     _w[4] = math::mul_add(-_w[2], _w[4], _w[5]);
     _w[4] = _w[11] + _w[4];
     _w[5] = _w[1] * _w[4];
-    _w[11] = _w[96] * _w[20];
-    _w[19] = math::mul_add(_w[75], _w[75], _w[97]);
+    _w[11] = _w[98] * _w[20];
+    _w[19] = math::mul_add(_w[75], _w[75], _w[99]);
     _w[11] = math::mul_add(-_w[19], _w[21], _w[11]);
-    _w[19] = _w[132] * _w[26];
-    _w[19] = math::mul_add(_w[135], _w[27], _w[19]);
+    _w[19] = _w[136] * _w[26];
+    _w[19] = math::mul_add(_w[139], _w[27], _w[19]);
     _w[19] = _w[19] - _w[39];
     _w[11] = _w[11] - _w[19];
     _w[5] = math::mul_add(_w[7], _w[11], _w[5]);
@@ -11260,11 +11334,11 @@ pub fn inverse_dynamics_param(
     _w[5] = _w[5] + _w[13];
     _w[13] = _w[78] * _w[76];
     _w[13] = math::mul_add(_w[23], _w[74], _w[13]);
-    _w[13] = math::mul_add(_w[22], _w[79], _w[13]);
+    _w[13] = math::mul_add(_w[22], _w[80], _w[13]);
     _w[22] = _w[75] * _w[24];
-    _w[22] = math::mul_add(-_w[80], _w[37], _w[22]);
+    _w[22] = math::mul_add(-_w[81], _w[37], _w[22]);
     _w[13] = _w[13] + _w[22];
-    _w[20] = _w[20] * _w[98];
+    _w[20] = _w[20] * _w[100];
     _w[20] = math::mul_add(_w[21], _w[72], _w[20]);
     _w[13] = _w[13] - _w[20];
     _w[2] = _w[2] * _w[41];
@@ -11274,6 +11348,8 @@ pub fn inverse_dynamics_param(
     _w[5] = _w[5] - _w[2];
     _w[0] = math::mul_add(_w[6], _w[5], _w[0]);
     _w[0] = math::mul_add(_w[12], _w[56], -_w[0]);
+    _w[5] = armature[0];
+    _w[0] = math::mul_add(_w[5], _w[56], _w[0]);
     tau[0] = _w[0];
     _w[0] = _w[17] * _w[64];
     _w[0] = math::mul_add(-_w[66], _w[73], _w[0]);
@@ -11282,7 +11358,7 @@ pub fn inverse_dynamics_param(
     _w[5] = math::mul_add(-_w[62], _w[18], _w[5]);
     _w[0] = _w[0] + _w[5];
     _w[5] = _w[14] * _w[60];
-    _w[5] = _w[5] * _w[83];
+    _w[5] = _w[5] * _w[84];
     _w[6] = math::mul_add(_w[53], _w[58], -_w[54]);
     _w[6] = math::mul_add(_w[14], _w[15], _w[6]);
     _w[5] = math::mul_add(-_w[6], _w[71], _w[5]);
@@ -11293,16 +11369,28 @@ pub fn inverse_dynamics_param(
     _w[1] = math::mul_add(-_w[1], _w[11], _w[4]);
     _w[1] = math::mul_add(-_w[53], _w[1], _w[5]);
     _w[0] = _w[0] + _w[1];
+    _w[1] = armature[1];
+    _w[0] = math::mul_add(_w[1], _w[67], _w[0]);
     tau[1] = _w[0];
-    tau[2] = _w[2];
-    tau[3] = _w[3];
-    tau[4] = _w[34];
-    tau[5] = _w[40];
-    tau[6] = _w[44];
+    _w[0] = armature[2];
+    _w[0] = math::mul_add(_w[0], _w[79], _w[2]);
+    tau[2] = _w[0];
+    _w[0] = armature[3];
+    _w[0] = math::mul_add(_w[0], _w[95], _w[3]);
+    tau[3] = _w[0];
+    _w[0] = armature[4];
+    _w[0] = math::mul_add(_w[0], _w[104], _w[34]);
+    tau[4] = _w[0];
+    _w[0] = armature[5];
+    _w[0] = math::mul_add(_w[0], _w[132], _w[40]);
+    tau[5] = _w[0];
+    _w[0] = armature[6];
+    _w[0] = math::mul_add(_w[0], _w[147], _w[44]);
+    tau[6] = _w[0];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)). With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler. The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: aba 2588, crba_ldlt 1471).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)). With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler. The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: aba 2844, crba_ldlt 1478).
 ///
 /// # Arguments
 ///
@@ -11312,12 +11400,13 @@ pub fn inverse_dynamics_param(
 /// * `mass`: link masses (7-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (7x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (7x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (7-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `qdd`: joint accelerations (7-vector, unit rad/s^2)
 ///
-/// Total ops: 1471 (add 342, cos 6, div 28, mul 716, neg 2, sin 6, sq 43, sub 314, twice 14)
+/// Total ops: 1478 (add 349, cos 6, div 28, mul 716, neg 2, sin 6, sq 43, sub 314, twice 14)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
 /// 435 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -11329,6 +11418,7 @@ pub fn forward_dynamics_param(
     mass: &[f64; 7],
     com: &[[f64; 3]; 7],
     inertia: &[[f64; 6]; 7],
+    armature: &[f64; 7],
 ) -> [f64; 7] {
     let mut _w = [0.0_f64; 154];
     let mut qdd = [0.0_f64; 7];
@@ -12170,6 +12260,8 @@ pub fn forward_dynamics_param(
     _w[13] = math::mul_add(_w[13], _w[74], _w[54]);
     _w[13] = _w[22] + _w[13];
     _w[13] = _w[19] + _w[13];
+    _w[19] = armature[0];
+    _w[13] = _w[13] + _w[19];
     _w[19] = _w[12] / _w[13];
     _w[22] = _w[30] * _w[68];
     _w[30] = _w[44] + _w[44];
@@ -12209,6 +12301,8 @@ pub fn forward_dynamics_param(
     _w[15] = _w[24] + _w[75];
     _w[15] = _w[21] + _w[15];
     _w[15] = _w[15] + _w[85];
+    _w[16] = armature[1];
+    _w[15] = _w[15] + _w[16];
     _w[15] = math::mul_add(-_w[22], _w[30], _w[15]);
     _w[16] = _w[14] / _w[15];
     _w[17] = _w[26] + _w[25];
@@ -12223,7 +12317,9 @@ pub fn forward_dynamics_param(
     _w[22] = _w[18] / _w[13];
     _w[21] = math::mul_add(_w[22], _w[12], _w[21]);
     _w[21] = math::mul_add(-_w[20], _w[14], _w[21]);
-    _w[18] = math::mul_add(-_w[18], _w[22], _w[27]);
+    _w[24] = armature[2];
+    _w[24] = _w[27] + _w[24];
+    _w[18] = math::mul_add(-_w[18], _w[22], _w[24]);
     _w[17] = math::mul_add(-_w[17], _w[20], _w[18]);
     _w[18] = _w[21] / _w[17];
     _w[24] = _w[7] * _w[52];
@@ -12249,7 +12345,9 @@ pub fn forward_dynamics_param(
     _w[31] = _w[25] / _w[15];
     _w[28] = math::mul_add(-_w[31], _w[14], _w[28]);
     _w[28] = math::mul_add(-_w[27], _w[21], _w[28]);
-    _w[24] = math::mul_add(-_w[24], _w[29], _w[33]);
+    _w[32] = armature[3];
+    _w[32] = _w[33] + _w[32];
+    _w[24] = math::mul_add(-_w[24], _w[29], _w[32]);
     _w[24] = math::mul_add(-_w[25], _w[31], _w[24]);
     _w[24] = math::mul_add(-_w[26], _w[27], _w[24]);
     _w[25] = _w[28] / _w[24];
@@ -12293,6 +12391,8 @@ pub fn forward_dynamics_param(
     _w[40] = _w[33] / _w[17];
     _w[36] = math::mul_add(-_w[40], _w[21], _w[36]);
     _w[36] = math::mul_add(-_w[34], _w[28], _w[36]);
+    _w[41] = armature[4];
+    _w[23] = _w[23] + _w[41];
     _w[23] = math::mul_add(-_w[35], _w[37], _w[23]);
     _w[23] = math::mul_add(-_w[26], _w[38], _w[23]);
     _w[23] = math::mul_add(-_w[33], _w[40], _w[23]);
@@ -12354,6 +12454,8 @@ pub fn forward_dynamics_param(
     _w[47] = _w[35] / _w[24];
     _w[43] = math::mul_add(-_w[47], _w[28], _w[43]);
     _w[43] = math::mul_add(-_w[39], _w[36], _w[43]);
+    _w[48] = armature[5];
+    _w[42] = _w[42] + _w[48];
     _w[41] = math::mul_add(-_w[41], _w[44], _w[42]);
     _w[33] = math::mul_add(-_w[33], _w[45], _w[41]);
     _w[32] = math::mul_add(-_w[32], _w[46], _w[33]);
@@ -12432,7 +12534,9 @@ pub fn forward_dynamics_param(
     _w[12] = _w[5] / _w[23];
     _w[7] = math::mul_add(-_w[12], _w[36], _w[7]);
     _w[7] = math::mul_add(-_w[6], _w[43], _w[7]);
-    _w[0] = math::mul_add(-_w[0], _w[8], _w[51]);
+    _w[13] = armature[6];
+    _w[13] = _w[51] + _w[13];
+    _w[0] = math::mul_add(-_w[0], _w[8], _w[13]);
     _w[0] = math::mul_add(-_w[1], _w[9], _w[0]);
     _w[0] = math::mul_add(-_w[2], _w[10], _w[0]);
     _w[0] = math::mul_add(-_w[4], _w[11], _w[0]);
@@ -12479,14 +12583,15 @@ pub fn forward_dynamics_param(
 /// * `mass`: link masses (7-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (7x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (7x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (7-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `t`: kinetic energy (scalar, unit J)
 ///
-/// Total ops: 485 (add 126, cos 6, mul 256, sin 6, sq 33, sub 58)
+/// Total ops: 513 (add 133, cos 6, mul 270, sin 6, sq 40, sub 58)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
-/// 136 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 142 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -12495,8 +12600,9 @@ pub fn kinetic_energy_param(
     mass: &[f64; 7],
     com: &[[f64; 3]; 7],
     inertia: &[[f64; 6]; 7],
+    armature: &[f64; 7],
 ) -> f64 {
-    let mut _w = [0.0_f64; 27];
+    let mut _w = [0.0_f64; 30];
     let mut t = [0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = q[2];
@@ -12541,313 +12647,313 @@ pub fn kinetic_energy_param(
     _w[26] = _w[20] * _w[23];
     _w[25] = math::mul_add(-_w[17], _w[26], _w[25]);
     _w[6] = _w[6] * _w[13];
-    _w[13] = math::mul_add(_w[25], _w[6], _w[24]);
-    _w[13] = math::mul_add(_w[16], _w[15], -_w[13]);
-    _w[16] = inertia[1][0];
-    _w[16] = _w[16] + _w[21];
-    _w[21] = _w[23] * _w[23];
-    _w[21] = _w[17] * _w[21];
-    _w[16] = _w[16] + _w[21];
-    _w[16] = _w[16] * _w[0];
-    _w[23] = inertia[1][3];
+    _w[24] = math::mul_add(_w[25], _w[6], _w[24]);
+    _w[16] = math::mul_add(_w[16], _w[15], -_w[24]);
+    _w[24] = inertia[1][0];
+    _w[21] = _w[24] + _w[21];
+    _w[23] = _w[23] * _w[23];
+    _w[23] = _w[17] * _w[23];
+    _w[21] = _w[21] + _w[23];
+    _w[21] = _w[21] * _w[0];
+    _w[24] = inertia[1][3];
     _w[18] = _w[18] * _w[20];
-    _w[17] = math::mul_add(-_w[17], _w[18], _w[23]);
-    _w[16] = math::mul_add(_w[17], _w[6], _w[16]);
-    _w[16] = math::mul_add(_w[22], _w[15], -_w[16]);
-    _w[16] = _w[0] * _w[16];
+    _w[17] = math::mul_add(-_w[17], _w[18], _w[24]);
+    _w[18] = math::mul_add(_w[17], _w[6], _w[21]);
+    _w[18] = math::mul_add(_w[22], _w[15], -_w[18]);
+    _w[18] = _w[0] * _w[18];
     _w[17] = _w[17] * _w[0];
-    _w[18] = inertia[1][1];
-    _w[18] = _w[18] + _w[19];
-    _w[18] = _w[18] + _w[21];
-    _w[17] = math::mul_add(_w[18], _w[6], _w[17]);
+    _w[20] = inertia[1][1];
+    _w[19] = _w[20] + _w[19];
+    _w[19] = _w[19] + _w[23];
+    _w[17] = math::mul_add(_w[19], _w[6], _w[17]);
     _w[17] = math::mul_add(_w[25], _w[15], -_w[17]);
-    _w[16] = math::mul_add(_w[6], _w[17], _w[16]);
-    _w[13] = math::mul_add(_w[15], _w[13], -_w[16]);
-    _w[13] = math::mul_add(_w[12], _w[13], _w[14]);
-    _w[14] = mass[2];
-    _w[16] = -0.316_f64;
-    _w[17] = _w[16] * _w[15];
-    _w[18] = _w[7] * _w[17];
-    _w[16] = _w[16] * _w[0];
-    _w[18] = math::mul_add(_w[1], _w[16], _w[18]);
-    _w[19] = _w[18] * _w[18];
-    _w[17] = _w[1] * _w[17];
-    _w[16] = math::mul_add(-_w[7], _w[16], _w[17]);
-    _w[17] = math::mul_add(_w[16], _w[16], _w[19]);
-    _w[17] = _w[14] * _w[17];
-    _w[13] = math::mul_add(_w[12], _w[17], _w[13]);
-    _w[17] = qd[2];
-    _w[6] = _w[6] + _w[17];
-    _w[17] = com[2][0];
-    _w[19] = _w[14] * _w[17];
-    _w[19] = _w[6] * _w[19];
-    _w[20] = _w[1] * _w[15];
-    _w[20] = math::mul_add(-_w[7], _w[0], _w[20]);
-    _w[21] = com[2][2];
-    _w[22] = _w[14] * _w[21];
-    _w[19] = math::mul_add(-_w[20], _w[22], _w[19]);
-    _w[19] = _w[16] * _w[19];
+    _w[17] = math::mul_add(_w[6], _w[17], _w[18]);
+    _w[16] = math::mul_add(_w[15], _w[16], -_w[17]);
+    _w[14] = math::mul_add(_w[12], _w[16], _w[14]);
+    _w[16] = mass[2];
+    _w[17] = -0.316_f64;
+    _w[18] = _w[17] * _w[15];
+    _w[19] = _w[7] * _w[18];
+    _w[17] = _w[17] * _w[0];
+    _w[19] = math::mul_add(_w[1], _w[17], _w[19]);
+    _w[20] = _w[19] * _w[19];
+    _w[18] = _w[1] * _w[18];
+    _w[17] = math::mul_add(-_w[7], _w[17], _w[18]);
+    _w[18] = math::mul_add(_w[17], _w[17], _w[20]);
+    _w[18] = _w[16] * _w[18];
+    _w[14] = math::mul_add(_w[12], _w[18], _w[14]);
+    _w[18] = qd[2];
+    _w[6] = _w[6] + _w[18];
+    _w[20] = com[2][0];
+    _w[21] = _w[16] * _w[20];
+    _w[21] = _w[6] * _w[21];
+    _w[22] = _w[1] * _w[15];
+    _w[22] = math::mul_add(-_w[7], _w[0], _w[22]);
+    _w[23] = com[2][2];
+    _w[24] = _w[16] * _w[23];
+    _w[21] = math::mul_add(-_w[22], _w[24], _w[21]);
+    _w[21] = _w[17] * _w[21];
     _w[0] = _w[1] * _w[0];
     _w[0] = math::mul_add(_w[7], _w[15], _w[0]);
-    _w[1] = _w[0] * _w[22];
+    _w[1] = _w[0] * _w[24];
     _w[7] = com[2][1];
-    _w[15] = _w[14] * _w[7];
-    _w[1] = math::mul_add(-_w[6], _w[15], _w[1]);
-    _w[1] = math::mul_add(-_w[18], _w[1], _w[19]);
-    _w[1] = _w[13] + _w[1];
-    _w[13] = inertia[2][0];
-    _w[15] = _w[7] * _w[7];
-    _w[15] = _w[14] * _w[15];
-    _w[13] = _w[13] + _w[15];
-    _w[19] = _w[21] * _w[21];
-    _w[19] = _w[14] * _w[19];
-    _w[13] = _w[13] + _w[19];
-    _w[13] = _w[13] * _w[20];
-    _w[22] = inertia[2][3];
-    _w[23] = _w[17] * _w[7];
-    _w[22] = math::mul_add(-_w[14], _w[23], _w[22]);
-    _w[13] = math::mul_add(_w[22], _w[0], _w[13]);
-    _w[23] = inertia[2][4];
-    _w[24] = _w[17] * _w[21];
-    _w[23] = math::mul_add(-_w[14], _w[24], _w[23]);
-    _w[13] = math::mul_add(_w[23], _w[6], _w[13]);
-    _w[13] = _w[20] * _w[13];
-    _w[22] = _w[22] * _w[20];
-    _w[24] = inertia[2][1];
-    _w[17] = _w[17] * _w[17];
-    _w[17] = _w[14] * _w[17];
-    _w[24] = _w[24] + _w[17];
-    _w[19] = _w[24] + _w[19];
-    _w[19] = math::mul_add(_w[19], _w[0], _w[22]);
-    _w[22] = inertia[2][5];
-    _w[7] = _w[7] * _w[21];
-    _w[7] = math::mul_add(-_w[14], _w[7], _w[22]);
-    _w[14] = math::mul_add(_w[7], _w[6], _w[19]);
-    _w[13] = math::mul_add(_w[0], _w[14], _w[13]);
-    _w[14] = _w[23] * _w[20];
-    _w[7] = math::mul_add(_w[7], _w[0], _w[14]);
-    _w[14] = inertia[2][2];
-    _w[14] = _w[14] + _w[17];
-    _w[14] = _w[14] + _w[15];
-    _w[7] = math::mul_add(_w[14], _w[6], _w[7]);
-    _w[7] = math::mul_add(_w[6], _w[7], _w[13]);
+    _w[24] = _w[16] * _w[7];
+    _w[1] = math::mul_add(-_w[6], _w[24], _w[1]);
+    _w[1] = math::mul_add(-_w[19], _w[1], _w[21]);
+    _w[1] = _w[14] + _w[1];
+    _w[14] = inertia[2][0];
+    _w[21] = _w[7] * _w[7];
+    _w[21] = _w[16] * _w[21];
+    _w[14] = _w[14] + _w[21];
+    _w[24] = _w[23] * _w[23];
+    _w[24] = _w[16] * _w[24];
+    _w[14] = _w[14] + _w[24];
+    _w[14] = _w[14] * _w[22];
+    _w[25] = inertia[2][3];
+    _w[26] = _w[20] * _w[7];
+    _w[25] = math::mul_add(-_w[16], _w[26], _w[25]);
+    _w[14] = math::mul_add(_w[25], _w[0], _w[14]);
+    _w[26] = inertia[2][4];
+    _w[27] = _w[20] * _w[23];
+    _w[26] = math::mul_add(-_w[16], _w[27], _w[26]);
+    _w[14] = math::mul_add(_w[26], _w[6], _w[14]);
+    _w[14] = _w[22] * _w[14];
+    _w[25] = _w[25] * _w[22];
+    _w[27] = inertia[2][1];
+    _w[20] = _w[20] * _w[20];
+    _w[20] = _w[16] * _w[20];
+    _w[27] = _w[27] + _w[20];
+    _w[24] = _w[27] + _w[24];
+    _w[24] = math::mul_add(_w[24], _w[0], _w[25]);
+    _w[25] = inertia[2][5];
+    _w[7] = _w[7] * _w[23];
+    _w[7] = math::mul_add(-_w[16], _w[7], _w[25]);
+    _w[16] = math::mul_add(_w[7], _w[6], _w[24]);
+    _w[14] = math::mul_add(_w[0], _w[16], _w[14]);
+    _w[16] = _w[26] * _w[22];
+    _w[7] = math::mul_add(_w[7], _w[0], _w[16]);
+    _w[16] = inertia[2][2];
+    _w[16] = _w[16] + _w[20];
+    _w[16] = _w[16] + _w[21];
+    _w[7] = math::mul_add(_w[16], _w[6], _w[7]);
+    _w[7] = math::mul_add(_w[6], _w[7], _w[14]);
     _w[1] = math::mul_add(_w[12], _w[7], _w[1]);
     _w[7] = mass[3];
-    _w[13] = _w[8] * _w[18];
-    _w[14] = 0.0825_f64;
-    _w[15] = _w[14] * _w[0];
-    _w[13] = math::mul_add(_w[2], _w[15], _w[13]);
-    _w[17] = _w[13] * _w[13];
-    _w[18] = _w[2] * _w[18];
-    _w[15] = math::mul_add(-_w[8], _w[15], _w[18]);
-    _w[17] = math::mul_add(_w[15], _w[15], _w[17]);
-    _w[14] = math::mul_add(_w[14], _w[6], _w[16]);
-    _w[16] = math::mul_add(_w[14], _w[14], _w[17]);
-    _w[16] = _w[7] * _w[16];
-    _w[1] = math::mul_add(_w[12], _w[16], _w[1]);
-    _w[16] = qd[3];
-    _w[0] = _w[16] - _w[0];
-    _w[16] = com[3][0];
-    _w[17] = _w[7] * _w[16];
-    _w[18] = _w[0] * _w[17];
-    _w[19] = _w[8] * _w[20];
-    _w[19] = math::mul_add(_w[2], _w[6], _w[19]);
-    _w[21] = com[3][2];
-    _w[22] = _w[7] * _w[21];
-    _w[18] = math::mul_add(-_w[19], _w[22], _w[18]);
-    _w[18] = _w[15] * _w[18];
+    _w[14] = _w[8] * _w[19];
+    _w[16] = 0.0825_f64;
+    _w[20] = _w[16] * _w[0];
+    _w[14] = math::mul_add(_w[2], _w[20], _w[14]);
+    _w[21] = _w[14] * _w[14];
+    _w[19] = _w[2] * _w[19];
+    _w[19] = math::mul_add(-_w[8], _w[20], _w[19]);
+    _w[20] = math::mul_add(_w[19], _w[19], _w[21]);
+    _w[16] = math::mul_add(_w[16], _w[6], _w[17]);
+    _w[17] = math::mul_add(_w[16], _w[16], _w[20]);
+    _w[17] = _w[7] * _w[17];
+    _w[1] = math::mul_add(_w[12], _w[17], _w[1]);
+    _w[17] = qd[3];
+    _w[0] = _w[17] - _w[0];
+    _w[20] = com[3][0];
+    _w[21] = _w[7] * _w[20];
+    _w[23] = _w[0] * _w[21];
+    _w[24] = _w[8] * _w[22];
+    _w[24] = math::mul_add(_w[2], _w[6], _w[24]);
+    _w[25] = com[3][2];
+    _w[26] = _w[7] * _w[25];
+    _w[23] = math::mul_add(-_w[24], _w[26], _w[23]);
+    _w[23] = _w[19] * _w[23];
     _w[6] = _w[8] * _w[6];
-    _w[2] = math::mul_add(-_w[2], _w[20], _w[6]);
-    _w[6] = _w[2] * _w[22];
+    _w[2] = math::mul_add(-_w[2], _w[22], _w[6]);
+    _w[6] = _w[2] * _w[26];
     _w[8] = com[3][1];
-    _w[20] = _w[7] * _w[8];
-    _w[6] = math::mul_add(-_w[0], _w[20], _w[6]);
-    _w[6] = math::mul_add(-_w[13], _w[6], _w[18]);
-    _w[18] = _w[19] * _w[20];
-    _w[17] = math::mul_add(-_w[2], _w[17], _w[18]);
-    _w[6] = math::mul_add(-_w[14], _w[17], _w[6]);
+    _w[22] = _w[7] * _w[8];
+    _w[6] = math::mul_add(-_w[0], _w[22], _w[6]);
+    _w[6] = math::mul_add(-_w[14], _w[6], _w[23]);
+    _w[22] = _w[24] * _w[22];
+    _w[21] = math::mul_add(-_w[2], _w[21], _w[22]);
+    _w[6] = math::mul_add(-_w[16], _w[21], _w[6]);
     _w[1] = _w[1] + _w[6];
     _w[6] = inertia[3][0];
-    _w[17] = _w[8] * _w[8];
-    _w[17] = _w[7] * _w[17];
-    _w[6] = _w[6] + _w[17];
-    _w[18] = _w[21] * _w[21];
-    _w[18] = _w[7] * _w[18];
-    _w[6] = _w[6] + _w[18];
-    _w[6] = _w[6] * _w[19];
-    _w[20] = inertia[3][3];
-    _w[22] = _w[16] * _w[8];
-    _w[20] = math::mul_add(-_w[7], _w[22], _w[20]);
-    _w[6] = math::mul_add(_w[20], _w[2], _w[6]);
-    _w[22] = inertia[3][4];
-    _w[23] = _w[16] * _w[21];
-    _w[22] = math::mul_add(-_w[7], _w[23], _w[22]);
-    _w[6] = math::mul_add(_w[22], _w[0], _w[6]);
-    _w[6] = _w[19] * _w[6];
-    _w[20] = _w[20] * _w[19];
-    _w[23] = inertia[3][1];
-    _w[16] = _w[16] * _w[16];
-    _w[16] = _w[7] * _w[16];
-    _w[23] = _w[23] + _w[16];
-    _w[18] = _w[23] + _w[18];
-    _w[18] = math::mul_add(_w[18], _w[2], _w[20]);
-    _w[20] = inertia[3][5];
-    _w[8] = _w[8] * _w[21];
-    _w[7] = math::mul_add(-_w[7], _w[8], _w[20]);
-    _w[8] = math::mul_add(_w[7], _w[0], _w[18]);
+    _w[21] = _w[8] * _w[8];
+    _w[21] = _w[7] * _w[21];
+    _w[6] = _w[6] + _w[21];
+    _w[22] = _w[25] * _w[25];
+    _w[22] = _w[7] * _w[22];
+    _w[6] = _w[6] + _w[22];
+    _w[6] = _w[6] * _w[24];
+    _w[23] = inertia[3][3];
+    _w[26] = _w[20] * _w[8];
+    _w[23] = math::mul_add(-_w[7], _w[26], _w[23]);
+    _w[6] = math::mul_add(_w[23], _w[2], _w[6]);
+    _w[26] = inertia[3][4];
+    _w[27] = _w[20] * _w[25];
+    _w[26] = math::mul_add(-_w[7], _w[27], _w[26]);
+    _w[6] = math::mul_add(_w[26], _w[0], _w[6]);
+    _w[6] = _w[24] * _w[6];
+    _w[23] = _w[23] * _w[24];
+    _w[27] = inertia[3][1];
+    _w[20] = _w[20] * _w[20];
+    _w[20] = _w[7] * _w[20];
+    _w[27] = _w[27] + _w[20];
+    _w[22] = _w[27] + _w[22];
+    _w[22] = math::mul_add(_w[22], _w[2], _w[23]);
+    _w[23] = inertia[3][5];
+    _w[8] = _w[8] * _w[25];
+    _w[7] = math::mul_add(-_w[7], _w[8], _w[23]);
+    _w[8] = math::mul_add(_w[7], _w[0], _w[22]);
     _w[6] = math::mul_add(_w[2], _w[8], _w[6]);
-    _w[8] = _w[22] * _w[19];
+    _w[8] = _w[26] * _w[24];
     _w[7] = math::mul_add(_w[7], _w[2], _w[8]);
     _w[8] = inertia[3][2];
-    _w[8] = _w[8] + _w[16];
-    _w[8] = _w[8] + _w[17];
+    _w[8] = _w[8] + _w[20];
+    _w[8] = _w[8] + _w[21];
     _w[7] = math::mul_add(_w[8], _w[0], _w[7]);
     _w[6] = math::mul_add(_w[0], _w[7], _w[6]);
     _w[1] = math::mul_add(_w[12], _w[6], _w[1]);
     _w[6] = mass[4];
     _w[7] = 0.384_f64;
-    _w[8] = math::mul_add(_w[7], _w[0], _w[13]);
-    _w[13] = _w[9] * _w[8];
-    _w[7] = _w[7] * _w[19];
-    _w[16] = -0.0825_f64;
-    _w[7] = math::mul_add(-_w[16], _w[2], _w[7]);
-    _w[7] = _w[7] - _w[14];
-    _w[13] = math::mul_add(_w[3], _w[7], _w[13]);
+    _w[8] = math::mul_add(_w[7], _w[0], _w[14]);
+    _w[14] = _w[9] * _w[8];
+    _w[7] = _w[7] * _w[24];
+    _w[20] = -0.0825_f64;
+    _w[7] = math::mul_add(-_w[20], _w[2], _w[7]);
+    _w[7] = _w[7] - _w[16];
+    _w[14] = math::mul_add(_w[3], _w[7], _w[14]);
     _w[8] = _w[3] * _w[8];
     _w[7] = math::mul_add(-_w[9], _w[7], _w[8]);
     _w[8] = _w[7] * _w[7];
-    _w[14] = math::mul_add(_w[13], _w[13], _w[8]);
-    _w[15] = math::mul_add(_w[16], _w[0], _w[15]);
-    _w[14] = math::mul_add(_w[15], _w[15], _w[14]);
-    _w[14] = _w[6] * _w[14];
-    _w[1] = math::mul_add(_w[12], _w[14], _w[1]);
-    _w[14] = _w[3] * _w[19];
-    _w[14] = math::mul_add(_w[9], _w[0], _w[14]);
-    _w[16] = com[4][2];
-    _w[17] = _w[6] * _w[16];
-    _w[18] = _w[14] * _w[17];
-    _w[20] = qd[4];
-    _w[2] = _w[2] + _w[20];
-    _w[20] = com[4][1];
+    _w[16] = math::mul_add(_w[14], _w[14], _w[8]);
+    _w[19] = math::mul_add(_w[20], _w[0], _w[19]);
+    _w[16] = math::mul_add(_w[19], _w[19], _w[16]);
+    _w[16] = _w[6] * _w[16];
+    _w[1] = math::mul_add(_w[12], _w[16], _w[1]);
+    _w[16] = _w[3] * _w[24];
+    _w[16] = math::mul_add(_w[9], _w[0], _w[16]);
+    _w[20] = com[4][2];
     _w[21] = _w[6] * _w[20];
-    _w[18] = math::mul_add(_w[2], _w[21], _w[18]);
-    _w[18] = _w[13] * _w[18];
-    _w[22] = com[4][0];
-    _w[23] = _w[6] * _w[22];
-    _w[24] = _w[2] * _w[23];
-    _w[9] = _w[9] * _w[19];
+    _w[22] = _w[16] * _w[21];
+    _w[23] = qd[4];
+    _w[2] = _w[2] + _w[23];
+    _w[25] = com[4][1];
+    _w[26] = _w[6] * _w[25];
+    _w[22] = math::mul_add(_w[2], _w[26], _w[22]);
+    _w[22] = _w[14] * _w[22];
+    _w[27] = com[4][0];
+    _w[28] = _w[6] * _w[27];
+    _w[29] = _w[2] * _w[28];
+    _w[9] = _w[9] * _w[24];
     _w[0] = math::mul_add(-_w[3], _w[0], _w[9]);
-    _w[3] = math::mul_add(-_w[0], _w[17], _w[24]);
-    _w[3] = math::mul_add(_w[7], _w[3], _w[18]);
-    _w[9] = _w[0] * _w[21];
-    _w[9] = math::mul_add(_w[14], _w[23], _w[9]);
-    _w[3] = math::mul_add(_w[15], _w[9], _w[3]);
+    _w[3] = math::mul_add(-_w[0], _w[21], _w[29]);
+    _w[3] = math::mul_add(_w[7], _w[3], _w[22]);
+    _w[9] = _w[0] * _w[26];
+    _w[9] = math::mul_add(_w[16], _w[28], _w[9]);
+    _w[3] = math::mul_add(_w[19], _w[9], _w[3]);
     _w[1] = _w[1] + _w[3];
     _w[3] = inertia[4][0];
-    _w[9] = _w[20] * _w[20];
+    _w[9] = _w[25] * _w[25];
     _w[9] = _w[6] * _w[9];
     _w[3] = _w[3] + _w[9];
-    _w[17] = _w[16] * _w[16];
-    _w[17] = _w[6] * _w[17];
-    _w[3] = _w[3] + _w[17];
+    _w[21] = _w[20] * _w[20];
+    _w[21] = _w[6] * _w[21];
+    _w[3] = _w[3] + _w[21];
     _w[3] = _w[3] * _w[0];
-    _w[18] = inertia[4][3];
-    _w[19] = _w[22] * _w[20];
-    _w[18] = math::mul_add(-_w[6], _w[19], _w[18]);
-    _w[3] = math::mul_add(-_w[18], _w[14], _w[3]);
-    _w[19] = inertia[4][4];
-    _w[21] = _w[22] * _w[16];
-    _w[19] = math::mul_add(-_w[6], _w[21], _w[19]);
-    _w[3] = math::mul_add(_w[19], _w[2], _w[3]);
+    _w[22] = inertia[4][3];
+    _w[24] = _w[27] * _w[25];
+    _w[22] = math::mul_add(-_w[6], _w[24], _w[22]);
+    _w[3] = math::mul_add(-_w[22], _w[16], _w[3]);
+    _w[24] = inertia[4][4];
+    _w[26] = _w[27] * _w[20];
+    _w[24] = math::mul_add(-_w[6], _w[26], _w[24]);
+    _w[3] = math::mul_add(_w[24], _w[2], _w[3]);
     _w[3] = _w[0] * _w[3];
-    _w[18] = _w[18] * _w[0];
-    _w[21] = inertia[4][1];
-    _w[22] = _w[22] * _w[22];
-    _w[22] = _w[6] * _w[22];
-    _w[21] = _w[21] + _w[22];
-    _w[17] = _w[21] + _w[17];
-    _w[17] = math::mul_add(-_w[17], _w[14], _w[18]);
-    _w[18] = inertia[4][5];
-    _w[16] = _w[20] * _w[16];
-    _w[6] = math::mul_add(-_w[6], _w[16], _w[18]);
-    _w[16] = math::mul_add(_w[6], _w[2], _w[17]);
-    _w[3] = math::mul_add(-_w[14], _w[16], _w[3]);
-    _w[16] = _w[19] * _w[0];
-    _w[6] = math::mul_add(-_w[6], _w[14], _w[16]);
-    _w[16] = inertia[4][2];
-    _w[16] = _w[16] + _w[22];
-    _w[9] = _w[16] + _w[9];
+    _w[22] = _w[22] * _w[0];
+    _w[26] = inertia[4][1];
+    _w[27] = _w[27] * _w[27];
+    _w[27] = _w[6] * _w[27];
+    _w[26] = _w[26] + _w[27];
+    _w[21] = _w[26] + _w[21];
+    _w[21] = math::mul_add(-_w[21], _w[16], _w[22]);
+    _w[22] = inertia[4][5];
+    _w[20] = _w[25] * _w[20];
+    _w[6] = math::mul_add(-_w[6], _w[20], _w[22]);
+    _w[20] = math::mul_add(_w[6], _w[2], _w[21]);
+    _w[3] = math::mul_add(-_w[16], _w[20], _w[3]);
+    _w[20] = _w[24] * _w[0];
+    _w[6] = math::mul_add(-_w[6], _w[16], _w[20]);
+    _w[20] = inertia[4][2];
+    _w[20] = _w[20] + _w[27];
+    _w[9] = _w[20] + _w[9];
     _w[6] = math::mul_add(_w[9], _w[2], _w[6]);
     _w[3] = math::mul_add(_w[2], _w[6], _w[3]);
     _w[1] = math::mul_add(_w[12], _w[3], _w[1]);
     _w[3] = mass[5];
-    _w[6] = _w[4] * _w[15];
-    _w[6] = math::mul_add(-_w[10], _w[13], _w[6]);
+    _w[6] = _w[4] * _w[19];
+    _w[6] = math::mul_add(-_w[10], _w[14], _w[6]);
     _w[9] = _w[6] * _w[6];
-    _w[13] = _w[4] * _w[13];
-    _w[13] = math::mul_add(_w[10], _w[15], _w[13]);
-    _w[9] = math::mul_add(_w[13], _w[13], _w[9]);
+    _w[14] = _w[4] * _w[14];
+    _w[14] = math::mul_add(_w[10], _w[19], _w[14]);
+    _w[9] = math::mul_add(_w[14], _w[14], _w[9]);
     _w[8] = _w[9] + _w[8];
     _w[8] = _w[3] * _w[8];
     _w[1] = math::mul_add(_w[12], _w[8], _w[1]);
     _w[8] = _w[10] * _w[2];
     _w[8] = math::mul_add(-_w[4], _w[0], _w[8]);
     _w[9] = com[5][2];
-    _w[15] = _w[3] * _w[9];
-    _w[16] = _w[8] * _w[15];
-    _w[17] = qd[5];
-    _w[14] = _w[14] + _w[17];
-    _w[17] = com[5][1];
-    _w[18] = _w[3] * _w[17];
-    _w[16] = math::mul_add(-_w[14], _w[18], _w[16]);
-    _w[16] = _w[6] * _w[16];
-    _w[19] = com[5][0];
-    _w[20] = _w[3] * _w[19];
-    _w[21] = _w[14] * _w[20];
+    _w[19] = _w[3] * _w[9];
+    _w[20] = _w[8] * _w[19];
+    _w[21] = qd[5];
+    _w[16] = _w[16] + _w[21];
+    _w[22] = com[5][1];
+    _w[24] = _w[3] * _w[22];
+    _w[20] = math::mul_add(-_w[16], _w[24], _w[20]);
+    _w[20] = _w[6] * _w[20];
+    _w[25] = com[5][0];
+    _w[26] = _w[3] * _w[25];
+    _w[27] = _w[16] * _w[26];
     _w[0] = _w[10] * _w[0];
     _w[0] = math::mul_add(_w[4], _w[2], _w[0]);
-    _w[2] = math::mul_add(-_w[0], _w[15], _w[21]);
-    _w[2] = math::mul_add(_w[13], _w[2], _w[16]);
-    _w[4] = _w[0] * _w[18];
-    _w[4] = math::mul_add(-_w[8], _w[20], _w[4]);
+    _w[2] = math::mul_add(-_w[0], _w[19], _w[27]);
+    _w[2] = math::mul_add(_w[14], _w[2], _w[20]);
+    _w[4] = _w[0] * _w[24];
+    _w[4] = math::mul_add(-_w[8], _w[26], _w[4]);
     _w[2] = math::mul_add(-_w[7], _w[4], _w[2]);
     _w[1] = _w[1] + _w[2];
     _w[2] = inertia[5][0];
-    _w[4] = _w[17] * _w[17];
+    _w[4] = _w[22] * _w[22];
     _w[4] = _w[3] * _w[4];
     _w[2] = _w[2] + _w[4];
     _w[10] = _w[9] * _w[9];
     _w[10] = _w[3] * _w[10];
     _w[2] = _w[2] + _w[10];
     _w[2] = _w[2] * _w[0];
-    _w[15] = inertia[5][3];
-    _w[16] = _w[19] * _w[17];
-    _w[15] = math::mul_add(-_w[3], _w[16], _w[15]);
-    _w[2] = math::mul_add(_w[15], _w[8], _w[2]);
-    _w[16] = inertia[5][4];
-    _w[18] = _w[19] * _w[9];
-    _w[16] = math::mul_add(-_w[3], _w[18], _w[16]);
-    _w[2] = math::mul_add(_w[16], _w[14], _w[2]);
+    _w[19] = inertia[5][3];
+    _w[20] = _w[25] * _w[22];
+    _w[19] = math::mul_add(-_w[3], _w[20], _w[19]);
+    _w[2] = math::mul_add(_w[19], _w[8], _w[2]);
+    _w[20] = inertia[5][4];
+    _w[24] = _w[25] * _w[9];
+    _w[20] = math::mul_add(-_w[3], _w[24], _w[20]);
+    _w[2] = math::mul_add(_w[20], _w[16], _w[2]);
     _w[2] = _w[0] * _w[2];
-    _w[15] = _w[15] * _w[0];
-    _w[18] = inertia[5][1];
-    _w[19] = _w[19] * _w[19];
-    _w[19] = _w[3] * _w[19];
-    _w[18] = _w[18] + _w[19];
-    _w[10] = _w[18] + _w[10];
-    _w[10] = math::mul_add(_w[10], _w[8], _w[15]);
-    _w[15] = inertia[5][5];
-    _w[9] = _w[17] * _w[9];
-    _w[3] = math::mul_add(-_w[3], _w[9], _w[15]);
-    _w[9] = math::mul_add(_w[3], _w[14], _w[10]);
+    _w[19] = _w[19] * _w[0];
+    _w[24] = inertia[5][1];
+    _w[25] = _w[25] * _w[25];
+    _w[25] = _w[3] * _w[25];
+    _w[24] = _w[24] + _w[25];
+    _w[10] = _w[24] + _w[10];
+    _w[10] = math::mul_add(_w[10], _w[8], _w[19]);
+    _w[19] = inertia[5][5];
+    _w[9] = _w[22] * _w[9];
+    _w[3] = math::mul_add(-_w[3], _w[9], _w[19]);
+    _w[9] = math::mul_add(_w[3], _w[16], _w[10]);
     _w[2] = math::mul_add(_w[8], _w[9], _w[2]);
-    _w[9] = _w[16] * _w[0];
+    _w[9] = _w[20] * _w[0];
     _w[3] = math::mul_add(_w[3], _w[8], _w[9]);
     _w[9] = inertia[5][2];
-    _w[9] = _w[9] + _w[19];
+    _w[9] = _w[9] + _w[25];
     _w[4] = _w[9] + _w[4];
-    _w[3] = math::mul_add(_w[4], _w[14], _w[3]);
-    _w[2] = math::mul_add(_w[14], _w[3], _w[2]);
+    _w[3] = math::mul_add(_w[4], _w[16], _w[3]);
+    _w[2] = math::mul_add(_w[16], _w[3], _w[2]);
     _w[1] = math::mul_add(_w[12], _w[2], _w[1]);
     _w[2] = mass[6];
     _w[3] = _w[11] * _w[6];
@@ -12858,34 +12964,34 @@ pub fn kinetic_energy_param(
     _w[6] = _w[5] * _w[6];
     _w[6] = math::mul_add(_w[11], _w[7], _w[6]);
     _w[7] = math::mul_add(_w[6], _w[6], _w[9]);
-    _w[4] = math::mul_add(_w[4], _w[14], _w[13]);
+    _w[4] = math::mul_add(_w[4], _w[16], _w[14]);
     _w[7] = math::mul_add(_w[4], _w[4], _w[7]);
     _w[7] = _w[2] * _w[7];
     _w[1] = math::mul_add(_w[12], _w[7], _w[1]);
-    _w[7] = _w[11] * _w[14];
+    _w[7] = _w[11] * _w[16];
     _w[7] = math::mul_add(-_w[5], _w[0], _w[7]);
     _w[9] = com[6][2];
     _w[10] = _w[2] * _w[9];
-    _w[13] = _w[7] * _w[10];
-    _w[15] = qd[6];
-    _w[8] = _w[15] - _w[8];
-    _w[15] = com[6][1];
-    _w[16] = _w[2] * _w[15];
-    _w[13] = math::mul_add(-_w[8], _w[16], _w[13]);
-    _w[3] = _w[3] * _w[13];
-    _w[13] = com[6][0];
-    _w[17] = _w[2] * _w[13];
-    _w[18] = _w[8] * _w[17];
+    _w[14] = _w[7] * _w[10];
+    _w[19] = qd[6];
+    _w[8] = _w[19] - _w[8];
+    _w[20] = com[6][1];
+    _w[22] = _w[2] * _w[20];
+    _w[14] = math::mul_add(-_w[8], _w[22], _w[14]);
+    _w[3] = _w[3] * _w[14];
+    _w[14] = com[6][0];
+    _w[24] = _w[2] * _w[14];
+    _w[25] = _w[8] * _w[24];
     _w[0] = _w[11] * _w[0];
-    _w[0] = math::mul_add(_w[5], _w[14], _w[0]);
-    _w[5] = math::mul_add(-_w[0], _w[10], _w[18]);
+    _w[0] = math::mul_add(_w[5], _w[16], _w[0]);
+    _w[5] = math::mul_add(-_w[0], _w[10], _w[25]);
     _w[3] = math::mul_add(-_w[6], _w[5], _w[3]);
-    _w[5] = _w[0] * _w[16];
-    _w[5] = math::mul_add(-_w[7], _w[17], _w[5]);
+    _w[5] = _w[0] * _w[22];
+    _w[5] = math::mul_add(-_w[7], _w[24], _w[5]);
     _w[3] = math::mul_add(-_w[4], _w[5], _w[3]);
     _w[1] = _w[1] + _w[3];
     _w[3] = inertia[6][0];
-    _w[4] = _w[15] * _w[15];
+    _w[4] = _w[20] * _w[20];
     _w[4] = _w[2] * _w[4];
     _w[3] = _w[3] + _w[4];
     _w[5] = _w[9] * _w[9];
@@ -12893,34 +12999,63 @@ pub fn kinetic_energy_param(
     _w[3] = _w[3] + _w[5];
     _w[3] = _w[3] * _w[0];
     _w[6] = inertia[6][3];
-    _w[10] = _w[13] * _w[15];
+    _w[10] = _w[14] * _w[20];
     _w[6] = math::mul_add(-_w[2], _w[10], _w[6]);
     _w[3] = math::mul_add(_w[6], _w[7], _w[3]);
     _w[10] = inertia[6][4];
-    _w[11] = _w[13] * _w[9];
+    _w[11] = _w[14] * _w[9];
     _w[10] = math::mul_add(-_w[2], _w[11], _w[10]);
     _w[3] = math::mul_add(_w[10], _w[8], _w[3]);
     _w[3] = _w[0] * _w[3];
     _w[6] = _w[6] * _w[0];
     _w[11] = inertia[6][1];
-    _w[13] = _w[13] * _w[13];
-    _w[13] = _w[2] * _w[13];
-    _w[11] = _w[11] + _w[13];
+    _w[14] = _w[14] * _w[14];
+    _w[14] = _w[2] * _w[14];
+    _w[11] = _w[11] + _w[14];
     _w[5] = _w[11] + _w[5];
     _w[5] = math::mul_add(_w[5], _w[7], _w[6]);
     _w[6] = inertia[6][5];
-    _w[9] = _w[15] * _w[9];
+    _w[9] = _w[20] * _w[9];
     _w[2] = math::mul_add(-_w[2], _w[9], _w[6]);
     _w[5] = math::mul_add(_w[2], _w[8], _w[5]);
     _w[3] = math::mul_add(_w[7], _w[5], _w[3]);
     _w[0] = _w[10] * _w[0];
     _w[0] = math::mul_add(_w[2], _w[7], _w[0]);
     _w[2] = inertia[6][2];
-    _w[2] = _w[2] + _w[13];
+    _w[2] = _w[2] + _w[14];
     _w[2] = _w[2] + _w[4];
     _w[0] = math::mul_add(_w[2], _w[8], _w[0]);
     _w[0] = math::mul_add(_w[8], _w[0], _w[3]);
     _w[0] = math::mul_add(_w[12], _w[0], _w[1]);
+    _w[1] = armature[0];
+    _w[1] = _w[12] * _w[1];
+    _w[2] = _w[13] * _w[13];
+    _w[1] = _w[1] * _w[2];
+    _w[2] = armature[1];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[15] * _w[15];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[2];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[18] * _w[18];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[3];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[17] * _w[17];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[4];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[23] * _w[23];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[5];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[21] * _w[21];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[6];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[19] * _w[19];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[0] = _w[0] + _w[1];
     t[0] = _w[0];
     t[0]
 }
@@ -12933,6 +13068,7 @@ pub fn kinetic_energy_param(
 /// * `mass`: link masses (7-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (7x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (7x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (7-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -12948,8 +13084,10 @@ pub fn potential_energy_param(
     mass: &[f64; 7],
     com: &[[f64; 3]; 7],
     inertia: &[[f64; 6]; 7],
+    armature: &[f64; 7],
 ) -> f64 {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 18];
     let mut v = [0.0_f64; 1];
     _w[0] = q[1];
@@ -13077,7 +13215,11 @@ pub struct Panda;
 
 impl crate::Arm<7> for Panda {
     const NAME: &'static str = NAME;
+    const JOINTS: [&'static str; 7] = JOINTS;
     const EFFORT: [f64; 7] = EFFORT;
+    const Q_MIN: [f64; 7] = Q_MIN;
+    const Q_MAX: [f64; 7] = Q_MAX;
+    const QD_MAX: [f64; 7] = QD_MAX;
     const DAMPING: [f64; 7] = DAMPING;
     const FRICTION: [f64; 7] = FRICTION;
     const GRAVITY: f64 = GRAVITY;
@@ -13094,6 +13236,7 @@ impl crate::Arm<7> for Panda {
         mass: MASS,
         com: COM,
         inertia: INERTIA,
+        armature: ARMATURE,
     };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 7], ed: &[f64; 7]) -> f64 {
@@ -13153,24 +13296,24 @@ impl crate::Arm<7> for Panda {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 7], p: &crate::SpatialParams<7>) -> [[f64; 7]; 7] {
-        mass_matrix_param(q, &p.mass, &p.com, &p.inertia)
+        mass_matrix_param(q, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_matrix_param(
         q: &[f64; 7],
         qd: &[f64; 7],
         p: &crate::SpatialParams<7>,
     ) -> [[f64; 7]; 7] {
-        coriolis_matrix_param(q, qd, &p.mass, &p.com, &p.inertia)
+        coriolis_matrix_param(q, qd, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_vector_param(
         q: &[f64; 7],
         qd: &[f64; 7],
         p: &crate::SpatialParams<7>,
     ) -> [f64; 7] {
-        coriolis_vector_param(q, qd, &p.mass, &p.com, &p.inertia)
+        coriolis_vector_param(q, qd, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn gravity_param(q: &[f64; 7], p: &crate::SpatialParams<7>) -> [f64; 7] {
-        gravity_param(q, &p.mass, &p.com, &p.inertia)
+        gravity_param(q, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn inverse_dynamics_param(
         q: &[f64; 7],
@@ -13178,7 +13321,7 @@ impl crate::Arm<7> for Panda {
         qdd: &[f64; 7],
         p: &crate::SpatialParams<7>,
     ) -> [f64; 7] {
-        inverse_dynamics_param(q, qd, qdd, &p.mass, &p.com, &p.inertia)
+        inverse_dynamics_param(q, qd, qdd, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn forward_dynamics_param(
         q: &[f64; 7],
@@ -13186,17 +13329,17 @@ impl crate::Arm<7> for Panda {
         tau: &[f64; 7],
         p: &crate::SpatialParams<7>,
     ) -> [f64; 7] {
-        forward_dynamics_param(q, qd, tau, &p.mass, &p.com, &p.inertia)
+        forward_dynamics_param(q, qd, tau, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn kinetic_energy_param(
         q: &[f64; 7],
         qd: &[f64; 7],
         p: &crate::SpatialParams<7>,
     ) -> f64 {
-        kinetic_energy_param(q, qd, &p.mass, &p.com, &p.inertia)
+        kinetic_energy_param(q, qd, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn potential_energy_param(q: &[f64; 7], p: &crate::SpatialParams<7>) -> f64 {
-        potential_energy_param(q, &p.mass, &p.com, &p.inertia)
+        potential_energy_param(q, &p.mass, &p.com, &p.inertia, &p.armature)
     }
 }
 
@@ -13358,8 +13501,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
     },
     crate::Function {
         name: "mass_matrix_param",
-        inputs: &["q", "mass", "com", "inertia"],
-        input_lens: &[7, 7, 21, 42],
+        inputs: &["q", "mass", "com", "inertia", "armature"],
+        input_lens: &[7, 7, 21, 42, 7],
         output_len: 49,
         benchmark: false,
         call: |inputs, out| {
@@ -13368,14 +13511,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[1]),
                 &crate::flat::matrix(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_matrix_param",
-        inputs: &["q", "qd", "mass", "com", "inertia"],
-        input_lens: &[7, 7, 7, 21, 42],
+        inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
+        input_lens: &[7, 7, 7, 21, 42, 7],
         output_len: 49,
         benchmark: false,
         call: |inputs, out| {
@@ -13385,14 +13529,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_vector_param",
-        inputs: &["q", "qd", "mass", "com", "inertia"],
-        input_lens: &[7, 7, 7, 21, 42],
+        inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
+        input_lens: &[7, 7, 7, 21, 42, 7],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -13402,14 +13547,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "gravity_param",
-        inputs: &["q", "mass", "com", "inertia"],
-        input_lens: &[7, 7, 21, 42],
+        inputs: &["q", "mass", "com", "inertia", "armature"],
+        input_lens: &[7, 7, 21, 42, 7],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -13418,14 +13564,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[1]),
                 &crate::flat::matrix(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "inverse_dynamics_param",
-        inputs: &["q", "qd", "qdd", "mass", "com", "inertia"],
-        input_lens: &[7, 7, 7, 7, 21, 42],
+        inputs: &["q", "qd", "qdd", "mass", "com", "inertia", "armature"],
+        input_lens: &[7, 7, 7, 7, 21, 42, 7],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -13436,14 +13583,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
                 &crate::flat::matrix(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "forward_dynamics_param",
-        inputs: &["q", "qd", "tau", "mass", "com", "inertia"],
-        input_lens: &[7, 7, 7, 7, 21, 42],
+        inputs: &["q", "qd", "tau", "mass", "com", "inertia", "armature"],
+        input_lens: &[7, 7, 7, 7, 21, 42, 7],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -13454,14 +13602,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
                 &crate::flat::matrix(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "kinetic_energy_param",
-        inputs: &["q", "qd", "mass", "com", "inertia"],
-        input_lens: &[7, 7, 7, 21, 42],
+        inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
+        input_lens: &[7, 7, 7, 21, 42, 7],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -13471,14 +13620,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },
     },
     crate::Function {
         name: "potential_energy_param",
-        inputs: &["q", "mass", "com", "inertia"],
-        input_lens: &[7, 7, 21, 42],
+        inputs: &["q", "mass", "com", "inertia", "armature"],
+        input_lens: &[7, 7, 21, 42, 7],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -13487,6 +13637,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[1]),
                 &crate::flat::matrix(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out[0] = y;
         },

@@ -27,8 +27,23 @@ pub const COM: [f64; 2] = [4.0_f64, 4.0_f64];
 /// Nominal link inertias about their centres of mass (unit kg m^2).
 pub const INERTIA: [f64; 2] = [0.0_f64, 0.0_f64];
 
+/// Nominal reflected rotor inertias of the joints, added to M's diagonal (unit kg m^2).
+pub const ARMATURE: [f64; 2] = [0.0_f64, 0.0_f64];
+
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
 pub const EFFORT: [f64; 2] = [f64::INFINITY, f64::INFINITY];
+
+/// Lower position limit of each joint from the URDF (unit rad, m for a prismatic joint); -infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MIN: [f64; 2] = [f64::NEG_INFINITY, f64::NEG_INFINITY];
+
+/// Upper position limit of each joint from the URDF (unit rad, m for a prismatic joint); infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MAX: [f64; 2] = [f64::INFINITY, f64::INFINITY];
+
+/// Velocity limit of each joint from the URDF (unit rad/s, m/s for a prismatic joint); infinity
+/// where it gives none (a planar arm, a URDF velocity of 0).
+pub const QD_MAX: [f64; 2] = [f64::INFINITY, f64::INFINITY];
 
 /// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
 pub const DAMPING: [f64; 2] = [0.0_f64, 0.0_f64];
@@ -685,7 +700,7 @@ pub fn hinf_torque(
     tau
 }
 
-/// Mass matrix M(q) = ∂²T/∂q̇². From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 18, recursive 20).
+/// Mass matrix M(q) = ∂²T/∂q̇². From the energies (Lagrangian derivation). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 20, recursive 22).
 ///
 /// # Arguments
 ///
@@ -694,12 +709,13 @@ pub fn hinf_torque(
 /// * `length`: link lengths (2-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `m`: M(q), symmetric positive definite (2x2 matrix, row-major, unit kg m^2)
 ///
-/// Total ops: 18 (add 4, cos 2, mul 10, sin 2)
+/// Total ops: 20 (add 6, cos 2, mul 10, sin 2)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 4 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -710,6 +726,7 @@ pub fn mass_matrix_param(
     length: &[f64; 2],
     com: &[f64; 2],
     inertia: &[f64; 2],
+    armature: &[f64; 2],
 ) -> [[f64; 2]; 2] {
     let mut _w = [0.0_f64; 8];
     let mut m = [[0.0_f64; 2]; 2];
@@ -725,6 +742,8 @@ pub fn mass_matrix_param(
     _w[6] = length[0];
     _w[7] = _w[5] * _w[6];
     _w[4] = math::mul_add(_w[7], _w[6], _w[4]);
+    _w[6] = armature[0];
+    _w[4] = _w[4] + _w[6];
     m[0][0] = _w[4];
     _w[4] = com[1];
     _w[6] = _w[7] * _w[4];
@@ -736,6 +755,8 @@ pub fn mass_matrix_param(
     _w[0] = inertia[1];
     _w[1] = _w[5] * _w[4];
     _w[0] = math::mul_add(_w[1], _w[4], _w[0]);
+    _w[1] = armature[1];
+    _w[0] = _w[0] + _w[1];
     m[1][1] = _w[0];
     m
 }
@@ -750,6 +771,7 @@ pub fn mass_matrix_param(
 /// * `length`: link lengths (2-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -765,8 +787,10 @@ pub fn coriolis_matrix_param(
     length: &[f64; 2],
     com: &[f64; 2],
     inertia: &[f64; 2],
+    armature: &[f64; 2],
 ) -> [[f64; 2]; 2] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 6];
     let mut c = [[0.0_f64; 2]; 2];
     _w[0] = 0.0_f64;
@@ -809,6 +833,7 @@ pub fn coriolis_matrix_param(
 /// * `length`: link lengths (2-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -825,8 +850,10 @@ pub fn coriolis_vector_param(
     length: &[f64; 2],
     com: &[f64; 2],
     inertia: &[f64; 2],
+    armature: &[f64; 2],
 ) -> [f64; 2] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 5];
     let mut cqd = [0.0_f64; 2];
     _w[0] = mass[1];
@@ -862,6 +889,7 @@ pub fn coriolis_vector_param(
 /// * `length`: link lengths (2-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -877,8 +905,10 @@ pub fn gravity_param(
     length: &[f64; 2],
     com: &[f64; 2],
     inertia: &[f64; 2],
+    armature: &[f64; 2],
 ) -> [f64; 2] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 5];
     let mut g = [0.0_f64; 2];
     _w[0] = q[0];
@@ -905,7 +935,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 61, recursive 44).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 63, recursive 48).
 ///
 /// # Arguments
 ///
@@ -916,14 +946,15 @@ pub fn gravity_param(
 /// * `length`: link lengths (2-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 44 (add 7, cos 2, mul 21, sin 2, sq 5, sub 7)
+/// Total ops: 48 (add 9, cos 2, mul 23, sin 2, sq 5, sub 7)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
-/// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 13 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -934,6 +965,7 @@ pub fn inverse_dynamics_param(
     length: &[f64; 2],
     com: &[f64; 2],
     inertia: &[f64; 2],
+    armature: &[f64; 2],
 ) -> [f64; 2] {
     let mut _w = [0.0_f64; 12];
     let mut tau = [0.0_f64; 2];
@@ -981,12 +1013,16 @@ pub fn inverse_dynamics_param(
     _w[1] = math::mul_add(_w[8], _w[1], _w[0]);
     _w[1] = _w[4] + _w[1];
     _w[1] = _w[1] - _w[0];
+    _w[2] = armature[0];
+    _w[1] = math::mul_add(_w[2], _w[9], _w[1]);
     tau[0] = _w[1];
+    _w[1] = armature[1];
+    _w[0] = math::mul_add(_w[1], _w[11], _w[0]);
     tau[1] = _w[0];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 64, recursive 54).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 66, recursive 56).
 ///
 /// # Arguments
 ///
@@ -997,12 +1033,13 @@ pub fn inverse_dynamics_param(
 /// * `length`: link lengths (2-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
-/// Total ops: 54 (add 11, cos 2, div 3, mul 21, sin 2, sq 5, sub 9, twice 1)
+/// Total ops: 56 (add 13, cos 2, div 3, mul 21, sin 2, sq 5, sub 9, twice 1)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -1015,6 +1052,7 @@ pub fn forward_dynamics_param(
     length: &[f64; 2],
     com: &[f64; 2],
     inertia: &[f64; 2],
+    armature: &[f64; 2],
 ) -> [f64; 2] {
     let mut _w = [0.0_f64; 13];
     let mut qdd = [0.0_f64; 2];
@@ -1064,12 +1102,16 @@ pub fn forward_dynamics_param(
     _w[5] = _w[4] + _w[2];
     _w[1] = _w[1] - _w[5];
     _w[1] = _w[1] - _w[2];
+    _w[5] = armature[0];
+    _w[1] = _w[1] + _w[5];
     _w[5] = _w[0] / _w[1];
     _w[1] = _w[2] / _w[1];
     _w[6] = tau[1];
     _w[3] = _w[6] + _w[3];
     _w[0] = math::mul_add(-_w[1], _w[0], _w[3]);
-    _w[2] = math::mul_add(-_w[2], _w[1], _w[4]);
+    _w[3] = armature[1];
+    _w[3] = _w[4] + _w[3];
+    _w[2] = math::mul_add(-_w[2], _w[1], _w[3]);
     _w[0] = _w[0] / _w[2];
     _w[1] = math::mul_add(-_w[1], _w[0], _w[5]);
     qdd[0] = _w[1];
@@ -1087,14 +1129,15 @@ pub fn forward_dynamics_param(
 /// * `length`: link lengths (2-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `t`: kinetic energy (scalar, unit J)
 ///
-/// Total ops: 34 (add 6, cos 2, mul 24, sin 2)
+/// Total ops: 42 (add 8, cos 2, mul 28, sin 2, sq 2)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
-/// 6 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 7 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -1104,6 +1147,7 @@ pub fn kinetic_energy_param(
     length: &[f64; 2],
     com: &[f64; 2],
     inertia: &[f64; 2],
+    armature: &[f64; 2],
 ) -> f64 {
     let mut _w = [0.0_f64; 10];
     let mut t = [0.0_f64; 1];
@@ -1144,6 +1188,15 @@ pub fn kinetic_energy_param(
     _w[2] = _w[4] * _w[2];
     _w[2] = _w[2] * _w[1];
     _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
+    _w[2] = armature[0];
+    _w[2] = _w[4] * _w[2];
+    _w[3] = _w[7] * _w[7];
+    _w[2] = _w[2] * _w[3];
+    _w[3] = armature[1];
+    _w[3] = _w[4] * _w[3];
+    _w[1] = _w[1] * _w[1];
+    _w[1] = math::mul_add(_w[3], _w[1], _w[2]);
+    _w[0] = _w[0] + _w[1];
     t[0] = _w[0];
     t[0]
 }
@@ -1157,6 +1210,7 @@ pub fn kinetic_energy_param(
 /// * `length`: link lengths (2-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -1172,8 +1226,10 @@ pub fn potential_energy_param(
     length: &[f64; 2],
     com: &[f64; 2],
     inertia: &[f64; 2],
+    armature: &[f64; 2],
 ) -> f64 {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 4];
     let mut v = [0.0_f64; 1];
     _w[0] = 9.81_f64;
@@ -1203,7 +1259,11 @@ pub struct Paper2link;
 
 impl crate::Arm<2> for Paper2link {
     const NAME: &'static str = NAME;
+    const JOINTS: [&'static str; 2] = JOINTS;
     const EFFORT: [f64; 2] = EFFORT;
+    const Q_MIN: [f64; 2] = Q_MIN;
+    const Q_MAX: [f64; 2] = Q_MAX;
+    const QD_MAX: [f64; 2] = QD_MAX;
     const DAMPING: [f64; 2] = DAMPING;
     const FRICTION: [f64; 2] = FRICTION;
     const GRAVITY: f64 = GRAVITY;
@@ -1221,6 +1281,7 @@ impl crate::Arm<2> for Paper2link {
         length: LENGTH,
         com: COM,
         inertia: INERTIA,
+        armature: ARMATURE,
     };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 2], ed: &[f64; 2]) -> f64 {
@@ -1278,24 +1339,24 @@ impl crate::Arm<2> for Paper2link {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 2], p: &crate::PlanarParams<2>) -> [[f64; 2]; 2] {
-        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_matrix_param(
         q: &[f64; 2],
         qd: &[f64; 2],
         p: &crate::PlanarParams<2>,
     ) -> [[f64; 2]; 2] {
-        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_vector_param(
         q: &[f64; 2],
         qd: &[f64; 2],
         p: &crate::PlanarParams<2>,
     ) -> [f64; 2] {
-        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn gravity_param(q: &[f64; 2], p: &crate::PlanarParams<2>) -> [f64; 2] {
-        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn inverse_dynamics_param(
         q: &[f64; 2],
@@ -1303,7 +1364,16 @@ impl crate::Arm<2> for Paper2link {
         qdd: &[f64; 2],
         p: &crate::PlanarParams<2>,
     ) -> [f64; 2] {
-        inverse_dynamics_param(q, qd, qdd, &p.mass, &p.length, &p.com, &p.inertia)
+        inverse_dynamics_param(
+            q,
+            qd,
+            qdd,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn forward_dynamics_param(
         q: &[f64; 2],
@@ -1311,17 +1381,26 @@ impl crate::Arm<2> for Paper2link {
         tau: &[f64; 2],
         p: &crate::PlanarParams<2>,
     ) -> [f64; 2] {
-        forward_dynamics_param(q, qd, tau, &p.mass, &p.length, &p.com, &p.inertia)
+        forward_dynamics_param(
+            q,
+            qd,
+            tau,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn kinetic_energy_param(
         q: &[f64; 2],
         qd: &[f64; 2],
         p: &crate::PlanarParams<2>,
     ) -> f64 {
-        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn potential_energy_param(q: &[f64; 2], p: &crate::PlanarParams<2>) -> f64 {
-        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
 }
 
@@ -1483,8 +1562,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
     },
     crate::Function {
         name: "mass_matrix_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[2, 2, 2, 2, 2],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[2, 2, 2, 2, 2, 2],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -1494,14 +1573,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_matrix_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[2, 2, 2, 2, 2, 2],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[2, 2, 2, 2, 2, 2, 2],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -1512,18 +1592,38 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_vector_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[2, 2, 2, 2, 2, 2],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[2, 2, 2, 2, 2, 2, 2],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_vector_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+            );
+            out.copy_from_slice(&y);
+        },
+    },
+    crate::Function {
+        name: "gravity_param",
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[2, 2, 2, 2, 2, 2],
+        output_len: 2,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = gravity_param(
                 crate::flat::vector(inputs[0]),
                 crate::flat::vector(inputs[1]),
                 crate::flat::vector(inputs[2]),
@@ -1535,26 +1635,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         },
     },
     crate::Function {
-        name: "gravity_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[2, 2, 2, 2, 2],
-        output_len: 2,
-        benchmark: false,
-        call: |inputs, out| {
-            let y = gravity_param(
-                crate::flat::vector(inputs[0]),
-                crate::flat::vector(inputs[1]),
-                crate::flat::vector(inputs[2]),
-                crate::flat::vector(inputs[3]),
-                crate::flat::vector(inputs[4]),
-            );
-            out.copy_from_slice(&y);
-        },
-    },
-    crate::Function {
         name: "inverse_dynamics_param",
-        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia"],
-        input_lens: &[2, 2, 2, 2, 2, 2, 2],
+        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[2, 2, 2, 2, 2, 2, 2, 2],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -1566,14 +1649,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "forward_dynamics_param",
-        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia"],
-        input_lens: &[2, 2, 2, 2, 2, 2, 2],
+        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[2, 2, 2, 2, 2, 2, 2, 2],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -1585,14 +1669,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "kinetic_energy_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[2, 2, 2, 2, 2, 2],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[2, 2, 2, 2, 2, 2, 2],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -1603,14 +1688,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out[0] = y;
         },
     },
     crate::Function {
         name: "potential_energy_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[2, 2, 2, 2, 2],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[2, 2, 2, 2, 2, 2],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -1620,6 +1706,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },

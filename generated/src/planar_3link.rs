@@ -27,8 +27,23 @@ pub const COM: [f64; 3] = [0.25_f64, 0.2_f64, 0.15_f64];
 /// Nominal link inertias about their centres of mass (unit kg m^2).
 pub const INERTIA: [f64; 3] = [0.0833333333333333_f64, 0.04_f64, 0.015_f64];
 
+/// Nominal reflected rotor inertias of the joints, added to M's diagonal (unit kg m^2).
+pub const ARMATURE: [f64; 3] = [0.0_f64, 0.0_f64, 0.0_f64];
+
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
 pub const EFFORT: [f64; 3] = [f64::INFINITY, f64::INFINITY, f64::INFINITY];
+
+/// Lower position limit of each joint from the URDF (unit rad, m for a prismatic joint); -infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MIN: [f64; 3] = [f64::NEG_INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+
+/// Upper position limit of each joint from the URDF (unit rad, m for a prismatic joint); infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MAX: [f64; 3] = [f64::INFINITY, f64::INFINITY, f64::INFINITY];
+
+/// Velocity limit of each joint from the URDF (unit rad/s, m/s for a prismatic joint); infinity
+/// where it gives none (a planar arm, a URDF velocity of 0).
+pub const QD_MAX: [f64; 3] = [f64::INFINITY, f64::INFINITY, f64::INFINITY];
 
 /// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
 pub const DAMPING: [f64; 3] = [0.0_f64, 0.0_f64, 0.0_f64];
@@ -1031,7 +1046,7 @@ pub fn hinf_torque(
     tau
 }
 
-/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 69, recursive 44).
+/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 72, recursive 47).
 ///
 /// # Arguments
 ///
@@ -1040,12 +1055,13 @@ pub fn hinf_torque(
 /// * `length`: link lengths (3-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `m`: M(q), symmetric positive definite (3x3 matrix, row-major, unit kg m^2)
 ///
-/// Total ops: 44 (add 15, cos 2, mul 16, sin 2, sq 5, sub 2, twice 2)
+/// Total ops: 47 (add 18, cos 2, mul 16, sin 2, sq 5, sub 2, twice 2)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 9 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -1056,6 +1072,7 @@ pub fn mass_matrix_param(
     length: &[f64; 3],
     com: &[f64; 3],
     inertia: &[f64; 3],
+    armature: &[f64; 3],
 ) -> [[f64; 3]; 3] {
     let mut _w = [0.0_f64; 15];
     let mut m = [[0.0_f64; 3]; 3];
@@ -1100,6 +1117,8 @@ pub fn mass_matrix_param(
     _w[1] = _w[8] * _w[1];
     _w[5] = _w[1] + _w[1];
     _w[4] = _w[4] + _w[5];
+    _w[5] = armature[0];
+    _w[4] = _w[4] + _w[5];
     m[0][0] = _w[4];
     _w[1] = _w[7] + _w[1];
     m[1][0] = _w[1];
@@ -1108,11 +1127,15 @@ pub fn mass_matrix_param(
     _w[0] = math::mul_add(_w[8], _w[0], _w[4]);
     m[2][0] = _w[0];
     m[0][1] = _w[1];
-    m[1][1] = _w[7];
+    _w[1] = armature[1];
+    _w[1] = _w[7] + _w[1];
+    m[1][1] = _w[1];
     m[2][1] = _w[4];
     m[0][2] = _w[0];
     m[1][2] = _w[4];
-    m[2][2] = _w[11];
+    _w[0] = armature[2];
+    _w[0] = _w[11] + _w[0];
+    m[2][2] = _w[0];
     m
 }
 
@@ -1126,6 +1149,7 @@ pub fn mass_matrix_param(
 /// * `length`: link lengths (3-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -1143,8 +1167,10 @@ pub fn coriolis_matrix_param(
     length: &[f64; 3],
     com: &[f64; 3],
     inertia: &[f64; 3],
+    armature: &[f64; 3],
 ) -> [[f64; 3]; 3] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 16];
     let mut c = [[0.0_f64; 3]; 3];
     _w[0] = q[1];
@@ -1225,6 +1251,7 @@ pub fn coriolis_matrix_param(
 /// * `length`: link lengths (3-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -1242,8 +1269,10 @@ pub fn coriolis_vector_param(
     length: &[f64; 3],
     com: &[f64; 3],
     inertia: &[f64; 3],
+    armature: &[f64; 3],
 ) -> [f64; 3] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 13];
     let mut cqd = [0.0_f64; 3];
     _w[0] = q[1];
@@ -1297,6 +1326,7 @@ pub fn coriolis_vector_param(
 /// * `length`: link lengths (3-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -1312,8 +1342,10 @@ pub fn gravity_param(
     length: &[f64; 3],
     com: &[f64; 3],
     inertia: &[f64; 3],
+    armature: &[f64; 3],
 ) -> [f64; 3] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 8];
     let mut g = [0.0_f64; 3];
     _w[0] = q[0];
@@ -1351,7 +1383,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 192, recursive 85).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 195, recursive 91).
 ///
 /// # Arguments
 ///
@@ -1362,14 +1394,15 @@ pub fn gravity_param(
 /// * `length`: link lengths (3-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `tau`: joint torques (3-vector, unit N m)
 ///
-/// Total ops: 85 (add 25, cos 3, mul 40, sin 3, sq 8, sub 6)
+/// Total ops: 91 (add 28, cos 3, mul 43, sin 3, sq 8, sub 6)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
-/// 24 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 27 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -1380,8 +1413,9 @@ pub fn inverse_dynamics_param(
     length: &[f64; 3],
     com: &[f64; 3],
     inertia: &[f64; 3],
+    armature: &[f64; 3],
 ) -> [f64; 3] {
-    let mut _w = [0.0_f64; 18];
+    let mut _w = [0.0_f64; 21];
     let mut tau = [0.0_f64; 3];
     _w[0] = q[0];
     _w[1] = q[1];
@@ -1414,27 +1448,27 @@ pub fn inverse_dynamics_param(
     _w[15] = _w[14] * _w[14];
     _w[7] = math::mul_add(_w[10], _w[15], _w[7]);
     _w[15] = qdd[1];
-    _w[15] = _w[13] + _w[15];
-    _w[7] = _w[7] * _w[15];
+    _w[16] = _w[13] + _w[15];
+    _w[7] = _w[7] * _w[16];
     _w[9] = _w[9] * _w[11];
     _w[9] = math::mul_add(_w[10], _w[14], _w[9]);
     _w[3] = math::mul_add(_w[13], _w[12], _w[3]);
     _w[11] = _w[4] * _w[3];
     _w[0] = _w[8] * _w[0];
     _w[8] = qd[0];
-    _w[13] = _w[8] * _w[8];
-    _w[0] = math::mul_add(-_w[13], _w[12], _w[0]);
+    _w[17] = _w[8] * _w[8];
+    _w[0] = math::mul_add(-_w[17], _w[12], _w[0]);
     _w[11] = math::mul_add(-_w[1], _w[0], _w[11]);
     _w[7] = math::mul_add(_w[9], _w[11], _w[7]);
-    _w[13] = inertia[2];
-    _w[16] = com[2];
-    _w[17] = _w[16] * _w[16];
-    _w[13] = math::mul_add(_w[10], _w[17], _w[13]);
-    _w[17] = qdd[2];
-    _w[17] = _w[15] + _w[17];
-    _w[13] = _w[13] * _w[17];
-    _w[10] = _w[10] * _w[16];
-    _w[11] = math::mul_add(_w[15], _w[14], _w[11]);
+    _w[17] = inertia[2];
+    _w[18] = com[2];
+    _w[19] = _w[18] * _w[18];
+    _w[17] = math::mul_add(_w[10], _w[19], _w[17]);
+    _w[19] = qdd[2];
+    _w[20] = _w[16] + _w[19];
+    _w[17] = _w[17] * _w[20];
+    _w[10] = _w[10] * _w[18];
+    _w[11] = math::mul_add(_w[16], _w[14], _w[11]);
     _w[11] = _w[5] * _w[11];
     _w[0] = _w[4] * _w[0];
     _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
@@ -1443,17 +1477,17 @@ pub fn inverse_dynamics_param(
     _w[8] = _w[3] * _w[3];
     _w[0] = math::mul_add(-_w[8], _w[14], _w[0]);
     _w[0] = math::mul_add(-_w[2], _w[0], _w[11]);
-    _w[0] = math::mul_add(_w[10], _w[0], _w[13]);
-    _w[11] = _w[17] * _w[10];
-    _w[13] = _w[5] * _w[11];
-    _w[16] = qd[2];
-    _w[3] = _w[3] + _w[16];
+    _w[0] = math::mul_add(_w[10], _w[0], _w[17]);
+    _w[11] = _w[20] * _w[10];
+    _w[17] = _w[5] * _w[11];
+    _w[18] = qd[2];
+    _w[3] = _w[3] + _w[18];
     _w[3] = _w[3] * _w[3];
     _w[3] = _w[3] * _w[10];
-    _w[10] = math::mul_add(-_w[2], _w[3], _w[13]);
-    _w[13] = math::mul_add(_w[14], _w[10], _w[0]);
-    _w[7] = _w[7] + _w[13];
-    _w[10] = math::mul_add(_w[15], _w[9], _w[10]);
+    _w[10] = math::mul_add(-_w[2], _w[3], _w[17]);
+    _w[14] = math::mul_add(_w[14], _w[10], _w[0]);
+    _w[7] = _w[7] + _w[14];
+    _w[10] = math::mul_add(_w[16], _w[9], _w[10]);
     _w[4] = _w[4] * _w[10];
     _w[3] = _w[5] * _w[3];
     _w[2] = math::mul_add(_w[2], _w[11], _w[3]);
@@ -1461,13 +1495,19 @@ pub fn inverse_dynamics_param(
     _w[1] = math::mul_add(-_w[1], _w[2], _w[4]);
     _w[1] = math::mul_add(_w[12], _w[1], _w[7]);
     _w[1] = _w[6] + _w[1];
+    _w[2] = armature[0];
+    _w[1] = math::mul_add(_w[2], _w[13], _w[1]);
     tau[0] = _w[1];
-    tau[1] = _w[7];
+    _w[1] = armature[1];
+    _w[1] = math::mul_add(_w[1], _w[15], _w[7]);
+    tau[1] = _w[1];
+    _w[1] = armature[2];
+    _w[0] = math::mul_add(_w[1], _w[19], _w[0]);
     tau[2] = _w[0];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 203, recursive 115).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 206, recursive 118).
 ///
 /// # Arguments
 ///
@@ -1478,12 +1518,13 @@ pub fn inverse_dynamics_param(
 /// * `length`: link lengths (3-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `qdd`: joint accelerations (3-vector, unit rad/s^2)
 ///
-/// Total ops: 115 (add 23, cos 3, div 6, mul 49, sin 3, sq 8, sub 21, twice 2)
+/// Total ops: 118 (add 26, cos 3, div 6, mul 49, sin 3, sq 8, sub 21, twice 2)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
 /// 31 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -1496,6 +1537,7 @@ pub fn forward_dynamics_param(
     length: &[f64; 3],
     com: &[f64; 3],
     inertia: &[f64; 3],
+    armature: &[f64; 3],
 ) -> [f64; 3] {
     let mut _w = [0.0_f64; 24];
     let mut qdd = [0.0_f64; 3];
@@ -1576,12 +1618,16 @@ pub fn forward_dynamics_param(
     _w[2] = _w[13] * _w[2];
     _w[10] = _w[2] + _w[2];
     _w[6] = _w[6] + _w[10];
+    _w[10] = armature[0];
+    _w[6] = _w[6] + _w[10];
     _w[10] = _w[3] / _w[6];
     _w[2] = _w[7] + _w[2];
     _w[11] = _w[2] / _w[6];
     _w[12] = tau[1];
     _w[12] = _w[12] - _w[18];
     _w[12] = math::mul_add(-_w[11], _w[3], _w[12]);
+    _w[14] = armature[1];
+    _w[7] = _w[7] + _w[14];
     _w[2] = math::mul_add(-_w[2], _w[11], _w[7]);
     _w[7] = _w[12] / _w[2];
     _w[9] = _w[8] + _w[9];
@@ -1594,7 +1640,9 @@ pub fn forward_dynamics_param(
     _w[5] = _w[1] / _w[6];
     _w[0] = math::mul_add(-_w[5], _w[3], _w[0]);
     _w[0] = math::mul_add(-_w[2], _w[12], _w[0]);
-    _w[1] = math::mul_add(-_w[1], _w[5], _w[8]);
+    _w[3] = armature[2];
+    _w[3] = _w[8] + _w[3];
+    _w[1] = math::mul_add(-_w[1], _w[5], _w[3]);
     _w[1] = math::mul_add(-_w[4], _w[2], _w[1]);
     _w[0] = _w[0] / _w[1];
     _w[1] = math::mul_add(-_w[2], _w[0], _w[7]);
@@ -1616,14 +1664,15 @@ pub fn forward_dynamics_param(
 /// * `length`: link lengths (3-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `t`: kinetic energy (scalar, unit J)
 ///
-/// Total ops: 74 (add 19, cos 3, mul 49, sin 3)
+/// Total ops: 86 (add 22, cos 3, mul 55, sin 3, sq 3)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
-/// 15 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 17 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -1633,8 +1682,9 @@ pub fn kinetic_energy_param(
     length: &[f64; 3],
     com: &[f64; 3],
     inertia: &[f64; 3],
+    armature: &[f64; 3],
 ) -> f64 {
-    let mut _w = [0.0_f64; 16];
+    let mut _w = [0.0_f64; 17];
     let mut t = [0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
@@ -1668,8 +1718,8 @@ pub fn kinetic_energy_param(
     _w[10] = _w[10] * _w[15];
     _w[10] = _w[10] * _w[9];
     _w[15] = qd[1];
-    _w[15] = _w[9] + _w[15];
-    _w[7] = math::mul_add(_w[10], _w[15], _w[7]);
+    _w[16] = _w[9] + _w[15];
+    _w[7] = math::mul_add(_w[10], _w[16], _w[7]);
     _w[10] = com[2];
     _w[12] = _w[12] * _w[10];
     _w[3] = _w[3] * _w[5];
@@ -1677,38 +1727,51 @@ pub fn kinetic_energy_param(
     _w[0] = _w[12] * _w[0];
     _w[0] = _w[0] * _w[9];
     _w[3] = qd[2];
-    _w[3] = _w[15] + _w[3];
-    _w[0] = math::mul_add(_w[0], _w[3], _w[7]);
+    _w[12] = _w[16] + _w[3];
+    _w[0] = math::mul_add(_w[0], _w[12], _w[7]);
     _w[7] = _w[8] * _w[13];
     _w[7] = _w[7] * _w[13];
     _w[8] = _w[11] * _w[14];
     _w[7] = math::mul_add(_w[8], _w[14], _w[7]);
     _w[7] = _w[6] * _w[7];
-    _w[7] = _w[7] * _w[15];
-    _w[0] = math::mul_add(_w[7], _w[15], _w[0]);
+    _w[7] = _w[7] * _w[16];
+    _w[0] = math::mul_add(_w[7], _w[16], _w[0]);
     _w[7] = _w[8] * _w[10];
     _w[4] = _w[4] * _w[5];
     _w[1] = math::mul_add(_w[1], _w[2], _w[4]);
     _w[1] = _w[7] * _w[1];
-    _w[1] = _w[1] * _w[15];
-    _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
+    _w[1] = _w[1] * _w[16];
+    _w[0] = math::mul_add(_w[1], _w[12], _w[0]);
     _w[1] = _w[11] * _w[10];
     _w[1] = _w[1] * _w[10];
     _w[1] = _w[6] * _w[1];
-    _w[1] = _w[1] * _w[3];
-    _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
+    _w[1] = _w[1] * _w[12];
+    _w[0] = math::mul_add(_w[1], _w[12], _w[0]);
     _w[1] = inertia[0];
     _w[1] = _w[6] * _w[1];
     _w[1] = _w[1] * _w[9];
     _w[0] = math::mul_add(_w[1], _w[9], _w[0]);
     _w[1] = inertia[1];
     _w[1] = _w[6] * _w[1];
-    _w[1] = _w[1] * _w[15];
-    _w[0] = math::mul_add(_w[1], _w[15], _w[0]);
+    _w[1] = _w[1] * _w[16];
+    _w[0] = math::mul_add(_w[1], _w[16], _w[0]);
     _w[1] = inertia[2];
     _w[1] = _w[6] * _w[1];
-    _w[1] = _w[1] * _w[3];
-    _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
+    _w[1] = _w[1] * _w[12];
+    _w[0] = math::mul_add(_w[1], _w[12], _w[0]);
+    _w[1] = armature[0];
+    _w[1] = _w[6] * _w[1];
+    _w[2] = _w[9] * _w[9];
+    _w[1] = _w[1] * _w[2];
+    _w[2] = armature[1];
+    _w[2] = _w[6] * _w[2];
+    _w[4] = _w[15] * _w[15];
+    _w[1] = math::mul_add(_w[2], _w[4], _w[1]);
+    _w[2] = armature[2];
+    _w[2] = _w[6] * _w[2];
+    _w[3] = _w[3] * _w[3];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[0] = _w[0] + _w[1];
     t[0] = _w[0];
     t[0]
 }
@@ -1722,6 +1785,7 @@ pub fn kinetic_energy_param(
 /// * `length`: link lengths (3-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -1737,8 +1801,10 @@ pub fn potential_energy_param(
     length: &[f64; 3],
     com: &[f64; 3],
     inertia: &[f64; 3],
+    armature: &[f64; 3],
 ) -> f64 {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 6];
     let mut v = [0.0_f64; 1];
     _w[0] = 9.81_f64;
@@ -1780,7 +1846,11 @@ pub struct Planar3link;
 
 impl crate::Arm<3> for Planar3link {
     const NAME: &'static str = NAME;
+    const JOINTS: [&'static str; 3] = JOINTS;
     const EFFORT: [f64; 3] = EFFORT;
+    const Q_MIN: [f64; 3] = Q_MIN;
+    const Q_MAX: [f64; 3] = Q_MAX;
+    const QD_MAX: [f64; 3] = QD_MAX;
     const DAMPING: [f64; 3] = DAMPING;
     const FRICTION: [f64; 3] = FRICTION;
     const GRAVITY: f64 = GRAVITY;
@@ -1798,6 +1868,7 @@ impl crate::Arm<3> for Planar3link {
         length: LENGTH,
         com: COM,
         inertia: INERTIA,
+        armature: ARMATURE,
     };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 3], ed: &[f64; 3]) -> f64 {
@@ -1855,24 +1926,24 @@ impl crate::Arm<3> for Planar3link {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 3], p: &crate::PlanarParams<3>) -> [[f64; 3]; 3] {
-        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_matrix_param(
         q: &[f64; 3],
         qd: &[f64; 3],
         p: &crate::PlanarParams<3>,
     ) -> [[f64; 3]; 3] {
-        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_vector_param(
         q: &[f64; 3],
         qd: &[f64; 3],
         p: &crate::PlanarParams<3>,
     ) -> [f64; 3] {
-        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn gravity_param(q: &[f64; 3], p: &crate::PlanarParams<3>) -> [f64; 3] {
-        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn inverse_dynamics_param(
         q: &[f64; 3],
@@ -1880,7 +1951,16 @@ impl crate::Arm<3> for Planar3link {
         qdd: &[f64; 3],
         p: &crate::PlanarParams<3>,
     ) -> [f64; 3] {
-        inverse_dynamics_param(q, qd, qdd, &p.mass, &p.length, &p.com, &p.inertia)
+        inverse_dynamics_param(
+            q,
+            qd,
+            qdd,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn forward_dynamics_param(
         q: &[f64; 3],
@@ -1888,17 +1968,26 @@ impl crate::Arm<3> for Planar3link {
         tau: &[f64; 3],
         p: &crate::PlanarParams<3>,
     ) -> [f64; 3] {
-        forward_dynamics_param(q, qd, tau, &p.mass, &p.length, &p.com, &p.inertia)
+        forward_dynamics_param(
+            q,
+            qd,
+            tau,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn kinetic_energy_param(
         q: &[f64; 3],
         qd: &[f64; 3],
         p: &crate::PlanarParams<3>,
     ) -> f64 {
-        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn potential_energy_param(q: &[f64; 3], p: &crate::PlanarParams<3>) -> f64 {
-        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
 }
 
@@ -2060,8 +2149,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
     },
     crate::Function {
         name: "mass_matrix_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[3, 3, 3, 3, 3],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[3, 3, 3, 3, 3, 3],
         output_len: 9,
         benchmark: false,
         call: |inputs, out| {
@@ -2071,14 +2160,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_matrix_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[3, 3, 3, 3, 3, 3],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[3, 3, 3, 3, 3, 3, 3],
         output_len: 9,
         benchmark: false,
         call: |inputs, out| {
@@ -2089,18 +2179,38 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_vector_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[3, 3, 3, 3, 3, 3],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[3, 3, 3, 3, 3, 3, 3],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_vector_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+            );
+            out.copy_from_slice(&y);
+        },
+    },
+    crate::Function {
+        name: "gravity_param",
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[3, 3, 3, 3, 3, 3],
+        output_len: 3,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = gravity_param(
                 crate::flat::vector(inputs[0]),
                 crate::flat::vector(inputs[1]),
                 crate::flat::vector(inputs[2]),
@@ -2112,26 +2222,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         },
     },
     crate::Function {
-        name: "gravity_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[3, 3, 3, 3, 3],
-        output_len: 3,
-        benchmark: false,
-        call: |inputs, out| {
-            let y = gravity_param(
-                crate::flat::vector(inputs[0]),
-                crate::flat::vector(inputs[1]),
-                crate::flat::vector(inputs[2]),
-                crate::flat::vector(inputs[3]),
-                crate::flat::vector(inputs[4]),
-            );
-            out.copy_from_slice(&y);
-        },
-    },
-    crate::Function {
         name: "inverse_dynamics_param",
-        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia"],
-        input_lens: &[3, 3, 3, 3, 3, 3, 3],
+        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[3, 3, 3, 3, 3, 3, 3, 3],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -2143,14 +2236,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "forward_dynamics_param",
-        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia"],
-        input_lens: &[3, 3, 3, 3, 3, 3, 3],
+        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[3, 3, 3, 3, 3, 3, 3, 3],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -2162,14 +2256,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "kinetic_energy_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[3, 3, 3, 3, 3, 3],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[3, 3, 3, 3, 3, 3, 3],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2180,14 +2275,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out[0] = y;
         },
     },
     crate::Function {
         name: "potential_energy_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[3, 3, 3, 3, 3],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[3, 3, 3, 3, 3, 3],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2197,6 +2293,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },

@@ -32,8 +32,33 @@ pub const INERTIA: [f64; 4] = [
     0.015_f64,
 ];
 
+/// Nominal reflected rotor inertias of the joints, added to M's diagonal (unit kg m^2).
+pub const ARMATURE: [f64; 4] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
 pub const EFFORT: [f64; 4] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+];
+
+/// Lower position limit of each joint from the URDF (unit rad, m for a prismatic joint); -infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MIN: [f64; 4] = [
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+];
+
+/// Upper position limit of each joint from the URDF (unit rad, m for a prismatic joint); infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MAX: [f64; 4] = [f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY];
+
+/// Velocity limit of each joint from the URDF (unit rad/s, m/s for a prismatic joint); infinity
+/// where it gives none (a planar arm, a URDF velocity of 0).
+pub const QD_MAX: [f64; 4] = [
     f64::INFINITY,
     f64::INFINITY,
     f64::INFINITY,
@@ -1493,7 +1518,7 @@ pub fn hinf_torque(
     tau
 }
 
-/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 149, recursive 81).
+/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 153, recursive 85).
 ///
 /// # Arguments
 ///
@@ -1502,12 +1527,13 @@ pub fn hinf_torque(
 /// * `length`: link lengths (4-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `m`: M(q), symmetric positive definite (4x4 matrix, row-major, unit kg m^2)
 ///
-/// Total ops: 81 (add 28, cos 3, mul 32, sin 3, sq 7, sub 5, twice 3)
+/// Total ops: 85 (add 32, cos 3, mul 32, sin 3, sq 7, sub 5, twice 3)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
 /// 18 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -1518,6 +1544,7 @@ pub fn mass_matrix_param(
     length: &[f64; 4],
     com: &[f64; 4],
     inertia: &[f64; 4],
+    armature: &[f64; 4],
 ) -> [[f64; 4]; 4] {
     let mut _w = [0.0_f64; 22];
     let mut m = [[0.0_f64; 4]; 4];
@@ -1585,6 +1612,8 @@ pub fn mass_matrix_param(
     _w[7] = _w[12] * _w[7];
     _w[10] = _w[7] + _w[7];
     _w[6] = _w[6] + _w[10];
+    _w[10] = armature[0];
+    _w[6] = _w[6] + _w[10];
     m[0][0] = _w[6];
     _w[6] = _w[11] + _w[7];
     m[1][0] = _w[6];
@@ -1603,17 +1632,23 @@ pub fn mass_matrix_param(
     _w[0] = math::mul_add(_w[12], _w[0], _w[9]);
     m[3][0] = _w[0];
     m[0][1] = _w[6];
-    m[1][1] = _w[11];
+    _w[1] = armature[1];
+    _w[1] = _w[11] + _w[1];
+    m[1][1] = _w[1];
     m[2][1] = _w[7];
     m[3][1] = _w[9];
     m[0][2] = _w[8];
     m[1][2] = _w[7];
-    m[2][2] = _w[15];
+    _w[1] = armature[2];
+    _w[1] = _w[15] + _w[1];
+    m[2][2] = _w[1];
     m[3][2] = _w[10];
     m[0][3] = _w[0];
     m[1][3] = _w[9];
     m[2][3] = _w[10];
-    m[3][3] = _w[18];
+    _w[0] = armature[3];
+    _w[0] = _w[18] + _w[0];
+    m[3][3] = _w[0];
     m
 }
 
@@ -1627,6 +1662,7 @@ pub fn mass_matrix_param(
 /// * `length`: link lengths (4-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -1644,8 +1680,10 @@ pub fn coriolis_matrix_param(
     length: &[f64; 4],
     com: &[f64; 4],
     inertia: &[f64; 4],
+    armature: &[f64; 4],
 ) -> [[f64; 4]; 4] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 26];
     let mut c = [[0.0_f64; 4]; 4];
     _w[0] = q[1];
@@ -1780,6 +1818,7 @@ pub fn coriolis_matrix_param(
 /// * `length`: link lengths (4-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -1797,8 +1836,10 @@ pub fn coriolis_vector_param(
     length: &[f64; 4],
     com: &[f64; 4],
     inertia: &[f64; 4],
+    armature: &[f64; 4],
 ) -> [f64; 4] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 19];
     let mut cqd = [0.0_f64; 4];
     _w[0] = q[1];
@@ -1876,6 +1917,7 @@ pub fn coriolis_vector_param(
 /// * `length`: link lengths (4-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -1891,8 +1933,10 @@ pub fn gravity_param(
     length: &[f64; 4],
     com: &[f64; 4],
     inertia: &[f64; 4],
+    armature: &[f64; 4],
 ) -> [f64; 4] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 10];
     let mut g = [0.0_f64; 4];
     _w[0] = q[0];
@@ -1943,7 +1987,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 384, recursive 126).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 388, recursive 134).
 ///
 /// # Arguments
 ///
@@ -1954,14 +1998,15 @@ pub fn gravity_param(
 /// * `length`: link lengths (4-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `tau`: joint torques (4-vector, unit N m)
 ///
-/// Total ops: 126 (add 37, cos 4, mul 59, sin 4, sq 11, sub 11)
+/// Total ops: 134 (add 41, cos 4, mul 63, sin 4, sq 11, sub 11)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (4 here, in 2 `sincos2` pairs).
-/// 37 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 41 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -1972,8 +2017,9 @@ pub fn inverse_dynamics_param(
     length: &[f64; 4],
     com: &[f64; 4],
     inertia: &[f64; 4],
+    armature: &[f64; 4],
 ) -> [f64; 4] {
-    let mut _w = [0.0_f64; 25];
+    let mut _w = [0.0_f64; 29];
     let mut tau = [0.0_f64; 4];
     _w[0] = q[0];
     _w[1] = q[1];
@@ -2009,8 +2055,8 @@ pub fn inverse_dynamics_param(
     _w[19] = _w[18] * _w[18];
     _w[9] = math::mul_add(_w[14], _w[19], _w[9]);
     _w[19] = qdd[1];
-    _w[19] = _w[17] + _w[19];
-    _w[9] = _w[9] * _w[19];
+    _w[20] = _w[17] + _w[19];
+    _w[9] = _w[9] * _w[20];
     _w[11] = _w[11] * _w[15];
     _w[11] = math::mul_add(_w[14], _w[18], _w[11]);
     _w[0] = math::mul_add(_w[17], _w[16], -_w[0]);
@@ -2022,63 +2068,63 @@ pub fn inverse_dynamics_param(
     _w[14] = math::mul_add(-_w[1], _w[4], _w[14]);
     _w[9] = math::mul_add(_w[11], _w[14], _w[9]);
     _w[15] = inertia[2];
-    _w[17] = com[2];
-    _w[20] = _w[17] * _w[17];
-    _w[15] = math::mul_add(_w[12], _w[20], _w[15]);
-    _w[20] = length[2];
-    _w[21] = _w[20] * _w[20];
-    _w[15] = math::mul_add(_w[13], _w[21], _w[15]);
-    _w[21] = qdd[2];
-    _w[21] = _w[19] + _w[21];
-    _w[15] = _w[15] * _w[21];
-    _w[12] = _w[12] * _w[17];
-    _w[12] = math::mul_add(_w[13], _w[20], _w[12]);
-    _w[14] = math::mul_add(_w[19], _w[18], _w[14]);
-    _w[17] = _w[6] * _w[14];
+    _w[21] = com[2];
+    _w[22] = _w[21] * _w[21];
+    _w[15] = math::mul_add(_w[12], _w[22], _w[15]);
+    _w[22] = length[2];
+    _w[23] = _w[22] * _w[22];
+    _w[15] = math::mul_add(_w[13], _w[23], _w[15]);
+    _w[23] = qdd[2];
+    _w[24] = _w[20] + _w[23];
+    _w[15] = _w[15] * _w[24];
+    _w[12] = _w[12] * _w[21];
+    _w[12] = math::mul_add(_w[13], _w[22], _w[12]);
+    _w[14] = math::mul_add(_w[20], _w[18], _w[14]);
+    _w[21] = _w[6] * _w[14];
     _w[4] = _w[5] * _w[4];
     _w[0] = math::mul_add(_w[1], _w[0], _w[4]);
     _w[4] = qd[1];
     _w[4] = _w[10] + _w[4];
     _w[10] = _w[4] * _w[4];
     _w[0] = math::mul_add(-_w[10], _w[18], _w[0]);
-    _w[17] = math::mul_add(-_w[2], _w[0], _w[17]);
-    _w[15] = math::mul_add(_w[12], _w[17], _w[15]);
-    _w[22] = inertia[3];
-    _w[23] = com[3];
-    _w[24] = _w[23] * _w[23];
-    _w[22] = math::mul_add(_w[13], _w[24], _w[22]);
-    _w[24] = qdd[3];
-    _w[24] = _w[21] + _w[24];
-    _w[22] = _w[22] * _w[24];
-    _w[13] = _w[13] * _w[23];
-    _w[17] = math::mul_add(_w[21], _w[20], _w[17]);
-    _w[17] = _w[7] * _w[17];
+    _w[21] = math::mul_add(-_w[2], _w[0], _w[21]);
+    _w[15] = math::mul_add(_w[12], _w[21], _w[15]);
+    _w[25] = inertia[3];
+    _w[26] = com[3];
+    _w[27] = _w[26] * _w[26];
+    _w[25] = math::mul_add(_w[13], _w[27], _w[25]);
+    _w[27] = qdd[3];
+    _w[28] = _w[24] + _w[27];
+    _w[25] = _w[25] * _w[28];
+    _w[13] = _w[13] * _w[26];
+    _w[21] = math::mul_add(_w[24], _w[22], _w[21]);
+    _w[21] = _w[7] * _w[21];
     _w[0] = _w[6] * _w[0];
     _w[0] = math::mul_add(_w[2], _w[14], _w[0]);
     _w[14] = qd[2];
     _w[4] = _w[4] + _w[14];
     _w[14] = _w[4] * _w[4];
-    _w[0] = math::mul_add(-_w[14], _w[20], _w[0]);
-    _w[0] = math::mul_add(-_w[3], _w[0], _w[17]);
-    _w[0] = math::mul_add(_w[13], _w[0], _w[22]);
-    _w[17] = _w[24] * _w[13];
-    _w[22] = _w[7] * _w[17];
-    _w[23] = qd[3];
-    _w[4] = _w[4] + _w[23];
+    _w[0] = math::mul_add(-_w[14], _w[22], _w[0]);
+    _w[0] = math::mul_add(-_w[3], _w[0], _w[21]);
+    _w[0] = math::mul_add(_w[13], _w[0], _w[25]);
+    _w[21] = _w[28] * _w[13];
+    _w[25] = _w[7] * _w[21];
+    _w[26] = qd[3];
+    _w[4] = _w[4] + _w[26];
     _w[4] = _w[4] * _w[4];
     _w[4] = _w[4] * _w[13];
-    _w[13] = math::mul_add(-_w[3], _w[4], _w[22]);
-    _w[20] = math::mul_add(_w[20], _w[13], _w[0]);
-    _w[15] = _w[15] + _w[20];
-    _w[13] = math::mul_add(_w[21], _w[12], _w[13]);
-    _w[20] = _w[6] * _w[13];
+    _w[13] = math::mul_add(-_w[3], _w[4], _w[25]);
+    _w[22] = math::mul_add(_w[22], _w[13], _w[0]);
+    _w[15] = _w[15] + _w[22];
+    _w[13] = math::mul_add(_w[24], _w[12], _w[13]);
+    _w[22] = _w[6] * _w[13];
     _w[4] = _w[7] * _w[4];
-    _w[3] = math::mul_add(_w[3], _w[17], _w[4]);
+    _w[3] = math::mul_add(_w[3], _w[21], _w[4]);
     _w[3] = math::mul_add(_w[14], _w[12], _w[3]);
-    _w[4] = math::mul_add(-_w[2], _w[3], _w[20]);
+    _w[4] = math::mul_add(-_w[2], _w[3], _w[22]);
     _w[7] = math::mul_add(_w[18], _w[4], _w[15]);
     _w[7] = _w[9] + _w[7];
-    _w[4] = math::mul_add(_w[19], _w[11], _w[4]);
+    _w[4] = math::mul_add(_w[20], _w[11], _w[4]);
     _w[4] = _w[5] * _w[4];
     _w[3] = _w[6] * _w[3];
     _w[2] = math::mul_add(_w[2], _w[13], _w[3]);
@@ -2086,14 +2132,22 @@ pub fn inverse_dynamics_param(
     _w[1] = math::mul_add(-_w[1], _w[2], _w[4]);
     _w[1] = math::mul_add(_w[16], _w[1], _w[7]);
     _w[1] = _w[8] + _w[1];
+    _w[2] = armature[0];
+    _w[1] = math::mul_add(_w[2], _w[17], _w[1]);
     tau[0] = _w[1];
-    tau[1] = _w[7];
-    tau[2] = _w[15];
+    _w[1] = armature[1];
+    _w[1] = math::mul_add(_w[1], _w[19], _w[7]);
+    tau[1] = _w[1];
+    _w[1] = armature[2];
+    _w[1] = math::mul_add(_w[1], _w[23], _w[15]);
+    tau[2] = _w[1];
+    _w[1] = armature[3];
+    _w[0] = math::mul_add(_w[1], _w[27], _w[0]);
     tau[3] = _w[0];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 410, recursive 203).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 414, recursive 207).
 ///
 /// # Arguments
 ///
@@ -2104,12 +2158,13 @@ pub fn inverse_dynamics_param(
 /// * `length`: link lengths (4-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `qdd`: joint accelerations (4-vector, unit rad/s^2)
 ///
-/// Total ops: 203 (add 44, cos 4, div 10, mul 89, sin 4, sq 11, sub 38, twice 3)
+/// Total ops: 207 (add 48, cos 4, div 10, mul 89, sin 4, sq 11, sub 38, twice 3)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (4 here, in 2 `sincos2` pairs).
 /// 60 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -2122,6 +2177,7 @@ pub fn forward_dynamics_param(
     length: &[f64; 4],
     com: &[f64; 4],
     inertia: &[f64; 4],
+    armature: &[f64; 4],
 ) -> [f64; 4] {
     let mut _w = [0.0_f64; 29];
     let mut qdd = [0.0_f64; 4];
@@ -2239,12 +2295,16 @@ pub fn forward_dynamics_param(
     _w[20] = _w[9] * _w[20];
     _w[21] = _w[20] + _w[20];
     _w[8] = _w[8] + _w[21];
+    _w[21] = armature[0];
+    _w[8] = _w[8] + _w[21];
     _w[21] = _w[3] / _w[8];
     _w[20] = _w[12] + _w[20];
     _w[22] = _w[20] / _w[8];
     _w[23] = tau[1];
     _w[10] = _w[23] + _w[10];
     _w[10] = math::mul_add(-_w[22], _w[3], _w[10]);
+    _w[23] = armature[1];
+    _w[12] = _w[12] + _w[23];
     _w[12] = math::mul_add(-_w[20], _w[22], _w[12]);
     _w[20] = _w[10] / _w[12];
     _w[19] = _w[13] + _w[19];
@@ -2259,6 +2319,8 @@ pub fn forward_dynamics_param(
     _w[23] = _w[17] / _w[8];
     _w[11] = math::mul_add(-_w[23], _w[3], _w[11]);
     _w[11] = math::mul_add(-_w[19], _w[10], _w[11]);
+    _w[24] = armature[2];
+    _w[13] = _w[13] + _w[24];
     _w[13] = math::mul_add(-_w[17], _w[23], _w[13]);
     _w[13] = math::mul_add(-_w[18], _w[19], _w[13]);
     _w[17] = _w[11] / _w[13];
@@ -2280,7 +2342,9 @@ pub fn forward_dynamics_param(
     _w[5] = _w[2] / _w[12];
     _w[3] = math::mul_add(-_w[5], _w[10], _w[3]);
     _w[3] = math::mul_add(-_w[4], _w[11], _w[3]);
-    _w[0] = math::mul_add(-_w[0], _w[6], _w[14]);
+    _w[7] = armature[3];
+    _w[7] = _w[14] + _w[7];
+    _w[0] = math::mul_add(-_w[0], _w[6], _w[7]);
     _w[0] = math::mul_add(-_w[2], _w[5], _w[0]);
     _w[0] = math::mul_add(-_w[1], _w[4], _w[0]);
     _w[0] = _w[3] / _w[0];
@@ -2307,14 +2371,15 @@ pub fn forward_dynamics_param(
 /// * `length`: link lengths (4-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `t`: kinetic energy (scalar, unit J)
 ///
-/// Total ops: 127 (add 35, cos 4, mul 84, sin 4)
+/// Total ops: 143 (add 39, cos 4, mul 92, sin 4, sq 4)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (4 here, in 2 `sincos2` pairs).
-/// 29 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 32 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -2324,8 +2389,9 @@ pub fn kinetic_energy_param(
     length: &[f64; 4],
     com: &[f64; 4],
     inertia: &[f64; 4],
+    armature: &[f64; 4],
 ) -> f64 {
-    let mut _w = [0.0_f64; 22];
+    let mut _w = [0.0_f64; 24];
     let mut t = [0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
@@ -2365,19 +2431,19 @@ pub fn kinetic_energy_param(
     _w[12] = _w[12] * _w[19];
     _w[12] = _w[12] * _w[11];
     _w[19] = qd[1];
-    _w[19] = _w[11] + _w[19];
-    _w[9] = math::mul_add(_w[12], _w[19], _w[9]);
+    _w[20] = _w[11] + _w[19];
+    _w[9] = math::mul_add(_w[12], _w[20], _w[9]);
     _w[12] = com[2];
     _w[14] = _w[14] * _w[12];
-    _w[20] = length[2];
-    _w[14] = math::mul_add(_w[16], _w[20], _w[14]);
-    _w[21] = _w[4] * _w[6];
-    _w[21] = math::mul_add(_w[0], _w[2], _w[21]);
-    _w[14] = _w[14] * _w[21];
+    _w[21] = length[2];
+    _w[14] = math::mul_add(_w[16], _w[21], _w[14]);
+    _w[22] = _w[4] * _w[6];
+    _w[22] = math::mul_add(_w[0], _w[2], _w[22]);
+    _w[14] = _w[14] * _w[22];
     _w[14] = _w[14] * _w[11];
-    _w[21] = qd[2];
-    _w[21] = _w[19] + _w[21];
-    _w[9] = math::mul_add(_w[14], _w[21], _w[9]);
+    _w[22] = qd[2];
+    _w[23] = _w[20] + _w[22];
+    _w[9] = math::mul_add(_w[14], _w[23], _w[9]);
     _w[14] = com[3];
     _w[16] = _w[16] * _w[14];
     _w[4] = _w[4] * _w[7];
@@ -2385,64 +2451,81 @@ pub fn kinetic_energy_param(
     _w[0] = _w[16] * _w[0];
     _w[0] = _w[0] * _w[11];
     _w[4] = qd[3];
-    _w[4] = _w[21] + _w[4];
-    _w[0] = math::mul_add(_w[0], _w[4], _w[9]);
+    _w[16] = _w[23] + _w[4];
+    _w[0] = math::mul_add(_w[0], _w[16], _w[9]);
     _w[9] = _w[10] * _w[17];
     _w[9] = _w[9] * _w[17];
     _w[10] = _w[13] * _w[18];
     _w[9] = math::mul_add(_w[10], _w[18], _w[9]);
-    _w[16] = _w[15] * _w[18];
-    _w[9] = math::mul_add(_w[16], _w[18], _w[9]);
+    _w[17] = _w[15] * _w[18];
+    _w[9] = math::mul_add(_w[17], _w[18], _w[9]);
     _w[9] = _w[8] * _w[9];
-    _w[9] = _w[9] * _w[19];
-    _w[0] = math::mul_add(_w[9], _w[19], _w[0]);
+    _w[9] = _w[9] * _w[20];
+    _w[0] = math::mul_add(_w[9], _w[20], _w[0]);
     _w[9] = _w[10] * _w[12];
-    _w[9] = math::mul_add(_w[16], _w[20], _w[9]);
+    _w[9] = math::mul_add(_w[17], _w[21], _w[9]);
     _w[10] = _w[5] * _w[6];
     _w[10] = math::mul_add(_w[1], _w[2], _w[10]);
     _w[9] = _w[9] * _w[10];
-    _w[9] = _w[9] * _w[19];
-    _w[0] = math::mul_add(_w[9], _w[21], _w[0]);
-    _w[9] = _w[16] * _w[14];
+    _w[9] = _w[9] * _w[20];
+    _w[0] = math::mul_add(_w[9], _w[23], _w[0]);
+    _w[9] = _w[17] * _w[14];
     _w[5] = _w[5] * _w[7];
     _w[1] = math::mul_add(_w[1], _w[3], _w[5]);
     _w[1] = _w[9] * _w[1];
-    _w[1] = _w[1] * _w[19];
-    _w[0] = math::mul_add(_w[1], _w[4], _w[0]);
+    _w[1] = _w[1] * _w[20];
+    _w[0] = math::mul_add(_w[1], _w[16], _w[0]);
     _w[1] = _w[13] * _w[12];
     _w[1] = _w[1] * _w[12];
-    _w[5] = _w[15] * _w[20];
-    _w[1] = math::mul_add(_w[5], _w[20], _w[1]);
+    _w[5] = _w[15] * _w[21];
+    _w[1] = math::mul_add(_w[5], _w[21], _w[1]);
     _w[1] = _w[8] * _w[1];
-    _w[1] = _w[1] * _w[21];
-    _w[0] = math::mul_add(_w[1], _w[21], _w[0]);
+    _w[1] = _w[1] * _w[23];
+    _w[0] = math::mul_add(_w[1], _w[23], _w[0]);
     _w[1] = _w[5] * _w[14];
     _w[5] = _w[6] * _w[7];
     _w[2] = math::mul_add(_w[2], _w[3], _w[5]);
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[21];
-    _w[0] = math::mul_add(_w[1], _w[4], _w[0]);
+    _w[1] = _w[1] * _w[23];
+    _w[0] = math::mul_add(_w[1], _w[16], _w[0]);
     _w[1] = _w[15] * _w[14];
     _w[1] = _w[1] * _w[14];
     _w[1] = _w[8] * _w[1];
-    _w[1] = _w[1] * _w[4];
-    _w[0] = math::mul_add(_w[1], _w[4], _w[0]);
+    _w[1] = _w[1] * _w[16];
+    _w[0] = math::mul_add(_w[1], _w[16], _w[0]);
     _w[1] = inertia[0];
     _w[1] = _w[8] * _w[1];
     _w[1] = _w[1] * _w[11];
     _w[0] = math::mul_add(_w[1], _w[11], _w[0]);
     _w[1] = inertia[1];
     _w[1] = _w[8] * _w[1];
-    _w[1] = _w[1] * _w[19];
-    _w[0] = math::mul_add(_w[1], _w[19], _w[0]);
+    _w[1] = _w[1] * _w[20];
+    _w[0] = math::mul_add(_w[1], _w[20], _w[0]);
     _w[1] = inertia[2];
     _w[1] = _w[8] * _w[1];
-    _w[1] = _w[1] * _w[21];
-    _w[0] = math::mul_add(_w[1], _w[21], _w[0]);
+    _w[1] = _w[1] * _w[23];
+    _w[0] = math::mul_add(_w[1], _w[23], _w[0]);
     _w[1] = inertia[3];
     _w[1] = _w[8] * _w[1];
-    _w[1] = _w[1] * _w[4];
-    _w[0] = math::mul_add(_w[1], _w[4], _w[0]);
+    _w[1] = _w[1] * _w[16];
+    _w[0] = math::mul_add(_w[1], _w[16], _w[0]);
+    _w[1] = armature[0];
+    _w[1] = _w[8] * _w[1];
+    _w[2] = _w[11] * _w[11];
+    _w[1] = _w[1] * _w[2];
+    _w[2] = armature[1];
+    _w[2] = _w[8] * _w[2];
+    _w[3] = _w[19] * _w[19];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[2];
+    _w[2] = _w[8] * _w[2];
+    _w[3] = _w[22] * _w[22];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[3];
+    _w[2] = _w[8] * _w[2];
+    _w[3] = _w[4] * _w[4];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[0] = _w[0] + _w[1];
     t[0] = _w[0];
     t[0]
 }
@@ -2456,6 +2539,7 @@ pub fn kinetic_energy_param(
 /// * `length`: link lengths (4-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -2471,8 +2555,10 @@ pub fn potential_energy_param(
     length: &[f64; 4],
     com: &[f64; 4],
     inertia: &[f64; 4],
+    armature: &[f64; 4],
 ) -> f64 {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 7];
     let mut v = [0.0_f64; 1];
     _w[0] = 9.81_f64;
@@ -2527,7 +2613,11 @@ pub struct Planar4link;
 
 impl crate::Arm<4> for Planar4link {
     const NAME: &'static str = NAME;
+    const JOINTS: [&'static str; 4] = JOINTS;
     const EFFORT: [f64; 4] = EFFORT;
+    const Q_MIN: [f64; 4] = Q_MIN;
+    const Q_MAX: [f64; 4] = Q_MAX;
+    const QD_MAX: [f64; 4] = QD_MAX;
     const DAMPING: [f64; 4] = DAMPING;
     const FRICTION: [f64; 4] = FRICTION;
     const GRAVITY: f64 = GRAVITY;
@@ -2545,6 +2635,7 @@ impl crate::Arm<4> for Planar4link {
         length: LENGTH,
         com: COM,
         inertia: INERTIA,
+        armature: ARMATURE,
     };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 4], ed: &[f64; 4]) -> f64 {
@@ -2602,24 +2693,24 @@ impl crate::Arm<4> for Planar4link {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 4], p: &crate::PlanarParams<4>) -> [[f64; 4]; 4] {
-        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_matrix_param(
         q: &[f64; 4],
         qd: &[f64; 4],
         p: &crate::PlanarParams<4>,
     ) -> [[f64; 4]; 4] {
-        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_vector_param(
         q: &[f64; 4],
         qd: &[f64; 4],
         p: &crate::PlanarParams<4>,
     ) -> [f64; 4] {
-        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn gravity_param(q: &[f64; 4], p: &crate::PlanarParams<4>) -> [f64; 4] {
-        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn inverse_dynamics_param(
         q: &[f64; 4],
@@ -2627,7 +2718,16 @@ impl crate::Arm<4> for Planar4link {
         qdd: &[f64; 4],
         p: &crate::PlanarParams<4>,
     ) -> [f64; 4] {
-        inverse_dynamics_param(q, qd, qdd, &p.mass, &p.length, &p.com, &p.inertia)
+        inverse_dynamics_param(
+            q,
+            qd,
+            qdd,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn forward_dynamics_param(
         q: &[f64; 4],
@@ -2635,17 +2735,26 @@ impl crate::Arm<4> for Planar4link {
         tau: &[f64; 4],
         p: &crate::PlanarParams<4>,
     ) -> [f64; 4] {
-        forward_dynamics_param(q, qd, tau, &p.mass, &p.length, &p.com, &p.inertia)
+        forward_dynamics_param(
+            q,
+            qd,
+            tau,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn kinetic_energy_param(
         q: &[f64; 4],
         qd: &[f64; 4],
         p: &crate::PlanarParams<4>,
     ) -> f64 {
-        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn potential_energy_param(q: &[f64; 4], p: &crate::PlanarParams<4>) -> f64 {
-        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
 }
 
@@ -2807,8 +2916,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
     },
     crate::Function {
         name: "mass_matrix_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[4, 4, 4, 4, 4],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[4, 4, 4, 4, 4, 4],
         output_len: 16,
         benchmark: false,
         call: |inputs, out| {
@@ -2818,14 +2927,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_matrix_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[4, 4, 4, 4, 4, 4],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[4, 4, 4, 4, 4, 4, 4],
         output_len: 16,
         benchmark: false,
         call: |inputs, out| {
@@ -2836,18 +2946,38 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_vector_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[4, 4, 4, 4, 4, 4],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[4, 4, 4, 4, 4, 4, 4],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_vector_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+            );
+            out.copy_from_slice(&y);
+        },
+    },
+    crate::Function {
+        name: "gravity_param",
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[4, 4, 4, 4, 4, 4],
+        output_len: 4,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = gravity_param(
                 crate::flat::vector(inputs[0]),
                 crate::flat::vector(inputs[1]),
                 crate::flat::vector(inputs[2]),
@@ -2859,26 +2989,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         },
     },
     crate::Function {
-        name: "gravity_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[4, 4, 4, 4, 4],
-        output_len: 4,
-        benchmark: false,
-        call: |inputs, out| {
-            let y = gravity_param(
-                crate::flat::vector(inputs[0]),
-                crate::flat::vector(inputs[1]),
-                crate::flat::vector(inputs[2]),
-                crate::flat::vector(inputs[3]),
-                crate::flat::vector(inputs[4]),
-            );
-            out.copy_from_slice(&y);
-        },
-    },
-    crate::Function {
         name: "inverse_dynamics_param",
-        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia"],
-        input_lens: &[4, 4, 4, 4, 4, 4, 4],
+        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[4, 4, 4, 4, 4, 4, 4, 4],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -2890,14 +3003,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "forward_dynamics_param",
-        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia"],
-        input_lens: &[4, 4, 4, 4, 4, 4, 4],
+        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[4, 4, 4, 4, 4, 4, 4, 4],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -2909,14 +3023,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "kinetic_energy_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[4, 4, 4, 4, 4, 4],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[4, 4, 4, 4, 4, 4, 4],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2927,14 +3042,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out[0] = y;
         },
     },
     crate::Function {
         name: "potential_energy_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[4, 4, 4, 4, 4],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[4, 4, 4, 4, 4, 4],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2944,6 +3060,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },

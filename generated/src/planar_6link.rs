@@ -41,8 +41,44 @@ pub const INERTIA: [f64; 6] = [
     0.0019_f64,
 ];
 
+/// Nominal reflected rotor inertias of the joints, added to M's diagonal (unit kg m^2).
+pub const ARMATURE: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
 pub const EFFORT: [f64; 6] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+];
+
+/// Lower position limit of each joint from the URDF (unit rad, m for a prismatic joint); -infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MIN: [f64; 6] = [
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+];
+
+/// Upper position limit of each joint from the URDF (unit rad, m for a prismatic joint); infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MAX: [f64; 6] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+];
+
+/// Velocity limit of each joint from the URDF (unit rad/s, m/s for a prismatic joint); infinity
+/// where it gives none (a planar arm, a URDF velocity of 0).
+pub const QD_MAX: [f64; 6] = [
     f64::INFINITY,
     f64::INFINITY,
     f64::INFINITY,
@@ -2874,7 +2910,7 @@ pub fn hinf_torque(
     tau
 }
 
-/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 480, recursive 181).
+/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 486, recursive 187).
 ///
 /// # Arguments
 ///
@@ -2883,12 +2919,13 @@ pub fn hinf_torque(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `m`: M(q), symmetric positive definite (6x6 matrix, row-major, unit kg m^2)
 ///
-/// Total ops: 181 (add 60, cos 5, mul 81, sin 5, sq 11, sub 14, twice 5)
+/// Total ops: 187 (add 66, cos 5, mul 81, sin 5, sq 11, sub 14, twice 5)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (5 here, in 2 `sincos2` pairs).
 /// 45 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -2899,6 +2936,7 @@ pub fn mass_matrix_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 37];
     let mut m = [[0.0_f64; 6]; 6];
@@ -3011,6 +3049,8 @@ pub fn mass_matrix_param(
     _w[11] = _w[20] * _w[11];
     _w[21] = _w[11] + _w[11];
     _w[10] = _w[10] + _w[21];
+    _w[21] = armature[0];
+    _w[10] = _w[10] + _w[21];
     m[0][0] = _w[10];
     _w[10] = _w[19] + _w[11];
     m[1][0] = _w[10];
@@ -3066,35 +3106,45 @@ pub fn mass_matrix_param(
     _w[0] = math::mul_add(_w[20], _w[0], _w[6]);
     m[5][0] = _w[0];
     m[0][1] = _w[10];
-    m[1][1] = _w[19];
+    _w[1] = armature[1];
+    _w[1] = _w[19] + _w[1];
+    m[1][1] = _w[1];
     m[2][1] = _w[11];
     m[3][1] = _w[21];
     m[4][1] = _w[30];
     m[5][1] = _w[6];
     m[0][2] = _w[12];
     m[1][2] = _w[11];
-    m[2][2] = _w[23];
+    _w[1] = armature[2];
+    _w[1] = _w[23] + _w[1];
+    m[2][2] = _w[1];
     m[3][2] = _w[17];
     m[4][2] = _w[24];
     m[5][2] = _w[5];
     m[0][3] = _w[13];
     m[1][3] = _w[21];
     m[2][3] = _w[17];
-    m[3][3] = _w[26];
+    _w[1] = armature[3];
+    _w[1] = _w[26] + _w[1];
+    m[3][3] = _w[1];
     m[4][3] = _w[16];
     m[5][3] = _w[15];
     m[0][4] = _w[14];
     m[1][4] = _w[30];
     m[2][4] = _w[24];
     m[3][4] = _w[16];
-    m[4][4] = _w[29];
+    _w[1] = armature[4];
+    _w[1] = _w[29] + _w[1];
+    m[4][4] = _w[1];
     m[5][4] = _w[18];
     m[0][5] = _w[0];
     m[1][5] = _w[6];
     m[2][5] = _w[5];
     m[3][5] = _w[15];
     m[4][5] = _w[18];
-    m[5][5] = _w[32];
+    _w[0] = armature[5];
+    _w[0] = _w[32] + _w[0];
+    m[5][5] = _w[0];
     m
 }
 
@@ -3108,6 +3158,7 @@ pub fn mass_matrix_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -3125,8 +3176,10 @@ pub fn coriolis_matrix_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 46];
     let mut c = [[0.0_f64; 6]; 6];
     _w[0] = q[1];
@@ -3416,6 +3469,7 @@ pub fn coriolis_matrix_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -3433,8 +3487,10 @@ pub fn coriolis_vector_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 31];
     let mut cqd = [0.0_f64; 6];
     _w[0] = q[1];
@@ -3559,6 +3615,7 @@ pub fn coriolis_vector_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -3574,8 +3631,10 @@ pub fn gravity_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 14];
     let mut g = [0.0_f64; 6];
     _w[0] = q[0];
@@ -3655,7 +3714,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 1083, recursive 208).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 1089, recursive 220).
 ///
 /// # Arguments
 ///
@@ -3666,14 +3725,15 @@ pub fn gravity_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `tau`: joint torques (6-vector, unit N m)
 ///
-/// Total ops: 208 (add 65, cos 6, mul 97, sin 6, sq 17, sub 17)
+/// Total ops: 220 (add 71, cos 6, mul 103, sin 6, sq 17, sub 17)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
-/// 63 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 69 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -3684,8 +3744,9 @@ pub fn inverse_dynamics_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
-    let mut _w = [0.0_f64; 39];
+    let mut _w = [0.0_f64; 45];
     let mut tau = [0.0_f64; 6];
     _w[0] = q[0];
     _w[1] = q[1];
@@ -3728,8 +3789,8 @@ pub fn inverse_dynamics_param(
     _w[27] = _w[26] * _w[26];
     _w[13] = math::mul_add(_w[22], _w[27], _w[13]);
     _w[27] = qdd[1];
-    _w[27] = _w[25] + _w[27];
-    _w[13] = _w[13] * _w[27];
+    _w[28] = _w[25] + _w[27];
+    _w[13] = _w[13] * _w[28];
     _w[15] = _w[15] * _w[23];
     _w[15] = math::mul_add(_w[22], _w[26], _w[15]);
     _w[0] = math::mul_add(_w[25], _w[24], -_w[0]);
@@ -3741,18 +3802,18 @@ pub fn inverse_dynamics_param(
     _w[22] = math::mul_add(-_w[1], _w[6], _w[22]);
     _w[13] = math::mul_add(_w[15], _w[22], _w[13]);
     _w[23] = inertia[2];
-    _w[25] = com[2];
-    _w[28] = _w[25] * _w[25];
-    _w[23] = math::mul_add(_w[16], _w[28], _w[23]);
-    _w[28] = length[2];
-    _w[29] = _w[28] * _w[28];
-    _w[23] = math::mul_add(_w[21], _w[29], _w[23]);
-    _w[29] = qdd[2];
-    _w[29] = _w[27] + _w[29];
-    _w[23] = _w[23] * _w[29];
-    _w[16] = _w[16] * _w[25];
-    _w[16] = math::mul_add(_w[21], _w[28], _w[16]);
-    _w[21] = math::mul_add(_w[27], _w[26], _w[22]);
+    _w[29] = com[2];
+    _w[30] = _w[29] * _w[29];
+    _w[23] = math::mul_add(_w[16], _w[30], _w[23]);
+    _w[30] = length[2];
+    _w[31] = _w[30] * _w[30];
+    _w[23] = math::mul_add(_w[21], _w[31], _w[23]);
+    _w[31] = qdd[2];
+    _w[32] = _w[28] + _w[31];
+    _w[23] = _w[23] * _w[32];
+    _w[16] = _w[16] * _w[29];
+    _w[16] = math::mul_add(_w[21], _w[30], _w[16]);
+    _w[21] = math::mul_add(_w[28], _w[26], _w[22]);
     _w[22] = _w[8] * _w[21];
     _w[6] = _w[7] * _w[6];
     _w[0] = math::mul_add(_w[1], _w[0], _w[6]);
@@ -3762,94 +3823,94 @@ pub fn inverse_dynamics_param(
     _w[0] = math::mul_add(-_w[14], _w[26], _w[0]);
     _w[22] = math::mul_add(-_w[2], _w[0], _w[22]);
     _w[23] = math::mul_add(_w[16], _w[22], _w[23]);
-    _w[25] = inertia[3];
-    _w[30] = com[3];
-    _w[31] = _w[30] * _w[30];
-    _w[25] = math::mul_add(_w[17], _w[31], _w[25]);
-    _w[31] = length[3];
-    _w[32] = _w[31] * _w[31];
-    _w[25] = math::mul_add(_w[20], _w[32], _w[25]);
-    _w[32] = qdd[3];
-    _w[32] = _w[29] + _w[32];
-    _w[25] = _w[25] * _w[32];
-    _w[17] = _w[17] * _w[30];
-    _w[17] = math::mul_add(_w[20], _w[31], _w[17]);
-    _w[20] = math::mul_add(_w[29], _w[28], _w[22]);
+    _w[29] = inertia[3];
+    _w[33] = com[3];
+    _w[34] = _w[33] * _w[33];
+    _w[29] = math::mul_add(_w[17], _w[34], _w[29]);
+    _w[34] = length[3];
+    _w[35] = _w[34] * _w[34];
+    _w[29] = math::mul_add(_w[20], _w[35], _w[29]);
+    _w[35] = qdd[3];
+    _w[36] = _w[32] + _w[35];
+    _w[29] = _w[29] * _w[36];
+    _w[17] = _w[17] * _w[33];
+    _w[17] = math::mul_add(_w[20], _w[34], _w[17]);
+    _w[20] = math::mul_add(_w[32], _w[30], _w[22]);
     _w[22] = _w[9] * _w[20];
     _w[0] = _w[8] * _w[0];
     _w[0] = math::mul_add(_w[2], _w[21], _w[0]);
     _w[21] = qd[2];
     _w[6] = _w[6] + _w[21];
     _w[21] = _w[6] * _w[6];
-    _w[0] = math::mul_add(-_w[21], _w[28], _w[0]);
+    _w[0] = math::mul_add(-_w[21], _w[30], _w[0]);
     _w[22] = math::mul_add(-_w[3], _w[0], _w[22]);
-    _w[25] = math::mul_add(_w[17], _w[22], _w[25]);
-    _w[30] = inertia[4];
-    _w[33] = com[4];
-    _w[34] = _w[33] * _w[33];
-    _w[30] = math::mul_add(_w[18], _w[34], _w[30]);
-    _w[34] = length[4];
-    _w[35] = _w[34] * _w[34];
-    _w[30] = math::mul_add(_w[19], _w[35], _w[30]);
-    _w[35] = qdd[4];
-    _w[35] = _w[32] + _w[35];
-    _w[30] = _w[30] * _w[35];
-    _w[18] = _w[18] * _w[33];
-    _w[18] = math::mul_add(_w[19], _w[34], _w[18]);
-    _w[22] = math::mul_add(_w[32], _w[31], _w[22]);
-    _w[33] = _w[10] * _w[22];
+    _w[29] = math::mul_add(_w[17], _w[22], _w[29]);
+    _w[33] = inertia[4];
+    _w[37] = com[4];
+    _w[38] = _w[37] * _w[37];
+    _w[33] = math::mul_add(_w[18], _w[38], _w[33]);
+    _w[38] = length[4];
+    _w[39] = _w[38] * _w[38];
+    _w[33] = math::mul_add(_w[19], _w[39], _w[33]);
+    _w[39] = qdd[4];
+    _w[40] = _w[36] + _w[39];
+    _w[33] = _w[33] * _w[40];
+    _w[18] = _w[18] * _w[37];
+    _w[18] = math::mul_add(_w[19], _w[38], _w[18]);
+    _w[22] = math::mul_add(_w[36], _w[34], _w[22]);
+    _w[37] = _w[10] * _w[22];
     _w[0] = _w[9] * _w[0];
     _w[0] = math::mul_add(_w[3], _w[20], _w[0]);
     _w[20] = qd[3];
     _w[6] = _w[6] + _w[20];
     _w[20] = _w[6] * _w[6];
-    _w[0] = math::mul_add(-_w[20], _w[31], _w[0]);
-    _w[33] = math::mul_add(-_w[4], _w[0], _w[33]);
-    _w[30] = math::mul_add(_w[18], _w[33], _w[30]);
-    _w[36] = inertia[5];
-    _w[37] = com[5];
-    _w[38] = _w[37] * _w[37];
-    _w[36] = math::mul_add(_w[19], _w[38], _w[36]);
-    _w[38] = qdd[5];
-    _w[38] = _w[35] + _w[38];
-    _w[36] = _w[36] * _w[38];
-    _w[19] = _w[19] * _w[37];
-    _w[33] = math::mul_add(_w[35], _w[34], _w[33]);
-    _w[33] = _w[11] * _w[33];
+    _w[0] = math::mul_add(-_w[20], _w[34], _w[0]);
+    _w[37] = math::mul_add(-_w[4], _w[0], _w[37]);
+    _w[33] = math::mul_add(_w[18], _w[37], _w[33]);
+    _w[41] = inertia[5];
+    _w[42] = com[5];
+    _w[43] = _w[42] * _w[42];
+    _w[41] = math::mul_add(_w[19], _w[43], _w[41]);
+    _w[43] = qdd[5];
+    _w[44] = _w[40] + _w[43];
+    _w[41] = _w[41] * _w[44];
+    _w[19] = _w[19] * _w[42];
+    _w[37] = math::mul_add(_w[40], _w[38], _w[37]);
+    _w[37] = _w[11] * _w[37];
     _w[0] = _w[10] * _w[0];
     _w[0] = math::mul_add(_w[4], _w[22], _w[0]);
     _w[22] = qd[4];
     _w[6] = _w[6] + _w[22];
     _w[22] = _w[6] * _w[6];
-    _w[0] = math::mul_add(-_w[22], _w[34], _w[0]);
-    _w[0] = math::mul_add(-_w[5], _w[0], _w[33]);
-    _w[0] = math::mul_add(_w[19], _w[0], _w[36]);
-    _w[33] = _w[38] * _w[19];
-    _w[36] = _w[11] * _w[33];
-    _w[37] = qd[5];
-    _w[6] = _w[6] + _w[37];
+    _w[0] = math::mul_add(-_w[22], _w[38], _w[0]);
+    _w[0] = math::mul_add(-_w[5], _w[0], _w[37]);
+    _w[0] = math::mul_add(_w[19], _w[0], _w[41]);
+    _w[37] = _w[44] * _w[19];
+    _w[41] = _w[11] * _w[37];
+    _w[42] = qd[5];
+    _w[6] = _w[6] + _w[42];
     _w[6] = _w[6] * _w[6];
     _w[6] = _w[6] * _w[19];
-    _w[19] = math::mul_add(-_w[5], _w[6], _w[36]);
-    _w[34] = math::mul_add(_w[34], _w[19], _w[0]);
-    _w[30] = _w[30] + _w[34];
-    _w[19] = math::mul_add(_w[35], _w[18], _w[19]);
-    _w[34] = _w[10] * _w[19];
+    _w[19] = math::mul_add(-_w[5], _w[6], _w[41]);
+    _w[38] = math::mul_add(_w[38], _w[19], _w[0]);
+    _w[33] = _w[33] + _w[38];
+    _w[19] = math::mul_add(_w[40], _w[18], _w[19]);
+    _w[38] = _w[10] * _w[19];
     _w[6] = _w[11] * _w[6];
-    _w[5] = math::mul_add(_w[5], _w[33], _w[6]);
+    _w[5] = math::mul_add(_w[5], _w[37], _w[6]);
     _w[5] = math::mul_add(_w[22], _w[18], _w[5]);
-    _w[6] = math::mul_add(-_w[4], _w[5], _w[34]);
-    _w[11] = math::mul_add(_w[31], _w[6], _w[30]);
-    _w[11] = _w[25] + _w[11];
-    _w[6] = math::mul_add(_w[32], _w[17], _w[6]);
+    _w[6] = math::mul_add(-_w[4], _w[5], _w[38]);
+    _w[11] = math::mul_add(_w[34], _w[6], _w[33]);
+    _w[11] = _w[29] + _w[11];
+    _w[6] = math::mul_add(_w[36], _w[17], _w[6]);
     _w[18] = _w[9] * _w[6];
     _w[5] = _w[10] * _w[5];
     _w[4] = math::mul_add(_w[4], _w[19], _w[5]);
     _w[4] = math::mul_add(_w[20], _w[17], _w[4]);
     _w[5] = math::mul_add(-_w[3], _w[4], _w[18]);
-    _w[10] = math::mul_add(_w[28], _w[5], _w[11]);
+    _w[10] = math::mul_add(_w[30], _w[5], _w[11]);
     _w[10] = _w[23] + _w[10];
-    _w[5] = math::mul_add(_w[29], _w[16], _w[5]);
+    _w[5] = math::mul_add(_w[32], _w[16], _w[5]);
     _w[17] = _w[8] * _w[5];
     _w[4] = _w[9] * _w[4];
     _w[3] = math::mul_add(_w[3], _w[6], _w[4]);
@@ -3857,7 +3918,7 @@ pub fn inverse_dynamics_param(
     _w[4] = math::mul_add(-_w[2], _w[3], _w[17]);
     _w[6] = math::mul_add(_w[26], _w[4], _w[10]);
     _w[6] = _w[13] + _w[6];
-    _w[4] = math::mul_add(_w[27], _w[15], _w[4]);
+    _w[4] = math::mul_add(_w[28], _w[15], _w[4]);
     _w[4] = _w[7] * _w[4];
     _w[3] = _w[8] * _w[3];
     _w[2] = math::mul_add(_w[2], _w[5], _w[3]);
@@ -3865,16 +3926,28 @@ pub fn inverse_dynamics_param(
     _w[1] = math::mul_add(-_w[1], _w[2], _w[4]);
     _w[1] = math::mul_add(_w[24], _w[1], _w[6]);
     _w[1] = _w[12] + _w[1];
+    _w[2] = armature[0];
+    _w[1] = math::mul_add(_w[2], _w[25], _w[1]);
     tau[0] = _w[1];
-    tau[1] = _w[6];
-    tau[2] = _w[10];
-    tau[3] = _w[11];
-    tau[4] = _w[30];
+    _w[1] = armature[1];
+    _w[1] = math::mul_add(_w[1], _w[27], _w[6]);
+    tau[1] = _w[1];
+    _w[1] = armature[2];
+    _w[1] = math::mul_add(_w[1], _w[31], _w[10]);
+    tau[2] = _w[1];
+    _w[1] = armature[3];
+    _w[1] = math::mul_add(_w[1], _w[35], _w[11]);
+    tau[3] = _w[1];
+    _w[1] = armature[4];
+    _w[1] = math::mul_add(_w[1], _w[39], _w[33]);
+    tau[4] = _w[1];
+    _w[1] = armature[5];
+    _w[0] = math::mul_add(_w[1], _w[43], _w[0]);
     tau[5] = _w[0];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 1168, recursive 446).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 1174, recursive 452).
 ///
 /// # Arguments
 ///
@@ -3885,12 +3958,13 @@ pub fn inverse_dynamics_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `qdd`: joint accelerations (6-vector, unit rad/s^2)
 ///
-/// Total ops: 446 (add 85, cos 6, div 21, mul 205, sin 6, sq 17, sub 101, twice 5)
+/// Total ops: 452 (add 91, cos 6, div 21, mul 205, sin 6, sq 17, sub 101, twice 5)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
 /// 146 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -3903,8 +3977,9 @@ pub fn forward_dynamics_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
-    let mut _w = [0.0_f64; 46];
+    let mut _w = [0.0_f64; 47];
     let mut qdd = [0.0_f64; 6];
     _w[0] = q[3];
     _w[1] = q[4];
@@ -4095,12 +4170,16 @@ pub fn forward_dynamics_param(
     _w[39] = _w[36] * _w[39];
     _w[40] = _w[39] + _w[39];
     _w[12] = _w[12] + _w[40];
+    _w[40] = armature[0];
+    _w[12] = _w[12] + _w[40];
     _w[40] = _w[5] / _w[12];
     _w[39] = _w[15] + _w[39];
     _w[41] = _w[39] / _w[12];
     _w[42] = tau[1];
     _w[11] = _w[42] - _w[11];
     _w[11] = math::mul_add(-_w[41], _w[5], _w[11]);
+    _w[42] = armature[1];
+    _w[15] = _w[15] + _w[42];
     _w[15] = math::mul_add(-_w[39], _w[41], _w[15]);
     _w[39] = _w[11] / _w[15];
     _w[38] = _w[16] + _w[38];
@@ -4115,6 +4194,8 @@ pub fn forward_dynamics_param(
     _w[38] = _w[32] / _w[12];
     _w[14] = math::mul_add(-_w[38], _w[5], _w[14]);
     _w[14] = math::mul_add(-_w[37], _w[11], _w[14]);
+    _w[42] = armature[2];
+    _w[16] = _w[16] + _w[42];
     _w[16] = math::mul_add(-_w[32], _w[38], _w[16]);
     _w[16] = math::mul_add(-_w[34], _w[37], _w[16]);
     _w[32] = _w[14] / _w[16];
@@ -4139,6 +4220,8 @@ pub fn forward_dynamics_param(
     _w[42] = _w[30] / _w[15];
     _w[23] = math::mul_add(-_w[42], _w[11], _w[23]);
     _w[23] = math::mul_add(-_w[31], _w[14], _w[23]);
+    _w[43] = armature[3];
+    _w[19] = _w[19] + _w[43];
     _w[19] = math::mul_add(-_w[28], _w[34], _w[19]);
     _w[19] = math::mul_add(-_w[30], _w[42], _w[19]);
     _w[19] = math::mul_add(-_w[29], _w[31], _w[19]);
@@ -4174,6 +4257,8 @@ pub fn forward_dynamics_param(
     _w[45] = _w[29] / _w[16];
     _w[18] = math::mul_add(-_w[45], _w[14], _w[18]);
     _w[18] = math::mul_add(-_w[30], _w[23], _w[18]);
+    _w[46] = armature[4];
+    _w[21] = _w[21] + _w[46];
     _w[21] = math::mul_add(-_w[25], _w[43], _w[21]);
     _w[21] = math::mul_add(-_w[27], _w[44], _w[21]);
     _w[21] = math::mul_add(-_w[29], _w[45], _w[21]);
@@ -4218,7 +4303,9 @@ pub fn forward_dynamics_param(
     _w[10] = _w[4] / _w[19];
     _w[5] = math::mul_add(-_w[10], _w[23], _w[5]);
     _w[5] = math::mul_add(-_w[6], _w[18], _w[5]);
-    _w[0] = math::mul_add(-_w[0], _w[8], _w[20]);
+    _w[11] = armature[5];
+    _w[11] = _w[20] + _w[11];
+    _w[0] = math::mul_add(-_w[0], _w[8], _w[11]);
     _w[0] = math::mul_add(-_w[2], _w[7], _w[0]);
     _w[0] = math::mul_add(-_w[3], _w[9], _w[0]);
     _w[0] = math::mul_add(-_w[4], _w[10], _w[0]);
@@ -4258,14 +4345,15 @@ pub fn forward_dynamics_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `t`: kinetic energy (scalar, unit J)
 ///
-/// Total ops: 286 (add 86, cos 6, mul 188, sin 6)
+/// Total ops: 310 (add 92, cos 6, mul 200, sin 6, sq 6)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
-/// 76 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 81 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -4275,8 +4363,9 @@ pub fn kinetic_energy_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> f64 {
-    let mut _w = [0.0_f64; 35];
+    let mut _w = [0.0_f64; 40];
     let mut t = [0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
@@ -4329,44 +4418,44 @@ pub fn kinetic_energy_param(
     _w[16] = _w[16] * _w[27];
     _w[16] = _w[16] * _w[15];
     _w[27] = qd[1];
-    _w[27] = _w[15] + _w[27];
-    _w[13] = math::mul_add(_w[16], _w[27], _w[13]);
+    _w[28] = _w[15] + _w[27];
+    _w[13] = math::mul_add(_w[16], _w[28], _w[13]);
     _w[16] = com[2];
     _w[18] = _w[18] * _w[16];
-    _w[28] = length[2];
-    _w[18] = math::mul_add(_w[20], _w[28], _w[18]);
-    _w[18] = math::mul_add(_w[22], _w[28], _w[18]);
-    _w[18] = math::mul_add(_w[24], _w[28], _w[18]);
-    _w[29] = _w[6] * _w[8];
-    _w[29] = math::mul_add(_w[0], _w[2], _w[29]);
-    _w[18] = _w[18] * _w[29];
+    _w[29] = length[2];
+    _w[18] = math::mul_add(_w[20], _w[29], _w[18]);
+    _w[18] = math::mul_add(_w[22], _w[29], _w[18]);
+    _w[18] = math::mul_add(_w[24], _w[29], _w[18]);
+    _w[30] = _w[6] * _w[8];
+    _w[30] = math::mul_add(_w[0], _w[2], _w[30]);
+    _w[18] = _w[18] * _w[30];
     _w[18] = _w[18] * _w[15];
-    _w[29] = qd[2];
-    _w[29] = _w[27] + _w[29];
-    _w[13] = math::mul_add(_w[18], _w[29], _w[13]);
+    _w[30] = qd[2];
+    _w[31] = _w[28] + _w[30];
+    _w[13] = math::mul_add(_w[18], _w[31], _w[13]);
     _w[18] = com[3];
     _w[20] = _w[20] * _w[18];
-    _w[30] = length[3];
-    _w[20] = math::mul_add(_w[22], _w[30], _w[20]);
-    _w[20] = math::mul_add(_w[24], _w[30], _w[20]);
-    _w[31] = _w[6] * _w[9];
-    _w[31] = math::mul_add(_w[0], _w[3], _w[31]);
-    _w[20] = _w[20] * _w[31];
+    _w[32] = length[3];
+    _w[20] = math::mul_add(_w[22], _w[32], _w[20]);
+    _w[20] = math::mul_add(_w[24], _w[32], _w[20]);
+    _w[33] = _w[6] * _w[9];
+    _w[33] = math::mul_add(_w[0], _w[3], _w[33]);
+    _w[20] = _w[20] * _w[33];
     _w[20] = _w[20] * _w[15];
-    _w[31] = qd[3];
-    _w[31] = _w[29] + _w[31];
-    _w[13] = math::mul_add(_w[20], _w[31], _w[13]);
+    _w[33] = qd[3];
+    _w[34] = _w[31] + _w[33];
+    _w[13] = math::mul_add(_w[20], _w[34], _w[13]);
     _w[20] = com[4];
     _w[22] = _w[22] * _w[20];
-    _w[32] = length[4];
-    _w[22] = math::mul_add(_w[24], _w[32], _w[22]);
-    _w[33] = _w[6] * _w[10];
-    _w[33] = math::mul_add(_w[0], _w[4], _w[33]);
-    _w[22] = _w[22] * _w[33];
+    _w[35] = length[4];
+    _w[22] = math::mul_add(_w[24], _w[35], _w[22]);
+    _w[36] = _w[6] * _w[10];
+    _w[36] = math::mul_add(_w[0], _w[4], _w[36]);
+    _w[22] = _w[22] * _w[36];
     _w[22] = _w[22] * _w[15];
-    _w[33] = qd[4];
-    _w[33] = _w[31] + _w[33];
-    _w[13] = math::mul_add(_w[22], _w[33], _w[13]);
+    _w[36] = qd[4];
+    _w[37] = _w[34] + _w[36];
+    _w[13] = math::mul_add(_w[22], _w[37], _w[13]);
     _w[22] = com[5];
     _w[24] = _w[24] * _w[22];
     _w[6] = _w[6] * _w[11];
@@ -4374,147 +4463,172 @@ pub fn kinetic_energy_param(
     _w[0] = _w[24] * _w[0];
     _w[0] = _w[0] * _w[15];
     _w[6] = qd[5];
-    _w[6] = _w[33] + _w[6];
-    _w[0] = math::mul_add(_w[0], _w[6], _w[13]);
+    _w[24] = _w[37] + _w[6];
+    _w[0] = math::mul_add(_w[0], _w[24], _w[13]);
     _w[13] = _w[14] * _w[25];
     _w[13] = _w[13] * _w[25];
     _w[14] = _w[17] * _w[26];
     _w[13] = math::mul_add(_w[14], _w[26], _w[13]);
-    _w[24] = _w[19] * _w[26];
-    _w[13] = math::mul_add(_w[24], _w[26], _w[13]);
-    _w[25] = _w[21] * _w[26];
+    _w[25] = _w[19] * _w[26];
     _w[13] = math::mul_add(_w[25], _w[26], _w[13]);
-    _w[34] = _w[23] * _w[26];
-    _w[13] = math::mul_add(_w[34], _w[26], _w[13]);
+    _w[38] = _w[21] * _w[26];
+    _w[13] = math::mul_add(_w[38], _w[26], _w[13]);
+    _w[39] = _w[23] * _w[26];
+    _w[13] = math::mul_add(_w[39], _w[26], _w[13]);
     _w[13] = _w[12] * _w[13];
-    _w[13] = _w[13] * _w[27];
-    _w[0] = math::mul_add(_w[13], _w[27], _w[0]);
+    _w[13] = _w[13] * _w[28];
+    _w[0] = math::mul_add(_w[13], _w[28], _w[0]);
     _w[13] = _w[14] * _w[16];
-    _w[13] = math::mul_add(_w[24], _w[28], _w[13]);
-    _w[13] = math::mul_add(_w[25], _w[28], _w[13]);
-    _w[13] = math::mul_add(_w[34], _w[28], _w[13]);
+    _w[13] = math::mul_add(_w[25], _w[29], _w[13]);
+    _w[13] = math::mul_add(_w[38], _w[29], _w[13]);
+    _w[13] = math::mul_add(_w[39], _w[29], _w[13]);
     _w[14] = _w[7] * _w[8];
     _w[14] = math::mul_add(_w[1], _w[2], _w[14]);
     _w[13] = _w[13] * _w[14];
-    _w[13] = _w[13] * _w[27];
-    _w[0] = math::mul_add(_w[13], _w[29], _w[0]);
-    _w[13] = _w[24] * _w[18];
-    _w[13] = math::mul_add(_w[25], _w[30], _w[13]);
-    _w[13] = math::mul_add(_w[34], _w[30], _w[13]);
+    _w[13] = _w[13] * _w[28];
+    _w[0] = math::mul_add(_w[13], _w[31], _w[0]);
+    _w[13] = _w[25] * _w[18];
+    _w[13] = math::mul_add(_w[38], _w[32], _w[13]);
+    _w[13] = math::mul_add(_w[39], _w[32], _w[13]);
     _w[14] = _w[7] * _w[9];
     _w[14] = math::mul_add(_w[1], _w[3], _w[14]);
     _w[13] = _w[13] * _w[14];
-    _w[13] = _w[13] * _w[27];
-    _w[0] = math::mul_add(_w[13], _w[31], _w[0]);
-    _w[13] = _w[25] * _w[20];
-    _w[13] = math::mul_add(_w[34], _w[32], _w[13]);
+    _w[13] = _w[13] * _w[28];
+    _w[0] = math::mul_add(_w[13], _w[34], _w[0]);
+    _w[13] = _w[38] * _w[20];
+    _w[13] = math::mul_add(_w[39], _w[35], _w[13]);
     _w[14] = _w[7] * _w[10];
     _w[14] = math::mul_add(_w[1], _w[4], _w[14]);
     _w[13] = _w[13] * _w[14];
-    _w[13] = _w[13] * _w[27];
-    _w[0] = math::mul_add(_w[13], _w[33], _w[0]);
-    _w[13] = _w[34] * _w[22];
+    _w[13] = _w[13] * _w[28];
+    _w[0] = math::mul_add(_w[13], _w[37], _w[0]);
+    _w[13] = _w[39] * _w[22];
     _w[7] = _w[7] * _w[11];
     _w[1] = math::mul_add(_w[1], _w[5], _w[7]);
     _w[1] = _w[13] * _w[1];
-    _w[1] = _w[1] * _w[27];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[28];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = _w[17] * _w[16];
     _w[1] = _w[1] * _w[16];
-    _w[7] = _w[19] * _w[28];
-    _w[1] = math::mul_add(_w[7], _w[28], _w[1]);
-    _w[13] = _w[21] * _w[28];
-    _w[1] = math::mul_add(_w[13], _w[28], _w[1]);
-    _w[14] = _w[23] * _w[28];
-    _w[1] = math::mul_add(_w[14], _w[28], _w[1]);
+    _w[7] = _w[19] * _w[29];
+    _w[1] = math::mul_add(_w[7], _w[29], _w[1]);
+    _w[13] = _w[21] * _w[29];
+    _w[1] = math::mul_add(_w[13], _w[29], _w[1]);
+    _w[14] = _w[23] * _w[29];
+    _w[1] = math::mul_add(_w[14], _w[29], _w[1]);
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[29], _w[0]);
+    _w[1] = _w[1] * _w[31];
+    _w[0] = math::mul_add(_w[1], _w[31], _w[0]);
     _w[1] = _w[7] * _w[18];
-    _w[1] = math::mul_add(_w[13], _w[30], _w[1]);
-    _w[1] = math::mul_add(_w[14], _w[30], _w[1]);
+    _w[1] = math::mul_add(_w[13], _w[32], _w[1]);
+    _w[1] = math::mul_add(_w[14], _w[32], _w[1]);
     _w[7] = _w[8] * _w[9];
     _w[7] = math::mul_add(_w[2], _w[3], _w[7]);
     _w[1] = _w[1] * _w[7];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[31], _w[0]);
+    _w[1] = _w[1] * _w[31];
+    _w[0] = math::mul_add(_w[1], _w[34], _w[0]);
     _w[1] = _w[13] * _w[20];
-    _w[1] = math::mul_add(_w[14], _w[32], _w[1]);
+    _w[1] = math::mul_add(_w[14], _w[35], _w[1]);
     _w[7] = _w[8] * _w[10];
     _w[7] = math::mul_add(_w[2], _w[4], _w[7]);
     _w[1] = _w[1] * _w[7];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[33], _w[0]);
+    _w[1] = _w[1] * _w[31];
+    _w[0] = math::mul_add(_w[1], _w[37], _w[0]);
     _w[1] = _w[14] * _w[22];
     _w[7] = _w[8] * _w[11];
     _w[2] = math::mul_add(_w[2], _w[5], _w[7]);
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[31];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = _w[19] * _w[18];
     _w[1] = _w[1] * _w[18];
-    _w[2] = _w[21] * _w[30];
-    _w[1] = math::mul_add(_w[2], _w[30], _w[1]);
-    _w[7] = _w[23] * _w[30];
-    _w[1] = math::mul_add(_w[7], _w[30], _w[1]);
-    _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[31];
-    _w[0] = math::mul_add(_w[1], _w[31], _w[0]);
-    _w[1] = _w[2] * _w[20];
+    _w[2] = _w[21] * _w[32];
+    _w[1] = math::mul_add(_w[2], _w[32], _w[1]);
+    _w[7] = _w[23] * _w[32];
     _w[1] = math::mul_add(_w[7], _w[32], _w[1]);
+    _w[1] = _w[12] * _w[1];
+    _w[1] = _w[1] * _w[34];
+    _w[0] = math::mul_add(_w[1], _w[34], _w[0]);
+    _w[1] = _w[2] * _w[20];
+    _w[1] = math::mul_add(_w[7], _w[35], _w[1]);
     _w[2] = _w[9] * _w[10];
     _w[2] = math::mul_add(_w[3], _w[4], _w[2]);
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[31];
-    _w[0] = math::mul_add(_w[1], _w[33], _w[0]);
+    _w[1] = _w[1] * _w[34];
+    _w[0] = math::mul_add(_w[1], _w[37], _w[0]);
     _w[1] = _w[7] * _w[22];
     _w[2] = _w[9] * _w[11];
     _w[2] = math::mul_add(_w[3], _w[5], _w[2]);
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[31];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[34];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = _w[21] * _w[20];
     _w[1] = _w[1] * _w[20];
-    _w[2] = _w[23] * _w[32];
-    _w[1] = math::mul_add(_w[2], _w[32], _w[1]);
+    _w[2] = _w[23] * _w[35];
+    _w[1] = math::mul_add(_w[2], _w[35], _w[1]);
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[33];
-    _w[0] = math::mul_add(_w[1], _w[33], _w[0]);
+    _w[1] = _w[1] * _w[37];
+    _w[0] = math::mul_add(_w[1], _w[37], _w[0]);
     _w[1] = _w[2] * _w[22];
     _w[2] = _w[10] * _w[11];
     _w[2] = math::mul_add(_w[4], _w[5], _w[2]);
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[33];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[37];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = _w[23] * _w[22];
     _w[1] = _w[1] * _w[22];
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[6];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[24];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = inertia[0];
     _w[1] = _w[12] * _w[1];
     _w[1] = _w[1] * _w[15];
     _w[0] = math::mul_add(_w[1], _w[15], _w[0]);
     _w[1] = inertia[1];
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[27];
-    _w[0] = math::mul_add(_w[1], _w[27], _w[0]);
+    _w[1] = _w[1] * _w[28];
+    _w[0] = math::mul_add(_w[1], _w[28], _w[0]);
     _w[1] = inertia[2];
-    _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[29], _w[0]);
-    _w[1] = inertia[3];
     _w[1] = _w[12] * _w[1];
     _w[1] = _w[1] * _w[31];
     _w[0] = math::mul_add(_w[1], _w[31], _w[0]);
+    _w[1] = inertia[3];
+    _w[1] = _w[12] * _w[1];
+    _w[1] = _w[1] * _w[34];
+    _w[0] = math::mul_add(_w[1], _w[34], _w[0]);
     _w[1] = inertia[4];
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[33];
-    _w[0] = math::mul_add(_w[1], _w[33], _w[0]);
+    _w[1] = _w[1] * _w[37];
+    _w[0] = math::mul_add(_w[1], _w[37], _w[0]);
     _w[1] = inertia[5];
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[6];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[24];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
+    _w[1] = armature[0];
+    _w[1] = _w[12] * _w[1];
+    _w[2] = _w[15] * _w[15];
+    _w[1] = _w[1] * _w[2];
+    _w[2] = armature[1];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[27] * _w[27];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[2];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[30] * _w[30];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[3];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[33] * _w[33];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[4];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[36] * _w[36];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[5];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[6] * _w[6];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[0] = _w[0] + _w[1];
     t[0] = _w[0];
     t[0]
 }
@@ -4528,6 +4642,7 @@ pub fn kinetic_energy_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -4543,8 +4658,10 @@ pub fn potential_energy_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> f64 {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 9];
     let mut v = [0.0_f64; 1];
     _w[0] = 9.81_f64;
@@ -4626,7 +4743,11 @@ pub struct Planar6link;
 
 impl crate::Arm<6> for Planar6link {
     const NAME: &'static str = NAME;
+    const JOINTS: [&'static str; 6] = JOINTS;
     const EFFORT: [f64; 6] = EFFORT;
+    const Q_MIN: [f64; 6] = Q_MIN;
+    const Q_MAX: [f64; 6] = Q_MAX;
+    const QD_MAX: [f64; 6] = QD_MAX;
     const DAMPING: [f64; 6] = DAMPING;
     const FRICTION: [f64; 6] = FRICTION;
     const GRAVITY: f64 = GRAVITY;
@@ -4644,6 +4765,7 @@ impl crate::Arm<6> for Planar6link {
         length: LENGTH,
         com: COM,
         inertia: INERTIA,
+        armature: ARMATURE,
     };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 6], ed: &[f64; 6]) -> f64 {
@@ -4703,24 +4825,24 @@ impl crate::Arm<6> for Planar6link {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 6], p: &crate::PlanarParams<6>) -> [[f64; 6]; 6] {
-        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_matrix_param(
         q: &[f64; 6],
         qd: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> [[f64; 6]; 6] {
-        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_vector_param(
         q: &[f64; 6],
         qd: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> [f64; 6] {
-        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn gravity_param(q: &[f64; 6], p: &crate::PlanarParams<6>) -> [f64; 6] {
-        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn inverse_dynamics_param(
         q: &[f64; 6],
@@ -4728,7 +4850,16 @@ impl crate::Arm<6> for Planar6link {
         qdd: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> [f64; 6] {
-        inverse_dynamics_param(q, qd, qdd, &p.mass, &p.length, &p.com, &p.inertia)
+        inverse_dynamics_param(
+            q,
+            qd,
+            qdd,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn forward_dynamics_param(
         q: &[f64; 6],
@@ -4736,17 +4867,26 @@ impl crate::Arm<6> for Planar6link {
         tau: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> [f64; 6] {
-        forward_dynamics_param(q, qd, tau, &p.mass, &p.length, &p.com, &p.inertia)
+        forward_dynamics_param(
+            q,
+            qd,
+            tau,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn kinetic_energy_param(
         q: &[f64; 6],
         qd: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> f64 {
-        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn potential_energy_param(q: &[f64; 6], p: &crate::PlanarParams<6>) -> f64 {
-        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
 }
 
@@ -4908,8 +5048,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
     },
     crate::Function {
         name: "mass_matrix_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -4919,14 +5059,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_matrix_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -4937,18 +5078,38 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_vector_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_vector_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+            );
+            out.copy_from_slice(&y);
+        },
+    },
+    crate::Function {
+        name: "gravity_param",
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6],
+        output_len: 6,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = gravity_param(
                 crate::flat::vector(inputs[0]),
                 crate::flat::vector(inputs[1]),
                 crate::flat::vector(inputs[2]),
@@ -4960,26 +5121,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         },
     },
     crate::Function {
-        name: "gravity_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6],
-        output_len: 6,
-        benchmark: false,
-        call: |inputs, out| {
-            let y = gravity_param(
-                crate::flat::vector(inputs[0]),
-                crate::flat::vector(inputs[1]),
-                crate::flat::vector(inputs[2]),
-                crate::flat::vector(inputs[3]),
-                crate::flat::vector(inputs[4]),
-            );
-            out.copy_from_slice(&y);
-        },
-    },
-    crate::Function {
         name: "inverse_dynamics_param",
-        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -4991,14 +5135,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "forward_dynamics_param",
-        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -5010,14 +5155,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "kinetic_energy_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -5028,14 +5174,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out[0] = y;
         },
     },
     crate::Function {
         name: "potential_energy_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -5045,6 +5192,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },

@@ -52,6 +52,9 @@ pub const INERTIA: [[f64; 6]; 6] = [
     [0.0171364731454_f64, 0.0171364731454_f64, 0.033822_f64, 0.0_f64, 0.0_f64, 0.0_f64],
 ];
 
+/// Nominal reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (unit kg m^2).
+pub const ARMATURE: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
 pub const EFFORT: [f64; 6] = [
     150.0_f64,
@@ -61,6 +64,32 @@ pub const EFFORT: [f64; 6] = [
     28.0_f64,
     28.0_f64,
 ];
+
+/// Lower position limit of each joint from the URDF (unit rad, m for a prismatic joint); -infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MIN: [f64; 6] = [
+    -6.28318530718_f64,
+    -6.28318530718_f64,
+    -3.14159265359_f64,
+    -6.28318530718_f64,
+    -6.28318530718_f64,
+    -6.28318530718_f64,
+];
+
+/// Upper position limit of each joint from the URDF (unit rad, m for a prismatic joint); infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MAX: [f64; 6] = [
+    6.28318530718_f64,
+    6.28318530718_f64,
+    3.14159265359_f64,
+    6.28318530718_f64,
+    6.28318530718_f64,
+    6.28318530718_f64,
+];
+
+/// Velocity limit of each joint from the URDF (unit rad/s, m/s for a prismatic joint); infinity
+/// where it gives none (a planar arm, a URDF velocity of 0).
+pub const QD_MAX: [f64; 6] = [3.15_f64, 3.15_f64, 3.15_f64, 3.2_f64, 3.2_f64, 3.2_f64];
 
 /// Viscous friction of each joint from the URDF's `<dynamics damping>` (unit N m s/rad); 0 where none.
 pub const DAMPING: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
@@ -4098,12 +4127,13 @@ pub fn hinf_torque(
 /// * `mass`: link masses (6-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (6x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `m`: M(q), symmetric positive definite (6x6 matrix, row-major, unit kg m^2)
 ///
-/// Total ops: 534 (add 156, cos 5, mul 244, sin 5, sq 22, sub 92, twice 10)
+/// Total ops: 540 (add 162, cos 5, mul 244, sin 5, sq 22, sub 92, twice 10)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (5 here, in 2 `sincos2` pairs).
 /// 124 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -4113,6 +4143,7 @@ pub fn mass_matrix_param(
     mass: &[f64; 6],
     com: &[[f64; 3]; 6],
     inertia: &[[f64; 6]; 6],
+    armature: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 78];
     let mut m = [[0.0_f64; 6]; 6];
@@ -4427,6 +4458,8 @@ pub fn mass_matrix_param(
     _w[11] = _w[35] - _w[11];
     _w[10] = _w[10] + _w[11];
     _w[10] = math::mul_add(_w[40], _w[69], _w[10]);
+    _w[11] = armature[0];
+    _w[10] = _w[10] + _w[11];
     m[0][0] = _w[10];
     _w[10] = inertia[1][5];
     _w[11] = _w[15] * _w[54];
@@ -4598,6 +4631,8 @@ pub fn mass_matrix_param(
     _w[3] = _w[3] + _w[4];
     _w[9] = 0.85_f64;
     _w[3] = math::mul_add(_w[9], _w[22], _w[3]);
+    _w[9] = armature[1];
+    _w[3] = _w[3] + _w[9];
     m[1][1] = _w[3];
     _w[3] = _w[4] + _w[39];
     m[2][1] = _w[3];
@@ -4614,28 +4649,36 @@ pub fn mass_matrix_param(
     m[5][1] = _w[7];
     m[0][2] = _w[11];
     m[1][2] = _w[3];
-    m[2][2] = _w[4];
+    _w[3] = armature[2];
+    _w[3] = _w[4] + _w[3];
+    m[2][2] = _w[3];
     m[3][2] = _w[9];
     m[4][2] = _w[13];
     m[5][2] = _w[6];
     m[0][3] = _w[12];
     m[1][3] = _w[10];
     m[2][3] = _w[9];
-    m[3][3] = _w[8];
+    _w[3] = armature[3];
+    _w[3] = _w[8] + _w[3];
+    m[3][3] = _w[3];
     m[4][3] = _w[5];
     m[5][3] = _w[1];
     m[0][4] = _w[18];
     m[1][4] = _w[14];
     m[2][4] = _w[13];
     m[3][4] = _w[5];
-    m[4][4] = _w[33];
+    _w[3] = armature[4];
+    _w[3] = _w[33] + _w[3];
+    m[4][4] = _w[3];
     m[5][4] = _w[0];
     m[0][5] = _w[2];
     m[1][5] = _w[7];
     m[2][5] = _w[6];
     m[3][5] = _w[1];
     m[4][5] = _w[0];
-    m[5][5] = _w[49];
+    _w[0] = armature[5];
+    _w[0] = _w[49] + _w[0];
+    m[5][5] = _w[0];
     m
 }
 
@@ -4648,6 +4691,7 @@ pub fn mass_matrix_param(
 /// * `mass`: link masses (6-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (6x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -4664,7 +4708,9 @@ pub fn coriolis_matrix_param(
     mass: &[f64; 6],
     com: &[[f64; 3]; 6],
     inertia: &[[f64; 6]; 6],
+    armature: &[f64; 6],
 ) -> [[f64; 6]; 6] {
+    let _ = armature;
     let mut _w = [0.0_f64; 187];
     let mut c = [[0.0_f64; 6]; 6];
     _w[0] = q[1];
@@ -5960,6 +6006,7 @@ pub fn coriolis_matrix_param(
 /// * `mass`: link masses (6-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (6x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -5976,7 +6023,9 @@ pub fn coriolis_vector_param(
     mass: &[f64; 6],
     com: &[[f64; 3]; 6],
     inertia: &[[f64; 6]; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
+    let _ = armature;
     let mut _w = [0.0_f64; 116];
     let mut cqd = [0.0_f64; 6];
     _w[0] = q[1];
@@ -6589,6 +6638,7 @@ pub fn coriolis_vector_param(
 /// * `mass`: link masses (6-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (6x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -6604,8 +6654,10 @@ pub fn gravity_param(
     mass: &[f64; 6],
     com: &[[f64; 3]; 6],
     inertia: &[[f64; 6]; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 27];
     let mut g = [0.0_f64; 6];
     _w[0] = q[1];
@@ -6730,14 +6782,15 @@ pub fn gravity_param(
 /// * `mass`: link masses (6-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (6x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `tau`: joint torques (6-vector, unit N m)
 ///
-/// Total ops: 787 (add 232, cos 5, mul 385, sin 5, sq 33, sub 127)
+/// Total ops: 799 (add 238, cos 5, mul 391, sin 5, sq 33, sub 127)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (5 here, in 2 `sincos2` pairs).
-/// 213 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 219 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -6747,8 +6800,9 @@ pub fn inverse_dynamics_param(
     mass: &[f64; 6],
     com: &[[f64; 3]; 6],
     inertia: &[[f64; 6]; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
-    let mut _w = [0.0_f64; 138];
+    let mut _w = [0.0_f64; 142];
     let mut tau = [0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
@@ -6893,442 +6947,442 @@ pub fn inverse_dynamics_param(
     _w[55] = 0.39225_f64;
     _w[36] = math::mul_add(-_w[55], _w[36], _w[52]);
     _w[52] = qdd[2];
-    _w[52] = _w[39] + _w[52];
-    _w[56] = _w[36] * _w[52];
-    _w[57] = inertia[2][4];
-    _w[58] = _w[19] * _w[53];
-    _w[57] = math::mul_add(-_w[18], _w[58], _w[57]);
-    _w[58] = _w[5] * _w[33];
-    _w[59] = math::mul_add(-_w[51], _w[49], _w[58]);
-    _w[60] = _w[2] * _w[59];
-    _w[60] = math::mul_add(_w[6], _w[50], _w[60]);
-    _w[61] = _w[6] * _w[48];
-    _w[61] = math::mul_add(-_w[2], _w[51], _w[61]);
-    _w[62] = qd[2];
-    _w[60] = math::mul_add(_w[61], _w[62], _w[60]);
-    _w[56] = math::mul_add(-_w[57], _w[60], _w[56]);
-    _w[63] = _w[2] * _w[48];
-    _w[63] = math::mul_add(_w[6], _w[51], _w[63]);
-    _w[64] = inertia[2][1];
-    _w[20] = _w[64] + _w[20];
-    _w[64] = _w[53] * _w[53];
-    _w[64] = _w[18] * _w[64];
-    _w[20] = _w[20] + _w[64];
-    _w[65] = 0.15386006249999998_f64;
-    _w[65] = _w[65] * _w[32];
+    _w[56] = _w[39] + _w[52];
+    _w[57] = _w[36] * _w[56];
+    _w[58] = inertia[2][4];
+    _w[59] = _w[19] * _w[53];
+    _w[58] = math::mul_add(-_w[18], _w[59], _w[58]);
+    _w[59] = _w[5] * _w[33];
+    _w[60] = math::mul_add(-_w[51], _w[49], _w[59]);
+    _w[61] = _w[2] * _w[60];
+    _w[61] = math::mul_add(_w[6], _w[50], _w[61]);
+    _w[62] = _w[6] * _w[48];
+    _w[62] = math::mul_add(-_w[2], _w[51], _w[62]);
+    _w[63] = qd[2];
+    _w[61] = math::mul_add(_w[62], _w[63], _w[61]);
+    _w[57] = math::mul_add(-_w[58], _w[61], _w[57]);
+    _w[64] = _w[2] * _w[48];
+    _w[64] = math::mul_add(_w[6], _w[51], _w[64]);
+    _w[65] = inertia[2][1];
+    _w[20] = _w[65] + _w[20];
+    _w[65] = _w[53] * _w[53];
+    _w[65] = _w[18] * _w[65];
     _w[20] = _w[20] + _w[65];
-    _w[66] = _w[49] + _w[62];
-    _w[67] = _w[20] * _w[66];
-    _w[68] = inertia[2][3];
+    _w[66] = 0.15386006249999998_f64;
+    _w[66] = _w[66] * _w[32];
+    _w[20] = _w[20] + _w[66];
+    _w[67] = _w[49] + _w[63];
+    _w[68] = _w[20] * _w[67];
+    _w[69] = inertia[2][3];
     _w[21] = _w[19] * _w[21];
-    _w[21] = math::mul_add(-_w[18], _w[21], _w[68]);
-    _w[67] = math::mul_add(-_w[21], _w[63], _w[67]);
-    _w[67] = math::mul_add(_w[36], _w[61], _w[67]);
-    _w[68] = _w[63] * _w[67];
-    _w[69] = _w[21] * _w[66];
-    _w[70] = inertia[2][0];
-    _w[22] = _w[70] + _w[22];
-    _w[22] = _w[22] + _w[64];
+    _w[21] = math::mul_add(-_w[18], _w[21], _w[69]);
+    _w[68] = math::mul_add(-_w[21], _w[64], _w[68]);
+    _w[68] = math::mul_add(_w[36], _w[62], _w[68]);
+    _w[69] = _w[64] * _w[68];
+    _w[70] = _w[21] * _w[67];
+    _w[71] = inertia[2][0];
+    _w[22] = _w[71] + _w[22];
+    _w[22] = _w[22] + _w[65];
     _w[34] = _w[34] + _w[23];
-    _w[34] = _w[34] + _w[65];
+    _w[34] = _w[34] + _w[66];
     _w[22] = _w[22] + _w[34];
     _w[17] = _w[22] - _w[17];
-    _w[22] = math::mul_add(-_w[17], _w[63], _w[69]);
-    _w[22] = math::mul_add(_w[57], _w[61], _w[22]);
-    _w[34] = math::mul_add(_w[66], _w[22], _w[68]);
-    _w[34] = _w[56] - _w[34];
+    _w[22] = math::mul_add(-_w[17], _w[64], _w[70]);
+    _w[22] = math::mul_add(_w[58], _w[62], _w[22]);
+    _w[34] = math::mul_add(_w[67], _w[22], _w[69]);
+    _w[34] = _w[57] - _w[34];
     _w[19] = _w[18] * _w[19];
-    _w[56] = math::mul_add(_w[49], _w[48], _w[50]);
-    _w[56] = _w[43] * _w[56];
-    _w[64] = _w[48] * _w[48];
-    _w[65] = _w[51] * _w[51];
-    _w[68] = _w[64] + _w[65];
-    _w[56] = math::mul_add(-_w[41], _w[68], _w[56]);
-    _w[56] = _w[56] - _w[47];
-    _w[34] = math::mul_add(_w[19], _w[56], _w[34]);
-    _w[68] = inertia[3][5];
-    _w[69] = com[3][2];
-    _w[70] = _w[27] * _w[69];
-    _w[68] = math::mul_add(-_w[24], _w[70], _w[68]);
-    _w[70] = com[4][2];
-    _w[71] = _w[30] * _w[70];
-    _w[72] = 0.09465_f64;
-    _w[71] = math::mul_add(_w[72], _w[31], _w[71]);
-    _w[68] = math::mul_add(-_w[37], _w[71], _w[68]);
-    _w[73] = qdd[3];
-    _w[73] = _w[52] + _w[73];
-    _w[74] = _w[68] * _w[73];
-    _w[75] = inertia[3][4];
-    _w[76] = _w[25] * _w[69];
-    _w[75] = math::mul_add(-_w[24], _w[76], _w[75]);
-    _w[76] = _w[6] * _w[59];
-    _w[76] = math::mul_add(-_w[2], _w[50], _w[76]);
-    _w[62] = math::mul_add(-_w[63], _w[62], _w[76]);
-    _w[76] = _w[1] * _w[62];
-    _w[76] = math::mul_add(_w[7], _w[60], _w[76]);
-    _w[77] = _w[7] * _w[61];
-    _w[77] = math::mul_add(-_w[1], _w[63], _w[77]);
-    _w[78] = qd[3];
-    _w[76] = math::mul_add(_w[77], _w[78], _w[76]);
-    _w[74] = math::mul_add(-_w[75], _w[76], _w[74]);
-    _w[79] = _w[1] * _w[61];
-    _w[79] = math::mul_add(_w[7], _w[63], _w[79]);
-    _w[80] = inertia[3][1];
-    _w[26] = _w[80] + _w[26];
-    _w[80] = _w[69] * _w[69];
-    _w[80] = _w[24] * _w[80];
-    _w[26] = _w[26] + _w[80];
-    _w[81] = inertia[4][0];
-    _w[82] = com[4][1];
-    _w[83] = _w[82] * _w[82];
-    _w[83] = _w[30] * _w[83];
-    _w[81] = _w[81] + _w[83];
-    _w[84] = _w[70] * _w[70];
-    _w[84] = _w[30] * _w[84];
-    _w[81] = _w[81] + _w[84];
-    _w[85] = inertia[5][2];
-    _w[86] = com[5][0];
-    _w[87] = _w[86] * _w[86];
-    _w[87] = _w[31] * _w[87];
-    _w[85] = _w[85] + _w[87];
-    _w[88] = com[5][1];
+    _w[57] = math::mul_add(_w[49], _w[48], _w[50]);
+    _w[57] = _w[43] * _w[57];
+    _w[65] = _w[48] * _w[48];
+    _w[66] = _w[51] * _w[51];
+    _w[69] = _w[65] + _w[66];
+    _w[57] = math::mul_add(-_w[41], _w[69], _w[57]);
+    _w[57] = _w[57] - _w[47];
+    _w[34] = math::mul_add(_w[19], _w[57], _w[34]);
+    _w[69] = inertia[3][5];
+    _w[70] = com[3][2];
+    _w[71] = _w[27] * _w[70];
+    _w[69] = math::mul_add(-_w[24], _w[71], _w[69]);
+    _w[71] = com[4][2];
+    _w[72] = _w[30] * _w[71];
+    _w[73] = 0.09465_f64;
+    _w[72] = math::mul_add(_w[73], _w[31], _w[72]);
+    _w[69] = math::mul_add(-_w[37], _w[72], _w[69]);
+    _w[74] = qdd[3];
+    _w[75] = _w[56] + _w[74];
+    _w[76] = _w[69] * _w[75];
+    _w[77] = inertia[3][4];
+    _w[78] = _w[25] * _w[70];
+    _w[77] = math::mul_add(-_w[24], _w[78], _w[77]);
+    _w[78] = _w[6] * _w[60];
+    _w[78] = math::mul_add(-_w[2], _w[50], _w[78]);
+    _w[63] = math::mul_add(-_w[64], _w[63], _w[78]);
+    _w[78] = _w[1] * _w[63];
+    _w[78] = math::mul_add(_w[7], _w[61], _w[78]);
+    _w[79] = _w[7] * _w[62];
+    _w[79] = math::mul_add(-_w[1], _w[64], _w[79]);
+    _w[80] = qd[3];
+    _w[78] = math::mul_add(_w[79], _w[80], _w[78]);
+    _w[76] = math::mul_add(-_w[77], _w[78], _w[76]);
+    _w[81] = _w[1] * _w[62];
+    _w[81] = math::mul_add(_w[7], _w[64], _w[81]);
+    _w[82] = inertia[3][1];
+    _w[26] = _w[82] + _w[26];
+    _w[82] = _w[70] * _w[70];
+    _w[82] = _w[24] * _w[82];
+    _w[26] = _w[26] + _w[82];
+    _w[83] = inertia[4][0];
+    _w[84] = com[4][1];
+    _w[85] = _w[84] * _w[84];
+    _w[85] = _w[30] * _w[85];
+    _w[83] = _w[83] + _w[85];
+    _w[86] = _w[71] * _w[71];
+    _w[86] = _w[30] * _w[86];
+    _w[83] = _w[83] + _w[86];
+    _w[87] = inertia[5][2];
+    _w[88] = com[5][0];
     _w[89] = _w[88] * _w[88];
     _w[89] = _w[31] * _w[89];
-    _w[85] = _w[85] + _w[89];
-    _w[90] = 0.0089586225_f64;
-    _w[90] = _w[90] * _w[31];
-    _w[91] = _w[85] + _w[90];
-    _w[81] = _w[81] + _w[91];
-    _w[26] = _w[26] + _w[81];
-    _w[91] = _w[66] + _w[78];
-    _w[92] = _w[26] * _w[91];
-    _w[93] = inertia[3][3];
+    _w[87] = _w[87] + _w[89];
+    _w[90] = com[5][1];
+    _w[91] = _w[90] * _w[90];
+    _w[91] = _w[31] * _w[91];
+    _w[87] = _w[87] + _w[91];
+    _w[92] = 0.0089586225_f64;
+    _w[92] = _w[92] * _w[31];
+    _w[93] = _w[87] + _w[92];
+    _w[83] = _w[83] + _w[93];
+    _w[26] = _w[26] + _w[83];
+    _w[93] = _w[67] + _w[80];
+    _w[94] = _w[26] * _w[93];
+    _w[95] = inertia[3][3];
     _w[27] = _w[25] * _w[27];
-    _w[27] = math::mul_add(-_w[24], _w[27], _w[93]);
-    _w[92] = math::mul_add(-_w[27], _w[79], _w[92]);
-    _w[92] = math::mul_add(_w[68], _w[77], _w[92]);
-    _w[93] = _w[79] * _w[92];
-    _w[94] = _w[27] * _w[91];
-    _w[95] = inertia[3][0];
-    _w[28] = _w[95] + _w[28];
-    _w[28] = _w[28] + _w[80];
-    _w[29] = _w[81] + _w[29];
+    _w[27] = math::mul_add(-_w[24], _w[27], _w[95]);
+    _w[94] = math::mul_add(-_w[27], _w[81], _w[94]);
+    _w[94] = math::mul_add(_w[69], _w[79], _w[94]);
+    _w[95] = _w[81] * _w[94];
+    _w[96] = _w[27] * _w[93];
+    _w[97] = inertia[3][0];
+    _w[28] = _w[97] + _w[28];
+    _w[28] = _w[28] + _w[82];
+    _w[29] = _w[83] + _w[29];
     _w[28] = _w[28] + _w[29];
     _w[23] = _w[28] - _w[23];
-    _w[28] = math::mul_add(-_w[23], _w[79], _w[94]);
-    _w[28] = math::mul_add(_w[75], _w[77], _w[28]);
-    _w[29] = math::mul_add(_w[91], _w[28], _w[93]);
-    _w[29] = _w[74] - _w[29];
+    _w[28] = math::mul_add(-_w[23], _w[81], _w[96]);
+    _w[28] = math::mul_add(_w[77], _w[79], _w[28]);
+    _w[29] = math::mul_add(_w[93], _w[28], _w[95]);
+    _w[29] = _w[76] - _w[29];
     _w[25] = _w[24] * _w[25];
-    _w[74] = math::mul_add(_w[66], _w[61], _w[60]);
-    _w[80] = math::mul_add(_w[55], _w[74], _w[56]);
-    _w[29] = math::mul_add(_w[25], _w[80], _w[29]);
-    _w[93] = inertia[4][4];
-    _w[94] = com[4][0];
-    _w[95] = _w[94] * _w[70];
-    _w[93] = math::mul_add(-_w[30], _w[95], _w[93]);
-    _w[95] = _w[3] * _w[73];
-    _w[95] = math::mul_add(-_w[8], _w[76], _w[95]);
-    _w[96] = _w[3] * _w[79];
-    _w[96] = math::mul_add(_w[8], _w[91], _w[96]);
-    _w[97] = qd[4];
-    _w[95] = math::mul_add(_w[96], _w[97], _w[95]);
-    _w[98] = _w[93] * _w[95];
-    _w[99] = inertia[4][5];
-    _w[70] = _w[82] * _w[70];
-    _w[70] = math::mul_add(-_w[30], _w[70], _w[99]);
-    _w[99] = _w[31] * _w[88];
-    _w[70] = math::mul_add(-_w[72], _w[99], _w[70]);
-    _w[100] = _w[3] * _w[76];
-    _w[100] = math::mul_add(_w[8], _w[73], _w[100]);
-    _w[101] = _w[3] * _w[91];
-    _w[101] = math::mul_add(-_w[8], _w[79], _w[101]);
-    _w[100] = math::mul_add(-_w[101], _w[97], _w[100]);
-    _w[98] = math::mul_add(_w[70], _w[100], _w[98]);
-    _w[102] = inertia[4][2];
-    _w[103] = _w[94] * _w[94];
-    _w[103] = _w[30] * _w[103];
-    _w[102] = _w[102] + _w[103];
-    _w[83] = _w[102] + _w[83];
-    _w[83] = _w[83] + _w[85];
-    _w[102] = _w[7] * _w[62];
-    _w[102] = math::mul_add(-_w[1], _w[60], _w[102]);
-    _w[78] = math::mul_add(-_w[79], _w[78], _w[102]);
-    _w[102] = qdd[4];
-    _w[102] = _w[78] + _w[102];
-    _w[98] = math::mul_add(_w[83], _w[102], _w[98]);
-    _w[104] = inertia[4][3];
-    _w[105] = _w[94] * _w[82];
-    _w[104] = math::mul_add(-_w[30], _w[105], _w[104]);
-    _w[105] = _w[104] * _w[101];
-    _w[106] = inertia[4][1];
-    _w[103] = _w[106] + _w[103];
-    _w[84] = _w[103] + _w[84];
-    _w[84] = _w[84] + _w[90];
-    _w[81] = _w[84] - _w[81];
-    _w[84] = math::mul_add(_w[81], _w[96], _w[105]);
-    _w[90] = _w[77] + _w[97];
-    _w[84] = math::mul_add(_w[70], _w[90], _w[84]);
-    _w[97] = _w[101] * _w[84];
-    _w[103] = _w[104] * _w[96];
-    _w[103] = math::mul_add(_w[93], _w[90], _w[103]);
-    _w[97] = math::mul_add(-_w[96], _w[103], _w[97]);
-    _w[97] = _w[98] + _w[97];
-    _w[94] = _w[30] * _w[94];
-    _w[98] = _w[77] * _w[77];
-    _w[105] = _w[79] * _w[79];
-    _w[106] = _w[98] + _w[105];
-    _w[106] = math::mul_add(-_w[37], _w[106], _w[80]);
-    _w[107] = _w[8] * _w[106];
-    _w[108] = _w[51] * _w[48];
-    _w[109] = _w[39] - _w[108];
-    _w[110] = _w[43] * _w[109];
-    _w[58] = math::mul_add(-_w[41], _w[58], _w[110]);
-    _w[110] = 9.81_f64;
-    _w[111] = _w[110] * _w[0];
-    _w[112] = _w[44] * _w[33];
-    _w[111] = math::mul_add(_w[5], _w[112], _w[111]);
-    _w[58] = _w[58] - _w[111];
-    _w[113] = _w[6] * _w[58];
-    _w[110] = _w[110] * _w[5];
-    _w[110] = math::mul_add(-_w[0], _w[112], _w[110]);
+    _w[76] = math::mul_add(_w[67], _w[62], _w[61]);
+    _w[82] = math::mul_add(_w[55], _w[76], _w[57]);
+    _w[29] = math::mul_add(_w[25], _w[82], _w[29]);
+    _w[95] = inertia[4][4];
+    _w[96] = com[4][0];
+    _w[97] = _w[96] * _w[71];
+    _w[95] = math::mul_add(-_w[30], _w[97], _w[95]);
+    _w[97] = _w[3] * _w[75];
+    _w[97] = math::mul_add(-_w[8], _w[78], _w[97]);
+    _w[98] = _w[3] * _w[81];
+    _w[98] = math::mul_add(_w[8], _w[93], _w[98]);
+    _w[99] = qd[4];
+    _w[97] = math::mul_add(_w[98], _w[99], _w[97]);
+    _w[100] = _w[95] * _w[97];
+    _w[101] = inertia[4][5];
+    _w[71] = _w[84] * _w[71];
+    _w[71] = math::mul_add(-_w[30], _w[71], _w[101]);
+    _w[101] = _w[31] * _w[90];
+    _w[71] = math::mul_add(-_w[73], _w[101], _w[71]);
+    _w[102] = _w[3] * _w[78];
+    _w[102] = math::mul_add(_w[8], _w[75], _w[102]);
+    _w[103] = _w[3] * _w[93];
+    _w[103] = math::mul_add(-_w[8], _w[81], _w[103]);
+    _w[102] = math::mul_add(-_w[103], _w[99], _w[102]);
+    _w[100] = math::mul_add(_w[71], _w[102], _w[100]);
+    _w[104] = inertia[4][2];
+    _w[105] = _w[96] * _w[96];
+    _w[105] = _w[30] * _w[105];
+    _w[104] = _w[104] + _w[105];
+    _w[85] = _w[104] + _w[85];
+    _w[85] = _w[85] + _w[87];
+    _w[104] = _w[7] * _w[63];
+    _w[104] = math::mul_add(-_w[1], _w[61], _w[104]);
+    _w[80] = math::mul_add(-_w[81], _w[80], _w[104]);
+    _w[104] = qdd[4];
+    _w[106] = _w[80] + _w[104];
+    _w[100] = math::mul_add(_w[85], _w[106], _w[100]);
+    _w[107] = inertia[4][3];
+    _w[108] = _w[96] * _w[84];
+    _w[107] = math::mul_add(-_w[30], _w[108], _w[107]);
+    _w[108] = _w[107] * _w[103];
+    _w[109] = inertia[4][1];
+    _w[105] = _w[109] + _w[105];
+    _w[86] = _w[105] + _w[86];
+    _w[86] = _w[86] + _w[92];
+    _w[83] = _w[86] - _w[83];
+    _w[86] = math::mul_add(_w[83], _w[98], _w[108]);
+    _w[92] = _w[79] + _w[99];
+    _w[86] = math::mul_add(_w[71], _w[92], _w[86]);
+    _w[99] = _w[103] * _w[86];
+    _w[105] = _w[107] * _w[98];
+    _w[105] = math::mul_add(_w[95], _w[92], _w[105]);
+    _w[99] = math::mul_add(-_w[98], _w[105], _w[99]);
+    _w[99] = _w[100] + _w[99];
+    _w[96] = _w[30] * _w[96];
+    _w[100] = _w[79] * _w[79];
+    _w[108] = _w[81] * _w[81];
+    _w[109] = _w[100] + _w[108];
+    _w[109] = math::mul_add(-_w[37], _w[109], _w[82]);
+    _w[110] = _w[8] * _w[109];
+    _w[111] = _w[51] * _w[48];
+    _w[112] = _w[39] - _w[111];
+    _w[113] = _w[43] * _w[112];
+    _w[59] = math::mul_add(-_w[41], _w[59], _w[113]);
+    _w[113] = 9.81_f64;
+    _w[114] = _w[113] * _w[0];
+    _w[115] = _w[44] * _w[33];
+    _w[114] = math::mul_add(_w[5], _w[115], _w[114]);
+    _w[59] = _w[59] - _w[114];
+    _w[116] = _w[6] * _w[59];
+    _w[113] = _w[113] * _w[5];
+    _w[113] = math::mul_add(-_w[0], _w[115], _w[113]);
     _w[46] = _w[41] * _w[46];
-    _w[112] = _w[49] * _w[49];
-    _w[65] = _w[65] + _w[112];
-    _w[46] = math::mul_add(_w[43], _w[65], _w[46]);
-    _w[46] = _w[110] - _w[46];
-    _w[113] = math::mul_add(-_w[2], _w[46], _w[113]);
-    _w[114] = _w[63] * _w[61];
-    _w[115] = _w[52] - _w[114];
-    _w[116] = math::mul_add(_w[55], _w[115], _w[113]);
-    _w[117] = _w[7] * _w[116];
+    _w[115] = _w[49] * _w[49];
+    _w[66] = _w[66] + _w[115];
+    _w[46] = math::mul_add(_w[43], _w[66], _w[46]);
+    _w[46] = _w[113] - _w[46];
+    _w[116] = math::mul_add(-_w[2], _w[46], _w[116]);
+    _w[117] = _w[64] * _w[62];
+    _w[118] = _w[56] - _w[117];
+    _w[119] = math::mul_add(_w[55], _w[118], _w[116]);
+    _w[120] = _w[7] * _w[119];
     _w[46] = _w[6] * _w[46];
-    _w[46] = math::mul_add(_w[2], _w[58], _w[46]);
-    _w[58] = _w[66] * _w[66];
-    _w[118] = math::mul_add(_w[63], _w[63], _w[58]);
-    _w[119] = math::mul_add(-_w[55], _w[118], _w[46]);
-    _w[117] = math::mul_add(-_w[1], _w[119], _w[117]);
-    _w[120] = _w[79] * _w[91];
-    _w[121] = _w[120] + _w[78];
-    _w[121] = math::mul_add(-_w[37], _w[121], _w[117]);
-    _w[107] = math::mul_add(-_w[3], _w[121], _w[107]);
-    _w[122] = _w[94] * _w[107];
-    _w[30] = math::mul_add(_w[30], _w[82], _w[99]);
-    _w[82] = _w[8] * _w[121];
-    _w[82] = math::mul_add(_w[3], _w[106], _w[82]);
-    _w[99] = math::mul_add(-_w[30], _w[82], _w[122]);
-    _w[97] = _w[97] + _w[99];
-    _w[99] = inertia[5][4];
-    _w[106] = com[5][2];
-    _w[121] = _w[86] * _w[106];
-    _w[99] = math::mul_add(-_w[31], _w[121], _w[99]);
-    _w[121] = _w[9] * _w[95];
-    _w[121] = math::mul_add(-_w[4], _w[102], _w[121]);
-    _w[122] = _w[9] * _w[90];
-    _w[122] = math::mul_add(_w[4], _w[101], _w[122]);
-    _w[123] = qd[5];
-    _w[121] = math::mul_add(-_w[122], _w[123], _w[121]);
-    _w[124] = _w[99] * _w[121];
-    _w[125] = inertia[5][5];
-    _w[126] = _w[88] * _w[106];
-    _w[125] = math::mul_add(-_w[31], _w[126], _w[125]);
-    _w[126] = qdd[5];
-    _w[126] = _w[100] + _w[126];
-    _w[124] = math::mul_add(_w[125], _w[126], _w[124]);
-    _w[127] = _w[9] * _w[101];
-    _w[127] = math::mul_add(-_w[4], _w[90], _w[127]);
-    _w[128] = inertia[5][3];
-    _w[88] = _w[86] * _w[88];
-    _w[88] = math::mul_add(-_w[31], _w[88], _w[128]);
-    _w[128] = _w[88] * _w[127];
-    _w[129] = inertia[5][1];
-    _w[87] = _w[129] + _w[87];
-    _w[129] = _w[106] * _w[106];
-    _w[129] = _w[31] * _w[129];
-    _w[87] = _w[87] + _w[129];
-    _w[130] = _w[96] + _w[123];
-    _w[128] = math::mul_add(_w[87], _w[130], _w[128]);
-    _w[128] = math::mul_add(_w[125], _w[122], _w[128]);
-    _w[131] = _w[127] * _w[128];
-    _w[132] = inertia[5][0];
-    _w[89] = _w[132] + _w[89];
-    _w[89] = _w[89] + _w[129];
-    _w[85] = _w[89] - _w[85];
-    _w[89] = _w[85] * _w[127];
-    _w[89] = math::mul_add(_w[88], _w[130], _w[89]);
-    _w[89] = math::mul_add(_w[99], _w[122], _w[89]);
-    _w[129] = math::mul_add(-_w[130], _w[89], _w[131]);
-    _w[124] = _w[124] + _w[129];
-    _w[86] = _w[31] * _w[86];
-    _w[129] = _w[96] * _w[90];
-    _w[131] = _w[129] - _w[95];
-    _w[107] = math::mul_add(_w[72], _w[131], _w[107]);
-    _w[124] = math::mul_add(_w[86], _w[107], _w[124]);
-    _w[131] = _w[9] * _w[124];
-    _w[85] = _w[85] * _w[121];
-    _w[85] = math::mul_add(_w[88], _w[126], _w[85]);
-    _w[132] = _w[9] * _w[102];
-    _w[132] = math::mul_add(_w[4], _w[95], _w[132]);
-    _w[123] = math::mul_add(_w[127], _w[123], _w[132]);
-    _w[85] = math::mul_add(_w[99], _w[123], _w[85]);
-    _w[99] = _w[99] * _w[127];
-    _w[99] = math::mul_add(_w[125], _w[130], _w[99]);
-    _w[132] = _w[130] * _w[99];
-    _w[128] = math::mul_add(-_w[122], _w[128], _w[132]);
-    _w[85] = _w[85] + _w[128];
-    _w[31] = _w[31] * _w[106];
-    _w[85] = math::mul_add(-_w[31], _w[107], _w[85]);
-    _w[106] = math::mul_add(-_w[4], _w[85], _w[131]);
-    _w[97] = _w[97] + _w[106];
-    _w[106] = _w[101] * _w[96];
-    _w[107] = _w[106] - _w[102];
-    _w[107] = _w[107] * _w[30];
-    _w[128] = _w[96] * _w[96];
-    _w[131] = _w[90] * _w[90];
-    _w[132] = _w[128] + _w[131];
-    _w[107] = math::mul_add(-_w[132], _w[94], _w[107]);
-    _w[132] = _w[127] * _w[122];
-    _w[133] = _w[132] - _w[126];
-    _w[133] = _w[133] * _w[86];
-    _w[134] = _w[130] * _w[130];
-    _w[135] = math::mul_add(_w[127], _w[127], _w[134]);
-    _w[133] = math::mul_add(-_w[135], _w[31], _w[133]);
-    _w[135] = _w[4] * _w[133];
-    _w[132] = _w[132] + _w[126];
-    _w[132] = _w[132] * _w[31];
-    _w[134] = math::mul_add(_w[122], _w[122], _w[134]);
-    _w[132] = math::mul_add(-_w[134], _w[86], _w[132]);
-    _w[134] = math::mul_add(_w[9], _w[132], _w[135]);
-    _w[107] = _w[107] + _w[134];
-    _w[135] = _w[8] * _w[107];
-    _w[106] = _w[106] + _w[102];
-    _w[106] = _w[106] * _w[94];
-    _w[136] = _w[101] * _w[101];
-    _w[131] = _w[131] + _w[136];
-    _w[106] = math::mul_add(-_w[131], _w[30], _w[106]);
-    _w[131] = math::mul_add(_w[127], _w[130], _w[123]);
-    _w[131] = _w[131] * _w[86];
-    _w[130] = math::mul_add(_w[130], _w[122], -_w[121]);
-    _w[130] = math::mul_add(_w[130], _w[31], _w[131]);
-    _w[106] = _w[106] + _w[130];
-    _w[131] = math::mul_add(-_w[3], _w[106], _w[135]);
-    _w[135] = math::mul_add(-_w[37], _w[131], _w[97]);
-    _w[29] = _w[29] + _w[135];
-    _w[135] = _w[7] * _w[29];
-    _w[137] = _w[27] * _w[73];
-    _w[23] = math::mul_add(-_w[23], _w[76], _w[137]);
-    _w[23] = math::mul_add(_w[75], _w[78], _w[23]);
-    _w[137] = _w[68] * _w[91];
-    _w[75] = math::mul_add(-_w[75], _w[79], _w[137]);
-    _w[137] = _w[91] * _w[75];
-    _w[92] = math::mul_add(-_w[77], _w[92], _w[137]);
-    _w[23] = _w[23] + _w[92];
-    _w[24] = math::mul_add(_w[24], _w[69], _w[71]);
-    _w[23] = math::mul_add(-_w[24], _w[80], _w[23]);
-    _w[69] = _w[104] * _w[100];
-    _w[69] = math::mul_add(_w[93], _w[102], _w[69]);
-    _w[71] = _w[93] * _w[101];
-    _w[71] = math::mul_add(_w[70], _w[96], _w[71]);
-    _w[71] = math::mul_add(_w[83], _w[90], _w[71]);
-    _w[80] = _w[96] * _w[71];
-    _w[80] = math::mul_add(-_w[90], _w[84], _w[80]);
-    _w[69] = _w[69] + _w[80];
-    _w[80] = _w[7] * _w[119];
-    _w[80] = math::mul_add(_w[1], _w[116], _w[80]);
-    _w[83] = _w[91] * _w[77];
-    _w[84] = _w[83] - _w[76];
-    _w[84] = math::mul_add(_w[37], _w[84], _w[80]);
-    _w[69] = math::mul_add(_w[30], _w[84], _w[69]);
-    _w[92] = _w[4] * _w[124];
-    _w[85] = math::mul_add(_w[9], _w[85], _w[92]);
-    _w[85] = math::mul_add(-_w[72], _w[130], _w[85]);
-    _w[69] = _w[69] + _w[85];
-    _w[85] = _w[8] * _w[69];
-    _w[92] = _w[104] * _w[95];
-    _w[81] = math::mul_add(_w[81], _w[100], _w[92]);
-    _w[70] = math::mul_add(_w[70], _w[102], _w[81]);
-    _w[81] = _w[90] * _w[103];
-    _w[71] = math::mul_add(-_w[101], _w[71], _w[81]);
-    _w[70] = _w[70] + _w[71];
-    _w[70] = math::mul_add(-_w[94], _w[84], _w[70]);
-    _w[71] = _w[88] * _w[121];
-    _w[71] = math::mul_add(_w[87], _w[126], _w[71]);
-    _w[71] = math::mul_add(_w[125], _w[123], _w[71]);
-    _w[81] = _w[122] * _w[89];
-    _w[81] = math::mul_add(-_w[127], _w[99], _w[81]);
-    _w[71] = _w[71] + _w[81];
-    _w[81] = _w[101] * _w[90];
-    _w[87] = _w[81] + _w[100];
-    _w[82] = math::mul_add(_w[72], _w[87], _w[82]);
-    _w[87] = _w[9] * _w[82];
-    _w[88] = _w[136] + _w[128];
-    _w[84] = math::mul_add(-_w[72], _w[88], _w[84]);
-    _w[87] = math::mul_add(-_w[4], _w[84], _w[87]);
-    _w[31] = _w[31] * _w[87];
-    _w[84] = _w[9] * _w[84];
-    _w[82] = math::mul_add(_w[4], _w[82], _w[84]);
-    _w[31] = math::mul_add(-_w[86], _w[82], _w[31]);
-    _w[31] = _w[71] + _w[31];
-    _w[71] = math::mul_add(_w[72], _w[134], _w[31]);
-    _w[70] = _w[70] + _w[71];
-    _w[71] = math::mul_add(-_w[3], _w[70], _w[85]);
-    _w[72] = _w[81] - _w[100];
-    _w[72] = _w[72] * _w[94];
-    _w[81] = _w[129] + _w[95];
-    _w[30] = math::mul_add(_w[81], _w[30], _w[72]);
-    _w[9] = _w[9] * _w[133];
-    _w[4] = math::mul_add(-_w[4], _w[132], _w[9]);
+    _w[46] = math::mul_add(_w[2], _w[59], _w[46]);
+    _w[59] = _w[67] * _w[67];
+    _w[121] = math::mul_add(_w[64], _w[64], _w[59]);
+    _w[122] = math::mul_add(-_w[55], _w[121], _w[46]);
+    _w[120] = math::mul_add(-_w[1], _w[122], _w[120]);
+    _w[123] = _w[81] * _w[93];
+    _w[124] = _w[123] + _w[80];
+    _w[124] = math::mul_add(-_w[37], _w[124], _w[120]);
+    _w[110] = math::mul_add(-_w[3], _w[124], _w[110]);
+    _w[125] = _w[96] * _w[110];
+    _w[30] = math::mul_add(_w[30], _w[84], _w[101]);
+    _w[84] = _w[8] * _w[124];
+    _w[84] = math::mul_add(_w[3], _w[109], _w[84]);
+    _w[101] = math::mul_add(-_w[30], _w[84], _w[125]);
+    _w[99] = _w[99] + _w[101];
+    _w[101] = inertia[5][4];
+    _w[109] = com[5][2];
+    _w[124] = _w[88] * _w[109];
+    _w[101] = math::mul_add(-_w[31], _w[124], _w[101]);
+    _w[124] = _w[9] * _w[97];
+    _w[124] = math::mul_add(-_w[4], _w[106], _w[124]);
+    _w[125] = _w[9] * _w[92];
+    _w[125] = math::mul_add(_w[4], _w[103], _w[125]);
+    _w[126] = qd[5];
+    _w[124] = math::mul_add(-_w[125], _w[126], _w[124]);
+    _w[127] = _w[101] * _w[124];
+    _w[128] = inertia[5][5];
+    _w[129] = _w[90] * _w[109];
+    _w[128] = math::mul_add(-_w[31], _w[129], _w[128]);
+    _w[129] = qdd[5];
+    _w[130] = _w[102] + _w[129];
+    _w[127] = math::mul_add(_w[128], _w[130], _w[127]);
+    _w[131] = _w[9] * _w[103];
+    _w[131] = math::mul_add(-_w[4], _w[92], _w[131]);
+    _w[132] = inertia[5][3];
+    _w[90] = _w[88] * _w[90];
+    _w[90] = math::mul_add(-_w[31], _w[90], _w[132]);
+    _w[132] = _w[90] * _w[131];
+    _w[133] = inertia[5][1];
+    _w[89] = _w[133] + _w[89];
+    _w[133] = _w[109] * _w[109];
+    _w[133] = _w[31] * _w[133];
+    _w[89] = _w[89] + _w[133];
+    _w[134] = _w[98] + _w[126];
+    _w[132] = math::mul_add(_w[89], _w[134], _w[132]);
+    _w[132] = math::mul_add(_w[128], _w[125], _w[132]);
+    _w[135] = _w[131] * _w[132];
+    _w[136] = inertia[5][0];
+    _w[91] = _w[136] + _w[91];
+    _w[91] = _w[91] + _w[133];
+    _w[87] = _w[91] - _w[87];
+    _w[91] = _w[87] * _w[131];
+    _w[91] = math::mul_add(_w[90], _w[134], _w[91]);
+    _w[91] = math::mul_add(_w[101], _w[125], _w[91]);
+    _w[133] = math::mul_add(-_w[134], _w[91], _w[135]);
+    _w[127] = _w[127] + _w[133];
+    _w[88] = _w[31] * _w[88];
+    _w[133] = _w[98] * _w[92];
+    _w[135] = _w[133] - _w[97];
+    _w[110] = math::mul_add(_w[73], _w[135], _w[110]);
+    _w[127] = math::mul_add(_w[88], _w[110], _w[127]);
+    _w[135] = _w[9] * _w[127];
+    _w[87] = _w[87] * _w[124];
+    _w[87] = math::mul_add(_w[90], _w[130], _w[87]);
+    _w[136] = _w[9] * _w[106];
+    _w[136] = math::mul_add(_w[4], _w[97], _w[136]);
+    _w[126] = math::mul_add(_w[131], _w[126], _w[136]);
+    _w[87] = math::mul_add(_w[101], _w[126], _w[87]);
+    _w[101] = _w[101] * _w[131];
+    _w[101] = math::mul_add(_w[128], _w[134], _w[101]);
+    _w[136] = _w[134] * _w[101];
+    _w[132] = math::mul_add(-_w[125], _w[132], _w[136]);
+    _w[87] = _w[87] + _w[132];
+    _w[31] = _w[31] * _w[109];
+    _w[87] = math::mul_add(-_w[31], _w[110], _w[87]);
+    _w[109] = math::mul_add(-_w[4], _w[87], _w[135]);
+    _w[99] = _w[99] + _w[109];
+    _w[109] = _w[103] * _w[98];
+    _w[110] = _w[109] - _w[106];
+    _w[110] = _w[110] * _w[30];
+    _w[132] = _w[98] * _w[98];
+    _w[135] = _w[92] * _w[92];
+    _w[136] = _w[132] + _w[135];
+    _w[110] = math::mul_add(-_w[136], _w[96], _w[110]);
+    _w[136] = _w[131] * _w[125];
+    _w[137] = _w[136] - _w[130];
+    _w[137] = _w[137] * _w[88];
+    _w[138] = _w[134] * _w[134];
+    _w[139] = math::mul_add(_w[131], _w[131], _w[138]);
+    _w[137] = math::mul_add(-_w[139], _w[31], _w[137]);
+    _w[139] = _w[4] * _w[137];
+    _w[136] = _w[136] + _w[130];
+    _w[136] = _w[136] * _w[31];
+    _w[138] = math::mul_add(_w[125], _w[125], _w[138]);
+    _w[136] = math::mul_add(-_w[138], _w[88], _w[136]);
+    _w[138] = math::mul_add(_w[9], _w[136], _w[139]);
+    _w[110] = _w[110] + _w[138];
+    _w[139] = _w[8] * _w[110];
+    _w[109] = _w[109] + _w[106];
+    _w[109] = _w[109] * _w[96];
+    _w[140] = _w[103] * _w[103];
+    _w[135] = _w[135] + _w[140];
+    _w[109] = math::mul_add(-_w[135], _w[30], _w[109]);
+    _w[135] = math::mul_add(_w[131], _w[134], _w[126]);
+    _w[135] = _w[135] * _w[88];
+    _w[134] = math::mul_add(_w[134], _w[125], -_w[124]);
+    _w[134] = math::mul_add(_w[134], _w[31], _w[135]);
+    _w[109] = _w[109] + _w[134];
+    _w[135] = math::mul_add(-_w[3], _w[109], _w[139]);
+    _w[139] = math::mul_add(-_w[37], _w[135], _w[99]);
+    _w[29] = _w[29] + _w[139];
+    _w[139] = _w[7] * _w[29];
+    _w[141] = _w[27] * _w[75];
+    _w[23] = math::mul_add(-_w[23], _w[78], _w[141]);
+    _w[23] = math::mul_add(_w[77], _w[80], _w[23]);
+    _w[141] = _w[69] * _w[93];
+    _w[77] = math::mul_add(-_w[77], _w[81], _w[141]);
+    _w[141] = _w[93] * _w[77];
+    _w[94] = math::mul_add(-_w[79], _w[94], _w[141]);
+    _w[23] = _w[23] + _w[94];
+    _w[24] = math::mul_add(_w[24], _w[70], _w[72]);
+    _w[23] = math::mul_add(-_w[24], _w[82], _w[23]);
+    _w[70] = _w[107] * _w[102];
+    _w[70] = math::mul_add(_w[95], _w[106], _w[70]);
+    _w[72] = _w[95] * _w[103];
+    _w[72] = math::mul_add(_w[71], _w[98], _w[72]);
+    _w[72] = math::mul_add(_w[85], _w[92], _w[72]);
+    _w[82] = _w[98] * _w[72];
+    _w[82] = math::mul_add(-_w[92], _w[86], _w[82]);
+    _w[70] = _w[70] + _w[82];
+    _w[82] = _w[7] * _w[122];
+    _w[82] = math::mul_add(_w[1], _w[119], _w[82]);
+    _w[85] = _w[93] * _w[79];
+    _w[86] = _w[85] - _w[78];
+    _w[86] = math::mul_add(_w[37], _w[86], _w[82]);
+    _w[70] = math::mul_add(_w[30], _w[86], _w[70]);
+    _w[94] = _w[4] * _w[127];
+    _w[87] = math::mul_add(_w[9], _w[87], _w[94]);
+    _w[87] = math::mul_add(-_w[73], _w[134], _w[87]);
+    _w[70] = _w[70] + _w[87];
+    _w[87] = _w[8] * _w[70];
+    _w[94] = _w[107] * _w[97];
+    _w[83] = math::mul_add(_w[83], _w[102], _w[94]);
+    _w[71] = math::mul_add(_w[71], _w[106], _w[83]);
+    _w[83] = _w[92] * _w[105];
+    _w[72] = math::mul_add(-_w[103], _w[72], _w[83]);
+    _w[71] = _w[71] + _w[72];
+    _w[71] = math::mul_add(-_w[96], _w[86], _w[71]);
+    _w[72] = _w[90] * _w[124];
+    _w[72] = math::mul_add(_w[89], _w[130], _w[72]);
+    _w[72] = math::mul_add(_w[128], _w[126], _w[72]);
+    _w[83] = _w[125] * _w[91];
+    _w[83] = math::mul_add(-_w[131], _w[101], _w[83]);
+    _w[72] = _w[72] + _w[83];
+    _w[83] = _w[103] * _w[92];
+    _w[89] = _w[83] + _w[102];
+    _w[84] = math::mul_add(_w[73], _w[89], _w[84]);
+    _w[89] = _w[9] * _w[84];
+    _w[90] = _w[140] + _w[132];
+    _w[86] = math::mul_add(-_w[73], _w[90], _w[86]);
+    _w[89] = math::mul_add(-_w[4], _w[86], _w[89]);
+    _w[31] = _w[31] * _w[89];
+    _w[86] = _w[9] * _w[86];
+    _w[84] = math::mul_add(_w[4], _w[84], _w[86]);
+    _w[31] = math::mul_add(-_w[88], _w[84], _w[31]);
+    _w[31] = _w[72] + _w[31];
+    _w[72] = math::mul_add(_w[73], _w[138], _w[31]);
+    _w[71] = _w[71] + _w[72];
+    _w[72] = math::mul_add(-_w[3], _w[71], _w[87]);
+    _w[73] = _w[83] - _w[102];
+    _w[73] = _w[73] * _w[96];
+    _w[83] = _w[133] + _w[97];
+    _w[30] = math::mul_add(_w[83], _w[30], _w[73]);
+    _w[9] = _w[9] * _w[137];
+    _w[4] = math::mul_add(-_w[4], _w[136], _w[9]);
     _w[4] = _w[30] + _w[4];
-    _w[9] = math::mul_add(_w[37], _w[4], _w[71]);
+    _w[9] = math::mul_add(_w[37], _w[4], _w[72]);
     _w[9] = _w[23] + _w[9];
-    _w[23] = math::mul_add(-_w[1], _w[9], _w[135]);
+    _w[23] = math::mul_add(-_w[1], _w[9], _w[139]);
     _w[23] = _w[34] + _w[23];
     _w[30] = _w[6] * _w[23];
-    _w[34] = _w[21] * _w[52];
-    _w[17] = math::mul_add(-_w[17], _w[60], _w[34]);
-    _w[17] = math::mul_add(_w[57], _w[62], _w[17]);
-    _w[34] = _w[36] * _w[66];
-    _w[34] = math::mul_add(-_w[57], _w[63], _w[34]);
-    _w[37] = _w[66] * _w[34];
-    _w[37] = math::mul_add(-_w[61], _w[67], _w[37]);
+    _w[34] = _w[21] * _w[56];
+    _w[17] = math::mul_add(-_w[17], _w[61], _w[34]);
+    _w[17] = math::mul_add(_w[58], _w[63], _w[17]);
+    _w[34] = _w[36] * _w[67];
+    _w[34] = math::mul_add(-_w[58], _w[64], _w[34]);
+    _w[37] = _w[67] * _w[34];
+    _w[37] = math::mul_add(-_w[62], _w[68], _w[37]);
     _w[17] = _w[17] + _w[37];
     _w[18] = _w[18] * _w[53];
     _w[18] = math::mul_add(_w[55], _w[32], _w[18]);
-    _w[17] = math::mul_add(-_w[18], _w[56], _w[17]);
+    _w[17] = math::mul_add(-_w[18], _w[57], _w[17]);
     _w[29] = _w[1] * _w[29];
     _w[9] = math::mul_add(_w[7], _w[9], _w[29]);
-    _w[29] = _w[78] - _w[120];
+    _w[29] = _w[80] - _w[123];
     _w[29] = _w[29] * _w[25];
-    _w[32] = _w[83] + _w[76];
+    _w[32] = _w[85] + _w[78];
     _w[29] = math::mul_add(_w[32], _w[24], _w[29]);
-    _w[32] = _w[3] * _w[107];
-    _w[32] = math::mul_add(_w[8], _w[106], _w[32]);
+    _w[32] = _w[3] * _w[110];
+    _w[32] = math::mul_add(_w[8], _w[109], _w[32]);
     _w[29] = _w[29] + _w[32];
     _w[9] = math::mul_add(-_w[55], _w[29], _w[9]);
     _w[9] = _w[17] + _w[9];
     _w[17] = math::mul_add(-_w[2], _w[9], _w[30]);
-    _w[30] = _w[79] * _w[77];
-    _w[32] = _w[30] + _w[73];
+    _w[30] = _w[81] * _w[79];
+    _w[32] = _w[30] + _w[75];
     _w[32] = _w[32] * _w[25];
-    _w[37] = _w[91] * _w[91];
-    _w[53] = _w[105] + _w[37];
+    _w[37] = _w[93] * _w[93];
+    _w[53] = _w[108] + _w[37];
     _w[32] = math::mul_add(_w[53], _w[24], _w[32]);
     _w[4] = _w[4] - _w[32];
     _w[32] = _w[7] * _w[4];
-    _w[30] = _w[73] - _w[30];
+    _w[30] = _w[75] - _w[30];
     _w[30] = _w[30] * _w[24];
-    _w[37] = _w[37] + _w[98];
+    _w[37] = _w[37] + _w[100];
     _w[30] = math::mul_add(-_w[37], _w[25], _w[30]);
-    _w[30] = _w[30] + _w[131];
+    _w[30] = _w[30] + _w[135];
     _w[32] = math::mul_add(-_w[1], _w[30], _w[32]);
-    _w[37] = _w[114] + _w[52];
+    _w[37] = _w[117] + _w[56];
     _w[37] = _w[37] * _w[19];
-    _w[37] = math::mul_add(_w[118], _w[18], _w[37]);
+    _w[37] = math::mul_add(_w[121], _w[18], _w[37]);
     _w[32] = _w[32] - _w[37];
     _w[37] = _w[2] * _w[32];
-    _w[53] = _w[115] * _w[18];
-    _w[56] = math::mul_add(_w[61], _w[61], _w[58]);
-    _w[53] = math::mul_add(-_w[56], _w[19], _w[53]);
+    _w[53] = _w[118] * _w[18];
+    _w[57] = math::mul_add(_w[62], _w[62], _w[59]);
+    _w[53] = math::mul_add(-_w[57], _w[19], _w[53]);
     _w[1] = _w[1] * _w[4];
     _w[1] = math::mul_add(_w[7], _w[30], _w[1]);
     _w[4] = _w[53] + _w[1];
@@ -7338,7 +7392,7 @@ pub fn inverse_dynamics_param(
     _w[17] = _w[5] * _w[17];
     _w[30] = _w[15] * _w[39];
     _w[11] = math::mul_add(-_w[11], _w[50], _w[30]);
-    _w[11] = math::mul_add(_w[45], _w[59], _w[11]);
+    _w[11] = math::mul_add(_w[45], _w[60], _w[11]);
     _w[30] = _w[38] * _w[49];
     _w[30] = math::mul_add(-_w[45], _w[51], _w[30]);
     _w[35] = _w[49] * _w[30];
@@ -7352,70 +7406,82 @@ pub fn inverse_dynamics_param(
     _w[6] = _w[6] * _w[32];
     _w[2] = math::mul_add(-_w[2], _w[4], _w[6]);
     _w[4] = _w[41] * _w[2];
-    _w[6] = math::mul_add(-_w[63], _w[66], _w[62]);
+    _w[6] = math::mul_add(-_w[64], _w[67], _w[63]);
     _w[6] = _w[6] * _w[19];
-    _w[6] = math::mul_add(_w[74], _w[18], _w[6]);
+    _w[6] = math::mul_add(_w[76], _w[18], _w[6]);
     _w[6] = _w[6] + _w[29];
     _w[4] = math::mul_add(-_w[43], _w[6], _w[4]);
     _w[4] = _w[9] + _w[4];
     _w[4] = _w[11] + _w[4];
     _w[4] = math::mul_add(-_w[0], _w[4], _w[17]);
-    _w[6] = _w[108] + _w[39];
+    _w[6] = _w[111] + _w[39];
     _w[6] = _w[6] * _w[13];
-    _w[6] = math::mul_add(_w[65], _w[12], _w[6]);
+    _w[6] = math::mul_add(_w[66], _w[12], _w[6]);
     _w[2] = _w[2] - _w[6];
     _w[0] = _w[0] * _w[2];
-    _w[2] = _w[109] * _w[12];
-    _w[6] = _w[112] + _w[64];
+    _w[2] = _w[112] * _w[12];
+    _w[6] = _w[115] + _w[65];
     _w[2] = math::mul_add(-_w[6], _w[13], _w[2]);
     _w[2] = _w[2] + _w[7];
     _w[0] = math::mul_add(_w[5], _w[2], _w[0]);
     _w[0] = math::mul_add(-_w[44], _w[0], _w[4]);
     _w[0] = math::mul_add(_w[10], _w[33], _w[0]);
+    _w[2] = armature[0];
+    _w[0] = math::mul_add(_w[2], _w[33], _w[0]);
     tau[0] = _w[0];
     _w[0] = _w[14] * _w[39];
     _w[0] = math::mul_add(-_w[15], _w[50], _w[0]);
-    _w[0] = math::mul_add(_w[38], _w[59], _w[0]);
+    _w[0] = math::mul_add(_w[38], _w[60], _w[0]);
     _w[2] = _w[48] * _w[16];
     _w[2] = math::mul_add(_w[51], _w[30], _w[2]);
     _w[0] = _w[0] + _w[2];
-    _w[2] = _w[12] * _w[111];
-    _w[2] = math::mul_add(_w[13], _w[110], _w[2]);
+    _w[2] = _w[12] * _w[114];
+    _w[2] = math::mul_add(_w[13], _w[113], _w[2]);
     _w[0] = _w[0] - _w[2];
-    _w[2] = _w[20] * _w[52];
-    _w[2] = math::mul_add(-_w[21], _w[60], _w[2]);
-    _w[2] = math::mul_add(_w[36], _w[62], _w[2]);
-    _w[4] = _w[61] * _w[22];
-    _w[4] = math::mul_add(_w[63], _w[34], _w[4]);
+    _w[2] = _w[20] * _w[56];
+    _w[2] = math::mul_add(-_w[21], _w[61], _w[2]);
+    _w[2] = math::mul_add(_w[36], _w[63], _w[2]);
+    _w[4] = _w[62] * _w[22];
+    _w[4] = math::mul_add(_w[64], _w[34], _w[4]);
     _w[2] = _w[2] + _w[4];
-    _w[4] = _w[18] * _w[113];
+    _w[4] = _w[18] * _w[116];
     _w[4] = math::mul_add(-_w[19], _w[46], _w[4]);
     _w[2] = _w[2] + _w[4];
-    _w[4] = _w[26] * _w[73];
-    _w[4] = math::mul_add(-_w[27], _w[76], _w[4]);
-    _w[4] = math::mul_add(_w[68], _w[78], _w[4]);
-    _w[5] = _w[77] * _w[28];
-    _w[5] = math::mul_add(_w[79], _w[75], _w[5]);
+    _w[4] = _w[26] * _w[75];
+    _w[4] = math::mul_add(-_w[27], _w[78], _w[4]);
+    _w[4] = math::mul_add(_w[69], _w[80], _w[4]);
+    _w[5] = _w[79] * _w[28];
+    _w[5] = math::mul_add(_w[81], _w[77], _w[5]);
     _w[4] = _w[4] + _w[5];
-    _w[5] = _w[24] * _w[117];
-    _w[5] = math::mul_add(-_w[25], _w[80], _w[5]);
+    _w[5] = _w[24] * _w[120];
+    _w[5] = math::mul_add(-_w[25], _w[82], _w[5]);
     _w[4] = _w[4] + _w[5];
-    _w[3] = _w[3] * _w[69];
-    _w[3] = math::mul_add(_w[8], _w[70], _w[3]);
+    _w[3] = _w[3] * _w[70];
+    _w[3] = math::mul_add(_w[8], _w[71], _w[3]);
     _w[3] = _w[4] + _w[3];
     _w[1] = math::mul_add(_w[55], _w[1], _w[3]);
     _w[1] = _w[2] + _w[1];
     _w[2] = math::mul_add(_w[43], _w[7], _w[1]);
     _w[0] = _w[0] + _w[2];
+    _w[2] = armature[1];
+    _w[0] = math::mul_add(_w[2], _w[39], _w[0]);
     tau[1] = _w[0];
-    tau[2] = _w[1];
-    tau[3] = _w[3];
-    tau[4] = _w[97];
-    tau[5] = _w[31];
+    _w[0] = armature[2];
+    _w[0] = math::mul_add(_w[0], _w[52], _w[1]);
+    tau[2] = _w[0];
+    _w[0] = armature[3];
+    _w[0] = math::mul_add(_w[0], _w[74], _w[3]);
+    tau[3] = _w[0];
+    _w[0] = armature[4];
+    _w[0] = math::mul_add(_w[0], _w[104], _w[99]);
+    tau[4] = _w[0];
+    _w[0] = armature[5];
+    _w[0] = math::mul_add(_w[0], _w[129], _w[31]);
+    tau[5] = _w[0];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)). With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler. The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: aba 2366, crba_ldlt 1224).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)). With M by the composite rigid-body algorithm and C q̇ + G by recursive Newton–Euler. The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: aba 2586, crba_ldlt 1230).
 ///
 /// # Arguments
 ///
@@ -7425,12 +7491,13 @@ pub fn inverse_dynamics_param(
 /// * `mass`: link masses (6-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (6x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `qdd`: joint accelerations (6-vector, unit rad/s^2)
 ///
-/// Total ops: 1224 (add 294, cos 5, div 21, mul 593, sin 5, sq 38, sub 258, twice 10)
+/// Total ops: 1230 (add 300, cos 5, div 21, mul 593, sin 5, sq 38, sub 258, twice 10)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (5 here, in 2 `sincos2` pairs).
 /// 351 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -7442,6 +7509,7 @@ pub fn forward_dynamics_param(
     mass: &[f64; 6],
     com: &[[f64; 3]; 6],
     inertia: &[[f64; 6]; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
     let mut _w = [0.0_f64; 127];
     let mut qdd = [0.0_f64; 6];
@@ -8145,6 +8213,8 @@ pub fn forward_dynamics_param(
     _w[11] = _w[64] - _w[11];
     _w[11] = _w[12] + _w[11];
     _w[11] = math::mul_add(_w[26], _w[61], _w[11]);
+    _w[12] = armature[0];
+    _w[11] = _w[11] + _w[12];
     _w[12] = _w[10] / _w[11];
     _w[15] = _w[3] * _w[15];
     _w[9] = math::mul_add(_w[8], _w[9], _w[15]);
@@ -8221,6 +8291,8 @@ pub fn forward_dynamics_param(
     _w[19] = _w[19] + _w[27];
     _w[20] = _w[89] + _w[19];
     _w[20] = math::mul_add(_w[44], _w[65], _w[20]);
+    _w[21] = armature[1];
+    _w[20] = _w[20] + _w[21];
     _w[20] = math::mul_add(-_w[55], _w[61], _w[20]);
     _w[21] = _w[16] / _w[20];
     _w[22] = _w[19] + _w[85];
@@ -8239,6 +8311,8 @@ pub fn forward_dynamics_param(
     _w[25] = _w[23] / _w[11];
     _w[13] = math::mul_add(-_w[25], _w[10], _w[13]);
     _w[13] = math::mul_add(-_w[24], _w[16], _w[13]);
+    _w[26] = armature[2];
+    _w[19] = _w[19] + _w[26];
     _w[19] = math::mul_add(-_w[23], _w[25], _w[19]);
     _w[19] = math::mul_add(-_w[22], _w[24], _w[19]);
     _w[22] = _w[13] / _w[19];
@@ -8271,6 +8345,8 @@ pub fn forward_dynamics_param(
     _w[28] = _w[23] / _w[20];
     _w[14] = math::mul_add(-_w[28], _w[16], _w[14]);
     _w[14] = math::mul_add(-_w[26], _w[13], _w[14]);
+    _w[29] = armature[3];
+    _w[18] = _w[18] + _w[29];
     _w[15] = math::mul_add(-_w[15], _w[27], _w[18]);
     _w[15] = math::mul_add(-_w[23], _w[28], _w[15]);
     _w[15] = math::mul_add(-_w[17], _w[26], _w[15]);
@@ -8319,6 +8395,8 @@ pub fn forward_dynamics_param(
     _w[36] = _w[9] / _w[19];
     _w[32] = math::mul_add(-_w[36], _w[13], _w[32]);
     _w[32] = math::mul_add(-_w[30], _w[14], _w[32]);
+    _w[37] = armature[4];
+    _w[34] = _w[34] + _w[37];
     _w[23] = math::mul_add(-_w[23], _w[33], _w[34]);
     _w[18] = math::mul_add(-_w[18], _w[35], _w[23]);
     _w[9] = math::mul_add(-_w[9], _w[36], _w[18]);
@@ -8384,7 +8462,9 @@ pub fn forward_dynamics_param(
     _w[10] = _w[2] / _w[15];
     _w[6] = math::mul_add(-_w[10], _w[14], _w[6]);
     _w[6] = math::mul_add(-_w[5], _w[32], _w[6]);
-    _w[0] = math::mul_add(-_w[0], _w[7], _w[69]);
+    _w[11] = armature[5];
+    _w[11] = _w[69] + _w[11];
+    _w[0] = math::mul_add(-_w[0], _w[7], _w[11]);
     _w[0] = math::mul_add(-_w[4], _w[8], _w[0]);
     _w[0] = math::mul_add(-_w[3], _w[9], _w[0]);
     _w[0] = math::mul_add(-_w[2], _w[10], _w[0]);
@@ -8423,14 +8503,15 @@ pub fn forward_dynamics_param(
 /// * `mass`: link masses (6-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (6x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `t`: kinetic energy (scalar, unit J)
 ///
-/// Total ops: 435 (add 113, cos 5, mul 229, sin 5, sq 31, sub 52)
+/// Total ops: 459 (add 119, cos 5, mul 241, sin 5, sq 37, sub 52)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (5 here, in 2 `sincos2` pairs).
-/// 123 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 128 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -8439,8 +8520,9 @@ pub fn kinetic_energy_param(
     mass: &[f64; 6],
     com: &[[f64; 3]; 6],
     inertia: &[[f64; 6]; 6],
+    armature: &[f64; 6],
 ) -> f64 {
-    let mut _w = [0.0_f64; 26];
+    let mut _w = [0.0_f64; 29];
     let mut t = [0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
@@ -8488,338 +8570,363 @@ pub fn kinetic_energy_param(
     _w[22] = _w[13] * _w[21];
     _w[22] = _w[19] * _w[22];
     _w[5] = _w[5] * _w[11];
-    _w[11] = math::mul_add(-_w[5], _w[17], _w[22]);
-    _w[11] = math::mul_add(-_w[15], _w[11], _w[18]);
-    _w[11] = _w[12] + _w[11];
-    _w[12] = inertia[1][1];
-    _w[17] = _w[20] * _w[20];
-    _w[17] = _w[13] * _w[17];
+    _w[17] = math::mul_add(-_w[5], _w[17], _w[22]);
+    _w[17] = math::mul_add(-_w[15], _w[17], _w[18]);
     _w[12] = _w[12] + _w[17];
-    _w[18] = _w[21] * _w[21];
+    _w[17] = inertia[1][1];
+    _w[18] = _w[20] * _w[20];
     _w[18] = _w[13] * _w[18];
-    _w[12] = _w[12] + _w[18];
-    _w[12] = _w[12] * _w[19];
-    _w[22] = inertia[1][3];
-    _w[23] = _w[20] * _w[16];
-    _w[22] = math::mul_add(-_w[13], _w[23], _w[22]);
-    _w[12] = math::mul_add(-_w[22], _w[0], _w[12]);
-    _w[23] = inertia[1][5];
-    _w[24] = _w[16] * _w[21];
+    _w[17] = _w[17] + _w[18];
+    _w[22] = _w[21] * _w[21];
+    _w[22] = _w[13] * _w[22];
+    _w[17] = _w[17] + _w[22];
+    _w[17] = _w[17] * _w[19];
+    _w[23] = inertia[1][3];
+    _w[24] = _w[20] * _w[16];
     _w[23] = math::mul_add(-_w[13], _w[24], _w[23]);
-    _w[12] = math::mul_add(_w[23], _w[5], _w[12]);
-    _w[12] = _w[19] * _w[12];
-    _w[22] = _w[22] * _w[19];
-    _w[24] = inertia[1][0];
+    _w[17] = math::mul_add(-_w[23], _w[0], _w[17]);
+    _w[24] = inertia[1][5];
+    _w[25] = _w[16] * _w[21];
+    _w[24] = math::mul_add(-_w[13], _w[25], _w[24]);
+    _w[17] = math::mul_add(_w[24], _w[5], _w[17]);
+    _w[17] = _w[19] * _w[17];
+    _w[23] = _w[23] * _w[19];
+    _w[25] = inertia[1][0];
     _w[16] = _w[16] * _w[16];
     _w[16] = _w[13] * _w[16];
-    _w[24] = _w[24] + _w[16];
-    _w[18] = _w[24] + _w[18];
-    _w[18] = math::mul_add(-_w[18], _w[0], _w[22]);
-    _w[22] = inertia[1][4];
+    _w[25] = _w[25] + _w[16];
+    _w[22] = _w[25] + _w[22];
+    _w[22] = math::mul_add(-_w[22], _w[0], _w[23]);
+    _w[23] = inertia[1][4];
     _w[20] = _w[20] * _w[21];
-    _w[13] = math::mul_add(-_w[13], _w[20], _w[22]);
-    _w[18] = math::mul_add(_w[13], _w[5], _w[18]);
-    _w[12] = math::mul_add(-_w[0], _w[18], _w[12]);
-    _w[18] = _w[23] * _w[19];
-    _w[13] = math::mul_add(-_w[13], _w[0], _w[18]);
-    _w[18] = inertia[1][2];
-    _w[17] = _w[18] + _w[17];
-    _w[16] = _w[17] + _w[16];
+    _w[13] = math::mul_add(-_w[13], _w[20], _w[23]);
+    _w[20] = math::mul_add(_w[13], _w[5], _w[22]);
+    _w[17] = math::mul_add(-_w[0], _w[20], _w[17]);
+    _w[20] = _w[24] * _w[19];
+    _w[13] = math::mul_add(-_w[13], _w[0], _w[20]);
+    _w[20] = inertia[1][2];
+    _w[18] = _w[20] + _w[18];
+    _w[16] = _w[18] + _w[16];
     _w[13] = math::mul_add(_w[16], _w[5], _w[13]);
-    _w[12] = math::mul_add(_w[5], _w[13], _w[12]);
-    _w[11] = math::mul_add(_w[10], _w[12], _w[11]);
-    _w[12] = mass[2];
-    _w[13] = -0.1197_f64;
-    _w[14] = math::mul_add(_w[13], _w[0], _w[14]);
-    _w[16] = _w[2] * _w[14];
-    _w[17] = 0.425_f64;
-    _w[18] = _w[17] * _w[19];
-    _w[13] = math::mul_add(-_w[13], _w[5], _w[18]);
-    _w[13] = _w[13] - _w[15];
-    _w[15] = math::mul_add(_w[6], _w[13], _w[16]);
-    _w[16] = _w[15] * _w[15];
-    _w[17] = _w[17] * _w[0];
-    _w[16] = math::mul_add(_w[17], _w[17], _w[16]);
-    _w[13] = _w[2] * _w[13];
-    _w[13] = math::mul_add(-_w[6], _w[14], _w[13]);
-    _w[14] = math::mul_add(_w[13], _w[13], _w[16]);
-    _w[14] = _w[12] * _w[14];
-    _w[11] = math::mul_add(_w[10], _w[14], _w[11]);
-    _w[14] = qd[2];
-    _w[14] = _w[19] + _w[14];
-    _w[16] = com[2][2];
-    _w[18] = _w[12] * _w[16];
-    _w[19] = _w[14] * _w[18];
-    _w[20] = _w[6] * _w[5];
-    _w[20] = math::mul_add(-_w[2], _w[0], _w[20]);
-    _w[21] = com[2][1];
-    _w[22] = _w[12] * _w[21];
-    _w[19] = math::mul_add(-_w[20], _w[22], _w[19]);
-    _w[19] = _w[15] * _w[19];
-    _w[23] = com[2][0];
-    _w[24] = _w[12] * _w[23];
-    _w[25] = _w[20] * _w[24];
+    _w[13] = math::mul_add(_w[5], _w[13], _w[17]);
+    _w[12] = math::mul_add(_w[10], _w[13], _w[12]);
+    _w[13] = mass[2];
+    _w[16] = -0.1197_f64;
+    _w[14] = math::mul_add(_w[16], _w[0], _w[14]);
+    _w[17] = _w[2] * _w[14];
+    _w[18] = 0.425_f64;
+    _w[20] = _w[18] * _w[19];
+    _w[16] = math::mul_add(-_w[16], _w[5], _w[20]);
+    _w[15] = _w[16] - _w[15];
+    _w[16] = math::mul_add(_w[6], _w[15], _w[17]);
+    _w[17] = _w[16] * _w[16];
+    _w[18] = _w[18] * _w[0];
+    _w[17] = math::mul_add(_w[18], _w[18], _w[17]);
+    _w[15] = _w[2] * _w[15];
+    _w[14] = math::mul_add(-_w[6], _w[14], _w[15]);
+    _w[15] = math::mul_add(_w[14], _w[14], _w[17]);
+    _w[15] = _w[13] * _w[15];
+    _w[12] = math::mul_add(_w[10], _w[15], _w[12]);
+    _w[15] = qd[2];
+    _w[17] = _w[19] + _w[15];
+    _w[20] = com[2][2];
+    _w[21] = _w[13] * _w[20];
+    _w[22] = _w[17] * _w[21];
+    _w[23] = _w[6] * _w[5];
+    _w[23] = math::mul_add(-_w[2], _w[0], _w[23]);
+    _w[24] = com[2][1];
+    _w[25] = _w[13] * _w[24];
+    _w[22] = math::mul_add(-_w[23], _w[25], _w[22]);
+    _w[22] = _w[16] * _w[22];
+    _w[26] = com[2][0];
+    _w[27] = _w[13] * _w[26];
+    _w[28] = _w[23] * _w[27];
     _w[2] = _w[2] * _w[5];
     _w[0] = math::mul_add(_w[6], _w[0], _w[2]);
-    _w[2] = math::mul_add(_w[0], _w[18], _w[25]);
-    _w[2] = math::mul_add(_w[17], _w[2], _w[19]);
-    _w[5] = _w[0] * _w[22];
-    _w[5] = math::mul_add(_w[14], _w[24], _w[5]);
-    _w[2] = math::mul_add(-_w[13], _w[5], _w[2]);
-    _w[2] = _w[11] + _w[2];
+    _w[2] = math::mul_add(_w[0], _w[21], _w[28]);
+    _w[2] = math::mul_add(_w[18], _w[2], _w[22]);
+    _w[5] = _w[0] * _w[25];
+    _w[5] = math::mul_add(_w[17], _w[27], _w[5]);
+    _w[2] = math::mul_add(-_w[14], _w[5], _w[2]);
+    _w[2] = _w[12] + _w[2];
     _w[5] = inertia[2][1];
-    _w[6] = _w[23] * _w[23];
-    _w[6] = _w[12] * _w[6];
+    _w[6] = _w[26] * _w[26];
+    _w[6] = _w[13] * _w[6];
     _w[5] = _w[5] + _w[6];
-    _w[11] = _w[16] * _w[16];
-    _w[11] = _w[12] * _w[11];
-    _w[5] = _w[5] + _w[11];
-    _w[5] = _w[5] * _w[14];
-    _w[18] = inertia[2][3];
-    _w[19] = _w[23] * _w[21];
-    _w[18] = math::mul_add(-_w[12], _w[19], _w[18]);
-    _w[5] = math::mul_add(-_w[18], _w[0], _w[5]);
-    _w[19] = inertia[2][5];
-    _w[22] = _w[21] * _w[16];
-    _w[19] = math::mul_add(-_w[12], _w[22], _w[19]);
-    _w[5] = math::mul_add(_w[19], _w[20], _w[5]);
-    _w[5] = _w[14] * _w[5];
-    _w[18] = _w[18] * _w[14];
-    _w[22] = inertia[2][0];
-    _w[21] = _w[21] * _w[21];
-    _w[21] = _w[12] * _w[21];
-    _w[22] = _w[22] + _w[21];
-    _w[11] = _w[22] + _w[11];
-    _w[11] = math::mul_add(-_w[11], _w[0], _w[18]);
-    _w[18] = inertia[2][4];
-    _w[16] = _w[23] * _w[16];
-    _w[12] = math::mul_add(-_w[12], _w[16], _w[18]);
-    _w[11] = math::mul_add(_w[12], _w[20], _w[11]);
-    _w[5] = math::mul_add(-_w[0], _w[11], _w[5]);
-    _w[11] = _w[19] * _w[14];
-    _w[11] = math::mul_add(-_w[12], _w[0], _w[11]);
-    _w[12] = inertia[2][2];
-    _w[6] = _w[12] + _w[6];
-    _w[6] = _w[6] + _w[21];
-    _w[6] = math::mul_add(_w[6], _w[20], _w[11]);
-    _w[5] = math::mul_add(_w[20], _w[6], _w[5]);
+    _w[12] = _w[20] * _w[20];
+    _w[12] = _w[13] * _w[12];
+    _w[5] = _w[5] + _w[12];
+    _w[5] = _w[5] * _w[17];
+    _w[21] = inertia[2][3];
+    _w[22] = _w[26] * _w[24];
+    _w[21] = math::mul_add(-_w[13], _w[22], _w[21]);
+    _w[5] = math::mul_add(-_w[21], _w[0], _w[5]);
+    _w[22] = inertia[2][5];
+    _w[25] = _w[24] * _w[20];
+    _w[22] = math::mul_add(-_w[13], _w[25], _w[22]);
+    _w[5] = math::mul_add(_w[22], _w[23], _w[5]);
+    _w[5] = _w[17] * _w[5];
+    _w[21] = _w[21] * _w[17];
+    _w[25] = inertia[2][0];
+    _w[24] = _w[24] * _w[24];
+    _w[24] = _w[13] * _w[24];
+    _w[25] = _w[25] + _w[24];
+    _w[12] = _w[25] + _w[12];
+    _w[12] = math::mul_add(-_w[12], _w[0], _w[21]);
+    _w[21] = inertia[2][4];
+    _w[20] = _w[26] * _w[20];
+    _w[13] = math::mul_add(-_w[13], _w[20], _w[21]);
+    _w[12] = math::mul_add(_w[13], _w[23], _w[12]);
+    _w[5] = math::mul_add(-_w[0], _w[12], _w[5]);
+    _w[12] = _w[22] * _w[17];
+    _w[12] = math::mul_add(-_w[13], _w[0], _w[12]);
+    _w[13] = inertia[2][2];
+    _w[6] = _w[13] + _w[6];
+    _w[6] = _w[6] + _w[24];
+    _w[6] = math::mul_add(_w[6], _w[23], _w[12]);
+    _w[5] = math::mul_add(_w[23], _w[6], _w[5]);
     _w[2] = math::mul_add(_w[10], _w[5], _w[2]);
     _w[5] = mass[3];
     _w[6] = 0.39225_f64;
-    _w[11] = math::mul_add(_w[6], _w[14], _w[15]);
-    _w[12] = _w[7] * _w[11];
-    _w[12] = math::mul_add(-_w[1], _w[13], _w[12]);
-    _w[15] = _w[12] * _w[12];
-    _w[6] = math::mul_add(_w[6], _w[0], _w[17]);
-    _w[15] = math::mul_add(_w[6], _w[6], _w[15]);
-    _w[13] = _w[7] * _w[13];
-    _w[11] = math::mul_add(_w[1], _w[11], _w[13]);
-    _w[13] = math::mul_add(_w[11], _w[11], _w[15]);
-    _w[13] = _w[5] * _w[13];
-    _w[2] = math::mul_add(_w[10], _w[13], _w[2]);
-    _w[13] = qd[3];
-    _w[13] = _w[14] + _w[13];
-    _w[14] = com[3][2];
-    _w[15] = _w[5] * _w[14];
-    _w[16] = _w[13] * _w[15];
-    _w[17] = _w[7] * _w[20];
-    _w[17] = math::mul_add(-_w[1], _w[0], _w[17]);
-    _w[18] = com[3][1];
-    _w[19] = _w[5] * _w[18];
-    _w[16] = math::mul_add(-_w[17], _w[19], _w[16]);
-    _w[16] = _w[12] * _w[16];
-    _w[21] = com[3][0];
-    _w[22] = _w[5] * _w[21];
-    _w[23] = _w[17] * _w[22];
-    _w[1] = _w[1] * _w[20];
+    _w[12] = math::mul_add(_w[6], _w[17], _w[16]);
+    _w[13] = _w[7] * _w[12];
+    _w[13] = math::mul_add(-_w[1], _w[14], _w[13]);
+    _w[16] = _w[13] * _w[13];
+    _w[6] = math::mul_add(_w[6], _w[0], _w[18]);
+    _w[16] = math::mul_add(_w[6], _w[6], _w[16]);
+    _w[14] = _w[7] * _w[14];
+    _w[12] = math::mul_add(_w[1], _w[12], _w[14]);
+    _w[14] = math::mul_add(_w[12], _w[12], _w[16]);
+    _w[14] = _w[5] * _w[14];
+    _w[2] = math::mul_add(_w[10], _w[14], _w[2]);
+    _w[14] = qd[3];
+    _w[16] = _w[17] + _w[14];
+    _w[17] = com[3][2];
+    _w[18] = _w[5] * _w[17];
+    _w[20] = _w[16] * _w[18];
+    _w[21] = _w[7] * _w[23];
+    _w[21] = math::mul_add(-_w[1], _w[0], _w[21]);
+    _w[22] = com[3][1];
+    _w[24] = _w[5] * _w[22];
+    _w[20] = math::mul_add(-_w[21], _w[24], _w[20]);
+    _w[20] = _w[13] * _w[20];
+    _w[25] = com[3][0];
+    _w[26] = _w[5] * _w[25];
+    _w[27] = _w[21] * _w[26];
+    _w[1] = _w[1] * _w[23];
     _w[0] = math::mul_add(_w[7], _w[0], _w[1]);
-    _w[1] = math::mul_add(_w[0], _w[15], _w[23]);
-    _w[1] = math::mul_add(_w[6], _w[1], _w[16]);
-    _w[7] = _w[0] * _w[19];
-    _w[7] = math::mul_add(_w[13], _w[22], _w[7]);
-    _w[1] = math::mul_add(-_w[11], _w[7], _w[1]);
+    _w[1] = math::mul_add(_w[0], _w[18], _w[27]);
+    _w[1] = math::mul_add(_w[6], _w[1], _w[20]);
+    _w[7] = _w[0] * _w[24];
+    _w[7] = math::mul_add(_w[16], _w[26], _w[7]);
+    _w[1] = math::mul_add(-_w[12], _w[7], _w[1]);
     _w[1] = _w[2] + _w[1];
     _w[2] = inertia[3][1];
-    _w[7] = _w[21] * _w[21];
+    _w[7] = _w[25] * _w[25];
     _w[7] = _w[5] * _w[7];
     _w[2] = _w[2] + _w[7];
-    _w[15] = _w[14] * _w[14];
-    _w[15] = _w[5] * _w[15];
-    _w[2] = _w[2] + _w[15];
-    _w[2] = _w[2] * _w[13];
-    _w[16] = inertia[3][3];
-    _w[19] = _w[21] * _w[18];
-    _w[16] = math::mul_add(-_w[5], _w[19], _w[16]);
-    _w[2] = math::mul_add(-_w[16], _w[0], _w[2]);
-    _w[19] = inertia[3][5];
-    _w[20] = _w[18] * _w[14];
-    _w[19] = math::mul_add(-_w[5], _w[20], _w[19]);
-    _w[2] = math::mul_add(_w[19], _w[17], _w[2]);
-    _w[2] = _w[13] * _w[2];
-    _w[16] = _w[16] * _w[13];
-    _w[20] = inertia[3][0];
-    _w[18] = _w[18] * _w[18];
+    _w[18] = _w[17] * _w[17];
     _w[18] = _w[5] * _w[18];
-    _w[20] = _w[20] + _w[18];
-    _w[15] = _w[20] + _w[15];
-    _w[15] = math::mul_add(-_w[15], _w[0], _w[16]);
-    _w[16] = inertia[3][4];
-    _w[14] = _w[21] * _w[14];
-    _w[5] = math::mul_add(-_w[5], _w[14], _w[16]);
-    _w[14] = math::mul_add(_w[5], _w[17], _w[15]);
-    _w[2] = math::mul_add(-_w[0], _w[14], _w[2]);
-    _w[14] = _w[19] * _w[13];
-    _w[5] = math::mul_add(-_w[5], _w[0], _w[14]);
-    _w[14] = inertia[3][2];
-    _w[7] = _w[14] + _w[7];
-    _w[7] = _w[7] + _w[18];
-    _w[5] = math::mul_add(_w[7], _w[17], _w[5]);
-    _w[2] = math::mul_add(_w[17], _w[5], _w[2]);
+    _w[2] = _w[2] + _w[18];
+    _w[2] = _w[2] * _w[16];
+    _w[20] = inertia[3][3];
+    _w[23] = _w[25] * _w[22];
+    _w[20] = math::mul_add(-_w[5], _w[23], _w[20]);
+    _w[2] = math::mul_add(-_w[20], _w[0], _w[2]);
+    _w[23] = inertia[3][5];
+    _w[24] = _w[22] * _w[17];
+    _w[23] = math::mul_add(-_w[5], _w[24], _w[23]);
+    _w[2] = math::mul_add(_w[23], _w[21], _w[2]);
+    _w[2] = _w[16] * _w[2];
+    _w[20] = _w[20] * _w[16];
+    _w[24] = inertia[3][0];
+    _w[22] = _w[22] * _w[22];
+    _w[22] = _w[5] * _w[22];
+    _w[24] = _w[24] + _w[22];
+    _w[18] = _w[24] + _w[18];
+    _w[18] = math::mul_add(-_w[18], _w[0], _w[20]);
+    _w[20] = inertia[3][4];
+    _w[17] = _w[25] * _w[17];
+    _w[5] = math::mul_add(-_w[5], _w[17], _w[20]);
+    _w[17] = math::mul_add(_w[5], _w[21], _w[18]);
+    _w[2] = math::mul_add(-_w[0], _w[17], _w[2]);
+    _w[17] = _w[23] * _w[16];
+    _w[5] = math::mul_add(-_w[5], _w[0], _w[17]);
+    _w[17] = inertia[3][2];
+    _w[7] = _w[17] + _w[7];
+    _w[7] = _w[7] + _w[22];
+    _w[5] = math::mul_add(_w[7], _w[21], _w[5]);
+    _w[2] = math::mul_add(_w[21], _w[5], _w[2]);
     _w[1] = math::mul_add(_w[10], _w[2], _w[1]);
     _w[2] = mass[4];
     _w[5] = 0.093_f64;
-    _w[7] = math::mul_add(-_w[5], _w[17], _w[12]);
-    _w[12] = _w[8] * _w[7];
-    _w[12] = math::mul_add(_w[3], _w[6], _w[12]);
-    _w[14] = _w[12] * _w[12];
+    _w[7] = math::mul_add(-_w[5], _w[21], _w[13]);
+    _w[13] = _w[8] * _w[7];
+    _w[13] = math::mul_add(_w[3], _w[6], _w[13]);
+    _w[17] = _w[13] * _w[13];
     _w[6] = _w[8] * _w[6];
     _w[6] = math::mul_add(-_w[3], _w[7], _w[6]);
-    _w[7] = math::mul_add(_w[6], _w[6], _w[14]);
-    _w[5] = math::mul_add(-_w[5], _w[0], _w[11]);
+    _w[7] = math::mul_add(_w[6], _w[6], _w[17]);
+    _w[5] = math::mul_add(-_w[5], _w[0], _w[12]);
     _w[7] = math::mul_add(_w[5], _w[5], _w[7]);
     _w[7] = _w[2] * _w[7];
     _w[1] = math::mul_add(_w[10], _w[7], _w[1]);
     _w[7] = _w[3] * _w[0];
-    _w[7] = math::mul_add(_w[8], _w[13], _w[7]);
-    _w[11] = com[4][2];
-    _w[14] = _w[2] * _w[11];
-    _w[15] = _w[7] * _w[14];
-    _w[16] = qd[4];
-    _w[16] = _w[17] + _w[16];
-    _w[17] = com[4][1];
-    _w[18] = _w[2] * _w[17];
-    _w[15] = math::mul_add(-_w[16], _w[18], _w[15]);
-    _w[15] = _w[12] * _w[15];
-    _w[19] = com[4][0];
-    _w[20] = _w[2] * _w[19];
-    _w[21] = _w[16] * _w[20];
-    _w[3] = _w[3] * _w[13];
+    _w[7] = math::mul_add(_w[8], _w[16], _w[7]);
+    _w[12] = com[4][2];
+    _w[17] = _w[2] * _w[12];
+    _w[18] = _w[7] * _w[17];
+    _w[20] = qd[4];
+    _w[21] = _w[21] + _w[20];
+    _w[22] = com[4][1];
+    _w[23] = _w[2] * _w[22];
+    _w[18] = math::mul_add(-_w[21], _w[23], _w[18]);
+    _w[18] = _w[13] * _w[18];
+    _w[24] = com[4][0];
+    _w[25] = _w[2] * _w[24];
+    _w[26] = _w[21] * _w[25];
+    _w[3] = _w[3] * _w[16];
     _w[0] = math::mul_add(-_w[8], _w[0], _w[3]);
-    _w[3] = math::mul_add(-_w[0], _w[14], _w[21]);
-    _w[3] = math::mul_add(_w[6], _w[3], _w[15]);
-    _w[8] = _w[0] * _w[18];
-    _w[8] = math::mul_add(-_w[7], _w[20], _w[8]);
+    _w[3] = math::mul_add(-_w[0], _w[17], _w[26]);
+    _w[3] = math::mul_add(_w[6], _w[3], _w[18]);
+    _w[8] = _w[0] * _w[23];
+    _w[8] = math::mul_add(-_w[7], _w[25], _w[8]);
     _w[3] = math::mul_add(_w[5], _w[8], _w[3]);
     _w[1] = _w[1] + _w[3];
     _w[3] = inertia[4][0];
-    _w[8] = _w[17] * _w[17];
+    _w[8] = _w[22] * _w[22];
     _w[8] = _w[2] * _w[8];
     _w[3] = _w[3] + _w[8];
-    _w[13] = _w[11] * _w[11];
-    _w[13] = _w[2] * _w[13];
-    _w[3] = _w[3] + _w[13];
+    _w[16] = _w[12] * _w[12];
+    _w[16] = _w[2] * _w[16];
+    _w[3] = _w[3] + _w[16];
     _w[3] = _w[3] * _w[0];
-    _w[14] = inertia[4][3];
-    _w[15] = _w[19] * _w[17];
-    _w[14] = math::mul_add(-_w[2], _w[15], _w[14]);
-    _w[3] = math::mul_add(_w[14], _w[7], _w[3]);
-    _w[15] = inertia[4][4];
-    _w[18] = _w[19] * _w[11];
-    _w[15] = math::mul_add(-_w[2], _w[18], _w[15]);
-    _w[3] = math::mul_add(_w[15], _w[16], _w[3]);
+    _w[17] = inertia[4][3];
+    _w[18] = _w[24] * _w[22];
+    _w[17] = math::mul_add(-_w[2], _w[18], _w[17]);
+    _w[3] = math::mul_add(_w[17], _w[7], _w[3]);
+    _w[18] = inertia[4][4];
+    _w[23] = _w[24] * _w[12];
+    _w[18] = math::mul_add(-_w[2], _w[23], _w[18]);
+    _w[3] = math::mul_add(_w[18], _w[21], _w[3]);
     _w[3] = _w[0] * _w[3];
-    _w[14] = _w[14] * _w[0];
-    _w[18] = inertia[4][1];
-    _w[19] = _w[19] * _w[19];
-    _w[19] = _w[2] * _w[19];
-    _w[18] = _w[18] + _w[19];
-    _w[13] = _w[18] + _w[13];
-    _w[13] = math::mul_add(_w[13], _w[7], _w[14]);
-    _w[14] = inertia[4][5];
-    _w[11] = _w[17] * _w[11];
-    _w[2] = math::mul_add(-_w[2], _w[11], _w[14]);
-    _w[11] = math::mul_add(_w[2], _w[16], _w[13]);
-    _w[3] = math::mul_add(_w[7], _w[11], _w[3]);
-    _w[11] = _w[15] * _w[0];
-    _w[2] = math::mul_add(_w[2], _w[7], _w[11]);
-    _w[11] = inertia[4][2];
-    _w[11] = _w[11] + _w[19];
-    _w[8] = _w[11] + _w[8];
-    _w[2] = math::mul_add(_w[8], _w[16], _w[2]);
-    _w[2] = math::mul_add(_w[16], _w[2], _w[3]);
+    _w[17] = _w[17] * _w[0];
+    _w[23] = inertia[4][1];
+    _w[24] = _w[24] * _w[24];
+    _w[24] = _w[2] * _w[24];
+    _w[23] = _w[23] + _w[24];
+    _w[16] = _w[23] + _w[16];
+    _w[16] = math::mul_add(_w[16], _w[7], _w[17]);
+    _w[17] = inertia[4][5];
+    _w[12] = _w[22] * _w[12];
+    _w[2] = math::mul_add(-_w[2], _w[12], _w[17]);
+    _w[12] = math::mul_add(_w[2], _w[21], _w[16]);
+    _w[3] = math::mul_add(_w[7], _w[12], _w[3]);
+    _w[12] = _w[18] * _w[0];
+    _w[2] = math::mul_add(_w[2], _w[7], _w[12]);
+    _w[12] = inertia[4][2];
+    _w[12] = _w[12] + _w[24];
+    _w[8] = _w[12] + _w[8];
+    _w[2] = math::mul_add(_w[8], _w[21], _w[2]);
+    _w[2] = math::mul_add(_w[21], _w[2], _w[3]);
     _w[1] = math::mul_add(_w[10], _w[2], _w[1]);
     _w[2] = mass[5];
     _w[3] = 0.09465_f64;
-    _w[8] = math::mul_add(_w[3], _w[7], _w[12]);
-    _w[11] = _w[9] * _w[8];
-    _w[11] = math::mul_add(-_w[4], _w[5], _w[11]);
-    _w[12] = _w[11] * _w[11];
+    _w[8] = math::mul_add(_w[3], _w[7], _w[13]);
+    _w[12] = _w[9] * _w[8];
+    _w[12] = math::mul_add(-_w[4], _w[5], _w[12]);
+    _w[13] = _w[12] * _w[12];
     _w[3] = math::mul_add(-_w[3], _w[0], _w[6]);
-    _w[6] = math::mul_add(_w[3], _w[3], _w[12]);
+    _w[6] = math::mul_add(_w[3], _w[3], _w[13]);
     _w[5] = _w[9] * _w[5];
     _w[5] = math::mul_add(_w[4], _w[8], _w[5]);
     _w[6] = math::mul_add(_w[5], _w[5], _w[6]);
     _w[6] = _w[2] * _w[6];
     _w[1] = math::mul_add(_w[10], _w[6], _w[1]);
     _w[6] = qd[5];
-    _w[6] = _w[7] + _w[6];
-    _w[7] = com[5][2];
-    _w[8] = _w[2] * _w[7];
-    _w[12] = _w[6] * _w[8];
-    _w[13] = _w[9] * _w[16];
-    _w[13] = math::mul_add(_w[4], _w[0], _w[13]);
-    _w[14] = com[5][1];
-    _w[15] = _w[2] * _w[14];
-    _w[12] = math::mul_add(-_w[13], _w[15], _w[12]);
-    _w[11] = _w[11] * _w[12];
-    _w[12] = com[5][0];
-    _w[17] = _w[2] * _w[12];
-    _w[18] = _w[13] * _w[17];
+    _w[7] = _w[7] + _w[6];
+    _w[8] = com[5][2];
+    _w[13] = _w[2] * _w[8];
+    _w[16] = _w[7] * _w[13];
+    _w[17] = _w[9] * _w[21];
+    _w[17] = math::mul_add(_w[4], _w[0], _w[17]);
+    _w[18] = com[5][1];
+    _w[22] = _w[2] * _w[18];
+    _w[16] = math::mul_add(-_w[17], _w[22], _w[16]);
+    _w[12] = _w[12] * _w[16];
+    _w[16] = com[5][0];
+    _w[23] = _w[2] * _w[16];
+    _w[24] = _w[17] * _w[23];
     _w[0] = _w[9] * _w[0];
-    _w[0] = math::mul_add(-_w[4], _w[16], _w[0]);
-    _w[4] = math::mul_add(-_w[0], _w[8], _w[18]);
-    _w[3] = math::mul_add(_w[3], _w[4], _w[11]);
-    _w[4] = _w[0] * _w[15];
-    _w[4] = math::mul_add(-_w[6], _w[17], _w[4]);
+    _w[0] = math::mul_add(-_w[4], _w[21], _w[0]);
+    _w[4] = math::mul_add(-_w[0], _w[13], _w[24]);
+    _w[3] = math::mul_add(_w[3], _w[4], _w[12]);
+    _w[4] = _w[0] * _w[22];
+    _w[4] = math::mul_add(-_w[7], _w[23], _w[4]);
     _w[3] = math::mul_add(_w[5], _w[4], _w[3]);
     _w[1] = _w[1] + _w[3];
     _w[3] = inertia[5][0];
-    _w[4] = _w[14] * _w[14];
+    _w[4] = _w[18] * _w[18];
     _w[4] = _w[2] * _w[4];
     _w[3] = _w[3] + _w[4];
-    _w[5] = _w[7] * _w[7];
+    _w[5] = _w[8] * _w[8];
     _w[5] = _w[2] * _w[5];
     _w[3] = _w[3] + _w[5];
     _w[3] = _w[3] * _w[0];
-    _w[8] = inertia[5][3];
-    _w[9] = _w[12] * _w[14];
-    _w[8] = math::mul_add(-_w[2], _w[9], _w[8]);
-    _w[3] = math::mul_add(_w[8], _w[6], _w[3]);
-    _w[9] = inertia[5][4];
-    _w[11] = _w[12] * _w[7];
-    _w[9] = math::mul_add(-_w[2], _w[11], _w[9]);
-    _w[3] = math::mul_add(_w[9], _w[13], _w[3]);
+    _w[9] = inertia[5][3];
+    _w[12] = _w[16] * _w[18];
+    _w[9] = math::mul_add(-_w[2], _w[12], _w[9]);
+    _w[3] = math::mul_add(_w[9], _w[7], _w[3]);
+    _w[12] = inertia[5][4];
+    _w[13] = _w[16] * _w[8];
+    _w[12] = math::mul_add(-_w[2], _w[13], _w[12]);
+    _w[3] = math::mul_add(_w[12], _w[17], _w[3]);
     _w[3] = _w[0] * _w[3];
-    _w[8] = _w[8] * _w[0];
-    _w[11] = inertia[5][1];
-    _w[12] = _w[12] * _w[12];
-    _w[12] = _w[2] * _w[12];
-    _w[11] = _w[11] + _w[12];
-    _w[5] = _w[11] + _w[5];
-    _w[5] = math::mul_add(_w[5], _w[6], _w[8]);
-    _w[8] = inertia[5][5];
-    _w[7] = _w[14] * _w[7];
-    _w[2] = math::mul_add(-_w[2], _w[7], _w[8]);
-    _w[5] = math::mul_add(_w[2], _w[13], _w[5]);
-    _w[3] = math::mul_add(_w[6], _w[5], _w[3]);
-    _w[0] = _w[9] * _w[0];
-    _w[0] = math::mul_add(_w[2], _w[6], _w[0]);
+    _w[9] = _w[9] * _w[0];
+    _w[13] = inertia[5][1];
+    _w[16] = _w[16] * _w[16];
+    _w[16] = _w[2] * _w[16];
+    _w[13] = _w[13] + _w[16];
+    _w[5] = _w[13] + _w[5];
+    _w[5] = math::mul_add(_w[5], _w[7], _w[9]);
+    _w[9] = inertia[5][5];
+    _w[8] = _w[18] * _w[8];
+    _w[2] = math::mul_add(-_w[2], _w[8], _w[9]);
+    _w[5] = math::mul_add(_w[2], _w[17], _w[5]);
+    _w[3] = math::mul_add(_w[7], _w[5], _w[3]);
+    _w[0] = _w[12] * _w[0];
+    _w[0] = math::mul_add(_w[2], _w[7], _w[0]);
     _w[2] = inertia[5][2];
-    _w[2] = _w[2] + _w[12];
+    _w[2] = _w[2] + _w[16];
     _w[2] = _w[2] + _w[4];
-    _w[0] = math::mul_add(_w[2], _w[13], _w[0]);
-    _w[0] = math::mul_add(_w[13], _w[0], _w[3]);
+    _w[0] = math::mul_add(_w[2], _w[17], _w[0]);
+    _w[0] = math::mul_add(_w[17], _w[0], _w[3]);
     _w[0] = math::mul_add(_w[10], _w[0], _w[1]);
+    _w[1] = armature[0];
+    _w[1] = _w[10] * _w[1];
+    _w[2] = _w[11] * _w[11];
+    _w[1] = _w[1] * _w[2];
+    _w[2] = armature[1];
+    _w[2] = _w[10] * _w[2];
+    _w[3] = _w[19] * _w[19];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[2];
+    _w[2] = _w[10] * _w[2];
+    _w[3] = _w[15] * _w[15];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[3];
+    _w[2] = _w[10] * _w[2];
+    _w[3] = _w[14] * _w[14];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[4];
+    _w[2] = _w[10] * _w[2];
+    _w[3] = _w[20] * _w[20];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[5];
+    _w[2] = _w[10] * _w[2];
+    _w[3] = _w[6] * _w[6];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[0] = _w[0] + _w[1];
     t[0] = _w[0];
     t[0]
 }
@@ -8832,6 +8939,7 @@ pub fn kinetic_energy_param(
 /// * `mass`: link masses (6-vector, unit kg)
 /// * `com`: centres of mass in each joint's frame (x, y, z) (6x3 matrix, row-major, unit m)
 /// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) (6x6 matrix, row-major, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -8847,8 +8955,10 @@ pub fn potential_energy_param(
     mass: &[f64; 6],
     com: &[[f64; 3]; 6],
     inertia: &[[f64; 6]; 6],
+    armature: &[f64; 6],
 ) -> f64 {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 17];
     let mut v = [0.0_f64; 1];
     _w[0] = q[1];
@@ -8951,7 +9061,11 @@ pub struct Ur5;
 
 impl crate::Arm<6> for Ur5 {
     const NAME: &'static str = NAME;
+    const JOINTS: [&'static str; 6] = JOINTS;
     const EFFORT: [f64; 6] = EFFORT;
+    const Q_MIN: [f64; 6] = Q_MIN;
+    const Q_MAX: [f64; 6] = Q_MAX;
+    const QD_MAX: [f64; 6] = QD_MAX;
     const DAMPING: [f64; 6] = DAMPING;
     const FRICTION: [f64; 6] = FRICTION;
     const GRAVITY: f64 = GRAVITY;
@@ -8968,6 +9082,7 @@ impl crate::Arm<6> for Ur5 {
         mass: MASS,
         com: COM,
         inertia: INERTIA,
+        armature: ARMATURE,
     };
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 6], ed: &[f64; 6]) -> f64 {
@@ -9027,24 +9142,24 @@ impl crate::Arm<6> for Ur5 {
         hinf_torque(q, qd, q_ref, qd_ref, qdd_ref)
     }
     fn mass_matrix_param(q: &[f64; 6], p: &crate::SpatialParams<6>) -> [[f64; 6]; 6] {
-        mass_matrix_param(q, &p.mass, &p.com, &p.inertia)
+        mass_matrix_param(q, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_matrix_param(
         q: &[f64; 6],
         qd: &[f64; 6],
         p: &crate::SpatialParams<6>,
     ) -> [[f64; 6]; 6] {
-        coriolis_matrix_param(q, qd, &p.mass, &p.com, &p.inertia)
+        coriolis_matrix_param(q, qd, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_vector_param(
         q: &[f64; 6],
         qd: &[f64; 6],
         p: &crate::SpatialParams<6>,
     ) -> [f64; 6] {
-        coriolis_vector_param(q, qd, &p.mass, &p.com, &p.inertia)
+        coriolis_vector_param(q, qd, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn gravity_param(q: &[f64; 6], p: &crate::SpatialParams<6>) -> [f64; 6] {
-        gravity_param(q, &p.mass, &p.com, &p.inertia)
+        gravity_param(q, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn inverse_dynamics_param(
         q: &[f64; 6],
@@ -9052,7 +9167,7 @@ impl crate::Arm<6> for Ur5 {
         qdd: &[f64; 6],
         p: &crate::SpatialParams<6>,
     ) -> [f64; 6] {
-        inverse_dynamics_param(q, qd, qdd, &p.mass, &p.com, &p.inertia)
+        inverse_dynamics_param(q, qd, qdd, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn forward_dynamics_param(
         q: &[f64; 6],
@@ -9060,17 +9175,17 @@ impl crate::Arm<6> for Ur5 {
         tau: &[f64; 6],
         p: &crate::SpatialParams<6>,
     ) -> [f64; 6] {
-        forward_dynamics_param(q, qd, tau, &p.mass, &p.com, &p.inertia)
+        forward_dynamics_param(q, qd, tau, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn kinetic_energy_param(
         q: &[f64; 6],
         qd: &[f64; 6],
         p: &crate::SpatialParams<6>,
     ) -> f64 {
-        kinetic_energy_param(q, qd, &p.mass, &p.com, &p.inertia)
+        kinetic_energy_param(q, qd, &p.mass, &p.com, &p.inertia, &p.armature)
     }
     fn potential_energy_param(q: &[f64; 6], p: &crate::SpatialParams<6>) -> f64 {
-        potential_energy_param(q, &p.mass, &p.com, &p.inertia)
+        potential_energy_param(q, &p.mass, &p.com, &p.inertia, &p.armature)
     }
 }
 
@@ -9232,8 +9347,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
     },
     crate::Function {
         name: "mass_matrix_param",
-        inputs: &["q", "mass", "com", "inertia"],
-        input_lens: &[6, 6, 18, 36],
+        inputs: &["q", "mass", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 18, 36, 6],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -9242,14 +9357,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[1]),
                 &crate::flat::matrix(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_matrix_param",
-        inputs: &["q", "qd", "mass", "com", "inertia"],
-        input_lens: &[6, 6, 6, 18, 36],
+        inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 18, 36, 6],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -9259,14 +9375,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_vector_param",
-        inputs: &["q", "qd", "mass", "com", "inertia"],
-        input_lens: &[6, 6, 6, 18, 36],
+        inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 18, 36, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -9276,14 +9393,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "gravity_param",
-        inputs: &["q", "mass", "com", "inertia"],
-        input_lens: &[6, 6, 18, 36],
+        inputs: &["q", "mass", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 18, 36, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -9292,14 +9410,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[1]),
                 &crate::flat::matrix(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "inverse_dynamics_param",
-        inputs: &["q", "qd", "qdd", "mass", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 18, 36],
+        inputs: &["q", "qd", "qdd", "mass", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 18, 36, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -9310,14 +9429,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
                 &crate::flat::matrix(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "forward_dynamics_param",
-        inputs: &["q", "qd", "tau", "mass", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 18, 36],
+        inputs: &["q", "qd", "tau", "mass", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 18, 36, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -9328,14 +9448,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
                 &crate::flat::matrix(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "kinetic_energy_param",
-        inputs: &["q", "qd", "mass", "com", "inertia"],
-        input_lens: &[6, 6, 6, 18, 36],
+        inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 18, 36, 6],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -9345,14 +9466,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
                 &crate::flat::matrix(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },
     },
     crate::Function {
         name: "potential_energy_param",
-        inputs: &["q", "mass", "com", "inertia"],
-        input_lens: &[6, 6, 18, 36],
+        inputs: &["q", "mass", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 18, 36, 6],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -9361,6 +9483,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[1]),
                 &crate::flat::matrix(inputs[2]),
                 &crate::flat::matrix(inputs[3]),
+                crate::flat::vector(inputs[4]),
             );
             out[0] = y;
         },

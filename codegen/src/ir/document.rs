@@ -318,7 +318,7 @@ pub enum ElementType {
 /// One element of an exported constant's value.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Element {
-    /// A finite number, or +∞ (`null` in the IR: unbounded).
+    /// A finite number, +∞ (`null` in the IR: unbounded) or −∞ (`"-inf"` in the IR).
     F64(f64),
     Bool(bool),
     Usize(usize),

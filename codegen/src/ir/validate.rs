@@ -175,13 +175,14 @@ impl<'a> Validator<'a> {
         }
         let element = match (ty, value) {
             (ElementType::F64, serde_json::Value::Null) => Some(Element::F64(f64::INFINITY)),
+            (ElementType::F64, serde_json::Value::String(s)) if s == "-inf" => Some(Element::F64(f64::NEG_INFINITY)),
             (ElementType::F64, v) => v.as_f64().filter(|x| x.is_finite()).map(Element::F64),
             (ElementType::Bool, v) => v.as_bool().map(Element::Bool),
             (ElementType::Usize, v) => v.as_u64().and_then(|x| usize::try_from(x).ok()).map(Element::Usize),
             (ElementType::Str, v) => v.as_str().map(|s| Element::Str(s.to_owned())),
         };
         out.push(element.ok_or_else(|| {
-            self.err(ctx, format!("{value} is not a {ty:?} (f64: a finite number, or null for +infinity)"))
+            self.err(ctx, format!("{value} is not a {ty:?} (f64: a finite number, null for +infinity or \"-inf\")"))
         })?);
         Ok(())
     }

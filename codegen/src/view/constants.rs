@@ -20,7 +20,8 @@ fn element_type(ty: ElementType, in_trait: bool) -> &'static str {
 
 fn literal(e: &Element) -> String {
     match e {
-        Element::F64(x) if x.is_infinite() => "f64::INFINITY".to_owned(),
+        Element::F64(x) if *x == f64::INFINITY => "f64::INFINITY".to_owned(),
+        Element::F64(x) if *x == f64::NEG_INFINITY => "f64::NEG_INFINITY".to_owned(),
         Element::F64(x) => f64_literal(*x),
         Element::Bool(b) => b.to_string(),
         Element::Usize(k) => k.to_string(),
