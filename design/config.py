@@ -9,6 +9,7 @@ naming the file, the field and what is allowed.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 import tomllib
@@ -44,6 +45,7 @@ URDF_TOP_KEYS = {
     "locked_joints",
     "lock_off_chain",
     "armature",
+    "effort",
     "gravity",
     "controller",
     "hinf",
@@ -391,7 +393,17 @@ def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
     n = len(chain.joints)
     if n > MAX_LINKS:
         raise ctx.fail("urdf", f"the chain has {n} moving joints; at most {MAX_LINKS} are supported")
-    armature = _urdf_armature(ctx, doc.get("armature"), chain)
+    armature = _per_joint(ctx, "armature", doc.get("armature"), chain, "[kg m^2]", ctx.nonnegative)
+    if "effort" in doc:  # the arm's drives, replacing the URDF's effort limits
+        efforts = _per_joint(ctx, "effort", doc["effort"], chain, "[N m]", ctx.positive)
+        given = doc["effort"] if isinstance(doc["effort"], dict) else {j.name: 0 for j in chain.joints}
+        chain = dataclasses.replace(
+            chain,
+            joints=tuple(
+                dataclasses.replace(j, effort=e) if j.name in given else j
+                for j, e in zip(chain.joints, efforts, strict=True)
+            ),
+        )
     controller = _controller(ctx, doc, n)
     # The URDF is an input: its bytes are hashed into the IR with the arm file.
     raw = {**doc, "urdf_sha256": chain.sha256}
@@ -411,29 +423,30 @@ def _parse_urdf_arm(ctx: _Ctx, doc: dict[str, Any]) -> ArmConfig:
     )
 
 
-def _urdf_armature(ctx: _Ctx, value: Any, chain: urdf.Chain) -> tuple[float, ...]:
-    """`armature`: a table of moving joint = reflected rotor inertia [kg m^2, kg for a prismatic
-    joint] (joints it does not name get 0), or a list of one value per moving joint of the chain."""
+def _per_joint(
+    ctx: _Ctx, key: str, value: Any, chain: urdf.Chain, unit: str, check: Callable[[Any, str, str], float]
+) -> tuple[float, ...]:
+    """A per-joint value of a URDF arm (`armature`, `effort`): a table of moving joint = value
+    (joints it does not name get 0), or a list of one value per moving joint of the chain."""
     names = [j.name for j in chain.joints]
     if value is None:
         return ()
     if isinstance(value, list):
         if len(value) != len(names):
             raise ctx.fail(
-                "armature",
+                key,
                 f"must list {len(names)} values, one per moving joint of the chain ({', '.join(names)}), "
                 f"got {len(value)}",
             )
-        return tuple(ctx.nonnegative(v, f"armature[{i}]", "[kg m^2]") for i, v in enumerate(value))
+        return tuple(check(v, f"{key}[{i}]", unit) for i, v in enumerate(value))
     if not isinstance(value, dict):
         raise ctx.fail(
-            "armature",
-            f"must be a table of joint = value [kg m^2] or a list of {len(names)} values, got {_type_name(value)}",
+            key, f"must be a table of joint = value {unit} or a list of {len(names)} values, got {_type_name(value)}"
         )
     for k in value:
         if k not in names:
-            raise ctx.fail(f"armature.{k}", f"not a moving joint of the chain; its joints are {', '.join(names)}")
-    return tuple(ctx.nonnegative(value.get(k, 0.0), f"armature.{k}", "[kg m^2]") for k in names)
+            raise ctx.fail(f"{key}.{k}", f"not a moving joint of the chain; its joints are {', '.join(names)}")
+    return tuple(check(value[k], f"{key}.{k}", unit) if k in value else 0.0 for k in names)
 
 
 def _hinf(ctx: _Ctx, hdoc: Any, r_given: bool, n: int) -> HinfSettings:
