@@ -8,7 +8,7 @@ use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
 use hinfgen::disturbance::Signal;
 use hinfgen::output;
 use hinfgen::plant::{FRICTION_NAMES, FieldError, LinkValue, PayloadFile, Plant, PlantFile};
-use hinfgen::sim::{self, Integrator, Scenario};
+use hinfgen::sim::{self, HardStops, Integrator, Limits, Scenario};
 use hinfgen::study::{self, FrictionModel, IntegratorKind, LawKind, Progress, RunOptions, Study};
 use hinfgen::{Arm, ParamSet};
 
@@ -130,6 +130,10 @@ struct RunArgs {
     /// sigma0 [N m/rad], sigma1 [N m s/rad], sigma2 [N m s/rad], fc [N m], fs [N m], vs [rad/s].
     #[arg(long, value_name = "NAME=V1,V2,...", allow_hyphen_values = true)]
     plant_friction: Vec<String>,
+    /// Model the joints' position limits as hard stops in the plant: stiff spring–dampers that
+    /// hold each joint's effort within a degree past its limit (default: the study's `hard_stops`).
+    #[arg(long)]
+    hard_stops: bool,
     /// Write the time series here.
     #[arg(long)]
     csv: Option<PathBuf>,
@@ -295,11 +299,18 @@ impl ArmVisitor for RunJob {
                 }
             }
         };
+        let limits = Limits::<N>::of::<A>();
         let (trajectory, default_td) = match &st {
             Some(s) => (s.trajectory.clone(), s.td),
-            None => (Trajectory::Cubic { q0: [0.0; N], qf: [0.5; N], tf: 1.0 }, [0.0; N]),
+            None => {
+                // Inside the joint ranges: from 0 (or the nearest point a tenth of the range
+                // inside) by 0.5 rad, away from the nearer limit.
+                let q0 = limits.inside();
+                (Trajectory::Cubic { q0, qf: limits.move_from(&q0, 0.5), tf: 1.0 }, [0.0; N])
+            }
         };
         if let Some(s) = &st {
+            s.check_limits::<A>().map_err(|e| e.to_string())?;
             s.plant::<A>().map_err(|e| e.to_string())?;
         }
         let plant_file = plant_flags::<A::Params, N>(&a, st.as_ref().and_then(|s| s.file.plant.clone()))?;
@@ -359,6 +370,7 @@ impl ArmVisitor for RunJob {
             IntegratorKind::Rk4 => Integrator::Rk4 { h: a.step },
             IntegratorKind::DormandPrince => Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10, h: a.step },
         };
+        let trajectory0 = trajectory.at(0.0).q;
         let s = Scenario {
             trajectory,
             law,
@@ -371,12 +383,15 @@ impl ArmVisitor for RunJob {
             integrator,
             sample_period: a.control_period,
             bound: 1e3,
+            limits,
+            hard_stops: (a.hard_stops || st.as_ref().is_some_and(|s| s.file.hard_stops))
+                .then(|| HardStops::for_arm::<A>(&trajectory0)),
         };
         let (law_text, gamma) = (law.label(), law.certified_gamma::<A, N>());
         let source = match (&st, &a.study) {
             (Some(_), Some(p)) => p.display().to_string(),
             (Some(_), None) => DEFAULT_STUDY.to_owned(),
-            (None, _) => "none (a cubic from 0 to 0.5 rad in 1 s)".to_owned(),
+            (None, _) => "none (a cubic of 0.5 rad per joint in 1 s, inside the joint ranges)".to_owned(),
         };
         let sampling = match a.control_period {
             Some(p) => format!("zero-order hold every {p:e} s"),
@@ -398,6 +413,15 @@ impl ArmVisitor for RunJob {
             None => e.to_string(),
         })?;
         say!("{} {}: {}", A::NAME, a.friction.name(), study::metrics_line(&run.metrics, 6));
+        if limits.any_position() || limits.velocity.iter().any(|v| v.is_finite()) {
+            let share = |v: &[f64; N]| v.iter().map(|x| format!("{:.1}", 100.0 * x)).collect::<Vec<_>>().join(", ");
+            say!(
+                "time outside the position range [%]: [{}]; over the velocity limit [%]: [{}]; hard stops {}",
+                share(&run.metrics.outside_range),
+                share(&run.metrics.over_velocity),
+                if s.hard_stops.is_some() { "on" } else { "off" }
+            );
+        }
         say!("attenuation ‖z‖₂/‖w‖₂ = {:.6e} against γ* = {gamma:.6e}", run.metrics.attenuation());
         if let Some(n) = a.repeat {
             let mut times: Vec<f64> = (0..n.max(1))
@@ -529,6 +553,7 @@ impl ArmVisitor for EvalJob {
     fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
         let a = self.0;
         let q = vector::<N>("q", &a.q)?;
+        Limits::<N>::of::<A>().check(&q).map_err(|e| format!("--q: {e}"))?;
         let qd = match &a.qd {
             Some(v) => vector::<N>("qd", v)?,
             None => [0.0; N],

@@ -55,6 +55,8 @@ fn paper_run(law: Law, w: Signal<2>) -> (f64, f64) {
         integrator: Integrator::Rk4 { h: 1e-4 },
         sample_period: None,
         bound: 1e3,
+        limits: hinfgen::sim::Limits::of::<Paper>(),
+        hard_stops: None,
     };
     let run = simulate::<Paper, 2>(&s).expect("run");
     (run.metrics.z_l2, run.metrics.w_l2)

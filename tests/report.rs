@@ -260,6 +260,8 @@ fn steady_state_matches_a_long_simulation() {
             integrator: Integrator::Rk4 { h: 1e-3 },
             sample_period: None,
             bound: 1e3,
+            limits: hinfgen::sim::Limits::of::<Paper>(),
+            hard_stops: None,
         };
         let run = sim::simulate::<Paper, 2>(&s).expect("run");
         let end = run.samples.last().unwrap().e;
@@ -344,6 +346,8 @@ fn z_splits_into_its_parts() {
             integrator: Integrator::Rk4 { h: 1e-3 },
             sample_period: None,
             bound: 1e3,
+            limits: hinfgen::sim::Limits::of::<Paper>(),
+            hard_stops: None,
         };
         let m = sim::simulate::<Paper, 2>(&s).unwrap().metrics;
         let sum = m.z_x_l2.powi(2) + m.z_u_l2.powi(2);

@@ -131,6 +131,8 @@ fn scenario(integrator: Integrator) -> Scenario<hinfgen::PlanarParams<2>, 2> {
         integrator,
         sample_period: None,
         bound: 1e3,
+        limits: hinfgen::sim::Limits::of::<Paper>(),
+        hard_stops: None,
     }
 }
 
@@ -258,6 +260,8 @@ fn sampled_growth<A: hinfgen::Arm<N>, const N: usize>(factor: f64) -> Option<f64
         integrator: Integrator::Rk4 { h: period / 10.0 },
         sample_period: Some(period),
         bound: 1e3,
+        limits: hinfgen::sim::Limits::of::<A>(),
+        hard_stops: None,
     };
     let run = simulate::<A, N>(&s).ok()?;
     let tail = &run.samples[run.samples.len() * 9 / 10..];

@@ -40,6 +40,10 @@ pub mod planar_4link;
 #[cfg(feature = "planar_6link")]
 pub mod planar_6link;
 
+/// Arm `so101` (5 joints, from a URDF).
+#[cfg(feature = "so101")]
+pub mod so101;
+
 /// Arm `ur5` (6 joints, from a URDF).
 #[cfg(feature = "ur5")]
 pub mod ur5;
@@ -56,6 +60,8 @@ pub const ARMS: &[&str] = &[
     "planar_4link",
     #[cfg(feature = "planar_6link")]
     "planar_6link",
+    #[cfg(feature = "so101")]
+    "so101",
     #[cfg(feature = "ur5")]
     "ur5",
 ];
@@ -386,6 +392,7 @@ macro_rules! for_each_arm {
         $crate::__arm_planar_3link!($m);
         $crate::__arm_planar_4link!($m);
         $crate::__arm_planar_6link!($m);
+        $crate::__arm_so101!($m);
         $crate::__arm_ur5!($m);
     };
 }
@@ -479,6 +486,22 @@ macro_rules! __arm_planar_6link {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __arm_planar_6link {
+    ($m:ident) => {};
+}
+
+#[cfg(feature = "so101")]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __arm_so101 {
+    ($m:ident) => {
+        $m!(so101, So101, 5);
+    };
+}
+
+#[cfg(not(feature = "so101"))]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __arm_so101 {
     ($m:ident) => {};
 }
 

@@ -8,7 +8,7 @@
 //!
 //! Modules, each importing only those listed before it: [`arm`] and [`dispatch`] (the generated
 //! arms), [`trajectory`], [`friction`], [`disturbance`], [`payload`], [`plant`], [`law`] (the
-//! control laws), `integrate` (RK4, Dormand–Prince), [`simulate`] (scenario, run, metrics) and
+//! control laws), [`limits`] (joint limits and hard stops), `integrate` (RK4, Dormand–Prince), [`simulate`] (scenario, run, metrics) and
 //! [`analysis`] (the closed loop's steady state, poles and frozen-configuration gain).
 
 pub mod analysis;
@@ -18,6 +18,7 @@ pub mod disturbance;
 pub mod friction;
 mod integrate;
 pub mod law;
+pub mod limits;
 pub mod payload;
 pub mod plant;
 pub mod simulate;
@@ -26,5 +27,6 @@ pub mod trajectory;
 pub use arm::{Arm, ParamSet, PlanarParams, SpatialParams};
 pub use hinfgen_core::rng;
 pub use law::Law;
+pub use limits::{HardStops, Limits};
 pub use nalgebra::Complex;
 pub use simulate::{Integrator, Metrics, Run, Sample, Scenario, SimError, simulate, simulate_metrics};

@@ -26,7 +26,7 @@ pub fn friction_strict(k: usize) -> bool {
 }
 
 /// Masses must stay positive, a URDF inertia positive definite, a planar arm's lengths and
-/// inertias non-negative (a planar com may lie anywhere along the link's line): `(parameter, link, message)` of the first that is not.
+/// inertias and every armature non-negative (a planar com may lie anywhere along the link's line): `(parameter, link, message)` of the first that is not.
 pub fn check_physical<P: ParamSet>(p: &P, n: usize) -> Result<(), (usize, usize, String)> {
     for (k, name) in P::NAMES.iter().enumerate() {
         for i in 0..n {
@@ -35,6 +35,9 @@ pub fn check_physical<P: ParamSet>(p: &P, n: usize) -> Result<(), (usize, usize,
                 ("mass", _) => (b[0].is_nan() || b[0] <= 0.0).then(|| "a mass must be > 0 [kg]".to_owned()),
                 ("inertia", 6) => (!positive_definite(b)).then(|| "the inertia must be positive definite".to_owned()),
                 ("length" | "inertia", 1) => (b[0] < 0.0).then(|| format!("{name} must be >= 0")),
+                ("armature", _) => {
+                    (b[0].is_nan() || b[0] < 0.0).then(|| "an armature must be >= 0 [kg m², kg for a prismatic joint]".to_owned())
+                }
                 _ => None,
             };
             if let Some(m) = bad {

@@ -20,6 +20,7 @@ use crate::friction::Friction;
 use crate::integrate::{self, Stage, X};
 use crate::law::Command;
 pub use crate::law::Law;
+pub use crate::limits::{HardStops, Limits};
 use crate::trajectory::{Reference, Trajectory};
 
 /// Time integration.
@@ -67,6 +68,12 @@ pub struct Scenario<P, const N: usize> {
     pub sample_period: Option<f64>,
     /// |q| and |q̇| beyond this stop the run as diverged [rad, rad/s].
     pub bound: f64,
+    /// The joints' position and velocity limits (`Limits::of::<A>()`): the metrics count the
+    /// time outside them.
+    pub limits: Limits<N>,
+    /// The position limits as hard stops in the plant (stiff spring–dampers); `None`: the plant
+    /// moves freely past them.
+    pub hard_stops: Option<HardStops<N>>,
 }
 
 /// The most memory a run may spend on its recorded samples [bytes].
@@ -135,6 +142,10 @@ pub struct Metrics<const N: usize> {
     pub peak_tau: [f64; N],
     /// Fraction of the samples at which the joint's torque was saturated at its effort limit.
     pub saturated: [f64; N],
+    /// Fraction of the samples at which the joint was outside its position range.
+    pub outside_range: [f64; N],
+    /// Fraction of the samples at which the joint's |q̇| exceeded its velocity limit.
+    pub over_velocity: [f64; N],
     /// ‖z‖₂ = sqrt(∫ |z|² dt).
     pub z_l2: f64,
     /// The performance part of z: ‖W x‖₂ = sqrt(∫ |W x|² dt).
@@ -241,7 +252,11 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
             None => self.command_for(&r, &x.q, &x.qd),
         };
         let w = self.disturbance(t, x);
-        let net: [f64; N] = core::array::from_fn(|i| cmd.tau[i] - w[i]);
+        let stop = match &self.s.hard_stops {
+            Some(h) => h.torque(&self.s.limits, &x.q, &x.qd),
+            None => [0.0; N],
+        };
+        let net: [f64; N] = core::array::from_fn(|i| cmd.tau[i] - w[i] + stop[i]);
         let qdd = A::forward_dynamics_param(&x.q, &x.qd, &net, &self.s.plant);
         let e: [f64; N] = core::array::from_fn(|i| r.q[i] - x.q[i]);
         let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - x.qd[i]);
@@ -377,7 +392,7 @@ fn run<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) -> Res
     };
     let mut t = 0.0;
     let mut held: Option<Command<N>> = steps_per_sample.map(|_| m.command(0.0, &x.q, &x.qd));
-    let mut peaks = Peaks::<N>::new(s.effort);
+    let mut peaks = Peaks::<N>::new(s.effort, s.limits);
     let mut samples = Vec::new();
     let mut record = |sample: Sample<N>| {
         peaks.add(&sample);
@@ -449,6 +464,9 @@ type Integrated<const N: usize> = (Vec<Sample<N>>, Metrics<N>, usize);
 /// The metrics that need every output sample, accumulated as the samples come.
 struct Peaks<const N: usize> {
     effort: [f64; N],
+    limits: Limits<N>,
+    outside: [usize; N],
+    fast: [usize; N],
     max_e: [f64; N],
     max_ed: [f64; N],
     peak_tau: [f64; N],
@@ -457,8 +475,18 @@ struct Peaks<const N: usize> {
 }
 
 impl<const N: usize> Peaks<N> {
-    fn new(effort: [f64; N]) -> Self {
-        Peaks { effort, max_e: [0.0; N], max_ed: [0.0; N], peak_tau: [0.0; N], at_limit: [0; N], count: 0 }
+    fn new(effort: [f64; N], limits: Limits<N>) -> Self {
+        Peaks {
+            effort,
+            limits,
+            outside: [0; N],
+            fast: [0; N],
+            max_e: [0.0; N],
+            max_ed: [0.0; N],
+            peak_tau: [0.0; N],
+            at_limit: [0; N],
+            count: 0,
+        }
     }
 
     fn add(&mut self, s: &Sample<N>) {
@@ -467,6 +495,8 @@ impl<const N: usize> Peaks<N> {
             self.max_ed[i] = self.max_ed[i].max(s.ed[i].abs());
             self.peak_tau[i] = self.peak_tau[i].max(s.tau[i].abs());
             self.at_limit[i] += usize::from(s.tau[i].abs() >= self.effort[i]);
+            self.outside[i] += usize::from(!self.limits.contains(i, s.q[i]));
+            self.fast[i] += usize::from(s.qd[i].abs() > self.limits.velocity[i]);
         }
         self.count += 1;
     }
@@ -479,6 +509,8 @@ impl<const N: usize> Peaks<N> {
             rms_e: core::array::from_fn(|i| (x.je[i].max(0.0) / horizon).sqrt()),
             peak_tau: self.peak_tau,
             saturated: core::array::from_fn(|i| self.at_limit[i] as f64 / self.count.max(1) as f64),
+            outside_range: core::array::from_fn(|i| self.outside[i] as f64 / self.count.max(1) as f64),
+            over_velocity: core::array::from_fn(|i| self.fast[i] as f64 / self.count.max(1) as f64),
             z_l2: x.jz.max(0.0).sqrt(),
             z_x_l2: (x.jz - x.jzu).max(0.0).sqrt(),
             z_u_l2: x.jzu.max(0.0).sqrt(),

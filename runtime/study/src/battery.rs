@@ -113,6 +113,8 @@ pub fn run_battery<A: Arm<N>, const N: usize>(
                 integrator: Integrator::Rk4 { h: step },
                 sample_period: None,
                 bound: 1e3,
+                limits: hinfgen_sim::Limits::of::<A>(),
+                hard_stops: None,
             };
             let run = simulate::<A, N>(&s).map_err(|source| BatteryError {
                 law: name.clone(),

@@ -36,6 +36,10 @@ pub struct StudyFile {
     pub control_period: Option<f64>,
     /// The reference trajectory.
     pub trajectory: TrajectoryFile,
+    /// Model the joints' position limits as hard stops in the plant (stiff spring–dampers,
+    /// `hinfgen_sim::HardStops`); default false: the plant moves freely past them.
+    #[serde(default)]
+    pub hard_stops: bool,
     /// The constant disturbance.
     pub disturbance: DisturbanceFile,
     /// Friction parameters, used by the cases that name a friction model.

@@ -7,7 +7,7 @@ use hinfgen_sim::disturbance::Signal;
 use hinfgen_sim::friction::{Friction, JointFriction};
 use hinfgen_sim::simulate as sim;
 use hinfgen_sim::trajectory::Trajectory;
-use hinfgen_sim::{Arm, Integrator, Law, Metrics, Run, Scenario};
+use hinfgen_sim::{Arm, HardStops, Integrator, Law, Limits, Metrics, Run, Scenario};
 
 use crate::error::StudyError;
 use crate::plant::Plant;
@@ -252,6 +252,37 @@ impl<const N: usize> Study<N> {
         joints
     }
 
+    /// The reference must stay inside arm `A`'s joint ranges: an error names the field (the
+    /// start, the end or the via point that leaves), the joint and its range.
+    pub fn check_limits<A: Arm<N>>(&self) -> Result<(), StudyError> {
+        let limits = Limits::<N>::of::<A>();
+        let Some((t, i, q)) = limits.leaves(&self.trajectory) else { return Ok(()) };
+        let field = match self.trajectory {
+            Trajectory::Cubic { tf, .. } | Trajectory::Quintic { tf, .. } if t >= tf => "trajectory.qf_deg".to_owned(),
+            Trajectory::Cubic { .. } | Trajectory::Quintic { .. } if t == 0.0 => "trajectory.q0_deg".to_owned(),
+            Trajectory::ViaPoints { ref times, .. } => match times.iter().position(|x| *x == t) {
+                Some(k) => format!("trajectory.points_deg[{k}]"),
+                None => "trajectory.points_deg".to_owned(),
+            },
+            _ => "trajectory".to_owned(),
+        };
+        let deg = 180.0 / std::f64::consts::PI;
+        Err(self.field(
+            &field,
+            format!(
+                "joint {} ({}) reaches {:.6}° ({q:.6} rad) at t = {t} s, outside its range [{:.6}°, {:.6}°] \
+                 ([{}, {}] rad)",
+                i + 1,
+                limits.names[i],
+                q * deg,
+                limits.lower[i] * deg,
+                limits.upper[i] * deg,
+                limits.lower[i],
+                limits.upper[i]
+            ),
+        ))
+    }
+
     /// The control law of a controller entry for arm `A`.
     pub fn law<A: Arm<N>>(&self, c: &ControllerFile) -> Law {
         c.law.law(c.r, A::R)
@@ -301,6 +332,8 @@ impl<const N: usize> Study<N> {
             integrator: self.integrator,
             sample_period: self.file.control_period,
             bound: 1e3,
+            limits: Limits::of::<A>(),
+            hard_stops: self.file.hard_stops.then(|| HardStops::for_arm::<A>(&self.trajectory.at(0.0).q)),
         }
     }
 
@@ -309,6 +342,7 @@ impl<const N: usize> Study<N> {
         if A::NAME != self.file.arm {
             return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
         }
+        self.check_limits::<A>()?;
         let (params, joints) = self.simulated::<A>()?;
         let mut out = Vec::new();
         for c in &self.file.controllers {

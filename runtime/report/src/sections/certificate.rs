@@ -63,6 +63,8 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
                 integrator: Integrator::Rk4 { h: f.step },
                 sample_period: None,
                 bound: 1e3,
+                limits: hinfgen_sim::Limits::of::<A>(),
+                hard_stops: None,
             };
             let run = simulate::<A, N>(&scenario).map_err(|e| format!("{}: battery re-run: {e}", study.path))?;
             let again = run.metrics.attenuation();

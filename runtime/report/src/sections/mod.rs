@@ -8,6 +8,7 @@
 mod certificate;
 pub mod extra;
 mod friction;
+mod limits;
 mod notes;
 mod paper;
 mod results;
@@ -30,6 +31,7 @@ pub fn list<A: Arm<N>, const N: usize>() -> Vec<SectionFn<A, N>> {
         steady::section::<A, N>,
         friction::section::<A, N>,
         saturation::section::<A, N>,
+        limits::section::<A, N>,
         certificate::section::<A, N>,
         robustness::section::<A, N>,
         extra::section::<A, N>,
