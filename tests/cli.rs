@@ -91,7 +91,7 @@ fn unknown_arm() {
     assert!(!ok);
     assert!(
         err.contains(
-            "error: --arm: unknown arm \"nope\"; generated arms are panda, paper_2link, planar_3link, planar_4link, planar_6link, ur5"
+            "error: --arm: unknown arm \"nope\"; generated arms are panda, paper_2link, planar_3link, planar_4link, planar_6link, so101, ur5"
         ),
         "{err}"
     );
@@ -512,4 +512,58 @@ fn a_failed_report_leaves_no_new_folder() {
     assert_eq!(err.lines().filter(|l| l.starts_with("error: ")).count(), 1, "{err}");
     assert!(!dir.join("new").exists(), "a failed study left the folders it created for --out");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn ur5_study(name: &str, edits: &[(&str, &str)]) -> String {
+    let mut text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/ur5.toml")).unwrap();
+    for (from, to) in edits {
+        assert!(text.contains(from), "{from}");
+        text = text.replacen(from, to, 1);
+    }
+    let path = std::env::temp_dir().join(format!("hinfgen-cli-{}-{name}.toml", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
+#[test]
+fn eval_refuses_a_state_outside_the_joint_ranges() {
+    let (ok, _, err) = hinfgen(&["eval", "--arm", "panda", "--q", "0,0,0,0,0,0,0"]);
+    assert!(!ok);
+    assert!(err.contains("--q: q = 0 is outside joint 4 (panda_joint4)'s range [-3.0718, -0.0698]"), "{err}");
+    let (ok, _, err) = hinfgen(&["eval", "--arm", "panda", "--q", "0,0,0,-1,0,1,0"]);
+    assert!(ok, "{err}");
+}
+
+#[test]
+fn run_without_a_study_starts_inside_the_joint_ranges() {
+    let (ok, out, err) = hinfgen(&["run", "--arm", "panda", "--horizon", "0.2"]);
+    assert!(ok, "{err}");
+    assert!(out.contains("time outside the position range [%]: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]"), "{out}");
+    assert!(out.contains("hard stops off"), "{out}");
+    let (ok, out, err) = hinfgen(&["run", "--arm", "panda", "--horizon", "0.2", "--hard-stops"]);
+    assert!(ok && out.contains("hard stops on"), "{err}{out}");
+}
+
+#[test]
+fn a_reference_outside_the_joint_ranges_names_the_joint_and_its_range() {
+    let path = ur5_study("leaves", &[("qf_deg = [60.0, -45.0", "qf_deg = [60.0, -400.0")]);
+    let (ok, _, err) = hinfgen(&["run", "--arm", "ur5", "--study", &path, "--horizon", "0.1", "--step", "5e-4"]);
+    assert!(!ok);
+    assert!(err.contains("trajectory.qf_deg: joint 2 (shoulder_lift_joint) reaches -400"), "{err}");
+    assert!(err.contains("outside its range [-360"), "{err}");
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", &format!("{path}.out"), "--no-battery"]);
+    assert!(!ok && err.contains("trajectory.qf_deg: joint 2 (shoulder_lift_joint)"), "{err}");
+}
+
+#[test]
+fn the_study_report_shows_the_time_outside_the_joint_limits() {
+    let path = ur5_study("limits", &[("horizon = 3.0", "horizon = 0.2\nhard_stops = true")]);
+    let out = format!("{path}.out");
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", &out, "--no-battery", "--no-uncertainty"]);
+    assert!(ok, "{err}");
+    let report = std::fs::read_to_string(std::path::Path::new(&out).join("report.md")).unwrap();
+    assert!(report.contains("Joint limits"), "no joint-limits section");
+    assert!(report.contains("models the position limits as hard stops"), "hard stops not stated");
+    assert!(report.contains("0.0 % / 0.0 %"), "no shares in the table");
+    let _ = std::fs::remove_dir_all(&out);
 }

@@ -282,3 +282,49 @@ fn max_control_period_separates_stable_from_unstable() {
     check::<Paper, 2>();
     check::<hinfgen::arm::Planar3link, 3>();
 }
+
+/// A disturbance that pushes the Panda's joint 4 past its upper limit (−0.0698 rad): without hard
+/// stops the joint leaves its range and the metrics count the time outside; with them it stays
+/// within a few hundredths of a radian of the limit.
+#[test]
+fn hard_stops_hold_a_joint_at_its_limit_and_the_metrics_count_the_time_outside() {
+    use hinfgen::arm::Panda;
+    use hinfgen::sim::{HardStops, Limits};
+    let limits = Limits::<7>::of::<Panda>();
+    let mut q0 = limits.inside();
+    q0[3] = -0.2;
+    let mut td = [0.0; 7];
+    td[3] = -60.0; // w enters as M q̈ + … + w = τ: a negative w pushes q up
+    let scenario = |hard_stops: Option<HardStops<7>>| Scenario {
+        trajectory: Trajectory::Cubic { q0, qf: q0, tf: 0.1 },
+        law: Law::ComputedTorque,
+        friction: [Friction::None; 7],
+        disturbances: vec![Signal::Constant { value: td }],
+        plant: Panda::NOMINAL,
+        effort: Panda::EFFORT,
+        initial_error: [0.0; 7],
+        horizon: 1.0,
+        integrator: Integrator::Rk4 { h: 1e-4 },
+        sample_period: None,
+        bound: 1e3,
+        limits,
+        hard_stops,
+    };
+    let free = simulate::<Panda, 7>(&scenario(None)).unwrap();
+    let top = |r: &hinfgen::sim::Run<7>| r.samples.iter().map(|s| s.q[3]).fold(f64::NEG_INFINITY, f64::max);
+    assert!(top(&free) > 0.2, "{}", top(&free));
+    assert!(free.metrics.outside_range[3] > 0.5, "{:?}", free.metrics.outside_range);
+    assert!(free.metrics.outside_range.iter().enumerate().all(|(i, x)| i == 3 || *x == 0.0));
+    let stopped = simulate::<Panda, 7>(&scenario(Some(HardStops::for_arm::<Panda>(&q0)))).unwrap();
+    assert!(top(&stopped) < limits.upper[3] + 0.03, "{}", top(&stopped));
+    assert!(stopped.metrics.outside_range[3] > 0.0);
+}
+
+#[test]
+fn the_velocity_limit_counts_the_time_over_it() {
+    let mut s = scenario(Integrator::Rk4 { h: 1e-4 });
+    s.limits.velocity = [0.5, f64::INFINITY];
+    let run = simulate::<Paper, 2>(&s).unwrap();
+    assert!(run.metrics.over_velocity[0] > 0.0 && run.metrics.over_velocity[0] < 1.0, "{:?}", run.metrics.over_velocity);
+    assert_eq!(run.metrics.over_velocity[1], 0.0);
+}

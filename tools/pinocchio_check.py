@@ -53,12 +53,21 @@ TOLERANCE = {
     "potential_energy": 1e-12,
 }
 STATES = 100
+# Rotor inertias [kg m²] on some robots' joints (Pinocchio's `model.armature`); the others have none.
+ARMATURE: dict[str, tuple[float, ...]] = {
+    "ur5": (0.5, 0.4, 0.3, 0.05, 0.04, 0.03),
+    "panda": (0.1, 0.2, 0.1, 0.2, 0.01, 0.02, 0.01),
+    "double_pendulum": (0.01, 0.02),
+    "panda_finger": (0.1, 0.2, 0.1, 0.2, 0.01, 0.02, 0.01, 0.5),
+}
 
 
 def arm_file(directory: Path, robot: str) -> Path:
     """An arm file for a test robot, written into `directory` (the URDF is named absolutely)."""
     urdf, locked = ROBOTS[robot]
     lines = [f'name = "{robot}"', f'urdf = "{(URDF_DIR / urdf).as_posix()}"']
+    if robot in ARMATURE:
+        lines.append(f"armature = {list(ARMATURE[robot])}")
     if locked:
         lines.append("[locked_joints]")
         lines.extend(f"{k} = {v!r}" for k, v in locked.items())
@@ -95,6 +104,8 @@ def pinocchio_model(robot: str) -> Any:
             entries = joint_type(model, j).pinocchio_q(value)
             q[model.joints[j].idx_q : model.joints[j].idx_q + len(entries)] = entries
         model = pin.buildReducedModel(model, [model.getJointId(k) for k in locked], q)
+    if robot in ARMATURE:
+        model.armature[:] = np.array(ARMATURE[robot])
     return model
 
 
@@ -158,12 +169,14 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
         mass = nominal["mass"] * rng.uniform(0.5, 1.5, (n, 1))
         com = nominal["com"] + rng.uniform(-0.02, 0.02, (n, 3))
         inertia = nominal["inertia"] * rng.uniform(0.5, 1.5, (n, 1))
+        armature = nominal["armature"] * rng.uniform(0.5, 1.5, (n, 1)) + rng.uniform(0.0, 0.05, (n, 1))
+        perturbed.armature[:] = armature[:, 0]
         for i in range(n):
             xx, yy, zz, xy, xz, yz = inertia[i]
             tensor = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
             perturbed.inertias[i + 1] = pin.Inertia(float(mass[i, 0]), com[i], tensor)
         ref = reference(perturbed, q, qd, qdd, tau)
-        pargs = {**args, "mass": mass, "com": com, "inertia": inertia}
+        pargs = {**args, "mass": mass, "com": com, "inertia": inertia, "armature": armature}
         for name in TOLERANCE:
             record(name + "_param", call(fs[name + "_param"], pargs), ref[name])
     return Result(robot, n, errors)

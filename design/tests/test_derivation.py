@@ -6,6 +6,8 @@ import pytest
 
 from design import config, control, functions, model
 
+from .conftest import ROOT
+
 RNG = np.random.default_rng(7)
 
 
@@ -168,3 +170,42 @@ def test_cheap_energies_equal_the_geometric_definition(arm, reference):
         t1, t2, v1, v2 = (float(x) for x in f(RNG.uniform(-np.pi, np.pi, n), RNG.uniform(-3, 3, n)))
         assert t1 == pytest.approx(t2, rel=1e-12, abs=1e-12)
         assert v1 == pytest.approx(v2, rel=1e-12, abs=1e-11)
+
+
+@pytest.mark.parametrize("arm", ["paper_2link", "so101"])
+def test_armature_joins_the_mass_matrix_and_every_function_that_uses_it(arm):
+    """M + diag(a) in M, inverse dynamics (a q̈), forward dynamics, T (½ a q̇²), and in the
+    `_param` twins as the runtime parameter `armature`; C, C q̇ and G do not change."""
+    import casadi as ca
+    import numpy as np
+
+    from design import config, functions
+
+    cfg = config.load(ROOT / "design" / "arms" / f"{arm}.toml")
+    fs = {s.function.name(): s.function for s in functions.build(cfg).functions}
+    nominal = functions.nominal_parameters(cfg)
+    n = cfg.n
+    rng = np.random.default_rng(3)
+    q, qd, qdd = rng.uniform(-0.5, 0.5, n), rng.normal(size=n), rng.normal(size=n)
+    a = rng.uniform(0.1, 1.0, n)
+
+    def call(name, **kw):
+        f = fs[name]
+        args = {"q": q, "qd": qd, "qdd": qdd, **nominal, **kw}
+        return np.array(f.call({k: ca.DM(v) for k, v in args.items() if k in f.name_in()})[f.name_out(0)])
+
+    base = nominal["armature"][:, 0]
+    extra = {"armature": (base + a)[:, None]}
+    assert np.allclose(call("mass_matrix_param", **extra) - call("mass_matrix_param"), np.diag(a), atol=1e-12)
+    assert np.allclose(call("mass_matrix_param"), call("mass_matrix"), atol=1e-12)
+    tau = call("inverse_dynamics_param", **extra)
+    assert np.allclose(tau - call("inverse_dynamics_param"), (a * qdd)[:, None], atol=1e-10)
+    assert np.allclose(call("forward_dynamics_param", tau=tau, **extra), qdd[:, None], atol=1e-9)
+    t = call("kinetic_energy_param", **extra) - call("kinetic_energy_param")
+    assert np.allclose(t, 0.5 * a @ qd**2, atol=1e-10)
+    for name in ("coriolis_vector_param", "gravity_param", "coriolis_matrix_param"):
+        assert np.allclose(call(name, **extra), call(name), atol=1e-12), name
+    if arm == "so101":  # the nominal functions carry the arm file's armature
+        m_rigid = call("mass_matrix_param", armature=np.zeros((n, 1)))
+        assert np.allclose(call("mass_matrix") - m_rigid, np.diag(base), atol=1e-12)
+        assert base.min() > 0.0

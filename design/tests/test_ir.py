@@ -221,3 +221,13 @@ def test_exports_carry_the_numbers_the_sections_record(arm):
     assert trait[0] == "NAME" and "BETA_STAR" in trait and "GAMMA_STAR" in trait
     for e in doc["exports"]:
         assert e["doc"] and (not e["unit"] or any(f"unit {e['unit']}" in line for line in e["doc"])), e["name"]
+
+
+def test_joint_limits_are_exported_with_infinities_where_none():
+    """Q_MIN, Q_MAX and QD_MAX: the URDF's numbers, and -inf / null (+inf) where the arm gives none."""
+    panda = {e["name"]: e for e in json.loads((ROOT / "design" / "ir" / "panda.json").read_text())["exports"]}
+    assert panda["Q_MIN"]["value"][3] == -3.0718 and panda["Q_MAX"]["value"][3] == -0.0698
+    assert panda["QD_MAX"]["value"][0] == 2.175 and "trait_doc" in panda["Q_MIN"]
+    paper = {e["name"]: e for e in json.loads((ROOT / "design" / "ir" / "paper_2link.json").read_text())["exports"]}
+    assert paper["Q_MIN"]["value"] == ["-inf", "-inf"]
+    assert paper["Q_MAX"]["value"] == [None, None] and paper["QD_MAX"]["value"] == [None, None]

@@ -27,6 +27,7 @@ def test_shipped_urdfs_are_the_packages_copies():
         "talos_left_arm.urdf": "talos_data/robots/talos_left_arm.urdf",
         "double_pendulum.urdf": "double_pendulum_description/urdf/double_pendulum.urdf",
         "kinova.urdf": "kinova_description/robots/kinova.urdf",
+        "so101.urdf": "so_arm_description/urdf/so101.urdf",
     }
     for ours, theirs in pairs.items():
         assert filecmp.cmp(URDF_DIR / ours, robots / theirs, shallow=False), ours
@@ -116,3 +117,75 @@ def test_continuous_and_prismatic_joints(tmp_path):
 def test_gravity_must_be_a_vector(tmp_path):
     m = error(arm(tmp_path, UR5, "gravity = 9.81"))
     assert "bot.toml: gravity: must be a list of 3 numbers" in m
+
+
+PANDA = URDF_DIR / "panda.urdf"
+SO101 = URDF_DIR / "so101.urdf"
+
+
+def test_a_locked_value_outside_the_joints_range_names_the_joint(tmp_path):
+    extra = f'urdf = "{PANDA}"\ntip_link = "panda_hand"\n[locked_joints]\npanda_finger_joint1 = 0.02\npanda_finger_joint2 = 0.5'
+    path = tmp_path / "bot.toml"
+    path.write_text(f'name = "bot"\n{extra}\n[controller]\nkp = 100.0\nkv = 20.0\nq = 50.0\n')
+    m = error(path)
+    assert "locked_joints.panda_finger_joint2" in m and "0.5" in m and "[0.0, 0.04]" in m, m
+
+
+def so101_arm(tmp_path, extra):
+    path = tmp_path / "bot.toml"
+    path.write_text(f'name = "bot"\nurdf = "{SO101}"\n{extra}\n[controller]\nkp = 100.0\nkv = 20.0\nq = 50.0\n')
+    return path
+
+
+def test_lock_off_chain_locks_the_joints_off_the_path_at_zero(tmp_path):
+    cfg = config.load(so101_arm(tmp_path, 'tip_link = "gripper_link"\nlock_off_chain = true'))
+    assert [j.name for j in cfg.chain.joints] == ["shoulder_pan", "shoulder_lift", "elbow_flex", "wrist_flex", "wrist_roll"]
+    assert cfg.chain.locked == (("gripper", 0.0),) and cfg.chain.off_chain == ("gripper",)
+    # without it the gripper branches off the chain, as before
+    m = error(so101_arm(tmp_path, 'tip_link = "gripper_link"'))
+    assert "'gripper'" in m and "branch off the chain" in m, m
+    # a value in locked_joints wins over the neutral 0
+    cfg = config.load(so101_arm(tmp_path, 'tip_link = "gripper_link"\nlock_off_chain = true\n[locked_joints]\ngripper = 1.0'))
+    assert cfg.chain.locked == (("gripper", 1.0),) and cfg.chain.off_chain == ()
+
+
+def test_lock_off_chain_needs_a_tip_and_a_boolean(tmp_path):
+    assert "lock_off_chain: needs tip_link" in error(so101_arm(tmp_path, "lock_off_chain = true"))
+    assert "lock_off_chain: must be true or false" in error(so101_arm(tmp_path, 'lock_off_chain = "yes"'))
+
+
+def test_the_design_report_lists_what_was_locked():
+    from design import functions, report
+
+    cfg = config.load(Path(__file__).resolve().parents[1] / "arms" / "so101.toml")
+    text = report.render(functions.build(cfg))
+    assert "locked joints: gripper = 0" in text
+    assert "`lock_off_chain` locked the joints off the chain at 0: gripper" in text
+    assert "| armature |" in text
+
+
+@pytest.mark.parametrize(
+    ("extra", "needle"),
+    [
+        ("armature = [0.1, 0.2]", "armature: must list 5 values, one per moving joint"),
+        ("armature = { elbow = 0.1 }", "armature.elbow: not a moving joint of the chain"),
+        ("armature = { elbow_flex = -0.1 }", "armature.elbow_flex: must be >= 0"),
+        ("armature = 0.1", "armature: must be a table of joint = value"),
+        ("effort = { elbow_flex = 0.0 }", "effort.elbow_flex: must be > 0"),
+    ],
+)
+def test_bad_armature_and_effort_name_the_field(tmp_path, extra, needle):
+    m = error(so101_arm(tmp_path, f'tip_link = "gripper_link"\nlock_off_chain = true\n{extra}'))
+    assert needle in m, m
+
+
+def test_armature_and_effort_per_joint(tmp_path):
+    cfg = config.load(
+        so101_arm(
+            tmp_path,
+            'tip_link = "gripper_link"\nlock_off_chain = true\narmature = { elbow_flex = 0.25 }\n'
+            "effort = { wrist_roll = 3.0 }",
+        )
+    )
+    assert cfg.armature == [0.0, 0.0, 0.25, 0.0, 0.0]
+    assert cfg.efforts == [10.0, 10.0, 10.0, 10.0, 3.0]

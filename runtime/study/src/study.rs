@@ -256,27 +256,35 @@ impl<const N: usize> Study<N> {
     /// start, the end or the via point that leaves), the joint and its range.
     pub fn check_limits<A: Arm<N>>(&self) -> Result<(), StudyError> {
         let limits = Limits::<N>::of::<A>();
-        let Some((t, i, q)) = limits.leaves(&self.trajectory) else { return Ok(()) };
-        let field = match self.trajectory {
-            Trajectory::Cubic { tf, .. } | Trajectory::Quintic { tf, .. } if t >= tf => "trajectory.qf_deg".to_owned(),
-            Trajectory::Cubic { .. } | Trajectory::Quintic { .. } if t == 0.0 => "trajectory.q0_deg".to_owned(),
-            Trajectory::ViaPoints { ref times, .. } => match times.iter().position(|x| *x == t) {
-                Some(k) => format!("trajectory.points_deg[{k}]"),
-                None => "trajectory.points_deg".to_owned(),
-            },
-            _ => "trajectory".to_owned(),
+        // The given points first (a cubic's or quintic's ends, the via points), so the error names
+        // the value the file wrote; then the path between them, which a via-point spline may
+        // carry past a limit.
+        let points: Vec<(String, f64, [f64; N])> = match &self.trajectory {
+            Trajectory::Cubic { q0, qf, tf } | Trajectory::Quintic { q0, qf, tf } => {
+                vec![("trajectory.q0_deg".to_owned(), 0.0, *q0), ("trajectory.qf_deg".to_owned(), *tf, *qf)]
+            }
+            Trajectory::ViaPoints { times, points } => times
+                .iter()
+                .zip(points)
+                .enumerate()
+                .map(|(k, (t, p))| (format!("trajectory.points_deg[{k}]"), *t, *p))
+                .collect(),
         };
+        let outside = points
+            .into_iter()
+            .find_map(|(field, t, q)| (0..N).find(|&i| !limits.contains(i, q[i])).map(|i| (field, t, i, q[i])))
+            .or_else(|| limits.leaves(&self.trajectory).map(|(t, i, q)| ("trajectory".to_owned(), t, i, q)));
+        let Some((field, t, i, q)) = outside else { return Ok(()) };
         let deg = 180.0 / std::f64::consts::PI;
         Err(self.field(
             &field,
             format!(
-                "joint {} ({}) reaches {:.6}° ({q:.6} rad) at t = {t} s, outside its range [{:.6}°, {:.6}°] \
-                 ([{}, {}] rad)",
+                "joint {} ({}) reaches {}° ({q} rad) at t = {t} s, outside its range [{}°, {}°] ([{}, {}] rad)",
                 i + 1,
                 limits.names[i],
-                q * deg,
-                limits.lower[i] * deg,
-                limits.upper[i] * deg,
+                round6(q * deg),
+                round6(limits.lower[i] * deg),
+                round6(limits.upper[i] * deg),
                 limits.lower[i],
                 limits.upper[i]
             ),
@@ -358,6 +366,15 @@ impl<const N: usize> Study<N> {
         }
         Ok(out)
     }
+}
+
+/// `x` to 6 significant digits, printed plainly (−400, −360, 94.1).
+fn round6(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(5 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
 }
 
 /// sqrt(Σ_k e(t_k)²) over every `every`-th sample.
