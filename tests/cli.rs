@@ -567,3 +567,20 @@ fn the_study_report_shows_the_time_outside_the_joint_limits() {
     assert!(report.contains("0.0 % / 0.0 %"), "no shares in the table");
     let _ = std::fs::remove_dir_all(&out);
 }
+
+#[test]
+fn a_plant_armature_the_model_lacks_makes_a_tracking_error() {
+    let base = ["run", "--arm", "paper_2link", "--controller", "ctc", "--td", "0,0", "--horizon", "0.5"];
+    let (ok, out, err) = hinfgen(&base);
+    assert!(ok, "{err}");
+    let max_e = |out: &str| -> Vec<f64> {
+        let list = out.split("max|e| [").nth(1).and_then(|r| r.split(']').next()).unwrap_or_default().to_owned();
+        list.split(", ").map(|x| x.parse().unwrap()).collect()
+    };
+    assert!(max_e(&out).iter().all(|e| *e < 1e-12), "{out}"); // the model: round-off only
+    let (ok, out, err) = hinfgen(&[&base[..], &["--plant-set", "armature=50,50"]].concat());
+    assert!(ok, "{err}");
+    assert!(max_e(&out).iter().all(|e| *e > 1e-3), "{out}");
+    let (ok, _, err) = hinfgen(&[&base[..], &["--plant-set", "armature=-1,0"]].concat());
+    assert!(!ok && err.contains("--plant-set armature[0]: an armature must be >= 0"), "{err}");
+}

@@ -10,7 +10,8 @@ use hinfgen_core::vec::rel_err;
 fn check<A: Arm<N, Params = hinfgen::PlanarParams<N>>, const N: usize>(angle_offset: f64) {
     let mut rng = Rng::new(77 + N as u64);
     for _ in 0..500 {
-        let p = perturbed(&mut rng, &A::NOMINAL);
+        let mut p = perturbed(&mut rng, &A::NOMINAL);
+        p.armature = rng.vector(0.0, 5.0); // drives the nominal arms lack
         let chain = Chain { relative_angles: A::RELATIVE_ANGLES, angle_offset, gravity: A::GRAVITY, params: p };
         let (q, qd, qdd): ([f64; N], [f64; N], [f64; N]) =
             (rng.vector(-3.2, 3.2), rng.vector(-3.0, 3.0), rng.vector(-10.0, 10.0));

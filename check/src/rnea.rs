@@ -8,6 +8,7 @@
 //! the acceleration of joint i. Gravity is a base acceleration (0, g). The generalised force of
 //! θ_j is Q_j = I_j θ̈_j + c_j m_j (a_cj · u'_j) + l_j (u'_j · f_{j+1}), where
 //! f_{j+1} = Σ_{k>j} m_k a_ck sums the links beyond j, and for relative angles τ_i = Σ_{j≥i} Q_j.
+//! Each joint's armature a_i (a drive's reflected rotor inertia) adds a_i q̈_i to τ_i.
 
 use hinfgen_generated::PlanarParams;
 
@@ -62,6 +63,9 @@ impl<const N: usize> Chain<N> {
             } else {
                 qi
             };
+        }
+        for i in 0..N {
+            tau[i] += p.armature[i] * qdd[i];
         }
         tau
     }

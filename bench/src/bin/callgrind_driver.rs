@@ -88,6 +88,7 @@ fn rnea(arm: &str, iters: usize) {
                         length: a::LENGTH,
                         com: a::COM,
                         inertia: a::INERTIA,
+                        armature: a::ARMATURE,
                     },
                 };
                 let states: Vec<[[f64; $n]; 3]> = Pool::id_states::<$n>();
