@@ -249,7 +249,7 @@ fn uncertainty_errors_name_the_field() {
     check(&|f| f.cases = vec!["wind".into()], "uncertainty.cases: unknown name \"wind\"; the study has td");
     check(
         &|f| f.parameters[1].name = "colour".into(),
-        "uncertainty.parameters[1].name: unknown parameter \"colour\"; allowed: mass, length, com, inertia, payload.mass",
+        "uncertainty.parameters[1].name: unknown parameter \"colour\"; allowed: mass, length, com, inertia, armature, payload.mass",
     );
     check(
         &|f| f.parameters[1].name = "friction.mu".into(),

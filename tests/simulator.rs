@@ -325,6 +325,10 @@ fn the_velocity_limit_counts_the_time_over_it() {
     let mut s = scenario(Integrator::Rk4 { h: 1e-4 });
     s.limits.velocity = [0.5, f64::INFINITY];
     let run = simulate::<Paper, 2>(&s).unwrap();
-    assert!(run.metrics.over_velocity[0] > 0.0 && run.metrics.over_velocity[0] < 1.0, "{:?}", run.metrics.over_velocity);
+    assert!(
+        run.metrics.over_velocity[0] > 0.0 && run.metrics.over_velocity[0] < 1.0,
+        "{:?}",
+        run.metrics.over_velocity
+    );
     assert_eq!(run.metrics.over_velocity[1], 0.0);
 }

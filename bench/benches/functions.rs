@@ -61,7 +61,13 @@ macro_rules! bench_arm {
             relative_angles: a::RELATIVE_ANGLES,
             angle_offset: a::ANGLE_OFFSET,
             gravity: a::GRAVITY,
-            params: hinfgen::PlanarParams { mass: a::MASS, length: a::LENGTH, com: a::COM, inertia: a::INERTIA, armature: a::ARMATURE },
+            params: hinfgen::PlanarParams {
+                mass: a::MASS,
+                length: a::LENGTH,
+                com: a::COM,
+                inertia: a::INERTIA,
+                armature: a::ARMATURE,
+            },
         };
         let states: Vec<[[f64; $n]; 3]> = Pool::id_states::<$n>();
         let mut g = c.benchmark_group(format!("{}.inverse_dynamics_rnea", a::NAME));

@@ -50,7 +50,17 @@ def test_missing_table(paper_doc):
 
 def test_unknown_key(paper_doc):
     paper_doc["links"][1]["colour"] = "red"
-    assert err(paper_doc) == f"{SRC}: links[1].colour: unknown key; allowed keys are com, effort, inertia, length, mass"
+    assert (
+        err(paper_doc)
+        == f"{SRC}: links[1].colour: unknown key; allowed keys are armature, com, effort, inertia, length, mass"
+    )
+
+
+def test_planar_armature(paper_doc):
+    paper_doc["links"][1]["armature"] = 0.5
+    assert config.parse(paper_doc, SRC).armature == [0.0, 0.5]
+    paper_doc["links"][1]["armature"] = -1.0
+    assert err(paper_doc) == f"{SRC}: links[1].armature: must be >= 0 [kg m^2], got -1.0"
 
 
 def test_unknown_top_level_key(paper_doc):

@@ -124,7 +124,10 @@ SO101 = URDF_DIR / "so101.urdf"
 
 
 def test_a_locked_value_outside_the_joints_range_names_the_joint(tmp_path):
-    extra = f'urdf = "{PANDA}"\ntip_link = "panda_hand"\n[locked_joints]\npanda_finger_joint1 = 0.02\npanda_finger_joint2 = 0.5'
+    extra = (
+        f'urdf = "{PANDA}"\ntip_link = "panda_hand"\n'
+        "[locked_joints]\npanda_finger_joint1 = 0.02\npanda_finger_joint2 = 0.5"
+    )
     path = tmp_path / "bot.toml"
     path.write_text(f'name = "bot"\n{extra}\n[controller]\nkp = 100.0\nkv = 20.0\nq = 50.0\n')
     m = error(path)
@@ -139,13 +142,21 @@ def so101_arm(tmp_path, extra):
 
 def test_lock_off_chain_locks_the_joints_off_the_path_at_zero(tmp_path):
     cfg = config.load(so101_arm(tmp_path, 'tip_link = "gripper_link"\nlock_off_chain = true'))
-    assert [j.name for j in cfg.chain.joints] == ["shoulder_pan", "shoulder_lift", "elbow_flex", "wrist_flex", "wrist_roll"]
+    assert [j.name for j in cfg.chain.joints] == [
+        "shoulder_pan",
+        "shoulder_lift",
+        "elbow_flex",
+        "wrist_flex",
+        "wrist_roll",
+    ]
     assert cfg.chain.locked == (("gripper", 0.0),) and cfg.chain.off_chain == ("gripper",)
     # without it the gripper branches off the chain, as before
     m = error(so101_arm(tmp_path, 'tip_link = "gripper_link"'))
     assert "'gripper'" in m and "branch off the chain" in m, m
     # a value in locked_joints wins over the neutral 0
-    cfg = config.load(so101_arm(tmp_path, 'tip_link = "gripper_link"\nlock_off_chain = true\n[locked_joints]\ngripper = 1.0'))
+    cfg = config.load(
+        so101_arm(tmp_path, 'tip_link = "gripper_link"\nlock_off_chain = true\n[locked_joints]\ngripper = 1.0')
+    )
     assert cfg.chain.locked == (("gripper", 1.0),) and cfg.chain.off_chain == ()
 
 

@@ -35,9 +35,8 @@ pub fn check_physical<P: ParamSet>(p: &P, n: usize) -> Result<(), (usize, usize,
                 ("mass", _) => (b[0].is_nan() || b[0] <= 0.0).then(|| "a mass must be > 0 [kg]".to_owned()),
                 ("inertia", 6) => (!positive_definite(b)).then(|| "the inertia must be positive definite".to_owned()),
                 ("length" | "inertia", 1) => (b[0] < 0.0).then(|| format!("{name} must be >= 0")),
-                ("armature", _) => {
-                    (b[0].is_nan() || b[0] < 0.0).then(|| "an armature must be >= 0 [kg m², kg for a prismatic joint]".to_owned())
-                }
+                ("armature", _) => (b[0].is_nan() || b[0] < 0.0)
+                    .then(|| "an armature must be >= 0 [kg m², kg for a prismatic joint]".to_owned()),
                 _ => None,
             };
             if let Some(m) = bad {
