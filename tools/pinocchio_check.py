@@ -27,8 +27,9 @@ from . import records
 
 URDF_DIR = Path(__file__).resolve().parent.parent / "design" / "arms" / "urdf"
 
-# Seven test robots of revolute joints, and two more for the joint types those lack: the Kinova's
-# continuous joints, and the Panda with one finger left free (a prismatic joint in the chain).
+# Eight test robots of revolute joints (the SO-101 with its gripper joint as the sixth), and two
+# more for the joint types those lack: the Kinova's continuous joints, and the Panda with one
+# finger left free (a prismatic joint in the chain).
 ROBOTS: dict[str, tuple[str, dict[str, float]]] = {
     "ur5": ("ur5_robot.urdf", {}),
     "ur10": ("ur10_robot.urdf", {}),
@@ -38,6 +39,7 @@ ROBOTS: dict[str, tuple[str, dict[str, float]]] = {
     "talos_left_arm": ("talos_left_arm.urdf", {}),
     "double_pendulum": ("double_pendulum.urdf", {}),
     "kinova": ("kinova.urdf", {}),
+    "so101": ("so101.urdf", {}),
     "panda_finger": ("panda.urdf", {"panda_finger_joint2": 0.02}),
 }
 
@@ -58,6 +60,7 @@ ARMATURE: dict[str, tuple[float, ...]] = {
     "ur5": (0.5, 0.4, 0.3, 0.05, 0.04, 0.03),
     "panda": (0.1, 0.2, 0.1, 0.2, 0.01, 0.02, 0.01),
     "double_pendulum": (0.01, 0.02),
+    "so101": (0.0119025,) * 6,  # a 1:345 servo gear, as design/arms/so101.toml
     "panda_finger": (0.1, 0.2, 0.1, 0.2, 0.01, 0.02, 0.01, 0.5),
 }
 

@@ -1,5 +1,5 @@
 """Pinocchio is the judge: every dynamics function derived for a URDF arm, nominal and `_param`
-at perturbed parameters, against Pinocchio's algorithms on seven test robots whose joints are
+at perturbed parameters, against Pinocchio's algorithms on eight test robots whose joints are
 all revolute, the Kinova (continuous joints) and the Panda with a free finger (a prismatic joint)."""
 
 import pytest
