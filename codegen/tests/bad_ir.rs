@@ -282,6 +282,15 @@ fn exports_are_required_for_arms() {
 }
 
 #[test]
+fn an_f64_export_is_a_finite_number_null_or_minus_inf() {
+    let mut d = paper();
+    let k = export_index(&d, "Q_MIN");
+    assert_eq!(d["exports"][k]["value"], json!(["-inf", "-inf"]));
+    d["exports"][k]["value"] = json!(["+inf", "-inf"]);
+    assert_mentions(&error(&d), &["(Q_MIN)", "\"+inf\" is not a F64", "null for +infinity or \"-inf\""]);
+}
+
+#[test]
 fn an_export_value_must_have_its_shape_and_type() {
     let mut d = paper();
     let k = export_index(&d, "KP");
