@@ -7,8 +7,9 @@
 //! study files, and the report crate (`hinfgen-report`) draws the results.
 //!
 //! Modules, each importing only those listed before it: [`arm`] and [`dispatch`] (the generated
-//! arms), [`controller`] (the design the laws run with), [`trajectory`], [`friction`], [`disturbance`], [`payload`], [`plant`], [`law`] (the
-//! control laws), `integrate` (RK4, Dormand–Prince), [`simulate`] (scenario, run, metrics) and
+//! arms), [`controller`] (the design the laws run with), [`trajectory`], [`friction`],
+//! [`disturbance`], [`payload`], [`plant`], [`law`] (the control laws), [`limits`] (joint limits
+//! and hard stops), `integrate` (RK4, Dormand–Prince), [`simulate`] (scenario, run, metrics) and
 //! [`analysis`] (the closed loop's steady state, poles and frozen-configuration gain).
 
 pub mod analysis;
@@ -19,6 +20,7 @@ pub mod disturbance;
 pub mod friction;
 mod integrate;
 pub mod law;
+pub mod limits;
 pub mod payload;
 pub mod plant;
 pub mod simulate;
@@ -28,5 +30,6 @@ pub use arm::{Arm, Design, ParamSet, PlanarParams, SpatialParams};
 pub use controller::{ControllerDesign, DesignSource};
 pub use hinfgen_core::rng;
 pub use law::Law;
+pub use limits::{HardStops, Limits};
 pub use nalgebra::Complex;
 pub use simulate::{Integrator, Metrics, Run, Sample, Scenario, SimError, simulate, simulate_metrics};

@@ -8,7 +8,7 @@ use hinfgen_sim::disturbance::Signal;
 use hinfgen_sim::friction::{Friction, JointFriction};
 use hinfgen_sim::simulate as sim;
 use hinfgen_sim::trajectory::Trajectory;
-use hinfgen_sim::{Arm, ControllerDesign, Integrator, Law, Metrics, Run, Scenario};
+use hinfgen_sim::{Arm, ControllerDesign, HardStops, Integrator, Law, Limits, Metrics, Run, Scenario};
 
 use crate::error::StudyError;
 use crate::plant::Plant;
@@ -322,6 +322,45 @@ impl<const N: usize> Study<N> {
         self.design.clone().unwrap_or_else(ControllerDesign::compiled::<A>)
     }
 
+    /// The reference must stay inside arm `A`'s joint ranges: an error names the field (the
+    /// start, the end or the via point that leaves), the joint and its range.
+    pub fn check_limits<A: Arm<N>>(&self) -> Result<(), StudyError> {
+        let limits = Limits::<N>::of::<A>();
+        // The given points first (a cubic's or quintic's ends, the via points), so the error names
+        // the value the file wrote; then the path between them, which a via-point spline may
+        // carry past a limit.
+        let points: Vec<(String, f64, [f64; N])> = match &self.trajectory {
+            Trajectory::Cubic { q0, qf, tf } | Trajectory::Quintic { q0, qf, tf } => {
+                vec![("trajectory.q0_deg".to_owned(), 0.0, *q0), ("trajectory.qf_deg".to_owned(), *tf, *qf)]
+            }
+            Trajectory::ViaPoints { times, points } => times
+                .iter()
+                .zip(points)
+                .enumerate()
+                .map(|(k, (t, p))| (format!("trajectory.points_deg[{k}]"), *t, *p))
+                .collect(),
+        };
+        let outside = points
+            .into_iter()
+            .find_map(|(field, t, q)| (0..N).find(|&i| !limits.contains(i, q[i])).map(|i| (field, t, i, q[i])))
+            .or_else(|| limits.leaves(&self.trajectory).map(|(t, i, q)| ("trajectory".to_owned(), t, i, q)));
+        let Some((field, t, i, q)) = outside else { return Ok(()) };
+        let deg = 180.0 / std::f64::consts::PI;
+        Err(self.field(
+            &field,
+            format!(
+                "joint {} ({}) reaches {}° ({q} rad) at t = {t} s, outside its range [{}°, {}°] ([{}, {}] rad)",
+                i + 1,
+                limits.names[i],
+                round6(q * deg),
+                round6(limits.lower[i] * deg),
+                round6(limits.upper[i] * deg),
+                limits.lower[i],
+                limits.upper[i]
+            ),
+        ))
+    }
+
     /// The control law of a controller entry for arm `A` (its r defaults to the design's).
     pub fn law<A: Arm<N>>(&self, c: &ControllerFile) -> Law {
         c.law.law(c.r, self.design::<A>().r())
@@ -373,6 +412,8 @@ impl<const N: usize> Study<N> {
             integrator: self.integrator,
             sample_period: self.file.control_period,
             bound: 1e3,
+            limits: Limits::of::<A>(),
+            hard_stops: self.file.hard_stops.then(|| HardStops::for_arm::<A>(&self.trajectory.at(0.0).q)),
         })
     }
 
@@ -381,6 +422,7 @@ impl<const N: usize> Study<N> {
         if A::NAME != self.file.arm {
             return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
         }
+        self.check_limits::<A>()?;
         let (params, joints) = self.simulated::<A>()?;
         let mut out = Vec::new();
         for c in &self.file.controllers {
@@ -396,6 +438,15 @@ impl<const N: usize> Study<N> {
         }
         Ok(out)
     }
+}
+
+/// `x` to 6 significant digits, printed plainly (−400, −360, 94.1).
+fn round6(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(5 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
 }
 
 /// sqrt(Σ_k e(t_k)²) over every `every`-th sample.

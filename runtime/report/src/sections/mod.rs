@@ -9,6 +9,7 @@ mod certificate;
 mod design;
 pub mod extra;
 mod friction;
+mod limits;
 mod notes;
 mod paper;
 mod results;
@@ -32,6 +33,7 @@ pub fn list<A: Arm<N>, const N: usize>() -> Vec<SectionFn<A, N>> {
         steady::section::<A, N>,
         friction::section::<A, N>,
         saturation::section::<A, N>,
+        limits::section::<A, N>,
         certificate::section::<A, N>,
         robustness::section::<A, N>,
         extra::section::<A, N>,
