@@ -18,15 +18,17 @@ from typing import Any
 
 import numpy as np
 
-from . import commit, config, functions, guard, hinf, ir, reference, report
+from . import commit, config, functions, guard, hinf, ir, progress, reference, report
 
 
 def render(
-    path: Path, with_reference: bool = True, samples: int = reference.SAMPLES
+    path: Path, with_reference: bool = True, samples: int = reference.SAMPLES, show_progress: bool = False
 ) -> tuple[dict[str, str], dict[str, Any]]:
     """The files for one arm, by name, and a summary for the console."""
     t0 = time.perf_counter()
     cfg = config.load(path)
+    if show_progress:
+        progress.start(cfg.name)
     design = functions.build(cfg)
     doc = ir.build_ir(design, source=path.as_posix())
     derive_s = time.perf_counter() - t0
@@ -214,7 +216,9 @@ def main(argv: list[str] | None = None) -> int:
             check_sources(args.arms, args.out)
         for path in args.arms:
             try:
-                files, summary = render(path, with_reference=not args.no_reference, samples=args.samples)
+                files, summary = render(
+                    path, with_reference=not args.no_reference, samples=args.samples, show_progress=not args.quiet
+                )
             except ir.IRError as err:  # from the graph, which does not know the file
                 raise config.ConfigError(
                     f"{path}: links, controller: {err} (are the masses and gains in range?)"

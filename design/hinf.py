@@ -20,7 +20,7 @@ import casadi as ca
 import numpy as np
 import scipy.optimize
 
-from . import control, guard
+from . import control, guard, progress
 from .model import ldlt_solve
 
 DEFAULT_GRID = {1: 1, 2: 3600, 3: 360}
@@ -156,7 +156,8 @@ def beta_grid(problem: BetaProblem, b: np.ndarray, resolution: int) -> tuple[flo
     order = np.argsort(-vals, kind="stable")[:REFINE_TOP]
     best, best_free = float(vals[order[0]]), free[order[0]]
     step = 2.0 * np.pi / resolution
-    for i in order:
+    for k, i in enumerate(order):
+        progress.step("β* grid refinement", k, len(order), best)
         res = scipy.optimize.minimize(
             lambda f: -problem.beta_at(problem.free_to_q(problem.clip(f))[0], b),
             free[i],
@@ -191,7 +192,8 @@ def beta_multistart(problem: BetaProblem, b: np.ndarray, starts: int, seed: int)
     best, best_q = -np.inf, np.zeros(n)
     lbx = np.concatenate([np.where(problem.periodic, -np.inf, problem.lower), np.full(2 * n, -np.inf)])
     ubx = np.concatenate([np.where(problem.periodic, np.inf, problem.upper), np.full(2 * n, np.inf)])
-    for _ in range(starts):
+    for k in range(starts):
+        progress.step("β* multistart, start", k, starts, best if k else None)
         f0 = problem.uniform(rng, 1)[0] if problem.bounded else rng.uniform(-np.pi, np.pi, n - 1)
         v0 = rng.normal(size=2 * n)
         sol = solver(x0=np.concatenate([f0, v0 / np.linalg.norm(v0)]), lbg=0, ubg=0, lbx=lbx, ubx=ubx)
@@ -243,7 +245,8 @@ def smallest_stable_r(
             lo, hi = hi, hi * 10.0
             if hi > 1e12 * r0:
                 return None
-    for _ in range(halvings):
+    for k in range(halvings):
+        progress.step("smallest stable r, bisection", k, halvings, hi)
         mid = float(np.sqrt(lo * hi))
         lo, hi = (lo, mid) if period_of(mid) >= period else (mid, hi)
     return hi

@@ -93,21 +93,15 @@ def render(design: Design) -> str:
     ratio = aux_peak / ctc_min
     r_half = cert.beta_star / 3.0  # γ*(r) = γ_ctc*/2  <=>  1/r = 3/β*
 
-    if ratio < 0.01:
-        verdict = (
-            f"For this arm the auxiliary term hardly matters at r = {_fmt(cert.r)}: it adds at most "
-            f"{_fmt(aux_peak)} N·m per unit error, {_fmt(100 * ratio)} % of the smallest computed-torque "
-            f"feedback gain ‖M(q)[K_p K_v]‖ = {_fmt(ctc_min)}, and it improves the certified attenuation "
-            f"only from γ_ctc* = {_fmt(cert.gamma_ctc_star)} to γ* = {_fmt(cert.gamma_star)}; r must be "
-            f"at most {_fmt(r_half)} to halve γ*."
-        )
-    else:
-        verdict = (
-            f"For this arm the auxiliary term matters at r = {_fmt(cert.r)}: it adds up to "
-            f"{_fmt(aux_peak)} N·m per unit error, {_fmt(100 * ratio)} % of the smallest computed-torque "
-            f"feedback gain ‖M(q)[K_p K_v]‖ = {_fmt(ctc_min)}, and it lowers the certified attenuation "
-            f"from γ_ctc* = {_fmt(cert.gamma_ctc_star)} to γ* = {_fmt(cert.gamma_star)}."
-        )
+    verdict = auxiliary_verdict(
+        r=cert.r,
+        aux_peak=aux_peak,
+        ratio=ratio,
+        ctc_min=ctc_min,
+        gamma_ctc=cert.gamma_ctc_star,
+        gamma=cert.gamma_star,
+        r_half=r_half,
+    )
 
     where = ", ".join(_fmt(x) for x in cert.maximiser)
     how = cert.method
@@ -199,6 +193,40 @@ def render(design: Design) -> str:
         "",
     ]
     return "\n".join(lines)
+
+
+# Below these the auxiliary term hardly matters: its gain against the computed-torque feedback,
+# and how much it lowers the certified attenuation (γ_ctc*/γ* − 1).
+SMALL_GAIN_RATIO = 0.01
+SMALL_GAMMA_GAIN = 0.01
+
+
+def auxiliary_verdict(
+    *, r: float, aux_peak: float, ratio: float, ctc_min: float, gamma_ctc: float, gamma: float, r_half: float
+) -> str:
+    """The report's answer to "does the auxiliary term matter?", from its own numbers: it hardly
+    matters only when it is small against the feedback and barely changes γ*."""
+    share = (
+        f"{_fmt(aux_peak)} N·m per unit error, {_fmt(100 * ratio)} % of the smallest computed-torque "
+        f"feedback gain ‖M(q)[K_p K_v]‖ = {_fmt(ctc_min)}"
+    )
+    factor = gamma_ctc / gamma
+    if ratio < SMALL_GAIN_RATIO and factor - 1.0 < SMALL_GAMMA_GAIN:
+        return (
+            f"For this arm the auxiliary term hardly matters at r = {_fmt(r)}: it adds at most {share}, and it "
+            f"improves the certified attenuation only from γ_ctc* = {_fmt(gamma_ctc)} to γ* = {_fmt(gamma)}; r "
+            f"must be at most {_fmt(r_half)} to halve γ*."
+        )
+    if ratio < SMALL_GAIN_RATIO:
+        return (
+            f"For this arm the auxiliary term is small against the feedback at r = {_fmt(r)}, {share}, yet it "
+            f"matters for the certificate: it lowers the certified attenuation {_fmt(factor)}-fold, from "
+            f"γ_ctc* = {_fmt(gamma_ctc)} to γ* = {_fmt(gamma)}."
+        )
+    return (
+        f"For this arm the auxiliary term matters at r = {_fmt(r)}: it adds up to {share}, and it lowers the "
+        f"certified attenuation {_fmt(factor)}-fold, from γ_ctc* = {_fmt(gamma_ctc)} to γ* = {_fmt(gamma)}."
+    )
 
 
 def _effort(limit: float | None) -> str:

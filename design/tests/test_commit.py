@@ -41,11 +41,12 @@ def run_commit(
     """Commit `files` into `out` (removing `remove`) in a child process with HINFGEN_COMMIT_FAULT=fault."""
     code = (
         "import json, sys; from pathlib import Path; from design import commit; "
-        "commit.commit(Path(sys.argv[1]), json.loads(sys.argv[2]), tuple(json.loads(sys.argv[3])))"
+        "commit.commit(Path(sys.argv[1]), json.loads(sys.stdin.read()), tuple(json.loads(sys.argv[2])))"
     )
     env = {**os.environ, commit.FAULT_ENV: fault}
-    args = [sys.executable, "-c", code, str(out), json.dumps(files), json.dumps(remove or [])]
-    return subprocess.run(args, cwd=ROOT, env=env, capture_output=True, text=True)
+    args = [sys.executable, "-c", code, str(out), json.dumps(remove or [])]
+    # The files go through stdin: a whole IR is longer than one argument may be.
+    return subprocess.run(args, cwd=ROOT, env=env, input=json.dumps(files), capture_output=True, text=True)
 
 
 @pytest.fixture

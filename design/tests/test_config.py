@@ -60,7 +60,7 @@ def test_planar_armature(paper_doc):
     paper_doc["links"][1]["armature"] = 0.5
     assert config.parse(paper_doc, SRC).armature == [0.0, 0.5]
     paper_doc["links"][1]["armature"] = -1.0
-    assert err(paper_doc) == f"{SRC}: links[1].armature: must be >= 0 [kg m^2], got -1.0"
+    assert err(paper_doc) == f"{SRC}: links[1].armature: must be in [0, 1e+06] [kg m^2], got -1.0"
 
 
 def test_unknown_top_level_key(paper_doc):

@@ -211,3 +211,22 @@ def test_armature_joins_the_mass_matrix_and_every_function_that_uses_it(arm):
         m_rigid = call("mass_matrix_param", armature=np.zeros((n, 1)))
         assert np.allclose(call("mass_matrix") - m_rigid, np.diag(base), atol=1e-12)
         assert base.min() > 0.0
+
+
+@pytest.mark.parametrize(
+    ("ratio", "gamma_ctc", "gamma", "says"),
+    [
+        (0.001, 1.0, 0.9999, "hardly matters"),
+        # A light arm's case: an auxiliary gain of 0.5 % of the feedback that cuts γ* 2.5-fold.
+        (0.005, 2.5, 1.0, "matters for the certificate: it lowers the certified attenuation 2.5-fold"),
+        (0.3, 2.5, 1.0, "matters at r = 1: it adds up to"),
+    ],
+)
+def test_the_design_reports_verdict_follows_its_numbers(ratio, gamma_ctc, gamma, says):
+    from design import report
+
+    text = report.auxiliary_verdict(
+        r=1.0, aux_peak=ratio * 100.0, ratio=ratio, ctc_min=100.0, gamma_ctc=gamma_ctc, gamma=gamma, r_half=0.1
+    )
+    assert says in text, text
+    assert ("hardly matters" in text) == (says == "hardly matters"), text

@@ -290,3 +290,19 @@ def test_optimal_q_scale_infeasible_at_the_period_states_the_best_gamma():
     assert d.sampling.max_period >= 0.097
     # The stated γ* is from the search's grid of β; the design's refined β* is within 1e-4 of it.
     assert d.certificate.gamma_star == pytest.approx(best, rel=1e-4)
+
+
+def test_the_design_search_shows_progress_unless_quiet(tmp_path):
+    """A long β* search prints its progress on stderr (every step at interval 0); --quiet prints none."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "HINFGEN_PROGRESS_INTERVAL": "0"}
+    args = [sys.executable, "-m", "design", "build", "design/arms/planar_4link.toml", "--out", str(tmp_path / "ir")]
+    loud = subprocess.run([*args, "--no-reference"], cwd=ROOT, env=env, capture_output=True, text=True, check=True)
+    lines = [x for x in loud.stderr.splitlines() if x.startswith("  planar_4link: β* multistart, start ")]
+    assert len(lines) >= 10, loud.stderr
+    assert "best " in lines[-1] and lines[-1].endswith(" s)"), lines[-1]
+    quiet = subprocess.run([*args, "--quiet"], cwd=ROOT, env=env, capture_output=True, text=True, check=True)
+    assert quiet.stderr == ""
