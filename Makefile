@@ -64,7 +64,7 @@ SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
 
 .PHONY: FORCE all help venv design generate iterate fixtures op-table build summary study studies bench bench-generate bench-pinocchio \
-  bench-test bench-scipy bench-report scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs test-layers lint \
+  bench-test bench-scipy bench-report loop-timing scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs test-layers lint \
   check review clean FORCE
 
 all: $(if $(ARM),iterate,study) ## design, generate, build, run the paper's study (with ARM=: `make iterate`)
@@ -233,6 +233,9 @@ bench-report: | $(VENV)/.installed ## the last `make bench` results, into docs/b
 
 bench-scipy: build ## the paper run in Rust against SciPy solve_ivp with CasADi in Python, into docs/bench-scipy.md
 	$(PY) -m tools.bench_scipy
+
+loop-timing: | $(VENV)/.installed ## the design loop's wall times in a fresh clone (a gain change, a new arm) -> docs/loop-timing.md
+	$(PY) -m tools.loop_timing
 
 scaling: $(CODEGEN) | $(VENV)/.installed ## scaling study n = 2..12: derive/compile time, IR size, ops, LOC, ns per call -> docs/
 	$(PY) -m tools.scaling

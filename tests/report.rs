@@ -129,7 +129,13 @@ fn a_non_paper_report_holds_none_of_the_papers_numbers() {
     let runs = s.run::<Three>(|_| {}).expect("runs");
     let out = out_dir("three");
     report::write::<Three, 3>(&s, &runs, &[], &out).expect("report");
-    let text = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let full = std::fs::read_to_string(out.join("report.md")).unwrap();
+    // The design section prints this arm's own P, whose first joint's entries equal the paper
+    // arm's (the same K_p, K_v and Q there); every other section must hold none of its numbers.
+    let start = full.find("## The design").expect("a design section");
+    let end = start + full[start + 2..].find("\n## ").expect("a section after it") + 2;
+    let text = format!("{}{}", &full[..start], &full[end..]);
+    assert!(full[start..end].contains("planar_3link"), "{}", &full[start..end]);
     for phrase in
         ["320", "262.5", "2.525", "P₂₂/P₂₁", "paper", "0.147", "0.6367", "1e-6", "Case 1", "Case 2", "Table 1"]
     {

@@ -30,7 +30,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     put(values, "design.gamma_ctc_star".into(), d.gamma_ctc_star());
     put(values, "design.max_control_period".into(), d.max_control_period);
     let origin = match &d.source {
-        DesignSource::Compiled => format!("the design `{}` was generated with (its `DESIGN` constants)", A::NAME),
+        DesignSource::Compiled => format!("the generated crate (`{}::DESIGN`)", A::NAME),
         DesignSource::Redesigned { beta_method, .. } => format!("a redesign in the study (β* from the {beta_method})"),
         DesignSource::Ir { path, input_hash, model_hash, urdf_sha256 } => format!(
             "`{path}`: input hash `{}`, model hash `{}`{}",
