@@ -35,7 +35,8 @@ fn bench(c: &mut Criterion) {
     let lugre = s.file.cases.iter().find(|c| c.name == "td_lugre").unwrap().clone();
     let plant = s.plant::<Paper>().unwrap();
     let params = plant.simulated().unwrap();
-    let scenario = s.scenario::<Paper>(&hinf, &lugre, params, &s.plant_joints(&plant));
+    let scenario =
+        s.scenario::<Paper>(&hinf, &lugre, params, &s.plant_joints(&plant)).expect("the paper study's scenario");
     let mut g = c.benchmark_group("simulator");
     g.sample_size(20);
     g.bench_function("paper_run_1s_rk4_h1e-4", |b| {

@@ -347,7 +347,7 @@ fn a_controller_with_its_own_gains_runs_a_redesign() {
     let mut bad = file.clone();
     bad.controllers.last_mut().unwrap().kp = Some(hinfgen::study::GainFile::Diagonal(vec![400.0, -1.0]));
     let s = Study::<2>::new(bad, "design/studies/paper.toml").unwrap().with_design(design);
-    let err = s.run::<Paper>(|_| {}).err().expect("a negative gain").to_string();
+    let err = s.run::<Paper>(|_| {}).expect_err("a negative gain").to_string();
     assert!(
         err.starts_with(&format!(
             "design/studies/paper.toml: controllers[{}].kp: must be symmetric positive definite",

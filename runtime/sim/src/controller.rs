@@ -182,7 +182,7 @@ pub fn solve_lyapunov(kp: &DMatrix<f64>, kv: &DMatrix<f64>, q: &DMatrix<f64>) ->
     let p = DMatrix::from_column_slice(m, m, vec_p.as_slice());
     let p = (&p + p.transpose()) * 0.5;
     let residual = (&p * &a + &at * &p + q).norm() / q.norm();
-    if !(residual <= LYAPUNOV_RTOL) {
+    if residual.is_nan() || residual > LYAPUNOV_RTOL {
         return Err(format!("the Lyapunov solve is inaccurate: relative residual {residual:.3e} > {LYAPUNOV_RTOL:e}"));
     }
     spd("P", &p).map_err(|e| format!("{e} (K_p and K_v must make the error system stable)"))?;
