@@ -355,6 +355,13 @@ impl ArmVisitor for RunJob {
                 a.step, a.horizon
             ));
         }
+        if trajectory.end_time() > a.horizon {
+            return Err(format!(
+                "--horizon: must be >= the trajectory's end t = {} s, got {} s",
+                trajectory.end_time(),
+                a.horizon
+            ));
+        }
         let integrator = match a.integrator {
             IntegratorKind::Rk4 => Integrator::Rk4 { h: a.step },
             IntegratorKind::DormandPrince => Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10, h: a.step },
@@ -365,7 +372,7 @@ impl ArmVisitor for RunJob {
             friction,
             disturbances,
             plant: params,
-            effort: A::EFFORT,
+            effort: st.as_ref().map_or(A::EFFORT, Study::effort::<A>),
             initial_error: [0.0; N],
             horizon: a.horizon,
             integrator,

@@ -21,7 +21,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
         .cases
         .iter()
         .filter(|c| runs.iter().any(|r| r.case.name == c.name))
-        .find(|c| c.td || c.friction != FrictionModel::None)
+        .find(|c| c.disturbed() || c.friction != FrictionModel::None)
         .unwrap_or(&runs[0].case);
     let shown_runs: Vec<&RunResult<N>> = runs.iter().filter(|r| r.case.name == shown.name).collect();
     for j in 0..N {

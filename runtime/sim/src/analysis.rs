@@ -274,15 +274,26 @@ pub fn mass_eigen_range<A: Arm<N>, const N: usize>(qs: impl Iterator<Item = [f64
 /// ‖u‖ / ‖M(q)(K_p e + K_v ė)‖ over the samples of a run: the auxiliary input against the
 /// computed-torque feedback (sums over the samples, so an L2 ratio on a uniform grid). The
 /// feedback is `computed_torque − inverse_dynamics(q, q̇, q̈_ref)`, exactly M(K_p e + K_v ė).
-/// `None` when the feedback is identically zero.
+/// `None` when the feedback is round-off: at most [`ROUND_OFF`] times the computed torque itself
+/// (a run without disturbance on the exact model, where e, ė, u and the feedback are all
+/// round-off and their ratio means nothing).
 pub fn auxiliary_ratio<A: Arm<N>, const N: usize>(samples: &[Sample<N>], trajectory: &Trajectory<N>) -> Option<f64> {
-    let (mut uu, mut ff) = (0.0, 0.0);
+    let (mut uu, mut ff, mut tt) = (0.0, 0.0, 0.0);
     for s in samples {
         let r = trajectory.at(s.t);
         let tau = A::computed_torque(&s.q, &s.qd, &r.q, &r.qd, &r.qdd);
         let rest = A::inverse_dynamics(&s.q, &s.qd, &r.qdd);
         ff += tau.iter().zip(&rest).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
+        tt += tau.iter().map(|v| v * v).sum::<f64>();
         uu += s.u.iter().map(|v| v * v).sum::<f64>();
     }
-    (ff > 0.0).then(|| (uu / ff).sqrt())
+    (ff > 0.0 && ff.sqrt() > ROUND_OFF * tt.sqrt()).then(|| (uu / ff).sqrt())
 }
+
+/// The feedback M(K_p e + K_v ė) is the difference of two torques of the arm's own scale (the
+/// computed torque and the inverse dynamics at q̈_ref), so its round-off is a few ε times that
+/// scale, not an absolute number of N·m: [`auxiliary_ratio`] treats a feedback below this share of
+/// the computed torque (both as L2 sums over the run) as round-off. 1e-9 is far above ε ≈ 2e-16
+/// and far below any tracking error a disturbance leaves (a T_d run's feedback is 1e-4 to 1e-2 of
+/// the torque).
+pub const ROUND_OFF: f64 = 1e-9;

@@ -4,7 +4,7 @@
 
 use hinfgen_sim::{Arm, Law};
 
-use crate::battery::{BatteryResult, battery, run_battery};
+use crate::battery::{Battery, BatteryResult, run_battery};
 use crate::error::StudyError;
 use crate::study::{RunResult, Study};
 use crate::sweep::{Sweep, Uncertainty};
@@ -87,7 +87,7 @@ pub fn run_study<A: Arm<N>, const N: usize>(
     let runs = runs?;
     let battery = match (&s.file.battery, options.battery) {
         (Some(b), true) => {
-            progress.battery_started(Law::battery(&b.r).len(), battery::<A, N>(s.td, Some(s)).len());
+            progress.battery_started(Law::battery(&b.r).len(), Battery::new::<A>(&s.trajectory, s.td, Some(s)).signals.len());
             run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
                 .map_err(|source| StudyError::Battery { path: s.path.clone(), source })?
         }

@@ -36,7 +36,12 @@ pub struct StudyFile {
     pub control_period: Option<f64>,
     /// The reference trajectory.
     pub trajectory: TrajectoryFile,
-    /// The constant disturbance.
+    /// The actuators' torque limits [N m] per joint, replacing the arm's (`Arm::EFFORT`) for the
+    /// saturation of every run and of the battery; `None`: the arm's.
+    #[serde(default)]
+    pub effort: Option<Vec<f64>>,
+    /// The constant disturbance T_d the cases switch on with `td = true` (default: none).
+    #[serde(default)]
     pub disturbance: DisturbanceFile,
     /// Friction parameters, used by the cases that name a friction model.
     pub friction: FrictionFile,
@@ -195,11 +200,91 @@ pub struct TrajectoryFile {
 }
 
 /// The `[disturbance]` table.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DisturbanceFile {
-    /// The constant disturbance T_d [N m].
-    pub td: Vec<f64>,
+    /// The constant disturbance T_d [N m]; `None`: no T_d (then no case may set `td = true`).
+    pub td: Option<Vec<f64>>,
+}
+
+/// One disturbance signal of a case's `disturbance = [...]` list, by its `kind`; a case's
+/// signals are summed, with T_d when the case sets `td = true`. Torques are per joint [N m].
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum SignalFile {
+    /// `value` for the whole run.
+    Constant {
+        /// Torque per joint [N m].
+        value: Vec<f64>,
+    },
+    /// `value` from `at` on.
+    Step {
+        /// Onset [s], >= 0.
+        at: f64,
+        /// Torque per joint [N m].
+        value: Vec<f64>,
+    },
+    /// `value` from `at` for `duration`, zero before and after.
+    Pulse {
+        /// Onset [s], >= 0.
+        at: f64,
+        /// Length [s], > 0.
+        duration: f64,
+        /// Torque per joint [N m].
+        value: Vec<f64>,
+    },
+    /// amplitude · sin(2π frequency t + phase).
+    Sinusoid {
+        /// Amplitude per joint [N m].
+        amplitude: Vec<f64>,
+        /// Frequency [Hz], > 0.
+        frequency: f64,
+        /// Phase at t = 0 [rad] (default 0).
+        #[serde(default)]
+        phase: f64,
+    },
+    /// A linear chirp from `f0` to `f1` over `duration`, then held at `f1`.
+    Chirp {
+        /// Amplitude per joint [N m].
+        amplitude: Vec<f64>,
+        /// Frequency at t = 0 [Hz], >= 0.
+        f0: f64,
+        /// Frequency at `duration` [Hz], >= 0.
+        f1: f64,
+        /// Length of the sweep [s], > 0.
+        duration: f64,
+    },
+    /// Seeded band-limited noise: a sum of sinusoids below `cutoff`, of RMS `rms` per joint.
+    Noise {
+        /// RMS per joint [N m], >= 0.
+        rms: Vec<f64>,
+        /// Highest frequency [Hz], > 0.
+        cutoff: f64,
+        /// Seed of the draw.
+        seed: u64,
+    },
+    /// A replayed time series: CSV rows `t, w1, …, wN` (the format of `hinfgen run
+    /// --disturbance-csv`), relative to the study file.
+    Csv {
+        /// The CSV file, relative to the study file.
+        path: String,
+    },
+}
+
+impl SignalFile {
+    /// The kind as study files spell it.
+    #[must_use]
+    pub fn kind(&self) -> &'static str {
+        match self {
+            SignalFile::Constant { .. } => "constant",
+            SignalFile::Step { .. } => "step",
+            SignalFile::Pulse { .. } => "pulse",
+            SignalFile::Sinusoid { .. } => "sinusoid",
+            SignalFile::Chirp { .. } => "chirp",
+            SignalFile::Noise { .. } => "noise",
+            SignalFile::Csv { .. } => "csv",
+        }
+    }
 }
 
 /// Per-joint friction parameters (paper section 4).
@@ -234,7 +319,7 @@ pub struct ControllerFile {
     pub r: Option<f64>,
 }
 
-/// A `[[cases]]` entry: whether T_d acts, and which friction model.
+/// A `[[cases]]` entry: whether T_d acts, its own disturbance signals, and which friction model.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CaseFile {
@@ -242,10 +327,22 @@ pub struct CaseFile {
     pub name: String,
     /// Label in the report.
     pub label: String,
-    /// Whether T_d acts.
+    /// Whether T_d acts (default: no).
+    #[serde(default)]
     pub td: bool,
+    /// The case's disturbance signals, summed with T_d (default: none).
+    #[serde(default)]
+    pub disturbance: Vec<SignalFile>,
     /// The friction model.
     pub friction: FrictionModel,
+}
+
+impl CaseFile {
+    /// Whether a disturbance torque acts besides friction: T_d or any signal.
+    #[must_use]
+    pub fn disturbed(&self) -> bool {
+        self.td || !self.disturbance.is_empty()
+    }
 }
 
 /// A row of the paper's Table 1, to be set beside ours.

@@ -3,15 +3,18 @@
 
 use std::path::Path;
 
-use hinfgen_sim::disturbance::Signal;
+use hinfgen_sim::disturbance::{RandomSignal, Signal};
 use hinfgen_sim::friction::{Friction, JointFriction};
 use hinfgen_sim::simulate as sim;
 use hinfgen_sim::trajectory::Trajectory;
 use hinfgen_sim::{Arm, Integrator, Law, Metrics, Run, Scenario};
 
 use crate::error::StudyError;
+use crate::load::read_series;
 use crate::plant::Plant;
-use crate::spec::{CaseFile, ControllerFile, FrictionFile, FrictionModel, IntegratorKind, StudyFile, TrajectoryKind};
+use crate::spec::{
+    CaseFile, ControllerFile, FrictionFile, FrictionModel, IntegratorKind, SignalFile, StudyFile, TrajectoryKind,
+};
 
 /// One run of the study: a controller on a case.
 #[derive(Debug, Clone)]
@@ -34,8 +37,12 @@ pub struct Study<const N: usize> {
     pub path: String,
     /// The reference, converted to radians.
     pub trajectory: Trajectory<N>,
-    /// The constant disturbance T_d [N m].
+    /// The constant disturbance T_d [N m] (zero when the file gives none).
     pub td: [f64; N],
+    /// The disturbance signals of each case, in the order of `file.cases` (CSV series read).
+    pub signals: Vec<Vec<Signal<N>>>,
+    /// The study's torque limits [N m], replacing the arm's; `None`: the arm's.
+    pub effort: Option<[f64; N]>,
     /// The friction parameters, checked to have N values each.
     pub friction: FrictionFile,
     /// The integrator the file selects.
@@ -142,7 +149,97 @@ impl<const N: usize> Study<N> {
                 format!("must be a whole number of steps ({} s), got {} s", file.step, file.horizon),
             ));
         }
-        let td = vector("disturbance.td", &file.disturbance.td)?;
+        if trajectory.end_time() > file.horizon {
+            return Err(err(
+                "trajectory.tf",
+                format!(
+                    "the trajectory ends at t = {} s, after the horizon {} s: it must end at or before it",
+                    trajectory.end_time(),
+                    file.horizon
+                ),
+            ));
+        }
+        let td = match &file.disturbance.td {
+            Some(v) => vector("disturbance.td", v)?,
+            None => [0.0; N],
+        };
+        let effort = match &file.effort {
+            Some(v) => {
+                let e = vector("effort", v)?;
+                if let Some(x) = e.iter().find(|x| **x <= 0.0) {
+                    return Err(err("effort", format!("torque limits must be > 0 [N m], got {x}")));
+                }
+                Some(e)
+            }
+            None => None,
+        };
+        let dir = Path::new(path).parent().unwrap_or(Path::new(""));
+        let mut signals = Vec::with_capacity(file.cases.len());
+        for (i, case) in file.cases.iter().enumerate() {
+            if case.td && file.disturbance.td.is_none() {
+                return Err(err(&format!("cases[{i}].td"), "needs the [disturbance] table's td".to_owned()));
+            }
+            let mut list = Vec::with_capacity(case.disturbance.len());
+            for (k, d) in case.disturbance.iter().enumerate() {
+                let field = |name: &str| format!("cases[{i}].disturbance[{k}].{name}");
+                let at_least = |name: &str, x: f64, min: f64, strict: bool| {
+                    if x.is_finite() && (x > min || (!strict && x == min)) {
+                        Ok(x)
+                    } else {
+                        let op = if strict { ">" } else { ">=" };
+                        Err(err(&field(name), format!("{} needs it finite and {op} {min}, got {x}", d.kind())))
+                    }
+                };
+                match d {
+                    SignalFile::Constant { value } => {
+                        list.push(Signal::Constant { value: vector(&field("value"), value)? });
+                    }
+                    SignalFile::Step { at, value } => {
+                        let t0 = at_least("at", *at, 0.0, false)?;
+                        list.push(Signal::Step { t0, value: vector(&field("value"), value)? });
+                    }
+                    SignalFile::Pulse { at, duration, value } => {
+                        let t0 = at_least("at", *at, 0.0, false)?;
+                        let length = at_least("duration", *duration, 0.0, true)?;
+                        let value = vector(&field("value"), value)?;
+                        // A pulse is a step up at `at` and a step down at its end.
+                        list.push(Signal::Step { t0, value });
+                        list.push(Signal::Step { t0: t0 + length, value: value.map(|x| -x) });
+                    }
+                    SignalFile::Sinusoid { amplitude, frequency, phase } => {
+                        let frequency = at_least("frequency", *frequency, 0.0, true)?;
+                        if !phase.is_finite() {
+                            return Err(err(&field("phase"), format!("must be finite [rad], got {phase}")));
+                        }
+                        list.push(Signal::Sinusoid {
+                            amplitude: vector(&field("amplitude"), amplitude)?,
+                            frequency,
+                            phase: *phase,
+                        });
+                    }
+                    SignalFile::Chirp { amplitude, f0, f1, duration } => {
+                        let f0 = at_least("f0", *f0, 0.0, false)?;
+                        let f1 = at_least("f1", *f1, 0.0, false)?;
+                        let t1 = at_least("duration", *duration, 0.0, true)?;
+                        list.push(Signal::Chirp { amplitude: vector(&field("amplitude"), amplitude)?, f0, f1, t1 });
+                    }
+                    SignalFile::Noise { rms, cutoff, seed } => {
+                        let rms = vector(&field("rms"), rms)?;
+                        if let Some(x) = rms.iter().find(|x| **x < 0.0) {
+                            return Err(err(&field("rms"), format!("must be >= 0 [N m], got {x}")));
+                        }
+                        let cutoff = at_least("cutoff", *cutoff, 0.0, true)?;
+                        list.push(Signal::Random(RandomSignal::new(*seed, rms, cutoff)));
+                    }
+                    SignalFile::Csv { path: csv } => {
+                        let p = dir.join(csv).display().to_string();
+                        let series = read_series::<N>(&p).map_err(|e| err(&field("path"), e.to_string()))?;
+                        list.push(Signal::Series(series));
+                    }
+                }
+            }
+            signals.push(list);
+        }
         let f = &file.friction;
         for (name, v) in [
             ("sigma0", &f.sigma0),
@@ -224,7 +321,7 @@ impl<const N: usize> Study<N> {
             }
         }
         let friction = file.friction.clone();
-        Ok(Study { path: path.to_owned(), trajectory, td, friction, integrator, file })
+        Ok(Study { path: path.to_owned(), trajectory, td, signals, effort, friction, integrator, file })
     }
 
     /// Every joint's friction parameters, as the study's `[friction]` table gives them.
@@ -250,6 +347,20 @@ impl<const N: usize> Study<N> {
         let mut joints = self.joints();
         plant.friction.apply(&mut joints);
         joints
+    }
+
+    /// The torque limits every run saturates at: the study's `effort`, else the arm's.
+    pub fn effort<A: Arm<N>>(&self) -> [f64; N] {
+        self.effort.unwrap_or(A::EFFORT)
+    }
+
+    /// The disturbance signals of a case: T_d when it acts, then the case's own signals.
+    pub fn disturbances(&self, case: &CaseFile) -> Vec<Signal<N>> {
+        let mut v = if case.td { vec![Signal::Constant { value: self.td }] } else { vec![] };
+        if let Some(k) = self.file.cases.iter().position(|c| c.name == case.name) {
+            v.extend(self.signals[k].iter().cloned());
+        }
+        v
     }
 
     /// The control law of a controller entry for arm `A`.
@@ -293,9 +404,9 @@ impl<const N: usize> Study<N> {
             trajectory: self.trajectory.clone(),
             law: self.law::<A>(c),
             friction: joints.map(|j| case.friction.of(&j)),
-            disturbances: if case.td { vec![Signal::Constant { value: self.td }] } else { vec![] },
+            disturbances: self.disturbances(case),
             plant: params,
-            effort: A::EFFORT,
+            effort: self.effort::<A>(),
             initial_error: [0.0; N],
             horizon: self.file.horizon,
             integrator: self.integrator,

@@ -3,7 +3,7 @@
 
 use hinfgen_sim::arm::beta_star_at;
 use hinfgen_sim::{Integrator, Law, Scenario, analysis, simulate};
-use hinfgen_study::{BatteryResult, battery as signals_of};
+use hinfgen_study::{AMPLITUDE_FLOOR, Amplitude, Battery, BatteryResult, TorqueScale};
 
 use crate::doc::{Table, num, tuple};
 use crate::notes::put;
@@ -17,7 +17,8 @@ use crate::part::{Block, Input, Part};
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut Values) -> Result<Vec<Part>, String> {
     let Input { study, battery, .. } = *input;
     let f = &study.file;
-    let signals = signals_of::<A, N>(study.td, Some(study));
+    let b = Battery::new::<A>(&study.trajectory, study.td, Some(study));
+    let signals = &b.signals;
     let at = beta_star_at::<N>(A::NAME);
     // The battery's laws, in its order (see `hinfgen_study::run_battery`).
     let laws = Law::battery(f.battery.as_ref().map_or(&[][..], |b| &b.r));
@@ -57,7 +58,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
                 friction: *friction,
                 disturbances: disturbances.clone(),
                 plant: A::NOMINAL,
-                effort: A::EFFORT,
+                effort: b.effort,
                 initial_error: [0.0; N],
                 horizon: f.horizon,
                 integrator: Integrator::Rk4 { h: f.step },
@@ -106,10 +107,14 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
             "The certificate assumes the plant is the controller's model and that no torque saturates: a run that hits \
              an effort limit is outside what γ* promises. Battery of {} disturbance signals per law (constants, steps, \
              sinusoids 0.3–10 Hz, chirps, seeded random signals, T_d plus each friction model), zero initial error, RK4 \
-             at h = {} s over {} s; ratio = ‖z‖₂/‖w‖₂ with z = [W x; √r u].",
+             at h = {} s over {} s; ratio = ‖z‖₂/‖w‖₂ with z = [W x; √r u]. The constants and steps follow T_d{}; \
+             the other signals have amplitude {} N·m per joint: {}.",
             signals.len(),
             f.step,
-            f.horizon
+            f.horizon,
+            if study.td.iter().all(|x| *x == 0.0) { " (the amplitude on every joint: the study gives no T_d)" } else { "" },
+            num(b.amplitude.value),
+            amplitude_text(&b.amplitude)
         )
     };
     let certificate_outro = format!(
@@ -126,4 +131,22 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
         blocks.extend([Block::Table(table), Block::Text(certificate_outro)]);
     }
     Ok(vec![Part { title: Some("The certificate against the simulation".to_owned()), blocks, figures: Vec::new() }])
+}
+
+/// Where the battery's amplitude comes from, in words.
+fn amplitude_text(a: &Amplitude) -> String {
+    let scale = match a.kind {
+        TorqueScale::Gravity => "the largest gravity torque of the model at the reference's start and end",
+        TorqueScale::Effort => "the largest effort limit (the model has no gravity torque at the reference's ends)",
+        TorqueScale::Inertia => {
+            "the largest diagonal entry of M(q) at the reference's ends times 1 rad/s² (no gravity torque there and \
+             no effort limit)"
+        }
+    };
+    let floor = format!("{} % of {scale} ({} N·m)", num(100.0 * AMPLITUDE_FLOOR), num(a.scale));
+    if a.from_td {
+        format!("the largest |T_d| of the study, at least its floor of {floor}, which scales the battery with the arm")
+    } else {
+        format!("the floor of {floor}, which is larger than the largest |T_d| of the study and scales the battery with the arm")
+    }
 }

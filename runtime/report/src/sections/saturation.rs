@@ -8,8 +8,9 @@ use crate::part::{Block, Input, Part};
 
 /// The saturation table; `None` for an arm without effort limits.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, _values: &mut Values) -> Result<Vec<Part>, String> {
-    let runs = input.runs;
-    let saturation = A::EFFORT.iter().any(|e| e.is_finite()).then(|| {
+    let Input { study, runs, .. } = *input;
+    let effort = study.effort::<A>();
+    let saturation = effort.iter().any(|e| e.is_finite()).then(|| {
         let mut head = vec!["controller".to_owned(), "case".to_owned()];
         head.extend((1..=N).map(|j| format!("joint {j}")));
         let rows = runs
@@ -23,8 +24,9 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, _values: &mut
         Table { head, rows }
     });
     let saturation_intro = format!(
-        "The commanded torque is saturated at the arm file's effort limits {} N·m. Share of the samples at the limit, per joint:",
-        tuple(&A::EFFORT)
+        "The commanded torque is saturated at the {} effort limits {} N·m. Share of the samples at the limit, per joint:",
+        if study.effort.is_some() { "study file's" } else { "arm file's" },
+        tuple(&effort)
     );
     Ok(saturation
         .map(|table| Part {

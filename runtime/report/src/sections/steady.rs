@@ -16,7 +16,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let Input { study, runs, plant, .. } = *input;
     let f = &study.file;
     let q_f = study.trajectory.at(study.trajectory.end_time()).q;
-    let td_case = f.cases.iter().find(|c| c.td && c.friction == FrictionModel::None);
+    let td_case = f.cases.iter().find(|c| c.td && c.disturbance.is_empty() && c.friction == FrictionModel::None);
     let mut head = vec!["controller".to_owned()];
     head.extend(joint_heads("e", N).into_iter().map(|h| h + " steady [rad]"));
     if let Some(c) = td_case {
