@@ -74,7 +74,7 @@ fn run_prints_metrics_and_writes_csv() {
         "--friction",
         "lugre",
         "--horizon",
-        "0.2",
+        "1",
         "--csv",
         csv.to_str().unwrap(),
     ]);
@@ -82,7 +82,7 @@ fn run_prints_metrics_and_writes_csv() {
     assert!(out.contains("paper_2link lugre: max|e|"), "{out}");
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.starts_with("t,q1,q2,q_ref1"));
-    assert_eq!(text.lines().count(), 2002);
+    assert_eq!(text.lines().count(), 10002);
 }
 
 #[test]
@@ -180,11 +180,11 @@ fn study_field_errors_name_file_and_field() {
 #[test]
 fn run_refuses_a_broken_or_foreign_study() {
     let broken = bad_study("run-broken", "step = 1e-4", "step = \"fast\"");
-    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--horizon", "0.1", "--study", &broken]);
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--horizon", "1", "--study", &broken]);
     assert!(!ok);
     assert!(err.contains(&format!("error: {broken}: line ")), "{err}");
     let (ok, _, err) =
-        hinfgen(&["run", "--arm", "planar_3link", "--horizon", "0.1", "--study", "design/studies/paper.toml"]);
+        hinfgen(&["run", "--arm", "planar_3link", "--horizon", "1", "--study", "design/studies/paper.toml"]);
     assert!(!ok);
     assert!(
         err.contains("design/studies/paper.toml: arm: the study is for \"paper_2link\", not for --arm planar_3link"),
@@ -199,7 +199,7 @@ fn a_csv_disturbance_replaces_the_default_td() {
     let w = dir.join("zero.csv");
     std::fs::write(&w, "t,w1,w2\n0,0,0\n1,0,0\n").unwrap();
     let run = |extra: &[&str]| {
-        let mut args = vec!["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "0.5"];
+        let mut args = vec!["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "1"];
         args.extend_from_slice(extra);
         let (ok, out, err) = hinfgen(&args);
         assert!(ok, "{err}");
@@ -216,14 +216,14 @@ fn a_csv_disturbance_replaces_the_default_td() {
 
 #[test]
 fn run_prints_its_setup_and_validates_steps() {
-    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "0.2"]);
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "1"]);
     assert!(ok, "{err}");
     assert!(out.contains("arm paper_2link (2 joints), law computed torque, certified γ* = "), "{out}");
     assert!(out.contains("study design/studies/paper.toml; T_d = [-10.0, 20.0] N m; friction none"), "{out}");
     assert!(out.contains("attenuation ‖z‖₂/‖w‖₂ = "), "{out}");
     // Small values keep their digits (computed torque without disturbance tracks to round-off).
     let (ok, out, _) =
-        hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "0.2", "--td", "0,0"]);
+        hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "1", "--td", "0,0"]);
     assert!(ok);
     let metrics = out.lines().find(|l| l.contains("max|e|")).unwrap();
     assert!(!metrics.contains("max|e| [0,") && metrics.contains("e-"), "{metrics}");
@@ -242,7 +242,7 @@ fn run_prints_its_setup_and_validates_steps() {
 fn a_closed_stdout_ends_quietly() {
     use std::process::Stdio;
     let mut child = Command::new(env!("CARGO_BIN_EXE_hinfgen"))
-        .args(["run", "--arm", "paper_2link", "--horizon", "0.1"])
+        .args(["run", "--arm", "paper_2link", "--horizon", "1"])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -292,7 +292,7 @@ fn run_simulates_a_plant_apart_from_the_model() {
 
 #[test]
 fn plant_flag_errors_name_the_flag() {
-    let base = ["run", "--arm", "paper_2link", "--horizon", "0.1"];
+    let base = ["run", "--arm", "paper_2link", "--horizon", "1"];
     for (extra, want) in [
         (
             &["--plant-scale", "thickness=1,1"][..],
@@ -512,4 +512,12 @@ fn a_failed_report_leaves_no_new_folder() {
     assert_eq!(err.lines().filter(|l| l.starts_with("error: ")).count(), 1, "{err}");
     assert!(!dir.join("new").exists(), "a failed study left the folders it created for --out");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn run_refuses_a_horizon_before_the_trajectory_ends() {
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--horizon", "0.5"]);
+    assert!(!ok && out.is_empty());
+    assert!(err.contains("error: --horizon: must be >= the trajectory's end t = 1 s, got 0.5 s"), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
 }

@@ -367,6 +367,33 @@ fn the_auxiliary_ratio_scales_with_one_over_r() {
     assert_eq!(analysis::auxiliary_ratio::<Paper, 2>(&ctc.run.samples, &s.trajectory), Some(0.0));
 }
 
+/// On a run without disturbance on the exact model, u and the feedback M(K_p e + K_v ė) are both
+/// round-off, relative to the arm's torques: their ratio is no number, and the report prints "–".
+#[test]
+fn a_round_off_auxiliary_ratio_prints_as_a_dash() {
+    let mut f = small_paper_study().file;
+    f.battery = None;
+    // At the paper's step the exact-model run is exact to round-off (at 1 ms, RK4's own error
+    // leaves a small but real e that u answers, and the ratio is a number).
+    f.step = 1e-4;
+    f.cases.retain(|c| c.name == "td");
+    f.cases.push(study::CaseFile {
+        name: "nominal".into(),
+        label: "w = 0".into(),
+        td: false,
+        disturbance: vec![],
+        friction: study::FrictionModel::None,
+    });
+    let s = Study::new(f, "small.toml").expect("valid");
+    let runs = s.run::<Paper>(|_| {}).unwrap();
+    let quiet = runs.iter().find(|r| r.controller.name == "hinf_designed" && r.case.name == "nominal").unwrap();
+    assert!(quiet.run.samples.iter().any(|x| x.u != [0.0; 2]), "u is round-off, not exactly zero");
+    assert_eq!(analysis::auxiliary_ratio::<Paper, 2>(&quiet.run.samples, &s.trajectory), None);
+    let text = report_of::<Paper, 2>(&s, "roundoff");
+    let row = text.lines().find(|l| l.starts_with("| H∞ (9), r = 1e-6 | w = 0 |")).expect("the w = 0 row");
+    assert!(row.ends_with("| – | – |"), "{row}");
+}
+
 /// The extension point: an extra section's markdown, tables and figures land in the report,
 /// after the certificate section.
 #[test]

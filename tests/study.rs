@@ -254,7 +254,7 @@ fn run_study_runs_the_study_and_its_battery() {
     }
     assert_eq!((count.total.into_inner(), count.done.into_inner()), (runs.len(), runs.len()));
     assert_eq!(count.laws.into_inner(), 2);
-    assert_eq!(results.battery.len(), 2 * study::battery::<Paper, 2>(s.td, Some(&s)).len());
+    assert_eq!(results.battery.len(), 2 * study::Battery::new::<Paper>(&s.trajectory, s.td, Some(&s)).signals.len());
     assert!(results.battery.iter().all(|b| b.ratio <= b.gamma), "{:?}", results.battery);
     assert!(results.sweep.is_none());
 }
@@ -271,4 +271,240 @@ fn a_diverging_battery_run_names_its_law_and_signal() {
         "{text}"
     );
     assert_eq!(text.lines().count(), 1, "{text}");
+}
+
+/// The paper study with one case, `case` (a `[[cases]]` table's body), written with `files`
+/// (name, text) into a temporary folder of its own; returns the validated study.
+fn study_with_case(tag: &str, case: &str, files: &[(&str, &str)]) -> Result<Study<2>, String> {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/paper.toml")).unwrap();
+    let head = &text[..text.find("[[cases]]").unwrap()];
+    let body = format!("{}[[cases]]\nname = \"probe\"\nlabel = \"probe\"\n{case}\n", head.replace("notes = ", "# "));
+    let dir = std::env::temp_dir().join(format!("hinfgen-study-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("w")).unwrap();
+    for (name, content) in files {
+        std::fs::write(dir.join(name), content).unwrap();
+    }
+    let path = dir.join("study.toml");
+    std::fs::write(&path, body).unwrap();
+    let result = study::load(&path).map_err(|e| e.to_string()).and_then(|f| {
+        let p = path.display().to_string();
+        Study::<2>::new(f, &p).map_err(|e| e.to_string())
+    });
+    std::fs::remove_dir_all(&dir).unwrap();
+    result
+}
+
+/// A case's `disturbance = [...]`: every kind of signal, summed with T_d when `td = true`, the CSV
+/// read relative to the study file; the runs' w is that sum.
+#[test]
+fn a_case_sums_td_and_its_own_disturbance_signals() {
+    let case = r#"td = true
+friction = "none"
+disturbance = [
+  { kind = "constant", value = [1.0, -1.0] },
+  { kind = "step", at = 0.5, value = [2.0, 0.0] },
+  { kind = "pulse", at = 1.0, duration = 0.25, value = [0.0, 4.0] },
+  { kind = "sinusoid", amplitude = [1.0, 2.0], frequency = 2.0, phase = 0.5 },
+  { kind = "chirp", amplitude = [0.5, 0.5], f0 = 0.1, f1 = 5.0, duration = 1.0 },
+  { kind = "noise", rms = [0.3, 0.2], cutoff = 5.0, seed = 7 },
+  { kind = "csv", path = "w/series.csv" },
+]"#;
+    let csv = "t,w1,w2\n0,0,0\n1,10,-10\n2,0,0\n";
+    let s = study_with_case("kinds", case, &[("w/series.csv", csv)]).expect("a valid study");
+    let d = s.disturbances(&s.file.cases[0]);
+    // T_d, the constant, step, the pulse's two steps, sinusoid, chirp, noise and the series.
+    assert_eq!(d.len(), 9, "{d:?}");
+    let w = |t: f64| hinfgen::disturbance::total(&d, t);
+    let smooth = |t: f64| -> [f64; 2] {
+        let sin = (2.0 * std::f64::consts::PI * 2.0 * t + 0.5).sin();
+        let chirp = d[6].at(t);
+        let noise = d[7].at(t);
+        core::array::from_fn(|i| [1.0, 2.0][i] * sin + chirp[i] + noise[i])
+    };
+    for (t, steps, series) in [
+        (0.25, [0.0, 0.0], [2.5, -2.5]),
+        (0.75, [2.0, 0.0], [7.5, -7.5]),
+        (1.1, [2.0, 4.0], [9.0, -9.0]),
+        (1.5, [2.0, 0.0], [5.0, -5.0]),
+    ] {
+        let want: [f64; 2] =
+            core::array::from_fn(|i| [-10.0, 20.0][i] + [1.0, -1.0][i] + steps[i] + series[i] + smooth(t)[i]);
+        let got = w(t);
+        assert!((got[0] - want[0]).abs() < 1e-12 && (got[1] - want[1]).abs() < 1e-12, "t = {t}: {got:?} != {want:?}");
+    }
+    assert!(d[7].at(0.3) != [0.0; 2], "the seeded noise is not zero");
+    // Without friction, every run's w is the case's disturbance.
+    let mut s = s;
+    s.file.controllers.retain(|c| c.name == "ctc");
+    s.file.paper_table.clear();
+    let runs = s.run::<Paper>(|_| {}).expect("runs");
+    for sample in runs[0].run.samples.iter().step_by(997) {
+        let want = w(sample.t);
+        assert!((sample.w[0] - want[0]).abs() < 1e-12 && (sample.w[1] - want[1]).abs() < 1e-12, "{}", sample.t);
+    }
+    // A case without T_d or signals has w = 0; td may be left out.
+    let quiet = study_with_case("quiet", "friction = \"none\"", &[]).expect("a valid study");
+    assert!(quiet.disturbances(&quiet.file.cases[0]).is_empty());
+}
+
+/// Every bad disturbance signal is one line naming the study file, the case, the signal and the
+/// field, with what is allowed.
+#[test]
+fn bad_case_disturbances_are_one_line_errors() {
+    for (signal, want) in [
+        (
+            r#"{ kind = "step", at = -1.0, value = [1.0, 2.0] }"#,
+            "cases[0].disturbance[0].at: must be finite and >= 0 [s] (a step), got -1",
+        ),
+        (
+            r#"{ kind = "constant", value = [1.0] }"#,
+            "cases[0].disturbance[0].value: must list 2 values (one per joint of arm paper_2link), got 1",
+        ),
+        (
+            r#"{ kind = "pulse", at = 0.5, duration = 0.0, value = [1.0, 2.0] }"#,
+            "cases[0].disturbance[0].duration: must be finite and > 0 [s] (a pulse), got 0",
+        ),
+        (
+            r#"{ kind = "sinusoid", amplitude = [1.0, 2.0], frequency = -1.0 }"#,
+            "cases[0].disturbance[0].frequency: must be finite and > 0 [Hz] (a sinusoid), got -1",
+        ),
+        (
+            r#"{ kind = "chirp", amplitude = [1.0, 2.0], f0 = -0.1, f1 = 5.0, duration = 1.0 }"#,
+            "cases[0].disturbance[0].f0: must be finite and >= 0 [Hz] (a chirp), got -0.1",
+        ),
+        (
+            r#"{ kind = "noise", rms = [1.0, -2.0], cutoff = 5.0, seed = 1 }"#,
+            "cases[0].disturbance[0].rms: must be >= 0 [N m], got -2",
+        ),
+        (
+            r#"{ kind = "noise", rms = [1.0, 2.0], cutoff = 0.0, seed = 1 }"#,
+            "cases[0].disturbance[0].cutoff: must be finite and > 0 [Hz] (a noise), got 0",
+        ),
+        (r#"{ kind = "csv", path = "missing.csv" }"#, "cases[0].disturbance[0].path: "),
+        (r#"{ kind = "csv", path = "bad.csv" }"#, "cases[0].disturbance[0].path: "),
+        (
+            r#"{ kind = "ramp", value = [1.0, 2.0] }"#,
+            "unknown variant `ramp`, expected one of `constant`, `step`, `pulse`, `sinusoid`, `chirp`, `noise`, `csv`",
+        ),
+        (r#"{ kind = "step", value = [1.0, 2.0] }"#, "missing field `at`"),
+        (
+            r#"{ kind = "step", at = 1.0, value = [1.0, 2.0], colour = 1 }"#,
+            "unknown field `colour`, expected `at` or `value`",
+        ),
+    ] {
+        let case = format!("friction = \"none\"\ndisturbance = [{signal}]");
+        let err = study_with_case("bad", &case, &[("bad.csv", "t,w1\n0,1\n")]).err().expect(signal);
+        assert!(err.contains(want), "{signal}: {err}");
+        assert!(err.contains("study.toml: "), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+    }
+    let err = study_with_case(
+        "missing",
+        r#"friction = "none"
+disturbance = [{ kind = "csv", path = "missing.csv" }]"#,
+        &[],
+    )
+    .err()
+    .unwrap();
+    assert!(err.contains("missing.csv: cannot read"), "{err}");
+    let err = study_with_case(
+        "badcsv",
+        r#"friction = "none"
+disturbance = [{ kind = "csv", path = "bad.csv" }]"#,
+        &[("bad.csv", "t,w1\n0,1\n")],
+    )
+    .err()
+    .unwrap();
+    assert!(err.contains("bad.csv:2: expected 3 columns (t, w1..w2), got 2"), "{err}");
+}
+
+/// `td = true` needs a T_d: a study without `[disturbance]` may only use its cases' own signals.
+#[test]
+fn td_needs_the_disturbance_table() {
+    let mut f = paper_study(1e-4).file;
+    f.notes = None;
+    f.disturbance.td = None;
+    let e = Study::<2>::new(f.clone(), "s.toml").err().expect("an error").to_string();
+    assert!(e.contains("s.toml: cases[1].td: needs the [disturbance] table's td"), "{e}");
+    f.cases.iter_mut().for_each(|c| c.td = false);
+    let s = Study::<2>::new(f, "s.toml").expect("valid without T_d");
+    assert_eq!(s.td, [0.0; 2]);
+}
+
+/// `effort = [...]` replaces the arm's torque limits: the runs saturate there, and bad limits are
+/// refused.
+#[test]
+fn a_study_effort_limits_the_runs_torques() {
+    let mut f = paper_study(1e-4).file;
+    f.notes = None;
+    f.controllers.retain(|c| c.name == "ctc");
+    f.cases.retain(|c| c.name == "td");
+    f.paper_table.clear();
+    f.effort = Some(vec![3000.0, 2000.0]);
+    let s = Study::<2>::new(f.clone(), "s.toml").expect("valid");
+    assert_eq!(s.effort::<Paper>(), [3000.0, 2000.0]);
+    let m = s.run::<Paper>(|_| {}).expect("runs")[0].run.metrics;
+    assert!(m.peak_tau == [3000.0, 2000.0], "{:?}", m.peak_tau);
+    assert!(m.saturated[0] > 0.0 && m.saturated[1] > 0.0, "{:?}", m.saturated);
+    // Without it, the arm's limits, which the paper's move does not reach.
+    f.effort = None;
+    let m = Study::<2>::new(f.clone(), "s.toml").unwrap().run::<Paper>(|_| {}).unwrap()[0].run.metrics;
+    assert!(m.peak_tau[0] > 3000.0 && m.peak_tau[1] > 2000.0 && m.saturated == [0.0; 2], "{:?}", m.peak_tau);
+    for (v, want) in [
+        (vec![1.0], "s.toml: effort: must list 2 values (one per joint of arm paper_2link), got 1"),
+        (vec![1.0, -1.0], "s.toml: effort: torque limits must be > 0 [N m], got -1"),
+        (vec![0.0, 1.0], "s.toml: effort: torque limits must be > 0 [N m], got 0"),
+        (vec![f64::INFINITY, 1.0], "s.toml: effort: values must be finite"),
+    ] {
+        f.effort = Some(v);
+        let e = Study::<2>::new(f.clone(), "s.toml").err().expect("an error").to_string();
+        assert!(e.contains(want), "{e}");
+    }
+}
+
+/// The trajectory must end within the horizon.
+#[test]
+fn a_trajectory_past_the_horizon_is_refused() {
+    let mut f = paper_study(1e-4).file;
+    f.notes = None;
+    f.horizon = 0.5;
+    let e = Study::<2>::new(f.clone(), "s.toml").err().expect("an error").to_string();
+    assert!(
+        e.contains("s.toml: trajectory.tf: the trajectory ends at t = 1 s, after the horizon 0.5 s: it must end at or before it"),
+        "{e}"
+    );
+    f.horizon = 1.0;
+    Study::<2>::new(f, "s.toml").expect("a trajectory may end at the horizon");
+}
+
+/// The battery's amplitude scales with the arm: max |T_d|, with a floor that is a share of the
+/// arm's gravity torques (else its effort limits, else its inertia), never an absolute number of
+/// N·m, so a light arm with a light T_d gets a light battery.
+#[test]
+fn the_battery_amplitude_scales_with_the_arm() {
+    use hinfgen::study::{AMPLITUDE_FLOOR, TorqueScale, amplitude};
+    let inf = f64::INFINITY;
+    // A heavy arm: T_d dominates, as in every shipped study (the paper's is 20 N·m).
+    let g = [[-136.0, -101.0], [50.0, 20.0]];
+    let m = [[320.0, 160.0], [320.0, 160.0]];
+    let heavy = amplitude(&[-10.0, 20.0], &g, &[inf, inf], &m);
+    assert_eq!((heavy.value, heavy.from_td, heavy.kind), (20.0, true, TorqueScale::Gravity));
+    // The same arm 1e-4 as heavy with a T_d 1e-4 as large: everything scales, nothing is floored at 1 N·m.
+    let k = 1e-4;
+    let scaled = |rows: &[[f64; 2]; 2]| rows.map(|r| r.map(|x| x * k));
+    let light = amplitude(&[-10.0 * k, 20.0 * k], &scaled(&g), &[inf, inf], &scaled(&m));
+    assert!((light.value - 20.0 * k).abs() < 1e-15 && light.from_td, "{light:?}");
+    // Without T_d, the floor: a share of the largest gravity torque.
+    let floor = amplitude(&[0.0; 2], &scaled(&g), &[inf, inf], &scaled(&m));
+    assert!((floor.value - AMPLITUDE_FLOOR * 136.0 * k).abs() < 1e-15 && !floor.from_td, "{floor:?}");
+    // No gravity torque at the reference's ends: the effort limits, else the inertia.
+    let zero = [[0.0; 2]; 2];
+    let e = amplitude(&[0.0; 2], &zero, &[3.0 * k, inf], &scaled(&m));
+    assert!((e.value - AMPLITUDE_FLOOR * 3.0 * k).abs() < 1e-18 && e.kind == TorqueScale::Effort, "{e:?}");
+    let i = amplitude(&[0.0; 2], &zero, &[inf, inf], &scaled(&m));
+    assert!((i.value - AMPLITUDE_FLOOR * 320.0 * k).abs() < 1e-15 && i.kind == TorqueScale::Inertia, "{i:?}");
+    // On the arm: the paper study's battery keeps its 20 N·m, so its results keep their meaning.
+    let s = paper_study(1e-4);
+    assert_eq!(study::Battery::new::<Paper>(&s.trajectory, s.td, Some(&s)).amplitude.value, 20.0);
 }

@@ -87,7 +87,10 @@ pub fn run_study<A: Arm<N>, const N: usize>(
     let runs = runs?;
     let battery = match (&s.file.battery, options.battery) {
         (Some(b), true) => {
-            progress.battery_started(Law::battery(&b.r).len(), Battery::new::<A>(&s.trajectory, s.td, Some(s)).signals.len());
+            progress.battery_started(
+                Law::battery(&b.r).len(),
+                Battery::new::<A>(&s.trajectory, s.td, Some(s)).signals.len(),
+            );
             run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
                 .map_err(|source| StudyError::Battery { path: s.path.clone(), source })?
         }

@@ -182,12 +182,13 @@ impl<const N: usize> Study<N> {
             let mut list = Vec::with_capacity(case.disturbance.len());
             for (k, d) in case.disturbance.iter().enumerate() {
                 let field = |name: &str| format!("cases[{i}].disturbance[{k}].{name}");
-                let at_least = |name: &str, x: f64, min: f64, strict: bool| {
-                    if x.is_finite() && (x > min || (!strict && x == min)) {
+                // `name` of this signal must be finite and > 0 (`strict`) or >= 0, in `unit`.
+                let at_least = |name: &str, x: f64, strict: bool, unit: &str| {
+                    if x.is_finite() && (x > 0.0 || (!strict && x == 0.0)) {
                         Ok(x)
                     } else {
                         let op = if strict { ">" } else { ">=" };
-                        Err(err(&field(name), format!("{} needs it finite and {op} {min}, got {x}", d.kind())))
+                        Err(err(&field(name), format!("must be finite and {op} 0 [{unit}] (a {}), got {x}", d.kind())))
                     }
                 };
                 match d {
@@ -195,19 +196,19 @@ impl<const N: usize> Study<N> {
                         list.push(Signal::Constant { value: vector(&field("value"), value)? });
                     }
                     SignalFile::Step { at, value } => {
-                        let t0 = at_least("at", *at, 0.0, false)?;
+                        let t0 = at_least("at", *at, false, "s")?;
                         list.push(Signal::Step { t0, value: vector(&field("value"), value)? });
                     }
                     SignalFile::Pulse { at, duration, value } => {
-                        let t0 = at_least("at", *at, 0.0, false)?;
-                        let length = at_least("duration", *duration, 0.0, true)?;
+                        let t0 = at_least("at", *at, false, "s")?;
+                        let length = at_least("duration", *duration, true, "s")?;
                         let value = vector(&field("value"), value)?;
                         // A pulse is a step up at `at` and a step down at its end.
                         list.push(Signal::Step { t0, value });
                         list.push(Signal::Step { t0: t0 + length, value: value.map(|x| -x) });
                     }
                     SignalFile::Sinusoid { amplitude, frequency, phase } => {
-                        let frequency = at_least("frequency", *frequency, 0.0, true)?;
+                        let frequency = at_least("frequency", *frequency, true, "Hz")?;
                         if !phase.is_finite() {
                             return Err(err(&field("phase"), format!("must be finite [rad], got {phase}")));
                         }
@@ -218,9 +219,9 @@ impl<const N: usize> Study<N> {
                         });
                     }
                     SignalFile::Chirp { amplitude, f0, f1, duration } => {
-                        let f0 = at_least("f0", *f0, 0.0, false)?;
-                        let f1 = at_least("f1", *f1, 0.0, false)?;
-                        let t1 = at_least("duration", *duration, 0.0, true)?;
+                        let f0 = at_least("f0", *f0, false, "Hz")?;
+                        let f1 = at_least("f1", *f1, false, "Hz")?;
+                        let t1 = at_least("duration", *duration, true, "s")?;
                         list.push(Signal::Chirp { amplitude: vector(&field("amplitude"), amplitude)?, f0, f1, t1 });
                     }
                     SignalFile::Noise { rms, cutoff, seed } => {
@@ -228,7 +229,7 @@ impl<const N: usize> Study<N> {
                         if let Some(x) = rms.iter().find(|x| **x < 0.0) {
                             return Err(err(&field("rms"), format!("must be >= 0 [N m], got {x}")));
                         }
-                        let cutoff = at_least("cutoff", *cutoff, 0.0, true)?;
+                        let cutoff = at_least("cutoff", *cutoff, true, "Hz")?;
                         list.push(Signal::Random(RandomSignal::new(*seed, rms, cutoff)));
                     }
                     SignalFile::Csv { path: csv } => {

@@ -112,7 +112,11 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
             signals.len(),
             f.step,
             f.horizon,
-            if study.td.iter().all(|x| *x == 0.0) { " (the amplitude on every joint: the study gives no T_d)" } else { "" },
+            if study.td.iter().all(|x| *x == 0.0) {
+                " (the amplitude on every joint: the study gives no T_d)"
+            } else {
+                ""
+            },
             num(b.amplitude.value),
             amplitude_text(&b.amplitude)
         )
@@ -147,6 +151,8 @@ fn amplitude_text(a: &Amplitude) -> String {
     if a.from_td {
         format!("the largest |T_d| of the study, at least its floor of {floor}, which scales the battery with the arm")
     } else {
-        format!("the floor of {floor}, which is larger than the largest |T_d| of the study and scales the battery with the arm")
+        format!(
+            "the floor of {floor}, which is larger than the largest |T_d| of the study and scales the battery with the arm"
+        )
     }
 }
