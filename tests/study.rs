@@ -508,3 +508,27 @@ fn the_battery_amplitude_scales_with_the_arm() {
     let s = paper_study(1e-4);
     assert_eq!(study::Battery::new::<Paper>(&s.trajectory, s.td, Some(&s)).amplitude.value, 20.0);
 }
+
+/// The shipped studies of arms designed for a controller period run their controllers at it,
+/// sampled with zero-order hold (the battery stays continuous, as the certificate is).
+#[test]
+fn shipped_studies_run_at_their_arms_control_period() {
+    fn check<A: Arm<N>, const N: usize>(file: &str, period: f64) {
+        let path = format!("{}/design/studies/{file}", env!("CARGO_MANIFEST_DIR"));
+        let mut f = study::load(Path::new(&path)).expect("study file");
+        assert_eq!(f.control_period, Some(period), "{file}");
+        assert!(period <= A::MAX_CONTROL_PERIOD, "{file}: {period} > {}", A::MAX_CONTROL_PERIOD);
+        f.controllers.retain(|c| c.name == "hinf");
+        f.cases.retain(|c| c.name == "td");
+        let s = Study::<N>::new(f, &path).expect("valid");
+        let run = &s.run::<A>(|_| {}).expect("runs")[0].run;
+        // The command is held: the samples of the first period show the command of t = 0, and
+        // the next period's sample a new one.
+        let every = (period / s.file.step).round() as usize;
+        assert!(every >= 2, "{file}");
+        assert!(run.samples[1..=every].iter().all(|x| x.tau == run.samples[0].tau), "{file}");
+        assert!(run.samples[every + 1].tau != run.samples[0].tau, "{file}");
+    }
+    check::<hinfgen::arm::Ur5, 6>("ur5.toml", 2e-3);
+    check::<hinfgen::arm::Planar4link, 4>("planar_4link.toml", 1e-3);
+}
