@@ -436,7 +436,7 @@ impl ArmVisitor for RunJob {
             let written = std::fs::File::create(&tmp).and_then(|f| {
                 use std::io::Write as _;
                 let mut w = std::io::BufWriter::new(f);
-                sim::write_csv(&run.samples, &mut w)?;
+                sim::write_csv(&run.samples, &hinfgen::arm::joint_names::<N>(A::NAME), &mut w)?;
                 w.flush()?;
                 std::fs::rename(&tmp, &p)
             });

@@ -81,7 +81,7 @@ fn run_prints_metrics_and_writes_csv() {
     assert!(ok, "{err}");
     assert!(out.contains("paper_2link lugre: max|e|"), "{out}");
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert!(text.starts_with("t,q1,q2,q_ref1"));
+    assert!(text.starts_with("t [s],q1 [rad],q2 [rad],qd1 [rad/s],qd2 [rad/s],q_ref1 [rad]"), "{text:.80}");
     assert_eq!(text.lines().count(), 10002);
 }
 

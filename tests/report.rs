@@ -394,6 +394,51 @@ fn a_round_off_auxiliary_ratio_prints_as_a_dash() {
     assert!(row.ends_with("| – | – |"), "{row}");
 }
 
+/// A URDF arm's joints carry their names in the report's tables, its figures' titles and its CSV
+/// headers; a planar arm's are numbered.
+#[test]
+fn a_urdf_arms_joints_are_named_in_tables_figures_and_csv() {
+    type Ur5 = hinfgen::arm::Ur5;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/ur5.toml");
+    let mut f = study::load(Path::new(path)).expect("the UR5 study");
+    f.battery = None;
+    f.controllers.retain(|c| c.name == "hinf");
+    f.cases.retain(|c| c.name == "td_coulomb");
+    let s = Study::<6>::new(f, path).expect("valid");
+    let names = hinfgen::arm::joint_names::<6>("ur5");
+    assert_eq!(names[0], Some("shoulder_pan_joint"));
+    assert_eq!(names[5], Some("wrist_3_joint"));
+    let runs = s.run::<Ur5>(|_| {}).expect("runs");
+    let out = out_dir("ur5-names");
+    report::write::<Ur5, 6>(&s, &runs, &[], &out).expect("report");
+    let text = std::fs::read_to_string(out.join("report.md")).unwrap();
+    for want in [
+        "max\\|e1\\| shoulder_pan_joint [rad]",
+        "peak \\|τ6\\| wrist_3_joint [N m]",
+        "e2 shoulder_lift_joint steady [rad]",
+        "| 3 elbow_joint |",
+        "| joint 4 (wrist_1_joint) |",
+        "trajectory of joint 1 (shoulder_pan_joint), T_d + Coulomb",
+        "tracking error of joint 6 (wrist_3_joint), H∞ (9)",
+    ] {
+        assert!(text.contains(want), "{want:?} missing from\n{text}");
+    }
+    let csv = std::fs::read_to_string(out.join("csv/hinf_td_coulomb.csv")).unwrap();
+    let head = csv.lines().next().unwrap();
+    for want in [
+        "t [s]",
+        "q_shoulder_pan_joint [rad]",
+        "qd_wrist_3_joint [rad/s]",
+        "tau_elbow_joint [N m]",
+        "u_wrist_1_joint [N m]",
+    ] {
+        assert!(head.split(',').any(|c| c == want), "{want:?} missing from {head}");
+    }
+    std::fs::remove_dir_all(&out).unwrap();
+    // The paper arm's joints are numbered: its tables keep their heads.
+    assert_eq!(hinfgen::arm::joint_names::<2>("paper_2link"), [None; 2]);
+}
+
 /// The extension point: an extra section's markdown, tables and figures land in the report,
 /// after the certificate section.
 #[test]

@@ -187,10 +187,26 @@ fn csv_series_replay() {
 fn csv_output_has_named_columns() {
     let run = simulate::<Paper, 2>(&Scenario { horizon: 0.01, ..scenario(Integrator::Rk4 { h: 1e-3 }) }).unwrap();
     let mut out = Vec::new();
-    hinfgen::sim::write_csv(&run.samples, &mut out).unwrap();
+    // A planar arm numbers its joints.
+    assert_eq!(hinfgen::arm::joint_names::<2>("paper_2link"), [None, None]);
+    hinfgen::sim::write_csv(&run.samples, &[None, None], &mut out).unwrap();
     let text = String::from_utf8(out).unwrap();
-    assert_eq!(text.lines().next().unwrap(), "t,q1,q2,q_ref1,q_ref2,e1,e2,ed1,ed2,tau1,tau2,u1,u2,w1,w2");
+    assert_eq!(
+        text.lines().next().unwrap(),
+        "t [s],q1 [rad],q2 [rad],qd1 [rad/s],qd2 [rad/s],q_ref1 [rad],q_ref2 [rad],e1 [rad],e2 [rad],ed1 [rad/s],\
+         ed2 [rad/s],tau1 [N m],tau2 [N m],u1 [N m],u2 [N m],w1 [N m],w2 [N m]"
+    );
     assert_eq!(text.lines().count(), 12);
+    let row: Vec<f64> = text.lines().nth(3).unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+    let s = &run.samples[2];
+    assert_eq!(row.len(), 17);
+    assert!((row[3] - s.qd[0]).abs() <= 1e-9 * s.qd[0].abs() && (row[4] - s.qd[1]).abs() <= 1e-9 * s.qd[1].abs());
+    // A URDF arm's columns carry its joint names.
+    let mut out = Vec::new();
+    hinfgen::sim::write_csv(&run.samples, &[Some("shoulder"), Some("elbow")], &mut out).unwrap();
+    let text = String::from_utf8(out).unwrap();
+    assert!(text.starts_with("t [s],q_shoulder [rad],q_elbow [rad],qd_shoulder [rad/s]"), "{text:.80}");
+    assert!(text.lines().next().unwrap().ends_with(",w_shoulder [N m],w_elbow [N m]"));
 }
 
 #[test]

@@ -3,7 +3,7 @@
 use hinfgen_sim::{Arm, Sample};
 use hinfgen_study::{FrictionModel, RunResult, Study};
 
-use crate::doc::{Figure, Panel, Series};
+use crate::doc::{Figure, Panel, Series, joint_name, joint_title};
 
 /// At most about 2000 points of a run.
 fn trace<const N: usize>(samples: &[Sample<N>], f: impl Fn(&Sample<N>) -> (f64, f64)) -> Vec<(f64, f64)> {
@@ -36,7 +36,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
             .collect();
         figs.push(Figure {
             stem: format!("fig{}_trajectory_q{}", j + 1, j + 1),
-            title: format!("Fig. {}: trajectory of joint {}, {}", j + 1, j + 1, shown.label),
+            title: format!("Fig. {}: trajectory of {}, {}", j + 1, joint_title::<N>(A::NAME, j), shown.label),
             columns: 1,
             panels: vec![
                 Panel {
@@ -72,7 +72,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
                     .collect();
                 figs.push(Figure {
                     stem: format!("fig{number}_{}_{short}_joint{}", c.name, j + 1),
-                    title: format!("Fig. {number}: {what} of joint {}, {}", j + 1, c.label),
+                    title: format!("Fig. {number}: {what} of {}, {}", joint_title::<N>(A::NAME, j), c.label),
                     columns: 1,
                     panels: vec![Panel {
                         title: format!("{short}{}", j + 1),
@@ -97,7 +97,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
                     .collect()
             };
             panels.push(Panel {
-                title: format!("τ{} (applied torque)", j + 1),
+                title: format!("τ{}{} (applied torque)", j + 1, joint_name::<N>(A::NAME, j)),
                 x: "t [s]".into(),
                 y: format!("τ{} [N m]", j + 1),
                 series: per_case(&|s| s.tau[j]),
@@ -105,7 +105,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
             });
             if hinf {
                 panels.push(Panel {
-                    title: format!("u{} (auxiliary input)", j + 1),
+                    title: format!("u{}{} (auxiliary input)", j + 1, joint_name::<N>(A::NAME, j)),
                     x: "t [s]".into(),
                     y: format!("u{} [N m]", j + 1),
                     series: per_case(&|s| s.u[j]),
@@ -128,7 +128,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
 }
 
 /// Per friction case the friction torque against time and against velocity, every controller.
-pub fn friction<const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -> Vec<Figure> {
+pub fn friction<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -> Vec<Figure> {
     let mut figs = Vec::new();
     for case in study.file.cases.iter().filter(|c| c.friction != FrictionModel::None) {
         let mine: Vec<&RunResult<N>> = runs.iter().filter(|r| r.case.name == case.name).collect();
@@ -138,14 +138,14 @@ pub fn friction<const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) -> Vec<
                 mine.iter().map(|r| Series::line(r.controller.label.clone(), trace(&r.run.samples, get))).collect()
             };
             panels.push(Panel {
-                title: format!("friction torque of joint {} against time", j + 1),
+                title: format!("friction torque of {} against time", joint_title::<N>(A::NAME, j)),
                 x: "t [s]".into(),
                 y: format!("F{} [N m]", j + 1),
                 series: per_controller(&|s| (s.t, s.friction[j])),
                 references: Vec::new(),
             });
             panels.push(Panel {
-                title: format!("friction torque of joint {} against velocity", j + 1),
+                title: format!("friction torque of {} against velocity", joint_title::<N>(A::NAME, j)),
                 x: format!("qd{} [rad/s]", j + 1),
                 y: format!("F{} [N m]", j + 1),
                 series: per_controller(&|s| (s.qd[j], s.friction[j])),

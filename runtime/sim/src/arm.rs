@@ -27,3 +27,22 @@ pub fn beta_star_at<const N: usize>(name: &str) -> Option<[f64; N]> {
     hinfgen_generated::for_each_arm!(lookup);
     None
 }
+
+/// The joints' names of the arm called `name`, from its generated module's `JOINTS`, where they
+/// are a URDF arm's joint names; `None` for a joint the arm only numbers (a planar arm's
+/// `joint1`, `joint2`, …), for an unknown arm, or for one with other than `N` joints.
+#[must_use]
+pub fn joint_names<const N: usize>(name: &str) -> [Option<&'static str>; N] {
+    macro_rules! lookup {
+        ($module:ident, $ty:ident, $n:literal) => {
+            if name == stringify!($module) {
+                let names: &[&'static str] = &hinfgen_generated::$module::JOINTS;
+                if names.len() == N {
+                    return core::array::from_fn(|i| Some(names[i]).filter(|n| *n != format!("joint{}", i + 1)));
+                }
+            }
+        };
+    }
+    hinfgen_generated::for_each_arm!(lookup);
+    [None; N]
+}

@@ -487,16 +487,35 @@ impl<const N: usize> Peaks<N> {
     }
 }
 
-/// Write samples as CSV with named columns: t, q1.., q_ref1.., e1.., ed1.., tau1.., u1.., w1...
-pub fn write_csv<const N: usize>(samples: &[Sample<N>], out: &mut impl std::io::Write) -> std::io::Result<()> {
-    let mut header = vec!["t".to_owned()];
-    for name in ["q", "q_ref", "e", "ed", "tau", "u", "w"] {
-        header.extend((1..=N).map(|i| format!("{name}{i}")));
+/// Write samples as CSV, one column per quantity and joint, each headed with its unit: `t [s]`,
+/// then q, qd, q_ref, e, ed [rad, rad/s], tau, u, w [N m] per joint. A joint is named by
+/// `names` (`q_shoulder_pan_joint [rad]`, see [`crate::arm::joint_names`]) or, where it has no
+/// name, numbered from 1 (`q1 [rad]`).
+pub fn write_csv<const N: usize>(
+    samples: &[Sample<N>],
+    names: &[Option<&str>; N],
+    out: &mut impl std::io::Write,
+) -> std::io::Result<()> {
+    let mut header = vec!["t [s]".to_owned()];
+    for (what, unit) in [
+        ("q", "rad"),
+        ("qd", "rad/s"),
+        ("q_ref", "rad"),
+        ("e", "rad"),
+        ("ed", "rad/s"),
+        ("tau", "N m"),
+        ("u", "N m"),
+        ("w", "N m"),
+    ] {
+        header.extend(names.iter().enumerate().map(|(j, name)| match name {
+            Some(n) => format!("{what}_{n} [{unit}]"),
+            None => format!("{what}{} [{unit}]", j + 1),
+        }));
     }
     writeln!(out, "{}", header.join(","))?;
     for s in samples {
         let mut row = vec![format!("{:.6}", s.t)];
-        for v in [&s.q, &s.q_ref, &s.e, &s.ed, &s.tau, &s.u, &s.w] {
+        for v in [&s.q, &s.qd, &s.q_ref, &s.e, &s.ed, &s.tau, &s.u, &s.w] {
             row.extend(v.iter().map(|x| format!("{x:.9e}")));
         }
         writeln!(out, "{}", row.join(","))?;

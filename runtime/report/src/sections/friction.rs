@@ -1,7 +1,7 @@
 //! Friction: the parameters per joint and the peak friction torque of every friction run; the
 //! friction figures.
 
-use crate::doc::{Table, joint_heads, num};
+use crate::doc::{Table, joint_name, num};
 use crate::figures;
 use crate::notes::put;
 use hinfgen_sim::Arm;
@@ -26,7 +26,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let mut friction_parameters = Table { head, rows: Vec::new() };
     for (j, length) in stroke.iter().enumerate() {
         friction_parameters.rows.push(vec![
-            format!("{}", j + 1),
+            format!("{}{}", j + 1, joint_name::<N>(A::NAME, j)),
             num(fr[j].fc),
             num(fr[j].sigma0),
             num(fr[j].fc / fr[j].sigma0),
@@ -40,8 +40,9 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let friction_runs: Vec<&RunResult<N>> = runs.iter().filter(|r| r.case.friction != FrictionModel::None).collect();
     let friction = (!friction_runs.is_empty()).then(|| {
         let mut head = vec!["controller".to_owned(), "case".to_owned()];
-        head.extend(joint_heads("peak \\|F", N).into_iter().map(|h| h + "\\| [N m]"));
-        head.extend((1..=N).map(|j| format!("peak \\|F{j} − σ₁ qd{j}\\| / F_c")));
+        let name = |j: usize| joint_name::<N>(A::NAME, j);
+        head.extend((0..N).map(|j| format!("peak \\|F{}\\|{} [N m]", j + 1, name(j))));
+        head.extend((0..N).map(|j| format!("peak \\|F{k} − σ₁ qd{k}\\|{} / F_c", name(j), k = j + 1)));
         let mut table = Table { head, rows: Vec::new() };
         for r in &friction_runs {
             let peak: [f64; N] =
@@ -72,7 +73,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
         .map(|table| Part {
             title: Some("Friction".to_owned()),
             blocks: vec![Block::Text(friction_intro), Block::Table(friction_parameters), Block::Table(table)],
-            figures: figures::friction::<N>(study, runs),
+            figures: figures::friction::<A, N>(study, runs),
         })
         .into_iter()
         .collect())

@@ -3,7 +3,7 @@
 
 use hinfgen_sim::analysis;
 
-use crate::doc::{Table, joint_heads, num};
+use crate::doc::{Table, joint_name, num};
 use crate::figures;
 use crate::notes::put;
 use hinfgen_sim::Arm;
@@ -16,14 +16,15 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let Input { study, runs, .. } = *input;
     // Results: every run, every joint.
     let mut head = vec!["controller".to_owned(), "case".to_owned()];
-    head.extend((1..=N).map(|j| format!("max\\|e{j}\\| [rad]")));
-    head.extend(joint_heads("‖e", N).into_iter().map(|h| h + "‖ L2 [rad·√s]"));
+    let name = |j: usize| joint_name::<N>(A::NAME, j);
+    head.extend((0..N).map(|j| format!("max\\|e{}\\|{} [rad]", j + 1, name(j))));
+    head.extend((0..N).map(|j| format!("‖e{}‖{} L2 [rad·√s]", j + 1, name(j))));
     head.push("‖z‖/‖w‖".into());
     head.push("‖u‖/‖M(K_p e + K_v ė)‖".into());
     let mut results = Table { head, rows: Vec::new() };
     let mut head = vec!["controller".to_owned(), "case".to_owned()];
-    head.extend(joint_heads("peak \\|τ", N).into_iter().map(|h| h + "\\| [N m]"));
-    head.extend(joint_heads("peak \\|u", N).into_iter().map(|h| h + "\\| [N m]"));
+    head.extend((0..N).map(|j| format!("peak \\|τ{}\\|{} [N m]", j + 1, name(j))));
+    head.extend((0..N).map(|j| format!("peak \\|u{}\\|{} [N m]", j + 1, name(j))));
     let mut torques = Table { head, rows: Vec::new() };
     for r in runs {
         let m = &r.run.metrics;

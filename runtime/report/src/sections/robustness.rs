@@ -6,7 +6,7 @@ use hinfgen_sim::Arm;
 use hinfgen_study::Study;
 use hinfgen_study::sweep::{DistributionKind, Outcome, PERCENTILES, Sweep, SweepRuns};
 
-use crate::doc::{Figure, Panel, Section, Series, Table, num};
+use crate::doc::{Figure, Panel, Section, Series, Table, joint_name, joint_title, num};
 use crate::notes::Values;
 use crate::part::{Input, Part};
 
@@ -100,7 +100,11 @@ pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Sec
         );
         for j in 0..N {
             let row = |v: &[f64]| {
-                let mut cells = vec![r.controller.label.clone(), r.case.label.clone(), (j + 1).to_string()];
+                let mut cells = vec![
+                    r.controller.label.clone(),
+                    r.case.label.clone(),
+                    format!("{}{}", j + 1, joint_name::<N>(&study.file.arm, j)),
+                ];
                 cells.extend(v.iter().map(|x| sci(*x)));
                 cells
             };
@@ -117,7 +121,7 @@ pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Sec
     let panels_of = |what: &str, unit: &str, l2: bool| -> Vec<Panel> {
         (0..N)
             .map(|j| Panel {
-                title: format!("joint {}", j + 1),
+                title: joint_title::<N>(&study.file.arm, j),
                 x: format!("{what} [{unit}]"),
                 y: "share of samples ≤ x".to_owned(),
                 series: sweep

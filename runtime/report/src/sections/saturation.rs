@@ -1,6 +1,6 @@
 //! Torque limits: the share of samples at the effort limit, for arms with limits.
 
-use crate::doc::{Table, tuple};
+use crate::doc::{Table, joint_title, tuple};
 use hinfgen_sim::Arm;
 
 use crate::notes::Values;
@@ -12,7 +12,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, _values: &mut
     let effort = study.effort::<A>();
     let saturation = effort.iter().any(|e| e.is_finite()).then(|| {
         let mut head = vec!["controller".to_owned(), "case".to_owned()];
-        head.extend((1..=N).map(|j| format!("joint {j}")));
+        head.extend((0..N).map(|j| joint_title::<N>(A::NAME, j)));
         let rows = runs
             .iter()
             .map(|r| {

@@ -3,7 +3,7 @@
 
 use hinfgen_sim::{Complex, analysis};
 
-use crate::doc::{Table, joint_heads, num, tuple};
+use crate::doc::{Table, joint_name, num, tuple};
 use crate::notes::put;
 use hinfgen_sim::Arm;
 use hinfgen_study::FrictionModel;
@@ -18,9 +18,10 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let q_f = study.trajectory.at(study.trajectory.end_time()).q;
     let td_case = f.cases.iter().find(|c| c.td && c.disturbance.is_empty() && c.friction == FrictionModel::None);
     let mut head = vec!["controller".to_owned()];
-    head.extend(joint_heads("e", N).into_iter().map(|h| h + " steady [rad]"));
+    let name = |j: usize| joint_name::<N>(A::NAME, j);
+    head.extend((0..N).map(|j| format!("e{}{} steady [rad]", j + 1, name(j))));
     if let Some(c) = td_case {
-        head.extend((1..=N).map(|j| format!("\\|e{j}\\| at {} s, {} [rad]", f.horizon, c.label)));
+        head.extend((0..N).map(|j| format!("\\|e{}\\|{} at {} s, {} [rad]", j + 1, name(j), f.horizon, c.label)));
     }
     head.extend(["slowest pole [1/s]", "its time constant [s]", "fastest pole [1/s]"].map(str::to_owned));
     let mut steady = Table { head, rows: Vec::new() };
