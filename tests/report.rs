@@ -394,6 +394,36 @@ fn a_round_off_auxiliary_ratio_prints_as_a_dash() {
     assert!(row.ends_with("| – | – |"), "{row}");
 }
 
+/// The setup paragraph lists the signals of the cases that have their own; a study without any
+/// has no such paragraph.
+#[test]
+fn the_report_lists_each_cases_own_disturbances() {
+    let mut f = small_paper_study().file;
+    f.battery = None;
+    f.cases.retain(|c| c.name == "td");
+    let plain = report_of::<Paper, 2>(&Study::new(f.clone(), "small.toml").unwrap(), "plain-cases");
+    assert!(!plain.contains("Cases with disturbance signals"), "{plain}");
+    let signals = r#"
+        disturbance = [
+          { kind = "step", at = 0.5, value = [5.0, 0.0] },
+          { kind = "sinusoid", amplitude = [1.0, 2.0], frequency = 1.6 },
+          { kind = "noise", rms = [0.5, 0.5], cutoff = 5.0, seed = 3 },
+        ]"#;
+    let d: study::CaseFile =
+        toml::from_str(&format!("name = \"bumps\"\nlabel = \"bumps\"\ntd = true\nfriction = \"none\"\n{signals}"))
+            .unwrap();
+    f.cases.push(d);
+    let text = report_of::<Paper, 2>(&Study::new(f, "small.toml").unwrap(), "own-cases");
+    assert!(
+        text.contains(
+            "Cases with disturbance signals of their own, summed [N·m per joint]: bumps (with T_d): step to (5, 0) at \
+             0.5 s; sinusoid of amplitude (1, 2) at 1.6 Hz, phase 0 rad; noise of RMS (0.5, 0.5) below 5 Hz (seed 3)."
+        ),
+        "{text}"
+    );
+    assert!(text.contains("| computed torque (7) | bumps |"), "{text}");
+}
+
 /// A URDF arm's joints carry their names in the report's tables, its figures' titles and its CSV
 /// headers; a planar arm's are numbered.
 #[test]

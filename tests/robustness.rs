@@ -16,10 +16,12 @@ fn study_file(name: &str) -> study::StudyFile {
     study::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("design/studies").join(name)).expect("study file")
 }
 
-/// The robustness study, cut to `samples` samples of the T_d case over `horizon` seconds.
+/// The robustness study, cut to `samples` samples of the T_d case over `horizon` seconds, its
+/// move shortened to the first half of them (a study's trajectory ends within its horizon).
 fn robustness_study(samples: usize, horizon: f64) -> Study<2> {
     let mut f = study_file("paper_robustness.toml");
     f.horizon = horizon;
+    f.trajectory.tf = horizon / 2.0;
     f.cases.retain(|c| c.name == "td");
     if let Some(u) = &mut f.uncertainty {
         u.samples = samples;

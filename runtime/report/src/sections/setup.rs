@@ -1,7 +1,9 @@
 //! The report's opening paragraph: how the study ran (no heading).
 
+use crate::doc::{num, tuple};
 use crate::notes::put;
 use hinfgen_sim::Arm;
+use hinfgen_study::SignalFile;
 
 use crate::notes::Values;
 use crate::part::{Block, Input, Part};
@@ -29,5 +31,46 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
         study.plant_text(),
         f.norm_sampling
     );
-    Ok(vec![Part { title: None, blocks: vec![Block::Text(setup)], figures: Vec::new() }])
+    let mut blocks = vec![Block::Text(setup)];
+    let own: Vec<String> = f
+        .cases
+        .iter()
+        .filter(|c| !c.disturbance.is_empty())
+        .map(|c| {
+            let signals: Vec<String> = c.disturbance.iter().map(describe).collect();
+            format!("{}{}: {}", c.label, if c.td { " (with T_d)" } else { "" }, signals.join("; "))
+        })
+        .collect();
+    if !own.is_empty() {
+        blocks.push(Block::Text(format!(
+            "Cases with disturbance signals of their own, summed [N·m per joint]: {}.",
+            own.join(". ")
+        )));
+    }
+    Ok(vec![Part { title: None, blocks, figures: Vec::new() }])
+}
+
+/// One signal of a case, in words.
+fn describe(s: &SignalFile) -> String {
+    match s {
+        SignalFile::Constant { value } => format!("constant {}", tuple(value)),
+        SignalFile::Step { at, value } => format!("step to {} at {} s", tuple(value), num(*at)),
+        SignalFile::Pulse { at, duration, value } => {
+            format!("pulse of {} from {} s for {} s", tuple(value), num(*at), num(*duration))
+        }
+        SignalFile::Sinusoid { amplitude, frequency, phase } => {
+            format!("sinusoid of amplitude {} at {} Hz, phase {} rad", tuple(amplitude), num(*frequency), num(*phase))
+        }
+        SignalFile::Chirp { amplitude, f0, f1, duration } => format!(
+            "chirp of amplitude {} from {} to {} Hz over {} s",
+            tuple(amplitude),
+            num(*f0),
+            num(*f1),
+            num(*duration)
+        ),
+        SignalFile::Noise { rms, cutoff, seed } => {
+            format!("noise of RMS {} below {} Hz (seed {seed})", tuple(rms), num(*cutoff))
+        }
+        SignalFile::Csv { path } => format!("the time series of `{path}`"),
+    }
 }
