@@ -181,63 +181,8 @@ impl<const N: usize> Study<N> {
             }
             let mut list = Vec::with_capacity(case.disturbance.len());
             for (k, d) in case.disturbance.iter().enumerate() {
-                let field = |name: &str| format!("cases[{i}].disturbance[{k}].{name}");
-                // `name` of this signal must be finite and > 0 (`strict`) or >= 0, in `unit`.
-                let at_least = |name: &str, x: f64, strict: bool, unit: &str| {
-                    if x.is_finite() && (x > 0.0 || (!strict && x == 0.0)) {
-                        Ok(x)
-                    } else {
-                        let op = if strict { ">" } else { ">=" };
-                        Err(err(&field(name), format!("must be finite and {op} 0 [{unit}] (a {}), got {x}", d.kind())))
-                    }
-                };
-                match d {
-                    SignalFile::Constant { value } => {
-                        list.push(Signal::Constant { value: vector(&field("value"), value)? });
-                    }
-                    SignalFile::Step { at, value } => {
-                        let t0 = at_least("at", *at, false, "s")?;
-                        list.push(Signal::Step { t0, value: vector(&field("value"), value)? });
-                    }
-                    SignalFile::Pulse { at, duration, value } => {
-                        let t0 = at_least("at", *at, false, "s")?;
-                        let length = at_least("duration", *duration, true, "s")?;
-                        let value = vector(&field("value"), value)?;
-                        // A pulse is a step up at `at` and a step down at its end.
-                        list.push(Signal::Step { t0, value });
-                        list.push(Signal::Step { t0: t0 + length, value: value.map(|x| -x) });
-                    }
-                    SignalFile::Sinusoid { amplitude, frequency, phase } => {
-                        let frequency = at_least("frequency", *frequency, true, "Hz")?;
-                        if !phase.is_finite() {
-                            return Err(err(&field("phase"), format!("must be finite [rad], got {phase}")));
-                        }
-                        list.push(Signal::Sinusoid {
-                            amplitude: vector(&field("amplitude"), amplitude)?,
-                            frequency,
-                            phase: *phase,
-                        });
-                    }
-                    SignalFile::Chirp { amplitude, f0, f1, duration } => {
-                        let f0 = at_least("f0", *f0, false, "Hz")?;
-                        let f1 = at_least("f1", *f1, false, "Hz")?;
-                        let t1 = at_least("duration", *duration, true, "s")?;
-                        list.push(Signal::Chirp { amplitude: vector(&field("amplitude"), amplitude)?, f0, f1, t1 });
-                    }
-                    SignalFile::Noise { rms, cutoff, seed } => {
-                        let rms = vector(&field("rms"), rms)?;
-                        if let Some(x) = rms.iter().find(|x| **x < 0.0) {
-                            return Err(err(&field("rms"), format!("must be >= 0 [N m], got {x}")));
-                        }
-                        let cutoff = at_least("cutoff", *cutoff, true, "Hz")?;
-                        list.push(Signal::Random(RandomSignal::new(*seed, rms, cutoff)));
-                    }
-                    SignalFile::Csv { path: csv } => {
-                        let p = dir.join(csv).display().to_string();
-                        let series = read_series::<N>(&p).map_err(|e| err(&field("path"), e.to_string()))?;
-                        list.push(Signal::Series(series));
-                    }
-                }
+                let field = format!("cases[{i}].disturbance[{k}]");
+                list.extend(signal::<N>(d, &|name| format!("{field}.{name}"), &vector, &err, dir)?);
             }
             signals.push(list);
         }
@@ -436,6 +381,75 @@ impl<const N: usize> Study<N> {
         }
         Ok(out)
     }
+}
+
+/// A check of a per-joint list of values (`field`, values) that gives the array.
+type PerJoint<'a, const N: usize> = dyn Fn(&str, &[f64]) -> Result<[f64; N], StudyError> + 'a;
+
+/// The simulator's signals of one of a case's `disturbance` entries (a pulse is two steps),
+/// checked: `field` names a key of the entry, `vector` checks a per-joint list, `err` makes an
+/// error, and a CSV path is relative to `dir`, the study file's folder.
+fn signal<const N: usize>(
+    d: &SignalFile,
+    field: &dyn Fn(&str) -> String,
+    vector: &PerJoint<'_, N>,
+    err: &dyn Fn(&str, String) -> StudyError,
+    dir: &Path,
+) -> Result<Vec<Signal<N>>, StudyError> {
+    let mut out = Vec::with_capacity(2);
+    // `name` of this signal must be finite and > 0 (`strict`) or >= 0, in `unit`.
+    let at_least = |name: &str, x: f64, strict: bool, unit: &str| {
+        if x.is_finite() && (x > 0.0 || (!strict && x == 0.0)) {
+            Ok(x)
+        } else {
+            let op = if strict { ">" } else { ">=" };
+            Err(err(&field(name), format!("must be finite and {op} 0 [{unit}] (a {}), got {x}", d.kind())))
+        }
+    };
+    match d {
+        SignalFile::Constant { value } => {
+            out.push(Signal::Constant { value: vector(&field("value"), value)? });
+        }
+        SignalFile::Step { at, value } => {
+            let t0 = at_least("at", *at, false, "s")?;
+            out.push(Signal::Step { t0, value: vector(&field("value"), value)? });
+        }
+        SignalFile::Pulse { at, duration, value } => {
+            let t0 = at_least("at", *at, false, "s")?;
+            let length = at_least("duration", *duration, true, "s")?;
+            let value = vector(&field("value"), value)?;
+            // A pulse is a step up at `at` and a step down at its end.
+            out.push(Signal::Step { t0, value });
+            out.push(Signal::Step { t0: t0 + length, value: value.map(|x| -x) });
+        }
+        SignalFile::Sinusoid { amplitude, frequency, phase } => {
+            let frequency = at_least("frequency", *frequency, true, "Hz")?;
+            if !phase.is_finite() {
+                return Err(err(&field("phase"), format!("must be finite [rad], got {phase}")));
+            }
+            out.push(Signal::Sinusoid { amplitude: vector(&field("amplitude"), amplitude)?, frequency, phase: *phase });
+        }
+        SignalFile::Chirp { amplitude, f0, f1, duration } => {
+            let f0 = at_least("f0", *f0, false, "Hz")?;
+            let f1 = at_least("f1", *f1, false, "Hz")?;
+            let t1 = at_least("duration", *duration, true, "s")?;
+            out.push(Signal::Chirp { amplitude: vector(&field("amplitude"), amplitude)?, f0, f1, t1 });
+        }
+        SignalFile::Noise { rms, cutoff, seed } => {
+            let rms = vector(&field("rms"), rms)?;
+            if let Some(x) = rms.iter().find(|x| **x < 0.0) {
+                return Err(err(&field("rms"), format!("must be >= 0 [N m], got {x}")));
+            }
+            let cutoff = at_least("cutoff", *cutoff, true, "Hz")?;
+            out.push(Signal::Random(RandomSignal::new(*seed, rms, cutoff)));
+        }
+        SignalFile::Csv { path: csv } => {
+            let p = dir.join(csv).display().to_string();
+            let series = read_series::<N>(&p).map_err(|e| err(&field("path"), e.to_string()))?;
+            out.push(Signal::Series(series));
+        }
+    }
+    Ok(out)
 }
 
 /// sqrt(Σ_k e(t_k)²) over every `every`-th sample.
