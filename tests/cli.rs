@@ -521,3 +521,16 @@ fn run_refuses_a_horizon_before_the_trajectory_ends() {
     assert!(err.contains("error: --horizon: must be >= the trajectory's end t = 1 s, got 0.5 s"), "{err}");
     assert_eq!(err.lines().count(), 1, "{err}");
 }
+
+#[test]
+fn run_saturates_at_the_studys_effort_limits() {
+    let (dir, path) = study_copy("paper.toml", "effort", &|t| {
+        t.replacen("integrator = \"rk4\"", "integrator = \"rk4\"\neffort = [3000.0, 2000.0]", 1)
+    });
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--study", &path]);
+    assert!(ok, "{err}");
+    assert!(out.contains("peak|tau| [3.000000e3, 2.000000e3]"), "{out}");
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc"]);
+    assert!(ok && !out.contains("peak|tau| [3.000000e3, 2.000000e3]"), "{err}{out}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
