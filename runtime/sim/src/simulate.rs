@@ -15,6 +15,7 @@
 //! up in the convergence test. sgn(0) = 0 (see [`crate::friction::sgn`]).
 
 use crate::arm::Arm;
+use crate::controller::ControllerDesign;
 use crate::disturbance::{self, Signal};
 use crate::friction::Friction;
 use crate::integrate::{self, Stage, X};
@@ -48,6 +49,8 @@ pub struct Scenario<P, const N: usize> {
     pub trajectory: Trajectory<N>,
     /// Control law.
     pub law: Law,
+    /// The controller design the law runs with (its gains are the generated laws' arguments).
+    pub design: ControllerDesign<N>,
     /// Per-joint friction.
     pub friction: [Friction; N],
     /// Disturbance signals, summed.
@@ -78,8 +81,10 @@ pub fn recorded_samples<const N: usize>(horizon: f64, step: f64) -> Result<usize
     let count = (horizon / step).ceil() + 1.0;
     let size = core::mem::size_of::<Sample<N>>() as f64;
     if count.is_nan() || count * size > MAX_RECORDED_BYTES as f64 {
+        // A horizon of hundreds of digits prints as 1e300.
+        let shown = if horizon < 1e9 { format!("{horizon}") } else { format!("{horizon:e}") };
         return Err(format!(
-            "horizon {horizon} s at step {step:e} s records {count:.3e} samples ({:.3e} bytes), more than the {} MiB \
+            "horizon {shown} s at step {step:e} s records {count:.3e} samples ({:.3e} bytes), more than the {} MiB \
              a run may hold; lengthen the step or shorten the horizon",
             count * size,
             MAX_RECORDED_BYTES >> 20
@@ -211,7 +216,7 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
 
     /// The controller's output for reference `r` (evaluated once by the caller), saturated.
     fn command_for(&self, r: &Reference<N>, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
-        let c = self.s.law.command::<A, N>(r, q, qd);
+        let c = self.s.law.command::<A, N>(&self.s.design, r, q, qd);
         Command { tau: self.saturate(c.tau), u: c.u }
     }
 
@@ -250,9 +255,9 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
             q: x.qd,
             qd: qdd,
             f: core::array::from_fn(|i| self.s.friction[i].state_rate(x.qd[i], x.f[i])),
-            jz: A::weighted_error_sq(&e, &ed) + self.s.law.weight::<A, N>() * u2,
+            jz: self.s.design.weighted_error_sq(&e, &ed) + self.s.law.weight(&self.s.design) * u2,
             jw: w.iter().map(|v| v * v).sum(),
-            jzu: self.s.law.weight::<A, N>() * u2,
+            jzu: self.s.law.weight(&self.s.design) * u2,
             je: core::array::from_fn(|i| e[i] * e[i]),
         }
     }

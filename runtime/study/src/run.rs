@@ -91,7 +91,7 @@ pub fn run_study<A: Arm<N>, const N: usize>(
                 Law::battery(&b.r).len(),
                 Battery::new::<A>(&s.trajectory, s.td, Some(s)).signals.len(),
             );
-            run_battery::<A, N>(&s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
+            run_battery::<A, N>(&s.design::<A>(), &s.trajectory, s.td, &b.r, s.file.horizon, s.file.step, Some(s))
                 .map_err(|source| StudyError::Battery { path: s.path.clone(), source })?
         }
         _ => Vec::new(),
