@@ -35,6 +35,7 @@ BOUNDS = {
     "length": Bound(1e-4, 1e3, "[m]"),
     "com": Bound(1e-4, 1e3, "[m]", zero=True),
     "inertia": Bound(1e-15, 1e6, "[kg m^2]", zero=True),
+    "armature": Bound(0.0, 1e6, "[kg m^2]"),  # a joint's reflected rotor inertia (kg for a prismatic joint)
     "offset": Bound(0.0, 1e3, "[m]"),  # |component| of a URDF joint's or centre of mass's position
     "effort": Bound(1e-6, 1e9, "[N m or N]"),
     "gravity": Bound(0.0, 1e3, "[m/s^2]"),

@@ -251,7 +251,7 @@ fn uncertainty_errors_name_the_field() {
     check(&|f| f.cases = vec!["wind".into()], "uncertainty.cases: unknown name \"wind\"; the study has td");
     check(
         &|f| f.parameters[1].name = "colour".into(),
-        "uncertainty.parameters[1].name: unknown parameter \"colour\"; allowed: mass, length, com, inertia, payload.mass",
+        "uncertainty.parameters[1].name: unknown parameter \"colour\"; allowed: mass, length, com, inertia, armature, payload.mass",
     );
     check(
         &|f| f.parameters[1].name = "friction.mu".into(),
@@ -283,7 +283,7 @@ fn metrics_without_samples_are_the_metrics_of_the_full_run() {
     let params = plant.simulated().unwrap();
     for c in &s.file.controllers {
         for case in &s.file.cases {
-            let scenario = s.scenario::<Paper2link>(c, case, params, &s.plant_joints(&plant));
+            let scenario = s.scenario::<Paper2link>(c, case, params, &s.plant_joints(&plant)).unwrap();
             let full = hinfgen::sim::simulate::<Paper2link, 2>(&scenario).unwrap();
             let (metrics, steps) = hinfgen::sim::simulate_metrics::<Paper2link, 2>(&scenario).unwrap();
             assert_eq!((metrics, steps), (full.metrics, full.steps), "{}/{}", c.name, case.name);

@@ -14,7 +14,7 @@ pub const N: usize = 6;
 
 /// SHA-256 of the model this module was generated from: the arm and every function's graph, not the
 /// controller design (the IR's `model_hash`). A program that reads a design from the IR checks it.
-pub const MODEL_HASH: &str = "4dd8594f9052ba1ac02049973976fe6caac4f2a9f0e64ee08f2d29ce9e15252c";
+pub const MODEL_HASH: &str = "3e7590e1565677841cb3656a1728fc86667fb02dfdc18d83c7003666c8411498";
 
 /// The joints' names, in chain order.
 pub const JOINTS: [&str; 6] = [
@@ -45,8 +45,44 @@ pub const INERTIA: [f64; 6] = [
     0.0019_f64,
 ];
 
+/// Nominal reflected rotor inertias of the joints, added to M's diagonal (unit kg m^2).
+pub const ARMATURE: [f64; 6] = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+
 /// Torque limit of each joint (unit N m); infinite where the arm file sets none.
 pub const EFFORT: [f64; 6] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+];
+
+/// Lower position limit of each joint from the URDF (unit rad, m for a prismatic joint); -infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MIN: [f64; 6] = [
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+];
+
+/// Upper position limit of each joint from the URDF (unit rad, m for a prismatic joint); infinity
+/// where it gives none (a planar arm, a continuous joint, an empty range).
+pub const Q_MAX: [f64; 6] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::INFINITY,
+];
+
+/// Velocity limit of each joint from the URDF (unit rad/s, m/s for a prismatic joint); infinity
+/// where it gives none (a planar arm, a URDF velocity of 0).
+pub const QD_MAX: [f64; 6] = [
     f64::INFINITY,
     f64::INFINITY,
     f64::INFINITY,
@@ -3507,7 +3543,7 @@ pub fn hinf_torque(
     tau
 }
 
-/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 480, recursive 181).
+/// Mass matrix M(q) = ∂²T/∂q̇². By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 486, recursive 187).
 ///
 /// # Arguments
 ///
@@ -3516,12 +3552,13 @@ pub fn hinf_torque(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `m`: M(q), symmetric positive definite (6x6 matrix, row-major, unit kg m^2)
 ///
-/// Total ops: 181 (add 60, cos 5, mul 81, sin 5, sq 11, sub 14, twice 5)
+/// Total ops: 187 (add 66, cos 5, mul 81, sin 5, sq 11, sub 14, twice 5)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (5 here, in 2 `sincos2` pairs).
 /// 45 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -3532,6 +3569,7 @@ pub fn mass_matrix_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 37];
     let mut m = [[0.0_f64; 6]; 6];
@@ -3644,6 +3682,8 @@ pub fn mass_matrix_param(
     _w[11] = _w[20] * _w[11];
     _w[21] = _w[11] + _w[11];
     _w[10] = _w[10] + _w[21];
+    _w[21] = armature[0];
+    _w[10] = _w[10] + _w[21];
     m[0][0] = _w[10];
     _w[10] = _w[19] + _w[11];
     m[1][0] = _w[10];
@@ -3699,35 +3739,45 @@ pub fn mass_matrix_param(
     _w[0] = math::mul_add(_w[20], _w[0], _w[6]);
     m[5][0] = _w[0];
     m[0][1] = _w[10];
-    m[1][1] = _w[19];
+    _w[1] = armature[1];
+    _w[1] = _w[19] + _w[1];
+    m[1][1] = _w[1];
     m[2][1] = _w[11];
     m[3][1] = _w[21];
     m[4][1] = _w[30];
     m[5][1] = _w[6];
     m[0][2] = _w[12];
     m[1][2] = _w[11];
-    m[2][2] = _w[23];
+    _w[1] = armature[2];
+    _w[1] = _w[23] + _w[1];
+    m[2][2] = _w[1];
     m[3][2] = _w[17];
     m[4][2] = _w[24];
     m[5][2] = _w[5];
     m[0][3] = _w[13];
     m[1][3] = _w[21];
     m[2][3] = _w[17];
-    m[3][3] = _w[26];
+    _w[1] = armature[3];
+    _w[1] = _w[26] + _w[1];
+    m[3][3] = _w[1];
     m[4][3] = _w[16];
     m[5][3] = _w[15];
     m[0][4] = _w[14];
     m[1][4] = _w[30];
     m[2][4] = _w[24];
     m[3][4] = _w[16];
-    m[4][4] = _w[29];
+    _w[1] = armature[4];
+    _w[1] = _w[29] + _w[1];
+    m[4][4] = _w[1];
     m[5][4] = _w[18];
     m[0][5] = _w[0];
     m[1][5] = _w[6];
     m[2][5] = _w[5];
     m[3][5] = _w[15];
     m[4][5] = _w[18];
-    m[5][5] = _w[32];
+    _w[0] = armature[5];
+    _w[0] = _w[32] + _w[0];
+    m[5][5] = _w[0];
     m
 }
 
@@ -3741,6 +3791,7 @@ pub fn mass_matrix_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -3758,8 +3809,10 @@ pub fn coriolis_matrix_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 46];
     let mut c = [[0.0_f64; 6]; 6];
     _w[0] = q[1];
@@ -4049,6 +4102,7 @@ pub fn coriolis_matrix_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -4066,8 +4120,10 @@ pub fn coriolis_vector_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 31];
     let mut cqd = [0.0_f64; 6];
     _w[0] = q[1];
@@ -4192,6 +4248,7 @@ pub fn coriolis_vector_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -4207,8 +4264,10 @@ pub fn gravity_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 14];
     let mut g = [0.0_f64; 6];
     _w[0] = q[0];
@@ -4288,7 +4347,7 @@ pub fn gravity_param(
     g
 }
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 1083, recursive 208).
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + G(q). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 1089, recursive 220).
 ///
 /// # Arguments
 ///
@@ -4299,14 +4358,15 @@ pub fn gravity_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `tau`: joint torques (6-vector, unit N m)
 ///
-/// Total ops: 208 (add 65, cos 6, mul 97, sin 6, sq 17, sub 17)
+/// Total ops: 220 (add 71, cos 6, mul 103, sin 6, sq 17, sub 17)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
-/// 63 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 69 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_param(
@@ -4317,8 +4377,9 @@ pub fn inverse_dynamics_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
-    let mut _w = [0.0_f64; 39];
+    let mut _w = [0.0_f64; 45];
     let mut tau = [0.0_f64; 6];
     _w[0] = q[0];
     _w[1] = q[1];
@@ -4361,8 +4422,8 @@ pub fn inverse_dynamics_param(
     _w[27] = _w[26] * _w[26];
     _w[13] = math::mul_add(_w[22], _w[27], _w[13]);
     _w[27] = qdd[1];
-    _w[27] = _w[25] + _w[27];
-    _w[13] = _w[13] * _w[27];
+    _w[28] = _w[25] + _w[27];
+    _w[13] = _w[13] * _w[28];
     _w[15] = _w[15] * _w[23];
     _w[15] = math::mul_add(_w[22], _w[26], _w[15]);
     _w[0] = math::mul_add(_w[25], _w[24], -_w[0]);
@@ -4374,18 +4435,18 @@ pub fn inverse_dynamics_param(
     _w[22] = math::mul_add(-_w[1], _w[6], _w[22]);
     _w[13] = math::mul_add(_w[15], _w[22], _w[13]);
     _w[23] = inertia[2];
-    _w[25] = com[2];
-    _w[28] = _w[25] * _w[25];
-    _w[23] = math::mul_add(_w[16], _w[28], _w[23]);
-    _w[28] = length[2];
-    _w[29] = _w[28] * _w[28];
-    _w[23] = math::mul_add(_w[21], _w[29], _w[23]);
-    _w[29] = qdd[2];
-    _w[29] = _w[27] + _w[29];
-    _w[23] = _w[23] * _w[29];
-    _w[16] = _w[16] * _w[25];
-    _w[16] = math::mul_add(_w[21], _w[28], _w[16]);
-    _w[21] = math::mul_add(_w[27], _w[26], _w[22]);
+    _w[29] = com[2];
+    _w[30] = _w[29] * _w[29];
+    _w[23] = math::mul_add(_w[16], _w[30], _w[23]);
+    _w[30] = length[2];
+    _w[31] = _w[30] * _w[30];
+    _w[23] = math::mul_add(_w[21], _w[31], _w[23]);
+    _w[31] = qdd[2];
+    _w[32] = _w[28] + _w[31];
+    _w[23] = _w[23] * _w[32];
+    _w[16] = _w[16] * _w[29];
+    _w[16] = math::mul_add(_w[21], _w[30], _w[16]);
+    _w[21] = math::mul_add(_w[28], _w[26], _w[22]);
     _w[22] = _w[8] * _w[21];
     _w[6] = _w[7] * _w[6];
     _w[0] = math::mul_add(_w[1], _w[0], _w[6]);
@@ -4395,94 +4456,94 @@ pub fn inverse_dynamics_param(
     _w[0] = math::mul_add(-_w[14], _w[26], _w[0]);
     _w[22] = math::mul_add(-_w[2], _w[0], _w[22]);
     _w[23] = math::mul_add(_w[16], _w[22], _w[23]);
-    _w[25] = inertia[3];
-    _w[30] = com[3];
-    _w[31] = _w[30] * _w[30];
-    _w[25] = math::mul_add(_w[17], _w[31], _w[25]);
-    _w[31] = length[3];
-    _w[32] = _w[31] * _w[31];
-    _w[25] = math::mul_add(_w[20], _w[32], _w[25]);
-    _w[32] = qdd[3];
-    _w[32] = _w[29] + _w[32];
-    _w[25] = _w[25] * _w[32];
-    _w[17] = _w[17] * _w[30];
-    _w[17] = math::mul_add(_w[20], _w[31], _w[17]);
-    _w[20] = math::mul_add(_w[29], _w[28], _w[22]);
+    _w[29] = inertia[3];
+    _w[33] = com[3];
+    _w[34] = _w[33] * _w[33];
+    _w[29] = math::mul_add(_w[17], _w[34], _w[29]);
+    _w[34] = length[3];
+    _w[35] = _w[34] * _w[34];
+    _w[29] = math::mul_add(_w[20], _w[35], _w[29]);
+    _w[35] = qdd[3];
+    _w[36] = _w[32] + _w[35];
+    _w[29] = _w[29] * _w[36];
+    _w[17] = _w[17] * _w[33];
+    _w[17] = math::mul_add(_w[20], _w[34], _w[17]);
+    _w[20] = math::mul_add(_w[32], _w[30], _w[22]);
     _w[22] = _w[9] * _w[20];
     _w[0] = _w[8] * _w[0];
     _w[0] = math::mul_add(_w[2], _w[21], _w[0]);
     _w[21] = qd[2];
     _w[6] = _w[6] + _w[21];
     _w[21] = _w[6] * _w[6];
-    _w[0] = math::mul_add(-_w[21], _w[28], _w[0]);
+    _w[0] = math::mul_add(-_w[21], _w[30], _w[0]);
     _w[22] = math::mul_add(-_w[3], _w[0], _w[22]);
-    _w[25] = math::mul_add(_w[17], _w[22], _w[25]);
-    _w[30] = inertia[4];
-    _w[33] = com[4];
-    _w[34] = _w[33] * _w[33];
-    _w[30] = math::mul_add(_w[18], _w[34], _w[30]);
-    _w[34] = length[4];
-    _w[35] = _w[34] * _w[34];
-    _w[30] = math::mul_add(_w[19], _w[35], _w[30]);
-    _w[35] = qdd[4];
-    _w[35] = _w[32] + _w[35];
-    _w[30] = _w[30] * _w[35];
-    _w[18] = _w[18] * _w[33];
-    _w[18] = math::mul_add(_w[19], _w[34], _w[18]);
-    _w[22] = math::mul_add(_w[32], _w[31], _w[22]);
-    _w[33] = _w[10] * _w[22];
+    _w[29] = math::mul_add(_w[17], _w[22], _w[29]);
+    _w[33] = inertia[4];
+    _w[37] = com[4];
+    _w[38] = _w[37] * _w[37];
+    _w[33] = math::mul_add(_w[18], _w[38], _w[33]);
+    _w[38] = length[4];
+    _w[39] = _w[38] * _w[38];
+    _w[33] = math::mul_add(_w[19], _w[39], _w[33]);
+    _w[39] = qdd[4];
+    _w[40] = _w[36] + _w[39];
+    _w[33] = _w[33] * _w[40];
+    _w[18] = _w[18] * _w[37];
+    _w[18] = math::mul_add(_w[19], _w[38], _w[18]);
+    _w[22] = math::mul_add(_w[36], _w[34], _w[22]);
+    _w[37] = _w[10] * _w[22];
     _w[0] = _w[9] * _w[0];
     _w[0] = math::mul_add(_w[3], _w[20], _w[0]);
     _w[20] = qd[3];
     _w[6] = _w[6] + _w[20];
     _w[20] = _w[6] * _w[6];
-    _w[0] = math::mul_add(-_w[20], _w[31], _w[0]);
-    _w[33] = math::mul_add(-_w[4], _w[0], _w[33]);
-    _w[30] = math::mul_add(_w[18], _w[33], _w[30]);
-    _w[36] = inertia[5];
-    _w[37] = com[5];
-    _w[38] = _w[37] * _w[37];
-    _w[36] = math::mul_add(_w[19], _w[38], _w[36]);
-    _w[38] = qdd[5];
-    _w[38] = _w[35] + _w[38];
-    _w[36] = _w[36] * _w[38];
-    _w[19] = _w[19] * _w[37];
-    _w[33] = math::mul_add(_w[35], _w[34], _w[33]);
-    _w[33] = _w[11] * _w[33];
+    _w[0] = math::mul_add(-_w[20], _w[34], _w[0]);
+    _w[37] = math::mul_add(-_w[4], _w[0], _w[37]);
+    _w[33] = math::mul_add(_w[18], _w[37], _w[33]);
+    _w[41] = inertia[5];
+    _w[42] = com[5];
+    _w[43] = _w[42] * _w[42];
+    _w[41] = math::mul_add(_w[19], _w[43], _w[41]);
+    _w[43] = qdd[5];
+    _w[44] = _w[40] + _w[43];
+    _w[41] = _w[41] * _w[44];
+    _w[19] = _w[19] * _w[42];
+    _w[37] = math::mul_add(_w[40], _w[38], _w[37]);
+    _w[37] = _w[11] * _w[37];
     _w[0] = _w[10] * _w[0];
     _w[0] = math::mul_add(_w[4], _w[22], _w[0]);
     _w[22] = qd[4];
     _w[6] = _w[6] + _w[22];
     _w[22] = _w[6] * _w[6];
-    _w[0] = math::mul_add(-_w[22], _w[34], _w[0]);
-    _w[0] = math::mul_add(-_w[5], _w[0], _w[33]);
-    _w[0] = math::mul_add(_w[19], _w[0], _w[36]);
-    _w[33] = _w[38] * _w[19];
-    _w[36] = _w[11] * _w[33];
-    _w[37] = qd[5];
-    _w[6] = _w[6] + _w[37];
+    _w[0] = math::mul_add(-_w[22], _w[38], _w[0]);
+    _w[0] = math::mul_add(-_w[5], _w[0], _w[37]);
+    _w[0] = math::mul_add(_w[19], _w[0], _w[41]);
+    _w[37] = _w[44] * _w[19];
+    _w[41] = _w[11] * _w[37];
+    _w[42] = qd[5];
+    _w[6] = _w[6] + _w[42];
     _w[6] = _w[6] * _w[6];
     _w[6] = _w[6] * _w[19];
-    _w[19] = math::mul_add(-_w[5], _w[6], _w[36]);
-    _w[34] = math::mul_add(_w[34], _w[19], _w[0]);
-    _w[30] = _w[30] + _w[34];
-    _w[19] = math::mul_add(_w[35], _w[18], _w[19]);
-    _w[34] = _w[10] * _w[19];
+    _w[19] = math::mul_add(-_w[5], _w[6], _w[41]);
+    _w[38] = math::mul_add(_w[38], _w[19], _w[0]);
+    _w[33] = _w[33] + _w[38];
+    _w[19] = math::mul_add(_w[40], _w[18], _w[19]);
+    _w[38] = _w[10] * _w[19];
     _w[6] = _w[11] * _w[6];
-    _w[5] = math::mul_add(_w[5], _w[33], _w[6]);
+    _w[5] = math::mul_add(_w[5], _w[37], _w[6]);
     _w[5] = math::mul_add(_w[22], _w[18], _w[5]);
-    _w[6] = math::mul_add(-_w[4], _w[5], _w[34]);
-    _w[11] = math::mul_add(_w[31], _w[6], _w[30]);
-    _w[11] = _w[25] + _w[11];
-    _w[6] = math::mul_add(_w[32], _w[17], _w[6]);
+    _w[6] = math::mul_add(-_w[4], _w[5], _w[38]);
+    _w[11] = math::mul_add(_w[34], _w[6], _w[33]);
+    _w[11] = _w[29] + _w[11];
+    _w[6] = math::mul_add(_w[36], _w[17], _w[6]);
     _w[18] = _w[9] * _w[6];
     _w[5] = _w[10] * _w[5];
     _w[4] = math::mul_add(_w[4], _w[19], _w[5]);
     _w[4] = math::mul_add(_w[20], _w[17], _w[4]);
     _w[5] = math::mul_add(-_w[3], _w[4], _w[18]);
-    _w[10] = math::mul_add(_w[28], _w[5], _w[11]);
+    _w[10] = math::mul_add(_w[30], _w[5], _w[11]);
     _w[10] = _w[23] + _w[10];
-    _w[5] = math::mul_add(_w[29], _w[16], _w[5]);
+    _w[5] = math::mul_add(_w[32], _w[16], _w[5]);
     _w[17] = _w[8] * _w[5];
     _w[4] = _w[9] * _w[4];
     _w[3] = math::mul_add(_w[3], _w[6], _w[4]);
@@ -4490,7 +4551,7 @@ pub fn inverse_dynamics_param(
     _w[4] = math::mul_add(-_w[2], _w[3], _w[17]);
     _w[6] = math::mul_add(_w[26], _w[4], _w[10]);
     _w[6] = _w[13] + _w[6];
-    _w[4] = math::mul_add(_w[27], _w[15], _w[4]);
+    _w[4] = math::mul_add(_w[28], _w[15], _w[4]);
     _w[4] = _w[7] * _w[4];
     _w[3] = _w[8] * _w[3];
     _w[2] = math::mul_add(_w[2], _w[5], _w[3]);
@@ -4498,16 +4559,28 @@ pub fn inverse_dynamics_param(
     _w[1] = math::mul_add(-_w[1], _w[2], _w[4]);
     _w[1] = math::mul_add(_w[24], _w[1], _w[6]);
     _w[1] = _w[12] + _w[1];
+    _w[2] = armature[0];
+    _w[1] = math::mul_add(_w[2], _w[25], _w[1]);
     tau[0] = _w[1];
-    tau[1] = _w[6];
-    tau[2] = _w[10];
-    tau[3] = _w[11];
-    tau[4] = _w[30];
+    _w[1] = armature[1];
+    _w[1] = math::mul_add(_w[1], _w[27], _w[6]);
+    tau[1] = _w[1];
+    _w[1] = armature[2];
+    _w[1] = math::mul_add(_w[1], _w[31], _w[10]);
+    tau[2] = _w[1];
+    _w[1] = armature[3];
+    _w[1] = math::mul_add(_w[1], _w[35], _w[11]);
+    tau[3] = _w[1];
+    _w[1] = armature[4];
+    _w[1] = math::mul_add(_w[1], _w[39], _w[33]);
+    tau[4] = _w[1];
+    _w[1] = armature[5];
+    _w[0] = math::mul_add(_w[1], _w[43], _w[0]);
     tau[5] = _w[0];
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 1168, recursive 446).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 1174, recursive 452).
 ///
 /// # Arguments
 ///
@@ -4518,12 +4591,13 @@ pub fn inverse_dynamics_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `qdd`: joint accelerations (6-vector, unit rad/s^2)
 ///
-/// Total ops: 446 (add 85, cos 6, div 21, mul 205, sin 6, sq 17, sub 101, twice 5)
+/// Total ops: 452 (add 91, cos 6, div 21, mul 205, sin 6, sq 17, sub 101, twice 5)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
 /// 146 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -4536,8 +4610,9 @@ pub fn forward_dynamics_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> [f64; 6] {
-    let mut _w = [0.0_f64; 46];
+    let mut _w = [0.0_f64; 47];
     let mut qdd = [0.0_f64; 6];
     _w[0] = q[3];
     _w[1] = q[4];
@@ -4728,12 +4803,16 @@ pub fn forward_dynamics_param(
     _w[39] = _w[36] * _w[39];
     _w[40] = _w[39] + _w[39];
     _w[12] = _w[12] + _w[40];
+    _w[40] = armature[0];
+    _w[12] = _w[12] + _w[40];
     _w[40] = _w[5] / _w[12];
     _w[39] = _w[15] + _w[39];
     _w[41] = _w[39] / _w[12];
     _w[42] = tau[1];
     _w[11] = _w[42] - _w[11];
     _w[11] = math::mul_add(-_w[41], _w[5], _w[11]);
+    _w[42] = armature[1];
+    _w[15] = _w[15] + _w[42];
     _w[15] = math::mul_add(-_w[39], _w[41], _w[15]);
     _w[39] = _w[11] / _w[15];
     _w[38] = _w[16] + _w[38];
@@ -4748,6 +4827,8 @@ pub fn forward_dynamics_param(
     _w[38] = _w[32] / _w[12];
     _w[14] = math::mul_add(-_w[38], _w[5], _w[14]);
     _w[14] = math::mul_add(-_w[37], _w[11], _w[14]);
+    _w[42] = armature[2];
+    _w[16] = _w[16] + _w[42];
     _w[16] = math::mul_add(-_w[32], _w[38], _w[16]);
     _w[16] = math::mul_add(-_w[34], _w[37], _w[16]);
     _w[32] = _w[14] / _w[16];
@@ -4772,6 +4853,8 @@ pub fn forward_dynamics_param(
     _w[42] = _w[30] / _w[15];
     _w[23] = math::mul_add(-_w[42], _w[11], _w[23]);
     _w[23] = math::mul_add(-_w[31], _w[14], _w[23]);
+    _w[43] = armature[3];
+    _w[19] = _w[19] + _w[43];
     _w[19] = math::mul_add(-_w[28], _w[34], _w[19]);
     _w[19] = math::mul_add(-_w[30], _w[42], _w[19]);
     _w[19] = math::mul_add(-_w[29], _w[31], _w[19]);
@@ -4807,6 +4890,8 @@ pub fn forward_dynamics_param(
     _w[45] = _w[29] / _w[16];
     _w[18] = math::mul_add(-_w[45], _w[14], _w[18]);
     _w[18] = math::mul_add(-_w[30], _w[23], _w[18]);
+    _w[46] = armature[4];
+    _w[21] = _w[21] + _w[46];
     _w[21] = math::mul_add(-_w[25], _w[43], _w[21]);
     _w[21] = math::mul_add(-_w[27], _w[44], _w[21]);
     _w[21] = math::mul_add(-_w[29], _w[45], _w[21]);
@@ -4851,7 +4936,9 @@ pub fn forward_dynamics_param(
     _w[10] = _w[4] / _w[19];
     _w[5] = math::mul_add(-_w[10], _w[23], _w[5]);
     _w[5] = math::mul_add(-_w[6], _w[18], _w[5]);
-    _w[0] = math::mul_add(-_w[0], _w[8], _w[20]);
+    _w[11] = armature[5];
+    _w[11] = _w[20] + _w[11];
+    _w[0] = math::mul_add(-_w[0], _w[8], _w[11]);
     _w[0] = math::mul_add(-_w[2], _w[7], _w[0]);
     _w[0] = math::mul_add(-_w[3], _w[9], _w[0]);
     _w[0] = math::mul_add(-_w[4], _w[10], _w[0]);
@@ -4891,14 +4978,15 @@ pub fn forward_dynamics_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
 /// * `t`: kinetic energy (scalar, unit J)
 ///
-/// Total ops: 286 (add 86, cos 6, mul 188, sin 6)
+/// Total ops: 310 (add 92, cos 6, mul 200, sin 6, sq 6)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (6 here, in 3 `sincos2` pairs).
-/// 76 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 81 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn kinetic_energy_param(
@@ -4908,8 +4996,9 @@ pub fn kinetic_energy_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> f64 {
-    let mut _w = [0.0_f64; 35];
+    let mut _w = [0.0_f64; 40];
     let mut t = [0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
@@ -4962,44 +5051,44 @@ pub fn kinetic_energy_param(
     _w[16] = _w[16] * _w[27];
     _w[16] = _w[16] * _w[15];
     _w[27] = qd[1];
-    _w[27] = _w[15] + _w[27];
-    _w[13] = math::mul_add(_w[16], _w[27], _w[13]);
+    _w[28] = _w[15] + _w[27];
+    _w[13] = math::mul_add(_w[16], _w[28], _w[13]);
     _w[16] = com[2];
     _w[18] = _w[18] * _w[16];
-    _w[28] = length[2];
-    _w[18] = math::mul_add(_w[20], _w[28], _w[18]);
-    _w[18] = math::mul_add(_w[22], _w[28], _w[18]);
-    _w[18] = math::mul_add(_w[24], _w[28], _w[18]);
-    _w[29] = _w[6] * _w[8];
-    _w[29] = math::mul_add(_w[0], _w[2], _w[29]);
-    _w[18] = _w[18] * _w[29];
+    _w[29] = length[2];
+    _w[18] = math::mul_add(_w[20], _w[29], _w[18]);
+    _w[18] = math::mul_add(_w[22], _w[29], _w[18]);
+    _w[18] = math::mul_add(_w[24], _w[29], _w[18]);
+    _w[30] = _w[6] * _w[8];
+    _w[30] = math::mul_add(_w[0], _w[2], _w[30]);
+    _w[18] = _w[18] * _w[30];
     _w[18] = _w[18] * _w[15];
-    _w[29] = qd[2];
-    _w[29] = _w[27] + _w[29];
-    _w[13] = math::mul_add(_w[18], _w[29], _w[13]);
+    _w[30] = qd[2];
+    _w[31] = _w[28] + _w[30];
+    _w[13] = math::mul_add(_w[18], _w[31], _w[13]);
     _w[18] = com[3];
     _w[20] = _w[20] * _w[18];
-    _w[30] = length[3];
-    _w[20] = math::mul_add(_w[22], _w[30], _w[20]);
-    _w[20] = math::mul_add(_w[24], _w[30], _w[20]);
-    _w[31] = _w[6] * _w[9];
-    _w[31] = math::mul_add(_w[0], _w[3], _w[31]);
-    _w[20] = _w[20] * _w[31];
+    _w[32] = length[3];
+    _w[20] = math::mul_add(_w[22], _w[32], _w[20]);
+    _w[20] = math::mul_add(_w[24], _w[32], _w[20]);
+    _w[33] = _w[6] * _w[9];
+    _w[33] = math::mul_add(_w[0], _w[3], _w[33]);
+    _w[20] = _w[20] * _w[33];
     _w[20] = _w[20] * _w[15];
-    _w[31] = qd[3];
-    _w[31] = _w[29] + _w[31];
-    _w[13] = math::mul_add(_w[20], _w[31], _w[13]);
+    _w[33] = qd[3];
+    _w[34] = _w[31] + _w[33];
+    _w[13] = math::mul_add(_w[20], _w[34], _w[13]);
     _w[20] = com[4];
     _w[22] = _w[22] * _w[20];
-    _w[32] = length[4];
-    _w[22] = math::mul_add(_w[24], _w[32], _w[22]);
-    _w[33] = _w[6] * _w[10];
-    _w[33] = math::mul_add(_w[0], _w[4], _w[33]);
-    _w[22] = _w[22] * _w[33];
+    _w[35] = length[4];
+    _w[22] = math::mul_add(_w[24], _w[35], _w[22]);
+    _w[36] = _w[6] * _w[10];
+    _w[36] = math::mul_add(_w[0], _w[4], _w[36]);
+    _w[22] = _w[22] * _w[36];
     _w[22] = _w[22] * _w[15];
-    _w[33] = qd[4];
-    _w[33] = _w[31] + _w[33];
-    _w[13] = math::mul_add(_w[22], _w[33], _w[13]);
+    _w[36] = qd[4];
+    _w[37] = _w[34] + _w[36];
+    _w[13] = math::mul_add(_w[22], _w[37], _w[13]);
     _w[22] = com[5];
     _w[24] = _w[24] * _w[22];
     _w[6] = _w[6] * _w[11];
@@ -5007,147 +5096,172 @@ pub fn kinetic_energy_param(
     _w[0] = _w[24] * _w[0];
     _w[0] = _w[0] * _w[15];
     _w[6] = qd[5];
-    _w[6] = _w[33] + _w[6];
-    _w[0] = math::mul_add(_w[0], _w[6], _w[13]);
+    _w[24] = _w[37] + _w[6];
+    _w[0] = math::mul_add(_w[0], _w[24], _w[13]);
     _w[13] = _w[14] * _w[25];
     _w[13] = _w[13] * _w[25];
     _w[14] = _w[17] * _w[26];
     _w[13] = math::mul_add(_w[14], _w[26], _w[13]);
-    _w[24] = _w[19] * _w[26];
-    _w[13] = math::mul_add(_w[24], _w[26], _w[13]);
-    _w[25] = _w[21] * _w[26];
+    _w[25] = _w[19] * _w[26];
     _w[13] = math::mul_add(_w[25], _w[26], _w[13]);
-    _w[34] = _w[23] * _w[26];
-    _w[13] = math::mul_add(_w[34], _w[26], _w[13]);
+    _w[38] = _w[21] * _w[26];
+    _w[13] = math::mul_add(_w[38], _w[26], _w[13]);
+    _w[39] = _w[23] * _w[26];
+    _w[13] = math::mul_add(_w[39], _w[26], _w[13]);
     _w[13] = _w[12] * _w[13];
-    _w[13] = _w[13] * _w[27];
-    _w[0] = math::mul_add(_w[13], _w[27], _w[0]);
+    _w[13] = _w[13] * _w[28];
+    _w[0] = math::mul_add(_w[13], _w[28], _w[0]);
     _w[13] = _w[14] * _w[16];
-    _w[13] = math::mul_add(_w[24], _w[28], _w[13]);
-    _w[13] = math::mul_add(_w[25], _w[28], _w[13]);
-    _w[13] = math::mul_add(_w[34], _w[28], _w[13]);
+    _w[13] = math::mul_add(_w[25], _w[29], _w[13]);
+    _w[13] = math::mul_add(_w[38], _w[29], _w[13]);
+    _w[13] = math::mul_add(_w[39], _w[29], _w[13]);
     _w[14] = _w[7] * _w[8];
     _w[14] = math::mul_add(_w[1], _w[2], _w[14]);
     _w[13] = _w[13] * _w[14];
-    _w[13] = _w[13] * _w[27];
-    _w[0] = math::mul_add(_w[13], _w[29], _w[0]);
-    _w[13] = _w[24] * _w[18];
-    _w[13] = math::mul_add(_w[25], _w[30], _w[13]);
-    _w[13] = math::mul_add(_w[34], _w[30], _w[13]);
+    _w[13] = _w[13] * _w[28];
+    _w[0] = math::mul_add(_w[13], _w[31], _w[0]);
+    _w[13] = _w[25] * _w[18];
+    _w[13] = math::mul_add(_w[38], _w[32], _w[13]);
+    _w[13] = math::mul_add(_w[39], _w[32], _w[13]);
     _w[14] = _w[7] * _w[9];
     _w[14] = math::mul_add(_w[1], _w[3], _w[14]);
     _w[13] = _w[13] * _w[14];
-    _w[13] = _w[13] * _w[27];
-    _w[0] = math::mul_add(_w[13], _w[31], _w[0]);
-    _w[13] = _w[25] * _w[20];
-    _w[13] = math::mul_add(_w[34], _w[32], _w[13]);
+    _w[13] = _w[13] * _w[28];
+    _w[0] = math::mul_add(_w[13], _w[34], _w[0]);
+    _w[13] = _w[38] * _w[20];
+    _w[13] = math::mul_add(_w[39], _w[35], _w[13]);
     _w[14] = _w[7] * _w[10];
     _w[14] = math::mul_add(_w[1], _w[4], _w[14]);
     _w[13] = _w[13] * _w[14];
-    _w[13] = _w[13] * _w[27];
-    _w[0] = math::mul_add(_w[13], _w[33], _w[0]);
-    _w[13] = _w[34] * _w[22];
+    _w[13] = _w[13] * _w[28];
+    _w[0] = math::mul_add(_w[13], _w[37], _w[0]);
+    _w[13] = _w[39] * _w[22];
     _w[7] = _w[7] * _w[11];
     _w[1] = math::mul_add(_w[1], _w[5], _w[7]);
     _w[1] = _w[13] * _w[1];
-    _w[1] = _w[1] * _w[27];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[28];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = _w[17] * _w[16];
     _w[1] = _w[1] * _w[16];
-    _w[7] = _w[19] * _w[28];
-    _w[1] = math::mul_add(_w[7], _w[28], _w[1]);
-    _w[13] = _w[21] * _w[28];
-    _w[1] = math::mul_add(_w[13], _w[28], _w[1]);
-    _w[14] = _w[23] * _w[28];
-    _w[1] = math::mul_add(_w[14], _w[28], _w[1]);
+    _w[7] = _w[19] * _w[29];
+    _w[1] = math::mul_add(_w[7], _w[29], _w[1]);
+    _w[13] = _w[21] * _w[29];
+    _w[1] = math::mul_add(_w[13], _w[29], _w[1]);
+    _w[14] = _w[23] * _w[29];
+    _w[1] = math::mul_add(_w[14], _w[29], _w[1]);
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[29], _w[0]);
+    _w[1] = _w[1] * _w[31];
+    _w[0] = math::mul_add(_w[1], _w[31], _w[0]);
     _w[1] = _w[7] * _w[18];
-    _w[1] = math::mul_add(_w[13], _w[30], _w[1]);
-    _w[1] = math::mul_add(_w[14], _w[30], _w[1]);
+    _w[1] = math::mul_add(_w[13], _w[32], _w[1]);
+    _w[1] = math::mul_add(_w[14], _w[32], _w[1]);
     _w[7] = _w[8] * _w[9];
     _w[7] = math::mul_add(_w[2], _w[3], _w[7]);
     _w[1] = _w[1] * _w[7];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[31], _w[0]);
+    _w[1] = _w[1] * _w[31];
+    _w[0] = math::mul_add(_w[1], _w[34], _w[0]);
     _w[1] = _w[13] * _w[20];
-    _w[1] = math::mul_add(_w[14], _w[32], _w[1]);
+    _w[1] = math::mul_add(_w[14], _w[35], _w[1]);
     _w[7] = _w[8] * _w[10];
     _w[7] = math::mul_add(_w[2], _w[4], _w[7]);
     _w[1] = _w[1] * _w[7];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[33], _w[0]);
+    _w[1] = _w[1] * _w[31];
+    _w[0] = math::mul_add(_w[1], _w[37], _w[0]);
     _w[1] = _w[14] * _w[22];
     _w[7] = _w[8] * _w[11];
     _w[2] = math::mul_add(_w[2], _w[5], _w[7]);
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[31];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = _w[19] * _w[18];
     _w[1] = _w[1] * _w[18];
-    _w[2] = _w[21] * _w[30];
-    _w[1] = math::mul_add(_w[2], _w[30], _w[1]);
-    _w[7] = _w[23] * _w[30];
-    _w[1] = math::mul_add(_w[7], _w[30], _w[1]);
-    _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[31];
-    _w[0] = math::mul_add(_w[1], _w[31], _w[0]);
-    _w[1] = _w[2] * _w[20];
+    _w[2] = _w[21] * _w[32];
+    _w[1] = math::mul_add(_w[2], _w[32], _w[1]);
+    _w[7] = _w[23] * _w[32];
     _w[1] = math::mul_add(_w[7], _w[32], _w[1]);
+    _w[1] = _w[12] * _w[1];
+    _w[1] = _w[1] * _w[34];
+    _w[0] = math::mul_add(_w[1], _w[34], _w[0]);
+    _w[1] = _w[2] * _w[20];
+    _w[1] = math::mul_add(_w[7], _w[35], _w[1]);
     _w[2] = _w[9] * _w[10];
     _w[2] = math::mul_add(_w[3], _w[4], _w[2]);
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[31];
-    _w[0] = math::mul_add(_w[1], _w[33], _w[0]);
+    _w[1] = _w[1] * _w[34];
+    _w[0] = math::mul_add(_w[1], _w[37], _w[0]);
     _w[1] = _w[7] * _w[22];
     _w[2] = _w[9] * _w[11];
     _w[2] = math::mul_add(_w[3], _w[5], _w[2]);
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[31];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[34];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = _w[21] * _w[20];
     _w[1] = _w[1] * _w[20];
-    _w[2] = _w[23] * _w[32];
-    _w[1] = math::mul_add(_w[2], _w[32], _w[1]);
+    _w[2] = _w[23] * _w[35];
+    _w[1] = math::mul_add(_w[2], _w[35], _w[1]);
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[33];
-    _w[0] = math::mul_add(_w[1], _w[33], _w[0]);
+    _w[1] = _w[1] * _w[37];
+    _w[0] = math::mul_add(_w[1], _w[37], _w[0]);
     _w[1] = _w[2] * _w[22];
     _w[2] = _w[10] * _w[11];
     _w[2] = math::mul_add(_w[4], _w[5], _w[2]);
     _w[1] = _w[1] * _w[2];
-    _w[1] = _w[1] * _w[33];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[37];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = _w[23] * _w[22];
     _w[1] = _w[1] * _w[22];
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[6];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[24];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
     _w[1] = inertia[0];
     _w[1] = _w[12] * _w[1];
     _w[1] = _w[1] * _w[15];
     _w[0] = math::mul_add(_w[1], _w[15], _w[0]);
     _w[1] = inertia[1];
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[27];
-    _w[0] = math::mul_add(_w[1], _w[27], _w[0]);
+    _w[1] = _w[1] * _w[28];
+    _w[0] = math::mul_add(_w[1], _w[28], _w[0]);
     _w[1] = inertia[2];
-    _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[29];
-    _w[0] = math::mul_add(_w[1], _w[29], _w[0]);
-    _w[1] = inertia[3];
     _w[1] = _w[12] * _w[1];
     _w[1] = _w[1] * _w[31];
     _w[0] = math::mul_add(_w[1], _w[31], _w[0]);
+    _w[1] = inertia[3];
+    _w[1] = _w[12] * _w[1];
+    _w[1] = _w[1] * _w[34];
+    _w[0] = math::mul_add(_w[1], _w[34], _w[0]);
     _w[1] = inertia[4];
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[33];
-    _w[0] = math::mul_add(_w[1], _w[33], _w[0]);
+    _w[1] = _w[1] * _w[37];
+    _w[0] = math::mul_add(_w[1], _w[37], _w[0]);
     _w[1] = inertia[5];
     _w[1] = _w[12] * _w[1];
-    _w[1] = _w[1] * _w[6];
-    _w[0] = math::mul_add(_w[1], _w[6], _w[0]);
+    _w[1] = _w[1] * _w[24];
+    _w[0] = math::mul_add(_w[1], _w[24], _w[0]);
+    _w[1] = armature[0];
+    _w[1] = _w[12] * _w[1];
+    _w[2] = _w[15] * _w[15];
+    _w[1] = _w[1] * _w[2];
+    _w[2] = armature[1];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[27] * _w[27];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[2];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[30] * _w[30];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[3];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[33] * _w[33];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[4];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[36] * _w[36];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[2] = armature[5];
+    _w[2] = _w[12] * _w[2];
+    _w[3] = _w[6] * _w[6];
+    _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    _w[0] = _w[0] + _w[1];
     t[0] = _w[0];
     t[0]
 }
@@ -5161,6 +5275,7 @@ pub fn kinetic_energy_param(
 /// * `length`: link lengths (6-vector, unit m)
 /// * `com`: centre-of-mass distances from each link's joint, along the link (6-vector, unit m)
 /// * `inertia`: link inertias about their centres of mass (6-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (6-vector, unit kg m^2)
 ///
 /// # Returns
 ///
@@ -5176,8 +5291,10 @@ pub fn potential_energy_param(
     length: &[f64; 6],
     com: &[f64; 6],
     inertia: &[f64; 6],
+    armature: &[f64; 6],
 ) -> f64 {
     let _ = inertia;
+    let _ = armature;
     let mut _w = [0.0_f64; 9];
     let mut v = [0.0_f64; 1];
     _w[0] = 9.81_f64;
@@ -5269,7 +5386,11 @@ pub struct Planar6link;
 impl crate::Arm<6> for Planar6link {
     const NAME: &'static str = NAME;
     const MODEL_HASH: &'static str = MODEL_HASH;
+    const JOINTS: [&'static str; 6] = JOINTS;
     const EFFORT: [f64; 6] = EFFORT;
+    const Q_MIN: [f64; 6] = Q_MIN;
+    const Q_MAX: [f64; 6] = Q_MAX;
+    const QD_MAX: [f64; 6] = QD_MAX;
     const DAMPING: [f64; 6] = DAMPING;
     const FRICTION: [f64; 6] = FRICTION;
     const GRAVITY: f64 = GRAVITY;
@@ -5287,6 +5408,7 @@ impl crate::Arm<6> for Planar6link {
         length: LENGTH,
         com: COM,
         inertia: INERTIA,
+        armature: ARMATURE,
     };
     const DESIGN: crate::Design<6> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
@@ -5388,24 +5510,24 @@ impl crate::Arm<6> for Planar6link {
         )
     }
     fn mass_matrix_param(q: &[f64; 6], p: &crate::PlanarParams<6>) -> [[f64; 6]; 6] {
-        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        mass_matrix_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_matrix_param(
         q: &[f64; 6],
         qd: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> [[f64; 6]; 6] {
-        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_matrix_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn coriolis_vector_param(
         q: &[f64; 6],
         qd: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> [f64; 6] {
-        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        coriolis_vector_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn gravity_param(q: &[f64; 6], p: &crate::PlanarParams<6>) -> [f64; 6] {
-        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        gravity_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn inverse_dynamics_param(
         q: &[f64; 6],
@@ -5413,7 +5535,16 @@ impl crate::Arm<6> for Planar6link {
         qdd: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> [f64; 6] {
-        inverse_dynamics_param(q, qd, qdd, &p.mass, &p.length, &p.com, &p.inertia)
+        inverse_dynamics_param(
+            q,
+            qd,
+            qdd,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn forward_dynamics_param(
         q: &[f64; 6],
@@ -5421,17 +5552,26 @@ impl crate::Arm<6> for Planar6link {
         tau: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> [f64; 6] {
-        forward_dynamics_param(q, qd, tau, &p.mass, &p.length, &p.com, &p.inertia)
+        forward_dynamics_param(
+            q,
+            qd,
+            tau,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
     fn kinetic_energy_param(
         q: &[f64; 6],
         qd: &[f64; 6],
         p: &crate::PlanarParams<6>,
     ) -> f64 {
-        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia)
+        kinetic_energy_param(q, qd, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
     fn potential_energy_param(q: &[f64; 6], p: &crate::PlanarParams<6>) -> f64 {
-        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia)
+        potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
     }
 }
 
@@ -5630,8 +5770,8 @@ pub const FUNCTIONS: [crate::Function; 19] = [
     },
     crate::Function {
         name: "mass_matrix_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -5641,14 +5781,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_matrix_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -5659,18 +5800,38 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             crate::flat::store_matrix(&y, out);
         },
     },
     crate::Function {
         name: "coriolis_vector_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
             let y = coriolis_vector_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+            );
+            out.copy_from_slice(&y);
+        },
+    },
+    crate::Function {
+        name: "gravity_param",
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6],
+        output_len: 6,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = gravity_param(
                 crate::flat::vector(inputs[0]),
                 crate::flat::vector(inputs[1]),
                 crate::flat::vector(inputs[2]),
@@ -5682,26 +5843,9 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         },
     },
     crate::Function {
-        name: "gravity_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6],
-        output_len: 6,
-        benchmark: false,
-        call: |inputs, out| {
-            let y = gravity_param(
-                crate::flat::vector(inputs[0]),
-                crate::flat::vector(inputs[1]),
-                crate::flat::vector(inputs[2]),
-                crate::flat::vector(inputs[3]),
-                crate::flat::vector(inputs[4]),
-            );
-            out.copy_from_slice(&y);
-        },
-    },
-    crate::Function {
         name: "inverse_dynamics_param",
-        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -5713,14 +5857,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "forward_dynamics_param",
-        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6, 6],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -5732,14 +5877,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
                 crate::flat::vector(inputs[6]),
+                crate::flat::vector(inputs[7]),
             );
             out.copy_from_slice(&y);
         },
     },
     crate::Function {
         name: "kinetic_energy_param",
-        inputs: &["q", "qd", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6, 6],
+        inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -5750,14 +5896,15 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
                 crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
             );
             out[0] = y;
         },
     },
     crate::Function {
         name: "potential_energy_param",
-        inputs: &["q", "mass", "length", "com", "inertia"],
-        input_lens: &[6, 6, 6, 6, 6],
+        inputs: &["q", "mass", "length", "com", "inertia", "armature"],
+        input_lens: &[6, 6, 6, 6, 6, 6],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -5767,6 +5914,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[2]),
                 crate::flat::vector(inputs[3]),
                 crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
             );
             out[0] = y;
         },

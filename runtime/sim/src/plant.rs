@@ -37,8 +37,8 @@ pub const BOUNDS: [(&str, f64, f64, &str); 5] = [
 ];
 
 /// Masses must lie in their range, a URDF inertia be positive definite, a planar arm's lengths
-/// and inertias be non-negative (a planar com may lie anywhere along the link's line), and every
-/// value within [`BOUNDS`]: `(parameter, link, message)` of the first that is not.
+/// and inertias and every armature be non-negative (a planar com may lie anywhere along the
+/// link's line), and every value within [`BOUNDS`]: `(parameter, link, message)` of the first that is not.
 pub fn check_physical<P: ParamSet>(p: &P, n: usize) -> Result<(), (usize, usize, String)> {
     for (k, name) in P::NAMES.iter().enumerate() {
         let bound = BOUNDS.iter().find(|b| b.0 == *name);
@@ -49,6 +49,8 @@ pub fn check_physical<P: ParamSet>(p: &P, n: usize) -> Result<(), (usize, usize,
                     .then(|| format!("a mass must be in [1e-6, 1e6] [kg], got {:e}", b[0])),
                 ("inertia", 6) => (!positive_definite(b)).then(|| "the inertia must be positive definite".to_owned()),
                 ("length" | "inertia", 1) => (b[0] < 0.0).then(|| format!("{name} must be >= 0")),
+                ("armature", _) => (b[0].is_nan() || b[0] < 0.0)
+                    .then(|| "an armature must be >= 0 [kg m², kg for a prismatic joint]".to_owned()),
                 _ => None,
             };
             let bad = bad.or_else(|| {

@@ -3,17 +3,19 @@
 
 use std::path::Path;
 
+use hinfgen_sim::controller::Overrides;
 use hinfgen_sim::disturbance::{RandomSignal, Signal};
 use hinfgen_sim::friction::{Friction, JointFriction};
 use hinfgen_sim::simulate as sim;
 use hinfgen_sim::trajectory::Trajectory;
-use hinfgen_sim::{Arm, ControllerDesign, Integrator, Law, Metrics, Run, Scenario};
+use hinfgen_sim::{Arm, ControllerDesign, HardStops, Integrator, Law, Limits, Metrics, Run, Scenario};
 
 use crate::error::StudyError;
 use crate::load::read_series;
 use crate::plant::Plant;
 use crate::spec::{
-    CaseFile, ControllerFile, FrictionFile, FrictionModel, IntegratorKind, SignalFile, StudyFile, TrajectoryKind,
+    CaseFile, ControllerFile, FrictionFile, FrictionModel, GainFile, IntegratorKind, SignalFile, StudyFile,
+    TrajectoryKind,
 };
 
 /// One run of the study: a controller on a case.
@@ -50,6 +52,8 @@ pub struct Study<const N: usize> {
     /// The controller design the laws run with: the arm's IR's (see [`crate::design`]), or
     /// `None` for the design the generated code was built with.
     pub design: Option<ControllerDesign<N>>,
+    /// Each controller's design (the study's, or its own redesign), computed once.
+    designs: std::sync::OnceLock<Result<Vec<ControllerDesign<N>>, (String, String)>>,
 }
 
 impl<const N: usize> Study<N> {
@@ -270,7 +274,18 @@ impl<const N: usize> Study<N> {
             }
         }
         let friction = file.friction.clone();
-        Ok(Study { path: path.to_owned(), trajectory, td, signals, effort, friction, integrator, file, design: None })
+        Ok(Study {
+            path: path.to_owned(),
+            trajectory,
+            td,
+            signals,
+            effort,
+            friction,
+            integrator,
+            file,
+            design: None,
+            designs: std::sync::OnceLock::new(),
+        })
     }
 
     /// Every joint's friction parameters, as the study's `[friction]` table gives them.
@@ -316,12 +331,92 @@ impl<const N: usize> Study<N> {
     #[must_use]
     pub fn with_design(mut self, design: ControllerDesign<N>) -> Self {
         self.design = Some(design);
+        self.designs = std::sync::OnceLock::new();
         self
+    }
+
+    /// Every controller's design, in the file's order: the study's design, or for an entry with
+    /// `kp`, `kv`, `q` or `w` its redesign (P solved, β* estimated). Errors name the entry's
+    /// field, e.g. `controllers[1].kp`.
+    pub fn controller_designs<A: Arm<N>>(&self) -> Result<&[ControllerDesign<N>], StudyError> {
+        let designs = self.designs.get_or_init(|| {
+            let base = self.design::<A>();
+            self.file
+                .controllers
+                .iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    let at = |field: &str| format!("controllers[{i}].{field}");
+                    let rows = |field: &str, g: &Option<GainFile>, size: usize| {
+                        g.as_ref().map(|g| g.rows(size).map_err(|m| (at(field), m))).transpose()
+                    };
+                    let o = Overrides {
+                        kp: rows("kp", &c.kp, N)?,
+                        kv: rows("kv", &c.kv, N)?,
+                        q: rows("q", &c.q, 2 * N)?,
+                        w: rows("w", &c.w, 2 * N)?,
+                        r: None,
+                    };
+                    base.redesigned::<A>(&o).map_err(|m| match m.split_once(": ") {
+                        Some((field, rest)) if ["kp", "kv", "q", "w", "q, w"].contains(&field) => {
+                            (field.split(", ").map(&at).collect::<Vec<_>>().join(", "), rest.to_owned())
+                        }
+                        _ => (at("kp, kv, q, w"), m),
+                    })
+                })
+                .collect()
+        });
+        designs.as_deref().map_err(|(field, message)| self.field(field, message.clone()))
+    }
+
+    /// The design of controller entry `c` (see [`Study::controller_designs`]).
+    pub fn controller_design<A: Arm<N>>(&self, c: &ControllerFile) -> Result<&ControllerDesign<N>, StudyError> {
+        let k = self.file.controllers.iter().position(|x| x.name == c.name).unwrap_or(0);
+        Ok(&self.controller_designs::<A>()?[k])
     }
 
     /// The controller design the study's laws run with for arm `A`.
     pub fn design<A: Arm<N>>(&self) -> ControllerDesign<N> {
         self.design.clone().unwrap_or_else(ControllerDesign::compiled::<A>)
+    }
+
+    /// The reference must stay inside arm `A`'s joint ranges: an error names the field (the
+    /// start, the end or the via point that leaves), the joint and its range.
+    pub fn check_limits<A: Arm<N>>(&self) -> Result<(), StudyError> {
+        let limits = Limits::<N>::of::<A>();
+        // The given points first (a cubic's or quintic's ends, the via points), so the error names
+        // the value the file wrote; then the path between them, which a via-point spline may
+        // carry past a limit.
+        let points: Vec<(String, f64, [f64; N])> = match &self.trajectory {
+            Trajectory::Cubic { q0, qf, tf } | Trajectory::Quintic { q0, qf, tf } => {
+                vec![("trajectory.q0_deg".to_owned(), 0.0, *q0), ("trajectory.qf_deg".to_owned(), *tf, *qf)]
+            }
+            Trajectory::ViaPoints { times, points } => times
+                .iter()
+                .zip(points)
+                .enumerate()
+                .map(|(k, (t, p))| (format!("trajectory.points_deg[{k}]"), *t, *p))
+                .collect(),
+        };
+        let outside = points
+            .into_iter()
+            .find_map(|(field, t, q)| (0..N).find(|&i| !limits.contains(i, q[i])).map(|i| (field, t, i, q[i])))
+            .or_else(|| limits.leaves(&self.trajectory).map(|(t, i, q)| ("trajectory".to_owned(), t, i, q)));
+        let Some((field, t, i, q)) = outside else { return Ok(()) };
+        let deg = 180.0 / std::f64::consts::PI;
+        Err(self.field(
+            &field,
+            format!(
+                "joint {} ({}) reaches {}° ({q} rad) at t = {t} s, outside its range [{}°, {}°] ([{}, {}] rad)",
+                i + 1,
+                limits.names[i],
+                round6(q * deg),
+                round6(limits.lower[i] * deg),
+                round6(limits.upper[i] * deg),
+                limits.lower[i],
+                limits.upper[i]
+            ),
+        ))
     }
 
     /// The control law of a controller entry for arm `A` (its r defaults to the design's).
@@ -360,9 +455,9 @@ impl<const N: usize> Study<N> {
         case: &CaseFile,
         params: A::Params,
         joints: &[JointFriction; N],
-    ) -> Scenario<A::Params, N> {
-        let design = self.design::<A>();
-        Scenario {
+    ) -> Result<Scenario<A::Params, N>, StudyError> {
+        let design = self.controller_design::<A>(c)?.clone();
+        Ok(Scenario {
             trajectory: self.trajectory.clone(),
             law: c.law.law(c.r, design.r()),
             design,
@@ -375,7 +470,9 @@ impl<const N: usize> Study<N> {
             integrator: self.integrator,
             sample_period: self.file.control_period,
             bound: 1e3,
-        }
+            limits: Limits::of::<A>(),
+            hard_stops: self.file.hard_stops.then(|| HardStops::for_arm::<A>(&self.trajectory.at(0.0).q)),
+        })
     }
 
     /// Run every controller on every case; `progress` is called after each run.
@@ -383,12 +480,13 @@ impl<const N: usize> Study<N> {
         if A::NAME != self.file.arm {
             return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
         }
+        self.check_limits::<A>()?;
         let (params, joints) = self.simulated::<A>()?;
         let mut out = Vec::new();
         for c in &self.file.controllers {
             for case in &self.file.cases {
                 let name = format!("{}/{}", c.name, case.name);
-                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case, params, &joints))
+                let run = sim::simulate::<A, N>(&self.scenario::<A>(c, case, params, &joints)?)
                     .map_err(|e| StudyError::Run { path: self.path.clone(), run: name.clone(), source: Box::new(e) })?;
                 let every = (self.file.norm_sampling / self.file.step).round() as usize;
                 let discrete_norm = discrete_norm(&run, every);
@@ -467,6 +565,15 @@ fn signal<const N: usize>(
         }
     }
     Ok(out)
+}
+
+/// `x` to 6 significant digits, printed plainly (−400, −360, 94.1).
+fn round6(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(5 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
 }
 
 /// sqrt(Σ_k e(t_k)²) over every `every`-th sample.
