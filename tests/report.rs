@@ -129,16 +129,17 @@ fn a_non_paper_report_holds_none_of_the_papers_numbers() {
     let runs = s.run::<Three>(|_| {}).expect("runs");
     let out = out_dir("three");
     report::write::<Three, 3>(&s, &runs, &[], &out).expect("report");
-    let text = std::fs::read_to_string(out.join("report.md")).unwrap();
-    // The design section prints this arm's own P, whose P₂₂ (2.525, 2.813, 3.28) shares its first
-    // entry with the paper arm's: the paper's numbers are looked for everywhere else.
-    let design = text.find("## The design").expect("a design section");
-    let after = design + text[design + 3..].find("\n## ").expect("a section after it") + 3;
-    let story = format!("{}{}", &text[..design], &text[after..]);
+    let full = std::fs::read_to_string(out.join("report.md")).unwrap();
+    // The design section prints this arm's own P, whose first joint's entries equal the paper
+    // arm's (the same K_p, K_v and Q there); every other section must hold none of its numbers.
+    let start = full.find("## The design").expect("a design section");
+    let end = start + full[start + 2..].find("\n## ").expect("a section after it") + 2;
+    let text = format!("{}{}", &full[..start], &full[end..]);
+    assert!(full[start..end].contains("planar_3link"), "{}", &full[start..end]);
     for phrase in
         ["320", "262.5", "2.525", "P₂₂/P₂₁", "paper", "0.147", "0.6367", "1e-6", "Case 1", "Case 2", "Table 1"]
     {
-        assert!(!story.contains(phrase), "a planar_3link report contains {phrase:?}:\n{text}");
+        assert!(!text.contains(phrase), "a planar_3link report contains {phrase:?}:\n{text}");
     }
     for head in ["max\\|e3\\| [rad]", "‖e3‖ L2", "peak \\|τ3\\|", "peak \\|u3\\|", "e3 steady [rad]", "peak \\|F3\\|"]
     {
