@@ -373,6 +373,13 @@ impl ArmVisitor for RunJob {
                 a.step, a.horizon
             ));
         }
+        if trajectory.end_time() > a.horizon {
+            return Err(format!(
+                "--horizon: must be >= the trajectory's end t = {} s, got {} s",
+                trajectory.end_time(),
+                a.horizon
+            ));
+        }
         let integrator = match a.integrator {
             IntegratorKind::Rk4 => Integrator::Rk4 { h: a.step },
             IntegratorKind::DormandPrince => Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10, h: a.step },
@@ -385,7 +392,7 @@ impl ArmVisitor for RunJob {
             friction,
             disturbances,
             plant: params,
-            effort: A::EFFORT,
+            effort: st.as_ref().map_or(A::EFFORT, Study::effort::<A>),
             initial_error: [0.0; N],
             horizon: a.horizon,
             integrator,
@@ -461,7 +468,7 @@ impl ArmVisitor for RunJob {
             let written = std::fs::File::create(&tmp).and_then(|f| {
                 use std::io::Write as _;
                 let mut w = std::io::BufWriter::new(f);
-                sim::write_csv(&run.samples, &mut w)?;
+                sim::write_csv(&run.samples, &hinfgen::arm::joint_names::<N>(A::NAME), &mut w)?;
                 w.flush()?;
                 std::fs::rename(&tmp, &p)
             });

@@ -78,15 +78,15 @@ fn run_prints_metrics_and_writes_csv() {
         "--friction",
         "lugre",
         "--horizon",
-        "0.2",
+        "1",
         "--csv",
         csv.to_str().unwrap(),
     ]);
     assert!(ok, "{err}");
     assert!(out.contains("paper_2link lugre: max|e|"), "{out}");
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert!(text.starts_with("t,q1,q2,q_ref1"));
-    assert_eq!(text.lines().count(), 2002);
+    assert!(text.starts_with("t [s],q1 [rad],q2 [rad],qd1 [rad/s],qd2 [rad/s],q_ref1 [rad]"), "{text:.80}");
+    assert_eq!(text.lines().count(), 10002);
 }
 
 #[test]
@@ -184,11 +184,11 @@ fn study_field_errors_name_file_and_field() {
 #[test]
 fn run_refuses_a_broken_or_foreign_study() {
     let broken = bad_study("run-broken", "step = 1e-4", "step = \"fast\"");
-    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--horizon", "0.1", "--study", &broken]);
+    let (ok, _, err) = hinfgen(&["run", "--arm", "paper_2link", "--horizon", "1", "--study", &broken]);
     assert!(!ok);
     assert!(err.contains(&format!("error: {broken}: line ")), "{err}");
     let (ok, _, err) =
-        hinfgen(&["run", "--arm", "planar_3link", "--horizon", "0.1", "--study", "design/studies/paper.toml"]);
+        hinfgen(&["run", "--arm", "planar_3link", "--horizon", "1", "--study", "design/studies/paper.toml"]);
     assert!(!ok);
     assert!(
         err.contains("design/studies/paper.toml: arm: the study is for \"paper_2link\", not for --arm planar_3link"),
@@ -203,7 +203,7 @@ fn a_csv_disturbance_replaces_the_default_td() {
     let w = dir.join("zero.csv");
     std::fs::write(&w, "t,w1,w2\n0,0,0\n1,0,0\n").unwrap();
     let run = |extra: &[&str]| {
-        let mut args = vec!["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "0.5"];
+        let mut args = vec!["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "1"];
         args.extend_from_slice(extra);
         let (ok, out, err) = hinfgen(&args);
         assert!(ok, "{err}");
@@ -220,14 +220,14 @@ fn a_csv_disturbance_replaces_the_default_td() {
 
 #[test]
 fn run_prints_its_setup_and_validates_steps() {
-    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "0.2"]);
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "1"]);
     assert!(ok, "{err}");
     assert!(out.contains("arm paper_2link (2 joints), law computed torque, certified γ* = "), "{out}");
     assert!(out.contains("study design/studies/paper.toml; T_d = [-10.0, 20.0] N m; friction none"), "{out}");
     assert!(out.contains("attenuation ‖z‖₂/‖w‖₂ = "), "{out}");
     // Small values keep their digits (computed torque without disturbance tracks to round-off).
     let (ok, out, _) =
-        hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "0.2", "--td", "0,0"]);
+        hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--horizon", "1", "--td", "0,0"]);
     assert!(ok);
     let metrics = out.lines().find(|l| l.contains("max|e|")).unwrap();
     assert!(!metrics.contains("max|e| [0,") && metrics.contains("e-"), "{metrics}");
@@ -246,7 +246,7 @@ fn run_prints_its_setup_and_validates_steps() {
 fn a_closed_stdout_ends_quietly() {
     use std::process::Stdio;
     let mut child = Command::new(env!("CARGO_BIN_EXE_hinfgen"))
-        .args(["run", "--arm", "paper_2link", "--horizon", "0.1"])
+        .args(["run", "--arm", "paper_2link", "--horizon", "1"])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -302,7 +302,7 @@ fn eval_names_the_value_that_is_not_finite() {
 
 #[test]
 fn plant_flag_errors_name_the_flag() {
-    let base = ["run", "--arm", "paper_2link", "--horizon", "0.1"];
+    let base = ["run", "--arm", "paper_2link", "--horizon", "1"];
     for (extra, want) in [
         (
             &["--plant-scale", "thickness=1,1"][..],
@@ -533,6 +533,27 @@ fn a_failed_report_leaves_no_new_folder() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+#[test]
+fn run_refuses_a_horizon_before_the_trajectory_ends() {
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--horizon", "0.5"]);
+    assert!(!ok && out.is_empty());
+    assert!(err.contains("error: --horizon: must be >= the trajectory's end t = 1 s, got 0.5 s"), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+}
+
+#[test]
+fn run_saturates_at_the_studys_effort_limits() {
+    let (dir, path) = study_copy("paper.toml", "effort", &|t| {
+        t.replacen("integrator = \"rk4\"", "integrator = \"rk4\"\neffort = [3000.0, 2000.0]", 1)
+    });
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc", "--study", &path]);
+    assert!(ok, "{err}");
+    assert!(out.contains("peak|tau| [3.000000e3, 2.000000e3]"), "{out}");
+    let (ok, out, err) = hinfgen(&["run", "--arm", "paper_2link", "--controller", "ctc"]);
+    assert!(ok && !out.contains("peak|tau| [3.000000e3, 2.000000e3]"), "{err}{out}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// The paper arm's IR in a folder of its own, edited: (folder, path of the IR file).
 fn ir_copy(tag: &str, edit: &dyn Fn(serde_json::Value) -> serde_json::Value) -> (std::path::PathBuf, String) {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -564,7 +585,7 @@ fn the_design_is_read_from_the_ir_at_run_time() {
             "--controller",
             "hinf",
             "--horizon",
-            "0.5",
+            "1",
             "--repeat",
             "1",
         ]);
@@ -641,11 +662,11 @@ fn eval_refuses_a_state_outside_the_joint_ranges() {
 
 #[test]
 fn run_without_a_study_starts_inside_the_joint_ranges() {
-    let (ok, out, err) = hinfgen(&["run", "--arm", "panda", "--horizon", "0.2"]);
+    let (ok, out, err) = hinfgen(&["run", "--arm", "panda", "--horizon", "1"]);
     assert!(ok, "{err}");
     assert!(out.contains("time outside the position range [%]: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]"), "{out}");
     assert!(out.contains("hard stops off"), "{out}");
-    let (ok, out, err) = hinfgen(&["run", "--arm", "panda", "--horizon", "0.2", "--hard-stops"]);
+    let (ok, out, err) = hinfgen(&["run", "--arm", "panda", "--horizon", "1", "--hard-stops"]);
     assert!(ok && out.contains("hard stops on"), "{err}{out}");
 }
 
@@ -662,7 +683,7 @@ fn a_reference_outside_the_joint_ranges_names_the_joint_and_its_range() {
 
 #[test]
 fn the_study_report_shows_the_time_outside_the_joint_limits() {
-    let path = ur5_study("limits", &[("horizon = 3.0", "horizon = 0.2\nhard_stops = true")]);
+    let path = ur5_study("limits", &[("horizon = 3.0", "horizon = 0.2\nhard_stops = true"), ("tf = 2.0", "tf = 0.1")]);
     let out = format!("{path}.out");
     let (ok, _, err) = hinfgen(&["study", &path, "--out", &out, "--no-battery", "--no-uncertainty"]);
     assert!(ok, "{err}");
@@ -675,7 +696,7 @@ fn the_study_report_shows_the_time_outside_the_joint_limits() {
 
 #[test]
 fn a_plant_armature_the_model_lacks_makes_a_tracking_error() {
-    let base = ["run", "--arm", "paper_2link", "--controller", "ctc", "--td", "0,0", "--horizon", "0.5"];
+    let base = ["run", "--arm", "paper_2link", "--controller", "ctc", "--td", "0,0", "--horizon", "1"];
     let (ok, out, err) = hinfgen(&base);
     assert!(ok, "{err}");
     let max_e = |out: &str| -> Vec<f64> {

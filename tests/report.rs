@@ -409,6 +409,108 @@ fn the_auxiliary_ratio_scales_with_one_over_r() {
     assert_eq!(analysis::auxiliary_ratio::<Paper, 2>(&s.design::<Paper>(), &ctc.run.samples, &s.trajectory), Some(0.0));
 }
 
+/// On a run without disturbance on the exact model, u and the feedback M(K_p e + K_v ė) are both
+/// round-off, relative to the arm's torques: their ratio is no number, and the report prints "–".
+#[test]
+fn a_round_off_auxiliary_ratio_prints_as_a_dash() {
+    let mut f = small_paper_study().file;
+    f.battery = None;
+    // At the paper's step the exact-model run is exact to round-off (at 1 ms, RK4's own error
+    // leaves a small but real e that u answers, and the ratio is a number).
+    f.step = 1e-4;
+    f.cases.retain(|c| c.name == "td");
+    f.cases.push(study::CaseFile {
+        name: "nominal".into(),
+        label: "w = 0".into(),
+        td: false,
+        disturbance: vec![],
+        friction: study::FrictionModel::None,
+    });
+    let s = Study::new(f, "small.toml").expect("valid");
+    let runs = s.run::<Paper>(|_| {}).unwrap();
+    let quiet = runs.iter().find(|r| r.controller.name == "hinf_designed" && r.case.name == "nominal").unwrap();
+    assert!(quiet.run.samples.iter().any(|x| x.u != [0.0; 2]), "u is round-off, not exactly zero");
+    assert_eq!(analysis::auxiliary_ratio::<Paper, 2>(&s.design::<Paper>(), &quiet.run.samples, &s.trajectory), None);
+    let text = report_of::<Paper, 2>(&s, "roundoff");
+    let row = text.lines().find(|l| l.starts_with("| H∞ (9), r = 1e-6 | w = 0 |")).expect("the w = 0 row");
+    assert!(row.ends_with("| – | – |"), "{row}");
+}
+
+/// The setup paragraph lists the signals of the cases that have their own; a study without any
+/// has no such paragraph.
+#[test]
+fn the_report_lists_each_cases_own_disturbances() {
+    let mut f = small_paper_study().file;
+    f.battery = None;
+    f.cases.retain(|c| c.name == "td");
+    let plain = report_of::<Paper, 2>(&Study::new(f.clone(), "small.toml").unwrap(), "plain-cases");
+    assert!(!plain.contains("Cases with disturbance signals"), "{plain}");
+    let signals = r#"
+        disturbance = [
+          { kind = "step", at = 0.5, value = [5.0, 0.0] },
+          { kind = "sinusoid", amplitude = [1.0, 2.0], frequency = 1.6 },
+          { kind = "noise", rms = [0.5, 0.5], cutoff = 5.0, seed = 3 },
+        ]"#;
+    let d: study::CaseFile =
+        toml::from_str(&format!("name = \"bumps\"\nlabel = \"bumps\"\ntd = true\nfriction = \"none\"\n{signals}"))
+            .unwrap();
+    f.cases.push(d);
+    let text = report_of::<Paper, 2>(&Study::new(f, "small.toml").unwrap(), "own-cases");
+    assert!(
+        text.contains(
+            "Cases with disturbance signals of their own, summed [N·m per joint]: bumps (with T_d): step to (5, 0) at \
+             0.5 s; sinusoid of amplitude (1, 2) at 1.6 Hz, phase 0 rad; noise of RMS (0.5, 0.5) below 5 Hz (seed 3)."
+        ),
+        "{text}"
+    );
+    assert!(text.contains("| computed torque (7) | bumps |"), "{text}");
+}
+
+/// A URDF arm's joints carry their names in the report's tables, its figures' titles and its CSV
+/// headers; a planar arm's are numbered.
+#[test]
+fn a_urdf_arms_joints_are_named_in_tables_figures_and_csv() {
+    type Ur5 = hinfgen::arm::Ur5;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/design/studies/ur5.toml");
+    let mut f = study::load(Path::new(path)).expect("the UR5 study");
+    f.battery = None;
+    f.controllers.retain(|c| c.name == "hinf");
+    f.cases.retain(|c| c.name == "td_coulomb");
+    let s = Study::<6>::new(f, path).expect("valid");
+    let names = hinfgen::arm::joint_names::<6>("ur5");
+    assert_eq!(names[0], Some("shoulder_pan_joint"));
+    assert_eq!(names[5], Some("wrist_3_joint"));
+    let runs = s.run::<Ur5>(|_| {}).expect("runs");
+    let out = out_dir("ur5-names");
+    report::write::<Ur5, 6>(&s, &runs, &[], &out).expect("report");
+    let text = std::fs::read_to_string(out.join("report.md")).unwrap();
+    for want in [
+        "max\\|e1\\| shoulder_pan_joint [rad]",
+        "peak \\|τ6\\| wrist_3_joint [N m]",
+        "e2 shoulder_lift_joint steady [rad]",
+        "| 3 elbow_joint |",
+        "| joint 4 (wrist_1_joint) |",
+        "trajectory of joint 1 (shoulder_pan_joint), T_d + Coulomb",
+        "tracking error of joint 6 (wrist_3_joint), H∞ (9)",
+    ] {
+        assert!(text.contains(want), "{want:?} missing from\n{text}");
+    }
+    let csv = std::fs::read_to_string(out.join("csv/hinf_td_coulomb.csv")).unwrap();
+    let head = csv.lines().next().unwrap();
+    for want in [
+        "t [s]",
+        "q_shoulder_pan_joint [rad]",
+        "qd_wrist_3_joint [rad/s]",
+        "tau_elbow_joint [N m]",
+        "u_wrist_1_joint [N m]",
+    ] {
+        assert!(head.split(',').any(|c| c == want), "{want:?} missing from {head}");
+    }
+    std::fs::remove_dir_all(&out).unwrap();
+    // The paper arm's joints are numbered: its tables keep their heads.
+    assert_eq!(hinfgen::arm::joint_names::<2>("paper_2link"), [None; 2]);
+}
+
 /// The extension point: an extra section's markdown, tables and figures land in the report,
 /// after the certificate section.
 #[test]
