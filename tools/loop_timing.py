@@ -42,7 +42,7 @@ r = 20.0
 NEW_STUDY = """# The first study of the arm `make loop-timing` adds.
 arm = "z1_timing"
 horizon = 2.0
-step = 1e-3
+step = 5e-4
 integrator = "rk4"
 
 [trajectory]
@@ -55,7 +55,7 @@ tf = 1.5
 td = [0.5, 0.5, 0.5, 0.1, 0.1, 0.1]
 
 [friction]
-sigma0 = [1e3, 1e3, 1e3, 1e3, 1e3, 1e3]
+sigma0 = [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]
 sigma1 = [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
 sigma2 = [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
 fc = [0.2, 0.2, 0.2, 0.1, 0.1, 0.1]
