@@ -37,13 +37,17 @@ lock_off_chain = true  # the gripper joint, off the chain, at 0
 kp = 100.0
 kv = 20.0
 q = 50.0
-r = 20.0
+r = 3100.0            # the smallest r stable sampled at 1.25 ms, as design/ suggests for r = 20
+
+[hinf]
+control_period = 1e-3 # [s]: 1 kHz
 """
 NEW_STUDY = """# The first study of the arm `make loop-timing` adds.
 arm = "z1_timing"
 horizon = 2.0
 step = 5e-4
 integrator = "rk4"
+control_period = 1e-3
 
 [trajectory]
 kind = "quintic"
@@ -79,7 +83,7 @@ td = true
 friction = "none"
 
 [battery]
-r = [20.0]
+r = [3100.0]
 """
 
 
