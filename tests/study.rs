@@ -642,3 +642,26 @@ fn a_light_arms_battery_follows_its_scale() {
         assert!(r.ratio > 0.0 && r.ratio <= r.gamma, "{} / {}: {} > γ* {}", r.law, r.signal, r.ratio, r.gamma);
     }
 }
+
+/// A step beyond RK4's stability region for a controller's loop is refused before anything
+/// runs, naming `step`, the controller and the longest step that could work; a battery law
+/// too stiff for the step is refused the same way.
+#[test]
+fn an_rk4_step_too_long_for_a_stiff_loop_is_refused() {
+    let base = paper_study(1e-4);
+    let mut file = base.file.clone();
+    let mut stiff = file.controllers.iter().find(|c| c.law == study::LawKind::Hinf).unwrap().clone();
+    stiff.name = "hinf_stiff".into();
+    stiff.r = Some(1e-12);
+    file.controllers.push(stiff);
+    let s = Study::<2>::new(file.clone(), "design/studies/paper.toml").unwrap();
+    let err = s.run::<Paper>(|_| {}).expect_err("a loop far too fast for the step").to_string();
+    assert!(
+        err.starts_with("design/studies/paper.toml: step: RK4 at 0.0001 s is unstable for controller hinf_stiff:"),
+        "{err}"
+    );
+    let bound: f64 = err.split("must be at most ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+    assert!(bound < 1e-6, "{err}");
+    // The shipped paper study's own laws (r down to 1e-6) pass.
+    assert!(Study::<2>::new(base.file.clone(), "design/studies/paper.toml").unwrap().run::<Paper>(|_| {}).is_ok());
+}

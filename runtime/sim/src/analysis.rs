@@ -210,6 +210,17 @@ fn frozen<A: Arm<N>, const N: usize>(law: Law, d: &ControllerDesign<N>, q: &[f64
     Frozen { a: a + &g * &ku, b: -g, c }
 }
 
+/// The largest |λ| of `law`'s error system with design `d` frozen at configuration `q` [1/s]:
+/// the rate an explicit integrator's step must resolve.
+pub fn fastest_rate<A: Arm<N>, const N: usize>(law: Law, d: &ControllerDesign<N>, q: &[f64; N]) -> f64 {
+    frozen::<A, N>(law, d, q).a.complex_eigenvalues().iter().map(|p| p.norm()).fold(0.0, f64::max)
+}
+
+/// RK4's stability region reaches no farther than this from the origin in the left half-plane
+/// (|1 + z + z²/2 + z³/6 + z⁴/24| ≤ 1 holds for no |z| beyond it): a step h with h |λ| above it
+/// is unstable for the mode λ, whatever its direction.
+pub const RK4_REACH: f64 = 2.96;
+
 /// σ_max of C (jω I − A)⁻¹ B.
 fn gain_at(f: &Frozen, omega: f64) -> f64 {
     let n = f.a.nrows();

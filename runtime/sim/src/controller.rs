@@ -51,6 +51,9 @@ pub struct ControllerDesign<const N: usize> {
     pub maximiser: Vec<f64>,
     /// The longest stable zero-order-hold control period of the designed loop [s].
     pub max_control_period: f64,
+    /// Configurations where the designed loop is fastest or its period is limited [rad or m],
+    /// at which [`crate::analysis::fastest_rate`] checks an integrator step.
+    pub fast_at: Vec<[f64; N]>,
     /// Where the design came from.
     pub source: DesignSource,
 }
@@ -68,6 +71,7 @@ impl<const N: usize> ControllerDesign<N> {
             beta_star: A::BETA_STAR,
             maximiser: crate::arm::beta_star_at::<N>(A::NAME).map(|q| q.to_vec()).unwrap_or_default(),
             max_control_period: A::MAX_CONTROL_PERIOD,
+            fast_at: vec![A::MAX_CONTROL_PERIOD_AT],
             source: DesignSource::Compiled,
         }
     }

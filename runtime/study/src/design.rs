@@ -118,6 +118,17 @@ pub fn read_design<A: Arm<N>, const N: usize>(dir: &Path) -> Result<ControllerDe
             .filter(|v| v.len() == N)
             .ok_or_else(|| bad("certificate.maximiser", &format!("must be {N} numbers")))?,
         max_control_period: number("sampling.max_period")?,
+        fast_at: ["sampling.fastest_at", "sampling.max_period_at"]
+            .iter()
+            .map(|field| {
+                doc.pointer(&pointer(field))
+                    .and_then(Value::as_array)
+                    .and_then(|v| v.iter().map(Value::as_f64).collect::<Option<Vec<f64>>>())
+                    .filter(|v| v.len() == N)
+                    .map(|v| core::array::from_fn(|i| v[i]))
+                    .ok_or_else(|| bad(field, &format!("must be {N} numbers")))
+            })
+            .collect::<Result<_, _>>()?,
         source: DesignSource::Ir {
             path: path.clone(),
             input_hash: text_at("input_hash")?,

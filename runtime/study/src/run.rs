@@ -87,6 +87,10 @@ pub fn run_study<A: Arm<N>, const N: usize>(
     let runs = runs?;
     let battery = match (&s.file.battery, options.battery) {
         (Some(b), true) => {
+            let d = s.design::<A>();
+            for law in Law::battery(&b.r) {
+                s.check_step::<A>(law, &d, &format!("the H∞ battery's law {}", law.label()))?;
+            }
             progress.battery_started(
                 Law::battery(&b.r).len(),
                 Battery::new::<A>(&s.trajectory, s.td, Some(s)).signals.len(),

@@ -419,6 +419,31 @@ impl<const N: usize> Study<N> {
         ))
     }
 
+    /// The study's RK4 step must resolve the fastest mode of `law`'s loop with design `d` (at the
+    /// design's fastest configurations): beyond RK4's stability region the run would give
+    /// numbers, not a simulation. `what` names the law in the error, which names `step`.
+    pub fn check_step<A: Arm<N>>(&self, law: Law, d: &ControllerDesign<N>, what: &str) -> Result<(), StudyError> {
+        let Integrator::Rk4 { h } = self.integrator else { return Ok(()) };
+        let (rate, at) = d
+            .fast_at
+            .iter()
+            .map(|q| (hinfgen_sim::analysis::fastest_rate::<A, N>(law, d, q), q))
+            .fold((0.0, None), |best, (r, q)| if r > best.0 { (r, Some(q)) } else { best });
+        let reach = hinfgen_sim::analysis::RK4_REACH;
+        if h * rate <= reach {
+            return Ok(());
+        }
+        let at = at.map(|q| q.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(", ")).unwrap_or_default();
+        Err(self.field(
+            "step",
+            format!(
+                "RK4 at {h} s is unstable for {what}: its loop's fastest rate is {rate:.3e} 1/s (at q = [{at}]), so \
+                 the step must be at most {:.3e} s ({reach} / rate); lower the step, or raise that law's r",
+                reach / rate
+            ),
+        ))
+    }
+
     /// The control law of a controller entry for arm `A` (its r defaults to the design's).
     pub fn law<A: Arm<N>>(&self, c: &ControllerFile) -> Law {
         c.law.law(c.r, self.design::<A>().r())
@@ -481,6 +506,10 @@ impl<const N: usize> Study<N> {
             return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
         }
         self.check_limits::<A>()?;
+        for c in &self.file.controllers {
+            let d = self.controller_design::<A>(c)?;
+            self.check_step::<A>(c.law.law(c.r, d.r()), d, &format!("controller {}", c.name))?;
+        }
         let (params, joints) = self.simulated::<A>()?;
         let mut out = Vec::new();
         for c in &self.file.controllers {
