@@ -40,8 +40,10 @@ HINFGEN := target/release/hinfgen
 DEFAULT_STUDY := design/studies/paper.toml
 STUDY ?= $(DEFAULT_STUDY)
 STUDIES := $(sort $(wildcard design/studies/*.toml))
-# The arm a study file names (its `arm = "..."`), and where `make study` writes its report.
-arm_of = $(shell sed -n 's/^arm *= *"\(.*\)".*/\1/p' $(1))
+# The string a TOML file gives a top-level key ($(call toml_string,FILE,KEY)); the arm a study
+# file names, and where `make study` writes its report.
+toml_string = $(shell sed -n 's/^$(2) *= *"\(.*\)".*/\1/p' $(1))
+arm_of = $(call toml_string,$(1),arm)
 STUDY_ARM := $(call arm_of,$(STUDY))
 STUDY_OUT := $(if $(filter $(DEFAULT_STUDY),$(STUDY)),report,reports/$(notdir $(basename $(STUDY))))
 MODEL_STAMP := target/stamps/models
@@ -81,7 +83,7 @@ $(VENV)/.installed: pyproject.toml
 
 # A URDF arm is derived from its URDF too: its IR depends on the file its `urdf = "..."` names
 # (when it exists: a missing URDF is design/'s error to report, naming the arm file).
-urdf_of = $(shell sed -n 's/^urdf *= *"\(.*\)".*/\1/p' $(1))
+urdf_of = $(call toml_string,$(1),urdf)
 $(foreach a,$(ALL_ARMS),$(if $(call urdf_of,$(a)),$(eval design/ir/$(notdir $(basename $(a))).json: \
   $(wildcard $(dir $(a))$(call urdf_of,$(a))))))
 

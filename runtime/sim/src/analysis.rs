@@ -6,7 +6,7 @@
 //! Everything is computed from the generated functions of the [`Arm`] trait with the design the
 //! loop runs ([`ControllerDesign`]), not from constants of one arm: K_p and K_v are read off
 //! `computed_torque` (linear in e and ė at q̇ = 0), the auxiliary gain off `hinf_auxiliary`
-//! (linear in e, ė at fixed q), WᵀW off the design's |W x|².
+//! (linear in e, ė at fixed q), and W from the design.
 
 use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
 
@@ -194,15 +194,8 @@ fn frozen<A: Arm<N>, const N: usize>(law: Law, d: &ControllerDesign<N>, q: &[f64
             ku[(i, k)] = u[i];
         }
     }
-    // WᵀW by polarisation of the quadratic form |W x|².
-    let quad = |x: &[f64]| d.weighted_error_sq(&core::array::from_fn(|i| x[i]), &core::array::from_fn(|i| x[N + i]));
-    let basis = |k: usize| -> Vec<f64> { (0..2 * N).map(|i| if i == k { 1.0 } else { 0.0 }).collect() };
-    let wtw = DMatrix::from_fn(2 * N, 2 * N, |i, j| {
-        let sum: Vec<f64> = basis(i).iter().zip(basis(j)).map(|(a, b)| a + b).collect();
-        0.5 * (quad(&sum) - quad(&basis(i)) - quad(&basis(j)))
-    });
-    let eig = SymmetricEigen::new(wtw);
-    let w = DMatrix::from_diagonal(&eig.eigenvalues.map(|l| l.max(0.0).sqrt())) * eig.eigenvectors.transpose();
+    // z's first block is W x: the design records W itself.
+    let w = DMatrix::from_fn(2 * N, 2 * N, |i, j| d.w[i][j]);
     let r = law.weight(d);
     let mut c = DMatrix::<f64>::zeros(3 * N, 2 * N);
     c.view_mut((0, 0), (2 * N, 2 * N)).copy_from(&w);

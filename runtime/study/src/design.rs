@@ -94,6 +94,14 @@ pub fn read_design<A: Arm<N>, const N: usize>(dir: &Path) -> Result<ControllerDe
             .collect();
         out.filter(|m| m.len() == size).ok_or_else(|| bad(field, &shape))
     };
+    let configuration = |field: &str| -> Result<[f64; N], DesignError> {
+        doc.pointer(&pointer(field))
+            .and_then(Value::as_array)
+            .filter(|v| v.len() == N)
+            .and_then(|v| v.iter().map(Value::as_f64).collect::<Option<Vec<f64>>>())
+            .map(|v| core::array::from_fn(|i| v[i]))
+            .ok_or_else(|| bad(field, &format!("must be {N} numbers")))
+    };
     let square = |m: &[Vec<f64>], i0: usize, j0: usize| -> [[f64; N]; N] {
         core::array::from_fn(|i| core::array::from_fn(|j| m[i0 + i][j0 + j]))
     };
@@ -111,24 +119,9 @@ pub fn read_design<A: Arm<N>, const N: usize>(dir: &Path) -> Result<ControllerDe
         q: Some(rows("constants.q", 2 * N)?),
         p: Some(p),
         beta_star: number("certificate.beta_star")?,
-        maximiser: doc
-            .pointer("/certificate/maximiser")
-            .and_then(Value::as_array)
-            .and_then(|v| v.iter().map(Value::as_f64).collect::<Option<Vec<f64>>>())
-            .filter(|v| v.len() == N)
-            .ok_or_else(|| bad("certificate.maximiser", &format!("must be {N} numbers")))?,
+        maximiser: configuration("certificate.maximiser")?.to_vec(),
         max_control_period: number("sampling.max_period")?,
-        fast_at: ["sampling.fastest_at", "sampling.max_period_at"]
-            .iter()
-            .map(|field| {
-                doc.pointer(&pointer(field))
-                    .and_then(Value::as_array)
-                    .and_then(|v| v.iter().map(Value::as_f64).collect::<Option<Vec<f64>>>())
-                    .filter(|v| v.len() == N)
-                    .map(|v| core::array::from_fn(|i| v[i]))
-                    .ok_or_else(|| bad(field, &format!("must be {N} numbers")))
-            })
-            .collect::<Result<_, _>>()?,
+        fast_at: vec![configuration("sampling.fastest_at")?, configuration("sampling.max_period_at")?],
         source: DesignSource::Ir {
             path: path.clone(),
             input_hash: text_at("input_hash")?,

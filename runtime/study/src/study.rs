@@ -446,7 +446,7 @@ impl<const N: usize> Study<N> {
 
     /// The control law of a controller entry for arm `A` (its r defaults to the design's).
     pub fn law<A: Arm<N>>(&self, c: &ControllerFile) -> Law {
-        c.law.law(c.r, self.design::<A>().r())
+        c.law.law(c.r, self.design.as_ref().map_or(A::DESIGN.r, ControllerDesign::r))
     }
 
     /// The simulated plant of the `[plant]` table (the model without one). Errors name the
