@@ -51,7 +51,7 @@ MODEL_STAMP := target/stamps/models
 RUNTIME_SRC := $(shell find src runtime core check -name '*.rs' -o -name '*.md' -o -name Cargo.toml) Cargo.toml Cargo.lock
 # rustfmt covers the hand-written crates; generated/ and the codegen fixture are formatted by
 # codegen (prettyplease), and bench/ is a workspace of its own.
-HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-sim -p hinfgen-study -p hinfgen-report -p hinfgen-core -p hinfgen-check \
+HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-cli -p hinfgen-sim -p hinfgen-study -p hinfgen-report -p hinfgen-core -p hinfgen-check \
   -p hinfgen-codegen
 BENCH_RS := $(wildcard bench/build.rs bench/src/*.rs bench/src/bin/*.rs bench/benches/*.rs bench/tests/*.rs)
 comma := ,
@@ -105,7 +105,7 @@ generate: $(GEN_STAMP) ## render the IR into generated/ (askama + prettyplease);
 # recompiles only what changed. With ARM=, only that arm's IR is brought up to date first. The
 # directory is a prerequisite too, so removing an arm's IR removes its module.
 $(GEN_STAMP): $(IR) $(CODEGEN) design/ir
-	$(CODEGEN) --ir design/ir --out generated
+	$(CODEGEN) --ir design/ir --out generated --entries runtime/entries
 	@mkdir -p $(@D) && touch $@
 
 # Compile and test only the arms of ARM: the generated crate is built with just their features.
@@ -276,7 +276,7 @@ lint: | $(VENV)/.installed ## formatting (cargo fmt, ruff format), ruff, mypy --
 check: $(CODEGEN) | $(VENV)/.installed ## fail if the committed IR, generated code or codegen fixture is stale
 	@$(PY) -m design build --check --quiet $(ALL_ARMS) \
 	  || { echo "make check: design/ir is stale: run \`make design\` and commit design/ir"; exit 1; }
-	@$(CODEGEN) --ir design/ir --out generated --check \
+	@$(CODEGEN) --ir design/ir --out generated --entries runtime/entries --check \
 	  || { echo "make check: generated/ is stale: run \`make generate\` and commit generated/"; exit 1; }
 	@$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json --regenerate "make fixtures" \
 	  | diff -q - codegen/tests/fixtures/printer_coverage.rs >/dev/null \

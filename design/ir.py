@@ -419,6 +419,7 @@ def exports_ir(doc: dict[str, Any]) -> list[dict[str, Any]]:
             cert["maximiser"],
             ["The configuration where BETA_STAR is attained (unit rad)."],
             "rad",
+            "The configuration where β* is attained [rad].",
         ),
         _export(
             "GAMMA_STAR",

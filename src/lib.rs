@@ -7,16 +7,57 @@
 //! - `hinfgen-study` (runtime/study): study files, their validation, the H∞ battery, the Monte
 //!   Carlo sweep and `run_study`, a study end to end as a library call;
 //! - `hinfgen-report` (runtime/report): report.md, its figures and CSV, one file per section;
-//! - this package: the `hinfgen` CLI, and the output folders it writes ([`output`]).
+//! - `hinfgen-cli` (runtime/cli): the command line, generic over the arm, and the output
+//!   folders it writes ([`output`]);
+//! - `hinfgen-entries` (runtime/entries, generated): the commands compiled for each arm, one
+//!   crate per arm;
+//! - this package: the `hinfgen` binary over every arm.
 //!
-//! This library re-exports the three under the module names the tests and benchmarks use.
+//! This library re-exports them under the module names the tests and benchmarks use, with the
+//! arms by name ([`arm`], [`dispatch`]).
 
-pub mod output;
-
+pub use hinfgen_cli::output;
 pub use hinfgen_report as report;
 pub use hinfgen_sim::{Arm, ControllerDesign, Design, ParamSet, PlanarParams, SpatialParams, rng};
-pub use hinfgen_sim::{analysis, arm, controller, dispatch, disturbance, law, payload, trajectory};
+pub use hinfgen_sim::{analysis, controller, disturbance, law, payload, trajectory};
 pub use hinfgen_study as study;
+
+/// The generated arms behind one trait, and each arm's type by name (`hinfgen::arm::Ur5`).
+pub mod arm {
+    pub use hinfgen_sim::arm::*;
+
+    macro_rules! reexport {
+        ($module:ident, $ty:ident, $n:literal) => {
+            pub use hinfgen_generated::$module::$ty;
+        };
+    }
+
+    hinfgen_generated::for_each_arm!(reexport);
+}
+
+/// Work for an arm chosen by name at run time.
+pub mod dispatch {
+    pub use hinfgen_sim::dispatch::ArmVisitor;
+
+    /// Call `v.visit::<A, N>()` for the arm called `name`; `None` if there is no such arm.
+    pub fn with_arm<V: ArmVisitor>(name: &str, v: V) -> Option<V::Output> {
+        macro_rules! try_arm {
+            ($module:ident, $ty:ident, $n:literal) => {
+                if name == stringify!($module) {
+                    return Some(v.visit::<crate::arm::$ty, $n>());
+                }
+            };
+        }
+        hinfgen_generated::for_each_arm!(try_arm);
+        None
+    }
+
+    /// Names of all generated arms.
+    #[must_use]
+    pub fn arm_names() -> &'static [&'static str] {
+        hinfgen_generated::ARMS
+    }
+}
 
 /// The simulator: scenario, run, metrics, the control law ([`hinfgen_sim::simulate`]).
 pub mod sim {

@@ -477,7 +477,7 @@ fn a_urdf_arms_joints_are_named_in_tables_figures_and_csv() {
     f.controllers.retain(|c| c.name == "hinf");
     f.cases.retain(|c| c.name == "td_coulomb");
     let s = Study::<6>::new(f, path).expect("valid");
-    let names = hinfgen::arm::joint_names::<6>("ur5");
+    let names = hinfgen::arm::joint_names::<hinfgen::arm::Ur5, 6>();
     assert_eq!(names[0], Some("shoulder_pan_joint"));
     assert_eq!(names[5], Some("wrist_3_joint"));
     let runs = s.run::<Ur5>(|_| {}).expect("runs");
@@ -508,7 +508,7 @@ fn a_urdf_arms_joints_are_named_in_tables_figures_and_csv() {
     }
     std::fs::remove_dir_all(&out).unwrap();
     // The paper arm's joints are numbered: its tables keep their heads.
-    assert_eq!(hinfgen::arm::joint_names::<2>("paper_2link"), [None; 2]);
+    assert_eq!(hinfgen::arm::joint_names::<Paper, 2>(), [None; 2]);
 }
 
 /// The extension point: an extra section's markdown, tables and figures land in the report,

@@ -191,7 +191,7 @@ fn csv_output_has_named_columns() {
     let run = simulate::<Paper, 2>(&Scenario { horizon: 0.01, ..scenario(Integrator::Rk4 { h: 1e-3 }) }).unwrap();
     let mut out = Vec::new();
     // A planar arm numbers its joints.
-    assert_eq!(hinfgen::arm::joint_names::<2>("paper_2link"), [None, None]);
+    assert_eq!(hinfgen::arm::joint_names::<Paper, 2>(), [None, None]);
     hinfgen::sim::write_csv(&run.samples, &[None, None], &mut out).unwrap();
     let text = String::from_utf8(out).unwrap();
     assert_eq!(

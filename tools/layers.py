@@ -1,7 +1,9 @@
 """`make test-layers`: the layers of ARCHITECTURE.md are the layers of the code.
 
 ARCHITECTURE.md's table between the `layers` markers lists every crate of the workspace with the
-crates it may depend on and the external crates it must not use. This check holds each crate's
+crates it may depend on and the external crates it must not use. A row whose name holds `<arm>`
+stands for one crate per arm (`hinfgen-generated-<arm>`); `<arm>` in its allowed crates is the
+same arm, and in another row's allowed crates any arm. This check holds each crate's
 Cargo.toml against that table, and reads the module graph of every Rust crate and of the
 `design` and `tools` Python packages for import circles. Each problem is one line; the exit
 status is 1 when there is any.
@@ -41,9 +43,55 @@ def table() -> dict[str, tuple[str, set[str], set[str]]]:
     return out
 
 
+ARM = "<arm>"
+
+
 def workspace_members() -> list[Path]:
+    """The workspace's members and, as cargo counts them, the crates inside the tree they name by
+    path (the generated crates of each arm), each once."""
     ws = tomllib.loads((ROOT / "Cargo.toml").read_text(encoding="utf-8"))["workspace"]["members"]
-    return [ROOT / m for m in ws]
+    todo = [(ROOT / m).resolve() for m in ws]
+    seen: list[Path] = []
+    while todo:
+        folder = todo.pop(0)
+        if folder in seen or not (folder / "Cargo.toml").is_file():
+            continue
+        seen.append(folder)
+        manifest = tomllib.loads((folder / "Cargo.toml").read_text(encoding="utf-8"))
+        for spec in manifest.get("dependencies", {}).values():
+            if isinstance(spec, dict) and "path" in spec:
+                dep = (folder / spec["path"]).resolve()
+                if dep.is_relative_to(ROOT) and not dep.is_relative_to(ROOT / "target"):
+                    todo.append(dep)
+    return seen
+
+
+def row_of(name: str, layers: dict[str, tuple[str, set[str], set[str]]]) -> tuple[str, str | None] | None:
+    """The table row crate `name` falls under, and the arm a per-arm row matched (else None)."""
+    if name in layers:
+        return name, None
+    for row in layers:
+        if ARM in row:
+            head, tail = row.split(ARM, 1)
+            m = re.fullmatch(re.escape(head) + "([a-z][a-z0-9_]*)" + re.escape(tail), name)
+            if m:
+                return row, m.group(1)
+    return None
+
+
+def admits(dep: str, may: set[str], arm: str | None) -> bool:
+    """Whether `may` (a row's allowed crates, for arm `arm`) admits the workspace crate `dep`."""
+    for pattern in may:
+        if ARM not in pattern:
+            if dep == pattern:
+                return True
+            continue
+        if arm is not None and dep == pattern.replace(ARM, arm):
+            return True
+        head, tail = pattern.split(ARM, 1)
+        if arm is None and re.fullmatch(re.escape(head) + "[a-z][a-z0-9_]*" + re.escape(tail), dep):
+            return True
+    return False
 
 
 def check_crates(layers: dict[str, tuple[str, set[str], set[str]]]) -> list[str]:
@@ -52,16 +100,17 @@ def check_crates(layers: dict[str, tuple[str, set[str], set[str]]]) -> list[str]
     for folder in workspace_members():
         manifest = tomllib.loads((folder / "Cargo.toml").read_text(encoding="utf-8"))
         name = manifest["package"]["name"]
-        seen.add(name)
         where = (folder / "Cargo.toml").relative_to(ROOT)
-        if name not in layers:
+        row = row_of(name, layers)
+        if row is None:
             problems.append(f"{where}: crate {name} is not in ARCHITECTURE.md's layers table")
             continue
-        _, may, never = layers[name]
+        seen.add(row[0])
+        _, may, never = layers[row[0]]
         deps = manifest.get("dependencies", {})
         for dep, spec in deps.items():
             local = isinstance(spec, dict) and "path" in spec
-            if local and dep not in may:
+            if local and not admits(dep, may, row[1]):
                 allowed = ", ".join(sorted(may)) or "no workspace crate"
                 problems.append(f"{where}: depends on {dep}; ARCHITECTURE.md allows {allowed}")
             if dep in never:

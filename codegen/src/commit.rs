@@ -169,6 +169,14 @@ fn switch(out: &Path, journal: &Journal, faults: Faults) -> Result<(), CommitErr
             std::fs::remove_file(&target).map_err(|e| fail(&target, e))?;
             done(steps);
         }
+        // A removed arm's crate leaves its folders empty: they go too (never `out` itself).
+        let mut dir = target.parent();
+        while let Some(d) = dir.filter(|d| *d != out && d.starts_with(out)) {
+            if std::fs::remove_dir(d).is_err() {
+                break;
+            }
+            dir = d.parent();
+        }
     }
     for dir in &touched {
         fsync_dir(dir).map_err(|e| fail(dir, e))?;

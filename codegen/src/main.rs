@@ -34,6 +34,10 @@ struct Cli {
     /// Render just this one IR file (for example a test fixture) to standard output.
     #[arg(long, value_name = "IR_FILE", conflicts_with = "check")]
     module: Option<PathBuf>,
+    /// Also render the `hinfgen` entry crates, one per arm, into this folder (the project's is
+    /// `runtime/entries`, beside `runtime/cli`).
+    #[arg(long, value_name = "DIR", conflicts_with = "module")]
+    entries: Option<PathBuf>,
     /// With --module: write the module's reviewable sections (as the snapshots cut it) into this
     /// directory as <module>__<section>.rs instead of printing it.
     #[arg(long, value_name = "DIR", requires = "module")]
@@ -101,21 +105,27 @@ fn main() -> ExitCode {
             }
         }
     }
-    let files = match render::render_crate(&cli.ir, &spec) {
-        Ok(files) => files,
+    let to_generated = cli.entries.as_ref().map(|e| relative(e, &cli.out));
+    let (files, entry_files) = match render::render_sets(&cli.ir, &spec, to_generated.as_deref()) {
+        Ok(sets) => sets,
         Err(e) => {
             eprintln!("error: {e}");
             eprintln!("note: nothing under {} was changed", cli.out.display());
             return ExitCode::FAILURE;
         }
     };
+    let sets: Vec<(&PathBuf, &std::collections::BTreeMap<PathBuf, String>)> =
+        core::iter::once((&cli.out, &files)).chain(cli.entries.as_ref().zip(entry_files.as_ref())).collect();
     if cli.check {
-        let mut diffs = render::differences(&cli.out, &files);
-        if cli.out.join(render::STAMP).is_file() {
-            diffs.extend(commit::stamp_problems(&cli.out, render::STAMP));
-        }
-        if commit::pending(&cli.out) {
-            diffs.push(format!("{} holds an interrupted commit", cli.out.join(commit::STAGING).display()));
+        let mut diffs = Vec::new();
+        for (out, files) in &sets {
+            diffs.extend(render::differences(out, files));
+            if out.join(render::STAMP).is_file() {
+                diffs.extend(commit::stamp_problems(out, render::STAMP));
+            }
+            if commit::pending(out) {
+                diffs.push(format!("{} holds an interrupted commit", out.join(commit::STAGING).display()));
+            }
         }
         if diffs.is_empty() {
             return ExitCode::SUCCESS;
@@ -130,13 +140,32 @@ fn main() -> ExitCode {
         );
         return ExitCode::FAILURE;
     }
-    match render::write_crate(&cli.out, &files) {
-        Ok(written) if written.is_empty() => println!("{}: up to date", cli.out.display()),
-        Ok(written) => written.iter().for_each(|path| println!("wrote {}", path.display())),
-        Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::FAILURE;
+    for (out, files) in sets {
+        match render::write_crate(out, files) {
+            Ok(written) if written.is_empty() => println!("{}: up to date", out.display()),
+            Ok(written) => written.iter().for_each(|path| println!("wrote {}", path.display())),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
+            }
         }
     }
     ExitCode::SUCCESS
+}
+
+/// The path from folder `from` to folder `to`, both given from the same place (`runtime/entries`
+/// and `generated` give `../../generated`).
+fn relative(from: &std::path::Path, to: &std::path::Path) -> String {
+    use std::path::Component;
+    let parts = |p: &std::path::Path| -> Vec<String> {
+        p.components()
+            .filter(|c| !matches!(c, Component::CurDir))
+            .map(|c| c.as_os_str().to_string_lossy().into_owned())
+            .collect()
+    };
+    let (from, to) = (parts(from), parts(to));
+    let common = from.iter().zip(&to).take_while(|(a, b)| a == b).count();
+    let mut out: Vec<String> = vec!["..".to_owned(); from.len() - common];
+    out.extend(to[common..].iter().cloned());
+    out.join("/")
 }

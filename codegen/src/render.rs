@@ -17,9 +17,17 @@ pub const STAMP: &str = "SHA256SUMS";
 /// The templates as the banners name them.
 pub const MODULE_TEMPLATE: &str = "codegen/templates/module.rs";
 pub const LIB_TEMPLATE: &str = "codegen/templates/lib.rs";
+pub const BASE_TEMPLATE: &str = "codegen/templates/base.rs";
 pub const MANIFEST_TEMPLATE: &str = "codegen/templates/Cargo.toml";
 pub const MATH_TEMPLATE: &str = "codegen/templates/math.rs";
 pub const BUILD_TEMPLATE: &str = "codegen/templates/build.rs";
+pub const ENTRY_TEMPLATE: &str = "codegen/templates/entry.rs";
+pub const ENTRIES_TEMPLATE: &str = "codegen/templates/entries.rs";
+
+/// The package of arm `module`'s entry crate, the `hinfgen` commands compiled for that arm.
+fn entry_package(module: &str) -> String {
+    format!("hinfgen-entry-{module}")
+}
 
 /// Everything that can go wrong between IR and files.
 #[derive(Debug, thiserror::Error)]
@@ -52,6 +60,14 @@ struct LibTemplate<'a> {
     banner: &'a [String],
     arms: &'a [ArmView],
     arm_dir: &'a str,
+    base_lib: &'a str,
+}
+
+#[derive(Template)]
+#[template(path = "base.rs", escape = "none")]
+struct BaseTemplate<'a> {
+    banner: &'a [String],
+    arm_dir: &'a str,
     interface: &'a TraitView,
 }
 
@@ -68,19 +84,41 @@ struct ArmsMacroTemplate<'a> {
 }
 
 #[derive(Template)]
+#[template(path = "entry.rs", escape = "none")]
+struct EntryTemplate<'a> {
+    banner: &'a [String],
+    arm: &'a ArmView,
+}
+
+#[derive(Template)]
+#[template(path = "entries.rs", escape = "none")]
+struct EntriesTemplate<'a> {
+    banner: &'a [String],
+    arms: &'a [ArmView],
+}
+
+#[derive(Template)]
 #[template(path = "build.rs", escape = "none")]
 struct BuildTemplate<'a> {
     banner: &'a [String],
     regenerate: &'a str,
+    package: &'a str,
 }
 
+/// Every crate's manifest: the facade's (with the arms as optional dependencies behind their
+/// features), `base`'s and each arm's.
 #[derive(Template)]
 #[template(path = "Cargo.toml", escape = "none")]
 struct ManifestTemplate<'a> {
     banner: &'a [String],
-    crate_name: &'a str,
+    package: &'a str,
+    description: &'a str,
     standalone: bool,
+    /// The shared build script, relative to the crate; empty for the facade's own `build.rs`.
+    build_script: &'a str,
     arms: &'a [ArmView],
+    path_deps: &'a [(String, String)],
+    libm: bool,
 }
 
 /// Parse and pretty-print Rust source, drop trailing white space, and separate top-level
@@ -115,9 +153,10 @@ pub fn render_module(
     interface: Option<&Interface>,
     display_path: &str,
     regenerate: &str,
+    base_lib: &str,
 ) -> Result<String, RenderError> {
-    let math = if ir.arm.is_some() {
-        "use crate::math;".to_owned()
+    let math = if let (Some(_), Some(iface)) = (&ir.arm, interface) {
+        arm_crate_prelude(iface, base_lib)
     } else {
         // a fixture calls only some of the module's functions
         format!("#[allow(dead_code)]\nmod math {{\n{}\n}}", math_source(regenerate)?)
@@ -128,6 +167,22 @@ pub fn render_module(
         .render()
         .map_err(|source| RenderError::Template { what: what.clone(), source })?;
     format_rust(&what, &src)
+}
+
+/// The top of an arm crate's `lib.rs`: its attributes, and the shared items of `base` it names
+/// as `crate::…`, imported at the root.
+fn arm_crate_prelude(iface: &Interface, base_lib: &str) -> String {
+    let params = iface.model.params_type();
+    let design = crate::names::facts().design.name.clone();
+    format!(
+        "#![no_std]\n\
+         #![deny(unsafe_code)]\n\
+         // The generated code is reviewed through snapshots, not written by hand: these style lints\n\
+         // would only ask for different spellings of the same arithmetic.\n\
+         #![allow(clippy::approx_constant, clippy::assign_op_pattern, clippy::too_many_arguments, clippy::unreadable_literal)]\n\
+         use {base_lib}::math;\n\
+         use {base_lib}::{{flat, Arm, Function, {design}, {params}}};"
+    )
 }
 
 /// The `math` module: the inlined sincos and the multiply–add the generated functions call.
@@ -141,7 +196,8 @@ fn math_source(regenerate: &str) -> Result<String, RenderError> {
         .map_err(|source| RenderError::Template { what: "math.rs".to_owned(), source })
 }
 
-/// One module on its own: an arm's (with its `Arm` impl) or a fixture's.
+/// One module on its own: an arm crate's `lib.rs` (with its `Arm` impl), as the project's
+/// generated set holds it, or a fixture's.
 pub fn render_standalone_module(ir: &Ir, display_path: &str, regenerate: &str) -> Result<String, RenderError> {
     let iface = match &ir.arm {
         Some(_) => {
@@ -149,7 +205,7 @@ pub fn render_standalone_module(ir: &Ir, display_path: &str, regenerate: &str) -
         }
         None => None,
     };
-    render_module(ir, iface.as_ref(), display_path, regenerate)
+    render_module(ir, iface.as_ref(), display_path, regenerate, &CrateSpec::main().base_lib())
 }
 
 /// IR files in `dir`: every `*.json` except `*.reference.json`, sorted by name.
@@ -187,6 +243,21 @@ pub struct CrateSpec {
 }
 
 impl CrateSpec {
+    /// The package of the crate the arms share.
+    pub fn base_package(&self) -> String {
+        format!("{}-base", self.crate_name)
+    }
+
+    /// Its library name, as Rust code names it.
+    pub fn base_lib(&self) -> String {
+        self.base_package().replace('-', "_")
+    }
+
+    /// The package of arm `module`'s crate.
+    pub fn arm_package(&self, module: &str) -> String {
+        format!("{}-{module}", self.crate_name)
+    }
+
     /// The project's main generated crate.
     pub fn main() -> Self {
         CrateSpec {
@@ -199,9 +270,26 @@ impl CrateSpec {
     }
 }
 
-/// The whole generated crate, as paths relative to its root → contents.
+/// The whole generated set, as paths relative to its root → contents: the facade crate at the
+/// root (`Cargo.toml`, `src/lib.rs`, the shared `build.rs`), the crate the arms share
+/// (`base/`), one crate per arm (`arms/<arm>/`), and the stamp `SHA256SUMS`.
 pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf, String>, RenderError> {
+    render_sets(ir_dir, spec, None).map(|(files, _)| files)
+}
+
+/// The generated set ([`render_crate`]) and, with `entries` (the path from the entries' set to
+/// the generated set's root), the set of `hinfgen` entry crates: a facade (`Cargo.toml`,
+/// `src/lib.rs`, listing every arm's entry) and one crate per arm (`arms/<arm>/`) that compiles
+/// the `hinfgen-cli` commands for that arm. The entries' set lies beside `runtime/cli`, whose
+/// crate it names as `../cli`.
+#[allow(clippy::type_complexity)]
+pub fn render_sets(
+    ir_dir: &Path,
+    spec: &CrateSpec,
+    entries: Option<&str>,
+) -> Result<(BTreeMap<PathBuf, String>, Option<BTreeMap<PathBuf, String>>), RenderError> {
     let display_dir = spec.display_dir.as_str();
+    let base_lib = spec.base_lib();
     let mut files = BTreeMap::new();
     let mut arms = Vec::new();
     let mut first: Option<(PathBuf, Interface)> = None;
@@ -241,64 +329,159 @@ pub fn render_crate(ir_dir: &Path, spec: &CrateSpec) -> Result<BTreeMap<PathBuf,
         }
         models.entry(iface.model).or_insert_with(|| (path.clone(), iface.clone()));
         let display = format!("{display_dir}/{file_name}");
+        let package = spec.arm_package(&arm.name);
+        let summary = match arm.model {
+            ir::Model::Planar => format!("Arm `{}` ({} planar links, {} angles).", arm.name, arm.n, arm.angles.name()),
+            ir::Model::Spatial => format!("Arm `{}` ({} joints, from a URDF).", arm.name, arm.n),
+        };
+        let crate_dir = format!("arms/{}", arm.name);
         files.insert(
-            PathBuf::from(format!("src/{}.rs", arm.name)),
-            render_module(&ir, Some(&iface), &display, &spec.regenerate)?,
+            PathBuf::from(format!("{crate_dir}/src/lib.rs")),
+            render_module(&ir, Some(&iface), &display, &spec.regenerate, &base_lib)?,
+        );
+        let description =
+            format!("Generated dynamics and H-infinity tracking controllers of hinfgen's arm {} (no_std)", arm.name);
+        files.insert(
+            PathBuf::from(format!("{crate_dir}/Cargo.toml")),
+            manifest(
+                spec,
+                &package,
+                &description,
+                "../../build.rs",
+                &[],
+                &[(spec.base_package(), "../../base".to_owned())],
+                false,
+            )?,
         );
         arms.push(ArmView {
             module: arm.name.clone(),
             type_name: names::camel_case(&arm.name),
             n: arm.n,
             model: arm.model.name().to_owned(),
-            summary: match arm.model {
-                ir::Model::Planar => {
-                    format!("Arm `{}` ({} planar links, {} angles).", arm.name, arm.n, arm.angles.name())
-                }
-                ir::Model::Spatial => format!("Arm `{}` ({} joints, from a URDF).", arm.name, arm.n),
-            },
+            summary,
+            lib: package.replace('-', "_"),
+            entry_lib: entry_package(&arm.name).replace('-', "_"),
+            package,
         });
     }
     let (consts, methods, design) = first.map(|(_, i)| (i.consts, i.methods, i.design)).unwrap_or_default();
     let trait_view = view::trait_view(&consts, &methods, Some(&design), models.values().map(|(_, i)| i));
-    let banner = vec![
-        format!("Generated by hinfgen-codegen from the IR in `{display_dir}` with the template `{LIB_TEMPLATE}`."),
-        format!("Do not edit by hand: run `{}`.", spec.regenerate),
-    ];
-    let lib = LibTemplate { banner: &banner, arms: &arms, arm_dir: &spec.arm_dir, interface: &trait_view }
+    let banner = |template: &str| {
+        vec![
+            format!("Generated by hinfgen-codegen from the IR in `{display_dir}` with the template `{template}`."),
+            format!("Do not edit by hand: run `{}`.", spec.regenerate),
+        ]
+    };
+    let base = BaseTemplate { banner: &banner(BASE_TEMPLATE), arm_dir: &spec.arm_dir, interface: &trait_view }
         .render()
-        .map_err(|source| RenderError::Template { what: "lib.rs".to_owned(), source })?;
+        .map_err(|source| RenderError::Template { what: "base/src/lib.rs".to_owned(), source })?;
+    files.insert(PathBuf::from("base/src/lib.rs"), format_rust("base/src/lib.rs", &base)?);
+    files.insert(PathBuf::from("base/src/math.rs"), format_rust("math.rs", &math_source(&spec.regenerate)?)?);
+    let base_description =
+        "What hinfgen's generated arms share: the Arm trait, parameter and design structs, math (no_std)";
+    files.insert(
+        PathBuf::from("base/Cargo.toml"),
+        manifest(spec, &spec.base_package(), base_description, "../build.rs", &[], &[], true)?,
+    );
+    let lib = LibTemplate { banner: &banner(LIB_TEMPLATE), arms: &arms, arm_dir: &spec.arm_dir, base_lib: &base_lib }
+        .render()
+        .map_err(|source| RenderError::Template { what: "src/lib.rs".to_owned(), source })?;
     // prettyplease prints macro_rules bodies as raw token streams; the macro's template is
     // already laid out as rustfmt would, so it is checked to parse and appended as rendered.
     let arms_macro = ArmsMacroTemplate { arms: &arms }
         .render()
-        .map_err(|source| RenderError::Template { what: "lib.rs".to_owned(), source })?;
-    syn::parse_file(&arms_macro).map_err(|source| RenderError::Format { what: "lib.rs".to_owned(), source })?;
-    let lib = format_rust("lib.rs", &lib)? + "\n" + arms_macro.trim_end() + "\n";
+        .map_err(|source| RenderError::Template { what: "src/lib.rs".to_owned(), source })?;
+    syn::parse_file(&arms_macro).map_err(|source| RenderError::Format { what: "src/lib.rs".to_owned(), source })?;
+    let lib = format_rust("src/lib.rs", &lib)? + "\n" + arms_macro.trim_end() + "\n";
     files.insert(PathBuf::from("src/lib.rs"), lib);
-    files.insert(PathBuf::from("src/math.rs"), format_rust("math.rs", &math_source(&spec.regenerate)?)?);
     let build_banner = vec![
         format!("Generated by hinfgen-codegen with the template `{BUILD_TEMPLATE}`."),
         format!("Do not edit by hand: run `{}`.", spec.regenerate),
     ];
-    let build = BuildTemplate { banner: &build_banner, regenerate: &spec.regenerate }
+    let build = BuildTemplate { banner: &build_banner, regenerate: &spec.regenerate, package: &spec.crate_name }
         .render()
         .map_err(|source| RenderError::Template { what: "build.rs".to_owned(), source })?;
     files.insert(PathBuf::from("build.rs"), format_rust("build.rs", &build)?);
-    let manifest_banner = vec![
+    let description = "Generated dynamics and H-infinity tracking controllers of hinfgen's arms (no_std)";
+    let deps = [(spec.base_package(), "base".to_owned())];
+    files.insert(PathBuf::from("Cargo.toml"), manifest(spec, &spec.crate_name, description, "", &arms, &deps, false)?);
+    files.insert(PathBuf::from(STAMP), commit::stamp(&files));
+    let entry_set = entries.map(|generated| render_entries(spec, &arms, generated, display_dir)).transpose()?;
+    Ok((files, entry_set))
+}
+
+/// The entries' set of [`render_sets`].
+fn render_entries(
+    spec: &CrateSpec,
+    arms: &[ArmView],
+    generated: &str,
+    display_dir: &str,
+) -> Result<BTreeMap<PathBuf, String>, RenderError> {
+    let banner = |template: &str| {
+        vec![
+            format!("Generated by hinfgen-codegen from the IR in `{display_dir}` with the template `{template}`."),
+            format!("Do not edit by hand: run `{}`.", spec.regenerate),
+        ]
+    };
+    let generated = generated.trim_end_matches('/');
+    let mut files = BTreeMap::new();
+    let mut deps = Vec::new();
+    for a in arms {
+        let package = entry_package(&a.module);
+        let dir = format!("arms/{}", a.module);
+        let lib = EntryTemplate { banner: &banner(ENTRY_TEMPLATE), arm: a }
+            .render()
+            .map_err(|source| RenderError::Template { what: format!("{dir}/src/lib.rs"), source })?;
+        files.insert(PathBuf::from(format!("{dir}/src/lib.rs")), format_rust(&dir, &lib)?);
+        let arm_deps = [
+            ("hinfgen-cli".to_owned(), "../../../cli".to_owned()),
+            (a.package.clone(), format!("../../{generated}/arms/{}", a.module)),
+        ];
+        let description = format!("The hinfgen commands compiled for arm {}", a.module);
+        files.insert(
+            PathBuf::from(format!("{dir}/Cargo.toml")),
+            manifest(spec, &package, &description, "", &[], &arm_deps, false)?,
+        );
+        deps.push((package, dir));
+    }
+    let lib = EntriesTemplate { banner: &banner(ENTRIES_TEMPLATE), arms }
+        .render()
+        .map_err(|source| RenderError::Template { what: "src/lib.rs".to_owned(), source })?;
+    files.insert(PathBuf::from("src/lib.rs"), format_rust("src/lib.rs", &lib)?);
+    deps.push(("hinfgen-cli".to_owned(), "../cli".to_owned()));
+    let description = "Every arm's hinfgen commands, each compiled in the arm's own crate";
+    files.insert(PathBuf::from("Cargo.toml"), manifest(spec, "hinfgen-entries", description, "", &[], &deps, false)?);
+    files.insert(PathBuf::from(STAMP), commit::stamp(&files));
+    Ok(files)
+}
+
+/// One crate's `Cargo.toml`.
+fn manifest(
+    spec: &CrateSpec,
+    package: &str,
+    description: &str,
+    build_script: &str,
+    arms: &[ArmView],
+    path_deps: &[(String, String)],
+    libm: bool,
+) -> Result<String, RenderError> {
+    let banner = vec![
         format!("Generated by hinfgen-codegen with the template `{MANIFEST_TEMPLATE}`."),
         format!("Do not edit by hand: run `{}`.", spec.regenerate),
     ];
-    let manifest = ManifestTemplate {
-        banner: &manifest_banner,
-        crate_name: &spec.crate_name,
+    let text = ManifestTemplate {
+        banner: &banner,
+        package,
+        description,
         standalone: spec.standalone,
-        arms: &arms,
+        build_script,
+        arms,
+        path_deps,
+        libm,
     }
     .render()
-    .map_err(|source| RenderError::Template { what: "Cargo.toml".to_owned(), source })?;
-    files.insert(PathBuf::from("Cargo.toml"), manifest + "\n");
-    files.insert(PathBuf::from(STAMP), commit::stamp(&files));
-    Ok(files)
+    .map_err(|source| RenderError::Template { what: format!("{package}'s Cargo.toml"), source })?;
+    Ok(text.trim_end().to_owned() + "\n")
 }
 
 /// A rendered module cut into its reviewable sections, in order: `constants` (the banner, docs
@@ -337,7 +520,7 @@ pub fn module_sections(code: &str) -> Vec<(String, String)> {
     sections
 }
 
-/// Generated files under `out` that differ from `files`, are missing, or are stale `src/*.rs`.
+/// Generated files under `out` that differ from `files`, are missing, or are stale (see [`stale_modules`]).
 pub fn differences(out: &Path, files: &BTreeMap<PathBuf, String>) -> Vec<String> {
     let mut diffs = Vec::new();
     for (rel, text) in files {
@@ -353,11 +536,26 @@ pub fn differences(out: &Path, files: &BTreeMap<PathBuf, String>) -> Vec<String>
     diffs
 }
 
+/// Files under the set's folders (`src/`, `base/`, `arms/`) that `files` does not hold: the
+/// modules and crates of arms that are gone, and files of an older layout.
 fn stale_modules(out: &Path, files: &BTreeMap<PathBuf, String>) -> Vec<PathBuf> {
-    let Ok(entries) = std::fs::read_dir(out.join("src")) else { return Vec::new() };
-    let mut stale: Vec<PathBuf> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "rs"))
+    fn walk(dir: &Path, found: &mut Vec<PathBuf>) {
+        let Ok(entries) = std::fs::read_dir(dir) else { return };
+        for entry in entries.filter_map(Result::ok) {
+            let path = entry.path();
+            if path.is_dir() {
+                walk(&path, found);
+            } else {
+                found.push(path);
+            }
+        }
+    }
+    let mut found = Vec::new();
+    for folder in ["src", "base", "arms"] {
+        walk(&out.join(folder), &mut found);
+    }
+    let mut stale: Vec<PathBuf> = found
+        .into_iter()
         .filter(|p| p.strip_prefix(out).map(|rel| !files.contains_key(rel)).unwrap_or(false))
         .collect();
     stale.sort();

@@ -1,32 +1,65 @@
 {% for line in banner %}//! {{ line }}
 {% endfor -%}
 //!
-//! The crate builds only from one whole set of generated files. hinfgen-codegen writes the set
-//! with a journaled commit: while `.commit/` exists, a commit is unfinished and `src/` may hold
-//! old and new modules side by side. Every file must also have the digest `SHA256SUMS` lists
-//! for it. Otherwise the build stops with one line that says what to run.
+//! The build script of every crate of the generated set: the facade at the set's root, `base`,
+//! and each arm's crate under `arms/`. A crate builds only from one whole set of generated
+//! files. hinfgen-codegen writes the set with a journaled commit: while the root's `.commit/`
+//! exists, a commit is unfinished and the crates may hold old and new files side by side. Every
+//! file of the crate must also have the digest the root's `SHA256SUMS` lists for it. Otherwise
+//! the build stops with one line that says what to run.
+//!
+//! Each crate watches only its own files, so a changed arm reruns this script (and recompiles)
+//! for that arm's crate and the facade alone; any crate whose files a commit touched runs it.
 
 use std::fmt::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 const STAMP: &str = "SHA256SUMS";
 const STAGING: &str = ".commit";
 const REGENERATE: &str = "{{ regenerate }}";
+/// The facade's package name; `base` is `<facade>-base`, one folder below the set's root, and
+/// each arm's crate `<facade>-<arm>`, two folders below.
+const FACADE: &str = "{{ package }}";
 
 fn main() {
-    let root = std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR");
-    let root = Path::new(&root);
-    for watched in ["Cargo.toml", "build.rs", STAMP, "src"] {
-        println!("cargo::rerun-if-changed={watched}");
+    let dir = std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR");
+    let dir = Path::new(&dir);
+    let package = std::env::var("CARGO_PKG_NAME").unwrap_or_else(|_| FACADE.to_owned());
+    let depth = if package == format!("{FACADE}-base") {
+        1
+    } else if package.starts_with(&format!("{FACADE}-")) {
+        2
+    } else {
+        0
+    };
+    let mut watched = vec!["Cargo.toml", "src"];
+    if depth == 0 {
+        watched.push(STAMP);
     }
-    if let Err(problem) = check(root) {
-        println!("cargo::error={}: {problem}", root.display());
+    for path in watched {
+        println!("cargo::rerun-if-changed={path}");
+    }
+    let root: PathBuf = (0..depth).fold(dir.to_path_buf(), |p, _| p.join(".."));
+    let prefix = if depth == 0 {
+        String::new()
+    } else {
+        let parts: Vec<String> = dir
+            .components()
+            .rev()
+            .take(depth)
+            .map(|c| c.as_os_str().to_string_lossy().into_owned())
+            .collect();
+        parts.iter().rev().map(|p| format!("{p}/")).collect()
+    };
+    if let Err(problem) = check(&root, &prefix) {
+        println!("cargo::error={}: {problem}", dir.display());
         std::process::exit(1);
     }
 }
 
-/// The first reason the files under `root` are not one whole set, if any.
-fn check(root: &Path) -> Result<(), String> {
+/// The first reason the files under `root` whose paths start with `prefix` (all files for an
+/// empty prefix) are not one whole set, if any.
+fn check(root: &Path, prefix: &str) -> Result<(), String> {
     if root.join(STAGING).exists() {
         return Err(format!(
             "a commit of the generated files was interrupted ({STAGING}/ is present), so they may mix two \
@@ -37,6 +70,9 @@ fn check(root: &Path) -> Result<(), String> {
         .map_err(|e| format!("cannot read {STAMP} ({e}); run `{REGENERATE}`"))?;
     for line in stamp.lines() {
         let (digest, path) = line.split_once("  ").ok_or_else(|| format!("{STAMP}: malformed line {line:?}"))?;
+        if !path.starts_with(prefix) {
+            continue;
+        }
         let bytes = std::fs::read(root.join(path))
             .map_err(|e| format!("{path}: listed in {STAMP} but cannot be read ({e}); run `{REGENERATE}`"))?;
         if sha256_hex(&bytes) != digest {

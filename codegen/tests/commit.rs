@@ -129,10 +129,11 @@ fn case(name: &str) -> Case {
 fn a_kill_after_each_rename_is_completed_by_the_next_run() {
     let c = case("kill");
     let script = build_script(c.old_dir.parent().unwrap());
-    // Cargo.toml, SHA256SUMS, lib.rs and planar_4link.rs (new) are renamed in that order,
-    // planar_3link.rs is removed; paper_2link.rs is unchanged and not rewritten.
+    // Cargo.toml, SHA256SUMS, arms/planar_4link/{Cargo.toml, src/lib.rs} (new) and src/lib.rs
+    // are renamed in that order, arms/planar_3link/'s two files are removed; base/ and
+    // arms/paper_2link/ are unchanged and not rewritten.
     let (changed, removed) = (c.changed(), c.removed());
-    assert_eq!((changed, removed), (4, 1));
+    assert_eq!((changed, removed), (5, 2));
     for k in 0..=changed + removed {
         let out = c.old_dir.with_file_name(format!("kill{k}"));
         copy_dir(&c.old_dir, &out);
@@ -224,7 +225,7 @@ fn the_build_script_refuses_a_file_that_is_not_the_stamped_one() {
     assert_eq!(reader(&script, &c.old_dir), None);
     let lib = c.old_dir.join("src/lib.rs");
     let text = std::fs::read_to_string(&lib).unwrap();
-    std::fs::write(&lib, text.replace("pub mod", "pub  mod")).unwrap();
+    std::fs::write(&lib, text.replace("pub use", "pub  use")).unwrap();
     let refused = reader(&script, &c.old_dir).expect("an edited module is refused");
     assert!(refused.ends_with("src/lib.rs: differs from the digest in SHA256SUMS (edited by hand, or from another set); run `make generate`"), "{refused}");
     std::fs::remove_file(&lib).unwrap();
@@ -253,7 +254,6 @@ fn cargo_build_refuses_an_interrupted_crate() {
     ir_dir(&first, &["paper_2link"]);
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_hinfgen-codegen"));
     assert!(cmd.arg("--ir").arg(&first).arg("--out").arg(&out).arg("--standalone").output().unwrap().status.success());
-    assert!(standalone(Some("kill:2")).status.code().is_none());
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
     let build = || {
         Command::new(&cargo)
@@ -263,13 +263,24 @@ fn cargo_build_refuses_an_interrupted_crate() {
             .output()
             .unwrap()
     };
-    let res = build();
-    let err = String::from_utf8_lossy(&res.stderr).into_owned();
-    assert!(!res.status.success(), "{err}");
-    assert!(err.contains("a commit of the generated files was interrupted (.commit/ is present)"), "{err}");
-    assert!(standalone(None).status.success());
-    let res = build();
-    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    assert!(build().status.success(), "the first set builds");
+    // The set renames Cargo.toml, SHA256SUMS, the arm crates' files (paper_2link's banner names
+    // another IR folder; planar_4link is new), base/ and src/lib.rs. Killed after 2 renames, the
+    // facade's manifest names an arm crate that is not switched in yet: cargo itself refuses to
+    // load the set. Killed after 5, every crate loads and the build scripts refuse.
+    for (k, message) in [(2, "failed to read"), (5, "a commit of the generated files was interrupted (.commit/ is present)")] {
+        assert!(standalone(Some(&format!("kill:{k}"))).status.code().is_none());
+        let res = build();
+        let err = String::from_utf8_lossy(&res.stderr).into_owned();
+        assert!(!res.status.success(), "kill:{k}: {err}");
+        assert!(err.contains(message), "kill:{k}: {err}");
+        assert!(standalone(None).status.success());
+        let res = build();
+        assert!(res.status.success(), "kill:{k}: {}", String::from_utf8_lossy(&res.stderr));
+        // Back to the first set for the next fault.
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_hinfgen-codegen"));
+        assert!(cmd.arg("--ir").arg(&first).arg("--out").arg(&out).arg("--standalone").output().unwrap().status.success());
+    }
     std::fs::remove_dir_all(&base).unwrap();
 }
 
@@ -278,7 +289,7 @@ fn check_names_a_file_that_is_not_the_stamped_one() {
     let c = case("stamp");
     let lib = c.old_dir.join("src/lib.rs");
     let text = std::fs::read_to_string(&lib).unwrap();
-    std::fs::write(&lib, text.replace("pub mod", "pub  mod")).unwrap();
+    std::fs::write(&lib, text.replace("pub use", "pub  use")).unwrap();
     let res = codegen(&c.new_ir, &c.old_dir, None, true);
     assert!(!res.status.success());
     let err = String::from_utf8_lossy(&res.stderr).into_owned();
@@ -304,7 +315,7 @@ fn an_interrupted_ir_commit_is_completed_before_the_ir_is_read() {
     assert!(res.status.success(), "{res:?}");
     assert!(String::from_utf8_lossy(&res.stderr).contains("note: completed an interrupted commit"));
     assert!(!commit::pending(&ir));
-    assert!(out.join("src/planar_4link.rs").is_file());
+    assert!(out.join("arms/planar_4link/src/lib.rs").is_file());
     // A staging that never reached its commit point is dropped: the IR stays as it was.
     std::fs::create_dir_all(&staging).unwrap();
     std::fs::write(staging.join("1"), "half a file").unwrap();

@@ -7,8 +7,9 @@ pub struct ModuleView {
     pub doc: Vec<String>,
     pub constants: Vec<ConstView>,
     pub functions: Vec<FnView>,
-    /// How the functions reach [`math`](crate::render::MATH_TEMPLATE): `use crate::math;` in a
-    /// crate, or the whole module inline for a module that stands alone (a fixture).
+    /// How the functions reach [`math`](crate::render::MATH_TEMPLATE) and the shared types: an
+    /// arm crate's attributes and its imports from the `base` crate, or the whole `math` module
+    /// inline for a module that stands alone (a fixture).
     pub math: String,
     /// The arm's type and its `Arm` impl; absent for fixtures.
     pub arm: Option<ArmImplView>,
@@ -156,4 +157,10 @@ pub struct ArmView {
     /// `planar` or `spatial`.
     pub model: String,
     pub summary: String,
+    /// The arm crate's package name (`hinfgen-generated-ur5`) and its library name
+    /// (`hinfgen_generated_ur5`).
+    pub package: String,
+    pub lib: String,
+    /// The library name of its `hinfgen` entry crate (`hinfgen_entry_ur5`).
+    pub entry_lib: String,
 }

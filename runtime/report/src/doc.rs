@@ -105,16 +105,16 @@ pub(crate) fn tuple(v: &[f64]) -> String {
     format!("({})", v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", "))
 }
 
-/// How the report names joint `j` (from 0) of the arm called `arm` after its number: " name" for
-/// a URDF arm's joint, nothing for a joint the arm only numbers (see
+/// How the report names joint `j` (from 0) of arm `A` after its number: " name" for a URDF
+/// arm's joint, nothing for a joint the arm only numbers (see
 /// [`hinfgen_sim::arm::joint_names`]).
-pub(crate) fn joint_name<const N: usize>(arm: &str, j: usize) -> String {
-    hinfgen_sim::arm::joint_names::<N>(arm)[j].map_or(String::new(), |n| format!(" {n}"))
+pub(crate) fn joint_name<A: hinfgen_sim::Arm<N>, const N: usize>(j: usize) -> String {
+    hinfgen_sim::arm::joint_names::<A, N>()[j].map_or(String::new(), |n| format!(" {n}"))
 }
 
 /// "joint 1", or "joint 1 (shoulder_pan_joint)" for a URDF arm's joint; `j` counts from 0.
-pub(crate) fn joint_title<const N: usize>(arm: &str, j: usize) -> String {
-    match hinfgen_sim::arm::joint_names::<N>(arm)[j] {
+pub(crate) fn joint_title<A: hinfgen_sim::Arm<N>, const N: usize>(j: usize) -> String {
+    match hinfgen_sim::arm::joint_names::<A, N>()[j] {
         Some(n) => format!("joint {} ({n})", j + 1),
         None => format!("joint {}", j + 1),
     }

@@ -36,7 +36,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
             .collect();
         figs.push(Figure {
             stem: format!("fig{}_trajectory_q{}", j + 1, j + 1),
-            title: format!("Fig. {}: trajectory of {}, {}", j + 1, joint_title::<N>(A::NAME, j), shown.label),
+            title: format!("Fig. {}: trajectory of {}, {}", j + 1, joint_title::<A, N>(j), shown.label),
             columns: 1,
             panels: vec![
                 Panel {
@@ -72,7 +72,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
                     .collect();
                 figs.push(Figure {
                     stem: format!("fig{number}_{}_{short}_joint{}", c.name, j + 1),
-                    title: format!("Fig. {number}: {what} of {}, {}", joint_title::<N>(A::NAME, j), c.label),
+                    title: format!("Fig. {number}: {what} of {}, {}", joint_title::<A, N>(j), c.label),
                     columns: 1,
                     panels: vec![Panel {
                         title: format!("{short}{}", j + 1),
@@ -97,7 +97,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
                     .collect()
             };
             panels.push(Panel {
-                title: format!("τ{}{} (applied torque)", j + 1, joint_name::<N>(A::NAME, j)),
+                title: format!("τ{}{} (applied torque)", j + 1, joint_name::<A, N>(j)),
                 x: "t [s]".into(),
                 y: format!("τ{} [N m]", j + 1),
                 series: per_case(&|s| s.tau[j]),
@@ -105,7 +105,7 @@ pub fn runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>]) 
             });
             if hinf {
                 panels.push(Panel {
-                    title: format!("u{}{} (auxiliary input)", j + 1, joint_name::<N>(A::NAME, j)),
+                    title: format!("u{}{} (auxiliary input)", j + 1, joint_name::<A, N>(j)),
                     x: "t [s]".into(),
                     y: format!("u{} [N m]", j + 1),
                     series: per_case(&|s| s.u[j]),
@@ -138,14 +138,14 @@ pub fn friction<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N
                 mine.iter().map(|r| Series::line(r.controller.label.clone(), trace(&r.run.samples, get))).collect()
             };
             panels.push(Panel {
-                title: format!("friction torque of {} against time", joint_title::<N>(A::NAME, j)),
+                title: format!("friction torque of {} against time", joint_title::<A, N>(j)),
                 x: "t [s]".into(),
                 y: format!("F{} [N m]", j + 1),
                 series: per_controller(&|s| (s.t, s.friction[j])),
                 references: Vec::new(),
             });
             panels.push(Panel {
-                title: format!("friction torque of {} against velocity", joint_title::<N>(A::NAME, j)),
+                title: format!("friction torque of {} against velocity", joint_title::<A, N>(j)),
                 x: format!("qd{} [rad/s]", j + 1),
                 y: format!("F{} [N m]", j + 1),
                 series: per_controller(&|s| (s.qd[j], s.friction[j])),

@@ -171,7 +171,7 @@ fn render<A: Arm<N>, const N: usize>(
         // One row per norm-sampling period keeps the files readable (1 kHz for the paper study).
         let every = (study.file.norm_sampling / study.file.step).round().max(1.0) as usize;
         let rows: Vec<Sample<N>> = r.run.samples.iter().step_by(every).copied().collect();
-        simulate::write_csv(&rows, &hinfgen_sim::arm::joint_names::<N>(A::NAME), &mut f).map_err(|e| io(e, &p))?;
+        simulate::write_csv(&rows, &hinfgen_sim::arm::joint_names::<A, N>(), &mut f).map_err(|e| io(e, &p))?;
     }
     for f in &figures {
         draw_figure(&fig_dir, f)?;

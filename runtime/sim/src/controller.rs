@@ -69,7 +69,7 @@ impl<const N: usize> ControllerDesign<N> {
             q: None,
             p: None,
             beta_star: A::BETA_STAR,
-            maximiser: crate::arm::beta_star_at::<N>(A::NAME).map(|q| q.to_vec()).unwrap_or_default(),
+            maximiser: A::BETA_STAR_AT.to_vec(),
             max_control_period: A::MAX_CONTROL_PERIOD,
             fast_at: vec![A::MAX_CONTROL_PERIOD_AT],
             source: DesignSource::Compiled,

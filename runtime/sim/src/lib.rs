@@ -1,13 +1,13 @@
 //! hinfgen-sim: the closed-loop simulator of the generated arms.
 //!
-//! The dynamics and controllers of every arm are generated into `hinfgen-generated` from the
-//! arm files in design/arms; this crate puts them behind one trait, [`Arm`], and simulates them
-//! in closed loop with friction and disturbances ([`simulate`]). It reads no files and knows no
+//! The dynamics and controllers of every arm are generated from the arm files in design/arms,
+//! one crate per arm, behind one trait, [`Arm`] (the crate `hinfgen-generated-base`, the only
+//! generated crate this one depends on). This crate simulates any arm generically, in closed loop with friction and disturbances ([`simulate`]). It reads no files and knows no
 //! file format, CLI or report: the study crate (`hinfgen-study`) builds its scenarios from
 //! study files, and the report crate (`hinfgen-report`) draws the results.
 //!
-//! Modules, each importing only those listed before it: [`arm`] and [`dispatch`] (the generated
-//! arms), [`controller`] (the design the laws run with), [`trajectory`], [`friction`],
+//! Modules, each importing only those listed before it: [`arm`] and [`dispatch`] (the arms' trait,
+//! and work for an arm chosen at run time), [`controller`] (the design the laws run with), [`trajectory`], [`friction`],
 //! [`disturbance`], [`payload`], [`plant`], [`law`] (the control laws), [`limits`] (joint limits
 //! and hard stops), `integrate` (RK4, Dormand–Prince), [`simulate`] (scenario, run, metrics) and
 //! [`analysis`] (the closed loop's steady state, poles and frozen-configuration gain).

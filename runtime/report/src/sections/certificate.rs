@@ -1,7 +1,6 @@
 //! The certificate against the simulation: per battery law γ*, the worst measured ratio, the
 //! √r u share and the frozen-configuration gain.
 
-use hinfgen_sim::arm::beta_star_at;
 use hinfgen_sim::{Integrator, Law, Scenario, analysis, simulate};
 use hinfgen_study::{AMPLITUDE_FLOOR, Amplitude, Battery, BatteryResult, TorqueScale};
 
@@ -19,7 +18,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let f = &study.file;
     let b = Battery::new::<A>(&study.trajectory, study.td, Some(study));
     let signals = &b.signals;
-    let at = beta_star_at::<N>(A::NAME);
+    let at = Some(A::BETA_STAR_AT);
     // The battery's laws, in its order (see `hinfgen_study::run_battery`).
     let laws = Law::battery(f.battery.as_ref().map_or(&[][..], |b| &b.r));
     let mut certificate = None;

@@ -26,7 +26,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let mut friction_parameters = Table { head, rows: Vec::new() };
     for (j, length) in stroke.iter().enumerate() {
         friction_parameters.rows.push(vec![
-            format!("{}{}", j + 1, joint_name::<N>(A::NAME, j)),
+            format!("{}{}", j + 1, joint_name::<A, N>(j)),
             num(fr[j].fc),
             num(fr[j].sigma0),
             num(fr[j].fc / fr[j].sigma0),
@@ -40,7 +40,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let friction_runs: Vec<&RunResult<N>> = runs.iter().filter(|r| r.case.friction != FrictionModel::None).collect();
     let friction = (!friction_runs.is_empty()).then(|| {
         let mut head = vec!["controller".to_owned(), "case".to_owned()];
-        let name = |j: usize| joint_name::<N>(A::NAME, j);
+        let name = |j: usize| joint_name::<A, N>(j);
         head.extend((0..N).map(|j| format!("peak \\|F{}\\|{} [N m]", j + 1, name(j))));
         head.extend((0..N).map(|j| format!("peak \\|F{k} − σ₁ qd{k}\\|{} / F_c", name(j), k = j + 1)));
         let mut table = Table { head, rows: Vec::new() };

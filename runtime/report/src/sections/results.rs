@@ -16,7 +16,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let Input { study, runs, .. } = *input;
     // Results: every run, every joint.
     let mut head = vec!["controller".to_owned(), "case".to_owned()];
-    let name = |j: usize| joint_name::<N>(A::NAME, j);
+    let name = |j: usize| joint_name::<A, N>(j);
     head.extend((0..N).map(|j| format!("max\\|e{}\\|{} [rad]", j + 1, name(j))));
     head.extend((0..N).map(|j| format!("‖e{}‖{} L2 [rad·√s]", j + 1, name(j))));
     head.push("‖z‖/‖w‖".into());

@@ -12,7 +12,7 @@ use crate::part::{Input, Part};
 
 /// The robustness section; `None` when no sweep ran.
 pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut Values) -> Result<Vec<Part>, String> {
-    Ok(input.sweep.into_iter().map(|sw| Part::of_section(report_section(sw, input.study), values)).collect())
+    Ok(input.sweep.into_iter().map(|sw| Part::of_section(report_section::<A, N>(sw, input.study), values)).collect())
 }
 
 /// A percentile in the report's number format; "–" where no run finished.
@@ -27,7 +27,7 @@ fn percent(x: f64) -> String {
 /// The report's robustness section: the sweep's setup, per controller and case the shares of
 /// failed and saturated runs and the worst sample, percentile tables of max |e| and ‖e‖ L2 per
 /// joint, and a figure of the empirical distribution of max |e|, one panel per joint.
-pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Section {
+pub fn report_section<A: Arm<N>, const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Section {
     use std::fmt::Write as _;
     let f = &sweep.file;
     let mut s = String::new();
@@ -103,7 +103,7 @@ pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Sec
                 let mut cells = vec![
                     r.controller.label.clone(),
                     r.case.label.clone(),
-                    format!("{}{}", j + 1, joint_name::<N>(&study.file.arm, j)),
+                    format!("{}{}", j + 1, joint_name::<A, N>(j)),
                 ];
                 cells.extend(v.iter().map(|x| sci(*x)));
                 cells
@@ -121,7 +121,7 @@ pub fn report_section<const N: usize>(sweep: &Sweep<N>, study: &Study<N>) -> Sec
     let panels_of = |what: &str, unit: &str, l2: bool| -> Vec<Panel> {
         (0..N)
             .map(|j| Panel {
-                title: joint_title::<N>(&study.file.arm, j),
+                title: joint_title::<A, N>(j),
                 x: format!("{what} [{unit}]"),
                 y: "share of samples ≤ x".to_owned(),
                 series: sweep

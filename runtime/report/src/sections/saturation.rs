@@ -12,7 +12,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, _values: &mut
     let effort = study.effort::<A>();
     let saturation = effort.iter().any(|e| e.is_finite()).then(|| {
         let mut head = vec!["controller".to_owned(), "case".to_owned()];
-        head.extend((0..N).map(|j| joint_title::<N>(A::NAME, j)));
+        head.extend((0..N).map(|j| joint_title::<A, N>(j)));
         let rows = runs
             .iter()
             .map(|r| {

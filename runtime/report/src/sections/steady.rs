@@ -18,7 +18,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     let q_f = study.trajectory.at(study.trajectory.end_time()).q;
     let td_case = f.cases.iter().find(|c| c.td && c.disturbance.is_empty() && c.friction == FrictionModel::None);
     let mut head = vec!["controller".to_owned()];
-    let name = |j: usize| joint_name::<N>(A::NAME, j);
+    let name = |j: usize| joint_name::<A, N>(j);
     head.extend((0..N).map(|j| format!("e{}{} steady [rad]", j + 1, name(j))));
     if let Some(c) = td_case {
         head.extend((0..N).map(|j| format!("\\|e{}\\|{} at {} s, {} [rad]", j + 1, name(j), f.horizon, c.label)));

@@ -4,7 +4,20 @@
 //!
 //! Arm `planar_4link`: 4 planar revolute links, relative angles, gravity 9.81 m/s^2 with angle 0 pointing down.
 
-use crate::math;
+#![no_std]
+
+#![deny(unsafe_code)]
+
+#![allow(
+    clippy::approx_constant,
+    clippy::assign_op_pattern,
+    clippy::too_many_arguments,
+    clippy::unreadable_literal
+)]
+
+use hinfgen_generated_base::math;
+
+use hinfgen_generated_base::{flat, Arm, Function, Design, PlanarParams};
 
 /// The arm's name (its arm file's stem).
 pub const NAME: &str = "planar_4link";
@@ -2934,6 +2947,7 @@ impl crate::Arm<4> for Planar4link {
     const RELATIVE_ANGLES: bool = RELATIVE_ANGLES;
     const R: f64 = R;
     const BETA_STAR: f64 = BETA_STAR;
+    const BETA_STAR_AT: [f64; 4] = BETA_STAR_AT;
     const GAMMA_STAR: f64 = GAMMA_STAR;
     const GAMMA_CTC_STAR: f64 = GAMMA_CTC_STAR;
     const MAX_CONTROL_PERIOD: f64 = MAX_CONTROL_PERIOD;
