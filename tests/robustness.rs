@@ -26,7 +26,9 @@ fn robustness_study(samples: usize, horizon: f64) -> Study<2> {
     if let Some(u) = &mut f.uncertainty {
         u.samples = samples;
     }
-    Study::new(f, "design/studies/paper_robustness.toml").expect("valid study")
+    let ir = Path::new(env!("CARGO_MANIFEST_DIR")).join("design/ir");
+    let design = study::read_design::<Paper2link, 2>(&ir).expect("the paper arm's IR");
+    Study::new(f, "design/studies/paper_robustness.toml").expect("valid study").with_design(design)
 }
 
 fn uncertainty(s: &Study<2>) -> Uncertainty<2> {
@@ -180,7 +182,7 @@ fn a_sweep_is_the_same_on_one_thread_and_on_many() {
     for (a, b) in one.runs.iter().zip(&many.runs) {
         assert_eq!(a.outcomes, b.outcomes);
     }
-    assert_eq!(one.runs.len(), 3);
+    assert_eq!(one.runs.len(), 4);
     assert_eq!(one.runs[0].outcomes.len(), 6);
 }
 

@@ -66,7 +66,9 @@ def main(argv: list[str] | None = None) -> int:
     run([sys.executable, "-m", "design", "build", "--quiet", "--out", str(ir_dir), *map(str, files)])
     run([str(CODEGEN), "--ir", str(ir_dir), "--out", str(work / "generated"), "--arm-dir", str(arm_dir)])
     scratch_workspace(work)
-    env = {**os.environ, "CARGO_TARGET_DIR": str(ROOT / "target"), "INSTA_UPDATE": "no"}
+    # A target folder of its own: the scratch crates have the main tree's names and relative
+    # paths, so in the main target folder cargo would take their builds for the tree's.
+    env = {**os.environ, "CARGO_TARGET_DIR": str(ROOT / "target" / "sweep-target"), "INSTA_UPDATE": "no"}
     run(
         ["cargo", "test", "--quiet", "--release", "--manifest-path", str(work / "Cargo.toml"), "-p", "hinfgen-check"],
         env=env,

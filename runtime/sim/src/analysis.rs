@@ -14,7 +14,7 @@ use crate::arm::Arm;
 use crate::controller::ControllerDesign;
 use crate::law::Law;
 use crate::simulate::Sample;
-use crate::trajectory::Trajectory;
+use crate::trajectory::{Reference, Trajectory};
 
 /// The closed loop's error dynamics ẋ = f(x), x = [e; ė], holding the reference at `q_f` at rest
 /// (q̇_ref = q̈_ref = 0) under the constant disturbance `td`, on the simulated plant `plant`,
@@ -31,9 +31,9 @@ fn error_rate<A: Arm<N>, const N: usize>(
     let ed: [f64; N] = core::array::from_fn(|i| x[N + i]);
     let q: [f64; N] = core::array::from_fn(|i| q_f[i] - e[i]);
     let qd: [f64; N] = core::array::from_fn(|i| -ed[i]);
-    let tau = A::computed_torque(&q, &qd, q_f, &[0.0; N], &[0.0; N], &d.gains);
-    let u = law.auxiliary::<A, N>(d, &q, &e, &ed);
-    let net: [f64; N] = core::array::from_fn(|i| tau[i] + u[i] - td[i]);
+    let reference = Reference { q: *q_f, qd: [0.0; N], qdd: [0.0; N] };
+    let tau = law.command::<A, N>(d, &reference, &q, &qd).tau;
+    let net: [f64; N] = core::array::from_fn(|i| tau[i] - td[i]);
     let qdd = A::forward_dynamics_param(&q, &qd, &net, plant);
     // ė' = q̈_ref − q̈ = −q̈.
     ed.iter().copied().chain(qdd.iter().map(|a| -a)).collect()
@@ -165,13 +165,14 @@ struct Frozen {
 /// WᵀW are read off the generated functions, which are exactly linear in them.
 fn frozen<A: Arm<N>, const N: usize>(law: Law, d: &ControllerDesign<N>, q: &[f64; N]) -> Frozen {
     let unit = |k: usize| -> [f64; N] { core::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }) };
-    let m = A::mass_matrix(q);
+    let m = d.mass_matrix::<A>(q);
     let m = DMatrix::from_fn(N, N, |i, j| m[i][j]);
     let minv = m.clone().try_inverse().unwrap_or_else(|| DMatrix::from_element(N, N, f64::NAN));
-    let g0 = A::gravity(q);
+    let g0 = d.inverse_dynamics::<A>(q, &[0.0; N], &[0.0; N]);
     // τ = M (K_p e + K_v ė) + G at q̇ = q̈_ref = 0, e = q_ref − q, ė = q̇_ref.
     let column = |q_ref: [f64; N], qd_ref: [f64; N]| {
-        let tau = A::computed_torque(q, &[0.0; N], &q_ref, &qd_ref, &[0.0; N], &d.gains);
+        let reference = Reference { q: q_ref, qd: qd_ref, qdd: [0.0; N] };
+        let tau = Law::ComputedTorque.command::<A, N>(d, &reference, q, &[0.0; N]).tau;
         &minv * DVector::from_iterator(N, (0..N).map(|i| tau[i] - g0[i]))
     };
     let mut a = DMatrix::<f64>::zeros(2 * N, 2 * N);
@@ -293,8 +294,8 @@ pub fn auxiliary_ratio<A: Arm<N>, const N: usize>(
     let (mut uu, mut ff, mut tt) = (0.0, 0.0, 0.0);
     for s in samples {
         let r = trajectory.at(s.t);
-        let tau = A::computed_torque(&s.q, &s.qd, &r.q, &r.qd, &r.qdd, &d.gains);
-        let rest = A::inverse_dynamics(&s.q, &s.qd, &r.qdd);
+        let tau = Law::ComputedTorque.command::<A, N>(d, &r, &s.q, &s.qd).tau;
+        let rest = d.inverse_dynamics::<A>(&s.q, &s.qd, &r.qdd);
         ff += tau.iter().zip(&rest).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
         tt += tau.iter().map(|v| v * v).sum::<f64>();
         uu += s.u.iter().map(|v| v * v).sum::<f64>();

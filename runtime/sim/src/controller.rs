@@ -7,6 +7,7 @@
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use crate::arm::{Arm, Design};
+use crate::payload::{Payload, attach_to};
 
 /// Where a design came from, for reports.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -54,6 +55,10 @@ pub struct ControllerDesign<const N: usize> {
     /// Configurations where the designed loop is fastest or its period is limited [rad or m],
     /// at which [`crate::analysis::fastest_rate`] checks an integrator step.
     pub fast_at: Vec<[f64; N]>,
+    /// A payload the controller knows, rigidly attached to the last link of its model: the laws
+    /// then run on the arm's `_param` functions with it attached (see
+    /// [`ControllerDesign::with_payload`]); `None` for the arm's own model.
+    pub payload: Option<Payload>,
     /// Where the design came from.
     pub source: DesignSource,
 }
@@ -72,7 +77,36 @@ impl<const N: usize> ControllerDesign<N> {
             maximiser: A::BETA_STAR_AT.to_vec(),
             max_control_period: A::MAX_CONTROL_PERIOD,
             fast_at: vec![A::MAX_CONTROL_PERIOD_AT],
+            payload: None,
             source: DesignSource::Compiled,
+        }
+    }
+
+    /// The parameters of the controller's model when it knows a payload (the nominal ones with
+    /// the payload attached); `None` for the arm's own model.
+    #[must_use]
+    pub fn model<A: Arm<N>>(&self) -> Option<A::Params> {
+        self.payload.as_ref().map(|p| {
+            attach_to(&A::NOMINAL, N, p)
+                .unwrap_or_else(|(field, m)| panic!("a checked payload no longer attaches: {field}: {m}"))
+        })
+    }
+
+    /// M(q) of the controller's model (with its known payload, if any).
+    #[must_use]
+    pub fn mass_matrix<A: Arm<N>>(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        match self.model::<A>() {
+            Some(m) => A::mass_matrix_param(q, &m),
+            None => A::mass_matrix(q),
+        }
+    }
+
+    /// Inverse dynamics M(q) q̈ + C(q, q̇) q̇ + G(q) of the controller's model.
+    #[must_use]
+    pub fn inverse_dynamics<A: Arm<N>>(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        match self.model::<A>() {
+            Some(m) => A::inverse_dynamics_param(q, qd, qdd, &m),
+            None => A::inverse_dynamics(q, qd, qdd),
         }
     }
 
@@ -234,58 +268,12 @@ impl<const N: usize> ControllerDesign<N> {
         spd("q, w", &qw)
             .map_err(|_| "q, w: Q - W^T W must be positive definite for the H-infinity certificate".to_owned())?;
         let p = solve_lyapunov(&kp, &kv, &q)?;
-        // R = (Q − WᵀW)^(−1/2); β(q) = ‖M(q)⁻¹ P₂ R‖₂² with P₂ the lower block row of P.
-        let eig = SymmetricEigen::new(qw);
-        let r_half = &eig.eigenvectors
-            * DMatrix::from_diagonal(&eig.eigenvalues.map(|l| 1.0 / l.sqrt()))
-            * eig.eigenvectors.transpose();
-        let p2r = p.rows(N, N) * r_half;
-        let beta = |q: &[f64; N]| -> f64 {
-            let m = A::mass_matrix(q);
-            let m = DMatrix::from_fn(N, N, |i, j| m[i][j]);
-            match m.lu().solve(&p2r) {
-                Some(x) => x.singular_values().max().powi(2),
-                None => f64::INFINITY,
-            }
-        };
-        let mut rng = hinfgen_core::rng::Rng::new(0x5EED_BE7A);
-        let mut points: Vec<([f64; N], f64)> = (0..BETA_SAMPLES)
-            .map(|_| {
-                let q: [f64; N] = rng.vector(-core::f64::consts::PI, core::f64::consts::PI);
-                (q, beta(&q))
-            })
-            .collect();
-        if self.maximiser.len() == N {
-            let q: [f64; N] = core::array::from_fn(|i| self.maximiser[i]);
-            points.push((q, beta(&q)));
-        }
-        points.sort_by(|a, b| b.1.total_cmp(&a.1));
-        let mut best = points[0];
-        for &(mut q, mut value) in points.iter().take(BETA_REFINED) {
-            let mut step = 0.1;
-            while step > 1e-7 {
-                let mut moved = false;
-                for i in 0..N {
-                    for sign in [1.0, -1.0] {
-                        let mut t = q;
-                        t[i] += sign * step;
-                        let v = beta(&t);
-                        if v > value {
-                            (q, value, moved) = (t, v, true);
-                        }
-                    }
-                }
-                if !moved {
-                    step *= 0.5;
-                }
-            }
-            if value > best.1 {
-                best = (q, value);
-            }
-        }
-        if !best.1.is_finite() {
-            return Err("kp, kv, q, w: M(q)^-1 P2 R is not finite at a sampled configuration".to_owned());
-        }
+        let model = self.model::<A>();
+        let best = estimate_beta::<N>(&p.rows(N, N).into_owned(), &qw, &self.maximiser, &|q| match &model {
+            Some(m) => A::mass_matrix_param(q, m),
+            None => A::mass_matrix(q),
+        })
+        .ok_or_else(|| "kp, kv, q, w: M(q)^-1 P2 R is not finite at a sampled configuration".to_owned())?;
         let block = |i0: usize, j0: usize| -> [[f64; N]; N] {
             core::array::from_fn(|i| core::array::from_fn(|j| p[(i0 + i, j0 + j)]))
         };
@@ -303,13 +291,103 @@ impl<const N: usize> ControllerDesign<N> {
         out.maximiser = best.0.to_vec();
         // The sampled control-period limit is design/'s analysis; a redesign does not repeat it.
         out.max_control_period = f64::NAN;
+        out.source = DesignSource::Redesigned { of: Box::new(self.source.clone()), beta_method: beta_method() };
+        Ok(out)
+    }
+
+    /// This design with a known payload in the controller's model: the laws run on the model
+    /// with `payload` attached to the last link, and β* = sup_q ‖M̂(q)⁻¹ P₂ R‖₂² is estimated
+    /// again with that model's M̂, as [`ControllerDesign::redesigned`] estimates it (K_p, K_v,
+    /// Q, W and P are unchanged; so is the sampled control-period limit, which is the nominal
+    /// model's). Errors name the field relative to the payload (`payload.com`) or `q`.
+    pub fn with_payload<A: Arm<N>>(&self, payload: Payload) -> Result<Self, String> {
+        let mut out = self.clone();
+        attach_to(&A::NOMINAL, N, &payload).map_err(|(field, m)| format!("{field}: {m}"))?;
+        out.payload = Some(payload);
+        let q = self.q.clone().ok_or("q: the design this study runs records no Q (use the arm's IR)")?;
+        let (q, w) = (dmatrix(&q), dmatrix(&self.w));
+        let qw = &q - w.transpose() * &w;
+        let p2 = DMatrix::from_fn(N, 2 * N, |i, j| if j < N { self.gains.p21[i][j] } else { self.gains.p22[i][j - N] });
+        let model = out.model::<A>();
+        let (at, beta) = estimate_beta::<N>(&p2, &qw, &self.maximiser, &|q| match &model {
+            Some(m) => A::mass_matrix_param(q, m),
+            None => A::mass_matrix(q),
+        })
+        .ok_or_else(|| "payload: M(q)^-1 P2 R is not finite at a sampled configuration".to_owned())?;
+        out.beta_star = beta;
+        out.maximiser = at.to_vec();
         out.source = DesignSource::Redesigned {
             of: Box::new(self.source.clone()),
-            beta_method: format!(
-                "largest of {BETA_SAMPLES} seeded configurations and the base design's maximiser, the best \
-                 {BETA_REFINED} refined by coordinate search (an estimate from below of the supremum)"
-            ),
+            beta_method: format!("{} with the known payload in M", beta_method()),
         };
         Ok(out)
     }
+}
+
+fn beta_method() -> String {
+    format!(
+        "largest of {BETA_SAMPLES} seeded configurations and the base design's maximiser, the best {BETA_REFINED} \
+         refined by coordinate search (an estimate from below of the supremum)"
+    )
+}
+
+/// β* = sup_q ‖M(q)⁻¹ P₂ R‖₂², R = (Q − WᵀW)^(−1/2) (`qw` is Q − WᵀW, `p2` the lower block row of
+/// P), estimated over [`BETA_SAMPLES`] seeded configurations in [−π, π]ⁿ and `maximiser`, the
+/// best refined by coordinate search: where it is attained and the value, `None` if it is not
+/// finite.
+fn estimate_beta<const N: usize>(
+    p2: &DMatrix<f64>,
+    qw: &DMatrix<f64>,
+    maximiser: &[f64],
+    mass: &dyn Fn(&[f64; N]) -> [[f64; N]; N],
+) -> Option<([f64; N], f64)> {
+    let eig = SymmetricEigen::new(qw.clone());
+    let r_half = &eig.eigenvectors
+        * DMatrix::from_diagonal(&eig.eigenvalues.map(|l| 1.0 / l.sqrt()))
+        * eig.eigenvectors.transpose();
+    let p2r = p2 * r_half;
+    let beta = |q: &[f64; N]| -> f64 {
+        let m = mass(q);
+        let m = DMatrix::from_fn(N, N, |i, j| m[i][j]);
+        match m.lu().solve(&p2r) {
+            Some(x) => x.singular_values().max().powi(2),
+            None => f64::INFINITY,
+        }
+    };
+    let mut rng = hinfgen_core::rng::Rng::new(0x5EED_BE7A);
+    let mut points: Vec<([f64; N], f64)> = (0..BETA_SAMPLES)
+        .map(|_| {
+            let q: [f64; N] = rng.vector(-core::f64::consts::PI, core::f64::consts::PI);
+            (q, beta(&q))
+        })
+        .collect();
+    if maximiser.len() == N {
+        let q: [f64; N] = core::array::from_fn(|i| maximiser[i]);
+        points.push((q, beta(&q)));
+    }
+    points.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let mut best = points[0];
+    for &(mut q, mut value) in points.iter().take(BETA_REFINED) {
+        let mut step = 0.1;
+        while step > 1e-7 {
+            let mut moved = false;
+            for i in 0..N {
+                for sign in [1.0, -1.0] {
+                    let mut t = q;
+                    t[i] += sign * step;
+                    let v = beta(&t);
+                    if v > value {
+                        (q, value, moved) = (t, v, true);
+                    }
+                }
+            }
+            if !moved {
+                step *= 0.5;
+            }
+        }
+        if value > best.1 {
+            best = (q, value);
+        }
+    }
+    best.1.is_finite().then_some(best)
 }

@@ -5,7 +5,9 @@
 //! Both laws are the generated functions of the [`Arm`] trait, run with a [`ControllerDesign`]
 //! (the gains are runtime arguments): computed torque is eq. (7) of "Tracking control of robots
 //! using Global H∞ robust control", and the H∞ law is eq. (9), computed torque plus the
-//! generated auxiliary input u at the law's weight r (docs/hinf.md derives it).
+//! generated auxiliary input u at the law's weight r (docs/hinf.md derives it). A design whose
+//! model knows a payload runs the same two laws on the arm's `_param` functions with the payload
+//! attached: τ_ctc = ID(q, q̇, q̈_ref + K_v ė + K_p e) and u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė).
 
 use crate::arm::Arm;
 use crate::controller::ControllerDesign;
@@ -92,7 +94,16 @@ impl Law {
     ) -> [f64; N] {
         match self {
             Law::ComputedTorque => [0.0; N],
-            Law::Hinf { r } => A::hinf_auxiliary(q, e, ed, &d.at_weight(r)),
+            Law::Hinf { r } => match d.payload {
+                None => A::hinf_auxiliary(q, e, ed, &d.at_weight(r)),
+                Some(_) => {
+                    let g = &d.gains;
+                    let y: [f64; N] = core::array::from_fn(|i| {
+                        (0..N).map(|j| g.p21[i][j] * e[j] + g.p22[i][j] * ed[j]).sum::<f64>() / r
+                    });
+                    solve_spd(&d.mass_matrix::<A>(q), &y)
+                }
+            },
         }
     }
 
@@ -106,7 +117,17 @@ impl Law {
         q: &[f64; N],
         qd: &[f64; N],
     ) -> Command<N> {
-        let tau_ctc = A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd, &d.gains);
+        let tau_ctc = match d.payload {
+            None => A::computed_torque(q, qd, &r.q, &r.qd, &r.qdd, &d.gains),
+            Some(_) => {
+                let g = &d.gains;
+                let qdd: [f64; N] = core::array::from_fn(|i| {
+                    r.qdd[i]
+                        + (0..N).map(|j| g.kv[i][j] * (r.qd[j] - qd[j]) + g.kp[i][j] * (r.q[j] - q[j])).sum::<f64>()
+                });
+                d.inverse_dynamics::<A>(q, qd, &qdd)
+            }
+        };
         match self {
             Law::ComputedTorque => Command { tau: tau_ctc, u: [0.0; N] },
             Law::Hinf { .. } => {
@@ -129,4 +150,25 @@ impl Law {
             )
         })
     }
+}
+
+/// x with M x = y for a symmetric positive definite M, by Cholesky, without allocation.
+#[allow(clippy::needless_range_loop)]
+fn solve_spd<const N: usize>(m: &[[f64; N]; N], y: &[f64; N]) -> [f64; N] {
+    let mut l = [[0.0; N]; N];
+    for i in 0..N {
+        for j in 0..=i {
+            let s = m[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>();
+            l[i][j] = if i == j { s.sqrt() } else { s / l[j][j] };
+        }
+    }
+    let mut z = [0.0; N];
+    for i in 0..N {
+        z[i] = (y[i] - (0..i).map(|k| l[i][k] * z[k]).sum::<f64>()) / l[i][i];
+    }
+    let mut x = [0.0; N];
+    for i in (0..N).rev() {
+        x[i] = (z[i] - (i + 1..N).map(|k| l[k][i] * x[k]).sum::<f64>()) / l[i][i];
+    }
+    x
 }

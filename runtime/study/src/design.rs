@@ -122,6 +122,7 @@ pub fn read_design<A: Arm<N>, const N: usize>(dir: &Path) -> Result<ControllerDe
         maximiser: configuration("certificate.maximiser")?.to_vec(),
         max_control_period: number("sampling.max_period")?,
         fast_at: vec![configuration("sampling.fastest_at")?, configuration("sampling.max_period_at")?],
+        payload: None,
         source: DesignSource::Ir {
             path: path.clone(),
             input_hash: text_at("input_hash")?,

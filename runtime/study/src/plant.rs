@@ -95,6 +95,27 @@ pub struct PayloadFile {
     pub inertia: Option<Vec<f64>>,
 }
 
+impl PayloadFile {
+    /// The payload these values describe; an error names the field (`mass`, `com`, `inertia`)
+    /// and what it allows.
+    pub fn resolve(&self) -> Result<Payload, (String, String)> {
+        if !(self.mass.is_finite() && self.mass > 0.0) {
+            return Err(("mass".into(), format!("must be finite and > 0 [kg], got {}", self.mass)));
+        }
+        if self.com.len() != 3 || !self.com.iter().all(|x| x.is_finite()) {
+            return Err(("com".into(), "must be 3 finite numbers [m], x, y, z".into()));
+        }
+        let inertia = match &self.inertia {
+            None => [0.0; 6],
+            Some(v) if v.len() == 6 && v.iter().all(|x| x.is_finite()) => core::array::from_fn(|j| v[j]),
+            Some(_) => {
+                return Err(("inertia".into(), "must be 6 finite numbers [kg m²], xx, yy, zz, xy, xz, yz".into()));
+            }
+        };
+        Ok(Payload { mass: self.mass, com: core::array::from_fn(|j| self.com[j]), inertia })
+    }
+}
+
 /// Per-joint friction parameters, each optional: `[plant.friction]` (a list per joint) and the
 /// `--plant-friction` flag. The names are those of a study's `[friction]` table.
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -254,26 +275,7 @@ impl<P: ParamSet> Plant<P> {
         let payload = match &file.payload {
             None => None,
             Some(p) => {
-                if !(p.mass.is_finite() && p.mass > 0.0) {
-                    return Err(FieldError::new(
-                        "payload.mass",
-                        format!("must be finite and > 0 [kg], got {}", p.mass),
-                    ));
-                }
-                if p.com.len() != 3 || !p.com.iter().all(|x| x.is_finite()) {
-                    return Err(FieldError::new("payload.com", "must be 3 finite numbers [m], x, y, z"));
-                }
-                let inertia = match &p.inertia {
-                    None => [0.0; 6],
-                    Some(v) if v.len() == 6 && v.iter().all(|x| x.is_finite()) => core::array::from_fn(|j| v[j]),
-                    Some(_) => {
-                        return Err(FieldError::new(
-                            "payload.inertia",
-                            "must be 6 finite numbers [kg m²], xx, yy, zz, xy, xz, yz",
-                        ));
-                    }
-                };
-                let payload = Payload { mass: p.mass, com: core::array::from_fn(|j| p.com[j]), inertia };
+                let payload = p.resolve().map_err(|(field, m)| FieldError::new(format!("payload.{field}"), m))?;
                 payload::attach_to(&params, n, &payload).map_err(|(field, m)| FieldError::new(field, m))?;
                 Some(payload)
             }

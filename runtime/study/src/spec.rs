@@ -335,6 +335,10 @@ pub struct ControllerFile {
     /// W (2n × 2n) instead of the arm's, in the same forms.
     #[serde(default)]
     pub w: Option<GainFile>,
+    /// A payload the controller knows, in its model on the last link (`[plant.payload]`'s
+    /// form): the laws run on the model with it attached, and β* is estimated again.
+    #[serde(default)]
+    pub payload: Option<crate::plant::PayloadFile>,
 }
 
 /// A gain or weight matrix as the arm files write it: a number (times I), a list (the

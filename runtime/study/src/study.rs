@@ -336,8 +336,9 @@ impl<const N: usize> Study<N> {
     }
 
     /// Every controller's design, in the file's order: the study's design, or for an entry with
-    /// `kp`, `kv`, `q` or `w` its redesign (P solved, β* estimated). Errors name the entry's
-    /// field, e.g. `controllers[1].kp`.
+    /// `kp`, `kv`, `q` or `w` its redesign (P solved, β* estimated), and for an entry with a
+    /// `payload` the model with that payload (β* estimated with its M). Errors name the entry's
+    /// field, e.g. `controllers[1].kp`, `controllers[2].payload.mass`.
     pub fn controller_designs<A: Arm<N>>(&self) -> Result<&[ControllerDesign<N>], StudyError> {
         let designs = self.designs.get_or_init(|| {
             let base = self.design::<A>();
@@ -357,11 +358,18 @@ impl<const N: usize> Study<N> {
                         w: rows("w", &c.w, 2 * N)?,
                         r: None,
                     };
-                    base.redesigned::<A>(&o).map_err(|m| match m.split_once(": ") {
+                    let d = base.redesigned::<A>(&o).map_err(|m| match m.split_once(": ") {
                         Some((field, rest)) if ["kp", "kv", "q", "w", "q, w"].contains(&field) => {
                             (field.split(", ").map(&at).collect::<Vec<_>>().join(", "), rest.to_owned())
                         }
                         _ => (at("kp, kv, q, w"), m),
+                    })?;
+                    let Some(p) = &c.payload else { return Ok(d) };
+                    let payload = p.resolve().map_err(|(field, m)| (at(&format!("payload.{field}")), m))?;
+                    d.with_payload::<A>(payload).map_err(|m| match m.split_once(": ") {
+                        Some((field, rest)) if field.starts_with("payload") => (at(field), rest.to_owned()),
+                        Some((field, rest)) => (at(field), rest.to_owned()),
+                        None => (at("payload"), m),
                     })
                 })
                 .collect()

@@ -75,7 +75,9 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     // Controller entries with gains or weights of their own: each one's redesign.
     let designs = input.study.controller_designs::<A>().map_err(|e| e.to_string())?;
     let mut redesigns = crate::doc::Table {
-        head: ["controller", "K_p", "K_v", "Q", "W", "P", "β* (estimated)", "γ* at its r"].map(str::to_owned).to_vec(),
+        head: ["controller", "K_p", "K_v", "Q", "W", "P", "known payload", "β* (estimated)", "γ* at its r"]
+            .map(str::to_owned)
+            .to_vec(),
         rows: Vec::new(),
     };
     let mut method = None;
@@ -90,6 +92,9 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
             rd.q.as_deref().map_or("–".to_owned(), matrix),
             matrix(&rd.w),
             rd.p.as_deref().map_or("–".to_owned(), matrix),
+            rd.payload.map_or("–".to_owned(), |p| {
+                format!("{} kg at ({}) m", num(p.mass), p.com.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", "))
+            }),
             num(rd.beta_star),
             num(rd.gamma_star_at(r)),
         ]);
@@ -97,8 +102,11 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
     if let Some(m) = method {
         blocks.push(Block::Text(format!(
             "Controllers with gains or weights of their own ran with a redesign: P solved again from P A + Aᵀ P = −Q \
-             (residual ≤ 1e-10), and β* = sup_q ‖M(q)⁻¹ P₂ R‖₂² estimated as the {m}. Its γ* is therefore an \
-             estimate, not design/'s certified search; derive an arm file with these gains for a certificate."
+             (residual ≤ 1e-10), and β* = sup_q ‖M(q)⁻¹ P₂ R‖₂² estimated as the {m}. A controller with a known \
+             payload runs both laws on the arm's model with that payload attached to its last link (M, C and G \
+             through the `_param` functions), with its design's gains and P, and its β* is estimated with that \
+             M. Their γ* is therefore an estimate, not design/'s certified search; derive an arm file with these \
+             gains (and the payload in the last link) for a certificate."
         )));
         blocks.push(Block::Table(redesigns));
     }
