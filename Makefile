@@ -105,7 +105,7 @@ generate: $(GEN_STAMP) ## render the IR into generated/ (askama + prettyplease);
 # recompiles only what changed. With ARM=, only that arm's IR is brought up to date first. The
 # directory is a prerequisite too, so removing an arm's IR removes its module.
 $(GEN_STAMP): $(IR) $(CODEGEN) design/ir
-	$(CODEGEN) --ir design/ir --out generated
+	$(CODEGEN) --ir design/ir --out generated --ffi-out ffi
 	@mkdir -p $(@D) && touch $@
 
 # Compile and test only the arms of ARM: the generated crate is built with just their features.
@@ -276,8 +276,8 @@ lint: | $(VENV)/.installed ## formatting (cargo fmt, ruff format), ruff, mypy --
 check: $(CODEGEN) | $(VENV)/.installed ## fail if the committed IR, generated code or codegen fixture is stale
 	@$(PY) -m design build --check --quiet $(ALL_ARMS) \
 	  || { echo "make check: design/ir is stale: run \`make design\` and commit design/ir"; exit 1; }
-	@$(CODEGEN) --ir design/ir --out generated --check \
-	  || { echo "make check: generated/ is stale: run \`make generate\` and commit generated/"; exit 1; }
+	@$(CODEGEN) --ir design/ir --out generated --ffi-out ffi --check \
+	  || { echo "make check: generated/ or ffi/ is stale: run \`make generate\` and commit generated/ and ffi/"; exit 1; }
 	@$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json --regenerate "make fixtures" \
 	  | diff -q - codegen/tests/fixtures/printer_coverage.rs >/dev/null \
 	  || { echo "make check: codegen/tests/fixtures/printer_coverage.rs is stale: run \`make fixtures\`"; exit 1; }

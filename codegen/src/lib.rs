@@ -9,7 +9,8 @@
 //!
 //! Imports go one way, down this list: `main` → `render` → `view` → `interface` and `lower` →
 //! `ir` → `names`; `render` also uses `commit`, and `names` and `commit` import nothing of the
-//! crate. Inside `ir`, `lower` and `view`, `mod.rs` only declares and re-exports. [`names`]
+//! crate. [`ffi`] renders the C ABI crate and its C and C++ headers beside the generated crate:
+//! `main` → `ffi` → `render`, `interface`. Inside `ir`, `lower` and `view`, `mod.rs` only declares and re-exports. [`names`]
 //! holds the facts shared with design/ (design/facts.toml).
 
 // A build tool that nothing links against: `missing_docs`, from the workspace lints, is for the
@@ -17,6 +18,7 @@
 #![allow(missing_docs)]
 
 pub mod commit;
+pub mod ffi;
 pub mod interface;
 pub mod ir;
 pub mod lower;

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
-use hinfgen_codegen::{commit, render};
+use hinfgen_codegen::{commit, ffi, render};
 
 /// Render hinfgen's design IR into the generated Rust crate.
 #[derive(Parser)]
@@ -31,6 +31,10 @@ struct Cli {
     /// The command the banners name for regenerating the output.
     #[arg(long, default_value = "make generate")]
     regenerate: String,
+    /// Also render the C ABI crate (src/), its C header and C++ wrapper (include/) into this
+    /// directory; with --check, compare them too.
+    #[arg(long, value_name = "DIR")]
+    ffi_out: Option<PathBuf>,
     /// Render just this one IR file (for example a test fixture) to standard output.
     #[arg(long, value_name = "IR_FILE", conflicts_with = "check")]
     module: Option<PathBuf>,
@@ -101,7 +105,14 @@ fn main() -> ExitCode {
             }
         }
     }
-    let files = match render::render_crate(&cli.ir, &spec) {
+    let rendered = render::render_crate(&cli.ir, &spec).and_then(|files| {
+        let ffi_files = match &cli.ffi_out {
+            Some(_) => Some(ffi::render_ffi(&cli.ir, &cli.regenerate)?),
+            None => None,
+        };
+        Ok((files, ffi_files))
+    });
+    let (files, ffi_files) = match rendered {
         Ok(files) => files,
         Err(e) => {
             eprintln!("error: {e}");
@@ -109,13 +120,19 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
+    // The generated crate, and the FFI set when asked for: (directory, files).
+    let sets: Vec<(&PathBuf, &std::collections::BTreeMap<PathBuf, String>)> =
+        std::iter::once((&cli.out, &files)).chain(cli.ffi_out.as_ref().zip(ffi_files.as_ref())).collect();
     if cli.check {
-        let mut diffs = render::differences(&cli.out, &files);
-        if cli.out.join(render::STAMP).is_file() {
-            diffs.extend(commit::stamp_problems(&cli.out, render::STAMP));
-        }
-        if commit::pending(&cli.out) {
-            diffs.push(format!("{} holds an interrupted commit", cli.out.join(commit::STAGING).display()));
+        let mut diffs = Vec::new();
+        for (out, files) in &sets {
+            diffs.extend(render::differences(out, files));
+            if out.join(render::STAMP).is_file() {
+                diffs.extend(commit::stamp_problems(out, render::STAMP));
+            }
+            if commit::pending(out) {
+                diffs.push(format!("{} holds an interrupted commit", out.join(commit::STAGING).display()));
+            }
         }
         if diffs.is_empty() {
             return ExitCode::SUCCESS;
@@ -130,12 +147,14 @@ fn main() -> ExitCode {
         );
         return ExitCode::FAILURE;
     }
-    match render::write_crate(&cli.out, &files) {
-        Ok(written) if written.is_empty() => println!("{}: up to date", cli.out.display()),
-        Ok(written) => written.iter().for_each(|path| println!("wrote {}", path.display())),
-        Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::FAILURE;
+    for (out, files) in &sets {
+        match render::write_crate(out, files) {
+            Ok(written) if written.is_empty() => println!("{}: up to date", out.display()),
+            Ok(written) => written.iter().for_each(|path| println!("wrote {}", path.display())),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
+            }
         }
     }
     ExitCode::SUCCESS
