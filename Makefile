@@ -67,9 +67,9 @@ SWEEP_NS ?= 2 5 8
 
 .PHONY: FORCE all help venv design generate iterate fixtures op-table build summary study studies bench bench-generate bench-pinocchio \
   bench-test bench-scipy bench-report loop-timing scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs test-layers lint \
-  check review clean FORCE
+  check review clean FORCE ffi test-ffi cpp-loop realtime
 
-all: $(if $(ARM),iterate,study) ## design, generate, build, run the paper's study (with ARM=: `make iterate`)
+all: $(if $(ARM),iterate,study ffi) ## design, generate, build, run the paper's study, build the C ABI (with ARM=: `make iterate`)
 
 help: ## list the verbs
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 18
@@ -166,6 +166,51 @@ op-table: | $(VENV)/.installed ## op counts and derive times of the shipped arms
 	$(PY) -m tools.optable
 
 # ---------------------------------------------------------------------------------------------
+# The C ABI: the hinfgen-ffi crate (ffi/src) and its headers (ffi/include) are rendered by codegen
+# with generated/; cargo builds the static and the shared library into target/release.
+
+FFI_LIB := target/release/libhinfgen_ffi.a
+FFI_STAMP := target/stamps/ffi
+FFI_OUT := target/ffi-tests
+FFI_CC := gcc
+FFI_CXX := g++
+FFI_WARN := -Wall -Wextra -Werror -pedantic
+FFI_LIBS := $(FFI_LIB) -lm -lpthread -ldl
+
+ffi: $(FFI_STAMP) ## the C ABI: target/release/libhinfgen_ffi.a and .so, headers hinfgen.h (C) and hinfgen.hpp (C++17) in ffi/include
+
+$(FFI_STAMP): $(GEN_STAMP) $(wildcard ffi/src/*.rs generated/src/*.rs) ffi/Cargo.toml generated/Cargo.toml Cargo.lock
+	$(CARGO) build --release -p hinfgen-ffi
+	@mkdir -p $(@D) && touch $@
+
+$(FFI_OUT)/cpp_loop: examples/cpp_loop/main.cpp $(FFI_STAMP)
+	@mkdir -p $(@D)
+	$(FFI_CXX) -std=c++17 -O2 $(FFI_WARN) -Iffi/include $< $(FFI_LIBS) -o $@
+
+test-ffi: $(FFI_STAMP) $(FFI_OUT)/cpp_loop | $(VENV)/.installed ## the C ABI from C and C++ (gcc, g++): headers under -Werror -pedantic, every function against CasADi, no allocation in 10^6 updates, a short 1 kHz loop
+	$(FFI_CC) -std=c11 $(FFI_WARN) -fsyntax-only -x c ffi/include/hinfgen.h
+	$(FFI_CXX) -std=c++17 $(FFI_WARN) -fsyntax-only -x c++ ffi/include/hinfgen.h
+	$(FFI_CXX) -std=c++17 $(FFI_WARN) -fsyntax-only -x c++ ffi/include/hinfgen.hpp
+	$(PY) -m tools.ffi_tests --out $(FFI_OUT)
+	$(FFI_CC) -std=c11 -O1 $(FFI_WARN) -Iffi/include -Iffi/tests $(FFI_OUT)/reference_c.c $(FFI_LIBS) -o $(FFI_OUT)/reference_c
+	$(FFI_OUT)/reference_c
+	$(FFI_CXX) -std=c++17 -O1 $(FFI_WARN) -Iffi/include -Iffi/tests $(FFI_OUT)/reference_cpp.cpp $(FFI_LIBS) -o $(FFI_OUT)/reference_cpp
+	$(FFI_OUT)/reference_cpp
+	$(FFI_CXX) -std=c++17 -O2 $(FFI_WARN) -Iffi/include ffi/tests/no_alloc.cpp $(FFI_LIBS) -o $(FFI_OUT)/no_alloc
+	$(FFI_OUT)/no_alloc
+	$(FFI_OUT)/cpp_loop 2000 > /dev/null
+
+cpp-loop: $(FFI_OUT)/cpp_loop | $(VENV)/.installed ## the UR5 controller in a C++ 1 kHz loop, 10^5 cycles (100 s), into docs/cpp-loop.md
+	$(PY) -m tools.cpp_loop --binary $(FFI_OUT)/cpp_loop
+
+$(FFI_OUT)/realtime: ffi/tests/realtime.c $(FFI_STAMP)
+	@mkdir -p $(@D)
+	$(FFI_CC) -std=c11 -O2 $(FFI_WARN) -Iffi/include $< $(FFI_LIBS) -lpthread -o $@
+
+realtime: $(FFI_OUT)/realtime | $(VENV)/.installed ## every arm's control update: instructions (callgrind, 1000+ states), stack, code size, panic paths, into docs/realtime.md
+	$(PY) -m tools.realtime --binary $(FFI_OUT)/realtime
+
+# ---------------------------------------------------------------------------------------------
 # Benchmarks: everything they need is derived into target/bench on demand.
 
 FORCE:
@@ -248,7 +293,7 @@ sweep: $(CODEGEN) | $(VENV)/.installed ## seeded random arms n = 2..10: derive, 
 # ---------------------------------------------------------------------------------------------
 # Tests and gates.
 
-test: test-python test-rust test-sweep test-docs test-layers lint check ## every test and gate, Python and Rust
+test: test-python test-rust test-ffi test-sweep test-docs test-layers lint check ## every test and gate, Python, Rust, C and C++
 
 test-python: $(CODEGEN) | $(VENV)/.installed ## pytest for design/ and tools/ (the snapshot-focus test runs codegen)
 	$(PY) -m pytest -q

@@ -174,6 +174,7 @@ struct ArmHeaderTemplate<'a> {
 #[template(path = "ffi.h", escape = "none")]
 struct HeaderTemplate<'a> {
     banner: &'a [String],
+    arms: &'a [ArmFfiView],
     common: &'a CommonView,
     blocks: &'a [String],
 }
@@ -188,6 +189,7 @@ struct ArmCppTemplate<'a> {
 #[template(path = "ffi.hpp", escape = "none")]
 struct CppTemplate<'a> {
     banner: &'a [String],
+    arms: &'a [ArmFfiView],
     common: &'a CommonView,
     blocks: &'a [String],
 }
@@ -527,13 +529,13 @@ pub fn render_ffi(ir_dir: &Path, regenerate: &str) -> Result<BTreeMap<PathBuf, S
     files.insert(PathBuf::from("src/lib.rs"), render::format_rust("ffi/src/lib.rs", &lib)?);
     let blocks = arms.iter().map(render_arm_header).collect::<Result<Vec<_>, _>>()?;
     let header_banner = banner(HEADER_TEMPLATE, regenerate);
-    let header = HeaderTemplate { banner: &header_banner, common: &common, blocks: &blocks }
+    let header = HeaderTemplate { banner: &header_banner, arms: &arms, common: &common, blocks: &blocks }
         .render()
         .map_err(template_error("hinfgen.h"))?;
     files.insert(PathBuf::from("include/hinfgen.h"), tidy(&header));
     let blocks = arms.iter().map(render_arm_cpp).collect::<Result<Vec<_>, _>>()?;
     let cpp_banner = banner(CPP_TEMPLATE, regenerate);
-    let cpp = CppTemplate { banner: &cpp_banner, common: &common, blocks: &blocks }
+    let cpp = CppTemplate { banner: &cpp_banner, arms: &arms, common: &common, blocks: &blocks }
         .render()
         .map_err(template_error("hinfgen.hpp"))?;
     files.insert(PathBuf::from("include/hinfgen.hpp"), tidy(&cpp));

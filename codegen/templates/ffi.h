@@ -28,6 +28,9 @@ extern "C" {
 {% for (name, value, doc) in common.laws %}/** Controller law: {{ doc }} */
 #define {{ name }} {{ value }}
 {% endfor %}
+/** Expands X(arm) once per arm (its module name: hinfgen_##arm##_...), for code generic over arms. */
+#define HINFGEN_FOR_EACH_ARM(X){% for a in arms %} X({{ a.module }}){% endfor %}
+
 {% for b in blocks %}{{ b }}
 {% endfor %}
 #ifdef __cplusplus

@@ -35,4 +35,7 @@ enum class Law : std::int32_t {
 {% endfor %}
 }  // namespace hinfgen
 
+/** Expands X(Class, arm) once per arm (hinfgen::Class, module arm), for code generic over arms. */
+#define HINFGEN_FOR_EACH_CLASS(X){% for a in arms %} X({{ a.type_name }}, {{ a.module }}){% endfor %}
+
 #endif  // HINFGEN_HPP

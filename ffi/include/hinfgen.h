@@ -39,6 +39,9 @@ extern "C" {
 /** Controller law: Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). */
 #define HINFGEN_LAW_HINF_TORQUE 1
 
+/** Expands X(arm) once per arm (its module name: hinfgen_##arm##_...), for code generic over arms. */
+#define HINFGEN_FOR_EACH_ARM(X) X(panda) X(paper_2link) X(planar_3link) X(planar_4link) X(planar_6link) X(so101) X(ur5)
+
 /* ---- Arm `panda` (7 joints, from a URDF). ---- */
 
 /** Number of joints of arm panda. */

@@ -1578,4 +1578,7 @@ public:
 
 }  // namespace hinfgen
 
+/** Expands X(Class, arm) once per arm (hinfgen::Class, module arm), for code generic over arms. */
+#define HINFGEN_FOR_EACH_CLASS(X) X(Panda, panda) X(Paper2link, paper_2link) X(Planar3link, planar_3link) X(Planar4link, planar_4link) X(Planar6link, planar_6link) X(So101, so101) X(Ur5, ur5)
+
 #endif  // HINFGEN_HPP
