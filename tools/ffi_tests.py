@@ -88,9 +88,7 @@ def data_and_callers(arm: Arm, cpp: bool) -> tuple[list[str], list[str]]:
         lines.append(f"static const size_t {tag}_lens[] = {{{', '.join(map(str, lens))}}};")
         lines.append(f"static int call_{tag}(const double *const *in, double *out) {{")
         if not cpp:
-            args = [
-                f"in[{k}][0]" if p["shape"] == [1, 1] else f"in[{k}]" for k, p in enumerate(f["inputs"])
-            ]
+            args = [f"in[{k}][0]" if p["shape"] == [1, 1] else f"in[{k}]" for k, p in enumerate(f["inputs"])]
             lines.append(f"    return hinfgen_{tag}({', '.join(args + ['out'])});")
         else:
             cls = f"hinfgen::{camel(arm.name)}"
