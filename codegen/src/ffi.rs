@@ -233,8 +233,9 @@ fn cpp_type(kind: Kind, n: usize) -> String {
 }
 
 fn port_kind(f: &Function, p: &Port, n: usize) -> Result<Kind, String> {
-    Kind::of(p.shape, n)
-        .ok_or_else(|| format!("function {}: port {} has shape {:?}, which the C ABI cannot pass", f.name, p.name, p.shape))
+    Kind::of(p.shape, n).ok_or_else(|| {
+        format!("function {}: port {} has shape {:?}, which the C ABI cannot pass", f.name, p.name, p.shape)
+    })
 }
 
 fn unit_text(unit: &str) -> String {
@@ -318,7 +319,9 @@ fn function_view(module: &str, f: &Function, n: usize) -> Result<FnView, String>
         cpp_call.push(args.last().map(|a| a.cpp_pass.clone()).unwrap_or_default());
     }
     let names: Vec<&str> = outs.iter().map(|(o, _)| o.as_str()).collect();
-    let pattern = if names.len() == 1 { format!("y_{}", names[0]) } else {
+    let pattern = if names.len() == 1 {
+        format!("y_{}", names[0])
+    } else {
         format!("({})", names.iter().map(|o| format!("y_{o}")).collect::<Vec<_>>().join(", "))
     };
     body.push(format!("let {pattern} = arm::{}({});", f.name, call.join(", ")));
@@ -378,7 +381,11 @@ fn arm_view(ir: &Ir, iface: &Interface) -> Result<ArmFfiView, String> {
             name: name.to_owned(),
             symbol: symbol.clone(),
             rust_ty: if vector { format!("[f64; {n}]") } else { "f64".to_owned() },
-            c_decl: if vector { format!("extern const double {symbol}[{n}];") } else { format!("extern const double {symbol};") },
+            c_decl: if vector {
+                format!("extern const double {symbol}[{n}];")
+            } else {
+                format!("extern const double {symbol};")
+            },
             cpp_name: lower,
             cpp_ty: if vector { "Vector".to_owned() } else { "double".to_owned() },
             vector,
