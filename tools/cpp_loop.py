@@ -23,13 +23,13 @@ def main() -> int:
     ap.add_argument("--binary", type=Path, required=True)
     ap.add_argument("--cycles", type=int, default=CYCLES)
     args = ap.parse_args()
+    load = Path("/proc/loadavg").read_text(encoding="utf-8").split()[:3] if Path("/proc/loadavg").exists() else []
     r = subprocess.run([str(args.binary), str(args.cycles)], capture_output=True, text=True)
     print(r.stdout, end="")
     if r.returncode != 0:
         print(r.stderr, end="")
         return r.returncode
     values = dict(line.split(": ", 1) for line in r.stdout.splitlines() if ": " in line)
-    load = Path("/proc/loadavg").read_text(encoding="utf-8").split()[:3] if Path("/proc/loadavg").exists() else []
     rows = [
         "| quantity | value |",
         "|---|---|",

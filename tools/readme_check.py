@@ -8,10 +8,13 @@ Checks, each failing with one line per problem:
 - every TOML block it marks `<!-- readme-check: arm -->` is a valid arm file (`design.config.load`);
 - the blocks it marks `<!-- readme-check: study -->` form a valid study file, the first one whole
   and each later one appended to it, which `hinfgen study` runs to its report;
+- every C or C++ block it marks `<!-- readme-check: c -->` or `<!-- readme-check: cpp -->` compiles
+  (gcc -std=c11, g++ -std=c++17, -Wall -Wextra -Werror -pedantic) against `ffi/include`, links the
+  static library of the C ABI and runs with exit status 0;
 - no tracked file names the notes folder beside the repository (a clone has none), and no tracked file but
   CHANGELOG.md cites an issue by number.
 
-Usage: python -m tools.readme_check [--hinfgen target/release/hinfgen]
+Usage: python -m tools.readme_check [--hinfgen target/release/hinfgen] [--ffi-lib target/release/libhinfgen_ffi.a]
 """
 
 from __future__ import annotations
@@ -27,6 +30,11 @@ ROOT = Path(__file__).resolve().parent.parent
 README = ROOT / "README.md"
 CLI_SECTION = "## The command line"
 MARK = re.compile(r"<!-- readme-check: ([a-z ]+) -->\n```toml\n(.*?)```", re.S)
+PROGRAM = re.compile(r"<!-- readme-check: (c|cpp) -->\n```(?:c|cpp)\n(.*?)```", re.S)
+COMPILERS = {
+    "c": ["gcc", "-std=c11", "-x", "c"],
+    "cpp": ["g++", "-std=c++17", "-x", "c++"],
+}
 FLAG = re.compile(r"(?<![\w-])--([a-z][a-z0-9-]*)")
 MAKE_VERB = re.compile(r"\bmake ([a-z][a-z0-9-]*)\b")
 HINFGEN_SUB = re.compile(r"\bhinfgen ([a-z][a-z0-9-]*)")
@@ -140,6 +148,32 @@ def check_study_blocks(blocks: list[tuple[str, str]], tmp: Path, hinfgen: Path) 
     return []
 
 
+def check_programs(text: str, tmp: Path, lib: Path) -> list[str]:
+    programs = PROGRAM.findall(text)
+    if programs and not lib.exists():
+        return [f"{lib}: missing (build it first: `make ffi`)"]
+    problems = []
+    for k, (lang, body) in enumerate(programs):
+        source = tmp / f"example{k}.{lang}"
+        source.write_text(body, encoding="utf-8")
+        exe = tmp / f"example{k}"
+        flags = ["-O1", "-Wall", "-Wextra", "-Werror", "-pedantic", f"-I{ROOT / 'ffi' / 'include'}"]
+        build = subprocess.run(
+            [*COMPILERS[lang], *flags, str(source), "-x", "none", str(lib), "-lm", "-lpthread", "-ldl", "-o", str(exe)],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        if build.returncode != 0:
+            first = (build.stderr.strip().splitlines() or ["(no message)"])[0]
+            problems.append(f"README.md: the {lang} example {k + 1} does not compile: {first}")
+            continue
+        run = subprocess.run([str(exe)], capture_output=True, text=True, check=False)
+        if run.returncode != 0:
+            problems.append(f"README.md: the {lang} example {k + 1} exits with {run.returncode}")
+    return problems
+
+
 def check_tree() -> list[str]:
     files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
     problems = []
@@ -166,6 +200,7 @@ def check_tree() -> list[str]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--hinfgen", type=Path, default=ROOT / "target" / "release" / "hinfgen")
+    ap.add_argument("--ffi-lib", type=Path, default=ROOT / "target" / "release" / "libhinfgen_ffi.a")
     args = ap.parse_args()
     text = README.read_text(encoding="utf-8")
     blocks = MARK.findall(text)
@@ -176,13 +211,15 @@ def main() -> int:
             *check_cli(text, args.hinfgen),
             *check_arm_blocks(blocks, tmp),
             *check_study_blocks(blocks, tmp, args.hinfgen),
+            *check_programs(text, tmp, args.ffi_lib),
             *check_tree(),
         ]
     for p in problems:
         print(f"error: {p}", file=sys.stderr)
     if problems:
         return 1
-    print(f"readme check: {len(blocks)} examples, every make verb, subcommand and flag the README names exist")
+    examples = len(blocks) + len(PROGRAM.findall(text))
+    print(f"readme check: {examples} examples, every make verb, subcommand and flag the README names exist")
     return 0
 
 
