@@ -140,9 +140,10 @@ fn main() -> ExitCode {
         for d in &diffs {
             eprintln!("stale: {d}");
         }
+        let dirs: Vec<String> = sets.iter().map(|(out, _)| out.display().to_string()).collect();
         eprintln!(
-            "error: {} is out of date with the IR; run `{}` and commit the result",
-            cli.out.display(),
+            "error: {} out of date with the IR; run `{}` and commit the result",
+            if dirs.len() == 1 { format!("{} is", dirs[0]) } else { format!("{} are", dirs.join(" or ")) },
             cli.regenerate
         );
         return ExitCode::FAILURE;
