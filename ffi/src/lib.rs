@@ -14,10 +14,17 @@
 //! after it has read every input, so an output may alias an input.
 //!
 //! No panic can cross the boundary: every pointer is checked (non-null, 8-byte aligned) before
-//! it is read, the generated functions index fixed-size arrays by constants only, and this
-//! crate denies the lints below, which catch every panicking construct a Rust reviewer would
-//! look for. `#![no_std]` keeps `Vec`, `Box` and `String` out of scope, so nothing here can
-//! allocate; `std` is linked only because a static or shared library needs its panic runtime.
+//! it is read; the generated functions index fixed-size arrays by constants only, which rustc
+//! checks at compile time; this crate has no integer arithmetic and denies explicit panics,
+//! indexing, `unwrap`, `expect`, `unreachable!`, `todo!` and `unimplemented!` (the lints below);
+//! and `make realtime` checks that no function the control update can reach is a panic path.
+//! Were a callee to unwind anyway, rustc's guard on every `extern "C"` function aborts instead.
+//! `#![no_std]` keeps `Vec`, `Box` and `String` out of scope, so nothing here can allocate;
+//! `std` is linked only because a static or shared library needs its panic runtime.
+//!
+//! `unsafe` is allowed in this crate alone of the workspace's libraries (besides `math`'s
+//! intrinsics): the ABI is raw pointers, and each is dereferenced only behind the checks of
+//! `input` and `output`, or written once after them.
 
 #![no_std]
 
