@@ -200,7 +200,7 @@ test-ffi: $(FFI_STAMP) $(FFI_OUT)/cpp_loop | $(VENV)/.installed ## the C ABI fro
 	$(FFI_OUT)/no_alloc
 	$(FFI_OUT)/cpp_loop 2000 > /dev/null
 
-cpp-loop: $(FFI_OUT)/cpp_loop | $(VENV)/.installed ## the UR5 controller in a C++ 1 kHz loop, 10^5 cycles (100 s), into docs/cpp-loop.md
+cpp-loop: $(FFI_OUT)/cpp_loop | $(VENV)/.installed ## the UR5 controller in a C++ 1 kHz loop, 10^5 cycles with the default scheduler and with SCHED_FIFO (200 s), into docs/cpp-loop.md
 	$(PY) -m tools.cpp_loop --binary $(FFI_OUT)/cpp_loop
 
 $(FFI_OUT)/realtime: ffi/tests/realtime.c $(FFI_STAMP)
