@@ -67,9 +67,9 @@ SWEEP_NS ?= 2 5 8
 
 .PHONY: FORCE all help venv design generate iterate fixtures op-table build summary study studies bench bench-generate bench-pinocchio \
   bench-test bench-scipy bench-report loop-timing scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs test-layers lint \
-  check review clean FORCE
+  check review clean FORCE ffi test-ffi cpp-loop realtime
 
-all: $(if $(ARM),iterate,study) ## design, generate, build, run the paper's study (with ARM=: `make iterate`)
+all: $(if $(ARM),iterate,study ffi) ## design, generate, build, run the paper's study, build the C ABI (with ARM=: `make iterate`)
 
 help: ## list the verbs
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 18
@@ -105,7 +105,7 @@ generate: $(GEN_STAMP) ## render the IR into generated/ (askama + prettyplease);
 # recompiles only what changed. With ARM=, only that arm's IR is brought up to date first. The
 # directory is a prerequisite too, so removing an arm's IR removes its module.
 $(GEN_STAMP): $(IR) $(CODEGEN) design/ir
-	$(CODEGEN) --ir design/ir --out generated --entries runtime/entries
+	$(CODEGEN) --ir design/ir --out generated --entries runtime/entries --ffi-out ffi
 	@mkdir -p $(@D) && touch $@
 
 # Compile and test only the arms of ARM: the generated crate is built with just their features.
@@ -164,6 +164,51 @@ fixtures: | $(VENV)/.installed ## regenerate codegen's printer-coverage test fix
 
 op-table: | $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8, into docs/op-counts.md
 	$(PY) -m tools.optable
+
+# ---------------------------------------------------------------------------------------------
+# The C ABI: the hinfgen-ffi crate (ffi/src) and its headers (ffi/include) are rendered by codegen
+# with generated/; cargo builds the static and the shared library into target/release.
+
+FFI_LIB := target/release/libhinfgen_ffi.a
+FFI_STAMP := target/stamps/ffi
+FFI_OUT := target/ffi-tests
+FFI_CC := gcc
+FFI_CXX := g++
+FFI_WARN := -Wall -Wextra -Werror -pedantic
+FFI_LIBS := $(FFI_LIB) -lm -lpthread -ldl
+
+ffi: $(FFI_STAMP) ## the C ABI: target/release/libhinfgen_ffi.a and .so, headers hinfgen.h (C) and hinfgen.hpp (C++17) in ffi/include
+
+$(FFI_STAMP): $(GEN_STAMP) $(wildcard ffi/src/*.rs generated/src/*.rs generated/base/src/*.rs generated/arms/*/src/lib.rs generated/arms/*/Cargo.toml) ffi/Cargo.toml generated/Cargo.toml Cargo.lock
+	$(CARGO) build --release -p hinfgen-ffi
+	@mkdir -p $(@D) && touch $@
+
+$(FFI_OUT)/cpp_loop: examples/cpp_loop/main.cpp $(FFI_STAMP)
+	@mkdir -p $(@D)
+	$(FFI_CXX) -std=c++17 -O2 $(FFI_WARN) -Iffi/include $< $(FFI_LIBS) -o $@
+
+test-ffi: $(FFI_STAMP) $(FFI_OUT)/cpp_loop | $(VENV)/.installed ## the C ABI from C and C++ (gcc, g++): headers under -Werror -pedantic, every function against CasADi, no allocation in 10^6 updates, a short 1 kHz loop
+	$(FFI_CC) -std=c11 $(FFI_WARN) -fsyntax-only -x c ffi/include/hinfgen.h
+	$(FFI_CXX) -std=c++17 $(FFI_WARN) -fsyntax-only -x c++ ffi/include/hinfgen.h
+	$(FFI_CXX) -std=c++17 $(FFI_WARN) -fsyntax-only -x c++ ffi/include/hinfgen.hpp
+	$(PY) -m tools.ffi_tests --out $(FFI_OUT)
+	$(FFI_CC) -std=c11 -O1 $(FFI_WARN) -Iffi/include -Iffi/tests $(FFI_OUT)/reference_c.c $(FFI_LIBS) -o $(FFI_OUT)/reference_c
+	$(FFI_OUT)/reference_c
+	$(FFI_CXX) -std=c++17 -O1 $(FFI_WARN) -Iffi/include -Iffi/tests $(FFI_OUT)/reference_cpp.cpp $(FFI_LIBS) -o $(FFI_OUT)/reference_cpp
+	$(FFI_OUT)/reference_cpp
+	$(FFI_CXX) -std=c++17 -O2 $(FFI_WARN) -Iffi/include ffi/tests/no_alloc.cpp $(FFI_LIBS) -o $(FFI_OUT)/no_alloc
+	$(FFI_OUT)/no_alloc
+	$(FFI_OUT)/cpp_loop 2000 > /dev/null
+
+cpp-loop: $(FFI_OUT)/cpp_loop | $(VENV)/.installed ## the UR5 controller in a C++ 1 kHz loop, 10^5 cycles with the default scheduler and with SCHED_FIFO (200 s), into docs/cpp-loop.md
+	$(PY) -m tools.cpp_loop --binary $(FFI_OUT)/cpp_loop
+
+$(FFI_OUT)/realtime: ffi/tests/realtime.c $(FFI_STAMP)
+	@mkdir -p $(@D)
+	$(FFI_CC) -std=c11 -O2 $(FFI_WARN) -Iffi/include $< $(FFI_LIBS) -lpthread -o $@
+
+realtime: $(FFI_OUT)/realtime | $(VENV)/.installed ## every arm's control update: instructions (callgrind, 1000+ states), stack, code size, panic paths, into docs/realtime.md
+	$(PY) -m tools.realtime --binary $(FFI_OUT)/realtime
 
 # ---------------------------------------------------------------------------------------------
 # Benchmarks: everything they need is derived into target/bench on demand.
@@ -248,7 +293,7 @@ sweep: $(CODEGEN) | $(VENV)/.installed ## seeded random arms n = 2..10: derive, 
 # ---------------------------------------------------------------------------------------------
 # Tests and gates.
 
-test: test-python test-rust test-sweep test-docs test-layers lint check ## every test and gate, Python and Rust
+test: test-python test-rust test-ffi test-sweep test-docs test-layers lint check ## every test and gate, Python, Rust, C and C++
 
 test-python: $(CODEGEN) | $(VENV)/.installed ## pytest for design/ and tools/ (the snapshot-focus test runs codegen)
 	$(PY) -m pytest -q
@@ -259,8 +304,8 @@ test-rust: generate ## cargo test of the default members (snapshots are never wr
 test-sweep: $(CODEGEN) | $(VENV)/.installed ## a few seeded random arms through the whole pipeline (SWEEP_NS)
 	$(PY) -m tools.sweep --seed $(SWEEP_SEED) --n $(SWEEP_NS)
 
-test-docs: build ## the README's make verbs, CLI flags and file examples exist and run; no tracked file points outside
-	$(PY) -m tools.readme_check --hinfgen $(HINFGEN)
+test-docs: build $(FFI_STAMP) ## the README's make verbs, CLI flags, file examples and C/C++ examples exist and run; no tracked file points outside
+	$(PY) -m tools.readme_check --hinfgen $(HINFGEN) --ffi-lib $(FFI_LIB)
 
 test-layers: | $(VENV)/.installed ## every crate depends only on what ARCHITECTURE.md allows; no import circle in Rust or Python
 	$(PY) -m tools.layers
@@ -276,8 +321,8 @@ lint: | $(VENV)/.installed ## formatting (cargo fmt, ruff format), ruff, mypy --
 check: $(CODEGEN) | $(VENV)/.installed ## fail if the committed IR, generated code or codegen fixture is stale
 	@$(PY) -m design build --check --quiet $(ALL_ARMS) \
 	  || { echo "make check: design/ir is stale: run \`make design\` and commit design/ir"; exit 1; }
-	@$(CODEGEN) --ir design/ir --out generated --entries runtime/entries --check \
-	  || { echo "make check: generated/ is stale: run \`make generate\` and commit generated/"; exit 1; }
+	@$(CODEGEN) --ir design/ir --out generated --entries runtime/entries --ffi-out ffi --check \
+	  || { echo "make check: generated/, runtime/entries/ or ffi/ is stale: run \`make generate\` and commit them"; exit 1; }
 	@$(CODEGEN) --module codegen/tests/fixtures/printer_coverage.json --regenerate "make fixtures" \
 	  | diff -q - codegen/tests/fixtures/printer_coverage.rs >/dev/null \
 	  || { echo "make check: codegen/tests/fixtures/printer_coverage.rs is stale: run \`make fixtures\`"; exit 1; }
@@ -285,7 +330,7 @@ check: $(CODEGEN) | $(VENV)/.installed ## fail if the committed IR, generated co
 	  && diff -q $$tmp/printer_coverage.json codegen/tests/fixtures/printer_coverage.json >/dev/null \
 	  && diff -q $$tmp/printer_coverage.reference.json codegen/tests/fixtures/printer_coverage.reference.json >/dev/null \
 	  || { echo "make check: codegen/tests/fixtures/printer_coverage*.json are stale: run \`make fixtures\`"; exit 1; }
-	@echo "make check: design/ir, generated/ and the codegen fixture are fresh"
+	@echo "make check: design/ir, generated/, ffi/ and the codegen fixture are fresh"
 
 review: ## review changed insta snapshots
 	@command -v cargo-insta >/dev/null || $(CARGO) install --locked cargo-insta

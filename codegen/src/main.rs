@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
-use hinfgen_codegen::{commit, render};
+use hinfgen_codegen::{commit, ffi, render};
 
 /// Render hinfgen's design IR into the generated Rust crate.
 #[derive(Parser)]
@@ -31,6 +31,10 @@ struct Cli {
     /// The command the banners name for regenerating the output.
     #[arg(long, default_value = "make generate")]
     regenerate: String,
+    /// Also render the C ABI crate (src/), its C header and C++ wrapper (include/) into this
+    /// directory; with --check, compare them too.
+    #[arg(long, value_name = "DIR")]
+    ffi_out: Option<PathBuf>,
     /// Render just this one IR file (for example a test fixture) to standard output.
     #[arg(long, value_name = "IR_FILE", conflicts_with = "check")]
     module: Option<PathBuf>,
@@ -106,16 +110,26 @@ fn main() -> ExitCode {
         }
     }
     let to_generated = cli.entries.as_ref().map(|e| relative(e, &cli.out));
-    let (files, entry_files) = match render::render_sets(&cli.ir, &spec, to_generated.as_deref()) {
-        Ok(sets) => sets,
+    let rendered = render::render_sets(&cli.ir, &spec, to_generated.as_deref()).and_then(|(files, entry_files)| {
+        let ffi_files = match &cli.ffi_out {
+            Some(_) => Some(ffi::render_ffi(&cli.ir, &cli.regenerate)?),
+            None => None,
+        };
+        Ok((files, entry_files, ffi_files))
+    });
+    let (files, entry_files, ffi_files) = match rendered {
+        Ok(files) => files,
         Err(e) => {
             eprintln!("error: {e}");
             eprintln!("note: nothing under {} was changed", cli.out.display());
             return ExitCode::FAILURE;
         }
     };
-    let sets: Vec<(&PathBuf, &std::collections::BTreeMap<PathBuf, String>)> =
-        core::iter::once((&cli.out, &files)).chain(cli.entries.as_ref().zip(entry_files.as_ref())).collect();
+    // The generated crate, and the entries' and the FFI sets when asked for: (directory, files).
+    let sets: Vec<(&PathBuf, &std::collections::BTreeMap<PathBuf, String>)> = std::iter::once((&cli.out, &files))
+        .chain(cli.entries.as_ref().zip(entry_files.as_ref()))
+        .chain(cli.ffi_out.as_ref().zip(ffi_files.as_ref()))
+        .collect();
     if cli.check {
         let mut diffs = Vec::new();
         for (out, files) in &sets {
@@ -133,14 +147,15 @@ fn main() -> ExitCode {
         for d in &diffs {
             eprintln!("stale: {d}");
         }
+        let dirs: Vec<String> = sets.iter().map(|(out, _)| out.display().to_string()).collect();
         eprintln!(
-            "error: {} is out of date with the IR; run `{}` and commit the result",
-            cli.out.display(),
+            "error: {} out of date with the IR; run `{}` and commit the result",
+            if dirs.len() == 1 { format!("{} is", dirs[0]) } else { format!("{} are", dirs.join(" or ")) },
             cli.regenerate
         );
         return ExitCode::FAILURE;
     }
-    for (out, files) in sets {
+    for (out, files) in &sets {
         match render::write_crate(out, files) {
             Ok(written) if written.is_empty() => println!("{}: up to date", out.display()),
             Ok(written) => written.iter().for_each(|path| println!("wrote {}", path.display())),
