@@ -2,6 +2,7 @@
 #
 #   make                          set up, design every arm, generate the Rust crate, run the paper's study
 #   make ARM=design/arms/x.toml   iterate on one arm: derive it, generate, compile and test just that arm
+#   make python                   build the Python extension `hinfgen` into .venv (part of `make`)
 #   make test                     every test and gate: pytest, cargo test, fmt, ruff, mypy, clippy, freshness
 #   make check                    fail if the committed IR or generated code is stale
 #   make review                   review changed snapshots (cargo insta review)
@@ -52,7 +53,7 @@ RUNTIME_SRC := $(shell find src runtime core check -name '*.rs' -o -name '*.md' 
 # rustfmt covers the hand-written crates; generated/ and the codegen fixture are formatted by
 # codegen (prettyplease), and bench/ is a workspace of its own.
 HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-sim -p hinfgen-study -p hinfgen-report -p hinfgen-core -p hinfgen-check \
-  -p hinfgen-codegen
+  -p hinfgen-codegen -p hinfgen-python
 BENCH_RS := $(wildcard bench/build.rs bench/src/*.rs bench/src/bin/*.rs bench/benches/*.rs bench/tests/*.rs)
 comma := ,
 empty :=
@@ -65,11 +66,11 @@ BENCH_NS := 2 3 4 5 6 7 8 9 10 11 12
 SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
 
-.PHONY: FORCE all help venv design generate iterate fixtures op-table build summary study studies bench bench-generate bench-pinocchio \
+.PHONY: FORCE all help venv design generate iterate fixtures op-table build python summary study studies bench bench-generate bench-pinocchio bench-python \
   bench-test bench-scipy bench-report loop-timing scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs test-layers lint \
   check review clean FORCE
 
-all: $(if $(ARM),iterate,study) ## design, generate, build, run the paper's study (with ARM=: `make iterate`)
+all: $(if $(ARM),iterate,study python) ## design, generate, build, run the paper's study, build the Python extension (with ARM=: `make iterate`)
 
 help: ## list the verbs
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 18
@@ -130,6 +131,19 @@ $(MODEL_STAMP): $(ALL_IR)
 $(HINFGEN): $(MODEL_STAMP) $(RUNTIME_SRC) | $(GEN_STAMP)
 	$(CARGO) build --release -p hinfgen
 	@touch $@
+
+# The Python extension `hinfgen` (python/: PyO3 and rust-numpy), built by maturin into .venv
+# with the pins of pyproject.toml. It embeds the generated crate whole (its design constants
+# are the laws' defaults), so it is rebuilt when generated/ is regenerated or the runtime or
+# the crate changes; the stamp makes a second `make` do nothing.
+PYTHON_EXT := $(VENV)/.hinfgen-python
+PYTHON_EXT_SRC := $(wildcard python/src/*.rs) python/Cargo.toml python/pyproject.toml python/hinfgen.pyi
+$(PYTHON_EXT): $(GEN_STAMP) $(RUNTIME_SRC) $(PYTHON_EXT_SRC) | $(VENV)/.installed
+	PYO3_BUILD_EXTENSION_MODULE=1 VIRTUAL_ENV=$(CURDIR)/$(VENV) $(VENV)/bin/maturin develop --release --quiet \
+	  -m python/Cargo.toml
+	@touch $@
+
+python: $(PYTHON_EXT) ## build the Python extension `hinfgen` into .venv (maturin, PyO3): `import hinfgen`
 
 study: ## the main job: run STUDY (default the paper's: Table 1, Figures, the H-inf battery) into report/ (other studies: reports/<study>/), when an input changed
 	@[ -f "$(STUDY)" ] || { echo "make study: STUDY=$(STUDY): no such file; the studies are $(STUDIES)"; exit 2; }
@@ -233,6 +247,9 @@ bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the
 bench-report: | $(VENV)/.installed ## the last `make bench` results, into docs/bench-casadi.md
 	$(PY) -m tools.bench_report
 
+bench-python: $(PYTHON_EXT) ## the extension's batched mass_matrix and forward_dynamics (Panda, 1e5 states) vs Rust and Pinocchio, into docs/bench-python.md
+	$(PY) -m tools.bench_python
+
 bench-scipy: build ## the paper run in Rust against SciPy solve_ivp with CasADi in Python, into docs/bench-scipy.md
 	$(PY) -m tools.bench_scipy
 
@@ -250,7 +267,7 @@ sweep: $(CODEGEN) | $(VENV)/.installed ## seeded random arms n = 2..10: derive, 
 
 test: test-python test-rust test-sweep test-docs test-layers lint check ## every test and gate, Python and Rust
 
-test-python: $(CODEGEN) | $(VENV)/.installed ## pytest for design/ and tools/ (the snapshot-focus test runs codegen)
+test-python: $(CODEGEN) $(PYTHON_EXT) $(HINFGEN) | $(VENV)/.installed ## pytest for design/, tools/ and the extension (python/tests; the snapshot-focus test runs codegen)
 	$(PY) -m pytest -q
 
 test-rust: generate ## cargo test of the default members (snapshots are never written here)
@@ -268,10 +285,10 @@ test-layers: | $(VENV)/.installed ## every crate depends only on what ARCHITECTU
 lint: | $(VENV)/.installed ## formatting (cargo fmt, ruff format), ruff, mypy --strict, clippy -D warnings
 	$(CARGO) fmt $(HAND_WRITTEN_CRATES) --check
 	rustfmt --edition 2024 --check $(BENCH_RS)
-	$(VENV)/bin/ruff format --check design tools
-	$(VENV)/bin/ruff check design tools
+	$(VENV)/bin/ruff format --check design tools python
+	$(VENV)/bin/ruff check design tools python
 	$(VENV)/bin/mypy
-	$(CARGO) clippy --all-targets --release -- -D warnings
+	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
 
 check: $(CODEGEN) | $(VENV)/.installed ## fail if the committed IR, generated code or codegen fixture is stale
 	@$(PY) -m design build --check --quiet $(ALL_ARMS) \

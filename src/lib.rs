@@ -7,10 +7,12 @@
 //! - `hinfgen-study` (runtime/study): study files, their validation, the H∞ battery, the Monte
 //!   Carlo sweep and `run_study`, a study end to end as a library call;
 //! - `hinfgen-report` (runtime/report): report.md, its figures and CSV, one file per section;
-//! - this package: the `hinfgen` CLI, and the output folders it writes ([`output`]).
+//! - this package: the `hinfgen` CLI, the output folders it writes ([`output`]) and a study
+//!   file into its report folder as one call ([`job`]), which the CLI and the Python binding share.
 //!
 //! This library re-exports the three under the module names the tests and benchmarks use.
 
+pub mod job;
 pub mod output;
 
 pub use hinfgen_report as report;

@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
 use hinfgen::disturbance::Signal;
-use hinfgen::output;
+use hinfgen::{job, output};
 use hinfgen::plant::{FRICTION_NAMES, FieldError, LinkValue, PayloadFile, Plant, PlantFile};
 use hinfgen::sim::{self, HardStops, Integrator, Limits, Scenario};
 use hinfgen::study::{self, FrictionModel, IntegratorKind, LawKind, Progress, RunOptions, Study};
@@ -178,16 +178,6 @@ fn vector<const N: usize>(flag: &str, v: &[f64]) -> Result<[f64; N], String> {
     Ok(core::array::from_fn(|i| v[i]))
 }
 
-struct StudyJob {
-    ir: PathBuf,
-    file: study::StudyFile,
-    path: String,
-    out: PathBuf,
-    battery: bool,
-    uncertainty: bool,
-    samples: Option<usize>,
-}
-
 /// The console's progress of a study: a bar for the runs and one for the sweep's samples.
 #[derive(Default)]
 struct Bars(std::sync::Mutex<Option<indicatif::ProgressBar>>);
@@ -239,41 +229,6 @@ impl Progress for Bars {
     fn sweep_finished(&self, samples: usize, runs: usize, seconds: f64, threads: usize) {
         self.finish();
         eprintln!("swept {samples} plants x {runs} runs in {seconds:.1} s on {threads} threads");
-    }
-}
-
-impl ArmVisitor for StudyJob {
-    type Output = Result<(), String>;
-    fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
-        let design = study::read_design::<A, N>(&self.ir).map_err(|e| e.to_string())?;
-        let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?.with_design(design);
-        output::check_out(&self.out)?;
-        let options = RunOptions { battery: self.battery, uncertainty: self.uncertainty, samples: self.samples };
-        let results = study::run_study::<A, N>(&s, &options, &Bars::default()).map_err(|e| e.to_string())?;
-        output::write_folder(&self.out, |dir| hinfgen::report::write_study::<A, N>(&s, &results, dir))?;
-        let (runs, battery) = (&results.runs, &results.battery);
-        if let Some(sweep) = &results.sweep {
-            for r in &sweep.runs {
-                let sum = r.summary();
-                let p95: Vec<String> = sum.max_e.iter().map(|v| format!("{:.3e}", v[2])).collect();
-                say!(
-                    "{:>14} {:>18}: p95 max|e| [{}], failed {:.1} %, saturated {:.1} %",
-                    r.controller.name,
-                    r.case.name,
-                    p95.join(", "),
-                    100.0 * sum.failed,
-                    100.0 * sum.saturated
-                );
-            }
-        }
-        for r in runs {
-            say!("{:>14} {:>18}: {}", r.controller.name, r.case.name, study::rounded(&r.run.metrics, 4));
-        }
-        if let Some(worst) = battery.iter().max_by(|a, b| (a.ratio / a.gamma).total_cmp(&(b.ratio / b.gamma))) {
-            say!("battery: worst ratio/γ* = {:.3} ({}, {})", worst.ratio / worst.gamma, worst.law, worst.signal);
-        }
-        say!("wrote {}", self.out.join("report.md").display());
-        Ok(())
     }
 }
 
@@ -638,22 +593,10 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Study { file, out, no_battery, no_uncertainty, samples } => {
-            output::on_interrupt_clean_up().and_then(|()| study::load(&file).map_err(|e| e.to_string())).and_then(|f| {
-                let arm = f.arm.clone();
-                let path = file.display().to_string();
-                let job = StudyJob {
-                    ir: cli.ir.clone(),
-                    file: f,
-                    path: path.clone(),
-                    out,
-                    battery: !no_battery,
-                    uncertainty: !no_uncertainty,
-                    samples,
-                };
-                with_arm(&arm, job).unwrap_or_else(|| {
-                    Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", arm_names().join(", ")))
-                })
-            })
+            let options = RunOptions { battery: !no_battery, uncertainty: !no_uncertainty, samples };
+            output::on_interrupt_clean_up()
+                .and_then(|()| job::run_study_to_folder(&file, &cli.ir, &out, &options, &Bars::default()))
+                .map(|lines| lines.iter().for_each(|line| say!("{line}")))
         }
         Command::Run(args) => {
             let arm = args.arm.clone();

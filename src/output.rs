@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 /// Folders of the source tree a study may not write into.
-pub const SOURCE_FOLDERS: [&str; 13] = [
+pub const SOURCE_FOLDERS: [&str; 14] = [
     "design",
     "src",
     "runtime",
@@ -22,6 +22,7 @@ pub const SOURCE_FOLDERS: [&str; 13] = [
     "benches",
     "bench",
     "tools",
+    "python",
     "docs",
     ".git",
 ];

@@ -112,6 +112,34 @@ def pinocchio_model(robot: str) -> Any:
     return model
 
 
+def shipped_model(arm_file: Path, joints: list[str]) -> Any:
+    """Pinocchio's model of a shipped URDF arm from its arm file: every URDF joint not among the
+    arm's moving `joints` locked at its `[locked_joints]` value (else 0, as `lock_off_chain`
+    does), the file's armature and gravity."""
+    import tomllib
+
+    import pinocchio as pin
+
+    spec = tomllib.loads(arm_file.read_text(encoding="utf-8"))
+    model = pin.buildModelFromUrdf(str(arm_file.parent / spec["urdf"]))
+    locked = {k: float(v) for k, v in spec.get("locked_joints", {}).items()}
+    lock = [j for j in range(1, model.njoints) if model.names[j] not in joints]
+    q = pin.neutral(model)
+    for j in lock:
+        entries = joint_type(model, j).pinocchio_q(locked.get(model.names[j], 0.0))
+        q[model.joints[j].idx_q : model.joints[j].idx_q + len(entries)] = entries
+    if lock:
+        model = pin.buildReducedModel(model, lock, q)
+    assert list(model.names)[1:] == joints, f"{arm_file}: Pinocchio's joints differ from the arm's"
+    armature = spec.get("armature", {})
+    if isinstance(armature, dict):
+        armature = [float(armature.get(j, 0.0)) for j in joints]
+    model.armature[:] = np.array(armature, dtype=float) if len(armature) else np.zeros(len(joints))
+    if "gravity" in spec:
+        model.gravity.linear = np.array(spec["gravity"], dtype=float)
+    return model
+
+
 @dataclass
 class Result:
     robot: str

@@ -1,0 +1,165 @@
+"""hinfgen from Python: the generated arms' dynamics and controllers on NumPy arrays, one
+closed-loop run of the simulator, and a study into its report folder.
+
+Arrays: every argument has a core shape, a scalar ``()``, a vector ``(n,)``, a matrix
+``(n, n)`` or a parameter block ``(n, k)``, optionally after leading batch dimensions; the
+arguments that have batch dimensions must all have the same ones, and one without them is
+used for every state. float64 is used as it is; int, uint and float32/float16 arrays and
+lists are converted (exactly); bool, complex and other dtypes raise TypeError. Non-finite
+values (NaN, inf) raise ValueError naming the argument and the index. Matrices are row-major
+NumPy arrays. The laws take the controller design as keywords ``kp, kv, p21, p22`` ((n, n))
+and ``r`` (in [1e-12, 1e12]), each defaulting to the arm's designed value (``arm.design()``).
+The ``*_param`` twins take ``params``, a dict of some of ``arm.param_names`` to arrays of
+shape (n,) or (n, k) (batched or not), the rest nominal (``arm.nominal()``).
+"""
+
+from collections.abc import Sequence
+from os import PathLike
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+_Array = npt.ArrayLike
+_Result = Any  # a float for one state of a scalar function, else an ndarray of float64
+_Params = dict[str, _Array] | None
+
+class Function:
+    """A generated function of an arm, bound to it: ``arm.mass_matrix``."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def inputs(self) -> list[str]: ...
+    def __call__(self, *args: Any, **kwargs: Any) -> _Result: ...
+
+class Arm:
+    """A generated arm: ``hinfgen.arm("panda")``."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def n(self) -> int: ...
+    @property
+    def joints(self) -> list[str]: ...
+    @property
+    def functions(self) -> list[str]: ...
+    @property
+    def param_names(self) -> list[str]: ...
+    @property
+    def constants(self) -> dict[str, Any]: ...
+    def nominal(self) -> dict[str, npt.NDArray[np.float64]]: ...
+    def design(self) -> dict[str, Any]: ...
+    def mass_matrix(self, q: _Array) -> _Result: ...
+    def coriolis_matrix(self, q: _Array, qd: _Array) -> _Result: ...
+    def coriolis_vector(self, q: _Array, qd: _Array) -> _Result: ...
+    def gravity(self, q: _Array) -> _Result: ...
+    def inverse_dynamics(self, q: _Array, qd: _Array, qdd: _Array) -> _Result: ...
+    def forward_dynamics(self, q: _Array, qd: _Array, tau: _Array) -> _Result: ...
+    def kinetic_energy(self, q: _Array, qd: _Array) -> _Result: ...
+    def potential_energy(self, q: _Array) -> _Result: ...
+    def computed_torque(
+        self,
+        q: _Array,
+        qd: _Array,
+        q_ref: _Array,
+        qd_ref: _Array,
+        qdd_ref: _Array,
+        *,
+        kp: _Array | None = None,
+        kv: _Array | None = None,
+        p21: _Array | None = None,
+        p22: _Array | None = None,
+        r: _Array | None = None,
+    ) -> _Result: ...
+    def hinf_auxiliary(
+        self,
+        q: _Array,
+        e: _Array,
+        ed: _Array,
+        *,
+        kp: _Array | None = None,
+        kv: _Array | None = None,
+        p21: _Array | None = None,
+        p22: _Array | None = None,
+        r: _Array | None = None,
+    ) -> _Result: ...
+    def hinf_torque(
+        self,
+        q: _Array,
+        qd: _Array,
+        q_ref: _Array,
+        qd_ref: _Array,
+        qdd_ref: _Array,
+        *,
+        kp: _Array | None = None,
+        kv: _Array | None = None,
+        p21: _Array | None = None,
+        p22: _Array | None = None,
+        r: _Array | None = None,
+    ) -> _Result: ...
+    def mass_matrix_param(self, q: _Array, params: _Params = None) -> _Result: ...
+    def coriolis_matrix_param(self, q: _Array, qd: _Array, params: _Params = None) -> _Result: ...
+    def coriolis_vector_param(self, q: _Array, qd: _Array, params: _Params = None) -> _Result: ...
+    def gravity_param(self, q: _Array, params: _Params = None) -> _Result: ...
+    def inverse_dynamics_param(self, q: _Array, qd: _Array, qdd: _Array, params: _Params = None) -> _Result: ...
+    def forward_dynamics_param(self, q: _Array, qd: _Array, tau: _Array, params: _Params = None) -> _Result: ...
+    def kinetic_energy_param(self, q: _Array, qd: _Array, params: _Params = None) -> _Result: ...
+    def potential_energy_param(self, q: _Array, params: _Params = None) -> _Result: ...
+    def __getattr__(self, name: str) -> Function: ...
+
+def arm(name: str) -> Arm:
+    """The compiled arm called ``name``; ValueError listing the arms otherwise."""
+
+def arms() -> list[str]:
+    """The compiled arms' names."""
+
+def simulate(
+    arm: str | Arm,
+    law: str = "hinf",
+    *,
+    r: float | None = None,
+    trajectory: str = "cubic",
+    q0: Sequence[float] | _Array | None = None,
+    qf: Sequence[float] | _Array | None = None,
+    tf: float = 1.0,
+    horizon: float = 2.0,
+    step: float = 1e-4,
+    integrator: str = "rk4",
+    control_period: float | None = None,
+    td: _Array | None = None,
+    effort: _Array | None = None,
+    initial_error: _Array | None = None,
+    params: _Params = None,
+) -> dict[str, Any]:
+    """One closed-loop run of ``arm`` under ``law`` ("ctc" or "hinf", at weight ``r``, default
+    the designed r) with the arm's compiled design, on a ``trajectory`` ("cubic" or "quintic")
+    from ``q0`` to ``qf`` [rad] in ``tf`` [s] (default: inside the joint ranges, 0.5 rad apart,
+    as ``hinfgen run``), for ``horizon`` [s] at ``step`` [s] with ``integrator`` ("rk4" or
+    "dormand_prince"), sampled every ``control_period`` [s] (default continuous), a constant
+    disturbance ``td`` [N m], torque limits ``effort`` (default the arm's), an initial error
+    ``initial_error`` [rad], no friction and the plant ``params`` (default nominal).
+
+    Returns ``t`` (S,) and ``q, qd, q_ref, e, ed, tau, u, w`` (S, n) as float64 arrays, and
+    ``metrics``: ``max_e, max_ed, l2_e, rms_e, peak_tau, saturated, outside_range,
+    over_velocity`` (n,) and ``z_l2, w_l2, attenuation, certified_gamma, steps``."""
+
+def run_study(
+    path: str | PathLike[str],
+    out: str | PathLike[str] = "report",
+    *,
+    ir: str | PathLike[str] = "design/ir",
+    battery: bool = True,
+    uncertainty: bool = True,
+    samples: int | None = None,
+) -> list[str]:
+    """``hinfgen study PATH --out OUT`` (with ``--ir``, ``--no-battery``, ``--no-uncertainty``,
+    ``--samples``): the same report folder through the same library call. Returns the summary
+    lines the CLI prints; a study's error is a ValueError with the CLI's message."""
+
+def time_rust(
+    arm: str | Arm, function: str, q: _Array, qd: _Array, tau: _Array, rounds: int = 5
+) -> list[float]:
+    """The Rust ns per call of ``function`` ("mass_matrix" or "forward_dynamics") over the states
+    of ``q``, ``qd``, ``tau`` ((S, n) each), called directly on fixed-size arrays in a Rust loop,
+    once per round: the baseline ``make bench-python`` sets the batched calls beside."""
