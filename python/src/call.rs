@@ -100,7 +100,11 @@ pub fn float_array<'py>(py: Python<'py>, x: &Bound<'py, PyAny>, what: &str) -> P
             )));
         }
     }
-    let a = np.call_method1("ascontiguousarray", (a, "float64"))?;
+    // asarray, not ascontiguousarray, which makes a 0-d array 1-d.
+    let kwargs = pyo3::types::PyDict::new(py);
+    kwargs.set_item("dtype", "float64")?;
+    kwargs.set_item("order", "C")?;
+    let a = np.call_method("asarray", (a,), Some(&kwargs))?;
     Ok(a.cast_into::<PyArrayDyn<f64>>().map_err(PyErr::from)?.readonly())
 }
 

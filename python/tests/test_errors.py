@@ -63,7 +63,7 @@ def test_wrong_dtype() -> None:
         arm.gravity(np.zeros(6, dtype=complex))
     with raises(TypeError, f"ur5.gravity: q: {allowed}, got dtype bool"):
         arm.gravity(np.zeros(6, dtype=bool))
-    with raises(TypeError, f"ur5.gravity: q: {allowed}, got dtype <U1"):
+    with raises(TypeError, f"ur5.gravity: q: {allowed}, got dtype str32"):
         arm.gravity(["a"] * 6)
     with raises(ValueError, "ur5.gravity: q: integers must be at most 2^53 in magnitude to convert exactly to float64"):
         arm.gravity(np.full(6, 2**60, dtype=np.int64))
