@@ -166,9 +166,42 @@ pub fn arg<'a>(a: &'a PyReadonlyArrayDyn<'_, f64>, core: &[usize], what: &str) -
     Ok(Arg { batch, data })
 }
 
+/// Evaluate `f` at every state into `dst` (count × output_len values, each state's output in
+/// NumPy's row-major order): the loop over the arm's function table, no allocation in it.
+fn kernel(f: &Function, inputs: &[(&[f64], bool)], n: usize, matrix_out: bool, dst: &mut [f64]) {
+    let out_len = f.output_len;
+    let mut scratch = vec![0.0; out_len];
+    let mut slices: [&[f64]; MAX_INPUTS] = [&[]; MAX_INPUTS];
+    let k = inputs.len();
+    for (s, dst) in dst.chunks_exact_mut(out_len).enumerate() {
+        for (slot, ((data, batched), len)) in slices.iter_mut().zip(inputs.iter().zip(f.input_lens)) {
+            *slot = if *batched { &data[s * len..(s + 1) * len] } else { &data[..*len] };
+        }
+        if matrix_out {
+            // The table's output is column-major; NumPy's (n, n) block is row-major.
+            (f.call)(&slices[..k], &mut scratch);
+            for i in 0..n {
+                for j in 0..n {
+                    dst[i * n + j] = scratch[j * n + i];
+                }
+            }
+        } else {
+            (f.call)(&slices[..k], dst);
+        }
+    }
+}
+
 /// Run `f` over every state of `args` (in `f.inputs` order) with the GIL released, and return
-/// the result: a float for one state of a scalar function, else an array.
-pub fn evaluate(py: Python<'_>, a: &ArmInfo, f: &'static Function, args: &[Arg<'_>], who: &str) -> PyResult<Py<PyAny>> {
+/// the result: a float for one state of a scalar function, else an array; or, with `out`, the
+/// result written into that array (float64, C-contiguous, writeable, of the result's shape).
+pub fn evaluate(
+    py: Python<'_>,
+    a: &ArmInfo,
+    f: &'static Function,
+    args: &[Arg<'_>],
+    who: &str,
+    out: Option<Bound<'_, PyAny>>,
+) -> PyResult<Py<PyAny>> {
     let mut batch: Option<(&[usize], &str)> = None;
     for (arg, name) in args.iter().zip(f.inputs) {
         if arg.batch.is_empty() {
@@ -187,39 +220,47 @@ pub fn evaluate(py: Python<'_>, a: &ArmInfo, f: &'static Function, args: &[Arg<'
         }
     }
     let batch: Vec<usize> = batch.map(|(b, _)| b.to_vec()).unwrap_or_default();
-    let count: usize = batch.iter().product();
-    let out_len = f.output_len;
-    let out_core = core_shape(out_len, a.n, "");
+    let out_core = core_shape(f.output_len, a.n, "");
+    let matrix_out = out_core.len() == 2;
     let n = a.n;
-    let lens = f.input_lens;
     let inputs: Vec<(&[f64], bool)> = args.iter().map(|x| (&x.data[..], !x.batch.is_empty())).collect();
-    let out = py.detach(|| {
-        let mut out = vec![0.0; count * out_len];
-        let mut scratch = vec![0.0; out_len];
-        let mut slices: [&[f64]; MAX_INPUTS] = [&[]; MAX_INPUTS];
-        let k = inputs.len();
-        for (s, dst) in out.chunks_exact_mut(out_len.max(1)).enumerate() {
-            for (slot, ((data, batched), len)) in slices.iter_mut().zip(inputs.iter().zip(lens)) {
-                *slot = if *batched { &data[s * len..(s + 1) * len] } else { &data[..*len] };
-            }
-            if out_core.len() == 2 {
-                (f.call)(&slices[..k], &mut scratch);
-                for i in 0..n {
-                    for j in 0..n {
-                        dst[i * n + j] = scratch[j * n + i];
-                    }
-                }
-            } else {
-                (f.call)(&slices[..k], dst);
-            }
-        }
-        out
-    });
-    if batch.is_empty() && out_core.is_empty() {
-        return Ok(out[0].into_pyobject(py)?.into_any().unbind());
-    }
     let shape: Vec<usize> = batch.iter().chain(&out_core).copied().collect();
-    let array = numpy::PyArray1::from_vec(py, out).reshape(shape)?;
+    if let Some(out) = out {
+        let wrong = || {
+            PyValueError::new_err(format!(
+                "{who}: out: must be a writeable C-contiguous float64 array of shape {}, got {}",
+                shape_text(&shape),
+                match out.cast::<numpy::PyUntypedArray>() {
+                    Ok(x) => format!("one of shape {} and dtype {}", shape_text(x.shape()), x.dtype()),
+                    Err(_) => type_name(&out),
+                }
+            ))
+        };
+        let array = out.cast::<PyArrayDyn<f64>>().map_err(|_| wrong())?;
+        if array.shape() != shape.as_slice() || !array.is_c_contiguous() {
+            return Err(wrong());
+        }
+        let mut rw = array
+            .try_readwrite()
+            .map_err(|e| PyValueError::new_err(format!("{who}: out: {e} (it may not be an input)")))?;
+        let dst = rw.as_slice_mut().map_err(|_| wrong())?;
+        py.detach(|| kernel(f, &inputs, n, matrix_out, dst));
+        drop(rw);
+        return Ok(out.unbind());
+    }
+    if batch.is_empty() && out_core.is_empty() {
+        let mut value = [0.0];
+        kernel(f, &inputs, n, matrix_out, &mut value);
+        return Ok(value[0].into_pyobject(py)?.into_any().unbind());
+    }
+    // NumPy's allocator, not a Vec: it asks the kernel for huge pages for large arrays, which
+    // makes the first touch of a large result several times cheaper.
+    let array = PyArrayDyn::<f64>::zeros(py, shape, false);
+    {
+        let mut rw = array.readwrite();
+        let dst = rw.as_slice_mut().map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
+        py.detach(|| kernel(f, &inputs, n, matrix_out, dst));
+    }
     Ok(array.into_any().unbind())
 }
 
@@ -244,7 +285,9 @@ pub fn call(
     let usage = || {
         let mut s = positional.join(", ");
         if has_design {
-            s.push_str(", *, kp, kv, p21, p22, r");
+            s.push_str(", *, kp, kv, p21, p22, r, out");
+        } else {
+            s.push_str(", *, out");
         }
         format!("{who}({s})")
     };
@@ -261,7 +304,9 @@ pub fn call(
     if let Some(kw) = kwargs {
         for (key, value) in kw.iter() {
             let key: String = key.extract()?;
-            let known = positional.contains(&key.as_str()) || (has_design && DESIGN_NAMES.contains(&key.as_str()));
+            let known = positional.contains(&key.as_str())
+                || key == "out"
+                || (has_design && DESIGN_NAMES.contains(&key.as_str()));
             if !known {
                 return Err(PyTypeError::new_err(format!("{who}: unexpected argument {key:?}; call it as {}", usage())));
             }
@@ -336,7 +381,7 @@ pub fn call(
     if laid.len() > MAX_INPUTS {
         return Err(PyValueError::new_err(format!("{who}: more than {MAX_INPUTS} inputs")));
     }
-    evaluate(py, a, f, &laid, &who)
+    evaluate(py, a, f, &laid, &who, lookup("out").filter(|o| !o.is_none()))
 }
 
 impl Arg<'_> {

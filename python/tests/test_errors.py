@@ -91,11 +91,11 @@ def test_the_control_weight_range() -> None:
 def test_argument_lists() -> None:
     arm = hinfgen.arm("paper_2link")
     z = np.zeros(2)
-    with raises(TypeError, 'paper_2link.forward_dynamics: missing argument "tau"; call it as paper_2link.forward_dynamics(q, qd, tau)'):
+    with raises(TypeError, 'paper_2link.forward_dynamics: missing argument "tau"; call it as paper_2link.forward_dynamics(q, qd, tau, *, out)'):
         arm.forward_dynamics(z, z)
-    with raises(TypeError, "paper_2link.gravity: takes 1 positional arguments, got 2; call it as paper_2link.gravity(q)"):
+    with raises(TypeError, "paper_2link.gravity: takes 1 positional arguments, got 2; call it as paper_2link.gravity(q, *, out)"):
         arm.gravity(z, z)
-    with raises(TypeError, 'paper_2link.gravity: unexpected argument "kp"; call it as paper_2link.gravity(q)'):
+    with raises(TypeError, 'paper_2link.gravity: unexpected argument "kp"; call it as paper_2link.gravity(q, *, out)'):
         arm.gravity(z, kp=np.eye(2))
     with raises(TypeError, 'paper_2link.gravity: argument "q" given twice'):
         arm.gravity(z, q=z)
@@ -116,3 +116,21 @@ def test_simulate_errors() -> None:
         hinfgen.simulate("paper_2link", q0=[0.0, 0.0, 0.0])
     with raises(ValueError, "td: value at index (1,) is NaN; values must be finite"):
         hinfgen.simulate("paper_2link", td=[0.0, np.nan])
+
+
+def test_out_must_fit() -> None:
+    arm = hinfgen.arm("ur5")
+    q = np.zeros((4, 6))
+    allowed = "ur5.mass_matrix: out: must be a writeable C-contiguous float64 array of shape (4, 6, 6)"
+    with raises(ValueError, f"{allowed}, got one of shape (4, 36) and dtype float64"):
+        arm.mass_matrix(q, out=np.empty((4, 36)))
+    with raises(ValueError, f"{allowed}, got one of shape (4, 6, 6) and dtype float32"):
+        arm.mass_matrix(q, out=np.empty((4, 6, 6), dtype=np.float32))
+    with raises(ValueError, f"{allowed}, got list"):
+        arm.mass_matrix(q, out=[])
+    frozen = np.empty((4, 6, 6))
+    frozen.flags.writeable = False
+    with pytest.raises(ValueError, match="^ur5.mass_matrix: out: .*it may not be an input"):
+        arm.mass_matrix(q, out=frozen)
+    with pytest.raises(ValueError, match="^ur5.gravity: out: .*it may not be an input"):
+        arm.gravity(q, out=q)

@@ -238,3 +238,26 @@ def test_constants() -> None:
     assert set(arm.param_names) == set(arm.nominal())
     assert "mass_matrix" in dir(arm) and "forward_dynamics_param" in arm.functions
     assert hinfgen.arm("paper_2link").constants["EFFORT"][0] == np.inf
+
+
+def test_the_pinocchio_comparison_can_fail() -> None:
+    """A 1e-9 change of one inertia entry is caught at the tolerance."""
+    arm = hinfgen.arm("panda")
+    model = shipped_model("panda")
+    q = np.full(7, 0.3)
+    ref = pin_reference(model, q, q, q, q)["mass_matrix"]
+    p = arm.nominal()
+    assert error(arm.mass_matrix_param(q, p), ref) <= TOLERANCE["mass_matrix"]
+    p["inertia"][3] += 1e-9 * np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
+    assert error(arm.mass_matrix_param(q, p), ref) > TOLERANCE["mass_matrix"]
+
+
+def test_out_writes_into_the_given_array() -> None:
+    arm = hinfgen.arm("ur5")
+    q = np.random.default_rng(3).uniform(-1.0, 1.0, (50, 6))
+    out = np.full((50, 6, 6), np.nan)
+    got = arm.mass_matrix(q, out=out)
+    assert got is out
+    assert np.array_equal(out, arm.mass_matrix(q))
+    e = np.empty(50)
+    assert arm.kinetic_energy(q, q, out=e) is e and np.array_equal(e, arm.kinetic_energy(q, q))
