@@ -276,7 +276,7 @@ test-rust: generate ## cargo test of the default members (snapshots are never wr
 test-sweep: $(CODEGEN) | $(VENV)/.installed ## a few seeded random arms through the whole pipeline (SWEEP_NS)
 	$(PY) -m tools.sweep --seed $(SWEEP_SEED) --n $(SWEEP_NS)
 
-test-docs: build ## the README's make verbs, CLI flags and file examples exist and run; no tracked file points outside
+test-docs: build $(PYTHON_EXT) ## the README's make verbs, CLI flags and file and Python examples exist and run; no tracked file points outside
 	$(PY) -m tools.readme_check --hinfgen $(HINFGEN)
 
 test-layers: | $(VENV)/.installed ## every crate depends only on what ARCHITECTURE.md allows; no import circle in Rust or Python

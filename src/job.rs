@@ -25,8 +25,9 @@ pub fn run_study_to_folder(
     let arm = f.arm.clone();
     let path = file.display().to_string();
     let job = StudyJob { ir, file: f, path: path.clone(), out, options, progress };
-    with_arm(&arm, job)
-        .unwrap_or_else(|| Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", arm_names().join(", "))))
+    with_arm(&arm, job).unwrap_or_else(|| {
+        Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", arm_names().join(", ")))
+    })
 }
 
 struct StudyJob<'a> {
@@ -66,7 +67,12 @@ impl ArmVisitor for StudyJob<'_> {
         }
         let worst = results.battery.iter().max_by(|a, b| (a.ratio / a.gamma).total_cmp(&(b.ratio / b.gamma)));
         if let Some(worst) = worst {
-            lines.push(format!("battery: worst ratio/γ* = {:.3} ({}, {})", worst.ratio / worst.gamma, worst.law, worst.signal));
+            lines.push(format!(
+                "battery: worst ratio/γ* = {:.3} ({}, {})",
+                worst.ratio / worst.gamma,
+                worst.law,
+                worst.signal
+            ));
         }
         lines.push(format!("wrote {}", self.out.join("report.md").display()));
         Ok(lines)

@@ -6,11 +6,11 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use hinfgen::dispatch::{ArmVisitor, arm_names, with_arm};
 use hinfgen::disturbance::Signal;
-use hinfgen::{job, output};
 use hinfgen::plant::{FRICTION_NAMES, FieldError, LinkValue, PayloadFile, Plant, PlantFile};
 use hinfgen::sim::{self, HardStops, Integrator, Limits, Scenario};
 use hinfgen::study::{self, FrictionModel, IntegratorKind, LawKind, Progress, RunOptions, Study};
 use hinfgen::{Arm, ParamSet};
+use hinfgen::{job, output};
 
 /// `println!` that ends the program quietly when stdout is closed (`hinfgen run ... | head`),
 /// instead of panicking on the broken pipe.

@@ -26,10 +26,10 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import hinfgen
 import numpy as np
 import pinocchio as pin
 
-import hinfgen
 from tools import records
 from tools.pinocchio_check import pinocchio_q, shipped_model
 
@@ -74,6 +74,30 @@ def pinocchio_cpp() -> dict[str, str]:
     return out
 
 
+def time_case(
+    arm: hinfgen.Arm,
+    name: str,
+    f: Callable[..., Any],
+    args: tuple[Any, ...],
+    pin_call: Callable[[int], Any],
+    state: tuple[Any, Any, Any],
+    loop: int,
+) -> tuple[float, ...]:
+    """ns per state of one function: the Rust direct call, the batched call into `out=` and into
+    a new array, the first touch of a new array, a Python loop of single calls, and a Python loop
+    of Pinocchio's call."""
+    out = np.empty((STATES, *np.shape(f(*(a[0] for a in args)))))
+    fresh, into, direct, touch = [], [], [], []
+    for _ in range(ROUNDS):  # interleaved, so that a busy moment hits every column alike
+        fresh.append(median_ns(lambda: f(*args), 1, STATES))
+        into.append(median_ns(lambda: f(*args, out=out), 1, STATES))
+        direct.append(hinfgen.time_rust(arm, name, *state, rounds=1)[0])
+        touch.append(median_ns(lambda: np.empty_like(out).fill(0.0), 1, STATES))
+    single = median_ns(lambda: [f(*(a[i] for a in args)) for i in range(loop)], 3, loop)
+    pinocchio = median_ns(lambda: [pin_call(i) for i in range(loop)], 3, loop)
+    return (*(statistics.median(v) for v in (direct, into, fresh, touch)), single, pinocchio)
+
+
 def main() -> None:
     arm = hinfgen.arm("panda")
     c = arm.constants
@@ -91,19 +115,17 @@ def main() -> None:
     results: dict[str, float] = {}
     cases: list[tuple[str, str, Callable[..., Any], tuple[Any, ...], Callable[[int], Any]]] = [
         ("mass_matrix", "crba", arm.mass_matrix, (q,), lambda i: pin.crba(model, data, x[i])),
-        ("forward_dynamics", "aba", arm.forward_dynamics, (q, qd, tau), lambda i: pin.aba(model, data, x[i], qd[i], tau[i])),
+        (
+            "forward_dynamics",
+            "aba",
+            arm.forward_dynamics,
+            (q, qd, tau),
+            lambda i: pin.aba(model, data, x[i], qd[i], tau[i]),
+        ),
     ]
     for name, algo, f, args, pin_call in cases:
-        out = np.empty((STATES, *f(*(a[0] for a in args)).shape))
-        fresh, into, direct, touch = [], [], [], []
-        for _ in range(ROUNDS):  # interleaved, so that a busy moment hits every column alike
-            fresh.append(median_ns(lambda: f(*args), 1, STATES))
-            into.append(median_ns(lambda: f(*args, out=out), 1, STATES))
-            direct.append(hinfgen.time_rust(arm, name, q, qd, tau, 1)[0])
-            touch.append(median_ns(lambda: np.empty_like(out).fill(0.0), 1, STATES))
-        t_fresh, t_into, t_direct, t_touch = (statistics.median(v) for v in (fresh, into, direct, touch))
-        t_single = median_ns(lambda: [f(*(a[i] for a in args)) for i in range(loop)], 3, loop)
-        t_pin = median_ns(lambda: [pin_call(i) for i in range(loop)], 3, loop)
+        times = time_case(arm, name, f, args, pin_call, (q, qd, tau), loop)
+        t_direct, t_into, t_fresh, t_touch, t_single, t_pin = times
         results[name] = t_into / t_direct
         rows.append(
             f"| `{name}` | {t_direct:.0f} | {t_into:.0f} (**{t_into / t_direct:.2f}x**) | "
@@ -127,7 +149,8 @@ def main() -> None:
             "",
             f"Goal: the batched call within {GOAL}x of the Rust direct call; into a reused result array "
             f"(`out=`), {verdict}. A call that returns a new array also pays the first touch of its "
-            "memory (page faults: 392 bytes per state for a 7 x 7 matrix), timed alone as `np.empty_like(out).fill(0.0)`; "
+            "memory (page faults: 392 bytes per state for a 7 x 7 matrix), timed alone as "
+            "`np.empty_like(out).fill(0.0)`; "
             "the rest of the difference is the flat layout of the function table and the transpose "
             "into NumPy's row-major matrix. The last column is quoted from docs/bench-pinocchio.md "
             f"(written {cpp['date']}): Pinocchio's C++ in a C++ loop and the generated Rust, both built "

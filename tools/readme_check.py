@@ -8,6 +8,8 @@ Checks, each failing with one line per problem:
 - every TOML block it marks `<!-- readme-check: arm -->` is a valid arm file (`design.config.load`);
 - the blocks it marks `<!-- readme-check: study -->` form a valid study file, the first one whole
   and each later one appended to it, which `hinfgen study` runs to its report;
+- every Python block it marks `<!-- readme-check: python -->` runs in the repository with this
+  interpreter (the venv's, with the extension `hinfgen`);
 - no tracked file names the notes folder beside the repository (a clone has none), and no tracked file but
   CHANGELOG.md cites an issue by number.
 
@@ -27,6 +29,7 @@ ROOT = Path(__file__).resolve().parent.parent
 README = ROOT / "README.md"
 CLI_SECTION = "## The command line"
 MARK = re.compile(r"<!-- readme-check: ([a-z ]+) -->\n```toml\n(.*?)```", re.S)
+PYTHON_MARK = re.compile(r"<!-- readme-check: python -->\n```python\n(.*?)```", re.S)
 FLAG = re.compile(r"(?<![\w-])--([a-z][a-z0-9-]*)")
 MAKE_VERB = re.compile(r"\bmake ([a-z][a-z0-9-]*)\b")
 HINFGEN_SUB = re.compile(r"\bhinfgen ([a-z][a-z0-9-]*)")
@@ -140,6 +143,17 @@ def check_study_blocks(blocks: list[tuple[str, str]], tmp: Path, hinfgen: Path) 
     return []
 
 
+def check_python_blocks(text: str) -> list[str]:
+    """Each marked Python example runs to its end, from the repository's root."""
+    problems = []
+    for k, body in enumerate(PYTHON_MARK.findall(text), 1):
+        out = subprocess.run([sys.executable, "-c", body], capture_output=True, text=True, check=False, cwd=ROOT)
+        if out.returncode != 0:
+            last = (out.stderr.strip().splitlines() or ["(no message)"])[-1]
+            problems.append(f"README.md: Python example {k} does not run: {last}")
+    return problems
+
+
 def check_tree() -> list[str]:
     files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
     problems = []
@@ -176,13 +190,16 @@ def main() -> int:
             *check_cli(text, args.hinfgen),
             *check_arm_blocks(blocks, tmp),
             *check_study_blocks(blocks, tmp, args.hinfgen),
+            *check_python_blocks(text),
             *check_tree(),
         ]
     for p in problems:
         print(f"error: {p}", file=sys.stderr)
     if problems:
         return 1
-    print(f"readme check: {len(blocks)} examples, every make verb, subcommand and flag the README names exist")
+    print(
+        f"readme check: {len(blocks) + len(PYTHON_MARK.findall(text))} examples, every make verb, subcommand and flag the README names exist"
+    )
     return 0
 
 

@@ -28,6 +28,9 @@ pub enum Constant {
     Names(Vec<&'static str>),
 }
 
+/// Times a function of an arm called directly: (function, q, qd, tau, rounds) → ns per call per round.
+pub type TimeNative = fn(&str, &[f64], &[f64], &[f64], usize) -> Result<Vec<f64>, String>;
+
 /// One compiled arm.
 pub struct ArmInfo {
     /// The arm's name (its module's).
@@ -51,7 +54,7 @@ pub struct ArmInfo {
     /// Simulates one closed-loop run of this arm (see [`crate::sim`]).
     pub simulate: fn(&crate::sim::Request) -> Result<crate::sim::Output, String>,
     /// Times `mass_matrix` or `forward_dynamics` called directly in Rust (see [`crate::timing`]).
-    pub time_native: fn(&str, &[f64], &[f64], &[f64], usize) -> Result<Vec<f64>, String>,
+    pub time_native: TimeNative,
 }
 
 impl ArmInfo {
@@ -102,11 +105,8 @@ fn info<A: Arm<N>, const N: usize>(extra: Extra) -> ArmInfo {
     let design = vec![column_major(&d.kp), column_major(&d.kv), column_major(&d.p21), column_major(&d.p22), vec![d.r]];
     let names = <A::Params as ParamSet>::NAMES;
     let nominal_flat = nominal(&A::NOMINAL, N);
-    let nominal_rows = names
-        .iter()
-        .zip(<A::Params as ParamSet>::SIZES)
-        .zip(&nominal_flat)
-        .map(|((name, &size), flat)| {
+    let nominal_rows =
+        names.iter().zip(<A::Params as ParamSet>::SIZES).zip(&nominal_flat).map(|((name, &size), flat)| {
             let value = if size == 1 {
                 Constant::Vector(flat.clone())
             } else {

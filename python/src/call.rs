@@ -93,7 +93,9 @@ pub fn float_array<'py>(py: Python<'py>, x: &Bound<'py, PyAny>, what: &str) -> P
     }
     if kind != "f" {
         // An integer beyond 2^53 has no exact float64.
-        let big: bool = np.call_method1("any", (np.call_method1("abs", (&a,))?.call_method1("__gt__", (1u64 << 53,))?,))?.extract()?;
+        let big: bool = np
+            .call_method1("any", (np.call_method1("abs", (&a,))?.call_method1("__gt__", (1u64 << 53,))?,))?
+            .extract()?;
         if big {
             return Err(PyValueError::new_err(format!(
                 "{what}: integers must be at most 2^53 in magnitude to convert exactly to float64"
@@ -127,7 +129,11 @@ pub fn arg<'a>(a: &'a PyReadonlyArrayDyn<'_, f64>, core: &[usize], what: &str) -
         let allowed = if core.is_empty() {
             "a number, or an array of numbers (one per state)".to_owned()
         } else {
-            format!("shape {} or (..., {})", shape_text(core), core.iter().map(usize::to_string).collect::<Vec<_>>().join(", "))
+            format!(
+                "shape {} or (..., {})",
+                shape_text(core),
+                core.iter().map(usize::to_string).collect::<Vec<_>>().join(", ")
+            )
         };
         return Err(PyValueError::new_err(format!("{what}: must have {allowed}, got shape {}", shape_text(shape))));
     }
@@ -275,7 +281,8 @@ pub fn call(
 ) -> PyResult<Py<PyAny>> {
     let who = format!("{}.{}", a.name, f.name);
     let roles: Vec<Role> = f.inputs.iter().map(|name| role(a, f, name)).collect();
-    let signals: Vec<&str> = f.inputs.iter().zip(&roles).filter(|(_, r)| **r == Role::Signal).map(|(n, _)| *n).collect();
+    let signals: Vec<&str> =
+        f.inputs.iter().zip(&roles).filter(|(_, r)| **r == Role::Signal).map(|(n, _)| *n).collect();
     let has_params = roles.iter().any(|r| matches!(r, Role::Param(_)));
     let has_design = roles.iter().any(|r| matches!(r, Role::Design(_)));
     let mut positional: Vec<&str> = signals.clone();
@@ -308,7 +315,10 @@ pub fn call(
                 || key == "out"
                 || (has_design && DESIGN_NAMES.contains(&key.as_str()));
             if !known {
-                return Err(PyTypeError::new_err(format!("{who}: unexpected argument {key:?}; call it as {}", usage())));
+                return Err(PyTypeError::new_err(format!(
+                    "{who}: unexpected argument {key:?}; call it as {}",
+                    usage()
+                )));
             }
             if given.iter().any(|(k, _)| *k == key) {
                 return Err(PyTypeError::new_err(format!("{who}: argument {key:?} given twice")));
@@ -328,7 +338,8 @@ pub fn call(
             ))
         })?;
         for (key, value) in dict.iter() {
-            let key: String = key.extract().map_err(|_| PyTypeError::new_err(format!("{who}: params: keys must be strings")))?;
+            let key: String =
+                key.extract().map_err(|_| PyTypeError::new_err(format!("{who}: params: keys must be strings")))?;
             let Some(i) = a.param_names.iter().position(|n| *n == key) else {
                 return Err(PyValueError::new_err(format!(
                     "{who}: params: unknown parameter {key:?}; the arm's parameters are {}",

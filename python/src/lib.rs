@@ -163,7 +163,12 @@ impl PyFunction {
     }
 
     #[pyo3(signature = (*args, **kwargs))]
-    fn __call__(&self, py: Python<'_>, args: &Bound<'_, PyTuple>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Py<PyAny>> {
+    fn __call__(
+        &self,
+        py: Python<'_>,
+        args: &Bound<'_, PyTuple>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Py<PyAny>> {
         call::call(py, self.info, &self.info.functions[self.index], args, kwargs)
     }
 
@@ -248,10 +253,14 @@ fn simulate<'py>(
     let mut plant: Vec<Option<Vec<f64>>> = vec![None; info.param_names.len()];
     if let Some(p) = params.filter(|p| !p.is_none()) {
         let dict = p.cast::<PyDict>().map_err(|_| {
-            PyTypeError::new_err(format!("params: must be a dict of some of {} (the rest nominal)", info.param_names.join(", ")))
+            PyTypeError::new_err(format!(
+                "params: must be a dict of some of {} (the rest nominal)",
+                info.param_names.join(", ")
+            ))
         })?;
         for (key, value) in dict.iter() {
-            let key: String = key.extract().map_err(|_| PyTypeError::new_err("params: keys must be strings".to_owned()))?;
+            let key: String =
+                key.extract().map_err(|_| PyTypeError::new_err("params: keys must be strings".to_owned()))?;
             let Some(k) = info.param_names.iter().position(|p| *p == key) else {
                 return Err(PyValueError::new_err(format!(
                     "params: unknown parameter {key:?}; the arm's parameters are {}",
@@ -266,7 +275,7 @@ fn simulate<'py>(
                 return Err(PyValueError::new_err(format!(
                     "{what}: must have shape {}, got {}",
                     call::shape_text(&core),
-                    call::shape_text(&a.shape().to_vec())
+                    call::shape_text(a.shape())
                 )));
             }
             plant[k] = Some(call::arg(&a, &core, &what)?.values().to_vec());
@@ -324,7 +333,7 @@ fn run_study(
     samples: Option<usize>,
 ) -> PyResult<Vec<String>> {
     let options = hinfgen::study::RunOptions { battery, uncertainty, samples };
-    py.detach(|| hinfgen::job::run_study_to_folder(&path, &ir, &out, &options, &hinfgen::study::Quiet))
+    py.detach(move || hinfgen::job::run_study_to_folder(&path, &ir, &out, &options, &hinfgen::study::Quiet))
         .map_err(PyValueError::new_err)
 }
 
@@ -344,7 +353,8 @@ fn time_rust(
 ) -> PyResult<Vec<f64>> {
     let info = arm_of(arm)?;
     let core = [info.n];
-    let (q, qd, tau) = (call::float_array(py, q, "q")?, call::float_array(py, qd, "qd")?, call::float_array(py, tau, "tau")?);
+    let (q, qd, tau) =
+        (call::float_array(py, q, "q")?, call::float_array(py, qd, "qd")?, call::float_array(py, tau, "tau")?);
     let (q, qd, tau) = (call::arg(&q, &core, "q")?, call::arg(&qd, &core, "qd")?, call::arg(&tau, &core, "tau")?);
     let (q, qd, tau) = (q.values(), qd.values(), tau.values());
     let time = info.time_native;

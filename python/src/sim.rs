@@ -127,7 +127,7 @@ pub fn simulate<A: Arm<N>, const N: usize>(req: &Request) -> Result<Output, Stri
     }
     let td = vector::<N>("td", &req.td, [0.0; N])?;
     let effort = vector::<N>("effort", &req.effort, A::EFFORT)?;
-    if let Some(i) = effort.iter().position(|e| !(*e > 0.0)) {
+    if let Some(i) = effort.iter().position(|e| e.is_nan() || *e <= 0.0) {
         return Err(format!("effort: must be > 0 [N m] per joint, got {} at joint {}", effort[i], i + 1));
     }
     let initial_error = vector::<N>("initial_error", &req.initial_error, [0.0; N])?;
@@ -158,7 +158,8 @@ pub fn simulate<A: Arm<N>, const N: usize>(req: &Request) -> Result<Output, Stri
         hard_stops: None,
     };
     let run = sim::simulate::<A, N>(&s).map_err(|e| e.to_string())?;
-    let column = |get: fn(&sim::Sample<N>) -> &[f64; N]| -> Vec<f64> { run.samples.iter().flat_map(|x| *get(x)).collect() };
+    let column =
+        |get: fn(&sim::Sample<N>) -> &[f64; N]| -> Vec<f64> { run.samples.iter().flat_map(|x| *get(x)).collect() };
     let m = &run.metrics;
     Ok(Output {
         n: N,

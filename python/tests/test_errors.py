@@ -6,10 +6,9 @@ from __future__ import annotations
 
 import re
 
+import hinfgen
 import numpy as np
 import pytest
-
-import hinfgen
 
 
 def raises(exc: type[Exception], message: str) -> pytest.RaisesExc[Exception]:
@@ -42,7 +41,9 @@ def test_wrong_shape() -> None:
         arm.mass_matrix(1.0)
     with raises(ValueError, "panda.computed_torque: kp: must have shape (7, 7) or (..., 7, 7), got shape (7,)"):
         arm.computed_torque(*[np.zeros(7)] * 5, kp=np.ones(7))
-    with raises(ValueError, 'panda.mass_matrix_param: params["com"]: must have shape (7, 3) or (..., 7, 3), got shape (3, 7)'):
+    with raises(
+        ValueError, 'panda.mass_matrix_param: params["com"]: must have shape (7, 3) or (..., 7, 3), got shape (3, 7)'
+    ):
         arm.mass_matrix_param(np.zeros(7), {"com": np.zeros((3, 7))})
 
 
@@ -84,25 +85,42 @@ def test_non_finite_values_are_refused() -> None:
 def test_the_control_weight_range() -> None:
     arm = hinfgen.arm("paper_2link")
     z = np.zeros(2)
-    with raises(ValueError, "paper_2link.hinf_torque: r: must be in [1e-12, 1e12] (the arm files' range of controller.r), got 0e0"):
+    with raises(
+        ValueError,
+        "paper_2link.hinf_torque: r: must be in [1e-12, 1e12] (the arm files' range of controller.r), got 0e0",
+    ):
         arm.hinf_torque(z, z, z, z, z, r=0.0)
 
 
 def test_argument_lists() -> None:
     arm = hinfgen.arm("paper_2link")
     z = np.zeros(2)
-    with raises(TypeError, 'paper_2link.forward_dynamics: missing argument "tau"; call it as paper_2link.forward_dynamics(q, qd, tau, *, out)'):
-        arm.forward_dynamics(z, z)
-    with raises(TypeError, "paper_2link.gravity: takes 1 positional arguments, got 2; call it as paper_2link.gravity(q, *, out)"):
-        arm.gravity(z, z)
+    with raises(
+        TypeError,
+        'paper_2link.forward_dynamics: missing argument "tau"; '
+        "call it as paper_2link.forward_dynamics(q, qd, tau, *, out)",
+    ):
+        arm.forward_dynamics(z, z)  # type: ignore[call-arg]
+    with raises(
+        TypeError, "paper_2link.gravity: takes 1 positional arguments, got 2; call it as paper_2link.gravity(q, *, out)"
+    ):
+        arm.gravity(z, z)  # type: ignore[misc]
     with raises(TypeError, 'paper_2link.gravity: unexpected argument "kp"; call it as paper_2link.gravity(q, *, out)'):
-        arm.gravity(z, kp=np.eye(2))
+        arm.gravity(z, kp=np.eye(2))  # type: ignore[call-arg]
     with raises(TypeError, 'paper_2link.gravity: argument "q" given twice'):
-        arm.gravity(z, q=z)
-    with raises(ValueError, 'paper_2link.gravity_param: params: unknown parameter "masses"; the arm\'s parameters are mass, length, com, inertia, armature'):
+        arm.gravity(z, q=z)  # type: ignore[misc]
+    with raises(
+        ValueError,
+        'paper_2link.gravity_param: params: unknown parameter "masses"; '
+        "the arm's parameters are mass, length, com, inertia, armature",
+    ):
         arm.gravity_param(z, {"masses": z})
-    with raises(TypeError, "paper_2link.gravity_param: params: must be a dict of some of mass, length, com, inertia, armature (the rest nominal), got list"):
-        arm.gravity_param(z, [1.0, 2.0])
+    with raises(
+        TypeError,
+        "paper_2link.gravity_param: params: must be a dict of some of mass, length, com, inertia, armature "
+        "(the rest nominal), got list",
+    ):
+        arm.gravity_param(z, [1.0, 2.0])  # type: ignore[arg-type]
 
 
 def test_simulate_errors() -> None:
@@ -127,7 +145,7 @@ def test_out_must_fit() -> None:
     with raises(ValueError, f"{allowed}, got one of shape (4, 6, 6) and dtype float32"):
         arm.mass_matrix(q, out=np.empty((4, 6, 6), dtype=np.float32))
     with raises(ValueError, f"{allowed}, got list"):
-        arm.mass_matrix(q, out=[])
+        arm.mass_matrix(q, out=[])  # type: ignore[arg-type]
     frozen = np.empty((4, 6, 6))
     frozen.flags.writeable = False
     with pytest.raises(ValueError, match="^ur5.mass_matrix: out: .*it may not be an input"):

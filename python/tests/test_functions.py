@@ -10,12 +10,12 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
+import hinfgen
 import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 import pytest
 
-import hinfgen
 from tools import pinocchio_check
 
 ROOT = Path(__file__).resolve().parent.parent.parent
@@ -96,8 +96,15 @@ def test_urdf_arm_matches_pinocchio(name: str) -> None:
             record(f, batched[f][i], ref[f])
         # The laws, from Pinocchio's RNEA and mass matrix at the designed gains.
         e, ed = s["q_ref"][i] - q, s["qd_ref"][i] - qd
-        ctc = np.array(pin.rnea(model, model.createData(), pinocchio_check.pinocchio_q(model, q), qd,
-                                s["qdd_ref"][i] + d["kv"] @ ed + d["kp"] @ e))
+        ctc = np.array(
+            pin.rnea(
+                model,
+                model.createData(),
+                pinocchio_check.pinocchio_q(model, q),
+                qd,
+                s["qdd_ref"][i] + d["kv"] @ ed + d["kp"] @ e,
+            )
+        )
         u = np.linalg.solve(ref["mass_matrix"], d["p21"] @ e + d["p22"] @ ed) / d["r"]
         signals = (q, qd, s["q_ref"][i], s["qd_ref"][i], s["qdd_ref"][i])
         record("computed_torque", arm.computed_torque(*signals), ctc)
@@ -146,7 +153,9 @@ def test_planar_arm_matches_casadi(name: str) -> None:
         (out,) = values["outputs"].values()
         for k in range(ref["samples"]):
             given = {i: from_flat(v[k], arm.n) for i, v in values["inputs"].items()}
-            signals = [given[i] for i in g.inputs if i not in arm.param_names and i not in ("kp", "kv", "p21", "p22", "r")]
+            signals = [
+                given[i] for i in g.inputs if i not in arm.param_names and i not in ("kp", "kv", "p21", "p22", "r")
+            ]
             design = {i: given[i] for i in ("kp", "kv", "p21", "p22", "r") if i in given}
             params = {i: given[i] for i in arm.param_names if i in given and f.endswith("_param")}
             got = g(*signals, params, **design) if f.endswith("_param") else g(*signals, **design)

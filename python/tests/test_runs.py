@@ -6,10 +6,9 @@ import filecmp
 import subprocess
 from pathlib import Path
 
+import hinfgen
 import numpy as np
 import pytest
-
-import hinfgen
 
 ROOT = Path(__file__).resolve().parent.parent.parent
 CLI = ROOT / "target/release/hinfgen"
@@ -34,7 +33,10 @@ def test_simulate_tracks_and_matches_the_cli() -> None:
     # The same run as `hinfgen run` (paper study's trajectory, T_d, no friction): its final state.
     out = subprocess.run(
         [str(CLI), "run", "--arm", "paper_2link", "--controller", "ctc", "--repeat", "1"],
-        capture_output=True, text=True, check=True, cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=ROOT,
     ).stdout
     final = [float(x) for x in out.split("final q: ")[1].split()[0].split(",")]
     deg = np.pi / 180.0
@@ -67,7 +69,9 @@ def test_run_study_errors_are_the_clis(tmp_path: Path) -> None:
     bad = tmp_path / "bad.toml"
     text = (ROOT / "design/studies/paper.toml").read_text().replace('arm = "paper_2link"', 'arm = "nope"')
     bad.write_text(text)
-    cli = subprocess.run([str(CLI), "study", str(bad), "--out", str(tmp_path / "o")], capture_output=True, text=True, cwd=ROOT)
+    cli = subprocess.run(
+        [str(CLI), "study", str(bad), "--out", str(tmp_path / "o")], capture_output=True, text=True, cwd=ROOT
+    )
     assert cli.returncode == 1 and cli.stderr.startswith("error: ")
     message = cli.stderr.removeprefix("error: ").rstrip("\n")
     with pytest.raises(ValueError) as e:
@@ -75,5 +79,7 @@ def test_run_study_errors_are_the_clis(tmp_path: Path) -> None:
     assert str(e.value) == message
     with pytest.raises(ValueError) as e:
         hinfgen.run_study(tmp_path / "missing.toml", tmp_path / "o")
-    missing = subprocess.run([str(CLI), "study", str(tmp_path / "missing.toml")], capture_output=True, text=True, cwd=ROOT)
+    missing = subprocess.run(
+        [str(CLI), "study", str(tmp_path / "missing.toml")], capture_output=True, text=True, cwd=ROOT
+    )
     assert str(e.value) == missing.stderr.removeprefix("error: ").rstrip("\n")

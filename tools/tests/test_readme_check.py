@@ -28,3 +28,10 @@ def test_arm_example_with_an_unknown_key_is_named(tmp_path: Path) -> None:
     bad = good.replace("kv = 20.0", "kd = 20.0")
     (problem,) = readme_check.check_arm_blocks([("arm", bad)], tmp_path)
     assert "controller" in problem and "kd" in problem
+
+
+def test_a_python_example_that_fails_is_named() -> None:
+    block = "<!-- readme-check: python -->\n```python\n{}\n```\n"
+    assert readme_check.check_python_blocks(block.format("x = 1 + 1")) == []
+    (problem,) = readme_check.check_python_blocks(block.format("import hinfgen\nhinfgen.arm('no_such_arm')"))
+    assert problem.startswith("README.md: Python example 1 does not run: ValueError: arm: unknown arm")
