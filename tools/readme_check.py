@@ -197,9 +197,8 @@ def main() -> int:
         print(f"error: {p}", file=sys.stderr)
     if problems:
         return 1
-    print(
-        f"readme check: {len(blocks) + len(PYTHON_MARK.findall(text))} examples, every make verb, subcommand and flag the README names exist"
-    )
+    examples = len(blocks) + len(PYTHON_MARK.findall(text))
+    print(f"readme check: {examples} examples, every make verb, subcommand and flag the README names exist")
     return 0
 
 
