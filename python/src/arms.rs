@@ -26,6 +26,8 @@ pub enum Constant {
     Matrix(Vec<Vec<f64>>),
     /// Names (the joints).
     Names(Vec<&'static str>),
+    /// Named constants (the nominal parameters).
+    Table(Vec<(&'static str, Constant)>),
 }
 
 /// Times a function of an arm called directly: (function, q, qd, tau, rounds) → ns per call per round.
@@ -146,7 +148,7 @@ fn info<A: Arm<N>, const N: usize>(extra: Extra) -> ArmInfo {
         ("MAX_CONTROL_PERIOD_AT", Vector(A::MAX_CONTROL_PERIOD_AT.to_vec())),
         ("RK4_STEP_MAX", Float(extra.rk4_step_max)),
     ];
-    constants.extend(nominal_rows);
+    constants.push(("NOMINAL", Constant::Table(nominal_rows.collect())));
     ArmInfo {
         name: A::NAME,
         n: N,

@@ -47,6 +47,13 @@ fn constant(py: Python<'_>, c: &Constant) -> PyResult<Py<PyAny>> {
         Constant::Names(x) => PyList::new(py, x)?.into_any().unbind(),
         Constant::Vector(x) => numpy::PyArray1::from_slice(py, x).into_any().unbind(),
         Constant::Matrix(x) => numpy::PyArray2::from_vec2(py, x)?.into_any().unbind(),
+        Constant::Table(entries) => {
+            let d = PyDict::new(py);
+            for (name, c) in entries {
+                d.set_item(name, constant(py, c)?)?;
+            }
+            d.into_any().unbind()
+        }
     })
 }
 

@@ -6,6 +6,8 @@ max |ours − theirs| / (1 + max |theirs|)."""
 from __future__ import annotations
 
 import json
+import threading
+import time
 import tomllib
 from pathlib import Path
 from typing import Any
@@ -224,8 +226,8 @@ def test_the_design_and_params_defaults() -> None:
     assert np.array_equal(both[0], arm.computed_torque(q, qd, qr, qd, qd))
     assert np.array_equal(both[1], arm.computed_torque(q, qd, qr, qd, qd, kp=4.0 * c["KP"]))
     assert np.array_equal(arm.mass_matrix_param(q), arm.mass_matrix(q))
-    assert np.array_equal(arm.mass_matrix_param(q, {"mass": c["mass"]}), arm.mass_matrix(q))
-    heavier = arm.mass_matrix_param(q, params={"mass": 2.0 * c["mass"]})
+    assert np.array_equal(arm.mass_matrix_param(q, {"mass": c["NOMINAL"]["mass"]}), arm.mass_matrix(q))
+    heavier = arm.mass_matrix_param(q, params={"mass": 2.0 * c["NOMINAL"]["mass"]})
     assert np.allclose(heavier, 2.0 * arm.mass_matrix(q), rtol=1e-14)
 
 
@@ -234,17 +236,21 @@ def test_constants() -> None:
     c = arm.constants
     assert arm.name == "panda" and arm.n == 7 and c["N"] == 7
     assert arm.joints == c["JOINTS"] and len(arm.joints) == 7
-    for key in ("EFFORT", "Q_MIN", "Q_MAX", "QD_MAX", "MAX_CONTROL_PERIOD_AT", "mass", "armature"):
+    for key in ("EFFORT", "Q_MIN", "Q_MAX", "QD_MAX", "MAX_CONTROL_PERIOD_AT"):
         assert c[key].shape == (7,), key
+    nominal = c["NOMINAL"]
+    assert set(nominal) == set(arm.param_names) == set(arm.nominal())
+    assert nominal["mass"].shape == nominal["armature"].shape == (7,)
+    assert nominal["com"].shape == (7, 3) and nominal["inertia"].shape == (7, 6)
+    assert all(np.array_equal(nominal[k], v) for k, v in arm.nominal().items())
     for key in ("KP", "KV", "P21", "P22"):
         assert c[key].shape == (7, 7), key
-    assert c["P"].shape == (14, 14) and c["com"].shape == (7, 3) and c["inertia"].shape == (7, 6)
+    assert c["P"].shape == (14, 14)
     assert np.all(c["Q_MIN"] < c["Q_MAX"])
     assert 0 < c["GAMMA_STAR"] < c["GAMMA_CTC_STAR"] and c["BETA_STAR"] > 0 and c["MAX_CONTROL_PERIOD"] > 1e-3
     assert c["R"] == 200.0 and len(c["MODEL_HASH"]) == 64
     ir = json.loads((ROOT / "design/ir/panda.json").read_text())
     assert c["MODEL_HASH"] == ir["model_hash"]
-    assert set(arm.param_names) == set(arm.nominal())
     assert "mass_matrix" in dir(arm) and "forward_dynamics_param" in arm.functions
     assert hinfgen.arm("paper_2link").constants["EFFORT"][0] == np.inf
 
@@ -270,3 +276,27 @@ def test_out_writes_into_the_given_array() -> None:
     assert np.array_equal(out, arm.mass_matrix(q))
     e = np.empty(50)
     assert arm.kinetic_energy(q, q, out=e) is e and np.array_equal(e, arm.kinetic_energy(q, q))
+
+
+def test_the_gil_is_released_during_a_batched_call() -> None:
+    """Another Python thread runs while a long batched call is in Rust: the main thread's clock
+    readings fall inside the call's middle, which they could not if the call held the GIL."""
+    arm = hinfgen.arm("panda")
+    q = np.zeros((1_000_000, 7))
+    window: list[float] = []
+
+    def work() -> None:
+        window.append(time.perf_counter())
+        arm.inverse_dynamics(q, np.zeros(7), np.zeros(7))
+        window.append(time.perf_counter())
+
+    t = threading.Thread(target=work)
+    readings = []
+    t.start()
+    while t.is_alive():
+        readings.append(time.perf_counter())
+    t.join()
+    start, end = window
+    margin = 0.2 * (end - start)
+    inside = [r for r in readings if start + margin < r < end - margin]
+    assert len(inside) > 100, f"{len(inside)} readings inside the call ({1e3 * (end - start):.0f} ms)"
