@@ -368,7 +368,8 @@ fn time_rust(
     py.detach(|| time(function, q, qd, tau, rounds)).map_err(PyValueError::new_err)
 }
 
-/// The extension module.
+/// hinfgen's generated arms from Python: `arm(name)` (every generated function on NumPy arrays,
+/// batched), `arms()`, `simulate(arm, law, ...)`, `run_study(path, out)`; see hinfgen.pyi.
 #[pymodule]
 #[pyo3(name = "hinfgen")]
 fn hinfgen_module(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -52,7 +52,8 @@ def test_simulate_a_heavier_plant() -> None:
     assert np.all(np.isfinite(run["tau"]))
 
 
-def test_run_study_writes_the_clis_report(tmp_path: Path) -> None:
+def test_run_study_writes_the_clis_report(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)  # the study reads the designs from design/ir, as the CLI does
     study = ROOT / "design/studies/paper.toml"
     cli, py = tmp_path / "cli", tmp_path / "py"
     subprocess.run([str(CLI), "study", str(study), "--out", str(cli)], check=True, cwd=ROOT, capture_output=True)
@@ -65,7 +66,8 @@ def test_run_study_writes_the_clis_report(tmp_path: Path) -> None:
     assert not mismatch and not errors
 
 
-def test_run_study_errors_are_the_clis(tmp_path: Path) -> None:
+def test_run_study_errors_are_the_clis(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)
     bad = tmp_path / "bad.toml"
     text = (ROOT / "design/studies/paper.toml").read_text().replace('arm = "paper_2link"', 'arm = "nope"')
     bad.write_text(text)
