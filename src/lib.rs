@@ -11,7 +11,8 @@
 //!   folders it writes ([`output`]);
 //! - `hinfgen-entries` (runtime/entries, generated): the commands compiled for each arm, one
 //!   crate per arm;
-//! - this package: the `hinfgen` binary over every arm.
+//! - this package: the `hinfgen` binary over every arm, and a study file into its report folder
+//!   as one call over every arm ([`job`]), which the CLI and the Python binding share.
 //!
 //! This library re-exports them under the module names the tests and benchmarks use, with the
 //! arms by name ([`arm`], [`dispatch`]).
@@ -81,4 +82,23 @@ pub mod plant {
 pub mod robustness {
     pub use hinfgen_report::sections::robustness::report_section;
     pub use hinfgen_study::sweep::*;
+}
+
+/// A study file into its report folder over every compiled arm: the whole of `hinfgen study` as
+/// one call, for the Python binding.
+pub mod job {
+    use std::path::Path;
+
+    use hinfgen_study::{Progress, RunOptions};
+
+    /// [`hinfgen_cli::job::run_study_to_folder`] over every arm's entry.
+    pub fn run_study_to_folder(
+        file: &Path,
+        ir: &Path,
+        out: &Path,
+        options: &RunOptions,
+        progress: &dyn Progress,
+    ) -> Result<Vec<String>, String> {
+        hinfgen_cli::job::run_study_to_folder(hinfgen_entries::ARMS, file, ir, out, options, progress)
+    }
 }

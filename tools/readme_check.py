@@ -11,6 +11,8 @@ Checks, each failing with one line per problem:
 - every C or C++ block it marks `<!-- readme-check: c -->` or `<!-- readme-check: cpp -->` compiles
   (gcc -std=c11, g++ -std=c++17, -Wall -Wextra -Werror -pedantic) against `ffi/include`, links the
   static library of the C ABI and runs with exit status 0;
+- every Python block it marks `<!-- readme-check: python -->` runs in the repository with this
+  interpreter (the venv's, with the extension `hinfgen`);
 - no tracked file names the notes folder beside the repository (a clone has none), and no tracked file but
   CHANGELOG.md cites an issue by number.
 
@@ -35,6 +37,7 @@ COMPILERS = {
     "c": ["gcc", "-std=c11", "-x", "c"],
     "cpp": ["g++", "-std=c++17", "-x", "c++"],
 }
+PYTHON_MARK = re.compile(r"<!-- readme-check: python -->\n```python\n(.*?)```", re.S)
 FLAG = re.compile(r"(?<![\w-])--([a-z][a-z0-9-]*)")
 MAKE_VERB = re.compile(r"\bmake ([a-z][a-z0-9-]*)\b")
 HINFGEN_SUB = re.compile(r"\bhinfgen ([a-z][a-z0-9-]*)")
@@ -174,6 +177,17 @@ def check_programs(text: str, tmp: Path, lib: Path) -> list[str]:
     return problems
 
 
+def check_python_blocks(text: str) -> list[str]:
+    """Each marked Python example runs to its end, from the repository's root."""
+    problems = []
+    for k, body in enumerate(PYTHON_MARK.findall(text), 1):
+        out = subprocess.run([sys.executable, "-c", body], capture_output=True, text=True, check=False, cwd=ROOT)
+        if out.returncode != 0:
+            last = (out.stderr.strip().splitlines() or ["(no message)"])[-1]
+            problems.append(f"README.md: Python example {k} does not run: {last}")
+    return problems
+
+
 def check_tree() -> list[str]:
     files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
     problems = []
@@ -212,13 +226,14 @@ def main() -> int:
             *check_arm_blocks(blocks, tmp),
             *check_study_blocks(blocks, tmp, args.hinfgen),
             *check_programs(text, tmp, args.ffi_lib),
+            *check_python_blocks(text),
             *check_tree(),
         ]
     for p in problems:
         print(f"error: {p}", file=sys.stderr)
     if problems:
         return 1
-    examples = len(blocks) + len(PROGRAM.findall(text))
+    examples = len(blocks) + len(PROGRAM.findall(text)) + len(PYTHON_MARK.findall(text))
     print(f"readme check: {examples} examples, every make verb, subcommand and flag the README names exist")
     return 0
 

@@ -15,6 +15,7 @@ use hinfgen_sim::{Arm, ParamSet, dispatch::ArmVisitor};
 use hinfgen_study::plant::{FRICTION_NAMES, FieldError, LinkValue, PayloadFile, Plant, PlantFile};
 use hinfgen_study::{self as study, FrictionModel, IntegratorKind, LawKind, Progress, RunOptions, Study};
 
+pub mod job;
 pub mod output;
 
 /// `println!` that ends the program quietly when stdout is closed (`hinfgen run ... | head`),
@@ -183,17 +184,6 @@ fn vector<const N: usize>(flag: &str, v: &[f64]) -> Result<[f64; N], String> {
     Ok(core::array::from_fn(|i| v[i]))
 }
 
-/// `hinfgen study`: the study, its flags and the IR folder.
-pub struct StudyJob {
-    ir: PathBuf,
-    file: study::StudyFile,
-    path: String,
-    out: PathBuf,
-    battery: bool,
-    uncertainty: bool,
-    samples: Option<usize>,
-}
-
 /// The console's progress of a study: a bar for the runs and one for the sweep's samples.
 #[derive(Default)]
 struct Bars(std::sync::Mutex<Option<indicatif::ProgressBar>>);
@@ -245,41 +235,6 @@ impl Progress for Bars {
     fn sweep_finished(&self, samples: usize, runs: usize, seconds: f64, threads: usize) {
         self.finish();
         eprintln!("swept {samples} plants x {runs} runs in {seconds:.1} s on {threads} threads");
-    }
-}
-
-impl ArmVisitor for StudyJob {
-    type Output = Result<(), String>;
-    fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
-        let design = study::read_design::<A, N>(&self.ir).map_err(|e| e.to_string())?;
-        let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?.with_design(design);
-        output::check_out(&self.out)?;
-        let options = RunOptions { battery: self.battery, uncertainty: self.uncertainty, samples: self.samples };
-        let results = study::run_study::<A, N>(&s, &options, &Bars::default()).map_err(|e| e.to_string())?;
-        output::write_folder(&self.out, |dir| hinfgen_report::write_study::<A, N>(&s, &results, dir))?;
-        let (runs, battery) = (&results.runs, &results.battery);
-        if let Some(sweep) = &results.sweep {
-            for r in &sweep.runs {
-                let sum = r.summary();
-                let p95: Vec<String> = sum.max_e.iter().map(|v| format!("{:.3e}", v[2])).collect();
-                say!(
-                    "{:>14} {:>18}: p95 max|e| [{}], failed {:.1} %, saturated {:.1} %",
-                    r.controller.name,
-                    r.case.name,
-                    p95.join(", "),
-                    100.0 * sum.failed,
-                    100.0 * sum.saturated
-                );
-            }
-        }
-        for r in runs {
-            say!("{:>14} {:>18}: {}", r.controller.name, r.case.name, study::rounded(&r.run.metrics, 4));
-        }
-        if let Some(worst) = battery.iter().max_by(|a, b| (a.ratio / a.gamma).total_cmp(&(b.ratio / b.gamma))) {
-            say!("battery: worst ratio/γ* = {:.3} ({}, {})", worst.ratio / worst.gamma, worst.law, worst.signal);
-        }
-        say!("wrote {}", self.out.join("report.md").display());
-        Ok(())
     }
 }
 
@@ -642,7 +597,7 @@ impl ArmVisitor for EvalJob {
 pub struct Entry {
     /// The arm's name (its module).
     pub name: &'static str,
-    study: fn(StudyJob) -> Result<(), String>,
+    study: fn(job::StudyJob<'_>) -> Result<Vec<String>, String>,
     run: fn(RunJob) -> Result<(), String>,
     eval: fn(EvalJob) -> Result<(), String>,
 }
@@ -655,7 +610,7 @@ fn visit<V: ArmVisitor<Output = Result<(), String>>, A: Arm<N>, const N: usize>(
 /// are compiled for `A` there.
 #[must_use]
 pub const fn entry<A: Arm<N>, const N: usize>() -> Entry {
-    Entry { name: A::NAME, study: visit::<StudyJob, A, N>, run: visit::<RunJob, A, N>, eval: visit::<EvalJob, A, N> }
+    Entry { name: A::NAME, study: job::visit_study::<A, N>, run: visit::<RunJob, A, N>, eval: visit::<EvalJob, A, N> }
 }
 
 fn find<'a>(arms: &[&'a Entry], name: &str) -> Option<&'a Entry> {
@@ -674,23 +629,10 @@ pub fn main(arms: &[&Entry]) -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Study { file, out, no_battery, no_uncertainty, samples } => {
-            output::on_interrupt_clean_up().and_then(|()| study::load(&file).map_err(|e| e.to_string())).and_then(|f| {
-                let arm = f.arm.clone();
-                let path = file.display().to_string();
-                let job = StudyJob {
-                    ir: cli.ir.clone(),
-                    file: f,
-                    path: path.clone(),
-                    out,
-                    battery: !no_battery,
-                    uncertainty: !no_uncertainty,
-                    samples,
-                };
-                match find(arms, &arm) {
-                    Some(e) => (e.study)(job),
-                    None => Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", names(arms))),
-                }
-            })
+            let options = RunOptions { battery: !no_battery, uncertainty: !no_uncertainty, samples };
+            output::on_interrupt_clean_up()
+                .and_then(|()| job::run_study_to_folder(arms, &file, &cli.ir, &out, &options, &Bars::default()))
+                .map(|lines| lines.iter().for_each(|line| say!("{line}")))
         }
         Command::Run(args) => {
             let arm = args.arm.clone();
