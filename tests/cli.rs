@@ -658,6 +658,18 @@ fn eval_refuses_a_state_outside_the_joint_ranges() {
     assert!(err.contains("--q: q = 0 is outside joint 4 (panda_joint4)'s range [-3.0718, -0.0698]"), "{err}");
     let (ok, _, err) = hinfgen(&["eval", "--arm", "panda", "--q", "0,0,0,-1,0,1,0"]);
     assert!(ok, "{err}");
+    let (ok, _, err) = hinfgen(&["eval", "--arm", "ur5", "--q", "0,0,0,0,0,0", "--qd", "0,-3.5,0,0,0,0"]);
+    assert!(!ok);
+    assert!(err.contains("--qd: qd = -3.5 is over joint 2 (shoulder_lift_joint)'s velocity limit 3.15"), "{err}");
+}
+
+#[test]
+fn a_reference_over_the_velocity_limits_names_the_joint_and_its_limit() {
+    let path = ur5_study("too_fast", &[("horizon = 3.0", "horizon = 0.2"), ("tf = 2.0", "tf = 0.1")]);
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", &format!("{path}.out"), "--no-battery"]);
+    assert!(!ok);
+    assert!(err.contains("trajectory: joint 1 (shoulder_pan_joint) moves at"), "{err}");
+    assert!(err.contains("over its velocity limit 3.15 rad/s; give the move more time"), "{err}");
 }
 
 #[test]
@@ -683,7 +695,7 @@ fn a_reference_outside_the_joint_ranges_names_the_joint_and_its_range() {
 
 #[test]
 fn the_study_report_shows_the_time_outside_the_joint_limits() {
-    let path = ur5_study("limits", &[("horizon = 3.0", "horizon = 0.2\nhard_stops = true"), ("tf = 2.0", "tf = 0.1")]);
+    let path = ur5_study("limits", &[("horizon = 3.0", "horizon = 2.0\nhard_stops = true")]);
     let out = format!("{path}.out");
     let (ok, _, err) = hinfgen(&["study", &path, "--out", &out, "--no-battery", "--no-uncertainty"]);
     assert!(ok, "{err}");

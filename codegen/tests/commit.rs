@@ -268,7 +268,9 @@ fn cargo_build_refuses_an_interrupted_crate() {
     // another IR folder; planar_4link is new), base/ and src/lib.rs. Killed after 2 renames, the
     // facade's manifest names an arm crate that is not switched in yet: cargo itself refuses to
     // load the set. Killed after 5, every crate loads and the build scripts refuse.
-    for (k, message) in [(2, "failed to read"), (5, "a commit of the generated files was interrupted (.commit/ is present)")] {
+    for (k, message) in
+        [(2, "failed to read"), (5, "a commit of the generated files was interrupted (.commit/ is present)")]
+    {
         assert!(standalone(Some(&format!("kill:{k}"))).status.code().is_none());
         let res = build();
         let err = String::from_utf8_lossy(&res.stderr).into_owned();
@@ -279,7 +281,9 @@ fn cargo_build_refuses_an_interrupted_crate() {
         assert!(res.status.success(), "kill:{k}: {}", String::from_utf8_lossy(&res.stderr));
         // Back to the first set for the next fault.
         let mut cmd = Command::new(env!("CARGO_BIN_EXE_hinfgen-codegen"));
-        assert!(cmd.arg("--ir").arg(&first).arg("--out").arg(&out).arg("--standalone").output().unwrap().status.success());
+        assert!(
+            cmd.arg("--ir").arg(&first).arg("--out").arg(&out).arg("--standalone").output().unwrap().status.success()
+        );
     }
     std::fs::remove_dir_all(&base).unwrap();
 }

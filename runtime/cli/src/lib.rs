@@ -537,6 +537,7 @@ impl ArmVisitor for EvalJob {
             Some(v) => vector::<N>("qd", v)?,
             None => [0.0; N],
         };
+        Limits::<N>::of::<A>().check_velocity(&qd).map_err(|e| format!("--qd: {e}"))?;
         let q_ref = a.q_ref.as_deref().map_or(Ok(q), |v| vector::<N>("q-ref", v))?;
         let qd_ref = a.qd_ref.as_deref().map_or(Ok(qd), |v| vector::<N>("qd-ref", v))?;
         let qdd_ref = a.qdd_ref.as_deref().map_or(Ok([0.0; N]), |v| vector::<N>("qdd-ref", v))?;

@@ -66,6 +66,34 @@ impl<const N: usize> Limits<N> {
         })
     }
 
+    /// Where `trajectory` moves faster than the velocity limit, at the same times as
+    /// [`Limits::leaves`]: the first (time [s], joint, velocity); `None` if it stays within.
+    #[must_use]
+    pub fn too_fast(&self, trajectory: &Trajectory<N>) -> Option<(f64, usize, f64)> {
+        let end = trajectory.end_time();
+        let mut times: Vec<f64> = (0..=2000).map(|k| end * f64::from(k) / 2000.0).collect();
+        times.extend(trajectory.breakpoints());
+        times.sort_by(f64::total_cmp);
+        times.into_iter().find_map(|t| {
+            let qd = trajectory.at(t).qd;
+            (0..N).find(|&i| qd[i].abs() > self.velocity[i]).map(|i| (t, i, qd[i]))
+        })
+    }
+
+    /// The first joint of `qd` over its velocity limit, as a message.
+    pub fn check_velocity(&self, qd: &[f64; N]) -> Result<(), String> {
+        match (0..N).find(|&i| qd[i].abs() > self.velocity[i]) {
+            None => Ok(()),
+            Some(i) => Err(format!(
+                "qd = {} is over joint {} ({})'s velocity limit {} [rad/s or m/s]",
+                qd[i],
+                i + 1,
+                self.names[i],
+                self.velocity[i]
+            )),
+        }
+    }
+
     /// Whether any joint has a finite position limit.
     #[must_use]
     pub fn any_position(&self) -> bool {

@@ -388,8 +388,9 @@ impl<const N: usize> Study<N> {
         self.design.clone().unwrap_or_else(ControllerDesign::compiled::<A>)
     }
 
-    /// The reference must stay inside arm `A`'s joint ranges: an error names the field (the
-    /// start, the end or the via point that leaves), the joint and its range.
+    /// The reference must stay inside arm `A`'s joint ranges and under its velocity limits: an
+    /// error names the field (the start, the end or the via point that leaves, or the
+    /// trajectory that is too fast), the joint and its range or limit.
     pub fn check_limits<A: Arm<N>>(&self) -> Result<(), StudyError> {
         let limits = Limits::<N>::of::<A>();
         // The given points first (a cubic's or quintic's ends, the via points), so the error names
@@ -410,7 +411,20 @@ impl<const N: usize> Study<N> {
             .into_iter()
             .find_map(|(field, t, q)| (0..N).find(|&i| !limits.contains(i, q[i])).map(|i| (field, t, i, q[i])))
             .or_else(|| limits.leaves(&self.trajectory).map(|(t, i, q)| ("trajectory".to_owned(), t, i, q)));
-        let Some((field, t, i, q)) = outside else { return Ok(()) };
+        let Some((field, t, i, q)) = outside else {
+            let Some((t, i, qd)) = limits.too_fast(&self.trajectory) else { return Ok(()) };
+            return Err(self.field(
+                "trajectory",
+                format!(
+                    "joint {} ({}) moves at {} rad/s at t = {t} s, over its velocity limit {} rad/s; give the move \
+                     more time (trajectory.tf or the points' times)",
+                    i + 1,
+                    limits.names[i],
+                    round6(qd),
+                    limits.velocity[i]
+                ),
+            ));
+        };
         let deg = 180.0 / std::f64::consts::PI;
         Err(self.field(
             &field,
