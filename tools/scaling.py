@@ -55,7 +55,8 @@ def measure(n: int, work: Path, root: Path) -> dict[str, Any]:
     codegen = [str(root / "target/release/hinfgen-codegen"), "--ir", str(ir_dir), "--out", str(crate / "arm")]
     options = ["--crate-name", "arm", "--arm-dir", "scaling", "--standalone", "--regenerate", "make scaling"]
     subprocess.run([*codegen, *options], check=True, capture_output=True)
-    loc = len((crate / "arm/src" / f"{doc['name']}.rs").read_text().splitlines())
+    arm_src = crate / "arm/arms" / doc["name"] / "src/lib.rs"
+    loc = len(arm_src.read_text().splitlines())
     manifest = {
         "package": {"name": "harness", "version": "0.1.0", "edition": "2024", "publish": False},
         "dependencies": {"arm": {"path": "arm"}, "hinfgen-core": {"path": str(root / "core")}},
@@ -71,10 +72,10 @@ def measure(n: int, work: Path, root: Path) -> dict[str, Any]:
         check=True,
         capture_output=True,
     )  # dependencies first, so the timing below is the arm crate alone
-    (crate / "arm/src/lib.rs").touch()
+    arm_src.touch()
     t0 = time.perf_counter()
     subprocess.run(
-        ["cargo", "build", "--release", "-p", "arm", "--target-dir", env_target],
+        ["cargo", "build", "--release", "-p", f"arm-{doc['name']}", "--target-dir", env_target],
         cwd=crate,
         check=True,
         capture_output=True,
