@@ -56,11 +56,7 @@ impl<const N: usize> Limits<N> {
     /// end, the first (time [s], joint, position) outside; `None` if it stays inside.
     #[must_use]
     pub fn leaves(&self, trajectory: &Trajectory<N>) -> Option<(f64, usize, f64)> {
-        let end = trajectory.end_time();
-        let mut times: Vec<f64> = (0..=2000).map(|k| end * f64::from(k) / 2000.0).collect();
-        times.extend(trajectory.breakpoints());
-        times.sort_by(f64::total_cmp);
-        times.into_iter().find_map(|t| {
+        sample_times(trajectory).into_iter().find_map(|t| {
             let q = trajectory.at(t).q;
             (0..N).find(|&i| !self.contains(i, q[i])).map(|i| (t, i, q[i]))
         })
@@ -70,11 +66,7 @@ impl<const N: usize> Limits<N> {
     /// [`Limits::leaves`]: the first (time [s], joint, velocity); `None` if it stays within.
     #[must_use]
     pub fn too_fast(&self, trajectory: &Trajectory<N>) -> Option<(f64, usize, f64)> {
-        let end = trajectory.end_time();
-        let mut times: Vec<f64> = (0..=2000).map(|k| end * f64::from(k) / 2000.0).collect();
-        times.extend(trajectory.breakpoints());
-        times.sort_by(f64::total_cmp);
-        times.into_iter().find_map(|t| {
+        sample_times(trajectory).into_iter().find_map(|t| {
             let qd = trajectory.at(t).qd;
             (0..N).find(|&i| qd[i].abs() > self.velocity[i]).map(|i| (t, i, qd[i]))
         })
@@ -126,6 +118,16 @@ impl<const N: usize> Limits<N> {
             if up <= hi - margin { up } else { (q0[i] - step).max(lo + margin).min(q0[i]) }
         })
     }
+}
+
+/// The times at which [`Limits::leaves`] and [`Limits::too_fast`] look at a reference: 2001
+/// evenly spaced from 0 to its end, and its breakpoints, in order.
+fn sample_times<const N: usize>(trajectory: &Trajectory<N>) -> Vec<f64> {
+    let end = trajectory.end_time();
+    let mut times: Vec<f64> = (0..=2000).map(|k| end * f64::from(k) / 2000.0).collect();
+    times.extend(trajectory.breakpoints());
+    times.sort_by(f64::total_cmp);
+    times
 }
 
 /// The position limits as hard stops in the plant: beyond a limit, joint i feels
