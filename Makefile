@@ -347,7 +347,7 @@ check: $(CODEGEN) | $(VENV)/.installed ## fail if the committed IR, generated co
 	  && diff -q $$tmp/printer_coverage.json codegen/tests/fixtures/printer_coverage.json >/dev/null \
 	  && diff -q $$tmp/printer_coverage.reference.json codegen/tests/fixtures/printer_coverage.reference.json >/dev/null \
 	  || { echo "make check: codegen/tests/fixtures/printer_coverage*.json are stale: run \`make fixtures\`"; exit 1; }
-	@echo "make check: design/ir, generated/, ffi/ and the codegen fixture are fresh"
+	@echo "make check: design/ir, generated/, runtime/entries/, ffi/ and the codegen fixture are fresh"
 
 review: ## review changed insta snapshots
 	@command -v cargo-insta >/dev/null || $(CARGO) install --locked cargo-insta
