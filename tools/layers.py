@@ -66,16 +66,20 @@ def workspace_members() -> list[Path]:
     return seen
 
 
+def arm_regex(pattern: str) -> re.Pattern[str]:
+    """`pattern` (a crate name holding `<arm>`) as a regex whose group 1 is the arm."""
+    head, tail = pattern.split(ARM, 1)
+    return re.compile(re.escape(head) + "([a-z][a-z0-9_]*)" + re.escape(tail))
+
+
 def row_of(name: str, layers: dict[str, tuple[str, set[str], set[str]]]) -> tuple[str, str | None] | None:
     """The table row crate `name` falls under, and the arm a per-arm row matched (else None)."""
     if name in layers:
         return name, None
     for row in layers:
-        if ARM in row:
-            head, tail = row.split(ARM, 1)
-            m = re.fullmatch(re.escape(head) + "([a-z][a-z0-9_]*)" + re.escape(tail), name)
-            if m:
-                return row, m.group(1)
+        m = arm_regex(row).fullmatch(name) if ARM in row else None
+        if m:
+            return row, m.group(1)
     return None
 
 
@@ -88,8 +92,7 @@ def admits(dep: str, may: set[str], arm: str | None) -> bool:
             continue
         if arm is not None and dep == pattern.replace(ARM, arm):
             return True
-        head, tail = pattern.split(ARM, 1)
-        if arm is None and re.fullmatch(re.escape(head) + "[a-z][a-z0-9_]*" + re.escape(tail), dep):
+        if arm is None and arm_regex(pattern).fullmatch(dep):
             return True
     return False
 

@@ -268,12 +268,8 @@ impl<const N: usize> ControllerDesign<N> {
         spd("q, w", &qw)
             .map_err(|_| "q, w: Q - W^T W must be positive definite for the H-infinity certificate".to_owned())?;
         let p = solve_lyapunov(&kp, &kv, &q)?;
-        let model = self.model::<A>();
-        let best = estimate_beta::<N>(&p.rows(N, N).into_owned(), &qw, &self.maximiser, &|q| match &model {
-            Some(m) => A::mass_matrix_param(q, m),
-            None => A::mass_matrix(q),
-        })
-        .ok_or_else(|| "kp, kv, q, w: M(q)^-1 P2 R is not finite at a sampled configuration".to_owned())?;
+        let best = estimate_beta::<N>(&p.rows(N, N).into_owned(), &qw, &self.maximiser, &|q| self.mass_matrix::<A>(q))
+            .ok_or_else(|| "kp, kv, q, w: M(q)^-1 P2 R is not finite at a sampled configuration".to_owned())?;
         let block = |i0: usize, j0: usize| -> [[f64; N]; N] {
             core::array::from_fn(|i| core::array::from_fn(|j| p[(i0 + i, j0 + j)]))
         };
@@ -308,12 +304,8 @@ impl<const N: usize> ControllerDesign<N> {
         let (q, w) = (dmatrix(&q), dmatrix(&self.w));
         let qw = &q - w.transpose() * &w;
         let p2 = DMatrix::from_fn(N, 2 * N, |i, j| if j < N { self.gains.p21[i][j] } else { self.gains.p22[i][j - N] });
-        let model = out.model::<A>();
-        let (at, beta) = estimate_beta::<N>(&p2, &qw, &self.maximiser, &|q| match &model {
-            Some(m) => A::mass_matrix_param(q, m),
-            None => A::mass_matrix(q),
-        })
-        .ok_or_else(|| "payload: M(q)^-1 P2 R is not finite at a sampled configuration".to_owned())?;
+        let (at, beta) = estimate_beta::<N>(&p2, &qw, &self.maximiser, &|q| out.mass_matrix::<A>(q))
+            .ok_or_else(|| "payload: M(q)^-1 P2 R is not finite at a sampled configuration".to_owned())?;
         out.beta_star = beta;
         out.maximiser = at.to_vec();
         out.source = DesignSource::Redesigned {
