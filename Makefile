@@ -33,7 +33,7 @@ IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 ALL_IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ALL_ARMS))
 # Exactly the files an arm's IR is derived from (tools/ and the fixture generator are not).
 DESIGN_SRC := $(addprefix design/,__init__.py __main__.py commit.py config.py control.py dynamics.py facts.py facts.toml \
-  functions.py guard.py hinf.py ir.py model.py progress.py reference.py report.py sampling.py bounds.py urdf.py) $(wildcard design/spatial/*.py)
+  functions.py guard.py hinf.py ir.py model.py progress.py realtime.py reference.py report.py sampling.py bounds.py urdf.py) $(wildcard design/spatial/*.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/src/*/*.rs codegen/templates/*) codegen/Cargo.toml design/facts.toml
 CODEGEN := target/release/hinfgen-codegen
 GEN_STAMP := target/stamps/generated
@@ -221,7 +221,7 @@ $(FFI_OUT)/realtime: ffi/tests/realtime.c $(FFI_STAMP)
 	@mkdir -p $(@D)
 	$(FFI_CC) -std=c11 -O2 $(FFI_WARN) -Iffi/include $< $(FFI_LIBS) -lpthread -o $@
 
-realtime: $(FFI_OUT)/realtime | $(VENV)/.installed ## every arm's control update: instructions (callgrind, 1000+ states), stack, code size, panic paths, into docs/realtime.md
+realtime: $(FFI_OUT)/realtime | $(VENV)/.installed ## every arm's control update: instructions (callgrind, 1000+ states), stack, code size, panic paths, into docs/realtime.md, docs/realtime.json and the design reports
 	$(PY) -m tools.realtime --binary $(FFI_OUT)/realtime
 
 # ---------------------------------------------------------------------------------------------

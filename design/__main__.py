@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from . import commit, config, functions, guard, hinf, ir, progress, reference, report
+from . import commit, config, functions, guard, hinf, ir, progress, realtime, reference, report
 
 
 def render(
@@ -32,7 +32,10 @@ def render(
     design = functions.build(cfg)
     doc = ir.build_ir(design, source=path.as_posix())
     derive_s = time.perf_counter() - t0
-    files = {f"{cfg.name}.json": ir.dumps(doc), f"{cfg.name}.report.md": report.render(design)}
+    files = {
+        f"{cfg.name}.json": ir.dumps(doc),
+        f"{cfg.name}.report.md": report.render(design) + "\n" + realtime.section(doc, realtime.load_record()),
+    }
     if with_reference:
         files[f"{cfg.name}.reference.json"] = ir.dumps(reference.evaluations(design, samples))
     summary = {

@@ -10,22 +10,28 @@ For each arm of the C ABI and each controller law, with `ffi/tests/realtime.c`:
   `libhinfgen_ffi.so` (objdump), and that no function of it is a panic path and no call in it
   is indirect.
 
-The figures depend on the machine and the compiler, so they are a record in docs/, not part of
-the design reports, which design/ writes deterministically before any code is compiled.
+The figures depend on the machine and the compiler: they are recorded in docs/realtime.md (every
+arm) and docs/realtime.json (the data), and the real-time section of each design report quotes its
+arm's figures for as long as its model hash is the one measured (design/realtime.py).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import subprocess
 import tempfile
 from pathlib import Path
+from typing import Any
 
+from design import realtime
 from tools import records
 
 ROOT = Path(__file__).resolve().parents[1]
 RECORD = ROOT / "docs" / "realtime.md"
+JSON = realtime.RECORD
+IR = ROOT / "design" / "ir"
 LIB = ROOT / "target" / "release" / "libhinfgen_ffi.so"
 HEADER = ROOT / "ffi" / "include" / "hinfgen.h"
 STATES = 1000
@@ -138,42 +144,59 @@ def text_size(lib: Path) -> int:
     return int(m.group(1)) if m else 0
 
 
+def measure(binary: Path, arm: str, code: Code) -> dict[str, Any]:
+    """One arm's record: its model hash, its update's code and, per law, instructions and stack."""
+    update = f"hinfgen_{arm}_controller_update"
+    reach = code.closure(update)
+    guarded = ABORT_GUARD in reach
+    reach.discard(ABORT_GUARD)
+    panics = sorted(f for f in reach if PANIC.search(f))
+    assert not panics, (arm, panics)
+    doc = json.loads((IR / f"{arm}.json").read_text(encoding="utf-8"))
+    out: dict[str, Any] = {
+        "model_hash": doc["model_hash"],
+        "code_bytes": sum(
+            s for f, s in code.size.items() if f.startswith((f"hinfgen_{arm}_", f"hinfgen_generated_{arm}::"))
+        ),
+        "update": {
+            "bytes": sum(code.size.get(f, 0) for f in reach),
+            "functions": len(reach),
+            "panics": panics,
+            "indirect": sum(code.indirect.get(f, 0) for f in reach),
+            "abort_guard": guarded,
+        },
+        "laws": {},
+    }
+    for name, value in laws():
+        inrange, beyond = instructions(binary, arm, value)
+        out["laws"][name] = {
+            "in_range": [min(inrange), max(inrange)],
+            "beyond": [min(beyond), max(beyond)],
+            "max": max(inrange + beyond),
+            "stack": stack(binary, arm, value),
+        }
+        print(f"{arm} {name}: {out['laws'][name]}", flush=True)
+    return out
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--binary", type=Path, required=True)
     args = ap.parse_args()
     code = Code(LIB)
-    rows = [
-        "| arm | law | instructions, joint ranges: min–max (spread) | beyond the fast sine path: min–max "
-        f"| max of {STATES} | stack [bytes] | update code [bytes] (functions) | panic paths, indirect calls |",
-        "|---|---|---|---|---|---|---|---|",
-    ]
-    for arm in arms():
-        update = f"hinfgen_{arm}_controller_update"
-        reach = code.closure(update)
-        guarded = ABORT_GUARD in reach
-        reach.discard(ABORT_GUARD)
-        panics = sorted(f for f in reach if PANIC.search(f))
-        indirect = sum(code.indirect.get(f, 0) for f in reach)
-        update_bytes = sum(code.size.get(f, 0) for f in reach)
-        for name, value in laws():
-            inrange, beyond = instructions(args.binary, arm, value)
-            lo, hi = min(inrange), max(inrange)
-            rows.append(
-                f"| {arm} | {name} | {lo}–{hi} ({(hi - lo) / hi:.2%}) | {min(beyond)}–{max(beyond)} "
-                f"| **{max(inrange + beyond)}** | {stack(args.binary, arm, value)} | {update_bytes} ({len(reach)}) "
-                f"| {', '.join(panics) or 'none'}, {indirect or 'none'}{' (abort guard)' if guarded else ''} |"
-            )
-            print(rows[-1], flush=True)
-            assert not panics, (arm, panics)
-    arm_code = [
-        f"`{arm}` {sum(s for f, s in code.size.items() if f.startswith(f'hinfgen_{arm}_') or f'::{arm}::' in f)}"
-        for arm in arms()
-    ]
+    record = {
+        "stamp": records.stamp("make realtime"),
+        "tools": f"`{records.tool_version(['valgrind', '--version'])}`, "
+        f"`{records.tool_version(['rustc', '--version'])}`, release profile, generic x86-64 (no `fma`)",
+        "states": STATES,
+        "library_text": text_size(LIB),
+        "arms": {arm: measure(args.binary, arm, code) for arm in arms()},
+    }
+    assert set(realtime.LAWS) == {name for name, _ in laws()}, laws()
+    JSON.write_text(realtime.dumps_record(record), encoding="utf-8")
     body = "\n".join(
         [
-            f"`{records.tool_version(['valgrind', '--version'])}`, "
-            f"`{records.tool_version(['rustc', '--version'])}`, release profile, generic x86-64 (no `fma`).",
+            f"{record['tools']}.",
             "",
             "Each row is one arm's `hinfgen_<arm>_controller_update` (the law, then saturation at the "
             "effort limits) from `ffi/tests/realtime.c`: instructions counted by callgrind per call over "
@@ -187,15 +210,21 @@ def main() -> int:
             'in `core::panicking::panic_cannot_unwind`, which rustc puts on every `extern "C"` function '
             "so that an unwinding callee aborts instead of crossing into C; no callee can start one.",
             "",
-            *rows,
+            *realtime.measured_rows(list(record["arms"].items()), with_arm=True),
             "",
-            f"Library: `libhinfgen_ffi.so` .text {text_size(LIB)} bytes for every arm; "
+            f"Library: `libhinfgen_ffi.so` .text {record['library_text']} bytes for every arm; "
             'code per arm (its `extern "C"` functions and the generated functions they call): '
-            + ", ".join(arm_code)
-            + " bytes.",
+            + ", ".join(f"`{arm}` {m['code_bytes']}" for arm, m in record["arms"].items())
+            + " bytes. The same figures, per arm, end each design report (`design/ir/<arm>.report.md`); "
+            "`docs/realtime.json` holds them as data.",
         ]
     )
     records.write(RECORD, "realtime", "make realtime", body)
+    changed = realtime.refresh(IR, record)
+    print(
+        f"make realtime: {RECORD.relative_to(ROOT)}, {JSON.relative_to(ROOT)}; the real-time section of "
+        f"{len(changed)} design reports ({', '.join(changed) or 'none changed'})"
+    )
     return 0
 
 
