@@ -270,16 +270,23 @@ bench-callgrind: generate bench-generate | $(VENV)/.installed ## instructions pe
 # Pinocchio's C++, header-only from the `pin` wheel with Eigen from `cmeel-eigen`, with the
 # definitions Pinocchio's CMake exports, for AVX2 + FMA (x86-64-v3: valgrind 3.19 cannot run AVX-512).
 # Minutes on 2 cores: only `make bench-pinocchio` builds it.
-PIN_CXXFLAGS := -std=c++17 -O3 -march=x86-64-v3 -DNDEBUG -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
+PIN_DEFINES := -DNDEBUG -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
   -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12
+PIN_CXXFLAGS := -std=c++17 -O3 -march=x86-64-v3 $(PIN_DEFINES)
+# The same at generic x86-64, the ISA `make` builds the Python extension for: `make bench-python`.
+PIN_CXXFLAGS_GENERIC := -std=c++17 -O3 $(PIN_DEFINES)
+PIN_PREFIX = $$($(PY) -c 'import cmeel, pathlib; print(pathlib.Path(cmeel.__file__).parent.parent / "cmeel.prefix")')
 $(VENV)/.bench: $(VENV)/.installed
 	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev,bench]'
 	touch $@
 
 target/pinocchio/pinocchio_bench: bench/pinocchio/bench.cpp | $(VENV)/.bench
 	mkdir -p $(@D)
-	prefix=$$($(PY) -c 'import cmeel, pathlib; print(pathlib.Path(cmeel.__file__).parent.parent / "cmeel.prefix")'); \
-	  $(CXX) $(PIN_CXXFLAGS) -I$$prefix/include -I$$prefix/include/eigen3 $< -o $@
+	prefix=$(PIN_PREFIX); $(CXX) $(PIN_CXXFLAGS) -I$$prefix/include -I$$prefix/include/eigen3 $< -o $@
+
+target/pinocchio/pinocchio_bench_generic: bench/pinocchio/bench.cpp | $(VENV)/.bench
+	mkdir -p $(@D)
+	prefix=$(PIN_PREFIX); $(CXX) $(PIN_CXXFLAGS_GENERIC) -I$$prefix/include -I$$prefix/include/eigen3 $< -o $@
 
 bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the generated Rust against Pinocchio's C++ on UR5 and Panda (ns and instructions), into docs/bench-pinocchio.md
 	$(BENCH_CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
@@ -292,8 +299,8 @@ bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the
 bench-report: | $(VENV)/.installed ## the last `make bench` results, into docs/bench-casadi.md
 	$(PY) -m tools.bench_report
 
-bench-python: $(PYTHON_EXT) ## the extension's batched mass_matrix and forward_dynamics (Panda, 1e5 states) vs Rust and Pinocchio, into docs/bench-python.md
-	$(PY) -m tools.bench_python
+bench-python: $(PYTHON_EXT) target/pinocchio/pinocchio_bench_generic ## the extension's batched mass_matrix and forward_dynamics (Panda, 1e5 states) vs Rust and Pinocchio's C++ and Python, into docs/bench-python.md
+	$(PY) -m tools.bench_python --pinocchio target/pinocchio/pinocchio_bench_generic
 
 bench-scipy: build ## the paper run in Rust against SciPy solve_ivp with CasADi in Python, into docs/bench-scipy.md
 	$(PY) -m tools.bench_scipy

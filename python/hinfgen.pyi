@@ -12,7 +12,10 @@ and ``r`` (in [1e-12, 1e12]), each defaulting to the arm's designed value (``arm
 The ``*_param`` twins take ``params``, a dict of some of ``arm.param_names`` to arrays of
 shape (n,) or (n, k) (batched or not), the rest nominal (``arm.nominal()``). Every function
 takes ``out=``, a writeable C-contiguous float64 array of the result's shape to write into
-(and return) instead of a new array. Batched calls run in Rust with the GIL released.
+(and return) instead of a new array. Batched calls run in Rust with the GIL released; a batch of
+4096 states or more is split over every core (rayon's pool, whose size ``RAYON_NUM_THREADS``
+sets), or over ``threads=k`` threads (``threads=1``: the calling thread only). The result is the
+same bit for bit whatever the number of threads.
 """
 
 from collections.abc import Mapping, Sequence
@@ -25,6 +28,7 @@ import numpy.typing as npt
 _Array = npt.ArrayLike
 _Result = Any  # a float for one state of a scalar function, else an ndarray of float64
 _Params = Mapping[str, _Array] | None
+_Out = npt.NDArray[np.float64] | None
 
 class Function:
     """A generated function of an arm, bound to it: ``arm.mass_matrix``."""
@@ -52,18 +56,18 @@ class Arm:
     def constants(self) -> dict[str, Any]: ...
     def nominal(self) -> dict[str, npt.NDArray[np.float64]]: ...
     def design(self) -> dict[str, Any]: ...
-    def mass_matrix(self, q: _Array, *, out: npt.NDArray[np.float64] | None = None) -> _Result: ...
-    def coriolis_matrix(self, q: _Array, qd: _Array, *, out: npt.NDArray[np.float64] | None = None) -> _Result: ...
-    def coriolis_vector(self, q: _Array, qd: _Array, *, out: npt.NDArray[np.float64] | None = None) -> _Result: ...
-    def gravity(self, q: _Array, *, out: npt.NDArray[np.float64] | None = None) -> _Result: ...
+    def mass_matrix(self, q: _Array, *, out: _Out = None, threads: int | None = None) -> _Result: ...
+    def coriolis_matrix(self, q: _Array, qd: _Array, *, out: _Out = None, threads: int | None = None) -> _Result: ...
+    def coriolis_vector(self, q: _Array, qd: _Array, *, out: _Out = None, threads: int | None = None) -> _Result: ...
+    def gravity(self, q: _Array, *, out: _Out = None, threads: int | None = None) -> _Result: ...
     def inverse_dynamics(
-        self, q: _Array, qd: _Array, qdd: _Array, *, out: npt.NDArray[np.float64] | None = None
+        self, q: _Array, qd: _Array, qdd: _Array, *, out: _Out = None, threads: int | None = None
     ) -> _Result: ...
     def forward_dynamics(
-        self, q: _Array, qd: _Array, tau: _Array, *, out: npt.NDArray[np.float64] | None = None
+        self, q: _Array, qd: _Array, tau: _Array, *, out: _Out = None, threads: int | None = None
     ) -> _Result: ...
-    def kinetic_energy(self, q: _Array, qd: _Array, *, out: npt.NDArray[np.float64] | None = None) -> _Result: ...
-    def potential_energy(self, q: _Array, *, out: npt.NDArray[np.float64] | None = None) -> _Result: ...
+    def kinetic_energy(self, q: _Array, qd: _Array, *, out: _Out = None, threads: int | None = None) -> _Result: ...
+    def potential_energy(self, q: _Array, *, out: _Out = None, threads: int | None = None) -> _Result: ...
     def computed_torque(
         self,
         q: _Array,
@@ -77,7 +81,8 @@ class Arm:
         p21: _Array | None = None,
         p22: _Array | None = None,
         r: _Array | None = None,
-        out: npt.NDArray[np.float64] | None = None,
+        out: _Out = None,
+        threads: int | None = None,
     ) -> _Result: ...
     def hinf_auxiliary(
         self,
@@ -90,7 +95,8 @@ class Arm:
         p21: _Array | None = None,
         p22: _Array | None = None,
         r: _Array | None = None,
-        out: npt.NDArray[np.float64] | None = None,
+        out: _Out = None,
+        threads: int | None = None,
     ) -> _Result: ...
     def hinf_torque(
         self,
@@ -105,31 +111,46 @@ class Arm:
         p21: _Array | None = None,
         p22: _Array | None = None,
         r: _Array | None = None,
-        out: npt.NDArray[np.float64] | None = None,
+        out: _Out = None,
+        threads: int | None = None,
     ) -> _Result: ...
     def mass_matrix_param(
-        self, q: _Array, params: _Params = None, *, out: npt.NDArray[np.float64] | None = None
+        self, q: _Array, params: _Params = None, *, out: _Out = None, threads: int | None = None
     ) -> _Result: ...
     def coriolis_matrix_param(
-        self, q: _Array, qd: _Array, params: _Params = None, *, out: npt.NDArray[np.float64] | None = None
+        self, q: _Array, qd: _Array, params: _Params = None, *, out: _Out = None, threads: int | None = None
     ) -> _Result: ...
     def coriolis_vector_param(
-        self, q: _Array, qd: _Array, params: _Params = None, *, out: npt.NDArray[np.float64] | None = None
+        self, q: _Array, qd: _Array, params: _Params = None, *, out: _Out = None, threads: int | None = None
     ) -> _Result: ...
     def gravity_param(
-        self, q: _Array, params: _Params = None, *, out: npt.NDArray[np.float64] | None = None
+        self, q: _Array, params: _Params = None, *, out: _Out = None, threads: int | None = None
     ) -> _Result: ...
     def inverse_dynamics_param(
-        self, q: _Array, qd: _Array, qdd: _Array, params: _Params = None, *, out: npt.NDArray[np.float64] | None = None
+        self,
+        q: _Array,
+        qd: _Array,
+        qdd: _Array,
+        params: _Params = None,
+        *,
+        out: _Out = None,
+        threads: int | None = None,
     ) -> _Result: ...
     def forward_dynamics_param(
-        self, q: _Array, qd: _Array, tau: _Array, params: _Params = None, *, out: npt.NDArray[np.float64] | None = None
+        self,
+        q: _Array,
+        qd: _Array,
+        tau: _Array,
+        params: _Params = None,
+        *,
+        out: _Out = None,
+        threads: int | None = None,
     ) -> _Result: ...
     def kinetic_energy_param(
-        self, q: _Array, qd: _Array, params: _Params = None, *, out: npt.NDArray[np.float64] | None = None
+        self, q: _Array, qd: _Array, params: _Params = None, *, out: _Out = None, threads: int | None = None
     ) -> _Result: ...
     def potential_energy_param(
-        self, q: _Array, params: _Params = None, *, out: npt.NDArray[np.float64] | None = None
+        self, q: _Array, params: _Params = None, *, out: _Out = None, threads: int | None = None
     ) -> _Result: ...
     def __getattr__(self, name: str) -> Function: ...
 

@@ -19,6 +19,7 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -69,8 +70,12 @@ _KINDS = {
 
 
 def write_model(robot: str) -> Path:
-    """The reduced Pinocchio model as one line per joint (see bench/pinocchio/bench.cpp)."""
-    model = pinocchio_model(robot)
+    """The reduced Pinocchio model of `robot`, written for bench/pinocchio/bench.cpp."""
+    return write_model_file(pinocchio_model(robot), OUT / f"{robot}.model")
+
+
+def write_model_file(model: Any, path: Path) -> Path:
+    """A Pinocchio model as one line per joint (see bench/pinocchio/bench.cpp)."""
     lines = []
     for j in range(1, model.njoints):
         short = model.joints[j].shortname()
@@ -93,7 +98,7 @@ def write_model(robot: str) -> Path:
             inertia[1, 2],
         ]
         lines.append(_KINDS[short] + " " + " ".join(repr(float(v)) for v in values))
-    path = OUT / f"{robot}.model"
+    path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return path
 

@@ -172,14 +172,16 @@ pub fn arg<'a>(a: &'a PyReadonlyArrayDyn<'_, f64>, core: &[usize], what: &str) -
     Ok(Arg { batch, data })
 }
 
-/// Evaluate `f` at every state into `dst` (count × output_len values, each state's output in
-/// NumPy's row-major order): the loop over the arm's function table, no allocation in it.
-fn kernel(f: &Function, inputs: &[(&[f64], bool)], n: usize, matrix_out: bool, dst: &mut [f64]) {
+/// Evaluate `f` at the states `first..` into `dst` (count × output_len values, each state's
+/// output in NumPy's row-major order): the loop over the arm's function table, no allocation
+/// in it.
+fn kernel(f: &Function, inputs: &[(&[f64], bool)], first: usize, n: usize, matrix_out: bool, dst: &mut [f64]) {
     let out_len = f.output_len;
     let mut scratch = vec![0.0; out_len];
     let mut slices: [&[f64]; MAX_INPUTS] = [&[]; MAX_INPUTS];
     let k = inputs.len();
     for (s, dst) in dst.chunks_exact_mut(out_len).enumerate() {
+        let s = first + s;
         for (slot, ((data, batched), len)) in slices.iter_mut().zip(inputs.iter().zip(f.input_lens)) {
             *slot = if *batched { &data[s * len..(s + 1) * len] } else { &data[..*len] };
         }
@@ -197,6 +199,46 @@ fn kernel(f: &Function, inputs: &[(&[f64], bool)], n: usize, matrix_out: bool, d
     }
 }
 
+/// Batches of at least this many states are split over threads (below it, starting them costs
+/// more than it saves).
+const PARALLEL_STATES: usize = 4096;
+/// States per task of a split batch.
+const TASK_STATES: usize = 1024;
+/// The most threads a call may ask for.
+const MAX_THREADS: usize = 1024;
+
+/// Evaluate every state into `dst`: on rayon's pool (`threads` None, every core unless
+/// `RAYON_NUM_THREADS` says otherwise), on a pool of `threads` threads, or in this thread
+/// (`threads` 1, or a batch too small to split). Each state is computed by the same code
+/// whichever thread runs it, so the result is the same bit for bit.
+fn run(
+    f: &Function,
+    inputs: &[(&[f64], bool)],
+    n: usize,
+    matrix_out: bool,
+    dst: &mut [f64],
+    threads: Option<usize>,
+) -> Result<(), String> {
+    use rayon::prelude::*;
+    let out_len = f.output_len;
+    let split = |dst: &mut [f64]| {
+        dst.par_chunks_mut(TASK_STATES * out_len)
+            .enumerate()
+            .for_each(|(t, part)| kernel(f, inputs, t * TASK_STATES, n, matrix_out, part));
+    };
+    match threads {
+        _ if dst.len() < PARALLEL_STATES * out_len => kernel(f, inputs, 0, n, matrix_out, dst),
+        Some(1) => kernel(f, inputs, 0, n, matrix_out, dst),
+        None => split(dst),
+        Some(k) => rayon::ThreadPoolBuilder::new()
+            .num_threads(k)
+            .build()
+            .map_err(|e| format!("threads: cannot start {k} threads: {e}"))?
+            .install(|| split(dst)),
+    }
+    Ok(())
+}
+
 /// Run `f` over every state of `args` (in `f.inputs` order) with the GIL released, and return
 /// the result: a float for one state of a scalar function, else an array; or, with `out`, the
 /// result written into that array (float64, C-contiguous, writeable, of the result's shape).
@@ -207,6 +249,7 @@ pub fn evaluate(
     args: &[Arg<'_>],
     who: &str,
     out: Option<Bound<'_, PyAny>>,
+    threads: Option<usize>,
 ) -> PyResult<Py<PyAny>> {
     let mut batch: Option<(&[usize], &str)> = None;
     for (arg, name) in args.iter().zip(f.inputs) {
@@ -250,13 +293,14 @@ pub fn evaluate(
             .try_readwrite()
             .map_err(|e| PyValueError::new_err(format!("{who}: out: {e} (it may not be an input)")))?;
         let dst = rw.as_slice_mut().map_err(|_| wrong())?;
-        py.detach(|| kernel(f, &inputs, n, matrix_out, dst));
+        py.detach(|| run(f, &inputs, n, matrix_out, dst, threads))
+            .map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
         drop(rw);
         return Ok(out.unbind());
     }
     if batch.is_empty() && out_core.is_empty() {
         let mut value = [0.0];
-        kernel(f, &inputs, n, matrix_out, &mut value);
+        kernel(f, &inputs, 0, n, matrix_out, &mut value);
         return Ok(value[0].into_pyobject(py)?.into_any().unbind());
     }
     // NumPy's allocator, not a Vec: it asks the kernel for huge pages for large arrays, which
@@ -265,7 +309,8 @@ pub fn evaluate(
     {
         let mut rw = array.readwrite();
         let dst = rw.as_slice_mut().map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
-        py.detach(|| kernel(f, &inputs, n, matrix_out, dst));
+        py.detach(|| run(f, &inputs, n, matrix_out, dst, threads))
+            .map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
     }
     Ok(array.into_any().unbind())
 }
@@ -292,9 +337,9 @@ pub fn call(
     let usage = || {
         let mut s = positional.join(", ");
         if has_design {
-            s.push_str(", *, kp, kv, p21, p22, r, out");
+            s.push_str(", *, kp, kv, p21, p22, r, out, threads");
         } else {
-            s.push_str(", *, out");
+            s.push_str(", *, out, threads");
         }
         format!("{who}({s})")
     };
@@ -313,6 +358,7 @@ pub fn call(
             let key: String = key.extract()?;
             let known = positional.contains(&key.as_str())
                 || key == "out"
+                || key == "threads"
                 || (has_design && DESIGN_NAMES.contains(&key.as_str()));
             if !known {
                 return Err(PyTypeError::new_err(format!(
@@ -392,7 +438,19 @@ pub fn call(
     if laid.len() > MAX_INPUTS {
         return Err(PyValueError::new_err(format!("{who}: more than {MAX_INPUTS} inputs")));
     }
-    evaluate(py, a, f, &laid, &who, lookup("out").filter(|o| !o.is_none()))
+    let threads = match lookup("threads").filter(|t| !t.is_none()) {
+        None => None,
+        Some(t) => match t.extract::<usize>() {
+            Ok(k) if (1..=MAX_THREADS).contains(&k) && !t.is_instance_of::<pyo3::types::PyBool>() => Some(k),
+            _ => {
+                return Err(PyValueError::new_err(format!(
+                    "{who}: threads: must be None (every core) or a whole number from 1 to {MAX_THREADS}, got {}",
+                    t.repr().map(|r| r.to_string()).unwrap_or_else(|_| type_name(&t))
+                )));
+            }
+        },
+    };
+    evaluate(py, a, f, &laid, &who, lookup("out").filter(|o| !o.is_none()), threads)
 }
 
 impl Arg<'_> {

@@ -98,14 +98,13 @@ def test_argument_lists() -> None:
     with raises(
         TypeError,
         'paper_2link.forward_dynamics: missing argument "tau"; '
-        "call it as paper_2link.forward_dynamics(q, qd, tau, *, out)",
+        "call it as paper_2link.forward_dynamics(q, qd, tau, *, out, threads)",
     ):
         arm.forward_dynamics(z, z)  # type: ignore[call-arg]
-    with raises(
-        TypeError, "paper_2link.gravity: takes 1 positional arguments, got 2; call it as paper_2link.gravity(q, *, out)"
-    ):
+    usage = "call it as paper_2link.gravity(q, *, out, threads)"
+    with raises(TypeError, f"paper_2link.gravity: takes 1 positional arguments, got 2; {usage}"):
         arm.gravity(z, z)  # type: ignore[misc]
-    with raises(TypeError, 'paper_2link.gravity: unexpected argument "kp"; call it as paper_2link.gravity(q, *, out)'):
+    with raises(TypeError, f'paper_2link.gravity: unexpected argument "kp"; {usage}'):
         arm.gravity(z, kp=np.eye(2))  # type: ignore[call-arg]
     with raises(TypeError, 'paper_2link.gravity: argument "q" given twice'):
         arm.gravity(z, q=z)  # type: ignore[misc]
@@ -152,3 +151,12 @@ def test_out_must_fit() -> None:
         arm.mass_matrix(q, out=frozen)
     with pytest.raises(ValueError, match="^ur5.gravity: out: .*it may not be an input"):
         arm.gravity(q, out=q)
+
+
+def test_threads_must_be_a_count() -> None:
+    arm = hinfgen.arm("ur5")
+    q = np.zeros((4, 6))
+    allowed = "ur5.mass_matrix: threads: must be None (every core) or a whole number from 1 to 1024, got"
+    for bad, shown in ((0, "0"), (-2, "-2"), (1025, "1025"), (1.5, "1.5"), ("2", "'2'"), (True, "True")):
+        with raises(ValueError, f"{allowed} {shown}"):
+            arm.mass_matrix(q, threads=bad)  # type: ignore[arg-type]

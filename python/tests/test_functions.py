@@ -9,6 +9,7 @@ import json
 import threading
 import time
 import tomllib
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -300,3 +301,28 @@ def test_the_gil_is_released_during_a_batched_call() -> None:
     margin = 0.2 * (end - start)
     inside = [r for r in readings if start + margin < r < end - margin]
     assert len(inside) > 100, f"{len(inside)} readings inside the call ({1e3 * (end - start):.0f} ms)"
+
+
+def test_a_split_batch_equals_one_thread_bit_for_bit() -> None:
+    """A batch large enough to be split over threads gives the one-thread result bit for bit,
+    for a matrix result, a vector result, a law with a batched design and into `out=`."""
+    arm = hinfgen.arm("ur5")
+    c = arm.constants
+    rng = np.random.default_rng(11)
+    count = 3 * 4096 + 17  # several tasks and a partial last one
+    q = rng.uniform(c["Q_MIN"], c["Q_MAX"], (count, arm.n))
+    qd = rng.normal(0.0, 1.0, (count, arm.n))
+    tau = rng.normal(0.0, 10.0, (count, arm.n))
+    r = np.full(count, arm.design()["r"]) * (1.0 + rng.uniform(0.0, 1.0, count))
+    calls: list[Callable[..., Any]] = [
+        lambda **k: arm.mass_matrix(q, **k),
+        lambda **k: arm.forward_dynamics(q, qd, tau, **k),
+        lambda **k: arm.hinf_torque(q, qd, q + 0.01, qd, tau, r=r, **k),
+    ]
+    for call in calls:
+        one = call(threads=1)
+        for threads in (None, 2, 3):
+            assert np.array_equal(call(threads=threads).view(np.uint64), one.view(np.uint64)), threads
+        out = np.empty_like(one)
+        assert call(threads=2, out=out) is out
+        assert np.array_equal(out.view(np.uint64), one.view(np.uint64))
