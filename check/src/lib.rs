@@ -6,6 +6,8 @@
 //!   FD ∘ ID = id, G = ∂V/∂q, T = ½ q̇ᵀ M q̇, energy conservation), with tolerances derived from
 //!   the arm's own scales, so that an arm added by a user passes without editing one.
 //!
+//! - [`single`]: the f32 functions (each arm crate's feature `f32`) against the f64 ones, with
+//!   an error bound derived from the IR state by state (running error analysis);
 //! - [`rnea`]: a recursive Newton–Euler inverse dynamics of planar chains, derived by hand,
 //!   against which the root's tests/rnea.rs checks the generated one and bench/ measures it.
 //!
@@ -19,6 +21,7 @@ pub mod cross_check;
 pub mod integrate;
 pub mod physics;
 pub mod rnea;
+pub mod single;
 
 /// Implements a test module per arm: `$m!(module, TypeName, N)` from `for_each_arm!` becomes
 /// `mod module { cross_check; physics }`, reading the reference from `$reference_dir`.

@@ -9,13 +9,14 @@ use crate::commit;
 use crate::interface::{self, Interface};
 use crate::ir::{self, Ir, IrError};
 use crate::names;
-use crate::view::{self, ArmView, ModuleView, TraitView};
+use crate::view::{self, ArmView, ModuleView, SingleView, TraitView};
 
 /// The generation stamp of the crate: `sha256sum` lines of every other file it renders.
 pub const STAMP: &str = "SHA256SUMS";
 
 /// The templates as the banners name them.
 pub const MODULE_TEMPLATE: &str = "codegen/templates/module.rs";
+pub const SINGLE_TEMPLATE: &str = "codegen/templates/single.rs";
 pub const LIB_TEMPLATE: &str = "codegen/templates/lib.rs";
 pub const BASE_TEMPLATE: &str = "codegen/templates/base.rs";
 pub const MANIFEST_TEMPLATE: &str = "codegen/templates/Cargo.toml";
@@ -62,6 +63,12 @@ pub enum RenderError {
 #[template(path = "module.rs", escape = "none")]
 struct ModuleTemplate<'a> {
     view: &'a ModuleView,
+}
+
+#[derive(Template)]
+#[template(path = "single.rs", escape = "none")]
+struct SingleTemplate<'a> {
+    view: &'a SingleView,
 }
 
 #[derive(Template)]
@@ -129,6 +136,8 @@ struct ManifestTemplate<'a> {
     arms: &'a [ArmView],
     path_deps: &'a [(String, String)],
     libm: bool,
+    /// An arm crate: it has the cargo feature `f32` (its `single` module).
+    single: bool,
 }
 
 /// Parse and pretty-print Rust source, drop trailing white space, and separate top-level
@@ -190,8 +199,28 @@ fn arm_crate_prelude(iface: &Interface, base_lib: &str) -> String {
          #![deny(unsafe_code)]\n\
          #![allow(clippy::approx_constant, clippy::assign_op_pattern, clippy::too_many_arguments, clippy::unreadable_literal)]\n\
          use {base_lib}::math;\n\
-         use {base_lib}::{{flat, Arm, Function, {design}, {params}}};"
+         use {base_lib}::{{flat, Arm, Function, {design}, {params}}};\n\
+         /// The same functions in single precision (cargo feature `f32`).\n\
+         #[cfg(feature = \"f32\")]\n\
+         pub mod single;"
     )
+}
+
+/// An arm crate's `single` module: its functions in f32 (compiled with the crate's feature `f32`).
+pub fn render_single(
+    ir: &Ir,
+    interface: &Interface,
+    display_path: &str,
+    regenerate: &str,
+    base_lib: &str,
+) -> Result<String, RenderError> {
+    let math = format!("use {base_lib}::math::single as math;");
+    let view = view::single_view(ir, interface, display_path, regenerate, math);
+    let what = format!("{display_path} (single)");
+    let src = SingleTemplate { view: &view }
+        .render()
+        .map_err(|source| RenderError::Template { what: what.clone(), source })?;
+    format_rust(&what, &src)
 }
 
 /// The `math` module: the inlined sincos and the multiply–add the generated functions call.
@@ -344,6 +373,10 @@ pub fn render_sets(
             PathBuf::from(format!("{crate_dir}/src/lib.rs")),
             render_module(&ir, Some(&iface), &display, &spec.regenerate, &base_lib)?,
         );
+        files.insert(
+            PathBuf::from(format!("{crate_dir}/src/single.rs")),
+            render_single(&ir, &iface, &display, &spec.regenerate, &base_lib)?,
+        );
         let description =
             format!("Generated dynamics and H-infinity tracking controllers of hinfgen's arm {} (no_std)", arm.name);
         files.insert(
@@ -356,6 +389,7 @@ pub fn render_sets(
                 &[],
                 &[(spec.base_package(), "../../base".to_owned())],
                 false,
+                true,
             )?,
         );
         arms.push(ArmView {
@@ -382,7 +416,7 @@ pub fn render_sets(
         "What hinfgen's generated arms share: the Arm trait, parameter and design structs, math (no_std)";
     files.insert(
         PathBuf::from("base/Cargo.toml"),
-        manifest(spec, &spec.base_package(), base_description, "../build.rs", &[], &[], true)?,
+        manifest(spec, &spec.base_package(), base_description, "../build.rs", &[], &[], true, false)?,
     );
     let lib =
         LibTemplate { banner: &ir_banner(LIB_TEMPLATE), arms: &arms, arm_dir: &spec.arm_dir, base_lib: &base_lib }
@@ -403,7 +437,7 @@ pub fn render_sets(
     files.insert(PathBuf::from("build.rs"), format_rust("build.rs", &build)?);
     let description = "Generated dynamics and H-infinity tracking controllers of hinfgen's arms (no_std)";
     let deps = [(spec.base_package(), "base".to_owned())];
-    files.insert(PathBuf::from("Cargo.toml"), manifest(spec, &spec.crate_name, description, "", &arms, &deps, false)?);
+    files.insert(PathBuf::from("Cargo.toml"), manifest(spec, &spec.crate_name, description, "", &arms, &deps, false, false)?);
     files.insert(PathBuf::from(STAMP), commit::stamp(&files));
     let entry_set = entries.map(|generated| render_entries(spec, &arms, generated, display_dir)).transpose()?;
     Ok((files, entry_set))
@@ -435,7 +469,7 @@ fn render_entries(
         let description = format!("The hinfgen commands compiled for arm {}", a.module);
         files.insert(
             PathBuf::from(format!("{dir}/Cargo.toml")),
-            manifest(spec, &package, &description, "", &[], &arm_deps, false)?,
+            manifest(spec, &package, &description, "", &[], &arm_deps, false, false)?,
         );
         deps.push((package, dir));
     }
@@ -445,7 +479,7 @@ fn render_entries(
     files.insert(PathBuf::from("src/lib.rs"), format_rust("src/lib.rs", &lib)?);
     deps.push(("hinfgen-cli".to_owned(), "../cli".to_owned()));
     let description = "Every arm's hinfgen commands, each compiled in the arm's own crate";
-    files.insert(PathBuf::from("Cargo.toml"), manifest(spec, "hinfgen-entries", description, "", &[], &deps, false)?);
+    files.insert(PathBuf::from("Cargo.toml"), manifest(spec, "hinfgen-entries", description, "", &[], &deps, false, false)?);
     files.insert(PathBuf::from(STAMP), commit::stamp(&files));
     Ok(files)
 }
@@ -459,6 +493,7 @@ fn manifest(
     arms: &[ArmView],
     path_deps: &[(String, String)],
     libm: bool,
+    single: bool,
 ) -> Result<String, RenderError> {
     let text = ManifestTemplate {
         banner: &banner(None, MANIFEST_TEMPLATE, &spec.regenerate),
@@ -469,6 +504,7 @@ fn manifest(
         arms,
         path_deps,
         libm,
+        single,
     }
     .render()
     .map_err(|source| RenderError::Template { what: format!("{package}'s Cargo.toml"), source })?;

@@ -6,7 +6,7 @@
 //! [`Function`], and [`math`], the sin, cos and fused multiply–add the generated functions call.
 //! Each arm is a crate of its own, so a changed arm recompiles that arm alone.
 #![no_std]
-// Two `unsafe` blocks exist, in `math::mul_add` and `math::sincos2`'s 128-bit path (x86-64
+// Three `unsafe` blocks exist, in `math::mul_add`, `math::single::mul_add` and `math::sincos2`'s 128-bit path (x86-64
 // intrinsics), compiled only where the `fma` target feature is enabled; the crate denies `unsafe`
 // everywhere else.
 #![deny(unsafe_code)]
@@ -162,6 +162,37 @@ pub mod flat {
         for j in 0..C {
             for i in 0..R {
                 out[j * R + i] = m[i][j];
+            }
+        }
+    }
+
+    /// The first `R` values as a single-precision vector, each rounded once. Panics if there are fewer.
+    #[must_use]
+    #[allow(clippy::cast_possible_truncation)]
+    pub fn vector_f32<const R: usize>(x: &[f64]) -> [f32; R] {
+        core::array::from_fn(|i| x[i] as f32)
+    }
+
+    /// [`matrix`] in single precision, each value rounded once.
+    #[must_use]
+    #[allow(clippy::cast_possible_truncation)]
+    pub fn matrix_f32<const R: usize, const C: usize>(x: &[f64]) -> [[f32; C]; R] {
+        core::array::from_fn(|i| core::array::from_fn(|j| x[j * R + i] as f32))
+    }
+
+    /// A single-precision vector into `out`, widened (exactly) to f64.
+    pub fn store_vector_f32<const R: usize>(v: &[f32; R], out: &mut [f64]) {
+        for (o, x) in out[..R].iter_mut().zip(v) {
+            *o = f64::from(*x);
+        }
+    }
+
+    /// [`store_matrix`] of a single-precision matrix, widened (exactly) to f64.
+    pub fn store_matrix_f32<const R: usize, const C: usize>(m: &[[f32; C]; R], out: &mut [f64]) {
+        let out = &mut out[..R * C];
+        for j in 0..C {
+            for i in 0..R {
+                out[j * R + i] = f64::from(m[i][j]);
             }
         }
     }

@@ -174,3 +174,115 @@ pub fn sin(x: f64) -> f64 {
 pub fn cos(x: f64) -> f64 {
     sincos(x).1
 }
+
+/// The single-precision counterparts that the `f32` functions of an arm's `single` module call
+/// (cargo feature `f32` of the arm's crate), for FPUs without double precision (Cortex-M4F,
+/// M33, M7 with a single-precision FPU).
+///
+/// - [`sincos`](single::sincos): |x| is reduced to r ∈ [−π/4, π/4] by a three-part Cody–Waite
+///   subtraction of k π/2 whose first two parts have 12 significant bits, so k · P1 and k · P2
+///   are exact for k < 2¹² (|x| < 6000); sin r and cos r are their Taylor polynomials to degree
+///   9 and 10, whose truncation errors (below 2e-9 and 3e-9 relative) are under a tenth of the
+///   half-ulp of f32 (3e-8). Larger arguments, infinities and NaN go to `libm::sincosf`.
+/// - [`mul_add`](single::mul_add): a · b + c, fused where the build enables `fma` on x86-64,
+///   the separate product and sum elsewhere (so a Cortex-M4F computes what a generic x86-64
+///   build computes, bit for bit).
+pub mod single {
+    /// a · b + c in single precision: one `vfmadd` where the `fma` target feature is enabled on
+    /// x86-64, rounded after the product and after the sum otherwise.
+    ///
+    /// Safety of its `unsafe` block: compiled only when the whole build targets CPUs with the `fma`
+    /// feature; the intrinsics read and write registers only.
+    #[inline(always)]
+    #[must_use]
+    pub fn mul_add(a: f32, b: f32, c: f32) -> f32 {
+        #[cfg(all(target_arch = "x86_64", target_feature = "fma"))]
+        #[allow(unsafe_code)]
+        unsafe {
+            use core::arch::x86_64::{_mm_cvtss_f32, _mm_fmadd_ss, _mm_set_ss};
+            _mm_cvtss_f32(_mm_fmadd_ss(_mm_set_ss(a), _mm_set_ss(b), _mm_set_ss(c)))
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "fma")))]
+        {
+            a * b + c
+        }
+    }
+
+    /// Below this |x|, k = round(x · 2/π) stays under 2¹², so k · P1 and k · P2 are exact.
+    const REDUCED_LIMIT: f32 = 6000.0;
+
+    /// 2/π rounded to f32.
+    const FRAC_2_PI: f32 = f32::from_bits(0x3F22_F983);
+
+    /// π/2 = P1 + P2 + P3 to 2e-15: P1 and P2 hold 12 significant bits each, P3 the rest.
+    const P1: f32 = f32::from_bits(0x3FC9_0000);
+
+    const P2: f32 = f32::from_bits(0x39FD_A000);
+
+    const P3: f32 = f32::from_bits(0x33A2_2169);
+
+    /// 1.5 · 2²³: adding and subtracting it rounds an f32 under 2²² to the nearest integer.
+    const ROUND: f32 = 12_582_912.0;
+
+    /// Taylor coefficients ±1/k!, each rounded once to f32.
+    const S3: f32 = -1.0 / 6.0;
+
+    const S5: f32 = 1.0 / 120.0;
+
+    const S7: f32 = -1.0 / 5_040.0;
+
+    const S9: f32 = 1.0 / 362_880.0;
+
+    const C4: f32 = 1.0 / 24.0;
+
+    const C6: f32 = -1.0 / 720.0;
+
+    const C8: f32 = 1.0 / 40_320.0;
+
+    const C10: f32 = -1.0 / 3_628_800.0;
+
+    /// (sin x, cos x) in single precision. Inlined and branch-free for |x| < 6000; larger
+    /// arguments, infinities and NaN are passed to `libm::sincosf`.
+    #[inline(always)]
+    #[must_use]
+    pub fn sincos(x: f32) -> (f32, f32) {
+        if !(x.abs() < REDUCED_LIMIT) {
+            return libm::sincosf(x);
+        }
+        let t = x * FRAC_2_PI + ROUND;
+        let k = t - ROUND;
+        let r = mul_add(-k, P3, mul_add(-k, P2, mul_add(-k, P1, x)));
+        let z = r * r;
+        let ps = mul_add(z, mul_add(z, mul_add(z, S9, S7), S5), S3);
+        let s = mul_add(r * z, ps, r);
+        let pc = mul_add(z, mul_add(z, mul_add(z, C10, C8), C6), C4);
+        let c = mul_add(z * z, pc, mul_add(-0.5, z, 1.0));
+        let quadrant = t.to_bits();
+        let (s, c) = if quadrant & 1 == 0 { (s, c) } else { (c, -s) };
+        let flip = (quadrant & 2) << 30;
+        (f32::from_bits(s.to_bits() ^ flip), f32::from_bits(c.to_bits() ^ flip))
+    }
+
+    /// (sin, cos) of two angles: two calls of [`sincos`] (a single-precision FPU has no lanes).
+    #[inline(always)]
+    #[must_use]
+    pub fn sincos2(x: [f32; 2]) -> ([f32; 2], [f32; 2]) {
+        let (s0, c0) = sincos(x[0]);
+        let (s1, c1) = sincos(x[1]);
+        ([s0, s1], [c0, c1])
+    }
+
+    /// sin x, as [`sincos`] computes it.
+    #[inline(always)]
+    #[must_use]
+    pub fn sin(x: f32) -> f32 {
+        sincos(x).0
+    }
+
+    /// cos x, as [`sincos`] computes it.
+    #[inline(always)]
+    #[must_use]
+    pub fn cos(x: f32) -> f32 {
+        sincos(x).1
+    }
+}

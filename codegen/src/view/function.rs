@@ -3,7 +3,7 @@
 //! and op counts.
 
 use super::structs::{FnView, ParamView, StmtView};
-use super::types::{f64_literal, port_argument, port_value};
+use super::types::{Scalar, port_argument, port_value};
 use crate::ir::{BinaryOp, Function, Instr, Port, UnaryOp};
 use crate::lower::{self, Op};
 
@@ -47,14 +47,15 @@ const WORK: &str = "_w";
 
 /// The Rust expression of one operation. The generated crate's `math` module supplies sin and
 /// cos and `libm` the other functions, so the crate is `no_std`.
-pub fn unary_expr(op: UnaryOp, a: &str) -> String {
+pub fn unary_expr(op: UnaryOp, a: &str, scalar: Scalar) -> String {
+    let libm = |name: &str| scalar.libm(name);
     match op {
         UnaryOp::Neg => format!("-{a}"),
         UnaryOp::Sq => format!("{a} * {a}"),
         UnaryOp::Twice => format!("{a} + {a}"),
-        UnaryOp::Inv => format!("1.0_f64 / {a}"),
+        UnaryOp::Inv => format!("1.0_{} / {a}", scalar.name()),
         UnaryOp::Copy => a.to_owned(),
-        UnaryOp::Abs => format!("libm::fabs({a})"),
+        UnaryOp::Abs => format!("libm::{}({a})", libm("fabs")),
         UnaryOp::Sin | UnaryOp::Cos => format!("math::{}({a})", op.name()),
         UnaryOp::Sqrt
         | UnaryOp::Tan
@@ -65,35 +66,37 @@ pub fn unary_expr(op: UnaryOp, a: &str) -> String {
         | UnaryOp::Log
         | UnaryOp::Sinh
         | UnaryOp::Cosh
-        | UnaryOp::Tanh => format!("libm::{}({a})", op.name()),
+        | UnaryOp::Tanh => format!("libm::{}({a})", libm(op.name())),
     }
 }
 
 /// See [`unary_expr`].
-pub fn binary_expr(op: BinaryOp, a: &str, b: &str) -> String {
+pub fn binary_expr(op: BinaryOp, a: &str, b: &str, scalar: Scalar) -> String {
+    let libm = |name: &str| scalar.libm(name);
     match op {
         BinaryOp::Add => format!("{a} + {b}"),
         BinaryOp::Sub => format!("{a} - {b}"),
         BinaryOp::Mul => format!("{a} * {b}"),
         BinaryOp::Div => format!("{a} / {b}"),
-        BinaryOp::Pow => format!("libm::pow({a}, {b})"),
-        BinaryOp::Atan2 => format!("libm::atan2({a}, {b})"),
-        BinaryOp::Min => format!("libm::fmin({a}, {b})"),
-        BinaryOp::Max => format!("libm::fmax({a}, {b})"),
+        BinaryOp::Pow => format!("libm::{}({a}, {b})", libm("pow")),
+        BinaryOp::Atan2 => format!("libm::{}({a}, {b})", libm("atan2")),
+        BinaryOp::Min => format!("libm::{}({a}, {b})", libm("fmin")),
+        BinaryOp::Max => format!("libm::{}({a}, {b})", libm("fmax")),
     }
 }
 
 /// The buffer an output is written into; a scalar uses a one-element array.
-fn output_decl(port: &Port) -> String {
+fn output_decl(port: &Port, scalar: Scalar) -> String {
+    let t = scalar.name();
     match port.shape {
-        [1, 1] => format!("let mut {} = [0.0_f64; 1];", port.name),
-        [r, 1] => format!("let mut {} = [0.0_f64; {r}];", port.name),
-        [r, c] => format!("let mut {} = [[0.0_f64; {c}]; {r}];", port.name),
+        [1, 1] => format!("let mut {} = [0.0_{t}; 1];", port.name),
+        [r, 1] => format!("let mut {} = [0.0_{t}; {r}];", port.name),
+        [r, c] => format!("let mut {} = [[0.0_{t}; {c}]; {r}];", port.name),
     }
 }
 
-/// The view of one validated function.
-pub fn function_view(f: &Function) -> FnView {
+/// The view of one validated function, printed in `scalar`.
+pub fn function_view(f: &Function, scalar: Scalar) -> FnView {
     let ops = lower::lower(&f.instructions);
     let fused = ops
         .iter()
@@ -109,9 +112,9 @@ pub fn function_view(f: &Function) -> FnView {
     let w = |t: usize| format!("{WORK}[{}]", slot_of[&t]);
     let mut decls = Vec::new();
     if work_len > 0 {
-        decls.push(format!("let mut {WORK} = [0.0_f64; {work_len}];"));
+        decls.push(format!("let mut {WORK} = [0.0_{}; {work_len}];", scalar.name()));
     }
-    decls.extend(f.outputs.iter().map(output_decl));
+    decls.extend(f.outputs.iter().map(|p| output_decl(p, scalar)));
     let mut stmts = Vec::with_capacity(f.instructions.len());
     let mut read = vec![false; f.inputs.len()];
     for op in &ops {
@@ -147,13 +150,13 @@ pub fn function_view(f: &Function) -> FnView {
                 read[input] = true;
                 (w(out), element_access(&f.inputs[input], nz))
             }
-            Instr::Const { value, out } => (w(out), f64_literal(value)),
+            Instr::Const { value, out } => (w(out), scalar.literal(value)),
             Instr::Unary { op, arg, out } => {
-                let e = unary_expr(op, &w(arg));
+                let e = unary_expr(op, &w(arg), scalar);
                 (w(out), e)
             }
             Instr::Binary { op, lhs, rhs, out } => {
-                let e = binary_expr(op, &w(lhs), &w(rhs));
+                let e = binary_expr(op, &w(lhs), &w(rhs), scalar);
                 (w(out), e)
             }
             Instr::Output { output, nz, arg } => (output_access(&f.outputs[output], nz), w(arg)),
@@ -162,9 +165,9 @@ pub fn function_view(f: &Function) -> FnView {
     }
     let values: Vec<String> = f.outputs.iter().map(output_value).collect();
     let (ret_ty, ret) = if f.outputs.len() == 1 {
-        (port_value(&f.outputs[0]), values[0].clone())
+        (port_value(&f.outputs[0], scalar), values[0].clone())
     } else {
-        let tys: Vec<String> = f.outputs.iter().map(port_value).collect();
+        let tys: Vec<String> = f.outputs.iter().map(|p| port_value(p, scalar)).collect();
         (format!("({})", tys.join(", ")), format!("({})", values.join(", ")))
     };
 
@@ -195,7 +198,7 @@ pub fn function_view(f: &Function) -> FnView {
     FnView {
         doc,
         name: f.name.clone(),
-        params: f.inputs.iter().map(|p| ParamView { name: p.name.clone(), ty: port_argument(p) }).collect(),
+        params: f.inputs.iter().map(|p| ParamView { name: p.name.clone(), ty: port_argument(p, scalar) }).collect(),
         ret_ty,
         unused: f.inputs.iter().zip(&read).filter(|(_, r)| !**r).map(|(p, _)| p.name.clone()).collect(),
         decls,

@@ -164,3 +164,14 @@ pub struct ArmView {
     /// The library name of its `hinfgen` entry crate (`hinfgen_entry_ur5`).
     pub entry_lib: String,
 }
+
+/// An arm crate's `single` module: its functions printed in f32, and their by-name table.
+#[derive(Debug, Clone)]
+pub struct SingleView {
+    pub banner: Vec<String>,
+    pub doc: Vec<String>,
+    /// The module's attributes and how it reaches the single-precision `math`.
+    pub math: String,
+    pub functions: Vec<FnView>,
+    pub flat: Vec<FlatView>,
+}

@@ -38,15 +38,52 @@ fn kind_dims(kind: Kind, n: &str) -> Vec<String> {
     }
 }
 
+/// The floating-point type a function is printed in: every port, work slot and literal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scalar {
+    /// Double precision: the arm crate's functions and its `Arm` impl.
+    F64,
+    /// Single precision: the arm crate's `single` module (cargo feature `f32`).
+    F32,
+}
+
+impl Scalar {
+    /// The Rust type.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scalar::F64 => "f64",
+            Scalar::F32 => "f32",
+        }
+    }
+
+    /// A literal of this type for the IR's `x`: in f32, `x` rounded once (to nearest) and printed
+    /// in the shortest digits that parse back to that f32.
+    pub fn literal(self, x: f64) -> String {
+        match self {
+            Scalar::F64 => f64_literal(x),
+            #[allow(clippy::cast_possible_truncation)]
+            Scalar::F32 => format!("{:?}_f32", x as f32),
+        }
+    }
+
+    /// The name of a `libm` function in this type (`sqrt` → `sqrtf` in f32).
+    pub fn libm(self, name: &str) -> String {
+        match self {
+            Scalar::F64 => name.to_owned(),
+            Scalar::F32 => format!("{name}f"),
+        }
+    }
+}
+
 /// The value type of a port.
-pub fn port_value(port: &Port) -> String {
-    array_type("f64", &port_dims(port))
+pub fn port_value(port: &Port, scalar: Scalar) -> String {
+    array_type(scalar.name(), &port_dims(port))
 }
 
 /// The argument type of a port.
-pub fn port_argument(port: &Port) -> String {
+pub fn port_argument(port: &Port, scalar: Scalar) -> String {
     let dims = port_dims(port);
-    argument(array_type("f64", &dims), &dims)
+    argument(array_type(scalar.name(), &dims), &dims)
 }
 
 /// The value type of a trait kind, with the joint count spelled `n`.

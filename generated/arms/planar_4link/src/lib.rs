@@ -19,6 +19,10 @@ use hinfgen_generated_base::math;
 
 use hinfgen_generated_base::{flat, Arm, Function, Design, PlanarParams};
 
+/// The same functions in single precision (cargo feature `f32`).
+#[cfg(feature = "f32")]
+pub mod single;
+
 /// The arm's name (its arm file's stem).
 pub const NAME: &str = "planar_4link";
 
