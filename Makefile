@@ -55,6 +55,7 @@ RUNTIME_SRC := $(shell find src runtime core check -name '*.rs' -o -name '*.md' 
 HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-cli -p hinfgen-sim -p hinfgen-study -p hinfgen-report -p hinfgen-core -p hinfgen-check \
   -p hinfgen-codegen -p hinfgen-python
 BENCH_RS := $(wildcard bench/build.rs bench/src/*.rs bench/src/bin/*.rs bench/benches/*.rs bench/tests/*.rs)
+EMBEDDED_RS := embedded/build.rs embedded/src/main.rs
 comma := ,
 empty :=
 space := $(empty) $(empty)
@@ -68,7 +69,7 @@ SWEEP_NS ?= 2 5 8
 
 .PHONY: FORCE all help venv design generate iterate fixtures op-table build python summary study studies bench bench-generate bench-pinocchio bench-python \
   bench-test bench-scipy bench-report loop-timing scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs test-layers lint \
-  check review clean FORCE ffi test-ffi cpp-loop realtime
+  check review clean FORCE ffi test-ffi cpp-loop realtime f32-error embedded embedded-tools
 
 all: $(if $(ARM),iterate,study ffi python) ## design, generate, build, run the paper's study, build the C ABI and the Python extension (with ARM=: `make iterate`)
 
@@ -225,6 +226,41 @@ realtime: $(FFI_OUT)/realtime | $(VENV)/.installed ## every arm's control update
 	$(PY) -m tools.realtime --binary $(FFI_OUT)/realtime
 
 # ---------------------------------------------------------------------------------------------
+# Single precision and the microcontroller. Each arm crate's module `single` (cargo feature
+# `f32`) is the same IR printed in f32; only what asks for the feature compiles it (the tests of
+# hinfgen-check and the firmware), never the hinfgen binary.
+
+F32_RECORDS := $(foreach a,paper_2link ur5,target/f32-error/$(a).json)
+
+f32-error: generate | $(VENV)/.installed ## every arm's f32 functions against f64 at 10^5 seeded states, under the bound derived from the IR, into docs/f32-error.md
+	$(PY) -m tools.f32_error --cargo $(CARGO)
+
+$(F32_RECORDS): $(GEN_STAMP) check/src/single.rs | $(VENV)/.installed
+	$(PY) -m tools.f32_error --cargo $(CARGO)
+
+# The firmware is built by the Debian toolchain (rustc-web, cargo-web and rust-web-src: Rust with
+# its library source, so that core is built for the target), linked by GNU ld from
+# gcc-arm-none-eabi, and run by qemu-system-arm. It is a workspace of its own (embedded/).
+EMBEDDED_PACKAGES := rustc-web cargo-web rust-web-src qemu-system-arm gcc-arm-none-eabi binutils-arm-none-eabi
+EMBEDDED_TARGET := thumbv7em-none-eabihf
+EMBEDDED_ELF := target/embedded/$(EMBEDDED_TARGET)/release/hinfgen-embedded
+EMBEDDED_CARGO := env PATH=/usr/bin:$$PATH RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 CARGO_TARGET_DIR=$(CURDIR)/target/embedded \
+  HINFGEN_F32_BOUNDS=$(CURDIR)/target/f32-error /usr/bin/cargo
+
+embedded-tools: ## install what `make embedded` needs through apt-get: the Debian Rust toolchain with its source, qemu-system-arm, gcc-arm-none-eabi
+	@missing=""; for p in $(EMBEDDED_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" != 0 ] && ! command -v sudo >/dev/null; then \
+	    echo "make embedded: cannot install$$missing: not root and no sudo; install them with apt-get"; exit 2; fi; \
+	  sudo=$$([ "$$(id -u)" = 0 ] || echo sudo); echo "make embedded: installing$$missing (apt-get)"; \
+	  $$sudo apt-get update -qq && $$sudo apt-get install -y -qq $$missing \
+	    || { echo "make embedded: apt-get could not install$$missing"; exit 2; }; fi
+
+embedded: embedded-tools $(F32_RECORDS) ## the Cortex-M4F firmware (embedded/) under QEMU mps2-an386: both arms' controller and forward dynamics in f32 and f64 within their bounds; size, stack, instructions into docs/embedded.md
+	cd embedded && $(EMBEDDED_CARGO) build --release --locked -Zbuild-std=core --ignore-rust-version
+	$(PY) -m tools.embedded --elf $(EMBEDDED_ELF) --toolchain "$$(/usr/bin/rustc --version)"
+
+# ---------------------------------------------------------------------------------------------
 # Benchmarks: everything they need is derived into target/bench on demand.
 
 FORCE:
@@ -330,6 +366,7 @@ test-layers: | $(VENV)/.installed ## every crate depends only on what ARCHITECTU
 lint: | $(VENV)/.installed ## formatting (cargo fmt, ruff format), ruff, mypy --strict, clippy -D warnings
 	$(CARGO) fmt $(HAND_WRITTEN_CRATES) --check
 	rustfmt --edition 2024 --check $(BENCH_RS)
+	rustfmt --edition 2021 --check $(EMBEDDED_RS)
 	$(VENV)/bin/ruff format --check design tools python
 	$(VENV)/bin/ruff check design tools python
 	$(VENV)/bin/mypy

@@ -60,7 +60,11 @@ fn main() {
                 .find(|f| f["function"] == function)
                 .and_then(|f| f["bound"].as_f64())
                 .unwrap_or_else(|| panic!("{arm}: no f32 bound of {function}; run `make f32-error`"));
-            writeln!(src, "/// The f32 error bound of `{arm}::{function}` derived over 10^5 states, as ||d||/(1 + ||f64||).").unwrap();
+            writeln!(
+                src,
+                "/// The f32 error bound of `{arm}::{function}` derived over 10^5 states, as ||d||/(1 + ||f64||)."
+            )
+            .unwrap();
             writeln!(src, "pub const {upper}_BOUND: f64 = {bound:?};").unwrap();
         }
     }

@@ -14,7 +14,8 @@
 //! | a ± b | μa + μb + u·\|v\| |
 //! | a · b | \|a\|·μb + \|b\|·μa + μa·μb + u·\|v\| |
 //! | a / b | (μa + \|v\|·μb) / (\|b\| − μb) + u·\|v\| (unbounded when \|b\| ≤ μb) |
-//! | −a, a + a | μa (exact) |
+//! | −a | μa (exact) |
+//! | a + a | 2·μa (no rounding; the error doubles) |
 //! | sin a, cos a | μa + [`SINCOS_ERROR`] (\|sin′\|, \|cos′\| ≤ 1) |
 //! | sqrt a | μa / (2·sqrt(\|a\| − μa)) + u·\|v\| |
 //!
@@ -80,7 +81,8 @@ struct RawIr {
 enum Kind {
     Input(usize, usize),
     Const(f64),
-    Output(usize, usize),
+    /// An output element (column-major); every function has one output.
+    Output(usize),
     Add,
     Sub,
     Mul,
@@ -120,7 +122,10 @@ fn parse(f: &RawFunction) -> Program {
             let kind = match i.op.as_str() {
                 "input" => Kind::Input(i.input.expect("input"), i.nz.expect("nz")),
                 "const" => Kind::Const(i.value.expect("value")),
-                "output" => Kind::Output(i.output.expect("output"), i.nz.expect("nz")),
+                "output" => {
+                    assert_eq!(i.output, Some(0), "{}: one output", f.name);
+                    Kind::Output(i.nz.expect("nz"))
+                }
                 "add" => Kind::Add,
                 "sub" => Kind::Sub,
                 "mul" => Kind::Mul,
@@ -145,6 +150,61 @@ fn parse(f: &RawFunction) -> Program {
     Program { instrs, slots }
 }
 
+/// One instruction's f64 value and its bounds (μ₃₂, μ₆₄) from its operands'; `None` for an output.
+fn apply(i: &Instr, v: &[f64], m: &[(f64, f64)], inputs: &[&[f64]]) -> Option<(f64, (f64, f64))> {
+    let round = |x: f64| (U32 * x.abs(), U64 * x.abs());
+    let (va, vb) = (v[i.a], v[i.b]);
+    let (ma, mb) = (m[i.a], m[i.b]);
+    let (x, e) = match i.kind {
+        Kind::Output(..) => return None,
+        Kind::Input(port, nz) => {
+            let x = inputs[port][nz];
+            (x, (U32 * x.abs(), 0.0))
+        }
+        Kind::Const(c) => (c, (U32 * c.abs(), 0.0)),
+        Kind::Add | Kind::Sub => {
+            let x = if matches!(i.kind, Kind::Add) { va + vb } else { va - vb };
+            let r = round(x);
+            (x, (ma.0 + mb.0 + r.0, ma.1 + mb.1 + r.1))
+        }
+        Kind::Mul | Kind::Sq => {
+            let (vb, mb) = if matches!(i.kind, Kind::Sq) { (va, ma) } else { (vb, mb) };
+            let x = va * vb;
+            let r = round(x);
+            let prop = |ea: f64, eb: f64| va.abs() * eb + vb.abs() * ea + ea * eb;
+            (x, (prop(ma.0, mb.0) + r.0, prop(ma.1, mb.1) + r.1))
+        }
+        Kind::Div | Kind::Inv => {
+            let (va, ma, vb, mb) =
+                if matches!(i.kind, Kind::Inv) { (1.0, (0.0, 0.0), va, ma) } else { (va, ma, vb, mb) };
+            let x = va / vb;
+            let r = round(x);
+            let prop = |ea: f64, eb: f64| {
+                let d = vb.abs() - eb;
+                if d > 0.0 { (ea + x.abs() * eb) / d } else { f64::INFINITY }
+            };
+            (x, (prop(ma.0, mb.0) + r.0, prop(ma.1, mb.1) + r.1))
+        }
+        Kind::Neg => (-va, ma),
+        Kind::Twice => (va + va, (2.0 * ma.0, 2.0 * ma.1)),
+        Kind::Copy => (va, ma),
+        Kind::Sin | Kind::Cos => {
+            let x = if matches!(i.kind, Kind::Sin) { va.sin() } else { va.cos() };
+            (x, (ma.0 + SINCOS_ERROR, ma.1 + 4.0 * U64))
+        }
+        Kind::Sqrt => {
+            let x = va.sqrt();
+            let r = round(x);
+            let prop = |ea: f64| {
+                let d = va.abs() - ea;
+                if d > 0.0 { ea / (2.0 * d.sqrt()) } else { f64::INFINITY }
+            };
+            (x, (prop(ma.0) + r.0, prop(ma.1) + r.1))
+        }
+    };
+    Some((x, e))
+}
+
 /// Every function of an IR file by name.
 #[must_use]
 pub fn programs(ir: &Path) -> BTreeMap<String, Program> {
@@ -159,63 +219,48 @@ impl Program {
         let mut v = vec![0.0; self.slots];
         // (μ₃₂, μ₆₄) per slot
         let mut m = vec![(0.0, 0.0); self.slots];
-        let round = |x: f64| (U32 * x.abs(), U64 * x.abs());
         for i in &self.instrs {
-            let (va, vb) = (v[i.a], v[i.b]);
-            let (ma, mb) = (m[i.a], m[i.b]);
-            let (x, e) = match i.kind {
-                Kind::Output(port, nz) => {
-                    debug_assert_eq!(port, 0, "one output");
-                    value[nz] = va;
-                    bound[nz] = ma.0 + ma.1;
+            if let Kind::Output(nz) = i.kind {
+                value[nz] = v[i.a];
+                bound[nz] = m[i.a].0 + m[i.a].1;
+                continue;
+            }
+            if let Some((x, e)) = apply(i, &v, &m, inputs) {
+                v[i.out] = x;
+                m[i.out] = e;
+            }
+        }
+    }
+}
+
+impl Program {
+    /// The function evaluated op by op in f32 with `f32_sincos` for sin and cos: what the
+    /// generated f32 code computes where the build does not fuse multiply–adds.
+    #[allow(clippy::cast_possible_truncation)]
+    pub fn eval_f32(&self, inputs: &[&[f64]], f32_sincos: fn(f32) -> (f32, f32), value: &mut [f64]) {
+        let mut v = vec![0.0_f32; self.slots];
+        for i in &self.instrs {
+            let (a, b) = (v[i.a], v[i.b]);
+            v[i.out] = match i.kind {
+                Kind::Output(nz) => {
+                    value[nz] = f64::from(a);
                     continue;
                 }
-                Kind::Input(port, nz) => {
-                    let x = inputs[port][nz];
-                    (x, (U32 * x.abs(), 0.0))
-                }
-                Kind::Const(c) => (c, (U32 * c.abs(), 0.0)),
-                Kind::Add | Kind::Sub => {
-                    let x = if matches!(i.kind, Kind::Add) { va + vb } else { va - vb };
-                    let r = round(x);
-                    (x, (ma.0 + mb.0 + r.0, ma.1 + mb.1 + r.1))
-                }
-                Kind::Mul | Kind::Sq => {
-                    let (vb, mb) = if matches!(i.kind, Kind::Sq) { (va, ma) } else { (vb, mb) };
-                    let x = va * vb;
-                    let r = round(x);
-                    let prop = |ea: f64, eb: f64| va.abs() * eb + vb.abs() * ea + ea * eb;
-                    (x, (prop(ma.0, mb.0) + r.0, prop(ma.1, mb.1) + r.1))
-                }
-                Kind::Div | Kind::Inv => {
-                    let (va, ma, vb, mb) = if matches!(i.kind, Kind::Inv) { (1.0, (0.0, 0.0), va, ma) } else { (va, ma, vb, mb) };
-                    let x = va / vb;
-                    let r = round(x);
-                    let prop = |ea: f64, eb: f64| {
-                        let d = vb.abs() - eb;
-                        if d > 0.0 { (ea + x.abs() * eb) / d } else { f64::INFINITY }
-                    };
-                    (x, (prop(ma.0, mb.0) + r.0, prop(ma.1, mb.1) + r.1))
-                }
-                Kind::Neg => (-va, ma),
-                Kind::Twice => (va + va, ma),
-                Kind::Copy => (va, ma),
-                Kind::Sin | Kind::Cos => {
-                    let x = if matches!(i.kind, Kind::Sin) { va.sin() } else { va.cos() };
-                    (x, (ma.0 + SINCOS_ERROR, ma.1 + 4.0 * U64))
-                }
-                Kind::Sqrt => {
-                    let x = va.sqrt();
-                    let r = round(x);
-                    let prop = |ea: f64| {
-                        let d = va.abs() - ea;
-                        if d > 0.0 { ea / (2.0 * d.sqrt()) } else { f64::INFINITY }
-                    };
-                    (x, (prop(ma.0) + r.0, prop(ma.1) + r.1))
-                }
+                Kind::Input(port, nz) => inputs[port][nz] as f32,
+                Kind::Const(c) => c as f32,
+                Kind::Add => a + b,
+                Kind::Sub => a - b,
+                Kind::Mul => a * b,
+                Kind::Div => a / b,
+                Kind::Neg => -a,
+                Kind::Twice => a + a,
+                Kind::Sq => a * a,
+                Kind::Inv => 1.0 / a,
+                Kind::Copy => a,
+                Kind::Sin => f32_sincos(a).0,
+                Kind::Cos => f32_sincos(a).1,
+                Kind::Sqrt => a.sqrt(),
             };
-            v[i.out] = x;
-            m[i.out] = e;
         }
     }
 }
@@ -223,9 +268,13 @@ impl Program {
 /// One function's f32 error over the seeded states, relative as ‖Δ‖∞ / (1 + ‖f64‖∞).
 #[derive(Debug, Clone)]
 pub struct Measured {
+    /// The function's name.
     pub function: String,
+    /// The median over the states.
     pub p50: f64,
+    /// The 99th percentile.
     pub p99: f64,
+    /// The largest.
     pub max: f64,
     /// The largest derived bound over the states, in the same relative measure.
     pub bound_max: f64,
@@ -251,7 +300,11 @@ fn state_inputs<A: Arm<N>, const N: usize>(
         .zip(f.input_lens)
         .map(|(port, len)| {
             let range = |lo: f64, hi: f64| {
-                if lo.is_finite() && hi.is_finite() && lo < hi { (lo, hi) } else { (-core::f64::consts::PI, core::f64::consts::PI) }
+                if lo.is_finite() && hi.is_finite() && lo < hi {
+                    (lo, hi)
+                } else {
+                    (-core::f64::consts::PI, core::f64::consts::PI)
+                }
             };
             match *port {
                 "q" | "q_ref" => (0..*len)
@@ -292,7 +345,12 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 /// f64 at `states` seeded states, with the derived bound at each. `ir_dir` holds the arm's IR
 /// and reference file.
 #[must_use]
-pub fn measure<A: Arm<N>, const N: usize>(ir_dir: &Path, single: &[Function], states: usize, seed: u64) -> Vec<Measured> {
+pub fn measure<A: Arm<N>, const N: usize>(
+    ir_dir: &Path,
+    single: &[Function],
+    states: usize,
+    seed: u64,
+) -> Vec<Measured> {
     let programs = programs(&ir_dir.join(format!("{}.json", A::NAME)));
     let reference = cross_check::load(&ir_dir.join(format!("{}.reference.json", A::NAME)));
     let mut results = Vec::new();
@@ -318,7 +376,8 @@ pub fn measure<A: Arm<N>, const N: usize>(ir_dir: &Path, single: &[Function], st
                 let d = (a - b).abs();
                 delta = delta.max(d);
                 // NaN in either is a violation too
-                if !(d <= *mu) && !violated {
+                let within = d <= *mu;
+                if !within && !violated {
                     violated = true;
                     if first_violation.is_none() {
                         first_violation = Some((k, i, d, *mu));

@@ -25,6 +25,27 @@ fn run<A: hinfgen_generated::Arm<N>, const N: usize>(single: &[hinfgen_generated
         std::fs::create_dir_all(&dir).expect("record directory");
         std::fs::write(Path::new(&dir).join(format!("{}.json", A::NAME)), &json).expect("record file");
     }
+    // Without fused multiply–adds, the generated f32 code is the IR evaluated op by op in f32.
+    #[cfg(not(target_feature = "fma"))]
+    {
+        let programs = hinfgen_check::single::programs(&ir_dir.join(format!("{}.json", A::NAME)));
+        let reference = hinfgen_check::cross_check::load(&ir_dir.join(format!("{}.reference.json", A::NAME)));
+        for f in single {
+            let e = &reference.functions[f.name];
+            let (mut got, mut want) = (vec![0.0; f.output_len], vec![0.0; f.output_len]);
+            for k in 0..reference.samples {
+                let inputs: Vec<&[f64]> = f.inputs.iter().map(|port| e.inputs[*port][k].as_slice()).collect();
+                (f.call)(&inputs, &mut got);
+                programs[f.name].eval_f32(&inputs, hinfgen_generated::math::single::sincos, &mut want);
+                assert!(
+                    got.iter().zip(&want).all(|(a, b)| a.to_bits() == b.to_bits()),
+                    "{}::{} sample {k}: the generated f32 code is not the IR in f32: {got:?} != {want:?}",
+                    A::NAME,
+                    f.name
+                );
+            }
+        }
+    }
     for r in &results {
         assert!(
             r.violations == 0,

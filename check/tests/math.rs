@@ -117,3 +117,50 @@ fn sincos2_is_sincos_per_lane() {
         }
     }
 }
+
+/// |math::single::sincos(x) − sin/cos(x)| in f64, for the f32 argument x.
+fn single_error(x: f32) -> f64 {
+    let (s, c) = math::single::sincos(x);
+    let (es, ec) = (f64::from(x).sin(), f64::from(x).cos());
+    (f64::from(s) - es).abs().max((f64::from(c) - ec).abs())
+}
+
+#[test]
+fn single_sincos_is_within_its_bound_on_a_million_angles() {
+    // The bound the f32 error analysis charges each sin and cos (hinfgen_check::single).
+    let bound = hinfgen_check::single::SINCOS_ERROR;
+    let mut rng = Rng::new(0x05EE_DF32);
+    let (mut worst, mut worst_libm) = ((0.0_f64, 0.0_f32), 0.0_f64);
+    for k in 0..1_000_000 {
+        // half where robot angles live, the rest up to the end of the fast path
+        let span = if k % 2 == 0 { 8.0 } else { 5999.0 };
+        #[allow(clippy::cast_possible_truncation)]
+        let x = rng.uniform(-span, span) as f32;
+        let e = single_error(x);
+        if e > worst.0 {
+            worst = (e, x);
+        }
+        let (ls, lc) = libm::sincosf(x);
+        let el = (f64::from(ls) - f64::from(x).sin()).abs().max((f64::from(lc) - f64::from(x).cos()).abs());
+        worst_libm = worst_libm.max(el);
+    }
+    println!("single sincos: worst {:e} at {:e}; libm sincosf: worst {worst_libm:e}", worst.0, worst.1);
+    assert!(worst.0 <= bound, "|single::sincos − sin/cos| = {:e} > {bound:e} at x = {:e}", worst.0, worst.1);
+}
+
+#[test]
+fn single_sincos_at_quadrant_boundaries_and_beyond_the_fast_path() {
+    let bound = hinfgen_check::single::SINCOS_ERROR;
+    for k in -7000_i32..=7000 {
+        #[allow(clippy::cast_possible_truncation)]
+        let x = (f64::from(k) * core::f64::consts::FRAC_PI_4) as f32;
+        for y in [x, f32::from_bits(x.to_bits() + 1), f32::from_bits(x.to_bits().saturating_sub(1))] {
+            let e = single_error(y);
+            assert!(e <= bound, "|single::sincos − sin/cos| = {e:e} at x = {y:e}");
+        }
+    }
+    for x in [f32::INFINITY, f32::NEG_INFINITY, f32::NAN] {
+        let (s, c) = math::single::sincos(x);
+        assert!(s.is_nan() && c.is_nan(), "sincos({x}) = ({s}, {c})");
+    }
+}

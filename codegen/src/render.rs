@@ -388,8 +388,7 @@ pub fn render_sets(
                 "../../build.rs",
                 &[],
                 &[(spec.base_package(), "../../base".to_owned())],
-                false,
-                true,
+                Role::Arm,
             )?,
         );
         arms.push(ArmView {
@@ -416,7 +415,7 @@ pub fn render_sets(
         "What hinfgen's generated arms share: the Arm trait, parameter and design structs, math (no_std)";
     files.insert(
         PathBuf::from("base/Cargo.toml"),
-        manifest(spec, &spec.base_package(), base_description, "../build.rs", &[], &[], true, false)?,
+        manifest(spec, &spec.base_package(), base_description, "../build.rs", &[], &[], Role::Base)?,
     );
     let lib =
         LibTemplate { banner: &ir_banner(LIB_TEMPLATE), arms: &arms, arm_dir: &spec.arm_dir, base_lib: &base_lib }
@@ -437,7 +436,10 @@ pub fn render_sets(
     files.insert(PathBuf::from("build.rs"), format_rust("build.rs", &build)?);
     let description = "Generated dynamics and H-infinity tracking controllers of hinfgen's arms (no_std)";
     let deps = [(spec.base_package(), "base".to_owned())];
-    files.insert(PathBuf::from("Cargo.toml"), manifest(spec, &spec.crate_name, description, "", &arms, &deps, false, false)?);
+    files.insert(
+        PathBuf::from("Cargo.toml"),
+        manifest(spec, &spec.crate_name, description, "", &arms, &deps, Role::Other)?,
+    );
     files.insert(PathBuf::from(STAMP), commit::stamp(&files));
     let entry_set = entries.map(|generated| render_entries(spec, &arms, generated, display_dir)).transpose()?;
     Ok((files, entry_set))
@@ -469,7 +471,7 @@ fn render_entries(
         let description = format!("The hinfgen commands compiled for arm {}", a.module);
         files.insert(
             PathBuf::from(format!("{dir}/Cargo.toml")),
-            manifest(spec, &package, &description, "", &[], &arm_deps, false, false)?,
+            manifest(spec, &package, &description, "", &[], &arm_deps, Role::Other)?,
         );
         deps.push((package, dir));
     }
@@ -479,9 +481,21 @@ fn render_entries(
     files.insert(PathBuf::from("src/lib.rs"), format_rust("src/lib.rs", &lib)?);
     deps.push(("hinfgen-cli".to_owned(), "../cli".to_owned()));
     let description = "Every arm's hinfgen commands, each compiled in the arm's own crate";
-    files.insert(PathBuf::from("Cargo.toml"), manifest(spec, "hinfgen-entries", description, "", &[], &deps, false, false)?);
+    files.insert(
+        PathBuf::from("Cargo.toml"),
+        manifest(spec, "hinfgen-entries", description, "", &[], &deps, Role::Other)?,
+    );
     files.insert(PathBuf::from(STAMP), commit::stamp(&files));
     Ok(files)
+}
+
+/// What a manifest is for: the crate the arms share depends on `libm`; an arm's crate has the
+/// feature `f32`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Role {
+    Base,
+    Arm,
+    Other,
 }
 
 /// One crate's `Cargo.toml`.
@@ -492,8 +506,7 @@ fn manifest(
     build_script: &str,
     arms: &[ArmView],
     path_deps: &[(String, String)],
-    libm: bool,
-    single: bool,
+    role: Role,
 ) -> Result<String, RenderError> {
     let text = ManifestTemplate {
         banner: &banner(None, MANIFEST_TEMPLATE, &spec.regenerate),
@@ -503,8 +516,8 @@ fn manifest(
         build_script,
         arms,
         path_deps,
-        libm,
-        single,
+        libm: role == Role::Base,
+        single: role == Role::Arm,
     }
     .render()
     .map_err(|source| RenderError::Template { what: format!("{package}'s Cargo.toml"), source })?;

@@ -37,3 +37,18 @@ fn sections_cover_the_module() {
     let lines = |s: &str| s.lines().filter(|l| !l.trim().is_empty()).count();
     assert_eq!(lines(&joined), lines(&code));
 }
+
+/// The paper arm's controller in f32 (its crate's module `single`): the same statements as the
+/// f64 section's, in f32 types and literals.
+#[test]
+fn single_precision_controller() {
+    let ir = ir::load(&common::root().join("design/ir/paper_2link.json")).expect("valid");
+    let iface = hinfgen_codegen::interface::of(&ir).expect("an arm");
+    let code =
+        render::render_single(&ir, &iface, "design/ir/paper_2link.json", "make generate", "hinfgen_generated_base")
+            .expect("renders");
+    let sections = render::module_sections(&code);
+    let (_, text) = sections.iter().find(|(s, _)| s == "hinf_torque").expect("a hinf_torque section");
+    assert!(!text.contains("f64"), "the f32 controller names f64");
+    common::insta_settings().bind(|| insta::assert_snapshot!("paper_2link__single__hinf_torque", text));
+}

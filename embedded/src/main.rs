@@ -41,7 +41,15 @@ fn rel(got: &[f64], want: &[f64]) -> f64 {
     for (g, w) in got.iter().zip(want) {
         let e = (g - w).abs();
         // NaN is the worst error
-        d = if e.is_nan() || e > d { if e.is_nan() { f64::INFINITY } else { e } } else { d };
+        d = if e.is_nan() || e > d {
+            if e.is_nan() {
+                f64::INFINITY
+            } else {
+                e
+            }
+        } else {
+            d
+        };
         m = m.max(w.abs());
     }
     d / (1.0 + m)
@@ -128,7 +136,12 @@ macro_rules! arm {
             *ok &= pass;
             hprintln!(
                 "RESULT arm={} function={} precision={} worst={:e} bound={:e} ok={}",
-                $name, function, precision, worst, bound, u8::from(pass)
+                $name,
+                function,
+                precision,
+                worst,
+                bound,
+                u8::from(pass)
             );
         }
         let mut ok = true; // within bounds
@@ -136,22 +149,42 @@ macro_rules! arm {
         for (x, want) in references::$hinf {
             let (kp, kv, p21, p22) = (flat::matrix(x[5]), flat::matrix(x[6]), flat::matrix(x[7]), flat::matrix(x[8]));
             let y = arm::hinf_torque(
-                flat::vector(x[0]), flat::vector(x[1]), flat::vector(x[2]), flat::vector(x[3]), flat::vector(x[4]),
-                &kp, &kv, &p21, &p22, x[9][0],
+                flat::vector(x[0]),
+                flat::vector(x[1]),
+                flat::vector(x[2]),
+                flat::vector(x[3]),
+                flat::vector(x[4]),
+                &kp,
+                &kv,
+                &p21,
+                &p22,
+                x[9][0],
             );
             h64 = h64.max(rel(&y, want));
             let (kp, kv, p21, p22) =
                 (flat::matrix_f32(x[5]), flat::matrix_f32(x[6]), flat::matrix_f32(x[7]), flat::matrix_f32(x[8]));
             let y = arm::single::hinf_torque(
-                &flat::vector_f32(x[0]), &flat::vector_f32(x[1]), &flat::vector_f32(x[2]),
-                &flat::vector_f32(x[3]), &flat::vector_f32(x[4]), &kp, &kv, &p21, &p22, x[9][0] as f32,
+                &flat::vector_f32(x[0]),
+                &flat::vector_f32(x[1]),
+                &flat::vector_f32(x[2]),
+                &flat::vector_f32(x[3]),
+                &flat::vector_f32(x[4]),
+                &kp,
+                &kv,
+                &p21,
+                &p22,
+                x[9][0] as f32,
             );
             h32 = h32.max(rel(&widen(y), want));
         }
         for (x, want) in references::$fd {
             let y = arm::forward_dynamics(flat::vector(x[0]), flat::vector(x[1]), flat::vector(x[2]));
             f64w = f64w.max(rel(&y, want));
-            let y = arm::single::forward_dynamics(&flat::vector_f32(x[0]), &flat::vector_f32(x[1]), &flat::vector_f32(x[2]));
+            let y = arm::single::forward_dynamics(
+                &flat::vector_f32(x[0]),
+                &flat::vector_f32(x[1]),
+                &flat::vector_f32(x[2]),
+            );
             f32w = f32w.max(rel(&widen(y), want));
         }
         check(&mut ok, "hinf_torque", "f64", h64, F64_TOL);
@@ -179,7 +212,11 @@ macro_rules! arm {
             let stack = stack_used(|| call());
             hprintln!(
                 "TIMING arm={} function={} precision={} instructions={:.0} stack={}",
-                $name, function, precision, instructions, stack
+                $name,
+                function,
+                precision,
+                instructions,
+                stack
             );
         };
         let clock: &mut Clock = &mut $clock;
@@ -187,7 +224,9 @@ macro_rules! arm {
             black_box((black_box(hinf64))(&q, &qd, &qr, &qdr, &qddr, &d.kp, &d.kv, &d.p21, &d.p22, d.r));
         });
         timing(clock, "hinf_torque", "f32", &mut || {
-            black_box((black_box(hinf32))(&q32, &qd32, &qr32, &qdr32, &qddr32, &kp32, &kv32, &p2132, &p2232, d.r as f32));
+            black_box((black_box(hinf32))(
+                &q32, &qd32, &qr32, &qdr32, &qddr32, &kp32, &kv32, &p2132, &p2232, d.r as f32,
+            ));
         });
         timing(clock, "forward_dynamics", "f64", &mut || {
             black_box((black_box(fd64))(&q, &qd, &tau));
@@ -215,10 +254,25 @@ fn main() -> ! {
     let mut clock = Clock::new(peripherals.SYST);
     hprintln!("CALIBRATION instructions_per_tick={:.3}", clock.per_tick);
     let mut ok = arm!(
-        clock, "paper_2link", hinfgen_generated_paper_2link, 2, PAPER_2LINK_HINF_TORQUE, PAPER_2LINK_HINF_TORQUE_BOUND,
-        PAPER_2LINK_FORWARD_DYNAMICS, PAPER_2LINK_FORWARD_DYNAMICS_BOUND
+        clock,
+        "paper_2link",
+        hinfgen_generated_paper_2link,
+        2,
+        PAPER_2LINK_HINF_TORQUE,
+        PAPER_2LINK_HINF_TORQUE_BOUND,
+        PAPER_2LINK_FORWARD_DYNAMICS,
+        PAPER_2LINK_FORWARD_DYNAMICS_BOUND
     );
-    ok &= arm!(clock, "ur5", hinfgen_generated_ur5, 6, UR5_HINF_TORQUE, UR5_HINF_TORQUE_BOUND, UR5_FORWARD_DYNAMICS, UR5_FORWARD_DYNAMICS_BOUND);
+    ok &= arm!(
+        clock,
+        "ur5",
+        hinfgen_generated_ur5,
+        6,
+        UR5_HINF_TORQUE,
+        UR5_HINF_TORQUE_BOUND,
+        UR5_FORWARD_DYNAMICS,
+        UR5_FORWARD_DYNAMICS_BOUND
+    );
     for (name, f) in [("single", sincos_single as fn(f32) -> (f32, f32)), ("libm", sincos_libm)] {
         let n = clock.instructions(|| {
             black_box(f(black_box(0.7)));

@@ -217,7 +217,14 @@ pub fn module_view(
         (Some(a), Some(i)) => Some(arm_impl_view(ir, i, &camel_case(&a.name))),
         _ => None,
     };
-    ModuleView { banner, doc, constants, functions: ir.functions.iter().map(|f| function_view(f, Scalar::F64)).collect(), math, arm }
+    ModuleView {
+        banner,
+        doc,
+        constants,
+        functions: ir.functions.iter().map(|f| function_view(f, Scalar::F64)).collect(),
+        math,
+        arm,
+    }
 }
 
 /// How a flat column-major slice is loaded as a single-precision argument (each value rounded

@@ -281,7 +281,8 @@ pub mod single {
     #[inline(always)]
     #[must_use]
     pub fn sincos(x: f32) -> (f32, f32) {
-        if !(x.abs() < REDUCED_LIMIT) {
+        let fast = x.abs() < REDUCED_LIMIT;
+        if !fast {
             return libm::sincosf(x);
         }
         let t = x * FRAC_2_PI + ROUND;
