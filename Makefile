@@ -67,7 +67,7 @@ SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
 
 .PHONY: FORCE all help venv design generate iterate fixtures op-table build python summary study studies bench bench-generate bench-pinocchio bench-python \
-  bench-test bench-scipy bench-report loop-timing scaling bench-callgrind sweep test test-python test-rust test-sweep test-docs test-layers lint \
+  bench-test bench-scipy bench-report loop-timing scaling bench-callgrind sweep ray bench-sweep bench-cluster test test-python test-rust test-sweep test-docs test-layers lint \
   check review clean FORCE ffi test-ffi cpp-loop realtime
 
 all: $(if $(ARM),iterate,study ffi python) ## design, generate, build, run the paper's study, build the C ABI and the Python extension (with ARM=: `make iterate`)
@@ -272,6 +272,22 @@ bench-callgrind: generate bench-generate | $(VENV)/.installed ## instructions pe
 # Minutes on 2 cores: only `make bench-pinocchio` builds it.
 PIN_CXXFLAGS := -std=c++17 -O3 -march=x86-64-v3 -DNDEBUG -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
   -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12
+# Ray, for sweeps sharded over a cluster: installed only where needed (the sweep tests, the
+# cluster measurement, which also times a fresh install of it).
+RAY := $(VENV)/.ray
+$(RAY): $(VENV)/.installed pyproject.toml
+	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev,ray]'
+	touch $@
+
+ray: $(RAY) ## install Ray into .venv (the `ray` extra of pyproject.toml), for hinfgen.sweep on a cluster
+
+bench-sweep: generate ## sweeps of the paper arm, UR5 and Panda: plants/s and RK4 steps/s, law and plant apart vs fused, 1 and 2 threads, and a profile, into docs/bench-sweep.md
+	$(CARGO) build --release --example bench_sweep
+	$(PY) -m tools.bench_sweep
+
+bench-cluster: $(PYTHON_EXT) $(RAY) ## hinfgen.sweep on a local Ray cluster: overhead per shard, 1 -> 2 workers, the 10^6-plant UR5 estimate, into docs/bench-cluster.md
+	$(PY) -m tools.bench_cluster
+
 $(VENV)/.bench: $(VENV)/.installed
 	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev,bench]'
 	touch $@
@@ -312,7 +328,7 @@ sweep: $(CODEGEN) | $(VENV)/.installed ## seeded random arms n = 2..10: derive, 
 
 test: test-python test-rust test-ffi test-sweep test-docs test-layers lint check ## every test and gate, Python, Rust, C and C++
 
-test-python: $(CODEGEN) $(PYTHON_EXT) $(HINFGEN) | $(VENV)/.installed ## pytest for design/, tools/ and the extension (python/tests; the snapshot-focus test runs codegen)
+test-python: $(CODEGEN) $(PYTHON_EXT) $(HINFGEN) $(RAY) | $(VENV)/.installed ## pytest for design/, tools/ and the extension (python/tests; the snapshot-focus test runs codegen)
 	$(PY) -m pytest -q
 
 test-rust: generate ## cargo test of the default members (snapshots are never written here)

@@ -275,6 +275,63 @@ def check_control_period(
     )
 
 
+# The laws a closed-loop function is built for: those of the reference signals, as the simulator runs them.
+CLOSED_LOOP_LAWS = ("computed_torque", "hinf_torque")
+
+
+def closed_loop_functions(
+    n: int, shipped: dict[str, FunctionSpec], design_inputs: list[Binding], psyms: list[Binding]
+) -> list[FunctionSpec]:
+    """One function per law of `CLOSED_LOOP_LAWS` that closes the loop in one graph: the law on the
+    nominal model, its torque saturated at ±effort, plus the torque from outside (friction,
+    disturbances, stops), into the plant's forward dynamics with the runtime parameters.
+
+    The simulator's rate of a continuous law is this function: built from the shipped functions
+    (their calls inlined) and CSE'd as one graph, so the sines, cosines and kinematics the law and
+    the plant share are computed once. The H∞ law's torque is computed torque plus the auxiliary
+    input, as the simulator composes it from the separate functions."""
+    named = {name: spec.function for name, spec in shipped.items()}
+    # The law's signal ports (q, q̇, q_ref, q̇_ref, q̈_ref), then the torques from outside.
+    law_ports = shipped["computed_torque"].inputs[:5]
+    q, qd, q_ref, qd_ref, qdd_ref = (ca.SX.sym(p.name, n) for p in law_ports)
+    tau_ext, effort = ca.SX.sym("tau_ext", n), ca.SX.sym("effort", n)
+    gains = [sym for sym, _ in design_inputs]
+    params = [sym for sym, _ in psyms]
+    signals: list[Binding] = [
+        *zip((q, qd, q_ref, qd_ref, qdd_ref), law_ports, strict=True),
+        (
+            tau_ext,
+            Port("tau_ext", n, 1, "N m", "torque from outside the controller: stops minus friction and disturbances"),
+        ),
+        (effort, Port("effort", n, 1, "N m", "the actuators' torque limits (> 0; infinite: none)")),
+    ]
+    ctc = named["computed_torque"](q, qd, q_ref, qd_ref, qdd_ref, *gains)
+    aux = named["hinf_auxiliary"](q, q_ref - q, qd_ref - qd, *gains)
+    torques = {"computed_torque": (ctc, ca.SX.zeros(n, 1)), "hinf_torque": (ctc + aux, aux)}
+    out = []
+    for law in CLOSED_LOOP_LAWS:
+        command, u = torques[law]
+        tau = ca.fmin(ca.fmax(command, -effort), effort)
+        qdd = named["forward_dynamics_param"](q, qd, tau + tau_ext, *params)
+        doc = (
+            f"The closed loop under {law}: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with "
+            f"τ = {law}(...) saturated at ±effort on the nominal model, in one graph."
+        )
+        out.append(
+            _function(
+                "closed_loop_" + law,
+                doc,
+                [*signals, *design_inputs, *psyms],
+                [
+                    (qdd, Port("qdd", n, 1, "rad/s^2", "the plant's joint accelerations")),
+                    (tau, Port("tau", n, 1, "N m", "the applied torque: the law's, saturated at ±effort")),
+                    (u, Port("u", n, 1, "N m", "the H∞ auxiliary input (zero under computed torque)")),
+                ],
+            )
+        )
+    return out
+
+
 def check_mass_matrix(cfg: ArmConfig, mass_matrix: ca.Function) -> None:
     """Refuse an arm whose M(q) is singular to working precision somewhere, naming the joint
     along which it is (M's eigenvector of the smallest eigenvalue) and the link values to change.
@@ -398,6 +455,7 @@ def build(cfg: ArmConfig) -> Design:
     )
     specs.extend(param_specs)
     named = {s.function.name(): s.function for s in specs}
+    specs.extend(closed_loop_functions(n, {s.function.name(): s for s in specs}, design_inputs, psyms))
 
     def at(r: float) -> Sampling:
         return analyse(named["mass_matrix"], named["gravity"], ctl.kp, ctl.kv, p, r, [cert.maximiser], cfg.limits)

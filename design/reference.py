@@ -62,8 +62,10 @@ class _Sampler:
             return rng.uniform(-3.0, 3.0, n)
         if port_name in ("qdd", "qdd_ref"):
             return rng.uniform(-10.0, 10.0, n)
-        if port_name == "tau":
+        if port_name in ("tau", "tau_ext"):
             return rng.uniform(-self.torque_scale, self.torque_scale, n)
+        if port_name == "effort":  # some joints saturate, some do not
+            return rng.uniform(0.05, 2.0, n) * self.torque_scale
         if port_name == "q_ref":
             return point["q"] + rng.uniform(-0.5, 0.5, n)
         if port_name == "qd_ref":

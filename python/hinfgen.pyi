@@ -15,7 +15,7 @@ takes ``out=``, a writeable C-contiguous float64 array of the result's shape to 
 (and return) instead of a new array. Batched calls run in Rust with the GIL released.
 """
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from os import PathLike
 from typing import Any
 
@@ -186,3 +186,62 @@ def time_rust(arm: str | Arm, function: str, q: _Array, qd: _Array, tau: _Array,
     """The Rust ns per call of ``function`` ("mass_matrix" or "forward_dynamics") over the states
     of ``q``, ``qd``, ``tau`` ((S, n) each), called directly on fixed-size arrays in a Rust loop,
     once per round: the baseline ``make bench-python`` sets the batched calls beside."""
+
+def sweep(
+    study: str | PathLike[str],
+    out: str | PathLike[str],
+    *,
+    address: str | None = None,
+    shards: int | None = None,
+    results: str | PathLike[str] | None = None,
+    resume: bool = False,
+    ir: str | PathLike[str] = "design/ir",
+    samples: int | None = None,
+    battery: bool = True,
+    max_retries: int = 3,
+    threads: int = 1,
+    progress: Callable[[int, int, float, float], None] | None = ...,
+) -> list[str]:
+    """The study with its Monte Carlo sweep in ``shards`` Ray tasks of sample ranges (default
+    min(samples, 64)), on the cluster whose head is at ``address`` (host:port; None: a local one
+    started here), into the report folder ``out``: the report ``run_study(study, out)`` writes,
+    byte for byte. Each finished shard is written to ``results`` (default: ``out`` + ".shards")
+    before the merge; ``resume=True`` continues an interrupted sweep from them. A task whose
+    worker dies is retried ``max_retries`` times; each runs on ``threads`` threads.
+    ``progress(shards done, shards, plants/s, seconds left)`` follows each shard (default: a line
+    on stderr). Needs Ray (the ``ray`` extra). Errors: ValueError, one line."""
+
+def sweep_plan(
+    path: str | PathLike[str], *, ir: str | PathLike[str] = "design/ir", samples: int | None = None
+) -> dict[str, Any]:
+    """The study's sweep: ``arm``, ``n``, ``samples``, ``runs`` ((controller, case) pairs) and
+    ``model_hash``; a ValueError for a study without ``[uncertainty]``."""
+
+def sweep_shard(
+    path: str | PathLike[str],
+    start: int,
+    stop: int,
+    *,
+    ir: str | PathLike[str] = "design/ir",
+    samples: int | None = None,
+    threads: int = 1,
+) -> dict[str, Any]:
+    """Samples ``start..stop`` of the study's sweep, run in Rust on ``threads`` threads with the
+    GIL released: ``start``, ``max_e`` and ``l2_e`` ((stop - start, runs, n) float64, NaN where a
+    run failed), ``saturated`` ((stop - start, runs) bool) and ``failures`` ((sample, run,
+    message) for each failed run)."""
+
+def report_sweep(
+    path: str | PathLike[str],
+    out: str | PathLike[str],
+    max_e: _Array,
+    l2_e: _Array,
+    saturated: _Array,
+    failures: Sequence[tuple[int, int, str]],
+    *,
+    ir: str | PathLike[str] = "design/ir",
+    battery: bool = True,
+    samples: int | None = None,
+) -> list[str]:
+    """``run_study(path, out)`` with the sweep's outcomes given (every sample's, as the shards of
+    ``sweep_shard`` give them, concatenated in sample order) instead of run here."""

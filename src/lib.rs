@@ -85,7 +85,7 @@ pub mod robustness {
 }
 
 /// A study file into its report folder over every compiled arm: the whole of `hinfgen study` as
-/// one call, for the Python binding.
+/// one call, for the Python binding; and a study's sweep in shards, for a cluster's workers.
 pub mod job {
     use std::path::Path;
 
@@ -100,5 +100,45 @@ pub mod job {
         progress: &dyn Progress,
     ) -> Result<Vec<String>, String> {
         hinfgen_cli::job::run_study_to_folder(hinfgen_entries::ARMS, file, ir, out, options, progress)
+    }
+
+    pub use hinfgen_cli::job::SweepPlan;
+    pub use hinfgen_study::sweep::FlatOutcomes;
+
+    /// [`hinfgen_cli::job::run_study_with_outcomes_to_folder`] over every arm's entry.
+    pub fn run_study_with_outcomes_to_folder(
+        file: &Path,
+        ir: &Path,
+        out: &Path,
+        options: &RunOptions,
+        progress: &dyn Progress,
+        given: &FlatOutcomes,
+    ) -> Result<Vec<String>, String> {
+        hinfgen_cli::job::run_study_with_outcomes_to_folder(
+            hinfgen_entries::ARMS,
+            file,
+            ir,
+            out,
+            options,
+            progress,
+            given,
+        )
+    }
+
+    /// [`hinfgen_cli::job::sweep_plan`] over every arm's entry.
+    pub fn sweep_plan(file: &Path, ir: &Path, options: &RunOptions) -> Result<SweepPlan, String> {
+        hinfgen_cli::job::sweep_plan(hinfgen_entries::ARMS, file, ir, options)
+    }
+
+    /// [`hinfgen_cli::job::sweep_shard`] over every arm's entry.
+    pub fn sweep_shard(
+        file: &Path,
+        ir: &Path,
+        options: &RunOptions,
+        start: usize,
+        stop: usize,
+        threads: usize,
+    ) -> Result<FlatOutcomes, String> {
+        hinfgen_cli::job::sweep_shard(hinfgen_entries::ARMS, file, ir, options, start, stop, threads)
     }
 }

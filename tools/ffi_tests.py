@@ -71,7 +71,9 @@ def data_and_callers(arm: Arm, cpp: bool) -> tuple[list[str], list[str]]:
     lines: list[str] = []
     entries: list[str] = []
     samples = arm.reference["samples"]
-    for f in arm.functions:
+    # Functions of one output; the closed-loop functions (three, for the simulator) are checked
+    # against the functions they fuse in tests/closed_loop.rs.
+    for f in (f for f in arm.functions if len(f["outputs"]) == 1):
         ev = arm.reference["functions"][f["name"]]
         tag = f"{arm.name}_{f['name']}"
         lens = []

@@ -289,6 +289,56 @@ int32_t hinfgen_panda_kinetic_energy_param(const double q[7], const double qd[7]
 int32_t hinfgen_panda_potential_energy_param(const double q[7], const double mass[7], const double com[21], const double inertia[42], const double armature[7], double *v);
 
 /**
+ * The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (7 values)
+ * @param qd measured joint velocities [rad/s] (7 values)
+ * @param q_ref reference joint angles [rad] (7 values)
+ * @param qd_ref reference joint velocities [rad/s] (7 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (7 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (7 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (7 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (7x7 row-major, 49 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (7x7 row-major, 49 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (7x7 row-major, 49 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (7x7 row-major, 49 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (7 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (7x3 row-major (3 per joint), 21 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (7x6 row-major (6 per joint), 42 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (7 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (7 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (7 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (7 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_closed_loop_computed_torque(const double q[7], const double qd[7], const double q_ref[7], const double qd_ref[7], const double qdd_ref[7], const double tau_ext[7], const double effort[7], const double kp[49], const double kv[49], const double p21[49], const double p22[49], double r, const double mass[7], const double com[21], const double inertia[42], const double armature[7], double qdd[7], double tau[7], double u[7]);
+
+/**
+ * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (7 values)
+ * @param qd measured joint velocities [rad/s] (7 values)
+ * @param q_ref reference joint angles [rad] (7 values)
+ * @param qd_ref reference joint velocities [rad/s] (7 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (7 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (7 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (7 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (7x7 row-major, 49 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (7x7 row-major, 49 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (7x7 row-major, 49 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (7x7 row-major, 49 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (7 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (7x3 row-major (3 per joint), 21 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (7x6 row-major (6 per joint), 42 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (7 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (7 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (7 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (7 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_closed_loop_hinf_torque(const double q[7], const double qd[7], const double q_ref[7], const double qd_ref[7], const double qdd_ref[7], const double tau_ext[7], const double effort[7], const double kp[49], const double kv[49], const double p21[49], const double p22[49], double r, const double mass[7], const double com[21], const double inertia[42], const double armature[7], double qdd[7], double tau[7], double u[7]);
+
+/**
  * The controller of arm panda: the design its laws take, the effort limits and the law.
  * hinfgen_panda_controller_init fills it with the arm file's design, the arm's effort
  * limits and HINFGEN_LAW_HINF_TORQUE; any field may be changed afterwards.
@@ -579,6 +629,58 @@ int32_t hinfgen_paper_2link_kinetic_energy_param(const double q[2], const double
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_paper_2link_potential_energy_param(const double q[2], const double mass[2], const double length[2], const double com[2], const double inertia[2], const double armature[2], double *v);
+
+/**
+ * The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (2 values)
+ * @param qd measured joint velocities [rad/s] (2 values)
+ * @param q_ref reference joint angles [rad] (2 values)
+ * @param qd_ref reference joint velocities [rad/s] (2 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (2 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (2 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (2 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (2x2 row-major, 4 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (2x2 row-major, 4 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (2x2 row-major, 4 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (2x2 row-major, 4 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (2 values)
+ * @param length link lengths [m] (2 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (2 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (2 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (2 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (2 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (2 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (2 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_closed_loop_computed_torque(const double q[2], const double qd[2], const double q_ref[2], const double qd_ref[2], const double qdd_ref[2], const double tau_ext[2], const double effort[2], const double kp[4], const double kv[4], const double p21[4], const double p22[4], double r, const double mass[2], const double length[2], const double com[2], const double inertia[2], const double armature[2], double qdd[2], double tau[2], double u[2]);
+
+/**
+ * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (2 values)
+ * @param qd measured joint velocities [rad/s] (2 values)
+ * @param q_ref reference joint angles [rad] (2 values)
+ * @param qd_ref reference joint velocities [rad/s] (2 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (2 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (2 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (2 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (2x2 row-major, 4 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (2x2 row-major, 4 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (2x2 row-major, 4 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (2x2 row-major, 4 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (2 values)
+ * @param length link lengths [m] (2 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (2 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (2 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (2 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (2 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (2 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (2 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_closed_loop_hinf_torque(const double q[2], const double qd[2], const double q_ref[2], const double qd_ref[2], const double qdd_ref[2], const double tau_ext[2], const double effort[2], const double kp[4], const double kv[4], const double p21[4], const double p22[4], double r, const double mass[2], const double length[2], const double com[2], const double inertia[2], const double armature[2], double qdd[2], double tau[2], double u[2]);
 
 /**
  * The controller of arm paper_2link: the design its laws take, the effort limits and the law.
@@ -873,6 +975,58 @@ int32_t hinfgen_planar_3link_kinetic_energy_param(const double q[3], const doubl
 int32_t hinfgen_planar_3link_potential_energy_param(const double q[3], const double mass[3], const double length[3], const double com[3], const double inertia[3], const double armature[3], double *v);
 
 /**
+ * The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (3 values)
+ * @param qd measured joint velocities [rad/s] (3 values)
+ * @param q_ref reference joint angles [rad] (3 values)
+ * @param qd_ref reference joint velocities [rad/s] (3 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (3 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (3 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (3 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (3x3 row-major, 9 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (3x3 row-major, 9 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (3x3 row-major, 9 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (3x3 row-major, 9 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (3 values)
+ * @param length link lengths [m] (3 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (3 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (3 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (3 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (3 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (3 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (3 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_closed_loop_computed_torque(const double q[3], const double qd[3], const double q_ref[3], const double qd_ref[3], const double qdd_ref[3], const double tau_ext[3], const double effort[3], const double kp[9], const double kv[9], const double p21[9], const double p22[9], double r, const double mass[3], const double length[3], const double com[3], const double inertia[3], const double armature[3], double qdd[3], double tau[3], double u[3]);
+
+/**
+ * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (3 values)
+ * @param qd measured joint velocities [rad/s] (3 values)
+ * @param q_ref reference joint angles [rad] (3 values)
+ * @param qd_ref reference joint velocities [rad/s] (3 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (3 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (3 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (3 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (3x3 row-major, 9 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (3x3 row-major, 9 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (3x3 row-major, 9 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (3x3 row-major, 9 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (3 values)
+ * @param length link lengths [m] (3 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (3 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (3 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (3 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (3 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (3 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (3 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_closed_loop_hinf_torque(const double q[3], const double qd[3], const double q_ref[3], const double qd_ref[3], const double qdd_ref[3], const double tau_ext[3], const double effort[3], const double kp[9], const double kv[9], const double p21[9], const double p22[9], double r, const double mass[3], const double length[3], const double com[3], const double inertia[3], const double armature[3], double qdd[3], double tau[3], double u[3]);
+
+/**
  * The controller of arm planar_3link: the design its laws take, the effort limits and the law.
  * hinfgen_planar_3link_controller_init fills it with the arm file's design, the arm's effort
  * limits and HINFGEN_LAW_HINF_TORQUE; any field may be changed afterwards.
@@ -1163,6 +1317,58 @@ int32_t hinfgen_planar_4link_kinetic_energy_param(const double q[4], const doubl
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_planar_4link_potential_energy_param(const double q[4], const double mass[4], const double length[4], const double com[4], const double inertia[4], const double armature[4], double *v);
+
+/**
+ * The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (4 values)
+ * @param qd measured joint velocities [rad/s] (4 values)
+ * @param q_ref reference joint angles [rad] (4 values)
+ * @param qd_ref reference joint velocities [rad/s] (4 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (4 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (4 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (4 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (4x4 row-major, 16 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (4x4 row-major, 16 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (4x4 row-major, 16 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (4x4 row-major, 16 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (4 values)
+ * @param length link lengths [m] (4 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (4 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (4 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (4 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (4 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (4 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_closed_loop_computed_torque(const double q[4], const double qd[4], const double q_ref[4], const double qd_ref[4], const double qdd_ref[4], const double tau_ext[4], const double effort[4], const double kp[16], const double kv[16], const double p21[16], const double p22[16], double r, const double mass[4], const double length[4], const double com[4], const double inertia[4], const double armature[4], double qdd[4], double tau[4], double u[4]);
+
+/**
+ * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (4 values)
+ * @param qd measured joint velocities [rad/s] (4 values)
+ * @param q_ref reference joint angles [rad] (4 values)
+ * @param qd_ref reference joint velocities [rad/s] (4 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (4 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (4 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (4 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (4x4 row-major, 16 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (4x4 row-major, 16 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (4x4 row-major, 16 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (4x4 row-major, 16 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (4 values)
+ * @param length link lengths [m] (4 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (4 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (4 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (4 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (4 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (4 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_closed_loop_hinf_torque(const double q[4], const double qd[4], const double q_ref[4], const double qd_ref[4], const double qdd_ref[4], const double tau_ext[4], const double effort[4], const double kp[16], const double kv[16], const double p21[16], const double p22[16], double r, const double mass[4], const double length[4], const double com[4], const double inertia[4], const double armature[4], double qdd[4], double tau[4], double u[4]);
 
 /**
  * The controller of arm planar_4link: the design its laws take, the effort limits and the law.
@@ -1457,6 +1663,58 @@ int32_t hinfgen_planar_6link_kinetic_energy_param(const double q[6], const doubl
 int32_t hinfgen_planar_6link_potential_energy_param(const double q[6], const double mass[6], const double length[6], const double com[6], const double inertia[6], const double armature[6], double *v);
 
 /**
+ * The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (6 values)
+ * @param qd measured joint velocities [rad/s] (6 values)
+ * @param q_ref reference joint angles [rad] (6 values)
+ * @param qd_ref reference joint velocities [rad/s] (6 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (6 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (6 values)
+ * @param length link lengths [m] (6 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (6 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (6 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (6 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (6 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (6 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (6 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_closed_loop_computed_torque(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double length[6], const double com[6], const double inertia[6], const double armature[6], double qdd[6], double tau[6], double u[6]);
+
+/**
+ * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (6 values)
+ * @param qd measured joint velocities [rad/s] (6 values)
+ * @param q_ref reference joint angles [rad] (6 values)
+ * @param qd_ref reference joint velocities [rad/s] (6 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (6 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (6 values)
+ * @param length link lengths [m] (6 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (6 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (6 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (6 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (6 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (6 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (6 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_closed_loop_hinf_torque(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double length[6], const double com[6], const double inertia[6], const double armature[6], double qdd[6], double tau[6], double u[6]);
+
+/**
  * The controller of arm planar_6link: the design its laws take, the effort limits and the law.
  * hinfgen_planar_6link_controller_init fills it with the arm file's design, the arm's effort
  * limits and HINFGEN_LAW_HINF_TORQUE; any field may be changed afterwards.
@@ -1741,6 +1999,56 @@ int32_t hinfgen_so101_kinetic_energy_param(const double q[5], const double qd[5]
 int32_t hinfgen_so101_potential_energy_param(const double q[5], const double mass[5], const double com[15], const double inertia[30], const double armature[5], double *v);
 
 /**
+ * The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (5 values)
+ * @param qd measured joint velocities [rad/s] (5 values)
+ * @param q_ref reference joint angles [rad] (5 values)
+ * @param qd_ref reference joint velocities [rad/s] (5 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (5 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (5 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (5 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (5x5 row-major, 25 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (5x5 row-major, 25 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (5x5 row-major, 25 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (5x5 row-major, 25 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (5 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (5x3 row-major (3 per joint), 15 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (5x6 row-major (6 per joint), 30 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (5 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (5 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (5 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (5 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_closed_loop_computed_torque(const double q[5], const double qd[5], const double q_ref[5], const double qd_ref[5], const double qdd_ref[5], const double tau_ext[5], const double effort[5], const double kp[25], const double kv[25], const double p21[25], const double p22[25], double r, const double mass[5], const double com[15], const double inertia[30], const double armature[5], double qdd[5], double tau[5], double u[5]);
+
+/**
+ * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (5 values)
+ * @param qd measured joint velocities [rad/s] (5 values)
+ * @param q_ref reference joint angles [rad] (5 values)
+ * @param qd_ref reference joint velocities [rad/s] (5 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (5 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (5 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (5 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (5x5 row-major, 25 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (5x5 row-major, 25 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (5x5 row-major, 25 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (5x5 row-major, 25 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (5 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (5x3 row-major (3 per joint), 15 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (5x6 row-major (6 per joint), 30 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (5 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (5 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (5 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (5 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_closed_loop_hinf_torque(const double q[5], const double qd[5], const double q_ref[5], const double qd_ref[5], const double qdd_ref[5], const double tau_ext[5], const double effort[5], const double kp[25], const double kv[25], const double p21[25], const double p22[25], double r, const double mass[5], const double com[15], const double inertia[30], const double armature[5], double qdd[5], double tau[5], double u[5]);
+
+/**
  * The controller of arm so101: the design its laws take, the effort limits and the law.
  * hinfgen_so101_controller_init fills it with the arm file's design, the arm's effort
  * limits and HINFGEN_LAW_HINF_TORQUE; any field may be changed afterwards.
@@ -2023,6 +2331,56 @@ int32_t hinfgen_ur5_kinetic_energy_param(const double q[6], const double qd[6], 
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_ur5_potential_energy_param(const double q[6], const double mass[6], const double com[18], const double inertia[36], const double armature[6], double *v);
+
+/**
+ * The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (6 values)
+ * @param qd measured joint velocities [rad/s] (6 values)
+ * @param q_ref reference joint angles [rad] (6 values)
+ * @param qd_ref reference joint velocities [rad/s] (6 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (6 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (6 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (6x3 row-major (3 per joint), 18 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (6x6 row-major, 36 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (6 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (6 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (6 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (6 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_closed_loop_computed_torque(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double com[18], const double inertia[36], const double armature[6], double qdd[6], double tau[6], double u[6]);
+
+/**
+ * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+ * @param q measured joint angles [rad] (6 values)
+ * @param qd measured joint velocities [rad/s] (6 values)
+ * @param q_ref reference joint angles [rad] (6 values)
+ * @param qd_ref reference joint velocities [rad/s] (6 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (6 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (6 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (6x3 row-major (3 per joint), 18 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (6x6 row-major, 36 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (6 values)
+ * @param qdd out: the plant's joint accelerations [rad/s^2] (6 values)
+ * @param tau out: the applied torque: the law's, saturated at ±effort [N m] (6 values)
+ * @param u out: the H∞ auxiliary input (zero under computed torque) [N m] (6 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_closed_loop_hinf_torque(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double com[18], const double inertia[36], const double armature[6], double qdd[6], double tau[6], double u[6]);
 
 /**
  * The controller of arm ur5: the design its laws take, the effort limits and the law.

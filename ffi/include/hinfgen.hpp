@@ -238,6 +238,18 @@ public:
         return v;
     }
 
+    /** The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 21>& com, const std::array<double, 42>& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 21>& com, const std::array<double, 42>& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
     /** The controller: the C struct hinfgen_panda_controller, initialised with the defaults. */
     class Controller {
     public:
@@ -455,6 +467,18 @@ public:
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_paper_2link_potential_energy_param(q.data(), mass.data(), length.data(), com.data(), inertia.data(), armature.data(), &v);
         return v;
+    }
+
+    /** The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
     /** The controller: the C struct hinfgen_paper_2link_controller, initialised with the defaults. */
@@ -676,6 +700,18 @@ public:
         return v;
     }
 
+    /** The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
     /** The controller: the C struct hinfgen_planar_3link_controller, initialised with the defaults. */
     class Controller {
     public:
@@ -893,6 +929,18 @@ public:
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_planar_4link_potential_energy_param(q.data(), mass.data(), length.data(), com.data(), inertia.data(), armature.data(), &v);
         return v;
+    }
+
+    /** The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
     /** The controller: the C struct hinfgen_planar_4link_controller, initialised with the defaults. */
@@ -1114,6 +1162,18 @@ public:
         return v;
     }
 
+    /** The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
     /** The controller: the C struct hinfgen_planar_6link_controller, initialised with the defaults. */
     class Controller {
     public:
@@ -1333,6 +1393,18 @@ public:
         return v;
     }
 
+    /** The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 15>& com, const std::array<double, 30>& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 15>& com, const std::array<double, 30>& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
     /** The controller: the C struct hinfgen_so101_controller, initialised with the defaults. */
     class Controller {
     public:
@@ -1550,6 +1622,18 @@ public:
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_ur5_potential_energy_param(q.data(), mass.data(), com.data(), inertia.data(), armature.data(), &v);
         return v;
+    }
+
+    /** The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 18>& com, const Matrix& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
+    static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 18>& com, const Matrix& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
     /** The controller: the C struct hinfgen_ur5_controller, initialised with the defaults. */

@@ -751,6 +751,198 @@ pub unsafe extern "C" fn hinfgen_paper_2link_potential_energy_param(
     })
 }
 
+/// The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// * `q`: measured joint angles [rad] (2 values)
+/// * `qd`: measured joint velocities [rad/s] (2 values)
+/// * `q_ref`: reference joint angles [rad] (2 values)
+/// * `qd_ref`: reference joint velocities [rad/s] (2 values)
+/// * `qdd_ref`: reference joint accelerations [rad/s^2] (2 values)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances [N m] (2 values)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) [N m] (2 values)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite [1/s^2] (2x2 row-major, 4 values)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite [1/s] (2x2 row-major, 4 values)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (2x2 row-major, 4 values)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (2x2 row-major, 4 values)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+/// * `mass`: link masses [kg] (2 values)
+/// * `length`: link lengths [m] (2 values)
+/// * `com`: centre-of-mass distances from each link's joint, along the link [m] (2 values)
+/// * `inertia`: link inertias about their centres of mass [kg m^2] (2 values)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (2 values)
+/// * `qdd`: out: the plant's joint accelerations [rad/s^2] (2 values)
+/// * `tau`: out: the applied torque: the law's, saturated at ±effort [N m] (2 values)
+/// * `u`: out: the H∞ auxiliary input (zero under computed torque) [N m] (2 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_paper_2link_closed_loop_computed_torque(
+    q: *const [f64; 2],
+    qd: *const [f64; 2],
+    q_ref: *const [f64; 2],
+    qd_ref: *const [f64; 2],
+    qdd_ref: *const [f64; 2],
+    tau_ext: *const [f64; 2],
+    effort: *const [f64; 2],
+    kp: *const [[f64; 2]; 2],
+    kv: *const [[f64; 2]; 2],
+    p21: *const [[f64; 2]; 2],
+    p22: *const [[f64; 2]; 2],
+    r: f64,
+    mass: *const [f64; 2],
+    length: *const [f64; 2],
+    com: *const [f64; 2],
+    inertia: *const [f64; 2],
+    armature: *const [f64; 2],
+    qdd: *mut [f64; 2],
+    tau: *mut [f64; 2],
+    u: *mut [f64; 2],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let q_ref = unsafe { crate::input(q_ref) }?;
+        let qd_ref = unsafe { crate::input(qd_ref) }?;
+        let qdd_ref = unsafe { crate::input(qdd_ref) }?;
+        let tau_ext = unsafe { crate::input(tau_ext) }?;
+        let effort = unsafe { crate::input(effort) }?;
+        let kp = unsafe { crate::input(kp) }?;
+        let kv = unsafe { crate::input(kv) }?;
+        let p21 = unsafe { crate::input(p21) }?;
+        let p22 = unsafe { crate::input(p22) }?;
+        let mass = unsafe { crate::input(mass) }?;
+        let length = unsafe { crate::input(length) }?;
+        let com = unsafe { crate::input(com) }?;
+        let inertia = unsafe { crate::input(inertia) }?;
+        let armature = unsafe { crate::input(armature) }?;
+        let qdd = crate::output(qdd)?;
+        let tau = crate::output(tau)?;
+        let u = crate::output(u)?;
+        let (y_qdd, y_tau, y_u) = arm::closed_loop_computed_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            kp,
+            kv,
+            p21,
+            p22,
+            r,
+            mass,
+            length,
+            com,
+            inertia,
+            armature,
+        );
+        unsafe { qdd.write(y_qdd) };
+        unsafe { tau.write(y_tau) };
+        unsafe { u.write(y_u) };
+        Ok(())
+    })
+}
+
+/// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// * `q`: measured joint angles [rad] (2 values)
+/// * `qd`: measured joint velocities [rad/s] (2 values)
+/// * `q_ref`: reference joint angles [rad] (2 values)
+/// * `qd_ref`: reference joint velocities [rad/s] (2 values)
+/// * `qdd_ref`: reference joint accelerations [rad/s^2] (2 values)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances [N m] (2 values)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) [N m] (2 values)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite [1/s^2] (2x2 row-major, 4 values)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite [1/s] (2x2 row-major, 4 values)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (2x2 row-major, 4 values)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (2x2 row-major, 4 values)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+/// * `mass`: link masses [kg] (2 values)
+/// * `length`: link lengths [m] (2 values)
+/// * `com`: centre-of-mass distances from each link's joint, along the link [m] (2 values)
+/// * `inertia`: link inertias about their centres of mass [kg m^2] (2 values)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (2 values)
+/// * `qdd`: out: the plant's joint accelerations [rad/s^2] (2 values)
+/// * `tau`: out: the applied torque: the law's, saturated at ±effort [N m] (2 values)
+/// * `u`: out: the H∞ auxiliary input (zero under computed torque) [N m] (2 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_paper_2link_closed_loop_hinf_torque(
+    q: *const [f64; 2],
+    qd: *const [f64; 2],
+    q_ref: *const [f64; 2],
+    qd_ref: *const [f64; 2],
+    qdd_ref: *const [f64; 2],
+    tau_ext: *const [f64; 2],
+    effort: *const [f64; 2],
+    kp: *const [[f64; 2]; 2],
+    kv: *const [[f64; 2]; 2],
+    p21: *const [[f64; 2]; 2],
+    p22: *const [[f64; 2]; 2],
+    r: f64,
+    mass: *const [f64; 2],
+    length: *const [f64; 2],
+    com: *const [f64; 2],
+    inertia: *const [f64; 2],
+    armature: *const [f64; 2],
+    qdd: *mut [f64; 2],
+    tau: *mut [f64; 2],
+    u: *mut [f64; 2],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let q_ref = unsafe { crate::input(q_ref) }?;
+        let qd_ref = unsafe { crate::input(qd_ref) }?;
+        let qdd_ref = unsafe { crate::input(qdd_ref) }?;
+        let tau_ext = unsafe { crate::input(tau_ext) }?;
+        let effort = unsafe { crate::input(effort) }?;
+        let kp = unsafe { crate::input(kp) }?;
+        let kv = unsafe { crate::input(kv) }?;
+        let p21 = unsafe { crate::input(p21) }?;
+        let p22 = unsafe { crate::input(p22) }?;
+        let mass = unsafe { crate::input(mass) }?;
+        let length = unsafe { crate::input(length) }?;
+        let com = unsafe { crate::input(com) }?;
+        let inertia = unsafe { crate::input(inertia) }?;
+        let armature = unsafe { crate::input(armature) }?;
+        let qdd = crate::output(qdd)?;
+        let tau = crate::output(tau)?;
+        let u = crate::output(u)?;
+        let (y_qdd, y_tau, y_u) = arm::closed_loop_hinf_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            kp,
+            kv,
+            p21,
+            p22,
+            r,
+            mass,
+            length,
+            com,
+            inertia,
+            armature,
+        );
+        unsafe { qdd.write(y_qdd) };
+        unsafe { tau.write(y_tau) };
+        unsafe { u.write(y_u) };
+        Ok(())
+    })
+}
+
 /// The controller of arm `paper_2link` (C: `hinfgen_paper_2link_controller`): the design the
 /// laws take, the effort limits and the law. `hinfgen_paper_2link_controller_init` fills it with
 /// the arm file's design; any field may be changed afterwards.

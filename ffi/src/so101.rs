@@ -709,6 +709,190 @@ pub unsafe extern "C" fn hinfgen_so101_potential_energy_param(
     })
 }
 
+/// The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// * `q`: measured joint angles [rad] (5 values)
+/// * `qd`: measured joint velocities [rad/s] (5 values)
+/// * `q_ref`: reference joint angles [rad] (5 values)
+/// * `qd_ref`: reference joint velocities [rad/s] (5 values)
+/// * `qdd_ref`: reference joint accelerations [rad/s^2] (5 values)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances [N m] (5 values)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) [N m] (5 values)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite [1/s^2] (5x5 row-major, 25 values)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite [1/s] (5x5 row-major, 25 values)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (5x5 row-major, 25 values)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (5x5 row-major, 25 values)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+/// * `mass`: link masses [kg] (5 values)
+/// * `com`: centres of mass in each joint's frame (x, y, z) [m] (5x3 row-major (3 per joint), 15 values)
+/// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (5x6 row-major (6 per joint), 30 values)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (5 values)
+/// * `qdd`: out: the plant's joint accelerations [rad/s^2] (5 values)
+/// * `tau`: out: the applied torque: the law's, saturated at ±effort [N m] (5 values)
+/// * `u`: out: the H∞ auxiliary input (zero under computed torque) [N m] (5 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_so101_closed_loop_computed_torque(
+    q: *const [f64; 5],
+    qd: *const [f64; 5],
+    q_ref: *const [f64; 5],
+    qd_ref: *const [f64; 5],
+    qdd_ref: *const [f64; 5],
+    tau_ext: *const [f64; 5],
+    effort: *const [f64; 5],
+    kp: *const [[f64; 5]; 5],
+    kv: *const [[f64; 5]; 5],
+    p21: *const [[f64; 5]; 5],
+    p22: *const [[f64; 5]; 5],
+    r: f64,
+    mass: *const [f64; 5],
+    com: *const [[f64; 3]; 5],
+    inertia: *const [[f64; 6]; 5],
+    armature: *const [f64; 5],
+    qdd: *mut [f64; 5],
+    tau: *mut [f64; 5],
+    u: *mut [f64; 5],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let q_ref = unsafe { crate::input(q_ref) }?;
+        let qd_ref = unsafe { crate::input(qd_ref) }?;
+        let qdd_ref = unsafe { crate::input(qdd_ref) }?;
+        let tau_ext = unsafe { crate::input(tau_ext) }?;
+        let effort = unsafe { crate::input(effort) }?;
+        let kp = unsafe { crate::input(kp) }?;
+        let kv = unsafe { crate::input(kv) }?;
+        let p21 = unsafe { crate::input(p21) }?;
+        let p22 = unsafe { crate::input(p22) }?;
+        let mass = unsafe { crate::input(mass) }?;
+        let com = unsafe { crate::input(com) }?;
+        let inertia = unsafe { crate::input(inertia) }?;
+        let armature = unsafe { crate::input(armature) }?;
+        let qdd = crate::output(qdd)?;
+        let tau = crate::output(tau)?;
+        let u = crate::output(u)?;
+        let (y_qdd, y_tau, y_u) = arm::closed_loop_computed_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            kp,
+            kv,
+            p21,
+            p22,
+            r,
+            mass,
+            com,
+            inertia,
+            armature,
+        );
+        unsafe { qdd.write(y_qdd) };
+        unsafe { tau.write(y_tau) };
+        unsafe { u.write(y_u) };
+        Ok(())
+    })
+}
+
+/// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// * `q`: measured joint angles [rad] (5 values)
+/// * `qd`: measured joint velocities [rad/s] (5 values)
+/// * `q_ref`: reference joint angles [rad] (5 values)
+/// * `qd_ref`: reference joint velocities [rad/s] (5 values)
+/// * `qdd_ref`: reference joint accelerations [rad/s^2] (5 values)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances [N m] (5 values)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) [N m] (5 values)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite [1/s^2] (5x5 row-major, 25 values)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite [1/s] (5x5 row-major, 25 values)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (5x5 row-major, 25 values)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (5x5 row-major, 25 values)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+/// * `mass`: link masses [kg] (5 values)
+/// * `com`: centres of mass in each joint's frame (x, y, z) [m] (5x3 row-major (3 per joint), 15 values)
+/// * `inertia`: link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (5x6 row-major (6 per joint), 30 values)
+/// * `armature`: reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (5 values)
+/// * `qdd`: out: the plant's joint accelerations [rad/s^2] (5 values)
+/// * `tau`: out: the applied torque: the law's, saturated at ±effort [N m] (5 values)
+/// * `u`: out: the H∞ auxiliary input (zero under computed torque) [N m] (5 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_so101_closed_loop_hinf_torque(
+    q: *const [f64; 5],
+    qd: *const [f64; 5],
+    q_ref: *const [f64; 5],
+    qd_ref: *const [f64; 5],
+    qdd_ref: *const [f64; 5],
+    tau_ext: *const [f64; 5],
+    effort: *const [f64; 5],
+    kp: *const [[f64; 5]; 5],
+    kv: *const [[f64; 5]; 5],
+    p21: *const [[f64; 5]; 5],
+    p22: *const [[f64; 5]; 5],
+    r: f64,
+    mass: *const [f64; 5],
+    com: *const [[f64; 3]; 5],
+    inertia: *const [[f64; 6]; 5],
+    armature: *const [f64; 5],
+    qdd: *mut [f64; 5],
+    tau: *mut [f64; 5],
+    u: *mut [f64; 5],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let q_ref = unsafe { crate::input(q_ref) }?;
+        let qd_ref = unsafe { crate::input(qd_ref) }?;
+        let qdd_ref = unsafe { crate::input(qdd_ref) }?;
+        let tau_ext = unsafe { crate::input(tau_ext) }?;
+        let effort = unsafe { crate::input(effort) }?;
+        let kp = unsafe { crate::input(kp) }?;
+        let kv = unsafe { crate::input(kv) }?;
+        let p21 = unsafe { crate::input(p21) }?;
+        let p22 = unsafe { crate::input(p22) }?;
+        let mass = unsafe { crate::input(mass) }?;
+        let com = unsafe { crate::input(com) }?;
+        let inertia = unsafe { crate::input(inertia) }?;
+        let armature = unsafe { crate::input(armature) }?;
+        let qdd = crate::output(qdd)?;
+        let tau = crate::output(tau)?;
+        let u = crate::output(u)?;
+        let (y_qdd, y_tau, y_u) = arm::closed_loop_hinf_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            kp,
+            kv,
+            p21,
+            p22,
+            r,
+            mass,
+            com,
+            inertia,
+            armature,
+        );
+        unsafe { qdd.write(y_qdd) };
+        unsafe { tau.write(y_tau) };
+        unsafe { u.write(y_u) };
+        Ok(())
+    })
+}
+
 /// The controller of arm `so101` (C: `hinfgen_so101_controller`): the design the
 /// laws take, the effort limits and the law. `hinfgen_so101_controller_init` fills it with
 /// the arm file's design; any field may be changed afterwards.

@@ -14,6 +14,7 @@
 mod arms;
 mod call;
 mod sim;
+mod sweep;
 mod timing;
 
 use std::path::PathBuf;
@@ -344,6 +345,105 @@ fn run_study(
         .map_err(PyValueError::new_err)
 }
 
+/// The sweep of study `path` (with `samples` instead of the file's): a dict of its `arm`, `n`,
+/// `samples`, `runs` (controller/case pairs) and `model_hash`; a `ValueError` for a study
+/// without `[uncertainty]`. For `hinfgen.sweep`.
+#[pyfunction]
+#[pyo3(signature = (path, *, ir = PathBuf::from("design/ir"), samples = None))]
+fn sweep_plan<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    ir: PathBuf,
+    samples: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let options = hinfgen::study::RunOptions { battery: false, uncertainty: true, samples };
+    let plan = py.detach(move || hinfgen::job::sweep_plan(&path, &ir, &options)).map_err(PyValueError::new_err)?;
+    let d = PyDict::new(py);
+    d.set_item("arm", plan.arm)?;
+    d.set_item("n", plan.n)?;
+    d.set_item("samples", plan.samples)?;
+    d.set_item("runs", plan.runs)?;
+    d.set_item("model_hash", plan.model_hash)?;
+    Ok(d)
+}
+
+/// Samples `start..stop` of study `path`'s sweep on `threads` threads, with the GIL released: a
+/// dict of `start`, `max_e` and `l2_e` ((samples, runs, n) float64, NaN where a run failed),
+/// `saturated` ((samples, runs) bool) and `failures` (a list of (sample, run, message)). For
+/// `hinfgen.sweep`'s workers.
+#[pyfunction]
+#[pyo3(signature = (path, start, stop, *, ir = PathBuf::from("design/ir"), samples = None, threads = 1))]
+fn sweep_shard<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    start: usize,
+    stop: usize,
+    ir: PathBuf,
+    samples: Option<usize>,
+    threads: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let options = hinfgen::study::RunOptions { battery: false, uncertainty: true, samples };
+    let f = py
+        .detach(move || hinfgen::job::sweep_shard(&path, &ir, &options, start, stop, threads))
+        .map_err(PyValueError::new_err)?;
+    let d = PyDict::new(py);
+    d.set_item("start", f.start)?;
+    d.set_item("max_e", numpy::PyArray1::from_vec(py, f.max_e).reshape([f.samples, f.runs, f.n])?)?;
+    d.set_item("l2_e", numpy::PyArray1::from_vec(py, f.l2_e).reshape([f.samples, f.runs, f.n])?)?;
+    d.set_item("saturated", numpy::PyArray1::from_vec(py, f.saturated).reshape([f.samples, f.runs])?)?;
+    d.set_item("failures", f.failures)?;
+    Ok(d)
+}
+
+/// `run_study` with the sweep's outcomes given: `max_e`, `l2_e` ((samples, runs, n)),
+/// `saturated` ((samples, runs)) and `failures` of every sample, as `sweep_shard` returns them
+/// merged. The report is the one `run_study` writes when it runs the sweep itself.
+#[pyfunction]
+#[pyo3(signature = (path, out, max_e, l2_e, saturated, failures, *, ir = PathBuf::from("design/ir"), battery = true,
+    samples = None))]
+#[allow(clippy::too_many_arguments)]
+fn report_sweep(
+    py: Python<'_>,
+    path: PathBuf,
+    out: PathBuf,
+    max_e: &Bound<'_, PyAny>,
+    l2_e: &Bound<'_, PyAny>,
+    saturated: &Bound<'_, PyAny>,
+    failures: Vec<(usize, usize, String)>,
+    ir: PathBuf,
+    battery: bool,
+    samples: Option<usize>,
+) -> PyResult<Vec<String>> {
+    let max_e = max_e.cast::<numpy::PyArray3<f64>>()?.readonly();
+    let l2_e = l2_e.cast::<numpy::PyArray3<f64>>()?.readonly();
+    let saturated = saturated.cast::<numpy::PyArray2<bool>>()?.readonly();
+    let shape = max_e.shape().to_vec();
+    if l2_e.shape() != shape.as_slice() || saturated.shape() != &shape[..2] {
+        return Err(PyValueError::new_err(format!(
+            "report_sweep: max_e, l2_e and saturated must have shapes (S, R, n), (S, R, n) and (S, R), got {:?}, {:?} \
+             and {:?}",
+            shape,
+            l2_e.shape(),
+            saturated.shape()
+        )));
+    }
+    let given = hinfgen::job::FlatOutcomes {
+        start: 0,
+        samples: shape[0],
+        runs: shape[1],
+        n: shape[2],
+        max_e: max_e.as_array().iter().copied().collect(),
+        l2_e: l2_e.as_array().iter().copied().collect(),
+        saturated: saturated.as_array().iter().copied().collect(),
+        failures,
+    };
+    let options = hinfgen::study::RunOptions { battery, uncertainty: true, samples };
+    py.detach(move || {
+        hinfgen::job::run_study_with_outcomes_to_folder(&path, &ir, &out, &options, &hinfgen::study::Quiet, &given)
+    })
+    .map_err(PyValueError::new_err)
+}
+
 /// The Rust ns per call of `arm`'s `function` ("mass_matrix" or "forward_dynamics") over the
 /// states of `q`, `qd`, `tau` ((S, n) each), called directly in a Rust loop, once per round:
 /// the baseline of `make bench-python`.
@@ -380,5 +480,9 @@ fn hinfgen_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(run_study, m)?)?;
     m.add_function(wrap_pyfunction!(time_rust, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep_shard, m)?)?;
+    m.add_function(wrap_pyfunction!(report_sweep, m)?)?;
+    sweep::add(m)?;
     Ok(())
 }

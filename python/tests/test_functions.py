@@ -149,8 +149,11 @@ def from_flat(flat: list[float], n: int) -> Any:
 def test_planar_arm_matches_casadi(name: str) -> None:
     arm = hinfgen.arm(name)
     ref = json.loads((ROOT / f"design/ir/{name}.reference.json").read_text())
-    assert set(ref["functions"]) == set(arm.functions)
-    for f, values in sorted(ref["functions"].items()):
+    # The arm's functions by name are those of one output; the closed-loop functions (three
+    # outputs, for the simulator) are checked against the functions they fuse in tests/closed_loop.rs.
+    single = {f: v for f, v in ref["functions"].items() if len(v["outputs"]) == 1}
+    assert set(single) == set(arm.functions)
+    for f, values in sorted(single.items()):
         g = getattr(arm, f)
         (out,) = values["outputs"].values()
         for k in range(ref["samples"]):

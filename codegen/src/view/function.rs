@@ -46,7 +46,8 @@ fn output_value(port: &Port) -> String {
 const WORK: &str = "_w";
 
 /// The Rust expression of one operation. The generated crate's `math` module supplies sin and
-/// cos and `libm` the other functions, so the crate is `no_std`.
+/// cos and `libm` the other functions, so the crate is `no_std`; min and max are core's (an arm's
+/// crate that saturates a torque needs no libm).
 pub fn unary_expr(op: UnaryOp, a: &str) -> String {
     match op {
         UnaryOp::Neg => format!("-{a}"),
@@ -78,8 +79,8 @@ pub fn binary_expr(op: BinaryOp, a: &str, b: &str) -> String {
         BinaryOp::Div => format!("{a} / {b}"),
         BinaryOp::Pow => format!("libm::pow({a}, {b})"),
         BinaryOp::Atan2 => format!("libm::atan2({a}, {b})"),
-        BinaryOp::Min => format!("libm::fmin({a}, {b})"),
-        BinaryOp::Max => format!("libm::fmax({a}, {b})"),
+        BinaryOp::Min => format!("f64::min({a}, {b})"),
+        BinaryOp::Max => format!("f64::max({a}, {b})"),
     }
 }
 

@@ -337,6 +337,30 @@ pub trait Arm<const N: usize> {
     fn kinetic_energy_param(q: &[f64; N], qd: &[f64; N], p: &Self::Params) -> f64;
     /// Potential energy V(q) of gravity.
     fn potential_energy_param(q: &[f64; N], p: &Self::Params) -> f64;
+    /// The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+    fn closed_loop_computed_torque(
+        q: &[f64; N],
+        qd: &[f64; N],
+        q_ref: &[f64; N],
+        qd_ref: &[f64; N],
+        qdd_ref: &[f64; N],
+        tau_ext: &[f64; N],
+        effort: &[f64; N],
+        design: &crate::Design<N>,
+        p: &Self::Params,
+    ) -> ([f64; N], [f64; N], [f64; N]);
+    /// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+    fn closed_loop_hinf_torque(
+        q: &[f64; N],
+        qd: &[f64; N],
+        q_ref: &[f64; N],
+        qd_ref: &[f64; N],
+        qdd_ref: &[f64; N],
+        tau_ext: &[f64; N],
+        effort: &[f64; N],
+        design: &crate::Design<N>,
+        p: &Self::Params,
+    ) -> ([f64; N], [f64; N], [f64; N]);
 }
 
 /// Loading and storing the flat column-major values of [`Function::call`].

@@ -6,7 +6,8 @@ use std::path::Path;
 
 use hinfgen_sim::Arm;
 use hinfgen_sim::dispatch::ArmVisitor;
-use hinfgen_study::{self as study, Progress, RunOptions, Study};
+use hinfgen_study::sweep::FlatOutcomes;
+use hinfgen_study::{self as study, Progress, RunOptions, Study, SweepSource};
 
 use crate::{Entry, output};
 
@@ -22,14 +23,106 @@ pub fn run_study_to_folder(
     options: &RunOptions,
     progress: &dyn Progress,
 ) -> Result<Vec<String>, String> {
+    match dispatch(arms, file, ir, options, progress, Action::Report { out, given: None })? {
+        Done::Lines(lines) => Ok(lines),
+        _ => unreachable!("a report job returns its lines"),
+    }
+}
+
+/// [`run_study_to_folder`] with the sweep's outcomes given (every sample's, merged from the shards
+/// a cluster ran): the report is the one the sweep run here writes.
+pub fn run_study_with_outcomes_to_folder(
+    arms: &[&Entry],
+    file: &Path,
+    ir: &Path,
+    out: &Path,
+    options: &RunOptions,
+    progress: &dyn Progress,
+    given: &FlatOutcomes,
+) -> Result<Vec<String>, String> {
+    match dispatch(arms, file, ir, options, progress, Action::Report { out, given: Some(given) })? {
+        Done::Lines(lines) => Ok(lines),
+        _ => unreachable!("a report job returns its lines"),
+    }
+}
+
+/// What a study's sweep is: its arm, joints, samples and controller/case pairs.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SweepPlan {
+    /// The study's arm.
+    pub arm: String,
+    /// The arm's joints.
+    pub n: usize,
+    /// The samples the sweep runs.
+    pub samples: usize,
+    /// The controller/case pairs each sample runs, as `(controller, case)`.
+    pub runs: Vec<(String, String)>,
+    /// The compiled arm's model hash.
+    pub model_hash: String,
+}
+
+/// The sweep of study `file` with `options` (its samples), validated; an error for a study
+/// without an `[uncertainty]` table.
+pub fn sweep_plan(arms: &[&Entry], file: &Path, ir: &Path, options: &RunOptions) -> Result<SweepPlan, String> {
+    match dispatch(arms, file, ir, options, &study::Quiet, Action::Plan)? {
+        Done::Plan(plan) => Ok(plan),
+        _ => unreachable!("a plan job returns the plan"),
+    }
+}
+
+/// Samples `start..stop` of study `file`'s sweep (with `options`' samples), run on `threads`
+/// threads: a shard of the sweep, whose outcomes equal those of the same samples in the whole.
+pub fn sweep_shard(
+    arms: &[&Entry],
+    file: &Path,
+    ir: &Path,
+    options: &RunOptions,
+    start: usize,
+    stop: usize,
+    threads: usize,
+) -> Result<FlatOutcomes, String> {
+    match dispatch(arms, file, ir, options, &study::Quiet, Action::Shard { start, stop, threads })? {
+        Done::Shard(f) => Ok(f),
+        _ => unreachable!("a shard job returns its outcomes"),
+    }
+}
+
+fn dispatch(
+    arms: &[&Entry],
+    file: &Path,
+    ir: &Path,
+    options: &RunOptions,
+    progress: &dyn Progress,
+    action: Action<'_>,
+) -> Result<Done, String> {
     let f = study::load(file).map_err(|e| e.to_string())?;
     let arm = f.arm.clone();
     let path = file.display().to_string();
-    let job = StudyJob { ir, file: f, path: path.clone(), out, options, progress };
+    let job = StudyJob { ir, file: f, path: path.clone(), options, progress, action };
     match crate::find(arms, &arm) {
         Some(e) => (e.study)(job),
         None => Err(format!("{path}: arm: unknown arm {arm:?}; generated arms are {}", crate::names(arms))),
     }
+}
+
+/// What a [`StudyJob`] does with its study.
+enum Action<'a> {
+    /// Run it and write its report folder, with the sweep's outcomes given or run here.
+    Report { out: &'a Path, given: Option<&'a FlatOutcomes> },
+    /// Validate its sweep.
+    Plan,
+    /// Run samples `start..stop` of its sweep on `threads` threads.
+    Shard { start: usize, stop: usize, threads: usize },
+}
+
+/// What a [`StudyJob`] returns.
+pub enum Done {
+    /// The summary lines of a report.
+    Lines(Vec<String>),
+    /// A sweep's plan.
+    Plan(SweepPlan),
+    /// A shard's outcomes.
+    Shard(FlatOutcomes),
 }
 
 /// A study to run for one arm (see [`run_study_to_folder`]).
@@ -37,19 +130,54 @@ pub struct StudyJob<'a> {
     ir: &'a Path,
     file: study::StudyFile,
     path: String,
-    out: &'a Path,
     options: &'a RunOptions,
     progress: &'a dyn Progress,
+    action: Action<'a>,
 }
 
 impl ArmVisitor for StudyJob<'_> {
-    type Output = Result<Vec<String>, String>;
+    type Output = Result<Done, String>;
     fn visit<A: Arm<N>, const N: usize>(self) -> Self::Output {
         let design = study::read_design::<A, N>(self.ir).map_err(|e| e.to_string())?;
         let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?.with_design(design);
-        output::check_out(self.out)?;
-        let results = study::run_study::<A, N>(&s, self.options, self.progress).map_err(|e| e.to_string())?;
-        output::write_folder(self.out, |dir| hinfgen_report::write_study::<A, N>(&s, &results, dir))?;
+        let (out, given) = match self.action {
+            Action::Report { out, given } => (out, given),
+            Action::Plan | Action::Shard { .. } => {
+                let plan = study::sweep_plan::<A, N>(&s, self.options)
+                    .map_err(|e| e.to_string())?
+                    .ok_or_else(|| format!("{}: has no [uncertainty] table: there is no sweep to run", self.path))?;
+                return match self.action {
+                    Action::Shard { start, stop, threads } => {
+                        if start > stop || stop > plan.samples() {
+                            return Err(format!(
+                                "{}: samples {start}..{stop} are not within the sweep's 0..{}",
+                                self.path,
+                                plan.samples()
+                            ));
+                        }
+                        let plant = s.plant::<A>().map_err(|e| e.to_string())?;
+                        let pool = rayon::ThreadPoolBuilder::new()
+                            .num_threads(threads.max(1))
+                            .build()
+                            .map_err(|e| format!("cannot start {threads} threads: {e}"))?;
+                        let per_sample = pool.install(|| plan.run_range::<A>(&s, &plant, start..stop, &|| {}));
+                        Ok(Done::Shard(FlatOutcomes::of(start, &per_sample, plan.run_names().len())))
+                    }
+                    _ => Ok(Done::Plan(SweepPlan {
+                        arm: A::NAME.to_owned(),
+                        n: N,
+                        samples: plan.samples(),
+                        runs: plan.run_names(),
+                        model_hash: A::MODEL_HASH.to_owned(),
+                    })),
+                };
+            }
+        };
+        output::check_out(out)?;
+        let source = given.map_or(SweepSource::Run, SweepSource::Given);
+        let results =
+            study::run_study_with::<A, N>(&s, self.options, self.progress, source).map_err(|e| e.to_string())?;
+        output::write_folder(out, |dir| hinfgen_report::write_study::<A, N>(&s, &results, dir))?;
         let mut lines = Vec::new();
         if let Some(sweep) = &results.sweep {
             for r in &sweep.runs {
@@ -77,12 +205,12 @@ impl ArmVisitor for StudyJob<'_> {
                 worst.signal
             ));
         }
-        lines.push(format!("wrote {}", self.out.join("report.md").display()));
-        Ok(lines)
+        lines.push(format!("wrote {}", out.join("report.md").display()));
+        Ok(Done::Lines(lines))
     }
 }
 
 /// The study job of arm `A`, for its [`Entry`].
-pub(crate) fn visit_study<A: Arm<N>, const N: usize>(job: StudyJob<'_>) -> Result<Vec<String>, String> {
+pub(crate) fn visit_study<A: Arm<N>, const N: usize>(job: StudyJob<'_>) -> Result<Done, String> {
     job.visit::<A, N>()
 }

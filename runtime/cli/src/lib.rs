@@ -598,7 +598,7 @@ impl ArmVisitor for EvalJob {
 pub struct Entry {
     /// The arm's name (its module).
     pub name: &'static str,
-    study: fn(job::StudyJob<'_>) -> Result<Vec<String>, String>,
+    study: fn(job::StudyJob<'_>) -> Result<job::Done, String>,
     run: fn(RunJob) -> Result<(), String>,
     eval: fn(EvalJob) -> Result<(), String>,
 }

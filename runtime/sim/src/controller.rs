@@ -137,11 +137,11 @@ impl<const N: usize> ControllerDesign<N> {
     /// |W x|² with x = [e; ė], summed row by row as the generated `weighted_error_sq` does.
     #[must_use]
     pub fn weighted_error_sq(&self, e: &[f64; N], ed: &[f64; N]) -> f64 {
-        let x: Vec<f64> = e.iter().chain(ed).copied().collect();
+        // x = [e; ė], read in place (this runs at every integrator stage: no allocation).
         self.w
             .iter()
             .map(|row| {
-                let wx: f64 = row.iter().zip(&x).map(|(w, x)| w * x).sum();
+                let wx: f64 = row.iter().zip(e.iter().chain(ed)).map(|(w, x)| w * x).sum();
                 wx * wx
             })
             .sum()

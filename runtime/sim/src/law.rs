@@ -139,6 +139,38 @@ impl Law {
         }
     }
 
+    /// The closed loop in one generated call: the plant's q̈ under this law's command, saturated
+    /// at ±`effort`, plus `tau_ext` (stops minus friction and disturbances), and the command.
+    /// The arm's `closed_loop_*` function computes the law on the arm's model and the plant's
+    /// forward dynamics with `plant`'s parameters in one graph, so the sines, cosines and
+    /// kinematics they share are computed once. `None` where the controller's model is not the
+    /// arm's (a known payload): then the law and the plant are called apart.
+    #[must_use]
+    #[allow(clippy::too_many_arguments)]
+    pub fn closed_loop<A: Arm<N>, const N: usize>(
+        self,
+        d: &ControllerDesign<N>,
+        r: &Reference<N>,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau_ext: &[f64; N],
+        effort: &[f64; N],
+        plant: &A::Params,
+    ) -> Option<([f64; N], Command<N>)> {
+        if d.payload.is_some() {
+            return None;
+        }
+        let (qdd, tau, u) = match self {
+            Law::ComputedTorque => {
+                A::closed_loop_computed_torque(q, qd, &r.q, &r.qd, &r.qdd, tau_ext, effort, &d.gains, plant)
+            }
+            Law::Hinf { r: weight } => {
+                A::closed_loop_hinf_torque(q, qd, &r.q, &r.qd, &r.qdd, tau_ext, effort, &d.at_weight(weight), plant)
+            }
+        };
+        Some((qdd, Command { tau, u }))
+    }
+
     /// Why a loop under this law diverged at RK4 step `h`, when the law's own stiffness is the
     /// likely cause; `None` for computed torque.
     #[must_use]

@@ -211,8 +211,21 @@ pub enum SimError {
     },
 }
 
+/// How the simulator evaluates a continuous law and the plant at an integrator stage.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Evaluation {
+    /// The arm's fused `closed_loop_*` function: law, saturation and plant in one generated call
+    /// (where the controller's model is the arm's; otherwise as [`Evaluation::Separate`]).
+    #[default]
+    Fused,
+    /// The law's functions and the plant's `forward_dynamics_param` called one after the other:
+    /// the reference the fused path is tested and measured against.
+    Separate,
+}
+
 struct Model<'a, A: Arm<N>, const N: usize> {
     s: &'a Scenario<A::Params, N>,
+    evaluation: Evaluation,
     _arm: core::marker::PhantomData<A>,
 }
 
@@ -248,25 +261,34 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
         core::array::from_fn(|i| self.s.friction[i].torque(x.qd[i], x.f[i]))
     }
 
-    /// ẋ given the command (held or fresh). `left`: the stage sits at the end of its step and
-    /// takes the reference's left limit there.
-    fn rate(&self, t: f64, x: &X<N>, held: Option<&Command<N>>, left: bool) -> X<N> {
+    /// ẋ and the command it ran with, given the command (held) or not (computed here). `left`:
+    /// the stage sits at the end of its step and takes the reference's left limit there.
+    fn eval(&self, t: f64, x: &X<N>, held: Option<&Command<N>>, left: bool) -> (X<N>, Command<N>) {
         let r = self.reference(t, left);
-        let cmd = match held {
-            Some(c) => *c,
-            None => self.command_for(&r, &x.q, &x.qd),
-        };
         let w = self.disturbance(t, x);
         let stop = match &self.s.hard_stops {
             Some(h) => h.torque(&self.s.limits, &x.q, &x.qd),
             None => [0.0; N],
         };
-        let net: [f64; N] = core::array::from_fn(|i| cmd.tau[i] - w[i] + stop[i]);
-        let qdd = A::forward_dynamics_param(&x.q, &x.qd, &net, &self.s.plant);
+        let fused = match (held, self.evaluation) {
+            (None, Evaluation::Fused) => {
+                let ext: [f64; N] = core::array::from_fn(|i| stop[i] - w[i]);
+                self.s.law.closed_loop::<A, N>(&self.s.design, &r, &x.q, &x.qd, &ext, &self.s.effort, &self.s.plant)
+            }
+            _ => None,
+        };
+        let (qdd, cmd) = fused.unwrap_or_else(|| {
+            let cmd = match held {
+                Some(c) => *c,
+                None => self.command_for(&r, &x.q, &x.qd),
+            };
+            let net: [f64; N] = core::array::from_fn(|i| cmd.tau[i] - w[i] + stop[i]);
+            (A::forward_dynamics_param(&x.q, &x.qd, &net, &self.s.plant), cmd)
+        });
         let e: [f64; N] = core::array::from_fn(|i| r.q[i] - x.q[i]);
         let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - x.qd[i]);
         let u2: f64 = cmd.u.iter().map(|v| v * v).sum();
-        X {
+        let rate = X {
             q: x.qd,
             qd: qdd,
             f: core::array::from_fn(|i| self.s.friction[i].state_rate(x.qd[i], x.f[i])),
@@ -274,7 +296,8 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
             jw: w.iter().map(|v| v * v).sum(),
             jzu: self.s.law.weight(&self.s.design) * u2,
             je: core::array::from_fn(|i| e[i] * e[i]),
-        }
+        };
+        (rate, cmd)
     }
 
     fn sample(&self, t: f64, x: &X<N>, held: Option<&Command<N>>) -> Sample<N> {
@@ -332,28 +355,22 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
 }
 
 impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
-    /// ẋ at an integrator stage: the first stage may reuse the command at (t, x) the caller
-    /// already has (`first`); a held command of a sampled controller serves every stage; the
-    /// stage at the end of the step takes the reference's left limit there.
-    fn stage_rate(
-        &self,
-        t: f64,
-        x: &X<N>,
-        stage: Stage,
-        held: Option<&Command<N>>,
-        first: Option<&Command<N>>,
-    ) -> X<N> {
-        match stage {
-            Stage::First => self.rate(t, x, held.or(first), false),
-            Stage::Inner => self.rate(t, x, held, false),
-            Stage::End => self.rate(t, x, held, true),
+    /// ẋ at an integrator stage: the first stage may reuse the rate at (t, x) the caller
+    /// already has (`first`, computed with the command the sample at t records); a held command
+    /// of a sampled controller serves every stage; the stage at the end of the step takes the
+    /// reference's left limit there.
+    fn stage_rate(&self, t: f64, x: &X<N>, stage: Stage, held: Option<&Command<N>>, first: Option<&X<N>>) -> X<N> {
+        match (stage, first) {
+            (Stage::First, Some(k1)) if held.is_none() => *k1,
+            (Stage::First | Stage::Inner, _) => self.eval(t, x, held, false).0,
+            (Stage::End, _) => self.eval(t, x, held, true).0,
         }
     }
 }
 
 /// Run a scenario for arm `A`.
 pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result<Run<N>, SimError> {
-    let (samples, metrics, steps) = run::<A, N>(s, true)?;
+    let (samples, metrics, steps) = run::<A, N>(s, true, Evaluation::Fused)?;
     Ok(Run { samples, metrics, steps })
 }
 
@@ -362,13 +379,26 @@ pub fn simulate<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>) -> Result
 pub fn simulate_metrics<A: Arm<N>, const N: usize>(
     s: &Scenario<A::Params, N>,
 ) -> Result<(Metrics<N>, usize), SimError> {
-    let (_, metrics, steps) = run::<A, N>(s, false)?;
+    simulate_metrics_with::<A, N>(s, Evaluation::Fused)
+}
+
+/// [`simulate_metrics`] with the law and the plant evaluated as `evaluation` says (the
+/// benchmarks and the tests compare the two).
+pub fn simulate_metrics_with<A: Arm<N>, const N: usize>(
+    s: &Scenario<A::Params, N>,
+    evaluation: Evaluation,
+) -> Result<(Metrics<N>, usize), SimError> {
+    let (_, metrics, steps) = run::<A, N>(s, false, evaluation)?;
     Ok((metrics, steps))
 }
 
 /// Integrate `s`, feeding every output sample to the metrics and keeping it if `keep`: the
 /// samples (empty unless kept), the metrics and the number of steps.
-fn run<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) -> Result<Integrated<N>, SimError> {
+fn run<A: Arm<N>, const N: usize>(
+    s: &Scenario<A::Params, N>,
+    keep: bool,
+    evaluation: Evaluation,
+) -> Result<Integrated<N>, SimError> {
     let h = match s.integrator {
         Integrator::Rk4 { h } | Integrator::DormandPrince { h, .. } => h,
     };
@@ -384,7 +414,7 @@ fn run<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) -> Res
             SimError::Invalid(format!("the control period {period} s must be a whole number of steps h = {h} s"))
         })?),
     };
-    let m = Model::<A, N> { s, _arm: core::marker::PhantomData };
+    let m = Model::<A, N> { s, evaluation, _arm: core::marker::PhantomData };
     let r0 = s.trajectory.at(0.0);
     let mut x = X {
         q: core::array::from_fn(|i| r0.q[i] - s.initial_error[i]),
@@ -405,29 +435,31 @@ fn run<A: Arm<N>, const N: usize>(s: &Scenario<A::Params, N>, keep: bool) -> Res
             samples.push(sample);
         }
     };
-    record(m.sample(t, &x, held.as_ref()));
+    // A continuous law's evaluation at (t, x) under RK4 serves twice: the sample at t records its
+    // command, and the first stage of the step from t is its rate (both at the same state and
+    // reference, its right limit), so it is computed once.
+    let rk4 = matches!(s.integrator, Integrator::Rk4 { .. });
+    let mut now = (rk4 && steps_per_sample.is_none()).then(|| m.eval(t, &x, None, false));
+    record(m.sample(t, &x, held.as_ref().or(now.as_ref().map(|(_, c)| c))));
     let mut steps = 0usize;
     let n_steps = (s.horizon / h).round() as usize;
     match s.integrator {
         Integrator::Rk4 { .. } => {
-            // A continuous law's command at (t, x) serves twice: the sample at t and the first
-            // stage of the step from t evaluate the law at the same state and reference (its
-            // right limit), so it is computed once, with bit-identical results.
-            let mut now = steps_per_sample.is_none().then(|| m.command(t, &x.q, &x.qd));
             for k in 0..n_steps {
                 if let Some(every) = steps_per_sample
                     && k % every == 0
                 {
                     held = Some(m.command(t, &x.q, &x.qd));
                 }
-                x = integrate::rk4(|t, x, stage| m.stage_rate(t, x, stage, held.as_ref(), now.as_ref()), t, &x, h);
+                let first = now.as_ref().map(|(k1, _)| k1);
+                x = integrate::rk4(|t, x, stage| m.stage_rate(t, x, stage, held.as_ref(), first), t, &x, h);
                 t = (k + 1) as f64 * h;
                 steps += 1;
                 m.check(t, &x)?;
                 if steps_per_sample.is_none() {
-                    now = Some(m.command(t, &x.q, &x.qd));
+                    now = Some(m.eval(t, &x, None, false));
                 }
-                record(m.sample(t, &x, held.as_ref().or(now.as_ref())));
+                record(m.sample(t, &x, held.as_ref().or(now.as_ref().map(|(_, c)| c))));
             }
         }
         Integrator::DormandPrince { rtol, atol, .. } => {

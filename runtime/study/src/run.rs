@@ -7,7 +7,7 @@ use hinfgen_sim::{Arm, Law};
 use crate::battery::{Battery, BatteryResult, run_battery};
 use crate::error::StudyError;
 use crate::study::{RunResult, Study};
-use crate::sweep::{Sweep, Uncertainty};
+use crate::sweep::{FlatOutcomes, Sweep, Uncertainty};
 
 /// What to run besides the study's runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -74,12 +74,50 @@ pub struct StudyResults<const N: usize> {
     pub sweep: Option<Sweep<N>>,
 }
 
+/// Where the sweep of [`run_study_with`] comes from.
+#[derive(Debug, Clone, Copy)]
+pub enum SweepSource<'a> {
+    /// Run here, on every core.
+    Run,
+    /// Run elsewhere (a cluster's shards, merged): the outcomes of every sample.
+    Given(&'a FlatOutcomes),
+}
+
+/// The sweep of study `s` with `options` (its samples), validated: `Ok(None)` when the study has
+/// no `[uncertainty]` table or `options` skip it.
+pub fn sweep_plan<A: Arm<N>, const N: usize>(
+    s: &Study<N>,
+    options: &RunOptions,
+) -> Result<Option<Uncertainty<N>>, StudyError> {
+    match (&s.file.uncertainty, options.uncertainty) {
+        (Some(u), true) => {
+            let mut u = u.clone();
+            if let Some(n) = options.samples {
+                u.samples = n;
+            }
+            Ok(Some(Uncertainty::<N>::new::<A>(s, &u)?))
+        }
+        _ => Ok(None),
+    }
+}
+
 /// Run study `s` for arm `A`: every controller on every case, then the battery and the sweep
 /// that the study defines and `options` allow.
 pub fn run_study<A: Arm<N>, const N: usize>(
     s: &Study<N>,
     options: &RunOptions,
     progress: &dyn Progress,
+) -> Result<StudyResults<N>, StudyError> {
+    run_study_with::<A, N>(s, options, progress, SweepSource::Run)
+}
+
+/// [`run_study`] with the sweep's outcomes from `source`: the report of a sweep run on a cluster
+/// is the one of the same sweep run here.
+pub fn run_study_with<A: Arm<N>, const N: usize>(
+    s: &Study<N>,
+    options: &RunOptions,
+    progress: &dyn Progress,
+    source: SweepSource<'_>,
 ) -> Result<StudyResults<N>, StudyError> {
     progress.runs_started(s.file.controllers.len() * s.file.cases.len());
     let runs = s.run::<A>(|name| progress.run_done(name));
@@ -100,26 +138,43 @@ pub fn run_study<A: Arm<N>, const N: usize>(
         }
         _ => Vec::new(),
     };
-    let sweep = match (&s.file.uncertainty, options.uncertainty) {
-        (Some(u), true) => {
-            let mut u = u.clone();
-            if let Some(n) = options.samples {
-                u.samples = n;
-            }
-            let plan = Uncertainty::<N>::new::<A>(s, &u)?;
+    let sweep = match (sweep_plan::<A, N>(s, options)?, source) {
+        (None, _) => None,
+        (Some(plan), SweepSource::Run) => {
             let plant = s.plant::<A>()?;
-            progress.sweep_started(u.samples);
+            progress.sweep_started(plan.samples());
             let t0 = std::time::Instant::now();
             let sweep = plan.run::<A>(s, &plant, &|| progress.sample_done());
             progress.sweep_finished(
-                u.samples,
+                plan.samples(),
                 sweep.runs.len(),
                 t0.elapsed().as_secs_f64(),
                 rayon::current_num_threads(),
             );
             Some(sweep)
         }
-        _ => None,
+        (Some(plan), SweepSource::Given(given)) => {
+            let runs = plan.run_names().len();
+            if given.start != 0 || given.samples != plan.samples() || given.runs != runs {
+                return Err(StudyError::Field {
+                    path: s.path.clone(),
+                    field: "uncertainty".to_owned(),
+                    message: format!(
+                        "the given outcomes cover samples {}..{} of {} runs each, not the sweep's 0..{} of {runs}",
+                        given.start,
+                        given.start + given.samples,
+                        given.runs,
+                        plan.samples()
+                    ),
+                });
+            }
+            let outcomes = given.outcomes::<N>().map_err(|message| StudyError::Field {
+                path: s.path.clone(),
+                field: "uncertainty".to_owned(),
+                message,
+            })?;
+            Some(plan.assemble(outcomes))
+        }
     };
     Ok(StudyResults { runs, battery, sweep })
 }

@@ -15,7 +15,7 @@ use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
 
 use hinfgen_sim::plant::{FRICTION_NAMES, friction_field};
-use hinfgen_sim::simulate as sim;
+use hinfgen_sim::simulate::{self as sim, Evaluation};
 use hinfgen_sim::{Arm, ParamSet};
 
 use crate::error::StudyError;
@@ -103,6 +103,10 @@ pub struct Sweep<const N: usize> {
 /// A validated `[uncertainty]` table for a study on arm `A`.
 pub struct Uncertainty<const N: usize> {
     file: UncertaintyFile,
+    /// The plant parameters of the arm (`ParamSet::NAMES.len()`), which a draw covers.
+    param_count: usize,
+    /// How the runs evaluate the law and the plant.
+    evaluation: Evaluation,
     parameters: Vec<Uncertain>,
     controllers: Vec<ControllerFile>,
     cases: Vec<CaseFile>,
@@ -216,7 +220,14 @@ impl<const N: usize> Uncertainty<N> {
                 spread: p.spread,
             });
         }
-        Ok(Uncertainty { file: file.clone(), parameters, controllers, cases })
+        Ok(Uncertainty {
+            file: file.clone(),
+            param_count: names.len(),
+            evaluation: Evaluation::Fused,
+            parameters,
+            controllers,
+            cases,
+        })
     }
 
     /// The factors of sample `k`.
@@ -255,11 +266,48 @@ impl<const N: usize> Uncertainty<N> {
         d
     }
 
+    /// The same sweep with its runs evaluating the law and the plant as `evaluation` says (the
+    /// default is [`Evaluation::Fused`]; the benchmarks measure both).
+    #[must_use]
+    pub fn with_evaluation(mut self, evaluation: Evaluation) -> Self {
+        self.evaluation = evaluation;
+        self
+    }
+
+    /// How many samples the sweep runs.
+    #[must_use]
+    pub fn samples(&self) -> usize {
+        self.file.samples
+    }
+
+    /// The controller/case pairs every sample runs, as `(controller, case)` names, in the order of
+    /// [`Sweep::runs`].
+    #[must_use]
+    pub fn run_names(&self) -> Vec<(String, String)> {
+        self.controllers
+            .iter()
+            .flat_map(|c| self.cases.iter().map(|case| (c.name.clone(), case.name.clone())))
+            .collect()
+    }
+
     /// Run the sweep on `plant`; `progress` is called after every sample, from any thread.
     pub fn run<A: Arm<N>>(&self, study: &Study<N>, plant: &Plant<A::Params>, progress: &(dyn Fn() + Sync)) -> Sweep<N> {
+        self.assemble(self.run_range::<A>(study, plant, 0..self.file.samples, progress))
+    }
+
+    /// Run samples `range` of the sweep on `plant` (a shard of it): per sample, one outcome per
+    /// controller/case pair of [`Uncertainty::run_names`]. Sample k's plant depends on k alone,
+    /// so shards of any size give the outcomes of the whole sweep.
+    pub fn run_range<A: Arm<N>>(
+        &self,
+        study: &Study<N>,
+        plant: &Plant<A::Params>,
+        range: core::ops::Range<usize>,
+        progress: &(dyn Fn() + Sync),
+    ) -> Vec<Vec<Outcome<N>>> {
         let count = <A::Params as ParamSet>::NAMES.len();
         let base = study.plant_joints(plant);
-        let per_sample: Vec<(Draw<N>, Vec<Outcome<N>>)> = (0..self.file.samples)
+        range
             .into_par_iter()
             .map(|k| {
                 let d = self.draw(k, count);
@@ -278,8 +326,9 @@ impl<const N: usize> Uncertainty<N> {
                             Ok(p) => match study
                                 .scenario::<A>(c, case, *p, &joints)
                                 .map_err(|e| e.to_string())
-                                .and_then(|s| sim::simulate_metrics::<A, N>(&s).map_err(|e| e.to_string()))
-                            {
+                                .and_then(|s| {
+                                    sim::simulate_metrics_with::<A, N>(&s, self.evaluation).map_err(|e| e.to_string())
+                                }) {
                                 Ok((m, _)) => Outcome::Finished {
                                     max_e: m.max_e,
                                     l2_e: m.l2_e,
@@ -291,23 +340,138 @@ impl<const N: usize> Uncertainty<N> {
                     }
                 }
                 progress();
-                (d, outcomes)
+                outcomes
             })
-            .collect();
+            .collect()
+    }
+
+    /// The sweep of every sample's outcomes (sample 0 first, as [`Uncertainty::run_range`] gives
+    /// them), with each sample's draw recomputed from its stream.
+    ///
+    /// # Panics
+    /// If there are not as many samples as the sweep has, or a sample has not one outcome per
+    /// controller/case pair (the callers build them so).
+    #[must_use]
+    pub fn assemble(&self, per_sample: Vec<Vec<Outcome<N>>>) -> Sweep<N> {
+        assert_eq!(per_sample.len(), self.file.samples, "one outcome list per sample");
+        let count = self.param_count;
         let mut runs: Vec<SweepRuns<N>> = Vec::new();
         for c in &self.controllers {
             for case in &self.cases {
-                runs.push(SweepRuns { controller: c.clone(), case: case.clone(), outcomes: Vec::new() });
+                runs.push(SweepRuns {
+                    controller: c.clone(),
+                    case: case.clone(),
+                    outcomes: Vec::with_capacity(per_sample.len()),
+                });
             }
         }
         let mut draws = Vec::with_capacity(per_sample.len());
-        for (d, outcomes) in per_sample {
+        for (k, outcomes) in per_sample.into_iter().enumerate() {
+            assert_eq!(outcomes.len(), runs.len(), "one outcome per controller/case pair");
             for (r, o) in runs.iter_mut().zip(outcomes) {
                 r.outcomes.push(o);
             }
-            draws.push(d);
+            draws.push(self.draw(k, count));
         }
         Sweep { file: self.file.clone(), draws, runs }
+    }
+}
+
+/// Outcomes of a range of samples as flat arrays, for any arm: what a shard of a sweep returns
+/// and a results folder stores. Sample-major: the values of sample `start + k`, run `r` (of
+/// [`Uncertainty::run_names`]), joint `j` are at `(k * runs + r) * n + j`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlatOutcomes {
+    /// The first sample.
+    pub start: usize,
+    /// How many samples.
+    pub samples: usize,
+    /// Controller/case pairs per sample.
+    pub runs: usize,
+    /// Joints.
+    pub n: usize,
+    /// max |e| per joint [rad]; NaN where the run failed.
+    pub max_e: Vec<f64>,
+    /// ‖e‖ L2 per joint [rad √s]; NaN where the run failed.
+    pub l2_e: Vec<f64>,
+    /// Whether the run saturated a torque, at `k * runs + r`.
+    pub saturated: Vec<bool>,
+    /// The runs that failed: `(sample, run, why)`, the sample counted from 0 in the sweep.
+    pub failures: Vec<(usize, usize, String)>,
+}
+
+impl FlatOutcomes {
+    /// The outcomes of samples `start..` as flat arrays.
+    #[must_use]
+    pub fn of<const N: usize>(start: usize, per_sample: &[Vec<Outcome<N>>], runs: usize) -> Self {
+        let samples = per_sample.len();
+        let mut f = FlatOutcomes {
+            start,
+            samples,
+            runs,
+            n: N,
+            max_e: Vec::with_capacity(samples * runs * N),
+            l2_e: Vec::with_capacity(samples * runs * N),
+            saturated: Vec::with_capacity(samples * runs),
+            failures: Vec::new(),
+        };
+        for (k, outcomes) in per_sample.iter().enumerate() {
+            for (r, o) in outcomes.iter().enumerate() {
+                match o {
+                    Outcome::Finished { max_e, l2_e, saturated } => {
+                        f.max_e.extend_from_slice(max_e);
+                        f.l2_e.extend_from_slice(l2_e);
+                        f.saturated.push(*saturated);
+                    }
+                    Outcome::Failed(why) => {
+                        f.max_e.extend([f64::NAN; N]);
+                        f.l2_e.extend([f64::NAN; N]);
+                        f.saturated.push(false);
+                        f.failures.push((start + k, r, why.clone()));
+                    }
+                }
+            }
+        }
+        f
+    }
+
+    /// Back to outcomes per sample, or why the arrays do not fit `n` joints and their counts.
+    pub fn outcomes<const N: usize>(&self) -> Result<Vec<Vec<Outcome<N>>>, String> {
+        let cells = self.samples * self.runs;
+        if self.n != N || self.max_e.len() != cells * N || self.l2_e.len() != cells * N || self.saturated.len() != cells
+        {
+            return Err(format!(
+                "sweep outcomes: expected {} samples x {} runs x {N} joints, got n = {} and arrays of {}, {} and {} values",
+                self.samples,
+                self.runs,
+                self.n,
+                self.max_e.len(),
+                self.l2_e.len(),
+                self.saturated.len()
+            ));
+        }
+        let mut out: Vec<Vec<Outcome<N>>> = (0..self.samples)
+            .map(|k| {
+                (0..self.runs)
+                    .map(|r| {
+                        let at = (k * self.runs + r) * N;
+                        Outcome::Finished {
+                            max_e: core::array::from_fn(|j| self.max_e[at + j]),
+                            l2_e: core::array::from_fn(|j| self.l2_e[at + j]),
+                            saturated: self.saturated[k * self.runs + r],
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        for (sample, run, why) in &self.failures {
+            let k =
+                sample.checked_sub(self.start).filter(|k| *k < self.samples && *run < self.runs).ok_or_else(|| {
+                    format!("sweep outcomes: a failure of sample {sample}, run {run} lies outside the outcomes")
+                })?;
+            out[k][*run] = Outcome::Failed(why.clone());
+        }
+        Ok(out)
     }
 }
 

@@ -27,7 +27,7 @@ pub const N: usize = 2;
 
 /// SHA-256 of the model this module was generated from: the arm and every function's graph, not the
 /// controller design (the IR's `model_hash`). A program that reads a design from the IR checks it.
-pub const MODEL_HASH: &str = "2d4f7051f4aacadae548c526d082586bb80336270de14903e2988922b658152d";
+pub const MODEL_HASH: &str = "96e86c65a93019d0892d826d2757f463ff0d888e94402df44833c461a7555f66";
 
 /// The joints' names, in chain order.
 pub const JOINTS: [&str; 2] = ["joint1", "joint2"];
@@ -1376,6 +1376,411 @@ pub fn potential_energy_param(
     v[0]
 }
 
+/// The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// # Arguments
+///
+/// * `q`: measured joint angles (2-vector, unit rad)
+/// * `qd`: measured joint velocities (2-vector, unit rad/s)
+/// * `q_ref`: reference joint angles (2-vector, unit rad)
+/// * `qd_ref`: reference joint velocities (2-vector, unit rad/s)
+/// * `qdd_ref`: reference joint accelerations (2-vector, unit rad/s^2)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances (2-vector, unit N m)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) (2-vector, unit N m)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite (2x2 matrix, row-major, unit 1/s^2)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite (2x2 matrix, row-major, unit 1/s)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (2x2 matrix, row-major, unit -)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (2x2 matrix, row-major, unit -)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar, unit -)
+/// * `mass`: link masses (2-vector, unit kg)
+/// * `length`: link lengths (2-vector, unit m)
+/// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
+/// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
+///
+/// # Returns
+///
+/// * `qdd`: the plant's joint accelerations (2-vector, unit rad/s^2)
+/// * `tau`: the applied torque: the law's, saturated at ±effort (2-vector, unit N m)
+/// * `u`: the H∞ auxiliary input (zero under computed torque) (2-vector, unit N m)
+///
+/// Total ops: 106 (add 26, cos 2, div 3, max 2, min 2, mul 42, neg 2, sin 2, sq 5, sub 19, twice 1)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
+/// 22 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn closed_loop_computed_torque(
+    q: &[f64; 2],
+    qd: &[f64; 2],
+    q_ref: &[f64; 2],
+    qd_ref: &[f64; 2],
+    qdd_ref: &[f64; 2],
+    tau_ext: &[f64; 2],
+    effort: &[f64; 2],
+    kp: &[[f64; 2]; 2],
+    kv: &[[f64; 2]; 2],
+    p21: &[[f64; 2]; 2],
+    p22: &[[f64; 2]; 2],
+    r: f64,
+    mass: &[f64; 2],
+    length: &[f64; 2],
+    com: &[f64; 2],
+    inertia: &[f64; 2],
+    armature: &[f64; 2],
+) -> ([f64; 2], [f64; 2], [f64; 2]) {
+    let _ = p21;
+    let _ = p22;
+    let _ = r;
+    let mut _w = [0.0_f64; 15];
+    let mut qdd = [0.0_f64; 2];
+    let mut tau = [0.0_f64; 2];
+    let mut u = [0.0_f64; 2];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = _w[1] - _w[0];
+    ([_w[2], _w[3]], [_w[4], _w[5]]) = math::sincos2([_w[0], _w[2]]);
+    _w[6] = 320.0_f64;
+    _w[7] = qdd_ref[0];
+    _w[8] = kv[0][0];
+    _w[9] = qd_ref[0];
+    _w[10] = qd[0];
+    _w[9] = _w[9] - _w[10];
+    _w[8] = _w[8] * _w[9];
+    _w[11] = kv[0][1];
+    _w[12] = qd_ref[1];
+    _w[13] = qd[1];
+    _w[12] = _w[12] - _w[13];
+    _w[8] = math::mul_add(_w[11], _w[12], _w[8]);
+    _w[7] = _w[7] + _w[8];
+    _w[8] = kp[0][0];
+    _w[11] = q_ref[0];
+    _w[0] = _w[11] - _w[0];
+    _w[8] = _w[8] * _w[0];
+    _w[11] = kp[0][1];
+    _w[14] = q_ref[1];
+    _w[1] = _w[14] - _w[1];
+    _w[8] = math::mul_add(_w[11], _w[1], _w[8]);
+    _w[7] = _w[7] + _w[8];
+    _w[6] = _w[6] * _w[7];
+    _w[8] = 784.8000000000001_f64;
+    _w[6] = math::mul_add(-_w[8], _w[2], _w[6]);
+    _w[8] = 160.0_f64;
+    _w[11] = qdd_ref[1];
+    _w[14] = kv[1][0];
+    _w[9] = _w[14] * _w[9];
+    _w[14] = kv[1][1];
+    _w[9] = math::mul_add(_w[14], _w[12], _w[9]);
+    _w[9] = _w[11] + _w[9];
+    _w[11] = kp[1][0];
+    _w[0] = _w[11] * _w[0];
+    _w[11] = kp[1][1];
+    _w[0] = math::mul_add(_w[11], _w[1], _w[0]);
+    _w[0] = _w[9] + _w[0];
+    _w[1] = _w[8] * _w[0];
+    _w[8] = 40.0_f64;
+    _w[9] = 4.0_f64;
+    _w[11] = 9.81_f64;
+    _w[2] = _w[11] * _w[2];
+    _w[7] = math::mul_add(_w[9], _w[7], -_w[2]);
+    _w[7] = _w[5] * _w[7];
+    _w[4] = _w[11] * _w[4];
+    _w[10] = _w[10] * _w[10];
+    _w[11] = math::mul_add(-_w[9], _w[10], _w[4]);
+    _w[7] = math::mul_add(-_w[3], _w[11], _w[7]);
+    _w[1] = math::mul_add(_w[8], _w[7], _w[1]);
+    _w[0] = _w[8] * _w[0];
+    _w[0] = _w[5] * _w[0];
+    _w[7] = _w[13] * _w[13];
+    _w[8] = _w[8] * _w[7];
+    _w[0] = math::mul_add(-_w[3], _w[8], _w[0]);
+    _w[0] = math::mul_add(_w[9], _w[0], _w[1]);
+    _w[0] = _w[6] + _w[0];
+    _w[0] = _w[0] - _w[1];
+    _w[6] = effort[0];
+    _w[8] = -_w[6];
+    _w[0] = f64::max(_w[0], _w[8]);
+    _w[0] = f64::min(_w[0], _w[6]);
+    _w[6] = tau_ext[0];
+    _w[6] = _w[0] + _w[6];
+    _w[8] = mass[1];
+    _w[9] = com[1];
+    _w[11] = _w[8] * _w[9];
+    _w[12] = length[0];
+    _w[4] = math::mul_add(-_w[10], _w[12], _w[4]);
+    _w[4] = _w[3] * _w[4];
+    _w[4] = math::mul_add(_w[5], _w[2], _w[4]);
+    _w[4] = _w[11] * _w[4];
+    _w[10] = mass[0];
+    _w[13] = com[0];
+    _w[14] = _w[10] * _w[13];
+    _w[14] = math::mul_add(_w[8], _w[12], _w[14]);
+    _w[7] = _w[7] * _w[11];
+    _w[3] = _w[3] * _w[7];
+    _w[3] = math::mul_add(_w[12], _w[3], _w[4]);
+    _w[2] = math::mul_add(_w[14], _w[2], _w[3]);
+    _w[2] = _w[4] - _w[2];
+    _w[2] = _w[6] - _w[2];
+    _w[3] = inertia[0];
+    _w[6] = _w[13] * _w[13];
+    _w[3] = math::mul_add(_w[10], _w[6], _w[3]);
+    _w[6] = _w[12] * _w[12];
+    _w[3] = math::mul_add(_w[8], _w[6], _w[3]);
+    _w[6] = inertia[1];
+    _w[7] = _w[9] * _w[9];
+    _w[6] = math::mul_add(_w[8], _w[7], _w[6]);
+    _w[3] = _w[3] + _w[6];
+    _w[5] = _w[5] * _w[11];
+    _w[5] = _w[12] * _w[5];
+    _w[7] = _w[5] + _w[5];
+    _w[3] = _w[3] + _w[7];
+    _w[7] = _w[6] + _w[5];
+    _w[3] = _w[3] - _w[7];
+    _w[3] = _w[3] - _w[5];
+    _w[7] = armature[0];
+    _w[3] = _w[3] + _w[7];
+    _w[7] = _w[2] / _w[3];
+    _w[3] = _w[5] / _w[3];
+    _w[8] = effort[1];
+    _w[9] = -_w[8];
+    _w[1] = f64::max(_w[1], _w[9]);
+    _w[1] = f64::min(_w[1], _w[8]);
+    _w[8] = tau_ext[1];
+    _w[8] = _w[1] + _w[8];
+    _w[4] = _w[8] + _w[4];
+    _w[2] = math::mul_add(-_w[3], _w[2], _w[4]);
+    _w[4] = armature[1];
+    _w[4] = _w[6] + _w[4];
+    _w[4] = math::mul_add(-_w[5], _w[3], _w[4]);
+    _w[2] = _w[2] / _w[4];
+    _w[3] = math::mul_add(-_w[3], _w[2], _w[7]);
+    qdd[0] = _w[3];
+    qdd[1] = _w[2];
+    tau[0] = _w[0];
+    tau[1] = _w[1];
+    _w[0] = 0.0_f64;
+    u[0] = _w[0];
+    u[1] = _w[0];
+    (qdd, tau, u)
+}
+
+/// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// # Arguments
+///
+/// * `q`: measured joint angles (2-vector, unit rad)
+/// * `qd`: measured joint velocities (2-vector, unit rad/s)
+/// * `q_ref`: reference joint angles (2-vector, unit rad)
+/// * `qd_ref`: reference joint velocities (2-vector, unit rad/s)
+/// * `qdd_ref`: reference joint accelerations (2-vector, unit rad/s^2)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances (2-vector, unit N m)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) (2-vector, unit N m)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite (2x2 matrix, row-major, unit 1/s^2)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite (2x2 matrix, row-major, unit 1/s)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (2x2 matrix, row-major, unit -)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (2x2 matrix, row-major, unit -)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar, unit -)
+/// * `mass`: link masses (2-vector, unit kg)
+/// * `length`: link lengths (2-vector, unit m)
+/// * `com`: centre-of-mass distances from each link's joint, along the link (2-vector, unit m)
+/// * `inertia`: link inertias about their centres of mass (2-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (2-vector, unit kg m^2)
+///
+/// # Returns
+///
+/// * `qdd`: the plant's joint accelerations (2-vector, unit rad/s^2)
+/// * `tau`: the applied torque: the law's, saturated at ±effort (2-vector, unit N m)
+/// * `u`: the H∞ auxiliary input (zero under computed torque) (2-vector, unit N m)
+///
+/// Total ops: 140 (add 35, cos 3, div 6, max 2, min 2, mul 59, neg 2, sin 3, sq 5, sub 22, twice 1)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
+/// 30 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn closed_loop_hinf_torque(
+    q: &[f64; 2],
+    qd: &[f64; 2],
+    q_ref: &[f64; 2],
+    qd_ref: &[f64; 2],
+    qdd_ref: &[f64; 2],
+    tau_ext: &[f64; 2],
+    effort: &[f64; 2],
+    kp: &[[f64; 2]; 2],
+    kv: &[[f64; 2]; 2],
+    p21: &[[f64; 2]; 2],
+    p22: &[[f64; 2]; 2],
+    r: f64,
+    mass: &[f64; 2],
+    length: &[f64; 2],
+    com: &[f64; 2],
+    inertia: &[f64; 2],
+    armature: &[f64; 2],
+) -> ([f64; 2], [f64; 2], [f64; 2]) {
+    let mut _w = [0.0_f64; 22];
+    let mut qdd = [0.0_f64; 2];
+    let mut tau = [0.0_f64; 2];
+    let mut u = [0.0_f64; 2];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = _w[1] - _w[0];
+    ([_w[2], _w[3]], [_w[4], _w[5]]) = math::sincos2([_w[0], _w[2]]);
+    (_w[6], _w[7]) = math::sincos(_w[1]);
+    _w[8] = 320.0_f64;
+    _w[9] = qdd_ref[0];
+    _w[10] = kv[0][0];
+    _w[11] = qd_ref[0];
+    _w[12] = qd[0];
+    _w[11] = _w[11] - _w[12];
+    _w[10] = _w[10] * _w[11];
+    _w[13] = kv[0][1];
+    _w[14] = qd_ref[1];
+    _w[15] = qd[1];
+    _w[14] = _w[14] - _w[15];
+    _w[10] = math::mul_add(_w[13], _w[14], _w[10]);
+    _w[9] = _w[9] + _w[10];
+    _w[10] = kp[0][0];
+    _w[13] = q_ref[0];
+    _w[0] = _w[13] - _w[0];
+    _w[10] = _w[10] * _w[0];
+    _w[13] = kp[0][1];
+    _w[16] = q_ref[1];
+    _w[1] = _w[16] - _w[1];
+    _w[10] = math::mul_add(_w[13], _w[1], _w[10]);
+    _w[9] = _w[9] + _w[10];
+    _w[8] = _w[8] * _w[9];
+    _w[10] = 784.8000000000001_f64;
+    _w[8] = math::mul_add(-_w[10], _w[2], _w[8]);
+    _w[10] = 160.0_f64;
+    _w[13] = qdd_ref[1];
+    _w[16] = kv[1][0];
+    _w[16] = _w[16] * _w[11];
+    _w[17] = kv[1][1];
+    _w[16] = math::mul_add(_w[17], _w[14], _w[16]);
+    _w[13] = _w[13] + _w[16];
+    _w[16] = kp[1][0];
+    _w[16] = _w[16] * _w[0];
+    _w[17] = kp[1][1];
+    _w[16] = math::mul_add(_w[17], _w[1], _w[16]);
+    _w[13] = _w[13] + _w[16];
+    _w[16] = _w[10] * _w[13];
+    _w[17] = 40.0_f64;
+    _w[18] = 4.0_f64;
+    _w[19] = 9.81_f64;
+    _w[20] = _w[19] * _w[2];
+    _w[9] = math::mul_add(_w[18], _w[9], -_w[20]);
+    _w[9] = _w[5] * _w[9];
+    _w[19] = _w[19] * _w[4];
+    _w[12] = _w[12] * _w[12];
+    _w[21] = math::mul_add(-_w[18], _w[12], _w[19]);
+    _w[9] = math::mul_add(-_w[3], _w[21], _w[9]);
+    _w[9] = math::mul_add(_w[17], _w[9], _w[16]);
+    _w[13] = _w[17] * _w[13];
+    _w[13] = _w[5] * _w[13];
+    _w[15] = _w[15] * _w[15];
+    _w[16] = _w[17] * _w[15];
+    _w[13] = math::mul_add(-_w[3], _w[16], _w[13]);
+    _w[13] = math::mul_add(_w[18], _w[13], _w[9]);
+    _w[8] = _w[8] + _w[13];
+    _w[8] = _w[8] - _w[9];
+    _w[13] = 0.003125_f64;
+    _w[16] = p21[0][0];
+    _w[16] = _w[16] * _w[0];
+    _w[17] = p21[0][1];
+    _w[16] = math::mul_add(_w[17], _w[1], _w[16]);
+    _w[17] = p22[0][0];
+    _w[17] = _w[17] * _w[11];
+    _w[18] = p22[0][1];
+    _w[17] = math::mul_add(_w[18], _w[14], _w[17]);
+    _w[16] = _w[16] + _w[17];
+    _w[17] = r;
+    _w[16] = _w[16] / _w[17];
+    _w[18] = _w[13] * _w[16];
+    _w[4] = _w[4] * _w[7];
+    _w[4] = _w[10] * _w[4];
+    _w[2] = _w[2] * _w[6];
+    _w[2] = math::mul_add(_w[10], _w[2], _w[4]);
+    _w[4] = _w[13] * _w[2];
+    _w[6] = p21[1][0];
+    _w[0] = _w[6] * _w[0];
+    _w[6] = p21[1][1];
+    _w[0] = math::mul_add(_w[6], _w[1], _w[0]);
+    _w[1] = p22[1][0];
+    _w[1] = _w[1] * _w[11];
+    _w[6] = p22[1][1];
+    _w[1] = math::mul_add(_w[6], _w[14], _w[1]);
+    _w[0] = _w[0] + _w[1];
+    _w[0] = _w[0] / _w[17];
+    _w[0] = math::mul_add(-_w[4], _w[16], _w[0]);
+    _w[1] = math::mul_add(-_w[2], _w[4], _w[10]);
+    _w[0] = _w[0] / _w[1];
+    _w[1] = math::mul_add(-_w[4], _w[0], _w[18]);
+    _w[2] = _w[8] + _w[1];
+    _w[4] = effort[0];
+    _w[6] = -_w[4];
+    _w[2] = f64::max(_w[2], _w[6]);
+    _w[2] = f64::min(_w[2], _w[4]);
+    _w[4] = tau_ext[0];
+    _w[4] = _w[2] + _w[4];
+    _w[6] = mass[1];
+    _w[7] = com[1];
+    _w[8] = _w[6] * _w[7];
+    _w[10] = length[0];
+    _w[11] = math::mul_add(-_w[12], _w[10], _w[19]);
+    _w[11] = _w[3] * _w[11];
+    _w[11] = math::mul_add(_w[5], _w[20], _w[11]);
+    _w[11] = _w[8] * _w[11];
+    _w[12] = mass[0];
+    _w[13] = com[0];
+    _w[14] = _w[12] * _w[13];
+    _w[14] = math::mul_add(_w[6], _w[10], _w[14]);
+    _w[15] = _w[15] * _w[8];
+    _w[3] = _w[3] * _w[15];
+    _w[3] = math::mul_add(_w[10], _w[3], _w[11]);
+    _w[3] = math::mul_add(_w[14], _w[20], _w[3]);
+    _w[3] = _w[11] - _w[3];
+    _w[3] = _w[4] - _w[3];
+    _w[4] = inertia[0];
+    _w[13] = _w[13] * _w[13];
+    _w[4] = math::mul_add(_w[12], _w[13], _w[4]);
+    _w[12] = _w[10] * _w[10];
+    _w[4] = math::mul_add(_w[6], _w[12], _w[4]);
+    _w[12] = inertia[1];
+    _w[7] = _w[7] * _w[7];
+    _w[6] = math::mul_add(_w[6], _w[7], _w[12]);
+    _w[4] = _w[4] + _w[6];
+    _w[5] = _w[5] * _w[8];
+    _w[5] = _w[10] * _w[5];
+    _w[7] = _w[5] + _w[5];
+    _w[4] = _w[4] + _w[7];
+    _w[7] = _w[6] + _w[5];
+    _w[4] = _w[4] - _w[7];
+    _w[4] = _w[4] - _w[5];
+    _w[7] = armature[0];
+    _w[4] = _w[4] + _w[7];
+    _w[7] = _w[3] / _w[4];
+    _w[4] = _w[5] / _w[4];
+    _w[8] = _w[9] + _w[0];
+    _w[9] = effort[1];
+    _w[10] = -_w[9];
+    _w[8] = f64::max(_w[8], _w[10]);
+    _w[8] = f64::min(_w[8], _w[9]);
+    _w[9] = tau_ext[1];
+    _w[9] = _w[8] + _w[9];
+    _w[9] = _w[9] + _w[11];
+    _w[3] = math::mul_add(-_w[4], _w[3], _w[9]);
+    _w[9] = armature[1];
+    _w[6] = _w[6] + _w[9];
+    _w[5] = math::mul_add(-_w[5], _w[4], _w[6]);
+    _w[3] = _w[3] / _w[5];
+    _w[4] = math::mul_add(-_w[4], _w[3], _w[7]);
+    qdd[0] = _w[4];
+    qdd[1] = _w[3];
+    tau[0] = _w[2];
+    tau[1] = _w[8];
+    u[0] = _w[1];
+    u[1] = _w[0];
+    (qdd, tau, u)
+}
+
 /// The controller design of the arm file, as the laws take it at run time.
 pub const DESIGN: crate::Design<2> = crate::Design {
     kp: KP,
@@ -1577,6 +1982,68 @@ impl crate::Arm<2> for Paper2link {
     }
     fn potential_energy_param(q: &[f64; 2], p: &crate::PlanarParams<2>) -> f64 {
         potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
+    }
+    fn closed_loop_computed_torque(
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        q_ref: &[f64; 2],
+        qd_ref: &[f64; 2],
+        qdd_ref: &[f64; 2],
+        tau_ext: &[f64; 2],
+        effort: &[f64; 2],
+        design: &crate::Design<2>,
+        p: &crate::PlanarParams<2>,
+    ) -> ([f64; 2], [f64; 2], [f64; 2]) {
+        closed_loop_computed_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            &design.kp,
+            &design.kv,
+            &design.p21,
+            &design.p22,
+            design.r,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
+    }
+    fn closed_loop_hinf_torque(
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        q_ref: &[f64; 2],
+        qd_ref: &[f64; 2],
+        qdd_ref: &[f64; 2],
+        tau_ext: &[f64; 2],
+        effort: &[f64; 2],
+        design: &crate::Design<2>,
+        p: &crate::PlanarParams<2>,
+    ) -> ([f64; 2], [f64; 2], [f64; 2]) {
+        closed_loop_hinf_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            &design.kp,
+            &design.kv,
+            &design.p21,
+            &design.p22,
+            design.r,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
 }
 

@@ -27,7 +27,7 @@ pub const N: usize = 3;
 
 /// SHA-256 of the model this module was generated from: the arm and every function's graph, not the
 /// controller design (the IR's `model_hash`). A program that reads a design from the IR checks it.
-pub const MODEL_HASH: &str = "391f9851d041660257e517751adae0d6ad71a8b75ccfd7e0de952d3c711c4c0a";
+pub const MODEL_HASH: &str = "e9b61f40dc58d1d7606ebf87f5693711b4b6ccab738ac2f580f558b2380c1e4d";
 
 /// The joints' names, in chain order.
 pub const JOINTS: [&str; 3] = ["joint1", "joint2", "joint3"];
@@ -2032,6 +2032,675 @@ pub fn potential_energy_param(
     v[0]
 }
 
+/// The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// # Arguments
+///
+/// * `q`: measured joint angles (3-vector, unit rad)
+/// * `qd`: measured joint velocities (3-vector, unit rad/s)
+/// * `q_ref`: reference joint angles (3-vector, unit rad)
+/// * `qd_ref`: reference joint velocities (3-vector, unit rad/s)
+/// * `qdd_ref`: reference joint accelerations (3-vector, unit rad/s^2)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances (3-vector, unit N m)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) (3-vector, unit N m)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite (3x3 matrix, row-major, unit 1/s^2)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite (3x3 matrix, row-major, unit 1/s)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (3x3 matrix, row-major, unit -)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (3x3 matrix, row-major, unit -)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar, unit -)
+/// * `mass`: link masses (3-vector, unit kg)
+/// * `length`: link lengths (3-vector, unit m)
+/// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
+/// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
+///
+/// # Returns
+///
+/// * `qdd`: the plant's joint accelerations (3-vector, unit rad/s^2)
+/// * `tau`: the applied torque: the law's, saturated at ±effort (3-vector, unit N m)
+/// * `u`: the H∞ auxiliary input (zero under computed torque) (3-vector, unit N m)
+///
+/// Total ops: 227 (add 65, cos 3, div 6, max 3, min 3, mul 98, neg 3, sin 3, sq 8, sub 33, twice 2)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
+/// 63 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn closed_loop_computed_torque(
+    q: &[f64; 3],
+    qd: &[f64; 3],
+    q_ref: &[f64; 3],
+    qd_ref: &[f64; 3],
+    qdd_ref: &[f64; 3],
+    tau_ext: &[f64; 3],
+    effort: &[f64; 3],
+    kp: &[[f64; 3]; 3],
+    kv: &[[f64; 3]; 3],
+    p21: &[[f64; 3]; 3],
+    p22: &[[f64; 3]; 3],
+    r: f64,
+    mass: &[f64; 3],
+    length: &[f64; 3],
+    com: &[f64; 3],
+    inertia: &[f64; 3],
+    armature: &[f64; 3],
+) -> ([f64; 3], [f64; 3], [f64; 3]) {
+    let _ = p21;
+    let _ = p22;
+    let _ = r;
+    let mut _w = [0.0_f64; 27];
+    let mut qdd = [0.0_f64; 3];
+    let mut tau = [0.0_f64; 3];
+    let mut u = [0.0_f64; 3];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = q[2];
+    ([_w[3], _w[4]], [_w[5], _w[6]]) = math::sincos2([_w[0], _w[1]]);
+    (_w[7], _w[8]) = math::sincos(_w[2]);
+    _w[9] = 1.5416666666666665_f64;
+    _w[10] = qdd_ref[0];
+    _w[11] = kv[0][0];
+    _w[12] = qd_ref[0];
+    _w[13] = qd[0];
+    _w[12] = _w[12] - _w[13];
+    _w[11] = _w[11] * _w[12];
+    _w[14] = kv[0][1];
+    _w[15] = qd_ref[1];
+    _w[16] = qd[1];
+    _w[15] = _w[15] - _w[16];
+    _w[11] = math::mul_add(_w[14], _w[15], _w[11]);
+    _w[14] = kv[0][2];
+    _w[17] = qd_ref[2];
+    _w[18] = qd[2];
+    _w[17] = _w[17] - _w[18];
+    _w[11] = math::mul_add(_w[14], _w[17], _w[11]);
+    _w[10] = _w[10] + _w[11];
+    _w[11] = kp[0][0];
+    _w[14] = q_ref[0];
+    _w[0] = _w[14] - _w[0];
+    _w[11] = _w[11] * _w[0];
+    _w[14] = kp[0][1];
+    _w[19] = q_ref[1];
+    _w[1] = _w[19] - _w[1];
+    _w[11] = math::mul_add(_w[14], _w[1], _w[11]);
+    _w[14] = kp[0][2];
+    _w[19] = q_ref[2];
+    _w[2] = _w[19] - _w[2];
+    _w[11] = math::mul_add(_w[14], _w[2], _w[11]);
+    _w[10] = _w[10] + _w[11];
+    _w[9] = _w[9] * _w[10];
+    _w[11] = 0.04166666666666674_f64;
+    _w[9] = math::mul_add(_w[11], _w[10], _w[9]);
+    _w[11] = 34.335_f64;
+    _w[9] = math::mul_add(_w[11], _w[5], _w[9]);
+    _w[11] = 0.4600000000000001_f64;
+    _w[14] = qdd_ref[1];
+    _w[19] = kv[1][0];
+    _w[19] = _w[19] * _w[12];
+    _w[20] = kv[1][1];
+    _w[19] = math::mul_add(_w[20], _w[15], _w[19]);
+    _w[20] = kv[1][2];
+    _w[19] = math::mul_add(_w[20], _w[17], _w[19]);
+    _w[14] = _w[14] + _w[19];
+    _w[19] = kp[1][0];
+    _w[19] = _w[19] * _w[0];
+    _w[20] = kp[1][1];
+    _w[19] = math::mul_add(_w[20], _w[1], _w[19]);
+    _w[20] = kp[1][2];
+    _w[19] = math::mul_add(_w[20], _w[2], _w[19]);
+    _w[14] = _w[14] + _w[19];
+    _w[14] = _w[10] + _w[14];
+    _w[11] = _w[11] * _w[14];
+    _w[19] = 0.020000000000000018_f64;
+    _w[11] = math::mul_add(_w[19], _w[14], _w[11]);
+    _w[19] = 1.4000000000000001_f64;
+    _w[20] = 9.81_f64;
+    _w[5] = _w[20] * _w[5];
+    _w[21] = 0.5_f64;
+    _w[10] = math::mul_add(_w[21], _w[10], _w[5]);
+    _w[22] = _w[6] * _w[10];
+    _w[3] = _w[20] * _w[3];
+    _w[20] = _w[13] * _w[13];
+    _w[23] = math::mul_add(-_w[21], _w[20], _w[3]);
+    _w[22] = math::mul_add(-_w[4], _w[23], _w[22]);
+    _w[11] = math::mul_add(_w[19], _w[22], _w[11]);
+    _w[24] = 0.0525_f64;
+    _w[25] = qdd_ref[2];
+    _w[26] = kv[2][0];
+    _w[12] = _w[26] * _w[12];
+    _w[26] = kv[2][1];
+    _w[12] = math::mul_add(_w[26], _w[15], _w[12]);
+    _w[15] = kv[2][2];
+    _w[12] = math::mul_add(_w[15], _w[17], _w[12]);
+    _w[12] = _w[25] + _w[12];
+    _w[15] = kp[2][0];
+    _w[0] = _w[15] * _w[0];
+    _w[15] = kp[2][1];
+    _w[0] = math::mul_add(_w[15], _w[1], _w[0]);
+    _w[1] = kp[2][2];
+    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
+    _w[0] = _w[12] + _w[0];
+    _w[0] = _w[14] + _w[0];
+    _w[1] = _w[24] * _w[0];
+    _w[2] = 0.0075_f64;
+    _w[1] = math::mul_add(_w[2], _w[0], _w[1]);
+    _w[2] = 0.3_f64;
+    _w[12] = 0.4_f64;
+    _w[15] = math::mul_add(_w[12], _w[14], _w[22]);
+    _w[15] = _w[8] * _w[15];
+    _w[17] = _w[6] * _w[23];
+    _w[10] = math::mul_add(_w[4], _w[10], _w[17]);
+    _w[13] = _w[13] + _w[16];
+    _w[16] = _w[13] * _w[13];
+    _w[10] = math::mul_add(-_w[12], _w[16], _w[10]);
+    _w[10] = math::mul_add(-_w[7], _w[10], _w[15]);
+    _w[1] = math::mul_add(_w[2], _w[10], _w[1]);
+    _w[0] = _w[2] * _w[0];
+    _w[10] = _w[8] * _w[0];
+    _w[13] = _w[13] + _w[18];
+    _w[13] = _w[13] * _w[13];
+    _w[2] = _w[2] * _w[13];
+    _w[10] = math::mul_add(-_w[7], _w[2], _w[10]);
+    _w[12] = math::mul_add(_w[12], _w[10], _w[1]);
+    _w[11] = _w[11] + _w[12];
+    _w[10] = math::mul_add(_w[19], _w[14], _w[10]);
+    _w[10] = _w[6] * _w[10];
+    _w[2] = _w[8] * _w[2];
+    _w[0] = math::mul_add(_w[7], _w[0], _w[2]);
+    _w[0] = math::mul_add(_w[19], _w[16], _w[0]);
+    _w[0] = math::mul_add(-_w[4], _w[0], _w[10]);
+    _w[0] = math::mul_add(_w[21], _w[0], _w[11]);
+    _w[0] = _w[9] + _w[0];
+    _w[2] = effort[0];
+    _w[9] = -_w[2];
+    _w[0] = f64::max(_w[0], _w[9]);
+    _w[0] = f64::min(_w[0], _w[2]);
+    _w[2] = tau_ext[0];
+    _w[2] = _w[0] + _w[2];
+    _w[9] = mass[0];
+    _w[10] = com[0];
+    _w[12] = _w[9] * _w[10];
+    _w[14] = mass[1];
+    _w[15] = mass[2];
+    _w[17] = _w[14] + _w[15];
+    _w[18] = length[0];
+    _w[12] = math::mul_add(_w[17], _w[18], _w[12]);
+    _w[19] = com[1];
+    _w[21] = _w[14] * _w[19];
+    _w[22] = length[1];
+    _w[21] = math::mul_add(_w[15], _w[22], _w[21]);
+    _w[23] = _w[6] * _w[5];
+    _w[3] = math::mul_add(-_w[20], _w[18], _w[3]);
+    _w[20] = math::mul_add(-_w[4], _w[3], _w[23]);
+    _w[23] = com[2];
+    _w[24] = _w[15] * _w[23];
+    _w[25] = _w[8] * _w[20];
+    _w[3] = _w[6] * _w[3];
+    _w[3] = math::mul_add(_w[4], _w[5], _w[3]);
+    _w[3] = math::mul_add(-_w[16], _w[22], _w[3]);
+    _w[3] = math::mul_add(-_w[7], _w[3], _w[25]);
+    _w[3] = _w[24] * _w[3];
+    _w[13] = _w[13] * _w[24];
+    _w[25] = _w[7] * _w[13];
+    _w[26] = math::mul_add(-_w[22], _w[25], _w[3]);
+    _w[20] = math::mul_add(_w[21], _w[20], _w[26]);
+    _w[16] = _w[16] * _w[21];
+    _w[13] = math::mul_add(_w[8], _w[13], _w[16]);
+    _w[13] = _w[4] * _w[13];
+    _w[13] = math::mul_add(_w[6], _w[25], _w[13]);
+    _w[13] = math::mul_add(-_w[18], _w[13], _w[20]);
+    _w[5] = math::mul_add(_w[12], _w[5], _w[13]);
+    _w[2] = _w[2] - _w[5];
+    _w[5] = inertia[0];
+    _w[10] = _w[10] * _w[10];
+    _w[5] = math::mul_add(_w[9], _w[10], _w[5]);
+    _w[9] = _w[18] * _w[18];
+    _w[5] = math::mul_add(_w[17], _w[9], _w[5]);
+    _w[9] = inertia[1];
+    _w[10] = _w[19] * _w[19];
+    _w[9] = math::mul_add(_w[14], _w[10], _w[9]);
+    _w[10] = _w[22] * _w[22];
+    _w[9] = math::mul_add(_w[15], _w[10], _w[9]);
+    _w[10] = inertia[2];
+    _w[12] = _w[23] * _w[23];
+    _w[10] = math::mul_add(_w[15], _w[12], _w[10]);
+    _w[9] = _w[9] + _w[10];
+    _w[8] = _w[8] * _w[24];
+    _w[12] = _w[22] * _w[8];
+    _w[13] = _w[12] + _w[12];
+    _w[9] = _w[9] + _w[13];
+    _w[5] = _w[5] + _w[9];
+    _w[13] = _w[21] + _w[8];
+    _w[7] = _w[7] * _w[24];
+    _w[4] = _w[4] * _w[7];
+    _w[7] = math::mul_add(_w[6], _w[13], -_w[4]);
+    _w[7] = _w[18] * _w[7];
+    _w[13] = _w[7] + _w[7];
+    _w[5] = _w[5] + _w[13];
+    _w[13] = armature[0];
+    _w[5] = _w[5] + _w[13];
+    _w[13] = _w[2] / _w[5];
+    _w[7] = _w[9] + _w[7];
+    _w[14] = _w[7] / _w[5];
+    _w[15] = effort[1];
+    _w[16] = -_w[15];
+    _w[11] = f64::max(_w[11], _w[16]);
+    _w[11] = f64::min(_w[11], _w[15]);
+    _w[15] = tau_ext[1];
+    _w[15] = _w[11] + _w[15];
+    _w[15] = _w[15] - _w[20];
+    _w[15] = math::mul_add(-_w[14], _w[2], _w[15]);
+    _w[16] = armature[1];
+    _w[9] = _w[9] + _w[16];
+    _w[7] = math::mul_add(-_w[7], _w[14], _w[9]);
+    _w[9] = _w[15] / _w[7];
+    _w[12] = _w[10] + _w[12];
+    _w[4] = math::mul_add(_w[6], _w[8], -_w[4]);
+    _w[4] = math::mul_add(_w[18], _w[4], _w[12]);
+    _w[6] = math::mul_add(-_w[4], _w[14], _w[12]);
+    _w[7] = _w[6] / _w[7];
+    _w[8] = effort[2];
+    _w[12] = -_w[8];
+    _w[1] = f64::max(_w[1], _w[12]);
+    _w[1] = f64::min(_w[1], _w[8]);
+    _w[8] = tau_ext[2];
+    _w[8] = _w[1] + _w[8];
+    _w[3] = _w[8] - _w[3];
+    _w[5] = _w[4] / _w[5];
+    _w[2] = math::mul_add(-_w[5], _w[2], _w[3]);
+    _w[2] = math::mul_add(-_w[7], _w[15], _w[2]);
+    _w[3] = armature[2];
+    _w[3] = _w[10] + _w[3];
+    _w[3] = math::mul_add(-_w[4], _w[5], _w[3]);
+    _w[3] = math::mul_add(-_w[6], _w[7], _w[3]);
+    _w[2] = _w[2] / _w[3];
+    _w[3] = math::mul_add(-_w[7], _w[2], _w[9]);
+    _w[4] = math::mul_add(-_w[14], _w[3], _w[13]);
+    _w[4] = math::mul_add(-_w[5], _w[2], _w[4]);
+    qdd[0] = _w[4];
+    qdd[1] = _w[3];
+    qdd[2] = _w[2];
+    tau[0] = _w[0];
+    tau[1] = _w[11];
+    tau[2] = _w[1];
+    _w[0] = 0.0_f64;
+    u[0] = _w[0];
+    u[1] = _w[0];
+    u[2] = _w[0];
+    (qdd, tau, u)
+}
+
+/// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// # Arguments
+///
+/// * `q`: measured joint angles (3-vector, unit rad)
+/// * `qd`: measured joint velocities (3-vector, unit rad/s)
+/// * `q_ref`: reference joint angles (3-vector, unit rad)
+/// * `qd_ref`: reference joint velocities (3-vector, unit rad/s)
+/// * `qdd_ref`: reference joint accelerations (3-vector, unit rad/s^2)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances (3-vector, unit N m)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) (3-vector, unit N m)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite (3x3 matrix, row-major, unit 1/s^2)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite (3x3 matrix, row-major, unit 1/s)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (3x3 matrix, row-major, unit -)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (3x3 matrix, row-major, unit -)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar, unit -)
+/// * `mass`: link masses (3-vector, unit kg)
+/// * `length`: link lengths (3-vector, unit m)
+/// * `com`: centre-of-mass distances from each link's joint, along the link (3-vector, unit m)
+/// * `inertia`: link inertias about their centres of mass (3-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (3-vector, unit kg m^2)
+///
+/// # Returns
+///
+/// * `qdd`: the plant's joint accelerations (3-vector, unit rad/s^2)
+/// * `tau`: the applied torque: the law's, saturated at ±effort (3-vector, unit N m)
+/// * `u`: the H∞ auxiliary input (zero under computed torque) (3-vector, unit N m)
+///
+/// Total ops: 310 (add 90, cos 3, div 15, max 3, min 3, mul 135, neg 3, sin 3, sq 8, sub 45, twice 2)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
+/// 91 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn closed_loop_hinf_torque(
+    q: &[f64; 3],
+    qd: &[f64; 3],
+    q_ref: &[f64; 3],
+    qd_ref: &[f64; 3],
+    qdd_ref: &[f64; 3],
+    tau_ext: &[f64; 3],
+    effort: &[f64; 3],
+    kp: &[[f64; 3]; 3],
+    kv: &[[f64; 3]; 3],
+    p21: &[[f64; 3]; 3],
+    p22: &[[f64; 3]; 3],
+    r: f64,
+    mass: &[f64; 3],
+    length: &[f64; 3],
+    com: &[f64; 3],
+    inertia: &[f64; 3],
+    armature: &[f64; 3],
+) -> ([f64; 3], [f64; 3], [f64; 3]) {
+    let mut _w = [0.0_f64; 31];
+    let mut qdd = [0.0_f64; 3];
+    let mut tau = [0.0_f64; 3];
+    let mut u = [0.0_f64; 3];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = q[2];
+    ([_w[3], _w[4]], [_w[5], _w[6]]) = math::sincos2([_w[0], _w[1]]);
+    (_w[7], _w[8]) = math::sincos(_w[2]);
+    _w[9] = 1.5416666666666665_f64;
+    _w[10] = qdd_ref[0];
+    _w[11] = kv[0][0];
+    _w[12] = qd_ref[0];
+    _w[13] = qd[0];
+    _w[12] = _w[12] - _w[13];
+    _w[11] = _w[11] * _w[12];
+    _w[14] = kv[0][1];
+    _w[15] = qd_ref[1];
+    _w[16] = qd[1];
+    _w[15] = _w[15] - _w[16];
+    _w[11] = math::mul_add(_w[14], _w[15], _w[11]);
+    _w[14] = kv[0][2];
+    _w[17] = qd_ref[2];
+    _w[18] = qd[2];
+    _w[17] = _w[17] - _w[18];
+    _w[11] = math::mul_add(_w[14], _w[17], _w[11]);
+    _w[10] = _w[10] + _w[11];
+    _w[11] = kp[0][0];
+    _w[14] = q_ref[0];
+    _w[0] = _w[14] - _w[0];
+    _w[11] = _w[11] * _w[0];
+    _w[14] = kp[0][1];
+    _w[19] = q_ref[1];
+    _w[1] = _w[19] - _w[1];
+    _w[11] = math::mul_add(_w[14], _w[1], _w[11]);
+    _w[14] = kp[0][2];
+    _w[19] = q_ref[2];
+    _w[2] = _w[19] - _w[2];
+    _w[11] = math::mul_add(_w[14], _w[2], _w[11]);
+    _w[10] = _w[10] + _w[11];
+    _w[9] = _w[9] * _w[10];
+    _w[11] = 0.04166666666666674_f64;
+    _w[9] = math::mul_add(_w[11], _w[10], _w[9]);
+    _w[11] = 34.335_f64;
+    _w[9] = math::mul_add(_w[11], _w[5], _w[9]);
+    _w[11] = 0.4600000000000001_f64;
+    _w[14] = qdd_ref[1];
+    _w[19] = kv[1][0];
+    _w[19] = _w[19] * _w[12];
+    _w[20] = kv[1][1];
+    _w[19] = math::mul_add(_w[20], _w[15], _w[19]);
+    _w[20] = kv[1][2];
+    _w[19] = math::mul_add(_w[20], _w[17], _w[19]);
+    _w[14] = _w[14] + _w[19];
+    _w[19] = kp[1][0];
+    _w[19] = _w[19] * _w[0];
+    _w[20] = kp[1][1];
+    _w[19] = math::mul_add(_w[20], _w[1], _w[19]);
+    _w[20] = kp[1][2];
+    _w[19] = math::mul_add(_w[20], _w[2], _w[19]);
+    _w[14] = _w[14] + _w[19];
+    _w[14] = _w[10] + _w[14];
+    _w[11] = _w[11] * _w[14];
+    _w[19] = 0.020000000000000018_f64;
+    _w[11] = math::mul_add(_w[19], _w[14], _w[11]);
+    _w[19] = 1.4000000000000001_f64;
+    _w[20] = 9.81_f64;
+    _w[5] = _w[20] * _w[5];
+    _w[21] = 0.5_f64;
+    _w[10] = math::mul_add(_w[21], _w[10], _w[5]);
+    _w[22] = _w[6] * _w[10];
+    _w[3] = _w[20] * _w[3];
+    _w[20] = _w[13] * _w[13];
+    _w[23] = math::mul_add(-_w[21], _w[20], _w[3]);
+    _w[22] = math::mul_add(-_w[4], _w[23], _w[22]);
+    _w[11] = math::mul_add(_w[19], _w[22], _w[11]);
+    _w[24] = 0.0525_f64;
+    _w[25] = qdd_ref[2];
+    _w[26] = kv[2][0];
+    _w[26] = _w[26] * _w[12];
+    _w[27] = kv[2][1];
+    _w[26] = math::mul_add(_w[27], _w[15], _w[26]);
+    _w[27] = kv[2][2];
+    _w[26] = math::mul_add(_w[27], _w[17], _w[26]);
+    _w[25] = _w[25] + _w[26];
+    _w[26] = kp[2][0];
+    _w[26] = _w[26] * _w[0];
+    _w[27] = kp[2][1];
+    _w[26] = math::mul_add(_w[27], _w[1], _w[26]);
+    _w[27] = kp[2][2];
+    _w[26] = math::mul_add(_w[27], _w[2], _w[26]);
+    _w[25] = _w[25] + _w[26];
+    _w[25] = _w[14] + _w[25];
+    _w[24] = _w[24] * _w[25];
+    _w[26] = 0.0075_f64;
+    _w[24] = math::mul_add(_w[26], _w[25], _w[24]);
+    _w[26] = 0.3_f64;
+    _w[27] = 0.4_f64;
+    _w[22] = math::mul_add(_w[27], _w[14], _w[22]);
+    _w[22] = _w[8] * _w[22];
+    _w[23] = _w[6] * _w[23];
+    _w[10] = math::mul_add(_w[4], _w[10], _w[23]);
+    _w[13] = _w[13] + _w[16];
+    _w[16] = _w[13] * _w[13];
+    _w[10] = math::mul_add(-_w[27], _w[16], _w[10]);
+    _w[10] = math::mul_add(-_w[7], _w[10], _w[22]);
+    _w[10] = math::mul_add(_w[26], _w[10], _w[24]);
+    _w[22] = _w[26] * _w[25];
+    _w[23] = _w[8] * _w[22];
+    _w[13] = _w[13] + _w[18];
+    _w[13] = _w[13] * _w[13];
+    _w[18] = _w[26] * _w[13];
+    _w[23] = math::mul_add(-_w[7], _w[18], _w[23]);
+    _w[24] = math::mul_add(_w[27], _w[23], _w[10]);
+    _w[11] = _w[11] + _w[24];
+    _w[14] = math::mul_add(_w[19], _w[14], _w[23]);
+    _w[14] = _w[6] * _w[14];
+    _w[18] = _w[8] * _w[18];
+    _w[18] = math::mul_add(_w[7], _w[22], _w[18]);
+    _w[18] = math::mul_add(_w[19], _w[16], _w[18]);
+    _w[14] = math::mul_add(-_w[4], _w[18], _w[14]);
+    _w[14] = math::mul_add(_w[21], _w[14], _w[11]);
+    _w[9] = _w[9] + _w[14];
+    _w[14] = p21[0][0];
+    _w[14] = _w[14] * _w[0];
+    _w[18] = p21[0][1];
+    _w[14] = math::mul_add(_w[18], _w[1], _w[14]);
+    _w[18] = p21[0][2];
+    _w[14] = math::mul_add(_w[18], _w[2], _w[14]);
+    _w[18] = p22[0][0];
+    _w[18] = _w[18] * _w[12];
+    _w[22] = p22[0][1];
+    _w[18] = math::mul_add(_w[22], _w[15], _w[18]);
+    _w[22] = p22[0][2];
+    _w[18] = math::mul_add(_w[22], _w[17], _w[18]);
+    _w[14] = _w[14] + _w[18];
+    _w[18] = r;
+    _w[14] = _w[14] / _w[18];
+    _w[22] = 1.5833333333333333_f64;
+    _w[23] = 0.54_f64;
+    _w[24] = 0.24_f64;
+    _w[23] = math::mul_add(_w[24], _w[8], _w[23]);
+    _w[22] = _w[22] + _w[23];
+    _w[24] = _w[26] * _w[8];
+    _w[19] = _w[19] + _w[24];
+    _w[25] = _w[26] * _w[7];
+    _w[25] = _w[4] * _w[25];
+    _w[19] = math::mul_add(_w[6], _w[19], -_w[25]);
+    _w[22] = _w[22] + _w[19];
+    _w[26] = _w[14] / _w[22];
+    _w[19] = math::mul_add(_w[21], _w[19], _w[23]);
+    _w[27] = _w[19] / _w[22];
+    _w[28] = p21[1][0];
+    _w[28] = _w[28] * _w[0];
+    _w[29] = p21[1][1];
+    _w[28] = math::mul_add(_w[29], _w[1], _w[28]);
+    _w[29] = p21[1][2];
+    _w[28] = math::mul_add(_w[29], _w[2], _w[28]);
+    _w[29] = p22[1][0];
+    _w[29] = _w[29] * _w[12];
+    _w[30] = p22[1][1];
+    _w[29] = math::mul_add(_w[30], _w[15], _w[29]);
+    _w[30] = p22[1][2];
+    _w[29] = math::mul_add(_w[30], _w[17], _w[29]);
+    _w[28] = _w[28] + _w[29];
+    _w[28] = _w[28] / _w[18];
+    _w[28] = math::mul_add(-_w[27], _w[14], _w[28]);
+    _w[19] = math::mul_add(-_w[19], _w[27], _w[23]);
+    _w[23] = _w[28] / _w[19];
+    _w[29] = 0.06_f64;
+    _w[30] = 0.12_f64;
+    _w[30] = math::mul_add(_w[30], _w[8], _w[29]);
+    _w[24] = math::mul_add(_w[6], _w[24], -_w[25]);
+    _w[21] = math::mul_add(_w[21], _w[24], _w[30]);
+    _w[24] = math::mul_add(-_w[21], _w[27], _w[30]);
+    _w[19] = _w[24] / _w[19];
+    _w[25] = p21[2][0];
+    _w[0] = _w[25] * _w[0];
+    _w[25] = p21[2][1];
+    _w[0] = math::mul_add(_w[25], _w[1], _w[0]);
+    _w[1] = p21[2][2];
+    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
+    _w[1] = p22[2][0];
+    _w[1] = _w[1] * _w[12];
+    _w[2] = p22[2][1];
+    _w[1] = math::mul_add(_w[2], _w[15], _w[1]);
+    _w[2] = p22[2][2];
+    _w[1] = math::mul_add(_w[2], _w[17], _w[1]);
+    _w[0] = _w[0] + _w[1];
+    _w[0] = _w[0] / _w[18];
+    _w[1] = _w[21] / _w[22];
+    _w[0] = math::mul_add(-_w[1], _w[14], _w[0]);
+    _w[0] = math::mul_add(-_w[19], _w[28], _w[0]);
+    _w[2] = math::mul_add(-_w[21], _w[1], _w[29]);
+    _w[2] = math::mul_add(-_w[24], _w[19], _w[2]);
+    _w[0] = _w[0] / _w[2];
+    _w[2] = math::mul_add(-_w[19], _w[0], _w[23]);
+    _w[12] = math::mul_add(-_w[27], _w[2], _w[26]);
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[12]);
+    _w[9] = _w[9] + _w[1];
+    _w[12] = effort[0];
+    _w[14] = -_w[12];
+    _w[9] = f64::max(_w[9], _w[14]);
+    _w[9] = f64::min(_w[9], _w[12]);
+    _w[12] = tau_ext[0];
+    _w[12] = _w[9] + _w[12];
+    _w[14] = mass[0];
+    _w[15] = com[0];
+    _w[17] = _w[14] * _w[15];
+    _w[18] = mass[1];
+    _w[19] = mass[2];
+    _w[21] = _w[18] + _w[19];
+    _w[22] = length[0];
+    _w[17] = math::mul_add(_w[21], _w[22], _w[17]);
+    _w[23] = com[1];
+    _w[24] = _w[18] * _w[23];
+    _w[25] = length[1];
+    _w[24] = math::mul_add(_w[19], _w[25], _w[24]);
+    _w[26] = _w[6] * _w[5];
+    _w[3] = math::mul_add(-_w[20], _w[22], _w[3]);
+    _w[20] = math::mul_add(-_w[4], _w[3], _w[26]);
+    _w[26] = com[2];
+    _w[27] = _w[19] * _w[26];
+    _w[28] = _w[8] * _w[20];
+    _w[3] = _w[6] * _w[3];
+    _w[3] = math::mul_add(_w[4], _w[5], _w[3]);
+    _w[3] = math::mul_add(-_w[16], _w[25], _w[3]);
+    _w[3] = math::mul_add(-_w[7], _w[3], _w[28]);
+    _w[3] = _w[27] * _w[3];
+    _w[13] = _w[13] * _w[27];
+    _w[28] = _w[7] * _w[13];
+    _w[29] = math::mul_add(-_w[25], _w[28], _w[3]);
+    _w[20] = math::mul_add(_w[24], _w[20], _w[29]);
+    _w[16] = _w[16] * _w[24];
+    _w[13] = math::mul_add(_w[8], _w[13], _w[16]);
+    _w[13] = _w[4] * _w[13];
+    _w[13] = math::mul_add(_w[6], _w[28], _w[13]);
+    _w[13] = math::mul_add(-_w[22], _w[13], _w[20]);
+    _w[5] = math::mul_add(_w[17], _w[5], _w[13]);
+    _w[5] = _w[12] - _w[5];
+    _w[12] = inertia[0];
+    _w[13] = _w[15] * _w[15];
+    _w[12] = math::mul_add(_w[14], _w[13], _w[12]);
+    _w[13] = _w[22] * _w[22];
+    _w[12] = math::mul_add(_w[21], _w[13], _w[12]);
+    _w[13] = inertia[1];
+    _w[14] = _w[23] * _w[23];
+    _w[13] = math::mul_add(_w[18], _w[14], _w[13]);
+    _w[14] = _w[25] * _w[25];
+    _w[13] = math::mul_add(_w[19], _w[14], _w[13]);
+    _w[14] = inertia[2];
+    _w[15] = _w[26] * _w[26];
+    _w[14] = math::mul_add(_w[19], _w[15], _w[14]);
+    _w[13] = _w[13] + _w[14];
+    _w[8] = _w[8] * _w[27];
+    _w[15] = _w[25] * _w[8];
+    _w[16] = _w[15] + _w[15];
+    _w[13] = _w[13] + _w[16];
+    _w[12] = _w[12] + _w[13];
+    _w[16] = _w[24] + _w[8];
+    _w[7] = _w[7] * _w[27];
+    _w[4] = _w[4] * _w[7];
+    _w[7] = math::mul_add(_w[6], _w[16], -_w[4]);
+    _w[7] = _w[22] * _w[7];
+    _w[16] = _w[7] + _w[7];
+    _w[12] = _w[12] + _w[16];
+    _w[16] = armature[0];
+    _w[12] = _w[12] + _w[16];
+    _w[16] = _w[5] / _w[12];
+    _w[7] = _w[13] + _w[7];
+    _w[17] = _w[7] / _w[12];
+    _w[11] = _w[11] + _w[2];
+    _w[18] = effort[1];
+    _w[19] = -_w[18];
+    _w[11] = f64::max(_w[11], _w[19]);
+    _w[11] = f64::min(_w[11], _w[18]);
+    _w[18] = tau_ext[1];
+    _w[18] = _w[11] + _w[18];
+    _w[18] = _w[18] - _w[20];
+    _w[18] = math::mul_add(-_w[17], _w[5], _w[18]);
+    _w[19] = armature[1];
+    _w[13] = _w[13] + _w[19];
+    _w[7] = math::mul_add(-_w[7], _w[17], _w[13]);
+    _w[13] = _w[18] / _w[7];
+    _w[15] = _w[14] + _w[15];
+    _w[4] = math::mul_add(_w[6], _w[8], -_w[4]);
+    _w[4] = math::mul_add(_w[22], _w[4], _w[15]);
+    _w[6] = math::mul_add(-_w[4], _w[17], _w[15]);
+    _w[7] = _w[6] / _w[7];
+    _w[8] = _w[10] + _w[0];
+    _w[10] = effort[2];
+    _w[15] = -_w[10];
+    _w[8] = f64::max(_w[8], _w[15]);
+    _w[8] = f64::min(_w[8], _w[10]);
+    _w[10] = tau_ext[2];
+    _w[10] = _w[8] + _w[10];
+    _w[3] = _w[10] - _w[3];
+    _w[10] = _w[4] / _w[12];
+    _w[3] = math::mul_add(-_w[10], _w[5], _w[3]);
+    _w[3] = math::mul_add(-_w[7], _w[18], _w[3]);
+    _w[5] = armature[2];
+    _w[5] = _w[14] + _w[5];
+    _w[4] = math::mul_add(-_w[4], _w[10], _w[5]);
+    _w[4] = math::mul_add(-_w[6], _w[7], _w[4]);
+    _w[3] = _w[3] / _w[4];
+    _w[4] = math::mul_add(-_w[7], _w[3], _w[13]);
+    _w[5] = math::mul_add(-_w[17], _w[4], _w[16]);
+    _w[5] = math::mul_add(-_w[10], _w[3], _w[5]);
+    qdd[0] = _w[5];
+    qdd[1] = _w[4];
+    qdd[2] = _w[3];
+    tau[0] = _w[9];
+    tau[1] = _w[11];
+    tau[2] = _w[8];
+    u[0] = _w[1];
+    u[1] = _w[2];
+    u[2] = _w[0];
+    (qdd, tau, u)
+}
+
 /// The controller design of the arm file, as the laws take it at run time.
 pub const DESIGN: crate::Design<3> = crate::Design {
     kp: KP,
@@ -2233,6 +2902,68 @@ impl crate::Arm<3> for Planar3link {
     }
     fn potential_energy_param(q: &[f64; 3], p: &crate::PlanarParams<3>) -> f64 {
         potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
+    }
+    fn closed_loop_computed_torque(
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        q_ref: &[f64; 3],
+        qd_ref: &[f64; 3],
+        qdd_ref: &[f64; 3],
+        tau_ext: &[f64; 3],
+        effort: &[f64; 3],
+        design: &crate::Design<3>,
+        p: &crate::PlanarParams<3>,
+    ) -> ([f64; 3], [f64; 3], [f64; 3]) {
+        closed_loop_computed_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            &design.kp,
+            &design.kv,
+            &design.p21,
+            &design.p22,
+            design.r,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
+    }
+    fn closed_loop_hinf_torque(
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        q_ref: &[f64; 3],
+        qd_ref: &[f64; 3],
+        qdd_ref: &[f64; 3],
+        tau_ext: &[f64; 3],
+        effort: &[f64; 3],
+        design: &crate::Design<3>,
+        p: &crate::PlanarParams<3>,
+    ) -> ([f64; 3], [f64; 3], [f64; 3]) {
+        closed_loop_hinf_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            &design.kp,
+            &design.kv,
+            &design.p21,
+            &design.p22,
+            design.r,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
 }
 

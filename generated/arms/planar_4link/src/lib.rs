@@ -27,7 +27,7 @@ pub const N: usize = 4;
 
 /// SHA-256 of the model this module was generated from: the arm and every function's graph, not the
 /// controller design (the IR's `model_hash`). A program that reads a design from the IR checks it.
-pub const MODEL_HASH: &str = "f6c7d5af67247a57e6b5e9a530f0e088ce331213b0b14e42893266ebeb192618";
+pub const MODEL_HASH: &str = "cd9b98a7467ea80315c971e6a906299c083a00921dc848cca001615373899a42";
 
 /// The joints' names, in chain order.
 pub const JOINTS: [&str; 4] = ["joint1", "joint2", "joint3", "joint4"];
@@ -2919,6 +2919,1003 @@ pub fn potential_energy_param(
     v[0]
 }
 
+/// The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// # Arguments
+///
+/// * `q`: measured joint angles (4-vector, unit rad)
+/// * `qd`: measured joint velocities (4-vector, unit rad/s)
+/// * `q_ref`: reference joint angles (4-vector, unit rad)
+/// * `qd_ref`: reference joint velocities (4-vector, unit rad/s)
+/// * `qdd_ref`: reference joint accelerations (4-vector, unit rad/s^2)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances (4-vector, unit N m)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) (4-vector, unit N m)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite (4x4 matrix, row-major, unit 1/s^2)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite (4x4 matrix, row-major, unit 1/s)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (4x4 matrix, row-major, unit -)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (4x4 matrix, row-major, unit -)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar, unit -)
+/// * `mass`: link masses (4-vector, unit kg)
+/// * `length`: link lengths (4-vector, unit m)
+/// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
+/// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
+///
+/// # Returns
+///
+/// * `qdd`: the plant's joint accelerations (4-vector, unit rad/s^2)
+/// * `tau`: the applied torque: the law's, saturated at ±effort (4-vector, unit N m)
+/// * `u`: the H∞ auxiliary input (zero under computed torque) (4-vector, unit N m)
+///
+/// Total ops: 379 (add 110, cos 4, div 10, max 4, min 4, mul 168, neg 4, sin 4, sq 11, sub 57, twice 3)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (4 here, in 2 `sincos2` pairs).
+/// 115 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn closed_loop_computed_torque(
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    q_ref: &[f64; 4],
+    qd_ref: &[f64; 4],
+    qdd_ref: &[f64; 4],
+    tau_ext: &[f64; 4],
+    effort: &[f64; 4],
+    kp: &[[f64; 4]; 4],
+    kv: &[[f64; 4]; 4],
+    p21: &[[f64; 4]; 4],
+    p22: &[[f64; 4]; 4],
+    r: f64,
+    mass: &[f64; 4],
+    length: &[f64; 4],
+    com: &[f64; 4],
+    inertia: &[f64; 4],
+    armature: &[f64; 4],
+) -> ([f64; 4], [f64; 4], [f64; 4]) {
+    let _ = p21;
+    let _ = p22;
+    let _ = r;
+    let mut _w = [0.0_f64; 36];
+    let mut qdd = [0.0_f64; 4];
+    let mut tau = [0.0_f64; 4];
+    let mut u = [0.0_f64; 4];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = q[2];
+    _w[3] = q[3];
+    ([_w[4], _w[5]], [_w[6], _w[7]]) = math::sincos2([_w[0], _w[1]]);
+    ([_w[8], _w[9]], [_w[10], _w[11]]) = math::sincos2([_w[2], _w[3]]);
+    _w[12] = 2.614583333333333_f64;
+    _w[13] = qdd_ref[0];
+    _w[14] = kv[0][0];
+    _w[15] = qd_ref[0];
+    _w[16] = qd[0];
+    _w[15] = _w[15] - _w[16];
+    _w[14] = _w[14] * _w[15];
+    _w[17] = kv[0][1];
+    _w[18] = qd_ref[1];
+    _w[19] = qd[1];
+    _w[18] = _w[18] - _w[19];
+    _w[14] = math::mul_add(_w[17], _w[18], _w[14]);
+    _w[17] = kv[0][2];
+    _w[20] = qd_ref[2];
+    _w[21] = qd[2];
+    _w[20] = _w[20] - _w[21];
+    _w[14] = math::mul_add(_w[17], _w[20], _w[14]);
+    _w[17] = kv[0][3];
+    _w[22] = qd_ref[3];
+    _w[23] = qd[3];
+    _w[22] = _w[22] - _w[23];
+    _w[14] = math::mul_add(_w[17], _w[22], _w[14]);
+    _w[13] = _w[13] + _w[14];
+    _w[14] = kp[0][0];
+    _w[17] = q_ref[0];
+    _w[0] = _w[17] - _w[0];
+    _w[14] = _w[14] * _w[0];
+    _w[17] = kp[0][1];
+    _w[24] = q_ref[1];
+    _w[1] = _w[24] - _w[1];
+    _w[14] = math::mul_add(_w[17], _w[1], _w[14]);
+    _w[17] = kp[0][2];
+    _w[24] = q_ref[2];
+    _w[2] = _w[24] - _w[2];
+    _w[14] = math::mul_add(_w[17], _w[2], _w[14]);
+    _w[17] = kp[0][3];
+    _w[24] = q_ref[3];
+    _w[3] = _w[24] - _w[3];
+    _w[14] = math::mul_add(_w[17], _w[3], _w[14]);
+    _w[13] = _w[13] + _w[14];
+    _w[12] = _w[12] * _w[13];
+    _w[14] = 0.05208333333333348_f64;
+    _w[12] = math::mul_add(_w[14], _w[13], _w[12]);
+    _w[14] = -56.407500000000006_f64;
+    _w[12] = math::mul_add(-_w[14], _w[4], _w[12]);
+    _w[14] = 1.2487500000000002_f64;
+    _w[17] = qdd_ref[1];
+    _w[24] = kv[1][0];
+    _w[24] = _w[24] * _w[15];
+    _w[25] = kv[1][1];
+    _w[24] = math::mul_add(_w[25], _w[18], _w[24]);
+    _w[25] = kv[1][2];
+    _w[24] = math::mul_add(_w[25], _w[20], _w[24]);
+    _w[25] = kv[1][3];
+    _w[24] = math::mul_add(_w[25], _w[22], _w[24]);
+    _w[17] = _w[17] + _w[24];
+    _w[24] = kp[1][0];
+    _w[24] = _w[24] * _w[0];
+    _w[25] = kp[1][1];
+    _w[24] = math::mul_add(_w[25], _w[1], _w[24]);
+    _w[25] = kp[1][2];
+    _w[24] = math::mul_add(_w[25], _w[2], _w[24]);
+    _w[25] = kp[1][3];
+    _w[24] = math::mul_add(_w[25], _w[3], _w[24]);
+    _w[17] = _w[17] + _w[24];
+    _w[17] = _w[13] + _w[17];
+    _w[14] = _w[14] * _w[17];
+    _w[24] = 0.03374999999999995_f64;
+    _w[14] = math::mul_add(_w[24], _w[17], _w[14]);
+    _w[24] = 3.15_f64;
+    _w[25] = 0.5_f64;
+    _w[26] = -9.81_f64;
+    _w[4] = _w[26] * _w[4];
+    _w[13] = math::mul_add(_w[25], _w[13], -_w[4]);
+    _w[27] = _w[7] * _w[13];
+    _w[6] = _w[26] * _w[6];
+    _w[26] = _w[16] * _w[16];
+    _w[28] = math::mul_add(-_w[25], _w[26], _w[6]);
+    _w[27] = math::mul_add(-_w[5], _w[28], _w[27]);
+    _w[14] = math::mul_add(_w[24], _w[27], _w[14]);
+    _w[29] = 0.35218749999999993_f64;
+    _w[30] = qdd_ref[2];
+    _w[31] = kv[2][0];
+    _w[31] = _w[31] * _w[15];
+    _w[32] = kv[2][1];
+    _w[31] = math::mul_add(_w[32], _w[18], _w[31]);
+    _w[32] = kv[2][2];
+    _w[31] = math::mul_add(_w[32], _w[20], _w[31]);
+    _w[32] = kv[2][3];
+    _w[31] = math::mul_add(_w[32], _w[22], _w[31]);
+    _w[30] = _w[30] + _w[31];
+    _w[31] = kp[2][0];
+    _w[31] = _w[31] * _w[0];
+    _w[32] = kp[2][1];
+    _w[31] = math::mul_add(_w[32], _w[1], _w[31]);
+    _w[32] = kp[2][2];
+    _w[31] = math::mul_add(_w[32], _w[2], _w[31]);
+    _w[32] = kp[2][3];
+    _w[31] = math::mul_add(_w[32], _w[3], _w[31]);
+    _w[30] = _w[30] + _w[31];
+    _w[30] = _w[17] + _w[30];
+    _w[29] = _w[29] * _w[30];
+    _w[31] = 0.015312499999999951_f64;
+    _w[29] = math::mul_add(_w[31], _w[30], _w[29]);
+    _w[31] = 1.2249999999999999_f64;
+    _w[32] = 0.45_f64;
+    _w[27] = math::mul_add(_w[32], _w[17], _w[27]);
+    _w[33] = _w[10] * _w[27];
+    _w[28] = _w[7] * _w[28];
+    _w[13] = math::mul_add(_w[5], _w[13], _w[28]);
+    _w[16] = _w[16] + _w[19];
+    _w[19] = _w[16] * _w[16];
+    _w[13] = math::mul_add(-_w[32], _w[19], _w[13]);
+    _w[28] = math::mul_add(-_w[8], _w[13], _w[33]);
+    _w[29] = math::mul_add(_w[31], _w[28], _w[29]);
+    _w[33] = 0.0525_f64;
+    _w[34] = qdd_ref[3];
+    _w[35] = kv[3][0];
+    _w[15] = _w[35] * _w[15];
+    _w[35] = kv[3][1];
+    _w[15] = math::mul_add(_w[35], _w[18], _w[15]);
+    _w[18] = kv[3][2];
+    _w[15] = math::mul_add(_w[18], _w[20], _w[15]);
+    _w[18] = kv[3][3];
+    _w[15] = math::mul_add(_w[18], _w[22], _w[15]);
+    _w[15] = _w[34] + _w[15];
+    _w[18] = kp[3][0];
+    _w[0] = _w[18] * _w[0];
+    _w[18] = kp[3][1];
+    _w[0] = math::mul_add(_w[18], _w[1], _w[0]);
+    _w[1] = kp[3][2];
+    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
+    _w[1] = kp[3][3];
+    _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
+    _w[0] = _w[15] + _w[0];
+    _w[0] = _w[30] + _w[0];
+    _w[1] = _w[33] * _w[0];
+    _w[2] = 0.0075_f64;
+    _w[1] = math::mul_add(_w[2], _w[0], _w[1]);
+    _w[2] = 0.3_f64;
+    _w[3] = 0.35_f64;
+    _w[15] = math::mul_add(_w[3], _w[30], _w[28]);
+    _w[15] = _w[11] * _w[15];
+    _w[13] = _w[10] * _w[13];
+    _w[13] = math::mul_add(_w[8], _w[27], _w[13]);
+    _w[16] = _w[16] + _w[21];
+    _w[18] = _w[16] * _w[16];
+    _w[13] = math::mul_add(-_w[3], _w[18], _w[13]);
+    _w[13] = math::mul_add(-_w[9], _w[13], _w[15]);
+    _w[1] = math::mul_add(_w[2], _w[13], _w[1]);
+    _w[0] = _w[2] * _w[0];
+    _w[13] = _w[11] * _w[0];
+    _w[15] = _w[16] + _w[23];
+    _w[15] = _w[15] * _w[15];
+    _w[2] = _w[2] * _w[15];
+    _w[13] = math::mul_add(-_w[9], _w[2], _w[13]);
+    _w[3] = math::mul_add(_w[3], _w[13], _w[1]);
+    _w[3] = _w[29] + _w[3];
+    _w[13] = math::mul_add(_w[31], _w[30], _w[13]);
+    _w[16] = _w[10] * _w[13];
+    _w[2] = _w[11] * _w[2];
+    _w[0] = math::mul_add(_w[9], _w[0], _w[2]);
+    _w[0] = math::mul_add(_w[31], _w[18], _w[0]);
+    _w[2] = math::mul_add(-_w[8], _w[0], _w[16]);
+    _w[16] = math::mul_add(_w[32], _w[2], _w[3]);
+    _w[14] = _w[14] + _w[16];
+    _w[2] = math::mul_add(_w[24], _w[17], _w[2]);
+    _w[2] = _w[7] * _w[2];
+    _w[0] = _w[10] * _w[0];
+    _w[0] = math::mul_add(_w[8], _w[13], _w[0]);
+    _w[0] = math::mul_add(_w[24], _w[19], _w[0]);
+    _w[0] = math::mul_add(-_w[5], _w[0], _w[2]);
+    _w[0] = math::mul_add(_w[25], _w[0], _w[14]);
+    _w[0] = _w[12] + _w[0];
+    _w[2] = effort[0];
+    _w[12] = -_w[2];
+    _w[0] = f64::max(_w[0], _w[12]);
+    _w[0] = f64::min(_w[0], _w[2]);
+    _w[2] = tau_ext[0];
+    _w[2] = _w[0] + _w[2];
+    _w[12] = length[0];
+    _w[13] = mass[3];
+    _w[16] = com[3];
+    _w[17] = _w[13] * _w[16];
+    _w[15] = _w[15] * _w[17];
+    _w[20] = _w[9] * _w[15];
+    _w[21] = _w[8] * _w[20];
+    _w[22] = mass[2];
+    _w[23] = com[2];
+    _w[24] = _w[22] * _w[23];
+    _w[25] = length[2];
+    _w[24] = math::mul_add(_w[13], _w[25], _w[24]);
+    _w[27] = _w[18] * _w[24];
+    _w[15] = math::mul_add(_w[11], _w[15], _w[27]);
+    _w[21] = math::mul_add(-_w[10], _w[15], _w[21]);
+    _w[27] = mass[1];
+    _w[28] = com[1];
+    _w[29] = _w[27] * _w[28];
+    _w[30] = _w[22] + _w[13];
+    _w[31] = length[1];
+    _w[29] = math::mul_add(_w[30], _w[31], _w[29]);
+    _w[21] = math::mul_add(-_w[19], _w[29], _w[21]);
+    _w[21] = _w[5] * _w[21];
+    _w[15] = _w[8] * _w[15];
+    _w[15] = math::mul_add(_w[10], _w[20], _w[15]);
+    _w[21] = math::mul_add(-_w[7], _w[15], _w[21]);
+    _w[6] = math::mul_add(-_w[26], _w[12], _w[6]);
+    _w[26] = _w[5] * _w[6];
+    _w[26] = math::mul_add(_w[7], _w[4], _w[26]);
+    _w[6] = _w[7] * _w[6];
+    _w[6] = math::mul_add(-_w[5], _w[4], _w[6]);
+    _w[6] = math::mul_add(-_w[19], _w[31], _w[6]);
+    _w[19] = _w[8] * _w[6];
+    _w[19] = math::mul_add(_w[10], _w[26], _w[19]);
+    _w[6] = _w[10] * _w[6];
+    _w[6] = math::mul_add(-_w[8], _w[26], _w[6]);
+    _w[6] = math::mul_add(-_w[18], _w[25], _w[6]);
+    _w[6] = _w[9] * _w[6];
+    _w[6] = math::mul_add(_w[11], _w[19], _w[6]);
+    _w[6] = _w[17] * _w[6];
+    _w[18] = math::mul_add(_w[25], _w[20], _w[6]);
+    _w[18] = math::mul_add(_w[24], _w[19], _w[18]);
+    _w[15] = math::mul_add(_w[31], _w[15], _w[18]);
+    _w[15] = math::mul_add(_w[29], _w[26], _w[15]);
+    _w[19] = math::mul_add(_w[12], _w[21], -_w[15]);
+    _w[20] = mass[0];
+    _w[21] = com[0];
+    _w[26] = _w[20] * _w[21];
+    _w[32] = _w[27] + _w[30];
+    _w[26] = math::mul_add(_w[32], _w[12], _w[26]);
+    _w[4] = math::mul_add(-_w[26], _w[4], _w[19]);
+    _w[2] = _w[2] - _w[4];
+    _w[4] = inertia[0];
+    _w[19] = _w[21] * _w[21];
+    _w[4] = math::mul_add(_w[20], _w[19], _w[4]);
+    _w[19] = _w[12] * _w[12];
+    _w[4] = math::mul_add(_w[32], _w[19], _w[4]);
+    _w[19] = inertia[1];
+    _w[20] = _w[28] * _w[28];
+    _w[19] = math::mul_add(_w[27], _w[20], _w[19]);
+    _w[20] = _w[31] * _w[31];
+    _w[19] = math::mul_add(_w[30], _w[20], _w[19]);
+    _w[20] = inertia[2];
+    _w[21] = _w[23] * _w[23];
+    _w[20] = math::mul_add(_w[22], _w[21], _w[20]);
+    _w[21] = _w[25] * _w[25];
+    _w[20] = math::mul_add(_w[13], _w[21], _w[20]);
+    _w[21] = inertia[3];
+    _w[16] = _w[16] * _w[16];
+    _w[13] = math::mul_add(_w[13], _w[16], _w[21]);
+    _w[16] = _w[20] + _w[13];
+    _w[11] = _w[11] * _w[17];
+    _w[20] = _w[25] * _w[11];
+    _w[21] = _w[20] + _w[20];
+    _w[16] = _w[16] + _w[21];
+    _w[19] = _w[19] + _w[16];
+    _w[21] = _w[24] + _w[11];
+    _w[9] = _w[9] * _w[17];
+    _w[17] = _w[8] * _w[9];
+    _w[22] = math::mul_add(_w[10], _w[21], -_w[17]);
+    _w[23] = _w[31] * _w[22];
+    _w[24] = _w[23] + _w[23];
+    _w[19] = _w[19] + _w[24];
+    _w[4] = _w[4] + _w[19];
+    _w[24] = _w[29] + _w[22];
+    _w[24] = _w[7] * _w[24];
+    _w[21] = _w[8] * _w[21];
+    _w[9] = _w[10] * _w[9];
+    _w[25] = _w[21] + _w[9];
+    _w[24] = math::mul_add(-_w[5], _w[25], _w[24]);
+    _w[24] = _w[12] * _w[24];
+    _w[25] = _w[24] + _w[24];
+    _w[4] = _w[4] + _w[25];
+    _w[25] = armature[0];
+    _w[4] = _w[4] + _w[25];
+    _w[25] = _w[2] / _w[4];
+    _w[24] = _w[19] + _w[24];
+    _w[26] = _w[24] / _w[4];
+    _w[27] = effort[1];
+    _w[28] = -_w[27];
+    _w[14] = f64::max(_w[14], _w[28]);
+    _w[14] = f64::min(_w[14], _w[27]);
+    _w[27] = tau_ext[1];
+    _w[27] = _w[14] + _w[27];
+    _w[15] = _w[27] + _w[15];
+    _w[15] = math::mul_add(-_w[26], _w[2], _w[15]);
+    _w[27] = armature[1];
+    _w[19] = _w[19] + _w[27];
+    _w[19] = math::mul_add(-_w[24], _w[26], _w[19]);
+    _w[24] = _w[15] / _w[19];
+    _w[23] = _w[16] + _w[23];
+    _w[22] = _w[7] * _w[22];
+    _w[21] = _w[9] + _w[21];
+    _w[21] = math::mul_add(-_w[5], _w[21], _w[22]);
+    _w[21] = math::mul_add(_w[12], _w[21], _w[23]);
+    _w[22] = math::mul_add(-_w[21], _w[26], _w[23]);
+    _w[23] = _w[22] / _w[19];
+    _w[27] = effort[2];
+    _w[28] = -_w[27];
+    _w[3] = f64::max(_w[3], _w[28]);
+    _w[3] = f64::min(_w[3], _w[27]);
+    _w[27] = tau_ext[2];
+    _w[27] = _w[3] + _w[27];
+    _w[18] = _w[27] + _w[18];
+    _w[27] = _w[21] / _w[4];
+    _w[18] = math::mul_add(-_w[27], _w[2], _w[18]);
+    _w[18] = math::mul_add(-_w[23], _w[15], _w[18]);
+    _w[28] = armature[2];
+    _w[16] = _w[16] + _w[28];
+    _w[16] = math::mul_add(-_w[21], _w[27], _w[16]);
+    _w[16] = math::mul_add(-_w[22], _w[23], _w[16]);
+    _w[21] = _w[18] / _w[16];
+    _w[20] = _w[13] + _w[20];
+    _w[10] = math::mul_add(_w[10], _w[11], -_w[17]);
+    _w[17] = math::mul_add(_w[31], _w[10], _w[20]);
+    _w[7] = _w[7] * _w[10];
+    _w[8] = math::mul_add(_w[8], _w[11], _w[9]);
+    _w[5] = math::mul_add(-_w[5], _w[8], _w[7]);
+    _w[5] = math::mul_add(_w[12], _w[5], _w[17]);
+    _w[7] = math::mul_add(-_w[5], _w[27], _w[20]);
+    _w[8] = math::mul_add(-_w[5], _w[26], _w[17]);
+    _w[7] = math::mul_add(-_w[8], _w[23], _w[7]);
+    _w[9] = _w[7] / _w[16];
+    _w[10] = effort[3];
+    _w[11] = -_w[10];
+    _w[1] = f64::max(_w[1], _w[11]);
+    _w[1] = f64::min(_w[1], _w[10]);
+    _w[10] = tau_ext[3];
+    _w[10] = _w[1] + _w[10];
+    _w[6] = _w[10] + _w[6];
+    _w[4] = _w[5] / _w[4];
+    _w[2] = math::mul_add(-_w[4], _w[2], _w[6]);
+    _w[6] = _w[8] / _w[19];
+    _w[2] = math::mul_add(-_w[6], _w[15], _w[2]);
+    _w[2] = math::mul_add(-_w[9], _w[18], _w[2]);
+    _w[10] = armature[3];
+    _w[10] = _w[13] + _w[10];
+    _w[5] = math::mul_add(-_w[5], _w[4], _w[10]);
+    _w[5] = math::mul_add(-_w[8], _w[6], _w[5]);
+    _w[5] = math::mul_add(-_w[7], _w[9], _w[5]);
+    _w[2] = _w[2] / _w[5];
+    _w[5] = math::mul_add(-_w[9], _w[2], _w[21]);
+    _w[7] = math::mul_add(-_w[23], _w[5], _w[24]);
+    _w[6] = math::mul_add(-_w[6], _w[2], _w[7]);
+    _w[7] = math::mul_add(-_w[26], _w[6], _w[25]);
+    _w[7] = math::mul_add(-_w[27], _w[5], _w[7]);
+    _w[4] = math::mul_add(-_w[4], _w[2], _w[7]);
+    qdd[0] = _w[4];
+    qdd[1] = _w[6];
+    qdd[2] = _w[5];
+    qdd[3] = _w[2];
+    tau[0] = _w[0];
+    tau[1] = _w[14];
+    tau[2] = _w[3];
+    tau[3] = _w[1];
+    _w[0] = 0.0_f64;
+    u[0] = _w[0];
+    u[1] = _w[0];
+    u[2] = _w[0];
+    u[3] = _w[0];
+    (qdd, tau, u)
+}
+
+/// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+///
+/// # Arguments
+///
+/// * `q`: measured joint angles (4-vector, unit rad)
+/// * `qd`: measured joint velocities (4-vector, unit rad/s)
+/// * `q_ref`: reference joint angles (4-vector, unit rad)
+/// * `qd_ref`: reference joint velocities (4-vector, unit rad/s)
+/// * `qdd_ref`: reference joint accelerations (4-vector, unit rad/s^2)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances (4-vector, unit N m)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) (4-vector, unit N m)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite (4x4 matrix, row-major, unit 1/s^2)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite (4x4 matrix, row-major, unit 1/s)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (4x4 matrix, row-major, unit -)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (4x4 matrix, row-major, unit -)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar, unit -)
+/// * `mass`: link masses (4-vector, unit kg)
+/// * `length`: link lengths (4-vector, unit m)
+/// * `com`: centre-of-mass distances from each link's joint, along the link (4-vector, unit m)
+/// * `inertia`: link inertias about their centres of mass (4-vector, unit kg m^2)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal (4-vector, unit kg m^2)
+///
+/// # Returns
+///
+/// * `qdd`: the plant's joint accelerations (4-vector, unit rad/s^2)
+/// * `tau`: the applied torque: the law's, saturated at ±effort (4-vector, unit N m)
+/// * `u`: the H∞ auxiliary input (zero under computed torque) (4-vector, unit N m)
+///
+/// Total ops: 544 (add 158, cos 4, div 24, max 4, min 4, mul 244, neg 4, sin 4, sq 11, sub 84, twice 3)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (4 here, in 2 `sincos2` pairs).
+/// 175 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn closed_loop_hinf_torque(
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    q_ref: &[f64; 4],
+    qd_ref: &[f64; 4],
+    qdd_ref: &[f64; 4],
+    tau_ext: &[f64; 4],
+    effort: &[f64; 4],
+    kp: &[[f64; 4]; 4],
+    kv: &[[f64; 4]; 4],
+    p21: &[[f64; 4]; 4],
+    p22: &[[f64; 4]; 4],
+    r: f64,
+    mass: &[f64; 4],
+    length: &[f64; 4],
+    com: &[f64; 4],
+    inertia: &[f64; 4],
+    armature: &[f64; 4],
+) -> ([f64; 4], [f64; 4], [f64; 4]) {
+    let mut _w = [0.0_f64; 44];
+    let mut qdd = [0.0_f64; 4];
+    let mut tau = [0.0_f64; 4];
+    let mut u = [0.0_f64; 4];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = q[2];
+    _w[3] = q[3];
+    ([_w[4], _w[5]], [_w[6], _w[7]]) = math::sincos2([_w[0], _w[1]]);
+    ([_w[8], _w[9]], [_w[10], _w[11]]) = math::sincos2([_w[2], _w[3]]);
+    _w[12] = 2.614583333333333_f64;
+    _w[13] = qdd_ref[0];
+    _w[14] = kv[0][0];
+    _w[15] = qd_ref[0];
+    _w[16] = qd[0];
+    _w[15] = _w[15] - _w[16];
+    _w[14] = _w[14] * _w[15];
+    _w[17] = kv[0][1];
+    _w[18] = qd_ref[1];
+    _w[19] = qd[1];
+    _w[18] = _w[18] - _w[19];
+    _w[14] = math::mul_add(_w[17], _w[18], _w[14]);
+    _w[17] = kv[0][2];
+    _w[20] = qd_ref[2];
+    _w[21] = qd[2];
+    _w[20] = _w[20] - _w[21];
+    _w[14] = math::mul_add(_w[17], _w[20], _w[14]);
+    _w[17] = kv[0][3];
+    _w[22] = qd_ref[3];
+    _w[23] = qd[3];
+    _w[22] = _w[22] - _w[23];
+    _w[14] = math::mul_add(_w[17], _w[22], _w[14]);
+    _w[13] = _w[13] + _w[14];
+    _w[14] = kp[0][0];
+    _w[17] = q_ref[0];
+    _w[0] = _w[17] - _w[0];
+    _w[14] = _w[14] * _w[0];
+    _w[17] = kp[0][1];
+    _w[24] = q_ref[1];
+    _w[1] = _w[24] - _w[1];
+    _w[14] = math::mul_add(_w[17], _w[1], _w[14]);
+    _w[17] = kp[0][2];
+    _w[24] = q_ref[2];
+    _w[2] = _w[24] - _w[2];
+    _w[14] = math::mul_add(_w[17], _w[2], _w[14]);
+    _w[17] = kp[0][3];
+    _w[24] = q_ref[3];
+    _w[3] = _w[24] - _w[3];
+    _w[14] = math::mul_add(_w[17], _w[3], _w[14]);
+    _w[13] = _w[13] + _w[14];
+    _w[12] = _w[12] * _w[13];
+    _w[14] = 0.05208333333333348_f64;
+    _w[12] = math::mul_add(_w[14], _w[13], _w[12]);
+    _w[14] = -56.407500000000006_f64;
+    _w[12] = math::mul_add(-_w[14], _w[4], _w[12]);
+    _w[14] = 1.2487500000000002_f64;
+    _w[17] = qdd_ref[1];
+    _w[24] = kv[1][0];
+    _w[24] = _w[24] * _w[15];
+    _w[25] = kv[1][1];
+    _w[24] = math::mul_add(_w[25], _w[18], _w[24]);
+    _w[25] = kv[1][2];
+    _w[24] = math::mul_add(_w[25], _w[20], _w[24]);
+    _w[25] = kv[1][3];
+    _w[24] = math::mul_add(_w[25], _w[22], _w[24]);
+    _w[17] = _w[17] + _w[24];
+    _w[24] = kp[1][0];
+    _w[24] = _w[24] * _w[0];
+    _w[25] = kp[1][1];
+    _w[24] = math::mul_add(_w[25], _w[1], _w[24]);
+    _w[25] = kp[1][2];
+    _w[24] = math::mul_add(_w[25], _w[2], _w[24]);
+    _w[25] = kp[1][3];
+    _w[24] = math::mul_add(_w[25], _w[3], _w[24]);
+    _w[17] = _w[17] + _w[24];
+    _w[17] = _w[13] + _w[17];
+    _w[14] = _w[14] * _w[17];
+    _w[24] = 0.03374999999999995_f64;
+    _w[14] = math::mul_add(_w[24], _w[17], _w[14]);
+    _w[24] = 3.15_f64;
+    _w[25] = 0.5_f64;
+    _w[26] = -9.81_f64;
+    _w[4] = _w[26] * _w[4];
+    _w[13] = math::mul_add(_w[25], _w[13], -_w[4]);
+    _w[27] = _w[7] * _w[13];
+    _w[6] = _w[26] * _w[6];
+    _w[26] = _w[16] * _w[16];
+    _w[28] = math::mul_add(-_w[25], _w[26], _w[6]);
+    _w[27] = math::mul_add(-_w[5], _w[28], _w[27]);
+    _w[14] = math::mul_add(_w[24], _w[27], _w[14]);
+    _w[29] = 0.35218749999999993_f64;
+    _w[30] = qdd_ref[2];
+    _w[31] = kv[2][0];
+    _w[31] = _w[31] * _w[15];
+    _w[32] = kv[2][1];
+    _w[31] = math::mul_add(_w[32], _w[18], _w[31]);
+    _w[32] = kv[2][2];
+    _w[31] = math::mul_add(_w[32], _w[20], _w[31]);
+    _w[32] = kv[2][3];
+    _w[31] = math::mul_add(_w[32], _w[22], _w[31]);
+    _w[30] = _w[30] + _w[31];
+    _w[31] = kp[2][0];
+    _w[31] = _w[31] * _w[0];
+    _w[32] = kp[2][1];
+    _w[31] = math::mul_add(_w[32], _w[1], _w[31]);
+    _w[32] = kp[2][2];
+    _w[31] = math::mul_add(_w[32], _w[2], _w[31]);
+    _w[32] = kp[2][3];
+    _w[31] = math::mul_add(_w[32], _w[3], _w[31]);
+    _w[30] = _w[30] + _w[31];
+    _w[30] = _w[17] + _w[30];
+    _w[29] = _w[29] * _w[30];
+    _w[31] = 0.015312499999999951_f64;
+    _w[29] = math::mul_add(_w[31], _w[30], _w[29]);
+    _w[31] = 1.2249999999999999_f64;
+    _w[32] = 0.45_f64;
+    _w[27] = math::mul_add(_w[32], _w[17], _w[27]);
+    _w[33] = _w[10] * _w[27];
+    _w[28] = _w[7] * _w[28];
+    _w[13] = math::mul_add(_w[5], _w[13], _w[28]);
+    _w[16] = _w[16] + _w[19];
+    _w[19] = _w[16] * _w[16];
+    _w[13] = math::mul_add(-_w[32], _w[19], _w[13]);
+    _w[28] = math::mul_add(-_w[8], _w[13], _w[33]);
+    _w[29] = math::mul_add(_w[31], _w[28], _w[29]);
+    _w[33] = 0.0525_f64;
+    _w[34] = qdd_ref[3];
+    _w[35] = kv[3][0];
+    _w[35] = _w[35] * _w[15];
+    _w[36] = kv[3][1];
+    _w[35] = math::mul_add(_w[36], _w[18], _w[35]);
+    _w[36] = kv[3][2];
+    _w[35] = math::mul_add(_w[36], _w[20], _w[35]);
+    _w[36] = kv[3][3];
+    _w[35] = math::mul_add(_w[36], _w[22], _w[35]);
+    _w[34] = _w[34] + _w[35];
+    _w[35] = kp[3][0];
+    _w[35] = _w[35] * _w[0];
+    _w[36] = kp[3][1];
+    _w[35] = math::mul_add(_w[36], _w[1], _w[35]);
+    _w[36] = kp[3][2];
+    _w[35] = math::mul_add(_w[36], _w[2], _w[35]);
+    _w[36] = kp[3][3];
+    _w[35] = math::mul_add(_w[36], _w[3], _w[35]);
+    _w[34] = _w[34] + _w[35];
+    _w[34] = _w[30] + _w[34];
+    _w[33] = _w[33] * _w[34];
+    _w[35] = 0.0075_f64;
+    _w[33] = math::mul_add(_w[35], _w[34], _w[33]);
+    _w[35] = 0.3_f64;
+    _w[36] = 0.35_f64;
+    _w[28] = math::mul_add(_w[36], _w[30], _w[28]);
+    _w[28] = _w[11] * _w[28];
+    _w[13] = _w[10] * _w[13];
+    _w[13] = math::mul_add(_w[8], _w[27], _w[13]);
+    _w[16] = _w[16] + _w[21];
+    _w[21] = _w[16] * _w[16];
+    _w[13] = math::mul_add(-_w[36], _w[21], _w[13]);
+    _w[13] = math::mul_add(-_w[9], _w[13], _w[28]);
+    _w[13] = math::mul_add(_w[35], _w[13], _w[33]);
+    _w[27] = _w[35] * _w[34];
+    _w[28] = _w[11] * _w[27];
+    _w[16] = _w[16] + _w[23];
+    _w[16] = _w[16] * _w[16];
+    _w[23] = _w[35] * _w[16];
+    _w[28] = math::mul_add(-_w[9], _w[23], _w[28]);
+    _w[33] = math::mul_add(_w[36], _w[28], _w[13]);
+    _w[29] = _w[29] + _w[33];
+    _w[28] = math::mul_add(_w[31], _w[30], _w[28]);
+    _w[30] = _w[10] * _w[28];
+    _w[23] = _w[11] * _w[23];
+    _w[23] = math::mul_add(_w[9], _w[27], _w[23]);
+    _w[23] = math::mul_add(_w[31], _w[21], _w[23]);
+    _w[27] = math::mul_add(-_w[8], _w[23], _w[30]);
+    _w[30] = math::mul_add(_w[32], _w[27], _w[29]);
+    _w[14] = _w[14] + _w[30];
+    _w[17] = math::mul_add(_w[24], _w[17], _w[27]);
+    _w[17] = _w[7] * _w[17];
+    _w[23] = _w[10] * _w[23];
+    _w[23] = math::mul_add(_w[8], _w[28], _w[23]);
+    _w[23] = math::mul_add(_w[24], _w[19], _w[23]);
+    _w[17] = math::mul_add(-_w[5], _w[23], _w[17]);
+    _w[17] = math::mul_add(_w[25], _w[17], _w[14]);
+    _w[12] = _w[12] + _w[17];
+    _w[17] = p21[0][0];
+    _w[17] = _w[17] * _w[0];
+    _w[23] = p21[0][1];
+    _w[17] = math::mul_add(_w[23], _w[1], _w[17]);
+    _w[23] = p21[0][2];
+    _w[17] = math::mul_add(_w[23], _w[2], _w[17]);
+    _w[23] = p21[0][3];
+    _w[17] = math::mul_add(_w[23], _w[3], _w[17]);
+    _w[23] = p22[0][0];
+    _w[23] = _w[23] * _w[15];
+    _w[27] = p22[0][1];
+    _w[23] = math::mul_add(_w[27], _w[18], _w[23]);
+    _w[27] = p22[0][2];
+    _w[23] = math::mul_add(_w[27], _w[20], _w[23]);
+    _w[27] = p22[0][3];
+    _w[23] = math::mul_add(_w[27], _w[22], _w[23]);
+    _w[17] = _w[17] + _w[23];
+    _w[23] = r;
+    _w[17] = _w[17] / _w[23];
+    _w[27] = 2.6666666666666665_f64;
+    _w[28] = 1.2825000000000002_f64;
+    _w[30] = 0.42749999999999994_f64;
+    _w[33] = 0.21_f64;
+    _w[30] = math::mul_add(_w[33], _w[11], _w[30]);
+    _w[28] = _w[28] + _w[30];
+    _w[33] = 0.9_f64;
+    _w[34] = _w[35] * _w[11];
+    _w[31] = _w[31] + _w[34];
+    _w[35] = _w[35] * _w[9];
+    _w[36] = _w[8] * _w[35];
+    _w[37] = math::mul_add(_w[10], _w[31], -_w[36]);
+    _w[28] = math::mul_add(_w[33], _w[37], _w[28]);
+    _w[27] = _w[27] + _w[28];
+    _w[24] = _w[24] + _w[37];
+    _w[24] = _w[7] * _w[24];
+    _w[31] = _w[8] * _w[31];
+    _w[33] = _w[10] * _w[35];
+    _w[35] = _w[31] + _w[33];
+    _w[24] = math::mul_add(-_w[5], _w[35], _w[24]);
+    _w[27] = _w[27] + _w[24];
+    _w[35] = _w[17] / _w[27];
+    _w[24] = math::mul_add(_w[25], _w[24], _w[28]);
+    _w[38] = _w[24] / _w[27];
+    _w[39] = p21[1][0];
+    _w[39] = _w[39] * _w[0];
+    _w[40] = p21[1][1];
+    _w[39] = math::mul_add(_w[40], _w[1], _w[39]);
+    _w[40] = p21[1][2];
+    _w[39] = math::mul_add(_w[40], _w[2], _w[39]);
+    _w[40] = p21[1][3];
+    _w[39] = math::mul_add(_w[40], _w[3], _w[39]);
+    _w[40] = p22[1][0];
+    _w[40] = _w[40] * _w[15];
+    _w[41] = p22[1][1];
+    _w[40] = math::mul_add(_w[41], _w[18], _w[40]);
+    _w[41] = p22[1][2];
+    _w[40] = math::mul_add(_w[41], _w[20], _w[40]);
+    _w[41] = p22[1][3];
+    _w[40] = math::mul_add(_w[41], _w[22], _w[40]);
+    _w[39] = _w[39] + _w[40];
+    _w[39] = _w[39] / _w[23];
+    _w[39] = math::mul_add(-_w[38], _w[17], _w[39]);
+    _w[24] = math::mul_add(-_w[24], _w[38], _w[28]);
+    _w[28] = _w[39] / _w[24];
+    _w[40] = math::mul_add(_w[32], _w[37], _w[30]);
+    _w[37] = _w[7] * _w[37];
+    _w[31] = _w[33] + _w[31];
+    _w[31] = math::mul_add(-_w[5], _w[31], _w[37]);
+    _w[31] = math::mul_add(_w[25], _w[31], _w[40]);
+    _w[37] = math::mul_add(-_w[31], _w[38], _w[40]);
+    _w[40] = _w[37] / _w[24];
+    _w[41] = p21[2][0];
+    _w[41] = _w[41] * _w[0];
+    _w[42] = p21[2][1];
+    _w[41] = math::mul_add(_w[42], _w[1], _w[41]);
+    _w[42] = p21[2][2];
+    _w[41] = math::mul_add(_w[42], _w[2], _w[41]);
+    _w[42] = p21[2][3];
+    _w[41] = math::mul_add(_w[42], _w[3], _w[41]);
+    _w[42] = p22[2][0];
+    _w[42] = _w[42] * _w[15];
+    _w[43] = p22[2][1];
+    _w[42] = math::mul_add(_w[43], _w[18], _w[42]);
+    _w[43] = p22[2][2];
+    _w[42] = math::mul_add(_w[43], _w[20], _w[42]);
+    _w[43] = p22[2][3];
+    _w[42] = math::mul_add(_w[43], _w[22], _w[42]);
+    _w[41] = _w[41] + _w[42];
+    _w[41] = _w[41] / _w[23];
+    _w[42] = _w[31] / _w[27];
+    _w[41] = math::mul_add(-_w[42], _w[17], _w[41]);
+    _w[41] = math::mul_add(-_w[40], _w[39], _w[41]);
+    _w[30] = math::mul_add(-_w[31], _w[42], _w[30]);
+    _w[30] = math::mul_add(-_w[37], _w[40], _w[30]);
+    _w[31] = _w[41] / _w[30];
+    _w[37] = 0.06_f64;
+    _w[43] = 0.105_f64;
+    _w[43] = math::mul_add(_w[43], _w[11], _w[37]);
+    _w[36] = math::mul_add(_w[10], _w[34], -_w[36]);
+    _w[32] = math::mul_add(_w[32], _w[36], _w[43]);
+    _w[36] = _w[7] * _w[36];
+    _w[33] = math::mul_add(_w[8], _w[34], _w[33]);
+    _w[33] = math::mul_add(-_w[5], _w[33], _w[36]);
+    _w[25] = math::mul_add(_w[25], _w[33], _w[32]);
+    _w[33] = math::mul_add(-_w[25], _w[42], _w[43]);
+    _w[32] = math::mul_add(-_w[25], _w[38], _w[32]);
+    _w[33] = math::mul_add(-_w[32], _w[40], _w[33]);
+    _w[30] = _w[33] / _w[30];
+    _w[34] = p21[3][0];
+    _w[0] = _w[34] * _w[0];
+    _w[34] = p21[3][1];
+    _w[0] = math::mul_add(_w[34], _w[1], _w[0]);
+    _w[1] = p21[3][2];
+    _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
+    _w[1] = p21[3][3];
+    _w[0] = math::mul_add(_w[1], _w[3], _w[0]);
+    _w[1] = p22[3][0];
+    _w[1] = _w[1] * _w[15];
+    _w[2] = p22[3][1];
+    _w[1] = math::mul_add(_w[2], _w[18], _w[1]);
+    _w[2] = p22[3][2];
+    _w[1] = math::mul_add(_w[2], _w[20], _w[1]);
+    _w[2] = p22[3][3];
+    _w[1] = math::mul_add(_w[2], _w[22], _w[1]);
+    _w[0] = _w[0] + _w[1];
+    _w[0] = _w[0] / _w[23];
+    _w[1] = _w[25] / _w[27];
+    _w[0] = math::mul_add(-_w[1], _w[17], _w[0]);
+    _w[2] = _w[32] / _w[24];
+    _w[0] = math::mul_add(-_w[2], _w[39], _w[0]);
+    _w[0] = math::mul_add(-_w[30], _w[41], _w[0]);
+    _w[3] = math::mul_add(-_w[25], _w[1], _w[37]);
+    _w[3] = math::mul_add(-_w[32], _w[2], _w[3]);
+    _w[3] = math::mul_add(-_w[33], _w[30], _w[3]);
+    _w[0] = _w[0] / _w[3];
+    _w[3] = math::mul_add(-_w[30], _w[0], _w[31]);
+    _w[15] = math::mul_add(-_w[40], _w[3], _w[28]);
+    _w[2] = math::mul_add(-_w[2], _w[0], _w[15]);
+    _w[15] = math::mul_add(-_w[38], _w[2], _w[35]);
+    _w[15] = math::mul_add(-_w[42], _w[3], _w[15]);
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[15]);
+    _w[12] = _w[12] + _w[1];
+    _w[15] = effort[0];
+    _w[17] = -_w[15];
+    _w[12] = f64::max(_w[12], _w[17]);
+    _w[12] = f64::min(_w[12], _w[15]);
+    _w[15] = tau_ext[0];
+    _w[15] = _w[12] + _w[15];
+    _w[17] = length[0];
+    _w[18] = mass[3];
+    _w[20] = com[3];
+    _w[22] = _w[18] * _w[20];
+    _w[16] = _w[16] * _w[22];
+    _w[23] = _w[9] * _w[16];
+    _w[24] = _w[8] * _w[23];
+    _w[25] = mass[2];
+    _w[27] = com[2];
+    _w[28] = _w[25] * _w[27];
+    _w[30] = length[2];
+    _w[28] = math::mul_add(_w[18], _w[30], _w[28]);
+    _w[31] = _w[21] * _w[28];
+    _w[16] = math::mul_add(_w[11], _w[16], _w[31]);
+    _w[24] = math::mul_add(-_w[10], _w[16], _w[24]);
+    _w[31] = mass[1];
+    _w[32] = com[1];
+    _w[33] = _w[31] * _w[32];
+    _w[34] = _w[25] + _w[18];
+    _w[35] = length[1];
+    _w[33] = math::mul_add(_w[34], _w[35], _w[33]);
+    _w[24] = math::mul_add(-_w[19], _w[33], _w[24]);
+    _w[24] = _w[5] * _w[24];
+    _w[16] = _w[8] * _w[16];
+    _w[16] = math::mul_add(_w[10], _w[23], _w[16]);
+    _w[24] = math::mul_add(-_w[7], _w[16], _w[24]);
+    _w[6] = math::mul_add(-_w[26], _w[17], _w[6]);
+    _w[26] = _w[5] * _w[6];
+    _w[26] = math::mul_add(_w[7], _w[4], _w[26]);
+    _w[6] = _w[7] * _w[6];
+    _w[6] = math::mul_add(-_w[5], _w[4], _w[6]);
+    _w[6] = math::mul_add(-_w[19], _w[35], _w[6]);
+    _w[19] = _w[8] * _w[6];
+    _w[19] = math::mul_add(_w[10], _w[26], _w[19]);
+    _w[6] = _w[10] * _w[6];
+    _w[6] = math::mul_add(-_w[8], _w[26], _w[6]);
+    _w[6] = math::mul_add(-_w[21], _w[30], _w[6]);
+    _w[6] = _w[9] * _w[6];
+    _w[6] = math::mul_add(_w[11], _w[19], _w[6]);
+    _w[6] = _w[22] * _w[6];
+    _w[21] = math::mul_add(_w[30], _w[23], _w[6]);
+    _w[19] = math::mul_add(_w[28], _w[19], _w[21]);
+    _w[16] = math::mul_add(_w[35], _w[16], _w[19]);
+    _w[16] = math::mul_add(_w[33], _w[26], _w[16]);
+    _w[21] = math::mul_add(_w[17], _w[24], -_w[16]);
+    _w[23] = mass[0];
+    _w[24] = com[0];
+    _w[26] = _w[23] * _w[24];
+    _w[36] = _w[31] + _w[34];
+    _w[26] = math::mul_add(_w[36], _w[17], _w[26]);
+    _w[4] = math::mul_add(-_w[26], _w[4], _w[21]);
+    _w[4] = _w[15] - _w[4];
+    _w[15] = inertia[0];
+    _w[21] = _w[24] * _w[24];
+    _w[15] = math::mul_add(_w[23], _w[21], _w[15]);
+    _w[21] = _w[17] * _w[17];
+    _w[15] = math::mul_add(_w[36], _w[21], _w[15]);
+    _w[21] = inertia[1];
+    _w[23] = _w[32] * _w[32];
+    _w[21] = math::mul_add(_w[31], _w[23], _w[21]);
+    _w[23] = _w[35] * _w[35];
+    _w[21] = math::mul_add(_w[34], _w[23], _w[21]);
+    _w[23] = inertia[2];
+    _w[24] = _w[27] * _w[27];
+    _w[23] = math::mul_add(_w[25], _w[24], _w[23]);
+    _w[24] = _w[30] * _w[30];
+    _w[23] = math::mul_add(_w[18], _w[24], _w[23]);
+    _w[24] = inertia[3];
+    _w[20] = _w[20] * _w[20];
+    _w[18] = math::mul_add(_w[18], _w[20], _w[24]);
+    _w[20] = _w[23] + _w[18];
+    _w[11] = _w[11] * _w[22];
+    _w[23] = _w[30] * _w[11];
+    _w[24] = _w[23] + _w[23];
+    _w[20] = _w[20] + _w[24];
+    _w[21] = _w[21] + _w[20];
+    _w[24] = _w[28] + _w[11];
+    _w[9] = _w[9] * _w[22];
+    _w[22] = _w[8] * _w[9];
+    _w[25] = math::mul_add(_w[10], _w[24], -_w[22]);
+    _w[26] = _w[35] * _w[25];
+    _w[27] = _w[26] + _w[26];
+    _w[21] = _w[21] + _w[27];
+    _w[15] = _w[15] + _w[21];
+    _w[27] = _w[33] + _w[25];
+    _w[27] = _w[7] * _w[27];
+    _w[24] = _w[8] * _w[24];
+    _w[9] = _w[10] * _w[9];
+    _w[28] = _w[24] + _w[9];
+    _w[27] = math::mul_add(-_w[5], _w[28], _w[27]);
+    _w[27] = _w[17] * _w[27];
+    _w[28] = _w[27] + _w[27];
+    _w[15] = _w[15] + _w[28];
+    _w[28] = armature[0];
+    _w[15] = _w[15] + _w[28];
+    _w[28] = _w[4] / _w[15];
+    _w[27] = _w[21] + _w[27];
+    _w[30] = _w[27] / _w[15];
+    _w[14] = _w[14] + _w[2];
+    _w[31] = effort[1];
+    _w[32] = -_w[31];
+    _w[14] = f64::max(_w[14], _w[32]);
+    _w[14] = f64::min(_w[14], _w[31]);
+    _w[31] = tau_ext[1];
+    _w[31] = _w[14] + _w[31];
+    _w[16] = _w[31] + _w[16];
+    _w[16] = math::mul_add(-_w[30], _w[4], _w[16]);
+    _w[31] = armature[1];
+    _w[21] = _w[21] + _w[31];
+    _w[21] = math::mul_add(-_w[27], _w[30], _w[21]);
+    _w[27] = _w[16] / _w[21];
+    _w[26] = _w[20] + _w[26];
+    _w[25] = _w[7] * _w[25];
+    _w[24] = _w[9] + _w[24];
+    _w[24] = math::mul_add(-_w[5], _w[24], _w[25]);
+    _w[24] = math::mul_add(_w[17], _w[24], _w[26]);
+    _w[25] = math::mul_add(-_w[24], _w[30], _w[26]);
+    _w[26] = _w[25] / _w[21];
+    _w[29] = _w[29] + _w[3];
+    _w[31] = effort[2];
+    _w[32] = -_w[31];
+    _w[29] = f64::max(_w[29], _w[32]);
+    _w[29] = f64::min(_w[29], _w[31]);
+    _w[31] = tau_ext[2];
+    _w[31] = _w[29] + _w[31];
+    _w[19] = _w[31] + _w[19];
+    _w[31] = _w[24] / _w[15];
+    _w[19] = math::mul_add(-_w[31], _w[4], _w[19]);
+    _w[19] = math::mul_add(-_w[26], _w[16], _w[19]);
+    _w[32] = armature[2];
+    _w[20] = _w[20] + _w[32];
+    _w[20] = math::mul_add(-_w[24], _w[31], _w[20]);
+    _w[20] = math::mul_add(-_w[25], _w[26], _w[20]);
+    _w[24] = _w[19] / _w[20];
+    _w[23] = _w[18] + _w[23];
+    _w[10] = math::mul_add(_w[10], _w[11], -_w[22]);
+    _w[22] = math::mul_add(_w[35], _w[10], _w[23]);
+    _w[7] = _w[7] * _w[10];
+    _w[8] = math::mul_add(_w[8], _w[11], _w[9]);
+    _w[5] = math::mul_add(-_w[5], _w[8], _w[7]);
+    _w[5] = math::mul_add(_w[17], _w[5], _w[22]);
+    _w[7] = math::mul_add(-_w[5], _w[31], _w[23]);
+    _w[8] = math::mul_add(-_w[5], _w[30], _w[22]);
+    _w[7] = math::mul_add(-_w[8], _w[26], _w[7]);
+    _w[9] = _w[7] / _w[20];
+    _w[10] = _w[13] + _w[0];
+    _w[11] = effort[3];
+    _w[13] = -_w[11];
+    _w[10] = f64::max(_w[10], _w[13]);
+    _w[10] = f64::min(_w[10], _w[11]);
+    _w[11] = tau_ext[3];
+    _w[11] = _w[10] + _w[11];
+    _w[6] = _w[11] + _w[6];
+    _w[11] = _w[5] / _w[15];
+    _w[4] = math::mul_add(-_w[11], _w[4], _w[6]);
+    _w[6] = _w[8] / _w[21];
+    _w[4] = math::mul_add(-_w[6], _w[16], _w[4]);
+    _w[4] = math::mul_add(-_w[9], _w[19], _w[4]);
+    _w[13] = armature[3];
+    _w[13] = _w[18] + _w[13];
+    _w[5] = math::mul_add(-_w[5], _w[11], _w[13]);
+    _w[5] = math::mul_add(-_w[8], _w[6], _w[5]);
+    _w[5] = math::mul_add(-_w[7], _w[9], _w[5]);
+    _w[4] = _w[4] / _w[5];
+    _w[5] = math::mul_add(-_w[9], _w[4], _w[24]);
+    _w[7] = math::mul_add(-_w[26], _w[5], _w[27]);
+    _w[6] = math::mul_add(-_w[6], _w[4], _w[7]);
+    _w[7] = math::mul_add(-_w[30], _w[6], _w[28]);
+    _w[7] = math::mul_add(-_w[31], _w[5], _w[7]);
+    _w[7] = math::mul_add(-_w[11], _w[4], _w[7]);
+    qdd[0] = _w[7];
+    qdd[1] = _w[6];
+    qdd[2] = _w[5];
+    qdd[3] = _w[4];
+    tau[0] = _w[12];
+    tau[1] = _w[14];
+    tau[2] = _w[29];
+    tau[3] = _w[10];
+    u[0] = _w[1];
+    u[1] = _w[2];
+    u[2] = _w[3];
+    u[3] = _w[0];
+    (qdd, tau, u)
+}
+
 /// The controller design of the arm file, as the laws take it at run time.
 pub const DESIGN: crate::Design<4> = crate::Design {
     kp: KP,
@@ -3120,6 +4117,68 @@ impl crate::Arm<4> for Planar4link {
     }
     fn potential_energy_param(q: &[f64; 4], p: &crate::PlanarParams<4>) -> f64 {
         potential_energy_param(q, &p.mass, &p.length, &p.com, &p.inertia, &p.armature)
+    }
+    fn closed_loop_computed_torque(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        q_ref: &[f64; 4],
+        qd_ref: &[f64; 4],
+        qdd_ref: &[f64; 4],
+        tau_ext: &[f64; 4],
+        effort: &[f64; 4],
+        design: &crate::Design<4>,
+        p: &crate::PlanarParams<4>,
+    ) -> ([f64; 4], [f64; 4], [f64; 4]) {
+        closed_loop_computed_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            &design.kp,
+            &design.kv,
+            &design.p21,
+            &design.p22,
+            design.r,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
+    }
+    fn closed_loop_hinf_torque(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        q_ref: &[f64; 4],
+        qd_ref: &[f64; 4],
+        qdd_ref: &[f64; 4],
+        tau_ext: &[f64; 4],
+        effort: &[f64; 4],
+        design: &crate::Design<4>,
+        p: &crate::PlanarParams<4>,
+    ) -> ([f64; 4], [f64; 4], [f64; 4]) {
+        closed_loop_hinf_torque(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            &design.kp,
+            &design.kv,
+            &design.p21,
+            &design.p22,
+            design.r,
+            &p.mass,
+            &p.length,
+            &p.com,
+            &p.inertia,
+            &p.armature,
+        )
     }
 }
 

@@ -1,0 +1,127 @@
+"""`make bench-sweep`: the Monte Carlo sweep's speed per core, in one run, into docs/bench-sweep.md.
+
+The sweeps of benches/sweep/<arm>.toml (the paper arm, the UR5, the Panda; the H∞ law run
+continuously, so the simulator evaluates the law and the plant at every RK4 stage) are timed by
+target/release/examples/bench_sweep with the law and the plant called apart (the simulator before
+the fused closed-loop functions) and fused, on 1 thread and on every thread. Then perf records
+where the time of the UR5's fused sweep on one thread goes, when perf is on the machine.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+from tools import records
+
+ROOT = Path(__file__).resolve().parent.parent
+BENCH = ROOT / "target/release/examples/bench_sweep"
+DOC = ROOT / "docs/bench-sweep.md"
+# The goals the sweep's speed is held to: times the separate path's rate on one core, and RK4
+# steps per second of a 7-dof sweep on the whole machine.
+GOAL_SPEEDUP = 3.0
+GOAL_STEPS = 3e6
+
+HEADER = """# The sweep's speed per core
+
+A Monte Carlo sweep's plants per second and RK4 steps per second, with the controller's law and the
+plant's forward dynamics called one after the other ("separate": the generated `computed_torque`,
+`hinf_auxiliary` and `forward_dynamics_param` per stage, as the simulator did before) and in one
+generated call ("fused": `closed_loop_hinf_torque`, the law, its saturation and the plant in one
+CSE'd graph). The sweeps are `benches/sweep/<arm>.toml`: the H∞ law run continuously (the law at
+every RK4 stage; a sampled law is evaluated once per control period and the plant alone at the
+stages), 1 s at h = 1e-4 s, 10⁴ RK4 steps per plant, on plants with uncertain link masses. Best of
+three; the machine is shared, so the numbers move by 10-20 % between runs.
+"""
+
+
+def measurements() -> list[dict[str, float | str]]:
+    out = subprocess.run([str(BENCH)], capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    return [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+
+
+def table(rows: list[dict[str, float | str]]) -> tuple[str, list[str]]:
+    by = {(r["arm"], r["evaluation"], r["threads"]): r for r in rows}
+    lines = [
+        "| arm | n | threads | separate: plants/s | separate: RK4 steps/s | fused: plants/s | fused: RK4 steps/s "
+        "| fused / separate |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    verdicts = []
+    for arm, n, threads in sorted(
+        {(str(r["arm"]), int(r["n"]), int(r["threads"])) for r in rows}, key=lambda k: (k[1], k[2])
+    ):
+        sep, fus = by[(arm, "separate", threads)], by[(arm, "fused", threads)]
+        rate = {
+            k: (float(v["samples"]) / float(v["seconds"]), float(v["steps"]) / float(v["seconds"]))
+            for k, v in (("s", sep), ("f", fus))
+        }
+        speedup = rate["f"][1] / rate["s"][1]
+        lines.append(
+            f"| {arm} | {n} | {threads} | {rate['s'][0]:.0f} | {rate['s'][1]:.3g} | {rate['f'][0]:.0f} | "
+            f"{rate['f'][1]:.3g} | {speedup:.2f}× |"
+        )
+        if threads == 1 and arm in ("ur5", "panda"):
+            verdicts.append(
+                f"- {arm}, one core: {speedup:.2f}× the separate path's rate; the goal is {GOAL_SPEEDUP:g}×: "
+                + ("met." if speedup >= GOAL_SPEEDUP else "not met.")
+            )
+        if threads > 1 and n == 7:
+            verdicts.append(
+                f"- {arm} (7 dof) on {threads} threads: {rate['f'][1]:.3g} RK4 steps/s; the goal is {GOAL_STEPS:.0e}: "
+                + ("met." if rate["f"][1] >= GOAL_STEPS else f"not met ({GOAL_STEPS / rate['f'][1]:.1f}× short).")
+            )
+    return "\n".join(lines), verdicts
+
+
+def profile() -> str:
+    """perf's flat profile of the UR5's fused sweep on one thread: the symbols over 0.5 %."""
+    if shutil.which("perf") is None:
+        return "perf is not on this machine: no profile."
+    with tempfile.TemporaryDirectory() as tmp:
+        data = Path(tmp) / "perf.data"
+        rec = subprocess.run(
+            ["perf", "record", "-o", str(data), str(BENCH), "ur5", "fused", "1"], capture_output=True, text=True
+        )
+        if rec.returncode != 0:
+            why = rec.stderr.strip().splitlines()[-1] if rec.stderr.strip() else rec.returncode
+            return f"perf record failed here: {why}"
+        rep = subprocess.run(
+            ["perf", "report", "-i", str(data), "--no-children", "--stdio", "--sort", "symbol"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+    rows = ["| share | symbol |", "|---|---|"]
+    for line in rep.splitlines():
+        m = re.match(r"\s+([0-9.]+)%\s+\[\.\]\s+(.*)$", line)
+        if m and float(m.group(1)) >= 0.5:
+            symbol = m.group(2).strip().replace("|", "\\|")
+            rows.append(f"| {float(m.group(1)):.1f} % | `{symbol[:110]}` |")
+    return "\n".join(rows)
+
+
+def main() -> int:
+    rows = measurements()
+    body, verdicts = table(rows)
+    text = "\n\n".join(
+        [
+            body,
+            "\n".join(verdicts),
+            "Where the time of the UR5's fused sweep on one thread goes (perf, flat, by symbol):",
+            profile(),
+        ]
+    )
+    if not DOC.exists():
+        DOC.write_text(HEADER, encoding="utf-8")
+    records.write(DOC, "bench-sweep", "make bench-sweep", text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
