@@ -46,7 +46,8 @@ fn output_value(port: &Port) -> String {
 const WORK: &str = "_w";
 
 /// The Rust expression of one operation. The generated crate's `math` module supplies sin and
-/// cos and `libm` the other functions, so the crate is `no_std`.
+/// cos and `libm` the other functions, so the crate is `no_std`; min and max are core's (an arm's
+/// crate that saturates a torque needs no libm).
 pub fn unary_expr(op: UnaryOp, a: &str, scalar: Scalar) -> String {
     let libm = |name: &str| scalar.libm(name);
     match op {
@@ -80,8 +81,8 @@ pub fn binary_expr(op: BinaryOp, a: &str, b: &str, scalar: Scalar) -> String {
         BinaryOp::Div => format!("{a} / {b}"),
         BinaryOp::Pow => format!("libm::{}({a}, {b})", libm("pow")),
         BinaryOp::Atan2 => format!("libm::{}({a}, {b})", libm("atan2")),
-        BinaryOp::Min => format!("libm::{}({a}, {b})", libm("fmin")),
-        BinaryOp::Max => format!("libm::{}({a}, {b})", libm("fmax")),
+        BinaryOp::Min => format!("{}::min({a}, {b})", scalar.name()),
+        BinaryOp::Max => format!("{}::max({a}, {b})", scalar.name()),
     }
 }
 
