@@ -51,30 +51,21 @@ struct Cli {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     if let Some(path) = &cli.module {
-        let rendered = hinfgen_codegen::ir::load(path).map_err(render::RenderError::from).and_then(|ir| {
-            let code = render::render_standalone_module(&ir, &path.to_string_lossy(), &cli.regenerate)?;
-            Ok((ir.module_name(), code))
-        });
-        return match rendered {
-            Ok((name, code)) => match &cli.sections {
-                None => {
-                    print!("{code}");
-                    ExitCode::SUCCESS
-                }
-                Some(dir) => {
-                    let files = render::module_sections(&code)
+        let display = path.to_string_lossy();
+        let written =
+            hinfgen_codegen::ir::load(path).map_err(render::RenderError::from).and_then(|ir| match &cli.sections {
+                None => render::render_standalone_module(&ir, &display, &cli.regenerate).map(|code| print!("{code}")),
+                Some(dir) => render::review_sections(&ir, &display, &cli.regenerate).and_then(|sections| {
+                    let name = ir.module_name();
+                    let files: std::collections::BTreeMap<_, _> = sections
                         .into_iter()
                         .map(|(section, text)| (PathBuf::from(format!("{name}__{section}.rs")), text))
                         .collect();
-                    match render::write_crate(dir, &files) {
-                        Ok(_) => ExitCode::SUCCESS,
-                        Err(e) => {
-                            eprintln!("error: {e}");
-                            ExitCode::FAILURE
-                        }
-                    }
-                }
-            },
+                    render::write_crate(dir, &files).map(|_| ())
+                }),
+            });
+        return match written {
+            Ok(()) => ExitCode::SUCCESS,
             Err(e) => {
                 eprintln!("error: {e}");
                 ExitCode::FAILURE

@@ -242,6 +242,27 @@ pub fn render_standalone_module(ir: &Ir, display_path: &str, regenerate: &str) -
     render_module(ir, iface.as_ref(), display_path, regenerate, &CrateSpec::main().base_lib())
 }
 
+/// The sections of an arm's `single` module that are reviewed as snapshots (`single__<name>`):
+/// the H∞ controller, the function a microcontroller runs.
+pub const SINGLE_REVIEW_SECTIONS: &[&str] = &["hinf_torque"];
+
+/// Every reviewable section of one module, as the snapshots hold them: the module's sections
+/// and, for an arm, those of its `single` module named in [`SINGLE_REVIEW_SECTIONS`].
+pub fn review_sections(ir: &Ir, display_path: &str, regenerate: &str) -> Result<Vec<(String, String)>, RenderError> {
+    let mut sections = module_sections(&render_standalone_module(ir, display_path, regenerate)?);
+    if ir.arm.is_some() {
+        let iface = interface::of(ir).map_err(|message| RenderError::Interface { path: ir.path.clone(), message })?;
+        let single = render_single(ir, &iface, display_path, regenerate, &CrateSpec::main().base_lib())?;
+        sections.extend(
+            module_sections(&single)
+                .into_iter()
+                .filter(|(name, _)| SINGLE_REVIEW_SECTIONS.contains(&name.as_str()))
+                .map(|(name, text)| (format!("single__{name}"), text)),
+        );
+    }
+    Ok(sections)
+}
+
 /// IR files in `dir`: every `*.json` except `*.reference.json`, sorted by name.
 pub fn ir_files(dir: &Path) -> Result<Vec<PathBuf>, RenderError> {
     let entries = std::fs::read_dir(dir).map_err(|source| RenderError::Io { path: dir.to_owned(), source })?;
