@@ -50,6 +50,7 @@ macro_rules! bench_arm {
                 name: f.name,
                 inputs: f.inputs,
                 input_lens: f.input_lens,
+                outputs: f.outputs,
                 output_len: f.output_len,
                 benchmark: f.benchmark,
                 call: f.call,

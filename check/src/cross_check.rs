@@ -87,16 +87,24 @@ pub fn load(path: &Path) -> Reference {
 pub fn check<A: Arm<N>, const N: usize>(path: &Path) -> usize {
     let r = load(path);
     assert_eq!(r.arm, A::NAME, "{}: reference of another arm", path.display());
-    let ours: Vec<&str> = A::FUNCTIONS.iter().map(|f| f.name).collect();
+    let ours: Vec<&str> = A::FUNCTIONS.iter().chain(A::TUPLE_FUNCTIONS).map(|f| f.name).collect();
     let theirs: Vec<&str> = r.functions.keys().map(String::as_str).collect();
     let mut sorted = ours.clone();
     sorted.sort_unstable();
     assert_eq!(sorted, theirs, "{}: the generated functions and the reference's differ", A::NAME);
     let mut checked = 0;
-    for f in A::FUNCTIONS {
+    for f in A::FUNCTIONS.iter().chain(A::TUPLE_FUNCTIONS) {
         let e = &r.functions[f.name];
-        let (out_name, want) = e.outputs.iter().next().expect("one output");
-        assert_eq!(want.len(), r.samples, "{}::{}: sample count", A::NAME, f.name);
+        let theirs: Vec<&str> = e.outputs.keys().map(String::as_str).collect();
+        let mut sorted = f.outputs.to_vec();
+        sorted.sort_unstable();
+        assert_eq!(sorted, theirs, "{}::{}: outputs", A::NAME, f.name);
+        for o in f.outputs {
+            assert_eq!(e.outputs[*o].len(), r.samples, "{}::{} {o}: sample count", A::NAME, f.name);
+        }
+        let out_name = f.outputs.join(", ");
+        let want: Vec<Vec<f64>> =
+            (0..r.samples).map(|k| f.outputs.iter().flat_map(|o| e.outputs[*o][k].iter().copied()).collect()).collect();
         let mut got = vec![0.0; f.output_len];
         for (k, want_k) in want.iter().enumerate() {
             let inputs: Vec<&[f64]> = f.inputs.iter().map(|port| e.inputs[*port][k].as_slice()).collect();

@@ -99,7 +99,9 @@ pub struct Function {
     pub inputs: &'static [&'static str],
     /// The number of values of each input.
     pub input_lens: &'static [usize],
-    /// The number of values of its output.
+    /// Its output names, in order.
+    pub outputs: &'static [&'static str],
+    /// The number of values of its outputs, concatenated in order.
     pub output_len: usize,
     /// Whether the benchmarks time it.
     pub benchmark: bool,
@@ -119,8 +121,11 @@ pub trait Arm<const N: usize> {
     const NOMINAL: Self::Params;
 {% if let Some(d) = interface.design %}    /// The controller design of the arm file (the laws' default design).
     const DESIGN: {{ d.name }}<N>;
-{% endif %}    /// Every function, callable by name.
+{% endif %}    /// Every function with one output, callable by name.
     const FUNCTIONS: &'static [Function];
+    /// Every function with several outputs (the closed-loop functions), callable by name with
+    /// its outputs concatenated in order.
+    const TUPLE_FUNCTIONS: &'static [Function];
 
     /// |W x|² with x = [e; ė] and the arm's performance weight W.
     fn weighted_error_sq(e: &[f64; N], ed: &[f64; N]) -> f64;

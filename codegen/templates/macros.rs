@@ -30,6 +30,7 @@ impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
     const NOMINAL: crate::{{ a.params_type }}<{{ a.n }}> = crate::{{ a.params_type }} { {% for (field, value) in a.nominal %}{{ field }}: {{ value }}, {% endfor %} };
 {% if !a.design.is_empty() %}    const DESIGN: crate::{{ a.design_type }}<{{ a.n }}> = DESIGN;
 {% endif %}    const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+    const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
 
     fn weighted_error_sq(e: &[f64; {{ a.n }}], ed: &[f64; {{ a.n }}]) -> f64 {
         let x: [f64; {{ 2 * a.n }}] = core::array::from_fn(|j| if j < {{ a.n }} { e[j] } else { ed[j - {{ a.n }}] });
@@ -53,6 +54,26 @@ pub const FUNCTIONS: [crate::Function; {{ a.flat.len() }}] = [
         name: "{{ f.name }}",
         inputs: &[{% for i in f.inputs %}"{{ i }}", {% endfor %}],
         input_lens: &[{% for l in f.input_lens %}{{ l }}, {% endfor %}],
+        outputs: &[{% for o in f.outputs %}"{{ o }}", {% endfor %}],
+        output_len: {{ f.output_len }},
+        benchmark: {{ f.benchmark }},
+        call: |inputs, out| {
+            let y = {{ f.call }};
+            {{ f.store }}
+        },
+    },
+{%- endfor %}
+];
+
+/// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
+/// its outputs concatenated in order.
+pub const TUPLE_FUNCTIONS: [crate::Function; {{ a.tuple_flat.len() }}] = [
+{%- for f in a.tuple_flat %}
+    crate::Function {
+        name: "{{ f.name }}",
+        inputs: &[{% for i in f.inputs %}"{{ i }}", {% endfor %}],
+        input_lens: &[{% for l in f.input_lens %}{{ l }}, {% endfor %}],
+        outputs: &[{% for o in f.outputs %}"{{ o }}", {% endfor %}],
         output_len: {{ f.output_len }},
         benchmark: {{ f.benchmark }},
         call: |inputs, out| {

@@ -15,6 +15,7 @@ pub const FUNCTIONS: [crate::Function; {{ view.flat.len() }}] = [
         name: "{{ f.name }}",
         inputs: &[{% for i in f.inputs %}"{{ i }}", {% endfor %}],
         input_lens: &[{% for l in f.input_lens %}{{ l }}, {% endfor %}],
+        outputs: &[{% for o in f.outputs %}"{{ o }}", {% endfor %}],
         output_len: {{ f.output_len }},
         benchmark: {{ f.benchmark }},
         call: |inputs, out| {

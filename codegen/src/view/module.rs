@@ -111,6 +111,15 @@ fn load(kind: Kind, k: usize) -> String {
     }
 }
 
+/// How output `i` of a typed tuple result `y` is stored into `out[a..b]`.
+fn store_part(kind: Kind, i: usize, a: usize, b: usize) -> String {
+    match kind {
+        Kind::Scalar => format!("out[{a}] = y.{i};"),
+        Kind::Vector => format!("out[{a}..{b}].copy_from_slice(&y.{i});"),
+        Kind::Matrix | Kind::Rows(_) => format!("crate::flat::store_matrix(&y.{i}, &mut out[{a}..{b}]);"),
+    }
+}
+
 fn store(kind: Kind) -> &'static str {
     match kind {
         Kind::Scalar => "out[0] = y;",
@@ -125,6 +134,7 @@ fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView
     let params_type = interface.model.params_type();
     let mut methods = Vec::new();
     let mut flat = Vec::new();
+    let mut tuple_flat = Vec::new();
     for (m, f) in interface.methods.iter().zip(&ir.functions) {
         let mut call_args = Vec::new();
         for a in &m.args {
@@ -143,19 +153,36 @@ fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView
             ret_ty: ret_type(&m.outputs, &nn),
             call_args,
         });
-        // Functions with one output are callable by name (all of an arm's, today).
-        if let ([out], [port]) = (&m.outputs[..], &f.outputs[..]) {
-            let kinds: Vec<Kind> = f.inputs.iter().filter_map(|p| Kind::of(p.shape, n)).collect();
-            let args: Vec<String> = kinds.iter().enumerate().map(|(k, kind)| load(*kind, k)).collect();
-            flat.push(FlatView {
-                name: f.name.clone(),
-                inputs: f.inputs.iter().map(|p| p.name.clone()).collect(),
-                input_lens: f.inputs.iter().map(Port::numel).collect(),
-                output_len: port.numel(),
-                benchmark: f.benchmark,
-                call: format!("{}({})", f.name, args.join(", ")),
-                store: store(*out).to_owned(),
-            });
+        // Every function is callable by name: those with one output in `FUNCTIONS`, those with
+        // several (the closed-loop functions) in `TUPLE_FUNCTIONS`, outputs concatenated.
+        let kinds: Vec<Kind> = f.inputs.iter().filter_map(|p| Kind::of(p.shape, n)).collect();
+        let args: Vec<String> = kinds.iter().enumerate().map(|(k, kind)| load(*kind, k)).collect();
+        let view = |stored: String| FlatView {
+            name: f.name.clone(),
+            inputs: f.inputs.iter().map(|p| p.name.clone()).collect(),
+            input_lens: f.inputs.iter().map(Port::numel).collect(),
+            outputs: f.outputs.iter().map(|p| p.name.clone()).collect(),
+            output_len: f.outputs.iter().map(Port::numel).sum(),
+            benchmark: f.benchmark,
+            call: format!("{}({})", f.name, args.join(", ")),
+            store: stored,
+        };
+        if let [out] = &m.outputs[..] {
+            flat.push(view(store(*out).to_owned()));
+        } else {
+            let mut start = 0;
+            let parts: Vec<String> = m
+                .outputs
+                .iter()
+                .zip(&f.outputs)
+                .enumerate()
+                .map(|(i, (kind, port))| {
+                    let (a, b) = (start, start + port.numel());
+                    start = b;
+                    store_part(*kind, i, a, b)
+                })
+                .collect();
+            tuple_flat.push(view(parts.join(" ")));
         }
     }
     let nominal = interface.params.iter().map(|p| (p.name.clone(), p.name.to_uppercase())).collect();
@@ -171,6 +198,7 @@ fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView
         consts,
         methods,
         flat,
+        tuple_flat,
     }
 }
 
@@ -274,6 +302,7 @@ pub fn single_view(ir: &Ir, interface: &Interface, display_path: &str, regenerat
                 name: f.name.clone(),
                 inputs: f.inputs.iter().map(|p| p.name.clone()).collect(),
                 input_lens: f.inputs.iter().map(Port::numel).collect(),
+                outputs: vec![port.name.clone()],
                 output_len: port.numel(),
                 benchmark: f.benchmark,
                 call: format!("{}({})", f.name, args.join(", ")),

@@ -31,6 +31,8 @@ pub struct ArmImplView {
     pub consts: Vec<(String, String)>,
     pub methods: Vec<ImplMethodView>,
     pub flat: Vec<FlatView>,
+    /// The functions with several outputs, callable by name with their outputs concatenated.
+    pub tuple_flat: Vec<FlatView>,
 }
 
 /// A trait method's impl: forwards to the module function.
@@ -49,6 +51,7 @@ pub struct FlatView {
     pub name: String,
     pub inputs: Vec<String>,
     pub input_lens: Vec<usize>,
+    pub outputs: Vec<String>,
     pub output_len: usize,
     pub benchmark: bool,
     /// The typed call, with inputs loaded from `inputs[k]`.

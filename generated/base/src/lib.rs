@@ -198,7 +198,9 @@ pub struct Function {
     pub inputs: &'static [&'static str],
     /// The number of values of each input.
     pub input_lens: &'static [usize],
-    /// The number of values of its output.
+    /// Its output names, in order.
+    pub outputs: &'static [&'static str],
+    /// The number of values of its outputs, concatenated in order.
     pub output_len: usize,
     /// Whether the benchmarks time it.
     pub benchmark: bool,
@@ -254,8 +256,11 @@ pub trait Arm<const N: usize> {
     const NOMINAL: Self::Params;
     /// The controller design of the arm file (the laws' default design).
     const DESIGN: Design<N>;
-    /// Every function, callable by name.
+    /// Every function with one output, callable by name.
     const FUNCTIONS: &'static [Function];
+    /// Every function with several outputs (the closed-loop functions), callable by name with
+    /// its outputs concatenated in order.
+    const TUPLE_FUNCTIONS: &'static [Function];
     /// |W x|² with x = [e; ė] and the arm's performance weight W.
     fn weighted_error_sq(e: &[f64; N], ed: &[f64; N]) -> f64;
     /// Entry (i, j) of the arm's performance weight W (2n × 2n) in z = [W x; √r u]. Panics if

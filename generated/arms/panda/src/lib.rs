@@ -18611,6 +18611,7 @@ impl crate::Arm<7> for Panda {
     };
     const DESIGN: crate::Design<7> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+    const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 7], ed: &[f64; 7]) -> f64 {
         let x: [f64; 14] = core::array::from_fn(|j| {
             if j < 7 { e[j] } else { ed[j - 7] }
@@ -18822,6 +18823,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[7],
+        outputs: &["m"],
         output_len: 49,
         benchmark: true,
         call: |inputs, out| {
@@ -18833,6 +18835,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[7, 7],
+        outputs: &["c"],
         output_len: 49,
         benchmark: false,
         call: |inputs, out| {
@@ -18847,6 +18850,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[7, 7],
+        outputs: &["cqd"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -18861,6 +18865,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[7],
+        outputs: &["g"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -18872,6 +18877,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[7, 7, 7],
+        outputs: &["tau"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -18887,6 +18893,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[7, 7, 7],
+        outputs: &["qdd"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -18902,6 +18909,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[7, 7],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -18916,6 +18924,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[7],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -18938,6 +18947,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[7, 7, 7, 7, 7, 49, 49, 49, 49, 1],
+        outputs: &["tau"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -18960,6 +18970,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[7, 7, 7, 49, 49, 49, 49, 1],
+        outputs: &["u"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -18991,6 +19002,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[7, 7, 7, 7, 7, 49, 49, 49, 49, 1],
+        outputs: &["tau"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -19013,6 +19025,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 21, 42, 7],
+        outputs: &["m"],
         output_len: 49,
         benchmark: false,
         call: |inputs, out| {
@@ -19030,6 +19043,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 21, 42, 7],
+        outputs: &["c"],
         output_len: 49,
         benchmark: false,
         call: |inputs, out| {
@@ -19048,6 +19062,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 21, 42, 7],
+        outputs: &["cqd"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -19066,6 +19081,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 21, 42, 7],
+        outputs: &["g"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -19083,6 +19099,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 7, 21, 42, 7],
+        outputs: &["tau"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -19102,6 +19119,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 7, 21, 42, 7],
+        outputs: &["qdd"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -19121,6 +19139,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 21, 42, 7],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -19139,6 +19158,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 21, 42, 7],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -19150,6 +19170,107 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
             );
             out[0] = y;
+        },
+    },
+];
+
+/// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
+/// its outputs concatenated in order.
+pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
+    crate::Function {
+        name: "closed_loop_computed_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[7, 7, 7, 7, 7, 7, 7, 49, 49, 49, 49, 1, 7, 21, 42, 7],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 21,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_computed_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                &crate::flat::matrix(inputs[13]),
+                &crate::flat::matrix(inputs[14]),
+                crate::flat::vector(inputs[15]),
+            );
+            out[0..7].copy_from_slice(&y.0);
+            out[7..14].copy_from_slice(&y.1);
+            out[14..21].copy_from_slice(&y.2);
+        },
+    },
+    crate::Function {
+        name: "closed_loop_hinf_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[7, 7, 7, 7, 7, 7, 7, 49, 49, 49, 49, 1, 7, 21, 42, 7],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 21,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_hinf_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                &crate::flat::matrix(inputs[13]),
+                &crate::flat::matrix(inputs[14]),
+                crate::flat::vector(inputs[15]),
+            );
+            out[0..7].copy_from_slice(&y.0);
+            out[7..14].copy_from_slice(&y.1);
+            out[14..21].copy_from_slice(&y.2);
         },
     },
 ];

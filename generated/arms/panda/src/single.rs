@@ -17607,6 +17607,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[7],
+        outputs: &["m"],
         output_len: 49,
         benchmark: true,
         call: |inputs, out| {
@@ -17618,6 +17619,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[7, 7],
+        outputs: &["c"],
         output_len: 49,
         benchmark: false,
         call: |inputs, out| {
@@ -17632,6 +17634,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[7, 7],
+        outputs: &["cqd"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -17646,6 +17649,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[7],
+        outputs: &["g"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -17657,6 +17661,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[7, 7, 7],
+        outputs: &["tau"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -17672,6 +17677,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[7, 7, 7],
+        outputs: &["qdd"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -17687,6 +17693,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[7, 7],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -17701,6 +17708,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[7],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -17723,6 +17731,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[7, 7, 7, 7, 7, 49, 49, 49, 49, 1],
+        outputs: &["tau"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -17745,6 +17754,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[7, 7, 7, 49, 49, 49, 49, 1],
+        outputs: &["u"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -17776,6 +17786,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[7, 7, 7, 7, 7, 49, 49, 49, 49, 1],
+        outputs: &["tau"],
         output_len: 7,
         benchmark: true,
         call: |inputs, out| {
@@ -17798,6 +17809,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 21, 42, 7],
+        outputs: &["m"],
         output_len: 49,
         benchmark: false,
         call: |inputs, out| {
@@ -17815,6 +17827,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 21, 42, 7],
+        outputs: &["c"],
         output_len: 49,
         benchmark: false,
         call: |inputs, out| {
@@ -17833,6 +17846,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 21, 42, 7],
+        outputs: &["cqd"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -17851,6 +17865,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 21, 42, 7],
+        outputs: &["g"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -17868,6 +17883,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 7, 21, 42, 7],
+        outputs: &["tau"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -17887,6 +17903,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 7, 21, 42, 7],
+        outputs: &["qdd"],
         output_len: 7,
         benchmark: false,
         call: |inputs, out| {
@@ -17906,6 +17923,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 7, 21, 42, 7],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -17924,6 +17942,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[7, 7, 21, 42, 7],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {

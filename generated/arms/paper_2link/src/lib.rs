@@ -1828,6 +1828,7 @@ impl crate::Arm<2> for Paper2link {
     };
     const DESIGN: crate::Design<2> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+    const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 2], ed: &[f64; 2]) -> f64 {
         let x: [f64; 4] = core::array::from_fn(|j| if j < 2 { e[j] } else { ed[j - 2] });
         W.iter()
@@ -2057,6 +2058,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[2],
+        outputs: &["m"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -2068,6 +2070,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[2, 2],
+        outputs: &["c"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -2082,6 +2085,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[2, 2],
+        outputs: &["cqd"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -2096,6 +2100,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[2],
+        outputs: &["g"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -2107,6 +2112,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[2, 2, 2],
+        outputs: &["tau"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -2122,6 +2128,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[2, 2, 2],
+        outputs: &["qdd"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -2137,6 +2144,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[2, 2],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2151,6 +2159,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[2],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2173,6 +2182,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[2, 2, 2, 2, 2, 4, 4, 4, 4, 1],
+        outputs: &["tau"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -2195,6 +2205,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[2, 2, 2, 4, 4, 4, 4, 1],
+        outputs: &["u"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -2226,6 +2237,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[2, 2, 2, 2, 2, 4, 4, 4, 4, 1],
+        outputs: &["tau"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -2248,6 +2260,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2],
+        outputs: &["m"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -2266,6 +2279,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2],
+        outputs: &["c"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -2285,6 +2299,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2],
+        outputs: &["cqd"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -2304,6 +2319,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2],
+        outputs: &["g"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -2322,6 +2338,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2, 2],
+        outputs: &["tau"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -2342,6 +2359,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2, 2],
+        outputs: &["qdd"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -2362,6 +2380,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2381,6 +2400,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2393,6 +2413,111 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[5]),
             );
             out[0] = y;
+        },
+    },
+];
+
+/// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
+/// its outputs concatenated in order.
+pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
+    crate::Function {
+        name: "closed_loop_computed_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "length",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[2, 2, 2, 2, 2, 2, 2, 4, 4, 4, 4, 1, 2, 2, 2, 2, 2],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 6,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_computed_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                crate::flat::vector(inputs[13]),
+                crate::flat::vector(inputs[14]),
+                crate::flat::vector(inputs[15]),
+                crate::flat::vector(inputs[16]),
+            );
+            out[0..2].copy_from_slice(&y.0);
+            out[2..4].copy_from_slice(&y.1);
+            out[4..6].copy_from_slice(&y.2);
+        },
+    },
+    crate::Function {
+        name: "closed_loop_hinf_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "length",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[2, 2, 2, 2, 2, 2, 2, 4, 4, 4, 4, 1, 2, 2, 2, 2, 2],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 6,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_hinf_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                crate::flat::vector(inputs[13]),
+                crate::flat::vector(inputs[14]),
+                crate::flat::vector(inputs[15]),
+                crate::flat::vector(inputs[16]),
+            );
+            out[0..2].copy_from_slice(&y.0);
+            out[2..4].copy_from_slice(&y.1);
+            out[4..6].copy_from_slice(&y.2);
         },
     },
 ];

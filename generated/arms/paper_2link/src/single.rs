@@ -1641,6 +1641,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[2],
+        outputs: &["m"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -1652,6 +1653,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[2, 2],
+        outputs: &["c"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -1666,6 +1668,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[2, 2],
+        outputs: &["cqd"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -1680,6 +1683,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[2],
+        outputs: &["g"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -1691,6 +1695,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[2, 2, 2],
+        outputs: &["tau"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -1706,6 +1711,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[2, 2, 2],
+        outputs: &["qdd"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -1721,6 +1727,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[2, 2],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -1735,6 +1742,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[2],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -1757,6 +1765,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[2, 2, 2, 2, 2, 4, 4, 4, 4, 1],
+        outputs: &["tau"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -1779,6 +1788,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[2, 2, 2, 4, 4, 4, 4, 1],
+        outputs: &["u"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -1810,6 +1820,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[2, 2, 2, 2, 2, 4, 4, 4, 4, 1],
+        outputs: &["tau"],
         output_len: 2,
         benchmark: true,
         call: |inputs, out| {
@@ -1832,6 +1843,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2],
+        outputs: &["m"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -1850,6 +1862,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2],
+        outputs: &["c"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -1869,6 +1882,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2],
+        outputs: &["cqd"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -1888,6 +1902,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2],
+        outputs: &["g"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -1906,6 +1921,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2, 2],
+        outputs: &["tau"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -1926,6 +1942,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2, 2],
+        outputs: &["qdd"],
         output_len: 2,
         benchmark: false,
         call: |inputs, out| {
@@ -1946,6 +1963,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2, 2],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -1965,6 +1983,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[2, 2, 2, 2, 2, 2],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {

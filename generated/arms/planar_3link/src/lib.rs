@@ -2748,6 +2748,7 @@ impl crate::Arm<3> for Planar3link {
     };
     const DESIGN: crate::Design<3> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+    const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 3], ed: &[f64; 3]) -> f64 {
         let x: [f64; 6] = core::array::from_fn(|j| if j < 3 { e[j] } else { ed[j - 3] });
         W.iter()
@@ -2977,6 +2978,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[3],
+        outputs: &["m"],
         output_len: 9,
         benchmark: true,
         call: |inputs, out| {
@@ -2988,6 +2990,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[3, 3],
+        outputs: &["c"],
         output_len: 9,
         benchmark: false,
         call: |inputs, out| {
@@ -3002,6 +3005,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[3, 3],
+        outputs: &["cqd"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -3016,6 +3020,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[3],
+        outputs: &["g"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -3027,6 +3032,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[3, 3, 3],
+        outputs: &["tau"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -3042,6 +3048,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[3, 3, 3],
+        outputs: &["qdd"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -3057,6 +3064,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[3, 3],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -3071,6 +3079,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[3],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -3093,6 +3102,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[3, 3, 3, 3, 3, 9, 9, 9, 9, 1],
+        outputs: &["tau"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -3115,6 +3125,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[3, 3, 3, 9, 9, 9, 9, 1],
+        outputs: &["u"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -3146,6 +3157,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[3, 3, 3, 3, 3, 9, 9, 9, 9, 1],
+        outputs: &["tau"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -3168,6 +3180,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3],
+        outputs: &["m"],
         output_len: 9,
         benchmark: false,
         call: |inputs, out| {
@@ -3186,6 +3199,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3],
+        outputs: &["c"],
         output_len: 9,
         benchmark: false,
         call: |inputs, out| {
@@ -3205,6 +3219,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3],
+        outputs: &["cqd"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -3224,6 +3239,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3],
+        outputs: &["g"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -3242,6 +3258,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3, 3],
+        outputs: &["tau"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -3262,6 +3279,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3, 3],
+        outputs: &["qdd"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -3282,6 +3300,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -3301,6 +3320,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -3313,6 +3333,111 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[5]),
             );
             out[0] = y;
+        },
+    },
+];
+
+/// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
+/// its outputs concatenated in order.
+pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
+    crate::Function {
+        name: "closed_loop_computed_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "length",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[3, 3, 3, 3, 3, 3, 3, 9, 9, 9, 9, 1, 3, 3, 3, 3, 3],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 9,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_computed_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                crate::flat::vector(inputs[13]),
+                crate::flat::vector(inputs[14]),
+                crate::flat::vector(inputs[15]),
+                crate::flat::vector(inputs[16]),
+            );
+            out[0..3].copy_from_slice(&y.0);
+            out[3..6].copy_from_slice(&y.1);
+            out[6..9].copy_from_slice(&y.2);
+        },
+    },
+    crate::Function {
+        name: "closed_loop_hinf_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "length",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[3, 3, 3, 3, 3, 3, 3, 9, 9, 9, 9, 1, 3, 3, 3, 3, 3],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 9,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_hinf_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                crate::flat::vector(inputs[13]),
+                crate::flat::vector(inputs[14]),
+                crate::flat::vector(inputs[15]),
+                crate::flat::vector(inputs[16]),
+            );
+            out[0..3].copy_from_slice(&y.0);
+            out[3..6].copy_from_slice(&y.1);
+            out[6..9].copy_from_slice(&y.2);
         },
     },
 ];

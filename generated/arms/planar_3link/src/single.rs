@@ -2545,6 +2545,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[3],
+        outputs: &["m"],
         output_len: 9,
         benchmark: true,
         call: |inputs, out| {
@@ -2556,6 +2557,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[3, 3],
+        outputs: &["c"],
         output_len: 9,
         benchmark: false,
         call: |inputs, out| {
@@ -2570,6 +2572,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[3, 3],
+        outputs: &["cqd"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -2584,6 +2587,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[3],
+        outputs: &["g"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -2595,6 +2599,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[3, 3, 3],
+        outputs: &["tau"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -2610,6 +2615,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[3, 3, 3],
+        outputs: &["qdd"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -2625,6 +2631,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[3, 3],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2639,6 +2646,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[3],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2661,6 +2669,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[3, 3, 3, 3, 3, 9, 9, 9, 9, 1],
+        outputs: &["tau"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -2683,6 +2692,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[3, 3, 3, 9, 9, 9, 9, 1],
+        outputs: &["u"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -2714,6 +2724,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[3, 3, 3, 3, 3, 9, 9, 9, 9, 1],
+        outputs: &["tau"],
         output_len: 3,
         benchmark: true,
         call: |inputs, out| {
@@ -2736,6 +2747,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3],
+        outputs: &["m"],
         output_len: 9,
         benchmark: false,
         call: |inputs, out| {
@@ -2754,6 +2766,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3],
+        outputs: &["c"],
         output_len: 9,
         benchmark: false,
         call: |inputs, out| {
@@ -2773,6 +2786,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3],
+        outputs: &["cqd"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -2792,6 +2806,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3],
+        outputs: &["g"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -2810,6 +2825,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3, 3],
+        outputs: &["tau"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -2830,6 +2846,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3, 3],
+        outputs: &["qdd"],
         output_len: 3,
         benchmark: false,
         call: |inputs, out| {
@@ -2850,6 +2867,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3, 3],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -2869,6 +2887,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[3, 3, 3, 3, 3, 3],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {

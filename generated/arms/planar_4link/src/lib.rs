@@ -3963,6 +3963,7 @@ impl crate::Arm<4> for Planar4link {
     };
     const DESIGN: crate::Design<4> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+    const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 4], ed: &[f64; 4]) -> f64 {
         let x: [f64; 8] = core::array::from_fn(|j| if j < 4 { e[j] } else { ed[j - 4] });
         W.iter()
@@ -4192,6 +4193,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[4],
+        outputs: &["m"],
         output_len: 16,
         benchmark: true,
         call: |inputs, out| {
@@ -4203,6 +4205,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[4, 4],
+        outputs: &["c"],
         output_len: 16,
         benchmark: false,
         call: |inputs, out| {
@@ -4217,6 +4220,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[4, 4],
+        outputs: &["cqd"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -4231,6 +4235,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[4],
+        outputs: &["g"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -4242,6 +4247,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[4, 4, 4],
+        outputs: &["tau"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -4257,6 +4263,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[4, 4, 4],
+        outputs: &["qdd"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -4272,6 +4279,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[4, 4],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -4286,6 +4294,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[4],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -4308,6 +4317,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[4, 4, 4, 4, 4, 16, 16, 16, 16, 1],
+        outputs: &["tau"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -4330,6 +4340,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[4, 4, 4, 16, 16, 16, 16, 1],
+        outputs: &["u"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -4361,6 +4372,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[4, 4, 4, 4, 4, 16, 16, 16, 16, 1],
+        outputs: &["tau"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -4383,6 +4395,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4],
+        outputs: &["m"],
         output_len: 16,
         benchmark: false,
         call: |inputs, out| {
@@ -4401,6 +4414,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4],
+        outputs: &["c"],
         output_len: 16,
         benchmark: false,
         call: |inputs, out| {
@@ -4420,6 +4434,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4],
+        outputs: &["cqd"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -4439,6 +4454,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4],
+        outputs: &["g"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -4457,6 +4473,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4, 4],
+        outputs: &["tau"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -4477,6 +4494,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4, 4],
+        outputs: &["qdd"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -4497,6 +4515,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -4516,6 +4535,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -4528,6 +4548,111 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[5]),
             );
             out[0] = y;
+        },
+    },
+];
+
+/// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
+/// its outputs concatenated in order.
+pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
+    crate::Function {
+        name: "closed_loop_computed_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "length",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[4, 4, 4, 4, 4, 4, 4, 16, 16, 16, 16, 1, 4, 4, 4, 4, 4],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 12,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_computed_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                crate::flat::vector(inputs[13]),
+                crate::flat::vector(inputs[14]),
+                crate::flat::vector(inputs[15]),
+                crate::flat::vector(inputs[16]),
+            );
+            out[0..4].copy_from_slice(&y.0);
+            out[4..8].copy_from_slice(&y.1);
+            out[8..12].copy_from_slice(&y.2);
+        },
+    },
+    crate::Function {
+        name: "closed_loop_hinf_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "length",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[4, 4, 4, 4, 4, 4, 4, 16, 16, 16, 16, 1, 4, 4, 4, 4, 4],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 12,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_hinf_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                crate::flat::vector(inputs[13]),
+                crate::flat::vector(inputs[14]),
+                crate::flat::vector(inputs[15]),
+                crate::flat::vector(inputs[16]),
+            );
+            out[0..4].copy_from_slice(&y.0);
+            out[4..8].copy_from_slice(&y.1);
+            out[8..12].copy_from_slice(&y.2);
         },
     },
 ];

@@ -3658,6 +3658,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[4],
+        outputs: &["m"],
         output_len: 16,
         benchmark: true,
         call: |inputs, out| {
@@ -3669,6 +3670,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[4, 4],
+        outputs: &["c"],
         output_len: 16,
         benchmark: false,
         call: |inputs, out| {
@@ -3683,6 +3685,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[4, 4],
+        outputs: &["cqd"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -3697,6 +3700,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[4],
+        outputs: &["g"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -3708,6 +3712,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[4, 4, 4],
+        outputs: &["tau"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -3723,6 +3728,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[4, 4, 4],
+        outputs: &["qdd"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -3738,6 +3744,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[4, 4],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -3752,6 +3759,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[4],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -3774,6 +3782,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[4, 4, 4, 4, 4, 16, 16, 16, 16, 1],
+        outputs: &["tau"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -3796,6 +3805,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[4, 4, 4, 16, 16, 16, 16, 1],
+        outputs: &["u"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -3827,6 +3837,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[4, 4, 4, 4, 4, 16, 16, 16, 16, 1],
+        outputs: &["tau"],
         output_len: 4,
         benchmark: true,
         call: |inputs, out| {
@@ -3849,6 +3860,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4],
+        outputs: &["m"],
         output_len: 16,
         benchmark: false,
         call: |inputs, out| {
@@ -3867,6 +3879,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4],
+        outputs: &["c"],
         output_len: 16,
         benchmark: false,
         call: |inputs, out| {
@@ -3886,6 +3899,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4],
+        outputs: &["cqd"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -3905,6 +3919,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4],
+        outputs: &["g"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -3923,6 +3938,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4, 4],
+        outputs: &["tau"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -3943,6 +3959,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4, 4],
+        outputs: &["qdd"],
         output_len: 4,
         benchmark: false,
         call: |inputs, out| {
@@ -3963,6 +3980,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4, 4],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -3982,6 +4000,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[4, 4, 4, 4, 4, 4],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {

@@ -7274,6 +7274,7 @@ impl crate::Arm<6> for Planar6link {
     };
     const DESIGN: crate::Design<6> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+    const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 6], ed: &[f64; 6]) -> f64 {
         let x: [f64; 12] = core::array::from_fn(|j| {
             if j < 6 { e[j] } else { ed[j - 6] }
@@ -7505,6 +7506,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["m"],
         output_len: 36,
         benchmark: true,
         call: |inputs, out| {
@@ -7516,6 +7518,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["c"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -7530,6 +7533,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["cqd"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -7544,6 +7548,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["g"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -7555,6 +7560,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[6, 6, 6],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -7570,6 +7576,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[6, 6, 6],
+        outputs: &["qdd"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -7585,6 +7592,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -7599,6 +7607,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -7621,6 +7630,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[6, 6, 6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -7643,6 +7653,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["u"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -7674,6 +7685,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[6, 6, 6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -7696,6 +7708,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6],
+        outputs: &["m"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -7714,6 +7727,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        outputs: &["c"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -7733,6 +7747,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        outputs: &["cqd"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -7752,6 +7767,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6],
+        outputs: &["g"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -7770,6 +7786,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6, 6],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -7790,6 +7807,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6, 6],
+        outputs: &["qdd"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -7810,6 +7828,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -7829,6 +7848,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -7841,6 +7861,111 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[5]),
             );
             out[0] = y;
+        },
+    },
+];
+
+/// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
+/// its outputs concatenated in order.
+pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
+    crate::Function {
+        name: "closed_loop_computed_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "length",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6, 36, 36, 36, 36, 1, 6, 6, 6, 6, 6],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 18,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_computed_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                crate::flat::vector(inputs[13]),
+                crate::flat::vector(inputs[14]),
+                crate::flat::vector(inputs[15]),
+                crate::flat::vector(inputs[16]),
+            );
+            out[0..6].copy_from_slice(&y.0);
+            out[6..12].copy_from_slice(&y.1);
+            out[12..18].copy_from_slice(&y.2);
+        },
+    },
+    crate::Function {
+        name: "closed_loop_hinf_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "length",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6, 36, 36, 36, 36, 1, 6, 6, 6, 6, 6],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 18,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_hinf_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                crate::flat::vector(inputs[13]),
+                crate::flat::vector(inputs[14]),
+                crate::flat::vector(inputs[15]),
+                crate::flat::vector(inputs[16]),
+            );
+            out[0..6].copy_from_slice(&y.0);
+            out[6..12].copy_from_slice(&y.1);
+            out[12..18].copy_from_slice(&y.2);
         },
     },
 ];

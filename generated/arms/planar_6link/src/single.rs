@@ -6517,6 +6517,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["m"],
         output_len: 36,
         benchmark: true,
         call: |inputs, out| {
@@ -6528,6 +6529,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["c"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -6542,6 +6544,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["cqd"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -6556,6 +6559,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["g"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -6567,6 +6571,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[6, 6, 6],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -6582,6 +6587,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[6, 6, 6],
+        outputs: &["qdd"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -6597,6 +6603,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -6611,6 +6618,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -6633,6 +6641,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[6, 6, 6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -6655,6 +6664,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["u"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -6686,6 +6696,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[6, 6, 6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -6708,6 +6719,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6],
+        outputs: &["m"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -6726,6 +6738,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        outputs: &["c"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -6745,6 +6758,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        outputs: &["cqd"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -6764,6 +6778,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6],
+        outputs: &["g"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -6782,6 +6797,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6, 6],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -6802,6 +6818,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6, 6],
+        outputs: &["qdd"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -6822,6 +6839,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6, 6],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -6841,6 +6859,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "length", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 6, 6],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {

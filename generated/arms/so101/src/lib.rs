@@ -20604,6 +20604,7 @@ impl crate::Arm<5> for So101 {
     };
     const DESIGN: crate::Design<5> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+    const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 5], ed: &[f64; 5]) -> f64 {
         let x: [f64; 10] = core::array::from_fn(|j| {
             if j < 5 { e[j] } else { ed[j - 5] }
@@ -20815,6 +20816,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[5],
+        outputs: &["m"],
         output_len: 25,
         benchmark: true,
         call: |inputs, out| {
@@ -20826,6 +20828,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[5, 5],
+        outputs: &["c"],
         output_len: 25,
         benchmark: false,
         call: |inputs, out| {
@@ -20840,6 +20843,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[5, 5],
+        outputs: &["cqd"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20854,6 +20858,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[5],
+        outputs: &["g"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20865,6 +20870,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[5, 5, 5],
+        outputs: &["tau"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20880,6 +20886,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[5, 5, 5],
+        outputs: &["qdd"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20895,6 +20902,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[5, 5],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -20909,6 +20917,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[5],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -20931,6 +20940,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[5, 5, 5, 5, 5, 25, 25, 25, 25, 1],
+        outputs: &["tau"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20953,6 +20963,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[5, 5, 5, 25, 25, 25, 25, 1],
+        outputs: &["u"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -20984,6 +20995,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[5, 5, 5, 5, 5, 25, 25, 25, 25, 1],
+        outputs: &["tau"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -21006,6 +21018,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 15, 30, 5],
+        outputs: &["m"],
         output_len: 25,
         benchmark: false,
         call: |inputs, out| {
@@ -21023,6 +21036,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 15, 30, 5],
+        outputs: &["c"],
         output_len: 25,
         benchmark: false,
         call: |inputs, out| {
@@ -21041,6 +21055,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 15, 30, 5],
+        outputs: &["cqd"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -21059,6 +21074,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 15, 30, 5],
+        outputs: &["g"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -21076,6 +21092,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 5, 15, 30, 5],
+        outputs: &["tau"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -21095,6 +21112,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 5, 15, 30, 5],
+        outputs: &["qdd"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -21114,6 +21132,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 15, 30, 5],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -21132,6 +21151,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 15, 30, 5],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -21143,6 +21163,107 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
             );
             out[0] = y;
+        },
+    },
+];
+
+/// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
+/// its outputs concatenated in order.
+pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
+    crate::Function {
+        name: "closed_loop_computed_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[5, 5, 5, 5, 5, 5, 5, 25, 25, 25, 25, 1, 5, 15, 30, 5],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 15,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_computed_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                &crate::flat::matrix(inputs[13]),
+                &crate::flat::matrix(inputs[14]),
+                crate::flat::vector(inputs[15]),
+            );
+            out[0..5].copy_from_slice(&y.0);
+            out[5..10].copy_from_slice(&y.1);
+            out[10..15].copy_from_slice(&y.2);
+        },
+    },
+    crate::Function {
+        name: "closed_loop_hinf_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[5, 5, 5, 5, 5, 5, 5, 25, 25, 25, 25, 1, 5, 15, 30, 5],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 15,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_hinf_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                &crate::flat::matrix(inputs[13]),
+                &crate::flat::matrix(inputs[14]),
+                crate::flat::vector(inputs[15]),
+            );
+            out[0..5].copy_from_slice(&y.0);
+            out[5..10].copy_from_slice(&y.1);
+            out[10..15].copy_from_slice(&y.2);
         },
     },
 ];

@@ -19970,6 +19970,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[5],
+        outputs: &["m"],
         output_len: 25,
         benchmark: true,
         call: |inputs, out| {
@@ -19981,6 +19982,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[5, 5],
+        outputs: &["c"],
         output_len: 25,
         benchmark: false,
         call: |inputs, out| {
@@ -19995,6 +19997,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[5, 5],
+        outputs: &["cqd"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20009,6 +20012,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[5],
+        outputs: &["g"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20020,6 +20024,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[5, 5, 5],
+        outputs: &["tau"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20035,6 +20040,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[5, 5, 5],
+        outputs: &["qdd"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20050,6 +20056,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[5, 5],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -20064,6 +20071,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[5],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -20086,6 +20094,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[5, 5, 5, 5, 5, 25, 25, 25, 25, 1],
+        outputs: &["tau"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20108,6 +20117,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[5, 5, 5, 25, 25, 25, 25, 1],
+        outputs: &["u"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -20139,6 +20149,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[5, 5, 5, 5, 5, 25, 25, 25, 25, 1],
+        outputs: &["tau"],
         output_len: 5,
         benchmark: true,
         call: |inputs, out| {
@@ -20161,6 +20172,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 15, 30, 5],
+        outputs: &["m"],
         output_len: 25,
         benchmark: false,
         call: |inputs, out| {
@@ -20178,6 +20190,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 15, 30, 5],
+        outputs: &["c"],
         output_len: 25,
         benchmark: false,
         call: |inputs, out| {
@@ -20196,6 +20209,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 15, 30, 5],
+        outputs: &["cqd"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -20214,6 +20228,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 15, 30, 5],
+        outputs: &["g"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -20231,6 +20246,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 5, 15, 30, 5],
+        outputs: &["tau"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -20250,6 +20266,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 5, 15, 30, 5],
+        outputs: &["qdd"],
         output_len: 5,
         benchmark: false,
         call: |inputs, out| {
@@ -20269,6 +20286,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 5, 15, 30, 5],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -20287,6 +20305,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[5, 5, 15, 30, 5],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {

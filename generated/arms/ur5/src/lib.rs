@@ -13035,6 +13035,7 @@ impl crate::Arm<6> for Ur5 {
     };
     const DESIGN: crate::Design<6> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
+    const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
     fn weighted_error_sq(e: &[f64; 6], ed: &[f64; 6]) -> f64 {
         let x: [f64; 12] = core::array::from_fn(|j| {
             if j < 6 { e[j] } else { ed[j - 6] }
@@ -13246,6 +13247,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["m"],
         output_len: 36,
         benchmark: true,
         call: |inputs, out| {
@@ -13257,6 +13259,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["c"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -13271,6 +13274,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["cqd"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -13285,6 +13289,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["g"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -13296,6 +13301,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[6, 6, 6],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -13311,6 +13317,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[6, 6, 6],
+        outputs: &["qdd"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -13326,6 +13333,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -13340,6 +13348,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -13362,6 +13371,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[6, 6, 6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -13384,6 +13394,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["u"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -13415,6 +13426,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[6, 6, 6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -13437,6 +13449,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 18, 36, 6],
+        outputs: &["m"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -13454,6 +13467,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 18, 36, 6],
+        outputs: &["c"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -13472,6 +13486,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 18, 36, 6],
+        outputs: &["cqd"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -13490,6 +13505,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 18, 36, 6],
+        outputs: &["g"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -13507,6 +13523,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 18, 36, 6],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -13526,6 +13543,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 18, 36, 6],
+        outputs: &["qdd"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -13545,6 +13563,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 18, 36, 6],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -13563,6 +13582,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 18, 36, 6],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -13574,6 +13594,107 @@ pub const FUNCTIONS: [crate::Function; 19] = [
                 crate::flat::vector(inputs[4]),
             );
             out[0] = y;
+        },
+    },
+];
+
+/// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
+/// its outputs concatenated in order.
+pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
+    crate::Function {
+        name: "closed_loop_computed_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6, 36, 36, 36, 36, 1, 6, 18, 36, 6],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 18,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_computed_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                &crate::flat::matrix(inputs[13]),
+                &crate::flat::matrix(inputs[14]),
+                crate::flat::vector(inputs[15]),
+            );
+            out[0..6].copy_from_slice(&y.0);
+            out[6..12].copy_from_slice(&y.1);
+            out[12..18].copy_from_slice(&y.2);
+        },
+    },
+    crate::Function {
+        name: "closed_loop_hinf_torque",
+        inputs: &[
+            "q",
+            "qd",
+            "q_ref",
+            "qd_ref",
+            "qdd_ref",
+            "tau_ext",
+            "effort",
+            "kp",
+            "kv",
+            "p21",
+            "p22",
+            "r",
+            "mass",
+            "com",
+            "inertia",
+            "armature",
+        ],
+        input_lens: &[6, 6, 6, 6, 6, 6, 6, 36, 36, 36, 36, 1, 6, 18, 36, 6],
+        outputs: &["qdd", "tau", "u"],
+        output_len: 18,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = closed_loop_hinf_torque(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+                &crate::flat::matrix(inputs[7]),
+                &crate::flat::matrix(inputs[8]),
+                &crate::flat::matrix(inputs[9]),
+                &crate::flat::matrix(inputs[10]),
+                inputs[11][0],
+                crate::flat::vector(inputs[12]),
+                &crate::flat::matrix(inputs[13]),
+                &crate::flat::matrix(inputs[14]),
+                crate::flat::vector(inputs[15]),
+            );
+            out[0..6].copy_from_slice(&y.0);
+            out[6..12].copy_from_slice(&y.1);
+            out[12..18].copy_from_slice(&y.2);
         },
     },
 ];

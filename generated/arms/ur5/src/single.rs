@@ -12279,6 +12279,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["m"],
         output_len: 36,
         benchmark: true,
         call: |inputs, out| {
@@ -12290,6 +12291,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["c"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -12304,6 +12306,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["cqd"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -12318,6 +12321,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["g"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -12329,6 +12333,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics",
         inputs: &["q", "qd", "qdd"],
         input_lens: &[6, 6, 6],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -12344,6 +12349,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics",
         inputs: &["q", "qd", "tau"],
         input_lens: &[6, 6, 6],
+        outputs: &["qdd"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -12359,6 +12365,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy",
         inputs: &["q", "qd"],
         input_lens: &[6, 6],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -12373,6 +12380,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy",
         inputs: &["q"],
         input_lens: &[6],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -12395,6 +12403,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[6, 6, 6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -12417,6 +12426,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "hinf_auxiliary",
         inputs: &["q", "e", "ed", "kp", "kv", "p21", "p22", "r"],
         input_lens: &[6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["u"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -12448,6 +12458,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             "r",
         ],
         input_lens: &[6, 6, 6, 6, 6, 36, 36, 36, 36, 1],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: true,
         call: |inputs, out| {
@@ -12470,6 +12481,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "mass_matrix_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 18, 36, 6],
+        outputs: &["m"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -12487,6 +12499,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_matrix_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 18, 36, 6],
+        outputs: &["c"],
         output_len: 36,
         benchmark: false,
         call: |inputs, out| {
@@ -12505,6 +12518,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "coriolis_vector_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 18, 36, 6],
+        outputs: &["cqd"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -12523,6 +12537,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "gravity_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 18, 36, 6],
+        outputs: &["g"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -12540,6 +12555,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "inverse_dynamics_param",
         inputs: &["q", "qd", "qdd", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 18, 36, 6],
+        outputs: &["tau"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -12559,6 +12575,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "forward_dynamics_param",
         inputs: &["q", "qd", "tau", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 6, 18, 36, 6],
+        outputs: &["qdd"],
         output_len: 6,
         benchmark: false,
         call: |inputs, out| {
@@ -12578,6 +12595,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "kinetic_energy_param",
         inputs: &["q", "qd", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 6, 18, 36, 6],
+        outputs: &["t"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
@@ -12596,6 +12614,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
         name: "potential_energy_param",
         inputs: &["q", "mass", "com", "inertia", "armature"],
         input_lens: &[6, 6, 18, 36, 6],
+        outputs: &["v"],
         output_len: 1,
         benchmark: false,
         call: |inputs, out| {
