@@ -68,6 +68,7 @@ struct RawInstr {
 #[derive(Debug, Deserialize)]
 struct RawFunction {
     name: String,
+    outputs: Vec<serde::de::IgnoredAny>,
     instructions: Vec<RawInstr>,
 }
 
@@ -205,12 +206,13 @@ fn apply(i: &Instr, v: &[f64], m: &[(f64, f64)], inputs: &[&[f64]]) -> Option<(f
     Some((x, e))
 }
 
-/// Every function of an IR file by name.
+/// Every function of an IR file with one output by name: those of the `single` module's
+/// `FUNCTIONS` table (the closed-loop functions, with three, are the simulator's and f64 only).
 #[must_use]
 pub fn programs(ir: &Path) -> BTreeMap<String, Program> {
     let text = std::fs::read_to_string(ir).unwrap_or_else(|e| panic!("{}: {e}", ir.display()));
     let raw: RawIr = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", ir.display()));
-    raw.functions.iter().map(|f| (f.name.clone(), parse(f))).collect()
+    raw.functions.iter().filter(|f| f.outputs.len() == 1).map(|f| (f.name.clone(), parse(f))).collect()
 }
 
 impl Program {
