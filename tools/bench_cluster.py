@@ -8,6 +8,7 @@ worker), the speed-up from one worker to two, and from the measured per-core rat
 
 from __future__ import annotations
 
+import logging
 import subprocess
 import sys
 import time
@@ -69,7 +70,11 @@ def on_cluster(cpus: int, samples: int, shards: int) -> float:
     from hinfgen import _sweep
 
     ray.init(
-        num_cpus=cpus, _node_ip_address="127.0.0.1", include_dashboard=False, logging_level="ERROR", log_to_driver=False
+        num_cpus=cpus,
+        _node_ip_address="127.0.0.1",
+        include_dashboard=False,
+        logging_level=logging.ERROR,
+        log_to_driver=False,
     )
     try:
         task = ray.remote(num_cpus=1)(_sweep._run_shard)

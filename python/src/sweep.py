@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import os
 import socket
 import sys
@@ -137,7 +138,7 @@ def _connect(address: str | None) -> Any:
 
     if address is None:
         if not ray.is_initialized():
-            ray.init(include_dashboard=False, logging_level="ERROR", log_to_driver=False)
+            ray.init(include_dashboard=False, logging_level=logging.ERROR, log_to_driver=False)
         return ray
     host, _, port = address.rpartition(":")
     if not host or not port.isdigit():
@@ -155,7 +156,7 @@ def _connect(address: str | None) -> Any:
         ) from None
     if ray.is_initialized():
         ray.shutdown()
-    ray.init(address=address, logging_level="ERROR", log_to_driver=False)
+    ray.init(address=address, logging_level=logging.ERROR, log_to_driver=False)
     return ray
 
 

@@ -4,6 +4,7 @@ through an interrupted sweep resumed; bad inputs get one clear error each."""
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -23,7 +24,11 @@ def cluster() -> Iterator[str]:
     import ray
 
     ray.init(
-        num_cpus=2, _node_ip_address="127.0.0.1", include_dashboard=False, logging_level="ERROR", log_to_driver=False
+        num_cpus=2,
+        _node_ip_address="127.0.0.1",
+        include_dashboard=False,
+        logging_level=logging.ERROR,
+        log_to_driver=False,
     )
     try:
         yield str(ray.get_runtime_context().gcs_address)
