@@ -54,6 +54,7 @@ macro_rules! bench_arm {
                 output_len: f.output_len,
                 benchmark: f.benchmark,
                 call: f.call,
+                call_rows: f.call_rows,
             };
             pair(c, a::NAME, &f);
         }

@@ -61,6 +61,7 @@ pub const FUNCTIONS: [crate::Function; {{ a.flat.len() }}] = [
             let y = {{ f.call }};
             {{ f.store }}
         },
+        call_rows: {{ f.call_rows }},
     },
 {%- endfor %}
 ];
@@ -80,6 +81,7 @@ pub const TUPLE_FUNCTIONS: [crate::Function; {{ a.tuple_flat.len() }}] = [
             let y = {{ f.call }};
             {{ f.store }}
         },
+        call_rows: {{ f.call_rows }},
     },
 {%- endfor %}
 ];

@@ -22,6 +22,7 @@ pub const FUNCTIONS: [crate::Function; {{ view.flat.len() }}] = [
             let y = {{ f.call }};
             {{ f.store }}
         },
+        call_rows: {{ f.call_rows }},
     },
 {%- endfor %}
 ];

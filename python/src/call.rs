@@ -173,29 +173,18 @@ pub fn arg<'a>(a: &'a PyReadonlyArrayDyn<'_, f64>, core: &[usize], what: &str) -
 }
 
 /// Evaluate `f` at the states `first..` into `dst` (count × output_len values, each state's
-/// output in NumPy's row-major order): the loop over the arm's function table, no allocation
-/// in it.
-fn kernel(f: &Function, inputs: &[(&[f64], bool)], first: usize, n: usize, matrix_out: bool, dst: &mut [f64]) {
-    let out_len = f.output_len;
-    let mut scratch = vec![0.0; out_len];
+/// output in NumPy's row-major order, as `Function::call_rows` stores matrices): the loop over
+/// the arm's function table, no allocation in it.
+fn kernel(f: &Function, inputs: &[(&[f64], bool)], first: usize, dst: &mut [f64]) {
+    let call = f.call_rows.unwrap_or(f.call);
     let mut slices: [&[f64]; MAX_INPUTS] = [&[]; MAX_INPUTS];
     let k = inputs.len();
-    for (s, dst) in dst.chunks_exact_mut(out_len).enumerate() {
+    for (s, dst) in dst.chunks_exact_mut(f.output_len).enumerate() {
         let s = first + s;
         for (slot, ((data, batched), len)) in slices.iter_mut().zip(inputs.iter().zip(f.input_lens)) {
             *slot = if *batched { &data[s * len..(s + 1) * len] } else { &data[..*len] };
         }
-        if matrix_out {
-            // The table's output is column-major; NumPy's (n, n) block is row-major.
-            (f.call)(&slices[..k], &mut scratch);
-            for i in 0..n {
-                for j in 0..n {
-                    dst[i * n + j] = scratch[j * n + i];
-                }
-            }
-        } else {
-            (f.call)(&slices[..k], dst);
-        }
+        call(&slices[..k], dst);
     }
 }
 
@@ -211,24 +200,17 @@ const MAX_THREADS: usize = 1024;
 /// `RAYON_NUM_THREADS` says otherwise), on a pool of `threads` threads, or in this thread
 /// (`threads` 1, or a batch too small to split). Each state is computed by the same code
 /// whichever thread runs it, so the result is the same bit for bit.
-fn run(
-    f: &Function,
-    inputs: &[(&[f64], bool)],
-    n: usize,
-    matrix_out: bool,
-    dst: &mut [f64],
-    threads: Option<usize>,
-) -> Result<(), String> {
+fn run(f: &Function, inputs: &[(&[f64], bool)], dst: &mut [f64], threads: Option<usize>) -> Result<(), String> {
     use rayon::prelude::*;
     let out_len = f.output_len;
     let split = |dst: &mut [f64]| {
         dst.par_chunks_mut(TASK_STATES * out_len)
             .enumerate()
-            .for_each(|(t, part)| kernel(f, inputs, t * TASK_STATES, n, matrix_out, part));
+            .for_each(|(t, part)| kernel(f, inputs, t * TASK_STATES, part));
     };
     match threads {
-        _ if dst.len() < PARALLEL_STATES * out_len => kernel(f, inputs, 0, n, matrix_out, dst),
-        Some(1) => kernel(f, inputs, 0, n, matrix_out, dst),
+        _ if dst.len() < PARALLEL_STATES * out_len => kernel(f, inputs, 0, dst),
+        Some(1) => kernel(f, inputs, 0, dst),
         None => split(dst),
         Some(k) => rayon::ThreadPoolBuilder::new()
             .num_threads(k)
@@ -270,8 +252,6 @@ pub fn evaluate(
     }
     let batch: Vec<usize> = batch.map(|(b, _)| b.to_vec()).unwrap_or_default();
     let out_core = core_shape(f.output_len, a.n, "");
-    let matrix_out = out_core.len() == 2;
-    let n = a.n;
     let inputs: Vec<(&[f64], bool)> = args.iter().map(|x| (&x.data[..], !x.batch.is_empty())).collect();
     let shape: Vec<usize> = batch.iter().chain(&out_core).copied().collect();
     if let Some(out) = out {
@@ -293,14 +273,13 @@ pub fn evaluate(
             .try_readwrite()
             .map_err(|e| PyValueError::new_err(format!("{who}: out: {e} (it may not be an input)")))?;
         let dst = rw.as_slice_mut().map_err(|_| wrong())?;
-        py.detach(|| run(f, &inputs, n, matrix_out, dst, threads))
-            .map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
+        py.detach(|| run(f, &inputs, dst, threads)).map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
         drop(rw);
         return Ok(out.unbind());
     }
     if batch.is_empty() && out_core.is_empty() {
         let mut value = [0.0];
-        kernel(f, &inputs, 0, n, matrix_out, &mut value);
+        kernel(f, &inputs, 0, &mut value);
         return Ok(value[0].into_pyobject(py)?.into_any().unbind());
     }
     // NumPy's allocator, not a Vec: it asks the kernel for huge pages for large arrays, which
@@ -309,8 +288,7 @@ pub fn evaluate(
     {
         let mut rw = array.readwrite();
         let dst = rw.as_slice_mut().map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
-        py.detach(|| run(f, &inputs, n, matrix_out, dst, threads))
-            .map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
+        py.detach(|| run(f, &inputs, dst, threads)).map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
     }
     Ok(array.into_any().unbind())
 }

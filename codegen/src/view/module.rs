@@ -111,12 +111,24 @@ fn load(kind: Kind, k: usize) -> String {
     }
 }
 
-/// How output `i` of a typed tuple result `y` is stored into `out[a..b]`.
-fn store_part(kind: Kind, i: usize, a: usize, b: usize) -> String {
+/// How output `i` of a typed tuple result `y` is stored into `out[a..b]`, matrices column-major
+/// or (`rows`) row-major.
+fn store_part(kind: Kind, i: usize, a: usize, b: usize, rows: bool) -> String {
     match kind {
         Kind::Scalar => format!("out[{a}] = y.{i};"),
         Kind::Vector => format!("out[{a}..{b}].copy_from_slice(&y.{i});"),
+        Kind::Matrix | Kind::Rows(_) if rows => format!("crate::flat::store_rows(&y.{i}, &mut out[{a}..{b}]);"),
         Kind::Matrix | Kind::Rows(_) => format!("crate::flat::store_matrix(&y.{i}, &mut out[{a}..{b}]);"),
+    }
+}
+
+/// `Function::call_rows` of a call: `None` when no output is a matrix (the layouts agree),
+/// else a closure storing the matrices row-major.
+fn call_rows(call: &str, kinds: &[Kind], store_rows: &str) -> String {
+    if kinds.iter().any(|k| matches!(k, Kind::Matrix | Kind::Rows(_))) {
+        format!("Some(|inputs, out| {{ let y = {call}; {store_rows} }})")
+    } else {
+        "None".to_owned()
     }
 }
 
@@ -157,32 +169,37 @@ fn arm_impl_view(ir: &Ir, interface: &Interface, type_name: &str) -> ArmImplView
         // several (the closed-loop functions) in `TUPLE_FUNCTIONS`, outputs concatenated.
         let kinds: Vec<Kind> = f.inputs.iter().filter_map(|p| Kind::of(p.shape, n)).collect();
         let args: Vec<String> = kinds.iter().enumerate().map(|(k, kind)| load(*kind, k)).collect();
-        let view = |stored: String| FlatView {
+        let call = format!("{}({})", f.name, args.join(", "));
+        let view = |stored: String, stored_rows: String| FlatView {
             name: f.name.clone(),
             inputs: f.inputs.iter().map(|p| p.name.clone()).collect(),
             input_lens: f.inputs.iter().map(Port::numel).collect(),
             outputs: f.outputs.iter().map(|p| p.name.clone()).collect(),
             output_len: f.outputs.iter().map(Port::numel).sum(),
             benchmark: f.benchmark,
-            call: format!("{}({})", f.name, args.join(", ")),
+            call_rows: call_rows(&call, &m.outputs, &stored_rows),
+            call: call.clone(),
             store: stored,
         };
         if let [out] = &m.outputs[..] {
-            flat.push(view(store(*out).to_owned()));
+            flat.push(view(store(*out).to_owned(), "crate::flat::store_rows(&y, out);".to_owned()));
         } else {
-            let mut start = 0;
-            let parts: Vec<String> = m
-                .outputs
-                .iter()
-                .zip(&f.outputs)
-                .enumerate()
-                .map(|(i, (kind, port))| {
-                    let (a, b) = (start, start + port.numel());
-                    start = b;
-                    store_part(*kind, i, a, b)
-                })
-                .collect();
-            tuple_flat.push(view(parts.join(" ")));
+            let parts = |rows: bool| {
+                let mut start = 0;
+                let parts: Vec<String> = m
+                    .outputs
+                    .iter()
+                    .zip(&f.outputs)
+                    .enumerate()
+                    .map(|(i, (kind, port))| {
+                        let (a, b) = (start, start + port.numel());
+                        start = b;
+                        store_part(*kind, i, a, b, rows)
+                    })
+                    .collect();
+                parts.join(" ")
+            };
+            tuple_flat.push(view(parts(false), parts(true)));
         }
     }
     let nominal = interface.params.iter().map(|p| (p.name.clone(), p.name.to_uppercase())).collect();
@@ -303,6 +320,7 @@ pub fn single_view(ir: &Ir, interface: &Interface, display_path: &str, regenerat
                 inputs: f.inputs.iter().map(|p| p.name.clone()).collect(),
                 input_lens: f.inputs.iter().map(Port::numel).collect(),
                 outputs: vec![port.name.clone()],
+                call_rows: "None".to_owned(),
                 output_len: port.numel(),
                 benchmark: f.benchmark,
                 call: format!("{}({})", f.name, args.join(", ")),

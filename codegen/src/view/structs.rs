@@ -58,6 +58,8 @@ pub struct FlatView {
     pub call: String,
     /// How the typed result `y` is stored into `out`.
     pub store: String,
+    /// `Function::call_rows`: `None`, or `Some(closure)` storing the matrices row-major.
+    pub call_rows: String,
 }
 
 /// The crate's controller design struct.

@@ -188,6 +188,9 @@ impl<const N: usize> ParamSet for SpatialParams<N> {
     }
 }
 
+/// A generated function over flat slices: its inputs in order, and the output it writes.
+pub type FlatCall = fn(&[&[f64]], &mut [f64]);
+
 /// One generated function callable by name, with flat column-major inputs and output: for
 /// cross-checks against reference values and for benchmarks, not for control loops.
 #[derive(Debug, Clone, Copy)]
@@ -206,7 +209,11 @@ pub struct Function {
     pub benchmark: bool,
     /// Evaluates it. Panics if an input is shorter than `input_lens` says or `out` is not
     /// `output_len` long.
-    pub call: fn(&[&[f64]], &mut [f64]),
+    pub call: FlatCall,
+    /// For a function with a matrix output: the same evaluation with the output's matrices
+    /// stored row-major (C's and NumPy's order), for bindings that would otherwise transpose.
+    /// `None` when no output is a matrix (both orders agree).
+    pub call_rows: Option<FlatCall>,
 }
 
 /// The interface every generated arm provides. Vectors are `[f64; N]`, matrices row-major
@@ -391,6 +398,15 @@ pub mod flat {
             for i in 0..R {
                 out[j * R + i] = m[i][j];
             }
+        }
+    }
+    /// A row-major matrix into `out`, row-major. Panics if `out` is shorter than `R * C`.
+    pub fn store_rows<const R: usize, const C: usize>(
+        m: &[[f64; C]; R],
+        out: &mut [f64],
+    ) {
+        for (o, row) in out[..R * C].chunks_exact_mut(C).zip(m) {
+            o.copy_from_slice(row);
         }
     }
     /// The first `R` values as a single-precision vector, each rounded once. Panics if there are fewer.

@@ -17614,6 +17614,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -17629,6 +17630,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector",
@@ -17644,6 +17646,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -17656,6 +17659,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -17672,6 +17676,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -17688,6 +17693,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -17703,6 +17709,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -17715,6 +17722,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(&crate::flat::vector_f32(inputs[0]));
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -17749,6 +17757,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -17770,6 +17779,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -17804,6 +17814,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -17822,6 +17833,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -17841,6 +17853,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -17860,6 +17873,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -17878,6 +17892,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -17898,6 +17913,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -17918,6 +17934,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -17937,6 +17954,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -17955,5 +17973,6 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
 ];

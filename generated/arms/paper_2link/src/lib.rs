@@ -2065,6 +2065,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(crate::flat::vector(inputs[0]));
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix(crate::flat::vector(inputs[0]));
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -2080,6 +2084,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector",
@@ -2095,6 +2106,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -2107,6 +2119,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(crate::flat::vector(inputs[0]));
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -2123,6 +2136,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -2139,6 +2153,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -2154,6 +2169,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -2166,6 +2182,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(crate::flat::vector(inputs[0]));
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -2200,6 +2217,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -2221,6 +2239,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -2255,6 +2274,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -2274,6 +2294,17 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -2294,6 +2325,18 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -2314,6 +2357,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -2333,6 +2377,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -2354,6 +2399,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -2375,6 +2421,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -2395,6 +2442,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -2414,6 +2462,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
 ];
 
@@ -2469,6 +2518,7 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[2..4].copy_from_slice(&y.1);
             out[4..6].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "closed_loop_hinf_torque",
@@ -2519,5 +2569,6 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[2..4].copy_from_slice(&y.1);
             out[4..6].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
 ];

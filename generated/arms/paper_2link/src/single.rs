@@ -1648,6 +1648,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -1663,6 +1664,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector",
@@ -1678,6 +1680,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -1690,6 +1693,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -1706,6 +1710,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -1722,6 +1727,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -1737,6 +1743,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -1749,6 +1756,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(&crate::flat::vector_f32(inputs[0]));
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -1783,6 +1791,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -1804,6 +1813,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -1838,6 +1848,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -1857,6 +1868,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -1877,6 +1889,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -1897,6 +1910,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -1916,6 +1930,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -1937,6 +1952,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -1958,6 +1974,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -1978,6 +1995,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -1997,5 +2015,6 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
 ];

@@ -2985,6 +2985,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(crate::flat::vector(inputs[0]));
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix(crate::flat::vector(inputs[0]));
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -3000,6 +3004,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector",
@@ -3015,6 +3026,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -3027,6 +3039,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(crate::flat::vector(inputs[0]));
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -3043,6 +3056,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -3059,6 +3073,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -3074,6 +3089,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -3086,6 +3102,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(crate::flat::vector(inputs[0]));
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -3120,6 +3137,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -3141,6 +3159,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -3175,6 +3194,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -3194,6 +3214,17 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -3214,6 +3245,18 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -3234,6 +3277,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -3253,6 +3297,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -3274,6 +3319,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -3295,6 +3341,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -3315,6 +3362,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -3334,6 +3382,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
 ];
 
@@ -3389,6 +3438,7 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[3..6].copy_from_slice(&y.1);
             out[6..9].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "closed_loop_hinf_torque",
@@ -3439,5 +3489,6 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[3..6].copy_from_slice(&y.1);
             out[6..9].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
 ];

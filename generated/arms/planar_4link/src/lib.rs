@@ -4200,6 +4200,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(crate::flat::vector(inputs[0]));
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix(crate::flat::vector(inputs[0]));
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -4215,6 +4219,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector",
@@ -4230,6 +4241,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -4242,6 +4254,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(crate::flat::vector(inputs[0]));
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -4258,6 +4271,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -4274,6 +4288,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -4289,6 +4304,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -4301,6 +4317,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(crate::flat::vector(inputs[0]));
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -4335,6 +4352,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -4356,6 +4374,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -4390,6 +4409,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -4409,6 +4429,17 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -4429,6 +4460,18 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -4449,6 +4492,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -4468,6 +4512,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -4489,6 +4534,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -4510,6 +4556,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -4530,6 +4577,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -4549,6 +4597,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
 ];
 
@@ -4604,6 +4653,7 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[4..8].copy_from_slice(&y.1);
             out[8..12].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "closed_loop_hinf_torque",
@@ -4654,5 +4704,6 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[4..8].copy_from_slice(&y.1);
             out[8..12].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
 ];

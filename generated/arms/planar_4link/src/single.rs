@@ -3665,6 +3665,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -3680,6 +3681,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector",
@@ -3695,6 +3697,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -3707,6 +3710,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -3723,6 +3727,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -3739,6 +3744,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -3754,6 +3760,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -3766,6 +3773,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(&crate::flat::vector_f32(inputs[0]));
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -3800,6 +3808,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -3821,6 +3830,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -3855,6 +3865,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -3874,6 +3885,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -3894,6 +3906,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -3914,6 +3927,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -3933,6 +3947,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -3954,6 +3969,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -3975,6 +3991,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -3995,6 +4012,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -4014,5 +4032,6 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
 ];

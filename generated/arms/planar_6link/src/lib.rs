@@ -7513,6 +7513,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(crate::flat::vector(inputs[0]));
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix(crate::flat::vector(inputs[0]));
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -7528,6 +7532,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector",
@@ -7543,6 +7554,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -7555,6 +7567,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(crate::flat::vector(inputs[0]));
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -7571,6 +7584,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -7587,6 +7601,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -7602,6 +7617,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -7614,6 +7630,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(crate::flat::vector(inputs[0]));
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -7648,6 +7665,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -7669,6 +7687,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -7703,6 +7722,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -7722,6 +7742,17 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -7742,6 +7773,18 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                crate::flat::vector(inputs[3]),
+                crate::flat::vector(inputs[4]),
+                crate::flat::vector(inputs[5]),
+                crate::flat::vector(inputs[6]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -7762,6 +7805,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -7781,6 +7825,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -7802,6 +7847,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -7823,6 +7869,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -7843,6 +7890,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -7862,6 +7910,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
 ];
 
@@ -7917,6 +7966,7 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[6..12].copy_from_slice(&y.1);
             out[12..18].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "closed_loop_hinf_torque",
@@ -7967,5 +8017,6 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[6..12].copy_from_slice(&y.1);
             out[12..18].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
 ];

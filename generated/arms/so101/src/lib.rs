@@ -20823,6 +20823,10 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(crate::flat::vector(inputs[0]));
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix(crate::flat::vector(inputs[0]));
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -20838,6 +20842,13 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector",
@@ -20853,6 +20864,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -20865,6 +20877,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(crate::flat::vector(inputs[0]));
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -20881,6 +20894,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -20897,6 +20911,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -20912,6 +20927,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -20924,6 +20940,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(crate::flat::vector(inputs[0]));
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -20958,6 +20975,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -20979,6 +20997,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -21013,6 +21032,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -21031,6 +21051,16 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = mass_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                &crate::flat::matrix(inputs[2]),
+                &crate::flat::matrix(inputs[3]),
+                crate::flat::vector(inputs[4]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -21050,6 +21080,17 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix(&y, out);
         },
+        call_rows: Some(|inputs, out| {
+            let y = coriolis_matrix_param(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+                &crate::flat::matrix(inputs[3]),
+                &crate::flat::matrix(inputs[4]),
+                crate::flat::vector(inputs[5]),
+            );
+            crate::flat::store_rows(&y, out);
+        }),
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -21069,6 +21110,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -21087,6 +21129,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -21107,6 +21150,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -21127,6 +21171,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out.copy_from_slice(&y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -21146,6 +21191,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -21164,6 +21210,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = y;
         },
+        call_rows: None,
     },
 ];
 
@@ -21217,6 +21264,7 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[5..10].copy_from_slice(&y.1);
             out[10..15].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "closed_loop_hinf_torque",
@@ -21265,5 +21313,6 @@ pub const TUPLE_FUNCTIONS: [crate::Function; 2] = [
             out[5..10].copy_from_slice(&y.1);
             out[10..15].copy_from_slice(&y.2);
         },
+        call_rows: None,
     },
 ];

@@ -19977,6 +19977,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -19992,6 +19993,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector",
@@ -20007,6 +20009,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -20019,6 +20022,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -20035,6 +20039,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -20051,6 +20056,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -20066,6 +20072,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -20078,6 +20085,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(&crate::flat::vector_f32(inputs[0]));
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -20112,6 +20120,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -20133,6 +20142,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -20167,6 +20177,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -20185,6 +20196,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -20204,6 +20216,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -20223,6 +20236,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -20241,6 +20255,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -20261,6 +20276,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -20281,6 +20297,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -20300,6 +20317,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -20318,5 +20336,6 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
 ];

@@ -12286,6 +12286,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = mass_matrix(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix",
@@ -12301,6 +12302,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector",
@@ -12316,6 +12318,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity",
@@ -12328,6 +12331,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = gravity(&crate::flat::vector_f32(inputs[0]));
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics",
@@ -12344,6 +12348,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics",
@@ -12360,6 +12365,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy",
@@ -12375,6 +12381,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy",
@@ -12387,6 +12394,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             let y = potential_energy(&crate::flat::vector_f32(inputs[0]));
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "computed_torque",
@@ -12421,6 +12429,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_auxiliary",
@@ -12442,6 +12451,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "hinf_torque",
@@ -12476,6 +12486,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "mass_matrix_param",
@@ -12494,6 +12505,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_matrix_param",
@@ -12513,6 +12525,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_matrix_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "coriolis_vector_param",
@@ -12532,6 +12545,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "gravity_param",
@@ -12550,6 +12564,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "inverse_dynamics_param",
@@ -12570,6 +12585,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "forward_dynamics_param",
@@ -12590,6 +12606,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             crate::flat::store_vector_f32(&y, out);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "kinetic_energy_param",
@@ -12609,6 +12626,7 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
     crate::Function {
         name: "potential_energy_param",
@@ -12627,5 +12645,6 @@ pub const FUNCTIONS: [crate::Function; 19] = [
             );
             out[0] = f64::from(y);
         },
+        call_rows: None,
     },
 ];
