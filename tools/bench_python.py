@@ -177,8 +177,8 @@ def main() -> None:
             f"{verdict(0, 'On one thread into `out=`')}. "
             f"{verdict(1, 'On one thread into a new array')}: that call also pays the first touch of the new "
             "array's memory (page faults and the kernel's zeroing: 392 bytes per state for a 7 x 7 matrix), "
-            "timed alone as `np.empty_like(out).fill(0.0)`; the rest of the difference is the flat layout of "
-            "the function table and the transpose into NumPy's row-major matrix. "
+            "timed alone as `np.empty_like(out).fill(0.0)`; the rest of the difference is the binding's loop: "
+            "the function table's call through a pointer and each state's slices of the batch. "
             f"{verdict(2, f'Split over the {cores} cores (the default for 4096 states or more)')}.",
         ]
     )

@@ -30,7 +30,7 @@ HEADER = """# The sweep's speed per core
 
 A Monte Carlo sweep's plants per second and RK4 steps per second, with the controller's law and the
 plant's forward dynamics called one after the other ("separate": the generated `computed_torque`,
-`hinf_auxiliary` and `forward_dynamics_param` per stage, as the simulator did before) and in one
+`hinf_auxiliary` and `forward_dynamics_param` per stage, the path of a controller that knows a payload) and in one
 generated call ("fused": `closed_loop_hinf_torque`, the law, its saturation and the plant in one
 CSE'd graph). The sweeps are `benches/sweep/<arm>.toml`: the H∞ law run continuously (the law at
 every RK4 stage; a sampled law is evaluated once per control period and the plant alone at the
@@ -44,12 +44,22 @@ def measurements() -> list[dict[str, float | str]]:
     return [json.loads(line) for line in out.splitlines() if line.startswith("{")]
 
 
+SEPARATE = ("computed_torque", "hinf_auxiliary", "forward_dynamics_param")
+FUSED = "closed_loop_hinf_torque"
+
+
+def op_counts(arm: str) -> dict[str, int]:
+    """Operations per call after CSE, from the arm's IR."""
+    ir = json.loads((ROOT / "design/ir" / f"{arm}.json").read_text(encoding="utf-8"))
+    return {f["name"]: int(f["op_count"]) for f in ir["functions"]}
+
+
 def table(rows: list[dict[str, float | str]]) -> tuple[str, list[str]]:
     by = {(r["arm"], r["evaluation"], r["threads"]): r for r in rows}
     lines = [
         "| arm | n | threads | separate: plants/s | separate: RK4 steps/s | fused: plants/s | fused: RK4 steps/s "
-        "| fused / separate |",
-        "|---|---|---|---|---|---|---|---|",
+        "| fused / separate | operations per RK4 step, separate / fused | fused: operations per second per thread |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     verdicts = []
     for arm, n, threads in sorted(
@@ -61,19 +71,38 @@ def table(rows: list[dict[str, float | str]]) -> tuple[str, list[str]]:
             for k, v in (("s", sep), ("f", fus))
         }
         speedup = rate["f"][1] / rate["s"][1]
+        ops = op_counts(arm)
+        # Four stages per RK4 step, each one law and one plant evaluation.
+        step_ops = (4 * sum(ops[f] for f in SEPARATE), 4 * ops[FUSED])
+        per_thread = step_ops[1] * rate["f"][1] / threads
         lines.append(
             f"| {arm} | {n} | {threads} | {rate['s'][0]:.0f} | {rate['s'][1]:.3g} | {rate['f'][0]:.0f} | "
-            f"{rate['f'][1]:.3g} | {speedup:.2f}× |"
+            f"{rate['f'][1]:.3g} | {speedup:.2f}× | {step_ops[0]} / {step_ops[1]} | {per_thread / 1e9:.2f} G |"
         )
         if threads == 1 and arm in ("ur5", "panda"):
             verdicts.append(
                 f"- {arm}, one core: {speedup:.2f}× the separate path's rate; the goal is {GOAL_SPEEDUP:g}×: "
                 + ("met." if speedup >= GOAL_SPEEDUP else "not met.")
             )
+        if threads == 1 and arm in ("ur5", "panda"):
+            verdicts.append(
+                f"  The fused graph has {step_ops[1] / step_ops[0]:.0%} of the separate calls' operations "
+                f"({step_ops[1]} against {step_ops[0]} per step): the three calls share little beyond the "
+                "sines and cosines, so fusing cannot give 3× on its own; the thread runs "
+                f"{per_thread / 1e9:.2f} G generated operations per second."
+            )
         if threads > 1 and n == 7:
+            need = GOAL_STEPS * step_ops[1] / threads
             verdicts.append(
                 f"- {arm} (7 dof) on {threads} threads: {rate['f'][1]:.3g} RK4 steps/s; the goal is {GOAL_STEPS:.0e}: "
-                + ("met." if rate["f"][1] >= GOAL_STEPS else f"not met ({GOAL_STEPS / rate['f'][1]:.1f}× short).")
+                + (
+                    "met."
+                    if rate["f"][1] >= GOAL_STEPS
+                    else f"not met ({GOAL_STEPS / rate['f'][1]:.1f}× short): at {step_ops[1]} operations per step it "
+                    f"needs {need / 1e9:.1f} G operations per second per thread, against {per_thread / 1e9:.2f} G "
+                    "measured, which only fewer operations per step and several plants per call in SIMD lanes "
+                    "could close."
+                )
             )
     return "\n".join(lines), verdicts
 
