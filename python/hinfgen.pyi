@@ -37,6 +37,8 @@ class Function:
     def name(self) -> str: ...
     @property
     def inputs(self) -> list[str]: ...
+    @property
+    def outputs(self) -> list[str]: ...
     def __call__(self, *args: Any, **kwargs: Any) -> _Result: ...
 
 class Arm:
@@ -152,6 +154,44 @@ class Arm:
     def potential_energy_param(
         self, q: _Array, params: _Params = None, *, out: _Out = None, threads: int | None = None
     ) -> _Result: ...
+    def closed_loop_computed_torque(
+        self,
+        q: _Array,
+        qd: _Array,
+        q_ref: _Array,
+        qd_ref: _Array,
+        qdd_ref: _Array,
+        tau_ext: _Array,
+        effort: _Array,
+        params: _Params = None,
+        *,
+        kp: _Array | None = None,
+        kv: _Array | None = None,
+        p21: _Array | None = None,
+        p22: _Array | None = None,
+        r: _Array | None = None,
+        out: _Out = None,
+        threads: int | None = None,
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    def closed_loop_hinf_torque(
+        self,
+        q: _Array,
+        qd: _Array,
+        q_ref: _Array,
+        qd_ref: _Array,
+        qdd_ref: _Array,
+        tau_ext: _Array,
+        effort: _Array,
+        params: _Params = None,
+        *,
+        kp: _Array | None = None,
+        kv: _Array | None = None,
+        p21: _Array | None = None,
+        p22: _Array | None = None,
+        r: _Array | None = None,
+        out: _Out = None,
+        threads: int | None = None,
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
     def __getattr__(self, name: str) -> Function: ...
 
 def arm(name: str) -> Arm:

@@ -41,8 +41,9 @@ pub struct ArmInfo {
     pub n: usize,
     /// Its joints' names.
     pub joints: Vec<&'static str>,
-    /// Every generated function, callable by name on flat slices.
-    pub functions: &'static [Function],
+    /// Every generated function, callable by name on flat slices: those with one output, then
+    /// those with several (the closed-loop functions, outputs concatenated).
+    pub functions: Vec<&'static Function>,
     /// The designed K_p, K_v, P21, P22 (column-major) and r, by [`DESIGN_NAMES`].
     pub design: Vec<Vec<f64>>,
     /// The names of the `*_param` functions' parameters.
@@ -62,7 +63,7 @@ pub struct ArmInfo {
 impl ArmInfo {
     /// The function called `name`, with its index.
     pub fn function(&self, name: &str) -> Option<(usize, &'static Function)> {
-        self.functions.iter().enumerate().find(|(_, f)| f.name == name)
+        self.functions.iter().copied().enumerate().find(|(_, f)| f.name == name)
     }
 }
 
@@ -153,7 +154,7 @@ fn info<A: Arm<N>, const N: usize>(extra: Extra) -> ArmInfo {
         name: A::NAME,
         n: N,
         joints: A::JOINTS.to_vec(),
-        functions: A::FUNCTIONS,
+        functions: A::FUNCTIONS.iter().chain(A::TUPLE_FUNCTIONS).collect(),
         design,
         param_names: names,
         param_sizes: <A::Params as ParamSet>::SIZES,

@@ -17,9 +17,9 @@ use hinfgen_generated::Function;
 
 use crate::arms::{ArmInfo, DESIGN_NAMES};
 
-/// The most inputs a generated function has (the laws' signals and design, or a twin's
-/// signals and parameters), for the stack array of slices the loop passes.
-const MAX_INPUTS: usize = 16;
+/// The most inputs a generated function has (a closed-loop function's signals, design and
+/// parameters), for the stack array of slices the loop passes.
+const MAX_INPUTS: usize = 24;
 
 /// What an input of a generated function is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -33,11 +33,10 @@ pub enum Role {
     Param(usize),
 }
 
-/// The role of input `name` of function `f` of arm `a`.
-pub fn role(a: &ArmInfo, f: &Function, name: &str) -> Role {
-    if f.name.ends_with("_param")
-        && let Some(i) = a.param_names.iter().position(|p| *p == name)
-    {
+/// The role of input `name` of function `f` of arm `a`: the physical parameters are inputs of
+/// the `_param` twins and of the closed-loop functions only (the others hold them as constants).
+pub fn role(a: &ArmInfo, name: &str) -> Role {
+    if let Some(i) = a.param_names.iter().position(|p| *p == name) {
         return Role::Param(i);
     }
     match DESIGN_NAMES.iter().position(|d| *d == name) {
@@ -122,7 +121,7 @@ pub struct Arg<'a> {
 }
 
 /// Check `a` against the core shape `core` (what for the messages) and lay it out flat.
-pub fn arg<'a>(a: &'a PyReadonlyArrayDyn<'_, f64>, core: &[usize], what: &str) -> PyResult<Arg<'a>> {
+pub fn arg<'a>(a: &'a PyReadonlyArrayDyn<'_, f64>, core: &[usize], what: &str, limit: bool) -> PyResult<Arg<'a>> {
     let shape = a.shape();
     let k = core.len();
     if shape.len() < k || shape[shape.len() - k..] != *core {
@@ -138,7 +137,9 @@ pub fn arg<'a>(a: &'a PyReadonlyArrayDyn<'_, f64>, core: &[usize], what: &str) -
         return Err(PyValueError::new_err(format!("{what}: must have {allowed}, got shape {}", shape_text(shape))));
     }
     let values = a.as_slice().map_err(|e| PyValueError::new_err(format!("{what}: {e}")))?;
-    if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+    // A limit (a joint's effort) may be +inf: no limit.
+    let allowed = |v: &f64| v.is_finite() || (limit && *v == f64::INFINITY);
+    if let Some(i) = values.iter().position(|v| !allowed(v)) {
         let mut index = Vec::with_capacity(shape.len());
         let mut rest = i;
         for d in shape.iter().rev() {
@@ -147,9 +148,10 @@ pub fn arg<'a>(a: &'a PyReadonlyArrayDyn<'_, f64>, core: &[usize], what: &str) -
         }
         index.reverse();
         return Err(PyValueError::new_err(format!(
-            "{what}: value at index {} is {}; values must be finite",
+            "{what}: value at index {} is {}; values must be finite{}",
             shape_text(&index),
-            values[i]
+            values[i],
+            if limit { " or inf (no limit)" } else { "" }
         )));
     }
     let batch = shape[..shape.len() - k].to_vec();
@@ -251,7 +253,9 @@ pub fn evaluate(
         }
     }
     let batch: Vec<usize> = batch.map(|(b, _)| b.to_vec()).unwrap_or_default();
-    let out_core = core_shape(f.output_len, a.n, "");
+    // A function with several outputs (each an n-vector) returns them stacked: (..., k, n).
+    let several = f.outputs.len() > 1;
+    let out_core = if several { vec![f.outputs.len(), a.n] } else { core_shape(f.output_len, a.n, "") };
     let inputs: Vec<(&[f64], bool)> = args.iter().map(|x| (&x.data[..], !x.batch.is_empty())).collect();
     let shape: Vec<usize> = batch.iter().chain(&out_core).copied().collect();
     if let Some(out) = out {
@@ -290,6 +294,16 @@ pub fn evaluate(
         let dst = rw.as_slice_mut().map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
         py.detach(|| run(f, &inputs, dst, threads)).map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
     }
+    if several {
+        // The tuple of the outputs, each a view of the stacked array: array[..., k, :].
+        let parts: Vec<Bound<'_, PyAny>> = (0..f.outputs.len())
+            .map(|k| {
+                let index = (pyo3::types::PyEllipsis::get(py), k, pyo3::types::PySlice::full(py));
+                array.as_any().get_item(index)
+            })
+            .collect::<PyResult<_>>()?;
+        return Ok(PyTuple::new(py, parts)?.into_any().unbind());
+    }
     Ok(array.into_any().unbind())
 }
 
@@ -303,7 +317,7 @@ pub fn call(
     kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Py<PyAny>> {
     let who = format!("{}.{}", a.name, f.name);
-    let roles: Vec<Role> = f.inputs.iter().map(|name| role(a, f, name)).collect();
+    let roles: Vec<Role> = f.inputs.iter().map(|name| role(a, name)).collect();
     let signals: Vec<&str> =
         f.inputs.iter().zip(&roles).filter(|(_, r)| **r == Role::Signal).map(|(n, _)| *n).collect();
     let has_params = roles.iter().any(|r| matches!(r, Role::Param(_)));
@@ -397,7 +411,7 @@ pub fn call(
             _ => format!("{who}: {name}"),
         };
         let x = match (guard, r) {
-            (Some(g), _) => arg(g, &core, &what)?,
+            (Some(g), _) => arg(g, &core, &what, *name == "effort")?,
             (None, Role::Design(i)) => Arg { batch: vec![], data: Cow::Borrowed(&a.design[*i][..]) },
             (None, Role::Param(i)) => Arg { batch: vec![], data: Cow::Borrowed(&a.nominal[*i][..]) },
             (None, Role::Signal) => {

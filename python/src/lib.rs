@@ -170,6 +170,13 @@ impl PyFunction {
         self.info.functions[self.index].inputs.to_vec()
     }
 
+    /// Its outputs' names, in order: one, or (qdd, tau, u) for a closed-loop function, which
+    /// returns them as a tuple.
+    #[getter]
+    fn outputs(&self) -> Vec<&'static str> {
+        self.info.functions[self.index].outputs.to_vec()
+    }
+
     #[pyo3(signature = (*args, **kwargs))]
     fn __call__(
         &self,
@@ -177,11 +184,11 @@ impl PyFunction {
         args: &Bound<'_, PyTuple>,
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Py<PyAny>> {
-        call::call(py, self.info, &self.info.functions[self.index], args, kwargs)
+        call::call(py, self.info, self.info.functions[self.index], args, kwargs)
     }
 
     fn __repr__(&self) -> String {
-        let f = &self.info.functions[self.index];
+        let f = self.info.functions[self.index];
         format!("<hinfgen function {}.{}({})>", self.info.name, f.name, f.inputs.join(", "))
     }
 }
@@ -216,7 +223,7 @@ fn opt_vector(py: Python<'_>, x: Option<&Bound<'_, PyAny>>, what: &str, n: usize
         return Ok(None);
     };
     let a = call::float_array(py, x, what)?;
-    let arg = call::arg(&a, &[n], what)?;
+    let arg = call::arg(&a, &[n], what, false)?;
     let shape = a.shape().to_vec();
     if shape.len() != 1 {
         return Err(PyValueError::new_err(format!("{what}: must have shape ({n},), got {}", call::shape_text(&shape))));
@@ -286,7 +293,7 @@ fn simulate<'py>(
                     call::shape_text(a.shape())
                 )));
             }
-            plant[k] = Some(call::arg(&a, &core, &what)?.values().to_vec());
+            plant[k] = Some(call::arg(&a, &core, &what, false)?.values().to_vec());
         }
     }
     let req = sim::Request {
@@ -462,7 +469,8 @@ fn time_rust(
     let core = [info.n];
     let (q, qd, tau) =
         (call::float_array(py, q, "q")?, call::float_array(py, qd, "qd")?, call::float_array(py, tau, "tau")?);
-    let (q, qd, tau) = (call::arg(&q, &core, "q")?, call::arg(&qd, &core, "qd")?, call::arg(&tau, &core, "tau")?);
+    let (q, qd, tau) =
+        (call::arg(&q, &core, "q", false)?, call::arg(&qd, &core, "qd", false)?, call::arg(&tau, &core, "tau", false)?);
     let (q, qd, tau) = (q.values(), qd.values(), tau.values());
     let time = info.time_native;
     py.detach(|| time(function, q, qd, tau, rounds)).map_err(PyValueError::new_err)

@@ -24,7 +24,15 @@ from tools import pinocchio_check
 ROOT = Path(__file__).resolve().parent.parent.parent
 STATES = 100
 # Forward dynamics and the H∞ input solve with M, so they get more room, as in tools/pinocchio_check.py.
-TOLERANCE = {**pinocchio_check.TOLERANCE, "computed_torque": 1e-12, "hinf_auxiliary": 1e-10, "hinf_torque": 1e-10}
+TOLERANCE = {
+    **pinocchio_check.TOLERANCE,
+    "computed_torque": 1e-12,
+    "hinf_auxiliary": 1e-10,
+    "hinf_torque": 1e-10,
+    # Their q̈ is the forward dynamics' (1e-10).
+    "closed_loop_computed_torque": 1e-10,
+    "closed_loop_hinf_torque": 1e-10,
+}
 URDF_ARMS = [a for a in hinfgen.arms() if "urdf" in tomllib.loads((ROOT / f"design/arms/{a}.toml").read_text())]
 PLANAR_ARMS = [a for a in hinfgen.arms() if a not in URDF_ARMS]
 
@@ -130,6 +138,20 @@ def test_urdf_arm_matches_pinocchio(name: str) -> None:
         for f in pinocchio_check.TOLERANCE:
             g = getattr(arm, f + "_param")
             record(f + "_param", g(*(args[k] for k in g.inputs if k in args), p), ref[f])
+        # The closed loop: the law on the URDF's model, saturated at ±effort (half the arm's, so
+        # that some joints saturate), plus a torque from outside, into the changed plant's ABA.
+        effort = 0.5 * arm.constants["EFFORT"]
+        for law, command in (("computed_torque", ctc), ("hinf_torque", ctc + u)):
+            applied = np.clip(command, -effort, effort)
+            plant = np.array(
+                pin.aba(perturbed, perturbed.createData(), pinocchio_check.pinocchio_q(perturbed, q), qd, applied + tau)
+            )
+            qdd_cl, tau_cl, u_cl = getattr(arm, "closed_loop_" + law)(*signals, tau, effort, p)
+            record(
+                "closed_loop_" + law,
+                np.concatenate([qdd_cl, tau_cl, u_cl]),
+                np.concatenate([plant, applied, u if law == "hinf_torque" else np.zeros(n)]),
+            )
     assert set(worst) | {"computed_torque", "hinf_auxiliary", "hinf_torque"} == set(arm.functions)
     for key, err in sorted(worst.items()):
         tol = TOLERANCE[key.removesuffix("_param")]
@@ -150,10 +172,9 @@ def from_flat(flat: list[float], n: int) -> Any:
 def test_planar_arm_matches_casadi(name: str) -> None:
     arm = hinfgen.arm(name)
     ref = json.loads((ROOT / f"design/ir/{name}.reference.json").read_text())
-    # The arm's functions by name are those of one output; the closed-loop functions (three
-    # outputs, for the simulator) are checked against the functions they fuse in tests/closed_loop.rs.
+    # The closed-loop functions (three outputs) are checked in test_closed_loop.py.
+    assert set(ref["functions"]) == set(arm.functions)
     single = {f: v for f, v in ref["functions"].items() if len(v["outputs"]) == 1}
-    assert set(single) == set(arm.functions)
     for f, values in sorted(single.items()):
         g = getattr(arm, f)
         (out,) = values["outputs"].values()
@@ -179,6 +200,8 @@ def test_batched_equals_the_loop_bit_for_bit(name: str) -> None:
     batch_params = {k: np.stack([v * (1.0 + 0.01 * i) for i in range(STATES)]) for k, v in nominal.items()}
     for f in arm.functions:
         g = getattr(arm, f)
+        if len(g.outputs) > 1:
+            continue  # the closed-loop functions: test_closed_loop.py
         signals = [s[i] for i in g.inputs if i in s]
         if f.endswith("_param"):
             batched = g(*signals, batch_params)
