@@ -49,27 +49,20 @@ impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
 
 /// Every function of this arm, callable by name ([`crate::Function`]).
 pub const FUNCTIONS: [crate::Function; {{ a.flat.len() }}] = [
-{%- for f in a.flat %}
-    crate::Function {
-        name: "{{ f.name }}",
-        inputs: &[{% for i in f.inputs %}"{{ i }}", {% endfor %}],
-        input_lens: &[{% for l in f.input_lens %}{{ l }}, {% endfor %}],
-        outputs: &[{% for o in f.outputs %}"{{ o }}", {% endfor %}],
-        output_len: {{ f.output_len }},
-        benchmark: {{ f.benchmark }},
-        call: |inputs, out| {
-            let y = {{ f.call }};
-            {{ f.store }}
-        },
-        call_rows: {{ f.call_rows }},
-    },
-{%- endfor %}
+{%- call entries(a.flat) %}{% endcall %}
 ];
 
 /// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
 /// its outputs concatenated in order.
 pub const TUPLE_FUNCTIONS: [crate::Function; {{ a.tuple_flat.len() }}] = [
-{%- for f in a.tuple_flat %}
+{%- call entries(a.tuple_flat) %}{% endcall %}
+];
+{%- endmacro %}
+
+
+{#- The entries of a table of `crate::Function`s, one per view of `flat`. -#}
+{% macro entries(flat) -%}
+{%- for f in flat.iter() %}
     crate::Function {
         name: "{{ f.name }}",
         inputs: &[{% for i in f.inputs %}"{{ i }}", {% endfor %}],
@@ -84,5 +77,4 @@ pub const TUPLE_FUNCTIONS: [crate::Function; {{ a.tuple_flat.len() }}] = [
         call_rows: {{ f.call_rows }},
     },
 {%- endfor %}
-];
 {%- endmacro %}

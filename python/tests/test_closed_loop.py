@@ -13,20 +13,13 @@ import hinfgen
 import numpy as np
 import pytest
 
+from .test_functions import from_flat
+
 ROOT = Path(__file__).resolve().parent.parent.parent
 LAWS = ("closed_loop_computed_torque", "closed_loop_hinf_torque")
 DESIGN = ("kp", "kv", "p21", "p22", "r")
 # The laws' and the forward dynamics' tolerance against CasADi (test_functions.py).
 TOLERANCE = 1e-10
-
-
-def from_flat(flat: list[float], n: int) -> float | np.ndarray:
-    x = np.array(flat)
-    if x.size == 1:
-        return float(x[0])
-    if x.size == n:
-        return x
-    return x.reshape(x.size // n, n).T
 
 
 def split(arm: hinfgen.Arm, inputs: Mapping[str, Any]) -> tuple[list[Any], dict[str, Any], dict[str, Any]]:

@@ -23,10 +23,7 @@ pub fn run_study_to_folder(
     options: &RunOptions,
     progress: &dyn Progress,
 ) -> Result<Vec<String>, String> {
-    match dispatch(arms, file, ir, options, progress, Action::Report { out, given: None })? {
-        Done::Lines(lines) => Ok(lines),
-        _ => unreachable!("a report job returns its lines"),
-    }
+    report(arms, file, ir, out, options, progress, None)
 }
 
 /// [`run_study_to_folder`] with the sweep's outcomes given (every sample's, merged from the shards
@@ -40,7 +37,19 @@ pub fn run_study_with_outcomes_to_folder(
     progress: &dyn Progress,
     given: &FlatOutcomes,
 ) -> Result<Vec<String>, String> {
-    match dispatch(arms, file, ir, options, progress, Action::Report { out, given: Some(given) })? {
+    report(arms, file, ir, out, options, progress, Some(given))
+}
+
+fn report(
+    arms: &[&Entry],
+    file: &Path,
+    ir: &Path,
+    out: &Path,
+    options: &RunOptions,
+    progress: &dyn Progress,
+    given: Option<&FlatOutcomes>,
+) -> Result<Vec<String>, String> {
+    match dispatch(arms, file, ir, options, progress, Action::Report { out, given })? {
         Done::Lines(lines) => Ok(lines),
         _ => unreachable!("a report job returns its lines"),
     }
