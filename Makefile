@@ -324,6 +324,7 @@ ray: $(RAY) ## install Ray into .venv (the `ray` extra of pyproject.toml), for h
 
 bench-sweep: generate ## sweeps of the paper arm, UR5 and Panda: plants/s and RK4 steps/s, law and plant apart vs fused, 1 and 2 threads, and a profile, into docs/bench-sweep.md
 	$(CARGO) build --release --example bench_sweep
+	$(CARGO) build --release --features lanes --example bench_lanes
 	$(PY) -m tools.bench_sweep
 
 bench-cluster: $(PYTHON_EXT) $(RAY) ## hinfgen.sweep on a local Ray cluster: overhead per shard, 1 -> 2 workers, the 10^6-plant UR5 estimate, into docs/bench-cluster.md

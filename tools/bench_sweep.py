@@ -20,6 +20,7 @@ from tools import records
 
 ROOT = Path(__file__).resolve().parent.parent
 BENCH = ROOT / "target/release/examples/bench_sweep"
+LANES = ROOT / "target/release/examples/bench_lanes"
 DOC = ROOT / "docs/bench-sweep.md"
 # The goals the sweep's speed is held to: times the separate path's rate on one core, and RK4
 # steps per second of a 7-dof sweep on the whole machine.
@@ -107,10 +108,51 @@ def table(rows: list[dict[str, float | str]]) -> tuple[str, list[str]]:
     return "\n".join(lines), verdicts
 
 
-def profile() -> str:
-    """perf's flat profile of the UR5's fused sweep on one thread: the symbols over 0.5 %."""
+def lanes(share: float | None) -> str:
+    """The closed-loop H∞ function on two plants per call (SIMD lanes) against one per call."""
+    out = subprocess.run([str(LANES)], capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    rows = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+    lines = [
+        "| arm | n | f64, one plant per call [ns per plant] | two lanes, two plants per call [ns per plant] "
+        "| speed-up |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['arm']} | {r['n']} | {r['f64_ns']:.0f} | {r['lanes_ns']:.0f} | {r['f64_ns'] / r['lanes_ns']:.2f}× |"
+        )
+    best = max(rows, key=lambda r: r["f64_ns"] / r["lanes_ns"])
+    speedup = best["f64_ns"] / best["lanes_ns"]
+    if share is None:
+        estimate = f"At best ({best['arm']}) the function is {speedup:.2f}× faster in lanes"
+    else:
+        # Amdahl: only the fused function's share of the sweep's time (the profile below) speeds up.
+        gain = 1.0 / (1.0 - share + share / speedup)
+        estimate = (
+            f"At best ({best['arm']}) the lanes would make the sweep about {gain:.2f}× faster (the function is "
+            f"{share:.0%} of the UR5 sweep's time in the profile below)"
+        )
+    return "\n".join(
+        [
+            "Several plants per call (`make bench-sweep` runs `examples/bench_lanes.rs`): each arm crate's `lanes` "
+            "module (cargo feature `lanes`, off by default) prints the closed-loop functions on two f64 lanes, one "
+            "plant per lane, the same operations in the same order; the bench first checks every lane against the "
+            "f64 function bit for bit at the reference samples, then times both on those samples (best of "
+            "5 rounds of 200000 plant evaluations, the flat inputs loaded by both):",
+            "",
+            *lines,
+            "",
+            f"{estimate}; elsewhere they gain little or lose (the loads of two plants' inputs and the doubled work "
+            "arrays eat the packed arithmetic's gain). The simulator does not use them.",
+        ]
+    )
+
+
+def profile() -> tuple[str, float | None]:
+    """perf's flat profile of the UR5's fused sweep on one thread: the symbols over 0.5 %, and the
+    share of the fused closed-loop function (None without perf)."""
     if shutil.which("perf") is None:
-        return "perf is not on this machine: no profile."
+        return "perf is not on this machine: no profile.", None
     with tempfile.TemporaryDirectory() as tmp:
         data = Path(tmp) / "perf.data"
         rec = subprocess.run(
@@ -118,7 +160,7 @@ def profile() -> str:
         )
         if rec.returncode != 0:
             why = rec.stderr.strip().splitlines()[-1] if rec.stderr.strip() else rec.returncode
-            return f"perf record failed here: {why}"
+            return f"perf record failed here: {why}", None
         rep = subprocess.run(
             ["perf", "report", "-i", str(data), "--no-children", "--stdio", "--sort", "symbol"],
             capture_output=True,
@@ -126,23 +168,28 @@ def profile() -> str:
             check=True,
         ).stdout
     rows = ["| share | symbol |", "|---|---|"]
+    fused = None
     for line in rep.splitlines():
         m = re.match(r"\s+([0-9.]+)%\s+\[\.\]\s+(.*)$", line)
         if m and float(m.group(1)) >= 0.5:
             symbol = m.group(2).strip().replace("|", "\\|")
             rows.append(f"| {float(m.group(1)):.1f} % | `{symbol[:110]}` |")
-    return "\n".join(rows)
+            if fused is None and "closed_loop_hinf_torque" in symbol:
+                fused = float(m.group(1)) / 100.0
+    return "\n".join(rows), fused
 
 
 def main() -> int:
     rows = measurements()
     body, verdicts = table(rows)
+    where, share = profile()
     text = "\n\n".join(
         [
             body,
             "\n".join(verdicts),
+            lanes(share),
             "Where the time of the UR5's fused sweep on one thread goes (perf, flat, by symbol):",
-            profile(),
+            where,
         ]
     )
     if not DOC.exists():

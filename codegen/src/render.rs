@@ -17,6 +17,7 @@ pub const STAMP: &str = "SHA256SUMS";
 /// The templates as the banners name them.
 pub const MODULE_TEMPLATE: &str = "codegen/templates/module.rs";
 pub const SINGLE_TEMPLATE: &str = "codegen/templates/single.rs";
+pub const LANES_TEMPLATE: &str = "codegen/templates/lanes.rs";
 pub const LIB_TEMPLATE: &str = "codegen/templates/lib.rs";
 pub const BASE_TEMPLATE: &str = "codegen/templates/base.rs";
 pub const MANIFEST_TEMPLATE: &str = "codegen/templates/Cargo.toml";
@@ -68,6 +69,12 @@ struct ModuleTemplate<'a> {
 #[derive(Template)]
 #[template(path = "single.rs", escape = "none")]
 struct SingleTemplate<'a> {
+    view: &'a SingleView,
+}
+
+#[derive(Template)]
+#[template(path = "lanes.rs", escape = "none")]
+struct LanesTemplate<'a> {
     view: &'a SingleView,
 }
 
@@ -202,7 +209,10 @@ fn arm_crate_prelude(iface: &Interface, base_lib: &str) -> String {
          use {base_lib}::{{flat, Arm, Function, {design}, {params}}};\n\
          /// The same functions in single precision (cargo feature `f32`).\n\
          #[cfg(feature = \"f32\")]\n\
-         pub mod single;"
+         pub mod single;\n\
+         /// The closed-loop functions on two plants per call (cargo feature `lanes`).\n\
+         #[cfg(feature = \"lanes\")]\n\
+         pub mod lanes;"
     )
 }
 
@@ -218,6 +228,18 @@ pub fn render_single(
     let view = view::single_view(ir, interface, display_path, regenerate, math);
     let what = format!("{display_path} (single)");
     let src = SingleTemplate { view: &view }
+        .render()
+        .map_err(|source| RenderError::Template { what: what.clone(), source })?;
+    format_rust(&what, &src)
+}
+
+/// An arm crate's `lanes` module: its closed-loop functions on two f64 lanes (compiled with the
+/// crate's feature `lanes`).
+pub fn render_lanes(ir: &Ir, display_path: &str, regenerate: &str, base_lib: &str) -> Result<String, RenderError> {
+    let math = format!("use {base_lib}::math::lanes as math;\nuse math::F64x2;");
+    let view = view::lanes_view(ir, display_path, regenerate, math);
+    let what = format!("{display_path} (lanes)");
+    let src = LanesTemplate { view: &view }
         .render()
         .map_err(|source| RenderError::Template { what: what.clone(), source })?;
     format_rust(&what, &src)
@@ -397,6 +419,10 @@ pub fn render_sets(
         files.insert(
             PathBuf::from(format!("{crate_dir}/src/single.rs")),
             render_single(&ir, &iface, &display, &spec.regenerate, &base_lib)?,
+        );
+        files.insert(
+            PathBuf::from(format!("{crate_dir}/src/lanes.rs")),
+            render_lanes(&ir, &display, &spec.regenerate, &base_lib)?,
         );
         let description =
             format!("Generated dynamics and H-infinity tracking controllers of hinfgen's arm {} (no_std)", arm.name);

@@ -129,11 +129,12 @@ fn case(name: &str) -> Case {
 fn a_kill_after_each_rename_is_completed_by_the_next_run() {
     let c = case("kill");
     let script = build_script(c.old_dir.parent().unwrap());
-    // Cargo.toml, SHA256SUMS, arms/planar_4link/{Cargo.toml, src/lib.rs, src/single.rs} (new)
-    // and src/lib.rs are renamed in that order, arms/planar_3link/'s three files are removed;
+    // Cargo.toml, SHA256SUMS, arms/planar_4link/{Cargo.toml, src/lanes.rs, src/lib.rs,
+    // src/single.rs} (new) and src/lib.rs are renamed in that order, arms/planar_3link/'s four
+    // files are removed;
     // base/ and arms/paper_2link/ are unchanged and not rewritten.
     let (changed, removed) = (c.changed(), c.removed());
-    assert_eq!((changed, removed), (6, 3));
+    assert_eq!((changed, removed), (7, 4));
     for k in 0..=changed + removed {
         let out = c.old_dir.with_file_name(format!("kill{k}"));
         copy_dir(&c.old_dir, &out);
@@ -267,10 +268,10 @@ fn cargo_build_refuses_an_interrupted_crate() {
     // The set renames Cargo.toml, SHA256SUMS, the arm crates' files (paper_2link's banner names
     // another IR folder; planar_4link is new), base/ and src/lib.rs. Killed after 2 renames, the
     // facade's manifest names an arm crate that is not switched in yet: cargo itself refuses to
-    // load the set. Killed after 7 (each arm crate has src/lib.rs and src/single.rs), every crate
-    // loads and the build scripts refuse.
+    // load the set. Killed after 9 (each arm crate has src/lanes.rs, src/lib.rs and src/single.rs),
+    // every crate loads and the build scripts refuse.
     for (k, message) in
-        [(2, "failed to read"), (7, "a commit of the generated files was interrupted (.commit/ is present)")]
+        [(2, "failed to read"), (9, "a commit of the generated files was interrupted (.commit/ is present)")]
     {
         assert!(standalone(Some(&format!("kill:{k}"))).status.code().is_none());
         let res = build();

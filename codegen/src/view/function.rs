@@ -54,10 +54,25 @@ pub fn unary_expr(op: UnaryOp, a: &str, scalar: Scalar) -> String {
         UnaryOp::Neg => format!("-{a}"),
         UnaryOp::Sq => format!("{a} * {a}"),
         UnaryOp::Twice => format!("{a} + {a}"),
-        UnaryOp::Inv => format!("1.0_{} / {a}", scalar.name()),
+        UnaryOp::Inv => format!("{} / {a}", scalar.literal(1.0)),
         UnaryOp::Copy => a.to_owned(),
+        UnaryOp::Abs if scalar == Scalar::F64x2 => format!("{a}.map(libm::fabs)"),
         UnaryOp::Abs => format!("libm::{}({a})", libm("fabs")),
         UnaryOp::Sin | UnaryOp::Cos => format!("math::{}({a})", op.name()),
+        UnaryOp::Sqrt
+        | UnaryOp::Tan
+        | UnaryOp::Asin
+        | UnaryOp::Acos
+        | UnaryOp::Atan
+        | UnaryOp::Exp
+        | UnaryOp::Log
+        | UnaryOp::Sinh
+        | UnaryOp::Cosh
+        | UnaryOp::Tanh
+            if scalar == Scalar::F64x2 =>
+        {
+            format!("{a}.map(libm::{})", op.name())
+        }
         UnaryOp::Sqrt
         | UnaryOp::Tan
         | UnaryOp::Asin
@@ -79,6 +94,9 @@ pub fn binary_expr(op: BinaryOp, a: &str, b: &str, scalar: Scalar) -> String {
         BinaryOp::Sub => format!("{a} - {b}"),
         BinaryOp::Mul => format!("{a} * {b}"),
         BinaryOp::Div => format!("{a} / {b}"),
+        BinaryOp::Pow | BinaryOp::Atan2 if scalar == Scalar::F64x2 => {
+            format!("{a}.zip({b}, libm::{})", if op == BinaryOp::Pow { "pow" } else { "atan2" })
+        }
         BinaryOp::Pow => format!("libm::{}({a}, {b})", libm("pow")),
         BinaryOp::Atan2 => format!("libm::{}({a}, {b})", libm("atan2")),
         BinaryOp::Min => format!("{}::min({a}, {b})", scalar.name()),
@@ -88,11 +106,11 @@ pub fn binary_expr(op: BinaryOp, a: &str, b: &str, scalar: Scalar) -> String {
 
 /// The buffer an output is written into; a scalar uses a one-element array.
 fn output_decl(port: &Port, scalar: Scalar) -> String {
-    let t = scalar.name();
+    let z = scalar.zero();
     match port.shape {
-        [1, 1] => format!("let mut {} = [0.0_{t}; 1];", port.name),
-        [r, 1] => format!("let mut {} = [0.0_{t}; {r}];", port.name),
-        [r, c] => format!("let mut {} = [[0.0_{t}; {c}]; {r}];", port.name),
+        [1, 1] => format!("let mut {} = [{z}; 1];", port.name),
+        [r, 1] => format!("let mut {} = [{z}; {r}];", port.name),
+        [r, c] => format!("let mut {} = [[{z}; {c}]; {r}];", port.name),
     }
 }
 
@@ -113,7 +131,7 @@ pub fn function_view(f: &Function, scalar: Scalar) -> FnView {
     let w = |t: usize| format!("{WORK}[{}]", slot_of[&t]);
     let mut decls = Vec::new();
     if work_len > 0 {
-        decls.push(format!("let mut {WORK} = [0.0_{}; {work_len}];", scalar.name()));
+        decls.push(format!("let mut {WORK} = [{}; {work_len}];", scalar.zero()));
     }
     decls.extend(f.outputs.iter().map(|p| output_decl(p, scalar)));
     let mut stmts = Vec::with_capacity(f.instructions.len());

@@ -15,6 +15,6 @@ pub mod structs;
 pub mod types;
 
 pub use function::{binary_expr, function_view, unary_expr};
-pub use module::{module_view, single_view, trait_view};
+pub use module::{lanes_view, module_view, single_view, trait_view};
 pub use structs::*;
 pub use types::f64_literal;

@@ -45,6 +45,8 @@ pub enum Scalar {
     F64,
     /// Single precision: the arm crate's `single` module (cargo feature `f32`).
     F32,
+    /// Two f64 lanes, one plant each: the arm crate's `lanes` module (cargo feature `lanes`).
+    F64x2,
 }
 
 impl Scalar {
@@ -53,6 +55,15 @@ impl Scalar {
         match self {
             Scalar::F64 => "f64",
             Scalar::F32 => "f32",
+            Scalar::F64x2 => "F64x2",
+        }
+    }
+
+    /// The zero a work slot or an output starts from.
+    pub fn zero(self) -> String {
+        match self {
+            Scalar::F64x2 => "F64x2::splat(0.0)".to_owned(),
+            _ => format!("0.0_{}", self.name()),
         }
     }
 
@@ -60,6 +71,7 @@ impl Scalar {
     /// in the shortest digits that parse back to that f32.
     pub fn literal(self, x: f64) -> String {
         match self {
+            Scalar::F64x2 => format!("F64x2::splat({})", f64_literal(x)),
             Scalar::F64 => f64_literal(x),
             #[allow(clippy::cast_possible_truncation)]
             Scalar::F32 => format!("{:?}_f32", x as f32),
@@ -69,6 +81,7 @@ impl Scalar {
     /// The name of a `libm` function in this type (`sqrt` → `sqrtf` in f32).
     pub fn libm(self, name: &str) -> String {
         match self {
+            Scalar::F64x2 => name.to_owned(),
             Scalar::F64 => name.to_owned(),
             Scalar::F32 => format!("{name}f"),
         }

@@ -319,3 +319,141 @@ pub mod single {
         sincos(x).1
     }
 }
+
+/// Two f64 lanes, one plant per lane, for the arm crates' `lanes` modules (cargo feature
+/// `lanes`): every operation is the scalar one applied to each lane, so a lane's result is the
+/// f64 function's bit for bit; on x86-64 the arithmetic compiles to SSE2's packed instructions.
+pub mod lanes {
+    use core::ops::{Add, Div, Mul, Neg, Sub};
+    /// Two doubles operated on together.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct F64x2(pub [f64; 2]);
+    impl F64x2 {
+        /// Both lanes `x`.
+        #[inline(always)]
+        #[must_use]
+        pub const fn splat(x: f64) -> Self {
+            Self([x, x])
+        }
+        /// `f` on each lane.
+        #[inline(always)]
+        #[must_use]
+        pub fn map(self, f: fn(f64) -> f64) -> Self {
+            Self([f(self.0[0]), f(self.0[1])])
+        }
+        /// `f` on each pair of lanes.
+        #[inline(always)]
+        #[must_use]
+        pub fn zip(self, b: Self, f: fn(f64, f64) -> f64) -> Self {
+            Self([f(self.0[0], b.0[0]), f(self.0[1], b.0[1])])
+        }
+        /// The lanes' minima, as `f64::min`.
+        #[inline(always)]
+        #[must_use]
+        pub fn min(self, b: Self) -> Self {
+            Self([f64::min(self.0[0], b.0[0]), f64::min(self.0[1], b.0[1])])
+        }
+        /// The lanes' maxima, as `f64::max`.
+        #[inline(always)]
+        #[must_use]
+        pub fn max(self, b: Self) -> Self {
+            Self([f64::max(self.0[0], b.0[0]), f64::max(self.0[1], b.0[1])])
+        }
+    }
+    macro_rules! lanewise {
+        ($trait:ident, $method:ident, $op:tt) => {
+            impl $trait for F64x2 { type Output = Self; #[inline(always)] fn $method
+            (self, b : Self) -> Self { Self([self.0[0] $op b.0[0], self.0[1] $op b.0[1]])
+            } }
+        };
+    }
+    lanewise!(Add, add, +);
+    lanewise!(Sub, sub, -);
+    lanewise!(Mul, mul, *);
+    lanewise!(Div, div, /);
+    impl Neg for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            Self([-self.0[0], -self.0[1]])
+        }
+    }
+    /// A closed-loop function on two plants by name: `call([a, b], [out_a, out_b])` evaluates it
+    /// at plant a's flat column-major inputs in lane 0 and plant b's in lane 1, and writes each
+    /// plant's outputs, concatenated, as [`crate::Function::call`] does for one plant.
+    #[derive(Debug, Clone, Copy)]
+    pub struct PairCall {
+        /// The function's name.
+        pub name: &'static str,
+        /// Evaluates it on the two plants.
+        pub call: fn([&[&[f64]]; 2], [&mut [f64]; 2]),
+    }
+    /// Input `k` of both plants as one scalar of lanes.
+    #[must_use]
+    pub fn scalar(x: [&[&[f64]]; 2], k: usize) -> F64x2 {
+        F64x2([x[0][k][0], x[1][k][0]])
+    }
+    /// Input `k` of both plants as a vector of lanes.
+    #[must_use]
+    pub fn vector<const R: usize>(x: [&[&[f64]]; 2], k: usize) -> [F64x2; R] {
+        core::array::from_fn(|i| F64x2([x[0][k][i], x[1][k][i]]))
+    }
+    /// Input `k` of both plants (column-major) as a row-major matrix of lanes.
+    #[must_use]
+    pub fn matrix<const R: usize, const C: usize>(
+        x: [&[&[f64]]; 2],
+        k: usize,
+    ) -> [[F64x2; C]; R] {
+        core::array::from_fn(|i| core::array::from_fn(|j| F64x2([
+            x[0][k][j * R + i],
+            x[1][k][j * R + i],
+        ])))
+    }
+    /// A vector of lanes into both plants' outputs from `start`.
+    pub fn store<const R: usize>(
+        y: &[F64x2; R],
+        out: &mut [&mut [f64]; 2],
+        start: usize,
+    ) {
+        for (i, v) in y.iter().enumerate() {
+            out[0][start + i] = v.0[0];
+            out[1][start + i] = v.0[1];
+        }
+    }
+    /// [`super::mul_add`] on each lane.
+    #[inline(always)]
+    #[must_use]
+    pub fn mul_add(a: F64x2, b: F64x2, c: F64x2) -> F64x2 {
+        F64x2([
+            super::mul_add(a.0[0], b.0[0], c.0[0]),
+            super::mul_add(a.0[1], b.0[1], c.0[1]),
+        ])
+    }
+    /// [`super::sincos`] on each lane (one [`super::sincos2`]).
+    #[inline(always)]
+    #[must_use]
+    pub fn sincos(x: F64x2) -> (F64x2, F64x2) {
+        let (s, c) = super::sincos2(x.0);
+        (F64x2(s), F64x2(c))
+    }
+    /// [`sincos`] of two angles.
+    #[inline(always)]
+    #[must_use]
+    pub fn sincos2(x: [F64x2; 2]) -> ([F64x2; 2], [F64x2; 2]) {
+        let (s0, c0) = sincos(x[0]);
+        let (s1, c1) = sincos(x[1]);
+        ([s0, s1], [c0, c1])
+    }
+    /// sin on each lane, as [`sincos`] computes it.
+    #[inline(always)]
+    #[must_use]
+    pub fn sin(x: F64x2) -> F64x2 {
+        sincos(x).0
+    }
+    /// cos on each lane, as [`sincos`] computes it.
+    #[inline(always)]
+    #[must_use]
+    pub fn cos(x: F64x2) -> F64x2 {
+        sincos(x).1
+    }
+}

@@ -23,6 +23,10 @@ use hinfgen_generated_base::{flat, Arm, Function, Design, SpatialParams};
 #[cfg(feature = "f32")]
 pub mod single;
 
+/// The closed-loop functions on two plants per call (cargo feature `lanes`).
+#[cfg(feature = "lanes")]
+pub mod lanes;
+
 /// The arm's name (its arm file's stem).
 pub const NAME: &str = "ur5";
 
