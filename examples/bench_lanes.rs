@@ -13,9 +13,9 @@ use std::time::Instant;
 use hinfgen_generated::{Arm, Function, math::lanes::PairCall};
 
 const FUNCTION: &str = "closed_loop_hinf_torque";
-/// Plant evaluations per timed round, and rounds (the best is kept).
+/// Plant evaluations per timed round, and rounds.
 const EVALUATIONS: usize = 200_000;
-const ROUNDS: usize = 5;
+const ROUNDS: usize = 9;
 
 /// The reference's inputs of `f` at every sample, in `f.inputs` order.
 fn samples(arm: &str, f: &Function) -> Vec<Vec<Vec<f64>>> {
@@ -53,28 +53,24 @@ fn measure<A: Arm<N>, const N: usize>(lanes: &[PairCall]) {
         assert_eq!(bits(&a), bits(&want_a), "{}: lane 0 of pair {p} differs from the f64 function", A::NAME);
         assert_eq!(bits(&b), bits(&want_b), "{}: lane 1 of pair {p} differs from the f64 function", A::NAME);
     }
-    let time = |run: &mut dyn FnMut()| {
-        (0..ROUNDS)
-            .map(|_| {
-                let t0 = Instant::now();
-                run();
-                t0.elapsed().as_secs_f64() * 1e9 / EVALUATIONS as f64
-            })
-            .fold(f64::INFINITY, f64::min)
-    };
-    let one = time(&mut || {
+    // The two timed in alternation, round by round, so that a noisy machine slows both alike;
+    // the best round of each is kept.
+    let (mut one, mut two) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..ROUNDS {
+        let t0 = Instant::now();
         for k in 0..EVALUATIONS {
             (scalar.call)(black_box(&slices[k % (2 * pairs)]), &mut a);
             black_box(&a);
         }
-    });
-    let two = time(&mut || {
+        one = one.min(t0.elapsed().as_secs_f64() * 1e9 / EVALUATIONS as f64);
+        let t0 = Instant::now();
         for k in 0..EVALUATIONS / 2 {
             let p = k % pairs;
             (pair.call)(black_box([&slices[2 * p], &slices[2 * p + 1]]), [&mut a, &mut b]);
             black_box((&a, &b));
         }
-    });
+        two = two.min(t0.elapsed().as_secs_f64() * 1e9 / EVALUATIONS as f64);
+    }
     println!(
         "{{\"arm\": \"{}\", \"n\": {N}, \"function\": \"{FUNCTION}\", \"f64_ns\": {one}, \"lanes_ns\": {two}}}",
         A::NAME

@@ -101,8 +101,7 @@ def table(rows: list[dict[str, float | str]]) -> tuple[str, list[str]]:
                     if rate["f"][1] >= GOAL_STEPS
                     else f"not met ({GOAL_STEPS / rate['f'][1]:.1f}× short): at {step_ops[1]} operations per step it "
                     f"needs {need / 1e9:.1f} G operations per second per thread, against {per_thread / 1e9:.2f} G "
-                    "measured, which only fewer operations per step and several plants per call in SIMD lanes "
-                    "could close."
+                    "measured: neither fusing (above) nor two plants per call in SIMD lanes (below) comes near it."
                 )
             )
     return "\n".join(lines), verdicts
@@ -138,12 +137,12 @@ def lanes(share: float | None) -> str:
             "module (cargo feature `lanes`, off by default) prints the closed-loop functions on two f64 lanes, one "
             "plant per lane, the same operations in the same order; the bench first checks every lane against the "
             "f64 function bit for bit at the reference samples, then times both on those samples (best of "
-            "5 rounds of 200000 plant evaluations, the flat inputs loaded by both):",
+            "9 alternating rounds of 200000 plant evaluations each, the flat inputs loaded by both):",
             "",
             *lines,
             "",
             f"{estimate}; elsewhere they gain little or lose (the loads of two plants' inputs and the doubled work "
-            "arrays eat the packed arithmetic's gain). The simulator does not use them.",
+            "arrays eat the packed arithmetic's gain), so the simulator does not use them.",
         ]
     )
 
