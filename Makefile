@@ -33,7 +33,7 @@ IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 ALL_IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ALL_ARMS))
 # Exactly the files an arm's IR is derived from (tools/ and the fixture generator are not).
 DESIGN_SRC := $(addprefix design/,__init__.py __main__.py commit.py config.py control.py dynamics.py facts.py facts.toml \
-  functions.py guard.py hinf.py ir.py model.py progress.py realtime.py reference.py report.py sampling.py bounds.py urdf.py) $(wildcard design/spatial/*.py)
+  f32_error.py functions.py guard.py hinf.py ir.py measured.py model.py progress.py realtime.py reference.py report.py sampling.py bounds.py urdf.py) $(wildcard design/spatial/*.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/src/*/*.rs codegen/templates/*) codegen/Cargo.toml design/facts.toml
 CODEGEN := target/release/hinfgen-codegen
 GEN_STAMP := target/stamps/generated
@@ -232,7 +232,7 @@ realtime: $(FFI_OUT)/realtime | $(VENV)/.installed ## every arm's control update
 
 F32_RECORDS := $(foreach a,paper_2link ur5,target/f32-error/$(a).json)
 
-f32-error: generate | $(VENV)/.installed ## every arm's f32 functions against f64 at 10^5 seeded states, under the bound derived from the IR, into docs/f32-error.md
+f32-error: generate | $(VENV)/.installed ## every arm's f32 functions against f64 at 10^5 seeded states, under the bound derived from the IR, into docs/f32-error.md, docs/f32-error.json and the design reports
 	$(PY) -m tools.f32_error --cargo $(CARGO)
 
 $(F32_RECORDS): $(GEN_STAMP) check/src/single.rs | $(VENV)/.installed

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from . import commit, config, functions, guard, hinf, ir, progress, realtime, reference, report
+from . import commit, config, functions, guard, hinf, ir, measured, progress, reference, report
 
 
 def render(
@@ -34,7 +34,7 @@ def render(
     derive_s = time.perf_counter() - t0
     files = {
         f"{cfg.name}.json": ir.dumps(doc),
-        f"{cfg.name}.report.md": report.render(design) + "\n" + realtime.section(doc, realtime.load_record()),
+        f"{cfg.name}.report.md": report.render(design) + "\n" + measured.current(doc),
     }
     if with_reference:
         files[f"{cfg.name}.reference.json"] = ir.dumps(reference.evaluations(design, samples))

@@ -1,4 +1,4 @@
-"""The last section of an arm's design report: what one control update costs a real-time loop.
+"""A measured section of an arm's design report: what one control update costs a real-time loop.
 
 It has two parts:
 
@@ -11,8 +11,9 @@ It has two parts:
 The measurement belongs to compiled code, so the section quotes it only when the record was made
 from this arm's `model_hash` (what compiled code depends on; a gain change leaves it alone).
 Otherwise it says that this model's update is not measured, never a figure of other code.
-`make realtime` rewrites the section of every arm's report in place (`refresh`) with the same
-function `python -m design build` renders it with, so `make check` holds both to the same bytes.
+`make realtime` rewrites the section of every arm's report in place (`measured.refresh`) with the
+same function `python -m design build` renders it with, so `make check` holds both to the same
+bytes.
 """
 
 from __future__ import annotations
@@ -20,8 +21,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 from typing import Any
-
-from . import commit
 
 RECORD = Path(__file__).resolve().parents[1] / "docs" / "realtime.json"
 HEADING = "## Real-time: the control update"
@@ -115,30 +114,3 @@ def section(doc: dict[str, Any], record: dict[str, Any] | None) -> str:
         "",
     ]
     return "\n".join(lines)
-
-
-def refresh(out: Path, record: dict[str, Any]) -> list[str]:
-    """Rewrite the real-time section of every design report in `out` for `record`, with each
-    arm's stamp, as one set (commit.py); the arms whose report changed."""
-    files: dict[str, str] = {}
-    changed = []
-    for path in sorted(out.glob("*.json")):
-        if path.name.endswith(".reference.json"):
-            continue
-        name = path.stem
-        own = {f"{name}.json": path.read_text(encoding="utf-8")}
-        for suffix in (".reference.json", ".report.md"):
-            if (out / f"{name}{suffix}").is_file():
-                own[f"{name}{suffix}"] = (out / f"{name}{suffix}").read_text(encoding="utf-8")
-        report = own.get(f"{name}.report.md")
-        if report is None or HEADING not in report:
-            continue
-        new = report[: report.index(HEADING)] + section(json.loads(own[f"{name}.json"]), record)
-        if new != report:
-            own[f"{name}.report.md"] = new
-            files[f"{name}.report.md"] = new
-            files[f"{name}.sha256"] = commit.stamp(own)
-            changed.append(name)
-    if files:
-        commit.commit(out, files)
-    return changed

@@ -161,6 +161,12 @@ fn study_field_errors_name_file_and_field() {
             "law = \"pid\"",
             "line 30: unknown variant `pid`, expected `ctc` or `hinf` (in `law = \"pid\"`)",
         ),
+        (
+            "precision",
+            "law = \"ctc\"",
+            "law = \"ctc\"\nprecision = \"f16\"",
+            "line 31: unknown variant `f16`, expected `f64` or `f32` (in `precision = \"f16\"`)",
+        ),
         ("arm", "arm = \"paper_2link\"", "arm = \"robot\"", "arm: unknown arm \"robot\"; generated arms are"),
         (
             "kind",

@@ -55,6 +55,7 @@ fn paper_run(law: Law, w: Signal<2>) -> (f64, f64) {
         trajectory: Trajectory::Cubic { q0: [10.0 * deg, 15.0 * deg], qf: [75.0 * deg, 65.0 * deg], tf: 1.0 },
         law,
         design: ControllerDesign::compiled::<Paper>(),
+        precision: hinfgen_sim::Precision::F64,
         friction: [Friction::None; 2],
         disturbances: vec![w],
         plant: Paper::NOMINAL,

@@ -1,25 +1,35 @@
-"""`make f32-error`: every arm's f32 functions against f64, with the derived bound, into docs/f32-error.md.
+"""`make f32-error`: every arm's f32 functions against f64, with the derived bound, into docs/f32-error.md,
+docs/f32-error.json and the design reports.
 
 Runs check/tests/f32_error.rs (10^5 seeded states per function; it fails if any element's error
 exceeds the bound the running error analysis derives from the IR at that state) with
 HINFGEN_F32_RECORD=target/f32-error, then tabulates per arm and function the measured relative
 error ||f32 - f64||inf / (1 + ||f64||inf) at p50, p99 and max, and the largest derived bound in
 the same measure. `make embedded` reads the same files for the firmware's bounds.
+
+The figures depend on the compiled code: docs/f32-error.json holds them as data with the machine,
+the date and each arm's model hash, and the single-precision section of each design report
+quotes its arm's figures for as long as its model hash is the one measured (design/f32_error.py).
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime
 import json
 import os
+import platform
 import subprocess
 from pathlib import Path
 
+from design import f32_error, measured, realtime
 from tools import records
 
 ROOT = Path(__file__).resolve().parents[1]
 RECORD = ROOT / "docs" / "f32-error.md"
 OUT = ROOT / "target" / "f32-error"
+JSON = f32_error.RECORD
+IR = ROOT / "design" / "ir"
 
 
 def table(arm: str, rows: list[dict[str, object]]) -> str:
@@ -60,6 +70,28 @@ def main() -> int:
     for f in files:
         parts.append(table(f.stem, json.loads(f.read_text())))
     print(records.write(RECORD, "f32-error", "make f32-error", "\n\n".join(parts)))
+    record = {
+        "stamp": records.stamp("make f32-error"),
+        "date": datetime.datetime.now(datetime.UTC).date().isoformat(),
+        "machine": f"{records.cpu()} ({platform.machine()}, {os.cpu_count()} cores)",
+        "states": states,
+        "measure": "||f32 - f64||inf / (1 + ||f64||inf)",
+        "arms": {
+            f.stem: {
+                "model_hash": json.loads((IR / f"{f.stem}.json").read_text(encoding="utf-8"))["model_hash"],
+                "functions": [
+                    {k: r[k] for k in ("function", "p50", "p99", "max", "bound")} for r in json.loads(f.read_text())
+                ],
+            }
+            for f in files
+        },
+    }
+    JSON.write_text(f32_error.dumps_record(record), encoding="utf-8")
+    changed = measured.refresh(IR, realtime.load_record(), record)
+    print(
+        f"make f32-error: {RECORD.relative_to(ROOT)}, {JSON.relative_to(ROOT)}; the single-precision section of "
+        f"{len(changed)} design reports ({', '.join(changed) or 'none changed'})"
+    )
     return 0
 
 

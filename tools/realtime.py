@@ -25,7 +25,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from design import realtime
+from design import f32_error, measured, realtime
 from tools import records
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -220,7 +220,7 @@ def main() -> int:
         ]
     )
     records.write(RECORD, "realtime", "make realtime", body)
-    changed = realtime.refresh(IR, record)
+    changed = measured.refresh(IR, record, f32_error.load_record())
     print(
         f"make realtime: {RECORD.relative_to(ROOT)}, {JSON.relative_to(ROOT)}; the real-time section of "
         f"{len(changed)} design reports ({', '.join(changed) or 'none changed'})"

@@ -135,6 +135,8 @@ struct ManifestTemplate<'a> {
     build_script: &'a str,
     arms: &'a [ArmView],
     path_deps: &'a [(String, String)],
+    /// The path dependencies compiled with their cargo feature `f32` (their `single` module).
+    single_deps: &'a [String],
     libm: bool,
     /// An arm crate: it has the cargo feature `f32` (its `single` module).
     single: bool,
@@ -409,6 +411,7 @@ pub fn render_sets(
                 "../../build.rs",
                 &[],
                 &[(spec.base_package(), "../../base".to_owned())],
+                &[],
                 Role::Arm,
             )?,
         );
@@ -436,7 +439,7 @@ pub fn render_sets(
         "What hinfgen's generated arms share: the Arm trait, parameter and design structs, math (no_std)";
     files.insert(
         PathBuf::from("base/Cargo.toml"),
-        manifest(spec, &spec.base_package(), base_description, "../build.rs", &[], &[], Role::Base)?,
+        manifest(spec, &spec.base_package(), base_description, "../build.rs", &[], &[], &[], Role::Base)?,
     );
     let lib =
         LibTemplate { banner: &ir_banner(LIB_TEMPLATE), arms: &arms, arm_dir: &spec.arm_dir, base_lib: &base_lib }
@@ -459,7 +462,7 @@ pub fn render_sets(
     let deps = [(spec.base_package(), "base".to_owned())];
     files.insert(
         PathBuf::from("Cargo.toml"),
-        manifest(spec, &spec.crate_name, description, "", &arms, &deps, Role::Other)?,
+        manifest(spec, &spec.crate_name, description, "", &arms, &deps, &[], Role::Other)?,
     );
     files.insert(PathBuf::from(STAMP), commit::stamp(&files));
     let entry_set = entries.map(|generated| render_entries(spec, &arms, generated, display_dir)).transpose()?;
@@ -492,7 +495,7 @@ fn render_entries(
         let description = format!("The hinfgen commands compiled for arm {}", a.module);
         files.insert(
             PathBuf::from(format!("{dir}/Cargo.toml")),
-            manifest(spec, &package, &description, "", &[], &arm_deps, Role::Other)?,
+            manifest(spec, &package, &description, "", &[], &arm_deps, &[a.package.clone()], Role::Other)?,
         );
         deps.push((package, dir));
     }
@@ -504,7 +507,7 @@ fn render_entries(
     let description = "Every arm's hinfgen commands, each compiled in the arm's own crate";
     files.insert(
         PathBuf::from("Cargo.toml"),
-        manifest(spec, "hinfgen-entries", description, "", &[], &deps, Role::Other)?,
+        manifest(spec, "hinfgen-entries", description, "", &[], &deps, &[], Role::Other)?,
     );
     files.insert(PathBuf::from(STAMP), commit::stamp(&files));
     Ok(files)
@@ -527,6 +530,7 @@ fn manifest(
     build_script: &str,
     arms: &[ArmView],
     path_deps: &[(String, String)],
+    single_deps: &[String],
     role: Role,
 ) -> Result<String, RenderError> {
     let text = ManifestTemplate {
@@ -537,6 +541,7 @@ fn manifest(
         build_script,
         arms,
         path_deps,
+        single_deps,
         libm: role == Role::Base,
         single: role == Role::Arm,
     }

@@ -90,7 +90,8 @@ impl<const N: usize> ParamSet for {{ ps.name }}<N> {
 }
 {% endfor %}
 /// One generated function callable by name, with flat column-major inputs and output: for
-/// cross-checks against reference values and for benchmarks, not for control loops.
+/// cross-checks against reference values, for benchmarks and for the simulator's
+/// single-precision controllers; a control loop calls the typed functions.
 #[derive(Debug, Clone, Copy)]
 pub struct Function {
     /// The function's name.
@@ -126,6 +127,10 @@ pub trait Arm<const N: usize> {
     /// Every function with several outputs (the closed-loop functions), callable by name with
     /// its outputs concatenated in order.
     const TUPLE_FUNCTIONS: &'static [Function];
+    /// The functions of [`Arm::FUNCTIONS`] in single precision (the arm crate's module `single`:
+    /// inputs rounded once to f32, every operation in f32, outputs widened exactly), callable by
+    /// name; empty where the arm crate is compiled without its cargo feature `f32`.
+    const SINGLE: &'static [Function];
 
     /// |W x|² with x = [e; ė] and the arm's performance weight W.
     fn weighted_error_sq(e: &[f64; N], ed: &[f64; N]) -> f64;

@@ -31,6 +31,10 @@ impl crate::Arm<{{ a.n }}> for {{ a.type_name }} {
 {% if !a.design.is_empty() %}    const DESIGN: crate::{{ a.design_type }}<{{ a.n }}> = DESIGN;
 {% endif %}    const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
+    #[cfg(feature = "f32")]
+    const SINGLE: &'static [crate::Function] = &single::FUNCTIONS;
+    #[cfg(not(feature = "f32"))]
+    const SINGLE: &'static [crate::Function] = &[];
 
     fn weighted_error_sq(e: &[f64; {{ a.n }}], ed: &[f64; {{ a.n }}]) -> f64 {
         let x: [f64; {{ 2 * a.n }}] = core::array::from_fn(|j| if j < {{ a.n }} { e[j] } else { ed[j - {{ a.n }}] });

@@ -8,7 +8,7 @@ import json
 import shutil
 from pathlib import Path
 
-from design import commit, realtime
+from design import commit, f32_error, measured, realtime
 
 ROOT = Path(__file__).resolve().parents[2]
 IR = ROOT / "design" / "ir"
@@ -58,21 +58,23 @@ def test_refresh_rewrites_the_section_and_the_stamp_as_a_build_renders_them(tmp_
     record = record_for(doc, doc["model_hash"])
     report = (tmp_path / "paper_2link.report.md").read_text(encoding="utf-8")
     head = report[: report.index(realtime.HEADING)]
-    assert realtime.refresh(tmp_path, record) == ["paper_2link"]
-    assert (tmp_path / "paper_2link.report.md").read_text(encoding="utf-8") == head + realtime.section(doc, record)
+    f32 = f32_error.load_record()
+    assert measured.refresh(tmp_path, record, f32) == ["paper_2link"]
+    assert (tmp_path / "paper_2link.report.md").read_text(encoding="utf-8") == head + measured.tail(doc, record, f32)
     assert commit.stamp_problems(tmp_path, "paper_2link.sha256") == []
-    assert realtime.refresh(tmp_path, record) == []  # idempotent
+    assert measured.refresh(tmp_path, record, f32) == []  # idempotent
     # A record of other code leaves the section saying so.
     stale = copy.deepcopy(record)
     stale["arms"]["paper_2link"]["model_hash"] = "f" * 64
-    assert realtime.refresh(tmp_path, stale) == ["paper_2link"]
+    assert measured.refresh(tmp_path, stale, f32) == ["paper_2link"]
     assert "not measured yet" in (tmp_path / "paper_2link.report.md").read_text(encoding="utf-8")
 
 
-def test_every_shipped_report_ends_with_the_section() -> None:
+def test_every_shipped_report_ends_with_the_section_then_the_f32_one() -> None:
     for path in sorted(IR.glob("*.report.md")):
         text = path.read_text(encoding="utf-8")
         assert text.count(realtime.HEADING) == 1, path
         name = path.name.removesuffix(".report.md")
         doc = json.loads((IR / f"{name}.json").read_text(encoding="utf-8"))
-        assert text.endswith(realtime.section(doc, realtime.load_record())), path
+        assert text.endswith(measured.current(doc)), path
+        assert text.index(realtime.HEADING) < text.index(f32_error.HEADING), path

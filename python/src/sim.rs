@@ -145,6 +145,7 @@ pub fn simulate<A: Arm<N>, const N: usize>(req: &Request) -> Result<Output, Stri
         trajectory,
         law,
         design,
+        precision: hinfgen_sim::Precision::F64,
         friction: [Friction::None; N],
         disturbances: vec![Signal::Constant { value: td }],
         plant,

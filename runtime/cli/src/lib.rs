@@ -351,6 +351,7 @@ impl ArmVisitor for RunJob {
             trajectory,
             law,
             design: design.clone(),
+            precision: hinfgen_sim::Precision::F64,
             friction,
             disturbances,
             plant: params,

@@ -19,6 +19,9 @@
 //! - `<controller>.<case>.max_e<j>`, `.l2_e<j>`, `.norm<j>` (discrete norm), `.e_end<j>` (|e| at
 //!   the horizon), `.peak_tau<j>`, `.peak_u<j>`, `.ratio` (‖z‖/‖w‖, runs with w ≠ 0),
 //!   `.aux_ratio` (‖u‖/‖M(K_p e + K_v ė)‖, H∞ runs), `.peak_friction<j>` (friction cases);
+//! - `<controller>.<case>.f32_max_e_diff`, `.f32_rms_e_diff` (max |e| and RMS ‖e‖ of a
+//!   `precision = "f32"` controller less its f64 twin's [rad]), `.f32_max_dq`, `.f32_max_dtau`
+//!   (the largest ‖q_f32 − q_f64‖∞ [rad] and ‖τ_f32 − τ_f64‖∞ [N m] at the same time);
 //! - `<controller>.steady_e<j>` (equilibrium error at q_f under T_d), `.slowest_pole`,
 //!   `.slowest_time` (−1/Re of the slowest pole [s]), `.fastest_pole`, `.r` (H∞ controllers);
 //! - `certificate.<k>.gamma`, `.worst_ratio`, `.margin`, `.u_share_pct`, `.frozen_gain`,

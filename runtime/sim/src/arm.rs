@@ -4,7 +4,7 @@
 //! changed arm does not recompile the simulator. The arms themselves are named where a program
 //! chooses them (the `hinfgen` CLI's per-arm entries, the tests).
 
-pub use hinfgen_generated_base::{Arm, Design, ParamSet, PlanarParams, SpatialParams};
+pub use hinfgen_generated_base::{Arm, Design, Function, ParamSet, PlanarParams, SpatialParams};
 
 /// The joints' names of arm `A`, from its `JOINTS`, where they are a URDF arm's joint names;
 /// `None` for a joint the arm only numbers (a planar arm's `joint1`, `joint2`, …).

@@ -9,9 +9,101 @@
 //! model knows a payload runs the same two laws on the arm's `_param` functions with the payload
 //! attached: τ_ctc = ID(q, q̇, q̈_ref + K_v ė + K_p e) and u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė).
 
-use crate::arm::Arm;
+use crate::arm::{Arm, Design};
 use crate::controller::ControllerDesign;
 use crate::trajectory::Reference;
+
+/// The arithmetic a controller computes its command in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Precision {
+    /// The arm's generated f64 functions.
+    #[default]
+    F64,
+    /// The arm crate's single-precision functions ([`Arm::SINGLE`], its module `single`), as a
+    /// microcontroller runs them: the inputs rounded once to f32, every operation in f32, the
+    /// torque widened exactly to f64 for the plant.
+    F32,
+}
+
+impl Precision {
+    /// Its name in study files and reports: "f64", "f32".
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::F64 => "f64",
+            Precision::F32 => "f32",
+        }
+    }
+
+    /// Why arm `A` cannot run `law` in this precision with design `d`; `None` if it can. The
+    /// single-precision laws are the arm's own model's: a design with a known payload runs in
+    /// f64 only, and the arm crate must be compiled with its cargo feature `f32`.
+    #[must_use]
+    pub fn unavailable<A: Arm<N>, const N: usize>(self, law: Law, d: &ControllerDesign<N>) -> Option<String> {
+        match self {
+            Precision::F64 => None,
+            Precision::F32 if d.payload.is_some() => Some(
+                "f32 runs the arm's generated single-precision laws, on the arm's own model; a controller with a \
+                 known payload runs in f64 only"
+                    .to_owned(),
+            ),
+            Precision::F32 => law.single_names().iter().find(|name| single::<A, N>(name).is_none()).map(|name| {
+                format!(
+                    "f32: this program is compiled without arm {}'s single-precision `{name}` (its arm crate's cargo \
+                     feature `f32`)",
+                    A::NAME
+                )
+            }),
+        }
+    }
+}
+
+/// Arm `A`'s single-precision function `name`, if its crate is compiled with them.
+fn single<A: Arm<N>, const N: usize>(name: &str) -> Option<&'static crate::arm::Function> {
+    A::SINGLE.iter().find(|f| f.name == name)
+}
+
+/// Calls the single-precision function `name` of arm `A` at (q, q̇, q_ref, q̇_ref, q̈_ref, e, ė)
+/// with design `g` at weight `r`, each input as its flat column-major port; the output widened.
+#[allow(clippy::too_many_arguments)]
+fn call_single<A: Arm<N>, const N: usize>(
+    name: &str,
+    g: &Design<N>,
+    r: f64,
+    q: &[f64; N],
+    qd: &[f64; N],
+    reference: &Reference<N>,
+    e: &[f64; N],
+    ed: &[f64; N],
+) -> [f64; N] {
+    let f = single::<A, N>(name)
+        .unwrap_or_else(|| panic!("arm {} is compiled without its single-precision `{name}`", A::NAME));
+    let columns = |m: &[[f64; N]; N]| -> Vec<f64> { (0..N * N).map(|k| m[k % N][k / N]).collect() };
+    let (kp, kv, p21, p22) = (columns(&g.kp), columns(&g.kv), columns(&g.p21), columns(&g.p22));
+    let weight = [r];
+    let inputs: Vec<&[f64]> = f
+        .inputs
+        .iter()
+        .map(|port| match *port {
+            "q" => q.as_slice(),
+            "qd" => qd.as_slice(),
+            "q_ref" => reference.q.as_slice(),
+            "qd_ref" => reference.qd.as_slice(),
+            "qdd_ref" => reference.qdd.as_slice(),
+            "e" => e.as_slice(),
+            "ed" => ed.as_slice(),
+            "kp" => kp.as_slice(),
+            "kv" => kv.as_slice(),
+            "p21" => p21.as_slice(),
+            "p22" => p22.as_slice(),
+            "r" => weight.as_slice(),
+            other => panic!("{}'s single-precision `{name}` takes an input `{other}` no law gives", A::NAME),
+        })
+        .collect();
+    let mut out = [0.0; N];
+    (f.call)(&inputs, &mut out);
+    out
+}
 
 /// Which control law drives the plant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -136,6 +228,42 @@ impl Law {
                 let u = self.auxiliary::<A, N>(d, q, &e, &ed);
                 Command { tau: core::array::from_fn(|i| tau_ctc[i] + u[i]), u }
             }
+        }
+    }
+
+    /// The names of the generated functions this law's command calls: its torque, and the
+    /// auxiliary input u of the H∞ law.
+    #[must_use]
+    pub fn single_names(self) -> &'static [&'static str] {
+        match self {
+            Law::ComputedTorque => &["computed_torque"],
+            Law::Hinf { .. } => &["hinf_torque", "hinf_auxiliary"],
+        }
+    }
+
+    /// The command of design `d` at state (q, q̇) for reference `r`, computed in `precision`:
+    /// [`Law::command`] in f64; in f32 the arm's single-precision `computed_torque` or
+    /// `hinf_torque` (and `hinf_auxiliary` for u), as a microcontroller computes it. Panics in f32
+    /// where [`Precision::unavailable`] says why it cannot run.
+    #[must_use]
+    pub fn command_in<A: Arm<N>, const N: usize>(
+        self,
+        precision: Precision,
+        d: &ControllerDesign<N>,
+        r: &Reference<N>,
+        q: &[f64; N],
+        qd: &[f64; N],
+    ) -> Command<N> {
+        if precision == Precision::F64 {
+            return self.command::<A, N>(d, r, q, qd);
+        }
+        assert!(d.payload.is_none(), "the single-precision laws run on the arm's own model only");
+        let e: [f64; N] = core::array::from_fn(|i| r.q[i] - q[i]);
+        let ed: [f64; N] = core::array::from_fn(|i| r.qd[i] - qd[i]);
+        let call = |name: &str, weight: f64| call_single::<A, N>(name, &d.gains, weight, q, qd, r, &e, &ed);
+        match self {
+            Law::ComputedTorque => Command { tau: call("computed_torque", d.r()), u: [0.0; N] },
+            Law::Hinf { r: weight } => Command { tau: call("hinf_torque", weight), u: call("hinf_auxiliary", weight) },
         }
     }
 

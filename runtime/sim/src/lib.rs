@@ -29,7 +29,7 @@ pub mod trajectory;
 pub use arm::{Arm, Design, ParamSet, PlanarParams, SpatialParams};
 pub use controller::{ControllerDesign, DesignSource};
 pub use hinfgen_core::rng;
-pub use law::Law;
+pub use law::{Law, Precision};
 pub use limits::{HardStops, Limits};
 pub use nalgebra::Complex;
 pub use simulate::{Integrator, Metrics, Run, Sample, Scenario, SimError, simulate, simulate_metrics};

@@ -20,7 +20,7 @@ use crate::disturbance::{self, Signal};
 use crate::friction::Friction;
 use crate::integrate::{self, Stage, X};
 use crate::law::Command;
-pub use crate::law::Law;
+pub use crate::law::{Law, Precision};
 pub use crate::limits::{HardStops, Limits};
 use crate::trajectory::{Reference, Trajectory};
 
@@ -52,6 +52,9 @@ pub struct Scenario<P, const N: usize> {
     pub law: Law,
     /// The controller design the law runs with (its gains are the generated laws' arguments).
     pub design: ControllerDesign<N>,
+    /// The arithmetic the controller computes its command in: the generated f64 laws, or the
+    /// arm crate's single-precision ones (then the law and the plant are called apart).
+    pub precision: Precision,
     /// Per-joint friction.
     pub friction: [Friction; N],
     /// Disturbance signals, summed.
@@ -215,7 +218,8 @@ pub enum SimError {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Evaluation {
     /// The arm's fused `closed_loop_*` function: law, saturation and plant in one generated call
-    /// (where the controller's model is the arm's; otherwise as [`Evaluation::Separate`]).
+    /// (where the controller's model is the arm's and it runs in f64; otherwise as
+    /// [`Evaluation::Separate`]).
     #[default]
     Fused,
     /// The law's functions and the plant's `forward_dynamics_param` called one after the other:
@@ -240,7 +244,7 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
 
     /// The controller's output for reference `r` (evaluated once by the caller), saturated.
     fn command_for(&self, r: &Reference<N>, q: &[f64; N], qd: &[f64; N]) -> Command<N> {
-        let c = self.s.law.command::<A, N>(&self.s.design, r, q, qd);
+        let c = self.s.law.command_in::<A, N>(self.s.precision, &self.s.design, r, q, qd);
         Command { tau: self.saturate(c.tau), u: c.u }
     }
 
@@ -271,7 +275,7 @@ impl<A: Arm<N>, const N: usize> Model<'_, A, N> {
             None => [0.0; N],
         };
         let fused = match (held, self.evaluation) {
-            (None, Evaluation::Fused) => {
+            (None, Evaluation::Fused) if self.s.precision == Precision::F64 => {
                 let ext: [f64; N] = core::array::from_fn(|i| stop[i] - w[i]);
                 self.s.law.closed_loop::<A, N>(&self.s.design, &r, &x.q, &x.qd, &ext, &self.s.effort, &self.s.plant)
             }
@@ -407,6 +411,9 @@ fn run<A: Arm<N>, const N: usize>(
     }
     if keep {
         recorded_samples::<N>(s.horizon, h).map_err(SimError::Invalid)?;
+    }
+    if let Some(why) = s.precision.unavailable::<A, N>(s.law, &s.design) {
+        return Err(SimError::Invalid(why));
     }
     let steps_per_sample = match s.sample_period {
         None => None,

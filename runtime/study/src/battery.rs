@@ -204,6 +204,7 @@ pub fn run_battery<A: Arm<N>, const N: usize>(
                 trajectory: trajectory.clone(),
                 law,
                 design: design.clone(),
+                precision: hinfgen_sim::Precision::F64,
                 friction,
                 disturbances,
                 plant: A::NOMINAL,

@@ -3,8 +3,8 @@
 
 use serde::Deserialize;
 
-use hinfgen_sim::Law;
 use hinfgen_sim::friction::{Friction, JointFriction};
+use hinfgen_sim::{Law, Precision};
 
 pub use crate::plant::PlantFile;
 
@@ -115,6 +115,29 @@ impl LawKind {
     #[must_use]
     pub fn takes_weight(self) -> bool {
         self.law(None, 1.0).control_weight().is_some()
+    }
+}
+
+/// A `[[controllers]]` entry's `precision`: the arithmetic its law computes the command in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PrecisionKind {
+    /// The generated f64 laws.
+    #[default]
+    F64,
+    /// The arm crate's single-precision laws (its module `single`), as a microcontroller runs
+    /// them, against the f64 plant.
+    F32,
+}
+
+impl PrecisionKind {
+    /// The simulator's precision. The one place a file's precision becomes a [`Precision`].
+    #[must_use]
+    pub fn precision(self) -> Precision {
+        match self {
+            PrecisionKind::F64 => Precision::F64,
+            PrecisionKind::F32 => Precision::F32,
+        }
     }
 }
 
@@ -321,6 +344,11 @@ pub struct ControllerFile {
     pub law: LawKind,
     /// Control weight of the H∞ law (default: the arm's designed r).
     pub r: Option<f64>,
+    /// The arithmetic of the law: `"f64"` (default) or `"f32"`, the arm crate's
+    /// single-precision functions (inputs rounded once to f32, f32 arithmetic, the torque
+    /// widened to f64) driving the f64 plant.
+    #[serde(default)]
+    pub precision: PrecisionKind,
     /// K_p [1/s²] instead of the arm's: a number (times I), a list (the diagonal) or rows.
     /// With any of `kp`, `kv`, `q`, `w`, P is solved again and β* estimated (hinfgen-sim's
     /// `ControllerDesign::redesigned`).
@@ -339,6 +367,23 @@ pub struct ControllerFile {
     /// form): the laws run on the model with it attached, and β* is estimated again.
     #[serde(default)]
     pub payload: Option<crate::plant::PayloadFile>,
+}
+
+impl ControllerFile {
+    /// Whether `other` runs the same law with the same weight, gains and weights as this entry
+    /// (its name, label and precision aside), with no payload in either model: the pair whose
+    /// runs differ by their arithmetic alone.
+    #[must_use]
+    pub fn same_law_as(&self, other: &ControllerFile) -> bool {
+        self.law == other.law
+            && self.r == other.r
+            && self.kp == other.kp
+            && self.kv == other.kv
+            && self.q == other.q
+            && self.w == other.w
+            && self.payload.is_none()
+            && other.payload.is_none()
+    }
 }
 
 /// A gain or weight matrix as the arm files write it: a number (times I), a list (the

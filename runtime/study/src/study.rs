@@ -14,8 +14,8 @@ use crate::error::StudyError;
 use crate::load::read_series;
 use crate::plant::Plant;
 use crate::spec::{
-    CaseFile, ControllerFile, FrictionFile, FrictionModel, GainFile, IntegratorKind, SignalFile, StudyFile,
-    TrajectoryKind,
+    CaseFile, ControllerFile, FrictionFile, FrictionModel, GainFile, IntegratorKind, PrecisionKind, SignalFile,
+    StudyFile, TrajectoryKind,
 };
 
 /// One run of the study: a controller on a case.
@@ -235,6 +235,14 @@ impl<const N: usize> Study<N> {
             return Err(err("controllers", "must list at least one controller".to_owned()));
         }
         for (i, c) in file.controllers.iter().enumerate() {
+            if c.precision == PrecisionKind::F32 && c.payload.is_some() {
+                return Err(err(
+                    &format!("controllers[{i}].precision"),
+                    "\"f32\" runs the arm's generated single-precision laws, on the arm's own model; a controller \
+                     with a payload runs in \"f64\" only"
+                        .to_owned(),
+                ));
+            }
             if let Some(r) = c.r {
                 positive(&format!("controllers[{i}].r"), r)?;
                 if !c.law.takes_weight() {
@@ -508,6 +516,7 @@ impl<const N: usize> Study<N> {
             trajectory: self.trajectory.clone(),
             law: c.law.law(c.r, design.r()),
             design,
+            precision: c.precision.precision(),
             friction: joints.map(|j| case.friction.of(&j)),
             disturbances: self.disturbances(case),
             plant: params,
@@ -528,9 +537,13 @@ impl<const N: usize> Study<N> {
             return Err(self.field("arm", format!("study is for {:?}, run with {:?}", self.file.arm, A::NAME)));
         }
         self.check_limits::<A>()?;
-        for c in &self.file.controllers {
+        for (i, c) in self.file.controllers.iter().enumerate() {
             let d = self.controller_design::<A>(c)?;
-            self.check_step::<A>(c.law.law(c.r, d.r()), d, &format!("controller {}", c.name))?;
+            let law = c.law.law(c.r, d.r());
+            if let Some(why) = c.precision.precision().unavailable::<A, N>(law, d) {
+                return Err(self.field(&format!("controllers[{i}].precision"), why));
+            }
+            self.check_step::<A>(law, d, &format!("controller {}", c.name))?;
         }
         let (params, joints) = self.simulated::<A>()?;
         let mut out = Vec::new();

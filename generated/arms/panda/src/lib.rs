@@ -18612,6 +18612,10 @@ impl crate::Arm<7> for Panda {
     const DESIGN: crate::Design<7> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
+    #[cfg(feature = "f32")]
+    const SINGLE: &'static [crate::Function] = &single::FUNCTIONS;
+    #[cfg(not(feature = "f32"))]
+    const SINGLE: &'static [crate::Function] = &[];
     fn weighted_error_sq(e: &[f64; 7], ed: &[f64; 7]) -> f64 {
         let x: [f64; 14] = core::array::from_fn(|j| {
             if j < 7 { e[j] } else { ed[j - 7] }

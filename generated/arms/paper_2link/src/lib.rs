@@ -1829,6 +1829,10 @@ impl crate::Arm<2> for Paper2link {
     const DESIGN: crate::Design<2> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
+    #[cfg(feature = "f32")]
+    const SINGLE: &'static [crate::Function] = &single::FUNCTIONS;
+    #[cfg(not(feature = "f32"))]
+    const SINGLE: &'static [crate::Function] = &[];
     fn weighted_error_sq(e: &[f64; 2], ed: &[f64; 2]) -> f64 {
         let x: [f64; 4] = core::array::from_fn(|j| if j < 2 { e[j] } else { ed[j - 2] });
         W.iter()

@@ -2749,6 +2749,10 @@ impl crate::Arm<3> for Planar3link {
     const DESIGN: crate::Design<3> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
+    #[cfg(feature = "f32")]
+    const SINGLE: &'static [crate::Function] = &single::FUNCTIONS;
+    #[cfg(not(feature = "f32"))]
+    const SINGLE: &'static [crate::Function] = &[];
     fn weighted_error_sq(e: &[f64; 3], ed: &[f64; 3]) -> f64 {
         let x: [f64; 6] = core::array::from_fn(|j| if j < 3 { e[j] } else { ed[j - 3] });
         W.iter()

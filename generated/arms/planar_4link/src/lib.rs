@@ -3964,6 +3964,10 @@ impl crate::Arm<4> for Planar4link {
     const DESIGN: crate::Design<4> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
+    #[cfg(feature = "f32")]
+    const SINGLE: &'static [crate::Function] = &single::FUNCTIONS;
+    #[cfg(not(feature = "f32"))]
+    const SINGLE: &'static [crate::Function] = &[];
     fn weighted_error_sq(e: &[f64; 4], ed: &[f64; 4]) -> f64 {
         let x: [f64; 8] = core::array::from_fn(|j| if j < 4 { e[j] } else { ed[j - 4] });
         W.iter()

@@ -20605,6 +20605,10 @@ impl crate::Arm<5> for So101 {
     const DESIGN: crate::Design<5> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
+    #[cfg(feature = "f32")]
+    const SINGLE: &'static [crate::Function] = &single::FUNCTIONS;
+    #[cfg(not(feature = "f32"))]
+    const SINGLE: &'static [crate::Function] = &[];
     fn weighted_error_sq(e: &[f64; 5], ed: &[f64; 5]) -> f64 {
         let x: [f64; 10] = core::array::from_fn(|j| {
             if j < 5 { e[j] } else { ed[j - 5] }

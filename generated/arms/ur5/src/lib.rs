@@ -13036,6 +13036,10 @@ impl crate::Arm<6> for Ur5 {
     const DESIGN: crate::Design<6> = DESIGN;
     const FUNCTIONS: &'static [crate::Function] = &FUNCTIONS;
     const TUPLE_FUNCTIONS: &'static [crate::Function] = &TUPLE_FUNCTIONS;
+    #[cfg(feature = "f32")]
+    const SINGLE: &'static [crate::Function] = &single::FUNCTIONS;
+    #[cfg(not(feature = "f32"))]
+    const SINGLE: &'static [crate::Function] = &[];
     fn weighted_error_sq(e: &[f64; 6], ed: &[f64; 6]) -> f64 {
         let x: [f64; 12] = core::array::from_fn(|j| {
             if j < 6 { e[j] } else { ed[j - 6] }

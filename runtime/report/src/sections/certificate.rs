@@ -55,6 +55,7 @@ pub fn section<A: Arm<N>, const N: usize>(input: &Input<'_, A, N>, values: &mut 
                 trajectory: study.trajectory.clone(),
                 law: *law,
                 design: study.design::<A>(),
+                precision: hinfgen_sim::Precision::F64,
                 friction: *friction,
                 disturbances: disturbances.clone(),
                 plant: A::NOMINAL,

@@ -12,6 +12,7 @@ mod friction;
 mod limits;
 mod notes;
 mod paper;
+mod precision;
 mod results;
 pub mod robustness;
 mod saturation;
@@ -30,6 +31,7 @@ pub fn list<A: Arm<N>, const N: usize>() -> Vec<SectionFn<A, N>> {
         design::section::<A, N>,
         results::section::<A, N>,
         paper::section::<A, N>,
+        precision::section::<A, N>,
         steady::section::<A, N>,
         friction::section::<A, N>,
         saturation::section::<A, N>,
