@@ -53,9 +53,11 @@ fn main() {
     let all = std::thread::available_parallelism().map_or(1, usize::from);
     let evaluations = [Evaluation::Separate, Evaluation::Fused];
     let which = |a: &str| args.is_empty() || args[0] == a;
-    let eval_of = |e: &Evaluation| match (args.get(1).map(String::as_str), e) {
-        (None, _) | (Some("separate"), Evaluation::Separate) | (Some("fused"), Evaluation::Fused) => true,
-        _ => false,
+    let eval_of = |e: &Evaluation| {
+        matches!(
+            (args.get(1).map(String::as_str), e),
+            (None, _) | (Some("separate"), Evaluation::Separate) | (Some("fused"), Evaluation::Fused)
+        )
     };
     let threads: Vec<usize> = match args.get(2) {
         Some(t) => vec![t.parse().expect("THREADS is a number")],

@@ -35,11 +35,12 @@ fn the_f32_controllers_torque_is_the_single_modules_law_bit_for_bit() {
             Law::ComputedTorque => single::computed_torque(&sq, &sqd, &sr, &srd, &srdd, &kp, &kv, &p21, &p22, 0.0),
             Law::Hinf { r: w } => single::hinf_torque(&sq, &sqd, &sr, &srd, &srdd, &kp, &kv, &p21, &p22, w as f32),
         };
-        for j in 0..6 {
-            assert_eq!(got.tau[j].to_bits(), f64::from(want[j]).to_bits(), "{law:?} joint {j}");
+        for (j, (got, want)) in got.tau.iter().zip(want).enumerate() {
+            assert_eq!(got.to_bits(), f64::from(want).to_bits(), "{law:?} joint {j}");
         }
         // It is not the f64 law, and it is near it (docs/f32-error.md: at most 4e-5 of 1 + |τ|).
         let f64_tau = law.command_in::<Ur5, 6>(Precision::F64, &d, &r, &q, &qd).tau;
+        let got = law.command_in::<Ur5, 6>(Precision::F32, &d, &r, &q, &qd);
         let scale = 1.0 + f64_tau.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         let apart = got.tau.iter().zip(&f64_tau).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
         assert!(apart > 0.0 && apart <= 4e-5 * scale, "{law:?}: {apart:e} of {scale}");

@@ -10,6 +10,9 @@ use hinfgen_check::single::{STATES, measure};
 
 fn run<A: hinfgen_generated::Arm<N>, const N: usize>(single: &[hinfgen_generated::Function]) {
     let ir_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../design/ir");
+    // `Arm::SINGLE`, through which the simulator runs the f32 laws, is the module's table.
+    let names = |t: &[hinfgen_generated::Function]| t.iter().map(|f| f.name).collect::<Vec<_>>();
+    assert_eq!(names(A::SINGLE), names(single), "{}: Arm::SINGLE is not the single module's table", A::NAME);
     let results = measure::<A, N>(&ir_dir, single, STATES, 21);
     let mut json = String::from("[\n");
     for (k, r) in results.iter().enumerate() {

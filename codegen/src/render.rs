@@ -134,9 +134,9 @@ struct ManifestTemplate<'a> {
     /// The shared build script, relative to the crate; empty for the facade's own `build.rs`.
     build_script: &'a str,
     arms: &'a [ArmView],
-    path_deps: &'a [(String, String)],
-    /// The path dependencies compiled with their cargo feature `f32` (their `single` module).
-    single_deps: &'a [String],
+    /// Each path dependency: its package, its path, and whether it is compiled with its cargo
+    /// feature `f32` (an arm crate's `single` module).
+    path_deps: &'a [(String, String, bool)],
     libm: bool,
     /// An arm crate: it has the cargo feature `f32` (its `single` module).
     single: bool,
@@ -410,8 +410,7 @@ pub fn render_sets(
                 &description,
                 "../../build.rs",
                 &[],
-                &[(spec.base_package(), "../../base".to_owned())],
-                &[],
+                &[(spec.base_package(), "../../base".to_owned(), false)],
                 Role::Arm,
             )?,
         );
@@ -439,7 +438,7 @@ pub fn render_sets(
         "What hinfgen's generated arms share: the Arm trait, parameter and design structs, math (no_std)";
     files.insert(
         PathBuf::from("base/Cargo.toml"),
-        manifest(spec, &spec.base_package(), base_description, "../build.rs", &[], &[], &[], Role::Base)?,
+        manifest(spec, &spec.base_package(), base_description, "../build.rs", &[], &[], Role::Base)?,
     );
     let lib =
         LibTemplate { banner: &ir_banner(LIB_TEMPLATE), arms: &arms, arm_dir: &spec.arm_dir, base_lib: &base_lib }
@@ -459,10 +458,10 @@ pub fn render_sets(
         .map_err(|source| RenderError::Template { what: "build.rs".to_owned(), source })?;
     files.insert(PathBuf::from("build.rs"), format_rust("build.rs", &build)?);
     let description = "Generated dynamics and H-infinity tracking controllers of hinfgen's arms (no_std)";
-    let deps = [(spec.base_package(), "base".to_owned())];
+    let deps = [(spec.base_package(), "base".to_owned(), false)];
     files.insert(
         PathBuf::from("Cargo.toml"),
-        manifest(spec, &spec.crate_name, description, "", &arms, &deps, &[], Role::Other)?,
+        manifest(spec, &spec.crate_name, description, "", &arms, &deps, Role::Other)?,
     );
     files.insert(PathBuf::from(STAMP), commit::stamp(&files));
     let entry_set = entries.map(|generated| render_entries(spec, &arms, generated, display_dir)).transpose()?;
@@ -488,26 +487,27 @@ fn render_entries(
             .render()
             .map_err(|source| RenderError::Template { what: format!("{dir}/src/lib.rs"), source })?;
         files.insert(PathBuf::from(format!("{dir}/src/lib.rs")), format_rust(&dir, &lib)?);
+        // The arm crate with its `single` module: a study may run its laws in f32.
         let arm_deps = [
-            ("hinfgen-cli".to_owned(), "../../../cli".to_owned()),
-            (a.package.clone(), format!("../../{generated}/arms/{}", a.module)),
+            ("hinfgen-cli".to_owned(), "../../../cli".to_owned(), false),
+            (a.package.clone(), format!("../../{generated}/arms/{}", a.module), true),
         ];
         let description = format!("The hinfgen commands compiled for arm {}", a.module);
         files.insert(
             PathBuf::from(format!("{dir}/Cargo.toml")),
-            manifest(spec, &package, &description, "", &[], &arm_deps, &[a.package.clone()], Role::Other)?,
+            manifest(spec, &package, &description, "", &[], &arm_deps, Role::Other)?,
         );
-        deps.push((package, dir));
+        deps.push((package, dir, false));
     }
     let lib = EntriesTemplate { banner: &ir_banner(ENTRIES_TEMPLATE), arms }
         .render()
         .map_err(|source| RenderError::Template { what: "src/lib.rs".to_owned(), source })?;
     files.insert(PathBuf::from("src/lib.rs"), format_rust("src/lib.rs", &lib)?);
-    deps.push(("hinfgen-cli".to_owned(), "../cli".to_owned()));
+    deps.push(("hinfgen-cli".to_owned(), "../cli".to_owned(), false));
     let description = "Every arm's hinfgen commands, each compiled in the arm's own crate";
     files.insert(
         PathBuf::from("Cargo.toml"),
-        manifest(spec, "hinfgen-entries", description, "", &[], &deps, &[], Role::Other)?,
+        manifest(spec, "hinfgen-entries", description, "", &[], &deps, Role::Other)?,
     );
     files.insert(PathBuf::from(STAMP), commit::stamp(&files));
     Ok(files)
@@ -529,8 +529,7 @@ fn manifest(
     description: &str,
     build_script: &str,
     arms: &[ArmView],
-    path_deps: &[(String, String)],
-    single_deps: &[String],
+    path_deps: &[(String, String, bool)],
     role: Role,
 ) -> Result<String, RenderError> {
     let text = ManifestTemplate {
@@ -541,7 +540,6 @@ fn manifest(
         build_script,
         arms,
         path_deps,
-        single_deps,
         libm: role == Role::Base,
         single: role == Role::Arm,
     }
