@@ -227,8 +227,9 @@ realtime: $(FFI_OUT)/realtime | $(VENV)/.installed ## every arm's control update
 
 # ---------------------------------------------------------------------------------------------
 # Single precision and the microcontroller. Each arm crate's module `single` (cargo feature
-# `f32`) is the same IR printed in f32; only what asks for the feature compiles it (the tests of
-# hinfgen-check and the firmware), never the hinfgen binary.
+# `f32`) is the same IR printed in f32; only what asks for the feature compiles it: the tests of
+# hinfgen-check, the firmware, and the hinfgen binary's entry crates (a study may run a
+# controller in f32), never the C ABI.
 
 F32_RECORDS := $(foreach a,paper_2link ur5,target/f32-error/$(a).json)
 

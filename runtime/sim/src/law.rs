@@ -8,6 +8,8 @@
 //! generated auxiliary input u at the law's weight r (docs/hinf.md derives it). A design whose
 //! model knows a payload runs the same two laws on the arm's `_param` functions with the payload
 //! attached: τ_ctc = ID(q, q̇, q̈_ref + K_v ė + K_p e) and u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė).
+//! A law computes its command in a [`Precision`]: the generated f64 functions, or the arm
+//! crate's single-precision ones ([`Arm::SINGLE`]), the code a microcontroller runs.
 
 use crate::arm::{Arm, Design};
 use crate::controller::ControllerDesign;
