@@ -141,7 +141,9 @@ struct ManifestTemplate<'a> {
     /// The shared build script, relative to the crate; empty for the facade's own `build.rs`.
     build_script: &'a str,
     arms: &'a [ArmView],
-    path_deps: &'a [(String, String)],
+    /// Each path dependency: its package, its path, and whether it is compiled with its cargo
+    /// feature `f32` (an arm crate's `single` module).
+    path_deps: &'a [(String, String, bool)],
     libm: bool,
     /// An arm crate: it has the cargo feature `f32` (its `single` module).
     single: bool,
@@ -434,7 +436,7 @@ pub fn render_sets(
                 &description,
                 "../../build.rs",
                 &[],
-                &[(spec.base_package(), "../../base".to_owned())],
+                &[(spec.base_package(), "../../base".to_owned(), false)],
                 Role::Arm,
             )?,
         );
@@ -482,7 +484,7 @@ pub fn render_sets(
         .map_err(|source| RenderError::Template { what: "build.rs".to_owned(), source })?;
     files.insert(PathBuf::from("build.rs"), format_rust("build.rs", &build)?);
     let description = "Generated dynamics and H-infinity tracking controllers of hinfgen's arms (no_std)";
-    let deps = [(spec.base_package(), "base".to_owned())];
+    let deps = [(spec.base_package(), "base".to_owned(), false)];
     files.insert(
         PathBuf::from("Cargo.toml"),
         manifest(spec, &spec.crate_name, description, "", &arms, &deps, Role::Other)?,
@@ -511,22 +513,23 @@ fn render_entries(
             .render()
             .map_err(|source| RenderError::Template { what: format!("{dir}/src/lib.rs"), source })?;
         files.insert(PathBuf::from(format!("{dir}/src/lib.rs")), format_rust(&dir, &lib)?);
+        // The arm crate with its `single` module: a study may run its laws in f32.
         let arm_deps = [
-            ("hinfgen-cli".to_owned(), "../../../cli".to_owned()),
-            (a.package.clone(), format!("../../{generated}/arms/{}", a.module)),
+            ("hinfgen-cli".to_owned(), "../../../cli".to_owned(), false),
+            (a.package.clone(), format!("../../{generated}/arms/{}", a.module), true),
         ];
         let description = format!("The hinfgen commands compiled for arm {}", a.module);
         files.insert(
             PathBuf::from(format!("{dir}/Cargo.toml")),
             manifest(spec, &package, &description, "", &[], &arm_deps, Role::Other)?,
         );
-        deps.push((package, dir));
+        deps.push((package, dir, false));
     }
     let lib = EntriesTemplate { banner: &ir_banner(ENTRIES_TEMPLATE), arms }
         .render()
         .map_err(|source| RenderError::Template { what: "src/lib.rs".to_owned(), source })?;
     files.insert(PathBuf::from("src/lib.rs"), format_rust("src/lib.rs", &lib)?);
-    deps.push(("hinfgen-cli".to_owned(), "../cli".to_owned()));
+    deps.push(("hinfgen-cli".to_owned(), "../cli".to_owned(), false));
     let description = "Every arm's hinfgen commands, each compiled in the arm's own crate";
     files.insert(
         PathBuf::from("Cargo.toml"),
@@ -552,7 +555,7 @@ fn manifest(
     description: &str,
     build_script: &str,
     arms: &[ArmView],
-    path_deps: &[(String, String)],
+    path_deps: &[(String, String, bool)],
     role: Role,
 ) -> Result<String, RenderError> {
     let text = ManifestTemplate {
