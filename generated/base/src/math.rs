@@ -378,6 +378,8 @@ pub mod lanes {
             Self([-self.0[0], -self.0[1]])
         }
     }
+    /// A function over two plants' flat inputs and outputs ([`PairCall::call`]).
+    pub type PairFn = fn([&[&[f64]]; 2], [&mut [f64]; 2]);
     /// A closed-loop function on two plants by name: `call([a, b], [out_a, out_b])` evaluates it
     /// at plant a's flat column-major inputs in lane 0 and plant b's in lane 1, and writes each
     /// plant's outputs, concatenated, as [`crate::Function::call`] does for one plant.
@@ -386,7 +388,7 @@ pub mod lanes {
         /// The function's name.
         pub name: &'static str,
         /// Evaluates it on the two plants.
-        pub call: fn([&[&[f64]]; 2], [&mut [f64]; 2]),
+        pub call: PairFn,
     }
     /// Input `k` of both plants as one scalar of lanes.
     #[must_use]
