@@ -73,10 +73,11 @@ def closure(funcs: dict[str, tuple[int, list[str]]], root: str) -> list[str]:
 
 
 def symbol(funcs: dict[str, tuple[int, list[str]]], crate: str, path: str) -> str:
-    """The mangled name of `crate::path` (legacy Rust mangling: length-prefixed parts)."""
+    """The mangled name of `crate::path`: in both the legacy (`_ZN`) and the v0 (`_R`) Rust
+    mangling a path's identifiers stand length-prefixed and in a row."""
     parts = [crate, *path.split("::")]
     key = "".join(f"{len(p)}{p}" for p in parts)
-    found = [s for s in funcs if key in s and s.startswith("_ZN")]
+    found = [s for s in funcs if key in s and s.startswith(("_ZN", "_R"))]
     if len(found) != 1:
         raise SystemExit(
             f"error: {crate}::{path}: {len(found)} symbols in the firmware (is it built with debug symbols?)"
