@@ -14,9 +14,10 @@ place through `measured.refresh`, with the same function `python -m design build
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
+
+from . import jsonrecord
 
 RECORD = Path(__file__).resolve().parents[1] / "docs" / "f32-error.json"
 HEADING = "## Single precision: the error of the f32 functions"
@@ -24,15 +25,7 @@ HEADING = "## Single precision: the error of the f32 functions"
 
 def load_record(path: Path = RECORD) -> dict[str, Any] | None:
     """The record `make f32-error` wrote, or None if there is none."""
-    try:
-        record: dict[str, Any] = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        return None
-    return record
-
-
-def dumps_record(record: dict[str, Any]) -> str:
-    return json.dumps(record, sort_keys=True, indent=1, ensure_ascii=False) + "\n"
+    return jsonrecord.load(path)
 
 
 def rows(functions: list[dict[str, Any]]) -> list[str]:

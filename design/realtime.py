@@ -18,9 +18,10 @@ bytes.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
+
+from . import jsonrecord
 
 RECORD = Path(__file__).resolve().parents[1] / "docs" / "realtime.json"
 HEADING = "## Real-time: the control update"
@@ -31,15 +32,7 @@ FAST_SINE = "8·10⁵ rad"
 
 def load_record(path: Path = RECORD) -> dict[str, Any] | None:
     """The record `make realtime` wrote, or None if there is none."""
-    try:
-        record: dict[str, Any] = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        return None
-    return record
-
-
-def dumps_record(record: dict[str, Any]) -> str:
-    return json.dumps(record, sort_keys=True, indent=1, ensure_ascii=False) + "\n"
+    return jsonrecord.load(path)
 
 
 def measured_rows(measured: list[tuple[str, dict[str, Any]]], with_arm: bool) -> list[str]:

@@ -22,7 +22,7 @@ import platform
 import subprocess
 from pathlib import Path
 
-from design import f32_error, measured, realtime
+from design import f32_error, jsonrecord, measured, realtime
 from tools import records
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -86,7 +86,7 @@ def main() -> int:
             for f in files
         },
     }
-    JSON.write_text(f32_error.dumps_record(record), encoding="utf-8")
+    JSON.write_text(jsonrecord.dumps(record), encoding="utf-8")
     changed = measured.refresh(IR, realtime.load_record(), record)
     print(
         f"make f32-error: {RECORD.relative_to(ROOT)}, {JSON.relative_to(ROOT)}; the single-precision section of "

@@ -25,7 +25,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from design import f32_error, measured, realtime
+from design import f32_error, jsonrecord, measured, realtime
 from tools import records
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -193,7 +193,7 @@ def main() -> int:
         "arms": {arm: measure(args.binary, arm, code) for arm in arms()},
     }
     assert set(realtime.LAWS) == {name for name, _ in laws()}, laws()
-    JSON.write_text(realtime.dumps_record(record), encoding="utf-8")
+    JSON.write_text(jsonrecord.dumps(record), encoding="utf-8")
     body = "\n".join(
         [
             f"{record['tools']}.",
