@@ -292,6 +292,16 @@ def sweep_shard(
     run failed), ``saturated`` ((stop - start, runs) bool) and ``failures`` ((sample, run,
     message) for each failed run)."""
 
+def frozen_analysis(path: str | PathLike[str], *, ir: str | PathLike[str] = "design/ir") -> list[dict[str, Any]]:
+    """The frozen-configuration linear analysis of study `path`, the data of its report's section
+    "Linear analysis at frozen configurations": one dict per controller and plant (`controller`,
+    `plant` ("nominal" or "plant"), `gamma`, `generated`, `dt`, `omega`, `points`); each point a
+    dict of `t`, `q`, the plant's `a` and `b`, the feedback `k` (δτ = K δx), `w`, `ku`, `r`,
+    `poles`, `weighted_error` and `performance` ((H∞ norm, ω)), `sigma` (σ_max of w → W x over
+    `omega`), `margins` (per-joint arrays `alpha`, `gain_low`, `gain_high`, `phase_deg`, `omega`,
+    `classical_phase_deg`, `crossover`) and, under `control_period`, `sampled` (`phi`, `gamma`,
+    `poles`, `margins`). Errors are the CLI's one-line messages, as `ValueError`."""
+
 def report_sweep(
     path: str | PathLike[str],
     out: str | PathLike[str],

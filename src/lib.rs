@@ -20,7 +20,7 @@
 pub use hinfgen_cli::output;
 pub use hinfgen_report as report;
 pub use hinfgen_sim::{Arm, ControllerDesign, Design, ParamSet, PlanarParams, SpatialParams, rng};
-pub use hinfgen_sim::{analysis, controller, disturbance, law, payload, trajectory};
+pub use hinfgen_sim::{analysis, controller, disturbance, law, linear, payload, trajectory};
 pub use hinfgen_study as study;
 
 /// The generated arms behind one trait, and each arm's type by name (`hinfgen::arm::Ur5`).
@@ -123,6 +123,13 @@ pub mod job {
             progress,
             given,
         )
+    }
+
+    pub use hinfgen_cli::job::{FrozenFlat, FrozenPointFlat, MarginsFlat, SampledFlat};
+
+    /// [`hinfgen_cli::job::frozen_analysis`] over every arm's entry.
+    pub fn frozen_analysis(file: &Path, ir: &Path) -> Result<Vec<FrozenFlat>, String> {
+        hinfgen_cli::job::frozen_analysis(hinfgen_entries::ARMS, file, ir)
     }
 
     /// [`hinfgen_cli::job::sweep_plan`] over every arm's entry.

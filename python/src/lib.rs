@@ -451,6 +451,77 @@ fn report_sweep(
     .map_err(PyValueError::new_err)
 }
 
+/// A list of rows as a 2-D float64 array.
+fn matrix<'py>(py: Python<'py>, m: &[Vec<f64>]) -> PyResult<Bound<'py, PyAny>> {
+    let cols = m.first().map_or(0, Vec::len);
+    Ok(numpy::PyArray1::from_iter(py, m.iter().flatten().copied()).reshape([m.len(), cols])?.into_any())
+}
+
+/// Complex numbers from (re, im) pairs, as a complex128 array.
+fn complexes<'py>(py: Python<'py>, z: &[(f64, f64)]) -> Bound<'py, PyAny> {
+    numpy::PyArray1::from_iter(py, z.iter().map(|(re, im)| numpy::Complex64::new(*re, *im))).into_any()
+}
+
+/// Loop margins as a dict of arrays, one entry per joint.
+fn margins_dict<'py>(py: Python<'py>, m: &[hinfgen::job::MarginsFlat]) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let names = ["alpha", "gain_low", "gain_high", "phase_deg", "omega", "classical_phase_deg", "crossover"];
+    for (k, name) in names.iter().enumerate() {
+        d.set_item(*name, numpy::PyArray1::from_iter(py, m.iter().map(|x| x[k])))?;
+    }
+    Ok(d)
+}
+
+/// The frozen-configuration linear analysis of study `path` (what its report's section "Linear
+/// analysis at frozen configurations" shows): a list with one dict per controller and plant
+/// (`controller`, `plant` ("nominal" or "plant"), `gamma`, `generated`, `dt`, `omega`,
+/// `points`); each point a dict of `t`, `q`, the plant's `a`, `b`, the feedback `k`, `w`,
+/// `ku`, `r`, `poles`, `weighted_error` and `performance` ((norm, ω)), `sigma` (over `omega`),
+/// `margins` (a dict of per-joint arrays) and, under `control_period`, `sampled` (`phi`,
+/// `gamma`, `poles`, `margins`).
+#[pyfunction]
+#[pyo3(signature = (path, *, ir = PathBuf::from("design/ir")))]
+fn frozen_analysis<'py>(py: Python<'py>, path: PathBuf, ir: PathBuf) -> PyResult<Vec<Bound<'py, PyDict>>> {
+    let all = py.detach(move || hinfgen::job::frozen_analysis(&path, &ir)).map_err(PyValueError::new_err)?;
+    let mut out = Vec::new();
+    for f in &all {
+        let d = PyDict::new(py);
+        d.set_item("controller", &f.controller)?;
+        d.set_item("plant", &f.plant)?;
+        d.set_item("gamma", f.gamma)?;
+        d.set_item("generated", f.generated)?;
+        d.set_item("dt", f.dt)?;
+        d.set_item("omega", numpy::PyArray1::from_slice(py, &f.omega))?;
+        let mut points = Vec::new();
+        for p in &f.points {
+            let e = PyDict::new(py);
+            e.set_item("t", p.t)?;
+            e.set_item("q", numpy::PyArray1::from_slice(py, &p.q))?;
+            for (name, m) in [("a", &p.a), ("b", &p.b), ("k", &p.k), ("w", &p.w), ("ku", &p.ku)] {
+                e.set_item(name, matrix(py, m)?)?;
+            }
+            e.set_item("r", p.r)?;
+            e.set_item("poles", complexes(py, &p.poles))?;
+            e.set_item("weighted_error", p.weighted_error)?;
+            e.set_item("performance", p.performance)?;
+            e.set_item("sigma", numpy::PyArray1::from_slice(py, &p.sigma))?;
+            e.set_item("margins", margins_dict(py, &p.margins)?)?;
+            if let Some(sampled) = &p.sampled {
+                let s = PyDict::new(py);
+                s.set_item("phi", matrix(py, &sampled.phi)?)?;
+                s.set_item("gamma", matrix(py, &sampled.gamma)?)?;
+                s.set_item("poles", complexes(py, &sampled.poles))?;
+                s.set_item("margins", margins_dict(py, &sampled.margins)?)?;
+                e.set_item("sampled", s)?;
+            }
+            points.push(e);
+        }
+        d.set_item("points", points)?;
+        out.push(d);
+    }
+    Ok(out)
+}
+
 /// The Rust ns per call of `arm`'s `function` ("mass_matrix" or "forward_dynamics") over the
 /// states of `q`, `qd`, `tau` ((S, n) each), called directly in a Rust loop, once per round:
 /// the baseline of `make bench-python`.
@@ -491,6 +562,7 @@ fn hinfgen_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep_plan, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_shard, m)?)?;
     m.add_function(wrap_pyfunction!(report_sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(frozen_analysis, m)?)?;
     sweep::add(m)?;
     Ok(())
 }

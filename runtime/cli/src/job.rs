@@ -96,6 +96,154 @@ pub fn sweep_shard(
     }
 }
 
+/// The frozen-configuration linear analysis of study `file` (see [`study::frozen`]), as plain
+/// data for the Python binding.
+pub fn frozen_analysis(arms: &[&Entry], file: &Path, ir: &Path) -> Result<Vec<FrozenFlat>, String> {
+    let options = RunOptions { battery: false, uncertainty: false, samples: None };
+    match dispatch(arms, file, ir, &options, &study::Quiet, Action::Frozen)? {
+        Done::Frozen(f) => Ok(f),
+        _ => unreachable!("a frozen-analysis job returns the analysis"),
+    }
+}
+
+/// A matrix as rows.
+fn rows(m: &hinfgen_sim::DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect()
+}
+
+/// (re, im) of each complex number.
+fn pairs(z: &[hinfgen_sim::linear::C64]) -> Vec<(f64, f64)> {
+    z.iter().map(|z| (z.re, z.im)).collect()
+}
+
+/// One loop margin as (α, lowest gain, highest gain, phase [deg], ω of the peak [rad/s],
+/// classical phase margin [deg] or NaN, its crossover [rad/s] or NaN).
+pub type MarginsFlat = [f64; 7];
+
+fn margins(m: &[hinfgen_sim::linear::Margins]) -> Vec<MarginsFlat> {
+    m.iter()
+        .map(|m| {
+            [
+                m.alpha,
+                m.gain.0,
+                m.gain.1,
+                m.phase_deg,
+                m.omega,
+                m.classical_phase_deg.unwrap_or(f64::NAN),
+                m.crossover.unwrap_or(f64::NAN),
+            ]
+        })
+        .collect()
+}
+
+/// One configuration of [`FrozenFlat`]; matrices as rows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrozenPointFlat {
+    /// The instant [s] and the configuration.
+    pub t: f64,
+    /// The reference configuration.
+    pub q: Vec<f64>,
+    /// The plant's A, B, the feedback K, the weight W and the auxiliary gain K_u, and r.
+    pub a: Vec<Vec<f64>>,
+    /// B = [0; M_p⁻¹].
+    pub b: Vec<Vec<f64>>,
+    /// δτ = K δx.
+    pub k: Vec<Vec<f64>>,
+    /// W of z = [W x; √r u].
+    pub w: Vec<Vec<f64>>,
+    /// u = K_u x.
+    pub ku: Vec<Vec<f64>>,
+    /// The weight of u in z.
+    pub r: f64,
+    /// Closed-loop poles (re, im).
+    pub poles: Vec<(f64, f64)>,
+    /// ‖w → W x‖∞ and its frequency (NaN if unstable).
+    pub weighted_error: (f64, f64),
+    /// ‖w → z‖∞ and its frequency (NaN if unstable).
+    pub performance: (f64, f64),
+    /// σ_max of w → W x over the analysis's frequencies.
+    pub sigma: Vec<f64>,
+    /// Each joint's margins.
+    pub margins: Vec<MarginsFlat>,
+    /// The sampled loop, under `control_period`.
+    pub sampled: Option<SampledFlat>,
+}
+
+/// The sampled loop of a [`FrozenPointFlat`]; matrices as rows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampledFlat {
+    /// Φ = e^(A T).
+    pub phi: Vec<Vec<f64>>,
+    /// Γ = ∫₀ᵀ e^(A s) ds B.
+    pub gamma: Vec<Vec<f64>>,
+    /// Poles of Φ + Γ K (re, im).
+    pub poles: Vec<(f64, f64)>,
+    /// Each joint's margins on the unit circle.
+    pub margins: Vec<MarginsFlat>,
+}
+
+/// One controller's frozen-configuration analysis on one plant, as plain data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrozenFlat {
+    /// The controller's name.
+    pub controller: String,
+    /// "nominal" or "plant".
+    pub plant: String,
+    /// γ* of the law.
+    pub gamma: f64,
+    /// Whether the Jacobians are the generated ones.
+    pub generated: bool,
+    /// The sampling period of the sampled loop [s].
+    pub dt: Option<f64>,
+    /// The frequencies of the σ curves [rad/s].
+    pub omega: Vec<f64>,
+    /// The configurations.
+    pub points: Vec<FrozenPointFlat>,
+}
+
+impl FrozenFlat {
+    fn of<const N: usize>(f: &study::frozen::Frozen<N>) -> FrozenFlat {
+        let nan = (f64::NAN, f64::NAN);
+        FrozenFlat {
+            controller: f.controller.clone(),
+            plant: match f.plant {
+                study::frozen::PlantKind::Nominal => "nominal",
+                study::frozen::PlantKind::Study => "plant",
+            }
+            .to_owned(),
+            gamma: f.gamma,
+            generated: f.generated,
+            dt: f.dt,
+            omega: f.omega.clone(),
+            points: f
+                .points
+                .iter()
+                .map(|p| FrozenPointFlat {
+                    t: p.t,
+                    q: p.q.to_vec(),
+                    a: rows(&p.linear.plant.a),
+                    b: rows(&p.linear.plant.b),
+                    k: rows(&p.linear.plant.k),
+                    w: rows(&p.linear.w),
+                    ku: rows(&p.linear.ku),
+                    r: p.linear.r,
+                    poles: pairs(&p.poles),
+                    weighted_error: p.weighted_error.unwrap_or(nan),
+                    performance: p.performance.unwrap_or(nan),
+                    sigma: p.sigma.clone(),
+                    margins: margins(&p.margins),
+                    sampled: p.sampled.as_ref().map(|s| SampledFlat {
+                        phi: rows(&s.phi),
+                        gamma: rows(&s.gamma),
+                        poles: pairs(&s.poles),
+                        margins: margins(&s.margins),
+                    }),
+                })
+                .collect(),
+        }
+    }
+}
+
 fn dispatch(
     arms: &[&Entry],
     file: &Path,
@@ -122,6 +270,8 @@ enum Action<'a> {
     Plan,
     /// Run samples `start..stop` of its sweep on `threads` threads.
     Shard { start: usize, stop: usize, threads: usize },
+    /// Its frozen-configuration linear analysis.
+    Frozen,
 }
 
 /// What a [`StudyJob`] returns.
@@ -132,6 +282,8 @@ pub enum Done {
     Plan(SweepPlan),
     /// A shard's outcomes.
     Shard(FlatOutcomes),
+    /// The frozen-configuration analysis.
+    Frozen(Vec<FrozenFlat>),
 }
 
 /// A study to run for one arm (see [`run_study_to_folder`]).
@@ -151,6 +303,10 @@ impl ArmVisitor for StudyJob<'_> {
         let s = Study::<N>::new(self.file, &self.path).map_err(|e| e.to_string())?.with_design(design);
         let (out, given) = match self.action {
             Action::Report { out, given } => (out, given),
+            Action::Frozen => {
+                let frozen = study::frozen::frozen_analysis::<A, N>(&s).map_err(|e| e.to_string())?;
+                return Ok(Done::Frozen(frozen.iter().map(FrozenFlat::of).collect()));
+            }
             Action::Plan | Action::Shard { .. } => {
                 let plan = study::sweep_plan::<A, N>(&s, self.options)
                     .map_err(|e| e.to_string())?

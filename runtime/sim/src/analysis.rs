@@ -13,6 +13,7 @@ use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
 use crate::arm::Arm;
 use crate::controller::ControllerDesign;
 use crate::law::Law;
+use crate::linear::{Loop, StateSpace};
 use crate::simulate::Sample;
 use crate::trajectory::{Reference, Trajectory};
 
@@ -310,3 +311,136 @@ pub fn auxiliary_ratio<A: Arm<N>, const N: usize>(
 /// and far below any tracking error a disturbance leaves (a T_d run's feedback is 1e-4 to 1e-2 of
 /// the torque).
 pub const ROUND_OFF: f64 = 1e-9;
+
+/// A law's closed loop linearised about its reference at one instant, the configuration frozen:
+/// the plant δẋ = A δx + B (δτ + w_τ) with δx = [δq; δq̇] the deviation from the reference and
+/// w_τ a torque from outside, under the law's feedback δτ = K δx; the performance output is
+/// z = [W x; √r u] with x = [e; ė] = −δx and u = K_u x.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Linearised {
+    /// The plant and the law's feedback (A = [[0, I], [∂q̈/∂q, ∂q̈/∂q̇]], B = [0; M_p⁻¹]).
+    pub plant: Loop,
+    /// The performance weight W (2n × 2n).
+    pub w: DMatrix<f64>,
+    /// The auxiliary input's gain K_u (n × 2n; zero for computed torque) at the law's weight.
+    pub ku: DMatrix<f64>,
+    /// The weight r of u in z.
+    pub r: f64,
+    /// Whether the law's torque saturates at the reference on some joint (its feedback is then
+    /// zero there: that joint's loop is open).
+    pub saturated: bool,
+}
+
+impl Linearised {
+    /// The closed loop from the torque disturbance to the weighted error W x.
+    #[must_use]
+    pub fn to_weighted_error(&self) -> StateSpace {
+        self.plant.system(self.plant.b.clone(), self.w.clone())
+    }
+
+    /// The closed loop from the torque disturbance to the certificate's z = [W x; √r u].
+    #[must_use]
+    pub fn to_performance(&self) -> StateSpace {
+        let n2 = self.w.nrows();
+        let n = self.ku.nrows();
+        let mut c = DMatrix::<f64>::zeros(n2 + n, n2);
+        c.view_mut((0, 0), (n2, n2)).copy_from(&self.w);
+        c.view_mut((n2, 0), (n, n2)).copy_from(&(&self.ku * self.r.sqrt()));
+        self.plant.system(self.plant.b.clone(), c)
+    }
+}
+
+/// The Jacobian blocks a linearisation is made of, each n × n: the plant's ∂q̈/∂q and ∂q̈/∂q̇ at
+/// fixed torque, its ∂q̈/∂τ = M_p⁻¹, and the law's saturated ∂τ/∂q and ∂τ/∂q̇.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Blocks {
+    /// ∂q̈/∂q of the plant at fixed torque.
+    pub a_q: DMatrix<f64>,
+    /// ∂q̈/∂q̇ of the plant at fixed torque.
+    pub a_qd: DMatrix<f64>,
+    /// ∂q̈/∂τ = M_p⁻¹.
+    pub b: DMatrix<f64>,
+    /// ∂τ/∂q of the law's saturated torque.
+    pub k_q: DMatrix<f64>,
+    /// ∂τ/∂q̇ of the law's saturated torque.
+    pub k_qd: DMatrix<f64>,
+    /// Whether the torque saturates on some joint.
+    pub saturated: bool,
+}
+
+/// The linearisation's blocks by central differences of the law's command and the plant's
+/// forward dynamics (the reference the generated Jacobians are tested against, and the way for
+/// a controller whose model is not the arm's).
+#[must_use]
+pub fn blocks_by_differences<A: Arm<N>, const N: usize>(
+    law: Law,
+    d: &ControllerDesign<N>,
+    plant: &A::Params,
+    r: &Reference<N>,
+    effort: &[f64; N],
+) -> Blocks {
+    let saturate = |tau: [f64; N]| -> [f64; N] { core::array::from_fn(|i| tau[i].clamp(-effort[i], effort[i])) };
+    let split =
+        |x: &[f64]| -> ([f64; N], [f64; N]) { (core::array::from_fn(|i| x[i]), core::array::from_fn(|i| x[N + i])) };
+    let x0: Vec<f64> = r.q.iter().chain(&r.qd).copied().collect();
+    let tau0 = saturate(law.command::<A, N>(d, r, &r.q, &r.qd).tau);
+    let torque = |x: &[f64]| -> Vec<f64> {
+        let (q, qd) = split(x);
+        saturate(law.command::<A, N>(d, r, &q, &qd).tau).to_vec()
+    };
+    let rate = |x: &[f64]| -> Vec<f64> {
+        let (q, qd) = split(x);
+        A::forward_dynamics_param(&q, &qd, &tau0, plant).to_vec()
+    };
+    let k = jacobian(N, &torque, &x0);
+    let a = jacobian(N, &rate, &x0);
+    let m = A::mass_matrix_param(&r.q, plant);
+    let b =
+        DMatrix::from_fn(N, N, |i, j| m[i][j]).try_inverse().unwrap_or_else(|| DMatrix::from_element(N, N, f64::NAN));
+    let command = law.command::<A, N>(d, r, &r.q, &r.qd).tau;
+    Blocks {
+        a_q: a.columns(0, N).into_owned(),
+        a_qd: a.columns(N, N).into_owned(),
+        b,
+        k_q: k.columns(0, N).into_owned(),
+        k_qd: k.columns(N, N).into_owned(),
+        saturated: (0..N).any(|i| command[i].abs() > effort[i]),
+    }
+}
+
+/// The linearisation of `law` with design `d` on `plant` about the reference sample `r` (the
+/// arm on its reference, no torque from outside, torques saturated at ±`effort`), from `blocks`.
+#[must_use]
+pub fn linearise<A: Arm<N>, const N: usize>(
+    law: Law,
+    d: &ControllerDesign<N>,
+    q: &[f64; N],
+    blocks: &Blocks,
+) -> Linearised {
+    let mut a = DMatrix::<f64>::zeros(2 * N, 2 * N);
+    a.view_mut((0, N), (N, N)).fill_with_identity();
+    a.view_mut((N, 0), (N, N)).copy_from(&blocks.a_q);
+    a.view_mut((N, N), (N, N)).copy_from(&blocks.a_qd);
+    let mut b = DMatrix::<f64>::zeros(2 * N, N);
+    b.view_mut((N, 0), (N, N)).copy_from(&blocks.b);
+    let mut k = DMatrix::<f64>::zeros(N, 2 * N);
+    k.view_mut((0, 0), (N, N)).copy_from(&blocks.k_q);
+    k.view_mut((0, N), (N, N)).copy_from(&blocks.k_qd);
+    // u is linear in (e, ė) at fixed q: its columns at unit errors are K_u, exactly.
+    let unit = |k: usize| -> [f64; N] { core::array::from_fn(|i| if i == k { 1.0 } else { 0.0 }) };
+    let mut ku = DMatrix::<f64>::zeros(N, 2 * N);
+    for c in 0..2 * N {
+        let (e, ed) = if c < N { (unit(c), [0.0; N]) } else { ([0.0; N], unit(c - N)) };
+        let u = law.auxiliary::<A, N>(d, q, &e, &ed);
+        for i in 0..N {
+            ku[(i, c)] = u[i];
+        }
+    }
+    Linearised {
+        plant: Loop { a, b, k, dt: None },
+        w: DMatrix::from_fn(2 * N, 2 * N, |i, j| d.w[i][j]),
+        ku,
+        r: law.weight(d),
+        saturated: blocks.saturated,
+    }
+}

@@ -9,8 +9,9 @@
 //! Modules, each importing only those listed before it: [`arm`] and [`dispatch`] (the arms' trait,
 //! and work for an arm chosen at run time), [`controller`] (the design the laws run with), [`trajectory`], [`friction`],
 //! [`disturbance`], [`payload`], [`plant`], [`law`] (the control laws), [`limits`] (joint limits
-//! and hard stops), `integrate` (RK4, Dormand–Prince), [`simulate`] (scenario, run, metrics) and
-//! [`analysis`] (the closed loop's steady state, poles and frozen-configuration gain).
+//! and hard stops), `integrate` (RK4, Dormand–Prince), [`simulate`] (scenario, run, metrics), [`linear`] (frequency responses,
+//! H∞ norms, poles, disk margins and the zero-order hold of a linear loop) and [`analysis`] (the
+//! closed loop's steady state, poles, frozen-configuration gain and linearisation).
 
 pub mod analysis;
 pub mod arm;
@@ -21,6 +22,7 @@ pub mod friction;
 mod integrate;
 pub mod law;
 pub mod limits;
+pub mod linear;
 pub mod payload;
 pub mod plant;
 pub mod simulate;
@@ -31,5 +33,5 @@ pub use controller::{ControllerDesign, DesignSource};
 pub use hinfgen_core::rng;
 pub use law::{Law, Precision};
 pub use limits::{HardStops, Limits};
-pub use nalgebra::Complex;
+pub use nalgebra::{Complex, DMatrix};
 pub use simulate::{Integrator, Metrics, Run, Sample, Scenario, SimError, simulate, simulate_metrics};

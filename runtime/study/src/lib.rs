@@ -8,12 +8,13 @@
 //! Modules, each importing only those listed before it and `hinfgen-sim`: [`design`] (the arm's
 //! controller design, from its IR), [`error`], [`plant`]
 //! (the `[plant]` table and the plant it builds), [`spec`] (the file's serde types), [`load`]
-//! (reading files), [`study`] (validation and the runs), [`battery`], [`sweep`] (Monte Carlo)
-//! and [`run`] ([`run_study`]).
+//! (reading files), [`study`] (validation and the runs), [`battery`], [`sweep`] (Monte Carlo),
+//! [`frozen`] (the frozen-configuration linear analysis) and [`run`] ([`run_study`]).
 
 pub mod battery;
 pub mod design;
 pub mod error;
+pub mod frozen;
 pub mod load;
 pub mod plant;
 pub mod run;

@@ -10,6 +10,7 @@ mod design;
 pub mod extra;
 mod friction;
 mod limits;
+mod linear;
 mod notes;
 mod paper;
 mod precision;
@@ -37,6 +38,7 @@ pub fn list<A: Arm<N>, const N: usize>() -> Vec<SectionFn<A, N>> {
         saturation::section::<A, N>,
         limits::section::<A, N>,
         certificate::section::<A, N>,
+        linear::section::<A, N>,
         robustness::section::<A, N>,
         extra::section::<A, N>,
         notes::section::<A, N>,
