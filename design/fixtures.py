@@ -45,6 +45,7 @@ def coverage_spec() -> FunctionSpec:
         ca.atan2(a, b),
         ca.fmin(a, b),
         ca.fmax(a, b),
+        a <= b,
     ]
     out = ca.vertcat(*terms, c)
     y = ca.SX.sym("y", 2, 2)

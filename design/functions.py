@@ -6,7 +6,7 @@ units and docs given here become the Rust doc comments.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -14,7 +14,7 @@ import numpy as np
 
 from . import control, dynamics, hinf, spatial
 from .config import ArmConfig, ConfigError
-from .model import Params
+from .model import Params, ldlt_solve
 from .sampling import MAX_CONDITION, Sampling, analyse, conditioning
 from .spatial import joints
 
@@ -113,11 +113,21 @@ def op_count(f: ca.Function) -> int:
 
 
 def _cheapest(
-    name: str, doc: str, inputs: list[Binding], port: Port, candidates: dict[str, tuple[ca.SX, str]]
+    name: str,
+    doc: str,
+    inputs: list[Binding],
+    port: Port | list[Port],
+    candidates: Mapping[str, tuple[ca.SX | list[ca.SX], str]],
 ) -> FunctionSpec:
-    """Each candidate derivation (label -> expression, how it is derived) after CSE; the one with
-    the fewest operations is shipped, and every candidate's count is recorded."""
-    built = {label: (_function(name, doc + how, inputs, [(e, port)]), how) for label, (e, how) in candidates.items()}
+    """Each candidate derivation (label -> expression, or one expression per port of a tuple
+    function, and how it is derived) after CSE; the one with the fewest operations is shipped,
+    and every candidate's count is recorded."""
+    ports = port if isinstance(port, list) else [port]
+
+    def outputs(e: ca.SX | list[ca.SX]) -> list[Binding]:
+        return list(zip(e if isinstance(e, list) else [e], ports, strict=True))
+
+    built = {label: (_function(name, doc + how, inputs, outputs(e)), how) for label, (e, how) in candidates.items()}
     counts = {label: op_count(spec.function) for label, (spec, _) in built.items()}
     best = min(counts, key=lambda label: (counts[label], label))
     spec = built[best][0]
@@ -229,7 +239,108 @@ def _dynamics_functions(
             v.append(_cheapest(name + suffix, text, inputs, port, options))
         else:
             v.append(_function(name + suffix, doc(name, text), inputs, [(expr, port)]))
+    if not suffix:
+        v.extend(_derivative_functions(n, dyn, P_q, P_qd, P_qdd, P_tau))
     return v, dyn
+
+
+def ldlt_solve_columns(m: ca.SX, b: ca.SX) -> ca.SX:
+    """X = M⁻¹ B column by column by the unrolled LDLᵀ (design/model.py); the factorisation is
+    built once per column and CSE keeps one copy of it."""
+    return ca.horzcat(*[ldlt_solve(m, b[:, j]) for j in range(b.shape[1])])
+
+
+def _derivative_functions(
+    n: int, dyn: dynamics.Dynamics, P_q: Binding, P_qd: Binding, P_qdd: Binding, P_tau: Binding
+) -> list[FunctionSpec]:
+    """The nominal model's first derivatives: ∂ID/∂q, ∂ID/∂q̇, ∂FD/∂q, ∂FD/∂q̇ and M⁻¹ = ∂FD/∂τ.
+
+    Each from several derivations, the cheapest after CSE shipped: CasADi's AD (`ca.jacobian`)
+    of every recursive or Lagrangian ID and FD graph the model has; ∂ID/∂q̇ also as 2 C(q, q̇)
+    (C q̇ is a quadratic form in q̇ with symmetric Christoffel symbols, so ∂(C q̇)/∂q̇ = 2C; M q̈
+    and G do not depend on q̇); ∂FD/∂x as −M⁻¹ ∂ID/∂x at q̈ = FD (differentiate M q̈ + h = τ at
+    fixed τ: M ∂q̈/∂x + ∂ID/∂x = 0), M⁻¹ by the unrolled LDLᵀ; and M⁻¹ as the LDLᵀ solve of I
+    or AD of FD in τ (FD is affine in τ)."""
+    q, qd, qdd, tau = P_q[0], P_qd[0], P_qdd[0], P_tau[0]
+    ids = dyn.alternatives.get("inverse_dynamics", {"rnea": (dyn.inverse_dynamics, "")})
+    fds = dyn.alternatives.get("forward_dynamics", {"fd": (dyn.forward_dynamics, "")})
+    cs = dyn.alternatives.get("coriolis_matrix", {"c": (dyn.coriolis_matrix, "")})
+    zero = ca.SX.zeros(n, 1)
+    m = dyn.mass_matrix
+    fd = dyn.forward_dynamics  # q̈ at which −M⁻¹ ∂ID/∂x is evaluated
+
+    def ad(expr: ca.SX, x: ca.SX) -> ca.SX:
+        return ca.jacobian(expr, x)
+
+    did_dq = {
+        f"ad_{k}": (ad(e, q), f" By CasADi's AD (ca.jacobian) of the {k.replace('_', ' ')} inverse dynamics.{h}")
+        for k, (e, h) in ids.items()
+    }
+    did_dqd = {
+        f"ad_{k}": (
+            ad(ca.substitute(e, qdd, zero), qd),
+            f" By CasADi's AD (ca.jacobian) of the {k.replace('_', ' ')} inverse dynamics.{h}",
+        )
+        for k, (e, h) in ids.items()
+    }
+    did_dqd |= {
+        f"two_c_{k}": (2.0 * e, f" As 2 C(q, q̇) (∂(C q̇)/∂q̇ = 2C for the Christoffel C).{h}") for k, (e, h) in cs.items()
+    }
+    minv = {"ldlt": (ldlt_solve_columns(m, ca.SX.eye(n)), " As the unrolled LDLᵀ solve of M X = I.")}
+    minv |= {
+        f"ad_{k}": (ad(e, tau), f" By CasADi's AD of the forward dynamics in τ (it is affine in τ).{h}")
+        for k, (e, h) in fds.items()
+    }
+    dfd: dict[str, dict[str, tuple[ca.SX, str]]] = {"q": {}, "qd": {}}
+    for x, key, did in ((q, "q", did_dq), (qd, "qd", did_dqd)):
+        for k, (e, h) in fds.items():
+            dfd[key][f"ad_{k}"] = (ad(e, x), f" By CasADi's AD (ca.jacobian) of the {k.replace('_', ' ')} forward dynamics.{h}")
+        for k, (e, h) in did.items():
+            if not k.startswith("ad_"):
+                continue
+            at = ca.substitute(e, qdd, fd)
+            dfd[key][f"minv_id_{k.removeprefix('ad_')}"] = (
+                -ldlt_solve_columns(m, at),
+                f" As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the {k.removeprefix('ad_').replace('_', ' ')} "
+                "inverse dynamics, M⁻¹ by the unrolled LDLᵀ.",
+            )
+    return [
+        _cheapest(
+            "inverse_dynamics_dq",
+            "∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).",
+            [P_q, P_qd, P_qdd],
+            Port("did_dq", n, n, "N m/rad", "∂ID/∂q"),
+            did_dq,
+        ),
+        _cheapest(
+            "inverse_dynamics_dqd",
+            "∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).",
+            [P_q, P_qd],
+            Port("did_dqd", n, n, "N m s/rad", "∂ID/∂q̇"),
+            did_dqd,
+        ),
+        _cheapest(
+            "forward_dynamics_dq",
+            "∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).",
+            [P_q, P_qd, P_tau],
+            Port("dfd_dq", n, n, "1/s^2", "∂FD/∂q"),
+            dfd["q"],
+        ),
+        _cheapest(
+            "forward_dynamics_dqd",
+            "∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).",
+            [P_q, P_qd, P_tau],
+            Port("dfd_dqd", n, n, "1/s", "∂FD/∂q̇"),
+            dfd["qd"],
+        ),
+        _cheapest(
+            "mass_matrix_inverse",
+            "M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).",
+            [P_q],
+            Port("minv", n, n, "1/(kg m^2)", "M(q)⁻¹"),
+            minv,
+        ),
+    ]
 
 
 # The suggested r keeps the sampled loop stable at this multiple of the control period.
@@ -277,6 +388,9 @@ def check_control_period(
 
 # The laws a closed-loop function is built for: those of the reference signals, as the simulator runs them.
 CLOSED_LOOP_LAWS = ("computed_torque", "hinf_torque")
+# The functions the arm crate's `lanes` module prints on two f64 lanes: the closed-loop functions
+# (their Jacobians are for analysis, not for the simulator's inner loop).
+LANES = tuple("closed_loop_" + law for law in CLOSED_LOOP_LAWS)
 
 
 def closed_loop_functions(
@@ -317,11 +431,12 @@ def closed_loop_functions(
             f"The closed loop under {law}: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with "
             f"τ = {law}(...) saturated at ±effort on the nominal model, in one graph."
         )
+        inputs = [*signals, *design_inputs, *psyms]
         out.append(
             _function(
                 "closed_loop_" + law,
                 doc,
-                [*signals, *design_inputs, *psyms],
+                inputs,
                 [
                     (qdd, Port("qdd", n, 1, "rad/s^2", "the plant's joint accelerations")),
                     (tau, Port("tau", n, 1, "N m", "the applied torque: the law's, saturated at ±effort")),
@@ -329,7 +444,69 @@ def closed_loop_functions(
                 ],
             )
         )
+        out.append(closed_loop_jacobian(law, named, inputs, q, qd, tau, tau_ext, qdd, params))
     return out
+
+
+# The closed-loop Jacobian's outputs: (name, unit, doc), each n × n.
+JACOBIAN_PORTS = (
+    ("dqdd_dq", "1/s^2", "∂q̈/∂q of the plant's acceleration under the loop"),
+    ("dqdd_dqd", "1/s", "∂q̈/∂q̇ of the plant's acceleration under the loop"),
+    ("dqdd_dtau", "1/(kg m^2)", "∂q̈/∂τ_ext: the plant's M_p(q)⁻¹"),
+    ("dtau_dq", "N m/rad", "∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints"),
+    ("dtau_dqd", "N m s/rad", "∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints"),
+)
+
+
+def closed_loop_jacobian(
+    law: str,
+    named: dict[str, ca.Function],
+    inputs: list[Binding],
+    q: ca.SX,
+    qd: ca.SX,
+    tau: ca.SX,
+    tau_ext: ca.SX,
+    qdd: ca.SX,
+    params: list[ca.SX],
+) -> FunctionSpec:
+    """The Jacobian of `closed_loop_<law>` in the state (q, q̇) and τ_ext, at a frozen reference:
+    the plant's ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ_ext and the law's ∂τ/∂q, ∂τ/∂q̇, for linear analysis.
+
+    Two derivations, the cheaper shipped: CasADi's AD of the fused graph, and the chain rule
+    through the plant, q̈ = FD_p(q, q̇, τ(q, q̇) + τ_ext) ⇒ ∂q̈/∂x = M_p⁻¹ (∂τ/∂x − ∂ID_p/∂x) at
+    the q̈ the loop gives (M_p q̈ + h_p(q, q̇) = τ + τ_ext differentiated), with one LDLᵀ of
+    M_p for the 2n columns and I. The saturation min(max(τ, −e), e) differentiates to zero on
+    a saturated joint in both."""
+    n = q.shape[0]
+    ports = [Port(name, n, n, unit, doc) for name, unit, doc in JACOBIAN_PORTS]
+    dtau_dq, dtau_dqd = ca.jacobian(tau, q), ca.jacobian(tau, qd)
+    ad = [ca.jacobian(qdd, q), ca.jacobian(qdd, qd), ca.jacobian(qdd, tau_ext), dtau_dq, dtau_dqd]
+    a = ca.SX.sym("a", n)  # the plant's acceleration, substituted by the loop's
+    id_p = named["inverse_dynamics_param"](q, qd, a, *params)
+    did_dq = ca.substitute(ca.jacobian(id_p, q), a, qdd)
+    did_dqd = ca.substitute(ca.jacobian(ca.substitute(id_p, a, ca.SX.zeros(n, 1)), qd), a, qdd)
+    m_p = named["mass_matrix_param"](q, *params)
+    x = ldlt_solve_columns(m_p, ca.horzcat(dtau_dq - did_dq, dtau_dqd - did_dqd, ca.SX.eye(n)))
+    chain = [x[:, 0:n], x[:, n : 2 * n], x[:, 2 * n : 3 * n], dtau_dq, dtau_dqd]
+    doc = (
+        f"The Jacobian of closed_loop_{law} at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the "
+        "plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each "
+        "n × n, row i joint i)."
+    )
+    return _cheapest(
+        f"closed_loop_{law}_jacobian",
+        doc,
+        inputs,
+        ports,
+        {
+            "ad": (ad, " By CasADi's AD of the fused closed-loop graph."),
+            "chain": (
+                chain,
+                " By the chain rule through the plant: M_p⁻¹ (∂τ/∂x − ∂ID_p/∂x) at the loop's q̈, ∂τ and ∂ID_p by AD, "
+                "M_p⁻¹ by one unrolled LDLᵀ.",
+            ),
+        },
+    )
 
 
 def check_mass_matrix(cfg: ArmConfig, mass_matrix: ca.Function) -> None:

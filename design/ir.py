@@ -18,7 +18,7 @@ import numpy as np
 
 from . import facts
 from .config import ArmConfig
-from .functions import BENCHMARKED, PARAM_PORTS, Design, FunctionSpec, Port, nominal_parameters
+from .functions import BENCHMARKED, LANES, PARAM_PORTS, Design, FunctionSpec, Port, nominal_parameters
 from .hinf import Certificate
 from .model import angle_offset
 from .spatial.joints import REVOLUTE
@@ -56,6 +56,7 @@ BINARY = {
     ca.OP_ATAN2: "atan2",
     ca.OP_FMIN: "min",
     ca.OP_FMAX: "max",
+    ca.OP_LE: "le",  # 1 or 0: CasADi's derivative of fmin and fmax
 }
 
 
@@ -149,6 +150,7 @@ def function_ir(spec: FunctionSpec) -> dict[str, Any]:
         "inputs": [_port(p) for p in spec.inputs],
         "outputs": [_port(p) for p in spec.outputs],
         "benchmark": f.name() in BENCHMARKED,
+        "lanes": f.name() in LANES,
         "op_count": sum(counts.values()),
         "op_counts": counts,
         "instructions": instrs,

@@ -137,6 +137,53 @@ int32_t hinfgen_panda_kinetic_energy(const double q[7], const double qd[7], doub
 int32_t hinfgen_panda_potential_energy(const double q[7], double *v);
 
 /**
+ * ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).
+ * @param q joint angles [rad] (7 values)
+ * @param qd joint velocities [rad/s] (7 values)
+ * @param qdd joint accelerations [rad/s^2] (7 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (7x7 row-major, 49 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_inverse_dynamics_dq(const double q[7], const double qd[7], const double qdd[7], double did_dq[49]);
+
+/**
+ * ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).
+ * @param q joint angles [rad] (7 values)
+ * @param qd joint velocities [rad/s] (7 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (7x7 row-major, 49 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_inverse_dynamics_dqd(const double q[7], const double qd[7], double did_dqd[49]);
+
+/**
+ * ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (7 values)
+ * @param qd joint velocities [rad/s] (7 values)
+ * @param tau joint torques [N m] (7 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (7x7 row-major, 49 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_forward_dynamics_dq(const double q[7], const double qd[7], const double tau[7], double dfd_dq[49]);
+
+/**
+ * ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (7 values)
+ * @param qd joint velocities [rad/s] (7 values)
+ * @param tau joint torques [N m] (7 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (7x7 row-major, 49 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_forward_dynamics_dqd(const double q[7], const double qd[7], const double tau[7], double dfd_dqd[49]);
+
+/**
+ * M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
+ * @param q joint angles [rad] (7 values)
+ * @param minv out: M(q)⁻¹ [1/(kg m^2)] (7x7 row-major, 49 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_mass_matrix_inverse(const double q[7], double minv[49]);
+
+/**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
  * @param q measured joint angles [rad] (7 values)
  * @param qd measured joint velocities [rad/s] (7 values)
@@ -314,6 +361,33 @@ int32_t hinfgen_panda_potential_energy_param(const double q[7], const double mas
 int32_t hinfgen_panda_closed_loop_computed_torque(const double q[7], const double qd[7], const double q_ref[7], const double qd_ref[7], const double qdd_ref[7], const double tau_ext[7], const double effort[7], const double kp[49], const double kv[49], const double p21[49], const double p22[49], double r, const double mass[7], const double com[21], const double inertia[42], const double armature[7], double qdd[7], double tau[7], double u[7]);
 
 /**
+ * The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (7 values)
+ * @param qd measured joint velocities [rad/s] (7 values)
+ * @param q_ref reference joint angles [rad] (7 values)
+ * @param qd_ref reference joint velocities [rad/s] (7 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (7 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (7 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (7 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (7x7 row-major, 49 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (7x7 row-major, 49 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (7x7 row-major, 49 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (7x7 row-major, 49 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (7 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (7x3 row-major (3 per joint), 21 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (7x6 row-major (6 per joint), 42 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (7 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (7x7 row-major, 49 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (7x7 row-major, 49 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (7x7 row-major, 49 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (7x7 row-major, 49 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (7x7 row-major, 49 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_closed_loop_computed_torque_jacobian(const double q[7], const double qd[7], const double q_ref[7], const double qd_ref[7], const double qdd_ref[7], const double tau_ext[7], const double effort[7], const double kp[49], const double kv[49], const double p21[49], const double p22[49], double r, const double mass[7], const double com[21], const double inertia[42], const double armature[7], double dqdd_dq[49], double dqdd_dqd[49], double dqdd_dtau[49], double dtau_dq[49], double dtau_dqd[49]);
+
+/**
  * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
  * @param q measured joint angles [rad] (7 values)
  * @param qd measured joint velocities [rad/s] (7 values)
@@ -337,6 +411,33 @@ int32_t hinfgen_panda_closed_loop_computed_torque(const double q[7], const doubl
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_panda_closed_loop_hinf_torque(const double q[7], const double qd[7], const double q_ref[7], const double qd_ref[7], const double qdd_ref[7], const double tau_ext[7], const double effort[7], const double kp[49], const double kv[49], const double p21[49], const double p22[49], double r, const double mass[7], const double com[21], const double inertia[42], const double armature[7], double qdd[7], double tau[7], double u[7]);
+
+/**
+ * The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (7 values)
+ * @param qd measured joint velocities [rad/s] (7 values)
+ * @param q_ref reference joint angles [rad] (7 values)
+ * @param qd_ref reference joint velocities [rad/s] (7 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (7 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (7 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (7 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (7x7 row-major, 49 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (7x7 row-major, 49 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (7x7 row-major, 49 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (7x7 row-major, 49 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (7 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (7x3 row-major (3 per joint), 21 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (7x6 row-major (6 per joint), 42 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (7 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (7x7 row-major, 49 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (7x7 row-major, 49 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (7x7 row-major, 49 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (7x7 row-major, 49 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (7x7 row-major, 49 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_closed_loop_hinf_torque_jacobian(const double q[7], const double qd[7], const double q_ref[7], const double qd_ref[7], const double qdd_ref[7], const double tau_ext[7], const double effort[7], const double kp[49], const double kv[49], const double p21[49], const double p22[49], double r, const double mass[7], const double com[21], const double inertia[42], const double armature[7], double dqdd_dq[49], double dqdd_dqd[49], double dqdd_dtau[49], double dtau_dq[49], double dtau_dqd[49]);
 
 /**
  * The controller of arm panda: the design its laws take, the effort limits and the law.
@@ -469,6 +570,53 @@ int32_t hinfgen_paper_2link_kinetic_energy(const double q[2], const double qd[2]
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_paper_2link_potential_energy(const double q[2], double *v);
+
+/**
+ * ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).
+ * @param q joint angles [rad] (2 values)
+ * @param qd joint velocities [rad/s] (2 values)
+ * @param qdd joint accelerations [rad/s^2] (2 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (2x2 row-major, 4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_inverse_dynamics_dq(const double q[2], const double qd[2], const double qdd[2], double did_dq[4]);
+
+/**
+ * ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).
+ * @param q joint angles [rad] (2 values)
+ * @param qd joint velocities [rad/s] (2 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (2x2 row-major, 4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_inverse_dynamics_dqd(const double q[2], const double qd[2], double did_dqd[4]);
+
+/**
+ * ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (2 values)
+ * @param qd joint velocities [rad/s] (2 values)
+ * @param tau joint torques [N m] (2 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (2x2 row-major, 4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_forward_dynamics_dq(const double q[2], const double qd[2], const double tau[2], double dfd_dq[4]);
+
+/**
+ * ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (2 values)
+ * @param qd joint velocities [rad/s] (2 values)
+ * @param tau joint torques [N m] (2 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (2x2 row-major, 4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_forward_dynamics_dqd(const double q[2], const double qd[2], const double tau[2], double dfd_dqd[4]);
+
+/**
+ * M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
+ * @param q joint angles [rad] (2 values)
+ * @param minv out: M(q)⁻¹ [1/(kg m^2)] (2x2 row-major, 4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_mass_matrix_inverse(const double q[2], double minv[4]);
 
 /**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
@@ -657,6 +805,34 @@ int32_t hinfgen_paper_2link_potential_energy_param(const double q[2], const doub
 int32_t hinfgen_paper_2link_closed_loop_computed_torque(const double q[2], const double qd[2], const double q_ref[2], const double qd_ref[2], const double qdd_ref[2], const double tau_ext[2], const double effort[2], const double kp[4], const double kv[4], const double p21[4], const double p22[4], double r, const double mass[2], const double length[2], const double com[2], const double inertia[2], const double armature[2], double qdd[2], double tau[2], double u[2]);
 
 /**
+ * The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (2 values)
+ * @param qd measured joint velocities [rad/s] (2 values)
+ * @param q_ref reference joint angles [rad] (2 values)
+ * @param qd_ref reference joint velocities [rad/s] (2 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (2 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (2 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (2 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (2x2 row-major, 4 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (2x2 row-major, 4 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (2x2 row-major, 4 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (2x2 row-major, 4 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (2 values)
+ * @param length link lengths [m] (2 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (2 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (2 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (2 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (2x2 row-major, 4 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (2x2 row-major, 4 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (2x2 row-major, 4 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (2x2 row-major, 4 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (2x2 row-major, 4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_closed_loop_computed_torque_jacobian(const double q[2], const double qd[2], const double q_ref[2], const double qd_ref[2], const double qdd_ref[2], const double tau_ext[2], const double effort[2], const double kp[4], const double kv[4], const double p21[4], const double p22[4], double r, const double mass[2], const double length[2], const double com[2], const double inertia[2], const double armature[2], double dqdd_dq[4], double dqdd_dqd[4], double dqdd_dtau[4], double dtau_dq[4], double dtau_dqd[4]);
+
+/**
  * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
  * @param q measured joint angles [rad] (2 values)
  * @param qd measured joint velocities [rad/s] (2 values)
@@ -681,6 +857,34 @@ int32_t hinfgen_paper_2link_closed_loop_computed_torque(const double q[2], const
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_paper_2link_closed_loop_hinf_torque(const double q[2], const double qd[2], const double q_ref[2], const double qd_ref[2], const double qdd_ref[2], const double tau_ext[2], const double effort[2], const double kp[4], const double kv[4], const double p21[4], const double p22[4], double r, const double mass[2], const double length[2], const double com[2], const double inertia[2], const double armature[2], double qdd[2], double tau[2], double u[2]);
+
+/**
+ * The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (2 values)
+ * @param qd measured joint velocities [rad/s] (2 values)
+ * @param q_ref reference joint angles [rad] (2 values)
+ * @param qd_ref reference joint velocities [rad/s] (2 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (2 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (2 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (2 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (2x2 row-major, 4 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (2x2 row-major, 4 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (2x2 row-major, 4 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (2x2 row-major, 4 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (2 values)
+ * @param length link lengths [m] (2 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (2 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (2 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (2 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (2x2 row-major, 4 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (2x2 row-major, 4 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (2x2 row-major, 4 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (2x2 row-major, 4 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (2x2 row-major, 4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_closed_loop_hinf_torque_jacobian(const double q[2], const double qd[2], const double q_ref[2], const double qd_ref[2], const double qdd_ref[2], const double tau_ext[2], const double effort[2], const double kp[4], const double kv[4], const double p21[4], const double p22[4], double r, const double mass[2], const double length[2], const double com[2], const double inertia[2], const double armature[2], double dqdd_dq[4], double dqdd_dqd[4], double dqdd_dtau[4], double dtau_dq[4], double dtau_dqd[4]);
 
 /**
  * The controller of arm paper_2link: the design its laws take, the effort limits and the law.
@@ -813,6 +1017,53 @@ int32_t hinfgen_planar_3link_kinetic_energy(const double q[3], const double qd[3
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_planar_3link_potential_energy(const double q[3], double *v);
+
+/**
+ * ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).
+ * @param q joint angles [rad] (3 values)
+ * @param qd joint velocities [rad/s] (3 values)
+ * @param qdd joint accelerations [rad/s^2] (3 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (3x3 row-major, 9 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_inverse_dynamics_dq(const double q[3], const double qd[3], const double qdd[3], double did_dq[9]);
+
+/**
+ * ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).
+ * @param q joint angles [rad] (3 values)
+ * @param qd joint velocities [rad/s] (3 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (3x3 row-major, 9 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_inverse_dynamics_dqd(const double q[3], const double qd[3], double did_dqd[9]);
+
+/**
+ * ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (3 values)
+ * @param qd joint velocities [rad/s] (3 values)
+ * @param tau joint torques [N m] (3 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (3x3 row-major, 9 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_forward_dynamics_dq(const double q[3], const double qd[3], const double tau[3], double dfd_dq[9]);
+
+/**
+ * ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (3 values)
+ * @param qd joint velocities [rad/s] (3 values)
+ * @param tau joint torques [N m] (3 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (3x3 row-major, 9 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_forward_dynamics_dqd(const double q[3], const double qd[3], const double tau[3], double dfd_dqd[9]);
+
+/**
+ * M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
+ * @param q joint angles [rad] (3 values)
+ * @param minv out: M(q)⁻¹ [1/(kg m^2)] (3x3 row-major, 9 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_mass_matrix_inverse(const double q[3], double minv[9]);
 
 /**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
@@ -1001,6 +1252,34 @@ int32_t hinfgen_planar_3link_potential_energy_param(const double q[3], const dou
 int32_t hinfgen_planar_3link_closed_loop_computed_torque(const double q[3], const double qd[3], const double q_ref[3], const double qd_ref[3], const double qdd_ref[3], const double tau_ext[3], const double effort[3], const double kp[9], const double kv[9], const double p21[9], const double p22[9], double r, const double mass[3], const double length[3], const double com[3], const double inertia[3], const double armature[3], double qdd[3], double tau[3], double u[3]);
 
 /**
+ * The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (3 values)
+ * @param qd measured joint velocities [rad/s] (3 values)
+ * @param q_ref reference joint angles [rad] (3 values)
+ * @param qd_ref reference joint velocities [rad/s] (3 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (3 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (3 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (3 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (3x3 row-major, 9 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (3x3 row-major, 9 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (3x3 row-major, 9 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (3x3 row-major, 9 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (3 values)
+ * @param length link lengths [m] (3 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (3 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (3 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (3 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (3x3 row-major, 9 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (3x3 row-major, 9 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (3x3 row-major, 9 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (3x3 row-major, 9 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (3x3 row-major, 9 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_closed_loop_computed_torque_jacobian(const double q[3], const double qd[3], const double q_ref[3], const double qd_ref[3], const double qdd_ref[3], const double tau_ext[3], const double effort[3], const double kp[9], const double kv[9], const double p21[9], const double p22[9], double r, const double mass[3], const double length[3], const double com[3], const double inertia[3], const double armature[3], double dqdd_dq[9], double dqdd_dqd[9], double dqdd_dtau[9], double dtau_dq[9], double dtau_dqd[9]);
+
+/**
  * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
  * @param q measured joint angles [rad] (3 values)
  * @param qd measured joint velocities [rad/s] (3 values)
@@ -1025,6 +1304,34 @@ int32_t hinfgen_planar_3link_closed_loop_computed_torque(const double q[3], cons
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_planar_3link_closed_loop_hinf_torque(const double q[3], const double qd[3], const double q_ref[3], const double qd_ref[3], const double qdd_ref[3], const double tau_ext[3], const double effort[3], const double kp[9], const double kv[9], const double p21[9], const double p22[9], double r, const double mass[3], const double length[3], const double com[3], const double inertia[3], const double armature[3], double qdd[3], double tau[3], double u[3]);
+
+/**
+ * The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (3 values)
+ * @param qd measured joint velocities [rad/s] (3 values)
+ * @param q_ref reference joint angles [rad] (3 values)
+ * @param qd_ref reference joint velocities [rad/s] (3 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (3 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (3 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (3 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (3x3 row-major, 9 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (3x3 row-major, 9 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (3x3 row-major, 9 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (3x3 row-major, 9 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (3 values)
+ * @param length link lengths [m] (3 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (3 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (3 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (3 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (3x3 row-major, 9 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (3x3 row-major, 9 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (3x3 row-major, 9 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (3x3 row-major, 9 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (3x3 row-major, 9 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_closed_loop_hinf_torque_jacobian(const double q[3], const double qd[3], const double q_ref[3], const double qd_ref[3], const double qdd_ref[3], const double tau_ext[3], const double effort[3], const double kp[9], const double kv[9], const double p21[9], const double p22[9], double r, const double mass[3], const double length[3], const double com[3], const double inertia[3], const double armature[3], double dqdd_dq[9], double dqdd_dqd[9], double dqdd_dtau[9], double dtau_dq[9], double dtau_dqd[9]);
 
 /**
  * The controller of arm planar_3link: the design its laws take, the effort limits and the law.
@@ -1157,6 +1464,53 @@ int32_t hinfgen_planar_4link_kinetic_energy(const double q[4], const double qd[4
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_planar_4link_potential_energy(const double q[4], double *v);
+
+/**
+ * ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).
+ * @param q joint angles [rad] (4 values)
+ * @param qd joint velocities [rad/s] (4 values)
+ * @param qdd joint accelerations [rad/s^2] (4 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (4x4 row-major, 16 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_inverse_dynamics_dq(const double q[4], const double qd[4], const double qdd[4], double did_dq[16]);
+
+/**
+ * ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).
+ * @param q joint angles [rad] (4 values)
+ * @param qd joint velocities [rad/s] (4 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (4x4 row-major, 16 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_inverse_dynamics_dqd(const double q[4], const double qd[4], double did_dqd[16]);
+
+/**
+ * ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (4 values)
+ * @param qd joint velocities [rad/s] (4 values)
+ * @param tau joint torques [N m] (4 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (4x4 row-major, 16 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_forward_dynamics_dq(const double q[4], const double qd[4], const double tau[4], double dfd_dq[16]);
+
+/**
+ * ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (4 values)
+ * @param qd joint velocities [rad/s] (4 values)
+ * @param tau joint torques [N m] (4 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (4x4 row-major, 16 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_forward_dynamics_dqd(const double q[4], const double qd[4], const double tau[4], double dfd_dqd[16]);
+
+/**
+ * M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
+ * @param q joint angles [rad] (4 values)
+ * @param minv out: M(q)⁻¹ [1/(kg m^2)] (4x4 row-major, 16 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_mass_matrix_inverse(const double q[4], double minv[16]);
 
 /**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
@@ -1345,6 +1699,34 @@ int32_t hinfgen_planar_4link_potential_energy_param(const double q[4], const dou
 int32_t hinfgen_planar_4link_closed_loop_computed_torque(const double q[4], const double qd[4], const double q_ref[4], const double qd_ref[4], const double qdd_ref[4], const double tau_ext[4], const double effort[4], const double kp[16], const double kv[16], const double p21[16], const double p22[16], double r, const double mass[4], const double length[4], const double com[4], const double inertia[4], const double armature[4], double qdd[4], double tau[4], double u[4]);
 
 /**
+ * The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (4 values)
+ * @param qd measured joint velocities [rad/s] (4 values)
+ * @param q_ref reference joint angles [rad] (4 values)
+ * @param qd_ref reference joint velocities [rad/s] (4 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (4 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (4 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (4 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (4x4 row-major, 16 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (4x4 row-major, 16 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (4x4 row-major, 16 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (4x4 row-major, 16 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (4 values)
+ * @param length link lengths [m] (4 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (4 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (4 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (4 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (4x4 row-major, 16 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (4x4 row-major, 16 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (4x4 row-major, 16 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (4x4 row-major, 16 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (4x4 row-major, 16 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_closed_loop_computed_torque_jacobian(const double q[4], const double qd[4], const double q_ref[4], const double qd_ref[4], const double qdd_ref[4], const double tau_ext[4], const double effort[4], const double kp[16], const double kv[16], const double p21[16], const double p22[16], double r, const double mass[4], const double length[4], const double com[4], const double inertia[4], const double armature[4], double dqdd_dq[16], double dqdd_dqd[16], double dqdd_dtau[16], double dtau_dq[16], double dtau_dqd[16]);
+
+/**
  * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
  * @param q measured joint angles [rad] (4 values)
  * @param qd measured joint velocities [rad/s] (4 values)
@@ -1369,6 +1751,34 @@ int32_t hinfgen_planar_4link_closed_loop_computed_torque(const double q[4], cons
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_planar_4link_closed_loop_hinf_torque(const double q[4], const double qd[4], const double q_ref[4], const double qd_ref[4], const double qdd_ref[4], const double tau_ext[4], const double effort[4], const double kp[16], const double kv[16], const double p21[16], const double p22[16], double r, const double mass[4], const double length[4], const double com[4], const double inertia[4], const double armature[4], double qdd[4], double tau[4], double u[4]);
+
+/**
+ * The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (4 values)
+ * @param qd measured joint velocities [rad/s] (4 values)
+ * @param q_ref reference joint angles [rad] (4 values)
+ * @param qd_ref reference joint velocities [rad/s] (4 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (4 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (4 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (4 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (4x4 row-major, 16 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (4x4 row-major, 16 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (4x4 row-major, 16 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (4x4 row-major, 16 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (4 values)
+ * @param length link lengths [m] (4 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (4 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (4 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (4 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (4x4 row-major, 16 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (4x4 row-major, 16 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (4x4 row-major, 16 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (4x4 row-major, 16 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (4x4 row-major, 16 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_closed_loop_hinf_torque_jacobian(const double q[4], const double qd[4], const double q_ref[4], const double qd_ref[4], const double qdd_ref[4], const double tau_ext[4], const double effort[4], const double kp[16], const double kv[16], const double p21[16], const double p22[16], double r, const double mass[4], const double length[4], const double com[4], const double inertia[4], const double armature[4], double dqdd_dq[16], double dqdd_dqd[16], double dqdd_dtau[16], double dtau_dq[16], double dtau_dqd[16]);
 
 /**
  * The controller of arm planar_4link: the design its laws take, the effort limits and the law.
@@ -1501,6 +1911,53 @@ int32_t hinfgen_planar_6link_kinetic_energy(const double q[6], const double qd[6
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_planar_6link_potential_energy(const double q[6], double *v);
+
+/**
+ * ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param qdd joint accelerations [rad/s^2] (6 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_inverse_dynamics_dq(const double q[6], const double qd[6], const double qdd[6], double did_dq[36]);
+
+/**
+ * ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_inverse_dynamics_dqd(const double q[6], const double qd[6], double did_dqd[36]);
+
+/**
+ * ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param tau joint torques [N m] (6 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_forward_dynamics_dq(const double q[6], const double qd[6], const double tau[6], double dfd_dq[36]);
+
+/**
+ * ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param tau joint torques [N m] (6 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_forward_dynamics_dqd(const double q[6], const double qd[6], const double tau[6], double dfd_dqd[36]);
+
+/**
+ * M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
+ * @param q joint angles [rad] (6 values)
+ * @param minv out: M(q)⁻¹ [1/(kg m^2)] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_mass_matrix_inverse(const double q[6], double minv[36]);
 
 /**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
@@ -1689,6 +2146,34 @@ int32_t hinfgen_planar_6link_potential_energy_param(const double q[6], const dou
 int32_t hinfgen_planar_6link_closed_loop_computed_torque(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double length[6], const double com[6], const double inertia[6], const double armature[6], double qdd[6], double tau[6], double u[6]);
 
 /**
+ * The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (6 values)
+ * @param qd measured joint velocities [rad/s] (6 values)
+ * @param q_ref reference joint angles [rad] (6 values)
+ * @param qd_ref reference joint velocities [rad/s] (6 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (6 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (6 values)
+ * @param length link lengths [m] (6 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (6 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (6 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (6 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (6x6 row-major, 36 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (6x6 row-major, 36 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (6x6 row-major, 36 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (6x6 row-major, 36 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_closed_loop_computed_torque_jacobian(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double length[6], const double com[6], const double inertia[6], const double armature[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36], double dtau_dq[36], double dtau_dqd[36]);
+
+/**
  * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
  * @param q measured joint angles [rad] (6 values)
  * @param qd measured joint velocities [rad/s] (6 values)
@@ -1713,6 +2198,34 @@ int32_t hinfgen_planar_6link_closed_loop_computed_torque(const double q[6], cons
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_planar_6link_closed_loop_hinf_torque(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double length[6], const double com[6], const double inertia[6], const double armature[6], double qdd[6], double tau[6], double u[6]);
+
+/**
+ * The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (6 values)
+ * @param qd measured joint velocities [rad/s] (6 values)
+ * @param q_ref reference joint angles [rad] (6 values)
+ * @param qd_ref reference joint velocities [rad/s] (6 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (6 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (6 values)
+ * @param length link lengths [m] (6 values)
+ * @param com centre-of-mass distances from each link's joint, along the link [m] (6 values)
+ * @param inertia link inertias about their centres of mass [kg m^2] (6 values)
+ * @param armature reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (6 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (6x6 row-major, 36 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (6x6 row-major, 36 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (6x6 row-major, 36 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (6x6 row-major, 36 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_closed_loop_hinf_torque_jacobian(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double length[6], const double com[6], const double inertia[6], const double armature[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36], double dtau_dq[36], double dtau_dqd[36]);
 
 /**
  * The controller of arm planar_6link: the design its laws take, the effort limits and the law.
@@ -1845,6 +2358,53 @@ int32_t hinfgen_so101_kinetic_energy(const double q[5], const double qd[5], doub
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_so101_potential_energy(const double q[5], double *v);
+
+/**
+ * ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).
+ * @param q joint angles [rad] (5 values)
+ * @param qd joint velocities [rad/s] (5 values)
+ * @param qdd joint accelerations [rad/s^2] (5 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (5x5 row-major, 25 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_inverse_dynamics_dq(const double q[5], const double qd[5], const double qdd[5], double did_dq[25]);
+
+/**
+ * ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).
+ * @param q joint angles [rad] (5 values)
+ * @param qd joint velocities [rad/s] (5 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (5x5 row-major, 25 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_inverse_dynamics_dqd(const double q[5], const double qd[5], double did_dqd[25]);
+
+/**
+ * ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (5 values)
+ * @param qd joint velocities [rad/s] (5 values)
+ * @param tau joint torques [N m] (5 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (5x5 row-major, 25 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_forward_dynamics_dq(const double q[5], const double qd[5], const double tau[5], double dfd_dq[25]);
+
+/**
+ * ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (5 values)
+ * @param qd joint velocities [rad/s] (5 values)
+ * @param tau joint torques [N m] (5 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (5x5 row-major, 25 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_forward_dynamics_dqd(const double q[5], const double qd[5], const double tau[5], double dfd_dqd[25]);
+
+/**
+ * M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
+ * @param q joint angles [rad] (5 values)
+ * @param minv out: M(q)⁻¹ [1/(kg m^2)] (5x5 row-major, 25 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_mass_matrix_inverse(const double q[5], double minv[25]);
 
 /**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
@@ -2024,6 +2584,33 @@ int32_t hinfgen_so101_potential_energy_param(const double q[5], const double mas
 int32_t hinfgen_so101_closed_loop_computed_torque(const double q[5], const double qd[5], const double q_ref[5], const double qd_ref[5], const double qdd_ref[5], const double tau_ext[5], const double effort[5], const double kp[25], const double kv[25], const double p21[25], const double p22[25], double r, const double mass[5], const double com[15], const double inertia[30], const double armature[5], double qdd[5], double tau[5], double u[5]);
 
 /**
+ * The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (5 values)
+ * @param qd measured joint velocities [rad/s] (5 values)
+ * @param q_ref reference joint angles [rad] (5 values)
+ * @param qd_ref reference joint velocities [rad/s] (5 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (5 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (5 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (5 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (5x5 row-major, 25 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (5x5 row-major, 25 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (5x5 row-major, 25 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (5x5 row-major, 25 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (5 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (5x3 row-major (3 per joint), 15 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (5x6 row-major (6 per joint), 30 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (5 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (5x5 row-major, 25 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (5x5 row-major, 25 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (5x5 row-major, 25 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (5x5 row-major, 25 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (5x5 row-major, 25 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_closed_loop_computed_torque_jacobian(const double q[5], const double qd[5], const double q_ref[5], const double qd_ref[5], const double qdd_ref[5], const double tau_ext[5], const double effort[5], const double kp[25], const double kv[25], const double p21[25], const double p22[25], double r, const double mass[5], const double com[15], const double inertia[30], const double armature[5], double dqdd_dq[25], double dqdd_dqd[25], double dqdd_dtau[25], double dtau_dq[25], double dtau_dqd[25]);
+
+/**
  * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
  * @param q measured joint angles [rad] (5 values)
  * @param qd measured joint velocities [rad/s] (5 values)
@@ -2047,6 +2634,33 @@ int32_t hinfgen_so101_closed_loop_computed_torque(const double q[5], const doubl
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_so101_closed_loop_hinf_torque(const double q[5], const double qd[5], const double q_ref[5], const double qd_ref[5], const double qdd_ref[5], const double tau_ext[5], const double effort[5], const double kp[25], const double kv[25], const double p21[25], const double p22[25], double r, const double mass[5], const double com[15], const double inertia[30], const double armature[5], double qdd[5], double tau[5], double u[5]);
+
+/**
+ * The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (5 values)
+ * @param qd measured joint velocities [rad/s] (5 values)
+ * @param q_ref reference joint angles [rad] (5 values)
+ * @param qd_ref reference joint velocities [rad/s] (5 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (5 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (5 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (5 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (5x5 row-major, 25 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (5x5 row-major, 25 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (5x5 row-major, 25 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (5x5 row-major, 25 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (5 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (5x3 row-major (3 per joint), 15 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (5x6 row-major (6 per joint), 30 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (5 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (5x5 row-major, 25 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (5x5 row-major, 25 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (5x5 row-major, 25 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (5x5 row-major, 25 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (5x5 row-major, 25 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_closed_loop_hinf_torque_jacobian(const double q[5], const double qd[5], const double q_ref[5], const double qd_ref[5], const double qdd_ref[5], const double tau_ext[5], const double effort[5], const double kp[25], const double kv[25], const double p21[25], const double p22[25], double r, const double mass[5], const double com[15], const double inertia[30], const double armature[5], double dqdd_dq[25], double dqdd_dqd[25], double dqdd_dtau[25], double dtau_dq[25], double dtau_dqd[25]);
 
 /**
  * The controller of arm so101: the design its laws take, the effort limits and the law.
@@ -2179,6 +2793,53 @@ int32_t hinfgen_ur5_kinetic_energy(const double q[6], const double qd[6], double
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_ur5_potential_energy(const double q[6], double *v);
+
+/**
+ * ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param qdd joint accelerations [rad/s^2] (6 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_inverse_dynamics_dq(const double q[6], const double qd[6], const double qdd[6], double did_dq[36]);
+
+/**
+ * ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_inverse_dynamics_dqd(const double q[6], const double qd[6], double did_dqd[36]);
+
+/**
+ * ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param tau joint torques [N m] (6 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_forward_dynamics_dq(const double q[6], const double qd[6], const double tau[6], double dfd_dq[36]);
+
+/**
+ * ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param tau joint torques [N m] (6 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_forward_dynamics_dqd(const double q[6], const double qd[6], const double tau[6], double dfd_dqd[36]);
+
+/**
+ * M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
+ * @param q joint angles [rad] (6 values)
+ * @param minv out: M(q)⁻¹ [1/(kg m^2)] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_mass_matrix_inverse(const double q[6], double minv[36]);
 
 /**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
@@ -2358,6 +3019,33 @@ int32_t hinfgen_ur5_potential_energy_param(const double q[6], const double mass[
 int32_t hinfgen_ur5_closed_loop_computed_torque(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double com[18], const double inertia[36], const double armature[6], double qdd[6], double tau[6], double u[6]);
 
 /**
+ * The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (6 values)
+ * @param qd measured joint velocities [rad/s] (6 values)
+ * @param q_ref reference joint angles [rad] (6 values)
+ * @param qd_ref reference joint velocities [rad/s] (6 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (6 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (6 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (6x3 row-major (3 per joint), 18 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (6x6 row-major, 36 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (6 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (6x6 row-major, 36 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (6x6 row-major, 36 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (6x6 row-major, 36 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (6x6 row-major, 36 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_closed_loop_computed_torque_jacobian(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double com[18], const double inertia[36], const double armature[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36], double dtau_dq[36], double dtau_dqd[36]);
+
+/**
  * The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
  * @param q measured joint angles [rad] (6 values)
  * @param qd measured joint velocities [rad/s] (6 values)
@@ -2381,6 +3069,33 @@ int32_t hinfgen_ur5_closed_loop_computed_torque(const double q[6], const double 
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_ur5_closed_loop_hinf_torque(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double com[18], const double inertia[36], const double armature[6], double qdd[6], double tau[6], double u[6]);
+
+/**
+ * The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+ * @param q measured joint angles [rad] (6 values)
+ * @param qd measured joint velocities [rad/s] (6 values)
+ * @param q_ref reference joint angles [rad] (6 values)
+ * @param qd_ref reference joint velocities [rad/s] (6 values)
+ * @param qdd_ref reference joint accelerations [rad/s^2] (6 values)
+ * @param tau_ext torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+ * @param effort the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+ * @param kp position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+ * @param kv velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+ * @param p21 block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+ * @param p22 block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+ * @param r control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+ * @param mass link masses [kg] (6 values)
+ * @param com centres of mass in each joint's frame (x, y, z) [m] (6x3 row-major (3 per joint), 18 values)
+ * @param inertia link inertias about their centres of mass, in the joint frame (xx, yy, zz, xy, xz, yz) [kg m^2] (6x6 row-major, 36 values)
+ * @param armature reflected rotor inertias of the joints (kg for a prismatic joint), added to M's diagonal [kg m^2] (6 values)
+ * @param dqdd_dq out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (6x6 row-major, 36 values)
+ * @param dqdd_dqd out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (6x6 row-major, 36 values)
+ * @param dqdd_dtau out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (6x6 row-major, 36 values)
+ * @param dtau_dq out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (6x6 row-major, 36 values)
+ * @param dtau_dqd out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_closed_loop_hinf_torque_jacobian(const double q[6], const double qd[6], const double q_ref[6], const double qd_ref[6], const double qdd_ref[6], const double tau_ext[6], const double effort[6], const double kp[36], const double kv[36], const double p21[36], const double p22[36], double r, const double mass[6], const double com[18], const double inertia[36], const double armature[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36], double dtau_dq[36], double dtau_dqd[36]);
 
 /**
  * The controller of arm ur5: the design its laws take, the effort limits and the law.

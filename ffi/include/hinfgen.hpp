@@ -150,6 +150,46 @@ public:
         return v;
     }
 
+    /** ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). */
+    static Matrix inverse_dynamics_dq(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
+        Matrix did_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_inverse_dynamics_dq(q.data(), qd.data(), qdd.data(), did_dq.data());
+        return did_dq;
+    }
+
+    /** ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). */
+    static Matrix inverse_dynamics_dqd(const Vector& q, const Vector& qd) noexcept {
+        Matrix did_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_inverse_dynamics_dqd(q.data(), qd.data(), did_dqd.data());
+        return did_dqd;
+    }
+
+    /** ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dq(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_forward_dynamics_dq(q.data(), qd.data(), tau.data(), dfd_dq.data());
+        return dfd_dq;
+    }
+
+    /** ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dqd(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_forward_dynamics_dqd(q.data(), qd.data(), tau.data(), dfd_dqd.data());
+        return dfd_dqd;
+    }
+
+    /** M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite). */
+    static Matrix mass_matrix_inverse(const Vector& q) noexcept {
+        Matrix minv{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_mass_matrix_inverse(q.data(), minv.data());
+        return minv;
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -244,10 +284,22 @@ public:
         (void)hinfgen_panda_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
+    /** The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_computed_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 21>& com, const std::array<double, 42>& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_closed_loop_computed_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
+    }
+
     /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
     static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 21>& com, const std::array<double, 42>& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_panda_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_hinf_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 21>& com, const std::array<double, 42>& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_closed_loop_hinf_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
     }
 
     /** The controller: the C struct hinfgen_panda_controller, initialised with the defaults. */
@@ -381,6 +433,46 @@ public:
         return v;
     }
 
+    /** ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). */
+    static Matrix inverse_dynamics_dq(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
+        Matrix did_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_inverse_dynamics_dq(q.data(), qd.data(), qdd.data(), did_dq.data());
+        return did_dq;
+    }
+
+    /** ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). */
+    static Matrix inverse_dynamics_dqd(const Vector& q, const Vector& qd) noexcept {
+        Matrix did_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_inverse_dynamics_dqd(q.data(), qd.data(), did_dqd.data());
+        return did_dqd;
+    }
+
+    /** ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dq(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_forward_dynamics_dq(q.data(), qd.data(), tau.data(), dfd_dq.data());
+        return dfd_dq;
+    }
+
+    /** ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dqd(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_forward_dynamics_dqd(q.data(), qd.data(), tau.data(), dfd_dqd.data());
+        return dfd_dqd;
+    }
+
+    /** M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite). */
+    static Matrix mass_matrix_inverse(const Vector& q) noexcept {
+        Matrix minv{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_mass_matrix_inverse(q.data(), minv.data());
+        return minv;
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -475,10 +567,22 @@ public:
         (void)hinfgen_paper_2link_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
+    /** The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_computed_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_closed_loop_computed_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
+    }
+
     /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
     static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_paper_2link_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_hinf_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_closed_loop_hinf_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
     }
 
     /** The controller: the C struct hinfgen_paper_2link_controller, initialised with the defaults. */
@@ -612,6 +716,46 @@ public:
         return v;
     }
 
+    /** ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). */
+    static Matrix inverse_dynamics_dq(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
+        Matrix did_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_inverse_dynamics_dq(q.data(), qd.data(), qdd.data(), did_dq.data());
+        return did_dq;
+    }
+
+    /** ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). */
+    static Matrix inverse_dynamics_dqd(const Vector& q, const Vector& qd) noexcept {
+        Matrix did_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_inverse_dynamics_dqd(q.data(), qd.data(), did_dqd.data());
+        return did_dqd;
+    }
+
+    /** ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dq(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_forward_dynamics_dq(q.data(), qd.data(), tau.data(), dfd_dq.data());
+        return dfd_dq;
+    }
+
+    /** ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dqd(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_forward_dynamics_dqd(q.data(), qd.data(), tau.data(), dfd_dqd.data());
+        return dfd_dqd;
+    }
+
+    /** M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite). */
+    static Matrix mass_matrix_inverse(const Vector& q) noexcept {
+        Matrix minv{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_mass_matrix_inverse(q.data(), minv.data());
+        return minv;
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -706,10 +850,22 @@ public:
         (void)hinfgen_planar_3link_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
+    /** The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_computed_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_closed_loop_computed_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
+    }
+
     /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
     static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_planar_3link_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_hinf_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_closed_loop_hinf_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
     }
 
     /** The controller: the C struct hinfgen_planar_3link_controller, initialised with the defaults. */
@@ -843,6 +999,46 @@ public:
         return v;
     }
 
+    /** ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). */
+    static Matrix inverse_dynamics_dq(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
+        Matrix did_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_inverse_dynamics_dq(q.data(), qd.data(), qdd.data(), did_dq.data());
+        return did_dq;
+    }
+
+    /** ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). */
+    static Matrix inverse_dynamics_dqd(const Vector& q, const Vector& qd) noexcept {
+        Matrix did_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_inverse_dynamics_dqd(q.data(), qd.data(), did_dqd.data());
+        return did_dqd;
+    }
+
+    /** ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dq(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_forward_dynamics_dq(q.data(), qd.data(), tau.data(), dfd_dq.data());
+        return dfd_dq;
+    }
+
+    /** ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dqd(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_forward_dynamics_dqd(q.data(), qd.data(), tau.data(), dfd_dqd.data());
+        return dfd_dqd;
+    }
+
+    /** M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite). */
+    static Matrix mass_matrix_inverse(const Vector& q) noexcept {
+        Matrix minv{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_mass_matrix_inverse(q.data(), minv.data());
+        return minv;
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -937,10 +1133,22 @@ public:
         (void)hinfgen_planar_4link_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
+    /** The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_computed_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_closed_loop_computed_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
+    }
+
     /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
     static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_planar_4link_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_hinf_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_closed_loop_hinf_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
     }
 
     /** The controller: the C struct hinfgen_planar_4link_controller, initialised with the defaults. */
@@ -1074,6 +1282,46 @@ public:
         return v;
     }
 
+    /** ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). */
+    static Matrix inverse_dynamics_dq(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
+        Matrix did_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_inverse_dynamics_dq(q.data(), qd.data(), qdd.data(), did_dq.data());
+        return did_dq;
+    }
+
+    /** ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). */
+    static Matrix inverse_dynamics_dqd(const Vector& q, const Vector& qd) noexcept {
+        Matrix did_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_inverse_dynamics_dqd(q.data(), qd.data(), did_dqd.data());
+        return did_dqd;
+    }
+
+    /** ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dq(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_forward_dynamics_dq(q.data(), qd.data(), tau.data(), dfd_dq.data());
+        return dfd_dq;
+    }
+
+    /** ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dqd(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_forward_dynamics_dqd(q.data(), qd.data(), tau.data(), dfd_dqd.data());
+        return dfd_dqd;
+    }
+
+    /** M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite). */
+    static Matrix mass_matrix_inverse(const Vector& q) noexcept {
+        Matrix minv{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_mass_matrix_inverse(q.data(), minv.data());
+        return minv;
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -1168,10 +1416,22 @@ public:
         (void)hinfgen_planar_6link_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
+    /** The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_computed_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_closed_loop_computed_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
+    }
+
     /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
     static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_planar_6link_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_hinf_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const Vector& length, const Vector& com, const Vector& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_closed_loop_hinf_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), length.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
     }
 
     /** The controller: the C struct hinfgen_planar_6link_controller, initialised with the defaults. */
@@ -1305,6 +1565,46 @@ public:
         return v;
     }
 
+    /** ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). */
+    static Matrix inverse_dynamics_dq(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
+        Matrix did_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_inverse_dynamics_dq(q.data(), qd.data(), qdd.data(), did_dq.data());
+        return did_dq;
+    }
+
+    /** ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). */
+    static Matrix inverse_dynamics_dqd(const Vector& q, const Vector& qd) noexcept {
+        Matrix did_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_inverse_dynamics_dqd(q.data(), qd.data(), did_dqd.data());
+        return did_dqd;
+    }
+
+    /** ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dq(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_forward_dynamics_dq(q.data(), qd.data(), tau.data(), dfd_dq.data());
+        return dfd_dq;
+    }
+
+    /** ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dqd(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_forward_dynamics_dqd(q.data(), qd.data(), tau.data(), dfd_dqd.data());
+        return dfd_dqd;
+    }
+
+    /** M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite). */
+    static Matrix mass_matrix_inverse(const Vector& q) noexcept {
+        Matrix minv{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_mass_matrix_inverse(q.data(), minv.data());
+        return minv;
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -1399,10 +1699,22 @@ public:
         (void)hinfgen_so101_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
+    /** The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_computed_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 15>& com, const std::array<double, 30>& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_closed_loop_computed_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
+    }
+
     /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
     static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 15>& com, const std::array<double, 30>& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_so101_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_hinf_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 15>& com, const std::array<double, 30>& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_closed_loop_hinf_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
     }
 
     /** The controller: the C struct hinfgen_so101_controller, initialised with the defaults. */
@@ -1536,6 +1848,46 @@ public:
         return v;
     }
 
+    /** ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). */
+    static Matrix inverse_dynamics_dq(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
+        Matrix did_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_inverse_dynamics_dq(q.data(), qd.data(), qdd.data(), did_dq.data());
+        return did_dq;
+    }
+
+    /** ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). */
+    static Matrix inverse_dynamics_dqd(const Vector& q, const Vector& qd) noexcept {
+        Matrix did_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_inverse_dynamics_dqd(q.data(), qd.data(), did_dqd.data());
+        return did_dqd;
+    }
+
+    /** ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dq(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dq{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_forward_dynamics_dq(q.data(), qd.data(), tau.data(), dfd_dq.data());
+        return dfd_dq;
+    }
+
+    /** ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). */
+    static Matrix forward_dynamics_dqd(const Vector& q, const Vector& qd, const Vector& tau) noexcept {
+        Matrix dfd_dqd{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_forward_dynamics_dqd(q.data(), qd.data(), tau.data(), dfd_dqd.data());
+        return dfd_dqd;
+    }
+
+    /** M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite). */
+    static Matrix mass_matrix_inverse(const Vector& q) noexcept {
+        Matrix minv{};
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_mass_matrix_inverse(q.data(), minv.data());
+        return minv;
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -1630,10 +1982,22 @@ public:
         (void)hinfgen_ur5_closed_loop_computed_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
     }
 
+    /** The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_computed_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 18>& com, const Matrix& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_closed_loop_computed_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
+    }
+
     /** The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. */
     static void closed_loop_hinf_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 18>& com, const Matrix& inertia, const Vector& armature, Vector& qdd, Vector& tau, Vector& u) noexcept {
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_ur5_closed_loop_hinf_torque(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), qdd.data(), tau.data(), u.data());
+    }
+
+    /** The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). */
+    static void closed_loop_hinf_torque_jacobian(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Vector& tau_ext, const Vector& effort, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r, const Vector& mass, const std::array<double, 18>& com, const Matrix& inertia, const Vector& armature, Matrix& dqdd_dq, Matrix& dqdd_dqd, Matrix& dqdd_dtau, Matrix& dtau_dq, Matrix& dtau_dqd) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_closed_loop_hinf_torque_jacobian(q.data(), qd.data(), q_ref.data(), qd_ref.data(), qdd_ref.data(), tau_ext.data(), effort.data(), kp.data(), kv.data(), p21.data(), p22.data(), r, mass.data(), com.data(), inertia.data(), armature.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), dtau_dq.data(), dtau_dqd.data());
     }
 
     /** The controller: the C struct hinfgen_ur5_controller, initialised with the defaults. */

@@ -240,6 +240,142 @@ pub unsafe extern "C" fn hinfgen_planar_6link_potential_energy(
     })
 }
 
+/// ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).
+///
+/// * `q`: joint angles [rad] (6 values)
+/// * `qd`: joint velocities [rad/s] (6 values)
+/// * `qdd`: joint accelerations [rad/s^2] (6 values)
+/// * `did_dq`: out: ∂ID/∂q [N m/rad] (6x6 row-major, 36 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_planar_6link_inverse_dynamics_dq(
+    q: *const [f64; 6],
+    qd: *const [f64; 6],
+    qdd: *const [f64; 6],
+    did_dq: *mut [[f64; 6]; 6],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let qdd = unsafe { crate::input(qdd) }?;
+        let did_dq = crate::output(did_dq)?;
+        let y_did_dq = arm::inverse_dynamics_dq(q, qd, qdd);
+        unsafe { did_dq.write(y_did_dq) };
+        Ok(())
+    })
+}
+
+/// ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).
+///
+/// * `q`: joint angles [rad] (6 values)
+/// * `qd`: joint velocities [rad/s] (6 values)
+/// * `did_dqd`: out: ∂ID/∂q̇ [N m s/rad] (6x6 row-major, 36 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_planar_6link_inverse_dynamics_dqd(
+    q: *const [f64; 6],
+    qd: *const [f64; 6],
+    did_dqd: *mut [[f64; 6]; 6],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let did_dqd = crate::output(did_dqd)?;
+        let y_did_dqd = arm::inverse_dynamics_dqd(q, qd);
+        unsafe { did_dqd.write(y_did_dqd) };
+        Ok(())
+    })
+}
+
+/// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+///
+/// * `q`: joint angles [rad] (6 values)
+/// * `qd`: joint velocities [rad/s] (6 values)
+/// * `tau`: joint torques [N m] (6 values)
+/// * `dfd_dq`: out: ∂FD/∂q [1/s^2] (6x6 row-major, 36 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_planar_6link_forward_dynamics_dq(
+    q: *const [f64; 6],
+    qd: *const [f64; 6],
+    tau: *const [f64; 6],
+    dfd_dq: *mut [[f64; 6]; 6],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let tau = unsafe { crate::input(tau) }?;
+        let dfd_dq = crate::output(dfd_dq)?;
+        let y_dfd_dq = arm::forward_dynamics_dq(q, qd, tau);
+        unsafe { dfd_dq.write(y_dfd_dq) };
+        Ok(())
+    })
+}
+
+/// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+///
+/// * `q`: joint angles [rad] (6 values)
+/// * `qd`: joint velocities [rad/s] (6 values)
+/// * `tau`: joint torques [N m] (6 values)
+/// * `dfd_dqd`: out: ∂FD/∂q̇ [1/s] (6x6 row-major, 36 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_planar_6link_forward_dynamics_dqd(
+    q: *const [f64; 6],
+    qd: *const [f64; 6],
+    tau: *const [f64; 6],
+    dfd_dqd: *mut [[f64; 6]; 6],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let tau = unsafe { crate::input(tau) }?;
+        let dfd_dqd = crate::output(dfd_dqd)?;
+        let y_dfd_dqd = arm::forward_dynamics_dqd(q, qd, tau);
+        unsafe { dfd_dqd.write(y_dfd_dqd) };
+        Ok(())
+    })
+}
+
+/// M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
+///
+/// * `q`: joint angles [rad] (6 values)
+/// * `minv`: out: M(q)⁻¹ [1/(kg m^2)] (6x6 row-major, 36 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_planar_6link_mass_matrix_inverse(
+    q: *const [f64; 6],
+    minv: *mut [[f64; 6]; 6],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let minv = crate::output(minv)?;
+        let y_minv = arm::mass_matrix_inverse(q);
+        unsafe { minv.write(y_minv) };
+        Ok(())
+    })
+}
+
 /// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
 ///
 /// * `q`: measured joint angles [rad] (6 values)
@@ -847,6 +983,110 @@ pub unsafe extern "C" fn hinfgen_planar_6link_closed_loop_computed_torque(
     })
 }
 
+/// The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+///
+/// * `q`: measured joint angles [rad] (6 values)
+/// * `qd`: measured joint velocities [rad/s] (6 values)
+/// * `q_ref`: reference joint angles [rad] (6 values)
+/// * `qd_ref`: reference joint velocities [rad/s] (6 values)
+/// * `qdd_ref`: reference joint accelerations [rad/s^2] (6 values)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+/// * `mass`: link masses [kg] (6 values)
+/// * `length`: link lengths [m] (6 values)
+/// * `com`: centre-of-mass distances from each link's joint, along the link [m] (6 values)
+/// * `inertia`: link inertias about their centres of mass [kg m^2] (6 values)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (6 values)
+/// * `dqdd_dq`: out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (6x6 row-major, 36 values)
+/// * `dqdd_dqd`: out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (6x6 row-major, 36 values)
+/// * `dqdd_dtau`: out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (6x6 row-major, 36 values)
+/// * `dtau_dq`: out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (6x6 row-major, 36 values)
+/// * `dtau_dqd`: out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (6x6 row-major, 36 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_planar_6link_closed_loop_computed_torque_jacobian(
+    q: *const [f64; 6],
+    qd: *const [f64; 6],
+    q_ref: *const [f64; 6],
+    qd_ref: *const [f64; 6],
+    qdd_ref: *const [f64; 6],
+    tau_ext: *const [f64; 6],
+    effort: *const [f64; 6],
+    kp: *const [[f64; 6]; 6],
+    kv: *const [[f64; 6]; 6],
+    p21: *const [[f64; 6]; 6],
+    p22: *const [[f64; 6]; 6],
+    r: f64,
+    mass: *const [f64; 6],
+    length: *const [f64; 6],
+    com: *const [f64; 6],
+    inertia: *const [f64; 6],
+    armature: *const [f64; 6],
+    dqdd_dq: *mut [[f64; 6]; 6],
+    dqdd_dqd: *mut [[f64; 6]; 6],
+    dqdd_dtau: *mut [[f64; 6]; 6],
+    dtau_dq: *mut [[f64; 6]; 6],
+    dtau_dqd: *mut [[f64; 6]; 6],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let q_ref = unsafe { crate::input(q_ref) }?;
+        let qd_ref = unsafe { crate::input(qd_ref) }?;
+        let qdd_ref = unsafe { crate::input(qdd_ref) }?;
+        let tau_ext = unsafe { crate::input(tau_ext) }?;
+        let effort = unsafe { crate::input(effort) }?;
+        let kp = unsafe { crate::input(kp) }?;
+        let kv = unsafe { crate::input(kv) }?;
+        let p21 = unsafe { crate::input(p21) }?;
+        let p22 = unsafe { crate::input(p22) }?;
+        let mass = unsafe { crate::input(mass) }?;
+        let length = unsafe { crate::input(length) }?;
+        let com = unsafe { crate::input(com) }?;
+        let inertia = unsafe { crate::input(inertia) }?;
+        let armature = unsafe { crate::input(armature) }?;
+        let dqdd_dq = crate::output(dqdd_dq)?;
+        let dqdd_dqd = crate::output(dqdd_dqd)?;
+        let dqdd_dtau = crate::output(dqdd_dtau)?;
+        let dtau_dq = crate::output(dtau_dq)?;
+        let dtau_dqd = crate::output(dtau_dqd)?;
+        let (y_dqdd_dq, y_dqdd_dqd, y_dqdd_dtau, y_dtau_dq, y_dtau_dqd) = arm::closed_loop_computed_torque_jacobian(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            kp,
+            kv,
+            p21,
+            p22,
+            r,
+            mass,
+            length,
+            com,
+            inertia,
+            armature,
+        );
+        unsafe { dqdd_dq.write(y_dqdd_dq) };
+        unsafe { dqdd_dqd.write(y_dqdd_dqd) };
+        unsafe { dqdd_dtau.write(y_dqdd_dtau) };
+        unsafe { dtau_dq.write(y_dtau_dq) };
+        unsafe { dtau_dqd.write(y_dtau_dqd) };
+        Ok(())
+    })
+}
+
 /// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
 ///
 /// * `q`: measured joint angles [rad] (6 values)
@@ -939,6 +1179,110 @@ pub unsafe extern "C" fn hinfgen_planar_6link_closed_loop_hinf_torque(
         unsafe { qdd.write(y_qdd) };
         unsafe { tau.write(y_tau) };
         unsafe { u.write(y_u) };
+        Ok(())
+    })
+}
+
+/// The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+///
+/// * `q`: measured joint angles [rad] (6 values)
+/// * `qd`: measured joint velocities [rad/s] (6 values)
+/// * `q_ref`: reference joint angles [rad] (6 values)
+/// * `qd_ref`: reference joint velocities [rad/s] (6 values)
+/// * `qdd_ref`: reference joint accelerations [rad/s^2] (6 values)
+/// * `tau_ext`: torque from outside the controller: stops minus friction and disturbances [N m] (6 values)
+/// * `effort`: the actuators' torque limits (> 0; infinite: none) [N m] (6 values)
+/// * `kp`: position gain K_p of eq. (7), symmetric positive definite [1/s^2] (6x6 row-major, 36 values)
+/// * `kv`: velocity gain K_v of eq. (7), symmetric positive definite [1/s] (6x6 row-major, 36 values)
+/// * `p21`: block P21 (lower left) of the Lyapunov matrix P of P A + A^T P = -Q (6x6 row-major, 36 values)
+/// * `p22`: block P22 (lower right) of the Lyapunov matrix P (6x6 row-major, 36 values)
+/// * `r`: control weight r of u = (1/r) M(q)^-1 (P21 e + P22 ed), > 0 (scalar)
+/// * `mass`: link masses [kg] (6 values)
+/// * `length`: link lengths [m] (6 values)
+/// * `com`: centre-of-mass distances from each link's joint, along the link [m] (6 values)
+/// * `inertia`: link inertias about their centres of mass [kg m^2] (6 values)
+/// * `armature`: reflected rotor inertias of the joints, added to M's diagonal [kg m^2] (6 values)
+/// * `dqdd_dq`: out: ∂q̈/∂q of the plant's acceleration under the loop [1/s^2] (6x6 row-major, 36 values)
+/// * `dqdd_dqd`: out: ∂q̈/∂q̇ of the plant's acceleration under the loop [1/s] (6x6 row-major, 36 values)
+/// * `dqdd_dtau`: out: ∂q̈/∂τ_ext: the plant's M_p(q)⁻¹ [1/(kg m^2)] (6x6 row-major, 36 values)
+/// * `dtau_dq`: out: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints [N m/rad] (6x6 row-major, 36 values)
+/// * `dtau_dqd`: out: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints [N m s/rad] (6x6 row-major, 36 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_planar_6link_closed_loop_hinf_torque_jacobian(
+    q: *const [f64; 6],
+    qd: *const [f64; 6],
+    q_ref: *const [f64; 6],
+    qd_ref: *const [f64; 6],
+    qdd_ref: *const [f64; 6],
+    tau_ext: *const [f64; 6],
+    effort: *const [f64; 6],
+    kp: *const [[f64; 6]; 6],
+    kv: *const [[f64; 6]; 6],
+    p21: *const [[f64; 6]; 6],
+    p22: *const [[f64; 6]; 6],
+    r: f64,
+    mass: *const [f64; 6],
+    length: *const [f64; 6],
+    com: *const [f64; 6],
+    inertia: *const [f64; 6],
+    armature: *const [f64; 6],
+    dqdd_dq: *mut [[f64; 6]; 6],
+    dqdd_dqd: *mut [[f64; 6]; 6],
+    dqdd_dtau: *mut [[f64; 6]; 6],
+    dtau_dq: *mut [[f64; 6]; 6],
+    dtau_dqd: *mut [[f64; 6]; 6],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let q_ref = unsafe { crate::input(q_ref) }?;
+        let qd_ref = unsafe { crate::input(qd_ref) }?;
+        let qdd_ref = unsafe { crate::input(qdd_ref) }?;
+        let tau_ext = unsafe { crate::input(tau_ext) }?;
+        let effort = unsafe { crate::input(effort) }?;
+        let kp = unsafe { crate::input(kp) }?;
+        let kv = unsafe { crate::input(kv) }?;
+        let p21 = unsafe { crate::input(p21) }?;
+        let p22 = unsafe { crate::input(p22) }?;
+        let mass = unsafe { crate::input(mass) }?;
+        let length = unsafe { crate::input(length) }?;
+        let com = unsafe { crate::input(com) }?;
+        let inertia = unsafe { crate::input(inertia) }?;
+        let armature = unsafe { crate::input(armature) }?;
+        let dqdd_dq = crate::output(dqdd_dq)?;
+        let dqdd_dqd = crate::output(dqdd_dqd)?;
+        let dqdd_dtau = crate::output(dqdd_dtau)?;
+        let dtau_dq = crate::output(dtau_dq)?;
+        let dtau_dqd = crate::output(dtau_dqd)?;
+        let (y_dqdd_dq, y_dqdd_dqd, y_dqdd_dtau, y_dtau_dq, y_dtau_dqd) = arm::closed_loop_hinf_torque_jacobian(
+            q,
+            qd,
+            q_ref,
+            qd_ref,
+            qdd_ref,
+            tau_ext,
+            effort,
+            kp,
+            kv,
+            p21,
+            p22,
+            r,
+            mass,
+            length,
+            com,
+            inertia,
+            armature,
+        );
+        unsafe { dqdd_dq.write(y_dqdd_dq) };
+        unsafe { dqdd_dqd.write(y_dqdd_dqd) };
+        unsafe { dqdd_dtau.write(y_dqdd_dtau) };
+        unsafe { dtau_dq.write(y_dtau_dq) };
+        unsafe { dtau_dqd.write(y_dtau_dqd) };
         Ok(())
     })
 }

@@ -253,9 +253,15 @@ pub fn evaluate(
         }
     }
     let batch: Vec<usize> = batch.map(|(b, _)| b.to_vec()).unwrap_or_default();
-    // A function with several outputs (each an n-vector) returns them stacked: (..., k, n).
+    // A function with several outputs of one shape (n-vectors, or n × n matrices for a
+    // closed-loop Jacobian) returns them stacked: (..., k, n) or (..., k, n, n).
     let several = f.outputs.len() > 1;
-    let out_core = if several { vec![f.outputs.len(), a.n] } else { core_shape(f.output_len, a.n, "") };
+    let out_core = if several {
+        let k = f.outputs.len();
+        std::iter::once(k).chain(core_shape(f.output_len / k, a.n, "")).collect()
+    } else {
+        core_shape(f.output_len, a.n, "")
+    };
     let inputs: Vec<(&[f64], bool)> = args.iter().map(|x| (&x.data[..], !x.batch.is_empty())).collect();
     let shape: Vec<usize> = batch.iter().chain(&out_core).copied().collect();
     if let Some(out) = out {

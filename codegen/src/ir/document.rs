@@ -244,6 +244,9 @@ pub struct Function {
     pub outputs: Vec<Port>,
     /// Whether the benchmarks time it (design/functions.py `BENCHMARKED`).
     pub benchmark: bool,
+    /// Whether the arm crate's `lanes` module prints it on two f64 lanes (design/functions.py
+    /// `LANES`: the closed-loop functions).
+    pub lanes: bool,
     /// Arithmetic operations by IR name.
     pub op_counts: BTreeMap<String, usize>,
     /// When design/ measured several derivations and shipped the cheapest: each one's op count.

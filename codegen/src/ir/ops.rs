@@ -35,6 +35,8 @@ pub enum BinaryOp {
     Atan2,
     Min,
     Max,
+    /// 1 if the first argument is at most the second, else 0 (CasADi's derivative of min and max).
+    Le,
 }
 
 impl UnaryOp {
@@ -87,7 +89,7 @@ impl UnaryOp {
 
 impl BinaryOp {
     /// Every binary op.
-    pub const ALL: [BinaryOp; 8] = [
+    pub const ALL: [BinaryOp; 9] = [
         BinaryOp::Add,
         BinaryOp::Sub,
         BinaryOp::Mul,
@@ -96,6 +98,7 @@ impl BinaryOp {
         BinaryOp::Atan2,
         BinaryOp::Min,
         BinaryOp::Max,
+        BinaryOp::Le,
     ];
 
     /// The stable IR name.
@@ -109,6 +112,7 @@ impl BinaryOp {
             BinaryOp::Atan2 => "atan2",
             BinaryOp::Min => "min",
             BinaryOp::Max => "max",
+            BinaryOp::Le => "le",
         }
     }
 }

@@ -358,6 +358,9 @@ impl<'a> Validator<'a> {
         if f.outputs.is_empty() {
             return Err(self.err(context, "a function needs at least one output"));
         }
+        if f.lanes && f.outputs.len() < 2 {
+            return Err(self.err(context, "lanes: only a function of several outputs (a closed-loop function) is printed on lanes"));
+        }
         let mut defined: BTreeSet<usize> = BTreeSet::new();
         let mut written: Vec<Vec<bool>> = f.outputs.iter().map(|p| vec![false; p.numel()]).collect();
         let mut counts: BTreeMap<String, usize> = BTreeMap::new();
@@ -418,6 +421,7 @@ impl<'a> Validator<'a> {
             inputs: f.inputs,
             outputs: f.outputs,
             benchmark: f.benchmark,
+            lanes: f.lanes,
             op_counts: counts,
             alternatives: f.alternatives,
             instructions,

@@ -101,6 +101,9 @@ pub fn binary_expr(op: BinaryOp, a: &str, b: &str, scalar: Scalar) -> String {
         BinaryOp::Atan2 => format!("libm::{}({a}, {b})", libm("atan2")),
         BinaryOp::Min => format!("{}::min({a}, {b})", scalar.name()),
         BinaryOp::Max => format!("{}::max({a}, {b})", scalar.name()),
+        // 1 or 0, without a branch
+        BinaryOp::Le if scalar == Scalar::F64x2 => format!("{a}.zip({b}, |x, y| f64::from(u8::from(x <= y)))"),
+        BinaryOp::Le => format!("{}::from(u8::from({a} <= {b}))", scalar.name()),
     }
 }
 

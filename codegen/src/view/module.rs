@@ -339,7 +339,7 @@ pub fn single_view(ir: &Ir, interface: &Interface, display_path: &str, regenerat
 /// plant per lane, each lane the same operations as the f64 function's (so the same bits).
 pub fn lanes_view(ir: &Ir, display_path: &str, regenerate: &str, math: String) -> SingleView {
     let n = ir.arm.as_ref().map_or(0, |a| a.n);
-    let closed: Vec<&crate::ir::Function> = ir.functions.iter().filter(|f| f.outputs.len() > 1).collect();
+    let closed: Vec<&crate::ir::Function> = ir.functions.iter().filter(|f| f.lanes).collect();
     let flat = closed
         .iter()
         .map(|f| {

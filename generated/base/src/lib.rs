@@ -299,6 +299,20 @@ pub trait Arm<const N: usize> {
     fn kinetic_energy(q: &[f64; N], qd: &[f64; N]) -> f64;
     /// Potential energy V(q) of gravity.
     fn potential_energy(q: &[f64; N]) -> f64;
+    /// ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).
+    fn inverse_dynamics_dq(q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [[f64; N]; N];
+    /// ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`).
+    fn inverse_dynamics_dqd(q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N];
+    /// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+    fn forward_dynamics_dq(q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [[f64; N]; N];
+    /// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n).
+    fn forward_dynamics_dqd(
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> [[f64; N]; N];
+    /// M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
+    fn mass_matrix_inverse(q: &[f64; N]) -> [[f64; N]; N];
     /// Computed-torque tracking law, eq.
     fn computed_torque(
         q: &[f64; N],
@@ -366,6 +380,18 @@ pub trait Arm<const N: usize> {
         design: &crate::Design<N>,
         p: &Self::Params,
     ) -> ([f64; N], [f64; N], [f64; N]);
+    /// The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+    fn closed_loop_computed_torque_jacobian(
+        q: &[f64; N],
+        qd: &[f64; N],
+        q_ref: &[f64; N],
+        qd_ref: &[f64; N],
+        qdd_ref: &[f64; N],
+        tau_ext: &[f64; N],
+        effort: &[f64; N],
+        design: &crate::Design<N>,
+        p: &Self::Params,
+    ) -> ([[f64; N]; N], [[f64; N]; N], [[f64; N]; N], [[f64; N]; N], [[f64; N]; N]);
     /// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
     fn closed_loop_hinf_torque(
         q: &[f64; N],
@@ -378,6 +404,18 @@ pub trait Arm<const N: usize> {
         design: &crate::Design<N>,
         p: &Self::Params,
     ) -> ([f64; N], [f64; N], [f64; N]);
+    /// The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i).
+    fn closed_loop_hinf_torque_jacobian(
+        q: &[f64; N],
+        qd: &[f64; N],
+        q_ref: &[f64; N],
+        qd_ref: &[f64; N],
+        qdd_ref: &[f64; N],
+        tau_ext: &[f64; N],
+        effort: &[f64; N],
+        design: &crate::Design<N>,
+        p: &Self::Params,
+    ) -> ([[f64; N]; N], [[f64; N]; N], [[f64; N]; N], [[f64; N]; N], [[f64; N]; N]);
 }
 
 /// Loading and storing the flat column-major values of [`Function::call`].
