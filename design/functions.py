@@ -294,8 +294,11 @@ def _derivative_functions(
     dfd: dict[str, dict[str, tuple[ca.SX, str]]] = {"q": {}, "qd": {}}
     for x, key, did in ((q, "q", did_dq), (qd, "qd", did_dqd)):
         for k, (e, h) in fds.items():
-            dfd[key][f"ad_{k}"] = (ad(e, x), f" By CasADi's AD (ca.jacobian) of the {k.replace('_', ' ')} forward dynamics.{h}")
-        for k, (e, h) in did.items():
+            dfd[key][f"ad_{k}"] = (
+                ad(e, x),
+                f" By CasADi's AD (ca.jacobian) of the {k.replace('_', ' ')} forward dynamics.{h}",
+            )
+        for k, (e, _how) in did.items():
             if not k.startswith("ad_"):
                 continue
             at = ca.substitute(e, qdd, fd)

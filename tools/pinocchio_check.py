@@ -1,5 +1,7 @@
-"""The Pinocchio cross-check: every dynamics function design/ derives for a URDF arm, against
-Pinocchio's own algorithms on the same URDF, at seeded states within the joint limits.
+"""The Pinocchio cross-check: every dynamics function design/ derives for a URDF arm, and the
+derivatives of the dynamics, against Pinocchio's own algorithms on the same URDF
+(computeRNEADerivatives, computeABADerivatives, computeMinverse for the derivatives), at seeded
+states within the joint limits.
 
     python -m tools.pinocchio_check            # the table of worst errors, into docs/pinocchio-check.md
 
@@ -53,6 +55,15 @@ TOLERANCE = {
     "coriolis_matrix": 1e-12,
     "kinetic_energy": 1e-12,
     "potential_energy": 1e-12,
+}
+# The nominal model's derivatives (no `_param` twins), against computeRNEADerivatives,
+# computeABADerivatives and computeMinverse: ∂FD and M⁻¹ solve with M, as FD does.
+DERIVATIVES = {
+    "inverse_dynamics_dq": 1e-10,
+    "inverse_dynamics_dqd": 1e-10,
+    "forward_dynamics_dq": 1e-10,
+    "forward_dynamics_dqd": 1e-10,
+    "mass_matrix_inverse": 1e-10,
 }
 STATES = 100
 # Rotor inertias [kg m²] on some robots' joints (Pinocchio's `model.armature`); the others have none.
@@ -184,6 +195,21 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
             "potential_energy": pin.computePotentialEnergy(m, d, x),
         }
 
+    def derivatives(m: Any, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, tau: np.ndarray) -> dict[str, Any]:
+        d = m.createData()
+        x = pinocchio_q(m, q)
+        # copies at once: the results are views of `d`, and computeABADerivatives overwrites d.dtau_dq
+        did_dq, did_dqd = (np.array(a) for a in pin.computeRNEADerivatives(m, d, x, qd, qdd)[:2])
+        dfd_dq, dfd_dqd = (np.array(a) for a in pin.computeABADerivatives(m, d, x, qd, tau)[:2])
+        minv = np.array(pin.computeMinverse(m, d, x))
+        return {
+            "inverse_dynamics_dq": did_dq,
+            "inverse_dynamics_dqd": did_dqd,
+            "forward_dynamics_dq": dfd_dq,
+            "forward_dynamics_dqd": dfd_dqd,
+            "mass_matrix_inverse": np.triu(minv) + np.triu(minv, 1).T,  # the upper triangle is Pinocchio's
+        }
+
     def call(f: ca.Function, args: dict[str, Any]) -> Any:
         return np.array(f.call({k: ca.DM(v) for k, v in args.items() if k in f.name_in()})[f.name_out(0)])
 
@@ -195,6 +221,9 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
         args = {"q": q, "qd": qd, "qdd": qdd, "tau": tau}
         ref = reference(model, q, qd, qdd, tau)
         for name in TOLERANCE:
+            record(name, call(fs[name], args), ref[name])
+        ref = derivatives(model, q, qd, qdd, tau)
+        for name in DERIVATIVES:
             record(name, call(fs[name], args), ref[name])
         # A plant that differs from the URDF: masses, centres of mass and inertias changed.
         mass = nominal["mass"] * rng.uniform(0.5, 1.5, (n, 1))
@@ -214,7 +243,7 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
 
 
 def table(results: list[Result], pick: Callable[[str], bool]) -> str:
-    names = [k for k in TOLERANCE if pick(k)]
+    names = [k for k in (*TOLERANCE, *DERIVATIVES) if pick(k)]
     head = "| robot | n | " + " | ".join(f"`{k}`" for k in names) + " |"
     rows = [head, "|---|---|" + "---|" * len(names)]
     for r in results:
@@ -232,7 +261,12 @@ def main() -> None:
         [
             f"Nominal parameters, worst over {args.states} states (Pinocchio 4.1.0, CasADi {casadi_version()}):",
             "",
-            table(results, lambda k: True),
+            table(results, lambda k: k in TOLERANCE),
+            "",
+            "The derivatives of the nominal model against computeRNEADerivatives, computeABADerivatives and "
+            "computeMinverse, same states:",
+            "",
+            table(results, lambda k: k in DERIVATIVES),
             "",
             "The `*_param` twins at perturbed parameters, worst over all eight functions: "
             + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())

@@ -10,9 +10,10 @@ from tools import pinocchio_check
 @pytest.mark.parametrize("robot", sorted(pinocchio_check.ROBOTS))
 def test_matches_pinocchio(robot):
     result = pinocchio_check.check(robot)
-    assert set(result.errors) == {*pinocchio_check.TOLERANCE, *(k + "_param" for k in pinocchio_check.TOLERANCE)}
+    tolerance = pinocchio_check.TOLERANCE | pinocchio_check.DERIVATIVES
+    assert set(result.errors) == {*tolerance, *(k + "_param" for k in pinocchio_check.TOLERANCE)}
     for name, err in sorted(result.errors.items()):
-        tol = pinocchio_check.TOLERANCE[name.removesuffix("_param")]
+        tol = tolerance[name.removesuffix("_param")]
         assert err <= tol, f"{robot}: {name} differs from Pinocchio by {err:.3g} > {tol:g}"
 
 

@@ -359,7 +359,10 @@ impl<'a> Validator<'a> {
             return Err(self.err(context, "a function needs at least one output"));
         }
         if f.lanes && f.outputs.len() < 2 {
-            return Err(self.err(context, "lanes: only a function of several outputs (a closed-loop function) is printed on lanes"));
+            return Err(self.err(
+                context,
+                "lanes: only a function of several outputs (a closed-loop function) is printed on lanes",
+            ));
         }
         let mut defined: BTreeSet<usize> = BTreeSet::new();
         let mut written: Vec<Vec<bool>> = f.outputs.iter().map(|p| vec![false; p.numel()]).collect();
