@@ -7,7 +7,7 @@ import numpy as np
 
 from . import hinf, sampling, urdf
 from .config import ArmConfig
-from .functions import Design
+from .functions import CLOSED_LOOP_LAWS, Design
 
 
 def _fmt(x: float) -> str:
@@ -191,8 +191,45 @@ def render(design: Design) -> str:
         "",
         verdict,
         "",
+        *_derivations(design),
     ]
     return "\n".join(lines)
+
+
+# The derivative functions whose candidate derivations the report lists (design/functions.py).
+DERIVATIVES = (
+    "inverse_dynamics_dq",
+    "inverse_dynamics_dqd",
+    "forward_dynamics_dq",
+    "forward_dynamics_dqd",
+    "mass_matrix_inverse",
+    *(f"closed_loop_{law}_jacobian" for law in CLOSED_LOOP_LAWS),
+)
+
+
+def _derivations(design: Design) -> list[str]:
+    """The derivatives' candidate derivations and their operations after CSE; the cheapest shipped."""
+    rows = []
+    for spec in design.functions:
+        name = spec.function.name()
+        if name not in DERIVATIVES:
+            continue
+        best = min(spec.alternatives, key=lambda k: (spec.alternatives[k], k))
+        cells = ", ".join(f"**{k} {c}**" if k == best else f"{k} {c}" for k, c in sorted(spec.alternatives.items()))
+        rows.append(f"| `{name}` | {cells} |")
+    return [
+        "## Derivatives: the candidate derivations",
+        "",
+        "Operations after CSE of every derivation measured for each derivative function; the cheapest "
+        "(bold) is shipped. `ad_*`: CasADi's AD of that ID or FD graph; `two_c_*`: 2 C(q, q̇) by that "
+        "Coriolis derivation; `minv_id_*`: −M⁻¹ ∂ID/∂x at q̈ = FD; `ldlt`: the LDLᵀ solve of M X = I; for "
+        "the closed-loop Jacobians `ad` of the fused graph and `chain`, M_p⁻¹ (∂τ/∂x − ∂ID_p/∂x).",
+        "",
+        "| function | operations per derivation |",
+        "|---|---|",
+        *rows,
+        "",
+    ]
 
 
 # Below these the auxiliary term hardly matters: its gain against the computed-torque feedback,

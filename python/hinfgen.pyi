@@ -192,6 +192,69 @@ class Arm:
         out: _Out = None,
         threads: int | None = None,
     ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    def inverse_dynamics_dq(
+        self, q: _Array, qd: _Array, qdd: _Array, *, out: _Out = None, threads: int | None = None
+    ) -> _Result: ...
+    def inverse_dynamics_dqd(
+        self, q: _Array, qd: _Array, *, out: _Out = None, threads: int | None = None
+    ) -> _Result: ...
+    def forward_dynamics_dq(
+        self, q: _Array, qd: _Array, tau: _Array, *, out: _Out = None, threads: int | None = None
+    ) -> _Result: ...
+    def forward_dynamics_dqd(
+        self, q: _Array, qd: _Array, tau: _Array, *, out: _Out = None, threads: int | None = None
+    ) -> _Result: ...
+    def mass_matrix_inverse(self, q: _Array, *, out: _Out = None, threads: int | None = None) -> _Result: ...
+    def closed_loop_computed_torque_jacobian(
+        self,
+        q: _Array,
+        qd: _Array,
+        q_ref: _Array,
+        qd_ref: _Array,
+        qdd_ref: _Array,
+        tau_ext: _Array,
+        effort: _Array,
+        params: _Params = None,
+        *,
+        kp: _Array | None = None,
+        kv: _Array | None = None,
+        p21: _Array | None = None,
+        p22: _Array | None = None,
+        r: _Array | None = None,
+        out: _Out = None,
+        threads: int | None = None,
+    ) -> tuple[
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+    ]: ...
+    def closed_loop_hinf_torque_jacobian(
+        self,
+        q: _Array,
+        qd: _Array,
+        q_ref: _Array,
+        qd_ref: _Array,
+        qdd_ref: _Array,
+        tau_ext: _Array,
+        effort: _Array,
+        params: _Params = None,
+        *,
+        kp: _Array | None = None,
+        kv: _Array | None = None,
+        p21: _Array | None = None,
+        p22: _Array | None = None,
+        r: _Array | None = None,
+        out: _Out = None,
+        threads: int | None = None,
+    ) -> tuple[
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+    ]: ...
     def __getattr__(self, name: str) -> Function: ...
 
 def arm(name: str) -> Arm:

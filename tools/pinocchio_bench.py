@@ -44,6 +44,9 @@ PAIRS = (
     ("gravity", "gravity"),
     ("nle", "coriolis_vector"),
     ("coriolis", "coriolis_matrix"),
+    # ∂ID/∂q and ∂ID/∂q̇ (two generated calls); ∂FD/∂q and ∂FD/∂q̇ (two calls)
+    ("rnea_derivatives", "inverse_dynamics_derivatives"),
+    ("aba_derivatives", "forward_dynamics_derivatives"),
 )
 PIN_NAMES = {
     "rnea": "rnea",
@@ -52,6 +55,13 @@ PIN_NAMES = {
     "gravity": "computeGeneralizedGravity",
     "nle": "nonLinearEffects",
     "coriolis": "computeCoriolisMatrix",
+    "rnea_derivatives": "computeRNEADerivatives",
+    "aba_derivatives": "computeABADerivatives",
+}
+# How the generated side of a pair is spelled in the table when it is two functions.
+OURS_SHOWN = {
+    "inverse_dynamics_derivatives": "inverse_dynamics_dq` + `inverse_dynamics_dqd",
+    "forward_dynamics_derivatives": "forward_dynamics_dq` + `forward_dynamics_dqd",
 }
 ROUNDS = 9
 TIMED_CALLS = 200_000
@@ -157,7 +167,8 @@ def main() -> int:
                 }
                 worst.append((min(ns["pin"] / ns["v3"], ir_pin / ir["v3"]), f"{robot} {PIN_NAMES[pin_fn]}"))
                 rows.append(
-                    f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{ours}` | {ns['pin']:.0f} / {ns['v3']:.0f} = "
+                    f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{OURS_SHOWN.get(ours, ours)}` | "
+                    f"{ns['pin']:.0f} / {ns['v3']:.0f} = "
                     f"**{ns['pin'] / ns['v3']:.1f}×** ({ns['pin'] / ns['slp']:.1f}×; "
                     f"{ns['pin'] / ns['generic']:.1f}×) | "
                     f"{ir_pin:.0f} / {ir['v3']:.0f} = **{ir_pin / ir['v3']:.1f}×** ({ir_pin / ir['generic']:.1f}×) |"
@@ -178,7 +189,10 @@ def main() -> int:
         "called as its users call it (`pinocchio::crba(model, data, q)`; `panda::mass_matrix(&q)`, whose whole "
         "result goes through `black_box`), the dispatch on the function's name outside the timed loop; instructions: "
         f"callgrind, ({CALLS} calls − 0 calls) / {CALLS}. `coriolis_vector` is C(q, q̇) q̇ alone, the same RNEA "
-        "pass `nonLinearEffects` makes with gravity."
+        "pass `nonLinearEffects` makes with gravity. The derivative rows time two generated calls against one "
+        "Pinocchio call, which also leaves M (`computeRNEADerivatives`: ∂τ/∂q̈) or M⁻¹ (`computeABADerivatives`: "
+        "∂q̈/∂τ) in `Data` on the way; the generated pairs compute only ∂/∂q and ∂/∂q̇, and the second call of "
+        "each pair repeats the kinematics the first made (τ for ABA's is the pool's q̈ entry)."
     )
     verdict = f"Smallest speed-up at one ISA: {low[1]} at {low[0]:.1f}× (the lower of the time and instruction ratios)."
     print(

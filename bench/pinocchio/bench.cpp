@@ -1,7 +1,7 @@
 // `pinocchio_bench MODEL FUNCTION ITERATIONS`: Pinocchio's C++ (header-only, from the pip wheel
 // `pin` with Eigen from `cmeel-eigen`) on the model in MODEL, written by tools/pinocchio_bench.py
 // from the same reduced URDF model the Pinocchio cross-check uses. Calls FUNCTION (rnea, crba,
-// aba, gravity, nle, coriolis) ITERATIONS times over a seeded pool of states and prints the
+// aba, gravity, nle, coriolis, rnea_derivatives, aba_derivatives) ITERATIONS times over a seeded pool of states and prints the
 // nanoseconds per call; under `valgrind --tool=callgrind`, two ITERATIONS give instructions per
 // call. The model is built in code (no URDF parser), so nothing but headers is needed.
 #include <chrono>
@@ -13,8 +13,10 @@
 #include <string>
 #include <vector>
 
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
 
@@ -66,7 +68,8 @@ static pin::Model load(const char *path) {
 
 int main(int argc, char **argv) {
   if (argc != 4) {
-    std::cerr << "usage: pinocchio_bench MODEL rnea|crba|aba|gravity|nle|coriolis ITERATIONS\n";
+    std::cerr << "usage: pinocchio_bench MODEL rnea|crba|aba|gravity|nle|coriolis|rnea_derivatives|aba_derivatives "
+                 "ITERATIONS\n";
     return 2;
   }
   const pin::Model model = load(argv[1]);
@@ -94,6 +97,18 @@ int main(int argc, char **argv) {
   else if (fn == "gravity") timed([&](int k) { return pin::computeGeneralizedGravity(model, data, q[k])[0]; });
   else if (fn == "nle") timed([&](int k) { return pin::nonLinearEffects(model, data, q[k], v[k])[0]; });
   else if (fn == "coriolis") timed([&](int k) { return pin::computeCoriolisMatrix(model, data, q[k], v[k])(0, 0); });
+  // The derivatives land in `data` (dtau_dq, dtau_dv; ddq_dq, ddq_dv), as their users read them;
+  // RNEA's also fill M (∂τ/∂a) and ABA's M⁻¹ (∂q̈/∂τ), which the algorithms make on the way.
+  else if (fn == "rnea_derivatives")
+    timed([&](int k) {
+      pin::computeRNEADerivatives(model, data, q[k], v[k], a[k]);
+      return data.dtau_dq(0, 0) + data.dtau_dv(0, 0);
+    });
+  else if (fn == "aba_derivatives")
+    timed([&](int k) {
+      pin::computeABADerivatives(model, data, q[k], v[k], a[k]);
+      return data.ddq_dq(0, 0) + data.ddq_dv(0, 0);
+    });
   else {
     std::cerr << "unknown function " << fn << "\n";
     return 2;

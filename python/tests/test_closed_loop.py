@@ -50,6 +50,34 @@ def test_closed_loop_matches_casadi(name: str) -> None:
                 assert err <= TOLERANCE, f"{name}: {law} {out} at sample {k} differs from CasADi by {err:.3g}"
 
 
+JACOBIAN = ("dqdd_dq", "dqdd_dqd", "dqdd_dtau", "dtau_dq", "dtau_dqd")
+
+
+@pytest.mark.parametrize("name", hinfgen.arms())
+def test_closed_loop_jacobians_match_casadi(name: str) -> None:
+    """closed_loop_<law>_jacobian takes the closed loop's arguments and returns five n × n
+    matrices, CasADi's values."""
+    arm = hinfgen.arm(name)
+    ref = json.loads((ROOT / f"design/ir/{name}.reference.json").read_text())
+    for law in LAWS:
+        f = getattr(arm, law + "_jacobian")
+        assert list(f.inputs) == list(getattr(arm, law).inputs) and tuple(f.outputs) == JACOBIAN
+        values = ref["functions"][law + "_jacobian"]
+        for k in range(0, ref["samples"], 4):
+            given = {i: from_flat(v[k], arm.n) for i, v in values["inputs"].items()}
+            signals, params, design = split(arm, given)
+            got = f(*signals, params, **design)
+            assert isinstance(got, tuple) and len(got) == len(JACOBIAN)
+            for out, value in zip(JACOBIAN, got, strict=True):
+                want = from_flat(values["outputs"][out][k], arm.n)
+                assert value.shape == (arm.n, arm.n)
+                err = float(np.max(np.abs(value - want)) / (1.0 + np.max(np.abs(want))))
+                assert err <= TOLERANCE, f"{name}: {law}_jacobian {out} at sample {k} differs from CasADi by {err:.3g}"
+        out = np.empty((5, arm.n, arm.n))
+        assert f(*signals, params, **design, out=out) is out
+        assert np.array_equal(out, np.stack(got))
+
+
 @pytest.mark.parametrize("name", ["paper_2link", "panda"])
 def test_closed_loop_batch_equals_the_loop_and_out(name: str) -> None:
     arm = hinfgen.arm(name)

@@ -26,12 +26,15 @@ STATES = 100
 # Forward dynamics and the H∞ input solve with M, so they get more room, as in tools/pinocchio_check.py.
 TOLERANCE = {
     **pinocchio_check.TOLERANCE,
+    **pinocchio_check.DERIVATIVES,
     "computed_torque": 1e-12,
     "hinf_auxiliary": 1e-10,
     "hinf_torque": 1e-10,
     # Their q̈ is the forward dynamics' (1e-10).
     "closed_loop_computed_torque": 1e-10,
     "closed_loop_hinf_torque": 1e-10,
+    "closed_loop_computed_torque_jacobian": 1e-10,
+    "closed_loop_hinf_torque_jacobian": 1e-10,
 }
 URDF_ARMS = [a for a in hinfgen.arms() if "urdf" in tomllib.loads((ROOT / f"design/arms/{a}.toml").read_text())]
 PLANAR_ARMS = [a for a in hinfgen.arms() if a not in URDF_ARMS]

@@ -64,6 +64,13 @@ fn typed<A: Arm<N>, const N: usize>(name: &str, iters: usize) {
         "gravity" => time(iters, &states, |s| A::gravity(&s[0])),
         "coriolis_vector" => time(iters, &states, |s| A::coriolis_vector(&s[0], &s[1])),
         "coriolis_matrix" => time(iters, &states, |s| A::coriolis_matrix(&s[0], &s[1])),
+        // the pairs computeRNEADerivatives and computeABADerivatives each give, as two calls
+        "inverse_dynamics_derivatives" => time(iters, &states, |s| {
+            (A::inverse_dynamics_dq(&s[0], &s[1], &s[2]), A::inverse_dynamics_dqd(&s[0], &s[1]))
+        }),
+        "forward_dynamics_derivatives" => time(iters, &states, |s| {
+            (A::forward_dynamics_dq(&s[0], &s[1], &s[2]), A::forward_dynamics_dqd(&s[0], &s[1], &s[2]))
+        }),
         _ => {
             eprintln!("no typed call for {name}");
             std::process::exit(2);
