@@ -13,7 +13,7 @@ use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
 use crate::arm::Arm;
 use crate::controller::ControllerDesign;
 use crate::law::Law;
-use crate::linear::{Loop, StateSpace};
+use crate::linear::{Loop, StateSpace, sorted_eigenvalues};
 use crate::simulate::Sample;
 use crate::trajectory::{Reference, Trajectory};
 
@@ -130,8 +130,7 @@ pub fn steady_state<A: Arm<N>, const N: usize>(
     }
     let x: Vec<f64> = e.iter().copied().chain(core::iter::repeat_n(0.0, N)).collect();
     let jac = jacobian(2 * N, &|v: &[f64]| error_rate::<A, N>(law, d, plant, q_f, td, v), &x);
-    let mut poles: Vec<Complex<f64>> = jac.complex_eigenvalues().iter().copied().collect();
-    poles.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
+    let poles = sorted_eigenvalues(&jac);
     Ok(SteadyState { e: core::array::from_fn(|i| e[i]), poles })
 }
 
@@ -208,7 +207,7 @@ fn frozen<A: Arm<N>, const N: usize>(law: Law, d: &ControllerDesign<N>, q: &[f64
 /// The largest |λ| of `law`'s error system with design `d` frozen at configuration `q` [1/s]:
 /// the rate an explicit integrator's step must resolve.
 pub fn fastest_rate<A: Arm<N>, const N: usize>(law: Law, d: &ControllerDesign<N>, q: &[f64; N]) -> f64 {
-    frozen::<A, N>(law, d, q).a.complex_eigenvalues().iter().map(|p| p.norm()).fold(0.0, f64::max)
+    sorted_eigenvalues(&frozen::<A, N>(law, d, q).a).iter().map(|p| p.norm()).fold(0.0, f64::max)
 }
 
 /// RK4's stability region reaches no farther than this from the origin in the left half-plane
@@ -234,7 +233,7 @@ const SWEEP_PER_DECADE: usize = 40;
 /// the largest value by golden-section search. `None` if the frozen loop is not stable.
 pub fn frozen_gain<A: Arm<N>, const N: usize>(law: Law, d: &ControllerDesign<N>, q: &[f64; N]) -> Option<f64> {
     let f = frozen::<A, N>(law, d, q);
-    let poles = f.a.complex_eigenvalues();
+    let poles = sorted_eigenvalues(&f.a);
     if !poles.iter().all(|p| p.re < 0.0) {
         return None;
     }
@@ -406,6 +405,32 @@ pub fn blocks_by_differences<A: Arm<N>, const N: usize>(
         k_qd: k.columns(N, N).into_owned(),
         saturated: (0..N).any(|i| command[i].abs() > effort[i]),
     }
+}
+
+/// The linearisation's blocks from the arm's generated closed-loop Jacobian at the reference
+/// `r` (no torque from outside): the plant's ∂q̈/∂x at fixed torque is the loop's minus
+/// M_p⁻¹ ∂τ/∂x. `None` where the controller's model is not the arm's (see
+/// [`Law::closed_loop_jacobian`]).
+#[must_use]
+pub fn blocks_generated<A: Arm<N>, const N: usize>(
+    law: Law,
+    d: &ControllerDesign<N>,
+    plant: &A::Params,
+    r: &Reference<N>,
+    effort: &[f64; N],
+) -> Option<Blocks> {
+    let j = law.closed_loop_jacobian::<A, N>(d, r, &r.q, &r.qd, &[0.0; N], effort, plant)?;
+    let m = |x: &[[f64; N]; N]| DMatrix::from_fn(N, N, |i, k| x[i][k]);
+    let (b, k_q, k_qd) = (m(&j.dqdd_dtau), m(&j.dtau_dq), m(&j.dtau_dqd));
+    let command = law.command::<A, N>(d, r, &r.q, &r.qd).tau;
+    Some(Blocks {
+        a_q: m(&j.dqdd_dq) - &b * &k_q,
+        a_qd: m(&j.dqdd_dqd) - &b * &k_qd,
+        b,
+        k_q,
+        k_qd,
+        saturated: (0..N).any(|i| command[i].abs() > effort[i]),
+    })
 }
 
 /// The linearisation of `law` with design `d` on `plant` about the reference sample `r` (the

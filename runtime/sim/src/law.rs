@@ -129,6 +129,22 @@ pub struct Command<const N: usize> {
     pub u: [f64; N],
 }
 
+/// The Jacobian of a closed loop's plant acceleration and applied torque with respect to the
+/// state (see [`Law::closed_loop_jacobian`]); each block n × n, rows.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClosedLoopJacobian<const N: usize> {
+    /// ∂q̈/∂q of the closed loop (through the law and the plant).
+    pub dqdd_dq: [[f64; N]; N],
+    /// ∂q̈/∂q̇ of the closed loop.
+    pub dqdd_dqd: [[f64; N]; N],
+    /// ∂q̈/∂τ_ext: the plant's M_p⁻¹.
+    pub dqdd_dtau: [[f64; N]; N],
+    /// ∂τ/∂q of the applied (saturated) torque.
+    pub dtau_dq: [[f64; N]; N],
+    /// ∂τ/∂q̇ of the applied torque.
+    pub dtau_dqd: [[f64; N]; N],
+}
+
 impl Law {
     /// The laws the empirical H∞ battery checks: computed torque, then the H∞ law at each r.
     #[must_use]
@@ -299,6 +315,44 @@ impl Law {
             }
         };
         Some((qdd, Command { tau, u }))
+    }
+
+    /// The Jacobian of the closed loop of [`Law::closed_loop`] with respect to the state, from the
+    /// arm's generated `closed_loop_*_jacobian` (CasADi's derivative of the fused graph): ∂q̈/∂q,
+    /// ∂q̈/∂q̇ (through the law and the plant), ∂q̈/∂τ_ext = M_p⁻¹, and the saturated torque's
+    /// ∂τ/∂q, ∂τ/∂q̇. `None` where the controller's model is not the arm's (a known payload).
+    #[must_use]
+    #[allow(clippy::too_many_arguments)]
+    pub fn closed_loop_jacobian<A: Arm<N>, const N: usize>(
+        self,
+        d: &ControllerDesign<N>,
+        r: &Reference<N>,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau_ext: &[f64; N],
+        effort: &[f64; N],
+        plant: &A::Params,
+    ) -> Option<ClosedLoopJacobian<N>> {
+        if d.payload.is_some() {
+            return None;
+        }
+        let (dqdd_dq, dqdd_dqd, dqdd_dtau, dtau_dq, dtau_dqd) = match self {
+            Law::ComputedTorque => {
+                A::closed_loop_computed_torque_jacobian(q, qd, &r.q, &r.qd, &r.qdd, tau_ext, effort, &d.gains, plant)
+            }
+            Law::Hinf { r: weight } => A::closed_loop_hinf_torque_jacobian(
+                q,
+                qd,
+                &r.q,
+                &r.qd,
+                &r.qdd,
+                tau_ext,
+                effort,
+                &d.at_weight(weight),
+                plant,
+            ),
+        };
+        Some(ClosedLoopJacobian { dqdd_dq, dqdd_dqd, dqdd_dtau, dtau_dq, dtau_dqd })
     }
 
     /// Why a loop under this law diverged at RK4 step `h`, when the law's own stiffness is the

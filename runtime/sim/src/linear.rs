@@ -166,12 +166,33 @@ pub fn peak(f: &dyn Fn(f64) -> f64, grid: &[f64], with_zero: bool) -> (f64, f64)
     best
 }
 
-/// The eigenvalues of a square matrix, sorted by real part, largest first, then by imaginary part.
+/// Schur iterations per row of the matrix before an attempt of [`sorted_eigenvalues`] gives up.
+const SCHUR_ITERATIONS: usize = 1000;
+/// Attempts of [`sorted_eigenvalues`], each on a matrix similar to the last.
+const SCHUR_ATTEMPTS: usize = 4;
+
+/// The eigenvalues of a square matrix, sorted by real part, largest first, then by imaginary part
+/// (NaN if the Schur iteration converges on none of its attempts).
+///
+/// nalgebra's shifted QR iteration can cycle forever on exactly structured matrices (a
+/// linearised loop's blocks of zeros, identities and repeated gains), so each attempt is
+/// bounded, and a failed one is retried on a similar matrix H A H, H a fixed Householder
+/// reflection: the same eigenvalues, off the cycle.
 #[must_use]
 pub fn sorted_eigenvalues(a: &DMatrix<f64>) -> Vec<C64> {
-    let mut poles: Vec<C64> = a.complex_eigenvalues().iter().copied().collect();
-    poles.sort_by(|x, y| y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im)));
-    poles
+    let n = a.nrows();
+    let mut m = a.clone();
+    for attempt in 0..SCHUR_ATTEMPTS {
+        if let Some(schur) = nalgebra::Schur::try_new(m.clone(), f64::EPSILON, SCHUR_ITERATIONS * n.max(1)) {
+            let mut poles: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
+            poles.sort_by(|x, y| y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im)));
+            return poles;
+        }
+        let v = nalgebra::DVector::from_fn(n, |i, _| ((i + 2 + attempt) as f64).sin());
+        let h = DMatrix::<f64>::identity(n, n) - (&v * v.transpose()) * (2.0 / v.norm_squared());
+        m = &h * m * &h;
+    }
+    vec![C64::new(f64::NAN, f64::NAN); n]
 }
 
 /// A plant ẋ = A x + B τ under the state feedback τ = K x (continuous), or the same plant held

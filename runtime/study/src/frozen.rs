@@ -149,8 +149,11 @@ pub fn frozen_analysis<A: Arm<N>, const N: usize>(study: &Study<N>) -> Result<Ve
                 .iter()
                 .map(|&t| {
                     let r = study.trajectory.at(t);
-                    generated = false;
-                    let blocks = analysis::blocks_by_differences::<A, N>(law, d, &params, &r, &effort);
+                    let blocks =
+                        analysis::blocks_generated::<A, N>(law, d, &params, &r, &effort).unwrap_or_else(|| {
+                            generated = false;
+                            analysis::blocks_by_differences::<A, N>(law, d, &params, &r, &effort)
+                        });
                     (t, r.q, analysis::linearise::<A, N>(law, d, &r.q, &blocks))
                 })
                 .collect();
