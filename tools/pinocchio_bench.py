@@ -13,6 +13,7 @@ It writes the bench-pinocchio record of docs/bench-pinocchio.md.
 
 from __future__ import annotations
 
+import argparse
 import re
 import statistics
 import subprocess
@@ -131,10 +132,19 @@ def instructions(cmd: list[str], tmp: Path) -> int:
 
 
 def main() -> int:
-    for binary in (CXX_BIN, RUST_BIN, RUST_V3_BIN, RUST_V3_SLP_BIN):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument(
+        "--one-isa",
+        action="store_true",
+        help="only Pinocchio and the x86-64-v3 Rust build that gives both columns (no SLP or generic builds)",
+    )
+    one_isa = ap.parse_args().one_isa
+    needed = (CXX_BIN, RUST_V3_BIN) if one_isa else (CXX_BIN, RUST_BIN, RUST_V3_BIN, RUST_V3_SLP_BIN)
+    for binary in needed:
         if not binary.exists():
             print(f"error: {binary} is missing: run `make bench-pinocchio`", file=sys.stderr)
             return 1
+    extra = () if one_isa else (("slp", RUST_V3_SLP_BIN), ("generic", RUST_BIN))
     rows = [
         "| robot | Pinocchio | generated | ns per call: Pinocchio / generated = **speed-up** "
         "(with SLP; generic build) | instructions per call: Pinocchio / generated = **ratio** (generic build) |",
@@ -153,25 +163,29 @@ def main() -> int:
                 def rust(calls: int, binary: Path, ours: str = ours, robot: str = robot) -> list[str]:
                     return [str(binary), robot, ours, "typed", str(calls)]
 
-                times: dict[str, list[float]] = {"pin": [], "v3": [], "slp": [], "generic": []}
+                times: dict[str, list[float]] = {"pin": [], "v3": [], **{k: [] for k, _ in extra}}
                 for _ in range(ROUNDS):  # interleaved, so load changes hit every side alike
                     times["pin"].append(ns_per_call(cxx(TIMED_CALLS)))
                     times["v3"].append(ns_per_call(rust(TIMED_CALLS, RUST_V3_BIN)))
-                    times["slp"].append(ns_per_call(rust(TIMED_CALLS, RUST_V3_SLP_BIN)))
-                    times["generic"].append(ns_per_call(rust(TIMED_CALLS, RUST_BIN)))
+                    for k, b in extra:
+                        times[k].append(ns_per_call(rust(TIMED_CALLS, b)))
                 ns = {k: statistics.median(v) for k, v in times.items()}
                 ir_pin = (instructions(cxx(CALLS), tmp) - instructions(cxx(0), tmp)) / CALLS
                 ir = {
                     k: (instructions(rust(CALLS, b), tmp) - instructions(rust(0, b), tmp)) / CALLS
-                    for k, b in (("v3", RUST_V3_BIN), ("generic", RUST_BIN))
+                    for k, b in (("v3", RUST_V3_BIN), *(x for x in extra if x[0] == "generic"))
                 }
+
+                def ratio(a: float, side: str, of: dict[str, float]) -> str:
+                    return f"{a / of[side]:.1f}×" if side in of else "–"
+
                 worst.append((min(ns["pin"] / ns["v3"], ir_pin / ir["v3"]), f"{robot} {PIN_NAMES[pin_fn]}"))
                 rows.append(
                     f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{OURS_SHOWN.get(ours, ours)}` | "
                     f"{ns['pin']:.0f} / {ns['v3']:.0f} = "
-                    f"**{ns['pin'] / ns['v3']:.1f}×** ({ns['pin'] / ns['slp']:.1f}×; "
-                    f"{ns['pin'] / ns['generic']:.1f}×) | "
-                    f"{ir_pin:.0f} / {ir['v3']:.0f} = **{ir_pin / ir['v3']:.1f}×** ({ir_pin / ir['generic']:.1f}×) |"
+                    f"**{ns['pin'] / ns['v3']:.1f}×** ({ratio(ns['pin'], 'slp', ns)}; "
+                    f"{ratio(ns['pin'], 'generic', ns)}) | "
+                    f"{ir_pin:.0f} / {ir['v3']:.0f} = **{ir_pin / ir['v3']:.1f}×** ({ratio(ir_pin, 'generic', ir)}) |"
                 )
                 print(rows[-1], flush=True)
     low = min(worst)
@@ -194,6 +208,11 @@ def main() -> int:
         "∂q̈/∂τ) in `Data` on the way; the generated pairs compute only ∂/∂q and ∂/∂q̇, and the second call of "
         "each pair repeats the kinematics the first made (τ for ABA's is the pool's q̈ entry)."
     )
+    if one_isa:
+        intro += (
+            " This run (`--one-isa`) built only the x86-64-v3 Rust without SLP: the parentheses of the SLP and "
+            "the generic builds show –."
+        )
     verdict = f"Smallest speed-up at one ISA: {low[1]} at {low[0]:.1f}× (the lower of the time and instruction ratios)."
     print(
         records.write(

@@ -73,9 +73,9 @@ def test_closed_loop_jacobians_match_casadi(name: str) -> None:
                 assert value.shape == (arm.n, arm.n)
                 err = float(np.max(np.abs(value - want)) / (1.0 + np.max(np.abs(want))))
                 assert err <= TOLERANCE, f"{name}: {law}_jacobian {out} at sample {k} differs from CasADi by {err:.3g}"
-        out = np.empty((5, arm.n, arm.n))
-        assert f(*signals, params, **design, out=out) is out
-        assert np.array_equal(out, np.stack(got))
+        stacked = np.empty((5, arm.n, arm.n))
+        assert f(*signals, params, **design, out=stacked) is stacked
+        assert np.array_equal(stacked, np.stack(got))
 
 
 @pytest.mark.parametrize("name", ["paper_2link", "panda"])
