@@ -138,7 +138,12 @@ def main() -> int:
         action="store_true",
         help="only Pinocchio and the x86-64-v3 Rust build that gives both columns (no SLP or generic builds)",
     )
-    one_isa = ap.parse_args().one_isa
+    ap.add_argument("--rounds", type=int, default=ROUNDS, help=f"interleaved timing rounds (default {ROUNDS})")
+    ap.add_argument(
+        "--timed-calls", type=int, default=TIMED_CALLS, help=f"calls per timing run (default {TIMED_CALLS})"
+    )
+    args = ap.parse_args()
+    one_isa, rounds, timed_calls = args.one_isa, args.rounds, args.timed_calls
     needed = (CXX_BIN, RUST_V3_BIN) if one_isa else (CXX_BIN, RUST_BIN, RUST_V3_BIN, RUST_V3_SLP_BIN)
     for binary in needed:
         if not binary.exists():
@@ -164,11 +169,11 @@ def main() -> int:
                     return [str(binary), robot, ours, "typed", str(calls)]
 
                 times: dict[str, list[float]] = {"pin": [], "v3": [], **{k: [] for k, _ in extra}}
-                for _ in range(ROUNDS):  # interleaved, so load changes hit every side alike
-                    times["pin"].append(ns_per_call(cxx(TIMED_CALLS)))
-                    times["v3"].append(ns_per_call(rust(TIMED_CALLS, RUST_V3_BIN)))
+                for _ in range(rounds):  # interleaved, so load changes hit every side alike
+                    times["pin"].append(ns_per_call(cxx(timed_calls)))
+                    times["v3"].append(ns_per_call(rust(timed_calls, RUST_V3_BIN)))
                     for k, b in extra:
-                        times[k].append(ns_per_call(rust(TIMED_CALLS, b)))
+                        times[k].append(ns_per_call(rust(timed_calls, b)))
                 ns = {k: statistics.median(v) for k, v in times.items()}
                 ir_pin = (instructions(cxx(CALLS), tmp) - instructions(cxx(0), tmp)) / CALLS
                 ir = {
@@ -199,7 +204,7 @@ def main() -> int:
         "the time of a plain `-C target-cpu=x86-64-v3` build (SLP on). The last parenthesis is the Rust "
         "built for generic x86-64 (no FMA: `mul_add` is a separate product and sum), as in every other "
         "table. ns: medians of "
-        f"{ROUNDS} interleaved runs of {TIMED_CALLS} calls each over a pool of seeded states, each library "
+        f"{rounds} interleaved runs of {timed_calls} calls each over a pool of seeded states, each library "
         "called as its users call it (`pinocchio::crba(model, data, q)`; `panda::mass_matrix(&q)`, whose whole "
         "result goes through `black_box`), the dispatch on the function's name outside the timed loop; instructions: "
         f"callgrind, ({CALLS} calls − 0 calls) / {CALLS}. `coriolis_vector` is C(q, q̇) q̇ alone, the same RNEA "
