@@ -292,3 +292,4 @@ fn metrics_without_samples_are_the_metrics_of_the_full_run() {
         }
     }
 }
+

@@ -347,7 +347,7 @@ fn run_study(
     uncertainty: bool,
     samples: Option<usize>,
 ) -> PyResult<Vec<String>> {
-    let options = hinfgen::study::RunOptions { battery, uncertainty, samples };
+    let options = hinfgen::study::RunOptions { battery, uncertainty, samples, worst_case: true };
     py.detach(move || hinfgen::job::run_study_to_folder(&path, &ir, &out, &options, &hinfgen::study::Quiet))
         .map_err(PyValueError::new_err)
 }
@@ -363,7 +363,7 @@ fn sweep_plan<'py>(
     ir: PathBuf,
     samples: Option<usize>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let options = hinfgen::study::RunOptions { battery: false, uncertainty: true, samples };
+    let options = hinfgen::study::RunOptions { battery: false, uncertainty: true, samples, worst_case: true };
     let plan = py.detach(move || hinfgen::job::sweep_plan(&path, &ir, &options)).map_err(PyValueError::new_err)?;
     let d = PyDict::new(py);
     d.set_item("arm", plan.arm)?;
@@ -389,7 +389,7 @@ fn sweep_shard<'py>(
     samples: Option<usize>,
     threads: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let options = hinfgen::study::RunOptions { battery: false, uncertainty: true, samples };
+    let options = hinfgen::study::RunOptions { battery: false, uncertainty: true, samples, worst_case: true };
     let f = py
         .detach(move || hinfgen::job::sweep_shard(&path, &ir, &options, start, stop, threads))
         .map_err(PyValueError::new_err)?;
@@ -444,7 +444,7 @@ fn report_sweep(
         saturated: saturated.as_array().iter().copied().collect(),
         failures,
     };
-    let options = hinfgen::study::RunOptions { battery, uncertainty: true, samples };
+    let options = hinfgen::study::RunOptions { battery, uncertainty: true, samples, worst_case: true };
     py.detach(move || {
         hinfgen::job::run_study_with_outcomes_to_folder(&path, &ir, &out, &options, &hinfgen::study::Quiet, &given)
     })

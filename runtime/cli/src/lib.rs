@@ -70,6 +70,9 @@ enum Command {
         /// Run the `[uncertainty]` sweep with this many samples instead of the file's.
         #[arg(long)]
         samples: Option<usize>,
+        /// Skip the search for the worst plant of the `[uncertainty]` table's `worst_case`.
+        #[arg(long)]
+        no_worst_case: bool,
     },
     /// Simulate one run and print its metrics.
     Run(RunArgs),
@@ -235,6 +238,21 @@ impl Progress for Bars {
     fn sweep_finished(&self, samples: usize, runs: usize, seconds: f64, threads: usize) {
         self.finish();
         eprintln!("swept {samples} plants x {runs} runs in {seconds:.1} s on {threads} threads");
+    }
+    fn worst_started(&self, pairs: usize, simulations: usize) {
+        self.start(simulations, "{bar:30} {pos}/{len} worst-case simulations, {per_sec}, eta {eta}");
+        if let Some(bar) = self.bar() {
+            bar.set_message(format!("{pairs} runs"));
+        }
+    }
+    fn worst_simulation_done(&self) {
+        if let Some(bar) = self.bar() {
+            bar.inc(1);
+        }
+    }
+    fn worst_finished(&self, simulations: usize, seconds: f64) {
+        self.finish();
+        eprintln!("searched the worst plant in {simulations} simulations in {seconds:.1} s");
     }
 }
 
@@ -630,8 +648,9 @@ pub fn main(arms: &[&Entry]) -> ExitCode {
     let unknown_arm = |name: &str| format!("--arm: unknown arm {name:?}; generated arms are {}", names(arms));
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Study { file, out, no_battery, no_uncertainty, samples } => {
-            let options = RunOptions { battery: !no_battery, uncertainty: !no_uncertainty, samples };
+        Command::Study { file, out, no_battery, no_uncertainty, samples, no_worst_case } => {
+            let options =
+                RunOptions { battery: !no_battery, uncertainty: !no_uncertainty, samples, worst_case: !no_worst_case };
             output::on_interrupt_clean_up()
                 .and_then(|()| job::run_study_to_folder(arms, &file, &cli.ir, &out, &options, &Bars::default()))
                 .map(|lines| lines.iter().for_each(|line| say!("{line}")))

@@ -8,8 +8,8 @@
 //! Modules, each importing only those listed before it and `hinfgen-sim`: [`design`] (the arm's
 //! controller design, from its IR), [`error`], [`plant`]
 //! (the `[plant]` table and the plant it builds), [`spec`] (the file's serde types), [`load`]
-//! (reading files), [`study`] (validation and the runs), [`battery`], [`sweep`] (Monte Carlo)
-//! and [`run`] ([`run_study`]).
+//! (reading files), [`study`] (validation and the runs), [`battery`], [`sweep`] (Monte Carlo),
+//! [`worst`] (the worst plant in the sweep's box) and [`run`] ([`run_study`]).
 
 pub mod battery;
 pub mod design;
@@ -20,6 +20,7 @@ pub mod run;
 pub mod spec;
 pub mod study;
 pub mod sweep;
+pub mod worst;
 
 pub use battery::*;
 pub use design::{DesignError, read_design};

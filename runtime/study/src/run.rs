@@ -8,6 +8,7 @@ use crate::battery::{Battery, BatteryResult, run_battery};
 use crate::error::StudyError;
 use crate::study::{RunResult, Study};
 use crate::sweep::{FlatOutcomes, Sweep, Uncertainty};
+use crate::worst::{self, WorstCase};
 
 /// What to run besides the study's runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -18,12 +19,14 @@ pub struct RunOptions {
     pub uncertainty: bool,
     /// Sweep this many samples instead of the file's.
     pub samples: Option<usize>,
+    /// Search the worst plant after the sweep when its table has a `worst_case`.
+    pub worst_case: bool,
 }
 
 impl Default for RunOptions {
     /// Everything the study file asks for.
     fn default() -> Self {
-        RunOptions { battery: true, uncertainty: true, samples: None }
+        RunOptions { battery: true, uncertainty: true, samples: None, worst_case: true }
     }
 }
 
@@ -55,6 +58,16 @@ pub trait Progress: Sync {
     fn sweep_finished(&self, samples: usize, runs: usize, seconds: f64, threads: usize) {
         let _ = (samples, runs, seconds, threads);
     }
+    /// The worst-case search begins: `pairs` controller/case pairs, at most `simulations` in all.
+    fn worst_started(&self, pairs: usize, simulations: usize) {
+        let _ = (pairs, simulations);
+    }
+    /// One simulation of the worst-case search finished (from the search's worker threads).
+    fn worst_simulation_done(&self) {}
+    /// The search is done: `simulations` run in `seconds` of wall time.
+    fn worst_finished(&self, simulations: usize, seconds: f64) {
+        let _ = (simulations, seconds);
+    }
 }
 
 /// Progress that reports nothing.
@@ -72,6 +85,9 @@ pub struct StudyResults<const N: usize> {
     pub battery: Vec<BatteryResult>,
     /// The Monte Carlo sweep; `None` when it did not run.
     pub sweep: Option<Sweep<N>>,
+    /// The worst plant per swept controller and case (`[uncertainty] worst_case`); empty when
+    /// no search ran.
+    pub worst: Vec<WorstCase<N>>,
 }
 
 /// Where the sweep of [`run_study_with`] comes from.
@@ -138,7 +154,8 @@ pub fn run_study_with<A: Arm<N>, const N: usize>(
         }
         _ => Vec::new(),
     };
-    let sweep = match (sweep_plan::<A, N>(s, options)?, source) {
+    let plan = sweep_plan::<A, N>(s, options)?;
+    let sweep = match (&plan, source) {
         (None, _) => None,
         (Some(plan), SweepSource::Run) => {
             let plant = s.plant::<A>()?;
@@ -176,5 +193,17 @@ pub fn run_study_with<A: Arm<N>, const N: usize>(
             Some(plan.assemble(outcomes))
         }
     };
-    Ok(StudyResults { runs, battery, sweep })
+    let worst = match (&plan, &sweep) {
+        (Some(plan), Some(sweep)) if options.worst_case && plan.file().worst_case.is_some() => {
+            let plant = s.plant::<A>()?;
+            let total = worst::total_budget(plan);
+            progress.worst_started(sweep.runs.len(), total);
+            let t0 = std::time::Instant::now();
+            let found = worst::search::<A, N>(plan, s, &plant, sweep, &runs, &|| progress.worst_simulation_done());
+            progress.worst_finished(found.iter().map(|w| w.simulations).sum(), t0.elapsed().as_secs_f64());
+            found
+        }
+        _ => Vec::new(),
+    };
+    Ok(StudyResults { runs, battery, sweep, worst })
 }

@@ -470,7 +470,9 @@ pub struct BatteryFile {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct UncertaintyFile {
-    /// Number of samples, 1 to [`crate::sweep::MAX_SAMPLES`].
+    /// Number of samples, 1 to [`crate::sweep::MAX_SAMPLES`] (0 when the file gives none, which
+    /// validation refuses).
+    #[serde(default)]
     pub samples: usize,
     /// Seed of the draws.
     pub seed: u64,
@@ -482,6 +484,36 @@ pub struct UncertaintyFile {
     pub cases: Vec<String>,
     /// The uncertain parameters (`[[uncertainty.parameters]]`).
     pub parameters: Vec<ParameterFile>,
+    /// A search for the worst plant in the box, after the sweep (`None`: no search).
+    #[serde(default)]
+    pub worst_case: Option<WorstCaseFile>,
+}
+
+/// `[uncertainty] worst_case = { metric = "...", budget = N }`: a particle swarm over the box of
+/// the uncertain factors, started from the sweep's worst samples, that maximises `metric` per
+/// swept controller and case (see [`crate::worst`]).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WorstCaseFile {
+    /// What the search maximises.
+    pub metric: WorstMetric,
+    /// The most simulations the search may run per controller and case, a whole number from 1
+    /// to [`crate::worst::MAX_BUDGET`] (read as a number, so that validation can name a
+    /// fraction).
+    pub budget: f64,
+}
+
+/// The metric the worst-case search maximises, of one run's tracking error e = q_ref − q.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WorstMetric {
+    /// The largest |e| over the joints and the run [rad].
+    MaxAbsE,
+    /// ‖e‖ L2 of the error vector, sqrt(Σ_j ‖e_j‖²_L2) [rad √s].
+    L2E,
+    /// `max_abs_e` relative to the same controller's on the same case on the study's own plant
+    /// (every factor 1): how many times the nominal plant's peak error the plant gives.
+    Ratio,
 }
 
 /// One uncertain parameter: a factor drawn independently for each link (or joint) it names.

@@ -14,6 +14,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
 
+use hinfgen_sim::friction::JointFriction;
 use hinfgen_sim::plant::{FRICTION_NAMES, friction_field};
 use hinfgen_sim::simulate::{self as sim, Evaluation};
 use hinfgen_sim::{Arm, ParamSet};
@@ -121,7 +122,15 @@ impl<const N: usize> Uncertainty<N> {
             message,
         };
         if !(1..=MAX_SAMPLES).contains(&file.samples) {
-            return Err(err("samples", format!("must be 1 to {MAX_SAMPLES}, got {}", file.samples)));
+            let why = if file.worst_case.is_some() {
+                "; worst_case starts from the sweep's worst sample, so it needs the sweep"
+            } else {
+                ""
+            };
+            return Err(err("samples", format!("must be 1 to {MAX_SAMPLES}, got {}{why}", file.samples)));
+        }
+        if let Some(w) = &file.worst_case {
+            crate::worst::check_budget(w.budget).map_err(|m| err("worst_case.budget", m))?;
         }
         let pick = |field: &str, names: &[String], all: Vec<(String, usize)>| -> Result<Vec<usize>, StudyError> {
             if names.is_empty() {
@@ -311,38 +320,124 @@ impl<const N: usize> Uncertainty<N> {
             .into_par_iter()
             .map(|k| {
                 let d = self.draw(k, count);
-                let params = plant.realise(&mut |i, l| d.params[i][l], d.payload);
-                let mut joints = base;
-                for (j, joint) in joints.iter_mut().enumerate() {
-                    for (i, f) in d.friction.iter().enumerate() {
-                        *friction_field(joint, i) *= f[j];
-                    }
-                }
+                let (params, joints) = self.realise::<A>(plant, &base, &d);
                 let mut outcomes = Vec::with_capacity(self.controllers.len() * self.cases.len());
                 for c in &self.controllers {
                     for case in &self.cases {
-                        outcomes.push(match &params {
-                            Err(FieldError { field, message }) => Outcome::Failed(format!("plant.{field}: {message}")),
-                            Ok(p) => match study
-                                .scenario::<A>(c, case, *p, &joints)
-                                .map_err(|e| e.to_string())
-                                .and_then(|s| {
-                                    sim::simulate_metrics_with::<A, N>(&s, self.evaluation).map_err(|e| e.to_string())
-                                }) {
-                                Ok((m, _)) => Outcome::Finished {
-                                    max_e: m.max_e,
-                                    l2_e: m.l2_e,
-                                    saturated: m.saturated.iter().any(|s| *s > 0.0),
-                                },
-                                Err(e) => Outcome::Failed(e),
-                            },
-                        });
+                        outcomes.push(self.outcome::<A>(study, &params, &joints, c, case));
                     }
                 }
                 progress();
                 outcomes
             })
             .collect()
+    }
+
+    /// The plant of draw `d`: `plant`'s parameters with its factors (or why they are not
+    /// physical), and the joints' friction parameters `base` times its friction factors.
+    pub(crate) fn realise<A: Arm<N>>(
+        &self,
+        plant: &Plant<A::Params>,
+        base: &[JointFriction; N],
+        d: &Draw<N>,
+    ) -> (Result<A::Params, FieldError>, [JointFriction; N]) {
+        let params = plant.realise(&mut |i, l| d.params[i][l], d.payload);
+        let mut joints = *base;
+        for (j, joint) in joints.iter_mut().enumerate() {
+            for (i, f) in d.friction.iter().enumerate() {
+                *friction_field(joint, i) *= f[j];
+            }
+        }
+        (params, joints)
+    }
+
+    /// How controller `c` on `case` ends on a plant of [`Uncertainty::realise`].
+    pub(crate) fn outcome<A: Arm<N>>(
+        &self,
+        study: &Study<N>,
+        params: &Result<A::Params, FieldError>,
+        joints: &[JointFriction; N],
+        c: &ControllerFile,
+        case: &CaseFile,
+    ) -> Outcome<N> {
+        match params {
+            Err(FieldError { field, message }) => Outcome::Failed(format!("plant.{field}: {message}")),
+            Ok(p) => match study
+                .scenario::<A>(c, case, *p, joints)
+                .map_err(|e| e.to_string())
+                .and_then(|s| sim::simulate_metrics_with::<A, N>(&s, self.evaluation).map_err(|e| e.to_string()))
+            {
+                Ok((m, _)) => Outcome::Finished {
+                    max_e: m.max_e,
+                    l2_e: m.l2_e,
+                    saturated: m.saturated.iter().any(|s| *s > 0.0),
+                },
+                Err(e) => Outcome::Failed(e),
+            },
+        }
+    }
+
+    /// The box the factors lie in, one coordinate per factor in the order of [`Draw::factors`]:
+    /// its label and its bounds, [1 − spread, 1 + spread] for a uniform factor and
+    /// [1 − 3 spread, 1 + 3 spread] for a normal one (truncated there).
+    #[must_use]
+    pub fn bounds(&self) -> Vec<(String, f64, f64)> {
+        let mut out = Vec::new();
+        for p in &self.parameters {
+            let half = match p.distribution {
+                DistributionKind::Uniform => p.spread,
+                DistributionKind::Normal => 3.0 * p.spread,
+            };
+            for &l in &p.links {
+                let label =
+                    if matches!(p.target, Target::Payload(_)) { p.name.clone() } else { format!("{}[{}]", p.name, l + 1) };
+                out.push((label, 1.0 - half, 1.0 + half));
+            }
+        }
+        out
+    }
+
+    /// The draw whose factors are `x`, in the order of [`Uncertainty::bounds`].
+    ///
+    /// # Panics
+    /// If `x` has not one value per factor.
+    #[must_use]
+    pub fn draw_at(&self, x: &[f64]) -> Draw<N> {
+        let bounds = self.bounds();
+        assert_eq!(x.len(), bounds.len(), "one value per factor");
+        let mut d =
+            Draw { params: vec![[1.0; N]; self.param_count], payload: [1.0; 2], friction: [[1.0; N]; 6], factors: vec![] };
+        let mut k = 0;
+        for p in &self.parameters {
+            for &l in &p.links {
+                match p.target {
+                    Target::Param(i) => d.params[i][l] = x[k],
+                    Target::Payload(i) => d.payload[i] = x[k],
+                    Target::Friction(i) => d.friction[i][l] = x[k],
+                }
+                d.factors.push((bounds[k].0.clone(), x[k]));
+                k += 1;
+            }
+        }
+        d
+    }
+
+    /// The swept controllers, in the order of [`Uncertainty::run_names`].
+    #[must_use]
+    pub fn controllers(&self) -> &[ControllerFile] {
+        &self.controllers
+    }
+
+    /// The swept cases, in the order of [`Uncertainty::run_names`].
+    #[must_use]
+    pub fn cases(&self) -> &[CaseFile] {
+        &self.cases
+    }
+
+    /// The table as validated.
+    #[must_use]
+    pub fn file(&self) -> &UncertaintyFile {
+        &self.file
     }
 
     /// The sweep of every sample's outcomes (sample 0 first, as [`Uncertainty::run_range`] gives
