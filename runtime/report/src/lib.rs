@@ -33,7 +33,10 @@
 //! - `study.horizon`, `study.step`, `study.norm_sampling`;
 //! - with an `[uncertainty]` sweep, per swept controller and case:
 //!   `sweep.<controller>.<case>.max_e<j>.<p>` and `.l2_e<j>.<p>` with `<p>` one of p50, p90, p95,
-//!   p99, max (the robustness section's percentiles), `.failed_pct`, `.saturated_pct`.
+//!   p99, max (the robustness section's percentiles), `.failed_pct`, `.saturated_pct`;
+//! - with a `worst_case` search, per swept controller and case: `worst.<controller>.<case>.found`
+//!   (the worst plant's metric), `.monte_carlo` (the sweep's maximum of it), `.found_at` and
+//!   `.simulations` (the simulations run when the best was reached, and in all).
 //!
 //! # Sections
 //!
@@ -106,7 +109,7 @@ pub fn write_study<A: Arm<N>, const N: usize>(
     results: &StudyResults<N>,
     out: &Path,
 ) -> Result<(), String> {
-    render::<A, N>(study, &results.runs, &results.battery, results.sweep.as_ref(), Vec::new(), out)
+    render::<A, N>(study, &results.runs, &results.battery, results.sweep.as_ref(), &results.worst, Vec::new(), out)
 }
 
 /// [`write`] with extra sections after the built-in ones: their markdown goes into report.md and
@@ -119,7 +122,7 @@ pub fn write_with<A: Arm<N>, const N: usize>(
     sections: Vec<Section>,
     out: &Path,
 ) -> Result<(), String> {
-    render::<A, N>(study, runs, battery, None, sections, out)
+    render::<A, N>(study, runs, battery, None, &[], sections, out)
 }
 
 /// Compute every section, render report.md, then write it, the CSV and the figures.
@@ -128,6 +131,7 @@ fn render<A: Arm<N>, const N: usize>(
     runs: &[RunResult<N>],
     battery: &[BatteryResult],
     sweep: Option<&hinfgen_study::sweep::Sweep<N>>,
+    worst: &[hinfgen_study::worst::WorstCase<N>],
     extra: Vec<Section>,
     out: &Path,
 ) -> Result<(), String> {
@@ -136,7 +140,7 @@ fn render<A: Arm<N>, const N: usize>(
     }
     // The simulated plant's parameters and friction, as the study's runs use them.
     let (plant, joints) = study.simulated::<A>().map_err(|e| e.to_string())?;
-    let input = Input::<A, N> { study, runs, battery, sweep, extra, plant, joints };
+    let input = Input::<A, N> { study, runs, battery, sweep, worst, extra, plant, joints };
     let mut values = Values::new();
     let mut parts = Vec::new();
     for section in sections::list::<A, N>() {

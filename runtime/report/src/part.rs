@@ -4,6 +4,7 @@
 use hinfgen_sim::Arm;
 use hinfgen_sim::friction::JointFriction;
 use hinfgen_study::sweep::Sweep;
+use hinfgen_study::worst::WorstCase;
 use hinfgen_study::{BatteryResult, RunResult, Study};
 
 use crate::doc::{Figure, Section, Table};
@@ -19,6 +20,8 @@ pub struct Input<'a, A: Arm<N>, const N: usize> {
     pub battery: &'a [BatteryResult],
     /// The Monte Carlo sweep, when it ran.
     pub sweep: Option<&'a Sweep<N>>,
+    /// The worst plant per swept controller and case, when the search ran (else empty).
+    pub worst: &'a [WorstCase<N>],
     /// Sections the caller adds after the built-in ones ([`crate::write_with`]).
     pub extra: Vec<Section>,
     /// The simulated plant's parameters (payload attached), as the study's runs use them.

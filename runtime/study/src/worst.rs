@@ -69,6 +69,16 @@ impl WorstMetric {
         }
     }
 
+    /// The metric and its unit, for a figure's axis.
+    #[must_use]
+    pub fn axis(self) -> &'static str {
+        match self {
+            WorstMetric::MaxAbsE => "max |e| [rad]",
+            WorstMetric::L2E => "‖e‖ L2 [rad·√s]",
+            WorstMetric::Ratio => "max |e| / the study plant's",
+        }
+    }
+
     /// The metric of an outcome; `nominal` is the study's own run's max |e| over the joints
     /// (read by `ratio` only). A failed run is the worst there is: +∞.
     #[must_use]

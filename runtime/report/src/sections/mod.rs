@@ -18,6 +18,7 @@ pub mod robustness;
 mod saturation;
 mod setup;
 mod steady;
+mod worst;
 
 use hinfgen_sim::Arm;
 
@@ -38,6 +39,7 @@ pub fn list<A: Arm<N>, const N: usize>() -> Vec<SectionFn<A, N>> {
         limits::section::<A, N>,
         certificate::section::<A, N>,
         robustness::section::<A, N>,
+        worst::section::<A, N>,
         extra::section::<A, N>,
         notes::section::<A, N>,
     ]
