@@ -9,6 +9,7 @@ use hinfgen::plant::{FrictionParams, LinkValue, PayloadFile, Plant, PlantFile};
 use hinfgen::robustness::{
     DistributionKind, Outcome, ParameterFile, SweepRuns, Uncertainty, UncertaintyFile, percentiles,
 };
+use hinfgen::study::worst::{WorstCase, WorstCaseFile, WorstMetric};
 use hinfgen::study::{self, Study};
 use hinfgen::{Arm, ParamSet};
 
@@ -293,3 +294,144 @@ fn metrics_without_samples_are_the_metrics_of_the_full_run() {
     }
 }
 
+
+/// The shipped robustness study, full length, cut to the controllers and cases `pairs` names,
+/// with `samples` samples.
+fn shipped_robustness(controllers: &[&str], cases: &[&str], samples: usize) -> Study<2> {
+    let mut f = study_file("paper_robustness.toml");
+    let u = f.uncertainty.as_mut().unwrap();
+    u.samples = samples;
+    u.controllers = controllers.iter().map(|c| (*c).to_owned()).collect();
+    u.cases = cases.iter().map(|c| (*c).to_owned()).collect();
+    let ir = Path::new(env!("CARGO_MANIFEST_DIR")).join("design/ir");
+    let design = study::read_design::<Paper2link, 2>(&ir).expect("the paper arm's IR");
+    Study::new(f, "design/studies/paper_robustness.toml").expect("valid study").with_design(design)
+}
+
+fn worst_of(s: &Study<2>) -> Vec<WorstCase<2>> {
+    let options = study::RunOptions { battery: false, ..Default::default() };
+    study::run_study::<Paper2link, 2>(s, &options, &study::Quiet).expect("the study runs").worst
+}
+
+/// The shipped study's search (its budget below the sweep's 1000 samples) finds a plant worse
+/// than the worst of the 1000 samples, on a corner of the box the sweep did not reach.
+#[test]
+fn the_search_beats_the_monte_carlo_maximum_in_fewer_simulations() {
+    let file = study_file("paper_robustness.toml");
+    let u = file.uncertainty.as_ref().unwrap();
+    let w = u.worst_case.as_ref().expect("the shipped study searches the worst plant");
+    assert_eq!(u.samples, 1000);
+    assert!(w.budget < 1000.0, "{}", w.budget);
+    // The pair whose worst corner the sweep misses most: computed torque knowing the nominal
+    // payload, under T_d.
+    let full = worst_of(&shipped_robustness(&["ctc_payload"], &["td"], 1000));
+    let [found] = &full[..] else { panic!("{full:?}") };
+    assert!(found.skipped.is_none(), "{:?}", found.skipped);
+    assert!(found.simulations <= w.budget as usize && found.simulations < 1000, "{}", found.simulations);
+    assert!(found.found > 1.05 * found.monte_carlo, "{} against {}", found.found, found.monte_carlo);
+    assert!(matches!(found.outcome, Outcome::Finished { .. }));
+    let corner = [0.5, 1.2, 0.8];
+    assert!(found.factors.iter().zip(corner).all(|((_, x), c)| *x == c), "{:?}", found.factors);
+    // The curve starts at the sweep's maximum, never falls, and ends at the plant found.
+    assert_eq!(found.convergence[0], (0, found.monte_carlo));
+    assert!(found.convergence.windows(2).all(|p| p[1].0 > p[0].0 && p[1].1 >= p[0].1));
+    assert_eq!(found.convergence.last().map(|c| c.1), Some(found.found));
+}
+
+/// The search keeps to the box, and finds the same plant on one thread and on many.
+#[test]
+fn the_search_keeps_to_the_box_and_is_reproducible() {
+    let mut s = robustness_study(4, 0.3);
+    let u = s.file.uncertainty.as_mut().unwrap();
+    u.worst_case = Some(WorstCaseFile { metric: WorstMetric::L2E, budget: 30.0 });
+    u.controllers = vec!["hinf".into()];
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| worst_of(&s))
+    };
+    let (one, many) = (on(1), on(3));
+    assert_eq!(one.len(), 1);
+    let (a, b) = (&one[0], &many[0]);
+    assert_eq!((&a.factors, a.found, &a.convergence, &a.outcome), (&b.factors, b.found, &b.convergence, &b.outcome));
+    assert!(a.simulations <= 30 && a.found >= a.monte_carlo);
+    let Outcome::Finished { l2_e, .. } = &a.outcome else { panic!("{:?}", a.outcome) };
+    assert_eq!(a.found, (l2_e[0] * l2_e[0] + l2_e[1] * l2_e[1]).sqrt());
+    let bounds = [("payload.mass", 0.5, 1.5), ("mass[1]", 0.8, 1.2), ("mass[2]", 0.8, 1.2)];
+    for ((name, x), (want, lo, hi)) in a.factors.iter().zip(bounds) {
+        assert_eq!(name, want);
+        assert!((lo..=hi).contains(x), "{name} = {x}");
+    }
+}
+
+#[test]
+fn worst_case_errors_name_the_field_and_what_is_allowed() {
+    let s = robustness_study(1, 0.1);
+    let base = s.file.uncertainty.clone().unwrap();
+    let check = |edit: &dyn Fn(&mut UncertaintyFile), want: &str| {
+        let mut f = base.clone();
+        edit(&mut f);
+        let e = Uncertainty::new::<Paper2link>(&s, &f).err().expect("an error").to_string();
+        assert_eq!(e, format!("design/studies/paper_robustness.toml: {want}"));
+    };
+    let with = |budget: f64| Some(WorstCaseFile { metric: WorstMetric::MaxAbsE, budget });
+    for (budget, shown) in [(0.0, "0"), (1.5, "1.5"), (-3.0, "-3"), (1e6, "1000000")] {
+        check(
+            &|f| f.worst_case = with(budget),
+            &format!(
+                "uncertainty.worst_case.budget: must be a whole number of simulations per controller and case, 1 to \
+                 100000, got {shown}"
+            ),
+        );
+    }
+    check(
+        &|f| {
+            f.worst_case = with(10.0);
+            f.samples = 0;
+        },
+        "uncertainty.samples: must be 1 to 1000000, got 0; worst_case starts from the sweep's worst sample, so it \
+         needs the sweep",
+    );
+    // What the schema refuses, through the file: one line naming the line, the key and the names allowed.
+    let parse = |table: &str| {
+        let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("design/studies/paper_robustness.toml"))
+            .unwrap()
+            .replace("worst_case = { metric = \"max_abs_e\", budget = 120 }", table);
+        let path = std::env::temp_dir().join(format!("hinfgen-worst-{}.toml", std::process::id()));
+        std::fs::write(&path, text).unwrap();
+        let e = study::load(&path).err().map(|e| e.to_string()).unwrap_or_default();
+        std::fs::remove_file(&path).unwrap();
+        assert!(!e.contains('\n'), "{e}");
+        e
+    };
+    let e = parse("worst_case = { metric = \"peak\", budget = 10 }");
+    assert!(e.contains("unknown variant `peak`, expected one of `max_abs_e`, `l2_e`, `ratio`"), "{e}");
+    assert!(e.contains("(in `worst_case = { metric = \"peak\", budget = 10 }`)"), "{e}");
+    let e = parse("worst_case = { metric = \"ratio\" }");
+    assert!(e.contains("missing field `budget`"), "{e}");
+    let e = parse("worst_case = { metric = \"ratio\", budget = 10, seed = 1 }");
+    assert!(e.contains("unknown field `seed`, expected `metric` or `budget`"), "{e}");
+    let e = parse("worst_case = { metric = \"ratio\", budget = \"ten\" }");
+    assert!(e.contains("invalid type: string \"ten\", expected f64"), "{e}");
+}
+
+/// The ratio is max |e| relative to the study plant's run; where that run tracks to round-off
+/// (computed torque knowing the payload, without disturbance) the search says why it did not run.
+#[test]
+fn the_ratio_is_relative_to_the_study_plant_and_undefined_without_an_error() {
+    let mut s = shipped_robustness(&["ctc_payload"], &["nominal", "td"], 2);
+    s.file.uncertainty.as_mut().unwrap().worst_case = Some(WorstCaseFile { metric: WorstMetric::Ratio, budget: 8.0 });
+    let s = Study::new(s.file.clone(), "design/studies/paper_robustness.toml").unwrap().with_design(
+        study::read_design::<Paper2link, 2>(&Path::new(env!("CARGO_MANIFEST_DIR")).join("design/ir")).unwrap(),
+    );
+    let w = worst_of(&s);
+    assert_eq!(w.len(), 2);
+    assert!(w[0].skipped.as_deref().is_some_and(|m| m.contains("a ratio to it is undefined")), "{:?}", w[0].skipped);
+    assert_eq!(w[0].simulations, 0);
+    // Two samples and a swarm of 8: six seeded draws fill it, and no generation fits the rest.
+    assert!(w[1].skipped.is_none() && w[1].found > 1.0 && w[1].simulations == 6, "{:?}", w[1]);
+    let Outcome::Finished { max_e, .. } = &w[1].outcome else { panic!() };
+    let runs = s.run::<Paper2link>(|_| {}).unwrap();
+    let nominal = runs.iter().find(|r| r.controller.name == "ctc_payload" && r.case.name == "td").unwrap();
+    let peak = |v: &[f64; 2]| v[0].max(v[1]);
+    assert_eq!(w[1].found, peak(max_e) / peak(&nominal.run.metrics.max_e));
+}
