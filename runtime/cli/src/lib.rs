@@ -153,6 +153,17 @@ struct RunArgs {
     /// Time the run this many times and print the median wall time and the final state.
     #[arg(long)]
     repeat: Option<usize>,
+    /// Run sample K of the --study's `[uncertainty]` sweep again (counted from 0, as its report
+    /// numbers them: its factors, from the same seed stream), for every swept controller and case.
+    #[arg(long, value_name = "K")]
+    sample: Option<usize>,
+    /// Run the worst plant of the --study's `worst_case` search again, per swept controller and
+    /// case (the sweep and the search run first, as `hinfgen study` runs them).
+    #[arg(long)]
+    worst: bool,
+    /// With --sample or --worst: write every run's CSV (csv/) and figures (figures/) into this folder.
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 #[derive(clap::Args)]
@@ -286,6 +297,9 @@ impl ArmVisitor for RunJob {
                 }
             }
         };
+        if a.sample.is_some() || a.worst || a.out.is_some() {
+            return rerun::<A, N>(&a, st.map(|s| s.with_design(design)));
+        }
         let limits = Limits::<N>::of::<A>();
         let (trajectory, default_td) = match &st {
             Some(s) => (s.trajectory.clone(), s.td),
@@ -461,6 +475,36 @@ impl ArmVisitor for RunJob {
         }
         Ok(())
     }
+}
+
+/// `hinfgen run --study S --sample K` and `--worst`: the sweep's plant run again for every swept
+/// controller and case, their metrics printed, and with `--out` their CSV and figures written.
+fn rerun<A: Arm<N>, const N: usize>(a: &RunArgs, st: Option<Study<N>>) -> Result<(), String> {
+    let flag = match (a.sample, a.worst) {
+        (Some(_), true) => {
+            return Err("--sample, --worst: give one of them (--sample K runs sample K again, --worst the worst plant \
+                        found)"
+                .to_owned());
+        }
+        (Some(k), false) => (format!("--sample {k}"), study::Rerun::Sample(k)),
+        (None, true) => ("--worst".to_owned(), study::Rerun::Worst),
+        (None, false) => return Err("--out: only with --sample K or --worst (--csv writes a run's time series)".into()),
+    };
+    let Some(s) = st.filter(|_| a.study.is_some()) else {
+        return Err(format!("{}: needs --study, a study file with an [uncertainty] table", flag.0));
+    };
+    let found = study::rerun::<A, N>(&s, flag.1, &Bars::default()).map_err(|e| format!("{}: {e}", flag.0))?;
+    for (factors, r) in &found {
+        let shown: Vec<String> = factors.iter().map(|(n, x)| format!("{n} × {x}")).collect();
+        say!("{}/{} on {}: {}", r.controller.name, r.case.name, flag.0, shown.join(", "));
+        say!("  {}", study::metrics_line(&r.run.metrics, 6));
+    }
+    if let Some(out) = &a.out {
+        let runs: Vec<study::RunResult<N>> = found.into_iter().map(|(_, r)| r).collect();
+        hinfgen_report::write_runs::<A, N>(&s, &runs, out)?;
+        say!("wrote {} (csv/, figures/)", out.display());
+    }
+    Ok(())
 }
 
 /// `NAME=v1,v2,...` of a plant flag.

@@ -172,6 +172,17 @@ fn render<A: Arm<N>, const N: usize>(
     for d in [out, &csv_dir, &fig_dir] {
         std::fs::create_dir_all(d).map_err(|e| io(e, d))?;
     }
+    write_csv::<A, N>(study, runs, &csv_dir)?;
+    for f in &figures {
+        draw_figure(&fig_dir, f)?;
+    }
+    let p = out.join("report.md");
+    std::fs::write(&p, md).map_err(|e| io(e, &p))
+}
+
+/// The CSV time series of every run, one file `<controller>_<case>.csv` each, into `dir`.
+fn write_csv<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], csv_dir: &Path) -> Result<(), String> {
+    let io = |e: std::io::Error, p: &Path| format!("{}: {e}", p.display());
     for r in runs {
         let p = csv_dir.join(format!("{}_{}.csv", r.controller.name, r.case.name));
         let mut f = std::io::BufWriter::new(std::fs::File::create(&p).map_err(|e| io(e, &p))?);
@@ -180,9 +191,23 @@ fn render<A: Arm<N>, const N: usize>(
         let rows: Vec<Sample<N>> = r.run.samples.iter().step_by(every).copied().collect();
         simulate::write_csv(&rows, &hinfgen_sim::arm::joint_names::<A, N>(), &mut f).map_err(|e| io(e, &p))?;
     }
-    for f in &figures {
+    Ok(())
+}
+
+/// The runs' CSV time series (csv/) and figures (figures/) into `out`, without a report: what
+/// `hinfgen run --sample` and `--worst` write for the plants they run again.
+pub fn write_runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], out: &Path) -> Result<(), String> {
+    if runs.is_empty() {
+        return Err(format!("{}: no runs to write", study.path));
+    }
+    let io = |e: std::io::Error, p: &Path| format!("{}: {e}", p.display());
+    let (csv_dir, fig_dir) = (out.join("csv"), out.join("figures"));
+    for d in [out, &csv_dir, &fig_dir] {
+        std::fs::create_dir_all(d).map_err(|e| io(e, d))?;
+    }
+    write_csv::<A, N>(study, runs, &csv_dir)?;
+    for f in &figures::runs::<A, N>(study, runs) {
         draw_figure(&fig_dir, f)?;
     }
-    let p = out.join("report.md");
-    std::fs::write(&p, md).map_err(|e| io(e, &p))
+    Ok(())
 }

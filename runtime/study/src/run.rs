@@ -207,3 +207,76 @@ pub fn run_study_with<A: Arm<N>, const N: usize>(
     };
     Ok(StudyResults { runs, battery, sweep, worst })
 }
+
+/// Which plant of a study's sweep [`rerun`] runs again.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rerun {
+    /// Sample k of the sweep (counted from 0, as the report numbers them): its factors, from its
+    /// own stream of the table's seed.
+    Sample(usize),
+    /// The worst plant the `worst_case` search found, per controller and case (the sweep and the
+    /// search run again first, as the study runs them).
+    Worst,
+}
+
+/// A plant of study `s`'s sweep run again in full, for every swept controller and case: per
+/// pair its factors and its run (every sample, as the study's runs have them). Errors name
+/// `uncertainty` when the study has no sweep, `uncertainty.samples` for a sample out of range
+/// and `uncertainty.worst_case` for `Worst` without a search.
+pub fn rerun<A: Arm<N>, const N: usize>(
+    s: &Study<N>,
+    which: Rerun,
+    progress: &dyn Progress,
+) -> Result<Vec<(Vec<(String, f64)>, RunResult<N>)>, StudyError> {
+    let field = |field: &str, message: String| StudyError::Field { path: s.path.clone(), field: field.to_owned(), message };
+    let options = RunOptions { battery: false, ..RunOptions::default() };
+    let Some(plan) = sweep_plan::<A, N>(s, &options)? else {
+        return Err(field("uncertainty", "the study has no [uncertainty] table: there is no sweep to re-run".into()));
+    };
+    let plant = s.plant::<A>()?;
+    let base = s.plant_joints(&plant);
+    let draws: Vec<(usize, crate::sweep::Draw<N>)> = match which {
+        Rerun::Sample(k) => {
+            if k >= plan.samples() {
+                return Err(field(
+                    "uncertainty.samples",
+                    format!("sample {k} is out of range: the sweep has {} samples, 0 to {}", plan.samples(), plan.samples() - 1),
+                ));
+            }
+            let count = <A::Params as hinfgen_sim::ParamSet>::NAMES.len();
+            (0..plan.run_names().len()).map(|r| (r, plan.draw(k, count))).collect()
+        }
+        Rerun::Worst => {
+            if plan.file().worst_case.is_none() {
+                return Err(field(
+                    "uncertainty.worst_case",
+                    "the table has no worst_case search to re-run (worst_case = { metric = \"max_abs_e\", budget = N })"
+                        .into(),
+                ));
+            }
+            let results = run_study::<A, N>(s, &options, progress)?;
+            results
+                .worst
+                .iter()
+                .enumerate()
+                .map(|(r, w)| (r, plan.draw_at(&w.factors.iter().map(|(_, x)| *x).collect::<Vec<_>>())))
+                .collect()
+        }
+    };
+    let pairs: Vec<(&crate::spec::ControllerFile, &crate::spec::CaseFile)> =
+        plan.controllers().iter().flat_map(|c| plan.cases().iter().map(move |case| (c, case))).collect();
+    let every = (s.file.norm_sampling / s.file.step).round() as usize;
+    draws
+        .into_iter()
+        .map(|(r, d)| {
+            let (c, case) = pairs[r];
+            let name = format!("{}/{}", c.name, case.name);
+            let (params, joints) = plan.realise::<A>(&plant, &base, &d);
+            let params = params.map_err(|e| field(&format!("plant.{}", e.field), e.message))?;
+            let run = hinfgen_sim::simulate::simulate::<A, N>(&s.scenario::<A>(c, case, params, &joints)?)
+                .map_err(|e| StudyError::Run { path: s.path.clone(), run: name, source: Box::new(e) })?;
+            let discrete_norm = crate::study::discrete_norm(&run, every);
+            Ok((d.factors, RunResult { controller: c.clone(), case: case.clone(), run, discrete_norm }))
+        })
+        .collect()
+}
