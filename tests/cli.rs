@@ -728,3 +728,78 @@ fn a_plant_armature_the_model_lacks_makes_a_tracking_error() {
     let (ok, _, err) = hinfgen(&[&base[..], &["--plant-set", "armature=-1,0"]].concat());
     assert!(!ok && err.contains("--plant-set armature[0]: an armature must be >= 0"), "{err}");
 }
+
+/// The robustness study, short (0.2 s, 4 samples, a search of 12 simulations per pair), in a
+/// folder of its own; `edit` changes its text further.
+fn short_robustness(tag: &str, edit: &dyn Fn(String) -> String) -> (std::path::PathBuf, String) {
+    study_copy("paper_robustness.toml", tag, &|t| {
+        edit(
+            t.replacen("horizon = 2.0", "horizon = 0.2", 1)
+                .replacen("tf = 1.0", "tf = 0.1", 1)
+                .replacen("samples = 1000", "samples = 4", 1)
+                .replacen("budget = 120 }", "budget = 12 }", 1),
+        )
+    })
+}
+
+/// A row of the worst-case table of a report: (Monte Carlo max, its sample, the worst found).
+fn worst_row(report: &str, controller: &str, case: &str) -> (f64, usize, f64) {
+    let at = report.find("## Robustness: the worst plant in the box").expect("the worst-case section");
+    let row = report[at..]
+        .lines()
+        .find(|l| l.starts_with(&format!("| {controller} | {case} |")))
+        .unwrap_or_else(|| panic!("no row {controller} / {case}"));
+    let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+    (cells[3].parse().unwrap(), cells[4].trim_start_matches('#').parse().unwrap(), cells[5].parse().unwrap())
+}
+
+/// The peak of the `max|e| [...]` list of the line after `head` in `hinfgen run`'s output.
+fn peak_after(out: &str, head: &str) -> f64 {
+    let line = out.lines().skip_while(|l| !l.starts_with(head)).nth(1).unwrap_or_else(|| panic!("no {head:?} in {out}"));
+    let list = line.split("max|e| [").nth(1).and_then(|r| r.split(']').next()).unwrap();
+    list.split(", ").map(|x| x.parse::<f64>().unwrap()).fold(0.0, f64::max)
+}
+
+#[test]
+fn run_sample_and_worst_run_again_what_the_study_found() {
+    let (dir, path) = short_robustness("rerun", &|t| t);
+    let out = dir.join("report");
+    let (ok, _, err) = hinfgen(&["study", &path, "--out", out.to_str().unwrap(), "--no-battery"]);
+    assert!(ok, "{err}");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let (mc, k, found) = worst_row(&report, "computed torque (7)", "T_d");
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-3 * b;
+    let sample = format!("{k}");
+    let (ok, text, err) = hinfgen(&["run", "--arm", "paper_2link", "--study", &path, "--sample", &sample]);
+    assert!(ok, "{err}");
+    assert!(close(peak_after(&text, &format!("ctc/td on --sample {k}: payload.mass × ")), mc), "{text}\n{mc}");
+    let written = dir.join("worst");
+    let (ok, text, err) =
+        hinfgen(&["run", "--arm", "paper_2link", "--study", &path, "--worst", "--out", written.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(close(peak_after(&text, "ctc/td on --worst: payload.mass × "), found), "{text}\n{found}");
+    assert!(written.join("csv/ctc_payload_td.csv").exists() && written.join("figures/fig3_ctc_e_joint1.svg").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn run_sample_and_worst_errors_are_one_line() {
+    let (dir, path) = short_robustness("rerun-errors", &|t| t.replacen("worst_case = {", "# worst_case = {", 1));
+    let run = |extra: &[&str]| {
+        let (ok, _, err) = hinfgen(&[&["run", "--arm", "paper_2link", "--study", &path][..], extra].concat());
+        assert!(!ok && err.lines().count() == 1, "{err}");
+        err
+    };
+    let e = run(&["--sample", "4"]);
+    assert!(e.ends_with("uncertainty.samples: sample 4 is out of range: the sweep has 4 samples, 0 to 3\n"), "{e}");
+    assert!(e.starts_with("error: --sample 4: "), "{e}");
+    let e = run(&["--worst"]);
+    assert!(e.contains("--worst: ") && e.contains("uncertainty.worst_case: the table has no worst_case search"), "{e}");
+    let e = run(&["--sample", "1", "--worst"]);
+    assert!(e.contains("--sample, --worst: give one of them"), "{e}");
+    let (ok, _, e) = hinfgen(&["run", "--arm", "paper_2link", "--sample", "1"]);
+    assert!(!ok && e.contains("--sample 1: needs --study, a study file with an [uncertainty] table"), "{e}");
+    let (ok, _, e) = hinfgen(&["run", "--arm", "paper_2link", "--study", "design/studies/paper.toml", "--worst"]);
+    assert!(!ok && e.contains("uncertainty: the study has no [uncertainty] table: there is no sweep to re-run"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
