@@ -755,7 +755,8 @@ fn worst_row(report: &str, controller: &str, case: &str) -> (f64, usize, f64) {
 
 /// The peak of the `max|e| [...]` list of the line after `head` in `hinfgen run`'s output.
 fn peak_after(out: &str, head: &str) -> f64 {
-    let line = out.lines().skip_while(|l| !l.starts_with(head)).nth(1).unwrap_or_else(|| panic!("no {head:?} in {out}"));
+    let line =
+        out.lines().skip_while(|l| !l.starts_with(head)).nth(1).unwrap_or_else(|| panic!("no {head:?} in {out}"));
     let list = line.split("max|e| [").nth(1).and_then(|r| r.split(']').next()).unwrap();
     list.split(", ").map(|x| x.parse::<f64>().unwrap()).fold(0.0, f64::max)
 }

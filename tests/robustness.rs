@@ -294,7 +294,6 @@ fn metrics_without_samples_are_the_metrics_of_the_full_run() {
     }
 }
 
-
 /// The shipped robustness study, full length, cut to the controllers and cases `pairs` names,
 /// with `samples` samples.
 fn shipped_robustness(controllers: &[&str], cases: &[&str], samples: usize) -> Study<2> {
@@ -393,9 +392,10 @@ fn worst_case_errors_name_the_field_and_what_is_allowed() {
     );
     // What the schema refuses, through the file: one line naming the line, the key and the names allowed.
     let parse = |table: &str| {
-        let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("design/studies/paper_robustness.toml"))
-            .unwrap()
-            .replace("worst_case = { metric = \"max_abs_e\", budget = 120 }", table);
+        let text =
+            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("design/studies/paper_robustness.toml"))
+                .unwrap()
+                .replace("worst_case = { metric = \"max_abs_e\", budget = 120 }", table);
         let path = std::env::temp_dir().join(format!("hinfgen-worst-{}.toml", std::process::id()));
         std::fs::write(&path, text).unwrap();
         let e = study::load(&path).err().map(|e| e.to_string()).unwrap_or_default();

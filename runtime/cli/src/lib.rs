@@ -482,9 +482,11 @@ impl ArmVisitor for RunJob {
 fn rerun<A: Arm<N>, const N: usize>(a: &RunArgs, st: Option<Study<N>>) -> Result<(), String> {
     let flag = match (a.sample, a.worst) {
         (Some(_), true) => {
-            return Err("--sample, --worst: give one of them (--sample K runs sample K again, --worst the worst plant \
+            return Err(
+                "--sample, --worst: give one of them (--sample K runs sample K again, --worst the worst plant \
                         found)"
-                .to_owned());
+                    .to_owned(),
+            );
         }
         (Some(k), false) => (format!("--sample {k}"), study::Rerun::Sample(k)),
         (None, true) => ("--worst".to_owned(), study::Rerun::Worst),

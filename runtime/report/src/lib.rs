@@ -196,7 +196,11 @@ fn write_csv<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>],
 
 /// The runs' CSV time series (csv/) and figures (figures/) into `out`, without a report: what
 /// `hinfgen run --sample` and `--worst` write for the plants they run again.
-pub fn write_runs<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], out: &Path) -> Result<(), String> {
+pub fn write_runs<A: Arm<N>, const N: usize>(
+    study: &Study<N>,
+    runs: &[RunResult<N>],
+    out: &Path,
+) -> Result<(), String> {
     if runs.is_empty() {
         return Err(format!("{}: no runs to write", study.path));
     }

@@ -228,7 +228,8 @@ pub fn rerun<A: Arm<N>, const N: usize>(
     which: Rerun,
     progress: &dyn Progress,
 ) -> Result<Vec<(Vec<(String, f64)>, RunResult<N>)>, StudyError> {
-    let field = |field: &str, message: String| StudyError::Field { path: s.path.clone(), field: field.to_owned(), message };
+    let field =
+        |field: &str, message: String| StudyError::Field { path: s.path.clone(), field: field.to_owned(), message };
     let options = RunOptions { battery: false, ..RunOptions::default() };
     let Some(plan) = sweep_plan::<A, N>(s, &options)? else {
         return Err(field("uncertainty", "the study has no [uncertainty] table: there is no sweep to re-run".into()));
@@ -240,7 +241,11 @@ pub fn rerun<A: Arm<N>, const N: usize>(
             if k >= plan.samples() {
                 return Err(field(
                     "uncertainty.samples",
-                    format!("sample {k} is out of range: the sweep has {} samples, 0 to {}", plan.samples(), plan.samples() - 1),
+                    format!(
+                        "sample {k} is out of range: the sweep has {} samples, 0 to {}",
+                        plan.samples(),
+                        plan.samples() - 1
+                    ),
                 ));
             }
             let count = <A::Params as hinfgen_sim::ParamSet>::NAMES.len();

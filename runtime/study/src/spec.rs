@@ -498,7 +498,7 @@ pub struct WorstCaseFile {
     /// What the search maximises.
     pub metric: WorstMetric,
     /// The most simulations the search may run per controller and case, a whole number from 1
-    /// to [`crate::worst::MAX_BUDGET`] (read as a number, so that validation can name a
+    /// to [`crate::sweep::MAX_BUDGET`] (read as a number, so that validation can name a
     /// fraction).
     pub budget: f64,
 }

@@ -28,6 +28,18 @@ use crate::study::Study;
 /// The most samples a sweep may ask for.
 pub const MAX_SAMPLES: usize = 1_000_000;
 
+/// The most simulations a search may run per controller and case.
+pub const MAX_BUDGET: usize = 100_000;
+
+/// The budget of a `worst_case` table as a count, or what it must be.
+pub fn check_budget(budget: f64) -> Result<usize, String> {
+    if budget.is_finite() && budget.fract() == 0.0 && (1.0..=MAX_BUDGET as f64).contains(&budget) {
+        Ok(budget as usize)
+    } else {
+        Err(format!("must be a whole number of simulations per controller and case, 1 to {MAX_BUDGET}, got {budget}"))
+    }
+}
+
 /// What a factor multiplies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Target {
@@ -130,7 +142,7 @@ impl<const N: usize> Uncertainty<N> {
             return Err(err("samples", format!("must be 1 to {MAX_SAMPLES}, got {}{why}", file.samples)));
         }
         if let Some(w) = &file.worst_case {
-            crate::worst::check_budget(w.budget).map_err(|m| err("worst_case.budget", m))?;
+            check_budget(w.budget).map_err(|m| err("worst_case.budget", m))?;
         }
         let pick = |field: &str, names: &[String], all: Vec<(String, usize)>| -> Result<Vec<usize>, StudyError> {
             if names.is_empty() {
@@ -367,11 +379,9 @@ impl<const N: usize> Uncertainty<N> {
                 .map_err(|e| e.to_string())
                 .and_then(|s| sim::simulate_metrics_with::<A, N>(&s, self.evaluation).map_err(|e| e.to_string()))
             {
-                Ok((m, _)) => Outcome::Finished {
-                    max_e: m.max_e,
-                    l2_e: m.l2_e,
-                    saturated: m.saturated.iter().any(|s| *s > 0.0),
-                },
+                Ok((m, _)) => {
+                    Outcome::Finished { max_e: m.max_e, l2_e: m.l2_e, saturated: m.saturated.iter().any(|s| *s > 0.0) }
+                }
                 Err(e) => Outcome::Failed(e),
             },
         }
@@ -389,8 +399,11 @@ impl<const N: usize> Uncertainty<N> {
                 DistributionKind::Normal => 3.0 * p.spread,
             };
             for &l in &p.links {
-                let label =
-                    if matches!(p.target, Target::Payload(_)) { p.name.clone() } else { format!("{}[{}]", p.name, l + 1) };
+                let label = if matches!(p.target, Target::Payload(_)) {
+                    p.name.clone()
+                } else {
+                    format!("{}[{}]", p.name, l + 1)
+                };
                 out.push((label, 1.0 - half, 1.0 + half));
             }
         }
@@ -405,8 +418,12 @@ impl<const N: usize> Uncertainty<N> {
     pub fn draw_at(&self, x: &[f64]) -> Draw<N> {
         let bounds = self.bounds();
         assert_eq!(x.len(), bounds.len(), "one value per factor");
-        let mut d =
-            Draw { params: vec![[1.0; N]; self.param_count], payload: [1.0; 2], friction: [[1.0; N]; 6], factors: vec![] };
+        let mut d = Draw {
+            params: vec![[1.0; N]; self.param_count],
+            payload: [1.0; 2],
+            friction: [[1.0; N]; 6],
+            factors: vec![],
+        };
         let mut k = 0;
         for p in &self.parameters {
             for &l in &p.links {

@@ -25,26 +25,15 @@ use hinfgen_sim::Arm;
 use hinfgen_sim::friction::JointFriction;
 
 use crate::plant::Plant;
-pub use crate::spec::{WorstCaseFile, WorstMetric};
 use crate::spec::{CaseFile, ControllerFile};
+pub use crate::spec::{WorstCaseFile, WorstMetric};
 use crate::study::{RunResult, Study};
+pub use crate::sweep::{MAX_BUDGET, check_budget};
 use crate::sweep::{Outcome, Sweep, Uncertainty};
-
-/// The most simulations a search may run per controller and case.
-pub const MAX_BUDGET: usize = 100_000;
 
 /// Below this max |e| [rad] the study's own run tracks to round-off, and a ratio to it means
 /// nothing.
 pub const RATIO_FLOOR: f64 = 1e-9;
-
-/// The budget of a `worst_case` table as a count, or what it must be.
-pub fn check_budget(budget: f64) -> Result<usize, String> {
-    if budget.is_finite() && budget.fract() == 0.0 && (1.0..=MAX_BUDGET as f64).contains(&budget) {
-        Ok(budget as usize)
-    } else {
-        Err(format!("must be a whole number of simulations per controller and case, 1 to {MAX_BUDGET}, got {budget}"))
-    }
-}
 
 impl WorstMetric {
     /// The name as study files spell it.
@@ -288,9 +277,8 @@ fn swarm<A: Arm<N>, const N: usize>(
             particles.push(Particle::new(x, -values[k], velocity(&mut rng)));
         }
     }
-    let fill: Vec<Vec<f64>> = (particles.len()..size)
-        .map(|_| lo.iter().zip(hi).map(|(a, b)| uniform(&mut rng, *a, *b)).collect())
-        .collect();
+    let fill: Vec<Vec<f64>> =
+        (particles.len()..size).map(|_| lo.iter().zip(hi).map(|(a, b)| uniform(&mut rng, *a, *b)).collect()).collect();
     let mut problem = Problem::new(objective);
     let costs = problem.bulk_cost(&fill)?;
     for (x, c) in fill.iter().zip(costs) {
