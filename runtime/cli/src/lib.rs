@@ -75,7 +75,7 @@ enum Command {
         no_worst_case: bool,
     },
     /// Simulate one run and print its metrics.
-    Run(RunArgs),
+    Run(Box<RunArgs>),
     /// Print M, C, G and the controllers' torques at one state as JSON.
     Eval(EvalArgs),
     /// List the generated arms.
@@ -703,7 +703,7 @@ pub fn main(arms: &[&Entry]) -> ExitCode {
         }
         Command::Run(args) => {
             let arm = args.arm.clone();
-            find(arms, &arm).map_or_else(|| Err(unknown_arm(&arm)), |e| (e.run)(RunJob(args, cli.ir.clone())))
+            find(arms, &arm).map_or_else(|| Err(unknown_arm(&arm)), |e| (e.run)(RunJob(*args, cli.ir.clone())))
         }
         Command::Eval(args) => {
             let arm = args.arm.clone();

@@ -219,6 +219,9 @@ pub enum Rerun {
     Worst,
 }
 
+/// A plant of the sweep run again: its factors, as `(name[link], factor)`, and the run.
+pub type RerunResult<const N: usize> = (Vec<(String, f64)>, RunResult<N>);
+
 /// A plant of study `s`'s sweep run again in full, for every swept controller and case: per
 /// pair its factors and its run (every sample, as the study's runs have them). Errors name
 /// `uncertainty` when the study has no sweep, `uncertainty.samples` for a sample out of range
@@ -227,7 +230,7 @@ pub fn rerun<A: Arm<N>, const N: usize>(
     s: &Study<N>,
     which: Rerun,
     progress: &dyn Progress,
-) -> Result<Vec<(Vec<(String, f64)>, RunResult<N>)>, StudyError> {
+) -> Result<Vec<RerunResult<N>>, StudyError> {
     let field =
         |field: &str, message: String| StudyError::Field { path: s.path.clone(), field: field.to_owned(), message };
     let options = RunOptions { battery: false, ..RunOptions::default() };

@@ -205,7 +205,7 @@ pub fn search<A: Arm<N>, const N: usize>(
                 convergence: vec![(0, values[k])],
                 skipped: None,
             };
-            if w.metric == WorstMetric::Ratio && !(nominal >= RATIO_FLOOR) {
+            if w.metric == WorstMetric::Ratio && (nominal.is_nan() || nominal < RATIO_FLOOR) {
                 result.skipped = Some(format!(
                     "the study's own plant tracks to round-off (max |e| = {nominal:.3e} rad): a ratio to it is undefined"
                 ));
@@ -246,6 +246,9 @@ pub fn search<A: Arm<N>, const N: usize>(
         .collect()
 }
 
+/// What a swarm gives: the best metric, its factors, the simulations run and the convergence.
+type Swarmed = (f64, Vec<f64>, usize, Vec<(usize, f64)>);
+
 /// The particle swarm of one pair: its first swarm the sweep's samples in `order` (worst first)
 /// with their `values`, filled with seeded draws in the box when the sweep has fewer, then as
 /// many generations as the budget allows. Gives the best metric, its factors, the simulations
@@ -262,7 +265,7 @@ fn swarm<A: Arm<N>, const N: usize>(
     sweep: &Sweep<N>,
     values: &[f64],
     outcomes: &[Outcome<N>],
-) -> Result<(f64, Vec<f64>, usize, Vec<(usize, f64)>), Error> {
+) -> Result<Swarmed, Error> {
     let size = swarm_size(lo.len(), budget);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed ^ (pair as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
     let velocity = |rng: &mut Xoshiro256PlusPlus| -> Vec<f64> {
