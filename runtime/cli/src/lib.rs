@@ -251,7 +251,7 @@ impl Progress for Bars {
         eprintln!("swept {samples} plants x {runs} runs in {seconds:.1} s on {threads} threads");
     }
     fn worst_started(&self, pairs: usize, simulations: usize) {
-        self.start(simulations, "{bar:30} {pos}/{len} worst-case simulations, {per_sec}, eta {eta}");
+        self.start(simulations, "{bar:30} {pos}/{len} worst-case simulations over {msg}, {per_sec}, eta {eta}");
         if let Some(bar) = self.bar() {
             bar.set_message(format!("{pairs} runs"));
         }
