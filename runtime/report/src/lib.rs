@@ -33,7 +33,10 @@
 //! - `study.horizon`, `study.step`, `study.norm_sampling`;
 //! - with an `[uncertainty]` sweep, per swept controller and case:
 //!   `sweep.<controller>.<case>.max_e<j>.<p>` and `.l2_e<j>.<p>` with `<p>` one of p50, p90, p95,
-//!   p99, max (the robustness section's percentiles), `.failed_pct`, `.saturated_pct`.
+//!   p99, max (the robustness section's percentiles), `.failed_pct`, `.saturated_pct`;
+//! - with a `worst_case` search, per swept controller and case: `worst.<controller>.<case>.found`
+//!   (the worst plant's metric), `.monte_carlo` (the sweep's maximum of it), `.found_at` and
+//!   `.simulations` (the simulations run when the best was reached, and in all).
 //!
 //! # Sections
 //!
@@ -106,7 +109,7 @@ pub fn write_study<A: Arm<N>, const N: usize>(
     results: &StudyResults<N>,
     out: &Path,
 ) -> Result<(), String> {
-    render::<A, N>(study, &results.runs, &results.battery, results.sweep.as_ref(), Vec::new(), out)
+    render::<A, N>(study, &results.runs, &results.battery, results.sweep.as_ref(), &results.worst, Vec::new(), out)
 }
 
 /// [`write`] with extra sections after the built-in ones: their markdown goes into report.md and
@@ -119,7 +122,7 @@ pub fn write_with<A: Arm<N>, const N: usize>(
     sections: Vec<Section>,
     out: &Path,
 ) -> Result<(), String> {
-    render::<A, N>(study, runs, battery, None, sections, out)
+    render::<A, N>(study, runs, battery, None, &[], sections, out)
 }
 
 /// Compute every section, render report.md, then write it, the CSV and the figures.
@@ -128,6 +131,7 @@ fn render<A: Arm<N>, const N: usize>(
     runs: &[RunResult<N>],
     battery: &[BatteryResult],
     sweep: Option<&hinfgen_study::sweep::Sweep<N>>,
+    worst: &[hinfgen_study::worst::WorstCase<N>],
     extra: Vec<Section>,
     out: &Path,
 ) -> Result<(), String> {
@@ -136,7 +140,7 @@ fn render<A: Arm<N>, const N: usize>(
     }
     // The simulated plant's parameters and friction, as the study's runs use them.
     let (plant, joints) = study.simulated::<A>().map_err(|e| e.to_string())?;
-    let input = Input::<A, N> { study, runs, battery, sweep, extra, plant, joints };
+    let input = Input::<A, N> { study, runs, battery, sweep, worst, extra, plant, joints };
     let mut values = Values::new();
     let mut parts = Vec::new();
     for section in sections::list::<A, N>() {
@@ -168,6 +172,17 @@ fn render<A: Arm<N>, const N: usize>(
     for d in [out, &csv_dir, &fig_dir] {
         std::fs::create_dir_all(d).map_err(|e| io(e, d))?;
     }
+    write_csv::<A, N>(study, runs, &csv_dir)?;
+    for f in &figures {
+        draw_figure(&fig_dir, f)?;
+    }
+    let p = out.join("report.md");
+    std::fs::write(&p, md).map_err(|e| io(e, &p))
+}
+
+/// The CSV time series of every run, one file `<controller>_<case>.csv` each, into `dir`.
+fn write_csv<A: Arm<N>, const N: usize>(study: &Study<N>, runs: &[RunResult<N>], csv_dir: &Path) -> Result<(), String> {
+    let io = |e: std::io::Error, p: &Path| format!("{}: {e}", p.display());
     for r in runs {
         let p = csv_dir.join(format!("{}_{}.csv", r.controller.name, r.case.name));
         let mut f = std::io::BufWriter::new(std::fs::File::create(&p).map_err(|e| io(e, &p))?);
@@ -176,9 +191,27 @@ fn render<A: Arm<N>, const N: usize>(
         let rows: Vec<Sample<N>> = r.run.samples.iter().step_by(every).copied().collect();
         simulate::write_csv(&rows, &hinfgen_sim::arm::joint_names::<A, N>(), &mut f).map_err(|e| io(e, &p))?;
     }
-    for f in &figures {
+    Ok(())
+}
+
+/// The runs' CSV time series (csv/) and figures (figures/) into `out`, without a report: what
+/// `hinfgen run --sample` and `--worst` write for the plants they run again.
+pub fn write_runs<A: Arm<N>, const N: usize>(
+    study: &Study<N>,
+    runs: &[RunResult<N>],
+    out: &Path,
+) -> Result<(), String> {
+    if runs.is_empty() {
+        return Err(format!("{}: no runs to write", study.path));
+    }
+    let io = |e: std::io::Error, p: &Path| format!("{}: {e}", p.display());
+    let (csv_dir, fig_dir) = (out.join("csv"), out.join("figures"));
+    for d in [out, &csv_dir, &fig_dir] {
+        std::fs::create_dir_all(d).map_err(|e| io(e, d))?;
+    }
+    write_csv::<A, N>(study, runs, &csv_dir)?;
+    for f in &figures::runs::<A, N>(study, runs) {
         draw_figure(&fig_dir, f)?;
     }
-    let p = out.join("report.md");
-    std::fs::write(&p, md).map_err(|e| io(e, &p))
+    Ok(())
 }

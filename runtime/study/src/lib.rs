@@ -9,7 +9,8 @@
 //! controller design, from its IR), [`error`], [`plant`]
 //! (the `[plant]` table and the plant it builds), [`spec`] (the file's serde types), [`load`]
 //! (reading files), [`study`] (validation and the runs), [`battery`], [`sweep`] (Monte Carlo),
-//! [`frozen`] (the frozen-configuration linear analysis) and [`run`] ([`run_study`]).
+//! [`worst`] (the worst plant in the sweep's box), [`frozen`] (the frozen-configuration linear
+//! analysis) and [`run`] ([`run_study`]).
 
 pub mod battery;
 pub mod design;
@@ -21,6 +22,7 @@ pub mod run;
 pub mod spec;
 pub mod study;
 pub mod sweep;
+pub mod worst;
 
 pub use battery::*;
 pub use design::{DesignError, read_design};
