@@ -206,7 +206,7 @@ fn arm_crate_prelude(iface: &Interface, base_lib: &str) -> String {
     format!(
         "#![no_std]\n\
          #![deny(unsafe_code)]\n\
-         #![allow(clippy::approx_constant, clippy::assign_op_pattern, clippy::too_many_arguments, clippy::unreadable_literal)]\n\
+         #![allow(clippy::approx_constant, clippy::assign_op_pattern, clippy::too_many_arguments, clippy::type_complexity, clippy::unreadable_literal)]\n\
          use {base_lib}::math;\n\
          use {base_lib}::{{flat, Arm, Function, {design}, {params}}};\n\
          /// The same functions in single precision (cargo feature `f32`).\n\

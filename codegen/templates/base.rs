@@ -12,7 +12,7 @@
 #![deny(unsafe_code)]
 // The generated code is reviewed through snapshots, not written by hand: these style lints
 // would only ask for different spellings of the same arithmetic.
-#![allow(clippy::approx_constant, clippy::assign_op_pattern, clippy::too_many_arguments, clippy::unreadable_literal)]
+#![allow(clippy::approx_constant, clippy::assign_op_pattern, clippy::too_many_arguments, clippy::type_complexity, clippy::unreadable_literal)]
 
 pub mod math;
 

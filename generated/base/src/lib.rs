@@ -14,6 +14,7 @@
     clippy::approx_constant,
     clippy::assign_op_pattern,
     clippy::too_many_arguments,
+    clippy::type_complexity,
     clippy::unreadable_literal
 )]
 
