@@ -99,7 +99,7 @@ pub fn sweep_shard(
 /// The frozen-configuration linear analysis of study `file` (see [`study::frozen`]), as plain
 /// data for the Python binding.
 pub fn frozen_analysis(arms: &[&Entry], file: &Path, ir: &Path) -> Result<Vec<FrozenFlat>, String> {
-    let options = RunOptions { battery: false, uncertainty: false, samples: None };
+    let options = RunOptions { battery: false, uncertainty: false, samples: None, worst_case: false };
     match dispatch(arms, file, ir, &options, &study::Quiet, Action::Frozen)? {
         Done::Frozen(f) => Ok(f),
         _ => unreachable!("a frozen-analysis job returns the analysis"),
