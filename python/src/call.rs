@@ -301,11 +301,14 @@ pub fn evaluate(
         py.detach(|| run(f, &inputs, dst, threads)).map_err(|e| PyValueError::new_err(format!("{who}: {e}")))?;
     }
     if several {
-        // The tuple of the outputs, each a view of the stacked array: array[..., k, :].
+        // The tuple of the outputs, each a view of the stacked array: array[:, ..., :, k] with
+        // one full slice per batch dimension (the output's own dimensions follow k).
         let parts: Vec<Bound<'_, PyAny>> = (0..f.outputs.len())
             .map(|k| {
-                let index = (pyo3::types::PyEllipsis::get(py), k, pyo3::types::PySlice::full(py));
-                array.as_any().get_item(index)
+                let mut index: Vec<Bound<'_, PyAny>> =
+                    batch.iter().map(|_| pyo3::types::PySlice::full(py).into_any()).collect();
+                index.push(k.into_pyobject(py)?.into_any());
+                array.as_any().get_item(PyTuple::new(py, index)?)
             })
             .collect::<PyResult<_>>()?;
         return Ok(PyTuple::new(py, parts)?.into_any().unbind());

@@ -66,6 +66,23 @@ def pin_reference(model: Any, q: Array, qd: Array, qdd: Array, tau: Array) -> di
         "coriolis_matrix": np.array(pin.computeCoriolisMatrix(model, d, x, qd)),
         "kinetic_energy": pin.computeKineticEnergy(model, d, x, qd),
         "potential_energy": pin.computePotentialEnergy(model, d, x),
+        **derivatives(model, x, qd, qdd, tau),
+    }
+
+
+def derivatives(model: Any, x: Array, qd: Array, qdd: Array, tau: Array) -> dict[str, Any]:
+    """computeRNEADerivatives, computeABADerivatives and computeMinverse at Pinocchio's q `x`."""
+    d = model.createData()
+    # Copied at once: the results are views of `d`, which the next call overwrites.
+    did_dq, did_dqd = (np.array(a) for a in pin.computeRNEADerivatives(model, d, x, qd, qdd)[:2])
+    dfd_dq, dfd_dqd = (np.array(a) for a in pin.computeABADerivatives(model, d, x, qd, tau)[:2])
+    minv = np.array(pin.computeMinverse(model, d, x))
+    return {
+        "inverse_dynamics_dq": did_dq,
+        "inverse_dynamics_dqd": did_dqd,
+        "forward_dynamics_dq": dfd_dq,
+        "forward_dynamics_dqd": dfd_dqd,
+        "mass_matrix_inverse": np.triu(minv) + np.triu(minv, 1).T,  # the upper triangle is Pinocchio's
     }
 
 
@@ -102,11 +119,12 @@ def test_urdf_arm_matches_pinocchio(name: str) -> None:
     rng = np.random.default_rng(12)
     n = arm.n
     # Every state through the batched call, compared state by state.
-    batched = {f: getattr(arm, f)(*(s[k] for k in getattr(arm, f).inputs if k in s)) for f in pinocchio_check.TOLERANCE}
+    nominal_functions = (*pinocchio_check.TOLERANCE, *pinocchio_check.DERIVATIVES)
+    batched = {f: getattr(arm, f)(*(s[k] for k in getattr(arm, f).inputs if k in s)) for f in nominal_functions}
     for i in range(STATES):
         q, qd, qdd, tau = s["q"][i], s["qd"][i], s["qdd"][i], s["tau"][i]
         ref = pin_reference(model, q, qd, qdd, tau)
-        for f in pinocchio_check.TOLERANCE:
+        for f in nominal_functions:
             record(f, batched[f][i], ref[f])
         # The laws, from Pinocchio's RNEA and mass matrix at the designed gains.
         e, ed = s["q_ref"][i] - q, s["qd_ref"][i] - qd
@@ -155,7 +173,10 @@ def test_urdf_arm_matches_pinocchio(name: str) -> None:
                 np.concatenate([qdd_cl, tau_cl, u_cl]),
                 np.concatenate([plant, applied, u if law == "hinf_torque" else np.zeros(n)]),
             )
-    assert set(worst) | {"computed_torque", "hinf_auxiliary", "hinf_torque"} == set(arm.functions)
+    # The closed-loop Jacobians have no Pinocchio counterpart: test_closed_loop.py holds them
+    # against CasADi, design/tests/test_derivatives.py against central differences of the loop.
+    jacobians = {"closed_loop_computed_torque_jacobian", "closed_loop_hinf_torque_jacobian"}
+    assert set(worst) | {"computed_torque", "hinf_auxiliary", "hinf_torque"} | jacobians == set(arm.functions)
     for key, err in sorted(worst.items()):
         tol = TOLERANCE[key.removesuffix("_param")]
         assert err <= tol, f"{name}: {key} differs from Pinocchio by {err:.3g} > {tol:g}"
