@@ -54,7 +54,7 @@ RUNTIME_SRC := $(shell find src runtime core check -name '*.rs' -o -name '*.md' 
 # codegen (prettyplease), and bench/ is a workspace of its own.
 HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-cli -p hinfgen-sim -p hinfgen-study -p hinfgen-report -p hinfgen-core -p hinfgen-check \
   -p hinfgen-codegen -p hinfgen-python
-BENCH_RS := $(wildcard bench/build.rs bench/src/*.rs bench/src/bin/*.rs bench/benches/*.rs bench/tests/*.rs)
+BENCH_RS := $(wildcard bench/build.rs bench/src/*.rs bench/src/bin/*.rs bench/benches/*.rs bench/tests/*.rs bench/pinocchio/rust/src/*.rs)
 EMBEDDED_RS := embedded/build.rs embedded/src/main.rs
 comma := ,
 empty :=
@@ -343,12 +343,13 @@ target/pinocchio/pinocchio_bench_generic: bench/pinocchio/bench.cpp | $(VENV)/.b
 	mkdir -p $(@D)
 	prefix=$(PIN_PREFIX); $(CXX) $(PIN_CXXFLAGS_GENERIC) -I$$prefix/include -I$$prefix/include/eigen3 $< -o $@
 
-bench-pinocchio: generate bench-generate target/pinocchio/pinocchio_bench ## the generated Rust against Pinocchio's C++ on UR5 and Panda (ns and instructions), into docs/bench-pinocchio.md
-	$(BENCH_CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
+PIN_RUST := bench/pinocchio/rust
+PIN_RUST_SRC := $(PIN_RUST)/Cargo.toml $(PIN_RUST)/Cargo.lock $(wildcard $(PIN_RUST)/src/*.rs)
+
+bench-pinocchio: generate target/pinocchio/pinocchio_bench ## the generated Rust against Pinocchio's C++ on UR5 and Panda (ns and instructions), into docs/bench-pinocchio.md
+	CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust $(CARGO) build --release --manifest-path $(PIN_RUST)/Cargo.toml
 	RUSTFLAGS="-C target-cpu=x86-64-v3 -C no-vectorize-slp" CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust-v3 \
-	  $(CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
-	RUSTFLAGS="-C target-cpu=x86-64-v3" CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust-v3-slp \
-	  $(CARGO) build --release --manifest-path bench/Cargo.toml --bin callgrind_driver
+	  $(CARGO) build --release --manifest-path $(PIN_RUST)/Cargo.toml
 	$(PY) -m tools.pinocchio_bench
 
 bench-report: | $(VENV)/.installed ## the last `make bench` results, into docs/bench-casadi.md

@@ -1,7 +1,7 @@
 """`make bench-pinocchio`: the generated Rust against Pinocchio's C++ on the same robots.
 
 Pinocchio is compiled header-only from the pip wheel `pin` (Eigen from `cmeel-eigen`) at -O3
--march=native; its model is the reduced URDF model of the cross-check, written out as numbers
+-march=x86-64-v3; its model is the reduced URDF model of the cross-check, written out as numbers
 (target/pinocchio/<robot>.model) so no parser is linked. For each pair of functions this
 measures, in one session:
 
@@ -30,12 +30,10 @@ from .records import tool_version
 
 OUT = Path("target/pinocchio")
 CXX_BIN = OUT / "pinocchio_bench"
-RUST_BIN = Path("target/release/callgrind_driver")  # generic x86-64, as every other benchmark
+RUST_BIN = OUT / "rust" / "release" / "typed_driver"  # generic x86-64, as every other benchmark
 # target-cpu=x86-64-v3, Pinocchio's ISA; without LLVM's SLP vectorizer, whose `vmovq xmm, xmm`
 # (VEX 66 0F D6) valgrind 3.19 cannot decode, so that one binary gives both ns and instructions
-RUST_V3_BIN = OUT / "rust-v3" / "release" / "callgrind_driver"
-# the same ISA with the SLP vectorizer, as a plain `-C target-cpu=x86-64-v3` build: ns only
-RUST_V3_SLP_BIN = OUT / "rust-v3-slp" / "release" / "callgrind_driver"
+RUST_V3_BIN = OUT / "rust-v3" / "release" / "typed_driver"
 ROBOTS = ("ur5", "panda")
 # Pinocchio's algorithm -> the generated function doing the same job.
 PAIRS = (
@@ -45,7 +43,8 @@ PAIRS = (
     ("gravity", "gravity"),
     ("nle", "coriolis_vector"),
     ("coriolis", "coriolis_matrix"),
-    # ∂ID/∂q and ∂ID/∂q̇ (two generated calls); ∂FD/∂q and ∂FD/∂q̇ (two calls)
+    # what one Pinocchio call leaves in Data, as three generated calls: ∂ID/∂q, ∂ID/∂q̇ and M;
+    # ∂FD/∂q, ∂FD/∂q̇ and M⁻¹
     ("rnea_derivatives", "inverse_dynamics_derivatives"),
     ("aba_derivatives", "forward_dynamics_derivatives"),
 )
@@ -61,8 +60,8 @@ PIN_NAMES = {
 }
 # How the generated side of a pair is spelled in the table when it is two functions.
 OURS_SHOWN = {
-    "inverse_dynamics_derivatives": "inverse_dynamics_dq` + `inverse_dynamics_dqd",
-    "forward_dynamics_derivatives": "forward_dynamics_dq` + `forward_dynamics_dqd",
+    "inverse_dynamics_derivatives": "inverse_dynamics_dq` + `inverse_dynamics_dqd` + `mass_matrix",
+    "forward_dynamics_derivatives": "forward_dynamics_dq` + `forward_dynamics_dqd` + `mass_matrix_inverse",
 }
 ROUNDS = 9
 TIMED_CALLS = 200_000
@@ -133,26 +132,20 @@ def instructions(cmd: list[str], tmp: Path) -> int:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument(
-        "--one-isa",
-        action="store_true",
-        help="only Pinocchio and the x86-64-v3 Rust build that gives both columns (no SLP or generic builds)",
-    )
     ap.add_argument("--rounds", type=int, default=ROUNDS, help=f"interleaved timing rounds (default {ROUNDS})")
     ap.add_argument(
         "--timed-calls", type=int, default=TIMED_CALLS, help=f"calls per timing run (default {TIMED_CALLS})"
     )
     args = ap.parse_args()
-    one_isa, rounds, timed_calls = args.one_isa, args.rounds, args.timed_calls
-    needed = (CXX_BIN, RUST_V3_BIN) if one_isa else (CXX_BIN, RUST_BIN, RUST_V3_BIN, RUST_V3_SLP_BIN)
-    for binary in needed:
+    rounds, timed_calls = args.rounds, args.timed_calls
+    for binary in (CXX_BIN, RUST_BIN, RUST_V3_BIN):
         if not binary.exists():
             print(f"error: {binary} is missing: run `make bench-pinocchio`", file=sys.stderr)
             return 1
-    extra = () if one_isa else (("slp", RUST_V3_SLP_BIN), ("generic", RUST_BIN))
+    extra = (("generic", RUST_BIN),)
     rows = [
         "| robot | Pinocchio | generated | ns per call: Pinocchio / generated = **speed-up** "
-        "(with SLP; generic build) | instructions per call: Pinocchio / generated = **ratio** (generic build) |",
+        "(generic build) | instructions per call: Pinocchio / generated = **ratio** (generic build) |",
         "|---|---|---|---|---|",
     ]
     worst: list[tuple[float, str]] = []
@@ -166,7 +159,7 @@ def main() -> int:
                     return [str(CXX_BIN), model, pin_fn, str(calls)]
 
                 def rust(calls: int, binary: Path, ours: str = ours, robot: str = robot) -> list[str]:
-                    return [str(binary), robot, ours, "typed", str(calls)]
+                    return [str(binary), robot, ours, str(calls)]
 
                 times: dict[str, list[float]] = {"pin": [], "v3": [], **{k: [] for k, _ in extra}}
                 for _ in range(rounds):  # interleaved, so load changes hit every side alike
@@ -182,14 +175,13 @@ def main() -> int:
                 }
 
                 def ratio(a: float, side: str, of: dict[str, float]) -> str:
-                    return f"{a / of[side]:.1f}×" if side in of else "–"
+                    return f"{a / of[side]:.1f}×"
 
                 worst.append((min(ns["pin"] / ns["v3"], ir_pin / ir["v3"]), f"{robot} {PIN_NAMES[pin_fn]}"))
                 rows.append(
                     f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{OURS_SHOWN.get(ours, ours)}` | "
                     f"{ns['pin']:.0f} / {ns['v3']:.0f} = "
-                    f"**{ns['pin'] / ns['v3']:.1f}×** ({ratio(ns['pin'], 'slp', ns)}; "
-                    f"{ratio(ns['pin'], 'generic', ns)}) | "
+                    f"**{ns['pin'] / ns['v3']:.1f}×** ({ratio(ns['pin'], 'generic', ns)}) | "
                     f"{ir_pin:.0f} / {ir['v3']:.0f} = **{ir_pin / ir['v3']:.1f}×** ({ratio(ir_pin, 'generic', ir)}) |"
                 )
                 print(rows[-1], flush=True)
@@ -200,24 +192,18 @@ def main() -> int:
         "`-O3 -march=x86-64-v3` (AVX2, FMA; GCC contracts a·b + c into FMA by default), the generated Rust at "
         "`--release` with `-C target-cpu=x86-64-v3 -C no-vectorize-slp` (its `math::mul_add` is one FMA there). "
         "The SLP vectorizer is off in that build because valgrind 3.19 cannot decode one AVX move it emits "
-        "(`vmovq xmm, xmm`, VEX 66 0F D6), so that one binary gives both columns; the first parenthesis is "
-        "the time of a plain `-C target-cpu=x86-64-v3` build (SLP on). The last parenthesis is the Rust "
+        "(`vmovq xmm, xmm`, VEX 66 0F D6), so that one binary gives both columns. The parentheses are the Rust "
         "built for generic x86-64 (no FMA: `mul_add` is a separate product and sum), as in every other "
         "table. ns: medians of "
         f"{rounds} interleaved runs of {timed_calls} calls each over a pool of seeded states, each library "
         "called as its users call it (`pinocchio::crba(model, data, q)`; `panda::mass_matrix(&q)`, whose whole "
         "result goes through `black_box`), the dispatch on the function's name outside the timed loop; instructions: "
         f"callgrind, ({CALLS} calls − 0 calls) / {CALLS}. `coriolis_vector` is C(q, q̇) q̇ alone, the same RNEA "
-        "pass `nonLinearEffects` makes with gravity. The derivative rows time two generated calls against one "
-        "Pinocchio call, which also leaves M (`computeRNEADerivatives`: ∂τ/∂q̈) or M⁻¹ (`computeABADerivatives`: "
-        "∂q̈/∂τ) in `Data` on the way; the generated pairs compute only ∂/∂q and ∂/∂q̇, and the second call of "
-        "each pair repeats the kinematics the first made (τ for ABA's is the pool's q̈ entry)."
+        "pass `nonLinearEffects` makes with gravity. A derivative row times three generated calls against one "
+        "Pinocchio call, and both sides compute the same matrices: `computeRNEADerivatives` leaves ∂τ/∂q, ∂τ/∂q̇ "
+        "and M = ∂τ/∂q̈ in `Data`, `computeABADerivatives` ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ = ∂q̈/∂τ; each generated call "
+        "repeats the kinematics the others made (τ for ABA's is the pool's q̈ entry)."
     )
-    if one_isa:
-        intro += (
-            " This run (`--one-isa`) built only the x86-64-v3 Rust without SLP: the parentheses of the SLP and "
-            "the generic builds show –."
-        )
     verdict = f"Smallest speed-up at one ISA: {low[1]} at {low[0]:.1f}× (the lower of the time and instruction ratios)."
     print(
         records.write(

@@ -1,15 +1,13 @@
-//! `callgrind_driver ARM FUNCTION rust|typed|casadi_c|rnea ITERATIONS`: call one function ITERATIONS
+//! `callgrind_driver ARM FUNCTION rust|casadi_c|rnea ITERATIONS`: call one function ITERATIONS
 //! times over the seeded pool, for `valgrind --tool=callgrind` to count instructions. `rust` and
-//! `casadi_c` call through flat slices, as the CasADi comparison needs; `typed` is the call a user
-//! makes (`ur5::mass_matrix(&q)`, through the arm's `Arm` impl), as Pinocchio is called. Two runs with
-//! different ITERATIONS give instructions per call, repeatable on a noisy machine. It prints the
-//! wall time per call [ns] too, which `make bench-pinocchio` uses outside valgrind.
+//! `casadi_c` call through flat slices, as the CasADi comparison needs; `rnea` is the planar
+//! Newton–Euler baseline. Two runs with different ITERATIONS give instructions per call, repeatable
+//! on a noisy machine. It prints the wall time per call [ns] too.
 
 use std::hint::black_box;
 use std::time::Instant;
 
 use hinfgen_bench::{CasadiFn, POOL, Pool};
-use hinfgen_generated::Arm;
 
 type Call = fn(&[&[f64]], &mut [f64]);
 
@@ -42,41 +40,6 @@ fn run(
     }
     let ns = start.elapsed().as_secs_f64() * 1e9 / iters.max(1) as f64;
     println!("{ns:.3} {}", black_box(acc));
-}
-
-/// One dynamics function of arm `A` called through its typed interface over the seeded
-/// (q, q̇, q̈ or τ) states; each whole result goes through `black_box`, so all of it is computed
-/// and stored, as Pinocchio stores its results in `Data`.
-fn typed<A: Arm<N>, const N: usize>(name: &str, iters: usize) {
-    fn time<T, const N: usize>(iters: usize, states: &[[[f64; N]; 3]], f: impl Fn(&[[f64; N]; 3]) -> T) -> f64 {
-        let start = Instant::now();
-        for i in 0..iters {
-            let y = f(black_box(&states[i % POOL]));
-            black_box(&y);
-        }
-        start.elapsed().as_secs_f64() * 1e9 / iters.max(1) as f64
-    }
-    let states: Vec<[[f64; N]; 3]> = Pool::id_states::<N>();
-    let ns = match name {
-        "inverse_dynamics" => time(iters, &states, |s| A::inverse_dynamics(&s[0], &s[1], &s[2])),
-        "mass_matrix" => time(iters, &states, |s| A::mass_matrix(&s[0])),
-        "forward_dynamics" => time(iters, &states, |s| A::forward_dynamics(&s[0], &s[1], &s[2])),
-        "gravity" => time(iters, &states, |s| A::gravity(&s[0])),
-        "coriolis_vector" => time(iters, &states, |s| A::coriolis_vector(&s[0], &s[1])),
-        "coriolis_matrix" => time(iters, &states, |s| A::coriolis_matrix(&s[0], &s[1])),
-        // the pairs computeRNEADerivatives and computeABADerivatives each give, as two calls
-        "inverse_dynamics_derivatives" => time(iters, &states, |s| {
-            (A::inverse_dynamics_dq(&s[0], &s[1], &s[2]), A::inverse_dynamics_dqd(&s[0], &s[1]))
-        }),
-        "forward_dynamics_derivatives" => time(iters, &states, |s| {
-            (A::forward_dynamics_dq(&s[0], &s[1], &s[2]), A::forward_dynamics_dqd(&s[0], &s[1], &s[2]))
-        }),
-        _ => {
-            eprintln!("no typed call for {name}");
-            std::process::exit(2);
-        }
-    };
-    println!("{ns:.3}");
 }
 
 /// The O(n) recursive Newton–Euler inverse dynamics of `check/src/rnea.rs` on a planar arm, over the
@@ -137,19 +100,6 @@ fn main() {
     if side == "rnea" {
         rnea(arm, iters);
         return;
-    }
-    if side == "typed" {
-        macro_rules! try_typed {
-            ($module:ident, $ty:ident, $n:literal) => {
-                if arm == hinfgen_generated::$module::NAME {
-                    typed::<hinfgen_generated::$module::$ty, $n>(name, iters);
-                    return;
-                }
-            };
-        }
-        hinfgen_generated::for_each_arm!(try_typed);
-        eprintln!("no shipped arm {arm}");
-        std::process::exit(2);
     }
     macro_rules! try_arm {
         ($m:path) => {{

@@ -206,11 +206,7 @@ impl FrozenFlat {
         let nan = (f64::NAN, f64::NAN);
         FrozenFlat {
             controller: f.controller.clone(),
-            plant: match f.plant {
-                study::frozen::PlantKind::Nominal => "nominal",
-                study::frozen::PlantKind::Study => "plant",
-            }
-            .to_owned(),
+            plant: f.plant.key().to_owned(),
             gamma: f.gamma,
             generated: f.generated,
             dt: f.dt,

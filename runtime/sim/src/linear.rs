@@ -67,25 +67,75 @@ impl StateSpace {
         sorted_eigenvalues(&self.a)
     }
 
+    /// The poles, their stability and the sweep's band, from one eigen decomposition of A.
+    /// Systems that share A (one closed loop seen from several inputs and outputs) share it.
+    #[must_use]
+    pub fn spectrum(&self) -> Spectrum {
+        Spectrum::of(&self.a, self.dt)
+    }
+
     /// Whether every pole is in the open left half-plane (continuous) or the open unit disc (discrete).
     #[must_use]
     pub fn is_stable(&self) -> bool {
-        let poles = self.poles();
-        match self.dt {
-            None => poles.iter().all(|p| p.re < 0.0),
-            Some(_) => poles.iter().all(|p| p.norm() < 1.0),
-        }
+        self.spectrum().stable
     }
 
+    /// The frequency band a sweep covers [rad/s] ([`Spectrum::band`]).
+    #[must_use]
+    pub fn band(&self) -> (f64, f64) {
+        self.spectrum().band
+    }
+
+    /// The log-spaced frequencies of a sweep over the band ([`Spectrum::grid`]).
+    #[must_use]
+    pub fn grid(&self) -> Vec<f64> {
+        self.spectrum().grid()
+    }
+
+    /// The H∞ norm: the largest σ_max over frequency, and where [rad/s] (ω = 0 included). `None`
+    /// if the system is not stable (the norm is then infinite).
+    #[must_use]
+    pub fn hinf_norm(&self) -> Option<(f64, f64)> {
+        self.hinf_norm_in(&self.spectrum())
+    }
+
+    /// [`StateSpace::hinf_norm`] with the spectrum of A already at hand.
+    #[must_use]
+    pub fn hinf_norm_in(&self, spectrum: &Spectrum) -> Option<(f64, f64)> {
+        if !spectrum.stable {
+            return None;
+        }
+        Some(peak(&|w| self.sigma_max(w), &spectrum.grid(), true))
+    }
+}
+
+/// What the sweeps of a system need from its state matrix's eigenvalues.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spectrum {
+    /// The eigenvalues, sorted by real part, largest first, then by imaginary part.
+    pub poles: Vec<C64>,
+    /// Every pole in the open left half-plane (continuous) or the open unit disc (discrete).
+    pub stable: bool,
     /// The frequency band a sweep covers [rad/s]: three decades below the slowest pole and three
     /// above the fastest (for a discrete system, the poles' continuous equivalents ln z / T, and
     /// no farther than the Nyquist frequency π/T).
+    pub band: (f64, f64),
+    /// The sampling period [s]; `None` for continuous time.
+    pub dt: Option<f64>,
+}
+
+impl Spectrum {
+    /// The spectrum of state matrix `a` with sampling period `dt` (`None`: continuous).
     #[must_use]
-    pub fn band(&self) -> (f64, f64) {
-        let rates: Vec<f64> = self
-            .poles()
+    pub fn of(a: &DMatrix<f64>, dt: Option<f64>) -> Spectrum {
+        let poles = sorted_eigenvalues(a);
+        let stable = match dt {
+            None => poles.iter().all(|p| p.re < 0.0),
+            Some(_) => poles.iter().all(|p| p.norm() < 1.0),
+        };
+        let rates: Vec<f64> = poles
             .iter()
-            .map(|p| match self.dt {
+            .map(|p| match dt {
                 None => p.norm(),
                 Some(t) => p.ln().norm() / t,
             })
@@ -94,33 +144,23 @@ impl StateSpace {
         let lo = rates.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = rates.iter().copied().fold(0.0, f64::max);
         let (lo, hi) = if rates.is_empty() { (1e-3, 1e3) } else { (lo * 1e-3, hi * 1e3) };
-        match self.dt {
+        let band = match dt {
             None => (lo, hi),
             Some(t) => (lo.min(0.1 * std::f64::consts::PI / t), hi.min(std::f64::consts::PI / t)),
-        }
+        };
+        Spectrum { poles, stable, band, dt }
     }
 
-    /// The log-spaced frequencies of a sweep over [`StateSpace::band`] [rad/s], [`PER_DECADE`]
+    /// The log-spaced frequencies of a sweep over [`Spectrum::band`] [rad/s], [`PER_DECADE`]
     /// per decade, both ends included.
     #[must_use]
     pub fn grid(&self) -> Vec<f64> {
-        let (lo, hi) = self.band();
-        let grid = log_grid(lo, hi);
+        let grid = log_grid(self.band.0, self.band.1);
         match self.dt {
             // powf may round the last point past the Nyquist frequency.
             Some(t) => grid.into_iter().map(|w| w.min(std::f64::consts::PI / t)).collect(),
             None => grid,
         }
-    }
-
-    /// The H∞ norm: the largest σ_max over frequency, and where [rad/s] (ω = 0 included). `None`
-    /// if the system is not stable (the norm is then infinite).
-    #[must_use]
-    pub fn hinf_norm(&self) -> Option<(f64, f64)> {
-        if !self.is_stable() {
-            return None;
-        }
-        Some(peak(&|w| self.sigma_max(w), &self.grid(), true))
     }
 }
 
@@ -256,10 +296,27 @@ impl Loop {
         }
     }
 
+    /// The spectrum of the closed loop A + B K, which every margin's sweep reads.
+    #[must_use]
+    pub fn spectrum(&self) -> Spectrum {
+        Spectrum::of(&self.closed(), self.dt)
+    }
+
     /// The margins of the loop broken at plant input `j`, swept over the closed loop's band.
     #[must_use]
     pub fn margins(&self, j: usize) -> Margins {
-        let closed = self.system(self.b.clone(), self.k.clone());
+        self.margins_in(j, &self.spectrum())
+    }
+
+    /// The margins of every plant input's loop, from one spectrum of the closed loop.
+    #[must_use]
+    pub fn all_margins(&self, closed: &Spectrum) -> Vec<Margins> {
+        (0..self.b.ncols()).map(|j| self.margins_in(j, closed)).collect()
+    }
+
+    /// [`Loop::margins`] with the closed loop's spectrum ([`Loop::spectrum`]) already at hand.
+    #[must_use]
+    pub fn margins_in(&self, j: usize, closed: &Spectrum) -> Margins {
         let open = self.broken_at(j);
         let grid = closed.grid();
         let l = |w: f64| open.response(w).map(|h| h[(0, 0)]);
@@ -268,7 +325,7 @@ impl Loop {
             Some(v) => (C64::new(1.0, 0.0) - v).norm() / (2.0 * (C64::new(1.0, 0.0) + v).norm()),
             None => 0.5,
         };
-        let (alpha, omega) = if closed.is_stable() {
+        let (alpha, omega) = if closed.stable {
             let (worst, at) = peak(&distance, &grid, true);
             (1.0 / worst, at)
         } else {

@@ -6,7 +6,7 @@
 
 use hinfgen_sim::DMatrix;
 use hinfgen_sim::analysis::{self, Linearised};
-use hinfgen_sim::linear::{C64, Margins, log_grid};
+use hinfgen_sim::linear::{C64, Margins, Spectrum, log_grid};
 use hinfgen_sim::{Arm, Law};
 
 use crate::error::StudyError;
@@ -63,6 +63,15 @@ pub enum PlantKind {
 }
 
 impl PlantKind {
+    /// Its key in report values and in the Python binding's records: "nominal" or "plant".
+    #[must_use]
+    pub fn key(self) -> &'static str {
+        match self {
+            PlantKind::Nominal => "nominal",
+            PlantKind::Study => "plant",
+        }
+    }
+
     /// Its name in reports.
     #[must_use]
     pub fn label(self) -> &'static str {
@@ -145,7 +154,7 @@ pub fn frozen_analysis<A: Arm<N>, const N: usize>(study: &Study<N>) -> Result<Ve
         }
         for (kind, params) in plants {
             let mut generated = true;
-            let linear: Vec<(f64, [f64; N], Linearised)> = times
+            let linear: Vec<(f64, [f64; N], Linearised, Spectrum)> = times
                 .iter()
                 .map(|&t| {
                     let r = study.trajectory.at(t);
@@ -154,25 +163,28 @@ pub fn frozen_analysis<A: Arm<N>, const N: usize>(study: &Study<N>) -> Result<Ve
                             generated = false;
                             analysis::blocks_by_differences::<A, N>(law, d, &params, &r, &effort)
                         });
-                    (t, r.q, analysis::linearise::<A, N>(law, d, &r.q, &blocks))
+                    let l = analysis::linearise::<A, N>(law, d, &r.q, &blocks);
+                    // The σ systems and the margins all share the closed loop's state matrix.
+                    let spectrum = l.plant.spectrum();
+                    (t, r.q, l, spectrum)
                 })
                 .collect();
             // One frequency grid for all the configurations' σ curves.
-            let (lo, hi) = linear.iter().fold((f64::INFINITY, 0.0_f64), |(lo, hi), (_, _, l)| {
-                let (a, b) = l.to_weighted_error().band();
-                (lo.min(a), hi.max(b))
-            });
+            let (lo, hi) = linear
+                .iter()
+                .fold((f64::INFINITY, 0.0_f64), |(lo, hi), (_, _, _, sp)| (lo.min(sp.band.0), hi.max(sp.band.1)));
             let omega = log_grid(lo, hi);
             let points = linear
                 .into_iter()
-                .map(|(t, q, l)| {
+                .map(|(t, q, l, spectrum)| {
                     let to_error = l.to_weighted_error();
                     let to_performance = l.to_performance();
                     let sampled = period.map(|dt| {
                         let s = l.plant.sampled(dt);
+                        let sampled_spectrum = s.spectrum();
                         Sampled {
-                            poles: hinfgen_sim::linear::sorted_eigenvalues(&s.closed()),
-                            margins: (0..N).map(|j| s.margins(j)).collect(),
+                            margins: s.all_margins(&sampled_spectrum),
+                            poles: sampled_spectrum.poles,
                             phi: s.a,
                             gamma: s.b,
                         }
@@ -180,12 +192,12 @@ pub fn frozen_analysis<A: Arm<N>, const N: usize>(study: &Study<N>) -> Result<Ve
                     Point {
                         t,
                         q,
-                        poles: to_error.poles(),
-                        weighted_error: to_error.hinf_norm(),
-                        performance: to_performance.hinf_norm(),
+                        weighted_error: to_error.hinf_norm_in(&spectrum),
+                        performance: to_performance.hinf_norm_in(&spectrum),
                         sigma: omega.iter().map(|w| to_error.sigma_max(*w)).collect(),
                         sigma_performance: omega.iter().map(|w| to_performance.sigma_max(*w)).collect(),
-                        margins: (0..N).map(|j| l.plant.margins(j)).collect(),
+                        margins: l.plant.all_margins(&spectrum),
+                        poles: spectrum.poles,
                         sampled,
                         linear: l,
                     }

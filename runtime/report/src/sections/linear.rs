@@ -31,11 +31,7 @@ fn margin_text(m: &Margins) -> String {
 }
 
 fn key<const N: usize>(f: &Frozen<N>) -> String {
-    let plant = match f.plant {
-        PlantKind::Nominal => "nominal",
-        PlantKind::Study => "plant",
-    };
-    format!("linear.{}.{plant}", f.controller)
+    format!("linear.{}.{}", f.controller, f.plant.key())
 }
 
 /// The analysis of every controller, its tables and σ figure; its values are
