@@ -259,7 +259,9 @@ def _derivative_functions(
     of every recursive or Lagrangian ID and FD graph the model has; ∂ID/∂q̇ also as 2 C(q, q̇)
     (C q̇ is a quadratic form in q̇ with symmetric Christoffel symbols, so ∂(C q̇)/∂q̇ = 2C; M q̈
     and G do not depend on q̇); ∂FD/∂x as −M⁻¹ ∂ID/∂x at q̈ = FD (differentiate M q̈ + h = τ at
-    fixed τ: M ∂q̈/∂x + ∂ID/∂x = 0), M⁻¹ by the unrolled LDLᵀ; and M⁻¹ as the LDLᵀ solve of I
+    fixed τ: M ∂q̈/∂x + ∂ID/∂x = 0), M⁻¹ by the unrolled LDLᵀ, ∂ID/∂x by AD or, where the model
+    has a spatial chain, by the recursive derivative algorithm of Carpentier and Mansard
+    (`dyn.id_derivatives`, design/spatial/rnea_derivatives.py); and M⁻¹ as the LDLᵀ solve of I
     or AD of FD in τ (FD is affine in τ)."""
     q, qd, qdd, tau = P_q[0], P_qd[0], P_qdd[0], P_tau[0]
     ids = dyn.alternatives.get("inverse_dynamics", {"rnea": (dyn.inverse_dynamics, "")})
@@ -286,6 +288,9 @@ def _derivative_functions(
     did_dqd |= {
         f"two_c_{k}": (2.0 * e, f" As 2 C(q, q̇) (∂(C q̇)/∂q̇ = 2C for the Christoffel C).{h}") for k, (e, h) in cs.items()
     }
+    for k, (e_q, e_qd, h) in dyn.id_derivatives.items():
+        did_dq[k] = (e_q, h)
+        did_dqd[k] = (ca.substitute(e_qd, qdd, zero), h)
     minv = {"ldlt": (ldlt_solve_columns(m, ca.SX.eye(n)), " As the unrolled LDLᵀ solve of M X = I.")}
     minv |= {
         f"ad_{k}": (ad(e, tau), f" By CasADi's AD of the forward dynamics in τ (it is affine in τ).{h}")
@@ -306,6 +311,13 @@ def _derivative_functions(
                 -ldlt_solve_columns(m, at),
                 f" As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the {k.removeprefix('ad_').replace('_', ' ')} "
                 "inverse dynamics, M⁻¹ by the unrolled LDLᵀ.",
+            )
+        for k in dyn.id_derivatives:
+            at = ca.substitute(did[k][0], qdd, fd)
+            dfd[key][f"minv_id_{k}"] = (
+                -ldlt_solve_columns(m, at),
+                " By the recursive derivative algorithm of Carpentier and Mansard (2018) for ∂ID/∂x, then −M⁻¹ ∂ID/∂x "
+                "at q̈ = FD(q, q̇, τ) (as computeABADerivatives does), M⁻¹ by the unrolled LDLᵀ.",
             )
     return [
         _cheapest(

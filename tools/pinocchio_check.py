@@ -1,7 +1,8 @@
 """The Pinocchio cross-check: every dynamics function design/ derives for a URDF arm, and the
 derivatives of the dynamics, against Pinocchio's own algorithms on the same URDF
 (computeRNEADerivatives, computeABADerivatives, computeMinverse for the derivatives), at seeded
-states within the joint limits.
+states within the joint limits; and the recursive derivative algorithm itself against
+computeRNEADerivatives.
 
     python -m tools.pinocchio_check            # the table of worst errors, into docs/pinocchio-check.md
 
@@ -21,7 +22,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from design import config, functions, hinf
+from design import config, functions, hinf, spatial
 from design.ir import casadi_version
 from design.spatial.joints import JointType, by_pinocchio_model
 
@@ -64,6 +65,12 @@ DERIVATIVES = {
     "forward_dynamics_dq": 1e-10,
     "forward_dynamics_dqd": 1e-10,
     "mass_matrix_inverse": 1e-10,
+}
+# The recursive derivative algorithm itself (design/spatial/rnea_derivatives.py) on the URDF's
+# chain as read, whichever candidate the design ships, against computeRNEADerivatives.
+ALGORITHMS = {
+    "rnea_derivatives_dq": 1e-10,
+    "rnea_derivatives_dqd": 1e-10,
 }
 STATES = 100
 # Rotor inertias [kg m²] on some robots' joints (Pinocchio's `model.armature`); the others have none.
@@ -213,6 +220,13 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
     def call(f: ca.Function, args: dict[str, Any]) -> Any:
         return np.array(f.call({k: ca.DM(v) for k, v in args.items() if k in f.name_in()})[f.name_out(0)])
 
+    xs = [ca.SX.sym(name, n) for name in ("q", "qd", "qdd")]
+    cm = ca.Function(
+        "rnea_derivatives",
+        xs,
+        list(spatial.rnea_derivatives(cfg.chain, spatial.nominal(cfg.chain), xs[0], xs[1], xs[2], cfg.gravity_vector)),
+    )
+
     perturbed = model.copy()
     for _ in range(states):
         q = rng.uniform(lo, hi)
@@ -225,6 +239,9 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
         ref = derivatives(model, q, qd, qdd, tau)
         for name in DERIVATIVES:
             record(name, call(fs[name], args), ref[name])
+        cm_dq, cm_dqd = cm(q, qd, qdd)
+        record("rnea_derivatives_dq", cm_dq, ref["inverse_dynamics_dq"])
+        record("rnea_derivatives_dqd", cm_dqd, ref["inverse_dynamics_dqd"])
         # A plant that differs from the URDF: masses, centres of mass and inertias changed.
         mass = nominal["mass"] * rng.uniform(0.5, 1.5, (n, 1))
         com = nominal["com"] + rng.uniform(-0.02, 0.02, (n, 3))
@@ -243,7 +260,7 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
 
 
 def table(results: list[Result], pick: Callable[[str], bool]) -> str:
-    names = [k for k in (*TOLERANCE, *DERIVATIVES) if pick(k)]
+    names = [k for k in (*TOLERANCE, *DERIVATIVES, *ALGORITHMS) if pick(k)]
     head = "| robot | n | " + " | ".join(f"`{k}`" for k in names) + " |"
     rows = [head, "|---|---|" + "---|" * len(names)]
     for r in results:
@@ -267,6 +284,11 @@ def main() -> None:
             "computeMinverse, same states:",
             "",
             table(results, lambda k: k in DERIVATIVES),
+            "",
+            "The recursive derivative algorithm of Carpentier and Mansard (design/spatial/rnea_derivatives.py) on "
+            "each URDF chain against computeRNEADerivatives, same states:",
+            "",
+            table(results, lambda k: k in ALGORITHMS),
             "",
             "The `*_param` twins at perturbed parameters, worst over all eight functions: "
             + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())

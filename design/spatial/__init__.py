@@ -3,6 +3,7 @@
 One algorithm per file, each documenting its inputs, shapes and units where it is declared:
 
     rnea.py       τ = ID(q, q̇, q̈) by recursive Newton–Euler (and C q̇, G from it)
+    rnea_derivatives.py  ∂τ/∂q, ∂τ/∂q̇ by the recursive derivative algorithm (Carpentier and Mansard)
     crba.py       M(q) by the composite rigid-body algorithm
     aba.py        q̈ = FD(q, q̇, τ) by the articulated-body algorithm
     coriolis.py   C(q, q̇) by body-level factorisation
@@ -30,6 +31,7 @@ from .energy import energies
 from .fold import turn_tip
 from .planar import planar_chain, planar_gravity
 from .rnea import rnea
+from .rnea_derivatives import rnea_derivatives
 
 __all__ = [
     "Chain",
@@ -43,5 +45,6 @@ __all__ = [
     "planar_chain",
     "planar_gravity",
     "rnea",
+    "rnea_derivatives",
     "turn_tip",
 ]

@@ -5,6 +5,7 @@ closed-loop function, at nominal and perturbed plants and at a state with satura
 
 from __future__ import annotations
 
+import tempfile
 from functools import cache
 from pathlib import Path
 
@@ -12,7 +13,8 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from design import config, functions, reference
+from design import config, functions, reference, spatial
+from tools import pinocchio_check
 
 ARMS = Path(__file__).resolve().parent.parent / "arms"
 PLANAR = ("paper_2link", "planar_3link", "planar_4link", "planar_6link")
@@ -200,3 +202,63 @@ def test_a_wrong_derivative_is_caught() -> None:
     wrong[1, 2] += 1e-7 * (1.0 + np.max(np.abs(ref)))
     assert error(wrong, ref) > tol
     assert error(call(fs["inverse_dynamics_dqd"], point)["did_dqd"], ref) > tol
+
+
+def recursive_chain(name: str) -> tuple[spatial.Chain, list[spatial.LinkParams], spatial.algebra.Vec]:
+    """The spatial chain an arm's recursive algorithms run on, its links and gravity: a shipped arm's
+    (for a planar arm, its chain of relative angles), or a Pinocchio test robot's."""
+    if name in pinocchio_check.ROBOTS:
+        with tempfile.TemporaryDirectory() as tmp:
+            cfg = config.load(pinocchio_check.arm_file(Path(tmp), name))
+    else:
+        cfg = config.load(ARMS / f"{name}.toml")
+    if cfg.chain is not None:
+        return cfg.chain, spatial.nominal(cfg.chain), cfg.gravity_vector
+    links = cfg.links
+    chain, params = spatial.planar_chain(
+        [lk.mass for lk in links], [lk.length for lk in links], [lk.com for lk in links], [lk.inertia for lk in links]
+    )
+    return chain, params, spatial.planar_gravity(cfg.gravity.magnitude, cfg.gravity.reference)
+
+
+# Every shipped arm, and the test robots with continuous joints (kinova) and a prismatic one (panda_finger).
+RECURSIVE_CHAINS = (*sorted(p.stem for p in ARMS.glob("*.toml")), "kinova", "panda_finger")
+
+
+@pytest.mark.parametrize("name", RECURSIVE_CHAINS)
+def test_recursive_derivatives_equal_ad_of_rnea(name: str) -> None:
+    """The recursive derivative algorithm of Carpentier and Mansard against CasADi's AD of the
+    recursive Newton–Euler graph, on the same chain, at 20 seeded states, to 1e-12 of the size."""
+    chain, params, gravity = recursive_chain(name)
+    n = len(chain.joints)
+    q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
+    tau = spatial.rnea(chain, params, q, qd, qdd, gravity)
+    dq, dqd = spatial.rnea_derivatives(chain, params, q, qd, qdd, gravity)
+    assert not ca.depends_on(dqd, qdd), "∂τ/∂q̇ does not depend on q̈"
+    f = ca.Function("f", [q, qd, qdd], [dq, dqd, ca.jacobian(tau, q), ca.jacobian(tau, qd)])
+    rng = np.random.default_rng(20)
+    for _ in range(20):
+        x = [rng.uniform(-np.pi, np.pi, n), rng.normal(0.0, 2.0, n), rng.normal(0.0, 5.0, n)]
+        ours_q, ours_qd, ad_q, ad_qd = (np.array(v) for v in f(*x))
+        for ours, ad, what in ((ours_q, ad_q, "∂τ/∂q"), (ours_qd, ad_qd, "∂τ/∂q̇")):
+            assert np.max(np.abs(ad)) > 1e-3, f"{name}: {what} is trivially small here"
+            assert np.count_nonzero(ours) > n, f"{name}: {what} is nearly empty"
+            err = error(ours, ad)
+            assert err <= 1e-12, f"{name}: {what} by the recursive algorithm differs from AD by {err:.3g}"
+        # the comparison can fail: the two derivatives are not each other
+        assert error(ours_q, ad_qd) > 1e-6
+
+
+@pytest.mark.parametrize("arm", ("ur5", "paper_2link"))
+def test_recursive_candidates_are_measured(arm: str) -> None:
+    """Each ID and FD derivative records the recursive algorithm's count beside AD's, and the
+    shipped one is the cheapest (ties by label)."""
+    for name, label in (
+        ("inverse_dynamics_dq", "recursive_cm"),
+        ("inverse_dynamics_dqd", "recursive_cm"),
+        ("forward_dynamics_dq", "minv_id_recursive_cm"),
+        ("forward_dynamics_dqd", "minv_id_recursive_cm"),
+    ):
+        s = spec(arm, name)
+        assert label in s.alternatives, f"{arm}: {name} has no {label} candidate"
+        assert functions.op_count(s.function) == min(s.alternatives.values())

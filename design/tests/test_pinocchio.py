@@ -10,7 +10,7 @@ from tools import pinocchio_check
 @pytest.mark.parametrize("robot", sorted(pinocchio_check.ROBOTS))
 def test_matches_pinocchio(robot):
     result = pinocchio_check.check(robot)
-    tolerance = pinocchio_check.TOLERANCE | pinocchio_check.DERIVATIVES
+    tolerance = pinocchio_check.TOLERANCE | pinocchio_check.DERIVATIVES | pinocchio_check.ALGORITHMS
     assert set(result.errors) == {*tolerance, *(k + "_param" for k in pinocchio_check.TOLERANCE)}
     for name, err in sorted(result.errors.items()):
         tol = tolerance[name.removesuffix("_param")]
