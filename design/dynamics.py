@@ -36,8 +36,8 @@ class Dynamics:
     how: dict[str, str]  # function name -> the sentence saying how it is derived
     # Functions with several derivations to measure: name -> label -> (expression, how).
     alternatives: dict[str, dict[str, tuple[ca.SX, str]]] = field(default_factory=dict)
-    # ID's derivatives by an analytical algorithm, where the model has a spatial chain:
-    # label -> (∂ID/∂q, ∂ID/∂q̇ (free of q̈), how), beside the AD of every ID graph.
+    # ID's derivatives by the recursive derivative algorithm, where the model has a spatial chain:
+    # label -> (∂ID/∂q, ∂ID/∂q̇ (free of q̈), the frames it ran in), beside the AD of every ID graph.
     id_derivatives: dict[str, tuple[ca.SX, ca.SX, str]] = field(default_factory=dict)
 
 
@@ -93,8 +93,6 @@ def urdf_arm(
     c_body = spatial.coriolis_matrix(chain, params, q, qd)
     j = ca.jacobian(ca.mtimes(m_rigid, qd), q)
     fd_crba = ldlt_solve(m, tau - spatial.rnea(chain, params, q, qd, None, g))
-    # the armature's diag(a) q̈ depends on neither q nor q̇: the rigid chain's derivatives are ID's
-    did_dq, did_dqd = spatial.rnea_derivatives(chain, params, q, qd, qdd, g)
     energies = spatial.energies(chain, params, q, qd, g)
     return Dynamics(
         q=q,
@@ -107,7 +105,8 @@ def urdf_arm(
         inverse_dynamics=spatial.rnea(chain, params, q, qd, qdd, g) + armature_torque(armature, qdd),
         forward_dynamics=fd_crba,
         energies=Energies(energies.kinetic + armature_energy(armature, qd), energies.potential),
-        id_derivatives={"recursive_cm": (did_dq, did_dqd, CARPENTIER_MANSARD)},
+        # the armature's diag(a) q̈ depends on neither q nor q̇: the rigid chain's derivatives are ID's
+        id_derivatives=carpentier_mansard(chain, params, q, qd, qdd, g),
         alternatives={
             "coriolis_matrix": {
                 "rnea_jacobian": (c_rnea, " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇."),
@@ -146,11 +145,37 @@ def urdf_arm(
 LAGRANGIAN = " From the energies (Lagrangian derivation)."
 # The sentences reach the IR's docs and so the generated functions' doc comments.
 RECURSIVE = " By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/)."
-CARPENTIER_MANSARD = (
-    " By the recursive derivative algorithm of Carpentier and Mansard (2018): the motion subspaces, velocities, "
-    "accelerations and their partials in the base frame in a forward pass, then the composite inertias, velocity "
-    "maps and forces in a backward pass, two six-term products per entry."
-)
+# The frames the recursive derivative algorithm runs in (design/spatial/rnea_derivatives.py), each
+# a candidate: label -> (frame, how the IR's docs say it).
+CM_FRAMES: dict[str, tuple[spatial.Frame, str]] = {
+    "recursive_cm": ("joint", "each joint's quantities in its own frame"),
+    "recursive_cm_base": ("base", "every quantity in the base frame"),
+}
+
+
+def carpentier_mansard(
+    chain: spatial.Chain,
+    params: Sequence[spatial.LinkParams],
+    q: ca.SX,
+    qd: ca.SX,
+    qdd: ca.SX,
+    gravity: spatial.Vec,
+    t: ca.DM | None = None,
+) -> dict[str, tuple[ca.SX, ca.SX, str]]:
+    """∂ID/∂q and ∂ID/∂q̇ of the chain by the recursive derivative algorithm, in each frame of
+    `CM_FRAMES`. With `t`, the chain's coordinates are T x for the arm's x, and the derivatives
+    in x are Tᵀ (∂ID/∂q) T (the torques in x are Tᵀ τ)."""
+    out = {}
+    for label, (frame, where) in CM_FRAMES.items():
+        if t is None:
+            dq, dqd = spatial.rnea_derivatives(chain, params, q, qd, qdd, gravity, frame)
+        else:
+            tm = ca.DM(t)
+            x = [ca.mtimes(tm, v) for v in (q, qd, qdd)]
+            dq, dqd = spatial.rnea_derivatives(chain, params, x[0], x[1], x[2], gravity, frame)
+            dq, dqd = ca.mtimes(tm.T, ca.mtimes(dq, tm)), ca.mtimes(tm.T, ca.mtimes(dqd, tm))
+        out[label] = (dq, dqd, where)
+    return out
 
 
 def planar_arm(
@@ -186,17 +211,14 @@ def planar_arm(
         energies=Energies(dyn.energies.kinetic + armature_energy(armature, qd), dyn.energies.potential),
         how={},
         alternatives=alternatives,
-        id_derivatives={
-            "recursive_cm": (rec["inverse_dynamics_dq"], rec["inverse_dynamics_dqd"], RECURSIVE + CARPENTIER_MANSARD)
-        },
+        id_derivatives=_planar_derivatives(cfg, params, q, qd, qdd),
     )
 
 
 def _planar_recursive(
     cfg: ArmConfig, params: Params, armature: Sequence[Scalar], q: ca.SX, qd: ca.SX, qdd: ca.SX, tau: ca.SX
 ) -> dict[str, ca.SX]:
-    """The planar arm's dynamics by RNEA and CRBA on its spatial chain, and ID's derivatives by the
-    recursive derivative algorithm (rnea_derivatives.py). The chain's coordinates
+    """The planar arm's dynamics by RNEA and CRBA on its spatial chain. The chain's coordinates
     are relative angles; absolute angles θ map to them linearly, q_rel = T θ, so the functions
     of θ are Tᵀ f(T θ, T θ̇, …) for torques and T⁻¹ q̈_rel for accelerations."""
     n = cfg.n
@@ -211,11 +233,7 @@ def _planar_recursive(
     m = with_armature(ca.mtimes(tt, ca.mtimes(spatial.crba(chain, links, qr), tm)), armature)
     h = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, (0.0, 0.0, 0.0)))
     bias = ca.mtimes(tt, spatial.rnea(chain, links, qr, qdr, None, grav))
-    # ∂/∂θ of Tᵀ ID(T θ, T θ̇, T θ̈) is Tᵀ (∂ID/∂q_rel) T, for q and for q̇ alike
-    did_dq, did_dqd = spatial.rnea_derivatives(chain, links, qr, qdr, qddr, grav)
     return {
-        "inverse_dynamics_dq": ca.mtimes(tt, ca.mtimes(did_dq, tm)),
-        "inverse_dynamics_dqd": ca.mtimes(tt, ca.mtimes(did_dqd, tm)),
         "mass_matrix": m,
         "coriolis_matrix": 0.5 * ca.jacobian(h, qd),
         "coriolis_vector": h,
@@ -224,6 +242,21 @@ def _planar_recursive(
         + armature_torque(armature, qdd),
         "forward_dynamics": ldlt_solve(m, tau - bias),
     }
+
+
+def _planar_derivatives(
+    cfg: ArmConfig, params: Params, q: ca.SX, qd: ca.SX, qdd: ca.SX
+) -> dict[str, tuple[ca.SX, ca.SX, str]]:
+    """ID's derivatives by the recursive derivative algorithm on the planar arm's spatial chain
+    (relative angles q_rel = T θ, as `_planar_recursive`); the armature's torque depends on
+    neither q nor q̇."""
+    chain, links = spatial.planar_chain(params.mass, params.length, params.com, params.inertia)
+    grav = spatial.planar_gravity(params.gravity, cfg.gravity.reference)
+    t = np.eye(cfg.n)
+    if cfg.angles == "absolute":
+        t = t - np.eye(cfg.n, k=-1)
+    found = carpentier_mansard(chain, links, q, qd, qdd, grav, ca.DM(t))
+    return {label: (dq, dqd, "the chain of z-axis joints, " + where) for label, (dq, dqd, where) in found.items()}
 
 
 def derivations(cfg: ArmConfig, dyn: Dynamics) -> list[control.Derivation]:

@@ -288,9 +288,14 @@ def _derivative_functions(
     did_dqd |= {
         f"two_c_{k}": (2.0 * e, f" As 2 C(q, q̇) (∂(C q̇)/∂q̇ = 2C for the Christoffel C).{h}") for k, (e, h) in cs.items()
     }
-    for k, (e_q, e_qd, h) in dyn.id_derivatives.items():
-        did_dq[k] = (e_q, h)
-        did_dqd[k] = (ca.substitute(e_qd, qdd, zero), h)
+    cm = " By the recursive derivative algorithm of Carpentier and Mansard (2018)"
+    for k, (e_q, e_qd, where) in dyn.id_derivatives.items():
+        how = (
+            f"{cm}, {where}: the motions and their partials outwards, the composite inertias, rates and forces "
+            "back (as Pinocchio's computeRNEADerivatives)."
+        )
+        did_dq[k] = (e_q, how)
+        did_dqd[k] = (ca.substitute(e_qd, qdd, zero), how)
     minv = {"ldlt": (ldlt_solve_columns(m, ca.SX.eye(n)), " As the unrolled LDLᵀ solve of M X = I.")}
     minv |= {
         f"ad_{k}": (ad(e, tau), f" By CasADi's AD of the forward dynamics in τ (it is affine in τ).{h}")
@@ -312,12 +317,12 @@ def _derivative_functions(
                 f" As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the {k.removeprefix('ad_').replace('_', ' ')} "
                 "inverse dynamics, M⁻¹ by the unrolled LDLᵀ.",
             )
-        for k in dyn.id_derivatives:
+        for k, (_q, _qd, where) in dyn.id_derivatives.items():
             at = ca.substitute(did[k][0], qdd, fd)
             dfd[key][f"minv_id_{k}"] = (
                 -ldlt_solve_columns(m, at),
-                " By the recursive derivative algorithm of Carpentier and Mansard (2018) for ∂ID/∂x, then −M⁻¹ ∂ID/∂x "
-                "at q̈ = FD(q, q̇, τ) (as computeABADerivatives does), M⁻¹ by the unrolled LDLᵀ.",
+                f"{cm} for ∂ID/∂x ({where}), then −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ) (as computeABADerivatives does), "
+                "M⁻¹ by the unrolled LDLᵀ.",
             )
     return [
         _cheapest(

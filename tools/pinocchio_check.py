@@ -68,10 +68,7 @@ DERIVATIVES = {
 }
 # The recursive derivative algorithm itself (design/spatial/rnea_derivatives.py) on the URDF's
 # chain as read, whichever candidate the design ships, against computeRNEADerivatives.
-ALGORITHMS = {
-    "rnea_derivatives_dq": 1e-10,
-    "rnea_derivatives_dqd": 1e-10,
-}
+ALGORITHMS = {f"rnea_derivatives_{frame}_{x}": 1e-10 for frame in ("joint", "base") for x in ("dq", "dqd")}
 STATES = 100
 # Rotor inertias [kg m²] on some robots' joints (Pinocchio's `model.armature`); the others have none.
 ARMATURE: dict[str, tuple[float, ...]] = {
@@ -221,11 +218,12 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
         return np.array(f.call({k: ca.DM(v) for k, v in args.items() if k in f.name_in()})[f.name_out(0)])
 
     xs = [ca.SX.sym(name, n) for name in ("q", "qd", "qdd")]
-    cm = ca.Function(
-        "rnea_derivatives",
-        xs,
-        list(spatial.rnea_derivatives(cfg.chain, spatial.nominal(cfg.chain), xs[0], xs[1], xs[2], cfg.gravity_vector)),
-    )
+    frames: tuple[spatial.Frame, ...] = ("joint", "base")
+    outs = [
+        spatial.rnea_derivatives(cfg.chain, spatial.nominal(cfg.chain), xs[0], xs[1], xs[2], cfg.gravity_vector, f)
+        for f in frames
+    ]
+    cm = ca.Function("rnea_derivatives", xs, [e for pair in outs for e in pair])
 
     perturbed = model.copy()
     for _ in range(states):
@@ -239,9 +237,10 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
         ref = derivatives(model, q, qd, qdd, tau)
         for name in DERIVATIVES:
             record(name, call(fs[name], args), ref[name])
-        cm_dq, cm_dqd = cm(q, qd, qdd)
-        record("rnea_derivatives_dq", cm_dq, ref["inverse_dynamics_dq"])
-        record("rnea_derivatives_dqd", cm_dqd, ref["inverse_dynamics_dqd"])
+        values = cm(q, qd, qdd)
+        for k, frame in enumerate(frames):
+            record(f"rnea_derivatives_{frame}_dq", values[2 * k], ref["inverse_dynamics_dq"])
+            record(f"rnea_derivatives_{frame}_dqd", values[2 * k + 1], ref["inverse_dynamics_dqd"])
         # A plant that differs from the URDF: masses, centres of mass and inertias changed.
         mass = nominal["mass"] * rng.uniform(0.5, 1.5, (n, 1))
         com = nominal["com"] + rng.uniform(-0.02, 0.02, (n, 3))
@@ -285,8 +284,8 @@ def main() -> None:
             "",
             table(results, lambda k: k in DERIVATIVES),
             "",
-            "The recursive derivative algorithm of Carpentier and Mansard (design/spatial/rnea_derivatives.py) on "
-            "each URDF chain against computeRNEADerivatives, same states:",
+            "The recursive derivative algorithm of Carpentier and Mansard (design/spatial/rnea_derivatives.py), in "
+            "joint frames and in the base frame, on each URDF chain against computeRNEADerivatives, same states:",
             "",
             table(results, lambda k: k in ALGORITHMS),
             "",

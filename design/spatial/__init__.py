@@ -24,6 +24,7 @@ overview.
 """
 
 from .aba import aba
+from .algebra import Vec
 from .chain import Chain, Joint, LinkParams, nominal
 from .coriolis import coriolis_matrix
 from .crba import crba
@@ -31,10 +32,11 @@ from .energy import energies
 from .fold import turn_tip
 from .planar import planar_chain, planar_gravity
 from .rnea import rnea
-from .rnea_derivatives import rnea_derivatives
+from .rnea_derivatives import Frame, rnea_derivatives
 
 __all__ = [
     "Chain",
+    "Frame",
     "Joint",
     "LinkParams",
     "aba",
@@ -47,4 +49,5 @@ __all__ = [
     "rnea",
     "rnea_derivatives",
     "turn_tip",
+    "Vec",
 ]

@@ -1,10 +1,9 @@
 """The first derivatives of inverse dynamics, ∂τ/∂q and ∂τ/∂q̇, by the recursive algorithm of
 Carpentier and Mansard (2018), the one Pinocchio's computeRNEADerivatives runs.
 
-Every motion, force and inertia here is expressed in the base frame, about its origin (the world
-frame of the paper): there a joint's motion subspace S_i depends on q only through the joints
-before it, ∂S_i/∂q_j = S_j × S_i for j ⪯ i, and its rate is Ṡ_i = v_i × S_i. The forward pass
-carries per joint
+The algorithm is stated in one frame fixed to the base (the paper's world frame): there a
+joint's motion subspace S_i depends on q only through the joints before it, ∂S_i/∂q_j = S_j × S_i
+for j ⪯ i, and its rate is Ṡ_i = v_i × S_i. The forward pass carries per joint
 
     v_i = v_{i−1} + S_i q̇_i                 the body's spatial velocity
     Ψ_i = v_{i−1} × S_i (= Ṡ_i)             ∂v_k/∂q_i − S_i × v_k, for every k ⪰ i
@@ -15,33 +14,47 @@ carries per joint
 and per body its inertia Y_k (which turns with every earlier joint, ∂Y_k/∂q_j = S_j ×* Y_k −
 Y_k S_j ×), its momentum h_k = Y_k v_k, its force f_k = Y_k a_k + v_k ×* h_k, and the 6 × 6
 
-    B_k Ψ = v_k ×* (Y_k Ψ) − Y_k (v_k × Ψ) + Ψ ×* h_k
+    B_k x = v_k ×* (Y_k x) − Y_k (v_k × x) + x ×* h_k = Ẏ_k x + x ×* h_k
 
-that collects how f_k varies with its velocity. Differentiating f_k term by term, the parts in
-S_j × (·) sum to the rigid turn S_j ×* f_k of the whole body, and what is left is
+that collects how f_k varies with its velocity (Ẏ_k = v_k ×* Y_k − Y_k v_k ×, the rate of the
+inertia as the body moves, is inertia-shaped: coriolis.py's `inertia_rate`). Differentiating f_k
+term by term, the parts in S_j × (·) sum to the rigid turn S_j ×* f_k of the whole body, and
+what is left is
 
     ∂f_k/∂q_j = S_j ×* f_k + Y_k Φ_j + B_k Ψ_j,   ∂f_k/∂q̇_j = Y_k Θ_j + B_k S_j   (j ⪯ k).
 
-The backward pass sums the composites Y_i^c = Σ_{k⪰i} Y_k, B_i^c = Σ B_k and F_i = Σ f_k; with
-τ_i = S_iᵀ F_i and ∂S_iᵀ/∂q_j F_i = −S_iᵀ (S_j ×* F_i) for j ⪯ i, the rigid turn cancels there:
+The backward pass sums the composites Y_i^c = Σ_{k⪰i} Y_k, Ẏ_i^c = Σ Ẏ_k, H_i = Σ h_k and
+F_i = Σ f_k, so that B_i^c = Σ B_k is Ẏ_i^c + (· ×* H_i). With τ_i = S_iᵀ F_i and
+∂S_iᵀ/∂q_j F_i = −S_iᵀ (S_j ×* F_i) for j ⪯ i, the rigid turn cancels there:
 
-    ∂τ_i/∂q_j = (Y_i^c S_i)ᵀ Φ_j + (B_i^cᵀ S_i)ᵀ Ψ_j           for j ⪯ i
-              = S_iᵀ (S_j ×* F_j + Y_j^c Φ_j + B_j^c Ψ_j)       for j ≻ i
-    ∂τ_i/∂q̇_j = (Y_i^c S_i)ᵀ Θ_j + (B_i^cᵀ S_i)ᵀ S_j           for j ⪯ i
-              = S_iᵀ (Y_j^c Θ_j + B_j^c S_j)                    for j ≻ i
+    ∂τ_i/∂q_j = ⟨Φ_j, P_i⟩ + ⟨Ψ_j, Q_i⟩,   ∂τ_i/∂q̇_j = ⟨Θ_j, P_i⟩ + ⟨S_j, Q_i⟩     for j ⪯ i
+    ∂τ_j/∂q_i = ⟨S_j, K_i⟩,                ∂τ_j/∂q̇_i = ⟨S_j, L_i⟩                for j ≺ i
 
-(Y_i^c is symmetric as a 6 × 6 matrix, so S_iᵀ Y_i^c = (Y_i^c S_i)ᵀ, the composite momentum CRBA
-projects). A torque pairs a motion with a force as ⟨S, f⟩ = ω · n + υ · f.
+with the four forces of joint i
 
-The links are taken regrouped (regroup.py): the regrouped chain has the same τ(q, q̇, q̈), hence
-the same derivatives, from fewer nonzero inertia entries. The frame is the base's rather than each
-joint's: the composites of the backward pass are then plain sums with no transport, and each entry
-of the result is two six-term products.
+    P_i = Y_i^c S_i                     (Y_i^c is symmetric: S_iᵀ Y_i^c = P_iᵀ, CRBA's momentum)
+    Q_i = B_i^cᵀ S_i = Ẏ_i^c S_i − S_i ×* H_i   (· ×* H is skew as a 6 × 6 matrix)
+    K_i = S_i ×* F_i + Y_i^c Φ_i + B_i^c Ψ_i
+    L_i = Y_i^c Θ_i + B_i^c S_i
+
+and ⟨x, f⟩ = ω · n + υ · f the power of a force on a motion, which no change of frame alters.
+
+So the algorithm may run in any frames, each quantity of joint i in joint i's own frame (`frame
+= "joint"`, the default) or everything in the base frame (`"base"`, the paper's form). In joint
+frames S_i is the constant axis, the links' inertias are their constant regrouped ones (regroup.py:
+the regrouped chain has the same τ(q, q̇, q̈), hence the same derivatives), and the forward pass
+is the recursive Newton–Euler one; the composites are carried to the parent's frame as CRBA
+carries them, and P_i, Q_i, K_i, L_i are carried back joint by joint to pair with each earlier
+joint's motions. In the base frame the composites are plain sums and nothing is carried, but
+every inertia and subspace is turned into the base frame first. Which is cheaper after CSE
+depends on the arm (three carried forces per pair of joints against those turns):
+design/functions.py measures both.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Literal
 
 import casadi as ca
 
@@ -66,15 +79,10 @@ from .algebra import (
     total,
 )
 from .chain import Chain, LinkParams
+from .coriolis import inertia_rate
 from .joints import Prismatic
-from .kinematics import kinematics
+from .kinematics import Kinematics, force_to_parent, inertia_to_parent, kinematics
 from .regroup import regrouped
-
-Matrix6 = list[list[Scalar]]  # a 6 × 6 map from a motion (ω, υ) to a force (n, f), by rows
-
-
-def _flat(x: Motion | Force) -> list[Scalar]:
-    return [*x[0], *x[1]]
 
 
 def _pair(s: Motion, f: Force) -> Scalar:
@@ -82,48 +90,36 @@ def _pair(s: Motion, f: Force) -> Scalar:
     return total(dot(s[0], f[0]), dot(s[1], f[1]))
 
 
-def _unit_motions() -> list[Motion]:
-    out: list[Motion] = []
-    for c in range(6):
-        e = [0.0] * 6
-        e[c] = 1.0
-        out.append(((e[0], e[1], e[2]), (e[3], e[4], e[5])))
-    return out
-
-
-def _velocity_map(y: Inertia, v: Motion, h: Force) -> Matrix6:
-    """B = v ×* Y − Y v × + (· ×* h) as a 6 × 6 matrix, column c its action on the unit motion e_c
-    (the helpers skip the products by the unit's zeros and one)."""
-    cols = []
-    for e in _unit_motions():
-        col = add_force(add_force(force_cross(v, y.apply(e)), _neg(y.apply(motion_cross(v, e)))), force_cross(e, h))
-        cols.append(_flat(col))
-    return [[cols[c][r] for c in range(6)] for r in range(6)]
+def _velocity_map(rate: Inertia, momentum: Force, x: Motion, transposed: bool = False) -> Force:
+    """B x, or Bᵀ x, for B = Ẏ + (· ×* h) of a rate Ẏ (symmetric) and momentum h: (· ×* h) is
+    skew as a 6 × 6 matrix, so Bᵀ x = Ẏ x − x ×* h."""
+    turn = force_cross(x, momentum)
+    return add_force(rate.apply(x), _neg(turn) if transposed else turn)
 
 
 def _neg(f: Force) -> Force:
     return (scale(-1.0, f[0]), scale(-1.0, f[1]))
 
 
-def _apply(b: Matrix6, s: Motion) -> Force:
-    x = _flat(s)
-    out = [total(*(mul(b[r][c], x[c]) for c in range(6))) for r in range(6)]
-    return (out[0], out[1], out[2]), (out[3], out[4], out[5])
+def _add_motion(x: Motion, y: Motion) -> Motion:
+    return add(x[0], y[0]), add(x[1], y[1])
 
 
-def _apply_transposed(b: Matrix6, s: Motion) -> Force:
-    """Bᵀ s, as the force-shaped row vector sᵀ B."""
-    x = _flat(s)
-    out = [total(*(mul(b[r][c], x[r]) for r in range(6))) for c in range(6)]
-    return (out[0], out[1], out[2]), (out[3], out[4], out[5])
+def _scale_motion(c: Scalar, x: Motion) -> Motion:
+    return scale(c, x[0]), scale(c, x[1])
 
 
-def _add6(a: Matrix6, b: Matrix6) -> Matrix6:
-    return [[total(a[r][c], b[r][c]) for c in range(6)] for r in range(6)]
+Frame = Literal["joint", "base"]
 
 
 def rnea_derivatives(
-    chain: Chain, params: Sequence[LinkParams], q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: Vec
+    chain: Chain,
+    params: Sequence[LinkParams],
+    q: ca.SX,
+    qd: ca.SX,
+    qdd: ca.SX,
+    gravity: Vec,
+    frame: Frame = "joint",
 ) -> tuple[ca.SX, ca.SX]:
     """∂τ/∂q and ∂τ/∂q̇ of τ = ID(q, q̇, q̈) (rnea.py) by the recursive derivative algorithm.
 
@@ -134,6 +130,8 @@ def rnea_derivatives(
         qd: joint velocities (n × 1) [rad/s or m/s].
         qdd: joint accelerations (n × 1) [rad/s² or m/s²].
         gravity: the gravity vector in the base frame (3) [m/s²].
+        frame: "joint" to express each joint's quantities in its own frame, "base" for all in the
+            base frame (the same derivatives; a different graph).
 
     Returns:
         (∂τ/∂q, ∂τ/∂q̇), each n × n SX, row i joint i's torque or force; ∂τ/∂q̇ does not depend on q̈.
@@ -141,69 +139,73 @@ def rnea_derivatives(
     n = len(chain.joints)
     kin = kinematics(chain, q)
     body = regrouped(chain, params)
-    # the base frame's quantities of the previous joint: its rotation (by columns), origin,
-    # velocity and acceleration (gravity as the base accelerating upwards)
-    rot: list[Vec] = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)]
-    origin: Vec = ZERO
+    joint = frame == "joint"
+    # the previous joint's velocity and acceleration (gravity as the base accelerating upwards),
+    # and for the base frame its rotation (by columns) and origin
     v: Motion = (ZERO, ZERO)
     a: Motion = (ZERO, scale(-1.0, gravity))
+    rot: list[Vec] = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)]
+    origin: Vec = ZERO
     s_: list[Motion] = []
     psi: list[Motion] = []
     phi: list[Motion] = []
-    theta: list[Motion] = []
     inertias: list[Inertia] = []
-    maps: list[Matrix6] = []
+    rates: list[Inertia] = []
+    momenta: list[Force] = []
     forces: list[Force] = []
     for i, jt in enumerate(chain.joints):
-        origin = add(origin, cols_times(rot, kin.offset(i)))
-        rot = [cols_times(rot, kin.to_parent(i, e)) for e in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))]
-        axis = cols_times(rot, jt.axis)
-        # S_i: a translation along the axis, or a turn about the axis through the joint's origin
-        # (whose base-origin velocity is p × ω)
-        s: Motion = (ZERO, axis) if isinstance(jt.type, Prismatic) else (axis, cross(origin, axis))
+        if joint:
+            v, a = _to_child(kin, i, v), _to_child(kin, i, a)
+            s = jt.type.subspace(jt.axis)
+            y = body[i]
+        else:
+            origin = add(origin, cols_times(rot, kin.offset(i)))
+            rot = [cols_times(rot, kin.to_parent(i, e)) for e in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))]
+            axis = cols_times(rot, jt.axis)
+            # a translation along the axis, or a turn about the axis through the joint's origin
+            # (whose velocity at the base's origin is p × ω)
+            s = (ZERO, axis) if isinstance(jt.type, Prismatic) else (axis, cross(origin, axis))
+            y = placed([(rot[0][r], rot[1][r], rot[2][r]) for r in range(3)], origin, body[i])
         ps = motion_cross(v, s)  # Ψ_i = v_{i−1} × S_i
         ph = _add_motion(motion_cross(a, s), motion_cross(v, ps))  # Φ_i
         v = _add_motion(v, _scale_motion(qd[i], s))
         a = _add_motion(_add_motion(a, _scale_motion(qdd[i], s)), _scale_motion(qd[i], ps))
-        rows = [(rot[0][r], rot[1][r], rot[2][r]) for r in range(3)]
-        y = placed(rows, origin, body[i])
         h = y.apply(v)
-        f = add_force(y.apply(a), force_cross(v, h))
         s_.append(s)
         psi.append(ps)
         phi.append(ph)
-        theta.append(_scale_motion(2.0, ps))
         inertias.append(y)
-        maps.append(_velocity_map(y, v, h))
-        forces.append(f)
-    # composites, from the tip
-    yc: list[Inertia] = list(inertias)
-    bc: list[Matrix6] = list(maps)
-    fc: list[Force] = list(forces)
+        rates.append(inertia_rate(y, v))
+        momenta.append(h)
+        forces.append(add_force(y.apply(a), force_cross(v, h)))
+    # the composites, from the tip, each in joint i's frame (or the base's)
+    yc, rc, hc, fc = list(inertias), list(rates), list(momenta), list(forces)
     for i in reversed(range(n - 1)):
-        yc[i] = add_inertia(yc[i], yc[i + 1])
-        bc[i] = _add6(bc[i], bc[i + 1])
-        fc[i] = add_force(fc[i], fc[i + 1])
+        yc[i] = add_inertia(yc[i], inertia_to_parent(kin, i + 1, yc[i + 1]) if joint else yc[i + 1])
+        rc[i] = add_inertia(rc[i], inertia_to_parent(kin, i + 1, rc[i + 1]) if joint else rc[i + 1])
+        hc[i] = add_force(hc[i], force_to_parent(kin, i + 1, hc[i + 1]) if joint else hc[i + 1])
+        fc[i] = add_force(fc[i], force_to_parent(kin, i + 1, fc[i + 1]) if joint else fc[i + 1])
     dq = ca.SX.zeros(n, n)
     dqd = ca.SX.zeros(n, n)
     for i in range(n):
-        ys = yc[i].apply(s_[i])  # (Y_i^c S_i)ᵀ
-        bs = _apply_transposed(bc[i], s_[i])  # (B_i^cᵀ S_i)ᵀ
-        for j in range(i + 1):
-            dq[i, j] = total(_pair(phi[j], ys), _pair(psi[j], bs))
-            dqd[i, j] = total(_pair(theta[j], ys), _pair(s_[j], bs))
-    for j in range(1, n):
-        kq = add_force(add_force(force_cross(s_[j], fc[j]), yc[j].apply(phi[j])), _apply(bc[j], psi[j]))
-        kqd = add_force(yc[j].apply(theta[j]), _apply(bc[j], s_[j]))
-        for i in range(j):
-            dq[i, j] = _pair(s_[i], kq)
-            dqd[i, j] = _pair(s_[i], kqd)
+        s, ps, ph = s_[i], psi[i], phi[i]
+        p = yc[i].apply(s)
+        qq = _velocity_map(rc[i], hc[i], s, transposed=True)
+        k = add_force(add_force(force_cross(s, fc[i]), yc[i].apply(ph)), _velocity_map(rc[i], hc[i], ps))
+        ell = add_force(yc[i].apply(_scale_motion(2.0, ps)), _velocity_map(rc[i], hc[i], s))
+        dq[i, i] = total(_pair(ph, p), _pair(ps, qq))
+        dqd[i, i] = total(mul(2.0, _pair(ps, p)), _pair(s, qq))
+        for j in reversed(range(i)):
+            if joint:  # carried back to joint j's frame
+                p, qq, k, ell = (force_to_parent(kin, j + 1, x) for x in (p, qq, k, ell))
+            dq[i, j] = total(_pair(phi[j], p), _pair(psi[j], qq))
+            dqd[i, j] = total(mul(2.0, _pair(psi[j], p)), _pair(s_[j], qq))
+            dq[j, i] = _pair(s_[j], k)
+            dqd[j, i] = _pair(s_[j], ell)
     return dq, dqd
 
 
-def _add_motion(x: Motion, y: Motion) -> Motion:
-    return add(x[0], y[0]), add(x[1], y[1])
-
-
-def _scale_motion(c: Scalar, x: Motion) -> Motion:
-    return scale(c, x[0]), scale(c, x[1])
+def _to_child(kin: Kinematics, i: int, x: Motion) -> Motion:
+    """A motion of the parent's frame (about its origin) in joint i's frame, about its origin."""
+    om, up = x
+    return kin.to_child(i, om), kin.to_child(i, add(up, cross(om, kin.offset(i))))

@@ -204,7 +204,7 @@ def test_a_wrong_derivative_is_caught() -> None:
     assert error(call(fs["inverse_dynamics_dqd"], point)["did_dqd"], ref) > tol
 
 
-def recursive_chain(name: str) -> tuple[spatial.Chain, list[spatial.LinkParams], spatial.algebra.Vec]:
+def recursive_chain(name: str) -> tuple[spatial.Chain, list[spatial.LinkParams], spatial.Vec]:
     """The spatial chain an arm's recursive algorithms run on, its links and gravity: a shipped arm's
     (for a planar arm, its chain of relative angles), or a Pinocchio test robot's."""
     if name in pinocchio_check.ROBOTS:
@@ -226,14 +226,16 @@ RECURSIVE_CHAINS = (*sorted(p.stem for p in ARMS.glob("*.toml")), "kinova", "pan
 
 
 @pytest.mark.parametrize("name", RECURSIVE_CHAINS)
-def test_recursive_derivatives_equal_ad_of_rnea(name: str) -> None:
-    """The recursive derivative algorithm of Carpentier and Mansard against CasADi's AD of the
-    recursive Newton–Euler graph, on the same chain, at 20 seeded states, to 1e-12 of the size."""
+@pytest.mark.parametrize("frame", ["joint", "base"])
+def test_recursive_derivatives_equal_ad_of_rnea(name: str, frame: spatial.Frame) -> None:
+    """The recursive derivative algorithm of Carpentier and Mansard, in either frame, against
+    CasADi's AD of the recursive Newton–Euler graph on the same chain, at 20 seeded states, to
+    1e-12 of the size."""
     chain, params, gravity = recursive_chain(name)
     n = len(chain.joints)
     q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
     tau = spatial.rnea(chain, params, q, qd, qdd, gravity)
-    dq, dqd = spatial.rnea_derivatives(chain, params, q, qd, qdd, gravity)
+    dq, dqd = spatial.rnea_derivatives(chain, params, q, qd, qdd, gravity, frame)
     assert not ca.depends_on(dqd, qdd), "∂τ/∂q̇ does not depend on q̈"
     f = ca.Function("f", [q, qd, qdd], [dq, dqd, ca.jacobian(tau, q), ca.jacobian(tau, qd)])
     rng = np.random.default_rng(20)
@@ -253,12 +255,13 @@ def test_recursive_derivatives_equal_ad_of_rnea(name: str) -> None:
 def test_recursive_candidates_are_measured(arm: str) -> None:
     """Each ID and FD derivative records the recursive algorithm's count beside AD's, and the
     shipped one is the cheapest (ties by label)."""
-    for name, label in (
-        ("inverse_dynamics_dq", "recursive_cm"),
-        ("inverse_dynamics_dqd", "recursive_cm"),
-        ("forward_dynamics_dq", "minv_id_recursive_cm"),
-        ("forward_dynamics_dqd", "minv_id_recursive_cm"),
+    for name, prefix in (
+        ("inverse_dynamics_dq", ""),
+        ("inverse_dynamics_dqd", ""),
+        ("forward_dynamics_dq", "minv_id_"),
+        ("forward_dynamics_dqd", "minv_id_"),
     ):
         s = spec(arm, name)
-        assert label in s.alternatives, f"{arm}: {name} has no {label} candidate"
+        for label in (f"{prefix}recursive_cm", f"{prefix}recursive_cm_base"):
+            assert label in s.alternatives, f"{arm}: {name} has no {label} candidate"
         assert functions.op_count(s.function) == min(s.alternatives.values())
