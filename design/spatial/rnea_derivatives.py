@@ -80,7 +80,6 @@ from .algebra import (
 )
 from .chain import Chain, LinkParams
 from .coriolis import inertia_rate
-from .joints import Prismatic
 from .kinematics import Kinematics, force_to_parent, inertia_to_parent, kinematics
 from .regroup import regrouped
 
@@ -161,10 +160,10 @@ def rnea_derivatives(
         else:
             origin = add(origin, cols_times(rot, kin.offset(i)))
             rot = [cols_times(rot, kin.to_parent(i, e)) for e in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))]
-            axis = cols_times(rot, jt.axis)
-            # a translation along the axis, or a turn about the axis through the joint's origin
-            # (whose velocity at the base's origin is p × ω)
-            s = (ZERO, axis) if isinstance(jt.type, Prismatic) else (axis, cross(origin, axis))
+            # the joint's subspace turned into the base frame and moved to its origin (υ + p × ω)
+            om, up = jt.type.subspace(jt.axis)
+            turned = cols_times(rot, om)
+            s = (turned, add(cols_times(rot, up), cross(origin, turned)))
             y = placed([(rot[0][r], rot[1][r], rot[2][r]) for r in range(3)], origin, body[i])
         ps = motion_cross(v, s)  # Ψ_i = v_{i−1} × S_i
         ph = _add_motion(motion_cross(a, s), motion_cross(v, ps))  # Φ_i
