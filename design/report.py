@@ -222,7 +222,8 @@ def _derivations(design: Design) -> list[str]:
         "",
         "Operations after CSE of every derivation measured for each derivative function; the cheapest "
         "(bold) is shipped. `ad_*`: CasADi's AD of that ID or FD graph; `two_c_*`: 2 C(q, q̇) by that "
-        "Coriolis derivation; `recursive_cm`: the recursive derivative algorithm of Carpentier and Mansard (2018); "
+        "Coriolis derivation; `recursive_cm`, `recursive_cm_base`: the recursive derivative algorithm of Carpentier "
+        "and Mansard (2018) in joint frames, in the base frame; "
         "`minv_id_*`: −M⁻¹ ∂ID/∂x at q̈ = FD; `ldlt`: the LDLᵀ solve of M X = I; for "
         "the closed-loop Jacobians `ad` of the fused graph and `chain`, M_p⁻¹ (∂τ/∂x − ∂ID_p/∂x).",
         "",
