@@ -324,7 +324,7 @@ def _derivative_functions(
                 f"{cm} for ∂ID/∂x ({where}), then −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ) (as computeABADerivatives does), "
                 "M⁻¹ by the unrolled LDLᵀ.",
             )
-    return [
+    separate = [
         _cheapest(
             "inverse_dynamics_dq",
             "∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i).",
@@ -359,6 +359,81 @@ def _derivative_functions(
             [P_q],
             Port("minv", n, n, "1/(kg m^2)", "M(q)⁻¹"),
             minv,
+        ),
+    ]
+    best = {spec.function.name(): min(spec.alternatives, key=lambda k: (spec.alternatives[k], k)) for spec in separate}
+    return [*separate, *_fused_derivatives(n, dyn, P_q, P_qd, P_qdd, P_tau, did_dq, did_dqd, dfd, minv, best)]
+
+
+def _fused_derivatives(
+    n: int,
+    dyn: dynamics.Dynamics,
+    P_q: Binding,
+    P_qd: Binding,
+    P_qdd: Binding,
+    P_tau: Binding,
+    did_dq: dict[str, tuple[ca.SX, str]],
+    did_dqd: dict[str, tuple[ca.SX, str]],
+    dfd: dict[str, dict[str, tuple[ca.SX, str]]],
+    minv: dict[str, tuple[ca.SX, str]],
+    best: dict[str, str],
+) -> list[FunctionSpec]:
+    """What one call of Pinocchio's computeRNEADerivatives or computeABADerivatives gives, as one
+    function each, whose three matrices share their kinematics, M and its LDLᵀ after CSE:
+    `inverse_dynamics_derivatives` (∂ID/∂q, ∂ID/∂q̇, M) and `forward_dynamics_derivatives`
+    (∂FD/∂q, ∂FD/∂q̇, M⁻¹). The candidates pair the separate functions' derivations of one family
+    (the same algorithm for every matrix), and their separately cheapest ones (`best`: function
+    name -> label)."""
+    q, qd, qdd, tau = P_q[0], P_qd[0], P_qdd[0], P_tau[0]
+    m, fd = dyn.mass_matrix, dyn.forward_dynamics
+    ids: dict[str, tuple[list[ca.SX], str]] = {}
+    pairs = {(k, k) for k in did_dq if k in did_dqd}
+    pairs.add((best["inverse_dynamics_dq"], best["inverse_dynamics_dqd"]))
+    for k_q, k_qd in sorted(pairs):
+        label = k_q if k_q == k_qd else f"{k_q}+{k_qd}"
+        how = f" ∂ID/∂q:{did_dq[k_q][1]} ∂ID/∂q̇:{did_dqd[k_qd][1]} M as `mass_matrix`."
+        ids[label] = ([did_dq[k_q][0], did_dqd[k_qd][0], m], how)
+    fds: dict[str, tuple[list[ca.SX], str]] = {}
+    # −M⁻¹ [∂ID/∂q, ∂ID/∂q̇, −I] at q̈ = FD through one LDLᵀ of M, for each ∂ID derivation
+    for k in sorted(k for k in did_dq if k in did_dqd and f"minv_id_{k.removeprefix('ad_')}" in dfd["q"]):
+        at = ca.substitute(ca.horzcat(did_dq[k][0], did_dqd[k][0]), qdd, fd)
+        x = ldlt_solve_columns(m, ca.horzcat(-at, ca.SX.eye(n)))
+        label = f"minv_id_{k.removeprefix('ad_')}"
+        fds[label] = ([x[:, 0:n], x[:, n : 2 * n], x[:, 2 * n : 3 * n]], dfd["q"][label][1])
+    for k, (e, h) in dyn.alternatives.get("forward_dynamics", {"fd": (fd, "")}).items():
+        fds[f"ad_{k}"] = (
+            [ca.jacobian(e, q), ca.jacobian(e, qd), ca.jacobian(e, tau)],
+            f" By CasADi's AD (ca.jacobian) of the {k.replace('_', ' ')} forward dynamics in q, q̇ and τ.{h}",
+        )
+    b_q, b_qd, b_m = best["forward_dynamics_dq"], best["forward_dynamics_dqd"], best["mass_matrix_inverse"]
+    fds[f"{b_q}+{b_qd}+{b_m}"] = (
+        [dfd["q"][b_q][0], dfd["qd"][b_qd][0], minv[b_m][0]],
+        f" ∂FD/∂q:{dfd['q'][b_q][1]} ∂FD/∂q̇:{dfd['qd'][b_qd][1]} M⁻¹:{minv[b_m][1]}",
+    )
+    return [
+        _cheapest(
+            "inverse_dynamics_derivatives",
+            "∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's "
+            "computeRNEADerivatives gives them (each n × n, row i the torque of joint i).",
+            [P_q, P_qd, P_qdd],
+            [
+                Port("did_dq", n, n, "N m/rad", "∂ID/∂q"),
+                Port("did_dqd", n, n, "N m s/rad", "∂ID/∂q̇"),
+                Port("m", n, n, "kg m^2", "M(q) = ∂ID/∂q̈"),
+            ],
+            ids,
+        ),
+        _cheapest(
+            "forward_dynamics_derivatives",
+            "∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's "
+            "computeABADerivatives gives them (each n × n).",
+            [P_q, P_qd, P_tau],
+            [
+                Port("dfd_dq", n, n, "1/s^2", "∂FD/∂q"),
+                Port("dfd_dqd", n, n, "1/s", "∂FD/∂q̇"),
+                Port("minv", n, n, "1/(kg m^2)", "M(q)⁻¹ = ∂FD/∂τ"),
+            ],
+            fds,
         ),
     ]
 

@@ -43,10 +43,12 @@ PAIRS = (
     ("gravity", "gravity"),
     ("nle", "coriolis_vector"),
     ("coriolis", "coriolis_matrix"),
-    # what one Pinocchio call leaves in Data, as three generated calls: ∂ID/∂q, ∂ID/∂q̇ and M;
-    # ∂FD/∂q, ∂FD/∂q̇ and M⁻¹
+    # what one Pinocchio call leaves in Data: ∂ID/∂q, ∂ID/∂q̇ and M; ∂FD/∂q, ∂FD/∂q̇ and M⁻¹, in one
+    # generated call and in three
     ("rnea_derivatives", "inverse_dynamics_derivatives"),
+    ("rnea_derivatives", "inverse_dynamics_dq+inverse_dynamics_dqd+mass_matrix"),
     ("aba_derivatives", "forward_dynamics_derivatives"),
+    ("aba_derivatives", "forward_dynamics_dq+forward_dynamics_dqd+mass_matrix_inverse"),
 )
 PIN_NAMES = {
     "rnea": "rnea",
@@ -57,11 +59,6 @@ PIN_NAMES = {
     "coriolis": "computeCoriolisMatrix",
     "rnea_derivatives": "computeRNEADerivatives",
     "aba_derivatives": "computeABADerivatives",
-}
-# How the generated side of a pair is spelled in the table when it is two functions.
-OURS_SHOWN = {
-    "inverse_dynamics_derivatives": "inverse_dynamics_dq` + `inverse_dynamics_dqd` + `mass_matrix",
-    "forward_dynamics_derivatives": "forward_dynamics_dq` + `forward_dynamics_dqd` + `mass_matrix_inverse",
 }
 ROUNDS = 9
 TIMED_CALLS = 200_000
@@ -177,9 +174,10 @@ def main() -> int:
                 def ratio(a: float, side: str, of: dict[str, float]) -> str:
                     return f"{a / of[side]:.1f}×"
 
-                worst.append((min(ns["pin"] / ns["v3"], ir_pin / ir["v3"]), f"{robot} {PIN_NAMES[pin_fn]}"))
+                if "+" not in ours:  # the goal is per generated function
+                    worst.append((min(ns["pin"] / ns["v3"], ir_pin / ir["v3"]), f"{robot} {PIN_NAMES[pin_fn]}"))
                 rows.append(
-                    f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{OURS_SHOWN.get(ours, ours)}` | "
+                    f"| {robot} | `{PIN_NAMES[pin_fn]}` | `{'` + `'.join(ours.split('+'))}` | "
                     f"{ns['pin']:.0f} / {ns['v3']:.0f} = "
                     f"**{ns['pin'] / ns['v3']:.1f}×** ({ratio(ns['pin'], 'generic', ns)}) | "
                     f"{ir_pin:.0f} / {ir['v3']:.0f} = **{ir_pin / ir['v3']:.1f}×** ({ratio(ir_pin, 'generic', ir)}) |"
@@ -199,10 +197,11 @@ def main() -> int:
         "called as its users call it (`pinocchio::crba(model, data, q)`; `panda::mass_matrix(&q)`, whose whole "
         "result goes through `black_box`), the dispatch on the function's name outside the timed loop; instructions: "
         f"callgrind, ({CALLS} calls − 0 calls) / {CALLS}. `coriolis_vector` is C(q, q̇) q̇ alone, the same RNEA "
-        "pass `nonLinearEffects` makes with gravity. A derivative row times three generated calls against one "
-        "Pinocchio call, and both sides compute the same matrices: `computeRNEADerivatives` leaves ∂τ/∂q, ∂τ/∂q̇ "
-        "and M = ∂τ/∂q̈ in `Data`, `computeABADerivatives` ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ = ∂q̈/∂τ; each generated call "
-        "repeats the kinematics the others made (τ for ABA's is the pool's q̈ entry)."
+        "pass `nonLinearEffects` makes with gravity. Both sides of a derivative row compute the same matrices: "
+        "`computeRNEADerivatives` leaves ∂τ/∂q, ∂τ/∂q̇ and M = ∂τ/∂q̈ in `Data`, as `inverse_dynamics_derivatives` "
+        "returns them, and `computeABADerivatives` ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ = ∂q̈/∂τ, as "
+        "`forward_dynamics_derivatives` does (τ is the pool's q̈ entry); the rows with three generated functions "
+        "call the separate ones, each repeating the kinematics the others made."
     )
     verdict = f"Smallest speed-up at one ISA: {low[1]} at {low[0]:.1f}× (the lower of the time and instruction ratios)."
     print(

@@ -66,6 +66,13 @@ DERIVATIVES = {
     "forward_dynamics_dqd": 1e-10,
     "mass_matrix_inverse": 1e-10,
 }
+# The functions that give in one call what computeRNEADerivatives and computeABADerivatives give:
+# their outputs, each against the reference of the function of the same matrix.
+FUSED = {
+    "inverse_dynamics_derivatives": ("inverse_dynamics_dq", "inverse_dynamics_dqd", "mass_matrix"),
+    "forward_dynamics_derivatives": ("forward_dynamics_dq", "forward_dynamics_dqd", "mass_matrix_inverse"),
+}
+DERIVATIVES |= {f"{f}[{k}]": 1e-10 for f, parts in FUSED.items() for k in range(len(parts))}
 # The recursive derivative algorithm itself (design/spatial/rnea_derivatives.py) on the URDF's
 # chain as read, whichever candidate the design ships, against computeRNEADerivatives.
 ALGORITHMS = {f"rnea_derivatives_{frame}_{x}": 1e-10 for frame in ("joint", "base") for x in ("dq", "dqd")}
@@ -234,9 +241,15 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
         ref = reference(model, q, qd, qdd, tau)
         for name in TOLERANCE:
             record(name, call(fs[name], args), ref[name])
-        ref = derivatives(model, q, qd, qdd, tau)
+        ref |= derivatives(model, q, qd, qdd, tau)
         for name in DERIVATIVES:
-            record(name, call(fs[name], args), ref[name])
+            if name in fs:
+                record(name, call(fs[name], args), ref[name])
+        for name, parts in FUSED.items():
+            f = fs[name]
+            outs = f.call({k: ca.DM(v) for k, v in args.items() if k in f.name_in()})
+            for k, part in enumerate(parts):
+                record(f"{name}[{k}]", np.array(outs[f.name_out(k)]), ref[part])
         values = cm(q, qd, qdd)
         for k, frame in enumerate(frames):
             record(f"rnea_derivatives_{frame}_dq", values[2 * k], ref["inverse_dynamics_dq"])

@@ -265,3 +265,31 @@ def test_recursive_candidates_are_measured(arm: str) -> None:
         for label in (f"{prefix}recursive_cm", f"{prefix}recursive_cm_base"):
             assert label in s.alternatives, f"{arm}: {name} has no {label} candidate"
         assert functions.op_count(s.function) == min(s.alternatives.values())
+
+
+@pytest.mark.parametrize("arm", (*PLANAR, "ur5", "panda", "so101"))
+def test_fused_derivatives_match_the_separate_functions(arm: str) -> None:
+    """`inverse_dynamics_derivatives` and `forward_dynamics_derivatives` give, in one call, what
+    the separate functions give (to round-off: their graphs may be different derivations), and
+    ship their cheapest candidate."""
+    fs = by_name(arm)
+    n = fs["mass_matrix"].size1_out(0)
+    rng = np.random.default_rng(21)
+    for _ in range(STATES):
+        point = {
+            "q": rng.uniform(-np.pi, np.pi, n),
+            "qd": rng.normal(0.0, 2.0, n),
+            "qdd": rng.normal(0.0, 5.0, n),
+            "tau": rng.normal(0.0, 5.0, n),
+        }
+        for fused, parts in pinocchio_check.FUSED.items():
+            outs = call(fs[fused], point)
+            for k, part in enumerate(parts):
+                ours = outs[fs[fused].name_out(k)]
+                ref = call(fs[part], point)[fs[part].name_out(0)]
+                assert np.max(np.abs(ref)) > 1e-6, f"{arm}: {part} is trivially zero here"
+                err = error(ours, ref)
+                assert err <= 1e-11, f"{arm}: {fused} output {k} differs from {part} by {err:.3g}"
+    for fused in pinocchio_check.FUSED:
+        s = spec(arm, fused)
+        assert functions.op_count(s.function) == min(s.alternatives.values())

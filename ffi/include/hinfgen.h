@@ -184,6 +184,30 @@ int32_t hinfgen_panda_forward_dynamics_dqd(const double q[7], const double qd[7]
 int32_t hinfgen_panda_mass_matrix_inverse(const double q[7], double minv[49]);
 
 /**
+ * ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). ∂ID/∂q̇: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives).
+ * @param q joint angles [rad] (7 values)
+ * @param qd joint velocities [rad/s] (7 values)
+ * @param qdd joint accelerations [rad/s^2] (7 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (7x7 row-major, 49 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (7x7 row-major, 49 values)
+ * @param m out: M(q) = ∂ID/∂q̈ [kg m^2] (7x7 row-major, 49 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_inverse_dynamics_derivatives(const double q[7], const double qd[7], const double qdd[7], double did_dq[49], double did_dqd[49], double m[49]);
+
+/**
+ * ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n).
+ * @param q joint angles [rad] (7 values)
+ * @param qd joint velocities [rad/s] (7 values)
+ * @param tau joint torques [N m] (7 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (7x7 row-major, 49 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (7x7 row-major, 49 values)
+ * @param minv out: M(q)⁻¹ = ∂FD/∂τ [1/(kg m^2)] (7x7 row-major, 49 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_panda_forward_dynamics_derivatives(const double q[7], const double qd[7], const double tau[7], double dfd_dq[49], double dfd_dqd[49], double minv[49]);
+
+/**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
  * @param q measured joint angles [rad] (7 values)
  * @param qd measured joint velocities [rad/s] (7 values)
@@ -617,6 +641,30 @@ int32_t hinfgen_paper_2link_forward_dynamics_dqd(const double q[2], const double
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_paper_2link_mass_matrix_inverse(const double q[2], double minv[4]);
+
+/**
+ * ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics.
+ * @param q joint angles [rad] (2 values)
+ * @param qd joint velocities [rad/s] (2 values)
+ * @param qdd joint accelerations [rad/s^2] (2 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (2x2 row-major, 4 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (2x2 row-major, 4 values)
+ * @param m out: M(q) = ∂ID/∂q̈ [kg m^2] (2x2 row-major, 4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_inverse_dynamics_derivatives(const double q[2], const double qd[2], const double qdd[2], double did_dq[4], double did_dqd[4], double m[4]);
+
+/**
+ * ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n).
+ * @param q joint angles [rad] (2 values)
+ * @param qd joint velocities [rad/s] (2 values)
+ * @param tau joint torques [N m] (2 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (2x2 row-major, 4 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (2x2 row-major, 4 values)
+ * @param minv out: M(q)⁻¹ = ∂FD/∂τ [1/(kg m^2)] (2x2 row-major, 4 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_paper_2link_forward_dynamics_derivatives(const double q[2], const double qd[2], const double tau[2], double dfd_dq[4], double dfd_dqd[4], double minv[4]);
 
 /**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
@@ -1066,6 +1114,30 @@ int32_t hinfgen_planar_3link_forward_dynamics_dqd(const double q[3], const doubl
 int32_t hinfgen_planar_3link_mass_matrix_inverse(const double q[3], double minv[9]);
 
 /**
+ * ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics.
+ * @param q joint angles [rad] (3 values)
+ * @param qd joint velocities [rad/s] (3 values)
+ * @param qdd joint accelerations [rad/s^2] (3 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (3x3 row-major, 9 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (3x3 row-major, 9 values)
+ * @param m out: M(q) = ∂ID/∂q̈ [kg m^2] (3x3 row-major, 9 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_inverse_dynamics_derivatives(const double q[3], const double qd[3], const double qdd[3], double did_dq[9], double did_dqd[9], double m[9]);
+
+/**
+ * ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n).
+ * @param q joint angles [rad] (3 values)
+ * @param qd joint velocities [rad/s] (3 values)
+ * @param tau joint torques [N m] (3 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (3x3 row-major, 9 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (3x3 row-major, 9 values)
+ * @param minv out: M(q)⁻¹ = ∂FD/∂τ [1/(kg m^2)] (3x3 row-major, 9 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_3link_forward_dynamics_derivatives(const double q[3], const double qd[3], const double tau[3], double dfd_dq[9], double dfd_dqd[9], double minv[9]);
+
+/**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
  * @param q measured joint angles [rad] (3 values)
  * @param qd measured joint velocities [rad/s] (3 values)
@@ -1511,6 +1583,30 @@ int32_t hinfgen_planar_4link_forward_dynamics_dqd(const double q[4], const doubl
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_planar_4link_mass_matrix_inverse(const double q[4], double minv[16]);
+
+/**
+ * ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics.
+ * @param q joint angles [rad] (4 values)
+ * @param qd joint velocities [rad/s] (4 values)
+ * @param qdd joint accelerations [rad/s^2] (4 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (4x4 row-major, 16 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (4x4 row-major, 16 values)
+ * @param m out: M(q) = ∂ID/∂q̈ [kg m^2] (4x4 row-major, 16 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_inverse_dynamics_derivatives(const double q[4], const double qd[4], const double qdd[4], double did_dq[16], double did_dqd[16], double m[16]);
+
+/**
+ * ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n).
+ * @param q joint angles [rad] (4 values)
+ * @param qd joint velocities [rad/s] (4 values)
+ * @param tau joint torques [N m] (4 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (4x4 row-major, 16 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (4x4 row-major, 16 values)
+ * @param minv out: M(q)⁻¹ = ∂FD/∂τ [1/(kg m^2)] (4x4 row-major, 16 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_4link_forward_dynamics_derivatives(const double q[4], const double qd[4], const double tau[4], double dfd_dq[16], double dfd_dqd[16], double minv[16]);
 
 /**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
@@ -1960,6 +2056,30 @@ int32_t hinfgen_planar_6link_forward_dynamics_dqd(const double q[6], const doubl
 int32_t hinfgen_planar_6link_mass_matrix_inverse(const double q[6], double minv[36]);
 
 /**
+ * ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics.
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param qdd joint accelerations [rad/s^2] (6 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (6x6 row-major, 36 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (6x6 row-major, 36 values)
+ * @param m out: M(q) = ∂ID/∂q̈ [kg m^2] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double did_dq[36], double did_dqd[36], double m[36]);
+
+/**
+ * ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param tau joint torques [N m] (6 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (6x6 row-major, 36 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (6x6 row-major, 36 values)
+ * @param minv out: M(q)⁻¹ = ∂FD/∂τ [1/(kg m^2)] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_planar_6link_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double dfd_dq[36], double dfd_dqd[36], double minv[36]);
+
+/**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
  * @param q measured joint angles [rad] (6 values)
  * @param qd measured joint velocities [rad/s] (6 values)
@@ -2407,6 +2527,30 @@ int32_t hinfgen_so101_forward_dynamics_dqd(const double q[5], const double qd[5]
 int32_t hinfgen_so101_mass_matrix_inverse(const double q[5], double minv[25]);
 
 /**
+ * ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). ∂ID/∂q̇: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives).
+ * @param q joint angles [rad] (5 values)
+ * @param qd joint velocities [rad/s] (5 values)
+ * @param qdd joint accelerations [rad/s^2] (5 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (5x5 row-major, 25 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (5x5 row-major, 25 values)
+ * @param m out: M(q) = ∂ID/∂q̈ [kg m^2] (5x5 row-major, 25 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_inverse_dynamics_derivatives(const double q[5], const double qd[5], const double qdd[5], double did_dq[25], double did_dqd[25], double m[25]);
+
+/**
+ * ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n).
+ * @param q joint angles [rad] (5 values)
+ * @param qd joint velocities [rad/s] (5 values)
+ * @param tau joint torques [N m] (5 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (5x5 row-major, 25 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (5x5 row-major, 25 values)
+ * @param minv out: M(q)⁻¹ = ∂FD/∂τ [1/(kg m^2)] (5x5 row-major, 25 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_so101_forward_dynamics_derivatives(const double q[5], const double qd[5], const double tau[5], double dfd_dq[25], double dfd_dqd[25], double minv[25]);
+
+/**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
  * @param q measured joint angles [rad] (5 values)
  * @param qd measured joint velocities [rad/s] (5 values)
@@ -2840,6 +2984,30 @@ int32_t hinfgen_ur5_forward_dynamics_dqd(const double q[6], const double qd[6], 
  * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
  */
 int32_t hinfgen_ur5_mass_matrix_inverse(const double q[6], double minv[36]);
+
+/**
+ * ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). ∂ID/∂q̇: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param qdd joint accelerations [rad/s^2] (6 values)
+ * @param did_dq out: ∂ID/∂q [N m/rad] (6x6 row-major, 36 values)
+ * @param did_dqd out: ∂ID/∂q̇ [N m s/rad] (6x6 row-major, 36 values)
+ * @param m out: M(q) = ∂ID/∂q̈ [kg m^2] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double did_dq[36], double did_dqd[36], double m[36]);
+
+/**
+ * ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n).
+ * @param q joint angles [rad] (6 values)
+ * @param qd joint velocities [rad/s] (6 values)
+ * @param tau joint torques [N m] (6 values)
+ * @param dfd_dq out: ∂FD/∂q [1/s^2] (6x6 row-major, 36 values)
+ * @param dfd_dqd out: ∂FD/∂q̇ [1/s] (6x6 row-major, 36 values)
+ * @param minv out: M(q)⁻¹ = ∂FD/∂τ [1/(kg m^2)] (6x6 row-major, 36 values)
+ * @return HINFGEN_OK, or HINFGEN_ERR_NULL / HINFGEN_ERR_ALIGN for a bad pointer.
+ */
+int32_t hinfgen_ur5_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double dfd_dq[36], double dfd_dqd[36], double minv[36]);
 
 /**
  * Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.

@@ -190,6 +190,18 @@ public:
         return minv;
     }
 
+    /** ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). ∂ID/∂q̇: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). */
+    static void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& did_dq, Matrix& did_dqd, Matrix& m) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), did_dq.data(), did_dqd.data(), m.data());
+    }
+
+    /** ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). */
+    static void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dfd_dq, Matrix& dfd_dqd, Matrix& minv) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_panda_forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dfd_dq.data(), dfd_dqd.data(), minv.data());
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -471,6 +483,18 @@ public:
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_paper_2link_mass_matrix_inverse(q.data(), minv.data());
         return minv;
+    }
+
+    /** ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. */
+    static void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& did_dq, Matrix& did_dqd, Matrix& m) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), did_dq.data(), did_dqd.data(), m.data());
+    }
+
+    /** ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). */
+    static void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dfd_dq, Matrix& dfd_dqd, Matrix& minv) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_paper_2link_forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dfd_dq.data(), dfd_dqd.data(), minv.data());
     }
 
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
@@ -756,6 +780,18 @@ public:
         return minv;
     }
 
+    /** ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. */
+    static void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& did_dq, Matrix& did_dqd, Matrix& m) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), did_dq.data(), did_dqd.data(), m.data());
+    }
+
+    /** ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). */
+    static void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dfd_dq, Matrix& dfd_dqd, Matrix& minv) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_3link_forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dfd_dq.data(), dfd_dqd.data(), minv.data());
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -1037,6 +1073,18 @@ public:
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_planar_4link_mass_matrix_inverse(q.data(), minv.data());
         return minv;
+    }
+
+    /** ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. */
+    static void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& did_dq, Matrix& did_dqd, Matrix& m) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), did_dq.data(), did_dqd.data(), m.data());
+    }
+
+    /** ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). */
+    static void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dfd_dq, Matrix& dfd_dqd, Matrix& minv) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_4link_forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dfd_dq.data(), dfd_dqd.data(), minv.data());
     }
 
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
@@ -1322,6 +1370,18 @@ public:
         return minv;
     }
 
+    /** ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. */
+    static void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& did_dq, Matrix& did_dqd, Matrix& m) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), did_dq.data(), did_dqd.data(), m.data());
+    }
+
+    /** ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). */
+    static void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dfd_dq, Matrix& dfd_dqd, Matrix& minv) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_planar_6link_forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dfd_dq.data(), dfd_dqd.data(), minv.data());
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -1605,6 +1665,18 @@ public:
         return minv;
     }
 
+    /** ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). ∂ID/∂q̇: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). */
+    static void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& did_dq, Matrix& did_dqd, Matrix& m) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), did_dq.data(), did_dqd.data(), m.data());
+    }
+
+    /** ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). */
+    static void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dfd_dq, Matrix& dfd_dqd, Matrix& minv) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_so101_forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dfd_dq.data(), dfd_dqd.data(), minv.data());
+    }
+
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */
     static Vector computed_torque(const Vector& q, const Vector& qd, const Vector& q_ref, const Vector& qd_ref, const Vector& qdd_ref, const Matrix& kp, const Matrix& kv, const Matrix& p21, const Matrix& p22, double r) noexcept {
         Vector tau{};
@@ -1886,6 +1958,18 @@ public:
         // Cannot fail: std::array storage is never null and is aligned for double.
         (void)hinfgen_ur5_mass_matrix_inverse(q.data(), minv.data());
         return minv;
+    }
+
+    /** ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). ∂ID/∂q̇: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). */
+    static void inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd, Matrix& did_dq, Matrix& did_dqd, Matrix& m) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), did_dq.data(), did_dqd.data(), m.data());
+    }
+
+    /** ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). */
+    static void forward_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& tau, Matrix& dfd_dq, Matrix& dfd_dqd, Matrix& minv) noexcept {
+        // Cannot fail: std::array storage is never null and is aligned for double.
+        (void)hinfgen_ur5_forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dfd_dq.data(), dfd_dqd.data(), minv.data());
     }
 
     /** Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. */

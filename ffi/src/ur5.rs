@@ -376,6 +376,84 @@ pub unsafe extern "C" fn hinfgen_ur5_mass_matrix_inverse(
     })
 }
 
+/// ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives). ∂ID/∂q̇: By the recursive derivative algorithm of Carpentier and Mansard (2018), each joint's quantities in its own frame: the motions and their partials outwards, the composite inertias, rates and forces back (as Pinocchio's computeRNEADerivatives).
+///
+/// * `q`: joint angles [rad] (6 values)
+/// * `qd`: joint velocities [rad/s] (6 values)
+/// * `qdd`: joint accelerations [rad/s^2] (6 values)
+/// * `did_dq`: out: ∂ID/∂q [N m/rad] (6x6 row-major, 36 values)
+/// * `did_dqd`: out: ∂ID/∂q̇ [N m s/rad] (6x6 row-major, 36 values)
+/// * `m`: out: M(q) = ∂ID/∂q̈ [kg m^2] (6x6 row-major, 36 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_ur5_inverse_dynamics_derivatives(
+    q: *const [f64; 6],
+    qd: *const [f64; 6],
+    qdd: *const [f64; 6],
+    did_dq: *mut [[f64; 6]; 6],
+    did_dqd: *mut [[f64; 6]; 6],
+    m: *mut [[f64; 6]; 6],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let qdd = unsafe { crate::input(qdd) }?;
+        let did_dq = crate::output(did_dq)?;
+        let did_dqd = crate::output(did_dqd)?;
+        let m = crate::output(m)?;
+        let (y_did_dq, y_did_dqd, y_m) = arm::inverse_dynamics_derivatives(q, qd, qdd);
+        unsafe { did_dq.write(y_did_dq) };
+        unsafe { did_dqd.write(y_did_dqd) };
+        unsafe { m.write(y_m) };
+        Ok(())
+    })
+}
+
+/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n).
+///
+/// * `q`: joint angles [rad] (6 values)
+/// * `qd`: joint velocities [rad/s] (6 values)
+/// * `tau`: joint torques [N m] (6 values)
+/// * `dfd_dq`: out: ∂FD/∂q [1/s^2] (6x6 row-major, 36 values)
+/// * `dfd_dqd`: out: ∂FD/∂q̇ [1/s] (6x6 row-major, 36 values)
+/// * `minv`: out: M(q)⁻¹ = ∂FD/∂τ [1/(kg m^2)] (6x6 row-major, 36 values)
+///
+/// # Safety
+///
+/// Each pointer is null (the call returns `crate::ERR_NULL`) or points to as many valid,
+/// 8-byte aligned doubles as its shape says; input arrays are not written during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hinfgen_ur5_forward_dynamics_derivatives(
+    q: *const [f64; 6],
+    qd: *const [f64; 6],
+    tau: *const [f64; 6],
+    dfd_dq: *mut [[f64; 6]; 6],
+    dfd_dqd: *mut [[f64; 6]; 6],
+    minv: *mut [[f64; 6]; 6],
+) -> i32 {
+    crate::status(|| {
+        let q = unsafe { crate::input(q) }?;
+        let qd = unsafe { crate::input(qd) }?;
+        let tau = unsafe { crate::input(tau) }?;
+        let dfd_dq = crate::output(dfd_dq)?;
+        let dfd_dqd = crate::output(dfd_dqd)?;
+        let minv = crate::output(minv)?;
+        let (y_dfd_dq, y_dfd_dqd, y_minv) = arm::forward_dynamics_derivatives(
+            q,
+            qd,
+            tau,
+        );
+        unsafe { dfd_dq.write(y_dfd_dq) };
+        unsafe { dfd_dqd.write(y_dfd_dqd) };
+        unsafe { minv.write(y_minv) };
+        Ok(())
+    })
+}
+
 /// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q.
 ///
 /// * `q`: measured joint angles [rad] (6 values)

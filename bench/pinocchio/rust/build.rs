@@ -23,6 +23,8 @@ const FUNCTIONS: &[&str] = &[
     "forward_dynamics_dq",
     "forward_dynamics_dqd",
     "mass_matrix_inverse",
+    "inverse_dynamics_derivatives",
+    "forward_dynamics_derivatives",
 ];
 
 /// Function `name` of a generated module: its attributes, signature and body, from the line

@@ -314,6 +314,18 @@ pub trait Arm<const N: usize> {
     ) -> [[f64; N]; N];
     /// M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite).
     fn mass_matrix_inverse(q: &[f64; N]) -> [[f64; N]; N];
+    /// ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i).
+    fn inverse_dynamics_derivatives(
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> ([[f64; N]; N], [[f64; N]; N], [[f64; N]; N]);
+    /// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n).
+    fn forward_dynamics_derivatives(
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> ([[f64; N]; N], [[f64; N]; N], [[f64; N]; N]);
     /// Computed-torque tracking law, eq.
     fn computed_torque(
         q: &[f64; N],

@@ -5,9 +5,10 @@
 //! `valgrind --tool=callgrind` at two ITERATIONS for the instructions per call.
 //!
 //! Each whole result goes through `black_box`, so all of it is computed and stored, as Pinocchio
-//! stores its results in `Data`. The derivative rows call what one Pinocchio call leaves in `Data`:
-//! `inverse_dynamics_derivatives` is ∂ID/∂q, ∂ID/∂q̇ and M = ∂ID/∂q̈ (computeRNEADerivatives);
-//! `forward_dynamics_derivatives` is ∂FD/∂q, ∂FD/∂q̇ and M⁻¹ = ∂FD/∂τ (computeABADerivatives).
+//! stores its results in `Data`. The derivative functions give what one Pinocchio call leaves in
+//! `Data`: `inverse_dynamics_derivatives` ∂ID/∂q, ∂ID/∂q̇ and M = ∂ID/∂q̈ (computeRNEADerivatives),
+//! `forward_dynamics_derivatives` ∂FD/∂q, ∂FD/∂q̇ and M⁻¹ = ∂FD/∂τ (computeABADerivatives); the
+//! names joined by `+` are the same matrices from the separate functions, three calls.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -56,14 +57,17 @@ macro_rules! typed {
             "gravity" => time(iters, &s, |x| a::gravity(&x[0])),
             "coriolis_vector" => time(iters, &s, |x| a::coriolis_vector(&x[0], &x[1])),
             "coriolis_matrix" => time(iters, &s, |x| a::coriolis_matrix(&x[0], &x[1])),
-            "inverse_dynamics_derivatives" => time(iters, &s, |x| {
+            "inverse_dynamics_derivatives" => time(iters, &s, |x| a::inverse_dynamics_derivatives(&x[0], &x[1], &x[2])),
+            "forward_dynamics_derivatives" => time(iters, &s, |x| a::forward_dynamics_derivatives(&x[0], &x[1], &x[2])),
+            // the same matrices from the separate functions, three calls
+            "inverse_dynamics_dq+inverse_dynamics_dqd+mass_matrix" => time(iters, &s, |x| {
                 (
                     a::inverse_dynamics_dq(&x[0], &x[1], &x[2]),
                     a::inverse_dynamics_dqd(&x[0], &x[1]),
                     a::mass_matrix(&x[0]),
                 )
             }),
-            "forward_dynamics_derivatives" => time(iters, &s, |x| {
+            "forward_dynamics_dq+forward_dynamics_dqd+mass_matrix_inverse" => time(iters, &s, |x| {
                 (
                     a::forward_dynamics_dq(&x[0], &x[1], &x[2]),
                     a::forward_dynamics_dqd(&x[0], &x[1], &x[2]),

@@ -348,7 +348,7 @@ pub fn potential_energy(q: &[f32; 2]) -> f32 {
     v[0]
 }
 
-/// ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 82, ad_recursive 35).
+/// ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 82, ad_recursive 35, recursive_cm 37, recursive_cm_base 58).
 ///
 /// # Arguments
 ///
@@ -415,7 +415,7 @@ pub fn inverse_dynamics_dq(
     did_dq
 }
 
-/// ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 59, ad_recursive 9, two_c_lagrangian 18, two_c_recursive 10).
+/// ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 59, ad_recursive 9, recursive_cm 23, recursive_cm_base 50, two_c_lagrangian 18, two_c_recursive 10).
 ///
 /// # Arguments
 ///
@@ -457,7 +457,7 @@ pub fn inverse_dynamics_dqd(q: &[f32; 2], qd: &[f32; 2]) -> [[f32; 2]; 2] {
     did_dqd
 }
 
-/// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 144, ad_recursive 102, minv_id_lagrangian 137, minv_id_recursive 99).
+/// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 144, ad_recursive 102, minv_id_lagrangian 137, minv_id_recursive 99, minv_id_recursive_cm 104, minv_id_recursive_cm_base 125).
 ///
 /// # Arguments
 ///
@@ -574,7 +574,7 @@ pub fn forward_dynamics_dq(
     dfd_dq
 }
 
-/// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 81, ad_recursive 28, minv_id_lagrangian 83, minv_id_recursive 29).
+/// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 81, ad_recursive 28, minv_id_lagrangian 83, minv_id_recursive 29, minv_id_recursive_cm 47, minv_id_recursive_cm_base 74).
 ///
 /// # Arguments
 ///
@@ -679,6 +679,249 @@ pub fn mass_matrix_inverse(q: &[f32; 2]) -> [[f32; 2]; 2] {
     _w[0] = 1.0_f32 / _w[0];
     minv[1][1] = _w[0];
     minv
+}
+
+/// ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). ∂ID/∂q̇: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). M as `mass_matrix`. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 128, ad_recursive 49, recursive_cm 63, recursive_cm_base 96).
+///
+/// # Arguments
+///
+/// * `q`: joint angles (2-vector, unit rad)
+/// * `qd`: joint velocities (2-vector, unit rad/s)
+/// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
+///
+/// # Returns
+///
+/// * `did_dq`: ∂ID/∂q (2x2 matrix, row-major, unit N m/rad)
+/// * `did_dqd`: ∂ID/∂q̇ (2x2 matrix, row-major, unit N m s/rad)
+/// * `m`: M(q) = ∂ID/∂q̈ (2x2 matrix, row-major, unit kg m^2)
+///
+/// Total ops: 49 (add 6, cos 3, mul 26, neg 3, sin 3, sq 2, sub 6)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
+/// 7 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn inverse_dynamics_derivatives(
+    q: &[f32; 2],
+    qd: &[f32; 2],
+    qdd: &[f32; 2],
+) -> ([[f32; 2]; 2], [[f32; 2]; 2], [[f32; 2]; 2]) {
+    let mut _w = [0.0_f32; 15];
+    let mut did_dq = [[0.0_f32; 2]; 2];
+    let mut did_dqd = [[0.0_f32; 2]; 2];
+    let mut m = [[0.0_f32; 2]; 2];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = _w[1] - _w[0];
+    ([_w[0], _w[2]], [_w[3], _w[4]]) = math::sincos2([_w[0], _w[2]]);
+    (_w[1], _w[5]) = math::sincos(_w[1]);
+    _w[6] = 40.0_f32;
+    _w[7] = 4.0_f32;
+    _w[8] = qdd[0];
+    _w[9] = 9.81_f32;
+    _w[10] = _w[9] * _w[0];
+    _w[8] = math::mul_add(_w[7], _w[8], -_w[10]);
+    _w[8] = _w[8] * _w[2];
+    _w[9] = _w[9] * _w[3];
+    _w[11] = math::mul_add(-_w[4], _w[9], _w[8]);
+    _w[12] = qd[0];
+    _w[13] = _w[12] * _w[12];
+    _w[9] = math::mul_add(-_w[7], _w[13], _w[9]);
+    _w[9] = _w[9] * _w[4];
+    _w[10] = math::mul_add(_w[2], _w[10], _w[9]);
+    _w[10] = _w[11] + _w[10];
+    _w[10] = _w[6] * _w[10];
+    _w[11] = qdd[1];
+    _w[11] = _w[6] * _w[11];
+    _w[11] = _w[11] * _w[2];
+    _w[13] = qd[1];
+    _w[14] = _w[13] * _w[13];
+    _w[14] = _w[6] * _w[14];
+    _w[4] = math::mul_add(_w[14], _w[4], _w[11]);
+    _w[4] = _w[7] * _w[4];
+    _w[11] = _w[10] + _w[4];
+    _w[14] = 784.8_f32;
+    _w[11] = math::mul_add(-_w[14], _w[3], _w[11]);
+    _w[11] = _w[11] - _w[10];
+    did_dq[0][0] = _w[11];
+    did_dq[1][0] = _w[10];
+    _w[4] = -_w[4];
+    did_dq[0][1] = _w[4];
+    _w[4] = _w[8] + _w[9];
+    _w[4] = _w[6] * _w[4];
+    _w[4] = -_w[4];
+    did_dq[1][1] = _w[4];
+    _w[4] = 0.0_f32;
+    did_dqd[0][0] = _w[4];
+    _w[8] = 8.0_f32;
+    _w[8] = _w[8] * _w[12];
+    _w[8] = _w[2] * _w[8];
+    _w[6] = _w[6] * _w[8];
+    did_dqd[1][0] = _w[6];
+    _w[6] = 80.0_f32;
+    _w[6] = _w[6] * _w[13];
+    _w[2] = _w[2] * _w[6];
+    _w[2] = _w[7] * _w[2];
+    _w[2] = -_w[2];
+    did_dqd[0][1] = _w[2];
+    did_dqd[1][1] = _w[4];
+    _w[2] = 320.0_f32;
+    m[0][0] = _w[2];
+    _w[2] = 160.0_f32;
+    _w[3] = _w[3] * _w[5];
+    _w[3] = _w[2] * _w[3];
+    _w[0] = _w[0] * _w[1];
+    _w[0] = math::mul_add(_w[2], _w[0], _w[3]);
+    m[1][0] = _w[0];
+    m[0][1] = _w[0];
+    m[1][1] = _w[2];
+    (did_dq, did_dqd, m)
+}
+
+/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 195, ad_recursive 123, minv_id_lagrangian 186, minv_id_recursive 117, minv_id_recursive+ad_recursive+ad_lagrangian 129, minv_id_recursive_cm 138, minv_id_recursive_cm_base 172).
+///
+/// # Arguments
+///
+/// * `q`: joint angles (2-vector, unit rad)
+/// * `qd`: joint velocities (2-vector, unit rad/s)
+/// * `tau`: joint torques (2-vector, unit N m)
+///
+/// # Returns
+///
+/// * `dfd_dq`: ∂FD/∂q (2x2 matrix, row-major, unit 1/s^2)
+/// * `dfd_dqd`: ∂FD/∂q̇ (2x2 matrix, row-major, unit 1/s)
+/// * `minv`: M(q)⁻¹ = ∂FD/∂τ (2x2 matrix, row-major, unit 1/(kg m^2))
+///
+/// Total ops: 117 (add 13, cos 3, div 6, inv 1, mul 66, neg 4, sin 3, sq 2, sub 19)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
+/// 25 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn forward_dynamics_derivatives(
+    q: &[f32; 2],
+    qd: &[f32; 2],
+    tau: &[f32; 2],
+) -> ([[f32; 2]; 2], [[f32; 2]; 2], [[f32; 2]; 2]) {
+    let mut _w = [0.0_f32; 21];
+    let mut dfd_dq = [[0.0_f32; 2]; 2];
+    let mut dfd_dqd = [[0.0_f32; 2]; 2];
+    let mut minv = [[0.0_f32; 2]; 2];
+    _w[0] = q[1];
+    _w[1] = q[0];
+    _w[2] = _w[0] - _w[1];
+    ([_w[0], _w[1]], [_w[3], _w[4]]) = math::sincos2([_w[0], _w[1]]);
+    (_w[2], _w[5]) = math::sincos(_w[2]);
+    _w[6] = 0.003125_f32;
+    _w[7] = 40.0_f32;
+    _w[8] = 4.0_f32;
+    _w[9] = tau[0];
+    _w[10] = qd[1];
+    _w[11] = 160.0_f32;
+    _w[12] = qd[0];
+    _w[13] = _w[4] * _w[12];
+    _w[13] = _w[0] * _w[13];
+    _w[14] = _w[3] * _w[10];
+    _w[13] = math::mul_add(_w[1], _w[14], _w[13]);
+    _w[13] = _w[11] * _w[13];
+    _w[14] = _w[1] * _w[12];
+    _w[14] = _w[3] * _w[14];
+    _w[15] = _w[0] * _w[10];
+    _w[14] = math::mul_add(_w[4], _w[15], _w[14]);
+    _w[13] = math::mul_add(-_w[11], _w[14], _w[13]);
+    _w[14] = _w[12] * _w[10];
+    _w[14] = _w[11] * _w[14];
+    _w[15] = _w[0] * _w[14];
+    _w[15] = _w[4] * _w[15];
+    _w[16] = _w[3] * _w[14];
+    _w[15] = math::mul_add(-_w[1], _w[16], _w[15]);
+    _w[15] = math::mul_add(_w[10], _w[13], -_w[15]);
+    _w[9] = _w[9] - _w[15];
+    _w[15] = 784.8_f32;
+    _w[9] = math::mul_add(_w[15], _w[1], _w[9]);
+    _w[16] = _w[6] * _w[9];
+    _w[17] = _w[4] * _w[3];
+    _w[17] = _w[11] * _w[17];
+    _w[18] = _w[1] * _w[0];
+    _w[17] = math::mul_add(_w[11], _w[18], _w[17]);
+    _w[18] = _w[6] * _w[17];
+    _w[19] = tau[1];
+    _w[20] = _w[1] * _w[14];
+    _w[3] = _w[3] * _w[20];
+    _w[14] = _w[4] * _w[14];
+    _w[3] = math::mul_add(-_w[0], _w[14], _w[3]);
+    _w[3] = math::mul_add(_w[12], _w[13], -_w[3]);
+    _w[3] = _w[19] - _w[3];
+    _w[13] = 392.4_f32;
+    _w[0] = math::mul_add(_w[13], _w[0], _w[3]);
+    _w[0] = math::mul_add(-_w[18], _w[9], _w[0]);
+    _w[3] = math::mul_add(-_w[17], _w[18], _w[11]);
+    _w[0] = _w[0] / _w[3];
+    _w[9] = math::mul_add(-_w[18], _w[0], _w[16]);
+    _w[11] = 9.81_f32;
+    _w[1] = _w[11] * _w[1];
+    _w[9] = math::mul_add(_w[8], _w[9], -_w[1]);
+    _w[9] = _w[9] * _w[2];
+    _w[11] = _w[11] * _w[4];
+    _w[13] = math::mul_add(-_w[5], _w[11], _w[9]);
+    _w[14] = _w[12] * _w[12];
+    _w[11] = math::mul_add(-_w[8], _w[14], _w[11]);
+    _w[11] = _w[11] * _w[5];
+    _w[1] = math::mul_add(_w[2], _w[1], _w[11]);
+    _w[1] = _w[13] + _w[1];
+    _w[1] = _w[7] * _w[1];
+    _w[0] = _w[7] * _w[0];
+    _w[0] = _w[0] * _w[2];
+    _w[13] = _w[10] * _w[10];
+    _w[13] = _w[7] * _w[13];
+    _w[0] = math::mul_add(_w[13], _w[5], _w[0]);
+    _w[5] = _w[8] * _w[0];
+    _w[13] = _w[1] + _w[5];
+    _w[4] = math::mul_add(-_w[15], _w[4], _w[13]);
+    _w[4] = _w[4] - _w[1];
+    _w[13] = _w[6] * _w[4];
+    _w[1] = math::mul_add(_w[18], _w[4], -_w[1]);
+    _w[1] = _w[1] / _w[3];
+    _w[4] = math::mul_add(_w[18], _w[1], _w[13]);
+    _w[4] = -_w[4];
+    dfd_dq[0][0] = _w[4];
+    dfd_dq[1][0] = _w[1];
+    _w[1] = 0.0125_f32;
+    _w[0] = _w[1] * _w[0];
+    _w[4] = _w[9] + _w[11];
+    _w[4] = _w[7] * _w[4];
+    _w[4] = math::mul_add(-_w[18], _w[5], _w[4]);
+    _w[4] = _w[4] / _w[3];
+    _w[0] = math::mul_add(-_w[18], _w[4], _w[0]);
+    dfd_dq[0][1] = _w[0];
+    dfd_dq[1][1] = _w[4];
+    _w[0] = 8.0_f32;
+    _w[0] = _w[0] * _w[12];
+    _w[0] = _w[2] * _w[0];
+    _w[0] = _w[7] * _w[0];
+    _w[0] = _w[0] / _w[3];
+    _w[4] = _w[18] * _w[0];
+    dfd_dqd[0][0] = _w[4];
+    _w[0] = -_w[0];
+    dfd_dqd[1][0] = _w[0];
+    _w[0] = 80.0_f32;
+    _w[0] = _w[0] * _w[10];
+    _w[0] = _w[2] * _w[0];
+    _w[1] = _w[1] * _w[0];
+    _w[0] = _w[8] * _w[0];
+    _w[0] = _w[18] * _w[0];
+    _w[0] = _w[0] / _w[3];
+    _w[1] = math::mul_add(_w[18], _w[0], _w[1]);
+    dfd_dqd[0][1] = _w[1];
+    _w[0] = -_w[0];
+    dfd_dqd[1][1] = _w[0];
+    _w[0] = _w[18] / _w[3];
+    _w[1] = math::mul_add(_w[18], _w[0], _w[6]);
+    minv[0][0] = _w[1];
+    _w[0] = -_w[0];
+    minv[1][0] = _w[0];
+    minv[0][1] = _w[0];
+    _w[0] = 1.0_f32 / _w[3];
+    minv[1][1] = _w[0];
+    (dfd_dq, dfd_dqd, minv)
 }
 
 /// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 70, recursive 51).

@@ -537,7 +537,7 @@ pub fn potential_energy(q: &[f32; 3]) -> f32 {
     v[0]
 }
 
-/// ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 393, ad_recursive 98).
+/// ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 393, ad_recursive 98, recursive_cm 118, recursive_cm_base 136).
 ///
 /// # Arguments
 ///
@@ -655,7 +655,7 @@ pub fn inverse_dynamics_dq(
     did_dq
 }
 
-/// ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 269, ad_recursive 38, two_c_lagrangian 162, two_c_recursive 42).
+/// ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 269, ad_recursive 38, recursive_cm 76, recursive_cm_base 111, two_c_lagrangian 162, two_c_recursive 42).
 ///
 /// # Arguments
 ///
@@ -727,7 +727,7 @@ pub fn inverse_dynamics_dqd(q: &[f32; 3], qd: &[f32; 3]) -> [[f32; 3]; 3] {
     did_dqd
 }
 
-/// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 666, ad_recursive 277, minv_id_lagrangian 592, minv_id_recursive 321).
+/// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 666, ad_recursive 277, minv_id_lagrangian 592, minv_id_recursive 321, minv_id_recursive_cm 349, minv_id_recursive_cm_base 367).
 ///
 /// # Arguments
 ///
@@ -975,7 +975,7 @@ pub fn forward_dynamics_dq(
     dfd_dq
 }
 
-/// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 365, ad_recursive 112, minv_id_lagrangian 371, minv_id_recursive 144).
+/// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 365, ad_recursive 112, minv_id_lagrangian 371, minv_id_recursive 144, minv_id_recursive_cm 183, minv_id_recursive_cm_base 219).
 ///
 /// # Arguments
 ///
@@ -1179,6 +1179,558 @@ pub fn mass_matrix_inverse(q: &[f32; 3]) -> [[f32; 3]; 3] {
     _w[0] = 1.0_f32 / _w[0];
     minv[2][2] = _w[0];
     minv
+}
+
+/// ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). ∂ID/∂q̇: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). M as `mass_matrix`. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 607, ad_recursive 173, recursive_cm 218, recursive_cm_base 243).
+///
+/// # Arguments
+///
+/// * `q`: joint angles (3-vector, unit rad)
+/// * `qd`: joint velocities (3-vector, unit rad/s)
+/// * `qdd`: joint accelerations (3-vector, unit rad/s^2)
+///
+/// # Returns
+///
+/// * `did_dq`: ∂ID/∂q (3x3 matrix, row-major, unit N m/rad)
+/// * `did_dqd`: ∂ID/∂q̇ (3x3 matrix, row-major, unit N m s/rad)
+/// * `m`: M(q) = ∂ID/∂q̈ (3x3 matrix, row-major, unit kg m^2)
+///
+/// Total ops: 173 (add 52, cos 5, mul 86, neg 11, sin 5, sq 3, sub 11)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (5 here, in 2 `sincos2` pairs).
+/// 41 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn inverse_dynamics_derivatives(
+    q: &[f32; 3],
+    qd: &[f32; 3],
+    qdd: &[f32; 3],
+) -> ([[f32; 3]; 3], [[f32; 3]; 3], [[f32; 3]; 3]) {
+    let mut _w = [0.0_f32; 26];
+    let mut did_dq = [[0.0_f32; 3]; 3];
+    let mut did_dqd = [[0.0_f32; 3]; 3];
+    let mut m = [[0.0_f32; 3]; 3];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = q[2];
+    _w[3] = _w[0] + _w[1];
+    _w[4] = _w[3] + _w[2];
+    ([_w[0], _w[1]], [_w[5], _w[6]]) = math::sincos2([_w[0], _w[1]]);
+    ([_w[2], _w[4]], [_w[7], _w[8]]) = math::sincos2([_w[2], _w[4]]);
+    (_w[3], _w[9]) = math::sincos(_w[3]);
+    _w[10] = 34.335_f32;
+    _w[11] = 1.4_f32;
+    _w[12] = 9.81_f32;
+    _w[13] = _w[12] * _w[0];
+    _w[14] = _w[6] * _w[13];
+    _w[12] = _w[12] * _w[5];
+    _w[14] = math::mul_add(_w[1], _w[12], _w[14]);
+    _w[15] = 0.3_f32;
+    _w[16] = _w[7] * _w[14];
+    _w[17] = _w[6] * _w[12];
+    _w[17] = math::mul_add(-_w[1], _w[13], _w[17]);
+    _w[16] = math::mul_add(_w[2], _w[17], _w[16]);
+    _w[16] = _w[15] * _w[16];
+    _w[14] = math::mul_add(_w[11], _w[14], _w[16]);
+    _w[10] = math::mul_add(_w[10], _w[0], _w[14]);
+    _w[10] = -_w[10];
+    did_dq[0][0] = _w[10];
+    _w[10] = -_w[14];
+    did_dq[1][0] = _w[10];
+    _w[10] = -_w[16];
+    did_dq[2][0] = _w[10];
+    _w[10] = 0.5_f32;
+    _w[14] = qdd[0];
+    _w[12] = math::mul_add(_w[10], _w[14], _w[12]);
+    _w[16] = _w[12] * _w[1];
+    _w[17] = qd[0];
+    _w[18] = _w[17] * _w[17];
+    _w[13] = math::mul_add(-_w[10], _w[18], _w[13]);
+    _w[16] = math::mul_add(_w[13], _w[6], _w[16]);
+    _w[18] = _w[7] * _w[16];
+    _w[19] = _w[12] * _w[6];
+    _w[19] = math::mul_add(-_w[13], _w[1], _w[19]);
+    _w[18] = math::mul_add(_w[2], _w[19], _w[18]);
+    _w[18] = _w[15] * _w[18];
+    _w[16] = math::mul_add(_w[11], _w[16], _w[18]);
+    _w[19] = qdd[1];
+    _w[14] = _w[14] + _w[19];
+    _w[19] = qdd[2];
+    _w[19] = _w[14] + _w[19];
+    _w[19] = _w[15] * _w[19];
+    _w[20] = _w[7] * _w[19];
+    _w[21] = qd[1];
+    _w[21] = _w[17] + _w[21];
+    _w[22] = qd[2];
+    _w[22] = _w[21] + _w[22];
+    _w[23] = _w[22] * _w[22];
+    _w[23] = _w[15] * _w[23];
+    _w[20] = math::mul_add(-_w[2], _w[23], _w[20]);
+    _w[20] = math::mul_add(_w[11], _w[14], _w[20]);
+    _w[20] = _w[20] * _w[1];
+    _w[24] = _w[21] * _w[21];
+    _w[25] = _w[7] * _w[23];
+    _w[25] = math::mul_add(_w[2], _w[19], _w[25]);
+    _w[25] = math::mul_add(_w[11], _w[24], _w[25]);
+    _w[20] = math::mul_add(_w[25], _w[6], _w[20]);
+    _w[20] = math::mul_add(_w[10], _w[20], _w[16]);
+    _w[20] = -_w[20];
+    did_dq[0][1] = _w[20];
+    _w[16] = -_w[16];
+    did_dq[1][1] = _w[16];
+    _w[16] = -_w[18];
+    did_dq[2][1] = _w[16];
+    _w[16] = _w[6] * _w[12];
+    _w[16] = math::mul_add(-_w[1], _w[13], _w[16]);
+    _w[18] = 0.4_f32;
+    _w[14] = math::mul_add(_w[18], _w[14], _w[16]);
+    _w[14] = _w[14] * _w[2];
+    _w[13] = _w[6] * _w[13];
+    _w[12] = math::mul_add(_w[1], _w[12], _w[13]);
+    _w[12] = math::mul_add(-_w[18], _w[24], _w[12]);
+    _w[12] = math::mul_add(_w[12], _w[7], _w[14]);
+    _w[12] = _w[15] * _w[12];
+    _w[13] = _w[19] * _w[2];
+    _w[13] = math::mul_add(_w[23], _w[7], _w[13]);
+    _w[14] = math::mul_add(_w[18], _w[13], _w[12]);
+    _w[13] = _w[6] * _w[13];
+    _w[16] = _w[19] * _w[7];
+    _w[16] = math::mul_add(-_w[23], _w[2], _w[16]);
+    _w[13] = math::mul_add(_w[1], _w[16], _w[13]);
+    _w[13] = math::mul_add(_w[10], _w[13], _w[14]);
+    _w[13] = -_w[13];
+    did_dq[0][2] = _w[13];
+    _w[13] = -_w[14];
+    did_dq[1][2] = _w[13];
+    _w[12] = -_w[12];
+    did_dq[2][2] = _w[12];
+    _w[12] = _w[1] * _w[17];
+    _w[13] = _w[7] * _w[12];
+    _w[14] = 0.8_f32;
+    _w[14] = _w[14] * _w[21];
+    _w[16] = math::mul_add(_w[6], _w[17], _w[14]);
+    _w[13] = math::mul_add(_w[2], _w[16], _w[13]);
+    _w[13] = _w[15] * _w[13];
+    _w[16] = 0.6_f32;
+    _w[16] = _w[16] * _w[22];
+    _w[17] = _w[2] * _w[16];
+    _w[18] = _w[18] * _w[17];
+    _w[19] = _w[13] - _w[18];
+    _w[12] = math::mul_add(_w[11], _w[12], _w[19]);
+    _w[6] = _w[6] * _w[17];
+    _w[17] = 2.8_f32;
+    _w[7] = _w[7] * _w[16];
+    _w[16] = math::mul_add(_w[17], _w[21], _w[7]);
+    _w[16] = math::mul_add(_w[1], _w[16], _w[6]);
+    _w[16] = _w[10] * _w[16];
+    _w[17] = _w[12] - _w[16];
+    did_dqd[0][0] = _w[17];
+    did_dqd[1][0] = _w[12];
+    did_dqd[2][0] = _w[13];
+    _w[2] = _w[2] * _w[14];
+    _w[2] = _w[15] * _w[2];
+    _w[12] = _w[2] - _w[18];
+    _w[13] = _w[12] - _w[16];
+    did_dqd[0][1] = _w[13];
+    did_dqd[1][1] = _w[12];
+    did_dqd[2][1] = _w[2];
+    _w[1] = math::mul_add(_w[1], _w[7], _w[6]);
+    _w[1] = math::mul_add(_w[10], _w[1], _w[18]);
+    _w[1] = -_w[1];
+    did_dqd[0][2] = _w[1];
+    _w[1] = -_w[18];
+    did_dqd[1][2] = _w[1];
+    _w[1] = 0.0_f32;
+    did_dqd[2][2] = _w[1];
+    _w[1] = 2.1233332_f32;
+    _w[2] = _w[5] * _w[8];
+    _w[1] = math::mul_add(_w[15], _w[2], _w[1]);
+    _w[6] = _w[0] * _w[4];
+    _w[1] = math::mul_add(_w[15], _w[6], _w[1]);
+    _w[7] = 0.24_f32;
+    _w[8] = _w[9] * _w[8];
+    _w[10] = _w[7] * _w[8];
+    _w[1] = _w[1] + _w[10];
+    _w[4] = _w[3] * _w[4];
+    _w[7] = _w[7] * _w[4];
+    _w[1] = _w[1] + _w[7];
+    _w[5] = _w[5] * _w[9];
+    _w[1] = math::mul_add(_w[11], _w[5], _w[1]);
+    _w[0] = _w[0] * _w[3];
+    _w[1] = math::mul_add(_w[11], _w[0], _w[1]);
+    m[0][0] = _w[1];
+    _w[1] = 0.15_f32;
+    _w[2] = _w[1] * _w[2];
+    _w[1] = math::mul_add(_w[1], _w[6], _w[2]);
+    _w[2] = 0.54_f32;
+    _w[3] = _w[1] + _w[2];
+    _w[3] = _w[3] + _w[10];
+    _w[3] = _w[3] + _w[7];
+    _w[6] = 0.7_f32;
+    _w[3] = math::mul_add(_w[6], _w[5], _w[3]);
+    _w[0] = math::mul_add(_w[6], _w[0], _w[3]);
+    m[1][0] = _w[0];
+    _w[3] = 0.12_f32;
+    _w[5] = _w[3] * _w[8];
+    _w[1] = _w[1] + _w[5];
+    _w[3] = _w[3] * _w[4];
+    _w[1] = _w[1] + _w[3];
+    _w[4] = 0.06_f32;
+    _w[1] = _w[1] + _w[4];
+    m[2][0] = _w[1];
+    m[0][1] = _w[0];
+    _w[0] = _w[2] + _w[10];
+    _w[0] = _w[0] + _w[7];
+    m[1][1] = _w[0];
+    _w[0] = _w[5] + _w[3];
+    _w[0] = _w[0] + _w[4];
+    m[2][1] = _w[0];
+    m[0][2] = _w[1];
+    m[1][2] = _w[0];
+    m[2][2] = _w[4];
+    (did_dq, did_dqd, m)
+}
+
+/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics in q, q̇ and τ. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 871, ad_recursive 378, ad_recursive+ad_recursive+ad_recursive 378, minv_id_lagrangian 791, minv_id_recursive 416, minv_id_recursive_cm 470, minv_id_recursive_cm_base 497).
+///
+/// # Arguments
+///
+/// * `q`: joint angles (3-vector, unit rad)
+/// * `qd`: joint velocities (3-vector, unit rad/s)
+/// * `tau`: joint torques (3-vector, unit N m)
+///
+/// # Returns
+///
+/// * `dfd_dq`: ∂FD/∂q (3x3 matrix, row-major, unit 1/s^2)
+/// * `dfd_dqd`: ∂FD/∂q̇ (3x3 matrix, row-major, unit 1/s)
+/// * `minv`: M(q)⁻¹ = ∂FD/∂τ (3x3 matrix, row-major, unit 1/(kg m^2))
+///
+/// Total ops: 378 (add 70, cos 3, div 40, inv 3, mul 178, neg 5, sin 3, sq 3, sub 73)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
+/// 112 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn forward_dynamics_derivatives(
+    q: &[f32; 3],
+    qd: &[f32; 3],
+    tau: &[f32; 3],
+) -> ([[f32; 3]; 3], [[f32; 3]; 3], [[f32; 3]; 3]) {
+    let mut _w = [0.0_f32; 48];
+    let mut dfd_dq = [[0.0_f32; 3]; 3];
+    let mut dfd_dqd = [[0.0_f32; 3]; 3];
+    let mut minv = [[0.0_f32; 3]; 3];
+    _w[0] = q[0];
+    _w[1] = q[1];
+    _w[2] = q[2];
+    ([_w[0], _w[1]], [_w[3], _w[4]]) = math::sincos2([_w[0], _w[1]]);
+    (_w[2], _w[5]) = math::sincos(_w[2]);
+    _w[6] = 34.335_f32;
+    _w[7] = 1.4_f32;
+    _w[8] = 9.81_f32;
+    _w[9] = _w[8] * _w[0];
+    _w[8] = _w[8] * _w[3];
+    _w[10] = _w[1] * _w[8];
+    _w[11] = math::mul_add(_w[4], _w[9], _w[10]);
+    _w[12] = 0.3_f32;
+    _w[13] = _w[5] * _w[11];
+    _w[14] = _w[4] * _w[8];
+    _w[15] = math::mul_add(-_w[1], _w[9], _w[14]);
+    _w[13] = math::mul_add(_w[2], _w[15], _w[13]);
+    _w[13] = _w[12] * _w[13];
+    _w[11] = math::mul_add(_w[7], _w[11], _w[13]);
+    _w[0] = math::mul_add(_w[6], _w[0], _w[11]);
+    _w[15] = 1.5833334_f32;
+    _w[16] = 0.54_f32;
+    _w[17] = 0.24_f32;
+    _w[16] = math::mul_add(_w[17], _w[5], _w[16]);
+    _w[15] = _w[15] + _w[16];
+    _w[18] = _w[12] * _w[5];
+    _w[19] = _w[7] + _w[18];
+    _w[20] = _w[12] * _w[2];
+    _w[21] = _w[1] * _w[20];
+    _w[22] = math::mul_add(_w[4], _w[19], -_w[21]);
+    _w[15] = _w[15] + _w[22];
+    _w[23] = _w[0] / _w[15];
+    _w[24] = 0.5_f32;
+    _w[22] = math::mul_add(_w[24], _w[22], _w[16]);
+    _w[25] = _w[22] / _w[15];
+    _w[11] = math::mul_add(-_w[25], _w[0], _w[11]);
+    _w[16] = math::mul_add(-_w[22], _w[25], _w[16]);
+    _w[26] = _w[11] / _w[16];
+    _w[27] = 0.06_f32;
+    _w[28] = 0.12_f32;
+    _w[29] = math::mul_add(_w[28], _w[5], _w[27]);
+    _w[21] = math::mul_add(_w[4], _w[18], -_w[21]);
+    _w[21] = math::mul_add(_w[24], _w[21], _w[29]);
+    _w[29] = math::mul_add(-_w[21], _w[25], _w[29]);
+    _w[30] = _w[29] / _w[16];
+    _w[31] = _w[21] / _w[15];
+    _w[0] = math::mul_add(-_w[31], _w[0], _w[13]);
+    _w[0] = math::mul_add(-_w[30], _w[11], _w[0]);
+    _w[11] = math::mul_add(-_w[21], _w[31], _w[27]);
+    _w[11] = math::mul_add(-_w[29], _w[30], _w[11]);
+    _w[0] = _w[0] / _w[11];
+    _w[13] = math::mul_add(-_w[30], _w[0], _w[26]);
+    _w[23] = math::mul_add(-_w[25], _w[13], _w[23]);
+    _w[23] = math::mul_add(-_w[31], _w[0], _w[23]);
+    dfd_dq[0][0] = _w[23];
+    dfd_dq[1][0] = _w[13];
+    dfd_dq[2][0] = _w[0];
+    _w[0] = _w[8] * _w[1];
+    _w[13] = qd[0];
+    _w[23] = _w[13] * _w[13];
+    _w[9] = math::mul_add(-_w[24], _w[23], _w[9]);
+    _w[0] = math::mul_add(_w[9], _w[4], _w[0]);
+    _w[23] = _w[5] * _w[0];
+    _w[8] = _w[8] * _w[4];
+    _w[8] = math::mul_add(-_w[9], _w[1], _w[8]);
+    _w[8] = math::mul_add(_w[2], _w[8], _w[23]);
+    _w[8] = _w[12] * _w[8];
+    _w[0] = math::mul_add(_w[7], _w[0], _w[8]);
+    _w[23] = qd[1];
+    _w[23] = _w[13] + _w[23];
+    _w[26] = _w[23] * _w[23];
+    _w[27] = _w[7] * _w[26];
+    _w[32] = qd[2];
+    _w[32] = _w[23] + _w[32];
+    _w[33] = _w[32] * _w[32];
+    _w[33] = _w[12] * _w[33];
+    _w[27] = math::mul_add(_w[5], _w[33], _w[27]);
+    _w[34] = _w[27] * _w[4];
+    _w[35] = _w[2] * _w[33];
+    _w[34] = math::mul_add(-_w[35], _w[1], _w[34]);
+    _w[34] = math::mul_add(_w[24], _w[34], _w[0]);
+    _w[36] = _w[34] / _w[15];
+    _w[37] = tau[0];
+    _w[14] = math::mul_add(-_w[1], _w[9], _w[14]);
+    _w[38] = _w[5] * _w[14];
+    _w[9] = math::mul_add(_w[4], _w[9], _w[10]);
+    _w[10] = 0.4_f32;
+    _w[9] = math::mul_add(-_w[10], _w[26], _w[9]);
+    _w[26] = math::mul_add(-_w[2], _w[9], _w[38]);
+    _w[26] = _w[12] * _w[26];
+    _w[38] = math::mul_add(-_w[10], _w[35], _w[26]);
+    _w[38] = math::mul_add(_w[7], _w[14], _w[38]);
+    _w[27] = _w[1] * _w[27];
+    _w[27] = math::mul_add(_w[4], _w[35], _w[27]);
+    _w[27] = math::mul_add(-_w[24], _w[27], _w[38]);
+    _w[3] = math::mul_add(_w[6], _w[3], _w[27]);
+    _w[3] = _w[37] - _w[3];
+    _w[6] = _w[3] / _w[15];
+    _w[6] = _w[6] / _w[15];
+    _w[27] = _w[20] * _w[4];
+    _w[19] = math::mul_add(_w[19], _w[1], _w[27]);
+    _w[35] = math::mul_add(_w[6], _w[19], _w[36]);
+    _w[36] = tau[1];
+    _w[36] = _w[36] - _w[38];
+    _w[36] = math::mul_add(-_w[25], _w[3], _w[36]);
+    _w[37] = _w[36] / _w[16];
+    _w[38] = tau[2];
+    _w[26] = _w[38] - _w[26];
+    _w[26] = math::mul_add(-_w[31], _w[3], _w[26]);
+    _w[26] = math::mul_add(-_w[30], _w[36], _w[26]);
+    _w[26] = _w[26] / _w[11];
+    _w[38] = math::mul_add(-_w[30], _w[26], _w[37]);
+    _w[39] = _w[25] / _w[15];
+    _w[40] = _w[24] * _w[19];
+    _w[41] = _w[40] / _w[15];
+    _w[41] = math::mul_add(_w[39], _w[19], -_w[41]);
+    _w[42] = _w[38] * _w[41];
+    _w[43] = _w[3] * _w[41];
+    _w[43] = math::mul_add(_w[25], _w[34], _w[43]);
+    _w[0] = _w[0] - _w[43];
+    _w[43] = _w[0] / _w[16];
+    _w[37] = _w[37] / _w[16];
+    _w[44] = _w[22] * _w[41];
+    _w[40] = math::mul_add(-_w[25], _w[40], _w[44]);
+    _w[43] = math::mul_add(_w[37], _w[40], _w[43]);
+    _w[44] = _w[30] / _w[16];
+    _w[41] = _w[21] * _w[41];
+    _w[27] = math::mul_add(_w[18], _w[1], _w[27]);
+    _w[27] = _w[24] * _w[27];
+    _w[41] = math::mul_add(-_w[25], _w[27], _w[41]);
+    _w[45] = _w[41] / _w[16];
+    _w[40] = math::mul_add(_w[44], _w[40], -_w[45]);
+    _w[45] = _w[26] * _w[40];
+    _w[46] = _w[31] / _w[15];
+    _w[47] = _w[27] / _w[15];
+    _w[19] = math::mul_add(_w[46], _w[19], -_w[47]);
+    _w[47] = _w[3] * _w[19];
+    _w[34] = math::mul_add(_w[31], _w[34], _w[47]);
+    _w[8] = _w[8] - _w[34];
+    _w[34] = _w[36] * _w[40];
+    _w[0] = math::mul_add(_w[30], _w[0], _w[34]);
+    _w[0] = _w[8] - _w[0];
+    _w[0] = _w[0] / _w[11];
+    _w[8] = _w[26] / _w[11];
+    _w[34] = _w[21] * _w[19];
+    _w[27] = math::mul_add(-_w[31], _w[27], _w[34]);
+    _w[34] = _w[29] * _w[40];
+    _w[34] = math::mul_add(-_w[30], _w[41], _w[34]);
+    _w[27] = _w[27] + _w[34];
+    _w[0] = math::mul_add(_w[8], _w[27], _w[0]);
+    _w[27] = math::mul_add(_w[30], _w[0], _w[45]);
+    _w[27] = _w[43] - _w[27];
+    _w[34] = math::mul_add(_w[25], _w[27], _w[42]);
+    _w[34] = _w[35] - _w[34];
+    _w[19] = _w[26] * _w[19];
+    _w[19] = math::mul_add(_w[31], _w[0], _w[19]);
+    _w[19] = _w[34] - _w[19];
+    dfd_dq[0][1] = _w[19];
+    dfd_dq[1][1] = _w[27];
+    dfd_dq[2][1] = _w[0];
+    _w[0] = _w[14] * _w[2];
+    _w[0] = math::mul_add(_w[9], _w[5], _w[0]);
+    _w[0] = _w[12] * _w[0];
+    _w[9] = _w[33] * _w[5];
+    _w[14] = math::mul_add(_w[10], _w[9], _w[0]);
+    _w[9] = _w[4] * _w[9];
+    _w[19] = _w[33] * _w[2];
+    _w[9] = math::mul_add(-_w[1], _w[19], _w[9]);
+    _w[9] = math::mul_add(_w[24], _w[9], _w[14]);
+    _w[19] = _w[9] / _w[15];
+    _w[17] = _w[17] * _w[2];
+    _w[20] = _w[4] * _w[20];
+    _w[18] = math::mul_add(_w[1], _w[18], _w[20]);
+    _w[20] = _w[17] + _w[18];
+    _w[6] = math::mul_add(_w[6], _w[20], _w[19]);
+    _w[18] = _w[24] * _w[18];
+    _w[19] = _w[17] + _w[18];
+    _w[27] = _w[19] / _w[15];
+    _w[27] = math::mul_add(_w[39], _w[20], -_w[27]);
+    _w[33] = _w[38] * _w[27];
+    _w[34] = _w[3] * _w[27];
+    _w[34] = math::mul_add(_w[25], _w[9], _w[34]);
+    _w[14] = _w[14] - _w[34];
+    _w[34] = _w[14] / _w[16];
+    _w[22] = _w[22] * _w[27];
+    _w[19] = math::mul_add(-_w[25], _w[19], _w[22]);
+    _w[17] = _w[17] + _w[19];
+    _w[19] = math::mul_add(_w[37], _w[17], _w[34]);
+    _w[22] = _w[28] * _w[2];
+    _w[27] = _w[21] * _w[27];
+    _w[18] = _w[22] + _w[18];
+    _w[27] = math::mul_add(-_w[25], _w[18], _w[27]);
+    _w[22] = _w[22] + _w[27];
+    _w[27] = _w[22] / _w[16];
+    _w[17] = math::mul_add(_w[44], _w[17], -_w[27]);
+    _w[27] = _w[26] * _w[17];
+    _w[28] = _w[18] / _w[15];
+    _w[20] = math::mul_add(_w[46], _w[20], -_w[28]);
+    _w[3] = _w[3] * _w[20];
+    _w[3] = math::mul_add(_w[31], _w[9], _w[3]);
+    _w[0] = _w[0] - _w[3];
+    _w[3] = _w[36] * _w[17];
+    _w[3] = math::mul_add(_w[30], _w[14], _w[3]);
+    _w[0] = _w[0] - _w[3];
+    _w[0] = _w[0] / _w[11];
+    _w[3] = _w[21] * _w[20];
+    _w[3] = math::mul_add(-_w[31], _w[18], _w[3]);
+    _w[9] = _w[29] * _w[17];
+    _w[9] = math::mul_add(-_w[30], _w[22], _w[9]);
+    _w[3] = _w[3] + _w[9];
+    _w[0] = math::mul_add(_w[8], _w[3], _w[0]);
+    _w[3] = math::mul_add(_w[30], _w[0], _w[27]);
+    _w[3] = _w[19] - _w[3];
+    _w[8] = math::mul_add(_w[25], _w[3], _w[33]);
+    _w[6] = _w[6] - _w[8];
+    _w[8] = _w[26] * _w[20];
+    _w[8] = math::mul_add(_w[31], _w[0], _w[8]);
+    _w[6] = _w[6] - _w[8];
+    dfd_dq[0][2] = _w[6];
+    dfd_dq[1][2] = _w[3];
+    dfd_dq[2][2] = _w[0];
+    _w[0] = _w[1] * _w[13];
+    _w[3] = _w[5] * _w[0];
+    _w[6] = 0.8_f32;
+    _w[6] = _w[6] * _w[23];
+    _w[8] = math::mul_add(_w[4], _w[13], _w[6]);
+    _w[3] = math::mul_add(_w[2], _w[8], _w[3]);
+    _w[3] = _w[12] * _w[3];
+    _w[8] = 0.6_f32;
+    _w[8] = _w[8] * _w[32];
+    _w[9] = _w[2] * _w[8];
+    _w[10] = _w[10] * _w[9];
+    _w[13] = _w[3] - _w[10];
+    _w[0] = math::mul_add(_w[7], _w[0], _w[13]);
+    _w[7] = 2.8_f32;
+    _w[5] = _w[5] * _w[8];
+    _w[7] = math::mul_add(_w[7], _w[23], _w[5]);
+    _w[4] = _w[4] * _w[9];
+    _w[7] = math::mul_add(_w[1], _w[7], _w[4]);
+    _w[7] = _w[24] * _w[7];
+    _w[8] = _w[0] - _w[7];
+    _w[9] = _w[8] / _w[15];
+    _w[0] = math::mul_add(_w[25], _w[8], -_w[0]);
+    _w[13] = _w[0] / _w[16];
+    _w[3] = math::mul_add(_w[31], _w[8], -_w[3]);
+    _w[0] = math::mul_add(-_w[30], _w[0], _w[3]);
+    _w[0] = _w[0] / _w[11];
+    _w[3] = math::mul_add(-_w[30], _w[0], _w[13]);
+    _w[8] = math::mul_add(_w[25], _w[3], _w[9]);
+    _w[8] = math::mul_add(_w[31], _w[0], _w[8]);
+    _w[8] = -_w[8];
+    dfd_dqd[0][0] = _w[8];
+    dfd_dqd[1][0] = _w[3];
+    dfd_dqd[2][0] = _w[0];
+    _w[0] = _w[2] * _w[6];
+    _w[0] = _w[12] * _w[0];
+    _w[2] = _w[0] - _w[10];
+    _w[3] = _w[2] - _w[7];
+    _w[6] = _w[3] / _w[15];
+    _w[2] = math::mul_add(_w[25], _w[3], -_w[2]);
+    _w[7] = _w[2] / _w[16];
+    _w[0] = math::mul_add(_w[31], _w[3], -_w[0]);
+    _w[0] = math::mul_add(-_w[30], _w[2], _w[0]);
+    _w[0] = _w[0] / _w[11];
+    _w[2] = math::mul_add(-_w[30], _w[0], _w[7]);
+    _w[3] = math::mul_add(_w[25], _w[2], _w[6]);
+    _w[3] = math::mul_add(_w[31], _w[0], _w[3]);
+    _w[3] = -_w[3];
+    dfd_dqd[0][1] = _w[3];
+    dfd_dqd[1][1] = _w[2];
+    dfd_dqd[2][1] = _w[0];
+    _w[0] = math::mul_add(_w[1], _w[5], _w[4]);
+    _w[0] = math::mul_add(_w[24], _w[0], _w[10]);
+    _w[1] = _w[0] / _w[15];
+    _w[2] = math::mul_add(-_w[25], _w[0], _w[10]);
+    _w[3] = _w[2] / _w[16];
+    _w[0] = _w[31] * _w[0];
+    _w[0] = math::mul_add(_w[30], _w[2], _w[0]);
+    _w[0] = _w[0] / _w[11];
+    _w[2] = math::mul_add(_w[30], _w[0], _w[3]);
+    _w[1] = math::mul_add(-_w[25], _w[2], _w[1]);
+    _w[1] = math::mul_add(_w[31], _w[0], _w[1]);
+    dfd_dqd[0][2] = _w[1];
+    dfd_dqd[1][2] = _w[2];
+    _w[0] = -_w[0];
+    dfd_dqd[2][2] = _w[0];
+    _w[0] = 1.0_f32 / _w[15];
+    _w[1] = _w[25] / _w[16];
+    _w[2] = math::mul_add(_w[30], _w[25], -_w[31]);
+    _w[2] = _w[2] / _w[11];
+    _w[1] = math::mul_add(_w[30], _w[2], _w[1]);
+    _w[0] = math::mul_add(_w[25], _w[1], _w[0]);
+    _w[0] = math::mul_add(-_w[31], _w[2], _w[0]);
+    minv[0][0] = _w[0];
+    _w[0] = -_w[1];
+    minv[1][0] = _w[0];
+    minv[2][0] = _w[2];
+    _w[0] = _w[30] / _w[11];
+    _w[1] = _w[31] * _w[0];
+    _w[2] = 1.0_f32 / _w[16];
+    _w[2] = math::mul_add(_w[30], _w[0], _w[2]);
+    _w[1] = math::mul_add(-_w[25], _w[2], _w[1]);
+    minv[0][1] = _w[1];
+    minv[1][1] = _w[2];
+    _w[1] = -_w[0];
+    minv[2][1] = _w[1];
+    _w[2] = _w[31] / _w[11];
+    _w[0] = math::mul_add(_w[25], _w[0], -_w[2]);
+    minv[0][2] = _w[0];
+    minv[1][2] = _w[1];
+    _w[0] = 1.0_f32 / _w[11];
+    minv[2][2] = _w[0];
+    (dfd_dq, dfd_dqd, minv)
 }
 
 /// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 216, recursive 110).

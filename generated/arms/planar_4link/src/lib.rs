@@ -36,7 +36,7 @@ pub const N: usize = 4;
 
 /// SHA-256 of the model this module was generated from: the arm and every function's graph, not the
 /// controller design (the IR's `model_hash`). A program that reads a design from the IR checks it.
-pub const MODEL_HASH: &str = "7220d954d677b8ef0aefb040c32968b5206e82e2645c490a0fb4437c40c29887";
+pub const MODEL_HASH: &str = "578a7631c9bc05e7ad91406ab9ec6c8351c67c8ec031380002b6a662736458e7";
 
 /// The joints' names, in chain order.
 pub const JOINTS: [&str; 4] = ["joint1", "joint2", "joint3", "joint4"];
@@ -1039,7 +1039,7 @@ pub fn potential_energy(q: &[f64; 4]) -> f64 {
     v[0]
 }
 
-/// ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 933, ad_recursive 175).
+/// ∂τ/∂q of the inverse dynamics τ = ID(q, q̇, q̈) (n × n, row i the torque of joint i). By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 933, ad_recursive 175, recursive_cm 221, recursive_cm_base 224).
 ///
 /// # Arguments
 ///
@@ -1218,7 +1218,7 @@ pub fn inverse_dynamics_dq(
     did_dq
 }
 
-/// ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). As 2 C(q, q̇) (∂(C q̇)/∂q̇ = 2C for the Christoffel C). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 634, ad_recursive 95, two_c_lagrangian 446, two_c_recursive 88).
+/// ∂τ/∂q̇ of the inverse dynamics (n × n); it does not depend on q̈, and ∂ID/∂q̈ is M(q) (`mass_matrix`). As 2 C(q, q̇) (∂(C q̇)/∂q̇ = 2C for the Christoffel C). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 634, ad_recursive 95, recursive_cm 161, recursive_cm_base 189, two_c_lagrangian 446, two_c_recursive 88).
 ///
 /// # Arguments
 ///
@@ -1339,7 +1339,7 @@ pub fn inverse_dynamics_dqd(q: &[f64; 4], qd: &[f64; 4]) -> [[f64; 4]; 4] {
     did_dqd
 }
 
-/// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 1607, ad_recursive 687, minv_id_lagrangian 1372, minv_id_recursive 668).
+/// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 1607, ad_recursive 687, minv_id_lagrangian 1372, minv_id_recursive 668, minv_id_recursive_cm 729, minv_id_recursive_cm_base 732).
 ///
 /// # Arguments
 ///
@@ -1883,7 +1883,7 @@ pub fn forward_dynamics_dq(
     dfd_dq
 }
 
-/// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 867, ad_recursive 266, minv_id_lagrangian 879, minv_id_recursive 333).
+/// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 867, ad_recursive 266, minv_id_lagrangian 879, minv_id_recursive 333, minv_id_recursive_cm 414, minv_id_recursive_cm_base 443).
 ///
 /// # Arguments
 ///
@@ -2259,6 +2259,1117 @@ pub fn mass_matrix_inverse(q: &[f64; 4]) -> [[f64; 4]; 4] {
     _w[0] = 1.0_f64 / _w[0];
     minv[3][3] = _w[0];
     minv
+}
+
+/// ∂τ/∂q, ∂τ/∂q̇ and ∂τ/∂q̈ = M(q) of the inverse dynamics τ = ID(q, q̇, q̈) in one call, as Pinocchio's computeRNEADerivatives gives them (each n × n, row i the torque of joint i). ∂ID/∂q: By CasADi's AD (ca.jacobian) of the recursive inverse dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). ∂ID/∂q̇: As 2 C(q, q̇) (∂(C q̇)/∂q̇ = 2C for the Christoffel C). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). M as `mass_matrix`. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 1420, ad_recursive 361, ad_recursive+two_c_recursive 354, recursive_cm 432, recursive_cm_base 433).
+///
+/// # Arguments
+///
+/// * `q`: joint angles (4-vector, unit rad)
+/// * `qd`: joint velocities (4-vector, unit rad/s)
+/// * `qdd`: joint accelerations (4-vector, unit rad/s^2)
+///
+/// # Returns
+///
+/// * `did_dq`: ∂ID/∂q (4x4 matrix, row-major, unit N m/rad)
+/// * `did_dqd`: ∂ID/∂q̇ (4x4 matrix, row-major, unit N m s/rad)
+/// * `m`: M(q) = ∂ID/∂q̈ (4x4 matrix, row-major, unit kg m^2)
+///
+/// Total ops: 354 (add 113, cos 7, mul 173, neg 14, sin 7, sq 4, sub 34, twice 2)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (7 here, in 3 `sincos2` pairs).
+/// 85 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn inverse_dynamics_derivatives(
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    qdd: &[f64; 4],
+) -> ([[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4]) {
+    let mut _w = [0.0_f64; 37];
+    let mut did_dq = [[0.0_f64; 4]; 4];
+    let mut did_dqd = [[0.0_f64; 4]; 4];
+    let mut m = [[0.0_f64; 4]; 4];
+    _w[0] = q[1];
+    _w[1] = q[0];
+    _w[2] = q[2];
+    _w[3] = q[3];
+    _w[4] = _w[1] + _w[0];
+    _w[5] = _w[4] + _w[2];
+    _w[6] = _w[5] + _w[3];
+    ([_w[0], _w[1]], [_w[7], _w[8]]) = math::sincos2([_w[0], _w[1]]);
+    ([_w[2], _w[3]], [_w[9], _w[10]]) = math::sincos2([_w[2], _w[3]]);
+    ([_w[5], _w[6]], [_w[11], _w[12]]) = math::sincos2([_w[6], _w[5]]);
+    (_w[4], _w[13]) = math::sincos(_w[4]);
+    _w[14] = 3.15_f64;
+    _w[15] = -9.81_f64;
+    _w[16] = _w[15] * _w[1];
+    _w[17] = _w[0] * _w[16];
+    _w[15] = _w[15] * _w[8];
+    _w[17] = math::mul_add(-_w[7], _w[15], _w[17]);
+    _w[18] = 1.2249999999999999_f64;
+    _w[19] = _w[9] * _w[17];
+    _w[20] = _w[7] * _w[16];
+    _w[20] = math::mul_add(_w[0], _w[15], _w[20]);
+    _w[19] = math::mul_add(_w[2], _w[20], _w[19]);
+    _w[21] = 0.3_f64;
+    _w[22] = _w[10] * _w[19];
+    _w[23] = _w[2] * _w[17];
+    _w[20] = math::mul_add(-_w[9], _w[20], _w[23]);
+    _w[20] = math::mul_add(-_w[3], _w[20], _w[22]);
+    _w[20] = _w[21] * _w[20];
+    _w[19] = math::mul_add(_w[18], _w[19], _w[20]);
+    _w[17] = math::mul_add(_w[14], _w[17], _w[19]);
+    _w[22] = -56.407500000000006_f64;
+    _w[22] = math::mul_add(-_w[22], _w[8], _w[17]);
+    did_dq[0][0] = _w[22];
+    did_dq[1][0] = _w[17];
+    did_dq[2][0] = _w[19];
+    did_dq[3][0] = _w[20];
+    _w[17] = 0.5_f64;
+    _w[19] = qdd[0];
+    _w[16] = math::mul_add(_w[17], _w[19], -_w[16]);
+    _w[20] = _w[16] * _w[0];
+    _w[22] = qd[0];
+    _w[23] = _w[22] * _w[22];
+    _w[15] = math::mul_add(-_w[17], _w[23], _w[15]);
+    _w[20] = math::mul_add(_w[15], _w[7], _w[20]);
+    _w[23] = _w[9] * _w[20];
+    _w[24] = _w[16] * _w[7];
+    _w[24] = math::mul_add(-_w[15], _w[0], _w[24]);
+    _w[23] = math::mul_add(_w[2], _w[24], _w[23]);
+    _w[25] = _w[10] * _w[23];
+    _w[24] = _w[9] * _w[24];
+    _w[24] = math::mul_add(-_w[2], _w[20], _w[24]);
+    _w[24] = math::mul_add(_w[3], _w[24], _w[25]);
+    _w[24] = _w[21] * _w[24];
+    _w[23] = math::mul_add(_w[18], _w[23], _w[24]);
+    _w[20] = math::mul_add(_w[14], _w[20], _w[23]);
+    _w[25] = qdd[1];
+    _w[19] = _w[19] + _w[25];
+    _w[25] = qdd[2];
+    _w[25] = _w[19] + _w[25];
+    _w[26] = qdd[3];
+    _w[26] = _w[25] + _w[26];
+    _w[26] = _w[21] * _w[26];
+    _w[27] = _w[10] * _w[26];
+    _w[28] = qd[1];
+    _w[28] = _w[22] + _w[28];
+    _w[29] = qd[2];
+    _w[29] = _w[28] + _w[29];
+    _w[30] = qd[3];
+    _w[30] = _w[29] + _w[30];
+    _w[31] = _w[30] * _w[30];
+    _w[31] = _w[21] * _w[31];
+    _w[27] = math::mul_add(-_w[3], _w[31], _w[27]);
+    _w[27] = math::mul_add(_w[18], _w[25], _w[27]);
+    _w[32] = _w[9] * _w[27];
+    _w[33] = _w[29] * _w[29];
+    _w[34] = _w[10] * _w[31];
+    _w[34] = math::mul_add(_w[3], _w[26], _w[34]);
+    _w[34] = math::mul_add(_w[18], _w[33], _w[34]);
+    _w[32] = math::mul_add(-_w[2], _w[34], _w[32]);
+    _w[32] = math::mul_add(_w[14], _w[19], _w[32]);
+    _w[32] = _w[32] * _w[0];
+    _w[35] = _w[28] * _w[28];
+    _w[36] = _w[9] * _w[34];
+    _w[36] = math::mul_add(_w[2], _w[27], _w[36]);
+    _w[36] = math::mul_add(_w[14], _w[35], _w[36]);
+    _w[32] = math::mul_add(_w[36], _w[7], _w[32]);
+    _w[32] = math::mul_add(_w[17], _w[32], _w[20]);
+    _w[32] = -_w[32];
+    did_dq[0][1] = _w[32];
+    _w[20] = -_w[20];
+    did_dq[1][1] = _w[20];
+    _w[20] = -_w[23];
+    did_dq[2][1] = _w[20];
+    _w[20] = -_w[24];
+    did_dq[3][1] = _w[20];
+    _w[20] = _w[7] * _w[16];
+    _w[20] = math::mul_add(-_w[0], _w[15], _w[20]);
+    _w[23] = 0.45_f64;
+    _w[19] = math::mul_add(_w[23], _w[19], _w[20]);
+    _w[20] = _w[19] * _w[2];
+    _w[15] = _w[7] * _w[15];
+    _w[15] = math::mul_add(_w[0], _w[16], _w[15]);
+    _w[15] = math::mul_add(-_w[23], _w[35], _w[15]);
+    _w[16] = math::mul_add(_w[15], _w[9], _w[20]);
+    _w[20] = _w[10] * _w[16];
+    _w[24] = _w[19] * _w[9];
+    _w[24] = math::mul_add(-_w[15], _w[2], _w[24]);
+    _w[20] = math::mul_add(_w[3], _w[24], _w[20]);
+    _w[20] = _w[21] * _w[20];
+    _w[16] = math::mul_add(_w[18], _w[16], _w[20]);
+    _w[24] = _w[27] * _w[2];
+    _w[24] = math::mul_add(_w[34], _w[9], _w[24]);
+    _w[32] = math::mul_add(_w[23], _w[24], _w[16]);
+    _w[24] = _w[7] * _w[24];
+    _w[27] = _w[27] * _w[9];
+    _w[27] = math::mul_add(-_w[34], _w[2], _w[27]);
+    _w[24] = math::mul_add(_w[0], _w[27], _w[24]);
+    _w[24] = math::mul_add(_w[17], _w[24], _w[32]);
+    _w[24] = -_w[24];
+    did_dq[0][2] = _w[24];
+    _w[24] = -_w[32];
+    did_dq[1][2] = _w[24];
+    _w[16] = -_w[16];
+    did_dq[2][2] = _w[16];
+    _w[16] = -_w[20];
+    did_dq[3][2] = _w[16];
+    _w[16] = _w[9] * _w[19];
+    _w[16] = math::mul_add(-_w[2], _w[15], _w[16]);
+    _w[20] = 0.35_f64;
+    _w[16] = math::mul_add(_w[20], _w[25], _w[16]);
+    _w[16] = _w[16] * _w[3];
+    _w[15] = _w[9] * _w[15];
+    _w[15] = math::mul_add(_w[2], _w[19], _w[15]);
+    _w[15] = math::mul_add(-_w[20], _w[33], _w[15]);
+    _w[15] = math::mul_add(_w[15], _w[10], _w[16]);
+    _w[15] = _w[21] * _w[15];
+    _w[16] = _w[26] * _w[3];
+    _w[16] = math::mul_add(_w[31], _w[10], _w[16]);
+    _w[19] = math::mul_add(_w[20], _w[16], _w[15]);
+    _w[24] = _w[9] * _w[16];
+    _w[25] = _w[26] * _w[10];
+    _w[25] = math::mul_add(-_w[31], _w[3], _w[25]);
+    _w[24] = math::mul_add(_w[2], _w[25], _w[24]);
+    _w[26] = math::mul_add(_w[23], _w[24], _w[19]);
+    _w[24] = _w[7] * _w[24];
+    _w[25] = _w[9] * _w[25];
+    _w[16] = math::mul_add(-_w[2], _w[16], _w[25]);
+    _w[16] = math::mul_add(_w[0], _w[16], _w[24]);
+    _w[16] = math::mul_add(_w[17], _w[16], _w[26]);
+    _w[16] = -_w[16];
+    did_dq[0][3] = _w[16];
+    _w[16] = -_w[26];
+    did_dq[1][3] = _w[16];
+    _w[16] = -_w[19];
+    did_dq[2][3] = _w[16];
+    _w[15] = -_w[15];
+    did_dq[3][3] = _w[15];
+    _w[15] = _w[0] * _w[22];
+    _w[16] = 0.9_f64;
+    _w[16] = _w[16] * _w[28];
+    _w[19] = math::mul_add(_w[7], _w[22], _w[16]);
+    _w[22] = _w[2] * _w[19];
+    _w[22] = math::mul_add(_w[9], _w[15], _w[22]);
+    _w[24] = _w[10] * _w[22];
+    _w[25] = _w[2] * _w[15];
+    _w[19] = math::mul_add(-_w[9], _w[19], _w[25]);
+    _w[25] = 0.7_f64;
+    _w[25] = _w[25] * _w[29];
+    _w[19] = _w[19] - _w[25];
+    _w[19] = math::mul_add(-_w[3], _w[19], _w[24]);
+    _w[19] = _w[21] * _w[19];
+    _w[24] = 0.6_f64;
+    _w[24] = _w[24] * _w[30];
+    _w[26] = _w[3] * _w[24];
+    _w[20] = _w[20] * _w[26];
+    _w[27] = _w[19] - _w[20];
+    _w[22] = math::mul_add(_w[18], _w[22], _w[27]);
+    _w[27] = 2.4499999999999997_f64;
+    _w[24] = _w[10] * _w[24];
+    _w[27] = math::mul_add(_w[27], _w[29], _w[24]);
+    _w[29] = _w[9] * _w[26];
+    _w[30] = math::mul_add(_w[2], _w[27], _w[29]);
+    _w[31] = _w[23] * _w[30];
+    _w[32] = _w[22] - _w[31];
+    _w[15] = math::mul_add(_w[14], _w[15], _w[32]);
+    _w[32] = _w[2] * _w[26];
+    _w[27] = math::mul_add(-_w[9], _w[27], _w[32]);
+    _w[33] = 6.3_f64;
+    _w[28] = math::mul_add(-_w[33], _w[28], _w[27]);
+    _w[30] = _w[7] * _w[30];
+    _w[28] = math::mul_add(_w[0], _w[28], -_w[30]);
+    _w[28] = _w[17] * _w[28];
+    _w[33] = _w[15] + _w[28];
+    did_dqd[0][0] = _w[33];
+    did_dqd[1][0] = _w[15];
+    did_dqd[2][0] = _w[22];
+    did_dqd[3][0] = _w[19];
+    _w[15] = _w[2] * _w[16];
+    _w[10] = _w[10] * _w[15];
+    _w[16] = math::mul_add(_w[9], _w[16], _w[25]);
+    _w[10] = math::mul_add(_w[3], _w[16], _w[10]);
+    _w[10] = _w[21] * _w[10];
+    _w[16] = _w[10] - _w[20];
+    _w[15] = math::mul_add(_w[18], _w[15], _w[16]);
+    _w[16] = _w[15] - _w[31];
+    _w[19] = _w[16] + _w[28];
+    did_dqd[0][1] = _w[19];
+    did_dqd[1][1] = _w[16];
+    did_dqd[2][1] = _w[15];
+    did_dqd[3][1] = _w[10];
+    _w[3] = _w[3] * _w[25];
+    _w[3] = _w[21] * _w[3];
+    _w[10] = _w[3] - _w[20];
+    _w[15] = _w[10] - _w[31];
+    _w[16] = math::mul_add(_w[0], _w[27], -_w[30]);
+    _w[16] = math::mul_add(_w[17], _w[16], _w[15]);
+    did_dqd[0][2] = _w[16];
+    did_dqd[1][2] = _w[15];
+    did_dqd[2][2] = _w[10];
+    did_dqd[3][2] = _w[3];
+    _w[3] = math::mul_add(-_w[9], _w[24], _w[32]);
+    _w[0] = _w[0] * _w[3];
+    _w[2] = math::mul_add(_w[2], _w[24], _w[29]);
+    _w[0] = math::mul_add(-_w[7], _w[2], _w[0]);
+    _w[2] = math::mul_add(_w[23], _w[2], _w[20]);
+    _w[0] = math::mul_add(_w[17], _w[0], -_w[2]);
+    did_dqd[0][3] = _w[0];
+    _w[0] = _w[17] * _w[2];
+    _w[0] = -_w[0];
+    _w[0] = _w[0] + _w[0];
+    did_dqd[1][3] = _w[0];
+    _w[0] = 0.175_f64;
+    _w[0] = _w[0] * _w[26];
+    _w[0] = -_w[0];
+    _w[0] = _w[0] + _w[0];
+    did_dqd[2][3] = _w[0];
+    _w[0] = 0.0_f64;
+    did_dqd[3][3] = _w[0];
+    _w[0] = 4.376666666666667_f64;
+    _w[2] = _w[8] * _w[11];
+    _w[0] = math::mul_add(_w[21], _w[2], _w[0]);
+    _w[3] = _w[1] * _w[5];
+    _w[0] = math::mul_add(_w[21], _w[3], _w[0]);
+    _w[7] = _w[8] * _w[12];
+    _w[0] = math::mul_add(_w[18], _w[7], _w[0]);
+    _w[9] = _w[1] * _w[6];
+    _w[0] = math::mul_add(_w[18], _w[9], _w[0]);
+    _w[10] = 0.27_f64;
+    _w[15] = _w[13] * _w[11];
+    _w[16] = _w[10] * _w[15];
+    _w[0] = _w[0] + _w[16];
+    _w[17] = _w[4] * _w[5];
+    _w[10] = _w[10] * _w[17];
+    _w[0] = _w[0] + _w[10];
+    _w[18] = 1.1025_f64;
+    _w[19] = _w[13] * _w[12];
+    _w[20] = _w[18] * _w[19];
+    _w[0] = _w[0] + _w[20];
+    _w[21] = _w[4] * _w[6];
+    _w[18] = _w[18] * _w[21];
+    _w[0] = _w[0] + _w[18];
+    _w[22] = 0.21_f64;
+    _w[11] = _w[12] * _w[11];
+    _w[12] = _w[22] * _w[11];
+    _w[0] = _w[0] + _w[12];
+    _w[5] = _w[6] * _w[5];
+    _w[6] = _w[22] * _w[5];
+    _w[0] = _w[0] + _w[6];
+    _w[8] = _w[8] * _w[13];
+    _w[0] = math::mul_add(_w[14], _w[8], _w[0]);
+    _w[1] = _w[1] * _w[4];
+    _w[0] = math::mul_add(_w[14], _w[1], _w[0]);
+    m[0][0] = _w[0];
+    _w[0] = 0.15_f64;
+    _w[2] = _w[0] * _w[2];
+    _w[0] = math::mul_add(_w[0], _w[3], _w[2]);
+    _w[2] = 0.6124999999999999_f64;
+    _w[3] = math::mul_add(_w[2], _w[7], _w[0]);
+    _w[2] = math::mul_add(_w[2], _w[9], _w[3]);
+    _w[3] = 1.7100000000000002_f64;
+    _w[4] = _w[2] + _w[3];
+    _w[4] = _w[4] + _w[16];
+    _w[4] = _w[4] + _w[10];
+    _w[4] = _w[4] + _w[20];
+    _w[4] = _w[4] + _w[18];
+    _w[4] = _w[4] + _w[12];
+    _w[4] = _w[4] + _w[6];
+    _w[7] = 1.575_f64;
+    _w[4] = math::mul_add(_w[7], _w[8], _w[4]);
+    _w[1] = math::mul_add(_w[7], _w[1], _w[4]);
+    m[1][0] = _w[1];
+    _w[4] = 0.135_f64;
+    _w[7] = _w[4] * _w[15];
+    _w[2] = _w[2] + _w[7];
+    _w[4] = _w[4] * _w[17];
+    _w[2] = _w[2] + _w[4];
+    _w[8] = 0.55125_f64;
+    _w[9] = _w[8] * _w[19];
+    _w[2] = _w[2] + _w[9];
+    _w[8] = _w[8] * _w[21];
+    _w[2] = _w[2] + _w[8];
+    _w[13] = 0.42749999999999994_f64;
+    _w[2] = _w[2] + _w[13];
+    _w[2] = _w[2] + _w[12];
+    _w[2] = _w[2] + _w[6];
+    m[2][0] = _w[2];
+    _w[0] = _w[0] + _w[7];
+    _w[0] = _w[0] + _w[4];
+    _w[14] = 0.105_f64;
+    _w[11] = _w[14] * _w[11];
+    _w[0] = _w[0] + _w[11];
+    _w[5] = _w[14] * _w[5];
+    _w[0] = _w[0] + _w[5];
+    _w[14] = 0.06_f64;
+    _w[0] = _w[0] + _w[14];
+    m[3][0] = _w[0];
+    m[0][1] = _w[1];
+    _w[1] = _w[3] + _w[16];
+    _w[1] = _w[1] + _w[10];
+    _w[1] = _w[1] + _w[20];
+    _w[1] = _w[1] + _w[18];
+    _w[1] = _w[1] + _w[12];
+    _w[1] = _w[1] + _w[6];
+    m[1][1] = _w[1];
+    _w[1] = _w[7] + _w[4];
+    _w[3] = _w[1] + _w[9];
+    _w[3] = _w[3] + _w[8];
+    _w[3] = _w[3] + _w[13];
+    _w[3] = _w[3] + _w[12];
+    _w[3] = _w[3] + _w[6];
+    m[2][1] = _w[3];
+    _w[1] = _w[1] + _w[11];
+    _w[1] = _w[1] + _w[5];
+    _w[1] = _w[1] + _w[14];
+    m[3][1] = _w[1];
+    m[0][2] = _w[2];
+    m[1][2] = _w[3];
+    _w[2] = _w[13] + _w[12];
+    _w[2] = _w[2] + _w[6];
+    m[2][2] = _w[2];
+    _w[2] = _w[11] + _w[5];
+    _w[2] = _w[2] + _w[14];
+    m[3][2] = _w[2];
+    m[0][3] = _w[0];
+    m[1][3] = _w[1];
+    m[2][3] = _w[2];
+    m[3][3] = _w[14];
+    (did_dq, did_dqd, m)
+}
+
+/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 2075, ad_recursive 937, minv_id_lagrangian 1828, minv_id_recursive 905, minv_id_recursive+ad_recursive+ad_recursive 987, minv_id_recursive_cm 1004, minv_id_recursive_cm_base 1007).
+///
+/// # Arguments
+///
+/// * `q`: joint angles (4-vector, unit rad)
+/// * `qd`: joint velocities (4-vector, unit rad/s)
+/// * `tau`: joint torques (4-vector, unit N m)
+///
+/// # Returns
+///
+/// * `dfd_dq`: ∂FD/∂q (4x4 matrix, row-major, unit 1/s^2)
+/// * `dfd_dqd`: ∂FD/∂q̇ (4x4 matrix, row-major, unit 1/s)
+/// * `minv`: M(q)⁻¹ = ∂FD/∂τ (4x4 matrix, row-major, unit 1/(kg m^2))
+///
+/// Total ops: 905 (add 215, cos 7, div 50, inv 4, mul 433, neg 7, sin 7, sq 4, sub 178)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (7 here, in 3 `sincos2` pairs).
+/// 282 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+#[inline]
+#[must_use]
+pub fn forward_dynamics_derivatives(
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    tau: &[f64; 4],
+) -> ([[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4]) {
+    let mut _w = [0.0_f64; 67];
+    let mut dfd_dq = [[0.0_f64; 4]; 4];
+    let mut dfd_dqd = [[0.0_f64; 4]; 4];
+    let mut minv = [[0.0_f64; 4]; 4];
+    _w[0] = q[1];
+    _w[1] = q[0];
+    _w[2] = q[2];
+    _w[3] = q[3];
+    _w[4] = _w[1] + _w[0];
+    _w[5] = _w[4] + _w[2];
+    _w[6] = _w[5] + _w[3];
+    ([_w[0], _w[1]], [_w[7], _w[8]]) = math::sincos2([_w[0], _w[1]]);
+    ([_w[2], _w[3]], [_w[9], _w[10]]) = math::sincos2([_w[2], _w[3]]);
+    ([_w[5], _w[6]], [_w[11], _w[12]]) = math::sincos2([_w[6], _w[5]]);
+    (_w[4], _w[13]) = math::sincos(_w[4]);
+    _w[14] = 3.15_f64;
+    _w[15] = -9.81_f64;
+    _w[16] = _w[15] * _w[1];
+    _w[17] = _w[0] * _w[16];
+    _w[15] = _w[15] * _w[8];
+    _w[17] = math::mul_add(-_w[7], _w[15], _w[17]);
+    _w[18] = 1.2249999999999999_f64;
+    _w[19] = _w[9] * _w[17];
+    _w[20] = _w[7] * _w[16];
+    _w[20] = math::mul_add(_w[0], _w[15], _w[20]);
+    _w[19] = math::mul_add(_w[2], _w[20], _w[19]);
+    _w[21] = 0.3_f64;
+    _w[22] = _w[10] * _w[19];
+    _w[23] = _w[2] * _w[17];
+    _w[20] = math::mul_add(-_w[9], _w[20], _w[23]);
+    _w[20] = math::mul_add(-_w[3], _w[20], _w[22]);
+    _w[20] = _w[21] * _w[20];
+    _w[19] = math::mul_add(_w[18], _w[19], _w[20]);
+    _w[17] = math::mul_add(_w[14], _w[17], _w[19]);
+    _w[22] = -56.407500000000006_f64;
+    _w[23] = math::mul_add(-_w[22], _w[8], _w[17]);
+    _w[24] = 4.376666666666667_f64;
+    _w[25] = _w[8] * _w[11];
+    _w[24] = math::mul_add(_w[21], _w[25], _w[24]);
+    _w[26] = _w[1] * _w[5];
+    _w[24] = math::mul_add(_w[21], _w[26], _w[24]);
+    _w[27] = _w[8] * _w[12];
+    _w[24] = math::mul_add(_w[18], _w[27], _w[24]);
+    _w[28] = _w[1] * _w[6];
+    _w[24] = math::mul_add(_w[18], _w[28], _w[24]);
+    _w[29] = 0.27_f64;
+    _w[30] = _w[13] * _w[11];
+    _w[31] = _w[29] * _w[30];
+    _w[24] = _w[24] + _w[31];
+    _w[32] = _w[4] * _w[5];
+    _w[33] = _w[29] * _w[32];
+    _w[24] = _w[24] + _w[33];
+    _w[34] = 1.1025_f64;
+    _w[35] = _w[13] * _w[12];
+    _w[36] = _w[34] * _w[35];
+    _w[24] = _w[24] + _w[36];
+    _w[37] = _w[4] * _w[6];
+    _w[38] = _w[34] * _w[37];
+    _w[24] = _w[24] + _w[38];
+    _w[39] = 0.21_f64;
+    _w[40] = _w[12] * _w[11];
+    _w[41] = _w[39] * _w[40];
+    _w[24] = _w[24] + _w[41];
+    _w[42] = _w[6] * _w[5];
+    _w[43] = _w[39] * _w[42];
+    _w[24] = _w[24] + _w[43];
+    _w[44] = _w[8] * _w[13];
+    _w[24] = math::mul_add(_w[14], _w[44], _w[24]);
+    _w[45] = _w[1] * _w[4];
+    _w[24] = math::mul_add(_w[14], _w[45], _w[24]);
+    _w[46] = _w[23] / _w[24];
+    _w[47] = 0.15_f64;
+    _w[25] = _w[47] * _w[25];
+    _w[25] = math::mul_add(_w[47], _w[26], _w[25]);
+    _w[26] = 0.6124999999999999_f64;
+    _w[27] = math::mul_add(_w[26], _w[27], _w[25]);
+    _w[27] = math::mul_add(_w[26], _w[28], _w[27]);
+    _w[28] = 1.7100000000000002_f64;
+    _w[48] = _w[27] + _w[28];
+    _w[48] = _w[48] + _w[31];
+    _w[48] = _w[48] + _w[33];
+    _w[48] = _w[48] + _w[36];
+    _w[48] = _w[48] + _w[38];
+    _w[48] = _w[48] + _w[41];
+    _w[48] = _w[48] + _w[43];
+    _w[49] = 1.575_f64;
+    _w[44] = math::mul_add(_w[49], _w[44], _w[48]);
+    _w[44] = math::mul_add(_w[49], _w[45], _w[44]);
+    _w[45] = _w[44] / _w[24];
+    _w[17] = math::mul_add(_w[45], _w[23], -_w[17]);
+    _w[28] = _w[28] + _w[31];
+    _w[28] = _w[28] + _w[33];
+    _w[28] = _w[28] + _w[36];
+    _w[28] = _w[28] + _w[38];
+    _w[28] = _w[28] + _w[41];
+    _w[28] = _w[28] + _w[43];
+    _w[28] = math::mul_add(-_w[44], _w[45], _w[28]);
+    _w[31] = _w[17] / _w[28];
+    _w[33] = 0.135_f64;
+    _w[30] = _w[33] * _w[30];
+    _w[32] = _w[33] * _w[32];
+    _w[36] = _w[30] + _w[32];
+    _w[38] = 0.55125_f64;
+    _w[35] = _w[38] * _w[35];
+    _w[44] = _w[36] + _w[35];
+    _w[37] = _w[38] * _w[37];
+    _w[44] = _w[44] + _w[37];
+    _w[48] = 0.42749999999999994_f64;
+    _w[44] = _w[44] + _w[48];
+    _w[44] = _w[44] + _w[41];
+    _w[44] = _w[44] + _w[43];
+    _w[27] = _w[27] + _w[30];
+    _w[27] = _w[27] + _w[32];
+    _w[27] = _w[27] + _w[35];
+    _w[27] = _w[27] + _w[37];
+    _w[27] = _w[27] + _w[48];
+    _w[27] = _w[27] + _w[41];
+    _w[27] = _w[27] + _w[43];
+    _w[35] = math::mul_add(-_w[27], _w[45], _w[44]);
+    _w[37] = _w[35] / _w[28];
+    _w[44] = _w[27] / _w[24];
+    _w[19] = math::mul_add(_w[44], _w[23], -_w[19]);
+    _w[19] = math::mul_add(-_w[37], _w[17], _w[19]);
+    _w[41] = _w[48] + _w[41];
+    _w[41] = _w[41] + _w[43];
+    _w[27] = math::mul_add(-_w[27], _w[44], _w[41]);
+    _w[27] = math::mul_add(-_w[35], _w[37], _w[27]);
+    _w[35] = _w[19] / _w[27];
+    _w[41] = 0.105_f64;
+    _w[40] = _w[41] * _w[40];
+    _w[42] = _w[41] * _w[42];
+    _w[43] = _w[40] + _w[42];
+    _w[48] = 0.06_f64;
+    _w[43] = _w[43] + _w[48];
+    _w[25] = _w[25] + _w[30];
+    _w[25] = _w[25] + _w[32];
+    _w[25] = _w[25] + _w[40];
+    _w[25] = _w[25] + _w[42];
+    _w[25] = _w[25] + _w[48];
+    _w[30] = math::mul_add(-_w[25], _w[44], _w[43]);
+    _w[32] = _w[36] + _w[40];
+    _w[32] = _w[32] + _w[42];
+    _w[32] = _w[32] + _w[48];
+    _w[32] = math::mul_add(-_w[25], _w[45], _w[32]);
+    _w[30] = math::mul_add(-_w[32], _w[37], _w[30]);
+    _w[36] = _w[30] / _w[27];
+    _w[40] = _w[25] / _w[24];
+    _w[20] = math::mul_add(_w[40], _w[23], -_w[20]);
+    _w[23] = _w[32] / _w[28];
+    _w[17] = math::mul_add(-_w[23], _w[17], _w[20]);
+    _w[17] = math::mul_add(-_w[36], _w[19], _w[17]);
+    _w[19] = math::mul_add(-_w[25], _w[40], _w[48]);
+    _w[19] = math::mul_add(-_w[32], _w[23], _w[19]);
+    _w[19] = math::mul_add(-_w[30], _w[36], _w[19]);
+    _w[17] = _w[17] / _w[19];
+    _w[20] = math::mul_add(-_w[36], _w[17], _w[35]);
+    _w[25] = math::mul_add(-_w[37], _w[20], _w[31]);
+    _w[25] = math::mul_add(-_w[23], _w[17], _w[25]);
+    _w[30] = math::mul_add(_w[45], _w[25], _w[46]);
+    _w[30] = math::mul_add(_w[44], _w[20], _w[30]);
+    _w[30] = math::mul_add(_w[40], _w[17], _w[30]);
+    _w[30] = -_w[30];
+    dfd_dq[0][0] = _w[30];
+    dfd_dq[1][0] = _w[25];
+    dfd_dq[2][0] = _w[20];
+    dfd_dq[3][0] = _w[17];
+    _w[17] = 0.5_f64;
+    _w[20] = tau[0];
+    _w[25] = qd[0];
+    _w[30] = _w[8] * _w[25];
+    _w[31] = _w[5] * _w[30];
+    _w[32] = qd[1];
+    _w[35] = _w[25] + _w[32];
+    _w[42] = qd[2];
+    _w[43] = _w[35] + _w[42];
+    _w[46] = qd[3];
+    _w[48] = _w[43] + _w[46];
+    _w[50] = _w[11] * _w[48];
+    _w[31] = math::mul_add(_w[1], _w[50], _w[31]);
+    _w[51] = _w[21] * _w[31];
+    _w[52] = _w[1] * _w[25];
+    _w[53] = _w[11] * _w[52];
+    _w[54] = _w[5] * _w[48];
+    _w[53] = math::mul_add(_w[8], _w[54], _w[53]);
+    _w[51] = math::mul_add(-_w[21], _w[53], _w[51]);
+    _w[55] = _w[12] * _w[52];
+    _w[56] = _w[6] * _w[43];
+    _w[55] = math::mul_add(_w[8], _w[56], _w[55]);
+    _w[51] = math::mul_add(-_w[18], _w[55], _w[51]);
+    _w[57] = _w[6] * _w[30];
+    _w[58] = _w[12] * _w[43];
+    _w[57] = math::mul_add(_w[1], _w[58], _w[57]);
+    _w[51] = math::mul_add(_w[18], _w[57], _w[51]);
+    _w[59] = _w[4] * _w[35];
+    _w[60] = _w[11] * _w[59];
+    _w[60] = math::mul_add(_w[13], _w[54], _w[60]);
+    _w[61] = _w[29] * _w[60];
+    _w[51] = _w[51] - _w[61];
+    _w[62] = _w[13] * _w[35];
+    _w[63] = _w[5] * _w[62];
+    _w[63] = math::mul_add(_w[4], _w[50], _w[63]);
+    _w[29] = _w[29] * _w[63];
+    _w[51] = _w[51] + _w[29];
+    _w[64] = _w[12] * _w[59];
+    _w[64] = math::mul_add(_w[13], _w[56], _w[64]);
+    _w[65] = _w[34] * _w[64];
+    _w[51] = _w[51] - _w[65];
+    _w[66] = _w[6] * _w[62];
+    _w[66] = math::mul_add(_w[4], _w[58], _w[66]);
+    _w[34] = _w[34] * _w[66];
+    _w[51] = _w[51] + _w[34];
+    _w[56] = _w[11] * _w[56];
+    _w[54] = math::mul_add(_w[12], _w[54], _w[56]);
+    _w[56] = _w[39] * _w[54];
+    _w[51] = _w[51] - _w[56];
+    _w[58] = _w[5] * _w[58];
+    _w[50] = math::mul_add(_w[6], _w[50], _w[58]);
+    _w[39] = _w[39] * _w[50];
+    _w[51] = _w[51] + _w[39];
+    _w[52] = _w[13] * _w[52];
+    _w[52] = math::mul_add(_w[8], _w[59], _w[52]);
+    _w[51] = math::mul_add(-_w[14], _w[52], _w[51]);
+    _w[30] = _w[4] * _w[30];
+    _w[30] = math::mul_add(_w[1], _w[62], _w[30]);
+    _w[51] = math::mul_add(_w[14], _w[30], _w[51]);
+    _w[51] = _w[25] * _w[51];
+    _w[31] = _w[47] * _w[31];
+    _w[31] = math::mul_add(-_w[47], _w[53], _w[31]);
+    _w[53] = math::mul_add(-_w[26], _w[55], _w[31]);
+    _w[53] = math::mul_add(_w[26], _w[57], _w[53]);
+    _w[55] = _w[53] - _w[61];
+    _w[55] = _w[55] + _w[29];
+    _w[55] = _w[55] - _w[65];
+    _w[55] = _w[55] + _w[34];
+    _w[55] = _w[55] - _w[56];
+    _w[55] = _w[55] + _w[39];
+    _w[52] = math::mul_add(-_w[49], _w[52], _w[55]);
+    _w[30] = math::mul_add(_w[49], _w[30], _w[52]);
+    _w[51] = math::mul_add(_w[32], _w[30], _w[51]);
+    _w[52] = _w[33] * _w[60];
+    _w[53] = _w[53] - _w[52];
+    _w[55] = _w[33] * _w[63];
+    _w[53] = _w[53] + _w[55];
+    _w[57] = _w[38] * _w[64];
+    _w[53] = _w[53] - _w[57];
+    _w[58] = _w[38] * _w[66];
+    _w[53] = _w[53] + _w[58];
+    _w[53] = _w[53] - _w[56];
+    _w[53] = _w[53] + _w[39];
+    _w[51] = math::mul_add(_w[42], _w[53], _w[51]);
+    _w[31] = _w[31] - _w[52];
+    _w[31] = _w[31] + _w[55];
+    _w[54] = _w[41] * _w[54];
+    _w[31] = _w[31] - _w[54];
+    _w[50] = _w[41] * _w[50];
+    _w[31] = _w[31] + _w[50];
+    _w[51] = math::mul_add(_w[46], _w[31], _w[51]);
+    _w[59] = _w[25] * _w[48];
+    _w[47] = _w[47] * _w[59];
+    _w[59] = _w[5] * _w[47];
+    _w[60] = _w[25] * _w[43];
+    _w[26] = _w[26] * _w[60];
+    _w[59] = math::mul_add(_w[6], _w[26], _w[59]);
+    _w[60] = _w[25] * _w[35];
+    _w[49] = _w[49] * _w[60];
+    _w[59] = math::mul_add(_w[4], _w[49], _w[59]);
+    _w[60] = _w[43] * _w[48];
+    _w[41] = _w[41] * _w[60];
+    _w[60] = _w[6] * _w[41];
+    _w[62] = _w[35] * _w[48];
+    _w[33] = _w[33] * _w[62];
+    _w[60] = math::mul_add(_w[4], _w[33], _w[60]);
+    _w[60] = math::mul_add(_w[1], _w[47], _w[60]);
+    _w[60] = _w[11] * _w[60];
+    _w[62] = _w[12] * _w[41];
+    _w[62] = math::mul_add(_w[13], _w[33], _w[62]);
+    _w[62] = math::mul_add(_w[8], _w[47], _w[62]);
+    _w[60] = math::mul_add(-_w[5], _w[62], _w[60]);
+    _w[62] = _w[5] * _w[41];
+    _w[63] = _w[35] * _w[43];
+    _w[38] = _w[38] * _w[63];
+    _w[62] = math::mul_add(_w[4], _w[38], _w[62]);
+    _w[62] = math::mul_add(_w[1], _w[26], _w[62]);
+    _w[62] = math::mul_add(_w[12], _w[62], _w[60]);
+    _w[41] = _w[11] * _w[41];
+    _w[41] = math::mul_add(_w[13], _w[38], _w[41]);
+    _w[41] = math::mul_add(_w[8], _w[26], _w[41]);
+    _w[41] = math::mul_add(-_w[6], _w[41], _w[62]);
+    _w[62] = _w[5] * _w[33];
+    _w[62] = math::mul_add(_w[6], _w[38], _w[62]);
+    _w[62] = math::mul_add(_w[1], _w[49], _w[62]);
+    _w[62] = math::mul_add(_w[13], _w[62], _w[41]);
+    _w[33] = _w[11] * _w[33];
+    _w[33] = math::mul_add(_w[12], _w[38], _w[33]);
+    _w[33] = math::mul_add(_w[8], _w[49], _w[33]);
+    _w[33] = math::mul_add(-_w[4], _w[33], _w[62]);
+    _w[8] = math::mul_add(_w[8], _w[59], _w[33]);
+    _w[11] = _w[11] * _w[47];
+    _w[11] = math::mul_add(_w[12], _w[26], _w[11]);
+    _w[11] = math::mul_add(_w[13], _w[49], _w[11]);
+    _w[8] = math::mul_add(-_w[1], _w[11], _w[8]);
+    _w[8] = _w[51] - _w[8];
+    _w[8] = _w[20] - _w[8];
+    _w[11] = -2.943_f64;
+    _w[5] = _w[11] * _w[5];
+    _w[11] = -12.017249999999999_f64;
+    _w[6] = math::mul_add(_w[11], _w[6], _w[5]);
+    _w[11] = -30.901500000000002_f64;
+    _w[4] = math::mul_add(_w[11], _w[4], _w[6]);
+    _w[1] = math::mul_add(_w[22], _w[1], _w[4]);
+    _w[1] = _w[8] + _w[1];
+    _w[8] = _w[1] / _w[24];
+    _w[11] = tau[1];
+    _w[12] = _w[25] * _w[30];
+    _w[13] = _w[29] - _w[61];
+    _w[13] = _w[13] - _w[65];
+    _w[13] = _w[13] + _w[34];
+    _w[13] = _w[13] - _w[56];
+    _w[13] = _w[13] + _w[39];
+    _w[12] = math::mul_add(_w[32], _w[13], _w[12]);
+    _w[13] = _w[55] - _w[52];
+    _w[20] = _w[13] - _w[57];
+    _w[20] = _w[20] + _w[58];
+    _w[20] = _w[20] - _w[56];
+    _w[20] = _w[20] + _w[39];
+    _w[12] = math::mul_add(_w[42], _w[20], _w[12]);
+    _w[13] = _w[13] - _w[54];
+    _w[13] = _w[13] + _w[50];
+    _w[12] = math::mul_add(_w[46], _w[13], _w[12]);
+    _w[12] = _w[12] - _w[33];
+    _w[11] = _w[11] - _w[12];
+    _w[4] = _w[11] + _w[4];
+    _w[4] = math::mul_add(-_w[45], _w[1], _w[4]);
+    _w[11] = _w[4] / _w[28];
+    _w[12] = tau[2];
+    _w[22] = _w[25] * _w[53];
+    _w[20] = math::mul_add(_w[32], _w[20], _w[22]);
+    _w[22] = _w[39] - _w[56];
+    _w[20] = math::mul_add(_w[42], _w[22], _w[20]);
+    _w[22] = _w[50] - _w[54];
+    _w[20] = math::mul_add(_w[46], _w[22], _w[20]);
+    _w[20] = _w[20] - _w[41];
+    _w[12] = _w[12] - _w[20];
+    _w[6] = _w[12] + _w[6];
+    _w[6] = math::mul_add(-_w[44], _w[1], _w[6]);
+    _w[6] = math::mul_add(-_w[37], _w[4], _w[6]);
+    _w[12] = _w[6] / _w[27];
+    _w[20] = tau[3];
+    _w[26] = _w[25] * _w[31];
+    _w[13] = math::mul_add(_w[32], _w[13], _w[26]);
+    _w[13] = math::mul_add(_w[42], _w[22], _w[13]);
+    _w[13] = _w[13] - _w[60];
+    _w[13] = _w[20] - _w[13];
+    _w[5] = _w[13] + _w[5];
+    _w[1] = math::mul_add(-_w[40], _w[1], _w[5]);
+    _w[1] = math::mul_add(-_w[23], _w[4], _w[1]);
+    _w[1] = math::mul_add(-_w[36], _w[6], _w[1]);
+    _w[1] = _w[1] / _w[19];
+    _w[4] = math::mul_add(-_w[36], _w[1], _w[12]);
+    _w[5] = math::mul_add(-_w[37], _w[4], _w[11]);
+    _w[5] = math::mul_add(-_w[23], _w[1], _w[5]);
+    _w[6] = math::mul_add(-_w[45], _w[5], _w[8]);
+    _w[6] = math::mul_add(-_w[44], _w[4], _w[6]);
+    _w[6] = math::mul_add(-_w[40], _w[1], _w[6]);
+    _w[8] = math::mul_add(_w[17], _w[6], -_w[16]);
+    _w[11] = _w[8] * _w[0];
+    _w[12] = _w[25] * _w[25];
+    _w[12] = math::mul_add(-_w[17], _w[12], _w[15]);
+    _w[11] = math::mul_add(_w[12], _w[7], _w[11]);
+    _w[13] = _w[9] * _w[11];
+    _w[15] = _w[8] * _w[7];
+    _w[15] = math::mul_add(-_w[12], _w[0], _w[15]);
+    _w[13] = math::mul_add(_w[2], _w[15], _w[13]);
+    _w[16] = _w[10] * _w[13];
+    _w[15] = _w[9] * _w[15];
+    _w[15] = math::mul_add(-_w[2], _w[11], _w[15]);
+    _w[15] = math::mul_add(_w[3], _w[15], _w[16]);
+    _w[15] = _w[21] * _w[15];
+    _w[13] = math::mul_add(_w[18], _w[13], _w[15]);
+    _w[11] = math::mul_add(_w[14], _w[11], _w[13]);
+    _w[5] = _w[6] + _w[5];
+    _w[4] = _w[5] + _w[4];
+    _w[1] = _w[4] + _w[1];
+    _w[1] = _w[21] * _w[1];
+    _w[6] = _w[10] * _w[1];
+    _w[16] = _w[48] * _w[48];
+    _w[16] = _w[21] * _w[16];
+    _w[6] = math::mul_add(-_w[3], _w[16], _w[6]);
+    _w[6] = math::mul_add(_w[18], _w[4], _w[6]);
+    _w[20] = _w[9] * _w[6];
+    _w[22] = _w[43] * _w[43];
+    _w[26] = _w[10] * _w[16];
+    _w[26] = math::mul_add(_w[3], _w[1], _w[26]);
+    _w[26] = math::mul_add(_w[18], _w[22], _w[26]);
+    _w[20] = math::mul_add(-_w[2], _w[26], _w[20]);
+    _w[20] = math::mul_add(_w[14], _w[5], _w[20]);
+    _w[20] = _w[20] * _w[0];
+    _w[29] = _w[35] * _w[35];
+    _w[30] = _w[9] * _w[26];
+    _w[30] = math::mul_add(_w[2], _w[6], _w[30]);
+    _w[30] = math::mul_add(_w[14], _w[29], _w[30]);
+    _w[20] = math::mul_add(_w[30], _w[7], _w[20]);
+    _w[20] = math::mul_add(_w[17], _w[20], _w[11]);
+    _w[30] = _w[20] / _w[24];
+    _w[11] = math::mul_add(-_w[45], _w[20], _w[11]);
+    _w[31] = _w[11] / _w[28];
+    _w[13] = math::mul_add(-_w[44], _w[20], _w[13]);
+    _w[13] = math::mul_add(-_w[37], _w[11], _w[13]);
+    _w[32] = _w[13] / _w[27];
+    _w[15] = math::mul_add(-_w[40], _w[20], _w[15]);
+    _w[11] = math::mul_add(-_w[23], _w[11], _w[15]);
+    _w[11] = math::mul_add(-_w[36], _w[13], _w[11]);
+    _w[11] = _w[11] / _w[19];
+    _w[13] = math::mul_add(-_w[36], _w[11], _w[32]);
+    _w[15] = math::mul_add(-_w[37], _w[13], _w[31]);
+    _w[15] = math::mul_add(-_w[23], _w[11], _w[15]);
+    _w[20] = math::mul_add(-_w[45], _w[15], _w[30]);
+    _w[20] = math::mul_add(-_w[44], _w[13], _w[20]);
+    _w[20] = math::mul_add(-_w[40], _w[11], _w[20]);
+    dfd_dq[0][1] = _w[20];
+    dfd_dq[1][1] = _w[15];
+    dfd_dq[2][1] = _w[13];
+    dfd_dq[3][1] = _w[11];
+    _w[11] = _w[7] * _w[8];
+    _w[11] = math::mul_add(-_w[0], _w[12], _w[11]);
+    _w[13] = 0.45_f64;
+    _w[5] = math::mul_add(_w[13], _w[5], _w[11]);
+    _w[11] = _w[5] * _w[2];
+    _w[12] = _w[7] * _w[12];
+    _w[8] = math::mul_add(_w[0], _w[8], _w[12]);
+    _w[8] = math::mul_add(-_w[13], _w[29], _w[8]);
+    _w[11] = math::mul_add(_w[8], _w[9], _w[11]);
+    _w[12] = _w[10] * _w[11];
+    _w[15] = _w[5] * _w[9];
+    _w[15] = math::mul_add(-_w[8], _w[2], _w[15]);
+    _w[12] = math::mul_add(_w[3], _w[15], _w[12]);
+    _w[12] = _w[21] * _w[12];
+    _w[11] = math::mul_add(_w[18], _w[11], _w[12]);
+    _w[15] = _w[6] * _w[2];
+    _w[15] = math::mul_add(_w[26], _w[9], _w[15]);
+    _w[20] = math::mul_add(_w[13], _w[15], _w[11]);
+    _w[15] = _w[7] * _w[15];
+    _w[6] = _w[6] * _w[9];
+    _w[6] = math::mul_add(-_w[26], _w[2], _w[6]);
+    _w[6] = math::mul_add(_w[0], _w[6], _w[15]);
+    _w[6] = math::mul_add(_w[17], _w[6], _w[20]);
+    _w[15] = _w[6] / _w[24];
+    _w[20] = math::mul_add(-_w[45], _w[6], _w[20]);
+    _w[26] = _w[20] / _w[28];
+    _w[11] = math::mul_add(-_w[44], _w[6], _w[11]);
+    _w[11] = math::mul_add(-_w[37], _w[20], _w[11]);
+    _w[29] = _w[11] / _w[27];
+    _w[6] = math::mul_add(-_w[40], _w[6], _w[12]);
+    _w[6] = math::mul_add(-_w[23], _w[20], _w[6]);
+    _w[6] = math::mul_add(-_w[36], _w[11], _w[6]);
+    _w[6] = _w[6] / _w[19];
+    _w[11] = math::mul_add(-_w[36], _w[6], _w[29]);
+    _w[12] = math::mul_add(-_w[37], _w[11], _w[26]);
+    _w[12] = math::mul_add(-_w[23], _w[6], _w[12]);
+    _w[15] = math::mul_add(-_w[45], _w[12], _w[15]);
+    _w[15] = math::mul_add(-_w[44], _w[11], _w[15]);
+    _w[15] = math::mul_add(-_w[40], _w[6], _w[15]);
+    dfd_dq[0][2] = _w[15];
+    dfd_dq[1][2] = _w[12];
+    dfd_dq[2][2] = _w[11];
+    dfd_dq[3][2] = _w[6];
+    _w[6] = _w[9] * _w[5];
+    _w[6] = math::mul_add(-_w[2], _w[8], _w[6]);
+    _w[11] = 0.35_f64;
+    _w[4] = math::mul_add(_w[11], _w[4], _w[6]);
+    _w[4] = _w[4] * _w[3];
+    _w[6] = _w[9] * _w[8];
+    _w[5] = math::mul_add(_w[2], _w[5], _w[6]);
+    _w[5] = math::mul_add(-_w[11], _w[22], _w[5]);
+    _w[4] = math::mul_add(_w[5], _w[10], _w[4]);
+    _w[4] = _w[21] * _w[4];
+    _w[5] = _w[1] * _w[3];
+    _w[5] = math::mul_add(_w[16], _w[10], _w[5]);
+    _w[6] = math::mul_add(_w[11], _w[5], _w[4]);
+    _w[8] = _w[9] * _w[5];
+    _w[1] = _w[1] * _w[10];
+    _w[1] = math::mul_add(-_w[16], _w[3], _w[1]);
+    _w[8] = math::mul_add(_w[2], _w[1], _w[8]);
+    _w[12] = math::mul_add(_w[13], _w[8], _w[6]);
+    _w[8] = _w[7] * _w[8];
+    _w[1] = _w[9] * _w[1];
+    _w[1] = math::mul_add(-_w[2], _w[5], _w[1]);
+    _w[1] = math::mul_add(_w[0], _w[1], _w[8]);
+    _w[1] = math::mul_add(_w[17], _w[1], _w[12]);
+    _w[5] = _w[1] / _w[24];
+    _w[8] = math::mul_add(-_w[45], _w[1], _w[12]);
+    _w[12] = _w[8] / _w[28];
+    _w[6] = math::mul_add(-_w[44], _w[1], _w[6]);
+    _w[6] = math::mul_add(-_w[37], _w[8], _w[6]);
+    _w[15] = _w[6] / _w[27];
+    _w[1] = math::mul_add(-_w[40], _w[1], _w[4]);
+    _w[1] = math::mul_add(-_w[23], _w[8], _w[1]);
+    _w[1] = math::mul_add(-_w[36], _w[6], _w[1]);
+    _w[1] = _w[1] / _w[19];
+    _w[4] = math::mul_add(-_w[36], _w[1], _w[15]);
+    _w[6] = math::mul_add(-_w[37], _w[4], _w[12]);
+    _w[6] = math::mul_add(-_w[23], _w[1], _w[6]);
+    _w[5] = math::mul_add(-_w[45], _w[6], _w[5]);
+    _w[5] = math::mul_add(-_w[44], _w[4], _w[5]);
+    _w[5] = math::mul_add(-_w[40], _w[1], _w[5]);
+    dfd_dq[0][3] = _w[5];
+    dfd_dq[1][3] = _w[6];
+    dfd_dq[2][3] = _w[4];
+    dfd_dq[3][3] = _w[1];
+    _w[1] = _w[0] * _w[25];
+    _w[4] = _w[2] * _w[1];
+    _w[5] = 0.9_f64;
+    _w[5] = _w[5] * _w[35];
+    _w[6] = math::mul_add(_w[7], _w[25], _w[5]);
+    _w[4] = math::mul_add(-_w[9], _w[6], _w[4]);
+    _w[8] = 0.7_f64;
+    _w[8] = _w[8] * _w[43];
+    _w[4] = _w[4] - _w[8];
+    _w[4] = _w[3] * _w[4];
+    _w[12] = _w[9] * _w[1];
+    _w[6] = math::mul_add(_w[2], _w[6], _w[12]);
+    _w[4] = math::mul_add(-_w[10], _w[6], _w[4]);
+    _w[4] = _w[21] * _w[4];
+    _w[12] = 0.6_f64;
+    _w[12] = _w[12] * _w[48];
+    _w[15] = _w[3] * _w[12];
+    _w[11] = _w[11] * _w[15];
+    _w[16] = _w[4] + _w[11];
+    _w[6] = math::mul_add(-_w[18], _w[6], _w[16]);
+    _w[16] = _w[9] * _w[15];
+    _w[20] = 2.4499999999999997_f64;
+    _w[12] = _w[10] * _w[12];
+    _w[20] = math::mul_add(_w[20], _w[43], _w[12]);
+    _w[22] = math::mul_add(_w[2], _w[20], _w[16]);
+    _w[25] = _w[13] * _w[22];
+    _w[26] = _w[6] + _w[25];
+    _w[1] = math::mul_add(-_w[14], _w[1], _w[26]);
+    _w[14] = _w[7] * _w[22];
+    _w[22] = 6.3_f64;
+    _w[15] = _w[2] * _w[15];
+    _w[20] = math::mul_add(_w[9], _w[20], -_w[15]);
+    _w[22] = math::mul_add(_w[22], _w[35], _w[20]);
+    _w[22] = math::mul_add(_w[0], _w[22], _w[14]);
+    _w[22] = _w[17] * _w[22];
+    _w[26] = _w[1] + _w[22];
+    _w[29] = _w[26] / _w[24];
+    _w[1] = math::mul_add(-_w[45], _w[26], _w[1]);
+    _w[30] = _w[1] / _w[28];
+    _w[6] = math::mul_add(-_w[44], _w[26], _w[6]);
+    _w[6] = math::mul_add(-_w[37], _w[1], _w[6]);
+    _w[31] = _w[6] / _w[27];
+    _w[4] = math::mul_add(-_w[40], _w[26], _w[4]);
+    _w[1] = math::mul_add(-_w[23], _w[1], _w[4]);
+    _w[1] = math::mul_add(-_w[36], _w[6], _w[1]);
+    _w[1] = _w[1] / _w[19];
+    _w[4] = math::mul_add(-_w[36], _w[1], _w[31]);
+    _w[6] = math::mul_add(-_w[37], _w[4], _w[30]);
+    _w[6] = math::mul_add(-_w[23], _w[1], _w[6]);
+    _w[26] = math::mul_add(-_w[45], _w[6], _w[29]);
+    _w[26] = math::mul_add(-_w[44], _w[4], _w[26]);
+    _w[26] = math::mul_add(-_w[40], _w[1], _w[26]);
+    dfd_dqd[0][0] = _w[26];
+    dfd_dqd[1][0] = _w[6];
+    dfd_dqd[2][0] = _w[4];
+    dfd_dqd[3][0] = _w[1];
+    _w[1] = _w[2] * _w[5];
+    _w[4] = _w[10] * _w[1];
+    _w[5] = math::mul_add(_w[9], _w[5], _w[8]);
+    _w[4] = math::mul_add(_w[3], _w[5], _w[4]);
+    _w[4] = _w[21] * _w[4];
+    _w[5] = _w[11] - _w[4];
+    _w[1] = math::mul_add(-_w[18], _w[1], _w[5]);
+    _w[5] = _w[1] + _w[25];
+    _w[6] = _w[5] + _w[22];
+    _w[10] = _w[6] / _w[24];
+    _w[5] = math::mul_add(-_w[45], _w[6], _w[5]);
+    _w[18] = _w[5] / _w[28];
+    _w[1] = math::mul_add(-_w[44], _w[6], _w[1]);
+    _w[1] = math::mul_add(-_w[37], _w[5], _w[1]);
+    _w[22] = _w[1] / _w[27];
+    _w[4] = math::mul_add(_w[40], _w[6], _w[4]);
+    _w[4] = math::mul_add(_w[23], _w[5], _w[4]);
+    _w[1] = math::mul_add(_w[36], _w[1], _w[4]);
+    _w[1] = _w[1] / _w[19];
+    _w[4] = math::mul_add(_w[36], _w[1], _w[22]);
+    _w[5] = math::mul_add(-_w[37], _w[4], _w[18]);
+    _w[5] = math::mul_add(_w[23], _w[1], _w[5]);
+    _w[6] = math::mul_add(-_w[45], _w[5], _w[10]);
+    _w[6] = math::mul_add(-_w[44], _w[4], _w[6]);
+    _w[6] = math::mul_add(_w[40], _w[1], _w[6]);
+    dfd_dqd[0][1] = _w[6];
+    dfd_dqd[1][1] = _w[5];
+    dfd_dqd[2][1] = _w[4];
+    _w[1] = -_w[1];
+    dfd_dqd[3][1] = _w[1];
+    _w[1] = _w[3] * _w[8];
+    _w[1] = _w[21] * _w[1];
+    _w[3] = _w[11] - _w[1];
+    _w[4] = _w[3] + _w[25];
+    _w[5] = math::mul_add(_w[0], _w[20], _w[14]);
+    _w[5] = math::mul_add(_w[17], _w[5], _w[4]);
+    _w[6] = _w[5] / _w[24];
+    _w[4] = math::mul_add(-_w[45], _w[5], _w[4]);
+    _w[8] = _w[4] / _w[28];
+    _w[3] = math::mul_add(-_w[44], _w[5], _w[3]);
+    _w[3] = math::mul_add(-_w[37], _w[4], _w[3]);
+    _w[10] = _w[3] / _w[27];
+    _w[1] = math::mul_add(_w[40], _w[5], _w[1]);
+    _w[1] = math::mul_add(_w[23], _w[4], _w[1]);
+    _w[1] = math::mul_add(_w[36], _w[3], _w[1]);
+    _w[1] = _w[1] / _w[19];
+    _w[3] = math::mul_add(_w[36], _w[1], _w[10]);
+    _w[4] = math::mul_add(-_w[37], _w[3], _w[8]);
+    _w[4] = math::mul_add(_w[23], _w[1], _w[4]);
+    _w[5] = math::mul_add(-_w[45], _w[4], _w[6]);
+    _w[5] = math::mul_add(-_w[44], _w[3], _w[5]);
+    _w[5] = math::mul_add(_w[40], _w[1], _w[5]);
+    dfd_dqd[0][2] = _w[5];
+    dfd_dqd[1][2] = _w[4];
+    dfd_dqd[2][2] = _w[3];
+    _w[1] = -_w[1];
+    dfd_dqd[3][2] = _w[1];
+    _w[1] = math::mul_add(_w[2], _w[12], _w[16]);
+    _w[2] = math::mul_add(_w[13], _w[1], _w[11]);
+    _w[1] = _w[7] * _w[1];
+    _w[3] = math::mul_add(_w[9], _w[12], -_w[15]);
+    _w[0] = math::mul_add(_w[0], _w[3], _w[1]);
+    _w[0] = math::mul_add(_w[17], _w[0], _w[2]);
+    _w[1] = _w[0] / _w[24];
+    _w[2] = math::mul_add(-_w[45], _w[0], _w[2]);
+    _w[3] = _w[2] / _w[28];
+    _w[4] = math::mul_add(-_w[44], _w[0], _w[11]);
+    _w[4] = math::mul_add(-_w[37], _w[2], _w[4]);
+    _w[5] = _w[4] / _w[27];
+    _w[0] = _w[40] * _w[0];
+    _w[0] = math::mul_add(_w[23], _w[2], _w[0]);
+    _w[0] = math::mul_add(_w[36], _w[4], _w[0]);
+    _w[0] = _w[0] / _w[19];
+    _w[2] = math::mul_add(_w[36], _w[0], _w[5]);
+    _w[3] = math::mul_add(-_w[37], _w[2], _w[3]);
+    _w[3] = math::mul_add(_w[23], _w[0], _w[3]);
+    _w[1] = math::mul_add(-_w[45], _w[3], _w[1]);
+    _w[1] = math::mul_add(-_w[44], _w[2], _w[1]);
+    _w[1] = math::mul_add(_w[40], _w[0], _w[1]);
+    dfd_dqd[0][3] = _w[1];
+    dfd_dqd[1][3] = _w[3];
+    dfd_dqd[2][3] = _w[2];
+    _w[0] = -_w[0];
+    dfd_dqd[3][3] = _w[0];
+    _w[0] = 1.0_f64 / _w[24];
+    _w[1] = _w[45] / _w[28];
+    _w[2] = math::mul_add(_w[37], _w[45], -_w[44]);
+    _w[3] = _w[2] / _w[27];
+    _w[4] = math::mul_add(_w[23], _w[45], -_w[40]);
+    _w[2] = math::mul_add(-_w[36], _w[2], _w[4]);
+    _w[2] = _w[2] / _w[19];
+    _w[3] = math::mul_add(-_w[36], _w[2], _w[3]);
+    _w[1] = math::mul_add(_w[37], _w[3], _w[1]);
+    _w[1] = math::mul_add(_w[23], _w[2], _w[1]);
+    _w[0] = math::mul_add(_w[45], _w[1], _w[0]);
+    _w[0] = math::mul_add(-_w[44], _w[3], _w[0]);
+    _w[0] = math::mul_add(-_w[40], _w[2], _w[0]);
+    minv[0][0] = _w[0];
+    _w[0] = -_w[1];
+    minv[1][0] = _w[0];
+    minv[2][0] = _w[3];
+    minv[3][0] = _w[2];
+    _w[0] = _w[37] / _w[27];
+    _w[1] = math::mul_add(_w[36], _w[37], -_w[23]);
+    _w[1] = _w[1] / _w[19];
+    _w[0] = math::mul_add(_w[36], _w[1], _w[0]);
+    _w[2] = _w[44] * _w[0];
+    _w[3] = 1.0_f64 / _w[28];
+    _w[3] = math::mul_add(_w[37], _w[0], _w[3]);
+    _w[3] = math::mul_add(-_w[23], _w[1], _w[3]);
+    _w[2] = math::mul_add(-_w[45], _w[3], _w[2]);
+    _w[2] = math::mul_add(-_w[40], _w[1], _w[2]);
+    minv[0][1] = _w[2];
+    minv[1][1] = _w[3];
+    _w[0] = -_w[0];
+    minv[2][1] = _w[0];
+    minv[3][1] = _w[1];
+    _w[0] = _w[36] / _w[19];
+    _w[1] = _w[23] * _w[0];
+    _w[2] = 1.0_f64 / _w[27];
+    _w[2] = math::mul_add(_w[36], _w[0], _w[2]);
+    _w[1] = math::mul_add(-_w[37], _w[2], _w[1]);
+    _w[3] = _w[45] * _w[1];
+    _w[3] = math::mul_add(_w[44], _w[2], _w[3]);
+    _w[3] = math::mul_add(_w[40], _w[0], -_w[3]);
+    minv[0][2] = _w[3];
+    minv[1][2] = _w[1];
+    minv[2][2] = _w[2];
+    _w[1] = -_w[0];
+    minv[3][2] = _w[1];
+    _w[2] = _w[44] * _w[0];
+    _w[3] = _w[23] / _w[19];
+    _w[0] = math::mul_add(_w[37], _w[0], -_w[3]);
+    _w[2] = math::mul_add(-_w[45], _w[0], _w[2]);
+    _w[3] = _w[40] / _w[19];
+    _w[2] = _w[2] - _w[3];
+    minv[0][3] = _w[2];
+    minv[1][3] = _w[0];
+    minv[2][3] = _w[1];
+    _w[0] = 1.0_f64 / _w[19];
+    minv[3][3] = _w[0];
+    (dfd_dq, dfd_dqd, minv)
 }
 
 /// Computed-torque tracking law, eq. (7): τ = M(q)(q̈_ref + K_v ė + K_p e) + C(q, q̇) q̇ + G(q), e = q_ref − q. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 431, recursive 173).
@@ -8505,6 +9616,20 @@ impl crate::Arm<4> for Planar4link {
     fn mass_matrix_inverse(q: &[f64; 4]) -> [[f64; 4]; 4] {
         mass_matrix_inverse(q)
     }
+    fn inverse_dynamics_derivatives(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        qdd: &[f64; 4],
+    ) -> ([[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4]) {
+        inverse_dynamics_derivatives(q, qd, qdd)
+    }
+    fn forward_dynamics_derivatives(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        tau: &[f64; 4],
+    ) -> ([[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4]) {
+        forward_dynamics_derivatives(q, qd, tau)
+    }
     fn computed_torque(
         q: &[f64; 4],
         qd: &[f64; 4],
@@ -9280,7 +10405,63 @@ pub const FUNCTIONS: [crate::Function; 24] = [
 
 /// Every function of this arm with several outputs, callable by name ([`crate::Function`]),
 /// its outputs concatenated in order.
-pub const TUPLE_FUNCTIONS: [crate::Function; 4] = [
+pub const TUPLE_FUNCTIONS: [crate::Function; 6] = [
+    crate::Function {
+        name: "inverse_dynamics_derivatives",
+        inputs: &["q", "qd", "qdd"],
+        input_lens: &[4, 4, 4],
+        outputs: &["did_dq", "did_dqd", "m"],
+        output_len: 48,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = inverse_dynamics_derivatives(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+            );
+            crate::flat::store_matrix(&y.0, &mut out[0..16]);
+            crate::flat::store_matrix(&y.1, &mut out[16..32]);
+            crate::flat::store_matrix(&y.2, &mut out[32..48]);
+        },
+        call_rows: Some(|inputs, out| {
+            let y = inverse_dynamics_derivatives(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+            );
+            crate::flat::store_rows(&y.0, &mut out[0..16]);
+            crate::flat::store_rows(&y.1, &mut out[16..32]);
+            crate::flat::store_rows(&y.2, &mut out[32..48]);
+        }),
+    },
+    crate::Function {
+        name: "forward_dynamics_derivatives",
+        inputs: &["q", "qd", "tau"],
+        input_lens: &[4, 4, 4],
+        outputs: &["dfd_dq", "dfd_dqd", "minv"],
+        output_len: 48,
+        benchmark: false,
+        call: |inputs, out| {
+            let y = forward_dynamics_derivatives(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+            );
+            crate::flat::store_matrix(&y.0, &mut out[0..16]);
+            crate::flat::store_matrix(&y.1, &mut out[16..32]);
+            crate::flat::store_matrix(&y.2, &mut out[32..48]);
+        },
+        call_rows: Some(|inputs, out| {
+            let y = forward_dynamics_derivatives(
+                crate::flat::vector(inputs[0]),
+                crate::flat::vector(inputs[1]),
+                crate::flat::vector(inputs[2]),
+            );
+            crate::flat::store_rows(&y.0, &mut out[0..16]);
+            crate::flat::store_rows(&y.1, &mut out[16..32]);
+            crate::flat::store_rows(&y.2, &mut out[32..48]);
+        }),
+    },
     crate::Function {
         name: "closed_loop_computed_torque",
         inputs: &[
