@@ -247,9 +247,9 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
                 record(name, call(fs[name], args), ref[name])
         for name, parts in FUSED.items():
             f = fs[name]
-            outs = f.call({k: ca.DM(v) for k, v in args.items() if k in f.name_in()})
+            res = f.call({k: ca.DM(v) for k, v in args.items() if k in f.name_in()})
             for k, part in enumerate(parts):
-                record(f"{name}[{k}]", np.array(outs[f.name_out(k)]), ref[part])
+                record(f"{name}[{k}]", np.array(res[f.name_out(k)]), ref[part])
         values = cm(q, qd, qdd)
         for k, frame in enumerate(frames):
             record(f"rnea_derivatives_{frame}_dq", values[2 * k], ref["inverse_dynamics_dq"])

@@ -26,7 +26,9 @@ STATES = 100
 # Forward dynamics and the H∞ input solve with M, so they get more room, as in tools/pinocchio_check.py.
 TOLERANCE = {
     **pinocchio_check.TOLERANCE,
-    **pinocchio_check.DERIVATIVES,
+    **{k: tol for k, tol in pinocchio_check.DERIVATIVES.items() if "[" not in k},
+    # each of their matrices against the reference of the function of the same matrix
+    **{k: 1e-10 for k in pinocchio_check.FUSED},
     "computed_torque": 1e-12,
     "hinf_auxiliary": 1e-10,
     "hinf_torque": 1e-10,
@@ -119,13 +121,19 @@ def test_urdf_arm_matches_pinocchio(name: str) -> None:
     rng = np.random.default_rng(12)
     n = arm.n
     # Every state through the batched call, compared state by state.
-    nominal_functions = (*pinocchio_check.TOLERANCE, *pinocchio_check.DERIVATIVES)
-    batched = {f: getattr(arm, f)(*(s[k] for k in getattr(arm, f).inputs if k in s)) for f in nominal_functions}
+    nominal_functions = (*pinocchio_check.TOLERANCE, *(k for k in pinocchio_check.DERIVATIVES if "[" not in k))
+    batched = {
+        f: getattr(arm, f)(*(s[k] for k in getattr(arm, f).inputs if k in s))
+        for f in (*nominal_functions, *pinocchio_check.FUSED)
+    }
     for i in range(STATES):
         q, qd, qdd, tau = s["q"][i], s["qd"][i], s["qdd"][i], s["tau"][i]
         ref = pin_reference(model, q, qd, qdd, tau)
         for f in nominal_functions:
             record(f, batched[f][i], ref[f])
+        for f, parts in pinocchio_check.FUSED.items():  # a tuple of (STATES, n, n) arrays
+            for k, part in enumerate(parts):
+                record(f, batched[f][k][i], ref[part])
         # The laws, from Pinocchio's RNEA and mass matrix at the designed gains.
         e, ed = s["q_ref"][i] - q, s["qd_ref"][i] - qd
         ctc = np.array(
