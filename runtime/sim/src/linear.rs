@@ -61,35 +61,11 @@ impl StateSpace {
         self.response(omega).map_or(f64::INFINITY, |h| h.singular_values().max())
     }
 
-    /// The eigenvalues of A, sorted by real part, largest first, then by imaginary part.
-    #[must_use]
-    pub fn poles(&self) -> Vec<C64> {
-        sorted_eigenvalues(&self.a)
-    }
-
     /// The poles, their stability and the sweep's band, from one eigen decomposition of A.
     /// Systems that share A (one closed loop seen from several inputs and outputs) share it.
     #[must_use]
     pub fn spectrum(&self) -> Spectrum {
         Spectrum::of(&self.a, self.dt)
-    }
-
-    /// Whether every pole is in the open left half-plane (continuous) or the open unit disc (discrete).
-    #[must_use]
-    pub fn is_stable(&self) -> bool {
-        self.spectrum().stable
-    }
-
-    /// The frequency band a sweep covers [rad/s] ([`Spectrum::band`]).
-    #[must_use]
-    pub fn band(&self) -> (f64, f64) {
-        self.spectrum().band
-    }
-
-    /// The log-spaced frequencies of a sweep over the band ([`Spectrum::grid`]).
-    #[must_use]
-    pub fn grid(&self) -> Vec<f64> {
-        self.spectrum().grid()
     }
 
     /// The H∞ norm: the largest σ_max over frequency, and where [rad/s] (ω = 0 included). `None`
@@ -302,21 +278,16 @@ impl Loop {
         Spectrum::of(&self.closed(), self.dt)
     }
 
-    /// The margins of the loop broken at plant input `j`, swept over the closed loop's band.
-    #[must_use]
-    pub fn margins(&self, j: usize) -> Margins {
-        self.margins_in(j, &self.spectrum())
-    }
-
     /// The margins of every plant input's loop, from one spectrum of the closed loop.
     #[must_use]
     pub fn all_margins(&self, closed: &Spectrum) -> Vec<Margins> {
-        (0..self.b.ncols()).map(|j| self.margins_in(j, closed)).collect()
+        (0..self.b.ncols()).map(|j| self.margins(j, closed)).collect()
     }
 
-    /// [`Loop::margins`] with the closed loop's spectrum ([`Loop::spectrum`]) already at hand.
+    /// The margins of the loop broken at plant input `j`, swept over the band of the closed
+    /// loop's spectrum `closed` ([`Loop::spectrum`]).
     #[must_use]
-    pub fn margins_in(&self, j: usize, closed: &Spectrum) -> Margins {
+    pub fn margins(&self, j: usize, closed: &Spectrum) -> Margins {
         let open = self.broken_at(j);
         let grid = closed.grid();
         let l = |w: f64| open.response(w).map(|h| h[(0, 0)]);
