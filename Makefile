@@ -33,7 +33,7 @@ IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ARMS))
 ALL_IR := $(patsubst design/arms/%.toml,design/ir/%.json,$(ALL_ARMS))
 # Exactly the files an arm's IR is derived from (tools/ and the fixture generator are not).
 DESIGN_SRC := $(addprefix design/,__init__.py __main__.py commit.py config.py control.py dynamics.py facts.py facts.toml \
-  f32_error.py functions.py guard.py hinf.py ir.py jsonrecord.py measured.py model.py progress.py realtime.py reference.py report.py sampling.py bounds.py urdf.py) $(wildcard design/spatial/*.py)
+  f32_error.py functions.py guard.py hinf.py ir.py jsonrecord.py measured.py model.py progress.py realtime.py reference.py report.py sampling.py ssa.py bounds.py urdf.py) $(wildcard design/spatial/*.py)
 CODEGEN_SRC := $(wildcard codegen/src/*.rs codegen/src/*/*.rs codegen/templates/*) codegen/Cargo.toml design/facts.toml
 CODEGEN := target/release/hinfgen-codegen
 GEN_STAMP := target/stamps/generated

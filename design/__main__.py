@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from . import commit, config, functions, guard, hinf, ir, measured, progress, reference, report
+from . import commit, config, functions, guard, hinf, ir, measured, progress, reference, report, ssa
 
 
 def render(
@@ -222,7 +222,7 @@ def main(argv: list[str] | None = None) -> int:
                 files, summary = render(
                     path, with_reference=not args.no_reference, samples=args.samples, show_progress=not args.quiet
                 )
-            except ir.IRError as err:  # from the graph, which does not know the file
+            except ssa.IRError as err:  # from the graph, which does not know the file
                 raise config.ConfigError(
                     f"{path}: links, controller: {err} (are the masses and gains in range?)"
                 ) from None
@@ -245,7 +245,7 @@ def main(argv: list[str] | None = None) -> int:
             guard.check()
             if not args.quiet:
                 print_summary(summary)
-    except (config.ConfigError, hinf.DesignError, ir.IRError, ArithmeticError) as err:
+    except (config.ConfigError, hinf.DesignError, ssa.IRError, ArithmeticError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 1
     except (KeyboardInterrupt, guard.Interrupted) as err:

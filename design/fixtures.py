@@ -11,7 +11,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from . import ir
+from . import ir, ssa
 from .functions import FunctionSpec, Port
 
 
@@ -68,7 +68,7 @@ def coverage_ir() -> tuple[dict[str, Any], dict[str, Any]]:
     spec = coverage_spec()
     fn = ir.function_ir(spec)
     used = {i["op"] for i in fn["instructions"]}
-    missing = (set(ir.UNARY.values()) | set(ir.BINARY.values())) - used - {"copy"}
+    missing = (set(ssa.UNARY.values()) | set(ssa.BINARY.values())) - used - {"copy"}
     if missing:
         raise AssertionError(f"coverage fixture misses ops {sorted(missing)}")
     doc = {

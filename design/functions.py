@@ -17,6 +17,7 @@ from .config import ArmConfig, ConfigError
 from .model import Params, ldlt_solve
 from .sampling import MAX_CONDITION, Sampling, analyse, conditioning
 from .spatial import joints
+from .ssa import op_count
 
 
 @dataclass(frozen=True)
@@ -104,12 +105,6 @@ class Design:
 
 
 Binding = tuple[ca.SX, Port]  # a symbol or expression and the port it becomes
-
-
-def op_count(f: ca.Function) -> int:
-    """Arithmetic operations of an SX function (what the IR's op_count counts)."""
-    skip = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST, ca.OP_ASSIGN)
-    return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) not in skip)
 
 
 def _cheapest(
@@ -244,6 +239,17 @@ def _dynamics_functions(
     return v, dyn
 
 
+def symmetric_from_lower(x: ca.SX) -> ca.SX:
+    """The symmetric matrix whose lower triangle is x's: for M⁻¹ from an LDLᵀ solve of I, the
+    entries above the diagonal are then never computed (their back substitutions drop out)."""
+    n = x.shape[0]
+    out = ca.SX.zeros(n, n)
+    for i in range(n):
+        for j in range(n):
+            out[i, j] = x[max(i, j), min(i, j)]
+    return out
+
+
 def ldlt_solve_columns(m: ca.SX, b: ca.SX) -> ca.SX:
     """X = M⁻¹ B column by column by the unrolled LDLᵀ (design/model.py); the factorisation is
     built once per column and CSE keeps one copy of it."""
@@ -296,7 +302,13 @@ def _derivative_functions(
         )
         did_dq[k] = (e_q, how)
         did_dqd[k] = (ca.substitute(e_qd, qdd, zero), how)
-    minv = {"ldlt": (ldlt_solve_columns(m, ca.SX.eye(n)), " As the unrolled LDLᵀ solve of M X = I.")}
+    minv = {
+        "ldlt": (ldlt_solve_columns(m, ca.SX.eye(n)), " As the unrolled LDLᵀ solve of M X = I."),
+        "ldlt_lower": (
+            symmetric_from_lower(ldlt_solve_columns(m, ca.SX.eye(n))),
+            " As the lower triangle of the unrolled LDLᵀ solve of M X = I, mirrored (M⁻¹ is symmetric).",
+        ),
+    }
     minv |= {
         f"ad_{k}": (ad(e, tau), f" By CasADi's AD of the forward dynamics in τ (it is affine in τ).{h}")
         for k, (e, h) in fds.items()
@@ -399,7 +411,7 @@ def _fused_derivatives(
         at = ca.substitute(ca.horzcat(did_dq[k][0], did_dqd[k][0]), qdd, fd)
         x = ldlt_solve_columns(m, ca.horzcat(-at, ca.SX.eye(n)))
         label = f"minv_id_{k.removeprefix('ad_')}"
-        fds[label] = ([x[:, 0:n], x[:, n : 2 * n], x[:, 2 * n : 3 * n]], dfd["q"][label][1])
+        fds[label] = ([x[:, 0:n], x[:, n : 2 * n], symmetric_from_lower(x[:, 2 * n : 3 * n])], dfd["q"][label][1])
     for k, (e, h) in dyn.alternatives.get("forward_dynamics", {"fd": (fd, "")}).items():
         fds[f"ad_{k}"] = (
             [ca.jacobian(e, q), ca.jacobian(e, qd), ca.jacobian(e, tau)],

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-from collections import Counter
 from typing import Any
 
 import casadi as ca
@@ -22,107 +21,14 @@ from .functions import BENCHMARKED, LANES, PARAM_PORTS, Design, FunctionSpec, Po
 from .hinf import Certificate
 from .model import angle_offset
 from .spatial.joints import REVOLUTE
+from .ssa import IRError, finite, instructions, op_counts
 
 SCHEMA_VERSION = facts.SCHEMA_VERSION  # shared with codegen: design/facts.toml
-
-# CasADi op code -> (stable name, arity). Only these appear in the IR; codegen prints each.
-UNARY = {
-    ca.OP_NEG: "neg",
-    ca.OP_SQ: "sq",
-    ca.OP_TWICE: "twice",
-    ca.OP_INV: "inv",
-    ca.OP_SQRT: "sqrt",
-    ca.OP_SIN: "sin",
-    ca.OP_COS: "cos",
-    ca.OP_TAN: "tan",
-    ca.OP_ASIN: "asin",
-    ca.OP_ACOS: "acos",
-    ca.OP_ATAN: "atan",
-    ca.OP_EXP: "exp",
-    ca.OP_LOG: "log",
-    ca.OP_FABS: "abs",
-    ca.OP_SINH: "sinh",
-    ca.OP_COSH: "cosh",
-    ca.OP_TANH: "tanh",
-    ca.OP_ASSIGN: "copy",
-}
-BINARY = {
-    ca.OP_ADD: "add",
-    ca.OP_SUB: "sub",
-    ca.OP_MUL: "mul",
-    ca.OP_DIV: "div",
-    ca.OP_POW: "pow",
-    ca.OP_CONSTPOW: "pow",
-    ca.OP_ATAN2: "atan2",
-    ca.OP_FMIN: "min",
-    ca.OP_FMAX: "max",
-    ca.OP_LE: "le",  # 1 or 0: CasADi's derivative of fmin and fmax
-}
-
-
-class IRError(ValueError):
-    pass
 
 
 def casadi_version() -> str:
     """The CasADi version the IR records (and hashes)."""
     return str(ca.__version__)  # type: ignore[attr-defined]  # not in casadi's stubs
-
-
-def _float(x: Any) -> float:
-    v = float(x)
-    if not np.isfinite(v):
-        raise IRError(f"non-finite constant {v} in the graph")
-    return v + 0.0  # normalise -0.0 to 0.0 so the bytes do not depend on how a zero arose
-
-
-def instructions(f: ca.Function) -> list[dict[str, Any]]:
-    """The SX function's algorithm as SSA instructions over temporaries 0, 1, 2, ..."""
-    slot: dict[int, int] = {}  # CasADi work-vector slot -> current temporary
-    out: list[dict[str, Any]] = []
-    next_tmp = 0
-
-    def define(w: int) -> int:
-        nonlocal next_tmp
-        slot[w] = next_tmp
-        next_tmp += 1
-        return slot[w]
-
-    written: set[tuple[int, int]] = set()
-    for k in range(f.n_instructions()):
-        op = f.instruction_id(k)
-        ins, outs = f.instruction_input(k), f.instruction_output(k)
-        if op == ca.OP_INPUT:
-            out.append({"op": "input", "input": ins[0], "nz": ins[1], "out": define(outs[0])})
-        elif op == ca.OP_OUTPUT:
-            out.append({"op": "output", "output": outs[0], "nz": outs[1], "arg": slot[ins[0]]})
-            written.add((outs[0], outs[1]))
-        elif op == ca.OP_CONST:
-            out.append({"op": "const", "value": _float(f.instruction_constant(k)), "out": define(outs[0])})
-        elif op in UNARY:
-            args = [slot[ins[0]]]
-            out.append({"op": UNARY[op], "args": args, "out": define(outs[0])})
-        elif op in BINARY:
-            args = [slot[ins[0]], slot[ins[1]]]
-            out.append({"op": BINARY[op], "args": args, "out": define(outs[0])})
-        else:
-            raise IRError(f"function {f.name()}: CasADi op code {op} has no IR op name")
-    # Output nonzeros that CasADi never writes are structural zeros (or a function with no
-    # instructions for them): the IR's outputs are always dense, so write them explicitly.
-    for i in range(f.n_out()):
-        for nz in range(f.sparsity_out(i).nnz()):
-            if (i, nz) not in written:
-                t = next_tmp
-                next_tmp += 1
-                out.append({"op": "const", "value": 0.0, "out": t})
-                out.append({"op": "output", "output": i, "nz": nz, "arg": t})
-    return out
-
-
-def op_counts(instrs: list[dict[str, Any]]) -> dict[str, int]:
-    """Arithmetic operations by name (inputs, outputs, constants and copies are not counted)."""
-    c = Counter(i["op"] for i in instrs if i["op"] not in ("input", "output", "const", "copy"))
-    return dict(sorted(c.items()))
 
 
 def _port(port: Port, sparsity: ca.Sparsity | None = None) -> dict[str, Any]:
@@ -158,7 +64,7 @@ def function_ir(spec: FunctionSpec) -> dict[str, Any]:
 
 
 def _matrix(m: np.ndarray) -> list[list[float]]:
-    return [[_float(x) for x in row] for row in np.atleast_2d(m)]
+    return [[finite(x) for x in row] for row in np.atleast_2d(m)]
 
 
 def canonical_json(doc: object) -> str:
@@ -185,16 +91,16 @@ def build_ir(design: Design, source: str) -> dict[str, Any]:
             "kv": _matrix(ctl.kv),
             "q": _matrix(design.q),
             "w": _matrix(ctl.w),
-            "r": _float(design.certificate.r),
+            "r": finite(design.certificate.r),
             "p": _matrix(design.p),
         },
         "certificate": certificate_ir(design.certificate),
         "sampling": {
-            "fastest_rate": _float(design.sampling.fastest_rate),
-            "fastest_at": [_float(x) for x in design.sampling.fastest_at],
-            "max_period": _float(design.sampling.max_period),
-            "max_period_at": [_float(x) for x in design.sampling.max_period_at],
-            "rk4_step": _float(design.sampling.rk4_step),
+            "fastest_rate": finite(design.sampling.fastest_rate),
+            "fastest_at": [finite(x) for x in design.sampling.fastest_at],
+            "max_period": finite(design.sampling.max_period),
+            "max_period_at": [finite(x) for x in design.sampling.max_period_at],
+            "rk4_step": finite(design.sampling.rk4_step),
         },
         "functions": [function_ir(s) for s in design.functions],
     }
@@ -496,14 +402,14 @@ def reach(cfg: ArmConfig) -> float:
 
 def arm_ir(cfg: ArmConfig) -> dict[str, Any]:
     nominal = nominal_parameters(cfg)
-    gravity: dict[str, Any] = {"magnitude": _float(cfg.gravity.magnitude)}
+    gravity: dict[str, Any] = {"magnitude": finite(cfg.gravity.magnitude)}
     arm: dict[str, Any] = {
         "name": cfg.name,
         "n": cfg.n,
         "model": cfg.model,
         "angles": cfg.angles,
         "gravity": gravity,
-        "reach": _float(reach(cfg)),
+        "reach": finite(reach(cfg)),
         "parameters": [
             {"name": name, "size": size, "unit": unit, "doc": doc, "nominal": _matrix(nominal[name])}
             for name, size, unit, doc in PARAM_PORTS[cfg.model]
@@ -511,32 +417,32 @@ def arm_ir(cfg: ArmConfig) -> dict[str, Any]:
     }
     if cfg.chain is None:
         gravity["reference"] = cfg.gravity.reference
-        arm["angle_offset"] = _float(angle_offset(cfg.gravity.reference))
+        arm["angle_offset"] = finite(angle_offset(cfg.gravity.reference))
         arm["joints"] = [
-            {"name": f"joint{i + 1}", "kind": REVOLUTE.kind, "effort": None if lk.effort is None else _float(lk.effort)}
+            {"name": f"joint{i + 1}", "kind": REVOLUTE.kind, "effort": None if lk.effort is None else finite(lk.effort)}
             for i, lk in enumerate(cfg.links)
         ]
     else:
         ch = cfg.chain
-        gravity["vector"] = [_float(x) for x in cfg.gravity_vector]
+        gravity["vector"] = [finite(x) for x in cfg.gravity_vector]
         arm["urdf"] = {
             "file": cfg.raw["urdf"],
             "sha256": ch.sha256,
             "base_link": ch.base_link,
             "tip_link": ch.tip_link,
-            "locked_joints": {k: _float(v) for k, v in ch.locked},
+            "locked_joints": {k: finite(v) for k, v in ch.locked},
             "snapped_rotation_entries": ch.snapped,
         }
         arm["joints"] = [
             {
                 "name": j.name,
                 "kind": j.kind,
-                "effort": None if j.effort is None else _float(j.effort),
-                "lower": None if j.lower is None else _float(j.lower),
-                "upper": None if j.upper is None else _float(j.upper),
-                "velocity": None if j.velocity is None else _float(j.velocity),
-                "damping": _float(j.damping),
-                "friction": _float(j.friction),
+                "effort": None if j.effort is None else finite(j.effort),
+                "lower": None if j.lower is None else finite(j.lower),
+                "upper": None if j.upper is None else finite(j.upper),
+                "velocity": None if j.velocity is None else finite(j.velocity),
+                "damping": finite(j.damping),
+                "friction": finite(j.friction),
             }
             for j in ch.joints
         ]
@@ -545,15 +451,15 @@ def arm_ir(cfg: ArmConfig) -> dict[str, Any]:
 
 def certificate_ir(c: Certificate) -> dict[str, Any]:
     return {
-        "beta_star": _float(c.beta_star),
-        "gamma_star": _float(c.gamma_star),
-        "gamma_ctc_star": _float(c.gamma_ctc_star),
-        "r": _float(c.r),
-        "q_scale": _float(c.q_scale),
+        "beta_star": finite(c.beta_star),
+        "gamma_star": finite(c.gamma_star),
+        "gamma_ctc_star": finite(c.gamma_ctc_star),
+        "r": finite(c.r),
+        "q_scale": finite(c.q_scale),
         "method": c.method,
         "resolution": c.resolution,
         "starts": c.starts,
-        "maximiser": [_float(x) for x in c.maximiser],
+        "maximiser": [finite(x) for x in c.maximiser],
     }
 
 

@@ -192,8 +192,9 @@ def derive(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Dynam
 def ldlt_solve(m: ca.SX, b: ca.SX) -> ca.SX:
     """x = M⁻¹ b by an LDLᵀ factorisation unrolled into the graph (M symmetric positive definite).
 
-    No inverse is formed and no runtime linear algebra is needed: the graph holds n divisions,
-    O(n³) multiply-adds for the factorisation and O(n²) for the two triangular solves.
+    No inverse is formed and no runtime linear algebra is needed: the graph holds one reciprocal
+    per pivot (the IR keeps it so: design/ssa.py), O(n³) multiply-adds for the factorisation and
+    O(n²) for the two triangular solves.
     """
     n = m.shape[0]
     zero = ca.SX(0.0)

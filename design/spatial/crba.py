@@ -11,9 +11,9 @@ from collections.abc import Sequence
 
 import casadi as ca
 
-from .algebra import Scalar, Vec, add, parallel, scale, total
+from .algebra import add_inertia
 from .chain import Chain, LinkParams
-from .kinematics import force_to_parent, kinematics
+from .kinematics import force_to_parent, inertia_to_parent, kinematics
 from .regroup import regrouped
 
 
@@ -30,29 +30,17 @@ def crba(chain: Chain, params: Sequence[LinkParams], q: ca.SX) -> ca.SX:
     """
     n = len(chain.joints)
     kin = kinematics(chain, q)
-    # composite inertia of the subtree at joint i, in joint i's frame: mass, first moment m c,
-    # rotational inertia about the frame's origin
-    body = regrouped(chain, params)
-    mass: list[Scalar] = [b.mass for b in body]
-    first: list[Vec] = [b.first for b in body]
-    rot: list[list[list[Scalar]]] = [[list(row) for row in b.rot] for b in body]
+    # composite inertia of the subtree at joint i, in joint i's frame, built as the derivative
+    # algorithm (rnea_derivatives.py) builds its composites, so that a function holding both
+    # computes them, and the momenta carried below, once after CSE
+    yc = regrouped(chain, params)
     for i in reversed(range(1, n)):
         # move the subtree of i into i − 1's frame and add it
-        t = kin.offset(i)
-        hq = kin.to_parent(i, first[i])
-        rows = kin.sym_to_parent(i, rot[i])  # R I Rᵀ
-        mi = mass[i]
-        par = parallel(t, hq, mi)
-        for r in range(3):
-            for c in range(3):  # R I Rᵀ is symmetric: only its upper triangle is computed
-                lo, hi = min(r, c), max(r, c)
-                rot[i - 1][r][c] = total(rot[i - 1][r][c], rows[lo][hi], par[lo][hi])
-        first[i - 1] = add(first[i - 1], add(hq, scale(mi, t)))
-        mass[i - 1] = total(mass[i - 1], mi)
+        yc[i - 1] = add_inertia(yc[i - 1], inertia_to_parent(kin, i, yc[i]))
     m = ca.SX.zeros(n, n)
     for i, jt in enumerate(chain.joints):
         # the momentum of subtree i under a unit motion of joint i, about i's origin
-        ang, lin = jt.type.composite_momentum(jt.axis, mass[i], first[i], rot[i])
+        ang, lin = jt.type.composite_momentum(jt.axis, yc[i].mass, yc[i].first, yc[i].rot)
         m[i, i] = jt.type.project(jt.axis, (ang, lin))
         for j in reversed(range(i)):
             ang, lin = force_to_parent(kin, j + 1, (ang, lin))  # carry it to joint j's frame

@@ -7,13 +7,15 @@ import subprocess
 import sys
 from pathlib import Path
 
+import casadi as ca
+import numpy as np
 import pytest
 
-from design import ir, reference
+from design import ir, reference, ssa
 
 ROOT = Path(__file__).resolve().parents[2]
 ARM_FILES = sorted((ROOT / "design" / "arms").glob("*.toml"))
-KNOWN_OPS = {"input", "output", "const"} | set(ir.UNARY.values()) | set(ir.BINARY.values())
+KNOWN_OPS = {"input", "output", "const"} | set(ssa.UNARY.values()) | set(ssa.BINARY.values())
 
 
 def build(out: Path, seed: str, *arms) -> subprocess.CompletedProcess:
@@ -62,11 +64,48 @@ def test_ir_is_self_describing():
 def test_forward_dynamics_forms_no_inverse_and_cse_applied():
     doc = json.loads((ROOT / "design/ir/planar_6link.json").read_text())
     fd = next(f for f in doc["functions"] if f["name"] == "forward_dynamics")
-    # An LDLᵀ solve of a 6x6 system divides exactly n(n+1)/2 times (one reciprocal per pivot
-    # and one per sub-diagonal entry); a symbolic inverse would need far more.
-    assert fd["op_counts"]["div"] == 21
+    # An LDLᵀ solve of a 6x6 system inverts each pivot once: pivots 1-5 divide two or more
+    # entries, so each becomes one reciprocal; the last divides once. A symbolic inverse would
+    # need far more.
+    assert (fd["op_counts"]["inv"], fd["op_counts"].get("div", 0)) == (5, 1)
     sins = fd["op_counts"]["sin"]
     assert sins == 6, "one sine per absolute angle: common subexpressions were not eliminated"
+
+
+def test_a_shared_divisor_is_inverted_once():
+    x, d = ca.SX.sym("x", 3), ca.SX.sym("d")
+    exprs = [x[0] / d, (x[1] + 1) / d, 1 / d, x[2] / (d + 1), x[2] / d]
+    f = ca.Function("f", [x, d], [ca.vertcat(*exprs)])
+    instrs = ssa.instructions(f)
+    counts = ssa.op_counts(instrs)
+    # the graph's own 1/d is the one reciprocal; x2 / (d + 1) divides by another divisor once
+    assert (counts["inv"], counts["div"], counts["mul"]) == (1, 1, 3)
+    assert ssa.op_count(f) == sum(counts.values())
+    assert [i["out"] for i in instrs if "out" in i] == list(range(sum(1 for i in instrs if "out" in i)))
+    values = evaluate(instrs, [np.array([0.3, -1.7, 2.9]), np.array([0.7])])
+    np.testing.assert_allclose(values, np.array(f(np.array([0.3, -1.7, 2.9]), 0.7)).ravel(), rtol=4e-16, atol=0)
+
+
+def evaluate(instrs: list[dict], inputs: list[np.ndarray]) -> np.ndarray:
+    """The instruction list run in NumPy: the few ops the reciprocal test uses."""
+    t: dict[int, float] = {}
+    out: dict[int, float] = {}
+    binary = {"add": np.add, "sub": np.subtract, "mul": np.multiply, "div": np.divide}
+    for i in instrs:
+        op = i["op"]
+        if op == "input":
+            t[i["out"]] = float(inputs[i["input"]][i["nz"]])
+        elif op == "const":
+            t[i["out"]] = i["value"]
+        elif op == "inv":
+            t[i["out"]] = 1.0 / t[i["args"][0]]
+        elif op in binary:
+            t[i["out"]] = float(binary[op](t[i["args"][0]], t[i["args"][1]]))
+        elif op == "output":
+            out[i["nz"]] = t[i["arg"]]
+        else:
+            raise AssertionError(op)
+    return np.array([out[k] for k in sorted(out)])
 
 
 def test_failing_arm_leaves_output_untouched(tmp_path):

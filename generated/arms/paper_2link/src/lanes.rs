@@ -39,7 +39,7 @@ use math::F64x2;
 /// * `tau`: the applied torque: the law's, saturated at ±effort (2-vector, unit N m)
 /// * `u`: the H∞ auxiliary input (zero under computed torque) (2-vector, unit N m)
 ///
-/// Total ops: 106 (add 26, cos 2, div 3, max 2, min 2, mul 42, neg 2, sin 2, sq 5, sub 19, twice 1)
+/// Total ops: 107 (add 26, cos 2, div 1, inv 1, max 2, min 2, mul 44, neg 2, sin 2, sq 5, sub 19, twice 1)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 22 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -163,18 +163,19 @@ pub fn closed_loop_computed_torque(
     _w[6] = inertia[1];
     _w[7] = _w[9] * _w[9];
     _w[6] = math::mul_add(_w[8], _w[7], _w[6]);
-    _w[3] = _w[3] + _w[6];
     _w[5] = _w[5] * _w[11];
     _w[5] = _w[12] * _w[5];
     _w[7] = _w[5] + _w[5];
+    _w[7] = _w[6] + _w[7];
     _w[3] = _w[3] + _w[7];
     _w[7] = _w[6] + _w[5];
     _w[3] = _w[3] - _w[7];
     _w[3] = _w[3] - _w[5];
     _w[7] = armature[0];
     _w[3] = _w[3] + _w[7];
-    _w[7] = _w[2] / _w[3];
-    _w[3] = _w[5] / _w[3];
+    _w[3] = F64x2::splat(1.0_f64) / _w[3];
+    _w[7] = _w[2] * _w[3];
+    _w[3] = _w[5] * _w[3];
     _w[8] = effort[1];
     _w[9] = -_w[8];
     _w[1] = F64x2::max(_w[1], _w[9]);
@@ -226,7 +227,7 @@ pub fn closed_loop_computed_torque(
 /// * `tau`: the applied torque: the law's, saturated at ±effort (2-vector, unit N m)
 /// * `u`: the H∞ auxiliary input (zero under computed torque) (2-vector, unit N m)
 ///
-/// Total ops: 140 (add 35, cos 3, div 6, max 2, min 2, mul 59, neg 2, sin 3, sq 5, sub 22, twice 1)
+/// Total ops: 142 (add 35, cos 3, div 2, inv 2, max 2, min 2, mul 63, neg 2, sin 3, sq 5, sub 22, twice 1)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
 /// 30 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -327,7 +328,8 @@ pub fn closed_loop_hinf_torque(
     _w[17] = math::mul_add(_w[18], _w[14], _w[17]);
     _w[16] = _w[16] + _w[17];
     _w[17] = r;
-    _w[16] = _w[16] / _w[17];
+    _w[17] = F64x2::splat(1.0_f64) / _w[17];
+    _w[16] = _w[16] * _w[17];
     _w[18] = _w[13] * _w[16];
     _w[4] = _w[4] * _w[7];
     _w[4] = _w[10] * _w[4];
@@ -343,7 +345,7 @@ pub fn closed_loop_hinf_torque(
     _w[6] = p22[1][1];
     _w[1] = math::mul_add(_w[6], _w[14], _w[1]);
     _w[0] = _w[0] + _w[1];
-    _w[0] = _w[0] / _w[17];
+    _w[0] = _w[0] * _w[17];
     _w[0] = math::mul_add(-_w[4], _w[16], _w[0]);
     _w[1] = math::mul_add(-_w[2], _w[4], _w[10]);
     _w[0] = _w[0] / _w[1];
@@ -381,18 +383,19 @@ pub fn closed_loop_hinf_torque(
     _w[12] = inertia[1];
     _w[7] = _w[7] * _w[7];
     _w[6] = math::mul_add(_w[6], _w[7], _w[12]);
-    _w[4] = _w[4] + _w[6];
     _w[5] = _w[5] * _w[8];
     _w[5] = _w[10] * _w[5];
     _w[7] = _w[5] + _w[5];
+    _w[7] = _w[6] + _w[7];
     _w[4] = _w[4] + _w[7];
     _w[7] = _w[6] + _w[5];
     _w[4] = _w[4] - _w[7];
     _w[4] = _w[4] - _w[5];
     _w[7] = armature[0];
     _w[4] = _w[4] + _w[7];
-    _w[7] = _w[3] / _w[4];
-    _w[4] = _w[5] / _w[4];
+    _w[4] = F64x2::splat(1.0_f64) / _w[4];
+    _w[7] = _w[3] * _w[4];
+    _w[4] = _w[5] * _w[4];
     _w[8] = _w[9] + _w[0];
     _w[9] = effort[1];
     _w[10] = -_w[9];

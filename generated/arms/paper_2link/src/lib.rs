@@ -36,7 +36,7 @@ pub const N: usize = 2;
 
 /// SHA-256 of the model this module was generated from: the arm and every function's graph, not the
 /// controller design (the IR's `model_hash`). A program that reads a design from the IR checks it.
-pub const MODEL_HASH: &str = "a3b5b775a3a6dfad72d9906f5e45e688290c86931d40b42fd172c34da5020a82";
+pub const MODEL_HASH: &str = "9a989a10cd9a34182c1673bfcb484284583f7a2d19663eeadcfc22db13672bb1";
 
 /// The joints' names, in chain order.
 pub const JOINTS: [&str; 2] = ["joint1", "joint2"];
@@ -165,7 +165,7 @@ pub const MAX_CONTROL_PERIOD_AT: [f64; 2] = [
 /// The largest RK4 step that keeps the fastest mode stable (unit s); accuracy may need less.
 pub const RK4_STEP_MAX: f64 = 0.24797301432459395_f64;
 
-/// Mass matrix M(q) = ∂²T/∂q̇². From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 9, recursive 9).
+/// Mass matrix M(q) = ∂²T/∂q̇². From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 9, recursive 10).
 ///
 /// # Arguments
 ///
@@ -369,7 +369,7 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 53, recursive 40).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 53, recursive 42).
 ///
 /// # Arguments
 ///
@@ -381,7 +381,7 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
 ///
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
-/// Total ops: 40 (add 7, cos 2, div 3, mul 15, sin 2, sq 2, sub 9)
+/// Total ops: 42 (add 8, cos 2, div 1, inv 1, mul 17, sin 2, sq 2, sub 9)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 9 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -414,17 +414,18 @@ pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2]
     _w[0] = math::mul_add(_w[6], _w[1], _w[0]);
     _w[0] = _w[3] - _w[0];
     _w[0] = _w[4] - _w[0];
-    _w[1] = 480.0_f64;
-    _w[4] = 320.0_f64;
-    _w[1] = math::mul_add(_w[4], _w[2], _w[1]);
+    _w[1] = 320.0_f64;
     _w[4] = 160.0_f64;
+    _w[5] = math::mul_add(_w[1], _w[2], _w[4]);
+    _w[1] = _w[1] + _w[5];
     _w[2] = math::mul_add(_w[4], _w[2], _w[4]);
     _w[1] = _w[1] - _w[2];
     _w[5] = -160.0_f64;
     _w[2] = _w[2] + _w[5];
     _w[1] = _w[1] - _w[2];
-    _w[5] = _w[0] / _w[1];
-    _w[1] = _w[2] / _w[1];
+    _w[1] = 1.0_f64 / _w[1];
+    _w[5] = _w[0] * _w[1];
+    _w[1] = _w[2] * _w[1];
     _w[6] = tau[1];
     _w[3] = _w[6] + _w[3];
     _w[0] = math::mul_add(-_w[1], _w[0], _w[3]);
@@ -613,7 +614,7 @@ pub fn inverse_dynamics_dqd(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
     did_dqd
 }
 
-/// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 144, ad_recursive 102, minv_id_lagrangian 137, minv_id_recursive 99, minv_id_recursive_cm 104, minv_id_recursive_cm_base 125).
+/// ∂q̈/∂q of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 145, ad_recursive 105, minv_id_lagrangian 138, minv_id_recursive 100, minv_id_recursive_cm 105, minv_id_recursive_cm_base 126).
 ///
 /// # Arguments
 ///
@@ -625,7 +626,7 @@ pub fn inverse_dynamics_dqd(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
 ///
 /// * `dfd_dq`: ∂FD/∂q (2x2 matrix, row-major, unit 1/s^2)
 ///
-/// Total ops: 99 (add 11, cos 3, div 3, mul 55, neg 3, sin 3, sq 2, sub 19)
+/// Total ops: 100 (add 11, cos 3, inv 1, mul 58, neg 3, sin 3, sq 2, sub 19)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
 /// 23 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -686,7 +687,8 @@ pub fn forward_dynamics_dq(
     _w[0] = math::mul_add(_w[13], _w[0], _w[3]);
     _w[0] = math::mul_add(-_w[18], _w[9], _w[0]);
     _w[3] = math::mul_add(-_w[17], _w[18], _w[11]);
-    _w[0] = _w[0] / _w[3];
+    _w[3] = 1.0_f64 / _w[3];
+    _w[0] = _w[0] * _w[3];
     _w[9] = math::mul_add(-_w[18], _w[0], _w[16]);
     _w[11] = 9.81_f64;
     _w[1] = _w[11] * _w[1];
@@ -711,7 +713,7 @@ pub fn forward_dynamics_dq(
     _w[4] = _w[4] - _w[1];
     _w[5] = _w[6] * _w[4];
     _w[1] = math::mul_add(-_w[18], _w[4], _w[1]);
-    _w[1] = _w[1] / _w[3];
+    _w[1] = _w[1] * _w[3];
     _w[4] = math::mul_add(-_w[18], _w[1], _w[5]);
     _w[4] = -_w[4];
     dfd_dq[0][0] = _w[4];
@@ -722,7 +724,7 @@ pub fn forward_dynamics_dq(
     _w[1] = _w[18] * _w[2];
     _w[2] = _w[9] + _w[11];
     _w[1] = math::mul_add(-_w[7], _w[2], _w[1]);
-    _w[1] = _w[1] / _w[3];
+    _w[1] = _w[1] * _w[3];
     _w[0] = math::mul_add(_w[18], _w[1], _w[0]);
     dfd_dq[0][1] = _w[0];
     _w[0] = -_w[1];
@@ -730,7 +732,7 @@ pub fn forward_dynamics_dq(
     dfd_dq
 }
 
-/// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). By CasADi's AD (ca.jacobian) of the recursive forward dynamics. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 81, ad_recursive 28, minv_id_lagrangian 83, minv_id_recursive 29, minv_id_recursive_cm 47, minv_id_recursive_cm_base 74).
+/// ∂q̈/∂q̇ of the forward dynamics q̈ = FD(q, q̇, τ) (n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 82, ad_recursive 31, minv_id_lagrangian 84, minv_id_recursive 30, minv_id_recursive_cm 48, minv_id_recursive_cm_base 75).
 ///
 /// # Arguments
 ///
@@ -742,9 +744,9 @@ pub fn forward_dynamics_dq(
 ///
 /// * `dfd_dqd`: ∂FD/∂q̇ (2x2 matrix, row-major, unit 1/s)
 ///
-/// Total ops: 28 (add 4, cos 1, div 4, mul 12, neg 2, sin 1, sub 4)
-/// Each sin/cos pair of one angle is one `math::sincos` (1 here).
-/// 4 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// Total ops: 30 (add 2, cos 2, inv 1, mul 18, neg 2, sin 3, sub 2)
+/// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
+/// 3 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics_dqd(
@@ -755,49 +757,49 @@ pub fn forward_dynamics_dqd(
     let _ = tau;
     let mut _w = [0.0_f64; 8];
     let mut dfd_dqd = [[0.0_f64; 2]; 2];
-    _w[0] = 160.0_f64;
+    _w[0] = q[0];
     _w[1] = q[1];
-    _w[2] = q[0];
-    _w[1] = _w[1] - _w[2];
-    (_w[1], _w[2]) = math::sincos(_w[1]);
-    _w[3] = math::mul_add(_w[0], _w[2], _w[0]);
-    _w[4] = -160.0_f64;
-    _w[4] = _w[3] + _w[4];
-    _w[5] = 480.0_f64;
-    _w[6] = 320.0_f64;
-    _w[2] = math::mul_add(_w[6], _w[2], _w[5]);
-    _w[2] = _w[2] - _w[3];
-    _w[2] = _w[2] - _w[4];
-    _w[3] = _w[4] / _w[2];
-    _w[5] = 40.0_f64;
-    _w[6] = 8.0_f64;
-    _w[7] = qd[0];
-    _w[6] = _w[6] * _w[7];
-    _w[6] = _w[1] * _w[6];
-    _w[5] = _w[5] * _w[6];
-    _w[0] = math::mul_add(-_w[4], _w[3], _w[0]);
-    _w[4] = _w[5] / _w[0];
-    _w[5] = _w[3] * _w[4];
-    dfd_dqd[0][0] = _w[5];
-    _w[4] = -_w[4];
-    dfd_dqd[1][0] = _w[4];
-    _w[4] = 4.0_f64;
-    _w[5] = 80.0_f64;
-    _w[6] = qd[1];
-    _w[5] = _w[5] * _w[6];
+    ([_w[2], _w[3]], [_w[4], _w[5]]) = math::sincos2([_w[0], _w[1]]);
+    _w[6] = 0.003125_f64;
+    _w[7] = 160.0_f64;
+    _w[4] = _w[4] * _w[5];
+    _w[4] = _w[7] * _w[4];
+    _w[2] = _w[2] * _w[3];
+    _w[2] = math::mul_add(_w[7], _w[2], _w[4]);
+    _w[3] = _w[6] * _w[2];
+    _w[4] = 40.0_f64;
+    _w[0] = _w[1] - _w[0];
+    _w[0] = math::sin(_w[0]);
+    _w[1] = 8.0_f64;
+    _w[5] = qd[0];
     _w[1] = _w[1] * _w[5];
+    _w[1] = _w[0] * _w[1];
     _w[1] = _w[4] * _w[1];
-    _w[2] = _w[1] / _w[2];
-    _w[1] = _w[3] * _w[1];
-    _w[0] = _w[1] / _w[0];
-    _w[1] = math::mul_add(_w[3], _w[0], _w[2]);
+    _w[2] = math::mul_add(-_w[2], _w[3], _w[7]);
+    _w[2] = 1.0_f64 / _w[2];
+    _w[1] = _w[1] * _w[2];
+    _w[4] = _w[3] * _w[1];
+    dfd_dqd[0][0] = _w[4];
+    _w[1] = -_w[1];
+    dfd_dqd[1][0] = _w[1];
+    _w[1] = 0.0125_f64;
+    _w[4] = 80.0_f64;
+    _w[5] = qd[1];
+    _w[4] = _w[4] * _w[5];
+    _w[0] = _w[0] * _w[4];
+    _w[1] = _w[1] * _w[0];
+    _w[4] = 4.0_f64;
+    _w[0] = _w[4] * _w[0];
+    _w[0] = _w[3] * _w[0];
+    _w[0] = _w[0] * _w[2];
+    _w[1] = math::mul_add(_w[3], _w[0], _w[1]);
     dfd_dqd[0][1] = _w[1];
     _w[0] = -_w[0];
     dfd_dqd[1][1] = _w[0];
     dfd_dqd
 }
 
-/// M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite). By CasADi's AD of the forward dynamics in τ (it is affine in τ). From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 17, ad_recursive 18, ldlt 17).
+/// M(q)⁻¹, which is also ∂FD/∂τ (n × n, symmetric positive definite). By CasADi's AD of the forward dynamics in τ (it is affine in τ). From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 17, ad_recursive 19, ldlt 17, ldlt_lower 17).
 ///
 /// # Arguments
 ///
@@ -933,7 +935,7 @@ pub fn inverse_dynamics_derivatives(
     (did_dq, did_dqd, m)
 }
 
-/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 195, ad_recursive 123, minv_id_lagrangian 186, minv_id_recursive 117, minv_id_recursive+ad_recursive+ad_lagrangian 129, minv_id_recursive_cm 138, minv_id_recursive_cm_base 172).
+/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 195, ad_recursive 124, minv_id_lagrangian 186, minv_id_recursive 117, minv_id_recursive+minv_id_recursive+ad_lagrangian 119, minv_id_recursive_cm 138, minv_id_recursive_cm_base 172).
 ///
 /// # Arguments
 ///
@@ -947,7 +949,7 @@ pub fn inverse_dynamics_derivatives(
 /// * `dfd_dqd`: ∂FD/∂q̇ (2x2 matrix, row-major, unit 1/s)
 /// * `minv`: M(q)⁻¹ = ∂FD/∂τ (2x2 matrix, row-major, unit 1/(kg m^2))
 ///
-/// Total ops: 117 (add 13, cos 3, div 6, inv 1, mul 66, neg 4, sin 3, sq 2, sub 19)
+/// Total ops: 117 (add 13, cos 3, inv 1, mul 72, neg 4, sin 3, sq 2, sub 19)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
 /// 25 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -1010,7 +1012,8 @@ pub fn forward_dynamics_derivatives(
     _w[0] = math::mul_add(_w[13], _w[0], _w[3]);
     _w[0] = math::mul_add(-_w[18], _w[9], _w[0]);
     _w[3] = math::mul_add(-_w[17], _w[18], _w[11]);
-    _w[0] = _w[0] / _w[3];
+    _w[3] = 1.0_f64 / _w[3];
+    _w[0] = _w[0] * _w[3];
     _w[9] = math::mul_add(-_w[18], _w[0], _w[16]);
     _w[11] = 9.81_f64;
     _w[1] = _w[11] * _w[1];
@@ -1035,7 +1038,7 @@ pub fn forward_dynamics_derivatives(
     _w[4] = _w[4] - _w[1];
     _w[13] = _w[6] * _w[4];
     _w[1] = math::mul_add(_w[18], _w[4], -_w[1]);
-    _w[1] = _w[1] / _w[3];
+    _w[1] = _w[1] * _w[3];
     _w[4] = math::mul_add(_w[18], _w[1], _w[13]);
     _w[4] = -_w[4];
     dfd_dq[0][0] = _w[4];
@@ -1045,7 +1048,7 @@ pub fn forward_dynamics_derivatives(
     _w[4] = _w[9] + _w[11];
     _w[4] = _w[7] * _w[4];
     _w[4] = math::mul_add(-_w[18], _w[5], _w[4]);
-    _w[4] = _w[4] / _w[3];
+    _w[4] = _w[4] * _w[3];
     _w[0] = math::mul_add(-_w[18], _w[4], _w[0]);
     dfd_dq[0][1] = _w[0];
     dfd_dq[1][1] = _w[4];
@@ -1053,7 +1056,7 @@ pub fn forward_dynamics_derivatives(
     _w[0] = _w[0] * _w[12];
     _w[0] = _w[2] * _w[0];
     _w[0] = _w[7] * _w[0];
-    _w[0] = _w[0] / _w[3];
+    _w[0] = _w[0] * _w[3];
     _w[4] = _w[18] * _w[0];
     dfd_dqd[0][0] = _w[4];
     _w[0] = -_w[0];
@@ -1064,19 +1067,18 @@ pub fn forward_dynamics_derivatives(
     _w[1] = _w[1] * _w[0];
     _w[0] = _w[8] * _w[0];
     _w[0] = _w[18] * _w[0];
-    _w[0] = _w[0] / _w[3];
+    _w[0] = _w[0] * _w[3];
     _w[1] = math::mul_add(_w[18], _w[0], _w[1]);
     dfd_dqd[0][1] = _w[1];
     _w[0] = -_w[0];
     dfd_dqd[1][1] = _w[0];
-    _w[0] = _w[18] / _w[3];
+    _w[0] = _w[18] * _w[3];
     _w[1] = math::mul_add(_w[18], _w[0], _w[6]);
     minv[0][0] = _w[1];
     _w[0] = -_w[0];
     minv[1][0] = _w[0];
     minv[0][1] = _w[0];
-    _w[0] = 1.0_f64 / _w[3];
-    minv[1][1] = _w[0];
+    minv[1][1] = _w[3];
     (dfd_dq, dfd_dqd, minv)
 }
 
@@ -1187,7 +1189,7 @@ pub fn computed_torque(
     tau
 }
 
-/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė). From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 34, recursive 34).
+/// Global H∞ auxiliary input, eq. (8): u = (1/r) M(q)⁻¹ (P₂₁ e + P₂₂ ė). From the energies (Lagrangian derivation). The cheapest of the derivations measured after CSE (ops: lagrangian 35, recursive 37).
 ///
 /// # Arguments
 ///
@@ -1204,7 +1206,7 @@ pub fn computed_torque(
 ///
 /// * `u`: auxiliary torque (2-vector, unit N m)
 ///
-/// Total ops: 34 (add 7, cos 2, div 3, mul 17, sin 2, sub 3)
+/// Total ops: 35 (add 7, cos 2, div 1, inv 1, mul 19, sin 2, sub 3)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 8 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -1241,7 +1243,8 @@ pub fn hinf_auxiliary(
     _w[7] = math::mul_add(_w[10], _w[11], _w[7]);
     _w[5] = _w[5] + _w[7];
     _w[7] = r;
-    _w[5] = _w[5] / _w[7];
+    _w[7] = 1.0_f64 / _w[7];
+    _w[5] = _w[5] * _w[7];
     _w[10] = _w[4] * _w[5];
     _w[12] = 160.0_f64;
     _w[2] = _w[2] * _w[3];
@@ -1258,7 +1261,7 @@ pub fn hinf_auxiliary(
     _w[4] = p22[1][1];
     _w[3] = math::mul_add(_w[4], _w[11], _w[3]);
     _w[2] = _w[2] + _w[3];
-    _w[2] = _w[2] / _w[7];
+    _w[2] = _w[2] * _w[7];
     _w[2] = math::mul_add(-_w[1], _w[5], _w[2]);
     _w[0] = math::mul_add(-_w[0], _w[1], _w[12]);
     _w[0] = _w[2] / _w[0];
@@ -1268,7 +1271,7 @@ pub fn hinf_auxiliary(
     u
 }
 
-/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 97, recursive 85).
+/// Global H∞ tracking law, eq. (9): τ = computed_torque(...) + u, u from eq. (8). By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The cheapest of the derivations measured after CSE (ops: lagrangian 98, recursive 88).
 ///
 /// # Arguments
 ///
@@ -1287,7 +1290,7 @@ pub fn hinf_auxiliary(
 ///
 /// * `tau`: joint torques (2-vector, unit N m)
 ///
-/// Total ops: 85 (add 22, cos 2, div 5, mul 36, sin 2, sq 2, sub 16)
+/// Total ops: 88 (add 23, cos 2, div 1, inv 2, mul 40, sin 2, sq 2, sub 16)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 20 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -1377,16 +1380,18 @@ pub fn hinf_torque(
     _w[7] = math::mul_add(_w[8], _w[12], _w[7]);
     _w[4] = _w[4] + _w[7];
     _w[7] = r;
-    _w[4] = _w[4] / _w[7];
-    _w[8] = 480.0_f64;
-    _w[6] = math::mul_add(_w[6], _w[5], _w[8]);
+    _w[7] = 1.0_f64 / _w[7];
+    _w[4] = _w[4] * _w[7];
+    _w[8] = math::mul_add(_w[6], _w[5], _w[11]);
+    _w[6] = _w[6] + _w[8];
     _w[5] = math::mul_add(_w[11], _w[5], _w[11]);
     _w[6] = _w[6] - _w[5];
     _w[8] = -160.0_f64;
     _w[5] = _w[5] + _w[8];
     _w[6] = _w[6] - _w[5];
-    _w[8] = _w[4] / _w[6];
-    _w[6] = _w[5] / _w[6];
+    _w[6] = 1.0_f64 / _w[6];
+    _w[8] = _w[4] * _w[6];
+    _w[6] = _w[5] * _w[6];
     _w[10] = p21[1][0];
     _w[0] = _w[10] * _w[0];
     _w[10] = p21[1][1];
@@ -1396,7 +1401,7 @@ pub fn hinf_torque(
     _w[9] = p22[1][1];
     _w[1] = math::mul_add(_w[9], _w[12], _w[1]);
     _w[0] = _w[0] + _w[1];
-    _w[0] = _w[0] / _w[7];
+    _w[0] = _w[0] * _w[7];
     _w[0] = math::mul_add(-_w[6], _w[4], _w[0]);
     _w[1] = math::mul_add(-_w[5], _w[6], _w[11]);
     _w[0] = _w[0] / _w[1];
@@ -1730,7 +1735,7 @@ pub fn inverse_dynamics_param(
     tau
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 66, recursive 56).
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − G(q)), by an LDLᵀ solve unrolled into the code. By the recursive spatial algorithms of a chain of z-axis joints (see design/spatial/). The physical parameters are runtime arguments. The cheapest of the derivations measured after CSE (ops: lagrangian 67, recursive 57).
 ///
 /// # Arguments
 ///
@@ -1747,7 +1752,7 @@ pub fn inverse_dynamics_param(
 ///
 /// * `qdd`: joint accelerations (2-vector, unit rad/s^2)
 ///
-/// Total ops: 56 (add 13, cos 2, div 3, mul 21, sin 2, sq 5, sub 9, twice 1)
+/// Total ops: 57 (add 13, cos 2, div 1, inv 1, mul 23, sin 2, sq 5, sub 9, twice 1)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 11 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -1802,18 +1807,19 @@ pub fn forward_dynamics_param(
     _w[4] = inertia[1];
     _w[6] = _w[6] * _w[6];
     _w[4] = math::mul_add(_w[5], _w[6], _w[4]);
-    _w[1] = _w[1] + _w[4];
     _w[2] = _w[2] * _w[7];
     _w[2] = _w[10] * _w[2];
     _w[5] = _w[2] + _w[2];
+    _w[5] = _w[4] + _w[5];
     _w[1] = _w[1] + _w[5];
     _w[5] = _w[4] + _w[2];
     _w[1] = _w[1] - _w[5];
     _w[1] = _w[1] - _w[2];
     _w[5] = armature[0];
     _w[1] = _w[1] + _w[5];
-    _w[5] = _w[0] / _w[1];
-    _w[1] = _w[2] / _w[1];
+    _w[1] = 1.0_f64 / _w[1];
+    _w[5] = _w[0] * _w[1];
+    _w[1] = _w[2] * _w[1];
     _w[6] = tau[1];
     _w[3] = _w[6] + _w[3];
     _w[0] = math::mul_add(-_w[1], _w[0], _w[3]);
@@ -1989,7 +1995,7 @@ pub fn potential_energy_param(
 /// * `tau`: the applied torque: the law's, saturated at ±effort (2-vector, unit N m)
 /// * `u`: the H∞ auxiliary input (zero under computed torque) (2-vector, unit N m)
 ///
-/// Total ops: 106 (add 26, cos 2, div 3, max 2, min 2, mul 42, neg 2, sin 2, sq 5, sub 19, twice 1)
+/// Total ops: 107 (add 26, cos 2, div 1, inv 1, max 2, min 2, mul 44, neg 2, sin 2, sq 5, sub 19, twice 1)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (2 here, in 1 `sincos2` pairs).
 /// 22 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -2113,18 +2119,19 @@ pub fn closed_loop_computed_torque(
     _w[6] = inertia[1];
     _w[7] = _w[9] * _w[9];
     _w[6] = math::mul_add(_w[8], _w[7], _w[6]);
-    _w[3] = _w[3] + _w[6];
     _w[5] = _w[5] * _w[11];
     _w[5] = _w[12] * _w[5];
     _w[7] = _w[5] + _w[5];
+    _w[7] = _w[6] + _w[7];
     _w[3] = _w[3] + _w[7];
     _w[7] = _w[6] + _w[5];
     _w[3] = _w[3] - _w[7];
     _w[3] = _w[3] - _w[5];
     _w[7] = armature[0];
     _w[3] = _w[3] + _w[7];
-    _w[7] = _w[2] / _w[3];
-    _w[3] = _w[5] / _w[3];
+    _w[3] = 1.0_f64 / _w[3];
+    _w[7] = _w[2] * _w[3];
+    _w[3] = _w[5] * _w[3];
     _w[8] = effort[1];
     _w[9] = -_w[8];
     _w[1] = f64::max(_w[1], _w[9]);
@@ -2148,7 +2155,7 @@ pub fn closed_loop_computed_torque(
     (qdd, tau, u)
 }
 
-/// The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). By the chain rule through the plant: M_p⁻¹ (∂τ/∂x − ∂ID_p/∂x) at the loop's q̈, ∂τ and ∂ID_p by AD, M_p⁻¹ by one unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad 300, chain 294).
+/// The Jacobian of closed_loop_computed_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). By the chain rule through the plant: M_p⁻¹ (∂τ/∂x − ∂ID_p/∂x) at the loop's q̈, ∂τ and ∂ID_p by AD, M_p⁻¹ by one unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad 300, chain 295).
 ///
 /// # Arguments
 ///
@@ -2178,7 +2185,7 @@ pub fn closed_loop_computed_torque(
 /// * `dtau_dq`: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints (2x2 matrix, row-major, unit N m/rad)
 /// * `dtau_dqd`: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints (2x2 matrix, row-major, unit N m s/rad)
 ///
-/// Total ops: 294 (add 63, cos 3, div 17, inv 2, le 8, max 2, min 2, mul 134, neg 6, sin 3, sq 5, sub 46, twice 3)
+/// Total ops: 295 (add 63, cos 3, div 5, inv 3, le 8, max 2, min 2, mul 146, neg 6, sin 3, sq 5, sub 46, twice 3)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
 /// 61 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -2335,18 +2342,19 @@ pub fn closed_loop_computed_torque_jacobian(
     _w[44] = inertia[1];
     _w[45] = _w[19] * _w[19];
     _w[15] = math::mul_add(_w[15], _w[45], _w[44]);
-    _w[38] = _w[38] + _w[15];
     _w[45] = _w[5] * _w[36];
     _w[45] = _w[33] * _w[45];
     _w[46] = _w[45] + _w[45];
+    _w[46] = _w[15] + _w[46];
     _w[38] = _w[38] + _w[46];
     _w[46] = _w[15] + _w[45];
     _w[38] = _w[38] - _w[46];
     _w[38] = _w[38] - _w[45];
     _w[46] = armature[0];
     _w[38] = _w[38] + _w[46];
-    _w[47] = _w[27] / _w[38];
-    _w[38] = _w[45] / _w[38];
+    _w[38] = 1.0_f64 / _w[38];
+    _w[47] = _w[27] * _w[38];
+    _w[38] = _w[45] * _w[38];
     _w[48] = effort[1];
     _w[49] = -_w[48];
     _w[50] = f64::max(_w[1], _w[49]);
@@ -2378,12 +2386,13 @@ pub fn closed_loop_computed_torque_jacobian(
     _w[30] = math::mul_add(_w[40], _w[39], _w[43]);
     _w[30] = math::mul_add(_w[41], _w[33], _w[30]);
     _w[30] = _w[30] + _w[46];
-    _w[35] = _w[25] / _w[30];
+    _w[30] = 1.0_f64 / _w[30];
+    _w[35] = _w[25] * _w[30];
     _w[38] = _w[41] * _w[19];
     _w[4] = _w[4] * _w[7];
     _w[2] = math::mul_add(_w[2], _w[6], _w[4]);
     _w[2] = _w[38] * _w[2];
-    _w[4] = _w[2] / _w[30];
+    _w[4] = _w[2] * _w[30];
     _w[6] = f64::from(u8::from(_w[50] <= _w[48]));
     _w[7] = f64::from(u8::from(_w[48] <= _w[50]));
     _w[7] = _w[6] + _w[7];
@@ -2399,7 +2408,8 @@ pub fn closed_loop_computed_torque_jacobian(
     _w[19] = math::mul_add(_w[36], _w[19], _w[44]);
     _w[19] = _w[19] + _w[37];
     _w[2] = math::mul_add(-_w[2], _w[4], _w[19]);
-    _w[19] = _w[25] / _w[2];
+    _w[2] = 1.0_f64 / _w[2];
+    _w[19] = _w[25] * _w[2];
     _w[25] = math::mul_add(-_w[4], _w[19], _w[35]);
     dqdd_dq[0][0] = _w[25];
     dqdd_dq[1][0] = _w[19];
@@ -2417,13 +2427,13 @@ pub fn closed_loop_computed_torque_jacobian(
     _w[0] = _w[17] * _w[0];
     _w[0] = _w[34] * _w[0];
     _w[15] = _w[0] + _w[15];
-    _w[18] = _w[15] / _w[30];
+    _w[18] = _w[15] * _w[30];
     _w[19] = _w[26] + _w[28];
     _w[9] = _w[1] * _w[9];
     _w[9] = _w[6] * _w[9];
     _w[19] = math::mul_add(_w[36], _w[19], -_w[9]);
     _w[15] = math::mul_add(-_w[4], _w[15], _w[19]);
-    _w[15] = _w[15] / _w[2];
+    _w[15] = _w[15] * _w[2];
     _w[18] = math::mul_add(-_w[4], _w[15], _w[18]);
     dqdd_dq[0][1] = _w[18];
     dqdd_dq[1][1] = _w[15];
@@ -2441,7 +2451,7 @@ pub fn closed_loop_computed_torque_jacobian(
     _w[10] = _w[10] - _w[15];
     _w[10] = _w[17] * _w[10];
     _w[10] = _w[34] * _w[10];
-    _w[18] = _w[10] / _w[30];
+    _w[18] = _w[10] * _w[30];
     _w[15] = _w[1] * _w[15];
     _w[15] = _w[6] * _w[15];
     _w[12] = _w[12] + _w[12];
@@ -2449,7 +2459,7 @@ pub fn closed_loop_computed_torque_jacobian(
     _w[12] = _w[3] * _w[12];
     _w[12] = math::mul_add(-_w[36], _w[12], _w[15]);
     _w[12] = math::mul_add(-_w[4], _w[10], _w[12]);
-    _w[12] = _w[12] / _w[2];
+    _w[12] = _w[12] * _w[2];
     _w[18] = math::mul_add(-_w[4], _w[12], _w[18]);
     dqdd_dqd[0][0] = _w[18];
     dqdd_dqd[1][0] = _w[12];
@@ -2471,23 +2481,21 @@ pub fn closed_loop_computed_torque_jacobian(
     _w[8] = _w[36] * _w[8];
     _w[3] = _w[3] * _w[8];
     _w[3] = math::mul_add(_w[33], _w[3], _w[5]);
-    _w[8] = _w[3] / _w[30];
+    _w[8] = _w[3] * _w[30];
     _w[1] = _w[1] * _w[12];
     _w[1] = _w[6] * _w[1];
     _w[3] = math::mul_add(_w[4], _w[3], _w[1]);
-    _w[3] = _w[3] / _w[2];
+    _w[3] = _w[3] * _w[2];
     _w[6] = math::mul_add(_w[4], _w[3], _w[8]);
     dqdd_dqd[0][1] = _w[6];
     _w[3] = -_w[3];
     dqdd_dqd[1][1] = _w[3];
-    _w[3] = 1.0_f64 / _w[30];
-    _w[6] = _w[4] / _w[2];
-    _w[3] = math::mul_add(_w[4], _w[6], _w[3]);
-    dqdd_dtau[0][0] = _w[3];
-    _w[3] = -_w[6];
+    _w[3] = _w[4] * _w[2];
+    _w[4] = math::mul_add(_w[4], _w[3], _w[30]);
+    dqdd_dtau[0][0] = _w[4];
+    _w[3] = -_w[3];
     dqdd_dtau[1][0] = _w[3];
     dqdd_dtau[0][1] = _w[3];
-    _w[2] = 1.0_f64 / _w[2];
     dqdd_dtau[1][1] = _w[2];
     dtau_dq[0][0] = _w[13];
     dtau_dq[1][0] = _w[7];
@@ -2530,7 +2538,7 @@ pub fn closed_loop_computed_torque_jacobian(
 /// * `tau`: the applied torque: the law's, saturated at ±effort (2-vector, unit N m)
 /// * `u`: the H∞ auxiliary input (zero under computed torque) (2-vector, unit N m)
 ///
-/// Total ops: 140 (add 35, cos 3, div 6, max 2, min 2, mul 59, neg 2, sin 3, sq 5, sub 22, twice 1)
+/// Total ops: 142 (add 35, cos 3, div 2, inv 2, max 2, min 2, mul 63, neg 2, sin 3, sq 5, sub 22, twice 1)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
 /// 30 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -2631,7 +2639,8 @@ pub fn closed_loop_hinf_torque(
     _w[17] = math::mul_add(_w[18], _w[14], _w[17]);
     _w[16] = _w[16] + _w[17];
     _w[17] = r;
-    _w[16] = _w[16] / _w[17];
+    _w[17] = 1.0_f64 / _w[17];
+    _w[16] = _w[16] * _w[17];
     _w[18] = _w[13] * _w[16];
     _w[4] = _w[4] * _w[7];
     _w[4] = _w[10] * _w[4];
@@ -2647,7 +2656,7 @@ pub fn closed_loop_hinf_torque(
     _w[6] = p22[1][1];
     _w[1] = math::mul_add(_w[6], _w[14], _w[1]);
     _w[0] = _w[0] + _w[1];
-    _w[0] = _w[0] / _w[17];
+    _w[0] = _w[0] * _w[17];
     _w[0] = math::mul_add(-_w[4], _w[16], _w[0]);
     _w[1] = math::mul_add(-_w[2], _w[4], _w[10]);
     _w[0] = _w[0] / _w[1];
@@ -2685,18 +2694,19 @@ pub fn closed_loop_hinf_torque(
     _w[12] = inertia[1];
     _w[7] = _w[7] * _w[7];
     _w[6] = math::mul_add(_w[6], _w[7], _w[12]);
-    _w[4] = _w[4] + _w[6];
     _w[5] = _w[5] * _w[8];
     _w[5] = _w[10] * _w[5];
     _w[7] = _w[5] + _w[5];
+    _w[7] = _w[6] + _w[7];
     _w[4] = _w[4] + _w[7];
     _w[7] = _w[6] + _w[5];
     _w[4] = _w[4] - _w[7];
     _w[4] = _w[4] - _w[5];
     _w[7] = armature[0];
     _w[4] = _w[4] + _w[7];
-    _w[7] = _w[3] / _w[4];
-    _w[4] = _w[5] / _w[4];
+    _w[4] = 1.0_f64 / _w[4];
+    _w[7] = _w[3] * _w[4];
+    _w[4] = _w[5] * _w[4];
     _w[8] = _w[9] + _w[0];
     _w[9] = effort[1];
     _w[10] = -_w[9];
@@ -2720,7 +2730,7 @@ pub fn closed_loop_hinf_torque(
     (qdd, tau, u)
 }
 
-/// The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). By the chain rule through the plant: M_p⁻¹ (∂τ/∂x − ∂ID_p/∂x) at the loop's q̈, ∂τ and ∂ID_p by AD, M_p⁻¹ by one unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad 402, chain 392).
+/// The Jacobian of closed_loop_hinf_torque at a frozen reference, its inputs exactly: ∂q̈/∂q, ∂q̈/∂q̇ of the plant's acceleration, ∂q̈/∂τ_ext = M_p⁻¹, and ∂τ/∂q, ∂τ/∂q̇ of the applied, saturated torque (each n × n, row i joint i). By the chain rule through the plant: M_p⁻¹ (∂τ/∂x − ∂ID_p/∂x) at the loop's q̈, ∂τ and ∂ID_p by AD, M_p⁻¹ by one unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad 404, chain 395).
 ///
 /// # Arguments
 ///
@@ -2750,9 +2760,9 @@ pub fn closed_loop_hinf_torque(
 /// * `dtau_dq`: ∂τ/∂q of the applied (saturated) torque; zero rows on saturated joints (2x2 matrix, row-major, unit N m/rad)
 /// * `dtau_dqd`: ∂τ/∂q̇ of the applied (saturated) torque; zero rows on saturated joints (2x2 matrix, row-major, unit N m s/rad)
 ///
-/// Total ops: 392 (add 83, cos 3, div 33, inv 2, le 8, max 2, min 2, mul 181, neg 3, sin 3, sq 5, sub 64, twice 3)
+/// Total ops: 395 (add 83, cos 3, div 5, inv 5, le 8, max 2, min 2, mul 209, neg 3, sin 3, sq 5, sub 64, twice 3)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
-/// 84 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 86 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn closed_loop_hinf_torque_jacobian(
@@ -2853,7 +2863,8 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[40] = math::mul_add(_w[41], _w[15], _w[40]);
     _w[37] = _w[37] + _w[40];
     _w[40] = r;
-    _w[37] = _w[37] / _w[40];
+    _w[40] = 1.0_f64 / _w[40];
+    _w[37] = _w[37] * _w[40];
     _w[42] = _w[31] * _w[37];
     _w[43] = _w[4] * _w[7];
     _w[44] = _w[20] * _w[43];
@@ -2869,10 +2880,11 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[49] = p22[1][1];
     _w[11] = math::mul_add(_w[49], _w[15], _w[11]);
     _w[0] = _w[0] + _w[11];
-    _w[0] = _w[0] / _w[40];
+    _w[0] = _w[0] * _w[40];
     _w[0] = math::mul_add(-_w[46], _w[37], _w[0]);
     _w[11] = math::mul_add(-_w[44], _w[46], _w[20]);
-    _w[0] = _w[0] / _w[11];
+    _w[11] = 1.0_f64 / _w[11];
+    _w[0] = _w[0] * _w[11];
     _w[15] = math::mul_add(-_w[46], _w[0], _w[42]);
     _w[15] = _w[17] + _w[15];
     _w[17] = effort[0];
@@ -2905,22 +2917,21 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[13] = math::mul_add(_w[19], _w[4], _w[13]);
     _w[13] = _w[23] - _w[13];
     _w[13] = _w[13] - _w[42];
-    _w[19] = _w[36] / _w[40];
+    _w[19] = _w[36] * _w[40];
     _w[23] = _w[6] * _w[4];
     _w[23] = _w[20] * _w[23];
     _w[36] = _w[7] * _w[2];
     _w[23] = math::mul_add(-_w[20], _w[36], _w[23]);
     _w[36] = _w[31] * _w[23];
     _w[53] = _w[0] * _w[36];
-    _w[54] = _w[0] / _w[11];
+    _w[54] = _w[0] * _w[11];
     _w[23] = _w[46] * _w[23];
     _w[23] = math::mul_add(_w[44], _w[36], _w[23]);
-    _w[47] = _w[47] / _w[40];
+    _w[23] = _w[54] * _w[23];
     _w[36] = _w[37] * _w[36];
     _w[36] = math::mul_add(-_w[46], _w[19], _w[36]);
-    _w[36] = _w[47] + _w[36];
-    _w[36] = _w[36] / _w[11];
-    _w[23] = math::mul_add(_w[54], _w[23], -_w[36]);
+    _w[36] = math::mul_add(_w[47], _w[40], _w[36]);
+    _w[23] = math::mul_add(-_w[36], _w[11], _w[23]);
     _w[36] = math::mul_add(_w[46], _w[23], _w[53]);
     _w[19] = math::mul_add(_w[31], _w[19], _w[36]);
     _w[13] = _w[13] - _w[19];
@@ -2956,18 +2967,19 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[61] = inertia[1];
     _w[62] = _w[36] * _w[36];
     _w[19] = math::mul_add(_w[19], _w[62], _w[61]);
-    _w[55] = _w[55] + _w[19];
     _w[62] = _w[5] * _w[47];
     _w[62] = _w[50] * _w[62];
     _w[63] = _w[62] + _w[62];
+    _w[63] = _w[19] + _w[63];
     _w[55] = _w[55] + _w[63];
     _w[63] = _w[19] + _w[62];
     _w[55] = _w[55] - _w[63];
     _w[55] = _w[55] - _w[62];
     _w[63] = armature[0];
     _w[55] = _w[55] + _w[63];
-    _w[64] = _w[17] / _w[55];
-    _w[55] = _w[62] / _w[55];
+    _w[55] = 1.0_f64 / _w[55];
+    _w[64] = _w[17] * _w[55];
+    _w[55] = _w[62] * _w[55];
     _w[25] = _w[25] + _w[0];
     _w[65] = effort[1];
     _w[66] = -_w[65];
@@ -3000,11 +3012,12 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[34] = math::mul_add(_w[57], _w[56], _w[60]);
     _w[34] = math::mul_add(_w[58], _w[50], _w[34]);
     _w[34] = _w[34] + _w[63];
-    _w[52] = _w[29] / _w[34];
+    _w[34] = 1.0_f64 / _w[34];
+    _w[52] = _w[29] * _w[34];
     _w[55] = _w[58] * _w[36];
     _w[43] = _w[43] + _w[45];
     _w[43] = _w[55] * _w[43];
-    _w[45] = _w[43] / _w[34];
+    _w[45] = _w[43] * _w[34];
     _w[55] = f64::from(u8::from(_w[67] <= _w[65]));
     _w[56] = f64::from(u8::from(_w[65] <= _w[67]));
     _w[56] = _w[55] + _w[56];
@@ -3021,7 +3034,8 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[30] = math::mul_add(_w[47], _w[36], _w[61]);
     _w[30] = _w[30] + _w[53];
     _w[30] = math::mul_add(-_w[43], _w[45], _w[30]);
-    _w[29] = _w[29] / _w[30];
+    _w[30] = 1.0_f64 / _w[30];
+    _w[29] = _w[29] * _w[30];
     _w[36] = math::mul_add(-_w[45], _w[29], _w[52]);
     dqdd_dq[0][0] = _w[36];
     dqdd_dq[1][0] = _w[29];
@@ -3036,7 +3050,7 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[21] = math::mul_add(_w[28], _w[21], _w[9]);
     _w[18] = math::mul_add(_w[8], _w[18], _w[21]);
     _w[18] = _w[9] - _w[18];
-    _w[21] = _w[38] / _w[40];
+    _w[21] = _w[38] * _w[40];
     _w[2] = _w[2] * _w[7];
     _w[2] = _w[20] * _w[2];
     _w[4] = _w[4] * _w[6];
@@ -3045,26 +3059,25 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[0] = _w[0] * _w[4];
     _w[2] = _w[46] * _w[2];
     _w[2] = math::mul_add(_w[44], _w[4], _w[2]);
-    _w[6] = _w[48] / _w[40];
+    _w[2] = _w[54] * _w[2];
     _w[4] = _w[37] * _w[4];
     _w[4] = math::mul_add(-_w[46], _w[21], _w[4]);
-    _w[4] = _w[6] + _w[4];
-    _w[4] = _w[4] / _w[11];
-    _w[2] = math::mul_add(_w[54], _w[2], -_w[4]);
+    _w[4] = math::mul_add(_w[48], _w[40], _w[4]);
+    _w[2] = math::mul_add(-_w[4], _w[11], _w[2]);
     _w[0] = math::mul_add(_w[46], _w[2], _w[0]);
     _w[0] = math::mul_add(_w[31], _w[21], _w[0]);
     _w[0] = _w[18] - _w[0];
     _w[0] = _w[15] * _w[0];
     _w[0] = _w[51] * _w[0];
     _w[4] = _w[0] + _w[17];
-    _w[6] = _w[4] / _w[34];
+    _w[6] = _w[4] * _w[34];
     _w[2] = _w[2] - _w[9];
     _w[2] = _w[25] * _w[2];
     _w[2] = _w[55] * _w[2];
     _w[7] = _w[19] + _w[32];
     _w[7] = math::mul_add(_w[47], _w[7], _w[2]);
     _w[4] = math::mul_add(-_w[45], _w[4], _w[7]);
-    _w[4] = _w[4] / _w[30];
+    _w[4] = _w[4] * _w[30];
     _w[6] = math::mul_add(-_w[45], _w[4], _w[6]);
     dqdd_dq[0][1] = _w[6];
     dqdd_dq[1][1] = _w[4];
@@ -3080,16 +3093,16 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[6] = math::mul_add(-_w[28], _w[6], _w[4]);
     _w[6] = math::mul_add(-_w[8], _w[10], _w[6]);
     _w[6] = _w[6] - _w[4];
-    _w[7] = _w[39] / _w[40];
+    _w[7] = _w[39] * _w[40];
     _w[9] = _w[31] * _w[7];
-    _w[1] = _w[1] / _w[40];
-    _w[1] = math::mul_add(_w[46], _w[7], -_w[1]);
-    _w[1] = _w[1] / _w[11];
+    _w[7] = _w[46] * _w[7];
+    _w[1] = math::mul_add(-_w[1], _w[40], _w[7]);
+    _w[1] = _w[1] * _w[11];
     _w[7] = math::mul_add(_w[46], _w[1], _w[9]);
     _w[6] = _w[6] - _w[7];
     _w[6] = _w[15] * _w[6];
     _w[6] = _w[51] * _w[6];
-    _w[7] = _w[6] / _w[34];
+    _w[7] = _w[6] * _w[34];
     _w[1] = _w[4] + _w[1];
     _w[1] = _w[25] * _w[1];
     _w[1] = _w[55] * _w[1];
@@ -3098,7 +3111,7 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[4] = _w[3] * _w[4];
     _w[4] = math::mul_add(-_w[47], _w[4], _w[1]);
     _w[4] = math::mul_add(-_w[45], _w[6], _w[4]);
-    _w[4] = _w[4] / _w[30];
+    _w[4] = _w[4] * _w[30];
     _w[7] = math::mul_add(-_w[45], _w[4], _w[7]);
     dqdd_dqd[0][0] = _w[7];
     dqdd_dqd[1][0] = _w[4];
@@ -3114,11 +3127,11 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[5] = math::mul_add(_w[28], _w[5], _w[4]);
     _w[5] = math::mul_add(_w[8], _w[14], _w[5]);
     _w[5] = _w[4] - _w[5];
-    _w[7] = _w[41] / _w[40];
+    _w[7] = _w[41] * _w[40];
     _w[8] = _w[31] * _w[7];
-    _w[9] = _w[49] / _w[40];
-    _w[7] = math::mul_add(_w[46], _w[7], -_w[9]);
-    _w[7] = _w[7] / _w[11];
+    _w[7] = _w[46] * _w[7];
+    _w[7] = math::mul_add(-_w[49], _w[40], _w[7]);
+    _w[7] = _w[7] * _w[11];
     _w[8] = math::mul_add(_w[46], _w[7], _w[8]);
     _w[5] = _w[5] - _w[8];
     _w[5] = _w[15] * _w[5];
@@ -3127,24 +3140,22 @@ pub fn closed_loop_hinf_torque_jacobian(
     _w[8] = _w[47] * _w[8];
     _w[3] = _w[3] * _w[8];
     _w[3] = math::mul_add(_w[50], _w[3], _w[5]);
-    _w[8] = _w[3] / _w[34];
+    _w[8] = _w[3] * _w[34];
     _w[4] = _w[7] - _w[4];
     _w[4] = _w[25] * _w[4];
     _w[4] = _w[55] * _w[4];
     _w[3] = math::mul_add(-_w[45], _w[3], _w[4]);
-    _w[3] = _w[3] / _w[30];
+    _w[3] = _w[3] * _w[30];
     _w[7] = math::mul_add(-_w[45], _w[3], _w[8]);
     dqdd_dqd[0][1] = _w[7];
     dqdd_dqd[1][1] = _w[3];
-    _w[3] = 1.0_f64 / _w[34];
-    _w[7] = _w[45] / _w[30];
-    _w[3] = math::mul_add(_w[45], _w[7], _w[3]);
-    dqdd_dtau[0][0] = _w[3];
-    _w[3] = -_w[7];
+    _w[3] = _w[45] * _w[30];
+    _w[7] = math::mul_add(_w[45], _w[3], _w[34]);
+    dqdd_dtau[0][0] = _w[7];
+    _w[3] = -_w[3];
     dqdd_dtau[1][0] = _w[3];
     dqdd_dtau[0][1] = _w[3];
-    _w[3] = 1.0_f64 / _w[30];
-    dqdd_dtau[1][1] = _w[3];
+    dqdd_dtau[1][1] = _w[30];
     dtau_dq[0][0] = _w[13];
     dtau_dq[1][0] = _w[23];
     dtau_dq[0][1] = _w[0];

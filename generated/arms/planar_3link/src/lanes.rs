@@ -39,7 +39,7 @@ use math::F64x2;
 /// * `tau`: the applied torque: the law's, saturated at ±effort (3-vector, unit N m)
 /// * `u`: the H∞ auxiliary input (zero under computed torque) (3-vector, unit N m)
 ///
-/// Total ops: 227 (add 65, cos 3, div 6, max 3, min 3, mul 98, neg 3, sin 3, sq 8, sub 33, twice 2)
+/// Total ops: 229 (add 65, cos 3, div 1, inv 2, max 3, min 3, mul 103, neg 3, sin 3, sq 8, sub 33, twice 2)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
 /// 63 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -242,24 +242,25 @@ pub fn closed_loop_computed_torque(
     _w[10] = inertia[2];
     _w[12] = _w[23] * _w[23];
     _w[10] = math::mul_add(_w[15], _w[12], _w[10]);
-    _w[9] = _w[9] + _w[10];
     _w[8] = _w[8] * _w[24];
     _w[12] = _w[22] * _w[8];
     _w[13] = _w[12] + _w[12];
+    _w[13] = _w[10] + _w[13];
     _w[9] = _w[9] + _w[13];
-    _w[5] = _w[5] + _w[9];
     _w[13] = _w[21] + _w[8];
     _w[7] = _w[7] * _w[24];
     _w[4] = _w[4] * _w[7];
     _w[7] = math::mul_add(_w[6], _w[13], -_w[4]);
     _w[7] = _w[18] * _w[7];
     _w[13] = _w[7] + _w[7];
+    _w[13] = _w[9] + _w[13];
     _w[5] = _w[5] + _w[13];
     _w[13] = armature[0];
     _w[5] = _w[5] + _w[13];
-    _w[13] = _w[2] / _w[5];
+    _w[5] = F64x2::splat(1.0_f64) / _w[5];
+    _w[13] = _w[2] * _w[5];
     _w[7] = _w[9] + _w[7];
-    _w[14] = _w[7] / _w[5];
+    _w[14] = _w[7] * _w[5];
     _w[15] = effort[1];
     _w[16] = -_w[15];
     _w[11] = F64x2::max(_w[11], _w[16]);
@@ -271,12 +272,13 @@ pub fn closed_loop_computed_torque(
     _w[16] = armature[1];
     _w[9] = _w[9] + _w[16];
     _w[7] = math::mul_add(-_w[7], _w[14], _w[9]);
-    _w[9] = _w[15] / _w[7];
+    _w[7] = F64x2::splat(1.0_f64) / _w[7];
+    _w[9] = _w[15] * _w[7];
     _w[12] = _w[10] + _w[12];
     _w[4] = math::mul_add(_w[6], _w[8], -_w[4]);
     _w[4] = math::mul_add(_w[18], _w[4], _w[12]);
     _w[6] = math::mul_add(-_w[4], _w[14], _w[12]);
-    _w[7] = _w[6] / _w[7];
+    _w[7] = _w[6] * _w[7];
     _w[8] = effort[2];
     _w[12] = -_w[8];
     _w[1] = F64x2::max(_w[1], _w[12]);
@@ -284,7 +286,7 @@ pub fn closed_loop_computed_torque(
     _w[8] = tau_ext[2];
     _w[8] = _w[1] + _w[8];
     _w[3] = _w[8] - _w[3];
-    _w[5] = _w[4] / _w[5];
+    _w[5] = _w[4] * _w[5];
     _w[2] = math::mul_add(-_w[5], _w[2], _w[3]);
     _w[2] = math::mul_add(-_w[7], _w[15], _w[2]);
     _w[3] = armature[2];
@@ -336,7 +338,7 @@ pub fn closed_loop_computed_torque(
 /// * `tau`: the applied torque: the law's, saturated at ±effort (3-vector, unit N m)
 /// * `u`: the H∞ auxiliary input (zero under computed torque) (3-vector, unit N m)
 ///
-/// Total ops: 310 (add 90, cos 3, div 15, max 3, min 3, mul 135, neg 3, sin 3, sq 8, sub 45, twice 2)
+/// Total ops: 316 (add 91, cos 3, div 2, inv 5, max 3, min 3, mul 148, neg 3, sin 3, sq 8, sub 45, twice 2)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
 /// 91 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
@@ -360,7 +362,7 @@ pub fn closed_loop_hinf_torque(
     inertia: &[F64x2; 3],
     armature: &[F64x2; 3],
 ) -> ([F64x2; 3], [F64x2; 3], [F64x2; 3]) {
-    let mut _w = [F64x2::splat(0.0); 31];
+    let mut _w = [F64x2::splat(0.0); 32];
     let mut qdd = [F64x2::splat(0.0); 3];
     let mut tau = [F64x2::splat(0.0); 3];
     let mut u = [F64x2::splat(0.0); 3];
@@ -497,49 +499,53 @@ pub fn closed_loop_hinf_torque(
     _w[18] = math::mul_add(_w[22], _w[17], _w[18]);
     _w[14] = _w[14] + _w[18];
     _w[18] = r;
-    _w[14] = _w[14] / _w[18];
+    _w[18] = F64x2::splat(1.0_f64) / _w[18];
+    _w[14] = _w[14] * _w[18];
     _w[22] = F64x2::splat(1.5833333333333333_f64);
-    _w[23] = F64x2::splat(0.54_f64);
-    _w[24] = F64x2::splat(0.24_f64);
-    _w[23] = math::mul_add(_w[24], _w[8], _w[23]);
-    _w[22] = _w[22] + _w[23];
-    _w[24] = _w[26] * _w[8];
-    _w[19] = _w[19] + _w[24];
-    _w[25] = _w[26] * _w[7];
-    _w[25] = _w[4] * _w[25];
-    _w[19] = math::mul_add(_w[6], _w[19], -_w[25]);
-    _w[22] = _w[22] + _w[19];
-    _w[26] = _w[14] / _w[22];
+    _w[23] = F64x2::splat(0.4800000000000001_f64);
+    _w[24] = F64x2::splat(0.06_f64);
+    _w[25] = F64x2::splat(0.24_f64);
+    _w[25] = math::mul_add(_w[25], _w[8], _w[24]);
+    _w[23] = _w[23] + _w[25];
+    _w[25] = _w[26] * _w[8];
+    _w[19] = _w[19] + _w[25];
+    _w[26] = _w[26] * _w[7];
+    _w[26] = _w[4] * _w[26];
+    _w[19] = math::mul_add(_w[6], _w[19], -_w[26]);
+    _w[27] = _w[23] + _w[19];
+    _w[22] = _w[22] + _w[27];
+    _w[22] = F64x2::splat(1.0_f64) / _w[22];
+    _w[27] = _w[14] * _w[22];
     _w[19] = math::mul_add(_w[21], _w[19], _w[23]);
-    _w[27] = _w[19] / _w[22];
-    _w[28] = p21[1][0];
-    _w[28] = _w[28] * _w[0];
-    _w[29] = p21[1][1];
-    _w[28] = math::mul_add(_w[29], _w[1], _w[28]);
-    _w[29] = p21[1][2];
-    _w[28] = math::mul_add(_w[29], _w[2], _w[28]);
-    _w[29] = p22[1][0];
-    _w[29] = _w[29] * _w[12];
-    _w[30] = p22[1][1];
-    _w[29] = math::mul_add(_w[30], _w[15], _w[29]);
-    _w[30] = p22[1][2];
-    _w[29] = math::mul_add(_w[30], _w[17], _w[29]);
-    _w[28] = _w[28] + _w[29];
-    _w[28] = _w[28] / _w[18];
-    _w[28] = math::mul_add(-_w[27], _w[14], _w[28]);
-    _w[19] = math::mul_add(-_w[19], _w[27], _w[23]);
-    _w[23] = _w[28] / _w[19];
-    _w[29] = F64x2::splat(0.06_f64);
+    _w[28] = _w[19] * _w[22];
+    _w[29] = p21[1][0];
+    _w[29] = _w[29] * _w[0];
+    _w[30] = p21[1][1];
+    _w[29] = math::mul_add(_w[30], _w[1], _w[29]);
+    _w[30] = p21[1][2];
+    _w[29] = math::mul_add(_w[30], _w[2], _w[29]);
+    _w[30] = p22[1][0];
+    _w[30] = _w[30] * _w[12];
+    _w[31] = p22[1][1];
+    _w[30] = math::mul_add(_w[31], _w[15], _w[30]);
+    _w[31] = p22[1][2];
+    _w[30] = math::mul_add(_w[31], _w[17], _w[30]);
+    _w[29] = _w[29] + _w[30];
+    _w[29] = _w[29] * _w[18];
+    _w[29] = math::mul_add(-_w[28], _w[14], _w[29]);
+    _w[19] = math::mul_add(-_w[19], _w[28], _w[23]);
+    _w[19] = F64x2::splat(1.0_f64) / _w[19];
+    _w[23] = _w[29] * _w[19];
     _w[30] = F64x2::splat(0.12_f64);
-    _w[30] = math::mul_add(_w[30], _w[8], _w[29]);
-    _w[24] = math::mul_add(_w[6], _w[24], -_w[25]);
-    _w[21] = math::mul_add(_w[21], _w[24], _w[30]);
-    _w[24] = math::mul_add(-_w[21], _w[27], _w[30]);
-    _w[19] = _w[24] / _w[19];
-    _w[25] = p21[2][0];
-    _w[0] = _w[25] * _w[0];
-    _w[25] = p21[2][1];
-    _w[0] = math::mul_add(_w[25], _w[1], _w[0]);
+    _w[30] = math::mul_add(_w[30], _w[8], _w[24]);
+    _w[25] = math::mul_add(_w[6], _w[25], -_w[26]);
+    _w[21] = math::mul_add(_w[21], _w[25], _w[30]);
+    _w[25] = math::mul_add(-_w[21], _w[28], _w[30]);
+    _w[19] = _w[25] * _w[19];
+    _w[26] = p21[2][0];
+    _w[0] = _w[26] * _w[0];
+    _w[26] = p21[2][1];
+    _w[0] = math::mul_add(_w[26], _w[1], _w[0]);
     _w[1] = p21[2][2];
     _w[0] = math::mul_add(_w[1], _w[2], _w[0]);
     _w[1] = p22[2][0];
@@ -549,15 +555,15 @@ pub fn closed_loop_hinf_torque(
     _w[2] = p22[2][2];
     _w[1] = math::mul_add(_w[2], _w[17], _w[1]);
     _w[0] = _w[0] + _w[1];
-    _w[0] = _w[0] / _w[18];
-    _w[1] = _w[21] / _w[22];
+    _w[0] = _w[0] * _w[18];
+    _w[1] = _w[21] * _w[22];
     _w[0] = math::mul_add(-_w[1], _w[14], _w[0]);
-    _w[0] = math::mul_add(-_w[19], _w[28], _w[0]);
-    _w[2] = math::mul_add(-_w[21], _w[1], _w[29]);
-    _w[2] = math::mul_add(-_w[24], _w[19], _w[2]);
+    _w[0] = math::mul_add(-_w[19], _w[29], _w[0]);
+    _w[2] = math::mul_add(-_w[21], _w[1], _w[24]);
+    _w[2] = math::mul_add(-_w[25], _w[19], _w[2]);
     _w[0] = _w[0] / _w[2];
     _w[2] = math::mul_add(-_w[19], _w[0], _w[23]);
-    _w[12] = math::mul_add(-_w[27], _w[2], _w[26]);
+    _w[12] = math::mul_add(-_w[28], _w[2], _w[27]);
     _w[1] = math::mul_add(-_w[1], _w[0], _w[12]);
     _w[9] = _w[9] + _w[1];
     _w[12] = effort[0];
@@ -613,24 +619,25 @@ pub fn closed_loop_hinf_torque(
     _w[14] = inertia[2];
     _w[15] = _w[26] * _w[26];
     _w[14] = math::mul_add(_w[19], _w[15], _w[14]);
-    _w[13] = _w[13] + _w[14];
     _w[8] = _w[8] * _w[27];
     _w[15] = _w[25] * _w[8];
     _w[16] = _w[15] + _w[15];
+    _w[16] = _w[14] + _w[16];
     _w[13] = _w[13] + _w[16];
-    _w[12] = _w[12] + _w[13];
     _w[16] = _w[24] + _w[8];
     _w[7] = _w[7] * _w[27];
     _w[4] = _w[4] * _w[7];
     _w[7] = math::mul_add(_w[6], _w[16], -_w[4]);
     _w[7] = _w[22] * _w[7];
     _w[16] = _w[7] + _w[7];
+    _w[16] = _w[13] + _w[16];
     _w[12] = _w[12] + _w[16];
     _w[16] = armature[0];
     _w[12] = _w[12] + _w[16];
-    _w[16] = _w[5] / _w[12];
+    _w[12] = F64x2::splat(1.0_f64) / _w[12];
+    _w[16] = _w[5] * _w[12];
     _w[7] = _w[13] + _w[7];
-    _w[17] = _w[7] / _w[12];
+    _w[17] = _w[7] * _w[12];
     _w[11] = _w[11] + _w[2];
     _w[18] = effort[1];
     _w[19] = -_w[18];
@@ -643,12 +650,13 @@ pub fn closed_loop_hinf_torque(
     _w[19] = armature[1];
     _w[13] = _w[13] + _w[19];
     _w[7] = math::mul_add(-_w[7], _w[17], _w[13]);
-    _w[13] = _w[18] / _w[7];
+    _w[7] = F64x2::splat(1.0_f64) / _w[7];
+    _w[13] = _w[18] * _w[7];
     _w[15] = _w[14] + _w[15];
     _w[4] = math::mul_add(_w[6], _w[8], -_w[4]);
     _w[4] = math::mul_add(_w[22], _w[4], _w[15]);
     _w[6] = math::mul_add(-_w[4], _w[17], _w[15]);
-    _w[7] = _w[6] / _w[7];
+    _w[7] = _w[6] * _w[7];
     _w[8] = _w[10] + _w[0];
     _w[10] = effort[2];
     _w[15] = -_w[10];
@@ -657,7 +665,7 @@ pub fn closed_loop_hinf_torque(
     _w[10] = tau_ext[2];
     _w[10] = _w[8] + _w[10];
     _w[3] = _w[10] - _w[3];
-    _w[10] = _w[4] / _w[12];
+    _w[10] = _w[4] * _w[12];
     _w[3] = math::mul_add(-_w[10], _w[5], _w[3]);
     _w[3] = math::mul_add(-_w[7], _w[18], _w[3]);
     _w[5] = armature[2];
