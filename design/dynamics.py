@@ -39,6 +39,20 @@ class Dynamics:
     # ID's derivatives by the recursive derivative algorithm, where the model has a spatial chain:
     # label -> (∂ID/∂q, ∂ID/∂q̇ (free of q̈), the frames it ran in), beside the AD of every ID graph.
     id_derivatives: dict[str, tuple[ca.SX, ca.SX, str]] = field(default_factory=dict)
+    # A URDF arm's numeric model: the frames its recursions ran in (`framing`).
+    framing: Framing | None = None
+
+
+@dataclass(frozen=True)
+class Framing:
+    """The frames a URDF arm's numeric recursions run in: "urdf" (the URDF's joint frames, the
+    last one turned by `turn_tip`) or "mdh" (design/spatial/mdh.py), whichever makes inverse
+    dynamics and M cheaper after CSE; the arm's MDH table, and both framings' op counts."""
+
+    chosen: str
+    table: tuple[spatial.MdhRow, ...]
+    gravity: tuple[float, float, float]  # [m/s²] in the MDH base frame
+    ops: dict[str, int]  # framing -> ops of inverse dynamics + M after CSE
 
 
 Scalar = float | ca.SX
@@ -69,6 +83,39 @@ def armature_energy(armature: Sequence[Scalar], qd: ca.SX) -> ca.SX:
     return sum(terms, ca.SX(0.0))
 
 
+def _ops(inputs: list[ca.SX], outputs: list[ca.SX]) -> int:
+    """Arithmetic operations after CSE (as design/functions.py's `op_count`)."""
+    f = ca.Function("ops", inputs, ca.cse([ca.densify(e) for e in outputs]))
+    skip = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST, ca.OP_ASSIGN)
+    return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) not in skip)
+
+
+def framing(
+    chain: spatial.Chain, params: Sequence[spatial.LinkParams], gravity: spatial.Vec, force: str | None = None
+) -> tuple[spatial.Chain, list[spatial.LinkParams], spatial.Vec, Framing | None]:
+    """The chain, links and gravity the recursions run on. Numeric links: the URDF's frames
+    (with `turn_tip`) or the modified Denavit–Hartenberg frames of `spatial.reframe`, whichever
+    gives inverse dynamics and M(q) fewer operations after CSE (the URDF's on a tie), so that no
+    arm gets slower; the joint-space functions are the same in either. Symbolic links (the
+    `_param` twins, whose arguments are the URDF's parameters) keep the URDF's frames. `force`
+    ("urdf" or "mdh") takes that framing of numeric links instead, to measure it."""
+    turned, turned_params = spatial.turn_tip(chain, params)
+    if not all(isinstance(x, float) for p in params for x in (p.mass, *p.com, *p.inertia)):
+        return turned, turned_params, gravity, None
+    re, re_params, re_g, table = spatial.reframe(chain, params, gravity)
+    n = len(chain.joints)
+    q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
+    ops = {
+        label: _ops([q, qd, qdd], [spatial.rnea(c, p, q, qd, qdd, g), spatial.crba(c, p, q)])
+        for label, (c, p, g) in {"urdf": (turned, turned_params, gravity), "mdh": (re, re_params, re_g)}.items()
+    }
+    chosen = force or ("mdh" if ops["mdh"] < ops["urdf"] else "urdf")
+    record = Framing(chosen, table, (float(re_g[0]), float(re_g[1]), float(re_g[2])), ops)
+    if chosen == "mdh":
+        return re, re_params, re_g, record
+    return turned, turned_params, gravity, record
+
+
 def urdf_arm(
     cfg: ArmConfig,
     params: list[spatial.LinkParams],
@@ -77,15 +124,16 @@ def urdf_arm(
     qd: ca.SX,
     qdd: ca.SX,
     tau: ca.SX,
+    force: str | None = None,
 ) -> Dynamics:
     """A URDF arm's dynamics by the recursive spatial algorithms; C and forward dynamics each by
     several, to measure. q, q̇, q̈ (n × 1) [each joint's unit], τ (n × 1) [N m or N]; `armature`
     (n) [kg m² or kg] joins M's diagonal (and so inverse and forward dynamics and T), as
-    Pinocchio's `model.armature` does."""
+    Pinocchio's `model.armature` does; `force` as `framing`'s."""
     assert cfg.chain is not None
     # numeric links only: the `_param` twins keep the URDF's joint frames for their arguments
-    chain, params = spatial.turn_tip(cfg.chain, params)
-    g = cfg.gravity_vector
+    nominal = params
+    chain, params, g, frames = framing(cfg.chain, params, cfg.gravity_vector, force)
     h = spatial.rnea(chain, params, q, qd, None, (0.0, 0.0, 0.0))
     m_rigid = spatial.crba(chain, params, q)
     m = with_armature(m_rigid, armature)
@@ -93,7 +141,8 @@ def urdf_arm(
     c_body = spatial.coriolis_matrix(chain, params, q, qd)
     j = ca.jacobian(ca.mtimes(m_rigid, qd), q)
     fd_crba = ldlt_solve(m, tau - spatial.rnea(chain, params, q, qd, None, g))
-    energies = spatial.energies(chain, params, q, qd, g)
+    # the potential energy depends on the base frame's origin: the URDF's frames
+    energies = spatial.energies(*spatial.turn_tip(cfg.chain, nominal), q, qd, cfg.gravity_vector)
     return Dynamics(
         q=q,
         qd=qd,
@@ -107,6 +156,7 @@ def urdf_arm(
         energies=Energies(energies.kinetic + armature_energy(armature, qd), energies.potential),
         # the armature's diag(a) q̈ depends on neither q nor q̇: the rigid chain's derivatives are ID's
         id_derivatives=carpentier_mansard(chain, params, q, qd, qdd, g),
+        framing=frames,
         alternatives={
             "coriolis_matrix": {
                 "rnea_jacobian": (c_rnea, " As ½ ∂(C q̇)/∂q̇ of the recursive Newton–Euler C q̇."),

@@ -101,6 +101,7 @@ class Design:
     certificate: hinf.Certificate
     sampling: Sampling  # what running the designed loop needs: rates, control period, RK4 step
     functions: list[FunctionSpec]
+    framing: dynamics.Framing | None = None  # a URDF arm's: the frames its numeric recursions ran in
 
 
 Binding = tuple[ca.SX, Port]  # a symbol or expression and the port it becomes
@@ -735,4 +736,6 @@ def build(cfg: ArmConfig) -> Design:
     sampling = at(cert.r)
     if cfg.hinf.control_period is not None:
         check_control_period(cfg, cert, sampling, at)
-    return Design(config=cfg, a=a, q=q_used, p=p, certificate=cert, sampling=sampling, functions=specs)
+    return Design(
+        config=cfg, a=a, q=q_used, p=p, certificate=cert, sampling=sampling, functions=specs, framing=dyn.framing
+    )

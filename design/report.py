@@ -73,6 +73,29 @@ def _inputs(cfg: ArmConfig) -> list[str]:
     return lines
 
 
+def _mdh_table(design: Design) -> list[str]:
+    """The MDH table of the arm (design/spatial/mdh.py) and which frames its recursions ran in."""
+    fr = design.framing
+    if fr is None:
+        return []
+    ran = "the MDH frames" if fr.chosen == "mdh" else "the URDF's joint frames"
+    ops = ", ".join(f"{k} {v}" for k, v in sorted(fr.ops.items()))
+    lines = [
+        "The MDH table of the arm (modified Denavit–Hartenberg, Khalil and Kleinfinger: placement "
+        "Rot_x(α) Trans(a, b, 0) Rot_z(θ) Trans_z(d), then the joint about or along z; gravity "
+        f"{[_fmt(x) for x in fr.gravity]} m/s² in its base frame). The numeric recursions run in {ran}, "
+        f"the cheaper for inverse dynamics and M after CSE (ops: {ops}).",
+        "",
+        "| joint | kind | α [rad] | a [m] | b [m] | θ [rad] | d [m] |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in fr.table:
+        cells = [r.joint, r.type.label, *(_fmt(x) for x in (r.alpha, r.a, r.b, r.theta, r.d))]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    return lines
+
+
 def render(design: Design) -> str:
     s = design.sampling
     period = f"{_fmt(s.max_period)} s" if s.max_period > 0.0 else "none"
@@ -118,6 +141,7 @@ def render(design: Design) -> str:
         "## Inputs",
         "",
         *_inputs(cfg),
+        *_mdh_table(design),
         f"- K_p diagonal {[_fmt(x) for x in np.diag(ctl.kp)]} [1/s²], K_v diagonal {[_fmt(x) for x in np.diag(ctl.kv)]}"
         " [1/s]" + ("" if _is_diag(ctl.kp) and _is_diag(ctl.kv) else " (full matrices in the IR)"),
         f"- Q diagonal {[_fmt(x) for x in np.diag(design.q)]}"

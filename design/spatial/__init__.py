@@ -10,6 +10,7 @@ One algorithm per file, each documenting its inputs, shapes and units where it i
     energy.py     kinetic and potential energy, for checks
     regroup.py    link inertias with the part their joint leaves unchanged moved to the parent
     fold.py       constant turns about a joint's axis folded into its coordinate
+    mdh.py        the chain re-framed in modified Denavit–Hartenberg frames
     kinematics.py frames, and vectors, forces and inertias carried between them
     body.py       the Newton–Euler equations of one link
     joints.py     one class per joint type, asked by every algorithm above
@@ -30,6 +31,7 @@ from .coriolis import coriolis_matrix
 from .crba import crba
 from .energy import energies
 from .fold import turn_tip
+from .mdh import MdhRow, reframe
 from .planar import planar_chain, planar_gravity
 from .rnea import rnea
 from .rnea_derivatives import Frame, rnea_derivatives
@@ -39,6 +41,7 @@ __all__ = [
     "Frame",
     "Joint",
     "LinkParams",
+    "MdhRow",
     "aba",
     "coriolis_matrix",
     "crba",
@@ -46,6 +49,7 @@ __all__ = [
     "nominal",
     "planar_chain",
     "planar_gravity",
+    "reframe",
     "rnea",
     "rnea_derivatives",
     "turn_tip",

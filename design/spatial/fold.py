@@ -22,10 +22,12 @@ from .chain import Chain, LinkParams
 def placement_angle(axis: Vec, e: Sequence[Sequence[float]]) -> tuple[tuple[Vec, Vec, Vec], float] | None:
     """(P, θ₀) when the placement rotation is e = P R_k(θ₀), θ₀ ≠ 0, for the joint's axis a = ±e_k
     and a P whose entries are exactly 0 or ±1 (the identity when e turns about the joint's own
-    axis), None otherwise. Then e R_a(q) = P R_a(q ± θ₀) (rotations about one axis commute), and
-    the joint's sine and cosine of q ± θ₀ replace applying e's fractional entries to every vector
-    that crosses the joint: the UR5's shoulder and wrist placements, (0, π/2 − 4.9e-12, 0) about
-    their y axes, each cost four products per vector otherwise."""
+    axis) or a P that turns about one axis e_r ⟂ P e_k only (P e_r = e_r, the Rot_x(α) of a
+    modified Denavit–Hartenberg placement, design/spatial/mdh.py), None otherwise. Then
+    e R_a(q) = P R_a(q ± θ₀) (rotations about one axis commute), and the joint's sine and cosine
+    of q ± θ₀ replace applying e's fractional entries to every vector that crosses the joint:
+    the UR5's shoulder and wrist placements, (0, π/2 − 4.9e-12, 0) about their y axes, each cost
+    four products per vector otherwise."""
     k = axis_index(axis)
     if k is None or all(float(x) in (0.0, 1.0, -1.0) for row in e for x in row):
         return None
@@ -35,17 +37,29 @@ def placement_angle(axis: Vec, e: Sequence[Sequence[float]]) -> tuple[tuple[Vec,
         return [float(e[r][c]) for r in range(3)]
 
     pk = col(k)
-    if sorted(abs(x) for x in pk) != [0.0, 0.0, 1.0]:
+    ci, cj = col(i), col(j)
+    permutation = sorted(abs(x) for x in pk) == [0.0, 0.0, 1.0]
+    zeros = [x for x in range(3) if pk[x] == 0.0]
+    if not permutation and len(zeros) != 1:
         return None
     # P e_i: e_i itself when P can be the identity, else the first axis orthogonal to P e_k
-    r = i if pk[k] == 1.0 else next(x for x in range(3) if pk[x] == 0.0)
+    r = i if pk[k] == 1.0 else zeros[0]
     pi = [1.0 if x == r else 0.0 for x in range(3)]
     pj = [pk[(x + 1) % 3] * pi[(x + 2) % 3] - pk[(x + 2) % 3] * pi[(x + 1) % 3] for x in range(3)]  # P e_k × P e_i
-    ci, cj = col(i), col(j)
-    c = sum(a * b for a, b in zip(ci, pi, strict=True))
-    s = sum(a * b for a, b in zip(ci, pj, strict=True))
+    if permutation:
+        c = sum(a * b for a, b in zip(ci, pi, strict=True))
+        s = sum(a * b for a, b in zip(ci, pj, strict=True))
+        tol = 4e-16
+    else:
+        # P turns about e_r only (P e_r = e_r): c = (e e_i)_r and s = −(e e_j)_r exactly, as
+        # design/spatial/mdh.py builds Rot_x(α) Rot_z(θ₀); a turn by a multiple of π/2 is left
+        # in e, which costs what P does
+        c, s = ci[r], -cj[r]
+        tol = 1e-15
+        if c in (0.0, 1.0, -1.0) and s in (0.0, 1.0, -1.0):
+            return None
     exact = all(ci[x] == c * pi[x] + s * pj[x] and cj[x] == -s * pi[x] + c * pj[x] for x in range(3))
-    if not exact or abs(c * c + s * s - 1.0) > 4e-16 or (c == 1.0 and s == 0.0):
+    if not exact or abs(c * c + s * s - 1.0) > tol or (c == 1.0 and s == 0.0):
         return None
     cols = {k: pk, i: pi, j: pj}
     p = tuple((cols[0][x], cols[1][x], cols[2][x]) for x in range(3))
