@@ -28,12 +28,13 @@ axis x_i and origin O_i follow from axis i and the next axis i + 1 (both fixed i
 - skew axes: x_i along their common normal, from axis i towards axis i + 1, and O_i its foot
   on axis i (a_{i+1} > 0 is the distance between the axes, b_{i+1} = 0);
 - intersecting axes: x_i = z_i × z_{i+1} normalised, O_i the intersection (a_{i+1} = 0);
-- parallel axes (|z_i × z_{i+1}| < `PARALLEL`): O_i where x_{i−1} meets axis i, so that
-  d_i = 0, and x_i along the perpendicular from O_i to axis i + 1; when the axes coincide,
-  x_i = x_{i−1} (θ_{i+1} = 0). Nearly parallel axes (`SNAP` < |z_i × z_{i+1}| < `PARALLEL`) would put
-  the common normal's foot far away, and their d's would cancel in floating point: x_i is then
-  their normal direction z_i × z_{i+1} but O_{i+1} the point of axis i + 1 nearest O_i, which
-  leaves a component b_{i+1} along Rot_x(α_{i+1}) e_y;
+- parallel axes (|z_i × z_{i+1}| < `PARALLEL`): O_i where x_{i−1} meets axis i (for the
+  first joint, its URDF frame's origin), so that d_i = 0, and x_i along the perpendicular from
+  O_i to axis i + 1; when the axes coincide, x_i = x_{i−1} (θ_{i+1} = 0). Nearly parallel axes
+  (`SNAP` < |z_i × z_{i+1}| < `PARALLEL`) would put the common normal's foot far away, and
+  their d's would cancel in floating point: x_i is then their normal direction z_i × z_{i+1}
+  but O_{i+1} the point of axis i + 1 nearest O_i, which leaves a component b_{i+1} along
+  Rot_x(α_{i+1}) e_y;
 - the last joint: O_n where x_{n−1} meets axis n (d_n = 0) and x_n along the last link's centre
   of mass perpendicular to the axis (as `turn_tip`, its other in-plane component is an exact 0);
 - the base: z_0 = z_1, O_0 = O_1, and x_0 along the component of gravity perpendicular to z_1
@@ -202,7 +203,7 @@ def reframe(
             o, foot = s, p + r * u
             gap = foot - s * z
             x = _unit(normal)
-            if float(gap @ x) < 0.0:
+            if np.linalg.norm(gap) > COINCIDE and float(gap @ x) < 0.0:
                 x = -x
         else:  # parallel: O_i at the entry, x_i towards axis i + 1
             o = entry
