@@ -38,8 +38,8 @@ axis x_i and origin O_i follow from axis i and the next axis i + 1 (both fixed i
 - the last joint: O_n where x_{n−1} meets axis n (d_n = 0) and x_n along the last link's centre
   of mass perpendicular to the axis (as `turn_tip`, its other in-plane component is an exact 0);
 - the base: z_0 = z_1, O_0 = O_1, and x_0 along the component of gravity perpendicular to z_1
-  (gravity in N_0 then has no y component), or x_0 = x_1 when gravity is along the axis or the
-  first joint is prismatic (whose θ_1 cannot fold).
+  (gravity in N_0 then has no y component), or x_0 = x_1 when gravity is along the axis (to
+  `COINCIDE`) or the first joint is prismatic (whose θ_1 cannot fold).
 
 Each link's parameters move to its new frame exactly: mass m unchanged, centre of mass
 c' = R_iᵀ (c − p_i), inertia about the centre of mass I' = R_iᵀ I R_i; gravity g' = R_0ᵀ g.
@@ -66,7 +66,9 @@ from .joints import JointType
 
 SNAP = 1e-14  # sines and cosines this close to 0 or ±1 are snapped, and lengths [m] this close to 0
 PARALLEL = 1e-3  # |z_i × z_{i+1}| below which two axes are taken as parallel
-COINCIDE = 1e-12  # [m] distances below which two lines meet
+# [m] distances below which two lines meet, and the relative size of a perpendicular component
+# below which it sets no direction (a direction from a smaller one would be mostly round-off)
+COINCIDE = 1e-9
 RESIDUAL = 1e-12  # the largest entry of a placement left outside the MDH form (rounding) [1 or m]
 
 
@@ -131,7 +133,7 @@ def _unit(v: np.ndarray) -> np.ndarray:
 def _perpendicular(v: np.ndarray, z: np.ndarray) -> np.ndarray:
     """v's component perpendicular to the unit z (exactly so in z's axis for an axis-aligned z)."""
     w = v - float(v @ z) * z
-    k = [x for x in range(3) if abs(float(z[x])) == 1.0]
+    k = [x for x in range(3) if abs(float(z[x])) == 1.0 and float(np.sum(np.abs(z))) == 1.0]
     if k:
         w = v.copy()
         w[k[0]] = 0.0
@@ -171,7 +173,7 @@ def reframe(
     z1_base = rots[0] @ axes[0]
     g_perp = _perpendicular(g, z1_base)
     x0: np.ndarray | None = None
-    if chain.joints[0].type.folds_turns_about_axis and np.linalg.norm(g_perp) > COINCIDE:
+    if chain.joints[0].type.folds_turns_about_axis and np.linalg.norm(g_perp) > COINCIDE * np.linalg.norm(g):
         x0 = _unit(g_perp)
 
     origins: list[float] = []  # o_i: O_i = o_i a_i in F_i coordinates
