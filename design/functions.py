@@ -489,6 +489,16 @@ CLOSED_LOOP_LAWS = ("computed_torque", "hinf_torque")
 LANES = tuple("closed_loop_" + law for law in CLOSED_LOOP_LAWS)
 
 
+def _framing_choice(mdh: FunctionSpec, urdf: FunctionSpec) -> FunctionSpec:
+    """The cheaper after CSE of a closed-loop function whose law runs on the nominal model in MDH
+    frames and the same whose law runs in the URDF's frames (design/dynamics.py `framing`)."""
+    a, b = op_count(mdh.function), op_count(urdf.function)
+    best = urdf if b < a else mdh
+    where = "the URDF's frames" if b < a else "the MDH frames"
+    best.doc += f" Its law runs on the nominal model in {where}, the cheaper here (ops: mdh {a}, urdf {b})."
+    return best
+
+
 def closed_loop_functions(
     n: int, shipped: dict[str, FunctionSpec], design_inputs: list[Binding], psyms: list[Binding]
 ) -> list[FunctionSpec]:
@@ -684,15 +694,29 @@ def build(cfg: ArmConfig) -> Design:
         (getattr(gains, d.name), Port(d.name, n if d.square else 1, n if d.square else 1, d.unit, d.doc))
         for d in control.DESIGN_PORTS
     ]
-    derivations = dynamics.derivations(cfg, dyn)
-    for law in control.LAWS:
-        inputs = [(sig.of(x), Port(x.name, n, 1, x.unit, x.doc)) for x in law.inputs] + design_inputs
-        port = Port(law.output.name, n, 1, law.output.unit, law.output.doc)
-        options = {d.label: (law.torque(d, sig, gains), d.how) for d in derivations}
-        if len(options) == 1:
-            specs.append(_function(law.name, law.doc, inputs, [(next(iter(options.values()))[0], port)]))
-        else:
-            specs.append(_cheapest(law.name, law.doc, inputs, port, options))
+
+    def law_functions(model: dynamics.Dynamics) -> list[FunctionSpec]:
+        out = []
+        derivations = dynamics.derivations(cfg, model)
+        for law in control.LAWS:
+            inputs = [(sig.of(x), Port(x.name, n, 1, x.unit, x.doc)) for x in law.inputs] + design_inputs
+            port = Port(law.output.name, n, 1, law.output.unit, law.output.doc)
+            options = {d.label: (law.torque(d, sig, gains), d.how) for d in derivations}
+            if len(options) == 1:
+                out.append(_function(law.name, law.doc, inputs, [(next(iter(options.values()))[0], port)]))
+            else:
+                out.append(_cheapest(law.name, law.doc, inputs, port, options))
+        return out
+
+    specs.extend(law_functions(dyn))
+    # In MDH frames, the laws share no kinematics with the plant's `_param` twins (URDF frames) in
+    # the closed loop's graph: the laws on the URDF-framed nominal model are its other candidate.
+    urdf_laws: list[FunctionSpec] = []
+    if dyn.framing is not None and dyn.framing.chosen == "mdh":
+        assert cfg.chain is not None and not isinstance(nominal, Params)
+        tau = ca.SX.sym("tau", n)
+        urdf_dyn = dynamics.urdf_arm(cfg, nominal, list(cfg.armature), dyn.q, dyn.qd, dyn.qdd, tau, force="urdf")
+        urdf_laws = law_functions(urdf_dyn)
 
     # The parametric twin of every dynamics function, for plants that differ from the model.
     ports = PARAM_PORTS[cfg.model]
@@ -728,7 +752,12 @@ def build(cfg: ArmConfig) -> Design:
     )
     specs.extend(param_specs)
     named = {s.function.name(): s.function for s in specs}
-    specs.extend(closed_loop_functions(n, {s.function.name(): s for s in specs}, design_inputs, psyms))
+    shipped = {s.function.name(): s for s in specs}
+    closed = closed_loop_functions(n, shipped, design_inputs, psyms)
+    if urdf_laws:
+        others = closed_loop_functions(n, shipped | {s.function.name(): s for s in urdf_laws}, design_inputs, psyms)
+        closed = [_framing_choice(a, b) for a, b in zip(closed, others, strict=True)]
+    specs.extend(closed)
 
     def at(r: float) -> Sampling:
         return analyse(named["mass_matrix"], named["gravity"], ctl.kp, ctl.kv, p, r, [cert.maximiser], cfg.limits)
