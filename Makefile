@@ -67,7 +67,7 @@ BENCH_NS := 2 3 4 5 6 7 8 9 10 11 12
 SWEEP_SEED ?= 7
 SWEEP_NS ?= 2 5 8
 
-.PHONY: FORCE all help venv design generate iterate fixtures op-table build python summary study studies bench bench-generate bench-pinocchio bench-python \
+.PHONY: FORCE all help venv design generate iterate fixtures op-table mdh-table build python summary study studies bench bench-generate bench-pinocchio bench-python \
   bench-test bench-scipy bench-report loop-timing scaling bench-callgrind sweep ray bench-sweep bench-cluster test test-python test-rust test-sweep test-docs test-layers lint \
   check review clean FORCE ffi test-ffi cpp-loop realtime f32-error embedded embedded-tools
 
@@ -179,6 +179,9 @@ fixtures: | $(VENV)/.installed ## regenerate codegen's printer-coverage test fix
 
 op-table: | $(VENV)/.installed ## op counts and derive times of the shipped arms and of n = 2..8, into docs/op-counts.md
 	$(PY) -m tools.optable
+
+mdh-table: | $(VENV)/.installed ## op counts of the joint-space functions in URDF frames and in MDH frames, per chain (shipped arms, test robots, example-robot-data chains, PUMA 560), into docs/mdh.md
+	$(PY) -m tools.mdh_ops
 
 # ---------------------------------------------------------------------------------------------
 # The C ABI: the hinfgen-ffi crate (ffi/src) and its headers (ffi/include) are rendered by codegen

@@ -17,6 +17,7 @@ import numpy as np
 from . import control, spatial
 from .config import ArmConfig
 from .model import Energies, Params, derive, ldlt_solve
+from .ssa import op_count
 
 
 @dataclass
@@ -85,9 +86,7 @@ def armature_energy(armature: Sequence[Scalar], qd: ca.SX) -> ca.SX:
 
 def _ops(inputs: list[ca.SX], outputs: list[ca.SX]) -> int:
     """Arithmetic operations after CSE (as design/functions.py's `op_count`)."""
-    f = ca.Function("ops", inputs, ca.cse([ca.densify(e) for e in outputs]))
-    skip = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST, ca.OP_ASSIGN)
-    return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) not in skip)
+    return op_count(ca.Function("ops", inputs, ca.cse([ca.densify(e) for e in outputs])))
 
 
 def framing(

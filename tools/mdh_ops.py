@@ -25,7 +25,7 @@ import casadi as ca
 from design import config, dynamics, spatial, urdf
 from design.spatial.joints import REVOLUTE
 
-from . import pinocchio_check
+from . import pinocchio_check, records
 
 ROOT = Path(__file__).resolve().parent.parent
 # example-robot-data's robots, as the `pin` wheel's cmeel prefix installs them
@@ -180,19 +180,28 @@ def counts(chain: spatial.Chain, gravity: tuple[float, float, float], force: str
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("chains", nargs="*", help="chain names (default: all)")
+    ap.add_argument("chains", nargs="*", help="chain names (default: all, and the table goes into docs/mdh.md)")
     args = ap.parse_args(argv)
     names = args.chains or [*SHIPPED, *TEST_ROBOTS, *CHAINS, "puma560"]
     cols = " | ".join(FUNCTIONS)
-    print(f"| chain | n | {cols} | chosen |")
-    print("|---" * (len(FUNCTIONS) + 3) + "|")
+    rows = [f"| chain | n | {cols} | chosen |", "|---" * (len(FUNCTIONS) + 3) + "|"]
+    print("\n".join(rows))
     for name in names:
         chain, g = chain_of(name)
         u, m = counts(chain, g, "urdf"), counts(chain, g, "mdh")
         cells = " | ".join(f"{u[f]} → {m[f]}" for f in FUNCTIONS)
         _, _, _, fr = dynamics.framing(chain, spatial.nominal(chain), g)
         assert fr is not None
-        print(f"| {name} | {len(chain.joints)} | {cells} | {fr.chosen} |", flush=True)
+        rows.append(f"| {name} | {len(chain.joints)} | {cells} | {fr.chosen} |")
+        print(rows[-1], flush=True)
+    if not args.chains:
+        intro = (
+            f"CasADi {ca.__version__}. Operations after CSE of each joint-space function, the chain in "  # type: ignore[attr-defined]
+            "the URDF's joint frames → in the modified Denavit–Hartenberg frames of design/spatial/mdh.py; "
+            "`chosen` is the framing design/ takes for the chain's nominal model (the one that makes inverse "
+            "dynamics and M cheaper together; the URDF's on a tie)."
+        )
+        records.write(records.DOCS / "mdh.md", "mdh", "make mdh-table", "\n".join([intro, "", *rows]))
     return 0
 
 

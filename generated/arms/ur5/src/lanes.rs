@@ -11,7 +11,7 @@ use hinfgen_generated_base::math::lanes as math;
 
 use math::F64x2;
 
-/// The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph.
+/// The closed loop under computed_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = computed_torque(...) saturated at ±effort on the nominal model, in one graph. Its law runs on the nominal model in the URDF's frames, the cheaper here (ops: mdh 1684, urdf 1644).
 ///
 /// # Arguments
 ///
@@ -1480,7 +1480,7 @@ pub fn closed_loop_computed_torque(
     (qdd, tau, u)
 }
 
-/// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph.
+/// The closed loop under hinf_torque: the plant's q̈ = forward_dynamics_param(q, q̇, τ + τ_ext, p), with τ = hinf_torque(...) saturated at ±effort on the nominal model, in one graph. Its law runs on the nominal model in the URDF's frames, the cheaper here (ops: mdh 2135, urdf 2103).
 ///
 /// # Arguments
 ///
