@@ -227,7 +227,8 @@ realtime: $(FFI_OUT)/realtime | $(VENV)/.installed ## every arm's control update
 
 # ---------------------------------------------------------------------------------------------
 # Single precision and the microcontroller. Each arm crate's module `single` (cargo feature
-# `f32`) is the same IR printed in f32; only what asks for the feature compiles it: the tests of
+# `f32`) is the same IR printed in f32, but for the functions of several outputs, which are f64
+# only (the IR's `single` flag); only what asks for the feature compiles it: the tests of
 # hinfgen-check, the firmware, and the hinfgen binary's entry crates (a study may run a
 # controller in f32), never the C ABI.
 

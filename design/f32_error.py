@@ -1,10 +1,11 @@
 """The design report's section on single precision: the error of the arm's f32 functions.
 
-Each arm crate's module `single` (cargo feature `f32`) is the arm's IR printed in f32. `make
-f32-error` (tools/f32_error.py) evaluates every one of its functions and the f64 ones at 10⁵
-seeded states and records, per arm and function, the relative error ‖f32 − f64‖∞ / (1 + ‖f64‖∞)
-at p50, p99 and max, and the largest bound the running error analysis derives from the IR over
-those states, in `docs/f32-error.json` with the machine and the date.
+Each arm crate's module `single` (cargo feature `f32`) is the arm's IR printed in f32, its
+functions of several outputs aside (design/functions.py `DOUBLE_ONLY`). `make f32-error`
+(tools/f32_error.py) evaluates every one of its functions and the f64 ones at 10⁵ seeded states
+and records, per arm and function, the relative error ‖f32 − f64‖∞ / (1 + ‖f64‖∞) at p50, p99
+and max, and the largest bound the running error analysis derives from the IR over those
+states, in `docs/f32-error.json` with the machine and the date.
 
 The measurement belongs to compiled code, so the section quotes it only when the record was made
 from this arm's `model_hash`; otherwise it says that this model's f32 functions are not measured,
@@ -46,7 +47,8 @@ def section(doc: dict[str, Any], record: dict[str, Any] | None) -> str:
         HEADING,
         "",
         "The arm crate's module `single` (cargo feature `f32`) is this IR printed in f32, for FPUs without "
-        "double precision: every operation in f32, every constant rounded once from the IR's f64. `make "
+        "double precision: every operation in f32, every constant rounded once from the IR's f64; the functions "
+        "of several outputs (the closed-loop functions, their Jacobians, the fused derivatives) are f64 only. `make "
         "f32-error` evaluates each of its functions and the f64 one at seeded states (joint positions over the "
         "joint ranges, velocities, accelerations and torques within the arm's limits; gains and parameters from "
         "the arm's reference file) and asserts every output element under the bound a running error analysis "

@@ -499,6 +499,16 @@ CLOSED_LOOP_LAWS = ("computed_torque", "hinf_torque")
 # The functions the arm crate's `lanes` module prints on two f64 lanes: the closed-loop functions
 # (their Jacobians are for analysis, not for the simulator's inner loop).
 LANES = tuple("closed_loop_" + law for law in CLOSED_LOOP_LAWS)
+# The functions the arm crate's `single` module leaves out: it prints every other one in f32. They
+# are those of several outputs, which its table `single::FUNCTIONS` cannot call by name and
+# nothing runs in single precision (the firmware, a study's f32 law and `make f32-error` call the
+# functions of one output); the closed-loop Jacobians are most of an arm's code.
+DOUBLE_ONLY = (
+    *LANES,
+    *(f + "_jacobian" for f in LANES),
+    "inverse_dynamics_derivatives",
+    "forward_dynamics_derivatives",
+)
 
 
 def _framing_choice(mdh: FunctionSpec, urdf: FunctionSpec) -> FunctionSpec:

@@ -17,7 +17,7 @@ import numpy as np
 
 from . import facts
 from .config import ArmConfig
-from .functions import BENCHMARKED, LANES, PARAM_PORTS, Design, FunctionSpec, Port, nominal_parameters
+from .functions import BENCHMARKED, DOUBLE_ONLY, LANES, PARAM_PORTS, Design, FunctionSpec, Port, nominal_parameters
 from .hinf import Certificate
 from .model import angle_offset
 from .spatial.joints import REVOLUTE
@@ -57,6 +57,7 @@ def function_ir(spec: FunctionSpec) -> dict[str, Any]:
         "outputs": [_port(p) for p in spec.outputs],
         "benchmark": f.name() in BENCHMARKED,
         "lanes": f.name() in LANES,
+        "single": f.name() not in DOUBLE_ONLY,
         "op_count": sum(counts.values()),
         "op_counts": counts,
         "instructions": instrs,

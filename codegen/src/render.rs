@@ -209,7 +209,7 @@ fn arm_crate_prelude(iface: &Interface, base_lib: &str) -> String {
          #![allow(clippy::approx_constant, clippy::assign_op_pattern, clippy::too_many_arguments, clippy::type_complexity, clippy::unreadable_literal)]\n\
          use {base_lib}::math;\n\
          use {base_lib}::{{flat, Arm, Function, {design}, {params}}};\n\
-         /// The same functions in single precision (cargo feature `f32`).\n\
+         /// Its functions in single precision, the f64-only ones aside (cargo feature `f32`).\n\
          #[cfg(feature = \"f32\")]\n\
          pub mod single;\n\
          /// The closed-loop functions on two plants per call (cargo feature `lanes`).\n\
@@ -218,7 +218,8 @@ fn arm_crate_prelude(iface: &Interface, base_lib: &str) -> String {
     )
 }
 
-/// An arm crate's `single` module: its functions in f32 (compiled with the crate's feature `f32`).
+/// An arm crate's `single` module: its functions marked `single` in f32 (compiled with the
+/// crate's feature `f32`).
 pub fn render_single(
     ir: &Ir,
     interface: &Interface,

@@ -360,3 +360,10 @@ fn arms_must_agree_on_the_trait_constants() {
     assert_mentions(&err, &["planar_3link.json", "its Arm constants", "differ from the other arms'"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn function_of_one_output_left_out_of_single() {
+    let mut d = paper();
+    first_fn(&mut d)["single"] = json!(false);
+    assert_mentions(&error(&d), &["functions[0] (mass_matrix)", "single", "one output"]);
+}

@@ -247,6 +247,9 @@ pub struct Function {
     /// Whether the arm crate's `lanes` module prints it on two f64 lanes (design/functions.py
     /// `LANES`: the closed-loop functions).
     pub lanes: bool,
+    /// Whether the arm crate's `single` module prints it in f32 (design/functions.py
+    /// `DOUBLE_ONLY` names those it leaves out: functions of several outputs).
+    pub single: bool,
     /// Arithmetic operations by IR name.
     pub op_counts: BTreeMap<String, usize>,
     /// When design/ measured several derivations and shipped the cheapest: each one's op count.

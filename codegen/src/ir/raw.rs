@@ -59,6 +59,7 @@ pub(super) struct RawFunction {
     pub(super) outputs: Vec<Port>,
     pub(super) benchmark: bool,
     pub(super) lanes: bool,
+    pub(super) single: bool,
     pub(super) op_count: usize,
     pub(super) op_counts: BTreeMap<String, usize>,
     #[serde(default)]

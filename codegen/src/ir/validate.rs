@@ -364,6 +364,13 @@ impl<'a> Validator<'a> {
                 "lanes: only a function of several outputs (a closed-loop function) is printed on lanes",
             ));
         }
+        if !f.single && f.outputs.len() < 2 {
+            return Err(self.err(
+                context,
+                "single: a function of one output is printed in f32 too (the `single` module's table pairs \
+                 with the f64 one)",
+            ));
+        }
         let mut defined: BTreeSet<usize> = BTreeSet::new();
         let mut written: Vec<Vec<bool>> = f.outputs.iter().map(|p| vec![false; p.numel()]).collect();
         let mut counts: BTreeMap<String, usize> = BTreeMap::new();
@@ -425,6 +432,7 @@ impl<'a> Validator<'a> {
             outputs: f.outputs,
             benchmark: f.benchmark,
             lanes: f.lanes,
+            single: f.single,
             op_counts: counts,
             alternatives: f.alternatives,
             instructions,

@@ -296,21 +296,39 @@ fn store_f32(kind: Kind) -> &'static str {
     }
 }
 
-/// The view of an arm crate's `single` module: every function of the IR printed in f32, with
-/// the arm's `FUNCTIONS` table over them (f64 in and out, rounded to f32 on the way in).
+/// The view of an arm crate's `single` module: the IR's functions marked `single` printed in
+/// f32, with the arm's `FUNCTIONS` table over those of one output (f64 in and out, rounded to f32
+/// on the way in).
 pub fn single_view(ir: &Ir, interface: &Interface, display_path: &str, regenerate: &str, math: String) -> SingleView {
     let n = ir.arm.as_ref().map_or(0, |a| a.n);
     let banner = banner(ir, display_path, regenerate, crate::render::SINGLE_TEMPLATE);
-    let doc = vec![
+    let mut doc = vec![
         String::new(),
         "The arm's functions in single precision (cargo feature `f32`), for FPUs without double".to_owned(),
         "precision: the same IR as the crate root's, every operation in f32, every constant rounded".to_owned(),
         "once from the IR's f64, sin and cos by `math::single::sincos`. Their error against the f64".to_owned(),
         "functions is measured, and bounded, by `make f32-error` (docs/f32-error.md).".to_owned(),
     ];
+    let f64_only: Vec<String> = ir.functions.iter().filter(|f| !f.single).map(|f| format!("`{}`", f.name)).collect();
+    if !f64_only.is_empty() {
+        doc.push(String::new());
+        let mut line = "Not here, f64 only (the IR's `single` flag; nothing runs them in f32):".to_owned();
+        for (k, name) in f64_only.iter().enumerate() {
+            let word = format!("{name}{}", if k + 1 == f64_only.len() { "." } else { "," });
+            if line.len() + 1 + word.len() > 96 {
+                doc.push(std::mem::take(&mut line));
+            } else {
+                line.push(' ');
+            }
+            line.push_str(&word);
+        }
+        doc.push(line);
+    }
     let mut flat = Vec::new();
     for (m, f) in interface.methods.iter().zip(&ir.functions) {
-        if let ([out], [port]) = (&m.outputs[..], &f.outputs[..]) {
+        if let ([out], [port]) = (&m.outputs[..], &f.outputs[..])
+            && f.single
+        {
             let kinds: Vec<Kind> = f.inputs.iter().filter_map(|p| Kind::of(p.shape, n)).collect();
             let args: Vec<String> = kinds.iter().enumerate().map(|(k, kind)| load_f32(*kind, k)).collect();
             flat.push(FlatView {
@@ -330,7 +348,7 @@ pub fn single_view(ir: &Ir, interface: &Interface, display_path: &str, regenerat
         banner,
         doc,
         math,
-        functions: ir.functions.iter().map(|f| function_view(f, Scalar::F32)).collect(),
+        functions: ir.functions.iter().filter(|f| f.single).map(|f| function_view(f, Scalar::F32)).collect(),
         flat,
     }
 }
