@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from . import bounds
-from .spatial.chain import Chain, Joint
+from .spatial.chain import Chain, Joint, inertia_entries
 from .spatial.joints import JOINT_TYPES, by_pinocchio_model
 
 __all__ = ["SNAP", "Chain", "Joint", "UrdfError", "load"]
@@ -232,14 +232,7 @@ def load(
                 translation=_triple(np.asarray(placement.translation, dtype=float)),
                 mass=mass,
                 com=_triple(np.asarray(body.lever, dtype=float)),
-                inertia=(
-                    float(inertia[0, 0]),
-                    float(inertia[1, 1]),
-                    float(inertia[2, 2]),
-                    float(inertia[0, 1]),
-                    float(inertia[0, 2]),
-                    float(inertia[1, 2]),
-                ),
+                inertia=inertia_entries(inertia.tolist()),
                 lower=lo_l,
                 upper=hi_l,
                 velocity=_limit(vel) if vel > 0.0 else None,

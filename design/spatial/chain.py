@@ -7,6 +7,7 @@ design/urdf.py reads a chain from a URDF; `planar.py` builds one for a planar ar
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .algebra import Scalar, Vec, mul, total
@@ -56,6 +57,15 @@ class Chain:
     snapped: int  # rotation entries snapped to 0 or ±1
     sha256: str  # of the URDF file's bytes
     off_chain: tuple[str, ...] = ()  # the locked joints `lock_off_chain` locked (at 0)
+
+
+Inertia6 = tuple[float, float, float, float, float, float]
+
+
+def inertia_entries(t: Sequence[Sequence[float]]) -> Inertia6:
+    """The six entries xx, yy, zz, xy, xz, yz of a symmetric 3 × 3 inertia tensor, as `Joint`
+    and `LinkParams` store it."""
+    return (float(t[0][0]), float(t[1][1]), float(t[2][2]), float(t[0][1]), float(t[0][2]), float(t[1][2]))
 
 
 @dataclass

@@ -60,7 +60,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .algebra import Vec
-from .chain import Chain, LinkParams
+from .chain import Chain, LinkParams, inertia_entries
 from .fold import placement_angle
 from .joints import JointType
 
@@ -262,14 +262,7 @@ def reframe(
             LinkParams(
                 float(lp.mass),
                 (float(com[0]), float(com[1]), float(com[2])),
-                (
-                    float(tensor[0, 0]),
-                    float(tensor[1, 1]),
-                    float(tensor[2, 2]),
-                    float(tensor[0, 1]),
-                    float(tensor[0, 2]),
-                    float(tensor[1, 2]),
-                ),
+                inertia_entries(tensor.tolist()),
             )
         )
     # the last link's com has no y component by the choice of x_n: make it an exact 0
