@@ -186,20 +186,25 @@ pub fn peak(f: &dyn Fn(f64) -> f64, grid: &[f64], with_zero: bool) -> (f64, f64)
 const SCHUR_ITERATIONS: usize = 1000;
 /// Attempts of [`sorted_eigenvalues`], each on a matrix similar to the last.
 const SCHUR_ATTEMPTS: usize = 4;
+/// How much looser each attempt's deflation tolerance is than the last one's (the first is ε).
+const SCHUR_TOLERANCE_STEP: f64 = 16.0;
 
 /// The eigenvalues of a square matrix, sorted by real part, largest first, then by imaginary part
 /// (NaN if the Schur iteration converges on none of its attempts).
 ///
 /// nalgebra's shifted QR iteration can cycle forever on exactly structured matrices (a
-/// linearised loop's blocks of zeros, identities and repeated gains), so each attempt is
-/// bounded, and a failed one is retried on a similar matrix H A H, H a fixed Householder
-/// reflection: the same eigenvalues, off the cycle.
+/// linearised loop's blocks of zeros, identities and repeated gains), and a defective eigenvalue
+/// (a critically damped joint loop, repeated once per joint) may never let a subdiagonal entry
+/// fall below ε relative. So each attempt is bounded, and a failed one is retried on a similar
+/// matrix H A H, H a fixed Householder reflection (the same eigenvalues, off the cycle), with a
+/// deflation tolerance 16 times looser (16ε, 256ε, 4096ε: still near round-off).
 #[must_use]
 pub fn sorted_eigenvalues(a: &DMatrix<f64>) -> Vec<C64> {
     let n = a.nrows();
     let mut m = a.clone();
+    let mut eps = f64::EPSILON;
     for attempt in 0..SCHUR_ATTEMPTS {
-        if let Some(schur) = nalgebra::Schur::try_new(m.clone(), f64::EPSILON, SCHUR_ITERATIONS * n.max(1)) {
+        if let Some(schur) = nalgebra::Schur::try_new(m.clone(), eps, SCHUR_ITERATIONS * n.max(1)) {
             let mut poles: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
             poles.sort_by(|x, y| y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im)));
             return poles;
@@ -207,6 +212,7 @@ pub fn sorted_eigenvalues(a: &DMatrix<f64>) -> Vec<C64> {
         let v = nalgebra::DVector::from_fn(n, |i, _| ((i + 2 + attempt) as f64).sin());
         let h = DMatrix::<f64>::identity(n, n) - (&v * v.transpose()) * (2.0 / v.norm_squared());
         m = &h * m * &h;
+        eps *= SCHUR_TOLERANCE_STEP;
     }
     vec![C64::new(f64::NAN, f64::NAN); n]
 }
@@ -371,4 +377,214 @@ fn phase_margin(l: &dyn Fn(f64) -> Option<C64>, grid: &[f64]) -> Option<(f64, f6
         }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Φ + Γ K of the UR5's computed-torque loop under its zero-order hold, frozen at t = 2 s: six
+    /// critically damped joint loops (K_v = 2 √K_p), coupled, with nearly repeated defective
+    /// eigenvalues. At the tolerance ε alone nalgebra's Schur iteration never deflates it.
+    const CRITICALLY_DAMPED: [[f64; 12]; 12] = [
+        [
+            0.9998,
+            -1.5202647527002986e-10,
+            7.638533076490721e-14,
+            7.638533358807464e-14,
+            -1.940842537016014e-21,
+            -2.887930288884476e-22,
+            0.00196,
+            3.010128817315707e-09,
+            -1.5124298696983676e-12,
+            -1.5124298622173558e-12,
+            1.8324230211233182e-22,
+            -5.877591610717294e-23,
+        ],
+        [
+            1.8052787336494354e-22,
+            0.9997999984855108,
+            5.801441219909346e-14,
+            5.801439741117206e-14,
+            6.999557214661599e-22,
+            -2.945785337304171e-22,
+            4.320071134319713e-21,
+            0.0019600299869322957,
+            -1.1486869469968258e-12,
+            -1.1486868927189212e-12,
+            2.3214805658212654e-22,
+            -2.482960386660732e-23,
+        ],
+        [
+            -5.2914781614650507e-20,
+            2.736129206274622e-09,
+            0.999800000000138,
+            1.3809735609850627e-13,
+            -2.2629230433513385e-21,
+            2.63052780825096e-21,
+            -2.0122735070451878e-20,
+            -5.417544115184138e-08,
+            0.0019599999972656768,
+            -2.7343230515310953e-12,
+            -6.338313002419453e-22,
+            5.467047712615154e-22,
+        ],
+        [
+            3.80535089378492e-21,
+            -1.2251391925355791e-09,
+            -2.4145321976622935e-11,
+            0.9997999999758547,
+            3.1239158922289015e-22,
+            -7.71135214878845e-23,
+            4.168684060367376e-21,
+            2.4257792393009782e-08,
+            4.78077385688055e-10,
+            0.001960000478077386,
+            -2.1176700243419144e-22,
+            -2.008991320704674e-22,
+        ],
+        [
+            -2.0743651544534404e-20,
+            7.36674526731353e-11,
+            -7.436182268011852e-13,
+            -7.436182258218033e-13,
+            0.9998,
+            6.11587541422435e-23,
+            -1.420491135719209e-20,
+            -1.4586178169650533e-09,
+            1.4723641279726873e-11,
+            1.472364127734966e-11,
+            0.00196,
+            -2.0632344420242542e-23,
+        ],
+        [
+            4.7323320100487434e-20,
+            -1.122702565752212e-10,
+            1.2031894168445125e-11,
+            1.2031894150869191e-11,
+            -3.2420759104353254e-21,
+            0.9998,
+            1.9365817298780698e-20,
+            2.2229548446781023e-09,
+            -2.382315103668533e-10,
+            -2.3823151037080503e-10,
+            -4.748976343891389e-23,
+            0.00196,
+        ],
+        [
+            -0.19999999999999998,
+            -3.040534112376883e-07,
+            1.5277068739646024e-10,
+            1.5277069178324388e-10,
+            1.3898529025045626e-19,
+            -1.2194004311133812e-19,
+            0.96,
+            4.500004307753597e-06,
+            -2.261006904224641e-09,
+            -2.261006894300669e-09,
+            1.6843894558710465e-19,
+            1.3055640997340872e-20,
+        ],
+        [
+            7.543056058825357e-19,
+            -0.20000302898301367,
+            1.1602898460329533e-10,
+            1.1602898325757174e-10,
+            -4.525237997887362e-19,
+            -1.0785432729603661e-19,
+            3.1095246195945263e-18,
+            0.9600448290862302,
+            -1.7172343065167669e-09,
+            -1.717234216871872e-09,
+            -3.013646087118582e-20,
+            -5.922557556405672e-21,
+        ],
+        [
+            -4.218085350864718e-17,
+            5.472266699266259e-06,
+            -0.19999999972380586,
+            2.761942709680212e-10,
+            5.182182828373967e-19,
+            1.324791279798843e-18,
+            -1.5400889312436195e-17,
+            -8.098979576712199e-05,
+            0.9599999959123346,
+            -4.0876656014481145e-09,
+            -1.4240885631119144e-19,
+            1.557867742609003e-19,
+        ],
+        [
+            1.0830206821775223e-17,
+            -2.4502820231905864e-06,
+            -4.829064504546267e-08,
+            -0.2000000482906451,
+            4.667968319862488e-19,
+            -7.201845636294226e-19,
+            5.40439212376698e-18,
+            3.62642830810441e-05,
+            7.147015766175296e-07,
+            0.9600007147015772,
+            -1.352036170792704e-19,
+            -3.686215043825956e-19,
+        ],
+        [
+            -2.6637983396392562e-17,
+            1.4733513074372331e-07,
+            -1.4872364930669589e-09,
+            -1.4872364922063734e-09,
+            -0.19999999999999996,
+            1.6315848703510026e-19,
+            -1.415350006883388e-17,
+            -2.1805666966179713e-06,
+            2.2011101417093188e-08,
+            2.2011101413067118e-08,
+            0.96,
+            -3.3048435301819076e-20,
+        ],
+        [
+            2.6947379694625487e-17,
+            -2.245408896239462e-07,
+            2.4063788893924527e-08,
+            2.4063788883733027e-08,
+            -1.5574770169261274e-18,
+            -0.20000000000000004,
+            2.7123391139160418e-17,
+            3.3232164587723776e-06,
+            -3.5614409374667313e-07,
+            -3.561440937458828e-07,
+            1.637372027074655e-19,
+            0.96,
+        ],
+    ];
+
+    /// Its eigenvalues by LAPACK (numpy.linalg.eigvals).
+    const LAPACK: [(f64, f64); 12] = [
+        (0.9819024984394513, 0.0),
+        (0.9778975015605483, 0.0),
+        (0.9781599152548253, 0.0),
+        (0.9816849140576506, 0.0),
+        (0.9779014286229615, 0.0),
+        (0.9818992802262075, 0.0),
+        (0.977897501560514, 0.0),
+        (0.9778975015605722, 0.0),
+        (0.977897501560537, 0.0),
+        (0.981902498439486, 0.0),
+        (0.9819024984394294, 0.0),
+        (0.9819024984394625, 0.0),
+    ];
+
+    #[test]
+    fn eigenvalues_of_a_defective_sampled_loop_are_found() {
+        let a = DMatrix::from_fn(12, 12, |i, j| CRITICALLY_DAMPED[i][j]);
+        let poles = sorted_eigenvalues(&a);
+        assert!(poles.iter().all(|p| p.re.is_finite() && p.im.is_finite()), "{poles:?}");
+        // a defective double eigenvalue moves by about √ε under round-off
+        for p in &poles {
+            let near = LAPACK.iter().map(|&(re, im)| (p.re - re).hypot(p.im - im)).fold(f64::INFINITY, f64::min);
+            assert!(near < 1e-6, "{p} is no eigenvalue of the loop");
+        }
+        let trace: f64 = (0..12).map(|i| a[(i, i)]).sum();
+        let sum: f64 = poles.iter().map(|p| p.re).sum();
+        assert!((sum - trace).abs() < 1e-12 * trace.abs(), "Σλ = {sum}, tr A = {trace}");
+    }
 }
