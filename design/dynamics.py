@@ -17,7 +17,7 @@ import numpy as np
 from . import control, spatial
 from .config import ArmConfig
 from .model import Energies, Params, derive, ldlt_solve
-from .ssa import op_count
+from .ssa import ops_after_cse
 
 
 @dataclass
@@ -84,11 +84,6 @@ def armature_energy(armature: Sequence[Scalar], qd: ca.SX) -> ca.SX:
     return sum(terms, ca.SX(0.0))
 
 
-def _ops(inputs: list[ca.SX], outputs: list[ca.SX]) -> int:
-    """Arithmetic operations after CSE (as design/functions.py's `op_count`)."""
-    return op_count(ca.Function("ops", inputs, ca.cse([ca.densify(e) for e in outputs])))
-
-
 def framing(
     chain: spatial.Chain, params: Sequence[spatial.LinkParams], gravity: spatial.Vec, force: str | None = None
 ) -> tuple[spatial.Chain, list[spatial.LinkParams], spatial.Vec, Framing | None]:
@@ -105,7 +100,7 @@ def framing(
     n = len(chain.joints)
     q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
     ops = {
-        label: _ops([q, qd, qdd], [spatial.rnea(c, p, q, qd, qdd, g), spatial.crba(c, p, q)])
+        label: ops_after_cse([q, qd, qdd], [spatial.rnea(c, p, q, qd, qdd, g), spatial.crba(c, p, q)])
         for label, (c, p, g) in {"urdf": (turned, turned_params, gravity), "mdh": (re, re_params, re_g)}.items()
     }
     chosen = force or ("mdh" if ops["mdh"] < ops["urdf"] else "urdf")

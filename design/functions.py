@@ -303,10 +303,11 @@ def _derivative_functions(
         )
         did_dq[k] = (e_q, how)
         did_dqd[k] = (ca.substitute(e_qd, qdd, zero), how)
+    solved = ldlt_solve_columns(m, ca.SX.eye(n))
     minv = {
-        "ldlt": (ldlt_solve_columns(m, ca.SX.eye(n)), " As the unrolled LDLᵀ solve of M X = I."),
+        "ldlt": (solved, " As the unrolled LDLᵀ solve of M X = I."),
         "ldlt_lower": (
-            symmetric_from_lower(ldlt_solve_columns(m, ca.SX.eye(n))),
+            symmetric_from_lower(solved),
             " As the lower triangle of the unrolled LDLᵀ solve of M X = I, mirrored (M⁻¹ is symmetric).",
         ),
     }

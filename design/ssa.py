@@ -118,7 +118,6 @@ def shared_reciprocals(instrs: list[dict[str, Any]]) -> list[dict[str, Any]]:
     out: list[dict[str, Any]] = []
     rename: dict[int, int] = {}
     reciprocal: dict[int, int] = {}  # divisor (old temporary) -> its reciprocal (new temporary)
-
     next_tmp = 0
 
     def emit(instr: dict[str, Any], old: int | None) -> int:
@@ -162,3 +161,9 @@ def op_count(f: ca.Function) -> int:
     """Arithmetic operations of an SX function as the IR holds it (what its op_count counts); any
     constant, a non-finite one too (an arm that makes one is refused with its reason elsewhere)."""
     return sum(op_counts(instructions(f, float)).values())
+
+
+def ops_after_cse(inputs: list[ca.SX], outputs: list[ca.SX]) -> int:
+    """`op_count` of the function of `inputs` to `outputs` after CasADi's CSE, as
+    design/functions.py builds every generated function."""
+    return op_count(ca.Function("ops", inputs, ca.cse([ca.densify(e) for e in outputs])))

@@ -23,7 +23,9 @@ from typing import Any
 import casadi as ca
 
 from design import config, dynamics, spatial, urdf
+from design.spatial.chain import inertia_entries
 from design.spatial.joints import REVOLUTE
+from design.ssa import ops_after_cse
 
 from . import pinocchio_check, records
 
@@ -95,7 +97,7 @@ def puma560() -> spatial.Chain:
                 translation=placement[1],
                 mass=m,
                 com=(com[0] + 0.0, com[1] + 0.0, com[2] + 0.0),
-                inertia=(tensor[0][0], tensor[1][1], tensor[2][2], tensor[0][1], tensor[0][2], tensor[1][2]),
+                inertia=inertia_entries(tensor),
                 lower=None,
                 upper=None,
                 velocity=None,
@@ -149,12 +151,6 @@ def chain_of(name: str) -> tuple[spatial.Chain, tuple[float, float, float]]:
     return cfg.chain, cfg.gravity_vector
 
 
-def _ops(exprs: list[ca.SX], inputs: list[ca.SX]) -> int:
-    f = ca.Function("f", inputs, ca.cse([ca.densify(e) for e in exprs]), {"allow_free": True})
-    skip = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST, ca.OP_ASSIGN)
-    return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) not in skip)
-
-
 def counts(chain: spatial.Chain, gravity: tuple[float, float, float], force: str) -> dict[str, int]:
     """Each function's op count after CSE in one framing (the cheapest of its derivations, as
     design/functions.py ships it)."""
@@ -164,16 +160,16 @@ def counts(chain: spatial.Chain, gravity: tuple[float, float, float], force: str
     dyn = dynamics.urdf_arm(cfg, spatial.nominal(chain), [0.0] * n, q, qd, qdd, tau, force=force)
     xs = [q, qd, qdd, tau]
     out = {
-        "inverse_dynamics": _ops([dyn.inverse_dynamics], xs),
-        "mass_matrix": _ops([dyn.mass_matrix], xs),
-        "coriolis_vector": _ops([dyn.coriolis_vector], xs),
-        "gravity": _ops([dyn.gravity], xs),
+        "inverse_dynamics": ops_after_cse(xs, [dyn.inverse_dynamics]),
+        "mass_matrix": ops_after_cse(xs, [dyn.mass_matrix]),
+        "coriolis_vector": ops_after_cse(xs, [dyn.coriolis_vector]),
+        "gravity": ops_after_cse(xs, [dyn.gravity]),
     }
     for name in ("forward_dynamics", "coriolis_matrix"):
-        out[name] = min(_ops([e], xs) for e, _ in dyn.alternatives[name].values())
+        out[name] = min(ops_after_cse(xs, [e]) for e, _ in dyn.alternatives[name].values())
     zero = ca.SX.zeros(n, 1)
     out["id_derivatives"] = min(
-        _ops([dq, ca.substitute(dqd, qdd, zero)], xs) for dq, dqd, _ in dyn.id_derivatives.values()
+        ops_after_cse(xs, [dq, ca.substitute(dqd, qdd, zero)]) for dq, dqd, _ in dyn.id_derivatives.values()
     )
     return out
 
