@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import sys
 import tempfile
 from pathlib import Path
 from types import SimpleNamespace
@@ -22,7 +21,7 @@ from typing import Any
 
 import casadi as ca
 
-from design import config, dynamics, spatial, urdf
+from design import config, dynamics, spatial
 from design.spatial.chain import inertia_entries
 from design.spatial.joints import REVOLUTE
 from design.ssa import ops_after_cse
@@ -30,20 +29,8 @@ from design.ssa import ops_after_cse
 from . import pinocchio_check, records
 
 ROOT = Path(__file__).resolve().parent.parent
-# example-robot-data's robots, as the `pin` wheel's cmeel prefix installs them
-ERD = Path(sys.prefix) / "lib" / f"python{sys.version_info[0]}.{sys.version_info[1]}"
-ERD = ERD / "site-packages" / "cmeel.prefix" / "share" / "example-robot-data" / "robots"
-# name -> (URDF below ERD, tip link)
-CHAINS: dict[str, tuple[str, str]] = {
-    "romeo_left_arm": ("romeo_description/urdf/romeo.urdf", "l_wrist"),
-    "talos_torso_left_arm": ("talos_data/robots/talos_full_v2.urdf", "arm_left_7_link"),
-    "tiago_torso_arm": ("tiago_description/robots/tiago_no_hand.urdf", "arm_7_link"),
-    "baxter_left_arm": ("baxter_description/urdf/baxter.urdf", "left_wrist"),
-    "solo12_front_left_leg": ("solo_description/robots/solo12.urdf", "FL_FOOT"),
-    "b1_z1_arm": ("b1_description/urdf/b1-z1.urdf", "link06"),
-    "g1_waist_left_arm": ("g1_description/urdf/g1_29dof_rev_1_0.urdf", "left_wrist_yaw_link"),
-    "pr2_torso_left_arm": ("pr2_description/urdf/pr2.urdf", "l_wrist_roll_link"),
-}
+# chains of example-robot-data's robots, cut between the URDF's root and a tip link
+CHAINS = [*(k for k, r in pinocchio_check.ROBOTS.items() if r.tip is not None), *pinocchio_check.OP_COUNT_ONLY]
 SHIPPED = ("ur5", "panda", "so101")
 TEST_ROBOTS = ("kinova", "xarm7", "z1", "talos_left_arm", "panda_finger")
 FUNCTIONS = (
@@ -81,6 +68,7 @@ def puma560() -> spatial.Chain:
         return ((1.0, 0.0, 0.0), (0.0, c, -s), (0.0, s, c))
 
     joints = []
+    placement: tuple[tuple[tuple[float, float, float], ...], tuple[float, float, float]]
     placement = (((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)), (0.0, 0.0, 0.0))
     for i, (d, a, alpha, m, r, inertia) in enumerate(dh):
         e, t = rot_x(alpha), (a, 0.0, d)
@@ -110,43 +98,15 @@ def puma560() -> spatial.Chain:
     return spatial.Chain("puma560 (standard DH)", "base", "link6", tuple(joints), (), 0, "")
 
 
-def _off_range(path: Path, tip: str) -> dict[str, float]:
-    """The joints off the root-to-`tip` path whose range excludes 0: locked at their range's middle."""
-    import pinocchio as pin
-
-    model = pin.buildModelFromXML(path.read_text(encoding="utf-8"))
-    on_path = set()
-    j = int(model.frames[model.getBodyId(tip)].parentJoint)
-    while j != 0:
-        on_path.add(j)
-        j = int(model.parents[j])
-    out = {}
-    for j in range(1, model.njoints):
-        if model.joints[j].nq != 1 or j in on_path:
-            continue
-        iq = model.joints[j].idx_q
-        lo, hi = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])
-        if lo < hi and not lo <= 0.0 <= hi:
-            out[str(model.names[j])] = 0.5 * (lo + hi)
-    return out
-
-
 def chain_of(name: str) -> tuple[spatial.Chain, tuple[float, float, float]]:
     """A chain by name, and gravity in its base frame [m/s²]."""
     if name == "puma560":
         return puma560(), (0.0, 0.0, -9.81)
     if name in SHIPPED:
         cfg = config.load(ROOT / "design" / "arms" / f"{name}.toml")
-    elif name in pinocchio_check.ROBOTS:
+    else:
         with tempfile.TemporaryDirectory() as tmp:
             cfg = config.load(pinocchio_check.arm_file(Path(tmp), name))
-    else:
-        path, tip = CHAINS[name]
-        return urdf.load(ERD / path, name, None, tip, _off_range(ERD / path, tip), lock_off_chain=True), (
-            0.0,
-            0.0,
-            -9.81,
-        )
     assert cfg.chain is not None
     return cfg.chain, cfg.gravity_vector
 

@@ -13,9 +13,10 @@ Errors are ‖ours − pinocchio‖∞ / (1 + ‖pinocchio‖∞) over all state
 from __future__ import annotations
 
 import argparse
+import sys
 import tempfile
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -29,21 +30,50 @@ from design.spatial.joints import JointType, by_pinocchio_model
 from . import records
 
 URDF_DIR = Path(__file__).resolve().parent.parent / "design" / "arms" / "urdf"
+# example-robot-data's robots, as the `pin` wheel's cmeel prefix installs them
+ERD = Path(sys.prefix) / "lib" / f"python{sys.version_info[0]}.{sys.version_info[1]}"
+ERD = ERD / "site-packages" / "cmeel.prefix" / "share" / "example-robot-data" / "robots"
 
-# Eight test robots of revolute joints (the SO-101 with its gripper joint as the sixth), and two
-# more for the joint types those lack: the Kinova's continuous joints, and the Panda with one
-# finger left free (a prismatic joint in the chain).
-ROBOTS: dict[str, tuple[str, dict[str, float]]] = {
-    "ur5": ("ur5_robot.urdf", {}),
-    "ur10": ("ur10_robot.urdf", {}),
-    "panda": ("panda.urdf", {"panda_finger_joint1": 0.02, "panda_finger_joint2": 0.02}),
-    "xarm7": ("xarm7.urdf", {}),
-    "z1": ("z1.urdf", {}),
-    "talos_left_arm": ("talos_left_arm.urdf", {}),
-    "double_pendulum": ("double_pendulum.urdf", {}),
-    "kinova": ("kinova.urdf", {}),
-    "so101": ("so101.urdf", {}),
-    "panda_finger": ("panda.urdf", {"panda_finger_joint2": 0.02}),
+
+@dataclass(frozen=True)
+class Robot:
+    """A test robot: a URDF, joints locked at given values and, for a chain cut from a larger
+    robot, the tip link: the chain runs from the URDF's root to `tip`, every joint off that path
+    locked (at its `locked` value, else at the middle of its range if the range excludes 0, else
+    at 0)."""
+
+    urdf: Path
+    locked: dict[str, float] = field(default_factory=dict)
+    tip: str | None = None
+
+
+# Eight test robots of revolute joints (the SO-101 with its gripper joint as the sixth), two more
+# for the joint types those lack (the Kinova's continuous joints, and the Panda with one finger
+# left free: a prismatic joint in the chain), and serial chains of 6 to 10 joints cut from other
+# robots of example-robot-data: humanoid arms with their waist or torso joints, mobile
+# manipulators' arms with a prismatic torso, an arm on a quadruped.
+ROBOTS: dict[str, Robot] = {
+    "ur5": Robot(URDF_DIR / "ur5_robot.urdf"),
+    "ur10": Robot(URDF_DIR / "ur10_robot.urdf"),
+    "panda": Robot(URDF_DIR / "panda.urdf", {"panda_finger_joint1": 0.02, "panda_finger_joint2": 0.02}),
+    "xarm7": Robot(URDF_DIR / "xarm7.urdf"),
+    "z1": Robot(URDF_DIR / "z1.urdf"),
+    "talos_left_arm": Robot(URDF_DIR / "talos_left_arm.urdf"),
+    "double_pendulum": Robot(URDF_DIR / "double_pendulum.urdf"),
+    "kinova": Robot(URDF_DIR / "kinova.urdf"),
+    "so101": Robot(URDF_DIR / "so101.urdf"),
+    "panda_finger": Robot(URDF_DIR / "panda.urdf", {"panda_finger_joint2": 0.02}),
+    "romeo_left_arm": Robot(ERD / "romeo_description/urdf/romeo.urdf", tip="l_wrist"),
+    "talos_torso_left_arm": Robot(ERD / "talos_data/robots/talos_full_v2.urdf", tip="arm_left_7_link"),
+    "tiago_torso_arm": Robot(ERD / "tiago_description/robots/tiago_no_hand.urdf", tip="arm_7_link"),
+    "baxter_left_arm": Robot(ERD / "baxter_description/urdf/baxter.urdf", tip="left_wrist"),
+    "b1_z1_arm": Robot(ERD / "b1_description/urdf/b1-z1.urdf", tip="link06"),
+    "g1_waist_left_arm": Robot(ERD / "g1_description/urdf/g1_29dof_rev_1_0.urdf", tip="left_wrist_yaw_link"),
+    "pr2_torso_left_arm": Robot(ERD / "pr2_description/urdf/pr2.urdf", tip="l_wrist_roll_link"),
+}
+# Chains cut from example-robot-data's robots that only the op-count table measures: a 3-joint leg.
+OP_COUNT_ONLY: dict[str, Robot] = {
+    "solo12_front_left_leg": Robot(ERD / "solo_description/robots/solo12.urdf", tip="FL_FOOT"),
 }
 
 # The tolerances per function (forward dynamics solves with M, so it gets more room).
@@ -87,17 +117,56 @@ ARMATURE: dict[str, tuple[float, ...]] = {
 }
 
 
-def arm_file(directory: Path, robot: str) -> Path:
+def robot(name: str) -> Robot:
+    """A test robot by name (`ROBOTS`, `OP_COUNT_ONLY`)."""
+    return ROBOTS[name] if name in ROBOTS else OP_COUNT_ONLY[name]
+
+
+def locked_joints(name: str) -> dict[str, float]:
+    """The joints a test robot locks, and their values [rad or m]: the given ones and, for a
+    chain, the joints off its path whose range excludes 0, at their range's middle (the others off
+    the path lock at 0)."""
+    r = robot(name)
+    if r.tip is None:
+        return dict(r.locked)
+    import pinocchio as pin
+
+    model = pin.buildModelFromXML(r.urdf.read_text(encoding="utf-8"))
+    on_path = set(_path_joints(model, r.tip))
+    out = {}
+    for j in range(1, model.njoints):
+        if model.joints[j].nq != 1 or j in on_path:
+            continue
+        iq = model.joints[j].idx_q
+        lo, hi = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])
+        if lo < hi and not lo <= 0.0 <= hi:
+            out[str(model.names[j])] = 0.5 * (lo + hi)
+    return out | r.locked
+
+
+def _path_joints(model: Any, tip: str) -> list[int]:
+    """Pinocchio's joints from the root to link `tip`, root first."""
+    path = []
+    j = int(model.frames[model.getBodyId(tip)].parentJoint)
+    while j != 0:
+        path.append(j)
+        j = int(model.parents[j])
+    return path[::-1]
+
+
+def arm_file(directory: Path, name: str) -> Path:
     """An arm file for a test robot, written into `directory` (the URDF is named absolutely)."""
-    urdf, locked = ROBOTS[robot]
-    lines = [f'name = "{robot}"', f'urdf = "{(URDF_DIR / urdf).as_posix()}"']
-    if robot in ARMATURE:
-        lines.append(f"armature = {list(ARMATURE[robot])}")
+    r, locked = robot(name), locked_joints(name)
+    lines = [f'name = "{name}"', f'urdf = "{r.urdf.as_posix()}"']
+    if r.tip is not None:
+        lines += [f'tip_link = "{r.tip}"', "lock_off_chain = true"]
+    if name in ARMATURE:
+        lines.append(f"armature = {list(ARMATURE[name])}")
     if locked:
         lines.append("[locked_joints]")
         lines.extend(f"{k} = {v!r}" for k, v in locked.items())
     lines += ["[controller]", "kp = 100.0", "kv = 20.0", "q = 50.0"]
-    path = directory / f"{robot}.toml"
+    path = directory / f"{name}.toml"
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return path
 
@@ -117,20 +186,25 @@ def pinocchio_q(model: Any, q: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-def pinocchio_model(robot: str) -> Any:
+def pinocchio_model(name: str) -> Any:
+    """Pinocchio's model of a test robot: the URDF with the robot's joints locked (for a chain,
+    every joint off its path) and its armature."""
     import pinocchio as pin
 
-    urdf, locked = ROBOTS[robot]
-    model = pin.buildModelFromUrdf(str(URDF_DIR / urdf))
-    if locked:
+    r, locked = robot(name), locked_joints(name)
+    model = pin.buildModelFromUrdf(str(r.urdf))
+    lock = [model.getJointId(k) for k in locked]
+    if r.tip is not None:
+        on_path = set(_path_joints(model, r.tip))
+        lock = [j for j in range(1, model.njoints) if j not in on_path]
+    if lock:
         q = pin.neutral(model)
-        for name, value in locked.items():
-            j = model.getJointId(name)
-            entries = joint_type(model, j).pinocchio_q(value)
+        for j in lock:
+            entries = joint_type(model, j).pinocchio_q(locked.get(str(model.names[j]), 0.0))
             q[model.joints[j].idx_q : model.joints[j].idx_q + len(entries)] = entries
-        model = pin.buildReducedModel(model, [model.getJointId(k) for k in locked], q)
-    if robot in ARMATURE:
-        model.armature[:] = np.array(ARMATURE[robot])
+        model = pin.buildReducedModel(model, lock, q)
+    if name in ARMATURE:
+        model.armature[:] = np.array(ARMATURE[name])
     return model
 
 

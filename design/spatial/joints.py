@@ -130,6 +130,9 @@ class JointType(ABC):
     # about an aligned axis and has no moment about it, so that part may go to the parent link
     # (design/spatial/regroup.py)
     regroups_about_axis: ClassVar[bool]
+    # Whether the joint only translates its link, so that the link's rotational inertia about its
+    # origin (no mass, no first moment) moves as if fixed to the parent (design/spatial/regroup.py)
+    regroups_rotation: ClassVar[bool]
 
     @abstractmethod
     def rotation(self, axis: Vec, q: Scalar) -> Rotation:
@@ -186,6 +189,7 @@ class Revolute(JointType):
     bounded = True
     folds_turns_about_axis = True
     regroups_about_axis = True
+    regroups_rotation = False
 
     def rotation(self, axis: Vec, q: Scalar) -> Rotation:
         return AxisRotation(axis, ca.sin(q), ca.cos(q))
@@ -250,6 +254,7 @@ class Prismatic(JointType):
     bounded = True
     folds_turns_about_axis = False
     regroups_about_axis = False
+    regroups_rotation = True
 
     def rotation(self, axis: Vec, q: Scalar) -> Rotation:
         return FIXED

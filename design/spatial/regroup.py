@@ -1,7 +1,8 @@
 """Regrouping: each link's inertia with the part its joint's motion leaves unchanged handed to the parent.
 
 The same dynamics from links with no mass and fewer nonzero inertia entries, which the
-recursions' products then skip. Which joints allow it is their type's `regroups_about_axis`.
+recursions' products then skip. Which joints allow it is their type's `regroups_about_axis`
+(revolute) and `regroups_rotation` (prismatic).
 """
 
 from __future__ import annotations
@@ -11,6 +12,8 @@ from collections.abc import Sequence
 from .algebra import Inertia, Scalar, add_inertia, axis_index, mul, placed, scale, total
 from .body import link_force_cost
 from .chain import Chain, LinkParams
+
+ZERO = (0.0, 0.0, 0.0)
 
 
 def regrouped(chain: Chain, params: Sequence[LinkParams], pseudo: bool = False) -> list[Inertia]:
@@ -25,10 +28,21 @@ def regrouped(chain: Chain, params: Sequence[LinkParams], pseudo: bool = False) 
     and no first moment along the axis, which the recursions then skip. a = A_ss for the next axis
     s leaves A_ss = 0; with `pseudo`, for the links where `turning_moment` is then cheaper, a = J_kk =
     ½ (A_ss + A_tt − A_kk) leaves the pseudo-inertia's J_kk = 0 instead. The first joint's part
-    moves onto the fixed base and drops out. Prismatic and unaligned joints keep their links whole."""
+    moves onto the fixed base and drops out.
+
+    A prismatic joint only translates its link, and the rotational part (0, 0, A) of the link's
+    inertia, with no mass and no first moment, is the same about every point: attached to the
+    parent at the joint's placement, it turns exactly as before and exerts no force along the axis.
+    The link keeps (m, h, 0). Unaligned revolute joints keep their links whole."""
     body = [Inertia(p.mass, scale(p.mass, p.com), p.inertia_about_origin()) for p in params]
     for i in reversed(range(len(chain.joints))):
         jt = chain.joints[i]
+        if jt.type.regroups_rotation:
+            b = body[i]
+            body[i] = Inertia(b.mass, b.first, [[0.0] * 3 for _ in range(3)])
+            if i > 0:
+                body[i - 1] = add_inertia(body[i - 1], placed(jt.rotation, jt.translation, Inertia(0.0, ZERO, b.rot)))
+            continue
         k = axis_index(jt.axis)
         if not jt.type.regroups_about_axis or k is None:
             continue

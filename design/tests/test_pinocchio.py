@@ -1,6 +1,8 @@
 """Pinocchio is the judge: every dynamics function derived for a URDF arm, nominal and `_param`
 at perturbed parameters, against Pinocchio's algorithms on eight test robots whose joints are
-all revolute, the Kinova (continuous joints) and the Panda with a free finger (a prismatic joint)."""
+all revolute, the Kinova (continuous joints), the Panda with a free finger (a prismatic joint),
+and serial chains cut from other robots of example-robot-data (rotated frames, prismatic
+torsos; most of them run in modified DH frames)."""
 
 import pytest
 
