@@ -54,7 +54,7 @@ RUNTIME_SRC := $(shell find src runtime core check -name '*.rs' -o -name '*.md' 
 # codegen (prettyplease), and bench/ is a workspace of its own.
 HAND_WRITTEN_CRATES := -p hinfgen -p hinfgen-cli -p hinfgen-sim -p hinfgen-study -p hinfgen-report -p hinfgen-core -p hinfgen-check \
   -p hinfgen-codegen -p hinfgen-python
-BENCH_RS := $(wildcard bench/build.rs bench/src/*.rs bench/src/bin/*.rs bench/benches/*.rs bench/tests/*.rs bench/pinocchio/rust/src/*.rs)
+BENCH_RS := $(wildcard bench/build.rs bench/src/*.rs bench/src/bin/*.rs bench/benches/*.rs bench/tests/*.rs bench/pinocchio/rust/build.rs bench/pinocchio/rust/src/*.rs)
 EMBEDDED_RS := embedded/build.rs embedded/src/main.rs
 comma := ,
 empty :=
@@ -350,10 +350,21 @@ target/pinocchio/pinocchio_bench_generic: bench/pinocchio/bench.cpp | $(VENV)/.b
 PIN_RUST := bench/pinocchio/rust
 PIN_RUST_SRC := $(PIN_RUST)/Cargo.toml $(PIN_RUST)/Cargo.lock $(wildcard $(PIN_RUST)/src/*.rs)
 
-bench-pinocchio: generate target/pinocchio/pinocchio_bench ## the generated Rust against Pinocchio's C++ on UR5 and Panda (ns and instructions), into docs/bench-pinocchio.md
+# The benchmark's chains: arm files of test robots, derived and rendered as a user's arm is.
+PIN_CHAINS := target/pinocchio/chains
+$(PIN_CHAINS)/.done: tools/pinocchio_bench.py tools/pinocchio_check.py $(DESIGN_SRC) $(CODEGEN) | $(VENV)/.bench
+	rm -rf $(PIN_CHAINS)
+	$(PY) -m tools.pinocchio_bench --arm-files $(PIN_CHAINS)/arms
+	$(PY) -m design build --quiet --no-reference --out $(PIN_CHAINS)/ir $(PIN_CHAINS)/arms/*.toml
+	mkdir -p $(PIN_CHAINS)/src
+	for arm in $(PIN_CHAINS)/arms/*.toml; do name=$$(basename $$arm .toml); \
+	  $(CODEGEN) --module $(PIN_CHAINS)/ir/$$name.json > $(PIN_CHAINS)/src/$$name.rs || exit 1; done
+	@touch $@
+
+bench-pinocchio: generate target/pinocchio/pinocchio_bench $(PIN_CHAINS)/.done ## the generated Rust against Pinocchio's C++ on the shipped UR5, Panda and SO-101 and on nine chains with rotated frames (ns and instructions; about 40 min), into docs/bench-pinocchio.md
 	CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust $(CARGO) build --release --manifest-path $(PIN_RUST)/Cargo.toml
-	RUSTFLAGS="-C target-cpu=x86-64-v3 -C no-vectorize-slp" CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust-v3 \
-	  $(CARGO) build --release --manifest-path $(PIN_RUST)/Cargo.toml
+	HINFGEN_BENCH_CHAINS=$(CURDIR)/$(PIN_CHAINS)/src RUSTFLAGS="-C target-cpu=x86-64-v3 -C no-vectorize-slp" \
+	  CARGO_TARGET_DIR=$(CURDIR)/target/pinocchio/rust-v3 $(CARGO) build --release --manifest-path $(PIN_RUST)/Cargo.toml
 	$(PY) -m tools.pinocchio_bench
 
 bench-report: | $(VENV)/.installed ## the last `make bench` results, into docs/bench-casadi.md

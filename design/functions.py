@@ -666,23 +666,71 @@ def check_mass_matrix(cfg: ArmConfig, mass_matrix: ca.Function) -> None:
     )
 
 
+def _nominal(cfg: ArmConfig) -> Params | list[spatial.LinkParams]:
+    """The arm's nominal parameters, as the dynamics take them."""
+    if cfg.chain is not None:
+        return spatial.nominal(cfg.chain)
+    return Params(
+        mass=[link.mass for link in cfg.links],
+        length=[link.length for link in cfg.links],
+        com=[link.com for link in cfg.links],
+        inertia=[link.inertia for link in cfg.links],
+        gravity=cfg.gravity.magnitude,
+    )
+
+
+def _param_twins(cfg: ArmConfig) -> tuple[list[FunctionSpec], list[tuple[ca.SX, Port]]]:
+    """The parametric twin of every dynamics function, for plants that differ from the model, and
+    the symbols and ports of its parameters."""
+    n = cfg.n
+    ports = PARAM_PORTS[cfg.model]
+    psyms = [(ca.SX.sym(name, n, size), Port(name, n, size, unit, doc)) for name, size, unit, doc in ports]
+    by_name = {port.name: sym for sym, port in psyms}
+    symbolic: Params | list[spatial.LinkParams]
+    if cfg.chain is not None:
+        mass, com, inertia = by_name["mass"], by_name["com"], by_name["inertia"]
+        symbolic = [
+            spatial.LinkParams(
+                mass[i],
+                (com[i, 0], com[i, 1], com[i, 2]),
+                (inertia[i, 0], inertia[i, 1], inertia[i, 2], inertia[i, 3], inertia[i, 4], inertia[i, 5]),
+            )
+            for i in range(n)
+        ]
+    else:
+        symbolic = Params(
+            mass=[by_name["mass"][i] for i in range(n)],
+            length=[by_name["length"][i] for i in range(n)],
+            com=[by_name["com"][i] for i in range(n)],
+            inertia=[by_name["inertia"][i] for i in range(n)],
+            gravity=cfg.gravity.magnitude,
+        )
+    armature = by_name["armature"]
+    param_specs, _ = _dynamics_functions(
+        cfg,
+        symbolic,
+        [armature[i] for i in range(n)],
+        psyms,
+        "_param",
+        " The physical parameters are runtime arguments.",
+    )
+    return param_specs, psyms
+
+
+def dynamics_functions(cfg: ArmConfig) -> list[FunctionSpec]:
+    """The arm's dynamics functions and their `_param` twins, exactly as `build` derives them,
+    without the controller design (for the checks of the dynamics alone)."""
+    specs, _ = _dynamics_functions(cfg, _nominal(cfg), list(cfg.armature), [], "", "")
+    return specs + _param_twins(cfg)[0]
+
+
 def build(cfg: ArmConfig) -> Design:
     """Derive the arm's dynamics and controllers as named casadi.Functions."""
     n = cfg.n
     ctl = cfg.controller
     a = control.error_system(ctl.kp, ctl.kv)
 
-    nominal: Params | list[spatial.LinkParams]
-    if cfg.chain is not None:
-        nominal = spatial.nominal(cfg.chain)
-    else:
-        nominal = Params(
-            mass=[link.mass for link in cfg.links],
-            length=[link.length for link in cfg.links],
-            com=[link.com for link in cfg.links],
-            inertia=[link.inertia for link in cfg.links],
-            gravity=cfg.gravity.magnitude,
-        )
+    nominal = _nominal(cfg)
     specs, dyn = _dynamics_functions(cfg, nominal, list(cfg.armature), [], "", "")
     check_mass_matrix(cfg, next(s.function for s in specs if s.function.name() == "mass_matrix"))
 
@@ -742,37 +790,7 @@ def build(cfg: ArmConfig) -> Design:
         urdf_laws = law_functions(urdf_dyn)
 
     # The parametric twin of every dynamics function, for plants that differ from the model.
-    ports = PARAM_PORTS[cfg.model]
-    psyms = [(ca.SX.sym(name, n, size), Port(name, n, size, unit, doc)) for name, size, unit, doc in ports]
-    by_name = {port.name: sym for sym, port in psyms}
-    symbolic: Params | list[spatial.LinkParams]
-    if cfg.chain is not None:
-        mass, com, inertia = by_name["mass"], by_name["com"], by_name["inertia"]
-        symbolic = [
-            spatial.LinkParams(
-                mass[i],
-                (com[i, 0], com[i, 1], com[i, 2]),
-                (inertia[i, 0], inertia[i, 1], inertia[i, 2], inertia[i, 3], inertia[i, 4], inertia[i, 5]),
-            )
-            for i in range(n)
-        ]
-    else:
-        symbolic = Params(
-            mass=[by_name["mass"][i] for i in range(n)],
-            length=[by_name["length"][i] for i in range(n)],
-            com=[by_name["com"][i] for i in range(n)],
-            inertia=[by_name["inertia"][i] for i in range(n)],
-            gravity=cfg.gravity.magnitude,
-        )
-    armature = by_name["armature"]
-    param_specs, _ = _dynamics_functions(
-        cfg,
-        symbolic,
-        [armature[i] for i in range(n)],
-        psyms,
-        "_param",
-        " The physical parameters are runtime arguments.",
-    )
+    param_specs, psyms = _param_twins(cfg)
     specs.extend(param_specs)
     named = {s.function.name(): s.function for s in specs}
     shipped = {s.function.name(): s for s in specs}

@@ -248,8 +248,7 @@ def check(robot: str, states: int = STATES, seed: int = 8) -> Result:
 
     with tempfile.TemporaryDirectory() as tmp:
         cfg = config.load(arm_file(Path(tmp), robot))
-    design = functions.build(cfg)
-    fs = {s.function.name(): s.function for s in design.functions}
+    fs = {s.function.name(): s.function for s in functions.dynamics_functions(cfg)}
     model = pinocchio_model(robot)
     assert cfg.chain is not None and model.nv == cfg.n
     data = model.createData()

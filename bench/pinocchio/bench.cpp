@@ -5,6 +5,7 @@
 // nanoseconds per call; under `valgrind --tool=callgrind`, two ITERATIONS give instructions per
 // call. The model is built in code (no URDF parser), so nothing but headers is needed.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -23,7 +24,7 @@
 namespace pin = pinocchio;
 
 static pin::Model load(const char *path) {
-  // One line per joint: kind ax ay az  R(9, row-major) p(3)  mass lever(3) inertia(xx yy zz xy xz yz)
+  // One line per joint: kind (RX RY RZ R PX PY PZ P RUBX RUBY RUBZ RUB) ax ay az  R(9, row-major) p(3)  mass lever(3) inertia(xx yy zz xy xz yz)
   std::ifstream in(path);
   if (!in) {
     std::cerr << path << ": cannot read the model\n";
@@ -54,6 +55,11 @@ static pin::Model load(const char *path) {
     else if (kind == "PY") id = model.addJoint(parent, pin::JointModelPY(), placement, name);
     else if (kind == "PZ") id = model.addJoint(parent, pin::JointModelPZ(), placement, name);
     else if (kind == "P") id = model.addJoint(parent, pin::JointModelPrismaticUnaligned(axis), placement, name);
+    // continuous joints: q is (cos θ, sin θ)
+    else if (kind == "RUBX") id = model.addJoint(parent, pin::JointModelRUBX(), placement, name);
+    else if (kind == "RUBY") id = model.addJoint(parent, pin::JointModelRUBY(), placement, name);
+    else if (kind == "RUBZ") id = model.addJoint(parent, pin::JointModelRUBZ(), placement, name);
+    else if (kind == "RUB") id = model.addJoint(parent, pin::JointModelRevoluteUnboundedUnaligned(axis), placement, name);
     else {
       std::cerr << path << ": joint " << k << ": unknown kind " << kind << "\n";
       std::exit(2);
@@ -82,6 +88,14 @@ int main(int argc, char **argv) {
   std::vector<Eigen::VectorXd> q(pool), v(pool), a(pool);
   for (int i = 0; i < pool; ++i) {
     q[i] = Eigen::VectorXd::NullaryExpr(model.nq, [&] { return 3.0 * u(rng); });
+    for (pin::JointIndex j = 1; j < pin::JointIndex(model.njoints); ++j) {
+      if (model.joints[j].nq() == 2) {  // a continuous joint: (cos θ, sin θ) of its angle θ
+        const int k = model.joints[j].idx_q();
+        const double angle = q[i][k];
+        q[i][k] = std::cos(angle);
+        q[i][k + 1] = std::sin(angle);
+      }
+    }
     v[i] = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return 3.0 * u(rng); });
     a[i] = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return 10.0 * u(rng); });
   }

@@ -1,7 +1,8 @@
-//! `typed_driver ARM FUNCTION ITERATIONS`: call one generated function of the shipped UR5 or Panda
-//! ITERATIONS times over a seeded pool of states, as its users call it (`ur5::mass_matrix(&q)`:
-//! the shipped function's text, copied by build.rs), and print the wall time per call [ns]. `make bench-pinocchio`
-//! runs it beside Pinocchio's C++ (`../bench.cpp`) for the times, and under
+//! `typed_driver ARM FUNCTION ITERATIONS`: call one generated function of an arm ITERATIONS times
+//! over a seeded pool of states, as its users call it (`ur5::mass_matrix(&q)`: the generated
+//! function's text, copied by build.rs), and print the wall time per call [ns]. The arms are the
+//! shipped UR5, Panda and SO-101 and the chains `make bench-pinocchio` derives (build.rs).
+//! `make bench-pinocchio` runs it beside Pinocchio's C++ (`../bench.cpp`) for the times, and under
 //! `valgrind --tool=callgrind` at two ITERATIONS for the instructions per call.
 //!
 //! Each whole result goes through `black_box`, so all of it is computed and stored, as Pinocchio
@@ -12,16 +13,6 @@
 
 use std::hint::black_box;
 use std::time::Instant;
-
-/// The benchmarked functions of each arm, as its generated module has them.
-mod ur5 {
-    use hinfgen_generated_base::math;
-    include!(concat!(env!("OUT_DIR"), "/ur5.rs"));
-}
-mod panda {
-    use hinfgen_generated_base::math;
-    include!(concat!(env!("OUT_DIR"), "/panda.rs"));
-}
 
 /// Size of the state pool the calls cycle through (no single repeated state).
 const POOL: usize = 1024;
@@ -59,39 +50,46 @@ macro_rules! typed {
             "coriolis_matrix" => time(iters, &s, |x| a::coriolis_matrix(&x[0], &x[1])),
             "inverse_dynamics_derivatives" => time(iters, &s, |x| a::inverse_dynamics_derivatives(&x[0], &x[1], &x[2])),
             "forward_dynamics_derivatives" => time(iters, &s, |x| a::forward_dynamics_derivatives(&x[0], &x[1], &x[2])),
-            // the same matrices from the separate functions, three calls
-            "inverse_dynamics_dq+inverse_dynamics_dqd+mass_matrix" => time(iters, &s, |x| {
-                (
-                    a::inverse_dynamics_dq(&x[0], &x[1], &x[2]),
-                    a::inverse_dynamics_dqd(&x[0], &x[1]),
-                    a::mass_matrix(&x[0]),
-                )
-            }),
-            "forward_dynamics_dq+forward_dynamics_dqd+mass_matrix_inverse" => time(iters, &s, |x| {
-                (
-                    a::forward_dynamics_dq(&x[0], &x[1], &x[2]),
-                    a::forward_dynamics_dqd(&x[0], &x[1], &x[2]),
-                    a::mass_matrix_inverse(&x[0]),
-                )
-            }),
             _ => None?,
         })
     }};
 }
 
-/// ns per call of function `name` of `arm`; None for an unknown arm or function.
-fn ns_per_call(arm: &str, name: &str, iters: usize) -> Option<f64> {
-    match arm {
-        "ur5" => typed!(ur5, 6, name, iters),
-        "panda" => typed!(panda, 7, name, iters),
-        _ => None,
-    }
+/// As `typed!`, and the derivative matrices from the separate functions (three calls), for the
+/// arms whose modules build.rs copied those functions into.
+macro_rules! typed_separate {
+    ($a:ident, $n:literal, $name:expr, $iters:expr) => {{
+        use $a as a;
+        let (s, iters) = (states::<$n>(), $iters);
+        match $name {
+            // the same matrices from the separate functions, three calls
+            "inverse_dynamics_dq+inverse_dynamics_dqd+mass_matrix" => Some(time(iters, &s, |x| {
+                (
+                    a::inverse_dynamics_dq(&x[0], &x[1], &x[2]),
+                    a::inverse_dynamics_dqd(&x[0], &x[1]),
+                    a::mass_matrix(&x[0]),
+                )
+            })),
+            "forward_dynamics_dq+forward_dynamics_dqd+mass_matrix_inverse" => Some(time(iters, &s, |x| {
+                (
+                    a::forward_dynamics_dq(&x[0], &x[1], &x[2]),
+                    a::forward_dynamics_dqd(&x[0], &x[1], &x[2]),
+                    a::mass_matrix_inverse(&x[0]),
+                )
+            })),
+            _ => typed!($a, $n, $name, $iters),
+        }
+    }};
 }
+
+// `ns_per_call(arm, name, iters)` and `ARMS`, written by build.rs: one `typed!` or
+// `typed_separate!` per arm, on the module of the functions it copied.
+include!(concat!(env!("OUT_DIR"), "/arms.rs"));
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let [_, arm, name, iters] = &args[..] else {
-        eprintln!("usage: typed_driver ur5|panda FUNCTION ITERATIONS");
+        eprintln!("usage: typed_driver ARM FUNCTION ITERATIONS (arms: {})", ARMS.join(", "));
         std::process::exit(2);
     };
     let Ok(iters) = iters.parse::<usize>() else {
@@ -99,7 +97,7 @@ fn main() {
         std::process::exit(2);
     };
     let Some(ns) = ns_per_call(arm, name, iters) else {
-        eprintln!("typed_driver: no function {name:?} of arm {arm:?} here (arms: ur5, panda)");
+        eprintln!("typed_driver: no function {name:?} of arm {arm:?} here (arms: {})", ARMS.join(", "));
         std::process::exit(2);
     };
     println!("{ns:.3}");
