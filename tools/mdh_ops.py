@@ -30,7 +30,7 @@ from . import pinocchio_check, records
 
 ROOT = Path(__file__).resolve().parent.parent
 # chains of example-robot-data's robots, cut between the URDF's root and a tip link
-CHAINS = [*(k for k, r in pinocchio_check.ROBOTS.items() if r.tip is not None), *pinocchio_check.OP_COUNT_ONLY]
+CHAINS = [*pinocchio_check.CUT_CHAINS, *pinocchio_check.OP_COUNT_ONLY]
 SHIPPED = ("ur5", "panda", "so101")
 TEST_ROBOTS = ("kinova", "xarm7", "z1", "talos_left_arm", "panda_finger")
 FUNCTIONS = (

@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from . import records
-from .pinocchio_check import ROBOTS, arm_file, pinocchio_model, shipped_model
+from .pinocchio_check import CUT_CHAINS, arm_file, pinocchio_model, shipped_model
 from .records import tool_version
 
 OUT = Path("target/pinocchio")
@@ -47,7 +47,7 @@ SHIPPED = ("ur5", "panda", "so101")
 SEPARATE = ("ur5", "panda")
 # Test robots with rotated joint frames: two arms of example-robot-data and the chains cut from
 # its other robots.
-CHAINS = ("kinova", "xarm7", *(k for k, r in ROBOTS.items() if r.tip is not None))
+CHAINS = ("kinova", "xarm7", *CUT_CHAINS)
 # Pinocchio's algorithm -> the generated function doing the same job.
 PAIRS = (
     ("rnea", "inverse_dynamics"),

@@ -71,6 +71,8 @@ ROBOTS: dict[str, Robot] = {
     "g1_waist_left_arm": Robot(ERD / "g1_description/urdf/g1_29dof_rev_1_0.urdf", tip="left_wrist_yaw_link"),
     "pr2_torso_left_arm": Robot(ERD / "pr2_description/urdf/pr2.urdf", tip="l_wrist_roll_link"),
 }
+# The test robots cut from a larger robot.
+CUT_CHAINS = tuple(k for k, r in ROBOTS.items() if r.tip is not None)
 # Chains cut from example-robot-data's robots that only the op-count table measures: a 3-joint leg.
 OP_COUNT_ONLY: dict[str, Robot] = {
     "solo12_front_left_leg": Robot(ERD / "solo_description/robots/solo12.urdf", tip="FL_FOOT"),
@@ -131,8 +133,13 @@ def locked_joints(name: str) -> dict[str, float]:
         return dict(r.locked)
     import pinocchio as pin
 
-    model = pin.buildModelFromXML(r.urdf.read_text(encoding="utf-8"))
-    on_path = set(_path_joints(model, r.tip))
+    return _off_path_values(pin.buildModelFromUrdf(str(r.urdf)), r.tip) | r.locked
+
+
+def _off_path_values(model: Any, tip: str) -> dict[str, float]:
+    """The joints of `model` off its root-to-`tip` path whose range excludes 0, each at its
+    range's middle."""
+    on_path = set(_path_joints(model, tip))
     out = {}
     for j in range(1, model.njoints):
         if model.joints[j].nq != 1 or j in on_path:
@@ -141,7 +148,7 @@ def locked_joints(name: str) -> dict[str, float]:
         lo, hi = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])
         if lo < hi and not lo <= 0.0 <= hi:
             out[str(model.names[j])] = 0.5 * (lo + hi)
-    return out | r.locked
+    return out
 
 
 def _path_joints(model: Any, tip: str) -> list[int]:
@@ -186,23 +193,32 @@ def pinocchio_q(model: Any, q: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
+def _reduced(model: Any, lock: list[int], values: dict[str, float]) -> Any:
+    """`model` with its joints `lock` locked, each at its entry of `values` [rad or m], else at 0."""
+    import pinocchio as pin
+
+    if not lock:
+        return model
+    q = pin.neutral(model)
+    for j in lock:
+        entries = joint_type(model, j).pinocchio_q(values.get(str(model.names[j]), 0.0))
+        q[model.joints[j].idx_q : model.joints[j].idx_q + len(entries)] = entries
+    return pin.buildReducedModel(model, lock, q)
+
+
 def pinocchio_model(name: str) -> Any:
     """Pinocchio's model of a test robot: the URDF with the robot's joints locked (for a chain,
     every joint off its path) and its armature."""
     import pinocchio as pin
 
-    r, locked = robot(name), locked_joints(name)
+    r = robot(name)
     model = pin.buildModelFromUrdf(str(r.urdf))
-    lock = [model.getJointId(k) for k in locked]
-    if r.tip is not None:
+    if r.tip is None:
+        model = _reduced(model, [model.getJointId(k) for k in r.locked], r.locked)
+    else:
         on_path = set(_path_joints(model, r.tip))
         lock = [j for j in range(1, model.njoints) if j not in on_path]
-    if lock:
-        q = pin.neutral(model)
-        for j in lock:
-            entries = joint_type(model, j).pinocchio_q(locked.get(str(model.names[j]), 0.0))
-            q[model.joints[j].idx_q : model.joints[j].idx_q + len(entries)] = entries
-        model = pin.buildReducedModel(model, lock, q)
+        model = _reduced(model, lock, _off_path_values(model, r.tip) | r.locked)
     if name in ARMATURE:
         model.armature[:] = np.array(ARMATURE[name])
     return model
@@ -219,13 +235,7 @@ def shipped_model(arm_file: Path, joints: list[str]) -> Any:
     spec = tomllib.loads(arm_file.read_text(encoding="utf-8"))
     model = pin.buildModelFromUrdf(str(arm_file.parent / spec["urdf"]))
     locked = {k: float(v) for k, v in spec.get("locked_joints", {}).items()}
-    lock = [j for j in range(1, model.njoints) if model.names[j] not in joints]
-    q = pin.neutral(model)
-    for j in lock:
-        entries = joint_type(model, j).pinocchio_q(locked.get(model.names[j], 0.0))
-        q[model.joints[j].idx_q : model.joints[j].idx_q + len(entries)] = entries
-    if lock:
-        model = pin.buildReducedModel(model, lock, q)
+    model = _reduced(model, [j for j in range(1, model.njoints) if model.names[j] not in joints], locked)
     assert list(model.names)[1:] == joints, f"{arm_file}: Pinocchio's joints differ from the arm's"
     armature = spec.get("armature", {})
     if isinstance(armature, dict):
