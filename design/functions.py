@@ -806,6 +806,12 @@ def build(cfg: ArmConfig) -> Design:
     sampling = at(cert.r)
     if cfg.hinf.control_period is not None:
         check_control_period(cfg, cert, sampling, at)
+    elif not (np.isfinite(sampling.max_period) and sampling.max_period > 0.0):
+        raise hinf.DesignError(
+            f"{cfg.source}: controller.r: the designed loop (r = {cert.r:.6g}) is stable at no control period: its "
+            f"fastest rate is {sampling.fastest_rate:.3g} 1/s (the H∞ input on links this light); set "
+            "hinf.control_period to the period the arm runs at, and the design states the r it needs"
+        )
     return Design(
         config=cfg, a=a, q=q_used, p=p, certificate=cert, sampling=sampling, functions=specs, framing=dyn.framing
     )

@@ -306,3 +306,29 @@ def test_the_design_search_shows_progress_unless_quiet(tmp_path):
     assert "best " in lines[-1] and lines[-1].endswith(" s)"), lines[-1]
     quiet = subprocess.run([*args, "--quiet"], cwd=ROOT, env=env, capture_output=True, text=True, check=True)
     assert quiet.stderr == ""
+
+
+def test_a_loop_stable_at_no_period_is_refused_with_its_remedy():
+    """A light arm with the default r: the H∞ input on a wrist of grams makes the loop so fast
+    that no control period is stable; the design refuses it, naming the arm file, rather than
+    write an IR that codegen rejects."""
+    # (mass [kg], length [m], inertia [kg m²]) of each link, the wrist last
+    links = [(0.12, 0.11, 1.2e-4), (0.09, 0.10, 7.5e-5), (0.05, 0.08, 2.7e-5), (0.02, 0.05, 4.2e-6)]
+    links.append((0.004, 0.03, 3e-7))
+    doc = {
+        "name": "hobby5",
+        "angles": "relative",
+        "gravity": {"magnitude": 9.81, "reference": "horizontal"},
+        "links": [{"mass": m, "length": ln, "com": ln / 2, "inertia": i} for m, ln, i in links],
+        "controller": {"kp": 100.0, "kv": 20.0, "q": 50.0},
+    }
+    with pytest.raises(hinf.DesignError) as e:
+        functions.build(config.parse(doc, "design/arms/hobby5.toml"))
+    msg = str(e.value)
+    head = "design/arms/hobby5.toml: controller.r: the designed loop (r = 1) is stable at no control period"
+    assert msg.startswith(head), msg
+    assert "set hinf.control_period" in msg
+    # With the period set, the design states the r it needs.
+    doc["hinf"] = {"control_period": 0.001}
+    with pytest.raises(hinf.DesignError, match=r"controller\.r = [0-9.e+]+ or more is stable"):
+        functions.build(config.parse(doc, "design/arms/hobby5.toml"))
