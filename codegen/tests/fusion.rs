@@ -1,5 +1,5 @@
-//! The fusion passes of the printer: which instructions become one `mul_add` or `sincos`, and
-//! that nothing else moves.
+//! The lowering passes of the printer: which instructions become one `mul_add` or `sincos`, where
+//! outputs are written, and that nothing else moves.
 
 use hinfgen_codegen::ir::{BinaryOp, Instr, UnaryOp};
 use hinfgen_codegen::lower::{Op, batch_sincos, fuse_mul_add, fuse_sincos};
@@ -167,4 +167,22 @@ fn an_angle_computed_from_a_sine_is_not_moved() {
     ];
     let fused = fuse_sincos(&instructions);
     assert_eq!(batch_sincos(fused.clone()), fused, "only one angle qualifies: nothing to pair");
+}
+
+#[test]
+fn an_output_is_written_right_after_its_value() {
+    use hinfgen_codegen::lower::store_early;
+    let first = Instr::Output { output: 0, nz: 0, arg: 2 };
+    let second = Instr::Output { output: 0, nz: 1, arg: 3 };
+    let ops = store_early(
+        [input(0), input(1), bin(BinaryOp::Mul, 0, 1, 2), bin(BinaryOp::Add, 0, 2, 3), second.clone(), first.clone()]
+            .into_iter()
+            .map(Op::Ir)
+            .collect(),
+    );
+    let order: Vec<Op> = [input(0), input(1), bin(BinaryOp::Mul, 0, 1, 2), first, bin(BinaryOp::Add, 0, 2, 3), second]
+        .into_iter()
+        .map(Op::Ir)
+        .collect();
+    assert_eq!(ops, order);
 }

@@ -19,15 +19,17 @@ use crate::ir::Instr;
 
 pub mod fma;
 pub mod op;
+pub mod outputs;
 pub mod sincos;
 pub mod slots;
 
 pub use fma::fuse_mul_add;
 pub use op::Op;
+pub use outputs::store_early;
 pub use sincos::{batch_sincos, fuse_sincos};
 pub use slots::allocate_slots;
 
 /// Passes 1 and 2 over one function's instructions, in order.
 pub fn lower(instructions: &[Instr]) -> Vec<Op> {
-    fuse_mul_add(batch_sincos(fuse_sincos(instructions)))
+    store_early(fuse_mul_add(batch_sincos(fuse_sincos(instructions))))
 }

@@ -25,19 +25,61 @@ fn element_access(port: &Port, nz: usize) -> String {
     }
 }
 
-/// How element `nz` of an output buffer is written.
-fn output_access(port: &Port, nz: usize) -> String {
-    match port.shape {
-        [1, 1] => format!("{}[0]", port.name),
-        _ => element_access(port, nz),
-    }
+/// The buffers a function's outputs are written into. One output is its own local, returned
+/// as it is. Several are the fields of one tuple, `_out`, which is returned whole, so that rustc
+/// builds it in the caller's return slot: each element is stored there as it is computed, rather
+/// than kept (in registers or on the stack) until a tuple of separate buffers is assembled at the
+/// end. The leading underscore keeps `_out` outside the IR's name space, as `WORK`.
+#[derive(Clone, Copy)]
+enum Outputs {
+    One,
+    Tuple,
 }
 
-/// The value an output buffer returns.
-fn output_value(port: &Port) -> String {
-    match port.shape {
-        [1, 1] => format!("{}[0]", port.name),
-        _ => port.name.clone(),
+const OUT: &str = "_out";
+
+impl Outputs {
+    fn of(f: &Function) -> Self {
+        if f.outputs.len() == 1 { Outputs::One } else { Outputs::Tuple }
+    }
+
+    /// How element `nz` of output `k` is written.
+    fn access(self, port: &Port, k: usize, nz: usize) -> String {
+        match (self, port.shape) {
+            (Outputs::One, [1, 1]) => format!("{}[0]", port.name),
+            (Outputs::One, _) => element_access(port, nz),
+            (Outputs::Tuple, [1, 1]) => format!("{OUT}.{k}"),
+            (Outputs::Tuple, [_, 1]) => format!("{OUT}.{k}[{nz}]"),
+            (Outputs::Tuple, [r, _]) => format!("{OUT}.{k}[{}][{}]", nz % r, nz / r),
+        }
+    }
+
+    /// The declarations of the buffers.
+    fn decls(self, ports: &[Port], scalar: Scalar) -> Vec<String> {
+        let z = scalar.zero();
+        match self {
+            Outputs::One => ports.iter().map(|p| output_decl(p, scalar)).collect(),
+            Outputs::Tuple => {
+                let zeros: Vec<String> = ports
+                    .iter()
+                    .map(|p| match p.shape {
+                        [1, 1] => z.clone(),
+                        [r, 1] => format!("[{z}; {r}]"),
+                        [r, c] => format!("[[{z}; {c}]; {r}]"),
+                    })
+                    .collect();
+                vec![format!("let mut {OUT} = ({});", zeros.join(", "))]
+            }
+        }
+    }
+
+    /// The expression returned.
+    fn value(self, ports: &[Port]) -> String {
+        match (self, ports) {
+            (Outputs::One, [p]) if p.shape == [1, 1] => format!("{}[0]", p.name),
+            (Outputs::One, [p]) => p.name.clone(),
+            _ => OUT.to_owned(),
+        }
     }
 }
 
@@ -136,7 +178,8 @@ pub fn function_view(f: &Function, scalar: Scalar) -> FnView {
     if work_len > 0 {
         decls.push(format!("let mut {WORK} = [{}; {work_len}];", scalar.zero()));
     }
-    decls.extend(f.outputs.iter().map(|p| output_decl(p, scalar)));
+    let outputs = Outputs::of(f);
+    decls.extend(outputs.decls(&f.outputs, scalar));
     let mut stmts = Vec::with_capacity(f.instructions.len());
     let mut read = vec![false; f.inputs.len()];
     for op in &ops {
@@ -181,17 +224,17 @@ pub fn function_view(f: &Function, scalar: Scalar) -> FnView {
                 let e = binary_expr(op, &w(lhs), &w(rhs), scalar);
                 (w(out), e)
             }
-            Instr::Output { output, nz, arg } => (output_access(&f.outputs[output], nz), w(arg)),
+            Instr::Output { output, nz, arg } => (outputs.access(&f.outputs[output], output, nz), w(arg)),
         };
         stmts.push(StmtView { lhs, expr });
     }
-    let values: Vec<String> = f.outputs.iter().map(output_value).collect();
-    let (ret_ty, ret) = if f.outputs.len() == 1 {
-        (port_value(&f.outputs[0], scalar), values[0].clone())
+    let ret_ty = if let [p] = f.outputs.as_slice() {
+        port_value(p, scalar)
     } else {
         let tys: Vec<String> = f.outputs.iter().map(|p| port_value(p, scalar)).collect();
-        (format!("({})", tys.join(", ")), format!("({})", values.join(", ")))
+        format!("({})", tys.join(", "))
     };
+    let ret = outputs.value(&f.outputs);
 
     let mut doc = vec![f.doc.clone(), String::new(), "# Arguments".to_owned(), String::new()];
     for p in &f.inputs {

@@ -38,9 +38,11 @@ pub fn mass_matrix(q: &[f32; 3]) -> [[f32; 3]; 3] {
     _w[4] = 1.5833334_f32;
     _w[5] = 0.48_f32;
     _w[6] = 0.06_f32;
+    m[2][2] = _w[6];
     _w[7] = 0.24_f32;
     _w[7] = math::mul_add(_w[7], _w[2], _w[6]);
     _w[5] = _w[5] + _w[7];
+    m[1][1] = _w[5];
     _w[7] = 1.4_f32;
     _w[8] = 0.3_f32;
     _w[9] = _w[8] * _w[2];
@@ -54,17 +56,15 @@ pub fn mass_matrix(q: &[f32; 3]) -> [[f32; 3]; 3] {
     _w[4] = 0.5_f32;
     _w[1] = math::mul_add(_w[4], _w[1], _w[5]);
     m[1][0] = _w[1];
-    _w[7] = 0.12_f32;
-    _w[2] = math::mul_add(_w[7], _w[2], _w[6]);
-    _w[0] = math::mul_add(_w[3], _w[9], -_w[0]);
-    _w[0] = math::mul_add(_w[4], _w[0], _w[2]);
-    m[2][0] = _w[0];
     m[0][1] = _w[1];
-    m[1][1] = _w[5];
-    m[2][1] = _w[2];
+    _w[1] = 0.12_f32;
+    _w[1] = math::mul_add(_w[1], _w[2], _w[6]);
+    m[2][1] = _w[1];
+    m[1][2] = _w[1];
+    _w[0] = math::mul_add(_w[3], _w[9], -_w[0]);
+    _w[0] = math::mul_add(_w[4], _w[0], _w[1]);
+    m[2][0] = _w[0];
     m[0][2] = _w[0];
-    m[1][2] = _w[2];
-    m[2][2] = _w[6];
     m
 }
 
@@ -186,21 +186,21 @@ pub fn coriolis_vector(q: &[f32; 3], qd: &[f32; 3]) -> [f32; 3] {
     _w[7] = _w[1] * _w[7];
     _w[7] = math::mul_add(_w[3], _w[8], _w[7]);
     _w[7] = _w[9] * _w[7];
+    cqd[2] = _w[7];
     _w[12] = qd[2];
     _w[6] = _w[6] + _w[12];
     _w[6] = _w[6] * _w[6];
     _w[6] = _w[9] * _w[6];
     _w[1] = _w[1] * _w[6];
-    _w[9] = math::mul_add(-_w[10], _w[1], _w[7]);
-    _w[8] = math::mul_add(_w[4], _w[8], _w[9]);
+    _w[7] = math::mul_add(-_w[10], _w[1], _w[7]);
+    _w[7] = math::mul_add(_w[4], _w[8], _w[7]);
+    cqd[1] = _w[7];
     _w[4] = _w[4] * _w[11];
     _w[3] = math::mul_add(_w[3], _w[6], _w[4]);
     _w[0] = _w[0] * _w[3];
     _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
-    _w[0] = math::mul_add(-_w[5], _w[0], _w[8]);
+    _w[0] = math::mul_add(-_w[5], _w[0], _w[7]);
     cqd[0] = _w[0];
-    cqd[1] = _w[8];
-    cqd[2] = _w[7];
     cqd
 }
 
@@ -229,15 +229,15 @@ pub fn gravity(q: &[f32; 3]) -> [f32; 3] {
     _w[3] = _w[2] + _w[3];
     _w[3] = math::cos(_w[3]);
     _w[0] = _w[0] * _w[3];
+    g[2] = _w[0];
     _w[3] = 13.734_f32;
     _w[2] = math::cos(_w[2]);
-    _w[2] = math::mul_add(_w[3], _w[2], _w[0]);
-    _w[3] = 34.335_f32;
+    _w[0] = math::mul_add(_w[3], _w[2], _w[0]);
+    g[1] = _w[0];
+    _w[2] = 34.335_f32;
     _w[1] = math::cos(_w[1]);
-    _w[1] = math::mul_add(_w[3], _w[1], _w[2]);
-    g[0] = _w[1];
-    g[1] = _w[2];
-    g[2] = _w[0];
+    _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
+    g[0] = _w[0];
     g
 }
 
@@ -309,6 +309,7 @@ pub fn inverse_dynamics(q: &[f32; 3], qd: &[f32; 3], qdd: &[f32; 3]) -> [f32; 3]
     _w[0] = math::mul_add(-_w[16], _w[11], _w[0]);
     _w[0] = math::mul_add(-_w[2], _w[0], _w[7]);
     _w[0] = math::mul_add(_w[15], _w[0], _w[13]);
+    tau[2] = _w[0];
     _w[7] = _w[15] * _w[14];
     _w[13] = _w[5] * _w[7];
     _w[14] = qd[2];
@@ -316,19 +317,18 @@ pub fn inverse_dynamics(q: &[f32; 3], qd: &[f32; 3], qdd: &[f32; 3]) -> [f32; 3]
     _w[3] = _w[3] * _w[3];
     _w[3] = _w[15] * _w[3];
     _w[13] = math::mul_add(-_w[2], _w[3], _w[13]);
-    _w[14] = math::mul_add(_w[16], _w[13], _w[0]);
-    _w[8] = _w[8] + _w[14];
-    _w[9] = math::mul_add(_w[10], _w[9], _w[13]);
-    _w[4] = _w[4] * _w[9];
+    _w[0] = math::mul_add(_w[16], _w[13], _w[0]);
+    _w[0] = _w[8] + _w[0];
+    tau[1] = _w[0];
+    _w[8] = math::mul_add(_w[10], _w[9], _w[13]);
+    _w[4] = _w[4] * _w[8];
     _w[3] = _w[5] * _w[3];
     _w[2] = math::mul_add(_w[2], _w[7], _w[3]);
     _w[2] = math::mul_add(_w[10], _w[11], _w[2]);
     _w[1] = math::mul_add(-_w[1], _w[2], _w[4]);
-    _w[1] = math::mul_add(_w[12], _w[1], _w[8]);
-    _w[1] = _w[6] + _w[1];
-    tau[0] = _w[1];
-    tau[1] = _w[8];
-    tau[2] = _w[0];
+    _w[0] = math::mul_add(_w[12], _w[1], _w[0]);
+    _w[0] = _w[6] + _w[0];
+    tau[0] = _w[0];
     tau
 }
 
@@ -431,12 +431,12 @@ pub fn forward_dynamics(q: &[f32; 3], qd: &[f32; 3], tau: &[f32; 3]) -> [f32; 3]
     _w[1] = math::mul_add(-_w[1], _w[5], _w[11]);
     _w[1] = math::mul_add(-_w[4], _w[2], _w[1]);
     _w[0] = _w[0] / _w[1];
-    _w[1] = math::mul_add(-_w[2], _w[0], _w[7]);
-    _w[2] = math::mul_add(-_w[13], _w[1], _w[8]);
-    _w[2] = math::mul_add(-_w[5], _w[0], _w[2]);
-    qdd[0] = _w[2];
-    qdd[1] = _w[1];
     qdd[2] = _w[0];
+    _w[1] = math::mul_add(-_w[2], _w[0], _w[7]);
+    qdd[1] = _w[1];
+    _w[1] = math::mul_add(-_w[13], _w[1], _w[8]);
+    _w[0] = math::mul_add(-_w[5], _w[0], _w[1]);
+    qdd[0] = _w[0];
     qdd
 }
 
@@ -681,7 +681,7 @@ pub fn inverse_dynamics_dq(
 #[inline]
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f32; 3], qd: &[f32; 3]) -> [[f32; 3]; 3] {
-    let mut _w = [0.0_f32; 14];
+    let mut _w = [0.0_f32; 13];
     let mut did_dqd = [[0.0_f32; 3]; 3];
     _w[0] = q[1];
     _w[1] = q[2];
@@ -698,6 +698,7 @@ pub fn inverse_dynamics_dqd(q: &[f32; 3], qd: &[f32; 3]) -> [[f32; 3]; 3] {
     _w[5] = math::mul_add(_w[2], _w[5], _w[9]);
     _w[5] = math::mul_add(_w[1], _w[5], _w[8]);
     _w[5] = _w[7] * _w[5];
+    did_dqd[2][0] = _w[5];
     _w[8] = 0.4_f32;
     _w[11] = 0.6_f32;
     _w[12] = qd[2];
@@ -705,28 +706,27 @@ pub fn inverse_dynamics_dqd(q: &[f32; 3], qd: &[f32; 3]) -> [[f32; 3]; 3] {
     _w[11] = _w[11] * _w[12];
     _w[12] = _w[1] * _w[11];
     _w[8] = _w[8] * _w[12];
-    _w[13] = _w[5] - _w[8];
-    _w[4] = math::mul_add(_w[4], _w[6], _w[13]);
-    _w[6] = 0.5_f32;
-    _w[2] = _w[2] * _w[12];
-    _w[12] = 2.8_f32;
-    _w[3] = _w[3] * _w[11];
-    _w[10] = math::mul_add(_w[12], _w[10], _w[3]);
-    _w[10] = math::mul_add(_w[0], _w[10], _w[2]);
-    _w[10] = _w[6] * _w[10];
-    _w[11] = _w[4] - _w[10];
-    did_dqd[0][0] = _w[11];
+    _w[5] = _w[5] - _w[8];
+    _w[4] = math::mul_add(_w[4], _w[6], _w[5]);
     did_dqd[1][0] = _w[4];
-    did_dqd[2][0] = _w[5];
+    _w[5] = 0.5_f32;
+    _w[2] = _w[2] * _w[12];
+    _w[6] = 2.8_f32;
+    _w[3] = _w[3] * _w[11];
+    _w[6] = math::mul_add(_w[6], _w[10], _w[3]);
+    _w[6] = math::mul_add(_w[0], _w[6], _w[2]);
+    _w[6] = _w[5] * _w[6];
+    _w[4] = _w[4] - _w[6];
+    did_dqd[0][0] = _w[4];
     _w[1] = _w[1] * _w[9];
     _w[1] = _w[7] * _w[1];
-    _w[4] = _w[1] - _w[8];
-    _w[5] = _w[4] - _w[10];
-    did_dqd[0][1] = _w[5];
-    did_dqd[1][1] = _w[4];
     did_dqd[2][1] = _w[1];
+    _w[1] = _w[1] - _w[8];
+    did_dqd[1][1] = _w[1];
+    _w[1] = _w[1] - _w[6];
+    did_dqd[0][1] = _w[1];
     _w[0] = math::mul_add(_w[0], _w[3], _w[2]);
-    _w[0] = math::mul_add(_w[6], _w[0], _w[8]);
+    _w[0] = math::mul_add(_w[5], _w[0], _w[8]);
     _w[0] = -_w[0];
     did_dqd[0][2] = _w[0];
     _w[0] = -_w[8];
@@ -815,12 +815,12 @@ pub fn forward_dynamics_dq(
     _w[11] = math::mul_add(-_w[29], _w[30], _w[11]);
     _w[11] = 1.0_f32 / _w[11];
     _w[0] = _w[0] * _w[11];
-    _w[13] = math::mul_add(-_w[30], _w[0], _w[27]);
-    _w[17] = math::mul_add(-_w[26], _w[13], _w[24]);
-    _w[17] = math::mul_add(-_w[31], _w[0], _w[17]);
-    dfd_dq[0][0] = _w[17];
-    dfd_dq[1][0] = _w[13];
     dfd_dq[2][0] = _w[0];
+    _w[13] = math::mul_add(-_w[30], _w[0], _w[27]);
+    dfd_dq[1][0] = _w[13];
+    _w[13] = math::mul_add(-_w[26], _w[13], _w[24]);
+    _w[0] = math::mul_add(-_w[31], _w[0], _w[13]);
+    dfd_dq[0][0] = _w[0];
     _w[0] = _w[8] * _w[1];
     _w[13] = qd[0];
     _w[17] = _w[13] * _w[13];
@@ -914,16 +914,16 @@ pub fn forward_dynamics_dq(
     _w[27] = math::mul_add(-_w[30], _w[36], _w[27]);
     _w[24] = _w[24] + _w[27];
     _w[0] = math::mul_add(_w[8], _w[24], _w[0]);
+    dfd_dq[2][1] = _w[0];
     _w[24] = math::mul_add(_w[30], _w[0], _w[41]);
     _w[24] = _w[39] - _w[24];
-    _w[27] = math::mul_add(_w[26], _w[24], _w[38]);
-    _w[27] = _w[32] - _w[27];
-    _w[20] = _w[17] * _w[20];
-    _w[20] = math::mul_add(_w[31], _w[0], _w[20]);
-    _w[20] = _w[27] - _w[20];
-    dfd_dq[0][1] = _w[20];
     dfd_dq[1][1] = _w[24];
-    dfd_dq[2][1] = _w[0];
+    _w[24] = math::mul_add(_w[26], _w[24], _w[38]);
+    _w[24] = _w[32] - _w[24];
+    _w[20] = _w[17] * _w[20];
+    _w[0] = math::mul_add(_w[31], _w[0], _w[20]);
+    _w[0] = _w[24] - _w[0];
+    dfd_dq[0][1] = _w[0];
     _w[0] = _w[14] * _w[2];
     _w[0] = math::mul_add(_w[9], _w[5], _w[0]);
     _w[0] = _w[12] * _w[0];
@@ -975,16 +975,16 @@ pub fn forward_dynamics_dq(
     _w[2] = math::mul_add(-_w[30], _w[2], _w[3]);
     _w[1] = _w[1] + _w[2];
     _w[0] = math::mul_add(_w[8], _w[1], _w[0]);
+    dfd_dq[2][2] = _w[0];
     _w[1] = math::mul_add(_w[30], _w[0], _w[12]);
     _w[1] = _w[13] - _w[1];
-    _w[2] = math::mul_add(_w[26], _w[1], _w[14]);
-    _w[2] = _w[6] - _w[2];
-    _w[3] = _w[17] * _w[4];
-    _w[3] = math::mul_add(_w[31], _w[0], _w[3]);
-    _w[2] = _w[2] - _w[3];
-    dfd_dq[0][2] = _w[2];
     dfd_dq[1][2] = _w[1];
-    dfd_dq[2][2] = _w[0];
+    _w[1] = math::mul_add(_w[26], _w[1], _w[14]);
+    _w[1] = _w[6] - _w[1];
+    _w[2] = _w[17] * _w[4];
+    _w[0] = math::mul_add(_w[31], _w[0], _w[2]);
+    _w[0] = _w[1] - _w[0];
+    dfd_dq[0][2] = _w[0];
     dfd_dq
 }
 
@@ -1079,13 +1079,13 @@ pub fn forward_dynamics_dqd(
     _w[2] = math::mul_add(-_w[3], _w[18], _w[2]);
     _w[2] = 1.0_f32 / _w[2];
     _w[3] = _w[5] * _w[2];
-    _w[5] = math::mul_add(-_w[18], _w[3], _w[16]);
-    _w[6] = math::mul_add(_w[21], _w[5], _w[20]);
-    _w[6] = math::mul_add(_w[19], _w[3], _w[6]);
-    _w[6] = -_w[6];
-    dfd_dqd[0][0] = _w[6];
-    dfd_dqd[1][0] = _w[5];
     dfd_dqd[2][0] = _w[3];
+    _w[5] = math::mul_add(-_w[18], _w[3], _w[16]);
+    dfd_dqd[1][0] = _w[5];
+    _w[5] = math::mul_add(_w[21], _w[5], _w[20]);
+    _w[3] = math::mul_add(_w[19], _w[3], _w[5]);
+    _w[3] = -_w[3];
+    dfd_dqd[0][0] = _w[3];
     _w[1] = _w[1] * _w[9];
     _w[1] = _w[7] * _w[1];
     _w[3] = _w[1] - _w[8];
@@ -1096,13 +1096,13 @@ pub fn forward_dynamics_dqd(
     _w[1] = math::mul_add(_w[19], _w[5], -_w[1]);
     _w[1] = math::mul_add(-_w[18], _w[3], _w[1]);
     _w[1] = _w[1] * _w[2];
-    _w[3] = math::mul_add(-_w[18], _w[1], _w[7]);
-    _w[5] = math::mul_add(_w[21], _w[3], _w[6]);
-    _w[5] = math::mul_add(_w[19], _w[1], _w[5]);
-    _w[5] = -_w[5];
-    dfd_dqd[0][1] = _w[5];
-    dfd_dqd[1][1] = _w[3];
     dfd_dqd[2][1] = _w[1];
+    _w[3] = math::mul_add(-_w[18], _w[1], _w[7]);
+    dfd_dqd[1][1] = _w[3];
+    _w[3] = math::mul_add(_w[21], _w[3], _w[6]);
+    _w[1] = math::mul_add(_w[19], _w[1], _w[3]);
+    _w[1] = -_w[1];
+    dfd_dqd[0][1] = _w[1];
     _w[0] = math::mul_add(_w[0], _w[11], _w[12]);
     _w[0] = math::mul_add(_w[13], _w[0], _w[8]);
     _w[1] = _w[0] * _w[15];
@@ -1112,10 +1112,10 @@ pub fn forward_dynamics_dqd(
     _w[0] = math::mul_add(_w[18], _w[3], _w[0]);
     _w[0] = _w[0] * _w[2];
     _w[2] = math::mul_add(_w[18], _w[0], _w[4]);
+    dfd_dqd[1][2] = _w[2];
     _w[1] = math::mul_add(-_w[21], _w[2], _w[1]);
     _w[1] = math::mul_add(_w[19], _w[0], _w[1]);
     dfd_dqd[0][2] = _w[1];
-    dfd_dqd[1][2] = _w[2];
     _w[0] = -_w[0];
     dfd_dqd[2][2] = _w[0];
     dfd_dqd
@@ -1175,27 +1175,27 @@ pub fn mass_matrix_inverse(q: &[f32; 3]) -> [[f32; 3]; 3] {
     _w[0] = math::mul_add(-_w[0], _w[7], _w[6]);
     _w[0] = math::mul_add(-_w[2], _w[3], _w[0]);
     _w[0] = 1.0_f32 / _w[0];
+    minv[2][2] = _w[0];
     _w[2] = _w[9] * _w[0];
+    minv[2][0] = _w[2];
     _w[5] = math::mul_add(_w[3], _w[2], _w[5]);
     _w[4] = math::mul_add(_w[8], _w[5], _w[4]);
-    _w[4] = math::mul_add(-_w[7], _w[2], _w[4]);
-    minv[0][0] = _w[4];
-    _w[4] = -_w[5];
-    minv[1][0] = _w[4];
-    minv[2][0] = _w[2];
+    _w[2] = math::mul_add(-_w[7], _w[2], _w[4]);
+    minv[0][0] = _w[2];
+    _w[2] = -_w[5];
+    minv[1][0] = _w[2];
     _w[2] = _w[3] * _w[0];
     _w[4] = _w[7] * _w[2];
     _w[1] = math::mul_add(_w[3], _w[2], _w[1]);
-    _w[3] = math::mul_add(-_w[8], _w[1], _w[4]);
-    minv[0][1] = _w[3];
     minv[1][1] = _w[1];
+    _w[1] = math::mul_add(-_w[8], _w[1], _w[4]);
+    minv[0][1] = _w[1];
     _w[1] = -_w[2];
     minv[2][1] = _w[1];
-    _w[2] = _w[8] * _w[2];
-    _w[2] = math::mul_add(-_w[7], _w[0], _w[2]);
-    minv[0][2] = _w[2];
     minv[1][2] = _w[1];
-    minv[2][2] = _w[0];
+    _w[1] = _w[8] * _w[2];
+    _w[0] = math::mul_add(-_w[7], _w[0], _w[1]);
+    minv[0][2] = _w[0];
     minv
 }
 
@@ -1343,25 +1343,25 @@ pub fn computed_torque(
     _w[3] = math::mul_add(-_w[12], _w[13], _w[3]);
     _w[3] = math::mul_add(-_w[7], _w[3], _w[10]);
     _w[1] = math::mul_add(_w[2], _w[3], _w[1]);
+    tau[2] = _w[1];
     _w[0] = _w[2] * _w[0];
     _w[3] = _w[8] * _w[0];
     _w[5] = _w[5] + _w[18];
     _w[5] = _w[5] * _w[5];
     _w[2] = _w[2] * _w[5];
     _w[3] = math::mul_add(-_w[7], _w[2], _w[3]);
-    _w[5] = math::mul_add(_w[12], _w[3], _w[1]);
-    _w[5] = _w[11] + _w[5];
+    _w[1] = math::mul_add(_w[12], _w[3], _w[1]);
+    _w[1] = _w[11] + _w[1];
+    tau[1] = _w[1];
     _w[3] = math::mul_add(_w[19], _w[14], _w[3]);
     _w[3] = _w[6] * _w[3];
     _w[2] = _w[8] * _w[2];
     _w[0] = math::mul_add(_w[7], _w[0], _w[2]);
     _w[0] = math::mul_add(_w[19], _w[13], _w[0]);
     _w[0] = math::mul_add(-_w[4], _w[0], _w[3]);
-    _w[0] = math::mul_add(_w[21], _w[0], _w[5]);
+    _w[0] = math::mul_add(_w[21], _w[0], _w[1]);
     _w[0] = _w[9] + _w[0];
     tau[0] = _w[0];
-    tau[1] = _w[5];
-    tau[2] = _w[1];
     tau
 }
 
@@ -1490,12 +1490,12 @@ pub fn hinf_auxiliary(
     _w[0] = math::mul_add(-_w[0], _w[5], _w[14]);
     _w[0] = math::mul_add(-_w[2], _w[1], _w[0]);
     _w[0] = _w[3] / _w[0];
-    _w[1] = math::mul_add(-_w[1], _w[0], _w[13]);
-    _w[2] = math::mul_add(-_w[18], _w[1], _w[15]);
-    _w[2] = math::mul_add(-_w[5], _w[0], _w[2]);
-    u[0] = _w[2];
-    u[1] = _w[1];
     u[2] = _w[0];
+    _w[1] = math::mul_add(-_w[1], _w[0], _w[13]);
+    u[1] = _w[1];
+    _w[1] = math::mul_add(-_w[18], _w[1], _w[15]);
+    _w[0] = math::mul_add(-_w[5], _w[0], _w[1]);
+    u[0] = _w[0];
     u
 }
 
@@ -1821,17 +1821,17 @@ pub fn mass_matrix_param(
     m[0][0] = _w[4];
     _w[1] = _w[7] + _w[1];
     m[1][0] = _w[1];
-    _w[4] = _w[11] + _w[13];
-    _w[0] = math::mul_add(_w[3], _w[2], -_w[0]);
-    _w[0] = math::mul_add(_w[8], _w[0], _w[4]);
-    m[2][0] = _w[0];
     m[0][1] = _w[1];
-    _w[1] = armature[1];
-    _w[1] = _w[7] + _w[1];
-    m[1][1] = _w[1];
-    m[2][1] = _w[4];
+    _w[1] = _w[11] + _w[13];
+    m[2][1] = _w[1];
+    m[1][2] = _w[1];
+    _w[0] = math::mul_add(_w[3], _w[2], -_w[0]);
+    _w[0] = math::mul_add(_w[8], _w[0], _w[1]);
+    m[2][0] = _w[0];
     m[0][2] = _w[0];
-    m[1][2] = _w[4];
+    _w[0] = armature[1];
+    _w[0] = _w[7] + _w[0];
+    m[1][1] = _w[0];
     _w[0] = armature[2];
     _w[0] = _w[11] + _w[0];
     m[2][2] = _w[0];
@@ -1998,6 +1998,7 @@ pub fn coriolis_vector_param(
     _w[8] = _w[1] * _w[8];
     _w[8] = math::mul_add(_w[3], _w[10], _w[8]);
     _w[8] = _w[5] * _w[8];
+    cqd[2] = _w[8];
     _w[12] = qd[2];
     _w[7] = _w[7] + _w[12];
     _w[7] = _w[7] * _w[7];
@@ -2005,14 +2006,13 @@ pub fn coriolis_vector_param(
     _w[1] = _w[1] * _w[5];
     _w[6] = math::mul_add(-_w[6], _w[1], _w[8]);
     _w[6] = math::mul_add(_w[4], _w[10], _w[6]);
+    cqd[1] = _w[6];
     _w[4] = _w[11] * _w[4];
     _w[3] = math::mul_add(_w[3], _w[5], _w[4]);
     _w[0] = _w[0] * _w[3];
     _w[0] = math::mul_add(_w[2], _w[1], _w[0]);
     _w[0] = math::mul_add(-_w[9], _w[0], _w[6]);
     cqd[0] = _w[0];
-    cqd[1] = _w[6];
-    cqd[2] = _w[8];
     cqd
 }
 
@@ -2059,6 +2059,7 @@ pub fn gravity_param(
     _w[5] = _w[4] * _w[5];
     _w[5] = _w[3] * _w[5];
     _w[2] = _w[2] * _w[5];
+    g[2] = _w[2];
     _w[1] = math::cos(_w[1]);
     _w[5] = mass[1];
     _w[6] = com[1];
@@ -2067,18 +2068,17 @@ pub fn gravity_param(
     _w[6] = math::mul_add(_w[4], _w[7], _w[6]);
     _w[6] = _w[3] * _w[6];
     _w[1] = math::mul_add(_w[1], _w[6], _w[2]);
-    _w[0] = math::cos(_w[0]);
-    _w[6] = mass[0];
-    _w[7] = com[0];
-    _w[6] = _w[6] * _w[7];
-    _w[7] = length[0];
-    _w[5] = math::mul_add(_w[5], _w[7], _w[6]);
-    _w[4] = math::mul_add(_w[4], _w[7], _w[5]);
-    _w[3] = _w[3] * _w[4];
-    _w[0] = math::mul_add(_w[0], _w[3], _w[1]);
-    g[0] = _w[0];
     g[1] = _w[1];
-    g[2] = _w[2];
+    _w[0] = math::cos(_w[0]);
+    _w[2] = mass[0];
+    _w[6] = com[0];
+    _w[2] = _w[2] * _w[6];
+    _w[6] = length[0];
+    _w[2] = math::mul_add(_w[5], _w[6], _w[2]);
+    _w[2] = math::mul_add(_w[4], _w[6], _w[2]);
+    _w[2] = _w[3] * _w[2];
+    _w[0] = math::mul_add(_w[0], _w[2], _w[1]);
+    g[0] = _w[0];
     g
 }
 
@@ -2346,12 +2346,12 @@ pub fn forward_dynamics_param(
     _w[1] = math::mul_add(-_w[1], _w[5], _w[3]);
     _w[1] = math::mul_add(-_w[4], _w[2], _w[1]);
     _w[0] = _w[0] / _w[1];
-    _w[1] = math::mul_add(-_w[2], _w[0], _w[7]);
-    _w[2] = math::mul_add(-_w[11], _w[1], _w[10]);
-    _w[2] = math::mul_add(-_w[5], _w[0], _w[2]);
-    qdd[0] = _w[2];
-    qdd[1] = _w[1];
     qdd[2] = _w[0];
+    _w[1] = math::mul_add(-_w[2], _w[0], _w[7]);
+    qdd[1] = _w[1];
+    _w[1] = math::mul_add(-_w[11], _w[1], _w[10]);
+    _w[0] = math::mul_add(-_w[5], _w[0], _w[1]);
+    qdd[0] = _w[0];
     qdd
 }
 
