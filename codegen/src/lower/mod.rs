@@ -8,7 +8,8 @@
 //! 1. [`sincos`]: `sin(x)` and `cos(x)` of one temporary become one `sincos(x)`, and pairs of
 //!    those whose angles can be computed first become one two-lane `sincos2`;
 //! 2. [`fma`]: a product read only by one sum becomes one `mul_add`;
-//! 3. [`slots`]: temporaries get the slots of a small work array (register allocation).
+//! 3. [`outputs`]: each output element is written right after the op that computes it;
+//! 4. [`slots`]: temporaries get the slots of a small work array (register allocation).
 //!
 //! [`op`] defines the lowered instruction, [`Op`], and what each reads and defines.
 //!
@@ -29,7 +30,7 @@ pub use outputs::store_early;
 pub use sincos::{batch_sincos, fuse_sincos};
 pub use slots::allocate_slots;
 
-/// Passes 1 and 2 over one function's instructions, in order.
+/// Passes 1 to 3 over one function's instructions, in order.
 pub fn lower(instructions: &[Instr]) -> Vec<Op> {
     store_early(fuse_mul_add(batch_sincos(fuse_sincos(instructions))))
 }
