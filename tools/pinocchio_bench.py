@@ -21,6 +21,7 @@ no parser is linked. For each pair of functions this measures, in one session:
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import statistics
 import subprocess
@@ -136,6 +137,34 @@ def write_model_file(model: Any, path: Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return path
+
+
+# The Coriolis matrix's derivations design/ measures on every chain (design/dynamics.py), as the
+# IR labels them, and what each is.
+CORIOLIS = (
+    ("christoffel_m", "Christoffel sum of the CRBA's M, ½ (Ṁ + J − Jᵀ)"),
+    ("rnea_jacobian", "½ ∂(C q̇)/∂q̇ of the RNEA"),
+    ("body_factorisation", "Echeandia–Wensing body factorisation"),
+)
+CHAINS_IR = OUT / "chains" / "ir"  # where `make bench-pinocchio` derives the chains
+
+
+def coriolis_rows(robots: list[str]) -> list[str]:
+    """Per robot the operations after CSE of each Coriolis-matrix derivation, from its IR's
+    record of the candidates (the cheapest is the one shipped, in bold)."""
+    rows = [
+        "| robot | n | " + " | ".join(f"`{label}`: {what}" for label, what in CORIOLIS) + " |",
+        "|---|---|" + "---|" * len(CORIOLIS),
+    ]
+    for robot in robots:
+        path = ROOT / "design" / "ir" / f"{robot}.json" if robot in SHIPPED else CHAINS_IR / f"{robot}.json"
+        doc = json.loads(path.read_text(encoding="utf-8"))
+        spec = next(f for f in doc["functions"] if f["name"] == "coriolis_matrix")
+        ops: dict[str, int] = spec["alternatives"]
+        best = min(ops.values())
+        cells = [f"**{ops[k]}**" if ops[k] == best else str(ops[k]) for k, _ in CORIOLIS]
+        rows.append(f"| {robot} | {doc['arm']['n']} | " + " | ".join(cells) + " |")
+    return rows
 
 
 def ns_per_call(cmd: list[str]) -> float:
@@ -273,12 +302,17 @@ def main() -> int:
         "--arm-files` writes and rendered by `hinfgen-codegen --module`, as a user's arm is; the generic build "
         "(parentheses) is measured on the shipped arms only."
     )
+    coriolis_intro = (
+        "The Coriolis matrix by each of its derivations, in operations after CSE: design/ derives all three "
+        "for every arm and ships the cheapest (in bold), on the chains in the frames the arm's recursions run "
+        "in (MDH or the URDF's, as its report states); the numbers are the IR's record of the candidates."
+    )
     print(
         records.write(
             records.DOCS / "bench-pinocchio.md",
             "bench-pinocchio",
             "make bench-pinocchio",
-            "\n".join([intro, "", *summary, "", verdict, "", *rows]),
+            "\n".join([intro, "", *summary, "", verdict, "", *rows, "", coriolis_intro, "", *coriolis_rows(robots)]),
         )
     )
     return 0
