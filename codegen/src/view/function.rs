@@ -56,7 +56,7 @@ impl Outputs {
 
     /// The declarations of the buffers.
     fn decls(self, ports: &[Port], scalar: Scalar) -> Vec<String> {
-        let z = scalar.zero();
+        let z = scalar.unwritten();
         match self {
             Outputs::One => ports.iter().map(|p| output_decl(p, scalar)).collect(),
             Outputs::Tuple => {
@@ -151,7 +151,7 @@ pub fn binary_expr(op: BinaryOp, a: &str, b: &str, scalar: Scalar) -> String {
 
 /// The buffer an output is written into; a scalar uses a one-element array.
 fn output_decl(port: &Port, scalar: Scalar) -> String {
-    let z = scalar.zero();
+    let z = scalar.unwritten();
     match port.shape {
         [1, 1] => format!("let mut {} = [{z}; 1];", port.name),
         [r, 1] => format!("let mut {} = [{z}; {r}];", port.name),

@@ -59,11 +59,22 @@ impl Scalar {
         }
     }
 
-    /// The zero a work slot or an output starts from.
+    /// The zero a work slot starts from.
     pub fn zero(self) -> String {
         match self {
             Scalar::F64x2 => "F64x2::splat(0.0)".to_owned(),
             _ => format!("0.0_{}", self.name()),
+        }
+    }
+
+    /// The value an output buffer starts from: −0.0. The IR writes every output element exactly
+    /// once (`ir::validate`), so it is never returned; its bytes are not all zero, so LLVM fills
+    /// a buffer with inline vector stores rather than a call of `memset` (which glibc serves with
+    /// `rep stosb` from 2 KiB on, the size of three 10 × 10 matrices).
+    pub fn unwritten(self) -> String {
+        match self {
+            Scalar::F64x2 => "F64x2::splat(-0.0)".to_owned(),
+            _ => format!("-0.0_{}", self.name()),
         }
     }
 

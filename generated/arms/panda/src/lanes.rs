@@ -66,9 +66,9 @@ pub fn closed_loop_computed_torque(
     let _ = r;
     let mut _w = [F64x2::splat(0.0); 180];
     let mut _out = (
-        [F64x2::splat(0.0); 7],
-        [F64x2::splat(0.0); 7],
-        [F64x2::splat(0.0); 7],
+        [F64x2::splat(-0.0); 7],
+        [F64x2::splat(-0.0); 7],
+        [F64x2::splat(-0.0); 7],
     );
     _w[0] = q[1];
     _w[1] = q[2];
@@ -2008,9 +2008,9 @@ pub fn closed_loop_hinf_torque(
 ) -> ([F64x2; 7], [F64x2; 7], [F64x2; 7]) {
     let mut _w = [F64x2::splat(0.0); 207];
     let mut _out = (
-        [F64x2::splat(0.0); 7],
-        [F64x2::splat(0.0); 7],
-        [F64x2::splat(0.0); 7],
+        [F64x2::splat(-0.0); 7],
+        [F64x2::splat(-0.0); 7],
+        [F64x2::splat(-0.0); 7],
     );
     _w[0] = q[1];
     _w[1] = q[2];

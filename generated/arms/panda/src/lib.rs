@@ -1000,7 +1000,7 @@ pub const RK4_STEP_MAX: f64 = 0.007215261278625663_f64;
 #[must_use]
 pub fn mass_matrix(q: &[f64; 7]) -> [[f64; 7]; 7] {
     let mut _w = [0.0_f64; 60];
-    let mut m = [[0.0_f64; 7]; 7];
+    let mut m = [[-0.0_f64; 7]; 7];
     _w[0] = q[6];
     _w[1] = 0.668922530630161_f64;
     _w[0] = _w[0] + _w[1];
@@ -1427,7 +1427,7 @@ pub fn mass_matrix(q: &[f64; 7]) -> [[f64; 7]; 7] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 7], qd: &[f64; 7]) -> [[f64; 7]; 7] {
     let mut _w = [0.0_f64; 167];
-    let mut c = [[0.0_f64; 7]; 7];
+    let mut c = [[-0.0_f64; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -2802,7 +2802,7 @@ pub fn coriolis_matrix(q: &[f64; 7], qd: &[f64; 7]) -> [[f64; 7]; 7] {
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 7], qd: &[f64; 7]) -> [f64; 7] {
     let mut _w = [0.0_f64; 129];
-    let mut cqd = [0.0_f64; 7];
+    let mut cqd = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -3304,7 +3304,7 @@ pub fn coriolis_vector(q: &[f64; 7], qd: &[f64; 7]) -> [f64; 7] {
 #[must_use]
 pub fn gravity(q: &[f64; 7]) -> [f64; 7] {
     let mut _w = [0.0_f64; 29];
-    let mut g = [0.0_f64; 7];
+    let mut g = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -3424,7 +3424,7 @@ pub fn gravity(q: &[f64; 7]) -> [f64; 7] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 7], qd: &[f64; 7], qdd: &[f64; 7]) -> [f64; 7] {
     let mut _w = [0.0_f64; 138];
-    let mut tau = [0.0_f64; 7];
+    let mut tau = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -3958,7 +3958,7 @@ pub fn inverse_dynamics(q: &[f64; 7], qd: &[f64; 7], qdd: &[f64; 7]) -> [f64; 7]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 7], qd: &[f64; 7], tau: &[f64; 7]) -> [f64; 7] {
     let mut _w = [0.0_f64; 131];
-    let mut qdd = [0.0_f64; 7];
+    let mut qdd = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -4936,7 +4936,7 @@ pub fn forward_dynamics(q: &[f64; 7], qd: &[f64; 7], tau: &[f64; 7]) -> [f64; 7]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 7], qd: &[f64; 7]) -> f64 {
     let mut _w = [0.0_f64; 21];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -5241,7 +5241,7 @@ pub fn kinetic_energy(q: &[f64; 7], qd: &[f64; 7]) -> f64 {
 #[must_use]
 pub fn potential_energy(q: &[f64; 7]) -> f64 {
     let mut _w = [0.0_f64; 18];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -5360,7 +5360,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f64; 7],
 ) -> [[f64; 7]; 7] {
     let mut _w = [0.0_f64; 328];
-    let mut did_dq = [[0.0_f64; 7]; 7];
+    let mut did_dq = [[-0.0_f64; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[5];
@@ -7453,7 +7453,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f64; 7], qd: &[f64; 7]) -> [[f64; 7]; 7] {
     let mut _w = [0.0_f64; 167];
-    let mut did_dqd = [[0.0_f64; 7]; 7];
+    let mut did_dqd = [[-0.0_f64; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -8882,7 +8882,7 @@ pub fn forward_dynamics_dq(
     tau: &[f64; 7],
 ) -> [[f64; 7]; 7] {
     let mut _w = [0.0_f64; 381];
-    let mut dfd_dq = [[0.0_f64; 7]; 7];
+    let mut dfd_dq = [[-0.0_f64; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[5];
     _w[2] = q[6];
@@ -11879,7 +11879,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f64; 7]; 7] {
     let _ = tau;
     let mut _w = [0.0_f64; 227];
-    let mut dfd_dqd = [[0.0_f64; 7]; 7];
+    let mut dfd_dqd = [[-0.0_f64; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -13801,7 +13801,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; 7]) -> [[f64; 7]; 7] {
     let mut _w = [0.0_f64; 61];
-    let mut minv = [[0.0_f64; 7]; 7];
+    let mut minv = [[-0.0_f64; 7]; 7];
     _w[0] = q[6];
     _w[1] = 0.668922530630161_f64;
     _w[0] = _w[0] + _w[1];
@@ -14430,7 +14430,7 @@ pub fn inverse_dynamics_derivatives(
     qdd: &[f64; 7],
 ) -> ([[f64; 7]; 7], [[f64; 7]; 7], [[f64; 7]; 7]) {
     let mut _w = [0.0_f64; 331];
-    let mut _out = ([[0.0_f64; 7]; 7], [[0.0_f64; 7]; 7], [[0.0_f64; 7]; 7]);
+    let mut _out = ([[-0.0_f64; 7]; 7], [[-0.0_f64; 7]; 7], [[-0.0_f64; 7]; 7]);
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[5];
@@ -17126,7 +17126,7 @@ pub fn forward_dynamics_derivatives(
     tau: &[f64; 7],
 ) -> ([[f64; 7]; 7], [[f64; 7]; 7], [[f64; 7]; 7]) {
     let mut _w = [0.0_f64; 412];
-    let mut _out = ([[0.0_f64; 7]; 7], [[0.0_f64; 7]; 7], [[0.0_f64; 7]; 7]);
+    let mut _out = ([[-0.0_f64; 7]; 7], [[-0.0_f64; 7]; 7], [[-0.0_f64; 7]; 7]);
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[5];
@@ -21114,7 +21114,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 147];
-    let mut tau = [0.0_f64; 7];
+    let mut tau = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -21903,7 +21903,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f64; 77];
-    let mut u = [0.0_f64; 7];
+    let mut u = [-0.0_f64; 7];
     _w[0] = q[6];
     _w[1] = 0.668922530630161_f64;
     _w[0] = _w[0] + _w[1];
@@ -22658,7 +22658,7 @@ pub fn hinf_torque(
     r: f64,
 ) -> [f64; 7] {
     let mut _w = [0.0_f64; 152];
-    let mut tau = [0.0_f64; 7];
+    let mut tau = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -24114,7 +24114,7 @@ pub fn mass_matrix_param(
     armature: &[f64; 7],
 ) -> [[f64; 7]; 7] {
     let mut _w = [0.0_f64; 90];
-    let mut m = [[0.0_f64; 7]; 7];
+    let mut m = [[-0.0_f64; 7]; 7];
     _w[0] = q[6];
     _w[1] = q[5];
     _w[2] = q[4];
@@ -24771,7 +24771,7 @@ pub fn coriolis_matrix_param(
 ) -> [[f64; 7]; 7] {
     let _ = armature;
     let mut _w = [0.0_f64; 208];
-    let mut c = [[0.0_f64; 7]; 7];
+    let mut c = [[-0.0_f64; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -26358,7 +26358,7 @@ pub fn coriolis_vector_param(
 ) -> [f64; 7] {
     let _ = armature;
     let mut _w = [0.0_f64; 136];
-    let mut cqd = [0.0_f64; 7];
+    let mut cqd = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -27074,7 +27074,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 36];
-    let mut g = [0.0_f64; 7];
+    let mut g = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -27251,7 +27251,7 @@ pub fn inverse_dynamics_param(
     armature: &[f64; 7],
 ) -> [f64; 7] {
     let mut _w = [0.0_f64; 157];
-    let mut tau = [0.0_f64; 7];
+    let mut tau = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -28021,7 +28021,7 @@ pub fn forward_dynamics_param(
     armature: &[f64; 7],
 ) -> [f64; 7] {
     let mut _w = [0.0_f64; 154];
-    let mut qdd = [0.0_f64; 7];
+    let mut qdd = [-0.0_f64; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -29207,7 +29207,7 @@ pub fn kinetic_energy_param(
     armature: &[f64; 7],
 ) -> f64 {
     let mut _w = [0.0_f64; 30];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -29693,7 +29693,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 18];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -29867,7 +29867,7 @@ pub fn closed_loop_computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 180];
-    let mut _out = ([0.0_f64; 7], [0.0_f64; 7], [0.0_f64; 7]);
+    let mut _out = ([-0.0_f64; 7], [-0.0_f64; 7], [-0.0_f64; 7]);
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -31811,11 +31811,11 @@ pub fn closed_loop_computed_torque_jacobian(
     let _ = r;
     let mut _w = [0.0_f64; 508];
     let mut _out = (
-        [[0.0_f64; 7]; 7],
-        [[0.0_f64; 7]; 7],
-        [[0.0_f64; 7]; 7],
-        [[0.0_f64; 7]; 7],
-        [[0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
     );
     _w[0] = q[1];
     _w[1] = q[5];
@@ -43849,7 +43849,7 @@ pub fn closed_loop_hinf_torque(
     armature: &[f64; 7],
 ) -> ([f64; 7], [f64; 7], [f64; 7]) {
     let mut _w = [0.0_f64; 207];
-    let mut _out = ([0.0_f64; 7], [0.0_f64; 7], [0.0_f64; 7]);
+    let mut _out = ([-0.0_f64; 7], [-0.0_f64; 7], [-0.0_f64; 7]);
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -46437,11 +46437,11 @@ pub fn closed_loop_hinf_torque_jacobian(
 ) -> ([[f64; 7]; 7], [[f64; 7]; 7], [[f64; 7]; 7], [[f64; 7]; 7], [[f64; 7]; 7]) {
     let mut _w = [0.0_f64; 795];
     let mut _out = (
-        [[0.0_f64; 7]; 7],
-        [[0.0_f64; 7]; 7],
-        [[0.0_f64; 7]; 7],
-        [[0.0_f64; 7]; 7],
-        [[0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
+        [[-0.0_f64; 7]; 7],
     );
     _w[0] = q[1];
     _w[1] = q[2];

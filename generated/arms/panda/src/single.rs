@@ -31,7 +31,7 @@ use hinfgen_generated_base::math::single as math;
 #[must_use]
 pub fn mass_matrix(q: &[f32; 7]) -> [[f32; 7]; 7] {
     let mut _w = [0.0_f32; 60];
-    let mut m = [[0.0_f32; 7]; 7];
+    let mut m = [[-0.0_f32; 7]; 7];
     _w[0] = q[6];
     _w[1] = 0.66892254_f32;
     _w[0] = _w[0] + _w[1];
@@ -458,7 +458,7 @@ pub fn mass_matrix(q: &[f32; 7]) -> [[f32; 7]; 7] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f32; 7], qd: &[f32; 7]) -> [[f32; 7]; 7] {
     let mut _w = [0.0_f32; 167];
-    let mut c = [[0.0_f32; 7]; 7];
+    let mut c = [[-0.0_f32; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -1833,7 +1833,7 @@ pub fn coriolis_matrix(q: &[f32; 7], qd: &[f32; 7]) -> [[f32; 7]; 7] {
 #[must_use]
 pub fn coriolis_vector(q: &[f32; 7], qd: &[f32; 7]) -> [f32; 7] {
     let mut _w = [0.0_f32; 129];
-    let mut cqd = [0.0_f32; 7];
+    let mut cqd = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -2335,7 +2335,7 @@ pub fn coriolis_vector(q: &[f32; 7], qd: &[f32; 7]) -> [f32; 7] {
 #[must_use]
 pub fn gravity(q: &[f32; 7]) -> [f32; 7] {
     let mut _w = [0.0_f32; 29];
-    let mut g = [0.0_f32; 7];
+    let mut g = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -2455,7 +2455,7 @@ pub fn gravity(q: &[f32; 7]) -> [f32; 7] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f32; 7], qd: &[f32; 7], qdd: &[f32; 7]) -> [f32; 7] {
     let mut _w = [0.0_f32; 138];
-    let mut tau = [0.0_f32; 7];
+    let mut tau = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -2989,7 +2989,7 @@ pub fn inverse_dynamics(q: &[f32; 7], qd: &[f32; 7], qdd: &[f32; 7]) -> [f32; 7]
 #[must_use]
 pub fn forward_dynamics(q: &[f32; 7], qd: &[f32; 7], tau: &[f32; 7]) -> [f32; 7] {
     let mut _w = [0.0_f32; 131];
-    let mut qdd = [0.0_f32; 7];
+    let mut qdd = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -3967,7 +3967,7 @@ pub fn forward_dynamics(q: &[f32; 7], qd: &[f32; 7], tau: &[f32; 7]) -> [f32; 7]
 #[must_use]
 pub fn kinetic_energy(q: &[f32; 7], qd: &[f32; 7]) -> f32 {
     let mut _w = [0.0_f32; 21];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -4272,7 +4272,7 @@ pub fn kinetic_energy(q: &[f32; 7], qd: &[f32; 7]) -> f32 {
 #[must_use]
 pub fn potential_energy(q: &[f32; 7]) -> f32 {
     let mut _w = [0.0_f32; 18];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -4391,7 +4391,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f32; 7],
 ) -> [[f32; 7]; 7] {
     let mut _w = [0.0_f32; 328];
-    let mut did_dq = [[0.0_f32; 7]; 7];
+    let mut did_dq = [[-0.0_f32; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[5];
@@ -6484,7 +6484,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f32; 7], qd: &[f32; 7]) -> [[f32; 7]; 7] {
     let mut _w = [0.0_f32; 167];
-    let mut did_dqd = [[0.0_f32; 7]; 7];
+    let mut did_dqd = [[-0.0_f32; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -7913,7 +7913,7 @@ pub fn forward_dynamics_dq(
     tau: &[f32; 7],
 ) -> [[f32; 7]; 7] {
     let mut _w = [0.0_f32; 381];
-    let mut dfd_dq = [[0.0_f32; 7]; 7];
+    let mut dfd_dq = [[-0.0_f32; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[5];
     _w[2] = q[6];
@@ -10910,7 +10910,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f32; 7]; 7] {
     let _ = tau;
     let mut _w = [0.0_f32; 227];
-    let mut dfd_dqd = [[0.0_f32; 7]; 7];
+    let mut dfd_dqd = [[-0.0_f32; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -12832,7 +12832,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f32; 7]) -> [[f32; 7]; 7] {
     let mut _w = [0.0_f32; 61];
-    let mut minv = [[0.0_f32; 7]; 7];
+    let mut minv = [[-0.0_f32; 7]; 7];
     _w[0] = q[6];
     _w[1] = 0.66892254_f32;
     _w[0] = _w[0] + _w[1];
@@ -13476,7 +13476,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f32; 147];
-    let mut tau = [0.0_f32; 7];
+    let mut tau = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -14265,7 +14265,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f32; 77];
-    let mut u = [0.0_f32; 7];
+    let mut u = [-0.0_f32; 7];
     _w[0] = q[6];
     _w[1] = 0.66892254_f32;
     _w[0] = _w[0] + _w[1];
@@ -15020,7 +15020,7 @@ pub fn hinf_torque(
     r: f32,
 ) -> [f32; 7] {
     let mut _w = [0.0_f32; 152];
-    let mut tau = [0.0_f32; 7];
+    let mut tau = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -16476,7 +16476,7 @@ pub fn mass_matrix_param(
     armature: &[f32; 7],
 ) -> [[f32; 7]; 7] {
     let mut _w = [0.0_f32; 90];
-    let mut m = [[0.0_f32; 7]; 7];
+    let mut m = [[-0.0_f32; 7]; 7];
     _w[0] = q[6];
     _w[1] = q[5];
     _w[2] = q[4];
@@ -17133,7 +17133,7 @@ pub fn coriolis_matrix_param(
 ) -> [[f32; 7]; 7] {
     let _ = armature;
     let mut _w = [0.0_f32; 208];
-    let mut c = [[0.0_f32; 7]; 7];
+    let mut c = [[-0.0_f32; 7]; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -18720,7 +18720,7 @@ pub fn coriolis_vector_param(
 ) -> [f32; 7] {
     let _ = armature;
     let mut _w = [0.0_f32; 136];
-    let mut cqd = [0.0_f32; 7];
+    let mut cqd = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -19436,7 +19436,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 36];
-    let mut g = [0.0_f32; 7];
+    let mut g = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -19613,7 +19613,7 @@ pub fn inverse_dynamics_param(
     armature: &[f32; 7],
 ) -> [f32; 7] {
     let mut _w = [0.0_f32; 157];
-    let mut tau = [0.0_f32; 7];
+    let mut tau = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -20383,7 +20383,7 @@ pub fn forward_dynamics_param(
     armature: &[f32; 7],
 ) -> [f32; 7] {
     let mut _w = [0.0_f32; 154];
-    let mut qdd = [0.0_f32; 7];
+    let mut qdd = [-0.0_f32; 7];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -21569,7 +21569,7 @@ pub fn kinetic_energy_param(
     armature: &[f32; 7],
 ) -> f32 {
     let mut _w = [0.0_f32; 30];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -22055,7 +22055,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 18];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];

@@ -68,9 +68,9 @@ pub fn closed_loop_computed_torque(
     let _ = r;
     let mut _w = [F64x2::splat(0.0); 15];
     let mut _out = (
-        [F64x2::splat(0.0); 2],
-        [F64x2::splat(0.0); 2],
-        [F64x2::splat(0.0); 2],
+        [F64x2::splat(-0.0); 2],
+        [F64x2::splat(-0.0); 2],
+        [F64x2::splat(-0.0); 2],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -255,9 +255,9 @@ pub fn closed_loop_hinf_torque(
 ) -> ([F64x2; 2], [F64x2; 2], [F64x2; 2]) {
     let mut _w = [F64x2::splat(0.0); 22];
     let mut _out = (
-        [F64x2::splat(0.0); 2],
-        [F64x2::splat(0.0); 2],
-        [F64x2::splat(0.0); 2],
+        [F64x2::splat(-0.0); 2],
+        [F64x2::splat(-0.0); 2],
+        [F64x2::splat(-0.0); 2],
     );
     _w[0] = q[0];
     _w[1] = q[1];

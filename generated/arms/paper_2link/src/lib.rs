@@ -182,7 +182,7 @@ pub const RK4_STEP_MAX: f64 = 0.24797301432459395_f64;
 #[must_use]
 pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
     let mut _w = [0.0_f64; 5];
-    let mut m = [[0.0_f64; 2]; 2];
+    let mut m = [[-0.0_f64; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -215,7 +215,7 @@ pub fn mass_matrix(q: &[f64; 2]) -> [[f64; 2]; 2] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
     let mut _w = [0.0_f64; 4];
-    let mut c = [[0.0_f64; 2]; 2];
+    let mut c = [[-0.0_f64; 2]; 2];
     _w[0] = 0.0_f64;
     c[0][0] = _w[0];
     c[1][1] = _w[0];
@@ -257,7 +257,7 @@ pub fn coriolis_matrix(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
     let mut _w = [0.0_f64; 5];
-    let mut cqd = [0.0_f64; 2];
+    let mut cqd = [-0.0_f64; 2];
     _w[0] = 40.0_f64;
     _w[1] = q[1];
     _w[2] = q[0];
@@ -295,7 +295,7 @@ pub fn coriolis_vector(q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
 #[must_use]
 pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
     let mut _w = [0.0_f64; 2];
-    let mut g = [0.0_f64; 2];
+    let mut g = [-0.0_f64; 2];
     _w[0] = 784.8000000000001_f64;
     _w[1] = q[0];
     _w[1] = math::sin(_w[1]);
@@ -330,7 +330,7 @@ pub fn gravity(q: &[f64; 2]) -> [f64; 2] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
     let mut _w = [0.0_f64; 11];
-    let mut tau = [0.0_f64; 2];
+    let mut tau = [-0.0_f64; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[1] - _w[0];
@@ -388,7 +388,7 @@ pub fn inverse_dynamics(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2] {
     let mut _w = [0.0_f64; 9];
-    let mut qdd = [0.0_f64; 2];
+    let mut qdd = [-0.0_f64; 2];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[0] = _w[0] - _w[1];
@@ -455,7 +455,7 @@ pub fn forward_dynamics(q: &[f64; 2], qd: &[f64; 2], tau: &[f64; 2]) -> [f64; 2]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 2], qd: &[f64; 2]) -> f64 {
     let mut _w = [0.0_f64; 7];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -492,7 +492,7 @@ pub fn kinetic_energy(q: &[f64; 2], qd: &[f64; 2]) -> f64 {
 #[must_use]
 pub fn potential_energy(q: &[f64; 2]) -> f64 {
     let mut _w = [0.0_f64; 3];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = 784.8000000000001_f64;
     _w[1] = q[0];
     _w[1] = math::cos(_w[1]);
@@ -528,7 +528,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f64; 2],
 ) -> [[f64; 2]; 2] {
     let mut _w = [0.0_f64; 10];
-    let mut did_dq = [[0.0_f64; 2]; 2];
+    let mut did_dq = [[-0.0_f64; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[1] - _w[0];
@@ -588,7 +588,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f64; 2], qd: &[f64; 2]) -> [[f64; 2]; 2] {
     let mut _w = [0.0_f64; 4];
-    let mut did_dqd = [[0.0_f64; 2]; 2];
+    let mut did_dqd = [[-0.0_f64; 2]; 2];
     _w[0] = 0.0_f64;
     did_dqd[0][0] = _w[0];
     did_dqd[1][1] = _w[0];
@@ -637,7 +637,7 @@ pub fn forward_dynamics_dq(
     tau: &[f64; 2],
 ) -> [[f64; 2]; 2] {
     let mut _w = [0.0_f64; 21];
-    let mut dfd_dq = [[0.0_f64; 2]; 2];
+    let mut dfd_dq = [[-0.0_f64; 2]; 2];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = _w[0] - _w[1];
@@ -756,7 +756,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f64; 2]; 2] {
     let _ = tau;
     let mut _w = [0.0_f64; 8];
-    let mut dfd_dqd = [[0.0_f64; 2]; 2];
+    let mut dfd_dqd = [[-0.0_f64; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[2], _w[3]], [_w[4], _w[5]]) = math::sincos2([_w[0], _w[1]]);
@@ -816,7 +816,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; 2]) -> [[f64; 2]; 2] {
     let mut _w = [0.0_f64; 6];
-    let mut minv = [[0.0_f64; 2]; 2];
+    let mut minv = [[-0.0_f64; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -864,7 +864,7 @@ pub fn inverse_dynamics_derivatives(
     qdd: &[f64; 2],
 ) -> ([[f64; 2]; 2], [[f64; 2]; 2], [[f64; 2]; 2]) {
     let mut _w = [0.0_f64; 15];
-    let mut _out = ([[0.0_f64; 2]; 2], [[0.0_f64; 2]; 2], [[0.0_f64; 2]; 2]);
+    let mut _out = ([[-0.0_f64; 2]; 2], [[-0.0_f64; 2]; 2], [[-0.0_f64; 2]; 2]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = _w[1] - _w[0];
@@ -958,7 +958,7 @@ pub fn forward_dynamics_derivatives(
     tau: &[f64; 2],
 ) -> ([[f64; 2]; 2], [[f64; 2]; 2], [[f64; 2]; 2]) {
     let mut _w = [0.0_f64; 21];
-    let mut _out = ([[0.0_f64; 2]; 2], [[0.0_f64; 2]; 2], [[0.0_f64; 2]; 2]);
+    let mut _out = ([[-0.0_f64; 2]; 2], [[-0.0_f64; 2]; 2], [[-0.0_f64; 2]; 2]);
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = _w[0] - _w[1];
@@ -1118,7 +1118,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 15];
-    let mut tau = [0.0_f64; 2];
+    let mut tau = [-0.0_f64; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = _w[1] - _w[0];
@@ -1220,7 +1220,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f64; 13];
-    let mut u = [0.0_f64; 2];
+    let mut u = [-0.0_f64; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1304,7 +1304,7 @@ pub fn hinf_torque(
     r: f64,
 ) -> [f64; 2] {
     let mut _w = [0.0_f64; 19];
-    let mut tau = [0.0_f64; 2];
+    let mut tau = [-0.0_f64; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = _w[1] - _w[0];
@@ -1438,7 +1438,7 @@ pub fn mass_matrix_param(
     armature: &[f64; 2],
 ) -> [[f64; 2]; 2] {
     let mut _w = [0.0_f64; 8];
-    let mut m = [[0.0_f64; 2]; 2];
+    let mut m = [[-0.0_f64; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1501,7 +1501,7 @@ pub fn coriolis_matrix_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 5];
-    let mut c = [[0.0_f64; 2]; 2];
+    let mut c = [[-0.0_f64; 2]; 2];
     _w[0] = 0.0_f64;
     c[0][0] = _w[0];
     c[1][1] = _w[0];
@@ -1564,7 +1564,7 @@ pub fn coriolis_vector_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 5];
-    let mut cqd = [0.0_f64; 2];
+    let mut cqd = [-0.0_f64; 2];
     _w[0] = mass[1];
     _w[1] = com[1];
     _w[0] = _w[0] * _w[1];
@@ -1619,7 +1619,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 5];
-    let mut g = [0.0_f64; 2];
+    let mut g = [-0.0_f64; 2];
     _w[0] = q[0];
     _w[0] = math::sin(_w[0]);
     _w[1] = 9.81_f64;
@@ -1677,7 +1677,7 @@ pub fn inverse_dynamics_param(
     armature: &[f64; 2],
 ) -> [f64; 2] {
     let mut _w = [0.0_f64; 12];
-    let mut tau = [0.0_f64; 2];
+    let mut tau = [-0.0_f64; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[1] - _w[0];
@@ -1764,7 +1764,7 @@ pub fn forward_dynamics_param(
     armature: &[f64; 2],
 ) -> [f64; 2] {
     let mut _w = [0.0_f64; 13];
-    let mut qdd = [0.0_f64; 2];
+    let mut qdd = [-0.0_f64; 2];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[0] = _w[0] - _w[1];
@@ -1860,7 +1860,7 @@ pub fn kinetic_energy_param(
     armature: &[f64; 2],
 ) -> f64 {
     let mut _w = [0.0_f64; 10];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1941,7 +1941,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 4];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = 9.81_f64;
     _w[1] = mass[0];
     _w[2] = com[0];
@@ -2019,7 +2019,7 @@ pub fn closed_loop_computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 15];
-    let mut _out = ([0.0_f64; 2], [0.0_f64; 2], [0.0_f64; 2]);
+    let mut _out = ([-0.0_f64; 2], [-0.0_f64; 2], [-0.0_f64; 2]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = _w[1] - _w[0];
@@ -2208,11 +2208,11 @@ pub fn closed_loop_computed_torque_jacobian(
     let _ = r;
     let mut _w = [0.0_f64; 53];
     let mut _out = (
-        [[0.0_f64; 2]; 2],
-        [[0.0_f64; 2]; 2],
-        [[0.0_f64; 2]; 2],
-        [[0.0_f64; 2]; 2],
-        [[0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -2559,7 +2559,7 @@ pub fn closed_loop_hinf_torque(
     armature: &[f64; 2],
 ) -> ([f64; 2], [f64; 2], [f64; 2]) {
     let mut _w = [0.0_f64; 22];
-    let mut _out = ([0.0_f64; 2], [0.0_f64; 2], [0.0_f64; 2]);
+    let mut _out = ([-0.0_f64; 2], [-0.0_f64; 2], [-0.0_f64; 2]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = _w[1] - _w[0];
@@ -2780,11 +2780,11 @@ pub fn closed_loop_hinf_torque_jacobian(
 ) -> ([[f64; 2]; 2], [[f64; 2]; 2], [[f64; 2]; 2], [[f64; 2]; 2], [[f64; 2]; 2]) {
     let mut _w = [0.0_f64; 70];
     let mut _out = (
-        [[0.0_f64; 2]; 2],
-        [[0.0_f64; 2]; 2],
-        [[0.0_f64; 2]; 2],
-        [[0.0_f64; 2]; 2],
-        [[0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
+        [[-0.0_f64; 2]; 2],
     );
     _w[0] = q[0];
     _w[1] = q[1];

@@ -31,7 +31,7 @@ use hinfgen_generated_base::math::single as math;
 #[must_use]
 pub fn mass_matrix(q: &[f32; 2]) -> [[f32; 2]; 2] {
     let mut _w = [0.0_f32; 5];
-    let mut m = [[0.0_f32; 2]; 2];
+    let mut m = [[-0.0_f32; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -64,7 +64,7 @@ pub fn mass_matrix(q: &[f32; 2]) -> [[f32; 2]; 2] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f32; 2], qd: &[f32; 2]) -> [[f32; 2]; 2] {
     let mut _w = [0.0_f32; 4];
-    let mut c = [[0.0_f32; 2]; 2];
+    let mut c = [[-0.0_f32; 2]; 2];
     _w[0] = 0.0_f32;
     c[0][0] = _w[0];
     c[1][1] = _w[0];
@@ -106,7 +106,7 @@ pub fn coriolis_matrix(q: &[f32; 2], qd: &[f32; 2]) -> [[f32; 2]; 2] {
 #[must_use]
 pub fn coriolis_vector(q: &[f32; 2], qd: &[f32; 2]) -> [f32; 2] {
     let mut _w = [0.0_f32; 5];
-    let mut cqd = [0.0_f32; 2];
+    let mut cqd = [-0.0_f32; 2];
     _w[0] = 40.0_f32;
     _w[1] = q[1];
     _w[2] = q[0];
@@ -144,7 +144,7 @@ pub fn coriolis_vector(q: &[f32; 2], qd: &[f32; 2]) -> [f32; 2] {
 #[must_use]
 pub fn gravity(q: &[f32; 2]) -> [f32; 2] {
     let mut _w = [0.0_f32; 2];
-    let mut g = [0.0_f32; 2];
+    let mut g = [-0.0_f32; 2];
     _w[0] = 784.8_f32;
     _w[1] = q[0];
     _w[1] = math::sin(_w[1]);
@@ -179,7 +179,7 @@ pub fn gravity(q: &[f32; 2]) -> [f32; 2] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f32; 2], qd: &[f32; 2], qdd: &[f32; 2]) -> [f32; 2] {
     let mut _w = [0.0_f32; 11];
-    let mut tau = [0.0_f32; 2];
+    let mut tau = [-0.0_f32; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[1] - _w[0];
@@ -237,7 +237,7 @@ pub fn inverse_dynamics(q: &[f32; 2], qd: &[f32; 2], qdd: &[f32; 2]) -> [f32; 2]
 #[must_use]
 pub fn forward_dynamics(q: &[f32; 2], qd: &[f32; 2], tau: &[f32; 2]) -> [f32; 2] {
     let mut _w = [0.0_f32; 9];
-    let mut qdd = [0.0_f32; 2];
+    let mut qdd = [-0.0_f32; 2];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[0] = _w[0] - _w[1];
@@ -304,7 +304,7 @@ pub fn forward_dynamics(q: &[f32; 2], qd: &[f32; 2], tau: &[f32; 2]) -> [f32; 2]
 #[must_use]
 pub fn kinetic_energy(q: &[f32; 2], qd: &[f32; 2]) -> f32 {
     let mut _w = [0.0_f32; 7];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -341,7 +341,7 @@ pub fn kinetic_energy(q: &[f32; 2], qd: &[f32; 2]) -> f32 {
 #[must_use]
 pub fn potential_energy(q: &[f32; 2]) -> f32 {
     let mut _w = [0.0_f32; 3];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = 784.8_f32;
     _w[1] = q[0];
     _w[1] = math::cos(_w[1]);
@@ -377,7 +377,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f32; 2],
 ) -> [[f32; 2]; 2] {
     let mut _w = [0.0_f32; 10];
-    let mut did_dq = [[0.0_f32; 2]; 2];
+    let mut did_dq = [[-0.0_f32; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[1] - _w[0];
@@ -437,7 +437,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f32; 2], qd: &[f32; 2]) -> [[f32; 2]; 2] {
     let mut _w = [0.0_f32; 4];
-    let mut did_dqd = [[0.0_f32; 2]; 2];
+    let mut did_dqd = [[-0.0_f32; 2]; 2];
     _w[0] = 0.0_f32;
     did_dqd[0][0] = _w[0];
     did_dqd[1][1] = _w[0];
@@ -486,7 +486,7 @@ pub fn forward_dynamics_dq(
     tau: &[f32; 2],
 ) -> [[f32; 2]; 2] {
     let mut _w = [0.0_f32; 21];
-    let mut dfd_dq = [[0.0_f32; 2]; 2];
+    let mut dfd_dq = [[-0.0_f32; 2]; 2];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = _w[0] - _w[1];
@@ -605,7 +605,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f32; 2]; 2] {
     let _ = tau;
     let mut _w = [0.0_f32; 8];
-    let mut dfd_dqd = [[0.0_f32; 2]; 2];
+    let mut dfd_dqd = [[-0.0_f32; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[2], _w[3]], [_w[4], _w[5]]) = math::sincos2([_w[0], _w[1]]);
@@ -665,7 +665,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f32; 2]) -> [[f32; 2]; 2] {
     let mut _w = [0.0_f32; 6];
-    let mut minv = [[0.0_f32; 2]; 2];
+    let mut minv = [[-0.0_f32; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -728,7 +728,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f32; 15];
-    let mut tau = [0.0_f32; 2];
+    let mut tau = [-0.0_f32; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = _w[1] - _w[0];
@@ -830,7 +830,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f32; 13];
-    let mut u = [0.0_f32; 2];
+    let mut u = [-0.0_f32; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -914,7 +914,7 @@ pub fn hinf_torque(
     r: f32,
 ) -> [f32; 2] {
     let mut _w = [0.0_f32; 19];
-    let mut tau = [0.0_f32; 2];
+    let mut tau = [-0.0_f32; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = _w[1] - _w[0];
@@ -1048,7 +1048,7 @@ pub fn mass_matrix_param(
     armature: &[f32; 2],
 ) -> [[f32; 2]; 2] {
     let mut _w = [0.0_f32; 8];
-    let mut m = [[0.0_f32; 2]; 2];
+    let mut m = [[-0.0_f32; 2]; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1111,7 +1111,7 @@ pub fn coriolis_matrix_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 5];
-    let mut c = [[0.0_f32; 2]; 2];
+    let mut c = [[-0.0_f32; 2]; 2];
     _w[0] = 0.0_f32;
     c[0][0] = _w[0];
     c[1][1] = _w[0];
@@ -1174,7 +1174,7 @@ pub fn coriolis_vector_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 5];
-    let mut cqd = [0.0_f32; 2];
+    let mut cqd = [-0.0_f32; 2];
     _w[0] = mass[1];
     _w[1] = com[1];
     _w[0] = _w[0] * _w[1];
@@ -1229,7 +1229,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 5];
-    let mut g = [0.0_f32; 2];
+    let mut g = [-0.0_f32; 2];
     _w[0] = q[0];
     _w[0] = math::sin(_w[0]);
     _w[1] = 9.81_f32;
@@ -1287,7 +1287,7 @@ pub fn inverse_dynamics_param(
     armature: &[f32; 2],
 ) -> [f32; 2] {
     let mut _w = [0.0_f32; 12];
-    let mut tau = [0.0_f32; 2];
+    let mut tau = [-0.0_f32; 2];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[1] - _w[0];
@@ -1374,7 +1374,7 @@ pub fn forward_dynamics_param(
     armature: &[f32; 2],
 ) -> [f32; 2] {
     let mut _w = [0.0_f32; 13];
-    let mut qdd = [0.0_f32; 2];
+    let mut qdd = [-0.0_f32; 2];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[0] = _w[0] - _w[1];
@@ -1470,7 +1470,7 @@ pub fn kinetic_energy_param(
     armature: &[f32; 2],
 ) -> f32 {
     let mut _w = [0.0_f32; 10];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1551,7 +1551,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 4];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = 9.81_f32;
     _w[1] = mass[0];
     _w[2] = com[0];

@@ -68,9 +68,9 @@ pub fn closed_loop_computed_torque(
     let _ = r;
     let mut _w = [F64x2::splat(0.0); 27];
     let mut _out = (
-        [F64x2::splat(0.0); 3],
-        [F64x2::splat(0.0); 3],
-        [F64x2::splat(0.0); 3],
+        [F64x2::splat(-0.0); 3],
+        [F64x2::splat(-0.0); 3],
+        [F64x2::splat(-0.0); 3],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -366,9 +366,9 @@ pub fn closed_loop_hinf_torque(
 ) -> ([F64x2; 3], [F64x2; 3], [F64x2; 3]) {
     let mut _w = [F64x2::splat(0.0); 32];
     let mut _out = (
-        [F64x2::splat(0.0); 3],
-        [F64x2::splat(0.0); 3],
-        [F64x2::splat(0.0); 3],
+        [F64x2::splat(-0.0); 3],
+        [F64x2::splat(-0.0); 3],
+        [F64x2::splat(-0.0); 3],
     );
     _w[0] = q[0];
     _w[1] = q[1];

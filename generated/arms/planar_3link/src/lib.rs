@@ -198,7 +198,7 @@ pub const RK4_STEP_MAX: f64 = 0.00013265290101525476_f64;
 #[must_use]
 pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3] {
     let mut _w = [0.0_f64; 10];
-    let mut m = [[0.0_f64; 3]; 3];
+    let mut m = [[-0.0_f64; 3]; 3];
     _w[0] = q[2];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -253,7 +253,7 @@ pub fn mass_matrix(q: &[f64; 3]) -> [[f64; 3]; 3] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
     let mut _w = [0.0_f64; 15];
-    let mut c = [[0.0_f64; 3]; 3];
+    let mut c = [[-0.0_f64; 3]; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -333,7 +333,7 @@ pub fn coriolis_matrix(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
     let mut _w = [0.0_f64; 13];
-    let mut cqd = [0.0_f64; 3];
+    let mut cqd = [-0.0_f64; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -387,7 +387,7 @@ pub fn coriolis_vector(q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
 #[must_use]
 pub fn gravity(q: &[f64; 3]) -> [f64; 3] {
     let mut _w = [0.0_f64; 4];
-    let mut g = [0.0_f64; 3];
+    let mut g = [-0.0_f64; 3];
     _w[0] = 2.943_f64;
     _w[1] = q[0];
     _w[2] = q[1];
@@ -427,7 +427,7 @@ pub fn gravity(q: &[f64; 3]) -> [f64; 3] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3] {
     let mut _w = [0.0_f64; 17];
-    let mut tau = [0.0_f64; 3];
+    let mut tau = [-0.0_f64; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -518,7 +518,7 @@ pub fn inverse_dynamics(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 3], qd: &[f64; 3], tau: &[f64; 3]) -> [f64; 3] {
     let mut _w = [0.0_f64; 16];
-    let mut qdd = [0.0_f64; 3];
+    let mut qdd = [-0.0_f64; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -625,7 +625,7 @@ pub fn forward_dynamics(q: &[f64; 3], qd: &[f64; 3], tau: &[f64; 3]) -> [f64; 3]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 3], qd: &[f64; 3]) -> f64 {
     let mut _w = [0.0_f64; 10];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -694,7 +694,7 @@ pub fn kinetic_energy(q: &[f64; 3], qd: &[f64; 3]) -> f64 {
 #[must_use]
 pub fn potential_energy(q: &[f64; 3]) -> f64 {
     let mut _w = [0.0_f64; 4];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = 34.335_f64;
     _w[1] = q[0];
     _w[2] = math::sin(_w[1]);
@@ -736,7 +736,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f64; 3],
 ) -> [[f64; 3]; 3] {
     let mut _w = [0.0_f64; 17];
-    let mut did_dq = [[0.0_f64; 3]; 3];
+    let mut did_dq = [[-0.0_f64; 3]; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -849,7 +849,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
     let mut _w = [0.0_f64; 13];
-    let mut did_dqd = [[0.0_f64; 3]; 3];
+    let mut did_dqd = [[-0.0_f64; 3]; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -926,7 +926,7 @@ pub fn forward_dynamics_dq(
     tau: &[f64; 3],
 ) -> [[f64; 3]; 3] {
     let mut _w = [0.0_f64; 44];
-    let mut dfd_dq = [[0.0_f64; 3]; 3];
+    let mut dfd_dq = [[-0.0_f64; 3]; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -1179,7 +1179,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f64; 3]; 3] {
     let _ = tau;
     let mut _w = [0.0_f64; 23];
-    let mut dfd_dqd = [[0.0_f64; 3]; 3];
+    let mut dfd_dqd = [[-0.0_f64; 3]; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1305,7 +1305,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; 3]) -> [[f64; 3]; 3] {
     let mut _w = [0.0_f64; 11];
-    let mut minv = [[0.0_f64; 3]; 3];
+    let mut minv = [[-0.0_f64; 3]; 3];
     _w[0] = q[2];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1391,7 +1391,7 @@ pub fn inverse_dynamics_derivatives(
     qdd: &[f64; 3],
 ) -> ([[f64; 3]; 3], [[f64; 3]; 3], [[f64; 3]; 3]) {
     let mut _w = [0.0_f64; 26];
-    let mut _out = ([[0.0_f64; 3]; 3], [[0.0_f64; 3]; 3], [[0.0_f64; 3]; 3]);
+    let mut _out = ([[-0.0_f64; 3]; 3], [[-0.0_f64; 3]; 3], [[-0.0_f64; 3]; 3]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -1598,7 +1598,7 @@ pub fn forward_dynamics_derivatives(
     tau: &[f64; 3],
 ) -> ([[f64; 3]; 3], [[f64; 3]; 3], [[f64; 3]; 3]) {
     let mut _w = [0.0_f64; 48];
-    let mut _out = ([[0.0_f64; 3]; 3], [[0.0_f64; 3]; 3], [[0.0_f64; 3]; 3]);
+    let mut _out = ([[-0.0_f64; 3]; 3], [[-0.0_f64; 3]; 3], [[-0.0_f64; 3]; 3]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -1955,7 +1955,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 24];
-    let mut tau = [0.0_f64; 3];
+    let mut tau = [-0.0_f64; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -2116,7 +2116,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f64; 22];
-    let mut u = [0.0_f64; 3];
+    let mut u = [-0.0_f64; 3];
     _w[0] = q[2];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -2252,7 +2252,7 @@ pub fn hinf_torque(
     r: f64,
 ) -> [f64; 3] {
     let mut _w = [0.0_f64; 25];
-    let mut tau = [0.0_f64; 3];
+    let mut tau = [-0.0_f64; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -2490,7 +2490,7 @@ pub fn mass_matrix_param(
     armature: &[f64; 3],
 ) -> [[f64; 3]; 3] {
     let mut _w = [0.0_f64; 15];
-    let mut m = [[0.0_f64; 3]; 3];
+    let mut m = [[-0.0_f64; 3]; 3];
     _w[0] = q[2];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -2587,7 +2587,7 @@ pub fn coriolis_matrix_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 16];
-    let mut c = [[0.0_f64; 3]; 3];
+    let mut c = [[-0.0_f64; 3]; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -2689,7 +2689,7 @@ pub fn coriolis_vector_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 13];
-    let mut cqd = [0.0_f64; 3];
+    let mut cqd = [-0.0_f64; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -2762,7 +2762,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 8];
-    let mut g = [0.0_f64; 3];
+    let mut g = [-0.0_f64; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -2831,7 +2831,7 @@ pub fn inverse_dynamics_param(
     armature: &[f64; 3],
 ) -> [f64; 3] {
     let mut _w = [0.0_f64; 21];
-    let mut tau = [0.0_f64; 3];
+    let mut tau = [-0.0_f64; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -2955,7 +2955,7 @@ pub fn forward_dynamics_param(
     armature: &[f64; 3],
 ) -> [f64; 3] {
     let mut _w = [0.0_f64; 24];
-    let mut qdd = [0.0_f64; 3];
+    let mut qdd = [-0.0_f64; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -3102,7 +3102,7 @@ pub fn kinetic_energy_param(
     armature: &[f64; 3],
 ) -> f64 {
     let mut _w = [0.0_f64; 17];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -3223,7 +3223,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 6];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = 9.81_f64;
     _w[1] = mass[0];
     _w[2] = com[0];
@@ -3313,7 +3313,7 @@ pub fn closed_loop_computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 27];
-    let mut _out = ([0.0_f64; 3], [0.0_f64; 3], [0.0_f64; 3]);
+    let mut _out = ([-0.0_f64; 3], [-0.0_f64; 3], [-0.0_f64; 3]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -3613,11 +3613,11 @@ pub fn closed_loop_computed_torque_jacobian(
     let _ = r;
     let mut _w = [0.0_f64; 80];
     let mut _out = (
-        [[0.0_f64; 3]; 3],
-        [[0.0_f64; 3]; 3],
-        [[0.0_f64; 3]; 3],
-        [[0.0_f64; 3]; 3],
-        [[0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -4357,7 +4357,7 @@ pub fn closed_loop_hinf_torque(
     armature: &[f64; 3],
 ) -> ([f64; 3], [f64; 3], [f64; 3]) {
     let mut _w = [0.0_f64; 32];
-    let mut _out = ([0.0_f64; 3], [0.0_f64; 3], [0.0_f64; 3]);
+    let mut _out = ([-0.0_f64; 3], [-0.0_f64; 3], [-0.0_f64; 3]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -4736,11 +4736,11 @@ pub fn closed_loop_hinf_torque_jacobian(
 ) -> ([[f64; 3]; 3], [[f64; 3]; 3], [[f64; 3]; 3], [[f64; 3]; 3], [[f64; 3]; 3]) {
     let mut _w = [0.0_f64; 118];
     let mut _out = (
-        [[0.0_f64; 3]; 3],
-        [[0.0_f64; 3]; 3],
-        [[0.0_f64; 3]; 3],
-        [[0.0_f64; 3]; 3],
-        [[0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
+        [[-0.0_f64; 3]; 3],
     );
     _w[0] = q[0];
     _w[1] = q[1];

@@ -31,7 +31,7 @@ use hinfgen_generated_base::math::single as math;
 #[must_use]
 pub fn mass_matrix(q: &[f32; 3]) -> [[f32; 3]; 3] {
     let mut _w = [0.0_f32; 10];
-    let mut m = [[0.0_f32; 3]; 3];
+    let mut m = [[-0.0_f32; 3]; 3];
     _w[0] = q[2];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -86,7 +86,7 @@ pub fn mass_matrix(q: &[f32; 3]) -> [[f32; 3]; 3] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f32; 3], qd: &[f32; 3]) -> [[f32; 3]; 3] {
     let mut _w = [0.0_f32; 15];
-    let mut c = [[0.0_f32; 3]; 3];
+    let mut c = [[-0.0_f32; 3]; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -166,7 +166,7 @@ pub fn coriolis_matrix(q: &[f32; 3], qd: &[f32; 3]) -> [[f32; 3]; 3] {
 #[must_use]
 pub fn coriolis_vector(q: &[f32; 3], qd: &[f32; 3]) -> [f32; 3] {
     let mut _w = [0.0_f32; 13];
-    let mut cqd = [0.0_f32; 3];
+    let mut cqd = [-0.0_f32; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -220,7 +220,7 @@ pub fn coriolis_vector(q: &[f32; 3], qd: &[f32; 3]) -> [f32; 3] {
 #[must_use]
 pub fn gravity(q: &[f32; 3]) -> [f32; 3] {
     let mut _w = [0.0_f32; 4];
-    let mut g = [0.0_f32; 3];
+    let mut g = [-0.0_f32; 3];
     _w[0] = 2.943_f32;
     _w[1] = q[0];
     _w[2] = q[1];
@@ -260,7 +260,7 @@ pub fn gravity(q: &[f32; 3]) -> [f32; 3] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f32; 3], qd: &[f32; 3], qdd: &[f32; 3]) -> [f32; 3] {
     let mut _w = [0.0_f32; 17];
-    let mut tau = [0.0_f32; 3];
+    let mut tau = [-0.0_f32; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -351,7 +351,7 @@ pub fn inverse_dynamics(q: &[f32; 3], qd: &[f32; 3], qdd: &[f32; 3]) -> [f32; 3]
 #[must_use]
 pub fn forward_dynamics(q: &[f32; 3], qd: &[f32; 3], tau: &[f32; 3]) -> [f32; 3] {
     let mut _w = [0.0_f32; 16];
-    let mut qdd = [0.0_f32; 3];
+    let mut qdd = [-0.0_f32; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -458,7 +458,7 @@ pub fn forward_dynamics(q: &[f32; 3], qd: &[f32; 3], tau: &[f32; 3]) -> [f32; 3]
 #[must_use]
 pub fn kinetic_energy(q: &[f32; 3], qd: &[f32; 3]) -> f32 {
     let mut _w = [0.0_f32; 10];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -527,7 +527,7 @@ pub fn kinetic_energy(q: &[f32; 3], qd: &[f32; 3]) -> f32 {
 #[must_use]
 pub fn potential_energy(q: &[f32; 3]) -> f32 {
     let mut _w = [0.0_f32; 4];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = 34.335_f32;
     _w[1] = q[0];
     _w[2] = math::sin(_w[1]);
@@ -569,7 +569,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f32; 3],
 ) -> [[f32; 3]; 3] {
     let mut _w = [0.0_f32; 17];
-    let mut did_dq = [[0.0_f32; 3]; 3];
+    let mut did_dq = [[-0.0_f32; 3]; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -682,7 +682,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f32; 3], qd: &[f32; 3]) -> [[f32; 3]; 3] {
     let mut _w = [0.0_f32; 13];
-    let mut did_dqd = [[0.0_f32; 3]; 3];
+    let mut did_dqd = [[-0.0_f32; 3]; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -759,7 +759,7 @@ pub fn forward_dynamics_dq(
     tau: &[f32; 3],
 ) -> [[f32; 3]; 3] {
     let mut _w = [0.0_f32; 44];
-    let mut dfd_dq = [[0.0_f32; 3]; 3];
+    let mut dfd_dq = [[-0.0_f32; 3]; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -1012,7 +1012,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f32; 3]; 3] {
     let _ = tau;
     let mut _w = [0.0_f32; 23];
-    let mut dfd_dqd = [[0.0_f32; 3]; 3];
+    let mut dfd_dqd = [[-0.0_f32; 3]; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1138,7 +1138,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f32; 3]) -> [[f32; 3]; 3] {
     let mut _w = [0.0_f32; 11];
-    let mut minv = [[0.0_f32; 3]; 3];
+    let mut minv = [[-0.0_f32; 3]; 3];
     _w[0] = q[2];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1239,7 +1239,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f32; 24];
-    let mut tau = [0.0_f32; 3];
+    let mut tau = [-0.0_f32; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -1400,7 +1400,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f32; 22];
-    let mut u = [0.0_f32; 3];
+    let mut u = [-0.0_f32; 3];
     _w[0] = q[2];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1536,7 +1536,7 @@ pub fn hinf_torque(
     r: f32,
 ) -> [f32; 3] {
     let mut _w = [0.0_f32; 25];
-    let mut tau = [0.0_f32; 3];
+    let mut tau = [-0.0_f32; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -1774,7 +1774,7 @@ pub fn mass_matrix_param(
     armature: &[f32; 3],
 ) -> [[f32; 3]; 3] {
     let mut _w = [0.0_f32; 15];
-    let mut m = [[0.0_f32; 3]; 3];
+    let mut m = [[-0.0_f32; 3]; 3];
     _w[0] = q[2];
     _w[1] = q[1];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1871,7 +1871,7 @@ pub fn coriolis_matrix_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 16];
-    let mut c = [[0.0_f32; 3]; 3];
+    let mut c = [[-0.0_f32; 3]; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -1973,7 +1973,7 @@ pub fn coriolis_vector_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 13];
-    let mut cqd = [0.0_f32; 3];
+    let mut cqd = [-0.0_f32; 3];
     _w[0] = q[1];
     _w[1] = q[2];
     ([_w[0], _w[1]], [_w[2], _w[3]]) = math::sincos2([_w[0], _w[1]]);
@@ -2046,7 +2046,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 8];
-    let mut g = [0.0_f32; 3];
+    let mut g = [-0.0_f32; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -2115,7 +2115,7 @@ pub fn inverse_dynamics_param(
     armature: &[f32; 3],
 ) -> [f32; 3] {
     let mut _w = [0.0_f32; 21];
-    let mut tau = [0.0_f32; 3];
+    let mut tau = [-0.0_f32; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -2239,7 +2239,7 @@ pub fn forward_dynamics_param(
     armature: &[f32; 3],
 ) -> [f32; 3] {
     let mut _w = [0.0_f32; 24];
-    let mut qdd = [0.0_f32; 3];
+    let mut qdd = [-0.0_f32; 3];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -2386,7 +2386,7 @@ pub fn kinetic_energy_param(
     armature: &[f32; 3],
 ) -> f32 {
     let mut _w = [0.0_f32; 17];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -2507,7 +2507,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 6];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = 9.81_f32;
     _w[1] = mass[0];
     _w[2] = com[0];

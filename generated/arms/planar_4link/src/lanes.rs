@@ -68,9 +68,9 @@ pub fn closed_loop_computed_torque(
     let _ = r;
     let mut _w = [F64x2::splat(0.0); 36];
     let mut _out = (
-        [F64x2::splat(0.0); 4],
-        [F64x2::splat(0.0); 4],
-        [F64x2::splat(0.0); 4],
+        [F64x2::splat(-0.0); 4],
+        [F64x2::splat(-0.0); 4],
+        [F64x2::splat(-0.0); 4],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -498,9 +498,9 @@ pub fn closed_loop_hinf_torque(
 ) -> ([F64x2; 4], [F64x2; 4], [F64x2; 4]) {
     let mut _w = [F64x2::splat(0.0); 45];
     let mut _out = (
-        [F64x2::splat(0.0); 4],
-        [F64x2::splat(0.0); 4],
-        [F64x2::splat(0.0); 4],
+        [F64x2::splat(-0.0); 4],
+        [F64x2::splat(-0.0); 4],
+        [F64x2::splat(-0.0); 4],
     );
     _w[0] = q[0];
     _w[1] = q[1];

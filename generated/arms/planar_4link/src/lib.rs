@@ -300,7 +300,7 @@ pub const RK4_STEP_MAX: f64 = 0.0012737661328598934_f64;
 #[must_use]
 pub fn mass_matrix(q: &[f64; 4]) -> [[f64; 4]; 4] {
     let mut _w = [0.0_f64; 16];
-    let mut m = [[0.0_f64; 4]; 4];
+    let mut m = [[-0.0_f64; 4]; 4];
     _w[0] = q[3];
     _w[1] = q[2];
     _w[2] = q[1];
@@ -385,7 +385,7 @@ pub fn mass_matrix(q: &[f64; 4]) -> [[f64; 4]; 4] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 4], qd: &[f64; 4]) -> [[f64; 4]; 4] {
     let mut _w = [0.0_f64; 25];
-    let mut c = [[0.0_f64; 4]; 4];
+    let mut c = [[-0.0_f64; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -515,7 +515,7 @@ pub fn coriolis_matrix(q: &[f64; 4], qd: &[f64; 4]) -> [[f64; 4]; 4] {
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 4], qd: &[f64; 4]) -> [f64; 4] {
     let mut _w = [0.0_f64; 19];
-    let mut cqd = [0.0_f64; 4];
+    let mut cqd = [-0.0_f64; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -589,7 +589,7 @@ pub fn coriolis_vector(q: &[f64; 4], qd: &[f64; 4]) -> [f64; 4] {
 #[must_use]
 pub fn gravity(q: &[f64; 4]) -> [f64; 4] {
     let mut _w = [0.0_f64; 5];
-    let mut g = [0.0_f64; 4];
+    let mut g = [-0.0_f64; 4];
     _w[0] = -2.943_f64;
     _w[1] = q[0];
     _w[2] = q[1];
@@ -639,7 +639,7 @@ pub fn gravity(q: &[f64; 4]) -> [f64; 4] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4]) -> [f64; 4] {
     let mut _w = [0.0_f64; 24];
-    let mut tau = [0.0_f64; 4];
+    let mut tau = [-0.0_f64; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -758,7 +758,7 @@ pub fn inverse_dynamics(q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4]) -> [f64; 4]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 4], qd: &[f64; 4], tau: &[f64; 4]) -> [f64; 4] {
     let mut _w = [0.0_f64; 25];
-    let mut qdd = [0.0_f64; 4];
+    let mut qdd = [-0.0_f64; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -922,7 +922,7 @@ pub fn forward_dynamics(q: &[f64; 4], qd: &[f64; 4], tau: &[f64; 4]) -> [f64; 4]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 4], qd: &[f64; 4]) -> f64 {
     let mut _w = [0.0_f64; 13];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -1019,7 +1019,7 @@ pub fn kinetic_energy(q: &[f64; 4], qd: &[f64; 4]) -> f64 {
 #[must_use]
 pub fn potential_energy(q: &[f64; 4]) -> f64 {
     let mut _w = [0.0_f64; 4];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = 56.407500000000006_f64;
     _w[1] = q[0];
     _w[2] = math::cos(_w[1]);
@@ -1067,7 +1067,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f64; 4],
 ) -> [[f64; 4]; 4] {
     let mut _w = [0.0_f64; 25];
-    let mut did_dq = [[0.0_f64; 4]; 4];
+    let mut did_dq = [[-0.0_f64; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -1241,7 +1241,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f64; 4], qd: &[f64; 4]) -> [[f64; 4]; 4] {
     let mut _w = [0.0_f64; 23];
-    let mut did_dqd = [[0.0_f64; 4]; 4];
+    let mut did_dqd = [[-0.0_f64; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -1367,7 +1367,7 @@ pub fn forward_dynamics_dq(
     tau: &[f64; 4],
 ) -> [[f64; 4]; 4] {
     let mut _w = [0.0_f64; 67];
-    let mut dfd_dq = [[0.0_f64; 4]; 4];
+    let mut dfd_dq = [[-0.0_f64; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -1916,7 +1916,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f64; 4]; 4] {
     let _ = tau;
     let mut _w = [0.0_f64; 39];
-    let mut dfd_dqd = [[0.0_f64; 4]; 4];
+    let mut dfd_dqd = [[-0.0_f64; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -2152,7 +2152,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; 4]) -> [[f64; 4]; 4] {
     let mut _w = [0.0_f64; 21];
-    let mut minv = [[0.0_f64; 4]; 4];
+    let mut minv = [[-0.0_f64; 4]; 4];
     _w[0] = q[3];
     _w[1] = q[2];
     _w[2] = q[1];
@@ -2300,7 +2300,7 @@ pub fn inverse_dynamics_derivatives(
     qdd: &[f64; 4],
 ) -> ([[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4]) {
     let mut _w = [0.0_f64; 37];
-    let mut _out = ([[0.0_f64; 4]; 4], [[0.0_f64; 4]; 4], [[0.0_f64; 4]; 4]);
+    let mut _out = ([[-0.0_f64; 4]; 4], [[-0.0_f64; 4]; 4], [[-0.0_f64; 4]; 4]);
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -2676,7 +2676,7 @@ pub fn forward_dynamics_derivatives(
     tau: &[f64; 4],
 ) -> ([[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4]) {
     let mut _w = [0.0_f64; 67];
-    let mut _out = ([[0.0_f64; 4]; 4], [[0.0_f64; 4]; 4], [[0.0_f64; 4]; 4]);
+    let mut _out = ([[-0.0_f64; 4]; 4], [[-0.0_f64; 4]; 4], [[-0.0_f64; 4]; 4]);
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -3408,7 +3408,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 33];
-    let mut tau = [0.0_f64; 4];
+    let mut tau = [-0.0_f64; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -3631,7 +3631,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f64; 34];
-    let mut u = [0.0_f64; 4];
+    let mut u = [-0.0_f64; 4];
     _w[0] = q[3];
     _w[1] = q[2];
     _w[2] = q[1];
@@ -3840,7 +3840,7 @@ pub fn hinf_torque(
     r: f64,
 ) -> [f64; 4] {
     let mut _w = [0.0_f64; 38];
-    let mut tau = [0.0_f64; 4];
+    let mut tau = [-0.0_f64; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -4207,7 +4207,7 @@ pub fn mass_matrix_param(
     armature: &[f64; 4],
 ) -> [[f64; 4]; 4] {
     let mut _w = [0.0_f64; 22];
-    let mut m = [[0.0_f64; 4]; 4];
+    let mut m = [[-0.0_f64; 4]; 4];
     _w[0] = q[3];
     _w[1] = q[2];
     _w[2] = q[1];
@@ -4345,7 +4345,7 @@ pub fn coriolis_matrix_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 26];
-    let mut c = [[0.0_f64; 4]; 4];
+    let mut c = [[-0.0_f64; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -4501,7 +4501,7 @@ pub fn coriolis_vector_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 19];
-    let mut cqd = [0.0_f64; 4];
+    let mut cqd = [-0.0_f64; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -4598,7 +4598,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 9];
-    let mut g = [0.0_f64; 4];
+    let mut g = [-0.0_f64; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -4680,7 +4680,7 @@ pub fn inverse_dynamics_param(
     armature: &[f64; 4],
 ) -> [f64; 4] {
     let mut _w = [0.0_f64; 29];
-    let mut tau = [0.0_f64; 4];
+    let mut tau = [-0.0_f64; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -4840,7 +4840,7 @@ pub fn forward_dynamics_param(
     armature: &[f64; 4],
 ) -> [f64; 4] {
     let mut _w = [0.0_f64; 29];
-    let mut qdd = [0.0_f64; 4];
+    let mut qdd = [-0.0_f64; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -5055,7 +5055,7 @@ pub fn kinetic_energy_param(
     armature: &[f64; 4],
 ) -> f64 {
     let mut _w = [0.0_f64; 24];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -5223,7 +5223,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 7];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = 9.81_f64;
     _w[1] = mass[0];
     _w[2] = com[0];
@@ -5326,7 +5326,7 @@ pub fn closed_loop_computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 36];
-    let mut _out = ([0.0_f64; 4], [0.0_f64; 4], [0.0_f64; 4]);
+    let mut _out = ([-0.0_f64; 4], [-0.0_f64; 4], [-0.0_f64; 4]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -5758,11 +5758,11 @@ pub fn closed_loop_computed_torque_jacobian(
     let _ = r;
     let mut _w = [0.0_f64; 116];
     let mut _out = (
-        [[0.0_f64; 4]; 4],
-        [[0.0_f64; 4]; 4],
-        [[0.0_f64; 4]; 4],
-        [[0.0_f64; 4]; 4],
-        [[0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -7088,7 +7088,7 @@ pub fn closed_loop_hinf_torque(
     armature: &[f64; 4],
 ) -> ([f64; 4], [f64; 4], [f64; 4]) {
     let mut _w = [0.0_f64; 45];
-    let mut _out = ([0.0_f64; 4], [0.0_f64; 4], [0.0_f64; 4]);
+    let mut _out = ([-0.0_f64; 4], [-0.0_f64; 4], [-0.0_f64; 4]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -7666,11 +7666,11 @@ pub fn closed_loop_hinf_torque_jacobian(
 ) -> ([[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4]) {
     let mut _w = [0.0_f64; 184];
     let mut _out = (
-        [[0.0_f64; 4]; 4],
-        [[0.0_f64; 4]; 4],
-        [[0.0_f64; 4]; 4],
-        [[0.0_f64; 4]; 4],
-        [[0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
+        [[-0.0_f64; 4]; 4],
     );
     _w[0] = q[0];
     _w[1] = q[1];

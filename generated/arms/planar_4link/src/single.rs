@@ -31,7 +31,7 @@ use hinfgen_generated_base::math::single as math;
 #[must_use]
 pub fn mass_matrix(q: &[f32; 4]) -> [[f32; 4]; 4] {
     let mut _w = [0.0_f32; 16];
-    let mut m = [[0.0_f32; 4]; 4];
+    let mut m = [[-0.0_f32; 4]; 4];
     _w[0] = q[3];
     _w[1] = q[2];
     _w[2] = q[1];
@@ -116,7 +116,7 @@ pub fn mass_matrix(q: &[f32; 4]) -> [[f32; 4]; 4] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f32; 4], qd: &[f32; 4]) -> [[f32; 4]; 4] {
     let mut _w = [0.0_f32; 25];
-    let mut c = [[0.0_f32; 4]; 4];
+    let mut c = [[-0.0_f32; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -246,7 +246,7 @@ pub fn coriolis_matrix(q: &[f32; 4], qd: &[f32; 4]) -> [[f32; 4]; 4] {
 #[must_use]
 pub fn coriolis_vector(q: &[f32; 4], qd: &[f32; 4]) -> [f32; 4] {
     let mut _w = [0.0_f32; 19];
-    let mut cqd = [0.0_f32; 4];
+    let mut cqd = [-0.0_f32; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -320,7 +320,7 @@ pub fn coriolis_vector(q: &[f32; 4], qd: &[f32; 4]) -> [f32; 4] {
 #[must_use]
 pub fn gravity(q: &[f32; 4]) -> [f32; 4] {
     let mut _w = [0.0_f32; 5];
-    let mut g = [0.0_f32; 4];
+    let mut g = [-0.0_f32; 4];
     _w[0] = -2.943_f32;
     _w[1] = q[0];
     _w[2] = q[1];
@@ -370,7 +370,7 @@ pub fn gravity(q: &[f32; 4]) -> [f32; 4] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f32; 4], qd: &[f32; 4], qdd: &[f32; 4]) -> [f32; 4] {
     let mut _w = [0.0_f32; 24];
-    let mut tau = [0.0_f32; 4];
+    let mut tau = [-0.0_f32; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -489,7 +489,7 @@ pub fn inverse_dynamics(q: &[f32; 4], qd: &[f32; 4], qdd: &[f32; 4]) -> [f32; 4]
 #[must_use]
 pub fn forward_dynamics(q: &[f32; 4], qd: &[f32; 4], tau: &[f32; 4]) -> [f32; 4] {
     let mut _w = [0.0_f32; 25];
-    let mut qdd = [0.0_f32; 4];
+    let mut qdd = [-0.0_f32; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -653,7 +653,7 @@ pub fn forward_dynamics(q: &[f32; 4], qd: &[f32; 4], tau: &[f32; 4]) -> [f32; 4]
 #[must_use]
 pub fn kinetic_energy(q: &[f32; 4], qd: &[f32; 4]) -> f32 {
     let mut _w = [0.0_f32; 13];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -750,7 +750,7 @@ pub fn kinetic_energy(q: &[f32; 4], qd: &[f32; 4]) -> f32 {
 #[must_use]
 pub fn potential_energy(q: &[f32; 4]) -> f32 {
     let mut _w = [0.0_f32; 4];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = 56.4075_f32;
     _w[1] = q[0];
     _w[2] = math::cos(_w[1]);
@@ -798,7 +798,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f32; 4],
 ) -> [[f32; 4]; 4] {
     let mut _w = [0.0_f32; 25];
-    let mut did_dq = [[0.0_f32; 4]; 4];
+    let mut did_dq = [[-0.0_f32; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -972,7 +972,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f32; 4], qd: &[f32; 4]) -> [[f32; 4]; 4] {
     let mut _w = [0.0_f32; 23];
-    let mut did_dqd = [[0.0_f32; 4]; 4];
+    let mut did_dqd = [[-0.0_f32; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -1098,7 +1098,7 @@ pub fn forward_dynamics_dq(
     tau: &[f32; 4],
 ) -> [[f32; 4]; 4] {
     let mut _w = [0.0_f32; 67];
-    let mut dfd_dq = [[0.0_f32; 4]; 4];
+    let mut dfd_dq = [[-0.0_f32; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -1647,7 +1647,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f32; 4]; 4] {
     let _ = tau;
     let mut _w = [0.0_f32; 39];
-    let mut dfd_dqd = [[0.0_f32; 4]; 4];
+    let mut dfd_dqd = [[-0.0_f32; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -1883,7 +1883,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f32; 4]) -> [[f32; 4]; 4] {
     let mut _w = [0.0_f32; 21];
-    let mut minv = [[0.0_f32; 4]; 4];
+    let mut minv = [[-0.0_f32; 4]; 4];
     _w[0] = q[3];
     _w[1] = q[2];
     _w[2] = q[1];
@@ -2046,7 +2046,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f32; 33];
-    let mut tau = [0.0_f32; 4];
+    let mut tau = [-0.0_f32; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -2269,7 +2269,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f32; 34];
-    let mut u = [0.0_f32; 4];
+    let mut u = [-0.0_f32; 4];
     _w[0] = q[3];
     _w[1] = q[2];
     _w[2] = q[1];
@@ -2478,7 +2478,7 @@ pub fn hinf_torque(
     r: f32,
 ) -> [f32; 4] {
     let mut _w = [0.0_f32; 38];
-    let mut tau = [0.0_f32; 4];
+    let mut tau = [-0.0_f32; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -2845,7 +2845,7 @@ pub fn mass_matrix_param(
     armature: &[f32; 4],
 ) -> [[f32; 4]; 4] {
     let mut _w = [0.0_f32; 22];
-    let mut m = [[0.0_f32; 4]; 4];
+    let mut m = [[-0.0_f32; 4]; 4];
     _w[0] = q[3];
     _w[1] = q[2];
     _w[2] = q[1];
@@ -2983,7 +2983,7 @@ pub fn coriolis_matrix_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 26];
-    let mut c = [[0.0_f32; 4]; 4];
+    let mut c = [[-0.0_f32; 4]; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -3139,7 +3139,7 @@ pub fn coriolis_vector_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 19];
-    let mut cqd = [0.0_f32; 4];
+    let mut cqd = [-0.0_f32; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -3236,7 +3236,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 9];
-    let mut g = [0.0_f32; 4];
+    let mut g = [-0.0_f32; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -3318,7 +3318,7 @@ pub fn inverse_dynamics_param(
     armature: &[f32; 4],
 ) -> [f32; 4] {
     let mut _w = [0.0_f32; 29];
-    let mut tau = [0.0_f32; 4];
+    let mut tau = [-0.0_f32; 4];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -3478,7 +3478,7 @@ pub fn forward_dynamics_param(
     armature: &[f32; 4],
 ) -> [f32; 4] {
     let mut _w = [0.0_f32; 29];
-    let mut qdd = [0.0_f32; 4];
+    let mut qdd = [-0.0_f32; 4];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -3693,7 +3693,7 @@ pub fn kinetic_energy_param(
     armature: &[f32; 4],
 ) -> f32 {
     let mut _w = [0.0_f32; 24];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -3861,7 +3861,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 7];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = 9.81_f32;
     _w[1] = mass[0];
     _w[2] = com[0];

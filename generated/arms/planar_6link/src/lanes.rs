@@ -68,9 +68,9 @@ pub fn closed_loop_computed_torque(
     let _ = r;
     let mut _w = [F64x2::splat(0.0); 54];
     let mut _out = (
-        [F64x2::splat(0.0); 6],
-        [F64x2::splat(0.0); 6],
-        [F64x2::splat(0.0); 6],
+        [F64x2::splat(-0.0); 6],
+        [F64x2::splat(-0.0); 6],
+        [F64x2::splat(-0.0); 6],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -826,9 +826,9 @@ pub fn closed_loop_hinf_torque(
 ) -> ([F64x2; 6], [F64x2; 6], [F64x2; 6]) {
     let mut _w = [F64x2::splat(0.0); 73];
     let mut _out = (
-        [F64x2::splat(0.0); 6],
-        [F64x2::splat(0.0); 6],
-        [F64x2::splat(0.0); 6],
+        [F64x2::splat(-0.0); 6],
+        [F64x2::splat(-0.0); 6],
+        [F64x2::splat(-0.0); 6],
     );
     _w[0] = q[0];
     _w[1] = q[1];

@@ -752,7 +752,7 @@ pub const RK4_STEP_MAX: f64 = 7.535449240269474e-6_f64;
 #[must_use]
 pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 29];
-    let mut m = [[0.0_f64; 6]; 6];
+    let mut m = [[-0.0_f64; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -919,7 +919,7 @@ pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 45];
-    let mut c = [[0.0_f64; 6]; 6];
+    let mut c = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -1195,7 +1195,7 @@ pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     let mut _w = [0.0_f64; 31];
-    let mut cqd = [0.0_f64; 6];
+    let mut cqd = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -1308,7 +1308,7 @@ pub fn coriolis_vector(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
 #[must_use]
 pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
     let mut _w = [0.0_f64; 7];
-    let mut g = [0.0_f64; 6];
+    let mut g = [-0.0_f64; 6];
     _w[0] = -0.73575_f64;
     _w[1] = q[0];
     _w[2] = q[1];
@@ -1372,7 +1372,7 @@ pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6] {
     let mut _w = [0.0_f64; 38];
-    let mut tau = [0.0_f64; 6];
+    let mut tau = [-0.0_f64; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -1548,7 +1548,7 @@ pub fn inverse_dynamics(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6] {
     let mut _w = [0.0_f64; 46];
-    let mut qdd = [0.0_f64; 6];
+    let mut qdd = [-0.0_f64; 6];
     _w[0] = q[3];
     _w[1] = q[4];
     _w[2] = q[5];
@@ -1866,7 +1866,7 @@ pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 6], qd: &[f64; 6]) -> f64 {
     let mut _w = [0.0_f64; 19];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -2038,7 +2038,7 @@ pub fn kinetic_energy(q: &[f64; 6], qd: &[f64; 6]) -> f64 {
 #[must_use]
 pub fn potential_energy(q: &[f64; 6]) -> f64 {
     let mut _w = [0.0_f64; 4];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = 123.60600000000001_f64;
     _w[1] = q[0];
     _w[2] = math::cos(_w[1]);
@@ -2096,7 +2096,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 41];
-    let mut did_dq = [[0.0_f64; 6]; 6];
+    let mut did_dq = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -2441,7 +2441,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 43];
-    let mut did_dqd = [[0.0_f64; 6]; 6];
+    let mut did_dqd = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -2695,7 +2695,7 @@ pub fn forward_dynamics_dq(
     tau: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 133];
-    let mut dfd_dq = [[0.0_f64; 6]; 6];
+    let mut dfd_dq = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -4226,7 +4226,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f64; 6]; 6] {
     let _ = tau;
     let mut _w = [0.0_f64; 72];
-    let mut dfd_dqd = [[0.0_f64; 6]; 6];
+    let mut dfd_dqd = [[-0.0_f64; 6]; 6];
     _w[0] = q[3];
     _w[1] = q[4];
     _w[2] = q[5];
@@ -4833,7 +4833,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 42];
-    let mut minv = [[0.0_f64; 6]; 6];
+    let mut minv = [[-0.0_f64; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -5192,7 +5192,7 @@ pub fn inverse_dynamics_derivatives(
     qdd: &[f64; 6],
 ) -> ([[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6]) {
     let mut _w = [0.0_f64; 59];
-    let mut _out = ([[0.0_f64; 6]; 6], [[0.0_f64; 6]; 6], [[0.0_f64; 6]; 6]);
+    let mut _out = ([[-0.0_f64; 6]; 6], [[-0.0_f64; 6]; 6], [[-0.0_f64; 6]; 6]);
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -6139,7 +6139,7 @@ pub fn forward_dynamics_derivatives(
     tau: &[f64; 6],
 ) -> ([[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6]) {
     let mut _w = [0.0_f64; 133];
-    let mut _out = ([[0.0_f64; 6]; 6], [[0.0_f64; 6]; 6], [[0.0_f64; 6]; 6]);
+    let mut _out = ([[-0.0_f64; 6]; 6], [[-0.0_f64; 6]; 6], [[-0.0_f64; 6]; 6]);
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -8176,7 +8176,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 51];
-    let mut tau = [0.0_f64; 6];
+    let mut tau = [-0.0_f64; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -8548,7 +8548,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f64; 58];
-    let mut u = [0.0_f64; 6];
+    let mut u = [-0.0_f64; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -8965,7 +8965,7 @@ pub fn hinf_torque(
     r: f64,
 ) -> [f64; 6] {
     let mut _w = [0.0_f64; 64];
-    let mut tau = [0.0_f64; 6];
+    let mut tau = [-0.0_f64; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -9678,7 +9678,7 @@ pub fn mass_matrix_param(
     armature: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 37];
-    let mut m = [[0.0_f64; 6]; 6];
+    let mut m = [[-0.0_f64; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -9920,7 +9920,7 @@ pub fn coriolis_matrix_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 46];
-    let mut c = [[0.0_f64; 6]; 6];
+    let mut c = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -10231,7 +10231,7 @@ pub fn coriolis_vector_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 31];
-    let mut cqd = [0.0_f64; 6];
+    let mut cqd = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -10375,7 +10375,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 11];
-    let mut g = [0.0_f64; 6];
+    let mut g = [-0.0_f64; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -10486,7 +10486,7 @@ pub fn inverse_dynamics_param(
     armature: &[f64; 6],
 ) -> [f64; 6] {
     let mut _w = [0.0_f64; 45];
-    let mut tau = [0.0_f64; 6];
+    let mut tau = [-0.0_f64; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -10719,7 +10719,7 @@ pub fn forward_dynamics_param(
     armature: &[f64; 6],
 ) -> [f64; 6] {
     let mut _w = [0.0_f64; 47];
-    let mut qdd = [0.0_f64; 6];
+    let mut qdd = [-0.0_f64; 6];
     _w[0] = q[3];
     _w[1] = q[4];
     _w[2] = q[5];
@@ -11110,7 +11110,7 @@ pub fn kinetic_energy_param(
     armature: &[f64; 6],
 ) -> f64 {
     let mut _w = [0.0_f64; 40];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -11407,7 +11407,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 9];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = 9.81_f64;
     _w[1] = mass[0];
     _w[2] = com[0];
@@ -11537,7 +11537,7 @@ pub fn closed_loop_computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 54];
-    let mut _out = ([0.0_f64; 6], [0.0_f64; 6], [0.0_f64; 6]);
+    let mut _out = ([-0.0_f64; 6], [-0.0_f64; 6], [-0.0_f64; 6]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -12297,11 +12297,11 @@ pub fn closed_loop_computed_torque_jacobian(
     let _ = r;
     let mut _w = [0.0_f64; 205];
     let mut _out = (
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -15399,7 +15399,7 @@ pub fn closed_loop_hinf_torque(
     armature: &[f64; 6],
 ) -> ([f64; 6], [f64; 6], [f64; 6]) {
     let mut _w = [0.0_f64; 73];
-    let mut _out = ([0.0_f64; 6], [0.0_f64; 6], [0.0_f64; 6]);
+    let mut _out = ([-0.0_f64; 6], [-0.0_f64; 6], [-0.0_f64; 6]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -16502,11 +16502,11 @@ pub fn closed_loop_hinf_torque_jacobian(
 ) -> ([[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6]) {
     let mut _w = [0.0_f64; 369];
     let mut _out = (
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
     );
     _w[0] = q[0];
     _w[1] = q[1];

@@ -31,7 +31,7 @@ use hinfgen_generated_base::math::single as math;
 #[must_use]
 pub fn mass_matrix(q: &[f32; 6]) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 29];
-    let mut m = [[0.0_f32; 6]; 6];
+    let mut m = [[-0.0_f32; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -198,7 +198,7 @@ pub fn mass_matrix(q: &[f32; 6]) -> [[f32; 6]; 6] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 45];
-    let mut c = [[0.0_f32; 6]; 6];
+    let mut c = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -474,7 +474,7 @@ pub fn coriolis_matrix(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
 #[must_use]
 pub fn coriolis_vector(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
     let mut _w = [0.0_f32; 31];
-    let mut cqd = [0.0_f32; 6];
+    let mut cqd = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -587,7 +587,7 @@ pub fn coriolis_vector(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
 #[must_use]
 pub fn gravity(q: &[f32; 6]) -> [f32; 6] {
     let mut _w = [0.0_f32; 7];
-    let mut g = [0.0_f32; 6];
+    let mut g = [-0.0_f32; 6];
     _w[0] = -0.73575_f32;
     _w[1] = q[0];
     _w[2] = q[1];
@@ -651,7 +651,7 @@ pub fn gravity(q: &[f32; 6]) -> [f32; 6] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6]) -> [f32; 6] {
     let mut _w = [0.0_f32; 38];
-    let mut tau = [0.0_f32; 6];
+    let mut tau = [-0.0_f32; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -827,7 +827,7 @@ pub fn inverse_dynamics(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6]) -> [f32; 6]
 #[must_use]
 pub fn forward_dynamics(q: &[f32; 6], qd: &[f32; 6], tau: &[f32; 6]) -> [f32; 6] {
     let mut _w = [0.0_f32; 46];
-    let mut qdd = [0.0_f32; 6];
+    let mut qdd = [-0.0_f32; 6];
     _w[0] = q[3];
     _w[1] = q[4];
     _w[2] = q[5];
@@ -1145,7 +1145,7 @@ pub fn forward_dynamics(q: &[f32; 6], qd: &[f32; 6], tau: &[f32; 6]) -> [f32; 6]
 #[must_use]
 pub fn kinetic_energy(q: &[f32; 6], qd: &[f32; 6]) -> f32 {
     let mut _w = [0.0_f32; 19];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -1317,7 +1317,7 @@ pub fn kinetic_energy(q: &[f32; 6], qd: &[f32; 6]) -> f32 {
 #[must_use]
 pub fn potential_energy(q: &[f32; 6]) -> f32 {
     let mut _w = [0.0_f32; 4];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = 123.606_f32;
     _w[1] = q[0];
     _w[2] = math::cos(_w[1]);
@@ -1375,7 +1375,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f32; 6],
 ) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 41];
-    let mut did_dq = [[0.0_f32; 6]; 6];
+    let mut did_dq = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -1720,7 +1720,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 43];
-    let mut did_dqd = [[0.0_f32; 6]; 6];
+    let mut did_dqd = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -1974,7 +1974,7 @@ pub fn forward_dynamics_dq(
     tau: &[f32; 6],
 ) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 133];
-    let mut dfd_dq = [[0.0_f32; 6]; 6];
+    let mut dfd_dq = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = q[2];
@@ -3505,7 +3505,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f32; 6]; 6] {
     let _ = tau;
     let mut _w = [0.0_f32; 72];
-    let mut dfd_dqd = [[0.0_f32; 6]; 6];
+    let mut dfd_dqd = [[-0.0_f32; 6]; 6];
     _w[0] = q[3];
     _w[1] = q[4];
     _w[2] = q[5];
@@ -4112,7 +4112,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f32; 6]) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 42];
-    let mut minv = [[0.0_f32; 6]; 6];
+    let mut minv = [[-0.0_f32; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -4486,7 +4486,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f32; 51];
-    let mut tau = [0.0_f32; 6];
+    let mut tau = [-0.0_f32; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -4858,7 +4858,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f32; 58];
-    let mut u = [0.0_f32; 6];
+    let mut u = [-0.0_f32; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -5275,7 +5275,7 @@ pub fn hinf_torque(
     r: f32,
 ) -> [f32; 6] {
     let mut _w = [0.0_f32; 64];
-    let mut tau = [0.0_f32; 6];
+    let mut tau = [-0.0_f32; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -5988,7 +5988,7 @@ pub fn mass_matrix_param(
     armature: &[f32; 6],
 ) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 37];
-    let mut m = [[0.0_f32; 6]; 6];
+    let mut m = [[-0.0_f32; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -6230,7 +6230,7 @@ pub fn coriolis_matrix_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 46];
-    let mut c = [[0.0_f32; 6]; 6];
+    let mut c = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -6541,7 +6541,7 @@ pub fn coriolis_vector_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 31];
-    let mut cqd = [0.0_f32; 6];
+    let mut cqd = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -6685,7 +6685,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 11];
-    let mut g = [0.0_f32; 6];
+    let mut g = [-0.0_f32; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -6796,7 +6796,7 @@ pub fn inverse_dynamics_param(
     armature: &[f32; 6],
 ) -> [f32; 6] {
     let mut _w = [0.0_f32; 45];
-    let mut tau = [0.0_f32; 6];
+    let mut tau = [-0.0_f32; 6];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -7029,7 +7029,7 @@ pub fn forward_dynamics_param(
     armature: &[f32; 6],
 ) -> [f32; 6] {
     let mut _w = [0.0_f32; 47];
-    let mut qdd = [0.0_f32; 6];
+    let mut qdd = [-0.0_f32; 6];
     _w[0] = q[3];
     _w[1] = q[4];
     _w[2] = q[5];
@@ -7420,7 +7420,7 @@ pub fn kinetic_energy_param(
     armature: &[f32; 6],
 ) -> f32 {
     let mut _w = [0.0_f32; 40];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[1] = _w[0] + _w[1];
@@ -7717,7 +7717,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 9];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = 9.81_f32;
     _w[1] = mass[0];
     _w[2] = com[0];

@@ -66,9 +66,9 @@ pub fn closed_loop_computed_torque(
     let _ = r;
     let mut _w = [F64x2::splat(0.0); 158];
     let mut _out = (
-        [F64x2::splat(0.0); 5],
-        [F64x2::splat(0.0); 5],
-        [F64x2::splat(0.0); 5],
+        [F64x2::splat(-0.0); 5],
+        [F64x2::splat(-0.0); 5],
+        [F64x2::splat(-0.0); 5],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -2116,9 +2116,9 @@ pub fn closed_loop_hinf_torque(
 ) -> ([F64x2; 5], [F64x2; 5], [F64x2; 5]) {
     let mut _w = [F64x2::splat(0.0); 163];
     let mut _out = (
-        [F64x2::splat(0.0); 5],
-        [F64x2::splat(0.0); 5],
-        [F64x2::splat(0.0); 5],
+        [F64x2::splat(-0.0); 5],
+        [F64x2::splat(-0.0); 5],
+        [F64x2::splat(-0.0); 5],
     );
     _w[0] = q[0];
     _w[1] = q[1];

@@ -630,7 +630,7 @@ pub const RK4_STEP_MAX: f64 = 0.001394899446221589_f64;
 #[must_use]
 pub fn mass_matrix(q: &[f64; 5]) -> [[f64; 5]; 5] {
     let mut _w = [0.0_f64; 46];
-    let mut m = [[0.0_f64; 5]; 5];
+    let mut m = [[-0.0_f64; 5]; 5];
     _w[0] = q[4];
     _w[1] = -3.1258294055977323_f64;
     _w[0] = _w[0] + _w[1];
@@ -942,7 +942,7 @@ pub fn mass_matrix(q: &[f64; 5]) -> [[f64; 5]; 5] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 5], qd: &[f64; 5]) -> [[f64; 5]; 5] {
     let mut _w = [0.0_f64; 119];
-    let mut c = [[0.0_f64; 5]; 5];
+    let mut c = [[-0.0_f64; 5]; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131068199038_f64;
     _w[0] = _w[0] + _w[1];
@@ -1863,7 +1863,7 @@ pub fn coriolis_matrix(q: &[f64; 5], qd: &[f64; 5]) -> [[f64; 5]; 5] {
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 5], qd: &[f64; 5]) -> [f64; 5] {
     let mut _w = [0.0_f64; 95];
-    let mut cqd = [0.0_f64; 5];
+    let mut cqd = [-0.0_f64; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131068199038_f64;
     _w[0] = _w[0] + _w[1];
@@ -2251,7 +2251,7 @@ pub fn coriolis_vector(q: &[f64; 5], qd: &[f64; 5]) -> [f64; 5] {
 #[must_use]
 pub fn gravity(q: &[f64; 5]) -> [f64; 5] {
     let mut _w = [0.0_f64; 28];
-    let mut g = [0.0_f64; 5];
+    let mut g = [-0.0_f64; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131068199038_f64;
     _w[0] = _w[0] + _w[1];
@@ -2374,7 +2374,7 @@ pub fn gravity(q: &[f64; 5]) -> [f64; 5] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 5], qd: &[f64; 5], qdd: &[f64; 5]) -> [f64; 5] {
     let mut _w = [0.0_f64; 110];
-    let mut tau = [0.0_f64; 5];
+    let mut tau = [-0.0_f64; 5];
     _w[0] = q[0];
     _w[1] = -1.5708000000157618_f64;
     _w[0] = _w[0] + _w[1];
@@ -2814,7 +2814,7 @@ pub fn inverse_dynamics(q: &[f64; 5], qd: &[f64; 5], qdd: &[f64; 5]) -> [f64; 5]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 5], qd: &[f64; 5], tau: &[f64; 5]) -> [f64; 5] {
     let mut _w = [0.0_f64; 102];
-    let mut qdd = [0.0_f64; 5];
+    let mut qdd = [-0.0_f64; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131068199038_f64;
     _w[0] = _w[0] + _w[1];
@@ -3526,7 +3526,7 @@ pub fn forward_dynamics(q: &[f64; 5], qd: &[f64; 5], tau: &[f64; 5]) -> [f64; 5]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 5], qd: &[f64; 5]) -> f64 {
     let mut _w = [0.0_f64; 26];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -3863,7 +3863,7 @@ pub fn kinetic_energy(q: &[f64; 5], qd: &[f64; 5]) -> f64 {
 #[must_use]
 pub fn potential_energy(q: &[f64; 5]) -> f64 {
     let mut _w = [0.0_f64; 26];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -4062,7 +4062,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f64; 5],
 ) -> [[f64; 5]; 5] {
     let mut _w = [0.0_f64; 162];
-    let mut did_dq = [[0.0_f64; 5]; 5];
+    let mut did_dq = [[-0.0_f64; 5]; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131068199038_f64;
     _w[0] = _w[0] + _w[1];
@@ -5348,7 +5348,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f64; 5], qd: &[f64; 5]) -> [[f64; 5]; 5] {
     let mut _w = [0.0_f64; 109];
-    let mut did_dqd = [[0.0_f64; 5]; 5];
+    let mut did_dqd = [[-0.0_f64; 5]; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131068199038_f64;
     _w[0] = _w[0] + _w[1];
@@ -6159,7 +6159,7 @@ pub fn forward_dynamics_dq(
     tau: &[f64; 5],
 ) -> [[f64; 5]; 5] {
     let mut _w = [0.0_f64; 264];
-    let mut dfd_dq = [[0.0_f64; 5]; 5];
+    let mut dfd_dq = [[-0.0_f64; 5]; 5];
     _w[0] = q[0];
     _w[1] = -1.5708000000157618_f64;
     _w[0] = _w[0] + _w[1];
@@ -8163,7 +8163,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f64; 5]; 5] {
     let _ = tau;
     let mut _w = [0.0_f64; 149];
-    let mut dfd_dqd = [[0.0_f64; 5]; 5];
+    let mut dfd_dqd = [[-0.0_f64; 5]; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131068199038_f64;
     _w[0] = _w[0] + _w[1];
@@ -9360,7 +9360,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; 5]) -> [[f64; 5]; 5] {
     let mut _w = [0.0_f64; 46];
-    let mut minv = [[0.0_f64; 5]; 5];
+    let mut minv = [[-0.0_f64; 5]; 5];
     _w[0] = q[4];
     _w[1] = -3.1258294055977323_f64;
     _w[0] = _w[0] + _w[1];
@@ -9758,7 +9758,7 @@ pub fn inverse_dynamics_derivatives(
     qdd: &[f64; 5],
 ) -> ([[f64; 5]; 5], [[f64; 5]; 5], [[f64; 5]; 5]) {
     let mut _w = [0.0_f64; 251];
-    let mut _out = ([[0.0_f64; 5]; 5], [[0.0_f64; 5]; 5], [[0.0_f64; 5]; 5]);
+    let mut _out = ([[-0.0_f64; 5]; 5], [[-0.0_f64; 5]; 5], [[-0.0_f64; 5]; 5]);
     _w[0] = q[0];
     _w[1] = -1.5708000000157618_f64;
     _w[0] = _w[0] + _w[1];
@@ -11626,7 +11626,7 @@ pub fn forward_dynamics_derivatives(
     tau: &[f64; 5],
 ) -> ([[f64; 5]; 5], [[f64; 5]; 5], [[f64; 5]; 5]) {
     let mut _w = [0.0_f64; 276];
-    let mut _out = ([[0.0_f64; 5]; 5], [[0.0_f64; 5]; 5], [[0.0_f64; 5]; 5]);
+    let mut _out = ([[-0.0_f64; 5]; 5], [[-0.0_f64; 5]; 5], [[-0.0_f64; 5]; 5]);
     _w[0] = q[0];
     _w[1] = -1.5708000000157618_f64;
     _w[0] = _w[0] + _w[1];
@@ -14187,7 +14187,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 110];
-    let mut tau = [0.0_f64; 5];
+    let mut tau = [-0.0_f64; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -14773,7 +14773,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f64; 58];
-    let mut u = [0.0_f64; 5];
+    let mut u = [-0.0_f64; 5];
     _w[0] = q[4];
     _w[1] = -3.1258294055977323_f64;
     _w[0] = _w[0] + _w[1];
@@ -15265,7 +15265,7 @@ pub fn hinf_torque(
     r: f64,
 ) -> [f64; 5] {
     let mut _w = [0.0_f64; 120];
-    let mut tau = [0.0_f64; 5];
+    let mut tau = [-0.0_f64; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -16253,7 +16253,7 @@ pub fn mass_matrix_param(
     armature: &[f64; 5],
 ) -> [[f64; 5]; 5] {
     let mut _w = [0.0_f64; 96];
-    let mut m = [[0.0_f64; 5]; 5];
+    let mut m = [[-0.0_f64; 5]; 5];
     _w[0] = q[4];
     _w[1] = q[3];
     _w[2] = q[2];
@@ -17167,7 +17167,7 @@ pub fn coriolis_matrix_param(
 ) -> [[f64; 5]; 5] {
     let _ = armature;
     let mut _w = [0.0_f64; 199];
-    let mut c = [[0.0_f64; 5]; 5];
+    let mut c = [[-0.0_f64; 5]; 5];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -19031,7 +19031,7 @@ pub fn coriolis_vector_param(
 ) -> [f64; 5] {
     let _ = armature;
     let mut _w = [0.0_f64; 135];
-    let mut cqd = [0.0_f64; 5];
+    let mut cqd = [-0.0_f64; 5];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -19893,7 +19893,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 50];
-    let mut g = [0.0_f64; 5];
+    let mut g = [-0.0_f64; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -20134,7 +20134,7 @@ pub fn inverse_dynamics_param(
     armature: &[f64; 5],
 ) -> [f64; 5] {
     let mut _w = [0.0_f64; 150];
-    let mut tau = [0.0_f64; 5];
+    let mut tau = [-0.0_f64; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -21079,7 +21079,7 @@ pub fn forward_dynamics_param(
     armature: &[f64; 5],
 ) -> [f64; 5] {
     let mut _w = [0.0_f64; 149];
-    let mut qdd = [0.0_f64; 5];
+    let mut qdd = [-0.0_f64; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -22537,7 +22537,7 @@ pub fn kinetic_energy_param(
     armature: &[f64; 5],
 ) -> f64 {
     let mut _w = [0.0_f64; 30];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -22990,7 +22990,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 26];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -23235,7 +23235,7 @@ pub fn closed_loop_computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 158];
-    let mut _out = ([0.0_f64; 5], [0.0_f64; 5], [0.0_f64; 5]);
+    let mut _out = ([-0.0_f64; 5], [-0.0_f64; 5], [-0.0_f64; 5]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -25287,11 +25287,11 @@ pub fn closed_loop_computed_torque_jacobian(
     let _ = r;
     let mut _w = [0.0_f64; 420];
     let mut _out = (
-        [[0.0_f64; 5]; 5],
-        [[0.0_f64; 5]; 5],
-        [[0.0_f64; 5]; 5],
-        [[0.0_f64; 5]; 5],
-        [[0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
     );
     _w[0] = q[0];
     _w[1] = q[1];
@@ -33874,7 +33874,7 @@ pub fn closed_loop_hinf_torque(
     armature: &[f64; 5],
 ) -> ([f64; 5], [f64; 5], [f64; 5]) {
     let mut _w = [0.0_f64; 163];
-    let mut _out = ([0.0_f64; 5], [0.0_f64; 5], [0.0_f64; 5]);
+    let mut _out = ([-0.0_f64; 5], [-0.0_f64; 5], [-0.0_f64; 5]);
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -36331,11 +36331,11 @@ pub fn closed_loop_hinf_torque_jacobian(
 ) -> ([[f64; 5]; 5], [[f64; 5]; 5], [[f64; 5]; 5], [[f64; 5]; 5], [[f64; 5]; 5]) {
     let mut _w = [0.0_f64; 578];
     let mut _out = (
-        [[0.0_f64; 5]; 5],
-        [[0.0_f64; 5]; 5],
-        [[0.0_f64; 5]; 5],
-        [[0.0_f64; 5]; 5],
-        [[0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
+        [[-0.0_f64; 5]; 5],
     );
     _w[0] = q[0];
     _w[1] = q[1];

@@ -31,7 +31,7 @@ use hinfgen_generated_base::math::single as math;
 #[must_use]
 pub fn mass_matrix(q: &[f32; 5]) -> [[f32; 5]; 5] {
     let mut _w = [0.0_f32; 46];
-    let mut m = [[0.0_f32; 5]; 5];
+    let mut m = [[-0.0_f32; 5]; 5];
     _w[0] = q[4];
     _w[1] = -3.1258295_f32;
     _w[0] = _w[0] + _w[1];
@@ -343,7 +343,7 @@ pub fn mass_matrix(q: &[f32; 5]) -> [[f32; 5]; 5] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f32; 5], qd: &[f32; 5]) -> [[f32; 5]; 5] {
     let mut _w = [0.0_f32; 119];
-    let mut c = [[0.0_f32; 5]; 5];
+    let mut c = [[-0.0_f32; 5]; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131_f32;
     _w[0] = _w[0] + _w[1];
@@ -1264,7 +1264,7 @@ pub fn coriolis_matrix(q: &[f32; 5], qd: &[f32; 5]) -> [[f32; 5]; 5] {
 #[must_use]
 pub fn coriolis_vector(q: &[f32; 5], qd: &[f32; 5]) -> [f32; 5] {
     let mut _w = [0.0_f32; 95];
-    let mut cqd = [0.0_f32; 5];
+    let mut cqd = [-0.0_f32; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131_f32;
     _w[0] = _w[0] + _w[1];
@@ -1652,7 +1652,7 @@ pub fn coriolis_vector(q: &[f32; 5], qd: &[f32; 5]) -> [f32; 5] {
 #[must_use]
 pub fn gravity(q: &[f32; 5]) -> [f32; 5] {
     let mut _w = [0.0_f32; 28];
-    let mut g = [0.0_f32; 5];
+    let mut g = [-0.0_f32; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131_f32;
     _w[0] = _w[0] + _w[1];
@@ -1775,7 +1775,7 @@ pub fn gravity(q: &[f32; 5]) -> [f32; 5] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f32; 5], qd: &[f32; 5], qdd: &[f32; 5]) -> [f32; 5] {
     let mut _w = [0.0_f32; 110];
-    let mut tau = [0.0_f32; 5];
+    let mut tau = [-0.0_f32; 5];
     _w[0] = q[0];
     _w[1] = -1.5708_f32;
     _w[0] = _w[0] + _w[1];
@@ -2215,7 +2215,7 @@ pub fn inverse_dynamics(q: &[f32; 5], qd: &[f32; 5], qdd: &[f32; 5]) -> [f32; 5]
 #[must_use]
 pub fn forward_dynamics(q: &[f32; 5], qd: &[f32; 5], tau: &[f32; 5]) -> [f32; 5] {
     let mut _w = [0.0_f32; 102];
-    let mut qdd = [0.0_f32; 5];
+    let mut qdd = [-0.0_f32; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131_f32;
     _w[0] = _w[0] + _w[1];
@@ -2927,7 +2927,7 @@ pub fn forward_dynamics(q: &[f32; 5], qd: &[f32; 5], tau: &[f32; 5]) -> [f32; 5]
 #[must_use]
 pub fn kinetic_energy(q: &[f32; 5], qd: &[f32; 5]) -> f32 {
     let mut _w = [0.0_f32; 26];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -3264,7 +3264,7 @@ pub fn kinetic_energy(q: &[f32; 5], qd: &[f32; 5]) -> f32 {
 #[must_use]
 pub fn potential_energy(q: &[f32; 5]) -> f32 {
     let mut _w = [0.0_f32; 26];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -3463,7 +3463,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f32; 5],
 ) -> [[f32; 5]; 5] {
     let mut _w = [0.0_f32; 162];
-    let mut did_dq = [[0.0_f32; 5]; 5];
+    let mut did_dq = [[-0.0_f32; 5]; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131_f32;
     _w[0] = _w[0] + _w[1];
@@ -4749,7 +4749,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f32; 5], qd: &[f32; 5]) -> [[f32; 5]; 5] {
     let mut _w = [0.0_f32; 109];
-    let mut did_dqd = [[0.0_f32; 5]; 5];
+    let mut did_dqd = [[-0.0_f32; 5]; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131_f32;
     _w[0] = _w[0] + _w[1];
@@ -5560,7 +5560,7 @@ pub fn forward_dynamics_dq(
     tau: &[f32; 5],
 ) -> [[f32; 5]; 5] {
     let mut _w = [0.0_f32; 264];
-    let mut dfd_dq = [[0.0_f32; 5]; 5];
+    let mut dfd_dq = [[-0.0_f32; 5]; 5];
     _w[0] = q[0];
     _w[1] = -1.5708_f32;
     _w[0] = _w[0] + _w[1];
@@ -7564,7 +7564,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f32; 5]; 5] {
     let _ = tau;
     let mut _w = [0.0_f32; 149];
-    let mut dfd_dqd = [[0.0_f32; 5]; 5];
+    let mut dfd_dqd = [[-0.0_f32; 5]; 5];
     _w[0] = q[1];
     _w[1] = -1.3270131_f32;
     _w[0] = _w[0] + _w[1];
@@ -8761,7 +8761,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f32; 5]) -> [[f32; 5]; 5] {
     let mut _w = [0.0_f32; 46];
-    let mut minv = [[0.0_f32; 5]; 5];
+    let mut minv = [[-0.0_f32; 5]; 5];
     _w[0] = q[4];
     _w[1] = -3.1258295_f32;
     _w[0] = _w[0] + _w[1];
@@ -9174,7 +9174,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f32; 110];
-    let mut tau = [0.0_f32; 5];
+    let mut tau = [-0.0_f32; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -9760,7 +9760,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f32; 58];
-    let mut u = [0.0_f32; 5];
+    let mut u = [-0.0_f32; 5];
     _w[0] = q[4];
     _w[1] = -3.1258295_f32;
     _w[0] = _w[0] + _w[1];
@@ -10252,7 +10252,7 @@ pub fn hinf_torque(
     r: f32,
 ) -> [f32; 5] {
     let mut _w = [0.0_f32; 120];
-    let mut tau = [0.0_f32; 5];
+    let mut tau = [-0.0_f32; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -11240,7 +11240,7 @@ pub fn mass_matrix_param(
     armature: &[f32; 5],
 ) -> [[f32; 5]; 5] {
     let mut _w = [0.0_f32; 96];
-    let mut m = [[0.0_f32; 5]; 5];
+    let mut m = [[-0.0_f32; 5]; 5];
     _w[0] = q[4];
     _w[1] = q[3];
     _w[2] = q[2];
@@ -12154,7 +12154,7 @@ pub fn coriolis_matrix_param(
 ) -> [[f32; 5]; 5] {
     let _ = armature;
     let mut _w = [0.0_f32; 199];
-    let mut c = [[0.0_f32; 5]; 5];
+    let mut c = [[-0.0_f32; 5]; 5];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -14018,7 +14018,7 @@ pub fn coriolis_vector_param(
 ) -> [f32; 5] {
     let _ = armature;
     let mut _w = [0.0_f32; 135];
-    let mut cqd = [0.0_f32; 5];
+    let mut cqd = [-0.0_f32; 5];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -14880,7 +14880,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 50];
-    let mut g = [0.0_f32; 5];
+    let mut g = [-0.0_f32; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -15121,7 +15121,7 @@ pub fn inverse_dynamics_param(
     armature: &[f32; 5],
 ) -> [f32; 5] {
     let mut _w = [0.0_f32; 150];
-    let mut tau = [0.0_f32; 5];
+    let mut tau = [-0.0_f32; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -16066,7 +16066,7 @@ pub fn forward_dynamics_param(
     armature: &[f32; 5],
 ) -> [f32; 5] {
     let mut _w = [0.0_f32; 149];
-    let mut qdd = [0.0_f32; 5];
+    let mut qdd = [-0.0_f32; 5];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];
@@ -17524,7 +17524,7 @@ pub fn kinetic_energy_param(
     armature: &[f32; 5],
 ) -> f32 {
     let mut _w = [0.0_f32; 30];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -17977,7 +17977,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 26];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = q[0];
     _w[1] = q[1];
     _w[2] = q[2];

@@ -66,9 +66,9 @@ pub fn closed_loop_computed_torque(
     let _ = r;
     let mut _w = [F64x2::splat(0.0); 163];
     let mut _out = (
-        [F64x2::splat(0.0); 6],
-        [F64x2::splat(0.0); 6],
-        [F64x2::splat(0.0); 6],
+        [F64x2::splat(-0.0); 6],
+        [F64x2::splat(-0.0); 6],
+        [F64x2::splat(-0.0); 6],
     );
     _w[0] = q[1];
     _w[1] = q[2];
@@ -1534,9 +1534,9 @@ pub fn closed_loop_hinf_torque(
 ) -> ([F64x2; 6], [F64x2; 6], [F64x2; 6]) {
     let mut _w = [F64x2::splat(0.0); 183];
     let mut _out = (
-        [F64x2::splat(0.0); 6],
-        [F64x2::splat(0.0); 6],
-        [F64x2::splat(0.0); 6],
+        [F64x2::splat(-0.0); 6],
+        [F64x2::splat(-0.0); 6],
+        [F64x2::splat(-0.0); 6],
     );
     _w[0] = q[1];
     _w[1] = q[2];

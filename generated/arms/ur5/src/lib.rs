@@ -752,7 +752,7 @@ pub const RK4_STEP_MAX: f64 = 0.009206892185241625_f64;
 #[must_use]
 pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 28];
-    let mut m = [[0.0_f64; 6]; 6];
+    let mut m = [[-0.0_f64; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -969,7 +969,7 @@ pub fn mass_matrix(q: &[f64; 6]) -> [[f64; 6]; 6] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 77];
-    let mut c = [[0.0_f64; 6]; 6];
+    let mut c = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -1532,7 +1532,7 @@ pub fn coriolis_matrix(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
 #[must_use]
 pub fn coriolis_vector(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
     let mut _w = [0.0_f64; 54];
-    let mut cqd = [0.0_f64; 6];
+    let mut cqd = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -1769,7 +1769,7 @@ pub fn coriolis_vector(q: &[f64; 6], qd: &[f64; 6]) -> [f64; 6] {
 #[must_use]
 pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
     let mut _w = [0.0_f64; 11];
-    let mut g = [0.0_f64; 6];
+    let mut g = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -1823,7 +1823,7 @@ pub fn gravity(q: &[f64; 6]) -> [f64; 6] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6] {
     let mut _w = [0.0_f64; 64];
-    let mut tau = [0.0_f64; 6];
+    let mut tau = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -2093,7 +2093,7 @@ pub fn inverse_dynamics(q: &[f64; 6], qd: &[f64; 6], qdd: &[f64; 6]) -> [f64; 6]
 #[must_use]
 pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6] {
     let mut _w = [0.0_f64; 58];
-    let mut qdd = [0.0_f64; 6];
+    let mut qdd = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -2575,7 +2575,7 @@ pub fn forward_dynamics(q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]) -> [f64; 6]
 #[must_use]
 pub fn kinetic_energy(q: &[f64; 6], qd: &[f64; 6]) -> f64 {
     let mut _w = [0.0_f64; 20];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
     _w[0] = _w[0] + _w[1];
@@ -2752,7 +2752,7 @@ pub fn kinetic_energy(q: &[f64; 6], qd: &[f64; 6]) -> f64 {
 #[must_use]
 pub fn potential_energy(q: &[f64; 6]) -> f64 {
     let mut _w = [0.0_f64; 12];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
     _w[0] = _w[0] + _w[1];
@@ -2818,7 +2818,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 115];
-    let mut did_dq = [[0.0_f64; 6]; 6];
+    let mut did_dq = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -3618,7 +3618,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f64; 6], qd: &[f64; 6]) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 70];
-    let mut did_dqd = [[0.0_f64; 6]; 6];
+    let mut did_dqd = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -4108,7 +4108,7 @@ pub fn forward_dynamics_dq(
     tau: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 143];
-    let mut dfd_dq = [[0.0_f64; 6]; 6];
+    let mut dfd_dq = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -5480,7 +5480,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f64; 6]; 6] {
     let _ = tau;
     let mut _w = [0.0_f64; 84];
-    let mut dfd_dqd = [[0.0_f64; 6]; 6];
+    let mut dfd_dqd = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -6400,7 +6400,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; 6]) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 33];
-    let mut minv = [[0.0_f64; 6]; 6];
+    let mut minv = [[-0.0_f64; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -6754,7 +6754,7 @@ pub fn inverse_dynamics_derivatives(
     qdd: &[f64; 6],
 ) -> ([[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6]) {
     let mut _w = [0.0_f64; 190];
-    let mut _out = ([[0.0_f64; 6]; 6], [[0.0_f64; 6]; 6], [[0.0_f64; 6]; 6]);
+    let mut _out = ([[-0.0_f64; 6]; 6], [[-0.0_f64; 6]; 6], [[-0.0_f64; 6]; 6]);
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -8011,7 +8011,7 @@ pub fn forward_dynamics_derivatives(
     tau: &[f64; 6],
 ) -> ([[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6]) {
     let mut _w = [0.0_f64; 223];
-    let mut _out = ([[0.0_f64; 6]; 6], [[0.0_f64; 6]; 6], [[0.0_f64; 6]; 6]);
+    let mut _out = ([[-0.0_f64; 6]; 6], [[-0.0_f64; 6]; 6], [[-0.0_f64; 6]; 6]);
     _w[0] = q[1];
     _w[1] = 3.1415926535848966_f64;
     _w[0] = _w[0] + _w[1];
@@ -10018,7 +10018,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 78];
-    let mut tau = [0.0_f64; 6];
+    let mut tau = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -10485,7 +10485,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f64; 49];
-    let mut u = [0.0_f64; 6];
+    let mut u = [-0.0_f64; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -10949,7 +10949,7 @@ pub fn hinf_torque(
     r: f64,
 ) -> [f64; 6] {
     let mut _w = [0.0_f64; 91];
-    let mut tau = [0.0_f64; 6];
+    let mut tau = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -11800,7 +11800,7 @@ pub fn mass_matrix_param(
     armature: &[f64; 6],
 ) -> [[f64; 6]; 6] {
     let mut _w = [0.0_f64; 78];
-    let mut m = [[0.0_f64; 6]; 6];
+    let mut m = [[-0.0_f64; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -12366,7 +12366,7 @@ pub fn coriolis_matrix_param(
 ) -> [[f64; 6]; 6] {
     let _ = armature;
     let mut _w = [0.0_f64; 187];
-    let mut c = [[0.0_f64; 6]; 6];
+    let mut c = [[-0.0_f64; 6]; 6];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
     _w[0] = _w[0] + _w[1];
@@ -13681,7 +13681,7 @@ pub fn coriolis_vector_param(
 ) -> [f64; 6] {
     let _ = armature;
     let mut _w = [0.0_f64; 115];
-    let mut cqd = [0.0_f64; 6];
+    let mut cqd = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
     _w[0] = _w[0] + _w[1];
@@ -14313,7 +14313,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 27];
-    let mut g = [0.0_f64; 6];
+    let mut g = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
     _w[0] = _w[0] + _w[1];
@@ -14457,7 +14457,7 @@ pub fn inverse_dynamics_param(
     armature: &[f64; 6],
 ) -> [f64; 6] {
     let mut _w = [0.0_f64; 142];
-    let mut tau = [0.0_f64; 6];
+    let mut tau = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
     _w[0] = _w[0] + _w[1];
@@ -15166,7 +15166,7 @@ pub fn forward_dynamics_param(
     armature: &[f64; 6],
 ) -> [f64; 6] {
     let mut _w = [0.0_f64; 127];
-    let mut qdd = [0.0_f64; 6];
+    let mut qdd = [-0.0_f64; 6];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
     _w[0] = _w[0] + _w[1];
@@ -16182,7 +16182,7 @@ pub fn kinetic_energy_param(
     armature: &[f64; 6],
 ) -> f64 {
     let mut _w = [0.0_f64; 29];
-    let mut t = [0.0_f64; 1];
+    let mut t = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
     _w[0] = _w[0] + _w[1];
@@ -16619,7 +16619,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f64; 17];
-    let mut v = [0.0_f64; 1];
+    let mut v = [-0.0_f64; 1];
     _w[0] = q[1];
     _w[1] = 1.57079632679_f64;
     _w[0] = _w[0] + _w[1];
@@ -16768,7 +16768,7 @@ pub fn closed_loop_computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f64; 163];
-    let mut _out = ([0.0_f64; 6], [0.0_f64; 6], [0.0_f64; 6]);
+    let mut _out = ([-0.0_f64; 6], [-0.0_f64; 6], [-0.0_f64; 6]);
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -18238,11 +18238,11 @@ pub fn closed_loop_computed_torque_jacobian(
     let _ = r;
     let mut _w = [0.0_f64; 411];
     let mut _out = (
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
     );
     _w[0] = q[1];
     _w[1] = q[2];
@@ -25055,7 +25055,7 @@ pub fn closed_loop_hinf_torque(
     armature: &[f64; 6],
 ) -> ([f64; 6], [f64; 6], [f64; 6]) {
     let mut _w = [0.0_f64; 183];
-    let mut _out = ([0.0_f64; 6], [0.0_f64; 6], [0.0_f64; 6]);
+    let mut _out = ([-0.0_f64; 6], [-0.0_f64; 6], [-0.0_f64; 6]);
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -26902,11 +26902,11 @@ pub fn closed_loop_hinf_torque_jacobian(
 ) -> ([[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6], [[f64; 6]; 6]) {
     let mut _w = [0.0_f64; 587];
     let mut _out = (
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
-        [[0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
+        [[-0.0_f64; 6]; 6],
     );
     _w[0] = q[1];
     _w[1] = q[2];

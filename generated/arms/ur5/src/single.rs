@@ -31,7 +31,7 @@ use hinfgen_generated_base::math::single as math;
 #[must_use]
 pub fn mass_matrix(q: &[f32; 6]) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 28];
-    let mut m = [[0.0_f32; 6]; 6];
+    let mut m = [[-0.0_f32; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -248,7 +248,7 @@ pub fn mass_matrix(q: &[f32; 6]) -> [[f32; 6]; 6] {
 #[must_use]
 pub fn coriolis_matrix(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 77];
-    let mut c = [[0.0_f32; 6]; 6];
+    let mut c = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415927_f32;
     _w[0] = _w[0] + _w[1];
@@ -811,7 +811,7 @@ pub fn coriolis_matrix(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
 #[must_use]
 pub fn coriolis_vector(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
     let mut _w = [0.0_f32; 54];
-    let mut cqd = [0.0_f32; 6];
+    let mut cqd = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = 3.1415927_f32;
     _w[0] = _w[0] + _w[1];
@@ -1048,7 +1048,7 @@ pub fn coriolis_vector(q: &[f32; 6], qd: &[f32; 6]) -> [f32; 6] {
 #[must_use]
 pub fn gravity(q: &[f32; 6]) -> [f32; 6] {
     let mut _w = [0.0_f32; 11];
-    let mut g = [0.0_f32; 6];
+    let mut g = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = 3.1415927_f32;
     _w[0] = _w[0] + _w[1];
@@ -1102,7 +1102,7 @@ pub fn gravity(q: &[f32; 6]) -> [f32; 6] {
 #[must_use]
 pub fn inverse_dynamics(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6]) -> [f32; 6] {
     let mut _w = [0.0_f32; 64];
-    let mut tau = [0.0_f32; 6];
+    let mut tau = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = 3.1415927_f32;
     _w[0] = _w[0] + _w[1];
@@ -1372,7 +1372,7 @@ pub fn inverse_dynamics(q: &[f32; 6], qd: &[f32; 6], qdd: &[f32; 6]) -> [f32; 6]
 #[must_use]
 pub fn forward_dynamics(q: &[f32; 6], qd: &[f32; 6], tau: &[f32; 6]) -> [f32; 6] {
     let mut _w = [0.0_f32; 58];
-    let mut qdd = [0.0_f32; 6];
+    let mut qdd = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = 3.1415927_f32;
     _w[0] = _w[0] + _w[1];
@@ -1854,7 +1854,7 @@ pub fn forward_dynamics(q: &[f32; 6], qd: &[f32; 6], tau: &[f32; 6]) -> [f32; 6]
 #[must_use]
 pub fn kinetic_energy(q: &[f32; 6], qd: &[f32; 6]) -> f32 {
     let mut _w = [0.0_f32; 20];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = 1.5707964_f32;
     _w[0] = _w[0] + _w[1];
@@ -2031,7 +2031,7 @@ pub fn kinetic_energy(q: &[f32; 6], qd: &[f32; 6]) -> f32 {
 #[must_use]
 pub fn potential_energy(q: &[f32; 6]) -> f32 {
     let mut _w = [0.0_f32; 12];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = 1.5707964_f32;
     _w[0] = _w[0] + _w[1];
@@ -2097,7 +2097,7 @@ pub fn inverse_dynamics_dq(
     qdd: &[f32; 6],
 ) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 115];
-    let mut did_dq = [[0.0_f32; 6]; 6];
+    let mut did_dq = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415927_f32;
     _w[0] = _w[0] + _w[1];
@@ -2897,7 +2897,7 @@ pub fn inverse_dynamics_dq(
 #[must_use]
 pub fn inverse_dynamics_dqd(q: &[f32; 6], qd: &[f32; 6]) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 70];
-    let mut did_dqd = [[0.0_f32; 6]; 6];
+    let mut did_dqd = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415927_f32;
     _w[0] = _w[0] + _w[1];
@@ -3387,7 +3387,7 @@ pub fn forward_dynamics_dq(
     tau: &[f32; 6],
 ) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 143];
-    let mut dfd_dq = [[0.0_f32; 6]; 6];
+    let mut dfd_dq = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415927_f32;
     _w[0] = _w[0] + _w[1];
@@ -4759,7 +4759,7 @@ pub fn forward_dynamics_dqd(
 ) -> [[f32; 6]; 6] {
     let _ = tau;
     let mut _w = [0.0_f32; 84];
-    let mut dfd_dqd = [[0.0_f32; 6]; 6];
+    let mut dfd_dqd = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = 3.1415927_f32;
     _w[0] = _w[0] + _w[1];
@@ -5679,7 +5679,7 @@ pub fn forward_dynamics_dqd(
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f32; 6]) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 33];
-    let mut minv = [[0.0_f32; 6]; 6];
+    let mut minv = [[-0.0_f32; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -6048,7 +6048,7 @@ pub fn computed_torque(
     let _ = p22;
     let _ = r;
     let mut _w = [0.0_f32; 78];
-    let mut tau = [0.0_f32; 6];
+    let mut tau = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -6515,7 +6515,7 @@ pub fn hinf_auxiliary(
     let _ = kp;
     let _ = kv;
     let mut _w = [0.0_f32; 49];
-    let mut u = [0.0_f32; 6];
+    let mut u = [-0.0_f32; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -6979,7 +6979,7 @@ pub fn hinf_torque(
     r: f32,
 ) -> [f32; 6] {
     let mut _w = [0.0_f32; 91];
-    let mut tau = [0.0_f32; 6];
+    let mut tau = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = q[2];
     _w[2] = q[3];
@@ -7830,7 +7830,7 @@ pub fn mass_matrix_param(
     armature: &[f32; 6],
 ) -> [[f32; 6]; 6] {
     let mut _w = [0.0_f32; 78];
-    let mut m = [[0.0_f32; 6]; 6];
+    let mut m = [[-0.0_f32; 6]; 6];
     _w[0] = q[5];
     _w[1] = q[4];
     _w[2] = q[3];
@@ -8396,7 +8396,7 @@ pub fn coriolis_matrix_param(
 ) -> [[f32; 6]; 6] {
     let _ = armature;
     let mut _w = [0.0_f32; 187];
-    let mut c = [[0.0_f32; 6]; 6];
+    let mut c = [[-0.0_f32; 6]; 6];
     _w[0] = q[1];
     _w[1] = 1.5707964_f32;
     _w[0] = _w[0] + _w[1];
@@ -9711,7 +9711,7 @@ pub fn coriolis_vector_param(
 ) -> [f32; 6] {
     let _ = armature;
     let mut _w = [0.0_f32; 115];
-    let mut cqd = [0.0_f32; 6];
+    let mut cqd = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = 1.5707964_f32;
     _w[0] = _w[0] + _w[1];
@@ -10343,7 +10343,7 @@ pub fn gravity_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 27];
-    let mut g = [0.0_f32; 6];
+    let mut g = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = 1.5707964_f32;
     _w[0] = _w[0] + _w[1];
@@ -10487,7 +10487,7 @@ pub fn inverse_dynamics_param(
     armature: &[f32; 6],
 ) -> [f32; 6] {
     let mut _w = [0.0_f32; 142];
-    let mut tau = [0.0_f32; 6];
+    let mut tau = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = 1.5707964_f32;
     _w[0] = _w[0] + _w[1];
@@ -11196,7 +11196,7 @@ pub fn forward_dynamics_param(
     armature: &[f32; 6],
 ) -> [f32; 6] {
     let mut _w = [0.0_f32; 127];
-    let mut qdd = [0.0_f32; 6];
+    let mut qdd = [-0.0_f32; 6];
     _w[0] = q[1];
     _w[1] = 1.5707964_f32;
     _w[0] = _w[0] + _w[1];
@@ -12212,7 +12212,7 @@ pub fn kinetic_energy_param(
     armature: &[f32; 6],
 ) -> f32 {
     let mut _w = [0.0_f32; 29];
-    let mut t = [0.0_f32; 1];
+    let mut t = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = 1.5707964_f32;
     _w[0] = _w[0] + _w[1];
@@ -12649,7 +12649,7 @@ pub fn potential_energy_param(
     let _ = inertia;
     let _ = armature;
     let mut _w = [0.0_f32; 17];
-    let mut v = [0.0_f32; 1];
+    let mut v = [-0.0_f32; 1];
     _w[0] = q[1];
     _w[1] = 1.5707964_f32;
     _w[0] = _w[0] + _w[1];
