@@ -56,20 +56,27 @@ impl Outputs {
 
     /// The declarations of the buffers.
     fn decls(self, ports: &[Port], scalar: Scalar) -> Vec<String> {
-        let z = scalar.unwritten();
         match self {
-            Outputs::One => ports.iter().map(|p| output_decl(p, scalar)).collect(),
+            Outputs::One => ports
+                .iter()
+                .map(|p| match p.shape {
+                    // a scalar uses a one-element array
+                    [1, 1] => format!("let mut {} = [{}; 1];", p.name, scalar.unwritten()),
+                    _ => format!("let mut {} = {};", p.name, unwritten_buffer(p, scalar)),
+                })
+                .collect(),
             Outputs::Tuple => {
-                let zeros: Vec<String> = ports
-                    .iter()
-                    .map(|p| match p.shape {
-                        [1, 1] => z.clone(),
-                        [r, 1] => format!("[{z}; {r}]"),
-                        [r, c] => format!("[[{z}; {c}]; {r}]"),
-                    })
-                    .collect();
-                vec![format!("let mut {OUT} = ({});", zeros.join(", "))]
+                let fields: Vec<String> = ports.iter().map(|p| unwritten_buffer(p, scalar)).collect();
+                vec![format!("let mut {OUT} = ({});", fields.join(", "))]
             }
+        }
+    }
+
+    /// The return type.
+    fn ty(self, ports: &[Port], scalar: Scalar) -> String {
+        match (self, ports) {
+            (Outputs::One, [p]) => port_value(p, scalar),
+            _ => format!("({})", ports.iter().map(|p| port_value(p, scalar)).collect::<Vec<_>>().join(", ")),
         }
     }
 
@@ -149,13 +156,13 @@ pub fn binary_expr(op: BinaryOp, a: &str, b: &str, scalar: Scalar) -> String {
     }
 }
 
-/// The buffer an output is written into; a scalar uses a one-element array.
-fn output_decl(port: &Port, scalar: Scalar) -> String {
+/// A port's value before its elements are written: `scalar.unwritten()` in its shape.
+fn unwritten_buffer(port: &Port, scalar: Scalar) -> String {
     let z = scalar.unwritten();
     match port.shape {
-        [1, 1] => format!("let mut {} = [{z}; 1];", port.name),
-        [r, 1] => format!("let mut {} = [{z}; {r}];", port.name),
-        [r, c] => format!("let mut {} = [[{z}; {c}]; {r}];", port.name),
+        [1, 1] => z,
+        [r, 1] => format!("[{z}; {r}]"),
+        [r, c] => format!("[[{z}; {c}]; {r}]"),
     }
 }
 
@@ -228,12 +235,7 @@ pub fn function_view(f: &Function, scalar: Scalar) -> FnView {
         };
         stmts.push(StmtView { lhs, expr });
     }
-    let ret_ty = if let [p] = f.outputs.as_slice() {
-        port_value(p, scalar)
-    } else {
-        let tys: Vec<String> = f.outputs.iter().map(|p| port_value(p, scalar)).collect();
-        format!("({})", tys.join(", "))
-    };
+    let ret_ty = outputs.ty(&f.outputs, scalar);
     let ret = outputs.value(&f.outputs);
 
     let mut doc = vec![f.doc.clone(), String::new(), "# Arguments".to_owned(), String::new()];
