@@ -164,3 +164,54 @@ fn single_sincos_at_quadrant_boundaries_and_beyond_the_fast_path() {
         assert!(s.is_nan() && c.is_nan(), "sincos({x}) = ({s}, {c})");
     }
 }
+
+/// `ldlt_solve_rows` of one M = L D Lᵀ (n × n, from random factors) and a random X of C columns:
+/// bit for bit the column-by-column substitutions with one `mul_add` per term in increasing k,
+/// whether the columns go through the four- and two-lane path (builds with `avx` and `fma`) or
+/// the scalar one; and M X equals the right-hand side to rounding.
+fn ldlt_solve_rows_case<const N: usize, const C: usize>(rng: &mut Rng) {
+    let lower: Vec<f64> = (0..N * N.saturating_sub(1) / 2).map(|_| rng.uniform(-1.0, 1.0)).collect();
+    let dinv: [f64; N] = core::array::from_fn(|_| 1.0 / rng.uniform(0.5, 2.0));
+    let b: [[f64; C]; N] = core::array::from_fn(|_| rng.vector(-1.0, 1.0));
+    let l = |i: usize, k: usize| match i.cmp(&k) {
+        core::cmp::Ordering::Greater => lower[i * (i - 1) / 2 + k],
+        core::cmp::Ordering::Equal => 1.0,
+        core::cmp::Ordering::Less => 0.0,
+    };
+    let mut x = b;
+    math::ldlt_solve_rows(&lower, &dinv, &mut x);
+    for c in 0..C {
+        let mut y = [0.0; N];
+        for i in 0..N {
+            y[i] = (0..i).fold(b[i][c], |a, k| math::mul_add(-l(i, k), y[k], a));
+        }
+        let mut want = [0.0; N];
+        for i in (0..N).rev() {
+            want[i] = (i + 1..N).fold(y[i] * dinv[i], |a, k| math::mul_add(-l(k, i), want[k], a));
+        }
+        for i in 0..N {
+            assert_eq!(x[i][c].to_bits(), want[i].to_bits(), "n = {N}, C = {C}: x[{i}][{c}]");
+            // (L D Lᵀ x)_i against b_i, within the backward error of the two substitutions:
+            // a few n ulp of (|L| D |Lᵀ| |x|)_i
+            let m_x: f64 = (0..N).map(|j| (0..N).map(|k| l(i, k) * l(j, k) / dinv[k]).sum::<f64>() * x[j][c]).sum();
+            let scale: f64 =
+                (0..N).map(|j| (0..N).map(|k| (l(i, k) * l(j, k)).abs() / dinv[k]).sum::<f64>() * x[j][c].abs()).sum();
+            let bound = 4.0 * N as f64 * f64::EPSILON * scale;
+            assert!((m_x - b[i][c]).abs() <= bound, "n = {N}, C = {C}: residual of row {i} above {bound:e}");
+        }
+    }
+}
+
+#[test]
+fn ldlt_solve_rows_is_the_substitutions_column_by_column() {
+    let mut rng = Rng::new(41);
+    for _ in 0..50 {
+        // every lane split of a row: 4 + 4 + 2, 4 + 2 + 1, 4, 2 + 1, 1 column
+        ldlt_solve_rows_case::<10, 10>(&mut rng);
+        ldlt_solve_rows_case::<7, 7>(&mut rng);
+        ldlt_solve_rows_case::<6, 4>(&mut rng);
+        ldlt_solve_rows_case::<3, 3>(&mut rng);
+        ldlt_solve_rows_case::<2, 2>(&mut rng);
+        ldlt_solve_rows_case::<1, 1>(&mut rng);
+    }
+}

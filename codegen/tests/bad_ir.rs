@@ -367,3 +367,54 @@ fn function_of_one_output_left_out_of_single() {
     first_fn(&mut d)["single"] = json!(false);
     assert_mentions(&error(&d), &["functions[0] (mass_matrix)", "single", "one output"]);
 }
+
+/// The function of the paper arm's IR with a run-time solve (the fused forward-dynamics
+/// derivatives), and its index.
+fn solved(doc: &mut Value) -> (usize, &mut Value) {
+    let fns = doc["functions"].as_array_mut().unwrap();
+    let k = fns.iter().position(|f| f.get("solve").is_some()).expect("a function with a solve");
+    (k, &mut fns[k])
+}
+
+#[test]
+fn solve_op_count_must_match_its_shapes() {
+    let mut d = paper();
+    let (k, f) = solved(&mut d);
+    f["solve"]["op_count"] = json!(7);
+    assert_mentions(&error(&d), &[&format!("functions[{k}]"), "solve", "op_count 7", "columns of 2 rows take"]);
+}
+
+#[test]
+fn solve_names_existing_distinct_matrix_outputs() {
+    let mut d = paper();
+    let (_, f) = solved(&mut d);
+    f["solve"]["outputs"] = json!([0, 9]);
+    assert_mentions(&error(&d), &["solve", "output 9 does not exist"]);
+    let (_, f) = solved(&mut d);
+    f["solve"]["outputs"] = json!([0, 0]);
+    assert_mentions(&error(&d), &["solve", "output 0 is solved twice"]);
+}
+
+#[test]
+fn scratch_is_only_for_a_solve_and_has_the_factors_shapes() {
+    let mut d = paper();
+    let (k, f) = solved(&mut d);
+    f.as_object_mut().unwrap().remove("solve");
+    assert_mentions(&error(&d), &[&format!("functions[{k}]"), "scratch", "only for a `solve`"]);
+    let mut d = paper();
+    let (_, f) = solved(&mut d);
+    f["scratch"][1]["shape"] = json!([3, 1]);
+    assert_mentions(&error(&d), &["scratch", "must be [n(n - 1)/2, 1] and [n, 1]"]);
+    let mut d = paper();
+    let (_, f) = solved(&mut d);
+    f["scratch"][0]["name"] = json!("l");
+    assert_mentions(&error(&d), &["scratch", "must be [lower, dinv]"]);
+}
+
+#[test]
+fn a_solved_function_is_f64_only() {
+    let mut d = paper();
+    let (_, f) = solved(&mut d);
+    f["single"] = json!(true);
+    assert_mentions(&error(&d), &["solve", "f64 only"]);
+}
