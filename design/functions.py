@@ -14,7 +14,7 @@ import numpy as np
 
 from . import control, dynamics, hinf, spatial
 from .config import ArmConfig, ConfigError
-from .model import Params, ldlt_factor, ldlt_solve, ldlt_substitute, ldlt_substitute_ops
+from .model import Params, ldlt_solve
 from .sampling import MAX_CONDITION, Sampling, analyse, conditioning
 from .spatial import joints
 from .ssa import op_count
@@ -29,47 +29,14 @@ class Port:
     doc: str
 
 
-# `math::ldlt_solve_rows` works on this many columns per instruction with AVX (x86-64-v3): the
-# derivation chooser weighs each of its operations 1/SOLVE_LANES against a straight-line one.
-SOLVE_LANES = 4
-
-
-@dataclass(frozen=True)
-class Solve:
-    """How the generated code computes outputs of the form M⁻¹ B: its straight-line part writes B
-    into those ports and M's LDLᵀ factors into two scratch buffers, L below its diagonal by rows
-    (n(n − 1)/2) and the pivots' reciprocals 1/D (n); then `math::ldlt_solve_rows` substitutes
-    each such port in place, row operations over all its columns at once (on SIMD lanes where the
-    build has them), in `ldlt_substitute`'s order of operations."""
-
-    # inputs as the function's; outputs: each port's value (B for a solved one), then L, then 1/D
-    function: ca.Function
-    outputs: tuple[int, ...]  # the solved ports
-    op_count: int  # of the substitutions, as ldlt_substitute_ops counts them
-
-
-@dataclass(frozen=True)
-class Solved:
-    """A candidate derivation whose ports `solved` are M⁻¹ B, for `values` holding B there and the
-    other ports' values elsewhere; shipped with a `Solve`."""
-
-    values: list[ca.SX]
-    solved: tuple[int, ...]
-    m: ca.SX
-
-
 @dataclass
 class FunctionSpec:
-    # what the function computes: the reference its generated code is checked against
     function: ca.Function
     doc: str
     inputs: tuple[Port, ...]
     outputs: tuple[Port, ...]
     # When several derivations were built and the cheapest shipped: derivation -> op count.
     alternatives: dict[str, int] = field(default_factory=dict)
-    # Outputs solved at run time; `function` is then the whole computation, `solve.function` the
-    # straight-line part the IR holds.
-    solve: Solve | None = None
 
 
 # The functions that the benchmarks time against CasADi's C and the op table lists.
@@ -146,59 +113,23 @@ def _cheapest(
     doc: str,
     inputs: list[Binding],
     port: Port | list[Port],
-    candidates: Mapping[str, tuple[ca.SX | list[ca.SX] | Solved, str]],
+    candidates: Mapping[str, tuple[ca.SX | list[ca.SX], str]],
 ) -> FunctionSpec:
     """Each candidate derivation (label -> expression, or one expression per port of a tuple
-    function, or a `Solved`, and how it is derived) after CSE; the one with the fewest operations
-    is shipped, and every candidate's count is recorded."""
+    function, and how it is derived) after CSE; the one with the fewest operations is shipped,
+    and every candidate's count is recorded."""
     ports = port if isinstance(port, list) else [port]
 
     def outputs(e: ca.SX | list[ca.SX]) -> list[Binding]:
         return list(zip(e if isinstance(e, list) else [e], ports, strict=True))
 
-    built: dict[str, FunctionSpec] = {}
-    counts: dict[str, int] = {}
-    cost: dict[str, float] = {}
-    for label, (e, how) in candidates.items():
-        if isinstance(e, Solved):
-            built[label] = _solved_function(name, doc + how, inputs, ports, e)
-            solve = built[label].solve
-            assert solve is not None
-            counts[label] = op_count(solve.function) + solve.op_count
-            cost[label] = op_count(solve.function) + solve.op_count / SOLVE_LANES
-        else:
-            built[label] = _function(name, doc + how, inputs, outputs(e))
-            counts[label] = cost[label] = op_count(built[label].function)
-    best = min(counts, key=lambda label: (cost[label], label))
-    spec = built[best]
+    built = {label: (_function(name, doc + how, inputs, outputs(e)), how) for label, (e, how) in candidates.items()}
+    counts = {label: op_count(spec.function) for label, (spec, _) in built.items()}
+    best = min(counts, key=lambda label: (counts[label], label))
+    spec = built[best][0]
     others = ", ".join(f"{label} {c}" for label, c in sorted(counts.items()))
-    spec.doc += f" The cheapest of the derivations measured after CSE (ops: {others}"
-    solved = any(isinstance(e, Solved) for e, _ in candidates.values())
-    spec.doc += f"; chosen with the run-time substitutions' ops weighing 1/{SOLVE_LANES} each)." if solved else ")."
+    spec.doc += f" The cheapest of the derivations measured after CSE (ops: {others})."
     spec.alternatives = counts
-    return spec
-
-
-def _solved_function(name: str, doc: str, inputs: list[Binding], ports: list[Port], e: Solved) -> FunctionSpec:
-    """A `Solved` candidate as the function it computes (with the substitutions in its graph,
-    for the reference) and the `Solve` the IR holds."""
-    low, dinv = ldlt_factor(e.m)
-    n = len(dinv)
-    whole = [
-        ca.horzcat(*[ldlt_substitute(low, dinv, v[:, j]) for j in range(v.shape[1])]) if k in e.solved else v
-        for k, v in enumerate(e.values)
-    ]
-    spec = _function(name, doc, inputs, list(zip(whole, ports, strict=True)))
-    lower = ca.vertcat(*[low[i][k] for i in range(n) for k in range(i)])
-    straight = ca.Function(
-        name,
-        [s for s, _ in inputs],
-        ca.cse([ca.densify(v) for v in [*e.values, lower, ca.vertcat(*dinv)]]),
-        [p.name for _, p in inputs],
-        [*(p.name for p in ports), "lower", "dinv"],
-    )
-    columns = sum(ports[k].cols for k in e.solved)
-    spec.solve = Solve(straight, tuple(e.solved), ldlt_substitute_ops(n, columns))
     return spec
 
 
@@ -476,23 +407,13 @@ def _fused_derivatives(
         label = k_q if k_q == k_qd else f"{k_q}+{k_qd}"
         how = f" ∂ID/∂q:{did_dq[k_q][1]} ∂ID/∂q̇:{did_dqd[k_qd][1]} M as `mass_matrix`."
         ids[label] = ([did_dq[k_q][0], did_dqd[k_qd][0], m], how)
-    fds: dict[str, tuple[list[ca.SX] | Solved, str]] = {}
+    fds: dict[str, tuple[list[ca.SX], str]] = {}
     # −M⁻¹ [∂ID/∂q, ∂ID/∂q̇, −I] at q̈ = FD through one LDLᵀ of M, for each ∂ID derivation
     for k in sorted(k for k in did_dq if k in did_dqd and f"minv_id_{k.removeprefix('ad_')}" in dfd["q"]):
         at = ca.substitute(ca.horzcat(did_dq[k][0], did_dqd[k][0]), qdd, fd)
-        minv_lower = symmetric_from_lower(ldlt_solve_columns(m, ca.SX.eye(n)))
+        x = ldlt_solve_columns(m, ca.horzcat(-at, ca.SX.eye(n)))
         label = f"minv_id_{k.removeprefix('ad_')}"
-        how = f"{dfd['q'][label][1]} ∂FD/∂q and ∂FD/∂q̇ are solved in its factors at run time (`math::ldlt_solve_rows`)."
-        solved = Solved([-at[:, 0:n], -at[:, n : 2 * n], minv_lower], (0, 1), m)
-        # a one-joint arm's 1 × 1 matrices are no rows to operate on
-        fds[label] = (
-            (solved, how)
-            if n >= 2
-            else (
-                [-ldlt_solve_columns(m, at[:, 0:n]), -ldlt_solve_columns(m, at[:, n:]), minv_lower],
-                dfd["q"][label][1],
-            )
-        )
+        fds[label] = ([x[:, 0:n], x[:, n : 2 * n], symmetric_from_lower(x[:, 2 * n : 3 * n])], dfd["q"][label][1])
     for k, (e, h) in dyn.alternatives.get("forward_dynamics", {"fd": (fd, "")}).items():
         fds[f"ad_{k}"] = (
             [ca.jacobian(e, q), ca.jacobian(e, qd), ca.jacobian(e, tau)],

@@ -46,19 +46,9 @@ def function_ir(spec: FunctionSpec) -> dict[str, Any]:
     for i, port in enumerate(spec.outputs):
         if not f.sparsity_out(i).is_dense() or (f.size1_out(i), f.size2_out(i)) != (port.rows, port.cols):
             raise IRError(f"function {f.name()}: output {port.name} must be dense {port.rows}x{port.cols}")
-    extra: dict[str, Any] = {"alternatives": dict(sorted(spec.alternatives.items()))} if spec.alternatives else {}
-    if spec.solve is None:
-        instrs = instructions(f)
-    else:
-        # the straight-line part, whose outputs after the ports are the two scratch buffers
-        instrs = instructions(spec.solve.function)
-        n = spec.solve.function.size1_out(len(spec.outputs) + 1)
-        extra["scratch"] = [
-            _port(Port("lower", n * (n - 1) // 2, 1, "1", "L of M = L D Lᵀ below its diagonal, by rows")),
-            _port(Port("dinv", n, 1, "1/M", "1/D of M = L D Lᵀ, the pivots' reciprocals")),
-        ]
-        extra["solve"] = {"outputs": list(spec.solve.outputs), "op_count": spec.solve.op_count}
+    instrs = instructions(f)
     counts = op_counts(instrs)
+    extra: dict[str, Any] = {"alternatives": dict(sorted(spec.alternatives.items()))} if spec.alternatives else {}
     return {
         **extra,
         "name": f.name(),

@@ -189,10 +189,13 @@ def derive(q: ca.SX, qd: ca.SX, p: Params, angles: str, reference: str) -> Dynam
     )
 
 
-def ldlt_factor(m: ca.SX) -> tuple[list[list[ca.SX]], list[ca.SX]]:
-    """M = L D Lᵀ unrolled into the graph (M symmetric positive definite): L's entries below the
-    diagonal by rows (`low[i][k]`, k < i; the rest is zero) and the reciprocals 1/D_i of the pivots
-    (the IR keeps one reciprocal per pivot: design/ssa.py), in O(n³) multiply-adds."""
+def ldlt_solve(m: ca.SX, b: ca.SX) -> ca.SX:
+    """x = M⁻¹ b by an LDLᵀ factorisation unrolled into the graph (M symmetric positive definite).
+
+    No inverse is formed and no runtime linear algebra is needed: the graph holds one reciprocal
+    per pivot (the IR keeps it so: design/ssa.py), O(n³) multiply-adds for the factorisation and
+    O(n²) for the two triangular solves.
+    """
     n = m.shape[0]
     zero = ca.SX(0.0)
     low = [[zero] * n for _ in range(n)]
@@ -210,20 +213,13 @@ def ldlt_factor(m: ca.SX) -> tuple[list[list[ca.SX]], list[ca.SX]]:
                 lij = lij - scaled[i][k] * low[j][k]
             scaled[i][j] = lij
             low[i][j] = lij * dinv[j]
-    return low, dinv
-
-
-def ldlt_substitute(low: list[list[ca.SX]], dinv: list[ca.SX], b: ca.SX) -> ca.SX:
-    """x = (L D Lᵀ)⁻¹ b from `ldlt_factor`'s factors: L y = b forwards, then D Lᵀ x = y backwards,
-    each sum in increasing k (the order the generated `math::ldlt_solve_rows` keeps)."""
-    n = len(dinv)
-    y: list[ca.SX] = []
+    y = [zero] * n
     for i in range(n):  # L y = b
         yi = b[i]
         for k in range(i):
             yi = yi - low[i][k] * y[k]
-        y.append(yi)
-    x: list[ca.SX] = [ca.SX(0.0)] * n
+        y[i] = yi
+    x = [zero] * n
     for i in reversed(range(n)):  # D Lᵀ x = y
         xi = y[i] * dinv[i]
         for k in range(i + 1, n):
@@ -231,20 +227,3 @@ def ldlt_substitute(low: list[list[ca.SX]], dinv: list[ca.SX], b: ca.SX) -> ca.S
         x[i] = xi
     out: ca.SX = ca.vertcat(*x)
     return out
-
-
-def ldlt_substitute_ops(n: int, columns: int) -> int:
-    """The arithmetic operations of `ldlt_substitute` on `columns` dense right-hand sides of n
-    rows: per column n(n − 1)/2 products and as many differences each way, and n scalings."""
-    return columns * (2 * n * (n - 1) + n)
-
-
-def ldlt_solve(m: ca.SX, b: ca.SX) -> ca.SX:
-    """x = M⁻¹ b by an LDLᵀ factorisation unrolled into the graph (M symmetric positive definite).
-
-    No inverse is formed and no runtime linear algebra is needed: the graph holds one reciprocal
-    per pivot (the IR keeps it so: design/ssa.py), O(n³) multiply-adds for the factorisation and
-    O(n²) for the two triangular solves.
-    """
-    low, dinv = ldlt_factor(m)
-    return ldlt_substitute(low, dinv, b)

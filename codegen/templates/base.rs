@@ -6,9 +6,9 @@
 //! [`Function`], and [`math`], the sin, cos and fused multiply–add the generated functions call.
 //! Each arm is a crate of its own, so a changed arm recompiles that arm alone.
 #![no_std]
-// Four `unsafe` blocks exist, in `math::mul_add`, `math::single::mul_add`, `math::sincos2`'s 128-bit path and
-// `math::ldlt_solve_rows`'s 256- and 128-bit paths (x86-64 intrinsics), compiled only where the `fma` target
-// feature is enabled; the crate denies `unsafe` everywhere else.
+// Three `unsafe` blocks exist, in `math::mul_add`, `math::single::mul_add` and `math::sincos2`'s 128-bit path (x86-64
+// intrinsics), compiled only where the `fma` target feature is enabled; the crate denies `unsafe`
+// everywhere else.
 #![deny(unsafe_code)]
 // The generated code is reviewed through snapshots, not written by hand: these style lints
 // would only ask for different spellings of the same arithmetic.

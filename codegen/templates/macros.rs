@@ -10,8 +10,6 @@ pub fn {{ f.name }}({% for p in f.params %}{{ p.name }}: {{ p.ty }}, {% endfor %
 {% for d in f.decls %}    {{ d }}
 {% endfor -%}
 {% for s in f.stmts %}    {{ s.lhs }} = {{ s.expr }};
-{% endfor -%}
-{% for c in f.calls %}    {{ c }};
 {% endfor %}    {{ f.ret }}
 }
 {%- endmacro %}

@@ -292,13 +292,4 @@ def test_fused_derivatives_match_the_separate_functions(arm: str) -> None:
                 assert err <= 1e-11, f"{arm}: {fused} output {k} differs from {part} by {err:.3g}"
     for fused in pinocchio_check.FUSED:
         s = spec(arm, fused)
-        if s.solve is None:
-            assert functions.op_count(s.function) == min(s.alternatives.values())
-            continue
-        # a solved candidate: its scalar count is recorded, and its cost with the substitutions
-        # weighed 1/SOLVE_LANES is at most any candidate's count (each at least its own cost)
-        straight = functions.op_count(s.solve.function)
-        assert straight + s.solve.op_count in s.alternatives.values()
-        assert straight + s.solve.op_count / functions.SOLVE_LANES <= min(s.alternatives.values())
-        n = fs["mass_matrix"].size1_out(0)
-        assert s.solve.op_count == 2 * n * (2 * n * (n - 1) + n), "both n × n matrices are solved"
+        assert functions.op_count(s.function) == min(s.alternatives.values())

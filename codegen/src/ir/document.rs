@@ -254,30 +254,14 @@ pub struct Function {
     pub op_counts: BTreeMap<String, usize>,
     /// When design/ measured several derivations and shipped the cheapest: each one's op count.
     pub alternatives: BTreeMap<String, usize>,
-    /// Buffers the instructions write besides the outputs (output indices `outputs.len()..`),
-    /// local to the function: [`Solve`]'s factors.
-    pub scratch: Vec<Port>,
-    pub solve: Option<Solve>,
     pub instructions: Vec<Instr>,
 }
 
 impl Function {
-    /// Arithmetic operations of the instructions.
+    /// Total arithmetic operations.
     pub fn op_count(&self) -> usize {
         self.op_counts.values().sum()
     }
-}
-
-/// Outputs of the form M⁻¹ B, solved after the instructions (design/functions.py `Solve`): the
-/// instructions write B into each of `outputs`, and into the two scratch buffers the factors of
-/// M = L D Lᵀ, `lower` (L below its diagonal by rows, n(n − 1)/2) and `dinv` (1/D, n); the
-/// generated code then calls `math::ldlt_solve_rows` on each output.
-#[derive(Debug, Clone)]
-pub struct Solve {
-    /// The solved outputs, each of n rows.
-    pub outputs: Vec<usize>,
-    /// Arithmetic operations of the substitutions, as scalar operations.
-    pub op_count: usize,
 }
 
 /// Controller constants of an arm, as design/ records them (validated; the generated module

@@ -21,7 +21,7 @@ mod validate;
 
 pub use document::{
     Angles, ArmInfo, Certificate, Constants, Element, ElementType, Export, Function, Generator, GravityInfo, Ir,
-    JointInfo, Model, Parameter, Port, Reference, Sampling, Solve,
+    JointInfo, Model, Parameter, Port, Reference, Sampling,
 };
 pub use error::IrError;
 pub use ops::{BinaryOp, Instr, UnaryOp};

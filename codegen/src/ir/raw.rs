@@ -64,18 +64,7 @@ pub(super) struct RawFunction {
     pub(super) op_counts: BTreeMap<String, usize>,
     #[serde(default)]
     pub(super) alternatives: BTreeMap<String, usize>,
-    #[serde(default)]
-    pub(super) scratch: Vec<Port>,
-    #[serde(default)]
-    pub(super) solve: Option<RawSolve>,
     pub(super) instructions: Vec<RawInstruction>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(super) struct RawSolve {
-    pub(super) outputs: Vec<usize>,
-    pub(super) op_count: usize,
 }
 
 #[derive(Debug, Deserialize)]

@@ -5,11 +5,11 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
 use super::document::{
-    ArmInfo, Certificate, Constants, Element, ElementType, Export, Function, Ir, Model, Port, Sampling, Solve,
+    ArmInfo, Certificate, Constants, Element, ElementType, Export, Function, Ir, Model, Port, Sampling,
 };
 use super::error::IrError;
 use super::ops::{BinaryOp, Instr, UnaryOp};
-use super::raw::{RawConstants, RawExport, RawFunction, RawInstruction, RawIr, RawSolve};
+use super::raw::{RawConstants, RawExport, RawFunction, RawInstruction, RawIr};
 use crate::names;
 
 /// The constants the generated module defines itself (the table of its functions).
@@ -371,16 +371,13 @@ impl<'a> Validator<'a> {
                  with the f64 one)",
             ));
         }
-        let solve = self.solve(context, &f)?;
-        // the instructions write the outputs, then the scratch buffers
-        let buffers: Vec<Port> = f.outputs.iter().chain(&f.scratch).cloned().collect();
         let mut defined: BTreeSet<usize> = BTreeSet::new();
-        let mut written: Vec<Vec<bool>> = buffers.iter().map(|p| vec![false; p.numel()]).collect();
+        let mut written: Vec<Vec<bool>> = f.outputs.iter().map(|p| vec![false; p.numel()]).collect();
         let mut counts: BTreeMap<String, usize> = BTreeMap::new();
         let mut instructions = Vec::with_capacity(f.instructions.len());
         for (k, raw) in f.instructions.into_iter().enumerate() {
             let ctx = format!("{context}: instructions[{k}] ({})", raw.op);
-            let instr = self.instruction(&ctx, &raw, &f.inputs, &buffers)?;
+            let instr = self.instruction(&ctx, &raw, &f.inputs, &f.outputs)?;
             let (reads, defines): (Vec<usize>, Option<usize>) = match &instr {
                 Instr::Input { out, .. } | Instr::Const { out, .. } => (vec![], Some(*out)),
                 Instr::Output { arg, .. } => (vec![*arg], None),
@@ -401,7 +398,7 @@ impl<'a> Validator<'a> {
                 let slot = &mut written[output][nz];
                 if *slot {
                     return Err(
-                        self.err(ctx, format!("output {:?} element {nz} is written twice", buffers[output].name))
+                        self.err(ctx, format!("output {:?} element {nz} is written twice", f.outputs[output].name))
                     );
                 }
                 *slot = true;
@@ -413,7 +410,7 @@ impl<'a> Validator<'a> {
             }
             instructions.push(instr);
         }
-        for (port, w) in buffers.iter().zip(&written) {
+        for (port, w) in f.outputs.iter().zip(&written) {
             if let Some(nz) = w.iter().position(|x| !x) {
                 return Err(self.err(context, format!("output {:?} element {nz} is never written", port.name)));
             }
@@ -438,72 +435,8 @@ impl<'a> Validator<'a> {
             single: f.single,
             op_counts: counts,
             alternatives: f.alternatives,
-            scratch: f.scratch,
-            solve,
             instructions,
         })
-    }
-
-    /// A function's run-time solve and its two scratch buffers (design/functions.py `Solve`):
-    /// `lower` (n(n − 1)/2 × 1) and `dinv` (n × 1), and distinct outputs of n rows each, in f64
-    /// only (the generated `math::ldlt_solve_rows` has no f32 or lane form).
-    fn solve(&self, context: &str, f: &RawFunction) -> Result<Option<Solve>, IrError> {
-        let Some(RawSolve { outputs, op_count }) = &f.solve else {
-            if !f.scratch.is_empty() {
-                return Err(self.err(format!("{context}: scratch"), "scratch buffers are only for a `solve`"));
-            }
-            return Ok(None);
-        };
-        let ctx = format!("{context}: solve");
-        let names: Vec<&str> = f.scratch.iter().map(|p| p.name.as_str()).collect();
-        if names != ["lower", "dinv"] {
-            return Err(self.err(format!("{context}: scratch"), format!("must be [lower, dinv], got {names:?}")));
-        }
-        let n = f.scratch[1].shape[0];
-        if f.scratch[1].shape != [n, 1] || f.scratch[0].shape != [n * n.saturating_sub(1) / 2, 1] || n == 0 {
-            return Err(self.err(
-                format!("{context}: scratch"),
-                format!(
-                    "shapes {:?} and {:?}: must be [n(n - 1)/2, 1] and [n, 1] for one n >= 1",
-                    f.scratch[0].shape, f.scratch[1].shape
-                ),
-            ));
-        }
-        if f.single || f.lanes {
-            return Err(self.err(ctx, "a solved function is printed in f64 only (single and lanes must be false)"));
-        }
-        if outputs.is_empty() {
-            return Err(self.err(ctx, "outputs: names no output"));
-        }
-        let mut seen = BTreeSet::new();
-        let mut columns = 0;
-        for &k in outputs {
-            let Some(port) = f.outputs.get(k) else {
-                return Err(self.err(&ctx, format!("outputs: output {k} does not exist ({} outputs)", f.outputs.len())));
-            };
-            if !seen.insert(k) {
-                return Err(self.err(&ctx, format!("outputs: output {k} is solved twice")));
-            }
-            if port.shape[0] != n || n < 2 || port.shape[1] < 2 {
-                return Err(self.err(
-                    &ctx,
-                    format!(
-                        "outputs: output {:?} has shape {:?}: a solved output is a matrix of n = {n} rows \
-                         (n >= 2, 2 columns or more)",
-                        port.name, port.shape
-                    ),
-                ));
-            }
-            columns += port.shape[1];
-        }
-        let expected = columns * (2 * n * (n - 1) + n);
-        if *op_count != expected {
-            return Err(self.err(
-                ctx,
-                format!("op_count {op_count}: {columns} columns of {n} rows take {expected} (2n(n - 1) + n each)"),
-            ));
-        }
-        Ok(Some(Solve { outputs: outputs.clone(), op_count: *op_count }))
     }
 
     fn instruction(

@@ -54,14 +54,6 @@ impl Outputs {
         }
     }
 
-    /// The matrix output `k`, which a run-time solve overwrites in place.
-    fn matrix(self, port: &Port, k: usize) -> String {
-        match self {
-            Outputs::One => port.name.clone(),
-            Outputs::Tuple => format!("{OUT}.{k}"),
-        }
-    }
-
     /// The declarations of the buffers.
     fn decls(self, ports: &[Port], scalar: Scalar) -> Vec<String> {
         match self {
@@ -195,10 +187,6 @@ pub fn function_view(f: &Function, scalar: Scalar) -> FnView {
     }
     let outputs = Outputs::of(f);
     decls.extend(outputs.decls(&f.outputs, scalar));
-    // the scratch buffers, local and named outside the IR's name space, as `WORK`
-    let scratch = |p: &Port| format!("_{}", p.name);
-    decls
-        .extend(f.scratch.iter().map(|p| format!("let mut {} = [{}; {}];", scratch(p), scalar.unwritten(), p.numel())));
     let mut stmts = Vec::with_capacity(f.instructions.len());
     let mut read = vec![false; f.inputs.len()];
     for op in &ops {
@@ -243,22 +231,10 @@ pub fn function_view(f: &Function, scalar: Scalar) -> FnView {
                 let e = binary_expr(op, &w(lhs), &w(rhs), scalar);
                 (w(out), e)
             }
-            Instr::Output { output, nz, arg } => match f.outputs.get(output) {
-                Some(port) => (outputs.access(port, output, nz), w(arg)),
-                None => (format!("{}[{nz}]", scratch(&f.scratch[output - f.outputs.len()])), w(arg)),
-            },
+            Instr::Output { output, nz, arg } => (outputs.access(&f.outputs[output], output, nz), w(arg)),
         };
         stmts.push(StmtView { lhs, expr });
     }
-    let calls: Vec<String> = f
-        .solve
-        .iter()
-        .flat_map(|solve| &solve.outputs)
-        .map(|&k| {
-            let [lower, dinv] = [&f.scratch[0], &f.scratch[1]].map(scratch);
-            format!("math::ldlt_solve_rows(&{lower}, &{dinv}, &mut {})", outputs.matrix(&f.outputs[k], k))
-        })
-        .collect();
     let ret_ty = outputs.ty(&f.outputs, scalar);
     let ret = outputs.value(&f.outputs);
 
@@ -272,15 +248,6 @@ pub fn function_view(f: &Function, scalar: Scalar) -> FnView {
     }
     let breakdown: Vec<String> = f.op_counts.iter().map(|(k, v)| format!("{k} {v}")).collect();
     doc.extend([String::new(), format!("Total ops: {} ({})", f.op_count(), breakdown.join(", "))]);
-    if let Some(solve) = &f.solve {
-        let names: Vec<String> = solve.outputs.iter().map(|&k| format!("`{}`", f.outputs[k].name)).collect();
-        doc.push(format!(
-            "Then {} are solved from M = L D Lᵀ in place (`math::ldlt_solve_rows`: {} scalar ops, on four \
-             lanes per instruction where the build enables `avx` and `fma`).",
-            names.join(" and "),
-            solve.op_count
-        ));
-    }
     if fused > 0 {
         doc.push(if batches > 0 {
             format!("Each sin/cos pair of one angle is one `math::sincos` lane ({fused} here, in {batches} `sincos2` pairs).")
@@ -303,7 +270,6 @@ pub fn function_view(f: &Function, scalar: Scalar) -> FnView {
         unused: f.inputs.iter().zip(&read).filter(|(_, r)| !**r).map(|(p, _)| p.name.clone()).collect(),
         decls,
         stmts,
-        calls,
         ret,
     }
 }

@@ -136,8 +136,6 @@ pub struct FnView {
     /// The work array and the output buffers.
     pub decls: Vec<String>,
     pub stmts: Vec<StmtView>,
-    /// Calls after the statements: the run-time solves (`math::ldlt_solve_rows`).
-    pub calls: Vec<String>,
     pub ret: String,
 }
 

@@ -18,7 +18,7 @@
 /// a · b + c: rounded once (one `vfmadd`) where the `fma` target feature is enabled at compile
 /// time on x86-64, rounded after the product and after the sum otherwise.
 ///
-/// Safety of its `unsafe` block: the block is compiled only when the whole
+/// Safety of its `unsafe` block (one of the crate's two): the block is compiled only when the whole
 /// build targets CPUs with the `fma` feature, so the instruction exists wherever the code runs,
 /// and the intrinsics read and write registers only.
 #[inline(always)]
@@ -227,115 +227,6 @@ pub fn sin(x: f64) -> f64 {
 #[must_use]
 pub fn cos(x: f64) -> f64 {
     sincos(x).1
-}
-
-/// X ← M⁻¹ X in place for M = L D Lᵀ (n × n), X of n rows and C columns (row-major): `lower`
-/// holds L below its diagonal by rows (L_ik at i(i − 1)/2 + k, n(n − 1)/2 entries) and `dinv` the
-/// pivots' reciprocals 1/D_i, as a generated function's straight-line part computes them.
-///
-/// The substitutions are row operations on all C columns at once, L y = x forwards
-/// (y_i = x_i − Σ_{k<i} L_ik y_k) and then D Lᵀ x = y backwards (x_i = y_i / D_i − Σ_{k>i} L_ki x_k),
-/// each sum taken in increasing k with one [`mul_add`] per term: the operations, and so the
-/// roundings, of the unrolled solve of design/model.py (`ldlt_substitute`), column by column.
-/// Where the build enables `avx` and `fma` on x86-64 they run on four columns per instruction.
-///
-/// # Panics
-///
-/// If `lower` has fewer than n(n − 1)/2 entries.
-#[inline]
-pub fn ldlt_solve_rows<const N: usize, const C: usize>(
-    lower: &[f64],
-    dinv: &[f64; N],
-    x: &mut [[f64; C]; N],
-) {
-    for i in 1..N {
-        let row = &lower[i * (i - 1) / 2..][..i];
-        let (solved, rest) = x.split_at_mut(i);
-        subtract_rows(&mut rest[0], None, row.iter().copied().zip(solved.iter()));
-    }
-    for i in (0..N).rev() {
-        let (head, tail) = x.split_at_mut(i + 1);
-        let column = (i + 1..N).map(|k| lower[k * (k - 1) / 2 + i]);
-        subtract_rows(&mut head[i], Some(dinv[i]), column.zip(tail.iter()));
-    }
-}
-
-/// acc ← acc · scale − Σ l_k row_k, term by term in the iterator's order, each term one
-/// [`mul_add`] (the product and the sum rounded once where `fma` is enabled).
-#[inline(always)]
-fn subtract_rows<'a, const C: usize>(
-    acc: &mut [f64; C],
-    scale: Option<f64>,
-    terms: impl Iterator<Item = (f64, &'a [f64; C])> + Clone,
-) {
-    #[cfg(all(target_arch = "x86_64", target_feature = "avx", target_feature = "fma"))]
-    let start = subtract_rows_avx(acc, scale, terms.clone());
-    #[cfg(
-        not(all(target_arch = "x86_64", target_feature = "avx", target_feature = "fma"))
-    )]
-    let start = 0;
-    for c in start..C {
-        let mut a = scale.map_or(acc[c], |d| acc[c] * d);
-        for (l, row) in terms.clone() {
-            a = mul_add(-l, row[c], a);
-        }
-        acc[c] = a;
-    }
-}
-
-/// [`subtract_rows`] on the columns it covers four and then two at a time (`vfnmadd`, which
-/// rounds −(l · r) + a once, as `mul_add(-l, r, a)`); returns the first column it left.
-///
-/// Safety of its `unsafe` block: it is compiled only when the whole build targets CPUs with the
-/// `avx` and `fma` features, so every instruction exists wherever the code runs; each load and
-/// store moves 4 or 2 elements of a slice of exactly that length.
-#[cfg(all(target_arch = "x86_64", target_feature = "avx", target_feature = "fma"))]
-#[inline(always)]
-#[allow(unsafe_code)]
-fn subtract_rows_avx<'a, const C: usize>(
-    acc: &mut [f64; C],
-    scale: Option<f64>,
-    terms: impl Iterator<Item = (f64, &'a [f64; C])> + Clone,
-) -> usize {
-    use core::arch::x86_64::{
-        _mm_fnmadd_pd, _mm_loadu_pd, _mm_mul_pd, _mm_set1_pd, _mm_storeu_pd,
-        _mm256_fnmadd_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd,
-        _mm256_storeu_pd,
-    };
-    let mut c = 0;
-    unsafe {
-        while c + 4 <= C {
-            let mut a = _mm256_loadu_pd(acc[c..c + 4].as_ptr());
-            if let Some(d) = scale {
-                a = _mm256_mul_pd(a, _mm256_set1_pd(d));
-            }
-            for (l, row) in terms.clone() {
-                a = _mm256_fnmadd_pd(
-                    _mm256_set1_pd(l),
-                    _mm256_loadu_pd(row[c..c + 4].as_ptr()),
-                    a,
-                );
-            }
-            _mm256_storeu_pd(acc[c..c + 4].as_mut_ptr(), a);
-            c += 4;
-        }
-        if c + 2 <= C {
-            let mut a = _mm_loadu_pd(acc[c..c + 2].as_ptr());
-            if let Some(d) = scale {
-                a = _mm_mul_pd(a, _mm_set1_pd(d));
-            }
-            for (l, row) in terms {
-                a = _mm_fnmadd_pd(
-                    _mm_set1_pd(l),
-                    _mm_loadu_pd(row[c..c + 2].as_ptr()),
-                    a,
-                );
-            }
-            _mm_storeu_pd(acc[c..c + 2].as_mut_ptr(), a);
-            c += 2;
-        }
-    }
-    c
 }
 
 /// The single-precision counterparts that the `f32` functions of an arm's `single` module call

@@ -36,7 +36,7 @@ pub const N: usize = 2;
 
 /// SHA-256 of the model this module was generated from: the arm and every function's graph, not the
 /// controller design (the IR's `model_hash`). A program that reads a design from the IR checks it.
-pub const MODEL_HASH: &str = "66dad6b40ba16e3844108cc6f7043b4bde988d51a99093b8aee3d61d7d36eca3";
+pub const MODEL_HASH: &str = "0c004a35ad93abdad3bb599105fc6f65b5e5cb20551dade27ced4b0871e8c9be";
 
 /// The joints' names, in chain order.
 pub const JOINTS: [&str; 2] = ["joint1", "joint2"];
@@ -933,7 +933,7 @@ pub fn inverse_dynamics_derivatives(
     _out
 }
 
-/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. ∂FD/∂q and ∂FD/∂q̇ are solved in its factors at run time (`math::ldlt_solve_rows`). The cheapest of the derivations measured after CSE (ops: ad_lagrangian 195, ad_recursive 124, minv_id_lagrangian 190, minv_id_recursive 122, minv_id_recursive+minv_id_recursive+ad_lagrangian 119, minv_id_recursive_cm 140, minv_id_recursive_cm_base 175; chosen with the run-time substitutions' ops weighing 1/4 each).
+/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M(q)⁻¹ of the forward dynamics q̈ = FD(q, q̇, τ) in one call, as Pinocchio's computeABADerivatives gives them (each n × n). As −M⁻¹ ∂ID/∂x at q̈ = FD(q, q̇, τ), ∂ID/∂x by AD of the recursive inverse dynamics, M⁻¹ by the unrolled LDLᵀ. The cheapest of the derivations measured after CSE (ops: ad_lagrangian 195, ad_recursive 124, minv_id_lagrangian 186, minv_id_recursive 117, minv_id_recursive+minv_id_recursive+ad_lagrangian 119, minv_id_recursive_cm 138, minv_id_recursive_cm_base 172).
 ///
 /// # Arguments
 ///
@@ -947,10 +947,9 @@ pub fn inverse_dynamics_derivatives(
 /// * `dfd_dqd`: ∂FD/∂q̇ (2x2 matrix, row-major, unit 1/s)
 /// * `minv`: M(q)⁻¹ = ∂FD/∂τ (2x2 matrix, row-major, unit 1/(kg m^2))
 ///
-/// Total ops: 98 (add 11, cos 3, inv 1, mul 58, neg 4, sin 3, sq 2, sub 16)
-/// Then `dfd_dq` and `dfd_dqd` are solved from M = L D Lᵀ in place (`math::ldlt_solve_rows`: 24 scalar ops, on four lanes per instruction where the build enables `avx` and `fma`).
+/// Total ops: 117 (add 13, cos 3, inv 1, mul 72, neg 4, sin 3, sq 2, sub 19)
 /// Each sin/cos pair of one angle is one `math::sincos` lane (3 here, in 1 `sincos2` pairs).
-/// 20 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
+/// 25 products are fused into the sums that read them (`math::mul_add`: one FMA instruction where the build enables the `fma` target feature).
 #[inline]
 #[must_use]
 pub fn forward_dynamics_derivatives(
@@ -960,17 +959,14 @@ pub fn forward_dynamics_derivatives(
 ) -> ([[f64; 2]; 2], [[f64; 2]; 2], [[f64; 2]; 2]) {
     let mut _w = [0.0_f64; 21];
     let mut _out = ([[-0.0_f64; 2]; 2], [[-0.0_f64; 2]; 2], [[-0.0_f64; 2]; 2]);
-    let mut _lower = [-0.0_f64; 1];
-    let mut _dinv = [-0.0_f64; 2];
     _w[0] = q[1];
     _w[1] = q[0];
     _w[2] = _w[0] - _w[1];
     ([_w[0], _w[1]], [_w[3], _w[4]]) = math::sincos2([_w[0], _w[1]]);
     (_w[2], _w[5]) = math::sincos(_w[2]);
-    _w[6] = 40.0_f64;
-    _w[7] = 4.0_f64;
-    _w[8] = 0.003125_f64;
-    _dinv[0] = _w[8];
+    _w[6] = 0.003125_f64;
+    _w[7] = 40.0_f64;
+    _w[8] = 4.0_f64;
     _w[9] = tau[0];
     _w[10] = qd[1];
     _w[11] = 160.0_f64;
@@ -995,13 +991,12 @@ pub fn forward_dynamics_derivatives(
     _w[9] = _w[9] - _w[15];
     _w[15] = 784.8000000000001_f64;
     _w[9] = math::mul_add(_w[15], _w[1], _w[9]);
-    _w[16] = _w[8] * _w[9];
+    _w[16] = _w[6] * _w[9];
     _w[17] = _w[4] * _w[3];
     _w[17] = _w[11] * _w[17];
     _w[18] = _w[1] * _w[0];
     _w[17] = math::mul_add(_w[11], _w[18], _w[17]);
-    _w[18] = _w[8] * _w[17];
-    _lower[0] = _w[18];
+    _w[18] = _w[6] * _w[17];
     _w[19] = tau[1];
     _w[20] = _w[1] * _w[14];
     _w[3] = _w[3] * _w[20];
@@ -1015,60 +1010,71 @@ pub fn forward_dynamics_derivatives(
     _w[3] = math::mul_add(-_w[17], _w[18], _w[11]);
     _w[3] = 1.0_f64 / _w[3];
     _out.2[1][1] = _w[3];
-    _dinv[1] = _w[3];
     _w[0] = _w[0] * _w[3];
     _w[9] = math::mul_add(-_w[18], _w[0], _w[16]);
     _w[11] = 9.81_f64;
     _w[1] = _w[11] * _w[1];
-    _w[9] = math::mul_add(_w[7], _w[9], -_w[1]);
+    _w[9] = math::mul_add(_w[8], _w[9], -_w[1]);
     _w[9] = _w[9] * _w[2];
     _w[11] = _w[11] * _w[4];
     _w[13] = math::mul_add(-_w[5], _w[11], _w[9]);
     _w[14] = _w[12] * _w[12];
-    _w[11] = math::mul_add(-_w[7], _w[14], _w[11]);
+    _w[11] = math::mul_add(-_w[8], _w[14], _w[11]);
     _w[11] = _w[11] * _w[5];
     _w[1] = math::mul_add(_w[2], _w[1], _w[11]);
     _w[1] = _w[13] + _w[1];
-    _w[1] = _w[6] * _w[1];
-    _w[0] = _w[6] * _w[0];
+    _w[1] = _w[7] * _w[1];
+    _w[0] = _w[7] * _w[0];
     _w[0] = _w[0] * _w[2];
     _w[13] = _w[10] * _w[10];
-    _w[13] = _w[6] * _w[13];
+    _w[13] = _w[7] * _w[13];
     _w[0] = math::mul_add(_w[13], _w[5], _w[0]);
-    _w[0] = _w[7] * _w[0];
+    _w[5] = _w[8] * _w[0];
+    _w[13] = _w[1] + _w[5];
+    _w[4] = math::mul_add(-_w[15], _w[4], _w[13]);
+    _w[4] = _w[4] - _w[1];
+    _w[13] = _w[6] * _w[4];
+    _w[1] = math::mul_add(_w[18], _w[4], -_w[1]);
+    _w[1] = _w[1] * _w[3];
+    _out.0[1][0] = _w[1];
+    _w[1] = math::mul_add(_w[18], _w[1], _w[13]);
+    _w[1] = -_w[1];
+    _out.0[0][0] = _w[1];
+    _w[1] = 0.0125_f64;
+    _w[0] = _w[1] * _w[0];
+    _w[4] = _w[9] + _w[11];
+    _w[4] = _w[7] * _w[4];
+    _w[4] = math::mul_add(-_w[18], _w[5], _w[4]);
+    _w[4] = _w[4] * _w[3];
+    _out.0[1][1] = _w[4];
+    _w[0] = math::mul_add(-_w[18], _w[4], _w[0]);
     _out.0[0][1] = _w[0];
-    _w[0] = _w[1] + _w[0];
-    _w[0] = math::mul_add(-_w[15], _w[4], _w[0]);
-    _w[0] = _w[0] - _w[1];
-    _w[0] = -_w[0];
-    _out.0[0][0] = _w[0];
-    _w[0] = -_w[1];
-    _out.0[1][0] = _w[0];
-    _w[0] = _w[9] + _w[11];
-    _w[0] = _w[6] * _w[0];
-    _out.0[1][1] = _w[0];
-    _w[0] = 0.0_f64;
-    _out.1[0][0] = _w[0];
-    _out.1[1][1] = _w[0];
     _w[0] = 8.0_f64;
     _w[0] = _w[0] * _w[12];
     _w[0] = _w[2] * _w[0];
-    _w[0] = _w[6] * _w[0];
+    _w[0] = _w[7] * _w[0];
+    _w[0] = _w[0] * _w[3];
+    _w[4] = _w[18] * _w[0];
+    _out.1[0][0] = _w[4];
     _w[0] = -_w[0];
     _out.1[1][0] = _w[0];
     _w[0] = 80.0_f64;
     _w[0] = _w[0] * _w[10];
     _w[0] = _w[2] * _w[0];
-    _w[0] = _w[7] * _w[0];
-    _out.1[0][1] = _w[0];
+    _w[1] = _w[1] * _w[0];
+    _w[0] = _w[8] * _w[0];
+    _w[0] = _w[18] * _w[0];
+    _w[0] = _w[0] * _w[3];
+    _w[1] = math::mul_add(_w[18], _w[0], _w[1]);
+    _out.1[0][1] = _w[1];
+    _w[0] = -_w[0];
+    _out.1[1][1] = _w[0];
     _w[0] = _w[18] * _w[3];
-    _w[1] = math::mul_add(_w[18], _w[0], _w[8]);
+    _w[1] = math::mul_add(_w[18], _w[0], _w[6]);
     _out.2[0][0] = _w[1];
     _w[0] = -_w[0];
     _out.2[1][0] = _w[0];
     _out.2[0][1] = _w[0];
-    math::ldlt_solve_rows(&_lower, &_dinv, &mut _out.0);
-    math::ldlt_solve_rows(&_lower, &_dinv, &mut _out.1);
     _out
 }
 
